@@ -1,0 +1,31 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * rigscope-cli: shared bits of the subcommands. Each subcommand lives in
+ * its own cmd-<name>.c, parses its own options (GOptionContext) and
+ * returns one of the exit codes below.
+ */
+#pragma once
+
+#include <glib.h>
+
+enum {
+  RS_EXIT_OK = 0,      /* done */
+  RS_EXIT_RUNTIME = 1, /* could not do it: port, file, data */
+  RS_EXIT_USAGE = 2    /* the command line was wrong */
+};
+
+typedef struct {
+  const char *name;
+  const char *summary;
+  int (*run)(int argc, char **argv); /* argv[0] is the subcommand's name */
+} rs_cli_command;
+
+/* Parse options; on failure print the message and the hint to use --help
+ * and return FALSE (the caller returns RS_EXIT_USAGE). */
+gboolean rs_cli_parse(GOptionContext *ctx, int *argc, char ***argv);
+
+/* Print "rigscope-cli: <message>" to stderr. */
+void rs_cli_error(const char *fmt, ...) G_GNUC_PRINTF(1, 2);
+
+/* the subcommands (the table in main.c lists them) */
+int rs_cli_version(int argc, char **argv);

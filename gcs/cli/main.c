@@ -1,0 +1,70 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* rigscope-cli: dispatch to a subcommand. */
+#include <stdio.h>
+#include <stdarg.h>
+#include <string.h>
+
+#include "cli.h"
+#include "rs_proto.h"
+
+static const rs_cli_command commands[] = {
+  {"version", "print the version of rigscope and of its protocol", rs_cli_version},
+};
+
+static void usage(FILE *to) {
+  fprintf(to, "usage: rigscope-cli COMMAND [OPTIONS]\n\ncommands:\n");
+  for (size_t i = 0; i < G_N_ELEMENTS(commands); i++)
+    fprintf(to, "  %-12s %s\n", commands[i].name, commands[i].summary);
+  fprintf(to, "\n'rigscope-cli COMMAND --help' describes a command's options.\n"
+              "Exit status: 0 done, 1 runtime error, 2 usage error.\n");
+}
+
+gboolean rs_cli_parse(GOptionContext *ctx, int *argc, char ***argv) {
+  g_autoptr(GError) err = NULL;
+  if (!g_option_context_parse(ctx, argc, argv, &err)) {
+    rs_cli_error("%s (see '%s --help')", err->message, (*argv)[0]);
+    return FALSE;
+  }
+  return TRUE;
+}
+
+void rs_cli_error(const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  fputs("rigscope-cli: ", stderr);
+  vfprintf(stderr, fmt, ap);
+  fputc('\n', stderr);
+  va_end(ap);
+}
+
+int rs_cli_version(int argc, char **argv) {
+  GOptionContext *ctx = g_option_context_new("- print versions");
+  gboolean ok = rs_cli_parse(ctx, &argc, &argv);
+  g_option_context_free(ctx);
+  if (!ok)
+    return RS_EXIT_USAGE;
+  printf("rigscope %s, link protocol v%u\n", RIGSCOPE_VERSION, RS_PROTO_VERSION);
+  return RS_EXIT_OK;
+}
+
+int main(int argc, char **argv) {
+  if (argc < 2) {
+    usage(stderr);
+    return RS_EXIT_USAGE;
+  }
+  if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
+    usage(stdout);
+    return RS_EXIT_OK;
+  }
+  if (!strcmp(argv[1], "--version"))
+    return rs_cli_version(1, argv + 1);
+  for (size_t i = 0; i < G_N_ELEMENTS(commands); i++) {
+    if (!strcmp(argv[1], commands[i].name)) {
+      g_set_prgname(commands[i].name);
+      return commands[i].run(argc - 1, argv + 1);
+    }
+  }
+  rs_cli_error("unknown command '%s'", argv[1]);
+  usage(stderr);
+  return RS_EXIT_USAGE;
+}

@@ -1,0 +1,16 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# rigscope-cli: one file per subcommand; add yours to cli_sources and its
+# entry to the table in main.c.
+cli_sources = files('main.c')
+cli_deps = [glib_dep, proto_dep]
+
+if glib_dep.found()
+  rigscope_cli = executable('rigscope-cli', cli_sources,
+    dependencies: cli_deps,
+    c_args: ['-DRIGSCOPE_VERSION="' + rs_version + '"'],
+    install: true,
+  )
+  test('cli-usage', find_program('sh'),
+    args: ['-c', '"$0" version | grep -q "protocol v1" && ! "$0" nosuchcommand 2>/dev/null; [ $? -eq 0 ] && { "$0" nosuchcommand 2>/dev/null; [ $? -eq 2 ]; }', rigscope_cli],
+    suite: ['cli'])
+endif

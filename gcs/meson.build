@@ -1,0 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+subdir('model')
+subdir('core')
+subdir('cli')
+subdir('ui')

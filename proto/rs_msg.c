@@ -1,0 +1,338 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Message payloads: serialising rs_msg to a frame body and back. */
+#include "rs_wire.h"
+
+#define I24_MIN (-8388608L)
+#define I24_MAX 8388607L
+
+static size_t imu_len(const rs_imu *m) {
+  if (m->count < 1 || m->count > RS_IMU_BLOCKS_MAX || m->n == 0 ||
+      m->accel_fs > 3 || m->gyro_fs > 3 || m->dlpf > 7 || m->held > 1)
+    return 0;
+  for (uint8_t b = 0; b < m->count; b++)
+    for (uint8_t a = 0; a < 3; a++)
+      if (m->block[b].gyr_sum[a] < I24_MIN || m->block[b].gyr_sum[a] > I24_MAX)
+        return 0;
+  return RS_IMU_HEAD_LEN + (size_t)m->count * RS_IMU_BLOCK_LEN;
+}
+
+static size_t mag_len(const rs_mag *m) {
+  if (m->count < 1 || m->count > RS_MAG_SAMPLES_MAX || m->gain > 7 ||
+      m->rate > 7 || m->overflow > 1 || m->chip > 1)
+    return 0;
+  return RS_MAG_HEAD_LEN + (size_t)m->count * RS_MAG_SAMPLE_LEN;
+}
+
+static size_t range_len(const rs_range *m) {
+  if (m->count < 1 || m->count > RS_RANGE_SAMPLES_MAX)
+    return 0;
+  return RS_RANGE_HEAD_LEN + (size_t)m->count * RS_RANGE_SAMPLE_LEN;
+}
+
+static size_t cmd_len(uint8_t cmd) {
+  switch (cmd) {
+  case RS_CMD_PING: return 5;
+  case RS_CMD_SET_RATES: return 1 + sizeof(rs_wire_rates);
+  case RS_CMD_RESET_COUNTERS:
+  case RS_CMD_IDENTIFY: return 1;
+  default: return 0;
+  }
+}
+
+size_t rs_payload_len(const rs_msg *msg) {
+  switch (msg->type) {
+  case RS_MSG_IMU: return imu_len(&msg->u.imu);
+  case RS_MSG_MAG: return mag_len(&msg->u.mag);
+  case RS_MSG_RANGE: return range_len(&msg->u.range);
+  case RS_MSG_STATUS: return RS_STATUS_LEN;
+  case RS_MSG_TEXT:
+    return (msg->u.text.len >= 1 && msg->u.text.len <= RS_TEXT_MAX &&
+            msg->u.text.level <= RS_TEXT_ERROR)
+               ? 1u + msg->u.text.len
+               : 0;
+  case RS_MSG_CMD: return cmd_len(msg->u.cmd.cmd);
+  case RS_MSG_ACK: return RS_ACK_LEN;
+  default: return 0;
+  }
+}
+
+static void put_rates(rs_wire_rates *w, const rs_rates *r) {
+  w->imu_n = r->imu_n;
+  w->imu_k = r->imu_k;
+  w->mag_period_ms = r->mag_period_ms;
+  w->mag_k = r->mag_k;
+  w->range_period_ms = r->range_period_ms;
+  w->range_k = r->range_k;
+  w->status_period_ds = r->status_period_ds;
+}
+
+static void get_rates(rs_rates *r, const rs_wire_rates *w) {
+  r->imu_n = w->imu_n;
+  r->imu_k = w->imu_k;
+  r->mag_period_ms = w->mag_period_ms;
+  r->mag_k = w->mag_k;
+  r->range_period_ms = w->range_period_ms;
+  r->range_k = w->range_k;
+  r->status_period_ds = w->status_period_ds;
+}
+
+static void put_imu(uint8_t *p, const rs_imu *m) {
+  rs_wire_imu_head *h = (rs_wire_imu_head *)p;
+  rs_put32(h->t_us, m->t_us);
+  rs_put16(h->period_us, m->period_us);
+  h->n = m->n;
+  h->cfg = (uint8_t)(m->accel_fs | (m->gyro_fs << 2) | (m->dlpf << 4) | (m->held << 7));
+  rs_wire_imu_block *b = (rs_wire_imu_block *)(p + RS_IMU_HEAD_LEN);
+  for (uint8_t i = 0; i < m->count; i++)
+    for (uint8_t a = 0; a < 3; a++) {
+      rs_put16(b[i].acc[a], (uint16_t)m->block[i].acc[a]);
+      rs_put24(b[i].gyr_sum[a], m->block[i].gyr_sum[a]);
+    }
+}
+
+static void put_mag(uint8_t *p, const rs_mag *m) {
+  rs_wire_mag_head *h = (rs_wire_mag_head *)p;
+  rs_put32(h->t_us, m->t_us);
+  h->period_ms = m->period_ms;
+  h->cfg = (uint8_t)(m->gain | (m->rate << 3) | (m->overflow << 6) | (m->chip << 7));
+  rs_wire_mag_sample *s = (rs_wire_mag_sample *)(p + RS_MAG_HEAD_LEN);
+  for (uint8_t i = 0; i < m->count; i++)
+    for (uint8_t a = 0; a < 3; a++)
+      rs_put16(s[i].xyz[a], (uint16_t)m->xyz[i][a]);
+}
+
+static void put_range(uint8_t *p, const rs_range *m) {
+  rs_wire_range_head *h = (rs_wire_range_head *)p;
+  rs_put32(h->t_us, m->t_us);
+  h->period_ms = m->period_ms;
+  rs_put16(h->temp_cC, (uint16_t)m->temp_cC);
+  h->flags = m->flags;
+  for (uint8_t i = 0; i < m->count; i++)
+    rs_put16(p + RS_RANGE_HEAD_LEN + 2u * i, m->echo_us[i]);
+}
+
+static void put_status(uint8_t *p, const rs_status *m) {
+  rs_wire_status *w = (rs_wire_status *)p;
+  rs_put32(w->uptime_ms, m->uptime_ms);
+  rs_put32(w->frames_sent, m->frames_sent);
+  w->fw[0] = m->fw_major;
+  w->fw[1] = m->fw_minor;
+  w->fw[2] = m->fw_patch;
+  w->sensors = m->sensors;
+  w->mpu_whoami = m->mpu_whoami;
+  w->mag_id = m->mag_id;
+  w->imu_cfg = (uint8_t)((m->accel_fs & 3u) | ((m->gyro_fs & 3u) << 2) | ((m->dlpf & 7u) << 4));
+  w->mag_cfg = (uint8_t)((m->mag_gain & 7u) | ((m->mag_rate & 7u) << 3));
+  rs_put16(w->imu_period_us, m->imu_period_us);
+  put_rates(&w->rates, &m->rates);
+  rs_put16(w->tx_dropped, m->tx_dropped);
+  rs_put16(w->twi_errors, m->twi_errors);
+  rs_put16(w->twi_recoveries, m->twi_recoveries);
+  rs_put16(w->imu_held, m->imu_held);
+  rs_put16(w->mag_overflows, m->mag_overflows);
+  rs_put16(w->range_timeouts, m->range_timeouts);
+  rs_put16(w->rx_frames, m->rx_frames);
+  rs_put16(w->rx_bad, m->rx_bad);
+  rs_put16(w->cpu_load_pm, m->cpu_load_pm);
+  w->reset_cause = m->reset_cause;
+  rs_put16(w->mpu_temp_cC, (uint16_t)m->mpu_temp_cC);
+  rs_put16(w->max_loop_us, m->max_loop_us);
+  w->ring_peak = m->ring_peak;
+}
+
+static void put_payload(uint8_t *p, const rs_msg *msg) {
+  switch (msg->type) {
+  case RS_MSG_IMU: put_imu(p, &msg->u.imu); break;
+  case RS_MSG_MAG: put_mag(p, &msg->u.mag); break;
+  case RS_MSG_RANGE: put_range(p, &msg->u.range); break;
+  case RS_MSG_STATUS: put_status(p, &msg->u.status); break;
+  case RS_MSG_TEXT:
+    p[0] = msg->u.text.level;
+    for (uint8_t i = 0; i < msg->u.text.len; i++)
+      p[1 + i] = (uint8_t)msg->u.text.text[i];
+    break;
+  case RS_MSG_CMD:
+    p[0] = msg->u.cmd.cmd;
+    if (msg->u.cmd.cmd == RS_CMD_PING)
+      rs_put32(p + 1, msg->u.cmd.token);
+    else if (msg->u.cmd.cmd == RS_CMD_SET_RATES)
+      put_rates((rs_wire_rates *)(p + 1), &msg->u.cmd.rates);
+    break;
+  case RS_MSG_ACK: {
+    rs_wire_ack *w = (rs_wire_ack *)p;
+    rs_put16(w->cmd_seq, msg->u.ack.cmd_seq);
+    w->cmd = msg->u.ack.cmd;
+    w->result = msg->u.ack.result;
+    rs_put32(w->token, msg->u.ack.token);
+    break;
+  }
+  default: break;
+  }
+}
+
+size_t rs_encode(const rs_msg *msg, uint8_t *out, size_t cap) {
+  size_t plen = rs_payload_len(msg);
+  if (plen == 0 || RS_FRAME_SIZE(plen) > cap)
+    return 0;
+  /* Build the body at the end of out and stuff it to the front: COBS
+   * output byte i lands at out + 2 + i, always before input byte i at
+   * body + i once body >= out + 3, which the frame overhead guarantees. */
+  size_t blen = RS_BODY_HEAD_LEN + plen;
+  uint8_t *body = out + cap - blen;
+  body[0] = (uint8_t)((msg->type & RS_TYPE_MASK) | (msg->restart ? RS_TYPE_FLAG_RESTART : 0u));
+  rs_put16(body + 1, msg->seq);
+  put_payload(body + RS_BODY_HEAD_LEN, msg);
+  return rs_frame_encode(body, blen, out, cap);
+}
+
+/* ---- decoding ---------------------------------------------------------- */
+
+static rs_frame_result get_imu(const uint8_t *p, size_t len, rs_imu *m) {
+  if (len < RS_IMU_HEAD_LEN + RS_IMU_BLOCK_LEN ||
+      (len - RS_IMU_HEAD_LEN) % RS_IMU_BLOCK_LEN != 0 ||
+      (len - RS_IMU_HEAD_LEN) / RS_IMU_BLOCK_LEN > RS_IMU_BLOCKS_MAX)
+    return RS_FRAME_PAYLOAD;
+  const rs_wire_imu_head *h = (const rs_wire_imu_head *)p;
+  m->t_us = rs_get32(h->t_us);
+  m->period_us = rs_get16(h->period_us);
+  m->n = h->n;
+  m->accel_fs = h->cfg & 3u;
+  m->gyro_fs = (h->cfg >> 2) & 3u;
+  m->dlpf = (h->cfg >> 4) & 7u;
+  m->held = h->cfg >> 7;
+  m->count = (uint8_t)((len - RS_IMU_HEAD_LEN) / RS_IMU_BLOCK_LEN);
+  if (m->n == 0)
+    return RS_FRAME_PAYLOAD;
+  const rs_wire_imu_block *b = (const rs_wire_imu_block *)(p + RS_IMU_HEAD_LEN);
+  for (uint8_t i = 0; i < m->count; i++)
+    for (uint8_t a = 0; a < 3; a++) {
+      m->block[i].acc[a] = (int16_t)rs_get16(b[i].acc[a]);
+      m->block[i].gyr_sum[a] = rs_get24s(b[i].gyr_sum[a]);
+    }
+  return RS_FRAME_OK;
+}
+
+static rs_frame_result get_mag(const uint8_t *p, size_t len, rs_mag *m) {
+  if (len < RS_MAG_HEAD_LEN + RS_MAG_SAMPLE_LEN ||
+      (len - RS_MAG_HEAD_LEN) % RS_MAG_SAMPLE_LEN != 0 ||
+      (len - RS_MAG_HEAD_LEN) / RS_MAG_SAMPLE_LEN > RS_MAG_SAMPLES_MAX)
+    return RS_FRAME_PAYLOAD;
+  const rs_wire_mag_head *h = (const rs_wire_mag_head *)p;
+  m->t_us = rs_get32(h->t_us);
+  m->period_ms = h->period_ms;
+  m->gain = h->cfg & 7u;
+  m->rate = (h->cfg >> 3) & 7u;
+  m->overflow = (h->cfg >> 6) & 1u;
+  m->chip = h->cfg >> 7;
+  m->count = (uint8_t)((len - RS_MAG_HEAD_LEN) / RS_MAG_SAMPLE_LEN);
+  const rs_wire_mag_sample *s = (const rs_wire_mag_sample *)(p + RS_MAG_HEAD_LEN);
+  for (uint8_t i = 0; i < m->count; i++)
+    for (uint8_t a = 0; a < 3; a++)
+      m->xyz[i][a] = (int16_t)rs_get16(s[i].xyz[a]);
+  return RS_FRAME_OK;
+}
+
+static rs_frame_result get_range(const uint8_t *p, size_t len, rs_range *m) {
+  if (len < RS_RANGE_HEAD_LEN + RS_RANGE_SAMPLE_LEN ||
+      (len - RS_RANGE_HEAD_LEN) % RS_RANGE_SAMPLE_LEN != 0 ||
+      (len - RS_RANGE_HEAD_LEN) / RS_RANGE_SAMPLE_LEN > RS_RANGE_SAMPLES_MAX)
+    return RS_FRAME_PAYLOAD;
+  const rs_wire_range_head *h = (const rs_wire_range_head *)p;
+  m->t_us = rs_get32(h->t_us);
+  m->period_ms = h->period_ms;
+  m->temp_cC = (int16_t)rs_get16(h->temp_cC);
+  m->flags = h->flags;
+  m->count = (uint8_t)((len - RS_RANGE_HEAD_LEN) / RS_RANGE_SAMPLE_LEN);
+  for (uint8_t i = 0; i < m->count; i++)
+    m->echo_us[i] = rs_get16(p + RS_RANGE_HEAD_LEN + 2u * i);
+  return RS_FRAME_OK;
+}
+
+static rs_frame_result get_status(const uint8_t *p, size_t len, rs_status *m) {
+  if (len != RS_STATUS_LEN)
+    return RS_FRAME_PAYLOAD;
+  const rs_wire_status *w = (const rs_wire_status *)p;
+  m->uptime_ms = rs_get32(w->uptime_ms);
+  m->frames_sent = rs_get32(w->frames_sent);
+  m->fw_major = w->fw[0];
+  m->fw_minor = w->fw[1];
+  m->fw_patch = w->fw[2];
+  m->sensors = w->sensors;
+  m->mpu_whoami = w->mpu_whoami;
+  m->mag_id = w->mag_id;
+  m->accel_fs = w->imu_cfg & 3u;
+  m->gyro_fs = (w->imu_cfg >> 2) & 3u;
+  m->dlpf = (w->imu_cfg >> 4) & 7u;
+  m->mag_gain = w->mag_cfg & 7u;
+  m->mag_rate = (w->mag_cfg >> 3) & 7u;
+  m->imu_period_us = rs_get16(w->imu_period_us);
+  get_rates(&m->rates, &w->rates);
+  m->tx_dropped = rs_get16(w->tx_dropped);
+  m->twi_errors = rs_get16(w->twi_errors);
+  m->twi_recoveries = rs_get16(w->twi_recoveries);
+  m->imu_held = rs_get16(w->imu_held);
+  m->mag_overflows = rs_get16(w->mag_overflows);
+  m->range_timeouts = rs_get16(w->range_timeouts);
+  m->rx_frames = rs_get16(w->rx_frames);
+  m->rx_bad = rs_get16(w->rx_bad);
+  m->cpu_load_pm = rs_get16(w->cpu_load_pm);
+  m->reset_cause = w->reset_cause;
+  m->mpu_temp_cC = (int16_t)rs_get16(w->mpu_temp_cC);
+  m->max_loop_us = rs_get16(w->max_loop_us);
+  m->ring_peak = w->ring_peak;
+  return RS_FRAME_OK;
+}
+
+static rs_frame_result get_cmd(const uint8_t *p, size_t len, rs_cmd *m) {
+  if (len < 1 || len > RS_CMD_MAX_LEN)
+    return RS_FRAME_PAYLOAD;
+  m->cmd = p[0];
+  m->token = 0;
+  size_t want = cmd_len(m->cmd);
+  if (want && want != len)
+    return RS_FRAME_PAYLOAD;
+  if (m->cmd == RS_CMD_PING)
+    m->token = rs_get32(p + 1);
+  else if (m->cmd == RS_CMD_SET_RATES)
+    get_rates(&m->rates, (const rs_wire_rates *)(p + 1));
+  return RS_FRAME_OK;
+}
+
+rs_frame_result rs_body_decode(const uint8_t *body, size_t len, rs_msg *msg) {
+  if (len < RS_BODY_HEAD_LEN)
+    return RS_FRAME_SHORT;
+  uint8_t type = body[0] & RS_TYPE_MASK;
+  if ((body[0] & 0x70u) || type == RS_MSG_NONE || type >= RS_MSG_TYPE_COUNT)
+    return RS_FRAME_TYPE;
+  msg->type = type;
+  msg->restart = (body[0] & RS_TYPE_FLAG_RESTART) ? 1u : 0u;
+  msg->seq = rs_get16(body + 1);
+  const uint8_t *p = body + RS_BODY_HEAD_LEN;
+  size_t plen = len - RS_BODY_HEAD_LEN;
+  switch (type) {
+  case RS_MSG_IMU: return get_imu(p, plen, &msg->u.imu);
+  case RS_MSG_MAG: return get_mag(p, plen, &msg->u.mag);
+  case RS_MSG_RANGE: return get_range(p, plen, &msg->u.range);
+  case RS_MSG_STATUS: return get_status(p, plen, &msg->u.status);
+  case RS_MSG_TEXT:
+    if (plen < 2 || plen > 1u + RS_TEXT_MAX || p[0] > RS_TEXT_ERROR)
+      return RS_FRAME_PAYLOAD;
+    msg->u.text.level = p[0];
+    msg->u.text.len = (uint8_t)(plen - 1u);
+    for (uint8_t i = 0; i < msg->u.text.len; i++)
+      msg->u.text.text[i] = (char)p[1 + i];
+    return RS_FRAME_OK;
+  case RS_MSG_CMD: return get_cmd(p, plen, &msg->u.cmd);
+  case RS_MSG_ACK: {
+    if (plen != RS_ACK_LEN)
+      return RS_FRAME_PAYLOAD;
+    const rs_wire_ack *w = (const rs_wire_ack *)p;
+    msg->u.ack.cmd_seq = rs_get16(w->cmd_seq);
+    msg->u.ack.cmd = w->cmd;
+    msg->u.ack.result = w->result;
+    msg->u.ack.token = rs_get32(w->token);
+    return RS_FRAME_OK;
+  }
+  default: return RS_FRAME_TYPE;
+  }
+}

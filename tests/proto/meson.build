@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+proto_tests = {
+  'proto-codes': 'test-proto-codes.c',
+  'proto-roundtrip': 'test-proto-roundtrip.c',
+  'proto-corruption': 'test-proto-corruption.c',
+}
+foreach name, src : proto_tests
+  exe = executable('test-' + name, src, dependencies: proto_dep)
+  test(name, exe, suite: ['unit', 'proto'], timeout: 300)
+endforeach
