@@ -4,7 +4,7 @@ project('rigscope', 'c',
   license: 'GPL-3.0-or-later',
   meson_version: '>= 1.0',
   default_options: [
-    'c_std=c11',
+    'c_std=gnu11',
     'warning_level=2',
     'buildtype=debugoptimized',
   ],

@@ -8,3 +8,6 @@ foreach name, src : proto_tests
   exe = executable('test-' + name, src, dependencies: proto_dep)
   test(name, exe, suite: ['unit', 'proto'], timeout: 300)
 endforeach
+
+bench_proto = executable('bench-proto', 'bench-proto.c', dependencies: proto_dep)
+benchmark('proto-decoder', bench_proto, suite: ['proto'], timeout: 120)

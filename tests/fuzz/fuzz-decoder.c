@@ -1,0 +1,104 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * libFuzzer harness for the streaming decoder. Two modes, picked by the
+ * first byte:
+ *   even: the rest is a raw byte stream, fed in chunks whose sizes come
+ *         from the input; every message accepted must re-encode and decode
+ *         to itself, and the counters must add up;
+ *   odd:  the rest seeds three valid frames and lists up to 3 bit flips
+ *         inside the middle frame; the decoder must never accept that
+ *         frame altered (the guarantee of docs/protocol.md).
+ */
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "proto-gen.h"
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+static uint8_t dbuf[RS_FRAME_INNER_MAX];
+
+static void raw_mode(const uint8_t *data, size_t size) {
+  rs_decoder d;
+  rs_decoder_init(&d, dbuf, sizeof dbuf);
+  size_t at = 0;
+  uint32_t got_n = 0;
+  unsigned chunk_seed = size ? data[0] : 1;
+  while (at < size) {
+    size_t chunk = 1 + (chunk_seed = chunk_seed * 33u + 7u) % 97u;
+    if (chunk > size - at)
+      chunk = size - at;
+    size_t pos = 0;
+    while (pos < chunk) {
+      rs_msg m, again;
+      int got;
+      pos += rs_decoder_feed(&d, data + at + pos, chunk - pos, &m, &got);
+      if (!got)
+        continue;
+      got_n++;
+      uint8_t f[RS_FRAME_MAX];
+      size_t n = rs_encode(&m, f, sizeof f);
+      if (n == 0 || rs_frame_decode(f, n - 1, &again) != RS_FRAME_OK || !msg_equal(&m, &again))
+        abort();
+    }
+    at += chunk;
+  }
+  if (d.c.bytes_in != size || d.c.frames_ok != got_n)
+    abort();
+  if (d.c.bytes_discarded > size)
+    abort();
+}
+
+static void flip_mode(const uint8_t *data, size_t size) {
+  if (size < 9)
+    return;
+  uint64_t seed = 0;
+  memcpy(&seed, data + 1, 8);
+  gen_rng r = {seed};
+  rs_msg msg[3];
+  uint8_t s[3 * RS_FRAME_MAX];
+  size_t off[4], len = 0;
+  for (int i = 0; i < 3; i++) {
+    gen_msg(&r, &msg[i], 0, (uint16_t)(500 + i));
+    off[i] = len;
+    len += rs_encode(&msg[i], s + len, sizeof s - len);
+  }
+  off[3] = len;
+  uint32_t bits = (uint32_t)(off[2] - off[1]) * 8u; /* frame 1 and its delimiter */
+  size_t nflip = (size - 9) / 2;
+  if (nflip > 3)
+    nflip = 3;
+  uint32_t used[3];
+  for (size_t i = 0; i < nflip; i++) {
+    uint32_t b = (uint32_t)(data[9 + 2 * i] | (data[10 + 2 * i] << 8)) % bits;
+    for (size_t j = 0; j < i; j++)
+      if (used[j] == b)
+        return; /* two flips of one bit cancel: not an error pattern */
+    used[i] = b;
+    s[off[1] + (b >> 3)] ^= (uint8_t)(1u << (b & 7));
+  }
+  rs_decoder d;
+  rs_decoder_init(&d, dbuf, sizeof dbuf);
+  for (size_t i = 0; i < len; i++) {
+    rs_msg m;
+    if (rs_decoder_push(&d, s[i], &m)) {
+      int k = m.seq - 500;
+      if (k < 0 || k > 2 || !msg_equal(&m, &msg[k]))
+        abort(); /* accepted something that was not sent */
+      if (k == 1 && nflip > 0)
+        abort(); /* accepted the damaged frame */
+    }
+  }
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+  if (size == 0)
+    return 0;
+  if (data[0] & 1)
+    flip_mode(data, size);
+  else
+    raw_mode(data + 1, size - 1);
+  return 0;
+}
