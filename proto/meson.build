@@ -33,4 +33,8 @@ if fw_found
       build_by_default: true,
     )
   endforeach
+  # the build fails on any warning; this checks the objects are AVR code
+  test('proto-avr-build', find_program('sh'),
+    args: ['-c', 'for o in "$@"; do avr-objdump -f "$o" | grep -q "architecture: avr:5" || { echo "$o is not ATmega328P code"; exit 1; }; done', 'sh', proto_avr_objs],
+    suite: ['proto'])
 endif
