@@ -1,1 +1,25 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
+# gcs/core: the ground-station core. Two libraries:
+#  - rs_core_pure: samples, raw -> SI conversion, ingest (plain C, no GLib);
+#  - rs_core: GLib/GIO, SQLite, libserialport: the sample-source interface,
+#    the link, the store, replay. README.md documents both.
+core_inc = include_directories('.')
+
+core_pure_lib = static_library('rs_core_pure',
+  files('rs-sample.c', 'rs-convert.c', 'rs-ingest.c'),
+  dependencies: [proto_dep, m_dep],
+)
+core_pure_dep = declare_dependency(link_with: core_pure_lib,
+  include_directories: core_inc, dependencies: [proto_dep, m_dep])
+
+if core_found
+  core_sources = files(
+    'rs-source.c',
+  )
+  core_lib = static_library('rs_core', core_sources,
+    dependencies: [core_pure_dep, glib_dep, gio_dep, sqlite_dep, serialport_dep],
+  )
+  core_dep = declare_dependency(link_with: core_lib,
+    dependencies: [core_pure_dep, glib_dep, gio_dep, sqlite_dep, serialport_dep,
+                   dependency('threads')])
+endif

@@ -1,0 +1,69 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * RsLinkSource: the live link, an RsSource (rs-source.h).
+ *
+ * A reader thread polls the port, feeds the decoder, converts frames to
+ * samples and hands them to the owner context in batches (about every
+ * 50 ms); it also passes frames, raw bytes and events to the recorder when
+ * recording. Reads never block the main loop.
+ *
+ * When the port disappears the link keeps its session: state RECONNECTING,
+ * a DISCONNECTED event, retries every 250 ms to the same device (same USB
+ * serial number under any name, else the same path), then RECONNECTED with
+ * the gap length. It pings the rig once per second for the round-trip
+ * time. Bytes without any valid frame for 3 s raise the wrong-baud hint.
+ */
+#pragma once
+
+#include "rs-source.h"
+#include "rs-convert.h"
+
+G_BEGIN_DECLS
+
+#define RS_TYPE_LINK_SOURCE (rs_link_source_get_type())
+G_DECLARE_FINAL_TYPE(RsLinkSource, rs_link_source, RS, LINK_SOURCE, GObject)
+
+#define RS_LINK_BAUD_DEFAULT 9600u
+
+/* A link to the port at path (not opened yet). baud 0: 9600. */
+RsLinkSource *rs_link_source_new(const char *path, guint baud);
+
+/* The axis mapping applied to live samples and stored with recordings
+ * ("x,-y,-z" by default). Call before start. FALSE when text is invalid. */
+gboolean rs_link_source_set_axes(RsLinkSource *self, const char *text, GError **error);
+
+/*
+ * Open the port and start reading. Fails (RS_SERIAL_ERROR, with the action
+ * to take) when the port cannot be opened now: missing, busy, permission.
+ * After a successful start, later losses of the port are retried, not
+ * reported as failures.
+ */
+gboolean rs_link_source_start(RsLinkSource *self, GError **error);
+
+/* Stop reading and close the port (stops a recording first). State ENDED. */
+void rs_link_source_stop(RsLinkSource *self);
+
+/*
+ * Record into the library at db_path (see rs_store_resolve_path()) as a new
+ * session; *session_id gets its id. Fails with RS_STORE_ERROR when the
+ * library cannot be written. A recording that fails later (disk full) stops
+ * by itself: "error" is set, a RECORDING_STOPPED event is emitted, what was
+ * written is kept, and the link goes on.
+ */
+gboolean rs_link_source_start_recording(RsLinkSource *self, const char *db_path,
+                                        const char *notes, gint64 *session_id,
+                                        GError **error);
+/* Flush and close the session (its end time is set). FALSE with error when
+ * the recording had failed (the error says why); the data is kept. */
+gboolean rs_link_source_stop_recording(RsLinkSource *self, GError **error);
+gboolean rs_link_source_is_recording(RsLinkSource *self);
+
+/* Send an uplink command (a CMD frame); the ACK comes back as an ACK event.
+ * FALSE when the port is not open. */
+gboolean rs_link_source_send_command(RsLinkSource *self, const rs_cmd *cmd,
+                                     GError **error);
+
+const char *rs_link_source_get_path(RsLinkSource *self);
+guint rs_link_source_get_baud(RsLinkSource *self);
+
+G_END_DECLS

@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Core tests. Plain-C ones (no GLib) are in the unit suite too.
+core_unit_tests = {
+  'core-convert': 'test-convert.c',
+  'core-ingest': 'test-ingest.c',
+}
+foreach name, src : core_unit_tests
+  exe = executable('test-' + name, src, dependencies: core_pure_dep)
+  test(name, exe, suite: ['unit', 'core'], timeout: 60)
+endforeach
