@@ -2,3 +2,4 @@
 subdir('proto')
 subdir('fuzz')
 subdir('core')
+subdir('common')
