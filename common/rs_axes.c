@@ -6,13 +6,17 @@
 
 rs_axes rs_axes_identity(void) { return (rs_axes){{0, 1, 2}, {1, 1, 1}}; }
 
+void rs_axes_default(rs_axes *a) { *a = (rs_axes){{0, 1, 2}, {1, -1, -1}}; }
+
 static void say(char *err, size_t errlen, const char *spec, const char *what) {
   if (err && errlen)
     snprintf(err, errlen, "bad axis mapping '%.40s': %s (write three of x, y, z with signs, "
                           "such as x,-y,-z)", spec, what);
 }
 
-bool rs_axes_parse(const char *spec, rs_axes *out, char *err, size_t errlen) {
+int rs_axes_parse(const char *spec, rs_axes *a) { return rs_axes_parse_msg(spec, a, NULL, 0); }
+
+int rs_axes_parse_msg(const char *spec, rs_axes *out, char *err, size_t errlen) {
   if (!spec)
     spec = "";
   rs_axes a;
@@ -37,73 +41,76 @@ bool rs_axes_parse(const char *spec, rs_axes *out, char *err, size_t errlen) {
       else
         snprintf(what, sizeof what, "item %d is not x, y or z", i + 1);
       say(err, errlen, spec, what);
-      return false;
+      return -1;
     }
     if (used[axis]) {
       char what[64];
       snprintf(what, sizeof what, "axis '%c' is used twice", "xyz"[axis]);
       say(err, errlen, spec, what);
-      return false;
+      return -1;
     }
     used[axis] = true;
-    a.src[i] = (unsigned char)axis;
-    a.sign[i] = (signed char)sign;
+    a.axis[i] = (int8_t)axis;
+    a.sign[i] = (int8_t)sign;
     p++;
     while (*p == ' ' || *p == '\t')
       p++;
     if (i < 2) {
       if (*p != ',') {
         say(err, errlen, spec, "expected three items separated by commas");
-        return false;
+        return -1;
       }
       p++;
     }
   }
   if (*p != '\0') {
     say(err, errlen, spec, "there is text after the third item");
-    return false;
+    return -1;
   }
   *out = a;
-  return true;
+  return 0;
 }
 
-void rs_axes_format(const rs_axes *a, char buf[RS_AXES_SPEC_LEN]) {
+void rs_axes_format(const rs_axes *a, char *out, size_t cap) {
+  char buf[RS_AXES_SPEC_LEN];
   size_t o = 0;
   for (int i = 0; i < 3; i++) {
     if (i)
       buf[o++] = ',';
     if (a->sign[i] < 0)
       buf[o++] = '-';
-    buf[o++] = "xyz"[a->src[i] % 3];
+    buf[o++] = "xyz"[(a->axis[i] % 3 + 3) % 3];
   }
   buf[o] = '\0';
+  if (cap)
+    snprintf(out, cap, "%s", buf);
 }
 
 void rs_axes_apply(const rs_axes *a, const double in[3], double out[3]) {
   double t[3];
   for (int i = 0; i < 3; i++)
-    t[i] = a->sign[i] * in[a->src[i]];
+    t[i] = a->sign[i] * in[a->axis[i]];
   memcpy(out, t, sizeof t);
 }
 
 rs_axes rs_axes_compose(const rs_axes *first, const rs_axes *then) {
-  /* out[i] = then.sign[i] * mid[then.src[i]],
-   * mid[j] = first.sign[j] * in[first.src[j]] */
+  /* out[i] = then.sign[i] * mid[then.axis[i]],
+   * mid[j] = first.sign[j] * in[first.axis[j]] */
   rs_axes c;
   for (int i = 0; i < 3; i++) {
-    int j = then->src[i];
-    c.src[i] = first->src[j];
-    c.sign[i] = (signed char)(then->sign[i] * first->sign[j]);
+    int j = then->axis[i];
+    c.axis[i] = first->axis[j];
+    c.sign[i] = (int8_t)(then->sign[i] * first->sign[j]);
   }
   return c;
 }
 
 rs_axes rs_axes_invert(const rs_axes *a) {
-  /* out[i] = s_i in[src_i]  =>  in[src_i] = s_i out[i] */
+  /* out[i] = s_i in[axis_i]  =>  in[axis_i] = s_i out[i] */
   rs_axes inv;
   for (int i = 0; i < 3; i++) {
-    inv.src[a->src[i]] = (unsigned char)i;
-    inv.sign[a->src[i]] = a->sign[i];
+    inv.axis[a->axis[i]] = (int8_t)i;
+    inv.sign[a->axis[i]] = a->sign[i];
   }
   return inv;
 }
@@ -111,7 +118,7 @@ rs_axes rs_axes_invert(const rs_axes *a) {
 void rs_axes_matrix(const rs_axes *a, double m[3][3]) {
   memset(m, 0, 9 * sizeof(double));
   for (int i = 0; i < 3; i++)
-    m[i][a->src[i]] = a->sign[i];
+    m[i][a->axis[i]] = a->sign[i];
 }
 
 int rs_axes_det(const rs_axes *a) {
@@ -119,7 +126,7 @@ int rs_axes_det(const rs_axes *a) {
   int inversions = 0;
   for (int i = 0; i < 3; i++)
     for (int j = i + 1; j < 3; j++)
-      inversions += a->src[i] > a->src[j];
+      inversions += a->axis[i] > a->axis[j];
   int d = inversions % 2 ? -1 : 1;
   for (int i = 0; i < 3; i++)
     d *= a->sign[i];
@@ -128,7 +135,7 @@ int rs_axes_det(const rs_axes *a) {
 
 bool rs_axes_equal(const rs_axes *a, const rs_axes *b) {
   for (int i = 0; i < 3; i++)
-    if (a->src[i] != b->src[i] || a->sign[i] != b->sign[i])
-      return false;
+    if (a->axis[i] != b->axis[i] || a->sign[i] != b->sign[i])
+      return -1;
   return true;
 }

@@ -6,7 +6,7 @@
  * out = (in.x, -in.y, -in.z). Every input axis must be used exactly once
  * (a signed permutation); anything else is an error.
  *
- * The rig's default chip -> body mapping is RS_AXES_RIG_DEFAULT, "x,-y,-z":
+ * The rig's default chip -> body mapping is RS_AXES_DEFAULT, "x,-y,-z":
  * the MPU6050 and HMC5883L boards are mounted with chip x forward and chip z
  * up (so chip y points left), while the body frame is x forward, y right,
  * z down. The shared MPU6050 + HMC5883L recording uses the same chip axes.
@@ -18,25 +18,31 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 
-#define RS_AXES_RIG_DEFAULT "x,-y,-z"
+#define RS_AXES_DEFAULT "x,-y,-z"
 
 typedef struct {
-  unsigned char src[3]; /* out[i] = sign[i] * in[src[i]] */
-  signed char sign[3];  /* +1 or -1 */
+  int8_t axis[3]; /* out[i] = sign[i] * in[axis[i]]; 0, 1, 2 = input x, y, z */
+  int8_t sign[3]; /* +1 or -1 */
 } rs_axes;
 
 /* The identity "x,y,z". */
 rs_axes rs_axes_identity(void);
+/* *a = the rig's default mapping RS_AXES_DEFAULT. */
+void rs_axes_default(rs_axes *a);
 
 /* Parse a spec: three items separated by commas, each [+|-](x|y|z), case
- * and blanks ignored. On error returns false and writes a sentence to err
- * (if not NULL) such as "axis 'y' is used twice in 'x,y,y'". */
-bool rs_axes_parse(const char *spec, rs_axes *out, char *err, size_t errlen);
+ * and blanks ignored. Returns 0, or -1 with *a untouched. */
+int rs_axes_parse(const char *spec, rs_axes *a);
+/* The same, and on error a sentence for the user in err (if not NULL),
+ * such as "bad axis mapping 'x,y,y': axis 'y' is used twice (...)". */
+int rs_axes_parse_msg(const char *spec, rs_axes *a, char *err, size_t errlen);
 
-/* Write the canonical spec ("x,-y,-z"); buf holds RS_AXES_SPEC_LEN bytes. */
-#define RS_AXES_SPEC_LEN 16
-void rs_axes_format(const rs_axes *a, char buf[RS_AXES_SPEC_LEN]);
+/* Write the canonical spec ("x,-y,-z") into out, truncated to cap bytes
+ * with its NUL; RS_AXES_SPEC_LEN always suffices. */
+#define RS_AXES_SPEC_LEN 12
+void rs_axes_format(const rs_axes *a, char *out, size_t cap);
 
 /* out = a applied to in; in and out may be the same array. */
 void rs_axes_apply(const rs_axes *a, const double in[3], double out[3]);

@@ -9,35 +9,40 @@
 static rs_axes parsed(const char *spec) {
   rs_axes a;
   char err[200];
-  if (!rs_axes_parse(spec, &a, err, sizeof err))
+  if (rs_axes_parse_msg(spec, &a, err, sizeof err))
     fprintf(stderr, "%s\n", err);
-  CHECK(rs_axes_parse(spec, &a, err, sizeof err));
+  CHECK(rs_axes_parse_msg(spec, &a, err, sizeof err) == 0);
   return a;
 }
 
 static void refuse(const char *spec, const char *says) {
-  rs_axes a;
+  rs_axes a = rs_axes_identity(), before = a;
   char err[200] = "";
-  CHECK(!rs_axes_parse(spec, &a, err, sizeof err));
+  CHECK(rs_axes_parse_msg(spec, &a, err, sizeof err) == -1);
   CHECK_HAS(err, says);
+  CHECK(rs_axes_parse(spec, &a) == -1 && rs_axes_equal(&a, &before)); /* untouched */
 }
 
 int main(void) {
   /* the rig's default: chip x forward, y left, z up -> body x fwd, y right, z down */
-  rs_axes rig = parsed(RS_AXES_RIG_DEFAULT);
+  rs_axes rig = parsed(RS_AXES_DEFAULT);
   double v[3] = {1, 2, 3};
   rs_axes_apply(&rig, v, v);
   CHECK(v[0] == 1 && v[1] == -2 && v[2] == -3);
   CHECK(rs_axes_det(&rig) == 1);
 
-  CHECK(rs_axes_equal(&rig, &(rs_axes){{0, 1, 2}, {1, -1, -1}}));
+  rs_axes dflt;
+  rs_axes_default(&dflt);
+  CHECK(rs_axes_equal(&rig, &dflt));
   rs_axes a = parsed(" +Z , x ,- Y");
   double in[3] = {10, 20, 30}, out[3];
   rs_axes_apply(&a, in, out);
   CHECK(out[0] == 30 && out[1] == 10 && out[2] == -20);
   char buf[RS_AXES_SPEC_LEN];
-  rs_axes_format(&a, buf);
+  rs_axes_format(&a, buf, sizeof buf);
   CHECK_STR(buf, "z,x,-y");
+  rs_axes_format(&a, buf, 4); /* truncated, still terminated */
+  CHECK_STR(buf, "z,x");
   rs_axes mirror = parsed("y,x,z"), flip = parsed("-x,y,z"), cyc = parsed("y,z,x");
   CHECK(rs_axes_det(&mirror) == -1 && rs_axes_det(&flip) == -1 && rs_axes_det(&cyc) == 1);
 
@@ -58,14 +63,14 @@ int main(void) {
     for (int s = 0; s < 8; s++) {
       rs_axes x;
       for (int i = 0; i < 3; i++) {
-        x.src[i] = (unsigned char)perms[p][i];
-        x.sign[i] = (signed char)((s >> i) & 1 ? -1 : 1);
+        x.axis[i] = (int8_t)perms[p][i];
+        x.sign[i] = (int8_t)((s >> i) & 1 ? -1 : 1);
       }
       all[n++] = x;
     }
   rs_axes id = rs_axes_identity();
   for (int i = 0; i < 48; i++) {
-    rs_axes_format(&all[i], buf);
+    rs_axes_format(&all[i], buf, sizeof buf);
     rs_axes back = parsed(buf);
     CHECK(rs_axes_equal(&back, &all[i]));
     rs_axes inv = rs_axes_invert(&all[i]);
