@@ -70,6 +70,7 @@ subdir('common')
 subdir('calib')
 subdir('gcs')
 subdir('firmware-arduino')
+subdir('firmware-arduino/sim') # rig-sim, after the firmware it runs
 subdir('tests')
 
 summary({

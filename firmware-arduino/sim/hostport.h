@@ -1,0 +1,36 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The ground side of the link as the PC sees it: a pseudo-terminal whose
+ * slave has a stable path (a symlink, e.g. /tmp/rig0), opened by any
+ * serial program like /dev/ttyUSB0. Unplugging closes it and removes the
+ * path; plugging back makes a new pty, under the same name or another.
+ */
+#ifndef RIG_HOSTPORT_H
+#define RIG_HOSTPORT_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+typedef struct {
+  const char *link;     /* the stable path */
+  const char *alt_link; /* NULL, or the name it comes back under */
+  int use_alt;          /* the next plug uses alt_link */
+  int master, slave;    /* -1 when unplugged */
+  char slave_name[128];
+  const char *current;  /* the path in use while plugged */
+  uint32_t plugs;
+} rig_hostport;
+
+void rig_hostport_init(rig_hostport *p, const char *link, const char *alt_link);
+/* 0, or -1 with a message in err */
+int rig_hostport_plug(rig_hostport *p, char *err, size_t errlen);
+void rig_hostport_unplug(rig_hostport *p);
+int rig_hostport_plugged(const rig_hostport *p);
+/* Non-blocking; bytes written (0 when the pty is full), -1 on error. */
+long rig_hostport_write(rig_hostport *p, const uint8_t *b, size_t n);
+/* Non-blocking; bytes read (0 when none). */
+long rig_hostport_read(rig_hostport *p, uint8_t *b, size_t cap);
+/* Waits up to ms for room to write; 1 when there is. */
+int rig_hostport_wait_writable(rig_hostport *p, int ms);
+
+#endif

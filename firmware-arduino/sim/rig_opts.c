@@ -1,0 +1,335 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "rig_opts.h"
+
+#include <errno.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+void rig_opts_usage(FILE *f, const char *default_fw) {
+  fprintf(f,
+"usage: rig-sim [OPTIONS]\n"
+"Runs the rig firmware in simavr with emulated MPU6050, HMC5883L (or QMC5883L),\n"
+"HC-SR04 and APC-220 radio link, driven by a truth motion in simulated time.\n"
+"\n"
+"run:\n"
+"  --firmware F         firmware ELF (default %s)\n"
+"  --mcu NAME --freq HZ override the ELF's MCU and clock (atmega328p, 16000000)\n"
+"  --speed N            simulated seconds per wall second (default 1; 0: flat out)\n"
+"  --duration S         stop after S simulated seconds (default: until SIGINT)\n"
+"  --seed N             seeds every random draw (default 1)\n"
+"  --quiet              no summary on stderr\n"
+"output:\n"
+"  --link PATH          ground-side pty, PATH a symlink to it (e.g. /tmp/rig0)\n"
+"  --capture F          also write every byte the ground radio outputs to F\n"
+"  --truth F.csv        the truth motion and sensor truths (--truth-rate HZ, default 100)\n"
+"  --stats F.json       link and part counters at the end\n"
+"  --uplink-file F --uplink-at S   send F's bytes from the ground side at time S\n"
+"motion:\n"
+"  --scenario NAME      static (default), yaw-sweep, tumble, flight\n"
+"  --roll-deg --pitch-deg --heading-deg A   initial attitude (default level, north)\n"
+"  --settle S           still for S s before moving (default 2)\n"
+"  --yaw-rate-deg R     yaw-sweep mean rate, deg/s (default 30)\n"
+"magnetic field:\n"
+"  --field-ut F --incl-deg I --decl-deg D   local field (default 48 uT, 64, 2)\n"
+"  --hard-iron X,Y,Z    uT, body axes (default 12,-7,4)\n"
+"  --soft-iron a,b,c,d,e,f,g,h,i   3x3 body-axes matrix, row by row\n"
+"  --no-distortion      identity soft iron, no hard iron\n"
+"  --mag-noise-ut S     rms per axis (default 0.2)\n"
+"  --mag-wiring W       gy87 (HMC5883L behind the MPU6050 bypass, default), direct,\n"
+"                       qmc (QMC5883L clone at 0x0D), none (no magnetometer)\n"
+"MPU6050:\n"
+"  --mpu-whoami V       0x68 (default), 0x70 or 0x71 for the clones\n"
+"  --gyro-bias-dps X,Y,Z   chip axes (default 1.3,-0.8,0.45)\n"
+"  --accel-bias-mg X,Y,Z   chip axes (default 25,-18,35)\n"
+"  --gyro-noise-dps D   noise density deg/s/sqrt(Hz) (default 0.005)\n"
+"  --accel-noise-ug D   noise density ug/sqrt(Hz) (default 400)\n"
+"  --no-noise           no sensor noise at all\n"
+"  --temp C             air temperature (default 20); --die-temp-offset C (default 0)\n"
+"HC-SR04:\n"
+"  --no-range           disconnected: the echo never rises\n"
+"  --range-target T     floor (default) or wall; --range-m D distance (default 1.2)\n"
+"  --range-axis A       down (default) or forward; --range-beam-deg B (default 15)\n"
+"  --echo-delay-us U    trigger to echo (default 460); --no-target-ms M (default 38)\n"
+"faults:\n"
+"  --hang-twi-at S      the I2C bus hangs at time S\n"
+"  --hang-twi-for S     ... for S seconds (default: until the firmware clocks SCL 9\n"
+"                       times; 'inf': for good)\n"
+"  --hang-twi-mode M    hold (SDA held low: no TWI operation completes, default) or\n"
+"                       silent (every part stops answering: NACKs)\n"
+"radio (APC-220):\n"
+"  --no-radio           a plain wire instead of the radio model\n"
+"  --air-bps B          air rate (default 9600); --radio-buffer N (default 256)\n"
+"  --packet N           payload bytes per packet (default 64)\n"
+"  --packet-overhead N  preamble/sync/CRC bytes per packet (default 8)\n"
+"  --byte-loss P        probability a byte is lost (default 0)\n"
+"  --ber P              bit error rate (default 0)\n"
+"  --dropout-every S --dropout-len S [--dropout-first S]   periodic dropouts\n"
+"USB adapter:\n"
+"  --unplug-every S --unplug-for S   unplug the pty periodically (simulated s);\n"
+"                       SIGUSR1 unplugs/plugs it too\n"
+"  --replug-link PATH   come back under PATH (alternating with --link)\n",
+          default_fw);
+}
+
+static int bad(const char *opt, const char *arg, const char *what) {
+  fprintf(stderr, "rig-sim: --%s %s: %s (see rig-sim --help)\n", opt, arg, what);
+  return 2;
+}
+
+static int num(const char *opt, const char *arg, double lo, double hi, double *out) {
+  char *end;
+  errno = 0;
+  double v = strtod(arg, &end);
+  if (end == arg || *end || errno || !(v >= lo && v <= hi)) {
+    char what[96];
+    snprintf(what, sizeof what, "expected a number from %g to %g", lo, hi);
+    return bad(opt, arg, what);
+  }
+  *out = v;
+  return 0;
+}
+
+static int list(const char *opt, const char *arg, int n, double *out) {
+  const char *p = arg;
+  for (int i = 0; i < n; i++) {
+    char *end;
+    errno = 0;
+    out[i] = strtod(p, &end);
+    if (end == p || errno || !isfinite(out[i]))
+      goto fail;
+    p = end;
+    if (i < n - 1) {
+      if (*p != ',')
+        goto fail;
+      p++;
+    }
+  }
+  if (*p == 0)
+    return 0;
+fail:;
+  char what[64];
+  snprintf(what, sizeof what, "expected %d comma-separated numbers", n);
+  return bad(opt, arg, what);
+}
+
+enum {
+  O_FIRMWARE = 256, O_MCU, O_FREQ, O_SPEED, O_DURATION, O_SEED, O_QUIET, O_LINK, O_CAPTURE,
+  O_TRUTH, O_TRUTH_RATE, O_STATS, O_UPLINK_FILE, O_UPLINK_AT, O_SCENARIO, O_ROLL, O_PITCH,
+  O_HEADING, O_SETTLE, O_YAW_RATE, O_FIELD, O_INCL, O_DECL, O_HARD, O_SOFT, O_NODIST,
+  O_MAG_NOISE, O_MAG_WIRING, O_WHOAMI, O_GYRO_BIAS, O_ACCEL_BIAS, O_GYRO_NOISE, O_ACCEL_NOISE,
+  O_NO_NOISE, O_TEMP, O_DIE_OFFSET, O_NO_RANGE, O_RANGE_TARGET, O_RANGE_M, O_RANGE_AXIS,
+  O_RANGE_BEAM, O_ECHO_DELAY, O_NO_TARGET, O_HANG_AT, O_HANG_FOR, O_HANG_MODE, O_NO_RADIO,
+  O_AIR_BPS, O_RADIO_BUF, O_PACKET, O_PACKET_OVH, O_BYTE_LOSS, O_BER, O_DROP_EVERY,
+  O_DROP_LEN, O_DROP_FIRST, O_UNPLUG_EVERY, O_UNPLUG_FOR, O_REPLUG, O_HELP,
+};
+
+static const struct option longopts[] = {
+    {"firmware", 1, 0, O_FIRMWARE}, {"mcu", 1, 0, O_MCU}, {"freq", 1, 0, O_FREQ},
+    {"speed", 1, 0, O_SPEED}, {"duration", 1, 0, O_DURATION}, {"seed", 1, 0, O_SEED},
+    {"quiet", 0, 0, O_QUIET}, {"link", 1, 0, O_LINK}, {"capture", 1, 0, O_CAPTURE},
+    {"truth", 1, 0, O_TRUTH}, {"truth-rate", 1, 0, O_TRUTH_RATE}, {"stats", 1, 0, O_STATS},
+    {"uplink-file", 1, 0, O_UPLINK_FILE}, {"uplink-at", 1, 0, O_UPLINK_AT},
+    {"scenario", 1, 0, O_SCENARIO}, {"roll-deg", 1, 0, O_ROLL}, {"pitch-deg", 1, 0, O_PITCH},
+    {"heading-deg", 1, 0, O_HEADING}, {"settle", 1, 0, O_SETTLE},
+    {"yaw-rate-deg", 1, 0, O_YAW_RATE}, {"field-ut", 1, 0, O_FIELD}, {"incl-deg", 1, 0, O_INCL},
+    {"decl-deg", 1, 0, O_DECL}, {"hard-iron", 1, 0, O_HARD}, {"soft-iron", 1, 0, O_SOFT},
+    {"no-distortion", 0, 0, O_NODIST}, {"mag-noise-ut", 1, 0, O_MAG_NOISE},
+    {"mag-wiring", 1, 0, O_MAG_WIRING}, {"mpu-whoami", 1, 0, O_WHOAMI},
+    {"gyro-bias-dps", 1, 0, O_GYRO_BIAS}, {"accel-bias-mg", 1, 0, O_ACCEL_BIAS},
+    {"gyro-noise-dps", 1, 0, O_GYRO_NOISE}, {"accel-noise-ug", 1, 0, O_ACCEL_NOISE},
+    {"no-noise", 0, 0, O_NO_NOISE}, {"temp", 1, 0, O_TEMP},
+    {"die-temp-offset", 1, 0, O_DIE_OFFSET}, {"no-range", 0, 0, O_NO_RANGE},
+    {"range-target", 1, 0, O_RANGE_TARGET}, {"range-m", 1, 0, O_RANGE_M},
+    {"range-axis", 1, 0, O_RANGE_AXIS}, {"range-beam-deg", 1, 0, O_RANGE_BEAM},
+    {"echo-delay-us", 1, 0, O_ECHO_DELAY}, {"no-target-ms", 1, 0, O_NO_TARGET},
+    {"hang-twi-at", 1, 0, O_HANG_AT}, {"hang-twi-for", 1, 0, O_HANG_FOR},
+    {"hang-twi-mode", 1, 0, O_HANG_MODE}, {"no-radio", 0, 0, O_NO_RADIO},
+    {"air-bps", 1, 0, O_AIR_BPS}, {"radio-buffer", 1, 0, O_RADIO_BUF},
+    {"packet", 1, 0, O_PACKET}, {"packet-overhead", 1, 0, O_PACKET_OVH},
+    {"byte-loss", 1, 0, O_BYTE_LOSS}, {"ber", 1, 0, O_BER},
+    {"dropout-every", 1, 0, O_DROP_EVERY}, {"dropout-len", 1, 0, O_DROP_LEN},
+    {"dropout-first", 1, 0, O_DROP_FIRST}, {"unplug-every", 1, 0, O_UNPLUG_EVERY},
+    {"unplug-for", 1, 0, O_UNPLUG_FOR}, {"replug-link", 1, 0, O_REPLUG},
+    {"help", 0, 0, O_HELP}, {0, 0, 0, 0},
+};
+
+int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
+  memset(o, 0, sizeof *o);
+  rig_board_cfg_default(&o->board);
+  rig_board_cfg *b = &o->board;
+  sim_world_cfg *w = &b->world;
+  b->firmware = default_fw;
+  o->speed = 1;
+  o->truth_rate = 100;
+  o->uplink_at = -1;
+  double v, v3[3], m9[9];
+  int c, r = 0;
+  opterr = 0;
+  optind = 1;
+  while (!r && (c = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
+    const char *optname = "?";
+    for (const struct option *lo = longopts; lo->name; lo++)
+      if (lo->val == c)
+        optname = lo->name;
+    const char *name = (optind > 1 && optind <= argc) ? argv[optind - 1] : "?";
+    const char *a = optarg;
+    switch (c) {
+    case O_HELP: rig_opts_usage(stdout, default_fw); return 1;
+    case O_FIRMWARE: b->firmware = a; break;
+    case O_MCU: b->mcu = a; break;
+    case O_FREQ: if (!(r = num(optname, a, 1e5, 1e8, &v))) b->freq = (uint32_t)v; break;
+    case O_SPEED: r = num(optname, a, 0, 1e6, &o->speed); break;
+    case O_DURATION: r = num(optname, a, 0, 1e9, &o->duration); break;
+    case O_SEED: if (!(r = num(optname, a, 0, 1e18, &v))) b->seed = (uint64_t)v; break;
+    case O_QUIET: o->quiet = 1; break;
+    case O_LINK: o->link = a; break;
+    case O_CAPTURE: o->capture = a; break;
+    case O_TRUTH: o->truth = a; break;
+    case O_TRUTH_RATE: r = num(optname, a, 0.1, 10000, &o->truth_rate); break;
+    case O_STATS: o->stats = a; break;
+    case O_UPLINK_FILE: o->uplink_file = a; break;
+    case O_UPLINK_AT: r = num(optname, a, 0, 1e9, &o->uplink_at); break;
+    case O_SCENARIO: {
+      int s = sim_scenario_parse(a);
+      if (s < 0)
+        r = bad(optname, a, "scenarios are static, yaw-sweep, tumble, flight");
+      else
+        w->scenario = (sim_scenario)s;
+      break;
+    }
+    case O_ROLL: if (!(r = num(optname, a, -180, 180, &v))) w->roll0 = v * SIM_DEG; break;
+    case O_PITCH: if (!(r = num(optname, a, -89, 89, &v))) w->pitch0 = v * SIM_DEG; break;
+    case O_HEADING: if (!(r = num(optname, a, -360, 360, &v))) w->yaw0 = v * SIM_DEG; break;
+    case O_SETTLE: r = num(optname, a, 0, 1e6, &w->settle_s); break;
+    case O_YAW_RATE: if (!(r = num(optname, a, -720, 720, &v))) w->yaw_rate = v * SIM_DEG; break;
+    case O_FIELD: r = num(optname, a, 0, 1000, &w->field_ut); break;
+    case O_INCL: if (!(r = num(optname, a, -90, 90, &v))) w->incl = v * SIM_DEG; break;
+    case O_DECL: if (!(r = num(optname, a, -180, 180, &v))) w->decl = v * SIM_DEG; break;
+    case O_HARD: if (!(r = list(optname, a, 3, v3))) memcpy(w->hard_iron, v3, sizeof v3); break;
+    case O_SOFT:
+      if (!(r = list(optname, a, 9, m9)))
+        for (int i = 0; i < 9; i++)
+          w->soft_iron[i / 3][i % 3] = m9[i];
+      break;
+    case O_NODIST:
+      memset(w->hard_iron, 0, sizeof w->hard_iron);
+      memset(w->soft_iron, 0, sizeof w->soft_iron);
+      for (int i = 0; i < 3; i++)
+        w->soft_iron[i][i] = 1;
+      break;
+    case O_MAG_NOISE: r = num(optname, a, 0, 100, &b->mag.noise_ut); break;
+    case O_MAG_WIRING:
+      if (!strcmp(a, "gy87")) b->mag_wiring = RIG_MAG_GY87;
+      else if (!strcmp(a, "direct")) b->mag_wiring = RIG_MAG_DIRECT;
+      else if (!strcmp(a, "qmc")) b->mag_wiring = RIG_MAG_QMC;
+      else if (!strcmp(a, "none")) b->mag_wiring = RIG_MAG_NONE;
+      else r = bad(optname, a, "wirings are gy87, direct, qmc, none");
+      break;
+    case O_WHOAMI: {
+      char *end;
+      long x = strtol(a, &end, 0);
+      if (*end || x < 0 || x > 255)
+        r = bad(optname, a, "expected a byte, e.g. 0x68");
+      else
+        b->mpu.whoami = (uint8_t)x;
+      break;
+    }
+    case O_GYRO_BIAS:
+      if (!(r = list(optname, a, 3, v3)))
+        for (int i = 0; i < 3; i++) b->mpu.gyro_bias[i] = v3[i] * SIM_DEG;
+      break;
+    case O_ACCEL_BIAS:
+      if (!(r = list(optname, a, 3, v3)))
+        for (int i = 0; i < 3; i++) b->mpu.accel_bias[i] = v3[i] * 1e-3 * SIM_G;
+      break;
+    case O_GYRO_NOISE: if (!(r = num(optname, a, 0, 10, &v))) b->mpu.gyro_nd = v * SIM_DEG; break;
+    case O_ACCEL_NOISE: if (!(r = num(optname, a, 0, 1e5, &v))) b->mpu.accel_nd = v * 1e-6 * SIM_G; break;
+    case O_NO_NOISE: b->mpu.gyro_nd = b->mpu.accel_nd = 0; b->mag.noise_ut = 0; break;
+    case O_TEMP: r = num(optname, a, -40, 85, &w->air_temp_c); break;
+    case O_DIE_OFFSET: r = num(optname, a, -50, 50, &b->mpu.die_temp_offset_c); break;
+    case O_NO_RANGE: b->range_connected = 0; break;
+    case O_RANGE_TARGET:
+      if (!strcmp(a, "floor")) w->range_target = SIM_RANGE_FLOOR;
+      else if (!strcmp(a, "wall")) w->range_target = SIM_RANGE_WALL;
+      else r = bad(optname, a, "targets are floor, wall");
+      break;
+    case O_RANGE_M: r = num(optname, a, 0, 100, &w->range_dist_m); break;
+    case O_RANGE_AXIS:
+      if (!strcmp(a, "down")) w->range_axis = SIM_RANGE_AXIS_DOWN;
+      else if (!strcmp(a, "forward")) w->range_axis = SIM_RANGE_AXIS_FORWARD;
+      else r = bad(optname, a, "axes are down, forward");
+      break;
+    case O_RANGE_BEAM: if (!(r = num(optname, a, 0, 90, &v))) w->range_beam_half = v * SIM_DEG; break;
+    case O_ECHO_DELAY: if (!(r = num(optname, a, 0, 1e5, &v))) b->echo_delay_s = v * 1e-6; break;
+    case O_NO_TARGET: if (!(r = num(optname, a, 1, 1000, &v))) b->no_target_s = v * 1e-3; break;
+    case O_HANG_AT: r = num(optname, a, 0, 1e9, &b->hang_at); break;
+    case O_HANG_FOR:
+      if (!strcmp(a, "inf")) b->hang_for = INFINITY;
+      else r = num(optname, a, 0, 1e9, &b->hang_for);
+      break;
+    case O_HANG_MODE:
+      if (!strcmp(a, "hold")) b->hang_mode = RIG_HANG_HOLD;
+      else if (!strcmp(a, "silent")) b->hang_mode = RIG_HANG_SILENT;
+      else r = bad(optname, a, "modes are hold, silent");
+      break;
+    case O_NO_RADIO: b->radio.enabled = 0; break;
+    case O_AIR_BPS: r = num(optname, a, 300, 1e6, &b->radio.air_bps); break;
+    case O_RADIO_BUF: if (!(r = num(optname, a, 1, SIM_RADIO_BUF_MAX, &v))) b->radio.buf_cap = (int)v; break;
+    case O_PACKET: if (!(r = num(optname, a, 1, SIM_RADIO_BUF_MAX, &v))) b->radio.pkt_max = (int)v; break;
+    case O_PACKET_OVH: if (!(r = num(optname, a, 0, 1000, &v))) b->radio.pkt_overhead = (int)v; break;
+    case O_BYTE_LOSS: r = num(optname, a, 0, 1, &b->radio.byte_loss); break;
+    case O_BER: r = num(optname, a, 0, 1, &b->radio.ber); break;
+    case O_DROP_EVERY: r = num(optname, a, 0.001, 1e9, &b->radio.dropout_every_s); break;
+    case O_DROP_LEN: r = num(optname, a, 0.001, 1e9, &b->radio.dropout_len_s); break;
+    case O_DROP_FIRST: r = num(optname, a, 0, 1e9, &b->radio.dropout_first_s); break;
+    case O_UNPLUG_EVERY: r = num(optname, a, 0.01, 1e9, &o->unplug_every); break;
+    case O_UNPLUG_FOR: r = num(optname, a, 0.001, 1e9, &o->unplug_for); break;
+    case O_REPLUG: o->replug_link = a; break;
+    case ':':
+      fprintf(stderr, "rig-sim: %s needs a value (see rig-sim --help)\n", name);
+      return 2;
+    default:
+      fprintf(stderr, "rig-sim: unknown option %s (see rig-sim --help)\n", name);
+      return 2;
+    }
+  }
+  if (r)
+    return r;
+  if (optind < argc) {
+    fprintf(stderr, "rig-sim: unexpected argument %s (see rig-sim --help)\n", argv[optind]);
+    return 2;
+  }
+  if (w->scenario == SIM_SCN_FLIGHT) {
+    fprintf(stderr, "rig-sim: scenario flight needs the multicopter model of gcs/model/, "
+                    "which is not there yet; use static, yaw-sweep or tumble\n");
+    return 2;
+  }
+  if ((o->unplug_every > 0) != (o->unplug_for > 0)) {
+    fprintf(stderr, "rig-sim: --unplug-every and --unplug-for go together\n");
+    return 2;
+  }
+  if (o->unplug_for >= o->unplug_every && o->unplug_every > 0) {
+    fprintf(stderr, "rig-sim: --unplug-for must be shorter than --unplug-every\n");
+    return 2;
+  }
+  if (o->replug_link && !o->link) {
+    fprintf(stderr, "rig-sim: --replug-link needs --link\n");
+    return 2;
+  }
+  if ((o->uplink_file != NULL) != (o->uplink_at >= 0)) {
+    fprintf(stderr, "rig-sim: --uplink-file and --uplink-at go together\n");
+    return 2;
+  }
+  if ((b->radio.dropout_every_s > 0) != (b->radio.dropout_len_s > 0)) {
+    fprintf(stderr, "rig-sim: --dropout-every and --dropout-len go together\n");
+    return 2;
+  }
+  const char *why = sim_radio_cfg_check(&b->radio);
+  if (why) {
+    fprintf(stderr, "rig-sim: %s\n", why);
+    return 2;
+  }
+  return 0;
+}

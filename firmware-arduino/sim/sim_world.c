@@ -1,0 +1,143 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "sim_world.h"
+
+#include <math.h>
+#include <string.h>
+
+static const char *const scenario_names[] = {"static", "yaw-sweep", "tumble", "flight"};
+
+const char *sim_scenario_name(sim_scenario s) {
+  if ((unsigned)s < sizeof scenario_names / sizeof scenario_names[0])
+    return scenario_names[s];
+  return "?";
+}
+
+int sim_scenario_parse(const char *name) {
+  for (unsigned i = 0; i < sizeof scenario_names / sizeof scenario_names[0]; i++)
+    if (!strcmp(name, scenario_names[i]))
+      return (int)i;
+  return -1;
+}
+
+void sim_world_cfg_default(sim_world_cfg *c) {
+  memset(c, 0, sizeof *c);
+  c->scenario = SIM_SCN_STATIC;
+  c->settle_s = 2.0;
+  c->yaw_rate = 30 * SIM_DEG;
+  /* a mid-latitude European field */
+  c->field_ut = 48.0;
+  c->incl = 64 * SIM_DEG;
+  c->decl = 2 * SIM_DEG;
+  /* a rig with some steel and a battery near the magnetometer */
+  sim_v3_set(c->hard_iron, 12.0, -7.0, 4.0);
+  double s[3][3] = {{1.04, 0.02, -0.01}, {0.02, 0.97, 0.015}, {-0.01, 0.015, 1.0}};
+  memcpy(c->soft_iron, s, sizeof s);
+  c->range_target = SIM_RANGE_FLOOR;
+  c->range_axis = SIM_RANGE_AXIS_DOWN;
+  c->range_dist_m = 1.2;
+  c->range_beam_half = 15 * SIM_DEG;
+  c->air_temp_c = 20.0;
+}
+
+void sim_body_to_chip(const double body[3], double chip[3]) {
+  sim_v3_set(chip, body[0], -body[1], -body[2]);
+}
+
+void sim_world_field_ned(const sim_world_cfg *c, double out[3]) {
+  sim_v3_set(out, c->field_ut * cos(c->incl) * cos(c->decl),
+             c->field_ut * cos(c->incl) * sin(c->decl), c->field_ut * sin(c->incl));
+}
+
+/*
+ * A smooth start: time warp G(u) whose rate G'(u) rises from 0 to 1 over
+ * ramp seconds (smoothstep) after the settle time; u = t - settle.
+ */
+#define RAMP_S 2.0
+static void warp(double u, double *g, double *gd) {
+  if (u <= 0) {
+    *g = 0;
+    *gd = 0;
+  } else if (u < RAMP_S) {
+    double v = u / RAMP_S;
+    *g = RAMP_S * (v * v * v - v * v * v * v / 2);
+    *gd = v * v * (3 - 2 * v);
+  } else {
+    *g = RAMP_S / 2 + (u - RAMP_S);
+    *gd = 1;
+  }
+}
+
+/* Body rates from Z-Y-X Euler angles and their derivatives. */
+static void euler_rates(double phi, double theta, double dphi, double dtheta,
+                        double dpsi, double rate[3]) {
+  rate[0] = dphi - dpsi * sin(theta);
+  rate[1] = dtheta * cos(phi) + dpsi * cos(theta) * sin(phi);
+  rate[2] = -dtheta * sin(phi) + dpsi * cos(theta) * cos(phi);
+}
+
+static void motion(const sim_world_cfg *c, double t, sim_quat *q, double rate[3]) {
+  double u = t - c->settle_s, g, gd;
+  double phi = c->roll0, theta = c->pitch0, psi = c->yaw0;
+  double dphi = 0, dtheta = 0, dpsi = 0;
+  switch (c->scenario) {
+  case SIM_SCN_YAW_SWEEP: {
+    /* slow full turns about the vertical, the rate varying by +-30 %
+     * over 20 s so a delta-angle sum depends on getting time right */
+    const double om = 2 * SIM_PI / 20.0, a = 0.3;
+    warp(u, &g, &gd);
+    double w = u > RAMP_S ? u - RAMP_S : 0;
+    psi += c->yaw_rate * (g + a / om * (1 - cos(om * w)));
+    dpsi = c->yaw_rate * (gd + (u > RAMP_S ? a * sin(om * w) : 0));
+    break;
+  }
+  case SIM_SCN_TUMBLE: {
+    /* full rolls, pitch swinging +-75 deg and full yaw turns at
+     * incommensurate rates: the body axes pass through every direction */
+    const double wr = 25 * SIM_DEG, wy = 11 * SIM_DEG;
+    const double amp = 75 * SIM_DEG, wp = 2 * SIM_PI / 37.0;
+    warp(u, &g, &gd);
+    phi += wr * g;
+    dphi = wr * gd;
+    psi += wy * g;
+    dpsi = wy * gd;
+    theta += amp * sin(wp * g);
+    dtheta = amp * wp * cos(wp * g) * gd;
+    break;
+  }
+  case SIM_SCN_STATIC:
+  case SIM_SCN_FLIGHT:
+    break;
+  }
+  *q = sim_q_normalise(sim_q_from_euler(phi, theta, psi));
+  euler_rates(phi, theta, dphi, dtheta, dpsi, rate);
+}
+
+static double range_along(const sim_world_cfg *c, sim_quat q) {
+  double axis[3], u[3];
+  if (c->range_axis == SIM_RANGE_AXIS_DOWN)
+    sim_v3_set(axis, 0, 0, 1);
+  else
+    sim_v3_set(axis, 1, 0, 0);
+  sim_q_rotate(q, axis, u);
+  /* cosine of the incidence on the target plane */
+  double ci = c->range_target == SIM_RANGE_FLOOR ? u[2] : u[0];
+  if (ci <= 0 || acos(ci > 1 ? 1 : ci) > c->range_beam_half)
+    return -1; /* the echo is reflected away from the sensor */
+  return c->range_dist_m / ci;
+}
+
+void sim_world_truth(const sim_world_cfg *c, double t, sim_truth *out) {
+  out->t = t;
+  motion(c, t, &out->q, out->rate);
+  /* the rig turns about its own centre: no linear acceleration, so the
+   * specific force is minus gravity */
+  double g_ned[3] = {0, 0, -SIM_G};
+  sim_q_rotate_inv(out->q, g_ned, out->f_body);
+  double b_ned[3];
+  sim_world_field_ned(c, b_ned);
+  sim_q_rotate_inv(out->q, b_ned, out->mag_body);
+  sim_m3_mul_v(c->soft_iron, out->mag_body, out->mag_meas);
+  for (int i = 0; i < 3; i++)
+    out->mag_meas[i] += c->hard_iron[i];
+  out->range_m = range_along(c, out->q);
+}

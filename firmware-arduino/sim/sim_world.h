@@ -1,0 +1,66 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The truth the emulated sensors measure: a motion scenario (attitude,
+ * body rates, specific force as functions of simulated time), the local
+ * magnetic field with the rig's hard- and soft-iron distortion, and the
+ * geometry the range sensor sees. Pure functions of time: no state, so
+ * any part may ask for any instant.
+ *
+ * Frames: body x forward, y right, z down; earth NED. The chips are
+ * mounted with chip x forward and chip z up, so a body vector is
+ * (chip x, -chip y, -chip z) and back (sim_body_to_chip).
+ */
+#ifndef SIM_WORLD_H
+#define SIM_WORLD_H
+
+#include "sim_math.h"
+
+typedef enum {
+  SIM_SCN_STATIC = 0,
+  SIM_SCN_YAW_SWEEP,
+  SIM_SCN_TUMBLE,
+  SIM_SCN_FLIGHT,
+} sim_scenario;
+
+typedef enum { SIM_RANGE_FLOOR = 0, SIM_RANGE_WALL } sim_range_target;
+typedef enum { SIM_RANGE_AXIS_DOWN = 0, SIM_RANGE_AXIS_FORWARD } sim_range_axis;
+
+typedef struct {
+  sim_scenario scenario;
+  double roll0, pitch0, yaw0; /* initial attitude, rad */
+  double settle_s;            /* still for this long before moving */
+  double yaw_rate;            /* yaw-sweep mean rate, rad/s */
+  /* local field: strength µT, inclination (down positive) and
+   * declination (east positive), rad */
+  double field_ut, incl, decl;
+  double hard_iron[3];    /* µT, body frame, added after soft iron */
+  double soft_iron[3][3]; /* body frame, identity when undistorted */
+  sim_range_target range_target;
+  sim_range_axis range_axis;
+  double range_dist_m;    /* floor below / wall ahead (north) */
+  double range_beam_half; /* rad: beyond this incidence no echo returns */
+  double air_temp_c;
+} sim_world_cfg;
+
+typedef struct {
+  double t;            /* s since power-on */
+  sim_quat q;          /* body -> NED */
+  double rate[3];      /* body angular rate, rad/s */
+  double f_body[3];    /* specific force, m/s^2, body */
+  double mag_body[3];  /* the earth's field in body axes, µT */
+  double mag_meas[3];  /* what a magnetometer on the rig sees: distorted */
+  double range_m;      /* distance along the sensor axis; < 0: no echo */
+} sim_truth;
+
+void sim_world_cfg_default(sim_world_cfg *c);
+/* Fills *out for time t (s). */
+void sim_world_truth(const sim_world_cfg *c, double t, sim_truth *out);
+/* The field in NED, µT. */
+void sim_world_field_ned(const sim_world_cfg *c, double out[3]);
+const char *sim_scenario_name(sim_scenario s);
+/* -1 when the name is unknown */
+int sim_scenario_parse(const char *name);
+
+void sim_body_to_chip(const double body[3], double chip[3]);
+
+#endif
