@@ -47,10 +47,10 @@ static const kind_info *info_of(rs_af_fit_kind kind) {
                                    RS_AF_CURVE_SQUARE, {"c_M"}, {"N m/(rad/s)^2"}};
   static const kind_info speed_duty = {"speed", "throttle (as logged)", "omega [rad/s]", 3,
                                        RS_AF_CURVE_QUADRATIC, {"a", "b", "c"},
-                                       {"rad/s/u^2", "rad/s/u", "rad/s"}};
+                                       {"", "", ""}};
   static const kind_info thrust_duty = {"thrust", "throttle (as logged)", "thrust [N]", 3,
                                         RS_AF_CURVE_QUADRATIC, {"a", "b", "c"},
-                                        {"N/u^2", "N/u", "N"}};
+                                        {"", "", ""}};
   switch (kind) {
   case RS_AF_FIT_SPEED: return &speed;
   case RS_AF_FIT_THRUST: return &thrust;
@@ -60,6 +60,24 @@ static const kind_info *info_of(rs_af_fit_kind kind) {
   case RS_AF_FIT_STEP: break;
   }
   return NULL;
+}
+
+/* Units of the duty-curve coefficients a, b, c for the log's throttle unit. */
+static const char *const *duty_units(rs_af_fit_kind kind, rs_af_throttle_unit u) {
+  static const char *const speed[4][3] = {
+    {"rad/s", "rad/s", "rad/s"},           /* fraction (and auto) */
+    {"rad/s", "rad/s", "rad/s"},
+    {"rad/s/%^2", "rad/s/%", "rad/s"},
+    {"rad/s/us^2", "rad/s/us", "rad/s"},
+  };
+  static const char *const thrust[4][3] = {
+    {"N", "N", "N"},
+    {"N", "N", "N"},
+    {"N/%^2", "N/%", "N"},
+    {"N/us^2", "N/us", "N"},
+  };
+  unsigned i = (unsigned)u < 4 ? (unsigned)u : 0;
+  return kind == RS_AF_FIT_THRUST_DUTY ? thrust[i] : speed[i];
 }
 
 /* Least-squares slope of y on x over levels [0, n). */
@@ -331,9 +349,10 @@ rs_af_status rs_af_fit_steady(const rs_af_motor_log *log, rs_af_fit_kind kind,
   out->kind = kind;
   out->curve = ki->curve;
   out->nparams = ki->k;
+  const char *const *units = duty ? duty_units(kind, log->raw_unit) : ki->unit;
   for (size_t j = 0; j < ki->k; j++) {
     out->name[j] = ki->name[j];
-    out->unit[j] = ki->unit[j];
+    out->unit[j] = units[j];
     out->value[j] = fit.p[j];
     out->se[j] = fit.se[j];
   }

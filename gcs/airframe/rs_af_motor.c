@@ -187,6 +187,63 @@ rs_af_status rs_af_motor_fit(const rs_af_motor_log *log, rs_af_fit_kind kind,
   return st;
 }
 
+bool rs_af_motor_has_step(const rs_af_motor_log *log, const rs_af_motor_options *opt) {
+  rs_af_motor_options defaults;
+  if (!opt) {
+    rs_af_motor_options_init(&defaults);
+    opt = &defaults;
+  }
+  rs_af_resolved r;
+  rs_af_resolve(opt, &r);
+  rs_af_level *lv;
+  size_t n = rs_af_levels(log, r.level_tol, &lv);
+  bool found = false;
+  for (size_t j = 1; j < n && !found; j++)
+    found = fabs(lv[j].sigma - lv[j - 1].sigma) >= r.min_step;
+  free(lv);
+  return found;
+}
+
+size_t rs_af_motor_fit_many(const rs_af_motor_log *log, const rs_af_fit_kind *kinds, size_t nkinds,
+                            const rs_af_motor_options *opt, rs_af_fit_run *runs) {
+  rs_af_fit_kind chosen[RS_AF_FIT_KINDS];
+  size_t n = 0;
+  if (nkinds == 0) {
+    bool quad = opt && opt->quadratic;
+    chosen[n++] = RS_AF_FIT_SPEED;
+    if (log->thrust)
+      chosen[n++] = RS_AF_FIT_THRUST;
+    if (log->torque)
+      chosen[n++] = RS_AF_FIT_TORQUE;
+    if (log->n && rs_af_motor_check(log, NULL) == RS_AF_OK && rs_af_motor_has_step(log, opt))
+      chosen[n++] = RS_AF_FIT_STEP;
+    if (quad)
+      chosen[n++] = RS_AF_FIT_SPEED_DUTY;
+    if (quad && log->thrust)
+      chosen[n++] = RS_AF_FIT_THRUST_DUTY;
+  } else {
+    for (size_t i = 0; i < nkinds; i++) {
+      bool dup = false;
+      for (size_t j = 0; j < n; j++)
+        dup |= chosen[j] == kinds[i];
+      if (!dup && (unsigned)kinds[i] < RS_AF_FIT_KINDS)
+        chosen[n++] = kinds[i];
+    }
+  }
+  for (size_t i = 0; i < n; i++) {
+    rs_af_error err;
+    runs[i].kind = chosen[i];
+    runs[i].status = rs_af_motor_fit(log, chosen[i], opt, &runs[i].fit, &err);
+    snprintf(runs[i].reason, sizeof runs[i].reason, "%s", runs[i].status ? err.message : "");
+  }
+  return n;
+}
+
+void rs_af_fit_runs_clear(rs_af_fit_run *runs, size_t n) {
+  for (size_t i = 0; i < n; i++)
+    rs_af_fit_clear(&runs[i].fit);
+}
+
 /* ---- results ------------------------------------------------------------ */
 
 double rs_af_fit_eval(const rs_af_fit *f, double x) {
@@ -276,6 +333,25 @@ double rs_af_throttle_from_fraction(double sigma, rs_af_throttle_unit u) {
   case RS_AF_THROTTLE_AUTO: break;
   }
   return sigma;
+}
+
+double rs_af_throttle_span_to_fraction(double span, rs_af_throttle_unit u) {
+  return rs_af_throttle_to_fraction(span, u) - rs_af_throttle_to_fraction(0.0, u);
+}
+
+bool rs_af_throttle_unit_parse(const char *s, rs_af_throttle_unit *out) {
+  static const struct {
+    const char *name;
+    rs_af_throttle_unit u;
+  } names[] = {{"fraction", RS_AF_THROTTLE_FRACTION}, {"percent", RS_AF_THROTTLE_PERCENT},
+               {"%", RS_AF_THROTTLE_PERCENT},         {"us", RS_AF_THROTTLE_US},
+               {"auto", RS_AF_THROTTLE_AUTO}};
+  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+    if (!strcmp(s, names[i].name)) {
+      *out = names[i].u;
+      return true;
+    }
+  return false;
 }
 
 const char *rs_af_throttle_unit_name(rs_af_throttle_unit u) {

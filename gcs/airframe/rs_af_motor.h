@@ -156,6 +156,27 @@ rs_af_status rs_af_motor_check(const rs_af_motor_log *log, rs_af_error *err);
 rs_af_status rs_af_motor_fit(const rs_af_motor_log *log, rs_af_fit_kind kind,
                              const rs_af_motor_options *opt, rs_af_fit *out, rs_af_error *err);
 
+/* Several fits over one log. */
+typedef struct {
+  rs_af_fit_kind kind;
+  rs_af_status status; /* RS_AF_OK: fit holds the result; otherwise reason says why not */
+  rs_af_fit fit;
+  char reason[400];
+} rs_af_fit_run;
+
+/* Run the fits of kinds[0..nkinds) (each at most once), or with nkinds 0
+ * every fit the log supports: speed; thrust and torque when measured; step
+ * when the throttle steps by at least the minimum step; with
+ * opt->quadratic the duty curves (thrust_duty when thrust is measured).
+ * runs must hold RS_AF_FIT_KINDS entries; returns how many were run. */
+size_t rs_af_motor_fit_many(const rs_af_motor_log *log, const rs_af_fit_kind *kinds, size_t nkinds,
+                            const rs_af_motor_options *opt, rs_af_fit_run *runs);
+void rs_af_fit_runs_clear(rs_af_fit_run *runs, size_t n);
+
+/* Whether the throttle changes by at least the minimum step between two
+ * consecutive levels somewhere in the log. */
+bool rs_af_motor_has_step(const rs_af_motor_log *log, const rs_af_motor_options *opt);
+
 /* The unit of a throttle column whose largest value is max: fraction up to
  * 1, percent up to 100, µs from 800 to 2500; AUTO when none fits. */
 rs_af_throttle_unit rs_af_throttle_detect(double max);
@@ -163,4 +184,7 @@ rs_af_throttle_unit rs_af_throttle_detect(double max);
 double rs_af_throttle_to_fraction(double raw, rs_af_throttle_unit u);
 /* The opposite. */
 double rs_af_throttle_from_fraction(double sigma, rs_af_throttle_unit u);
+/* A throttle difference in unit u (a step, a tolerance) as a fraction. */
+double rs_af_throttle_span_to_fraction(double span, rs_af_throttle_unit u);
 const char *rs_af_throttle_unit_name(rs_af_throttle_unit u); /* "fraction", "percent", "us" */
+bool rs_af_throttle_unit_parse(const char *s, rs_af_throttle_unit *out); /* also "%", "auto" */

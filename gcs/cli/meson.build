@@ -3,6 +3,8 @@
 # entry to the table in main.c.
 cli_sources = files('main.c')
 cli_deps = [glib_dep, proto_dep]
+cli_sources += files('cmd-fit.c')
+cli_deps += airframe_dep
 
 if glib_dep.found()
   rigscope_cli = executable('rigscope-cli', cli_sources,

@@ -12,3 +12,14 @@ foreach name, src : airframe_tests
     include_directories: airframe_test_inc)
   test(name, exe, suite: ['unit', 'airframe'], timeout: 60)
 endforeach
+
+# simulated motor-test logs and a parts file for the CLI tests (and for
+# reproducing the recovered-vs-true table by hand: docs/airframe.md)
+af_testdata = executable('af-testdata', 'af-testdata.c', dependencies: airframe_dep,
+  include_directories: airframe_test_inc)
+
+if glib_dep.found()
+  test('airframe-cli-fit', find_program('sh'),
+    args: [files('cli-fit.sh'), rigscope_cli, af_testdata],
+    suite: ['airframe', 'cli'], timeout: 60)
+endif

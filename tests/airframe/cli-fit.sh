@@ -1,0 +1,60 @@
+#!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
+# rigscope-cli fit motor end to end on generated logs: the lesson's
+# parameters come back, and bad input gives its exit code and reason.
+# usage: cli-fit.sh RIGSCOPE_CLI AF_TESTDATA
+set -u
+cli=$1
+gen=$2
+d=$(mktemp -d) || exit 1
+trap 'rm -rf "$d"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# expect CODE NEEDLE CMD...: exit status CODE and NEEDLE in stderr
+expect() {
+  code=$1 needle=$2
+  shift 2
+  "$@" >"$d/out" 2>"$d/err"
+  got=$?
+  [ "$got" -eq "$code" ] || { cat "$d/err" >&2; fail "$* exited $got, wanted $code"; }
+  grep -q -- "$needle" "$d/err" || { cat "$d/err" >&2; fail "$* did not say '$needle'"; }
+}
+
+"$gen" log lesson >"$d/lesson.csv" || fail "generating the lesson log"
+"$cli" fit motor --input "$d/lesson.csv" --json >"$d/fits.json" || fail "fit motor on the lesson log"
+"$gen" check "$d/fits.json" || fail "the lesson's parameters did not come back"
+grep -q '"step"' "$d/fits.json" || fail "no step fit in the JSON"
+
+# the seed 003 rig: percent, rpm, scale grams on levers; a throttle window
+"$gen" log rig >"$d/rig.csv" || fail "generating the rig log"
+"$cli" fit motor -i "$d/rig.csv" --thrust-lever 0.1,0.2 --torque-arm 0.05 --low 30 --high 70 \
+  --out "$d/rig.json" >"$d/rig.txt" || fail "fit motor on the rig log"
+grep -q 'throttle 30 % .. 70 %' "$d/rig.txt" || fail "the window is not reported"
+"$gen" check "$d/rig.json" || fail "the rig log's parameters did not come back"
+
+# one kind only, text output
+"$cli" fit motor -i "$d/lesson.csv" --kind step >"$d/step.txt" || fail "fit --kind step"
+grep -q '^step' "$d/step.txt" || fail "no step line"
+! grep -q '^speed' "$d/step.txt" || fail "--kind step also fitted speed"
+
+# usage errors: 2
+expect 2 "fit motor needs --input" "$cli" fit motor
+expect 2 "say what to fit" "$cli" fit
+expect 2 "unknown --kind" "$cli" fit motor -i "$d/lesson.csv" --kind speed,bogus
+expect 2 "throttle-unit" "$cli" fit motor -i "$d/lesson.csv" --throttle-unit furlongs
+expect 2 "B,H" "$cli" fit motor -i "$d/lesson.csv" --thrust-lever 0.1
+# runtime errors: 1, with the reason
+expect 1 "No such file" "$cli" fit motor -i "$d/nothing.csv"
+expect 1 "lever arm L" "$cli" fit motor -i "$d/rig.csv"
+printf 't,throttle,rpm\n0,0.5,5000\n0.01,0.5,5000\n0.02,x,5000\n' >"$d/bad.csv"
+expect 1 "line 4" "$cli" fit motor -i "$d/bad.csv"
+awk -F, 'NR == 1 || $2 == 0.4' "$d/lesson.csv" >"$d/one.csv"
+expect 1 "only 1 throttle level" "$cli" fit motor -i "$d/one.csv" --kind speed
+expect 1 "throttle never changes" "$cli" fit motor -i "$d/one.csv" --kind step
+# a failed fit still writes the others, and says which failed
+"$cli" fit motor -i "$d/rig.csv" --thrust-lever 0.1,0.2 --torque-arm 0.05 --kind speed,speed_duty \
+  --high 30 --json >"$d/part.json" 2>"$d/err"
+[ $? -eq 1 ] || fail "a failed fit must exit 1"
+grep -q '"C_R"' "$d/part.json" || fail "the fit that worked was not written"
+grep -q '"speed_duty": "only 2 throttle levels' "$d/part.json" || fail "the failure is not in the JSON"
+echo "ok"
