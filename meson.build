@@ -70,7 +70,11 @@ subdir('common')
 subdir('calib')
 subdir('gcs')
 subdir('firmware-arduino')
-subdir('firmware-arduino/sim') # rig-sim, after the firmware it runs
+# rig-sim, after the firmware it runs (firmware-arduino/meson.build may
+# include it itself)
+if not is_variable('sim_parts_dep')
+  subdir('firmware-arduino/sim')
+endif
 subdir('tests')
 
 summary({

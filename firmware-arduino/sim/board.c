@@ -80,7 +80,7 @@ static void twi_from_avr(struct avr_irq_t *irq, uint32_t value, void *param) {
   avr_twi_msg_irq_t m;
   m.u.v = value;
   double t = rig_board_time(b);
-  if (b->hung)
+  if (b->hung && b->cfg.hang_mode == RIG_HANG_HOLD)
     return; /* a held bus: nothing gets through */
   if (m.u.twi.msg & TWI_COND_STOP)
     sim_i2c_stop(&b->bus, t);
@@ -194,12 +194,15 @@ static void uart_xoff(struct avr_irq_t *irq, uint32_t value, void *param) {
 /* simavr 1.6 times a UART byte as start + data + parity + stop even with
  * no parity (11 bits at 8N1); set the frame time from the real format */
 static void uart_timing_fix(struct avr_t *avr, avr_io_addr_t addr, uint8_t v, void *param) {
-  avr_uart_t *u = param;
+  rig_board *b = param;
+  avr_uart_t *u = b->uart;
   uint32_t ubrr = avr->data[R_UBRR0L] | ((uint32_t)(avr->data[R_UBRR0H] & 0x0F) << 8);
   uint32_t div = (avr->data[R_UCSR0A] & 0x02) ? 8 : 16;
   uint8_t c = avr->data[R_UCSR0C];
   int bits = 1 + (5 + ((c >> 1) & 3)) + (((c >> 4) & 3) ? 1 : 0) + ((c & 0x08) ? 2 : 1);
   u->cycles_per_byte = (avr_cycle_count_t)div * (ubrr + 1) * (avr_cycle_count_t)bits;
+  /* the radio's UART is set to the rig's rate (an APC-220 must be) */
+  b->radio.cfg.uart_bps = b->freq / ((double)div * (ubrr + 1));
 }
 
 static void uplink_to_avr(rig_board *b, uint8_t v) {
@@ -249,7 +252,7 @@ static avr_cycle_count_t tick(struct avr_t *avr, avr_cycle_count_t when, void *p
   double t = (double)when / b->freq;
   hang_check(b, t);
   /* host bytes enter the ground radio at the ground UART's pace */
-  double bt = 10.0 / b->cfg.radio.uart_bps;
+  double bt = 10.0 / b->radio.cfg.uart_bps;
   uint8_t v;
   while (b->from_host.count && b->uplink_next_t <= t) {
     if (b->uplink_next_t < t - bt)
@@ -391,10 +394,10 @@ int rig_board_init(rig_board *b, const rig_board_cfg *cfg) {
   avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUT_XOFF),
                           uart_xoff, b);
   b->uart_in = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
-  avr_io_t *uart = find_io(avr, "uart");
-  if (uart) {
-    avr_register_io_write(avr, R_UBRR0L, uart_timing_fix, uart);
-    avr_register_io_write(avr, R_UCSR0C, uart_timing_fix, uart);
+  b->uart = find_io(avr, "uart");
+  if (b->uart) {
+    avr_register_io_write(avr, R_UBRR0L, uart_timing_fix, b);
+    avr_register_io_write(avr, R_UCSR0C, uart_timing_fix, b);
   }
 
   /* pins */

@@ -76,6 +76,7 @@ typedef struct {
   uint32_t hang_suppressed;
   /* UART */
   struct avr_irq_t *uart_in;
+  void *uart;                /* simavr's avr_uart_t of UART0 */
   int uart_xoff;
   uint32_t rig_rx_dropped;   /* uplink bytes the rig's UART was not ready for */
   double uplink_next_t;      /* ground UART pacing of host bytes into the radio */

@@ -19,8 +19,8 @@ sim_parts_dep = declare_dependency(link_with: sim_parts_lib,
   dependencies: [proto_dep, m_dep])
 
 # the firmware rig-sim runs when no --firmware is given
-if is_variable('firmware_elf')
-  rig_sim_default_fw = firmware_elf.full_path()
+if is_variable('fw_elf')
+  rig_sim_default_fw = fw_elf.full_path()
 else
   rig_sim_default_fw = meson.project_build_root() / 'firmware-arduino' / 'firmware.elf'
 endif

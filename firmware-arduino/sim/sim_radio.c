@@ -44,7 +44,8 @@ void sim_radio_init(sim_radio *r, const sim_radio_cfg *cfg, uint64_t seed) {
   for (int i = 0; i < 2; i++) {
     sim_radio_dir *d = &r->d[i];
     rs_decoder_init(&d->dec, d->decbuf, sizeof d->decbuf);
-    d->prev_delim_ok = 1; /* the start of the stream acts as a delimiter */
+    d->last_rx_zero = 1; /* the start of the stream acts as a delimiter */
+    d->at_frame_start = 1;
     d->last_in_t = -1;
   }
   r->last_dir = SIM_RADIO_UP;
@@ -128,15 +129,24 @@ static void frame_done(sim_radio_dir *d, const sim_radio_delim *e, int intact) {
 /* Bytes are decided out of order (an overflow drop is known at once, the
  * bytes ahead of it only when their packet lands): process them in order
  * as far as their fates are known. */
-static void set_fate(sim_radio *r, sim_radio_dir *d, uint64_t idx, int ok) {
-  d->fate[idx % SIM_RADIO_RING] = ok ? 1 : 2;
+enum { FATE_OK = 1, FATE_LOST = 2, FATE_CORRUPT = 3 };
+
+static void set_fate(sim_radio *r, sim_radio_dir *d, uint64_t idx, int fate, uint8_t rx) {
+  d->fate[idx % SIM_RADIO_RING] = (uint8_t)fate;
+  d->rxval[idx % SIM_RADIO_RING] = rx;
   while (d->next_proc < d->next_in) {
     uint32_t k = (uint32_t)(d->next_proc % SIM_RADIO_RING);
     uint8_t f = d->fate[k];
     if (!f)
       break;
-    if (f == 2)
+    if (d->at_frame_start) {
+      d->clean_start = d->last_rx_zero;
+      d->at_frame_start = 0;
+    }
+    if (f != FATE_OK)
       d->cur_damaged = 1;
+    if (f != FATE_LOST)
+      d->last_rx_zero = (f == FATE_OK ? d->val[k] : d->rxval[k]) == 0;
     if (d->val[k] == 0) {
       if (d->delim_tail == d->delim_head ||
           d->delim[d->delim_tail % SIM_RADIO_DELIMS].idx != d->next_proc) {
@@ -144,10 +154,10 @@ static void set_fate(sim_radio *r, sim_radio_dir *d, uint64_t idx, int ok) {
       } else {
         const sim_radio_delim *e = &d->delim[d->delim_tail++ % SIM_RADIO_DELIMS];
         if (e->valid)
-          frame_done(d, e, !d->cur_damaged && d->prev_delim_ok);
+          frame_done(d, e, d->clean_start && !d->cur_damaged);
       }
-      d->prev_delim_ok = f == 1;
       d->cur_damaged = 0;
+      d->at_frame_start = 1;
     }
     d->fate[k] = 0;
     d->next_proc++;
@@ -212,12 +222,12 @@ static void end_packet(sim_radio *r) {
     uint8_t b = r->cur_b[i];
     if (dropped) {
       d->st.dropout_bytes++;
-      set_fate(r, d, r->cur_idx[i], 0);
+      set_fate(r, d, r->cur_idx[i], FATE_LOST, 0);
       continue;
     }
     if (sim_rng_chance(&r->rng, r->cfg.byte_loss)) {
       d->st.lost++;
-      set_fate(r, d, r->cur_idx[i], 0);
+      set_fate(r, d, r->cur_idx[i], FATE_LOST, 0);
       continue;
     }
     uint8_t v = b;
@@ -232,7 +242,7 @@ static void end_packet(sim_radio *r) {
     double start = r->cur_end > d->out_busy_until ? r->cur_end : d->out_busy_until;
     d->out_busy_until = start + byte_time(r->cfg.uart_bps);
     deliver(r, d, d->out_busy_until, v);
-    set_fate(r, d, r->cur_idx[i], v == b);
+    set_fate(r, d, r->cur_idx[i], v == b ? FATE_OK : FATE_CORRUPT, v);
   }
 }
 
@@ -275,13 +285,13 @@ void sim_radio_input(sim_radio *r, int dir, double t, uint8_t byte) {
   uint64_t idx = track_input(r, d, byte);
   if (!r->cfg.enabled) {
     deliver(r, d, t, byte);
-    set_fate(r, d, idx, 1);
+    set_fate(r, d, idx, FATE_OK, byte);
     return;
   }
   d->last_in_t = t;
   if (d->count >= r->cfg.buf_cap) {
     d->st.overflow++;
-    set_fate(r, d, idx, 0);
+    set_fate(r, d, idx, FATE_LOST, 0);
     return;
   }
   int k = (d->head + d->count) % SIM_RADIO_BUF_MAX;

@@ -18,9 +18,9 @@
  *
  * Every input byte's fate is tracked, so the link counts the frames
  * (proto frames, found by decoding the input stream) that arrive intact:
- * a frame is intact when its bytes, its delimiter and the delimiter before
- * it all arrive unchanged -- exactly what a decoder on the far side can
- * accept.
+ * a frame is intact when its bytes and its delimiter all arrive unchanged
+ * and the last byte received before it was a 0x00 -- exactly the frames a
+ * decoder on the far side can accept.
  */
 #ifndef SIM_RADIO_H
 #define SIM_RADIO_H
@@ -88,12 +88,13 @@ typedef struct {
   /* frame tracking of the input stream */
   rs_decoder dec;
   uint8_t decbuf[RS_FRAME_INNER_MAX];
-  uint8_t fate[SIM_RADIO_RING]; /* 0 unknown, 1 ok, 2 damaged */
-  uint8_t val[SIM_RADIO_RING];
+  uint8_t fate[SIM_RADIO_RING]; /* 0 unknown, 1 ok, 2 lost, 3 corrupted */
+  uint8_t val[SIM_RADIO_RING];  /* the byte sent */
+  uint8_t rxval[SIM_RADIO_RING]; /* the byte received, when corrupted */
   uint64_t next_in, next_proc;
   sim_radio_delim delim[SIM_RADIO_DELIMS];
   uint64_t delim_head, delim_tail;
-  int cur_damaged, prev_delim_ok;
+  int cur_damaged, last_rx_zero, at_frame_start, clean_start;
   uint64_t valid_seen, first_valid_n, last_valid_n;
   int have_intact;
   /* output of the far radio's UART */
