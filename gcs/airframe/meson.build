@@ -4,6 +4,7 @@
 # the airframe file the model flies (docs/airframe.md). Plain C11 + libm,
 # no GLib, no I/O: text in, text out.
 airframe_sources = files(
+  'rs_af_airframe.c',
   'rs_af_csv.c',
   'rs_af_fit_steady.c',
   'rs_af_fit_step.c',

@@ -30,3 +30,4 @@ void rs_cli_error(const char *fmt, ...) G_GNUC_PRINTF(1, 2);
 /* the subcommands (the table in main.c lists them) */
 int rs_cli_version(int argc, char **argv);
 int rs_cli_fit(int argc, char **argv);
+int rs_cli_airframe(int argc, char **argv);

@@ -10,6 +10,7 @@
 static const rs_cli_command commands[] = {
   {"version", "print the version of rigscope and of its protocol", rs_cli_version},
   {"fit", "fit motor-test logs: C_R, omega_b, c_T, c_M, T_m with their errors", rs_cli_fit},
+  {"airframe", "an airframe file from measured parts and motor fits", rs_cli_airframe},
 };
 
 static void usage(FILE *to) {

@@ -3,7 +3,7 @@
 # entry to the table in main.c.
 cli_sources = files('main.c')
 cli_deps = [glib_dep, proto_dep]
-cli_sources += files('cmd-fit.c')
+cli_sources += files('cmd-fit.c', 'cmd-airframe.c')
 cli_deps += airframe_dep
 
 if glib_dep.found()

@@ -6,6 +6,7 @@ airframe_tests = {
   'airframe-reject': 'test-af-reject.c',
   'airframe-inertia': 'test-af-inertia.c',
   'airframe-io': 'test-af-io.c',
+  'airframe-airframe': 'test-af-airframe.c',
 }
 foreach name, src : airframe_tests
   exe = executable('test-' + name, src, dependencies: airframe_dep,
@@ -19,7 +20,7 @@ af_testdata = executable('af-testdata', 'af-testdata.c', dependencies: airframe_
   include_directories: airframe_test_inc)
 
 if glib_dep.found()
-  test('airframe-cli-fit', find_program('sh'),
-    args: [files('cli-fit.sh'), rigscope_cli, af_testdata],
+  test('airframe-cli', find_program('sh'),
+    args: [files('cli-airframe.sh'), rigscope_cli, af_testdata],
     suite: ['airframe', 'cli'], timeout: 60)
 endif

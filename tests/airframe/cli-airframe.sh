@@ -1,8 +1,9 @@
 #!/bin/sh
 # SPDX-License-Identifier: GPL-3.0-or-later
-# rigscope-cli fit motor end to end on generated logs: the lesson's
-# parameters come back, and bad input gives its exit code and reason.
-# usage: cli-fit.sh RIGSCOPE_CLI AF_TESTDATA
+# rigscope-cli fit motor and airframe end to end on generated logs: the
+# lesson's parameters come back, the airframe file is written, and bad
+# input gives its exit code and reason.
+# usage: cli-airframe.sh RIGSCOPE_CLI AF_TESTDATA
 set -u
 cli=$1
 gen=$2
@@ -57,4 +58,23 @@ expect 1 "throttle never changes" "$cli" fit motor -i "$d/one.csv" --kind step
 [ $? -eq 1 ] || fail "a failed fit must exit 1"
 grep -q '"C_R"' "$d/part.json" || fail "the fit that worked was not written"
 grep -q '"speed_duty": "only 2 throttle levels' "$d/part.json" || fail "the failure is not in the JSON"
+
+# airframe: parts + fits -> the airframe file
+"$gen" parts >"$d/parts.json" || fail "generating the parts file"
+"$cli" airframe --parts "$d/parts.json" --fit "$d/fits.json" --out "$d/a.json" >"$d/a.txt" 2>"$d/err" \
+  || { cat "$d/err" >&2; fail "airframe"; }
+grep -q 'mass 1.2 kg' "$d/a.txt" || fail "airframe mass"
+grep -q 'C_R .*(fit)' "$d/a.txt" || fail "C_R not from the fit"
+grep -q 'warning: J_RP not measured' "$d/err" || fail "no warning for the default J_RP"
+grep -q '"T_m"' "$d/a.json" || fail "no T_m in the airframe file"
+# to standard output
+"$cli" airframe -p "$d/parts.json" -f "$d/fits.json" -o - >"$d/a2.json" 2>/dev/null || fail "airframe -o -"
+cmp -s "$d/a.json" "$d/a2.json" || fail "the file and standard output differ"
+expect 2 "needs --parts" "$cli" airframe --out "$d/x.json"
+expect 1 "No such file" "$cli" airframe --parts "$d/none.json" --out "$d/x.json"
+expect 1 "not a motor fits file" "$cli" airframe --parts "$d/parts.json" --fit "$d/parts.json" --out "$d/x.json"
+expect 1 "C_R is given twice" "$cli" airframe -p "$d/parts.json" -f "$d/fits.json" -f "$d/rig.json" -o "$d/x.json"
+sed 's/"g_cm"/"si"/' "$d/parts.json" >"$d/si.json"
+expect 1 "cannot hover" "$cli" airframe -p "$d/si.json" -f "$d/fits.json" -o "$d/x.json"
+[ ! -e "$d/x.json" ] || fail "a refused airframe was written"
 echo "ok"

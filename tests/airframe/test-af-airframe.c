@@ -1,0 +1,108 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* An airframe from parts and fits: where each value comes from, the
+ * refusals, and the written file. */
+#include <math.h>
+
+#include "check.h"
+#include "rs_af_airframe.h"
+#include "rs_json.h"
+
+static const char *quad =
+    "{\"name\": \"q\", \"units\": \"g_cm\", \"frame\": \"x\", \"total_mass\": 1200,\n"
+    " \"motor\": {\"mass\": 50, \"distance\": 20, \"height\": 3, \"radius\": 1.4},\n"
+    " \"esc\": {\"mass\": 20, \"width\": 2.5, \"length\": 4.5, \"distance\": 10},\n"
+    " \"hub\": {\"radius\": 6, \"height\": 4},\n"
+    " \"arm\": {\"mass\": 30, \"radius\": 0.8, \"length\": 14}%s}";
+
+static rs_af_parts_file parts(const char *extra) {
+  char text[1024];
+  /* the format is a literal above; extra is a tail of JSON members */
+  size_t n = strlen(quad);
+  const char *mark = strstr(quad, "%s");
+  CHECK(mark && n + strlen(extra) < sizeof text);
+  memcpy(text, quad, (size_t)(mark - quad));
+  strcpy(text + (mark - quad), extra);
+  strcat(text, mark + 2);
+  rs_af_parts_file pf;
+  rs_af_error err;
+  if (rs_af_parts_parse(text, strlen(text), &pf, &err) != RS_AF_OK)
+    fprintf(stderr, "%s\n", err.message);
+  CHECK(rs_af_parts_parse(text, strlen(text), &pf, &err) == RS_AF_OK);
+  return pf;
+}
+
+static void test_origins(void) {
+  rs_af_parts_file pf = parts(", \"propulsion\": {\"J_RP\": 2e-5}");
+  rs_af_propulsion fitted;
+  rs_af_propulsion_init(&fitted);
+  fitted.value[RS_AF_P_C_R] = 1100.0;
+  fitted.se[RS_AF_P_C_R] = 1.0;
+  fitted.value[RS_AF_P_OMEGA_B] = -120.0;
+  fitted.value[RS_AF_P_C_T] = 1.2e-5;
+  rs_af_airframe af;
+  rs_af_error err;
+  CHECK(rs_af_airframe_build(&pf, &fitted, &af, &err) == RS_AF_OK);
+  CHECK(af.origin[RS_AF_P_C_R] == RS_AF_FROM_FITS && af.prop.value[RS_AF_P_C_R] == 1100.0);
+  CHECK(af.prop.se[RS_AF_P_C_R] == 1.0);
+  CHECK(af.origin[RS_AF_P_J_RP] == RS_AF_FROM_PARTS && af.prop.value[RS_AF_P_J_RP] == 2e-5);
+  CHECK(af.origin[RS_AF_P_C_M] == RS_AF_FROM_DEFAULT && af.prop.value[RS_AF_P_C_M] == 1.779e-7);
+  CHECK(af.origin[RS_AF_P_T_M] == RS_AF_FROM_DEFAULT && af.prop.value[RS_AF_P_T_M] == 0.062);
+  CHECK_NEAR(af.mass, 1.2, 1e-12);
+  CHECK_NEAR(af.J[2], 1.2503186667e-2, 1e-11);
+  CHECK(af.frame == RS_AF_FRAME_X && af.rotors == 4 && af.arm == 0.2);
+  /* σ* = (sqrt(m g / (4 c_T)) - ϖ_b) / C_R with the lesson's g = 9.8 */
+  CHECK_NEAR(af.hover_throttle, (sqrt(1.2 * 9.8 / (4 * 1.2e-5)) + 120.0) / 1100.0, 1e-12);
+
+  /* the lesson's airframe reproduces its hover throttle 0.6085 at 1.4 kg */
+  pf = parts(", \"propulsion\": {}");
+  pf.parts.hub.mass += 0.2; /* 1.4 kg */
+  CHECK(rs_af_airframe_build(&pf, NULL, &af, &err) == RS_AF_OK);
+  CHECK_NEAR(af.mass, 1.4, 1e-12);
+  CHECK_NEAR(af.hover_throttle, 0.6085, 5e-5);
+}
+
+static void test_refusals(void) {
+  rs_af_parts_file pf = parts(", \"propulsion\": {\"c_T\": 1e-5}");
+  rs_af_propulsion fitted;
+  rs_af_propulsion_init(&fitted);
+  fitted.value[RS_AF_P_C_T] = 1.1e-5;
+  rs_af_airframe af;
+  rs_af_error err;
+  CHECK(rs_af_airframe_build(&pf, &fitted, &af, &err) == RS_AF_ERR_OPTION);
+  CHECK_HAS(err.message, "c_T is both fitted");
+  /* grams typed as kilograms: 1200 kg cannot hover on these motors */
+  pf = parts("");
+  pf.parts.hub.mass = 1200.0;
+  CHECK(rs_af_airframe_build(&pf, NULL, &af, &err) == RS_AF_ERR_RANGE);
+  CHECK_HAS(err.message, "cannot hover");
+  pf = parts(", \"propulsion\": {\"T_m\": -0.1}");
+  CHECK(rs_af_airframe_build(&pf, NULL, &af, &err) == RS_AF_ERR_RANGE);
+  CHECK_HAS(err.message, "must be positive");
+}
+
+static void test_written(void) {
+  rs_af_parts_file pf = parts("");
+  rs_af_airframe af;
+  rs_af_error err;
+  CHECK(rs_af_airframe_build(&pf, NULL, &af, &err) == RS_AF_OK);
+  rs_strbuf b = RS_STRBUF_INIT;
+  CHECK(rs_af_airframe_write(&b, &af));
+  rs_json_error je;
+  rs_json *root = rs_json_parse(b.data, b.len, &je);
+  CHECK(root);
+  double v, J[3];
+  CHECK(rs_json_number(rs_json_get(root, "mass"), &v) && v == af.mass);
+  CHECK(rs_json_numbers(rs_json_get(root, "J"), J, 3) && J[0] == af.J[0] && J[2] == af.J[2]);
+  CHECK(rs_json_number(rs_json_get(root, "c_T"), &v) && v == af.prop.value[RS_AF_P_C_T]);
+  CHECK(rs_json_number(rs_json_get(root, "T_m"), &v) && v == af.prop.value[RS_AF_P_T_M]);
+  CHECK_STR(rs_json_string(rs_json_get(root, "frame"), NULL), "x");
+  rs_json_free(root);
+  rs_strbuf_free(&b);
+}
+
+int main(void) {
+  test_origins();
+  test_refusals();
+  test_written();
+  return 0;
+}
