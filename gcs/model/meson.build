@@ -1,1 +1,22 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
+# gcs/model: the seeds' multicopter model, the attitude estimators and the
+# comparison of recorded data against them. Plain C11 and libm, no GLib,
+# no I/O.
+model_sources = files(
+  'rs_quat.c',
+  'rs_airframe.c',
+  'rs_multicopter.c',
+  'rs_controller.c',
+  'rs_flight.c',
+  'rs_estimator.c',
+  'rs_est_classic.c',
+  'rs_est_robust.c',
+  'rs_compare.c',
+  'rs_synth.c',
+)
+model_inc = include_directories('.')
+model_lib = static_library('rs_model', model_sources,
+  dependencies: [m_dep],
+)
+model_dep = declare_dependency(link_with: model_lib, include_directories: model_inc,
+  dependencies: [m_dep])

@@ -1,0 +1,172 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * Attitude estimators behind one interface. Every estimator is fed the same
+ * sample sets and gives the same output, so the comparison, the CLI and the
+ * GUI can run any of them, or all of them side by side.
+ *
+ *   rs_est e;
+ *   rs_est_params p;
+ *   rs_est_params_default(&p);
+ *   rs_est_init(&e, RS_EST_ROBUST, &p);
+ *   for each sample set s:  rs_est_update(&e, &s);  rs_est_quat(&e, q);
+ *
+ * Samples: body frame x forward, y right, z down; gyro in rad/s and/or the
+ * angle the gyro integrated over dangle_dt seconds ending at t (what the
+ * rig's firmware sends: the sum of a block of raw samples); accelerometer as
+ * specific force in m/s^2 (reads about (0, 0, -g) when level and still);
+ * magnetometer in µT, calibrated (hard and soft iron removed), or absent.
+ * The output q (Hamilton, scalar first) rotates body vectors into NED,
+ * with north the horizontal direction of the magnetic field.
+ *
+ * Timestamps may be irregular and frames may be missing: a sample whose t
+ * is not after the previous one only refreshes the measurements it has, a
+ * gap up to max_gap is bridged with the gyro, and a longer gap restarts
+ * the estimate from the accelerometer and magnetometer.
+ */
+#pragma once
+
+#include <stdbool.h>
+
+typedef struct {
+  double t; /* s */
+  bool has_gyro;
+  double gyro[3]; /* rad/s */
+  bool has_dangle;
+  double dangle[3];  /* rad, integrated over the dangle_dt seconds before t */
+  double dangle_dt;  /* s */
+  bool has_accel;
+  double accel[3]; /* m/s^2, specific force */
+  bool has_mag;
+  double mag[3]; /* µT */
+} rs_imu_sample;
+
+typedef enum {
+  RS_EST_STRAPDOWN, /* gyro only, from the first accelerometer/magnetometer fix */
+  RS_EST_ACCMAG,    /* accelerometer and magnetometer alone, no memory */
+  RS_EST_MAHONY,    /* Mahony's explicit complementary filter */
+  RS_EST_MADGWICK,  /* Madgwick's gradient-descent filter (reference) */
+  RS_EST_ROBUST,    /* ours: earth-frame accelerometer averaging, bias,
+                       rest detection, disturbance rejection */
+  RS_EST_COUNT
+} rs_est_kind;
+
+typedef struct {
+  double g;       /* m/s^2, gravity used to judge accelerations */
+  double max_gap; /* s: longer gaps restart the estimate */
+  /* Mahony: correction rate per unit error (rad/s) and integral gain (rad/s^2) */
+  double mahony_kp, mahony_ki;
+  /* Madgwick: gradient step, rad/s */
+  double madgwick_beta;
+  /* robust filter (rs_est_robust.c explains each) */
+  double tau_acc;        /* s, accelerometer averaging in the inertial frame */
+  double tau_mag;        /* s, heading correction with the bias known */
+  double tau_mag_fast;   /* s, the same with the bias unknown */
+  double tau_bias;       /* s, gyro bias learning while moving, after a rest */
+  double tau_bias_fast;  /* s, the same with no rest seen (or long ago) */
+  double rest_memory;    /* s, how long a rest's bias is trusted */
+  double tau_bias_rest;  /* s, gyro bias learning at rest */
+  double rest_gyro;      /* rad/s, rest threshold on the gyro deviation */
+  double rest_acc;       /* m/s^2, rest threshold on the accelerometer deviation */
+  double rest_time;      /* s of stillness before the rest state is entered */
+  double mag_norm_tol;   /* fraction of the reference field strength */
+  double mag_dip_tol;    /* rad, tolerated change of the field's dip */
+  double mag_new_field;  /* s of a steady new field before it is accepted */
+  double acc_tol;        /* fraction of g: samples further from 1 g are
+                            left out (shocks, clipping) */
+  double bias_max;       /* rad/s, bound on the estimated gyro bias */
+} rs_est_params;
+
+typedef struct {
+  double t_prev;
+  bool started;     /* a first fix was made */
+  double q[4];      /* the estimate */
+  double w_prev[3]; /* last gyro rate, for trapezoidal integration */
+  bool have_w;
+  double bias[3];   /* integral term (Mahony) */
+  double bref[2];   /* Madgwick: horizontal and vertical field reference */
+} rs_est_simple;
+
+typedef struct {
+  double t_prev;
+  bool started;
+  double t_run;       /* s since the (re)start: converges faster early on */
+  double qg[4];       /* body -> inertial frame, gyro only */
+  double qinc[4];     /* inertial -> levelled frame, accelerometer */
+  double delta;       /* rad, heading offset about the earth z axis */
+  bool delta_set;
+  double lp1[3], lp2[3]; /* two first-order stages: the averaged specific
+                            force in the inertial frame */
+  double mr1[9], mr2[9]; /* R(qg) averaged like the specific force */
+  double vm[3];          /* body-frame vertical averaged like the heading */
+  double w_prev[3];
+  bool have_w;
+  double bias[3];
+  /* rest detection */
+  double gyr_lp[3], acc_lp[3];
+  bool rest_lp_init;
+  double still_for; /* s the sensors have been still */
+  bool rest;
+  double bias_conf;   /* 0..1, how well the bias is known */
+  /* magnetic disturbance */
+  double mag_norm_ref, mag_dip_ref; /* the trusted field */
+  bool mag_ref_set;
+  double mag_norm_cand, mag_dip_cand, cand_for; /* a candidate new field */
+  bool mag_disturbed;
+  double mag_undisturbed_for; /* s */
+  double t_mag;               /* time of the last field sample */
+  double acc_weight; /* 0..1, how much the last accelerometer was trusted */
+} rs_est_robust_state;
+
+typedef struct {
+  rs_est_kind kind;
+  rs_est_params p;
+  union {
+    rs_est_simple s;
+    rs_est_robust_state r;
+  } u;
+  unsigned long updates, restarts;
+} rs_est;
+
+/* Defaults: the robust filter's one fixed parameter set, and the BROAD
+ * "TAGP" values for Mahony (Kp 0.74, Ki 0.0012) and Madgwick (beta 0.12). */
+void rs_est_params_default(rs_est_params *p);
+
+void rs_est_init(rs_est *e, rs_est_kind kind, const rs_est_params *p);
+/* Feed one sample set. Returns false when the sample set was not used
+ * (nothing finite in it); the estimate is then unchanged. */
+bool rs_est_update(rs_est *e, const rs_imu_sample *s);
+/* Current estimate; the identity until the first fix. Returns whether the
+ * estimate has started (a first accelerometer sample was seen). */
+bool rs_est_quat(const rs_est *e, double q[4]);
+/* Estimated gyro bias in rad/s (zero for filters that keep none). */
+void rs_est_bias(const rs_est *e, double b[3]);
+/* Robust filter's state flags (false for the others). */
+bool rs_est_at_rest(const rs_est *e);
+bool rs_est_mag_rejected(const rs_est *e);
+
+const char *rs_est_name(rs_est_kind kind);
+/* "strapdown", "accmag", "mahony", "madgwick", "robust" (also "best");
+ * returns -1 when unknown. */
+int rs_est_kind_from_name(const char *name);
+
+/* Attitude from one accelerometer and (optionally, may be NULL) magnetometer
+ * sample: roll and pitch from gravity, heading from the horizontal part of
+ * the field. Returns false if the accelerometer is zero or not finite. */
+bool rs_accmag_quat(double q[4], const double accel[3], const double mag[3]);
+
+/* internal: the per-filter updates (dt > 0, w the mean body rate over dt) */
+void rs_est_strapdown_step(rs_est_simple *s, const double w[3], double dt);
+void rs_est_mahony_step(rs_est_simple *s, const rs_est_params *p, const double w[3],
+                        const double *acc, const double *mag, double dt);
+void rs_est_madgwick_step(rs_est_simple *s, const rs_est_params *p, const double w[3],
+                          const double *acc, const double *mag, double dt);
+void rs_est_robust_reset(rs_est_robust_state *r);
+/* returns true when a long gap made it restart */
+bool rs_est_robust_update(rs_est_robust_state *r, const rs_est_params *p,
+                          const rs_imu_sample *s);
+/* The body rotation over (t_prev, t] from a sample set: the firmware's
+ * integrated angle when present (a part of a gap it does not cover is
+ * bridged with the mean rate), else the trapezoid of the previous and
+ * current rates. w_now gets the current rate. False without gyro data. */
+bool rs_est_rotation(const rs_imu_sample *s, double dt, const double w_prev[3], bool have_prev,
+                     double rot[3], double w_now[3]);
