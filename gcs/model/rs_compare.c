@@ -126,7 +126,7 @@ void rs_q_enu_to_ned(double out[4], const double q_enu[4]) {
   rs_q_mul(out, c, q_enu);
 }
 
-bool rs_measured_attitude(const rs_imu_sample *s, const double heading_from[4], double q[4],
+bool rs_measured_attitude(const rs_est_sample *s, const double heading_from[4], double q[4],
                           bool *heading_valid) {
   if (!s->has_accel || !rs_v3_finite(s->accel))
     return false;

@@ -66,7 +66,7 @@ void rs_q_enu_to_ned(double out[4], const double q_enu[4]);
  * accelerometer, heading from the magnetometer, or, without one, the
  * heading of `heading_from` (then *heading_valid is false). False without
  * an accelerometer. */
-bool rs_measured_attitude(const rs_imu_sample *s, const double heading_from[4], double q[4],
+bool rs_measured_attitude(const rs_est_sample *s, const double heading_from[4], double q[4],
                           bool *heading_valid);
 
 /* A reference series (times ascending): the attitude at t by spherical

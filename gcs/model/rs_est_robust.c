@@ -306,7 +306,7 @@ static void mag_update(rs_est_robust_state *r, const rs_est_params *p, const dou
 }
 
 bool rs_est_robust_update(rs_est_robust_state *r, const rs_est_params *p,
-                          const rs_imu_sample *s) {
+                          const rs_est_sample *s) {
   const double *acc = s->has_accel && rs_v3_finite(s->accel) ? s->accel : NULL;
   const double *mag = s->has_mag && rs_v3_finite(s->mag) ? s->mag : NULL;
   double rot[3], w_now[3];

@@ -94,7 +94,7 @@ void rs_est_init(rs_est *e, rs_est_kind kind, const rs_est_params *p) {
     rs_q_identity(e->u.s.q);
 }
 
-static bool sample_usable(const rs_imu_sample *s) {
+static bool sample_usable(const rs_est_sample *s) {
   if (!isfinite(s->t))
     return false;
   return (s->has_gyro && rs_v3_finite(s->gyro)) ||
@@ -102,7 +102,7 @@ static bool sample_usable(const rs_imu_sample *s) {
          (s->has_accel && rs_v3_finite(s->accel)) || (s->has_mag && rs_v3_finite(s->mag));
 }
 
-bool rs_est_rotation(const rs_imu_sample *s, double dt, const double w_prev[3], bool have_prev,
+bool rs_est_rotation(const rs_est_sample *s, double dt, const double w_prev[3], bool have_prev,
                      double rot[3], double w_now[3]) {
   if (s->has_dangle && rs_v3_finite(s->dangle) && s->dangle_dt > 0) {
     rs_v3_scale(w_now, s->dangle, 1.0 / s->dangle_dt);
@@ -136,14 +136,14 @@ bool rs_est_rotation(const rs_imu_sample *s, double dt, const double w_prev[3], 
   return false;
 }
 
-static void simple_start(rs_est_simple *st, const rs_imu_sample *s) {
+static void simple_start(rs_est_simple *st, const rs_est_sample *s) {
   rs_accmag_quat(st->q, s->accel, s->has_mag ? s->mag : NULL);
   st->t_prev = s->t;
   st->started = true;
   st->bref[0] = st->bref[1] = 0.0;
 }
 
-static bool simple_update(rs_est *e, const rs_imu_sample *s) {
+static bool simple_update(rs_est *e, const rs_est_sample *s) {
   rs_est_simple *st = &e->u.s;
   const double *acc = s->has_accel && rs_v3_finite(s->accel) ? s->accel : NULL;
   const double *mag = s->has_mag && rs_v3_finite(s->mag) ? s->mag : NULL;
@@ -203,7 +203,7 @@ static bool simple_update(rs_est *e, const rs_imu_sample *s) {
   return true;
 }
 
-bool rs_est_update(rs_est *e, const rs_imu_sample *s) {
+bool rs_est_update(rs_est *e, const rs_est_sample *s) {
   if (!sample_usable(s))
     return false;
   e->updates++;

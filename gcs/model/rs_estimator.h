@@ -38,7 +38,7 @@ typedef struct {
   double accel[3]; /* m/s^2, specific force */
   bool has_mag;
   double mag[3]; /* µT */
-} rs_imu_sample;
+} rs_est_sample;
 
 typedef enum {
   RS_EST_STRAPDOWN, /* gyro only, from the first accelerometer/magnetometer fix */
@@ -134,7 +134,7 @@ void rs_est_params_default(rs_est_params *p);
 void rs_est_init(rs_est *e, rs_est_kind kind, const rs_est_params *p);
 /* Feed one sample set. Returns false when the sample set was not used
  * (nothing finite in it); the estimate is then unchanged. */
-bool rs_est_update(rs_est *e, const rs_imu_sample *s);
+bool rs_est_update(rs_est *e, const rs_est_sample *s);
 /* Current estimate; the identity until the first fix. Returns whether the
  * estimate has started (a first accelerometer sample was seen). */
 bool rs_est_quat(const rs_est *e, double q[4]);
@@ -163,10 +163,10 @@ void rs_est_madgwick_step(rs_est_simple *s, const rs_est_params *p, const double
 void rs_est_robust_reset(rs_est_robust_state *r);
 /* returns true when a long gap made it restart */
 bool rs_est_robust_update(rs_est_robust_state *r, const rs_est_params *p,
-                          const rs_imu_sample *s);
+                          const rs_est_sample *s);
 /* The body rotation over (t_prev, t] from a sample set: the firmware's
  * integrated angle when present (a part of a gap it does not cover is
  * bridged with the mean rate), else the trapezoid of the previous and
  * current rates. w_now gets the current rate. False without gyro data. */
-bool rs_est_rotation(const rs_imu_sample *s, double dt, const double w_prev[3], bool have_prev,
+bool rs_est_rotation(const rs_est_sample *s, double dt, const double w_prev[3], bool have_prev,
                      double rot[3], double w_now[3]);

@@ -133,7 +133,7 @@ void rs_sensor_init(rs_sensor_model *s, const rs_sensor_params *p) {
   rs_v3_copy(s->bias, p->gyro_bias);
 }
 
-bool rs_sensor_read(rs_sensor_model *s, const rs_truth_sample *tr, rs_imu_sample *out) {
+bool rs_sensor_read(rs_sensor_model *s, const rs_truth_sample *tr, rs_est_sample *out) {
   const rs_sensor_params *p = &s->p;
   double dt = s->have_prev ? tr->t - s->t_prev_sample : 1.0 / p->rate;
   if (dt < 0)
@@ -166,7 +166,7 @@ bool rs_sensor_read(rs_sensor_model *s, const rs_truth_sample *tr, rs_imu_sample
 }
 
 size_t rs_synth_run(rs_motion_kind kind, const rs_sensor_params *p, double seconds,
-                    rs_imu_sample *samples, rs_truth_sample *truth, size_t n) {
+                    rs_est_sample *samples, rs_truth_sample *truth, size_t n) {
   rs_motion m;
   rs_sensor_model s;
   if (!rs_motion_init(&m, kind, p->seed))
@@ -183,7 +183,7 @@ size_t rs_synth_run(rs_motion_kind kind, const rs_sensor_params *p, double secon
       break;
     rs_truth_sample tr;
     rs_motion_advance(&m, t, &tr);
-    rs_imu_sample smp;
+    rs_est_sample smp;
     if (!rs_sensor_read(&s, &tr, &smp))
       continue;
     samples[out] = smp;

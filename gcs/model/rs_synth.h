@@ -79,13 +79,13 @@ void rs_motion_advance(rs_motion *m, double t, rs_truth_sample *out);
 void rs_sensor_init(rs_sensor_model *s, const rs_sensor_params *p);
 /* The sensors' reading of one truth sample (time and all). Returns false
  * when the sample set is dropped (it still advances the noise processes). */
-bool rs_sensor_read(rs_sensor_model *s, const rs_truth_sample *tr, rs_imu_sample *out);
+bool rs_sensor_read(rs_sensor_model *s, const rs_truth_sample *tr, rs_est_sample *out);
 
 /* Fill up to n samples of a run of `seconds` (truth optional, may be NULL).
  * Returns the number of sample sets written (dropped ones are skipped in
  * both arrays, so the two stay paired). */
 size_t rs_synth_run(rs_motion_kind kind, const rs_sensor_params *p, double seconds,
-                    rs_imu_sample *samples, rs_truth_sample *truth, size_t n);
+                    rs_est_sample *samples, rs_truth_sample *truth, size_t n);
 
 /* Uniform and normal deviates from the model's generator. */
 double rs_synth_uniform(unsigned long long *state);
