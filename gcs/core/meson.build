@@ -14,10 +14,15 @@ core_pure_dep = declare_dependency(link_with: core_pure_lib,
 
 if core_found
   core_sources = files(
+    'rs-recorder.c',
     'rs-source.c',
+    'rs-store-db.c',
+    'rs-store-read.c',
+    'rs-store.c',
   )
   core_lib = static_library('rs_core', core_sources,
     dependencies: [core_pure_dep, glib_dep, gio_dep, sqlite_dep, serialport_dep],
+    c_args: ['-DRIGSCOPE_VERSION="' + rs_version + '"'],
   )
   core_dep = declare_dependency(link_with: core_lib,
     dependencies: [core_pure_dep, glib_dep, gio_dep, sqlite_dep, serialport_dep,

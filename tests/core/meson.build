@@ -8,3 +8,14 @@ foreach name, src : core_unit_tests
   exe = executable('test-' + name, src, dependencies: core_pure_dep)
   test(name, exe, suite: ['unit', 'core'], timeout: 60)
 endforeach
+
+if core_found
+  core_glib_tests = {
+    'core-store': 'test-store.c',
+  }
+  foreach name, src : core_glib_tests
+    exe = executable('test-' + name, src, dependencies: core_dep)
+    test(name, exe, suite: ['core'], timeout: 120,
+      env: ['G_DEBUG=gc-friendly', 'MALLOC_CHECK_=2'])
+  endforeach
+endif

@@ -1,0 +1,338 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * Opening the library file: defensive settings for untrusted files, the
+ * checks that tell ours from foreign, damaged and newer files, the schema
+ * and its migrations, and readable errors for SQLite's result codes.
+ */
+#include "rs-store-private.h"
+
+#include <errno.h>
+#include <glib/gstdio.h>
+#include <string.h>
+
+G_DEFINE_QUARK(rs-store-error-quark, rs_store_error)
+
+/*
+ * Schema version 1. Sample tables hold raw counts (converted on read with
+ * the session's axis mapping) and are clustered on (session, t_us, id) so a
+ * time range is one index walk. Times: t_us rig time and host_us host
+ * receive time, both µs since the session start.
+ */
+static const char schema_v1[] =
+    "CREATE TABLE session ("
+    " id INTEGER PRIMARY KEY,"
+    " start_us INTEGER NOT NULL,"
+    " end_us INTEGER,"
+    " origin TEXT NOT NULL,"
+    " port TEXT,"
+    " usb_serial TEXT,"
+    " baud INTEGER NOT NULL DEFAULT 0,"
+    " fw_version TEXT,"
+    " notes TEXT,"
+    " axes TEXT NOT NULL DEFAULT 'x,-y,-z',"
+    " duration_us INTEGER NOT NULL DEFAULT 0,"
+    " frames INTEGER NOT NULL DEFAULT 0,"
+    " raw_bytes INTEGER NOT NULL DEFAULT 0"
+    ") STRICT;"
+    "CREATE TABLE frame ("
+    " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"
+    " host_us INTEGER NOT NULL, seq INTEGER NOT NULL, type INTEGER NOT NULL,"
+    " restart INTEGER NOT NULL,"
+    " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
+    "CREATE TABLE imu_sample ("
+    " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"
+    " host_us INTEGER NOT NULL, seq INTEGER NOT NULL,"
+    " ax INTEGER NOT NULL, ay INTEGER NOT NULL, az INTEGER NOT NULL,"
+    " gx INTEGER NOT NULL, gy INTEGER NOT NULL, gz INTEGER NOT NULL,"
+    " n INTEGER NOT NULL, period_us INTEGER NOT NULL,"
+    " cfg INTEGER NOT NULL," /* accel_fs | gyro_fs << 2 | dlpf << 4 | held << 7 */
+    " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
+    "CREATE TABLE mag_sample ("
+    " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"
+    " host_us INTEGER NOT NULL, seq INTEGER NOT NULL,"
+    " x INTEGER NOT NULL, y INTEGER NOT NULL, z INTEGER NOT NULL,"
+    " period_ms INTEGER NOT NULL,"
+    " cfg INTEGER NOT NULL," /* gain | rate << 3 | overflow << 6 | chip << 7 */
+    " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
+    "CREATE TABLE range_sample ("
+    " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"
+    " host_us INTEGER NOT NULL, seq INTEGER NOT NULL,"
+    " echo_us INTEGER NOT NULL, period_ms INTEGER NOT NULL,"
+    " temp_cC INTEGER NOT NULL, flags INTEGER NOT NULL,"
+    " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
+    "CREATE TABLE status_frame ("
+    " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"
+    " host_us INTEGER NOT NULL, seq INTEGER NOT NULL,"
+    " uptime_ms INTEGER NOT NULL, frames_sent INTEGER NOT NULL,"
+    " tx_dropped INTEGER NOT NULL,"
+    " frame BLOB NOT NULL," /* the whole wire frame, decoded on read */
+    " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
+    "CREATE TABLE text_frame ("
+    " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"
+    " host_us INTEGER NOT NULL, seq INTEGER NOT NULL,"
+    " level INTEGER NOT NULL, text TEXT NOT NULL,"
+    " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
+    "CREATE TABLE event ("
+    " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"
+    " host_us INTEGER NOT NULL, kind TEXT NOT NULL, value REAL NOT NULL,"
+    " text TEXT NOT NULL,"
+    " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
+    "CREATE TABLE raw_chunk ("
+    " id INTEGER PRIMARY KEY, session INTEGER NOT NULL, offset INTEGER NOT NULL,"
+    " host_us INTEGER NOT NULL, data BLOB NOT NULL) STRICT;"
+    "CREATE INDEX raw_chunk_offset ON raw_chunk (session, offset);"
+    "CREATE TABLE counters ("
+    " session INTEGER NOT NULL, host_us INTEGER NOT NULL, id INTEGER NOT NULL,"
+    " bytes_in INTEGER NOT NULL, frames_ok INTEGER NOT NULL,"
+    " integrity_failures INTEGER NOT NULL, lost_frames INTEGER NOT NULL,"
+    " restarts INTEGER NOT NULL, resyncs INTEGER NOT NULL,"
+    " bytes_discarded INTEGER NOT NULL, rtt_us INTEGER," /* NULL: no round trip yet */
+    " PRIMARY KEY (session, host_us, id)) STRICT, WITHOUT ROWID;"
+    "CREATE TABLE calibration ("
+    " id INTEGER PRIMARY KEY, kind TEXT NOT NULL, json TEXT NOT NULL,"
+    " created_us INTEGER NOT NULL, session INTEGER,"
+    " accepted INTEGER NOT NULL) STRICT;"
+    "CREATE INDEX calibration_kind ON calibration (kind, created_us);"
+    "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL) STRICT;";
+
+/* migrations[v] turns version v into v + 1; [0] creates the first one */
+static const char *const migrations[RS_STORE_SCHEMA_VERSION] = {schema_v1};
+
+gboolean _rs_db_error(GError **error, sqlite3 *db, int rc, const char *path,
+                      const char *doing) {
+  const char *msg = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
+  int err = db ? sqlite3_system_errno(db) : 0;
+  switch (rc & 0xFF) {
+  case SQLITE_FULL:
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_FULL,
+                "the disk is full (%s, %s): what was written before is kept; "
+                "free some space or record into a library on another disk (--db)",
+                path, doing);
+    break;
+  case SQLITE_READONLY:
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_READ_ONLY,
+                "%s cannot be written (%s): make it and its folder writable "
+                "(chmod u+w) or choose another library with --db",
+                path, doing);
+    break;
+  case SQLITE_CORRUPT:
+  case SQLITE_NOTADB:
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_CORRUPT,
+                "%s is damaged or is not a database (%s: %s); keep a copy, "
+                "and choose another library with --db (sqlite3's .recover may "
+                "rescue part of it)",
+                path, doing, msg);
+    break;
+  case SQLITE_BUSY:
+  case SQLITE_LOCKED:
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_BUSY,
+                "%s is locked by another program (%s); close it and try again",
+                path, doing);
+    break;
+  case SQLITE_CANTOPEN:
+    if (err == EACCES || err == EPERM || err == EROFS)
+      g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_READ_ONLY,
+                  "%s cannot be opened (%s: %s): check the permissions of the "
+                  "file and its folder, or choose another library with --db",
+                  path, doing, g_strerror(err));
+    else
+      g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_FAILED,
+                  "%s cannot be opened (%s: %s%s%s)", path, doing, msg,
+                  err ? ", " : "", err ? g_strerror(err) : "");
+    break;
+  default:
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_FAILED, "%s: %s failed: %s",
+                path, doing, msg);
+    break;
+  }
+  return FALSE;
+}
+
+sqlite3_stmt *_rs_db_prepare(sqlite3 *db, const char *sql, const char *path,
+                             GError **error) {
+  sqlite3_stmt *st = NULL;
+  int rc = sqlite3_prepare_v3(db, sql, -1, SQLITE_PREPARE_PERSISTENT, &st, NULL);
+  if (rc != SQLITE_OK) {
+    _rs_db_error(error, db, rc, path, "preparing a query");
+    return NULL;
+  }
+  return st;
+}
+
+gboolean _rs_db_exec(sqlite3 *db, const char *sql, const char *path, GError **error) {
+  int rc = sqlite3_exec(db, sql, NULL, NULL, NULL);
+  if (rc != SQLITE_OK)
+    return _rs_db_error(error, db, rc, path, "updating the library");
+  return TRUE;
+}
+
+static gboolean query_int(sqlite3 *db, const char *sql, gint64 *out, const char *path,
+                          GError **error) {
+  sqlite3_stmt *st = NULL;
+  int rc = sqlite3_prepare_v2(db, sql, -1, &st, NULL);
+  if (rc == SQLITE_OK) {
+    rc = sqlite3_step(st);
+    if (rc == SQLITE_ROW) {
+      *out = sqlite3_column_int64(st, 0);
+      rc = SQLITE_OK;
+    } else if (rc == SQLITE_DONE) {
+      *out = 0;
+      rc = SQLITE_OK;
+    }
+  }
+  if (rc != SQLITE_OK)
+    _rs_db_error(error, db, rc, path, "reading the library's header");
+  sqlite3_finalize(st);
+  return rc == SQLITE_OK;
+}
+
+/* Settings that make a hostile file harmless: no extensions, no functions
+ * with side effects from the schema, no triggers or views run. */
+static void harden(sqlite3 *db) {
+  sqlite3_db_config(db, SQLITE_DBCONFIG_DEFENSIVE, 1, NULL);
+  sqlite3_db_config(db, SQLITE_DBCONFIG_TRUSTED_SCHEMA, 0, NULL);
+  sqlite3_db_config(db, SQLITE_DBCONFIG_ENABLE_LOAD_EXTENSION, 0, NULL);
+  sqlite3_db_config(db, SQLITE_DBCONFIG_ENABLE_TRIGGER, 0, NULL);
+  sqlite3_db_config(db, SQLITE_DBCONFIG_ENABLE_VIEW, 0, NULL);
+  sqlite3_limit(db, SQLITE_LIMIT_LENGTH, 16 * 1024 * 1024);
+  sqlite3_limit(db, SQLITE_LIMIT_SQL_LENGTH, 1024 * 1024);
+  sqlite3_limit(db, SQLITE_LIMIT_ATTACHED, 0);
+  sqlite3_exec(db, "PRAGMA cell_size_check = ON", NULL, NULL, NULL);
+}
+
+static gboolean create_or_migrate(sqlite3 *db, gint64 from, const char *path,
+                                  GError **error) {
+  if (!_rs_db_exec(db, "BEGIN IMMEDIATE", path, error))
+    return FALSE;
+  for (gint64 v = from; v < RS_STORE_SCHEMA_VERSION; v++) {
+    int rc = sqlite3_exec(db, migrations[v], NULL, NULL, NULL);
+    if (rc != SQLITE_OK) {
+      _rs_db_error(error, db, rc, path, v == 0 ? "creating the library" : "upgrading the library");
+      sqlite3_exec(db, "ROLLBACK", NULL, NULL, NULL);
+      return FALSE;
+    }
+  }
+  char *sql = g_strdup_printf("PRAGMA application_id = %d; PRAGMA user_version = %d;",
+                              RS_STORE_APPLICATION_ID, RS_STORE_SCHEMA_VERSION);
+  int rc = sqlite3_exec(db, sql, NULL, NULL, NULL);
+  g_free(sql);
+  if (rc == SQLITE_OK)
+    rc = sqlite3_exec(db, "COMMIT", NULL, NULL, NULL);
+  if (rc != SQLITE_OK) {
+    _rs_db_error(error, db, rc, path, "creating the library");
+    sqlite3_exec(db, "ROLLBACK", NULL, NULL, NULL);
+    return FALSE;
+  }
+  return TRUE;
+}
+
+sqlite3 *_rs_db_open(const char *path, RsStoreOpenFlags flags, GError **error) {
+  gboolean ro = (flags & RS_STORE_OPEN_READ_ONLY) != 0;
+  gboolean exists = g_file_test(path, G_FILE_TEST_EXISTS);
+  if (!exists && (ro || (flags & RS_STORE_OPEN_NO_CREATE))) {
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_NOT_FOUND,
+                "there is no library at %s yet: record a session first "
+                "(rigscope-cli record --port P) or give another file with --db",
+                path);
+    return NULL;
+  }
+  if (exists && g_file_test(path, G_FILE_TEST_IS_DIR)) {
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_INVALID,
+                "%s is a folder: give the library's file name (--db FILE)", path);
+    return NULL;
+  }
+  if (!exists) {
+    g_autofree char *dir = g_path_get_dirname(path);
+    if (g_mkdir_with_parents(dir, 0700) != 0) {
+      int e = errno;
+      g_set_error(error, RS_STORE_ERROR,
+                  e == EACCES || e == EROFS ? RS_STORE_ERROR_READ_ONLY : RS_STORE_ERROR_FAILED,
+                  "cannot create the folder %s for the library: %s", dir, g_strerror(e));
+      return NULL;
+    }
+  }
+  sqlite3 *db = NULL;
+  int oflags = (ro ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) |
+               SQLITE_OPEN_NOMUTEX;
+  int rc = sqlite3_open_v2(path, &db, oflags, NULL);
+  if (rc != SQLITE_OK) {
+    _rs_db_error(error, db, rc, path, "opening");
+    sqlite3_close(db);
+    return NULL;
+  }
+  sqlite3_extended_result_codes(db, 1);
+  harden(db);
+  sqlite3_busy_timeout(db, 5000);
+
+  gint64 app_id = 0, version = 0, tables = 0;
+  if (!query_int(db, "PRAGMA application_id", &app_id, path, error) ||
+      !query_int(db, "PRAGMA user_version", &version, path, error) ||
+      !query_int(db, "SELECT count(*) FROM sqlite_schema", &tables, path, error)) {
+    sqlite3_close(db);
+    return NULL;
+  }
+  gboolean empty = app_id == 0 && version == 0 && tables == 0;
+  if (!empty && app_id != RS_STORE_APPLICATION_ID) {
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_FOREIGN,
+                "%s is an SQLite database of another program, not a rigscope "
+                "library: rigscope leaves it alone; choose another file with --db",
+                path);
+    sqlite3_close(db);
+    return NULL;
+  }
+  if (version > RS_STORE_SCHEMA_VERSION) {
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_NEWER,
+                "%s was written by a newer rigscope (library format %" G_GINT64_FORMAT
+                "; this rigscope %s reads up to %d): upgrade rigscope to open it",
+                path, version, RIGSCOPE_VERSION, RS_STORE_SCHEMA_VERSION);
+    sqlite3_close(db);
+    return NULL;
+  }
+  if (!ro && sqlite3_db_readonly(db, "main") == 1) {
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_READ_ONLY,
+                "%s is read-only: rigscope cannot record into it; make it writable "
+                "(chmod u+w %s) or choose another library with --db",
+                path, path);
+    sqlite3_close(db);
+    return NULL;
+  }
+  if (version < RS_STORE_SCHEMA_VERSION) {
+    if (ro) {
+      g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_READ_ONLY,
+                  empty ? "%s is empty: it is not a rigscope library yet"
+                        : "%s is in an older library format: open it once with a "
+                          "command that writes (e.g. rigscope-cli sessions) to upgrade it",
+                  path);
+      sqlite3_close(db);
+      return NULL;
+    }
+    /* WAL before the first table: the file never exists in another mode */
+    if (!_rs_db_exec(db, "PRAGMA journal_mode = WAL", path, error) ||
+        !create_or_migrate(db, version, path, error)) {
+      sqlite3_close(db);
+      return NULL;
+    }
+  }
+  if (!ro) {
+    sqlite3_stmt *st = NULL;
+    /* journal_mode answers a row; a read-only folder fails here */
+    rc = sqlite3_prepare_v2(db, "PRAGMA journal_mode = WAL", -1, &st, NULL);
+    if (rc == SQLITE_OK)
+      rc = sqlite3_step(st);
+    sqlite3_finalize(st);
+    if (rc != SQLITE_ROW && rc != SQLITE_DONE) {
+      _rs_db_error(error, db, rc, path, "switching to WAL mode");
+      sqlite3_close(db);
+      return NULL;
+    }
+    sqlite3_exec(db, "PRAGMA synchronous = NORMAL", NULL, NULL, NULL);
+  }
+  /* catch a damaged schema now rather than at the first query */
+  rc = sqlite3_exec(db, "SELECT id FROM session LIMIT 1", NULL, NULL, NULL);
+  if (rc != SQLITE_OK) {
+    _rs_db_error(error, db, rc, path, "reading the sessions");
+    sqlite3_close(db);
+    return NULL;
+  }
+  return db;
+}

@@ -1,0 +1,510 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* RsStore: sessions, statistics and calibrations (rs-store.h). */
+#include "rs-store-private.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "rs-convert.h"
+
+struct _RsStore {
+  GObject parent_instance;
+  sqlite3 *db;
+  char *path;
+  gboolean read_only;
+};
+
+G_DEFINE_FINAL_TYPE(RsStore, rs_store, G_TYPE_OBJECT)
+
+static void rs_store_finalize(GObject *obj) {
+  RsStore *self = RS_STORE(obj);
+  sqlite3_close_v2(self->db);
+  g_free(self->path);
+  G_OBJECT_CLASS(rs_store_parent_class)->finalize(obj);
+}
+
+static void rs_store_class_init(RsStoreClass *klass) {
+  G_OBJECT_CLASS(klass)->finalize = rs_store_finalize;
+}
+
+static void rs_store_init(RsStore *self) {}
+
+char *rs_store_resolve_path(const char *option) {
+  if (option && *option)
+    return g_strdup(option);
+  const char *env = g_getenv("RIGSCOPE_DB");
+  if (env && *env)
+    return g_strdup(env);
+  return g_build_filename(g_get_user_data_dir(), "rigscope", "rigscope.db", NULL);
+}
+
+RsStore *rs_store_open(const char *path, RsStoreOpenFlags flags, GError **error) {
+  g_return_val_if_fail(path != NULL, NULL);
+  sqlite3 *db = _rs_db_open(path, flags, error);
+  if (!db)
+    return NULL;
+  RsStore *self = g_object_new(RS_TYPE_STORE, NULL);
+  self->db = db;
+  self->path = g_strdup(path);
+  self->read_only = (flags & RS_STORE_OPEN_READ_ONLY) != 0;
+  return self;
+}
+
+const char *rs_store_get_path(RsStore *self) {
+  g_return_val_if_fail(RS_IS_STORE(self), NULL);
+  return self->path;
+}
+
+gboolean rs_store_is_read_only(RsStore *self) {
+  g_return_val_if_fail(RS_IS_STORE(self), TRUE);
+  return self->read_only;
+}
+
+sqlite3 *_rs_store_db(RsStore *self) { return self->db; }
+
+/* ---- sessions ---- */
+
+void rs_session_info_free(RsSessionInfo *info) {
+  if (!info)
+    return;
+  g_free(info->origin);
+  g_free(info->port);
+  g_free(info->usb_serial);
+  g_free(info->fw_version);
+  g_free(info->notes);
+  g_free(info->axes);
+  g_free(info);
+}
+
+static char *col_text(sqlite3_stmt *st, int i) {
+  const unsigned char *t = sqlite3_column_text(st, i);
+  return t ? g_strdup((const char *)t) : NULL;
+}
+
+#define SESSION_COLUMNS                                                                \
+  "id, start_us, end_us, origin, port, usb_serial, baud, fw_version, notes, axes,"    \
+  " duration_us, frames, raw_bytes"
+
+static RsSessionInfo *session_from_row(sqlite3_stmt *st) {
+  RsSessionInfo *s = g_new0(RsSessionInfo, 1);
+  s->id = sqlite3_column_int64(st, 0);
+  s->start_us = sqlite3_column_int64(st, 1);
+  s->end_us = sqlite3_column_int64(st, 2);
+  s->origin = col_text(st, 3);
+  s->port = col_text(st, 4);
+  s->usb_serial = col_text(st, 5);
+  s->baud = (guint)sqlite3_column_int64(st, 6);
+  s->fw_version = col_text(st, 7);
+  s->notes = col_text(st, 8);
+  s->axes = col_text(st, 9);
+  if (!s->axes)
+    s->axes = g_strdup(RS_AXES_DEFAULT);
+  if (!s->origin)
+    s->origin = g_strdup("live");
+  s->duration_s = sqlite3_column_int64(st, 10) * 1e-6;
+  s->frames = sqlite3_column_int64(st, 11);
+  s->raw_bytes = sqlite3_column_int64(st, 12);
+  return s;
+}
+
+GPtrArray *rs_store_list_sessions(RsStore *self, GError **error) {
+  g_return_val_if_fail(RS_IS_STORE(self), NULL);
+  sqlite3_stmt *st = _rs_db_prepare(
+      self->db, "SELECT " SESSION_COLUMNS " FROM session ORDER BY start_us, id",
+      self->path, error);
+  if (!st)
+    return NULL;
+  GPtrArray *out = g_ptr_array_new_with_free_func((GDestroyNotify)rs_session_info_free);
+  int rc;
+  while ((rc = sqlite3_step(st)) == SQLITE_ROW)
+    g_ptr_array_add(out, session_from_row(st));
+  sqlite3_finalize(st);
+  if (rc != SQLITE_DONE) {
+    _rs_db_error(error, self->db, rc, self->path, "reading the sessions");
+    g_ptr_array_unref(out);
+    return NULL;
+  }
+  return out;
+}
+
+RsSessionInfo *rs_store_get_session(RsStore *self, gint64 id, GError **error) {
+  g_return_val_if_fail(RS_IS_STORE(self), NULL);
+  sqlite3_stmt *st = _rs_db_prepare(
+      self->db, "SELECT " SESSION_COLUMNS " FROM session WHERE id = ?1", self->path, error);
+  if (!st)
+    return NULL;
+  sqlite3_bind_int64(st, 1, id);
+  RsSessionInfo *s = NULL;
+  int rc = sqlite3_step(st);
+  if (rc == SQLITE_ROW)
+    s = session_from_row(st);
+  else if (rc == SQLITE_DONE)
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_NOT_FOUND,
+                "there is no session %" G_GINT64_FORMAT " in %s (rigscope-cli sessions "
+                "lists them)",
+                id, self->path);
+  else
+    _rs_db_error(error, self->db, rc, self->path, "reading a session");
+  sqlite3_finalize(st);
+  return s;
+}
+
+static gboolean check_writable(RsStore *self, GError **error) {
+  if (!self->read_only)
+    return TRUE;
+  g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_READ_ONLY,
+              "%s was opened read-only", self->path);
+  return FALSE;
+}
+
+/* Run a one-statement update with (text or NULL, id) and check it hit a row. */
+static gboolean update_session(RsStore *self, const char *sql, const char *text, gint64 id,
+                               GError **error) {
+  if (!check_writable(self, error))
+    return FALSE;
+  sqlite3_stmt *st = _rs_db_prepare(self->db, sql, self->path, error);
+  if (!st)
+    return FALSE;
+  if (text)
+    sqlite3_bind_text(st, 1, text, -1, SQLITE_TRANSIENT);
+  else
+    sqlite3_bind_null(st, 1);
+  sqlite3_bind_int64(st, 2, id);
+  int rc = sqlite3_step(st);
+  sqlite3_finalize(st);
+  if (rc != SQLITE_DONE)
+    return _rs_db_error(error, self->db, rc, self->path, "updating a session");
+  if (sqlite3_changes(self->db) == 0) {
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_NOT_FOUND,
+                "there is no session %" G_GINT64_FORMAT " in %s", id, self->path);
+    return FALSE;
+  }
+  return TRUE;
+}
+
+gboolean rs_store_set_session_notes(RsStore *self, gint64 id, const char *notes,
+                                    GError **error) {
+  g_return_val_if_fail(RS_IS_STORE(self), FALSE);
+  return update_session(self, "UPDATE session SET notes = ?1 WHERE id = ?2", notes, id, error);
+}
+
+gboolean rs_store_set_session_axes(RsStore *self, gint64 id, const char *axes,
+                                   GError **error) {
+  g_return_val_if_fail(RS_IS_STORE(self), FALSE);
+  rs_axes a;
+  if (rs_axes_parse(axes, &a) != 0) {
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_INVALID,
+                "'%s' is not an axis mapping: write the body x, y, z axes as chip "
+                "axes with signs, like x,-y,-z",
+                axes ? axes : "");
+    return FALSE;
+  }
+  char txt[16];
+  rs_axes_format(&a, txt, sizeof txt);
+  return update_session(self, "UPDATE session SET axes = ?1 WHERE id = ?2", txt, id, error);
+}
+
+gboolean rs_store_delete_session(RsStore *self, gint64 id, GError **error) {
+  g_return_val_if_fail(RS_IS_STORE(self), FALSE);
+  if (!check_writable(self, error))
+    return FALSE;
+  static const char *const tables[] = {"frame", "imu_sample", "mag_sample", "range_sample",
+                                       "status_frame", "text_frame", "event", "raw_chunk",
+                                       "counters", NULL};
+  if (!_rs_db_exec(self->db, "BEGIN IMMEDIATE", self->path, error))
+    return FALSE;
+  int rc = SQLITE_OK;
+  for (int i = 0; tables[i] && rc == SQLITE_OK; i++) {
+    g_autofree char *sql = g_strdup_printf("DELETE FROM %s WHERE session = ?1", tables[i]);
+    sqlite3_stmt *st = NULL;
+    rc = sqlite3_prepare_v2(self->db, sql, -1, &st, NULL);
+    if (rc == SQLITE_OK) {
+      sqlite3_bind_int64(st, 1, id);
+      rc = sqlite3_step(st);
+      rc = rc == SQLITE_DONE ? SQLITE_OK : rc;
+    }
+    sqlite3_finalize(st);
+  }
+  gboolean found = FALSE;
+  if (rc == SQLITE_OK) {
+    sqlite3_stmt *st = NULL;
+    rc = sqlite3_prepare_v2(self->db, "DELETE FROM session WHERE id = ?1", -1, &st, NULL);
+    if (rc == SQLITE_OK) {
+      sqlite3_bind_int64(st, 1, id);
+      rc = sqlite3_step(st);
+      rc = rc == SQLITE_DONE ? SQLITE_OK : rc;
+      found = sqlite3_changes(self->db) > 0;
+    }
+    sqlite3_finalize(st);
+  }
+  if (rc == SQLITE_OK && found)
+    rc = sqlite3_exec(self->db, "COMMIT", NULL, NULL, NULL);
+  if (rc != SQLITE_OK || !found) {
+    if (rc != SQLITE_OK)
+      _rs_db_error(error, self->db, rc, self->path, "deleting a session");
+    else
+      g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_NOT_FOUND,
+                  "there is no session %" G_GINT64_FORMAT " in %s", id, self->path);
+    sqlite3_exec(self->db, "ROLLBACK", NULL, NULL, NULL);
+    return FALSE;
+  }
+  return TRUE;
+}
+
+/* ---- statistics ---- */
+
+gboolean rs_store_get_session_stats(RsStore *self, gint64 id, RsSessionStats *out,
+                                    GError **error) {
+  g_return_val_if_fail(RS_IS_STORE(self), FALSE);
+  g_return_val_if_fail(out != NULL, FALSE);
+  memset(out, 0, sizeof *out);
+  g_autoptr(RsSessionInfo) info = rs_store_get_session(self, id, error);
+  if (!info)
+    return FALSE;
+  static const char *const sample_tables[RS_SAMPLE_KIND_COUNT] = {
+      "imu_sample", "mag_sample", "range_sample", "status_frame", "text_frame", "event"};
+  int rc = SQLITE_OK;
+  sqlite3_stmt *st = NULL;
+  const char *doing = "reading the session's statistics";
+
+  st = _rs_db_prepare(self->db,
+                      "SELECT type, count(*) FROM frame WHERE session = ?1 GROUP BY type",
+                      self->path, error);
+  if (!st)
+    return FALSE;
+  sqlite3_bind_int64(st, 1, id);
+  while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+    gint64 type = sqlite3_column_int64(st, 0), n = sqlite3_column_int64(st, 1);
+    if (type >= 0 && type < RS_MSG_TYPE_COUNT)
+      out->frames_per_type[type] = n;
+    out->frames += n;
+  }
+  sqlite3_finalize(st);
+  if (rc != SQLITE_DONE)
+    return _rs_db_error(error, self->db, rc, self->path, doing);
+
+  for (int k = 0; k < RS_SAMPLE_KIND_COUNT; k++) {
+    g_autofree char *sql =
+        g_strdup_printf("SELECT count(*) FROM %s WHERE session = ?1", sample_tables[k]);
+    st = _rs_db_prepare(self->db, sql, self->path, error);
+    if (!st)
+      return FALSE;
+    sqlite3_bind_int64(st, 1, id);
+    rc = sqlite3_step(st);
+    if (rc == SQLITE_ROW)
+      out->samples[k] = sqlite3_column_int64(st, 0);
+    sqlite3_finalize(st);
+    if (rc != SQLITE_ROW)
+      return _rs_db_error(error, self->db, rc, self->path, doing);
+  }
+
+  st = _rs_db_prepare(self->db,
+                      "SELECT bytes_in, frames_ok, integrity_failures, lost_frames, restarts"
+                      " FROM counters WHERE session = ?1 ORDER BY host_us DESC, id DESC LIMIT 1",
+                      self->path, error);
+  if (!st)
+    return FALSE;
+  sqlite3_bind_int64(st, 1, id);
+  rc = sqlite3_step(st);
+  if (rc == SQLITE_ROW) {
+    out->bytes_in = sqlite3_column_int64(st, 0);
+    out->integrity_failures = sqlite3_column_int64(st, 2);
+    out->lost_frames = sqlite3_column_int64(st, 3);
+    out->restarts = sqlite3_column_int64(st, 4);
+    rc = SQLITE_DONE;
+  }
+  sqlite3_finalize(st);
+  if (rc != SQLITE_DONE)
+    return _rs_db_error(error, self->db, rc, self->path, doing);
+
+  st = _rs_db_prepare(self->db,
+                      "SELECT kind, count(*), total(value), max(value) FROM event"
+                      " WHERE session = ?1 GROUP BY kind",
+                      self->path, error);
+  if (!st)
+    return FALSE;
+  sqlite3_bind_int64(st, 1, id);
+  while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+    const char *kind = (const char *)sqlite3_column_text(st, 0);
+    int k = rs_event_kind_from_name(kind);
+    if (k == RS_EVENT_DISCONNECTED)
+      out->gaps = (guint)sqlite3_column_int64(st, 1);
+    else if (k == RS_EVENT_RECONNECTED) {
+      out->gap_total_s = sqlite3_column_double(st, 2);
+      out->gap_max_s = sqlite3_column_double(st, 3);
+    } else if (k == RS_EVENT_WRONG_BAUD)
+      out->wrong_baud_events = (guint)sqlite3_column_int64(st, 1);
+  }
+  sqlite3_finalize(st);
+  if (rc != SQLITE_DONE)
+    return _rs_db_error(error, self->db, rc, self->path, doing);
+
+  st = _rs_db_prepare(self->db,
+                      "SELECT frames_sent, tx_dropped FROM status_frame WHERE session = ?1"
+                      " ORDER BY t_us DESC, id DESC LIMIT 1",
+                      self->path, error);
+  if (!st)
+    return FALSE;
+  sqlite3_bind_int64(st, 1, id);
+  rc = sqlite3_step(st);
+  if (rc == SQLITE_ROW) {
+    out->rig_frames_sent = sqlite3_column_int64(st, 0);
+    out->rig_tx_dropped = sqlite3_column_int64(st, 1);
+    rc = SQLITE_DONE;
+  }
+  sqlite3_finalize(st);
+  if (rc != SQLITE_DONE)
+    return _rs_db_error(error, self->db, rc, self->path, doing);
+  return TRUE;
+}
+
+/* ---- calibrations ---- */
+
+void rs_calibration_free(RsCalibration *c) {
+  if (!c)
+    return;
+  g_free(c->kind);
+  g_free(c->json);
+  g_free(c);
+}
+
+#define CALIB_COLUMNS "id, kind, json, created_us, session, accepted"
+
+static RsCalibration *calib_from_row(sqlite3_stmt *st) {
+  RsCalibration *c = g_new0(RsCalibration, 1);
+  c->id = sqlite3_column_int64(st, 0);
+  c->kind = col_text(st, 1);
+  c->json = col_text(st, 2);
+  c->created_us = sqlite3_column_int64(st, 3);
+  c->session = sqlite3_column_int64(st, 4);
+  c->accepted = sqlite3_column_int64(st, 5) != 0;
+  return c;
+}
+
+gint64 rs_store_add_calibration(RsStore *self, const char *kind, const char *json,
+                                gint64 session, gboolean accepted, GError **error) {
+  g_return_val_if_fail(RS_IS_STORE(self), 0);
+  if (!kind || !*kind || !json || !g_utf8_validate(json, -1, NULL) ||
+      !g_utf8_validate(kind, -1, NULL)) {
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_INVALID,
+                "a calibration needs a kind and UTF-8 JSON text");
+    return 0;
+  }
+  if (!check_writable(self, error))
+    return 0;
+  sqlite3_stmt *st = _rs_db_prepare(
+      self->db,
+      "INSERT INTO calibration (kind, json, created_us, session, accepted)"
+      " VALUES (?1, ?2, ?3, ?4, ?5)",
+      self->path, error);
+  if (!st)
+    return 0;
+  sqlite3_bind_text(st, 1, kind, -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(st, 2, json, -1, SQLITE_TRANSIENT);
+  sqlite3_bind_int64(st, 3, g_get_real_time());
+  if (session > 0)
+    sqlite3_bind_int64(st, 4, session);
+  else
+    sqlite3_bind_null(st, 4);
+  sqlite3_bind_int(st, 5, accepted ? 1 : 0);
+  int rc = sqlite3_step(st);
+  sqlite3_finalize(st);
+  if (rc != SQLITE_DONE) {
+    _rs_db_error(error, self->db, rc, self->path, "saving a calibration");
+    return 0;
+  }
+  return sqlite3_last_insert_rowid(self->db);
+}
+
+static GPtrArray *calib_query(RsStore *self, const char *sql, const char *text, gint64 num,
+                              int limit_one, GError **error) {
+  sqlite3_stmt *st = _rs_db_prepare(self->db, sql, self->path, error);
+  if (!st)
+    return NULL;
+  if (text)
+    sqlite3_bind_text(st, 1, text, -1, SQLITE_TRANSIENT);
+  else
+    sqlite3_bind_int64(st, 1, num);
+  GPtrArray *out = g_ptr_array_new_with_free_func((GDestroyNotify)rs_calibration_free);
+  int rc;
+  while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+    g_ptr_array_add(out, calib_from_row(st));
+    if (limit_one) {
+      rc = SQLITE_DONE;
+      break;
+    }
+  }
+  sqlite3_finalize(st);
+  if (rc != SQLITE_DONE) {
+    _rs_db_error(error, self->db, rc, self->path, "reading calibrations");
+    g_ptr_array_unref(out);
+    return NULL;
+  }
+  return out;
+}
+
+RsCalibration *rs_store_get_calibration(RsStore *self, gint64 id, GError **error) {
+  g_return_val_if_fail(RS_IS_STORE(self), NULL);
+  g_autoptr(GPtrArray) a = calib_query(
+      self, "SELECT " CALIB_COLUMNS " FROM calibration WHERE id = ?1", NULL, id, 1, error);
+  if (!a)
+    return NULL;
+  if (a->len == 0) {
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_NOT_FOUND,
+                "there is no calibration %" G_GINT64_FORMAT " in %s", id, self->path);
+    return NULL;
+  }
+  return g_ptr_array_steal_index(a, 0);
+}
+
+RsCalibration *rs_store_latest_calibration(RsStore *self, const char *kind,
+                                           gboolean accepted_only, GError **error) {
+  g_return_val_if_fail(RS_IS_STORE(self), NULL);
+  g_return_val_if_fail(kind != NULL, NULL);
+  g_autoptr(GPtrArray) a = calib_query(
+      self,
+      accepted_only ? "SELECT " CALIB_COLUMNS " FROM calibration WHERE kind = ?1 AND accepted"
+                      " ORDER BY created_us DESC, id DESC"
+                    : "SELECT " CALIB_COLUMNS " FROM calibration WHERE kind = ?1"
+                      " ORDER BY created_us DESC, id DESC",
+      kind, 0, 1, error);
+  if (!a || a->len == 0)
+    return NULL;
+  return g_ptr_array_steal_index(a, 0);
+}
+
+GPtrArray *rs_store_list_calibrations(RsStore *self, const char *kind, GError **error) {
+  g_return_val_if_fail(RS_IS_STORE(self), NULL);
+  if (kind)
+    return calib_query(self,
+                       "SELECT " CALIB_COLUMNS " FROM calibration WHERE kind = ?1"
+                       " ORDER BY created_us DESC, id DESC",
+                       kind, 0, 0, error);
+  return calib_query(self,
+                     "SELECT " CALIB_COLUMNS " FROM calibration WHERE ?1 = ?1"
+                     " ORDER BY created_us DESC, id DESC",
+                     NULL, 0, 0, error);
+}
+
+gboolean rs_store_set_calibration_accepted(RsStore *self, gint64 id, gboolean accepted,
+                                           GError **error) {
+  g_return_val_if_fail(RS_IS_STORE(self), FALSE);
+  if (!check_writable(self, error))
+    return FALSE;
+  sqlite3_stmt *st = _rs_db_prepare(
+      self->db, "UPDATE calibration SET accepted = ?1 WHERE id = ?2", self->path, error);
+  if (!st)
+    return FALSE;
+  sqlite3_bind_int(st, 1, accepted ? 1 : 0);
+  sqlite3_bind_int64(st, 2, id);
+  int rc = sqlite3_step(st);
+  sqlite3_finalize(st);
+  if (rc != SQLITE_DONE)
+    return _rs_db_error(error, self->db, rc, self->path, "updating a calibration");
+  if (sqlite3_changes(self->db) == 0) {
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_NOT_FOUND,
+                "there is no calibration %" G_GINT64_FORMAT " in %s", id, self->path);
+    return FALSE;
+  }
+  return TRUE;
+}
