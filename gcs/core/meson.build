@@ -14,7 +14,9 @@ core_pure_dep = declare_dependency(link_with: core_pure_lib,
 
 if core_found
   core_sources = files(
+    'rs-link.c',
     'rs-recorder.c',
+    'rs-serial.c',
     'rs-source.c',
     'rs-store-db.c',
     'rs-store-read.c',

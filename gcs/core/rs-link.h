@@ -25,6 +25,16 @@ G_DECLARE_FINAL_TYPE(RsLinkSource, rs_link_source, RS, LINK_SOURCE, GObject)
 
 #define RS_LINK_BAUD_DEFAULT 9600u
 
+/* Errors a running link reports through the "error" property (the port's
+ * own errors at start are RS_SERIAL_ERRORs). */
+#define RS_LINK_ERROR (rs_link_error_quark())
+GQuark rs_link_error_quark(void);
+typedef enum {
+  RS_LINK_ERROR_WRONG_BAUD, /* bytes arrive, no valid frame for 3 s */
+  RS_LINK_ERROR_SILENT,     /* the port is open but no byte came for 5 s */
+  RS_LINK_ERROR_PORT_LOST,  /* the port went away: reconnecting */
+} RsLinkError;
+
 /* A link to the port at path (not opened yet). baud 0: 9600. */
 RsLinkSource *rs_link_source_new(const char *path, guint baud);
 
