@@ -7,10 +7,10 @@ core_inc = include_directories('.')
 
 core_pure_lib = static_library('rs_core_pure',
   files('rs-sample.c', 'rs-convert.c', 'rs-ingest.c'),
-  dependencies: [proto_dep, m_dep],
+  dependencies: [proto_dep, common_dep, m_dep],
 )
 core_pure_dep = declare_dependency(link_with: core_pure_lib,
-  include_directories: core_inc, dependencies: [proto_dep, m_dep])
+  include_directories: core_inc, dependencies: [proto_dep, common_dep, m_dep])
 
 if core_found
   core_sources = files(

@@ -2,7 +2,6 @@
 /* Raw counts to SI units, axis mapping, the rig clock. Pure functions. */
 #include "rs-convert.h"
 
-#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -33,76 +32,6 @@ double rs_mag_lsb_per_gauss(unsigned chip, unsigned gain) {
 }
 
 double rs_sound_speed(double temp_c) { return 331.3 + 0.606 * temp_c; }
-
-/* ---- axes ---- */
-
-void rs_axes_default(rs_axes *a) {
-  a->axis[0] = 0; a->sign[0] = 1;
-  a->axis[1] = 1; a->sign[1] = -1;
-  a->axis[2] = 2; a->sign[2] = -1;
-}
-
-int rs_axes_parse(const char *text, rs_axes *a) {
-  if (!text)
-    return -1;
-  rs_axes r;
-  int seen = 0;
-  const char *p = text;
-  for (int i = 0; i < 3; i++) {
-    while (*p == ' ' || *p == '\t')
-      p++;
-    int sign = 1;
-    if (*p == '+' || *p == '-') {
-      sign = *p == '-' ? -1 : 1;
-      p++;
-    }
-    int c = tolower((unsigned char)*p);
-    if (c < 'x' || c > 'z')
-      return -1;
-    int ax = c - 'x';
-    if (seen & (1 << ax))
-      return -1;
-    seen |= 1 << ax;
-    r.axis[i] = (int8_t)ax;
-    r.sign[i] = (int8_t)sign;
-    p++;
-    while (*p == ' ' || *p == '\t')
-      p++;
-    if (i < 2) {
-      if (*p != ',')
-        return -1;
-      p++;
-    }
-  }
-  if (*p != '\0')
-    return -1;
-  *a = r;
-  return 0;
-}
-
-void rs_axes_format(const rs_axes *a, char *out, size_t cap) {
-  char buf[16];
-  size_t k = 0;
-  for (int i = 0; i < 3; i++) {
-    if (i)
-      buf[k++] = ',';
-    if (a->sign[i] < 0)
-      buf[k++] = '-';
-    buf[k++] = (char)('x' + a->axis[i]);
-  }
-  buf[k] = '\0';
-  if (cap) {
-    strncpy(out, buf, cap - 1);
-    out[cap - 1] = '\0';
-  }
-}
-
-void rs_axes_apply(const rs_axes *a, const double chip[3], double body[3]) {
-  double t[3];
-  for (int i = 0; i < 3; i++)
-    t[i] = a->sign[i] * chip[a->axis[i]];
-  memcpy(body, t, sizeof t);
-}
 
 /* ---- elements ---- */
 

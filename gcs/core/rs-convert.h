@@ -10,6 +10,7 @@
 #include <stdint.h>
 
 #include "rs-sample.h"
+#include "rs_axes.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -32,28 +33,11 @@ double rs_sound_speed(double temp_c);
 
 /* ---- axis mapping ----------------------------------------------------------- */
 
-/*
- * body[i] = sign_i · chip[axis_i]. Written as text like "x,-y,-z" (the
- * default: chip x forward, chip z up). The same mapping applies to the
- * accelerometer, the gyro and the magnetometer, whose chip axes the firmware
- * already aligned (MAG's X, Z, Y registers are reordered to X, Y, Z).
- */
-typedef struct {
-  int8_t axis[3]; /* 0, 1, 2 = chip x, y, z */
-  int8_t sign[3]; /* +1 or -1 */
-} rs_axes;
-
-#define RS_AXES_DEFAULT "x,-y,-z"
-
-void rs_axes_default(rs_axes *a);
-/* Parse "x,-y,-z" (also "+x,-y,-z", spaces allowed, case-insensitive);
- * each of x, y, z exactly once. Returns 0 on success, -1 when invalid (*a
- * untouched). */
-int rs_axes_parse(const char *text, rs_axes *a);
-/* Write the text form ("x,-y,-z") into out (at least 12 bytes). */
-void rs_axes_format(const rs_axes *a, char *out, size_t cap);
-/* Map a chip-frame vector into the body frame. */
-void rs_axes_apply(const rs_axes *a, const double chip[3], double body[3]);
+/* rs_axes comes from common/rs_axes.h: body[i] = sign_i · chip[axis_i],
+ * written "x,-y,-z" (RS_AXES_DEFAULT: chip x forward, chip z up). The same
+ * mapping applies to the accelerometer, the gyro and the magnetometer,
+ * whose chip axes the firmware already aligned (MAG's X, Z, Y registers are
+ * reordered to X, Y, Z). */
 
 /* ---- one element, raw to SI ---------------------------------------------- */
 

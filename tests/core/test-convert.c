@@ -26,28 +26,20 @@ static void scale_factors(void) {
   CHECK_NEAR(rs_sound_speed(-10.0), 325.24, 1e-9);
 }
 
+/* The mapping is common's; check only that conversion applies it. */
 static void axes(void) {
-  rs_axes a, d;
-  char txt[16];
-  rs_axes_default(&d);
-  CHECK(rs_axes_parse(RS_AXES_DEFAULT, &a) == 0 && memcmp(&a, &d, sizeof a) == 0);
-  rs_axes_format(&a, txt, sizeof txt);
-  CHECK(strcmp(txt, "x,-y,-z") == 0);
-  CHECK(rs_axes_parse(" +Y , X ,-z", &a) == 0);
-  rs_axes_format(&a, txt, sizeof txt);
-  CHECK(strcmp(txt, "y,x,-z") == 0);
-  double chip[3] = {1, 2, 3}, body[3];
-  rs_axes_apply(&a, chip, body);
-  CHECK(body[0] == 2 && body[1] == 1 && body[2] == -3);
-  rs_axes_apply(&d, chip, chip); /* in place */
-  CHECK(chip[0] == 1 && chip[1] == -2 && chip[2] == -3);
-  const char *bad[] = {"", "x,y", "x,x,z", "x,y,z,", "a,b,c", "x;y;z", "--x,y,z", "x,y,z x", NULL};
-  rs_axes keep = a;
-  for (int i = 0; bad[i]; i++) {
-    CHECK(rs_axes_parse(bad[i], &a) == -1);
-    CHECK(memcmp(&a, &keep, sizeof a) == 0);
-  }
-  CHECK(rs_axes_parse(NULL, &a) == -1);
+  rs_axes a;
+  CHECK(rs_axes_parse("y,x,-z", &a) == 0);
+  rs_imu_raw r = {.acc = {16384, 0, 0}, .gyr_sum = {0, 131, 0}, .period_us = 1000, .n = 1};
+  rs_imu_sample s;
+  rs_convert_imu(&r, &a, &s);
+  CHECK_NEAR(s.f[1], RS_G0, 1e-12);
+  CHECK_NEAR(s.f[0], 0, 1e-12);
+  CHECK_NEAR(s.w[0], DEG, 1e-12);
+  rs_mag_raw m = {.xyz = {0, 0, 1090}, .gain = 1};
+  rs_mag_sample ms;
+  rs_convert_mag(&m, &a, &ms);
+  CHECK_NEAR(ms.b[2], -100.0, 1e-9);
 }
 
 static void imu(void) {
