@@ -5,11 +5,19 @@ cli_sources = files('main.c')
 cli_deps = [glib_dep, proto_dep]
 cli_sources += files('cmd-fit.c', 'cmd-airframe.c')
 cli_deps += airframe_dep
+cli_args = []
+
+# gcs/core's subcommands
+if core_found
+  cli_sources += files('cmd-info.c', 'cmd-ports.c', 'cmd-record.c', 'cmd-sessions.c')
+  cli_deps += core_dep
+  cli_args += '-DRS_HAVE_CORE'
+endif
 
 if glib_dep.found()
   rigscope_cli = executable('rigscope-cli', cli_sources,
     dependencies: cli_deps,
-    c_args: ['-DRIGSCOPE_VERSION="' + rs_version + '"'],
+    c_args: ['-DRIGSCOPE_VERSION="' + rs_version + '"'] + cli_args,
     install: true,
   )
   test('cli-usage', find_program('sh'),

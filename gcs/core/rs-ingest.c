@@ -11,9 +11,9 @@ void rs_ingest_init(rs_ingest *in) {
 }
 
 void rs_ingest_new_link(rs_ingest *in) {
-  /* skip to the next delimiter: the old link's partial frame is gone */
+  /* the old link's partial frame is gone; the new one is judged alone */
   in->dec.len = 0;
-  in->dec.overflow = 1;
+  in->dec.overflow = 0;
 }
 
 static int msg_rig_time(const rs_msg *m, uint32_t *t_us) {

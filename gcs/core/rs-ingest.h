@@ -46,9 +46,10 @@ void rs_ingest_feed(rs_ingest *in, const uint8_t *data, size_t len,
                     int64_t host_us, rs_frame_fn fn, void *user_data);
 
 /* A new link after a reconnection: drop the partial frame of the old one
- * (the new stream may start mid-frame) without counting it as a failure.
- * The sequence history is kept: frames the rig sent during the gap count
- * as lost. */
+ * so it is not glued to the new stream's first bytes. (A new stream that
+ * starts mid-frame costs one integrity failure, as it would anyway.) The
+ * sequence history is kept: frames the rig sent during the gap count as
+ * lost. */
 void rs_ingest_new_link(rs_ingest *in);
 
 #ifdef __cplusplus

@@ -441,9 +441,10 @@ gboolean rs_link_source_start(RsLinkSource *self, GError **error) {
   self->usb_serial = g_strdup(rs_serial_usb_serial(s));
   self->serial = s;
   rs_ingest_init(&self->ingest);
-  self->mono_base = g_get_monotonic_time();
-  self->connected_us = self->last_byte_us = self->mono_base;
-  self->next_ping_us = self->mono_base + 200 * 1000;
+  if (!self->recorder)
+    self->mono_base = g_get_monotonic_time();
+  self->connected_us = self->last_byte_us = g_get_monotonic_time();
+  self->next_ping_us = self->connected_us + 200 * 1000;
   self->state = RS_SOURCE_STATE_CONNECTING;
   self->health.rtt_s = NAN;
   g_atomic_int_set(&self->stop, 0);
@@ -536,10 +537,19 @@ gboolean rs_link_source_start_recording(RsLinkSource *self, const char *db_path,
     return FALSE;
   gint64 id = rs_recorder_get_session(r);
   g_mutex_lock(&self->lock);
-  gint64 h = host_now(self);
-  self->rec_host_offset = h;
-  self->rec_t_offset = rs_clock_now(&self->ingest.clock, h);
-  self->rec_base = self->ingest.dec.c;
+  if (self->thread) {
+    gint64 h = host_now(self);
+    self->rec_host_offset = h;
+    self->rec_t_offset = rs_clock_now(&self->ingest.clock, h);
+    self->rec_base = self->ingest.dec.c;
+  } else {
+    /* before start: the session and the link share their time base,
+     * which starts now */
+    self->mono_base = g_get_monotonic_time();
+    self->rec_host_offset = 0;
+    self->rec_t_offset = 0;
+    memset(&self->rec_base, 0, sizeof self->rec_base);
+  }
   self->recorder = r;
   self->recorder_failed = FALSE;
   self->health.recording = TRUE;

@@ -55,7 +55,9 @@ void rs_link_source_stop(RsLinkSource *self);
 
 /*
  * Record into the library at db_path (see rs_store_resolve_path()) as a new
- * session; *session_id gets its id. Fails with RS_STORE_ERROR when the
+ * session; *session_id gets its id. Called before rs_link_source_start(),
+ * the recording holds everything from the first byte and shares the link's
+ * time base; called later, session times count from this call. Fails with RS_STORE_ERROR when the
  * library cannot be written. A recording that fails later (disk full) stops
  * by itself: "error" is set, a RECORDING_STOPPED event is emitted, what was
  * written is kept, and the link goes on.

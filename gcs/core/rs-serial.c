@@ -233,7 +233,8 @@ static RsSerial *open_termios(const char *path, guint baud, GError **error) {
     set_open_error(error, e, path);
     return NULL;
   }
-  tcflush(fd, TCIFLUSH);
+  /* no flush: a pty's reader must not lose what the emulator wrote
+   * right after the open; a stale partial frame only fails its check */
   RsSerial *s = g_new0(RsSerial, 1);
   s->fd = fd;
   s->path = g_strdup(path);
@@ -326,8 +327,8 @@ gssize rs_serial_read(RsSerial *s, guint8 *buf, gsize cap, GError **error) {
     return n;
   if (n < 0 && (errno == EAGAIN || errno == EINTR))
     return 0;
-  g_set_error(error, RS_SERIAL_ERROR, RS_SERIAL_ERROR_IO, "%s went away (%s)", s->path,
-              n == 0 ? "end of file" : g_strerror(errno));
+  g_set_error_literal(error, RS_SERIAL_ERROR, RS_SERIAL_ERROR_IO,
+                      n == 0 ? "end of file" : g_strerror(errno));
   return -1;
 }
 

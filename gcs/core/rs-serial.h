@@ -66,7 +66,8 @@ const char *rs_serial_path(RsSerial *s);
 const char *rs_serial_usb_serial(RsSerial *s);
 
 /* Read what is there (never blocks): bytes read, 0 when nothing, -1 with
- * RS_SERIAL_ERROR_IO when the port is gone. */
+ * RS_SERIAL_ERROR_IO when the port is gone (the message is the cause
+ * only, e.g. "end of file", without the path). */
 gssize rs_serial_read(RsSerial *s, guint8 *buf, gsize cap, GError **error);
 /* Write all of len (waits up to timeout_ms for room); FALSE on error. */
 gboolean rs_serial_write(RsSerial *s, const guint8 *data, gsize len,

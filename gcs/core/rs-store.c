@@ -149,6 +149,42 @@ RsSessionInfo *rs_store_get_session(RsStore *self, gint64 id, GError **error) {
   return s;
 }
 
+gint64 rs_store_find_session(RsStore *self, const char *spec, GError **error) {
+  g_return_val_if_fail(RS_IS_STORE(self), 0);
+  gint64 id = 0;
+  if (spec && !g_ascii_strcasecmp(spec, "last")) {
+    sqlite3_stmt *st = _rs_db_prepare(
+        self->db, "SELECT id FROM session ORDER BY start_us DESC, id DESC LIMIT 1", self->path,
+        error);
+    if (!st)
+      return 0;
+    int rc = sqlite3_step(st);
+    if (rc == SQLITE_ROW)
+      id = sqlite3_column_int64(st, 0);
+    sqlite3_finalize(st);
+    if (rc == SQLITE_DONE)
+      g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_NOT_FOUND,
+                  "there is no session in %s yet: record one (rigscope-cli record --port P)",
+                  self->path);
+    else if (rc != SQLITE_ROW)
+      _rs_db_error(error, self->db, rc, self->path, "reading the sessions");
+    return id;
+  }
+  guint64 v = 0;
+  if (!spec || !g_ascii_string_to_unsigned(spec, 10, 1, G_MAXINT64, &v, NULL)) {
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_INVALID,
+                "'%s' is not a session: give its number (rigscope-cli sessions lists them) "
+                "or 'last'",
+                spec ? spec : "");
+    return 0;
+  }
+  RsSessionInfo *info = rs_store_get_session(self, (gint64)v, error);
+  if (!info)
+    return 0;
+  rs_session_info_free(info);
+  return (gint64)v;
+}
+
 static gboolean check_writable(RsStore *self, GError **error) {
   if (!self->read_only)
     return TRUE;
@@ -310,7 +346,6 @@ gboolean rs_store_get_session_stats(RsStore *self, gint64 id, RsSessionStats *ou
     out->bytes_in = sqlite3_column_int64(st, 0);
     out->integrity_failures = sqlite3_column_int64(st, 2);
     out->lost_frames = sqlite3_column_int64(st, 3);
-    out->restarts = sqlite3_column_int64(st, 4);
     rc = SQLITE_DONE;
   }
   sqlite3_finalize(st);
@@ -330,11 +365,15 @@ gboolean rs_store_get_session_stats(RsStore *self, gint64 id, RsSessionStats *ou
     if (k == RS_EVENT_DISCONNECTED)
       out->gaps = (guint)sqlite3_column_int64(st, 1);
     else if (k == RS_EVENT_RECONNECTED) {
+      out->gaps_unclosed = (guint)sqlite3_column_int64(st, 1); /* reconnections, for now */
       out->gap_total_s = sqlite3_column_double(st, 2);
       out->gap_max_s = sqlite3_column_double(st, 3);
     } else if (k == RS_EVENT_WRONG_BAUD)
       out->wrong_baud_events = (guint)sqlite3_column_int64(st, 1);
+    else if (k == RS_EVENT_RIG_RESTART)
+      out->restarts = sqlite3_column_int64(st, 1);
   }
+  out->gaps_unclosed = out->gaps > out->gaps_unclosed ? out->gaps - out->gaps_unclosed : 0;
   sqlite3_finalize(st);
   if (rc != SQLITE_DONE)
     return _rs_db_error(error, self->db, rc, self->path, doing);

@@ -92,6 +92,10 @@ G_DEFINE_AUTOPTR_CLEANUP_FUNC(RsSessionInfo, rs_session_info_free)
 
 /* All sessions, oldest first: a GPtrArray of RsSessionInfo (it frees them). */
 GPtrArray *rs_store_list_sessions(RsStore *self, GError **error);
+/* The session a command-line argument names: its id ("3") or "last" (the
+ * newest). Returns the id, or 0 with RS_STORE_ERROR_NOT_FOUND (no such
+ * session) or RS_STORE_ERROR_INVALID (not a session number). */
+gint64 rs_store_find_session(RsStore *self, const char *spec, GError **error);
 /* One session, or NULL with RS_STORE_ERROR_NOT_FOUND. */
 RsSessionInfo *rs_store_get_session(RsStore *self, gint64 id, GError **error);
 gboolean rs_store_set_session_notes(RsStore *self, gint64 id, const char *notes,
@@ -108,9 +112,10 @@ typedef struct {
   gint64 lost_frames;        /* from sequence gaps (decoder) */
   gint64 integrity_failures; /* rejected candidate frames (decoder) */
   gint64 bytes_in;           /* bytes received */
-  gint64 restarts;           /* rig restarts */
+  gint64 restarts;           /* rig restarts (reboots seen during the session) */
   gint64 samples[RS_SAMPLE_KIND_COUNT]; /* stored samples by kind */
   guint gaps;                /* disconnections */
+  guint gaps_unclosed;       /* of which the port never came back */
   double gap_total_s;        /* their total length [s] */
   double gap_max_s;
   guint wrong_baud_events;

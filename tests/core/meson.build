@@ -19,3 +19,7 @@ if core_found
       env: ['G_DEBUG=gc-friendly', 'MALLOC_CHECK_=2'])
   endforeach
 endif
+
+if core_found
+  fake_rig = executable('fake-rig', 'fake-rig.c', dependencies: [glib_dep, proto_dep, m_dep])
+endif

@@ -130,8 +130,8 @@ static void no_host(void) {
     CHECK(g.host[i] == g.t[i]);
 }
 
-/* lost frames and garbage are counted; a new link drops the partial frame
- * without a failure */
+/* lost frames and garbage are counted; a new link drops the old partial
+ * frame instead of gluing it to the new stream */
 static void losses(void) {
   size_t len = 0;
   uint8_t f[RS_FRAME_MAX];
@@ -156,14 +156,19 @@ static void losses(void) {
   len += put_imu(stream + len, 104, 0, 800000);
   rs_ingest_feed(&in, stream, len, 1000000, on_frame, &g);
   CHECK(g.n == 3 && g.msg[2].seq == 104);
-  CHECK(in.dec.c.integrity_failures == 0);
+  CHECK(in.dec.c.integrity_failures == 1); /* the tail of 103, alone */
   CHECK(in.dec.c.lost_frames == 2); /* 101 and 103 */
   /* garbage is an integrity failure, the next frame still decodes */
   static const uint8_t junk[] = {0x55, 0x12, 0x99, 0x00};
   rs_ingest_feed(&in, junk, sizeof junk, 1100000, on_frame, &g);
   len = put_imu(stream, 105, 0, 1000000);
   rs_ingest_feed(&in, stream, len, 1200000, on_frame, &g);
-  CHECK(g.n == 4 && in.dec.c.integrity_failures == 1);
+  CHECK(g.n == 4 && in.dec.c.integrity_failures == 2);
+  /* a new link right after a whole frame loses nothing */
+  rs_ingest_new_link(&in);
+  len = put_imu(stream, 106, 0, 1200000);
+  rs_ingest_feed(&in, stream, len, 1300000, on_frame, &g);
+  CHECK(g.n == 5 && in.dec.c.integrity_failures == 2 && in.dec.c.lost_frames == 2);
 }
 
 int main(void) {

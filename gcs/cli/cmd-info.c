@@ -1,0 +1,172 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* rigscope-cli info: one session in detail. */
+#include <stdio.h>
+
+#include "cli.h"
+#include "rs-store.h"
+#include "rs_json.h"
+
+static const char *const type_names[RS_MSG_TYPE_COUNT] = {"none", "imu", "mag", "range",
+                                                          "status", "text", "cmd", "ack"};
+
+int rs_cli_info(int argc, char **argv) {
+  g_autofree char *db = NULL;
+  gboolean json = FALSE;
+  GOptionEntry entries[] = {
+      {"db", 0, 0, G_OPTION_ARG_FILENAME, &db,
+       "Library file (default $RIGSCOPE_DB, else $XDG_DATA_HOME/rigscope/rigscope.db)", "F"},
+      {"json", 0, 0, G_OPTION_ARG_NONE, &json, "Print JSON", NULL},
+      {NULL}};
+  GOptionContext *ctx = g_option_context_new("SESSION - describe a session");
+  g_option_context_add_main_entries(ctx, entries, NULL);
+  g_option_context_set_description(
+      ctx, "SESSION is a number from 'rigscope-cli sessions', or 'last'.\n"
+           "Shows the length, frames stored per message type, frames lost (sequence\n"
+           "gaps), integrity failures (rejected candidate frames), the gaps when the\n"
+           "port was gone, and what the rig itself reported.");
+  gboolean ok = rs_cli_parse(ctx, &argc, &argv);
+  g_option_context_free(ctx);
+  if (!ok)
+    return RS_EXIT_USAGE;
+  if (argc != 2) {
+    rs_cli_error(argc < 2 ? "info needs a SESSION (see 'info --help')"
+                          : "info takes one SESSION (see 'info --help')");
+    return RS_EXIT_USAGE;
+  }
+  g_autoptr(GError) error = NULL;
+  g_autofree char *path = rs_store_resolve_path(db);
+  g_autoptr(RsStore) store = rs_store_open(path, RS_STORE_OPEN_READ_ONLY, &error);
+  if (!store) {
+    rs_cli_error("%s", error->message);
+    return RS_EXIT_RUNTIME;
+  }
+  gint64 id = rs_store_find_session(store, argv[1], &error);
+  if (!id) {
+    rs_cli_error("%s", error->message);
+    return error->code == RS_STORE_ERROR_INVALID ? RS_EXIT_USAGE : RS_EXIT_RUNTIME;
+  }
+  g_autoptr(RsSessionInfo) s = rs_store_get_session(store, id, &error);
+  RsSessionStats st;
+  if (!s || !rs_store_get_session_stats(store, id, &st, &error)) {
+    rs_cli_error("%s", error->message);
+    return RS_EXIT_RUNTIME;
+  }
+  double lost_pct = st.frames + st.lost_frames > 0
+                        ? 100.0 * (double)st.lost_frames / (double)(st.frames + st.lost_frames)
+                        : 0.0;
+  g_autoptr(GDateTime) start = g_date_time_new_from_unix_local((s->start_us) / G_USEC_PER_SEC);
+  g_autofree char *start_txt = start ? g_date_time_format_iso8601(start) : g_strdup("?");
+  if (json) {
+    rs_strbuf b = RS_STRBUF_INIT;
+    rs_json_writer w;
+    rs_json_writer_init(&w, &b, true);
+    rs_json_begin_object(&w);
+    rs_json_key(&w, "id");
+    rs_json_write_int(&w, s->id);
+    rs_json_key(&w, "start");
+    rs_json_write_string(&w, start_txt);
+    rs_json_key(&w, "ended");
+    rs_json_write_bool(&w, s->end_us != 0);
+    rs_json_key(&w, "duration_s");
+    rs_json_write_number(&w, s->duration_s);
+    rs_json_key(&w, "origin");
+    rs_json_write_string(&w, s->origin);
+    rs_json_key(&w, "port");
+    s->port ? rs_json_write_string(&w, s->port) : rs_json_write_null(&w);
+    rs_json_key(&w, "baud");
+    rs_json_write_int(&w, s->baud);
+    rs_json_key(&w, "fw_version");
+    s->fw_version ? rs_json_write_string(&w, s->fw_version) : rs_json_write_null(&w);
+    rs_json_key(&w, "axes");
+    rs_json_write_string(&w, s->axes);
+    rs_json_key(&w, "notes");
+    s->notes ? rs_json_write_string(&w, s->notes) : rs_json_write_null(&w);
+    rs_json_key(&w, "frames");
+    rs_json_write_int(&w, st.frames);
+    rs_json_key(&w, "frames_per_type");
+    rs_json_begin_object(&w);
+    for (int t = 1; t < RS_MSG_TYPE_COUNT; t++) {
+      rs_json_key(&w, type_names[t]);
+      rs_json_write_int(&w, st.frames_per_type[t]);
+    }
+    rs_json_end_object(&w);
+    rs_json_key(&w, "samples");
+    rs_json_begin_object(&w);
+    for (int k = 0; k < RS_SAMPLE_KIND_COUNT; k++) {
+      rs_json_key(&w, rs_sample_kind_name((unsigned)k));
+      rs_json_write_int(&w, st.samples[k]);
+    }
+    rs_json_end_object(&w);
+    rs_json_key(&w, "lost_frames");
+    rs_json_write_int(&w, st.lost_frames);
+    rs_json_key(&w, "lost_pct");
+    rs_json_write_number(&w, lost_pct);
+    rs_json_key(&w, "integrity_failures");
+    rs_json_write_int(&w, st.integrity_failures);
+    rs_json_key(&w, "bytes_in");
+    rs_json_write_int(&w, st.bytes_in);
+    rs_json_key(&w, "raw_bytes");
+    rs_json_write_int(&w, s->raw_bytes);
+    rs_json_key(&w, "rig_restarts");
+    rs_json_write_int(&w, st.restarts);
+    rs_json_key(&w, "gaps");
+    rs_json_write_int(&w, st.gaps);
+    rs_json_key(&w, "gaps_unclosed");
+    rs_json_write_int(&w, st.gaps_unclosed);
+    rs_json_key(&w, "gap_total_s");
+    rs_json_write_number(&w, st.gap_total_s);
+    rs_json_key(&w, "gap_max_s");
+    rs_json_write_number(&w, st.gap_max_s);
+    rs_json_key(&w, "wrong_baud_events");
+    rs_json_write_int(&w, st.wrong_baud_events);
+    rs_json_key(&w, "rig_frames_sent");
+    rs_json_write_int(&w, st.rig_frames_sent);
+    rs_json_key(&w, "rig_tx_dropped");
+    rs_json_write_int(&w, st.rig_tx_dropped);
+    rs_json_end_object(&w);
+    rs_json_writer_finish(&w);
+    fputs(rs_strbuf_str(&b), stdout);
+    fputc('\n', stdout);
+    rs_strbuf_free(&b);
+    return RS_EXIT_OK;
+  }
+  printf("session %" G_GINT64_FORMAT " (%s)%s\n", s->id, s->origin,
+         s->end_us ? "" : "  [no end recorded: interrupted or still recording]");
+  printf("  start            %s\n", start_txt);
+  printf("  length           %.3f s of rig time\n", s->duration_s);
+  printf("  port             %s at %u baud\n", s->port ? s->port : "-", s->baud);
+  printf("  firmware         %s\n", s->fw_version ? s->fw_version : "-");
+  printf("  axes             %s\n", s->axes);
+  if (s->notes)
+    printf("  notes            %s\n", s->notes);
+  printf("  frames           %" G_GINT64_FORMAT, st.frames);
+  const char *sep = " (";
+  for (int t = 1; t < RS_MSG_TYPE_COUNT; t++) {
+    if (!st.frames_per_type[t])
+      continue;
+    printf("%s%s %" G_GINT64_FORMAT, sep, type_names[t], st.frames_per_type[t]);
+    sep = ", ";
+  }
+  printf("%s\n", st.frames ? ")" : "");
+  printf("  samples          imu %" G_GINT64_FORMAT ", mag %" G_GINT64_FORMAT ", range %"
+         G_GINT64_FORMAT "\n",
+         st.samples[RS_SAMPLE_IMU], st.samples[RS_SAMPLE_MAG], st.samples[RS_SAMPLE_RANGE]);
+  printf("  lost frames      %" G_GINT64_FORMAT " (%.2f %%)\n", st.lost_frames, lost_pct);
+  printf("  integrity fails  %" G_GINT64_FORMAT "\n", st.integrity_failures);
+  printf("  bytes received   %" G_GINT64_FORMAT "\n", st.bytes_in ? st.bytes_in : s->raw_bytes);
+  printf("  gaps             %u (%.2f s in all, longest %.2f s", st.gaps, st.gap_total_s,
+         st.gap_max_s);
+  if (st.gaps_unclosed)
+    printf("; %u without reconnection, e.g. the port gone at the end", st.gaps_unclosed);
+  printf(")\n");
+  if (st.restarts)
+    printf("  rig restarts     %" G_GINT64_FORMAT "\n", st.restarts);
+  if (st.wrong_baud_events)
+    printf("  wrong baud       %u warnings: bytes without valid frames (check the baud)\n",
+           st.wrong_baud_events);
+  if (st.samples[RS_SAMPLE_STATUS])
+    printf("  rig reports      %" G_GINT64_FORMAT " frames queued, %" G_GINT64_FORMAT
+           " dropped (UART ring full)\n",
+           st.rig_frames_sent, st.rig_tx_dropped);
+  return RS_EXIT_OK;
+}

@@ -1,0 +1,45 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* rigscope-cli ports: the serial ports of this machine. */
+#include <stdio.h>
+
+#include "cli.h"
+#include "rs-serial.h"
+
+int rs_cli_ports(int argc, char **argv) {
+  GOptionContext *ctx = g_option_context_new("- list serial ports");
+  g_option_context_set_description(
+      ctx, "Lists the serial ports libserialport sees, with the USB description, VID:PID and\n"
+           "serial number (record matches the serial number to find an adapter again\n"
+           "when it comes back under another name). Pseudo-terminals (the emulated\n"
+           "board's --link path, socat bridges) are not listed: give their path to record.");
+  gboolean ok = rs_cli_parse(ctx, &argc, &argv);
+  g_option_context_free(ctx);
+  if (!ok)
+    return RS_EXIT_USAGE;
+  if (argc > 1) {
+    rs_cli_error("unexpected argument '%s' (see 'ports --help')", argv[1]);
+    return RS_EXIT_USAGE;
+  }
+  g_autoptr(GError) error = NULL;
+  g_autoptr(GPtrArray) ports = rs_serial_list_ports(&error);
+  if (!ports) {
+    rs_cli_error("%s", error->message);
+    return RS_EXIT_RUNTIME;
+  }
+  if (ports->len == 0) {
+    printf("no serial ports found (plug in the adapter; for the emulated board use its "
+           "--link path, e.g. /tmp/rig0)\n");
+    return RS_EXIT_OK;
+  }
+  printf("%-20s %-9s %-16s %s\n", "PORT", "VID:PID", "SERIAL", "DESCRIPTION");
+  for (guint i = 0; i < ports->len; i++) {
+    const RsPortInfo *p = ports->pdata[i];
+    char ids[16] = "-";
+    if (p->usb)
+      g_snprintf(ids, sizeof ids, "%04x:%04x", p->vid, p->pid);
+    printf("%-20s %-9s %-16s %s%s%s\n", p->path, ids, p->usb_serial ? p->usb_serial : "-",
+           p->description ? p->description : "-", p->manufacturer ? ", " : "",
+           p->manufacturer ? p->manufacturer : "");
+  }
+  return RS_EXIT_OK;
+}

@@ -1,0 +1,121 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* rigscope-cli sessions: the sessions in the library. */
+#include <stdio.h>
+
+#include "cli.h"
+#include "rs-store.h"
+#include "rs_json.h"
+
+static char *format_time(gint64 us) {
+  g_autoptr(GDateTime) t = g_date_time_new_from_unix_local((us) / G_USEC_PER_SEC);
+  return t ? g_date_time_format(t, "%Y-%m-%d %H:%M:%S") : g_strdup("?");
+}
+
+static char *format_iso(gint64 us) {
+  g_autoptr(GDateTime) t = g_date_time_new_from_unix_utc((us) / G_USEC_PER_SEC);
+  return t ? g_date_time_format_iso8601(t) : g_strdup("");
+}
+
+int rs_cli_sessions(int argc, char **argv) {
+  g_autofree char *db = NULL;
+  gboolean json = FALSE;
+  GOptionEntry entries[] = {
+      {"db", 0, 0, G_OPTION_ARG_FILENAME, &db,
+       "Library file (default $RIGSCOPE_DB, else $XDG_DATA_HOME/rigscope/rigscope.db)", "F"},
+      {"json", 0, 0, G_OPTION_ARG_NONE, &json, "Print JSON instead of a table", NULL},
+      {NULL}};
+  GOptionContext *ctx = g_option_context_new("- list the recorded sessions");
+  g_option_context_add_main_entries(ctx, entries, NULL);
+  g_option_context_set_description(
+      ctx, "One line per session: number, start (local time), length of rig time,\n"
+           "frames stored, port, notes. A session without an end was interrupted\n"
+           "(or is still recording). Use the number with info, replay and export.");
+  gboolean ok = rs_cli_parse(ctx, &argc, &argv);
+  g_option_context_free(ctx);
+  if (!ok)
+    return RS_EXIT_USAGE;
+  if (argc > 1) {
+    rs_cli_error("unexpected argument '%s' (see 'sessions --help')", argv[1]);
+    return RS_EXIT_USAGE;
+  }
+  g_autoptr(GError) error = NULL;
+  g_autofree char *path = rs_store_resolve_path(db);
+  g_autoptr(RsStore) store = rs_store_open(path, RS_STORE_OPEN_READ_ONLY, &error);
+  if (!store) {
+    rs_cli_error("%s", error->message);
+    return RS_EXIT_RUNTIME;
+  }
+  g_autoptr(GPtrArray) list = rs_store_list_sessions(store, &error);
+  if (!list) {
+    rs_cli_error("%s", error->message);
+    return RS_EXIT_RUNTIME;
+  }
+  if (json) {
+    rs_strbuf b = RS_STRBUF_INIT;
+    rs_json_writer w;
+    rs_json_writer_init(&w, &b, true);
+    rs_json_begin_array(&w);
+    for (guint i = 0; i < list->len; i++) {
+      const RsSessionInfo *s = list->pdata[i];
+      g_autofree char *start = format_iso(s->start_us);
+      g_autofree char *end = s->end_us ? format_iso(s->end_us) : NULL;
+      rs_json_begin_object(&w);
+      rs_json_key(&w, "id");
+      rs_json_write_int(&w, s->id);
+      rs_json_key(&w, "start");
+      rs_json_write_string(&w, start);
+      rs_json_key(&w, "end");
+      if (end)
+        rs_json_write_string(&w, end);
+      else
+        rs_json_write_null(&w);
+      rs_json_key(&w, "duration_s");
+      rs_json_write_number(&w, s->duration_s);
+      rs_json_key(&w, "origin");
+      rs_json_write_string(&w, s->origin);
+      rs_json_key(&w, "port");
+      s->port ? rs_json_write_string(&w, s->port) : rs_json_write_null(&w);
+      rs_json_key(&w, "baud");
+      rs_json_write_int(&w, s->baud);
+      rs_json_key(&w, "usb_serial");
+      s->usb_serial ? rs_json_write_string(&w, s->usb_serial) : rs_json_write_null(&w);
+      rs_json_key(&w, "fw_version");
+      s->fw_version ? rs_json_write_string(&w, s->fw_version) : rs_json_write_null(&w);
+      rs_json_key(&w, "notes");
+      s->notes ? rs_json_write_string(&w, s->notes) : rs_json_write_null(&w);
+      rs_json_key(&w, "axes");
+      rs_json_write_string(&w, s->axes);
+      rs_json_key(&w, "frames");
+      rs_json_write_int(&w, s->frames);
+      rs_json_key(&w, "raw_bytes");
+      rs_json_write_int(&w, s->raw_bytes);
+      rs_json_end_object(&w);
+    }
+    rs_json_end_array(&w);
+    rs_json_writer_finish(&w);
+    fputs(rs_strbuf_str(&b), stdout);
+    fputc('\n', stdout);
+    rs_strbuf_free(&b);
+    return RS_EXIT_OK;
+  }
+  if (list->len == 0) {
+    printf("no sessions in %s yet: record one with 'rigscope-cli record --port P'\n", path);
+    return RS_EXIT_OK;
+  }
+  printf("%5s  %-19s  %10s  %8s  %-16s  %s\n", "ID", "START", "LENGTH", "FRAMES", "PORT",
+         "NOTES");
+  for (guint i = 0; i < list->len; i++) {
+    const RsSessionInfo *s = list->pdata[i];
+    g_autofree char *start = format_time(s->start_us);
+    char len[32];
+    g_snprintf(len, sizeof len, "%.1f s%s", s->duration_s, s->end_us ? "" : "*");
+    printf("%5" G_GINT64_FORMAT "  %-19s  %10s  %8" G_GINT64_FORMAT "  %-16s  %s\n", s->id,
+           start, len, s->frames, s->port ? s->port : "-", s->notes ? s->notes : "");
+  }
+  gboolean open_ended = FALSE;
+  for (guint i = 0; i < list->len; i++)
+    open_ended |= ((const RsSessionInfo *)list->pdata[i])->end_us == 0;
+  if (open_ended)
+    printf("* no end recorded: interrupted (or still recording)\n");
+  return RS_EXIT_OK;
+}
