@@ -17,7 +17,7 @@ airframe_sources = files(
 airframe_inc = include_directories('.')
 airframe_lib = static_library('rs_airframe_tools', airframe_sources,
   c_args: cc.get_supported_arguments(['-Wpedantic', '-Wcast-align', '-Wvla']),
-  dependencies: [common_dep, m_dep],
+  dependencies: [common_dep, model_dep, m_dep],
 )
 airframe_dep = declare_dependency(link_with: airframe_lib, include_directories: airframe_inc,
-  dependencies: [common_dep, m_dep])
+  dependencies: [common_dep, model_dep, m_dep])

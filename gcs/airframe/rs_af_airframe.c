@@ -8,8 +8,6 @@
 #include "rs_af_private.h"
 #include "rs_json.h"
 
-#define LESSON_G 9.8 /* the lesson's (and the model's default) gravity */
-
 const char *rs_af_origin_name(rs_af_origin o) {
   switch (o) {
   case RS_AF_FROM_FITS: return "fit";
@@ -20,13 +18,15 @@ const char *rs_af_origin_name(rs_af_origin o) {
 }
 
 void rs_af_lesson_propulsion(rs_af_propulsion *p) {
+  rs_airframe d;
+  rs_airframe_default(&d);
   rs_af_propulsion_init(p);
-  p->value[RS_AF_P_C_R] = 1148.0;
-  p->value[RS_AF_P_OMEGA_B] = -141.4;
-  p->value[RS_AF_P_C_T] = 1.105e-5;
-  p->value[RS_AF_P_C_M] = 1.779e-7;
-  p->value[RS_AF_P_T_M] = 0.062;
-  p->value[RS_AF_P_J_RP] = 1.287e-4;
+  p->value[RS_AF_P_C_R] = d.C_R;
+  p->value[RS_AF_P_OMEGA_B] = d.w_b;
+  p->value[RS_AF_P_C_T] = d.c_T;
+  p->value[RS_AF_P_C_M] = d.c_M;
+  p->value[RS_AF_P_T_M] = d.T_m;
+  p->value[RS_AF_P_J_RP] = d.J_RP;
 }
 
 rs_af_status rs_af_airframe_build(const rs_af_parts_file *parts, const rs_af_propulsion *fitted,
@@ -72,36 +72,68 @@ rs_af_status rs_af_airframe_build(const rs_af_parts_file *parts, const rs_af_pro
                       "number (got %.6g, %.6g, %.6g, %.6g, %.6g, %.6g)",
                       v[RS_AF_P_C_R], v[RS_AF_P_C_T], v[RS_AF_P_C_M], v[RS_AF_P_T_M],
                       v[RS_AF_P_J_RP], v[RS_AF_P_OMEGA_B]);
-  double w_hover = sqrt(out->mass * LESSON_G / (out->rotors * v[RS_AF_P_C_T]));
-  out->hover_throttle = (w_hover - v[RS_AF_P_OMEGA_B]) / v[RS_AF_P_C_R];
+  /* the model's airframe: its defaults (g, drag, throttle range), then ours */
+  rs_airframe *m = &out->model;
+  rs_airframe_default(m);
+  snprintf(m->name, sizeof m->name, "%s", out->name);
+  m->mass = out->mass;
+  memcpy(m->J, out->J, sizeof m->J);
+  if (!rs_airframe_layout(m, out->frame == RS_AF_FRAME_PLUS ? RS_FRAME_PLUS : RS_FRAME_X,
+                          (int)out->rotors, out->arm))
+    return rs_af_fail(err, RS_AF_ERR_RANGE, "the model cannot lay out %u rotors", out->rotors);
+  m->C_R = v[RS_AF_P_C_R];
+  m->w_b = v[RS_AF_P_OMEGA_B];
+  m->c_T = v[RS_AF_P_C_T];
+  m->c_M = v[RS_AF_P_C_M];
+  m->T_m = v[RS_AF_P_T_M];
+  m->J_RP = v[RS_AF_P_J_RP];
+  out->hover_throttle = rs_airframe_hover_throttle(m);
   if (!(out->hover_throttle < 1.0))
     return rs_af_fail(err, RS_AF_ERR_RANGE,
                       "this airframe cannot hover: %.4g kg needs %.4g rad/s per rotor, throttle "
-                      "%.3g at full C_R; check the masses (units?) and c_T",
-                      out->mass, w_hover, out->hover_throttle);
+                      "%.3g; check the masses (units?) and c_T",
+                      out->mass, rs_airframe_hover_speed(m), out->hover_throttle);
+  char why[200];
+  if (!rs_airframe_check(m, why, sizeof why))
+    return rs_af_fail(err, RS_AF_ERR_RANGE, "the model refuses this airframe: %s", why);
   return RS_AF_OK;
 }
 
+/* The model's airframe JSON. The keys follow the model's field names with
+ * their units (as rs_airframe_check names them); docs/model.md is the
+ * reference. Every field is written, the model's defaults included, so
+ * the file says exactly what will fly. */
 bool rs_af_airframe_write(rs_strbuf *out, const rs_af_airframe *af) {
+  const rs_airframe *m = &af->model;
   rs_json_writer w;
   rs_json_writer_init(&w, out, true);
   rs_json_begin_object(&w);
   rs_json_key(&w, "name");
-  rs_json_write_string(&w, af->name);
-  rs_json_key(&w, "mass");
-  rs_json_write_number(&w, af->mass);
-  rs_json_key(&w, "J");
-  rs_json_write_numbers(&w, af->J, 3);
+  rs_json_write_string(&w, m->name);
+  rs_json_key(&w, "mass_kg");
+  rs_json_write_number(&w, m->mass);
+  rs_json_key(&w, "gravity_m_s2");
+  rs_json_write_number(&w, m->g);
+  rs_json_key(&w, "inertia_kg_m2");
+  rs_json_write_numbers(&w, m->J, 3);
   rs_json_key(&w, "frame");
-  rs_json_write_string(&w, rs_af_frame_name(af->frame));
-  rs_json_key(&w, "rotors");
-  rs_json_write_int(&w, af->rotors);
-  rs_json_key(&w, "arm");
-  rs_json_write_number(&w, af->arm);
-  static const char *const keys[RS_AF_PARAMS] = {"C_R", "w_b", "c_T", "c_M", "T_m", "J_RP"};
-  for (int k = 0; k < RS_AF_PARAMS; k++) {
-    rs_json_key(&w, keys[k]);
-    rs_json_write_number(&w, af->prop.value[k]);
+  rs_json_write_string(&w, rs_frame_name(m->frame));
+  rs_json_key(&w, "rotor_count");
+  rs_json_write_int(&w, m->n_rotors);
+  rs_json_key(&w, "arm_m");
+  rs_json_write_number(&w, m->arm);
+  struct {
+    const char *key;
+    double v;
+  } num[] = {
+    {"c_T_N_s2", m->c_T},       {"c_M_N_m_s2", m->c_M},          {"C_R_rad_s", m->C_R},
+    {"w_b_rad_s", m->w_b},      {"T_m_s", m->T_m},               {"J_RP_kg_m2", m->J_RP},
+    {"drag_N_s_m", m->drag},    {"drag_moment_N_m_s", m->drag_moment},
+    {"throttle_min", m->throttle_min}, {"throttle_max", m->throttle_max},
+  };
+  for (size_t i = 0; i < sizeof num / sizeof num[0]; i++) {
+    rs_json_key(&w, num[i].key);
+    rs_json_write_number(&w, num[i].v);
   }
   rs_json_end_object(&w);
   return rs_json_writer_finish(&w);

@@ -12,6 +12,7 @@
 
 #include "rs_af_inertia.h"
 #include "rs_af_io.h"
+#include "rs_airframe.h" /* the model's airframe */
 #include "rs_strbuf.h"
 
 typedef enum {
@@ -29,18 +30,20 @@ typedef struct {
   double J[3];              /* kg m² */
   rs_af_propulsion prop;    /* every value set */
   rs_af_origin origin[RS_AF_PARAMS];
-  double hover_throttle;    /* σ* = (sqrt(m g / (n c_T)) - ϖ_b) / C_R, g = 9.80665 */
+  double hover_throttle;    /* σ* = (sqrt(m g / (n c_T)) - ϖ_b) / C_R, the model's g */
   rs_af_inertia inertia;    /* the parts' shares */
+  rs_airframe model;        /* the same as the model's airframe (its defaults for the rest:
+                               g, drag, throttle range) */
 } rs_af_airframe;
 
-/* The seed lesson's propulsion values used where nothing was measured
- * (000_…: C_R 1148, ϖ_b -141.4, c_T 1.105e-5, c_M 1.779e-7; T_m 0.062 s
- * from 004_…; J_RP as the model's default). */
+/* The model's default (the seed lesson's) propulsion values, used where
+ * nothing was measured (000_…: C_R 1148, ϖ_b -141.4, c_T 1.105e-5,
+ * c_M 1.779e-7; T_m 0.062 s from 004_…; the model's J_RP). */
 void rs_af_lesson_propulsion(rs_af_propulsion *p);
 
 /* Combine. fitted: the fits files' values (NaN where not fitted). A value
  * in both the parts file and the fits is an error, as is an airframe that
- * cannot hover (σ* >= 1) or whose values are not physical. */
+ * cannot hover (σ* >= 1) or that the model refuses (rs_airframe_check). */
 rs_af_status rs_af_airframe_build(const rs_af_parts_file *parts, const rs_af_propulsion *fitted,
                                   rs_af_airframe *out, rs_af_error *err);
 

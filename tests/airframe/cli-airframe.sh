@@ -66,7 +66,7 @@ grep -q '"speed_duty": "only 2 throttle levels' "$d/part.json" || fail "the fail
 grep -q 'mass 1.2 kg' "$d/a.txt" || fail "airframe mass"
 grep -q 'C_R .*(fit)' "$d/a.txt" || fail "C_R not from the fit"
 grep -q 'warning: J_RP not measured' "$d/err" || fail "no warning for the default J_RP"
-grep -q '"T_m"' "$d/a.json" || fail "no T_m in the airframe file"
+grep -q '"T_m_s"' "$d/a.json" || fail "no T_m in the airframe file"
 # to standard output
 "$cli" airframe -p "$d/parts.json" -f "$d/fits.json" -o - >"$d/a2.json" 2>/dev/null || fail "airframe -o -"
 cmp -s "$d/a.json" "$d/a2.json" || fail "the file and standard output differ"

@@ -4,7 +4,9 @@
 #include <math.h>
 
 #include "check.h"
+#include "motor-sim.h"
 #include "rs_af_airframe.h"
+#include "rs_flight.h"
 #include "rs_json.h"
 
 static const char *quad =
@@ -91,16 +93,77 @@ static void test_written(void) {
   rs_json *root = rs_json_parse(b.data, b.len, &je);
   CHECK(root);
   double v, J[3];
-  CHECK(rs_json_number(rs_json_get(root, "mass"), &v) && v == af.mass);
-  CHECK(rs_json_numbers(rs_json_get(root, "J"), J, 3) && J[0] == af.J[0] && J[2] == af.J[2]);
-  CHECK(rs_json_number(rs_json_get(root, "c_T"), &v) && v == af.prop.value[RS_AF_P_C_T]);
-  CHECK(rs_json_number(rs_json_get(root, "T_m"), &v) && v == af.prop.value[RS_AF_P_T_M]);
+  CHECK(rs_json_number(rs_json_get(root, "mass_kg"), &v) && v == af.mass);
+  CHECK(rs_json_numbers(rs_json_get(root, "inertia_kg_m2"), J, 3) && J[0] == af.J[0] &&
+        J[2] == af.J[2]);
+  CHECK(rs_json_number(rs_json_get(root, "c_T_N_s2"), &v) && v == af.prop.value[RS_AF_P_C_T]);
+  CHECK(rs_json_number(rs_json_get(root, "T_m_s"), &v) && v == af.prop.value[RS_AF_P_T_M]);
+  CHECK(rs_json_number(rs_json_get(root, "arm_m"), &v) && v == 0.2);
   CHECK_STR(rs_json_string(rs_json_get(root, "frame"), NULL), "x");
   rs_json_free(root);
   rs_strbuf_free(&b);
 }
 
+/* The whole chain: a simulated motor test of the lesson's propulsor is
+ * fitted, put on the test quad, and the model's flight scenario flies it:
+ * hover, then roll/pitch doublets and yaw steps, staying controlled. */
+static void test_model_flies_it(void) {
+  sim_motor m = sim_lesson();
+  sim_segment seg[32];
+  size_t nseg = sim_lesson_schedule(seg, 32);
+  sim_log l = sim_run(&m, seg, nseg);
+  rs_af_motor_log log = sim_as_log(&l, &m);
+  rs_af_fit_run runs[RS_AF_FIT_KINDS];
+  size_t n = rs_af_motor_fit_many(&log, NULL, 0, NULL, runs);
+  CHECK(n == 4);
+  rs_af_propulsion fitted;
+  rs_af_propulsion_init(&fitted);
+  for (size_t i = 0; i < n; i++) {
+    CHECK(runs[i].status == RS_AF_OK);
+    const rs_af_fit *f = &runs[i].fit;
+    switch (runs[i].kind) {
+    case RS_AF_FIT_SPEED:
+      fitted.value[RS_AF_P_C_R] = rs_af_fit_param(f, "C_R", NULL);
+      fitted.value[RS_AF_P_OMEGA_B] = rs_af_fit_param(f, "omega_b", NULL);
+      break;
+    case RS_AF_FIT_THRUST: fitted.value[RS_AF_P_C_T] = rs_af_fit_param(f, "c_T", NULL); break;
+    case RS_AF_FIT_TORQUE: fitted.value[RS_AF_P_C_M] = rs_af_fit_param(f, "c_M", NULL); break;
+    case RS_AF_FIT_STEP: fitted.value[RS_AF_P_T_M] = rs_af_fit_param(f, "T_m", NULL); break;
+    default: CHECK(0);
+    }
+  }
+  rs_af_fit_runs_clear(runs, n);
+  sim_free(&l);
+
+  rs_af_parts_file pf = parts("");
+  rs_af_airframe af;
+  rs_af_error err;
+  CHECK(rs_af_airframe_build(&pf, &fitted, &af, &err) == RS_AF_OK);
+  CHECK(af.model.n_rotors == 4 && af.model.frame == RS_FRAME_X && af.model.mass == af.mass);
+  CHECK(af.model.J[2] == af.J[2] && af.model.c_T == fitted.value[RS_AF_P_C_T]);
+  CHECK(af.model.rotor[0].arm == 0.2);
+  rs_flight fl;
+  CHECK(rs_flight_init(&fl, &af.model));
+  rs_flight_set_manoeuvre(&fl, RS_MANOEUVRE_ATTITUDE_STEPS, NULL);
+  double max_tilt = 0.0, max_alt_err = 0.0;
+  rs_flight_truth tr;
+  for (int i = 0; i < 20 * 500; i++) { /* 20 s at 500 Hz */
+    rs_flight_step(&fl, 0.002);
+    rs_flight_truth_get(&fl, &tr);
+    CHECK(isfinite(tr.roll) && isfinite(tr.pitch) && isfinite(tr.p[2]));
+    max_tilt = fmax(max_tilt, fmax(fabs(tr.roll), fabs(tr.pitch)));
+    max_alt_err = fmax(max_alt_err, fabs(tr.p[2] + 10.0));
+  }
+  /* 10° doublets: the attitude follows them without running away */
+  CHECK(max_tilt > 5.0 * M_PI / 180.0 && max_tilt < 25.0 * M_PI / 180.0);
+  if (getenv("RS_TEST_VERBOSE"))
+    fprintf(stderr, "max tilt %.2f deg, altitude error %.3f m\n", max_tilt * 180.0 / M_PI, max_alt_err);
+  CHECK(max_alt_err < 2.0);
+  CHECK(tr.rotor[0] > 0.5 * rs_airframe_hover_speed(&af.model));
+}
+
 int main(void) {
+  test_model_flies_it();
   test_origins();
   test_refusals();
   test_written();
