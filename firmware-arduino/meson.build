@@ -1,1 +1,88 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
+# The rig firmware for the Arduino Uno (ATmega328P, 16 MHz), built with
+# avr-gcc through custom targets, with the proto sources compiled in (with
+# the firmware's flags: -mcall-prologues and -mstrict-X save ~700 B of
+# flash over proto's own AVR objects). The pure-logic files are also built
+# for the host (fw_logic_dep) so that tests/firmware can test them.
+fw_logic_sources = files(
+  'batch.c',
+  'cmd.c',
+  'imu_block.c',
+  'sched.c',
+  'sensor_math.c',
+  'textbuf.c',
+  'txlink.c',
+)
+fw_avr_sources = files(
+  'clock.c',
+  'mag.c',
+  'mpu6050.c',
+  'rig_main.c',
+  'sonar.c',
+  'twi.c',
+  'uart.c',
+)
+fw_inc = include_directories('.')
+
+fw_logic_lib = static_library('fw_logic', fw_logic_sources,
+  include_directories: fw_inc,
+  dependencies: proto_dep,
+)
+fw_logic_dep = declare_dependency(link_with: fw_logic_lib,
+  include_directories: fw_inc, dependencies: proto_dep)
+
+fw_baud = get_option('rig_baud')
+fw_version = meson.project_version().split('.')
+
+if fw_found
+  fw_cflags = ['-mmcu=atmega328p', '-DF_CPU=16000000UL',
+    '-DRS_BAUD=' + fw_baud + 'UL',
+    '-DRS_FW_MAJOR=' + fw_version[0], '-DRS_FW_MINOR=' + fw_version[1],
+    '-DRS_FW_PATCH=' + fw_version[2],
+    '-Os', '-std=gnu11', '-Wall', '-Wextra', '-Werror', '-Wshadow',
+    '-Wstrict-prototypes', '-Wmissing-prototypes', '-Wno-unused-parameter',
+    '-ffunction-sections', '-fdata-sections', '-mcall-prologues', '-mstrict-X',
+    '-I', meson.current_source_dir(), '-I', meson.project_source_root() / 'proto']
+  fw_ldflags = ['-mmcu=atmega328p', '-Wl,--gc-sections', '-Wl,--relax']
+
+  # simavr reads the MCU and clock from an .mmcu section (not flashed)
+  simavr_avr_dep = dependency('simavr-avr', required: false)
+  if simavr_avr_dep.found()
+    fw_cflags += ['-DRS_SIMAVR_SECTION', '-I',
+      simavr_avr_dep.get_variable(pkgconfig: 'includedir') / 'simavr' / 'avr']
+    fw_ldflags += ['-Wl,--undefined=_mmcu,--section-start=.mmcu=0x910000']
+  endif
+
+  fw_objs = []
+  foreach src : fw_logic_sources + fw_avr_sources + proto_sources
+    fw_objs += custom_target(
+      input: src,
+      output: '@BASENAME@.fw.o',
+      depfile: '@BASENAME@.fw.d',
+      command: [avr_gcc, fw_cflags, '-MD', '-MF', '@DEPFILE@', '-c', '@INPUT@', '-o', '@OUTPUT@'],
+    )
+  endforeach
+
+  fw_elf = custom_target('firmware.elf',
+    input: fw_objs,
+    output: 'firmware.elf',
+    command: [avr_gcc, fw_ldflags, '-o', '@OUTPUT@', '@INPUT@'],
+    build_by_default: true,
+  )
+  firmware_elf = fw_elf # the name rig-sim (sim/meson.build) looks for
+  fw_hex = custom_target('firmware.hex',
+    input: fw_elf,
+    output: 'firmware.hex',
+    command: [avr_objcopy, '-O', 'ihex', '-j', '.text', '-j', '.data', '@INPUT@', '@OUTPUT@'],
+    build_by_default: true,
+  )
+  fw_size_script = files('fw-size.py')
+  # printed on every build that relinks; also written to firmware-size.txt
+  custom_target('firmware-size',
+    input: fw_elf,
+    output: 'firmware-size.txt',
+    command: [find_program('python3'), fw_size_script, avr_size, '@INPUT@', '@OUTPUT@'],
+    build_by_default: true,
+    console: true,
+  )
+endif

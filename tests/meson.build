@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 subdir('proto')
+subdir('firmware')
 subdir('fuzz')
 subdir('core')
 subdir('common')

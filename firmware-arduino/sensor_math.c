@@ -1,0 +1,73 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "sensor_math.h"
+
+#include "fw_proto.h"
+
+mpu_kind mpu_whoami_kind(uint8_t whoami) {
+  if (whoami == 0x68u)
+    return MPU_KIND_GENUINE;
+  if (whoami == 0x70u || whoami == 0x71u)
+    return MPU_KIND_CLONE;
+  return MPU_KIND_NONE;
+}
+
+static int16_t be16(const uint8_t *p) { return (int16_t)(uint16_t)((p[0] << 8) | p[1]); }
+static int16_t le16(const uint8_t *p) { return (int16_t)(uint16_t)((p[1] << 8) | p[0]); }
+
+void mpu_parse_burst(const uint8_t b[MPU_BURST_LEN], int16_t raw[7]) {
+  for (uint8_t i = 0; i < 7; i++)
+    raw[i] = be16(b + 2 * i);
+}
+
+int16_t mpu_temp_cC(int16_t raw) {
+  /* raw * 100 / 340 = raw * 5 / 17; |raw| <= 32768 keeps this in int32 */
+  int32_t x = (int32_t)raw * 5;
+  x = x >= 0 ? (x + 8) / 17 : (x - 8) / 17;
+  return (int16_t)(x + 3653);
+}
+
+void hmc_parse(const uint8_t b[6], int16_t xyz[3]) {
+  xyz[0] = be16(b);     /* X */
+  xyz[1] = be16(b + 4); /* Y comes last on the wire */
+  xyz[2] = be16(b + 2); /* Z */
+}
+
+uint8_t hmc_selftest_ok(const int16_t xyz[3]) {
+  for (uint8_t a = 0; a < 3; a++)
+    if (xyz[a] < HMC_SELFTEST_MIN || xyz[a] > HMC_SELFTEST_MAX)
+      return 0;
+  return 1;
+}
+
+uint8_t hmc_rate_for_period(uint8_t period_ms) {
+  /* output intervals of rate codes 0..6 in ms: 0.75 .. 75 Hz */
+  static const uint16_t interval_ms[7] = {1334, 667, 334, 134, 67, 34, 14};
+  for (uint8_t code = 0; code < 7; code++)
+    if (interval_ms[code] <= period_ms)
+      return code;
+  return 6;
+}
+
+void qmc_parse(const uint8_t b[6], int16_t xyz[3]) {
+  for (uint8_t a = 0; a < 3; a++)
+    xyz[a] = le16(b + 2 * a);
+}
+
+uint8_t qmc_odr_for_period(uint8_t period_ms) {
+  if (period_ms >= 100)
+    return 0; /* 10 Hz */
+  if (period_ms >= 20)
+    return 1; /* 50 Hz */
+  if (period_ms >= 10)
+    return 2; /* 100 Hz */
+  return 3;   /* 200 Hz */
+}
+
+uint16_t sonar_echo_field(uint8_t rose, uint8_t fell, uint32_t width_us,
+                          uint32_t timeout_us) {
+  if (!rose)
+    return RS_RANGE_NO_SENSOR;
+  if (!fell || width_us >= timeout_us || width_us >= RS_RANGE_NO_ECHO)
+    return RS_RANGE_NO_ECHO;
+  return width_us ? (uint16_t)width_us : 1u; /* 0 means "no sensor" */
+}
