@@ -1,1 +1,20 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
+# calib: magnetometer, accelerometer and gyro calibration with quality gates,
+# tilt-compensated heading, and their JSON form. Plain C11 + libm, pure
+# functions (no I/O, no globals); uses common/ for JSON and axis mapping.
+calib_sources = files(
+  'rs_calib.c',
+  'rs_linalg.c',
+  'rs_mag_fit.c',
+  'rs_mag_quality.c',
+  'rs_sphere_grid.c',
+)
+calib_inc = include_directories('.')
+calib_lib = static_library('rs_calib', calib_sources,
+  # no -Wpedantic: passing double[3][3] to a const double[3][3] parameter is
+  # fine in C23 and in GCC and Clang, but pedantic C11 flags it
+  c_args: cc.get_supported_arguments(['-Wcast-align', '-Wvla']),
+  dependencies: [common_dep, m_dep],
+)
+calib_dep = declare_dependency(link_with: calib_lib, include_directories: calib_inc,
+  dependencies: [common_dep, m_dep])

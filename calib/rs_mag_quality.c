@@ -1,0 +1,437 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Magnetometer calibration with quality gates (rs_mag.h has the contract). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rs_linalg.h"
+#include "rs_mag.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+void rs_mag_options_default(rs_mag_options *o) {
+  memset(o, 0, sizeof *o);
+  o->method = RS_MAG_ELLIPSOID;
+  o->unit = NULL;
+  o->min_samples = 100;
+  o->min_planarity = 0.05;
+  o->max_residual_pct = 2.0;
+  o->min_coverage_pct = 70;
+  o->max_wobble_pct = 1.0;
+  o->max_axis_ratio = 3.0;
+  o->max_condition = 1e5;
+  o->max_outlier_pct = 5;
+  o->field_min_uT = 20;
+  o->field_max_uT = 70;
+  o->regions = 100;
+  o->reject_outliers = true;
+}
+
+double rs_mag_unit_to_uT(const char *u) {
+  if (!u || !*u)
+    return NAN;
+  static const struct {
+    const char *name;
+    double f;
+  } units[] = {
+      {"uT", 1},      {"\xC2\xB5T", 1}, {"microtesla", 1}, {"nT", 1e-3}, {"mT", 1e3},
+      {"T", 1e6},     {"gauss", 100},   {"G", 100},        {"Gs", 100},  {"mG", 0.1},
+      {"milligauss", 0.1},
+  };
+  for (size_t i = 0; i < sizeof units / sizeof *units; i++)
+    if (!strcmp(u, units[i].name))
+      return units[i].f;
+  return NAN;
+}
+
+/* k-th smallest of v[n] (reorders v): Wirth's selection */
+static double select_kth(double *v, size_t n, size_t kk) {
+  long l = 0, r = (long)n - 1, k = (long)kk;
+  while (l < r) {
+    double x = v[k];
+    long i = l, j = r;
+    do {
+      while (v[i] < x)
+        i++;
+      while (x < v[j])
+        j--;
+      if (i <= j) {
+        double t = v[i];
+        v[i] = v[j];
+        v[j] = t;
+        i++;
+        j--;
+      }
+    } while (i <= j);
+    if (j < k)
+      l = i;
+    if (k < i)
+      r = j;
+  }
+  return v[k];
+}
+
+static double median(double *v, size_t n) { return n ? select_kth(v, n, n / 2) : NAN; }
+
+static void calibrated(const rs_mag_fit *f, const double m[3], double out[3]) {
+  double d[3] = {m[0] - f->offset[0], m[1] - f->offset[1], m[2] - f->offset[2]};
+  rs_m3_mul_v(f->matrix, d, out);
+}
+
+/* body axis labels for the gap hint: the side of the rig that should point
+ * along the field for a direction near that axis */
+static const char *const SIDE[6] = {"nose", "tail", "right side", "left side", "underside", "top"};
+
+void rs_mag_gap_hint(const rs_sphere_grid *g, const unsigned *count, char *out, size_t cap) {
+  unsigned per[6] = {0};
+  for (size_t k = 0; k < g->n; k++) {
+    if (count[k])
+      continue;
+    rs_sphere_region r;
+    rs_sphere_grid_region(g, k, &r);
+    int best = 0;
+    double bv = -2;
+    for (int a = 0; a < 3; a++)
+      for (int s = 0; s < 2; s++) {
+        double v = s ? -r.centre[a] : r.centre[a];
+        if (v > bv) {
+          bv = v;
+          best = 2 * a + s;
+        }
+      }
+    per[best]++;
+  }
+  size_t o = 0;
+  if (cap)
+    out[0] = '\0';
+  for (int done = 0; done < 6; done++) {
+    int best = -1;
+    for (int i = 0; i < 6; i++)
+      if (per[i] && (best < 0 || per[i] > per[best]))
+        best = i;
+    if (best < 0)
+      break;
+    int w = snprintf(out + o, o < cap ? cap - o : 0, "%s%s (%u region%s)", o ? ", " : "",
+                     SIDE[best], per[best], per[best] == 1 ? "" : "s");
+    if (w > 0)
+      o += (size_t)w;
+    if (o >= cap)
+      break;
+    per[best] = 0;
+  }
+}
+
+static void quality_init(rs_mag_quality *q, size_t n) {
+  memset(q, 0, sizeof *q);
+  q->samples = n;
+  q->planarity = NAN;
+  q->residual_rms_pct = NAN;
+  q->field_strength = NAN;
+  q->field_strength_uT = NAN;
+  q->coverage_pct = NAN;
+  q->wobble_pct = NAN;
+  q->axis_ratio = NAN;
+  q->condition = NAN;
+  q->inclination_deg = NAN;
+  q->inclination_std_deg = NAN;
+}
+
+/* Smallest / largest eigenvalue of the samples' covariance. */
+static double planarity(const double (*m)[3], size_t n) {
+  double mu[3] = {0, 0, 0}, c[3][3] = {{0}};
+  for (size_t i = 0; i < n; i++)
+    for (int a = 0; a < 3; a++)
+      mu[a] += m[i][a] / (double)n;
+  for (size_t i = 0; i < n; i++)
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++)
+        c[a][b] += (m[i][a] - mu[a]) * (m[i][b] - mu[b]);
+  double w[3], v[3][3];
+  if (!rs_m3_sym_eigen(c, w, v) || !(w[2] > 0))
+    return 0;
+  return fmax(0, w[0]) / w[2];
+}
+
+static const char *method_shape(rs_mag_method m) {
+  return m == RS_MAG_ELLIPSOID ? "ellipsoid" : m == RS_MAG_SPHERE ? "sphere" : "min/max box";
+}
+
+/* Centre wobble: the largest distance, in % of the field, between the
+ * centre fitted on all used readings and on each quarter of them (every
+ * fourth reading). */
+static double wobble(const double (*m)[3], size_t n, const unsigned char *use, rs_mag_method method,
+                     const rs_mag_fit *all, unsigned char *mask) {
+  double worst = 0;
+  for (int part = 0; part < 4; part++) {
+    size_t rank = 0;
+    for (size_t i = 0; i < n; i++) {
+      mask[i] = 0;
+      if (use[i])
+        mask[i] = (rank++ % 4) == (size_t)part;
+    }
+    rs_mag_fit f;
+    if (rs_mag_fit_method(method, m, n, mask, &f) != RS_MAG_FIT_OK)
+      return INFINITY;
+    double d[3] = {f.offset[0] - all->offset[0], f.offset[1] - all->offset[1],
+                   f.offset[2] - all->offset[2]};
+    worst = fmax(worst, 100 * rs_v3_norm(d) / all->field_strength);
+  }
+  return worst;
+}
+
+static void fill_calib(rs_calib *out, const rs_mag_options *o, const rs_mag_fit *f,
+                       const rs_mag_quality *q) {
+  memcpy(out->offset, f->offset, sizeof out->offset);
+  memcpy(out->matrix, f->matrix, sizeof out->matrix);
+  out->reference = f->field_strength;
+  out->inclination_deg = q->inclination_deg;
+  out->residual_rms_pct = q->residual_rms_pct;
+  out->coverage_pct = q->coverage_pct;
+  out->wobble_pct = q->wobble_pct;
+  out->axis_ratio = q->axis_ratio;
+  out->condition = q->condition;
+  out->samples = q->used;
+  out->outliers = q->outliers;
+  (void)o;
+}
+
+bool rs_mag_calibrate(const double (*m)[3], size_t n, const double (*accel)[3],
+                      const rs_mag_options *opts, rs_calib *out, rs_mag_quality *qout) {
+  rs_mag_options o;
+  if (opts)
+    o = *opts;
+  else
+    rs_mag_options_default(&o);
+  rs_mag_quality qs, *q = qout ? qout : &qs;
+  quality_init(q, n);
+  rs_calib_init(out, RS_CALIB_MAG);
+  snprintf(out->method, sizeof out->method, "%s", rs_mag_method_name(o.method));
+  snprintf(out->unit, sizeof out->unit, "%s", o.unit ? o.unit : "");
+  rs_calib_text *why = &out->reasons;
+
+  size_t finite = 0;
+  for (size_t i = 0; i < n; i++)
+    finite += isfinite(m[i][0]) && isfinite(m[i][1]) && isfinite(m[i][2]);
+  if (finite != n) {
+    rs_calib_text_add(why, "%zu readings are not numbers (NaN or infinite): remove them and "
+                           "calibrate again", n - finite);
+    q->failed |= RS_MAG_GATE_SAMPLES;
+    return false;
+  }
+  size_t need = o.min_samples > 12 ? o.min_samples : 12;
+  if (n < need) {
+    rs_calib_text_add(why, "only %zu distinct readings (at least %zu needed): keep turning the "
+                           "rig slowly through every direction", n, need);
+    q->failed |= RS_MAG_GATE_SAMPLES;
+    return false;
+  }
+  q->planarity = planarity(m, n);
+  if (q->planarity < o.min_planarity) {
+    rs_calib_text_add(why, "the readings lie in one plane, as when the rig is turned about one "
+                           "axis only: turn it about the other axes too (nose up and down, roll "
+                           "to each side, upside down)");
+    q->failed |= RS_MAG_GATE_PLANAR;
+    return false;
+  }
+
+  unsigned char *use = malloc(n), *mask = malloc(n);
+  double *res = malloc(n * sizeof *res);
+  if (!use || !mask || !res) {
+    free(use);
+    free(mask);
+    free(res);
+    rs_calib_text_add(why, "out of memory");
+    q->failed |= RS_MAG_GATE_SAMPLES;
+    return false;
+  }
+  memset(use, 1, n);
+  rs_mag_fit f;
+  rs_mag_fit_status st = rs_mag_fit_method(o.method, m, n, use, &f);
+  if (st == RS_MAG_FIT_OK && o.reject_outliers && o.method != RS_MAG_MINMAX) {
+    /* readings far off the fitted surface (a robust 6 sigma, at least 1 %
+     * of the field) are left out and the fit repeated once */
+    for (size_t i = 0; i < n; i++) {
+      double c[3];
+      calibrated(&f, m[i], c);
+      res[i] = fabs(rs_v3_norm(c) / f.field_strength - 1);
+      mask[i] = 0;
+    }
+    double *tmp = malloc(n * sizeof *tmp);
+    double sigma = 0;
+    if (tmp) {
+      memcpy(tmp, res, n * sizeof *tmp);
+      sigma = 1.4826 * median(tmp, n);
+      free(tmp);
+    }
+    double limit = fmax(6 * sigma, 0.01);
+    size_t out_n = 0;
+    for (size_t i = 0; i < n; i++)
+      if (res[i] > limit) {
+        use[i] = 0;
+        out_n++;
+      }
+    if (out_n) {
+      q->outliers = out_n;
+      st = rs_mag_fit_method(o.method, m, n, use, &f);
+    }
+  }
+  q->used = n - q->outliers;
+  if (st != RS_MAG_FIT_OK || !(f.field_strength > 0) || !isfinite(f.axis_ratio)) {
+    rs_calib_text_add(why, "no %s fits the readings: turn the rig about other axes and cover "
+                           "all directions", method_shape(o.method));
+    q->failed |= RS_MAG_GATE_SHAPE;
+    free(use);
+    free(mask);
+    free(res);
+    return false;
+  }
+  q->fitted = true;
+  q->residual_rms_pct = f.residual_rms_pct;
+  q->field_strength = f.field_strength;
+  q->axis_ratio = f.axis_ratio;
+  q->condition = f.condition;
+  double to_uT = rs_mag_unit_to_uT(o.unit);
+  q->field_strength_uT = f.field_strength * to_uT;
+
+  /* coverage of the calibrated directions */
+  rs_sphere_grid grid;
+  if (!rs_sphere_grid_init(&grid, o.regions))
+    rs_sphere_grid_init(&grid, 100);
+  q->regions = grid.n;
+  for (size_t i = 0; i < n; i++) {
+    if (!use[i])
+      continue;
+    double c[3];
+    calibrated(&f, m[i], c);
+    q->region_count[rs_sphere_grid_find(&grid, c)]++;
+  }
+  for (size_t k = 0; k < grid.n; k++)
+    q->covered += q->region_count[k] > 0;
+  q->coverage_pct = 100.0 * (double)q->covered / (double)grid.n;
+
+  q->wobble_pct = wobble(m, n, use, o.method, &f, mask);
+
+  /* inclination from the accelerometer, on readings taken near 1 g */
+  if (accel) {
+    size_t k = 0;
+    for (size_t i = 0; i < n; i++)
+      if (use[i] && isfinite(accel[i][0]) && isfinite(accel[i][1]) && isfinite(accel[i][2]))
+        res[k++] = rs_v3_norm(accel[i]);
+    double g = median(res, k);
+    double s = 0, s2 = 0;
+    size_t cnt = 0;
+    for (size_t i = 0; k && i < n; i++) {
+      if (!use[i] || !isfinite(accel[i][0]) || !isfinite(accel[i][1]) || !isfinite(accel[i][2]))
+        continue;
+      double a = rs_v3_norm(accel[i]);
+      if (!(a > 0) || fabs(a / g - 1) > 0.05)
+        continue;
+      double c[3];
+      calibrated(&f, m[i], c);
+      /* down is opposite the specific force at rest */
+      double dip = asin(fmax(-1, fmin(1, -rs_v3_dot(c, accel[i]) / (a * rs_v3_norm(c)))));
+      dip *= 180 / M_PI;
+      s += dip;
+      s2 += dip * dip;
+      cnt++;
+    }
+    if (cnt >= 10) {
+      q->inclination_deg = s / (double)cnt;
+      q->inclination_std_deg = sqrt(fmax(0, s2 / (double)cnt - q->inclination_deg *
+                                                                   q->inclination_deg));
+    }
+  }
+
+  /* the gates: each failure in words the user can act on */
+  const char *shape = method_shape(o.method);
+  if (q->condition > o.max_condition) {
+    q->failed |= RS_MAG_GATE_CONDITION;
+    rs_calib_text_add(why, "the fit is poorly determined (condition number %.3g, at most %.3g): "
+                           "turn the rig about other axes so the readings cover every direction",
+                      q->condition, o.max_condition);
+  }
+  if (q->coverage_pct < o.min_coverage_pct) {
+    char hint[200];
+    rs_mag_gap_hint(&grid, q->region_count, hint, sizeof hint);
+    q->failed |= RS_MAG_GATE_COVERAGE;
+    rs_calib_text_add(why, "coverage is %.0f %% (at least %.0f %% needed): cover the missing "
+                           "directions by pointing each of these sides of the rig along the "
+                           "Earth's field (towards magnetic north and steeply downwards in the "
+                           "northern hemisphere): %s",
+                      q->coverage_pct, o.min_coverage_pct, hint);
+  }
+  if (q->residual_rms_pct > o.max_residual_pct) {
+    q->failed |= RS_MAG_GATE_RESIDUAL;
+    if (o.method == RS_MAG_ELLIPSOID)
+      rs_calib_text_add(why, "the readings fit the %s poorly (residual %.2f %% of the field, "
+                             "at most %.2f %%): the field changed while calibrating; move away "
+                             "from metal, magnets, motors and wires carrying current, and start "
+                             "again",
+                        shape, q->residual_rms_pct, o.max_residual_pct);
+    else
+      rs_calib_text_add(why, "the readings fit the %s poorly (residual %.2f %% of the field, "
+                             "at most %.2f %%): this method cannot model the distortion; use "
+                             "the ellipsoid method",
+                        shape, q->residual_rms_pct, o.max_residual_pct);
+  }
+  if (isfinite(q->field_strength_uT)) {
+    if (q->field_strength_uT > o.field_max_uT) {
+      q->failed |= RS_MAG_GATE_FIELD_HIGH;
+      rs_calib_text_add(why, "the field is %.1f \xC2\xB5T, too strong for the Earth's (about "
+                             "22 to 67 \xC2\xB5T): something magnetic nearby adds to it; move "
+                             "away from metal and magnets (or check the unit of the readings)",
+                        q->field_strength_uT);
+    } else if (q->field_strength_uT < o.field_min_uT) {
+      q->failed |= RS_MAG_GATE_FIELD_LOW;
+      rs_calib_text_add(why, "the field is %.1f \xC2\xB5T, too weak for the Earth's (about 22 "
+                             "to 67 \xC2\xB5T): steel around the rig shields it (a car, a steel "
+                             "desk, reinforced concrete); move away from metal (or check the "
+                             "unit of the readings)",
+                        q->field_strength_uT);
+    }
+  } else {
+    rs_calib_text_add(&out->notes, "field strength not checked against the Earth's: the unit "
+                                   "of the readings is unknown (state it, e.g. uT or gauss)");
+  }
+  if (q->wobble_pct > o.max_wobble_pct) {
+    q->failed |= RS_MAG_GATE_WOBBLE;
+    if (isfinite(q->wobble_pct))
+      rs_calib_text_add(why, "the centre of the fit is not pinned down (it moves by %.2f %% of "
+                             "the field between parts of the data, at most %.2f %%): collect "
+                             "more readings spread over all directions, turning slowly",
+                        q->wobble_pct, o.max_wobble_pct);
+    else
+      rs_calib_text_add(why, "the centre of the fit is not pinned down (parts of the data do "
+                             "not fit on their own): collect more readings spread over all "
+                             "directions, turning slowly");
+  }
+  if (q->axis_ratio > o.max_axis_ratio) {
+    q->failed |= RS_MAG_GATE_AXIS_RATIO;
+    rs_calib_text_add(why, "the distortion is implausibly strong (the readings' %s is %.2f "
+                           "times longer one way than another, at most %.2f): mount the "
+                           "magnetometer further from steel parts, or check the data",
+                      shape, q->axis_ratio, o.max_axis_ratio);
+  }
+  double out_pct = 100.0 * (double)q->outliers / (double)n;
+  if (out_pct > o.max_outlier_pct) {
+    q->failed |= RS_MAG_GATE_OUTLIERS;
+    rs_calib_text_add(why, "%.1f %% of the readings do not fit (at most %.1f %%): the field "
+                           "changed during the calibration (steel or a magnet moved nearby, or "
+                           "a motor or current was switched on); keep the surroundings still "
+                           "and start again",
+                      out_pct, o.max_outlier_pct);
+  }
+  if (q->outliers)
+    rs_calib_text_add(&out->notes, "%zu of %zu readings did not fit and were left out",
+                      q->outliers, n);
+  q->accepted = q->failed == 0;
+  fill_calib(out, &o, &f, q);
+  out->accepted = q->accepted;
+  free(use);
+  free(mask);
+  free(res);
+  return q->accepted;
+}
