@@ -3,11 +3,17 @@
 # tilt-compensated heading, and their JSON form. Plain C11 + libm, pure
 # functions (no I/O, no globals); uses common/ for JSON and axis mapping.
 calib_sources = files(
+  'rs_accel.c',
   'rs_calib.c',
+  'rs_calib_json.c',
+  'rs_gyro.c',
+  'rs_heading.c',
   'rs_linalg.c',
+  'rs_mag_collect.c',
   'rs_mag_fit.c',
   'rs_mag_quality.c',
   'rs_sphere_grid.c',
+  'rs_still.c',
 )
 calib_inc = include_directories('.')
 calib_lib = static_library('rs_calib', calib_sources,

@@ -1,0 +1,268 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "rs_calib_json.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "rs_json.h"
+#include "rs_linalg.h"
+
+static void key_number(rs_json_writer *w, const char *k, double v) {
+  rs_json_key(w, k);
+  rs_json_write_number(w, v);
+}
+
+static void key_strings(rs_json_writer *w, const char *k, const rs_calib_text *t) {
+  rs_json_key(w, k);
+  rs_json_begin_array(w);
+  for (size_t i = 0; i < t->n; i++)
+    rs_json_write_string(w, t->text[i]);
+  rs_json_end_array(w);
+}
+
+bool rs_calib_to_json(const rs_calib *c, rs_strbuf *out, bool pretty) {
+  rs_json_writer w;
+  rs_json_writer_init(&w, out, pretty);
+  rs_json_begin_object(&w);
+  rs_json_key(&w, "format");
+  rs_json_write_string(&w, RS_CALIB_FORMAT);
+  rs_json_key(&w, "version");
+  rs_json_write_int(&w, RS_CALIB_VERSION);
+  rs_json_key(&w, "kind");
+  rs_json_write_string(&w, rs_calib_kind_name(c->kind));
+  rs_json_key(&w, "method");
+  rs_json_write_string(&w, c->method);
+  rs_json_key(&w, "unit");
+  rs_json_write_string(&w, c->unit);
+  char axes[RS_AXES_SPEC_LEN];
+  rs_axes_format(&c->axes, axes, sizeof axes);
+  rs_json_key(&w, "axes");
+  rs_json_write_string(&w, axes);
+  rs_json_key(&w, "offset");
+  rs_json_write_numbers(&w, c->offset, 3);
+  rs_json_key(&w, "matrix");
+  rs_json_begin_array(&w);
+  for (int i = 0; i < 3; i++)
+    rs_json_write_numbers(&w, c->matrix[i], 3);
+  rs_json_end_array(&w);
+  if (c->kind == RS_CALIB_MAG) {
+    key_number(&w, "field_strength", c->reference);
+    key_number(&w, "inclination_deg", c->inclination_deg);
+    key_number(&w, "residual_rms_pct", c->residual_rms_pct);
+    key_number(&w, "coverage_pct", c->coverage_pct);
+    key_number(&w, "wobble_pct", c->wobble_pct);
+    key_number(&w, "axis_ratio", c->axis_ratio);
+    key_number(&w, "condition", c->condition);
+  } else {
+    if (c->kind == RS_CALIB_ACCEL) {
+      key_number(&w, "gravity", c->reference);
+      key_number(&w, "residual_rms_pct", c->residual_rms_pct);
+    }
+    rs_json_key(&w, "noise_rms");
+    rs_json_write_numbers(&w, c->noise_rms, 3);
+  }
+  rs_json_key(&w, "samples");
+  rs_json_write_int(&w, (int64_t)c->samples);
+  rs_json_key(&w, "outliers");
+  rs_json_write_int(&w, (int64_t)c->outliers);
+  rs_json_key(&w, "accepted");
+  rs_json_write_bool(&w, c->accepted);
+  key_strings(&w, "reasons", &c->reasons);
+  key_strings(&w, "notes", &c->notes);
+  rs_json_end_object(&w);
+  return rs_json_writer_finish(&w);
+}
+
+static bool fail(char *err, size_t errlen, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+static bool fail(char *err, size_t errlen, const char *fmt, ...) {
+  if (err && errlen) {
+    char what[300];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(what, sizeof what, fmt, ap);
+    va_end(ap);
+    snprintf(err, errlen, "calibration: %s", what);
+  }
+  return false;
+}
+
+/* An optional number: absent or null leave NAN; anything else must be a
+ * number. */
+static bool opt_number(const rs_json *root, const char *k, double *out, char *err, size_t el) {
+  const rs_json *v = rs_json_get(root, k);
+  *out = NAN;
+  if (!v || rs_json_type_of(v) == RS_JSON_NULL)
+    return true;
+  if (!rs_json_number(v, out))
+    return fail(err, el, "\"%s\" must be a number", k);
+  return true;
+}
+
+static bool opt_string(const rs_json *root, const char *k, char *out, size_t cap, char *err,
+                       size_t el) {
+  const rs_json *v = rs_json_get(root, k);
+  out[0] = '\0';
+  if (!v || rs_json_type_of(v) == RS_JSON_NULL)
+    return true;
+  const char *s = rs_json_string(v, NULL);
+  if (!s)
+    return fail(err, el, "\"%s\" must be a string", k);
+  if (strlen(s) >= cap)
+    return fail(err, el, "\"%s\" is too long", k);
+  snprintf(out, cap, "%s", s);
+  return true;
+}
+
+static bool opt_texts(const rs_json *root, const char *k, rs_calib_text *t, char *err, size_t el) {
+  const rs_json *v = rs_json_get(root, k);
+  t->n = 0;
+  if (!v)
+    return true;
+  if (rs_json_type_of(v) != RS_JSON_ARRAY)
+    return fail(err, el, "\"%s\" must be an array of strings", k);
+  for (size_t i = 0; i < rs_json_count(v); i++) {
+    const char *s = rs_json_string(rs_json_at(v, i), NULL);
+    if (!s)
+      return fail(err, el, "\"%s\" must be an array of strings", k);
+    rs_calib_text_add(t, "%s", s);
+  }
+  return true;
+}
+
+static bool opt_count(const rs_json *root, const char *k, size_t *out, char *err, size_t el) {
+  double d;
+  if (!opt_number(root, k, &d, err, el))
+    return false;
+  *out = 0;
+  if (isnan(d))
+    return true;
+  if (d < 0 || d != floor(d) || d > 9e15)
+    return fail(err, el, "\"%s\" must be a whole number of at least 0", k);
+  *out = (size_t)d;
+  return true;
+}
+
+bool rs_calib_from_json(const char *text, size_t len, rs_calib *out, char *err, size_t el) {
+  rs_json_error je;
+  rs_json *root = rs_json_parse(text, len, &je);
+  if (!root)
+    return fail(err, el, "not valid JSON: %s", je.message);
+  bool ok = false;
+  char buf[64];
+  double d;
+  rs_calib c;
+  rs_calib_init(&c, RS_CALIB_MAG);
+  if (rs_json_type_of(root) != RS_JSON_OBJECT) {
+    fail(err, el, "expected a JSON object, found a %s",
+         rs_json_type_name(rs_json_type_of(root)));
+    goto done;
+  }
+  if (!opt_string(root, "format", buf, sizeof buf, err, el))
+    goto done;
+  if (strcmp(buf, RS_CALIB_FORMAT)) {
+    fail(err, el, "\"format\" must be \"%s\" (is this a rigscope calibration file?)",
+         RS_CALIB_FORMAT);
+    goto done;
+  }
+  if (!opt_number(root, "version", &d, err, el))
+    goto done;
+  if (isnan(d) || d < 1 || d != floor(d)) {
+    fail(err, el, "\"version\" must be a whole number of at least 1");
+    goto done;
+  }
+  if (d > RS_CALIB_VERSION) {
+    fail(err, el, "version %.0f was written by a newer rigscope (this one reads version %d)",
+         d, RS_CALIB_VERSION);
+    goto done;
+  }
+  if (!opt_string(root, "kind", buf, sizeof buf, err, el))
+    goto done;
+  if (!rs_calib_kind_parse(buf, &c.kind)) {
+    fail(err, el, "\"kind\" must be \"mag\", \"accel\" or \"gyro\"");
+    goto done;
+  }
+  rs_calib_init(&c, c.kind);
+  if (!opt_string(root, "method", c.method, sizeof c.method, err, el) ||
+      !opt_string(root, "unit", c.unit, sizeof c.unit, err, el) ||
+      !opt_string(root, "axes", buf, sizeof buf, err, el))
+    goto done;
+  if (buf[0]) {
+    char why[200];
+    if (rs_axes_parse_msg(buf, &c.axes, why, sizeof why)) {
+      fail(err, el, "\"axes\": %s", why);
+      goto done;
+    }
+  }
+  if (!rs_json_numbers(rs_json_get(root, "offset"), c.offset, 3) ||
+      !isfinite(c.offset[0] + c.offset[1] + c.offset[2])) {
+    fail(err, el, "\"offset\" must be an array of 3 numbers");
+    goto done;
+  }
+  const rs_json *m = rs_json_get(root, "matrix");
+  bool rows = rs_json_count(m) == 3 && rs_json_type_of(m) == RS_JSON_ARRAY;
+  for (size_t i = 0; rows && i < 3; i++)
+    rows = rs_json_numbers(rs_json_at(m, i), c.matrix[i], 3) &&
+           isfinite(c.matrix[i][0] + c.matrix[i][1] + c.matrix[i][2]);
+  if (!rows) {
+    fail(err, el, "\"matrix\" must be an array of 3 rows of 3 numbers");
+    goto done;
+  }
+  if (!(rs_m3_det(c.matrix) > 0)) {
+    fail(err, el, "\"matrix\" must have a positive determinant (it is singular or mirrors "
+                  "the axes)");
+    goto done;
+  }
+  const char *ref = c.kind == RS_CALIB_MAG ? "field_strength" : "gravity";
+  if (c.kind != RS_CALIB_GYRO) {
+    if (!opt_number(root, ref, &c.reference, err, el))
+      goto done;
+    if (c.kind == RS_CALIB_MAG && !(c.reference > 0)) {
+      fail(err, el, "\"field_strength\" must be a number above 0");
+      goto done;
+    }
+  } else {
+    c.reference = 0;
+  }
+  if (!opt_number(root, "inclination_deg", &c.inclination_deg, err, el) ||
+      !opt_number(root, "residual_rms_pct", &c.residual_rms_pct, err, el) ||
+      !opt_number(root, "coverage_pct", &c.coverage_pct, err, el) ||
+      !opt_number(root, "wobble_pct", &c.wobble_pct, err, el) ||
+      !opt_number(root, "axis_ratio", &c.axis_ratio, err, el) ||
+      !opt_number(root, "condition", &c.condition, err, el) ||
+      !opt_count(root, "samples", &c.samples, err, el) ||
+      !opt_count(root, "outliers", &c.outliers, err, el) ||
+      !opt_texts(root, "reasons", &c.reasons, err, el) ||
+      !opt_texts(root, "notes", &c.notes, err, el))
+    goto done;
+  const rs_json *nr = rs_json_get(root, "noise_rms");
+  if (nr && rs_json_type_of(nr) != RS_JSON_NULL) {
+    /* elements may be null (unknown) */
+    if (rs_json_type_of(nr) != RS_JSON_ARRAY || rs_json_count(nr) != 3) {
+      fail(err, el, "\"noise_rms\" must be an array of 3 numbers");
+      goto done;
+    }
+    for (size_t i = 0; i < 3; i++) {
+      const rs_json *x = rs_json_at(nr, i);
+      if (rs_json_type_of(x) == RS_JSON_NULL)
+        continue;
+      if (!rs_json_number(x, &c.noise_rms[i])) {
+        fail(err, el, "\"noise_rms\" must be an array of 3 numbers");
+        goto done;
+      }
+    }
+  }
+  const rs_json *acc = rs_json_get(root, "accepted");
+  if (acc && !rs_json_bool(acc, &c.accepted)) {
+    fail(err, el, "\"accepted\" must be true or false");
+    goto done;
+  }
+  *out = c;
+  ok = true;
+done:
+  rs_json_free(root);
+  return ok;
+}

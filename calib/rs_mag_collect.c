@@ -1,0 +1,211 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Collecting magnetometer readings for a wizard: thinning and live coverage
+ * (rs_mag.h has the contract). */
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rs_linalg.h"
+#include "rs_mag.h"
+
+struct rs_mag_collector {
+  rs_mag_collect_config cfg;
+  double sep; /* 0 until the first reading when automatic */
+  double (*m)[3];
+  double (*f)[3];
+  size_t n, cap, offered, dups;
+  bool any_accel;
+  /* thinning: readings hashed by the cell of side sep they fall in */
+  size_t nbuckets;
+  long *head, *next;
+  /* running sphere fit |x|^2 = 2 c.x + d, in coordinates about the first
+   * reading (keeps the sums well scaled) */
+  double origin[3];
+  double ata[16], atb[4];
+  rs_sphere_grid grid;
+};
+
+rs_mag_collector *rs_mag_collector_new(const rs_mag_collect_config *cfg) {
+  rs_mag_collect_config c = {0, 20000, 100};
+  if (cfg) {
+    c = *cfg;
+    if (c.capacity == 0)
+      c.capacity = 20000;
+    if (c.regions == 0)
+      c.regions = 100;
+  }
+  if (!(c.min_separation >= 0) || c.capacity > (size_t)1 << 26)
+    return NULL;
+  rs_mag_collector *k = calloc(1, sizeof *k);
+  if (!k)
+    return NULL;
+  k->cfg = c;
+  if (!rs_sphere_grid_init(&k->grid, c.regions)) {
+    free(k);
+    return NULL;
+  }
+  k->nbuckets = 1024;
+  while (k->nbuckets < 2 * c.capacity)
+    k->nbuckets *= 2;
+  k->head = malloc(k->nbuckets * sizeof *k->head);
+  if (!k->head) {
+    free(k);
+    return NULL;
+  }
+  rs_mag_collector_reset(k);
+  return k;
+}
+
+void rs_mag_collector_free(rs_mag_collector *c) {
+  if (!c)
+    return;
+  free(c->m);
+  free(c->f);
+  free(c->next);
+  free(c->head);
+  free(c);
+}
+
+void rs_mag_collector_reset(rs_mag_collector *c) {
+  c->n = c->offered = c->dups = 0;
+  c->any_accel = false;
+  c->sep = c->cfg.min_separation;
+  for (size_t i = 0; i < c->nbuckets; i++)
+    c->head[i] = -1;
+  memset(c->ata, 0, sizeof c->ata);
+  memset(c->atb, 0, sizeof c->atb);
+}
+
+static size_t bucket(const rs_mag_collector *c, int64_t ix, int64_t iy, int64_t iz) {
+  uint64_t h = (uint64_t)ix * 0x9E3779B97F4A7C15ull ^ (uint64_t)iy * 0xC2B2AE3D27D4EB4Full ^
+               (uint64_t)iz * 0x165667B19E3779F9ull;
+  h ^= h >> 29;
+  return (size_t)(h & (c->nbuckets - 1));
+}
+
+static int64_t cell(double v, double sep) { return (int64_t)floor(v / sep); }
+
+static bool near_kept(const rs_mag_collector *c, const double m[3]) {
+  int64_t ix = cell(m[0], c->sep), iy = cell(m[1], c->sep), iz = cell(m[2], c->sep);
+  double s2 = c->sep * c->sep;
+  for (int dx = -1; dx <= 1; dx++)
+    for (int dy = -1; dy <= 1; dy++)
+      for (int dz = -1; dz <= 1; dz++)
+        for (long i = c->head[bucket(c, ix + dx, iy + dy, iz + dz)]; i >= 0; i = c->next[i]) {
+          double a = m[0] - c->m[i][0], b = m[1] - c->m[i][1], d = m[2] - c->m[i][2];
+          if (a * a + b * b + d * d < s2)
+            return true;
+        }
+  return false;
+}
+
+static bool grow(rs_mag_collector *c) {
+  size_t cap = c->cap ? c->cap * 2 : 1024;
+  if (cap > c->cfg.capacity)
+    cap = c->cfg.capacity;
+  double(*m)[3] = realloc(c->m, cap * sizeof *m);
+  if (!m)
+    return false;
+  c->m = m;
+  double(*f)[3] = realloc(c->f, cap * sizeof *f);
+  if (!f)
+    return false;
+  c->f = f;
+  long *nx = realloc(c->next, cap * sizeof *nx);
+  if (!nx)
+    return false;
+  c->next = nx;
+  c->cap = cap;
+  return true;
+}
+
+rs_mag_add_status rs_mag_collector_add(rs_mag_collector *c, const double m[3],
+                                       const double accel[3]) {
+  c->offered++;
+  if (!isfinite(m[0]) || !isfinite(m[1]) || !isfinite(m[2]))
+    return RS_MAG_REJECTED;
+  if (c->n == 0) {
+    if (c->sep <= 0)
+      c->sep = fmax(0.01 * rs_v3_norm(m), 1e-12);
+    memcpy(c->origin, m, sizeof c->origin);
+  }
+  if (c->n && near_kept(c, m)) {
+    c->dups++;
+    return RS_MAG_DUPLICATE;
+  }
+  if (c->n >= c->cfg.capacity)
+    return RS_MAG_FULL;
+  if (c->n == c->cap && !grow(c))
+    return RS_MAG_FULL;
+  size_t i = c->n++;
+  memcpy(c->m[i], m, sizeof c->m[i]);
+  bool has_accel = accel && isfinite(accel[0]) && isfinite(accel[1]) && isfinite(accel[2]);
+  for (int a = 0; a < 3; a++)
+    c->f[i][a] = has_accel ? accel[a] : NAN;
+  c->any_accel |= has_accel;
+  size_t b = bucket(c, cell(m[0], c->sep), cell(m[1], c->sep), cell(m[2], c->sep));
+  c->next[i] = c->head[b];
+  c->head[b] = (long)i;
+  double x[3] = {m[0] - c->origin[0], m[1] - c->origin[1], m[2] - c->origin[2]};
+  double row[4] = {2 * x[0], 2 * x[1], 2 * x[2], 1}, t = rs_v3_dot(x, x);
+  for (int r = 0; r < 4; r++) {
+    c->atb[r] += row[r] * t;
+    for (int q = 0; q < 4; q++)
+      c->ata[r * 4 + q] += row[r] * row[q];
+  }
+  return RS_MAG_ADDED;
+}
+
+size_t rs_mag_collector_count(const rs_mag_collector *c) { return c->n; }
+size_t rs_mag_collector_offered(const rs_mag_collector *c) { return c->offered; }
+size_t rs_mag_collector_duplicates(const rs_mag_collector *c) { return c->dups; }
+double rs_mag_collector_separation(const rs_mag_collector *c) { return c->sep; }
+const rs_sphere_grid *rs_mag_collector_grid(const rs_mag_collector *c) { return &c->grid; }
+
+const double (*rs_mag_collector_samples(const rs_mag_collector *c))[3] {
+  return (const double(*)[3])c->m;
+}
+
+const double (*rs_mag_collector_accel(const rs_mag_collector *c))[3] {
+  return c->any_accel ? (const double(*)[3])c->f : NULL;
+}
+
+double rs_mag_collector_coverage(const rs_mag_collector *c, unsigned *counts, double centre[3]) {
+  if (counts)
+    memset(counts, 0, c->grid.n * sizeof *counts);
+  double p[4];
+  if (c->n < 10 || !rs_la_cholesky_solve(c->ata, c->atb, 4, p)) {
+    if (centre)
+      centre[0] = centre[1] = centre[2] = NAN;
+    return 0;
+  }
+  double ctr[3] = {c->origin[0] + p[0], c->origin[1] + p[1], c->origin[2] + p[2]};
+  if (centre)
+    memcpy(centre, ctr, sizeof ctr);
+  unsigned local[RS_SPHERE_MAX_REGIONS];
+  unsigned *cnt = counts ? counts : local;
+  if (!counts)
+    memset(local, 0, sizeof local);
+  for (size_t i = 0; i < c->n; i++) {
+    double d[3] = {c->m[i][0] - ctr[0], c->m[i][1] - ctr[1], c->m[i][2] - ctr[2]};
+    cnt[rs_sphere_grid_find(&c->grid, d)]++;
+  }
+  size_t covered = 0;
+  for (size_t k = 0; k < c->grid.n; k++)
+    covered += cnt[k] > 0;
+  return 100.0 * (double)covered / (double)c->grid.n;
+}
+
+bool rs_mag_collector_calibrate(const rs_mag_collector *c, const rs_mag_options *o, rs_calib *out,
+                                rs_mag_quality *q) {
+  rs_mag_options opt;
+  if (o)
+    opt = *o;
+  else
+    rs_mag_options_default(&opt);
+  if (opt.regions == 0)
+    opt.regions = c->grid.n;
+  return rs_mag_calibrate(rs_mag_collector_samples(c), c->n, rs_mag_collector_accel(c), &opt, out,
+                          q);
+}
