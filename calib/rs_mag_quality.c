@@ -238,46 +238,68 @@ bool rs_mag_calibrate(const double (*m)[3], size_t n, const double (*accel)[3],
   }
 
   unsigned char *use = malloc(n), *mask = malloc(n);
-  double *res = malloc(n * sizeof *res);
-  if (!use || !mask || !res) {
+  double *res = malloc(n * sizeof *res), *tmp = malloc(n * sizeof *tmp);
+  if (!use || !mask || !res || !tmp) {
     free(use);
     free(mask);
     free(res);
+    free(tmp);
     rs_calib_text_add(why, "out of memory");
     q->failed |= RS_MAG_GATE_SAMPLES;
     return false;
   }
   memset(use, 1, n);
+  size_t out_n = 0;
+  if (o.reject_outliers) {
+    /* gross outliers first (overflow readings, glitches): far from the
+     * per-axis median compared with the median distance from it; valid
+     * readings on any ellipsoid of sane shape stay within a factor 3 */
+    double med[3];
+    for (int a = 0; a < 3; a++) {
+      for (size_t i = 0; i < n; i++)
+        tmp[i] = m[i][a];
+      med[a] = median(tmp, n);
+    }
+    for (size_t i = 0; i < n; i++) {
+      double d[3] = {m[i][0] - med[0], m[i][1] - med[1], m[i][2] - med[2]};
+      res[i] = tmp[i] = rs_v3_norm(d);
+    }
+    double dm = median(tmp, n);
+    for (size_t i = 0; i < n; i++)
+      if (res[i] > 3 * dm || res[i] < dm / 3) {
+        use[i] = 0;
+        out_n++;
+      }
+  }
   rs_mag_fit f;
   rs_mag_fit_status st = rs_mag_fit_method(o.method, m, n, use, &f);
-  if (st == RS_MAG_FIT_OK && o.reject_outliers && o.method != RS_MAG_MINMAX) {
-    /* readings far off the fitted surface (a robust 6 sigma, at least 1 %
-     * of the field) are left out and the fit repeated once */
+  for (int pass = 0; pass < 3 && st == RS_MAG_FIT_OK && o.reject_outliers &&
+                     o.method != RS_MAG_MINMAX;
+       pass++) {
+    /* then readings off the fitted surface by more than a robust 6 sigma
+     * (at least 1 % of the field); refit while that finds new ones */
+    size_t k = 0;
     for (size_t i = 0; i < n; i++) {
       double c[3];
       calibrated(&f, m[i], c);
       res[i] = fabs(rs_v3_norm(c) / f.field_strength - 1);
-      mask[i] = 0;
+      if (use[i])
+        tmp[k++] = res[i];
     }
-    double *tmp = malloc(n * sizeof *tmp);
-    double sigma = 0;
-    if (tmp) {
-      memcpy(tmp, res, n * sizeof *tmp);
-      sigma = 1.4826 * median(tmp, n);
-      free(tmp);
-    }
+    double sigma = 1.4826 * median(tmp, k);
     double limit = fmax(6 * sigma, 0.01);
-    size_t out_n = 0;
+    size_t found = 0;
     for (size_t i = 0; i < n; i++)
-      if (res[i] > limit) {
+      if (use[i] && res[i] > limit) {
         use[i] = 0;
-        out_n++;
+        found++;
       }
-    if (out_n) {
-      q->outliers = out_n;
-      st = rs_mag_fit_method(o.method, m, n, use, &f);
-    }
+    if (!found)
+      break;
+    out_n += found;
+    st = rs_mag_fit_method(o.method, m, n, use, &f);
   }
+  q->outliers = out_n;
   q->used = n - q->outliers;
   if (st != RS_MAG_FIT_OK || !(f.field_strength > 0) || !isfinite(f.axis_ratio)) {
     rs_calib_text_add(why, "no %s fits the readings: turn the rig about other axes and cover "
@@ -286,6 +308,7 @@ bool rs_mag_calibrate(const double (*m)[3], size_t n, const double (*accel)[3],
     free(use);
     free(mask);
     free(res);
+    free(tmp);
     return false;
   }
   q->fitted = true;
@@ -433,5 +456,6 @@ bool rs_mag_calibrate(const double (*m)[3], size_t n, const double (*accel)[3],
   free(use);
   free(mask);
   free(res);
+  free(tmp);
   return q->accepted;
 }

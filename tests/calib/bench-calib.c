@@ -1,0 +1,67 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * Calibration figures: the time of a fit of 10 000 readings for each method
+ * (goal for the ellipsoid: <= 10 ms), and of a whole calibration with its
+ * quality gates. A benchmark, not a test: it prints figures and fails only
+ * when a fit fails.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "mag-sim.h"
+#include "rs_mag.h"
+
+static double now_ms(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec / 1e6;
+}
+
+static int cmp(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return x < y ? -1 : x > y;
+}
+
+int main(void) {
+  const size_t n = 10000;
+  const int runs = 21;
+  test_rng r = {99};
+  sim_world w;
+  sim_world_random(&w, &r, 2.0, 0.3, 0.15, 1);
+  double(*m)[3] = malloc(n * sizeof *m);
+  CHECK(m);
+  for (size_t i = 0; i < n; i++) {
+    double R[3][3];
+    sim_random_rot(&r, R);
+    sim_read(&w, &r, R, m[i], NULL);
+  }
+  printf("%zu readings, %d runs each: median and best time\n", n, runs);
+  for (int method = 0; method < 3; method++) {
+    double t[21];
+    for (int k = 0; k < runs; k++) {
+      rs_mag_fit f;
+      double t0 = now_ms();
+      CHECK(rs_mag_fit_method((rs_mag_method)method, (const double(*)[3])m, n, NULL, &f) ==
+            RS_MAG_FIT_OK);
+      t[k] = now_ms() - t0;
+    }
+    qsort(t, runs, sizeof *t, cmp);
+    printf("  fit %-10s %7.2f ms  (best %.2f ms)\n", rs_mag_method_name((rs_mag_method)method),
+           t[runs / 2], t[0]);
+  }
+  double t[21];
+  for (int k = 0; k < runs; k++) {
+    rs_calib c;
+    rs_mag_quality q;
+    double t0 = now_ms();
+    rs_mag_calibrate((const double(*)[3])m, n, NULL, NULL, &c, &q);
+    t[k] = now_ms() - t0;
+    CHECK(q.fitted);
+  }
+  qsort(t, runs, sizeof *t, cmp);
+  printf("  calibrate (ellipsoid, outlier passes, wobble, coverage) %7.2f ms  (best %.2f ms)\n",
+         t[runs / 2], t[0]);
+  free(m);
+  return 0;
+}
