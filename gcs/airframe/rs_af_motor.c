@@ -234,6 +234,8 @@ size_t rs_af_motor_fit_many(const rs_af_motor_log *log, const rs_af_fit_kind *ki
     rs_af_error err;
     runs[i].kind = chosen[i];
     runs[i].status = rs_af_motor_fit(log, chosen[i], opt, &runs[i].fit, &err);
+    runs[i].skipped = nkinds == 0 && chosen[i] == RS_AF_FIT_STEP &&
+                      (runs[i].status == RS_AF_ERR_NO_STEP || runs[i].status == RS_AF_ERR_NO_RESPONSE);
     snprintf(runs[i].reason, sizeof runs[i].reason, "%s", runs[i].status ? err.message : "");
   }
   return n;

@@ -160,6 +160,7 @@ rs_af_status rs_af_motor_fit(const rs_af_motor_log *log, rs_af_fit_kind kind,
 typedef struct {
   rs_af_fit_kind kind;
   rs_af_status status; /* RS_AF_OK: fit holds the result; otherwise reason says why not */
+  bool skipped;        /* not asked for, and the log is not made for it (no usable step) */
   rs_af_fit fit;
   char reason[400];
 } rs_af_fit_run;
@@ -168,7 +169,9 @@ typedef struct {
  * every fit the log supports: speed; thrust and torque when measured; step
  * when the throttle steps by at least the minimum step; with
  * opt->quadratic the duty curves (thrust_duty when thrust is measured).
- * runs must hold RS_AF_FIT_KINDS entries; returns how many were run. */
+ * In that automatic choice, a step fit that finds no usable step is
+ * marked skipped rather than counted as a failure. runs must hold
+ * RS_AF_FIT_KINDS entries; returns how many were run. */
 size_t rs_af_motor_fit_many(const rs_af_motor_log *log, const rs_af_fit_kind *kinds, size_t nkinds,
                             const rs_af_motor_options *opt, rs_af_fit_run *runs);
 void rs_af_fit_runs_clear(rs_af_fit_run *runs, size_t n);

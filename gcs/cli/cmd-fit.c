@@ -28,6 +28,10 @@ static void print_throttle(double sigma, rs_af_throttle_unit u) {
 
 static void print_run(const rs_af_fit_run *r, rs_af_throttle_unit u) {
   printf("%-12s ", rs_af_fit_kind_name(r->kind));
+  if (r->skipped) {
+    printf("skipped: %s\n", r->reason);
+    return;
+  }
   if (r->status != RS_AF_OK) {
     printf("failed (the reason is on stderr)\n");
     return;
@@ -51,7 +55,7 @@ int rs_cli_fit(int argc, char **argv) {
   g_autofree char *input = NULL, *out = NULL, *unit = NULL, *lever = NULL;
   g_auto(GStrv) kinds = NULL;
   gboolean json = FALSE, points = FALSE, quadratic = FALSE, no_delay = FALSE;
-  double low = NAN, high = NAN, settle = NAN, min_step = NAN, torque_arm = NAN;
+  double low = NAN, high = NAN, settle = NAN, min_step = NAN, torque_arm = NAN, level_tol = NAN;
   GOptionEntry entries[] = {
     {"input", 'i', 0, G_OPTION_ARG_FILENAME, &input, "motor-test log (CSV: t, throttle, rpm or omega, [thrust|thrust_g], [torque|torque_g])", "F.csv"},
     {"kind", 'k', 0, G_OPTION_ARG_STRING_ARRAY, &kinds, "fit only these (repeat or comma-separate): speed, thrust, torque, step, speed_duty, thrust_duty", "KIND"},
@@ -67,6 +71,7 @@ int rs_cli_fit(int argc, char **argv) {
     {"quadratic", 0, 0, G_OPTION_ARG_NONE, &quadratic, "also fit the quadratic duty curves (seed 004)", NULL},
     {"no-delay", 0, 0, G_OPTION_ARG_NONE, &no_delay, "no dead time in the step fit", NULL},
     {"min-step", 0, 0, G_OPTION_ARG_DOUBLE, &min_step, "smallest throttle step the step fit uses, in the log's unit (default 5 %)", "X"},
+    {"level-tol", 0, 0, G_OPTION_ARG_DOUBLE, &level_tol, "throttle change still counted as the same level, in the log's unit (default 0.2 %)", "X"},
     {NULL},
   };
   GOptionContext *ctx = g_option_context_new("motor - fit propulsion parameters from a motor-test log");
@@ -143,6 +148,7 @@ int rs_cli_fit(int argc, char **argv) {
   opt.quadratic = quadratic;
   opt.fit_delay = !no_delay;
   opt.min_step = isnan(min_step) ? NAN : rs_af_throttle_span_to_fraction(min_step, u);
+  opt.level_tol = isnan(level_tol) ? NAN : rs_af_throttle_span_to_fraction(level_tol, u);
 
   rs_af_fit_run runs[RS_AF_FIT_KINDS];
   size_t nrun = rs_af_motor_fit_many(&data.log, want, nwant, &opt, runs);
@@ -151,7 +157,7 @@ int rs_cli_fit(int argc, char **argv) {
   for (size_t i = 0; i < nrun; i++) {
     entries_out[i] = (rs_af_fit_entry){runs[i].kind, runs[i].status ? NULL : &runs[i].fit,
                                        runs[i].status ? runs[i].reason : NULL};
-    if (runs[i].status != RS_AF_OK)
+    if (runs[i].status != RS_AF_OK && !runs[i].skipped)
       rc = RS_EXIT_RUNTIME;
   }
   rs_strbuf js = RS_STRBUF_INIT;
@@ -180,7 +186,7 @@ int rs_cli_fit(int argc, char **argv) {
       print_run(&runs[i], u);
   }
   for (size_t i = 0; i < nrun; i++)
-    if (runs[i].status != RS_AF_OK)
+    if (runs[i].status != RS_AF_OK && !runs[i].skipped)
       rs_cli_error("%s fit failed: %s", rs_af_fit_kind_name(runs[i].kind), runs[i].reason);
   rs_strbuf_free(&js);
   rs_af_fit_runs_clear(runs, nrun);

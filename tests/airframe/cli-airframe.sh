@@ -38,6 +38,14 @@ grep -q 'throttle 30 % .. 70 %' "$d/rig.txt" || fail "the window is not reported
 grep -q '^step' "$d/step.txt" || fail "no step line"
 ! grep -q '^speed' "$d/step.txt" || fail "--kind step also fitted speed"
 
+# scale readings by hand, one row per level: steady fits only; the step fit
+# is skipped unless asked for
+printf 't,throttle,rpm,thrust_g\n1,30,2400,160\n2,40,3500,330\n3,50,4600,560\n4,60,5700,860\n5,70,6800,1230\n6,80,7900,1650\n' >"$d/manual.csv"
+"$cli" fit motor -i "$d/manual.csv" --settle 0 >"$d/manual.txt" || fail "fit on a table of levels"
+grep -q '^step *skipped' "$d/manual.txt" || fail "the step fit is not marked skipped"
+grep -q '^thrust .*c_T = 2.37' "$d/manual.txt" || fail "no thrust fit on the table"
+expect 1 "none usable" "$cli" fit motor -i "$d/manual.csv" --settle 0 --kind step
+
 # usage errors: 2
 expect 2 "fit motor needs --input" "$cli" fit motor
 expect 2 "say what to fit" "$cli" fit

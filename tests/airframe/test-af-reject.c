@@ -220,6 +220,22 @@ static void test_step_refusals(void) {
   CHECK_HAS(e.message, "log the speed faster");
   sim_free(&l);
 
+  /* chosen automatically, a step fit without a usable step is skipped, not failed */
+  m = sim_lesson();
+  sim_segment steady[] = {{0.4, 2.0}, {0.6, 0.05}, {0.5, 2.0}};
+  l = sim_run(&m, steady, 3);
+  log = sim_as_log(&l, &m);
+  rs_af_fit_run runs[RS_AF_FIT_KINDS];
+  size_t n = rs_af_motor_fit_many(&log, NULL, 0, NULL, runs);
+  CHECK(n == 4 && runs[3].kind == RS_AF_FIT_STEP && runs[3].skipped && runs[3].status != RS_AF_OK);
+  CHECK(runs[0].status == RS_AF_OK && !runs[0].skipped);
+  rs_af_fit_runs_clear(runs, n);
+  rs_af_fit_kind step = RS_AF_FIT_STEP;
+  n = rs_af_motor_fit_many(&log, &step, 1, NULL, runs);
+  CHECK(n == 1 && !runs[0].skipped && runs[0].status == RS_AF_ERR_NO_STEP);
+  rs_af_fit_runs_clear(runs, n);
+  sim_free(&l);
+
   /* options out of range */
   m = sim_lesson();
   l = sim_run(&m, steps, 2);
