@@ -160,6 +160,15 @@ static void test_model_flies_it(void) {
     fprintf(stderr, "max tilt %.2f deg, altitude error %.3f m\n", max_tilt * 180.0 / M_PI, max_alt_err);
   CHECK(max_alt_err < 2.0);
   CHECK(tr.rotor[0] > 0.5 * rs_airframe_hover_speed(&af.model));
+
+  /* at the lesson's 1.4 kg the fitted propulsion gives back its hover
+   * throttle 0.6085 (000_…) */
+  pf.parts.hub.mass += 0.2;
+  CHECK(rs_af_airframe_build(&pf, &fitted, &af, &err) == RS_AF_OK);
+  CHECK_NEAR(af.mass, 1.4, 1e-12);
+  if (getenv("RS_TEST_VERBOSE"))
+    fprintf(stderr, "hover throttle at 1.4 kg from the fits: %.4f\n", af.hover_throttle);
+  CHECK_NEAR(af.hover_throttle, 0.6085, 0.002);
 }
 
 int main(void) {
