@@ -16,6 +16,7 @@ if core_found
   core_sources = files(
     'rs-link.c',
     'rs-recorder.c',
+    'rs-replay.c',
     'rs-serial.c',
     'rs-source.c',
     'rs-store-db.c',

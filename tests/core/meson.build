@@ -12,6 +12,7 @@ endforeach
 if core_found
   core_glib_tests = {
     'core-store': 'test-store.c',
+    'core-replay': 'test-replay.c',
   }
   foreach name, src : core_glib_tests
     exe = executable('test-' + name, src, dependencies: core_dep)
