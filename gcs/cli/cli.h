@@ -35,3 +35,6 @@ int rs_cli_ports(int argc, char **argv);
 int rs_cli_record(int argc, char **argv);
 int rs_cli_sessions(int argc, char **argv);
 int rs_cli_info(int argc, char **argv);
+int rs_cli_replay(int argc, char **argv);
+int rs_cli_export(int argc, char **argv);
+int rs_cli_import(int argc, char **argv);

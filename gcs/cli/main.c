@@ -16,6 +16,9 @@ static const rs_cli_command commands[] = {
   {"record", "record the rig's link into the session library", rs_cli_record},
   {"sessions", "list the recorded sessions", rs_cli_sessions},
   {"info", "describe a session: frames, losses, gaps", rs_cli_info},
+  {"replay", "print a session's decoded samples in replayed time", rs_cli_replay},
+  {"export", "export a session (or a time range) to CSV in SI units", rs_cli_export},
+  {"import", "turn a raw byte capture of the link into a session", rs_cli_import},
 #endif
 };
 

@@ -9,7 +9,8 @@ cli_args = []
 
 # gcs/core's subcommands
 if core_found
-  cli_sources += files('cmd-info.c', 'cmd-ports.c', 'cmd-record.c', 'cmd-sessions.c')
+  cli_sources += files('cmd-export.c', 'cmd-import.c', 'cmd-info.c', 'cmd-ports.c',
+    'cmd-record.c', 'cmd-replay.c', 'cmd-sessions.c')
   cli_deps += core_dep
   cli_args += '-DRS_HAVE_CORE'
 endif

@@ -52,6 +52,12 @@ void rs_convert_imu(const rs_imu_raw *raw, const rs_axes *axes, rs_imu_sample *o
   rs_axes_apply(axes, f, out->f);
   rs_axes_apply(axes, w, out->w);
   rs_axes_apply(axes, th, out->dtheta);
+  for (int i = 0; i < 3; i++) {
+    /* a negated zero prints as "-0": make it plain zero */
+    out->f[i] += 0.0;
+    out->w[i] += 0.0;
+    out->dtheta[i] += 0.0;
+  }
   out->period = period;
   out->dt = n * period;
   out->n = raw->n;
@@ -76,6 +82,8 @@ void rs_convert_mag(const rs_mag_raw *raw, const rs_axes *axes, rs_mag_sample *o
   if (raw->chip == RS_MAG_CHIP_QMC5883L && raw->frame_overflow)
     over = 1;
   rs_axes_apply(axes, b, out->b);
+  for (int i = 0; i < 3; i++)
+    out->b[i] += 0.0;
   out->overflow = (uint8_t)over;
   out->period = raw->period_ms * 1e-3;
   out->chip = raw->chip;
