@@ -21,6 +21,14 @@ if core_found
   endforeach
 endif
 
+gen_capture_lib = static_library('gen_capture', 'gen-capture.c', dependencies: [proto_dep, m_dep])
+
 if core_found
   fake_rig = executable('fake-rig', 'fake-rig.c', dependencies: [glib_dep, proto_dep, m_dep])
+  test_e2e = executable('test-core-e2e', 'test-e2e.c',
+    link_with: gen_capture_lib,
+    dependencies: [glib_dep, gio_dep, sqlite_dep, common_dep, proto_dep, m_dep])
+  test('core-e2e', test_e2e, suite: ['core'], timeout: 300, is_parallel: false,
+    env: ['RS_CLI=' + rigscope_cli.full_path(), 'RS_FAKE_RIG=' + fake_rig.full_path()],
+    depends: [rigscope_cli, fake_rig])
 endif

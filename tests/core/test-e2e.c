@@ -1,0 +1,591 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * End to end through rigscope-cli with fake-rig on a pty: sequence
+ * accounting, kill -9 mid-recording, unplug/replug, the error paths and
+ * their exit codes, wrong baud, import/export. Figures go to stdout as
+ * "# FIG" lines (meson keeps them in the test log).
+ *
+ * Environment (set by meson): RS_CLI, RS_FAKE_RIG.
+ */
+#include <gio/gio.h>
+#include <glib/gstdio.h>
+#include <math.h>
+#include <sqlite3.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "gen-capture.h"
+#include "rs_csv.h"
+#include "rs_json.h"
+
+#define RS_G0_TEST 9.80665
+
+G_DEFINE_AUTOPTR_CLEANUP_FUNC(rs_json, rs_json_free)
+
+static const char *cli, *fake_rig;
+static char *tmpdir;
+static int link_no;
+
+static char *tmp(const char *name) { return g_build_filename(tmpdir, name, NULL); }
+
+static char *new_link(void) { return g_strdup_printf("%s/rig%d", tmpdir, link_no++); }
+
+/* ---- processes ---- */
+
+static void drop_to_nobody(gpointer data) {
+  if (setgid(65534) != 0 || setuid(65534) != 0)
+    _exit(99);
+}
+
+typedef struct {
+  int status; /* exit code, or -1 when killed by a signal */
+  char *out, *err;
+} result;
+
+static void result_clear(result *r) {
+  g_free(r->out);
+  g_free(r->err);
+}
+
+static GSubprocess *spawn_env(const char *const *argv, const char *const *env, gboolean nobody) {
+  g_autoptr(GSubprocessLauncher) l =
+      g_subprocess_launcher_new(G_SUBPROCESS_FLAGS_STDOUT_PIPE | G_SUBPROCESS_FLAGS_STDERR_PIPE);
+  for (int i = 0; env && env[i]; i += 2)
+    g_subprocess_launcher_setenv(l, env[i], env[i + 1], TRUE);
+  if (nobody)
+    g_subprocess_launcher_set_child_setup(l, drop_to_nobody, NULL, NULL);
+  g_autoptr(GError) error = NULL;
+  GSubprocess *p = g_subprocess_launcher_spawnv(l, argv, &error);
+  g_assert_no_error(error);
+  return p;
+}
+
+static GSubprocess *spawn(const char *const *argv) { return spawn_env(argv, NULL, FALSE); }
+
+static result finish(GSubprocess *p) {
+  result r = {0};
+  g_autoptr(GError) error = NULL;
+  g_subprocess_communicate_utf8(p, NULL, NULL, &r.out, &r.err, &error);
+  g_assert_no_error(error);
+  r.status = g_subprocess_get_if_exited(p) ? g_subprocess_get_exit_status(p) : -1;
+  g_object_unref(p);
+  return r;
+}
+
+static result run_env(const char *const *argv, const char *const *env, gboolean nobody) {
+  return finish(spawn_env(argv, env, nobody));
+}
+
+static result run(const char *const *argv) { return run_env(argv, NULL, FALSE); }
+
+static void wait_exists(const char *path) {
+  for (int i = 0; i < 500 && !g_file_test(path, G_FILE_TEST_EXISTS); i++)
+    g_usleep(10000);
+  g_assert_true(g_file_test(path, G_FILE_TEST_EXISTS));
+}
+
+/* ---- reading results ---- */
+
+static gint64 sql_int(const char *db, const char *sql) {
+  sqlite3 *h = NULL;
+  g_assert_cmpint(sqlite3_open_v2(db, &h, SQLITE_OPEN_READWRITE, NULL), ==, SQLITE_OK);
+  sqlite3_stmt *st = NULL;
+  g_assert_cmpint(sqlite3_prepare_v2(h, sql, -1, &st, NULL), ==, SQLITE_OK);
+  gint64 v = sqlite3_step(st) == SQLITE_ROW ? sqlite3_column_int64(st, 0) : G_MININT64;
+  sqlite3_finalize(st);
+  sqlite3_close(h);
+  return v;
+}
+
+static gboolean integrity_ok(const char *db) {
+  sqlite3 *h = NULL;
+  if (sqlite3_open_v2(db, &h, SQLITE_OPEN_READWRITE, NULL) != SQLITE_OK)
+    return FALSE;
+  sqlite3_stmt *st = NULL;
+  gboolean ok = sqlite3_prepare_v2(h, "PRAGMA integrity_check", -1, &st, NULL) == SQLITE_OK &&
+                sqlite3_step(st) == SQLITE_ROW &&
+                !g_strcmp0((const char *)sqlite3_column_text(st, 0), "ok");
+  sqlite3_finalize(st);
+  sqlite3_close(h);
+  return ok;
+}
+
+static rs_json *load_json(const char *path) {
+  g_autofree char *text = NULL;
+  gsize len = 0;
+  g_assert_true(g_file_get_contents(path, &text, &len, NULL));
+  rs_json_error e;
+  rs_json *j = rs_json_parse(text, len, &e);
+  if (!j)
+    g_error("%s: %s", path, e.message);
+  return j;
+}
+
+static rs_json *parse_json(const char *text) {
+  rs_json_error e;
+  rs_json *j = rs_json_parse(text, strlen(text), &e);
+  if (!j)
+    g_error("json: %s in %s", e.message, text);
+  return j;
+}
+
+static double jnum(const rs_json *j, const char *key) {
+  double v = NAN;
+  g_assert_true(rs_json_number(rs_json_get(j, key), &v));
+  return v;
+}
+
+static rs_json *info_json(const char *db, const char *session) {
+  const char *argv[] = {cli, "info", session, "--json", "--db", db, NULL};
+  result r = run(argv);
+  g_assert_cmpint(r.status, ==, 0);
+  rs_json *j = parse_json(r.out);
+  result_clear(&r);
+  return j;
+}
+
+/* ---- tests ---- */
+
+/* 30 s of rig time (at 5× speed), the link model dropping every 17th
+ * frame: stored = delivered exactly, lost = dropped. */
+static void accounting(void) {
+  g_autofree char *link = new_link(), *db = tmp("acct.db"), *stats = tmp("acct.json");
+  const char *rig[] = {fake_rig, "--link", link, "--speed", "5", "--duration", "30",
+                       "--drop-every", "17", "--wait-open", "--stats", stats, NULL};
+  GSubprocess *r = spawn(rig);
+  wait_exists(link);
+  const char *rec[] = {cli, "record", "--port", link, "--db", db, "--duration", "7.5",
+                       "--note", "accounting", NULL};
+  result rr = run(rec);
+  result fr = finish(r);
+  g_assert_cmpint(fr.status, ==, 0);
+  g_assert_cmpint(rr.status, ==, 0);
+  g_autoptr(rs_json) s = NULL;
+  s = load_json(stats);
+  double sent = jnum(s, "sent"), dropped = jnum(s, "dropped"), delivered = jnum(s, "delivered");
+  const rs_json *seqs = rs_json_get(s, "delivered_seq");
+  g_assert_cmpfloat(delivered, ==, sent - dropped);
+  g_assert_cmpuint(rs_json_count(seqs), ==, (size_t)delivered);
+  /* every delivered frame is stored, once, and nothing else */
+  gint64 stored = sql_int(db, "SELECT count(*) FROM frame WHERE session = 1");
+  g_assert_cmpint(stored, ==, (gint64)delivered);
+  gint64 distinct = sql_int(db, "SELECT count(DISTINCT seq) FROM frame WHERE session = 1");
+  g_assert_cmpint(distinct, ==, stored);
+  double seq_sum = 0;
+  for (size_t i = 0; i < rs_json_count(seqs); i++) {
+    double v;
+    rs_json_number(rs_json_at(seqs, i), &v);
+    seq_sum += v;
+  }
+  g_assert_cmpint(sql_int(db, "SELECT sum(seq) FROM frame WHERE session = 1"), ==, (gint64)seq_sum);
+  g_autoptr(rs_json) info = info_json(db, "1");
+  g_assert_cmpfloat(jnum(info, "frames"), ==, delivered);
+  g_assert_cmpfloat(jnum(info, "lost_frames"), ==, dropped);
+  g_assert_cmpfloat(jnum(info, "integrity_failures"), ==, 0);
+  g_assert_cmpfloat(jnum(info, "duration_s"), >, 29.0);
+  /* each IMU frame holds 4 blocks */
+  const rs_json *per = rs_json_get(info, "frames_per_type");
+  const rs_json *smp = rs_json_get(info, "samples");
+  g_assert_cmpfloat(jnum(smp, "imu"), ==, 4 * jnum(per, "imu"));
+  g_assert_cmpfloat(jnum(smp, "mag"), ==, 3 * jnum(per, "mag"));
+  g_assert_true(integrity_ok(db));
+  printf("# FIG accounting: rig time 30 s at 5x; sent %.0f, dropped by the link model %.0f, "
+         "delivered %.0f, stored %" G_GINT64_FORMAT ", lost (counted) %.0f, integrity failures %.0f\n",
+         sent, dropped, delivered, stored, jnum(info, "lost_frames"),
+         jnum(info, "integrity_failures"));
+  result_clear(&rr);
+  result_clear(&fr);
+}
+
+/* kill -9 the recorder 20 times: the file stays sound and at most 250 ms
+ * of data before the kill is missing. */
+static void kill9(void) {
+  g_autofree char *db = tmp("kill.db");
+  double worst = 0, total = 0;
+  GRand *rng = g_rand_new_with_seed(42);
+  for (int i = 1; i <= 20; i++) {
+    g_autofree char *link = new_link();
+    const char *rig[] = {fake_rig, "--link", link, "--speed", "4", "--duration", "400",
+                         "--wait-open", NULL};
+    GSubprocess *r = spawn(rig);
+    wait_exists(link);
+    const char *rec[] = {cli, "record", "--port", link, "--db", db, NULL};
+    GSubprocess *p = spawn(rec);
+    g_usleep((gulong)g_rand_int_range(rng, 500000, 1000000));
+    gint64 kill_at = g_get_real_time();
+    g_subprocess_force_exit(p);
+    result pr = finish(p);
+    g_assert_cmpint(pr.status, ==, -1); /* it died of the signal */
+    g_subprocess_send_signal(r, SIGTERM);
+    result fr = finish(r);
+    result_clear(&pr);
+    result_clear(&fr);
+    g_assert_true(integrity_ok(db));
+    g_autofree char *q = g_strdup_printf(
+        "SELECT s.start_us + max(f.host_us) FROM frame f JOIN session s ON s.id = f.session"
+        " WHERE f.session = %d",
+        i);
+    gint64 last = sql_int(db, q);
+    g_assert_cmpint(last, >, 0);
+    double loss = (kill_at - last) * 1e-3;
+    g_assert_cmpfloat(loss, <=, 250.0);
+    worst = MAX(worst, loss);
+    total += loss;
+  }
+  /* all 20 sessions are there, none with an end (they were killed) */
+  g_assert_cmpint(sql_int(db, "SELECT count(*) FROM session WHERE end_us IS NULL"), ==, 20);
+  const char *ls[] = {cli, "sessions", "--db", db, NULL};
+  result r = run(ls);
+  g_assert_cmpint(r.status, ==, 0);
+  g_assert_nonnull(strstr(r.out, "interrupted"));
+  result_clear(&r);
+  printf("# FIG kill -9: 20 kills, every file passed integrity_check; data missing before the "
+         "kill (newest stored frame's receive time to the kill): mean %.0f ms, worst %.0f ms "
+         "(commit interval 100 ms, goal <= 250 ms)\n",
+         total / 20, worst);
+  g_rand_free(rng);
+}
+
+/* The port goes away 10 times: each time the recorder is back within 2 s
+ * of the port's return, and every frame sent while plugged is stored. */
+static void unplug(void) {
+  g_autofree char *link = new_link(), *db = tmp("unplug.db"), *stats = tmp("unplug.json");
+  const char *rig[] = {fake_rig, "--link", link, "--speed", "2", "--duration", "13.6",
+                       "--unplug-every", "0.4", "--unplug-for", "0.2", "--wait-open",
+                       "--stats", stats, NULL};
+  GSubprocess *r = spawn(rig);
+  wait_exists(link);
+  const char *rec[] = {cli, "record", "--port", link, "--db", db, "--duration", "7.6", NULL};
+  result rr = run(rec);
+  result fr = finish(r);
+  g_assert_cmpint(rr.status, ==, 0);
+  g_assert_cmpint(fr.status, ==, 0);
+  g_autoptr(rs_json) s = load_json(stats);
+  const rs_json *plugs = rs_json_get(s, "plugs_us");
+  g_assert_cmpuint(rs_json_count(plugs), >=, 11);
+  /* the reconnections, in order, against the plug times after the first */
+  sqlite3 *h = NULL;
+  g_assert_cmpint(sqlite3_open_v2(db, &h, SQLITE_OPEN_READONLY, NULL), ==, SQLITE_OK);
+  sqlite3_stmt *st = NULL;
+  sqlite3_prepare_v2(h,
+                     "SELECT s.start_us + e.host_us, e.value FROM event e JOIN session s"
+                     " ON s.id = e.session WHERE e.kind = 'reconnected' ORDER BY e.t_us, e.id",
+                     -1, &st, NULL);
+  guint n = 0;
+  double worst = 0, sum = 0, gap_sum = 0;
+  while (sqlite3_step(st) == SQLITE_ROW) {
+    double plug;
+    g_assert_true(rs_json_number(rs_json_at(plugs, n + 1), &plug));
+    double back_ms = (sqlite3_column_int64(st, 0) - plug) * 1e-3;
+    g_assert_cmpfloat(back_ms, >=, 0);
+    g_assert_cmpfloat(back_ms, <=, 2000);
+    worst = MAX(worst, back_ms);
+    sum += back_ms;
+    gap_sum += sqlite3_column_double(st, 1);
+    n++;
+  }
+  sqlite3_finalize(st);
+  sqlite3_close(h);
+  g_assert_cmpuint(n, >=, 10);
+  g_autoptr(rs_json) info = info_json(db, "1");
+  g_assert_cmpfloat(jnum(info, "gaps"), >=, 10);
+  g_assert_cmpfloat(jnum(info, "frames"), ==, jnum(s, "delivered"));
+  g_assert_cmpfloat(jnum(info, "lost_frames"), ==, jnum(s, "unplugged_lost"));
+  g_assert_true(integrity_ok(db));
+  printf("# FIG unplug: %u unplug/replug cycles (0.2 s unplugged each); reconnected after the "
+         "port returned: mean %.0f ms, worst %.0f ms (goal <= 2000 ms); gaps recorded %.0f "
+         "(mean length %.2f s); frames delivered %.0f = stored %.0f; lost while unplugged %.0f = "
+         "counted %.0f\n",
+         n, sum / n, worst, jnum(info, "gaps"), gap_sum / n, jnum(s, "delivered"),
+         jnum(info, "frames"), jnum(s, "unplugged_lost"), jnum(info, "lost_frames"));
+  result_clear(&rr);
+  result_clear(&fr);
+}
+
+static void write_bytes(const char *path, const char *data, gsize len) {
+  g_assert_true(g_file_set_contents(path, data, (gssize)len, NULL));
+}
+
+static void expect(const char *const *argv, int code, const char *needle) {
+  result r = run(argv);
+  if (r.status != code || (needle && !strstr(r.err, needle)))
+    g_error("%s %s: exit %d (expected %d), stderr: %s", argv[1], argv[2] ? argv[2] : "",
+            r.status, code, r.err);
+  result_clear(&r);
+}
+
+static void errors(void) {
+  g_autofree char *link = new_link(), *db = tmp("err.db");
+  const char *rig[] = {fake_rig, "--link", link, "--duration", "30", NULL};
+  GSubprocess *r = spawn(rig);
+  wait_exists(link);
+  /* busy: a second recorder on the same port */
+  const char *rec1[] = {cli, "record", "--port", link, "--db", db, NULL};
+  GSubprocess *first = spawn(rec1);
+  g_usleep(400000);
+  const char *rec2[] = {cli, "record", "--port", link, "--db", db, "--duration", "1", NULL};
+  expect(rec2, 1, "busy");
+  g_subprocess_send_signal(first, SIGINT);
+  result fr = finish(first);
+  g_assert_cmpint(fr.status, ==, 0); /* SIGINT is a clean stop */
+  g_assert_nonnull(strstr(fr.out, "interrupted"));
+  result_clear(&fr);
+  g_assert_cmpint(sql_int(db, "SELECT count(*) FROM session"), ==, 1); /* no empty session */
+  g_assert_cmpint(sql_int(db, "SELECT count(*) FROM session WHERE end_us IS NOT NULL"), ==, 1);
+
+  /* no such port */
+  g_autofree char *nothing = tmp("no-such-port");
+  const char *rec3[] = {cli, "record", "--port", nothing, "--db", db, NULL};
+  expect(rec3, 1, "plugged in");
+
+  /* permission denied: as an unprivileged user on a port it cannot open */
+  gboolean root = geteuid() == 0;
+  g_autofree char *slave = g_file_read_link(link, NULL);
+  if (!root)
+    g_chmod(slave, 0);
+  g_autofree char *nobody_db = tmp("nobody/x.db");
+  const char *rec4[] = {cli, "record", "--port", link, "--db", nobody_db, "--duration", "1", NULL};
+  result pr = run_env(rec4, NULL, root);
+  g_assert_cmpint(pr.status, ==, 1);
+  g_assert_nonnull(strstr(pr.err, "dialout"));
+  g_assert_nonnull(strstr(pr.err, "usermod -aG dialout"));
+  result_clear(&pr);
+  if (!root)
+    g_chmod(slave, 0600);
+
+  /* disk full: the library may not grow past 60 pages */
+  g_autofree char *full = tmp("full.db");
+  const char *env[] = {"RIGSCOPE_TEST_MAX_PAGES", "60", NULL};
+  g_autofree char *link2 = new_link();
+  const char *rig2[] = {fake_rig, "--link", link2, "--speed", "20", "--duration", "600",
+                        "--wait-open", NULL};
+  GSubprocess *r2 = spawn(rig2);
+  wait_exists(link2);
+  const char *rec5[] = {cli, "record", "--port", link2, "--db", full, "--duration", "20", NULL};
+  gint64 t0 = g_get_monotonic_time();
+  result dr = run_env(rec5, env, FALSE);
+  g_assert_cmpint(dr.status, ==, 1);
+  g_assert_nonnull(strstr(dr.err, "disk is full"));
+  g_assert_nonnull(strstr(dr.err, "kept"));
+  g_assert_cmpint(g_get_monotonic_time() - t0, <, 15 * G_USEC_PER_SEC); /* it stopped by itself */
+  result_clear(&dr);
+  g_subprocess_send_signal(r2, SIGTERM);
+  result f2 = finish(r2);
+  result_clear(&f2);
+  g_assert_true(integrity_ok(full));
+  g_assert_cmpint(sql_int(full, "SELECT count(*) FROM frame"), >, 50);
+  g_assert_cmpint(sql_int(full, "SELECT frames FROM session WHERE id = 1"), ==,
+                  sql_int(full, "SELECT count(*) FROM frame"));
+
+  /* a read-only library: recording refuses, reading works */
+  g_autofree char *rodir = tmp("ro");
+  g_mkdir(rodir, 0777);
+  g_chmod(rodir, 0777);
+  g_autofree char *ro = tmp("ro/lib.db");
+  {
+    g_autofree char *gen = tmp("ro-cap.bin");
+    FILE *f = fopen(gen, "wb");
+    gen_capture_stats st;
+    gen_capture_write(f, &(gen_capture_opts){.seconds = 5, .t0_us = 1000}, &st);
+    fclose(f);
+    const char *imp[] = {cli, "import", gen, "--db", ro, NULL};
+    expect(imp, 0, NULL);
+  }
+  g_chmod(ro, 0444);
+  const char *rec6[] = {cli, "record", "--port", link, "--db", ro, "--duration", "1", NULL};
+  result rr = run_env(rec6, NULL, root);
+  g_assert_cmpint(rr.status, ==, 1);
+  g_assert_nonnull(strstr(rr.err, "read-only"));
+  result_clear(&rr);
+  const char *ls_ro[] = {cli, "sessions", "--db", ro, NULL};
+  result lr = run_env(ls_ro, NULL, root);
+  g_assert_cmpint(lr.status, ==, 0);
+  g_assert_nonnull(strstr(lr.out, "ro-cap.bin"));
+  result_clear(&lr);
+
+  /* damaged, foreign, newer */
+  g_autofree char *garbage = tmp("garbage.db");
+  char junk[4096];
+  for (size_t i = 0; i < sizeof junk; i++)
+    junk[i] = (char)(i * 13 + 7);
+  write_bytes(garbage, junk, sizeof junk);
+  const char *ls1[] = {cli, "sessions", "--db", garbage, NULL};
+  expect(ls1, 1, "damaged");
+  const char *rec7[] = {cli, "record", "--port", link, "--db", garbage, "--duration", "1", NULL};
+  expect(rec7, 1, "damaged");
+  g_autofree char *foreign = tmp("foreign.db");
+  sqlite3 *h;
+  sqlite3_open(foreign, &h);
+  sqlite3_exec(h, "CREATE TABLE photos (path TEXT)", NULL, NULL, NULL);
+  sqlite3_close(h);
+  const char *ls2[] = {cli, "sessions", "--db", foreign, NULL};
+  expect(ls2, 1, "another program");
+  g_autofree char *newer = g_strdup(db);
+  sqlite3_open(newer, &h);
+  sqlite3_exec(h, "PRAGMA user_version = 7", NULL, NULL, NULL);
+  sqlite3_close(h);
+  const char *ls3[] = {cli, "sessions", "--db", newer, NULL};
+  expect(ls3, 1, "upgrade rigscope");
+  const char *info3[] = {cli, "info", "1", "--db", newer, NULL};
+  expect(info3, 1, "newer rigscope");
+
+  /* usage errors are exit 2, --help is 0 */
+  const char *u1[] = {cli, "record", NULL};
+  expect(u1, 2, "--port");
+  const char *u2[] = {cli, "info", "--db", ro, NULL};
+  expect(u2, 2, "SESSION");
+  const char *u3[] = {cli, "export", "1", "--db", ro, NULL};
+  expect(u3, 2, "--csv");
+  const char *u4[] = {cli, "replay", "1", "--speed", "100", "--db", ro, NULL};
+  expect(u4, 2, "0.1 and 50");
+  const char *u5[] = {cli, "sessions", "--bogus", NULL};
+  expect(u5, 2, "--help");
+  const char *u6[] = {cli, "info", "first", "--db", ro, NULL};
+  expect(u6, 2, "not a session");
+  const char *u7[] = {cli, "info", "99", "--db", ro, NULL};
+  expect(u7, 1, "no session 99");
+  static const char *const cmds[] = {"ports", "record", "sessions", "info", "replay", "export",
+                                     "import", NULL};
+  for (int i = 0; cmds[i]; i++) {
+    const char *hv[] = {cli, cmds[i], "--help", NULL};
+    result hr = run(hv);
+    g_assert_cmpint(hr.status, ==, 0);
+    g_assert_nonnull(strstr(hr.out, "Usage:"));
+    result_clear(&hr);
+  }
+  g_subprocess_send_signal(r, SIGTERM);
+  result rf = finish(r);
+  result_clear(&rf);
+  printf("# FIG errors: port busy, missing port, permission denied (dialout), disk full "
+         "(max_page_count 60: stopped, %" G_GINT64_FORMAT " frames kept, integrity ok), "
+         "read-only, damaged, foreign and newer-schema files: each its message, exit 1; usage "
+         "errors exit 2\n",
+         sql_int(full, "SELECT count(*) FROM frame"));
+}
+
+static void wrong_baud(void) {
+  g_autofree char *link = new_link(), *db = tmp("baud.db");
+  const char *rig[] = {fake_rig, "--link", link, "--garbage", "9600", "--duration", "30", NULL};
+  GSubprocess *r = spawn(rig);
+  wait_exists(link);
+  const char *rec[] = {cli, "record", "--port", link, "--db", db, "--duration", "4", NULL};
+  result rr = run(rec);
+  g_assert_cmpint(rr.status, ==, 1);
+  g_assert_nonnull(strstr(rr.err, "check the baud rate"));
+  g_autoptr(rs_json) info = info_json(db, "last");
+  g_assert_cmpfloat(jnum(info, "wrong_baud_events"), >=, 1);
+  g_assert_cmpfloat(jnum(info, "frames"), ==, 0);
+  g_assert_cmpfloat(jnum(info, "raw_bytes"), >, 1000); /* the bytes are kept anyway */
+  g_subprocess_send_signal(r, SIGTERM);
+  result fr = finish(r);
+  result_clear(&fr);
+  result_clear(&rr);
+}
+
+static size_t read_file(void *ctx, char *buf, size_t cap) { return fread(buf, 1, cap, ctx); }
+
+/* A generated capture imports exactly; its export reads back by the
+ * calib/model column names. */
+static void import_export(void) {
+  g_autofree char *cap = tmp("cap.bin"), *db = tmp("imp.db"), *csv = tmp("imp.csv");
+  FILE *f = fopen(cap, "wb");
+  gen_capture_stats st;
+  /* starts 60 s before the 32-bit wrap: the clock must unwrap */
+  g_assert_cmpint(gen_capture_write(f, &(gen_capture_opts){.seconds = 120, .drop_every = 23,
+                                                            .t0_us = UINT32_MAX - 60000000u},
+                                    &st),
+                  ==, 0);
+  fclose(f);
+  const char *imp[] = {cli, "import", cap, "--db", db, "--note", "generated", NULL};
+  result ir = run(imp);
+  g_assert_cmpint(ir.status, ==, 0);
+  g_assert_nonnull(strstr(ir.out, "session 1"));
+  result_clear(&ir);
+  g_autoptr(rs_json) info = info_json(db, "1");
+  g_assert_cmpfloat(jnum(info, "frames"), ==, (double)st.written);
+  g_assert_cmpfloat(jnum(info, "lost_frames"), ==, (double)st.dropped);
+  g_assert_cmpfloat(jnum(info, "integrity_failures"), ==, 0);
+  g_assert_cmpfloat(jnum(info, "raw_bytes"), ==, (double)st.bytes);
+  g_assert_cmpfloat(jnum(info, "duration_s"), >, 119.0);
+  g_assert_cmpfloat(jnum(info, "duration_s"), <, 120.1);
+  const rs_json *smp = rs_json_get(info, "samples");
+  g_assert_cmpfloat(jnum(smp, "imu"), ==, (double)st.imu_blocks);
+  g_assert_cmpfloat(jnum(smp, "mag"), ==, (double)st.mag_samples);
+  g_assert_cmpfloat(jnum(smp, "range"), ==, (double)st.range_samples);
+
+  const char *ex[] = {cli, "export", "1", "--csv", csv, "--db", db, "--from", "10", "--to", "70",
+                      NULL};
+  result er = run(ex);
+  g_assert_cmpint(er.status, ==, 0);
+  result_clear(&er);
+  FILE *in = fopen(csv, "r");
+  rs_csv_column cols[] = {{"t"}, {"ax"}, {"ay"}, {"az"}, {"gx"}, {"gy"}, {"gz"},
+                          {"mx"}, {"my"}, {"mz"}};
+  rs_csv_error ce;
+  rs_csv_reader *rd = rs_csv_open(read_file, in, cols, G_N_ELEMENTS(cols), &ce);
+  if (!rd)
+    g_error("export is not readable by name: %s", ce.message);
+  double v[10];
+  guint rows = 0;
+  double first_t = NAN, last_t = NAN, az_sum = 0;
+  int got;
+  while ((got = rs_csv_next(rd, v, &ce)) == 1) {
+    if (rows == 0)
+      first_t = v[0];
+    last_t = v[0];
+    az_sum += v[3];
+    /* 1.7 °/s about chip z (up) is -1.7 °/s about body z (down) */
+    g_assert_cmpfloat(fabs(v[6] + 1.7 * M_PI / 180), <, 1e-6);
+    rows++;
+  }
+  if (got < 0)
+    g_error("export line %lu: %s", ce.line, ce.message);
+  rs_csv_close(rd);
+  fclose(in);
+  /* 60 s of IMU blocks at 20 per second, less the dropped frames */
+  g_assert_cmpuint(rows, >, 60 * 20 * 22 / 23 - 30);
+  g_assert_cmpuint(rows, <, 60 * 20 + 1);
+  g_assert_cmpfloat(first_t, >=, 10.0);
+  g_assert_cmpfloat(last_t, <, 70.0);
+  g_assert_cmpfloat(fabs(az_sum / rows + RS_G0_TEST), <, 0.01); /* level: -9.81 */
+
+  /* not a capture: an error and no session left behind */
+  g_autofree char *junk = tmp("junk.bin");
+  write_bytes(junk, "hello, this is not a capture\n", 29);
+  const char *imp2[] = {cli, "import", junk, "--db", db, NULL};
+  expect(imp2, 1, "no rigscope frame");
+  g_assert_cmpint(sql_int(db, "SELECT count(*) FROM session"), ==, 1);
+  /* replay --fast prints every sample */
+  const char *rp[] = {cli, "replay", "1", "--fast", "--kinds", "range", "--db", db, NULL};
+  result pr = run(rp);
+  g_assert_cmpint(pr.status, ==, 0);
+  guint lines = 0;
+  for (const char *p = pr.out; (p = strchr(p, '\n')); p++)
+    lines++;
+  g_assert_cmpuint(lines, ==, st.range_samples);
+  result_clear(&pr);
+}
+
+int main(int argc, char **argv) {
+  g_test_init(&argc, &argv, NULL);
+  cli = g_getenv("RS_CLI");
+  fake_rig = g_getenv("RS_FAKE_RIG");
+  if (!cli || !fake_rig) {
+    printf("1..0 # SKIP RS_CLI and RS_FAKE_RIG are not set\n");
+    return 77;
+  }
+  tmpdir = g_dir_make_tmp("rs-e2e-XXXXXX", NULL);
+  g_chmod(tmpdir, 0777); /* the permission tests run a child as nobody */
+  g_test_add_func("/e2e/accounting", accounting);
+  g_test_add_func("/e2e/kill9", kill9);
+  g_test_add_func("/e2e/unplug", unplug);
+  g_test_add_func("/e2e/errors", errors);
+  g_test_add_func("/e2e/wrong-baud", wrong_baud);
+  g_test_add_func("/e2e/import-export", import_export);
+  int rc = g_test_run();
+  g_autofree char *cmd = g_strdup_printf("rm -rf '%s'", tmpdir);
+  if (system(cmd) != 0)
+    g_warning("could not remove %s", tmpdir);
+  return rc;
+}
