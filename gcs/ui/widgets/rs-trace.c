@@ -1,0 +1,173 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "rs-trace.h"
+
+#include <math.h>
+#include <string.h>
+
+struct _RsTrace {
+  cairo_surface_t *surface;
+  guint8 *data;
+  int w, h, stride, scale;
+  gboolean cairo_dirty; /* cairo drew since the last flush */
+};
+
+/* A colour premultiplied into one ARGB32 word, alpha 0..255 */
+static guint32
+pack (const GdkRGBA *c, float alpha_scale)
+{
+  float a = CLAMP (c->alpha * alpha_scale, 0.f, 1.f);
+  guint32 A = (guint32) (a * 255.f + .5f);
+  guint32 R = (guint32) (CLAMP (c->red, 0.f, 1.f) * a * 255.f + .5f);
+  guint32 G = (guint32) (CLAMP (c->green, 0.f, 1.f) * a * 255.f + .5f);
+  guint32 B = (guint32) (CLAMP (c->blue, 0.f, 1.f) * a * 255.f + .5f);
+  return A << 24 | R << 16 | G << 8 | B;
+}
+
+RsTrace *
+rs_trace_new (int width, int height, int scale, const GdkRGBA *background)
+{
+  RsTrace *self = g_new0 (RsTrace, 1);
+  self->scale = MAX (1, scale);
+  self->w = MAX (1, width * self->scale);
+  self->h = MAX (1, height * self->scale);
+  self->surface = cairo_image_surface_create (CAIRO_FORMAT_ARGB32, self->w, self->h);
+  cairo_surface_set_device_scale (self->surface, self->scale, self->scale);
+  self->data = cairo_image_surface_get_data (self->surface);
+  self->stride = cairo_image_surface_get_stride (self->surface);
+  if (background)
+    {
+      guint32 px = pack (background, 1);
+      guint32 *row = (guint32 *) self->data;
+      for (int x = 0; x < self->w; x++)
+        row[x] = px;
+      for (int y = 1; y < self->h; y++)
+        memcpy (self->data + (gsize) y * self->stride, row, (gsize) self->w * 4);
+    }
+  return self;
+}
+
+int
+rs_trace_get_columns (const RsTrace *self)
+{
+  return self->w;
+}
+
+/* dst = src + dst * (1 - src.a), all premultiplied, 8 bits a channel */
+static inline guint32
+over (guint32 src, guint32 dst)
+{
+  guint32 inv = 255 - (src >> 24);
+  guint32 rb = (dst & 0x00ff00ffu) * inv + 0x00800080u;
+  rb = ((rb + ((rb >> 8) & 0x00ff00ffu)) >> 8) & 0x00ff00ffu;
+  guint32 ag = ((dst >> 8) & 0x00ff00ffu) * inv + 0x00800080u;
+  ag = (ag + ((ag >> 8) & 0x00ff00ffu)) & 0xff00ff00u;
+  return src + (rb | ag);
+}
+
+/* src scaled by k/256 */
+static inline guint32
+scale_px (guint32 src, guint32 k)
+{
+  guint32 rb = ((src & 0x00ff00ffu) * k >> 8) & 0x00ff00ffu;
+  guint32 ag = (((src >> 8) & 0x00ff00ffu) * k) & 0xff00ff00u;
+  return rb | ag;
+}
+
+static inline void
+flush_cairo (RsTrace *self)
+{
+  if (self->cairo_dirty)
+    {
+      cairo_surface_flush (self->surface);
+      self->cairo_dirty = FALSE;
+    }
+}
+
+void
+rs_trace_span (RsTrace *self, int col, double y_top, double y_bot, const GdkRGBA *c)
+{
+  if (col < 0 || col >= self->w)
+    return;
+  flush_cairo (self);
+  double y0 = y_top * self->scale, y1 = y_bot * self->scale;
+  if (y1 <= 0 || y0 >= self->h)
+    return;
+  y0 = MAX (y0, 0);
+  y1 = MIN (y1, (double) self->h);
+  guint32 src = pack (c, 1);
+  gboolean opaque = (src >> 24) == 255;
+  int iy0 = (int) y0, iy1 = (int) ceil (y1);
+  guint8 *p = self->data + (gsize) iy0 * self->stride + (gsize) col * 4;
+  for (int y = iy0; y < iy1; y++, p += self->stride)
+    {
+      double cover = MIN (y + 1.0, y1) - MAX ((double) y, y0);
+      guint32 *px = (guint32 *) p;
+      if (cover >= 0.999)
+        *px = opaque ? src : over (src, *px);
+      else
+        *px = over (scale_px (src, (guint32) (cover * 256)), *px);
+    }
+}
+
+void
+rs_trace_hline (RsTrace *self, double y, const GdkRGBA *c)
+{
+  flush_cairo (self);
+  int iy = (int) floor (y * self->scale);
+  if (iy < 0 || iy >= self->h)
+    return;
+  guint32 src = pack (c, 1);
+  guint32 *row = (guint32 *) (self->data + (gsize) iy * self->stride);
+  for (int x = 0; x < self->w; x++)
+    row[x] = over (src, row[x]);
+}
+
+void
+rs_trace_vline (RsTrace *self, double x, const GdkRGBA *c)
+{
+  flush_cairo (self);
+  int ix = (int) floor (x * self->scale);
+  if (ix < 0 || ix >= self->w)
+    return;
+  guint32 src = pack (c, 1);
+  guint8 *p = self->data + (gsize) ix * 4;
+  for (int y = 0; y < self->h; y++, p += self->stride)
+    *(guint32 *) p = over (src, *(guint32 *) p);
+}
+
+cairo_t *
+rs_trace_cairo (RsTrace *self)
+{
+  cairo_surface_mark_dirty (self->surface);
+  self->cairo_dirty = TRUE;
+  return cairo_create (self->surface);
+}
+
+static void
+surface_unref (gpointer data)
+{
+  cairo_surface_destroy (data);
+}
+
+GdkTexture *
+rs_trace_free_to_texture (RsTrace *self)
+{
+  cairo_surface_flush (self->surface);
+  GBytes *bytes = g_bytes_new_with_free_func (self->data, (gsize) self->stride * self->h,
+                                              surface_unref, self->surface);
+  /* cairo's ARGB32 is GDK's default memory format on either endianness */
+  GdkTexture *tex = gdk_memory_texture_new (self->w, self->h, GDK_MEMORY_DEFAULT,
+                                            bytes, self->stride);
+  g_bytes_unref (bytes);
+  g_free (self);
+  return tex;
+}
+
+void
+rs_trace_free (RsTrace *self)
+{
+  if (!self)
+    return;
+  cairo_surface_destroy (self->surface);
+  g_free (self);
+}

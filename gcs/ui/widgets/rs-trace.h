@@ -1,0 +1,35 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The raster a chart traces its series into, in device pixels. Decimated
+ * series are written as one vertical span per pixel column straight into
+ * the pixels (with coverage at the ends): tens of times cheaper than
+ * having cairo fill or stroke the same shape, which keeps long series
+ * smooth on software rendering. Polylines (zoomed in) go through cairo.
+ */
+#pragma once
+
+#include <gtk/gtk.h>
+
+G_BEGIN_DECLS
+
+typedef struct _RsTrace RsTrace;
+
+/* width x height logical pixels at the given scale factor, filled with
+ * background (NULL: transparent) */
+RsTrace    *rs_trace_new (int width, int height, int scale, const GdkRGBA *background);
+int         rs_trace_get_columns (const RsTrace *self);
+/* Span over column col (device pixels) from y_top to y_bot (logical
+ * pixels, y_top <= y_bot), blended over what is there. */
+void        rs_trace_span (RsTrace *self, int col, double y_top, double y_bot,
+                           const GdkRGBA *colour);
+/* A one-pixel line across the raster at logical y (or x), blended. */
+void        rs_trace_hline (RsTrace *self, double y, const GdkRGBA *colour);
+void        rs_trace_vline (RsTrace *self, double x, const GdkRGBA *colour);
+/* A cairo context in logical pixels for polylines; destroy it before the
+ * next span. */
+cairo_t    *rs_trace_cairo (RsTrace *self);
+/* The pixels as a texture; frees self. */
+GdkTexture *rs_trace_free_to_texture (RsTrace *self);
+void        rs_trace_free (RsTrace *self);
+
+G_END_DECLS

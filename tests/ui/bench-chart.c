@@ -1,0 +1,126 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * Benchmark: frame time of four strip charts holding 100 000 points per
+ * series (three series each), all points in view, new samples arriving
+ * every frame as when live. A frame is the snapshot of the window and its
+ * rendering by the window's renderer (GL, software under Xvfb).
+ * Prints p50, p99 and the worst frame in ms.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "rs-strip-chart.h"
+#include "ui-test-util.h"
+
+#define N_CHARTS 4
+static int N_POINTS = 100000;
+#define RATE 200.0
+#define N_FRAMES 300
+
+typedef struct {
+  RsStripChart **charts;
+  RsTimeAxis *axis;
+  int next, n;
+  gint64 start;
+  double *ms;
+  gsize visits;
+} Bench;
+
+static gboolean
+on_tick (GtkWidget *w, GdkFrameClock *clock, gpointer data)
+{
+  Bench *b = data;
+  /* one 60 Hz frame's worth of new samples on every series */
+  for (int k = 0; k < (int) (RATE / 60) + 1; k++, b->next++)
+    for (int c = 0; c < N_CHARTS; c++)
+      for (int s = 0; s < 3; s++)
+        rs_strip_chart_append (b->charts[c], s, b->next / RATE, sin (b->next / RATE * (s + 1)));
+  rs_time_axis_set_latest (b->axis, b->next / RATE);
+  return G_SOURCE_CONTINUE;
+}
+
+static void
+on_before_paint (GdkFrameClock *clock, Bench *b)
+{
+  b->start = g_get_monotonic_time ();
+}
+
+static void
+on_after_paint (GdkFrameClock *clock, Bench *b)
+{
+  if (!b->start || b->n >= N_FRAMES)
+    return;
+  b->ms[b->n++] = (g_get_monotonic_time () - b->start) / 1000.0;
+  for (int c = 0; c < N_CHARTS; c++)
+    b->visits += rs_strip_chart_get_last_visits (b->charts[c]);
+  b->start = 0;
+}
+
+static int
+cmp_double (const void *a, const void *b)
+{
+  double x = *(const double *) a, y = *(const double *) b;
+  return x < y ? -1 : x > y;
+}
+
+int
+main (int argc, char **argv)
+{
+  gtk_init ();
+  int win_w = 1280, win_h = 900;
+  if (g_getenv ("RS_BENCH_POINTS"))
+    N_POINTS = atoi (g_getenv ("RS_BENCH_POINTS"));
+  if (g_getenv ("RS_BENCH_SIZE"))
+    sscanf (g_getenv ("RS_BENCH_SIZE"), "%dx%d", &win_w, &win_h);
+  g_autoptr (RsTimeAxis) axis = rs_time_axis_new (N_POINTS / RATE);
+  GtkWidget *box = gtk_box_new (GTK_ORIENTATION_VERTICAL, 4);
+  RsStripChart *charts[N_CHARTS];
+  GRand *rand = g_rand_new_with_seed (1);
+  for (int c = 0; c < N_CHARTS; c++)
+    {
+      charts[c] = RS_STRIP_CHART (rs_strip_chart_new ("chart"));
+      rs_strip_chart_set_axis (charts[c], axis);
+      rs_strip_chart_set_unit (charts[c], "m/s²", 1);
+      for (int s = 0; s < 3; s++)
+        rs_strip_chart_add_series (charts[c], (const char *[]) { "x", "y", "z" }[s], s);
+      gtk_widget_set_vexpand (GTK_WIDGET (charts[c]), TRUE);
+      gtk_box_append (GTK_BOX (box), GTK_WIDGET (charts[c]));
+      for (int i = 0; i < N_POINTS; i++)
+        for (int s = 0; s < 3; s++)
+          rs_strip_chart_append (charts[c], s, i / RATE,
+                                 sin (i / RATE * (s + 1)) + 0.1 * g_rand_double (rand));
+    }
+  GtkWindow *win = ui_test_window (box, win_w, win_h);
+  GtkNative *native = gtk_widget_get_native (box);
+  printf ("renderer: %s\n", G_OBJECT_TYPE_NAME (gtk_native_get_renderer (native)));
+
+  /* GTK draws the frames; a frame is timed from its before-paint to its
+   * after-paint phase: data appended in the tick callback, layout,
+   * snapshot, rendering and the buffer swap. */
+  Bench b = { .charts = charts, .axis = axis, .next = N_POINTS,
+              .ms = g_new (double, N_FRAMES) };
+  GdkFrameClock *clock = gtk_widget_get_frame_clock (box);
+  g_signal_connect (clock, "before-paint", G_CALLBACK (on_before_paint), &b);
+  g_signal_connect (clock, "after-paint", G_CALLBACK (on_after_paint), &b);
+  gtk_widget_add_tick_callback (box, on_tick, &b, NULL);
+  while (b.n < N_FRAMES)
+    g_main_context_iteration (NULL, TRUE);
+  double *ms = b.ms;
+  gsize visits = b.visits;
+  qsort (ms, N_FRAMES, sizeof *ms, cmp_double);
+  printf ("charts: %d x 3 series x %d points in view, %dx%d window, %d frames\n",
+          N_CHARTS, N_POINTS, win_w, win_h, N_FRAMES);
+  printf ("entries visited per frame: %.0f\n", (double) visits / N_FRAMES);
+  int over = 0;
+  for (int f = 0; f < N_FRAMES; f++)
+    over += ms[f] > 16;
+  printf ("frame time ms: p50 %.2f  p90 %.2f  p99 %.2f  max %.2f  (goal p99 <= 16); "
+          "%d of %d frames over 16 ms\n",
+          ms[N_FRAMES / 2], ms[(int) (N_FRAMES * 0.9)], ms[(int) (N_FRAMES * 0.99)],
+          ms[N_FRAMES - 1], over, N_FRAMES);
+  g_free (ms);
+  g_rand_free (rand);
+  gtk_window_destroy (win);
+  return 0;
+}

@@ -1,0 +1,45 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The GUI's tests. Pure data structures run in the unit suite (also under
+# the sanitizers); widget and page tests need GTK and run under Xvfb.
+if glib_dep.found()
+  test('ui-series',
+    executable('test-ui-series', 'test-series.c',
+      meson.project_source_root() / 'gcs/ui/widgets/rs-series.c',
+      include_directories: include_directories('../../gcs/ui/widgets'),
+      dependencies: [glib_dep, m_dep]),
+    suite: ['unit', 'ui'])
+endif
+
+if gui_found
+  xvfb_run = find_program('xvfb-run', required: false)
+  ui_test_env = environment({
+    'GTK_A11Y': 'none',
+    'GDK_BACKEND': 'x11',
+    'LIBGL_ALWAYS_SOFTWARE': '1',
+    'NO_AT_BRIDGE': '1',
+    'GSETTINGS_BACKEND': 'memory',
+    'GSETTINGS_SCHEMA_DIR': ui_schema_dir,
+    'RS_TEST_SCREENSHOTS': meson.current_build_dir() / 'screenshots',
+  })
+  ui_test_util = static_library('ui-test-util', 'ui-test-util.c',
+    dependencies: rigscope_ui_dep)
+  ui_tests = {
+    'ui-strip-chart': 'test-strip-chart.c',
+  }
+  if xvfb_run.found()
+    foreach name, src : ui_tests
+      exe = executable('test-' + name, src,
+        link_with: ui_test_util, dependencies: rigscope_ui_dep)
+      test(name, xvfb_run,
+        args: ['-a', '-s', '-screen 0 1600x1200x24', exe],
+        env: ui_test_env, suite: ['ui'], timeout: 120)
+    endforeach
+    benchmark('ui-chart-frame-time', xvfb_run,
+      args: ['-a', '-s', '-screen 0 1600x1200x24',
+        executable('bench-ui-chart', 'bench-chart.c',
+          link_with: ui_test_util, dependencies: rigscope_ui_dep)],
+      env: ui_test_env, timeout: 300)
+  else
+    message('xvfb-run not found: the GUI tests are skipped (install xvfb and xauth)')
+  endif
+endif

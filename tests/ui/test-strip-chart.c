@@ -1,0 +1,146 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The strip chart draws its series, follows the newest data, zooms and
+ * pans through its time axis, and changes colours with the theme. */
+#include <math.h>
+
+#include "rs-strip-chart.h"
+#include "ui-test-util.h"
+
+static GtkWidget *
+make_chart (gboolean with_data)
+{
+  GtkWidget *w = rs_strip_chart_new ("Accelerometer");
+  RsStripChart *c = RS_STRIP_CHART (w);
+  rs_strip_chart_set_unit (c, "m/s²", 1);
+  guint x = rs_strip_chart_add_series (c, "x", 0);
+  guint y = rs_strip_chart_add_series (c, "y", 1);
+  guint z = rs_strip_chart_add_series (c, "z", 2);
+  if (with_data)
+    for (int i = 0; i < 200 * 60; i++)
+      {
+        double t = i / 200.0;
+        rs_strip_chart_append (c, x, t, 3 * sin (t));
+        rs_strip_chart_append (c, y, t, 2 * cos (0.7 * t) + 4);
+        rs_strip_chart_append (c, z, t, -9.81 + 0.3 * sin (5 * t));
+      }
+  return w;
+}
+
+static guint
+series_pixels (RsStripChart *c, GdkTexture *tex, guint i)
+{
+  graphene_rect_t r;
+  GdkRGBA col;
+  rs_strip_chart_get_plot_area (c, &r);
+  rs_strip_chart_get_series_color (c, i, &col);
+  return ui_test_count_colour (tex, &r, &col, 40);
+}
+
+static void
+test_draws_series (void)
+{
+  GtkWidget *w = make_chart (TRUE);
+  GtkWindow *win = ui_test_window (w, 900, 260);
+  RsStripChart *c = RS_STRIP_CHART (w);
+  g_autoptr (GdkTexture) tex = ui_test_screenshot (w, "strip-chart");
+  graphene_rect_t r;
+  rs_strip_chart_get_plot_area (c, &r);
+  for (guint i = 0; i < 3; i++)
+    {
+      guint n = series_pixels (c, tex, i);
+      g_test_message ("series %u: %u pixels", i, n);
+      /* a line across the plot covers at least its width in pixels */
+      g_assert_cmpuint (n, >=, (guint) (r.size.width * 0.6));
+    }
+  gtk_window_destroy (win);
+}
+
+static void
+test_empty_draws_nothing (void)
+{
+  GtkWidget *w = make_chart (FALSE);
+  GtkWindow *win = ui_test_window (w, 900, 260);
+  g_autoptr (GdkTexture) tex = ui_test_screenshot (w, "strip-chart-empty");
+  for (guint i = 0; i < 3; i++)
+    g_assert_cmpuint (series_pixels (RS_STRIP_CHART (w), tex, i), <, 20);
+  gtk_window_destroy (win);
+}
+
+static void
+test_axis_zoom_pan (void)
+{
+  g_autoptr (RsTimeAxis) axis = rs_time_axis_new (30);
+  rs_time_axis_set_latest (axis, 100);
+  double t0, t1;
+  rs_time_axis_get_range (axis, &t0, &t1);
+  g_assert_cmpfloat (t1, ==, 100);
+  g_assert_cmpfloat (t0, ==, 70);
+  /* zooming while following keeps the right edge on the newest data */
+  rs_time_axis_zoom (axis, 0.5, 85);
+  g_assert_true (rs_time_axis_get_follow (axis));
+  g_assert_cmpfloat (rs_time_axis_get_span (axis), ==, 15);
+  rs_time_axis_set_latest (axis, 110);
+  g_assert_cmpfloat (rs_time_axis_get_end (axis), ==, 110);
+  /* panning pauses */
+  rs_time_axis_pan (axis, -10);
+  g_assert_false (rs_time_axis_get_follow (axis));
+  rs_time_axis_set_latest (axis, 120);
+  g_assert_cmpfloat (rs_time_axis_get_end (axis), ==, 100);
+  /* a zoom now keeps the anchor where it is */
+  rs_time_axis_zoom (axis, 2, 95);
+  rs_time_axis_get_range (axis, &t0, &t1);
+  g_assert_cmpfloat_with_epsilon ((95 - t0) / (t1 - t0), (95 - 85.0) / 15, 1e-9);
+  rs_time_axis_set_follow (axis, TRUE);
+  g_assert_cmpfloat (rs_time_axis_get_end (axis), ==, 120);
+}
+
+static void
+test_view_changes_drawing (void)
+{
+  GtkWidget *w = make_chart (TRUE);
+  RsStripChart *c = RS_STRIP_CHART (w);
+  RsTimeAxis *axis = rs_strip_chart_get_axis (c);
+  rs_time_axis_set_latest (axis, 60);
+  GtkWindow *win = ui_test_window (w, 900, 260);
+  g_autoptr (GdkTexture) a = ui_test_screenshot (w, "strip-chart-follow");
+  guint na = series_pixels (c, a, 0);
+  /* look where there is no data: nothing of the series is drawn */
+  rs_time_axis_set_view (axis, 500, 30);
+  ui_test_wait (50);
+  g_autoptr (GdkTexture) b = ui_test_screenshot (w, "strip-chart-no-data-in-view");
+  g_assert_cmpuint (na, >, 400);
+  g_assert_cmpuint (series_pixels (c, b, 0), <, 20);
+  gtk_window_destroy (win);
+}
+
+static void
+test_dark_theme_colours (void)
+{
+  GtkSettings *gs = gtk_settings_get_default ();
+  g_object_set (gs, "gtk-application-prefer-dark-theme", TRUE, NULL);
+  GtkWidget *w = make_chart (TRUE);
+  GtkWindow *win = ui_test_window (w, 900, 260);
+  g_autoptr (GdkTexture) tex = ui_test_screenshot (w, "strip-chart-dark");
+  graphene_rect_t r;
+  rs_strip_chart_get_plot_area (RS_STRIP_CHART (w), &r);
+  /* the plot background is dark: most of the plot is near #1e1e1e */
+  GdkRGBA bg = { 0x1e / 255.f, 0x1e / 255.f, 0x1e / 255.f, 1 };
+  guint dark = ui_test_count_colour (tex, &r, &bg, 12);
+  g_assert_cmpuint (dark, >, (guint) (r.size.width * r.size.height * 0.6));
+  for (guint i = 0; i < 3; i++)
+    g_assert_cmpuint (series_pixels (RS_STRIP_CHART (w), tex, i), >=, (guint) (r.size.width * 0.6));
+  gtk_window_destroy (win);
+  g_object_set (gs, "gtk-application-prefer-dark-theme", FALSE, NULL);
+}
+
+int
+main (int argc, char **argv)
+{
+  gtk_test_init (&argc, &argv, NULL);
+  g_test_add_func ("/strip-chart/draws-series", test_draws_series);
+  g_test_add_func ("/strip-chart/empty-draws-nothing", test_empty_draws_nothing);
+  g_test_add_func ("/strip-chart/axis-zoom-pan", test_axis_zoom_pan);
+  g_test_add_func ("/strip-chart/view-changes-drawing", test_view_changes_drawing);
+  g_test_add_func ("/strip-chart/dark-theme-colours", test_dark_theme_colours);
+  return g_test_run ();
+}

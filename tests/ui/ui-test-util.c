@@ -1,0 +1,138 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "ui-test-util.h"
+
+#include <stdlib.h>
+
+#include "rs-render.h"
+
+static gboolean
+wait_done (gpointer data)
+{
+  *(gboolean *) data = TRUE;
+  return G_SOURCE_REMOVE;
+}
+
+void
+ui_test_wait (guint ms)
+{
+  gboolean done = FALSE;
+  g_timeout_add (ms, wait_done, &done);
+  while (!done)
+    g_main_context_iteration (NULL, TRUE);
+}
+
+gboolean
+ui_test_wait_for (const gboolean *flag, guint timeout_ms)
+{
+  gint64 end = g_get_monotonic_time () + (gint64) timeout_ms * 1000;
+  while (!*flag && g_get_monotonic_time () < end)
+    {
+      if (!g_main_context_iteration (NULL, FALSE))
+        g_usleep (1000);
+    }
+  return *flag;
+}
+
+GtkWindow *
+ui_test_window (GtkWidget *child, int width, int height)
+{
+  GtkWindow *win = GTK_WINDOW (gtk_window_new ());
+  gtk_window_set_default_size (win, width, height);
+  gtk_window_set_child (win, child);
+  gtk_window_present (win);
+  gint64 end = g_get_monotonic_time () + 5 * G_USEC_PER_SEC;
+  while (!gtk_widget_get_mapped (child) && g_get_monotonic_time () < end)
+    g_main_context_iteration (NULL, FALSE);
+  g_assert_true (gtk_widget_get_mapped (child));
+  ui_test_wait (150);
+  return win;
+}
+
+static char *
+shot_dir (void)
+{
+  const char *build = g_getenv ("RS_TEST_SCREENSHOTS");
+  char *dir = g_strdup (build ? build : "screenshots");
+  g_mkdir_with_parents (dir, 0755);
+  return dir;
+}
+
+GdkTexture *
+ui_test_screenshot (GtkWidget *widget, const char *name)
+{
+  g_autoptr (GError) err = NULL;
+  GdkTexture *tex = rs_widget_render_texture (widget, &err);
+  g_assert_no_error (err);
+  g_assert_nonnull (tex);
+  g_autofree char *dir = shot_dir ();
+  g_autofree char *file = g_strconcat (name, ".png", NULL);
+  g_autofree char *path = g_build_filename (dir, file, NULL);
+  g_assert_true (gdk_texture_save_to_png (tex, path));
+  g_test_message ("screenshot: %s", path);
+  return tex;
+}
+
+static guchar *
+pixels (GdkTexture *tex, gsize *stride)
+{
+  int w = gdk_texture_get_width (tex), h = gdk_texture_get_height (tex);
+  *stride = (gsize) w * 4;
+  guchar *data = g_malloc (*stride * h);
+  gdk_texture_download (tex, data, *stride); /* cairo ARGB32: B G R A */
+  return data;
+}
+
+static void
+clip (GdkTexture *tex, const graphene_rect_t *r, int *x0, int *y0, int *x1, int *y1)
+{
+  int w = gdk_texture_get_width (tex), h = gdk_texture_get_height (tex);
+  *x0 = CLAMP ((int) r->origin.x, 0, w);
+  *y0 = CLAMP ((int) r->origin.y, 0, h);
+  *x1 = CLAMP ((int) (r->origin.x + r->size.width), 0, w);
+  *y1 = CLAMP ((int) (r->origin.y + r->size.height), 0, h);
+}
+
+guint
+ui_test_count_colour (GdkTexture *tex, const graphene_rect_t *rect,
+                      const GdkRGBA *c, int tol)
+{
+  gsize stride;
+  g_autofree guchar *d = pixels (tex, &stride);
+  int x0, y0, x1, y1;
+  clip (tex, rect, &x0, &y0, &x1, &y1);
+  int R = (int) (c->red * 255 + 0.5), G = (int) (c->green * 255 + 0.5), B = (int) (c->blue * 255 + 0.5);
+  guint n = 0;
+  for (int y = y0; y < y1; y++)
+    for (int x = x0; x < x1; x++)
+      {
+        const guchar *p = d + y * stride + x * 4;
+        if (abs (p[2] - R) <= tol && abs (p[1] - G) <= tol && abs (p[0] - B) <= tol)
+          n++;
+      }
+  return n;
+}
+
+guint
+ui_test_count_not_like (GdkTexture *tex, const graphene_rect_t *rect, int bx, int by, int tol)
+{
+  gsize stride;
+  g_autofree guchar *d = pixels (tex, &stride);
+  int x0, y0, x1, y1;
+  clip (tex, rect, &x0, &y0, &x1, &y1);
+  const guchar *b = d + by * stride + bx * 4;
+  guint n = 0;
+  for (int y = y0; y < y1; y++)
+    for (int x = x0; x < x1; x++)
+      {
+        const guchar *p = d + y * stride + x * 4;
+        if (abs (p[0] - b[0]) > tol || abs (p[1] - b[1]) > tol || abs (p[2] - b[2]) > tol)
+          n++;
+      }
+  return n;
+}
+
+void
+ui_test_bounds_in (GtkWidget *widget, GtkWidget *ancestor, graphene_rect_t *out)
+{
+  g_assert_true (gtk_widget_compute_bounds (widget, ancestor, out));
+}

@@ -1,0 +1,26 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Helpers for the GUI tests: show a widget in a window under Xvfb, wait
+ * for it to be drawn, save screenshots, count pixels of a colour. */
+#pragma once
+
+#include <gtk/gtk.h>
+
+/* A window of the given size holding child, presented and drawn. */
+GtkWindow *ui_test_window (GtkWidget *child, int width, int height);
+/* Run the main loop for ms milliseconds (frames get drawn). */
+void       ui_test_wait (guint ms);
+/* Run the main loop until *flag is TRUE or timeout_ms passes. */
+gboolean   ui_test_wait_for (const gboolean *flag, guint timeout_ms);
+/* Render widget and save it as screenshots/NAME.png in the build's test
+ * directory; returns the texture for pixel checks (unref it). */
+GdkTexture *ui_test_screenshot (GtkWidget *widget, const char *name);
+/* Pixels inside rect (widget coordinates) of texture within tol (0..255
+ * per channel) of colour. */
+guint      ui_test_count_colour (GdkTexture *tex, const graphene_rect_t *rect,
+                                 const GdkRGBA *colour, int tol);
+/* Pixels inside rect that differ from the pixel at (bx, by) by more than
+ * tol: "something was drawn here". */
+guint      ui_test_count_not_like (GdkTexture *tex, const graphene_rect_t *rect,
+                                   int bx, int by, int tol);
+/* The widget's bounds inside ancestor. */
+void       ui_test_bounds_in (GtkWidget *widget, GtkWidget *ancestor, graphene_rect_t *out);
