@@ -17,8 +17,16 @@ if gui_found
 
   ui_widget_sources = files(
     'rs-theme.c',
+    'widgets/rs-attitude-scene.c',
+    'widgets/rs-attitude-view.c',
+    'widgets/rs-banner.c',
+    'widgets/rs-compass.c',
+    
+    'widgets/rs-point-cloud.c',
+    'widgets/rs-projection-plot.c',
+    'widgets/rs-range-readout.c',
     'widgets/rs-render.c',
-    'widgets/rs-series.c',
+    'widgets/rs-chart-series.c',
     'widgets/rs-strip-chart.c',
     'widgets/rs-time-axis.c',
     'widgets/rs-trace.c',

@@ -2,9 +2,9 @@
 # The GUI's tests. Pure data structures run in the unit suite (also under
 # the sanitizers); widget and page tests need GTK and run under Xvfb.
 if glib_dep.found()
-  test('ui-series',
-    executable('test-ui-series', 'test-series.c',
-      meson.project_source_root() / 'gcs/ui/widgets/rs-series.c',
+  test('ui-chart-series',
+    executable('test-ui-chart-series', 'test-chart-series.c',
+      meson.project_source_root() / 'gcs/ui/widgets/rs-chart-series.c',
       include_directories: include_directories('../../gcs/ui/widgets'),
       dependencies: [glib_dep, m_dep]),
     suite: ['unit', 'ui'])

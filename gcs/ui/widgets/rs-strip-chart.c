@@ -16,7 +16,7 @@ typedef struct {
   char *name;
   guint colour;
   gboolean visible;
-  RsSeries *data;
+  RsChartSeries *data;
   double legend_x0, legend_x1; /* where its legend entry was drawn */
 } Series;
 
@@ -58,7 +58,7 @@ series_free (gpointer p)
 {
   Series *s = p;
   g_free (s->name);
-  rs_series_free (s->data);
+  rs_chart_series_free (s->data);
   g_free (s);
 }
 
@@ -111,7 +111,7 @@ update_autoscale (RsStripChart *self, double t0, double t1)
     {
       Series *s = g_ptr_array_index (self->series, i);
       float a, b;
-      if (!s->visible || !rs_series_bounds (s->data, t0, t1, &a, &b))
+      if (!s->visible || !rs_chart_series_bounds (s->data, t0, t1, &a, &b))
         continue;
       if (isnan (lo) || a < lo)
         lo = a;
@@ -198,9 +198,9 @@ draw_series (RsStripChart *self, RsTrace *trace, Series *s, const GdkRGBA *colou
   double ylo = self->y_lo, yhi = self->y_hi;
   double ky = ph / (yhi - ylo);
 #define MAP_Y(v) (ph - ((v) - ylo) * ky)
-  gsize i0 = rs_series_lower_bound (s->data, t0);
-  gsize i1 = rs_series_lower_bound (s->data, t1);
-  gsize len = rs_series_len (s->data);
+  gsize i0 = rs_chart_series_lower_bound (s->data, t0);
+  gsize i1 = rs_chart_series_lower_bound (s->data, t1);
+  gsize len = rs_chart_series_len (s->data);
   guint n = (guint) rs_trace_get_columns (trace);
 
   if (i1 - i0 < 2 * (gsize) n)
@@ -214,7 +214,7 @@ draw_series (RsStripChart *self, RsTrace *trace, Series *s, const GdkRGBA *colou
         {
           double t;
           float v;
-          rs_series_get (s->data, i, &t, &v);
+          rs_chart_series_get (s->data, i, &t, &v);
           if (isnan (v) || (!isnan (prev_t) && t - prev_t > self->gap_s))
             pen = FALSE;
           prev_t = t;
@@ -243,7 +243,7 @@ draw_series (RsStripChart *self, RsTrace *trace, Series *s, const GdkRGBA *colou
       self->scratch_n = n;
     }
   float *mn = self->mn, *mx = self->mx;
-  self->last_visits += rs_series_decimate (s->data, t0, t1, n, mn, mx);
+  self->last_visits += rs_chart_series_decimate (s->data, t0, t1, n, mn, mx);
   /* each column's span reaches halfway to its neighbours' ranges so the
    * trace is continuous; a gap longer than gap_s stays open */
   double gap_cols = self->gap_s / (t1 - t0) * n;
@@ -334,7 +334,7 @@ rs_strip_chart_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
   for (guint i = 0; i < self->series->len; i++)
     {
       Series *s = g_ptr_array_index (self->series, i);
-      if (!s->visible || !rs_series_len (s->data))
+      if (!s->visible || !rs_chart_series_len (s->data))
         continue;
       any = TRUE;
       draw_series (self, trace, s, &pal.series[s->colour % RS_PALETTE_N_SERIES],
@@ -397,7 +397,7 @@ rs_strip_chart_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
                                  &GRAPHENE_RECT_INIT ((float) x, MARGIN_TOP / 2 - 1.5f, 12, 3));
       x += 16;
       float v;
-      if (s->visible && rs_series_value_at (s->data, t_read, NULL, &v) && !isnan (v))
+      if (s->visible && rs_chart_series_value_at (s->data, t_read, NULL, &v) && !isnan (v))
         {
           char val[32];
           format_value (val, sizeof val, v * ys);
@@ -699,9 +699,9 @@ rs_strip_chart_add_series (RsStripChart *self, const char *name, guint colour)
   s->name = g_strdup (name);
   s->colour = colour;
   s->visible = TRUE;
-  s->data = rs_series_new ();
+  s->data = rs_chart_series_new ();
   if (self->series->len)
-    rs_series_set_capacity (s->data, rs_series_get_capacity (
+    rs_chart_series_set_capacity (s->data, rs_chart_series_get_capacity (
         ((Series *) g_ptr_array_index (self->series, 0))->data));
   g_ptr_array_add (self->series, s);
   return self->series->len - 1;
@@ -713,7 +713,7 @@ rs_strip_chart_get_n_series (RsStripChart *self)
   return self->series->len;
 }
 
-RsSeries *
+RsChartSeries *
 rs_strip_chart_get_series (RsStripChart *self, guint index)
 {
   g_return_val_if_fail (RS_IS_STRIP_CHART (self) && index < self->series->len, NULL);
@@ -749,7 +749,7 @@ rs_strip_chart_append (RsStripChart *self, guint index, double t, double v)
 {
   g_return_if_fail (RS_IS_STRIP_CHART (self) && index < self->series->len);
   Series *s = g_ptr_array_index (self->series, index);
-  if (rs_series_append (s->data, t, (float) v))
+  if (rs_chart_series_append (s->data, t, (float) v))
     gtk_widget_queue_draw (GTK_WIDGET (self));
 }
 
@@ -758,7 +758,7 @@ rs_strip_chart_clear (RsStripChart *self)
 {
   g_return_if_fail (RS_IS_STRIP_CHART (self));
   for (guint i = 0; i < self->series->len; i++)
-    rs_series_clear (((Series *) g_ptr_array_index (self->series, i))->data);
+    rs_chart_series_clear (((Series *) g_ptr_array_index (self->series, i))->data);
   self->y_lo = self->y_hi = 0;
   gtk_widget_queue_draw (GTK_WIDGET (self));
 }
@@ -767,7 +767,7 @@ void
 rs_strip_chart_set_capacity (RsStripChart *self, gsize samples)
 {
   for (guint i = 0; i < self->series->len; i++)
-    rs_series_set_capacity (((Series *) g_ptr_array_index (self->series, i))->data, samples);
+    rs_chart_series_set_capacity (((Series *) g_ptr_array_index (self->series, i))->data, samples);
 }
 
 void

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-#include "rs-series.h"
+#include "rs-chart-series.h"
 
 #include <math.h>
 #include <string.h>
@@ -17,7 +17,7 @@ typedef struct {
   float acc_mn, acc_mx; /* the block being filled */
 } Level;
 
-struct _RsSeries {
+struct _RsChartSeries {
   double *t;
   float *v;
   gsize len, cap;
@@ -50,10 +50,10 @@ level_push (Level *l, float mn, float mx)
   l->len++;
 }
 
-RsSeries *
-rs_series_new (void)
+RsChartSeries *
+rs_chart_series_new (void)
 {
-  RsSeries *self = g_new0 (RsSeries, 1);
+  RsChartSeries *self = g_new0 (RsChartSeries, 1);
   self->capacity = (gsize) 1 << 22;
   for (guint k = 1; k <= N_LEVELS; k++)
     self->level[k].acc_mn = self->level[k].acc_mx = NAN;
@@ -61,7 +61,7 @@ rs_series_new (void)
 }
 
 void
-rs_series_free (RsSeries *self)
+rs_chart_series_free (RsChartSeries *self)
 {
   if (!self)
     return;
@@ -76,20 +76,20 @@ rs_series_free (RsSeries *self)
 }
 
 void
-rs_series_set_capacity (RsSeries *self, gsize max_samples)
+rs_chart_series_set_capacity (RsChartSeries *self, gsize max_samples)
 {
   g_return_if_fail (self);
   self->capacity = MAX (max_samples, 64);
 }
 
 gsize
-rs_series_get_capacity (const RsSeries *self)
+rs_chart_series_get_capacity (const RsChartSeries *self)
 {
   return self->capacity;
 }
 
 void
-rs_series_clear (RsSeries *self)
+rs_chart_series_clear (RsChartSeries *self)
 {
   g_return_if_fail (self);
   self->len = 0;
@@ -102,7 +102,7 @@ rs_series_clear (RsSeries *self)
 
 /* Feed sample index i (already stored) into the pyramid. */
 static void
-pyramid_add (RsSeries *self, gsize i, float v)
+pyramid_add (RsChartSeries *self, gsize i, float v)
 {
   float mn = v, mx = v;
   gsize n = i + 1;
@@ -122,7 +122,7 @@ pyramid_add (RsSeries *self, gsize i, float v)
 /* Drop the oldest samples down to half the capacity and rebuild the
  * pyramid: O(len) every capacity/2 appends. */
 static void
-trim (RsSeries *self)
+trim (RsChartSeries *self)
 {
   gsize keep = self->capacity / 2;
   gsize drop = self->len - keep;
@@ -139,7 +139,7 @@ trim (RsSeries *self)
 }
 
 gboolean
-rs_series_append (RsSeries *self, double t, float v)
+rs_chart_series_append (RsChartSeries *self, double t, float v)
 {
   g_return_val_if_fail (self, FALSE);
   if (isnan (t) || (self->len && t < self->t[self->len - 1]))
@@ -160,13 +160,13 @@ rs_series_append (RsSeries *self, double t, float v)
 }
 
 gsize
-rs_series_len (const RsSeries *self)
+rs_chart_series_len (const RsChartSeries *self)
 {
   return self ? self->len : 0;
 }
 
 gboolean
-rs_series_time_range (const RsSeries *self, double *t_first, double *t_last)
+rs_chart_series_time_range (const RsChartSeries *self, double *t_first, double *t_last)
 {
   if (!self || !self->len)
     return FALSE;
@@ -178,7 +178,7 @@ rs_series_time_range (const RsSeries *self, double *t_first, double *t_last)
 }
 
 void
-rs_series_get (const RsSeries *self, gsize i, double *t, float *v)
+rs_chart_series_get (const RsChartSeries *self, gsize i, double *t, float *v)
 {
   g_return_if_fail (self && i < self->len);
   if (t)
@@ -188,7 +188,7 @@ rs_series_get (const RsSeries *self, gsize i, double *t, float *v)
 }
 
 gsize
-rs_series_lower_bound (const RsSeries *self, double t)
+rs_chart_series_lower_bound (const RsChartSeries *self, double t)
 {
   gsize lo = 0, hi = self->len;
   while (lo < hi)
@@ -203,10 +203,10 @@ rs_series_lower_bound (const RsSeries *self, double t)
 }
 
 gboolean
-rs_series_value_at (const RsSeries *self, double t, double *t_found, float *v)
+rs_chart_series_value_at (const RsChartSeries *self, double t, double *t_found, float *v)
 {
   g_return_val_if_fail (self, FALSE);
-  gsize i = rs_series_lower_bound (self, t);
+  gsize i = rs_chart_series_lower_bound (self, t);
   if (i < self->len && self->t[i] == t)
     i++;
   if (i == 0)
@@ -226,7 +226,7 @@ rs_series_value_at (const RsSeries *self, double t, double *t_found, float *v)
 typedef void (*VisitFn) (gpointer data, gsize i, float mn, float mx);
 
 static gsize
-walk (const RsSeries *self, gsize i0, gsize i1, guint top, VisitFn fn,
+walk (const RsChartSeries *self, gsize i0, gsize i1, guint top, VisitFn fn,
       gpointer data)
 {
   gsize visits = 0;
@@ -255,7 +255,7 @@ walk (const RsSeries *self, gsize i0, gsize i1, guint top, VisitFn fn,
 }
 
 typedef struct {
-  const RsSeries *s;
+  const RsChartSeries *s;
   double t0, scale;
   guint n;
   float *mn, *mx;
@@ -281,7 +281,7 @@ level_for (double per_block)
 }
 
 gsize
-rs_series_decimate (const RsSeries *self, double t0, double t1, guint n,
+rs_chart_series_decimate (const RsChartSeries *self, double t0, double t1, guint n,
                     float *mn, float *mx)
 {
   g_return_val_if_fail (self && mn && mx, 0);
@@ -289,8 +289,8 @@ rs_series_decimate (const RsSeries *self, double t0, double t1, guint n,
     mn[i] = mx[i] = NAN;
   if (!self->len || n == 0 || !(t1 > t0))
     return 0;
-  gsize i0 = rs_series_lower_bound (self, t0);
-  gsize i1 = rs_series_lower_bound (self, t1);
+  gsize i0 = rs_chart_series_lower_bound (self, t0);
+  gsize i1 = rs_chart_series_lower_bound (self, t1);
   if (i1 <= i0)
     return 0;
   DecimateCtx c = { self, t0, n / (t1 - t0), n, mn, mx };
@@ -312,14 +312,14 @@ bounds_visit (gpointer data, gsize i, float mn, float mx)
 }
 
 gboolean
-rs_series_bounds (const RsSeries *self, double t0, double t1, float *lo,
+rs_chart_series_bounds (const RsChartSeries *self, double t0, double t1, float *lo,
                   float *hi)
 {
   g_return_val_if_fail (self, FALSE);
   if (!self->len)
     return FALSE;
-  gsize i0 = rs_series_lower_bound (self, t0);
-  gsize i1 = rs_series_lower_bound (self, t1);
+  gsize i0 = rs_chart_series_lower_bound (self, t0);
+  gsize i1 = rs_chart_series_lower_bound (self, t1);
   while (i1 < self->len && self->t[i1] <= t1)
     i1++;
   if (i1 <= i0)

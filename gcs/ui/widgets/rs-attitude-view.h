@@ -1,0 +1,34 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The rig's attitude in 3D: the board and its axes (x forward red, y right
+ * green, z down blue) over the horizon and a ground grid, with roll, pitch
+ * and yaw read out in degrees. Drawn with GL (GtkGLArea + libepoxy); when
+ * GL is unavailable (GDK_DEBUG=gl-disable, no driver, a failed context or
+ * shader) the same scene is drawn with cairo.
+ */
+#pragma once
+
+#include <gtk/gtk.h>
+
+G_BEGIN_DECLS
+
+#define RS_TYPE_ATTITUDE_VIEW (rs_attitude_view_get_type ())
+G_DECLARE_FINAL_TYPE (RsAttitudeView, rs_attitude_view, RS, ATTITUDE_VIEW, GtkWidget)
+
+GtkWidget  *rs_attitude_view_new (void);
+
+/* q: body-to-NED Hamilton quaternion (w, x, y, z); roll, pitch, yaw in
+ * radians as the estimator gives them (shown in degrees). */
+void        rs_attitude_view_set_attitude (RsAttitudeView *self, const double q[4],
+                                           double roll, double pitch, double yaw);
+void        rs_attitude_view_get_angles (RsAttitudeView *self, double *roll,
+                                         double *pitch, double *yaw);
+/* No attitude to show (no data yet): a placeholder. */
+void        rs_attitude_view_clear (RsAttitudeView *self);
+
+/* "gl" or "cairo": how it is drawn now. */
+const char *rs_attitude_view_get_backend (RsAttitudeView *self);
+/* Why GL is not used (NULL when it is). */
+const char *rs_attitude_view_get_gl_error (RsAttitudeView *self);
+
+G_END_DECLS

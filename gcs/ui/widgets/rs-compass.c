@@ -1,0 +1,191 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "rs-compass.h"
+
+#include <math.h>
+
+#include "../rs-theme.h"
+
+struct _RsCompass {
+  GtkWidget parent_instance;
+  gboolean have;
+  double magnetic, true_heading;
+  RsCompassFlags flags;
+  PangoLayout *layout;
+};
+
+G_DEFINE_FINAL_TYPE (RsCompass, rs_compass, GTK_TYPE_WIDGET)
+
+const char *
+rs_compass_get_warning (RsCompass *self)
+{
+  if (!self->have)
+    return NULL;
+  /* the most useful action first */
+  if (self->flags & RS_COMPASS_UNCALIBRATED)
+    return "Not calibrated: run the calibration wizard";
+  if (self->flags & RS_COMPASS_DISTURBED)
+    return "Field disturbed: move away from metal and magnets";
+  if (self->flags & RS_COMPASS_TILTED)
+    return "Tilted too far for a heading: level the rig";
+  return NULL;
+}
+
+static void
+text_at (RsCompass *self, GtkSnapshot *s, const char *markup, double x, double y,
+         const GdkRGBA *c)
+{
+  int w, h;
+  pango_layout_set_markup (self->layout, markup, -1);
+  pango_layout_get_pixel_size (self->layout, &w, &h);
+  gtk_snapshot_save (s);
+  gtk_snapshot_translate (s, &GRAPHENE_POINT_INIT ((float) (x - w / 2.0), (float) (y - h / 2.0)));
+  gtk_snapshot_append_layout (s, self->layout, c);
+  gtk_snapshot_restore (s);
+}
+
+static void
+rs_compass_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
+{
+  RsCompass *self = RS_COMPASS (widget);
+  RsPalette pal;
+  rs_palette_for_widget (widget, &pal);
+  double w = gtk_widget_get_width (widget), h = gtk_widget_get_height (widget);
+  double text_h = 44;
+  double r = MAX (10, MIN (w, h - text_h) / 2 - 6);
+  double cx = w / 2, cy = 4 + r;
+
+  cairo_t *cr = gtk_snapshot_append_cairo (snapshot, &GRAPHENE_RECT_INIT (0, 0, (float) w, (float) h));
+  cairo_arc (cr, cx, cy, r, 0, 2 * G_PI);
+  gdk_cairo_set_source_rgba (cr, &pal.plot_bg);
+  cairo_fill_preserve (cr);
+  gdk_cairo_set_source_rgba (cr, &pal.fg_dim);
+  cairo_set_line_width (cr, 1.5);
+  cairo_stroke (cr);
+  /* ticks every 10 degrees, longer every 30 */
+  for (int d = 0; d < 360; d += 10)
+    {
+      double a = d * G_PI / 180, len = d % 30 ? 0.06 : 0.12;
+      cairo_move_to (cr, cx + sin (a) * r, cy - cos (a) * r);
+      cairo_line_to (cr, cx + sin (a) * r * (1 - len), cy - cos (a) * r * (1 - len));
+    }
+  cairo_set_line_width (cr, 1);
+  cairo_stroke (cr);
+  if (self->have)
+    {
+      const GdkRGBA *needle = self->flags ? &pal.warn : &pal.bad;
+      /* the true heading as a faint line, the magnetic as the needle */
+      double at = self->true_heading;
+      cairo_move_to (cr, cx, cy);
+      cairo_line_to (cr, cx + sin (at) * r * 0.8, cy - cos (at) * r * 0.8);
+      gdk_cairo_set_source_rgba (cr, &pal.fg_dim);
+      cairo_set_line_width (cr, 2);
+      cairo_stroke (cr);
+      double a = self->magnetic;
+      double nx = sin (a), ny = -cos (a), px = -ny, py = nx, L = r * 0.78, W = r * 0.09;
+      cairo_move_to (cr, cx + nx * L, cy + ny * L);
+      cairo_line_to (cr, cx + px * W, cy + py * W);
+      cairo_line_to (cr, cx - nx * L * 0.35, cy - ny * L * 0.35);
+      cairo_line_to (cr, cx - px * W, cy - py * W);
+      cairo_close_path (cr);
+      gdk_cairo_set_source_rgba (cr, needle);
+      cairo_fill (cr);
+      cairo_arc (cr, cx, cy, W * 0.6, 0, 2 * G_PI);
+      gdk_cairo_set_source_rgba (cr, &pal.fg);
+      cairo_fill (cr);
+    }
+  cairo_destroy (cr);
+
+  static const char *cardinal[4] = { "N", "E", "S", "W" };
+  for (int k = 0; k < 4; k++)
+    {
+      double a = k * G_PI / 2;
+      char buf[32];
+      g_snprintf (buf, sizeof buf, "<b>%s</b>", cardinal[k]);
+      text_at (self, snapshot, buf, cx + sin (a) * r * 0.72, cy - cos (a) * r * 0.72,
+               k == 0 ? &pal.bad : &pal.fg);
+    }
+
+  char buf[160];
+  if (self->have)
+    g_snprintf (buf, sizeof buf, "<b>%.1f°</b> magnetic   %.1f° true",
+                fmod (self->magnetic * 180 / G_PI + 360, 360),
+                fmod (self->true_heading * 180 / G_PI + 360, 360));
+  else
+    g_snprintf (buf, sizeof buf, "no heading yet");
+  text_at (self, snapshot, buf, cx, cy + r + 14, &pal.fg);
+  const char *warn = rs_compass_get_warning (self);
+  if (warn)
+    {
+      g_autofree char *esc = g_markup_escape_text (warn, -1);
+      text_at (self, snapshot, esc, cx, cy + r + 34, &pal.warn);
+    }
+}
+
+static void
+rs_compass_measure (GtkWidget *w, GtkOrientation o, int for_size, int *min, int *nat,
+                    int *min_base, int *nat_base)
+{
+  *min = o == GTK_ORIENTATION_HORIZONTAL ? 160 : 180;
+  *nat = o == GTK_ORIENTATION_HORIZONTAL ? 300 : 260;
+}
+
+static void
+rs_compass_dispose (GObject *obj)
+{
+  g_clear_object (&RS_COMPASS (obj)->layout);
+  G_OBJECT_CLASS (rs_compass_parent_class)->dispose (obj);
+}
+
+static void
+rs_compass_class_init (RsCompassClass *klass)
+{
+  G_OBJECT_CLASS (klass)->dispose = rs_compass_dispose;
+  GTK_WIDGET_CLASS (klass)->snapshot = rs_compass_snapshot;
+  GTK_WIDGET_CLASS (klass)->measure = rs_compass_measure;
+  gtk_widget_class_set_css_name (GTK_WIDGET_CLASS (klass), "rs-compass");
+}
+
+static void
+rs_compass_init (RsCompass *self)
+{
+  self->layout = gtk_widget_create_pango_layout (GTK_WIDGET (self), NULL);
+  gtk_accessible_update_property (GTK_ACCESSIBLE (self), GTK_ACCESSIBLE_PROPERTY_LABEL,
+                                  "Heading", -1);
+}
+
+GtkWidget *
+rs_compass_new (void)
+{
+  return g_object_new (RS_TYPE_COMPASS, NULL);
+}
+
+void
+rs_compass_set_heading (RsCompass *self, double magnetic, double true_heading,
+                        RsCompassFlags flags)
+{
+  g_return_if_fail (RS_IS_COMPASS (self));
+  self->have = TRUE;
+  self->magnetic = magnetic;
+  self->true_heading = true_heading;
+  self->flags = flags;
+  gtk_widget_queue_draw (GTK_WIDGET (self));
+}
+
+void
+rs_compass_clear (RsCompass *self)
+{
+  self->have = FALSE;
+  gtk_widget_queue_draw (GTK_WIDGET (self));
+}
+
+double
+rs_compass_get_magnetic (RsCompass *self)
+{
+  return self->magnetic;
+}
+
+RsCompassFlags
+rs_compass_get_flags (RsCompass *self)
+{
+  return self->flags;
+}
