@@ -16,11 +16,15 @@ if gui_found
   subdir('data')
 
   ui_widget_sources = files(
+    'rs-attitude-feed.c',
     'rs-theme.c',
+    'pages/rs-chart-toolbar.c',
+    'pages/rs-live-page.c',
     'widgets/rs-attitude-scene.c',
     'widgets/rs-attitude-view.c',
     'widgets/rs-banner.c',
     'widgets/rs-compass.c',
+    'widgets/rs-health-indicator.c',
     
     'widgets/rs-point-cloud.c',
     'widgets/rs-projection-plot.c',
@@ -28,11 +32,12 @@ if gui_found
     'widgets/rs-render.c',
     'widgets/rs-chart-series.c',
     'widgets/rs-strip-chart.c',
+    'widgets/rs-telemetry-view.c',
     'widgets/rs-time-axis.c',
     'widgets/rs-trace.c',
   )
 
-  ui_deps = [gtk_dep, epoxy_dep, m_dep]
+  ui_deps = [gtk_dep, epoxy_dep, m_dep, core_dep, model_dep]
   ui_inc = include_directories('.', 'widgets', 'pages')
 
   rigscope_ui_lib = static_library('rigscope-ui',

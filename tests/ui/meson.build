@@ -21,10 +21,13 @@ if gui_found
     'GSETTINGS_SCHEMA_DIR': ui_schema_dir,
     'RS_TEST_SCREENSHOTS': meson.current_build_dir() / 'screenshots',
   })
-  ui_test_util = static_library('ui-test-util', 'ui-test-util.c',
+  ui_test_env_no_gl = ui_test_env
+  ui_test_env_no_gl.set('GDK_DEBUG', 'gl-disable')
+  ui_test_util = static_library('ui-test-util', 'ui-test-util.c', 'ui-fixture.c',
     dependencies: rigscope_ui_dep)
   ui_tests = {
     'ui-strip-chart': 'test-strip-chart.c',
+    'ui-live-page': 'test-live-page.c',
   }
   if xvfb_run.found()
     foreach name, src : ui_tests
@@ -34,6 +37,12 @@ if gui_found
         args: ['-a', '-s', '-screen 0 1600x1200x24', exe],
         env: ui_test_env, suite: ['ui'], timeout: 120)
     endforeach
+    # the same pages without GL: the cairo fallbacks
+    test('ui-live-page-no-gl', xvfb_run,
+      args: ['-a', '-s', '-screen 0 1600x1200x24',
+        executable('test-ui-live-page-no-gl', 'test-live-page.c',
+          link_with: ui_test_util, dependencies: rigscope_ui_dep)],
+      env: ui_test_env_no_gl, suite: ['ui'], timeout: 120)
     benchmark('ui-chart-frame-time', xvfb_run,
       args: ['-a', '-s', '-screen 0 1600x1200x24',
         executable('bench-ui-chart', 'bench-chart.c',

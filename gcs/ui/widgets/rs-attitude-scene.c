@@ -37,7 +37,7 @@ rs_mat4_invert_view (const RsMat4 *v, RsMat4 *out)
   *out = t;
 }
 
-#define CAM_DIST 5.2f
+#define CAM_DIST 7.0f
 #define CAM_PITCH_DEG 18.0f
 #define CAM_FOV_DEG 40.0f
 

@@ -70,7 +70,8 @@ rs_compass_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
     }
   cairo_set_line_width (cr, 1);
   cairo_stroke (cr);
-  if (self->have)
+  gboolean show = self->have && !(self->flags & RS_COMPASS_UNCALIBRATED);
+  if (show)
     {
       const GdkRGBA *needle = self->flags ? &pal.warn : &pal.bad;
       /* the true heading as a faint line, the magnetic as the needle */
@@ -106,10 +107,12 @@ rs_compass_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
     }
 
   char buf[160];
-  if (self->have)
+  if (show)
     g_snprintf (buf, sizeof buf, "<b>%.1f°</b> magnetic   %.1f° true",
                 fmod (self->magnetic * 180 / G_PI + 360, 360),
                 fmod (self->true_heading * 180 / G_PI + 360, 360));
+  else if (self->have)
+    g_snprintf (buf, sizeof buf, "no calibrated heading");
   else
     g_snprintf (buf, sizeof buf, "no heading yet");
   text_at (self, snapshot, buf, cx, cy + r + 14, &pal.fg);

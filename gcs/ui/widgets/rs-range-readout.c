@@ -23,16 +23,16 @@ update_text (RsRangeReadout *self)
 {
   switch (self->state)
     {
-    case RS_RANGE_OK:
+    case RS_RANGE_STATE_OK:
       if (self->cm)
         g_snprintf (self->text, sizeof self->text, "%.1f cm", self->distance * 100);
       else
         g_snprintf (self->text, sizeof self->text, "%.3f m", self->distance);
       break;
-    case RS_RANGE_NO_ECHO:
+    case RS_RANGE_STATE_NO_ECHO:
       g_strlcpy (self->text, "no echo", sizeof self->text);
       break;
-    case RS_RANGE_NO_SENSOR:
+    case RS_RANGE_STATE_NO_SENSOR:
       g_strlcpy (self->text, "no sensor", sizeof self->text);
       break;
     default:
@@ -56,27 +56,28 @@ rs_range_readout_snapshot (GtkWidget *widget, GtkSnapshot *s)
   gtk_snapshot_save (s);
   gtk_snapshot_translate (s, &GRAPHENE_POINT_INIT (0, 0));
   gtk_snapshot_append_layout (s, self->layout,
-                              self->state == RS_RANGE_OK ? &pal.fg : &pal.warn);
+                              self->state == RS_RANGE_STATE_OK ? &pal.fg : &pal.warn);
   gtk_snapshot_restore (s);
 
   float y = (float) th + 4;
   gtk_snapshot_append_color (s, &pal.grid, &GRAPHENE_RECT_INIT (0, y, w, 8));
-  if (self->state == RS_RANGE_OK)
+  if (self->state == RS_RANGE_STATE_OK)
     {
       float f = (float) CLAMP (self->distance / RANGE_MAX_M, 0, 1);
       gtk_snapshot_append_color (s, &pal.series[2], &GRAPHENE_RECT_INIT (0, y, w * f, 8));
     }
   y += 12;
 
-  const char *hint = self->state == RS_RANGE_NO_ECHO ? "nothing within 4 m, or a soft target"
-                   : self->state == RS_RANGE_NO_SENSOR ? "check the HC-SR04's wiring (echo on pin 8)"
+  const char *hint = self->state == RS_RANGE_STATE_NO_ECHO ? "nothing within 4 m, or a soft target"
+                   : self->state == RS_RANGE_STATE_NO_SENSOR ? "check the HC-SR04's wiring (echo on pin 8)"
                    : NULL;
   if (hint)
     g_snprintf (buf, sizeof buf, "%s", hint);
-  else if (!isnan (self->temperature) && self->state == RS_RANGE_OK)
+  else if (!isnan (self->temperature) && self->state == RS_RANGE_STATE_OK)
     g_snprintf (buf, sizeof buf, "sound speed for %.1f °C", self->temperature);
   else
     buf[0] = 0;
+  pango_layout_set_attributes (self->layout, NULL);
   pango_layout_set_text (self->layout, buf, -1);
   gtk_snapshot_save (s);
   gtk_snapshot_translate (s, &GRAPHENE_POINT_INIT (0, y));

@@ -8,10 +8,10 @@
 G_BEGIN_DECLS
 
 typedef enum {
-  RS_RANGE_NONE,      /* nothing received yet */
-  RS_RANGE_OK,
-  RS_RANGE_NO_ECHO,   /* nothing within reach, or a soft target */
-  RS_RANGE_NO_SENSOR, /* the echo line never rose */
+  RS_RANGE_STATE_NONE,      /* nothing received yet */
+  RS_RANGE_STATE_OK,
+  RS_RANGE_STATE_NO_ECHO,   /* nothing within reach, or a soft target */
+  RS_RANGE_STATE_NO_SENSOR, /* the echo line never rose */
 } RsRangeState;
 
 #define RS_TYPE_RANGE_READOUT (rs_range_readout_get_type ())

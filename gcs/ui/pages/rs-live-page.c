@@ -1,0 +1,129 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "rs-live-page.h"
+
+struct _RsLivePage {
+  GtkWidget parent_instance;
+  GtkWidget *box;
+  RsChartToolbar *toolbar;
+  RsTelemetryView *view;
+  GtkWidget *rig_label, *text_label;
+};
+
+G_DEFINE_FINAL_TYPE (RsLivePage, rs_live_page, GTK_TYPE_WIDGET)
+
+static void
+rs_live_page_dispose (GObject *obj)
+{
+  g_clear_pointer (&RS_LIVE_PAGE (obj)->box, gtk_widget_unparent);
+  G_OBJECT_CLASS (rs_live_page_parent_class)->dispose (obj);
+}
+
+static void
+rs_live_page_class_init (RsLivePageClass *klass)
+{
+  G_OBJECT_CLASS (klass)->dispose = rs_live_page_dispose;
+  gtk_widget_class_set_layout_manager_type (GTK_WIDGET_CLASS (klass), GTK_TYPE_BIN_LAYOUT);
+  gtk_widget_class_set_css_name (GTK_WIDGET_CLASS (klass), "rs-live-page");
+}
+
+static void
+rs_live_page_init (RsLivePage *self)
+{
+  self->box = gtk_box_new (GTK_ORIENTATION_VERTICAL, 0);
+  self->view = RS_TELEMETRY_VIEW (rs_telemetry_view_new ());
+  gtk_widget_set_vexpand (GTK_WIDGET (self->view), TRUE);
+  self->toolbar = RS_CHART_TOOLBAR (rs_chart_toolbar_new (rs_telemetry_view_get_axis (self->view)));
+  for (guint i = 0; i < RS_N_CHARTS; i++)
+    rs_chart_toolbar_add_chart (self->toolbar, rs_telemetry_view_get_chart (self->view, i));
+  self->rig_label = gtk_label_new ("No rig connected");
+  gtk_widget_add_css_class (self->rig_label, "dim-label");
+  gtk_widget_set_hexpand (self->rig_label, TRUE);
+  gtk_label_set_xalign (GTK_LABEL (self->rig_label), 1);
+  gtk_label_set_ellipsize (GTK_LABEL (self->rig_label), PANGO_ELLIPSIZE_END);
+  rs_chart_toolbar_append (self->toolbar, self->rig_label);
+  self->text_label = gtk_label_new (NULL);
+  gtk_label_set_xalign (GTK_LABEL (self->text_label), 0);
+  gtk_label_set_ellipsize (GTK_LABEL (self->text_label), PANGO_ELLIPSIZE_END);
+  gtk_widget_add_css_class (self->text_label, "rs-rig-text");
+  gtk_widget_set_margin_start (self->text_label, 8);
+  gtk_widget_set_visible (self->text_label, FALSE);
+  gtk_box_append (GTK_BOX (self->box), GTK_WIDGET (self->toolbar));
+  gtk_box_append (GTK_BOX (self->box), self->text_label);
+  gtk_box_append (GTK_BOX (self->box), GTK_WIDGET (self->view));
+  gtk_widget_set_parent (self->box, GTK_WIDGET (self));
+}
+
+GtkWidget *
+rs_live_page_new (void)
+{
+  return g_object_new (RS_TYPE_LIVE_PAGE, NULL);
+}
+
+RsTelemetryView *
+rs_live_page_get_view (RsLivePage *self)
+{
+  return self->view;
+}
+
+RsChartToolbar *
+rs_live_page_get_toolbar (RsLivePage *self)
+{
+  return self->toolbar;
+}
+
+static void
+show_status (RsLivePage *self, const rs_status *st)
+{
+  GString *s = g_string_new (NULL);
+  g_string_append_printf (s, "firmware %u.%u.%u", st->fw_major, st->fw_minor, st->fw_patch);
+  if (st->sensors & RS_SENSOR_MPU)
+    g_string_append (s, (st->sensors & RS_SENSOR_MPU_CLONE) ? " · MPU6050 clone" : " · MPU6050");
+  else
+    g_string_append (s, " · no IMU");
+  if (st->sensors & RS_SENSOR_MAG)
+    g_string_append (s, (st->sensors & RS_SENSOR_MAG_QMC) ? " · QMC5883L" : " · HMC5883L");
+  else
+    g_string_append (s, " · no magnetometer");
+  g_string_append (s, (st->sensors & RS_SENSOR_RANGE) ? " · HC-SR04" : " · no range echoes");
+  g_string_append_printf (s, " · CPU %.0f %%", st->cpu_load_pm / 10.0);
+  if (st->tx_dropped)
+    g_string_append_printf (s, " · %u frames dropped on the rig", st->tx_dropped);
+  if (st->sensors & RS_SENSOR_TWI_HUNG)
+    g_string_append (s, " · I²C bus hung, recovering");
+  gtk_label_set_text (GTK_LABEL (self->rig_label), s->str);
+  g_string_free (s, TRUE);
+}
+
+void
+rs_live_page_push (RsLivePage *self, const rs_sample *samples, guint n)
+{
+  g_return_if_fail (RS_IS_LIVE_PAGE (self));
+  rs_telemetry_view_push (self->view, samples, n);
+  for (guint i = 0; i < n; i++)
+    {
+      const rs_sample *s = &samples[i];
+      if (s->kind == RS_SAMPLE_STATUS)
+        show_status (self, &s->u.status);
+      else if (s->kind == RS_SAMPLE_TEXT)
+        {
+          static const char *lvl[] = { "rig", "rig warning", "rig error" };
+          g_autofree char *t = g_strdup_printf ("%s: %s", lvl[MIN (s->u.text.level, 2)], s->u.text.text);
+          gtk_label_set_text (GTK_LABEL (self->text_label), t);
+          gtk_widget_set_visible (self->text_label, TRUE);
+        }
+    }
+}
+
+void
+rs_live_page_clear (RsLivePage *self)
+{
+  rs_telemetry_view_clear (self->view);
+  gtk_label_set_text (GTK_LABEL (self->rig_label), "No rig connected");
+  gtk_widget_set_visible (self->text_label, FALSE);
+}
+
+const char *
+rs_live_page_get_rig_text (RsLivePage *self)
+{
+  return gtk_label_get_text (GTK_LABEL (self->rig_label));
+}

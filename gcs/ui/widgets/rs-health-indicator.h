@@ -1,0 +1,39 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The link's health in the header bar: frames per second, lost frames,
+ * integrity failures and round-trip time from the core's RsLinkHealth;
+ * amber or red with the reason first when something is wrong, the details
+ * in the tooltip.
+ */
+#pragma once
+
+#include <gtk/gtk.h>
+
+#include "rs-source.h"
+
+G_BEGIN_DECLS
+
+typedef enum {
+  RS_HEALTH_OFF,  /* not connected */
+  RS_HEALTH_OK,
+  RS_HEALTH_WARN, /* amber */
+  RS_HEALTH_BAD,  /* red */
+} RsHealthLevel;
+
+#define RS_TYPE_HEALTH_INDICATOR (rs_health_indicator_get_type ())
+G_DECLARE_FINAL_TYPE (RsHealthIndicator, rs_health_indicator, RS, HEALTH_INDICATOR, GtkWidget)
+
+GtkWidget    *rs_health_indicator_new (void);
+/* state: the source's; h: its health (NULL when there is no source). */
+void          rs_health_indicator_set (RsHealthIndicator *self, RsSourceState state,
+                                       const RsLinkHealth *h);
+RsHealthLevel rs_health_indicator_get_level (RsHealthIndicator *self);
+/* Why it is amber or red, with what to do (NULL when fine). */
+const char   *rs_health_indicator_get_reason (RsHealthIndicator *self);
+const char   *rs_health_indicator_get_text (RsHealthIndicator *self);
+
+/* The judgement alone (reason gets a sentence when not OK). */
+RsHealthLevel rs_health_judge (RsSourceState state, const RsLinkHealth *h, char *reason,
+                               gsize len);
+
+G_END_DECLS

@@ -1,0 +1,62 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * What the Live and Replay pages both show: strip charts of the
+ * accelerometer, gyroscope, magnetometer and range, the attitude view, the
+ * compass and the range readout, all fed from the core's sample batches
+ * (rs_sample), whichever source they came from.
+ */
+#pragma once
+
+#include <gtk/gtk.h>
+
+#include "rs-attitude-view.h"
+#include "rs-compass.h"
+#include "rs-range-readout.h"
+#include "rs-sample.h"
+#include "rs-strip-chart.h"
+#include "rs_estimator.h"
+
+G_BEGIN_DECLS
+
+typedef enum {
+  RS_CHART_ACCEL,
+  RS_CHART_GYRO,
+  RS_CHART_MAG,
+  RS_CHART_RANGE,
+  RS_N_CHARTS
+} RsChartKind;
+
+/* Applies the magnetometer calibration and computes the heading: set by
+ * the window from calib (rs-heading-source.h); NULL shows "not
+ * calibrated". Returns FALSE when it has no heading for this sample. */
+typedef gboolean (*RsHeadingFunc) (gpointer user_data, const double mag_raw_uT[3],
+                                   const double accel[3], double mag_cal_uT[3],
+                                   double *heading_mag, double *heading_true,
+                                   RsCompassFlags *flags);
+
+#define RS_TYPE_TELEMETRY_VIEW (rs_telemetry_view_get_type ())
+G_DECLARE_FINAL_TYPE (RsTelemetryView, rs_telemetry_view, RS, TELEMETRY_VIEW, GtkWidget)
+
+GtkWidget      *rs_telemetry_view_new (void);
+RsTimeAxis     *rs_telemetry_view_get_axis (RsTelemetryView *self);
+RsStripChart   *rs_telemetry_view_get_chart (RsTelemetryView *self, RsChartKind kind);
+RsAttitudeView *rs_telemetry_view_get_attitude (RsTelemetryView *self);
+RsCompass      *rs_telemetry_view_get_compass (RsTelemetryView *self);
+RsRangeReadout *rs_telemetry_view_get_range (RsTelemetryView *self);
+
+/* A batch from a source: charts, attitude, heading and range follow. */
+void  rs_telemetry_view_push (RsTelemetryView *self, const rs_sample *samples, guint n);
+/* Forget everything shown (a new link, a seek backwards). */
+void  rs_telemetry_view_clear (RsTelemetryView *self);
+/* The newest time the views show (also moves the charts when following). */
+double rs_telemetry_view_get_latest (RsTelemetryView *self);
+
+/* Show g, °/s, cm instead of m/s², rad/s, m. */
+void  rs_telemetry_view_set_practical_units (RsTelemetryView *self, gboolean practical);
+/* How far back the charts keep samples, in seconds. */
+void  rs_telemetry_view_set_history (RsTelemetryView *self, double seconds);
+void  rs_telemetry_view_set_estimator (RsTelemetryView *self, rs_est_kind kind);
+void  rs_telemetry_view_set_heading_func (RsTelemetryView *self, RsHeadingFunc fn,
+                                          gpointer user_data);
+
+G_END_DECLS

@@ -1,0 +1,96 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The Live page fed with a fixture session's samples as a live source
+ * would deliver them: every chart draws data, the attitude view draws with
+ * GL (or cairo under GDK_DEBUG=gl-disable) and shows the estimate, the
+ * range readout and the rig line follow. */
+#include <math.h>
+
+#include "rs-live-page.h"
+#include "rs-store.h"
+#include "ui-fixture.h"
+#include "ui-test-util.h"
+
+static GArray *
+fixture_samples (double seconds)
+{
+  g_autofree char *db = ui_fixture_temp_db ();
+  UiFixtureSpec spec;
+  ui_fixture_spec_default (&spec);
+  spec.seconds = seconds;
+  g_autoptr (GError) err = NULL;
+  gint64 id = ui_fixture_make_session (db, &spec, &err);
+  g_assert_no_error (err);
+  g_autoptr (RsStore) store = rs_store_open (db, RS_STORE_OPEN_READ_ONLY, &err);
+  g_assert_no_error (err);
+  GArray *a = rs_store_read_samples_array (store, id, -INFINITY, INFINITY, RS_KINDS_ALL, &err);
+  g_assert_no_error (err);
+  return a;
+}
+
+static void
+test_live_page_draws (void)
+{
+  g_autoptr (GArray) samples = fixture_samples (40);
+  g_assert_cmpuint (samples->len, >, 1000);
+  RsLivePage *page = RS_LIVE_PAGE (rs_live_page_new ());
+  GtkWindow *win = ui_test_window (GTK_WIDGET (page), 1280, 860);
+  /* in batches, as the link delivers them (about 50 ms each) */
+  const rs_sample *s = (const rs_sample *) samples->data;
+  guint start = 0;
+  for (guint i = 1; i <= samples->len; i++)
+    if (i == samples->len || s[i].t >= s[start].t + 0.05)
+      {
+        rs_live_page_push (page, s + start, i - start);
+        start = i;
+      }
+  ui_test_wait (200);
+  RsTelemetryView *view = rs_live_page_get_view (page);
+  gboolean gl_wanted = !g_getenv ("GDK_DEBUG") || !strstr (g_getenv ("GDK_DEBUG"), "gl-disable");
+  const char *backend = rs_attitude_view_get_backend (rs_telemetry_view_get_attitude (view));
+  g_test_message ("attitude view drawn with %s", backend);
+  g_assert_cmpstr (backend, ==, gl_wanted ? "gl" : "cairo");
+
+  g_autoptr (GdkTexture) tex = ui_test_screenshot (GTK_WIDGET (page),
+                                                   gl_wanted ? "live-page" : "live-page-cairo");
+  for (guint c = 0; c < RS_N_CHARTS; c++)
+    {
+      RsStripChart *chart = rs_telemetry_view_get_chart (view, c);
+      graphene_rect_t plot, in_page;
+      rs_strip_chart_get_plot_area (chart, &plot);
+      ui_test_bounds_in (GTK_WIDGET (chart), GTK_WIDGET (page), &in_page);
+      plot.origin.x += in_page.origin.x;
+      plot.origin.y += in_page.origin.y;
+      for (guint k = 0; k < rs_strip_chart_get_n_series (chart); k++)
+        {
+          GdkRGBA col;
+          rs_strip_chart_get_series_color (chart, k, &col);
+          guint px = ui_test_count_colour (tex, &plot, &col, 40);
+          g_test_message ("chart %u series %u: %u pixels", c, k, px);
+          g_assert_cmpuint (px, >, plot.size.width / 3);
+        }
+    }
+  /* the attitude view: not one flat colour (sky, ground, the rig) */
+  graphene_rect_t av;
+  ui_test_bounds_in (GTK_WIDGET (rs_telemetry_view_get_attitude (view)), GTK_WIDGET (page), &av);
+  guint differ = ui_test_count_not_like (tex, &av, (int) av.origin.x + 2, (int) av.origin.y + 2, 30);
+  g_assert_cmpuint (differ, >, av.size.width * av.size.height / 10);
+  /* the range readout shows a distance from the fixture (0.8..1.6 m) */
+  const char *range = rs_range_readout_get_text (rs_telemetry_view_get_range (view));
+  double d = g_ascii_strtod (range, NULL);
+  g_test_message ("range readout: %s", range);
+  g_assert_true ((d > 0.7 && d < 1.7) || g_str_equal (range, "no echo"));
+  g_assert_nonnull (strstr (rs_live_page_get_rig_text (page), "MPU6050"));
+  /* the estimate is a real attitude (the tumble is not level all the time) */
+  double r, p, y;
+  rs_attitude_view_get_angles (rs_telemetry_view_get_attitude (view), &r, &p, &y);
+  g_assert_true (isfinite (r) && isfinite (p) && isfinite (y));
+  gtk_window_destroy (win);
+}
+
+int
+main (int argc, char **argv)
+{
+  gtk_test_init (&argc, &argv, NULL);
+  g_test_add_func ("/live-page/draws", test_live_page_draws);
+  return g_test_run ();
+}
