@@ -171,8 +171,9 @@ bool rs_m3_sym_sqrt(const double a[3][3], double out[3][3]) {
   for (int k = 0; k < 3; k++)
     s[k] = w[k] > 0 ? sqrt(w[k]) : 0;
   for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 3; j++)
-      out[i][j] = v[i][0] * s[0] * v[j][0] + v[i][1] * s[1] * v[j][1] + v[i][2] * s[2] * v[j][2];
+    for (int j = i; j < 3; j++)
+      out[i][j] = out[j][i] =
+          v[i][0] * s[0] * v[j][0] + v[i][1] * s[1] * v[j][1] + v[i][2] * s[2] * v[j][2];
   return true;
 }
 

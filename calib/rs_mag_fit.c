@@ -417,7 +417,7 @@ rs_mag_fit_status rs_mag_fit_ellipsoid(const double (*m)[3], size_t n, const uns
   for (int i = 0; i < 3; i++) {
     out->offset[i] = d.mu[i] + d.sc * c[i];
     for (int j = 0; j < 3; j++)
-      out->matrix[i][j] = Mp[i][j] / d.sc * F;
+      out->matrix[i][j] = Mp[i][j] / d.sc * F; /* Mp is exactly symmetric */
   }
   out->field_strength = F;
   out->condition = condition_of(h, NP);

@@ -20,6 +20,8 @@ static const rs_cli_command commands[] = {
   {"export", "export a session (or a time range) to CSV in SI units", rs_cli_export},
   {"import", "turn a raw byte capture of the link into a session", rs_cli_import},
 #endif
+  {"calibrate", "fit a magnetometer, accelerometer or gyro calibration, with quality gates", rs_cli_calibrate},
+  {"heading", "tilt-compensated compass heading of each row of a CSV file", rs_cli_heading},
 };
 
 static void usage(FILE *to) {

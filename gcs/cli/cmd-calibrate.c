@@ -1,0 +1,466 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * rigscope-cli calibrate mag|accel|gyro: fit a calibration from a CSV file
+ * or a recorded session and judge it (the fits and gates are calib/'s;
+ * this reads, prints and saves).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "calib-input.h"
+#include "cli.h"
+#include "rs_accel.h"
+#include "rs_calib_json.h"
+#include "rs_gyro.h"
+#include "rs_mag.h"
+#ifdef RS_HAVE_CORE
+#include "rs-store.h"
+#endif
+
+typedef struct {
+  char *input, *db, *method, *unit, *axes, *accel_axes, *gyro_axes, *columns, *output;
+  char *session;
+  gboolean json, save, no_thin;
+  double min_sep;
+  int per_face, samples;
+} opts;
+
+static void opts_clear(opts *o) {
+  g_free(o->input);
+  g_free(o->db);
+  g_free(o->method);
+  g_free(o->unit);
+  g_free(o->axes);
+  g_free(o->accel_axes);
+  g_free(o->gyro_axes);
+  g_free(o->columns);
+  g_free(o->output);
+  g_free(o->session);
+}
+
+/* ---- readings from a file or a session -------------------------------------- */
+
+static int read_csv(const opts *o, rs_calib_kind kind, rs_cli_vectors *v) {
+  g_autoptr(GError) error = NULL;
+  rs_cli_columns cols;
+  if (!rs_cli_columns_init(&cols, o->columns, &error)) {
+    rs_cli_error("%s", error->message);
+    return RS_EXIT_USAGE;
+  }
+  rs_axes id = rs_axes_identity(), m_ax, a_ax, g_ax;
+  if (!rs_cli_axes_option("--axes", o->axes, &id, &m_ax, &error) ||
+      !rs_cli_axes_option("--accel-axes", o->accel_axes, &m_ax, &a_ax, &error) ||
+      !rs_cli_axes_option("--gyro-axes", o->gyro_axes, &a_ax, &g_ax, &error)) {
+    rs_cli_error("%s", error->message);
+    rs_cli_columns_clear(&cols);
+    return RS_EXIT_USAGE;
+  }
+  unsigned need = kind == RS_CALIB_MAG ? RS_IN_MAG : kind == RS_CALIB_ACCEL ? RS_IN_ACCEL
+                                                                            : RS_IN_GYRO;
+  unsigned want = kind == RS_CALIB_MAG ? RS_IN_ACCEL : kind == RS_CALIB_ACCEL ? RS_IN_GYRO
+                                                                              : RS_IN_ACCEL;
+  gboolean ok = rs_cli_read_vectors(o->input, &cols, need, want, &m_ax, &a_ax, &g_ax, v, &error);
+  rs_cli_columns_clear(&cols);
+  if (!ok) {
+    rs_cli_error("%s", error->message);
+    return RS_EXIT_RUNTIME;
+  }
+  return RS_EXIT_OK;
+}
+
+#ifdef RS_HAVE_CORE
+typedef struct {
+  rs_cli_vectors *v;
+  gsize cap;
+  double f[3], w[3];
+  gboolean have_imu;
+  rs_calib_kind kind;
+} session_reader;
+
+static void push(session_reader *r, double t, const double *m, const double *a, const double *g) {
+  rs_cli_vectors *v = r->v;
+  if (v->n == r->cap) {
+    r->cap = r->cap ? 2 * r->cap : 4096;
+    v->t = g_renew(double, v->t, r->cap);
+    v->m = g_realloc(v->m, r->cap * sizeof(double[3]));
+    v->a = g_realloc(v->a, r->cap * sizeof(double[3]));
+    v->g = g_realloc(v->g, r->cap * sizeof(double[3]));
+    v->line = g_renew(gulong, v->line, r->cap);
+  }
+  v->t[v->n] = t;
+  v->line[v->n] = 0;
+  for (int k = 0; k < 3; k++) {
+    v->m[v->n][k] = m ? m[k] : NAN;
+    v->a[v->n][k] = a ? a[k] : NAN;
+    v->g[v->n][k] = g ? g[k] : NAN;
+  }
+  v->n++;
+}
+
+/* Magnetometer readings each with the latest accelerometer reading; or the
+ * IMU blocks for accel and gyro. */
+static gboolean on_sample(const rs_sample *s, gpointer user_data) {
+  session_reader *r = user_data;
+  if (s->kind == RS_SAMPLE_IMU) {
+    memcpy(r->f, s->u.imu.f, sizeof r->f);
+    memcpy(r->w, s->u.imu.w, sizeof r->w);
+    r->have_imu = TRUE;
+    if (r->kind != RS_CALIB_MAG)
+      push(r, s->t, NULL, s->u.imu.f, s->u.imu.w);
+  } else if (s->kind == RS_SAMPLE_MAG && r->kind == RS_CALIB_MAG && !s->u.mag.overflow) {
+    push(r, s->t, s->u.mag.b, r->have_imu ? r->f : NULL, NULL);
+  }
+  return TRUE;
+}
+
+static int read_session(const opts *o, rs_calib_kind kind, rs_cli_vectors *v, gint64 *id_out,
+                        RsStore **store_out) {
+  g_autoptr(GError) error = NULL;
+  g_autofree char *path = rs_store_resolve_path(o->db);
+  RsStore *store = rs_store_open(path, o->save ? RS_STORE_OPEN_NO_CREATE : RS_STORE_OPEN_READ_ONLY,
+                                 &error);
+  if (!store) {
+    rs_cli_error("%s", error->message);
+    return RS_EXIT_RUNTIME;
+  }
+  gint64 id = rs_store_find_session(store, o->session, &error);
+  if (!id) {
+    rs_cli_error("%s", error->message);
+    g_object_unref(store);
+    return error->code == RS_STORE_ERROR_INVALID ? RS_EXIT_USAGE : RS_EXIT_RUNTIME;
+  }
+  memset(v, 0, sizeof *v);
+  session_reader r = {v, 0, {0}, {0}, FALSE, kind};
+  if (!rs_store_read_samples(store, id, -INFINITY, INFINITY,
+                             RS_KIND(RS_SAMPLE_IMU) | RS_KIND(RS_SAMPLE_MAG), on_sample, &r,
+                             &error)) {
+    rs_cli_error("%s", error->message);
+    g_object_unref(store);
+    return RS_EXIT_RUNTIME;
+  }
+  if (v->n == 0) {
+    rs_cli_error("session %" G_GINT64_FORMAT " has no %s readings", id,
+                 kind == RS_CALIB_MAG ? "magnetometer" : "IMU");
+    g_object_unref(store);
+    return RS_EXIT_RUNTIME;
+  }
+  *id_out = id;
+  *store_out = store;
+  return RS_EXIT_OK;
+}
+#endif
+
+/* ---- the fits ------------------------------------------------------------------ */
+
+static int fit_mag(const opts *o, const rs_cli_vectors *v, rs_calib *c, rs_mag_quality *q,
+                   size_t *kept) {
+  rs_mag_options mo;
+  rs_mag_options_default(&mo);
+  if (o->method)
+    rs_mag_method_parse(o->method, &mo.method);
+  mo.unit = o->unit && strcmp(o->unit, "counts") ? o->unit : NULL;
+  rs_mag_collect_config cfg = {o->min_sep > 0 ? o->min_sep : 0, v->n > 20000 ? v->n : 20000, 100};
+  if (o->no_thin)
+    cfg.min_separation = 1e-300;
+  rs_mag_collector *col = rs_mag_collector_new(&cfg);
+  if (!col) {
+    rs_cli_error("out of memory");
+    return RS_EXIT_RUNTIME;
+  }
+  for (size_t i = 0; i < v->n; i++)
+    rs_mag_collector_add(col, v->m[i], v->a ? v->a[i] : NULL);
+  *kept = rs_mag_collector_count(col);
+  rs_mag_collector_calibrate(col, &mo, c, q);
+  rs_mag_collector_free(col);
+  snprintf(c->unit, sizeof c->unit, "%s", o->unit ? o->unit : "");
+  return RS_EXIT_OK;
+}
+
+static int fit_accel(const opts *o, const rs_cli_vectors *v, rs_calib *c, rs_accel6 *st) {
+  rs_accel6_config cfg;
+  rs_accel6_config_default(&cfg);
+  cfg.unit = o->unit ? o->unit : "m/s2";
+  if (o->per_face > 0)
+    cfg.samples_per_face = (size_t)o->per_face;
+  rs_accel6_init(st, &cfg);
+  for (size_t i = 0; i < v->n; i++)
+    rs_accel6_add(st, v->a[i], v->g ? v->g[i] : NULL);
+  rs_accel6_fit(st, c);
+  return RS_EXIT_OK;
+}
+
+static int fit_gyro(const opts *o, const rs_cli_vectors *v, rs_calib *c) {
+  rs_gyro_config cfg;
+  rs_gyro_config_default(&cfg);
+  cfg.unit = o->unit ? o->unit : "rad/s";
+  if (o->samples > 0)
+    cfg.samples = (size_t)o->samples;
+  rs_gyro_bias g;
+  rs_gyro_bias_init(&g, &cfg);
+  for (size_t i = 0; i < v->n; i++)
+    rs_gyro_bias_add(&g, v->g[i], v->a ? v->a[i] : NULL);
+  rs_gyro_bias_fit(&g, c);
+  return RS_EXIT_OK;
+}
+
+/* ---- output ----------------------------------------------------------------------- */
+
+static void print_vec(const char *label, const double v[3], const char *unit) {
+  printf("  %-16s %12.6g %12.6g %12.6g %s\n", label, v[0], v[1], v[2], unit);
+}
+
+static void print_summary(const rs_calib *c, const rs_mag_quality *q, const rs_accel6 *a6,
+                          size_t offered, size_t kept, const char *from) {
+  static const char *const what[3] = {"magnetometer", "accelerometer", "gyro"};
+  printf("%s calibration (%s) from %s\n", what[c->kind], c->method, from);
+  const char *unit = c->unit[0] ? c->unit : "(input units)";
+  if (c->kind == RS_CALIB_MAG)
+    printf("  %-16s %zu kept of %zu (near-duplicates dropped)%s\n", "readings", kept, offered,
+           c->outliers ? ", some left out as not fitting" : "");
+  else
+    printf("  %-16s %zu still readings of %zu\n", "readings", c->samples, offered);
+  bool fitted = c->kind == RS_CALIB_MAG ? q->fitted : c->samples > 0;
+  if (fitted) {
+    print_vec("offset", c->offset, unit);
+    for (int i = 0; i < 3; i++)
+      print_vec(i ? "" : "matrix", c->matrix[i], "");
+  } else {
+    printf("  %-16s none: the data cannot give one (see below)\n", "calibration");
+  }
+  if (c->kind == RS_CALIB_MAG && q->fitted) {
+    printf("  %-16s %.6g %s", "field strength", c->reference, unit);
+    if (isfinite(q->field_strength_uT))
+      printf(" (%.1f uT)", q->field_strength_uT);
+    printf("\n  %-16s %.3f %% of the field\n", "residual", q->residual_rms_pct);
+    printf("  %-16s %.0f %% of %zu regions\n", "coverage", q->coverage_pct, q->regions);
+    printf("  %-16s %.3f %% of the field\n", "centre wobble", q->wobble_pct);
+    printf("  %-16s %.3f\n", "axis ratio", q->axis_ratio);
+    printf("  %-16s %.3g\n", "condition", q->condition);
+    if (isfinite(q->inclination_deg))
+      printf("  %-16s %.1f deg (spread %.1f deg)\n", "inclination", q->inclination_deg,
+             q->inclination_std_deg);
+  }
+  if (c->kind == RS_CALIB_ACCEL) {
+    for (int k = 0; k < RS_FACE_COUNT; k++)
+      printf("  %-16s %-16s %3.0f %%\n", k ? "" : "faces", rs_face_name((rs_face)k),
+             100 * rs_accel6_progress(a6, (rs_face)k));
+  }
+  if (c->kind != RS_CALIB_MAG && c->samples)
+    print_vec("noise (rms)", c->noise_rms, unit);
+  printf("  %-16s %s\n", "accepted", c->accepted ? "yes" : "no");
+  for (size_t i = 0; i < c->notes.n; i++)
+    printf("  note: %s\n", c->notes.text[i]);
+  for (size_t i = 0; i < c->reasons.n; i++)
+    printf("  not accepted: %s\n", c->reasons.text[i]);
+}
+
+/* Options that depend on the kind; FALSE after saying what is wrong. */
+static gboolean valid_for(const opts *o, rs_calib_kind kind) {
+  rs_mag_method m;
+  if (o->method && (kind != RS_CALIB_MAG || !rs_mag_method_parse(o->method, &m))) {
+    rs_cli_error(kind == RS_CALIB_MAG ? "--method must be ellipsoid, sphere or minmax (got '%s')"
+                                      : "--method applies to mag only (got '%s')",
+                 o->method);
+    return FALSE;
+  }
+  if (!o->unit)
+    return TRUE;
+  if (kind == RS_CALIB_MAG && !isfinite(rs_mag_unit_to_uT(o->unit)) &&
+      strcmp(o->unit, "counts")) {
+    rs_cli_error("--unit must be uT, nT, mT, T, gauss, mG or counts for mag (got '%s')",
+                 o->unit);
+    return FALSE;
+  }
+  if (kind == RS_CALIB_ACCEL && strcmp(o->unit, "g") && strcmp(o->unit, "m/s2")) {
+    rs_cli_error("--unit must be g or m/s2 for accel (got '%s')", o->unit);
+    return FALSE;
+  }
+  if (kind == RS_CALIB_GYRO && strcmp(o->unit, "rad/s") && strcmp(o->unit, "dps")) {
+    rs_cli_error("--unit must be rad/s or dps for gyro (got '%s')", o->unit);
+    return FALSE;
+  }
+  return TRUE;
+}
+
+/* Read, fit, print, save; the options are valid. */
+static int run(opts *o, rs_calib_kind kind) {
+  rs_cli_vectors v;
+  memset(&v, 0, sizeof v);
+  gint64 session = 0;
+  g_autofree char *from = NULL;
+  int rc;
+#ifdef RS_HAVE_CORE
+  g_autoptr(RsStore) store = NULL;
+#endif
+  if (o->input) {
+    rc = read_csv(o, kind, &v);
+    from = g_strdup(o->input);
+  } else {
+#ifdef RS_HAVE_CORE
+    if (o->axes || o->accel_axes || o->gyro_axes || o->columns) {
+      rs_cli_error("--axes and --columns apply to CSV input; a session is read with its own "
+                   "axis mapping");
+      return RS_EXIT_USAGE;
+    }
+    rc = read_session(o, kind, &v, &session, &store);
+    from = g_strdup_printf("session %" G_GINT64_FORMAT, session);
+    if (kind == RS_CALIB_MAG && !o->unit)
+      o->unit = g_strdup("uT");
+    if (kind == RS_CALIB_ACCEL && !o->unit)
+      o->unit = g_strdup("m/s2");
+#else
+    rs_cli_error("--session needs the ground-station core (GLib, SQLite, libserialport), which "
+                 "this build lacks; export the session to CSV and use --input");
+    rc = RS_EXIT_RUNTIME;
+#endif
+  }
+  if (rc != RS_EXIT_OK) {
+    rs_cli_vectors_clear(&v);
+    return rc;
+  }
+  if ((kind == RS_CALIB_ACCEL && !v.a) || (kind == RS_CALIB_GYRO && !v.g)) {
+    rs_cli_error("the input has no %s readings", kind == RS_CALIB_ACCEL ? "accelerometer"
+                                                                         : "gyro");
+    rs_cli_vectors_clear(&v);
+    return RS_EXIT_RUNTIME;
+  }
+
+  rs_calib c;
+  rs_mag_quality q;
+  memset(&q, 0, sizeof q);
+  static rs_accel6 a6; /* large (stillness windows): not on the stack */
+  memset(&a6, 0, sizeof a6);
+  size_t kept = 0;
+  if (kind == RS_CALIB_MAG)
+    rc = fit_mag(o, &v, &c, &q, &kept);
+  else if (kind == RS_CALIB_ACCEL)
+    rc = fit_accel(o, &v, &c, &a6);
+  else
+    rc = fit_gyro(o, &v, &c);
+  size_t offered = v.n;
+  rs_cli_vectors_clear(&v);
+  if (rc != RS_EXIT_OK)
+    return rc;
+  if (o->input) {
+    /* the mapping this calibration expects its raw readings through */
+    rs_axes id = rs_axes_identity();
+    const char *spec = o->axes;
+    if (kind != RS_CALIB_MAG && o->accel_axes)
+      spec = o->accel_axes;
+    if (kind == RS_CALIB_GYRO && o->gyro_axes)
+      spec = o->gyro_axes;
+    rs_cli_axes_option("--axes", spec, &id, &c.axes, NULL);
+  } else {
+    rs_calib_text_add(&c.notes, "readings from %s, already in the body frame", from);
+  }
+
+  rs_strbuf js = RS_STRBUF_INIT;
+  rs_calib_to_json(&c, &js, TRUE);
+  if (o->json)
+    fputs(rs_strbuf_str(&js), stdout);
+  else
+    print_summary(&c, &q, &a6, offered, kept, from);
+  fflush(stdout);
+  if (!c.accepted)
+    for (size_t i = 0; i < c.reasons.n; i++)
+      rs_cli_error("not accepted: %s", c.reasons.text[i]);
+  rc = c.accepted ? RS_EXIT_OK : RS_EXIT_RUNTIME;
+  if (o->output) {
+    g_autoptr(GError) error = NULL;
+    if (!g_file_set_contents(o->output, rs_strbuf_str(&js), (gssize)js.len, &error)) {
+      rs_cli_error("%s", error->message);
+      rc = RS_EXIT_RUNTIME;
+    }
+  }
+#ifdef RS_HAVE_CORE
+  if (o->save && store) {
+    if (!c.accepted) {
+      rs_cli_error("not saved: the calibration was not accepted");
+    } else {
+      g_autoptr(GError) error = NULL;
+      gint64 id = rs_store_add_calibration(store, rs_calib_kind_name(kind), rs_strbuf_str(&js),
+                                           session, c.accepted, &error);
+      if (!id) {
+        rs_cli_error("%s", error->message);
+        rc = RS_EXIT_RUNTIME;
+      } else if (!o->json) {
+        printf("  %-16s calibration %" G_GINT64_FORMAT " in %s\n", "saved as", id,
+               rs_store_get_path(store));
+      }
+    }
+  }
+#endif
+  rs_strbuf_free(&js);
+  return rc;
+}
+
+int rs_cli_calibrate(int argc, char **argv) {
+  opts o = {0};
+  o.min_sep = 0;
+  GOptionEntry entries[] = {
+      {"input", 'i', 0, G_OPTION_ARG_FILENAME, &o.input,
+       "CSV file of readings ('-': standard input)", "F.csv"},
+      {"session", 's', 0, G_OPTION_ARG_STRING, &o.session,
+       "Read a recorded session instead (a number or 'last')", "N"},
+      {"db", 0, 0, G_OPTION_ARG_FILENAME, &o.db,
+       "Library file (default $RIGSCOPE_DB, else $XDG_DATA_HOME/rigscope/rigscope.db)", "F"},
+      {"method", 'm', 0, G_OPTION_ARG_STRING, &o.method,
+       "mag: ellipsoid (default), sphere or minmax", "M"},
+      {"unit", 'u', 0, G_OPTION_ARG_STRING, &o.unit,
+       "Unit of the readings: mag uT, gauss, mG, nT or counts; accel g or m/s2 (default); "
+       "gyro rad/s (default) or dps",
+       "U"},
+      {"axes", 0, 0, G_OPTION_ARG_STRING, &o.axes,
+       "Sensor to body axis mapping of the CSV, e.g. x,-y,-z (default x,y,z)", "SPEC"},
+      {"accel-axes", 0, 0, G_OPTION_ARG_STRING, &o.accel_axes,
+       "The accelerometer's own mapping (default: --axes)", "SPEC"},
+      {"gyro-axes", 0, 0, G_OPTION_ARG_STRING, &o.gyro_axes,
+       "The gyro's own mapping (default: --accel-axes)", "SPEC"},
+      {"columns", 0, 0, G_OPTION_ARG_STRING, &o.columns,
+       "Other column names, e.g. mx=mag_x_gauss,my=mag_y_gauss,mz=mag_z_gauss", "K=NAME,..."},
+      {"min-sep", 0, 0, G_OPTION_ARG_DOUBLE, &o.min_sep,
+       "mag: drop readings closer than this to a kept one (default 1 % of the first)", "X"},
+      {"no-thin", 0, 0, G_OPTION_ARG_NONE, &o.no_thin, "mag: keep every reading", NULL},
+      {"per-face", 0, 0, G_OPTION_ARG_INT, &o.per_face,
+       "accel: still readings averaged per face (default 100)", "N"},
+      {"samples", 0, 0, G_OPTION_ARG_INT, &o.samples,
+       "gyro: still readings averaged (default 200)", "N"},
+      {"json", 0, 0, G_OPTION_ARG_NONE, &o.json, "Print the calibration as JSON", NULL},
+      {"output", 'o', 0, G_OPTION_ARG_FILENAME, &o.output, "Also write the JSON to this file",
+       "C.json"},
+      {"save", 0, 0, G_OPTION_ARG_NONE, &o.save,
+       "Store an accepted calibration in the library (with --session)", NULL},
+      {NULL}};
+  GOptionContext *ctx = g_option_context_new("mag|accel|gyro - fit a sensor calibration");
+  g_option_context_add_main_entries(ctx, entries, NULL);
+  g_option_context_set_description(
+      ctx,
+      "CSV columns are found by header name: t (optional), mx,my,mz (mag), ax,ay,az\n"
+      "(accelerometer: specific force, level at rest az = -9.81 m/s2 or -1 g),\n"
+      "gx,gy,gz (gyro). Vectors are in the body frame (x forward, y right, z down)\n"
+      "unless --axes maps them. mag: readings in any one unit; with the accelerometer\n"
+      "the field's inclination is measured too. accel: rest the rig still on each of\n"
+      "its six faces in turn. gyro: leave the rig still on a table.\n"
+      "The quality gates decide 'accepted'; each failure says what to do.\n"
+      "Exit status: 0 accepted, 1 not accepted or bad data, 2 usage error.\n"
+      "docs/calibration.md describes the JSON.");
+  gboolean ok = rs_cli_parse(ctx, &argc, &argv);
+  g_option_context_free(ctx);
+  int rc = RS_EXIT_USAGE;
+  rs_calib_kind kind = RS_CALIB_MAG;
+  if (!ok) {
+  } else if (argc != 2 || !rs_calib_kind_parse(argv[1], &kind)) {
+    rs_cli_error("calibrate needs what to calibrate: mag, accel or gyro (see 'calibrate "
+                 "--help')");
+  } else if (!o.input == !o.session) {
+    rs_cli_error("calibrate needs either --input F.csv or --session N");
+  } else if (o.save && !o.session) {
+    rs_cli_error("--save stores a session's calibration: use it with --session (write a file "
+                 "with --output)");
+  } else if (valid_for(&o, kind)) {
+    rc = run(&o, kind);
+  }
+  opts_clear(&o);
+  return rc;
+}
