@@ -138,6 +138,23 @@ static void twcr_fix(struct avr_t *avr, avr_io_addr_t addr, uint8_t v, void *par
   }
 }
 
+/* The sensor boards' pull-ups hold SDA and SCL high; a slave stuck
+ * mid-byte pulls SDA low, which the firmware sees on PINC when it looks. */
+static void sda_drive(rig_board *b, int low) {
+  avr_ioport_external_t ext = {.name = 'C', .mask = 0x30, .value = low ? 0x20 : 0x30};
+  avr_ioctl(b->avr, AVR_IOCTL_IOPORT_SET_EXTERNAL('C'), &ext);
+  if (low || !(b->avr->data[R_DDRC] & 0x10))
+    avr_raise_irq(avr_io_getirq(b->avr, AVR_IOCTL_IOPORT_GETIRQ('C'), 4), low ? 0 : 1);
+}
+
+static void hang_release(rig_board *b) {
+  b->hung = 0;
+  b->hang_done = 1;
+  b->bus.silent = 0;
+  if (b->cfg.hang_mode == RIG_HANG_HOLD)
+    sda_drive(b, 0);
+}
+
 /* SCL as a GPIO (bus recovery): low when driven low */
 static void scl_update(rig_board *b) {
   avr_t *avr = b->avr;
@@ -145,8 +162,11 @@ static void scl_update(rig_board *b) {
     return; /* the TWI owns the pin */
   int low = (avr->data[R_DDRC] & 0x20) && !(avr->data[R_PORTC] & 0x20);
   int level = !low;
-  if (b->scl_level && !level && b->hung)
+  if (b->scl_level && !level && b->hung) {
     b->scl_edges++;
+    if (b->cfg.hang_for < 0 && b->scl_edges >= 9)
+      hang_release(b); /* the stuck slave has clocked its byte out */
+  }
   b->scl_level = level;
 }
 
@@ -159,21 +179,16 @@ static void hang_check(rig_board *b, double t) {
     b->hang_started = t;
     b->scl_edges = 0;
     b->bus.silent = c->hang_mode == RIG_HANG_SILENT;
-    if (c->hang_mode == RIG_HANG_HOLD)
+    if (c->hang_mode == RIG_HANG_HOLD) {
       sim_i2c_stop(&b->bus, t); /* the transfer in progress never ends */
+      sda_drive(b, 1);
+    }
   }
   if (!b->hung)
     return;
-  int release = 0;
-  if (c->hang_for < 0)
-    release = b->scl_edges >= 9; /* a slave stuck mid-byte lets go */
-  else if (!isinf(c->hang_for))
-    release = t >= b->hang_started + c->hang_for;
-  if (release) {
-    b->hung = 0;
-    b->hang_done = 1;
-    b->bus.silent = 0;
-  }
+  /* (without a duration, scl_update lets go after nine SCL clocks) */
+  if (c->hang_for >= 0 && !isinf(c->hang_for) && t >= b->hang_started + c->hang_for)
+    hang_release(b);
 }
 
 /* ---- UART ---------------------------------------------------------------- */
@@ -381,6 +396,8 @@ int rig_board_init(rig_board *b, const rig_board_cfg *cfg) {
   avr_register_io_write(avr, R_TWCR, twcr_fix, b);
   b->twi_vector = find_io(avr, "twi");
   b->scl_level = 1;
+  avr_ioport_external_t pullups = {.name = 'C', .mask = 0x30, .value = 0x30};
+  avr_ioctl(avr, AVR_IOCTL_IOPORT_SET_EXTERNAL('C'), &pullups);
   avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('C'), 5), scl_pin_hook, b);
   avr_irq_register_notify(avr_iomem_getirq(avr, R_DDRC, NULL, AVR_IOMEM_IRQ_ALL), scl_pin_hook, b);
 
@@ -408,6 +425,16 @@ int rig_board_init(rig_board *b, const rig_board_cfg *cfg) {
 
   avr_cycle_timer_register(avr, (avr_cycle_count_t)(TICK_S * b->freq), tick, b);
   return 0;
+}
+
+void rig_board_finish(rig_board *b) {
+  /* bytes that have crossed the air leave the ground radio's UART: the
+   * far end gets every frame the link counted as delivered */
+  uint8_t buf[64];
+  int n;
+  while ((n = sim_radio_output(&b->radio, SIM_RADIO_DOWN, INFINITY, buf, sizeof buf)) > 0)
+    for (int i = 0; i < n; i++)
+      rig_byteq_put(&b->to_host, buf[i]);
 }
 
 void rig_board_truth_start(rig_board *b, FILE *f, double rate_hz) {

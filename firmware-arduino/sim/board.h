@@ -101,6 +101,9 @@ void rig_board_free(rig_board *b);
 double rig_board_time(const rig_board *b);
 /* Runs until simulated time t. 0, or -1 when the AVR stopped (b->error). */
 int rig_board_run_until(rig_board *b, double t);
+/* At the end of a run: what the radio still has to put out goes to the
+ * host queue. */
+void rig_board_finish(rig_board *b);
 /* The CSV's header: comment lines with the set-up, then the columns. */
 void rig_board_truth_header(rig_board *b);
 /* One truth row at time t (the board's timer calls it). */

@@ -34,7 +34,7 @@ void rig_board_truth_header(rig_board *b) {
              "# p,q,r: body rates. f: specific force (accelerometer truth, no bias, no noise).\n"
              "# m: the earth's field in body axes. m_meas: what the magnetometer sees before\n"
              "#   noise: soft_iron * m + hard_iron (body axes). range_m: along the sensor axis,\n"
-             "#   nan when no echo can return.\n");
+             "#   empty when no echo can return.\n");
   fprintf(f, "# scenario = %s\n", sim_scenario_name(w->scenario));
   fprintf(f, "# field_uT = %.6g\n# inclination_deg = %.6g\n# declination_deg = %.6g\n",
           w->field_ut, w->incl / SIM_DEG, w->decl / SIM_DEG);
@@ -74,7 +74,7 @@ void rig_board_truth_row(rig_board *b, double t) {
           tr.rate[1], tr.rate[2], tr.f_body[0], tr.f_body[1], tr.f_body[2], tr.mag_body[0],
           tr.mag_body[1], tr.mag_body[2], tr.mag_meas[0], tr.mag_meas[1], tr.mag_meas[2]);
   if (tr.range_m < 0)
-    fputs("nan\n", b->truth);
+    fputs("\n", b->truth); /* no echo: an empty field */
   else
     fprintf(b->truth, "%.5f\n", tr.range_m);
   b->truth_rows++;

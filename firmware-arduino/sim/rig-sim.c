@@ -260,6 +260,7 @@ int main(int argc, char **argv) {
   double w0 = wall_now();
   int rc = run(s);
   double wall = wall_now() - w0;
+  rig_board_finish(&s->board);
   pump_down(s);
 
   if (o->stats) {

@@ -63,10 +63,12 @@ static void measure(sim_hmc5883l *h, double t) {
   int16_t v[3];
   for (int i = 0; i < 3; i++) {
     double ga = (chip[i] + sigma * sim_rng_gauss(&h->rng)) / 100.0; /* µT -> Ga */
+    /* bias modes: the chip measures the field without, then with the
+     * offset strap current and outputs the difference: the strap's field */
     if (bias == 1)
-      ga += selftest_ga[i];
+      ga = selftest_ga[i] + sigma * sim_rng_gauss(&h->rng) / 100.0;
     else if (bias == 2)
-      ga -= selftest_ga[i];
+      ga = -selftest_ga[i] + sigma * sim_rng_gauss(&h->rng) / 100.0;
     v[i] = count(ga, gain);
     if (v[i] == -4096)
       h->overflows++;

@@ -9,9 +9,10 @@
  * been read; LOCK is set while some but not all of them have been read
  * (or after the mode register was read) and then no new measurement is
  * latched until all six are read or CRA/mode are written. The register
- * pointer steps 3..8 then back to 3, and 12 back to 0. Positive/negative
- * bias adds/subtracts the self-test field (1.16 Ga X/Y, 1.08 Ga Z) to the
- * ambient one.
+ * pointer steps 3..8 then back to 3, and 12 back to 0. In positive or
+ * negative bias mode the chip subtracts a plain measurement from one with
+ * the offset straps on, so the output is the self-test field alone
+ * (+-1.16 Ga X/Y, +-1.08 Ga Z: 452/421 counts at gain 5).
  */
 #ifndef SIM_HMC5883L_H
 #define SIM_HMC5883L_H

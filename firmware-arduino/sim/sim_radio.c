@@ -107,8 +107,8 @@ static uint64_t track_input(sim_radio *r, sim_radio_dir *d, uint8_t byte) {
   return idx;
 }
 
-static void frame_done(sim_radio_dir *d, const sim_radio_delim *e, int intact) {
-  d->valid_seen++;
+/* a frame's verdict; n: its place among the input's frames (1, 2, ...) */
+static void frame_done(sim_radio_dir *d, const sim_radio_delim *e, uint64_t n, int intact) {
   if (!intact) {
     d->st.frames_damaged++;
     return;
@@ -116,19 +116,27 @@ static void frame_done(sim_radio_dir *d, const sim_radio_delim *e, int intact) {
   d->st.frames_intact++;
   if (e->type < RS_MSG_TYPE_COUNT)
     d->st.per_type_intact[e->type]++;
-  if (!d->have_intact) {
+  if (!d->have_intact || n < d->first_valid_n) {
     d->have_intact = 1;
-    d->first_valid_n = d->valid_seen;
+    d->first_valid_n = n;
     d->st.first_seq = e->seq;
   }
-  d->last_valid_n = d->valid_seen;
-  d->st.last_seq = e->seq;
+  if (n >= d->last_valid_n) {
+    d->last_valid_n = n;
+    d->st.last_seq = e->seq;
+  }
   d->st.frames_span = d->last_valid_n - d->first_valid_n + 1;
 }
 
-/* Bytes are decided out of order (an overflow drop is known at once, the
+/*
+ * Bytes are decided out of order (an overflow drop is known at once, the
  * bytes ahead of it only when their packet lands): process them in order
- * as far as their fates are known. */
+ * as far as their fates are known, following what the far decoder sees.
+ * A frame is accepted there when the last byte received before it was a
+ * 0x00, its content arrived unchanged, and the next byte received after
+ * the content is a 0x00 -- its own delimiter, or, when that was lost, a
+ * later one (then the verdict waits for that byte).
+ */
 enum { FATE_OK = 1, FATE_LOST = 2, FATE_CORRUPT = 3 };
 
 static void set_fate(sim_radio *r, sim_radio_dir *d, uint64_t idx, int fate, uint8_t rx) {
@@ -139,26 +147,40 @@ static void set_fate(sim_radio *r, sim_radio_dir *d, uint64_t idx, int fate, uin
     uint8_t f = d->fate[k];
     if (!f)
       break;
+    uint8_t got = f == FATE_OK ? d->val[k] : d->rxval[k];
+    if (f != FATE_LOST && d->pending) {
+      frame_done(d, &d->pend, d->pend_n, got == 0);
+      d->pending = 0;
+    }
     if (d->at_frame_start) {
       d->clean_start = d->last_rx_zero;
       d->at_frame_start = 0;
     }
-    if (f != FATE_OK)
-      d->cur_damaged = 1;
-    if (f != FATE_LOST)
-      d->last_rx_zero = (f == FATE_OK ? d->val[k] : d->rxval[k]) == 0;
     if (d->val[k] == 0) {
       if (d->delim_tail == d->delim_head ||
           d->delim[d->delim_tail % SIM_RADIO_DELIMS].idx != d->next_proc) {
         fail(r, "radio model: delimiter bookkeeping lost");
       } else {
         const sim_radio_delim *e = &d->delim[d->delim_tail++ % SIM_RADIO_DELIMS];
-        if (e->valid)
-          frame_done(d, e, d->clean_start && !d->cur_damaged);
+        if (e->valid) {
+          uint64_t n = ++d->valid_seen;
+          int content_ok = d->clean_start && !d->cur_damaged;
+          if (content_ok && f == FATE_LOST) {
+            d->pend = *e; /* decided by the next byte that arrives */
+            d->pend_n = n;
+            d->pending = 1;
+          } else {
+            frame_done(d, e, n, content_ok && f == FATE_OK);
+          }
+        }
       }
       d->cur_damaged = 0;
       d->at_frame_start = 1;
+    } else if (f != FATE_OK) {
+      d->cur_damaged = 1;
     }
+    if (f != FATE_LOST)
+      d->last_rx_zero = got == 0;
     d->fate[k] = 0;
     d->next_proc++;
   }

@@ -18,9 +18,10 @@
  *
  * Every input byte's fate is tracked, so the link counts the frames
  * (proto frames, found by decoding the input stream) that arrive intact:
- * a frame is intact when its bytes and its delimiter all arrive unchanged
- * and the last byte received before it was a 0x00 -- exactly the frames a
- * decoder on the far side can accept.
+ * a frame is intact when the last byte received before it was a 0x00, its
+ * content arrives unchanged and the next byte received after the content
+ * is a 0x00 (its own delimiter, or a later one when that was lost) --
+ * exactly the frames a decoder on the far side accepts.
  */
 #ifndef SIM_RADIO_H
 #define SIM_RADIO_H
@@ -95,6 +96,9 @@ typedef struct {
   sim_radio_delim delim[SIM_RADIO_DELIMS];
   uint64_t delim_head, delim_tail;
   int cur_damaged, last_rx_zero, at_frame_start, clean_start;
+  int pending;           /* a clean frame whose delimiter was lost */
+  sim_radio_delim pend;
+  uint64_t pend_n;
   uint64_t valid_seen, first_valid_n, last_valid_n;
   int have_intact;
   /* output of the far radio's UART */

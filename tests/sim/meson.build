@@ -21,3 +21,22 @@ if sim_found
       suite: ['sim'], timeout: 60, depends: [rig_sim, probe_elf])
   endforeach
 endif
+
+# rig-sim running the rig firmware (skipped, 77, until it is built)
+if is_variable('fw_elf')
+  sim_fw_path = fw_elf.full_path()
+  sim_fw_deps = [rig_sim, fw_elf]
+else
+  sim_fw_path = rig_sim_default_fw
+  sim_fw_deps = [rig_sim]
+endif
+if sim_found
+  test_sim_fw = executable('test-sim-fw', 'test-sim-fw.c',
+    dependencies: [sim_parts_dep, common_dep])
+  foreach c : ['boot', 'values', 'yaw-sweep', 'mag-none', 'mag-direct', 'mag-qmc',
+               'range-none', 'range-far', 'hang-timed', 'hang-recover', 'rates',
+               'link-errors', 'link-overflow', 'pty']
+    test('sim-fw-' + c, test_sim_fw, args: [rig_sim, sim_fw_path, c],
+      suite: ['sim'], timeout: 90, depends: sim_fw_deps)
+  endforeach
+endif

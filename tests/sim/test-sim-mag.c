@@ -130,9 +130,10 @@ static void test_lock(void) {
 }
 
 static void test_self_test(void) {
-  /* the datasheet's procedure: CRA 0x71, CRB 0xA0, continuous, read */
-  world.field_ut = 0; /* no ambient field: the bias field alone */
-  sim_v3_set(world.hard_iron, 0, 0, 0);
+  /* the datasheet's procedure: CRA 0x71, CRB 0xA0, continuous, read. The
+   * chip subtracts the ambient field itself: a strong one changes nothing */
+  world.field_ut = 65;
+  world.roll0 = 0.7;
   setup(0);
   CHECK(i2c_wr1(&bus, 0, H, 0x00, 0x71));
   CHECK(i2c_wr1(&bus, 0, H, 0x01, 0xA0));
@@ -147,8 +148,14 @@ static void test_self_test(void) {
   read_xyz(0.4, xyz);
   CHECK_EQ_INT(xyz[0], -452);
   CHECK_EQ_INT(xyz[2], -421);
+  /* back to normal: the ambient field again */
+  CHECK(i2c_wr1(&bus, 0.4, H, 0x00, 0x70));
+  read_xyz(0.8, xyz);
+  double g[3];
+  chip_field(0.8, g);
+  CHECK_NEAR(xyz[0], g[0] * 390, 0.5001);
   world.field_ut = 48;
-  sim_v3_set(world.hard_iron, 12, -7, 4);
+  world.roll0 = 0;
 }
 
 static void test_single_and_noise(void) {

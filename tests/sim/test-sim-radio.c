@@ -47,6 +47,8 @@ static void drain(far_end *f, int dir, double t) {
  * Send frames of frame_len bytes, every period s (0: back to back), for
  * duration s at the UART's pace, and decode what comes out.
  */
+static int lead_zero; /* each frame preceded by a 0x00, as the rig does on an idle line */
+
 static void run(const sim_radio_cfg *cfg, int frame_len, double period, double duration,
                 far_end *f) {
   sim_radio_init(&radio, cfg, 42);
@@ -54,13 +56,14 @@ static void run(const sim_radio_cfg *cfg, int frame_len, double period, double d
   rs_decoder_init(&f->dec, f->buf, sizeof f->buf);
   double bt = 10.0 / cfg->uart_bps, t = 0, next = 0;
   uint16_t seq = 0;
-  uint8_t fr[RS_FRAME_MAX];
+  uint8_t fr[RS_FRAME_MAX + 1];
   int frames = period > 0 ? (int)floor(duration / period + 0.5) : 1 << 30;
   for (int k = 0; k < frames && t < duration; k++) {
     if (t < next)
       t = next;
-    size_t n = make_frame(seq++, frame_len, fr);
-    for (size_t i = 0; i < n; i++) {
+    size_t n = make_frame(seq++, frame_len, fr + 1) + 1;
+    fr[0] = 0;
+    for (size_t i = lead_zero ? 0 : 1; i < n; i++) {
       sim_radio_input(&radio, SIM_RADIO_DOWN, t, fr[i]);
       t += bt;
       drain(f, SIM_RADIO_DOWN, t);
@@ -137,6 +140,26 @@ static void test_loss_and_errors(void) {
   CHECK_EQ_INT(radio.d[SIM_RADIO_DOWN].st.flipped_bits, flips);
 }
 
+/* heavy losses with idle delimiters: a lost delimiter, a 0x00 later on
+ * still ends the frame, and the accounting must follow */
+static void test_idle_delimiters(void) {
+  sim_radio_cfg c;
+  sim_radio_cfg_default(&c);
+  c.byte_loss = 0.03;
+  c.ber = 5e-4;
+  far_end f;
+  lead_zero = 1;
+  for (int len = 20; len <= 80; len += 30) {
+    run(&c, len, 0, 40, &f); /* back to back: overflow too */
+    const sim_radio_stats *s = &radio.d[SIM_RADIO_DOWN].st;
+    CHECK(s->overflow > 0 && s->lost > 0 && s->corrupted > 0);
+    check_accounting(&f, s);
+    run(&c, len, 0.06, 40, &f);
+    check_accounting(&f, &radio.d[SIM_RADIO_DOWN].st);
+  }
+  lead_zero = 0;
+}
+
 static void test_dropouts(void) {
   sim_radio_cfg c;
   sim_radio_cfg_default(&c);
@@ -184,6 +207,7 @@ int main(void) {
   test_clean();
   test_overflow();
   test_loss_and_errors();
+  test_idle_delimiters();
   test_dropouts();
   test_half_duplex();
   return sim_test_done("test-sim-radio");

@@ -1,0 +1,629 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The rig firmware on the emulated board (issue 3, part 3): it boots and
+ * streams frames that decode; the decoded values are the emulated truth
+ * within quantisation and noise; delta angles over a yaw sweep add up to
+ * the truth rotation; a missing magnetometer, a missing or blind range
+ * sensor, a hung TWI bus and an uplink rate change behave as specified;
+ * the link model's losses match the decoder's counters exactly.
+ *   test-sim-fw RIG_SIM FIRMWARE_ELF CASE
+ * Skips (77) when the firmware is not built.
+ */
+#include "sim-data.h"
+#include "sim-harness.h"
+#include "sim-test.h"
+
+static const char *rig_sim, *firmware;
+
+typedef struct {
+  sim_proc p;
+  char cap[400], truth[400], stats[400];
+  sim_frames f;
+  sim_truth_table t;
+  rs_json *st;
+  int rc;
+} run_t;
+
+static run_t R;
+
+/* rig-sim flat out for duration s with extra arguments; loads the results */
+static int run(const char *tag, double duration, const char *const extra[]) {
+  if (harness_tmpdir(&R.p, tag))
+    return -1;
+  snprintf(R.cap, sizeof R.cap, "%s/cap.bin", R.p.dir);
+  snprintf(R.truth, sizeof R.truth, "%s/truth.csv", R.p.dir);
+  snprintf(R.stats, sizeof R.stats, "%s/stats.json", R.p.dir);
+  char dur[32];
+  snprintf(dur, sizeof dur, "%g", duration);
+  const char *argv[64] = {rig_sim, "--firmware", firmware, "--speed", "0", "--quiet",
+                          "--duration", dur, "--capture", R.cap, "--truth", R.truth,
+                          "--stats", R.stats, "--truth-rate", "200"};
+  int n = 16;
+  for (int i = 0; extra && extra[i] && n < 62; i++)
+    argv[n++] = extra[i];
+  argv[n] = NULL;
+  if (harness_spawn(&R.p, (char *const *)argv))
+    return -1;
+  R.rc = harness_join(&R.p, 55);
+  if (R.rc != 0) {
+    fprintf(stderr, "rig-sim exited with %d\n", R.rc);
+    return -1;
+  }
+  if (frames_load(R.cap, &R.f) || truth_load(R.truth, &R.t) || !(R.st = stats_load(R.stats))) {
+    fprintf(stderr, "cannot read the run's results in %s\n", R.p.dir);
+    return -1;
+  }
+  return 0;
+}
+
+static void run_free(void) {
+  frames_free(&R.f);
+  truth_free(&R.t);
+  rs_json_free(R.st);
+  R.st = NULL;
+  harness_cleanup(&R.p);
+}
+
+/* ---- units ----------------------------------------------------------------- */
+
+static double accel_lsb_per_ms2(int fs) { return (16384 >> fs) / 9.80665; }
+static double gyro_lsb_per_rads(int fs) {
+  static const double d[4] = {131, 65.5, 32.8, 16.4};
+  return d[fs & 3] * 180 / M_PI;
+}
+static double mag_lsb_per_ut(const rs_mag *m) {
+  static const double g[8] = {1370, 1090, 820, 660, 440, 390, 330, 230};
+  if (m->chip == RS_MAG_CHIP_QMC5883L)
+    return (m->gain ? 3000.0 : 12000.0) / 100;
+  return g[m->gain & 7] / 100;
+}
+static void chip_to_body(const double c[3], double b[3]) {
+  b[0] = c[0];
+  b[1] = -c[1];
+  b[2] = -c[2];
+}
+
+/* the sensors' biases from the truth header, body axes */
+static void biases(double gb[3], double ab[3]) {
+  double g[3], a[3];
+  CHECK(truth_param(&R.t, "gyro_bias_chip_rad_s", g, 3) == 0);
+  CHECK(truth_param(&R.t, "accel_bias_chip_m_s2", a, 3) == 0);
+  chip_to_body(g, gb);
+  chip_to_body(a, ab);
+}
+
+/* the link delivered everything intact and the decoder agrees */
+static void check_clean_link(void) {
+  CHECK_EQ_INT(R.f.c.integrity_failures, 0);
+  CHECK_EQ_INT(R.f.c.lost_frames, 0);
+  CHECK_EQ_INT(R.f.c.frames_ok, stats_num(R.st, "radio.down.frames_intact"));
+  CHECK(R.f.n > 10);
+}
+
+static const rs_status *last_status(void) {
+  const rs_msg *m = frames_last(&R.f, RS_MSG_STATUS);
+  CHECK(m != NULL);
+  return m ? &m->u.status : NULL;
+}
+
+/* frames of a type whose start time (rig µs) is in [a, b) s */
+static size_t count_between(int type, double a, double b) {
+  size_t k = 0;
+  for (size_t i = 0; i < R.f.n; i++) {
+    const rs_msg *m = &R.f.m[i];
+    if (m->type != type)
+      continue;
+    double t = type == RS_MSG_IMU ? m->u.imu.t_us * 1e-6
+             : type == RS_MSG_MAG ? m->u.mag.t_us * 1e-6
+             : type == RS_MSG_RANGE ? m->u.range.t_us * 1e-6
+             : type == RS_MSG_STATUS ? m->u.status.uptime_ms * 1e-3 : -1;
+    k += t >= a && t < b;
+  }
+  return k;
+}
+
+/* ---- cases -------------------------------------------------------------------- */
+
+static void case_boot(void) {
+  if (run("boot", 8, NULL))
+    goto fail;
+  check_clean_link();
+  CHECK(frames_text(&R.f, "boot") != NULL);
+  CHECK(frames_text(&R.f, "WHO_AM_I 0x68") != NULL);
+  CHECK(frames_text(&R.f, "H43 via bypass") != NULL);
+  CHECK(frames_text(&R.f, "self-test pass") != NULL);
+  const rs_status *s = last_status();
+  if (!s)
+    goto fail;
+  uint8_t want = RS_SENSOR_MPU | RS_SENSOR_MAG | RS_SENSOR_MAG_BYPASS | RS_SENSOR_MAG_SELFTEST |
+                 RS_SENSOR_RANGE;
+  CHECK_EQ_INT(s->sensors, want);
+  CHECK_EQ_INT(s->mpu_whoami, 0x68);
+  CHECK_EQ_INT(s->mag_id, 'H');
+  CHECK_EQ_INT(s->tx_dropped, 0);
+  CHECK_EQ_INT(s->twi_errors, 0);
+  /* a STATUS says how many frames went before it: its own seq */
+  const rs_msg *m = frames_last(&R.f, RS_MSG_STATUS);
+  CHECK_EQ_INT(s->frames_sent, m->seq);
+  CHECK(s->cpu_load_pm > 0 && s->cpu_load_pm <= 500);
+  /* the default rates: 5 IMU, 5 MAG, 5 RANGE frames and 1 STATUS a second */
+  CHECK_NEAR(count_between(RS_MSG_IMU, 2, 7), 25, 1);
+  CHECK_NEAR(count_between(RS_MSG_MAG, 2, 7), 25, 1);
+  CHECK_NEAR(count_between(RS_MSG_RANGE, 2, 7), 25, 1);
+  CHECK_NEAR(count_between(RS_MSG_STATUS, 2, 7), 5, 1);
+  return;
+fail:
+  sim_test_failures++;
+}
+
+static void case_values(void) {
+  const char *x[] = {"--seed", "2", "--range-m", "0.9", "--temp", "25", NULL};
+  if (run("values", 8, x))
+    goto fail;
+  check_clean_link();
+  double gb[3], ab[3];
+  biases(gb, ab);
+  /* IMU: every block, against truth + bias at the block's middle */
+  double sum_ea[3] = {0}, sum_eg[3] = {0};
+  int blocks = 0;
+  for (size_t i = 0; i < R.f.n; i++) {
+    const rs_msg *m = &R.f.m[i];
+    if (m->type != RS_MSG_IMU)
+      continue;
+    const rs_imu *u = &m->u.imu;
+    CHECK_EQ_INT(u->held, 0);
+    double la = accel_lsb_per_ms2(u->accel_fs), lg = gyro_lsb_per_rads(u->gyro_fs);
+    for (int k = 0; k < u->count; k++) {
+      double t = (u->t_us + (k + 0.5) * u->n * u->period_us) * 1e-6;
+      double ac[3], gc[3], a[3], g[3];
+      for (int j = 0; j < 3; j++) {
+        ac[j] = u->block[k].acc[j] / la;
+        gc[j] = (double)u->block[k].gyr_sum[j] / u->n / lg;
+      }
+      chip_to_body(ac, a);
+      chip_to_body(gc, g);
+      for (int j = 0; j < 3; j++) {
+        double ea = a[j] - (truth_at(&R.t, T_FX + j, t) + ab[j]);
+        double eg = g[j] - (truth_at(&R.t, T_P + j, t) + gb[j]);
+        /* 6 sigma of a 10-sample average at DLPF 3, plus a quantum */
+        CHECK_NEAR(ea, 0, 0.09);
+        CHECK_NEAR(eg, 0, 0.0025);
+        sum_ea[j] += ea;
+        sum_eg[j] += eg;
+      }
+      blocks++;
+    }
+  }
+  CHECK(blocks > 100);
+  for (int j = 0; j < 3 && blocks; j++) {
+    CHECK_NEAR(sum_ea[j] / blocks, 0, 0.005); /* m/s^2 */
+    CHECK_NEAR(sum_eg[j] / blocks, 0, 2e-4);  /* rad/s */
+  }
+  /* MAG: each sample against the distorted truth field */
+  int samples = 0;
+  for (size_t i = 0; i < R.f.n; i++) {
+    const rs_msg *m = &R.f.m[i];
+    if (m->type != RS_MSG_MAG)
+      continue;
+    const rs_mag *g = &m->u.mag;
+    CHECK_EQ_INT(g->overflow, 0);
+    double l = mag_lsb_per_ut(g);
+    for (int k = 0; k < g->count; k++) {
+      double t = (g->t_us + k * g->period_ms * 1000.0) * 1e-6;
+      double c[3] = {g->xyz[k][0] / l, g->xyz[k][1] / l, g->xyz[k][2] / l}, b[3];
+      chip_to_body(c, b);
+      int bad = 0;
+      for (int j = 0; j < 3; j++)
+        bad += fabs(b[j] - truth_at(&R.t, T_MMX + j, t)) > 6 * 0.2 + 1 / l;
+      if (bad)
+        fprintf(stderr, "MAG sample %d (frame seq %u, sample %d, t %.3f s): %.2f %.2f %.2f uT, "
+                "truth %.2f %.2f %.2f\n", samples, m->seq, k, t, b[0], b[1], b[2],
+                truth_at(&R.t, T_MMX, t), truth_at(&R.t, T_MMY, t), truth_at(&R.t, T_MMZ, t));
+      CHECK(!bad);
+      samples++;
+    }
+  }
+  CHECK(samples > 50);
+  /* RANGE: the echo is the round trip at the speed of sound at 25 C */
+  double c25 = 331.3 + 0.606 * 25;
+  int echoes = 0;
+  for (size_t i = 0; i < R.f.n; i++) {
+    const rs_msg *m = &R.f.m[i];
+    if (m->type != RS_MSG_RANGE)
+      continue;
+    for (int k = 0; k < m->u.range.count; k++) {
+      CHECK_NEAR(m->u.range.echo_us[k], 2 * 0.9 / c25 * 1e6, 5);
+      echoes++;
+    }
+  }
+  CHECK(echoes > 50);
+  /* the MPU6050's die temperature reaches STATUS */
+  const rs_status *s = last_status();
+  if (s)
+    CHECK_NEAR(s->mpu_temp_cC, 2500, 2);
+  return;
+fail:
+  sim_test_failures++;
+}
+
+/* integral of truth column c over [a, b], trapezoids on the truth rows */
+static double truth_integral(int c, double a, double b) {
+  double s = 0, h = 1e-3;
+  for (double t = a; t < b; t += h) {
+    double e = t + h > b ? b : t + h;
+    s += (truth_at(&R.t, c, t) + truth_at(&R.t, c, e)) / 2 * (e - t);
+  }
+  return s;
+}
+
+static void case_yaw(void) {
+  const char *x[] = {"--scenario", "yaw-sweep", "--seed", "3", NULL};
+  if (run("yaw", 26, x))
+    goto fail;
+  check_clean_link();
+  double gb[3], ab[3];
+  biases(gb, ab);
+  double total[3] = {0}, t_first = -1, t_last = 0;
+  int frames = 0;
+  double worst = 0;
+  for (size_t i = 0; i < R.f.n; i++) {
+    const rs_msg *m = &R.f.m[i];
+    if (m->type != RS_MSG_IMU)
+      continue;
+    const rs_imu *u = &m->u.imu;
+    CHECK_EQ_INT(u->held, 0);
+    double lg = gyro_lsb_per_rads(u->gyro_fs), dt = u->period_us * 1e-6;
+    /* the samples lag the motion by the DLPF's delay (datasheet, gyro) */
+    static const double delay_ms[8] = {0.98, 1.9, 2.8, 4.8, 8.3, 13.4, 18.6, 0.98};
+    double a = u->t_us * 1e-6 - delay_ms[u->dlpf & 7] * 1e-3, b = a + u->count * u->n * dt;
+    double d[3] = {0};
+    for (int k = 0; k < u->count; k++)
+      for (int j = 0; j < 3; j++)
+        d[j] += (double)u->block[k].gyr_sum[j] / lg * dt;
+    double body[3];
+    chip_to_body(d, body);
+    /* each frame's delta angle: the truth rotation over its span */
+    double want = truth_integral(T_R, a, b) + gb[2] * (b - a);
+    double e = fabs(body[2] - want);
+    if (e > worst)
+      worst = e;
+    for (int j = 0; j < 3; j++)
+      total[j] += body[j];
+    if (t_first < 0)
+      t_first = a;
+    t_last = b;
+    frames++;
+  }
+  CHECK(frames > 100);
+  CHECK(worst < 0.05 * M_PI / 180);
+  /* the whole sweep: more than 500 degrees, matched within 0.1 degree */
+  double turn = truth_integral(T_R, t_first, t_last);
+  CHECK(fabs(turn) > 500 * M_PI / 180);
+  CHECK_NEAR(total[2] - gb[2] * (t_last - t_first), turn, 0.1 * M_PI / 180);
+  /* no rotation about the level axes: only the biases add up */
+  CHECK_NEAR(total[0], gb[0] * (t_last - t_first), 0.2 * M_PI / 180);
+  CHECK_NEAR(total[1], gb[1] * (t_last - t_first), 0.2 * M_PI / 180);
+  fprintf(stderr, "yaw sweep: %.3f deg measured, %.3f deg true, worst frame %.4f deg\n",
+          (total[2] - gb[2] * (t_last - t_first)) * 180 / M_PI, turn * 180 / M_PI,
+          worst * 180 / M_PI);
+  return;
+fail:
+  sim_test_failures++;
+}
+
+static void case_mag_wiring(const char *wiring) {
+  const char *x[] = {"--mag-wiring", wiring, NULL};
+  if (run("wiring", 7, x))
+    goto fail;
+  check_clean_link();
+  const rs_status *s = last_status();
+  if (!s)
+    goto fail;
+  CHECK(s->sensors & RS_SENSOR_MPU);
+  CHECK(s->sensors & RS_SENSOR_RANGE);
+  /* the rest keeps streaming whatever the magnetometer */
+  CHECK_NEAR(count_between(RS_MSG_IMU, 2, 6), 20, 1);
+  CHECK_NEAR(count_between(RS_MSG_RANGE, 2, 6), 20, 1);
+  if (!strcmp(wiring, "none")) {
+    CHECK_EQ_INT(s->sensors & (RS_SENSOR_MAG | RS_SENSOR_MAG_QMC | RS_SENSOR_MAG_BYPASS), 0);
+    CHECK_EQ_INT(s->mag_id, 0);
+    CHECK_EQ_INT(frames_count(&R.f, RS_MSG_MAG), 0);
+    CHECK(frames_text(&R.f, "no magnetometer") != NULL);
+    return;
+  }
+  CHECK(s->sensors & RS_SENSOR_MAG);
+  CHECK_NEAR(count_between(RS_MSG_MAG, 2, 6), 20, 1);
+  const rs_msg *m = frames_last(&R.f, RS_MSG_MAG);
+  if (!strcmp(wiring, "qmc")) {
+    CHECK(s->sensors & RS_SENSOR_MAG_QMC);
+    CHECK_EQ_INT(s->mag_id, 0xFF);
+    CHECK(m && m->u.mag.chip == RS_MAG_CHIP_QMC5883L);
+  } else {
+    CHECK_EQ_INT(s->sensors & RS_SENSOR_MAG_BYPASS, 0); /* direct: no bypass needed */
+    CHECK(s->sensors & RS_SENSOR_MAG_SELFTEST);
+    CHECK(m && m->u.mag.chip == RS_MAG_CHIP_HMC5883L);
+  }
+  /* the values are the field, on either chip */
+  if (m) {
+    double l = mag_lsb_per_ut(&m->u.mag), t = m->u.mag.t_us * 1e-6;
+    double c[3] = {m->u.mag.xyz[0][0] / l, m->u.mag.xyz[0][1] / l, m->u.mag.xyz[0][2] / l}, b[3];
+    chip_to_body(c, b);
+    for (int j = 0; j < 3; j++)
+      CHECK_NEAR(b[j], truth_at(&R.t, T_MMX + j, t), 1.5 + 1 / l);
+  }
+  return;
+fail:
+  sim_test_failures++;
+}
+
+static void case_range(const char *how) {
+  int none = !strcmp(how, "none");
+  const char *x_none[] = {"--no-range", NULL};
+  const char *x_far[] = {"--range-m", "6", NULL};
+  if (run("range", 6, none ? x_none : x_far))
+    goto fail;
+  check_clean_link();
+  int n = 0;
+  for (size_t i = 0; i < R.f.n; i++) {
+    const rs_msg *m = &R.f.m[i];
+    if (m->type != RS_MSG_RANGE)
+      continue;
+    for (int k = 0; k < m->u.range.count; k++, n++)
+      CHECK_EQ_INT(m->u.range.echo_us[k], none ? RS_RANGE_NO_SENSOR : RS_RANGE_NO_ECHO);
+  }
+  CHECK(n >= 30);
+  const rs_status *s = last_status();
+  if (!s)
+    goto fail;
+  if (none) {
+    CHECK_EQ_INT(s->sensors & RS_SENSOR_RANGE, 0);
+  } else {
+    CHECK(s->sensors & RS_SENSOR_RANGE); /* it answers: nothing in range */
+    CHECK(s->range_timeouts >= 30);
+  }
+  /* the rest streams on */
+  CHECK_NEAR(count_between(RS_MSG_IMU, 2, 5), 15, 1);
+  return;
+fail:
+  sim_test_failures++;
+}
+
+static void case_hang(int timed) {
+  const char *x_timed[] = {"--hang-twi-at", "4", "--hang-twi-for", "2", NULL};
+  const char *x_clock[] = {"--hang-twi-at", "4", NULL};
+  if (run("hang", 10, timed ? x_timed : x_clock))
+    goto fail;
+  check_clean_link();
+  double hung_end = timed ? 6.0 : 4.0;
+  int held_in = 0, held_after = 0, held_before = 0, flagged = 0;
+  for (size_t i = 0; i < R.f.n; i++) {
+    const rs_msg *m = &R.f.m[i];
+    if (m->type == RS_MSG_IMU) {
+      double t = m->u.imu.t_us * 1e-6;
+      if (t < 3.8)
+        held_before += m->u.imu.held;
+      else if (t > 4.2 && t < hung_end - 0.2)
+        held_in += !m->u.imu.held;
+      else if (t > hung_end + 0.8)
+        held_after += m->u.imu.held;
+    }
+    if (m->type == RS_MSG_STATUS && (m->u.status.sensors & RS_SENSOR_TWI_HUNG))
+      flagged++;
+  }
+  CHECK_EQ_INT(held_before, 0);
+  CHECK_EQ_INT(held_in, 0);    /* every frame in the hang is marked held */
+  CHECK_EQ_INT(held_after, 0); /* and the samples are real again after it */
+  if (timed)
+    CHECK(flagged > 0);        /* STATUS reports the hung bus */
+  const rs_msg *ls = frames_last(&R.f, RS_MSG_STATUS);
+  if (ls && (ls->u.status.sensors & RS_SENSOR_TWI_HUNG))
+    fprintf(stderr, "the last STATUS (uptime %u ms, %.1f s after the bus came back) still "
+                    "reports RS_SENSOR_TWI_HUNG (\"bus is being recovered\")\n",
+            ls->u.status.uptime_ms, ls->u.status.uptime_ms * 1e-3 - hung_end);
+  /* the loop never hangs: STATUS and RANGE go on through the fault */
+  CHECK_NEAR(count_between(RS_MSG_STATUS, 3, 9), 6, 1);
+  CHECK_NEAR(count_between(RS_MSG_RANGE, 3, 9), 30, 2);
+  CHECK_NEAR(count_between(RS_MSG_IMU, 3, 9), 30, 2);
+  const rs_status *s = last_status();
+  if (s) {
+    CHECK(s->twi_errors > 0);
+    CHECK(s->twi_recoveries > 0);
+    CHECK_EQ_INT(s->sensors & RS_SENSOR_TWI_HUNG, 0);
+  }
+  CHECK_EQ_INT(stats_num(R.st, "twi.hang_released"), 1);
+  /* the IMU is right again afterwards */
+  const rs_msg *m = frames_last(&R.f, RS_MSG_IMU);
+  if (m)
+    CHECK_NEAR(m->u.imu.block[0].acc[2] / accel_lsb_per_ms2(m->u.imu.accel_fs), 9.81, 0.5);
+  return;
+fail:
+  sim_test_failures++;
+}
+
+static size_t cmd_frame(uint16_t seq, const rs_cmd *c, uint8_t *out) {
+  rs_msg m;
+  memset(&m, 0, sizeof m);
+  m.type = RS_MSG_CMD;
+  m.seq = seq;
+  m.restart = 1;
+  m.u.cmd = *c;
+  out[0] = 0; /* a delimiter first: the radio's receiver may hold junk */
+  return 1 + rs_encode(&m, out + 1, RS_FRAME_MAX);
+}
+
+static const rs_msg *find_ack(uint16_t seq) {
+  for (size_t i = 0; i < R.f.n; i++)
+    if (R.f.m[i].type == RS_MSG_ACK && R.f.m[i].u.ack.cmd_seq == seq)
+      return &R.f.m[i];
+  return NULL;
+}
+
+static void case_rates(void) {
+  char path[400];
+  uint8_t buf[3 * RS_FRAME_MAX];
+  size_t n = 0;
+  rs_cmd c;
+  memset(&c, 0, sizeof c);
+  /* within the budget (715 B/s of 768): 10 IMU frames of 2 blocks a
+   * second, the magnetometer off, RANGE every 200 ms alone, STATUS twice a
+   * second */
+  c.cmd = RS_CMD_SET_RATES;
+  c.rates = (rs_rates){.imu_n = 10, .imu_k = 2, .mag_period_ms = 0, .mag_k = 0,
+                       .range_period_ms = 200, .range_k = 1, .status_period_ds = 5};
+  n += cmd_frame(1, &c, buf + n);
+  /* far beyond it: refused, nothing changes */
+  rs_cmd big = c;
+  big.rates.imu_n = 1;
+  big.rates.imu_k = 1;
+  n += cmd_frame(2, &big, buf + n);
+  if (harness_tmpdir(&R.p, "cmd"))
+    goto fail;
+  snprintf(path, sizeof path, "%s/cmd.bin", R.p.dir);
+  FILE *f = fopen(path, "wb");
+  if (!f || fwrite(buf, 1, n, f) != n || fclose(f))
+    goto fail;
+  /* run() makes its own directory; keep this one's name for the file */
+  const char *x[] = {"--uplink-file", path, "--uplink-at", "4", NULL};
+  sim_proc keep = R.p;
+  if (run("rates", 10, x))
+    goto fail;
+  check_clean_link();
+  const rs_msg *a1 = find_ack(1), *a2 = find_ack(2);
+  CHECK(a1 && a1->u.ack.result == RS_ACK_OK && a1->u.ack.cmd == RS_CMD_SET_RATES);
+  CHECK(a2 && a2->u.ack.result == RS_ACK_OVER_BUDGET);
+  const rs_status *s = last_status();
+  if (s) {
+    CHECK_EQ_INT(s->rates.imu_k, 2);
+    CHECK_EQ_INT(s->rates.mag_period_ms, 0);
+    CHECK_EQ_INT(s->rates.range_period_ms, 200);
+    CHECK_EQ_INT(s->rates.status_period_ds, 5);
+    CHECK_EQ_INT(s->rx_frames, 2);
+    CHECK_EQ_INT(s->rx_bad, 0);
+  }
+  /* before: the defaults; after: the new rates */
+  CHECK_NEAR(count_between(RS_MSG_IMU, 1.5, 3.5), 10, 1);
+  CHECK_NEAR(count_between(RS_MSG_IMU, 5, 9), 40, 1);
+  CHECK_NEAR(count_between(RS_MSG_MAG, 1.5, 3.5), 10, 1);
+  CHECK_EQ_INT(count_between(RS_MSG_MAG, 5, 9), 0);
+  CHECK_NEAR(count_between(RS_MSG_RANGE, 5, 9), 20, 1);
+  CHECK_NEAR(count_between(RS_MSG_STATUS, 5, 9), 8, 1);
+  CHECK_EQ_INT(stats_num(R.st, "radio.up.frames_intact"), 2);
+  harness_cleanup(&keep);
+  return;
+fail:
+  sim_test_failures++;
+}
+
+/* the link model's errors and the decoder's counters, exactly */
+static void case_link(const char *kind) {
+  const char *x_err[] = {"--seed", "5", "--byte-loss", "0.002", "--ber", "3e-5",
+                         "--dropout-every", "6", "--dropout-len", "0.4", NULL};
+  const char *x_ovf[] = {"--seed", "6", "--air-bps", "4800", NULL};
+  int ovf = !strcmp(kind, "overflow");
+  if (run("link", 20, ovf ? x_ovf : x_err))
+    goto fail;
+  double intact = stats_num(R.st, "radio.down.frames_intact");
+  double span = stats_num(R.st, "radio.down.frames_span");
+  CHECK_EQ_INT(R.f.c.frames_ok, intact);
+  CHECK_EQ_INT(R.f.c.frames_ok + R.f.c.lost_frames, span);
+  CHECK(R.f.c.integrity_failures > 0);
+  double per[RS_MSG_TYPE_COUNT];
+  const rs_json *pt = rs_json_get(rs_json_get(rs_json_get(R.st, "radio"), "down"),
+                                  "frames_intact_by_type");
+  CHECK(rs_json_numbers(pt, per, RS_MSG_TYPE_COUNT));
+  for (int i = 0; i < RS_MSG_TYPE_COUNT; i++)
+    CHECK_EQ_INT(R.f.c.per_type[i], per[i]);
+  if (ovf) {
+    CHECK(stats_num(R.st, "radio.down.overflow_bytes") > 0);
+  } else {
+    CHECK(stats_num(R.st, "radio.down.lost_bytes") > 0);
+    CHECK(stats_num(R.st, "radio.down.corrupted_bytes") > 0);
+    CHECK(stats_num(R.st, "radio.down.dropout_packets") > 0);
+  }
+  /* the rig counts its frames in STATUS: they all entered the radio */
+  const rs_msg *m = frames_last(&R.f, RS_MSG_STATUS);
+  if (m) {
+    CHECK_EQ_INT(m->u.status.frames_sent, m->seq);
+    CHECK(stats_num(R.st, "radio.down.frames_in") >= m->u.status.frames_sent + 1);
+    CHECK_EQ_INT(m->u.status.tx_dropped, 0);
+  }
+  fprintf(stderr, "link %s: %zu frames decoded, %u lost, %u rejected; radio: %.0f in, %.0f intact\n",
+          kind, R.f.n, R.f.c.lost_frames, R.f.c.integrity_failures,
+          stats_num(R.st, "radio.down.frames_in"), intact);
+  return;
+fail:
+  sim_test_failures++;
+}
+
+/* the pty uplink as a ground station uses it: PING, ACK with the token */
+static void case_pty(void) {
+  if (harness_tmpdir(&R.p, "pty"))
+    goto fail;
+  const char *argv[] = {rig_sim, "--firmware", firmware, "--speed", "0", "--quiet",
+                        "--link", R.p.link, "--duration", "600", NULL};
+  if (harness_spawn(&R.p, (char *const *)argv) || harness_open(&R.p, 10))
+    goto fail;
+  static uint8_t dbuf[RS_FRAME_INNER_MAX];
+  rs_decoder d;
+  rs_decoder_init(&d, dbuf, sizeof dbuf);
+  int got_status = 0, got_ack = 0;
+  double end = harness_now() + 30;
+  uint8_t b[512];
+  rs_cmd c = {.cmd = RS_CMD_PING, .token = 0xC0FFEE42u};
+  uint8_t fr[RS_FRAME_MAX + 1];
+  size_t fl = cmd_frame(7, &c, fr);
+  while (harness_now() < end && !got_ack) {
+    long n = harness_read(&R.p, b, sizeof b, 100);
+    for (long i = 0; i < n; i++) {
+      rs_msg m;
+      if (!rs_decoder_push(&d, b[i], &m))
+        continue;
+      if (m.type == RS_MSG_STATUS && !got_status++)
+        CHECK(harness_write(&R.p, fr, fl) == 0); /* booted: ask */
+      if (m.type == RS_MSG_ACK && m.u.ack.cmd_seq == 7) {
+        CHECK_EQ_INT(m.u.ack.token, 0xC0FFEE42u);
+        CHECK_EQ_INT(m.u.ack.result, RS_ACK_OK);
+        got_ack = 1;
+      }
+    }
+  }
+  CHECK(got_status);
+  CHECK(got_ack);
+  CHECK_EQ_INT(d.c.integrity_failures, 0);
+  CHECK_EQ_INT(harness_stop(&R.p), 0);
+  harness_cleanup(&R.p);
+  return;
+fail:
+  sim_test_failures++;
+}
+
+int main(int argc, char **argv) {
+  if (argc != 4) {
+    fprintf(stderr, "usage: test-sim-fw RIG_SIM FIRMWARE_ELF CASE\n");
+    return 2;
+  }
+  rig_sim = argv[1];
+  firmware = argv[2];
+  if (!harness_have(rig_sim) || !harness_have(firmware)) {
+    fprintf(stderr, "skipped: %s or %s is not built\n", rig_sim, firmware);
+    return SKIP;
+  }
+  signal(SIGPIPE, SIG_IGN);
+  const char *c = argv[3];
+  if (!strcmp(c, "boot")) case_boot();
+  else if (!strcmp(c, "values")) case_values();
+  else if (!strcmp(c, "yaw-sweep")) case_yaw();
+  else if (!strncmp(c, "mag-", 4)) case_mag_wiring(c + 4);
+  else if (!strncmp(c, "range-", 6)) case_range(c + 6);
+  else if (!strcmp(c, "hang-timed")) case_hang(1);
+  else if (!strcmp(c, "hang-recover")) case_hang(0);
+  else if (!strcmp(c, "rates")) case_rates();
+  else if (!strncmp(c, "link-", 5)) case_link(c + 5);
+  else if (!strcmp(c, "pty")) case_pty();
+  else {
+    fprintf(stderr, "unknown case %s\n", c);
+    return 2;
+  }
+  run_free();
+  return sim_test_done(c);
+}
