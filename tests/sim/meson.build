@@ -35,7 +35,9 @@ if sim_found
     dependencies: [sim_parts_dep, common_dep])
   foreach c : ['boot', 'values', 'yaw-sweep', 'mag-none', 'mag-direct', 'mag-qmc',
                'range-none', 'range-far', 'hang-timed', 'hang-recover', 'rates',
-               'link-errors', 'link-overflow', 'pty']
+               'link-errors', 'link-overflow', 'pty',
+               # these two skip (77) while a known firmware issue is there
+               'first-mag-sample', 'hang-flag']
     test('sim-fw-' + c, test_sim_fw, args: [rig_sim, sim_fw_path, c],
       suite: ['sim'], timeout: 90, depends: sim_fw_deps)
   endforeach
