@@ -1,12 +1,12 @@
 #!/bin/sh
 # SPDX-License-Identifier: GPL-3.0-or-later
 # rigscope-cli calibrate and heading, end to end:
-#   cli-calib.sh CLI CALIB-GEN SCRATCH-DIR SHARED-DATA-DIR [FAKE-RIG]
+#   cli-calib.sh CLI CALIB-GEN SCRATCH-DIR SHARED-DATA-DIR [FAKE-RIG [RIG-SIM]]
 # Generated data always; a recorded session when the core's fake rig is
-# built; the real MPU6050 + HMC5883L recording when the shared directory is
-# there.
+# built; emulated sessions when the firmware and rig-sim are built; the real
+# MPU6050 + HMC5883L recording when the shared directory is there.
 set -u
-cli=$1 gen=$2 dir=$3 shared=${4:-} fake=${5:-}
+cli=$1 gen=$2 dir=$3 shared=${4:-} fake=${5:-} sim=${6:-}
 mkdir -p "$dir" || exit 1
 fail() { echo "FAIL: $*" >&2; exit 1; }
 json_num() { sed -n "s/^ *\"$1\": \([-0-9.e+]*\),*$/\1/p" "$2"; }
@@ -85,6 +85,27 @@ if [ -n "$fake" ]; then
   grep -q "saved as  *calibration 1" "$dir/gsess.txt" || fail "session gyro not saved: $(cat "$dir/gsess.txt")"
   "$cli" calibrate mag --session 7 --db "$dir/s.db" 2> /dev/null; [ $? -eq 1 ] || fail "missing session"
   echo "recorded session: read, judged and saved"
+fi
+
+# emulated sessions: the rig tumbling (hard iron 12,-7,4 uT in body axes by
+# default), then still at a known attitude
+if [ -n "$fake" ] && [ -n "$sim" ]; then
+  rm -f "$dir/e.db" "$dir/e.db-wal" "$dir/e.db-shm"
+  "$sim" --scenario tumble --speed 0 --duration 200 --capture "$dir/tumble.bin" --quiet &&
+  "$cli" import "$dir/tumble.bin" --db "$dir/e.db" > /dev/null || fail "emulated tumble session"
+  "$cli" calibrate mag --session last --db "$dir/e.db" --json > "$dir/emu.json" || fail "emulated calibration: exit $?"
+  sed -n '/"offset"/s/.*\[\(.*\)\].*/\1/p' "$dir/emu.json" | awk -F, '{
+      d = ($1 - 12) ^ 2 + ($2 + 7) ^ 2 + ($3 - 4) ^ 2
+      printf "emulated tumble: offset %.3f %.3f %.3f uT (hard iron 12 -7 4)\n", $1, $2, $3
+      exit !(d < 0.05) }' || fail "emulated hard iron"
+  "$sim" --scenario static --heading-deg 123 --roll-deg 20 --pitch-deg -15 --speed 0 --duration 10 \
+    --capture "$dir/static.bin" --quiet && "$cli" import "$dir/static.bin" --db "$dir/e.db" > /dev/null &&
+  "$cli" export last --db "$dir/e.db" --csv "$dir/static.csv" 2> /dev/null || fail "emulated static session"
+  # the simulated declination is 2 deg; the accelerometer's uncalibrated bias
+  # tilts roll and pitch by under 2 deg, which moves the heading a little
+  "$cli" heading --calib "$dir/emu.json" --input "$dir/static.csv" --declination 2 |
+    awk -F, 'NR > 1 { s += $2; n++ } END { printf "emulated still rig at 123 deg: heading %.2f deg\n", s / n
+      exit !(n > 50 && s / n > 121.5 && s / n < 124.5) }' || fail "emulated heading"
 fi
 
 # the real recording

@@ -23,8 +23,16 @@ benchmark('calib-ellipsoid-fit', bench_calib, suite: ['calib'], timeout: 120)
 
 calib_gen = executable('calib-gen', 'calib-gen.c', dependencies: m_dep)
 if glib_dep.found()
-  test('calib-cli', find_program('sh'),
-    args: [files('cli-calib.sh'), rigscope_cli, calib_gen, meson.current_build_dir() / 'cli-scratch',
-      shared_data / 'data'] + (core_found ? [fake_rig] : []),
-    suite: ['calib', 'cli'], timeout: 120)
+  cli_calib_args = [files('cli-calib.sh'), rigscope_cli, calib_gen,
+    meson.current_build_dir() / 'cli-scratch', shared_data / 'data']
+  cli_calib_depends = []
+  if core_found
+    cli_calib_args += fake_rig
+    if is_variable('rig_sim') and is_variable('fw_elf')
+      cli_calib_args += rig_sim
+      cli_calib_depends += fw_elf
+    endif
+  endif
+  test('calib-cli', find_program('sh'), args: cli_calib_args, depends: cli_calib_depends,
+    suite: ['calib', 'cli'], timeout: 180)
 endif
