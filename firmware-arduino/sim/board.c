@@ -12,6 +12,7 @@
 #include "sim_avr.h"
 #include "sim_elf.h"
 #include "sim_io.h"
+#include "sim_flight.h"
 
 /* ATmega328P I/O addresses (data space) */
 #define R_TWSR 0xB9
@@ -362,6 +363,13 @@ int rig_board_init(rig_board *b, const rig_board_cfg *cfg) {
   b->avr->log = LOG_ERROR;
   avr_t *avr = b->avr;
 
+  if (cfg->world.scenario == SIM_SCN_FLIGHT) {
+    b->cfg.world.flight = sim_flight_new(cfg->world.flight_alt_m);
+    if (!b->cfg.world.flight) {
+      set_error(b, "the multicopter model (gcs/model) would not start");
+      return -1;
+    }
+  }
   /* the parts */
   sim_i2c_init(&b->bus);
   sim_mpu6050_init(&b->mpu, &cfg->mpu, &b->cfg.world, cfg->seed);
@@ -445,6 +453,8 @@ void rig_board_truth_start(rig_board *b, FILE *f, double rate_hz) {
 }
 
 void rig_board_free(rig_board *b) {
+  sim_flight_free(b->cfg.world.flight);
+  b->cfg.world.flight = NULL;
   if (b->avr) {
     avr_terminate(b->avr);
     b->avr = NULL;

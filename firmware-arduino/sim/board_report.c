@@ -36,6 +36,10 @@ void rig_board_truth_header(rig_board *b) {
              "#   noise: soft_iron * m + hard_iron (body axes). range_m: along the sensor axis,\n"
              "#   empty when no echo can return.\n");
   fprintf(f, "# scenario = %s\n", sim_scenario_name(w->scenario));
+  if (w->scenario == SIM_SCN_FLIGHT)
+    fprintf(f, "# flight: gcs/model's multicopter (rs_flight), attitude-step manoeuvre,\n"
+               "#   hovering %.6g m above the floor (range_m follows its height)\n"
+               "# flight_alt_m = %.6g\n", w->flight_alt_m, w->flight_alt_m);
   fprintf(f, "# field_uT = %.6g\n# inclination_deg = %.6g\n# declination_deg = %.6g\n",
           w->field_ut, w->incl / SIM_DEG, w->decl / SIM_DEG);
   v3(f, "field_ned_uT", ned, 1);

@@ -4,6 +4,7 @@
 sim_parts_sources = files(
   'sim_hcsr04.c',
   'sim_hmc5883l.c',
+  'sim_flight.c',
   'sim_i2c.c',
   'sim_math.c',
   'sim_mpu6050.c',
@@ -12,11 +13,12 @@ sim_parts_sources = files(
   'sim_rng.c',
   'sim_world.c',
 )
+# the flight scenario flies gcs/model's multicopter
 sim_parts_lib = static_library('sim_parts', sim_parts_sources,
-  dependencies: [proto_dep, m_dep])
+  dependencies: [proto_dep, model_dep, m_dep])
 sim_parts_dep = declare_dependency(link_with: sim_parts_lib,
   include_directories: include_directories('.'),
-  dependencies: [proto_dep, m_dep])
+  dependencies: [proto_dep, model_dep, m_dep])
 
 # the firmware rig-sim runs when no --firmware is given
 if is_variable('fw_elf')

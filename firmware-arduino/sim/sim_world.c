@@ -2,6 +2,8 @@
 #include "sim_world.h"
 
 #include <math.h>
+
+#include "sim_flight.h"
 #include <string.h>
 
 static const char *const scenario_names[] = {"static", "yaw-sweep", "tumble", "flight"};
@@ -32,6 +34,7 @@ void sim_world_cfg_default(sim_world_cfg *c) {
   sim_v3_set(c->hard_iron, 12.0, -7.0, 4.0);
   double s[3][3] = {{1.04, 0.02, -0.01}, {0.02, 0.97, 0.015}, {-0.01, 0.015, 1.0}};
   memcpy(c->soft_iron, s, sizeof s);
+  c->flight_alt_m = 1.5;
   c->range_target = SIM_RANGE_FLOOR;
   c->range_axis = SIM_RANGE_AXIS_DOWN;
   c->range_dist_m = 1.2;
@@ -112,7 +115,7 @@ static void motion(const sim_world_cfg *c, double t, sim_quat *q, double rate[3]
   euler_rates(phi, theta, dphi, dtheta, dpsi, rate);
 }
 
-static double range_along(const sim_world_cfg *c, sim_quat q) {
+static double range_along(const sim_world_cfg *c, sim_quat q, double dist) {
   double axis[3], u[3];
   if (c->range_axis == SIM_RANGE_AXIS_DOWN)
     sim_v3_set(axis, 0, 0, 1);
@@ -123,21 +126,29 @@ static double range_along(const sim_world_cfg *c, sim_quat q) {
   double ci = c->range_target == SIM_RANGE_FLOOR ? u[2] : u[0];
   if (ci <= 0 || acos(ci > 1 ? 1 : ci) > c->range_beam_half)
     return -1; /* the echo is reflected away from the sensor */
-  return c->range_dist_m / ci;
+  return dist / ci;
 }
 
 void sim_world_truth(const sim_world_cfg *c, double t, sim_truth *out) {
   out->t = t;
-  motion(c, t, &out->q, out->rate);
-  /* the rig turns about its own centre: no linear acceleration, so the
-   * specific force is minus gravity */
-  double g_ned[3] = {0, 0, -SIM_G};
-  sim_q_rotate_inv(out->q, g_ned, out->f_body);
+  double dist = c->range_dist_m;
+  if (c->scenario == SIM_SCN_FLIGHT && c->flight) {
+    double p[3];
+    sim_flight_truth(c->flight, t, &out->q, out->rate, out->f_body, p);
+    if (c->range_target == SIM_RANGE_FLOOR)
+      dist = -p[2]; /* height above the floor at NED z = 0 */
+  } else {
+    motion(c, t, &out->q, out->rate);
+    /* the rig turns about its own centre: no linear acceleration, so the
+     * specific force is minus gravity */
+    double g_ned[3] = {0, 0, -SIM_G};
+    sim_q_rotate_inv(out->q, g_ned, out->f_body);
+  }
   double b_ned[3];
   sim_world_field_ned(c, b_ned);
   sim_q_rotate_inv(out->q, b_ned, out->mag_body);
   sim_m3_mul_v(c->soft_iron, out->mag_body, out->mag_meas);
   for (int i = 0; i < 3; i++)
     out->mag_meas[i] += c->hard_iron[i];
-  out->range_m = range_along(c, out->q);
+  out->range_m = dist > 0 ? range_along(c, out->q, dist) : -1;
 }

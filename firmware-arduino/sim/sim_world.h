@@ -3,8 +3,9 @@
  * The truth the emulated sensors measure: a motion scenario (attitude,
  * body rates, specific force as functions of simulated time), the local
  * magnetic field with the rig's hard- and soft-iron distortion, and the
- * geometry the range sensor sees. Pure functions of time: no state, so
- * any part may ask for any instant.
+ * geometry the range sensor sees. Functions of time (the flight scenario
+ * keeps its model's last seconds), so any part may ask for any recent
+ * instant.
  *
  * Frames: body x forward, y right, z down; earth NED. The chips are
  * mounted with chip x forward and chip z up, so a body vector is
@@ -25,8 +26,12 @@ typedef enum {
 typedef enum { SIM_RANGE_FLOOR = 0, SIM_RANGE_WALL } sim_range_target;
 typedef enum { SIM_RANGE_AXIS_DOWN = 0, SIM_RANGE_AXIS_FORWARD } sim_range_axis;
 
+struct sim_flight;
+
 typedef struct {
   sim_scenario scenario;
+  struct sim_flight *flight; /* the model flying the flight scenario */
+  double flight_alt_m;       /* its hover height above the floor */
   double roll0, pitch0, yaw0; /* initial attitude, rad */
   double settle_s;            /* still for this long before moving */
   double yaw_rate;            /* yaw-sweep mean rate, rad/s */

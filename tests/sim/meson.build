@@ -33,7 +33,7 @@ endif
 if sim_found
   test_sim_fw = executable('test-sim-fw', 'test-sim-fw.c',
     dependencies: [sim_parts_dep, common_dep])
-  foreach c : ['boot', 'values', 'yaw-sweep', 'mag-none', 'mag-direct', 'mag-qmc',
+  foreach c : ['boot', 'values', 'yaw-sweep', 'flight', 'mag-none', 'mag-direct', 'mag-qmc',
                'range-none', 'range-far', 'hang-timed', 'hang-recover', 'rates',
                'link-errors', 'link-overflow', 'pty',
                # these two skip (77) while a known firmware issue is there

@@ -315,6 +315,67 @@ fail:
   sim_test_failures++;
 }
 
+/* flying gcs/model's multicopter: every axis turns and the specific force
+ * changes; the IMU frames follow it */
+static void case_flight(void) {
+  const char *x[] = {"--scenario", "flight", "--seed", "4", NULL};
+  if (run("flight", 30, x))
+    goto fail;
+  check_clean_link();
+  double gb[3], ab[3];
+  biases(gb, ab);
+  static const double delay_ms[8] = {0.98, 1.9, 2.8, 4.8, 8.3, 13.4, 18.6, 0.98};
+  double worst_angle = 0, worst_acc = 0, most = 0;
+  int frames = 0;
+  for (size_t i = 0; i < R.f.n; i++) {
+    const rs_msg *m = &R.f.m[i];
+    if (m->type != RS_MSG_IMU)
+      continue;
+    const rs_imu *u = &m->u.imu;
+    CHECK_EQ_INT(u->held, 0);
+    double lg = gyro_lsb_per_rads(u->gyro_fs), la = accel_lsb_per_ms2(u->accel_fs);
+    double dt = u->period_us * 1e-6, lag = delay_ms[u->dlpf & 7] * 1e-3;
+    double a = u->t_us * 1e-6 - lag, span = u->n * dt;
+    double d[3] = {0}, body[3];
+    for (int k = 0; k < u->count; k++) {
+      double ac[3], ab_[3];
+      for (int j = 0; j < 3; j++) {
+        d[j] += (double)u->block[k].gyr_sum[j] / lg * dt;
+        ac[j] = u->block[k].acc[j] / la;
+      }
+      chip_to_body(ac, ab_);
+      double t0 = a + k * span;
+      for (int j = 0; j < 3; j++) {
+        double want = truth_integral(T_FX + j, t0, t0 + span) / span + ab[j];
+        double e = fabs(ab_[j] - want);
+        if (e > worst_acc)
+          worst_acc = e;
+      }
+    }
+    chip_to_body(d, body);
+    double b = a + u->count * span;
+    for (int j = 0; j < 3; j++) {
+      double want = truth_integral(T_P + j, a, b) + gb[j] * (b - a);
+      double e = fabs(body[j] - want);
+      if (e > worst_angle)
+        worst_angle = e;
+      if (fabs(want) > most)
+        most = fabs(want);
+    }
+    frames++;
+  }
+  CHECK(frames > 140);
+  CHECK(most > 2 * M_PI / 180);                /* it does manoeuvre */
+  CHECK(worst_angle < 0.2 * M_PI / 180);      /* per 200 ms frame */
+  CHECK(worst_acc < 0.1);                      /* m/s^2, per block */
+  fprintf(stderr, "flight: %d IMU frames, largest frame rotation %.2f deg, worst delta-angle "
+                  "error %.4f deg, worst block specific-force error %.4f m/s^2\n",
+          frames, most * 180 / M_PI, worst_angle * 180 / M_PI, worst_acc);
+  return;
+fail:
+  sim_test_failures++;
+}
+
 static void case_mag_wiring(const char *wiring) {
   const char *x[] = {"--mag-wiring", wiring, NULL};
   if (run("wiring", 7, x))
@@ -685,6 +746,7 @@ int main(int argc, char **argv) {
   if (!strcmp(c, "boot")) case_boot();
   else if (!strcmp(c, "values")) case_values();
   else if (!strcmp(c, "yaw-sweep")) case_yaw();
+  else if (!strcmp(c, "flight")) case_flight();
   else if (!strncmp(c, "mag-", 4)) case_mag_wiring(c + 4);
   else if (!strncmp(c, "range-", 6)) case_range(c + 6);
   else if (!strcmp(c, "hang-timed")) case_hang(1);

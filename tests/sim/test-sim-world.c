@@ -3,11 +3,12 @@
 #include <string.h>
 
 #include "sim-test.h"
+#include "sim_flight.h"
 #include "sim_hcsr04.h"
 #include "sim_world.h"
 
 /* the body rates must be the derivative of the attitude: q' = q (0, w) / 2 */
-static void check_rates(const sim_world_cfg *c, double t0, double t1) {
+static void check_rates(const sim_world_cfg *c, double t0, double t1, double tol) {
   double h = 1e-4, worst = 0;
   for (double t = t0; t < t1; t += 0.37) {
     sim_truth a, b, m;
@@ -29,7 +30,7 @@ static void check_rates(const sim_world_cfg *c, double t0, double t1) {
         worst = e;
     }
   }
-  CHECK(worst < 1e-4); /* rad/s */
+  CHECK(worst < tol); /* rad/s */
 }
 
 static void test_scenarios(void) {
@@ -46,7 +47,7 @@ static void test_scenarios(void) {
   CHECK_NEAR(tr.range_m, 1.2, 1e-12);
 
   c.scenario = SIM_SCN_YAW_SWEEP;
-  check_rates(&c, 0, 60);
+  check_rates(&c, 0, 60, 1e-4);
   /* yaw angle = integral of the rate: 40 s of sweeping at 30 deg/s mean */
   sim_truth a, b;
   sim_world_truth(&c, 0, &a);
@@ -73,7 +74,7 @@ static void test_scenarios(void) {
   CHECK_NEAR(b.f_body[2], -SIM_G, 1e-9); /* still level */
 
   c.scenario = SIM_SCN_TUMBLE;
-  check_rates(&c, 0, 120);
+  check_rates(&c, 0, 120, 1e-4);
   /* every direction: the body down axis visits all 26 directions of a
    * cube's faces, edges and corners within 30 degrees */
   int seen[27] = {0};
@@ -158,8 +159,49 @@ static void test_sonar(void) {
   CHECK(!sim_hcsr04_trig(&s, 6.0 + 11e-6, 0, &rise, &fall));
 }
 
+static void test_flight(void) {
+  sim_world_cfg c;
+  sim_world_cfg_default(&c);
+  c.scenario = SIM_SCN_FLIGHT;
+  c.flight = sim_flight_new(1.5);
+  CHECK(c.flight != NULL);
+  if (!c.flight)
+    return;
+  /* hovering level at first: -g along body z, the floor 1.5 m below */
+  sim_truth tr;
+  sim_world_truth(&c, 1.0, &tr);
+  CHECK_NEAR(tr.f_body[2], -9.8, 0.05);
+  CHECK_NEAR(tr.range_m, 1.5, 0.01);
+  /* rates and attitude agree (1 ms model steps, interpolated) */
+  check_rates(&c, 5, 30, 2e-3);
+  /* the attitude steps do tilt it; the range follows the slant */
+  double max_roll = 0;
+  for (double t = 5; t < 30; t += 0.01) {
+    sim_world_truth(&c, t, &tr);
+    double r, p, y;
+    sim_q_to_euler(tr.q, &r, &p, &y);
+    if (fabs(r) > max_roll)
+      max_roll = fabs(r);
+    if (tr.range_m > 0) {
+      double down[3] = {0, 0, 1}, u[3];
+      sim_q_rotate(tr.q, down, u);
+      CHECK(tr.range_m >= 1.3 / u[2] && tr.range_m <= 1.7 / u[2]);
+    }
+  }
+  CHECK(max_roll > 5 * SIM_DEG);
+  /* a part asking a little in the past gets the same answer again */
+  sim_truth a, b;
+  sim_world_truth(&c, 29.5, &a);
+  sim_world_truth(&c, 31.0, &b);
+  sim_world_truth(&c, 29.5, &b);
+  CHECK_NEAR(a.rate[0], b.rate[0], 1e-12);
+  CHECK_NEAR(a.q.x, b.q.x, 1e-12);
+  sim_flight_free(c.flight);
+}
+
 int main(void) {
   test_scenarios();
+  test_flight();
   test_distortion();
   test_sonar();
   return sim_test_done("test-sim-world");

@@ -1,0 +1,82 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "sim_flight.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+#include "rs_flight.h"
+
+#define STEP_S 0.001
+#define KEEP 4096 /* samples kept: 4 s */
+
+typedef struct {
+  sim_quat q;
+  double w[3], f[3], p[3];
+} sample;
+
+struct sim_flight {
+  rs_flight fl;
+  sample s[KEEP];
+  long n; /* samples made; sample i is at time i * STEP_S */
+};
+
+static void take(sim_flight *f) {
+  rs_flight_truth tr;
+  rs_flight_truth_get(&f->fl, &tr);
+  sample *s = &f->s[f->n % KEEP];
+  s->q = (sim_quat){tr.q[0], tr.q[1], tr.q[2], tr.q[3]};
+  for (int i = 0; i < 3; i++) {
+    s->w[i] = tr.w[i];
+    s->f[i] = tr.specific_force[i];
+    s->p[i] = tr.p[i];
+  }
+  f->n++;
+}
+
+sim_flight *sim_flight_new(double altitude) {
+  sim_flight *f = calloc(1, sizeof *f);
+  if (!f || !rs_flight_init(&f->fl, NULL)) {
+    free(f);
+    return NULL;
+  }
+  rs_manoeuvre_params mp;
+  rs_manoeuvre_params_default(&mp);
+  mp.altitude = altitude;
+  f->fl.mc.x.p[2] = -altitude; /* rs_flight_init hovers at its default */
+  rs_flight_set_manoeuvre(&f->fl, RS_MANOEUVRE_ATTITUDE_STEPS, &mp);
+  take(f);
+  return f;
+}
+
+void sim_flight_free(sim_flight *f) { free(f); }
+
+void sim_flight_truth(sim_flight *f, double t, sim_quat *q, double rate[3], double f_body[3],
+                      double p_ned[3]) {
+  if (t < 0)
+    t = 0;
+  long want = (long)floor(t / STEP_S) + 1; /* need samples up to i+1 */
+  while (f->n <= want) {
+    rs_flight_step(&f->fl, STEP_S);
+    take(f);
+  }
+  long i = (long)floor(t / STEP_S);
+  if (i < f->n - KEEP + 1)
+    i = f->n - KEEP + 1; /* older than what is kept: the oldest */
+  double x = t / STEP_S - (double)i;
+  if (x < 0)
+    x = 0;
+  if (x > 1)
+    x = 1;
+  const sample *a = &f->s[i % KEEP], *b = &f->s[(i + 1) % KEEP];
+  sim_quat qb = b->q;
+  if (a->q.w * qb.w + a->q.x * qb.x + a->q.y * qb.y + a->q.z * qb.z < 0)
+    qb = (sim_quat){-qb.w, -qb.x, -qb.y, -qb.z};
+  sim_quat qi = {a->q.w + (qb.w - a->q.w) * x, a->q.x + (qb.x - a->q.x) * x,
+                 a->q.y + (qb.y - a->q.y) * x, a->q.z + (qb.z - a->q.z) * x};
+  *q = sim_q_normalise(qi);
+  for (int k = 0; k < 3; k++) {
+    rate[k] = a->w[k] + (b->w[k] - a->w[k]) * x;
+    f_body[k] = a->f[k] + (b->f[k] - a->f[k]) * x;
+    p_ned[k] = a->p[k] + (b->p[k] - a->p[k]) * x;
+  }
+}

@@ -1,0 +1,26 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The `flight` scenario: the multicopter model of gcs/model (rs_flight:
+ * airframe, attitude controller, manoeuvre generator) flown in simulated
+ * time. The parts ask for the truth at any instant, not always in order
+ * (the MPU6050 catches up sample by sample, the magnetometer a little
+ * behind it), so the model is stepped ahead at 1 kHz and the last few
+ * seconds are kept; a query between two steps is interpolated.
+ */
+#ifndef SIM_FLIGHT_H
+#define SIM_FLIGHT_H
+
+#include "sim_math.h"
+
+typedef struct sim_flight sim_flight;
+
+/* Hovering at altitude (m above the ground) and flying the model's
+ * attitude-step manoeuvre. NULL when out of memory or the model refuses. */
+sim_flight *sim_flight_new(double altitude);
+void sim_flight_free(sim_flight *f);
+/* The truth at time t (s): attitude, body rates, specific force (body,
+ * m/s^2) and NED position (m; the ground is at z = 0). */
+void sim_flight_truth(sim_flight *f, double t, sim_quat *q, double rate[3], double f_body[3],
+                      double p_ned[3]);
+
+#endif
