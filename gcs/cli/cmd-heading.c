@@ -28,8 +28,8 @@ static gboolean load_calib(const char *path, rs_calib_kind want, rs_calib *c) {
     return FALSE;
   }
   if (c->kind != want) {
-    rs_cli_error("%s: a %s calibration, not a %s one", path, rs_calib_kind_name(c->kind),
-                 rs_calib_kind_name(want));
+    rs_cli_error("%s holds a calibration of kind %s where one of kind %s is needed", path,
+                 rs_calib_kind_name(c->kind), rs_calib_kind_name(want));
     return FALSE;
   }
   return TRUE;

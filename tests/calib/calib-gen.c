@@ -1,11 +1,13 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * calib-gen: CSV files of simulated readings (mag-sim.h) for the CLI tests.
- *   calib-gen mag|ring|poses|accel6|gyro
+ *   calib-gen mag|ring|poses|poses-acc|accel6|gyro
  * Columns t,mx,my,mz,ax,ay,az,gx,gy,gz in the body frame (µT, m/s², rad/s);
- * "poses" adds true_deg, the heading each row was made at. Every mode uses
+ * "poses" adds true_deg, the heading each row was made at; "poses-acc" is the
+ * same with the accelerometer's offset and gain of "accel6". Every mode uses
  * the same distorted world, so a calibration from "mag" applies to "poses".
  */
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -23,7 +25,9 @@ int main(int argc, char **argv) {
   sim_world_random(&w, &r, 2.0, 0.3, 0.15, 1);
   test_rng noise = {7};
   double zero[3] = {0, 0, 0};
-  printf("t,mx,my,mz,ax,ay,az,gx,gy,gz%s\n", strcmp(mode, "poses") ? "" : ",true_deg");
+  const double acc_off[3] = {0.3, -0.4, 0.6}, acc_gain[3] = {1.02, 0.98, 1.03};
+  bool poses = !strncmp(mode, "poses", 5);
+  printf("t,mx,my,mz,ax,ay,az,gx,gy,gz%s\n", poses ? ",true_deg" : "");
   if (!strcmp(mode, "mag") || !strcmp(mode, "ring")) {
     for (int i = 0; i < 2000; i++) {
       double R[3][3], m[3], f[3];
@@ -35,7 +39,7 @@ int main(int argc, char **argv) {
       row(i * 0.0133, m, f, zero);
       printf("\n");
     }
-  } else if (!strcmp(mode, "poses")) {
+  } else if (poses) {
     int k = 0;
     for (int yaw = 0; yaw < 360; yaw += 10)
       for (int tilt = -45; tilt <= 45; tilt += 45) {
@@ -49,11 +53,14 @@ int main(int argc, char **argv) {
             f[a] += fj[a] / 32;
           }
         }
+        if (!strcmp(mode, "poses-acc"))
+          for (int a = 0; a < 3; a++)
+            f[a] = acc_gain[a] * f[a] + acc_off[a];
         row(k++ * 0.5, m, f, zero);
         printf(",%d\n", yaw);
       }
   } else if (!strcmp(mode, "accel6")) {
-    const double off[3] = {0.3, -0.4, 0.6}, gain[3] = {1.02, 0.98, 1.03};
+    const double *off = acc_off, *gain = acc_gain;
     double t = 0;
     for (int face = 0; face < 6; face++) {
       for (int i = 0; i < 180; i++, t += 0.01) {

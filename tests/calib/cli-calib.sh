@@ -12,7 +12,8 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 json_num() { sed -n "s/^ *\"$1\": \([-0-9.e+]*\),*$/\1/p" "$2"; }
 
 "$gen" mag > "$dir/mag.csv" && "$gen" ring > "$dir/ring.csv" && "$gen" poses > "$dir/poses.csv" &&
-"$gen" accel6 > "$dir/accel6.csv" && "$gen" gyro > "$dir/gyro.csv" || fail "calib-gen"
+"$gen" accel6 > "$dir/accel6.csv" && "$gen" gyro > "$dir/gyro.csv" &&
+"$gen" poses-acc > "$dir/poses-acc.csv" || fail "calib-gen"
 
 # a good magnetometer calibration: accepted, exit 0, the documented JSON fields
 "$cli" calibrate mag --input "$dir/mag.csv" --unit uT --json > "$dir/mag.json" || fail "calibrate mag exit $?"
@@ -56,6 +57,19 @@ grep -q "turn it about the other axes" "$dir/ring.err" || fail "no reason for th
 "$cli" calibrate accel --input "$dir/accel6.csv" --json > "$dir/acc.json" || fail "calibrate accel exit $?"
 grep -q '"kind": "accel"' "$dir/acc.json" && grep -q '"accepted": true' "$dir/acc.json" || fail "accel JSON"
 "$cli" calibrate gyro --input "$dir/gyro.csv" --json > "$dir/gyro.json" || fail "calibrate gyro exit $?"
+# the accelerometer's calibration fixes the tilt the heading depends on
+heading_rms() {
+  paste -d, "$1" "$2" | awk -F, 'NR > 1 { e = $13 - $11; if (e > 180) e -= 360; if (e < -180) e += 360
+    s += e * e; n++ } END { printf "%.4f", sqrt(s / n) }'
+}
+"$cli" heading --calib "$dir/mag.json" --input "$dir/poses-acc.csv" > "$dir/pa-raw.out" || fail "heading, raw accel"
+"$cli" heading --calib "$dir/mag.json" --accel-calib "$dir/acc.json" --input "$dir/poses-acc.csv" \
+  > "$dir/pa-cal.out" || fail "heading --accel-calib: exit $?"
+raw=$(heading_rms "$dir/poses-acc.csv" "$dir/pa-raw.out"); cal=$(heading_rms "$dir/poses-acc.csv" "$dir/pa-cal.out")
+echo "heading with a biased accelerometer: RMS $raw deg, with its six-face calibration $cal deg"
+awk -v r="$raw" -v c="$cal" 'BEGIN { exit !(c < 0.3 && r > 3 * c) }' || fail "accel calibration in heading"
+"$cli" heading --calib "$dir/mag.json" --accel-calib "$dir/mag.json" --input "$dir/poses.csv" 2> "$dir/kind.err" > /dev/null
+[ $? -eq 1 ] && grep -q "of kind mag where one of kind accel is needed" "$dir/kind.err" || fail "accel-calib of the wrong kind: $(cat "$dir/kind.err")"
 off=$(sed -n '/"offset"/s/.*\[\([^,]*\),.*/\1/p' "$dir/gyro.json")
 awk -v o="$off" 'BEGIN { exit !(o > 0.020 && o < 0.022) }' || fail "gyro offset $off (0.021 simulated)"
 
@@ -90,15 +104,17 @@ fi
 # emulated sessions: the rig tumbling (hard iron 12,-7,4 uT in body axes by
 # default), then still at a known attitude
 if [ -n "$fake" ] && [ -n "$sim" ]; then
+  # libsimavr's ELF loader leaks by design; that is not what this tests
+  sim() { ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" "$sim" "$@"; }
   rm -f "$dir/e.db" "$dir/e.db-wal" "$dir/e.db-shm"
-  "$sim" --scenario tumble --speed 0 --duration 200 --capture "$dir/tumble.bin" --quiet &&
+  sim --scenario tumble --speed 0 --duration 200 --capture "$dir/tumble.bin" --quiet &&
   "$cli" import "$dir/tumble.bin" --db "$dir/e.db" > /dev/null || fail "emulated tumble session"
   "$cli" calibrate mag --session last --db "$dir/e.db" --json > "$dir/emu.json" || fail "emulated calibration: exit $?"
   sed -n '/"offset"/s/.*\[\(.*\)\].*/\1/p' "$dir/emu.json" | awk -F, '{
       d = ($1 - 12) ^ 2 + ($2 + 7) ^ 2 + ($3 - 4) ^ 2
       printf "emulated tumble: offset %.3f %.3f %.3f uT (hard iron 12 -7 4)\n", $1, $2, $3
       exit !(d < 0.05) }' || fail "emulated hard iron"
-  "$sim" --scenario static --heading-deg 123 --roll-deg 20 --pitch-deg -15 --speed 0 --duration 10 \
+  sim --scenario static --heading-deg 123 --roll-deg 20 --pitch-deg -15 --speed 0 --duration 10 \
     --capture "$dir/static.bin" --quiet && "$cli" import "$dir/static.bin" --db "$dir/e.db" > /dev/null &&
   "$cli" export last --db "$dir/e.db" --csv "$dir/static.csv" 2> /dev/null || fail "emulated static session"
   # the simulated declination is 2 deg; the accelerometer's uncalibrated bias
