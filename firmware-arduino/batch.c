@@ -20,11 +20,8 @@ uint8_t mag_batch_add(mag_batch *b, uint32_t t_us, const int16_t xyz[3]) {
   if (b->m.count == 0)
     b->m.t_us = t_us;
   int16_t *s = b->m.xyz[b->m.count++];
-  for (uint8_t a = 0; a < 3; a++) {
+  for (uint8_t a = 0; a < 3; a++)
     s[a] = xyz[a];
-    if (xyz[a] == RS_MAG_OVERFLOW && b->m.chip == RS_MAG_CHIP_HMC5883L)
-      b->m.overflow = 1;
-  }
   return b->m.count >= b->k || b->m.count >= RS_MAG_SAMPLES_MAX;
 }
 

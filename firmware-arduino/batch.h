@@ -23,10 +23,9 @@ typedef struct {
 
 void mag_batch_init(mag_batch *b, uint8_t period_ms, uint8_t k, uint8_t chip,
                     uint8_t gain, uint8_t rate);
-/* Add a sample (chip axes X, Y, Z) taken at t_us. The caller may set
- * b->m.overflow itself (QMC5883L status bit); an HMC5883L overflow value
- * sets it here. Returns 1 when the frame is full: send it, then
- * mag_batch_clear. */
+/* Add a sample (chip axes X, Y, Z) taken at t_us; the caller sets
+ * b->m.overflow when the part flagged one (mag_parse). Returns 1 when the
+ * frame is full: send it, then mag_batch_clear. */
 uint8_t mag_batch_add(mag_batch *b, uint32_t t_us, const int16_t xyz[3]);
 void mag_batch_clear(mag_batch *b);
 

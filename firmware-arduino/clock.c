@@ -7,10 +7,9 @@
 #include <util/atomic.h>
 
 #include "board.h"
-#include "sched.h"
 
 volatile uint8_t clock_work;
-static volatile uint16_t imu_ticks;
+static volatile uint32_t imu_ticks;
 echo_capture clock_echo;
 
 static volatile uint32_t ovf_count; /* timer wraps since clock_init */
@@ -90,19 +89,19 @@ uint32_t clock_init(uint16_t period_us) {
   return period_us;
 }
 
-uint16_t clock_imu_ticks(void) {
-  uint16_t n;
+uint32_t clock_imu_ticks(void) {
+  uint32_t n;
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { n = imu_ticks; }
   return n;
 }
 
-void clock_wake_at(uint32_t t_us) {
-  if (time_reached(clock_us(), t_us)) {
-    clock_work = 1; /* already due: no sleeping */
+void clock_wake_in(uint32_t now, uint32_t d_us) {
+  if (d_us < 20u) {
+    clock_work = 1; /* too close to arm in time: no sleeping */
     return;
   }
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
-    OCR1B = (uint16_t)(t_us << 1);
+    OCR1B = (uint16_t)((now + d_us) << 1);
     TIFR1 = (uint8_t)(1u << OCF1B);
     TIMSK1 |= (uint8_t)(1u << OCIE1B);
   }

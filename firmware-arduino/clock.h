@@ -18,17 +18,17 @@ extern volatile uint8_t clock_work;
  * Returns the time of the first. */
 uint32_t clock_init(uint16_t period_us);
 
-/* IMU ticks since clock_init (wrapping at 2^16) */
-uint16_t clock_imu_ticks(void);
+/* IMU ticks since clock_init (times the period: the uptime) */
+uint32_t clock_imu_ticks(void);
 
 /* us since clock_init, wrapping every 2^32 us */
 uint32_t clock_us(void);
 /* 0.5 us ticks, 32 bits (wraps every 35.8 min): for intervals */
 uint32_t clock_ticks(void);
 
-/* Wake the main loop at t_us (within the next 32 ms; later deadlines give
- * harmless early wake-ups, the loop re-arms). */
-void clock_wake_at(uint32_t t_us);
+/* Wake the main loop d_us after now (d_us < 32 ms: the compare unit sees
+ * 16 bits). */
+void clock_wake_in(uint32_t now, uint32_t d_us);
 
 /* Busy wait, with the watchdog fed: only while booting. */
 void clock_delay_ms(uint16_t ms);

@@ -10,13 +10,13 @@
 #define HMC_CRB 0x01u
 #define HMC_MODE 0x02u
 #define HMC_DATA 0x03u
-#define HMC_STATUS 0x09u
 #define HMC_ID 0x0Au
 #define HMC_AVG8 0x60u
 #define HMC_BIAS_POS 0x01u
+#define HMC_BIAS_NEG 0x02u
+#define HMC_SETTLE_MS 150u /* two measurements at 15 Hz, and a margin */
 #define HMC_SELFTEST_GAIN 5u
 #define HMC_MODE_CONT 0x00u
-#define HMC_RDY 0x01u
 
 #define QMC_DATA 0x00u
 #define QMC_CTRL1 0x09u
@@ -32,38 +32,37 @@ static const uint8_t qmc_data_reg = QMC_DATA;
 
 static uint8_t probe(uint8_t addr) { return twi_xfer(addr, 0, 0, 0, 0) == TWI_OK; }
 
-/* Wait for RDY (up to 200 ms: 15 Hz is 67 ms per measurement), then read
- * the six data bytes, which also lets the next measurement latch. */
-static uint8_t hmc_read_wait(int16_t xyz[3]) {
+/* One measurement: RDY stays set after a read until the next measurement
+ * starts, so "new data" is a matter of time: wait two output intervals
+ * (the first measurement after a change of CRA/CRB still has the old
+ * setting), then read the six data bytes. */
+static uint8_t hmc_measure(uint8_t cra, uint8_t crb, int16_t xyz[3]) {
   uint8_t b[6];
-  for (uint8_t i = 0; i < 100; i++) {
-    uint8_t st = 0;
-    if (twi_read_regs(HMC_ADDR, HMC_STATUS, &st, 1) != TWI_OK)
-      return 0;
-    if (st & HMC_RDY) {
-      if (twi_read_regs(HMC_ADDR, HMC_DATA, b, 6) != TWI_OK)
-        return 0;
-      hmc_parse(b, xyz);
-      return 1;
-    }
-    clock_delay_ms(2);
-  }
-  return 0;
+  if (twi_write_reg(HMC_ADDR, HMC_CRA, cra) != TWI_OK ||
+      twi_write_reg(HMC_ADDR, HMC_CRB, crb) != TWI_OK ||
+      twi_write_reg(HMC_ADDR, HMC_MODE, HMC_MODE_CONT) != TWI_OK)
+    return 0;
+  clock_delay_ms(HMC_SETTLE_MS);
+  if (twi_read_regs(HMC_ADDR, HMC_DATA, b, 6) != TWI_OK)
+    return 0;
+  hmc_parse(b, xyz);
+  return 1;
 }
 
-/* Datasheet self-test: positive bias, gain 5; the first measurement after
- * a gain change still uses the old gain, so the second one counts. */
+/* Datasheet self-test: the offset straps add ~1.1 Ga, read at gain 5, every
+ * axis within 243..575. Done with both bias directions and half their
+ * difference taken: that is the strap field alone whatever field the rig
+ * sits in, and it checks the negative bias too. */
 static void hmc_selftest(mag_info *info) {
-  int16_t *xyz = info->selftest_xyz;
+  int16_t pos[3], neg[3];
+  const uint8_t cra = HMC_AVG8 | (4u << 2); /* 8 samples, 15 Hz */
   info->selftest = 3;
-  if (twi_write_reg(HMC_ADDR, HMC_CRA, HMC_AVG8 | (4u << 2) | HMC_BIAS_POS) != TWI_OK ||
-      twi_write_reg(HMC_ADDR, HMC_CRB, HMC_SELFTEST_GAIN << 5) != TWI_OK ||
-      twi_write_reg(HMC_ADDR, HMC_MODE, HMC_MODE_CONT) != TWI_OK)
+  if (!hmc_measure(cra | HMC_BIAS_POS, HMC_SELFTEST_GAIN << 5, pos) ||
+      !hmc_measure(cra | HMC_BIAS_NEG, HMC_SELFTEST_GAIN << 5, neg))
     return;
-  clock_delay_ms(6);
-  if (!hmc_read_wait(xyz) || !hmc_read_wait(xyz))
-    return;
-  info->selftest = hmc_selftest_ok(xyz) ? 1 : 2;
+  for (uint8_t a = 0; a < 3; a++)
+    info->selftest_xyz[a] = (int16_t)((pos[a] - neg[a]) / 2);
+  info->selftest = hmc_selftest_ok(info->selftest_xyz) ? 1 : 2;
 }
 
 void mag_plan(mag_info *info, uint8_t period_ms) {
@@ -139,10 +138,9 @@ void mag_boot(mag_info *info, uint8_t mpu, uint8_t period_ms) {
     info->present = 0;
     return;
   }
-  if (info->chip == RS_MAG_CHIP_HMC5883L) {
-    int16_t discard[3];
-    hmc_read_wait(discard); /* still at the self-test gain */
-  }
+  /* the first streamed sample: a real one, at the working gain (the
+   * HMC5883L's last self-test gain is gone by then) */
+  clock_delay_ms(HMC_SETTLE_MS);
 }
 
 uint8_t mag_start_read(const mag_info *info, uint8_t buf[7]) {
@@ -159,6 +157,5 @@ void mag_parse(const mag_info *info, const uint8_t buf[7], int16_t xyz[3],
     return;
   }
   hmc_parse(buf, xyz);
-  *overflow = xyz[0] == RS_MAG_OVERFLOW || xyz[1] == RS_MAG_OVERFLOW ||
-              xyz[2] == RS_MAG_OVERFLOW;
+  *overflow = hmc_overflowed(xyz);
 }

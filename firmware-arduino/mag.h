@@ -23,13 +23,13 @@ typedef struct {
   uint8_t id[3];       /* HMC ID registers, or QMC chip id in id[0] */
   uint8_t other_at_1e; /* something at 0x1E that is not an HMC5883L */
   uint8_t selftest;    /* 0 not run, 1 passed, 2 failed, 3 no data */
-  int16_t selftest_xyz[3];
+  int16_t selftest_xyz[3]; /* strap field: (positive - negative bias) / 2 */
   uint8_t gain, rate;  /* codes as in rs_mag */
 } mag_info;
 
 /* Boot: find the part (mpu: an MPU6050 is there, try its bypass), run the
  * HMC5883L self-test, start continuous measurement for period_ms. Blocks
- * up to ~400 ms. */
+ * up to ~500 ms. */
 void mag_boot(mag_info *info, uint8_t mpu, uint8_t period_ms);
 
 /* Choose gain and output rate for a sampling period (no I/O). */

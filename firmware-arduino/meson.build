@@ -1,9 +1,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The rig firmware for the Arduino Uno (ATmega328P, 16 MHz), built with
-# avr-gcc through custom targets, with the proto sources compiled in (with
-# the firmware's flags: -mcall-prologues and -mstrict-X save ~700 B of
-# flash over proto's own AVR objects). The pure-logic files are also built
-# for the host (fw_logic_dep) so that tests/firmware can test them.
+# avr-gcc through custom targets, with the proto sources compiled in (the
+# same files as proto's AVR objects, with the firmware's flags: the size
+# flags below save ~1 KB of flash, which the 16 KB budget needs). The
+# pure-logic files are also built for the host (fw_logic_dep) so that
+# tests/firmware can test them.
 fw_logic_sources = files(
   'batch.c',
   'cmd.c',
@@ -42,6 +43,7 @@ if fw_found
     '-Os', '-std=gnu11', '-Wall', '-Wextra', '-Werror', '-Wshadow',
     '-Wstrict-prototypes', '-Wmissing-prototypes', '-Wno-unused-parameter',
     '-ffunction-sections', '-fdata-sections', '-mcall-prologues', '-mstrict-X',
+    '-fshort-enums', '-fno-move-loop-invariants',
     '-I', meson.current_source_dir(), '-I', meson.project_source_root() / 'proto']
   fw_ldflags = ['-mmcu=atmega328p', '-Wl,--gc-sections', '-Wl,--relax']
 

@@ -35,6 +35,14 @@ AVR_MCU(F_CPU, "atmega328p");
 #endif
 
 #define IMU_PERIOD_US RS_IMU_PERIOD_US_DEFAULT
+#if IMU_PERIOD_US % 1000u
+#error "the uptime counts IMU ticks: the period must be whole milliseconds"
+#endif
+
+/* Functions with an rs_msg (164 B) on the stack stay out of line: inlined
+ * into one caller, their messages would all be live in its frame at once
+ * (the stack has ~1 KB). */
+#define MSG_FN __attribute__((noinline))
 
 /* ---- reset cause ---------------------------------------------------------- */
 
@@ -91,7 +99,6 @@ static uint8_t temp_measured;
 static uint8_t range_seen;
 
 static load_meter load;
-static uptime up;
 static uint16_t last_load_pm, last_max_pass_us;
 
 /* ---- sending -------------------------------------------------------------- */
@@ -134,7 +141,7 @@ static uint8_t sensors_bits(void) {
 
 /* periodic: a new load measurement period starts (IDENTIFY's STATUS
  * repeats the last figures instead) */
-static void send_status(uint32_t now, uint8_t periodic) {
+MSG_FN static void send_status(uint32_t now, uint8_t periodic) {
   rs_msg m;
   rs_status *s = &m.u.status;
   if (periodic) {
@@ -142,7 +149,7 @@ static void send_status(uint32_t now, uint8_t periodic) {
     board_led_toggle();
   }
   m.type = RS_MSG_STATUS;
-  s->uptime_ms = uptime_ms(&up, now);
+  s->uptime_ms = clock_imu_ticks() * (IMU_PERIOD_US / 1000u);
   s->fw_major = RS_FW_MAJOR;
   s->fw_minor = RS_FW_MINOR;
   s->fw_patch = RS_FW_PATCH;
@@ -190,7 +197,7 @@ static void text_version(rs_msg *m) {
   text_dec(m, RS_FW_PATCH);
 }
 
-static void send_identity(void) {
+MSG_FN static void send_identity(void) {
   rs_msg m;
   text_start(&m, RS_TEXT_INFO);
   text_version(&m);
@@ -211,7 +218,7 @@ static void imu_send_frame(void) {
   imu_block_next_frame(&imu);
 }
 
-static void mag_send_frame(void) {
+MSG_FN static void mag_send_frame(void) {
   if (magb.m.count) {
     rs_msg m;
     m.type = RS_MSG_MAG;
@@ -221,7 +228,7 @@ static void mag_send_frame(void) {
   mag_batch_clear(&magb);
 }
 
-static void range_send_frame(void) {
+MSG_FN static void range_send_frame(void) {
   if (rangeb.r.count) {
     rs_msg m;
     m.type = RS_MSG_RANGE;
@@ -307,7 +314,7 @@ static void bus_done(twi_status st, uint32_t now) {
     mag_parse(&mag, mag_raw_buf, xyz, &ovf);
     if (ovf) {
       count.mag_overflows++;
-      magb.m.overflow = 1;
+      magb.m.overflow = 1; /* for the frame this sample goes into */
     }
     if (mag_batch_add(&magb, mag_t_read, xyz))
       mag_send_frame();
@@ -327,7 +334,7 @@ static void service_bus(uint32_t now) {
         (!mag.present || mag_configure(&mag)))
       need_reconfig = 0;
   }
-  uint16_t pending = (uint16_t)(clock_imu_ticks() - imu_ticks_done);
+  uint16_t pending = (uint16_t)((uint16_t)clock_imu_ticks() - imu_ticks_done);
   if (pending) {
     if (!mpu_ok) {
       imu_ticks_done += pending;
@@ -381,7 +388,12 @@ static void service_range(uint32_t now) {
 
 /* ---- uplink ---------------------------------------------------------------------- */
 
-static void service_rx(uint32_t now) {
+/* IDENTIFY's answer waits for an empty ring: a 130-byte burst on a link
+ * run near its budget would otherwise push out a stream frame. */
+enum { IDENT_TEXT = 1, IDENT_STATUS = 2 };
+static uint8_t identify_pending;
+
+MSG_FN static void service_rx(void) {
   uint8_t b;
   while (uart_rx(&b)) {
     rs_msg m;
@@ -389,23 +401,30 @@ static void service_rx(uint32_t now) {
       continue;
     uint8_t todo = cmd_handle(&m, IMU_PERIOD_US, RS_BAUD, &m, &next_rates);
     send(&m);
-    if (todo & CMD_DO_SET_RATES) {
-      rates_pending = 1;
-      if (!imu_streaming() || imu_block_at_boundary(&imu))
-        apply_rates(now);
-    }
+    if (todo & CMD_DO_SET_RATES)
+      rates_pending = 1; /* from the next IMU block boundary */
     if (todo & CMD_DO_RESET_COUNTERS)
       reset_counters();
-    if (todo & CMD_DO_IDENTIFY) {
-      send_identity();
-      send_status(now, 0);
-    }
+    if (todo & CMD_DO_IDENTIFY)
+      identify_pending = IDENT_TEXT | IDENT_STATUS;
+  }
+}
+
+static void service_identify(uint32_t now) {
+  if (!identify_pending || txring_used(&link.ring))
+    return;
+  if (identify_pending & IDENT_TEXT) {
+    identify_pending &= (uint8_t)~IDENT_TEXT;
+    send_identity();
+  } else {
+    identify_pending = 0;
+    send_status(now, 0);
   }
 }
 
 /* ---- boot ----------------------------------------------------------------------- */
 
-static void boot_report_mpu(void) {
+MSG_FN static void boot_report_mpu(void) {
   rs_msg m;
   if (mpu.whoami == 0) {
     text_start(&m, RS_TEXT_ERROR);
@@ -426,15 +445,11 @@ static void boot_report_mpu(void) {
   send_wait(&m);
 }
 
-static void boot_report_mag(void) {
+MSG_FN static void boot_report_mag(void) {
   rs_msg m;
   if (mag.other_at_1e) {
     text_start(&m, RS_TEXT_WARN);
-    text_str(&m, FW_STR("0x1E not H43: "));
-    for (uint8_t i = 0; i < 3; i++) {
-      text_hex8(&m, mag.id[i]);
-      text_char(&m, ' ');
-    }
+    text_str(&m, FW_STR("0x1E is not an HMC5883L (ID not H43)"));
     send_wait(&m);
   }
   if (!mag.present) {
@@ -444,23 +459,19 @@ static void boot_report_mag(void) {
     return;
   }
   text_start(&m, RS_TEXT_INFO);
-  if (mag.chip == RS_MAG_CHIP_QMC5883L)
-    text_str(&m, FW_STR("QMC5883L clone 0x0D"));
-  else
-    text_str(&m, FW_STR("HMC5883L 0x1E ID H43"));
+  text_str(&m, mag.chip == RS_MAG_CHIP_QMC5883L ? FW_STR("QMC5883L clone 0x0D")
+                                                : FW_STR("HMC5883L 0x1E ID H43"));
   text_str(&m, mag.bypass ? FW_STR(" via bypass") : FW_STR(", direct"));
   send_wait(&m);
   if (mag.chip != RS_MAG_CHIP_HMC5883L)
     return;
   text_start(&m, mag.selftest == 1 ? RS_TEXT_INFO : RS_TEXT_WARN);
-  text_str(&m, mag.selftest == 1   ? FW_STR("HMC5883L self-test pass")
-               : mag.selftest == 2 ? FW_STR("HMC5883L self-test FAIL")
-                                   : FW_STR("HMC5883L self-test: no data"));
+  text_str(&m, FW_STR("HMC5883L self-test "));
+  text_str(&m, mag.selftest == 1 ? FW_STR("pass") : mag.selftest == 2 ? FW_STR("FAIL") : FW_STR("no data"));
   if (mag.selftest != 3) {
-    static const char axes[3] = {'x', 'y', 'z'};
     for (uint8_t a = 0; a < 3; a++) {
       text_char(&m, ' ');
-      text_char(&m, axes[a]);
+      text_char(&m, (char)('x' + a));
       text_char(&m, '=');
       text_dec(&m, mag.selftest_xyz[a]);
     }
@@ -469,7 +480,7 @@ static void boot_report_mag(void) {
   send_wait(&m);
 }
 
-static void boot(void) {
+MSG_FN static void boot(void) {
   rs_msg m;
   DDRB |= (uint8_t)(1u << BOARD_LED_BIT);
   board_led(1);
@@ -479,7 +490,7 @@ static void boot(void) {
   twi_init();
   sonar_init();
   rs_decoder_init(&decoder, decoder_buf, sizeof decoder_buf);
-  rs_rates_default(&rates);
+  rs_rates_default(&next_rates);
   sei();
 
   text_start(&m, RS_TEXT_INFO);
@@ -491,40 +502,33 @@ static void boot(void) {
   mpu_boot(&mpu);
   mpu_ok = mpu.kind != MPU_KIND_NONE;
   boot_report_mpu();
-  mag_boot(&mag, mpu_ok, rates.mag_period_ms);
+  mag_boot(&mag, mpu_ok, next_rates.mag_period_ms);
   boot_report_mag();
   /* the probes of absent parts are not errors */
   twi_count.errors = 0;
   uint32_t now = clock_us();
-  uptime_init(&up, 0);
   load_init(&load, now);
   /* streaming starts with the next tick; the boot's ticks are skipped */
-  uint16_t ticks = clock_imu_ticks();
+  uint16_t ticks = (uint16_t)clock_imu_ticks();
   imu_ticks_done = ticks;
   imu_tick_us = ((uint32_t)ticks + 1u) * IMU_PERIOD_US;
-  next_rates = rates;
-  rates_pending = 0;
-  imu_block_init(&imu, imu_tick_us, IMU_PERIOD_US, rates.imu_n, rates.imu_k,
-                 MPU_ACCEL_FS, MPU_GYRO_FS, MPU_DLPF);
-  if (mag.present)
-    mag_batch_init(&magb, rates.mag_period_ms, rates.mag_k, mag.chip, mag.gain, mag.rate);
-  range_batch_init(&rangeb, rates.range_period_ms, rates.range_k);
-  mag_due = range_due = now;
+  apply_rates(now); /* from all-off (rates is still zero) to the defaults */
   send_status(now, 1);
-  status_due = now + (uint32_t)rates.status_period_ds * 100000u;
 }
 
 /* ---- main loop ---------------------------------------------------------------- */
 
 /* The IMU tick wakes the loop every 5 ms; the alarm only makes the
- * magnetometer reads and the HC-SR04 triggers start on their exact grid. */
+ * magnetometer reads and the HC-SR04 triggers start on their exact grid.
+ * A deadline already past is not waited for: it was served in this pass,
+ * or waits for the bus, whose interrupt wakes the loop. */
 static void arm_wake(uint32_t now) {
-  uint32_t t = now + 30000u;
-  if (mag.present && rates.mag_period_ms)
-    t = time_earlier(now, t, mag_due);
-  if (rates.range_period_ms && !sonar_active())
-    t = time_earlier(now, t, range_due);
-  clock_wake_at(t);
+  uint32_t d = 30000u, x;
+  if (mag.present && rates.mag_period_ms && (x = mag_due - now) < d)
+    d = x;
+  if (rates.range_period_ms && !sonar_active() && (x = range_due - now) < d)
+    d = x;
+  clock_wake_in(now, d);
 }
 
 int main(void) {
@@ -537,8 +541,11 @@ int main(void) {
     uint32_t t0 = clock_us();
     service_bus(t0);
     service_range(t0);
-    service_rx(t0);
+    service_rx();
+    if (rates_pending && (!imu_streaming() || imu_block_at_boundary(&imu)))
+      apply_rates(t0);
     uint32_t now = clock_us(), t;
+    service_identify(now);
     if (periodic_due(&status_due, (uint32_t)rates.status_period_ds * 100000u, now, &t))
       send_status(now, 1);
     arm_wake(now);

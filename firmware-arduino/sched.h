@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * Time arithmetic of the main loop: wrap-safe deadlines on the 32-bit us
- * clock (it wraps every 71.6 min), the CPU load meter and the uptime in ms.
+ * clock (it wraps every 71.6 min) and the CPU load meter.
  * Pure logic.
  */
 #ifndef SCHED_H
@@ -39,19 +39,9 @@ typedef struct {
 void load_init(load_meter *l, uint32_t now);
 /* one main-loop pass from t0 to t1 */
 void load_pass(load_meter *l, uint32_t t0, uint32_t t1);
-/* busy over total since the last take, per mille (periods up to 68 s);
- * *max_pass_us gets the longest pass; starts a new period at now */
+/* busy over total since the last take, per mille (periods of 1 ms to
+ * 71 min, 0.1 % steps from 1 s on); *max_pass_us gets the longest pass;
+ * starts a new period at now */
 uint16_t load_take(load_meter *l, uint32_t now, uint16_t *max_pass_us);
-
-typedef struct {
-  uint32_t ms;
-  uint32_t last_us;
-  uint16_t rem_us;
-} uptime;
-
-void uptime_init(uptime *u, uint32_t now);
-/* call at least every 35 min; returns ms since boot (does not wrap for
- * 49 days) */
-uint32_t uptime_ms(uptime *u, uint32_t now);
 
 #endif

@@ -32,6 +32,13 @@ void hmc_parse(const uint8_t b[6], int16_t xyz[3]) {
   xyz[2] = be16(b + 2); /* Z */
 }
 
+uint8_t hmc_overflowed(const int16_t xyz[3]) {
+  for (uint8_t a = 0; a < 3; a++)
+    if (xyz[a] == RS_MAG_OVERFLOW)
+      return 1;
+  return 0;
+}
+
 uint8_t hmc_selftest_ok(const int16_t xyz[3]) {
   for (uint8_t a = 0; a < 3; a++)
     if (xyz[a] < HMC_SELFTEST_MIN || xyz[a] > HMC_SELFTEST_MAX)

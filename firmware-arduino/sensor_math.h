@@ -32,6 +32,8 @@ int16_t mpu_temp_cC(int16_t raw);
 
 /* data registers 0x03..0x08 are X, Z, Y (MSB first): out is X, Y, Z */
 void hmc_parse(const uint8_t b[6], int16_t xyz[3]);
+/* 1 when an axis reads the overflow value -4096 */
+uint8_t hmc_overflowed(const int16_t xyz[3]);
 /* 1 when every axis is inside the self-test limits */
 uint8_t hmc_selftest_ok(const int16_t xyz[3]);
 /* CRA rate code (0..6) of the slowest output rate that still gives a new

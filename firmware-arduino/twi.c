@@ -119,11 +119,11 @@ static void recover(void) {
   lines(SCL_MASK | SDA_MASK);
   lines(SDA_MASK);
   lines(0);
-  twi_count.hung = (PINC & (SDA_MASK | SCL_MASK)) != (SDA_MASK | SCL_MASK);
+  twi_count.hung = 1; /* until a transfer succeeds again */
   twi_count.recoveries++;
   twi_init();
-  if (twi_count.hung) {
-    backoff = 1;
+  if ((PINC & (SDA_MASK | SCL_MASK)) != (SDA_MASK | SCL_MASK)) {
+    backoff = 1; /* a line is still held low: give the bus a rest */
     backoff_until = clock_us() + FW_TWI_BACKOFF_US;
   }
 }
@@ -177,6 +177,8 @@ twi_status twi_poll(void) {
     return TWI_IDLE;
   if (s != TWI_OK)
     twi_count.errors++;
+  else
+    twi_count.hung = 0;
   state = TWI_IDLE;
   return (twi_status)s;
 }

@@ -22,7 +22,7 @@ typedef enum {
 typedef struct {
   uint16_t errors;     /* failed transfers (NACK, fault, timeout) */
   uint16_t recoveries; /* bus recoveries */
-  uint8_t hung;        /* the last recovery left SDA or SCL low */
+  uint8_t hung;        /* a transfer timed out; no success since */
 } twi_counters;
 extern twi_counters twi_count;
 

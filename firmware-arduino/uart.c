@@ -16,7 +16,7 @@
 #endif
 
 static txring *ring;
-static volatile uint8_t idle = 1; /* nothing sent yet counts as idle */
+static uint8_t idle = 1; /* nothing sent yet counts as idle */
 static uint8_t rx_buf[FW_RX_RING_SIZE];
 static volatile uint8_t rx_head, rx_tail;
 static volatile uint16_t rx_errors;
@@ -27,12 +27,6 @@ ISR(USART_UDRE_vect) {
     UDR0 = b;
   else
     UCSR0B &= (uint8_t)~(1u << UDRIE0);
-}
-
-/* the last byte has left the shift register and no other follows */
-ISR(USART_TX_vect) {
-  if (txring_used(ring) == 0)
-    idle = 1;
 }
 
 ISR(USART_RX_vect) {
@@ -58,17 +52,19 @@ void uart_init(txring *tx) {
   UCSR0A = 0;
 #endif
   UCSR0C = (uint8_t)((1u << UCSZ01) | (1u << UCSZ00)); /* 8N1 */
-  UCSR0B = (uint8_t)((1u << RXEN0) | (1u << TXEN0) | (1u << RXCIE0) | (1u << TXCIE0));
+  UCSR0B = (uint8_t)((1u << RXEN0) | (1u << TXEN0) | (1u << RXCIE0));
 }
 
 void uart_kick(void) { UCSR0B |= (uint8_t)(1u << UDRIE0); }
 
+/* TXC0 (no interrupt) is set once the last byte has left the shift
+ * register with nothing behind it; writing 1 clears it. */
 uint8_t uart_take_idle(void) {
-  uint8_t was;
-  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
-    was = idle;
-    idle = 0;
-  }
+  uint8_t was = idle;
+  idle = 0;
+  if (txring_used(ring) == 0 && (UCSR0A & (1u << TXC0)))
+    was = 1;
+  UCSR0A |= (uint8_t)(1u << TXC0);
   return was;
 }
 
