@@ -21,6 +21,7 @@ if core_found
     'rs-source.c',
     'rs-store-db.c',
     'rs-store-read.c',
+    'rs-store-write.c',
     'rs-store.c',
   )
   core_lib = static_library('rs_core', core_sources,

@@ -36,54 +36,13 @@ typedef struct {
   } u;
 } item;
 
-enum {
-  ST_FRAME,
-  ST_IMU,
-  ST_MAG,
-  ST_RANGE,
-  ST_STATUS,
-  ST_TEXT,
-  ST_EVENT,
-  ST_RAW,
-  ST_COUNTERS,
-  ST_SUMMARY,
-  ST_FW,
-  ST_COUNT
-};
-
-static const char *const insert_sql[ST_COUNT] = {
-    [ST_FRAME] = "INSERT INTO frame (session, t_us, id, host_us, seq, type, restart)"
-                 " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
-    [ST_IMU] = "INSERT INTO imu_sample (session, t_us, id, host_us, seq, ax, ay, az,"
-               " gx, gy, gz, n, period_us, cfg)"
-               " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)",
-    [ST_MAG] = "INSERT INTO mag_sample (session, t_us, id, host_us, seq, x, y, z,"
-               " period_ms, cfg) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)",
-    [ST_RANGE] = "INSERT INTO range_sample (session, t_us, id, host_us, seq, echo_us,"
-                 " period_ms, temp_cC, flags) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)",
-    [ST_STATUS] = "INSERT INTO status_frame (session, t_us, id, host_us, seq, uptime_ms,"
-                  " frames_sent, tx_dropped, frame)"
-                  " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)",
-    [ST_TEXT] = "INSERT INTO text_frame (session, t_us, id, host_us, seq, level, text)"
-                " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
-    [ST_EVENT] = "INSERT INTO event (session, t_us, id, host_us, kind, value, text)"
-                 " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
-    [ST_RAW] = "INSERT INTO raw_chunk (session, offset, host_us, data) VALUES (?1, ?2, ?3, ?4)",
-    [ST_COUNTERS] = "INSERT INTO counters (session, host_us, id, bytes_in, frames_ok,"
-                    " integrity_failures, lost_frames, restarts, resyncs, bytes_discarded,"
-                    " rtt_us) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)",
-    [ST_SUMMARY] = "UPDATE session SET duration_us = max(duration_us, ?2), frames = ?3,"
-                   " raw_bytes = ?4 WHERE id = ?1",
-    [ST_FW] = "UPDATE session SET fw_version = ?2 WHERE id = ?1 AND fw_version IS NULL",
-};
-
 #define RAW_CHUNK_MAX 4096
 #define SYNC_COMMIT_ITEMS 20000
 
 struct _RsRecorder {
   char *path;
   sqlite3 *db;
-  sqlite3_stmt *st[ST_COUNT];
+  _rs_writer w;
   gint64 session;
   gboolean sync;
   GThread *thread;
@@ -94,16 +53,11 @@ struct _RsRecorder {
   gint failed; /* atomic */
 
   /* writer state */
-  gint64 next_id;
-  gint64 max_t_us;
-  gint64 frames;
-  gint64 raw_bytes;
   GByteArray *raw;     /* bytes not yet in a raw_chunk row */
   gint64 raw_host_us;  /* host time of its first byte */
   gboolean in_txn;
   gint64 txn_deadline; /* monotonic µs */
   guint txn_items;
-  gboolean fw_known;
 };
 
 static void item_free(item *it) {
@@ -133,12 +87,6 @@ static gboolean fail_rc(RsRecorder *r, int rc, const char *doing) {
   return FALSE;
 }
 
-static int step_reset(sqlite3_stmt *st) {
-  int rc = sqlite3_step(st);
-  sqlite3_reset(st);
-  return rc == SQLITE_DONE ? SQLITE_OK : rc;
-}
-
 static gboolean begin(RsRecorder *r) {
   if (r->in_txn)
     return TRUE;
@@ -154,16 +102,9 @@ static gboolean begin(RsRecorder *r) {
 static gboolean flush_raw(RsRecorder *r) {
   if (r->raw->len == 0)
     return TRUE;
-  sqlite3_stmt *st = r->st[ST_RAW];
-  sqlite3_bind_int64(st, 1, r->session);
-  sqlite3_bind_int64(st, 2, r->raw_bytes);
-  sqlite3_bind_int64(st, 3, r->raw_host_us);
-  sqlite3_bind_blob(st, 4, r->raw->data, (int)r->raw->len, SQLITE_STATIC);
-  int rc = step_reset(st);
-  sqlite3_clear_bindings(st);
+  int rc = _rs_writer_raw(&r->w, r->raw->data, r->raw->len, r->raw_host_us);
   if (rc != SQLITE_OK)
     return fail_rc(r, rc, "writing raw bytes");
-  r->raw_bytes += r->raw->len;
   g_byte_array_set_size(r->raw, 0);
   return TRUE;
 }
@@ -173,12 +114,7 @@ static gboolean commit(RsRecorder *r) {
     return TRUE;
   if (!flush_raw(r))
     return FALSE;
-  sqlite3_stmt *st = r->st[ST_SUMMARY];
-  sqlite3_bind_int64(st, 1, r->session);
-  sqlite3_bind_int64(st, 2, r->max_t_us > 0 ? r->max_t_us : 0);
-  sqlite3_bind_int64(st, 3, r->frames);
-  sqlite3_bind_int64(st, 4, r->raw_bytes);
-  int rc = step_reset(st);
+  int rc = _rs_writer_summary(&r->w);
   if (rc != SQLITE_OK)
     return fail_rc(r, rc, "updating the session");
   rc = sqlite3_exec(r->db, "COMMIT", NULL, NULL, NULL);
@@ -188,115 +124,6 @@ static gboolean commit(RsRecorder *r) {
   return TRUE;
 }
 
-/* Bind the columns every sample table starts with. */
-static void bind_head(RsRecorder *r, sqlite3_stmt *st, gint64 t_us, gint64 host_us,
-                      guint seq) {
-  sqlite3_bind_int64(st, 1, r->session);
-  sqlite3_bind_int64(st, 2, t_us);
-  sqlite3_bind_int64(st, 3, r->next_id++);
-  sqlite3_bind_int64(st, 4, host_us);
-  sqlite3_bind_int64(st, 5, seq);
-  if (t_us > r->max_t_us)
-    r->max_t_us = t_us;
-}
-
-static int write_frame(RsRecorder *r, const item *it) {
-  const rs_msg *m = &it->u.frame.msg;
-  sqlite3_stmt *st = r->st[ST_FRAME];
-  bind_head(r, st, it->t_us, it->host_us, m->seq);
-  sqlite3_bind_int(st, 6, m->type);
-  sqlite3_bind_int(st, 7, m->restart);
-  int rc = step_reset(st);
-  if (rc != SQLITE_OK)
-    return rc;
-  r->frames++;
-  size_t n = rs_msg_sample_count(m);
-  switch (m->type) {
-  case RS_MSG_IMU:
-    st = r->st[ST_IMU];
-    for (size_t i = 0; i < n && rc == SQLITE_OK; i++) {
-      rs_imu_raw x;
-      rs_msg_imu_raw(m, i, &x);
-      bind_head(r, st, it->t_us + rs_msg_element_offset_us(m, i), it->host_us, m->seq);
-      for (int a = 0; a < 3; a++) {
-        sqlite3_bind_int(st, 6 + a, x.acc[a]);
-        sqlite3_bind_int(st, 9 + a, x.gyr_sum[a]);
-      }
-      sqlite3_bind_int(st, 12, x.n);
-      sqlite3_bind_int(st, 13, x.period_us);
-      sqlite3_bind_int(st, 14, (x.accel_fs & 3) | (x.gyro_fs & 3) << 2 | (x.dlpf & 7) << 4 |
-                                   (x.held & 1) << 7);
-      rc = step_reset(st);
-    }
-    break;
-  case RS_MSG_MAG:
-    st = r->st[ST_MAG];
-    for (size_t i = 0; i < n && rc == SQLITE_OK; i++) {
-      rs_mag_raw x;
-      rs_msg_mag_raw(m, i, &x);
-      bind_head(r, st, it->t_us + rs_msg_element_offset_us(m, i), it->host_us, m->seq);
-      for (int a = 0; a < 3; a++)
-        sqlite3_bind_int(st, 6 + a, x.xyz[a]);
-      sqlite3_bind_int(st, 9, x.period_ms);
-      sqlite3_bind_int(st, 10, (x.gain & 7) | (x.rate & 7) << 3 | (x.frame_overflow & 1) << 6 |
-                                   (x.chip & 1) << 7);
-      rc = step_reset(st);
-    }
-    break;
-  case RS_MSG_RANGE:
-    st = r->st[ST_RANGE];
-    for (size_t i = 0; i < n && rc == SQLITE_OK; i++) {
-      rs_range_raw x;
-      rs_msg_range_raw(m, i, &x);
-      bind_head(r, st, it->t_us + rs_msg_element_offset_us(m, i), it->host_us, m->seq);
-      sqlite3_bind_int(st, 6, x.echo_us);
-      sqlite3_bind_int(st, 7, x.period_ms);
-      sqlite3_bind_int(st, 8, x.temp_cC);
-      sqlite3_bind_int(st, 9, x.flags);
-      rc = step_reset(st);
-    }
-    break;
-  case RS_MSG_STATUS: {
-    guint8 f[RS_FRAME_MAX];
-    size_t len = rs_encode(m, f, sizeof f);
-    const rs_status *s = &m->u.status;
-    st = r->st[ST_STATUS];
-    bind_head(r, st, it->t_us, it->host_us, m->seq);
-    sqlite3_bind_int64(st, 6, s->uptime_ms);
-    sqlite3_bind_int64(st, 7, s->frames_sent);
-    sqlite3_bind_int64(st, 8, s->tx_dropped);
-    sqlite3_bind_blob(st, 9, f, (int)len, SQLITE_TRANSIENT);
-    rc = step_reset(st);
-    if (rc == SQLITE_OK && !r->fw_known) {
-      char v[24];
-      g_snprintf(v, sizeof v, "%u.%u.%u", s->fw_major, s->fw_minor, s->fw_patch);
-      sqlite3_bind_int64(r->st[ST_FW], 1, r->session);
-      sqlite3_bind_text(r->st[ST_FW], 2, v, -1, SQLITE_TRANSIENT);
-      rc = step_reset(r->st[ST_FW]);
-      r->fw_known = TRUE;
-    }
-    break;
-  }
-  case RS_MSG_TEXT: {
-    char text[RS_TEXT_MAX + 1];
-    size_t len = m->u.text.len <= RS_TEXT_MAX ? m->u.text.len : RS_TEXT_MAX;
-    memcpy(text, m->u.text.text, len);
-    text[len] = '\0';
-    /* the rig's bytes may be anything: store valid UTF-8 only */
-    g_autofree char *clean = g_utf8_make_valid(text, -1);
-    st = r->st[ST_TEXT];
-    bind_head(r, st, it->t_us, it->host_us, m->seq);
-    sqlite3_bind_int(st, 6, m->u.text.level);
-    sqlite3_bind_text(st, 7, clean, -1, SQLITE_TRANSIENT);
-    rc = step_reset(st);
-    break;
-  }
-  default:
-    break;
-  }
-  return rc;
-}
-
 static gboolean write_item(RsRecorder *r, const item *it) {
   if (!begin(r))
     return FALSE;
@@ -304,7 +131,7 @@ static gboolean write_item(RsRecorder *r, const item *it) {
   const char *doing = "writing samples";
   switch (it->kind) {
   case ITEM_FRAME:
-    rc = write_frame(r, it);
+    rc = _rs_writer_frame(&r->w, &it->u.frame.msg, it->t_us, it->host_us);
     break;
   case ITEM_RAW: {
     gsize len = 0;
@@ -321,41 +148,15 @@ static gboolean write_item(RsRecorder *r, const item *it) {
     }
     break;
   }
-  case ITEM_EVENT: {
-    sqlite3_stmt *st = r->st[ST_EVENT];
-    sqlite3_bind_int64(st, 1, r->session);
-    sqlite3_bind_int64(st, 2, it->t_us);
-    sqlite3_bind_int64(st, 3, r->next_id++);
-    sqlite3_bind_int64(st, 4, it->host_us);
-    sqlite3_bind_text(st, 5, rs_event_kind_name(it->u.event.kind), -1, SQLITE_STATIC);
-    sqlite3_bind_double(st, 6, it->u.event.value);
-    g_autofree char *clean = g_utf8_make_valid(it->u.event.text, -1);
-    sqlite3_bind_text(st, 7, clean, -1, SQLITE_TRANSIENT);
-    rc = step_reset(st);
+  case ITEM_EVENT:
+    rc = _rs_writer_event(&r->w, it->u.event.kind, it->t_us, it->host_us, it->u.event.value,
+                          it->u.event.text);
     doing = "writing an event";
     break;
-  }
-  case ITEM_COUNTERS: {
-    const rs_counters *c = &it->u.counters.c;
-    sqlite3_stmt *st = r->st[ST_COUNTERS];
-    sqlite3_bind_int64(st, 1, r->session);
-    sqlite3_bind_int64(st, 2, it->host_us);
-    sqlite3_bind_int64(st, 3, r->next_id++);
-    sqlite3_bind_int64(st, 4, c->bytes_in);
-    sqlite3_bind_int64(st, 5, c->frames_ok);
-    sqlite3_bind_int64(st, 6, c->integrity_failures);
-    sqlite3_bind_int64(st, 7, c->lost_frames);
-    sqlite3_bind_int64(st, 8, c->restarts);
-    sqlite3_bind_int64(st, 9, c->resyncs);
-    sqlite3_bind_int64(st, 10, c->bytes_discarded);
-    if (isnan(it->u.counters.rtt_s))
-      sqlite3_bind_null(st, 11);
-    else
-      sqlite3_bind_int64(st, 11, (gint64)(it->u.counters.rtt_s * 1e6));
-    rc = step_reset(st);
+  case ITEM_COUNTERS:
+    rc = _rs_writer_counters(&r->w, &it->u.counters.c, it->host_us, it->u.counters.rtt_s);
     doing = "writing counters";
     break;
-  }
   case ITEM_STOP:
     break;
   }
@@ -402,22 +203,18 @@ static RsRecorder *recorder_new(const char *db_path, const RsSessionParams *p, g
   r->path = g_strdup(db_path);
   r->db = db;
   r->sync = sync;
-  r->next_id = 1;
   r->raw = g_byte_array_sized_new(RAW_CHUNK_MAX);
   g_mutex_init(&r->lock);
   const char *pages = g_getenv("RIGSCOPE_TEST_MAX_PAGES");
   if (pages && *pages) {
-    g_autofree char *sql =
+    g_autofree char *q =
         g_strdup_printf("PRAGMA max_page_count = %" G_GINT64_FORMAT, g_ascii_strtoll(pages, NULL, 10));
-    sqlite3_exec(db, sql, NULL, NULL, NULL);
+    sqlite3_exec(db, q, NULL, NULL, NULL);
   }
-  for (int i = 0; i < ST_COUNT; i++) {
-    r->st[i] = _rs_db_prepare(db, insert_sql[i], db_path, error);
-    if (!r->st[i]) {
-      rs_recorder_finish(r, NULL);
-      return NULL;
-    }
-  }
+  /* an import commits rarely: let the WAL grow instead of checkpointing
+   * (and syncing) every 4 MB; the close folds it back */
+  if (sync)
+    sqlite3_exec(db, "PRAGMA wal_autocheckpoint = 16384", NULL, NULL, NULL);
   rs_axes axes;
   char axes_txt[16];
   if (rs_axes_parse(p && p->axes ? p->axes : RS_AXES_DEFAULT, &axes) != 0) {
@@ -451,6 +248,12 @@ static RsRecorder *recorder_new(const char *db_path, const RsSessionParams *p, g
     return NULL;
   }
   r->session = sqlite3_last_insert_rowid(db);
+  rc = _rs_writer_init(&r->w, db, r->session);
+  if (rc != SQLITE_OK) {
+    _rs_db_error(error, db, rc, db_path, "preparing to record");
+    rs_recorder_finish(r, NULL);
+    return NULL;
+  }
   if (!sync) {
     r->queue = g_async_queue_new_full((GDestroyNotify)item_free);
     r->thread = g_thread_new("rs-recorder", writer_thread, r);
@@ -482,7 +285,22 @@ static void enqueue(RsRecorder *r, item *it) {
   }
 }
 
+/* Synchronous writes skip the queue's copies. */
+static void sync_done(RsRecorder *r, int rc, const char *doing) {
+  if (rc != SQLITE_OK) {
+    fail_rc(r, rc, doing);
+    return;
+  }
+  if (++r->txn_items >= SYNC_COMMIT_ITEMS)
+    commit(r);
+}
+
 void rs_recorder_push_frame(RsRecorder *r, const rs_frame_event *f) {
+  if (r->sync) {
+    if (!g_atomic_int_get(&r->failed) && begin(r))
+      sync_done(r, _rs_writer_frame(&r->w, f->msg, f->t_us, f->host_us), "writing samples");
+    return;
+  }
   item *it = g_new(item, 1);
   it->kind = ITEM_FRAME;
   it->t_us = f->t_us;
@@ -574,8 +392,7 @@ gboolean rs_recorder_finish(RsRecorder *r, GError **error) {
                                             "recording failed");
     g_mutex_unlock(&r->lock);
   }
-  for (int i = 0; i < ST_COUNT; i++)
-    sqlite3_finalize(r->st[i]);
+  _rs_writer_clear(&r->w);
   if (r->db) {
     /* fold the WAL back into the file when we are the last user */
     sqlite3_exec(r->db, "PRAGMA wal_checkpoint(PASSIVE)", NULL, NULL, NULL);

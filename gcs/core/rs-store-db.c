@@ -10,93 +10,169 @@
 #include <glib/gstdio.h>
 #include <string.h>
 
+#include "rs-ingest.h"
+
 G_DEFINE_QUARK(rs-store-error-quark, rs_store_error)
 
 /*
- * Schema version 1. Sample tables hold raw counts (converted on read with
- * the session's axis mapping) and are clustered on (session, t_us, id) so a
- * time range is one index walk. Times: t_us rig time and host_us host
+ * The tables every version shares. Times: t_us rig time and host_us host
  * receive time, both µs since the session start.
  */
-static const char schema_v1[] =
-    "CREATE TABLE session ("
-    " id INTEGER PRIMARY KEY,"
-    " start_us INTEGER NOT NULL,"
-    " end_us INTEGER,"
-    " origin TEXT NOT NULL,"
-    " port TEXT,"
-    " usb_serial TEXT,"
-    " baud INTEGER NOT NULL DEFAULT 0,"
-    " fw_version TEXT,"
-    " notes TEXT,"
-    " axes TEXT NOT NULL DEFAULT 'x,-y,-z',"
-    " duration_us INTEGER NOT NULL DEFAULT 0,"
-    " frames INTEGER NOT NULL DEFAULT 0,"
-    " raw_bytes INTEGER NOT NULL DEFAULT 0"
-    ") STRICT;"
-    "CREATE TABLE frame ("
-    " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"
-    " host_us INTEGER NOT NULL, seq INTEGER NOT NULL, type INTEGER NOT NULL,"
-    " restart INTEGER NOT NULL,"
-    " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
-    "CREATE TABLE imu_sample ("
-    " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"
-    " host_us INTEGER NOT NULL, seq INTEGER NOT NULL,"
-    " ax INTEGER NOT NULL, ay INTEGER NOT NULL, az INTEGER NOT NULL,"
-    " gx INTEGER NOT NULL, gy INTEGER NOT NULL, gz INTEGER NOT NULL,"
-    " n INTEGER NOT NULL, period_us INTEGER NOT NULL,"
-    " cfg INTEGER NOT NULL," /* accel_fs | gyro_fs << 2 | dlpf << 4 | held << 7 */
-    " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
-    "CREATE TABLE mag_sample ("
-    " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"
-    " host_us INTEGER NOT NULL, seq INTEGER NOT NULL,"
-    " x INTEGER NOT NULL, y INTEGER NOT NULL, z INTEGER NOT NULL,"
-    " period_ms INTEGER NOT NULL,"
-    " cfg INTEGER NOT NULL," /* gain | rate << 3 | overflow << 6 | chip << 7 */
-    " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
-    "CREATE TABLE range_sample ("
-    " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"
-    " host_us INTEGER NOT NULL, seq INTEGER NOT NULL,"
-    " echo_us INTEGER NOT NULL, period_ms INTEGER NOT NULL,"
-    " temp_cC INTEGER NOT NULL, flags INTEGER NOT NULL,"
-    " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
-    "CREATE TABLE status_frame ("
-    " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"
-    " host_us INTEGER NOT NULL, seq INTEGER NOT NULL,"
-    " uptime_ms INTEGER NOT NULL, frames_sent INTEGER NOT NULL,"
-    " tx_dropped INTEGER NOT NULL,"
-    " frame BLOB NOT NULL," /* the whole wire frame, decoded on read */
-    " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
-    "CREATE TABLE text_frame ("
-    " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"
-    " host_us INTEGER NOT NULL, seq INTEGER NOT NULL,"
-    " level INTEGER NOT NULL, text TEXT NOT NULL,"
-    " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
-    "CREATE TABLE event ("
-    " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"
-    " host_us INTEGER NOT NULL, kind TEXT NOT NULL, value REAL NOT NULL,"
-    " text TEXT NOT NULL,"
-    " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
-    "CREATE TABLE raw_chunk ("
-    " id INTEGER PRIMARY KEY, session INTEGER NOT NULL, offset INTEGER NOT NULL,"
-    " host_us INTEGER NOT NULL, data BLOB NOT NULL) STRICT;"
-    "CREATE INDEX raw_chunk_offset ON raw_chunk (session, offset);"
-    "CREATE TABLE counters ("
-    " session INTEGER NOT NULL, host_us INTEGER NOT NULL, id INTEGER NOT NULL,"
-    " bytes_in INTEGER NOT NULL, frames_ok INTEGER NOT NULL,"
-    " integrity_failures INTEGER NOT NULL, lost_frames INTEGER NOT NULL,"
-    " restarts INTEGER NOT NULL, resyncs INTEGER NOT NULL,"
-    " bytes_discarded INTEGER NOT NULL, rtt_us INTEGER," /* NULL: no round trip yet */
-    " PRIMARY KEY (session, host_us, id)) STRICT, WITHOUT ROWID;"
-    "CREATE TABLE calibration ("
-    " id INTEGER PRIMARY KEY, kind TEXT NOT NULL, json TEXT NOT NULL,"
-    " created_us INTEGER NOT NULL, session INTEGER,"
-    " accepted INTEGER NOT NULL) STRICT;"
-    "CREATE INDEX calibration_kind ON calibration (kind, created_us);"
-    "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL) STRICT;";
+#define SCHEMA_COMMON                                                             \
+  "CREATE TABLE session ("                                                        \
+  " id INTEGER PRIMARY KEY,"                                                      \
+  " start_us INTEGER NOT NULL,"                                                   \
+  " end_us INTEGER,"                                                              \
+  " origin TEXT NOT NULL,"                                                        \
+  " port TEXT,"                                                                   \
+  " usb_serial TEXT,"                                                             \
+  " baud INTEGER NOT NULL DEFAULT 0,"                                             \
+  " fw_version TEXT,"                                                             \
+  " notes TEXT,"                                                                  \
+  " axes TEXT NOT NULL DEFAULT 'x,-y,-z',"                                        \
+  " duration_us INTEGER NOT NULL DEFAULT 0,"                                      \
+  " frames INTEGER NOT NULL DEFAULT 0,"                                           \
+  " raw_bytes INTEGER NOT NULL DEFAULT 0"                                         \
+  ") STRICT;"                                                                     \
+  "CREATE TABLE event ("                                                          \
+  " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"        \
+  " host_us INTEGER NOT NULL, kind TEXT NOT NULL, value REAL NOT NULL,"           \
+  " text TEXT NOT NULL,"                                                          \
+  " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"                      \
+  "CREATE TABLE raw_chunk ("                                                      \
+  " id INTEGER PRIMARY KEY, session INTEGER NOT NULL, offset INTEGER NOT NULL,"   \
+  " host_us INTEGER NOT NULL, data BLOB NOT NULL) STRICT;"                        \
+  "CREATE INDEX raw_chunk_offset ON raw_chunk (session, offset);"                 \
+  "CREATE TABLE counters ("                                                       \
+  " session INTEGER NOT NULL, host_us INTEGER NOT NULL, id INTEGER NOT NULL,"     \
+  " bytes_in INTEGER NOT NULL, frames_ok INTEGER NOT NULL,"                       \
+  " integrity_failures INTEGER NOT NULL, lost_frames INTEGER NOT NULL,"           \
+  " restarts INTEGER NOT NULL, resyncs INTEGER NOT NULL,"                         \
+  " bytes_discarded INTEGER NOT NULL, rtt_us INTEGER,"                            \
+  " PRIMARY KEY (session, host_us, id)) STRICT, WITHOUT ROWID;"                   \
+  "CREATE TABLE calibration ("                                                    \
+  " id INTEGER PRIMARY KEY, kind TEXT NOT NULL, json TEXT NOT NULL,"              \
+  " created_us INTEGER NOT NULL, session INTEGER,"                                \
+  " accepted INTEGER NOT NULL) STRICT;"                                           \
+  "CREATE INDEX calibration_kind ON calibration (kind, created_us);"              \
+  "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL) STRICT;"
 
-/* migrations[v] turns version v into v + 1; [0] creates the first one */
-static const char *const migrations[RS_STORE_SCHEMA_VERSION] = {schema_v1};
+/*
+ * Version 2's frame tables: one row per accepted frame, clustered on
+ * (session, t_us, id) so a time range is one walk of the key. Sample
+ * values stay raw (converted on read with the session's axis mapping); the
+ * elements of a frame are packed in `data` (rs-store-private.h has the
+ * layouts). The view `frame` lists every frame for people with sqlite3
+ * (rigscope itself never uses views).
+ */
+#define FRAME_HEAD                                                                \
+  " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"        \
+  " host_us INTEGER NOT NULL, seq INTEGER NOT NULL, restart INTEGER NOT NULL,"
+#define FRAME_KEY " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
+#define SCHEMA_V2_FRAMES                                                          \
+  "CREATE TABLE imu_frame (" FRAME_HEAD                                           \
+  " n INTEGER NOT NULL, period_us INTEGER NOT NULL,"                              \
+  " cfg INTEGER NOT NULL," /* accel_fs | gyro_fs << 2 | dlpf << 4 | held << 7 */  \
+  " count INTEGER NOT NULL, data BLOB NOT NULL," FRAME_KEY                        \
+  "CREATE TABLE mag_frame (" FRAME_HEAD                                           \
+  " period_ms INTEGER NOT NULL,"                                                  \
+  " cfg INTEGER NOT NULL," /* gain | rate << 3 | overflow << 6 | chip << 7 */     \
+  " count INTEGER NOT NULL, data BLOB NOT NULL," FRAME_KEY                        \
+  "CREATE TABLE range_frame (" FRAME_HEAD                                         \
+  " period_ms INTEGER NOT NULL, temp_cC INTEGER NOT NULL, flags INTEGER NOT NULL,"\
+  " count INTEGER NOT NULL, data BLOB NOT NULL," FRAME_KEY                        \
+  "CREATE TABLE status_frame (" FRAME_HEAD                                        \
+  " uptime_ms INTEGER NOT NULL, frames_sent INTEGER NOT NULL,"                    \
+  " tx_dropped INTEGER NOT NULL, frame BLOB NOT NULL," FRAME_KEY                  \
+  "CREATE TABLE text_frame (" FRAME_HEAD                                          \
+  " level INTEGER NOT NULL, text TEXT NOT NULL," FRAME_KEY                        \
+  "CREATE TABLE other_frame (" FRAME_HEAD                                         \
+  " type INTEGER NOT NULL, frame BLOB NOT NULL," FRAME_KEY                        \
+  "CREATE VIEW frame AS"                                                          \
+  " SELECT session, t_us, host_us, seq, restart, 1 AS type FROM imu_frame"        \
+  " UNION ALL SELECT session, t_us, host_us, seq, restart, 2 FROM mag_frame"      \
+  " UNION ALL SELECT session, t_us, host_us, seq, restart, 3 FROM range_frame"    \
+  " UNION ALL SELECT session, t_us, host_us, seq, restart, 4 FROM status_frame"   \
+  " UNION ALL SELECT session, t_us, host_us, seq, restart, 5 FROM text_frame"     \
+  " UNION ALL SELECT session, t_us, host_us, seq, restart, type FROM other_frame;"
+
+/* A new file gets the current version at once. */
+static const char schema_current[] =
+    SCHEMA_COMMON SCHEMA_V2_FRAMES
+    "ALTER TABLE session ADD COLUMN max_span_us INTEGER NOT NULL DEFAULT 0;";
+
+/*
+ * Version 1 (the first development format) kept one row per sample. Its
+ * frames are decoded again from the session's raw bytes, which is what the
+ * raw chunks are kept for. Host times then come from the chunks (at most
+ * one commit, 100 ms, apart).
+ */
+typedef struct {
+  _rs_writer *w;
+  int rc;
+} redecode_ctx;
+
+static void redecode_frame(void *data, const rs_frame_event *f) {
+  redecode_ctx *c = data;
+  if (c->rc == SQLITE_OK)
+    c->rc = _rs_writer_frame(c->w, f->msg, f->t_us, f->host_us);
+}
+
+static int redecode_session(sqlite3 *db, gint64 session) {
+  _rs_writer w;
+  int rc = _rs_writer_init(&w, db, session);
+  if (rc != SQLITE_OK)
+    return rc;
+  sqlite3_stmt *st = NULL;
+  rc = sqlite3_prepare_v2(db,
+                          "SELECT data, host_us FROM raw_chunk WHERE session = ?1"
+                          " ORDER BY offset, id",
+                          -1, &st, NULL);
+  rs_ingest in;
+  rs_ingest_init(&in);
+  redecode_ctx c = {.w = &w, .rc = SQLITE_OK};
+  if (rc == SQLITE_OK) {
+    sqlite3_bind_int64(st, 1, session);
+    while ((rc = sqlite3_step(st)) == SQLITE_ROW && c.rc == SQLITE_OK)
+      rs_ingest_feed(&in, sqlite3_column_blob(st, 0), (size_t)sqlite3_column_bytes(st, 0),
+                     sqlite3_column_int64(st, 1), redecode_frame, &c);
+    rc = rc == SQLITE_DONE || rc == SQLITE_ROW ? c.rc : rc;
+  }
+  sqlite3_finalize(st);
+  if (rc == SQLITE_OK)
+    rc = _rs_writer_summary(&w);
+  _rs_writer_clear(&w);
+  return rc;
+}
+
+static int migrate_v1_to_v2(sqlite3 *db) {
+  int rc = sqlite3_exec(db,
+                        "DROP TABLE frame; DROP TABLE imu_sample; DROP TABLE mag_sample;"
+                        " DROP TABLE range_sample; DROP TABLE status_frame;"
+                        " DROP TABLE text_frame;" SCHEMA_V2_FRAMES
+                        "ALTER TABLE session ADD COLUMN max_span_us INTEGER NOT NULL DEFAULT 0;"
+                        "UPDATE session SET frames = 0;",
+                        NULL, NULL, NULL);
+  sqlite3_stmt *st = NULL;
+  if (rc == SQLITE_OK)
+    rc = sqlite3_prepare_v2(db, "SELECT id FROM session ORDER BY id", -1, &st, NULL);
+  GArray *ids = g_array_new(FALSE, FALSE, sizeof(gint64));
+  while (rc == SQLITE_OK && (rc = sqlite3_step(st)) == SQLITE_ROW) {
+    gint64 id = sqlite3_column_int64(st, 0);
+    g_array_append_val(ids, id);
+    rc = SQLITE_OK;
+  }
+  if (rc == SQLITE_DONE)
+    rc = SQLITE_OK;
+  sqlite3_finalize(st);
+  for (guint i = 0; i < ids->len && rc == SQLITE_OK; i++)
+    rc = redecode_session(db, g_array_index(ids, gint64, i));
+  g_array_unref(ids);
+  return rc;
+}
+
+/* steps[v - 1] turns version v into v + 1 */
+static int (*const steps[RS_STORE_SCHEMA_VERSION - 1])(sqlite3 *db) = {migrate_v1_to_v2};
 
 gboolean _rs_db_error(GError **error, sqlite3 *db, int rc, const char *path,
                       const char *doing) {
@@ -204,22 +280,21 @@ static gboolean create_or_migrate(sqlite3 *db, gint64 from, const char *path,
                                   GError **error) {
   if (!_rs_db_exec(db, "BEGIN IMMEDIATE", path, error))
     return FALSE;
-  for (gint64 v = from; v < RS_STORE_SCHEMA_VERSION; v++) {
-    int rc = sqlite3_exec(db, migrations[v], NULL, NULL, NULL);
-    if (rc != SQLITE_OK) {
-      _rs_db_error(error, db, rc, path, v == 0 ? "creating the library" : "upgrading the library");
-      sqlite3_exec(db, "ROLLBACK", NULL, NULL, NULL);
-      return FALSE;
-    }
-  }
-  char *sql = g_strdup_printf("PRAGMA application_id = %d; PRAGMA user_version = %d;",
+  int rc = SQLITE_OK;
+  if (from == 0)
+    rc = sqlite3_exec(db, schema_current, NULL, NULL, NULL);
+  for (gint64 v = from; v > 0 && v < RS_STORE_SCHEMA_VERSION && rc == SQLITE_OK; v++)
+    rc = steps[v - 1](db);
+  if (rc == SQLITE_OK) {
+    char *q = g_strdup_printf("PRAGMA application_id = %d; PRAGMA user_version = %d;",
                               RS_STORE_APPLICATION_ID, RS_STORE_SCHEMA_VERSION);
-  int rc = sqlite3_exec(db, sql, NULL, NULL, NULL);
-  g_free(sql);
+    rc = sqlite3_exec(db, q, NULL, NULL, NULL);
+    g_free(q);
+  }
   if (rc == SQLITE_OK)
     rc = sqlite3_exec(db, "COMMIT", NULL, NULL, NULL);
   if (rc != SQLITE_OK) {
-    _rs_db_error(error, db, rc, path, "creating the library");
+    _rs_db_error(error, db, rc, path, from == 0 ? "creating the library" : "upgrading the library");
     sqlite3_exec(db, "ROLLBACK", NULL, NULL, NULL);
     return FALSE;
   }
@@ -250,6 +325,13 @@ sqlite3 *_rs_db_open(const char *path, RsStoreOpenFlags flags, GError **error) {
                   "cannot create the folder %s for the library: %s", dir, g_strerror(e));
       return NULL;
     }
+  }
+  static gsize configured = 0;
+  if (g_once_init_enter(&configured)) {
+    /* no global allocation statistics: they take a mutex on every malloc.
+     * Fails harmlessly (SQLITE_MISUSE) when SQLite is already in use. */
+    sqlite3_config(SQLITE_CONFIG_MEMSTATUS, 0);
+    g_once_init_leave(&configured, 1);
   }
   sqlite3 *db = NULL;
   int oflags = (ro ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) |

@@ -29,3 +29,44 @@ gboolean _rs_db_exec(sqlite3 *db, const char *sql, const char *path, GError **er
 sqlite3 *_rs_store_db(RsStore *self);
 
 G_END_DECLS
+
+G_BEGIN_DECLS
+
+/*
+ * The row writer shared by the recorder and the migrations: prepared
+ * statements on one connection, one row per frame. Callers own the
+ * transaction; every call returns an SQLite result code.
+ */
+typedef struct {
+  sqlite3 *db;
+  sqlite3_stmt *st[16];
+  gint64 session;
+  gint64 next_id;    /* unique per row within the session */
+  gint64 max_t_us;   /* newest element time written */
+  gint64 max_span_us; /* longest frame (first to last element) */
+  gint64 frames;
+  gint64 raw_bytes;
+  gboolean fw_known;
+} _rs_writer;
+
+/* Prepare the statements for session (rows continue after what the
+ * session already holds). */
+int _rs_writer_init(_rs_writer *w, sqlite3 *db, gint64 session);
+void _rs_writer_clear(_rs_writer *w);
+int _rs_writer_frame(_rs_writer *w, const rs_msg *m, gint64 t_us, gint64 host_us);
+int _rs_writer_raw(_rs_writer *w, const guint8 *data, gsize len, gint64 host_us);
+int _rs_writer_event(_rs_writer *w, guint kind, gint64 t_us, gint64 host_us, double value,
+                     const char *text);
+int _rs_writer_counters(_rs_writer *w, const rs_counters *c, gint64 host_us, double rtt_s);
+/* Store the running totals in the session row. */
+int _rs_writer_summary(_rs_writer *w);
+
+/* Blob layouts of the per-frame sample tables (little-endian):
+ * imu_frame.data   count × (acc int16 ×3, gyr_sum int32 ×3) = 18 B a block
+ * mag_frame.data   count × (x, y, z int16)                  =  6 B a sample
+ * range_frame.data count × echo_us uint16                   =  2 B a sample */
+#define RS_IMU_BLOB_BLOCK 18
+#define RS_MAG_BLOB_SAMPLE 6
+#define RS_RANGE_BLOB_SAMPLE 2
+
+G_END_DECLS

@@ -244,9 +244,9 @@ gboolean rs_store_delete_session(RsStore *self, gint64 id, GError **error) {
   g_return_val_if_fail(RS_IS_STORE(self), FALSE);
   if (!check_writable(self, error))
     return FALSE;
-  static const char *const tables[] = {"frame", "imu_sample", "mag_sample", "range_sample",
-                                       "status_frame", "text_frame", "event", "raw_chunk",
-                                       "counters", NULL};
+  static const char *const tables[] = {"imu_frame", "mag_frame", "range_frame",
+                                       "status_frame", "text_frame", "other_frame", "event",
+                                       "raw_chunk", "counters", NULL};
   if (!_rs_db_exec(self->db, "BEGIN IMMEDIATE", self->path, error))
     return FALSE;
   int rc = SQLITE_OK;
@@ -297,14 +297,45 @@ gboolean rs_store_get_session_stats(RsStore *self, gint64 id, RsSessionStats *ou
   g_autoptr(RsSessionInfo) info = rs_store_get_session(self, id, error);
   if (!info)
     return FALSE;
-  static const char *const sample_tables[RS_SAMPLE_KIND_COUNT] = {
-      "imu_sample", "mag_sample", "range_sample", "status_frame", "text_frame", "event"};
+  /* per table: frames (rows) and samples (elements) */
+  static const struct {
+    const char *sql;
+    int type, kind;
+  } tables[] = {
+      {"SELECT count(*), total(count) FROM imu_frame WHERE session = ?1", RS_MSG_IMU,
+       RS_SAMPLE_IMU},
+      {"SELECT count(*), total(count) FROM mag_frame WHERE session = ?1", RS_MSG_MAG,
+       RS_SAMPLE_MAG},
+      {"SELECT count(*), total(count) FROM range_frame WHERE session = ?1", RS_MSG_RANGE,
+       RS_SAMPLE_RANGE},
+      {"SELECT count(*), count(*) FROM status_frame WHERE session = ?1", RS_MSG_STATUS,
+       RS_SAMPLE_STATUS},
+      {"SELECT count(*), count(*) FROM text_frame WHERE session = ?1", RS_MSG_TEXT,
+       RS_SAMPLE_TEXT},
+      {"SELECT 0, count(*) FROM event WHERE session = ?1", -1, RS_SAMPLE_EVENT},
+  };
   int rc = SQLITE_OK;
   sqlite3_stmt *st = NULL;
   const char *doing = "reading the session's statistics";
-
+  for (guint i = 0; i < G_N_ELEMENTS(tables); i++) {
+    st = _rs_db_prepare(self->db, tables[i].sql, self->path, error);
+    if (!st)
+      return FALSE;
+    sqlite3_bind_int64(st, 1, id);
+    rc = sqlite3_step(st);
+    if (rc == SQLITE_ROW) {
+      if (tables[i].type >= 0) {
+        out->frames_per_type[tables[i].type] = sqlite3_column_int64(st, 0);
+        out->frames += sqlite3_column_int64(st, 0);
+      }
+      out->samples[tables[i].kind] = (gint64)sqlite3_column_double(st, 1);
+    }
+    sqlite3_finalize(st);
+    if (rc != SQLITE_ROW)
+      return _rs_db_error(error, self->db, rc, self->path, doing);
+  }
   st = _rs_db_prepare(self->db,
-                      "SELECT type, count(*) FROM frame WHERE session = ?1 GROUP BY type",
+                      "SELECT type, count(*) FROM other_frame WHERE session = ?1 GROUP BY type",
                       self->path, error);
   if (!st)
     return FALSE;
@@ -312,27 +343,12 @@ gboolean rs_store_get_session_stats(RsStore *self, gint64 id, RsSessionStats *ou
   while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
     gint64 type = sqlite3_column_int64(st, 0), n = sqlite3_column_int64(st, 1);
     if (type >= 0 && type < RS_MSG_TYPE_COUNT)
-      out->frames_per_type[type] = n;
+      out->frames_per_type[type] += n;
     out->frames += n;
   }
   sqlite3_finalize(st);
   if (rc != SQLITE_DONE)
     return _rs_db_error(error, self->db, rc, self->path, doing);
-
-  for (int k = 0; k < RS_SAMPLE_KIND_COUNT; k++) {
-    g_autofree char *sql =
-        g_strdup_printf("SELECT count(*) FROM %s WHERE session = ?1", sample_tables[k]);
-    st = _rs_db_prepare(self->db, sql, self->path, error);
-    if (!st)
-      return FALSE;
-    sqlite3_bind_int64(st, 1, id);
-    rc = sqlite3_step(st);
-    if (rc == SQLITE_ROW)
-      out->samples[k] = sqlite3_column_int64(st, 0);
-    sqlite3_finalize(st);
-    if (rc != SQLITE_ROW)
-      return _rs_db_error(error, self->db, rc, self->path, doing);
-  }
 
   st = _rs_db_prepare(self->db,
                       "SELECT bytes_in, frames_ok, integrity_failures, lost_frames, restarts"

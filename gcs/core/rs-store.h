@@ -28,7 +28,7 @@
 
 G_BEGIN_DECLS
 
-#define RS_STORE_SCHEMA_VERSION 1
+#define RS_STORE_SCHEMA_VERSION 2
 /* PRAGMA application_id of our files: "RIGS" */
 #define RS_STORE_APPLICATION_ID 0x52494753
 

@@ -1,5 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Core tests. Plain-C ones (no GLib) are in the unit suite too.
+gen_capture_lib = static_library('gen_capture', 'gen-capture.c', dependencies: [proto_dep, m_dep])
+
 core_unit_tests = {
   'core-convert': 'test-convert.c',
   'core-ingest': 'test-ingest.c',
@@ -15,13 +17,12 @@ if core_found
     'core-replay': 'test-replay.c',
   }
   foreach name, src : core_glib_tests
-    exe = executable('test-' + name, src, dependencies: core_dep)
+    exe = executable('test-' + name, src, dependencies: core_dep, link_with: gen_capture_lib)
     test(name, exe, suite: ['core'], timeout: 120,
       env: ['G_DEBUG=gc-friendly', 'MALLOC_CHECK_=2'])
   endforeach
 endif
 
-gen_capture_lib = static_library('gen_capture', 'gen-capture.c', dependencies: [proto_dep, m_dep])
 
 if core_found
   fake_rig = executable('fake-rig', 'fake-rig.c', dependencies: [glib_dep, proto_dep, m_dep])
@@ -31,4 +32,10 @@ if core_found
   test('core-e2e', test_e2e, suite: ['core'], timeout: 300, is_parallel: false,
     env: ['RS_CLI=' + rigscope_cli.full_path(), 'RS_FAKE_RIG=' + fake_rig.full_path()],
     depends: [rigscope_cli, fake_rig])
+endif
+
+if core_found
+  bench_core = executable('bench-core', 'bench-core.c', link_with: gen_capture_lib,
+    dependencies: [core_dep, m_dep])
+  benchmark('core-import-seek', bench_core, suite: ['core'], timeout: 600)
 endif

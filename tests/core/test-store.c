@@ -6,6 +6,7 @@
 #include <sqlite3.h>
 #include <string.h>
 
+#include "gen-capture.h"
 #include "rs-recorder.h"
 #include "rs-store.h"
 
@@ -443,6 +444,149 @@ static void disk_full(void) {
   g_assert_cmpint(st.samples[RS_SAMPLE_IMU], ==, 4 * info->frames);
 }
 
+
+/* Version 1's schema (the first development format), to test the migration. */
+static const char schema_v1[] =
+    "CREATE TABLE session ("
+    " id INTEGER PRIMARY KEY,"
+    " start_us INTEGER NOT NULL,"
+    " end_us INTEGER,"
+    " origin TEXT NOT NULL,"
+    " port TEXT,"
+    " usb_serial TEXT,"
+    " baud INTEGER NOT NULL DEFAULT 0,"
+    " fw_version TEXT,"
+    " notes TEXT,"
+    " axes TEXT NOT NULL DEFAULT 'x,-y,-z',"
+    " duration_us INTEGER NOT NULL DEFAULT 0,"
+    " frames INTEGER NOT NULL DEFAULT 0,"
+    " raw_bytes INTEGER NOT NULL DEFAULT 0"
+    ") STRICT;"
+    "CREATE TABLE frame ("
+    " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"
+    " host_us INTEGER NOT NULL, seq INTEGER NOT NULL, type INTEGER NOT NULL,"
+    " restart INTEGER NOT NULL,"
+    " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
+    "CREATE TABLE imu_sample ("
+    " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"
+    " host_us INTEGER NOT NULL, seq INTEGER NOT NULL,"
+    " ax INTEGER NOT NULL, ay INTEGER NOT NULL, az INTEGER NOT NULL,"
+    " gx INTEGER NOT NULL, gy INTEGER NOT NULL, gz INTEGER NOT NULL,"
+    " n INTEGER NOT NULL, period_us INTEGER NOT NULL,"
+    " cfg INTEGER NOT NULL," /* accel_fs | gyro_fs << 2 | dlpf << 4 | held << 7 */
+    " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
+    "CREATE TABLE mag_sample ("
+    " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"
+    " host_us INTEGER NOT NULL, seq INTEGER NOT NULL,"
+    " x INTEGER NOT NULL, y INTEGER NOT NULL, z INTEGER NOT NULL,"
+    " period_ms INTEGER NOT NULL,"
+    " cfg INTEGER NOT NULL," /* gain | rate << 3 | overflow << 6 | chip << 7 */
+    " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
+    "CREATE TABLE range_sample ("
+    " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"
+    " host_us INTEGER NOT NULL, seq INTEGER NOT NULL,"
+    " echo_us INTEGER NOT NULL, period_ms INTEGER NOT NULL,"
+    " temp_cC INTEGER NOT NULL, flags INTEGER NOT NULL,"
+    " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
+    "CREATE TABLE status_frame ("
+    " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"
+    " host_us INTEGER NOT NULL, seq INTEGER NOT NULL,"
+    " uptime_ms INTEGER NOT NULL, frames_sent INTEGER NOT NULL,"
+    " tx_dropped INTEGER NOT NULL,"
+    " frame BLOB NOT NULL," /* the whole wire frame, decoded on read */
+    " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
+    "CREATE TABLE text_frame ("
+    " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"
+    " host_us INTEGER NOT NULL, seq INTEGER NOT NULL,"
+    " level INTEGER NOT NULL, text TEXT NOT NULL,"
+    " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
+    "CREATE TABLE event ("
+    " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"
+    " host_us INTEGER NOT NULL, kind TEXT NOT NULL, value REAL NOT NULL,"
+    " text TEXT NOT NULL,"
+    " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
+    "CREATE TABLE raw_chunk ("
+    " id INTEGER PRIMARY KEY, session INTEGER NOT NULL, offset INTEGER NOT NULL,"
+    " host_us INTEGER NOT NULL, data BLOB NOT NULL) STRICT;"
+    "CREATE INDEX raw_chunk_offset ON raw_chunk (session, offset);"
+    "CREATE TABLE counters ("
+    " session INTEGER NOT NULL, host_us INTEGER NOT NULL, id INTEGER NOT NULL,"
+    " bytes_in INTEGER NOT NULL, frames_ok INTEGER NOT NULL,"
+    " integrity_failures INTEGER NOT NULL, lost_frames INTEGER NOT NULL,"
+    " restarts INTEGER NOT NULL, resyncs INTEGER NOT NULL,"
+    " bytes_discarded INTEGER NOT NULL, rtt_us INTEGER," /* NULL: no round trip yet */
+    " PRIMARY KEY (session, host_us, id)) STRICT, WITHOUT ROWID;"
+    "CREATE TABLE calibration ("
+    " id INTEGER PRIMARY KEY, kind TEXT NOT NULL, json TEXT NOT NULL,"
+    " created_us INTEGER NOT NULL, session INTEGER,"
+    " accepted INTEGER NOT NULL) STRICT;"
+    "CREATE INDEX calibration_kind ON calibration (kind, created_us);"
+    "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL) STRICT;";
+
+static void migrate_v1(void) {
+  g_autofree char *db = tmp_path("v1.db");
+  g_autofree char *cap = tmp_path("v1.bin");
+  FILE *f = fopen(cap, "wb");
+  gen_capture_stats gs;
+  g_assert_cmpint(gen_capture_write(f, &(gen_capture_opts){.seconds = 30, .drop_every = 11,
+                                                            .t0_us = 5000}, &gs), ==, 0);
+  fclose(f);
+  g_autofree char *bytes = NULL;
+  gsize len = 0;
+  g_assert_true(g_file_get_contents(cap, &bytes, &len, NULL));
+  sqlite3 *h = NULL;
+  g_assert_cmpint(sqlite3_open(db, &h), ==, SQLITE_OK);
+  g_assert_cmpint(sqlite3_exec(h, schema_v1, NULL, NULL, NULL), ==, SQLITE_OK);
+  char *q = g_strdup_printf("PRAGMA application_id = %d; PRAGMA user_version = 1;"
+                            "INSERT INTO session (id, start_us, origin, port, axes, duration_us,"
+                            " frames, raw_bytes) VALUES (1, 1000, 'live', '/dev/x', 'x,-y,-z',"
+                            " 30000000, 5, %" G_GSIZE_FORMAT ");"
+                            "INSERT INTO event VALUES (1, 2000000, 1, 2000000, 'note', 0, 'kept');",
+                            RS_STORE_APPLICATION_ID, len);
+  g_assert_cmpint(sqlite3_exec(h, q, NULL, NULL, NULL), ==, SQLITE_OK);
+  g_free(q);
+  /* the raw bytes in 4 KB chunks, 100 ms of host time apart */
+  sqlite3_stmt *st;
+  sqlite3_prepare_v2(h, "INSERT INTO raw_chunk (session, offset, host_us, data) VALUES (1, ?1, ?2, ?3)",
+                     -1, &st, NULL);
+  for (gsize off = 0, i = 0; off < len; off += 4096, i++) {
+    sqlite3_bind_int64(st, 1, (gint64)off);
+    sqlite3_bind_int64(st, 2, (gint64)i * 100000);
+    sqlite3_bind_blob(st, 3, bytes + off, (int)MIN(4096, len - off), SQLITE_STATIC);
+    g_assert_cmpint(sqlite3_step(st), ==, SQLITE_DONE);
+    sqlite3_reset(st);
+  }
+  sqlite3_finalize(st);
+  sqlite3_close(h);
+
+  /* read-only cannot upgrade; read-write does */
+  g_autoptr(GError) error = NULL;
+  g_assert_null(rs_store_open(db, RS_STORE_OPEN_READ_ONLY, &error));
+  g_assert_error(error, RS_STORE_ERROR, RS_STORE_ERROR_READ_ONLY);
+  g_assert_nonnull(strstr(error->message, "older library format"));
+  g_clear_error(&error);
+  g_autoptr(RsStore) store = rs_store_open(db, RS_STORE_OPEN_DEFAULT, &error);
+  g_assert_no_error(error);
+  g_autoptr(RsSessionInfo) info = rs_store_get_session(store, 1, &error);
+  g_assert_no_error(error);
+  g_assert_cmpint(info->frames, ==, (gint64)gs.written);
+  g_assert_cmpstr(info->fw_version, ==, "0.9.0");
+  RsSessionStats stt;
+  g_assert_true(rs_store_get_session_stats(store, 1, &stt, &error));
+  g_assert_cmpint(stt.samples[RS_SAMPLE_IMU], ==, (gint64)gs.imu_blocks);
+  g_assert_cmpint(stt.samples[RS_SAMPLE_MAG], ==, (gint64)gs.mag_samples);
+  g_assert_cmpint(stt.samples[RS_SAMPLE_RANGE], ==, (gint64)gs.range_samples);
+  g_assert_cmpint(stt.samples[RS_SAMPLE_EVENT], ==, 1);
+  g_autoptr(GArray) a = rs_store_read_samples_array(store, 1, -INFINITY, INFINITY,
+                                                    RS_KIND(RS_SAMPLE_IMU), &error);
+  g_assert_cmpuint(a->len, ==, gs.imu_blocks);
+  g_assert_cmpfloat_with_epsilon(g_array_index(a, rs_sample, 0).u.imu.f[2], -RS_G0, 0.05);
+  /* opening again finds version 2: nothing to do */
+  g_clear_object(&store);
+  store = rs_store_open(db, RS_STORE_OPEN_READ_ONLY, &error);
+  g_assert_no_error(error);
+}
+
 int main(int argc, char **argv) {
   g_test_init(&argc, &argv, NULL);
   tmpdir = g_dir_make_tmp("rs-test-store-XXXXXX", NULL);
@@ -454,6 +598,7 @@ int main(int argc, char **argv) {
   g_test_add_func("/store/new-file", new_file_header);
   g_test_add_func("/store/refused-files", refused_files);
   g_test_add_func("/store/disk-full", disk_full);
+  g_test_add_func("/store/migrate-v1", migrate_v1);
   int rc = g_test_run();
   g_autofree char *cmd = g_strdup_printf("rm -rf '%s'", tmpdir);
   if (system(cmd) != 0)
