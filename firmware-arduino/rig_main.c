@@ -47,17 +47,13 @@ AVR_MCU(F_CPU, "atmega328p");
 /* ---- reset cause ---------------------------------------------------------- */
 
 /* Read before anything else: MCUSR must be cleared and the watchdog
- * stopped early, or a watchdog reset repeats itself while booting. The
- * Uno's Optiboot clears MCUSR itself; versions from 6 on leave its value
- * in r2, which is taken when MCUSR reads 0. */
+ * stopped early, or a watchdog reset repeats itself while booting. (On an
+ * Uno the Optiboot bootloader has cleared MCUSR already: the cause reads 0
+ * there unless the board boots without it.) */
 static uint8_t reset_cause __attribute__((section(".noinit")));
 void fw_get_mcusr(void) __attribute__((naked, used, section(".init3")));
 void fw_get_mcusr(void) {
-  uint8_t r2;
-  __asm__ __volatile__("mov %0, r2" : "=r"(r2));
   reset_cause = MCUSR;
-  if (reset_cause == 0)
-    reset_cause = r2 & 0x0Fu;
   MCUSR = 0;
   wdt_disable();
 }

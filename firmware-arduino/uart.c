@@ -64,7 +64,8 @@ uint8_t uart_take_idle(void) {
   idle = 0;
   if (txring_used(ring) == 0 && (UCSR0A & (1u << TXC0)))
     was = 1;
-  UCSR0A |= (uint8_t)(1u << TXC0);
+  /* FE0, DOR0 and UPE0 must be written as zero: keep only U2X0 */
+  UCSR0A = (uint8_t)((UCSR0A & (1u << U2X0)) | (1u << TXC0));
   return was;
 }
 
