@@ -106,9 +106,11 @@ static txlink_result send(rs_msg *m) {
   return r;
 }
 
-/* Boot only: wait until the largest frame fits, so no boot report is lost. */
+/* Boot only: wait until the largest frame fits, so no boot report is lost
+ * (at most 300 ms: the ring drains in 270 ms at 9600 bps). */
 static void send_wait(rs_msg *m) {
-  while (txring_free(&link.ring) < TXLINK_FRAME_MAX + 1u)
+  uint32_t t0 = clock_us();
+  while (txring_free(&link.ring) < TXLINK_FRAME_MAX + 1u && clock_us() - t0 < 300000u)
     wdt_reset();
   send(m);
 }

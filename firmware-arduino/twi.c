@@ -55,9 +55,9 @@ ISR(TWI_vect) {
       finish(TWI_OK, TWCR_STOP);
     }
     break;
-  case TW_MR_DATA_ACK:
+  case TW_MR_DATA_ACK: /* a byte in; then, as after the address, ask for the next */
     rbuf[ridx++] = TWDR;
-    /* fall through: ask for the next byte */
+    /* fall through */
   case TW_MR_SLA_ACK:
     /* acknowledge every byte but the last */
     TWCR = (uint8_t)(TWCR_RUN | ((uint8_t)(ridx + 1u) < rlen ? (1u << TWEA) : 0u));
