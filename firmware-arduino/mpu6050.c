@@ -9,6 +9,7 @@
 #define REG_ACCEL_CONFIG 0x1Cu
 #define REG_INT_PIN_CFG 0x37u
 #define REG_ACCEL_XOUT_H 0x3Bu
+#define REG_TEMP_OUT_H 0x41u
 #define REG_USER_CTRL 0x6Au
 #define REG_PWR_MGMT_1 0x6Bu
 #define REG_WHO_AM_I 0x75u
@@ -63,4 +64,12 @@ uint8_t mpu_bypass(uint8_t on) {
 
 uint8_t mpu_start_read(uint8_t buf[MPU_BURST_LEN]) {
   return twi_start(MPU_ADDR, &burst_reg, 1, buf, MPU_BURST_LEN);
+}
+
+uint8_t mpu_read_temp(int16_t *temp_cC) {
+  uint8_t b[2];
+  if (twi_read_regs(MPU_ADDR, REG_TEMP_OUT_H, b, 2) != TWI_OK)
+    return 0;
+  *temp_cC = mpu_temp_cC((int16_t)(uint16_t)((b[0] << 8) | b[1]));
+  return 1;
 }

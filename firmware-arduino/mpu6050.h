@@ -31,6 +31,10 @@ uint8_t mpu_configure(void);
  * HMC5883L) joins the main bus. Master mode off either way. */
 uint8_t mpu_bypass(uint8_t on);
 
+/* One blocking read of the die temperature (boot), in 0.01 degC; 1 on
+ * success. */
+uint8_t mpu_read_temp(int16_t *temp_cC);
+
 /* Start the 14-byte burst from 0x3B into buf (twi_poll tells when it ends). */
 uint8_t mpu_start_read(uint8_t buf[MPU_BURST_LEN]);
 

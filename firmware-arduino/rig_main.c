@@ -502,6 +502,9 @@ MSG_FN static void boot(void) {
   boot_report_mpu();
   mag_boot(&mag, mpu_ok, next_rates.mag_period_ms);
   boot_report_mag();
+  /* the first STATUS and RANGE frames already have the temperature */
+  if (mpu_ok)
+    temp_measured = mpu_read_temp(&temp_cC);
   /* the probes of absent parts are not errors */
   twi_count.errors = 0;
   uint32_t now = clock_us();
