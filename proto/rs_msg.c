@@ -187,6 +187,15 @@ size_t rs_encode(const rs_msg *msg, uint8_t *out, size_t cap) {
 
 /* ---- decoding ---------------------------------------------------------- */
 
+/* The rig only ever receives commands: on AVR, leave the other decoders
+ * out (about 1 KB of its 32 KB flash). Define RS_PROTO_RX_ALL to keep
+ * them. */
+#if defined(__AVR__) && !defined(RS_PROTO_RX_ALL)
+#define RS_PROTO_RX_CMD_ONLY 1
+#endif
+
+#ifndef RS_PROTO_RX_CMD_ONLY
+
 static rs_frame_result get_imu(const uint8_t *p, size_t len, rs_imu *m) {
   if (len < RS_IMU_HEAD_LEN + RS_IMU_BLOCK_LEN ||
       (len - RS_IMU_HEAD_LEN) % RS_IMU_BLOCK_LEN != 0 ||
@@ -283,6 +292,8 @@ static rs_frame_result get_status(const uint8_t *p, size_t len, rs_status *m) {
   return RS_FRAME_OK;
 }
 
+#endif /* !RS_PROTO_RX_CMD_ONLY */
+
 static rs_frame_result get_cmd(const uint8_t *p, size_t len, rs_cmd *m) {
   if (len < 1 || len > RS_CMD_MAX_LEN)
     return RS_FRAME_PAYLOAD;
@@ -310,6 +321,7 @@ rs_frame_result rs_body_decode(const uint8_t *body, size_t len, rs_msg *msg) {
   const uint8_t *p = body + RS_BODY_HEAD_LEN;
   size_t plen = len - RS_BODY_HEAD_LEN;
   switch (type) {
+#ifndef RS_PROTO_RX_CMD_ONLY
   case RS_MSG_IMU: return get_imu(p, plen, &msg->u.imu);
   case RS_MSG_MAG: return get_mag(p, plen, &msg->u.mag);
   case RS_MSG_RANGE: return get_range(p, plen, &msg->u.range);
@@ -322,7 +334,6 @@ rs_frame_result rs_body_decode(const uint8_t *body, size_t len, rs_msg *msg) {
     for (uint8_t i = 0; i < msg->u.text.len; i++)
       msg->u.text.text[i] = (char)p[1 + i];
     return RS_FRAME_OK;
-  case RS_MSG_CMD: return get_cmd(p, plen, &msg->u.cmd);
   case RS_MSG_ACK: {
     if (plen != RS_ACK_LEN)
       return RS_FRAME_PAYLOAD;
@@ -333,6 +344,8 @@ rs_frame_result rs_body_decode(const uint8_t *body, size_t len, rs_msg *msg) {
     msg->u.ack.token = rs_get32(w->token);
     return RS_FRAME_OK;
   }
+#endif
+  case RS_MSG_CMD: return get_cmd(p, plen, &msg->u.cmd);
   default: return RS_FRAME_TYPE;
   }
 }
