@@ -341,6 +341,12 @@ int rig_board_init(rig_board *b, const rig_board_cfg *cfg) {
     return -1;
   }
   avr_global_logger_set(quiet_logger);
+  elf_firmware_t *fwp = calloc(1, sizeof *fwp);
+  if (!fwp) {
+    set_error(b, "out of memory");
+    return -1;
+  }
+  b->elf = fwp;
   elf_firmware_t fw;
   memset(&fw, 0, sizeof fw);
   if (elf_read_firmware(cfg->firmware, &fw) != 0) {
@@ -357,6 +363,7 @@ int rig_board_init(rig_board *b, const rig_board_cfg *cfg) {
   avr_init(b->avr);
   b->avr->frequency = cfg->freq ? cfg->freq : (fw.frequency ? fw.frequency : 16000000);
   b->freq = b->avr->frequency;
+  *fwp = fw; /* what elf_read_firmware allocated, freed at the end */
   avr_load_firmware(b->avr, &fw);
   b->avr->frequency = cfg->freq ? cfg->freq : (fw.frequency ? fw.frequency : 16000000);
   b->avr->sleep = sleep_nothing;
@@ -458,6 +465,16 @@ void rig_board_free(rig_board *b) {
   if (b->avr) {
     avr_terminate(b->avr);
     b->avr = NULL;
+  }
+  elf_firmware_t *fw = b->elf;
+  if (fw) {
+    free(fw->flash);
+    free(fw->eeprom);
+    for (uint32_t i = 0; fw->symbol && i < fw->symbolcount; i++)
+      free(fw->symbol[i]);
+    free(fw->symbol);
+    free(fw);
+    b->elf = NULL;
   }
 }
 

@@ -55,6 +55,7 @@ int rig_byteq_get(rig_byteq *q, uint8_t *v);
 typedef struct {
   rig_board_cfg cfg;
   struct avr_t *avr;
+  void *elf; /* simavr's elf_firmware_t, kept to be freed */
   double freq;
   sim_i2c_bus bus;
   sim_mpu6050 mpu;

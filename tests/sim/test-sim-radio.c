@@ -20,6 +20,8 @@ static size_t make_frame(uint16_t seq, int len, uint8_t *out) {
   m.seq = seq;
   m.restart = seq < RS_RESTART_WINDOW;
   m.u.text.level = RS_TEXT_INFO;
+  if (len < 13 || len - 12 > (int)RS_TEXT_MAX)
+    abort(); /* a test set-up error */
   m.u.text.len = (uint8_t)(len - 12);
   for (int i = 0; i < m.u.text.len; i++)
     m.u.text.text[i] = (char)('a' + (seq + i) % 26);
@@ -149,7 +151,7 @@ static void test_idle_delimiters(void) {
   c.ber = 5e-4;
   far_end f;
   lead_zero = 1;
-  for (int len = 20; len <= 80; len += 30) {
+  for (int len = 20; len <= 74; len += 27) { /* TEXT frames: up to 76 bytes */
     run(&c, len, 0, 40, &f); /* back to back: overflow too */
     const sim_radio_stats *s = &radio.d[SIM_RADIO_DOWN].st;
     CHECK(s->overflow > 0 && s->lost > 0 && s->corrupted > 0);
