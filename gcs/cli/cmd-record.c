@@ -185,6 +185,8 @@ int rs_cli_record(int argc, char **argv) {
   g_source_remove(s2);
   g_source_remove(s3);
 
+  /* quiet from here: the port going away now is expected */
+  g_signal_handlers_disconnect_by_data(link, &c);
   RsLinkHealth h;
   rs_source_get_health(RS_SOURCE(link), &h);
   g_autoptr(GError) stop_err = NULL;
@@ -194,6 +196,10 @@ int rs_cli_record(int argc, char **argv) {
   if (stop_err && !c.failed)
     rs_cli_error("%s", stop_err->message);
 
+  /* the summary is what the library holds */
+  RsSessionStats st = {0};
+  g_autoptr(RsStore) store = rs_store_open(path, RS_STORE_OPEN_READ_ONLY, NULL);
+  gboolean have_st = store && rs_store_get_session_stats(store, session, &st, NULL);
   int rc = RS_EXIT_OK;
   if (!rec_ok) {
     rs_cli_error("recording stopped; what was written before is kept in session %" G_GINT64_FORMAT,
@@ -208,10 +214,14 @@ int rs_cli_record(int argc, char **argv) {
     rs_cli_error("nothing arrived from %s: is the rig powered and the radio paired?", port);
     rc = RS_EXIT_RUNTIME;
   }
-  printf("session %" G_GINT64_FORMAT ": %" G_GUINT64_FORMAT " frames, %" G_GUINT64_FORMAT
-         " lost, %" G_GUINT64_FORMAT " integrity failures, %u reconnects (%s) in %s\n",
-         session, h.frames_ok, h.lost_frames, h.integrity_failures, h.reconnects,
-         c.stop_reason ? c.stop_reason : "stopped", path);
+  if (have_st)
+    printf("session %" G_GINT64_FORMAT ": %" G_GINT64_FORMAT " frames stored, %" G_GINT64_FORMAT
+           " lost, %" G_GINT64_FORMAT " integrity failures, gaps %u (%s) in %s\n",
+           session, st.frames, st.lost_frames, st.integrity_failures, st.gaps,
+           c.stop_reason ? c.stop_reason : "stopped", path);
+  else
+    printf("session %" G_GINT64_FORMAT ": %" G_GUINT64_FORMAT " frames received (%s) in %s\n",
+           session, h.frames_ok, c.stop_reason ? c.stop_reason : "stopped", path);
   g_free(c.stop_reason);
   g_main_loop_unref(c.loop);
   return rc;

@@ -24,7 +24,7 @@
 G_DEFINE_QUARK(rs-link-error-quark, rs_link_error)
 
 #define PUBLISH_MS 50
-#define RETRY_MS 250
+#define RETRY_MS 100
 #define PING_MS 1000
 #define WRONG_BAUD_US (3 * G_USEC_PER_SEC)
 #define SILENT_US (5 * G_USEC_PER_SEC)

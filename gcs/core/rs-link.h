@@ -8,7 +8,7 @@
  * recording. Reads never block the main loop.
  *
  * When the port disappears the link keeps its session: state RECONNECTING,
- * a DISCONNECTED event, retries every 250 ms to the same device (same USB
+ * a DISCONNECTED event, retries every 100 ms to the same device (same USB
  * serial number under any name, else the same path), then RECONNECTED with
  * the gap length. It pings the rig once per second for the round-trip
  * time. Bytes without any valid frame for 3 s raise the wrong-baud hint.

@@ -29,9 +29,15 @@ if core_found
   test_e2e = executable('test-core-e2e', 'test-e2e.c',
     link_with: gen_capture_lib,
     dependencies: [glib_dep, gio_dep, sqlite_dep, common_dep, proto_dep, m_dep])
+  e2e_env = ['RS_CLI=' + rigscope_cli.full_path(), 'RS_FAKE_RIG=' + fake_rig.full_path()]
+  e2e_deps = [rigscope_cli, fake_rig]
+  # the emulated board's cases skip unless rig-sim and the firmware are built
+  if is_variable('rig_sim') and is_variable('fw_elf')
+    e2e_env += 'RS_RIG_SIM=' + rig_sim.full_path()
+    e2e_deps += [rig_sim, fw_elf]
+  endif
   test('core-e2e', test_e2e, suite: ['core'], timeout: 300, is_parallel: false,
-    env: ['RS_CLI=' + rigscope_cli.full_path(), 'RS_FAKE_RIG=' + fake_rig.full_path()],
-    depends: [rigscope_cli, fake_rig])
+    env: e2e_env, depends: e2e_deps)
 endif
 
 if core_found

@@ -18,12 +18,14 @@
 #include "gen-capture.h"
 #include "rs_csv.h"
 #include "rs_json.h"
+#include "rs_proto.h"
 
 #define RS_G0_TEST 9.80665
 
+
 G_DEFINE_AUTOPTR_CLEANUP_FUNC(rs_json, rs_json_free)
 
-static const char *cli, *fake_rig;
+static const char *cli, *fake_rig, *rig_sim;
 static char *tmpdir;
 static int link_no;
 
@@ -567,10 +569,166 @@ static void import_export(void) {
   result_clear(&pr);
 }
 
+
+/* ---- with the emulated board (rig-sim running the real firmware) ---- */
+
+static gboolean need_rig_sim(void) {
+  if (rig_sim && *rig_sim)
+    return TRUE;
+  g_test_skip("rig-sim or the firmware is not built (needs simavr and avr-gcc)");
+  return FALSE;
+}
+
+static gint64 import_count(const char *file, const char *db, const char *what) {
+  const char *imp[] = {cli, "import", file, "--db", db, NULL};
+  result r = run(imp);
+  g_assert_cmpint(r.status, ==, 0);
+  result_clear(&r);
+  g_autofree char *q = g_strdup_printf("SELECT %s FROM session ORDER BY id DESC LIMIT 1", what);
+  return sql_int(db, q);
+}
+
+/*
+ * 30 s of the tumble scenario through rig-sim's radio model losing bytes.
+ * The recorder's raw bytes must be exactly what rig-sim delivered (its
+ * --capture), and the frames stored exactly those in them: the radio's
+ * intact frames (rig-sim's own count) less any that rig-sim delivered
+ * after the recorder read its last byte (it closes the pty at the end).
+ */
+static void rigsim_accounting(void) {
+  if (!need_rig_sim())
+    return;
+  g_autofree char *link = new_link(), *db = tmp("sim.db"), *stats = tmp("sim.json"),
+             *cap = tmp("sim-cap.bin"), *prefix = tmp("sim-prefix.bin"), *db2 = tmp("sim2.db");
+  const char *sim[] = {rig_sim, "--scenario", "tumble", "--link", link, "--speed", "6",
+                       "--duration", "30", "--byte-loss", "0.002", "--capture", cap,
+                       "--stats", stats, "--quiet", NULL};
+  GSubprocess *r = spawn(sim);
+  wait_exists(link);
+  const char *rec[] = {cli, "record", "--port", link, "--db", db, "--duration", "7.5", NULL};
+  result rr = run(rec);
+  result fr = finish(r);
+  g_assert_cmpint(fr.status, ==, 0);
+  g_assert_cmpint(rr.status, ==, 0);
+  result_clear(&rr);
+  result_clear(&fr);
+  g_autoptr(rs_json) st = load_json(stats);
+  const rs_json *down = rs_json_get(rs_json_get(st, "radio"), "down");
+  double sent = jnum(down, "frames_in"), intact = jnum(down, "frames_intact");
+  double damaged = jnum(down, "frames_damaged");
+
+  /* the bytes: the recording is the capture, or a prefix of it */
+  g_autofree char *capd = NULL;
+  gsize caplen = 0;
+  g_assert_true(g_file_get_contents(cap, &capd, &caplen, NULL));
+  sqlite3 *h = NULL;
+  sqlite3_open_v2(db, &h, SQLITE_OPEN_READONLY, NULL);
+  sqlite3_stmt *q = NULL;
+  sqlite3_prepare_v2(h, "SELECT data FROM raw_chunk WHERE session = 1 ORDER BY offset", -1, &q, NULL);
+  GByteArray *raw = g_byte_array_new();
+  while (sqlite3_step(q) == SQLITE_ROW)
+    g_byte_array_append(raw, sqlite3_column_blob(q, 0), (guint)sqlite3_column_bytes(q, 0));
+  sqlite3_finalize(q);
+  sqlite3_close(h);
+  g_assert_cmpuint(raw->len, <=, caplen);
+  g_assert_cmpuint(raw->len + RS_FRAME_MAX, >=, caplen);
+  g_assert_cmpmem(raw->data, raw->len, capd, raw->len);
+  g_assert_true(g_file_set_contents(prefix, (const char *)raw->data, raw->len, NULL));
+  guint tail = (guint)(caplen - raw->len);
+  g_byte_array_unref(raw);
+
+  /* the frames: the whole capture decodes to rig-sim's intact frames; the
+   * recording holds those of its bytes */
+  gint64 in_capture = import_count(cap, db2, "frames");
+  gint64 in_prefix = import_count(prefix, db2, "frames");
+  g_assert_cmpint(in_capture, ==, (gint64)intact);
+  g_autoptr(rs_json) info = info_json(db, "1");
+  double stored = jnum(info, "frames");
+  g_assert_cmpfloat(stored, ==, (double)in_prefix);
+  g_assert_cmpfloat(stored, >=, intact - 1);
+  /* frames lost = the sequence numbers missing between the first and the
+   * last stored frame */
+  gint64 span = sql_int(db, "SELECT max(seq) - min(seq) + 1 FROM frame WHERE session = 1");
+  g_assert_cmpfloat(jnum(info, "lost_frames"), ==, (double)span - stored);
+  g_assert_true(integrity_ok(db));
+  printf("# FIG rig-sim accounting: tumble 30 s at 6x, byte loss 0.002: firmware sent %.0f "
+         "frames, the link model damaged %.0f, delivered intact %.0f; stored %.0f (= the frames "
+         "in the %u recorded bytes; %u bytes delivered after the recorder's last read at "
+         "rig-sim's exit); lost (sequence gaps) %.0f; integrity failures %.0f\n",
+         sent, damaged, intact, stored, (guint)caplen - tail, tail, jnum(info, "lost_frames"),
+         jnum(info, "integrity_failures"));
+}
+
+/* rig-sim unplugs its pty 10 times: the recorder is back within 2 s of the
+ * port's return each time and records the gaps. */
+static void rigsim_unplug(void) {
+  if (!need_rig_sim())
+    return;
+  g_autofree char *link = new_link(), *db = tmp("simu.db");
+  const char *sim[] = {rig_sim, "--scenario", "yaw-sweep", "--link", link, "--speed", "2",
+                       "--duration", "21.5", "--unplug-every", "2", "--unplug-for", "0.6",
+                       "--quiet", NULL};
+  GSubprocess *r = spawn(sim);
+  wait_exists(link);
+  const char *rec[] = {cli, "record", "--port", link, "--db", db, "--duration", "11.5", NULL};
+  GSubprocess *p = spawn(rec);
+  /* watch the port come and go from here, every 2 ms */
+  GArray *backs = g_array_new(FALSE, FALSE, sizeof(gint64));
+  gboolean present = TRUE;
+  gint64 end = g_get_monotonic_time() + 11 * G_USEC_PER_SEC;
+  while (g_get_monotonic_time() < end) {
+    gboolean now = g_file_test(link, G_FILE_TEST_EXISTS);
+    if (now && !present) {
+      gint64 t = g_get_real_time();
+      g_array_append_val(backs, t);
+    }
+    present = now;
+    g_usleep(2000);
+  }
+  result pr = finish(p);
+  g_subprocess_send_signal(r, SIGTERM);
+  result fr = finish(r);
+  g_assert_cmpint(pr.status, ==, 0);
+  result_clear(&pr);
+  result_clear(&fr);
+  g_assert_cmpuint(backs->len, >=, 10);
+  sqlite3 *h = NULL;
+  sqlite3_open_v2(db, &h, SQLITE_OPEN_READONLY, NULL);
+  sqlite3_stmt *st = NULL;
+  sqlite3_prepare_v2(h,
+                     "SELECT s.start_us + e.host_us FROM event e JOIN session s ON s.id = e.session"
+                     " WHERE e.kind = 'reconnected' ORDER BY e.t_us, e.id",
+                     -1, &st, NULL);
+  double worst = 0, sum = 0;
+  guint n = 0;
+  while (sqlite3_step(st) == SQLITE_ROW && n < backs->len) {
+    double ms = (sqlite3_column_int64(st, 0) - g_array_index(backs, gint64, n)) * 1e-3;
+    g_assert_cmpfloat(ms, >, -5); /* not before the port existed (clock granularity) */
+    g_assert_cmpfloat(ms, <=, 2000);
+    worst = MAX(worst, ms);
+    sum += ms;
+    n++;
+  }
+  sqlite3_finalize(st);
+  sqlite3_close(h);
+  g_assert_cmpuint(n, >=, 10);
+  g_autoptr(rs_json) info = info_json(db, "1");
+  g_assert_cmpfloat(jnum(info, "gaps"), >=, 10);
+  g_assert_cmpfloat(jnum(info, "frames"), >, 100);
+  g_assert_true(integrity_ok(db));
+  printf("# FIG rig-sim unplug: %u unplug/replug cycles (0.6 s of rig time unplugged at 2x); "
+         "reconnected after the port reappeared: mean %.0f ms, worst %.0f ms (goal <= 2000 ms); "
+         "%.0f gaps recorded, %.1f s in all; %.0f frames stored, %.0f lost in the gaps\n",
+         n, sum / MAX(n, 1), worst, jnum(info, "gaps"), jnum(info, "gap_total_s"),
+         jnum(info, "frames"), jnum(info, "lost_frames"));
+  g_array_unref(backs);
+}
+
 int main(int argc, char **argv) {
   g_test_init(&argc, &argv, NULL);
   cli = g_getenv("RS_CLI");
   fake_rig = g_getenv("RS_FAKE_RIG");
+  rig_sim = g_getenv("RS_RIG_SIM");
   if (!cli || !fake_rig) {
     printf("1..0 # SKIP RS_CLI and RS_FAKE_RIG are not set\n");
     return 77;
@@ -583,6 +741,8 @@ int main(int argc, char **argv) {
   g_test_add_func("/e2e/errors", errors);
   g_test_add_func("/e2e/wrong-baud", wrong_baud);
   g_test_add_func("/e2e/import-export", import_export);
+  g_test_add_func("/e2e/rig-sim/accounting", rigsim_accounting);
+  g_test_add_func("/e2e/rig-sim/unplug", rigsim_unplug);
   int rc = g_test_run();
   g_autofree char *cmd = g_strdup_printf("rm -rf '%s'", tmpdir);
   if (system(cmd) != 0)
