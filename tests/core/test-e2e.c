@@ -703,7 +703,8 @@ static void rigsim_unplug(void) {
   guint n = 0;
   while (sqlite3_step(st) == SQLITE_ROW && n < backs->len) {
     double ms = (sqlite3_column_int64(st, 0) - g_array_index(backs, gint64, n)) * 1e-3;
-    g_assert_cmpfloat(ms, >, -5); /* not before the port existed (clock granularity) */
+    /* not (much) before this test saw the port: it polls, and lags when busy */
+    g_assert_cmpfloat(ms, >, -200);
     g_assert_cmpfloat(ms, <=, 2000);
     worst = MAX(worst, ms);
     sum += ms;
