@@ -52,6 +52,8 @@ static gboolean plug(port *p) {
   }
   g_autofree char *tmp = g_strdup_printf("%s.tmp%d", p->link, (int)getpid());
   unlink(tmp);
+  /* the time the port appears: nobody can open it before the rename */
+  gint64 now = g_get_real_time();
   if (symlink(name, tmp) != 0 || rename(tmp, p->link) != 0) {
     perror("fake-rig: symlink");
     close(m);
@@ -60,8 +62,7 @@ static gboolean plug(port *p) {
   p->master = m;
   p->plugged = TRUE;
   p->plugs++;
-  g_string_append_printf(p->plug_log, "%s%" G_GINT64_FORMAT, p->plugs > 1 ? ", " : "",
-                         g_get_real_time());
+  g_string_append_printf(p->plug_log, "%s%" G_GINT64_FORMAT, p->plugs > 1 ? ", " : "", now);
   return TRUE;
 }
 

@@ -280,7 +280,9 @@ static void unplug(void) {
     double plug;
     g_assert_true(rs_json_number(rs_json_at(plugs, n + 1), &plug));
     double back_ms = (sqlite3_column_int64(st, 0) - plug) * 1e-3;
-    g_assert_cmpfloat(back_ms, >=, 0);
+    /* session times run on the monotonic clock from a wall-clock start: a
+     * few ms either way against fake-rig's wall clock */
+    g_assert_cmpfloat(back_ms, >=, -20);
     g_assert_cmpfloat(back_ms, <=, 2000);
     worst = MAX(worst, back_ms);
     sum += back_ms;
