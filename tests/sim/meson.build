@@ -34,11 +34,15 @@ if sim_found
   test_sim_fw = executable('test-sim-fw', 'test-sim-fw.c',
     dependencies: [sim_parts_dep, common_dep])
   foreach c : ['boot', 'values', 'yaw-sweep', 'flight', 'mag-none', 'mag-direct', 'mag-qmc',
-               'range-none', 'range-far', 'hang-timed', 'hang-recover', 'rates',
-               'link-errors', 'link-overflow', 'pty',
-               # these two skip (77) while a known firmware issue is there
+               'range-none', 'range-far', 'hang-timed', 'hang-recover',
                'first-mag-sample', 'hang-flag']
     test('sim-fw-' + c, test_sim_fw, args: [rig_sim, sim_fw_path, c],
+      suite: ['sim'], timeout: 90, depends: sim_fw_deps)
+  endforeach
+  test_sim_link = executable('test-sim-link', 'test-sim-link.c',
+    dependencies: [sim_parts_dep, common_dep])
+  foreach c : ['rates', 'link-errors', 'link-overflow', 'pty']
+    test('sim-link-' + c, test_sim_link, args: [rig_sim, sim_fw_path, c],
       suite: ['sim'], timeout: 90, depends: sim_fw_deps)
   endforeach
 endif

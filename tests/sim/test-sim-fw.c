@@ -1,126 +1,15 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * The rig firmware on the emulated board (issue 3, part 3): it boots and
- * streams frames that decode; the decoded values are the emulated truth
- * within quantisation and noise; delta angles over a yaw sweep add up to
- * the truth rotation; a missing magnetometer, a missing or blind range
- * sensor, a hung TWI bus and an uplink rate change behave as specified;
- * the link model's losses match the decoder's counters exactly.
+ * The rig firmware on the emulated board (issue 3, part 3), its sensors:
+ * it boots and streams frames that decode; the decoded values are the
+ * emulated truth within quantisation and noise; delta angles over a yaw
+ * sweep and in flight add up to the truth rotation; a missing
+ * magnetometer, a missing or blind range sensor and a hung TWI bus behave
+ * as specified.
  *   test-sim-fw RIG_SIM FIRMWARE_ELF CASE
  * Skips (77) when the firmware is not built.
  */
-#include "sim-data.h"
-#include "sim-harness.h"
-#include "sim-test.h"
-
-static const char *rig_sim, *firmware;
-
-typedef struct {
-  sim_proc p;
-  char cap[400], truth[400], stats[400];
-  sim_frames f;
-  sim_truth_table t;
-  rs_json *st;
-  int rc;
-} run_t;
-
-static run_t R;
-
-/* rig-sim flat out for duration s with extra arguments; loads the results */
-static int run(const char *tag, double duration, const char *const extra[]) {
-  if (harness_tmpdir(&R.p, tag))
-    return -1;
-  snprintf(R.cap, sizeof R.cap, "%s/cap.bin", R.p.dir);
-  snprintf(R.truth, sizeof R.truth, "%s/truth.csv", R.p.dir);
-  snprintf(R.stats, sizeof R.stats, "%s/stats.json", R.p.dir);
-  char dur[32];
-  snprintf(dur, sizeof dur, "%g", duration);
-  const char *argv[64] = {rig_sim, "--firmware", firmware, "--speed", "0", "--quiet",
-                          "--duration", dur, "--capture", R.cap, "--truth", R.truth,
-                          "--stats", R.stats, "--truth-rate", "200"};
-  int n = 16;
-  for (int i = 0; extra && extra[i] && n < 62; i++)
-    argv[n++] = extra[i];
-  argv[n] = NULL;
-  if (harness_spawn(&R.p, (char *const *)argv))
-    return -1;
-  R.rc = harness_join(&R.p, 55);
-  if (R.rc != 0) {
-    fprintf(stderr, "rig-sim exited with %d\n", R.rc);
-    return -1;
-  }
-  if (frames_load(R.cap, &R.f) || truth_load(R.truth, &R.t) || !(R.st = stats_load(R.stats))) {
-    fprintf(stderr, "cannot read the run's results in %s\n", R.p.dir);
-    return -1;
-  }
-  return 0;
-}
-
-static void run_free(void) {
-  frames_free(&R.f);
-  truth_free(&R.t);
-  rs_json_free(R.st);
-  R.st = NULL;
-  harness_cleanup(&R.p);
-}
-
-/* ---- units ----------------------------------------------------------------- */
-
-static double accel_lsb_per_ms2(int fs) { return (16384 >> fs) / 9.80665; }
-static double gyro_lsb_per_rads(int fs) {
-  static const double d[4] = {131, 65.5, 32.8, 16.4};
-  return d[fs & 3] * 180 / M_PI;
-}
-static double mag_lsb_per_ut(const rs_mag *m) {
-  static const double g[8] = {1370, 1090, 820, 660, 440, 390, 330, 230};
-  if (m->chip == RS_MAG_CHIP_QMC5883L)
-    return (m->gain ? 3000.0 : 12000.0) / 100;
-  return g[m->gain & 7] / 100;
-}
-static void chip_to_body(const double c[3], double b[3]) {
-  b[0] = c[0];
-  b[1] = -c[1];
-  b[2] = -c[2];
-}
-
-/* the sensors' biases from the truth header, body axes */
-static void biases(double gb[3], double ab[3]) {
-  double g[3], a[3];
-  CHECK(truth_param(&R.t, "gyro_bias_chip_rad_s", g, 3) == 0);
-  CHECK(truth_param(&R.t, "accel_bias_chip_m_s2", a, 3) == 0);
-  chip_to_body(g, gb);
-  chip_to_body(a, ab);
-}
-
-/* the link delivered everything intact and the decoder agrees */
-static void check_clean_link(void) {
-  CHECK_EQ_INT(R.f.c.integrity_failures, 0);
-  CHECK_EQ_INT(R.f.c.lost_frames, 0);
-  CHECK_EQ_INT(R.f.c.frames_ok, stats_num(R.st, "radio.down.frames_intact"));
-  CHECK(R.f.n > 10);
-}
-
-static const rs_status *last_status(void) {
-  const rs_msg *m = frames_last(&R.f, RS_MSG_STATUS);
-  CHECK(m != NULL);
-  return m ? &m->u.status : NULL;
-}
-
-/* frames of a type whose start time (rig µs) is in [a, b) s */
-static size_t count_between(int type, double a, double b) {
-  size_t k = 0;
-  for (size_t i = 0; i < R.f.n; i++) {
-    const rs_msg *m = &R.f.m[i];
-    if (m->type != type)
-      continue;
-    double t = type == RS_MSG_IMU ? m->u.imu.t_us * 1e-6
-             : type == RS_MSG_MAG ? m->u.mag.t_us * 1e-6
-             : type == RS_MSG_RANGE ? m->u.range.t_us * 1e-6
-             : type == RS_MSG_STATUS ? m->u.status.uptime_ms * 1e-3 : -1;
-    k += t >= a && t < b;
-  }
-  return k;
-}
+#include "sim-fwrun.h"
 
 /* ---- cases -------------------------------------------------------------------- */
 
@@ -209,10 +98,6 @@ static void case_values(void) {
     CHECK_EQ_INT(g->overflow, 0);
     double l = mag_lsb_per_ut(g);
     for (int k = 0; k < g->count; k++) {
-      if (samples == 0 && k == 0) {
-        samples++; /* the first one has a case of its own: first-mag-sample */
-        continue;
-      }
       double t = (g->t_us + k * g->period_ms * 1000.0) * 1e-6;
       double c[3] = {g->xyz[k][0] / l, g->xyz[k][1] / l, g->xyz[k][2] / l}, b[3];
       chip_to_body(c, b);
@@ -248,16 +133,6 @@ static void case_values(void) {
   return;
 fail:
   sim_test_failures++;
-}
-
-/* integral of truth column c over [a, b], trapezoids on the truth rows */
-static double truth_integral(int c, double a, double b) {
-  double s = 0, h = 1e-3;
-  for (double t = a; t < b; t += h) {
-    double e = t + h > b ? b : t + h;
-    s += (truth_at(&R.t, c, t) + truth_at(&R.t, c, e)) / 2 * (e - t);
-  }
-  return s;
 }
 
 static void case_yaw(void) {
@@ -502,12 +377,9 @@ fail:
 }
 
 /*
- * Known firmware issues get a case each: it passes once the firmware is
- * fixed, fails on any other wrong answer, and skips (77) with the
- * diagnosis while the known wrong answer is there.
+ * Two faults the firmware once had, each with its diagnosis should it
+ * come back.
  */
-static int known_issue;
-
 /* The first MAG sample after boot must be a fresh measurement at the
  * gain its frame states. */
 static void case_mag_first_sample(void) {
@@ -531,13 +403,11 @@ static void case_mag_first_sample(void) {
     stale &= fabs(b[j] * (l * 100) / 390 - want) < 1.5 + 2.6;
   }
   if (!ok && stale) {
-    fprintf(stderr, "KNOWN FIRMWARE ISSUE: the first MAG sample (seq %u, t %.3f s) is the "
+    fprintf(stderr, "the first MAG sample (seq %u, t %.3f s) is the "
                     "measurement mag_boot() meant to discard: still at the self-test gain 5 "
                     "(the HMC5883L applies a new gain from the second measurement), read "
                     "again before the next one landed (no RDY check). Discard two, or wait "
                     "for RDY before the first stream read.\n", m->seq, t);
-    known_issue = 1;
-    return;
   }
   CHECK(ok);
   return;
@@ -562,206 +432,32 @@ static void case_hang_flag(void) {
   const rs_msg *imu = frames_last(&R.f, RS_MSG_IMU);
   CHECK(m && imu && !imu->u.imu.held); /* the bus works again */
   if (m && (m->u.status.sensors & RS_SENSOR_TWI_HUNG)) {
-    fprintf(stderr, "KNOWN FIRMWARE ISSUE: STATUS at %u ms, %.1f s after the bus came back "
+    fprintf(stderr, "STATUS at %u ms, %.1f s after the bus came back "
                     "and with the IMU reading again, still reports RS_SENSOR_TWI_HUNG: "
                     "twi_count.hung is only updated by recover(); clear it when a transfer "
                     "completes.\n", m->u.status.uptime_ms, m->u.status.uptime_ms * 1e-3 - 4.5);
-    known_issue = 1;
+    sim_test_failures++;
   }
   return;
 fail:
   sim_test_failures++;
 }
 
-static size_t cmd_frame(uint16_t seq, const rs_cmd *c, uint8_t *out) {
-  rs_msg m;
-  memset(&m, 0, sizeof m);
-  m.type = RS_MSG_CMD;
-  m.seq = seq;
-  m.restart = 1;
-  m.u.cmd = *c;
-  out[0] = 0; /* a delimiter first: the radio's receiver may hold junk */
-  return 1 + rs_encode(&m, out + 1, RS_FRAME_MAX);
-}
-
-static const rs_msg *find_ack(uint16_t seq) {
-  for (size_t i = 0; i < R.f.n; i++)
-    if (R.f.m[i].type == RS_MSG_ACK && R.f.m[i].u.ack.cmd_seq == seq)
-      return &R.f.m[i];
-  return NULL;
-}
-
-static void case_rates(void) {
-  char path[400];
-  uint8_t buf[3 * RS_FRAME_MAX];
-  size_t n = 0;
-  rs_cmd c;
-  memset(&c, 0, sizeof c);
-  /* within the budget (715 B/s of 768): 10 IMU frames of 2 blocks a
-   * second, the magnetometer off, RANGE every 200 ms alone, STATUS twice a
-   * second */
-  c.cmd = RS_CMD_SET_RATES;
-  c.rates = (rs_rates){.imu_n = 10, .imu_k = 2, .mag_period_ms = 0, .mag_k = 0,
-                       .range_period_ms = 200, .range_k = 1, .status_period_ds = 5};
-  n += cmd_frame(1, &c, buf + n);
-  /* far beyond it: refused, nothing changes */
-  rs_cmd big = c;
-  big.rates.imu_n = 1;
-  big.rates.imu_k = 1;
-  n += cmd_frame(2, &big, buf + n);
-  if (harness_tmpdir(&R.p, "cmd"))
-    goto fail;
-  snprintf(path, sizeof path, "%s/cmd.bin", R.p.dir);
-  FILE *f = fopen(path, "wb");
-  if (!f || fwrite(buf, 1, n, f) != n || fclose(f))
-    goto fail;
-  /* run() makes its own directory; keep this one's name for the file */
-  const char *x[] = {"--uplink-file", path, "--uplink-at", "4", NULL};
-  sim_proc keep = R.p;
-  if (run("rates", 10, x))
-    goto fail;
-  check_clean_link();
-  const rs_msg *a1 = find_ack(1), *a2 = find_ack(2);
-  CHECK(a1 && a1->u.ack.result == RS_ACK_OK && a1->u.ack.cmd == RS_CMD_SET_RATES);
-  CHECK(a2 && a2->u.ack.result == RS_ACK_OVER_BUDGET);
-  const rs_status *s = last_status();
-  if (s) {
-    CHECK_EQ_INT(s->rates.imu_k, 2);
-    CHECK_EQ_INT(s->rates.mag_period_ms, 0);
-    CHECK_EQ_INT(s->rates.range_period_ms, 200);
-    CHECK_EQ_INT(s->rates.status_period_ds, 5);
-    CHECK_EQ_INT(s->rx_frames, 2);
-    CHECK_EQ_INT(s->rx_bad, 0);
-  }
-  /* before: the defaults; after: the new rates */
-  CHECK_NEAR(count_between(RS_MSG_IMU, 1.5, 3.5), 10, 1);
-  CHECK_NEAR(count_between(RS_MSG_IMU, 5, 9), 40, 1);
-  CHECK_NEAR(count_between(RS_MSG_MAG, 1.5, 3.5), 10, 1);
-  CHECK_EQ_INT(count_between(RS_MSG_MAG, 5, 9), 0);
-  CHECK_NEAR(count_between(RS_MSG_RANGE, 5, 9), 20, 1);
-  CHECK_NEAR(count_between(RS_MSG_STATUS, 5, 9), 8, 1);
-  CHECK_EQ_INT(stats_num(R.st, "radio.up.frames_intact"), 2);
-  harness_cleanup(&keep);
-  return;
-fail:
-  sim_test_failures++;
-}
-
-/* the link model's errors and the decoder's counters, exactly */
-static void case_link(const char *kind) {
-  const char *x_err[] = {"--seed", "5", "--byte-loss", "0.002", "--ber", "3e-5",
-                         "--dropout-every", "6", "--dropout-len", "0.4", NULL};
-  const char *x_ovf[] = {"--seed", "6", "--air-bps", "4800", NULL};
-  int ovf = !strcmp(kind, "overflow");
-  if (run("link", 20, ovf ? x_ovf : x_err))
-    goto fail;
-  double intact = stats_num(R.st, "radio.down.frames_intact");
-  double span = stats_num(R.st, "radio.down.frames_span");
-  CHECK_EQ_INT(R.f.c.frames_ok, intact);
-  CHECK_EQ_INT(R.f.c.frames_ok + R.f.c.lost_frames, span);
-  CHECK(R.f.c.integrity_failures > 0);
-  double per[RS_MSG_TYPE_COUNT];
-  const rs_json *pt = rs_json_get(rs_json_get(rs_json_get(R.st, "radio"), "down"),
-                                  "frames_intact_by_type");
-  CHECK(rs_json_numbers(pt, per, RS_MSG_TYPE_COUNT));
-  for (int i = 0; i < RS_MSG_TYPE_COUNT; i++)
-    CHECK_EQ_INT(R.f.c.per_type[i], per[i]);
-  if (ovf) {
-    CHECK(stats_num(R.st, "radio.down.overflow_bytes") > 0);
-  } else {
-    CHECK(stats_num(R.st, "radio.down.lost_bytes") > 0);
-    CHECK(stats_num(R.st, "radio.down.corrupted_bytes") > 0);
-    CHECK(stats_num(R.st, "radio.down.dropout_packets") > 0);
-  }
-  /* the rig counts its frames in STATUS: they all entered the radio */
-  const rs_msg *m = frames_last(&R.f, RS_MSG_STATUS);
-  if (m) {
-    CHECK_EQ_INT(m->u.status.frames_sent, m->seq);
-    CHECK(stats_num(R.st, "radio.down.frames_in") >= m->u.status.frames_sent + 1);
-    CHECK_EQ_INT(m->u.status.tx_dropped, 0);
-  }
-  fprintf(stderr, "link %s: %zu frames decoded, %u lost, %u rejected; radio: %.0f in, %.0f intact\n",
-          kind, R.f.n, R.f.c.lost_frames, R.f.c.integrity_failures,
-          stats_num(R.st, "radio.down.frames_in"), intact);
-  return;
-fail:
-  sim_test_failures++;
-}
-
-/* the pty uplink as a ground station uses it: PING, ACK with the token */
-static void case_pty(void) {
-  if (harness_tmpdir(&R.p, "pty"))
-    goto fail;
-  const char *argv[] = {rig_sim, "--firmware", firmware, "--speed", "0", "--quiet",
-                        "--link", R.p.link, "--duration", "600", NULL};
-  if (harness_spawn(&R.p, (char *const *)argv) || harness_open(&R.p, 10))
-    goto fail;
-  static uint8_t dbuf[RS_FRAME_INNER_MAX];
-  rs_decoder d;
-  rs_decoder_init(&d, dbuf, sizeof dbuf);
-  int got_status = 0, got_ack = 0;
-  double end = harness_now() + 30;
-  uint8_t b[512];
-  rs_cmd c = {.cmd = RS_CMD_PING, .token = 0xC0FFEE42u};
-  uint8_t fr[RS_FRAME_MAX + 1];
-  size_t fl = cmd_frame(7, &c, fr);
-  while (harness_now() < end && !got_ack) {
-    long n = harness_read(&R.p, b, sizeof b, 100);
-    for (long i = 0; i < n; i++) {
-      rs_msg m;
-      if (!rs_decoder_push(&d, b[i], &m))
-        continue;
-      if (m.type == RS_MSG_STATUS && !got_status++)
-        CHECK(harness_write(&R.p, fr, fl) == 0); /* booted: ask */
-      if (m.type == RS_MSG_ACK && m.u.ack.cmd_seq == 7) {
-        CHECK_EQ_INT(m.u.ack.token, 0xC0FFEE42u);
-        CHECK_EQ_INT(m.u.ack.result, RS_ACK_OK);
-        got_ack = 1;
-      }
-    }
-  }
-  CHECK(got_status);
-  CHECK(got_ack);
-  CHECK_EQ_INT(d.c.integrity_failures, 0);
-  CHECK_EQ_INT(harness_stop(&R.p), 0);
-  harness_cleanup(&R.p);
-  return;
-fail:
-  sim_test_failures++;
-}
-
-int main(int argc, char **argv) {
-  if (argc != 4) {
-    fprintf(stderr, "usage: test-sim-fw RIG_SIM FIRMWARE_ELF CASE\n");
-    return 2;
-  }
-  rig_sim = argv[1];
-  firmware = argv[2];
-  if (!harness_have(rig_sim) || !harness_have(firmware)) {
-    fprintf(stderr, "skipped: %s or %s is not built\n", rig_sim, firmware);
-    return SKIP;
-  }
-  signal(SIGPIPE, SIG_IGN);
-  const char *c = argv[3];
+static void dispatch(const char *c) {
   if (!strcmp(c, "boot")) case_boot();
   else if (!strcmp(c, "values")) case_values();
   else if (!strcmp(c, "yaw-sweep")) case_yaw();
   else if (!strcmp(c, "flight")) case_flight();
+  else if (!strcmp(c, "first-mag-sample")) case_mag_first_sample();
+  else if (!strcmp(c, "hang-flag")) case_hang_flag();
   else if (!strncmp(c, "mag-", 4)) case_mag_wiring(c + 4);
   else if (!strncmp(c, "range-", 6)) case_range(c + 6);
   else if (!strcmp(c, "hang-timed")) case_hang(1);
   else if (!strcmp(c, "hang-recover")) case_hang(0);
-  else if (!strcmp(c, "rates")) case_rates();
-  else if (!strncmp(c, "link-", 5)) case_link(c + 5);
-  else if (!strcmp(c, "pty")) case_pty();
-  else if (!strcmp(c, "first-mag-sample")) case_mag_first_sample();
-  else if (!strcmp(c, "hang-flag")) case_hang_flag();
   else {
     fprintf(stderr, "unknown case %s\n", c);
-    return 2;
+    exit(2);
   }
-  run_free();
-  if (known_issue && !sim_test_failures)
-    return SKIP;
-  return sim_test_done(c);
 }
+
+int main(int argc, char **argv) { return fwrun_main(argc, argv, "test-sim-fw", dispatch); }
