@@ -16,10 +16,22 @@ endforeach
 if sim_found
   test_sim_probe = executable('test-sim-probe', 'test-sim-probe.c', dependencies: sim_parts_dep)
   foreach c : ['mpu', 'mag-gy87', 'mag-direct', 'mag-qmc', 'mag-none', 'range', 'clone',
-               'hang-hold', 'hang-silent', 'hang-timed', 'unplug']
+               'hang-hold', 'hang-silent', 'hang-timed', 'unplug', 'unplug-every']
     test('sim-probe-' + c, test_sim_probe, args: [rig_sim, probe_elf, c],
       suite: ['sim'], timeout: 60, depends: [rig_sim, probe_elf])
   endforeach
+endif
+
+# rig-sim refuses bad input with a message and the documented status
+if sim_found
+  test('sim-cli-errors', find_program('sh'), args: ['-c',
+    '"$0" --speed fast 2>&1 | grep -q "expected a number" && { "$0" --speed fast 2>/dev/null; [ $? -eq 2 ]; } && ' +
+    '{ "$0" --firmware /nonexistent/fw.elf 2>&1 | grep -q "no firmware at"; } && ' +
+    '{ "$0" --firmware /nonexistent/fw.elf 2>/dev/null; [ $? -eq 1 ]; } && ' +
+    '{ "$0" --bogus 2>&1 | grep -q "unknown option"; } && ' +
+    '{ "$0" --dropout-every 5 2>&1 | grep -q "go together"; } && ' +
+    '"$0" --help | grep -q -- "--scenario"', rig_sim],
+    suite: ['sim'])
 endif
 
 # rig-sim running the rig firmware (skipped, 77, until it is built)

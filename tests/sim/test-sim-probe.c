@@ -272,6 +272,26 @@ fail:
   sim_test_failures++;
 }
 
+/* --unplug-every: the path comes and goes on the simulated clock */
+static void case_unplug_every(void) {
+  if (harness_tmpdir(&P, "unplug"))
+    goto fail;
+  const char *argv[] = {rig_sim, "--firmware", probe, "--speed", "4", "--quiet", "--link",
+                        P.link, "--unplug-every", "2", "--unplug-for", "1",
+                        "--duration", "600", NULL};
+  if (harness_spawn(&P, (char *const *)argv))
+    goto fail;
+  for (int round = 0; round < 2; round++) {
+    CHECK(harness_wait_path(P.link, 1, 5) == 0);
+    CHECK(harness_wait_path(P.link, 0, 5) == 0); /* unplugged */
+  }
+  CHECK(harness_open(&P, 5) == 0); /* and back */
+  CHECK(sync_probe() == 0);
+  return;
+fail:
+  sim_test_failures++;
+}
+
 int main(int argc, char **argv) {
   if (argc != 4) {
     fprintf(stderr, "usage: test-sim-probe RIG_SIM PROBE_ELF CASE\n");
@@ -293,6 +313,7 @@ int main(int argc, char **argv) {
   else if (!strcmp(c, "hang-silent")) case_hang("silent");
   else if (!strcmp(c, "hang-timed")) case_hang_timed();
   else if (!strcmp(c, "unplug")) case_unplug();
+  else if (!strcmp(c, "unplug-every")) case_unplug_every();
   else {
     fprintf(stderr, "unknown case %s\n", c);
     return 2;
