@@ -208,9 +208,12 @@ static void kill9(void) {
   GRand *rng = g_rand_new_with_seed(42);
   for (int i = 1; i <= 20; i++) {
     g_autofree char *link = new_link();
+    /* the emulated board running the firmware when it is built */
+    const char *sim[] = {rig_sim, "--scenario", "tumble", "--link", link, "--speed", "4",
+                         "--duration", "400", "--quiet", NULL};
     const char *rig[] = {fake_rig, "--link", link, "--speed", "4", "--duration", "400",
                          "--wait-open", NULL};
-    GSubprocess *r = spawn(rig);
+    GSubprocess *r = spawn(rig_sim && *rig_sim ? sim : rig);
     wait_exists(link);
     const char *rec[] = {cli, "record", "--port", link, "--db", db, NULL};
     GSubprocess *p = spawn(rec);
@@ -242,10 +245,10 @@ static void kill9(void) {
   g_assert_cmpint(r.status, ==, 0);
   g_assert_nonnull(strstr(r.out, "interrupted"));
   result_clear(&r);
-  printf("# FIG kill -9: 20 kills, every file passed integrity_check; data missing before the "
-         "kill (newest stored frame's receive time to the kill): mean %.0f ms, worst %.0f ms "
-         "(commit interval 100 ms, goal <= 250 ms)\n",
-         total / 20, worst);
+  printf("# FIG kill -9 (%s at 4x): 20 kills, every file passed integrity_check; data missing "
+         "before the kill (newest stored frame's receive time to the kill): mean %.0f ms, worst "
+         "%.0f ms (commit interval 100 ms, goal <= 250 ms)\n",
+         rig_sim && *rig_sim ? "rig-sim" : "fake-rig", total / 20, worst);
   g_rand_free(rng);
 }
 
