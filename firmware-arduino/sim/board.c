@@ -212,6 +212,8 @@ static void uart_xoff(struct avr_irq_t *irq, uint32_t value, void *param) {
 static void uart_timing_fix(struct avr_t *avr, avr_io_addr_t addr, uint8_t v, void *param) {
   rig_board *b = param;
   avr_uart_t *u = b->uart;
+  if (addr == R_UCSR0C)
+    avr->data[addr] = v; /* simavr keeps no handler of its own here */
   uint32_t ubrr = avr->data[R_UBRR0L] | ((uint32_t)(avr->data[R_UBRR0H] & 0x0F) << 8);
   uint32_t div = (avr->data[R_UCSR0A] & 0x02) ? 8 : 16;
   uint8_t c = avr->data[R_UCSR0C];

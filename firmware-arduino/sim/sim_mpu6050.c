@@ -82,20 +82,28 @@ static void sample(sim_mpu6050 *m, double t) {
   sim_body_to_chip(tr.rate, g);
   double fs = sim_mpu6050_internal_hz(m);
   /* white noise whose density is the datasheet's over the Nyquist band */
-  double sa = m->cfg.accel_nd * sqrt(fs / 2), sg = m->cfg.gyro_nd * sqrt(fs / 2);
+  double sa, sg = m->cfg.gyro_nd * sqrt(fs / 2);
   int d = dlpf(m);
-  double ka = 1 - exp(-2 * SIM_PI * accel_bw[d] / fs);
+  double ka;
   double kg = 1 - exp(-2 * SIM_PI * gyro_bw[d] / fs);
+  /* the accelerometer converts at 1 kHz even when the gyro runs at 8 */
+  int accel_now = fs <= 1000 || m->tick % 8 == 0 || !m->filt_init;
+  double fa_s = fs <= 1000 ? fs : 1000;
+  sa = m->cfg.accel_nd * sqrt(fa_s / 2);
+  ka = 1 - exp(-2 * SIM_PI * accel_bw[d] / fa_s);
   for (int i = 0; i < 3; i++) {
-    double xa = a[i] + m->cfg.accel_bias[i] + sa * sim_rng_gauss(&m->rng);
     double xg = g[i] + m->cfg.gyro_bias[i] + sg * sim_rng_gauss(&m->rng);
-    if (!m->filt_init) {
-      m->fa[i] = xa;
+    if (!m->filt_init)
       m->fg[i] = xg;
-    } else {
-      m->fa[i] += ka * (xa - m->fa[i]);
+    else
       m->fg[i] += kg * (xg - m->fg[i]);
-    }
+    if (!accel_now)
+      continue;
+    double xa = a[i] + m->cfg.accel_bias[i] + sa * sim_rng_gauss(&m->rng);
+    if (!m->filt_init)
+      m->fa[i] = xa;
+    else
+      m->fa[i] += ka * (xa - m->fa[i]);
   }
   m->filt_init = 1;
   if (m->tick++ % (uint64_t)(1 + m->reg[SIM_MPU_REG_SMPLRT_DIV]) != 0)

@@ -7,7 +7,8 @@
  * and latches a sample into the output registers every SMPLRT_DIV+1
  * internal samples. A burst read from 0x3B sees one consistent sample
  * (the latch is frozen for the length of a read transfer). Values
- * saturate at the selected range. The bypass state (INT_PIN_CFG bit 1
+ * saturate at the selected range; the accelerometer converts at 1 kHz
+ * whatever the gyro's rate. The bypass state (INT_PIN_CFG bit 1
  * with USER_CTRL I2C_MST_EN clear) decides whether an auxiliary-bus
  * magnetometer is reachable.
  */
