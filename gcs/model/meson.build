@@ -5,6 +5,7 @@
 model_sources = files(
   'rs_quat.c',
   'rs_airframe.c',
+  'rs_airframe_json.c',
   'rs_multicopter.c',
   'rs_controller.c',
   'rs_flight.c',
@@ -13,10 +14,12 @@ model_sources = files(
   'rs_est_robust.c',
   'rs_compare.c',
   'rs_synth.c',
+  'rs_model_io.c',
+  'rs_model_run.c',
 )
 model_inc = include_directories('.')
 model_lib = static_library('rs_model', model_sources,
-  dependencies: [m_dep],
+  dependencies: [common_dep, m_dep],
 )
 model_dep = declare_dependency(link_with: model_lib, include_directories: model_inc,
-  dependencies: [m_dep])
+  dependencies: [common_dep, m_dep])

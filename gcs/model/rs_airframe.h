@@ -22,6 +22,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "rs_strbuf.h"
+
 #define RS_ROTORS_MAX 12
 
 typedef enum { RS_FRAME_PLUS, RS_FRAME_X, RS_FRAME_CUSTOM } rs_frame_kind;
@@ -80,3 +82,18 @@ double rs_airframe_hover_throttle(const rs_airframe *af);
 bool rs_airframe_check(const rs_airframe *af, char *err, size_t err_len);
 
 const char *rs_frame_name(rs_frame_kind kind);
+
+/* ---- the airframe file (JSON; docs/model.md has the schema) ------------- */
+
+/* Parse an airframe file over the lesson's defaults: keys absent from the
+ * file keep the default value (absent_mask gets bit k for each key of
+ * rs_airframe_json_keys that was absent, when not NULL). Unknown keys, wrong
+ * types and values rs_airframe_check rejects are errors: returns false
+ * with a sentence (with line and column for syntax errors) in err. */
+bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsigned *absent_mask,
+                           char *err, size_t err_len);
+/* Write af as an airframe file (pretty JSON). Returns false only when out
+ * of memory. */
+bool rs_airframe_to_json(const rs_airframe *af, rs_strbuf *out);
+/* The keys the file may hold, NULL-terminated (for messages and docs). */
+extern const char *const rs_airframe_json_keys[];

@@ -40,14 +40,24 @@ void rs_sensor_params_default(rs_sensor_params *p) {
   p->seed = 1;
 }
 
-bool rs_motion_init(rs_motion *m, rs_motion_kind kind, unsigned long seed) {
+int rs_motion_kind_from_name(const char *name) {
+  if (!strcmp(name, "flight"))
+    return RS_MOTION_FLIGHT;
+  if (!strcmp(name, "tumble"))
+    return RS_MOTION_TUMBLE;
+  if (!strcmp(name, "still"))
+    return RS_MOTION_STILL;
+  return -1;
+}
+
+bool rs_motion_init(rs_motion *m, rs_motion_kind kind, unsigned long seed, const rs_airframe *af) {
   memset(m, 0, sizeof *m);
   m->kind = kind;
   m->dt_max = 0.001;
   m->g = 9.80665;
   rs_q_identity(m->q);
   if (kind == RS_MOTION_FLIGHT) {
-    if (!rs_flight_init(&m->flight, NULL))
+    if (!rs_flight_init(&m->flight, af))
       return false;
     m->g = m->flight.mc.af.g;
     rs_flight_set_manoeuvre(&m->flight, RS_MANOEUVRE_ATTITUDE_STEPS, NULL);
@@ -165,11 +175,11 @@ bool rs_sensor_read(rs_sensor_model *s, const rs_truth_sample *tr, rs_est_sample
   return !(p->drop > 0 && rs_synth_uniform(&s->rng) < p->drop);
 }
 
-size_t rs_synth_run(rs_motion_kind kind, const rs_sensor_params *p, double seconds,
-                    rs_est_sample *samples, rs_truth_sample *truth, size_t n) {
+size_t rs_synth_run(rs_motion_kind kind, const rs_sensor_params *p, const rs_airframe *af,
+                    double seconds, rs_est_sample *samples, rs_truth_sample *truth, size_t n) {
   rs_motion m;
   rs_sensor_model s;
-  if (!rs_motion_init(&m, kind, p->seed))
+  if (!rs_motion_init(&m, kind, p->seed, af))
     return 0;
   rs_sensor_init(&s, p);
   unsigned long long jr = p->seed * 0xA24BAED4963EE407ull + 3;

@@ -47,6 +47,7 @@ typedef struct {
 
 typedef enum { RS_MOTION_FLIGHT, RS_MOTION_TUMBLE, RS_MOTION_STILL } rs_motion_kind;
 
+
 typedef struct {
   rs_motion_kind kind;
   rs_flight flight;
@@ -71,8 +72,9 @@ typedef struct {
  * of 48 µT dipping 65 deg, small biases; no drops, no jitter. */
 void rs_sensor_params_default(rs_sensor_params *p);
 
-/* A motion starting level, heading north; seed picks the tumble's rates. */
-bool rs_motion_init(rs_motion *m, rs_motion_kind kind, unsigned long seed);
+/* A motion starting level, heading north; seed picks the tumble's rates,
+ * af the flight's airframe (NULL: the lesson's). False if af is refused. */
+bool rs_motion_init(rs_motion *m, rs_motion_kind kind, unsigned long seed, const rs_airframe *af);
 /* Advance to time t (>= the current time) and give the truth there. */
 void rs_motion_advance(rs_motion *m, double t, rs_truth_sample *out);
 
@@ -84,8 +86,10 @@ bool rs_sensor_read(rs_sensor_model *s, const rs_truth_sample *tr, rs_est_sample
 /* Fill up to n samples of a run of `seconds` (truth optional, may be NULL).
  * Returns the number of sample sets written (dropped ones are skipped in
  * both arrays, so the two stay paired). */
-size_t rs_synth_run(rs_motion_kind kind, const rs_sensor_params *p, double seconds,
-                    rs_est_sample *samples, rs_truth_sample *truth, size_t n);
+size_t rs_synth_run(rs_motion_kind kind, const rs_sensor_params *p, const rs_airframe *af,
+                    double seconds, rs_est_sample *samples, rs_truth_sample *truth, size_t n);
+/* "flight", "tumble", "still" -> kind; -1 when unknown. */
+int rs_motion_kind_from_name(const char *name);
 
 /* Uniform and normal deviates from the model's generator. */
 double rs_synth_uniform(unsigned long long *state);

@@ -1,0 +1,72 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The model's text formats (no I/O: text in, text out), on common/'s CSV
+ * reader and writer.
+ *
+ * Input CSV, columns by header name in any order, others ignored:
+ *   t | t_s                          s, required
+ *   gx,gy,gz | gyr_x_rad_s,...       rad/s            \ one of the two,
+ *   dtheta_x,dtheta_y,dtheta_z, dt   rad over dt s    / or both
+ *   ax,ay,az | acc_x_m_s2,...        m/s^2 specific force, required
+ *   mx,my,mz | mag_x_uT,...          µT, optional; empty fields = no
+ *                                    magnetometer sample on that row
+ * (the long names are the BROAD benchmark's). The axis mapping (rs_axes,
+ * "x,-y,-z" style) is applied to every vector.
+ *
+ * Truth CSV: t | t_s, qw,qx,qy,qz | opt_qw,..., optional movement (rows
+ * with movement != 1 are not scored, as BROAD does). "nan" or empty
+ * quaternion fields mark rows without truth. The quaternion rotates body
+ * vectors into NED, or into ENU with truth_enu (BROAD's convention).
+ *
+ * Output CSV: t,qw,qx,qy,qz,roll_deg,pitch_deg,yaw_deg.
+ */
+#pragma once
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "rs_axes.h"
+#include "rs_estimator.h"
+#include "rs_strbuf.h"
+#include "rs_synth.h"
+
+typedef struct {
+  size_t n;
+  rs_est_sample *s;
+  unsigned long *line; /* input line of each sample set */
+  bool has_gyro, has_dangle, has_mag;
+  size_t n_mag;        /* rows with a magnetometer sample */
+} rs_model_input;
+
+typedef struct {
+  size_t n;
+  double *t;
+  double (*q)[4]; /* body -> NED; non-finite where the row has no truth */
+  double *mask;   /* movement column, or NULL when absent */
+} rs_model_truth;
+
+/* Parse an input CSV. axes NULL: identity. On failure returns false with a
+ * sentence in err that names the line (and column) and says what to fix;
+ * out is then empty. Free with rs_model_input_free either way. */
+bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_model_input *out,
+                          char *err, size_t err_len);
+void rs_model_input_free(rs_model_input *in);
+
+bool rs_model_truth_parse(const char *text, size_t len, bool truth_enu, rs_model_truth *out,
+                          char *err, size_t err_len);
+void rs_model_truth_free(rs_model_truth *tr);
+
+/* Build an input from sample sets (a recorded session): append, then sort
+ * by time (stable) once all are in. False when out of memory. */
+bool rs_model_input_append(rs_model_input *in, const rs_est_sample *s);
+void rs_model_input_sort(rs_model_input *in);
+
+/* Write sample sets as an input CSV (t,gx,gy,gz,ax,ay,az,mx,my,mz; empty
+ * mx,my,mz on rows without a field sample) and a truth series as a truth
+ * CSV (t,qw,qx,qy,qz). */
+void rs_model_samples_csv(rs_strbuf *out, const rs_est_sample *s, size_t n);
+void rs_model_truth_csv(rs_strbuf *out, const rs_truth_sample *tr, size_t n);
+
+/* Output CSV: the header, and one row per estimate. */
+void rs_model_output_header(rs_strbuf *out);
+void rs_model_output_row(rs_strbuf *out, double t, const double q[4]);
