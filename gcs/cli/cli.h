@@ -31,6 +31,7 @@ void rs_cli_error(const char *fmt, ...) G_GNUC_PRINTF(1, 2);
 int rs_cli_version(int argc, char **argv);
 int rs_cli_fit(int argc, char **argv);
 int rs_cli_airframe(int argc, char **argv);
+int rs_cli_model(int argc, char **argv);
 int rs_cli_ports(int argc, char **argv);
 int rs_cli_record(int argc, char **argv);
 int rs_cli_sessions(int argc, char **argv);

@@ -11,6 +11,7 @@ static const rs_cli_command commands[] = {
   {"version", "print the version of rigscope and of its protocol", rs_cli_version},
   {"fit", "fit motor-test logs: C_R, omega_b, c_T, c_M, T_m with their errors", rs_cli_fit},
   {"airframe", "an airframe file from measured parts and motor fits", rs_cli_airframe},
+  {"model", "attitude estimators over a CSV or session, residuals; synthetic data", rs_cli_model},
 #ifdef RS_HAVE_CORE
   {"ports", "list the serial ports (USB description, VID:PID, serial number)", rs_cli_ports},
   {"record", "record the rig's link into the session library", rs_cli_record},

@@ -5,6 +5,8 @@ cli_sources = files('main.c')
 cli_deps = [glib_dep, proto_dep]
 cli_sources += files('cmd-fit.c', 'cmd-airframe.c')
 cli_deps += airframe_dep
+cli_sources += files('cmd-model.c')
+cli_deps += model_dep
 cli_args = []
 # calibrate, heading (calib/'s fits and heading; the sensor CSV input they share)
 cli_sources += files('cmd-calibrate.c', 'cmd-heading.c', 'calib-input.c')

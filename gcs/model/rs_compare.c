@@ -56,16 +56,18 @@ void rs_residual_add(rs_residual *r, double t, const double q_est[4], const doub
   for (int k = 0; k < 3; k++) {
     if (k == 2 && !heading_valid)
       continue;
-    /* a residual passing through +-180 deg keeps counting for the drift */
+    /* Unwrapped for the drift fit: each residual is taken in the turn
+     * nearest a smoothed copy (1 s), so a residual passing through
+     * +-180 deg keeps counting while the noise of a rough reference (the
+     * measured attitude) cannot fake a wrap. */
+    double u = e[k];
     if (r->have_prev[k]) {
-      double d = e[k] + r->offset[k] - r->prev[k];
-      if (d > RS_PI)
-        r->offset[k] -= 2 * RS_PI;
-      else if (d < -RS_PI)
-        r->offset[k] += 2 * RS_PI;
+      u = r->smooth[k] + rs_wrap_pi(e[k] - r->smooth[k]);
+      double a = 1.0 - exp(-fmax(t - r->t_prev, 0.0) / 1.0);
+      r->smooth[k] += a * (u - r->smooth[k]);
+    } else {
+      r->smooth[k] = u;
     }
-    double u = e[k] + r->offset[k];
-    r->prev[k] = u;
     r->have_prev[k] = true;
     r->n[k]++;
     r->sum2[k] += e[k] * e[k];
@@ -76,6 +78,7 @@ void rs_residual_add(rs_residual *r, double t, const double q_est[4], const doub
     r->sy[k] += u;
     r->sty[k] += tt * u;
   }
+  r->t_prev = t;
   double tot, head, inc;
   rs_attitude_error_split(q_est, q_ref, &tot, &head, &inc);
   r->n_total++;

@@ -23,7 +23,8 @@ typedef struct {
   size_t n[3];
   double sum2[3], max[3];
   double st[3], stt[3], sy[3], sty[3]; /* drift regression sums */
-  double prev[3], offset[3];           /* unwrapping */
+  double smooth[3];                    /* unwrapping reference */
+  double t_prev;
   bool have_prev[3];
   double t0;
   bool t0_set;

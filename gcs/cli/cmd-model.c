@@ -1,0 +1,361 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* rigscope-cli model: run an attitude estimator over a CSV or a recorded
+ * session, write its attitude, report the residuals against the measured
+ * attitude and a truth; or make synthetic data with truth. The work is
+ * gcs/model's; this reads and writes the files. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+#include "rs_airframe.h"
+#include "rs_model_io.h"
+#include "rs_model_run.h"
+#include "rs_quat.h"
+#include "rs_synth.h"
+#ifdef RS_HAVE_CORE
+#include "rs-store.h"
+#endif
+
+static gboolean read_text(const char *path, char **text, gsize *len) {
+  g_autoptr(GError) gerr = NULL;
+  if (!g_file_get_contents(path, text, len, &gerr)) {
+    rs_cli_error("%s", gerr->message);
+    return FALSE;
+  }
+  return TRUE;
+}
+
+static gboolean write_text(const char *path, const rs_strbuf *b) {
+  if (!rs_strbuf_ok(b)) {
+    rs_cli_error("out of memory writing %s", path);
+    return FALSE;
+  }
+  if (!strcmp(path, "-")) {
+    fputs(rs_strbuf_str(b), stdout);
+    return TRUE;
+  }
+  g_autoptr(GError) gerr = NULL;
+  if (!g_file_set_contents(path, b->data ? b->data : "", (gssize)b->len, &gerr)) {
+    rs_cli_error("%s", gerr->message);
+    return FALSE;
+  }
+  return TRUE;
+}
+
+static void print_summary(FILE *to, const char *name, const char *what,
+                          const rs_residual_summary *s) {
+  static const char *const axis[3] = {"roll", "pitch", "yaw"};
+  fprintf(to, "%s %s (%zu samples), deg:\n           rms      max  drift/min\n", name, what,
+          s->n_total);
+  for (int k = 0; k < 3; k++)
+    fprintf(to, "  %-5s %8.3f %8.3f %+10.3f\n", axis[k], s->rms_deg[k], s->max_deg[k],
+            s->drift_deg_min[k]);
+  fprintf(to, "  total %8.3f rms (heading %.3f, inclination %.3f)\n", s->total_rms_deg,
+          s->heading_rms_deg, s->inclination_rms_deg);
+}
+
+#ifdef RS_HAVE_CORE
+/* A session's IMU blocks and field samples as the estimators' sample sets:
+ * a block's delta angle ends at its last sample (t + dt). */
+static gboolean read_session(const char *db, const char *which, rs_model_input *in) {
+  g_autoptr(GError) error = NULL;
+  g_autofree char *path = rs_store_resolve_path(db);
+  g_autoptr(RsStore) store = rs_store_open(path, RS_STORE_OPEN_READ_ONLY, &error);
+  if (!store) {
+    rs_cli_error("%s", error->message);
+    return FALSE;
+  }
+  gint64 id = rs_store_find_session(store, which, &error);
+  if (!id) {
+    rs_cli_error("%s", error->message);
+    return FALSE;
+  }
+  g_autoptr(GArray) a = rs_store_read_samples_array(
+      store, id, -INFINITY, INFINITY, RS_KIND(RS_SAMPLE_IMU) | RS_KIND(RS_SAMPLE_MAG), &error);
+  if (!a) {
+    rs_cli_error("%s", error->message);
+    return FALSE;
+  }
+  for (guint i = 0; i < a->len; i++) {
+    const rs_sample *x = &g_array_index(a, rs_sample, i);
+    rs_est_sample s = {0};
+    if (x->kind == RS_SAMPLE_IMU && x->u.imu.dt > 0) {
+      s.t = x->t + x->u.imu.dt;
+      s.has_dangle = s.has_accel = true;
+      s.dangle_dt = x->u.imu.dt;
+      memcpy(s.dangle, x->u.imu.dtheta, sizeof s.dangle);
+      memcpy(s.accel, x->u.imu.f, sizeof s.accel);
+    } else if (x->kind == RS_SAMPLE_MAG && !x->u.mag.overflow) {
+      s.t = x->t;
+      s.has_mag = true;
+      memcpy(s.mag, x->u.mag.b, sizeof s.mag);
+    } else {
+      continue;
+    }
+    if (!rs_model_input_append(in, &s)) {
+      rs_cli_error("out of memory reading session %s", which);
+      return FALSE;
+    }
+  }
+  rs_model_input_sort(in);
+  if (in->n == 0) {
+    rs_cli_error("session %s has no IMU or magnetometer samples", which);
+    return FALSE;
+  }
+  return TRUE;
+}
+#endif
+
+static int simulate(const char *kind_name, double seconds, guint64 seed, const char *airframe,
+                    const char *out, const char *truth_out) {
+  int kind = rs_motion_kind_from_name(kind_name);
+  if (kind < 0) {
+    rs_cli_error("--simulate takes tumble, flight or still, not '%s'", kind_name);
+    return RS_EXIT_USAGE;
+  }
+  if (!out || !(seconds > 0) || seconds > 24 * 3600) {
+    rs_cli_error("--simulate needs --out F.csv and --seconds between 0 and 86400");
+    return RS_EXIT_USAGE;
+  }
+  rs_airframe af;
+  if (airframe) {
+    g_autofree char *text = NULL;
+    gsize len;
+    char err[400];
+    if (!read_text(airframe, &text, &len))
+      return RS_EXIT_RUNTIME;
+    if (!rs_airframe_from_json(text, len, &af, NULL, err, sizeof err)) {
+      rs_cli_error("%s: %s", airframe, err);
+      return RS_EXIT_RUNTIME;
+    }
+  }
+  rs_sensor_params p;
+  rs_sensor_params_default(&p);
+  p.seed = (unsigned long)seed;
+  size_t cap = (size_t)(seconds * p.rate) + 2;
+  g_autofree rs_est_sample *s = g_try_new(rs_est_sample, cap);
+  g_autofree rs_truth_sample *tr = g_try_new(rs_truth_sample, cap);
+  if (!s || !tr) {
+    rs_cli_error("out of memory for %.0f s of samples", seconds);
+    return RS_EXIT_RUNTIME;
+  }
+  size_t n = rs_synth_run(kind, &p, airframe ? &af : NULL, seconds, s, tr, cap);
+  rs_strbuf b = RS_STRBUF_INIT;
+  rs_model_samples_csv(&b, s, n);
+  gboolean ok = write_text(out, &b);
+  rs_strbuf_clear(&b);
+  if (ok && truth_out) {
+    rs_model_truth_csv(&b, tr, n);
+    ok = write_text(truth_out, &b);
+  }
+  rs_strbuf_free(&b);
+  if (ok && strcmp(out, "-"))
+    printf("%zu sample sets of %s (%.0f s) written to %s%s%s\n", n, kind_name, seconds, out,
+           truth_out ? ", truth to " : "", truth_out ? truth_out : "");
+  return ok ? RS_EXIT_OK : RS_EXIT_RUNTIME;
+}
+
+static int airframe_summary(const char *path) {
+  g_autofree char *text = NULL;
+  gsize len;
+  char err[400];
+  if (!read_text(path, &text, &len))
+    return RS_EXIT_RUNTIME;
+  rs_airframe af;
+  unsigned absent;
+  if (!rs_airframe_from_json(text, len, &af, &absent, err, sizeof err)) {
+    rs_cli_error("%s: %s", path, err);
+    return RS_EXIT_RUNTIME;
+  }
+  printf("airframe \"%s\": %d rotors (%s), mass %.4g kg, J %.4g %.4g %.4g kg m^2\n", af.name,
+         af.n_rotors, rs_frame_name(af.frame), af.mass, af.J[0], af.J[1], af.J[2]);
+  printf("  hover: %.2f rad/s per rotor, throttle %.4f\n", rs_airframe_hover_speed(&af),
+         rs_airframe_hover_throttle(&af));
+  for (int k = 0; rs_airframe_json_keys[k]; k++)
+    if (absent & (1u << k) && k >= 3)
+      printf("  %s not in the file: the lesson's default\n", rs_airframe_json_keys[k]);
+  return RS_EXIT_OK;
+}
+
+int rs_cli_model(int argc, char **argv) {
+  g_autofree char *input = NULL, *out = NULL, *filter = NULL, *truth = NULL, *axes = NULL;
+  g_autofree char *session = NULL, *db = NULL, *truth_frame = NULL, *sim = NULL;
+  g_autofree char *airframe = NULL, *truth_out = NULL;
+  gboolean json = FALSE;
+  double decl_deg = 0.0, skip = 0.0, seconds = 60.0;
+  gint64 seed = 1;
+  GOptionEntry entries[] = {
+    {"input", 'i', 0, G_OPTION_ARG_FILENAME, &input, "samples CSV (t, gx.., ax.., mx..; see --help)", "F.csv"},
+    {"session", 's', 0, G_OPTION_ARG_STRING, &session, "a recorded session instead ('last' or a number)", "N"},
+    {"db", 0, 0, G_OPTION_ARG_FILENAME, &db, "session library (default $RIGSCOPE_DB, else XDG data)", "F"},
+    {"out", 'o', 0, G_OPTION_ARG_FILENAME, &out, "attitude CSV to write ('-': standard output)", "O.csv"},
+    {"filter", 'f', 0, G_OPTION_ARG_STRING, &filter, "strapdown, accmag, mahony, madgwick, robust (default) or all", "NAME"},
+    {"json", 'j', 0, G_OPTION_ARG_NONE, &json, "print the residual summary as JSON", NULL},
+    {"truth", 't', 0, G_OPTION_ARG_FILENAME, &truth, "truth CSV (t, qw,qx,qy,qz) to compare with", "T.csv"},
+    {"truth-frame", 0, 0, G_OPTION_ARG_STRING, &truth_frame, "the truth's earth frame: ned (default) or enu (BROAD)", "F"},
+    {"declination-deg", 0, 0, G_OPTION_ARG_DOUBLE, &decl_deg, "magnetic declination, east positive, to compare with a true-north truth", "D"},
+    {"skip", 0, 0, G_OPTION_ARG_DOUBLE, &skip, "seconds at the start not scored", "S"},
+    {"axes", 'a', 0, G_OPTION_ARG_STRING, &axes, "axis mapping applied to the CSV's vectors (e.g. x,-y,-z)", "MAP"},
+    {"simulate", 0, 0, G_OPTION_ARG_STRING, &sim, "write synthetic samples instead: tumble, flight or still", "KIND"},
+    {"seconds", 0, 0, G_OPTION_ARG_DOUBLE, &seconds, "length of --simulate (default 60)", "S"},
+    {"seed", 0, 0, G_OPTION_ARG_INT64, &seed, "noise seed of --simulate (default 1)", "N"},
+    {"truth-out", 0, 0, G_OPTION_ARG_FILENAME, &truth_out, "where --simulate writes its truth", "T.csv"},
+    {"airframe", 0, 0, G_OPTION_ARG_FILENAME, &airframe, "airframe file (docs/model.md): the one --simulate flight flies; alone: print its hover point", "A.json"},
+    {NULL},
+  };
+  GOptionContext *ctx = g_option_context_new("- attitude estimation and the multicopter model");
+  g_option_context_add_main_entries(ctx, entries, NULL);
+  g_option_context_set_description(ctx,
+      "Input CSV columns by header name, any order, others ignored: t [s]; gx,gy,gz [rad/s]\n"
+      "and/or dtheta_x,dtheta_y,dtheta_z [rad] with dt [s]; ax,ay,az [m/s^2, specific force];\n"
+      "mx,my,mz [uT, calibrated; empty where no field sample]. BROAD's column names work too.\n"
+      "Output: t,qw,qx,qy,qz,roll_deg,pitch_deg,yaw_deg; q rotates body vectors into NED\n"
+      "with north the magnetic field's horizontal direction.\n"
+      "Residuals: against the attitude the accelerometer and magnetometer measure alone,\n"
+      "and against --truth when given (BROAD: --truth the trial itself --truth-frame enu).\n"
+      "docs/model.md describes the estimators and the airframe file.\n"
+      "Exit status: 0 done, 1 bad input, 2 usage error.");
+  gboolean ok = rs_cli_parse(ctx, &argc, &argv);
+  g_option_context_free(ctx);
+  if (!ok)
+    return RS_EXIT_USAGE;
+  if (argc != 1) {
+    rs_cli_error("unexpected argument '%s' (see 'model --help')", argv[1]);
+    return RS_EXIT_USAGE;
+  }
+  if (sim)
+    return simulate(sim, seconds, (guint64)seed, airframe, out, truth_out);
+  if (airframe && !input && !session)
+    return airframe_summary(airframe);
+  if (!input == !session) {
+    rs_cli_error("model needs one of --input F.csv or --session N (see 'model --help')");
+    return RS_EXIT_USAGE;
+  }
+  if (out && !strcmp(out, "-") && json) {
+    rs_cli_error("--out - and --json both want standard output: write the CSV to a file");
+    return RS_EXIT_USAGE;
+  }
+  bool all = filter && !strcmp(filter, "all");
+  int kind = filter && !all ? rs_est_kind_from_name(filter) : RS_EST_ROBUST;
+  if (kind < 0) {
+    rs_cli_error("unknown filter '%s': strapdown, accmag, mahony, madgwick, robust or all", filter);
+    return RS_EXIT_USAGE;
+  }
+  bool enu = false;
+  if (truth_frame) {
+    if (!strcmp(truth_frame, "enu"))
+      enu = true;
+    else if (strcmp(truth_frame, "ned")) {
+      rs_cli_error("--truth-frame is ned or enu, not '%s'", truth_frame);
+      return RS_EXIT_USAGE;
+    }
+  }
+  rs_axes map = rs_axes_identity();
+  if (axes) {
+    char err[200];
+    if (rs_axes_parse_msg(axes, &map, err, sizeof err)) {
+      rs_cli_error("%s", err);
+      return RS_EXIT_USAGE;
+    }
+    if (session) {
+      rs_cli_error("--axes applies to --input; a session has its own mapping "
+                   "('sessions --set-axes')");
+      return RS_EXIT_USAGE;
+    }
+  }
+
+  rs_model_input in = {0};
+  char err[600];
+  int rc = RS_EXIT_OK;
+  if (input) {
+    g_autofree char *text = NULL;
+    gsize len;
+    if (!read_text(input, &text, &len))
+      return RS_EXIT_RUNTIME;
+    if (!rs_model_input_parse(text, len, &map, &in, err, sizeof err)) {
+      rs_cli_error("%s: %s", input, err);
+      return RS_EXIT_RUNTIME;
+    }
+  } else {
+#ifdef RS_HAVE_CORE
+    if (!read_session(db, session, &in)) {
+      rs_model_input_free(&in);
+      return RS_EXIT_RUNTIME;
+    }
+#else
+    rs_cli_error("--session needs the ground-station core, which this build lacks");
+    return RS_EXIT_RUNTIME;
+#endif
+  }
+  rs_model_truth tr = {0};
+  if (truth) {
+    g_autofree char *text = NULL;
+    gsize len;
+    if (!read_text(truth, &text, &len) ||
+        (!rs_model_truth_parse(text, len, enu, &tr, err, sizeof err) &&
+         (rs_cli_error("%s: %s", truth, err), 1))) {
+      rs_model_input_free(&in);
+      return RS_EXIT_RUNTIME;
+    }
+  }
+
+  rs_model_run_opts o;
+  rs_model_run_opts_default(&o);
+  o.declination = decl_deg * RS_DEG;
+  o.skip = skip;
+  rs_model_result res[RS_EST_COUNT];
+  size_t nres = 0;
+  for (int k = all ? 0 : kind; k < (all ? RS_EST_COUNT : kind + 1); k++) {
+    bool keep = out && k == kind;
+    if (!rs_model_run(&in, truth ? &tr : NULL, (rs_est_kind)k, &o, keep, &res[nres])) {
+      rs_cli_error("out of memory running %s", rs_est_name((rs_est_kind)k));
+      rc = RS_EXIT_RUNTIME;
+      break;
+    }
+    nres++;
+  }
+  if (rc == RS_EXIT_OK && out) {
+    const rs_model_result *r = NULL;
+    for (size_t i = 0; i < nres; i++)
+      if (res[i].q)
+        r = &res[i];
+    rs_strbuf b = RS_STRBUF_INIT;
+    rs_model_output_header(&b);
+    for (size_t i = 0; r && i < in.n; i++)
+      rs_model_output_row(&b, in.s[i].t, r->q[i]);
+    if (!write_text(out, &b))
+      rc = RS_EXIT_RUNTIME;
+    rs_strbuf_free(&b);
+  }
+  if (rc == RS_EXIT_OK) {
+    FILE *to = out && !strcmp(out, "-") ? stderr : stdout;
+    if (json) {
+      rs_strbuf b = RS_STRBUF_INIT;
+      if (!rs_model_report_json(&b, input ? input : session, &in, res, nres)) {
+        rs_cli_error("out of memory writing the report");
+        rc = RS_EXIT_RUNTIME;
+      } else {
+        fputs(rs_strbuf_str(&b), stdout);
+      }
+      rs_strbuf_free(&b);
+    } else {
+      fprintf(to, "%zu sample sets over %.1f s (%zu with a field sample)\n", in.n,
+              in.s[in.n - 1].t - in.s[0].t, in.n_mag);
+      for (size_t i = 0; i < nres; i++) {
+        const char *name = rs_est_name(res[i].kind);
+        print_summary(to, name, "vs measured", &res[i].vs_measured);
+        if (res[i].has_truth)
+          print_summary(to, name, "vs truth", &res[i].vs_truth);
+      }
+      if (truth && nres && res[0].vs_truth.n_total == 0)
+        fprintf(to, "warning: no sample fell inside the truth's time span (check its t column "
+                    "and --skip)\n");
+    }
+  }
+  for (size_t i = 0; i < nres; i++)
+    rs_model_result_free(&res[i]);
+  rs_model_truth_free(&tr);
+  rs_model_input_free(&in);
+  return rc;
+}
