@@ -280,7 +280,8 @@ static void mag_update(rs_est_robust_state *r, const rs_est_params *p, const dou
   double ar = alpha(dt, 10.0 * p->tau_mag);
   r->mag_norm_ref += ar * (n - r->mag_norm_ref);
   r->mag_dip_ref += ar * (dip - r->mag_dip_ref);
-  double tau_nom = interp_conf(r, p->tau_mag_fast, p->tau_mag);
+  /* at rest the gyro adds nothing to average the field against */
+  double tau_nom = r->rest ? p->tau_mag_fast : interp_conf(r, p->tau_mag_fast, p->tau_mag);
   double tau = r->t_run < tau_nom ? r->t_run : tau_nom;
   if (tau < TAU_MIN)
     tau = TAU_MIN;

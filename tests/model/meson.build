@@ -3,8 +3,28 @@ model_tests = {
   'model-quat': 'test-model-quat.c',
   'model-lesson': 'test-model-lesson.c',
   'model-dynamics': 'test-model-dynamics.c',
+  'model-estimators': 'test-model-estimators.c',
 }
 foreach name, src : model_tests
   exe = executable('test-' + name, src, dependencies: model_dep)
   test(name, exe, suite: ['unit', 'model'], timeout: 120)
 endforeach
+
+# the BROAD benchmark trials in the shared data (skipped without them)
+broad_exe = executable('test-model-broad', 'test-model-broad.c', dependencies: model_dep)
+test('model-broad', broad_exe, args: [shared_data / 'data' / 'broad'], suite: ['model'],
+  timeout: 300)
+
+# accuracy against truth on emulated motions (rig-sim's world model for the
+# tumble, the multicopter model for the flight)
+emulated_exe = executable('test-model-emulated', 'test-model-emulated.c',
+  dependencies: [model_dep, sim_parts_dep])
+test('model-emulated', emulated_exe, suite: ['model'], timeout: 300)
+
+bench_model = executable('bench-model', 'bench-model.c', dependencies: model_dep)
+benchmark('model-estimators', bench_model, suite: ['model'], timeout: 120)
+
+if glib_dep.found()
+  test('model-cli', find_program('sh'), args: [files('cli-model.sh'), rigscope_cli],
+    suite: ['model', 'cli'], timeout: 120)
+endif
