@@ -50,7 +50,12 @@ int rs_motion_kind_from_name(const char *name) {
   return -1;
 }
 
-bool rs_motion_init(rs_motion *m, rs_motion_kind kind, unsigned long seed, const rs_airframe *af) {
+bool rs_motion_init(rs_motion *m, rs_motion_kind kind, unsigned long seed) {
+  return rs_motion_init_airframe(m, kind, seed, NULL);
+}
+
+bool rs_motion_init_airframe(rs_motion *m, rs_motion_kind kind, unsigned long seed,
+                             const rs_airframe *af) {
   memset(m, 0, sizeof *m);
   m->kind = kind;
   m->dt_max = 0.001;
@@ -179,7 +184,7 @@ size_t rs_synth_run(rs_motion_kind kind, const rs_sensor_params *p, const rs_air
                     double seconds, rs_est_sample *samples, rs_truth_sample *truth, size_t n) {
   rs_motion m;
   rs_sensor_model s;
-  if (!rs_motion_init(&m, kind, p->seed, af))
+  if (!rs_motion_init_airframe(&m, kind, p->seed, af))
     return 0;
   rs_sensor_init(&s, p);
   unsigned long long jr = p->seed * 0xA24BAED4963EE407ull + 3;

@@ -72,9 +72,12 @@ typedef struct {
  * of 48 µT dipping 65 deg, small biases; no drops, no jitter. */
 void rs_sensor_params_default(rs_sensor_params *p);
 
-/* A motion starting level, heading north; seed picks the tumble's rates,
- * af the flight's airframe (NULL: the lesson's). False if af is refused. */
-bool rs_motion_init(rs_motion *m, rs_motion_kind kind, unsigned long seed, const rs_airframe *af);
+/* A motion starting level, heading north; seed picks the tumble's rates.
+ * The flight flies the lesson's airframe, or af with the second form
+ * (NULL: the lesson's). False if the airframe is refused. */
+bool rs_motion_init(rs_motion *m, rs_motion_kind kind, unsigned long seed);
+bool rs_motion_init_airframe(rs_motion *m, rs_motion_kind kind, unsigned long seed,
+                             const rs_airframe *af);
 /* Advance to time t (>= the current time) and give the truth there. */
 void rs_motion_advance(rs_motion *m, double t, rs_truth_sample *out);
 
