@@ -19,7 +19,7 @@ model_sources = files(
 )
 model_inc = include_directories('.')
 model_lib = static_library('rs_model', model_sources,
-  dependencies: [common_dep, m_dep],
+  dependencies: [calib_dep, common_dep, m_dep],
 )
 model_dep = declare_dependency(link_with: model_lib, include_directories: model_inc,
-  dependencies: [common_dep, m_dep])
+  dependencies: [calib_dep, common_dep, m_dep])

@@ -5,6 +5,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "rs_heading.h"
 #include "rs_quat.h"
 
 static const char *const names[RS_EST_COUNT] = {
@@ -54,30 +55,42 @@ int rs_est_kind_from_name(const char *name) {
   return -1;
 }
 
-bool rs_accmag_quat(double q[4], const double accel[3], const double mag[3]) {
-  if (!rs_v3_finite(accel) || rs_v3_norm(accel) <= 0.0)
-    return false;
+/* The TRIAD construction: exact at any attitude (used near the vertical,
+ * where Euler angles and so the compass formula break down). */
+static bool triad(double q[4], const double accel[3], const double mag[3]) {
   /* the body-frame directions of the NED axes: down opposes the specific
    * force, east is down x field, north completes the triad */
   double down[3], east[3], north[3];
   rs_v3_scale(down, accel, -1.0);
   rs_v3_normalize(down);
-  bool have_heading = false;
-  if (mag && rs_v3_finite(mag)) {
-    rs_v3_cross(east, down, mag);
-    have_heading = rs_v3_normalize(east) > 1e-9 * (rs_v3_norm(mag) + 1e-300);
-  }
-  if (!have_heading) {
-    /* no usable field: level from gravity with yaw zero */
-    double roll = atan2(-accel[1], -accel[2]);
-    double pitch = atan2(accel[0], sqrt(accel[1] * accel[1] + accel[2] * accel[2]));
-    rs_q_from_euler(q, roll, pitch, 0.0);
-    return true;
-  }
+  rs_v3_cross(east, down, mag);
+  if (rs_v3_normalize(east) <= 1e-9 * rs_v3_norm(mag))
+    return false;
   rs_v3_cross(north, east, down);
   const double R[9] = {north[0], north[1], north[2], east[0], east[1],
                        east[2],  down[0],  down[1],  down[2]};
   rs_q_from_dcm(q, R);
+  return true;
+}
+
+bool rs_accmag_quat(double q[4], const double accel[3], const double mag[3]) {
+  if (!rs_v3_finite(accel) || rs_v3_norm(accel) <= 0.0)
+    return false;
+  double roll = atan2(-accel[1], -accel[2]);
+  double pitch = atan2(accel[0], sqrt(accel[1] * accel[1] + accel[2] * accel[2]));
+  if (!mag || !rs_v3_finite(mag) || rs_v3_norm(mag) <= 0.0) {
+    rs_q_from_euler(q, roll, pitch, 0.0); /* no field: yaw zero */
+    return true;
+  }
+  if (fabs(pitch) > 80.0 * RS_DEG)
+    return triad(q, accel, mag) || (rs_q_from_euler(q, roll, pitch, 0.0), true);
+  /* calib's tilt-compensated compass heading (magnetic north) */
+  rs_heading_options o;
+  rs_heading_options_default(&o);
+  rs_heading h;
+  rs_heading_compute(mag, accel, NAN, NAN, &o, &h);
+  double yaw = (h.flags & RS_HEADING_VERTICAL) ? 0.0 : h.magnetic_heading_deg * RS_DEG;
+  rs_q_from_euler(q, roll, pitch, yaw);
   return true;
 }
 

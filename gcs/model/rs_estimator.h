@@ -150,8 +150,10 @@ const char *rs_est_name(rs_est_kind kind);
 int rs_est_kind_from_name(const char *name);
 
 /* Attitude from one accelerometer and (optionally, may be NULL) magnetometer
- * sample: roll and pitch from gravity, heading from the horizontal part of
- * the field. Returns false if the accelerometer is zero or not finite. */
+ * sample: roll and pitch from gravity, calib's tilt-compensated heading
+ * (rs_heading_compute; within 10 deg of the vertical, where Euler angles
+ * fail, the equivalent TRIAD construction). Without a field the yaw is 0.
+ * Returns false if the accelerometer is zero or not finite. */
 bool rs_accmag_quat(double q[4], const double accel[3], const double mag[3]);
 
 /* internal: the per-filter updates (dt > 0, w the mean body rate over dt) */

@@ -47,10 +47,6 @@ void rs_v3_cross(double out[3], const double a[3], const double b[3]) {
   out[2] = z;
 }
 
-double rs_v3_norm(const double a[3]) {
-  return sqrt(rs_v3_dot(a, a));
-}
-
 double rs_v3_normalize(double a[3]) {
   double n = rs_v3_norm(a);
   if (n > 0.0)
