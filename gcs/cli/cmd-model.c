@@ -183,7 +183,7 @@ int rs_cli_model(int argc, char **argv) {
   g_autofree char *session = NULL, *db = NULL, *truth_frame = NULL, *sim = NULL;
   g_autofree char *airframe = NULL, *truth_out = NULL;
   gboolean json = FALSE;
-  double decl_deg = 0.0, skip = 0.0, seconds = 60.0;
+  double decl_deg = 0.0, skip = 0.0, seconds = 60.0, beta = NAN, kp = NAN, ki = NAN;
   gint64 seed = 1;
   GOptionEntry entries[] = {
     {"input", 'i', 0, G_OPTION_ARG_FILENAME, &input, "samples CSV (t, gx.., ax.., mx..; see --help)", "F.csv"},
@@ -196,6 +196,9 @@ int rs_cli_model(int argc, char **argv) {
     {"truth-frame", 0, 0, G_OPTION_ARG_STRING, &truth_frame, "the truth's earth frame: ned (default) or enu (BROAD)", "F"},
     {"declination-deg", 0, 0, G_OPTION_ARG_DOUBLE, &decl_deg, "magnetic declination, east positive, to compare with a true-north truth", "D"},
     {"skip", 0, 0, G_OPTION_ARG_DOUBLE, &skip, "seconds at the start not scored", "S"},
+    {"beta", 0, 0, G_OPTION_ARG_DOUBLE, &beta, "Madgwick's gain (default 0.12 rad/s, BROAD's TAGP)", "B"},
+    {"kp", 0, 0, G_OPTION_ARG_DOUBLE, &kp, "Mahony's proportional gain (default 0.74)", "K"},
+    {"ki", 0, 0, G_OPTION_ARG_DOUBLE, &ki, "Mahony's integral gain (default 0.0012)", "K"},
     {"axes", 'a', 0, G_OPTION_ARG_STRING, &axes, "axis mapping applied to the CSV's vectors (e.g. x,-y,-z)", "MAP"},
     {"simulate", 0, 0, G_OPTION_ARG_STRING, &sim, "write synthetic samples instead: tumble, flight or still", "KIND"},
     {"seconds", 0, 0, G_OPTION_ARG_DOUBLE, &seconds, "length of --simulate (default 60)", "S"},
@@ -234,6 +237,10 @@ int rs_cli_model(int argc, char **argv) {
   }
   if (out && !strcmp(out, "-") && json) {
     rs_cli_error("--out - and --json both want standard output: write the CSV to a file");
+    return RS_EXIT_USAGE;
+  }
+  if ((!isnan(beta) && !(beta >= 0)) || (!isnan(kp) && !(kp >= 0)) || (!isnan(ki) && !(ki >= 0))) {
+    rs_cli_error("--beta, --kp and --ki must not be negative");
     return RS_EXIT_USAGE;
   }
   bool all = filter && !strcmp(filter, "all");
@@ -302,6 +309,12 @@ int rs_cli_model(int argc, char **argv) {
 
   rs_model_run_opts o;
   rs_model_run_opts_default(&o);
+  if (!isnan(beta))
+    o.params.madgwick_beta = beta;
+  if (!isnan(kp))
+    o.params.mahony_kp = kp;
+  if (!isnan(ki))
+    o.params.mahony_ki = ki;
   o.declination = decl_deg * RS_DEG;
   o.skip = skip;
   rs_model_result res[RS_EST_COUNT];

@@ -17,6 +17,20 @@ void rs_manoeuvre_params_default(rs_manoeuvre_params *p) {
   p->throttle = 0.0;
 }
 
+static void remember(rs_flight *f) {
+  rs_flight_past *p = &f->past[f->past_head];
+  const rs_multicopter *mc = &f->mc;
+  p->t = mc->t;
+  rs_q_copy(p->q, mc->x.q);
+  rs_v3_copy(p->w, mc->x.w);
+  rs_v3_copy(p->f, mc->specific_force);
+  rs_v3_copy(p->p, mc->x.p);
+  rs_v3_copy(p->v, mc->x.v);
+  f->past_head = (f->past_head + 1) % RS_FLIGHT_HISTORY;
+  if (f->past_count < RS_FLIGHT_HISTORY)
+    f->past_count++;
+}
+
 bool rs_flight_init(rs_flight *f, const rs_airframe *af) {
   rs_airframe def;
   memset(f, 0, sizeof *f);
@@ -32,6 +46,7 @@ bool rs_flight_init(rs_flight *f, const rs_airframe *af) {
   rs_manoeuvre_params_default(&f->mp);
   f->mc.x.p[2] = -f->mp.altitude;
   rs_flight_set_manoeuvre(f, RS_MANOEUVRE_HOVER, NULL);
+  remember(f);
   return true;
 }
 
@@ -128,8 +143,10 @@ void rs_flight_step(rs_flight *f, double dt) {
     f->ctrl_phase += h;
     f->t_man += h;
     dt -= h;
-    if (f->ctrl_phase >= f->ctrl_period - 1e-12)
+    if (f->ctrl_phase >= f->ctrl_period - 1e-12) {
       f->ctrl_phase = 0.0;
+      remember(f);
+    }
   }
 }
 
@@ -149,4 +166,48 @@ void rs_flight_truth_get(const rs_flight *f, rs_flight_truth *tr) {
     tr->throttle[i] = mc->throttle[i];
     tr->rotor[i] = mc->x.rotor[i];
   }
+}
+
+static void fill_from_past(const rs_flight_past *a, const rs_flight_past *b, double t,
+                           rs_flight_truth *tr) {
+  double u = b->t > a->t ? (t - a->t) / (b->t - a->t) : 0.0;
+  memset(tr, 0, sizeof *tr);
+  tr->t = t;
+  rs_q_slerp(tr->q, a->q, b->q, u);
+  for (int k = 0; k < 3; k++) {
+    tr->w[k] = a->w[k] + u * (b->w[k] - a->w[k]);
+    tr->specific_force[k] = a->f[k] + u * (b->f[k] - a->f[k]);
+    tr->p[k] = a->p[k] + u * (b->p[k] - a->p[k]);
+    tr->v[k] = a->v[k] + u * (b->v[k] - a->v[k]);
+  }
+  rs_q_to_euler(tr->q, &tr->roll, &tr->pitch, &tr->yaw);
+}
+
+bool rs_flight_truth_at(rs_flight *f, double t, rs_flight_truth *tr) {
+  if (t >= f->mc.t) {
+    if (t > f->mc.t)
+      rs_flight_step(f, t - f->mc.t);
+    rs_flight_truth_get(f, tr);
+    return true;
+  }
+  /* the present as the newest instant, then the ring backwards */
+  rs_flight_past now;
+  now.t = f->mc.t;
+  rs_q_copy(now.q, f->mc.x.q);
+  rs_v3_copy(now.w, f->mc.x.w);
+  rs_v3_copy(now.f, f->mc.specific_force);
+  rs_v3_copy(now.p, f->mc.x.p);
+  rs_v3_copy(now.v, f->mc.x.v);
+  const rs_flight_past *later = &now;
+  for (unsigned i = 0; i < f->past_count; i++) {
+    const rs_flight_past *p =
+        &f->past[(f->past_head + RS_FLIGHT_HISTORY - 1 - i) % RS_FLIGHT_HISTORY];
+    if (p->t <= t) {
+      fill_from_past(p, later, t, tr);
+      return true;
+    }
+    later = p;
+  }
+  fill_from_past(later, later, later->t, tr);
+  return false;
 }

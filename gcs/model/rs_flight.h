@@ -41,6 +41,13 @@ typedef struct {
   double throttle;  /* collective of the yaw-rate step; <= 0: hover throttle */
 } rs_manoeuvre_params;
 
+/* A past instant, for rs_flight_truth_at. */
+typedef struct {
+  double t, q[4], w[3], f[3], p[3], v[3];
+} rs_flight_past;
+
+#define RS_FLIGHT_HISTORY 128 /* control periods kept (0.256 s at 2 ms) */
+
 typedef struct {
   rs_multicopter mc;
   rs_ctrl ctrl;
@@ -53,6 +60,8 @@ typedef struct {
   double p_hold[2];   /* m, NED north and east position held */
   double ctrl_period; /* s, controller period (default 2 ms) */
   double ctrl_phase;  /* s since the last control update */
+  rs_flight_past past[RS_FLIGHT_HISTORY]; /* ring of recent instants */
+  unsigned past_head, past_count;
 } rs_flight;
 
 typedef struct {
@@ -80,3 +89,10 @@ void rs_flight_set_setpoint(rs_flight *f, const rs_setpoint *sp);
 /* Advance by dt seconds (any dt > 0; the controller runs at its own rate). */
 void rs_flight_step(rs_flight *f, double dt);
 void rs_flight_truth_get(const rs_flight *f, rs_flight_truth *tr);
+/* The truth at time t for callers that ask at any instant (several sensor
+ * models, a truth log): a later t steps the flight there; an earlier one
+ * within the last RS_FLIGHT_HISTORY control periods is interpolated from
+ * the kept instants (attitude by slerp). Fills q, roll/pitch/yaw, w,
+ * specific_force, p, v and t. Returns false when t is older than that
+ * (the oldest kept instant is given). */
+bool rs_flight_truth_at(rs_flight *f, double t, rs_flight_truth *tr);

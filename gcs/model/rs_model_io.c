@@ -23,36 +23,67 @@ static bool fail(char *err, size_t len, const char *fmt, ...) {
   return false;
 }
 
-/* Wanted columns: each quantity under its short and its BROAD name. */
+/* Each quantity under each of its spellings: ours, BROAD's, and the
+ * session export's names with units. The export's delta angle (dthx_rad,
+ * dt_s) covers the dt after t (t is a block's first sample); ours
+ * (dtheta_x, dt) the dt before t. */
 enum {
-  C_T, C_TS,
-  C_GX, C_GY, C_GZ, C_GXL, C_GYL, C_GZL,
-  C_DX, C_DY, C_DZ, C_DT,
-  C_AX, C_AY, C_AZ, C_AXL, C_AYL, C_AZL,
-  C_MX, C_MY, C_MZ, C_MXL, C_MYL, C_MZL,
-  C_COUNT
+  Q_T, Q_GX, Q_GY, Q_GZ, Q_AX, Q_AY, Q_AZ, Q_MX, Q_MY, Q_MZ,
+  Q_DX, Q_DY, Q_DZ, Q_DT, Q_EX, Q_EY, Q_EZ, Q_ET, Q_COUNT
+};
+#define SPELL_MAX 3
+static const char *const spelling[Q_COUNT][SPELL_MAX] = {
+  [Q_T] = {"t", "t_s"},
+  [Q_GX] = {"gx", "gyr_x_rad_s", "gx_rad_s"},
+  [Q_GY] = {"gy", "gyr_y_rad_s", "gy_rad_s"},
+  [Q_GZ] = {"gz", "gyr_z_rad_s", "gz_rad_s"},
+  [Q_AX] = {"ax", "acc_x_m_s2", "ax_m_s2"},
+  [Q_AY] = {"ay", "acc_y_m_s2", "ay_m_s2"},
+  [Q_AZ] = {"az", "acc_z_m_s2", "az_m_s2"},
+  [Q_MX] = {"mx", "mag_x_uT", "mx_uT"},
+  [Q_MY] = {"my", "mag_y_uT", "my_uT"},
+  [Q_MZ] = {"mz", "mag_z_uT", "mz_uT"},
+  [Q_DX] = {"dtheta_x"}, [Q_DY] = {"dtheta_y"}, [Q_DZ] = {"dtheta_z"}, [Q_DT] = {"dt"},
+  [Q_EX] = {"dthx_rad"}, [Q_EY] = {"dthy_rad"}, [Q_EZ] = {"dthz_rad"}, [Q_ET] = {"dt_s"},
 };
 
-#define E RS_CSV_EMPTY_OK
-static const rs_csv_column input_cols[C_COUNT] = {
-  {"t", 0}, {"t_s", 0},
-  {"gx", 0}, {"gy", 0}, {"gz", 0}, {"gyr_x_rad_s", 0}, {"gyr_y_rad_s", 0}, {"gyr_z_rad_s", 0},
-  {"dtheta_x", E}, {"dtheta_y", E}, {"dtheta_z", E}, {"dt", E},
-  {"ax", 0}, {"ay", 0}, {"az", 0}, {"acc_x_m_s2", 0}, {"acc_y_m_s2", 0}, {"acc_z_m_s2", 0},
-  {"mx", E}, {"my", E}, {"mz", E}, {"mag_x_uT", E}, {"mag_y_uT", E}, {"mag_z_uT", E},
-};
-#undef E
+typedef struct {
+  rs_csv_column cols[Q_COUNT * SPELL_MAX];
+  int col[Q_COUNT][SPELL_MAX]; /* index into cols, -1 when unused */
+  size_t n;
+  int use[Q_COUNT];            /* the column read for each quantity, -1 absent */
+} input_columns;
 
-/* Which of a triple's two spellings the header has: base index, or -1. */
-static int triple(const rs_csv_reader *r, int s, int l) {
-  bool hs = rs_csv_has(r, s) && rs_csv_has(r, s + 1) && rs_csv_has(r, s + 2);
-  bool hl = rs_csv_has(r, l) && rs_csv_has(r, l + 1) && rs_csv_has(r, l + 2);
-  return hs ? s : hl ? l : -1;
+static void columns_init(input_columns *ic) {
+  ic->n = 0;
+  for (int q = 0; q < Q_COUNT; q++)
+    for (int s = 0; s < SPELL_MAX; s++) {
+      ic->col[q][s] = -1;
+      if (!spelling[q][s])
+        continue;
+      bool optional_empty = (q >= Q_MX && q <= Q_MZ) || q >= Q_DX;
+      ic->cols[ic->n].name = spelling[q][s];
+      ic->cols[ic->n].flags = optional_empty ? RS_CSV_EMPTY_OK : 0;
+      ic->col[q][s] = (int)ic->n++;
+    }
 }
 
-static bool partial(const rs_csv_reader *r, int s) {
-  int k = rs_csv_has(r, s) + rs_csv_has(r, s + 1) + rs_csv_has(r, s + 2);
-  return k > 0 && k < 3;
+/* Pick each quantity's spelling; a triple must use one spelling for all
+ * three. Returns the first quantity of a half-given triple, or -1. */
+static int columns_pick(input_columns *ic, const rs_csv_reader *r) {
+  for (int q = 0; q < Q_COUNT; q++) {
+    ic->use[q] = -1;
+    for (int s = 0; s < SPELL_MAX && ic->use[q] < 0; s++)
+      if (ic->col[q][s] >= 0 && rs_csv_has(r, (size_t)ic->col[q][s]))
+        ic->use[q] = ic->col[q][s];
+  }
+  static const int triples[] = {Q_GX, Q_AX, Q_MX, Q_DX, Q_EX};
+  for (size_t i = 0; i < sizeof triples / sizeof triples[0]; i++) {
+    int q = triples[i], k = (ic->use[q] >= 0) + (ic->use[q + 1] >= 0) + (ic->use[q + 2] >= 0);
+    if (k == 1 || k == 2)
+      return q;
+  }
+  return -1;
 }
 
 void rs_model_input_free(rs_model_input *in) {
@@ -73,39 +104,52 @@ static bool grow(void **p, size_t *cap, size_t n, size_t size) {
   return true;
 }
 
+/* A delta angle and its interval: all four given, or all empty. */
+static int delta_angle(const double *v, const input_columns *ic, int q0, double d[3], double *dt) {
+  int nan = 0;
+  for (int k = 0; k < 4; k++)
+    nan += isnan(v[ic->use[q0 + k]]);
+  if (nan == 4)
+    return 0;
+  if (nan)
+    return -1;
+  for (int k = 0; k < 3; k++)
+    d[k] = v[ic->use[q0 + k]];
+  *dt = v[ic->use[q0 + 3]];
+  return *dt > 0 ? 1 : -2;
+}
+
 bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_model_input *out,
                           char *err, size_t err_len) {
   memset(out, 0, sizeof *out);
+  input_columns ic;
+  columns_init(&ic);
   rs_csv_error ce;
-  rs_csv_reader *r = rs_csv_open_text(text, len, input_cols, C_COUNT, &ce);
+  rs_csv_reader *r = rs_csv_open_text(text, len, ic.cols, ic.n, &ce);
   if (!r)
     return fail(err, err_len, "%s", ce.message);
-  int ct = rs_csv_has(r, C_T) ? C_T : rs_csv_has(r, C_TS) ? C_TS : -1;
-  int cg = triple(r, C_GX, C_GXL), ca = triple(r, C_AX, C_AXL), cm = triple(r, C_MX, C_MXL);
-  bool dangle = rs_csv_has(r, C_DX) && rs_csv_has(r, C_DY) && rs_csv_has(r, C_DZ) &&
-                rs_csv_has(r, C_DT);
   bool ok = false;
-  const int parts[] = {C_GX, C_GXL, C_AX, C_AXL, C_MX, C_MXL, C_DX};
-  for (size_t i = 0; i < sizeof parts / sizeof parts[0]; i++)
-    if (partial(r, parts[i])) {
-      fail(err, err_len, "input: the header has only some of %s,%s,%s: give all three",
-           input_cols[parts[i]].name, input_cols[parts[i] + 1].name, input_cols[parts[i] + 2].name);
-      goto out;
-    }
-  if (ct < 0 || ca < 0 || (cg < 0 && !dangle)) {
-    fail(err, err_len, "input: the header needs t (s), ax,ay,az (m/s^2) and gx,gy,gz (rad/s) "
-                       "or dtheta_x,dtheta_y,dtheta_z,dt; mx,my,mz (µT) are optional "
-                       "(line %lu has: %s%s%s...)",
-         rs_csv_line(r), rs_csv_header_count(r) > 0 ? rs_csv_header_name(r, 0) : "",
-         rs_csv_header_count(r) > 1 ? "," : "",
-         rs_csv_header_count(r) > 1 ? rs_csv_header_name(r, 1) : "");
+  int half = columns_pick(&ic, r);
+  if (half >= 0) {
+    fail(err, err_len, "input: the header has only some of %s,%s,%s: give all three",
+         spelling[half][0], spelling[half + 1][0], spelling[half + 2][0]);
     goto out;
   }
-  out->has_gyro = cg >= 0;
-  out->has_dangle = dangle;
-  out->has_mag = cm >= 0;
+  bool own_d = ic.use[Q_DX] >= 0 && ic.use[Q_DT] >= 0;
+  bool exp_d = !own_d && ic.use[Q_EX] >= 0 && ic.use[Q_ET] >= 0;
+  bool gyro = ic.use[Q_GX] >= 0, acc = ic.use[Q_AX] >= 0, mag = ic.use[Q_MX] >= 0;
+  if (ic.use[Q_T] < 0 || !acc || (!gyro && !own_d && !exp_d)) {
+    fail(err, err_len, "input: the header (line %lu) needs t [s], ax,ay,az [m/s^2] and gx,gy,gz "
+                       "[rad/s] or dtheta_x,dtheta_y,dtheta_z [rad] with dt [s]; mx,my,mz [uT] "
+                       "are optional",
+         rs_csv_line(r));
+    goto out;
+  }
+  out->has_gyro = gyro;
+  out->has_dangle = own_d || exp_d;
+  out->has_mag = mag;
   size_t cap_s = 0, cap_l = 0;
-  double v[C_COUNT];
+  double v[Q_COUNT * SPELL_MAX];
   for (;;) {
     int st = rs_csv_next(r, v, &ce);
     if (st == 0)
@@ -121,45 +165,45 @@ bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_
     }
     rs_est_sample *s = &out->s[out->n];
     memset(s, 0, sizeof *s);
-    s->t = v[ct];
+    s->t = v[ic.use[Q_T]];
     s->has_accel = true;
     for (int k = 0; k < 3; k++)
-      s->accel[k] = v[ca + k];
-    if (cg >= 0) {
+      s->accel[k] = v[ic.use[Q_AX + k]];
+    if (gyro) {
       s->has_gyro = true;
       for (int k = 0; k < 3; k++)
-        s->gyro[k] = v[cg + k];
+        s->gyro[k] = v[ic.use[Q_GX + k]];
     }
-    if (dangle) {
-      int nan = isnan(v[C_DX]) + isnan(v[C_DY]) + isnan(v[C_DZ]) + isnan(v[C_DT]);
-      if (nan > 0 && nan < 4) {
-        fail(err, err_len, "input line %lu: dtheta_x,dtheta_y,dtheta_z,dt must be all given "
-                           "or all empty", rs_csv_line(r));
+    if (own_d || exp_d) {
+      int q0 = own_d ? Q_DX : Q_EX;
+      int got = delta_angle(v, &ic, q0, s->dangle, &s->dangle_dt);
+      if (got == -1) {
+        fail(err, err_len, "input line %lu: %s,%s,%s,%s must be all given or all empty",
+             rs_csv_line(r), spelling[q0][0], spelling[q0 + 1][0], spelling[q0 + 2][0],
+             spelling[q0 + 3][0]);
         goto out;
       }
-      if (!nan && !(v[C_DT] > 0)) {
-        fail(err, err_len, "input line %lu: column dt must be positive (the delta angle's "
-                           "interval in seconds)", rs_csv_line(r));
+      if (got == -2) {
+        fail(err, err_len, "input line %lu: column %s must be positive (the delta angle's "
+                           "interval in seconds)", rs_csv_line(r), spelling[q0 + 3][0]);
         goto out;
       }
-      if (!nan) {
-        s->has_dangle = true;
-        s->dangle_dt = v[C_DT];
-        for (int k = 0; k < 3; k++)
-          s->dangle[k] = v[C_DX + k];
-      }
+      s->has_dangle = got == 1;
+      if (s->has_dangle && exp_d)
+        s->t += s->dangle_dt; /* the block ends dt after its first sample */
     }
-    if (cm >= 0) {
-      int nan = isnan(v[cm]) + isnan(v[cm + 1]) + isnan(v[cm + 2]);
+    if (mag) {
+      int nan = isnan(v[ic.use[Q_MX]]) + isnan(v[ic.use[Q_MY]]) + isnan(v[ic.use[Q_MZ]]);
       if (nan == 1 || nan == 2) {
         fail(err, err_len, "input line %lu: %s,%s,%s must be all given or all empty",
-             rs_csv_line(r), input_cols[cm].name, input_cols[cm + 1].name, input_cols[cm + 2].name);
+             rs_csv_line(r), ic.cols[ic.use[Q_MX]].name, ic.cols[ic.use[Q_MY]].name,
+             ic.cols[ic.use[Q_MZ]].name);
         goto out;
       }
       if (!nan) {
         s->has_mag = true;
         for (int k = 0; k < 3; k++)
-          s->mag[k] = v[cm + k];
+          s->mag[k] = v[ic.use[Q_MX + k]];
         out->n_mag++;
       }
     }

@@ -4,14 +4,17 @@
  * reader and writer.
  *
  * Input CSV, columns by header name in any order, others ignored:
- *   t | t_s                          s, required
- *   gx,gy,gz | gyr_x_rad_s,...       rad/s            \ one of the two,
- *   dtheta_x,dtheta_y,dtheta_z, dt   rad over dt s    / or both
- *   ax,ay,az | acc_x_m_s2,...        m/s^2 specific force, required
- *   mx,my,mz | mag_x_uT,...          µT, optional; empty fields = no
+ *   t                                s, required
+ *   gx,gy,gz                         rad/s            \ one of the two,
+ *   dtheta_x,dtheta_y,dtheta_z, dt   rad over the dt  / or both (then the
+ *                                    seconds before t   delta angle is used)
+ *   ax,ay,az                         m/s^2 specific force, required
+ *   mx,my,mz                         µT, optional; empty fields = no
  *                                    magnetometer sample on that row
- * (the long names are the BROAD benchmark's). The axis mapping (rs_axes,
- * "x,-y,-z" style) is applied to every vector.
+ * Also read: BROAD's names (t_s, gyr_x_rad_s, acc_x_m_s2, mag_x_uT) and the
+ * session export's (t_s, gx_rad_s, ax_m_s2, mx_uT, and its block delta
+ * angle dthx_rad.., dt_s over the dt_s seconds *after* t). The axis
+ * mapping (rs_axes, "x,-y,-z" style) is applied to every vector.
  *
  * Truth CSV: t | t_s, qw,qx,qy,qz | opt_qw,..., optional movement (rows
  * with movement != 1 are not scored, as BROAD does). "nan" or empty

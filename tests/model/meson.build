@@ -4,6 +4,7 @@ model_tests = {
   'model-lesson': 'test-model-lesson.c',
   'model-dynamics': 'test-model-dynamics.c',
   'model-estimators': 'test-model-estimators.c',
+  'model-io': 'test-model-io.c',
 }
 foreach name, src : model_tests
   exe = executable('test-' + name, src, dependencies: model_dep)

@@ -158,7 +158,29 @@ static void test_controller_steps(void) {
   CHECK(maxdist < 3.0);
 }
 
+/* rs_flight_truth_at: forward steps, the recent past interpolated, older
+ * instants refused. */
+static void test_truth_at(void) {
+  rs_flight f;
+  CHECK(rs_flight_init(&f, NULL));
+  rs_flight_set_manoeuvre(&f, RS_MANOEUVRE_ATTITUDE_STEPS, NULL);
+  rs_flight_truth a, b, c;
+  CHECK(rs_flight_truth_at(&f, 8.1234, &a)); /* in the first roll doublet */
+  CHECK_NEAR(a.t, 8.1234, 1e-9);
+  CHECK(rs_flight_truth_at(&f, 8.2, &b));
+  CHECK(rs_flight_truth_at(&f, 8.1234, &c)); /* back again: interpolated */
+  double qi[4], e[4];
+  rs_q_conj(qi, a.q);
+  rs_q_mul(e, c.q, qi);
+  CHECK(rs_q_angle(e) < 1e-5);
+  CHECK_NEAR(c.w[0], a.w[0], 2e-3);
+  CHECK_NEAR(c.specific_force[2], a.specific_force[2], 2e-3);
+  CHECK(fabs(b.roll) > 1 * RS_DEG); /* it did move */
+  CHECK(!rs_flight_truth_at(&f, 7.0, &c)); /* beyond the kept history */
+}
+
 int main(void) {
+  test_truth_at();
   test_constant_rotation();
   test_torque_free_tumble();
   test_free_fall_and_drag();
