@@ -272,9 +272,9 @@ static avr_cycle_count_t tick(struct avr_t *avr, avr_cycle_count_t when, void *p
   /* host bytes enter the ground radio at the ground UART's pace */
   double bt = 10.0 / b->radio.cfg.uart_bps;
   uint8_t v;
+  if (b->uplink_next_t < t)
+    b->uplink_next_t = t; /* an idle line: the next byte starts now */
   while (b->from_host.count && b->uplink_next_t <= t) {
-    if (b->uplink_next_t < t - bt)
-      b->uplink_next_t = t - bt;
     rig_byteq_get(&b->from_host, &v);
     sim_radio_input(&b->radio, SIM_RADIO_UP, b->uplink_next_t, v);
     b->uplink_next_t += bt;
