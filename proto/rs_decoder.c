@@ -1,5 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The streaming decoder: bytes in, whole messages and counters out. */
+#include <string.h>
+
 #include "rs_wire.h"
 
 void rs_decoder_init(rs_decoder *d, uint8_t *buf, uint16_t cap) {
@@ -80,13 +82,42 @@ int rs_decoder_push(rs_decoder *d, uint8_t byte, rs_msg *msg) {
   return 1;
 }
 
+/*
+ * Same result as pushing byte by byte, but copies runs up to the next
+ * delimiter at once (memchr and memcpy): the ground station imports
+ * hours of logs through here.
+ */
 size_t rs_decoder_feed(rs_decoder *d, const uint8_t *data, size_t len,
                        rs_msg *msg, int *got) {
   *got = 0;
-  for (size_t i = 0; i < len; i++) {
-    if (rs_decoder_push(d, data[i], msg)) {
+  size_t i = 0;
+  while (i < len) {
+    const uint8_t *z = memchr(data + i, 0, len - i);
+    size_t run = z ? (size_t)(z - (data + i)) : len - i;
+    if (d->overflow) {
+      d->c.bytes_in += (uint32_t)run;
+      d->c.bytes_discarded += (uint32_t)run;
+      i += run;
+    } else {
+      size_t room = d->cap - d->len;
+      size_t take = run < room ? run : room;
+      memcpy(d->buf + d->len, data + i, take);
+      d->len = (uint16_t)(d->len + take);
+      d->c.bytes_in += (uint32_t)take;
+      i += take;
+      if (take < run) {
+        /* the byte that does not fit starts the overflow, as in push (a
+         * non-zero byte never completes a message) */
+        (void)rs_decoder_push(d, data[i++], msg);
+        continue;
+      }
+    }
+    if (!z)
+      break;
+    /* the delimiter */
+    if (rs_decoder_push(d, data[i++], msg)) {
       *got = 1;
-      return i + 1;
+      return i;
     }
   }
   return len;

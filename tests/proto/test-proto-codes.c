@@ -14,6 +14,21 @@ static void test_crc(void) {
   /* chunked equals whole */
   uint16_t c = rs_crc16_update(RS_CRC16_INIT, v, 4);
   CHECK(rs_crc16_update(c, v + 4, 5) == 0x6F91);
+  /* the host's table equals the bit-by-bit definition (the AVR's) */
+  gen_rng r = {9};
+  for (int t = 0; t < 2000; t++) {
+    uint8_t buf[64];
+    size_t n = gen_below(&r, sizeof buf);
+    for (size_t i = 0; i < n; i++)
+      buf[i] = (uint8_t)gen_u32(&r);
+    uint16_t bits = RS_CRC16_INIT;
+    for (size_t i = 0; i < n; i++) {
+      bits ^= buf[i];
+      for (int k = 0; k < 8; k++)
+        bits = (bits & 1u) ? (uint16_t)((bits >> 1) ^ 0x8408u) : (uint16_t)(bits >> 1);
+    }
+    CHECK(rs_crc16_update(RS_CRC16_INIT, buf, n) == bits);
+  }
 }
 
 static int popcount(uint32_t x) {

@@ -261,7 +261,60 @@ static void golden_frame(void) {
         d.u.imu.block[0].gyr_sum[2] == 655360);
 }
 
+/* feed() (runs copied at once) and push() (byte by byte) agree exactly on
+ * damaged streams, small buffers included. */
+static void feed_equals_push(void) {
+  gen_rng r = {21};
+  static uint8_t s[200000];
+  for (int round = 0; round < 40; round++) {
+    size_t len = 0;
+    while (len + 2 * RS_FRAME_MAX < sizeof s) {
+      rs_msg m;
+      gen_msg(&r, &m, 0, (uint16_t)len);
+      size_t n = rs_encode(&m, s + len, sizeof s - len);
+      for (int k = (int)gen_below(&r, 3); k > 0; k--) /* damage */
+        s[len + gen_below(&r, (uint32_t)n)] ^= (uint8_t)(1u << gen_below(&r, 8));
+      len += n;
+      if (gen_below(&r, 8) == 0) /* garbage, sometimes long */
+        for (uint32_t g = gen_below(&r, 600); g > 0; g--)
+          s[len++] = (uint8_t)gen_u32(&r);
+    }
+    uint16_t cap = round % 2 ? RS_FRAME_INNER_MAX : 32;
+    static uint8_t ba[RS_FRAME_INNER_MAX], bb[RS_FRAME_INNER_MAX];
+    rs_decoder a, b;
+    rs_decoder_init(&a, ba, cap);
+    rs_decoder_init(&b, bb, cap);
+    uint32_t na = 0, nb = 0;
+    uint64_t ha = 0, hb = 0;
+    size_t at = 0;
+    while (at < len) {
+      size_t chunk = 1 + gen_below(&r, 900);
+      if (chunk > len - at)
+        chunk = len - at;
+      size_t pos = 0;
+      while (pos < chunk) {
+        rs_msg m;
+        int got;
+        pos += rs_decoder_feed(&a, s + at + pos, chunk - pos, &m, &got);
+        if (got)
+          ha = ha * 31 + m.seq + 7 * m.type, na++;
+      }
+      at += chunk;
+    }
+    for (size_t i = 0; i < len; i++) {
+      rs_msg m;
+      if (rs_decoder_push(&b, s[i], &m))
+        hb = hb * 31 + m.seq + 7 * m.type, nb++;
+    }
+    CHECK(na == nb && ha == hb);
+    CHECK(memcmp(&a.c, &b.c, sizeof a.c) == 0);
+    CHECK(a.len == b.len && a.overflow == b.overflow);
+    CHECK(a.c.bytes_in == len);
+  }
+}
+
 int main(void) {
+  feed_equals_push();
   explicit_imu();
   explicit_others();
   invalid_messages();
