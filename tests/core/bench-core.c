@@ -104,6 +104,46 @@ static double bare_loop(const char *db, guint64 rows) {
   return now_s() - t0;
 }
 
+/* The same loop with rows shaped like the store's IMU frames: the key
+ * (session, t_us, id) of a WITHOUT ROWID table, eight more integers and a
+ * 60-byte blob. What SQLite alone costs for our rows. Returns seconds. */
+static double bare_loop_shaped(const char *db, guint64 rows) {
+  double t0 = now_s();
+  sqlite3 *h = NULL;
+  g_assert_cmpint(sqlite3_open(db, &h), ==, SQLITE_OK);
+  sqlite3_exec(h, "PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;"
+                  "CREATE TABLE t (s INTEGER NOT NULL, t INTEGER NOT NULL, id INTEGER NOT NULL,"
+                  " a INTEGER NOT NULL, b INTEGER NOT NULL, c INTEGER NOT NULL, d INTEGER NOT NULL,"
+                  " e INTEGER NOT NULL, f INTEGER NOT NULL, g INTEGER NOT NULL, h INTEGER NOT NULL,"
+                  " data BLOB NOT NULL, PRIMARY KEY (s, t, id)) STRICT, WITHOUT ROWID",
+               NULL, NULL, NULL);
+  sqlite3_stmt *st = NULL;
+  sqlite3_prepare_v2(h, "INSERT INTO t VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)",
+                     -1, &st, NULL);
+  guint8 blob[60];
+  memset(blob, 0x5A, sizeof blob);
+  sqlite3_exec(h, "BEGIN", NULL, NULL, NULL);
+  for (guint64 i = 0; i < rows; i++) {
+    sqlite3_bind_int64(st, 1, 1);
+    sqlite3_bind_int64(st, 2, (gint64)(i * 50000));
+    sqlite3_bind_int64(st, 3, (gint64)i);
+    for (int k = 4; k <= 11; k++)
+      sqlite3_bind_int64(st, k, (gint64)(i * 7 + (guint64)k));
+    blob[i % sizeof blob] = (guint8)i;
+    sqlite3_bind_blob(st, 12, blob, sizeof blob, SQLITE_STATIC);
+    g_assert_cmpint(sqlite3_step(st), ==, SQLITE_DONE);
+    sqlite3_reset(st);
+    if (i % 20000 == 19999) {
+      sqlite3_exec(h, "COMMIT", NULL, NULL, NULL);
+      sqlite3_exec(h, "BEGIN", NULL, NULL, NULL);
+    }
+  }
+  sqlite3_exec(h, "COMMIT", NULL, NULL, NULL);
+  sqlite3_finalize(st);
+  sqlite3_close(h);
+  return now_s() - t0;
+}
+
 static gint64 rows_written(const char *db) {
   static const char *const tables[] = {"imu_frame", "mag_frame", "range_frame",
                                        "status_frame", "text_frame", "other_frame", "event",
@@ -153,6 +193,7 @@ int main(int argc, char **argv) {
   g_autofree char *db = g_build_filename(dir, "bench.db", NULL);
   g_autofree char *bare1 = g_build_filename(dir, "bare1.db", NULL);
   g_autofree char *bare2 = g_build_filename(dir, "bare2.db", NULL);
+  g_autofree char *bare3 = g_build_filename(dir, "bare3.db", NULL);
   FILE *f = fopen(cap, "wb");
   gen_capture_stats gs;
   double tg = now_s();
@@ -167,11 +208,13 @@ int main(int argc, char **argv) {
    * machine does not decide the ratio */
   guint64 frames = 0;
   gint64 session = 0, rows = 0;
-  double ti = INFINITY, tb1 = INFINITY, tb2 = INFINITY, td = INFINITY, tw = INFINITY;
+  double ti = INFINITY, tb1 = INFINITY, tb2 = INFINITY, tb3 = INFINITY, td = INFINITY,
+         tw = INFINITY;
   for (int run = 0; run < 3; run++) {
     unlink_db(db);
     unlink_db(bare1);
     unlink_db(bare2);
+    unlink_db(bare3);
     /* (MIN() evaluates its arguments twice: time first, then compare) */
     double w0 = wall_s();
     double t = import(cap, db, &frames, &session);
@@ -182,23 +225,27 @@ int main(int argc, char **argv) {
     tb1 = MIN(tb1, t);
     t = bare_loop(bare2, (guint64)rows);
     tb2 = MIN(tb2, t);
+    t = bare_loop_shaped(bare3, frames);
+    tb3 = MIN(tb3, t);
     t = decode_only(cap);
     td = MIN(td, t);
   }
-  double fi = frames / ti, fb1 = frames / tb1, fb2 = frames / tb2;
+  double fi = frames / ti, fb1 = frames / tb1, fb2 = frames / tb2, fb3 = frames / tb3;
   printf("times are CPU seconds of the benchmark's thread, best of 3\n");
   printf("import:            %8.0f frames/s  (%.3f s, %.3f s wall; %" G_GINT64_FORMAT
          " rows, %.1f per frame)\n",
          fi, ti, tw, rows, (double)rows / frames);
   printf("bare insert loop:  %8.0f frames/s  (one 8-integer row per frame, %.3f s)\n", fb1, tb1);
   printf("bare insert loop:  %8.0f frames/s  (as many rows as the import, %.3f s)\n", fb2, tb2);
-  printf("  of which decoding: %.3f s (%.0f %%: proto's decoder, mostly its bitwise CRC-16)\n",
+  printf("bare insert loop:  %8.0f frames/s  (rows shaped like ours: WITHOUT ROWID key, 8 integers,"
+         " a 60-byte blob, %.3f s)\n", fb3, tb3);
+  printf("  of which decoding: %.3f s (%.0f %%: proto's decoder)\n",
          td, 100 * td / ti);
   printf("  storing alone:     %8.0f frames/s, %.2f of the per-frame loop\n", frames / (ti - td),
          (frames / (ti - td)) / fb1);
-  printf("import / bare:     %.2f of the per-frame loop, %.2f of the same-rows loop "
-         "(goal >= 0.5)\n",
-         fi / fb1, fi / fb2);
+  printf("import / bare:     %.2f of the per-frame loop, %.2f of the same-rows loop, %.2f of the "
+         "loop with rows shaped like ours (goal >= 0.5)\n",
+         fi / fb1, fi / fb2, fi / fb3);
   printf("one hour imports in %.2f s wall: %.0fx faster than real time\n", tw / hours,
          3600 * hours / tw);
 
