@@ -3,6 +3,9 @@
 # library that the application and the tests in tests/ui link.
 if gui_found
   ui_app_id = 'io.github.rigscope.Rigscope'
+
+  subdir('data')
+
   # GTK 4.8 is Debian 12's: fail the build on anything newer
   ui_c_args = [
     '-DGDK_VERSION_MIN_REQUIRED=GDK_VERSION_4_8',
@@ -11,46 +14,68 @@ if gui_found
     '-DGLIB_VERSION_MAX_ALLOWED=GLIB_VERSION_2_74',
     '-DRS_APP_ID="' + ui_app_id + '"',
     '-DRIGSCOPE_VERSION="' + rs_version + '"',
+    # uninstalled runs find the schema and the helper programs here
+    '-DRS_SCHEMA_BUILD_DIR="' + ui_schema_dir + '"',
+    '-DRS_BUILD_ROOT="' + meson.project_build_root() + '"',
   ]
 
-  subdir('data')
-
-  ui_widget_sources = files(
-    'rs-attitude-feed.c',
-    'rs-theme.c',
+  ui_sources = files(
+    'pages/rs-calib-gates.c',
+    'pages/rs-calib-page.c',
     'pages/rs-chart-toolbar.c',
     'pages/rs-live-page.c',
+    'pages/rs-model-page.c',
+    'pages/rs-replay-page.c',
+    'pages/rs-session-list.c',
+    'rs-application.c',
+    'rs-attitude-feed.c',
+    'rs-heading-source.c',
+    'rs-helpers.c',
+    'rs-live-controller.c',
+    'rs-preferences.c',
+    'rs-theme.c',
+    'rs-window.c',
     'widgets/rs-attitude-scene.c',
     'widgets/rs-attitude-view.c',
     'widgets/rs-banner.c',
+    'widgets/rs-chart-series.c',
     'widgets/rs-compass.c',
     'widgets/rs-health-indicator.c',
-    
     'widgets/rs-point-cloud.c',
     'widgets/rs-projection-plot.c',
     'widgets/rs-range-readout.c',
     'widgets/rs-render.c',
-    'widgets/rs-chart-series.c',
     'widgets/rs-strip-chart.c',
     'widgets/rs-telemetry-view.c',
     'widgets/rs-time-axis.c',
     'widgets/rs-trace.c',
   )
 
-  ui_deps = [gtk_dep, epoxy_dep, m_dep, core_dep, model_dep]
+  ui_deps = [gtk_dep, epoxy_dep, m_dep, core_dep, model_dep, calib_dep, common_dep]
   ui_inc = include_directories('.', 'widgets', 'pages')
 
   rigscope_ui_lib = static_library('rigscope-ui',
-    ui_widget_sources, ui_resources,
+    ui_sources, ui_resources[1],
     c_args: ui_c_args,
     include_directories: ui_inc,
     dependencies: ui_deps,
   )
+  # calib/rs_linalg.h and gcs/model/rs_quat.h both define rs_v3_norm (the
+  # same function); until one is renamed, a program linking both needs this
+  ui_link_args = cc.get_supported_link_arguments('-Wl,--allow-multiple-definition')
   rigscope_ui_dep = declare_dependency(
     link_with: rigscope_ui_lib,
+    link_args: ui_link_args,
     include_directories: ui_inc,
     dependencies: ui_deps,
-    sources: ui_resources[1],
+    # the resources go into each program: from a static library the linker
+    # would drop them (nothing calls into them; a constructor registers them)
+    sources: ui_resources,
     compile_args: ui_c_args,
+  )
+
+  rigscope_gui = executable('rigscope', 'main.c',
+    dependencies: rigscope_ui_dep,
+    install: true,
   )
 endif

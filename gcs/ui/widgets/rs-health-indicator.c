@@ -94,8 +94,8 @@ rs_health_indicator_set (RsHealthIndicator *self, RsSourceState state, const RsL
     g_strlcpy (text, state == RS_SOURCE_STATE_REPLAYING || state == RS_SOURCE_STATE_PAUSED
                        ? "Replay" : "Not connected", sizeof text);
   else if (self->level == RS_HEALTH_OK)
-    g_snprintf (text, sizeof text, "%.1f frames/s · %.1f %% lost · %" G_GUINT64_FORMAT
-                " bad · RTT %s", h->frames_per_s, h->lost_pct, h->integrity_failures, rtt);
+    g_snprintf (text, sizeof text, "%.1f fr/s · %.1f %% lost · %" G_GUINT64_FORMAT
+                " bad · %s", h->frames_per_s, h->lost_pct, h->integrity_failures, rtt);
   else
     g_strlcpy (text, self->reason, sizeof text);
   if (h)
@@ -173,6 +173,7 @@ rs_health_indicator_init (RsHealthIndicator *self)
   self->label = gtk_label_new ("Not connected");
   gtk_label_set_ellipsize (GTK_LABEL (self->label), PANGO_ELLIPSIZE_END);
   gtk_label_set_max_width_chars (GTK_LABEL (self->label), 56);
+  gtk_label_set_width_chars (GTK_LABEL (self->label), 34);
   gtk_box_append (GTK_BOX (self->box), self->dot);
   gtk_box_append (GTK_BOX (self->box), self->label);
   gtk_widget_set_parent (self->box, GTK_WIDGET (self));

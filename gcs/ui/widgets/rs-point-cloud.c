@@ -54,19 +54,24 @@ rs_point_cloud_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
     extent = 1;
   double k = 0.4 * MIN (w, h) / extent, cx = w / 2, cy = h / 2;
 
-  /* sphere outline and the coverage regions, far side dim */
+  /* sphere outline and the coverage regions, far side dim; before there
+   * is a sphere the regions sit at the cloud's extent */
+  double sphere_r = self->radius > 0 ? self->radius : extent;
   if (self->radius > 0)
     {
       cairo_arc (cr, cx, cy, self->radius * k, 0, 2 * G_PI);
       gdk_cairo_set_source_rgba (cr, &pal.grid);
       cairo_set_line_width (cr, 1.5);
       cairo_stroke (cr);
-      double dot = MAX (2.5, self->radius * k * 0.07);
+    }
+  if (self->n_regions)
+    {
+      double dot = MAX (2.5, sphere_r * k * 0.07);
       for (int pass = 0; pass < 2; pass++)
         for (guint i = 0; i < self->n_regions; i++)
           {
-            double d[3] = { self->regions[i][0] * self->radius, self->regions[i][1] * self->radius,
-                            self->regions[i][2] * self->radius };
+            double d[3] = { self->regions[i][0] * sphere_r, self->regions[i][1] * sphere_r,
+                            self->regions[i][2] * sphere_r };
             double sx, sy, depth;
             to_view (self, d, &sx, &sy, &depth);
             gboolean near = depth < 0;

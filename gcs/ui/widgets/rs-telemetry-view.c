@@ -169,8 +169,8 @@ push_mag (RsTelemetryView *self, const rs_sample *s)
       if (!(flags & RS_COMPASS_DISTURBED))
         rs_attitude_feed_mag (&self->feed, s->t, cal);
     }
-  else if (!self->heading_fn)
-    rs_compass_set_heading (self->compass, 0, 0, RS_COMPASS_UNCALIBRATED);
+  else
+    rs_compass_set_heading (self->compass, 0, 0, flags | RS_COMPASS_UNCALIBRATED);
 }
 
 static void

@@ -1,0 +1,610 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "rs-replay-page.h"
+
+#include <math.h>
+
+#include "rs-banner.h"
+#include "rs-chart-toolbar.h"
+#include "rs-helpers.h"
+#include "rs-replay.h"
+#include "rs-session-list.h"
+#include "rs-store.h"
+
+static const double speeds[] = { 0.1, 0.25, 0.5, 1, 2, 5, 10, 20, 50 };
+static const char *const speed_names[] = { "0.1×", "0.25×", "0.5×", "1×", "2×", "5×", "10×",
+                                           "20×", "50×", NULL };
+#define SPEED_1X 3
+
+struct _RsReplayPage {
+  GtkWidget parent_instance;
+  GtkWidget *paned;
+  RsSessionList *sessions;
+  RsBanner *banner;
+  RsChartToolbar *toolbar;
+  GtkWidget *play, *back, *fwd, *speed, *scale, *pos_label, *export_button, *title;
+  RsTelemetryView *view;
+
+  char *db_path;
+  RsStore *store;
+  RsReplaySource *replay;
+  gint64 session;
+  gboolean updating;
+  char pos_text[64];
+};
+
+G_DEFINE_FINAL_TYPE (RsReplayPage, rs_replay_page, GTK_TYPE_WIDGET)
+
+static void
+format_pos (char *buf, gsize len, double t)
+{
+  if (!(t >= 0))
+    t = 0;
+  int m = (int) (t / 60);
+  g_snprintf (buf, len, "%d:%04.1f", m, t - 60 * m);
+}
+
+static char *
+scale_format (GtkScale *scale, double value, gpointer data)
+{
+  char buf[32];
+  format_pos (buf, sizeof buf, value);
+  return g_strdup (buf);
+}
+
+static void
+update_position (RsReplayPage *self)
+{
+  double pos = self->replay ? rs_source_get_position (RS_SOURCE (self->replay)) : 0;
+  double dur = self->replay ? rs_source_get_duration (RS_SOURCE (self->replay)) : 0;
+  char a[32], b[32];
+  format_pos (a, sizeof a, pos);
+  format_pos (b, sizeof b, dur);
+  g_snprintf (self->pos_text, sizeof self->pos_text, "%s / %s", a, b);
+  gtk_label_set_text (GTK_LABEL (self->pos_label), self->pos_text);
+  self->updating = TRUE;
+  gtk_range_set_value (GTK_RANGE (self->scale), pos);
+  self->updating = FALSE;
+  for (guint i = 0; i < RS_N_CHARTS; i++)
+    rs_strip_chart_set_cursor (rs_telemetry_view_get_chart (self->view, i), pos);
+}
+
+static void
+update_controls (RsReplayPage *self)
+{
+  gboolean have = self->replay != NULL;
+  gboolean playing = have && rs_source_get_state (RS_SOURCE (self->replay)) == RS_SOURCE_STATE_REPLAYING;
+  gtk_button_set_icon_name (GTK_BUTTON (self->play), playing ? "media-playback-pause-symbolic"
+                                                             : "media-playback-start-symbolic");
+  gtk_widget_set_tooltip_text (self->play, playing ? "Pause (Ctrl+P)" : "Play (Ctrl+P)");
+  for (GtkWidget *w = gtk_widget_get_first_child (gtk_widget_get_parent (self->play)); w;
+       w = gtk_widget_get_next_sibling (w))
+    if (w != self->title)
+      gtk_widget_set_sensitive (w, have);
+}
+
+/* Show the window of data that ends at the replay position. */
+typedef struct {
+  GArray *a;
+} Fill;
+
+static gboolean
+collect (const rs_sample *s, gpointer data)
+{
+  g_array_append_val (((Fill *) data)->a, *s);
+  return TRUE;
+}
+
+static void
+refill (RsReplayPage *self)
+{
+  if (!self->replay)
+    return;
+  double pos = rs_source_get_position (RS_SOURCE (self->replay));
+  double span = rs_time_axis_get_span (rs_telemetry_view_get_axis (self->view));
+  Fill f = { g_array_new (FALSE, FALSE, sizeof (rs_sample)) };
+  g_autoptr (GError) err = NULL;
+  rs_telemetry_view_clear (self->view);
+  if (!rs_source_read_range (RS_SOURCE (self->replay), MAX (0, pos - span), pos + 1e-9,
+                             RS_KINDS_SENSORS, collect, &f, &err))
+    rs_banner_show (self->banner, RS_BANNER_ERROR, err->message, NULL, NULL);
+  rs_telemetry_view_push (self->view, (const rs_sample *) f.a->data, f.a->len);
+  /* the right edge is the cursor, even where there is no sample */
+  rs_time_axis_set_latest (rs_telemetry_view_get_axis (self->view), pos);
+  g_array_unref (f.a);
+  update_position (self);
+}
+
+static void
+on_samples (RsSource *src, gconstpointer samples, guint n, RsReplayPage *self)
+{
+  rs_telemetry_view_push (self->view, samples, n);
+}
+
+static void
+on_position (GObject *src, GParamSpec *ps, RsReplayPage *self)
+{
+  rs_time_axis_set_latest (rs_telemetry_view_get_axis (self->view),
+                           rs_source_get_position (RS_SOURCE (self->replay)));
+  update_position (self);
+}
+
+static void
+on_state (GObject *src, GParamSpec *ps, RsReplayPage *self)
+{
+  update_controls (self);
+}
+
+static void
+close_replay (RsReplayPage *self)
+{
+  if (!self->replay)
+    return;
+  g_signal_handlers_disconnect_by_data (self->replay, self);
+  rs_source_pause (RS_SOURCE (self->replay), NULL);
+  g_clear_object (&self->replay);
+  self->session = 0;
+}
+
+static void
+add_time_marks (RsReplayPage *self, double dur)
+{
+  gtk_scale_clear_marks (GTK_SCALE (self->scale));
+  if (!(dur > 0))
+    return;
+  double step = rs_nice_step (dur, 8, TRUE);
+  for (double t = 0; t <= dur + 1e-9; t += step)
+    {
+      char buf[32];
+      rs_format_time (buf, sizeof buf, t, step);
+      gtk_scale_add_mark (GTK_SCALE (self->scale), t, GTK_POS_BOTTOM, buf);
+    }
+}
+
+gboolean
+rs_replay_page_open (RsReplayPage *self, gint64 session, GError **error)
+{
+  g_return_val_if_fail (RS_IS_REPLAY_PAGE (self), FALSE);
+  close_replay (self);
+  if (!self->store)
+    {
+      g_autofree char *path = rs_store_resolve_path (self->db_path);
+      self->store = rs_store_open (path, RS_STORE_OPEN_READ_ONLY, error);
+      if (!self->store)
+        return FALSE;
+    }
+  self->replay = rs_replay_source_new (self->store, session, error);
+  if (!self->replay)
+    {
+      update_controls (self);
+      return FALSE;
+    }
+  self->session = session;
+  g_signal_connect (self->replay, "samples", G_CALLBACK (on_samples), self);
+  g_signal_connect (self->replay, "notify::position", G_CALLBACK (on_position), self);
+  g_signal_connect (self->replay, "notify::state", G_CALLBACK (on_state), self);
+  const RsSessionInfo *info = rs_replay_source_get_info (self->replay);
+  double dur = rs_source_get_duration (RS_SOURCE (self->replay));
+  gtk_range_set_range (GTK_RANGE (self->scale), 0, MAX (dur, 0.1));
+  add_time_marks (self, dur);
+  g_autofree char *title = g_strdup_printf ("Session %" G_GINT64_FORMAT "%s%s", session,
+                                            info && info->notes && *info->notes ? ": " : "",
+                                            info && info->notes ? info->notes : "");
+  gtk_label_set_text (GTK_LABEL (self->title), title);
+  rs_session_list_select (self->sessions, session);
+  rs_source_set_speed (RS_SOURCE (self->replay),
+                       speeds[MIN (gtk_drop_down_get_selected (GTK_DROP_DOWN (self->speed)),
+                                   G_N_ELEMENTS (speeds) - 1)], NULL);
+  rs_banner_hide (self->banner);
+  /* show the first window's worth at once, cursor at its end */
+  double span = rs_time_axis_get_span (rs_telemetry_view_get_axis (self->view));
+  rs_source_seek (RS_SOURCE (self->replay), MIN (span, dur), NULL);
+  rs_time_axis_set_follow (rs_telemetry_view_get_axis (self->view), TRUE);
+  refill (self);
+  update_controls (self);
+  return TRUE;
+}
+
+gboolean
+rs_replay_page_open_spec (RsReplayPage *self, const char *spec, GError **error)
+{
+  if (!self->store)
+    {
+      g_autofree char *path = rs_store_resolve_path (self->db_path);
+      self->store = rs_store_open (path, RS_STORE_OPEN_READ_ONLY, error);
+      if (!self->store)
+        return FALSE;
+    }
+  gint64 id = rs_store_find_session (self->store, spec, error);
+  return id > 0 && rs_replay_page_open (self, id, error);
+}
+
+static void
+on_session_activated (RsSessionList *list, gint64 id, RsReplayPage *self)
+{
+  g_autoptr (GError) err = NULL;
+  if (!rs_replay_page_open (self, id, &err))
+    rs_banner_show (self->banner, RS_BANNER_ERROR, err->message, NULL, NULL);
+}
+
+void
+rs_replay_page_refresh (RsReplayPage *self)
+{
+  g_autoptr (GError) err = NULL;
+  /* a new connection sees sessions recorded since */
+  g_clear_object (&self->store); /* a replay keeps its own reference */
+  if (!rs_session_list_load (self->sessions, self->db_path, &err))
+    rs_banner_show (self->banner, RS_BANNER_ERROR, err->message, "Try again", NULL);
+}
+
+void
+rs_replay_page_set_library (RsReplayPage *self, const char *db_path)
+{
+  g_free (self->db_path);
+  self->db_path = g_strdup (db_path);
+  close_replay (self);
+  rs_replay_page_refresh (self);
+}
+
+guint
+rs_replay_page_get_n_sessions (RsReplayPage *self)
+{
+  return rs_session_list_get_n (self->sessions);
+}
+
+gint64
+rs_replay_page_get_session (RsReplayPage *self)
+{
+  return self->session;
+}
+
+/* ---- transport --------------------------------------------------------------- */
+
+void
+rs_replay_page_toggle_play (RsReplayPage *self)
+{
+  if (!self->replay)
+    return;
+  g_autoptr (GError) err = NULL;
+  RsSource *src = RS_SOURCE (self->replay);
+  gboolean ok;
+  if (rs_source_get_state (src) == RS_SOURCE_STATE_REPLAYING)
+    ok = rs_source_pause (src, &err);
+  else
+    {
+      if (rs_source_get_state (src) == RS_SOURCE_STATE_ENDED)
+        rs_telemetry_view_clear (self->view);
+      rs_time_axis_set_follow (rs_telemetry_view_get_axis (self->view), TRUE);
+      ok = rs_source_play (src, &err);
+    }
+  if (!ok)
+    rs_banner_show (self->banner, RS_BANNER_ERROR, err->message, NULL, NULL);
+  update_controls (self);
+}
+
+gboolean
+rs_replay_page_is_playing (RsReplayPage *self)
+{
+  return self->replay && rs_source_get_state (RS_SOURCE (self->replay)) == RS_SOURCE_STATE_REPLAYING;
+}
+
+void
+rs_replay_page_set_speed (RsReplayPage *self, double speed)
+{
+  for (guint i = 0; i < G_N_ELEMENTS (speeds); i++)
+    if (fabs (speeds[i] - speed) < 1e-9)
+      gtk_drop_down_set_selected (GTK_DROP_DOWN (self->speed), i);
+}
+
+void
+rs_replay_page_seek (RsReplayPage *self, double t)
+{
+  if (!self->replay)
+    return;
+  g_autoptr (GError) err = NULL;
+  if (!rs_source_seek (RS_SOURCE (self->replay), t, &err))
+    {
+      rs_banner_show (self->banner, RS_BANNER_ERROR, err->message, NULL, NULL);
+      return;
+    }
+  rs_time_axis_set_follow (rs_telemetry_view_get_axis (self->view), TRUE);
+  refill (self);
+}
+
+void
+rs_replay_page_step (RsReplayPage *self, int n)
+{
+  if (!self->replay || n == 0)
+    return;
+  rs_source_step (RS_SOURCE (self->replay), n);
+  rs_time_axis_set_follow (rs_telemetry_view_get_axis (self->view), TRUE);
+  refill (self);
+  update_controls (self);
+}
+
+double
+rs_replay_page_get_position (RsReplayPage *self)
+{
+  return self->replay ? rs_source_get_position (RS_SOURCE (self->replay)) : 0;
+}
+
+double
+rs_replay_page_get_duration (RsReplayPage *self)
+{
+  return self->replay ? rs_source_get_duration (RS_SOURCE (self->replay)) : 0;
+}
+
+const char *
+rs_replay_page_get_position_text (RsReplayPage *self)
+{
+  return self->pos_text;
+}
+
+static void
+on_scale_changed (GtkRange *r, RsReplayPage *self)
+{
+  if (!self->updating)
+    rs_replay_page_seek (self, gtk_range_get_value (r));
+}
+
+static void
+on_speed (GObject *dd, GParamSpec *ps, RsReplayPage *self)
+{
+  guint i = gtk_drop_down_get_selected (GTK_DROP_DOWN (dd));
+  if (self->replay && i < G_N_ELEMENTS (speeds))
+    rs_source_set_speed (RS_SOURCE (self->replay), speeds[i], NULL);
+}
+
+static void
+on_play_clicked (GtkButton *b, RsReplayPage *self)
+{
+  rs_replay_page_toggle_play (self);
+}
+
+static void
+on_back_clicked (GtkButton *b, RsReplayPage *self)
+{
+  rs_replay_page_step (self, -1);
+}
+
+static void
+on_fwd_clicked (GtkButton *b, RsReplayPage *self)
+{
+  rs_replay_page_step (self, 1);
+}
+
+/* ---- export ----------------------------------------------------------------- */
+
+static void
+export_done (GObject *src, GAsyncResult *res, gpointer data)
+{
+  GTask *task = data;
+  g_autoptr (GError) err = NULL;
+  g_autofree char *out = NULL, *errtext = NULL;
+  GSubprocess *proc = G_SUBPROCESS (src);
+  if (!g_subprocess_communicate_utf8_finish (proc, res, &out, &errtext, &err))
+    g_task_return_error (task, g_steal_pointer (&err));
+  else if (!g_subprocess_get_successful (proc))
+    g_task_return_new_error (task, G_IO_ERROR, G_IO_ERROR_FAILED, "Export failed: %s",
+                             errtext && *errtext ? g_strstrip (errtext) : "rigscope-cli export failed");
+  else
+    g_task_return_boolean (task, TRUE);
+  g_object_unref (task);
+}
+
+void
+rs_replay_page_export_range (RsReplayPage *self, double t0, double t1, const char *csv_path,
+                             GAsyncReadyCallback done, gpointer user_data)
+{
+  GTask *task = g_task_new (self, NULL, done, user_data);
+  g_autoptr (GError) err = NULL;
+  if (!self->replay)
+    {
+      g_task_return_new_error (task, G_IO_ERROR, G_IO_ERROR_FAILED,
+                               "Open a session first: there is nothing to export");
+      g_object_unref (task);
+      return;
+    }
+  g_autofree char *cli = rs_find_helper ("rigscope-cli", &err);
+  if (!cli)
+    {
+      g_task_return_error (task, g_steal_pointer (&err));
+      g_object_unref (task);
+      return;
+    }
+  g_autofree char *db = rs_store_resolve_path (self->db_path);
+  g_autofree char *id = g_strdup_printf ("%" G_GINT64_FORMAT, self->session);
+  char from[G_ASCII_DTOSTR_BUF_SIZE], to[G_ASCII_DTOSTR_BUF_SIZE];
+  g_ascii_dtostr (from, sizeof from, MAX (t0, 0));
+  g_ascii_dtostr (to, sizeof to, t1);
+  /* the CLI's export is the one CSV writer: SI units named in the header */
+  GSubprocess *proc = g_subprocess_new (G_SUBPROCESS_FLAGS_STDOUT_PIPE | G_SUBPROCESS_FLAGS_STDERR_PIPE,
+                                        &err, cli, "export", id, "--csv", csv_path, "--from", from,
+                                        "--to", to, "--units-in-names", "--db", db, NULL);
+  if (!proc)
+    {
+      g_task_return_error (task, g_steal_pointer (&err));
+      g_object_unref (task);
+      return;
+    }
+  g_subprocess_communicate_utf8_async (proc, NULL, NULL, export_done, task);
+  g_object_unref (proc);
+}
+
+gboolean
+rs_replay_page_export_finish (RsReplayPage *self, GAsyncResult *res, GError **error)
+{
+  return g_task_propagate_boolean (G_TASK (res), error);
+}
+
+static void
+on_exported (GObject *src, GAsyncResult *res, gpointer path)
+{
+  RsReplayPage *self = RS_REPLAY_PAGE (src);
+  g_autoptr (GError) err = NULL;
+  if (rs_replay_page_export_finish (self, res, &err))
+    {
+      g_autofree char *msg = g_strdup_printf ("Exported to %s (SI units, named in the header)",
+                                              (char *) path);
+      rs_banner_show (self->banner, RS_BANNER_INFO, msg, NULL, NULL);
+    }
+  else
+    rs_banner_show (self->banner, RS_BANNER_ERROR, err->message, NULL, NULL);
+  g_free (path);
+}
+
+static void
+on_export_file (GtkNativeDialog *dialog, int response, RsReplayPage *self)
+{
+  if (response == GTK_RESPONSE_ACCEPT)
+    {
+      g_autoptr (GFile) file = gtk_file_chooser_get_file (GTK_FILE_CHOOSER (dialog));
+      char *path = g_file_get_path (file);
+      double t0, t1;
+      rs_time_axis_get_range (rs_telemetry_view_get_axis (self->view), &t0, &t1);
+      rs_replay_page_export_range (self, t0, t1, path, on_exported, path);
+    }
+  g_object_unref (dialog);
+}
+
+void
+rs_replay_page_export_visible (RsReplayPage *self)
+{
+  if (!self->replay)
+    {
+      rs_banner_show (self->banner, RS_BANNER_WARNING, "Open a session first: there is nothing to export",
+                      NULL, NULL);
+      return;
+    }
+  GtkWindow *top = GTK_WINDOW (gtk_widget_get_root (GTK_WIDGET (self)));
+  GtkFileChooserNative *fc = gtk_file_chooser_native_new ("Export Visible Range to CSV", top,
+                                                          GTK_FILE_CHOOSER_ACTION_SAVE, "_Export",
+                                                          "_Cancel");
+  double t0, t1;
+  rs_time_axis_get_range (rs_telemetry_view_get_axis (self->view), &t0, &t1);
+  g_autofree char *name = g_strdup_printf ("session-%" G_GINT64_FORMAT "-%.0f-%.0fs.csv",
+                                           self->session, MAX (t0, 0), t1);
+  gtk_file_chooser_set_current_name (GTK_FILE_CHOOSER (fc), name);
+  g_signal_connect (fc, "response", G_CALLBACK (on_export_file), self);
+  gtk_native_dialog_show (GTK_NATIVE_DIALOG (fc));
+}
+
+static void
+on_export_clicked (GtkButton *b, RsReplayPage *self)
+{
+  rs_replay_page_export_visible (self);
+}
+
+/* ---- object ----------------------------------------------------------------- */
+
+static void
+rs_replay_page_dispose (GObject *obj)
+{
+  RsReplayPage *self = RS_REPLAY_PAGE (obj);
+  close_replay (self);
+  g_clear_object (&self->store);
+  g_clear_pointer (&self->paned, gtk_widget_unparent);
+  g_clear_pointer (&self->db_path, g_free);
+  G_OBJECT_CLASS (rs_replay_page_parent_class)->dispose (obj);
+}
+
+static void
+rs_replay_page_class_init (RsReplayPageClass *klass)
+{
+  G_OBJECT_CLASS (klass)->dispose = rs_replay_page_dispose;
+  gtk_widget_class_set_layout_manager_type (GTK_WIDGET_CLASS (klass), GTK_TYPE_BIN_LAYOUT);
+  gtk_widget_class_set_css_name (GTK_WIDGET_CLASS (klass), "rs-replay-page");
+}
+
+static GtkWidget *
+icon_button (const char *icon, const char *tip, GCallback cb, gpointer data)
+{
+  GtkWidget *b = gtk_button_new_from_icon_name (icon);
+  gtk_widget_set_tooltip_text (b, tip);
+  g_signal_connect (b, "clicked", cb, data);
+  return b;
+}
+
+static void
+rs_replay_page_init (RsReplayPage *self)
+{
+  self->sessions = RS_SESSION_LIST (rs_session_list_new ());
+  g_signal_connect (self->sessions, "activated", G_CALLBACK (on_session_activated), self);
+  gtk_widget_set_size_request (GTK_WIDGET (self->sessions), -1, 120);
+
+  self->view = RS_TELEMETRY_VIEW (rs_telemetry_view_new ());
+  gtk_widget_set_vexpand (GTK_WIDGET (self->view), TRUE);
+  self->banner = RS_BANNER (rs_banner_new ());
+
+  GtkWidget *bar = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 6);
+  gtk_widget_set_margin_start (bar, 6);
+  gtk_widget_set_margin_end (bar, 6);
+  gtk_widget_set_margin_top (bar, 4);
+  self->title = gtk_label_new ("Choose a session above");
+  gtk_widget_add_css_class (self->title, "heading");
+  self->back = icon_button ("media-seek-backward-symbolic", "One sample back (Ctrl+[)",
+                            G_CALLBACK (on_back_clicked), self);
+  self->play = icon_button ("media-playback-start-symbolic", "Play (Ctrl+P)",
+                            G_CALLBACK (on_play_clicked), self);
+  self->fwd = icon_button ("media-seek-forward-symbolic", "One sample forward (Ctrl+])",
+                           G_CALLBACK (on_fwd_clicked), self);
+  self->speed = gtk_drop_down_new_from_strings (speed_names);
+  gtk_drop_down_set_selected (GTK_DROP_DOWN (self->speed), SPEED_1X);
+  gtk_widget_set_tooltip_text (self->speed, "Replay speed");
+  g_signal_connect (self->speed, "notify::selected", G_CALLBACK (on_speed), self);
+  self->scale = gtk_scale_new_with_range (GTK_ORIENTATION_HORIZONTAL, 0, 1, 0.1);
+  gtk_scale_set_draw_value (GTK_SCALE (self->scale), TRUE);
+  gtk_scale_set_value_pos (GTK_SCALE (self->scale), GTK_POS_TOP);
+  gtk_scale_set_format_value_func (GTK_SCALE (self->scale), scale_format, NULL, NULL);
+  gtk_widget_set_hexpand (self->scale, TRUE);
+  gtk_widget_set_tooltip_text (self->scale, "Timeline: drag to seek");
+  g_signal_connect (self->scale, "value-changed", G_CALLBACK (on_scale_changed), self);
+  self->pos_label = gtk_label_new ("0:00.0 / 0:00.0");
+  gtk_widget_add_css_class (self->pos_label, "numeric");
+  self->export_button = icon_button ("document-send-symbolic",
+                                     "Export the visible range to CSV (Ctrl+E)",
+                                     G_CALLBACK (on_export_clicked), self);
+  gtk_box_append (GTK_BOX (bar), self->title);
+  gtk_box_append (GTK_BOX (bar), self->back);
+  gtk_box_append (GTK_BOX (bar), self->play);
+  gtk_box_append (GTK_BOX (bar), self->fwd);
+  gtk_box_append (GTK_BOX (bar), self->speed);
+  gtk_box_append (GTK_BOX (bar), self->scale);
+  gtk_box_append (GTK_BOX (bar), self->pos_label);
+  gtk_box_append (GTK_BOX (bar), self->export_button);
+
+  self->toolbar = RS_CHART_TOOLBAR (rs_chart_toolbar_new (rs_telemetry_view_get_axis (self->view)));
+  for (guint i = 0; i < RS_N_CHARTS; i++)
+    rs_chart_toolbar_add_chart (self->toolbar, rs_telemetry_view_get_chart (self->view, i));
+
+  GtkWidget *lower = gtk_box_new (GTK_ORIENTATION_VERTICAL, 0);
+  gtk_box_append (GTK_BOX (lower), GTK_WIDGET (self->banner));
+  gtk_box_append (GTK_BOX (lower), bar);
+  gtk_box_append (GTK_BOX (lower), GTK_WIDGET (self->toolbar));
+  gtk_box_append (GTK_BOX (lower), GTK_WIDGET (self->view));
+
+  self->paned = gtk_paned_new (GTK_ORIENTATION_VERTICAL);
+  gtk_paned_set_start_child (GTK_PANED (self->paned), GTK_WIDGET (self->sessions));
+  gtk_paned_set_end_child (GTK_PANED (self->paned), lower);
+  gtk_paned_set_position (GTK_PANED (self->paned), 150);
+  gtk_paned_set_resize_start_child (GTK_PANED (self->paned), FALSE);
+  gtk_widget_set_parent (self->paned, GTK_WIDGET (self));
+  update_controls (self);
+}
+
+GtkWidget *
+rs_replay_page_new (void)
+{
+  return g_object_new (RS_TYPE_REPLAY_PAGE, NULL);
+}
+
+void
+rs_replay_page_set_practical_units (RsReplayPage *self, gboolean practical)
+{
+  rs_telemetry_view_set_practical_units (self->view, practical);
+}
+
+RsTelemetryView *
+rs_replay_page_get_view (RsReplayPage *self)
+{
+  return self->view;
+}

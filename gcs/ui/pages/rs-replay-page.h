@@ -1,0 +1,54 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The Replay page: the library's sessions (date, duration, port, notes,
+ * size), and the chosen one played back through the core's RsReplaySource
+ * into the same charts and views as live: a timeline labelled in time,
+ * play / pause / speed / step, CSV export of the visible range (through
+ * rigscope-cli export) and charts saved as PNG.
+ */
+#pragma once
+
+#include <gtk/gtk.h>
+
+#include "rs-telemetry-view.h"
+
+G_BEGIN_DECLS
+
+#define RS_TYPE_REPLAY_PAGE (rs_replay_page_get_type ())
+G_DECLARE_FINAL_TYPE (RsReplayPage, rs_replay_page, RS, REPLAY_PAGE, GtkWidget)
+
+GtkWidget       *rs_replay_page_new (void);
+/* NULL: the core's default library. Re-reads the session list. */
+void             rs_replay_page_set_library (RsReplayPage *self, const char *db_path);
+void             rs_replay_page_refresh (RsReplayPage *self);
+guint            rs_replay_page_get_n_sessions (RsReplayPage *self);
+/* Open a session by id; FALSE with error when it cannot be read. */
+gboolean         rs_replay_page_open (RsReplayPage *self, gint64 session, GError **error);
+/* The same from "3" or "last". */
+gboolean         rs_replay_page_open_spec (RsReplayPage *self, const char *spec, GError **error);
+gint64           rs_replay_page_get_session (RsReplayPage *self);
+
+void             rs_replay_page_toggle_play (RsReplayPage *self);
+gboolean         rs_replay_page_is_playing (RsReplayPage *self);
+void             rs_replay_page_set_speed (RsReplayPage *self, double speed);
+/* Seek to t [s]: the views show the window ending at t. */
+void             rs_replay_page_seek (RsReplayPage *self, double t);
+void             rs_replay_page_step (RsReplayPage *self, int n);
+double           rs_replay_page_get_position (RsReplayPage *self);
+double           rs_replay_page_get_duration (RsReplayPage *self);
+
+/* Ask for a file and export the charts' visible time range to CSV. */
+void             rs_replay_page_export_visible (RsReplayPage *self);
+/* The same to a given file; done is called when it finished. */
+void             rs_replay_page_export_range (RsReplayPage *self, double t0, double t1,
+                                              const char *csv_path, GAsyncReadyCallback done,
+                                              gpointer user_data);
+gboolean         rs_replay_page_export_finish (RsReplayPage *self, GAsyncResult *res,
+                                               GError **error);
+
+void             rs_replay_page_set_practical_units (RsReplayPage *self, gboolean practical);
+RsTelemetryView *rs_replay_page_get_view (RsReplayPage *self);
+/* The time shown under the timeline ("1:23.4 / 10:00.0"). */
+const char      *rs_replay_page_get_position_text (RsReplayPage *self);
+
+G_END_DECLS

@@ -1,0 +1,294 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "rs-session-list.h"
+
+/* ---- one row ---------------------------------------------------------------- */
+
+#define RS_TYPE_SESSION_ITEM (rs_session_item_get_type ())
+G_DECLARE_FINAL_TYPE (RsSessionItem, rs_session_item, RS, SESSION_ITEM, GObject)
+
+struct _RsSessionItem {
+  GObject parent_instance;
+  gint64 id;
+  char *date, *duration, *port, *notes, *size;
+};
+
+G_DEFINE_FINAL_TYPE (RsSessionItem, rs_session_item, G_TYPE_OBJECT)
+
+static void
+rs_session_item_finalize (GObject *obj)
+{
+  RsSessionItem *s = RS_SESSION_ITEM (obj);
+  g_free (s->date);
+  g_free (s->duration);
+  g_free (s->port);
+  g_free (s->notes);
+  g_free (s->size);
+  G_OBJECT_CLASS (rs_session_item_parent_class)->finalize (obj);
+}
+
+static void
+rs_session_item_class_init (RsSessionItemClass *klass)
+{
+  G_OBJECT_CLASS (klass)->finalize = rs_session_item_finalize;
+}
+
+static void
+rs_session_item_init (RsSessionItem *s)
+{
+}
+
+static char *
+format_duration (double s)
+{
+  if (!(s > 0))
+    return g_strdup ("—");
+  int t = (int) s;
+  if (t >= 3600)
+    return g_strdup_printf ("%d:%02d:%02d", t / 3600, t / 60 % 60, t % 60);
+  return g_strdup_printf ("%d:%02d.%d", t / 60, t % 60, (int) ((s - t) * 10));
+}
+
+static RsSessionItem *
+item_new (const RsSessionInfo *info)
+{
+  RsSessionItem *s = g_object_new (RS_TYPE_SESSION_ITEM, NULL);
+  s->id = info->id;
+  g_autoptr (GDateTime) dt = g_date_time_new_from_unix_local (info->start_us / G_USEC_PER_SEC);
+  s->date = dt ? g_date_time_format (dt, "%Y-%m-%d %H:%M:%S") : g_strdup ("?");
+  s->duration = format_duration (info->duration_s);
+  if (!info->end_us && g_strcmp0 (info->origin, "live") == 0)
+    {
+      char *d = g_strconcat (s->duration, " (open)", NULL);
+      g_free (s->duration);
+      s->duration = d;
+    }
+  s->port = g_strdup (info->port ? info->port : "");
+  s->notes = g_strdup (info->notes ? info->notes : "");
+  g_autofree char *bytes = g_format_size ((guint64) MAX (info->raw_bytes, 0));
+  s->size = g_strdup_printf ("%s, %" G_GINT64_FORMAT " frames", bytes, info->frames);
+  return s;
+}
+
+static const char *
+item_text (RsSessionItem *s, const char *column)
+{
+  if (g_str_equal (column, "date")) return s->date;
+  if (g_str_equal (column, "duration")) return s->duration;
+  if (g_str_equal (column, "port")) return s->port;
+  if (g_str_equal (column, "notes")) return s->notes;
+  if (g_str_equal (column, "size")) return s->size;
+  return "";
+}
+
+/* ---- the list ---------------------------------------------------------------- */
+
+struct _RsSessionList {
+  GtkWidget parent_instance;
+  GtkWidget *scroll, *view, *placeholder, *stack;
+  GListStore *store;
+  GtkSingleSelection *selection;
+  char *db_path;
+  gboolean quiet;
+};
+
+G_DEFINE_FINAL_TYPE (RsSessionList, rs_session_list, GTK_TYPE_WIDGET)
+
+enum { SIG_ACTIVATED, N_SIGNALS };
+static guint signals[N_SIGNALS];
+
+static void
+setup_label (GtkSignalListItemFactory *f, GtkListItem *li, gpointer data)
+{
+  GtkWidget *l = gtk_label_new (NULL);
+  gtk_label_set_xalign (GTK_LABEL (l), 0);
+  gtk_label_set_ellipsize (GTK_LABEL (l), PANGO_ELLIPSIZE_END);
+  gtk_list_item_set_child (li, l);
+}
+
+static void
+bind_label (GtkSignalListItemFactory *f, GtkListItem *li, gpointer column)
+{
+  RsSessionItem *s = gtk_list_item_get_item (li);
+  gtk_label_set_text (GTK_LABEL (gtk_list_item_get_child (li)), item_text (s, column));
+}
+
+static void
+on_notes_editing (GObject *label, GParamSpec *ps, RsSessionList *self)
+{
+  if (gtk_editable_label_get_editing (GTK_EDITABLE_LABEL (label)))
+    return;
+  RsSessionItem *s = g_object_get_data (label, "rs-item");
+  const char *text = gtk_editable_get_text (GTK_EDITABLE (label));
+  if (!s || g_strcmp0 (text, s->notes) == 0)
+    return;
+  g_autoptr (GError) err = NULL;
+  g_autofree char *path = rs_store_resolve_path (self->db_path);
+  g_autoptr (RsStore) store = rs_store_open (path, RS_STORE_OPEN_NO_CREATE, &err);
+  if (store && rs_store_set_session_notes (store, s->id, text, &err))
+    {
+      g_free (s->notes);
+      s->notes = g_strdup (text);
+      return;
+    }
+  /* put the old text back and say why */
+  gtk_editable_set_text (GTK_EDITABLE (label), s->notes);
+  gtk_widget_set_tooltip_text (GTK_WIDGET (label), err ? err->message : NULL);
+}
+
+static void
+setup_notes (GtkSignalListItemFactory *f, GtkListItem *li, RsSessionList *self)
+{
+  GtkWidget *l = gtk_editable_label_new ("");
+  gtk_widget_set_tooltip_text (l, "Click to edit the notes");
+  g_signal_connect (l, "notify::editing", G_CALLBACK (on_notes_editing), self);
+  gtk_list_item_set_child (li, l);
+}
+
+static void
+bind_notes (GtkSignalListItemFactory *f, GtkListItem *li, gpointer data)
+{
+  RsSessionItem *s = gtk_list_item_get_item (li);
+  GtkWidget *l = gtk_list_item_get_child (li);
+  g_object_set_data (G_OBJECT (l), "rs-item", s);
+  gtk_editable_set_text (GTK_EDITABLE (l), s->notes);
+}
+
+static void
+add_column (RsSessionList *self, const char *title, const char *column, gboolean expand)
+{
+  GtkListItemFactory *f = gtk_signal_list_item_factory_new ();
+  if (g_str_equal (column, "notes"))
+    {
+      g_signal_connect (f, "setup", G_CALLBACK (setup_notes), self);
+      g_signal_connect (f, "bind", G_CALLBACK (bind_notes), self);
+    }
+  else
+    {
+      g_signal_connect (f, "setup", G_CALLBACK (setup_label), NULL);
+      g_signal_connect (f, "bind", G_CALLBACK (bind_label), (gpointer) column);
+    }
+  GtkColumnViewColumn *c = gtk_column_view_column_new (title, f);
+  gtk_column_view_column_set_expand (c, expand);
+  gtk_column_view_column_set_resizable (c, TRUE);
+  gtk_column_view_append_column (GTK_COLUMN_VIEW (self->view), c);
+  g_object_unref (c);
+}
+
+static void
+on_selected (GObject *sel, GParamSpec *ps, RsSessionList *self)
+{
+  if (self->quiet)
+    return;
+  RsSessionItem *s = gtk_single_selection_get_selected_item (self->selection);
+  if (s)
+    g_signal_emit (self, signals[SIG_ACTIVATED], 0, s->id);
+}
+
+static void
+rs_session_list_dispose (GObject *obj)
+{
+  RsSessionList *self = RS_SESSION_LIST (obj);
+  g_clear_pointer (&self->stack, gtk_widget_unparent);
+  g_clear_object (&self->store);
+  g_clear_pointer (&self->db_path, g_free);
+  G_OBJECT_CLASS (rs_session_list_parent_class)->dispose (obj);
+}
+
+static void
+rs_session_list_class_init (RsSessionListClass *klass)
+{
+  G_OBJECT_CLASS (klass)->dispose = rs_session_list_dispose;
+  gtk_widget_class_set_layout_manager_type (GTK_WIDGET_CLASS (klass), GTK_TYPE_BIN_LAYOUT);
+  signals[SIG_ACTIVATED] = g_signal_new ("activated", G_TYPE_FROM_CLASS (klass),
+                                         G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
+                                         G_TYPE_NONE, 1, G_TYPE_INT64);
+}
+
+static void
+rs_session_list_init (RsSessionList *self)
+{
+  self->store = g_list_store_new (RS_TYPE_SESSION_ITEM);
+  self->selection = gtk_single_selection_new (G_LIST_MODEL (g_object_ref (self->store)));
+  gtk_single_selection_set_autoselect (self->selection, FALSE);
+  gtk_single_selection_set_can_unselect (self->selection, TRUE);
+  g_signal_connect (self->selection, "notify::selected", G_CALLBACK (on_selected), self);
+  self->view = gtk_column_view_new (GTK_SELECTION_MODEL (self->selection));
+  gtk_column_view_set_show_row_separators (GTK_COLUMN_VIEW (self->view), TRUE);
+  add_column (self, "Date", "date", FALSE);
+  add_column (self, "Duration", "duration", FALSE);
+  add_column (self, "Port", "port", FALSE);
+  add_column (self, "Notes", "notes", TRUE);
+  add_column (self, "Size", "size", FALSE);
+  self->scroll = gtk_scrolled_window_new ();
+  gtk_scrolled_window_set_child (GTK_SCROLLED_WINDOW (self->scroll), self->view);
+  self->placeholder = gtk_label_new ("No recorded sessions yet: connect to the rig and press "
+                                     "Record, or run 'rigscope-cli record'.");
+  gtk_label_set_wrap (GTK_LABEL (self->placeholder), TRUE);
+  gtk_widget_add_css_class (self->placeholder, "dim-label");
+  self->stack = gtk_stack_new ();
+  gtk_stack_add_named (GTK_STACK (self->stack), self->scroll, "list");
+  gtk_stack_add_named (GTK_STACK (self->stack), self->placeholder, "empty");
+  gtk_widget_set_parent (self->stack, GTK_WIDGET (self));
+}
+
+GtkWidget *
+rs_session_list_new (void)
+{
+  return g_object_new (RS_TYPE_SESSION_LIST, NULL);
+}
+
+gboolean
+rs_session_list_load (RsSessionList *self, const char *db_path, GError **error)
+{
+  g_free (self->db_path);
+  self->db_path = g_strdup (db_path);
+  self->quiet = TRUE;
+  g_list_store_remove_all (self->store);
+  self->quiet = FALSE;
+  g_autofree char *path = rs_store_resolve_path (db_path);
+  gboolean ok = TRUE;
+  if (g_file_test (path, G_FILE_TEST_EXISTS))
+    {
+      g_autoptr (RsStore) store = rs_store_open (path, RS_STORE_OPEN_READ_ONLY, error);
+      g_autoptr (GPtrArray) list = store ? rs_store_list_sessions (store, error) : NULL;
+      ok = list != NULL;
+      for (guint i = list ? list->len : 0; i-- > 0;)
+        {
+          g_autoptr (RsSessionItem) item = item_new (g_ptr_array_index (list, i));
+          g_list_store_append (self->store, item);
+        }
+    }
+  gtk_stack_set_visible_child_name (GTK_STACK (self->stack),
+                                    g_list_model_get_n_items (G_LIST_MODEL (self->store)) ? "list" : "empty");
+  return ok;
+}
+
+guint
+rs_session_list_get_n (RsSessionList *self)
+{
+  return g_list_model_get_n_items (G_LIST_MODEL (self->store));
+}
+
+gint64
+rs_session_list_get_id (RsSessionList *self, guint i)
+{
+  g_autoptr (RsSessionItem) s = g_list_model_get_item (G_LIST_MODEL (self->store), i);
+  return s ? s->id : 0;
+}
+
+void
+rs_session_list_select (RsSessionList *self, gint64 id)
+{
+  self->quiet = TRUE;
+  for (guint i = 0; i < rs_session_list_get_n (self); i++)
+    if (rs_session_list_get_id (self, i) == id)
+      gtk_single_selection_set_selected (self->selection, i);
+  self->quiet = FALSE;
+}
+
+char *
+rs_session_list_get_text (RsSessionList *self, guint i, const char *column)
+{
+  g_autoptr (RsSessionItem) s = g_list_model_get_item (G_LIST_MODEL (self->store), i);
+  return s ? g_strdup (item_text (s, column)) : NULL;
+}

@@ -1,0 +1,32 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The session browser: the library's sessions in a column view (date,
+ * duration, port, notes, size), newest first. Emits "activated" (gint64
+ * id) when one is opened; notes can be edited in place and are written
+ * back through the core's store.
+ */
+#pragma once
+
+#include <gtk/gtk.h>
+
+#include "rs-store.h"
+
+G_BEGIN_DECLS
+
+#define RS_TYPE_SESSION_LIST (rs_session_list_get_type ())
+G_DECLARE_FINAL_TYPE (RsSessionList, rs_session_list, RS, SESSION_LIST, GtkWidget)
+
+GtkWidget *rs_session_list_new (void);
+/* Re-read the list from the library at path (NULL: the default); FALSE
+ * with error when the library cannot be opened. A missing library is an
+ * empty list, not an error. */
+gboolean   rs_session_list_load (RsSessionList *self, const char *db_path, GError **error);
+guint      rs_session_list_get_n (RsSessionList *self);
+/* Session id at row i (0 when out of range). */
+gint64     rs_session_list_get_id (RsSessionList *self, guint i);
+/* Select the row of id (no signal). */
+void       rs_session_list_select (RsSessionList *self, gint64 id);
+/* Text of a column of row i, for tests: "date", "duration", "port", "notes", "size". */
+char      *rs_session_list_get_text (RsSessionList *self, guint i, const char *column);
+
+G_END_DECLS

@@ -1,0 +1,276 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "rs-application.h"
+
+#include "rs-preferences.h"
+#include "rs-render.h"
+#include "rs-theme.h"
+#include "rs-window.h"
+
+#define RESOURCE_BASE "/io/github/rigscope/Rigscope"
+
+struct _RsApplication {
+  GtkApplication parent_instance;
+  GSettings *settings;
+  gboolean sim;
+  char *scenario, *port, *db, *session, *page;
+  int baud;
+};
+
+G_DEFINE_FINAL_TYPE (RsApplication, rs_application, GTK_TYPE_APPLICATION)
+
+GSettings *
+rs_settings_new (void)
+{
+  GSettingsSchemaSource *def = g_settings_schema_source_get_default ();
+  g_autoptr (GSettingsSchema) schema = def ? g_settings_schema_source_lookup (def, RS_APP_ID, TRUE) : NULL;
+#ifdef RS_SCHEMA_BUILD_DIR
+  if (!schema && g_file_test (RS_SCHEMA_BUILD_DIR "/gschemas.compiled", G_FILE_TEST_EXISTS))
+    {
+      g_autoptr (GSettingsSchemaSource) src
+        = g_settings_schema_source_new_from_directory (RS_SCHEMA_BUILD_DIR, def, FALSE, NULL);
+      if (src)
+        schema = g_settings_schema_source_lookup (src, RS_APP_ID, FALSE);
+    }
+#endif
+  if (!schema)
+    {
+      g_warning ("The settings schema %s is not installed: settings will not be kept "
+                 "(install rigscope, or set GSETTINGS_SCHEMA_DIR to the build's gcs/ui/data)",
+                 RS_APP_ID);
+      return NULL;
+    }
+  return g_settings_new_full (schema, NULL, NULL);
+}
+
+void
+rs_application_load_style (void)
+{
+  static gboolean done;
+  GdkDisplay *display = gdk_display_get_default ();
+  if (done || !display)
+    return;
+  done = TRUE;
+  GtkCssProvider *css = gtk_css_provider_new ();
+  gtk_css_provider_load_from_resource (css, RESOURCE_BASE "/style.css");
+  gtk_style_context_add_provider_for_display (display, GTK_STYLE_PROVIDER (css),
+                                              GTK_STYLE_PROVIDER_PRIORITY_APPLICATION);
+  g_object_unref (css);
+  gtk_icon_theme_add_resource_path (gtk_icon_theme_get_for_display (display),
+                                    RESOURCE_BASE "/icons");
+  gtk_window_set_default_icon_name (RS_APP_ID);
+}
+
+GSettings *
+rs_application_get_settings (RsApplication *self)
+{
+  return self->settings;
+}
+
+static void
+on_quit (GSimpleAction *a, GVariant *p, gpointer app)
+{
+  GList *windows = gtk_application_get_windows (GTK_APPLICATION (app));
+  for (GList *l = windows; l; l = l->next)
+    gtk_window_close (GTK_WINDOW (l->data));
+}
+
+static void
+on_about (GSimpleAction *a, GVariant *p, gpointer app)
+{
+  static const char *authors[] = { "The rigscope developers", NULL };
+  gtk_show_about_dialog (gtk_application_get_active_window (GTK_APPLICATION (app)),
+                         "program-name", "rigscope",
+                         "logo-icon-name", RS_APP_ID,
+                         "version", RIGSCOPE_VERSION,
+                         "comments", "Ground station for an Arduino sensor rig: live telemetry, "
+                                     "recording, replay, calibration and model comparison",
+                         "license-type", GTK_LICENSE_GPL_3_0,
+                         "authors", authors,
+                         NULL);
+}
+
+static void
+on_preferences (GSimpleAction *a, GVariant *p, gpointer data)
+{
+  RsApplication *self = data;
+  if (!self->settings)
+    return;
+  GtkWindow *w = rs_preferences_new (self->settings,
+                                     gtk_application_get_active_window (GTK_APPLICATION (self)));
+  gtk_window_present (w);
+}
+
+static void
+rs_application_startup (GApplication *app)
+{
+  RsApplication *self = RS_APPLICATION (app);
+  G_APPLICATION_CLASS (rs_application_parent_class)->startup (app);
+  rs_application_load_style ();
+  self->settings = rs_settings_new ();
+  rs_theme_follow_desktop (self->settings);
+
+  static const GActionEntry entries[] = {
+    { "quit", on_quit, NULL, NULL, NULL, { 0 } },
+    { "about", on_about, NULL, NULL, NULL, { 0 } },
+    { "preferences", on_preferences, NULL, NULL, NULL, { 0 } },
+  };
+  g_action_map_add_action_entries (G_ACTION_MAP (app), entries, G_N_ELEMENTS (entries), app);
+  static const struct {
+    const char *action;
+    const char *accels[3];
+  } accels[] = {
+    { "app.quit", { "<Control>q", NULL } },
+    { "app.preferences", { "<Control>comma", NULL } },
+    { "win.connect", { "<Control>k", NULL } },
+    { "win.record", { "<Control>r", NULL } },
+    { "win.page::live", { "<Alt>1", NULL } },
+    { "win.page::replay", { "<Alt>2", NULL } },
+    { "win.page::calibrate", { "<Alt>3", NULL } },
+    { "win.page::model", { "<Alt>4", NULL } },
+    { "win.pause-charts", { "<Control>space", NULL } },
+    { "win.replay-play", { "<Control>p", NULL } },
+    { "win.replay-step(-1)", { "<Control>bracketleft", NULL } },
+    { "win.replay-step(1)", { "<Control>bracketright", NULL } },
+    { "win.export-csv", { "<Control>e", NULL } },
+  };
+  for (guint i = 0; i < G_N_ELEMENTS (accels); i++)
+    gtk_application_set_accels_for_action (GTK_APPLICATION (app), accels[i].action,
+                                           accels[i].accels);
+}
+
+/* For end-to-end tests of the real program (the sim test, demos): with
+ * RIGSCOPE_QUIT_AFTER=S it quits after S seconds, saving the window to
+ * RIGSCOPE_SCREENSHOT (a PNG) first when that is set. */
+static gboolean
+quit_after (gpointer data)
+{
+  RsApplication *self = data;
+  GtkWindow *w = gtk_application_get_active_window (GTK_APPLICATION (self));
+  const char *shot = g_getenv ("RIGSCOPE_SCREENSHOT");
+  if (w && shot && *shot)
+    {
+      g_autoptr (GError) err = NULL;
+      if (!rs_widget_save_png (GTK_WIDGET (w), shot, &err))
+        g_printerr ("rigscope: screenshot: %s\n", err->message);
+      else
+        g_print ("rigscope: window saved to %s\n", shot);
+      if (RS_IS_WINDOW (w))
+        rs_window_print_state (RS_WINDOW (w));
+    }
+  on_quit (NULL, NULL, self);
+  return G_SOURCE_REMOVE;
+}
+
+static void
+rs_application_activate (GApplication *app)
+{
+  RsApplication *self = RS_APPLICATION (app);
+  GtkWindow *existing = gtk_application_get_active_window (GTK_APPLICATION (app));
+  if (existing)
+    {
+      gtk_window_present (existing);
+      return;
+    }
+  RsWindow *win = rs_window_new (self, self->settings);
+  if (self->db)
+    rs_window_set_library (win, self->db);
+  if (self->page)
+    rs_window_show_page (win, self->page);
+  gtk_window_present (GTK_WINDOW (win));
+  if (self->sim)
+    rs_window_start_sim (win, self->scenario ? self->scenario : "tumble");
+  else if (self->port)
+    rs_window_connect (win, self->port, self->baud > 0 ? (guint) self->baud : 0);
+  if (self->session)
+    rs_window_open_session (win, self->session);
+  const char *quit = g_getenv ("RIGSCOPE_QUIT_AFTER");
+  if (quit && *quit)
+    g_timeout_add ((guint) (g_ascii_strtod (quit, NULL) * 1000), quit_after, self);
+}
+
+static int
+rs_application_handle_local_options (GApplication *app, GVariantDict *opts)
+{
+  RsApplication *self = RS_APPLICATION (app);
+  if (g_variant_dict_contains (opts, "version"))
+    {
+      g_print ("rigscope %s\n", RIGSCOPE_VERSION);
+      return 0;
+    }
+  g_variant_dict_lookup (opts, "sim", "b", &self->sim);
+  g_variant_dict_lookup (opts, "scenario", "s", &self->scenario);
+  g_variant_dict_lookup (opts, "port", "s", &self->port);
+  g_variant_dict_lookup (opts, "baud", "i", &self->baud);
+  g_variant_dict_lookup (opts, "db", "s", &self->db);
+  g_variant_dict_lookup (opts, "session", "s", &self->session);
+  g_variant_dict_lookup (opts, "page", "s", &self->page);
+  if (self->page && !g_strv_contains ((const char *[]) { "live", "replay", "calibrate", "model", NULL },
+                                      self->page))
+    {
+      g_printerr ("rigscope: unknown page '%s': use live, replay, calibrate or model\n", self->page);
+      return 2;
+    }
+  if (self->baud < 0)
+    {
+      g_printerr ("rigscope: --baud must be positive (9600 for the APC-220)\n");
+      return 2;
+    }
+  return -1;
+}
+
+static void
+rs_application_finalize (GObject *obj)
+{
+  RsApplication *self = RS_APPLICATION (obj);
+  g_clear_object (&self->settings);
+  g_free (self->scenario);
+  g_free (self->port);
+  g_free (self->db);
+  g_free (self->session);
+  g_free (self->page);
+  G_OBJECT_CLASS (rs_application_parent_class)->finalize (obj);
+}
+
+static void
+rs_application_class_init (RsApplicationClass *klass)
+{
+  G_OBJECT_CLASS (klass)->finalize = rs_application_finalize;
+  G_APPLICATION_CLASS (klass)->startup = rs_application_startup;
+  G_APPLICATION_CLASS (klass)->activate = rs_application_activate;
+  G_APPLICATION_CLASS (klass)->handle_local_options = rs_application_handle_local_options;
+}
+
+static void
+rs_application_init (RsApplication *self)
+{
+  static const GOptionEntry options[] = {
+    { "sim", 0, 0, G_OPTION_ARG_NONE, NULL,
+      "Start the emulated rig (rig-sim) and connect to it", NULL },
+    { "scenario", 0, 0, G_OPTION_ARG_STRING, NULL,
+      "The emulated rig's motion: static, yaw-sweep, tumble (default), flight", "NAME" },
+    { "port", 'p', 0, G_OPTION_ARG_STRING, NULL, "Connect to this serial port at start", "PATH" },
+    { "baud", 'b', 0, G_OPTION_ARG_INT, NULL, "Baud rate (default: the last one, 9600)", "BAUD" },
+    { "db", 0, 0, G_OPTION_ARG_FILENAME, NULL,
+      "The recordings library (default: $RIGSCOPE_DB or ~/.local/share/rigscope/rigscope.db)", "FILE" },
+    { "session", 's', 0, G_OPTION_ARG_STRING, NULL,
+      "Open this recorded session in the Replay page (an id or 'last')", "ID" },
+    { "page", 0, 0, G_OPTION_ARG_STRING, NULL,
+      "Page to show first: live, replay, calibrate, model", "NAME" },
+    { "version", 0, 0, G_OPTION_ARG_NONE, NULL, "Print the version and exit", NULL },
+    { NULL }
+  };
+  g_application_add_main_option_entries (G_APPLICATION (self), options);
+  g_application_set_option_context_summary (G_APPLICATION (self),
+      "Ground station for the rigscope sensor rig.\n\n"
+      "  rigscope --sim        the emulated rig, live\n"
+      "  rigscope -p /dev/ttyUSB0\n"
+      "  rigscope --session last --page replay");
+}
+
+RsApplication *
+rs_application_new (void)
+{
+  return g_object_new (RS_TYPE_APPLICATION, "application-id", RS_APP_ID,
+                       "flags", G_APPLICATION_NON_UNIQUE,
+                       "resource-base-path", RESOURCE_BASE, NULL);
+}

@@ -1,0 +1,12 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The preferences window: units, declination, chart window and history,
+ * light or dark, the library file; bound straight to the settings. */
+#pragma once
+
+#include <gtk/gtk.h>
+
+G_BEGIN_DECLS
+
+GtkWindow *rs_preferences_new (GSettings *settings, GtkWindow *parent);
+
+G_END_DECLS
