@@ -28,6 +28,7 @@ if gui_found
   ui_tests = {
     'ui-strip-chart': 'test-strip-chart.c',
     'ui-live-page': 'test-live-page.c',
+    'ui-pages': 'test-pages.c',
   }
   if xvfb_run.found()
     foreach name, src : ui_tests

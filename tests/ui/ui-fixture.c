@@ -100,6 +100,7 @@ ui_fixture_make_session (const char *db_path, const UiFixtureSpec *spec, GError 
   const double gyr_lsb = 65.5 * 180 / G_PI;       /* ±500 °/s */
   const double mag_lsb = 1090 / 100.0;            /* gain 1, per µT */
   uint16_t seq = 0;
+  GString *truth = spec->truth_csv ? g_string_new ("# ui-fixture truth\nt_s,qw,qx,qy,qz\n") : NULL;
   rs_msg imu = { .type = RS_MSG_IMU }, mag = { .type = RS_MSG_MAG }, range = { .type = RS_MSG_RANGE };
   double acc_sum[3] = { 0 }, gyr_sum[3] = { 0 };
   guint in_block = 0;
@@ -122,6 +123,9 @@ ui_fixture_make_session (const char *db_path, const UiFixtureSpec *spec, GError 
       else
         rs_motion_advance (&motion, t, &tr);
       rs_sensor_read (&sensors, &tr, &es);
+      if (truth && i % 2 == 0)
+        g_string_append_printf (truth, "%.4f,%.9f,%.9f,%.9f,%.9f\n", t, tr.q[0], tr.q[1], tr.q[2],
+                                tr.q[3]);
 
       double c[3];
       to_chip (es.accel, c);
@@ -156,7 +160,7 @@ ui_fixture_make_session (const char *db_path, const UiFixtureSpec *spec, GError 
         }
 
       /* magnetometer at about 15 Hz (every 13th step, 65 ms), 3 a frame */
-      if (i % 13 == 0)
+      if (i % 13 == 0 && es.has_mag)
         {
           double b[3], m[3];
           memcpy (b, es.mag, sizeof b);
@@ -219,6 +223,16 @@ ui_fixture_make_session (const char *db_path, const UiFixtureSpec *spec, GError 
           st.u.status.imu_period_us = (uint16_t) period_us;
           rs_rates_default (&st.u.status.rates);
           emit (&in, &sink, &st, &seq);
+        }
+    }
+  if (truth)
+    {
+      gboolean ok = g_file_set_contents (spec->truth_csv, truth->str, (gssize) truth->len, error);
+      g_string_free (truth, TRUE);
+      if (!ok)
+        {
+          rs_recorder_finish (rec, NULL);
+          return 0;
         }
     }
   rs_recorder_push_counters (rec, &in.dec.c, -1, NAN);

@@ -17,6 +17,7 @@ typedef struct {
   double soft_iron[3][3]; /* reading = soft_iron · field + hard_iron */
   double range_m;         /* mean distance to the floor */
   unsigned long seed;
+  const char *truth_csv;  /* also write the truth here, as rig-sim --truth does */
 } UiFixtureSpec;
 
 void   ui_fixture_spec_default (UiFixtureSpec *spec);

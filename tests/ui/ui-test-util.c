@@ -57,10 +57,31 @@ shot_dir (void)
   return dir;
 }
 
+static void
+on_after_paint (GdkFrameClock *clock, gpointer flag)
+{
+  *(gboolean *) flag = TRUE;
+}
+
+/* Let GTK draw a frame, so the widget's picture is the current one. */
+static void
+wait_frame (GtkWidget *widget)
+{
+  GdkFrameClock *clock = gtk_widget_get_frame_clock (widget);
+  if (!clock)
+    return;
+  gboolean painted = FALSE;
+  gulong id = g_signal_connect (clock, "after-paint", G_CALLBACK (on_after_paint), &painted);
+  gtk_widget_queue_draw (widget);
+  ui_test_wait_for (&painted, 3000);
+  g_signal_handler_disconnect (clock, id);
+}
+
 GdkTexture *
 ui_test_screenshot (GtkWidget *widget, const char *name)
 {
   g_autoptr (GError) err = NULL;
+  wait_frame (widget);
   GdkTexture *tex = rs_widget_render_texture (widget, &err);
   g_assert_no_error (err);
   g_assert_nonnull (tex);

@@ -12,7 +12,8 @@
 #include "rs_csv.h"
 #include "rs_quat.h"
 
-enum { SER_MEASURED, SER_MODEL, SER_TRUTH };
+/* the model drawn last, on top of the truth it should cover */
+enum { SER_MEASURED, SER_TRUTH, SER_MODEL };
 
 struct _RsModelPage {
   GtkWidget parent_instance;
@@ -391,8 +392,8 @@ rs_model_page_init (RsModelPage *self)
       rs_strip_chart_set_axis (self->chart[i], self->axis);
       rs_strip_chart_set_unit (self->chart[i], "°", 180 / G_PI);
       rs_strip_chart_add_series (self->chart[i], "measured", 0);
-      rs_strip_chart_add_series (self->chart[i], "model", 2);
       rs_strip_chart_add_series (self->chart[i], "truth", 1);
+      rs_strip_chart_add_series (self->chart[i], "model", 2);
       rs_strip_chart_set_min_span (self->chart[i], 10 * G_PI / 180);
       gtk_widget_set_vexpand (GTK_WIDGET (self->chart[i]), TRUE);
       gtk_box_append (GTK_BOX (charts), GTK_WIDGET (self->chart[i]));

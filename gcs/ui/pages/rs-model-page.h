@@ -28,7 +28,7 @@ gboolean      rs_model_page_load_session (RsModelPage *self, gint64 session, GEr
 gboolean      rs_model_page_load_truth (RsModelPage *self, const char *csv_path, GError **error);
 void          rs_model_page_set_estimator (RsModelPage *self, rs_est_kind kind);
 rs_est_kind   rs_model_page_get_estimator (RsModelPage *self);
-/* 0 roll, 1 pitch, 2 yaw; series 0 measured, 1 model, 2 truth. */
+/* 0 roll, 1 pitch, 2 yaw; series 0 measured, 1 truth, 2 model. */
 RsStripChart *rs_model_page_get_chart (RsModelPage *self, guint axis);
 /* The residuals of the last run; FALSE when there is none (no truth). */
 gboolean      rs_model_page_get_summary (RsModelPage *self, gboolean vs_truth,

@@ -21,7 +21,7 @@ struct _RsReplayPage {
   RsSessionList *sessions;
   RsBanner *banner;
   RsChartToolbar *toolbar;
-  GtkWidget *play, *back, *fwd, *speed, *scale, *pos_label, *export_button, *title;
+  GtkWidget *play, *back, *fwd, *speed, *scale, *pos_label, *export_button, *title, *notes;
   RsTelemetryView *view;
 
   char *db_path;
@@ -191,6 +191,7 @@ rs_replay_page_open (RsReplayPage *self, gint64 session, GError **error)
                                             info && info->notes ? info->notes : "");
   gtk_label_set_text (GTK_LABEL (self->title), title);
   rs_session_list_select (self->sessions, session);
+  gtk_editable_set_text (GTK_EDITABLE (self->notes), info && info->notes ? info->notes : "");
   rs_source_set_speed (RS_SOURCE (self->replay),
                        speeds[MIN (gtk_drop_down_get_selected (GTK_DROP_DOWN (self->speed)),
                                    G_N_ELEMENTS (speeds) - 1)], NULL);
@@ -489,6 +490,20 @@ rs_replay_page_export_visible (RsReplayPage *self)
 }
 
 static void
+on_notes_activate (GtkEntry *e, RsReplayPage *self)
+{
+  if (!self->session)
+    return;
+  g_autoptr (GError) err = NULL;
+  /* the store is opened for writing only for this */
+  if (!rs_session_list_set_notes (self->sessions, self->session,
+                                  gtk_editable_get_text (GTK_EDITABLE (e)), &err))
+    rs_banner_show (self->banner, RS_BANNER_ERROR, err->message, NULL, NULL);
+  else
+    rs_banner_show (self->banner, RS_BANNER_INFO, "Notes saved", NULL, NULL);
+}
+
+static void
 on_export_clicked (GtkButton *b, RsReplayPage *self)
 {
   rs_replay_page_export_visible (self);
@@ -571,6 +586,11 @@ rs_replay_page_init (RsReplayPage *self)
   gtk_box_append (GTK_BOX (bar), self->scale);
   gtk_box_append (GTK_BOX (bar), self->pos_label);
   gtk_box_append (GTK_BOX (bar), self->export_button);
+  self->notes = gtk_entry_new ();
+  gtk_entry_set_placeholder_text (GTK_ENTRY (self->notes), "Notes (Enter saves)");
+  gtk_widget_set_tooltip_text (self->notes, "The session's notes: type and press Enter to save them");
+  g_signal_connect (self->notes, "activate", G_CALLBACK (on_notes_activate), self);
+  gtk_box_append (GTK_BOX (bar), self->notes);
 
   self->toolbar = RS_CHART_TOOLBAR (rs_chart_toolbar_new (rs_telemetry_view_get_axis (self->view)));
   for (guint i = 0; i < RS_N_CHARTS; i++)

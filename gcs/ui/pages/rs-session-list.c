@@ -113,60 +113,11 @@ bind_label (GtkSignalListItemFactory *f, GtkListItem *li, gpointer column)
 }
 
 static void
-on_notes_editing (GObject *label, GParamSpec *ps, RsSessionList *self)
-{
-  if (gtk_editable_label_get_editing (GTK_EDITABLE_LABEL (label)))
-    return;
-  RsSessionItem *s = g_object_get_data (label, "rs-item");
-  const char *text = gtk_editable_get_text (GTK_EDITABLE (label));
-  if (!s || g_strcmp0 (text, s->notes) == 0)
-    return;
-  g_autoptr (GError) err = NULL;
-  g_autofree char *path = rs_store_resolve_path (self->db_path);
-  g_autoptr (RsStore) store = rs_store_open (path, RS_STORE_OPEN_NO_CREATE, &err);
-  if (store && rs_store_set_session_notes (store, s->id, text, &err))
-    {
-      g_free (s->notes);
-      s->notes = g_strdup (text);
-      return;
-    }
-  /* put the old text back and say why */
-  gtk_editable_set_text (GTK_EDITABLE (label), s->notes);
-  gtk_widget_set_tooltip_text (GTK_WIDGET (label), err ? err->message : NULL);
-}
-
-static void
-setup_notes (GtkSignalListItemFactory *f, GtkListItem *li, RsSessionList *self)
-{
-  GtkWidget *l = gtk_editable_label_new ("");
-  gtk_widget_set_tooltip_text (l, "Click to edit the notes");
-  g_signal_connect (l, "notify::editing", G_CALLBACK (on_notes_editing), self);
-  gtk_list_item_set_child (li, l);
-}
-
-static void
-bind_notes (GtkSignalListItemFactory *f, GtkListItem *li, gpointer data)
-{
-  RsSessionItem *s = gtk_list_item_get_item (li);
-  GtkWidget *l = gtk_list_item_get_child (li);
-  g_object_set_data (G_OBJECT (l), "rs-item", s);
-  gtk_editable_set_text (GTK_EDITABLE (l), s->notes);
-}
-
-static void
 add_column (RsSessionList *self, const char *title, const char *column, gboolean expand)
 {
   GtkListItemFactory *f = gtk_signal_list_item_factory_new ();
-  if (g_str_equal (column, "notes"))
-    {
-      g_signal_connect (f, "setup", G_CALLBACK (setup_notes), self);
-      g_signal_connect (f, "bind", G_CALLBACK (bind_notes), self);
-    }
-  else
-    {
-      g_signal_connect (f, "setup", G_CALLBACK (setup_label), NULL);
-      g_signal_connect (f, "bind", G_CALLBACK (bind_label), (gpointer) column);
-    }
+  g_signal_connect (f, "setup", G_CALLBACK (setup_label), NULL);
+  g_signal_connect (f, "bind", G_CALLBACK (bind_label), (gpointer) column);
   GtkColumnViewColumn *c = gtk_column_view_column_new (title, f);
   gtk_column_view_column_set_expand (c, expand);
   gtk_column_view_column_set_resizable (c, TRUE);
@@ -284,6 +235,27 @@ rs_session_list_select (RsSessionList *self, gint64 id)
     if (rs_session_list_get_id (self, i) == id)
       gtk_single_selection_set_selected (self->selection, i);
   self->quiet = FALSE;
+}
+
+gboolean
+rs_session_list_set_notes (RsSessionList *self, gint64 id, const char *notes, GError **error)
+{
+  g_autofree char *path = rs_store_resolve_path (self->db_path);
+  g_autoptr (RsStore) store = rs_store_open (path, RS_STORE_OPEN_NO_CREATE, error);
+  if (!store || !rs_store_set_session_notes (store, id, notes, error))
+    return FALSE;
+  for (guint i = 0; i < rs_session_list_get_n (self); i++)
+    {
+      g_autoptr (RsSessionItem) s = g_list_model_get_item (G_LIST_MODEL (self->store), i);
+      if (s->id == id)
+        {
+          g_free (s->notes);
+          s->notes = g_strdup (notes);
+          /* rebind the row */
+          g_list_store_splice (self->store, i, 1, (gpointer *) &s, 1);
+        }
+    }
+  return TRUE;
 }
 
 char *

@@ -2,8 +2,7 @@
 /*
  * The session browser: the library's sessions in a column view (date,
  * duration, port, notes, size), newest first. Emits "activated" (gint64
- * id) when one is opened; notes can be edited in place and are written
- * back through the core's store.
+ * id) when one is opened.
  */
 #pragma once
 
@@ -26,6 +25,9 @@ guint      rs_session_list_get_n (RsSessionList *self);
 gint64     rs_session_list_get_id (RsSessionList *self, guint i);
 /* Select the row of id (no signal). */
 void       rs_session_list_select (RsSessionList *self, gint64 id);
+/* Change a session's notes in the library and in the list. */
+gboolean   rs_session_list_set_notes (RsSessionList *self, gint64 id, const char *notes,
+                                      GError **error);
 /* Text of a column of row i, for tests: "date", "duration", "port", "notes", "size". */
 char      *rs_session_list_get_text (RsSessionList *self, guint i, const char *column);
 

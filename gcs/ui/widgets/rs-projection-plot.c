@@ -113,6 +113,18 @@ rs_projection_plot_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
   label (self, snapshot, buf, r.origin.x, r.origin.y + r.size.height + 10, 0, &pal.fg_dim);
   g_snprintf (buf, sizeof buf, "%s–%s plane", plane_axes[self->plane][0], plane_axes[self->plane][1]);
   label (self, snapshot, buf, r.origin.x, MARGIN / 2, 0, &pal.fg);
+  /* legend: which colour is which */
+  {
+    GdkRGBA c0, c1;
+    rs_projection_plot_get_set_colour (self, 0, &c0);
+    rs_projection_plot_get_set_colour (self, 1, &c1);
+    float ly = r.origin.y + r.size.height + 10;
+    float lx = r.origin.x + r.size.width / 2 - 70;
+    gtk_snapshot_append_color (snapshot, &c0, &GRAPHENE_RECT_INIT (lx, ly - 3, 6, 6));
+    label (self, snapshot, "raw", lx + 9, ly, 0, &pal.fg_dim);
+    gtk_snapshot_append_color (snapshot, &c1, &GRAPHENE_RECT_INIT (lx + 48, ly - 3, 6, 6));
+    label (self, snapshot, "calibrated", lx + 57, ly, 0, &pal.fg_dim);
+  }
   g_snprintf (buf, sizeof buf, "%s ↑ %g", plane_axes[self->plane][1], ext);
   label (self, snapshot, buf, r.origin.x + r.size.width, MARGIN / 2, 1, &pal.fg_dim);
 }

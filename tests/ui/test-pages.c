@@ -1,0 +1,451 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The application's pages in its window, fed from fixture sessions in a
+ * library: each page rendered and saved as PNG under the build directory,
+ * charts checked for drawn data, seeking checked to move the views, the
+ * calibration wizard's gates checked to follow the fit (good data accepted
+ * with every gate passing, data turned about one axis refused with that
+ * gate failing), the accelerometer and gyro steps, and the model page.
+ */
+#include <math.h>
+
+#include "rs-application.h"
+#include "rs-calib-page.h"
+#include "rs-model-page.h"
+#include "rs-replay-page.h"
+#include "rs-store.h"
+#include "rs-window.h"
+#include "ui-fixture.h"
+#include "ui-test-util.h"
+
+static char *db_path;
+static char *truth_path;
+static gint64 good_id, planar_id;
+static RsApplication *app;
+
+static RsWindow *
+make_window (void)
+{
+  RsWindow *win = rs_window_new (app, NULL);
+  rs_window_set_library (win, db_path);
+  gtk_window_set_default_size (GTK_WINDOW (win), 1280, 860);
+  gtk_window_present (GTK_WINDOW (win));
+  ui_test_wait (300);
+  return win;
+}
+
+/* Pixels of every series of a chart, in the texture of widget `in`. */
+static guint
+chart_pixels (RsStripChart *chart, GtkWidget *in, GdkTexture *tex, guint series)
+{
+  graphene_rect_t plot, b;
+  rs_strip_chart_get_plot_area (chart, &plot);
+  ui_test_bounds_in (GTK_WIDGET (chart), in, &b);
+  plot.origin.x += b.origin.x;
+  plot.origin.y += b.origin.y;
+  GdkRGBA c;
+  rs_strip_chart_get_series_color (chart, series, &c);
+  return ui_test_count_colour (tex, &plot, &c, 40);
+}
+
+static void
+test_replay_seek (void)
+{
+  RsWindow *win = make_window ();
+  rs_window_show_page (win, "replay");
+  RsReplayPage *page = RS_REPLAY_PAGE (rs_window_get_page (win, "replay"));
+  g_assert_cmpuint (rs_replay_page_get_n_sessions (page), ==, 2);
+  g_autoptr (GError) err = NULL;
+  g_assert_true (rs_replay_page_open (page, good_id, &err));
+  g_assert_no_error (err);
+  g_assert_cmpfloat (rs_replay_page_get_duration (page), >, 85);
+
+  RsTelemetryView *view = rs_replay_page_get_view (page);
+  RsTimeAxis *axis = rs_telemetry_view_get_axis (view);
+  rs_replay_page_seek (page, 30);
+  ui_test_wait (250);
+  g_assert_cmpfloat_with_epsilon (rs_replay_page_get_position (page), 30, 0.05);
+  g_assert_cmpfloat_with_epsilon (rs_time_axis_get_end (axis), 30, 0.05);
+  g_autofree char *text30 = g_strdup (rs_replay_page_get_position_text (page));
+  double r30, p30, y30;
+  rs_attitude_view_get_angles (rs_telemetry_view_get_attitude (view), &r30, &p30, &y30);
+  g_autoptr (GdkTexture) a = ui_test_screenshot (GTK_WIDGET (win), "replay-page");
+  for (guint c = 0; c < RS_N_CHARTS; c++)
+    {
+      RsStripChart *chart = rs_telemetry_view_get_chart (view, c);
+      guint px = chart_pixels (chart, GTK_WIDGET (win), a, 0);
+      g_test_message ("replay at 30 s: chart %u: %u pixels", c, px);
+      g_assert_cmpuint (px, >, 100);
+    }
+
+  /* seeking moves the views: the charts' window, the attitude, the time */
+  rs_replay_page_seek (page, 70);
+  ui_test_wait (250);
+  g_assert_cmpfloat_with_epsilon (rs_time_axis_get_end (axis), 70, 0.05);
+  g_assert_cmpstr (rs_replay_page_get_position_text (page), !=, text30);
+  double r70, p70, y70;
+  rs_attitude_view_get_angles (rs_telemetry_view_get_attitude (view), &r70, &p70, &y70);
+  g_assert_true (fabs (r70 - r30) + fabs (p70 - p30) + fabs (y70 - y30) > 0.05);
+  g_autoptr (GdkTexture) b = ui_test_screenshot (GTK_WIDGET (win), "replay-page-after-seek");
+  RsStripChart *gyro = rs_telemetry_view_get_chart (view, RS_CHART_GYRO);
+  graphene_rect_t plot, gb;
+  rs_strip_chart_get_plot_area (gyro, &plot);
+  ui_test_bounds_in (GTK_WIDGET (gyro), GTK_WIDGET (win), &gb);
+  plot.origin.x += gb.origin.x;
+  plot.origin.y += gb.origin.y;
+  /* the same chart area now shows other data: count the pixels of the x
+   * series that moved */
+  GdkRGBA xc;
+  rs_strip_chart_get_series_color (gyro, 0, &xc);
+  guint before = ui_test_count_colour (a, &plot, &xc, 40);
+  guint after = ui_test_count_colour (b, &plot, &xc, 40);
+  g_assert_cmpuint (after, >, 100);
+  g_assert_true (before != after);
+
+  /* stepping moves by one sample */
+  double pos = rs_replay_page_get_position (page);
+  rs_replay_page_step (page, 5);
+  g_assert_cmpfloat (rs_replay_page_get_position (page), >, pos);
+  g_assert_cmpfloat (rs_replay_page_get_position (page), <, pos + 1);
+  rs_replay_page_step (page, -5);
+  g_assert_cmpfloat_with_epsilon (rs_replay_page_get_position (page), pos, 0.2);
+
+  /* playing advances the position */
+  rs_replay_page_set_speed (page, 10);
+  rs_replay_page_toggle_play (page);
+  g_assert_true (rs_replay_page_is_playing (page));
+  ui_test_wait (400);
+  rs_replay_page_toggle_play (page);
+  g_assert_false (rs_replay_page_is_playing (page));
+  g_assert_cmpfloat (rs_replay_page_get_position (page), >, pos + 1);
+  gtk_window_destroy (GTK_WINDOW (win));
+}
+
+static void
+on_export_done (GObject *src, GAsyncResult *res, gpointer data)
+{
+  GError **err = data;
+  if (!rs_replay_page_export_finish (RS_REPLAY_PAGE (src), res, err) && !*err)
+    *err = g_error_new_literal (G_IO_ERROR, G_IO_ERROR_FAILED, "export failed");
+  g_object_set_data (src, "done", GINT_TO_POINTER (1));
+}
+
+static void
+test_replay_export_csv (void)
+{
+  RsWindow *win = make_window ();
+  RsReplayPage *page = RS_REPLAY_PAGE (rs_window_get_page (win, "replay"));
+  g_autoptr (GError) err = NULL;
+  g_assert_true (rs_replay_page_open (page, good_id, &err));
+  g_autofree char *dir = g_path_get_dirname (db_path);
+  g_autofree char *csv = g_build_filename (dir, "visible.csv", NULL);
+  GError *xerr = NULL;
+  rs_replay_page_export_range (page, 10, 20, csv, on_export_done, &xerr);
+  gint64 end = g_get_monotonic_time () + 20 * G_USEC_PER_SEC;
+  while (!g_object_get_data (G_OBJECT (page), "done") && g_get_monotonic_time () < end)
+    g_main_context_iteration (NULL, TRUE);
+  if (xerr && g_error_matches (xerr, G_IO_ERROR, G_IO_ERROR_NOT_FOUND))
+    {
+      g_test_skip (xerr->message);
+      g_error_free (xerr);
+      gtk_window_destroy (GTK_WINDOW (win));
+      return;
+    }
+  g_assert_no_error (xerr);
+  g_autofree char *text = NULL;
+  g_assert_true (g_file_get_contents (csv, &text, NULL, NULL));
+  /* SI units named in the header, rows only from the visible range */
+  g_assert_nonnull (strstr (text, "t_s"));
+  g_assert_nonnull (strstr (text, "ax_m_s2"));
+  g_auto (GStrv) lines = g_strsplit (text, "\n", -1);
+  guint rows = 0;
+  for (guint i = 1; lines[i]; i++)
+    {
+      if (!*lines[i] || lines[i][0] == '#')
+        continue;
+      double t = g_ascii_strtod (lines[i], NULL);
+      g_assert_cmpfloat (t, >=, 10 - 1e-6);
+      g_assert_cmpfloat (t, <, 20);
+      rows++;
+    }
+  g_test_message ("exported %u rows of 10..20 s", rows);
+  g_assert_cmpuint (rows, >, 150); /* 20 IMU blocks a second */
+  gtk_window_destroy (GTK_WINDOW (win));
+}
+
+static void
+check_gate (RsCalibPage *page, const char *name, const char *want)
+{
+  for (guint i = 0; i < rs_calib_page_get_n_gates (page); i++)
+    {
+      const char *n, *v;
+      rs_calib_page_get_gate (page, i, &n, &v);
+      if (g_str_equal (n, name))
+        {
+          g_assert_cmpstr (v, ==, want);
+          return;
+        }
+    }
+  g_assert_not_reached ();
+}
+
+static void
+test_calib_gates_follow_fit (void)
+{
+  RsWindow *win = make_window ();
+  rs_window_show_page (win, "calibrate");
+  RsCalibPage *page = RS_CALIB_PAGE (rs_window_get_page (win, "calibrate"));
+  g_autoptr (GError) err = NULL;
+
+  /* good data: every direction, known hard and soft iron */
+  g_assert_true (rs_calib_page_use_session (page, RS_CALIB_STEP_MAG, good_id, &err));
+  g_assert_no_error (err);
+  ui_test_wait (200);
+  g_assert_cmpstr (rs_calib_page_get_step (page), ==, "result");
+  const rs_calib *c = rs_calib_page_get_result (page);
+  g_assert_nonnull (c);
+  for (guint i = 0; i < c->reasons.n; i++)
+    g_test_message ("reason: %s", c->reasons.text[i]);
+  g_assert_true (c->accepted);
+  g_assert_cmpuint (rs_calib_page_get_n_gates (page), >=, 10);
+  for (guint i = 0; i < rs_calib_page_get_n_gates (page); i++)
+    {
+      const char *n, *v;
+      rs_calib_page_get_gate (page, i, &n, &v);
+      g_test_message ("good: %s: %s", n, v);
+      g_assert_cmpstr (v, ==, "pass");
+    }
+  /* the fit found the fixture's hard iron (12, -7, 4) µT */
+  g_assert_cmpfloat_with_epsilon (c->offset[0], 12, 1.0);
+  g_assert_cmpfloat_with_epsilon (c->offset[1], -7, 1.0);
+  g_assert_cmpfloat_with_epsilon (c->offset[2], 4, 1.0);
+  g_assert_true (rs_calib_page_can_apply (page));
+  g_assert_nonnull (strstr (rs_calib_page_get_verdict (page), "Accepted"));
+  g_autoptr (GdkTexture) good = ui_test_screenshot (GTK_WIDGET (win), "calib-result-accepted");
+  g_autofree char *json = rs_calib_page_to_json (page);
+  g_assert_nonnull (strstr (json, "\"accepted\": true"));
+
+  /* bad data: turned about the vertical only */
+  g_assert_true (rs_calib_page_use_session (page, RS_CALIB_STEP_MAG, planar_id, &err));
+  ui_test_wait (200);
+  c = rs_calib_page_get_result (page);
+  g_assert_false (c->accepted);
+  g_assert_cmpuint (c->reasons.n, >, 0);
+  check_gate (page, "Readings", "pass");
+  check_gate (page, "Turned about every axis", "fail");
+  check_gate (page, "Directions covered", "not checked");
+  g_assert_false (rs_calib_page_can_apply (page));
+  g_assert_nonnull (strstr (rs_calib_page_get_verdict (page), "Not accepted"));
+  g_autoptr (GdkTexture) bad = ui_test_screenshot (GTK_WIDGET (win), "calib-result-refused");
+  gtk_window_destroy (GTK_WINDOW (win));
+}
+
+static void
+test_calib_collect_live (void)
+{
+  RsWindow *win = make_window ();
+  rs_window_show_page (win, "calibrate");
+  RsCalibPage *page = RS_CALIB_PAGE (rs_window_get_page (win, "calibrate"));
+  rs_calib_page_start_live (page, RS_CALIB_STEP_MAG);
+  g_assert_cmpstr (rs_calib_page_get_step (page), ==, "collect");
+  g_autoptr (GError) err = NULL;
+  g_autoptr (RsStore) store = rs_store_open (db_path, RS_STORE_OPEN_READ_ONLY, &err);
+  g_autoptr (GArray) a = rs_store_read_samples_array (store, good_id, 0, 40, RS_KINDS_SENSORS, &err);
+  g_assert_no_error (err);
+  rs_calib_page_push_live (page, (const rs_sample *) a->data, a->len);
+  ui_test_wait (1300); /* the gauges refresh, a quick fit runs */
+  g_test_message ("collected %u readings", rs_calib_page_get_n_readings (page));
+  g_assert_cmpuint (rs_calib_page_get_n_readings (page), >, 200);
+  g_autoptr (GdkTexture) tex = ui_test_screenshot (GTK_WIDGET (win), "calib-collect");
+  rs_calib_page_fit (page);
+  g_assert_cmpstr (rs_calib_page_get_step (page), ==, "result");
+  gtk_window_destroy (GTK_WINDOW (win));
+}
+
+/* Still readings with the rig on each face, then at rest with a gyro bias. */
+static void
+feed_still (RsCalibPage *page, const double f[3], const double w[3], guint n, guint *seed)
+{
+  GArray *a = g_array_new (FALSE, TRUE, sizeof (rs_sample));
+  for (guint i = 0; i < n; i++)
+    {
+      rs_sample s = { .kind = RS_SAMPLE_IMU, .t = i * 0.05 };
+      for (int k = 0; k < 3; k++)
+        {
+          *seed = *seed * 1103515245u + 12345u;
+          s.u.imu.f[k] = f[k] + 0.002 * ((int) (*seed >> 16 & 0xff) - 128) / 128.0;
+          s.u.imu.w[k] = w[k];
+        }
+      s.u.imu.dt = 0.05;
+      g_array_append_val (a, s);
+    }
+  rs_calib_page_push_live (page, (const rs_sample *) a->data, a->len);
+  g_array_unref (a);
+}
+
+static void
+test_calib_accel_and_gyro (void)
+{
+  RsWindow *win = make_window ();
+  rs_window_show_page (win, "calibrate");
+  RsCalibPage *page = RS_CALIB_PAGE (rs_window_get_page (win, "calibrate"));
+  guint seed = 3;
+  const double zero[3] = { 0, 0, 0 };
+  rs_calib_page_start_live (page, RS_CALIB_STEP_ACCEL);
+  /* faces in calib's order, with an offset of 0.2 m/s² on x */
+  const double g = 9.80665, off = 0.2;
+  const double faces[6][3] = { { -g + off, 0, 0 }, { g + off, 0, 0 }, { off, -g, 0 },
+                               { off, g, 0 }, { off, 0, -g }, { off, 0, g } };
+  for (int f = 0; f < 6; f++)
+    {
+      feed_still (page, faces[f], zero, 40, &seed); /* settle */
+      feed_still (page, faces[f], zero, 160, &seed);
+      if (f == 2)
+        {
+          ui_test_wait (300);
+          g_autoptr (GdkTexture) t = ui_test_screenshot (GTK_WIDGET (win), "calib-accel-collect");
+        }
+    }
+  rs_calib_page_fit (page);
+  ui_test_wait (100);
+  const rs_calib *c = rs_calib_page_get_result (page);
+  for (guint i = 0; i < c->reasons.n; i++)
+    g_test_message ("accel reason: %s", c->reasons.text[i]);
+  g_assert_true (c->accepted);
+  g_assert_cmpfloat_with_epsilon (c->offset[0], off, 0.02);
+  check_gate (page, "Fit accepted", "pass");
+  g_autoptr (GdkTexture) acc = ui_test_screenshot (GTK_WIDGET (win), "calib-accel-result");
+
+  /* gyro: first moving (not counted), then still with a bias */
+  rs_calib_page_start_live (page, RS_CALIB_STEP_GYRO);
+  const double level[3] = { 0, 0, -g }, bias[3] = { 0.011, -0.02, 0.004 };
+  const double turning[3] = { 0.5, 0.2, -0.3 };
+  for (int k = 0; k < 10; k++)
+    feed_still (page, level, k % 2 ? turning : zero, 10, &seed);
+  feed_still (page, level, bias, 300, &seed);
+  rs_calib_page_fit (page);
+  c = rs_calib_page_get_result (page);
+  g_assert_true (c->accepted);
+  for (int k = 0; k < 3; k++)
+    g_assert_cmpfloat_with_epsilon (c->offset[k], bias[k], 1e-3);
+  g_autoptr (GdkTexture) gy = ui_test_screenshot (GTK_WIDGET (win), "calib-gyro-result");
+  gtk_window_destroy (GTK_WINDOW (win));
+}
+
+static void
+test_model_page (void)
+{
+  RsWindow *win = make_window ();
+  rs_window_show_page (win, "model");
+  RsModelPage *page = RS_MODEL_PAGE (rs_window_get_page (win, "model"));
+  g_autoptr (GError) err = NULL;
+  g_assert_true (rs_model_page_load_session (page, good_id, &err));
+  g_assert_no_error (err);
+  g_assert_true (rs_model_page_load_truth (page, truth_path, &err));
+  g_assert_no_error (err);
+  ui_test_wait (300);
+  rs_residual_summary vs_meas, vs_truth;
+  g_assert_true (rs_model_page_get_summary (page, FALSE, &vs_meas));
+  g_assert_true (rs_model_page_get_summary (page, TRUE, &vs_truth));
+  g_test_message ("robust vs truth: roll %.2f° pitch %.2f° yaw %.2f° RMS",
+                  vs_truth.rms_deg[0], vs_truth.rms_deg[1], vs_truth.rms_deg[2]);
+  /* lined up in time with the truth: roll and pitch within a few degrees */
+  g_assert_cmpfloat (vs_truth.rms_deg[0], <, 5);
+  g_assert_cmpfloat (vs_truth.rms_deg[1], <, 5);
+  g_autoptr (GdkTexture) tex = ui_test_screenshot (GTK_WIDGET (win), "model-page");
+  /* measured and model drawn on every axis (yaw's measured needs a
+   * calibration: without one it is the model's heading, under it); the
+   * truth mostly under the model */
+  for (guint axis = 0; axis < 3; axis++)
+    {
+      RsStripChart *chart = rs_model_page_get_chart (page, axis);
+      guint meas = chart_pixels (chart, GTK_WIDGET (win), tex, 0);
+      guint truth = chart_pixels (chart, GTK_WIDGET (win), tex, 1);
+      guint model = chart_pixels (chart, GTK_WIDGET (win), tex, 2);
+      g_test_message ("model page axis %u: measured %u, truth %u, model %u pixels", axis, meas,
+                      truth, model);
+      g_assert_cmpuint (model, >, 500);
+      g_assert_cmpuint (truth, >, 20);
+      if (axis < 2)
+        g_assert_cmpuint (meas, >, 500);
+    }
+  /* another estimator, another result */
+  rs_model_page_set_estimator (page, RS_EST_STRAPDOWN);
+  rs_residual_summary strap;
+  g_assert_true (rs_model_page_get_summary (page, TRUE, &strap));
+  g_test_message ("strapdown vs truth: roll %.2f° pitch %.2f°", strap.rms_deg[0], strap.rms_deg[1]);
+  g_assert_cmpfloat (strap.rms_deg[0], !=, vs_truth.rms_deg[0]);
+  gtk_window_destroy (GTK_WINDOW (win));
+}
+
+static void
+test_live_page_dark (void)
+{
+  GtkSettings *gs = gtk_settings_get_default ();
+  g_object_set (gs, "gtk-application-prefer-dark-theme", TRUE, NULL);
+  RsWindow *win = make_window ();
+  RsReplayPage *page = RS_REPLAY_PAGE (rs_window_get_page (win, "replay"));
+  g_autoptr (GError) err = NULL;
+  rs_window_show_page (win, "replay");
+  g_assert_true (rs_replay_page_open (page, good_id, &err));
+  rs_replay_page_seek (page, 45);
+  ui_test_wait (300);
+  g_autoptr (GdkTexture) tex = ui_test_screenshot (GTK_WIDGET (win), "replay-page-dark");
+  /* the charts follow the theme: their plot background is dark */
+  RsStripChart *chart = rs_telemetry_view_get_chart (rs_replay_page_get_view (page), RS_CHART_ACCEL);
+  graphene_rect_t plot, b;
+  rs_strip_chart_get_plot_area (chart, &plot);
+  ui_test_bounds_in (GTK_WIDGET (chart), GTK_WIDGET (win), &b);
+  plot.origin.x += b.origin.x;
+  plot.origin.y += b.origin.y;
+  GdkRGBA bg = { 0x1e / 255.f, 0x1e / 255.f, 0x1e / 255.f, 1 };
+  g_assert_cmpuint (ui_test_count_colour (tex, &plot, &bg, 12), >,
+                    (guint) (plot.size.width * plot.size.height / 2));
+  gtk_window_destroy (GTK_WINDOW (win));
+  g_object_set (gs, "gtk-application-prefer-dark-theme", FALSE, NULL);
+}
+
+int
+main (int argc, char **argv)
+{
+  gtk_test_init (&argc, &argv, NULL);
+  rs_application_load_style ();
+  /* no crossfades half-way through a screenshot */
+  g_object_set (gtk_settings_get_default (), "gtk-enable-animations", FALSE, NULL);
+  db_path = ui_fixture_temp_db ();
+  g_autofree char *dir = g_path_get_dirname (db_path);
+  truth_path = g_build_filename (dir, "truth.csv", NULL);
+  UiFixtureSpec spec;
+  ui_fixture_spec_default (&spec);
+  spec.seconds = 90;
+  spec.hard_iron[0] = 12;
+  spec.hard_iron[1] = -7;
+  spec.hard_iron[2] = 4;
+  spec.soft_iron[0][0] = 1.08;
+  spec.soft_iron[1][1] = 0.95;
+  spec.soft_iron[0][1] = spec.soft_iron[1][0] = 0.04;
+  spec.truth_csv = truth_path;
+  g_autoptr (GError) err = NULL;
+  good_id = ui_fixture_make_session (db_path, &spec, &err);
+  g_assert_no_error (err);
+  spec.planar = TRUE;
+  spec.seconds = 40;
+  spec.truth_csv = NULL;
+  planar_id = ui_fixture_make_session (db_path, &spec, &err);
+  g_assert_no_error (err);
+
+  app = rs_application_new ();
+  g_application_register (G_APPLICATION (app), NULL, &err);
+  g_assert_no_error (err);
+
+  g_test_add_func ("/pages/replay-seek", test_replay_seek);
+  g_test_add_func ("/pages/replay-export-csv", test_replay_export_csv);
+  g_test_add_func ("/pages/calib-gates-follow-fit", test_calib_gates_follow_fit);
+  g_test_add_func ("/pages/calib-collect-live", test_calib_collect_live);
+  g_test_add_func ("/pages/calib-accel-and-gyro", test_calib_accel_and_gyro);
+  g_test_add_func ("/pages/model", test_model_page);
+  g_test_add_func ("/pages/dark", test_live_page_dark);
+  int rc = g_test_run ();
+  g_object_unref (app);
+  return rc;
+}
