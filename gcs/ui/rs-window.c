@@ -290,7 +290,8 @@ rs_window_connect (RsWindow *self, const char *path, guint baud)
     select_baud (self, baud);
   else
     baud = chosen_baud (self);
-  if (!g_file_test (path, G_FILE_TEST_EXISTS) && rs_live_controller_find_port (self->live, path) == G_MAXUINT)
+  /* ptys and symlinks are not listed: offer this one from now on */
+  if (rs_live_controller_find_port (self->live, path) == G_MAXUINT)
     rs_live_controller_add_port (self->live, path, NULL);
   g_free (self->want_port);
   self->want_port = g_strdup (path);

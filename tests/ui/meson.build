@@ -21,6 +21,9 @@ if gui_found
     'GSETTINGS_SCHEMA_DIR': ui_schema_dir,
     'RS_TEST_SCREENSHOTS': meson.current_build_dir() / 'screenshots',
   })
+  if is_variable('fake_rig')
+    ui_test_env.set('RS_FAKE_RIG', fake_rig.full_path())
+  endif
   ui_test_env_no_gl = ui_test_env
   ui_test_env_no_gl.set('GDK_DEBUG', 'gl-disable')
   ui_test_util = static_library('ui-test-util', 'ui-test-util.c', 'ui-fixture.c',
@@ -29,6 +32,7 @@ if gui_found
     'ui-strip-chart': 'test-strip-chart.c',
     'ui-live-page': 'test-live-page.c',
     'ui-pages': 'test-pages.c',
+    'ui-window': 'test-window.c',
   }
   if xvfb_run.found()
     foreach name, src : ui_tests
@@ -38,6 +42,13 @@ if gui_found
         args: ['-a', '-s', '-screen 0 1600x1200x24', exe],
         env: ui_test_env, suite: ['ui'], timeout: 120)
     endforeach
+    if is_variable('rig_sim')
+      test('ui-sim', xvfb_run,
+        args: ['-a', '-s', '-screen 0 1600x1200x24', files('test-sim.sh'), rigscope_gui,
+          meson.current_build_dir() / 'screenshots'],
+        env: ui_test_env, suite: ['ui'], timeout: 120,
+        depends: [rig_sim])
+    endif
     # the same pages without GL: the cairo fallbacks
     test('ui-live-page-no-gl', xvfb_run,
       args: ['-a', '-s', '-screen 0 1600x1200x24',
