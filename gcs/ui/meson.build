@@ -60,12 +60,8 @@ if gui_found
     include_directories: ui_inc,
     dependencies: ui_deps,
   )
-  # calib/rs_linalg.h and gcs/model/rs_quat.h both define rs_v3_norm (the
-  # same function); until one is renamed, a program linking both needs this
-  ui_link_args = cc.get_supported_link_arguments('-Wl,--allow-multiple-definition')
   rigscope_ui_dep = declare_dependency(
     link_with: rigscope_ui_lib,
-    link_args: ui_link_args,
     include_directories: ui_inc,
     dependencies: ui_deps,
     # the resources go into each program: from a static library the linker
