@@ -6,7 +6,6 @@
 #include <string.h>
 
 #include "rs_af_private.h"
-#include "rs_json.h"
 
 const char *rs_af_origin_name(rs_af_origin o) {
   switch (o) {
@@ -99,42 +98,7 @@ rs_af_status rs_af_airframe_build(const rs_af_parts_file *parts, const rs_af_pro
   return RS_AF_OK;
 }
 
-/* The model's airframe JSON. The keys follow the model's field names with
- * their units (as rs_airframe_check names them); docs/model.md is the
- * reference. Every field is written, the model's defaults included, so
- * the file says exactly what will fly. */
+/* The model's own writer: the file is whatever the model reads back. */
 bool rs_af_airframe_write(rs_strbuf *out, const rs_af_airframe *af) {
-  const rs_airframe *m = &af->model;
-  rs_json_writer w;
-  rs_json_writer_init(&w, out, true);
-  rs_json_begin_object(&w);
-  rs_json_key(&w, "name");
-  rs_json_write_string(&w, m->name);
-  rs_json_key(&w, "mass_kg");
-  rs_json_write_number(&w, m->mass);
-  rs_json_key(&w, "gravity_m_s2");
-  rs_json_write_number(&w, m->g);
-  rs_json_key(&w, "inertia_kg_m2");
-  rs_json_write_numbers(&w, m->J, 3);
-  rs_json_key(&w, "frame");
-  rs_json_write_string(&w, rs_frame_name(m->frame));
-  rs_json_key(&w, "rotor_count");
-  rs_json_write_int(&w, m->n_rotors);
-  rs_json_key(&w, "arm_m");
-  rs_json_write_number(&w, m->arm);
-  struct {
-    const char *key;
-    double v;
-  } num[] = {
-    {"c_T_N_s2", m->c_T},       {"c_M_N_m_s2", m->c_M},          {"C_R_rad_s", m->C_R},
-    {"w_b_rad_s", m->w_b},      {"T_m_s", m->T_m},               {"J_RP_kg_m2", m->J_RP},
-    {"drag_N_s_m", m->drag},    {"drag_moment_N_m_s", m->drag_moment},
-    {"throttle_min", m->throttle_min}, {"throttle_max", m->throttle_max},
-  };
-  for (size_t i = 0; i < sizeof num / sizeof num[0]; i++) {
-    rs_json_key(&w, num[i].key);
-    rs_json_write_number(&w, num[i].v);
-  }
-  rs_json_end_object(&w);
-  return rs_json_writer_finish(&w);
+  return rs_airframe_to_json(&af->model, out);
 }

@@ -75,6 +75,16 @@ grep -q 'mass 1.2 kg' "$d/a.txt" || fail "airframe mass"
 grep -q 'C_R .*(fit)' "$d/a.txt" || fail "C_R not from the fit"
 grep -q 'warning: J_RP not measured' "$d/err" || fail "no warning for the default J_RP"
 grep -q '"T_m_s"' "$d/a.json" || fail "no T_m in the airframe file"
+# the model loads it and flies it (rigscope-cli model, gcs/model's loader)
+hover=$(sed -n 's/.*hover throttle \([0-9.]*\).*/\1/p' "$d/a.txt")
+[ -n "$hover" ] || fail "no hover throttle in the airframe summary"
+"$cli" model --airframe "$d/a.json" >"$d/m.txt" 2>"$d/err" || { cat "$d/err" >&2; fail "model --airframe refused the file"; }
+grep -q "mass 1.2 kg" "$d/m.txt" || fail "the model read another mass"
+grep -q "throttle $hover" "$d/m.txt" || fail "the model's hover throttle is not $hover"
+"$cli" model --simulate flight --seconds 3 --airframe "$d/a.json" --out "$d/fl.csv" \
+  --truth-out "$d/fl-truth.csv" >/dev/null 2>"$d/err" || { cat "$d/err" >&2; fail "model --simulate flight"; }
+[ "$(wc -l <"$d/fl.csv")" -gt 200 ] || fail "the flight wrote too few samples"
+
 # to standard output
 "$cli" airframe -p "$d/parts.json" -f "$d/fits.json" -o - >"$d/a2.json" 2>/dev/null || fail "airframe -o -"
 cmp -s "$d/a.json" "$d/a2.json" || fail "the file and standard output differ"

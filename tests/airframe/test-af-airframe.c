@@ -100,7 +100,39 @@ static void test_written(void) {
   CHECK(rs_json_number(rs_json_get(root, "T_m_s"), &v) && v == af.prop.value[RS_AF_P_T_M]);
   CHECK(rs_json_number(rs_json_get(root, "arm_m"), &v) && v == 0.2);
   CHECK_STR(rs_json_string(rs_json_get(root, "frame"), NULL), "x");
+  CHECK_STR(rs_json_string(rs_json_get(root, "format"), NULL), "rigscope-airframe");
   rs_json_free(root);
+
+  /* the model reads back exactly what was built, every key present */
+  rs_airframe back;
+  unsigned absent = ~0u;
+  char why[300];
+  CHECK(rs_airframe_from_json(b.data, b.len, &back, &absent, why, sizeof why));
+  const rs_airframe *m = &af.model;
+  unsigned rotors_bit = 0; /* only "rotors", the explicit layout a custom frame needs, is absent */
+  for (int k = 0; rs_airframe_json_keys[k]; k++)
+    if (!strcmp(rs_airframe_json_keys[k], "rotors"))
+      rotors_bit = 1u << k;
+  CHECK(rotors_bit && absent == rotors_bit);
+  CHECK(back.mass == m->mass && back.J[0] == m->J[0] && back.J[1] == m->J[1] && back.J[2] == m->J[2]);
+  CHECK(back.frame == m->frame && back.n_rotors == m->n_rotors && back.arm == m->arm);
+  CHECK(back.C_R == m->C_R && back.w_b == m->w_b && back.c_T == m->c_T && back.c_M == m->c_M);
+  CHECK(back.T_m == m->T_m && back.J_RP == m->J_RP && back.g == m->g);
+  for (int i = 0; i < m->n_rotors; i++)
+    CHECK(back.rotor[i].angle == m->rotor[i].angle && back.rotor[i].arm == m->rotor[i].arm &&
+          back.rotor[i].spin == m->rotor[i].spin);
+  CHECK_STR(back.name, "q");
+  CHECK_NEAR(rs_airframe_hover_throttle(&back), af.hover_throttle, 1e-15);
+  rs_strbuf_free(&b);
+
+  /* a plus hexacopter too */
+  pf.parts.frame = RS_AF_FRAME_PLUS;
+  pf.parts.rotors = 6;
+  pf.parts.hub.mass = 0.5;
+  CHECK(rs_af_airframe_build(&pf, NULL, &af, &err) == RS_AF_OK);
+  CHECK(rs_af_airframe_write(&b, &af));
+  CHECK(rs_airframe_from_json(b.data, b.len, &back, NULL, why, sizeof why));
+  CHECK(back.n_rotors == 6 && back.frame == RS_FRAME_PLUS && back.mass == af.mass);
   rs_strbuf_free(&b);
 }
 
