@@ -449,12 +449,30 @@ on_sim_exited (RsSim *sim, const char *why, RsWindow *self)
 void
 rs_window_start_sim (RsWindow *self, const char *scenario)
 {
+  rs_window_start_sim_full (self, scenario, NULL);
+}
+
+void
+rs_window_stop_sim (RsWindow *self)
+{
+  rs_live_controller_disconnect (self->live);
+  if (self->sim)
+    {
+      g_signal_handlers_disconnect_by_data (self->sim, self);
+      rs_sim_stop (self->sim);
+      g_clear_object (&self->sim);
+    }
+}
+
+void
+rs_window_start_sim_full (RsWindow *self, const char *scenario, const char *const *extra)
+{
   if (self->sim)
     return;
   const char *env = g_getenv ("RIGSCOPE_LINK");
   g_autofree char *link = env && *env ? g_strdup (env) : g_strdup ("/tmp/rig0");
   g_autoptr (GError) err = NULL;
-  self->sim = rs_sim_start (link, scenario, NULL, &err);
+  self->sim = rs_sim_start (link, scenario, extra, &err);
   if (!self->sim)
     {
       rs_banner_show (self->banner, RS_BANNER_ERROR, err->message, NULL, NULL);

@@ -29,6 +29,11 @@ void      rs_window_show_page (RsWindow *self, const char *name);
 gboolean  rs_window_connect (RsWindow *self, const char *path, guint baud);
 /* Start the emulated rig and connect to it when its link appears. */
 void      rs_window_start_sim (RsWindow *self, const char *scenario);
+/* The same with more rig-sim options (e.g. "--speed", "4"). */
+void      rs_window_start_sim_full (RsWindow *self, const char *scenario,
+                                    const char *const *extra);
+/* Disconnect and stop the emulated rig. */
+void      rs_window_stop_sim (RsWindow *self);
 /* Open a recorded session ("3", "last") in the Replay page. */
 void      rs_window_open_session (RsWindow *self, const char *spec);
 

@@ -43,6 +43,11 @@ if gui_found
         env: ui_test_env, suite: ['ui'], timeout: 120)
     endforeach
     if is_variable('rig_sim')
+      test('ui-sim-calibrate', xvfb_run,
+        args: ['-a', '-s', '-screen 0 1600x1200x24',
+          executable('test-ui-sim-calibrate', 'test-sim-calib.c',
+            link_with: ui_test_util, dependencies: rigscope_ui_dep)],
+        env: ui_test_env, suite: ['ui'], timeout: 180, depends: [rig_sim])
       test('ui-sim', xvfb_run,
         args: ['-a', '-s', '-screen 0 1600x1200x24', files('test-sim.sh'), rigscope_gui,
           meson.current_build_dir() / 'screenshots'],

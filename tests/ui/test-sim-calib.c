@@ -1,0 +1,136 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The issue's walk-through on the emulated rig (rig-sim, with its default
+ * hard and soft iron): live telemetry, the magnetometer calibrated through
+ * the wizard while the rig tumbles, applied to the live heading; then the
+ * rig set down still at a known heading, and the compass settles on it.
+ * Skipped when rig-sim or its firmware is not built.
+ */
+#include <math.h>
+
+#include "rs-application.h"
+#include "rs-calib-page.h"
+#include "rs-helpers.h"
+#include "rs-window.h"
+#include "ui-test-util.h"
+
+static RsApplication *app;
+
+static gboolean
+wait_state (RsWindow *win, RsSourceState want, guint ms)
+{
+  gint64 end = g_get_monotonic_time () + (gint64) ms * 1000;
+  while (g_get_monotonic_time () < end)
+    {
+      if (rs_live_controller_get_state (rs_window_get_controller (win)) == want)
+        return TRUE;
+      ui_test_wait (50);
+    }
+  return FALSE;
+}
+
+static double
+angle_diff_deg (double a, double b)
+{
+  double d = fmod (a - b + 540, 360) - 180;
+  return fabs (d);
+}
+
+static void
+test_calibrate_then_heading (void)
+{
+  g_autofree char *dir = g_dir_make_tmp ("rigscope-ui-sim-XXXXXX", NULL);
+  g_autofree char *link = g_build_filename (dir, "rig0", NULL);
+  g_autofree char *db = g_build_filename (dir, "lib.db", NULL);
+  g_setenv ("RIGSCOPE_LINK", link, TRUE);
+  RsWindow *win = rs_window_new (app, NULL);
+  rs_window_set_library (win, db);
+  gtk_window_set_default_size (GTK_WINDOW (win), 1280, 860);
+  gtk_window_present (GTK_WINDOW (win));
+
+  /* tumbling, four times real time, while the wizard collects */
+  static const char *const fast[] = { "--speed", "4", "--settle", "0.5", NULL };
+  rs_window_start_sim_full (win, "tumble", fast);
+  g_assert_true (wait_state (win, RS_SOURCE_STATE_LIVE, 15000));
+  RsCalibPage *calib = RS_CALIB_PAGE (rs_window_get_page (win, "calibrate"));
+  rs_window_show_page (win, "calibrate");
+  rs_calib_page_start_live (calib, RS_CALIB_STEP_MAG);
+  gint64 end = g_get_monotonic_time () + 40 * G_USEC_PER_SEC;
+  gboolean accepted = FALSE;
+  while (!accepted && g_get_monotonic_time () < end)
+    {
+      ui_test_wait (2000);
+      if (rs_calib_page_get_n_readings (calib) < 300)
+        continue;
+      rs_calib_page_fit (calib);
+      /* refused (coverage still short): the readings keep coming in */
+      accepted = rs_calib_page_get_result (calib)->accepted;
+      g_test_message ("%u readings: %s", rs_calib_page_get_n_readings (calib),
+                      accepted ? "accepted" : "not yet");
+    }
+  const rs_calib *c = rs_calib_page_get_result (calib);
+  g_assert_nonnull (c);
+  for (guint i = 0; i < c->reasons.n; i++)
+    g_test_message ("reason: %s", c->reasons.text[i]);
+  g_assert_true (accepted);
+  g_test_message ("offset (%.2f, %.2f, %.2f) µT, field %.2f µT, residual %.2f %%", c->offset[0],
+                  c->offset[1], c->offset[2], c->reference, c->residual_rms_pct);
+  /* rig-sim's default hard iron is (12, -7, 4) µT */
+  g_assert_cmpfloat_with_epsilon (c->offset[0], 12, 2);
+  g_assert_cmpfloat_with_epsilon (c->offset[1], -7, 2);
+  g_assert_cmpfloat_with_epsilon (c->offset[2], 4, 2);
+  g_autoptr (GdkTexture) shot = ui_test_screenshot (GTK_WIDGET (win), "sim-calib-result");
+  g_assert_true (rs_calib_page_can_apply (calib));
+  g_signal_emit_by_name (calib, "apply", c, (gint64) 0);
+
+  /* set down still, heading 60° true (rig-sim's declination is 2° east);
+   * its accelerometer bias left out: 25 mg of it would tilt the heading
+   * by 2-3° at this field's 64° dip, which the accelerometer calibration,
+   * not this one, removes */
+  rs_window_stop_sim (win);
+  static const char *const still[] = { "--speed", "2", "--heading-deg", "60",
+                                       "--accel-bias-mg", "0,0,0", NULL };
+  rs_window_start_sim_full (win, "static", still);
+  g_assert_true (wait_state (win, RS_SOURCE_STATE_LIVE, 15000));
+  ui_test_wait (4000);
+  RsCompass *compass = rs_telemetry_view_get_compass (rs_live_page_get_view (rs_window_get_live_page (win)));
+  /* settled: the readings over two seconds agree */
+  double lo = 1e9, hi = -1e9, mag = 0;
+  for (int k = 0; k < 10; k++)
+    {
+      ui_test_wait (200);
+      mag = rs_compass_get_magnetic (compass) * 180 / G_PI;
+      lo = MIN (lo, mag);
+      hi = MAX (hi, mag);
+    }
+  g_test_message ("compass over 2 s: %.2f..%.2f°", lo, hi);
+  g_assert_cmpfloat (hi - lo, <, 1.5);
+  g_test_message ("compass: %.1f° magnetic, flags %x, warning %s", mag, rs_compass_get_flags (compass),
+                  rs_compass_get_warning (compass) ? rs_compass_get_warning (compass) : "none");
+  g_assert_cmpint (rs_compass_get_flags (compass), ==, RS_COMPASS_OK);
+  g_assert_cmpfloat (angle_diff_deg (mag, 58), <, 1.5);
+  g_autoptr (GdkTexture) live = ui_test_screenshot (GTK_WIDGET (win), "sim-heading-settled");
+  rs_window_stop_sim (win);
+  gtk_window_destroy (GTK_WINDOW (win));
+}
+
+int
+main (int argc, char **argv)
+{
+  gtk_test_init (&argc, &argv, NULL);
+  rs_application_load_style ();
+  g_object_set (gtk_settings_get_default (), "gtk-enable-animations", FALSE, NULL);
+  g_autofree char *sim = rs_find_helper ("rig-sim", NULL);
+  g_autofree char *fw = g_build_filename (RS_BUILD_ROOT, "firmware-arduino", "firmware.elf", NULL);
+  if (!sim || !g_file_test (fw, G_FILE_TEST_EXISTS))
+    {
+      g_print ("1..0 # SKIP rig-sim or firmware.elf is not built\n");
+      return 77;
+    }
+  app = rs_application_new ();
+  g_application_register (G_APPLICATION (app), NULL, NULL);
+  g_test_add_func ("/sim/calibrate-then-heading", test_calibrate_then_heading);
+  int rc = g_test_run ();
+  g_object_unref (app);
+  return rc;
+}
