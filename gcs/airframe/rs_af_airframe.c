@@ -13,7 +13,7 @@ const char *rs_af_origin_name(rs_af_origin o) {
   case RS_AF_FROM_PARTS: return "parts file";
   case RS_AF_FROM_DEFAULT: break;
   }
-  return "lesson default";
+  return "default, not measured";
 }
 
 void rs_af_lesson_propulsion(rs_af_propulsion *p) {

@@ -50,4 +50,4 @@ rs_af_status rs_af_airframe_build(const rs_af_parts_file *parts, const rs_af_pro
 /* The airframe JSON (pretty, one object). */
 bool rs_af_airframe_write(rs_strbuf *out, const rs_af_airframe *af);
 
-const char *rs_af_origin_name(rs_af_origin o); /* "fit", "parts file", "lesson default" */
+const char *rs_af_origin_name(rs_af_origin o); /* "fit", "parts file", "default, not measured" */
