@@ -43,7 +43,8 @@ enum {
 };
 
 typedef struct {
-  const char *name;   /* header name, matched exactly (after trimming) */
+  const char *name;   /* header name, matched exactly (after trimming); may list
+                         alternatives: "ax|ax_m_s2" matches either */
   unsigned flags;     /* RS_CSV_* */
 } rs_csv_column;
 

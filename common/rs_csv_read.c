@@ -255,6 +255,33 @@ static void free_header(rs_csv_reader *r) {
   r->nheader = 0;
 }
 
+
+/* A wanted name may list alternatives, "ax|ax_m_s2": any one matches. */
+static bool name_matches(const char *want, const char *have) {
+  size_t hl = strlen(have);
+  for (const char *p = want;;) {
+    const char *bar = strchr(p, '|');
+    size_t len = bar ? (size_t)(bar - p) : strlen(p);
+    if (len == hl && !strncmp(p, have, len))
+      return true;
+    if (!bar)
+      return false;
+    p = bar + 1;
+  }
+}
+
+/* "'ax'" or "'ax' (or ax_m_s2)" for messages. */
+static void display_name(const char *want, char *out, size_t cap) {
+  const char *bar = strchr(want, '|');
+  if (!bar)
+    snprintf(out, cap, "'%s'", want);
+  else
+    snprintf(out, cap, "'%.*s' (or %s)", (int)(bar - want), want, bar + 1);
+  for (char *c = strchr(out, '('); c && *c; c++)
+    if (*c == '|')
+      *c = '/';
+}
+
 static bool read_header(rs_csv_reader *r, rs_csv_error *err) {
   int got;
   while ((got = next_line(r, err)) == 1 && skip_line(r))
@@ -283,10 +310,10 @@ static bool read_header(rs_csv_reader *r, rs_csv_error *err) {
   for (size_t i = 0; i < r->ncols; i++) {
     r->index[i] = -1;
     for (size_t k = 0; k < r->nheader; k++) {
-      if (strcmp(r->header[k], r->cols[i].name))
+      if (!name_matches(r->cols[i].name, r->header[k]))
         continue;
       if (r->index[i] >= 0) {
-        set_error(r, err, r->lineno, r->cols[i].name,
+        set_error(r, err, r->lineno, r->header[k],
                   "the header names this column twice (fields %ld and %zu)", r->index[i] + 1,
                   k + 1);
         return false;
@@ -300,9 +327,12 @@ static bool read_header(rs_csv_reader *r, rs_csv_error *err) {
           rs_strbuf_puts(&names, ", ");
         rs_strbuf_puts(&names, r->header[k]);
       }
-      set_error(r, err, r->lineno, NULL, "the required column '%s' is missing (the header has: %s)",
-                r->cols[i].name, rs_strbuf_str(&names));
-      snprintf(r->last.column, sizeof r->last.column, "%s", r->cols[i].name);
+      char want[160];
+      display_name(r->cols[i].name, want, sizeof want);
+      set_error(r, err, r->lineno, NULL, "the required column %s is missing (the header has: %s)",
+                want, rs_strbuf_str(&names));
+      snprintf(r->last.column, sizeof r->last.column, "%.*s", (int)strcspn(r->cols[i].name, "|"),
+               r->cols[i].name);
       if (err)
         *err = r->last;
       rs_strbuf_free(&names);
@@ -416,11 +446,11 @@ int rs_csv_next(rs_csv_reader *r, double *values, rs_csv_error *err) {
     char q[48];
     shown(q, f);
     if (st == RS_NUM_EMPTY)
-      set_error(r, err, r->lineno, r->cols[i].name, "the field is empty; a number is needed");
+      set_error(r, err, r->lineno, r->header[r->index[i]], "the field is empty; a number is needed");
     else if (st == RS_NUM_RANGE)
-      set_error(r, err, r->lineno, r->cols[i].name, "%s is too large for a number", q);
+      set_error(r, err, r->lineno, r->header[r->index[i]], "%s is too large for a number", q);
     else
-      set_error(r, err, r->lineno, r->cols[i].name,
+      set_error(r, err, r->lineno, r->header[r->index[i]],
                 "%s is not a number (expected decimal digits such as -12.5 or 3e-4; NaN and "
                 "infinities are not accepted)",
                 q);

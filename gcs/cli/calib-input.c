@@ -9,10 +9,14 @@
 
 static const char *const KEYS[RS_IN_COLUMNS] = {"t",  "mx", "my", "mz", "ax",
                                                 "ay", "az", "gx", "gy", "gz"};
+/* by default each column is also found under the name `export` gives it */
+static const char *const DEFAULT_NAMES[RS_IN_COLUMNS] = {
+    "t|t_s",        "mx|mx_uT",     "my|my_uT",     "mz|mz_uT",     "ax|ax_m_s2",
+    "ay|ay_m_s2",   "az|az_m_s2",   "gx|gx_rad_s",  "gy|gy_rad_s",  "gz|gz_rad_s"};
 
 gboolean rs_cli_columns_init(rs_cli_columns *c, const char *spec, GError **error) {
   for (int i = 0; i < RS_IN_COLUMNS; i++)
-    c->name[i] = g_strdup(KEYS[i]);
+    c->name[i] = g_strdup(DEFAULT_NAMES[i]);
   if (!spec || !*spec)
     return TRUE;
   g_auto(GStrv) items = g_strsplit(spec, ",", -1);

@@ -34,8 +34,8 @@ typedef struct {
 } export_ctx;
 
 static void write_header(export_ctx *c, gboolean units) {
-  /* the plain names are the contract with calib/model; --units-in-names
-   * gives the same columns with their units spelt out */
+  /* units in the names by default; calib and model read either spelling,
+   * --plain-names gives the bare ones (t, ax, ...) for other tools */
   static const char *const wide[] = {"t", "ax", "ay", "az", "gx", "gy", "gz", "mx", "my", "mz"};
   static const char *const wide_u[] = {"t_s", "ax_m_s2", "ay_m_s2", "az_m_s2", "gx_rad_s",
                                        "gy_rad_s", "gz_rad_s", "mx_uT", "my_uT", "mz_uT"};
@@ -212,7 +212,7 @@ static gboolean parse_layout(const char *s, layout *out) {
 int rs_cli_export(int argc, char **argv) {
   g_autofree char *db = NULL, *csv = NULL, *kind = NULL;
   gdouble from = -INFINITY, to = INFINITY;
-  gboolean units = FALSE;
+  gboolean plain = FALSE;
   GOptionEntry entries[] = {
       {"csv", 'o', 0, G_OPTION_ARG_FILENAME, &csv, "Write CSV to OUT ('-': stdout) (required)",
        "OUT"},
@@ -221,8 +221,9 @@ int rs_cli_export(int argc, char **argv) {
        "T"},
       {"kind", 'k', 0, G_OPTION_ARG_STRING, &kind,
        "Rows: wide (default: IMU rows + held MAG), imu, mag, range, events", "K"},
-      {"units-in-names", 0, 0, G_OPTION_ARG_NONE, &units,
-       "Column names with units (t_s, ax_m_s2, gx_rad_s, mx_uT...)", NULL},
+      {"plain-names", 0, 0, G_OPTION_ARG_NONE, &plain,
+       "Column names without units (t, ax, gx, mx... instead of t_s, ax_m_s2, gx_rad_s, mx_uT...)",
+       NULL},
       {"db", 0, 0, G_OPTION_ARG_FILENAME, &db,
        "Library file (default $RIGSCOPE_DB, else $XDG_DATA_HOME/rigscope/rigscope.db)", "F"},
       {NULL}};
@@ -285,7 +286,7 @@ int rs_cli_export(int argc, char **argv) {
     return RS_EXIT_RUNTIME;
   }
   rs_csv_writer_init(&c.w, &c.buf);
-  write_header(&c, units);
+  write_header(&c, !plain);
   static const guint masks[] = {
       [LAYOUT_WIDE] = RS_KIND(RS_SAMPLE_IMU) | RS_KIND(RS_SAMPLE_MAG) | RS_KIND(RS_SAMPLE_RANGE),
       [LAYOUT_IMU] = RS_KIND(RS_SAMPLE_IMU),

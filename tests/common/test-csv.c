@@ -260,7 +260,33 @@ static void test_locale(void) {
   setlocale(LC_NUMERIC, "C");
 }
 
+/* A wanted column may list alternative names (a unit-suffixed export). */
+static void test_alternatives(void) {
+  const rs_csv_column cols[] = {{"t|t_s", RS_CSV_REQUIRED}, {"ax|ax_m_s2", RS_CSV_REQUIRED}};
+  rs_csv_table t;
+  rs_csv_error e;
+  CHECK(rs_csv_load_text("ax_m_s2,t_s\n-9.8,0.5\n", 20, cols, 2, &t, &e));
+  CHECK(rs_csv_at(&t, 0, 0) == 0.5 && rs_csv_at(&t, 0, 1) == -9.8);
+  rs_csv_table_free(&t);
+  CHECK(rs_csv_load_text("t,ax\n1,2\n", 9, cols, 2, &t, &e));
+  CHECK(rs_csv_at(&t, 0, 1) == 2);
+  rs_csv_table_free(&t);
+  /* missing: the message names the first name and the others */
+  CHECK(!rs_csv_load_text("t,ay\n1,2\n", 9, cols, 2, &t, &e));
+  CHECK(strstr(e.message, "'ax' (or ax_m_s2)") && !strcmp(e.column, "ax"));
+  rs_csv_table_free(&t);
+  /* both spellings at once is ambiguous */
+  CHECK(!rs_csv_load_text("t,ax,ax_m_s2\n1,2,3\n", 19, cols, 2, &t, &e));
+  CHECK(strstr(e.message, "twice"));
+  rs_csv_table_free(&t);
+  /* a bad field names the column as the file spells it */
+  CHECK(!rs_csv_load_text("t_s,ax_m_s2\n1,x\n", 17, cols, 2, &t, &e));
+  CHECK(strstr(e.message, "ax_m_s2") && e.line == 2);
+  rs_csv_table_free(&t);
+}
+
 int main(void) {
+  test_alternatives();
   test_by_name();
   test_errors();
   test_quotes_bom_text();

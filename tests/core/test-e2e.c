@@ -527,8 +527,8 @@ static void import_export(void) {
   g_assert_cmpint(er.status, ==, 0);
   result_clear(&er);
   FILE *in = fopen(csv, "r");
-  rs_csv_column cols[] = {{"t"}, {"ax"}, {"ay"}, {"az"}, {"gx"}, {"gy"}, {"gz"},
-                          {"mx"}, {"my"}, {"mz"}};
+  rs_csv_column cols[] = {{"t_s"}, {"ax_m_s2"}, {"ay_m_s2"}, {"az_m_s2"}, {"gx_rad_s"},
+                          {"gy_rad_s"}, {"gz_rad_s"}, {"mx_uT"}, {"my_uT"}, {"mz_uT"}};
   rs_csv_error ce;
   rs_csv_reader *rd = rs_csv_open(read_file, in, cols, G_N_ELEMENTS(cols), &ce);
   if (!rd)
