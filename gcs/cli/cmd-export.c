@@ -212,7 +212,7 @@ static gboolean parse_layout(const char *s, layout *out) {
 int rs_cli_export(int argc, char **argv) {
   g_autofree char *db = NULL, *csv = NULL, *kind = NULL;
   gdouble from = -INFINITY, to = INFINITY;
-  gboolean plain = FALSE;
+  gboolean plain = FALSE, units = FALSE;
   GOptionEntry entries[] = {
       {"csv", 'o', 0, G_OPTION_ARG_FILENAME, &csv, "Write CSV to OUT ('-': stdout) (required)",
        "OUT"},
@@ -221,6 +221,8 @@ int rs_cli_export(int argc, char **argv) {
        "T"},
       {"kind", 'k', 0, G_OPTION_ARG_STRING, &kind,
        "Rows: wide (default: IMU rows + held MAG), imu, mag, range, events", "K"},
+      {"units-in-names", 0, G_OPTION_FLAG_HIDDEN, G_OPTION_ARG_NONE, &units,
+       "The default since 0.1: kept so older scripts still run", NULL},
       {"plain-names", 0, 0, G_OPTION_ARG_NONE, &plain,
        "Column names without units (t, ax, gx, mx... instead of t_s, ax_m_s2, gx_rad_s, mx_uT...)",
        NULL},
@@ -286,7 +288,7 @@ int rs_cli_export(int argc, char **argv) {
     return RS_EXIT_RUNTIME;
   }
   rs_csv_writer_init(&c.w, &c.buf);
-  write_header(&c, !plain);
+  write_header(&c, units || !plain);
   static const guint masks[] = {
       [LAYOUT_WIDE] = RS_KIND(RS_SAMPLE_IMU) | RS_KIND(RS_SAMPLE_MAG) | RS_KIND(RS_SAMPLE_RANGE),
       [LAYOUT_IMU] = RS_KIND(RS_SAMPLE_IMU),
