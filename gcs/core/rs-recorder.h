@@ -21,7 +21,7 @@
 
 G_BEGIN_DECLS
 
-#define RS_RECORDER_COMMIT_MS 100
+#define RS_RECORDER_COMMIT_MS 50
 
 typedef struct _RsRecorder RsRecorder;
 

@@ -18,6 +18,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/ioctl.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -320,10 +321,19 @@ int main(int argc, char **argv) {
   }
   if (cap)
     fclose(cap);
-  /* keep the pty until the reader has read everything */
+  /* keep the pty until the reader has read everything (closing the
+   * master throws away what is still unread), at most 3 s */
   if (p.plugged) {
-    tcdrain(p.master);
-    g_usleep(300000);
+    const char *name = ptsname(p.master);
+    int s = name ? open(name, O_RDWR | O_NOCTTY | O_NONBLOCK) : -1;
+    for (int i = 0; i < 300 && s >= 0; i++) {
+      int pending = 0;
+      if (ioctl(s, FIONREAD, &pending) != 0 || pending == 0)
+        break;
+      g_usleep(10000);
+    }
+    if (s >= 0)
+      close(s);
   }
   unplug(&p);
   g_string_free(delivered, TRUE);
