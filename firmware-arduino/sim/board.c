@@ -373,7 +373,7 @@ int rig_board_init(rig_board *b, const rig_board_cfg *cfg) {
   avr_t *avr = b->avr;
 
   if (cfg->world.scenario == SIM_SCN_FLIGHT) {
-    b->cfg.world.flight = sim_flight_new(cfg->world.flight_alt_m);
+    b->cfg.world.flight = sim_flight_new(cfg->world.flight_alt_m, cfg->world.airframe_path);
     if (!b->cfg.world.flight) {
       set_error(b, "the multicopter model (gcs/model) would not start");
       return -1;

@@ -1,9 +1,12 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "rig_opts.h"
 
+#include "sim_flight.h"
+
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -29,7 +32,8 @@ void rig_opts_usage(FILE *f, const char *default_fw) {
 "motion:\n"
 "  --scenario NAME      static (default), yaw-sweep, tumble, flight (gcs/model's\n"
 "                       multicopter hovering --flight-alt M (default 1.5) above the\n"
-"                       floor and flying attitude steps)\n"
+"                       floor and flying attitude steps; --airframe A.json flies\n"
+"                       that airframe, e.g. from rigscope-cli airframe)\n"
 "  --roll-deg --pitch-deg --heading-deg A   initial attitude (default level, north)\n"
 "  --settle S           still for S s before moving (default 2)\n"
 "  --yaw-rate-deg R     yaw-sweep mean rate, deg/s (default 30)\n"
@@ -124,7 +128,7 @@ enum {
   O_NO_NOISE, O_TEMP, O_DIE_OFFSET, O_NO_RANGE, O_RANGE_TARGET, O_RANGE_M, O_RANGE_AXIS,
   O_RANGE_BEAM, O_ECHO_DELAY, O_NO_TARGET, O_HANG_AT, O_HANG_FOR, O_HANG_MODE, O_NO_RADIO,
   O_AIR_BPS, O_RADIO_BUF, O_PACKET, O_PACKET_OVH, O_BYTE_LOSS, O_BER, O_DROP_EVERY,
-  O_DROP_LEN, O_DROP_FIRST, O_UNPLUG_EVERY, O_UNPLUG_FOR, O_REPLUG, O_HELP, O_FLIGHT_ALT,
+  O_DROP_LEN, O_DROP_FIRST, O_UNPLUG_EVERY, O_UNPLUG_FOR, O_REPLUG, O_HELP, O_FLIGHT_ALT, O_AIRFRAME,
 };
 
 static const struct option longopts[] = {
@@ -154,7 +158,8 @@ static const struct option longopts[] = {
     {"dropout-every", 1, 0, O_DROP_EVERY}, {"dropout-len", 1, 0, O_DROP_LEN},
     {"dropout-first", 1, 0, O_DROP_FIRST}, {"unplug-every", 1, 0, O_UNPLUG_EVERY},
     {"unplug-for", 1, 0, O_UNPLUG_FOR}, {"replug-link", 1, 0, O_REPLUG},
-    {"flight-alt", 1, 0, O_FLIGHT_ALT}, {"help", 0, 0, O_HELP}, {0, 0, 0, 0},
+    {"flight-alt", 1, 0, O_FLIGHT_ALT}, {"airframe", 1, 0, O_AIRFRAME},
+    {"help", 0, 0, O_HELP}, {0, 0, 0, 0},
 };
 
 int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
@@ -206,6 +211,15 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
     case O_HEADING: if (!(r = num(optname, a, -360, 360, &v))) w->yaw0 = v * SIM_DEG; break;
     case O_SETTLE: r = num(optname, a, 0, 1e6, &w->settle_s); break;
     case O_FLIGHT_ALT: r = num(optname, a, 0.1, 1000, &w->flight_alt_m); break;
+    case O_AIRFRAME: {
+      char err[400];
+      if (sim_flight_check_airframe(a, err, sizeof err) != 0) {
+        fprintf(stderr, "rig-sim: --airframe: %s\n", err);
+        r = 2;
+      }
+      w->airframe_path = a;
+      break;
+    }
     case O_YAW_RATE: if (!(r = num(optname, a, -720, 720, &v))) w->yaw_rate = v * SIM_DEG; break;
     case O_FIELD: r = num(optname, a, 0, 1000, &w->field_ut); break;
     case O_INCL: if (!(r = num(optname, a, -90, 90, &v))) w->incl = v * SIM_DEG; break;

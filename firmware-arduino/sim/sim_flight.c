@@ -1,6 +1,10 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "sim_flight.h"
 
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
+
 #include <math.h>
 #include <stdlib.h>
 
@@ -33,9 +37,52 @@ static void take(sim_flight *f) {
   f->n++;
 }
 
-sim_flight *sim_flight_new(double altitude) {
+/* An airframe file (docs/model.md) read over the lesson's defaults. */
+static int load_airframe(const char *path, rs_airframe *af, char *err, size_t err_len) {
+  FILE *in = fopen(path, "rb");
+  if (!in) {
+    snprintf(err, err_len, "cannot read the airframe file %s: %s", path, strerror(errno));
+    return -1;
+  }
+  char *text = NULL;
+  size_t len = 0, cap = 0;
+  for (;;) {
+    if (len + 4096 > cap) {
+      char *t = realloc(text, cap = cap * 2 + 8192);
+      if (!t)
+        break;
+      text = t;
+    }
+    size_t n = fread(text + len, 1, cap - len, in);
+    len += n;
+    if (n == 0)
+      break;
+  }
+  fclose(in);
+  char why[300] = "";
+  int ok = text && rs_airframe_from_json(text, len, af, NULL, why, sizeof why);
+  free(text);
+  if (!ok) {
+    snprintf(err, err_len, "the airframe file %s: %s", path, why[0] ? why : "out of memory");
+    return -1;
+  }
+  return 0;
+}
+
+int sim_flight_check_airframe(const char *path, char *err, size_t err_len) {
+  rs_airframe af;
+  return load_airframe(path, &af, err, err_len);
+}
+
+sim_flight *sim_flight_new(double altitude, const char *airframe_path) {
+  rs_airframe af;
+  char err[400];
+  if (airframe_path && load_airframe(airframe_path, &af, err, sizeof err) != 0) {
+    fprintf(stderr, "rig-sim: %s\n", err);
+    return NULL;
+  }
   sim_flight *f = calloc(1, sizeof *f);
-  if (!f || !rs_flight_init(&f->fl, NULL)) {
+  if (!f || !rs_flight_init(&f->fl, airframe_path ? &af : NULL)) {
     free(f);
     return NULL;
   }

@@ -14,9 +14,16 @@
 
 typedef struct sim_flight sim_flight;
 
+#include <stddef.h>
+
 /* Hovering at altitude (m above the ground) and flying the model's
- * attitude-step manoeuvre. NULL when out of memory or the model refuses. */
-sim_flight *sim_flight_new(double altitude);
+ * attitude-step manoeuvre, with the airframe file at airframe_path (NULL:
+ * the lesson's quadcopter). NULL when out of memory, the file does not
+ * load or the model refuses. */
+sim_flight *sim_flight_new(double altitude, const char *airframe_path);
+/* Check that the airframe file at path loads: 0, or -1 with a sentence in
+ * err (for the option parser, before the board starts). */
+int sim_flight_check_airframe(const char *path, char *err, size_t err_len);
 void sim_flight_free(sim_flight *f);
 /* The truth at time t (s): attitude, body rates, specific force (body,
  * m/s^2) and NED position (m; the ground is at z = 0). */

@@ -32,6 +32,7 @@ typedef struct {
   sim_scenario scenario;
   struct sim_flight *flight; /* the model flying the flight scenario */
   double flight_alt_m;       /* its hover height above the floor */
+  const char *airframe_path; /* its airframe file, NULL: the lesson's */
   double roll0, pitch0, yaw0; /* initial attitude, rad */
   double settle_s;            /* still for this long before moving */
   double yaw_rate;            /* yaw-sweep mean rate, rad/s */

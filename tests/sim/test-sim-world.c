@@ -1,7 +1,12 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Truth motion and HC-SR04 timing: the physics the parts measure. */
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
+#include "rs_airframe.h"
+#include "rs_strbuf.h"
 #include "sim-test.h"
 #include "sim_flight.h"
 #include "sim_hcsr04.h"
@@ -163,7 +168,7 @@ static void test_flight(void) {
   sim_world_cfg c;
   sim_world_cfg_default(&c);
   c.scenario = SIM_SCN_FLIGHT;
-  c.flight = sim_flight_new(1.5);
+  c.flight = sim_flight_new(1.5, NULL);
   CHECK(c.flight != NULL);
   if (!c.flight)
     return;
@@ -199,9 +204,49 @@ static void test_flight(void) {
   sim_flight_free(c.flight);
 }
 
+/* An airframe file (what `rigscope-cli airframe` writes) flies too; a bad
+ * one is refused with its reason. */
+static void test_flight_airframe(void) {
+  rs_airframe af;
+  rs_airframe_default(&af);
+  af.mass = 2.0; /* heavier: the controller must hold altitude all the same */
+  rs_strbuf js = RS_STRBUF_INIT;
+  CHECK(rs_airframe_to_json(&af, &js));
+  char path[] = "/tmp/rs-airframe-XXXXXX";
+  int fd = mkstemp(path);
+  CHECK(fd >= 0);
+  FILE *f = fdopen(fd, "w");
+  fputs(rs_strbuf_str(&js), f);
+  fclose(f);
+  rs_strbuf_free(&js);
+  char err[400];
+  CHECK(sim_flight_check_airframe(path, err, sizeof err) == 0);
+  sim_world_cfg c;
+  sim_world_cfg_default(&c);
+  c.scenario = SIM_SCN_FLIGHT;
+  c.flight = sim_flight_new(1.5, path);
+  CHECK(c.flight != NULL);
+  if (c.flight) {
+    sim_truth tr;
+    for (double t = 1; t < 20; t += 0.5) {
+      sim_world_truth(&c, t, &tr);
+      CHECK(tr.range_m > 1.0 && tr.range_m < 2.5);
+    }
+    sim_flight_free(c.flight);
+  }
+  f = fopen(path, "w");
+  fputs("{\"mass\": -1}", f);
+  fclose(f);
+  CHECK(sim_flight_check_airframe(path, err, sizeof err) != 0);
+  CHECK(strstr(err, path) != NULL);
+  CHECK(sim_flight_check_airframe("/nonexistent/af.json", err, sizeof err) != 0);
+  remove(path);
+}
+
 int main(void) {
   test_scenarios();
   test_flight();
+  test_flight_airframe();
   test_distortion();
   test_sonar();
   return sim_test_done("test-sim-world");
