@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "rs-application.h"
 
+#include <epoxy/gl.h>
+
 #include "rs-preferences.h"
 #include "rs-render.h"
 #include "rs-theme.h"
@@ -42,6 +44,22 @@ rs_settings_new (void)
   return g_settings_new_full (schema, NULL, NULL);
 }
 
+/* Whether GL here is drawn by the CPU (Mesa's llvmpipe, softpipe). */
+static gboolean
+gl_is_software (GdkDisplay *display)
+{
+  g_autoptr (GError) err = NULL;
+  g_autoptr (GdkGLContext) ctx = gdk_display_create_gl_context (display, &err);
+  if (!ctx || !gdk_gl_context_realize (ctx, &err))
+    return FALSE; /* no GL at all: the cairo renderer is used anyway */
+  gdk_gl_context_make_current (ctx);
+  const char *r = (const char *) glGetString (GL_RENDERER);
+  gboolean sw = r && (strstr (r, "llvmpipe") || strstr (r, "softpipe") || strstr (r, "swrast"));
+  g_debug ("GL renderer: %s%s", r ? r : "?", sw ? " (software)" : "");
+  gdk_gl_context_clear_current ();
+  return sw;
+}
+
 void
 rs_application_load_style (void)
 {
@@ -55,6 +73,19 @@ rs_application_load_style (void)
   gtk_style_context_add_provider_for_display (display, GTK_STYLE_PROVIDER (css),
                                               GTK_STYLE_PROVIDER_PRIORITY_APPLICATION);
   g_object_unref (css);
+  if (gl_is_software (display))
+    {
+      /* and GTK's cairo renderer repaints only what changed, where the GL
+       * one on llvmpipe repaints the whole window: a third of the CPU. GL
+       * views (the attitude) still draw with GL. GSK_RENDERER overrides. */
+      if (!g_getenv ("GSK_RENDERER"))
+        g_setenv ("GSK_RENDERER", "cairo", FALSE);
+      GtkCssProvider *sw = gtk_css_provider_new ();
+      gtk_css_provider_load_from_resource (sw, RESOURCE_BASE "/software-gl.css");
+      gtk_style_context_add_provider_for_display (display, GTK_STYLE_PROVIDER (sw),
+                                                  GTK_STYLE_PROVIDER_PRIORITY_APPLICATION + 1);
+      g_object_unref (sw);
+    }
   gtk_icon_theme_add_resource_path (gtk_icon_theme_get_for_display (display),
                                     RESOURCE_BASE "/icons");
   gtk_window_set_default_icon_name (RS_APP_ID);

@@ -7,6 +7,7 @@
  * Prints p50, p99 and the worst frame in ms.
  */
 #include <math.h>
+#include <time.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -23,7 +24,8 @@ typedef struct {
   RsTimeAxis *axis;
   int next, n;
   gint64 start;
-  double *ms;
+  struct timespec cpu_start;
+  double *ms, *cpu_ms, *chart_ms;
   gsize visits;
 } Bench;
 
@@ -44,6 +46,7 @@ static void
 on_before_paint (GdkFrameClock *clock, Bench *b)
 {
   b->start = g_get_monotonic_time ();
+  clock_gettime (CLOCK_PROCESS_CPUTIME_ID, &b->cpu_start);
 }
 
 static void
@@ -51,9 +54,16 @@ on_after_paint (GdkFrameClock *clock, Bench *b)
 {
   if (!b->start || b->n >= N_FRAMES)
     return;
-  b->ms[b->n++] = (g_get_monotonic_time () - b->start) / 1000.0;
+  struct timespec now;
+  clock_gettime (CLOCK_PROCESS_CPUTIME_ID, &now);
+  b->cpu_ms[b->n] = (now.tv_sec - b->cpu_start.tv_sec) * 1e3 + (now.tv_nsec - b->cpu_start.tv_nsec) / 1e6;
+  b->chart_ms[b->n] = 0;
   for (int c = 0; c < N_CHARTS; c++)
-    b->visits += rs_strip_chart_get_last_visits (b->charts[c]);
+    {
+      b->visits += rs_strip_chart_get_last_visits (b->charts[c]);
+      b->chart_ms[b->n] += rs_strip_chart_get_last_snapshot_ns (b->charts[c]) / 1e6;
+    }
+  b->ms[b->n++] = (g_get_monotonic_time () - b->start) / 1000.0;
   b->start = 0;
 }
 
@@ -99,7 +109,8 @@ main (int argc, char **argv)
    * after-paint phase: data appended in the tick callback, layout,
    * snapshot, rendering and the buffer swap. */
   Bench b = { .charts = charts, .axis = axis, .next = N_POINTS,
-              .ms = g_new (double, N_FRAMES) };
+              .ms = g_new (double, N_FRAMES), .cpu_ms = g_new (double, N_FRAMES),
+              .chart_ms = g_new (double, N_FRAMES) };
   GdkFrameClock *clock = gtk_widget_get_frame_clock (box);
   g_signal_connect (clock, "before-paint", G_CALLBACK (on_before_paint), &b);
   g_signal_connect (clock, "after-paint", G_CALLBACK (on_after_paint), &b);
@@ -109,6 +120,8 @@ main (int argc, char **argv)
   double *ms = b.ms;
   gsize visits = b.visits;
   qsort (ms, N_FRAMES, sizeof *ms, cmp_double);
+  qsort (b.cpu_ms, N_FRAMES, sizeof *ms, cmp_double);
+  qsort (b.chart_ms, N_FRAMES, sizeof *ms, cmp_double);
   printf ("charts: %d x 3 series x %d points in view, %dx%d window, %d frames\n",
           N_CHARTS, N_POINTS, win_w, win_h, N_FRAMES);
   printf ("entries visited per frame: %.0f\n", (double) visits / N_FRAMES);
@@ -119,7 +132,23 @@ main (int argc, char **argv)
           "%d of %d frames over 16 ms\n",
           ms[N_FRAMES / 2], ms[(int) (N_FRAMES * 0.9)], ms[(int) (N_FRAMES * 0.99)],
           ms[N_FRAMES - 1], over, N_FRAMES);
+  printf ("process CPU per frame ms (GTK, GL renderer threads, charts; not the X server): "
+          "p50 %.2f  p99 %.2f\n", b.cpu_ms[N_FRAMES / 2], b.cpu_ms[(int) (N_FRAMES * 0.99)]);
+  printf ("the four charts' snapshots alone, CPU ms per frame: p50 %.2f  p99 %.2f\n",
+          b.chart_ms[N_FRAMES / 2], b.chart_ms[(int) (N_FRAMES * 0.99)]);
+  double load[3] = { 0 };
+  FILE *la = fopen ("/proc/loadavg", "r");
+  if (la)
+    {
+      if (fscanf (la, "%lf %lf %lf", &load[0], &load[1], &load[2]) != 3)
+        load[0] = -1;
+      fclose (la);
+    }
+  printf ("machine load average while measuring: %.2f (on %d cores)\n", load[0],
+          (int) g_get_num_processors ());
   g_free (ms);
+  g_free (b.cpu_ms);
+  g_free (b.chart_ms);
   g_rand_free (rand);
   gtk_window_destroy (win);
   return 0;

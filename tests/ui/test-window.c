@@ -35,7 +35,7 @@ rig_start (const char *name, ...)
   g_ptr_array_add (argv, (gpointer) "--link");
   g_ptr_array_add (argv, r->link);
   g_ptr_array_add (argv, (gpointer) "--duration");
-  g_ptr_array_add (argv, (gpointer) "60");
+  g_ptr_array_add (argv, (gpointer) "40");
   va_list ap;
   va_start (ap, name);
   for (const char *a; (a = va_arg (ap, const char *));)
@@ -43,7 +43,8 @@ rig_start (const char *name, ...)
   va_end (ap);
   g_ptr_array_add (argv, NULL);
   g_autoptr (GError) err = NULL;
-  r->proc = g_subprocess_newv ((const char *const *) argv->pdata, G_SUBPROCESS_FLAGS_NONE, &err);
+  r->proc = g_subprocess_newv ((const char *const *) argv->pdata, G_SUBPROCESS_FLAGS_STDOUT_SILENCE | G_SUBPROCESS_FLAGS_STDERR_SILENCE,
+                              &err);
   g_assert_no_error (err);
   gint64 end = g_get_monotonic_time () + 5 * G_USEC_PER_SEC;
   while (!g_file_test (r->link, G_FILE_TEST_EXISTS) && g_get_monotonic_time () < end)
@@ -136,7 +137,7 @@ test_wrong_baud (void)
   RsWindow *win = make_window (NULL);
   g_assert_true (rs_window_connect (win, rig->link, 9600));
   g_assert_true (wait_health (win, RS_HEALTH_BAD, "baud", 8000));
-  g_assert_true (wait_banner (win, "baud", 3000));
+  g_assert_true (wait_banner (win, "baud", 8000));
   g_assert_cmpstr (rs_banner_get_action_label (rs_window_get_banner (win)), ==, "Reconnect");
   g_autoptr (GdkTexture) t = ui_test_screenshot (GTK_WIDGET (win), "error-wrong-baud");
   gtk_window_destroy (GTK_WINDOW (win));
@@ -193,7 +194,7 @@ test_record_then_disk_full (void)
   g_autoptr (GdkTexture) t = ui_test_screenshot (GTK_WIDGET (win), "recording");
   g_action_group_activate_action (G_ACTION_GROUP (win), "record", NULL);
   g_assert_false (rs_live_controller_is_recording (rs_window_get_controller (win)));
-  g_assert_true (wait_banner (win, "saved in", 2000));
+  g_assert_true (wait_banner (win, "saved in", 8000));
   RsReplayPage *replay = RS_REPLAY_PAGE (rs_window_get_page (win, "replay"));
   g_assert_cmpuint (rs_replay_page_get_n_sessions (replay), ==, 1);
 

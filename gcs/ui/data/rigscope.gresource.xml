@@ -3,6 +3,7 @@
 <gresources>
   <gresource prefix="/io/github/rigscope/Rigscope">
     <file>style.css</file>
+    <file>software-gl.css</file>
     <file preprocess="xml-stripblanks">ui/rs-window.ui</file>
     <file preprocess="xml-stripblanks">ui/rs-calib-page.ui</file>
     <file preprocess="xml-stripblanks">gtk/help-overlay.ui</file>

@@ -2,6 +2,7 @@
 #include "rs-strip-chart.h"
 
 #include <math.h>
+#include <time.h>
 
 #include "rs-render.h"
 #include "rs-trace.h"
@@ -47,6 +48,7 @@ struct _RsStripChart {
   float *mn, *mx;
   guint scratch_n;
   gsize last_visits;
+  gint64 last_snapshot_ns; /* thread CPU time of the last snapshot */
 
   PangoLayout *layout;
 };
@@ -295,6 +297,8 @@ rs_strip_chart_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
   double t0, t1;
   char buf[64];
 
+  struct timespec cpu0, cpu1;
+  clock_gettime (CLOCK_THREAD_CPUTIME_ID, &cpu0);
   rs_palette_for_widget (widget, &pal);
   plot_rect (self, &r);
   rs_time_axis_get_range (self->axis, &t0, &t1);
@@ -411,6 +415,9 @@ rs_strip_chart_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
       s->legend_x1 = x;
       x += 12;
     }
+  clock_gettime (CLOCK_THREAD_CPUTIME_ID, &cpu1);
+  self->last_snapshot_ns = (cpu1.tv_sec - cpu0.tv_sec) * G_GINT64_CONSTANT (1000000000)
+                           + (cpu1.tv_nsec - cpu0.tv_nsec);
 }
 
 /* ---- input ----------------------------------------------------------- */
@@ -781,6 +788,12 @@ gsize
 rs_strip_chart_get_last_visits (RsStripChart *self)
 {
   return self->last_visits;
+}
+
+gint64
+rs_strip_chart_get_last_snapshot_ns (RsStripChart *self)
+{
+  return self->last_snapshot_ns;
 }
 
 gboolean

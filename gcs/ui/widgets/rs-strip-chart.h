@@ -61,6 +61,8 @@ void        rs_strip_chart_get_plot_area (RsStripChart *self, graphene_rect_t *o
 
 /* Entries the last frame visited for all series (benchmark figure). */
 gsize       rs_strip_chart_get_last_visits (RsStripChart *self);
+/* CPU time the last frame's snapshot of the chart took, in ns. */
+gint64      rs_strip_chart_get_last_snapshot_ns (RsStripChart *self);
 
 /* Render the chart alone into a PNG of its current size. */
 gboolean    rs_strip_chart_save_png (RsStripChart *self, const char *path, GError **error);
