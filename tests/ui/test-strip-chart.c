@@ -56,6 +56,49 @@ test_draws_series (void)
 }
 
 static void
+test_save_png (void)
+{
+  GtkWidget *w = make_chart (TRUE);
+  GtkWindow *win = ui_test_window (w, 700, 220);
+  g_autoptr (GdkTexture) shown = ui_test_screenshot (w, "strip-chart-save"); /* a drawn frame */
+  g_autofree char *dir = g_dir_make_tmp ("rigscope-chart-XXXXXX", NULL);
+  g_autofree char *path = g_build_filename (dir, "chart.png", NULL);
+  g_autoptr (GError) err = NULL;
+  g_assert_true (rs_strip_chart_save_png (RS_STRIP_CHART (w), path, &err));
+  g_assert_no_error (err);
+  g_autoptr (GdkTexture) back = gdk_texture_new_from_filename (path, &err);
+  g_assert_no_error (err);
+  g_assert_cmpint (gdk_texture_get_width (back), ==, gtk_widget_get_width (w));
+  g_assert_cmpint (gdk_texture_get_height (back), ==, gtk_widget_get_height (w));
+  /* the file holds the chart: its series colour is there */
+  graphene_rect_t r;
+  rs_strip_chart_get_plot_area (RS_STRIP_CHART (w), &r);
+  g_assert_cmpuint (series_pixels (RS_STRIP_CHART (w), back, 0), >, r.size.width / 2);
+  /* a folder that does not exist: an error that says so */
+  g_assert_false (rs_strip_chart_save_png (RS_STRIP_CHART (w), "/nonexistent/dir/c.png", &err));
+  g_assert_nonnull (err);
+  gtk_window_destroy (win);
+}
+
+static void
+test_units (void)
+{
+  GtkWidget *w = make_chart (TRUE);
+  RsStripChart *c = RS_STRIP_CHART (w);
+  GtkWindow *win = ui_test_window (w, 700, 220);
+  /* stored SI, shown in g: the autoscaled range follows the unit */
+  rs_strip_chart_set_unit (c, "g", 1 / 9.80665);
+  g_autoptr (GdkTexture) t = ui_test_screenshot (w, "strip-chart-in-g");
+  g_assert_cmpstr (rs_strip_chart_get_unit (c), ==, "g");
+  double lo, hi;
+  rs_strip_chart_get_y_range (c, &lo, &hi);
+  /* the data span -10.1..6 m/s²: the range holds it, in SI */
+  g_assert_cmpfloat (lo, <=, -10.1);
+  g_assert_cmpfloat (hi, >=, 6.0);
+  gtk_window_destroy (win);
+}
+
+static void
 test_empty_draws_nothing (void)
 {
   GtkWidget *w = make_chart (FALSE);
@@ -139,6 +182,8 @@ main (int argc, char **argv)
   gtk_test_init (&argc, &argv, NULL);
   g_test_add_func ("/strip-chart/draws-series", test_draws_series);
   g_test_add_func ("/strip-chart/empty-draws-nothing", test_empty_draws_nothing);
+  g_test_add_func ("/strip-chart/save-png", test_save_png);
+  g_test_add_func ("/strip-chart/units", test_units);
   g_test_add_func ("/strip-chart/axis-zoom-pan", test_axis_zoom_pan);
   g_test_add_func ("/strip-chart/view-changes-drawing", test_view_changes_drawing);
   g_test_add_func ("/strip-chart/dark-theme-colours", test_dark_theme_colours);
