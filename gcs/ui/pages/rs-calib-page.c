@@ -18,7 +18,7 @@ struct _RsCalibPage {
 
   /* template */
   GtkWidget *root, *steps, *kind_dropdown, *explain_label, *start_live_button, *session_spin,
-            *start_session_button, *cloud_box, *collect_title, *instruction_label, *coverage_bar,
+            *start_session_button, *cloud_box, *collect_title, *coverage_title, *instruction_label, *coverage_bar,
             *coverage_label, *residual_title, *residual_bar, *residual_label, *faces_box,
             *count_label, *restart_button, *fit_button, *verdict_label, *plots_box,
             *numbers_label, *gates_grid, *reasons_label, *back_button, *again_button,
@@ -227,7 +227,9 @@ show_collect (RsCalibPage *self)
                                   "Six faces, each held still",
                                   "Keep the rig still" };
   gboolean mag = self->step == RS_CALIB_STEP_MAG;
+  static const char *gauges[] = { "Coverage", "Faces", "Still readings" };
   gtk_label_set_text (GTK_LABEL (self->collect_title), titles[self->step]);
+  gtk_label_set_text (GTK_LABEL (self->coverage_title), gauges[self->step]);
   gtk_label_set_text (GTK_LABEL (self->instruction_label),
                       mag ? "The dots are the readings; the sphere's patches turn green as "
                             "directions are covered. Drag the view to turn it."
@@ -588,7 +590,7 @@ rs_calib_page_class_init (RsCalibPageClass *klass)
 #define CHILD(n) gtk_widget_class_bind_template_child (wc, RsCalibPage, n)
   CHILD (root); CHILD (steps); CHILD (kind_dropdown); CHILD (explain_label);
   CHILD (start_live_button); CHILD (session_spin); CHILD (start_session_button);
-  CHILD (cloud_box); CHILD (collect_title); CHILD (instruction_label); CHILD (coverage_bar);
+  CHILD (cloud_box); CHILD (collect_title); CHILD (coverage_title); CHILD (instruction_label); CHILD (coverage_bar);
   CHILD (coverage_label); CHILD (residual_title); CHILD (residual_bar); CHILD (residual_label);
   CHILD (faces_box); CHILD (count_label); CHILD (restart_button); CHILD (fit_button);
   CHILD (verdict_label); CHILD (plots_box); CHILD (numbers_label); CHILD (gates_grid);
