@@ -48,8 +48,9 @@ test_calibrate_then_heading (void)
   gtk_window_set_default_size (GTK_WINDOW (win), 1280, 860);
   gtk_window_present (GTK_WINDOW (win));
 
-  /* tumbling, four times real time, while the wizard collects */
-  static const char *const fast[] = { "--speed", "4", "--settle", "0.5", NULL };
+  /* tumbling, ten times real time (as fast as the emulator goes), while the
+   * wizard collects */
+  static const char *const fast[] = { "--speed", "10", "--settle", "0.5", NULL };
   rs_window_start_sim_full (win, "tumble", fast);
   g_assert_true (wait_state (win, RS_SOURCE_STATE_LIVE, 15000));
   RsCalibPage *calib = RS_CALIB_PAGE (rs_window_get_page (win, "calibrate"));
