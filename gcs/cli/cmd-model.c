@@ -9,6 +9,7 @@
 
 #include "cli.h"
 #include "rs_airframe.h"
+#include "rs_calib_json.h"
 #include "rs_model_io.h"
 #include "rs_model_run.h"
 #include "rs_quat.h"
@@ -58,7 +59,8 @@ static void print_summary(FILE *to, const char *name, const char *what,
 #ifdef RS_HAVE_CORE
 /* A session's IMU blocks and field samples as the estimators' sample sets:
  * a block's delta angle ends at its last sample (t + dt). */
-static gboolean read_session(const char *db, const char *which, rs_model_input *in) {
+static gboolean read_session(const char *db, const char *which, gboolean use_calib,
+                             rs_model_input *in) {
   g_autoptr(GError) error = NULL;
   g_autofree char *path = rs_store_resolve_path(db);
   g_autoptr(RsStore) store = rs_store_open(path, RS_STORE_OPEN_READ_ONLY, &error);
@@ -102,6 +104,28 @@ static gboolean read_session(const char *db, const char *which, rs_model_input *
   if (in->n == 0) {
     rs_cli_error("session %s has no IMU or magnetometer samples", which);
     return FALSE;
+  }
+  /* the library's newest accepted calibrations, as the recording needs them */
+  static const char *const kinds[] = {"gyro", "accel", "mag"};
+  for (size_t k = 0; use_calib && k < G_N_ELEMENTS(kinds); k++) {
+    g_autoptr(RsCalibration) rc = rs_store_latest_calibration(store, kinds[k], TRUE, &error);
+    if (!rc) {
+      if (error) {
+        rs_cli_error("%s", error->message);
+        return FALSE;
+      }
+      continue;
+    }
+    rs_calib c;
+    char err[400];
+    if (!rs_calib_from_json(rc->json, strlen(rc->json), &c, err, sizeof err)) {
+      rs_cli_error("the library's %s calibration %" G_GINT64_FORMAT " is unreadable: %s "
+                   "(--no-calib skips it)", kinds[k], rc->id, err);
+      return FALSE;
+    }
+    rs_model_input_calibrate(in, &c);
+    fprintf(stderr, "applied the library's %s calibration %" G_GINT64_FORMAT "\n", kinds[k],
+            rc->id);
   }
   return TRUE;
 }
@@ -181,7 +205,9 @@ static int airframe_summary(const char *path) {
 int rs_cli_model(int argc, char **argv) {
   g_autofree char *input = NULL, *out = NULL, *filter = NULL, *truth = NULL, *axes = NULL;
   g_autofree char *session = NULL, *db = NULL, *truth_frame = NULL, *sim = NULL;
-  g_autofree char *airframe = NULL, *truth_out = NULL;
+  g_autofree char *airframe = NULL, *truth_out = NULL, *truth_shift = NULL;
+  g_auto(GStrv) calibs = NULL;
+  gboolean no_calib = FALSE;
   gboolean json = FALSE;
   double decl_deg = 0.0, skip = 0.0, seconds = 60.0, beta = NAN, kp = NAN, ki = NAN;
   gint64 seed = 1;
@@ -195,11 +221,14 @@ int rs_cli_model(int argc, char **argv) {
     {"truth", 't', 0, G_OPTION_ARG_FILENAME, &truth, "truth CSV (t, qw,qx,qy,qz) to compare with", "T.csv"},
     {"truth-frame", 0, 0, G_OPTION_ARG_STRING, &truth_frame, "the truth's earth frame: ned (default) or enu (BROAD)", "F"},
     {"declination-deg", 0, 0, G_OPTION_ARG_DOUBLE, &decl_deg, "magnetic declination, east positive, to compare with a true-north truth", "D"},
+    {"truth-shift", 0, 0, G_OPTION_ARG_STRING, &truth_shift, "the truth's time of sample time t is t + S; 'auto' finds S from the gyro (a session against rig-sim's truth)", "S|auto"},
     {"skip", 0, 0, G_OPTION_ARG_DOUBLE, &skip, "seconds at the start not scored", "S"},
     {"beta", 0, 0, G_OPTION_ARG_DOUBLE, &beta, "Madgwick's gain (default 0.12 rad/s, BROAD's TAGP)", "B"},
     {"kp", 0, 0, G_OPTION_ARG_DOUBLE, &kp, "Mahony's proportional gain (default 0.74)", "K"},
     {"ki", 0, 0, G_OPTION_ARG_DOUBLE, &ki, "Mahony's integral gain (default 0.0012)", "K"},
     {"axes", 'a', 0, G_OPTION_ARG_STRING, &axes, "axis mapping applied to the CSV's vectors (e.g. x,-y,-z)", "MAP"},
+    {"calib", 'c', 0, G_OPTION_ARG_FILENAME_ARRAY, &calibs, "apply a calibration from 'calibrate' (mag, accel or gyro; repeat)", "C.json"},
+    {"no-calib", 0, 0, G_OPTION_ARG_NONE, &no_calib, "with --session: do not apply the library's calibrations", NULL},
     {"simulate", 0, 0, G_OPTION_ARG_STRING, &sim, "write synthetic samples instead: tumble, flight or still", "KIND"},
     {"seconds", 0, 0, G_OPTION_ARG_DOUBLE, &seconds, "length of --simulate (default 60)", "S"},
     {"seed", 0, 0, G_OPTION_ARG_INT64, &seed, "noise seed of --simulate (default 1)", "N"},
@@ -286,7 +315,7 @@ int rs_cli_model(int argc, char **argv) {
     }
   } else {
 #ifdef RS_HAVE_CORE
-    if (!read_session(db, session, &in)) {
+    if (!read_session(db, session, !no_calib && !calibs, &in)) {
       rs_model_input_free(&in);
       return RS_EXIT_RUNTIME;
     }
@@ -294,6 +323,18 @@ int rs_cli_model(int argc, char **argv) {
     rs_cli_error("--session needs the ground-station core, which this build lacks");
     return RS_EXIT_RUNTIME;
 #endif
+  }
+  for (size_t i = 0; calibs && calibs[i]; i++) {
+    g_autofree char *text = NULL;
+    gsize len;
+    rs_calib c;
+    if (!read_text(calibs[i], &text, &len) ||
+        (!rs_calib_from_json(text, len, &c, err, sizeof err) &&
+         (rs_cli_error("%s: %s", calibs[i], err), 1))) {
+      rs_model_input_free(&in);
+      return RS_EXIT_RUNTIME;
+    }
+    rs_model_input_calibrate(&in, &c);
   }
   rs_model_truth tr = {0};
   if (truth) {
@@ -317,6 +358,27 @@ int rs_cli_model(int argc, char **argv) {
     o.params.mahony_ki = ki;
   o.declination = decl_deg * RS_DEG;
   o.skip = skip;
+  if (truth_shift && truth) {
+    if (!strcmp(truth_shift, "auto")) {
+      if (!rs_model_truth_align(&in, &tr, 10.0, &o.truth_shift)) {
+        rs_cli_error("could not line the truth up with the gyro (too little rotation, or no "
+                     "overlap within 10 s): give --truth-shift S");
+        rs_model_truth_free(&tr);
+        rs_model_input_free(&in);
+        return RS_EXIT_RUNTIME;
+      }
+      fprintf(json ? stderr : stdout, "truth shifted by %+.3f s (from the gyro)\n", o.truth_shift);
+    } else {
+      char *end;
+      o.truth_shift = g_ascii_strtod(truth_shift, &end);
+      if (*end || !isfinite(o.truth_shift)) {
+        rs_cli_error("--truth-shift takes seconds or 'auto', not '%s'", truth_shift);
+        rs_model_truth_free(&tr);
+        rs_model_input_free(&in);
+        return RS_EXIT_USAGE;
+      }
+    }
+  }
   rs_model_result res[RS_EST_COUNT];
   size_t nres = 0;
   for (int k = all ? 0 : kind; k < (all ? RS_EST_COUNT : kind + 1); k++) {

@@ -43,7 +43,6 @@
 #define TAU_MIN 0.05
 /* smallest normalisation of the bias learning (see acc_update) */
 #define NORM_FLOOR 0.1
-#define CONF_RISE 300.0 /* s */
 
 void rs_est_robust_reset(rs_est_robust_state *r) {
   memset(r, 0, sizeof *r);
@@ -113,10 +112,12 @@ static void clamp_bias(double b[3], double max) {
   }
 }
 
-/* How far the gyro bias is known, 0..1: a rest measures it (1), it is
- * forgotten over rest_memory, and learning while moving brings it up to
- * about 0.8 over a few tau_bias_fast. Slow bias learning and slow heading
- * correction are only safe while it is known. */
+/* How far the gyro bias is known, 0..1: a rest measures it (rising over
+ * three of the rest learning's time constants, so a short pause counts for
+ * little) and it is forgotten over rest_memory. Slow bias learning while
+ * moving and slow heading correction are only safe while it is known;
+ * without a rest both stay fast (learning while moving is never trusted to
+ * have finished). */
 static double interp_conf(const rs_est_robust_state *r, double fast, double slow) {
   return fast + (slow - fast) * r->bias_conf;
 }
@@ -127,11 +128,10 @@ static double tau_bias_moving(const rs_est_robust_state *r, const rs_est_params 
 
 static void bias_confidence(rs_est_robust_state *r, const rs_est_params *p, double dt) {
   if (r->rest) {
-    r->bias_conf += alpha(dt, p->rest_time) * (1.0 - r->bias_conf);
+    r->bias_conf += alpha(dt, 3.0 * p->tau_bias_rest) * (1.0 - r->bias_conf);
     return;
   }
   r->bias_conf -= alpha(dt, p->rest_memory) * r->bias_conf;
-  r->bias_conf += alpha(dt, CONF_RISE) * (1.0 - r->bias_conf);
 }
 
 static void rest_detect(rs_est_robust_state *r, const rs_est_params *p, const double *w,
@@ -167,7 +167,7 @@ static void rest_detect(rs_est_robust_state *r, const rs_est_params *p, const do
 }
 
 static void acc_update(rs_est_robust_state *r, const rs_est_params *p, const double acc[3],
-                       double dt) {
+                       const double qg_acc[4], double dt) {
   double an = rs_v3_norm(acc);
   if (!(an > 0))
     return;
@@ -181,7 +181,7 @@ static void acc_update(rs_est_robust_state *r, const rs_est_params *p, const dou
   if (tau < TAU_MIN)
     tau = TAU_MIN;
   double aI[3];
-  rs_q_rotate(aI, r->qg, acc);
+  rs_q_rotate(aI, qg_acc, acc);
   double a = wgt * alpha(dt, 0.5 * tau);
   lp(r->lp1, aI, a);
   lp(r->lp2, r->lp1, a);
@@ -321,6 +321,27 @@ bool rs_est_robust_update(rs_est_robust_state *r, const rs_est_params *p,
     }
     return false;
   }
+  bool rate = (s->has_gyro && rs_v3_finite(s->gyro)) ||
+              (s->has_dangle && rs_v3_finite(s->dangle) && s->dangle_dt > 0);
+  if (!rate) {
+    /* a field sample on its own (the magnetometer runs on its own clock):
+     * use it, and leave the gyro integration's time alone so the next
+     * block still covers its whole interval */
+    if (mag && fabs(s->t - r->t_prev) <= p->max_gap) {
+      /* the attitude at the field's instant: carried by the last rate */
+      double qg[4], dq[4], w[3];
+      rs_q_copy(qg, r->qg);
+      if (r->have_w) {
+        rs_v3_sub(w, r->w_prev, r->bias);
+        rs_v3_scale(w, w, s->t - r->t_prev);
+        rs_q_from_rotvec(dq, w);
+        rs_q_mul(r->qg, r->qg, dq);
+      }
+      mag_update(r, p, mag, s->t);
+      rs_q_copy(r->qg, qg);
+    }
+    return false;
+  }
   double dt = s->t - r->t_prev;
   if (!(dt > 0.0))
     return false; /* repeated or out-of-order time: nothing to integrate */
@@ -336,14 +357,33 @@ bool rs_est_robust_update(rs_est_robust_state *r, const rs_est_params *p,
     return true;
   }
   bool have_rot = rs_est_rotation(s, dt, r->w_prev, r->have_w, rot, w_now);
+  /* where the body was when the accelerometer read: now, or for a block
+   * (the firmware's mean specific force beside its delta angle) half-way */
+  double qg_acc[4];
   if (have_rot) {
-    double dq[4];
+    double dq[4], half[3];
     rs_v3_axpy(rot, -dt, r->bias);
+    rs_q_copy(qg_acc, r->qg);
+    if (s->has_dangle && s->dangle_dt > 0) {
+      rs_v3_scale(half, rot, 0.5 * fmin(s->dangle_dt, dt) / dt);
+      rs_q_from_rotvec(dq, half);
+      rs_q_mul(qg_acc, r->qg, dq);
+      /* the part of a gap before the block came first */
+      if (dt > s->dangle_dt) {
+        rs_v3_scale(half, rot, (dt - s->dangle_dt) / dt);
+        rs_q_from_rotvec(dq, half);
+        rs_q_mul(qg_acc, qg_acc, dq);
+      }
+    }
     rs_q_from_rotvec(dq, rot);
     rs_q_mul(r->qg, r->qg, dq);
     rs_q_normalize(r->qg);
+    if (!(s->has_dangle && s->dangle_dt > 0))
+      rs_q_copy(qg_acc, r->qg);
     rs_v3_copy(r->w_prev, w_now);
     r->have_w = true;
+  } else {
+    rs_q_copy(qg_acc, r->qg);
   }
   r->t_prev = s->t;
   r->t_run += dt;
@@ -355,7 +395,7 @@ bool rs_est_robust_update(rs_est_robust_state *r, const rs_est_params *p,
     clamp_bias(r->bias, p->bias_max);
   }
   if (acc)
-    acc_update(r, p, acc, dt);
+    acc_update(r, p, acc, qg_acc, dt);
   if (mag)
     mag_update(r, p, mag, s->t);
   return false;

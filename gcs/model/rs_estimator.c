@@ -27,7 +27,7 @@ void rs_est_params_default(rs_est_params *p) {
   p->tau_mag = 40.0;
   p->tau_mag_fast = 5.0;
   p->tau_bias = 300.0;
-  p->tau_bias_fast = 20.0;
+  p->tau_bias_fast = 10.0;
   p->rest_memory = 600.0;
   p->tau_bias_rest = 2.0;
   p->rest_gyro = 2.0 * RS_DEG;
@@ -160,6 +160,19 @@ static bool simple_update(rs_est *e, const rs_est_sample *s) {
   rs_est_simple *st = &e->u.s;
   const double *acc = s->has_accel && rs_v3_finite(s->accel) ? s->accel : NULL;
   const double *mag = s->has_mag && rs_v3_finite(s->mag) ? s->mag : NULL;
+  if (mag && !acc) {
+    /* a field sample on its own: keep it for the next accelerometer */
+    rs_v3_copy(st->mag_hold, mag);
+    st->t_mag_hold = s->t;
+    st->mag_fresh = true;
+    return true;
+  }
+  /* accmag keeps showing the last field; the filters use each only once */
+  if (!mag && acc && (st->mag_fresh || e->kind == RS_EST_ACCMAG) &&
+      fabs(s->t - st->t_mag_hold) <= RS_EST_MAG_HOLD)
+    mag = st->mag_hold;
+  if (acc)
+    st->mag_fresh = false;
   double w_now[3], rot[3];
   if (!st->started) {
     if (!acc)
@@ -177,6 +190,9 @@ static bool simple_update(rs_est *e, const rs_est_sample *s) {
     st->t_prev = s->t > st->t_prev ? s->t : st->t_prev;
     return true;
   }
+  if (!(s->has_gyro && rs_v3_finite(s->gyro)) &&
+      !(s->has_dangle && rs_v3_finite(s->dangle) && s->dangle_dt > 0))
+    return true; /* no rate: these filters correct only alongside the gyro */
   double dt = s->t - st->t_prev;
   if (!(dt > 0.0))
     return true; /* repeated or out-of-order time: nothing to propagate */

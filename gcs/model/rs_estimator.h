@@ -19,9 +19,13 @@
  * with north the horizontal direction of the magnetic field.
  *
  * Timestamps may be irregular and frames may be missing: a sample whose t
- * is not after the previous one only refreshes the measurements it has, a
- * gap up to max_gap is bridged with the gyro, and a longer gap restarts
- * the estimate from the accelerometer and magnetometer.
+ * is not after the previous one is ignored, a gap up to max_gap is bridged
+ * with the gyro, and a longer gap restarts the estimate from the
+ * accelerometer and magnetometer. The magnetometer may come in sample sets
+ * of its own (it runs on its own clock): the robust filter uses each at its
+ * own time (the attitude carried forward with the gyro rate); the others
+ * hold it for the next sample set with an accelerometer (within
+ * RS_EST_MAG_HOLD seconds), as they need both at once.
  */
 #pragma once
 
@@ -39,6 +43,8 @@ typedef struct {
   bool has_mag;
   double mag[3]; /* µT */
 } rs_est_sample;
+
+#define RS_EST_MAG_HOLD 0.2 /* s */
 
 typedef enum {
   RS_EST_STRAPDOWN, /* gyro only, from the first accelerometer/magnetometer fix */
@@ -62,7 +68,7 @@ typedef struct {
   double tau_mag;        /* s, heading correction with the bias known */
   double tau_mag_fast;   /* s, the same with the bias unknown */
   double tau_bias;       /* s, gyro bias learning while moving, after a rest */
-  double tau_bias_fast;  /* s, the same with no rest seen (or long ago) */
+  double tau_bias_fast;  /* s, the same with the bias unknown */
   double rest_memory;    /* s, how long a rest's bias is trusted */
   double tau_bias_rest;  /* s, gyro bias learning at rest */
   double rest_gyro;      /* rad/s, rest threshold on the gyro deviation */
@@ -84,6 +90,9 @@ typedef struct {
   bool have_w;
   double bias[3];   /* integral term (Mahony) */
   double bref[2];   /* Madgwick: horizontal and vertical field reference */
+  double mag_hold[3]; /* a field sample that came on its own ... */
+  double t_mag_hold;
+  bool mag_fresh;     /* ... waiting for the next accelerometer sample */
 } rs_est_simple;
 
 typedef struct {

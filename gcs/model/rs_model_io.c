@@ -428,3 +428,29 @@ void rs_model_truth_csv(rs_strbuf *out, const rs_truth_sample *tr, size_t n) {
     rs_csv_write_row(&w, v, 5);
   }
 }
+
+void rs_model_input_calibrate(rs_model_input *in, const rs_calib *c) {
+  for (size_t i = 0; i < in->n; i++) {
+    rs_est_sample *s = &in->s[i];
+    switch (c->kind) {
+    case RS_CALIB_MAG:
+      if (s->has_mag)
+        rs_calib_apply(c, s->mag, s->mag);
+      break;
+    case RS_CALIB_ACCEL:
+      if (s->has_accel)
+        rs_calib_apply(c, s->accel, s->accel);
+      break;
+    case RS_CALIB_GYRO:
+      if (s->has_gyro)
+        rs_calib_apply(c, s->gyro, s->gyro);
+      if (s->has_dangle && s->dangle_dt > 0) {
+        double w[3];
+        rs_v3_scale(w, s->dangle, 1.0 / s->dangle_dt);
+        rs_calib_apply(c, w, w);
+        rs_v3_scale(s->dangle, w, s->dangle_dt);
+      }
+      break;
+    }
+  }
+}

@@ -29,6 +29,7 @@
 #include <stddef.h>
 
 #include "rs_axes.h"
+#include "rs_calib.h"
 #include "rs_estimator.h"
 #include "rs_strbuf.h"
 #include "rs_synth.h"
@@ -58,6 +59,11 @@ void rs_model_input_free(rs_model_input *in);
 bool rs_model_truth_parse(const char *text, size_t len, bool truth_enu, rs_model_truth *out,
                           char *err, size_t err_len);
 void rs_model_truth_free(rs_model_truth *tr);
+
+/* Apply a calibration (calib/: mag, accel or gyro; offset and matrix in
+ * the body frame the input is in) to every vector of its kind, delta
+ * angles included. */
+void rs_model_input_calibrate(rs_model_input *in, const rs_calib *c);
 
 /* Build an input from sample sets (a recorded session): append, then sort
  * by time (stable) once all are in. False when out of memory. */

@@ -52,6 +52,8 @@ bool rs_model_run(const rs_model_input *in, const rs_model_truth *truth, rs_est_
   rs_q_from_axis_angle(decl, up, o->declination);
   size_t hint = 0;
   double t0 = in->n ? in->s[0].t : 0;
+  double held[3] = {0, 0, 0}, t_held = 0;
+  bool fresh = false; /* a field sample has come on its own */
   for (size_t i = 0; i < in->n; i++) {
     const rs_est_sample *s = &in->s[i];
     double q[4], qm[4];
@@ -59,14 +61,26 @@ bool rs_model_run(const rs_model_input *in, const rs_model_truth *truth, rs_est_
     bool started = rs_est_quat(&e, q);
     if (keep_q)
       rs_q_copy(res->q[i], q);
-    if (!started || s->t - t0 < o->skip)
-      continue;
+    /* the measured attitude: a field that came on its own counts with the
+     * next accelerometer sample (the held field, as accmag shows it) */
+    if (s->has_mag && !s->has_accel) {
+      rs_v3_copy(held, s->mag);
+      t_held = s->t;
+      fresh = true;
+    }
+    if (!started || s->t - t0 < o->skip || !(s->has_accel || s->has_gyro || s->has_dangle))
+      continue; /* a field sample on its own is scored with the next sample set */
+    rs_est_sample sm = *s;
+    if (!sm.has_mag && sm.has_accel && fresh && fabs(sm.t - t_held) <= RS_EST_MAG_HOLD) {
+      sm.has_mag = true;
+      rs_v3_copy(sm.mag, held);
+    }
     bool heading;
-    if (rs_measured_attitude(s, q, qm, &heading))
+    if (rs_measured_attitude(&sm, q, qm, &heading))
       rs_residual_add(&meas, s->t, q, qm, heading);
     if (truth) {
       double qt[4], qe[4];
-      if (truth_at(truth, s->t, o->truth_max_gap, &hint, qt)) {
+      if (truth_at(truth, s->t + o->truth_shift, o->truth_max_gap, &hint, qt)) {
         rs_q_mul(qe, decl, q);
         rs_residual_add(&tru, s->t, qe, qt, true);
       }
@@ -150,4 +164,125 @@ bool rs_model_report_json(rs_strbuf *out, const char *input_name, const rs_model
   rs_json_end_array(&w);
   rs_json_end_object(&w);
   return rs_json_writer_finish(&w);
+}
+
+/* ---- time alignment ------------------------------------------------------ */
+
+/* Body rates implied by the truth, at the midpoints of its samples. */
+typedef struct {
+  double *t;
+  double (*w)[3];
+  size_t n;
+} rate_series;
+
+static bool truth_rates(const rs_model_truth *tr, rate_series *rs) {
+  rs->t = malloc(tr->n * sizeof *rs->t);
+  rs->w = malloc(tr->n * sizeof *rs->w);
+  rs->n = 0;
+  if (!rs->t || !rs->w)
+    return false;
+  for (size_t i = 0; i + 1 < tr->n; i++) {
+    double dt = tr->t[i + 1] - tr->t[i];
+    if (!(dt > 0) || dt > 0.2 || !rs_q_finite(tr->q[i]) || !rs_q_finite(tr->q[i + 1]))
+      continue;
+    double qi[4], d[4], r[3];
+    rs_q_conj(qi, tr->q[i]);
+    rs_q_mul(d, qi, tr->q[i + 1]);
+    rs_q_to_rotvec(r, d);
+    rs->t[rs->n] = 0.5 * (tr->t[i] + tr->t[i + 1]);
+    rs_v3_scale(rs->w[rs->n], r, 1.0 / dt);
+    rs->n++;
+  }
+  return true;
+}
+
+/* Mean squared rate difference for one shift; also the count used. */
+static double align_cost(const double *ts, const double (*ws)[3], size_t ns, const rate_series *rs,
+                         double shift, size_t *used) {
+  double sum = 0;
+  size_t n = 0, j = 0;
+  for (size_t i = 0; i < ns; i++) {
+    double t = ts[i] + shift;
+    while (j + 1 < rs->n && rs->t[j + 1] <= t)
+      j++;
+    if (j + 1 >= rs->n || rs->t[j] > t)
+      continue;
+    double u = (t - rs->t[j]) / (rs->t[j + 1] - rs->t[j]);
+    double e2 = 0;
+    for (int k = 0; k < 3; k++) {
+      double w = rs->w[j][k] + u * (rs->w[j + 1][k] - rs->w[j][k]);
+      double d = ws[i][k] - w;
+      e2 += d * d;
+    }
+    sum += e2;
+    n++;
+  }
+  *used = n;
+  return n ? sum / (double)n : INFINITY;
+}
+
+bool rs_model_truth_align(const rs_model_input *in, const rs_model_truth *truth, double max_shift,
+                          double *shift) {
+  *shift = 0;
+  rate_series rs;
+  bool ok = false;
+  double *ts = malloc(in->n * sizeof *ts);
+  double(*ws)[3] = malloc(in->n * sizeof *ws);
+  if (!truth_rates(truth, &rs) || !ts || !ws)
+    goto out;
+  /* the gyro, as mean rates over each sample set's interval, at its middle */
+  size_t ns = 0;
+  for (size_t i = 0; i < in->n; i++) {
+    const rs_est_sample *s = &in->s[i];
+    if (s->has_dangle && s->dangle_dt > 0) {
+      ts[ns] = s->t - 0.5 * s->dangle_dt;
+      rs_v3_scale(ws[ns], s->dangle, 1.0 / s->dangle_dt);
+      ns++;
+    } else if (s->has_gyro) {
+      ts[ns] = s->t;
+      rs_v3_copy(ws[ns], s->gyro);
+      ns++;
+    }
+  }
+  if (ns < 50 || rs.n < 50)
+    goto out;
+  /* the gyro's own variance: alignment needs rotation to see */
+  double mean[3] = {0, 0, 0}, var = 0;
+  for (size_t i = 0; i < ns; i++)
+    rs_v3_add(mean, mean, ws[i]);
+  rs_v3_scale(mean, mean, 1.0 / (double)ns);
+  for (size_t i = 0; i < ns; i++) {
+    double d[3];
+    rs_v3_sub(d, ws[i], mean);
+    var += rs_v3_dot(d, d);
+  }
+  var /= (double)ns;
+  double best = INFINITY, best_shift = 0;
+  size_t used;
+  for (double sh = -max_shift; sh <= max_shift + 1e-9; sh += 0.01) {
+    double c = align_cost(ts, (const double(*)[3])ws, ns, &rs, sh, &used);
+    if (used >= ns / 4 && c < best) {
+      best = c;
+      best_shift = sh;
+    }
+  }
+  if (!isfinite(best))
+    goto out;
+  double fine = best_shift;
+  for (double sh = best_shift - 0.01; sh <= best_shift + 0.01 + 1e-12; sh += 0.001) {
+    double c = align_cost(ts, (const double(*)[3])ws, ns, &rs, sh, &used);
+    if (used >= ns / 4 && c <= best) {
+      best = c;
+      fine = sh;
+    }
+  }
+  /* a match must explain most of the rotation */
+  ok = var > 1e-4 && best < 0.25 * var;
+  *shift = fine;
+out:
+  free(ts);
+  free(ws);
+  free(rs.t);
+  free(rs.w);
+  return ok;
 }

@@ -23,6 +23,7 @@ typedef struct {
                            to true north before comparing with the truth */
   double skip;          /* s from the first sample not scored (convergence) */
   double truth_max_gap; /* s, truth interpolation bridges at most this */
+  double truth_shift;   /* s: the truth of sample time t is at t + truth_shift */
 } rs_model_run_opts;
 
 typedef struct {
@@ -42,6 +43,14 @@ void rs_model_run_opts_default(rs_model_run_opts *o);
 bool rs_model_run(const rs_model_input *in, const rs_model_truth *truth, rs_est_kind kind,
                   const rs_model_run_opts *o, bool keep_q, rs_model_result *res);
 void rs_model_result_free(rs_model_result *res);
+
+/* The truth's clock against the samples' (a recorded session counts from
+ * its first frame, the emulator's truth from power-on): the shift within
+ * +-max_shift seconds that best matches the gyro to the body rates the
+ * truth's attitude implies (least squares, 1 ms resolution). Returns false
+ * when there is too little overlap or rotation to tell. */
+bool rs_model_truth_align(const rs_model_input *in, const rs_model_truth *truth, double max_shift,
+                          double *shift);
 
 /* The residual summary of one or more runs as a JSON object. */
 bool rs_model_report_json(rs_strbuf *out, const char *input_name, const rs_model_input *in,

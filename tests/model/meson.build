@@ -29,3 +29,10 @@ if glib_dep.found()
   test('model-cli', find_program('sh'), args: [files('cli-model.sh'), rigscope_cli],
     suite: ['model', 'cli'], timeout: 120)
 endif
+
+# the whole chain on the emulated board (needs rig-sim and the core)
+if sim_found and core_found and glib_dep.found()
+  test('model-rig-sim', find_program('sh'),
+    args: [files('e2e-rig-sim.sh'), rig_sim, rigscope_cli],
+    suite: ['model', 'sim'], timeout: 300, is_parallel: false)
+endif
