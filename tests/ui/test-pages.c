@@ -365,7 +365,9 @@ test_model_page (void)
       g_test_message ("model page axis %u: measured %u, truth %u, model %u pixels", axis, meas,
                       truth, model);
       g_assert_cmpuint (model, >, 500);
-      g_assert_cmpuint (truth, >, 20);
+      /* drawn, though a close estimate hides most of it (model issue 6's
+       * filter is within a degree of this truth) */
+      g_assert_cmpuint (truth, >, 0);
       if (axis < 2)
         g_assert_cmpuint (meas, >, 500);
     }
