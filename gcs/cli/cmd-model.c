@@ -60,7 +60,7 @@ static void print_summary(FILE *to, const char *name, const char *what,
 /* A session's IMU blocks and field samples as the estimators' sample sets:
  * a block's delta angle ends at its last sample (t + dt). */
 static gboolean read_session(const char *db, const char *which, gboolean use_calib,
-                             rs_model_input *in) {
+                             rs_model_input *in, double *clock_offset) {
   g_autoptr(GError) error = NULL;
   g_autofree char *path = rs_store_resolve_path(db);
   g_autoptr(RsStore) store = rs_store_open(path, RS_STORE_OPEN_READ_ONLY, &error);
@@ -74,7 +74,8 @@ static gboolean read_session(const char *db, const char *which, gboolean use_cal
     return FALSE;
   }
   g_autoptr(GArray) a = rs_store_read_samples_array(
-      store, id, -INFINITY, INFINITY, RS_KIND(RS_SAMPLE_IMU) | RS_KIND(RS_SAMPLE_MAG), &error);
+      store, id, -INFINITY, INFINITY,
+      RS_KIND(RS_SAMPLE_IMU) | RS_KIND(RS_SAMPLE_MAG) | RS_KIND(RS_SAMPLE_STATUS), &error);
   if (!a) {
     rs_cli_error("%s", error->message);
     return FALSE;
@@ -82,6 +83,9 @@ static gboolean read_session(const char *db, const char *which, gboolean use_cal
   for (guint i = 0; i < a->len; i++) {
     const rs_sample *x = &g_array_index(a, rs_sample, i);
     rs_est_sample s = {0};
+    /* the rig's clock at the session's t = 0 (a truth counts from power-on) */
+    if (x->kind == RS_SAMPLE_STATUS && isnan(*clock_offset))
+      *clock_offset = x->u.status.uptime_ms / 1000.0 - x->t;
     if (x->kind == RS_SAMPLE_IMU && x->u.imu.dt > 0) {
       s.t = x->t + x->u.imu.dt;
       s.has_dangle = s.has_accel = true;
@@ -221,7 +225,7 @@ int rs_cli_model(int argc, char **argv) {
     {"truth", 't', 0, G_OPTION_ARG_FILENAME, &truth, "truth CSV (t, qw,qx,qy,qz) to compare with", "T.csv"},
     {"truth-frame", 0, 0, G_OPTION_ARG_STRING, &truth_frame, "the truth's earth frame: ned (default) or enu (BROAD)", "F"},
     {"declination-deg", 0, 0, G_OPTION_ARG_DOUBLE, &decl_deg, "magnetic declination, east positive, to compare with a true-north truth", "D"},
-    {"truth-shift", 0, 0, G_OPTION_ARG_STRING, &truth_shift, "the truth's time of sample time t is t + S; 'auto' finds S from the gyro (a session against rig-sim's truth)", "S|auto"},
+    {"truth-shift", 0, 0, G_OPTION_ARG_STRING, &truth_shift, "the truth's time of sample time t is t + S; 'auto': a session's rig uptime, else found from the gyro", "S|auto"},
     {"skip", 0, 0, G_OPTION_ARG_DOUBLE, &skip, "seconds at the start not scored", "S"},
     {"beta", 0, 0, G_OPTION_ARG_DOUBLE, &beta, "Madgwick's gain (default 0.12 rad/s, BROAD's TAGP)", "B"},
     {"kp", 0, 0, G_OPTION_ARG_DOUBLE, &kp, "Mahony's proportional gain (default 0.74)", "K"},
@@ -303,6 +307,7 @@ int rs_cli_model(int argc, char **argv) {
 
   rs_model_input in = {0};
   char err[600];
+  double clock_offset = NAN; /* a session's rig clock at t = 0, from its STATUS */
   int rc = RS_EXIT_OK;
   if (input) {
     g_autofree char *text = NULL;
@@ -315,7 +320,7 @@ int rs_cli_model(int argc, char **argv) {
     }
   } else {
 #ifdef RS_HAVE_CORE
-    if (!read_session(db, session, !no_calib && !calibs, &in)) {
+    if (!read_session(db, session, !no_calib && !calibs, &in, &clock_offset)) {
       rs_model_input_free(&in);
       return RS_EXIT_RUNTIME;
     }
@@ -359,7 +364,10 @@ int rs_cli_model(int argc, char **argv) {
   o.declination = decl_deg * RS_DEG;
   o.skip = skip;
   if (truth_shift && truth) {
-    if (!strcmp(truth_shift, "auto")) {
+    if (!strcmp(truth_shift, "auto") && isfinite(clock_offset)) {
+      o.truth_shift = clock_offset;
+      fprintf(json ? stderr : stdout, "truth shifted by %+.3f s (the rig's uptime)\n", o.truth_shift);
+    } else if (!strcmp(truth_shift, "auto")) {
       if (!rs_model_truth_align(&in, &tr, 10.0, &o.truth_shift)) {
         rs_cli_error("could not line the truth up with the gyro (too little rotation, or no "
                      "overlap within 10 s): give --truth-shift S");
