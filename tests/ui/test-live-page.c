@@ -24,6 +24,9 @@ fixture_samples (double seconds)
   g_assert_no_error (err);
   GArray *a = rs_store_read_samples_array (store, id, -INFINITY, INFINITY, RS_KINDS_ALL, &err);
   g_assert_no_error (err);
+  g_clear_object (&store);
+  g_autofree char *dir = g_path_get_dirname (db);
+  ui_test_remove_dir (dir);
   return a;
 }
 

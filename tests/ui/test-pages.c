@@ -449,5 +449,7 @@ main (int argc, char **argv)
   g_test_add_func ("/pages/dark", test_live_page_dark);
   int rc = g_test_run ();
   g_object_unref (app);
+  g_autofree char *tmp = g_path_get_dirname (db_path);
+  ui_test_remove_dir (tmp);
   return rc;
 }

@@ -113,6 +113,7 @@ test_calibrate_then_heading (void)
   g_autoptr (GdkTexture) live = ui_test_screenshot (GTK_WIDGET (win), "sim-heading-settled");
   rs_window_stop_sim (win);
   gtk_window_destroy (GTK_WINDOW (win));
+  ui_test_remove_dir (dir);
 }
 
 int

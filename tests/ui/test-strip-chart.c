@@ -78,6 +78,7 @@ test_save_png (void)
   g_assert_false (rs_strip_chart_save_png (RS_STRIP_CHART (w), "/nonexistent/dir/c.png", &err));
   g_assert_nonnull (err);
   gtk_window_destroy (win);
+  ui_test_remove_dir (dir);
 }
 
 static void

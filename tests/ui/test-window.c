@@ -235,5 +235,6 @@ main (int argc, char **argv)
     g_test_message ("no fake-rig (RS_FAKE_RIG): the link tests are skipped");
   int rc = g_test_run ();
   g_object_unref (app);
+  ui_test_remove_dir (tmpdir);
   return rc;
 }

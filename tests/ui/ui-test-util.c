@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "ui-test-util.h"
 
+#include <glib/gstdio.h>
 #include <stdlib.h>
 
 #include "rs-render.h"
@@ -156,4 +157,21 @@ void
 ui_test_bounds_in (GtkWidget *widget, GtkWidget *ancestor, graphene_rect_t *out)
 {
   g_assert_true (gtk_widget_compute_bounds (widget, ancestor, out));
+}
+
+void
+ui_test_remove_dir (const char *dir)
+{
+  if (!dir)
+    return;
+  GDir *d = g_dir_open (dir, 0, NULL);
+  if (!d)
+    return;
+  for (const char *name; (name = g_dir_read_name (d));)
+    {
+      g_autofree char *path = g_build_filename (dir, name, NULL);
+      g_remove (path);
+    }
+  g_dir_close (d);
+  g_rmdir (dir);
 }

@@ -22,5 +22,7 @@ guint      ui_test_count_colour (GdkTexture *tex, const graphene_rect_t *rect,
  * tol: "something was drawn here". */
 guint      ui_test_count_not_like (GdkTexture *tex, const graphene_rect_t *rect,
                                    int bx, int by, int tol);
+/* Remove a test's temporary folder and the files in it (one level). */
+void       ui_test_remove_dir (const char *dir);
 /* The widget's bounds inside ancestor. */
 void       ui_test_bounds_in (GtkWidget *widget, GtkWidget *ancestor, graphene_rect_t *out);
