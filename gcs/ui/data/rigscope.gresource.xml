@@ -4,9 +4,9 @@
   <gresource prefix="/io/github/rigscope/Rigscope">
     <file>style.css</file>
     <file>software-gl.css</file>
-    <file preprocess="xml-stripblanks">ui/rs-window.ui</file>
-    <file preprocess="xml-stripblanks">ui/rs-calib-page.ui</file>
-    <file preprocess="xml-stripblanks">gtk/help-overlay.ui</file>
+    <file>ui/rs-window.ui</file>
+    <file>ui/rs-calib-page.ui</file>
+    <file>gtk/help-overlay.ui</file>
     <file alias="icons/scalable/apps/io.github.rigscope.Rigscope.svg">io.github.rigscope.Rigscope.svg</file>
   </gresource>
 </gresources>
