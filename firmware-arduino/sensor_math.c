@@ -47,10 +47,13 @@ uint8_t hmc_selftest_ok(const int16_t xyz[3]) {
 }
 
 uint8_t hmc_rate_for_period(uint8_t period_ms) {
-  /* output intervals of rate codes 0..6 in ms: 0.75 .. 75 Hz */
-  static const uint16_t interval_ms[7] = {1334, 667, 334, 134, 67, 34, 14};
+  /* output intervals of rate codes 0..6 in 0.1 ms: 0.75 .. 75 Hz. The chip
+   * runs on its own clock: measuring at least twice per read keeps every
+   * read fresh (at the read period itself the two clocks' drift would
+   * repeat a sample every few seconds). */
+  static const uint16_t interval_100us[7] = {13333, 6667, 3333, 1333, 667, 333, 133};
   for (uint8_t code = 0; code < 7; code++)
-    if (interval_ms[code] <= period_ms)
+    if ((uint32_t)interval_100us[code] * 2u <= (uint32_t)period_ms * 10u)
       return code;
   return 6;
 }
@@ -61,11 +64,11 @@ void qmc_parse(const uint8_t b[6], int16_t xyz[3]) {
 }
 
 uint8_t qmc_odr_for_period(uint8_t period_ms) {
-  if (period_ms >= 100)
+  if (period_ms >= 200)
     return 0; /* 10 Hz */
-  if (period_ms >= 20)
+  if (period_ms >= 40)
     return 1; /* 50 Hz */
-  if (period_ms >= 10)
+  if (period_ms >= 20)
     return 2; /* 100 Hz */
   return 3;   /* 200 Hz */
 }

@@ -36,8 +36,8 @@ void hmc_parse(const uint8_t b[6], int16_t xyz[3]);
 uint8_t hmc_overflowed(const int16_t xyz[3]);
 /* 1 when every axis is inside the self-test limits */
 uint8_t hmc_selftest_ok(const int16_t xyz[3]);
-/* CRA rate code (0..6) of the slowest output rate that still gives a new
- * measurement at least every period_ms */
+/* CRA rate code (0..6) of the slowest output rate that measures at least
+ * twice every period_ms (so each read is a new measurement) */
 uint8_t hmc_rate_for_period(uint8_t period_ms);
 
 /* ---- QMC5883L clone ----------------------------------------------------- */

@@ -49,11 +49,14 @@ static void test_hmc(void) {
   CHECK(hmc_selftest_ok(ok));
   CHECK(!hmc_selftest_ok(low));
   CHECK(!hmc_selftest_ok(high));
-  CHECK_EQ(hmc_rate_for_period(67), 4);  /* 15 Hz */
-  CHECK_EQ(hmc_rate_for_period(66), 5);  /* 30 Hz */
+  /* the chip measures at least twice per read */
+  CHECK_EQ(hmc_rate_for_period(67), 5);  /* read at 15 Hz: measure at 30 Hz */
+  CHECK_EQ(hmc_rate_for_period(66), 6);  /* 30 Hz would be 1.98 per read */
+  CHECK_EQ(hmc_rate_for_period(33), 6);  /* 75 Hz */
   CHECK_EQ(hmc_rate_for_period(13), 6);  /* 75 Hz, the fastest */
-  CHECK_EQ(hmc_rate_for_period(100), 4);
-  CHECK_EQ(hmc_rate_for_period(255), 3); /* 7.5 Hz */
+  CHECK_EQ(hmc_rate_for_period(134), 4); /* 7.5 Hz reads: 15 Hz */
+  CHECK_EQ(hmc_rate_for_period(100), 5);
+  CHECK_EQ(hmc_rate_for_period(255), 4); /* ~4 Hz reads: 15 Hz */
   const uint8_t q[6] = {0x10, 0x00, 0xFF, 0xFF, 0x00, 0x80};
   qmc_parse(q, xyz);
   CHECK_EQ(xyz[0], 16);
@@ -61,7 +64,9 @@ static void test_hmc(void) {
   CHECK_EQ(xyz[2], -32768);
   CHECK_EQ(qmc_odr_for_period(67), 1);
   CHECK_EQ(qmc_odr_for_period(200), 0);
-  CHECK_EQ(qmc_odr_for_period(13), 2);
+  CHECK_EQ(qmc_odr_for_period(100), 1);
+  CHECK_EQ(qmc_odr_for_period(25), 2);
+  CHECK_EQ(qmc_odr_for_period(13), 3);
 }
 
 static void test_sonar_field(void) {
