@@ -9,6 +9,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <termios.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 void rig_hostport_init(rig_hostport *p, const char *link, const char *alt_link) {
@@ -110,4 +111,11 @@ int rig_hostport_wait_writable(rig_hostport *p, int ms) {
     return 0;
   struct pollfd pf = {.fd = p->master, .events = POLLOUT};
   return poll(&pf, 1, ms) > 0 && (pf.revents & POLLOUT);
+}
+
+long rig_hostport_unread(const rig_hostport *p) {
+  int n = 0;
+  if (p->slave < 0 || ioctl(p->slave, FIONREAD, &n) != 0)
+    return 0;
+  return n;
 }

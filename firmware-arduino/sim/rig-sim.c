@@ -291,6 +291,15 @@ int main(int argc, char **argv) {
     fprintf(stderr, "rig-sim: writing %s failed\n", o->capture);
     rc = 1;
   }
+  /* closing the pty throws away what the client has not read: give it up
+   * to a second to take the last frames, while it keeps reading */
+  long left = rig_hostport_unread(&s->port);
+  for (int i = 0, idle = 0; i < 100 && left > 0 && idle < 10; i++) {
+    usleep(10000);
+    long now = rig_hostport_unread(&s->port);
+    idle = now < left ? 0 : idle + 1;
+    left = now;
+  }
   rig_hostport_unplug(&s->port);
   rig_board_free(&s->board);
   free(s->uplink);

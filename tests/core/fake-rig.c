@@ -33,7 +33,27 @@ typedef struct {
   gboolean plugged;
   guint plugs;
   GString *plug_log; /* wall-clock µs of each plug, JSON array items */
+  guint64 written;   /* bytes written since the plug */
+  GArray *ends;      /* (seq, end offset) of the frames written since the plug */
 } port;
+
+typedef struct {
+  guint seq;
+  guint64 end;
+} frame_end;
+
+/* Bytes written to the pty that no reader has taken yet. */
+static guint64 unread(port *p) {
+  const char *name = ptsname(p->master);
+  int s = name ? open(name, O_RDWR | O_NOCTTY | O_NONBLOCK) : -1;
+  int pending = 0;
+  if (s >= 0) {
+    if (ioctl(s, FIONREAD, &pending) != 0)
+      pending = 0;
+    close(s);
+  }
+  return (guint64)MAX(pending, 0);
+}
 
 static gboolean plug(port *p) {
   int m = posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK);
@@ -63,17 +83,32 @@ static gboolean plug(port *p) {
   p->master = m;
   p->plugged = TRUE;
   p->plugs++;
+  p->written = 0;
+  g_array_set_size(p->ends, 0);
   g_string_append_printf(p->plug_log, "%s%" G_GINT64_FORMAT, p->plugs > 1 ? ", " : "", now);
   return TRUE;
 }
 
-static void unplug(port *p) {
+/*
+ * Pull the plug. Closing the master throws away what the reader has not
+ * read yet: the frames that ended in that unread tail were not delivered
+ * after all. Returns how many, and takes them off the end of `delivered`.
+ */
+static guint unplug(port *p, GArray *delivered) {
   if (!p->plugged)
-    return;
+    return 0;
+  guint64 read_upto = p->written - MIN(unread(p), p->written);
+  guint lost = 0;
+  for (guint i = 0; i < p->ends->len; i++)
+    if (g_array_index(p->ends, frame_end, i).end > read_upto)
+      lost++;
+  g_assert(lost <= delivered->len);
+  g_array_set_size(delivered, delivered->len - lost);
   unlink(p->link);
   close(p->master);
   p->master = -1;
   p->plugged = FALSE;
+  return lost;
 }
 
 /* Is a reader holding the slave open? The master reports POLLHUP while not. */
@@ -101,6 +136,14 @@ static gboolean write_all(port *p, const uint8_t *b, size_t n) {
     poll(&f, 1, 10);
   }
   return TRUE;
+}
+
+/* A frame of len bytes just went out whole. */
+static void note_delivered(port *p, GArray *delivered, guint seq, size_t len) {
+  p->written += len;
+  frame_end e = {seq, p->written};
+  g_array_append_val(p->ends, e);
+  g_array_append_val(delivered, seq);
 }
 
 int main(int argc, char **argv) {
@@ -139,7 +182,8 @@ int main(int argc, char **argv) {
   signal(SIGPIPE, SIG_IGN);
   FILE *cap = capture ? fopen(capture, "wb") : NULL;
 
-  port p = {.link = link, .master = -1, .plug_log = g_string_new("")};
+  port p = {.link = link, .master = -1, .plug_log = g_string_new(""),
+            .ends = g_array_new(FALSE, FALSE, sizeof(frame_end))};
   if (!plug(&p))
     return 1;
   if (wait_open)
@@ -162,8 +206,7 @@ int main(int argc, char **argv) {
   guint64 sent = 0, dropped = 0, unplugged_lost = 0, pings = 0, sent_bytes = 0;
   gint64 start = g_get_monotonic_time(), next_unplug = start + (gint64)(unplug_every * 1e6);
   gint64 replug_at = 0, rig_now = 0, end = (gint64)(duration * 1e6);
-  GString *delivered = g_string_new("");
-  guint64 n_delivered = 0;
+  GArray *delivered = g_array_new(FALSE, FALSE, sizeof(guint));
   uint8_t rx[512];
   uint8_t rxbuf[64];
   rs_decoder up;
@@ -173,7 +216,7 @@ int main(int argc, char **argv) {
     gint64 wall = g_get_monotonic_time();
     /* unplug / replug on wall time */
     if (unplug_every > 0 && p.plugged && wall >= next_unplug) {
-      unplug(&p);
+      unplugged_lost += unplug(&p, delivered);
       replug_at = wall + (gint64)(unplug_for * 1e6);
     }
     if (!p.plugged && replug_at && wall >= replug_at) {
@@ -204,7 +247,7 @@ int main(int argc, char **argv) {
           pings++;
           if (write_all(&p, f, len)) {
             sent_bytes += len;
-            g_string_append_printf(delivered, "%s%u", n_delivered++ ? "," : "", a.seq);
+            note_delivered(&p, delivered, a.seq, len);
           }
         }
       }
@@ -304,39 +347,36 @@ int main(int argc, char **argv) {
         if (cap)
           fwrite(f, 1, len, cap);
         sent_bytes += len;
-        g_string_append_printf(delivered, "%s%u", n_delivered++ ? "," : "", m.seq);
+        note_delivered(&p, delivered, m.seq, len);
       }
     }
     g_usleep(2000);
   }
+  /* keep the pty until the reader has read everything (closing the
+   * master throws away what is still unread), at most 3 s; what is still
+   * unread then was not delivered (and is no loss anyone can count) */
+  for (int i = 0; i < 300 && p.plugged && unread(&p) > 0; i++)
+    g_usleep(10000);
+  guint tail_lost = unplug(&p, delivered);
   if (stats) {
+    GString *seqs = g_string_new("");
+    for (guint i = 0; i < delivered->len; i++)
+      g_string_append_printf(seqs, "%s%u", i ? "," : "", g_array_index(delivered, guint, i));
     g_autofree char *json = g_strdup_printf(
         "{\"sent\": %" G_GUINT64_FORMAT ", \"dropped\": %" G_GUINT64_FORMAT
-        ", \"unplugged_lost\": %" G_GUINT64_FORMAT ", \"delivered\": %" G_GUINT64_FORMAT
+        ", \"unplugged_lost\": %" G_GUINT64_FORMAT ", \"delivered\": %u"
+        ", \"unread_at_end\": %u"
         ", \"pings_answered\": %" G_GUINT64_FORMAT ", \"bytes\": %" G_GUINT64_FORMAT
         ", \"plugs_us\": [%s], \"delivered_seq\": [%s]}\n",
-        sent, dropped, unplugged_lost, n_delivered, pings, sent_bytes, p.plug_log->str,
-        delivered->str);
+        sent, dropped, unplugged_lost, delivered->len, tail_lost, pings, sent_bytes,
+        p.plug_log->str, seqs->str);
     g_file_set_contents(stats, json, -1, NULL);
+    g_string_free(seqs, TRUE);
   }
   if (cap)
     fclose(cap);
-  /* keep the pty until the reader has read everything (closing the
-   * master throws away what is still unread), at most 3 s */
-  if (p.plugged) {
-    const char *name = ptsname(p.master);
-    int s = name ? open(name, O_RDWR | O_NOCTTY | O_NONBLOCK) : -1;
-    for (int i = 0; i < 300 && s >= 0; i++) {
-      int pending = 0;
-      if (ioctl(s, FIONREAD, &pending) != 0 || pending == 0)
-        break;
-      g_usleep(10000);
-    }
-    if (s >= 0)
-      close(s);
-  }
-  unplug(&p);
-  g_string_free(delivered, TRUE);
+  g_array_free(delivered, TRUE);
+  g_array_free(p.ends, TRUE);
   g_string_free(p.plug_log, TRUE);
   g_rand_free(rng);
   return 0;
