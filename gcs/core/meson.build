@@ -14,6 +14,7 @@ core_pure_dep = declare_dependency(link_with: core_pure_lib,
 
 if core_found
   core_sources = files(
+    'rs-export.c',
     'rs-link.c',
     'rs-recorder.c',
     'rs-replay.c',
