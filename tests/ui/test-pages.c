@@ -121,13 +121,18 @@ test_replay_seek (void)
   gtk_window_destroy (GTK_WINDOW (win));
 }
 
+typedef struct {
+  gboolean done;
+  guint64 rows;
+  GError *error;
+} ExportResult;
+
 static void
 on_export_done (GObject *src, GAsyncResult *res, gpointer data)
 {
-  GError **err = data;
-  if (!rs_replay_page_export_finish (RS_REPLAY_PAGE (src), res, err) && !*err)
-    *err = g_error_new_literal (G_IO_ERROR, G_IO_ERROR_FAILED, "export failed");
-  g_object_set_data (src, "done", GINT_TO_POINTER (1));
+  ExportResult *r = data;
+  rs_replay_page_export_finish (RS_REPLAY_PAGE (src), res, &r->rows, &r->error);
+  r->done = TRUE;
 }
 
 static void
@@ -139,24 +144,27 @@ test_replay_export_csv (void)
   g_assert_true (rs_replay_page_open (page, good_id, &err));
   g_autofree char *dir = g_path_get_dirname (db_path);
   g_autofree char *csv = g_build_filename (dir, "visible.csv", NULL);
-  GError *xerr = NULL;
-  rs_replay_page_export_range (page, 10, 20, csv, on_export_done, &xerr);
-  gint64 end = g_get_monotonic_time () + 20 * G_USEC_PER_SEC;
-  while (!g_object_get_data (G_OBJECT (page), "done") && g_get_monotonic_time () < end)
-    g_main_context_iteration (NULL, TRUE);
-  if (xerr && g_error_matches (xerr, G_IO_ERROR, G_IO_ERROR_NOT_FOUND))
-    {
-      g_test_skip (xerr->message);
-      g_error_free (xerr);
-      gtk_window_destroy (GTK_WINDOW (win));
-      return;
-    }
-  g_assert_no_error (xerr);
+  ExportResult r = { 0 };
+  rs_replay_page_export_range (page, 10, 20, csv, on_export_done, &r);
+  /* it runs in a thread: the call comes back at once, the page shows it */
+  g_assert_false (r.done);
+  g_assert_true (rs_replay_page_is_exporting (page));
+  /* one at a time */
+  ExportResult busy = { 0 };
+  rs_replay_page_export_range (page, 0, 5, csv, on_export_done, &busy);
+  g_assert_true (ui_test_wait_for (&busy.done, 5000));
+  g_assert_error (busy.error, G_IO_ERROR, G_IO_ERROR_BUSY);
+  g_clear_error (&busy.error);
+  g_assert_true (ui_test_wait_for (&r.done, 30000));
+  g_assert_no_error (r.error);
+  g_assert_false (rs_replay_page_is_exporting (page));
+  /* the progress bar got to the end before the page was told it was done */
+  g_assert_cmpfloat (rs_replay_page_get_export_fraction (page), ==, 1.0);
   g_autofree char *text = NULL;
   g_assert_true (g_file_get_contents (csv, &text, NULL, NULL));
   /* SI units named in the header, rows only from the visible range */
-  g_assert_nonnull (strstr (text, "t_s"));
-  g_assert_nonnull (strstr (text, "ax_m_s2"));
+  g_assert_true (g_str_has_prefix (text, "t_s,ax_m_s2,ay_m_s2,az_m_s2,gx_rad_s,"));
+  g_assert_nonnull (strstr (text, ",mx_uT,"));
   g_auto (GStrv) lines = g_strsplit (text, "\n", -1);
   guint rows = 0;
   for (guint i = 1; lines[i]; i++)
@@ -170,6 +178,28 @@ test_replay_export_csv (void)
     }
   g_test_message ("exported %u rows of 10..20 s", rows);
   g_assert_cmpuint (rows, >, 150); /* 20 IMU blocks a second */
+  g_assert_cmpuint (rows, ==, r.rows);
+
+  /* cancelled: an error that says so, the file there before untouched */
+  g_assert_true (g_file_set_contents (csv, "earlier\n", -1, NULL));
+  ExportResult c = { 0 };
+  rs_replay_page_export_range (page, 0, 90, csv, on_export_done, &c);
+  rs_replay_page_cancel_export (page);
+  g_assert_true (ui_test_wait_for (&c.done, 30000));
+  g_assert_error (c.error, G_IO_ERROR, G_IO_ERROR_CANCELLED);
+  g_clear_error (&c.error);
+  g_clear_pointer (&text, g_free);
+  g_assert_true (g_file_get_contents (csv, &text, NULL, NULL));
+  g_assert_cmpstr (text, ==, "earlier\n");
+  g_assert_false (rs_replay_page_is_exporting (page));
+
+  /* a folder that is not there: the core's sentence */
+  ExportResult e = { 0 };
+  rs_replay_page_export_range (page, 10, 20, "/nonexistent-rigscope/x.csv", on_export_done, &e);
+  g_assert_true (ui_test_wait_for (&e.done, 30000));
+  g_assert_error (e.error, G_IO_ERROR, G_IO_ERROR_NOT_FOUND);
+  g_assert_nonnull (strstr (e.error->message, "choose a folder"));
+  g_clear_error (&e.error);
   gtk_window_destroy (GTK_WINDOW (win));
 }
 

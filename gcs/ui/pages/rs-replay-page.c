@@ -5,8 +5,8 @@
 
 #include "rs-banner.h"
 #include "rs-chart-toolbar.h"
-#include "rs-helpers.h"
 #include "rs-replay.h"
+#include "rs-session-export.h"
 #include "rs-session-list.h"
 #include "rs-store.h"
 
@@ -22,6 +22,7 @@ struct _RsReplayPage {
   RsBanner *banner;
   RsChartToolbar *toolbar;
   GtkWidget *play, *back, *fwd, *speed, *scale, *pos_label, *export_button, *title, *notes;
+  GtkWidget *export_box, *export_bar;
   RsTelemetryView *view;
 
   char *db_path;
@@ -30,6 +31,8 @@ struct _RsReplayPage {
   gint64 session;
   gboolean updating;
   char pos_text[64];
+  GCancellable *export_cancel; /* while an export runs */
+  double export_fraction;
 };
 
 G_DEFINE_FINAL_TYPE (RsReplayPage, rs_replay_page, GTK_TYPE_WIDGET)
@@ -376,20 +379,46 @@ on_fwd_clicked (GtkButton *b, RsReplayPage *self)
 /* ---- export ----------------------------------------------------------------- */
 
 static void
-export_done (GObject *src, GAsyncResult *res, gpointer data)
+show_export_progress (RsReplayPage *self, gboolean running)
 {
-  GTask *task = data;
-  g_autoptr (GError) err = NULL;
-  g_autofree char *out = NULL, *errtext = NULL;
-  GSubprocess *proc = G_SUBPROCESS (src);
-  if (!g_subprocess_communicate_utf8_finish (proc, res, &out, &errtext, &err))
-    g_task_return_error (task, g_steal_pointer (&err));
-  else if (!g_subprocess_get_successful (proc))
-    g_task_return_new_error (task, G_IO_ERROR, G_IO_ERROR_FAILED, "Export failed: %s",
-                             errtext && *errtext ? g_strstrip (errtext) : "rigscope-cli export failed");
+  gtk_widget_set_visible (self->export_box, running);
+  gtk_widget_set_sensitive (self->export_button, !running);
+  if (running)
+    {
+      gtk_progress_bar_set_fraction (GTK_PROGRESS_BAR (self->export_bar), 0);
+      gtk_progress_bar_set_text (GTK_PROGRESS_BAR (self->export_bar), "Exporting…");
+    }
+}
+
+static void
+on_export_progress (double fraction, guint64 rows, gpointer data)
+{
+  RsReplayPage *self = data;
+  char text[64];
+  if (!self->paned)
+    return; /* disposed while exporting */
+  g_snprintf (text, sizeof text, "Exporting: %.0f %% (%" G_GUINT64_FORMAT " rows)",
+              100 * fraction, rows);
+  gtk_progress_bar_set_fraction (GTK_PROGRESS_BAR (self->export_bar), fraction);
+  gtk_progress_bar_set_text (GTK_PROGRESS_BAR (self->export_bar), text);
+  self->export_fraction = fraction;
+}
+
+static void
+on_range_exported (GObject *src, GAsyncResult *res, gpointer data)
+{
+  GTask *outer = data;
+  RsReplayPage *self = g_task_get_source_object (outer);
+  GError *err = NULL;
+  guint64 rows = 0;
+  g_clear_object (&self->export_cancel);
+  if (self->paned)
+    show_export_progress (self, FALSE);
+  if (rs_session_export_finish (res, &rows, &err))
+    g_task_return_int (outer, (gssize) MIN (rows, (guint64) G_MAXSSIZE));
   else
-    g_task_return_boolean (task, TRUE);
-  g_object_unref (task);
+    g_task_return_error (outer, err);
+  g_object_unref (outer);
 }
 
 void
@@ -397,7 +426,6 @@ rs_replay_page_export_range (RsReplayPage *self, double t0, double t1, const cha
                              GAsyncReadyCallback done, gpointer user_data)
 {
   GTask *task = g_task_new (self, NULL, done, user_data);
-  g_autoptr (GError) err = NULL;
   if (!self->replay)
     {
       g_task_return_new_error (task, G_IO_ERROR, G_IO_ERROR_FAILED,
@@ -405,36 +433,59 @@ rs_replay_page_export_range (RsReplayPage *self, double t0, double t1, const cha
       g_object_unref (task);
       return;
     }
-  g_autofree char *cli = rs_find_helper ("rigscope-cli", &err);
-  if (!cli)
+  if (self->export_cancel)
     {
-      g_task_return_error (task, g_steal_pointer (&err));
+      g_task_return_new_error (task, G_IO_ERROR, G_IO_ERROR_BUSY,
+                               "An export is running: wait for it to finish, or cancel it");
       g_object_unref (task);
       return;
     }
-  g_autofree char *db = rs_store_resolve_path (self->db_path);
-  g_autofree char *id = g_strdup_printf ("%" G_GINT64_FORMAT, self->session);
-  char from[G_ASCII_DTOSTR_BUF_SIZE], to[G_ASCII_DTOSTR_BUF_SIZE];
-  g_ascii_dtostr (from, sizeof from, MAX (t0, 0));
-  g_ascii_dtostr (to, sizeof to, t1);
-  /* the CLI's export is the one CSV writer: SI units named in the header */
-  GSubprocess *proc = g_subprocess_new (G_SUBPROCESS_FLAGS_STDOUT_PIPE | G_SUBPROCESS_FLAGS_STDERR_PIPE,
-                                        &err, cli, "export", id, "--csv", csv_path, "--from", from,
-                                        "--to", to, "--units-in-names", "--db", db, NULL);
-  if (!proc)
-    {
-      g_task_return_error (task, g_steal_pointer (&err));
-      g_object_unref (task);
-      return;
-    }
-  g_subprocess_communicate_utf8_async (proc, NULL, NULL, export_done, task);
-  g_object_unref (proc);
+  /* the core's exporter in a thread of its own: the page stays live and
+   * shows how far it got */
+  self->export_cancel = g_cancellable_new ();
+  self->export_fraction = 0;
+  show_export_progress (self, TRUE);
+  rs_session_export_async (self, self->db_path, self->session, t0, t1, csv_path,
+                           self->export_cancel, on_export_progress, self, on_range_exported,
+                           task);
 }
 
 gboolean
-rs_replay_page_export_finish (RsReplayPage *self, GAsyncResult *res, GError **error)
+rs_replay_page_export_finish (RsReplayPage *self, GAsyncResult *res, guint64 *rows,
+                              GError **error)
 {
-  return g_task_propagate_boolean (G_TASK (res), error);
+  g_return_val_if_fail (g_task_is_valid (res, self), FALSE);
+  gssize n = g_task_propagate_int (G_TASK (res), error);
+  if (n < 0)
+    return FALSE;
+  if (rows)
+    *rows = (guint64) n;
+  return TRUE;
+}
+
+void
+rs_replay_page_cancel_export (RsReplayPage *self)
+{
+  if (self->export_cancel)
+    g_cancellable_cancel (self->export_cancel);
+}
+
+gboolean
+rs_replay_page_is_exporting (RsReplayPage *self)
+{
+  return self->export_cancel != NULL;
+}
+
+double
+rs_replay_page_get_export_fraction (RsReplayPage *self)
+{
+  return self->export_fraction;
+}
+
+static void
+on_export_cancel_clicked (GtkButton *b, RsReplayPage *self)
+{
+  rs_replay_page_cancel_export (self);
 }
 
 static void
@@ -442,12 +493,15 @@ on_exported (GObject *src, GAsyncResult *res, gpointer path)
 {
   RsReplayPage *self = RS_REPLAY_PAGE (src);
   g_autoptr (GError) err = NULL;
-  if (rs_replay_page_export_finish (self, res, &err))
+  guint64 rows = 0;
+  if (rs_replay_page_export_finish (self, res, &rows, &err))
     {
-      g_autofree char *msg = g_strdup_printf ("Exported to %s (SI units, named in the header)",
-                                              (char *) path);
+      g_autofree char *msg = g_strdup_printf ("Exported %" G_GUINT64_FORMAT " rows to %s (SI "
+                                              "units, named in the header)", rows, (char *) path);
       rs_banner_show (self->banner, RS_BANNER_INFO, msg, NULL, NULL);
     }
+  else if (g_error_matches (err, G_IO_ERROR, G_IO_ERROR_CANCELLED))
+    rs_banner_show (self->banner, RS_BANNER_INFO, err->message, NULL, NULL);
   else
     rs_banner_show (self->banner, RS_BANNER_ERROR, err->message, NULL, NULL);
   g_free (path);
@@ -516,6 +570,7 @@ rs_replay_page_dispose (GObject *obj)
 {
   RsReplayPage *self = RS_REPLAY_PAGE (obj);
   close_replay (self);
+  rs_replay_page_cancel_export (self);
   g_clear_object (&self->store);
   g_clear_pointer (&self->paned, gtk_widget_unparent);
   g_clear_pointer (&self->db_path, g_free);
@@ -586,6 +641,17 @@ rs_replay_page_init (RsReplayPage *self)
   gtk_box_append (GTK_BOX (bar), self->scale);
   gtk_box_append (GTK_BOX (bar), self->pos_label);
   gtk_box_append (GTK_BOX (bar), self->export_button);
+  self->export_box = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 4);
+  self->export_bar = gtk_progress_bar_new ();
+  gtk_progress_bar_set_show_text (GTK_PROGRESS_BAR (self->export_bar), TRUE);
+  gtk_widget_set_valign (self->export_bar, GTK_ALIGN_CENTER);
+  gtk_widget_set_size_request (self->export_bar, 200, -1);
+  gtk_box_append (GTK_BOX (self->export_box), self->export_bar);
+  gtk_box_append (GTK_BOX (self->export_box),
+                  icon_button ("process-stop-symbolic", "Cancel the export (the file is not written)",
+                               G_CALLBACK (on_export_cancel_clicked), self));
+  gtk_widget_set_visible (self->export_box, FALSE);
+  gtk_box_append (GTK_BOX (bar), self->export_box);
   self->notes = gtk_entry_new ();
   gtk_entry_set_placeholder_text (GTK_ENTRY (self->notes), "Notes (Enter saves)");
   gtk_widget_set_tooltip_text (self->notes, "The session's notes: type and press Enter to save them");

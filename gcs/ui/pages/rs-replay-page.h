@@ -3,8 +3,9 @@
  * The Replay page: the library's sessions (date, duration, port, notes,
  * size), and the chosen one played back through the core's RsReplaySource
  * into the same charts and views as live: a timeline labelled in time,
- * play / pause / speed / step, CSV export of the visible range (through
- * rigscope-cli export) and charts saved as PNG.
+ * play / pause / speed / step, CSV export of the visible range (the
+ * core's exporter in a thread, with progress and Cancel) and charts saved
+ * as PNG.
  */
 #pragma once
 
@@ -39,12 +40,18 @@ double           rs_replay_page_get_duration (RsReplayPage *self);
 
 /* Ask for a file and export the charts' visible time range to CSV. */
 void             rs_replay_page_export_visible (RsReplayPage *self);
-/* The same to a given file; done is called when it finished. */
+/* The same to a given file; done is called when it finished (one export
+ * at a time: another meanwhile fails with G_IO_ERROR_BUSY). */
 void             rs_replay_page_export_range (RsReplayPage *self, double t0, double t1,
                                               const char *csv_path, GAsyncReadyCallback done,
                                               gpointer user_data);
+/* TRUE with the rows written; G_IO_ERROR_CANCELLED when cancelled. */
 gboolean         rs_replay_page_export_finish (RsReplayPage *self, GAsyncResult *res,
-                                               GError **error);
+                                               guint64 *rows, GError **error);
+void             rs_replay_page_cancel_export (RsReplayPage *self);
+gboolean         rs_replay_page_is_exporting (RsReplayPage *self);
+/* How far the running (or last) export got, 0..1, as its bar shows. */
+double           rs_replay_page_get_export_fraction (RsReplayPage *self);
 
 void             rs_replay_page_set_practical_units (RsReplayPage *self, gboolean practical);
 RsTelemetryView *rs_replay_page_get_view (RsReplayPage *self);
