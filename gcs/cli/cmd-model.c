@@ -211,7 +211,7 @@ int rs_cli_model(int argc, char **argv) {
   g_autofree char *session = NULL, *db = NULL, *truth_frame = NULL, *sim = NULL;
   g_autofree char *airframe = NULL, *truth_out = NULL, *truth_shift = NULL;
   g_auto(GStrv) calibs = NULL;
-  gboolean no_calib = FALSE;
+  gboolean no_calib = FALSE, madgwick_xio = FALSE;
   gboolean json = FALSE;
   double decl_deg = 0.0, skip = 0.0, seconds = 60.0, beta = NAN, kp = NAN, ki = NAN;
   gint64 seed = 1;
@@ -228,6 +228,7 @@ int rs_cli_model(int argc, char **argv) {
     {"truth-shift", 0, 0, G_OPTION_ARG_STRING, &truth_shift, "the truth's time of sample time t is t + S; 'auto': a session's rig uptime, else found from the gyro", "S|auto"},
     {"skip", 0, 0, G_OPTION_ARG_DOUBLE, &skip, "seconds at the start not scored", "S"},
     {"beta", 0, 0, G_OPTION_ARG_DOUBLE, &beta, "Madgwick's gain (default 0.12 rad/s, BROAD's TAGP)", "B"},
+    {"madgwick-xio", 0, 0, G_OPTION_ARG_NONE, &madgwick_xio, "Madgwick with the x-io code's half-strength field reference (BROAD's published figures; docs/model.md)", NULL},
     {"kp", 0, 0, G_OPTION_ARG_DOUBLE, &kp, "Mahony's proportional gain (default 0.74)", "K"},
     {"ki", 0, 0, G_OPTION_ARG_DOUBLE, &ki, "Mahony's integral gain (default 0.0012)", "K"},
     {"axes", 'a', 0, G_OPTION_ARG_STRING, &axes, "axis mapping applied to the CSV's vectors (e.g. x,-y,-z)", "MAP"},
@@ -357,6 +358,7 @@ int rs_cli_model(int argc, char **argv) {
   rs_model_run_opts_default(&o);
   if (!isnan(beta))
     o.params.madgwick_beta = beta;
+  o.params.madgwick_xio = madgwick_xio;
   if (!isnan(kp))
     o.params.mahony_kp = kp;
   if (!isnan(ki))

@@ -58,32 +58,61 @@ void rs_est_mahony_step(rs_est_simple *s, const rs_est_params *p, const double w
   rs_est_strapdown_step(s, wc, dt);
 }
 
-/* grad += d q f, the gradient of |q* d q - s|^2 / 2 up to the factor -2
- * (f = q* d q - s, all as pure quaternions). */
-static void objective_gradient(double grad[4], const double q[4], const double d[3],
-                               const double s_unit[3]) {
+/*
+ * Madgwick's filter as his report and paper give it (S. Madgwick, "An
+ * efficient orientation filter for inertial and inertial/magnetic sensor
+ * arrays", 2010; Madgwick, Harrison, Vaidyanathan, ICORR 2011), where three
+ * details decide the result (docs/model.md, "Madgwick reproduced"):
+ *
+ * - The frame. The paper works in an earth frame with z up and x along the
+ *   field's horizontal part (north, west, up): gravity reference (0, 0, 1),
+ *   field reference (b_x, 0, b_z). Its Jacobian is not frame-neutral (next
+ *   point), so the step runs in that frame: q_nwu = (0, 1, 0, 0) q_ned, a
+ *   half turn about north.
+ * - The Jacobian. The objective is f = q* d q - s (d the earth reference, s
+ *   the normalised measurement), with the rotation's diagonal terms written
+ *   1 - 2(...) as is valid on unit quaternions. Its J^T f is the plain
+ *   gradient of |f|^2 / 2 over R^4, -2 d q f, minus 2 (d . f) q. The extra
+ *   term lies along q, so the step it adds is removed by the normalisation,
+ *   but it changes |grad|, which sets how far the normalised step goes.
+ * - The rate. q_omega,t = q_t-1 + 1/2 q_t-1 (0, w_t) dt with the rate of the
+ *   current sample (the caller passes it, not the trapezoid).
+ *
+ * The field reference is (sqrt(h_x^2 + h_y^2), 0, h_z) of h = q m q* under
+ * the estimate before the step (the paper's magnetic distortion
+ * compensation). The x-io code that BROAD ran keeps half of it (its "_2bx"
+ * holds b_x): madgwick_xio reproduces that, and with it BROAD's published
+ * figures to the third digit. Neither has the paper's gyro-bias term (zeta).
+ */
+static void paper_gradient(double grad[4], const double q[4], const double d[3],
+                           const double s_unit[3]) {
   double f[3], dq[4], t[4];
   rs_q_rotate_inv(f, q, d);
   rs_v3_sub(f, f, s_unit);
   const double dp[4] = {0, d[0], d[1], d[2]}, fp[4] = {0, f[0], f[1], f[2]};
   rs_q_mul(dq, dp, q);
   rs_q_mul(t, dq, fp);
+  double along_q = 2.0 * rs_v3_dot(d, f);
   for (int i = 0; i < 4; i++)
-    grad[i] -= 2.0 * t[i];
+    grad[i] -= 2.0 * t[i] + along_q * q[i];
 }
 
 void rs_est_madgwick_step(rs_est_simple *s, const rs_est_params *p, const double w[3],
                           const double *acc, const double *mag, double dt) {
-  double qdot[4], a[3], m[3];
-  rs_q_derivative(qdot, s->q, w);
+  static const double ned_to_nwu[4] = {0, 1, 0, 0};
+  double q[4], qdot[4], a[3], m[3];
+  rs_q_mul(q, ned_to_nwu, s->q);
+  rs_q_derivative(qdot, q, w);
   if (acc && unit(a, acc)) {
     double grad[4] = {0, 0, 0, 0};
-    const double up_force[3] = {0, 0, -1};
-    objective_gradient(grad, s->q, up_force, a);
+    const double up[3] = {0, 0, 1}; /* specific force at rest, z up */
+    paper_gradient(grad, q, up, a);
     if (mag && unit(m, mag)) {
       double ref[3];
-      field_reference(ref, s->q, m);
-      objective_gradient(grad, s->q, ref, m);
+      field_reference(ref, q, m);
+      if (p->madgwick_xio)
+        rs_v3_scale(ref, ref, 0.5);
+      paper_gradient(grad, q, ref, m);
     }
     double n = rs_q_norm(grad);
     if (n > 0)
@@ -91,6 +120,10 @@ void rs_est_madgwick_step(rs_est_simple *s, const rs_est_params *p, const double
         qdot[i] -= p->madgwick_beta * grad[i] / n;
   }
   for (int i = 0; i < 4; i++)
-    s->q[i] += qdot[i] * dt;
-  rs_q_normalize(s->q);
+    q[i] += qdot[i] * dt;
+  rs_q_normalize(q);
+  /* back to NED: the half turn is its own inverse up to sign */
+  double back[4];
+  rs_q_conj(back, ned_to_nwu);
+  rs_q_mul(s->q, back, q);
 }

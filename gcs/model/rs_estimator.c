@@ -153,7 +153,6 @@ static void simple_start(rs_est_simple *st, const rs_est_sample *s) {
   rs_accmag_quat(st->q, s->accel, s->has_mag ? s->mag : NULL);
   st->t_prev = s->t;
   st->started = true;
-  st->bref[0] = st->bref[1] = 0.0;
 }
 
 static bool simple_update(rs_est *e, const rs_est_sample *s) {
@@ -206,7 +205,10 @@ static bool simple_update(rs_est *e, const rs_est_sample *s) {
     }
     return true;
   }
-  bool have_rot = rs_est_rotation(s, dt, st->w_prev, st->have_w, rot, w_now);
+  /* Madgwick's paper integrates the current sample's rate over the step;
+   * the others take the trapezoid with the previous rate */
+  bool trapezoid = e->kind != RS_EST_MADGWICK;
+  bool have_rot = rs_est_rotation(s, dt, st->w_prev, st->have_w && trapezoid, rot, w_now);
   if (have_rot) {
     rs_v3_copy(st->w_prev, w_now);
     st->have_w = true;

@@ -61,8 +61,11 @@ typedef struct {
   double max_gap; /* s: longer gaps restart the estimate */
   /* Mahony: correction rate per unit error (rad/s) and integral gain (rad/s^2) */
   double mahony_kp, mahony_ki;
-  /* Madgwick: gradient step, rad/s */
+  /* Madgwick: gradient step, rad/s; madgwick_xio: the field reference at
+   * half strength as in the x-io code BROAD ran (rs_est_classic.c), else
+   * the paper's */
   double madgwick_beta;
+  bool madgwick_xio;
   /* robust filter (rs_est_robust.c explains each) */
   double tau_acc;        /* s, accelerometer averaging in the inertial frame */
   double tau_mag;        /* s, heading correction with the bias known */
@@ -89,7 +92,6 @@ typedef struct {
   double w_prev[3]; /* last gyro rate, for trapezoidal integration */
   bool have_w;
   double bias[3];   /* integral term (Mahony) */
-  double bref[2];   /* Madgwick: horizontal and vertical field reference */
   double mag_hold[3]; /* a field sample that came on its own ... */
   double t_mag_hold;
   bool mag_fresh;     /* ... waiting for the next accelerometer sample */
@@ -165,7 +167,8 @@ int rs_est_kind_from_name(const char *name);
  * Returns false if the accelerometer is zero or not finite. */
 bool rs_accmag_quat(double q[4], const double accel[3], const double mag[3]);
 
-/* internal: the per-filter updates (dt > 0, w the mean body rate over dt) */
+/* internal: the per-filter updates (dt > 0; w the mean body rate over dt,
+ * for Madgwick the rate of the current sample as in his paper) */
 void rs_est_strapdown_step(rs_est_simple *s, const double w[3], double dt);
 void rs_est_mahony_step(rs_est_simple *s, const rs_est_params *p, const double w[3],
                         const double *acc, const double *mag, double dt);

@@ -5,6 +5,8 @@
  * robust filter beats Madgwick's best per-trial result on both trials, and
  * our Madgwick and Mahony at the benchmark's one-for-all ("TAGP")
  * parameters land near the published values, which checks the scoring.
+ * Madgwick with the x-io code's halved field reference (what the benchmark
+ * ran) gives the published figures to within 0.5 %.
  * The published figures are read from the benchmark's own result files.
  * Skipped (exit 77) when the shared data are not there.
  */
@@ -88,25 +90,32 @@ int main(int argc, char **argv) {
       continue;
     rs_model_run_opts o;
     rs_model_run_opts_default(&o);
-    rs_model_result rob, mg, mh;
+    rs_model_result rob, mg, mx, mh;
     CHECK(rs_model_run(&in, &tr, RS_EST_ROBUST, &o, false, &rob));
     CHECK(rs_model_run(&in, &tr, RS_EST_MADGWICK, &o, false, &mg));
     CHECK(rs_model_run(&in, &tr, RS_EST_MAHONY, &o, false, &mh));
+    rs_model_run_opts ox = o;
+    ox.params.madgwick_xio = true;
+    CHECK(rs_model_run(&in, &tr, RS_EST_MADGWICK, &ox, false, &mx));
     double mad_min = published(mad, trials[i], "minimum_value");
     double mad_tagp = published(mad, trials[i], "tagp_parameters");
     double mah_tagp = published(mah, trials[i], "tagp_parameters");
-    printf("%s: robust %.3f deg (heading %.3f, inclination %.3f); Madgwick TAGP %.3f "
-           "(published %.3f, best %.3f); Mahony TAGP %.3f (published %.3f)\n",
+    printf("%s: robust %.3f deg (heading %.3f, inclination %.3f); Madgwick TAGP %.3f, "
+           "x-io field reference %.3f (published %.3f, best %.3f); Mahony TAGP %.3f "
+           "(published %.3f)\n",
            trials[i], rob.vs_truth.total_rms_deg, rob.vs_truth.heading_rms_deg,
-           rob.vs_truth.inclination_rms_deg, mg.vs_truth.total_rms_deg, mad_tagp, mad_min,
-           mh.vs_truth.total_rms_deg, mah_tagp);
+           rob.vs_truth.inclination_rms_deg, mg.vs_truth.total_rms_deg,
+           mx.vs_truth.total_rms_deg, mad_tagp, mad_min, mh.vs_truth.total_rms_deg, mah_tagp);
     CHECK(rob.vs_truth.n_total > 30000);
     CHECK(rob.vs_truth.total_rms_deg < mad_min);
     /* our references within 20 % of the published: the scoring is BROAD's */
     CHECK(fabs(mg.vs_truth.total_rms_deg - mad_tagp) < 0.2 * mad_tagp);
     CHECK(fabs(mh.vs_truth.total_rms_deg - mah_tagp) < 0.2 * mah_tagp);
+    /* the benchmark's own Madgwick, reproduced */
+    CHECK(fabs(mx.vs_truth.total_rms_deg - mad_tagp) < 0.005 * mad_tagp);
     rs_model_result_free(&rob);
     rs_model_result_free(&mg);
+    rs_model_result_free(&mx);
     rs_model_result_free(&mh);
     rs_model_input_free(&in);
     rs_model_truth_free(&tr);

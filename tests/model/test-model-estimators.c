@@ -95,6 +95,74 @@ static void test_all_start_right(void) {
   }
 }
 
+/* Madgwick's objective in his paper's notation (q = q1..q4 scalar first,
+ * earth frame z up and x north, the rotation's diagonal written 1 - 2(...)):
+ * f_g for gravity and f_b for the field reference (bx, 0, bz). */
+static void paper_objective(const double q[4], const double a[3], const double m[3], double bx,
+                            double bz, double f[6]) {
+  double q1 = q[0], q2 = q[1], q3 = q[2], q4 = q[3];
+  f[0] = 2 * (q2 * q4 - q1 * q3) - a[0];
+  f[1] = 2 * (q1 * q2 + q3 * q4) - a[1];
+  f[2] = 2 * (0.5 - q2 * q2 - q3 * q3) - a[2];
+  f[3] = 2 * bx * (0.5 - q3 * q3 - q4 * q4) + 2 * bz * (q2 * q4 - q1 * q3) - m[0];
+  f[4] = 2 * bx * (q2 * q3 - q1 * q4) + 2 * bz * (q1 * q2 + q3 * q4) - m[1];
+  f[5] = 2 * bx * (q1 * q3 + q2 * q4) + 2 * bz * (0.5 - q2 * q2 - q3 * q3) - m[2];
+}
+
+/* One Madgwick step equals the paper's q + (1/2 q w - beta J^T f / |J^T f|) dt
+ * with J taken numerically from the paper's f, in the paper's frame, and the
+ * x-io variant the same with the field reference halved. */
+static void test_madgwick_is_the_papers(void) {
+  double q_ned[4];
+  rs_q_from_euler(q_ned, 25 * RS_DEG, -40 * RS_DEG, 110 * RS_DEG);
+  const double w[3] = {0.4, -0.3, 0.2}, dt = 0.01;
+  /* sensors of a nearby attitude, so the error is not zero */
+  double q_true[4];
+  rs_q_from_euler(q_true, 31 * RS_DEG, -36 * RS_DEG, 118 * RS_DEG);
+  rs_est_sample s;
+  still_sample(&s, 0, q_true);
+  for (int xio = 0; xio < 2; xio++) {
+    rs_est_params p;
+    rs_est_params_default(&p);
+    p.madgwick_xio = xio;
+    rs_est_simple st = {0};
+    rs_q_copy(st.q, q_ned);
+    rs_est_madgwick_step(&st, &p, w, s.accel, s.mag, dt);
+
+    const double half_turn[4] = {0, 1, 0, 0}; /* NED -> north, west, up */
+    double q[4], a[3], m[3], h[3];
+    rs_q_mul(q, half_turn, q_ned);
+    rs_v3_copy(a, s.accel);
+    rs_v3_normalize(a);
+    rs_v3_copy(m, s.mag);
+    rs_v3_normalize(m);
+    rs_q_rotate(h, q, m);
+    double scale = xio ? 0.5 : 1.0;
+    double bx = scale * sqrt(h[0] * h[0] + h[1] * h[1]), bz = scale * h[2];
+    double f[6], grad[4] = {0, 0, 0, 0};
+    paper_objective(q, a, m, bx, bz, f);
+    for (int j = 0; j < 4; j++) {
+      double qp[4], qm[4], fp[6], fm[6];
+      rs_q_copy(qp, q);
+      rs_q_copy(qm, q);
+      qp[j] += 1e-6;
+      qm[j] -= 1e-6;
+      paper_objective(qp, a, m, bx, bz, fp);
+      paper_objective(qm, a, m, bx, bz, fm);
+      for (int i = 0; i < 6; i++)
+        grad[j] += (fp[i] - fm[i]) / 2e-6 * f[i];
+    }
+    double n = rs_q_norm(grad), qdot[4], back[4], want[4];
+    rs_q_derivative(qdot, q, w);
+    for (int j = 0; j < 4; j++)
+      q[j] += (qdot[j] - p.madgwick_beta * grad[j] / n) * dt;
+    rs_q_normalize(q);
+    rs_q_conj(back, half_turn);
+    rs_q_mul(want, back, q);
+    CHECK(angle_between(st.q, want) < 1e-8);
+  }
+}
+
 static void test_bad_samples(void) {
   rs_est e;
   rs_est_init(&e, RS_EST_ROBUST, NULL);
@@ -352,6 +420,7 @@ int main(void) {
   test_names();
   test_accmag();
   test_all_start_right();
+  test_madgwick_is_the_papers();
   test_bad_samples();
   test_strapdown();
   test_convergence();
