@@ -149,62 +149,52 @@ bool rs_est_rotation(const rs_est_sample *s, double dt, const double w_prev[3], 
   return false;
 }
 
-static void simple_start(rs_est_simple *st, const rs_est_sample *s) {
-  rs_accmag_quat(st->q, s->accel, s->has_mag ? s->mag : NULL);
+/* Roll and pitch from the accelerometer, the heading from the field when
+ * there is one (else yaw 0 until the first field sample, set_heading). */
+static void simple_start(rs_est_simple *st, const rs_est_sample *s, const double *mag) {
+  rs_accmag_quat(st->q, s->accel, mag);
+  st->heading_set = mag && rs_v3_norm(mag) > 0.0;
   st->t_prev = s->t;
   st->started = true;
 }
 
-static bool simple_update(rs_est *e, const rs_est_sample *s) {
+/* Turn the estimate about the vertical so the field's horizontal part
+ * points north: the heading of a filter that started without a field.
+ * False when the field is vertical under the estimate (try the next). */
+static bool set_heading(rs_est_simple *st, const double mag[3]) {
+  double h[3], z[4];
+  rs_q_rotate(h, st->q, mag);
+  double horizontal = sqrt(h[0] * h[0] + h[1] * h[1]);
+  if (!(horizontal > 1e-6 * rs_v3_norm(h)))
+    return false;
+  const double down[3] = {0, 0, 1};
+  rs_q_from_axis_angle(z, down, -atan2(h[1], h[0]));
+  rs_q_mul(st->q, z, st->q);
+  rs_q_normalize(st->q);
+  return true;
+}
+
+/* Strapdown, Mahony, Madgwick: propagate to s->t with the sample set's
+ * rate and correct with acc and mag (either may be NULL). */
+static void simple_step(rs_est *e, const rs_est_sample *s, const double *acc,
+                        const double *mag) {
   rs_est_simple *st = &e->u.s;
-  const double *acc = s->has_accel && rs_v3_finite(s->accel) ? s->accel : NULL;
-  const double *mag = s->has_mag && rs_v3_finite(s->mag) ? s->mag : NULL;
-  if (mag && !acc) {
-    /* a field sample on its own: keep it for the next accelerometer */
-    rs_v3_copy(st->mag_hold, mag);
-    st->t_mag_hold = s->t;
-    st->mag_fresh = true;
-    return true;
-  }
-  /* accmag keeps showing the last field; the filters use each only once */
-  if (!mag && acc && (st->mag_fresh || e->kind == RS_EST_ACCMAG) &&
-      fabs(s->t - st->t_mag_hold) <= RS_EST_MAG_HOLD)
-    mag = st->mag_hold;
-  if (acc)
-    st->mag_fresh = false;
-  double w_now[3], rot[3];
-  if (!st->started) {
-    if (!acc)
-      return true;
-    simple_start(st, s);
-    if (rs_est_rotation(s, 0.0, st->w_prev, false, rot, w_now)) {
-      rs_v3_copy(st->w_prev, w_now);
-      st->have_w = true;
-    }
-    return true;
-  }
-  if (e->kind == RS_EST_ACCMAG) {
-    if (acc)
-      rs_accmag_quat(st->q, acc, mag);
-    st->t_prev = s->t > st->t_prev ? s->t : st->t_prev;
-    return true;
-  }
   if (!(s->has_gyro && rs_v3_finite(s->gyro)) &&
       !(s->has_dangle && rs_v3_finite(s->dangle) && s->dangle_dt > 0))
-    return true; /* no rate: these filters correct only alongside the gyro */
+    return; /* no rate: these filters correct only alongside the gyro */
   double dt = s->t - st->t_prev;
   if (!(dt > 0.0))
-    return true; /* repeated or out-of-order time: nothing to propagate */
+    return; /* repeated or out-of-order time: nothing to propagate */
   if (dt > e->p.max_gap) {
     e->restarts++;
     st->have_w = false;
-    if (acc) {
-      simple_start(st, s);
-    } else {
+    if (acc)
+      simple_start(st, s, mag);
+    else
       st->t_prev = s->t;
-    }
-    return true;
+    return;
   }
+  double w_now[3], rot[3];
   /* Madgwick's paper integrates the current sample's rate over the step;
    * the others take the trapezoid with the previous rate */
   bool trapezoid = e->kind != RS_EST_MADGWICK;
@@ -231,6 +221,48 @@ static bool simple_update(rs_est *e, const rs_est_sample *s) {
     break;
   }
   st->t_prev = s->t;
+}
+
+static bool simple_update(rs_est *e, const rs_est_sample *s) {
+  rs_est_simple *st = &e->u.s;
+  const double *acc = s->has_accel && rs_v3_finite(s->accel) ? s->accel : NULL;
+  const double *mag = s->has_mag && rs_v3_finite(s->mag) ? s->mag : NULL;
+  if (mag && !acc) {
+    /* a field sample on its own: keep it for the next accelerometer */
+    rs_v3_copy(st->mag_hold, mag);
+    st->t_mag_hold = s->t;
+    st->mag_fresh = true;
+    return true;
+  }
+  /* accmag keeps showing the last field; the filters use each only once */
+  if (!mag && acc && (st->mag_fresh || e->kind == RS_EST_ACCMAG) &&
+      fabs(s->t - st->t_mag_hold) <= RS_EST_MAG_HOLD)
+    mag = st->mag_hold;
+  if (acc)
+    st->mag_fresh = false;
+  double w_now[3], rot[3];
+  if (!st->started) {
+    if (!acc)
+      return true;
+    simple_start(st, s, mag);
+    if (rs_est_rotation(s, 0.0, st->w_prev, false, rot, w_now)) {
+      rs_v3_copy(st->w_prev, w_now);
+      st->have_w = true;
+    }
+    return true;
+  }
+  if (e->kind == RS_EST_ACCMAG) {
+    if (acc)
+      rs_accmag_quat(st->q, acc, mag);
+    st->t_prev = s->t > st->t_prev ? s->t : st->t_prev;
+    return true;
+  }
+  /* the first field sample sets the heading and is not a correction (a
+   * filter would take a yaw error of any size for tilt and bias) */
+  bool first_field = mag && !st->heading_set;
+  simple_step(e, s, acc, first_field ? NULL : mag);
+  if (first_field)
+    st->heading_set = set_heading(st, mag);
   return true;
 }
 

@@ -18,6 +18,14 @@
  * The output q (Hamilton, scalar first) rotates body vectors into NED,
  * with north the horizontal direction of the magnetic field.
  *
+ * Start: every filter starts at the first sample set with an accelerometer
+ * reading (roll and pitch from gravity). Its heading comes from the field of
+ * that set (or the one held for it); without one the yaw is 0 until the
+ * first field sample arrives, which then turns the estimate about the
+ * vertical to magnetic north once (strapdown, Mahony, Madgwick; the robust
+ * filter keeps its own heading offset). Before the first accelerometer
+ * reading there is no estimate (rs_est_quat returns false).
+ *
  * Timestamps may be irregular and frames may be missing: a sample whose t
  * is not after the previous one is ignored, a gap up to max_gap is bridged
  * with the gyro, and a longer gap restarts the estimate from the
@@ -88,6 +96,7 @@ typedef struct {
 typedef struct {
   double t_prev;
   bool started;     /* a first fix was made */
+  bool heading_set; /* ... and a field sample has set the heading */
   double q[4];      /* the estimate */
   double w_prev[3]; /* last gyro rate, for trapezoidal integration */
   bool have_w;

@@ -163,6 +163,48 @@ static void test_madgwick_is_the_papers(void) {
   }
 }
 
+/* A start without a field sample: roll and pitch at once, the heading from
+ * the first field sample (in the sample set or on its own), for every
+ * filter that keeps its own estimate. */
+static void test_heading_from_first_field(void) {
+  double q[4];
+  rs_q_from_euler(q, -15 * RS_DEG, 25 * RS_DEG, 130 * RS_DEG);
+  static const rs_est_kind kinds[] = {RS_EST_STRAPDOWN, RS_EST_MAHONY, RS_EST_MADGWICK};
+  for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++) {
+    for (int own_set = 0; own_set < 2; own_set++) {
+      rs_est e;
+      rs_est_init(&e, kinds[k], NULL);
+      double out[4], tol = kinds[k] == RS_EST_MADGWICK ? 2.0 * e.p.madgwick_beta * 0.01 : 1e-6;
+      for (int i = 0; i < 400; i++) {
+        rs_est_sample s;
+        still_sample(&s, i * 0.01, q);
+        bool field = i >= 200;
+        if (field && own_set) {
+          /* the field sample in a set of its own, just before */
+          rs_est_sample m = s;
+          m.t -= 0.004;
+          m.has_gyro = m.has_accel = false;
+          CHECK(rs_est_update(&e, &m));
+        }
+        s.has_mag = field && !own_set;
+        CHECK(rs_est_update(&e, &s));
+        CHECK(rs_est_quat(&e, out));
+        double roll, pitch, yaw;
+        rs_q_to_euler(out, &roll, &pitch, &yaw);
+        if (i == 199) { /* tilt known, heading not yet */
+          CHECK_NEAR(roll, -15 * RS_DEG, tol);
+          CHECK_NEAR(pitch, 25 * RS_DEG, tol);
+          CHECK_NEAR(yaw, 0, tol);
+        }
+      }
+      if (angle_between(out, q) >= tol)
+        fprintf(stderr, "%s (field %s): %.3g deg off\n", rs_est_name(kinds[k]),
+                own_set ? "on its own" : "in the set", angle_between(out, q) / RS_DEG);
+      CHECK(angle_between(out, q) < tol);
+    }
+  }
+}
+
 static void test_bad_samples(void) {
   rs_est e;
   rs_est_init(&e, RS_EST_ROBUST, NULL);
@@ -421,6 +463,7 @@ int main(void) {
   test_accmag();
   test_all_start_right();
   test_madgwick_is_the_papers();
+  test_heading_from_first_field();
   test_bad_samples();
   test_strapdown();
   test_convergence();
