@@ -200,8 +200,9 @@ static int airframe_summary(const char *path) {
          af.n_rotors, rs_frame_name(af.frame), af.mass, af.J[0], af.J[1], af.J[2]);
   printf("  hover: %.2f rad/s per rotor, throttle %.4f\n", rs_airframe_hover_speed(&af),
          rs_airframe_hover_throttle(&af));
+  unsigned defaulted = rs_airframe_defaulted_keys(absent);
   for (int k = 0; rs_airframe_json_keys[k]; k++)
-    if (absent & (1u << k) && k >= 3)
+    if (defaulted & (1u << k))
       printf("  %s not in the file: the lesson's default\n", rs_airframe_json_keys[k]);
   return RS_EXIT_OK;
 }

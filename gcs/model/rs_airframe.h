@@ -97,3 +97,9 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
 bool rs_airframe_to_json(const rs_airframe *af, rs_strbuf *out);
 /* The keys the file may hold, NULL-terminated (for messages and docs). */
 extern const char *const rs_airframe_json_keys[];
+/* Of the keys a file left out (absent_mask of rs_airframe_from_json), those
+ * whose lesson default the airframe now flies with: not the bookkeeping
+ * (format, version, name), and only the layout keys the layout reads (an
+ * explicit "rotors" list replaces "frame", "rotor_count" and "arm_m";
+ * without one, x and plus frames have no use for "rotors"). */
+unsigned rs_airframe_defaulted_keys(unsigned absent_mask);

@@ -20,6 +20,13 @@ const char *const rs_airframe_json_keys[] = {
   "J_RP_kg_m2", "drag_N_s_m", "drag_moment_N_m_s", "throttle_min", "throttle_max", NULL,
 };
 
+unsigned rs_airframe_defaulted_keys(unsigned absent_mask) {
+  unsigned m = absent_mask & ~(1u << K_FORMAT | 1u << K_VERSION | 1u << K_NAME);
+  if (absent_mask & (1u << K_LAYOUT))
+    return m & ~(1u << K_LAYOUT);
+  return m & ~(1u << K_FRAME | 1u << K_ROTORS | 1u << K_ARM);
+}
+
 #define FORMAT_NAME "rigscope-airframe"
 
 static bool fail(char *err, size_t len, const char *fmt, ...) __attribute__((format(printf, 3, 4)));

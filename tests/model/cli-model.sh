@@ -55,6 +55,9 @@ cat >"$d/af.json" <<'JSON'
 JSON
 "$cli" model --airframe "$d/af.json" >"$d/af.txt" || fail "--airframe"
 grep -q 'throttle 0.7032' "$d/af.txt" || { cat "$d/af.txt" >&2; fail "hover throttle of 2 kg"; }
+# an x frame has no rotor list to default; its absent propulsor values do
+! grep -q 'rotors not in the file' "$d/af.txt" || fail "--airframe names the rotor list of an x frame"
+grep -q 'c_T_N_s2 not in the file' "$d/af.txt" || fail "--airframe does not name a defaulted value"
 "$cli" model --simulate flight --seconds 5 --airframe "$d/af.json" --out "$d/heavy.csv" \
   >/dev/null || fail "simulate with an airframe"
 echo '{"mass_kg": 2.0, "masss": 1}' >"$d/bad.json"

@@ -150,6 +150,21 @@ static void test_airframe_file(void) {
   CHECK(b.frame == RS_FRAME_PLUS && b.rotor[1].angle == 90 * RS_DEG && b.arm == 0.2);
   CHECK_NEAR(rs_airframe_hover_throttle(&b), 0.7032, 5e-5);
   CHECK(absent & (1u << 10)); /* C_R_rad_s came from the lesson */
+  /* what the defaults filled in: a plus frame has no use for "rotors" */
+  unsigned used = rs_airframe_defaulted_keys(absent);
+  CHECK(used & (1u << 10));
+  CHECK(!(used & (1u << 9)) && (absent & (1u << 9)));
+  CHECK(!(used & 7u)); /* format, version (absent), name (given) */
+  /* an explicit rotor list: frame, rotor_count and arm_m are not read */
+  const char *listed = "{\"rotors\": [{\"angle_deg\": 0, \"arm_m\": 0.2, \"spin\": 1},"
+                       " {\"angle_deg\": 120, \"arm_m\": 0.2, \"spin\": -1},"
+                       " {\"angle_deg\": 240, \"arm_m\": 0.2, \"spin\": 1}]}";
+  bool listed_ok = rs_airframe_from_json(listed, strlen(listed), &b, &absent, err, sizeof err);
+  if (!listed_ok)
+    fprintf(stderr, "%s\n", err);
+  CHECK(listed_ok);
+  used = rs_airframe_defaulted_keys(absent);
+  CHECK(!(used & (1u << 6 | 1u << 7 | 1u << 8 | 1u << 9)) && (used & (1u << 3)));
   /* errors */
   const char *bad[] = {
     "{\"mass\": 1.4}",                          /* unknown key */
