@@ -150,7 +150,7 @@ static void set_open_error(GError **error, int err, const char *path) {
     break;
   case ENOTTY:
     g_set_error(error, RS_SERIAL_ERROR, RS_SERIAL_ERROR_NOT_SERIAL,
-                "%s is not a serial port", path);
+                "%s is not a serial port: pass the device, e.g. /dev/ttyUSB0, or a pty", path);
     break;
   default:
     g_set_error(error, RS_SERIAL_ERROR, RS_SERIAL_ERROR_FAILED, "cannot open %s: %s", path,
@@ -248,10 +248,8 @@ static RsSerial *open_sp(const char *path, guint baud, GError **error) {
     set_open_error(error, errno, path);
     return NULL;
   }
-  if (sp_get_port_by_name(real, &p) != SP_OK) {
-    set_open_error(error, ENOENT, path);
-    return NULL;
-  }
+  if (sp_get_port_by_name(real, &p) != SP_OK)
+    return open_termios(path, baud, error); /* a device it does not know: termios tells */
   enum sp_return rc = sp_open(p, SP_MODE_READ_WRITE);
   if (rc != SP_OK) {
     int e = rc == SP_ERR_FAIL ? sp_last_error_code() : EINVAL;
@@ -294,8 +292,14 @@ RsSerial *rs_serial_open(const char *path, guint baud, GError **error) {
   g_return_val_if_fail(path != NULL, NULL);
   if (baud == 0)
     baud = 9600;
-  if (access(path, F_OK) != 0) {
+  struct stat st;
+  if (stat(path, &st) != 0) {
     set_open_error(error, errno, path);
+    return NULL;
+  }
+  if (!S_ISCHR(st.st_mode)) {
+    /* a file or folder given by mistake: it exists, so not "unplugged" */
+    set_open_error(error, ENOTTY, path);
     return NULL;
   }
   if (rs_serial_is_pty(path))

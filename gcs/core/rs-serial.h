@@ -53,7 +53,9 @@ typedef struct _RsSerial RsSerial;
 
 /*
  * Open path at baud, 8N1, no flow control, exclusive, non-blocking. The
- * error message says what to do (e.g. for EACCES: join the dialout group).
+ * error message says what to do (e.g. for EACCES: join the dialout group):
+ * RS_SERIAL_ERROR_NOT_FOUND when nothing is there, RS_SERIAL_ERROR_NOT_SERIAL
+ * for a file, a folder or a device that is not a terminal.
  */
 RsSerial *rs_serial_open(const char *path, guint baud, GError **error);
 void rs_serial_close(RsSerial *s);
