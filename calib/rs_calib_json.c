@@ -211,7 +211,7 @@ bool rs_calib_from_json(const char *text, size_t len, rs_calib *out, char *err, 
     fail(err, el, "\"matrix\" must be an array of 3 rows of 3 numbers");
     goto done;
   }
-  if (!(rs_m3_det(c.matrix) > 0)) {
+  if (!(rs_calib_m3_det(c.matrix) > 0)) {
     fail(err, el, "\"matrix\" must have a positive determinant (it is singular or mirrors "
                   "the axes)");
     goto done;

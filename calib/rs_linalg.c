@@ -4,10 +4,10 @@
 #include <math.h>
 #include <string.h>
 
-bool rs_la_sym_eigen(const double *a_in, size_t n, double *w, double *v) {
-  if (n == 0 || n > RS_LA_MAX)
+bool rs_calib_la_sym_eigen(const double *a_in, size_t n, double *w, double *v) {
+  if (n == 0 || n > RS_CALIB_LA_MAX)
     return false;
-  double a[RS_LA_MAX * RS_LA_MAX];
+  double a[RS_CALIB_LA_MAX * RS_CALIB_LA_MAX];
   memcpy(a, a_in, n * n * sizeof *a);
   for (size_t i = 0; i < n; i++)
     for (size_t j = 0; j < n; j++)
@@ -73,10 +73,10 @@ bool rs_la_sym_eigen(const double *a_in, size_t n, double *w, double *v) {
   return converged;
 }
 
-bool rs_la_cholesky_solve(const double *a, const double *b, size_t n, double *x) {
-  if (n == 0 || n > RS_LA_MAX)
+bool rs_calib_la_cholesky_solve(const double *a, const double *b, size_t n, double *x) {
+  if (n == 0 || n > RS_CALIB_LA_MAX)
     return false;
-  double l[RS_LA_MAX * RS_LA_MAX] = {0};
+  double l[RS_CALIB_LA_MAX * RS_CALIB_LA_MAX] = {0};
   for (size_t i = 0; i < n; i++) {
     for (size_t j = 0; j <= i; j++) {
       double s = a[i * n + j];
@@ -91,7 +91,7 @@ bool rs_la_cholesky_solve(const double *a, const double *b, size_t n, double *x)
       }
     }
   }
-  double y[RS_LA_MAX];
+  double y[RS_CALIB_LA_MAX];
   for (size_t i = 0; i < n; i++) {
     double s = b[i];
     for (size_t k = 0; k < i; k++)
@@ -107,7 +107,7 @@ bool rs_la_cholesky_solve(const double *a, const double *b, size_t n, double *x)
   return true;
 }
 
-void rs_m3_mul(const double a[3][3], const double b[3][3], double out[3][3]) {
+void rs_calib_m3_mul(const double a[3][3], const double b[3][3], double out[3][3]) {
   double t[3][3];
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++)
@@ -115,21 +115,21 @@ void rs_m3_mul(const double a[3][3], const double b[3][3], double out[3][3]) {
   memcpy(out, t, sizeof t);
 }
 
-void rs_m3_mul_v(const double a[3][3], const double v[3], double out[3]) {
+void rs_calib_m3_mul_v(const double a[3][3], const double v[3], double out[3]) {
   double t[3];
   for (int i = 0; i < 3; i++)
     t[i] = a[i][0] * v[0] + a[i][1] * v[1] + a[i][2] * v[2];
   memcpy(out, t, sizeof t);
 }
 
-double rs_m3_det(const double a[3][3]) {
+double rs_calib_m3_det(const double a[3][3]) {
   return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
          a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
          a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
 }
 
-bool rs_m3_inverse(const double a[3][3], double out[3][3]) {
-  double d = rs_m3_det(a);
+bool rs_calib_m3_inverse(const double a[3][3], double out[3][3]) {
+  double d = rs_calib_m3_det(a);
   if (!(fabs(d) > 0) || !isfinite(d))
     return false;
   double t[3][3];
@@ -146,26 +146,26 @@ bool rs_m3_inverse(const double a[3][3], double out[3][3]) {
   return true;
 }
 
-void rs_m3_identity(double out[3][3]) {
+void rs_calib_m3_identity(double out[3][3]) {
   memset(out, 0, 9 * sizeof(double));
   out[0][0] = out[1][1] = out[2][2] = 1;
 }
 
-bool rs_m3_sym_eigen(const double a[3][3], double w[3], double v[3][3]) {
+bool rs_calib_m3_sym_eigen(const double a[3][3], double w[3], double v[3][3]) {
   double flat[9], vf[9];
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++)
       flat[i * 3 + j] = 0.5 * (a[i][j] + a[j][i]);
-  bool ok = rs_la_sym_eigen(flat, 3, w, vf);
+  bool ok = rs_calib_la_sym_eigen(flat, 3, w, vf);
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++)
       v[i][j] = vf[i * 3 + j];
   return ok;
 }
 
-bool rs_m3_sym_sqrt(const double a[3][3], double out[3][3]) {
+bool rs_calib_m3_sym_sqrt(const double a[3][3], double out[3][3]) {
   double w[3], v[3][3];
-  if (!rs_m3_sym_eigen(a, w, v))
+  if (!rs_calib_m3_sym_eigen(a, w, v))
     return false;
   double s[3];
   for (int k = 0; k < 3; k++)
@@ -177,4 +177,4 @@ bool rs_m3_sym_sqrt(const double a[3][3], double out[3][3]) {
   return true;
 }
 
-double rs_v3_norm(const double a[3]) { return sqrt(rs_v3_dot(a, a)); }
+double rs_calib_v3_norm(const double a[3]) { return sqrt(rs_calib_v3_dot(a, a)); }

@@ -127,7 +127,7 @@ rs_mag_add_status rs_mag_collector_add(rs_mag_collector *c, const double m[3],
     return RS_MAG_REJECTED;
   if (c->n == 0) {
     if (c->sep <= 0)
-      c->sep = fmax(0.01 * rs_v3_norm(m), 1e-12);
+      c->sep = fmax(0.01 * rs_calib_v3_norm(m), 1e-12);
     memcpy(c->origin, m, sizeof c->origin);
   }
   if (c->n && near_kept(c, m)) {
@@ -148,7 +148,7 @@ rs_mag_add_status rs_mag_collector_add(rs_mag_collector *c, const double m[3],
   c->next[i] = c->head[b];
   c->head[b] = (long)i;
   double x[3] = {m[0] - c->origin[0], m[1] - c->origin[1], m[2] - c->origin[2]};
-  double row[4] = {2 * x[0], 2 * x[1], 2 * x[2], 1}, t = rs_v3_dot(x, x);
+  double row[4] = {2 * x[0], 2 * x[1], 2 * x[2], 1}, t = rs_calib_v3_dot(x, x);
   for (int r = 0; r < 4; r++) {
     c->atb[r] += row[r] * t;
     for (int q = 0; q < 4; q++)
@@ -175,7 +175,7 @@ double rs_mag_collector_coverage(const rs_mag_collector *c, unsigned *counts, do
   if (counts)
     memset(counts, 0, c->grid.n * sizeof *counts);
   double p[4];
-  if (c->n < 10 || !rs_la_cholesky_solve(c->ata, c->atb, 4, p)) {
+  if (c->n < 10 || !rs_calib_la_cholesky_solve(c->ata, c->atb, 4, p)) {
     if (centre)
       centre[0] = centre[1] = centre[2] = NAN;
     return 0;

@@ -78,7 +78,7 @@ static double median(double *v, size_t n) { return n ? select_kth(v, n, n / 2) :
 
 static void calibrated(const rs_mag_fit *f, const double m[3], double out[3]) {
   double d[3] = {m[0] - f->offset[0], m[1] - f->offset[1], m[2] - f->offset[2]};
-  rs_m3_mul_v(f->matrix, d, out);
+  rs_calib_m3_mul_v(f->matrix, d, out);
 }
 
 /* body axis labels for the gap hint: the side of the rig that should point
@@ -150,7 +150,7 @@ static double planarity(const double (*m)[3], size_t n) {
       for (int b = 0; b < 3; b++)
         c[a][b] += (m[i][a] - mu[a]) * (m[i][b] - mu[b]);
   double w[3], v[3][3];
-  if (!rs_m3_sym_eigen(c, w, v) || !(w[2] > 0))
+  if (!rs_calib_m3_sym_eigen(c, w, v) || !(w[2] > 0))
     return 0;
   return fmax(0, w[0]) / w[2];
 }
@@ -177,7 +177,7 @@ static double wobble(const double (*m)[3], size_t n, const unsigned char *use, r
       return INFINITY;
     double d[3] = {f.offset[0] - all->offset[0], f.offset[1] - all->offset[1],
                    f.offset[2] - all->offset[2]};
-    worst = fmax(worst, 100 * rs_v3_norm(d) / all->field_strength);
+    worst = fmax(worst, 100 * rs_calib_v3_norm(d) / all->field_strength);
   }
   return worst;
 }
@@ -262,7 +262,7 @@ bool rs_mag_calibrate(const double (*m)[3], size_t n, const double (*accel)[3],
     }
     for (size_t i = 0; i < n; i++) {
       double d[3] = {m[i][0] - med[0], m[i][1] - med[1], m[i][2] - med[2]};
-      res[i] = tmp[i] = rs_v3_norm(d);
+      res[i] = tmp[i] = rs_calib_v3_norm(d);
     }
     double dm = median(tmp, n);
     for (size_t i = 0; i < n; i++)
@@ -282,7 +282,7 @@ bool rs_mag_calibrate(const double (*m)[3], size_t n, const double (*accel)[3],
     for (size_t i = 0; i < n; i++) {
       double c[3];
       calibrated(&f, m[i], c);
-      res[i] = fabs(rs_v3_norm(c) / f.field_strength - 1);
+      res[i] = fabs(rs_calib_v3_norm(c) / f.field_strength - 1);
       if (use[i])
         tmp[k++] = res[i];
     }
@@ -342,20 +342,21 @@ bool rs_mag_calibrate(const double (*m)[3], size_t n, const double (*accel)[3],
     size_t k = 0;
     for (size_t i = 0; i < n; i++)
       if (use[i] && isfinite(accel[i][0]) && isfinite(accel[i][1]) && isfinite(accel[i][2]))
-        res[k++] = rs_v3_norm(accel[i]);
+        res[k++] = rs_calib_v3_norm(accel[i]);
     double g = median(res, k);
     double s = 0, s2 = 0;
     size_t cnt = 0;
     for (size_t i = 0; k && i < n; i++) {
       if (!use[i] || !isfinite(accel[i][0]) || !isfinite(accel[i][1]) || !isfinite(accel[i][2]))
         continue;
-      double a = rs_v3_norm(accel[i]);
+      double a = rs_calib_v3_norm(accel[i]);
       if (!(a > 0) || fabs(a / g - 1) > 0.05)
         continue;
       double c[3];
       calibrated(&f, m[i], c);
       /* down is opposite the specific force at rest */
-      double dip = asin(fmax(-1, fmin(1, -rs_v3_dot(c, accel[i]) / (a * rs_v3_norm(c)))));
+      double sin_dip = -rs_calib_v3_dot(c, accel[i]) / (a * rs_calib_v3_norm(c));
+      double dip = asin(fmax(-1, fmin(1, sin_dip)));
       dip *= 180 / M_PI;
       s += dip;
       s2 += dip * dip;

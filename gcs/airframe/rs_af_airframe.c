@@ -77,7 +77,7 @@ rs_af_status rs_af_airframe_build(const rs_af_parts_file *parts, const rs_af_pro
   snprintf(m->name, sizeof m->name, "%s", out->name);
   m->mass = out->mass;
   memcpy(m->J, out->J, sizeof m->J);
-  if (!rs_airframe_layout(m, out->frame == RS_AF_FRAME_PLUS ? RS_FRAME_PLUS : RS_FRAME_X,
+  if (!rs_airframe_layout(m, out->frame == RS_AF_FRAME_PLUS ? RS_AIRFRAME_PLUS : RS_AIRFRAME_X,
                           (int)out->rotors, out->arm))
     return rs_af_fail(err, RS_AF_ERR_RANGE, "the model cannot lay out %u rotors", out->rotors);
   m->C_R = v[RS_AF_P_C_R];

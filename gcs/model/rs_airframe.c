@@ -30,11 +30,11 @@ void rs_airframe_default(rs_airframe *af) {
   af->drag_moment = 0.0;
   af->throttle_min = 0.0;
   af->throttle_max = 1.0;
-  rs_airframe_layout(af, RS_FRAME_X, 4, 0.225);
+  rs_airframe_layout(af, RS_AIRFRAME_X, 4, 0.225);
 }
 
-bool rs_airframe_layout(rs_airframe *af, rs_frame_kind kind, int n, double arm) {
-  if (n < 2 || n > RS_ROTORS_MAX || kind == RS_FRAME_CUSTOM)
+bool rs_airframe_layout(rs_airframe *af, rs_airframe_frame kind, int n, double arm) {
+  if (n < 2 || n > RS_ROTORS_MAX || kind == RS_AIRFRAME_CUSTOM)
     return false;
   af->frame = kind;
   af->n_rotors = n;
@@ -43,15 +43,15 @@ bool rs_airframe_layout(rs_airframe *af, rs_frame_kind kind, int n, double arm) 
     static const double plus_deg[4] = {0, 90, 180, 270}, x_deg[4] = {45, 225, 315, 135};
     static const int plus_spin[4] = {1, -1, 1, -1}, x_spin[4] = {1, 1, -1, -1};
     for (int i = 0; i < 4; i++) {
-      af->rotor[i].angle = (kind == RS_FRAME_PLUS ? plus_deg[i] : x_deg[i]) * RS_DEG;
-      af->rotor[i].spin = kind == RS_FRAME_PLUS ? plus_spin[i] : x_spin[i];
+      af->rotor[i].angle = (kind == RS_AIRFRAME_PLUS ? plus_deg[i] : x_deg[i]) * RS_DEG;
+      af->rotor[i].spin = kind == RS_AIRFRAME_PLUS ? plus_spin[i] : x_spin[i];
       af->rotor[i].arm = arm;
     }
     return true;
   }
   double step = 2.0 * RS_PI / n;
   for (int i = 0; i < n; i++) {
-    af->rotor[i].angle = i * step + (kind == RS_FRAME_X ? 0.5 * step : 0.0);
+    af->rotor[i].angle = i * step + (kind == RS_AIRFRAME_X ? 0.5 * step : 0.0);
     af->rotor[i].spin = (i % 2 == 0) ? 1 : -1;
     af->rotor[i].arm = arm;
   }
@@ -99,13 +99,13 @@ double rs_airframe_hover_throttle(const rs_airframe *af) {
   return (rs_airframe_hover_speed(af) - af->w_b) / af->C_R;
 }
 
-const char *rs_frame_name(rs_frame_kind kind) {
+const char *rs_airframe_frame_name(rs_airframe_frame kind) {
   switch (kind) {
-  case RS_FRAME_PLUS:
+  case RS_AIRFRAME_PLUS:
     return "plus";
-  case RS_FRAME_X:
+  case RS_AIRFRAME_X:
     return "x";
-  case RS_FRAME_CUSTOM:
+  case RS_AIRFRAME_CUSTOM:
     return "custom";
   }
   return "?";

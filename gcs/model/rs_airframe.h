@@ -26,7 +26,7 @@
 
 #define RS_ROTORS_MAX 12
 
-typedef enum { RS_FRAME_PLUS, RS_FRAME_X, RS_FRAME_CUSTOM } rs_frame_kind;
+typedef enum { RS_AIRFRAME_PLUS, RS_AIRFRAME_X, RS_AIRFRAME_CUSTOM } rs_airframe_frame;
 
 typedef struct {
   double angle; /* rad, arm direction from body x towards body y */
@@ -39,7 +39,7 @@ typedef struct {
   double mass;   /* kg */
   double g;      /* m/s^2 */
   double J[3];   /* kg m^2, principal moments Jxx, Jyy, Jzz */
-  rs_frame_kind frame;
+  rs_airframe_frame frame;
   int n_rotors;
   double arm;    /* m, for the plus and X layouts */
   rs_rotor rotor[RS_ROTORS_MAX];
@@ -62,8 +62,8 @@ void rs_airframe_default(rs_airframe *af);
  * plus 1 front, 2 right, 3 rear, 4 left, spins +,-,+,-; X 1 front-right,
  * 2 rear-left, 3 front-left, 4 rear-right, spins +,+,-,-. Other n: numbered
  * clockwise seen from above, spins alternating from +1. Returns false if n
- * is out of range (2..RS_ROTORS_MAX) or the kind is RS_FRAME_CUSTOM. */
-bool rs_airframe_layout(rs_airframe *af, rs_frame_kind kind, int n, double arm);
+ * is out of range (2..RS_ROTORS_MAX) or the kind is RS_AIRFRAME_CUSTOM. */
+bool rs_airframe_layout(rs_airframe *af, rs_airframe_frame kind, int n, double arm);
 
 /* Thrust and moments [f, tau_x, tau_y, tau_z] from rotor speeds (rad/s). */
 void rs_airframe_effectiveness(const rs_airframe *af, const double w[], double out[4]);
@@ -81,7 +81,7 @@ double rs_airframe_hover_throttle(const rs_airframe *af);
  * sentence naming the field into err (when given) and returns false. */
 bool rs_airframe_check(const rs_airframe *af, char *err, size_t err_len);
 
-const char *rs_frame_name(rs_frame_kind kind);
+const char *rs_airframe_frame_name(rs_airframe_frame kind);
 
 /* ---- the airframe file (JSON; docs/model.md has the schema) ------------- */
 

@@ -68,7 +68,7 @@ static bool layout(const rs_json *v, rs_airframe *af, char *err, size_t len) {
                             "or -1");
   }
   af->n_rotors = (int)n;
-  af->frame = RS_FRAME_CUSTOM;
+  af->frame = RS_AIRFRAME_CUSTOM;
   return true;
 }
 
@@ -143,18 +143,18 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
     goto out;
   }
   /* layout: an explicit rotor list wins; else frame, rotors and arm */
-  rs_frame_kind kind = af->frame;
+  rs_airframe_frame kind = af->frame;
   int n = af->n_rotors;
   double arm = af->arm;
   if (val[K_FRAME]) {
     size_t sl;
     const char *s = rs_json_string(val[K_FRAME], &sl);
     if (s && !strcmp(s, "x"))
-      kind = RS_FRAME_X;
+      kind = RS_AIRFRAME_X;
     else if (s && !strcmp(s, "plus"))
-      kind = RS_FRAME_PLUS;
+      kind = RS_AIRFRAME_PLUS;
     else if (s && !strcmp(s, "custom"))
-      kind = RS_FRAME_CUSTOM;
+      kind = RS_AIRFRAME_CUSTOM;
     else {
       fail(err, err_len, "airframe: \"frame\" is \"x\", \"plus\" or \"custom\"");
       goto out;
@@ -179,7 +179,7 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
       fail(err, err_len, "airframe: \"rotor_count\" disagrees with the length of \"rotors\"");
       goto out;
     }
-  } else if (kind == RS_FRAME_CUSTOM) {
+  } else if (kind == RS_AIRFRAME_CUSTOM) {
     fail(err, err_len, "airframe: a \"custom\" frame needs a \"rotors\" list");
     goto out;
   } else if (!rs_airframe_layout(af, kind, n, arm)) {
@@ -220,10 +220,10 @@ bool rs_airframe_to_json(const rs_airframe *af, rs_strbuf *out) {
   rs_json_key(&w, "inertia_kg_m2");
   rs_json_write_numbers(&w, af->J, 3);
   rs_json_key(&w, "frame");
-  rs_json_write_string(&w, rs_frame_name(af->frame));
+  rs_json_write_string(&w, rs_airframe_frame_name(af->frame));
   rs_json_key(&w, "rotor_count");
   rs_json_write_int(&w, af->n_rotors);
-  if (af->frame == RS_FRAME_CUSTOM) {
+  if (af->frame == RS_AIRFRAME_CUSTOM) {
     rs_json_key(&w, "rotors");
     rs_json_begin_array(&w);
     for (int i = 0; i < af->n_rotors; i++) {

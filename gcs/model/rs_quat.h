@@ -26,7 +26,6 @@ void rs_v3_scale(double out[3], const double a[3], double s);
 void rs_v3_axpy(double out[3], double s, const double a[3]); /* out += s a */
 double rs_v3_dot(const double a[3], const double b[3]);
 void rs_v3_cross(double out[3], const double a[3], const double b[3]);
-/* inline: calib/ exports a function of the same name for its own use */
 static inline double rs_v3_norm(const double a[3]) {
   return sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
 }

@@ -132,7 +132,7 @@ static void test_written(void) {
   CHECK(rs_af_airframe_build(&pf, NULL, &af, &err) == RS_AF_OK);
   CHECK(rs_af_airframe_write(&b, &af));
   CHECK(rs_airframe_from_json(b.data, b.len, &back, NULL, why, sizeof why));
-  CHECK(back.n_rotors == 6 && back.frame == RS_FRAME_PLUS && back.mass == af.mass);
+  CHECK(back.n_rotors == 6 && back.frame == RS_AIRFRAME_PLUS && back.mass == af.mass);
   rs_strbuf_free(&b);
 }
 
@@ -171,7 +171,7 @@ static void test_model_flies_it(void) {
   rs_af_airframe af;
   rs_af_error err;
   CHECK(rs_af_airframe_build(&pf, &fitted, &af, &err) == RS_AF_OK);
-  CHECK(af.model.n_rotors == 4 && af.model.frame == RS_FRAME_X && af.model.mass == af.mass);
+  CHECK(af.model.n_rotors == 4 && af.model.frame == RS_AIRFRAME_X && af.model.mass == af.mass);
   CHECK(af.model.J[2] == af.J[2] && af.model.c_T == fitted.value[RS_AF_P_C_T]);
   CHECK(af.model.rotor[0].arm == 0.2);
   rs_flight fl;

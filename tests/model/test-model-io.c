@@ -129,16 +129,16 @@ static void test_airframe_file(void) {
   CHECK(rs_airframe_to_json(&a, &s));
   CHECK(rs_airframe_from_json(s.data, s.len, &b, &absent, err, sizeof err));
   CHECK(b.mass == a.mass && b.J[2] == a.J[2] && b.c_T == a.c_T && b.w_b == a.w_b);
-  CHECK(b.n_rotors == 4 && b.frame == RS_FRAME_X && b.rotor[2].spin == -1);
+  CHECK(b.n_rotors == 4 && b.frame == RS_AIRFRAME_X && b.rotor[2].spin == -1);
   CHECK(absent == 0 || absent == (1u << 9)); /* only "rotors" (a custom layout) left out */
   rs_strbuf_free(&s);
   /* a custom hexacopter survives a round trip */
-  CHECK(rs_airframe_layout(&a, RS_FRAME_X, 6, 0.3));
-  a.frame = RS_FRAME_CUSTOM;
+  CHECK(rs_airframe_layout(&a, RS_AIRFRAME_X, 6, 0.3));
+  a.frame = RS_AIRFRAME_CUSTOM;
   a.rotor[0].angle = 33 * RS_DEG;
   CHECK(rs_airframe_to_json(&a, &s));
   CHECK(rs_airframe_from_json(s.data, s.len, &b, NULL, err, sizeof err));
-  CHECK(b.n_rotors == 6 && b.frame == RS_FRAME_CUSTOM);
+  CHECK(b.n_rotors == 6 && b.frame == RS_AIRFRAME_CUSTOM);
   CHECK_NEAR(b.rotor[0].angle, 33 * RS_DEG, 1e-12);
   CHECK(b.rotor[1].spin == -1);
   rs_strbuf_free(&s);
@@ -147,7 +147,7 @@ static void test_airframe_file(void) {
                      "\"inertia_kg_m2\": [0.02, 0.02, 0.04], \"frame\": \"plus\", "
                      "\"rotor_count\": 4, \"arm_m\": 0.2, \"c_T_N_s2\": 1.105e-5}";
   CHECK(rs_airframe_from_json(tool, strlen(tool), &b, &absent, err, sizeof err));
-  CHECK(b.frame == RS_FRAME_PLUS && b.rotor[1].angle == 90 * RS_DEG && b.arm == 0.2);
+  CHECK(b.frame == RS_AIRFRAME_PLUS && b.rotor[1].angle == 90 * RS_DEG && b.arm == 0.2);
   CHECK_NEAR(rs_airframe_hover_throttle(&b), 0.7032, 5e-5);
   CHECK(absent & (1u << 10)); /* C_R_rad_s came from the lesson */
   /* what the defaults filled in: a plus frame has no use for "rotors" */

@@ -128,14 +128,14 @@ static void test_effectiveness(void) {
                               cM,          cM,          -cM,         -cM};
   for (int i = 0; i < 16; i++)
     CHECK_NEAR(M[i], x_frame[i], 1e-15);
-  CHECK(rs_airframe_layout(&af, RS_FRAME_PLUS, 4, d));
+  CHECK(rs_airframe_layout(&af, RS_AIRFRAME_PLUS, 4, d));
   rs_airframe_matrix(&af, M);
   const double plus_frame[16] = {cT, cT, cT, cT, 0, -d * cT, 0, d * cT,
                                  d * cT, 0, -d * cT, 0, cM, -cM, cM, -cM};
   for (int i = 0; i < 16; i++)
     CHECK_NEAR(M[i], plus_frame[i], 1e-15);
   /* n rotors: equal speeds give pure thrust; spins alternate */
-  CHECK(rs_airframe_layout(&af, RS_FRAME_X, 6, 0.3));
+  CHECK(rs_airframe_layout(&af, RS_AIRFRAME_X, 6, 0.3));
   double w[6] = {500, 500, 500, 500, 500, 500}, ft[4];
   rs_airframe_effectiveness(&af, w, ft);
   CHECK_NEAR(ft[0], 6 * cT * 250000, 1e-9);
@@ -152,8 +152,8 @@ static void test_effectiveness(void) {
       s += M6[r * 6 + i] * w2[i] * w2[i];
     CHECK_NEAR(ft[r], s, 1e-9 * (fabs(s) + 1));
   }
-  CHECK(!rs_airframe_layout(&af, RS_FRAME_X, 13, 0.3));
-  CHECK(!rs_airframe_layout(&af, RS_FRAME_CUSTOM, 4, 0.3));
+  CHECK(!rs_airframe_layout(&af, RS_AIRFRAME_X, 13, 0.3));
+  CHECK(!rs_airframe_layout(&af, RS_AIRFRAME_CUSTOM, 4, 0.3));
 }
 
 /* The linearisation: dT/dsigma = 2 c_T w* C_R at hover. */
