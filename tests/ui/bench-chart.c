@@ -3,7 +3,9 @@
  * Benchmark: frame time of four strip charts holding 100 000 points per
  * series (three series each), all points in view, new samples arriving
  * every frame as when live. A frame is the snapshot of the window and its
- * rendering by the window's renderer (GL, software under Xvfb).
+ * rendering by the window's renderer (GL, software under Xvfb; the
+ * benchmark ui-chart-frame-time-cairo runs it with GSK_RENDERER=cairo, the
+ * renderer rigscope itself picks on software GL).
  * Prints p50, p99 and the worst frame in ms.
  */
 #include <math.h>
@@ -26,7 +28,7 @@ typedef struct {
   gint64 start;
   struct timespec cpu_start;
   double *ms, *cpu_ms, *chart_ms;
-  gsize visits;
+  gsize visits, columns;
 } Bench;
 
 static gboolean
@@ -61,6 +63,7 @@ on_after_paint (GdkFrameClock *clock, Bench *b)
   for (int c = 0; c < N_CHARTS; c++)
     {
       b->visits += rs_strip_chart_get_last_visits (b->charts[c]);
+      b->columns += rs_strip_chart_get_last_columns (b->charts[c]);
       b->chart_ms[b->n] += rs_strip_chart_get_last_snapshot_ns (b->charts[c]) / 1e6;
     }
   b->ms[b->n++] = (g_get_monotonic_time () - b->start) / 1000.0;
@@ -124,7 +127,9 @@ main (int argc, char **argv)
   qsort (b.chart_ms, N_FRAMES, sizeof *ms, cmp_double);
   printf ("charts: %d x 3 series x %d points in view, %dx%d window, %d frames\n",
           N_CHARTS, N_POINTS, win_w, win_h, N_FRAMES);
-  printf ("entries visited per frame: %.0f\n", (double) visits / N_FRAMES);
+  printf ("entries visited per frame: %.0f; plot columns traced per frame: %.0f of %d\n",
+          (double) visits / N_FRAMES, (double) b.columns / N_FRAMES,
+          N_CHARTS * (int) ceil (gtk_widget_get_width (GTK_WIDGET (charts[0])) - 68.0));
   int over = 0;
   for (int f = 0; f < N_FRAMES; f++)
     over += ms[f] > 16;

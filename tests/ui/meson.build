@@ -60,11 +60,16 @@ if gui_found
         executable('test-ui-live-page-no-gl', 'test-live-page.c',
           link_with: ui_test_util, dependencies: rigscope_ui_dep)],
       env: ui_test_env_no_gl, suite: ['ui'], timeout: 120)
+    bench_chart = executable('bench-ui-chart', 'bench-chart.c',
+      link_with: ui_test_util, dependencies: rigscope_ui_dep)
     benchmark('ui-chart-frame-time', xvfb_run,
-      args: ['-a', '-s', '-screen 0 1600x1200x24',
-        executable('bench-ui-chart', 'bench-chart.c',
-          link_with: ui_test_util, dependencies: rigscope_ui_dep)],
+      args: ['-a', '-s', '-screen 0 1600x1200x24', bench_chart],
       env: ui_test_env, timeout: 300)
+    ui_test_env_cairo = ui_test_env
+    ui_test_env_cairo.set('GSK_RENDERER', 'cairo')
+    benchmark('ui-chart-frame-time-cairo', xvfb_run,
+      args: ['-a', '-s', '-screen 0 1600x1200x24', bench_chart],
+      env: ui_test_env_cairo, timeout: 300)
   else
     message('xvfb-run not found: the GUI tests are skipped (install xvfb and xauth)')
   endif

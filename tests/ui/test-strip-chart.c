@@ -2,6 +2,7 @@
 /* The strip chart draws its series, follows the newest data, zooms and
  * pans through its time axis, and changes colours with the theme. */
 #include <math.h>
+#include <stdlib.h>
 
 #include "rs-strip-chart.h"
 #include "ui-test-util.h"
@@ -177,6 +178,149 @@ test_dark_theme_colours (void)
   g_object_set (gs, "gtk-application-prefer-dark-theme", FALSE, NULL);
 }
 
+static gint
+cmp_uint (gconstpointer a, gconstpointer b)
+{
+  guint x = *(const guint *) a, y = *(const guint *) b;
+  return x < y ? -1 : x > y;
+}
+
+/* Pixels of rect that differ between a and b by more than tol in a channel. */
+static guint
+count_differences (GdkTexture *a, GdkTexture *b, const graphene_rect_t *ra,
+                   const graphene_rect_t *rb, int tol)
+{
+  int w = gdk_texture_get_width (a), h = gdk_texture_get_height (a);
+  g_assert_cmpint (w, ==, gdk_texture_get_width (b));
+  g_assert_cmpint (h, ==, gdk_texture_get_height (b));
+  guint32 *pa = g_new (guint32, (gsize) w * h), *pb = g_new (guint32, (gsize) w * h);
+  gdk_texture_download (a, (guchar *) pa, (gsize) w * 4);
+  gdk_texture_download (b, (guchar *) pb, (gsize) w * 4);
+  guint n = 0;
+  for (int y = 0; y < (int) ra->size.height; y++)
+    for (int x = 0; x < (int) ra->size.width; x++)
+      {
+        guint32 ca = pa[(gsize) (y + (int) ra->origin.y) * w + x + (int) ra->origin.x];
+        guint32 cb = pb[(gsize) (y + (int) rb->origin.y) * w + x + (int) rb->origin.x];
+        for (int k = 0; k < 32; k += 8)
+          if (abs ((int) ((ca >> k) & 0xff) - (int) ((cb >> k) & 0xff)) > tol)
+            {
+              n++;
+              break;
+            }
+      }
+  g_free (pa);
+  g_free (pb);
+  return n;
+}
+
+/* Sample i of the comparison's two series at rate: a fast wiggle on a
+ * slow one, and a series with a second-long gap and a NaN. */
+static void
+sample (guint i, double rate, double *t, double *a, double *b)
+{
+  *t = i / rate;
+  *a = 3 * sin (*t) + 0.4 * sin (37 * *t);
+  *b = (*t > 20 && *t < 21) ? INFINITY : fabs (*t - 40) < 0.5 / rate ? NAN : 2 * cos (0.7 * *t) + 1;
+}
+
+/* Append samples [i0, i1) of series k. */
+static void
+feed (RsStripChart *c, guint k, guint i0, guint i1, double rate)
+{
+  for (guint i = i0; i < i1; i++)
+    {
+      double t, a, b;
+      sample (i, rate, &t, &a, &b);
+      double v = k == 0 ? a : b;
+      if (!isinf (v))
+        rs_strip_chart_append (c, k, t, v);
+    }
+}
+
+static RsStripChart *
+compare_chart (double span)
+{
+  RsStripChart *c = RS_STRIP_CHART (make_chart (FALSE));
+  RsTimeAxis *axis = rs_time_axis_new (span);
+  rs_strip_chart_set_axis (c, axis);
+  g_object_unref (axis);
+  rs_strip_chart_set_y_range (c, -5, 6);
+  gtk_widget_set_vexpand (GTK_WIDGET (c), TRUE);
+  return c;
+}
+
+/* A chart fed a little at a time, as live, scrolling as it goes and with
+ * one series arriving late, shows what a chart given it all at once does:
+ * the tiles traced piece by piece make the same plot. */
+static void
+test_incremental_matches_full (gconstpointer data)
+{
+  double rate = ((const double *) data)[0], span = ((const double *) data)[1];
+  GtkWidget *box = gtk_box_new (GTK_ORIENTATION_VERTICAL, 0);
+  RsStripChart *inc = compare_chart (span), *full = compare_chart (span);
+  gtk_box_append (GTK_BOX (box), GTK_WIDGET (inc));
+  gtk_box_append (GTK_BOX (box), GTK_WIDGET (full));
+  GtkWindow *win = ui_test_window (box, 900, 520);
+  graphene_rect_t plot;
+  rs_strip_chart_get_plot_area (inc, &plot);
+  guint frames = 0, full_redraws = 0;
+  g_autoptr (GArray) traced = g_array_new (FALSE, FALSE, sizeof (guint));
+  const double end = 60;
+  const guint total = (guint) (end * rate), chunk = (guint) (0.4 * rate);
+  for (guint i = 0; i < total; i += chunk)
+    {
+      /* series 0 up to here; series 1 a chunk behind: its samples land in
+       * columns already drawn */
+      feed (inc, 0, i, MIN (i + chunk, total), rate);
+      if (i >= chunk)
+        feed (inc, 1, i - chunk, i, rate);
+      rs_time_axis_set_latest (rs_strip_chart_get_axis (inc), MIN (i + chunk, total) / rate);
+      ui_test_wait (12);
+      guint cols = rs_strip_chart_get_last_columns (inc);
+      if (frames++ < 2)
+        continue; /* the first frames draw everything */
+      g_array_append_val (traced, cols);
+      full_redraws += cols >= plot.size.width;
+    }
+  feed (inc, 1, (total - 1) / chunk * chunk, total, rate); /* the last chunk of series 1 */
+  rs_time_axis_set_latest (rs_strip_chart_get_axis (inc), total / rate);
+  feed (full, 0, 0, total, rate);
+  feed (full, 1, 0, total, rate);
+  rs_time_axis_set_latest (rs_strip_chart_get_axis (full), total / rate);
+  g_array_sort (traced, cmp_uint);
+  guint median = g_array_index (traced, guint, traced->len / 2);
+  g_autofree char *name = g_strdup_printf ("strip-chart-incremental-%.0fhz", rate);
+  g_autoptr (GdkTexture) tex = ui_test_screenshot (box, name);
+  graphene_rect_t bi, bf;
+  ui_test_bounds_in (GTK_WIDGET (inc), box, &bi);
+  ui_test_bounds_in (GTK_WIDGET (full), box, &bf);
+  graphene_rect_t ri = plot, rf = plot;
+  ri.origin.x += bi.origin.x;
+  ri.origin.y += bi.origin.y;
+  rf.origin.x += bf.origin.x;
+  rf.origin.y += bf.origin.y;
+  guint differ = count_differences (tex, tex, &ri, &rf, 60);
+  guint area = (guint) (plot.size.width * plot.size.height);
+  g_test_message ("%.0f Hz over %.0f s: %u of %u plot pixels differ; %u of %.0f columns traced "
+                  "again in a median frame, %u full redraws", rate, span, differ, area, median,
+                  plot.size.width, full_redraws);
+  for (guint i = 0; i < 2; i++)
+    {
+      GdkRGBA col;
+      rs_strip_chart_get_series_color (inc, i, &col);
+      g_assert_cmpuint (ui_test_count_colour (tex, &ri, &col, 40), >, plot.size.width / 2);
+    }
+  g_assert_cmpuint (differ, <, area / 500);
+  /* and it was incremental: a frame traced a fraction of the plot (all
+   * of it only while the view filled up: polyline to spans, a coarser
+   * level of the min/max pyramid) */
+  g_assert_cmpuint (median, >, 0);
+  g_assert_cmpuint (median, <, plot.size.width / 4);
+  g_assert_cmpuint (full_redraws, <=, 5);
+  gtk_window_destroy (win);
+}
+
 int
 main (int argc, char **argv)
 {
@@ -188,5 +332,11 @@ main (int argc, char **argv)
   g_test_add_func ("/strip-chart/axis-zoom-pan", test_axis_zoom_pan);
   g_test_add_func ("/strip-chart/view-changes-drawing", test_view_changes_drawing);
   g_test_add_func ("/strip-chart/dark-theme-colours", test_dark_theme_colours);
+  /* min/max spans (dense) and polylines (sparse) */
+  static const double dense[] = { 200, 20 }, sparse[] = { 20, 30 };
+  g_test_add_data_func ("/strip-chart/incremental-matches-full/spans", dense,
+                        test_incremental_matches_full);
+  g_test_add_data_func ("/strip-chart/incremental-matches-full/lines", sparse,
+                        test_incremental_matches_full);
   return g_test_run ();
 }

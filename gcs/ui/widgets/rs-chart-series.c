@@ -271,8 +271,8 @@ decimate_visit (gpointer data, gsize i, float mn, float mx)
 }
 
 /* The coarsest level whose blocks hold at most per_block samples. */
-static guint
-level_for (double per_block)
+guint
+rs_chart_series_level_for (double per_block)
 {
   guint k = 0;
   while (k < N_LEVELS && (double) BLOCK (k + 1) <= per_block)
@@ -280,11 +280,10 @@ level_for (double per_block)
   return k;
 }
 
-gsize
-rs_chart_series_decimate (const RsChartSeries *self, double t0, double t1, guint n,
-                    float *mn, float *mx)
+static gsize
+decimate (const RsChartSeries *self, double t0, double t1, guint n, int level, float *mn,
+          float *mx)
 {
-  g_return_val_if_fail (self && mn && mx, 0);
   for (guint i = 0; i < n; i++)
     mn[i] = mx[i] = NAN;
   if (!self->len || n == 0 || !(t1 > t0))
@@ -294,10 +293,27 @@ rs_chart_series_decimate (const RsChartSeries *self, double t0, double t1, guint
   if (i1 <= i0)
     return 0;
   DecimateCtx c = { self, t0, n / (t1 - t0), n, mn, mx };
-  double per_col = (double) (i1 - i0) / n;
   /* blocks up to a column long: one can reach into the next column by
    * less than its own length, under a pixel */
-  return walk (self, i0, i1, level_for (per_col), decimate_visit, &c);
+  guint top = level >= 0 ? MIN ((guint) level, N_LEVELS)
+                         : rs_chart_series_level_for ((double) (i1 - i0) / n);
+  return walk (self, i0, i1, top, decimate_visit, &c);
+}
+
+gsize
+rs_chart_series_decimate (const RsChartSeries *self, double t0, double t1, guint n, float *mn,
+                          float *mx)
+{
+  g_return_val_if_fail (self && mn && mx, 0);
+  return decimate (self, t0, t1, n, -1, mn, mx);
+}
+
+gsize
+rs_chart_series_decimate_level (const RsChartSeries *self, double t0, double t1, guint n,
+                                guint level, float *mn, float *mx)
+{
+  g_return_val_if_fail (self && mn && mx, 0);
+  return decimate (self, t0, t1, n, (int) level, mn, mx);
 }
 
 typedef struct {

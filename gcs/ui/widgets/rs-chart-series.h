@@ -43,6 +43,14 @@ gboolean  rs_chart_series_value_at (const RsChartSeries *self, double t, double 
 gsize     rs_chart_series_decimate (const RsChartSeries *self, double t0, double t1,
                               guint n, float *mn, float *mx);
 
+/* The same with the pyramid level given (0: every sample; k: blocks of
+ * 4^k samples at most), so that pieces of a range decimated apart agree
+ * with the range decimated at once. */
+gsize     rs_chart_series_decimate_level (const RsChartSeries *self, double t0, double t1,
+                                          guint n, guint level, float *mn, float *mx);
+/* The level rs_chart_series_decimate picks for samples_per_column. */
+guint     rs_chart_series_level_for (double samples_per_column);
+
 /* Least and greatest value in [t0, t1] (FALSE when none), from the
  * pyramid: for autoscaling. */
 gboolean  rs_chart_series_bounds (const RsChartSeries *self, double t0, double t1,

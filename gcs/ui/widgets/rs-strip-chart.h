@@ -4,7 +4,9 @@
  * display, a legend with the values under the pointer (or the newest),
  * zoom (wheel), pan (drag, shift+wheel), y zoom (ctrl+wheel) and reset
  * (double click). Drawing reduces each series to one min/max pair per
- * pixel column, so the cost depends on the width, not on the samples.
+ * pixel column, so the cost depends on the width, not on the samples, and
+ * is incremental: new samples trace only the columns they fall in
+ * (rs-chart-plot.h).
  */
 #pragma once
 
@@ -61,6 +63,9 @@ void        rs_strip_chart_get_plot_area (RsStripChart *self, graphene_rect_t *o
 
 /* Entries the last frame visited for all series (benchmark figure). */
 gsize       rs_strip_chart_get_last_visits (RsStripChart *self);
+/* Device columns of the plot the last frame traced again (the rest came
+ * from the plot's tiles). */
+guint       rs_strip_chart_get_last_columns (RsStripChart *self);
 /* CPU time the last frame's snapshot of the chart took, in ns. */
 gint64      rs_strip_chart_get_last_snapshot_ns (RsStripChart *self);
 

@@ -110,29 +110,101 @@ rs_trace_span (RsTrace *self, int col, double y_top, double y_bot, const GdkRGBA
 }
 
 void
-rs_trace_hline (RsTrace *self, double y, const GdkRGBA *c)
+rs_trace_hline_columns (RsTrace *self, double y, int c0, int c1, const GdkRGBA *c)
 {
   flush_cairo (self);
   int iy = (int) floor (y * self->scale);
+  c0 = MAX (c0, 0);
+  c1 = MIN (c1, self->w);
   if (iy < 0 || iy >= self->h)
     return;
   guint32 src = pack (c, 1);
   guint32 *row = (guint32 *) (self->data + (gsize) iy * self->stride);
-  for (int x = 0; x < self->w; x++)
+  for (int x = c0; x < c1; x++)
     row[x] = over (src, row[x]);
 }
 
 void
-rs_trace_vline (RsTrace *self, double x, const GdkRGBA *c)
+rs_trace_hline (RsTrace *self, double y, const GdkRGBA *c)
+{
+  rs_trace_hline_columns (self, y, 0, self->w, c);
+}
+
+void
+rs_trace_vline_column (RsTrace *self, int ix, const GdkRGBA *c)
 {
   flush_cairo (self);
-  int ix = (int) floor (x * self->scale);
   if (ix < 0 || ix >= self->w)
     return;
   guint32 src = pack (c, 1);
   guint8 *p = self->data + (gsize) ix * 4;
   for (int y = 0; y < self->h; y++, p += self->stride)
     *(guint32 *) p = over (src, *(guint32 *) p);
+}
+
+void
+rs_trace_vline (RsTrace *self, double x, const GdkRGBA *c)
+{
+  rs_trace_vline_column (self, (int) floor (x * self->scale), c);
+}
+
+void
+rs_trace_fill_columns (RsTrace *self, int c0, int c1, const GdkRGBA *colour)
+{
+  flush_cairo (self);
+  c0 = MAX (c0, 0);
+  c1 = MIN (c1, self->w);
+  if (c1 <= c0)
+    return;
+  guint32 px = colour ? pack (colour, 1) : 0;
+  guint32 *first = (guint32 *) self->data;
+  for (int x = c0; x < c1; x++)
+    first[x] = px;
+  for (int y = 1; y < self->h; y++)
+    memcpy (self->data + (gsize) y * self->stride + (gsize) c0 * 4, first + c0,
+            (gsize) (c1 - c0) * 4);
+}
+
+int
+rs_trace_get_scale (const RsTrace *self)
+{
+  return self->scale;
+}
+
+/* Columns [c0, c1) into dst (rows of stride bytes). */
+static void
+copy_columns (RsTrace *self, int c0, int c1, guint8 *dst, gsize stride)
+{
+  cairo_surface_flush (self->surface);
+  self->cairo_dirty = FALSE;
+  for (int y = 0; y < self->h; y++)
+    memcpy (dst + (gsize) y * stride, self->data + (gsize) y * self->stride + (gsize) c0 * 4,
+            (gsize) (c1 - c0) * 4);
+}
+
+GdkTexture *
+rs_trace_copy_texture (RsTrace *self, int c0, int c1)
+{
+  c0 = CLAMP (c0, 0, self->w - 1);
+  c1 = CLAMP (c1, c0 + 1, self->w);
+  gsize stride = (gsize) (c1 - c0) * 4;
+  guint8 *data = g_malloc (stride * self->h);
+  copy_columns (self, c0, c1, data, stride);
+  g_autoptr (GBytes) bytes = g_bytes_new_take (data, stride * self->h);
+  return gdk_memory_texture_new (c1 - c0, self->h, GDK_MEMORY_DEFAULT, bytes, stride);
+}
+
+cairo_surface_t *
+rs_trace_copy_surface (RsTrace *self, int c0, int c1)
+{
+  c0 = CLAMP (c0, 0, self->w - 1);
+  c1 = CLAMP (c1, c0 + 1, self->w);
+  cairo_surface_t *copy = cairo_image_surface_create (CAIRO_FORMAT_ARGB32, c1 - c0, self->h);
+  copy_columns (self, c0, c1, cairo_image_surface_get_data (copy),
+                (gsize) cairo_image_surface_get_stride (copy));
+  cairo_surface_mark_dirty (copy);
+  cairo_surface_set_device_scale (copy, self->scale, self->scale);
+  return copy;
 }
 
 cairo_t *

@@ -25,9 +25,22 @@ void        rs_trace_span (RsTrace *self, int col, double y_top, double y_bot,
 /* A one-pixel line across the raster at logical y (or x), blended. */
 void        rs_trace_hline (RsTrace *self, double y, const GdkRGBA *colour);
 void        rs_trace_vline (RsTrace *self, double x, const GdkRGBA *colour);
+/* Columns [c0, c1) (device pixels) set to colour (NULL: transparent). */
+void        rs_trace_fill_columns (RsTrace *self, int c0, int c1, const GdkRGBA *colour);
+/* The same lines limited to columns [c0, c1); vline_column at a device
+ * column. */
+void        rs_trace_hline_columns (RsTrace *self, double y, int c0, int c1,
+                                    const GdkRGBA *colour);
+void        rs_trace_vline_column (RsTrace *self, int col, const GdkRGBA *colour);
 /* A cairo context in logical pixels for polylines; destroy it before the
  * next span. */
 cairo_t    *rs_trace_cairo (RsTrace *self);
+/* A copy of columns [c0, c1) (device pixels) as a texture, or as an image
+ * surface (for GTK's cairo renderer, which would convert a texture pixel
+ * by pixel on every frame); the raster stays. */
+GdkTexture *rs_trace_copy_texture (RsTrace *self, int c0, int c1);
+cairo_surface_t *rs_trace_copy_surface (RsTrace *self, int c0, int c1);
+int         rs_trace_get_scale (const RsTrace *self);
 /* The pixels as a texture; frees self. */
 GdkTexture *rs_trace_free_to_texture (RsTrace *self);
 void        rs_trace_free (RsTrace *self);
