@@ -193,7 +193,26 @@ static gboolean check_writable(RsStore *self, GError **error) {
   return FALSE;
 }
 
-/* Run a one-statement update with (text or NULL, id) and check it hit a row. */
+/* Step a prepared one-row UPDATE and finalize it; FALSE with
+ * RS_STORE_ERROR_NOT_FOUND when no row `what` (session, calibration) has
+ * that id. */
+static gboolean step_update(RsStore *self, sqlite3_stmt *st, const char *what, gint64 id,
+                            GError **error) {
+  int rc = sqlite3_step(st);
+  sqlite3_finalize(st);
+  if (rc != SQLITE_DONE) {
+    g_autofree char *doing = g_strdup_printf("updating a %s", what);
+    return _rs_db_error(error, self->db, rc, self->path, doing);
+  }
+  if (sqlite3_changes(self->db) == 0) {
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_NOT_FOUND,
+                "there is no %s %" G_GINT64_FORMAT " in %s", what, id, self->path);
+    return FALSE;
+  }
+  return TRUE;
+}
+
+/* A session update with (text or NULL, id). */
 static gboolean update_session(RsStore *self, const char *sql, const char *text, gint64 id,
                                GError **error) {
   if (!check_writable(self, error))
@@ -206,16 +225,7 @@ static gboolean update_session(RsStore *self, const char *sql, const char *text,
   else
     sqlite3_bind_null(st, 1);
   sqlite3_bind_int64(st, 2, id);
-  int rc = sqlite3_step(st);
-  sqlite3_finalize(st);
-  if (rc != SQLITE_DONE)
-    return _rs_db_error(error, self->db, rc, self->path, "updating a session");
-  if (sqlite3_changes(self->db) == 0) {
-    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_NOT_FOUND,
-                "there is no session %" G_GINT64_FORMAT " in %s", id, self->path);
-    return FALSE;
-  }
-  return TRUE;
+  return step_update(self, st, "session", id, error);
 }
 
 gboolean rs_store_set_session_notes(RsStore *self, gint64 id, const char *notes,
@@ -244,16 +254,19 @@ gboolean rs_store_delete_session(RsStore *self, gint64 id, GError **error) {
   g_return_val_if_fail(RS_IS_STORE(self), FALSE);
   if (!check_writable(self, error))
     return FALSE;
-  static const char *const tables[] = {"imu_frame", "mag_frame", "range_frame",
-                                       "status_frame", "text_frame", "other_frame", "event",
-                                       "raw_chunk", "counters", NULL};
+  /* the session's rows in every table, its own row last */
+  static const char *const deletes[] = {
+      "DELETE FROM imu_frame WHERE session = ?1", "DELETE FROM mag_frame WHERE session = ?1",
+      "DELETE FROM range_frame WHERE session = ?1", "DELETE FROM status_frame WHERE session = ?1",
+      "DELETE FROM text_frame WHERE session = ?1", "DELETE FROM other_frame WHERE session = ?1",
+      "DELETE FROM event WHERE session = ?1",      "DELETE FROM raw_chunk WHERE session = ?1",
+      "DELETE FROM counters WHERE session = ?1",   "DELETE FROM session WHERE id = ?1"};
   if (!_rs_db_exec(self->db, "BEGIN IMMEDIATE", self->path, error))
     return FALSE;
   int rc = SQLITE_OK;
-  for (int i = 0; tables[i] && rc == SQLITE_OK; i++) {
-    g_autofree char *sql = g_strdup_printf("DELETE FROM %s WHERE session = ?1", tables[i]);
+  for (guint i = 0; i < G_N_ELEMENTS(deletes) && rc == SQLITE_OK; i++) {
     sqlite3_stmt *st = NULL;
-    rc = sqlite3_prepare_v2(self->db, sql, -1, &st, NULL);
+    rc = sqlite3_prepare_v2(self->db, deletes[i], -1, &st, NULL);
     if (rc == SQLITE_OK) {
       sqlite3_bind_int64(st, 1, id);
       rc = sqlite3_step(st);
@@ -261,19 +274,8 @@ gboolean rs_store_delete_session(RsStore *self, gint64 id, GError **error) {
     }
     sqlite3_finalize(st);
   }
-  gboolean found = FALSE;
-  if (rc == SQLITE_OK) {
-    sqlite3_stmt *st = NULL;
-    rc = sqlite3_prepare_v2(self->db, "DELETE FROM session WHERE id = ?1", -1, &st, NULL);
-    if (rc == SQLITE_OK) {
-      sqlite3_bind_int64(st, 1, id);
-      rc = sqlite3_step(st);
-      rc = rc == SQLITE_DONE ? SQLITE_OK : rc;
-      found = sqlite3_changes(self->db) > 0;
-    }
-    sqlite3_finalize(st);
-  }
-  if (rc == SQLITE_OK && found)
+  gboolean found = rc == SQLITE_OK && sqlite3_changes(self->db) > 0; /* the session row */
+  if (found)
     rc = sqlite3_exec(self->db, "COMMIT", NULL, NULL, NULL);
   if (rc != SQLITE_OK || !found) {
     if (rc != SQLITE_OK)
@@ -289,6 +291,59 @@ gboolean rs_store_delete_session(RsStore *self, gint64 id, GError **error) {
 
 /* ---- statistics ---- */
 
+/*
+ * The statistics come from one query per table. Each runs with ?1 bound to
+ * the session and hands its result rows to a reader; type and kind say
+ * which message type and sample kind a frame table holds (-1: none).
+ */
+typedef void (*stats_reader)(sqlite3_stmt *st, int type, int kind, RsSessionStats *out);
+
+/* frames (rows) and samples (elements) of a frame table */
+static void read_frames(sqlite3_stmt *st, int type, int kind, RsSessionStats *out) {
+  if (type >= 0) {
+    out->frames_per_type[type] = sqlite3_column_int64(st, 0);
+    out->frames += sqlite3_column_int64(st, 0);
+  }
+  out->samples[kind] = (gint64)sqlite3_column_double(st, 1);
+}
+
+/* frames of the types without a table of their own: (type, count) */
+static void read_other_frames(sqlite3_stmt *st, int type, int kind, RsSessionStats *out) {
+  gint64 t = sqlite3_column_int64(st, 0), n = sqlite3_column_int64(st, 1);
+  if (t >= 0 && t < RS_MSG_TYPE_COUNT)
+    out->frames_per_type[t] += n;
+  out->frames += n;
+}
+
+/* the newest link counters */
+static void read_counters(sqlite3_stmt *st, int type, int kind, RsSessionStats *out) {
+  out->bytes_in = sqlite3_column_int64(st, 0);
+  out->integrity_failures = sqlite3_column_int64(st, 1);
+  out->lost_frames = sqlite3_column_int64(st, 2);
+}
+
+/* events per kind: (kind, count, total value, max value) */
+static void read_events(sqlite3_stmt *st, int type, int kind, RsSessionStats *out) {
+  int k = rs_event_kind_from_name((const char *)sqlite3_column_text(st, 0));
+  gint64 n = sqlite3_column_int64(st, 1);
+  if (k == RS_EVENT_DISCONNECTED)
+    out->gaps = (guint)n;
+  else if (k == RS_EVENT_RECONNECTED) {
+    out->gaps_unclosed = (guint)n; /* reconnections, for now */
+    out->gap_total_s = sqlite3_column_double(st, 2);
+    out->gap_max_s = sqlite3_column_double(st, 3);
+  } else if (k == RS_EVENT_WRONG_BAUD)
+    out->wrong_baud_events = (guint)n;
+  else if (k == RS_EVENT_RIG_RESTART)
+    out->restarts = n;
+}
+
+/* what the rig itself reported last */
+static void read_rig_report(sqlite3_stmt *st, int type, int kind, RsSessionStats *out) {
+  out->rig_frames_sent = sqlite3_column_int64(st, 0);
+  out->rig_tx_dropped = sqlite3_column_int64(st, 1);
+}
+
 gboolean rs_store_get_session_stats(RsStore *self, gint64 id, RsSessionStats *out,
                                     GError **error) {
   g_return_val_if_fail(RS_IS_STORE(self), FALSE);
@@ -297,119 +352,48 @@ gboolean rs_store_get_session_stats(RsStore *self, gint64 id, RsSessionStats *ou
   g_autoptr(RsSessionInfo) info = rs_store_get_session(self, id, error);
   if (!info)
     return FALSE;
-  /* per table: frames (rows) and samples (elements) */
   static const struct {
     const char *sql;
+    stats_reader read;
     int type, kind;
-  } tables[] = {
-      {"SELECT count(*), total(count) FROM imu_frame WHERE session = ?1", RS_MSG_IMU,
-       RS_SAMPLE_IMU},
-      {"SELECT count(*), total(count) FROM mag_frame WHERE session = ?1", RS_MSG_MAG,
-       RS_SAMPLE_MAG},
-      {"SELECT count(*), total(count) FROM range_frame WHERE session = ?1", RS_MSG_RANGE,
-       RS_SAMPLE_RANGE},
-      {"SELECT count(*), count(*) FROM status_frame WHERE session = ?1", RS_MSG_STATUS,
-       RS_SAMPLE_STATUS},
-      {"SELECT count(*), count(*) FROM text_frame WHERE session = ?1", RS_MSG_TEXT,
-       RS_SAMPLE_TEXT},
-      {"SELECT 0, count(*) FROM event WHERE session = ?1", -1, RS_SAMPLE_EVENT},
+  } queries[] = {
+      {"SELECT count(*), total(count) FROM imu_frame WHERE session = ?1", read_frames,
+       RS_MSG_IMU, RS_SAMPLE_IMU},
+      {"SELECT count(*), total(count) FROM mag_frame WHERE session = ?1", read_frames,
+       RS_MSG_MAG, RS_SAMPLE_MAG},
+      {"SELECT count(*), total(count) FROM range_frame WHERE session = ?1", read_frames,
+       RS_MSG_RANGE, RS_SAMPLE_RANGE},
+      {"SELECT count(*), count(*) FROM status_frame WHERE session = ?1", read_frames,
+       RS_MSG_STATUS, RS_SAMPLE_STATUS},
+      {"SELECT count(*), count(*) FROM text_frame WHERE session = ?1", read_frames,
+       RS_MSG_TEXT, RS_SAMPLE_TEXT},
+      {"SELECT 0, count(*) FROM event WHERE session = ?1", read_frames, -1, RS_SAMPLE_EVENT},
+      {"SELECT type, count(*) FROM other_frame WHERE session = ?1 GROUP BY type",
+       read_other_frames, -1, -1},
+      {"SELECT bytes_in, integrity_failures, lost_frames FROM counters WHERE session = ?1"
+       " ORDER BY host_us DESC, id DESC LIMIT 1",
+       read_counters, -1, -1},
+      {"SELECT kind, count(*), total(value), max(value) FROM event WHERE session = ?1"
+       " GROUP BY kind",
+       read_events, -1, -1},
+      {"SELECT frames_sent, tx_dropped FROM status_frame WHERE session = ?1"
+       " ORDER BY t_us DESC, id DESC LIMIT 1",
+       read_rig_report, -1, -1},
   };
-  int rc = SQLITE_OK;
-  sqlite3_stmt *st = NULL;
-  const char *doing = "reading the session's statistics";
-  for (guint i = 0; i < G_N_ELEMENTS(tables); i++) {
-    st = _rs_db_prepare(self->db, tables[i].sql, self->path, error);
+  for (guint i = 0; i < G_N_ELEMENTS(queries); i++) {
+    sqlite3_stmt *st = _rs_db_prepare(self->db, queries[i].sql, self->path, error);
     if (!st)
       return FALSE;
     sqlite3_bind_int64(st, 1, id);
-    rc = sqlite3_step(st);
-    if (rc == SQLITE_ROW) {
-      if (tables[i].type >= 0) {
-        out->frames_per_type[tables[i].type] = sqlite3_column_int64(st, 0);
-        out->frames += sqlite3_column_int64(st, 0);
-      }
-      out->samples[tables[i].kind] = (gint64)sqlite3_column_double(st, 1);
-    }
+    int rc;
+    while ((rc = sqlite3_step(st)) == SQLITE_ROW)
+      queries[i].read(st, queries[i].type, queries[i].kind, out);
     sqlite3_finalize(st);
-    if (rc != SQLITE_ROW)
-      return _rs_db_error(error, self->db, rc, self->path, doing);
+    if (rc != SQLITE_DONE)
+      return _rs_db_error(error, self->db, rc, self->path, "reading the session's statistics");
   }
-  st = _rs_db_prepare(self->db,
-                      "SELECT type, count(*) FROM other_frame WHERE session = ?1 GROUP BY type",
-                      self->path, error);
-  if (!st)
-    return FALSE;
-  sqlite3_bind_int64(st, 1, id);
-  while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
-    gint64 type = sqlite3_column_int64(st, 0), n = sqlite3_column_int64(st, 1);
-    if (type >= 0 && type < RS_MSG_TYPE_COUNT)
-      out->frames_per_type[type] += n;
-    out->frames += n;
-  }
-  sqlite3_finalize(st);
-  if (rc != SQLITE_DONE)
-    return _rs_db_error(error, self->db, rc, self->path, doing);
-
-  st = _rs_db_prepare(self->db,
-                      "SELECT bytes_in, frames_ok, integrity_failures, lost_frames, restarts"
-                      " FROM counters WHERE session = ?1 ORDER BY host_us DESC, id DESC LIMIT 1",
-                      self->path, error);
-  if (!st)
-    return FALSE;
-  sqlite3_bind_int64(st, 1, id);
-  rc = sqlite3_step(st);
-  if (rc == SQLITE_ROW) {
-    out->bytes_in = sqlite3_column_int64(st, 0);
-    out->integrity_failures = sqlite3_column_int64(st, 2);
-    out->lost_frames = sqlite3_column_int64(st, 3);
-    rc = SQLITE_DONE;
-  }
-  sqlite3_finalize(st);
-  if (rc != SQLITE_DONE)
-    return _rs_db_error(error, self->db, rc, self->path, doing);
-
-  st = _rs_db_prepare(self->db,
-                      "SELECT kind, count(*), total(value), max(value) FROM event"
-                      " WHERE session = ?1 GROUP BY kind",
-                      self->path, error);
-  if (!st)
-    return FALSE;
-  sqlite3_bind_int64(st, 1, id);
-  while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
-    const char *kind = (const char *)sqlite3_column_text(st, 0);
-    int k = rs_event_kind_from_name(kind);
-    if (k == RS_EVENT_DISCONNECTED)
-      out->gaps = (guint)sqlite3_column_int64(st, 1);
-    else if (k == RS_EVENT_RECONNECTED) {
-      out->gaps_unclosed = (guint)sqlite3_column_int64(st, 1); /* reconnections, for now */
-      out->gap_total_s = sqlite3_column_double(st, 2);
-      out->gap_max_s = sqlite3_column_double(st, 3);
-    } else if (k == RS_EVENT_WRONG_BAUD)
-      out->wrong_baud_events = (guint)sqlite3_column_int64(st, 1);
-    else if (k == RS_EVENT_RIG_RESTART)
-      out->restarts = sqlite3_column_int64(st, 1);
-  }
+  /* disconnections that no reconnection closed */
   out->gaps_unclosed = out->gaps > out->gaps_unclosed ? out->gaps - out->gaps_unclosed : 0;
-  sqlite3_finalize(st);
-  if (rc != SQLITE_DONE)
-    return _rs_db_error(error, self->db, rc, self->path, doing);
-
-  st = _rs_db_prepare(self->db,
-                      "SELECT frames_sent, tx_dropped FROM status_frame WHERE session = ?1"
-                      " ORDER BY t_us DESC, id DESC LIMIT 1",
-                      self->path, error);
-  if (!st)
-    return FALSE;
-  sqlite3_bind_int64(st, 1, id);
-  rc = sqlite3_step(st);
-  if (rc == SQLITE_ROW) {
-    out->rig_frames_sent = sqlite3_column_int64(st, 0);
-    out->rig_tx_dropped = sqlite3_column_int64(st, 1);
-    rc = SQLITE_DONE;
-  }
-  sqlite3_finalize(st);
-  if (rc != SQLITE_DONE)
-    return _rs_db_error(error, self->db, rc, self->path, doing);
   return TRUE;
 }
 
@@ -552,14 +536,5 @@ gboolean rs_store_set_calibration_accepted(RsStore *self, gint64 id, gboolean ac
     return FALSE;
   sqlite3_bind_int(st, 1, accepted ? 1 : 0);
   sqlite3_bind_int64(st, 2, id);
-  int rc = sqlite3_step(st);
-  sqlite3_finalize(st);
-  if (rc != SQLITE_DONE)
-    return _rs_db_error(error, self->db, rc, self->path, "updating a calibration");
-  if (sqlite3_changes(self->db) == 0) {
-    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_NOT_FOUND,
-                "there is no calibration %" G_GINT64_FORMAT " in %s", id, self->path);
-    return FALSE;
-  }
-  return TRUE;
+  return step_update(self, st, "calibration", id, error);
 }
