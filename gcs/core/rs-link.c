@@ -92,8 +92,6 @@ static void rs_link_source_iface_init(RsSourceInterface *iface);
 G_DEFINE_FINAL_TYPE_WITH_CODE(RsLinkSource, rs_link_source, G_TYPE_OBJECT,
                               G_IMPLEMENT_INTERFACE(RS_TYPE_SOURCE, rs_link_source_iface_init))
 
-enum { PROP_0, PROP_STATE, PROP_ERROR, PROP_POSITION, PROP_DURATION, PROP_SPEED, PROP_SESSION };
-
 /* ---- reader thread helpers (called with lock held) ---- */
 
 static gint64 host_now(RsLinkSource *self) { return g_get_monotonic_time() - self->mono_base; }
@@ -657,19 +655,6 @@ static void rs_link_source_iface_init(RsSourceInterface *iface) {
   iface->read_range = read_range;
 }
 
-static void rs_link_source_get_property(GObject *obj, guint id, GValue *v, GParamSpec *ps) {
-  RsLinkSource *self = RS_LINK_SOURCE(obj);
-  switch (id) {
-  case PROP_STATE: g_value_set_enum(v, self->state_pub); break;
-  case PROP_ERROR: g_value_set_boxed(v, self->error_pub); break;
-  case PROP_POSITION: g_value_set_double(v, self->position_pub); break;
-  case PROP_DURATION: g_value_set_double(v, 0.0); break;
-  case PROP_SPEED: g_value_set_double(v, 1.0); break;
-  case PROP_SESSION: g_value_set_int64(v, self->session_pub); break;
-  default: G_OBJECT_WARN_INVALID_PROPERTY_ID(obj, id, ps);
-  }
-}
-
 static void rs_link_source_dispose(GObject *obj) {
   RsLinkSource *self = RS_LINK_SOURCE(obj);
   rs_link_source_stop(self);
@@ -693,15 +678,9 @@ static void rs_link_source_finalize(GObject *obj) {
 
 static void rs_link_source_class_init(RsLinkSourceClass *klass) {
   GObjectClass *o = G_OBJECT_CLASS(klass);
-  o->get_property = rs_link_source_get_property;
   o->dispose = rs_link_source_dispose;
   o->finalize = rs_link_source_finalize;
-  g_object_class_override_property(o, PROP_STATE, "state");
-  g_object_class_override_property(o, PROP_ERROR, "error");
-  g_object_class_override_property(o, PROP_POSITION, "position");
-  g_object_class_override_property(o, PROP_DURATION, "duration");
-  g_object_class_override_property(o, PROP_SPEED, "speed");
-  g_object_class_override_property(o, PROP_SESSION, "session");
+  rs_source_class_install_properties(o);
 }
 
 static void rs_link_source_init(RsLinkSource *self) {

@@ -33,8 +33,6 @@ static void rs_replay_source_iface_init(RsSourceInterface *iface);
 G_DEFINE_FINAL_TYPE_WITH_CODE(RsReplaySource, rs_replay_source, G_TYPE_OBJECT,
                               G_IMPLEMENT_INTERFACE(RS_TYPE_SOURCE, rs_replay_source_iface_init))
 
-enum { PROP_0, PROP_STATE, PROP_ERROR, PROP_POSITION, PROP_DURATION, PROP_SPEED, PROP_SESSION };
-
 static gint64 us_of(double t) { return (gint64)floor(t * 1e6 + 0.5); }
 
 typedef struct {
@@ -130,7 +128,10 @@ static void reanchor(RsReplaySource *self) {
 
 static RsSourceState get_state(RsSource *src) { return RS_REPLAY_SOURCE(src)->state; }
 static const GError *get_error(RsSource *src) { return RS_REPLAY_SOURCE(src)->error; }
-static gint64 get_session(RsSource *src) { return RS_REPLAY_SOURCE(src)->info->id; }
+static gint64 get_session(RsSource *src) {
+  RsReplaySource *self = RS_REPLAY_SOURCE(src);
+  return self->info ? self->info->id : 0;
+}
 static double get_position(RsSource *src) { return RS_REPLAY_SOURCE(src)->pos_us * 1e-6; }
 static double get_duration(RsSource *src) { return RS_REPLAY_SOURCE(src)->duration_us * 1e-6; }
 static double get_speed(RsSource *src) { return RS_REPLAY_SOURCE(src)->speed; }
@@ -298,19 +299,6 @@ static void rs_replay_source_iface_init(RsSourceInterface *iface) {
 
 /* ---- GObject ---- */
 
-static void rs_replay_source_get_property(GObject *obj, guint id, GValue *v, GParamSpec *ps) {
-  RsReplaySource *self = RS_REPLAY_SOURCE(obj);
-  switch (id) {
-  case PROP_STATE: g_value_set_enum(v, self->state); break;
-  case PROP_ERROR: g_value_set_boxed(v, self->error); break;
-  case PROP_POSITION: g_value_set_double(v, self->pos_us * 1e-6); break;
-  case PROP_DURATION: g_value_set_double(v, self->duration_us * 1e-6); break;
-  case PROP_SPEED: g_value_set_double(v, self->speed); break;
-  case PROP_SESSION: g_value_set_int64(v, self->info ? self->info->id : 0); break;
-  default: G_OBJECT_WARN_INVALID_PROPERTY_ID(obj, id, ps);
-  }
-}
-
 static void rs_replay_source_dispose(GObject *obj) {
   RsReplaySource *self = RS_REPLAY_SOURCE(obj);
   stop_timer(self);
@@ -328,15 +316,9 @@ static void rs_replay_source_finalize(GObject *obj) {
 
 static void rs_replay_source_class_init(RsReplaySourceClass *klass) {
   GObjectClass *o = G_OBJECT_CLASS(klass);
-  o->get_property = rs_replay_source_get_property;
   o->dispose = rs_replay_source_dispose;
   o->finalize = rs_replay_source_finalize;
-  g_object_class_override_property(o, PROP_STATE, "state");
-  g_object_class_override_property(o, PROP_ERROR, "error");
-  g_object_class_override_property(o, PROP_POSITION, "position");
-  g_object_class_override_property(o, PROP_DURATION, "duration");
-  g_object_class_override_property(o, PROP_SPEED, "speed");
-  g_object_class_override_property(o, PROP_SESSION, "session");
+  rs_source_class_install_properties(o);
 }
 
 static void rs_replay_source_init(RsReplaySource *self) {

@@ -184,3 +184,30 @@ void rs_source_emit_health(RsSource *self) {
   g_return_if_fail(RS_IS_SOURCE(self));
   g_signal_emit(self, signals[SIGNAL_HEALTH], 0);
 }
+
+/* ---- the properties, for implementations ---- */
+
+enum { PROP_0, PROP_STATE, PROP_ERROR, PROP_POSITION, PROP_DURATION, PROP_SPEED, PROP_SESSION };
+
+static void source_get_property(GObject *obj, guint id, GValue *v, GParamSpec *ps) {
+  RsSource *self = RS_SOURCE(obj);
+  switch (id) {
+  case PROP_STATE: g_value_set_enum(v, rs_source_get_state(self)); break;
+  case PROP_ERROR: g_value_set_boxed(v, rs_source_get_error(self)); break;
+  case PROP_POSITION: g_value_set_double(v, rs_source_get_position(self)); break;
+  case PROP_DURATION: g_value_set_double(v, rs_source_get_duration(self)); break;
+  case PROP_SPEED: g_value_set_double(v, rs_source_get_speed(self)); break;
+  case PROP_SESSION: g_value_set_int64(v, rs_source_get_session(self)); break;
+  default: G_OBJECT_WARN_INVALID_PROPERTY_ID(obj, id, ps);
+  }
+}
+
+void rs_source_class_install_properties(GObjectClass *klass) {
+  klass->get_property = source_get_property;
+  g_object_class_override_property(klass, PROP_STATE, "state");
+  g_object_class_override_property(klass, PROP_ERROR, "error");
+  g_object_class_override_property(klass, PROP_POSITION, "position");
+  g_object_class_override_property(klass, PROP_DURATION, "duration");
+  g_object_class_override_property(klass, PROP_SPEED, "speed");
+  g_object_class_override_property(klass, PROP_SESSION, "session");
+}

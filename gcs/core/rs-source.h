@@ -170,4 +170,9 @@ gboolean rs_source_read_range(RsSource *self, double t0, double t1, guint kinds,
 void rs_source_emit_samples(RsSource *self, const rs_sample *samples, guint n);
 void rs_source_emit_health(RsSource *self);
 
+/* For implementations, in class_init: override the interface's properties
+ * on klass and answer them through the interface's getters (klass must
+ * have no properties of its own; it still notifies their changes). */
+void rs_source_class_install_properties(GObjectClass *klass);
+
 G_END_DECLS
