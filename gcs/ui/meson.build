@@ -30,7 +30,7 @@ if gui_found
     'pages/rs-session-list.c',
     'rs-application.c',
     'rs-attitude-feed.c',
-    'rs-heading-source.c',
+    'rs-calibration-set.c',
     'rs-helpers.c',
     'rs-live-controller.c',
     'rs-preferences.c',

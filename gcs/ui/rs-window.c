@@ -5,7 +5,7 @@
 
 #include "rs-calib-page.h"
 #include "rs-helpers.h"
-#include "rs-heading-source.h"
+#include "rs-calibration-set.h"
 #include "rs-model-page.h"
 #include "rs-replay-page.h"
 #include "rs-serial.h"
@@ -29,7 +29,7 @@ struct _RsWindow {
   GSettings *settings;
   RsLiveController *live;
   RsSim *sim;
-  RsHeadingSource heading;
+  RsCalibrationSet calibs; /* what the live views are corrected with */
   char *library;
   char *want_port; /* select this port when it appears */
   guint record_timer, countdown_timer;
@@ -490,31 +490,59 @@ act_start_sim (GSimpleAction *a, GVariant *p, gpointer data)
   rs_window_start_sim (RS_WINDOW (data), "tumble");
 }
 
-/* ---- calibration applied to the live heading ----------------------------- */
+/* ---- calibrations applied to the live views ----------------------------- */
+
+static void
+show_calibrations (RsWindow *self)
+{
+  g_autofree char *text = rs_calibration_set_describe (&self->calibs);
+  gboolean any = FALSE;
+  for (int k = 0; k < 3; k++)
+    any |= rs_calibration_set_get (&self->calibs, (rs_calib_kind) k) != NULL;
+  rs_live_page_set_calibration_text (self->live_page, text, any);
+}
 
 static void
 on_calibration_applied (RsCalibPage *page, gpointer calib, gint64 store_id, RsWindow *self)
 {
-  rs_heading_source_set (&self->heading, calib, store_id);
+  const rs_calib *c = calib;
+  g_autoptr (GError) err = NULL;
   rs_window_show_page (self, "live");
-  rs_banner_show (self->banner, RS_BANNER_INFO,
-                  "The new magnetometer calibration now drives the live heading.", NULL, NULL);
+  if (!rs_calibration_set_use (&self->calibs, c, store_id, "wizard", &err))
+    {
+      rs_banner_show (self->banner, RS_BANNER_ERROR, err->message, NULL, NULL);
+      return;
+    }
+  show_calibrations (self);
+  static const char *const what[] = {
+    "The new magnetometer calibration now drives the live heading.",
+    "The new accelerometer calibration now corrects the attitude, the compass's tilt "
+    "compensation and the accelerometer chart.",
+    "The new gyro calibration now corrects the attitude and the gyroscope chart.",
+  };
+  rs_banner_show (self->banner, RS_BANNER_INFO, what[MIN (c->kind, 2)], NULL, NULL);
 }
 
-/* The newest accepted calibration in the library drives the heading. */
+/* The newest accepted calibration of each kind in the library drives the
+ * live views. */
 static void
-load_calibration (RsWindow *self)
+load_calibrations (RsWindow *self)
 {
+  for (int k = 0; k < 3; k++)
+    rs_calibration_set_clear (&self->calibs, (rs_calib_kind) k);
   g_autofree char *path = rs_store_resolve_path (rs_window_get_library (self));
-  if (!g_file_test (path, G_FILE_TEST_EXISTS))
-    return;
-  g_autoptr (GError) err = NULL;
-  g_autoptr (RsStore) store = rs_store_open (path, RS_STORE_OPEN_READ_ONLY, &err);
-  if (!store)
-    return; /* the replay page reports a bad library */
-  g_autoptr (RsCalibration) c = rs_store_latest_calibration (store, "mag", TRUE, &err);
-  if (c && !rs_heading_source_set_json (&self->heading, c->json, c->id, &err))
-    g_warning ("calibration %" G_GINT64_FORMAT " in %s: %s", c->id, path, err->message);
+  g_autoptr (RsStore) store = NULL;
+  if (g_file_test (path, G_FILE_TEST_EXISTS))
+    store = rs_store_open (path, RS_STORE_OPEN_READ_ONLY, NULL); /* the replay page reports a bad library */
+  for (int k = 0; store && k < 3; k++)
+    {
+      g_autoptr (GError) err = NULL;
+      const char *kind = rs_calib_kind_name ((rs_calib_kind) k);
+      g_autoptr (RsCalibration) c = rs_store_latest_calibration (store, kind, TRUE, &err);
+      if (c && !rs_calibration_set_use_json (&self->calibs, c->json, c->id, "library", &err))
+        rs_banner_show (self->banner, RS_BANNER_WARNING, err->message, NULL, NULL);
+    }
+  show_calibrations (self);
 }
 
 /* ---- settings ------------------------------------------------------------ */
@@ -531,7 +559,7 @@ apply_settings (RsWindow *self)
   rs_time_axis_set_span (rs_telemetry_view_get_axis (v),
                          g_settings_get_double (self->settings, "chart-window-s"));
   rs_telemetry_view_set_history (v, 60 * g_settings_get_double (self->settings, "chart-history-min"));
-  self->heading.declination_deg = g_settings_get_double (self->settings, "declination-deg");
+  self->calibs.declination_deg = g_settings_get_double (self->settings, "declination-deg");
 }
 
 static void
@@ -625,7 +653,7 @@ static void
 rs_window_init (RsWindow *self)
 {
   gtk_widget_init_template (GTK_WIDGET (self));
-  rs_heading_source_init (&self->heading);
+  rs_calibration_set_init (&self->calibs);
   self->last_state = RS_SOURCE_STATE_IDLE;
   static const GActionEntry entries[] = {
     { "connect", act_connect, NULL, NULL, NULL, { 0 } },
@@ -654,8 +682,9 @@ rs_window_init (RsWindow *self)
   g_signal_connect (self->live, "ports-changed", G_CALLBACK (on_ports_changed), self);
   select_baud (self, 9600);
   g_signal_connect (self->calib_page, "apply", G_CALLBACK (on_calibration_applied), self);
-  rs_telemetry_view_set_heading_func (rs_live_page_get_view (self->live_page),
-                                      rs_heading_source_func, &self->heading);
+  RsTelemetryView *view = rs_live_page_get_view (self->live_page);
+  rs_telemetry_view_set_heading_func (view, rs_calibration_set_heading_func, &self->calibs);
+  rs_telemetry_view_set_imu_calibration (view, rs_calibration_set_imu_func, &self->calibs);
   update_header (self);
 }
 
@@ -699,7 +728,7 @@ rs_window_set_library (RsWindow *self, const char *db_path)
   rs_replay_page_set_library (self->replay_page, lib);
   rs_calib_page_set_library (self->calib_page, lib);
   rs_model_page_set_library (self->model_page, lib);
-  load_calibration (self);
+  load_calibrations (self);
 }
 
 const char *

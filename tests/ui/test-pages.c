@@ -14,6 +14,7 @@
 #include "rs-model-page.h"
 #include "rs-replay-page.h"
 #include "rs-store.h"
+#include "rs_calib_json.h"
 #include "rs-window.h"
 #include "ui-fixture.h"
 #include "ui-test-util.h"
@@ -313,6 +314,25 @@ feed_still (RsCalibPage *page, const double f[3], const double w[3], guint n, gu
   g_array_unref (a);
 }
 
+/* n still IMU blocks into the live page from time t0, 20 a second. */
+static void
+feed_live (RsLivePage *live, const double f[3], const double w[3], guint n, double t0)
+{
+  GArray *a = g_array_new (FALSE, TRUE, sizeof (rs_sample));
+  for (guint i = 0; i < n; i++)
+    {
+      rs_sample s = { .kind = RS_SAMPLE_IMU, .t = t0 + i * 0.05 };
+      memcpy (s.u.imu.f, f, sizeof s.u.imu.f);
+      memcpy (s.u.imu.w, w, sizeof s.u.imu.w);
+      s.u.imu.dt = 0.05;
+      for (int k = 0; k < 3; k++)
+        s.u.imu.dtheta[k] = w[k] * 0.05;
+      g_array_append_val (a, s);
+    }
+  rs_live_page_push (live, (const rs_sample *) a->data, a->len);
+  g_array_unref (a);
+}
+
 static void
 test_calib_accel_and_gyro (void)
 {
@@ -346,6 +366,36 @@ test_calib_accel_and_gyro (void)
   check_gate (page, "Fit accepted", "pass");
   g_autoptr (GdkTexture) acc = ui_test_screenshot (GTK_WIDGET (win), "calib-accel-result");
 
+  /* applied: the live views use it, and say so */
+  RsLivePage *live = rs_window_get_live_page (win);
+  g_assert_nonnull (strstr (rs_live_page_get_calibration_text (live), "accelerometer none"));
+  g_assert_true (rs_calib_page_can_apply (page));
+  g_signal_emit_by_name (page, "apply", c, (gint64) 0);
+  g_test_message ("live page: %s", rs_live_page_get_calibration_text (live));
+  g_assert_nonnull (strstr (rs_live_page_get_calibration_text (live), "accelerometer (wizard)"));
+  g_assert_nonnull (strstr (rs_live_page_get_calibration_text (live), "gyro none"));
+  /* level, with the offset on x: charted without it, and the attitude
+   * level (uncorrected, 0.2 m/s² would tilt it by 1.2°) */
+  RsTelemetryView *view = rs_live_page_get_view (live);
+  const double level_off[3] = { off, 0, -g };
+  feed_live (live, level_off, zero, 200, 0);
+  RsChartSeries *ax = rs_strip_chart_get_series (rs_telemetry_view_get_chart (view, RS_CHART_ACCEL), 0);
+  float shown;
+  g_assert_true (rs_chart_series_value_at (ax, 1e9, NULL, &shown));
+  g_test_message ("accelerometer x charted: %.4f m/s² (raw %.2f)", shown, off);
+  g_assert_cmpfloat (fabs (shown), <, 0.02);
+  double roll, pitch, yaw;
+  rs_attitude_view_get_angles (rs_telemetry_view_get_attitude (view), &roll, &pitch, &yaw);
+  g_test_message ("attitude with the calibration: roll %.3f° pitch %.3f°", roll * 180 / G_PI,
+                  pitch * 180 / G_PI);
+  g_assert_cmpfloat (fabs (pitch) * 180 / G_PI, <, 0.3);
+  /* the charts raw again (the attitude still corrected) */
+  rs_telemetry_view_set_calibrated_charts (view, FALSE);
+  feed_live (live, level_off, zero, 20, 10);
+  g_assert_true (rs_chart_series_value_at (ax, 1e9, NULL, &shown));
+  g_assert_cmpfloat_with_epsilon (shown, off, 0.02);
+  rs_telemetry_view_set_calibrated_charts (view, TRUE);
+
   /* gyro: first moving (not counted), then still with a bias */
   rs_calib_page_start_live (page, RS_CALIB_STEP_GYRO);
   const double level[3] = { 0, 0, -g }, bias[3] = { 0.011, -0.02, 0.004 };
@@ -359,7 +409,80 @@ test_calib_accel_and_gyro (void)
   for (int k = 0; k < 3; k++)
     g_assert_cmpfloat_with_epsilon (c->offset[k], bias[k], 1e-3);
   g_autoptr (GdkTexture) gy = ui_test_screenshot (GTK_WIDGET (win), "calib-gyro-result");
+  /* applied: the gyroscope chart loses the bias */
+  g_signal_emit_by_name (page, "apply", c, (gint64) 0);
+  g_assert_nonnull (strstr (rs_live_page_get_calibration_text (live), "gyro (wizard)"));
+  feed_live (live, level, bias, 20, 20);
+  RsChartSeries *gx = rs_strip_chart_get_series (rs_telemetry_view_get_chart (view, RS_CHART_GYRO), 1);
+  g_assert_true (rs_chart_series_value_at (gx, 1e9, NULL, &shown));
+  g_assert_cmpfloat (fabs (shown), <, 1e-4);
+  g_autoptr (GdkTexture) lv = ui_test_screenshot (GTK_WIDGET (win), "live-calibrated");
   gtk_window_destroy (GTK_WINDOW (win));
+}
+
+static gint64
+store_calibration (RsStore *store, rs_calib_kind kind, const char *unit, double off, gboolean ok)
+{
+  rs_calib c;
+  rs_calib_init (&c, kind);
+  g_strlcpy (c.unit, unit, sizeof c.unit);
+  c.offset[0] = off;
+  c.accepted = ok;
+  if (kind == RS_CALIB_MAG)
+    c.reference = 0.45; /* gauss */
+  rs_strbuf b = RS_STRBUF_INIT;
+  rs_calib_to_json (&c, &b, FALSE);
+  g_autoptr (GError) err = NULL;
+  gint64 id = rs_store_add_calibration (store, rs_calib_kind_name (kind), rs_strbuf_str (&b), 0, ok,
+                                        &err);
+  g_assert_no_error (err);
+  rs_strbuf_free (&b);
+  return id;
+}
+
+/* The library's newest accepted calibration of each kind is what the live
+ * views start with; the live page says which; one in the wrong unit is
+ * refused where the user sees it. */
+static void
+test_library_calibrations (void)
+{
+  g_autofree char *db = ui_fixture_temp_db ();
+  g_autoptr (GError) err = NULL;
+  {
+    g_autoptr (RsStore) store = rs_store_open (db, RS_STORE_OPEN_DEFAULT, &err);
+    g_assert_no_error (err);
+    store_calibration (store, RS_CALIB_ACCEL, "m/s2", 0.1, TRUE);
+    gint64 acc = store_calibration (store, RS_CALIB_ACCEL, "m/s2", 0.3, TRUE);
+    store_calibration (store, RS_CALIB_ACCEL, "m/s2", 0.5, FALSE); /* newer, not accepted */
+    store_calibration (store, RS_CALIB_GYRO, "rad/s", 0.01, FALSE);
+    store_calibration (store, RS_CALIB_MAG, "gauss", 0.1, TRUE);
+    g_assert_cmpint (acc, >, 0);
+  }
+  RsWindow *win = rs_window_new (app, NULL);
+  rs_window_set_library (win, db);
+  gtk_window_present (GTK_WINDOW (win));
+  ui_test_wait (200);
+  const char *text = rs_live_page_get_calibration_text (rs_window_get_live_page (win));
+  g_test_message ("%s", text);
+  g_assert_nonnull (strstr (text, "accelerometer #2"));
+  g_assert_nonnull (strstr (text, "gyro none"));
+  g_assert_nonnull (strstr (text, "magnetometer none"));
+  RsBanner *b = rs_window_get_banner (win);
+  g_assert_true (rs_banner_is_shown (b));
+  g_test_message ("banner: %s", rs_banner_get_message (b));
+  g_assert_nonnull (strstr (rs_banner_get_message (b), "in gauss"));
+  /* the stored offset is what the live charts take off */
+  RsLivePage *live = rs_window_get_live_page (win);
+  const double f[3] = { 0.3, 0, -9.80665 }, zero[3] = { 0, 0, 0 };
+  feed_live (live, f, zero, 20, 0);
+  float shown;
+  RsChartSeries *ax = rs_strip_chart_get_series (
+      rs_telemetry_view_get_chart (rs_live_page_get_view (live), RS_CHART_ACCEL), 0);
+  g_assert_true (rs_chart_series_value_at (ax, 1e9, NULL, &shown));
+  g_assert_cmpfloat (fabs (shown), <, 1e-4);
+  gtk_window_destroy (GTK_WINDOW (win));
+  g_autofree char *dir = g_path_get_dirname (db);
+  ui_test_remove_dir (dir);
 }
 
 static void
@@ -475,6 +598,7 @@ main (int argc, char **argv)
   g_test_add_func ("/pages/calib-gates-follow-fit", test_calib_gates_follow_fit);
   g_test_add_func ("/pages/calib-collect-live", test_calib_collect_live);
   g_test_add_func ("/pages/calib-accel-and-gyro", test_calib_accel_and_gyro);
+  g_test_add_func ("/pages/library-calibrations", test_library_calibrations);
   g_test_add_func ("/pages/model", test_model_page);
   g_test_add_func ("/pages/dark", test_live_page_dark);
   int rc = g_test_run ();

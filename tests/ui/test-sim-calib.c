@@ -3,8 +3,10 @@
  * The issue's walk-through on the emulated rig (rig-sim, with its default
  * hard and soft iron): live telemetry, the magnetometer calibrated through
  * the wizard while the rig tumbles, applied to the live heading; then the
- * rig set down still at a known heading, and the compass settles on it.
- * Skipped when rig-sim or its firmware is not built.
+ * rig set down still at a known heading, and the compass settles on it;
+ * and the accelerometer calibrated on six faces through the wizard, which
+ * takes the rig's bias out of the live attitude and heading. Skipped when
+ * rig-sim or its firmware is not built.
  */
 #include <math.h>
 
@@ -116,6 +118,136 @@ test_calibrate_then_heading (void)
   ui_test_remove_dir (dir);
 }
 
+/* Settled readings of the live views over two seconds: the compass's
+ * magnetic heading and the attitude's roll and pitch, in degrees. */
+typedef struct {
+  double heading, roll, pitch;
+} Settled;
+
+static Settled
+settle (RsWindow *win, const char *const *sim_args)
+{
+  rs_window_stop_sim (win);
+  rs_window_start_sim_full (win, "static", sim_args);
+  g_assert_true (wait_state (win, RS_SOURCE_STATE_LIVE, 15000));
+  ui_test_wait (4000);
+  RsTelemetryView *view = rs_live_page_get_view (rs_window_get_live_page (win));
+  Settled s = { 0, 0, 0 };
+  const int n = 10;
+  for (int k = 0; k < n; k++)
+    {
+      ui_test_wait (200);
+      double r, p, y;
+      rs_attitude_view_get_angles (rs_telemetry_view_get_attitude (view), &r, &p, &y);
+      double h = rs_compass_get_magnetic (rs_telemetry_view_get_compass (view)) * 180 / G_PI;
+      /* near 58°: no wrap to handle */
+      s.heading += h / n;
+      s.roll += r * 180 / G_PI / n;
+      s.pitch += p * 180 / G_PI / n;
+    }
+  return s;
+}
+
+static int
+faces_done (RsCalibPage *calib)
+{
+  int n = 0;
+  for (int f = 0; f < 6; f++)
+    n += rs_calib_page_get_face_progress (calib, f) >= 1;
+  return n;
+}
+
+/*
+ * rig-sim's accelerometer bias (its default 25, -18, 35 mg) tilts the
+ * attitude by a degree or so and, through the tilt compensation at this
+ * field's 64° dip, the heading by more. The wizard's six faces, on the
+ * emulated rig put down on each face in turn, fit it; applied, it brings
+ * the settled attitude and heading closer to the truth (level, 58°
+ * magnetic) than without it.
+ */
+static void
+test_accel_calibration_levels_the_heading (void)
+{
+  g_autofree char *dir = g_dir_make_tmp ("rigscope-ui-sim-XXXXXX", NULL);
+  g_autofree char *link = g_build_filename (dir, "rig0", NULL);
+  g_autofree char *db = g_build_filename (dir, "lib.db", NULL);
+  g_setenv ("RIGSCOPE_LINK", link, TRUE);
+  RsWindow *win = rs_window_new (app, NULL);
+  rs_window_set_library (win, db);
+  gtk_window_set_default_size (GTK_WINDOW (win), 1280, 860);
+  gtk_window_present (GTK_WINDOW (win));
+  RsCalibPage *calib = RS_CALIB_PAGE (rs_window_get_page (win, "calibrate"));
+
+  /* an undistorted field (--no-distortion): the identity is its calibration */
+  rs_calib ident;
+  rs_calib_init (&ident, RS_CALIB_MAG);
+  g_strlcpy (ident.unit, "uT", sizeof ident.unit);
+  ident.accepted = TRUE;
+  g_signal_emit_by_name (calib, "apply", &ident, (gint64) 0);
+
+  /* the six faces, each held still until the wizard has it */
+  static const char *const faces[6][2] = { { "--roll-deg", "0" }, { "--roll-deg", "180" },
+                                           { "--roll-deg", "90" }, { "--roll-deg", "-90" },
+                                           { "--pitch-deg", "89" }, { "--pitch-deg", "-89" } };
+  rs_window_show_page (win, "calibrate");
+  rs_calib_page_start_live (calib, RS_CALIB_STEP_ACCEL);
+  for (int f = 0; f < 6; f++)
+    {
+      const char *args[] = { "--speed", "10", "--no-distortion", faces[f][0], faces[f][1], NULL };
+      rs_window_stop_sim (win);
+      rs_window_start_sim_full (win, "static", args);
+      g_assert_true (wait_state (win, RS_SOURCE_STATE_LIVE, 15000));
+      rs_window_show_page (win, "calibrate");
+      gint64 end = g_get_monotonic_time () + 20 * G_USEC_PER_SEC;
+      while (faces_done (calib) < f + 1 && g_get_monotonic_time () < end)
+        ui_test_wait (100);
+      g_test_message ("%s %s: %d faces measured", faces[f][0], faces[f][1], faces_done (calib));
+      g_assert_cmpint (faces_done (calib), ==, f + 1);
+    }
+  rs_calib_page_fit (calib);
+  const rs_calib *c = rs_calib_page_get_result (calib);
+  for (guint i = 0; i < c->reasons.n; i++)
+    g_test_message ("reason: %s", c->reasons.text[i]);
+  g_assert_true (c->accepted);
+  g_test_message ("accelerometer offset (%.3f, %.3f, %.3f) m/s²", c->offset[0], c->offset[1],
+                  c->offset[2]);
+  /* 25, -18, 35 mg on the chip's x, y, z is 25, 18, -35 mg in the body frame */
+  const double mg = 9.80665e-3;
+  g_assert_cmpfloat_with_epsilon (c->offset[0], 25 * mg, 0.05);
+  g_assert_cmpfloat_with_epsilon (c->offset[1], 18 * mg, 0.05);
+  g_assert_cmpfloat_with_epsilon (c->offset[2], -35 * mg, 0.05);
+  g_autoptr (GdkTexture) shot = ui_test_screenshot (GTK_WIDGET (win), "sim-accel-calib-result");
+  rs_calib fitted = *c;
+
+  /* level at 60° true (58° magnetic), with the bias: first without the
+   * accelerometer calibration, then with it */
+  static const char *const still[] = { "--speed", "2", "--heading-deg", "60", "--no-distortion",
+                                       NULL };
+  Settled raw = settle (win, still);
+  g_assert_true (rs_calib_page_can_apply (calib));
+  g_signal_emit_by_name (calib, "apply", &fitted, (gint64) 0);
+  RsLivePage *live = rs_window_get_live_page (win);
+  g_assert_nonnull (strstr (rs_live_page_get_calibration_text (live), "accelerometer (wizard)"));
+  Settled cal = settle (win, still);
+  double tilt_raw = hypot (raw.roll, raw.pitch), tilt_cal = hypot (cal.roll, cal.pitch);
+  double head_raw = angle_diff_deg (raw.heading, 58), head_cal = angle_diff_deg (cal.heading, 58);
+  g_test_message ("without: heading %.2f° magnetic (%.2f° off), roll %.2f° pitch %.2f°",
+                  raw.heading, head_raw, raw.roll, raw.pitch);
+  g_test_message ("with:    heading %.2f° magnetic (%.2f° off), roll %.2f° pitch %.2f°",
+                  cal.heading, head_cal, cal.roll, cal.pitch);
+  g_autoptr (GdkTexture) after = ui_test_screenshot (GTK_WIDGET (win), "sim-accel-calibrated-live");
+  /* the bias shows without it (over a degree of tilt, a few degrees of
+   * heading) and mostly goes with it (what is left is the gyro bias the
+   * estimator is still learning) */
+  g_assert_cmpfloat (tilt_raw, >, 0.8);
+  g_assert_cmpfloat (tilt_cal, <, tilt_raw / 2);
+  g_assert_cmpfloat (head_cal, <, head_raw / 2);
+  g_assert_cmpfloat (head_cal, <, 1.0);
+  rs_window_stop_sim (win);
+  gtk_window_destroy (GTK_WINDOW (win));
+  ui_test_remove_dir (dir);
+}
+
 int
 main (int argc, char **argv)
 {
@@ -132,6 +264,8 @@ main (int argc, char **argv)
   app = rs_application_new ();
   g_application_register (G_APPLICATION (app), NULL, NULL);
   g_test_add_func ("/sim/calibrate-then-heading", test_calibrate_then_heading);
+  g_test_add_func ("/sim/accel-calibration-levels-the-heading",
+                   test_accel_calibration_levels_the_heading);
   int rc = g_test_run ();
   g_object_unref (app);
   return rc;

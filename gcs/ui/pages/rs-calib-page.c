@@ -382,10 +382,14 @@ show_result (RsCalibPage *self)
   gtk_label_set_text (GTK_LABEL (self->reasons_label), why->str);
   g_string_free (why, TRUE);
 
-  gtk_widget_set_visible (self->apply_button, mag);
+  static const char *const applies_to[] = {
+    "Use it for the live heading",
+    "Use it for the live attitude, the compass's tilt compensation and the charts",
+    "Use it for the live attitude and the gyroscope chart",
+  };
   gtk_widget_set_sensitive (self->apply_button, rs_calib_page_can_apply (self));
-  gtk_widget_set_tooltip_text (self->apply_button, c->accepted ? NULL
-                               : "Only an accepted calibration can drive the heading");
+  gtk_widget_set_tooltip_text (self->apply_button, c->accepted ? applies_to[MIN (c->kind, 2)]
+                               : "Only an accepted calibration can be used for the live views");
   gtk_widget_set_sensitive (self->back_button, self->live);
   gtk_stack_set_visible_child_name (GTK_STACK (self->steps), "result");
 }
@@ -515,7 +519,7 @@ on_save (GtkButton *b, RsCalibPage *self)
     }
   g_autofree char *msg = g_strdup_printf ("Saved as calibration %" G_GINT64_FORMAT "%s", id,
                                           self->result.accepted ? ""
-                                          : " (marked not accepted: it will not drive the heading)");
+                                          : " (marked not accepted: the live views will not use it)");
   rs_banner_show (self->banner, RS_BANNER_INFO, msg, NULL, NULL);
 }
 
@@ -693,11 +697,18 @@ rs_calib_page_get_verdict (RsCalibPage *self)
 gboolean
 rs_calib_page_can_apply (RsCalibPage *self)
 {
-  return self->have_result && self->step == RS_CALIB_STEP_MAG && self->result.accepted;
+  return self->have_result && self->result.accepted;
 }
 
 guint
 rs_calib_page_get_n_readings (RsCalibPage *self)
 {
   return (guint) rs_mag_collector_count (self->coll);
+}
+
+double
+rs_calib_page_get_face_progress (RsCalibPage *self, int face)
+{
+  g_return_val_if_fail (face >= 0 && face < RS_FACE_COUNT, 0);
+  return rs_accel6_progress (&self->acc6, (rs_face) face);
 }

@@ -2,12 +2,12 @@
 /*
  * The calibration wizard: explain → collect → fit → before/after with every
  * quality gate → save to the library, export JSON, apply to the live
- * heading. Magnetometer (calib's collector, fit and gates), accelerometer
+ * views (heading; attitude and tilt for the accelerometer and gyro). Magnetometer (calib's collector, fit and gates), accelerometer
  * six faces and gyro bias at rest; fed live or from a recorded session.
  * All the fitting and judging is calib's; this page shows it.
  *
  * Signal "apply" (gpointer rs_calib *, gint64 store id or 0): the user
- * wants this magnetometer calibration for the live heading.
+ * wants this (accepted) calibration, of any kind, for the live views.
  */
 #pragma once
 
@@ -58,5 +58,7 @@ gint64      rs_calib_page_save (RsCalibPage *self, GError **error);
 char       *rs_calib_page_to_json (RsCalibPage *self);
 /* Readings collected so far. */
 guint       rs_calib_page_get_n_readings (RsCalibPage *self);
+/* How far the accelerometer step got on a face (rs_face), 0..1. */
+double      rs_calib_page_get_face_progress (RsCalibPage *self, int face);
 
 G_END_DECLS

@@ -6,7 +6,7 @@ struct _RsLivePage {
   GtkWidget *box;
   RsChartToolbar *toolbar;
   RsTelemetryView *view;
-  GtkWidget *rig_label, *text_label;
+  GtkWidget *rig_label, *text_label, *calib_label, *calib_toggle;
 };
 
 G_DEFINE_FINAL_TYPE (RsLivePage, rs_live_page, GTK_TYPE_WIDGET)
@@ -27,6 +27,12 @@ rs_live_page_class_init (RsLivePageClass *klass)
 }
 
 static void
+on_calib_toggled (GtkToggleButton *b, RsLivePage *self)
+{
+  rs_telemetry_view_set_calibrated_charts (self->view, gtk_toggle_button_get_active (b));
+}
+
+static void
 rs_live_page_init (RsLivePage *self)
 {
   self->box = gtk_box_new (GTK_ORIENTATION_VERTICAL, 0);
@@ -35,6 +41,20 @@ rs_live_page_init (RsLivePage *self)
   self->toolbar = RS_CHART_TOOLBAR (rs_chart_toolbar_new (rs_telemetry_view_get_axis (self->view)));
   for (guint i = 0; i < RS_N_CHARTS; i++)
     rs_chart_toolbar_add_chart (self->toolbar, rs_telemetry_view_get_chart (self->view, i));
+  /* what the views are corrected with, and whether the charts are too */
+  self->calib_toggle = gtk_toggle_button_new_with_label ("Calibrated");
+  gtk_toggle_button_set_active (GTK_TOGGLE_BUTTON (self->calib_toggle),
+                                rs_telemetry_view_get_calibrated_charts (self->view));
+  gtk_widget_set_tooltip_text (self->calib_toggle,
+                               "Charts show new samples with the active calibrations applied "
+                               "(the attitude and the compass always use them)");
+  g_signal_connect (self->calib_toggle, "toggled", G_CALLBACK (on_calib_toggled), self);
+  rs_chart_toolbar_append (self->toolbar, self->calib_toggle);
+  self->calib_label = gtk_label_new (NULL);
+  gtk_widget_add_css_class (self->calib_label, "dim-label");
+  gtk_label_set_ellipsize (GTK_LABEL (self->calib_label), PANGO_ELLIPSIZE_END);
+  rs_chart_toolbar_append (self->toolbar, self->calib_label);
+  rs_live_page_set_calibration_text (self, "Calibrations: none", FALSE);
   self->rig_label = gtk_label_new ("No rig connected");
   gtk_widget_add_css_class (self->rig_label, "dim-label");
   gtk_widget_set_hexpand (self->rig_label, TRUE);
@@ -126,4 +146,18 @@ const char *
 rs_live_page_get_rig_text (RsLivePage *self)
 {
   return gtk_label_get_text (GTK_LABEL (self->rig_label));
+}
+
+void
+rs_live_page_set_calibration_text (RsLivePage *self, const char *text, gboolean any)
+{
+  gtk_label_set_text (GTK_LABEL (self->calib_label), text);
+  gtk_widget_set_tooltip_text (self->calib_label, text);
+  gtk_widget_set_sensitive (self->calib_toggle, any);
+}
+
+const char *
+rs_live_page_get_calibration_text (RsLivePage *self)
+{
+  return gtk_label_get_text (GTK_LABEL (self->calib_label));
 }

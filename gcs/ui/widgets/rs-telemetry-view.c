@@ -18,6 +18,9 @@ struct _RsTelemetryView {
   double latest;
   RsHeadingFunc heading_fn;
   gpointer heading_data;
+  RsImuCalibFunc imu_fn;
+  gpointer imu_data;
+  gboolean calibrated_charts;
   double last_acc[3];
   gboolean have_acc;
 };
@@ -106,6 +109,7 @@ rs_telemetry_view_init (RsTelemetryView *self)
   gtk_widget_set_parent (self->paned, GTK_WIDGET (self));
 
   rs_attitude_feed_init (&self->feed, RS_EST_ROBUST);
+  self->calibrated_charts = TRUE;
   apply_units (self);
   rs_telemetry_view_set_history (self, 30 * 60);
 }
@@ -158,12 +162,15 @@ push_mag (RsTelemetryView *self, const rs_sample *s)
         rs_strip_chart_append (self->chart[RS_CHART_MAG], i, s->t, NAN);
       return;
     }
-  for (guint i = 0; i < 3; i++)
-    rs_strip_chart_append (self->chart[RS_CHART_MAG], i, s->t, m->b[i]);
   double cal[3], hm, ht;
   RsCompassFlags flags = RS_COMPASS_UNCALIBRATED;
-  if (self->heading_fn && self->have_acc
-      && self->heading_fn (self->heading_data, m->b, self->last_acc, cal, &hm, &ht, &flags))
+  /* the tilt comes from the calibrated specific force (last_acc) */
+  gboolean have = self->heading_fn && self->have_acc
+                  && self->heading_fn (self->heading_data, m->b, self->last_acc, cal, &hm, &ht, &flags);
+  const double *shown = have && self->calibrated_charts ? cal : m->b;
+  for (guint i = 0; i < 3; i++)
+    rs_strip_chart_append (self->chart[RS_CHART_MAG], i, s->t, shown[i]);
+  if (have)
     {
       rs_compass_set_heading (self->compass, hm, ht, flags);
       if (!(flags & RS_COMPASS_DISTURBED))
@@ -194,14 +201,20 @@ rs_telemetry_view_push (RsTelemetryView *self, const rs_sample *samples, guint n
       switch (s->kind)
         {
         case RS_SAMPLE_IMU:
-          for (guint i = 0; i < 3; i++)
-            {
-              rs_strip_chart_append (self->chart[RS_CHART_ACCEL], i, s->t, s->u.imu.f[i]);
-              rs_strip_chart_append (self->chart[RS_CHART_GYRO], i, s->t, s->u.imu.w[i]);
-              self->last_acc[i] = s->u.imu.f[i];
-            }
-          self->have_acc = TRUE;
-          attitude_moved |= rs_attitude_feed_imu (&self->feed, s);
+          {
+            rs_sample corrected;
+            const rs_sample *c = self->imu_fn && self->imu_fn (self->imu_data, s, &corrected)
+                                   ? &corrected : s;
+            const rs_sample *shown = self->calibrated_charts ? c : s;
+            for (guint i = 0; i < 3; i++)
+              {
+                rs_strip_chart_append (self->chart[RS_CHART_ACCEL], i, s->t, shown->u.imu.f[i]);
+                rs_strip_chart_append (self->chart[RS_CHART_GYRO], i, s->t, shown->u.imu.w[i]);
+                self->last_acc[i] = c->u.imu.f[i];
+              }
+            self->have_acc = TRUE;
+            attitude_moved |= rs_attitude_feed_imu (&self->feed, c);
+          }
           break;
         case RS_SAMPLE_MAG:
           push_mag (self, s);
@@ -270,4 +283,23 @@ rs_telemetry_view_set_heading_func (RsTelemetryView *self, RsHeadingFunc fn, gpo
 {
   self->heading_fn = fn;
   self->heading_data = user_data;
+}
+
+void
+rs_telemetry_view_set_imu_calibration (RsTelemetryView *self, RsImuCalibFunc fn, gpointer user_data)
+{
+  self->imu_fn = fn;
+  self->imu_data = user_data;
+}
+
+void
+rs_telemetry_view_set_calibrated_charts (RsTelemetryView *self, gboolean calibrated)
+{
+  self->calibrated_charts = calibrated;
+}
+
+gboolean
+rs_telemetry_view_get_calibrated_charts (RsTelemetryView *self)
+{
+  return self->calibrated_charts;
 }

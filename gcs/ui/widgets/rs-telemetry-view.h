@@ -27,12 +27,17 @@ typedef enum {
 } RsChartKind;
 
 /* Applies the magnetometer calibration and computes the heading: set by
- * the window from calib (rs-heading-source.h); NULL shows "not
+ * the window from calib (rs-calibration-set.h); NULL shows "not
  * calibrated". Returns FALSE when it has no heading for this sample. */
 typedef gboolean (*RsHeadingFunc) (gpointer user_data, const double mag_raw_uT[3],
                                    const double accel[3], double mag_cal_uT[3],
                                    double *heading_mag, double *heading_true,
                                    RsCompassFlags *flags);
+
+/* Corrects an IMU block with the accelerometer and gyro calibrations
+ * (rs-calibration-set.h): out is in's copy with f, w and dtheta
+ * calibrated. FALSE when there is nothing to apply (in is used as it is). */
+typedef gboolean (*RsImuCalibFunc) (gpointer user_data, const rs_sample *in, rs_sample *out);
 
 #define RS_TYPE_TELEMETRY_VIEW (rs_telemetry_view_get_type ())
 G_DECLARE_FINAL_TYPE (RsTelemetryView, rs_telemetry_view, RS, TELEMETRY_VIEW, GtkWidget)
@@ -58,5 +63,12 @@ void  rs_telemetry_view_set_history (RsTelemetryView *self, double seconds);
 void  rs_telemetry_view_set_estimator (RsTelemetryView *self, rs_est_kind kind);
 void  rs_telemetry_view_set_heading_func (RsTelemetryView *self, RsHeadingFunc fn,
                                           gpointer user_data);
+/* The attitude and the compass's tilt always use the corrected blocks;
+ * the charts do when calibrated_charts is on (the default), and show the
+ * magnetometer calibrated too. */
+void  rs_telemetry_view_set_imu_calibration (RsTelemetryView *self, RsImuCalibFunc fn,
+                                             gpointer user_data);
+void  rs_telemetry_view_set_calibrated_charts (RsTelemetryView *self, gboolean calibrated);
+gboolean rs_telemetry_view_get_calibrated_charts (RsTelemetryView *self);
 
 G_END_DECLS
