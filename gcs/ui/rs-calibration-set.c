@@ -12,6 +12,7 @@
 
 /* The unit of the live data each kind applies to (the core's SI units). */
 static const char *const live_unit[3] = { "uT", "m/s2", "rad/s" };
+static const char *const live_unit_shown[3] = { "µT", "m/s²", "rad/s" };
 static const char *const kind_title[3] = { "magnetometer", "accelerometer", "gyro" };
 
 void
@@ -35,7 +36,7 @@ rs_calibration_set_use (RsCalibrationSet *set, const rs_calib *c, gint64 store_i
       g_set_error (error, G_IO_ERROR, G_IO_ERROR_INVALID_DATA,
                    "The %s calibration%s is in %s, but the live data are in %s: fit it again "
                    "from the rig (Calibrate page) to use it here",
-                   kind_title[c->kind], id, c->unit, live_unit[c->kind]);
+                   kind_title[c->kind], id, c->unit, live_unit_shown[c->kind]);
       return FALSE;
     }
   RsActiveCalibration *a = &set->kind[c->kind];
