@@ -57,6 +57,8 @@ void rs_json_write_int(rs_json_writer *w, int64_t v);
 void rs_json_write_string(rs_json_writer *w, const char *s); /* UTF-8, escaped */
 void rs_json_write_bool(rs_json_writer *w, bool v);
 void rs_json_write_null(rs_json_writer *w);
+/* A string, or null when s is NULL (an optional text). */
+void rs_json_write_string_or_null(rs_json_writer *w, const char *s);
 /* An inline array of n numbers. */
 void rs_json_write_numbers(rs_json_writer *w, const double *v, size_t n);
 

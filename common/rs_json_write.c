@@ -194,6 +194,13 @@ void rs_json_write_null(rs_json_writer *w) {
   value_done(w);
 }
 
+void rs_json_write_string_or_null(rs_json_writer *w, const char *s) {
+  if (s)
+    rs_json_write_string(w, s);
+  else
+    rs_json_write_null(w);
+}
+
 void rs_json_write_numbers(rs_json_writer *w, const double *v, size_t n) {
   rs_json_begin_array_inline(w);
   for (size_t i = 0; i < n; i++)

@@ -5,6 +5,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "cli.h"
+#include "rs_calib_json.h"
 #include "rs_csv.h"
 
 static const char *const KEYS[RS_IN_COLUMNS] = {"t",  "mx", "my", "mz", "ax",
@@ -63,31 +65,13 @@ gboolean rs_cli_axes_option(const char *option, const char *spec, const rs_axes 
   return TRUE;
 }
 
-static gboolean read_all(const char *path, char **text, gsize *len, GError **error) {
-  if (strcmp(path, "-"))
-    return g_file_get_contents(path, text, len, error);
-  GString *s = g_string_new(NULL);
-  char buf[65536];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, stdin)) > 0)
-    g_string_append_len(s, buf, (gssize)n);
-  if (ferror(stdin)) {
-    g_string_free(s, TRUE);
-    g_set_error(error, G_FILE_ERROR, G_FILE_ERROR_IO, "could not read the standard input");
-    return FALSE;
-  }
-  *len = s->len;
-  *text = g_string_free(s, FALSE);
-  return TRUE;
-}
-
 gboolean rs_cli_read_vectors(const char *path, const rs_cli_columns *cols, unsigned need,
                              unsigned want, const rs_axes *mag_axes, const rs_axes *accel_axes,
                              const rs_axes *gyro_axes, rs_cli_vectors *out, GError **error) {
   memset(out, 0, sizeof *out);
   g_autofree char *text = NULL;
   gsize len = 0;
-  if (!read_all(path, &text, &len, error))
+  if (!rs_cli_load(path, &text, &len, error))
     return FALSE;
   unsigned groups = need | want;
   rs_csv_column spec[RS_IN_COLUMNS];
@@ -156,4 +140,22 @@ void rs_cli_vectors_clear(rs_cli_vectors *v) {
   g_free(v->g);
   g_free(v->line);
   memset(v, 0, sizeof *v);
+}
+
+gboolean rs_cli_read_calib(const char *path, int want, rs_calib *c) {
+  g_autofree char *text = NULL;
+  gsize len = 0;
+  if (!rs_cli_read_file(path, &text, &len))
+    return FALSE;
+  char err[400];
+  if (!rs_calib_from_json(text, len, c, err, sizeof err)) {
+    rs_cli_error("%s: %s", path, err);
+    return FALSE;
+  }
+  if (want >= 0 && c->kind != (rs_calib_kind)want) {
+    rs_cli_error("%s holds a calibration of kind %s where one of kind %s is needed", path,
+                 rs_calib_kind_name(c->kind), rs_calib_kind_name((rs_calib_kind)want));
+    return FALSE;
+  }
+  return TRUE;
 }

@@ -11,6 +11,7 @@
 #include <glib.h>
 
 #include "rs_axes.h"
+#include "rs_calib.h"
 
 enum { RS_IN_T = 0, RS_IN_MX, RS_IN_MY, RS_IN_MZ, RS_IN_AX, RS_IN_AY, RS_IN_AZ, RS_IN_GX,
        RS_IN_GY, RS_IN_GZ, RS_IN_COLUMNS };
@@ -51,3 +52,7 @@ gboolean rs_cli_read_vectors(const char *path, const rs_cli_columns *cols, unsig
                              unsigned want, const rs_axes *mag_axes, const rs_axes *accel_axes,
                              const rs_axes *gyro_axes, rs_cli_vectors *out, GError **error);
 void rs_cli_vectors_clear(rs_cli_vectors *v);
+
+/* A calibration file from 'calibrate' (JSON); want: the kind it must be,
+ * or -1 for any. FALSE after saying what is wrong. */
+gboolean rs_cli_read_calib(const char *path, int want, rs_calib *c);

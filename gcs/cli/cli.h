@@ -8,6 +8,8 @@
 
 #include <glib.h>
 
+#include "rs_strbuf.h"
+
 enum {
   RS_EXIT_OK = 0,      /* done */
   RS_EXIT_RUNTIME = 1, /* could not do it: port, file, data */
@@ -26,6 +28,29 @@ gboolean rs_cli_parse(GOptionContext *ctx, int *argc, char ***argv);
 
 /* Print "rigscope-cli: <message>" to stderr. */
 void rs_cli_error(const char *fmt, ...) G_GNUC_PRINTF(1, 2);
+
+/* rs_cli_parse on a context made of params ("SESSION - describe a
+ * session"), entries and description (either may be NULL). */
+gboolean rs_cli_parse_options(int *argc, char ***argv, const char *params,
+                              const GOptionEntry *entries, const char *description);
+
+/* FALSE, after saying so, when an argument is left after the options
+ * (argv[0] is the subcommand). */
+gboolean rs_cli_no_arguments(int argc, char **argv);
+
+/* Read a whole file ("-": the standard input); FALSE with an error that
+ * says what is wrong and what to do (no such file, a folder, permissions).
+ * rs_cli_read_file prints it itself. */
+gboolean rs_cli_load(const char *path, char **text, gsize *len, GError **error);
+gboolean rs_cli_read_file(const char *path, char **text, gsize *len);
+
+/* Write a whole file ("-": the standard output) through a temporary file
+ * renamed over it, so it is never left half written; FALSE after saying
+ * what is wrong. */
+gboolean rs_cli_write_file(const char *path, const char *data, gsize len);
+
+/* Print the JSON text in b on stdout, newline-terminated, and free b. */
+void rs_cli_print_json(rs_strbuf *b);
 
 /* the subcommands (the table in main.c lists them) */
 int rs_cli_version(int argc, char **argv);

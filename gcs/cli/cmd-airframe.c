@@ -9,15 +9,6 @@
 #include "cli.h"
 #include "rs_af_airframe.h"
 
-static gboolean read_text(const char *path, char **text, gsize *len) {
-  g_autoptr(GError) gerr = NULL;
-  if (!g_file_get_contents(path, text, len, &gerr)) {
-    rs_cli_error("%s", gerr->message);
-    return FALSE;
-  }
-  return TRUE;
-}
-
 static void summary(FILE *to, const rs_af_airframe *af) {
   fprintf(to, "airframe \"%s\": %u rotors, %s frame, arm %.4g m\n", af->name, af->rotors,
           rs_af_frame_name(af->frame), af->arm);
@@ -52,21 +43,16 @@ int rs_cli_airframe(int argc, char **argv) {
     {"name", 'n', 0, G_OPTION_ARG_STRING, &name, "the airframe's name (default: the parts file's)", "NAME"},
     {NULL},
   };
-  GOptionContext *ctx = g_option_context_new("- an airframe file from measured parts and motor fits");
-  g_option_context_add_main_entries(ctx, entries, NULL);
-  g_option_context_set_description(ctx,
+  gboolean ok = rs_cli_parse_options(
+      &argc, &argv, "- an airframe file from measured parts and motor fits", entries,
       "Mass and inertia come from the parts, C_R, omega_b, c_T, c_M and T_m from the fits\n"
       "(or the parts file's \"propulsion\" section); anything not measured takes the seed\n"
       "lesson's value, with a warning. 'rigscope-cli model --airframe A.json' flies it.\n"
       "Exit status: 0 written, 1 bad input, 2 usage error.");
-  gboolean ok = rs_cli_parse(ctx, &argc, &argv);
-  g_option_context_free(ctx);
   if (!ok)
     return RS_EXIT_USAGE;
-  if (argc != 1) {
-    rs_cli_error("unexpected argument '%s' (see 'airframe --help')", argv[1]);
+  if (!rs_cli_no_arguments(argc, argv))
     return RS_EXIT_USAGE;
-  }
   if (!parts || !out) {
     rs_cli_error("airframe needs --parts F.json and --out A.json");
     return RS_EXIT_USAGE;
@@ -74,7 +60,7 @@ int rs_cli_airframe(int argc, char **argv) {
 
   g_autofree char *text = NULL;
   gsize len = 0;
-  if (!read_text(parts, &text, &len))
+  if (!rs_cli_read_file(parts, &text, &len))
     return RS_EXIT_RUNTIME;
   rs_af_parts_file pf;
   rs_af_error err;
@@ -89,7 +75,7 @@ int rs_cli_airframe(int argc, char **argv) {
   for (size_t i = 0; fits && fits[i]; i++) {
     g_autofree char *ft = NULL;
     gsize fl = 0;
-    if (!read_text(fits[i], &ft, &fl))
+    if (!rs_cli_read_file(fits[i], &ft, &fl))
       return RS_EXIT_RUNTIME;
     if (rs_af_fits_read(ft, fl, &fitted, &err) != RS_AF_OK) {
       rs_cli_error("%s: %s", fits[i], err.message);
@@ -115,18 +101,13 @@ int rs_cli_airframe(int argc, char **argv) {
   if (!rs_af_airframe_write(&js, &af)) {
     rs_cli_error("out of memory writing the airframe");
     rc = RS_EXIT_RUNTIME;
+  } else if (!rs_cli_write_file(out, js.data, js.len)) {
+    rc = RS_EXIT_RUNTIME;
   } else if (!strcmp(out, "-")) {
-    fputs(rs_strbuf_str(&js), stdout);
     summary(stderr, &af);
   } else {
-    g_autoptr(GError) gerr = NULL;
-    if (!g_file_set_contents(out, js.data, (gssize)js.len, &gerr)) {
-      rs_cli_error("%s", gerr->message);
-      rc = RS_EXIT_RUNTIME;
-    } else {
-      summary(stdout, &af);
-      printf("written to %s\n", out);
-    }
+    summary(stdout, &af);
+    printf("written to %s\n", out);
   }
   rs_strbuf_free(&js);
   return rc;

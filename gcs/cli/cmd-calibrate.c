@@ -15,7 +15,7 @@
 #include "rs_gyro.h"
 #include "rs_mag.h"
 #ifdef RS_HAVE_CORE
-#include "rs-store.h"
+#include "cli-store.h"
 #endif
 
 typedef struct {
@@ -117,19 +117,12 @@ static gboolean on_sample(const rs_sample *s, gpointer user_data) {
 static int read_session(const opts *o, rs_calib_kind kind, rs_cli_vectors *v, gint64 *id_out,
                         RsStore **store_out) {
   g_autoptr(GError) error = NULL;
-  g_autofree char *path = rs_store_resolve_path(o->db);
-  RsStore *store = rs_store_open(path, o->save ? RS_STORE_OPEN_NO_CREATE : RS_STORE_OPEN_READ_ONLY,
-                                 &error);
-  if (!store) {
-    rs_cli_error("%s", error->message);
-    return RS_EXIT_RUNTIME;
-  }
-  gint64 id = rs_store_find_session(store, o->session, &error);
-  if (!id) {
-    rs_cli_error("%s", error->message);
-    g_object_unref(store);
-    return error->code == RS_STORE_ERROR_INVALID ? RS_EXIT_USAGE : RS_EXIT_RUNTIME;
-  }
+  gint64 id;
+  int rc;
+  RsStore *store = rs_cli_open_session(
+      o->db, o->session, o->save ? RS_STORE_OPEN_NO_CREATE : RS_STORE_OPEN_READ_ONLY, &id, &rc);
+  if (!store)
+    return rc;
   memset(v, 0, sizeof *v);
   session_reader r = {v, 0, {0}, {0}, FALSE, kind};
   if (!rs_store_read_samples(store, id, -INFINITY, INFINITY,
@@ -366,13 +359,8 @@ static int run(opts *o, rs_calib_kind kind) {
     for (size_t i = 0; i < c.reasons.n; i++)
       rs_cli_error("not accepted: %s", c.reasons.text[i]);
   rc = c.accepted ? RS_EXIT_OK : RS_EXIT_RUNTIME;
-  if (o->output) {
-    g_autoptr(GError) error = NULL;
-    if (!g_file_set_contents(o->output, rs_strbuf_str(&js), (gssize)js.len, &error)) {
-      rs_cli_error("%s", error->message);
-      rc = RS_EXIT_RUNTIME;
-    }
-  }
+  if (o->output && !rs_cli_write_file(o->output, rs_strbuf_str(&js), js.len))
+    rc = RS_EXIT_RUNTIME;
 #ifdef RS_HAVE_CORE
   if (o->save && store) {
     if (!c.accepted) {
@@ -432,10 +420,8 @@ int rs_cli_calibrate(int argc, char **argv) {
       {"save", 0, 0, G_OPTION_ARG_NONE, &o.save,
        "Store an accepted calibration in the library (with --session)", NULL},
       {NULL}};
-  GOptionContext *ctx = g_option_context_new("mag|accel|gyro - fit a sensor calibration");
-  g_option_context_add_main_entries(ctx, entries, NULL);
-  g_option_context_set_description(
-      ctx,
+  gboolean ok = rs_cli_parse_options(
+      &argc, &argv, "mag|accel|gyro - fit a sensor calibration", entries,
       "CSV columns are found by header name: t (optional), mx,my,mz (mag), ax,ay,az\n"
       "(accelerometer: specific force, level at rest az = -9.81 m/s2 or -1 g),\n"
       "gx,gy,gz (gyro). Vectors are in the body frame (x forward, y right, z down)\n"
@@ -445,8 +431,6 @@ int rs_cli_calibrate(int argc, char **argv) {
       "The quality gates decide 'accepted'; each failure says what to do.\n"
       "Exit status: 0 accepted, 1 not accepted or bad data, 2 usage error.\n"
       "docs/calibration.md describes the JSON.");
-  gboolean ok = rs_cli_parse(ctx, &argc, &argv);
-  g_option_context_free(ctx);
   int rc = RS_EXIT_USAGE;
   rs_calib_kind kind = RS_CALIB_MAG;
   if (!ok) {

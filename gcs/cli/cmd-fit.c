@@ -74,16 +74,13 @@ int rs_cli_fit(int argc, char **argv) {
     {"level-tol", 0, 0, G_OPTION_ARG_DOUBLE, &level_tol, "throttle change still counted as the same level, in the log's unit (default 0.2 %)", "X"},
     {NULL},
   };
-  GOptionContext *ctx = g_option_context_new("motor - fit propulsion parameters from a motor-test log");
-  g_option_context_add_main_entries(ctx, entries, NULL);
-  g_option_context_set_description(ctx,
+  gboolean ok = rs_cli_parse_options(
+      &argc, &argv, "motor - fit propulsion parameters from a motor-test log", entries,
       "Fits: speed (C_R, omega_b: omega = C_R sigma + omega_b), thrust (c_T: T = c_T omega^2),\n"
       "torque (c_M), step (T_m, first-order response with dead time), and with --quadratic\n"
       "the duty curves a u^2 + b u + c of the throttle as logged. Without --kind, every fit\n"
       "the log's columns support. Exit status: 0 all fits done, 1 a fit or the input failed,\n"
       "2 usage error.");
-  gboolean ok = rs_cli_parse(ctx, &argc, &argv);
-  g_option_context_free(ctx);
   if (!ok)
     return RS_EXIT_USAGE;
   if (argc != 2 || strcmp(argv[1], "motor")) {
@@ -127,11 +124,8 @@ int rs_cli_fit(int argc, char **argv) {
 
   g_autofree char *text = NULL;
   gsize len = 0;
-  g_autoptr(GError) gerr = NULL;
-  if (!g_file_get_contents(input, &text, &len, &gerr)) {
-    rs_cli_error("%s", gerr->message);
+  if (!rs_cli_read_file(input, &text, &len))
     return RS_EXIT_RUNTIME;
-  }
   rs_af_motor_data data;
   rs_af_error err;
   if (rs_af_motor_csv_parse(text, len, &copt, &data, &err) != RS_AF_OK) {
@@ -168,10 +162,8 @@ int rs_cli_fit(int argc, char **argv) {
       rc = RS_EXIT_RUNTIME;
     }
   }
-  if (out && js.data && !g_file_set_contents(out, js.data, (gssize)js.len, &gerr)) {
-    rs_cli_error("%s", gerr->message);
+  if (out && js.data && !rs_cli_write_file(out, js.data, js.len))
     rc = RS_EXIT_RUNTIME;
-  }
   if (json) {
     fputs(rs_strbuf_str(&js), stdout);
   } else {

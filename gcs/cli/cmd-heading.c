@@ -10,30 +10,8 @@
 
 #include "calib-input.h"
 #include "cli.h"
-#include "rs_calib_json.h"
 #include "rs_csv.h"
 #include "rs_heading.h"
-
-static gboolean load_calib(const char *path, rs_calib_kind want, rs_calib *c) {
-  g_autofree char *text = NULL;
-  gsize len = 0;
-  g_autoptr(GError) error = NULL;
-  if (!g_file_get_contents(path, &text, &len, &error)) {
-    rs_cli_error("%s", error->message);
-    return FALSE;
-  }
-  char err[400];
-  if (!rs_calib_from_json(text, len, c, err, sizeof err)) {
-    rs_cli_error("%s: %s", path, err);
-    return FALSE;
-  }
-  if (c->kind != want) {
-    rs_cli_error("%s holds a calibration of kind %s where one of kind %s is needed", path,
-                 rs_calib_kind_name(c->kind), rs_calib_kind_name(want));
-    return FALSE;
-  }
-  return TRUE;
-}
 
 int rs_cli_heading(int argc, char **argv) {
   g_autofree char *calib = NULL, *accel_calib = NULL, *input = NULL, *axes = NULL,
@@ -63,10 +41,8 @@ int rs_cli_heading(int argc, char **argv) {
       {"force", 0, 0, G_OPTION_ARG_NONE, &force,
        "Use a calibration that was not accepted", NULL},
       {NULL}};
-  GOptionContext *ctx = g_option_context_new("- compass heading of each CSV row");
-  g_option_context_add_main_entries(ctx, entries, NULL);
-  g_option_context_set_description(
-      ctx,
+  gboolean ok = rs_cli_parse_options(
+      &argc, &argv, "- compass heading of each CSV row", entries,
       "Prints CSV, one row per input row: t (when the input has it), heading_deg (true:\n"
       "magnetic + declination), magnetic_heading_deg, roll_deg, pitch_deg, tilt_deg,\n"
       "field_strength (the calibration's unit), inclination_deg, flags. Headings run\n"
@@ -74,8 +50,6 @@ int rs_cli_heading(int argc, char **argv) {
       "flags: tilt (above --max-tilt), field (strength 15 % off the calibration's),\n"
       "inclination (10 deg off), accel (|a| 10 % off 1 g), level (no accelerometer),\n"
       "vertical (no horizontal field: no heading).");
-  gboolean ok = rs_cli_parse(ctx, &argc, &argv);
-  g_option_context_free(ctx);
   if (!ok)
     return RS_EXIT_USAGE;
   if (argc != 1 || !calib || !input) {
@@ -94,8 +68,8 @@ int rs_cli_heading(int argc, char **argv) {
   }
   rs_calib mag, acc;
   gboolean have_acc = FALSE;
-  if (!load_calib(calib, RS_CALIB_MAG, &mag) ||
-      (accel_calib && !(have_acc = load_calib(accel_calib, RS_CALIB_ACCEL, &acc)))) {
+  if (!rs_cli_read_calib(calib, RS_CALIB_MAG, &mag) ||
+      (accel_calib && !(have_acc = rs_cli_read_calib(accel_calib, RS_CALIB_ACCEL, &acc)))) {
     rs_cli_columns_clear(&cols);
     return RS_EXIT_RUNTIME;
   }

@@ -38,16 +38,13 @@ int rs_cli_import(int argc, char **argv) {
       {"axes", 0, 0, G_OPTION_ARG_STRING, &axes, "Chip to body axis mapping (default x,-y,-z)",
        "MAP"},
       {NULL}};
-  GOptionContext *ctx = g_option_context_new("CAPTURE.bin - import a raw byte capture as a session");
-  g_option_context_add_main_entries(ctx, entries, NULL);
-  g_option_context_set_description(
-      ctx, "CAPTURE.bin holds the bytes as they came off the link (e.g. rig-sim --capture,\n"
-           "or 'cat /dev/ttyUSB0 > capture.bin' at the right baud). They are decoded as\n"
-           "a live link would be and stored with the raw bytes. There is no host clock in\n"
-           "a capture: host times equal rig times, and the session starts at the file's\n"
-           "modification time.");
-  gboolean ok = rs_cli_parse(ctx, &argc, &argv);
-  g_option_context_free(ctx);
+  gboolean ok = rs_cli_parse_options(
+      &argc, &argv, "CAPTURE.bin - import a raw byte capture as a session", entries,
+      "CAPTURE.bin holds the bytes as they came off the link (e.g. rig-sim --capture,\n"
+      "or 'cat /dev/ttyUSB0 > capture.bin' at the right baud). They are decoded as\n"
+      "a live link would be and stored with the raw bytes. There is no host clock in\n"
+      "a capture: host times equal rig times, and the session starts at the file's\n"
+      "modification time.");
   if (!ok)
     return RS_EXIT_USAGE;
   if (argc != 2) {

@@ -2,9 +2,8 @@
 /* rigscope-cli info: one session in detail. */
 #include <stdio.h>
 
+#include "cli-store.h"
 #include "cli.h"
-#include "rs-store.h"
-#include "rs_json.h"
 
 static const char *const type_names[RS_MSG_TYPE_COUNT] = {"none", "imu", "mag", "range",
                                                           "status", "text", "cmd", "ack"};
@@ -17,16 +16,12 @@ int rs_cli_info(int argc, char **argv) {
        "Library file (default $RIGSCOPE_DB, else $XDG_DATA_HOME/rigscope/rigscope.db)", "F"},
       {"json", 0, 0, G_OPTION_ARG_NONE, &json, "Print JSON", NULL},
       {NULL}};
-  GOptionContext *ctx = g_option_context_new("SESSION - describe a session");
-  g_option_context_add_main_entries(ctx, entries, NULL);
-  g_option_context_set_description(
-      ctx, "SESSION is a number from 'rigscope-cli sessions', or 'last'.\n"
-           "Shows the length, frames stored per message type, frames lost (sequence\n"
-           "gaps), integrity failures (rejected candidate frames), the gaps when the\n"
-           "port was gone, and what the rig itself reported.");
-  gboolean ok = rs_cli_parse(ctx, &argc, &argv);
-  g_option_context_free(ctx);
-  if (!ok)
+  if (!rs_cli_parse_options(
+          &argc, &argv, "SESSION - describe a session", entries,
+          "SESSION is a number from 'rigscope-cli sessions', or 'last'.\n"
+          "Shows the length, frames stored per message type, frames lost (sequence\n"
+          "gaps), integrity failures (rejected candidate frames), the gaps when the\n"
+          "port was gone, and what the rig itself reported."))
     return RS_EXIT_USAGE;
   if (argc != 2) {
     rs_cli_error(argc < 2 ? "info needs a SESSION (see 'info --help')"
@@ -34,17 +29,11 @@ int rs_cli_info(int argc, char **argv) {
     return RS_EXIT_USAGE;
   }
   g_autoptr(GError) error = NULL;
-  g_autofree char *path = rs_store_resolve_path(db);
-  g_autoptr(RsStore) store = rs_store_open(path, RS_STORE_OPEN_READ_ONLY, &error);
-  if (!store) {
-    rs_cli_error("%s", error->message);
-    return RS_EXIT_RUNTIME;
-  }
-  gint64 id = rs_store_find_session(store, argv[1], &error);
-  if (!id) {
-    rs_cli_error("%s", error->message);
-    return error->code == RS_STORE_ERROR_INVALID ? RS_EXIT_USAGE : RS_EXIT_RUNTIME;
-  }
+  gint64 id;
+  int rc;
+  g_autoptr(RsStore) store = rs_cli_open_session(db, argv[1], RS_STORE_OPEN_READ_ONLY, &id, &rc);
+  if (!store)
+    return rc;
   g_autoptr(RsSessionInfo) s = rs_store_get_session(store, id, &error);
   RsSessionStats st;
   if (!s || !rs_store_get_session_stats(store, id, &st, &error)) {
@@ -54,33 +43,14 @@ int rs_cli_info(int argc, char **argv) {
   double lost_pct = st.frames + st.lost_frames > 0
                         ? 100.0 * (double)st.lost_frames / (double)(st.frames + st.lost_frames)
                         : 0.0;
-  g_autoptr(GDateTime) start = g_date_time_new_from_unix_local((s->start_us) / G_USEC_PER_SEC);
-  g_autofree char *start_txt = start ? g_date_time_format_iso8601(start) : g_strdup("?");
   if (json) {
     rs_strbuf b = RS_STRBUF_INIT;
     rs_json_writer w;
     rs_json_writer_init(&w, &b, true);
     rs_json_begin_object(&w);
-    rs_json_key(&w, "id");
-    rs_json_write_int(&w, s->id);
-    rs_json_key(&w, "start");
-    rs_json_write_string(&w, start_txt);
+    rs_cli_session_json(&w, s);
     rs_json_key(&w, "ended");
     rs_json_write_bool(&w, s->end_us != 0);
-    rs_json_key(&w, "duration_s");
-    rs_json_write_number(&w, s->duration_s);
-    rs_json_key(&w, "origin");
-    rs_json_write_string(&w, s->origin);
-    rs_json_key(&w, "port");
-    s->port ? rs_json_write_string(&w, s->port) : rs_json_write_null(&w);
-    rs_json_key(&w, "baud");
-    rs_json_write_int(&w, s->baud);
-    rs_json_key(&w, "fw_version");
-    s->fw_version ? rs_json_write_string(&w, s->fw_version) : rs_json_write_null(&w);
-    rs_json_key(&w, "axes");
-    rs_json_write_string(&w, s->axes);
-    rs_json_key(&w, "notes");
-    s->notes ? rs_json_write_string(&w, s->notes) : rs_json_write_null(&w);
     rs_json_key(&w, "frames");
     rs_json_write_int(&w, st.frames);
     rs_json_key(&w, "frames_per_type");
@@ -105,8 +75,6 @@ int rs_cli_info(int argc, char **argv) {
     rs_json_write_int(&w, st.integrity_failures);
     rs_json_key(&w, "bytes_in");
     rs_json_write_int(&w, st.bytes_in);
-    rs_json_key(&w, "raw_bytes");
-    rs_json_write_int(&w, s->raw_bytes);
     rs_json_key(&w, "rig_restarts");
     rs_json_write_int(&w, st.restarts);
     rs_json_key(&w, "gaps");
@@ -125,11 +93,11 @@ int rs_cli_info(int argc, char **argv) {
     rs_json_write_int(&w, st.rig_tx_dropped);
     rs_json_end_object(&w);
     rs_json_writer_finish(&w);
-    fputs(rs_strbuf_str(&b), stdout);
-    fputc('\n', stdout);
-    rs_strbuf_free(&b);
+    rs_cli_print_json(&b);
     return RS_EXIT_OK;
   }
+  g_autoptr(GDateTime) start = g_date_time_new_from_unix_local(s->start_us / G_USEC_PER_SEC);
+  g_autofree char *start_txt = start ? g_date_time_format_iso8601(start) : g_strdup("?");
   printf("session %" G_GINT64_FORMAT " (%s)%s\n", s->id, s->origin,
          s->end_us ? "" : "  [no end recorded: interrupted or still recording]");
   printf("  start            %s\n", start_txt);

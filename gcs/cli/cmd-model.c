@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "calib-input.h"
 #include "cli.h"
 #include "rs_airframe.h"
 #include "rs_calib_json.h"
@@ -15,33 +16,15 @@
 #include "rs_quat.h"
 #include "rs_synth.h"
 #ifdef RS_HAVE_CORE
-#include "rs-store.h"
+#include "cli-store.h"
 #endif
-
-static gboolean read_text(const char *path, char **text, gsize *len) {
-  g_autoptr(GError) gerr = NULL;
-  if (!g_file_get_contents(path, text, len, &gerr)) {
-    rs_cli_error("%s", gerr->message);
-    return FALSE;
-  }
-  return TRUE;
-}
 
 static gboolean write_text(const char *path, const rs_strbuf *b) {
   if (!rs_strbuf_ok(b)) {
     rs_cli_error("out of memory writing %s", path);
     return FALSE;
   }
-  if (!strcmp(path, "-")) {
-    fputs(rs_strbuf_str(b), stdout);
-    return TRUE;
-  }
-  g_autoptr(GError) gerr = NULL;
-  if (!g_file_set_contents(path, b->data ? b->data : "", (gssize)b->len, &gerr)) {
-    rs_cli_error("%s", gerr->message);
-    return FALSE;
-  }
-  return TRUE;
+  return rs_cli_write_file(path, b->data, b->len);
 }
 
 static void print_summary(FILE *to, const char *name, const char *what,
@@ -59,26 +42,20 @@ static void print_summary(FILE *to, const char *name, const char *what,
 #ifdef RS_HAVE_CORE
 /* A session's IMU blocks and field samples as the estimators' sample sets:
  * a block's delta angle ends at its last sample (t + dt). */
-static gboolean read_session(const char *db, const char *which, gboolean use_calib,
-                             rs_model_input *in, double *clock_offset) {
+static int read_session(const char *db, const char *which, gboolean use_calib,
+                        rs_model_input *in, double *clock_offset) {
   g_autoptr(GError) error = NULL;
-  g_autofree char *path = rs_store_resolve_path(db);
-  g_autoptr(RsStore) store = rs_store_open(path, RS_STORE_OPEN_READ_ONLY, &error);
-  if (!store) {
-    rs_cli_error("%s", error->message);
-    return FALSE;
-  }
-  gint64 id = rs_store_find_session(store, which, &error);
-  if (!id) {
-    rs_cli_error("%s", error->message);
-    return FALSE;
-  }
+  gint64 id;
+  int rc;
+  g_autoptr(RsStore) store = rs_cli_open_session(db, which, RS_STORE_OPEN_READ_ONLY, &id, &rc);
+  if (!store)
+    return rc;
   g_autoptr(GArray) a = rs_store_read_samples_array(
       store, id, -INFINITY, INFINITY,
       RS_KIND(RS_SAMPLE_IMU) | RS_KIND(RS_SAMPLE_MAG) | RS_KIND(RS_SAMPLE_STATUS), &error);
   if (!a) {
     rs_cli_error("%s", error->message);
-    return FALSE;
+    return RS_EXIT_RUNTIME;
   }
   for (guint i = 0; i < a->len; i++) {
     const rs_sample *x = &g_array_index(a, rs_sample, i);
@@ -101,37 +78,37 @@ static gboolean read_session(const char *db, const char *which, gboolean use_cal
     }
     if (!rs_model_input_append(in, &s)) {
       rs_cli_error("out of memory reading session %s", which);
-      return FALSE;
+      return RS_EXIT_RUNTIME;
     }
   }
   rs_model_input_sort(in);
   if (in->n == 0) {
     rs_cli_error("session %s has no IMU or magnetometer samples", which);
-    return FALSE;
+    return RS_EXIT_RUNTIME;
   }
   /* the library's newest accepted calibrations, as the recording needs them */
   static const char *const kinds[] = {"gyro", "accel", "mag"};
   for (size_t k = 0; use_calib && k < G_N_ELEMENTS(kinds); k++) {
-    g_autoptr(RsCalibration) rc = rs_store_latest_calibration(store, kinds[k], TRUE, &error);
-    if (!rc) {
+    g_autoptr(RsCalibration) stored = rs_store_latest_calibration(store, kinds[k], TRUE, &error);
+    if (!stored) {
       if (error) {
         rs_cli_error("%s", error->message);
-        return FALSE;
+        return RS_EXIT_RUNTIME;
       }
       continue;
     }
     rs_calib c;
     char err[400];
-    if (!rs_calib_from_json(rc->json, strlen(rc->json), &c, err, sizeof err)) {
+    if (!rs_calib_from_json(stored->json, strlen(stored->json), &c, err, sizeof err)) {
       rs_cli_error("the library's %s calibration %" G_GINT64_FORMAT " is unreadable: %s "
-                   "(--no-calib skips it)", kinds[k], rc->id, err);
-      return FALSE;
+                   "(--no-calib skips it)", kinds[k], stored->id, err);
+      return RS_EXIT_RUNTIME;
     }
     rs_model_input_calibrate(in, &c);
     fprintf(stderr, "applied the library's %s calibration %" G_GINT64_FORMAT "\n", kinds[k],
-            rc->id);
+            stored->id);
   }
-  return TRUE;
+  return RS_EXIT_OK;
 }
 #endif
 
@@ -151,7 +128,7 @@ static int simulate(const char *kind_name, double seconds, guint64 seed, const c
     g_autofree char *text = NULL;
     gsize len;
     char err[400];
-    if (!read_text(airframe, &text, &len))
+    if (!rs_cli_read_file(airframe, &text, &len))
       return RS_EXIT_RUNTIME;
     if (!rs_airframe_from_json(text, len, &af, NULL, err, sizeof err)) {
       rs_cli_error("%s: %s", airframe, err);
@@ -188,7 +165,7 @@ static int airframe_summary(const char *path) {
   g_autofree char *text = NULL;
   gsize len;
   char err[400];
-  if (!read_text(path, &text, &len))
+  if (!rs_cli_read_file(path, &text, &len))
     return RS_EXIT_RUNTIME;
   rs_airframe af;
   unsigned absent;
@@ -242,9 +219,8 @@ int rs_cli_model(int argc, char **argv) {
     {"airframe", 0, 0, G_OPTION_ARG_FILENAME, &airframe, "airframe file (docs/model.md): the one --simulate flight flies; alone: print its hover point", "A.json"},
     {NULL},
   };
-  GOptionContext *ctx = g_option_context_new("- attitude estimation and the multicopter model");
-  g_option_context_add_main_entries(ctx, entries, NULL);
-  g_option_context_set_description(ctx,
+  gboolean ok = rs_cli_parse_options(
+      &argc, &argv, "- attitude estimation and the multicopter model", entries,
       "Input CSV columns by header name, any order, others ignored: t [s]; gx,gy,gz [rad/s]\n"
       "and/or dtheta_x,dtheta_y,dtheta_z [rad] with dt [s]; ax,ay,az [m/s^2, specific force];\n"
       "mx,my,mz [uT, calibrated; empty where no field sample]. BROAD's column names work too.\n"
@@ -254,14 +230,10 @@ int rs_cli_model(int argc, char **argv) {
       "and against --truth when given (BROAD: --truth the trial itself --truth-frame enu).\n"
       "docs/model.md describes the estimators and the airframe file.\n"
       "Exit status: 0 done, 1 bad input, 2 usage error.");
-  gboolean ok = rs_cli_parse(ctx, &argc, &argv);
-  g_option_context_free(ctx);
   if (!ok)
     return RS_EXIT_USAGE;
-  if (argc != 1) {
-    rs_cli_error("unexpected argument '%s' (see 'model --help')", argv[1]);
+  if (!rs_cli_no_arguments(argc, argv))
     return RS_EXIT_USAGE;
-  }
   if (sim)
     return simulate(sim, seconds, (guint64)seed, airframe, out, truth_out);
   if (airframe && !input && !session)
@@ -314,7 +286,7 @@ int rs_cli_model(int argc, char **argv) {
   if (input) {
     g_autofree char *text = NULL;
     gsize len;
-    if (!read_text(input, &text, &len))
+    if (!rs_cli_read_file(input, &text, &len))
       return RS_EXIT_RUNTIME;
     if (!rs_model_input_parse(text, len, &map, &in, err, sizeof err)) {
       rs_cli_error("%s: %s", input, err);
@@ -322,9 +294,10 @@ int rs_cli_model(int argc, char **argv) {
     }
   } else {
 #ifdef RS_HAVE_CORE
-    if (!read_session(db, session, !no_calib && !calibs, &in, &clock_offset)) {
+    rc = read_session(db, session, !no_calib && !calibs, &in, &clock_offset);
+    if (rc != RS_EXIT_OK) {
       rs_model_input_free(&in);
-      return RS_EXIT_RUNTIME;
+      return rc;
     }
 #else
     rs_cli_error("--session needs the ground-station core, which this build lacks");
@@ -332,12 +305,8 @@ int rs_cli_model(int argc, char **argv) {
 #endif
   }
   for (size_t i = 0; calibs && calibs[i]; i++) {
-    g_autofree char *text = NULL;
-    gsize len;
     rs_calib c;
-    if (!read_text(calibs[i], &text, &len) ||
-        (!rs_calib_from_json(text, len, &c, err, sizeof err) &&
-         (rs_cli_error("%s: %s", calibs[i], err), 1))) {
+    if (!rs_cli_read_calib(calibs[i], -1, &c)) {
       rs_model_input_free(&in);
       return RS_EXIT_RUNTIME;
     }
@@ -347,7 +316,7 @@ int rs_cli_model(int argc, char **argv) {
   if (truth) {
     g_autofree char *text = NULL;
     gsize len;
-    if (!read_text(truth, &text, &len) ||
+    if (!rs_cli_read_file(truth, &text, &len) ||
         (!rs_model_truth_parse(text, len, enu, &tr, err, sizeof err) &&
          (rs_cli_error("%s: %s", truth, err), 1))) {
       rs_model_input_free(&in);

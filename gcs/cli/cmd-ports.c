@@ -6,20 +6,16 @@
 #include "rs-serial.h"
 
 int rs_cli_ports(int argc, char **argv) {
-  GOptionContext *ctx = g_option_context_new("- list serial ports");
-  g_option_context_set_description(
-      ctx, "Lists the serial ports libserialport sees, with the USB description, VID:PID and\n"
-           "serial number (record matches the serial number to find an adapter again\n"
-           "when it comes back under another name). Pseudo-terminals (the emulated\n"
-           "board's --link path, socat bridges) are not listed: give their path to record.");
-  gboolean ok = rs_cli_parse(ctx, &argc, &argv);
-  g_option_context_free(ctx);
+  gboolean ok = rs_cli_parse_options(
+      &argc, &argv, "- list serial ports", NULL,
+      "Lists the serial ports libserialport sees, with the USB description, VID:PID and\n"
+      "serial number (record matches the serial number to find an adapter again\n"
+      "when it comes back under another name). Pseudo-terminals (the emulated\n"
+      "board's --link path, socat bridges) are not listed: give their path to record.");
   if (!ok)
     return RS_EXIT_USAGE;
-  if (argc > 1) {
-    rs_cli_error("unexpected argument '%s' (see 'ports --help')", argv[1]);
+  if (!rs_cli_no_arguments(argc, argv))
     return RS_EXIT_USAGE;
-  }
   g_autoptr(GError) error = NULL;
   g_autoptr(GPtrArray) ports = rs_serial_list_ports(&error);
   if (!ports) {

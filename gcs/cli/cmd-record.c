@@ -114,26 +114,21 @@ int rs_cli_record(int argc, char **argv) {
        "Chip to body axis mapping (default x,-y,-z)", "MAP"},
       {"quiet", 'q', 0, G_OPTION_ARG_NONE, &quiet, "No live counters even on a terminal", NULL},
       {NULL}};
-  GOptionContext *ctx = g_option_context_new("- record the rig's link as a new session");
-  g_option_context_add_main_entries(ctx, entries, NULL);
-  g_option_context_set_description(
-      ctx, "Opens the port (8N1), records every frame, the raw bytes and the link events\n"
-           "until Ctrl-C, SIGTERM or --duration. A lost port is retried and the gap\n"
-           "recorded. Live counters are shown when stdout is a terminal; the last line\n"
-           "names the session.\n\n"
-           "Example: rigscope-cli record --port /tmp/rig0 --duration 30 --note 'bench'");
-  gboolean ok = rs_cli_parse(ctx, &argc, &argv);
-  g_option_context_free(ctx);
+  gboolean ok = rs_cli_parse_options(
+      &argc, &argv, "- record the rig's link as a new session", entries,
+      "Opens the port (8N1), records every frame, the raw bytes and the link events\n"
+      "until Ctrl-C, SIGTERM or --duration. A lost port is retried and the gap\n"
+      "recorded. Live counters are shown when stdout is a terminal; the last line\n"
+      "names the session.\n\n"
+      "Example: rigscope-cli record --port /tmp/rig0 --duration 30 --note 'bench'");
   if (!ok)
     return RS_EXIT_USAGE;
   if (!port) {
     rs_cli_error("record needs --port P (rigscope-cli ports lists them)");
     return RS_EXIT_USAGE;
   }
-  if (argc > 1) {
-    rs_cli_error("unexpected argument '%s' (see 'record --help')", argv[1]);
+  if (!rs_cli_no_arguments(argc, argv))
     return RS_EXIT_USAGE;
-  }
   if (baud <= 0 || duration < 0 || !isfinite(duration)) {
     rs_cli_error("--baud must be positive and --duration not negative");
     return RS_EXIT_USAGE;

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "cli-store.h"
 #include "cli.h"
 #include "rs-replay.h"
 
@@ -121,16 +122,12 @@ int rs_cli_replay(int argc, char **argv) {
        "Only these kinds: imu,mag,range,status,text,event (default all)", "LIST"},
       {"fast", 0, 0, G_OPTION_ARG_NONE, &fast, "Print at once instead of in replayed time", NULL},
       {NULL}};
-  GOptionContext *ctx = g_option_context_new("SESSION - print a session's samples in time");
-  g_option_context_add_main_entries(ctx, entries, NULL);
-  g_option_context_set_description(
-      ctx, "SESSION is a number from 'rigscope-cli sessions', or 'last'. One line per\n"
-           "sample: rig time [s], kind, values in SI units in the body frame (x forward,\n"
-           "y right, z down). Ctrl-C stops.\n\n"
-           "Example: rigscope-cli replay last --speed 10 --kinds imu,mag");
-  gboolean ok = rs_cli_parse(ctx, &argc, &argv);
-  g_option_context_free(ctx);
-  if (!ok)
+  if (!rs_cli_parse_options(
+          &argc, &argv, "SESSION - print a session's samples in time", entries,
+          "SESSION is a number from 'rigscope-cli sessions', or 'last'. One line per\n"
+          "sample: rig time [s], kind, values in SI units in the body frame (x forward,\n"
+          "y right, z down). Ctrl-C stops.\n\n"
+          "Example: rigscope-cli replay last --speed 10 --kinds imu,mag"))
     return RS_EXIT_USAGE;
   if (argc != 2) {
     rs_cli_error("replay needs one SESSION (see 'replay --help')");
@@ -150,17 +147,11 @@ int rs_cli_replay(int argc, char **argv) {
     return RS_EXIT_USAGE;
   }
   g_autoptr(GError) error = NULL;
-  g_autofree char *path = rs_store_resolve_path(db);
-  g_autoptr(RsStore) store = rs_store_open(path, RS_STORE_OPEN_READ_ONLY, &error);
-  if (!store) {
-    rs_cli_error("%s", error->message);
-    return RS_EXIT_RUNTIME;
-  }
-  gint64 id = rs_store_find_session(store, argv[1], &error);
-  if (!id) {
-    rs_cli_error("%s", error->message);
-    return error->code == RS_STORE_ERROR_INVALID ? RS_EXIT_USAGE : RS_EXIT_RUNTIME;
-  }
+  gint64 id;
+  int rc;
+  g_autoptr(RsStore) store = rs_cli_open_session(db, argv[1], RS_STORE_OPEN_READ_ONLY, &id, &rc);
+  if (!store)
+    return rc;
   if (fast) {
     if (!rs_store_read_samples(store, id, from, to, kinds, print_one, NULL, &error)) {
       rs_cli_error("%s", error->message);

@@ -2,18 +2,12 @@
 /* rigscope-cli sessions: the sessions in the library. */
 #include <stdio.h>
 
+#include "cli-store.h"
 #include "cli.h"
-#include "rs-store.h"
-#include "rs_json.h"
 
 static char *format_time(gint64 us) {
   g_autoptr(GDateTime) t = g_date_time_new_from_unix_local((us) / G_USEC_PER_SEC);
   return t ? g_date_time_format(t, "%Y-%m-%d %H:%M:%S") : g_strdup("?");
-}
-
-static char *format_iso(gint64 us) {
-  g_autoptr(GDateTime) t = g_date_time_new_from_unix_utc((us) / G_USEC_PER_SEC);
-  return t ? g_date_time_format_iso8601(t) : g_strdup("");
 }
 
 int rs_cli_sessions(int argc, char **argv) {
@@ -24,27 +18,17 @@ int rs_cli_sessions(int argc, char **argv) {
        "Library file (default $RIGSCOPE_DB, else $XDG_DATA_HOME/rigscope/rigscope.db)", "F"},
       {"json", 0, 0, G_OPTION_ARG_NONE, &json, "Print JSON instead of a table", NULL},
       {NULL}};
-  GOptionContext *ctx = g_option_context_new("- list the recorded sessions");
-  g_option_context_add_main_entries(ctx, entries, NULL);
-  g_option_context_set_description(
-      ctx, "One line per session: number, start (local time), length of rig time,\n"
-           "frames stored, port, notes. A session without an end was interrupted\n"
-           "(or is still recording). Use the number with info, replay and export.");
-  gboolean ok = rs_cli_parse(ctx, &argc, &argv);
-  g_option_context_free(ctx);
-  if (!ok)
+  if (!rs_cli_parse_options(
+          &argc, &argv, "- list the recorded sessions", entries,
+          "One line per session: number, start (local time), length of rig time,\n"
+          "frames stored, port, notes. A session without an end was interrupted\n"
+          "(or is still recording). Use the number with info, replay and export.") ||
+      !rs_cli_no_arguments(argc, argv))
     return RS_EXIT_USAGE;
-  if (argc > 1) {
-    rs_cli_error("unexpected argument '%s' (see 'sessions --help')", argv[1]);
-    return RS_EXIT_USAGE;
-  }
   g_autoptr(GError) error = NULL;
-  g_autofree char *path = rs_store_resolve_path(db);
-  g_autoptr(RsStore) store = rs_store_open(path, RS_STORE_OPEN_READ_ONLY, &error);
-  if (!store) {
-    rs_cli_error("%s", error->message);
+  g_autoptr(RsStore) store = rs_cli_open_library(db, RS_STORE_OPEN_READ_ONLY);
+  if (!store)
     return RS_EXIT_RUNTIME;
-  }
   g_autoptr(GPtrArray) list = rs_store_list_sessions(store, &error);
   if (!list) {
     rs_cli_error("%s", error->message);
@@ -57,49 +41,20 @@ int rs_cli_sessions(int argc, char **argv) {
     rs_json_begin_array(&w);
     for (guint i = 0; i < list->len; i++) {
       const RsSessionInfo *s = list->pdata[i];
-      g_autofree char *start = format_iso(s->start_us);
-      g_autofree char *end = s->end_us ? format_iso(s->end_us) : NULL;
       rs_json_begin_object(&w);
-      rs_json_key(&w, "id");
-      rs_json_write_int(&w, s->id);
-      rs_json_key(&w, "start");
-      rs_json_write_string(&w, start);
-      rs_json_key(&w, "end");
-      if (end)
-        rs_json_write_string(&w, end);
-      else
-        rs_json_write_null(&w);
-      rs_json_key(&w, "duration_s");
-      rs_json_write_number(&w, s->duration_s);
-      rs_json_key(&w, "origin");
-      rs_json_write_string(&w, s->origin);
-      rs_json_key(&w, "port");
-      s->port ? rs_json_write_string(&w, s->port) : rs_json_write_null(&w);
-      rs_json_key(&w, "baud");
-      rs_json_write_int(&w, s->baud);
-      rs_json_key(&w, "usb_serial");
-      s->usb_serial ? rs_json_write_string(&w, s->usb_serial) : rs_json_write_null(&w);
-      rs_json_key(&w, "fw_version");
-      s->fw_version ? rs_json_write_string(&w, s->fw_version) : rs_json_write_null(&w);
-      rs_json_key(&w, "notes");
-      s->notes ? rs_json_write_string(&w, s->notes) : rs_json_write_null(&w);
-      rs_json_key(&w, "axes");
-      rs_json_write_string(&w, s->axes);
+      rs_cli_session_json(&w, s);
       rs_json_key(&w, "frames");
       rs_json_write_int(&w, s->frames);
-      rs_json_key(&w, "raw_bytes");
-      rs_json_write_int(&w, s->raw_bytes);
       rs_json_end_object(&w);
     }
     rs_json_end_array(&w);
     rs_json_writer_finish(&w);
-    fputs(rs_strbuf_str(&b), stdout);
-    fputc('\n', stdout);
-    rs_strbuf_free(&b);
+    rs_cli_print_json(&b);
     return RS_EXIT_OK;
   }
   if (list->len == 0) {
-    printf("no sessions in %s yet: record one with 'rigscope-cli record --port P'\n", path);
+    printf("no sessions in %s yet: record one with 'rigscope-cli record --port P'\n",
+           rs_store_get_path(store));
     return RS_EXIT_OK;
   }
   printf("%5s  %-19s  %10s  %8s  %-16s  %s\n", "ID", "START", "LENGTH", "FRAMES", "PORT",

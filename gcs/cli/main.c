@@ -52,9 +52,7 @@ void rs_cli_error(const char *fmt, ...) {
 }
 
 int rs_cli_version(int argc, char **argv) {
-  GOptionContext *ctx = g_option_context_new("- print versions");
-  gboolean ok = rs_cli_parse(ctx, &argc, &argv);
-  g_option_context_free(ctx);
+  gboolean ok = rs_cli_parse_options(&argc, &argv, "- print versions", NULL, NULL);
   if (!ok)
     return RS_EXIT_USAGE;
   printf("rigscope %s, link protocol v%u\n", RIGSCOPE_VERSION, RS_PROTO_VERSION);

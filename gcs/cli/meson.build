@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # rigscope-cli: one file per subcommand; add yours to cli_sources and its
 # entry to the table in main.c.
-cli_sources = files('main.c')
+cli_sources = files('main.c', 'cli-util.c')
 cli_deps = [glib_dep, proto_dep]
 cli_sources += files('cmd-fit.c', 'cmd-airframe.c')
 cli_deps += airframe_dep
@@ -14,7 +14,7 @@ cli_deps += calib_dep
 
 # gcs/core's subcommands
 if core_found
-  cli_sources += files('cmd-export.c', 'cmd-import.c', 'cmd-info.c', 'cmd-ports.c',
+  cli_sources += files('cli-store.c', 'cmd-export.c', 'cmd-import.c', 'cmd-info.c', 'cmd-ports.c',
     'cmd-record.c', 'cmd-replay.c', 'cmd-sessions.c')
   cli_deps += core_dep
   cli_args += '-DRS_HAVE_CORE'

@@ -37,6 +37,20 @@ static void write_sample(rs_json_writer *w) {
   rs_json_end_object(w);
 }
 
+static void test_optional_string(void) {
+  rs_strbuf b = RS_STRBUF_INIT;
+  rs_json_writer w;
+  rs_json_writer_init(&w, &b, false);
+  rs_json_begin_array(&w);
+  rs_json_write_string_or_null(&w, "port");
+  rs_json_write_string_or_null(&w, NULL);
+  rs_json_write_string_or_null(&w, "");
+  rs_json_end_array(&w);
+  CHECK(rs_json_writer_finish(&w));
+  CHECK_STR(rs_strbuf_str(&b), "[\"port\",null,\"\"]");
+  rs_strbuf_free(&b);
+}
+
 static void test_writer(void) {
   rs_strbuf b = RS_STRBUF_INIT;
   rs_json_writer w;
@@ -213,6 +227,7 @@ static void test_refusals(void) {
 
 int main(void) {
   test_writer();
+  test_optional_string();
   test_roundtrip();
   test_reader();
   test_refusals();
