@@ -9,12 +9,17 @@ command -v nm >/dev/null 2>&1 || { echo "SKIP: no nm (binutils)"; exit 77; }
 all=$(mktemp)
 trap 'rm -f "$all"' EXIT
 status=0
+# A sanitizer build adds its own instrumentation symbols (__odr_asan.NAME
+# beside each global): they are the compiler's, not the library's.
+symbols() {
+  nm -g --defined-only "$1" 2>/dev/null | awk 'NF == 3 && $2 ~ /^[A-Za-z]$/ && $2 != "U" && $3 !~ /^__(odr_asan|asan_|ubsan_|sanitizer_)/ {print $3}'
+}
 for lib in "$@"; do
   name=$(basename "$lib")
-  nm -g --defined-only "$lib" 2>/dev/null | awk -v lib="$name" 'NF == 3 && $2 ~ /^[A-Z]$/ && $2 != "U" {print $3, lib}' >>"$all"
+  symbols "$lib" | awk -v lib="$name" '{print $1, lib}' >>"$all"
   case "$name" in
   librs_*.a)
-    bad=$(nm -g --defined-only "$lib" 2>/dev/null | awk 'NF == 3 && $2 != "U" {print $3}' | grep -v '^_\{0,1\}rs_' | sort -u)
+    bad=$(symbols "$lib" | grep -v '^_\{0,1\}rs_' | sort -u)
     if [ -n "$bad" ]; then
       echo "$name exports names without the rs_ prefix (make them static or prefix them):" $bad
       status=1
