@@ -125,10 +125,7 @@ rs_af_status rs_af_fit_steady(const rs_af_motor_log *log, rs_af_fit_kind kind,
   if (nlv == 0)
     return rs_af_fail(err, RS_AF_ERR_NO_MEMORY, "out of memory");
 
-  double wmax = 0.0;
-  for (size_t i = 0; i < log->n; i++)
-    wmax = fmax(wmax, log->omega[i]);
-  double spin = RS_AF_SPIN_FRACTION * wmax;
+  double spin = RS_AF_SPIN_FRACTION * rs_af_top_speed(log);
 
   /* Candidate levels: throttle above zero, the motor turning once settled. */
   double lo = INFINITY, hi = -INFINITY;

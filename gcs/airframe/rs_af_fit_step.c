@@ -232,9 +232,7 @@ rs_af_status rs_af_fit_step(const rs_af_motor_log *log, const rs_af_motor_option
   size_t nlv = rs_af_levels(log, r.level_tol, &lv);
   if (nlv == 0)
     return rs_af_fail(err, RS_AF_ERR_NO_MEMORY, "out of memory");
-  double wmax = 0.0;
-  for (size_t i = 0; i < log->n; i++)
-    wmax = fmax(wmax, log->omega[i]);
+  double wmax = rs_af_top_speed(log);
   double spin = RS_AF_SPIN_FRACTION * wmax;
 
   size_t candidates = 0;

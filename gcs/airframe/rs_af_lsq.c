@@ -37,10 +37,9 @@ static void finish_stats(rs_af_lsq *out, const double *y, double ss_res, size_t 
   }
 }
 
-/* Inverse of the symmetric positive definite k×k matrix a (in place) by
- * Cholesky; false when it is not positive definite. */
-static bool spd_inverse(double a[K][K], size_t k) {
-  double L[K][K] = {{0}}, Li[K][K] = {{0}};
+/* The Cholesky factor L (lower triangular, a = L L^T) of the symmetric
+ * positive definite k×k matrix a; false when a is not positive definite. */
+static bool cholesky(const double a[K][K], size_t k, double L[K][K]) {
   for (size_t j = 0; j < k; j++) {
     double d = a[j][j];
     for (size_t m = 0; m < j; m++)
@@ -55,6 +54,15 @@ static bool spd_inverse(double a[K][K], size_t k) {
       L[i][j] = s / L[j][j];
     }
   }
+  return true;
+}
+
+/* Inverse of the symmetric positive definite k×k matrix a (in place) by
+ * Cholesky; false when it is not positive definite. */
+static bool spd_inverse(double a[K][K], size_t k) {
+  double L[K][K] = {{0}}, Li[K][K] = {{0}};
+  if (!cholesky((const double(*)[K])a, k, L))
+    return false;
   for (size_t j = 0; j < k; j++) { /* Li = L^-1, lower triangular */
     Li[j][j] = 1.0 / L[j][j];
     for (size_t i = j + 1; i < k; i++) {
@@ -276,20 +284,8 @@ static bool evaluate(rs_af_lsq_model model, void *ctx, const double *y, size_t n
 /* Solve the m×m SPD system a x = b by Cholesky; false when not SPD. */
 static bool spd_solve(double a[K][K], const double *b, size_t m, double *x) {
   double L[K][K] = {{0}}, z[K];
-  for (size_t j = 0; j < m; j++) {
-    double d = a[j][j];
-    for (size_t c = 0; c < j; c++)
-      d -= L[j][c] * L[j][c];
-    if (!(d > 0.0))
-      return false;
-    L[j][j] = sqrt(d);
-    for (size_t i = j + 1; i < m; i++) {
-      double s = a[i][j];
-      for (size_t c = 0; c < j; c++)
-        s -= L[i][c] * L[j][c];
-      L[i][j] = s / L[j][j];
-    }
-  }
+  if (!cholesky((const double(*)[K])a, m, L))
+    return false;
   for (size_t i = 0; i < m; i++) {
     double s = b[i];
     for (size_t c = 0; c < i; c++)

@@ -103,6 +103,13 @@ size_t rs_af_levels(const rs_af_motor_log *log, double tol, rs_af_level **out) {
   return n;
 }
 
+double rs_af_top_speed(const rs_af_motor_log *log) {
+  double wmax = 0.0;
+  for (size_t i = 0; i < log->n; i++)
+    wmax = fmax(wmax, log->omega[i]);
+  return wmax;
+}
+
 rs_af_status rs_af_motor_check(const rs_af_motor_log *log, rs_af_error *err) {
   char where[48];
   if (log->n == 0 || !log->t || !log->throttle || !log->omega)

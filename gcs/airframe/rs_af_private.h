@@ -32,6 +32,8 @@ void rs_af_where(const rs_af_motor_log *log, size_t i, char *buf, size_t cap);
 
 /* Speeds below this fraction of the log's largest count as "motor stopped". */
 #define RS_AF_SPIN_FRACTION 0.02
+/* The largest speed in the log. */
+double rs_af_top_speed(const rs_af_motor_log *log);
 
 /* Options with their NaN defaults resolved. */
 typedef struct {

@@ -7,6 +7,7 @@
 
 #include "rs_airframe.h"
 #include "rs_json.h"
+#include "rs_model_err.h"
 #include "rs_quat.h"
 
 enum {
@@ -29,20 +30,10 @@ unsigned rs_airframe_defaulted_keys(unsigned absent_mask) {
 
 #define FORMAT_NAME "rigscope-airframe"
 
-static bool fail(char *err, size_t len, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
-static bool fail(char *err, size_t len, const char *fmt, ...) {
-  if (err && len) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, len, fmt, ap);
-    va_end(ap);
-  }
-  return false;
-}
 
 static bool number(const rs_json *v, const char *key, double *out, char *err, size_t len) {
   if (!rs_json_number(v, out))
-    return fail(err, len, "airframe: \"%s\" must be a number, not %s", key,
+    return rs_model_fail(err, len, "airframe: \"%s\" must be a number, not %s", key,
                 rs_json_type_name(rs_json_type_of(v)));
   return true;
 }
@@ -50,7 +41,7 @@ static bool number(const rs_json *v, const char *key, double *out, char *err, si
 static bool layout(const rs_json *v, rs_airframe *af, char *err, size_t len) {
   size_t n = rs_json_count(v);
   if (rs_json_type_of(v) != RS_JSON_ARRAY || n < 2 || n > RS_ROTORS_MAX)
-    return fail(err, len, "airframe: \"rotors\" must be an array of 2 to 12 rotors, each "
+    return rs_model_fail(err, len, "airframe: \"rotors\" must be an array of 2 to 12 rotors, each "
                           "{\"angle_deg\": .., \"arm_m\": .., \"spin\": 1 or -1}");
   for (size_t i = 0; i < n; i++) {
     const rs_json *r = rs_json_at(v, i);
@@ -58,13 +49,13 @@ static bool layout(const rs_json *v, rs_airframe *af, char *err, size_t len) {
     if (rs_json_type_of(r) != RS_JSON_OBJECT || rs_json_count(r) != 3 ||
         !rs_json_number(rs_json_get(r, "angle_deg"), &a) ||
         !rs_json_number(rs_json_get(r, "arm_m"), &d) || !rs_json_number(rs_json_get(r, "spin"), &s))
-      return fail(err, len, "airframe: each \"rotors\" entry needs exactly \"angle_deg\", "
+      return rs_model_fail(err, len, "airframe: each \"rotors\" entry needs exactly \"angle_deg\", "
                             "\"arm_m\" and \"spin\" as numbers");
     af->rotor[i].angle = a * RS_DEG;
     af->rotor[i].arm = d;
     af->rotor[i].spin = s > 0 ? 1 : -1;
     if (s != 1 && s != -1)
-      return fail(err, len, "airframe: a rotor's \"spin\" is 1 (counter-clockwise from above) "
+      return rs_model_fail(err, len, "airframe: a rotor's \"spin\" is 1 (counter-clockwise from above) "
                             "or -1");
   }
   af->n_rotors = (int)n;
@@ -77,13 +68,13 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
   rs_json_error je;
   rs_json *root = rs_json_parse(text, len, &je);
   if (!root)
-    return fail(err, err_len, "airframe: %s", je.message);
+    return rs_model_fail(err, err_len, "airframe: %s", je.message);
   rs_airframe_default(af);
   bool ok = false;
   unsigned seen = 0;
   const rs_json *val[K_COUNT] = {0};
   if (rs_json_type_of(root) != RS_JSON_OBJECT) {
-    fail(err, err_len, "airframe: the file must hold one JSON object, not %s",
+    rs_model_fail(err, err_len, "airframe: the file must hold one JSON object, not %s",
          rs_json_type_name(rs_json_type_of(root)));
     goto out;
   }
@@ -93,7 +84,7 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
     while (rs_airframe_json_keys[k] && strcmp(rs_airframe_json_keys[k], key))
       k++;
     if (!rs_airframe_json_keys[k]) {
-      fail(err, err_len, "airframe: unknown key \"%s\" (docs/model.md lists the keys)", key);
+      rs_model_fail(err, err_len, "airframe: unknown key \"%s\" (docs/model.md lists the keys)", key);
       goto out;
     }
     val[k] = rs_json_at(root, i);
@@ -103,7 +94,7 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
     size_t n;
     const char *f = rs_json_string(val[K_FORMAT], &n);
     if (!f || strcmp(f, FORMAT_NAME)) {
-      fail(err, err_len, "airframe: \"format\" must be \"%s\"", FORMAT_NAME);
+      rs_model_fail(err, err_len, "airframe: \"format\" must be \"%s\"", FORMAT_NAME);
       goto out;
     }
   }
@@ -112,7 +103,7 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
     if (!number(val[K_VERSION], "version", &v, err, err_len))
       goto out;
     if (v != 1) {
-      fail(err, err_len, "airframe: this rigscope reads version 1 files");
+      rs_model_fail(err, err_len, "airframe: this rigscope reads version 1 files");
       goto out;
     }
   }
@@ -120,7 +111,7 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
     size_t n;
     const char *s = rs_json_string(val[K_NAME], &n);
     if (!s) {
-      fail(err, err_len, "airframe: \"name\" must be a string");
+      rs_model_fail(err, err_len, "airframe: \"name\" must be a string");
       goto out;
     }
     snprintf(af->name, sizeof af->name, "%s", s);
@@ -139,7 +130,7 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
         !number(val[nums[i].key], rs_airframe_json_keys[nums[i].key], nums[i].dst, err, err_len))
       goto out;
   if (val[K_J] && !rs_json_numbers(val[K_J], af->J, 3)) {
-    fail(err, err_len, "airframe: \"inertia_kg_m2\" must be [Jxx, Jyy, Jzz]");
+    rs_model_fail(err, err_len, "airframe: \"inertia_kg_m2\" must be [Jxx, Jyy, Jzz]");
     goto out;
   }
   /* layout: an explicit rotor list wins; else frame, rotors and arm */
@@ -156,7 +147,7 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
     else if (s && !strcmp(s, "custom"))
       kind = RS_AIRFRAME_CUSTOM;
     else {
-      fail(err, err_len, "airframe: \"frame\" is \"x\", \"plus\" or \"custom\"");
+      rs_model_fail(err, err_len, "airframe: \"frame\" is \"x\", \"plus\" or \"custom\"");
       goto out;
     }
   }
@@ -165,7 +156,7 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
     if (!number(val[K_ROTORS], "rotor_count", &v, err, err_len))
       goto out;
     if (v != floor(v) || v < 2 || v > RS_ROTORS_MAX) {
-      fail(err, err_len, "airframe: \"rotor_count\" must be a whole number from 2 to 12");
+      rs_model_fail(err, err_len, "airframe: \"rotor_count\" must be a whole number from 2 to 12");
       goto out;
     }
     n = (int)v;
@@ -176,19 +167,19 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
     if (!layout(val[K_LAYOUT], af, err, err_len))
       goto out;
     if (val[K_ROTORS] && n != af->n_rotors) {
-      fail(err, err_len, "airframe: \"rotor_count\" disagrees with the length of \"rotors\"");
+      rs_model_fail(err, err_len, "airframe: \"rotor_count\" disagrees with the length of \"rotors\"");
       goto out;
     }
   } else if (kind == RS_AIRFRAME_CUSTOM) {
-    fail(err, err_len, "airframe: a \"custom\" frame needs a \"rotors\" list");
+    rs_model_fail(err, err_len, "airframe: a \"custom\" frame needs a \"rotors\" list");
     goto out;
   } else if (!rs_airframe_layout(af, kind, n, arm)) {
-    fail(err, err_len, "airframe: cannot lay out that frame");
+    rs_model_fail(err, err_len, "airframe: cannot lay out that frame");
     goto out;
   }
   char why[200];
   if (!rs_airframe_check(af, why, sizeof why)) {
-    fail(err, err_len, "airframe: %s", why);
+    rs_model_fail(err, err_len, "airframe: %s", why);
     goto out;
   }
   if (absent_mask) {

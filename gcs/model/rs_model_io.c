@@ -10,18 +10,9 @@
 #include "rs_compare.h"
 #include "rs_csv.h"
 #include "rs_num.h"
+#include "rs_model_err.h"
 #include "rs_quat.h"
 
-static bool fail(char *err, size_t len, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
-static bool fail(char *err, size_t len, const char *fmt, ...) {
-  if (err && len) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, len, fmt, ap);
-    va_end(ap);
-  }
-  return false;
-}
 
 /* Each quantity under each of its spellings: ours, BROAD's, and the
  * session export's names with units. The export's delta angle (dthx_rad,
@@ -127,11 +118,11 @@ bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_
   rs_csv_error ce;
   rs_csv_reader *r = rs_csv_open_text(text, len, ic.cols, ic.n, &ce);
   if (!r)
-    return fail(err, err_len, "%s", ce.message);
+    return rs_model_fail(err, err_len, "%s", ce.message);
   bool ok = false;
   int half = columns_pick(&ic, r);
   if (half >= 0) {
-    fail(err, err_len, "input: the header has only some of %s,%s,%s: give all three",
+    rs_model_fail(err, err_len, "input: the header has only some of %s,%s,%s: give all three",
          spelling[half][0], spelling[half + 1][0], spelling[half + 2][0]);
     goto out;
   }
@@ -139,7 +130,7 @@ bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_
   bool exp_d = !own_d && ic.use[Q_EX] >= 0 && ic.use[Q_ET] >= 0;
   bool gyro = ic.use[Q_GX] >= 0, acc = ic.use[Q_AX] >= 0, mag = ic.use[Q_MX] >= 0;
   if (ic.use[Q_T] < 0 || !acc || (!gyro && !own_d && !exp_d)) {
-    fail(err, err_len, "input: the header (line %lu) needs t [s], ax,ay,az [m/s^2] and gx,gy,gz "
+    rs_model_fail(err, err_len, "input: the header (line %lu) needs t [s], ax,ay,az [m/s^2] and gx,gy,gz "
                        "[rad/s] or dtheta_x,dtheta_y,dtheta_z [rad] with dt [s]; mx,my,mz [uT] "
                        "are optional",
          rs_csv_line(r));
@@ -155,12 +146,12 @@ bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_
     if (st == 0)
       break;
     if (st < 0) {
-      fail(err, err_len, "%s", ce.message);
+      rs_model_fail(err, err_len, "%s", ce.message);
       goto out;
     }
     if (!grow((void **)&out->s, &cap_s, out->n, sizeof *out->s) ||
         !grow((void **)&out->line, &cap_l, out->n, sizeof *out->line)) {
-      fail(err, err_len, "input: out of memory at line %lu", rs_csv_line(r));
+      rs_model_fail(err, err_len, "input: out of memory at line %lu", rs_csv_line(r));
       goto out;
     }
     rs_est_sample *s = &out->s[out->n];
@@ -178,13 +169,13 @@ bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_
       int q0 = own_d ? Q_DX : Q_EX;
       int got = delta_angle(v, &ic, q0, s->dangle, &s->dangle_dt);
       if (got == -1) {
-        fail(err, err_len, "input line %lu: %s,%s,%s,%s must be all given or all empty",
+        rs_model_fail(err, err_len, "input line %lu: %s,%s,%s,%s must be all given or all empty",
              rs_csv_line(r), spelling[q0][0], spelling[q0 + 1][0], spelling[q0 + 2][0],
              spelling[q0 + 3][0]);
         goto out;
       }
       if (got == -2) {
-        fail(err, err_len, "input line %lu: column %s must be positive (the delta angle's "
+        rs_model_fail(err, err_len, "input line %lu: column %s must be positive (the delta angle's "
                            "interval in seconds)", rs_csv_line(r), spelling[q0 + 3][0]);
         goto out;
       }
@@ -195,7 +186,7 @@ bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_
     if (mag) {
       int nan = isnan(v[ic.use[Q_MX]]) + isnan(v[ic.use[Q_MY]]) + isnan(v[ic.use[Q_MZ]]);
       if (nan == 1 || nan == 2) {
-        fail(err, err_len, "input line %lu: %s,%s,%s must be all given or all empty",
+        rs_model_fail(err, err_len, "input line %lu: %s,%s,%s must be all given or all empty",
              rs_csv_line(r), ic.cols[ic.use[Q_MX]].name, ic.cols[ic.use[Q_MY]].name,
              ic.cols[ic.use[Q_MZ]].name);
         goto out;
@@ -217,7 +208,7 @@ bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_
     out->n++;
   }
   if (out->n == 0) {
-    fail(err, err_len, "input: no data rows after the header");
+    rs_model_fail(err, err_len, "input: no data rows after the header");
     goto out;
   }
   ok = true;
@@ -261,7 +252,7 @@ bool rs_model_truth_parse(const char *text, size_t len, bool truth_enu, rs_model
   rs_csv_error ce;
   rs_csv_reader *r = rs_csv_open_text(text, len, truth_cols, T_COUNT, &ce);
   if (!r)
-    return fail(err, err_len, "truth: %s", ce.message);
+    return rs_model_fail(err, err_len, "truth: %s", ce.message);
   bool ok = false;
   int ct = rs_csv_has(r, T_T) ? T_T : rs_csv_has(r, T_TS) ? T_TS : -1;
   int cq = -1;
@@ -271,7 +262,7 @@ bool rs_model_truth_parse(const char *text, size_t len, bool truth_enu, rs_model
            rs_csv_has(r, T_OQZ))
     cq = T_OQW;
   if (ct < 0 || cq < 0) {
-    fail(err, err_len, "truth: the header needs t (or t_s) and qw,qx,qy,qz (or opt_qw,...)");
+    rs_model_fail(err, err_len, "truth: the header needs t (or t_s) and qw,qx,qy,qz (or opt_qw,...)");
     goto out;
   }
   bool mov = rs_csv_has(r, T_MOV);
@@ -282,31 +273,31 @@ bool rs_model_truth_parse(const char *text, size_t len, bool truth_enu, rs_model
     if (st == 0)
       break;
     if (st < 0) {
-      fail(err, err_len, "truth: %s", ce.message);
+      rs_model_fail(err, err_len, "truth: %s", ce.message);
       goto out;
     }
     if (!grow((void **)&out->t, &cap_t, out->n, sizeof *out->t) ||
         !grow((void **)&out->q, &cap_q, out->n, sizeof *out->q) ||
         (mov && !grow((void **)&out->mask, &cap_m, out->n, sizeof *out->mask))) {
-      fail(err, err_len, "truth: out of memory at line %lu", rs_csv_line(r));
+      rs_model_fail(err, err_len, "truth: out of memory at line %lu", rs_csv_line(r));
       goto out;
     }
     double q[4];
     for (int k = 0; k < 4; k++)
       if (!q_field(rs_csv_text(r, (size_t)(cq + k)), &q[k])) {
-        fail(err, err_len, "truth line %lu, column %s: \"%s\" is not a number (nan or empty "
+        rs_model_fail(err, err_len, "truth line %lu, column %s: \"%s\" is not a number (nan or empty "
                            "mark a row without truth)",
              rs_csv_line(r), truth_cols[cq + k].name, rs_csv_text(r, (size_t)(cq + k)));
         goto out;
       }
     if (out->n > 0 && !(v[ct] >= out->t[out->n - 1])) {
-      fail(err, err_len, "truth line %lu: time goes back (%.6g after %.6g): sort the file by t",
+      rs_model_fail(err, err_len, "truth line %lu: time goes back (%.6g after %.6g): sort the file by t",
            rs_csv_line(r), v[ct], out->t[out->n - 1]);
       goto out;
     }
     if (rs_q_finite(q)) {
       if (fabs(rs_q_norm(q) - 1.0) > 0.01) {
-        fail(err, err_len, "truth line %lu: the quaternion's norm is %.4g, not 1",
+        rs_model_fail(err, err_len, "truth line %lu: the quaternion's norm is %.4g, not 1",
              rs_csv_line(r), rs_q_norm(q));
         goto out;
       }
@@ -324,7 +315,7 @@ bool rs_model_truth_parse(const char *text, size_t len, bool truth_enu, rs_model
     out->n++;
   }
   if (out->n == 0) {
-    fail(err, err_len, "truth: no data rows after the header");
+    rs_model_fail(err, err_len, "truth: no data rows after the header");
     goto out;
   }
   ok = true;
