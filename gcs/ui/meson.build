@@ -20,9 +20,11 @@ if gui_found
   ]
 
   ui_sources = files(
+    'pages/rs-airframe-page.c',
     'pages/rs-calib-gates.c',
     'pages/rs-calib-page.c',
     'pages/rs-chart-toolbar.c',
+    'pages/rs-fit-card.c',
     'pages/rs-live-page.c',
     'pages/rs-model-page.c',
     'pages/rs-replay-page.c',
@@ -42,6 +44,7 @@ if gui_found
     'widgets/rs-chart-plot.c',
     'widgets/rs-chart-series.c',
     'widgets/rs-compass.c',
+    'widgets/rs-fit-plot.c',
     'widgets/rs-health-indicator.c',
     'widgets/rs-point-cloud.c',
     'widgets/rs-projection-plot.c',
@@ -55,7 +58,7 @@ if gui_found
     'widgets/rs-trace.c',
   )
 
-  ui_deps = [gtk_dep, epoxy_dep, m_dep, core_dep, model_dep, calib_dep, common_dep]
+  ui_deps = [gtk_dep, epoxy_dep, m_dep, core_dep, model_dep, calib_dep, common_dep, airframe_dep]
   ui_inc = include_directories('.', 'widgets', 'pages')
 
   rigscope_ui_lib = static_library('rigscope-ui',

@@ -158,6 +158,7 @@ rs_application_startup (GApplication *app)
     { "win.page::replay", { "<Alt>2", NULL } },
     { "win.page::calibrate", { "<Alt>3", NULL } },
     { "win.page::model", { "<Alt>4", NULL } },
+    { "win.page::airframe", { "<Alt>5", NULL } },
     { "win.pause-charts", { "<Control>space", NULL } },
     { "win.replay-play", { "<Control>p", NULL } },
     { "win.replay-step(-1)", { "<Control>bracketleft", NULL } },
@@ -235,10 +236,10 @@ rs_application_handle_local_options (GApplication *app, GVariantDict *opts)
   g_variant_dict_lookup (opts, "db", "s", &self->db);
   g_variant_dict_lookup (opts, "session", "s", &self->session);
   g_variant_dict_lookup (opts, "page", "s", &self->page);
-  if (self->page && !g_strv_contains ((const char *[]) { "live", "replay", "calibrate", "model", NULL },
+  if (self->page && !g_strv_contains ((const char *[]) { "live", "replay", "calibrate", "model", "airframe", NULL },
                                       self->page))
     {
-      g_printerr ("rigscope: unknown page '%s': use live, replay, calibrate or model\n", self->page);
+      g_printerr ("rigscope: unknown page '%s': use live, replay, calibrate, model or airframe\n", self->page);
       return 2;
     }
   if (self->baud < 0)
@@ -286,7 +287,7 @@ rs_application_init (RsApplication *self)
     { "session", 's', 0, G_OPTION_ARG_STRING, NULL,
       "Open this recorded session in the Replay page (an id or 'last')", "ID" },
     { "page", 0, 0, G_OPTION_ARG_STRING, NULL,
-      "Page to show first: live, replay, calibrate, model", "NAME" },
+      "Page to show first: live, replay, calibrate, model, airframe", "NAME" },
     { "version", 0, 0, G_OPTION_ARG_NONE, NULL, "Print the version and exit", NULL },
     { NULL }
   };

@@ -3,6 +3,7 @@
 
 #include <math.h>
 
+#include "rs-airframe-page.h"
 #include "rs-calib-page.h"
 #include "rs-helpers.h"
 #include "rs-calibration-set.h"
@@ -629,6 +630,7 @@ rs_window_class_init (RsWindowClass *klass)
   g_type_ensure (RS_TYPE_REPLAY_PAGE);
   g_type_ensure (RS_TYPE_CALIB_PAGE);
   g_type_ensure (RS_TYPE_MODEL_PAGE);
+  g_type_ensure (RS_TYPE_AIRFRAME_PAGE);
   gtk_widget_class_set_template_from_resource (wc, "/io/github/rigscope/Rigscope/ui/rs-window.ui");
 #define CHILD(name) gtk_widget_class_bind_template_child (wc, RsWindow, name)
   CHILD (header);

@@ -54,6 +54,13 @@ if gui_found
         env: ui_test_env, suite: ['ui'], timeout: 120,
         depends: [rig_sim])
     endif
+    ui_test_env_af = ui_test_env
+    ui_test_env_af.set('RS_AF_TESTDATA', af_testdata.full_path())
+    test('ui-airframe-page', xvfb_run,
+      args: ['-a', '-s', '-screen 0 1600x1200x24',
+        executable('test-ui-airframe-page', 'test-airframe-page.c',
+          link_with: ui_test_util, dependencies: rigscope_ui_dep)],
+      env: ui_test_env_af, suite: ['ui'], timeout: 120, depends: [af_testdata])
     # the same pages without GL: the cairo fallbacks
     test('ui-live-page-no-gl', xvfb_run,
       args: ['-a', '-s', '-screen 0 1600x1200x24',
