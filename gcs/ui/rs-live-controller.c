@@ -155,12 +155,22 @@ rs_live_controller_find_port (RsLiveController *self, const char *path)
 void
 rs_live_controller_add_port (RsLiveController *self, const char *path, const char *label)
 {
-  for (guint i = 0; i + 1 < self->extra->len; i += 2)
-    if (g_str_equal (g_ptr_array_index (self->extra, i), path))
-      return;
-  g_ptr_array_add (self->extra, g_strdup (path));
-  g_ptr_array_add (self->extra, label ? g_strdup (label)
-                                      : g_strdup_printf ("%s — pseudo-terminal", path));
+  /* a known path is offered again (it may exist only now: the emulated rig's
+   * pty appears when it starts) and takes the new label if there is one */
+  guint i = 0;
+  while (i + 1 < self->extra->len && !g_str_equal (g_ptr_array_index (self->extra, i), path))
+    i += 2;
+  if (i + 1 >= self->extra->len)
+    {
+      g_ptr_array_add (self->extra, g_strdup (path));
+      g_ptr_array_add (self->extra, label ? g_strdup (label)
+                                          : g_strdup_printf ("%s — pseudo-terminal", path));
+    }
+  else if (label)
+    {
+      g_free (g_ptr_array_index (self->extra, i + 1));
+      g_ptr_array_index (self->extra, i + 1) = g_strdup (label);
+    }
   rs_live_controller_refresh_ports (self);
 }
 

@@ -787,6 +787,8 @@ rs_window_print_state (RsWindow *self)
   RsLinkHealth h;
   gboolean have = rs_live_controller_get_health (self->live, &h);
   g_print ("state: %s\n", rs_source_state_name (rs_live_controller_get_state (self->live)));
+  GObject *port = gtk_drop_down_get_selected_item (GTK_DROP_DOWN (self->port_dropdown));
+  g_print ("port: %s\n", port ? gtk_string_object_get_string (GTK_STRING_OBJECT (port)) : "");
   g_print ("health: %s\n", rs_health_indicator_get_text (self->health));
   if (have)
     g_print ("frames: %" G_GUINT64_FORMAT " ok, %" G_GUINT64_FORMAT " lost\n", h.frames_ok,

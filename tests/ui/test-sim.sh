@@ -18,6 +18,8 @@ if echo "$out" | grep -q '^banner: .*\(was not found\|firmware.elf\)'; then
   exit 77
 fi
 echo "$out" | grep -q '^state: live$' || { cat "$tmp/err"; echo "not live"; exit 1; }
+# the port chooser shows the link it is connected to, not another port
+echo "$out" | grep -q "^port: $tmp/rig0 — emulated rig\$" || { echo "port chooser does not show the emulated rig's link"; exit 1; }
 frames=$(echo "$out" | sed -n 's/^frames: \([0-9]*\) ok.*/\1/p')
 [ "${frames:-0}" -gt 50 ] || { echo "only ${frames:-0} frames"; exit 1; }
 echo "$out" | grep -q '^rig: firmware' || { echo "no STATUS from the rig"; exit 1; }
