@@ -188,9 +188,15 @@ test_record_then_disk_full (void)
   g_assert_true (rs_window_connect (win, rig->link, 9600));
   g_action_group_activate_action (G_ACTION_GROUP (win), "record", NULL);
   g_assert_true (rs_live_controller_is_recording (rs_window_get_controller (win)));
-  ui_test_wait (2300);
+  /* the elapsed time counts up: it reads 00:00:02 after two seconds, not
+   * before (waited for rather than slept: a busy machine may lag) */
+  gint64 started = g_get_monotonic_time ();
+  gint64 end = started + 15 * G_USEC_PER_SEC;
+  while (g_strcmp0 (rs_window_get_record_text (win), "00:00:02") != 0 && g_get_monotonic_time () < end)
+    ui_test_wait (20);
   g_test_message ("record button: %s", rs_window_get_record_text (win));
   g_assert_cmpstr (rs_window_get_record_text (win), ==, "00:00:02");
+  g_assert_cmpint (g_get_monotonic_time () - started, >=, 2 * G_USEC_PER_SEC - 50000);
   g_autoptr (GdkTexture) t = ui_test_screenshot (GTK_WIDGET (win), "recording");
   g_action_group_activate_action (G_ACTION_GROUP (win), "record", NULL);
   g_assert_false (rs_live_controller_is_recording (rs_window_get_controller (win)));
