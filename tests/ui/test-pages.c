@@ -284,7 +284,11 @@ test_calib_collect_live (void)
   g_autoptr (GArray) a = rs_store_read_samples_array (store, good_id, 0, 40, RS_KINDS_SENSORS, &err);
   g_assert_no_error (err);
   rs_calib_page_push_live (page, (const rs_sample *) a->data, a->len);
-  ui_test_wait (1300); /* the gauges refresh, a quick fit runs */
+  /* the page takes the readings in on its refresh: waited for, not slept */
+  gint64 end = g_get_monotonic_time () + 15 * G_USEC_PER_SEC;
+  while (rs_calib_page_get_n_readings (page) <= 200 && g_get_monotonic_time () < end)
+    ui_test_wait (50);
+  ui_test_wait (300); /* the gauges and the quick fit catch up before the screenshot */
   g_test_message ("collected %u readings", rs_calib_page_get_n_readings (page));
   g_assert_cmpuint (rs_calib_page_get_n_readings (page), >, 200);
   g_autoptr (GdkTexture) tex = ui_test_screenshot (GTK_WIDGET (win), "calib-collect");
