@@ -37,6 +37,7 @@ if gui_found
     'rs-live-controller.c',
     'rs-preferences.c',
     'rs-theme.c',
+    'rs-window-link.c',
     'rs-window.c',
     'widgets/rs-attitude-scene.c',
     'widgets/rs-attitude-view.c',
