@@ -4,6 +4,7 @@
 #include <math.h>
 
 #include "rs-time-axis.h" /* rs_nice_step */
+#include "rs-render.h"
 #include "../rs-theme.h"
 
 #define MARGIN_LEFT 62.0
@@ -39,18 +40,6 @@ rs_fit_plot_get_colours (RsFitPlot *self, GdkRGBA *points, GdkRGBA *curve)
     *curve = pal.series[0];
 }
 
-static void
-label (RsFitPlot *self, GtkSnapshot *s, const char *text, double x, double y, double xalign,
-       const GdkRGBA *c)
-{
-  int w, h;
-  pango_layout_set_text (self->layout, text, -1);
-  pango_layout_get_pixel_size (self->layout, &w, &h);
-  gtk_snapshot_save (s);
-  gtk_snapshot_translate (s, &GRAPHENE_POINT_INIT ((float) (x - xalign * w), (float) (y - h / 2.0)));
-  gtk_snapshot_append_layout (s, self->layout, c);
-  gtk_snapshot_restore (s);
-}
 
 /* The range of v[0..n) and of the curve over it, padded by 5 %. */
 static void
@@ -95,7 +84,7 @@ rs_fit_plot_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
   const rs_af_fit *f = self->fit;
   if (!f || !f->npoints || !f->x || !f->y)
     {
-      label (self, snapshot, "No fit", r.origin.x + r.size.width / 2,
+      rs_snapshot_text (snapshot, self->layout, "No fit", r.origin.x + r.size.width / 2,
              r.origin.y + r.size.height / 2, 0.5, &pal.fg_dim);
       return;
     }
@@ -112,7 +101,7 @@ rs_fit_plot_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
       gtk_snapshot_append_color (snapshot, &pal.grid,
                                  &GRAPHENE_RECT_INIT ((float) PX (x), r.origin.y, 1, r.size.height));
       g_snprintf (buf, sizeof buf, "%g", fabs (x) < xs * 1e-6 ? 0 : x);
-      label (self, snapshot, buf, PX (x), r.origin.y + r.size.height + 9, 0.5, &pal.fg_dim);
+      rs_snapshot_text (snapshot, self->layout, buf, PX (x), r.origin.y + r.size.height + 9, 0.5, &pal.fg_dim);
     }
   double ys = rs_nice_step (y1 - y0, MAX (3, (guint) (r.size.height / 28)), FALSE);
   for (double y = ceil (y0 / ys) * ys; y <= y1; y += ys)
@@ -120,13 +109,13 @@ rs_fit_plot_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
       gtk_snapshot_append_color (snapshot, &pal.grid,
                                  &GRAPHENE_RECT_INIT (r.origin.x, (float) PY (y), r.size.width, 1));
       g_snprintf (buf, sizeof buf, "%.4g", fabs (y) < ys * 1e-6 ? 0 : y);
-      label (self, snapshot, buf, r.origin.x - 4, PY (y), 1.0, &pal.fg_dim);
+      rs_snapshot_text (snapshot, self->layout, buf, r.origin.x - 4, PY (y), 1.0, &pal.fg_dim);
     }
   if (f->x_label)
-    label (self, snapshot, f->x_label, r.origin.x + r.size.width / 2,
+    rs_snapshot_text (snapshot, self->layout, f->x_label, r.origin.x + r.size.width / 2,
            r.origin.y + r.size.height + 27, 0.5, &pal.fg);
   if (f->y_label)
-    label (self, snapshot, f->y_label, r.origin.x + 4, r.origin.y + 8, 0, &pal.fg);
+    rs_snapshot_text (snapshot, self->layout, f->y_label, r.origin.x + 4, r.origin.y + 8, 0, &pal.fg);
 
   /* the curve, then the points on top: the data must show even where the
    * fit runs right through them */

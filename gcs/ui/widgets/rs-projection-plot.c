@@ -4,6 +4,7 @@
 #include <math.h>
 
 #include "rs-time-axis.h" /* rs_nice_step */
+#include "rs-render.h"
 #include "../rs-theme.h"
 
 #define MARGIN 26.0
@@ -38,18 +39,6 @@ rs_projection_plot_get_set_colour (RsProjectionPlot *self, guint set, GdkRGBA *o
   *out = set == 0 ? pal.series[3] : pal.series[2];
 }
 
-static void
-label (RsProjectionPlot *self, GtkSnapshot *s, const char *text, double x, double y,
-       double xalign, const GdkRGBA *c)
-{
-  int w, h;
-  pango_layout_set_text (self->layout, text, -1);
-  pango_layout_get_pixel_size (self->layout, &w, &h);
-  gtk_snapshot_save (s);
-  gtk_snapshot_translate (s, &GRAPHENE_POINT_INIT ((float) (x - xalign * w), (float) (y - h / 2.0)));
-  gtk_snapshot_append_layout (s, self->layout, c);
-  gtk_snapshot_restore (s);
-}
 
 static void
 rs_projection_plot_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
@@ -108,11 +97,11 @@ rs_projection_plot_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
 
   char buf[64];
   g_snprintf (buf, sizeof buf, "%s (%s)", plane_axes[self->plane][0], self->unit);
-  label (self, snapshot, buf, r.origin.x + r.size.width, r.origin.y + r.size.height + 10, 1, &pal.fg_dim);
+  rs_snapshot_text (snapshot, self->layout, buf, r.origin.x + r.size.width, r.origin.y + r.size.height + 10, 1, &pal.fg_dim);
   g_snprintf (buf, sizeof buf, "%g", -ext);
-  label (self, snapshot, buf, r.origin.x, r.origin.y + r.size.height + 10, 0, &pal.fg_dim);
+  rs_snapshot_text (snapshot, self->layout, buf, r.origin.x, r.origin.y + r.size.height + 10, 0, &pal.fg_dim);
   g_snprintf (buf, sizeof buf, "%s–%s plane", plane_axes[self->plane][0], plane_axes[self->plane][1]);
-  label (self, snapshot, buf, r.origin.x, MARGIN / 2, 0, &pal.fg);
+  rs_snapshot_text (snapshot, self->layout, buf, r.origin.x, MARGIN / 2, 0, &pal.fg);
   /* legend: which colour is which */
   {
     GdkRGBA c0, c1;
@@ -121,12 +110,12 @@ rs_projection_plot_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
     float ly = r.origin.y + r.size.height + 10;
     float lx = r.origin.x + r.size.width / 2 - 70;
     gtk_snapshot_append_color (snapshot, &c0, &GRAPHENE_RECT_INIT (lx, ly - 3, 6, 6));
-    label (self, snapshot, "raw", lx + 9, ly, 0, &pal.fg_dim);
+    rs_snapshot_text (snapshot, self->layout, "raw", lx + 9, ly, 0, &pal.fg_dim);
     gtk_snapshot_append_color (snapshot, &c1, &GRAPHENE_RECT_INIT (lx + 48, ly - 3, 6, 6));
-    label (self, snapshot, "calibrated", lx + 57, ly, 0, &pal.fg_dim);
+    rs_snapshot_text (snapshot, self->layout, "calibrated", lx + 57, ly, 0, &pal.fg_dim);
   }
   g_snprintf (buf, sizeof buf, "%s ↑ %g", plane_axes[self->plane][1], ext);
-  label (self, snapshot, buf, r.origin.x + r.size.width, MARGIN / 2, 1, &pal.fg_dim);
+  rs_snapshot_text (snapshot, self->layout, buf, r.origin.x + r.size.width, MARGIN / 2, 1, &pal.fg_dim);
 }
 
 static void

@@ -40,3 +40,17 @@ rs_widget_save_png (GtkWidget *widget, const char *path, GError **error)
     }
   return TRUE;
 }
+
+void
+rs_snapshot_text (GtkSnapshot *snapshot, PangoLayout *layout, const char *text, double x,
+                  double y, double xalign, const GdkRGBA *colour)
+{
+  int w, h;
+  pango_layout_set_text (layout, text, -1);
+  pango_layout_get_pixel_size (layout, &w, &h);
+  gtk_snapshot_save (snapshot);
+  gtk_snapshot_translate (snapshot, &GRAPHENE_POINT_INIT ((float) (x - xalign * w),
+                                                          (float) (y - h / 2.0)));
+  gtk_snapshot_append_layout (snapshot, layout, colour);
+  gtk_snapshot_restore (snapshot);
+}
