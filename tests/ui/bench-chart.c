@@ -6,7 +6,15 @@
  * rendering by the window's renderer (GL, software under Xvfb; the
  * benchmark ui-chart-frame-time-cairo runs it with GSK_RENDERER=cairo, the
  * renderer rigscope itself picks on software GL).
- * Prints p50, p99 and the worst frame in ms.
+ * Prints p50, p90, p99 and the worst frame in ms, then two references
+ * drawn by the same renderer into the same window at the same 60 Hz pace,
+ * outside GTK's frame cycle: the last frame's node tree rendered again as
+ * it is (what the renderer alone costs for this picture, with nothing new
+ * in it: no samples, no snapshot, no upload), and the window's background
+ * alone (the floor of any frame of this size). GTK 4.8's GL renderer
+ * repaints the whole window whenever anything in it changes here (Xvfb's
+ * software GL reports no buffer age), so the first reference is the floor
+ * of the charts' frame on this renderer.
  */
 #include <math.h>
 #include <time.h>
@@ -77,6 +85,32 @@ cmp_double (const void *a, const void *b)
   return x < y ? -1 : x > y;
 }
 
+/* n full renders of node into the window, each timed in ms, sorted. */
+static void
+time_renders (GskRenderer *renderer, GskRenderNode *node, double *ms, int n)
+{
+  for (int f = 0; f < n; f++)
+    {
+      gint64 t0 = g_get_monotonic_time ();
+      gsk_renderer_render (renderer, node, NULL);
+      ms[f] = (g_get_monotonic_time () - t0) / 1000.0;
+      g_main_context_iteration (NULL, FALSE);
+      /* at the frame clock's pace, as the frames were drawn */
+      gint64 rest = t0 + G_USEC_PER_SEC / 60 - g_get_monotonic_time ();
+      if (rest > 0)
+        g_usleep (rest);
+    }
+  qsort (ms, n, sizeof *ms, cmp_double);
+}
+
+static void
+print_ms (const char *what, const double *ms, int n)
+{
+  printf ("%s ms: p50 %.2f  p90 %.2f  p99 %.2f  max %.2f\n", what, ms[n / 2],
+          ms[(int) (n * 0.9)], ms[(int) (n * 0.99)], ms[n - 1]);
+}
+
+
 int
 main (int argc, char **argv)
 {
@@ -117,7 +151,7 @@ main (int argc, char **argv)
   GdkFrameClock *clock = gtk_widget_get_frame_clock (box);
   g_signal_connect (clock, "before-paint", G_CALLBACK (on_before_paint), &b);
   g_signal_connect (clock, "after-paint", G_CALLBACK (on_after_paint), &b);
-  gtk_widget_add_tick_callback (box, on_tick, &b, NULL);
+  guint tick = gtk_widget_add_tick_callback (box, on_tick, &b, NULL);
   while (b.n < N_FRAMES)
     g_main_context_iteration (NULL, TRUE);
   double *ms = b.ms;
@@ -133,14 +167,30 @@ main (int argc, char **argv)
   int over = 0;
   for (int f = 0; f < N_FRAMES; f++)
     over += ms[f] > 16;
-  printf ("frame time ms: p50 %.2f  p90 %.2f  p99 %.2f  max %.2f  (goal p99 <= 16); "
-          "%d of %d frames over 16 ms\n",
+  printf ("frame time (new samples appended, layout, snapshot, render, swap) ms: "
+          "p50 %.2f  p90 %.2f  p99 %.2f  max %.2f  (goal p99 <= 16); %d of %d frames over 16 ms\n",
           ms[N_FRAMES / 2], ms[(int) (N_FRAMES * 0.9)], ms[(int) (N_FRAMES * 0.99)],
           ms[N_FRAMES - 1], over, N_FRAMES);
   printf ("process CPU per frame ms (GTK, GL renderer threads, charts; not the X server): "
           "p50 %.2f  p99 %.2f\n", b.cpu_ms[N_FRAMES / 2], b.cpu_ms[(int) (N_FRAMES * 0.99)]);
   printf ("the four charts' snapshots alone, CPU ms per frame: p50 %.2f  p99 %.2f\n",
           b.chart_ms[N_FRAMES / 2], b.chart_ms[(int) (N_FRAMES * 0.99)]);
+
+  /* the references: the renderer alone, whole window, no new data */
+  gtk_widget_remove_tick_callback (box, tick);
+  g_signal_handlers_disconnect_by_data (clock, &b);
+  g_autoptr (GdkPaintable) paintable = gtk_widget_paintable_new (GTK_WIDGET (win));
+  GtkSnapshot *snap = gtk_snapshot_new ();
+  gdk_paintable_snapshot (paintable, snap, win_w, win_h);
+  g_autoptr (GskRenderNode) scene = gtk_snapshot_free_to_node (snap);
+  GskRenderer *renderer = gtk_native_get_renderer (native);
+  time_renders (renderer, scene, ms, N_FRAMES);
+  print_ms ("reference: the same picture rendered again, nothing new", ms, N_FRAMES);
+  GdkRGBA bg = { 0.965f, 0.961f, 0.957f, 1 };
+  g_autoptr (GskRenderNode) empty = gsk_color_node_new (&bg, &GRAPHENE_RECT_INIT (0, 0, win_w, win_h));
+  time_renders (renderer, empty, ms, N_FRAMES);
+  print_ms ("reference: an empty window of the same size", ms, N_FRAMES);
+
   double load[3] = { 0 };
   FILE *la = fopen ("/proc/loadavg", "r");
   if (la)

@@ -6,9 +6,12 @@
 
 #include "rs-trace.h"
 
-/* Device columns a tile: small enough that the newest tile, the one
- * redrawn and uploaded every frame, is cheap. */
-#define TILE 64
+/* Device columns a tile. Small enough that the newest tile, the one
+ * redrawn and uploaded every frame, is cheap (a copy of 256 × height
+ * pixels); large enough that the renderer has few textures to draw: GL on
+ * llvmpipe spends per texture drawn, and 64-column tiles (80 textures in
+ * the benchmark's window) cost about a millisecond a frame more. */
+#define TILE 256
 
 typedef struct {
   gint64 index;        /* columns [index·TILE, (index + 1)·TILE) */
