@@ -77,6 +77,9 @@ if gui_found
     benchmark('ui-chart-frame-time-cairo', xvfb_run,
       args: ['-a', '-s', '-screen 0 1600x1200x24', bench_chart],
       env: ui_test_env_cairo, timeout: 300)
+    benchmark('ui-live-cpu', xvfb_run,
+      args: ['-a', '-s', '-screen 0 1600x1200x24', files('bench-live-cpu.sh'), rigscope_gui],
+      env: ui_test_env, timeout: 120)
   else
     message('xvfb-run not found: the GUI tests are skipped (install xvfb and xauth)')
   endif
