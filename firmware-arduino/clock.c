@@ -7,6 +7,7 @@
 #include <util/atomic.h>
 
 #include "board.h"
+#include "sensor_math.h"
 
 volatile uint8_t clock_work;
 static volatile uint32_t imu_ticks;
@@ -37,7 +38,9 @@ static inline uint32_t ovf_for(uint16_t t) {
 
 ISR(TIMER1_CAPT_vect) {
   uint16_t icr = ICR1;
-  uint32_t t = (ovf_for(icr) << 16) | icr;
+  uint16_t tcnt = TCNT1;
+  uint8_t tov = (TIFR1 & (1u << TOV1)) != 0; /* after TCNT1: see timer_capture_ticks */
+  uint32_t t = timer_capture_ticks(ovf_count, tov, tcnt, icr);
   if (clock_echo.state == ECHO_WAIT_RISE) {
     clock_echo.rise = t;
     clock_echo.state = ECHO_WAIT_FALL;

@@ -73,6 +73,14 @@ uint8_t qmc_odr_for_period(uint8_t period_ms) {
   return 3;   /* 200 Hz */
 }
 
+uint32_t timer_capture_ticks(uint32_t ovf, uint8_t tov_pending, uint16_t tcnt, uint16_t icr) {
+  /* a flagged wrap belongs to the timer value when that value is small */
+  if (tov_pending && tcnt < 0x8000u)
+    ovf++;
+  uint32_t now = ovf << 16 | tcnt;
+  return now - (uint16_t)(tcnt - icr);
+}
+
 uint16_t sonar_echo_field(uint8_t rose, uint8_t fell, uint32_t width_us,
                           uint32_t timeout_us) {
   if (!rose)

@@ -50,6 +50,18 @@ uint8_t qmc_odr_for_period(uint8_t period_ms);
 
 /* ---- HC-SR04 -------------------------------------------------------------- */
 /*
+ * The 32-bit Timer1 tick time of an input capture, worked out from a read
+ * of the timer made after it in the capture's interrupt: ovf is the
+ * overflow count, tov_pending whether an overflow is flagged but not yet
+ * counted (read after tcnt), tcnt the timer then, icr the capture. The
+ * capture is placed before "now" rather than given the overflow count of
+ * its own: the overflow interrupt may have counted a wrap that came after
+ * the edge (an edge 1 us before a wrap read as 32.8 ms late). Valid while
+ * the interrupt runs within one timer period (32.8 ms) of the edge.
+ */
+uint32_t timer_capture_ticks(uint32_t ovf, uint8_t tov_pending, uint16_t tcnt, uint16_t icr);
+
+/*
  * The echo field for a measurement. rose/fell: edges seen; width_us: the
  * pulse when both were; timeout_us: the no-echo limit.
  */

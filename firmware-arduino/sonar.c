@@ -52,9 +52,9 @@ uint8_t sonar_poll(uint16_t *echo_us) {
   }
   /* the rise must come within RISE_TIMEOUT of the trigger, the fall
    * within ECHO_TIMEOUT of the rise */
-  if (st == ECHO_WAIT_RISE && now - trig_ticks < RISE_TIMEOUT_TICKS)
+  if (st == ECHO_WAIT_RISE && (int32_t)(now - trig_ticks) < (int32_t)RISE_TIMEOUT_TICKS)
     return 0;
-  if (st == ECHO_WAIT_FALL && now - rise < ECHO_TIMEOUT_TICKS)
+  if (st == ECHO_WAIT_FALL && (int32_t)(now - rise) < (int32_t)ECHO_TIMEOUT_TICKS)
     return 0;
   clock_echo_disarm();
   active = 0;

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "avr_ioport.h"
+#include "avr_timer.h"
 #include "avr_twi.h"
 #include "avr_uart.h"
 #include "sim_avr.h"
@@ -17,6 +18,7 @@
 /* ATmega328P I/O addresses (data space) */
 #define R_TWSR 0xB9
 #define R_TWCR 0xBC
+#define R_TIFR1 0x36
 #define TWCR_TWINT 0x80
 #define TWCR_TWEN 0x04
 #define R_DDRC 0x27
@@ -137,6 +139,51 @@ static void twcr_fix(struct avr_t *avr, avr_io_addr_t addr, uint8_t v, void *par
     avr->data[R_TWCR] &= (uint8_t)~TWCR_TWINT;
     b->twint_fixes++;
   }
+}
+
+/* ---- Timer1: simavr 1.6's TIFR1 ------------------------------------------ */
+
+/* simavr 1.6 clears every pending Timer1 flag on any write to TIFR1, where
+ * an AVR clears only those written as 1: the firmware's TIFR1 = ICF1 (or
+ * OCF1B) then lost an overflow flagged a moment before (its clock stepped
+ * back 32.8 ms and an echo timed across it read as no echo) or an IMU tick.
+ * Each vector's clears are noted (cycle); after simavr's TIFR1 handler, the
+ * ones it cleared in this write without a 1 written to them are raised
+ * again. */
+static void t1_flag_pending(struct avr_irq_t *irq, uint32_t value, void *param) {
+  struct rig_t1_flag *f = param;
+  if (!value)
+    f->cleared_at = f->board->avr->cycle;
+}
+
+static void tifr1_fix(struct avr_t *avr, avr_io_addr_t addr, uint8_t v, void *param) {
+  rig_board *b = param;
+  for (int i = 0; i < 4; i++) {
+    struct rig_t1_flag *f = &b->t1_flags[i];
+    avr_int_vector_t *vec = f->vector;
+    if (!vec || f->cleared_at != avr->cycle || vec->raised.reg != addr)
+      continue;
+    if (v & (1u << vec->raised.bit))
+      continue; /* written as 1: cleared as it should be */
+    avr_raise_interrupt(avr, vec);
+    b->tifr_fixes++;
+  }
+}
+
+static void timer1_fix_install(rig_board *b) {
+  avr_timer_t *t1 = NULL;
+  for (avr_io_t *io = b->avr->io_port; io && !t1; io = io->next)
+    if (io->kind && !strcmp(io->kind, "timer") && ((avr_timer_t *)io)->name == '1')
+      t1 = (avr_timer_t *)io;
+  if (!t1)
+    return;
+  avr_int_vector_t *vecs[4] = {&t1->overflow, &t1->icr, &t1->comp[AVR_TIMER_COMPA].interrupt,
+                               &t1->comp[AVR_TIMER_COMPB].interrupt};
+  for (int i = 0; i < 4; i++) {
+    b->t1_flags[i] = (struct rig_t1_flag){.board = b, .vector = vecs[i], .cleared_at = UINT64_MAX};
+    avr_irq_register_notify(vecs[i]->irq + AVR_INT_IRQ_PENDING, t1_flag_pending, &b->t1_flags[i]);
+  }
+  avr_register_io_write(b->avr, R_TIFR1, tifr1_fix, b);
 }
 
 /* The sensor boards' pull-ups hold SDA and SCL high; a slave stuck
@@ -411,6 +458,7 @@ int rig_board_init(rig_board *b, const rig_board_cfg *cfg) {
   avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_TWI_GETIRQ(0), TWI_IRQ_STATUS),
                           twi_status, b);
   avr_register_io_write(avr, R_TWCR, twcr_fix, b);
+  timer1_fix_install(b);
   b->twi_vector = find_io(avr, "twi");
   b->scl_level = 1;
   avr_ioport_external_t pullups = {.name = 'C', .mask = 0x30, .value = 0x30};

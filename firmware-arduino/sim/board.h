@@ -52,7 +52,7 @@ typedef struct {
 int rig_byteq_put(rig_byteq *q, uint8_t v);
 int rig_byteq_get(rig_byteq *q, uint8_t *v);
 
-typedef struct {
+typedef struct rig_board {
   rig_board_cfg cfg;
   struct avr_t *avr;
   void *elf; /* simavr's elf_firmware_t, kept to be freed */
@@ -69,6 +69,13 @@ typedef struct {
   int twi_last;              /* last master action: 1 SLA+W, 2 SLA+R, 3 data */
   void *twi_vector;          /* the TWI interrupt vector, for the TWINT fix */
   uint32_t twint_fixes, twsr_fixes;
+  /* Timer1's flags, for the TIFR1 fix: each vector and when it was last cleared */
+  struct rig_t1_flag {
+    struct rig_board *board;
+    void *vector;              /* simavr's avr_int_vector_t */
+    uint64_t cleared_at;       /* cycle */
+  } t1_flags[4];
+  uint32_t tifr_fixes;
   /* hung bus */
   int hung, hang_done;
   uint32_t scl_edges;

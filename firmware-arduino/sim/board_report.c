@@ -130,6 +130,7 @@ void rig_board_write_stats(const rig_board *b, FILE *f) {
              "\"hang_suppressed\": %u, \"hung\": %d, \"hang_released\": %d, \"scl_clocks\": %u},\n",
           b->bus.starts, b->bus.nacks, b->twint_fixes, b->twsr_fixes, b->hang_suppressed,
           b->hung, b->hang_done, b->scl_edges);
+  fprintf(f, "  \"timer1\": {\"tifr_fixes\": %u},\n", b->tifr_fixes);
   fprintf(f, "  \"mpu6050\": {\"samples\": %u},\n", b->mpu.samples_latched);
   fprintf(f, "  \"hmc5883l\": {\"measurements\": %u, \"latched\": %u, \"overflows\": %u},\n",
           b->hmc.measurements, b->hmc.latched, b->hmc.overflows);

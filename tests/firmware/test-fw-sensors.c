@@ -78,6 +78,24 @@ static void test_sonar_field(void) {
   CHECK_EQ(sonar_echo_field(1, 1, 0, 38000), 1); /* never "no sensor" */
 }
 
+static void test_capture_time(void) {
+  /* an edge 2 ticks before wrap 7, read 16 ticks after the wrap */
+  uint32_t want = (6ul << 16) | 0xFFFEu;
+  CHECK_EQ(timer_capture_ticks(7, 0, 0x0010, 0xFFFE), want); /* the overflow ISR ran first */
+  CHECK_EQ(timer_capture_ticks(6, 1, 0x0010, 0xFFFE), want); /* the wrap still flagged */
+  CHECK_EQ(timer_capture_ticks(6, 0, 0xFFFF, 0xFFFE), want); /* read before the wrap */
+  CHECK_EQ(timer_capture_ticks(6, 1, 0xFFFF, 0xFFFE), want); /* flagged after the read */
+  /* an edge just after the wrap, the wrap flagged or counted */
+  CHECK_EQ(timer_capture_ticks(6, 1, 0x0040, 0x0003), (7ul << 16) | 3u);
+  CHECK_EQ(timer_capture_ticks(7, 0, 0x0040, 0x0003), (7ul << 16) | 3u);
+  /* no wrap near: the capture's own time */
+  CHECK_EQ(timer_capture_ticks(3, 0, 0x5000, 0x4F00), (3ul << 16) | 0x4F00u);
+  /* the width of an echo across a wrap */
+  uint32_t rise = timer_capture_ticks(7, 0, 0x0010, 0xFFFE);
+  uint32_t fall = timer_capture_ticks(7, 0, 0x36C0, 0x36B0);
+  CHECK_EQ(fall - rise, 0x36B2u);
+}
+
 static void test_batches(void) {
   mag_batch mb;
   int16_t s[3] = {1, 2, 3}, o[3] = {5, RS_MAG_OVERFLOW, 6};
@@ -167,6 +185,7 @@ int main(void) {
   test_mpu();
   test_hmc();
   test_sonar_field();
+  test_capture_time();
   test_batches();
   test_text();
   test_time();

@@ -15,7 +15,7 @@ endforeach
 # rig-sim running the probe firmware: each part through simavr
 if sim_found
   test_sim_probe = executable('test-sim-probe', 'test-sim-probe.c', dependencies: sim_parts_dep)
-  foreach c : ['mpu', 'mag-gy87', 'mag-direct', 'mag-qmc', 'mag-none', 'range', 'clone',
+  foreach c : ['mpu', 'mag-gy87', 'mag-direct', 'mag-qmc', 'mag-none', 'range', 'clone', 'timer-flags',
                'hang-hold', 'hang-silent', 'hang-timed', 'unplug', 'unplug-every']
     test('sim-probe-' + c, test_sim_probe, args: [rig_sim, probe_elf, c],
       suite: ['sim'], timeout: 60, depends: [rig_sim, probe_elf])

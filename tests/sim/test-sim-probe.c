@@ -197,6 +197,18 @@ fail:
   sim_test_failures++;
 }
 
+/* simavr 1.6 cleared every pending Timer1 flag on any TIFR1 write; the
+ * board restores those not written as 1 */
+static void case_timer_flags(void) {
+  if (start("timer-flags", NULL))
+    goto fail;
+  EXPECT("F", "F kept cleared");
+  EXPECT("F", "F kept cleared");
+  return;
+fail:
+  sim_test_failures++;
+}
+
 static void case_clone(void) {
   const char *x[] = {"--mpu-whoami", "0x70", NULL};
   if (start("clone", x))
@@ -309,6 +321,7 @@ int main(int argc, char **argv) {
   else if (!strncmp(c, "mag-", 4)) case_mag(c + 4);
   else if (!strcmp(c, "range")) case_range();
   else if (!strcmp(c, "clone")) case_clone();
+  else if (!strcmp(c, "timer-flags")) case_timer_flags();
   else if (!strcmp(c, "hang-hold")) case_hang("hold");
   else if (!strcmp(c, "hang-silent")) case_hang("silent");
   else if (!strcmp(c, "hang-timed")) case_hang_timed();

@@ -14,6 +14,8 @@
  *   T                 -> T ms                  uptime
  *   S ms              -> OK                    wait
  *   C                 -> OK                    bus recovery: 9 SCL clocks, STOP
+ *   F                 -> F kept|lost cleared|stuck  Timer1's overflow flag when
+ *                                              another TIFR1 flag is cleared, then its own
  *
  * Values are hex except n, ms and us. TWI is polled with timeouts, written
  * for the real TWI (TWINT cleared by writing 1, datasheet status codes).
@@ -231,6 +233,25 @@ static void cmd_status(void) {
   putc_('\n');
 }
 
+/* Timer1's flags: writing a 1 to one TIFR1 flag clears that flag only */
+static void cmd_flags(void) {
+  TCCR1A = 0;
+  TCCR1B = (1 << CS10); /* clk/1: a wrap every 4.1 ms */
+  TIFR1 = 0xFF;
+  uint16_t n = 0;
+  while (!(TIFR1 & (1 << TOV1)))
+    if (++n == 0) {
+      puts_("F none\n");
+      return;
+    }
+  TIFR1 = (1 << ICF1);
+  uint8_t kept = TIFR1 & (1 << TOV1);
+  TIFR1 = (1 << TOV1);
+  uint8_t cleared = !(TIFR1 & (1 << TOV1));
+  puts_(kept ? "F kept" : "F lost");
+  puts_(cleared ? " cleared\n" : " stuck\n");
+}
+
 /* HC-SR04: TRIG PB1, ECHO PB0 = ICP1; Timer1 at prescaler 64 (4 µs) */
 static void cmd_echo(void) {
   TCCR1A = 0;
@@ -303,6 +324,7 @@ static void execute(void) {
     break;
   case 'X': if (parse_args(rest, 16) == 0 && nargs == 1) cmd_status(); else puts_("ERR\n"); break;
   case 'E': cmd_echo(); break;
+  case 'F': cmd_flags(); break;
   case 'T': puts_("T "); putdec(millis_()); putc_('\n'); break;
   case 'S': wait_ms((uint32_t)strtol(rest, NULL, 10)); puts_("OK\n"); break;
   case 'C': cmd_recover(); break;
