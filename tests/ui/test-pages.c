@@ -528,6 +528,20 @@ test_model_page (void)
       if (axis < 2)
         g_assert_cmpuint (meas, >, 500);
     }
+  /* with the model's curve hidden, the truth shows whole */
+  for (guint axis = 0; axis < 3; axis++)
+    rs_strip_chart_set_series_visible (rs_model_page_get_chart (page, axis), 2, FALSE);
+  g_autoptr (GdkTexture) tex_truth = ui_test_screenshot (GTK_WIDGET (win), "model-page-truth");
+  for (guint axis = 0; axis < 3; axis++)
+    {
+      RsStripChart *chart = rs_model_page_get_chart (page, axis);
+      guint truth = chart_pixels (chart, GTK_WIDGET (win), tex_truth, 1);
+      guint model = chart_pixels (chart, GTK_WIDGET (win), tex_truth, 2);
+      g_test_message ("model hidden, axis %u: truth %u, model %u pixels", axis, truth, model);
+      g_assert_cmpuint (truth, >, 500);
+      g_assert_cmpuint (model, ==, 0);
+      rs_strip_chart_set_series_visible (chart, 2, TRUE);
+    }
   /* another estimator, another result */
   rs_model_page_set_estimator (page, RS_EST_STRAPDOWN);
   rs_residual_summary strap;
