@@ -23,7 +23,7 @@ gboolean rs_cli_parse_options(int *argc, char ***argv, const char *params,
 gboolean rs_cli_no_arguments(int argc, char **argv) {
   if (argc <= 1)
     return TRUE;
-  rs_cli_error("unexpected argument '%s' (see '%s --help')", argv[1], argv[0]);
+  rs_cli_error("unexpected argument '%s' (see 'rigscope-cli %s --help')", argv[1], argv[0]);
   return FALSE;
 }
 

@@ -435,7 +435,7 @@ int rs_cli_calibrate(int argc, char **argv) {
   rs_calib_kind kind = RS_CALIB_MAG;
   if (!ok) {
   } else if (argc != 2 || !rs_calib_kind_parse(argv[1], &kind)) {
-    rs_cli_error("calibrate needs what to calibrate: mag, accel or gyro (see 'calibrate "
+    rs_cli_error("calibrate needs what to calibrate: mag, accel or gyro (see 'rigscope-cli calibrate "
                  "--help')");
   } else if (!o.input == !o.session) {
     rs_cli_error("calibrate needs either --input F.csv or --session N");

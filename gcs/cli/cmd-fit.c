@@ -84,7 +84,7 @@ int rs_cli_fit(int argc, char **argv) {
   if (!ok)
     return RS_EXIT_USAGE;
   if (argc != 2 || strcmp(argv[1], "motor")) {
-    rs_cli_error("say what to fit: 'rigscope-cli fit motor --input F.csv' (see 'fit --help')");
+    rs_cli_error("say what to fit: 'rigscope-cli fit motor --input F.csv' (see 'rigscope-cli fit --help')");
     return RS_EXIT_USAGE;
   }
   if (!input) {

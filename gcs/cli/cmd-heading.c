@@ -53,7 +53,7 @@ int rs_cli_heading(int argc, char **argv) {
   if (!ok)
     return RS_EXIT_USAGE;
   if (argc != 1 || !calib || !input) {
-    rs_cli_error("heading needs --calib C.json and --input F.csv (see 'heading --help')");
+    rs_cli_error("heading needs --calib C.json and --input F.csv (see 'rigscope-cli heading --help')");
     return RS_EXIT_USAGE;
   }
   if (accel_unit && strcmp(accel_unit, "g") && strcmp(accel_unit, "m/s2")) {

@@ -48,7 +48,7 @@ int rs_cli_import(int argc, char **argv) {
   if (!ok)
     return RS_EXIT_USAGE;
   if (argc != 2) {
-    rs_cli_error("import needs one CAPTURE file (see 'import --help')");
+    rs_cli_error("import needs one CAPTURE file (see 'rigscope-cli import --help')");
     return RS_EXIT_USAGE;
   }
   if (baud < 0) {

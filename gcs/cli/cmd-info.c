@@ -24,8 +24,8 @@ int rs_cli_info(int argc, char **argv) {
           "port was gone, and what the rig itself reported."))
     return RS_EXIT_USAGE;
   if (argc != 2) {
-    rs_cli_error(argc < 2 ? "info needs a SESSION (see 'info --help')"
-                          : "info takes one SESSION (see 'info --help')");
+    rs_cli_error(argc < 2 ? "info needs a SESSION (see 'rigscope-cli info --help')"
+                          : "info takes one SESSION (see 'rigscope-cli info --help')");
     return RS_EXIT_USAGE;
   }
   g_autoptr(GError) error = NULL;

@@ -239,7 +239,7 @@ int rs_cli_model(int argc, char **argv) {
   if (airframe && !input && !session)
     return airframe_summary(airframe);
   if (!input == !session) {
-    rs_cli_error("model needs one of --input F.csv or --session N (see 'model --help')");
+    rs_cli_error("model needs one of --input F.csv or --session N (see 'rigscope-cli model --help')");
     return RS_EXIT_USAGE;
   }
   if (out && !strcmp(out, "-") && json) {

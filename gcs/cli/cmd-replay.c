@@ -130,7 +130,7 @@ int rs_cli_replay(int argc, char **argv) {
           "Example: rigscope-cli replay last --speed 10 --kinds imu,mag"))
     return RS_EXIT_USAGE;
   if (argc != 2) {
-    rs_cli_error("replay needs one SESSION (see 'replay --help')");
+    rs_cli_error("replay needs one SESSION (see 'rigscope-cli replay --help')");
     return RS_EXIT_USAGE;
   }
   if (!(speed >= RS_REPLAY_SPEED_MIN && speed <= RS_REPLAY_SPEED_MAX)) {

@@ -7,11 +7,9 @@
 #include "cli.h"
 #include "rs_proto.h"
 
+/* in the order of a day's work: find the port, record, look, export;
+ * then calibration, the model, the airframe */
 static const rs_cli_command commands[] = {
-  {"version", "print the version of rigscope and of its protocol", rs_cli_version},
-  {"fit", "fit motor-test logs: C_R, omega_b, c_T, c_M, T_m with their errors", rs_cli_fit},
-  {"airframe", "an airframe file from measured parts and motor fits", rs_cli_airframe},
-  {"model", "attitude estimators over a CSV or session, residuals; synthetic data", rs_cli_model},
 #ifdef RS_HAVE_CORE
   {"ports", "list the serial ports (USB description, VID:PID, serial number)", rs_cli_ports},
   {"record", "record the rig's link into the session library", rs_cli_record},
@@ -23,6 +21,10 @@ static const rs_cli_command commands[] = {
 #endif
   {"calibrate", "fit a magnetometer, accelerometer or gyro calibration, with quality gates", rs_cli_calibrate},
   {"heading", "tilt-compensated compass heading of each row of a CSV file", rs_cli_heading},
+  {"model", "attitude estimators over a CSV or session, residuals; synthetic data", rs_cli_model},
+  {"fit", "fit motor-test logs: C_R, omega_b, c_T, c_M, T_m with their errors", rs_cli_fit},
+  {"airframe", "an airframe file from measured parts and motor fits", rs_cli_airframe},
+  {"version", "print the version of rigscope and of its protocol", rs_cli_version},
 };
 
 static void usage(FILE *to) {
@@ -36,7 +38,7 @@ static void usage(FILE *to) {
 gboolean rs_cli_parse(GOptionContext *ctx, int *argc, char ***argv) {
   g_autoptr(GError) err = NULL;
   if (!g_option_context_parse(ctx, argc, argv, &err)) {
-    rs_cli_error("%s (see '%s --help')", err->message, (*argv)[0]);
+    rs_cli_error("%s (see 'rigscope-cli %s --help')", err->message, (*argv)[0]);
     return FALSE;
   }
   return TRUE;
@@ -72,7 +74,9 @@ int main(int argc, char **argv) {
     return rs_cli_version(1, argv + 1);
   for (size_t i = 0; i < G_N_ELEMENTS(commands); i++) {
     if (!strcmp(argv[1], commands[i].name)) {
-      g_set_prgname(commands[i].name);
+      /* "Usage: rigscope-cli record [OPTION…]" in --help */
+      g_autofree char *prg = g_strdup_printf("rigscope-cli %s", commands[i].name);
+      g_set_prgname(prg);
       return commands[i].run(argc - 1, argv + 1);
     }
   }

@@ -534,6 +534,9 @@ static void errors(void) {
     result hr = run(hv);
     g_assert_cmpint(hr.status, ==, 0);
     g_assert_nonnull(strstr(hr.out, "Usage:"));
+    /* the usage line names the whole command, as it is typed */
+    g_autofree char *typed = g_strdup_printf("rigscope-cli %s [OPTION", cmds[i]);
+    g_assert_nonnull(strstr(hr.out, typed));
     result_clear(&hr);
   }
   g_subprocess_send_signal(r, SIGTERM);
