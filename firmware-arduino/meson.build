@@ -70,6 +70,9 @@ if fw_found
     output: 'firmware.elf',
     command: [avr_gcc, fw_ldflags, '-o', '@OUTPUT@', '@INPUT@'],
     build_by_default: true,
+    # an installed rig-sim (and rigscope --sim) runs this one
+    install: true,
+    install_dir: get_option('datadir') / 'rigscope',
   )
   firmware_elf = fw_elf # the name rig-sim (sim/meson.build) looks for
   fw_hex = custom_target('firmware.hex',
@@ -77,6 +80,8 @@ if fw_found
     output: 'firmware.hex',
     command: [avr_objcopy, '-O', 'ihex', '-j', '.text', '-j', '.data', '@INPUT@', '@OUTPUT@'],
     build_by_default: true,
+    install: true,
+    install_dir: get_option('datadir') / 'rigscope',
   )
   fw_size_script = files('fw-size.py')
   # printed on every build that relinks; also written to firmware-size.txt

@@ -31,7 +31,8 @@ if sim_found
   rig_sim = executable('rig-sim',
     'rig-sim.c', 'rig_opts.c', 'board.c', 'board_report.c', 'hostport.c',
     dependencies: [sim_parts_dep, simavr_dep, elf_dep, m_dep, dependency('threads')],
-    c_args: ['-D_GNU_SOURCE', '-DRIG_SIM_DEFAULT_FIRMWARE="' + rig_sim_default_fw + '"'],
+    c_args: ['-D_GNU_SOURCE', '-DRIG_SIM_DEFAULT_FIRMWARE="' + rig_sim_default_fw + '"',
+             '-DRIG_SIM_INSTALLED_FIRMWARE="' + (get_option('prefix') / get_option('datadir') / 'rigscope' / 'firmware.elf') + '"'],
     link_args: ['-lutil'],
     install: true,
   )

@@ -21,6 +21,15 @@
 #ifndef RIG_SIM_DEFAULT_FIRMWARE
 #define RIG_SIM_DEFAULT_FIRMWARE "firmware.elf"
 #endif
+#ifndef RIG_SIM_INSTALLED_FIRMWARE
+#define RIG_SIM_INSTALLED_FIRMWARE RIG_SIM_DEFAULT_FIRMWARE
+#endif
+
+/* the build tree's firmware while it is there, else the installed one */
+static const char *default_firmware(void) {
+  return access(RIG_SIM_DEFAULT_FIRMWARE, R_OK) == 0 ? RIG_SIM_DEFAULT_FIRMWARE
+                                                      : RIG_SIM_INSTALLED_FIRMWARE;
+}
 
 #define SLICE_S 0.002          /* simulated time between host I/O passes */
 #define PTY_PENDING 16384u     /* downlink bytes held back for a slow reader */
@@ -202,7 +211,7 @@ static int run(rig_sim *s) {
 int main(int argc, char **argv) {
   static rig_sim sim;
   rig_sim *s = &sim;
-  int r = rig_opts_parse(&s->o, argc, argv, RIG_SIM_DEFAULT_FIRMWARE);
+  int r = rig_opts_parse(&s->o, argc, argv, default_firmware());
   if (r)
     return r == 1 ? 0 : 2;
   rig_opts *o = &s->o;

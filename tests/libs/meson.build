@@ -9,3 +9,23 @@ foreach v : ['core_lib', 'sim_parts_lib', 'fw_logic_lib', 'rigscope_ui_lib']
 endforeach
 test('lib-exported-symbols', find_program('exported-symbols.sh'), args: symbol_libs,
   suite: ['unit'])
+
+# what `meson install` puts in place
+install_want = []
+if core_found
+  install_want += ['bin/rigscope-cli']
+endif
+if sim_found
+  install_want += ['bin/rig-sim', 'share/rigscope/firmware.elf', 'share/rigscope/firmware.hex']
+endif
+if gui_found
+  install_want += ['bin/rigscope', 'share/applications/io.github.rigscope.Rigscope.desktop',
+                   'share/metainfo/io.github.rigscope.Rigscope.metainfo.xml',
+                   'share/icons/hicolor/scalable/apps/io.github.rigscope.Rigscope.svg',
+                   'share/glib-2.0/schemas/io.github.rigscope.Rigscope.gschema.xml']
+endif
+if install_want.length() > 0
+  test('install', find_program('install.sh'),
+    args: [find_program('meson').full_path(), meson.project_build_root()] + install_want,
+    suite: ['install'], timeout: 120)
+endif
