@@ -9,17 +9,7 @@ cli=$1
 gen=$2
 d=$(mktemp -d) || exit 1
 trap 'rm -rf "$d"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-
-# expect CODE NEEDLE CMD...: exit status CODE and NEEDLE in stderr
-expect() {
-  code=$1 needle=$2
-  shift 2
-  "$@" >"$d/out" 2>"$d/err"
-  got=$?
-  [ "$got" -eq "$code" ] || { cat "$d/err" >&2; fail "$* exited $got, wanted $code"; }
-  grep -q -- "$needle" "$d/err" || { cat "$d/err" >&2; fail "$* did not say '$needle'"; }
-}
+. "$(dirname "$0")/../cli-expect.sh"
 
 "$gen" log lesson >"$d/lesson.csv" || fail "generating the lesson log"
 "$cli" fit motor --input "$d/lesson.csv" --json >"$d/fits.json" || fail "fit motor on the lesson log"

@@ -2,7 +2,7 @@
 /* Raw counts to SI: scale factors, axis mapping, range, the rig clock. */
 #include <string.h>
 
-#include "check.h"
+#include "../common/check.h"
 #include "rs-convert.h"
 
 #define DEG (3.14159265358979323846 / 180.0)

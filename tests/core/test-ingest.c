@@ -2,7 +2,7 @@
 /* Bytes to timed frames: chunking, clock across a wrap, restarts, losses. */
 #include <string.h>
 
-#include "check.h"
+#include "../common/check.h"
 #include "rs-ingest.h"
 
 #define MAX_FRAMES 4096

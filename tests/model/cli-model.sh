@@ -8,17 +8,7 @@ set -u
 cli=$1
 d=$(mktemp -d) || exit 1
 trap 'rm -rf "$d"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-
-# expect CODE NEEDLE CMD...: exit status CODE and NEEDLE in stderr
-expect() {
-  code=$1 needle=$2
-  shift 2
-  "$@" >"$d/out" 2>"$d/err"
-  got=$?
-  [ "$got" -eq "$code" ] || { cat "$d/err" >&2; fail "$* exited $got, wanted $code"; }
-  grep -q -- "$needle" "$d/err" || { cat "$d/err" >&2; fail "$* did not say '$needle'"; }
-}
+. "$(dirname "$0")/../cli-expect.sh"
 
 # 40 s of the flight manoeuvre with its truth
 "$cli" model --simulate flight --seconds 40 --out "$d/in.csv" --truth-out "$d/truth.csv" \
