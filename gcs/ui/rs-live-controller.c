@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "rs-live-controller.h"
 
+#include <string.h>
+
 #include "rs-serial.h"
 #include "rs-store.h"
 
@@ -57,7 +59,8 @@ port_label (const RsPortInfo *p)
 {
   g_autofree char *base = g_path_get_basename (p->path);
   GString *s = g_string_new (p->pty ? p->path : base);
-  if (p->description && *p->description)
+  /* a built-in UART's description is its own name: say it once */
+  if (p->description && *p->description && strcmp (p->description, s->str) != 0)
     g_string_append_printf (s, " — %s", p->description);
   else if (p->pty)
     g_string_append (s, " — pseudo-terminal");
