@@ -55,7 +55,15 @@ on_progress (double fraction, guint64 rows, gpointer data)
   Job *j = g_task_get_task_data (task);
   Tick *t = g_new (Tick, 1);
   *t = (Tick) { j, g_object_ref (task), fraction, rows };
-  g_main_context_invoke_full (j->context, G_PRIORITY_DEFAULT, deliver_tick, t, tick_free);
+  /* always through the caller's loop, in order: g_main_context_invoke would
+   * run it here, in this thread, whenever it could acquire the context (the
+   * main thread between iterations), with GTK calls off the main thread and
+   * an older figure queued earlier arriving after the last */
+  GSource *src = g_idle_source_new ();
+  g_source_set_priority (src, G_PRIORITY_DEFAULT);
+  g_source_set_callback (src, deliver_tick, t, tick_free);
+  g_source_attach (src, j->context);
+  g_source_unref (src);
 }
 
 static void
