@@ -28,19 +28,22 @@ if gui_found
   ui_test_env_no_gl.set('GDK_DEBUG', 'gl-disable')
   ui_test_util = static_library('ui-test-util', 'ui-test-util.c', 'ui-fixture.c',
     dependencies: rigscope_ui_dep)
+  # suite ui-sanitize: the page and widget tests quick enough to run again
+  # in the ASan/UBSan tree (./dev test); the window's and the emulated
+  # rig's are too slow there
   ui_tests = {
-    'ui-strip-chart': 'test-strip-chart.c',
-    'ui-live-page': 'test-live-page.c',
-    'ui-pages': 'test-pages.c',
-    'ui-window': 'test-window.c',
+    'ui-strip-chart': ['test-strip-chart.c', ['ui', 'ui-sanitize']],
+    'ui-live-page': ['test-live-page.c', ['ui', 'ui-sanitize']],
+    'ui-pages': ['test-pages.c', ['ui', 'ui-sanitize']],
+    'ui-window': ['test-window.c', ['ui']],
   }
   if xvfb_run.found()
-    foreach name, src : ui_tests
-      exe = executable('test-' + name, src,
+    foreach name, t : ui_tests
+      exe = executable('test-' + name, t[0],
         link_with: ui_test_util, dependencies: rigscope_ui_dep)
       test(name, xvfb_run,
         args: ['-a', '-s', '-screen 0 1600x1200x24', exe],
-        env: ui_test_env, suite: ['ui'], timeout: 120)
+        env: ui_test_env, suite: t[1], timeout: 120)
     endforeach
     if is_variable('rig_sim')
       test('ui-sim-calibrate', xvfb_run,
@@ -60,13 +63,13 @@ if gui_found
       args: ['-a', '-s', '-screen 0 1600x1200x24',
         executable('test-ui-airframe-page', 'test-airframe-page.c',
           link_with: ui_test_util, dependencies: rigscope_ui_dep)],
-      env: ui_test_env_af, suite: ['ui'], timeout: 120, depends: [af_testdata])
+      env: ui_test_env_af, suite: ['ui', 'ui-sanitize'], timeout: 120, depends: [af_testdata])
     # the same pages without GL: the cairo fallbacks
     test('ui-live-page-no-gl', xvfb_run,
       args: ['-a', '-s', '-screen 0 1600x1200x24',
         executable('test-ui-live-page-no-gl', 'test-live-page.c',
           link_with: ui_test_util, dependencies: rigscope_ui_dep)],
-      env: ui_test_env_no_gl, suite: ['ui'], timeout: 120)
+      env: ui_test_env_no_gl, suite: ['ui', 'ui-sanitize'], timeout: 120)
     bench_chart = executable('bench-ui-chart', 'bench-chart.c',
       link_with: ui_test_util, dependencies: rigscope_ui_dep)
     benchmark('ui-chart-frame-time', xvfb_run,

@@ -8,7 +8,7 @@
 
 struct _RsPointCloud {
   GtkWidget parent_instance;
-  GArray *points; /* float[3] */
+  GArray *points; /* floats, three a reading */
   double centre[3], radius;
   guint n_regions;
   float (*regions)[3];
@@ -45,9 +45,9 @@ rs_point_cloud_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
   /* scale: the sphere (or the points' extent) fills 80 % of the view */
   double extent = self->radius;
   if (!(extent > 0))
-    for (guint i = 0; i < self->points->len; i++)
+    for (guint i = 0; i + 3 <= self->points->len; i += 3)
       {
-        float *p = &g_array_index (self->points, float, i * 3);
+        float *p = &g_array_index (self->points, float, i);
         extent = MAX (extent, sqrt (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]));
       }
   if (!(extent > 0))
@@ -89,9 +89,9 @@ rs_point_cloud_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
   GdkRGBA pc = pal.series[2];
   pc.alpha = 0.8f;
   gdk_cairo_set_source_rgba (cr, &pc);
-  for (guint i = 0; i < self->points->len; i++)
+  for (guint i = 0; i + 3 <= self->points->len; i += 3)
     {
-      float *p = &g_array_index (self->points, float, i * 3);
+      float *p = &g_array_index (self->points, float, i);
       double d[3] = { p[0] - self->centre[0], p[1] - self->centre[1], p[2] - self->centre[2] };
       double sx, sy, depth;
       to_view (self, d, &sx, &sy, &depth);
