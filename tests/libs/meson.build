@@ -29,3 +29,8 @@ if install_want.length() > 0
     args: [find_program('meson').full_path(), meson.project_build_root()] + install_want,
     suite: ['install'], timeout: 120)
 endif
+
+# configuring without the optional parts (firmware, GUI, fuzzing)
+test('configure-variants', find_program('configure-variants.sh'),
+  args: [find_program('meson').full_path(), meson.project_source_root()],
+  suite: ['install'], timeout: 120)

@@ -35,14 +35,14 @@ if sim_found
 endif
 
 # rig-sim running the rig firmware (skipped, 77, until it is built)
-if is_variable('fw_elf')
-  sim_fw_path = fw_elf.full_path()
-  sim_fw_deps = [rig_sim, fw_elf]
-else
-  sim_fw_path = rig_sim_default_fw
-  sim_fw_deps = [rig_sim]
-endif
 if sim_found
+  if is_variable('fw_elf')
+    sim_fw_path = fw_elf.full_path()
+    sim_fw_deps = [rig_sim, fw_elf]
+  else
+    sim_fw_path = rig_sim_default_fw
+    sim_fw_deps = [rig_sim]
+  endif
   test_sim_fw = executable('test-sim-fw', 'test-sim-fw.c',
     dependencies: [sim_parts_dep, common_dep])
   foreach c : ['boot', 'values', 'yaw-sweep', 'flight', 'mag-none', 'mag-direct', 'mag-qmc',
