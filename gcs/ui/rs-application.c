@@ -206,8 +206,6 @@ rs_application_activate (GApplication *app)
   RsWindow *win = rs_window_new (self, self->settings);
   if (self->db)
     rs_window_set_library (win, self->db);
-  if (self->page)
-    rs_window_show_page (win, self->page);
   gtk_window_present (GTK_WINDOW (win));
   if (self->sim)
     rs_window_start_sim (win, self->scenario ? self->scenario : "tumble");
@@ -215,6 +213,9 @@ rs_application_activate (GApplication *app)
     rs_window_connect (win, self->port, self->baud > 0 ? (guint) self->baud : 0);
   if (self->session)
     rs_window_open_session (win, self->session);
+  /* last: connecting shows Live and a session Replay, unless a page is asked for */
+  if (self->page)
+    rs_window_show_page (win, self->page);
   const char *quit = g_getenv ("RIGSCOPE_QUIT_AFTER");
   if (quit && *quit)
     g_timeout_add ((guint) (g_ascii_strtod (quit, NULL) * 1000), quit_after, self);
@@ -233,7 +234,7 @@ rs_application_handle_local_options (GApplication *app, GVariantDict *opts)
   g_variant_dict_lookup (opts, "scenario", "s", &self->scenario);
   g_variant_dict_lookup (opts, "port", "s", &self->port);
   g_variant_dict_lookup (opts, "baud", "i", &self->baud);
-  g_variant_dict_lookup (opts, "db", "s", &self->db);
+  g_variant_dict_lookup (opts, "db", "^ay", &self->db); /* a file name: bytes */
   g_variant_dict_lookup (opts, "session", "s", &self->session);
   g_variant_dict_lookup (opts, "page", "s", &self->page);
   if (self->page && !g_strv_contains ((const char *[]) { "live", "replay", "calibrate", "model", "airframe", NULL },

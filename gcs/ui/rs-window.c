@@ -343,4 +343,10 @@ rs_window_print_state (RsWindow *self)
   g_print ("banner: %s\n", rs_banner_is_shown (self->banner) ? rs_banner_get_message (self->banner) : "");
   g_print ("record: %s\n", rs_window_get_record_text (self));
   g_print ("rig: %s\n", rs_live_page_get_rig_text (self->live_page));
+  g_print ("page: %s\n", gtk_stack_get_visible_child_name (GTK_STACK (self->stack)));
+  g_print ("replay: %u sessions, session %" G_GINT64_FORMAT " open\n",
+           rs_replay_page_get_n_sessions (self->replay_page),
+           rs_replay_page_get_session (self->replay_page));
+  if (!rs_replay_page_get_n_sessions (self->replay_page))
+    g_print ("replay list: %s\n", rs_replay_page_get_placeholder (self->replay_page));
 }

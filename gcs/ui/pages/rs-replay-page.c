@@ -255,6 +255,12 @@ rs_replay_page_get_n_sessions (RsReplayPage *self)
   return rs_session_list_get_n (self->sessions);
 }
 
+const char *
+rs_replay_page_get_placeholder (RsReplayPage *self)
+{
+  return rs_session_list_get_placeholder (self->sessions);
+}
+
 gint64
 rs_replay_page_get_session (RsReplayPage *self)
 {

@@ -172,8 +172,7 @@ rs_session_list_init (RsSessionList *self)
   add_column (self, "Size", "size", FALSE);
   self->scroll = gtk_scrolled_window_new ();
   gtk_scrolled_window_set_child (GTK_SCROLLED_WINDOW (self->scroll), self->view);
-  self->placeholder = gtk_label_new ("No recorded sessions yet: connect to the rig and press "
-                                     "Record, or run 'rigscope-cli record'.");
+  self->placeholder = gtk_label_new ("");
   gtk_label_set_wrap (GTK_LABEL (self->placeholder), TRUE);
   gtk_widget_add_css_class (self->placeholder, "dim-label");
   self->stack = gtk_stack_new ();
@@ -209,6 +208,15 @@ rs_session_list_load (RsSessionList *self, const char *db_path, GError **error)
           g_list_store_append (self->store, item);
         }
     }
+  /* say which library is empty, or not there yet (a mistyped --db) */
+  g_autofree char *empty = g_strdup_printf (
+      g_file_test (path, G_FILE_TEST_EXISTS)
+          ? "No recorded sessions yet in %s: connect to the rig and press Record, or run "
+            "'rigscope-cli record'."
+          : "There is no library at %s yet: connect to the rig and press Record to start it, "
+            "or open another with --db FILE.",
+      path);
+  gtk_label_set_text (GTK_LABEL (self->placeholder), empty);
   gtk_stack_set_visible_child_name (GTK_STACK (self->stack),
                                     g_list_model_get_n_items (G_LIST_MODEL (self->store)) ? "list" : "empty");
   return ok;
@@ -218,6 +226,12 @@ guint
 rs_session_list_get_n (RsSessionList *self)
 {
   return g_list_model_get_n_items (G_LIST_MODEL (self->store));
+}
+
+const char *
+rs_session_list_get_placeholder (RsSessionList *self)
+{
+  return gtk_label_get_text (GTK_LABEL (self->placeholder));
 }
 
 gint64
