@@ -243,6 +243,16 @@ rs_application_handle_local_options (GApplication *app, GVariantDict *opts)
       g_printerr ("rigscope: unknown page '%s': use live, replay, calibrate, model or airframe\n", self->page);
       return 2;
     }
+  /* rig-sim's scenarios (firmware-arduino/sim/rig_opts.c): a typo is said
+   * here rather than as the emulated rig's exit status */
+  if (self->scenario
+      && !g_strv_contains ((const char *[]) { "static", "yaw-sweep", "tumble", "flight", NULL },
+                           self->scenario))
+    {
+      g_printerr ("rigscope: unknown scenario '%s': use static, yaw-sweep, tumble or flight\n",
+                  self->scenario);
+      return 2;
+    }
   if (self->baud < 0)
     {
       g_printerr ("rigscope: --baud must be positive (9600 for the APC-220)\n");

@@ -27,3 +27,11 @@ echo "$out" | grep -q '^page: model$' || { echo "not on the model page"; exit 1;
 echo "$out" | grep -q '^replay: 2 sessions, session 2 open$' || { echo "--session last not taken"; exit 1; }
 out=$("$rigscope" --db "$tmp/none.db" --page replay 2>>"$tmp/err" || true)
 echo "$out" | grep -q "^replay list: There is no library at $tmp/none.db yet" || { echo "$out"; echo "a missing --db not said"; exit 1; }
+# usage errors: said, status 2, no window
+for bad in "--page bogus" "--scenario bogus --sim" "--baud -5"; do
+  # shellcheck disable=SC2086
+  "$rigscope" $bad >"$tmp/out" 2>"$tmp/err" && { echo "rigscope $bad succeeded"; exit 1; }
+  st=$?
+  [ "$st" -eq 2 ] || { cat "$tmp/err"; echo "rigscope $bad exited $st, wanted 2"; exit 1; }
+  grep -q "^rigscope: " "$tmp/err" || { echo "rigscope $bad did not say why"; exit 1; }
+done
