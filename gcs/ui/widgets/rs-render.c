@@ -41,7 +41,7 @@ rs_widget_save_png (GtkWidget *widget, const char *path, GError **error)
   return TRUE;
 }
 
-void
+double
 rs_snapshot_text (GtkSnapshot *snapshot, PangoLayout *layout, const char *text, double x,
                   double y, double xalign, const GdkRGBA *colour)
 {
@@ -53,4 +53,5 @@ rs_snapshot_text (GtkSnapshot *snapshot, PangoLayout *layout, const char *text, 
                                                           (float) (y - h / 2.0)));
   gtk_snapshot_append_layout (snapshot, layout, colour);
   gtk_snapshot_restore (snapshot);
+  return w;
 }

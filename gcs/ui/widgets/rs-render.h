@@ -12,8 +12,8 @@ GdkTexture *rs_widget_render_texture (GtkWidget *widget, GError **error);
 gboolean    rs_widget_save_png (GtkWidget *widget, const char *path, GError **error);
 
 /* text drawn with layout, its left edge at x - xalign * width (0 left,
- * 0.5 centred, 1 right) and centred vertically on y */
-void rs_snapshot_text (GtkSnapshot *snapshot, PangoLayout *layout, const char *text, double x,
+ * 0.5 centred, 1 right) and centred vertically on y; returns its width */
+double rs_snapshot_text (GtkSnapshot *snapshot, PangoLayout *layout, const char *text, double x,
                        double y, double xalign, const GdkRGBA *colour);
 
 G_END_DECLS

@@ -8,6 +8,7 @@
 #include <math.h>
 #include <time.h>
 
+#include "rs-render.h"
 #include "rs-strip-chart-private.h"
 #include "../rs-theme.h"
 
@@ -76,23 +77,6 @@ update_autoscale (RsStripChart *self, double t0, double t1)
 /* ---- text ------------------------------------------------------------- */
 
 static void
-append_text (GtkSnapshot *snapshot, PangoLayout *layout, const char *text,
-             double x, double y, double xalign, const GdkRGBA *colour,
-             double *width_out)
-{
-  int w, h;
-  pango_layout_set_text (layout, text, -1);
-  pango_layout_get_pixel_size (layout, &w, &h);
-  gtk_snapshot_save (snapshot);
-  gtk_snapshot_translate (snapshot, &GRAPHENE_POINT_INIT ((float) (x - xalign * w),
-                                                          (float) (y - h / 2.0)));
-  gtk_snapshot_append_layout (snapshot, layout, colour);
-  gtk_snapshot_restore (snapshot);
-  if (width_out)
-    *width_out = w;
-}
-
-static void
 format_value (char *buf, gsize len, double v)
 {
   double a = fabs (v);
@@ -119,8 +103,8 @@ draw_title_row (RsStripChart *self, GtkSnapshot *snapshot, const RsPalette *pal,
                 gboolean hovering, double t_read)
 {
   char buf[64];
-  append_text (snapshot, self->layout, self->unit, MARGIN_LEFT - 4, MARGIN_TOP / 2, 1.0,
-               &pal->fg_dim, NULL);
+  rs_snapshot_text (snapshot, self->layout, self->unit, MARGIN_LEFT - 4, MARGIN_TOP / 2, 1.0,
+               &pal->fg_dim);
   double x = MARGIN_LEFT, w;
   g_snprintf (buf, sizeof buf, "<b>%s</b>", self->title);
   pango_layout_set_markup (self->layout, buf, -1);
@@ -135,7 +119,7 @@ draw_title_row (RsStripChart *self, GtkSnapshot *snapshot, const RsPalette *pal,
   if (hovering)
     {
       rs_format_time (buf, sizeof buf, t_read, 0.01);
-      append_text (snapshot, self->layout, buf, x, MARGIN_TOP / 2, 0, &pal->fg_dim, &w);
+      w = rs_snapshot_text (snapshot, self->layout, buf, x, MARGIN_TOP / 2, 0, &pal->fg_dim);
       x += w + 12;
     }
   for (guint i = 0; i < self->series->len; i++)
@@ -155,8 +139,8 @@ draw_title_row (RsStripChart *self, GtkSnapshot *snapshot, const RsPalette *pal,
         }
       else
         g_snprintf (buf, sizeof buf, "%s", s->name);
-      append_text (snapshot, self->layout, buf, x, MARGIN_TOP / 2, 0,
-                   s->visible ? &pal->fg : &pal->fg_dim, &w);
+      w = rs_snapshot_text (snapshot, self->layout, buf, x, MARGIN_TOP / 2, 0,
+                   s->visible ? &pal->fg : &pal->fg_dim);
       x += w;
       s->legend_x1 = x;
       x += 12;
@@ -216,8 +200,7 @@ rs_strip_chart_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
       if (v.n_hlines < RS_PLOT_MAX_HLINES)
         v.hline_y[v.n_hlines++] = y;
       format_tick (buf, sizeof buf, fabs (val) < ystep * 1e-6 ? 0 : val, ystep);
-      append_text (snapshot, self->layout, buf, r.origin.x - 4, r.origin.y + y, 1.0, &pal.fg_dim,
-                   NULL);
+      rs_snapshot_text (snapshot, self->layout, buf, r.origin.x - 4, r.origin.y + y, 1.0, &pal.fg_dim);
     }
   /* time: a label under each grid line, in the line's column */
   v.xstep = rs_nice_step (vt1 - vt0, MAX (2, (guint) (r.size.width / 90)), TRUE);
@@ -225,8 +208,8 @@ rs_strip_chart_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
     {
       double x = r.origin.x + (floor (t / v.dtc) - k_first) / v.scale;
       rs_format_time (buf, sizeof buf, t, v.xstep);
-      append_text (snapshot, self->layout, buf, x, r.origin.y + r.size.height + MARGIN_BOTTOM / 2,
-                   0.5, &pal.fg_dim, NULL);
+      rs_snapshot_text (snapshot, self->layout, buf, x, r.origin.y + r.size.height + MARGIN_BOTTOM / 2,
+                   0.5, &pal.fg_dim);
     }
 
   /* the plot: background, grid and traces, from the tiles */
@@ -254,8 +237,8 @@ rs_strip_chart_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
   self->last_visits = rs_chart_plot_get_last_visits (self->plot);
 
   if (!any)
-    append_text (snapshot, self->layout, "Waiting for data", r.origin.x + r.size.width / 2,
-                 r.origin.y + r.size.height / 2, 0.5, &pal.fg_dim, NULL);
+    rs_snapshot_text (snapshot, self->layout, "Waiting for data", r.origin.x + r.size.width / 2,
+                 r.origin.y + r.size.height / 2, 0.5, &pal.fg_dim);
 
   /* replay cursor and pointer */
   if (!isnan (self->cursor_t) && self->cursor_t >= vt0 && self->cursor_t <= vt1)
