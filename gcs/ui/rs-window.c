@@ -348,5 +348,5 @@ rs_window_print_state (RsWindow *self)
            rs_replay_page_get_n_sessions (self->replay_page),
            rs_replay_page_get_session (self->replay_page));
   if (!rs_replay_page_get_n_sessions (self->replay_page))
-    g_print ("replay list: %s\n", rs_replay_page_get_placeholder (self->replay_page));
+    g_print ("replay list: %s\n", rs_replay_page_get_empty_text (self->replay_page));
 }

@@ -38,17 +38,27 @@ angle_diff_deg (double a, double b)
   return fabs (d);
 }
 
-static void
-test_calibrate_then_heading (void)
+/* A window on a library of its own, the emulated rig's link in the same
+ * scratch folder (*dir, removed by the test). */
+static RsWindow *
+sim_window (char **dir)
 {
-  g_autofree char *dir = g_dir_make_tmp ("rigscope-ui-sim-XXXXXX", NULL);
-  g_autofree char *link = g_build_filename (dir, "rig0", NULL);
-  g_autofree char *db = g_build_filename (dir, "lib.db", NULL);
+  *dir = g_dir_make_tmp ("rigscope-ui-sim-XXXXXX", NULL);
+  g_autofree char *link = g_build_filename (*dir, "rig0", NULL);
+  g_autofree char *db = g_build_filename (*dir, "lib.db", NULL);
   g_setenv ("RIGSCOPE_LINK", link, TRUE);
   RsWindow *win = rs_window_new (app, NULL);
   rs_window_set_library (win, db);
   gtk_window_set_default_size (GTK_WINDOW (win), 1280, 860);
   gtk_window_present (GTK_WINDOW (win));
+  return win;
+}
+
+static void
+test_calibrate_then_heading (void)
+{
+  g_autofree char *dir = NULL;
+  RsWindow *win = sim_window (&dir);
 
   /* tumbling, ten times real time (as fast as the emulator goes), while the
    * wizard collects */
@@ -168,14 +178,8 @@ faces_done (RsCalibPage *calib)
 static void
 test_accel_calibration_levels_the_heading (void)
 {
-  g_autofree char *dir = g_dir_make_tmp ("rigscope-ui-sim-XXXXXX", NULL);
-  g_autofree char *link = g_build_filename (dir, "rig0", NULL);
-  g_autofree char *db = g_build_filename (dir, "lib.db", NULL);
-  g_setenv ("RIGSCOPE_LINK", link, TRUE);
-  RsWindow *win = rs_window_new (app, NULL);
-  rs_window_set_library (win, db);
-  gtk_window_set_default_size (GTK_WINDOW (win), 1280, 860);
-  gtk_window_present (GTK_WINDOW (win));
+  g_autofree char *dir = NULL;
+  RsWindow *win = sim_window (&dir);
   RsCalibPage *calib = RS_CALIB_PAGE (rs_window_get_page (win, "calibrate"));
 
   /* an undistorted field (--no-distortion): the identity is its calibration */

@@ -256,9 +256,9 @@ rs_replay_page_get_n_sessions (RsReplayPage *self)
 }
 
 const char *
-rs_replay_page_get_placeholder (RsReplayPage *self)
+rs_replay_page_get_empty_text (RsReplayPage *self)
 {
-  return rs_session_list_get_placeholder (self->sessions);
+  return rs_session_list_get_empty_text (self->sessions);
 }
 
 gint64

@@ -29,7 +29,7 @@ gboolean         rs_replay_page_open (RsReplayPage *self, gint64 session, GError
 gboolean         rs_replay_page_open_spec (RsReplayPage *self, const char *spec, GError **error);
 gint64           rs_replay_page_get_session (RsReplayPage *self);
 /* what the session list says when it is empty */
-const char      *rs_replay_page_get_placeholder (RsReplayPage *self);
+const char      *rs_replay_page_get_empty_text (RsReplayPage *self);
 
 void             rs_replay_page_toggle_play (RsReplayPage *self);
 gboolean         rs_replay_page_is_playing (RsReplayPage *self);

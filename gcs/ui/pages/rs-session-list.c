@@ -84,7 +84,7 @@ item_text (RsSessionItem *s, const char *column)
 
 struct _RsSessionList {
   GtkWidget parent_instance;
-  GtkWidget *scroll, *view, *placeholder, *stack;
+  GtkWidget *scroll, *view, *empty_label, *stack;
   GListStore *store;
   GtkSingleSelection *selection;
   char *db_path;
@@ -172,12 +172,12 @@ rs_session_list_init (RsSessionList *self)
   add_column (self, "Size", "size", FALSE);
   self->scroll = gtk_scrolled_window_new ();
   gtk_scrolled_window_set_child (GTK_SCROLLED_WINDOW (self->scroll), self->view);
-  self->placeholder = gtk_label_new ("");
-  gtk_label_set_wrap (GTK_LABEL (self->placeholder), TRUE);
-  gtk_widget_add_css_class (self->placeholder, "dim-label");
+  self->empty_label = gtk_label_new ("");
+  gtk_label_set_wrap (GTK_LABEL (self->empty_label), TRUE);
+  gtk_widget_add_css_class (self->empty_label, "dim-label");
   self->stack = gtk_stack_new ();
   gtk_stack_add_named (GTK_STACK (self->stack), self->scroll, "list");
-  gtk_stack_add_named (GTK_STACK (self->stack), self->placeholder, "empty");
+  gtk_stack_add_named (GTK_STACK (self->stack), self->empty_label, "empty");
   gtk_widget_set_parent (self->stack, GTK_WIDGET (self));
 }
 
@@ -216,7 +216,7 @@ rs_session_list_load (RsSessionList *self, const char *db_path, GError **error)
           : "There is no library at %s yet: connect to the rig and press Record to start it, "
             "or open another with --db FILE.",
       path);
-  gtk_label_set_text (GTK_LABEL (self->placeholder), empty);
+  gtk_label_set_text (GTK_LABEL (self->empty_label), empty);
   gtk_stack_set_visible_child_name (GTK_STACK (self->stack),
                                     g_list_model_get_n_items (G_LIST_MODEL (self->store)) ? "list" : "empty");
   return ok;
@@ -229,9 +229,9 @@ rs_session_list_get_n (RsSessionList *self)
 }
 
 const char *
-rs_session_list_get_placeholder (RsSessionList *self)
+rs_session_list_get_empty_text (RsSessionList *self)
 {
-  return gtk_label_get_text (GTK_LABEL (self->placeholder));
+  return gtk_label_get_text (GTK_LABEL (self->empty_label));
 }
 
 gint64

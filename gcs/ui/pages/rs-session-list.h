@@ -21,7 +21,7 @@ GtkWidget *rs_session_list_new (void);
  * empty list, not an error. */
 gboolean   rs_session_list_load (RsSessionList *self, const char *db_path, GError **error);
 /* what the list says when it is empty (which library, or that it is missing) */
-const char *rs_session_list_get_placeholder (RsSessionList *self);
+const char *rs_session_list_get_empty_text (RsSessionList *self);
 guint      rs_session_list_get_n (RsSessionList *self);
 /* Session id at row i (0 when out of range). */
 gint64     rs_session_list_get_id (RsSessionList *self, guint i);
