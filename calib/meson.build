@@ -14,6 +14,7 @@ calib_sources = files(
   'rs_mag_quality.c',
   'rs_sphere_grid.c',
   'rs_still.c',
+  'rs_wmm.c',
 )
 calib_inc = include_directories('.')
 calib_lib = static_library('rs_calib', calib_sources,
@@ -24,3 +25,10 @@ calib_lib = static_library('rs_calib', calib_sources,
 )
 calib_dep = declare_dependency(link_with: calib_lib, include_directories: calib_inc,
   dependencies: [common_dep, m_dep])
+
+# the World Magnetic Model's coefficients (public domain, data/README.md),
+# read at run time from share/rigscope (or the source tree, uninstalled)
+wmm_cof = files('data/WMM2025.COF')
+install_data(wmm_cof, install_dir: get_option('datadir') / 'rigscope')
+wmm_source_path = meson.current_source_dir() / 'data' / 'WMM2025.COF'
+wmm_installed_path = get_option('prefix') / get_option('datadir') / 'rigscope' / 'WMM2025.COF'

@@ -66,3 +66,4 @@ int rs_cli_export(int argc, char **argv);
 int rs_cli_import(int argc, char **argv);
 int rs_cli_calibrate(int argc, char **argv);
 int rs_cli_heading(int argc, char **argv);
+int rs_cli_field(int argc, char **argv);

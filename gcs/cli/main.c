@@ -21,6 +21,7 @@ static const rs_cli_command commands[] = {
 #endif
   {"calibrate", "fit a magnetometer, accelerometer or gyro calibration, with quality gates", rs_cli_calibrate},
   {"heading", "tilt-compensated compass heading of each row of a CSV file", rs_cli_heading},
+  {"field", "the Earth's magnetic field at a place and date (World Magnetic Model)", rs_cli_field},
   {"model", "attitude estimators over a CSV or session, residuals; synthetic data", rs_cli_model},
   {"fit", "fit motor-test logs: C_R, omega_b, c_T, c_M, T_m with their errors", rs_cli_fit},
   {"airframe", "an airframe file from measured parts and motor fits", rs_cli_airframe},

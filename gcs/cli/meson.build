@@ -11,6 +11,11 @@ cli_args = []
 # calibrate, heading (calib/'s fits and heading; the sensor CSV input they share)
 cli_sources += files('cmd-calibrate.c', 'cmd-heading.c', 'calib-input.c')
 cli_deps += calib_dep
+# field (the World Magnetic Model; the core's loader of its file)
+if glib_dep.found()
+  cli_sources += files('cmd-field.c')
+  cli_deps += field_model_dep
+endif
 
 # gcs/core's subcommands
 if core_found

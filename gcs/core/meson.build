@@ -12,6 +12,18 @@ core_pure_lib = static_library('rs_core_pure',
 core_pure_dep = declare_dependency(link_with: core_pure_lib,
   include_directories: core_inc, dependencies: [proto_dep, common_dep, m_dep])
 
+# the World Magnetic Model's file and the user's location (GLib only: the
+# CLI has it without the rest of the core)
+if glib_dep.found()
+  field_model_lib = static_library('rs_field_model', files('rs-field-model.c'),
+    dependencies: [calib_dep, glib_dep],
+    c_args: ['-DRS_WMM_SOURCE_FILE="' + wmm_source_path + '"',
+             '-DRS_WMM_INSTALLED_FILE="' + wmm_installed_path + '"'],
+  )
+  field_model_dep = declare_dependency(link_with: field_model_lib,
+    include_directories: core_inc, dependencies: [calib_dep, glib_dep])
+endif
+
 if core_found
   core_sources = files(
     'rs-export.c',

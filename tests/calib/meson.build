@@ -36,3 +36,16 @@ if glib_dep.found()
   test('calib-cli', find_program('sh'), args: cli_calib_args, depends: cli_calib_depends,
     suite: ['calib', 'cli'], timeout: 180)
 endif
+
+# the World Magnetic Model against its reference values (the project's own
+# copies of the coefficients and the values: no ../shared needed)
+test('calib-wmm', executable('test-calib-wmm', 'test-calib-wmm.c', dependencies: calib_dep),
+  args: [wmm_cof, files('data/wmm2025_reference_values.csv')], suite: ['unit', 'calib'])
+benchmark('calib-wmm-evaluate', executable('bench-wmm', 'bench-wmm.c', dependencies: calib_dep),
+  args: [wmm_cof], suite: ['calib'])
+if glib_dep.found()
+  test('cli-field', find_program('sh'),
+    args: [files('cli-field.sh'), rigscope_cli, meson.current_build_dir() / 'cli-field-scratch',
+           files('data/wmm2025_reference_values.csv')],
+    suite: ['calib', 'cli'])
+endif

@@ -2,7 +2,7 @@
 # Checks across the libraries: no exported symbol defined twice, the
 # plain-C libraries' names under the rs_ prefix.
 symbol_libs = [proto_lib, common_lib, calib_lib, model_lib, airframe_lib, core_pure_lib]
-foreach v : ['core_lib', 'sim_parts_lib', 'fw_logic_lib', 'rigscope_ui_lib']
+foreach v : ['core_lib', 'field_model_lib', 'sim_parts_lib', 'fw_logic_lib', 'rigscope_ui_lib']
   if is_variable(v)
     symbol_libs += get_variable(v)
   endif
@@ -13,7 +13,7 @@ test('lib-exported-symbols', find_program('exported-symbols.sh'), args: symbol_l
 # what `meson install` puts in place
 install_want = []
 if core_found
-  install_want += ['bin/rigscope-cli']
+  install_want += ['bin/rigscope-cli', 'share/rigscope/WMM2025.COF']
 endif
 if sim_found
   install_want += ['bin/rig-sim', 'share/rigscope/firmware.elf', 'share/rigscope/firmware.hex']
