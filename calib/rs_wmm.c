@@ -367,7 +367,7 @@ static void fixed(char *out, size_t cap, double v, int dec) {
 }
 
 void rs_geo_location_format(const rs_geo_location *w, char *out, size_t cap) {
-  char la[32], lo[32], hm[32];
+  char la[48], lo[48], hm[48];
   fixed(la, sizeof la, w->lat_deg, 4);
   fixed(lo, sizeof lo, w->lon_deg, 4);
   fixed(hm, sizeof hm, w->height_m, 0);
