@@ -12,13 +12,16 @@
 struct rs_mag_collector {
   rs_mag_collect_config cfg;
   double sep; /* 0 until the first reading when automatic */
+  double side; /* of the hash cells: at least sep, never so small that the
+                * cell numbers leave the range doubles count exactly */
   double (*m)[3];
   double (*f)[3];
   size_t n, cap, offered, dups;
   bool any_accel;
-  /* thinning: readings hashed by the cell of side sep they fall in */
+  /* thinning: readings hashed by the cell they fall in */
   size_t nbuckets;
-  long *head, *next;
+  int32_t *head, *next; /* capacity is at most 2^26 */
+  bool hashed;          /* false when nothing can be closer than sep (sep^2 is 0) */
   /* running sphere fit |x|^2 = 2 c.x + d, in coordinates about the first
    * reading (keeps the sums well scaled) */
   double origin[3];
@@ -84,15 +87,55 @@ static size_t bucket(const rs_mag_collector *c, int64_t ix, int64_t iy, int64_t 
   return (size_t)(h & (c->nbuckets - 1));
 }
 
-static int64_t cell(double v, double sep) { return (int64_t)floor(v / sep); }
+/* Cells are numbered within +-2^52 (beyond, a double no longer tells
+ * neighbouring cells apart, and a conversion out of int64's range is
+ * undefined): far readings share the outermost cells, which stays correct
+ * because a neighbour search always looks one cell further. */
+#define CELL_MAX 4503599627370496.0 /* 2^52 */
+
+static int64_t cell(double v, double side) {
+  double q = floor(v / side);
+  if (!(q > -CELL_MAX))
+    q = -CELL_MAX;
+  else if (q > CELL_MAX)
+    q = CELL_MAX;
+  return (int64_t)q;
+}
+
+/* The cell side for readings about the first one: sep, but no finer than
+ * 2^-40 of its magnitude (a tiny sep such as 1e-300, "keep everything",
+ * would otherwise put every reading in the same outermost cell). */
+static double cell_side(double sep, const double first[3]) {
+  double floor_side = ldexp(fmax(rs_calib_v3_norm(first), 1e-12), -40);
+  return fmax(sep, floor_side);
+}
+
+/* Which neighbouring cells along one axis can hold a reading closer than
+ * sep to v: [lo, hi] within -1..1. Only those near v's cell walls are
+ * looked at (one cell when the cells are much larger than sep); a small
+ * margin covers the rounding of the division. */
+static void reach(double v, double side, double sep, int *lo, int *hi) {
+  double q = v / side, fl = floor(q);
+  if (!(fabs(fl) < CELL_MAX)) {
+    *lo = -1;
+    *hi = 1;
+    return;
+  }
+  double margin = sep * (1 + 1e-9) + side * 1e-9;
+  *lo = (q - fl) * side <= margin ? -1 : 0;
+  *hi = (fl + 1 - q) * side <= margin ? 1 : 0;
+}
 
 static bool near_kept(const rs_mag_collector *c, const double m[3]) {
-  int64_t ix = cell(m[0], c->sep), iy = cell(m[1], c->sep), iz = cell(m[2], c->sep);
+  int64_t ix = cell(m[0], c->side), iy = cell(m[1], c->side), iz = cell(m[2], c->side);
+  int lo[3], hi[3];
+  for (int a = 0; a < 3; a++)
+    reach(m[a], c->side, c->sep, &lo[a], &hi[a]);
   double s2 = c->sep * c->sep;
-  for (int dx = -1; dx <= 1; dx++)
-    for (int dy = -1; dy <= 1; dy++)
-      for (int dz = -1; dz <= 1; dz++)
-        for (long i = c->head[bucket(c, ix + dx, iy + dy, iz + dz)]; i >= 0; i = c->next[i]) {
+  for (int dx = lo[0]; dx <= hi[0]; dx++)
+    for (int dy = lo[1]; dy <= hi[1]; dy++)
+      for (int dz = lo[2]; dz <= hi[2]; dz++)
+        for (int32_t i = c->head[bucket(c, ix + dx, iy + dy, iz + dz)]; i >= 0; i = c->next[i]) {
           double a = m[0] - c->m[i][0], b = m[1] - c->m[i][1], d = m[2] - c->m[i][2];
           if (a * a + b * b + d * d < s2)
             return true;
@@ -112,7 +155,7 @@ static bool grow(rs_mag_collector *c) {
   if (!f)
     return false;
   c->f = f;
-  long *nx = realloc(c->next, cap * sizeof *nx);
+  int32_t *nx = realloc(c->next, cap * sizeof *nx);
   if (!nx)
     return false;
   c->next = nx;
@@ -129,8 +172,10 @@ rs_mag_add_status rs_mag_collector_add(rs_mag_collector *c, const double m[3],
     if (c->sep <= 0)
       c->sep = fmax(0.01 * rs_calib_v3_norm(m), 1e-12);
     memcpy(c->origin, m, sizeof c->origin);
+    c->side = cell_side(c->sep, m);
+    c->hashed = c->sep * c->sep > 0;
   }
-  if (c->n && near_kept(c, m)) {
+  if (c->n && c->hashed && near_kept(c, m)) {
     c->dups++;
     return RS_MAG_DUPLICATE;
   }
@@ -144,9 +189,11 @@ rs_mag_add_status rs_mag_collector_add(rs_mag_collector *c, const double m[3],
   for (int a = 0; a < 3; a++)
     c->f[i][a] = has_accel ? accel[a] : NAN;
   c->any_accel |= has_accel;
-  size_t b = bucket(c, cell(m[0], c->sep), cell(m[1], c->sep), cell(m[2], c->sep));
-  c->next[i] = c->head[b];
-  c->head[b] = (long)i;
+  if (c->hashed) {
+    size_t b = bucket(c, cell(m[0], c->side), cell(m[1], c->side), cell(m[2], c->side));
+    c->next[i] = c->head[b];
+    c->head[b] = (int32_t)i;
+  }
   double x[3] = {m[0] - c->origin[0], m[1] - c->origin[1], m[2] - c->origin[2]};
   double row[4] = {2 * x[0], 2 * x[1], 2 * x[2], 1}, t = rs_calib_v3_dot(x, x);
   for (int r = 0; r < 4; r++) {

@@ -1,9 +1,10 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * Calibration figures: the time of a fit of 10 000 readings for each method
- * (goal for the ellipsoid: <= 10 ms), and of a whole calibration with its
- * quality gates. A benchmark, not a test: it prints figures and fails only
- * when a fit fails.
+ * (goal for the ellipsoid: <= 10 ms), of a whole calibration with its
+ * quality gates, and of collecting 2 000 000 readings with every one kept
+ * (`calibrate mag --no-thin`; goal <= 2 s). A benchmark, not a test: it
+ * prints figures and fails only when a fit fails.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -63,5 +64,36 @@ int main(void) {
   printf("  calibrate (ellipsoid, outlier passes, wobble, coverage) %7.2f ms  (best %.2f ms)\n",
          t[runs / 2], t[0]);
   free(m);
+
+  /* collecting: 2 M readings turning through every direction, kept as
+   * `calibrate mag --no-thin` keeps them (separation 1e-300, capacity n),
+   * then with the wizard's automatic thinning */
+  const size_t big = 2000000;
+  double(*bm)[3] = malloc(big * sizeof *bm);
+  CHECK(bm);
+  for (size_t i = 0; i < big; i++) {
+    double R[3][3];
+    sim_random_rot(&r, R);
+    sim_read(&w, &r, R, bm[i], NULL);
+  }
+  static const struct {
+    double sep;
+    const char *what;
+  } runs_sep[] = {{1e-300, "every one kept (1e-300):"},
+                  {1e-150, "repeats dropped (1e-150):"},
+                  {0, "automatic thinning:"}};
+  for (int k = 0; k < 3; k++) {
+    rs_mag_collect_config cfg = {runs_sep[k].sep, big, 100};
+    rs_mag_collector *col = rs_mag_collector_new(&cfg);
+    CHECK(col);
+    double t0 = now_ms();
+    for (size_t i = 0; i < big; i++)
+      rs_mag_collector_add(col, bm[i], NULL);
+    double ms = now_ms() - t0;
+    printf("  collect %zu readings, %-24s %6.0f ms, %zu kept%s\n", big, runs_sep[k].what, ms,
+           rs_mag_collector_count(col), k == 0 ? "  (--no-thin; goal <= 2000 ms)" : "");
+    rs_mag_collector_free(col);
+  }
+  free(bm);
   return 0;
 }

@@ -91,6 +91,51 @@ int main(void) {
   CHECK(rs_mag_collector_add(c, (double[3]){30.6, 40, 0}, NULL) == RS_MAG_ADDED);
   CHECK(rs_mag_collector_accel(c) == NULL);
   rs_mag_collector_free(c);
+  /* "keep everything" (--no-thin: a separation of 1e-300, whose square is
+   * 0): every reading kept, repeats too, readings far out (1e300) handled.
+   * The cell numbers once overflowed int64 here (undefined behaviour that
+   * put every reading in one hash bucket) */
+  rs_mag_collect_config all = {1e-300, 20000, 100};
+  c = rs_mag_collector_new(&all);
+  CHECK(c);
+  for (int i = 0; i < 12000; i++) {
+    sim_random_rot(&r, R);
+    sim_read(&w, &r, R, m, f);
+    CHECK(rs_mag_collector_add(c, m, f) == RS_MAG_ADDED);
+  }
+  CHECK(rs_mag_collector_add(c, rs_mag_collector_samples(c)[5], NULL) == RS_MAG_ADDED);
+  double far[3] = {1e300, -1e300, 1e300};
+  CHECK(rs_mag_collector_add(c, far, NULL) == RS_MAG_ADDED);
+  CHECK(rs_mag_collector_add(c, far, NULL) == RS_MAG_ADDED);
+  CHECK(rs_mag_collector_count(c) == 12003 && rs_mag_collector_duplicates(c) == 0);
+  rs_mag_collector_free(c);
+  /* the finest separation that still squares to a number: repeats dropped,
+   * a reading 1e-9 away kept */
+  rs_mag_collect_config fine = {1e-150, 20000, 100};
+  c = rs_mag_collector_new(&fine);
+  CHECK(c);
+  for (int i = 0; i < 2000; i++) {
+    sim_random_rot(&r, R);
+    sim_read(&w, &r, R, m, f);
+    rs_mag_collector_add(c, m, f);
+  }
+  const double (*k)[3] = rs_mag_collector_samples(c);
+  size_t kept = rs_mag_collector_count(c);
+  CHECK(kept + rs_mag_collector_duplicates(c) == 2000 && kept > 1900);
+  CHECK(rs_mag_collector_add(c, k[0], NULL) == RS_MAG_DUPLICATE);
+  CHECK(rs_mag_collector_add(c, k[kept / 2], NULL) == RS_MAG_DUPLICATE);
+  double moved[3] = {k[7][0] + 1e-9, k[7][1], k[7][2]};
+  CHECK(rs_mag_collector_add(c, moved, NULL) == RS_MAG_ADDED);
+  rs_mag_collector_free(c);
+  /* a large separation next to readings beyond 2^52 cells still finds them */
+  rs_mag_collect_config coarse = {1.0, 100, 100};
+  c = rs_mag_collector_new(&coarse);
+  CHECK(c);
+  CHECK(rs_mag_collector_add(c, (double[3]){1e20, 0, 0}, NULL) == RS_MAG_ADDED);
+  CHECK(rs_mag_collector_add(c, (double[3]){1e20, 0.5, 0}, NULL) == RS_MAG_DUPLICATE);
+  CHECK(rs_mag_collector_add(c, (double[3]){1e20, 2, 0}, NULL) == RS_MAG_ADDED);
+  rs_mag_collector_free(c);
+
   rs_mag_collect_config bad = {-1, 10, 100};
   CHECK(rs_mag_collector_new(&bad) == NULL);
   printf("collect: all checks passed\n");
