@@ -166,7 +166,10 @@ test_lost_frames (void)
 static void
 test_port_gone (void)
 {
-  Rig *rig = rig_start ("rig-unplug", "--unplug-every", "2", "--unplug-for", "1.5", NULL);
+  /* the unplugging starts with the connection (on a busy machine the port
+   * could otherwise be gone before the window opens it) */
+  Rig *rig = rig_start ("rig-unplug", "--unplug-every", "2", "--unplug-for", "1.5",
+                        "--wait-open", NULL);
   RsWindow *win = make_window (NULL);
   g_assert_true (rs_window_connect (win, rig->link, 9600));
   g_assert_true (wait_banner (win, "reconnecting in", 8000));
