@@ -54,6 +54,10 @@ int rig_hostport_plug(rig_hostport *p, char *err, size_t errlen) {
   tcsetattr(s, TCSANOW, &tio);
   fcntl(m, F_SETFL, fcntl(m, F_GETFL) | O_NONBLOCK);
   fcntl(m, F_SETFD, FD_CLOEXEC);
+  /* packet mode: the master also learns when the client flushes its
+   * input, as rigscope does on opening the port */
+  int on = 1;
+  ioctl(m, TIOCPKT, &on);
   fcntl(s, F_SETFD, FD_CLOEXEC);
   const char *path = (p->use_alt && p->alt_link) ? p->alt_link : p->link;
   if (make_link(p->slave_name, path, err, errlen) != 0) {
@@ -65,6 +69,7 @@ int rig_hostport_plug(rig_hostport *p, char *err, size_t errlen) {
   p->slave = s;
   p->current = path;
   p->plugs++;
+  p->flushed = 0;
   return 0;
 }
 
@@ -98,12 +103,22 @@ long rig_hostport_write(rig_hostport *p, const uint8_t *b, size_t n) {
 }
 
 long rig_hostport_read(rig_hostport *p, uint8_t *b, size_t cap) {
-  if (p->master < 0)
+  if (p->master < 0 || cap == 0)
     return 0;
-  ssize_t r = read(p->master, b, cap);
-  if (r < 0)
-    return 0; /* EAGAIN: nothing; EIO cannot happen while we hold the slave */
-  return (long)r;
+  /* in packet mode each read starts with a status byte: 0 before data,
+   * else flags alone (TIOCPKT_FLUSHREAD: the client flushed its input) */
+  uint8_t buf[257];
+  for (;;) {
+    ssize_t r = read(p->master, buf, cap < sizeof buf - 1 ? cap + 1 : sizeof buf);
+    if (r <= 0)
+      return 0; /* EAGAIN: nothing; EIO cannot happen while we hold the slave */
+    if (buf[0] == TIOCPKT_DATA) {
+      memcpy(b, buf + 1, (size_t)r - 1);
+      return (long)r - 1;
+    }
+    if (buf[0] & TIOCPKT_FLUSHREAD)
+      p->flushed = 1;
+  }
 }
 
 int rig_hostport_wait_writable(rig_hostport *p, int ms) {

@@ -19,6 +19,7 @@ typedef struct {
   char slave_name[128];
   const char *current;  /* the path in use while plugged */
   uint32_t plugs;
+  int flushed;          /* the client threw its input away (rig_hostport_read saw it) */
 } rig_hostport;
 
 void rig_hostport_init(rig_hostport *p, const char *link, const char *alt_link);
@@ -28,7 +29,8 @@ void rig_hostport_unplug(rig_hostport *p);
 int rig_hostport_plugged(const rig_hostport *p);
 /* Non-blocking; bytes written (0 when the pty is full), -1 on error. */
 long rig_hostport_write(rig_hostport *p, const uint8_t *b, size_t n);
-/* Non-blocking; bytes read (0 when none). */
+/* Non-blocking; bytes read (0 when none). Notes in p->flushed when the
+ * client flushed its input (a serial program opening the port). */
 long rig_hostport_read(rig_hostport *p, uint8_t *b, size_t cap);
 /* Waits up to ms for room to write; 1 when there is. */
 int rig_hostport_wait_writable(rig_hostport *p, int ms);

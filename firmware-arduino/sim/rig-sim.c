@@ -121,6 +121,17 @@ static void set_plugged(rig_sim *s, int plug) {
 static void pump_down(rig_sim *s) {
   rig_byteq *q = &s->board.to_host;
   uint8_t v;
+  /* a serial program opening the port throws away what was queued before
+   * (rigscope does): the bytes held back for nobody go with it, as an
+   * adapter's buffer is purged on open */
+  if (s->port.flushed) {
+    s->port.flushed = 0;
+    if (!s->o.quiet)
+      fprintf(stderr, "rig-sim: the client flushed its input at %.3f s; %u bytes held back dropped\n",
+              rig_board_time(&s->board), (unsigned)s->npending);
+    s->dropped_unread += s->npending;
+    s->npending = 0;
+  }
   while (q->count) {
     rig_byteq_get(q, &v);
     if (s->capture)
@@ -192,9 +203,11 @@ static int run(rig_sim *s) {
       toggle_requested = 0;
       set_plugged(s, !rig_hostport_plugged(&s->port));
     }
-    pump_down(s);
+    /* up first: it learns whether the client just flushed, before the
+     * bytes held back for it are written */
     if (o->link)
       pump_up(s);
+    pump_down(s);
     if (o->speed > 0) {
       double lag = wall_now() - (wall0 + t / o->speed);
       if (lag < 0)

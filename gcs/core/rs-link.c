@@ -220,7 +220,7 @@ static void try_reconnect_locked(RsLinkSource *self, gint64 now) {
   /* the same adapter, under whatever name it came back as */
   g_autofree char *found = rs_serial_find_by_usb_serial(self->usb_serial);
   const char *target = found ? found : self->path;
-  RsSerial *s = rs_serial_open(target, self->baud, NULL);
+  RsSerial *s = rs_serial_reopen(target, self->baud, NULL);
   if (!s)
     return;
   self->serial = s;

@@ -189,7 +189,7 @@ static gboolean lock_fd(int fd, const char *path, GError **error) {
   return TRUE;
 }
 
-static RsSerial *open_termios(const char *path, guint baud, GError **error) {
+static RsSerial *open_termios(const char *path, guint baud, gboolean flush, GError **error) {
   speed_t speed = baud_constant(baud);
   if (!speed) {
     g_set_error(error, RS_SERIAL_ERROR, RS_SERIAL_ERROR_BAUD,
@@ -233,15 +233,17 @@ static RsSerial *open_termios(const char *path, guint baud, GError **error) {
     set_open_error(error, e, path);
     return NULL;
   }
-  /* no flush: a pty's reader must not lose what the emulator wrote
-   * right after the open; a stale partial frame only fails its check */
+  /* what was queued before the open is not part of what follows (a pty
+   * keeps everything its emulator wrote while nobody read) */
+  if (flush)
+    tcflush(fd, TCIFLUSH);
   RsSerial *s = g_new0(RsSerial, 1);
   s->fd = fd;
   s->path = g_strdup(path);
   return s;
 }
 
-static RsSerial *open_sp(const char *path, guint baud, GError **error) {
+static RsSerial *open_sp(const char *path, guint baud, gboolean flush, GError **error) {
   struct sp_port *p = NULL;
   g_autofree char *real = realpath(path, NULL);
   if (!real) {
@@ -249,14 +251,14 @@ static RsSerial *open_sp(const char *path, guint baud, GError **error) {
     return NULL;
   }
   if (sp_get_port_by_name(real, &p) != SP_OK)
-    return open_termios(path, baud, error); /* a device it does not know: termios tells */
+    return open_termios(path, baud, flush, error); /* a device it does not know: termios tells */
   enum sp_return rc = sp_open(p, SP_MODE_READ_WRITE);
   if (rc != SP_OK) {
     int e = rc == SP_ERR_FAIL ? sp_last_error_code() : EINVAL;
     sp_free_port(p);
     /* a tty libserialport does not know (no sysfs entry): termios can */
     if (e != EACCES && e != EPERM && e != EBUSY && e != ENOENT)
-      return open_termios(path, baud, error);
+      return open_termios(path, baud, flush, error);
     set_open_error(error, e, path);
     return NULL;
   }
@@ -277,7 +279,8 @@ static RsSerial *open_sp(const char *path, guint baud, GError **error) {
     return NULL;
   }
   fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK);
-  sp_flush(p, SP_BUF_INPUT);
+  if (flush)
+    sp_flush(p, SP_BUF_INPUT);
   RsSerial *s = g_new0(RsSerial, 1);
   s->fd = fd;
   s->sp = p;
@@ -288,7 +291,7 @@ static RsSerial *open_sp(const char *path, guint baud, GError **error) {
   return s;
 }
 
-RsSerial *rs_serial_open(const char *path, guint baud, GError **error) {
+static RsSerial *open_port(const char *path, guint baud, gboolean flush, GError **error) {
   g_return_val_if_fail(path != NULL, NULL);
   if (baud == 0)
     baud = 9600;
@@ -303,8 +306,16 @@ RsSerial *rs_serial_open(const char *path, guint baud, GError **error) {
     return NULL;
   }
   if (rs_serial_is_pty(path))
-    return open_termios(path, baud, error);
-  return open_sp(path, baud, error);
+    return open_termios(path, baud, flush, error);
+  return open_sp(path, baud, flush, error);
+}
+
+RsSerial *rs_serial_open(const char *path, guint baud, GError **error) {
+  return open_port(path, baud, TRUE, error);
+}
+
+RsSerial *rs_serial_reopen(const char *path, guint baud, GError **error) {
+  return open_port(path, baud, FALSE, error);
 }
 
 void rs_serial_close(RsSerial *s) {

@@ -52,12 +52,18 @@ gboolean rs_serial_is_pty(const char *path);
 typedef struct _RsSerial RsSerial;
 
 /*
- * Open path at baud, 8N1, no flow control, exclusive, non-blocking. The
- * error message says what to do (e.g. for EACCES: join the dialout group):
- * RS_SERIAL_ERROR_NOT_FOUND when nothing is there, RS_SERIAL_ERROR_NOT_SERIAL
- * for a file, a folder or a device that is not a terminal.
+ * Open path at baud, 8N1, no flow control, exclusive, non-blocking, and
+ * throw away the input queued before the open (a pty keeps all its
+ * emulator wrote while nobody read): what is read is what arrived after.
+ * The error message says what to do (e.g. for EACCES: join the dialout
+ * group): RS_SERIAL_ERROR_NOT_FOUND when nothing is there,
+ * RS_SERIAL_ERROR_NOT_SERIAL for a file, a folder or a device that is not
+ * a terminal.
  */
 RsSerial *rs_serial_open(const char *path, guint baud, GError **error);
+/* The same, keeping what is queued: for a reconnection, where what arrived
+ * since the port came back belongs to the session. */
+RsSerial *rs_serial_reopen(const char *path, guint baud, GError **error);
 void rs_serial_close(RsSerial *s);
 G_DEFINE_AUTOPTR_CLEANUP_FUNC(RsSerial, rs_serial_close)
 

@@ -34,6 +34,7 @@ typedef struct {
   guint plugs;
   GString *plug_log; /* wall-clock µs of each plug, JSON array items */
   guint64 written;   /* bytes written since the plug */
+  gboolean flushed;  /* the reader flushed its input since the plug */
   GArray *ends;      /* (seq, end offset) of the frames written since the plug */
 } port;
 
@@ -80,7 +81,11 @@ static gboolean plug(port *p) {
     close(m);
     return FALSE;
   }
+  /* packet mode: the master learns when the reader flushes its input */
+  int on = 1;
+  ioctl(m, TIOCPKT, &on);
   p->master = m;
+  p->flushed = FALSE;
   p->plugged = TRUE;
   p->plugs++;
   p->written = 0;
@@ -111,11 +116,40 @@ static guint unplug(port *p, GArray *delivered) {
   return lost;
 }
 
-/* Is a reader holding the slave open? The master reports POLLHUP while not. */
-static gboolean slave_open(port *p) {
+/*
+ * Uplink bytes. The master is in packet mode, so each read starts with a
+ * status byte: TIOCPKT_DATA before data, else flags alone; FLUSHREAD says
+ * the reader threw away its queued input (rigscope does on opening the
+ * port). Returns the data bytes read into buf (0: none).
+ */
+static ssize_t read_up(port *p, uint8_t *buf, size_t cap) {
+  uint8_t in[513];
+  for (;;) {
+    ssize_t n = read(p->master, in, MIN(cap + 1, sizeof in));
+    if (n <= 0)
+      return 0;
+    if (in[0] == TIOCPKT_DATA) {
+      memcpy(buf, in + 1, (size_t)n - 1);
+      return n - 1;
+    }
+    if (in[0] & TIOCPKT_FLUSHREAD)
+      p->flushed = TRUE;
+  }
+}
+
+/* Has a reader opened the slave and flushed it? The master reports
+ * POLLHUP while nobody has the slave open; what is written after the
+ * reader's flush cannot be lost to it. */
+static gboolean reader_ready(port *p) {
   struct pollfd f = {.fd = p->master, .events = POLLIN};
   poll(&f, 1, 0);
-  return !(f.revents & POLLHUP);
+  if (f.revents & POLLHUP)
+    return FALSE;
+  if (!p->flushed && (f.revents & (POLLIN | POLLPRI))) {
+    uint8_t junk[64];
+    read_up(p, junk, sizeof junk); /* no command comes before the flush */
+  }
+  return p->flushed;
 }
 
 /* Write all of it (the pty may be momentarily full); FALSE if it stays full. */
@@ -160,7 +194,8 @@ int main(int argc, char **argv) {
       {"unplug-for", 0, 0, G_OPTION_ARG_DOUBLE, &unplug_for, "... for S wall s (0.5)", "S"},
       {"garbage", 0, 0, G_OPTION_ARG_DOUBLE, &garbage_baud,
        "Send what the rig sends at another baud looks like: random bytes at B/10 bytes/s", "B"},
-      {"wait-open", 0, 0, G_OPTION_ARG_NONE, &wait_open, "Start when a reader opens the pty", NULL},
+      {"wait-open", 0, 0, G_OPTION_ARG_NONE, &wait_open,
+       "Start when a reader has opened the pty and flushed it", NULL},
       {"no-ping", 0, G_OPTION_FLAG_REVERSE, G_OPTION_ARG_NONE, &answer_ping, "Do not answer PING",
        NULL},
       {"wrap", 0, 0, G_OPTION_ARG_NONE, &wrap, "Start the rig clock 5 s before its 32-bit wrap",
@@ -187,7 +222,7 @@ int main(int argc, char **argv) {
   if (!plug(&p))
     return 1;
   if (wait_open)
-    while (!stop_flag && !slave_open(&p))
+    while (!stop_flag && !reader_ready(&p))
       g_usleep(2000);
 
   GRand *rng = g_rand_new_with_seed((guint32)seed);
@@ -227,7 +262,7 @@ int main(int argc, char **argv) {
     }
     /* uplink: answer PING with ACK */
     if (p.plugged) {
-      ssize_t n = read(p.master, rx, sizeof rx);
+      ssize_t n = read_up(&p, rx, sizeof rx);
       for (ssize_t i = 0; i < n; i++) {
         rs_msg m;
         if (rs_decoder_push(&up, rx[i], &m) && m.type == RS_MSG_CMD && answer_ping) {

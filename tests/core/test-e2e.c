@@ -653,6 +653,45 @@ static void import_export(void) {
 }
 
 
+/*
+ * A rig that streamed for 4 s with nobody listening (termios kept all of
+ * it queued on a pty, so a session began with the rig's stale seconds
+ * arriving at once): only what arrived after the open is recorded. The
+ * session's rig time then spans no more than its host time, which starts
+ * at the open (1 s of slack for a machine too busy to run fake-rig; the
+ * stale data alone would add 4 s).
+ */
+/* Start the rig (argv with "--link", link), let it stream for idle_s
+ * with nobody reading (the case tested), record 2 s into db, stop the
+ * rig; its result (stderr) is returned. */
+static result record_after_idle(const char *const *rig, const char *link, double idle_s,
+                                const char *db) {
+  GSubprocess *r = spawn(rig);
+  wait_exists(link);
+  g_usleep((gulong)(idle_s * G_USEC_PER_SEC));
+  const char *rec[] = {cli, "record", "--port", link, "--db", db, "--duration", "2", NULL};
+  result rr = run(rec);
+  g_assert_cmpint(rr.status, ==, 0);
+  result_clear(&rr);
+  g_subprocess_send_signal(r, SIGTERM);
+  return finish(r);
+}
+
+static void fresh_on_open(void) {
+  g_autofree char *link = new_link(), *db = tmp("fresh.db");
+  const char *rig[] = {fake_rig, "--link", link, "--duration", "60", NULL};
+  result fr = record_after_idle(rig, link, 4, db);
+  result_clear(&fr);
+  gint64 frames = sql_int(db, "SELECT count(*) FROM frame WHERE session = 1");
+  gint64 rig_span = sql_int(db, "SELECT max(t_us) - min(t_us) FROM frame WHERE session = 1");
+  gint64 host_span = sql_int(db, "SELECT max(host_us) FROM frame WHERE session = 1");
+  g_assert_cmpint(frames, >, 10);
+  g_assert_cmpint(rig_span, <=, host_span + G_USEC_PER_SEC);
+  printf("# FIG fresh on open (fake-rig idle 4 s before the open): %" G_GINT64_FORMAT
+         " frames; rig time spanned %.2f s, host time since the open %.2f s\n",
+         frames, rig_span * 1e-6, host_span * 1e-6);
+}
+
 /* ---- with the emulated board (rig-sim running the real firmware) ---- */
 
 static gboolean need_rig_sim(void) {
@@ -671,18 +710,40 @@ static gint64 import_count(const char *file, const char *db, const char *what) {
   return sql_int(db, q);
 }
 
+/* Frames a plain decoder finds in bytes (0 for none: import refuses those). */
+static guint count_frames(const guint8 *data, gsize len) {
+  uint8_t buf[RS_FRAME_INNER_MAX];
+  rs_decoder d;
+  rs_decoder_init(&d, buf, sizeof buf);
+  rs_msg m;
+  guint n = 0;
+  for (gsize i = 0; i < len; i++)
+    n += (guint)rs_decoder_push(&d, data[i], &m);
+  return n;
+}
+
+/* Where the bytes `raw` start in `cap`, or -1. */
+static gssize find_bytes(const guint8 *cap, gsize caplen, const guint8 *raw, gsize len) {
+  for (gsize off = 0; len && off + len <= caplen; off++)
+    if (cap[off] == raw[0] && !memcmp(cap + off, raw, len))
+      return (gssize)off;
+  return -1;
+}
+
 /*
  * 30 s of the tumble scenario through rig-sim's radio model losing bytes.
  * The recorder's raw bytes must be exactly what rig-sim delivered (its
- * --capture), and the frames stored exactly those in them: the radio's
- * intact frames (rig-sim's own count) less any that rig-sim delivered
- * after the recorder read its last byte (it closes the pty at the end).
+ * --capture) from the moment the recorder opened the port (what came
+ * before is flushed), and the frames stored exactly those in them: the
+ * radio's intact frames (rig-sim's own count) less those before the open
+ * and any that rig-sim delivered after the recorder read its last byte (it
+ * closes the pty at the end); a frame cut by either end is lost too.
  */
 static void rigsim_accounting(void) {
   if (!need_rig_sim())
     return;
   g_autofree char *link = new_link(), *db = tmp("sim.db"), *stats = tmp("sim.json"),
-             *cap = tmp("sim-cap.bin"), *prefix = tmp("sim-prefix.bin"), *db2 = tmp("sim2.db");
+             *cap = tmp("sim-cap.bin"), *part = tmp("sim-part.bin"), *db2 = tmp("sim2.db");
   const char *sim[] = {rig_sim, "--scenario", "tumble", "--link", link, "--speed", "6",
                        "--duration", "30", "--byte-loss", "0.002", "--capture", cap,
                        "--stats", stats, "--quiet", NULL};
@@ -700,7 +761,7 @@ static void rigsim_accounting(void) {
   double sent = jnum(down, "frames_in"), intact = jnum(down, "frames_intact");
   double damaged = jnum(down, "frames_damaged");
 
-  /* the bytes: the recording is the capture, or a prefix of it */
+  /* the bytes: the recording is a run of the capture, from the open on */
   g_autofree char *capd = NULL;
   gsize caplen = 0;
   g_assert_true(g_file_get_contents(cap, &capd, &caplen, NULL));
@@ -713,22 +774,24 @@ static void rigsim_accounting(void) {
     g_byte_array_append(raw, sqlite3_column_blob(q, 0), (guint)sqlite3_column_bytes(q, 0));
   sqlite3_finalize(q);
   sqlite3_close(h);
-  g_assert_cmpuint(raw->len, <=, caplen);
-  g_assert_cmpuint(raw->len + RS_FRAME_MAX, >=, caplen);
-  g_assert_cmpmem(raw->data, raw->len, capd, raw->len);
-  g_assert_true(g_file_set_contents(prefix, (const char *)raw->data, raw->len, NULL));
-  guint tail = (guint)(caplen - raw->len);
+  g_assert_cmpuint(raw->len, >, 1000);
+  gssize off = find_bytes((const guint8 *)capd, caplen, raw->data, raw->len);
+  g_assert_cmpint(off, >=, 0);
+  g_assert_cmpuint(off + raw->len + RS_FRAME_MAX, >=, caplen);
+  g_assert_true(g_file_set_contents(part, (const char *)raw->data, raw->len, NULL));
+  guint tail = (guint)(caplen - off - raw->len);
+  guint before = count_frames((const guint8 *)capd, (gsize)off);
   g_byte_array_unref(raw);
 
   /* the frames: the whole capture decodes to rig-sim's intact frames; the
    * recording holds those of its bytes */
   gint64 in_capture = import_count(cap, db2, "frames");
-  gint64 in_prefix = import_count(prefix, db2, "frames");
+  gint64 in_part = import_count(part, db2, "frames");
   g_assert_cmpint(in_capture, ==, (gint64)intact);
   g_autoptr(rs_json) info = info_json(db, "1");
   double stored = jnum(info, "frames");
-  g_assert_cmpfloat(stored, ==, (double)in_prefix);
-  g_assert_cmpfloat(stored, >=, intact - 1);
+  g_assert_cmpfloat(stored, ==, (double)in_part);
+  g_assert_cmpfloat(stored + before, >=, intact - 2);
   /* frames lost = the sequence numbers missing between the first and the
    * last stored frame */
   gint64 span = sql_int(db, "SELECT max(seq) - min(seq) + 1 FROM frame WHERE session = 1");
@@ -736,10 +799,11 @@ static void rigsim_accounting(void) {
   g_assert_true(integrity_ok(db));
   printf("# FIG rig-sim accounting: tumble 30 s at 6x, byte loss 0.002: firmware sent %.0f "
          "frames, the link model damaged %.0f, delivered intact %.0f; stored %.0f (= the frames "
-         "in the %u recorded bytes; %u bytes delivered after the recorder's last read at "
-         "rig-sim's exit); lost (sequence gaps) %.0f; integrity failures %.0f\n",
-         sent, damaged, intact, stored, (guint)caplen - tail, tail, jnum(info, "lost_frames"),
-         jnum(info, "integrity_failures"));
+         "in the %u recorded bytes; %u frames in the %" G_GSSIZE_FORMAT " bytes before the open, "
+         "%u bytes delivered after the recorder's last read at rig-sim's exit); lost (sequence "
+         "gaps) %.0f; integrity failures %.0f\n",
+         sent, damaged, intact, stored, (guint)(caplen - off - tail), before, off, tail,
+         jnum(info, "lost_frames"), jnum(info, "integrity_failures"));
 }
 
 /* rig-sim unplugs its pty 10 times: the recorder is back within 2 s of the
@@ -808,6 +872,40 @@ static void rigsim_unplug(void) {
   g_array_unref(backs);
 }
 
+/*
+ * The issue's case on the emulated board: the rig streams for long with
+ * nobody reading, so the pty fills and rig-sim holds more back (as an
+ * adapter's buffer would); on Record the port is opened and flushed, and
+ * rig-sim drops what it held (it reports the rig time of the flush on
+ * stderr). The session's first frame is then no older than that flush:
+ * frames are placed on the rig's clock through a STATUS frame's uptime.
+ */
+static void rigsim_fresh_on_open(void) {
+  if (!need_rig_sim())
+    return;
+  g_autofree char *link = new_link(), *db = tmp("simfresh.db");
+  const char *sim[] = {rig_sim, "--scenario", "static", "--link", link, "--speed", "20",
+                       "--duration", "600", NULL};
+  /* nobody reads for 5 s: up to 100 s of rig time queue up */
+  result fr = record_after_idle(sim, link, 5, db);
+  const char *at = strstr(fr.err, "flushed its input at ");
+  g_assert_nonnull(at);
+  double flush_s = g_ascii_strtod(at + strlen("flushed its input at "), NULL);
+  g_assert_cmpfloat(flush_s, >, 5);
+  result_clear(&fr);
+  /* the rig clock of session time 0: a STATUS frame's uptime less its t_us */
+  gint64 base_us = sql_int(db, "SELECT uptime_ms * 1000 - t_us FROM status_frame"
+                               " WHERE session = 1 ORDER BY t_us LIMIT 1");
+  gint64 first_us = sql_int(db, "SELECT min(t_us) FROM frame WHERE session = 1");
+  double first_s = (base_us + first_us) * 1e-6;
+  /* a frame's time is when its first sample was taken, before it was sent
+   * and crossed the radio: allow half a second of rig time for that */
+  g_assert_cmpfloat(first_s, >=, flush_s - 0.5);
+  printf("# FIG fresh on open (rig-sim at 20x, nobody reading for 5 s): the port was flushed "
+         "at rig time %.3f s; the session's first frame is from %.3f s\n",
+         flush_s, first_s);
+}
+
 int main(int argc, char **argv) {
   g_test_init(&argc, &argv, NULL);
   cli = g_getenv("RS_CLI");
@@ -825,8 +923,10 @@ int main(int argc, char **argv) {
   g_test_add_func("/e2e/errors", errors);
   g_test_add_func("/e2e/wrong-baud", wrong_baud);
   g_test_add_func("/e2e/import-export", import_export);
+  g_test_add_func("/e2e/fresh-on-open", fresh_on_open);
   g_test_add_func("/e2e/rig-sim/accounting", rigsim_accounting);
   g_test_add_func("/e2e/rig-sim/unplug", rigsim_unplug);
+  g_test_add_func("/e2e/rig-sim/fresh-on-open", rigsim_fresh_on_open);
   int rc = g_test_run();
   g_autofree char *cmd = g_strdup_printf("rm -rf '%s'", tmpdir);
   if (system(cmd) != 0)
