@@ -44,13 +44,30 @@ gboolean rs_cli_no_arguments(int argc, char **argv);
 gboolean rs_cli_load(const char *path, char **text, gsize *len, GError **error);
 gboolean rs_cli_read_file(const char *path, char **text, gsize *len);
 
-/* Write a whole file ("-": the standard output) through a temporary file
- * renamed over it, so it is never left half written; FALSE after saying
- * what is wrong. */
+/* Write a whole file. "-", or a name for the standard output itself
+ * (/dev/stdout), goes through stdout; a regular file is replaced through a
+ * temporary file renamed over it, so it is never left half written (a
+ * symbolic link is kept, its target replaced); a FIFO, a character device
+ * or a descriptor (/dev/fd/N) is written into, never replaced. FALSE after
+ * saying what is wrong. */
 gboolean rs_cli_write_file(const char *path, const char *data, gsize len);
+
+/* TRUE when path is "-" or names the file the standard output is. */
+gboolean rs_cli_names_stdout(const char *path);
 
 /* Print the JSON text in b on stdout, newline-terminated, and free b. */
 void rs_cli_print_json(rs_strbuf *b);
+
+/* Say once that writing the standard output failed (errno err, or 0). */
+void rs_cli_stdout_failed(int err);
+
+/* The command has said itself that its standard output failed. */
+void rs_cli_stdout_said(void);
+
+/* Flush and close the standard output at the end of a command; FALSE
+ * after saying so when anything written to it was lost (a full disk, a
+ * closed descriptor): the command then exits 1. */
+gboolean rs_cli_stdout_finish(void);
 
 /* the subcommands (the table in main.c lists them) */
 int rs_cli_version(int argc, char **argv);

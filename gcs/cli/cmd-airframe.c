@@ -103,7 +103,7 @@ int rs_cli_airframe(int argc, char **argv) {
     rc = RS_EXIT_RUNTIME;
   } else if (!rs_cli_write_file(out, js.data, js.len)) {
     rc = RS_EXIT_RUNTIME;
-  } else if (!strcmp(out, "-")) {
+  } else if (rs_cli_names_stdout(out)) {
     summary(stderr, &af);
   } else {
     summary(stdout, &af);

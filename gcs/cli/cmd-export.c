@@ -103,6 +103,8 @@ int rs_cli_export(int argc, char **argv) {
     fputs("\r\033[K", stderr);
   if (!done) {
     rs_cli_error("%s", error->message);
+    if (!strcmp(csv, "-"))
+      rs_cli_stdout_said(); /* that was the message */
     return RS_EXIT_RUNTIME;
   }
   if (sum.skipped_before_mag)

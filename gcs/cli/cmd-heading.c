@@ -4,6 +4,7 @@
  * CSV file, with a magnetometer calibration (the maths is calib/'s; this
  * reads, applies and prints CSV).
  */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -140,8 +141,8 @@ int rs_cli_heading(int argc, char **argv) {
   }
   rs_strbuf_free(&b);
   rs_cli_vectors_clear(&v);
-  if (fflush(stdout) != 0) {
-    rs_cli_error("could not write the output");
+  if (fflush(stdout) != 0 || ferror(stdout)) {
+    rs_cli_stdout_failed(errno);
     return RS_EXIT_RUNTIME;
   }
   return RS_EXIT_OK;

@@ -155,7 +155,7 @@ static int simulate(const char *kind_name, double seconds, guint64 seed, const c
     ok = write_text(truth_out, &b);
   }
   rs_strbuf_free(&b);
-  if (ok && strcmp(out, "-"))
+  if (ok && !rs_cli_names_stdout(out))
     printf("%zu sample sets of %s (%.0f s) written to %s%s%s\n", n, kind_name, seconds, out,
            truth_out ? ", truth to " : "", truth_out ? truth_out : "");
   return ok ? RS_EXIT_OK : RS_EXIT_RUNTIME;
@@ -242,7 +242,7 @@ int rs_cli_model(int argc, char **argv) {
     rs_cli_error("model needs one of --input F.csv or --session N (see 'rigscope-cli model --help')");
     return RS_EXIT_USAGE;
   }
-  if (out && !strcmp(out, "-") && json) {
+  if (out && json && rs_cli_names_stdout(out)) {
     rs_cli_error("--out - and --json both want standard output: write the CSV to a file");
     return RS_EXIT_USAGE;
   }
@@ -384,7 +384,7 @@ int rs_cli_model(int argc, char **argv) {
     rs_strbuf_free(&b);
   }
   if (rc == RS_EXIT_OK) {
-    FILE *to = out && !strcmp(out, "-") ? stderr : stdout;
+    FILE *to = out && rs_cli_names_stdout(out) ? stderr : stdout;
     if (json) {
       rs_strbuf b = RS_STRBUF_INIT;
       if (!rs_model_report_json(&b, input ? input : session, &in, res, nres)) {

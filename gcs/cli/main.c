@@ -69,16 +69,22 @@ int main(int argc, char **argv) {
   }
   if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
     usage(stdout);
-    return RS_EXIT_OK;
+    return rs_cli_stdout_finish() ? RS_EXIT_OK : RS_EXIT_RUNTIME;
   }
-  if (!strcmp(argv[1], "--version"))
-    return rs_cli_version(1, argv + 1);
+  if (!strcmp(argv[1], "--version")) {
+    int rc = rs_cli_version(1, argv + 1);
+    return rs_cli_stdout_finish() || rc != RS_EXIT_OK ? rc : RS_EXIT_RUNTIME;
+  }
   for (size_t i = 0; i < G_N_ELEMENTS(commands); i++) {
     if (!strcmp(argv[1], commands[i].name)) {
       /* "Usage: rigscope-cli record [OPTION…]" in --help */
       g_autofree char *prg = g_strdup_printf("rigscope-cli %s", commands[i].name);
       g_set_prgname(prg);
-      return commands[i].run(argc - 1, argv + 1);
+      int rc = commands[i].run(argc - 1, argv + 1);
+      /* output that never arrived is a failure, whatever the command did */
+      if (!rs_cli_stdout_finish() && rc == RS_EXIT_OK)
+        rc = RS_EXIT_RUNTIME;
+      return rc;
     }
   }
   rs_cli_error("unknown command '%s'", argv[1]);

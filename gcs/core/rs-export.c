@@ -11,6 +11,7 @@
 #include <glib/gstdio.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -252,20 +253,29 @@ static void set_write_error(GError **error, const char *path, int err, gboolean 
               in_place ? "It may hold part of the export" : "Nothing was changed there", hint);
 }
 
-/* Where to write: the target itself (stdout, a FIFO, a device), or a new
- * temporary file beside it (*tmp_out set). */
-static FILE *open_output(const char *path, char **tmp_out, GError **error) {
+/* Where to write: the standard output (also when path names the file it
+ * is), the target itself (a FIFO, a device, a pipe), or a new temporary
+ * file beside it (*tmp_out set) renamed over *target_out, the file a
+ * symbolic link leads to (the link is kept; /dev/fd/N's file is replaced
+ * where it is, not in /dev). */
+static FILE *open_output(const char *path, char **tmp_out, char **target_out, GError **error) {
   *tmp_out = NULL;
-  if (!strcmp(path, "-"))
+  *target_out = NULL;
+  GStatBuf st, so;
+  if (!strcmp(path, "-") || (g_stat(path, &st) == 0 && fstat(STDOUT_FILENO, &so) == 0 &&
+                             st.st_dev == so.st_dev && st.st_ino == so.st_ino))
     return stdout;
-  GStatBuf st;
-  gboolean exists = g_stat(path, &st) == 0;
-  if (exists && !S_ISREG(st.st_mode)) {
+  char *real = realpath(path, NULL);
+  *target_out = g_strdup(real ? real : path);
+  free(real);
+  gboolean exists = g_stat(*target_out, &st) == 0;
+  if ((exists && !S_ISREG(st.st_mode))) {
     FILE *f = fopen(path, "wb");
     if (!f)
       set_write_error(error, path, errno, FALSE);
     return f;
   }
+  path = *target_out;
   g_autofree char *dir = g_path_get_dirname(path);
   g_autofree char *base = g_path_get_basename(path);
   g_autofree char *tmpl_name = g_strdup_printf(".%s.XXXXXX", base);
@@ -325,8 +335,8 @@ gboolean rs_export_csv(RsStore *store, gint64 session, const RsExportOptions *op
   if (g_cancellable_set_error_if_cancelled(cancellable, error))
     return FALSE;
 
-  g_autofree char *tmp = NULL;
-  FILE *out = open_output(path, &tmp, error);
+  g_autofree char *tmp = NULL, *target = NULL;
+  FILE *out = open_output(path, &tmp, &target, error);
   if (!out)
     return FALSE;
   export_ctx c = {
@@ -369,7 +379,7 @@ gboolean rs_export_csv(RsStore *store, gint64 session, const RsExportOptions *op
     g_propagate_error(error, g_steal_pointer(&read_error));
   else if (c.write_errno)
     set_write_error(error, path, c.write_errno, tmp == NULL);
-  else if (tmp && g_rename(tmp, path) != 0)
+  else if (tmp && g_rename(tmp, target) != 0)
     set_write_error(error, path, errno, FALSE);
   else
     ok = TRUE;
