@@ -27,6 +27,7 @@ endif
 if core_found
   core_sources = files(
     'rs-export.c',
+    'rs-journal.c',
     'rs-link.c',
     'rs-recorder.c',
     'rs-replay.c',

@@ -1,16 +1,21 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * The session writer (rs-recorder.h). Items go through a GAsyncQueue to a
- * thread that owns its own connection. A transaction opens with the first
- * item after a commit and commits RS_RECORDER_COMMIT_MS later, so nothing
- * waits uncommitted longer than that; WAL with synchronous=NORMAL keeps
- * committed data through a crash of the process.
+ * thread that appends them to the recording's journal (rs-journal.h) at
+ * most RS_RECORDER_COMMIT_MS after they came, so a crash of the process
+ * loses no more, and folds the journal into the library every
+ * RS_RECORDER_FOLD_MS in short transactions on its own connection. A fold
+ * that finds the library locked by another writer (a second recorder, an
+ * import) waits no longer than a commit interval and is tried again soon:
+ * the journal holds the rows meanwhile. The synchronous variant (import)
+ * writes straight into the library in large transactions.
  */
 #include "rs-recorder.h"
 
 #include <math.h>
 #include <string.h>
 
+#include "rs-journal.h"
 #include "rs-store-private.h"
 
 typedef enum { ITEM_FRAME, ITEM_RAW, ITEM_EVENT, ITEM_COUNTERS, ITEM_STOP } item_kind;
@@ -38,6 +43,11 @@ typedef struct {
 
 #define RAW_CHUNK_MAX 4096
 #define SYNC_COMMIT_ITEMS 20000
+#define FIRST_FOLD_MS 1000       /* the first rows show in the library soon */
+#define FOLD_SOON_BYTES (256u << 10) /* journal bytes that call for a fold at once */
+#define FOLD_RETRY_MS 250        /* after the library was found locked */
+#define BUSY_GIVE_UP_S 60        /* locked that long: the recording stops */
+#define FINISH_BUSY_MS 5000      /* the last fold may wait that long for a lock */
 
 struct _RsRecorder {
   char *path;
@@ -53,11 +63,18 @@ struct _RsRecorder {
   gint failed; /* atomic */
 
   /* writer state */
-  GByteArray *raw;     /* bytes not yet in a raw_chunk row */
+  GByteArray *raw;     /* bytes not yet in a raw_chunk row (or a journal record) */
   gint64 raw_host_us;  /* host time of its first byte */
-  gboolean in_txn;
-  gint64 txn_deadline; /* monotonic µs */
+  gboolean in_txn;     /* synchronous: a transaction is open */
   guint txn_items;
+
+  /* live: the journal, and when to write and fold it (monotonic µs, 0: no
+   * need yet) */
+  RsJournal *journal;
+  gint64 raw_offset;   /* of the next raw byte in the session's stream */
+  gint64 write_at, fold_at;
+  gint64 busy_since;   /* the first fold that found the library locked */
+  gboolean folded_once;
 };
 
 static void item_free(item *it) {
@@ -95,14 +112,13 @@ static gboolean begin(RsRecorder *r) {
     return fail_rc(r, rc, "starting a transaction");
   r->in_txn = TRUE;
   r->txn_items = 0;
-  r->txn_deadline = g_get_monotonic_time() + RS_RECORDER_COMMIT_MS * 1000;
   return TRUE;
 }
 
 static gboolean flush_raw(RsRecorder *r) {
   if (r->raw->len == 0)
     return TRUE;
-  int rc = _rs_writer_raw(&r->w, r->raw->data, r->raw->len, r->raw_host_us);
+  int rc = _rs_writer_raw(&r->w, r->raw->data, r->raw->len, r->raw_host_us, -1);
   if (rc != SQLITE_OK)
     return fail_rc(r, rc, "writing raw bytes");
   g_byte_array_set_size(r->raw, 0);
@@ -124,6 +140,38 @@ static gboolean commit(RsRecorder *r) {
   return TRUE;
 }
 
+/* The raw bytes gathered so far become one journal record. */
+static void journal_raw(RsRecorder *r) {
+  if (r->raw->len == 0)
+    return;
+  _rs_journal_add_raw(r->journal, r->raw->data, r->raw->len, r->raw_host_us, r->raw_offset);
+  r->raw_offset += r->raw->len;
+  g_byte_array_set_size(r->raw, 0);
+}
+
+/* Received bytes join those gathered; each RAW_CHUNK_MAX of them goes to
+ * a raw_chunk row (synchronous) or a journal record (live). */
+static gboolean gather_raw(RsRecorder *r, const item *it) {
+  gsize len = 0;
+  const guint8 *data = g_bytes_get_data(it->u.raw, &len);
+  while (len > 0) {
+    if (r->raw->len == 0)
+      r->raw_host_us = it->host_us;
+    gsize take = MIN(len, (gsize)RAW_CHUNK_MAX - r->raw->len);
+    g_byte_array_append(r->raw, data, (guint)take);
+    data += take;
+    len -= take;
+    if (r->raw->len < RAW_CHUNK_MAX)
+      continue;
+    if (r->journal)
+      journal_raw(r);
+    else if (!flush_raw(r))
+      return FALSE;
+  }
+  return TRUE;
+}
+
+/* Synchronous: one item straight into the library. */
 static gboolean write_item(RsRecorder *r, const item *it) {
   if (!begin(r))
     return FALSE;
@@ -131,30 +179,19 @@ static gboolean write_item(RsRecorder *r, const item *it) {
   const char *doing = "writing samples";
   switch (it->kind) {
   case ITEM_FRAME:
-    rc = _rs_writer_frame(&r->w, &it->u.frame.msg, it->t_us, it->host_us);
+    rc = _rs_writer_frame(&r->w, &it->u.frame.msg, it->t_us, it->host_us, -1);
     break;
-  case ITEM_RAW: {
-    gsize len = 0;
-    const guint8 *data = g_bytes_get_data(it->u.raw, &len);
-    while (len > 0) {
-      if (r->raw->len == 0)
-        r->raw_host_us = it->host_us;
-      gsize take = MIN(len, (gsize)RAW_CHUNK_MAX - r->raw->len);
-      g_byte_array_append(r->raw, data, (guint)take);
-      data += take;
-      len -= take;
-      if (r->raw->len >= RAW_CHUNK_MAX && !flush_raw(r))
-        return FALSE;
-    }
+  case ITEM_RAW:
+    if (!gather_raw(r, it))
+      return FALSE;
     break;
-  }
   case ITEM_EVENT:
     rc = _rs_writer_event(&r->w, it->u.event.kind, it->t_us, it->host_us, it->u.event.value,
-                          it->u.event.text);
+                          it->u.event.text, -1);
     doing = "writing an event";
     break;
   case ITEM_COUNTERS:
-    rc = _rs_writer_counters(&r->w, &it->u.counters.c, it->host_us, it->u.counters.rtt_s);
+    rc = _rs_writer_counters(&r->w, &it->u.counters.c, it->host_us, it->u.counters.rtt_s, -1);
     doing = "writing counters";
     break;
   case ITEM_STOP:
@@ -162,40 +199,113 @@ static gboolean write_item(RsRecorder *r, const item *it) {
   }
   if (rc != SQLITE_OK)
     return fail_rc(r, rc, doing);
-  r->txn_items++;
-  if (r->sync && r->txn_items >= SYNC_COMMIT_ITEMS)
+  if (++r->txn_items >= SYNC_COMMIT_ITEMS)
     return commit(r);
+  return TRUE;
+}
+
+/* ---- live: the journal ---- */
+
+/* An item into the journal's memory; written within the commit interval. */
+static void journal_item(RsRecorder *r, const item *it) {
+  RsJournal *j = r->journal;
+  switch (it->kind) {
+  case ITEM_FRAME:
+    _rs_journal_add_frame(j, &it->u.frame.msg, it->t_us, it->host_us, r->w.next_id++);
+    break;
+  case ITEM_RAW:
+    gather_raw(r, it);
+    break;
+  case ITEM_EVENT:
+    _rs_journal_add_event(j, it->u.event.kind, it->t_us, it->host_us, it->u.event.value,
+                          it->u.event.text, r->w.next_id++);
+    break;
+  case ITEM_COUNTERS:
+    _rs_journal_add_counters(j, &it->u.counters.c, it->host_us, it->u.counters.rtt_s,
+                             r->w.next_id++);
+    break;
+  case ITEM_STOP:
+    return;
+  }
+  if (!r->write_at)
+    r->write_at = g_get_monotonic_time() + RS_RECORDER_COMMIT_MS * 1000;
+}
+
+/* Append what was gathered to the journal file, and plan the fold. */
+static gboolean journal_write(RsRecorder *r) {
+  journal_raw(r);
+  r->write_at = 0;
+  if (_rs_journal_pending(r->journal) == 0)
+    return TRUE;
+  GError *err = NULL;
+  if (!_rs_journal_write(r->journal, &err)) {
+    set_failed(r, err);
+    return FALSE;
+  }
+  gint64 now = g_get_monotonic_time();
+  if (!r->fold_at)
+    r->fold_at = now + (r->folded_once ? RS_RECORDER_FOLD_MS : FIRST_FOLD_MS) * 1000;
+  if (_rs_journal_unfolded(r->journal) >= FOLD_SOON_BYTES)
+    r->fold_at = now;
+  return TRUE;
+}
+
+/* Fold the journal into the library; a lock held by another writer only
+ * postpones it (up to BUSY_GIVE_UP_S). */
+static gboolean journal_fold(RsRecorder *r) {
+  gint64 now = g_get_monotonic_time();
+  int rc = _rs_journal_fold(r->journal, &r->w);
+  if ((rc & 0xFF) == SQLITE_BUSY || (rc & 0xFF) == SQLITE_LOCKED) {
+    if (!r->busy_since)
+      r->busy_since = now;
+    if (now - r->busy_since < (gint64)BUSY_GIVE_UP_S * G_USEC_PER_SEC) {
+      r->fold_at = now + FOLD_RETRY_MS * 1000;
+      return TRUE;
+    }
+  }
+  r->busy_since = 0;
+  if (rc != SQLITE_OK)
+    return fail_rc(r, rc, "folding the recording into the library");
+  r->fold_at = 0;
+  r->folded_once = TRUE;
   return TRUE;
 }
 
 static gpointer writer_thread(gpointer data) {
   RsRecorder *r = data;
   for (;;) {
-    guint64 timeout = G_USEC_PER_SEC;
-    if (r->in_txn) {
-      gint64 left = r->txn_deadline - g_get_monotonic_time();
-      timeout = left > 0 ? (guint64)left : 0;
-    }
-    item *it = timeout ? g_async_queue_timeout_pop(r->queue, timeout)
-                       : g_async_queue_try_pop(r->queue);
+    gint64 now = g_get_monotonic_time(), wake = now + G_USEC_PER_SEC;
+    if (r->write_at)
+      wake = MIN(wake, r->write_at);
+    if (r->fold_at)
+      wake = MIN(wake, r->fold_at);
+    item *it = wake > now ? g_async_queue_timeout_pop(r->queue, (guint64)(wake - now))
+                          : g_async_queue_try_pop(r->queue);
     if (it) {
       item_kind kind = it->kind;
       if (kind != ITEM_STOP && !g_atomic_int_get(&r->failed))
-        write_item(r, it);
+        journal_item(r, it);
       item_free(it);
       if (kind == ITEM_STOP)
         break;
     }
-    if (r->in_txn && g_get_monotonic_time() >= r->txn_deadline)
-      commit(r);
+    now = g_get_monotonic_time();
+    if (r->write_at && now >= r->write_at && !g_atomic_int_get(&r->failed))
+      journal_write(r);
+    if (r->fold_at && now >= r->fold_at && !g_atomic_int_get(&r->failed))
+      journal_fold(r);
   }
-  if (!g_atomic_int_get(&r->failed))
-    commit(r);
+  /* the end: everything to the journal, and one fold (rs_recorder_finish
+   * waits longer for a lock if it must) */
+  if (!g_atomic_int_get(&r->failed) && journal_write(r))
+    _rs_journal_fold(r->journal, &r->w);
   return NULL;
 }
 
 static RsRecorder *recorder_new(const char *db_path, const RsSessionParams *p, gboolean sync,
                                 GError **error) {
+  if (!sync)
+    _rs_journal_recover(db_path); /* what a recording that died left, first */
   sqlite3 *db = _rs_db_open(db_path, RS_STORE_OPEN_DEFAULT, error);
   if (!db)
     return NULL;
@@ -233,7 +343,8 @@ static RsRecorder *recorder_new(const char *db_path, const RsSessionParams *p, g
     rs_recorder_finish(r, NULL);
     return NULL;
   }
-  sqlite3_bind_int64(st, 1, p && p->start_us ? p->start_us : g_get_real_time());
+  gint64 start_us = p && p->start_us ? p->start_us : g_get_real_time();
+  sqlite3_bind_int64(st, 1, start_us);
   sqlite3_bind_text(st, 2, p && p->origin ? p->origin : "live", -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(st, 3, p ? p->port : NULL, -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(st, 4, p ? p->usb_serial : NULL, -1, SQLITE_TRANSIENT);
@@ -255,6 +366,14 @@ static RsRecorder *recorder_new(const char *db_path, const RsSessionParams *p, g
     return NULL;
   }
   if (!sync) {
+    r->journal = _rs_journal_create(db_path, r->session, start_us, error);
+    if (!r->journal) {
+      rs_recorder_finish(r, NULL);
+      return NULL;
+    }
+    /* a fold waits for another writer no longer than a commit interval:
+     * the thread must go on appending to the journal meanwhile */
+    sqlite3_busy_timeout(db, RS_RECORDER_COMMIT_MS);
     r->queue = g_async_queue_new_full((GDestroyNotify)item_free);
     r->thread = g_thread_new("rs-recorder", writer_thread, r);
   }
@@ -298,7 +417,7 @@ static void sync_done(RsRecorder *r, int rc, const char *doing) {
 void rs_recorder_push_frame(RsRecorder *r, const rs_frame_event *f) {
   if (r->sync) {
     if (!g_atomic_int_get(&r->failed) && begin(r))
-      sync_done(r, _rs_writer_frame(&r->w, f->msg, f->t_us, f->host_us), "writing samples");
+      sync_done(r, _rs_writer_frame(&r->w, f->msg, f->t_us, f->host_us, -1), "writing samples");
     return;
   }
   item *it = g_new(item, 1);
@@ -363,8 +482,18 @@ gboolean rs_recorder_finish(RsRecorder *r, GError **error) {
     g_async_queue_push(r->queue, stop);
     g_thread_join(r->thread);
     r->thread = NULL;
-  } else if (r->db && r->session && !g_atomic_int_get(&r->failed)) {
+  } else if (r->db && r->session && !g_atomic_int_get(&r->failed) && !r->journal) {
     commit(r);
+  }
+  if (r->db)
+    sqlite3_busy_timeout(r->db, FINISH_BUSY_MS);
+  /* what the thread could not fold (another writer held the lock) */
+  if (r->journal && _rs_journal_unfolded(r->journal) && !g_atomic_int_get(&r->failed)) {
+    int rc = _rs_journal_fold(r->journal, &r->w);
+    if ((rc & 0xFF) != SQLITE_BUSY && rc != SQLITE_OK)
+      fail_rc(r, rc, "folding the recording into the library");
+    /* still locked: the journal stays beside the library, and whoever opens
+     * it next folds it in */
   }
   gboolean ok = !g_atomic_int_get(&r->failed);
   if (r->db && r->session) {
@@ -393,6 +522,7 @@ gboolean rs_recorder_finish(RsRecorder *r, GError **error) {
     g_mutex_unlock(&r->lock);
   }
   _rs_writer_clear(&r->w);
+  _rs_journal_close(r->journal); /* removed when all of it is in the library */
   if (r->db) {
     /* fold the WAL back into the file when we are the last user */
     sqlite3_exec(r->db, "PRAGMA wal_checkpoint(PASSIVE)", NULL, NULL, NULL);

@@ -1,13 +1,18 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * RsRecorder: writes one session. Frames, raw bytes, events and counters
- * are queued from any thread and written by a writer thread through its own
- * connection, committed at least every RS_RECORDER_COMMIT_MS in WAL mode: a
- * crash or kill -9 loses at most that much and never corrupts the file.
+ * are queued from any thread and taken by a writer thread, which appends
+ * them to the recording's journal beside the library at least every
+ * RS_RECORDER_COMMIT_MS (a crash or kill -9 loses at most that much) and
+ * folds the journal into the library every RS_RECORDER_FOLD_MS through its
+ * own connection, in short WAL transactions (so the file is never damaged,
+ * readers see the session grow, and other recorders share the library).
+ * A journal a dead recording left is folded in by the next rigscope that
+ * opens the library (rs-journal.h).
  *
  * A write error (disk full, file gone read-only) stops the recorder: what
- * was committed is kept, later pushes are dropped, rs_recorder_get_error()
- * says what happened.
+ * was written is kept (in the library, or in the journal until there is
+ * room), later pushes are dropped, rs_recorder_failed() says what happened.
  *
  * The synchronous variant (rs_recorder_new_sync) writes on the caller's
  * thread in large transactions; `import` uses it.
@@ -22,6 +27,7 @@
 G_BEGIN_DECLS
 
 #define RS_RECORDER_COMMIT_MS 50
+#define RS_RECORDER_FOLD_MS 8000
 
 typedef struct _RsRecorder RsRecorder;
 

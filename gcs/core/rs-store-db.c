@@ -115,7 +115,7 @@ typedef struct {
 static void redecode_frame(void *data, const rs_frame_event *f) {
   redecode_ctx *c = data;
   if (c->rc == SQLITE_OK)
-    c->rc = _rs_writer_frame(c->w, f->msg, f->t_us, f->host_us);
+    c->rc = _rs_writer_frame(c->w, f->msg, f->t_us, f->host_us, -1);
 }
 
 static int redecode_session(sqlite3 *db, gint64 session) {
@@ -276,10 +276,32 @@ static void harden(sqlite3 *db) {
   sqlite3_exec(db, "PRAGMA cell_size_check = ON", NULL, NULL, NULL);
 }
 
+/*
+ * Create the schema or upgrade it from version `from`, in one exclusive
+ * transaction. Another process may have done it since `from` was read
+ * (two recorders starting on a new library): the version is read again
+ * inside the transaction, and nothing is done when it is current.
+ */
 static gboolean create_or_migrate(sqlite3 *db, gint64 from, const char *path,
                                   GError **error) {
-  if (!_rs_db_exec(db, "BEGIN IMMEDIATE", path, error))
+  if (!_rs_db_exec(db, "BEGIN EXCLUSIVE", path, error))
     return FALSE;
+  gint64 now = 0, app_id = 0;
+  if (!query_int(db, "PRAGMA user_version", &now, path, error) ||
+      !query_int(db, "PRAGMA application_id", &app_id, path, error)) {
+    sqlite3_exec(db, "ROLLBACK", NULL, NULL, NULL);
+    return FALSE;
+  }
+  if (now != from) {
+    sqlite3_exec(db, "ROLLBACK", NULL, NULL, NULL);
+    if (now == RS_STORE_SCHEMA_VERSION && app_id == RS_STORE_APPLICATION_ID)
+      return TRUE; /* done by the other one meanwhile */
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_BUSY,
+                "%s was changed by another program while rigscope opened it "
+                "(library format %" G_GINT64_FORMAT "): try again",
+                path, now);
+    return FALSE;
+  }
   int rc = SQLITE_OK;
   if (from == 0)
     rc = sqlite3_exec(db, schema_current, NULL, NULL, NULL);
@@ -346,13 +368,17 @@ sqlite3 *_rs_db_open(const char *path, RsStoreOpenFlags flags, GError **error) {
   harden(db);
   sqlite3_busy_timeout(db, 5000);
 
+  /* the three in one read transaction: another process may be creating
+   * the schema meanwhile (an empty file then looks foreign, or ours) */
   gint64 app_id = 0, version = 0, tables = 0;
-  if (!query_int(db, "PRAGMA application_id", &app_id, path, error) ||
+  if (!_rs_db_exec(db, "BEGIN", path, error) ||
+      !query_int(db, "PRAGMA application_id", &app_id, path, error) ||
       !query_int(db, "PRAGMA user_version", &version, path, error) ||
       !query_int(db, "SELECT count(*) FROM sqlite_schema", &tables, path, error)) {
     sqlite3_close(db);
     return NULL;
   }
+  sqlite3_exec(db, "COMMIT", NULL, NULL, NULL);
   gboolean empty = app_id == 0 && version == 0 && tables == 0;
   if (!empty && app_id != RS_STORE_APPLICATION_ID) {
     g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_FOREIGN,

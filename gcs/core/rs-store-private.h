@@ -41,7 +41,7 @@ typedef struct {
   sqlite3 *db;
   sqlite3_stmt *st[16];
   gint64 session;
-  gint64 next_id;    /* unique per row within the session */
+  gint64 next_id;    /* unique per row within the session (above every id written) */
   gint64 max_t_us;   /* newest element time written */
   gint64 max_span_us; /* longest frame (first to last element) */
   gint64 frames;
@@ -53,11 +53,16 @@ typedef struct {
  * session already holds). */
 int _rs_writer_init(_rs_writer *w, sqlite3 *db, gint64 session);
 void _rs_writer_clear(_rs_writer *w);
-int _rs_writer_frame(_rs_writer *w, const rs_msg *m, gint64 t_us, gint64 host_us);
-int _rs_writer_raw(_rs_writer *w, const guint8 *data, gsize len, gint64 host_us);
+/* id: the row's id within the session, -1 for the next one; offset: of
+ * the raw bytes in the session's stream, -1 to append. A row whose key is
+ * already there is skipped (a journal folded twice stores each row once). */
+int _rs_writer_frame(_rs_writer *w, const rs_msg *m, gint64 t_us, gint64 host_us, gint64 id);
+int _rs_writer_raw(_rs_writer *w, const guint8 *data, gsize len, gint64 host_us,
+                   gint64 offset);
 int _rs_writer_event(_rs_writer *w, guint kind, gint64 t_us, gint64 host_us, double value,
-                     const char *text);
-int _rs_writer_counters(_rs_writer *w, const rs_counters *c, gint64 host_us, double rtt_s);
+                     const char *text, gint64 id);
+int _rs_writer_counters(_rs_writer *w, const rs_counters *c, gint64 host_us, double rtt_s,
+                        gint64 id);
 /* Store the running totals in the session row. */
 int _rs_writer_summary(_rs_writer *w);
 

@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Writing rows: one per frame, raw chunks, events, counters (see
- * rs-store-private.h). Only bound parameters. */
+ * rs-store-private.h). Only bound parameters. A row that is already there
+ * (the same key: a journal folded again after a crash) is left alone and
+ * not counted. */
 #include "rs-store-private.h"
 
 #include <math.h>
@@ -26,22 +28,24 @@ enum {
 #define HEAD "session, t_us, id, host_us, seq, restart"
 
 static const char *const sql[ST_COUNT] = {
-    [ST_IMU] = "INSERT INTO imu_frame (" HEAD ", n, period_us, cfg, count, data)"
+    [ST_IMU] = "INSERT OR IGNORE INTO imu_frame (" HEAD ", n, period_us, cfg, count, data)"
                " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)",
-    [ST_MAG] = "INSERT INTO mag_frame (" HEAD ", period_ms, cfg, count, data)"
+    [ST_MAG] = "INSERT OR IGNORE INTO mag_frame (" HEAD ", period_ms, cfg, count, data)"
                " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)",
-    [ST_RANGE] = "INSERT INTO range_frame (" HEAD ", period_ms, temp_cC, flags, count, data)"
+    [ST_RANGE] = "INSERT OR IGNORE INTO range_frame (" HEAD ", period_ms, temp_cC, flags, count, data)"
                  " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)",
-    [ST_STATUS] = "INSERT INTO status_frame (" HEAD ", uptime_ms, frames_sent, tx_dropped, frame)"
+    [ST_STATUS] = "INSERT OR IGNORE INTO status_frame (" HEAD ", uptime_ms, frames_sent, tx_dropped, frame)"
                   " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)",
-    [ST_TEXT] = "INSERT INTO text_frame (" HEAD ", level, text)"
+    [ST_TEXT] = "INSERT OR IGNORE INTO text_frame (" HEAD ", level, text)"
                 " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)",
-    [ST_OTHER] = "INSERT INTO other_frame (" HEAD ", type, frame)"
+    [ST_OTHER] = "INSERT OR IGNORE INTO other_frame (" HEAD ", type, frame)"
                  " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)",
-    [ST_EVENT] = "INSERT INTO event (session, t_us, id, host_us, kind, value, text)"
+    [ST_EVENT] = "INSERT OR IGNORE INTO event (session, t_us, id, host_us, kind, value, text)"
                  " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
-    [ST_RAW] = "INSERT INTO raw_chunk (session, offset, host_us, data) VALUES (?1, ?2, ?3, ?4)",
-    [ST_COUNTERS] = "INSERT INTO counters (session, host_us, id, bytes_in, frames_ok,"
+    /* raw_chunk has a rowid of its own: a chunk is there when its offset is */
+    [ST_RAW] = "INSERT INTO raw_chunk (session, offset, host_us, data) SELECT ?1, ?2, ?3, ?4"
+               " WHERE NOT EXISTS (SELECT 1 FROM raw_chunk WHERE session = ?1 AND offset = ?2)",
+    [ST_COUNTERS] = "INSERT OR IGNORE INTO counters (session, host_us, id, bytes_in, frames_ok,"
                     " integrity_failures, lost_frames, restarts, resyncs, bytes_discarded,"
                     " rtt_us) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)",
     [ST_SUMMARY] = "UPDATE session SET duration_us = max(duration_us, ?2), frames = ?3,"
@@ -104,11 +108,20 @@ static int step_reset(sqlite3_stmt *st) {
   return rc == SQLITE_DONE ? SQLITE_OK : rc;
 }
 
+/* The row id to use: the one given, else the next. */
+static gint64 row_id(_rs_writer *w, gint64 id) {
+  if (id < 0)
+    return w->next_id++;
+  if (id >= w->next_id)
+    w->next_id = id + 1;
+  return id;
+}
+
 static void bind_head(_rs_writer *w, sqlite3_stmt *st, const rs_msg *m, gint64 t_us,
-                      gint64 host_us) {
+                      gint64 host_us, gint64 id) {
   sqlite3_bind_int64(st, 1, w->session);
   sqlite3_bind_int64(st, 2, t_us);
-  sqlite3_bind_int64(st, 3, w->next_id++);
+  sqlite3_bind_int64(st, 3, row_id(w, id));
   sqlite3_bind_int64(st, 4, host_us);
   sqlite3_bind_int(st, 5, m->seq);
   sqlite3_bind_int(st, 6, m->restart);
@@ -133,7 +146,7 @@ static void note_span(_rs_writer *w, const rs_msg *m, gint64 t_us) {
     w->max_t_us = t_us + span;
 }
 
-int _rs_writer_frame(_rs_writer *w, const rs_msg *m, gint64 t_us, gint64 host_us) {
+int _rs_writer_frame(_rs_writer *w, const rs_msg *m, gint64 t_us, gint64 host_us, gint64 id) {
   sqlite3_stmt *st;
   guint8 blob[RS_IMU_BLOCKS_MAX * RS_IMU_BLOB_BLOCK];
   int rc;
@@ -149,7 +162,7 @@ int _rs_writer_frame(_rs_writer *w, const rs_msg *m, gint64 t_us, gint64 host_us
       }
     }
     st = w->st[ST_IMU];
-    bind_head(w, st, m, t_us, host_us);
+    bind_head(w, st, m, t_us, host_us, id);
     sqlite3_bind_int(st, 7, x->n);
     sqlite3_bind_int(st, 8, x->period_us);
     sqlite3_bind_int(st, 9, (x->accel_fs & 3) | (x->gyro_fs & 3) << 2 | (x->dlpf & 7) << 4 |
@@ -165,7 +178,7 @@ int _rs_writer_frame(_rs_writer *w, const rs_msg *m, gint64 t_us, gint64 host_us
       for (int a = 0; a < 3; a++)
         put16(blob + i * RS_MAG_BLOB_SAMPLE + 2 * a, (guint16)x->xyz[i][a]);
     st = w->st[ST_MAG];
-    bind_head(w, st, m, t_us, host_us);
+    bind_head(w, st, m, t_us, host_us, id);
     sqlite3_bind_int(st, 7, x->period_ms);
     sqlite3_bind_int(st, 8, (x->gain & 7) | (x->rate & 7) << 3 | (x->overflow & 1) << 6 |
                                 (x->chip & 1) << 7);
@@ -179,7 +192,7 @@ int _rs_writer_frame(_rs_writer *w, const rs_msg *m, gint64 t_us, gint64 host_us
     for (size_t i = 0; i < n; i++)
       put16(blob + i * RS_RANGE_BLOB_SAMPLE, x->echo_us[i]);
     st = w->st[ST_RANGE];
-    bind_head(w, st, m, t_us, host_us);
+    bind_head(w, st, m, t_us, host_us, id);
     sqlite3_bind_int(st, 7, x->period_ms);
     sqlite3_bind_int(st, 8, x->temp_cC);
     sqlite3_bind_int(st, 9, x->flags);
@@ -193,7 +206,7 @@ int _rs_writer_frame(_rs_writer *w, const rs_msg *m, gint64 t_us, gint64 host_us
     size_t len = rs_encode(m, f, sizeof f);
     const rs_status *s = &m->u.status;
     st = w->st[ST_STATUS];
-    bind_head(w, st, m, t_us, host_us);
+    bind_head(w, st, m, t_us, host_us, id);
     sqlite3_bind_int64(st, 7, s->uptime_ms);
     sqlite3_bind_int64(st, 8, s->frames_sent);
     sqlite3_bind_int64(st, 9, s->tx_dropped);
@@ -217,7 +230,7 @@ int _rs_writer_frame(_rs_writer *w, const rs_msg *m, gint64 t_us, gint64 host_us
     /* the rig's bytes may be anything: store valid UTF-8 only */
     g_autofree char *clean = g_utf8_make_valid(text, -1);
     st = w->st[ST_TEXT];
-    bind_head(w, st, m, t_us, host_us);
+    bind_head(w, st, m, t_us, host_us, id);
     sqlite3_bind_int(st, 7, m->u.text.level);
     sqlite3_bind_text(st, 8, clean, -1, SQLITE_TRANSIENT);
     rc = step_reset(st);
@@ -227,41 +240,44 @@ int _rs_writer_frame(_rs_writer *w, const rs_msg *m, gint64 t_us, gint64 host_us
     guint8 f[RS_FRAME_MAX];
     size_t len = rs_encode(m, f, sizeof f);
     st = w->st[ST_OTHER];
-    bind_head(w, st, m, t_us, host_us);
+    bind_head(w, st, m, t_us, host_us, id);
     sqlite3_bind_int(st, 7, m->type);
     sqlite3_bind_blob(st, 8, f, (int)len, SQLITE_STATIC);
     rc = step_reset(st);
     break;
   }
   }
-  if (rc == SQLITE_OK) {
+  if (rc == SQLITE_OK && sqlite3_changes(w->db) > 0) {
     w->frames++;
     note_span(w, m, t_us);
   }
   return rc;
 }
 
-int _rs_writer_raw(_rs_writer *w, const guint8 *data, gsize len, gint64 host_us) {
+int _rs_writer_raw(_rs_writer *w, const guint8 *data, gsize len, gint64 host_us,
+                   gint64 offset) {
   if (len == 0)
     return SQLITE_OK;
+  if (offset < 0)
+    offset = w->raw_bytes;
   sqlite3_stmt *st = w->st[ST_RAW];
   sqlite3_bind_int64(st, 1, w->session);
-  sqlite3_bind_int64(st, 2, w->raw_bytes);
+  sqlite3_bind_int64(st, 2, offset);
   sqlite3_bind_int64(st, 3, host_us);
   sqlite3_bind_blob(st, 4, data, (int)len, SQLITE_STATIC);
   int rc = step_reset(st);
   if (rc == SQLITE_OK)
-    w->raw_bytes += (gint64)len;
+    w->raw_bytes = MAX(w->raw_bytes, offset + (gint64)len);
   return rc;
 }
 
 int _rs_writer_event(_rs_writer *w, guint kind, gint64 t_us, gint64 host_us, double value,
-                     const char *text) {
+                     const char *text, gint64 id) {
   sqlite3_stmt *st = w->st[ST_EVENT];
   g_autofree char *clean = g_utf8_make_valid(text ? text : "", -1);
   sqlite3_bind_int64(st, 1, w->session);
   sqlite3_bind_int64(st, 2, t_us);
-  sqlite3_bind_int64(st, 3, w->next_id++);
+  sqlite3_bind_int64(st, 3, row_id(w, id));
   sqlite3_bind_int64(st, 4, host_us);
   sqlite3_bind_text(st, 5, rs_event_kind_name(kind), -1, SQLITE_STATIC);
   sqlite3_bind_double(st, 6, value);
@@ -269,11 +285,12 @@ int _rs_writer_event(_rs_writer *w, guint kind, gint64 t_us, gint64 host_us, dou
   return step_reset(st);
 }
 
-int _rs_writer_counters(_rs_writer *w, const rs_counters *c, gint64 host_us, double rtt_s) {
+int _rs_writer_counters(_rs_writer *w, const rs_counters *c, gint64 host_us, double rtt_s,
+                        gint64 id) {
   sqlite3_stmt *st = w->st[ST_COUNTERS];
   sqlite3_bind_int64(st, 1, w->session);
   sqlite3_bind_int64(st, 2, host_us);
-  sqlite3_bind_int64(st, 3, w->next_id++);
+  sqlite3_bind_int64(st, 3, row_id(w, id));
   sqlite3_bind_int64(st, 4, c->bytes_in);
   sqlite3_bind_int64(st, 5, c->frames_ok);
   sqlite3_bind_int64(st, 6, c->integrity_failures);

@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* RsStore: sessions, statistics and calibrations (rs-store.h). */
+#include "rs-journal.h"
 #include "rs-store-private.h"
 
 #include <math.h>
@@ -40,6 +41,9 @@ char *rs_store_resolve_path(const char *option) {
 
 RsStore *rs_store_open(const char *path, RsStoreOpenFlags flags, GError **error) {
   g_return_val_if_fail(path != NULL, NULL);
+  /* a recording that died (kill -9, a crash) left its last seconds in a
+   * journal beside the library: they go in first, when it can be written */
+  _rs_journal_recover(path);
   sqlite3 *db = _rs_db_open(path, flags, error);
   if (!db)
     return NULL;

@@ -46,4 +46,8 @@ if core_found
   bench_core = executable('bench-core', 'bench-core.c', link_with: gen_capture_lib,
     dependencies: [core_dep, m_dep])
   benchmark('core-import-seek', bench_core, suite: ['core'], timeout: 600)
+  bench_record_io = executable('bench-record-io', 'bench-record-io.c',
+    dependencies: [core_dep])
+  benchmark('core-record-io', bench_record_io, suite: ['core'], timeout: 120,
+    env: e2e_env, depends: e2e_deps)
 endif

@@ -92,10 +92,26 @@ static void wait_exists(const char *path) {
 static gint64 sql_int(const char *db, const char *sql) {
   sqlite3 *h = NULL;
   g_assert_cmpint(sqlite3_open_v2(db, &h, SQLITE_OPEN_READWRITE, NULL), ==, SQLITE_OK);
+  sqlite3_busy_timeout(h, 5000); /* a recorder may be writing */
   sqlite3_stmt *st = NULL;
   g_assert_cmpint(sqlite3_prepare_v2(h, sql, -1, &st, NULL), ==, SQLITE_OK);
   gint64 v = sqlite3_step(st) == SQLITE_ROW ? sqlite3_column_int64(st, 0) : G_MININT64;
   sqlite3_finalize(st);
+  sqlite3_close(h);
+  return v;
+}
+
+/* The same, or `otherwise` when the query cannot run (a library not
+ * created yet, or being created). */
+static gint64 sql_int_or(const char *db, const char *sql, gint64 otherwise) {
+  sqlite3 *h = NULL;
+  gint64 v = otherwise;
+  if (sqlite3_open_v2(db, &h, SQLITE_OPEN_READONLY, NULL) == SQLITE_OK) {
+    sqlite3_stmt *st = NULL;
+    if (sqlite3_prepare_v2(h, sql, -1, &st, NULL) == SQLITE_OK && sqlite3_step(st) == SQLITE_ROW)
+      v = sqlite3_column_int64(st, 0);
+    sqlite3_finalize(st);
+  }
   sqlite3_close(h);
   return v;
 }
@@ -106,16 +122,7 @@ static void wait_recording(const char *db, int session) {
   g_autofree char *q =
       g_strdup_printf("SELECT count(*) FROM frame WHERE session = %d", session);
   for (int i = 0; i < 500; i++) {
-    sqlite3 *h = NULL;
-    gint64 n = 0;
-    if (sqlite3_open_v2(db, &h, SQLITE_OPEN_READONLY, NULL) == SQLITE_OK) {
-      sqlite3_stmt *st = NULL;
-      if (sqlite3_prepare_v2(h, q, -1, &st, NULL) == SQLITE_OK && sqlite3_step(st) == SQLITE_ROW)
-        n = sqlite3_column_int64(st, 0);
-      sqlite3_finalize(st);
-    }
-    sqlite3_close(h);
-    if (n > 0)
+    if (sql_int_or(db, q, 0) > 0)
       return;
     g_usleep(20000);
   }
@@ -257,7 +264,9 @@ static gint64 lag_take(lag_probe *p) {
 
 /* kill -9 the recorder 20 times: the file stays sound and at most 250 ms
  * of data before the kill is missing (plus the scheduler's delay, which
- * is measured and printed). */
+ * is measured and printed). The recorder's last seconds are in its journal
+ * beside the library until the next rigscope opens it (here `sessions`),
+ * which folds them in. */
 static void kill9(void) {
   lag_probe probe = {0};
   g_mutex_init(&probe.lock);
@@ -292,6 +301,14 @@ static void kill9(void) {
     result fr = finish(r);
     result_clear(&pr);
     result_clear(&fr);
+    g_assert_true(integrity_ok(db));
+    g_autofree char *journal = g_strdup_printf("%s-rec-%d", db, i);
+    g_assert_true(g_file_test(journal, G_FILE_TEST_EXISTS));
+    const char *ls[] = {cli, "sessions", "--db", db, NULL};
+    result lr = run(ls);
+    g_assert_cmpint(lr.status, ==, 0);
+    result_clear(&lr);
+    g_assert_false(g_file_test(journal, G_FILE_TEST_EXISTS));
     g_assert_true(integrity_ok(db));
     g_autofree char *q = g_strdup_printf(
         "SELECT s.start_us + max(f.host_us) FROM frame f JOIN session s ON s.id = f.session"
@@ -692,6 +709,45 @@ static void fresh_on_open(void) {
          frames, rig_span * 1e-6, host_span * 1e-6);
 }
 
+/* Processes creating one new library at once (two recorders started
+ * together, imports from a script): every one of them succeeds ("table
+ * session already exists" was the rule), 8 times over with 4 at once. */
+static void new_library_race(void) {
+  enum { ROUNDS = 8, AT_ONCE = 4 };
+  char *cap[AT_ONCE];
+  for (int k = 0; k < AT_ONCE; k++) {
+    cap[k] = g_strdup_printf("%s/race-cap%d.bin", tmpdir, k);
+    FILE *f = fopen(cap[k], "wb");
+    gen_capture_stats st;
+    g_assert_cmpint(gen_capture_write(f, &(gen_capture_opts){.seconds = 2, .t0_us = 1000u + 7u * k},
+                                      &st), ==, 0);
+    fclose(f);
+  }
+  guint ok = 0;
+  for (int round = 0; round < ROUNDS; round++) {
+    g_autofree char *db = g_strdup_printf("%s/race%d/lib.db", tmpdir, round);
+    GSubprocess *p[AT_ONCE];
+    for (int k = 0; k < AT_ONCE; k++) {
+      const char *imp[] = {cli, "import", cap[k], "--db", db, NULL};
+      p[k] = spawn(imp);
+    }
+    for (int k = 0; k < AT_ONCE; k++) {
+      result r = finish(p[k]);
+      if (r.status != 0)
+        g_error("round %d, import %d: exit %d: %s", round, k, r.status, r.err);
+      ok++;
+      result_clear(&r);
+    }
+    g_assert_cmpint(sql_int(db, "SELECT count(*) FROM session"), ==, AT_ONCE);
+    g_assert_true(integrity_ok(db));
+  }
+  for (int k = 0; k < AT_ONCE; k++)
+    g_free(cap[k]);
+  printf("# FIG new library race: %d rounds of %d imports at once into a library none had "
+         "created: %u of %u succeeded\n",
+         ROUNDS, AT_ONCE, ok, ROUNDS * AT_ONCE);
+}
+
 /* ---- with the emulated board (rig-sim running the real firmware) ---- */
 
 static gboolean need_rig_sim(void) {
@@ -730,20 +786,94 @@ static gssize find_bytes(const guint8 *cap, gsize caplen, const guint8 *raw, gsi
   return -1;
 }
 
+/* What rig-sim and a recording of it add up to (rigsim_account). */
+typedef struct {
+  double sent, damaged, intact, stored, lost, integrity_failures;
+  guint recorded_bytes, before_frames, tail_frames, tail_bytes;
+  gssize before_bytes;
+} rigsim_tally;
+
 /*
- * 30 s of the tumble scenario through rig-sim's radio model losing bytes.
- * The recorder's raw bytes must be exactly what rig-sim delivered (its
- * --capture) from the moment the recorder opened the port (what came
- * before is flushed), and the frames stored exactly those in them: the
- * radio's intact frames (rig-sim's own count) less those before the open
- * and any that rig-sim delivered after the recorder read its last byte (it
- * closes the pty at the end); a frame cut by either end is lost too.
+ * A recording (session of db) of rig-sim (its --capture cap and --stats
+ * stats): the recorder's raw bytes are exactly what rig-sim delivered from
+ * the moment the recorder opened the port (what came before is flushed),
+ * and the frames stored exactly those in them: the radio's intact frames
+ * (rig-sim's own count) less those before the open and any that rig-sim
+ * delivered after the recorder read its last byte (it closes the pty at
+ * the end, throwing away what is unread); a frame cut by either end is
+ * lost too. scratch: a library for imports.
  */
+static rigsim_tally rigsim_account(const char *db, gint64 session, const char *cap,
+                                   const char *stats, const char *scratch) {
+  rigsim_tally t = {0};
+  g_autoptr(rs_json) st = load_json(stats);
+  const rs_json *down = rs_json_get(rs_json_get(st, "radio"), "down");
+  t.sent = jnum(down, "frames_in");
+  t.intact = jnum(down, "frames_intact");
+  t.damaged = jnum(down, "frames_damaged");
+
+  /* the bytes: the recording is a run of the capture, from the open on */
+  g_autofree char *capd = NULL;
+  gsize caplen = 0;
+  g_assert_true(g_file_get_contents(cap, &capd, &caplen, NULL));
+  sqlite3 *h = NULL;
+  sqlite3_open_v2(db, &h, SQLITE_OPEN_READONLY, NULL);
+  sqlite3_stmt *q = NULL;
+  sqlite3_prepare_v2(h, "SELECT data FROM raw_chunk WHERE session = ?1 ORDER BY offset", -1, &q,
+                     NULL);
+  sqlite3_bind_int64(q, 1, session);
+  GByteArray *raw = g_byte_array_new();
+  while (sqlite3_step(q) == SQLITE_ROW)
+    g_byte_array_append(raw, sqlite3_column_blob(q, 0), (guint)sqlite3_column_bytes(q, 0));
+  sqlite3_finalize(q);
+  sqlite3_close(h);
+  g_assert_cmpuint(raw->len, >, 1000);
+  gssize off = find_bytes((const guint8 *)capd, caplen, raw->data, raw->len);
+  g_assert_cmpint(off, >=, 0);
+  g_assert_cmpuint(off + raw->len + RS_FRAME_MAX, >=, caplen);
+  g_autofree char *part = g_strdup_printf("%s.part", cap);
+  g_assert_true(g_file_set_contents(part, (const char *)raw->data, raw->len, NULL));
+  t.recorded_bytes = raw->len;
+  t.tail_bytes = (guint)(caplen - off - raw->len);
+  t.before_bytes = off;
+  t.before_frames = count_frames((const guint8 *)capd, (gsize)off);
+  t.tail_frames = count_frames((const guint8 *)capd + caplen - t.tail_bytes, t.tail_bytes);
+  g_byte_array_unref(raw);
+
+  /* the frames: the whole capture decodes to rig-sim's intact frames; the
+   * recording holds those of its bytes */
+  gint64 in_capture = import_count(cap, scratch, "frames");
+  gint64 in_part = import_count(part, scratch, "frames");
+  g_assert_cmpint(in_capture, ==, (gint64)t.intact);
+  g_autofree char *id = g_strdup_printf("%" G_GINT64_FORMAT, session);
+  g_autoptr(rs_json) info = info_json(db, id);
+  t.stored = jnum(info, "frames");
+  t.lost = jnum(info, "lost_frames");
+  t.integrity_failures = jnum(info, "integrity_failures");
+  if (t.stored != (double)in_part ||
+      t.stored + t.before_frames + t.tail_frames < t.intact - 2)
+    g_printerr("session %" G_GINT64_FORMAT " of %s: %.0f intact, %.0f stored, %" G_GINT64_FORMAT
+               " in its bytes, %u before the open (%" G_GSSIZE_FORMAT " bytes), %u after the "
+               "last read (%u bytes)\n",
+               session, cap, t.intact, t.stored, in_part, t.before_frames, t.before_bytes,
+               t.tail_frames, t.tail_bytes);
+  g_assert_cmpfloat(t.stored, ==, (double)in_part);
+  g_assert_cmpfloat(t.stored + t.before_frames + t.tail_frames, >=, t.intact - 2);
+  /* frames lost = the sequence numbers missing between the first and the
+   * last stored frame */
+  g_autofree char *sq = g_strdup_printf(
+      "SELECT max(seq) - min(seq) + 1 FROM frame WHERE session = %" G_GINT64_FORMAT, session);
+  g_assert_cmpfloat(t.lost, ==, (double)sql_int(db, sq) - t.stored);
+  return t;
+}
+
+/* 30 s of the tumble scenario through rig-sim's radio model losing bytes,
+ * every frame accounted for (rigsim_account). */
 static void rigsim_accounting(void) {
   if (!need_rig_sim())
     return;
   g_autofree char *link = new_link(), *db = tmp("sim.db"), *stats = tmp("sim.json"),
-             *cap = tmp("sim-cap.bin"), *part = tmp("sim-part.bin"), *db2 = tmp("sim2.db");
+             *cap = tmp("sim-cap.bin"), *db2 = tmp("sim2.db");
   const char *sim[] = {rig_sim, "--scenario", "tumble", "--link", link, "--speed", "6",
                        "--duration", "30", "--byte-loss", "0.002", "--capture", cap,
                        "--stats", stats, "--quiet", NULL};
@@ -756,54 +886,106 @@ static void rigsim_accounting(void) {
   g_assert_cmpint(rr.status, ==, 0);
   result_clear(&rr);
   result_clear(&fr);
-  g_autoptr(rs_json) st = load_json(stats);
-  const rs_json *down = rs_json_get(rs_json_get(st, "radio"), "down");
-  double sent = jnum(down, "frames_in"), intact = jnum(down, "frames_intact");
-  double damaged = jnum(down, "frames_damaged");
-
-  /* the bytes: the recording is a run of the capture, from the open on */
-  g_autofree char *capd = NULL;
-  gsize caplen = 0;
-  g_assert_true(g_file_get_contents(cap, &capd, &caplen, NULL));
-  sqlite3 *h = NULL;
-  sqlite3_open_v2(db, &h, SQLITE_OPEN_READONLY, NULL);
-  sqlite3_stmt *q = NULL;
-  sqlite3_prepare_v2(h, "SELECT data FROM raw_chunk WHERE session = 1 ORDER BY offset", -1, &q, NULL);
-  GByteArray *raw = g_byte_array_new();
-  while (sqlite3_step(q) == SQLITE_ROW)
-    g_byte_array_append(raw, sqlite3_column_blob(q, 0), (guint)sqlite3_column_bytes(q, 0));
-  sqlite3_finalize(q);
-  sqlite3_close(h);
-  g_assert_cmpuint(raw->len, >, 1000);
-  gssize off = find_bytes((const guint8 *)capd, caplen, raw->data, raw->len);
-  g_assert_cmpint(off, >=, 0);
-  g_assert_cmpuint(off + raw->len + RS_FRAME_MAX, >=, caplen);
-  g_assert_true(g_file_set_contents(part, (const char *)raw->data, raw->len, NULL));
-  guint tail = (guint)(caplen - off - raw->len);
-  guint before = count_frames((const guint8 *)capd, (gsize)off);
-  g_byte_array_unref(raw);
-
-  /* the frames: the whole capture decodes to rig-sim's intact frames; the
-   * recording holds those of its bytes */
-  gint64 in_capture = import_count(cap, db2, "frames");
-  gint64 in_part = import_count(part, db2, "frames");
-  g_assert_cmpint(in_capture, ==, (gint64)intact);
-  g_autoptr(rs_json) info = info_json(db, "1");
-  double stored = jnum(info, "frames");
-  g_assert_cmpfloat(stored, ==, (double)in_part);
-  g_assert_cmpfloat(stored + before, >=, intact - 2);
-  /* frames lost = the sequence numbers missing between the first and the
-   * last stored frame */
-  gint64 span = sql_int(db, "SELECT max(seq) - min(seq) + 1 FROM frame WHERE session = 1");
-  g_assert_cmpfloat(jnum(info, "lost_frames"), ==, (double)span - stored);
+  rigsim_tally t = rigsim_account(db, 1, cap, stats, db2);
   g_assert_true(integrity_ok(db));
   printf("# FIG rig-sim accounting: tumble 30 s at 6x, byte loss 0.002: firmware sent %.0f "
          "frames, the link model damaged %.0f, delivered intact %.0f; stored %.0f (= the frames "
          "in the %u recorded bytes; %u frames in the %" G_GSSIZE_FORMAT " bytes before the open, "
-         "%u bytes delivered after the recorder's last read at rig-sim's exit); lost (sequence "
-         "gaps) %.0f; integrity failures %.0f\n",
-         sent, damaged, intact, stored, (guint)(caplen - off - tail), before, off, tail,
-         jnum(info, "lost_frames"), jnum(info, "integrity_failures"));
+         "%u in the %u bytes rig-sim delivered after the recorder's last read at its exit); "
+         "lost (sequence gaps) %.0f; integrity failures %.0f\n",
+         t.sent, t.damaged, t.intact, t.stored, t.recorded_bytes, t.before_frames, t.before_bytes,
+         t.tail_frames, t.tail_bytes, t.lost, t.integrity_failures);
+}
+
+/*
+ * Two rigs, one library: two rig-sims record 60 s of rig time each (at 4x)
+ * into one new library while a third process reads it all the time
+ * (sessions, info, export of both sessions as they grow). Both recordings
+ * end well (none stops the other: "locked by another program" was common),
+ * every frame of each is accounted for, and every read succeeds.
+ */
+static void two_recorders(void) {
+  if (!need_rig_sim())
+    return;
+  g_autofree char *db = tmp("two.db"), *scratch = tmp("two-scratch.db"), *csv = tmp("two.csv");
+  char *link[2], *cap[2], *stats[2];
+  GSubprocess *sim[2], *rec[2];
+  static const char *const scenario[2] = {"tumble", "yaw-sweep"};
+  for (int k = 0; k < 2; k++) {
+    link[k] = new_link();
+    cap[k] = g_strdup_printf("%s/two-cap%d.bin", tmpdir, k);
+    stats[k] = g_strdup_printf("%s/two-stats%d.json", tmpdir, k);
+    const char *argv[] = {rig_sim, "--scenario", scenario[k], "--link", link[k], "--speed", "4",
+                          "--duration", "60", "--capture", cap[k], "--stats", stats[k],
+                          "--quiet", NULL};
+    sim[k] = spawn(argv);
+  }
+  for (int k = 0; k < 2; k++)
+    wait_exists(link[k]);
+  /* they start together, on a library neither has created yet */
+  for (int k = 0; k < 2; k++) {
+    const char *argv[] = {cli, "record", "--port", link[k], "--db", db, "--duration", "22", NULL};
+    rec[k] = spawn(argv);
+  }
+  /* the reader, until both recorders are done */
+  guint reads = 0, exports = 0;
+  gint64 give_up = g_get_monotonic_time() + 120 * G_USEC_PER_SEC;
+  for (guint i = 0;; i++) {
+    gboolean done = TRUE;
+    for (int k = 0; k < 2; k++)
+      done &= g_subprocess_get_identifier(rec[k]) == NULL;
+    if (done)
+      break;
+    if (g_get_monotonic_time() > give_up)
+      g_error("the recorders did not end");
+    if (sql_int_or(db, "SELECT count(*) FROM session WHERE frames > 0", 0) < 2) {
+      g_usleep(20000);
+      continue;
+    }
+    g_autofree char *id = g_strdup_printf("%u", 1 + i % 2);
+    const char *ls[] = {cli, "sessions", "--db", db, NULL};
+    const char *in[] = {cli, "info", id, "--db", db, NULL};
+    const char *ex[] = {cli, "export", id, "--csv", csv, "--db", db, NULL};
+    const char *const *argv = i % 3 == 0 ? ls : i % 3 == 1 ? in : ex;
+    result r = run(argv);
+    if (r.status != 0)
+      g_error("%s during the recordings: exit %d: %s", argv[1], r.status, r.err);
+    result_clear(&r);
+    reads++;
+    exports += i % 3 == 2;
+  }
+  for (int k = 0; k < 2; k++) {
+    result rr = finish(rec[k]);
+    if (rr.status != 0)
+      g_error("recorder %d: exit %d: %s", k, rr.status, rr.err);
+    result_clear(&rr);
+    result fr = finish(sim[k]);
+    g_assert_cmpint(fr.status, ==, 0);
+    result_clear(&fr);
+  }
+  g_assert_cmpint(sql_int(db, "SELECT count(*) FROM session WHERE end_us IS NOT NULL"), ==, 2);
+  g_assert_true(integrity_ok(db));
+  rigsim_tally t[2];
+  for (int k = 0; k < 2; k++) {
+    g_autofree char *q =
+        g_strdup_printf("SELECT id FROM session WHERE port = '%s'", link[k]);
+    gint64 session = sql_int(db, q);
+    g_assert_cmpint(session, >, 0);
+    t[k] = rigsim_account(db, session, cap[k], stats[k], scratch);
+  }
+  printf("# FIG two recorders, one library: rig-sim tumble and yaw-sweep, 60 s of rig time each "
+         "at 4x, recorded at once into a new library while %u reads ran (sessions, info, %u "
+         "exports), every one exit 0; rig 1: %.0f frames intact, %.0f stored, %u before the "
+         "open, %u after the last read; rig 2: %.0f intact, %.0f stored, %u before the open, "
+         "%u after the last read; lost (sequence gaps) %.0f / %.0f\n",
+         reads, exports, t[0].intact, t[0].stored, t[0].before_frames, t[0].tail_frames,
+         t[1].intact, t[1].stored, t[1].before_frames, t[1].tail_frames, t[0].lost, t[1].lost);
+  g_assert_cmpuint(exports, >, 0);
+  for (int k = 0; k < 2; k++) {
+    g_free(link[k]);
+    g_free(cap[k]);
+    g_free(stats[k]);
+  }
 }
 
 /* rig-sim unplugs its pty 10 times: the recorder is back within 2 s of the
@@ -924,7 +1106,9 @@ int main(int argc, char **argv) {
   g_test_add_func("/e2e/wrong-baud", wrong_baud);
   g_test_add_func("/e2e/import-export", import_export);
   g_test_add_func("/e2e/fresh-on-open", fresh_on_open);
+  g_test_add_func("/e2e/new-library-race", new_library_race);
   g_test_add_func("/e2e/rig-sim/accounting", rigsim_accounting);
+  g_test_add_func("/e2e/rig-sim/two-recorders", two_recorders);
   g_test_add_func("/e2e/rig-sim/unplug", rigsim_unplug);
   g_test_add_func("/e2e/rig-sim/fresh-on-open", rigsim_fresh_on_open);
   int rc = g_test_run();

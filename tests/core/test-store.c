@@ -403,7 +403,21 @@ static void refused_files(void) {
   g_clear_error(&error);
 }
 
-/* A session that hits the size limit stops, keeps what was committed. */
+static gint64 query_one(const char *path, const char *sql) {
+  sqlite3 *db = NULL;
+  g_assert_cmpint(sqlite3_open_v2(path, &db, SQLITE_OPEN_READONLY, NULL), ==, SQLITE_OK);
+  sqlite3_stmt *st = NULL;
+  g_assert_cmpint(sqlite3_prepare_v2(db, sql, -1, &st, NULL), ==, SQLITE_OK);
+  g_assert_cmpint(sqlite3_step(st), ==, SQLITE_ROW);
+  gint64 v = sqlite3_column_int64(st, 0);
+  sqlite3_finalize(st);
+  sqlite3_close(db);
+  return v;
+}
+
+/* A session that hits the size limit stops and keeps what was folded into
+ * the library; the rest waits in its journal, which the next open with
+ * room folds in. */
 static void disk_full(void) {
   g_autofree char *db = tmp_path("full.db");
   g_autoptr(GError) error = NULL;
@@ -431,13 +445,23 @@ static void disk_full(void) {
   g_assert_false(rs_recorder_finish(r, &error));
   g_assert_error(error, RS_STORE_ERROR, RS_STORE_ERROR_FULL);
   g_clear_error(&error);
-  /* what was committed is there and the file is sound */
+  /* what was folded is there, counted right, and the file is sound */
+  g_autofree char *q = g_strdup_printf("SELECT frames FROM session WHERE id = %" G_GINT64_FORMAT, id);
+  gint64 folded = query_one(db, q);
+  g_assert_cmpint(folded, >, 0);
+  g_assert_cmpint(folded, <, pushed);
+  g_assert_cmpint(query_one(db, "SELECT count(*) FROM imu_frame"), ==, folded);
+  g_assert_cmpint(query_one(db, "PRAGMA page_count"), <=, 40);
+  g_autofree char *journal = g_strdup_printf("%s-rec-%" G_GINT64_FORMAT, db, id);
+  g_assert_true(g_file_test(journal, G_FILE_TEST_EXISTS));
+  /* opened again with room (no limit now): the journal's rows go in too */
   g_autoptr(RsStore) s = rs_store_open(db, RS_STORE_OPEN_READ_ONLY, &error);
   g_assert_no_error(error);
+  g_assert_false(g_file_test(journal, G_FILE_TEST_EXISTS));
   g_autoptr(RsSessionInfo) info = rs_store_get_session(s, id, &error);
   g_assert_no_error(error);
-  g_assert_cmpint(info->frames, >, 0);
-  g_assert_cmpint(info->frames, <, pushed);
+  g_assert_cmpint(info->frames, >, folded);
+  g_assert_cmpint(info->frames, <=, pushed);
   RsSessionStats st;
   g_assert_true(rs_store_get_session_stats(s, id, &st, &error));
   g_assert_cmpint(st.frames, ==, info->frames);
