@@ -1,7 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 subdir('proto')
 subdir('firmware')
-subdir('fuzz')
 subdir('core')
 subdir('common')
 subdir('sim')
@@ -11,3 +10,5 @@ subdir('calib')
 subdir('cli')
 subdir('ui')
 subdir('libs')
+# last: the fuzz targets' seeds use the other folders' generators
+subdir('fuzz')

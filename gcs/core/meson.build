@@ -5,8 +5,8 @@
 #    the link, the store, replay. README.md documents both.
 core_inc = include_directories('.')
 
-core_pure_lib = static_library('rs_core_pure',
-  files('rs-sample.c', 'rs-convert.c', 'rs-ingest.c'),
+core_pure_sources = files('rs-sample.c', 'rs-convert.c', 'rs-ingest.c')
+core_pure_lib = static_library('rs_core_pure', core_pure_sources,
   dependencies: [proto_dep, common_dep, m_dep],
 )
 core_pure_dep = declare_dependency(link_with: core_pure_lib,

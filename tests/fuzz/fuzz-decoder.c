@@ -1,10 +1,12 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * libFuzzer harness for the streaming decoder. Two modes, picked by the
+ * libFuzzer harness for the streaming decoder. Three modes, picked by the
  * first byte:
- *   even: the rest is a raw byte stream, fed in chunks whose sizes come
+ *   0 mod 4: the rest is a raw byte stream, fed in chunks whose sizes come
  *         from the input; every message accepted must re-encode and decode
  *         to itself, and the counters must add up;
+ *   2 mod 4: the same after every frame's codes were repaired
+ *         (fuzz-frames.h), so that any body reaches the payload decoders;
  *   odd:  the rest seeds three valid frames and lists up to 3 bit flips
  *         inside the middle frame; the decoder must never accept that
  *         frame altered (the guarantee of docs/protocol.md).
@@ -14,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fuzz-frames.h"
 #include "proto-gen.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -38,6 +41,10 @@ static void raw_mode(const uint8_t *data, size_t size) {
       if (!got)
         continue;
       got_n++;
+      /* a command this build does not know decodes (so the rig can say
+       * "unknown") without its arguments: it cannot be sent again */
+      if (m.type == RS_MSG_CMD && (m.u.cmd.cmd < RS_CMD_PING || m.u.cmd.cmd > RS_CMD_IDENTIFY))
+        continue;
       uint8_t f[RS_FRAME_MAX];
       size_t n = rs_encode(&m, f, sizeof f);
       if (n == 0 || rs_frame_decode(f, n - 1, &again) != RS_FRAME_OK || !msg_equal(&m, &again))
@@ -96,9 +103,18 @@ static void flip_mode(const uint8_t *data, size_t size) {
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   if (size == 0)
     return 0;
-  if (data[0] & 1)
+  if (data[0] & 1) {
     flip_mode(data, size);
-  else
+  } else if (data[0] & 2) {
+    uint8_t *fixed = malloc(size);
+    if (!fixed)
+      abort();
+    memcpy(fixed, data + 1, size - 1);
+    fuzz_repair_frames(fixed, size - 1);
+    raw_mode(fixed, size - 1);
+    free(fixed);
+  } else {
     raw_mode(data + 1, size - 1);
+  }
   return 0;
 }

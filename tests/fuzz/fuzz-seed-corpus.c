@@ -20,9 +20,9 @@ int main(int argc, char **argv) {
       perror(path);
       return 1;
     }
-    uint8_t mode = (uint8_t)(f % 4 == 3 ? 1 : 0);
+    uint8_t mode = (uint8_t)(f % 4 == 3 ? 1 : f % 4 == 2 ? 2 : 0);
     fputc(mode, out);
-    if (mode) {
+    if (mode == 1) {
       for (int i = 0; i < 14; i++)
         fputc((int)gen_below(&r, 256), out);
     } else {
