@@ -18,7 +18,8 @@ static size_t imu_len(const rs_imu *m) {
 
 static size_t mag_len(const rs_mag *m) {
   if (m->count < 1 || m->count > RS_MAG_SAMPLES_MAX || m->gain > 7 ||
-      m->rate > 7 || m->overflow > 1 || m->chip > 1)
+      m->rate > 7 || m->overflow > 1 || m->chip > 1 ||
+      (m->chip == RS_MAG_CHIP_QMC5883L && m->gain > 1))
     return 0;
   return RS_MAG_HEAD_LEN + (size_t)m->count * RS_MAG_SAMPLE_LEN;
 }
@@ -187,12 +188,7 @@ size_t rs_encode(const rs_msg *msg, uint8_t *out, size_t cap) {
 
 /* ---- decoding ---------------------------------------------------------- */
 
-/* The rig only ever receives commands: on AVR, leave the other decoders
- * out (about 1 KB of its 32 KB flash). Define RS_PROTO_RX_ALL to keep
- * them. */
-#if defined(__AVR__) && !defined(RS_PROTO_RX_ALL)
-#define RS_PROTO_RX_CMD_ONLY 1
-#endif
+/* RS_PROTO_RX_CMD_ONLY (rs_proto.h): the rig decodes only commands. */
 
 #ifndef RS_PROTO_RX_CMD_ONLY
 
@@ -233,6 +229,9 @@ static rs_frame_result get_mag(const uint8_t *p, size_t len, rs_mag *m) {
   m->rate = (h->cfg >> 3) & 7u;
   m->overflow = (h->cfg >> 6) & 1u;
   m->chip = h->cfg >> 7;
+  /* the QMC5883L has two ranges: other codes describe no scale */
+  if (m->chip == RS_MAG_CHIP_QMC5883L && m->gain > 1)
+    return RS_FRAME_PAYLOAD;
   m->count = (uint8_t)((len - RS_MAG_HEAD_LEN) / RS_MAG_SAMPLE_LEN);
   const rs_wire_mag_sample *s = (const rs_wire_mag_sample *)(p + RS_MAG_HEAD_LEN);
   for (uint8_t i = 0; i < m->count; i++)

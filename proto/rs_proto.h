@@ -26,6 +26,14 @@
 extern "C" {
 #endif
 
+/* The rig only ever receives commands: on AVR the decoder leaves out the
+ * other payload decoders and the sequence checks that need STATUS frames
+ * (about 1 KB of its 32 KB flash, and RAM). Define RS_PROTO_RX_ALL to keep
+ * them. */
+#if defined(__AVR__) && !defined(RS_PROTO_RX_ALL)
+#define RS_PROTO_RX_CMD_ONLY 1
+#endif
+
 /* ---- versions and sizes ------------------------------------------------ */
 
 #define RS_PROTO_VERSION 1u /* 2-bit field in desc: 1..3 */
@@ -111,9 +119,12 @@ typedef enum { RS_MAG_CHIP_HMC5883L = 0, RS_MAG_CHIP_QMC5883L = 1 } rs_mag_chip;
 typedef struct {
   uint32_t t_us;     /* rig time of sample 0 */
   uint8_t period_ms; /* interval between samples */
-  uint8_t gain;      /* HMC5883L CRB gain code 0..7 (QMC: 0 = 2 G, 1 = 8 G) */
-  uint8_t rate;      /* HMC5883L CRA rate code 0..6 */
-  uint8_t overflow;  /* 1: an axis of some sample read RS_MAG_OVERFLOW */
+  uint8_t gain;      /* HMC5883L CRB gain code 0..7; QMC5883L 0 = 2 G,
+                        1 = 8 G (2..7 are refused) */
+  uint8_t rate;      /* HMC5883L CRA rate code 0..6, QMC5883L ODR code 0..3 */
+  uint8_t overflow;  /* 1: HMC5883L, an axis of some sample read
+                        RS_MAG_OVERFLOW; QMC5883L, the chip flagged an
+                        overflow (OVL) for some sample of the frame */
   uint8_t chip;      /* rs_mag_chip */
   uint8_t count;     /* samples, 1..RS_MAG_SAMPLES_MAX */
   int16_t xyz[RS_MAG_SAMPLES_MAX][3]; /* chip axes X, Y, Z (reordered from
@@ -301,10 +312,21 @@ typedef struct {
                                  the next delimiter */
   uint32_t bytes_discarded;   /* bytes not part of an accepted frame */
   uint32_t lost_frames;       /* frames missing from sequence gaps */
-  uint32_t restarts;          /* sender restarts seen (seq back to 0) */
+  uint32_t restarts;          /* sender restarts seen after the first frame
+                                 (docs/protocol.md, "Sequence numbers") */
   uint32_t per_type[RS_MSG_TYPE_COUNT]; /* accepted frames by type */
   uint32_t by_result[RS_FRAME_RESULT_COUNT]; /* rejections by cause */
+  uint32_t duplicates;        /* intact frames dropped as repeats of one of
+                                 the last RS_SEQ_HISTORY frames */
 } rs_counters;
+
+/* frames remembered (seq and CRC) to drop repeats; the rig, which receives
+ * only commands, keeps the last one */
+#ifdef RS_PROTO_RX_CMD_ONLY
+#define RS_SEQ_HISTORY 1u
+#else
+#define RS_SEQ_HISTORY 4u
+#endif
 
 typedef struct {
   uint8_t *buf;   /* caller's buffer for one frame */
@@ -314,6 +336,22 @@ typedef struct {
   uint8_t have_seq;
   uint8_t last_restart;
   uint16_t last_seq;
+  uint16_t hist_seq[RS_SEQ_HISTORY], hist_crc[RS_SEQ_HISTORY];
+  uint8_t hist_n, hist_at;
+#ifndef RS_PROTO_RX_CMD_ONLY
+  /* what STATUS frames tell of the sender's run: pos is the last frame's
+   * number since the sender's boot (STATUS frames_sent), up_ms the last
+   * STATUS uptime */
+  uint8_t pos_known, up_known;
+  uint32_t pos, up_ms;
+  /* a step of RS_RESTART_WINDOW frames or more, or backwards, waiting for
+   * the next STATUS to tell a gap from a restart: from seq gap_from (at
+   * position gap_pos when gap_pos_known, uptime gap_up when gap_up_known)
+   * to seq gap_to */
+  uint8_t waiting, gap_pos_known, gap_up_known;
+  uint16_t gap_from, gap_to;
+  uint32_t gap_pos, gap_up;
+#endif
   rs_counters c;
 } rs_decoder;
 
@@ -323,6 +361,14 @@ void rs_decoder_init(rs_decoder *d, uint8_t *buf, uint16_t cap);
 
 /* Forget the sequence history (a new link: a gap here is not a loss). */
 void rs_decoder_reset_seq(rs_decoder *d);
+
+/* The stream ended: a step still waiting for a STATUS is judged by its
+ * sequence numbers alone (docs/protocol.md), so the counters are final. */
+void rs_decoder_settle(rs_decoder *d);
+
+/* Frames a waiting step would count lost if it is a gap (0 when none
+ * waits): not yet in lost_frames. */
+uint32_t rs_decoder_lost_waiting(const rs_decoder *d);
 
 /*
  * Feed bytes. Stops right after the first whole message and returns the

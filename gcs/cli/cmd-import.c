@@ -96,6 +96,7 @@ int rs_cli_import(int argc, char **argv) {
     fputs("\r\033[K", stderr);
   gboolean read_err = ferror(in);
   fclose(in);
+  rs_decoder_settle(&ing.dec); /* the capture ended: no STATUS is coming */
   rs_recorder_push_counters(rec, &ing.dec.c, c.newest_us, NAN);
   gboolean fine = rs_recorder_finish(rec, &error);
   const rs_counters *k = &ing.dec.c;

@@ -128,6 +128,7 @@ static void counters_minus(const rs_counters *a, const rs_counters *base, rs_cou
   out->bytes_discarded -= base->bytes_discarded;
   out->lost_frames -= base->lost_frames;
   out->restarts -= base->restarts;
+  out->duplicates -= base->duplicates;
   for (int i = 0; i < RS_MSG_TYPE_COUNT; i++)
     out->per_type[i] -= base->per_type[i];
   for (int i = 0; i < RS_FRAME_RESULT_COUNT; i++)

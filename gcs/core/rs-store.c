@@ -319,11 +319,13 @@ static void read_other_frames(sqlite3_stmt *st, int type, int kind, RsSessionSta
   out->frames += n;
 }
 
-/* the newest link counters */
+/* the newest link counters (run after read_events: the decoder's restarts
+ * win over the events counted, which a session without counters keeps) */
 static void read_counters(sqlite3_stmt *st, int type, int kind, RsSessionStats *out) {
   out->bytes_in = sqlite3_column_int64(st, 0);
   out->integrity_failures = sqlite3_column_int64(st, 1);
   out->lost_frames = sqlite3_column_int64(st, 2);
+  out->restarts = sqlite3_column_int64(st, 3);
 }
 
 /* events per kind: (kind, count, total value, max value) */
@@ -374,12 +376,12 @@ gboolean rs_store_get_session_stats(RsStore *self, gint64 id, RsSessionStats *ou
       {"SELECT 0, count(*) FROM event WHERE session = ?1", read_frames, -1, RS_SAMPLE_EVENT},
       {"SELECT type, count(*) FROM other_frame WHERE session = ?1 GROUP BY type",
        read_other_frames, -1, -1},
-      {"SELECT bytes_in, integrity_failures, lost_frames FROM counters WHERE session = ?1"
-       " ORDER BY host_us DESC, id DESC LIMIT 1",
-       read_counters, -1, -1},
       {"SELECT kind, count(*), total(value), max(value) FROM event WHERE session = ?1"
        " GROUP BY kind",
        read_events, -1, -1},
+      {"SELECT bytes_in, integrity_failures, lost_frames, restarts FROM counters"
+       " WHERE session = ?1 ORDER BY host_us DESC, id DESC LIMIT 1",
+       read_counters, -1, -1},
       {"SELECT frames_sent, tx_dropped FROM status_frame WHERE session = ?1"
        " ORDER BY t_us DESC, id DESC LIMIT 1",
        read_rig_report, -1, -1},

@@ -112,7 +112,9 @@ typedef struct {
   gint64 lost_frames;        /* from sequence gaps (decoder) */
   gint64 integrity_failures; /* rejected candidate frames (decoder) */
   gint64 bytes_in;           /* bytes received */
-  gint64 restarts;           /* rig restarts (reboots seen during the session) */
+  gint64 restarts;           /* rig restarts seen during the session: the decoder's
+                                count (docs/protocol.md), or the restart events of a
+                                session that has no counters */
   gint64 samples[RS_SAMPLE_KIND_COUNT]; /* stored samples by kind */
   guint gaps;                /* disconnections */
   guint gaps_unclosed;       /* of which the port never came back */

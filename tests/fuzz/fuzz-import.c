@@ -94,6 +94,7 @@ static void import_once(const uint8_t *bytes, size_t size, uint32_t seed) {
     rs_ingest_feed(&ing, bytes + at, n, -1, on_frame, &c);
     at += n;
   }
+  rs_decoder_settle(&ing.dec);
   rs_recorder_push_counters(rec, &ing.dec.c, c.newest_us, NAN);
   gboolean fine = rs_recorder_finish(rec, &error);
   if (!fine)
@@ -112,7 +113,8 @@ static void import_once(const uint8_t *bytes, size_t size, uint32_t seed) {
   FUZZ_CHECK(st.lost_frames == (gint64)k->lost_frames);
   FUZZ_CHECK(st.integrity_failures == (gint64)k->integrity_failures);
   FUZZ_CHECK(st.bytes_in == (gint64)size);
-  FUZZ_CHECK(st.restarts == (gint64)c.restarts);
+  FUZZ_CHECK(st.restarts == (gint64)k->restarts);
+  FUZZ_CHECK(c.restarts <= k->restarts); /* a restart judged at the end has no frame */
   raw_cmp rc = {bytes, size, 0, TRUE};
   FUZZ_CHECK(rs_store_read_raw(store, session, on_raw, &rc, &error));
   FUZZ_CHECK(rc.same && rc.at == size);

@@ -51,10 +51,10 @@ static inline void gen_msg(gen_rng *r, rs_msg *m, uint8_t type, uint16_t seq) {
     rs_mag *x = &m->u.mag;
     x->t_us = gen_u32(r);
     x->period_ms = (uint8_t)gen_u32(r);
-    x->gain = (uint8_t)gen_below(r, 8);
+    x->chip = (uint8_t)gen_below(r, 2);
+    x->gain = (uint8_t)gen_below(r, x->chip == RS_MAG_CHIP_QMC5883L ? 2 : 8);
     x->rate = (uint8_t)gen_below(r, 8);
     x->overflow = (uint8_t)gen_below(r, 2);
-    x->chip = (uint8_t)gen_below(r, 2);
     x->count = (uint8_t)(1 + gen_below(r, RS_MAG_SAMPLES_MAX));
     for (int i = 0; i < x->count; i++)
       for (int a = 0; a < 3; a++)

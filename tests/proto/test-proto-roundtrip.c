@@ -217,7 +217,9 @@ static void sequence_accounting(void) {
     push_frame(&dec, &m, &got);
     CHECK(got);
   }
-  CHECK(dec.c.lost_frames == expect_lost && dec.c.restarts == 1);
+  /* the first frame's RESTART is the boot the receiver saw start, not a
+   * restart it saw happen */
+  CHECK(dec.c.lost_frames == expect_lost && dec.c.restarts == 0);
   /* boot B: the first 5 frames lost, then through a 16-bit wrap */
   for (uint32_t s = 5; s < 70000; s++) {
     if (s % 1000 == 17) {
@@ -230,12 +232,12 @@ static void sequence_accounting(void) {
     CHECK(got);
   }
   expect_lost += 5;
-  CHECK(dec.c.lost_frames == expect_lost && dec.c.restarts == 2);
+  CHECK(dec.c.lost_frames == expect_lost && dec.c.restarts == 1);
   /* boot C right after, within B's restart window is impossible here;
    * a boot whose frame 0 was lost but frame 1 arrived */
   gen_msg(&r, &m, RS_MSG_ACK, 1);
   push_frame(&dec, &m, &got);
-  CHECK(got && dec.c.restarts == 3 && dec.c.lost_frames == expect_lost + 1);
+  CHECK(got && dec.c.restarts == 2 && dec.c.lost_frames == expect_lost + 1);
   /* a new link forgets history */
   rs_decoder_reset_seq(&dec);
   gen_msg(&r, &m, RS_MSG_ACK, 40000);
