@@ -65,14 +65,15 @@ static uint16_t waiting_gap(const rs_decoder *d) {
   return (uint16_t)(d->gap_to - d->gap_from - 1u);
 }
 
-/* Judge the waiting step by seq alone: forward by less than half the
- * counter, a gap; else the sender restarted and gap_to is its position. */
+/* Judge the waiting step by seq alone: forward by at most half the
+ * counter (32767 frames lost), a gap; else the sender restarted and gap_to
+ * is its position. */
 static void settle_by_seq(rs_decoder *d) {
   if (!d->waiting)
     return;
   d->waiting = 0;
   uint16_t g = waiting_gap(d);
-  if (g < 0x7FFFu) {
+  if (g < 0x8000u) {
     add_lost(d, g);
   } else {
     d->c.restarts++;
@@ -186,7 +187,7 @@ void rs_decoder_settle(rs_decoder *d) {
 
 uint32_t rs_decoder_lost_waiting(const rs_decoder *d) {
 #ifndef RS_PROTO_RX_CMD_ONLY
-  if (d->waiting && waiting_gap(d) < 0x7FFFu)
+  if (d->waiting && waiting_gap(d) < 0x8000u)
     return waiting_gap(d);
 #else
   (void)d;

@@ -9,5 +9,9 @@ foreach name, src : proto_tests
   test(name, exe, suite: ['unit', 'proto'], timeout: 300)
 endforeach
 
+# the test vectors of docs/protocol.md, read from the document
+test('proto-spec', executable('test-proto-spec', 'test-proto-spec.c', dependencies: proto_dep),
+  args: [files('../../docs/protocol.md')], suite: ['unit', 'proto'])
+
 bench_proto = executable('bench-proto', 'bench-proto.c', dependencies: proto_dep)
 benchmark('proto-decoder', bench_proto, suite: ['proto'], timeout: 120)
