@@ -27,7 +27,7 @@ static void raw_mode(const uint8_t *data, size_t size) {
   rs_decoder d;
   rs_decoder_init(&d, dbuf, sizeof dbuf);
   size_t at = 0;
-  uint32_t got_n = 0;
+  uint32_t got_n = 0, lost = 0, restarts = 0;
   unsigned chunk_seed = size ? data[0] : 1;
   while (at < size) {
     size_t chunk = 1 + (chunk_seed = chunk_seed * 33u + 7u) % 97u;
@@ -38,6 +38,11 @@ static void raw_mode(const uint8_t *data, size_t size) {
       rs_msg m, again;
       int got;
       pos += rs_decoder_feed(&d, data + at + pos, chunk - pos, &m, &got);
+      /* what a receiver has shown never goes back */
+      if (d.c.lost_frames < lost || d.c.restarts < restarts)
+        abort();
+      lost = d.c.lost_frames;
+      restarts = d.c.restarts;
       if (!got)
         continue;
       got_n++;
@@ -53,6 +58,10 @@ static void raw_mode(const uint8_t *data, size_t size) {
     at += chunk;
   }
   if (d.c.bytes_in != size || d.c.frames_ok != got_n)
+    abort();
+  /* the end settles a waiting step: nothing waits, nothing goes back */
+  rs_decoder_settle(&d);
+  if (rs_decoder_lost_waiting(&d) != 0 || d.c.lost_frames < lost || d.c.restarts < restarts)
     abort();
   if (d.c.bytes_discarded > size)
     abort();

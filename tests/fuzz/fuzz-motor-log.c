@@ -5,7 +5,8 @@
  * A log is refused with a sentence or read into arrays of its row count;
  * each fit either fails with a reason or gives finite parameters and
  * standard errors, an R² of at most 1, and a fits file the airframe
- * command reads back.
+ * command reads back (refused, with a reason, when no fit it uses came
+ * out).
  */
 #include "fuzz-common.h"
 #include "rs_af_io.h"
@@ -25,6 +26,7 @@ static void fit_all(const rs_af_motor_data *d, bool quadratic) {
   FUZZ_CHECK(n <= RS_AF_FIT_KINDS);
   rs_af_fit_entry ent[RS_AF_FIT_KINDS];
   size_t ne = 0;
+  bool useful = false; /* a fit the airframe command can use */
   for (size_t i = 0; i < n; i++) {
     if (runs[i].skipped)
       continue;
@@ -39,6 +41,7 @@ static void fit_all(const rs_af_motor_data *d, bool quadratic) {
     FUZZ_CHECK(!(f->r2 > 1 + 1e-9));
     (void)rs_af_fit_eval(f, 0.5);
     ent[ne++] = (rs_af_fit_entry){runs[i].kind, f, NULL};
+    useful |= runs[i].kind <= RS_AF_FIT_STEP;
   }
   rs_strbuf out = RS_STRBUF_INIT;
   rs_af_fits_meta meta = {"fuzz.csv", d->throttle_unit, true};
@@ -47,9 +50,11 @@ static void fit_all(const rs_af_motor_data *d, bool quadratic) {
   rs_af_propulsion_init(&p);
   memset(&e, 0, sizeof e);
   rs_af_status st = rs_af_fits_read(rs_strbuf_str(&out), out.len, &p, &e);
-  if (st != RS_AF_OK)
+  /* read back; a file of failures only is refused, with a reason */
+  if ((st == RS_AF_OK) != useful)
     fprintf(stderr, "fits:\n%s\nread back: %s\n", rs_strbuf_str(&out), e.message);
-  FUZZ_CHECK(st == RS_AF_OK);
+  FUZZ_CHECK((st == RS_AF_OK) == useful);
+  FUZZ_CHECK(st == RS_AF_OK || e.message[0] != '\0');
   rs_strbuf_free(&out);
   rs_af_fit_runs_clear(runs, n);
 }
