@@ -38,7 +38,9 @@ if fuzz_found
       objs += custom_target(
         input: s,
         output: '@BASENAME@.fuzz.o',
-        command: [clang, fuzz_cflags, '-c', '@INPUT@', '-o', '@OUTPUT@'],
+        depfile: '@BASENAME@.fuzz.d', # headers: a changed struct rebuilds its users
+        command: [clang, fuzz_cflags, '-MD', '-MF', '@DEPFILE@', '-c', '@INPUT@', '-o',
+          '@OUTPUT@'],
       )
     endforeach
     fuzz_objs += {group: objs}
@@ -77,8 +79,9 @@ if fuzz_found
     exe = custom_target('fuzz-' + name,
       input: [t[0]] + objs,
       output: 'fuzz-' + name,
-      command: [clang, fuzz_cflags, '-fsanitize=fuzzer,address,undefined', '@INPUT@',
-        '-o', '@OUTPUT@', fuzz_libs],
+      depfile: 'fuzz-' + name + '.d',
+      command: [clang, fuzz_cflags, '-fsanitize=fuzzer,address,undefined', '-MD', '-MF',
+        '@DEPFILE@', '@INPUT@', '-o', '@OUTPUT@', fuzz_libs],
       build_by_default: true,
     )
     seeds = []
