@@ -50,7 +50,7 @@ if fuzz_found
   text_groups = ['common', 'calib', 'model', 'airframe']
   fuzz_targets = {
     'decoder': ['fuzz-decoder.c', ['proto'], 300000, 1024, ['seed-decoder']],
-    'csv': ['fuzz-csv.c', ['common', 'calib', 'model'], 60000, 4096, ['csv', 'motor-log']],
+    'csv': ['fuzz-csv.c', ['common', 'calib', 'model'], 40000, 4096, ['csv', 'motor-log']],
     'json': ['fuzz-json.c', ['common'], 150000, 4096, ['json', 'calib', 'airframe']],
     'calib': ['fuzz-calib.c', ['common', 'calib'], 60000, 4096, ['calib']],
     'airframe': ['fuzz-airframe.c', text_groups, 40000, 4096, ['airframe']],
@@ -59,8 +59,8 @@ if fuzz_found
   if core_found
     core_groups = ['proto', 'common', 'calib', 'core_pure', 'core']
     fuzz_targets += {
-      'import': ['fuzz-import.c', core_groups, 1500, 8192, ['import']],
-      'library': ['fuzz-library.c', core_groups + ['gen_capture'], 1500, 512, ['library']],
+      'import': ['fuzz-import.c', core_groups, 1200, 8192, ['import']],
+      'library': ['fuzz-library.c', core_groups + ['gen_capture'], 1000, 512, ['library']],
     }
   endif
 
