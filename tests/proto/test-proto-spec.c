@@ -58,6 +58,16 @@ static void append(char *dst, size_t cap, const char *s) {
   snprintf(dst + k, cap - k, "%s%s", k ? " " : "", s);
 }
 
+/* copy with truncation (snprintf's "%s" on these draws a false warning
+ * from GCC under the sanitizers) */
+static void copy(char *dst, size_t cap, const char *src) {
+  size_t n = strlen(src);
+  if (n >= cap)
+    n = cap - 1;
+  memcpy(dst, src, n);
+  dst[n] = '\0';
+}
+
 static char *trim(char *s) {
   while (isspace((unsigned char)*s))
     s++;
@@ -98,7 +108,7 @@ static int parse_doc(char *text, vector *out, int cap) {
       char *t = trim(line);
       if (!strcmp(key, "stream")) {
         CHECK(v->nstream < MAX_LINES);
-        snprintf(v->stream[v->nstream++], sizeof v->stream[0], "%s", t);
+        copy(v->stream[v->nstream++], sizeof v->stream[0], t);
       } else if (!strcmp(key, "bytes")) {
         append(v->bytes, sizeof v->bytes, t);
       } else if (!strcmp(key, "message")) {
@@ -113,23 +123,23 @@ static int parse_doc(char *text, vector *out, int cap) {
     *colon = '\0';
     char *k = trim(line), *val = trim(colon + 1);
     if (!strcmp(k, "frame") || !strcmp(k, "refused") || !strcmp(k, "stream")) {
-      snprintf(v->kind, sizeof v->kind, "%s", k);
-      snprintf(v->name, sizeof v->name, "%s", val);
+      copy(v->kind, sizeof v->kind, k);
+      copy(v->name, sizeof v->name, val);
       key = !strcmp(k, "stream") ? "stream" : NULL;
     } else if (!strcmp(k, "bytes")) {
-      snprintf(v->bytes, sizeof v->bytes, "%s", val);
+      copy(v->bytes, sizeof v->bytes, val);
       key = "bytes";
     } else if (!strcmp(k, "message")) {
-      snprintf(v->message, sizeof v->message, "%s", val);
+      copy(v->message, sizeof v->message, val);
       key = "message";
     } else if (!strcmp(k, "result")) {
-      snprintf(v->result, sizeof v->result, "%s", val);
+      copy(v->result, sizeof v->result, val);
     } else if (!strcmp(k, "counters")) {
-      snprintf(v->counters, sizeof v->counters, "%s", val);
+      copy(v->counters, sizeof v->counters, val);
     } else if (!strcmp(k, "waiting")) {
-      snprintf(v->waiting, sizeof v->waiting, "%s", val);
+      copy(v->waiting, sizeof v->waiting, val);
     } else if (!strcmp(k, "settled")) {
-      snprintf(v->settled, sizeof v->settled, "%s", val);
+      copy(v->settled, sizeof v->settled, val);
     } else {
       fprintf(stderr, "docs/protocol.md: unknown vector key '%s'\n", k);
       exit(1);
@@ -171,7 +181,7 @@ static long long num(const char *s) {
 /* comma-separated numbers into out[], returns the count */
 static int nums(const char *s, long long *out, int cap) {
   char buf[512];
-  snprintf(buf, sizeof buf, "%s", s);
+  copy(buf, sizeof buf, s);
   int n = 0;
   for (char *t = strtok(buf, ","); t; t = strtok(NULL, ",")) {
     CHECK(n < cap);
@@ -491,7 +501,7 @@ static void run_refused(const vector *v, unsigned *results_seen) {
 static void check_counters(const vector *v, const char *what, const char *spec,
                            const rs_counters *c) {
   char buf[512];
-  snprintf(buf, sizeof buf, "%s", spec);
+  copy(buf, sizeof buf, spec);
   static const struct {
     const char *name;
     size_t off;
