@@ -10,6 +10,7 @@ calib_sources = files(
   'rs_heading.c',
   'rs_linalg.c',
   'rs_mag_collect.c',
+  'rs_mag_align.c',
   'rs_mag_fit.c',
   'rs_mag_quality.c',
   'rs_sphere_grid.c',

@@ -113,30 +113,24 @@ rs_accel6_status rs_accel6_add(rs_accel6 *c, const double f[3], const double w[3
   return st;
 }
 
-bool rs_accel6_solve(const double mu[RS_FACE_COUNT][3], double g, double o[3], double s[3]) {
-  /* start: per axis, the faces with that axis down (−g) and up (+g) */
-  for (int a = 0; a < 3; a++) {
-    double lo = mu[2 * a][a], hi = mu[2 * a + 1][a];
-    if (!(hi - lo > 0))
-      return false;
-    o[a] = 0.5 * (hi + lo);
-    s[a] = 2 * g / (hi - lo);
-  }
+/* Gauss-Newton on |diag(s)(mu_k − o)| − g over n positions from the start
+ * in o, s. */
+static bool solve_from(const double (*mu)[3], size_t n, double g, double o[3], double s[3]) {
   for (int it = 0; it < 50; it++) {
     double h[36] = {0}, grad[6] = {0}, step[6];
-    for (int k = 0; k < RS_FACE_COUNT; k++) {
+    for (size_t k = 0; k < n; k++) {
       double d[3], wv[3];
       for (int a = 0; a < 3; a++) {
         d[a] = mu[k][a] - o[a];
         wv[a] = s[a] * d[a];
       }
-      double n = rs_calib_v3_norm(wv);
-      if (!(n > 0))
+      double nn = rs_calib_v3_norm(wv);
+      if (!(nn > 0))
         return false;
-      double r = n - g, j[6];
+      double r = nn - g, j[6];
       for (int a = 0; a < 3; a++) {
-        j[a] = -s[a] * wv[a] / n;
-        j[3 + a] = d[a] * wv[a] / n;
+        j[a] = -s[a] * wv[a] / nn;
+        j[3 + a] = d[a] * wv[a] / nn;
       }
       for (int p = 0; p < 6; p++) {
         grad[p] -= j[p] * r;
@@ -156,6 +150,36 @@ bool rs_accel6_solve(const double mu[RS_FACE_COUNT][3], double g, double o[3], d
       break;
   }
   return isfinite(o[0] + o[1] + o[2] + s[0] + s[1] + s[2]) && s[0] > 0 && s[1] > 0 && s[2] > 0;
+}
+
+bool rs_accel6_solve(const double mu[RS_FACE_COUNT][3], double g, double o[3], double s[3]) {
+  /* start: per axis, the faces with that axis down (−g) and up (+g) */
+  for (int a = 0; a < 3; a++) {
+    double lo = mu[2 * a][a], hi = mu[2 * a + 1][a];
+    if (!(hi - lo > 0))
+      return false;
+    o[a] = 0.5 * (hi + lo);
+    s[a] = 2 * g / (hi - lo);
+  }
+  return solve_from(mu, RS_FACE_COUNT, g, o, s);
+}
+
+bool rs_accel_solve_poses(const double (*f)[3], size_t n, double g, double o[3], double s[3]) {
+  if (n < 6)
+    return false;
+  /* start: each axis's extremes are about ±g */
+  for (int a = 0; a < 3; a++) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (size_t k = 0; k < n; k++) {
+      lo = fmin(lo, f[k][a]);
+      hi = fmax(hi, f[k][a]);
+    }
+    if (!(hi - lo > g))
+      return false; /* the axis never turned up and down */
+    o[a] = 0.5 * (hi + lo);
+    s[a] = 2 * g / (hi - lo);
+  }
+  return solve_from(f, n, g, o, s);
 }
 
 bool rs_accel6_fit(const rs_accel6 *c, rs_calib *out) {

@@ -85,3 +85,9 @@ bool rs_accel6_fit(const rs_accel6 *c, rs_calib *out);
 /* Fit six given face means [6][3] (indexed by rs_face) directly. */
 bool rs_accel6_solve(const double means[RS_FACE_COUNT][3], double g, double offset[3],
                      double scale[3]);
+/* The same offset and per-axis scale from n readings at rest in any
+ * orientations (|f_cal| = g for each), e.g. the pauses of a recording that
+ * turned the rig every way; false when some axis never pointed both up and
+ * down or the fit is undetermined. */
+bool rs_accel_solve_poses(const double (*f)[3], size_t n, double g, double offset[3],
+                          double scale[3]);

@@ -22,8 +22,10 @@ void rs_calib_init(rs_calib *c, rs_calib_kind kind) {
   c->axes = rs_axes_identity();
   for (int i = 0; i < 3; i++) {
     c->matrix[i][i] = 1;
+    c->alignment[i][i] = 1;
     c->noise_rms[i] = NAN;
   }
+  c->alignment_deg = NAN;
   c->reference = NAN;
   c->inclination_deg = NAN;
   c->residual_rms_pct = NAN;
@@ -34,9 +36,11 @@ void rs_calib_init(rs_calib *c, rs_calib_kind kind) {
 }
 
 void rs_calib_apply(const rs_calib *c, const double raw[3], double out[3]) {
-  double d[3] = {raw[0] - c->offset[0], raw[1] - c->offset[1], raw[2] - c->offset[2]};
+  double d[3] = {raw[0] - c->offset[0], raw[1] - c->offset[1], raw[2] - c->offset[2]}, m[3];
   for (int i = 0; i < 3; i++)
-    out[i] = c->matrix[i][0] * d[0] + c->matrix[i][1] * d[1] + c->matrix[i][2] * d[2];
+    m[i] = c->matrix[i][0] * d[0] + c->matrix[i][1] * d[1] + c->matrix[i][2] * d[2];
+  for (int i = 0; i < 3; i++)
+    out[i] = c->alignment[i][0] * m[0] + c->alignment[i][1] * m[1] + c->alignment[i][2] * m[2];
 }
 
 void rs_calib_apply_sensor(const rs_calib *c, const double sensor[3], double out[3]) {

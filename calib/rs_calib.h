@@ -4,7 +4,7 @@
  * consumer applies. The same shape serves the magnetometer, the
  * accelerometer and the gyro:
  *
- *     v_cal = matrix · (v_raw − offset)
+ *     v_cal = alignment · matrix · (v_raw − offset)
  *
  * in the units of the input (µT, gauss, counts, m/s², g, rad/s... as the
  * caller stated them in `unit`). Vectors are in the body frame (x forward,
@@ -42,6 +42,11 @@ typedef struct {
   rs_axes axes;    /* sensor -> body mapping the input went through */
   double offset[3];
   double matrix[3][3];
+  /* mag: the small rotation from the magnetometer's calibrated frame into
+   * the accelerometer's (rs_mag_align.h); the identity when not fitted and
+   * for the other kinds */
+  double alignment[3][3];
+  double alignment_deg; /* its angle; NAN when not fitted */
   /* mag: the calibrated field strength |v_cal| (input units); accel: the
    * gravity the fit scaled to (input units); gyro: 0 */
   double reference;
@@ -66,11 +71,13 @@ typedef struct {
  * metrics NAN, not accepted. */
 void rs_calib_init(rs_calib *c, rs_calib_kind kind);
 
-/* out = matrix · (raw − offset). raw and out may be the same array. The
+/* out = alignment · matrix · (raw − offset): the whole calibration, so
+ * every user of a magnetometer calibration gets the alignment with it. raw
+ * and out may be the same array. The
  * axis mapping is NOT applied: raw must already be in the body frame (use
  * rs_calib_apply_sensor for sensor-frame input). */
 void rs_calib_apply(const rs_calib *c, const double raw[3], double out[3]);
-/* out = matrix · (axes(sensor) − offset). */
+/* out = alignment · matrix · (axes(sensor) − offset). */
 void rs_calib_apply_sensor(const rs_calib *c, const double sensor[3], double out[3]);
 
 /* "mag", "accel", "gyro"; and back (false when unknown). */

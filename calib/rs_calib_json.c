@@ -48,6 +48,12 @@ bool rs_calib_to_json(const rs_calib *c, rs_strbuf *out, bool pretty) {
     rs_json_write_numbers(&w, c->matrix[i], 3);
   rs_json_end_array(&w);
   if (c->kind == RS_CALIB_MAG) {
+    rs_json_key(&w, "alignment");
+    rs_json_begin_array(&w);
+    for (int i = 0; i < 3; i++)
+      rs_json_write_numbers(&w, c->alignment[i], 3);
+    rs_json_end_array(&w);
+    key_number(&w, "alignment_deg", c->alignment_deg);
     key_number(&w, "field_strength", c->reference);
     key_number(&w, "inclination_deg", c->inclination_deg);
     key_number(&w, "residual_rms_pct", c->residual_rms_pct);
@@ -216,6 +222,25 @@ bool rs_calib_from_json(const char *text, size_t len, rs_calib *out, char *err, 
                   "the axes)");
     goto done;
   }
+  /* the alignment (absent in files of older rigscopes: none) must be a
+   * rotation: orthonormal rows, determinant 1 */
+  const rs_json *al = rs_json_get(root, "alignment");
+  if (al && rs_json_type_of(al) != RS_JSON_NULL) {
+    bool arows = rs_json_count(al) == 3 && rs_json_type_of(al) == RS_JSON_ARRAY;
+    for (size_t i = 0; arows && i < 3; i++)
+      arows = rs_json_numbers(rs_json_at(al, i), c.alignment[i], 3) &&
+              isfinite(c.alignment[i][0] + c.alignment[i][1] + c.alignment[i][2]);
+    for (int i = 0; arows && i < 3; i++)
+      for (int j = 0; arows && j < 3; j++)
+        arows = fabs(rs_calib_v3_dot(c.alignment[i], c.alignment[j]) - (i == j)) < 1e-6;
+    if (!arows || !(rs_calib_m3_det(c.alignment) > 0)) {
+      fail(err, el, "\"alignment\" must be a rotation (3 orthonormal rows of 3 numbers, "
+                    "determinant 1)");
+      goto done;
+    }
+  }
+  if (!opt_number(root, "alignment_deg", &c.alignment_deg, err, el))
+    goto done;
   const char *ref = c.kind == RS_CALIB_MAG ? "field_strength" : "gravity";
   if (c.kind != RS_CALIB_GYRO) {
     if (!opt_number(root, ref, &c.reference, err, el))

@@ -32,6 +32,7 @@
 #include <stddef.h>
 
 #include "rs_calib.h"
+#include "rs_mag_align.h"
 #include "rs_sphere_grid.h"
 
 typedef enum { RS_MAG_MINMAX = 0, RS_MAG_SPHERE = 1, RS_MAG_ELLIPSOID = 2 } rs_mag_method;
@@ -92,6 +93,13 @@ typedef struct {
   double field_max_uT;      /* default 70 */
   size_t regions;           /* coverage regions, default 100 */
   bool reject_outliers;     /* drop readings that do not fit and refit; default true */
+  /* with accelerometer data: fit the magnetometer-to-accelerometer
+   * rotation (rs_mag_align.h) and put it in the calibration. Default
+   * false: only readings of a calibrated accelerometer tell the rotation
+   * apart from the accelerometer's own offset and scale errors (which it
+   * would otherwise absorb, turning the heading by degrees) */
+  bool align;
+  rs_align_options align_options;
 } rs_mag_options;
 
 void rs_mag_options_default(rs_mag_options *o);
@@ -125,8 +133,11 @@ typedef struct {
   double wobble_pct;
   double axis_ratio;
   double condition;
-  double inclination_deg;     /* mean dip of the field when accelerometer data was given */
+  double inclination_deg;     /* mean dip of the field when accelerometer data was given
+                                 (with the alignment, when one was fitted) */
   double inclination_std_deg; /* its spread */
+  double inclination_std_before_deg; /* the spread over the same readings without it */
+  rs_mag_alignment alignment; /* the alignment fit (status says whether it applies) */
   bool fitted;                /* a calibration was produced */
   bool accepted;              /* fitted and no gate failed */
   unsigned failed;            /* RS_MAG_GATE_* */
@@ -144,12 +155,27 @@ typedef struct {
  */
 bool rs_mag_calibrate(const double (*m)[3], size_t n, const double (*accel)[3],
                       const rs_mag_options *o, rs_calib *out, rs_mag_quality *q);
+/* The same, the dip and the alignment measured on other readings: na
+ * fields am[na][3] with their specific forces af[na][3] (raw, as m), e.g.
+ * every reading of a calibration where m holds the thinned ones. na == 0:
+ * m and accel as rs_mag_calibrate. */
+bool rs_mag_calibrate_streams(const double (*m)[3], size_t n, const double (*accel)[3],
+                              const double (*am)[3], const double (*af)[3], size_t na,
+                              const rs_mag_options *o, rs_calib *out, rs_mag_quality *q);
 
 /* The user's hint for a coverage gap: which side of the rig should point
  * along the field, e.g. "nose (9 regions), top (4 regions)". Directions
  * are grouped by the body axis closest to each empty region. */
 void rs_mag_gap_hint(const rs_sphere_grid *g, const unsigned *region_count, char *out,
                      size_t cap);
+
+/* Each magnetometer reading (times t_mag[nm]) with the specific force at
+ * its time: linear between the accelerometer readings (times t_acc[na],
+ * increasing) on either side, NAN when there is none within max_gap seconds
+ * on both sides. The sensors run on their own clocks; the latest reading
+ * alone lags a turning rig by up to a period, which shows as dip. */
+void rs_mag_pair_accel(const double *t_mag, size_t nm, const double *t_acc,
+                       const double (*acc)[3], size_t na, double max_gap, double (*out)[3]);
 
 /* ---- collecting readings for a wizard -------------------------------------- */
 

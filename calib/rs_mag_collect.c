@@ -27,7 +27,15 @@ struct rs_mag_collector {
   double origin[3];
   double ata[16], atb[4];
   rs_sphere_grid grid;
+  /* every reading offered with an accelerometer reading, duplicates too:
+   * the alignment needs a turn's way back as much as its way out (a kept
+   * reading of the way out makes the way back's duplicates; the sensors'
+   * relative delay then no longer cancels) */
+  double (*am)[3], (*af)[3];
+  size_t an, acap;
 };
+
+#define ALIGN_MAX 100000
 
 rs_mag_collector *rs_mag_collector_new(const rs_mag_collect_config *cfg) {
   rs_mag_collect_config c = {0, 20000, 100};
@@ -65,6 +73,8 @@ void rs_mag_collector_free(rs_mag_collector *c) {
     return;
   free(c->m);
   free(c->f);
+  free(c->am);
+  free(c->af);
   free(c->next);
   free(c->head);
   free(c);
@@ -72,6 +82,7 @@ void rs_mag_collector_free(rs_mag_collector *c) {
 
 void rs_mag_collector_reset(rs_mag_collector *c) {
   c->n = c->offered = c->dups = 0;
+  c->an = 0;
   c->any_accel = false;
   c->sep = c->cfg.min_separation;
   for (size_t i = 0; i < c->nbuckets; i++)
@@ -175,6 +186,25 @@ rs_mag_add_status rs_mag_collector_add(rs_mag_collector *c, const double m[3],
     c->side = cell_side(c->sep, m);
     c->hashed = c->sep * c->sep > 0;
   }
+  bool has_accel = accel && isfinite(accel[0]) && isfinite(accel[1]) && isfinite(accel[2]);
+  if (has_accel && c->an < ALIGN_MAX) {
+    if (c->an == c->acap) {
+      size_t cap = c->acap ? 2 * c->acap : 1024;
+      double(*am)[3] = realloc(c->am, cap * sizeof *am);
+      if (am)
+        c->am = am;
+      double(*af)[3] = am ? realloc(c->af, cap * sizeof *af) : NULL;
+      if (af) {
+        c->af = af;
+        c->acap = cap;
+      }
+    }
+    if (c->an < c->acap) {
+      memcpy(c->am[c->an], m, sizeof c->am[0]);
+      memcpy(c->af[c->an], accel, sizeof c->af[0]);
+      c->an++;
+    }
+  }
   if (c->n && c->hashed && near_kept(c, m)) {
     c->dups++;
     return RS_MAG_DUPLICATE;
@@ -185,7 +215,6 @@ rs_mag_add_status rs_mag_collector_add(rs_mag_collector *c, const double m[3],
     return RS_MAG_FULL;
   size_t i = c->n++;
   memcpy(c->m[i], m, sizeof c->m[i]);
-  bool has_accel = accel && isfinite(accel[0]) && isfinite(accel[1]) && isfinite(accel[2]);
   for (int a = 0; a < 3; a++)
     c->f[i][a] = has_accel ? accel[a] : NAN;
   c->any_accel |= has_accel;
@@ -253,6 +282,29 @@ bool rs_mag_collector_calibrate(const rs_mag_collector *c, const rs_mag_options 
     rs_mag_options_default(&opt);
   if (opt.regions == 0)
     opt.regions = c->grid.n;
-  return rs_mag_calibrate(rs_mag_collector_samples(c), c->n, rs_mag_collector_accel(c), &opt, out,
-                          q);
+  /* the ellipsoid from the kept readings, the dip and the alignment from
+   * every one with an accelerometer reading */
+  return rs_mag_calibrate_streams(rs_mag_collector_samples(c), c->n, rs_mag_collector_accel(c),
+                                  (const double(*)[3])c->am, (const double(*)[3])c->af, c->an,
+                                  &opt, out, q);
+}
+
+void rs_mag_pair_accel(const double *t_mag, size_t nm, const double *t_acc,
+                       const double (*acc)[3], size_t na, double max_gap, double (*out)[3]) {
+  size_t j = 0;
+  for (size_t i = 0; i < nm; i++) {
+    double t = t_mag[i];
+    while (j + 1 < na && t_acc[j + 1] <= t)
+      j++;
+    for (int k = 0; k < 3; k++)
+      out[i][k] = NAN;
+    if (na == 0 || !(t >= t_acc[j]) || j + 1 >= na)
+      continue;
+    double t0 = t_acc[j], t1 = t_acc[j + 1];
+    if (!(t - t0 <= max_gap) || !(t1 - t <= max_gap) || !(t1 > t0))
+      continue;
+    double u = (t - t0) / (t1 - t0);
+    for (int k = 0; k < 3; k++)
+      out[i][k] = acc[j][k] + u * (acc[j + 1][k] - acc[j][k]);
+  }
 }

@@ -28,6 +28,8 @@ void rs_mag_options_default(rs_mag_options *o) {
   o->field_max_uT = 70;
   o->regions = 100;
   o->reject_outliers = true;
+  o->align = false;
+  rs_align_options_default(&o->align_options);
 }
 
 double rs_mag_unit_to_uT(const char *u) {
@@ -137,6 +139,10 @@ static void quality_init(rs_mag_quality *q, size_t n) {
   q->condition = NAN;
   q->inclination_deg = NAN;
   q->inclination_std_deg = NAN;
+  q->inclination_std_before_deg = NAN;
+  rs_calib_m3_identity(q->alignment.rotation);
+  q->alignment.status = RS_ALIGN_TOO_FEW;
+  q->alignment.inclination_deg = NAN;
 }
 
 /* Smallest / largest eigenvalue of the samples' covariance. */
@@ -195,11 +201,21 @@ static void fill_calib(rs_calib *out, const rs_mag_options *o, const rs_mag_fit 
   out->condition = q->condition;
   out->samples = q->used;
   out->outliers = q->outliers;
+  if (q->alignment.status == RS_ALIGN_OK) {
+    memcpy(out->alignment, q->alignment.rotation, sizeof out->alignment);
+    out->alignment_deg = q->alignment.angle_deg;
+  }
   (void)o;
 }
 
 bool rs_mag_calibrate(const double (*m)[3], size_t n, const double (*accel)[3],
                       const rs_mag_options *opts, rs_calib *out, rs_mag_quality *qout) {
+  return rs_mag_calibrate_streams(m, n, accel, NULL, NULL, 0, opts, out, qout);
+}
+
+bool rs_mag_calibrate_streams(const double (*m)[3], size_t n, const double (*accel)[3],
+                              const double (*am)[3], const double (*af)[3], size_t na,
+                              const rs_mag_options *opts, rs_calib *out, rs_mag_quality *qout) {
   rs_mag_options o;
   if (opts)
     o = *opts;
@@ -337,36 +353,30 @@ bool rs_mag_calibrate(const double (*m)[3], size_t n, const double (*accel)[3],
 
   q->wobble_pct = wobble(m, n, use, o.method, &f, mask);
 
-  /* inclination from the accelerometer, on readings taken near 1 g */
-  if (accel) {
-    size_t k = 0;
-    for (size_t i = 0; i < n; i++)
-      if (use[i] && isfinite(accel[i][0]) && isfinite(accel[i][1]) && isfinite(accel[i][2]))
-        res[k++] = rs_calib_v3_norm(accel[i]);
-    double g = median(res, k);
-    double s = 0, s2 = 0;
-    size_t cnt = 0;
-    for (size_t i = 0; k && i < n; i++) {
-      if (!use[i] || !isfinite(accel[i][0]) || !isfinite(accel[i][1]) || !isfinite(accel[i][2]))
-        continue;
-      double a = rs_calib_v3_norm(accel[i]);
-      if (!(a > 0) || fabs(a / g - 1) > 0.05)
-        continue;
-      double c[3];
-      calibrated(&f, m[i], c);
-      /* down is opposite the specific force at rest */
-      double sin_dip = -rs_calib_v3_dot(c, accel[i]) / (a * rs_calib_v3_norm(c));
-      double dip = asin(fmax(-1, fmin(1, sin_dip)));
-      dip *= 180 / M_PI;
-      s += dip;
-      s2 += dip * dip;
-      cnt++;
+  /* inclination from the accelerometer on the readings taken at rest, and
+   * the rotation between the two sensors that makes it the same in every
+   * orientation */
+  bool streams = na > 0 && am && af;
+  if (streams)
+    accel = accel ? accel : af; /* for the notes below: there is accelerometer data */
+  size_t nc = streams ? na : n;
+  double (*cal)[3] = accel ? malloc(nc * sizeof *cal) : NULL;
+  if (cal) {
+    for (size_t i = 0; i < nc; i++)
+      calibrated(&f, streams ? am[i] : m[i], cal[i]);
+    rs_align_options ao = o.align_options;
+    if (!o.align)
+      ao.min_readings = (size_t)-1; /* measure the dip, fit nothing */
+    rs_mag_align_fit((const double(*)[3])cal, streams ? af : accel, nc, streams ? NULL : use, &ao,
+                     &q->alignment);
+    const rs_mag_alignment *al = &q->alignment;
+    if (al->before.n >= 10) {
+      const rs_dip_stats *d = al->status == RS_ALIGN_OK ? &al->after : &al->before;
+      q->inclination_deg = d->mean_deg;
+      q->inclination_std_deg = d->std_deg;
+      q->inclination_std_before_deg = al->before.std_deg;
     }
-    if (cnt >= 10) {
-      q->inclination_deg = s / (double)cnt;
-      q->inclination_std_deg = sqrt(fmax(0, s2 / (double)cnt - q->inclination_deg *
-                                                                   q->inclination_deg));
-    }
+    free(cal);
   }
 
   /* the gates: each failure in words the user can act on */
@@ -447,6 +457,34 @@ bool rs_mag_calibrate(const double (*m)[3], size_t n, const double (*accel)[3],
                            "a motor or current was switched on); keep the surroundings still "
                            "and start again",
                       out_pct, o.max_outlier_pct);
+  }
+  if (accel && o.align) {
+    const rs_mag_alignment *al = &q->alignment;
+    switch (al->status) {
+    case RS_ALIGN_OK:
+      rs_calib_text_add(&out->notes, "the magnetometer's axes are turned by %.2f\xC2\xB0 onto "
+                                     "the accelerometer's: the dip's spread over %zu readings "
+                                     "at rest went from %.2f\xC2\xB0 to %.2f\xC2\xB0",
+                        al->angle_deg, al->used, al->before.std_deg, al->after.std_deg);
+      break;
+    case RS_ALIGN_TOO_FEW:
+      rs_calib_text_add(&out->notes, "no magnetometer-to-accelerometer alignment: only %zu "
+                                     "readings at rest (at least %zu); pause now and then "
+                                     "while turning the rig",
+                        al->used, o.align_options.min_readings);
+      break;
+    case RS_ALIGN_UNDETERMINED:
+      rs_calib_text_add(&out->notes, "no magnetometer-to-accelerometer alignment: the "
+                                     "orientations at rest do not pin it down; pause in more "
+                                     "orientations (nose up and down, on each side)");
+      break;
+    case RS_ALIGN_TOO_LARGE:
+      rs_calib_text_add(&out->notes, "the magnetometer's and the accelerometer's axes differ "
+                                     "by %.1f\xC2\xB0, more than a board's mounting: not "
+                                     "applied; check the axis mappings of both sensors",
+                        al->angle_deg);
+      break;
+    }
   }
   if (q->outliers)
     rs_calib_text_add(&out->notes, "%zu of %zu readings did not fit and were left out",

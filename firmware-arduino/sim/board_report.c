@@ -33,8 +33,8 @@ void rig_board_truth_header(rig_board *b) {
              "#   body = (chip x, -chip y, -chip z); biases below are in chip axes.\n"
              "# p,q,r: body rates. f: specific force (accelerometer truth, no bias, no noise).\n"
              "# m: the earth's field in body axes. m_meas: what the magnetometer sees before\n"
-             "#   noise: soft_iron * m + hard_iron (body axes). range_m: along the sensor axis,\n"
-             "#   empty when no echo can return.\n");
+             "#   noise: soft_iron * R(mag_misalign)^T m + hard_iron (body axes). range_m: along\n"
+             "#   the sensor axis, empty when no echo can return.\n");
   fprintf(f, "# scenario = %s\n", sim_scenario_name(w->scenario));
   if (w->scenario == SIM_SCN_FLIGHT)
     fprintf(f, "# flight: gcs/model's multicopter (rs_flight), attitude-step manoeuvre,\n"
@@ -44,6 +44,7 @@ void rig_board_truth_header(rig_board *b) {
           w->field_ut, w->incl / SIM_DEG, w->decl / SIM_DEG);
   v3(f, "field_ned_uT", ned, 1);
   v3(f, "hard_iron_body_uT", w->hard_iron, 1);
+  v3(f, "mag_misalign_deg", w->mag_misalign, 1 / SIM_DEG);
   fprintf(f, "# soft_iron_body = %.9g,%.9g,%.9g;%.9g,%.9g,%.9g;%.9g,%.9g,%.9g\n",
           w->soft_iron[0][0], w->soft_iron[0][1], w->soft_iron[0][2], w->soft_iron[1][0],
           w->soft_iron[1][1], w->soft_iron[1][2], w->soft_iron[2][0], w->soft_iron[2][1],

@@ -37,11 +37,15 @@ void rig_opts_usage(FILE *f, const char *default_fw) {
 "  --roll-deg --pitch-deg --heading-deg A   initial attitude (default level, north)\n"
 "  --settle S           still for S s before moving (default 2)\n"
 "  --yaw-rate-deg R     yaw-sweep mean rate, deg/s (default 30)\n"
+"  --turn-back-s S      tumble: along its path and back again every S s, easing to a\n"
+"                       stop at each end, so every orientation is passed both ways\n"
 "magnetic field:\n"
 "  --field-ut F --incl-deg I --decl-deg D   local field (default 48 uT, 64, 2)\n"
 "  --hard-iron X,Y,Z    uT, body axes (default 12,-7,4)\n"
 "  --soft-iron a,b,c,d,e,f,g,h,i   3x3 body-axes matrix, row by row\n"
 "  --no-distortion      identity soft iron, no hard iron\n"
+"  --mag-misalign-deg X,Y,Z   the magnetometer chip turned against the accelerometer\n"
+"                       by this rotation (degrees about the body axes; default 0)\n"
 "  --mag-noise-ut S     rms per axis (default 0.2)\n"
 "  --mag-wiring W       gy87 (HMC5883L behind the MPU6050 bypass, default), direct,\n"
 "                       qmc (QMC5883L clone at 0x0D), none (no magnetometer)\n"
@@ -123,7 +127,7 @@ fail:;
 enum {
   O_FIRMWARE = 256, O_MCU, O_FREQ, O_SPEED, O_DURATION, O_SEED, O_QUIET, O_LINK, O_CAPTURE,
   O_TRUTH, O_TRUTH_RATE, O_STATS, O_UPLINK_FILE, O_UPLINK_AT, O_SCENARIO, O_ROLL, O_PITCH,
-  O_HEADING, O_SETTLE, O_YAW_RATE, O_FIELD, O_INCL, O_DECL, O_HARD, O_SOFT, O_NODIST,
+  O_HEADING, O_SETTLE, O_YAW_RATE, O_TURN_BACK, O_FIELD, O_INCL, O_DECL, O_HARD, O_SOFT, O_NODIST, O_MISALIGN,
   O_MAG_NOISE, O_MAG_WIRING, O_WHOAMI, O_GYRO_BIAS, O_ACCEL_BIAS, O_GYRO_NOISE, O_ACCEL_NOISE,
   O_NO_NOISE, O_TEMP, O_DIE_OFFSET, O_NO_RANGE, O_RANGE_TARGET, O_RANGE_M, O_RANGE_AXIS,
   O_RANGE_BEAM, O_ECHO_DELAY, O_NO_TARGET, O_HANG_AT, O_HANG_FOR, O_HANG_MODE, O_NO_RADIO,
@@ -139,9 +143,10 @@ static const struct option longopts[] = {
     {"uplink-file", 1, 0, O_UPLINK_FILE}, {"uplink-at", 1, 0, O_UPLINK_AT},
     {"scenario", 1, 0, O_SCENARIO}, {"roll-deg", 1, 0, O_ROLL}, {"pitch-deg", 1, 0, O_PITCH},
     {"heading-deg", 1, 0, O_HEADING}, {"settle", 1, 0, O_SETTLE},
-    {"yaw-rate-deg", 1, 0, O_YAW_RATE}, {"field-ut", 1, 0, O_FIELD}, {"incl-deg", 1, 0, O_INCL},
+    {"yaw-rate-deg", 1, 0, O_YAW_RATE}, {"turn-back-s", 1, 0, O_TURN_BACK}, {"field-ut", 1, 0, O_FIELD}, {"incl-deg", 1, 0, O_INCL},
     {"decl-deg", 1, 0, O_DECL}, {"hard-iron", 1, 0, O_HARD}, {"soft-iron", 1, 0, O_SOFT},
     {"no-distortion", 0, 0, O_NODIST}, {"mag-noise-ut", 1, 0, O_MAG_NOISE},
+    {"mag-misalign-deg", 1, 0, O_MISALIGN},
     {"mag-wiring", 1, 0, O_MAG_WIRING}, {"mpu-whoami", 1, 0, O_WHOAMI},
     {"gyro-bias-dps", 1, 0, O_GYRO_BIAS}, {"accel-bias-mg", 1, 0, O_ACCEL_BIAS},
     {"gyro-noise-dps", 1, 0, O_GYRO_NOISE}, {"accel-noise-ug", 1, 0, O_ACCEL_NOISE},
@@ -221,6 +226,7 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
       break;
     }
     case O_YAW_RATE: if (!(r = num(optname, a, -720, 720, &v))) w->yaw_rate = v * SIM_DEG; break;
+    case O_TURN_BACK: r = num(optname, a, 1, 1e6, &w->turn_back_s); break;
     case O_FIELD: r = num(optname, a, 0, 1000, &w->field_ut); break;
     case O_INCL: if (!(r = num(optname, a, -90, 90, &v))) w->incl = v * SIM_DEG; break;
     case O_DECL: if (!(r = num(optname, a, -180, 180, &v))) w->decl = v * SIM_DEG; break;
@@ -235,6 +241,16 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
       memset(w->soft_iron, 0, sizeof w->soft_iron);
       for (int i = 0; i < 3; i++)
         w->soft_iron[i][i] = 1;
+      break;
+    case O_MISALIGN:
+      if (!(r = list(optname, a, 3, v3))) {
+        for (int i = 0; i < 3; i++)
+          w->mag_misalign[i] = v3[i] * SIM_DEG;
+        if (sim_v3_norm(w->mag_misalign) > 30 * SIM_DEG) {
+          fprintf(stderr, "rig-sim: --mag-misalign-deg is a small rotation (at most 30 deg)\n");
+          r = 2;
+        }
+      }
       break;
     case O_MAG_NOISE: r = num(optname, a, 0, 100, &b->mag.noise_ut); break;
     case O_MAG_WIRING:

@@ -99,6 +99,13 @@ static void motion(const sim_world_cfg *c, double t, sim_quat *q, double rate[3]
     const double wr = 25 * SIM_DEG, wy = 11 * SIM_DEG;
     const double amp = 75 * SIM_DEG, wp = 2 * SIM_PI / 37.0;
     warp(u, &g, &gd);
+    if (c->turn_back_s > 0) {
+      /* back and forth along the same path, easing to a stop at each end:
+       * every orientation is passed turning both ways */
+      double S = c->turn_back_s;
+      gd *= SIM_PI / 2 * sin(SIM_PI * g / S);
+      g = S / 2 * (1 - cos(SIM_PI * g / S));
+    }
     phi += wr * g;
     dphi = wr * gd;
     psi += wy * g;
@@ -147,7 +154,16 @@ void sim_world_truth(const sim_world_cfg *c, double t, sim_truth *out) {
   double b_ned[3];
   sim_world_field_ned(c, b_ned);
   sim_q_rotate_inv(out->q, b_ned, out->mag_body);
-  sim_m3_mul_v(c->soft_iron, out->mag_body, out->mag_meas);
+  double in_chip[3];
+  double a = sim_v3_norm(c->mag_misalign);
+  if (a > 0) {
+    sim_quat turn =
+        sim_q_axis_angle(c->mag_misalign[0] / a, c->mag_misalign[1] / a, c->mag_misalign[2] / a, a);
+    sim_q_rotate_inv(turn, out->mag_body, in_chip);
+  } else {
+    memcpy(in_chip, out->mag_body, sizeof in_chip);
+  }
+  sim_m3_mul_v(c->soft_iron, in_chip, out->mag_meas);
   for (int i = 0; i < 3; i++)
     out->mag_meas[i] += c->hard_iron[i];
   out->range_m = dist > 0 ? range_along(c, out->q, dist) : -1;

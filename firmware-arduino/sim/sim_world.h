@@ -36,9 +36,14 @@ typedef struct {
   double roll0, pitch0, yaw0; /* initial attitude, rad */
   double settle_s;            /* still for this long before moving */
   double yaw_rate;            /* yaw-sweep mean rate, rad/s */
+  double turn_back_s;         /* tumble: back and forth every this many s; 0: onwards */
   /* local field: strength µT, inclination (down positive) and
    * declination (east positive), rad */
   double field_ut, incl, decl;
+  /* the magnetometer chip's axes turned against the body's (the
+   * accelerometer's) by this rotation vector, rad, body axes: it reads the
+   * field as R(mag_misalign)ᵀ m_body; zero by default */
+  double mag_misalign[3];
   double hard_iron[3];    /* µT, body frame, added after soft iron */
   double soft_iron[3][3]; /* body frame, identity when undistorted */
   sim_range_target range_target;

@@ -20,8 +20,8 @@
 
 typedef struct {
   char *input, *db, *method, *unit, *axes, *accel_axes, *gyro_axes, *columns, *output;
-  char *session;
-  gboolean json, save, no_thin;
+  char *session, *accel_calib;
+  gboolean json, save, no_thin, align, no_align;
   double min_sep;
   int per_face, samples;
 } opts;
@@ -37,6 +37,7 @@ static void opts_clear(opts *o) {
   g_free(o->columns);
   g_free(o->output);
   g_free(o->session);
+  g_free(o->accel_calib);
 }
 
 /* ---- readings from a file or a session -------------------------------------- */
@@ -73,9 +74,8 @@ static int read_csv(const opts *o, rs_calib_kind kind, rs_cli_vectors *v) {
 typedef struct {
   rs_cli_vectors *v;
   gsize cap;
-  double f[3], w[3];
-  gboolean have_imu;
   rs_calib_kind kind;
+  GArray *imu_t, *imu_f; /* mag: the IMU blocks' mid times and specific forces */
 } session_reader;
 
 static void push(session_reader *r, double t, const double *m, const double *a, const double *g) {
@@ -98,18 +98,23 @@ static void push(session_reader *r, double t, const double *m, const double *a, 
   v->n++;
 }
 
-/* Magnetometer readings each with the latest accelerometer reading; or the
+/* Magnetometer readings (their accelerometer paired afterwards); or the
  * IMU blocks for accel and gyro. */
 static gboolean on_sample(const rs_sample *s, gpointer user_data) {
   session_reader *r = user_data;
   if (s->kind == RS_SAMPLE_IMU) {
-    memcpy(r->f, s->u.imu.f, sizeof r->f);
-    memcpy(r->w, s->u.imu.w, sizeof r->w);
-    r->have_imu = TRUE;
-    if (r->kind != RS_CALIB_MAG)
+    if (r->kind != RS_CALIB_MAG) {
       push(r, s->t, NULL, s->u.imu.f, s->u.imu.w);
+    } else {
+      /* a block's mean force belongs to its middle */
+      double tm = s->t + s->u.imu.dt / 2;
+      if (!r->imu_t->len || tm > g_array_index(r->imu_t, double, r->imu_t->len - 1)) {
+        g_array_append_val(r->imu_t, tm);
+        g_array_append_vals(r->imu_f, s->u.imu.f, 3);
+      }
+    }
   } else if (s->kind == RS_SAMPLE_MAG && r->kind == RS_CALIB_MAG && !s->u.mag.overflow) {
-    push(r, s->t, s->u.mag.b, r->have_imu ? r->f : NULL, NULL);
+    push(r, s->t, s->u.mag.b, NULL, NULL);
   }
   return TRUE;
 }
@@ -124,10 +129,23 @@ static int read_session(const opts *o, rs_calib_kind kind, rs_cli_vectors *v, gi
   if (!store)
     return rc;
   memset(v, 0, sizeof *v);
-  session_reader r = {v, 0, {0}, {0}, FALSE, kind};
-  if (!rs_store_read_samples(store, id, -INFINITY, INFINITY,
-                             RS_KIND(RS_SAMPLE_IMU) | RS_KIND(RS_SAMPLE_MAG), on_sample, &r,
-                             &error)) {
+  session_reader r = {v, 0, kind, g_array_new(FALSE, FALSE, sizeof(double)),
+                      g_array_new(FALSE, FALSE, sizeof(double))};
+  gboolean read = rs_store_read_samples(store, id, -INFINITY, INFINITY,
+                                        RS_KIND(RS_SAMPLE_IMU) | RS_KIND(RS_SAMPLE_MAG),
+                                        on_sample, &r, &error);
+  if (read && kind == RS_CALIB_MAG && v->n) {
+    /* each field reading with the force at its time; none across a gap */
+    rs_mag_pair_accel(v->t, v->n, (const double *)(void *)r.imu_t->data,
+                      (const double(*)[3])(void *)r.imu_f->data, r.imu_t->len, 0.2, v->a);
+    if (!r.imu_t->len) {
+      g_free(v->a);
+      v->a = NULL;
+    }
+  }
+  g_array_unref(r.imu_t);
+  g_array_unref(r.imu_f);
+  if (!read) {
     rs_cli_error("%s", error->message);
     g_object_unref(store);
     return RS_EXIT_RUNTIME;
@@ -146,10 +164,12 @@ static int read_session(const opts *o, rs_calib_kind kind, rs_cli_vectors *v, gi
 
 /* ---- the fits ------------------------------------------------------------------ */
 
-static int fit_mag(const opts *o, const rs_cli_vectors *v, rs_calib *c, rs_mag_quality *q,
-                   size_t *kept) {
+static int fit_mag(const opts *o, const rs_cli_vectors *v, gboolean accel_calibrated, rs_calib *c,
+                   rs_mag_quality *q, size_t *kept) {
   rs_mag_options mo;
   rs_mag_options_default(&mo);
+  /* the alignment needs a calibrated accelerometer (rs_mag.h says why) */
+  mo.align = (accel_calibrated || o->align) && !o->no_align;
   if (o->method)
     rs_mag_method_parse(o->method, &mo.method);
   mo.unit = o->unit && strcmp(o->unit, "counts") ? o->unit : NULL;
@@ -167,7 +187,58 @@ static int fit_mag(const opts *o, const rs_cli_vectors *v, rs_calib *c, rs_mag_q
   rs_mag_collector_calibrate(col, &mo, c, q);
   rs_mag_collector_free(col);
   snprintf(c->unit, sizeof c->unit, "%s", o->unit ? o->unit : "");
+  if (v->a && !mo.align && !o->no_align)
+    rs_calib_text_add(&c->notes, "no magnetometer-to-accelerometer alignment: the "
+                                 "accelerometer's readings are not calibrated (give "
+                                 "--accel-calib, or --align to fit it anyway)");
   return RS_EXIT_OK;
+}
+
+/* The accelerometer readings that come with the magnetometer's, corrected
+ * by an accelerometer calibration: --accel-calib, else for a session the
+ * library's newest accepted one. TRUE when they were corrected; FALSE
+ * with *rc set after saying what is wrong, or with *rc OK when there is
+ * none to apply. */
+static gboolean calibrate_accel_readings(const opts *o, rs_cli_vectors *v, void *store_ptr,
+                                         rs_calib *c_mag_notes, int *rc) {
+  *rc = RS_EXIT_OK;
+  if (!v->a)
+    return FALSE;
+  rs_calib acc;
+  char from[64] = "";
+  if (o->accel_calib) {
+    if (!rs_cli_read_calib(o->accel_calib, RS_CALIB_ACCEL, &acc)) {
+      *rc = RS_EXIT_RUNTIME;
+      return FALSE;
+    }
+  } else {
+#ifdef RS_HAVE_CORE
+    RsStore *store = store_ptr;
+    if (!store)
+      return FALSE;
+    g_autoptr(GError) error = NULL;
+    g_autoptr(RsCalibration) rc_acc = rs_store_latest_calibration(store, "accel", TRUE, &error);
+    char err[300];
+    if (!rc_acc || !rs_calib_from_json(rc_acc->json, strlen(rc_acc->json), &acc, err, sizeof err))
+      return FALSE;
+    g_snprintf(from, sizeof from, " #%" G_GINT64_FORMAT " from the library", rc_acc->id);
+#else
+    (void)store_ptr;
+    return FALSE;
+#endif
+  }
+  if (store_ptr && acc.unit[0] && strcmp(acc.unit, "m/s2")) {
+    rs_cli_error("the accelerometer calibration is in %s, but a session's readings are in m/s2: "
+                 "fit it again from a session (calibrate accel --session N)", acc.unit);
+    *rc = RS_EXIT_RUNTIME;
+    return FALSE;
+  }
+  for (size_t i = 0; i < v->n; i++)
+    rs_calib_apply(&acc, v->a[i], v->a[i]);
+  rs_calib_text_add(&c_mag_notes->notes, "the accelerometer's readings were corrected by its "
+                                         "calibration%s",
+                    o->accel_calib ? "" : from);
+  return TRUE;
 }
 
 static int fit_accel(const opts *o, const rs_cli_vectors *v, rs_calib *c, rs_accel6 *st) {
@@ -231,8 +302,11 @@ static void print_summary(const rs_calib *c, const rs_mag_quality *q, const rs_a
     printf("  %-16s %.3f\n", "axis ratio", q->axis_ratio);
     printf("  %-16s %.3g\n", "condition", q->condition);
     if (isfinite(q->inclination_deg))
-      printf("  %-16s %.1f deg (spread %.1f deg)\n", "inclination", q->inclination_deg,
+      printf("  %-16s %.1f deg (spread %.2f deg)\n", "inclination", q->inclination_deg,
              q->inclination_std_deg);
+    if (q->alignment.status == RS_ALIGN_OK)
+      printf("  %-16s %.2f deg (dip spread %.2f deg without it)\n", "alignment",
+             q->alignment.angle_deg, q->inclination_std_before_deg);
   }
   if (c->kind == RS_CALIB_ACCEL) {
     for (int k = 0; k < RS_FACE_COUNT; k++)
@@ -325,9 +399,19 @@ static int run(opts *o, rs_calib_kind kind) {
   static rs_accel6 a6; /* large (stillness windows): not on the stack */
   memset(&a6, 0, sizeof a6);
   size_t kept = 0;
-  if (kind == RS_CALIB_MAG)
-    rc = fit_mag(o, &v, &c, &q, &kept);
-  else if (kind == RS_CALIB_ACCEL)
+  if (kind == RS_CALIB_MAG) {
+    rs_calib notes;
+    rs_calib_init(&notes, RS_CALIB_MAG);
+    void *st = NULL;
+#ifdef RS_HAVE_CORE
+    st = store;
+#endif
+    gboolean acc_cal = calibrate_accel_readings(o, &v, st, &notes, &rc);
+    if (rc == RS_EXIT_OK)
+      rc = fit_mag(o, &v, acc_cal, &c, &q, &kept);
+    for (size_t i = 0; rc == RS_EXIT_OK && i < notes.notes.n; i++)
+      rs_calib_text_add(&c.notes, "%s", notes.notes.text[i]);
+  } else if (kind == RS_CALIB_ACCEL)
     rc = fit_accel(o, &v, &c, &a6);
   else
     rc = fit_gyro(o, &v, &c);
@@ -414,6 +498,15 @@ int rs_cli_calibrate(int argc, char **argv) {
        "accel: still readings averaged per face (default 100)", "N"},
       {"samples", 0, 0, G_OPTION_ARG_INT, &o.samples,
        "gyro: still readings averaged (default 200)", "N"},
+      {"accel-calib", 0, 0, G_OPTION_ARG_FILENAME, &o.accel_calib,
+       "mag: correct the accelerometer's readings first (JSON from 'calibrate accel'; a "
+       "session: default the library's newest accepted)",
+       "A.json"},
+      {"align", 0, 0, G_OPTION_ARG_NONE, &o.align,
+       "mag: fit the magnetometer-to-accelerometer alignment even without --accel-calib",
+       NULL},
+      {"no-align", 0, 0, G_OPTION_ARG_NONE, &o.no_align,
+       "mag: do not fit the alignment", NULL},
       {"json", 0, 0, G_OPTION_ARG_NONE, &o.json, "Print the calibration as JSON", NULL},
       {"output", 'o', 0, G_OPTION_ARG_FILENAME, &o.output, "Also write the JSON to this file",
        "C.json"},
@@ -439,6 +532,10 @@ int rs_cli_calibrate(int argc, char **argv) {
                  "--help')");
   } else if (!o.input == !o.session) {
     rs_cli_error("calibrate needs either --input F.csv or --session N");
+  } else if ((o.accel_calib || o.align || o.no_align) && kind != RS_CALIB_MAG) {
+    rs_cli_error("--accel-calib, --align and --no-align apply to calibrate mag");
+  } else if (o.align && o.no_align) {
+    rs_cli_error("--align and --no-align contradict each other: give one");
   } else if (o.save && !o.session) {
     rs_cli_error("--save stores a session's calibration: use it with --session (write a file "
                  "with --output)");

@@ -8,6 +8,7 @@ calib_tests = {
   'calib-imu': 'test-calib-imu.c',
   'calib-json': 'test-calib-json.c',
   'calib-accuracy': 'test-calib-accuracy.c',
+  'calib-align': 'test-calib-align.c',
 }
 foreach name, src : calib_tests
   exe = executable('test-' + name, src, dependencies: calib_dep)
@@ -35,6 +36,12 @@ if glib_dep.found()
   endif
   test('calib-cli', find_program('sh'), args: cli_calib_args, depends: cli_calib_depends,
     suite: ['calib', 'cli'], timeout: 180)
+  if core_found and is_variable('rig_sim') and is_variable('fw_elf')
+    test('calib-align-sim', find_program('sh'),
+      args: [files('cli-align-sim.sh'), rigscope_cli, rig_sim,
+             meson.current_build_dir() / 'cli-align-scratch'],
+      depends: fw_elf, suite: ['calib', 'cli'], timeout: 240)
+  endif
 endif
 
 # the World Magnetic Model against its reference values (the project's own

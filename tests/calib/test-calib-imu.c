@@ -159,8 +159,34 @@ static void test_gyro(void) {
   CHECK_HAS(cal.notes.text[0], "check the unit");
 }
 
+/* offset and scale from rests in random orientations (no faces) */
+static void test_accel_poses(void) {
+  test_rng r = {77};
+  enum { n = 400 };
+  static double raw[n][3];
+  for (size_t i = 0; i < n; i++) {
+    double R[3][3], g_ned[3] = {0, 0, -SIM_G}, f[3];
+    sim_random_rot(&r, R);
+    sim_transpose_mul(R, g_ned, f);
+    for (int a = 0; a < 3; a++)
+      raw[i][a] = GAIN[a] * f[a] + OFF[a] + SIM_ACC_NOISE * test_normal(&r);
+  }
+  double o[3], s[3];
+  CHECK(rs_accel_solve_poses((const double(*)[3])raw, n, SIM_G, o, s));
+  for (int a = 0; a < 3; a++) {
+    CHECK_NEAR(o[a], OFF[a], 0.01);
+    CHECK_NEAR(s[a], 1 / GAIN[a], 0.002);
+  }
+  /* rests with one axis never down: refused */
+  for (size_t i = 0; i < n; i++)
+    raw[i][0] = fabs(raw[i][0]) * 0.1;
+  CHECK(!rs_accel_solve_poses((const double(*)[3])raw, n, SIM_G, o, s));
+  CHECK(!rs_accel_solve_poses((const double(*)[3])raw, 3, SIM_G, o, s));
+}
+
 int main(void) {
   test_accel();
+  test_accel_poses();
   test_gyro();
   printf("imu: all checks passed\n");
   return 0;

@@ -17,6 +17,7 @@
 #include "../common/check.h"
 #include "rs_axes.h"
 #include "rs_csv.h"
+#include "rs_accel.h"
 #include "rs_heading.h"
 #include "rs_mag.h"
 
@@ -100,6 +101,117 @@ static vec3 *accel_at(const double *tm, size_t nm, const double *ta, const vec3 
   return out;
 }
 
+/* which MPU readings are at rest: every axis's spread over the 11 readings
+ * around it below 0.02 g and the gyro (its bias removed) below 15 °/s */
+static unsigned char *at_rest(const vec3 *a, const vec3 *g, size_t n, const double bias[3]) {
+  unsigned char *still = calloc(n, 1);
+  CHECK(still);
+  for (size_t i = 5; i + 5 < n; i++) {
+    double worst = 0;
+    for (int k = 0; k < 3; k++) {
+      double s1 = 0, s2 = 0;
+      for (size_t j = i - 5; j <= i + 5; j++) {
+        s1 += a[j][k];
+        s2 += a[j][k] * a[j][k];
+      }
+      worst = fmax(worst, sqrt(fmax(0, s2 / 11 - (s1 / 11) * (s1 / 11))));
+    }
+    double w[3] = {g[i][0] - bias[0], g[i][1] - bias[1], g[i][2] - bias[2]};
+    still[i] = worst < 0.02 && sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]) < 15;
+  }
+  return still;
+}
+
+/*
+ * The magnetometer-to-accelerometer alignment on the real pair: the dip
+ * over the magnetometer readings taken at rest in the full-sphere
+ * recording, with the raw and with the calibrated accelerometer, without
+ * and with the rotation fitted. The accelerometer's calibration comes from
+ * its own rests in the full-sphere and roll-and-tilt recordings (offset and
+ * scale from poses, rs_accel_solve_poses): the recordings have no six-face
+ * session.
+ */
+static void alignment(const char *dir, const vec3 *m, const double *tm, size_t nm) {
+  double *ta, *tb, *tu;
+  vec3 *a, *g, *b, *gb, *u, *gu;
+  size_t na = load(dir, "full-sphere_mpu6050.csv", "acc_x_g", "acc_y_g", "acc_z_g", &ta, &a);
+  load(dir, "full-sphere_mpu6050.csv", "gyr_x_dps", "gyr_y_dps", "gyr_z_dps", &ta, &g);
+  size_t nb = load(dir, "roll-and-tilt-at-45-90_mpu6050.csv", "acc_x_g", "acc_y_g", "acc_z_g",
+                   &tb, &b);
+  load(dir, "roll-and-tilt-at-45-90_mpu6050.csv", "gyr_x_dps", "gyr_y_dps", "gyr_z_dps", &tb, &gb);
+  size_t nu = load(dir, "unmoved-with-x-pointing-forward_mpu6050.csv", "gyr_x_dps", "gyr_y_dps",
+                   "gyr_z_dps", &tu, &gu);
+  load(dir, "unmoved-with-x-pointing-forward_mpu6050.csv", "acc_x_g", "acc_y_g", "acc_z_g", &tu,
+       &u);
+  negate(a, na);
+  negate(b, nb);
+  double bias[3] = {0, 0, 0};
+  for (size_t i = 0; i < nu; i++)
+    for (int k = 0; k < 3; k++)
+      bias[k] += gu[i][k] / (double)nu;
+  unsigned char *sa = at_rest(a, g, na, bias), *sb = at_rest(b, gb, nb, bias);
+  vec3 *rest = malloc((na + nb) * sizeof *rest);
+  size_t nr = 0;
+  for (size_t i = 0; i < na; i++)
+    if (sa[i])
+      memcpy(rest[nr++], a[i], sizeof *rest);
+  for (size_t i = 0; i < nb; i++)
+    if (sb[i])
+      memcpy(rest[nr++], b[i], sizeof *rest);
+  rs_calib acal;
+  rs_calib_init(&acal, RS_CALIB_ACCEL);
+  double so[3], ss[3];
+  CHECK(rs_accel_solve_poses((const vec3 *)rest, nr, 1.0, so, ss));
+  for (int k = 0; k < 3; k++) {
+    acal.offset[k] = so[k];
+    acal.matrix[k][k] = ss[k];
+  }
+  printf("accelerometer from %zu readings at rest: offset %.4f %.4f %.4f g, scale %.4f %.4f "
+         "%.4f\n", nr, so[0], so[1], so[2], ss[0], ss[1], ss[2]);
+
+  /* the magnetometer readings at rest, each with the accelerometer then
+   * (interpolated), raw and calibrated; NAN where the rig moved */
+  vec3 *am = accel_at(tm, nm, ta, (const vec3 *)a, na);
+  vec3 *raw = malloc(nm * sizeof *raw), *cal = malloc(nm * sizeof *cal);
+  size_t j = 0, still = 0;
+  for (size_t i = 0; i < nm; i++) {
+    while (j + 1 < na && ta[j + 1] < tm[i])
+      j++;
+    bool rest_i = sa[j] && j + 1 < na && sa[j + 1];
+    still += rest_i;
+    for (int k = 0; k < 3; k++)
+      raw[i][k] = rest_i ? am[i][k] : NAN;
+    rs_calib_apply(&acal, raw[i], cal[i]);
+  }
+  rs_mag_options o;
+  rs_mag_options_default(&o);
+  o.unit = "gauss";
+  o.align = true;
+  rs_calib c1, c2;
+  rs_mag_quality q1, q2;
+  rs_mag_calibrate(m, nm, (const vec3 *)raw, &o, &c1, &q1);
+  rs_mag_calibrate(m, nm, (const vec3 *)cal, &o, &c2, &q2);
+  const rs_mag_alignment *r1 = &q1.alignment, *r2 = &q2.alignment;
+  printf("dip over %zu magnetometer readings at rest (%zu kept by the fit):\n", still, r2->used);
+  printf("  raw accelerometer:        spread %.2f deg (%.2f..%.2f), aligned (%.2f deg) %.2f "
+         "deg (%.2f..%.2f)\n",
+         r1->before.std_deg, r1->before.p5_deg, r1->before.p95_deg, r1->angle_deg,
+         r1->after.std_deg, r1->after.p5_deg, r1->after.p95_deg);
+  printf("  calibrated accelerometer: spread %.2f deg (%.2f..%.2f), aligned (%.2f deg) %.2f "
+         "deg (%.2f..%.2f); inclination %.2f deg\n",
+         r2->before.std_deg, r2->before.p5_deg, r2->before.p95_deg, r2->angle_deg,
+         r2->after.std_deg, r2->after.p5_deg, r2->after.p95_deg, q2.inclination_deg);
+  printf("  rotations found: %.2f, %.2f, %.2f deg (raw), %.2f, %.2f, %.2f deg (calibrated)\n",
+         r1->rotation_vector[0] * 180 / M_PI, r1->rotation_vector[1] * 180 / M_PI,
+         r1->rotation_vector[2] * 180 / M_PI, r2->rotation_vector[0] * 180 / M_PI,
+         r2->rotation_vector[1] * 180 / M_PI, r2->rotation_vector[2] * 180 / M_PI);
+  CHECK(r2->status == RS_ALIGN_OK && r2->angle_deg < 5);
+  CHECK(r2->after.std_deg < r2->before.std_deg && r2->after.std_deg < 1.0);
+  CHECK(still > 300 && r2->used > still / 2);
+  free(ta); free(tb); free(tu); free(a); free(g); free(b); free(gb); free(u); free(gu);
+  free(sa); free(sb); free(rest); free(am); free(raw); free(cal);
+}
+
 int main(int argc, char **argv) {
   const char *dir = argc > 1 ? argv[1] : "../shared/data";
   char probe[1024];
@@ -147,6 +259,7 @@ int main(int argc, char **argv) {
   /* the magnetometer and accelerometer agree on the frame: the dip stays
    * put while the rig turns through every orientation */
   CHECK(q.inclination_std_deg < 3);
+  alignment(dir, (const vec3 *)m, tm, nm);
 
   /* heading while turning counter-clockwise (seen from above) twice:
    * the heading decreases by about 720 degrees */
