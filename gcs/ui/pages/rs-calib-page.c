@@ -38,8 +38,10 @@ struct _RsCalibPage {
 
   rs_mag_collector *coll;
   rs_mag_options mag_opts;
-  rs_accel6 acc6;
-  rs_gyro_bias gyro;
+  /* large (stillness windows): on the heap, the instance must stay
+   * under GObject's 64 KB */
+  rs_accel6 *acc6;
+  rs_gyro_bias *gyro;
   double last_f[3], last_w[3];
   gboolean have_imu;
   rs_accel6_status acc_status;
@@ -79,8 +81,8 @@ reset_collectors (RsCalibPage *self)
 {
   if (self->coll)
     rs_mag_collector_reset (self->coll);
-  rs_accel6_init (&self->acc6, NULL);
-  rs_gyro_bias_init (&self->gyro, NULL);
+  rs_accel6_init (self->acc6, NULL);
+  rs_gyro_bias_init (self->gyro, NULL);
   memset (&self->acc_status, 0, sizeof self->acc_status);
   memset (&self->gyro_status, 0, sizeof self->gyro_status);
   self->acc_status.face = -1;
@@ -103,9 +105,9 @@ feed (RsCalibPage *self, const rs_sample *samples, guint n)
           memcpy (self->last_w, s->u.imu.w, sizeof self->last_w);
           self->have_imu = TRUE;
           if (self->step == RS_CALIB_STEP_ACCEL)
-            self->acc_status = rs_accel6_add (&self->acc6, s->u.imu.f, s->u.imu.w);
+            self->acc_status = rs_accel6_add (self->acc6, s->u.imu.f, s->u.imu.w);
           else if (self->step == RS_CALIB_STEP_GYRO)
-            self->gyro_status = rs_gyro_bias_add (&self->gyro, s->u.imu.w, s->u.imu.f);
+            self->gyro_status = rs_gyro_bias_add (self->gyro, s->u.imu.w, s->u.imu.f);
         }
       else if (s->kind == RS_SAMPLE_MAG && self->step == RS_CALIB_STEP_MAG && !s->u.mag.overflow)
         {
@@ -176,17 +178,17 @@ refresh_collect (RsCalibPage *self)
   else if (self->step == RS_CALIB_STEP_ACCEL)
     {
       for (int f = 0; f < RS_FACE_COUNT; f++)
-        gtk_level_bar_set_value (GTK_LEVEL_BAR (self->face_bar[f]), rs_accel6_progress (&self->acc6, f));
+        gtk_level_bar_set_value (GTK_LEVEL_BAR (self->face_bar[f]), rs_accel6_progress (self->acc6, f));
       int face = self->acc_status.face;
       int next = -1;
       for (int f = 0; f < RS_FACE_COUNT && next < 0; f++)
-        if (rs_accel6_progress (&self->acc6, f) < 1)
+        if (rs_accel6_progress (self->acc6, f) < 1)
           next = f;
       if (self->acc_status.complete)
         g_snprintf (buf, sizeof buf, "All six faces measured: press Fit.");
       else if (face >= 0 && !self->acc_status.still)
         g_snprintf (buf, sizeof buf, "On the %s face: hold it still…", rs_face_name (face));
-      else if (face >= 0 && rs_accel6_progress (&self->acc6, face) >= 1)
+      else if (face >= 0 && rs_accel6_progress (self->acc6, face) >= 1)
         g_snprintf (buf, sizeof buf, "The %s face is done. Next: %s", rs_face_name (face),
                     next >= 0 ? rs_face_instruction (next) : "");
       else if (face >= 0)
@@ -404,12 +406,12 @@ rs_calib_page_fit (RsCalibPage *self)
       self->n_gates = rs_calib_mag_gates (&self->quality, &self->mag_opts, self->gates);
       break;
     case RS_CALIB_STEP_ACCEL:
-      rs_accel6_fit (&self->acc6, &self->result);
-      self->n_gates = rs_calib_accel_gates (&self->acc6, &self->result, self->gates);
+      rs_accel6_fit (self->acc6, &self->result);
+      self->n_gates = rs_calib_accel_gates (self->acc6, &self->result, self->gates);
       break;
     case RS_CALIB_STEP_GYRO:
-      rs_gyro_bias_fit (&self->gyro, &self->result);
-      self->n_gates = rs_calib_gyro_gates (&self->gyro, &self->result, self->gates);
+      rs_gyro_bias_fit (self->gyro, &self->result);
+      self->n_gates = rs_calib_gyro_gates (self->gyro, &self->result, self->gates);
       break;
     }
   self->have_result = TRUE;
@@ -583,11 +585,21 @@ rs_calib_page_dispose (GObject *obj)
 }
 
 static void
+rs_calib_page_finalize (GObject *obj)
+{
+  RsCalibPage *self = RS_CALIB_PAGE (obj);
+  g_free (self->acc6);
+  g_free (self->gyro);
+  G_OBJECT_CLASS (rs_calib_page_parent_class)->finalize (obj);
+}
+
+static void
 rs_calib_page_class_init (RsCalibPageClass *klass)
 {
   GObjectClass *oc = G_OBJECT_CLASS (klass);
   GtkWidgetClass *wc = GTK_WIDGET_CLASS (klass);
   oc->dispose = rs_calib_page_dispose;
+  oc->finalize = rs_calib_page_finalize;
   g_type_ensure (RS_TYPE_BANNER);
   gtk_widget_class_set_layout_manager_type (wc, GTK_TYPE_BIN_LAYOUT);
   gtk_widget_class_set_template_from_resource (wc, "/io/github/rigscope/Rigscope/ui/rs-calib-page.ui");
@@ -608,6 +620,8 @@ rs_calib_page_class_init (RsCalibPageClass *klass)
 static void
 rs_calib_page_init (RsCalibPage *self)
 {
+  self->acc6 = g_new0 (rs_accel6, 1);
+  self->gyro = g_new0 (rs_gyro_bias, 1);
   gtk_widget_init_template (GTK_WIDGET (self));
   rs_mag_options_default (&self->mag_opts);
   self->mag_opts.unit = "uT"; /* the core's field is in µT: the field gate applies */
@@ -710,5 +724,5 @@ double
 rs_calib_page_get_face_progress (RsCalibPage *self, int face)
 {
   g_return_val_if_fail (face >= 0 && face < RS_FACE_COUNT, 0);
-  return rs_accel6_progress (&self->acc6, (rs_face) face);
+  return rs_accel6_progress (self->acc6, (rs_face) face);
 }
