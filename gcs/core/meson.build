@@ -34,6 +34,7 @@ if core_found
     'rs-serial.c',
     'rs-source.c',
     'rs-store-db.c',
+    'rs-store-location.c',
     'rs-store-read.c',
     'rs-store-write.c',
     'rs-store.c',

@@ -43,6 +43,7 @@ struct _RsLinkSource {
   guint baud;
   rs_axes axes;
   char axes_text[16];
+  RsLocation location;
   GMainContext *owner;
 
   /* owner-context side */
@@ -514,6 +515,14 @@ void rs_link_source_stop(RsLinkSource *self) {
   }
 }
 
+void rs_link_source_set_location(RsLinkSource *self, const RsLocation *where) {
+  g_return_if_fail(RS_IS_LINK_SOURCE(self));
+  if (where && where->known)
+    self->location = *where;
+  else
+    memset(&self->location, 0, sizeof self->location);
+}
+
 gboolean rs_link_source_start_recording(RsLinkSource *self, const char *db_path,
                                         const char *notes, gint64 *session_id,
                                         GError **error) {
@@ -530,6 +539,7 @@ gboolean rs_link_source_start_recording(RsLinkSource *self, const char *db_path,
       .baud = self->baud,
       .notes = notes,
       .axes = self->axes_text,
+      .location = &self->location,
   };
   RsRecorder *r = rs_recorder_new(path, &p, error);
   if (!r)

@@ -17,6 +17,7 @@
 
 #include "rs-source.h"
 #include "rs-convert.h"
+#include "rs-store.h"
 
 G_BEGIN_DECLS
 
@@ -41,6 +42,9 @@ RsLinkSource *rs_link_source_new(const char *path, guint baud);
 /* The axis mapping applied to live samples and stored with recordings
  * ("x,-y,-z" by default). Call before start. FALSE when text is invalid. */
 gboolean rs_link_source_set_axes(RsLinkSource *self, const char *text, GError **error);
+/* Where the rig is: stored with the sessions recorded from now on (NULL or
+ * known FALSE: none). */
+void rs_link_source_set_location(RsLinkSource *self, const RsLocation *where);
 
 /*
  * Open the port and start reading. Fails (RS_SERIAL_ERROR, with the action

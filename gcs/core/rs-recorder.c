@@ -359,6 +359,12 @@ static RsRecorder *recorder_new(const char *db_path, const RsSessionParams *p, g
     return NULL;
   }
   r->session = sqlite3_last_insert_rowid(db);
+  if (p && p->location && p->location->known &&
+      (rc = _rs_store_write_location(db, r->session, p->location)) != SQLITE_OK) {
+    _rs_db_error(error, db, rc, db_path, "storing the session's location");
+    rs_recorder_finish(r, NULL);
+    return NULL;
+  }
   rc = _rs_writer_init(&r->w, db, r->session);
   if (rc != SQLITE_OK) {
     _rs_db_error(error, db, rc, db_path, "preparing to record");

@@ -23,6 +23,7 @@
 
 #include "rs-ingest.h"
 #include "rs-sample.h"
+#include "rs-store.h"
 
 G_BEGIN_DECLS
 
@@ -39,6 +40,7 @@ typedef struct {
   const char *notes;      /* or NULL */
   const char *axes;       /* NULL: the default "x,-y,-z" */
   gint64 start_us;        /* Unix µs of the session start; 0: now */
+  const RsLocation *location; /* where the rig is, or NULL (rs-store.h) */
 } RsSessionParams;
 
 /* Create the session in the library at db_path and start the writer thread. */

@@ -99,7 +99,8 @@ G_DEFINE_QUARK(rs-store-error-quark, rs_store_error)
 /* A new file gets the current version at once. */
 static const char schema_current[] =
     SCHEMA_COMMON SCHEMA_V2_FRAMES
-    "ALTER TABLE session ADD COLUMN max_span_us INTEGER NOT NULL DEFAULT 0;";
+    "ALTER TABLE session ADD COLUMN max_span_us INTEGER NOT NULL DEFAULT 0;"
+    SCHEMA_V3_LOCATION;
 
 /*
  * Version 1 (the first development format) kept one row per sample. Its
@@ -172,7 +173,8 @@ static int migrate_v1_to_v2(sqlite3 *db) {
 }
 
 /* steps[v - 1] turns version v into v + 1 */
-static int (*const steps[RS_STORE_SCHEMA_VERSION - 1])(sqlite3 *db) = {migrate_v1_to_v2};
+static int (*const steps[RS_STORE_SCHEMA_VERSION - 1])(sqlite3 *db) = {
+    migrate_v1_to_v2, _rs_store_migrate_v2_to_v3};
 
 gboolean _rs_db_error(GError **error, sqlite3 *db, int rc, const char *path,
                       const char *doing) {
@@ -404,7 +406,8 @@ sqlite3 *_rs_db_open(const char *path, RsStoreOpenFlags flags, GError **error) {
     sqlite3_close(db);
     return NULL;
   }
-  if (version < RS_STORE_SCHEMA_VERSION) {
+  /* read-only, a version whose tables we still read is taken as it is */
+  if (version < RS_STORE_SCHEMA_VERSION && !(ro && version >= RS_STORE_READ_COMPAT_VERSION)) {
     if (ro) {
       g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_READ_ONLY,
                   empty ? "%s is empty: it is not a rigscope library yet"

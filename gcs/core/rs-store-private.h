@@ -28,6 +28,16 @@ gboolean _rs_db_exec(sqlite3 *db, const char *sql, const char *path, GError **er
 /* The store's connection (for rs-store-read.c). */
 sqlite3 *_rs_store_db(RsStore *self);
 
+/* Version 3: where each session was recorded (NULL: unknown). */
+#define SCHEMA_V3_LOCATION                                                       \
+  "ALTER TABLE session ADD COLUMN lat_deg REAL;"                                 \
+  "ALTER TABLE session ADD COLUMN lon_deg REAL;"                                 \
+  "ALTER TABLE session ADD COLUMN height_m REAL;"
+/* The migration step 2 -> 3, and writing a session's location (an
+ * SQLite result code; the caller owns the transaction). */
+int _rs_store_migrate_v2_to_v3(sqlite3 *db);
+int _rs_store_write_location(sqlite3 *db, gint64 session, const RsLocation *where);
+
 G_END_DECLS
 
 G_BEGIN_DECLS

@@ -28,7 +28,10 @@
 
 G_BEGIN_DECLS
 
-#define RS_STORE_SCHEMA_VERSION 2
+#define RS_STORE_SCHEMA_VERSION 3
+/* The oldest version a read-only opening still reads as it is (2: before
+ * the sessions' locations, which then read as unknown). */
+#define RS_STORE_READ_COMPAT_VERSION 2
 /* PRAGMA application_id of our files: "RIGS" */
 #define RS_STORE_APPLICATION_ID 0x52494753
 
@@ -104,6 +107,23 @@ gboolean rs_store_set_session_notes(RsStore *self, gint64 id, const char *notes,
 gboolean rs_store_set_session_axes(RsStore *self, gint64 id, const char *axes,
                                    GError **error);
 gboolean rs_store_delete_session(RsStore *self, gint64 id, GError **error);
+
+/* Where a session was recorded (rs-store-location.c). */
+typedef struct {
+  gboolean known;          /* FALSE: no location (then the rest is 0) */
+  double lat_deg, lon_deg; /* geodetic, north and east positive */
+  double height_m;         /* above the WGS84 ellipsoid */
+} RsLocation;
+
+/* A session's location (known FALSE when it has none, also in a version 2
+ * library opened read-only); FALSE with RS_STORE_ERROR_NOT_FOUND when
+ * there is no such session. */
+gboolean rs_store_get_session_location(RsStore *self, gint64 id, RsLocation *out,
+                                       GError **error);
+/* Set (or with known FALSE clear) it; RS_STORE_ERROR_INVALID for a
+ * latitude beyond 90, a longitude beyond 360 or a height beyond 1e8 m. */
+gboolean rs_store_set_session_location(RsStore *self, gint64 id, const RsLocation *where,
+                                       GError **error);
 
 /* What `info` shows: from the stored frames, events and final counters. */
 typedef struct {

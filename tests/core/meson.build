@@ -14,6 +14,7 @@ endforeach
 if core_found
   core_glib_tests = {
     'core-store': 'test-store.c',
+    'core-store-location': 'test-store-location.c',
     'core-replay': 'test-replay.c',
     'core-export': 'test-export.c',
     'core-serial': 'test-serial.c',
