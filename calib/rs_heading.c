@@ -84,6 +84,33 @@ void rs_heading_from_raw(const rs_calib *mag, const double m_raw[3], const doubl
   rs_heading_compute(m, f, mag->reference, mag->inclination_deg, o, out);
 }
 
+void rs_heading_force_of_attitude(const double q[4], double g, double f[3]) {
+  double w = q[0], x = q[1], y = q[2], z = q[3];
+  double n = w * w + x * x + y * y + z * z;
+  if (!(n > 0)) {
+    f[0] = f[1] = 0;
+    f[2] = -g;
+    return;
+  }
+  /* the third row of R(q): the down axis in body coordinates */
+  f[0] = -g * 2 * (x * z - w * y) / n;
+  f[1] = -g * 2 * (y * z + w * x) / n;
+  f[2] = -g * (w * w - x * x - y * y + z * z) / n;
+}
+
+bool rs_heading_tilt_force(const double f_meas[3], const double *f_est, double g, double tol,
+                           double out[3]) {
+  bool use_est = false;
+  if (f_est && isfinite(f_est[0]) && isfinite(f_est[1]) && isfinite(f_est[2])) {
+    double d[3] = {f_meas[0] - f_est[0], f_meas[1] - f_est[1], f_meas[2] - f_est[2]};
+    use_est = !(sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) <= tol * g);
+  }
+  const double *src = use_est ? f_est : f_meas;
+  for (int i = 0; i < 3; i++)
+    out[i] = src[i];
+  return use_est;
+}
+
 void rs_heading_flags_text(unsigned flags, char *out, size_t cap) {
   static const char *const names[] = {"tilt", "field", "inclination", "accel", "level",
                                       "vertical"};

@@ -68,6 +68,22 @@ void rs_heading_compute(const double m[3], const double f[3], double expected_fi
 void rs_heading_from_raw(const rs_calib *mag, const double m_raw[3], const double f[3],
                          const rs_heading_options *o, rs_heading *out);
 
+/* The specific force a still rig with attitude q measures (q rotates body
+ * vectors into NED, Hamilton, scalar first): −g · Rᵀ(q) e_down. */
+void rs_heading_force_of_attitude(const double q[4], double g, double f[3]);
+
+/*
+ * Which specific force the tilt compensation should use. While the rig
+ * accelerates (carried, walked, swung) the accelerometer's direction is
+ * off gravity by atan(a / g), and the heading with it; an attitude
+ * estimator that averages the accelerometer in an inertial frame keeps
+ * the tilt. out = f_meas while it agrees with f_est (the estimate's force,
+ * NULL when there is none) within tol · g (both the direction and the
+ * size), else f_est. Returns whether f_est was chosen.
+ */
+bool rs_heading_tilt_force(const double f_meas[3], const double *f_est, double g, double tol,
+                           double out[3]);
+
 /* The flags as words separated by ';' ("tilt;field"), "" for none. */
 void rs_heading_flags_text(unsigned flags, char *out, size_t cap);
 

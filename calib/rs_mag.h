@@ -100,6 +100,17 @@ typedef struct {
    * would otherwise absorb, turning the heading by degrees) */
   bool align;
   rs_align_options align_options;
+  /* the Earth's field where the rig is (the World Magnetic Model's, from
+   * rs_wmm.h), NAN when the place is unknown: then the field must lie in
+   * field_min_uT .. field_max_uT; when known, the fit's field and the
+   * measured dip must agree with these within the tolerances. A dip whose
+   * spread exceeds max_dip_spread_deg is noted (not a gate: a rig turned by
+   * hand accelerates, which says little about the magnetometer) */
+  double earth_field_uT;
+  double earth_inclination_deg;
+  double earth_field_tolerance_pct; /* default 5 */
+  double earth_dip_tolerance_deg;   /* default 2 */
+  double max_dip_spread_deg;        /* default 3 */
 } rs_mag_options;
 
 void rs_mag_options_default(rs_mag_options *o);
@@ -116,7 +127,9 @@ enum {
   RS_MAG_GATE_FIELD_LOW = 1u << 7,  /* weaker than the Earth's field */
   RS_MAG_GATE_WOBBLE = 1u << 8,     /* the centre is not pinned down */
   RS_MAG_GATE_AXIS_RATIO = 1u << 9, /* implausibly strong distortion */
-  RS_MAG_GATE_OUTLIERS = 1u << 10   /* many readings did not fit */
+  RS_MAG_GATE_OUTLIERS = 1u << 10,  /* many readings did not fit */
+  RS_MAG_GATE_EARTH_FIELD = 1u << 11, /* the field is not the Earth's here */
+  RS_MAG_GATE_EARTH_DIP = 1u << 12    /* the dip is not the Earth's here */
 };
 
 typedef struct {
@@ -138,6 +151,10 @@ typedef struct {
   double inclination_std_deg; /* its spread */
   double inclination_std_before_deg; /* the spread over the same readings without it */
   rs_mag_alignment alignment; /* the alignment fit (status says whether it applies) */
+  double earth_field_uT;      /* the options' (NAN: no location) */
+  double earth_inclination_deg;
+  double field_error_pct;     /* (field − Earth's) / Earth's, %; NAN without both */
+  double dip_error_deg;       /* measured dip − Earth's; NAN without both */
   bool fitted;                /* a calibration was produced */
   bool accepted;              /* fitted and no gate failed */
   unsigned failed;            /* RS_MAG_GATE_* */

@@ -30,6 +30,11 @@ void rs_mag_options_default(rs_mag_options *o) {
   o->reject_outliers = true;
   o->align = false;
   rs_align_options_default(&o->align_options);
+  o->earth_field_uT = NAN;
+  o->earth_inclination_deg = NAN;
+  o->earth_field_tolerance_pct = 5;
+  o->earth_dip_tolerance_deg = 2;
+  o->max_dip_spread_deg = 3;
 }
 
 double rs_mag_unit_to_uT(const char *u) {
@@ -143,6 +148,10 @@ static void quality_init(rs_mag_quality *q, size_t n) {
   rs_calib_m3_identity(q->alignment.rotation);
   q->alignment.status = RS_ALIGN_TOO_FEW;
   q->alignment.inclination_deg = NAN;
+  q->earth_field_uT = NAN;
+  q->earth_inclination_deg = NAN;
+  q->field_error_pct = NAN;
+  q->dip_error_deg = NAN;
 }
 
 /* Smallest / largest eigenvalue of the samples' covariance. */
@@ -411,7 +420,53 @@ bool rs_mag_calibrate_streams(const double (*m)[3], size_t n, const double (*acc
                              "the ellipsoid method",
                         shape, q->residual_rms_pct, o.max_residual_pct);
   }
-  if (isfinite(q->field_strength_uT)) {
+  q->earth_field_uT = o.earth_field_uT;
+  q->earth_inclination_deg = o.earth_inclination_deg;
+  bool earth = isfinite(o.earth_field_uT) && o.earth_field_uT > 0;
+  if (earth && isfinite(q->field_strength_uT)) {
+    q->field_error_pct = 100 * (q->field_strength_uT / o.earth_field_uT - 1);
+    if (fabs(q->field_error_pct) > o.earth_field_tolerance_pct) {
+      q->failed |= RS_MAG_GATE_EARTH_FIELD;
+      if (q->field_error_pct > 0)
+        rs_calib_text_add(why, "the fit's field is %.1f %% above the Earth's here (%.1f "
+                               "\xC2\xB5T against %.1f \xC2\xB5T by the World Magnetic Model; "
+                               "at most %.0f %%): something magnetic near the rig adds to it, or "
+                               "the sensor's gain or range setting is off; move away from steel "
+                               "and magnets, check the magnetometer's gain, and calibrate again",
+                          q->field_error_pct, q->field_strength_uT, o.earth_field_uT,
+                          o.earth_field_tolerance_pct);
+      else
+        rs_calib_text_add(why, "the fit's field is %.1f %% below the Earth's here (%.1f "
+                               "\xC2\xB5T against %.1f \xC2\xB5T by the World Magnetic Model; "
+                               "at most %.0f %%): steel around the rig shields it (a car, a steel "
+                               "desk, reinforced concrete), or the sensor's gain or range setting "
+                               "is off; move away from steel, check the gain, and calibrate again",
+                          -q->field_error_pct, q->field_strength_uT, o.earth_field_uT,
+                          o.earth_field_tolerance_pct);
+    }
+  }
+  if (earth && isfinite(o.earth_inclination_deg) && isfinite(q->inclination_deg)) {
+    q->dip_error_deg = q->inclination_deg - o.earth_inclination_deg;
+    if (fabs(q->dip_error_deg) > o.earth_dip_tolerance_deg) {
+      q->failed |= RS_MAG_GATE_EARTH_DIP;
+      rs_calib_text_add(why, "the dip between the calibrated field and gravity is %.1f\xC2\xB0, "
+                             "the Earth's here is %.1f\xC2\xB0 (the World Magnetic Model; at "
+                             "most %.0f\xC2\xB0 apart): a local disturbance bends the field "
+                             "(steel or a magnet nearby: move away from it), or the "
+                             "accelerometer is not calibrated (calibrate it first, six faces)",
+                        q->inclination_deg, o.earth_inclination_deg, o.earth_dip_tolerance_deg);
+    }
+  }
+  if (isfinite(q->inclination_std_deg) && q->inclination_std_deg > o.max_dip_spread_deg)
+    rs_calib_text_add(&out->notes, "the dip changes by %.1f\xC2\xB0 (standard deviation, more "
+                                   "than %.1f\xC2\xB0) as the rig turns, where one place has "
+                                   "one dip: the rig accelerated (turn it slowly, pausing), the "
+                                   "accelerometer is not calibrated, or the field is disturbed; "
+                                   "tilted headings may be off by as much",
+                      q->inclination_std_deg, o.max_dip_spread_deg);
+  if (earth && isfinite(q->field_strength_uT)) {
+    /* the model's field replaces the plausibility range */
+  } else if (isfinite(q->field_strength_uT)) {
     if (q->field_strength_uT > o.field_max_uT) {
       q->failed |= RS_MAG_GATE_FIELD_HIGH;
       rs_calib_text_add(why, "the field is %.1f \xC2\xB5T, too strong for the Earth's (about "

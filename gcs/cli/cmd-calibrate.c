@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "calib-input.h"
+#include "cli-location.h"
 #include "cli.h"
 #include "rs_accel.h"
 #include "rs_calib_json.h"
@@ -20,7 +21,7 @@
 
 typedef struct {
   char *input, *db, *method, *unit, *axes, *accel_axes, *gyro_axes, *columns, *output;
-  char *session, *accel_calib;
+  char *session, *accel_calib, *location, *date;
   gboolean json, save, no_thin, align, no_align;
   double min_sep;
   int per_face, samples;
@@ -38,6 +39,8 @@ static void opts_clear(opts *o) {
   g_free(o->output);
   g_free(o->session);
   g_free(o->accel_calib);
+  g_free(o->location);
+  g_free(o->date);
 }
 
 /* ---- readings from a file or a session -------------------------------------- */
@@ -164,10 +167,14 @@ static int read_session(const opts *o, rs_calib_kind kind, rs_cli_vectors *v, gi
 
 /* ---- the fits ------------------------------------------------------------------ */
 
-static int fit_mag(const opts *o, const rs_cli_vectors *v, gboolean accel_calibrated, rs_calib *c,
-                   rs_mag_quality *q, size_t *kept) {
+static int fit_mag(const opts *o, const rs_cli_vectors *v, gboolean accel_calibrated,
+                   const rs_wmm_field *earth, rs_calib *c, rs_mag_quality *q, size_t *kept) {
   rs_mag_options mo;
   rs_mag_options_default(&mo);
+  if (earth) {
+    mo.earth_field_uT = earth->total_uT;
+    mo.earth_inclination_deg = earth->inclination_deg;
+  }
   /* the alignment needs a calibrated accelerometer (rs_mag.h says why) */
   mo.align = (accel_calibrated || o->align) && !o->no_align;
   if (o->method)
@@ -304,6 +311,10 @@ static void print_summary(const rs_calib *c, const rs_mag_quality *q, const rs_a
     if (isfinite(q->inclination_deg))
       printf("  %-16s %.1f deg (spread %.2f deg)\n", "inclination", q->inclination_deg,
              q->inclination_std_deg);
+    if (isfinite(q->earth_field_uT))
+      printf("  %-16s %.1f uT, dip %.1f deg: the fit %+.1f %%, the dip %+.2f deg\n",
+             "Earth's here", q->earth_field_uT, q->earth_inclination_deg, q->field_error_pct,
+             q->dip_error_deg);
     if (q->alignment.status == RS_ALIGN_OK)
       printf("  %-16s %.2f deg (dip spread %.2f deg without it)\n", "alignment",
              q->alignment.angle_deg, q->inclination_std_before_deg);
@@ -407,8 +418,43 @@ static int run(opts *o, rs_calib_kind kind) {
     st = store;
 #endif
     gboolean acc_cal = calibrate_accel_readings(o, &v, st, &notes, &rc);
+    /* the Earth's field where (and when) the readings were taken */
+    rs_cli_location loc = {0};
+    rs_wmm_field earth;
+    gboolean have_earth = FALSE;
+    double year = o->date ? rs_cli_decimal_year(o->date) : NAN;
+    if (rc == RS_EXIT_OK) {
+      if (o->date && isnan(year)) {
+        rs_cli_error("--date takes YYYY-MM-DD or a decimal year such as 2027.5, not '%s'",
+                     o->date);
+        rc = RS_EXIT_USAGE;
+      } else {
+        double start = NAN; /* a session's date, unless --date says otherwise */
+        if (!rs_cli_location_of(o->db, o->session, o->location, &loc, &start))
+          rc = RS_EXIT_USAGE;
+        if (!o->date)
+          year = start;
+      }
+    }
+    if (rc == RS_EXIT_OK && loc.have) {
+      if (isnan(year))
+        year = rs_cli_decimal_year(NULL);
+      if (!rs_cli_field_at(&loc, year, &earth))
+        rc = RS_EXIT_RUNTIME;
+      have_earth = rc == RS_EXIT_OK;
+    }
     if (rc == RS_EXIT_OK)
-      rc = fit_mag(o, &v, acc_cal, &c, &q, &kept);
+      rc = fit_mag(o, &v, acc_cal, have_earth ? &earth : NULL, &c, &q, &kept);
+    if (rc == RS_EXIT_OK && have_earth) {
+      char what[200];
+      rs_cli_field_describe(&loc, &earth, what, sizeof what);
+      rs_calib_text_add(&c.notes, "checked against the Earth's field here: %.1f \xC2\xB5T, dip "
+                                  "%.1f\xC2\xB0 (%s)",
+                        earth.total_uT, earth.inclination_deg, what);
+    } else if (rc == RS_EXIT_OK) {
+      rs_calib_text_add(&c.notes, "no location (--location, $RIGSCOPE_LOCATION): the field "
+                                  "checked against the Earth's range only");
+    }
     for (size_t i = 0; rc == RS_EXIT_OK && i < notes.notes.n; i++)
       rs_calib_text_add(&c.notes, "%s", notes.notes.text[i]);
   } else if (kind == RS_CALIB_ACCEL)
@@ -502,6 +548,13 @@ int rs_cli_calibrate(int argc, char **argv) {
        "mag: correct the accelerometer's readings first (JSON from 'calibrate accel'; a "
        "session: default the library's newest accepted)",
        "A.json"},
+      {"location", 'l', 0, G_OPTION_ARG_STRING, &o.location,
+       "mag: where the readings were taken, to check the field and the dip against the "
+       "Earth's (default: the session's, else $RIGSCOPE_LOCATION)",
+       "LAT,LON[,H]"},
+      {"date", 0, 0, G_OPTION_ARG_STRING, &o.date,
+       "mag: when (YYYY-MM-DD or a decimal year; default: the session's start, else today)",
+       "DATE"},
       {"align", 0, 0, G_OPTION_ARG_NONE, &o.align,
        "mag: fit the magnetometer-to-accelerometer alignment even without --accel-calib",
        NULL},
@@ -532,8 +585,10 @@ int rs_cli_calibrate(int argc, char **argv) {
                  "--help')");
   } else if (!o.input == !o.session) {
     rs_cli_error("calibrate needs either --input F.csv or --session N");
-  } else if ((o.accel_calib || o.align || o.no_align) && kind != RS_CALIB_MAG) {
-    rs_cli_error("--accel-calib, --align and --no-align apply to calibrate mag");
+  } else if ((o.accel_calib || o.align || o.no_align || o.location || o.date) &&
+             kind != RS_CALIB_MAG) {
+    rs_cli_error("--accel-calib, --align, --no-align, --location and --date apply to calibrate "
+                 "mag");
   } else if (o.align && o.no_align) {
     rs_cli_error("--align and --no-align contradict each other: give one");
   } else if (o.save && !o.session) {

@@ -9,22 +9,10 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "cli-location.h"
 #include "cli.h"
 #include "rs-field-model.h"
 #include "rs_json.h"
-#include "rs_num.h"
-
-/* --date: YYYY-MM-DD or a decimal year; NAN when it is neither */
-static double parse_date(const char *s) {
-  int y, m, d;
-  char tail;
-  if (sscanf(s, "%4d-%2d-%2d%c", &y, &m, &d, &tail) == 3 && strlen(s) == 10)
-    return rs_wmm_decimal_year(y, m, d, 0);
-  double v;
-  if (rs_num_parse(s, strlen(s), &v) == RS_NUM_OK && v > 1900 && v < 2200)
-    return v;
-  return NAN;
-}
 
 static void print_text(const rs_wmm_model *m, const rs_geo_location *w, const char *date,
                        const rs_wmm_field *f) {
@@ -143,7 +131,7 @@ int rs_cli_field(int argc, char **argv) {
   char date_text[32];
   double year;
   if (date) {
-    year = parse_date(date);
+    year = rs_cli_decimal_year(date);
     if (isnan(year)) {
       rs_cli_error("--date takes YYYY-MM-DD or a decimal year such as 2027.5, not '%s'", date);
       return RS_EXIT_USAGE;
@@ -153,7 +141,7 @@ int rs_cli_field(int argc, char **argv) {
     g_autoptr(GDateTime) now = g_date_time_new_now_utc();
     g_autofree char *d = g_date_time_format(now, "%Y-%m-%d");
     g_strlcpy(date_text, d, sizeof date_text);
-    year = rs_field_decimal_year(g_date_time_to_unix(now) * G_USEC_PER_SEC);
+    year = rs_cli_decimal_year(NULL);
   }
   const rs_wmm_model *m = rs_field_model_get(&error);
   if (!m) {

@@ -10,14 +10,16 @@
 #include <string.h>
 
 #include "calib-input.h"
+#include "cli-location.h"
 #include "cli.h"
 #include "rs_csv.h"
 #include "rs_heading.h"
 
 int rs_cli_heading(int argc, char **argv) {
   g_autofree char *calib = NULL, *accel_calib = NULL, *input = NULL, *axes = NULL,
-                  *accel_axes = NULL, *columns = NULL, *accel_unit = NULL;
-  double declination = 0, max_tilt = 80;
+                  *accel_axes = NULL, *columns = NULL, *accel_unit = NULL, *location = NULL,
+                  *date = NULL;
+  double declination = NAN, max_tilt = 80;
   gboolean force = FALSE;
   GOptionEntry entries[] = {
       {"calib", 'c', 0, G_OPTION_ARG_FILENAME, &calib,
@@ -25,7 +27,13 @@ int rs_cli_heading(int argc, char **argv) {
       {"input", 'i', 0, G_OPTION_ARG_FILENAME, &input,
        "CSV with mx,my,mz and optionally t, ax,ay,az ('-': standard input)", "F.csv"},
       {"declination", 'd', 0, G_OPTION_ARG_DOUBLE, &declination,
-       "Magnetic declination in degrees, east positive (true = magnetic + D)", "D"},
+       "Magnetic declination in degrees, east positive (true = magnetic + D; default: the "
+       "World Magnetic Model's at --location)",
+       "D"},
+      {"location", 'l', 0, G_OPTION_ARG_STRING, &location,
+       "Where the rig was, for the declination (default $RIGSCOPE_LOCATION)", "LAT,LON[,H]"},
+      {"date", 0, 0, G_OPTION_ARG_STRING, &date,
+       "When, for the declination: YYYY-MM-DD or a decimal year (default today)", "DATE"},
       {"axes", 0, 0, G_OPTION_ARG_STRING, &axes,
        "Sensor to body mapping of the magnetometer columns (default: the calibration's)",
        "SPEC"},
@@ -45,7 +53,9 @@ int rs_cli_heading(int argc, char **argv) {
   gboolean ok = rs_cli_parse_options(
       &argc, &argv, "- compass heading of each CSV row", entries,
       "Prints CSV, one row per input row: t (when the input has it), heading_deg (true:\n"
-      "magnetic + declination), magnetic_heading_deg, roll_deg, pitch_deg, tilt_deg,\n"
+      "magnetic + declination, from the World Magnetic Model at --location or\n"
+      "$RIGSCOPE_LOCATION, or --declination; without either it stays magnetic and\n"
+      "says so), magnetic_heading_deg, roll_deg, pitch_deg, tilt_deg,\n"
       "field_strength (the calibration's unit), inclination_deg, flags. Headings run\n"
       "clockwise from north, 0..360. Without ax,ay,az the rig is taken as level.\n"
       "flags: tilt (above --max-tilt), field (strength 15 % off the calibration's),\n"
@@ -101,7 +111,34 @@ int rs_cli_heading(int argc, char **argv) {
 
   rs_heading_options ho;
   rs_heading_options_default(&ho);
-  ho.declination_deg = declination;
+  rs_cli_location loc;
+  if (!rs_cli_location_get(location, &loc)) {
+    rs_cli_vectors_clear(&v);
+    return RS_EXIT_USAGE;
+  }
+  double year = rs_cli_decimal_year(date);
+  if (isnan(year)) {
+    rs_cli_error("--date takes YYYY-MM-DD or a decimal year such as 2027.5, not '%s'", date);
+    rs_cli_vectors_clear(&v);
+    return RS_EXIT_USAGE;
+  }
+  if (!isnan(declination)) {
+    ho.declination_deg = declination;
+  } else if (loc.have) {
+    rs_wmm_field fld;
+    if (!rs_cli_field_at(&loc, year, &fld)) {
+      rs_cli_vectors_clear(&v);
+      return RS_EXIT_RUNTIME;
+    }
+    char what[200];
+    rs_cli_field_describe(&loc, &fld, what, sizeof what);
+    ho.declination_deg = fld.declination_deg;
+    rs_cli_error("note: true north: declination %+.2f deg (%s)", fld.declination_deg, what);
+  } else {
+    ho.declination_deg = 0;
+    rs_cli_error("note: no location: heading_deg is magnetic (give --location, "
+                 "$RIGSCOPE_LOCATION or --declination for true north)");
+  }
   ho.max_tilt_deg = max_tilt;
   if (have_acc && acc.reference > 0)
     ho.gravity = acc.reference;

@@ -3,6 +3,7 @@
 #include <stdio.h>
 
 #include "cli-store.h"
+#include "rs-field-model.h"
 #include "cli.h"
 
 static const char *const type_names[RS_MSG_TYPE_COUNT] = {"none", "imu", "mag", "range",
@@ -36,7 +37,9 @@ int rs_cli_info(int argc, char **argv) {
     return rc;
   g_autoptr(RsSessionInfo) s = rs_store_get_session(store, id, &error);
   RsSessionStats st;
-  if (!s || !rs_store_get_session_stats(store, id, &st, &error)) {
+  RsLocation loc;
+  if (!s || !rs_store_get_session_stats(store, id, &st, &error) ||
+      !rs_store_get_session_location(store, id, &loc, &error)) {
     rs_cli_error("%s", error->message);
     return RS_EXIT_RUNTIME;
   }
@@ -51,6 +54,19 @@ int rs_cli_info(int argc, char **argv) {
     rs_cli_session_json(&w, s);
     rs_json_key(&w, "ended");
     rs_json_write_bool(&w, s->end_us != 0);
+    rs_json_key(&w, "location");
+    if (loc.known) {
+      rs_json_begin_object(&w);
+      rs_json_key(&w, "lat_deg");
+      rs_json_write_number(&w, loc.lat_deg);
+      rs_json_key(&w, "lon_deg");
+      rs_json_write_number(&w, loc.lon_deg);
+      rs_json_key(&w, "height_m");
+      rs_json_write_number(&w, loc.height_m);
+      rs_json_end_object(&w);
+    } else {
+      rs_json_write_null(&w);
+    }
     rs_json_key(&w, "frames");
     rs_json_write_int(&w, st.frames);
     rs_json_key(&w, "frames_per_type");
@@ -105,6 +121,20 @@ int rs_cli_info(int argc, char **argv) {
   printf("  port             %s at %u baud\n", s->port ? s->port : "-", s->baud);
   printf("  firmware         %s\n", s->fw_version ? s->fw_version : "-");
   printf("  axes             %s\n", s->axes);
+  if (loc.known) {
+    rs_geo_location w = {loc.lat_deg, loc.lon_deg, loc.height_m};
+    char where[100];
+    rs_geo_location_format(&w, where, sizeof where);
+    printf("  location         %s", where);
+    rs_wmm_field f;
+    const rs_wmm_model *m = rs_field_model_get(NULL);
+    if (m && rs_field_at(&w, s->start_us, &f, NULL))
+      printf(" (%s then: declination %+.2f deg, inclination %.2f deg, %.1f uT)", m->name,
+             f.declination_deg, f.inclination_deg, f.total_uT);
+    printf("\n");
+  } else {
+    printf("  location         none: its headings are magnetic\n");
+  }
   if (s->notes)
     printf("  notes            %s\n", s->notes);
   printf("  frames           %" G_GINT64_FORMAT, st.frames);

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "calib-input.h"
+#include "cli-location.h"
 #include "cli.h"
 #include "rs_airframe.h"
 #include "rs_calib_json.h"
@@ -188,10 +189,11 @@ int rs_cli_model(int argc, char **argv) {
   g_autofree char *input = NULL, *out = NULL, *filter = NULL, *truth = NULL, *axes = NULL;
   g_autofree char *session = NULL, *db = NULL, *truth_frame = NULL, *sim = NULL;
   g_autofree char *airframe = NULL, *truth_out = NULL, *truth_shift = NULL;
+  g_autofree char *location = NULL, *date = NULL;
   g_auto(GStrv) calibs = NULL;
   gboolean no_calib = FALSE, madgwick_xio = FALSE;
   gboolean json = FALSE;
-  double decl_deg = 0.0, skip = 0.0, seconds = 60.0, beta = NAN, kp = NAN, ki = NAN;
+  double decl_deg = NAN, skip = 0.0, seconds = 60.0, beta = NAN, kp = NAN, ki = NAN;
   gint64 seed = 1;
   GOptionEntry entries[] = {
     {"input", 'i', 0, G_OPTION_ARG_FILENAME, &input, "samples CSV (t, gx.., ax.., mx..; see --help)", "F.csv"},
@@ -202,7 +204,9 @@ int rs_cli_model(int argc, char **argv) {
     {"json", 'j', 0, G_OPTION_ARG_NONE, &json, "print the residual summary as JSON", NULL},
     {"truth", 't', 0, G_OPTION_ARG_FILENAME, &truth, "truth CSV (t, qw,qx,qy,qz) to compare with", "T.csv"},
     {"truth-frame", 0, 0, G_OPTION_ARG_STRING, &truth_frame, "the truth's earth frame: ned (default) or enu (BROAD)", "F"},
-    {"declination-deg", 0, 0, G_OPTION_ARG_DOUBLE, &decl_deg, "magnetic declination, east positive, to compare with a true-north truth", "D"},
+    {"declination-deg", 0, 0, G_OPTION_ARG_DOUBLE, &decl_deg, "magnetic declination, east positive, to compare with a true-north truth (default: the World Magnetic Model's at the location)", "D"},
+    {"location", 'l', 0, G_OPTION_ARG_STRING, &location, "where the rig was (default: the session's, else $RIGSCOPE_LOCATION)", "LAT,LON[,H]"},
+    {"date", 0, 0, G_OPTION_ARG_STRING, &date, "when, for the declination: YYYY-MM-DD or a decimal year (default: the session's start, else today)", "DATE"},
     {"truth-shift", 0, 0, G_OPTION_ARG_STRING, &truth_shift, "the truth's time of sample time t is t + S; 'auto': a session's rig uptime, else found from the gyro", "S|auto"},
     {"skip", 0, 0, G_OPTION_ARG_DOUBLE, &skip, "seconds at the start not scored", "S"},
     {"beta", 0, 0, G_OPTION_ARG_DOUBLE, &beta, "Madgwick's gain (default 0.12 rad/s, BROAD's TAGP)", "B"},
@@ -333,6 +337,44 @@ int rs_cli_model(int argc, char **argv) {
     o.params.mahony_kp = kp;
   if (!isnan(ki))
     o.params.mahony_ki = ki;
+  if (isnan(decl_deg)) {
+    /* true north from where and when the rig was */
+    rs_cli_location loc;
+    double year = NAN;
+    if (!rs_cli_location_of(db, session, location, &loc, &year)) {
+      rs_model_truth_free(&tr);
+      rs_model_input_free(&in);
+      return RS_EXIT_USAGE;
+    }
+    if (date)
+      year = rs_cli_decimal_year(date);
+    else if (isnan(year))
+      year = rs_cli_decimal_year(NULL);
+    if (isnan(year)) {
+      rs_cli_error("--date takes YYYY-MM-DD or a decimal year such as 2027.5, not '%s'", date);
+      rs_model_truth_free(&tr);
+      rs_model_input_free(&in);
+      return RS_EXIT_USAGE;
+    }
+    decl_deg = 0;
+    if (loc.have) {
+      rs_wmm_field fld;
+      if (!rs_cli_field_at(&loc, year, &fld)) {
+        rs_model_truth_free(&tr);
+        rs_model_input_free(&in);
+        return RS_EXIT_RUNTIME;
+      }
+      char what[200];
+      rs_cli_field_describe(&loc, &fld, what, sizeof what);
+      decl_deg = fld.declination_deg;
+      if (truth)
+        rs_cli_error("note: the truth compared in true north: declination %+.2f deg (%s)",
+                     decl_deg, what);
+    } else if (truth) {
+      rs_cli_error("note: no location: the estimates stay in magnetic north against the truth "
+                   "(give --location, $RIGSCOPE_LOCATION or --declination-deg)");
+    }
+  }
   o.declination = decl_deg * RS_DEG;
   o.skip = skip;
   if (truth_shift && truth) {

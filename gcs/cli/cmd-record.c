@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <unistd.h>
 
+#include "cli-location.h"
 #include "cli.h"
 #include "rs-link.h"
 #include "rs-store.h"
@@ -98,7 +99,7 @@ static void on_health(RsSource *src, gpointer data) {
 }
 
 int rs_cli_record(int argc, char **argv) {
-  g_autofree char *port = NULL, *db = NULL, *note = NULL, *axes = NULL;
+  g_autofree char *port = NULL, *db = NULL, *note = NULL, *axes = NULL, *location = NULL;
   gint baud = RS_LINK_BAUD_DEFAULT;
   gdouble duration = 0;
   gboolean quiet = FALSE;
@@ -112,6 +113,9 @@ int rs_cli_record(int argc, char **argv) {
       {"note", 'n', 0, G_OPTION_ARG_STRING, &note, "Notes stored with the session", "TEXT"},
       {"axes", 0, 0, G_OPTION_ARG_STRING, &axes,
        "Chip to body axis mapping (default x,-y,-z)", "MAP"},
+      {"location", 'l', 0, G_OPTION_ARG_STRING, &location,
+       "Where the rig is, stored with the session (default $RIGSCOPE_LOCATION)",
+       "LAT,LON[,H]"},
       {"quiet", 'q', 0, G_OPTION_ARG_NONE, &quiet, "No live counters even on a terminal", NULL},
       {NULL}};
   gboolean ok = rs_cli_parse_options(
@@ -135,10 +139,17 @@ int rs_cli_record(int argc, char **argv) {
   }
 
   g_autoptr(GError) error = NULL;
+  rs_cli_location loc;
+  if (!rs_cli_location_get(location, &loc))
+    return RS_EXIT_USAGE;
   g_autoptr(RsLinkSource) link = rs_link_source_new(port, (guint)baud);
   if (axes && !rs_link_source_set_axes(link, axes, &error)) {
     rs_cli_error("%s", error->message);
     return RS_EXIT_USAGE;
+  }
+  if (loc.have) {
+    RsLocation l = {TRUE, loc.where.lat_deg, loc.where.lon_deg, loc.where.height_m};
+    rs_link_source_set_location(link, &l);
   }
   /* recording first, so nothing the rig sends right after the open is
    * missed; a port that cannot be opened leaves no empty session behind */
@@ -173,6 +184,13 @@ int rs_cli_record(int argc, char **argv) {
   if (c.tty)
     printf("recording %s at %d baud into %s (session %" G_GINT64_FORMAT "); Ctrl-C stops\n",
            port, baud, path, session);
+  if (c.tty && loc.have) {
+    char where[100];
+    rs_geo_location_format(&loc.where, where, sizeof where);
+    printf("location %s (%s) stored with the session\n", where, loc.source);
+  } else if (c.tty) {
+    printf("no location (--location or $RIGSCOPE_LOCATION): its headings stay magnetic\n");
+  }
   g_main_loop_run(c.loop);
   if (timer && c.stop_reason && !g_str_equal(c.stop_reason, "duration reached"))
     g_source_remove(timer);

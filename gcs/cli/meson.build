@@ -13,7 +13,7 @@ cli_sources += files('cmd-calibrate.c', 'cmd-heading.c', 'calib-input.c')
 cli_deps += calib_dep
 # field (the World Magnetic Model; the core's loader of its file)
 if glib_dep.found()
-  cli_sources += files('cmd-field.c')
+  cli_sources += files('cmd-field.c', 'cli-location.c')
   cli_deps += field_model_dep
 endif
 

@@ -11,9 +11,6 @@ set -u
 cli=$1 sim=$2 d=$3
 mkdir -p "$d" || exit 1
 . "$(dirname "$0")/../cli-expect.sh"
-json_num() { sed -n "s/^ *\"$1\": \([-0-9.e+]*\),*$/\1/p" "$2"; }
-# libsimavr's ELF loader leaks by design; that is not what this tests
-sim() { ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" "$sim" "$@"; }
 mis=1.2,-0.8,1.5
 rm -f "$d"/a.db* "$d"/*.bin
 
@@ -74,7 +71,6 @@ for c in no al; do
     --filter accmag --truth "$d/truth.csv" --truth-shift auto --declination-deg 2 --skip 3 --json \
     > "$d/model-$c.json" 2> /dev/null || fail "model with $c.json: exit $?"
 done
-truth_heading() { awk '/"vs_truth"/ { t = 1 } t && /"heading_rms_deg"/ { gsub(/[^0-9.e+-]/, "", $2); print $2; exit }' "$1"; }
 h_no=$(truth_heading "$d/model-no.json")
 h_al=$(truth_heading "$d/model-al.json")
 printf 'emulated heading error (RMS against the truth while tumbling): %.2f deg without the alignment, %.2f deg with it\n' "$h_no" "$h_al"

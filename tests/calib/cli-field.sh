@@ -6,7 +6,6 @@ set -u
 cli=$1 d=$2 ref=$3
 mkdir -p "$d" || exit 1
 . "$(dirname "$0")/../cli-expect.sh"
-json_num() { sed -n "s/^ *\"$1\": \([-0-9.e+]*\),*$/\1/p" "$2"; }
 unset RIGSCOPE_LOCATION RIGSCOPE_WMM
 
 # every tenth reference row through the command line, as JSON: within half

@@ -9,6 +9,7 @@ calib_tests = {
   'calib-json': 'test-calib-json.c',
   'calib-accuracy': 'test-calib-accuracy.c',
   'calib-align': 'test-calib-align.c',
+  'calib-earth': 'test-calib-earth.c',
 }
 foreach name, src : calib_tests
   exe = executable('test-' + name, src, dependencies: calib_dep)
@@ -37,6 +38,10 @@ if glib_dep.found()
   test('calib-cli', find_program('sh'), args: cli_calib_args, depends: cli_calib_depends,
     suite: ['calib', 'cli'], timeout: 180)
   if core_found and is_variable('rig_sim') and is_variable('fw_elf')
+    test('calib-location-sim', find_program('sh'),
+      args: [files('cli-location-sim.sh'), rigscope_cli, rig_sim,
+             meson.current_build_dir() / 'cli-location-scratch'],
+      depends: fw_elf, suite: ['calib', 'cli'], timeout: 240)
     test('calib-align-sim', find_program('sh'),
       args: [files('cli-align-sim.sh'), rigscope_cli, rig_sim,
              meson.current_build_dir() / 'cli-align-scratch'],
