@@ -30,7 +30,8 @@ void rig_opts_usage(FILE *f, const char *default_fw) {
 "  --stats F.json       link and part counters at the end\n"
 "  --uplink-file F --uplink-at S   send F's bytes from the ground side at time S\n"
 "motion:\n"
-"  --scenario NAME      static (default), yaw-sweep, tumble, flight (gcs/model's\n"
+"  --scenario NAME      static (default), yaw-sweep, tumble, carry (walked back and\n"
+"                       forth along its heading, 0.4 m each way every 2.5 s), flight (gcs/model's\n"
 "                       multicopter hovering --flight-alt M (default 1.5) above the\n"
 "                       floor and flying attitude steps; --airframe A.json flies\n"
 "                       that airframe, e.g. from rigscope-cli airframe)\n"
@@ -206,7 +207,7 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
     case O_SCENARIO: {
       int s = sim_scenario_parse(a);
       if (s < 0)
-        r = bad(optname, a, "scenarios are static, yaw-sweep, tumble, flight");
+        r = bad(optname, a, "scenarios are static, yaw-sweep, tumble, carry, flight");
       else
         w->scenario = (sim_scenario)s;
       break;

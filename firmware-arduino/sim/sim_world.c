@@ -6,7 +6,8 @@
 #include "sim_flight.h"
 #include <string.h>
 
-static const char *const scenario_names[] = {"static", "yaw-sweep", "tumble", "flight"};
+static const char *const scenario_names[] = {"static", "yaw-sweep", "tumble", "flight",
+                                             "carry"};
 
 const char *sim_scenario_name(sim_scenario s) {
   if ((unsigned)s < sizeof scenario_names / sizeof scenario_names[0])
@@ -114,12 +115,40 @@ static void motion(const sim_world_cfg *c, double t, sim_quat *q, double rate[3]
     dtheta = amp * wp * cos(wp * g) * gd;
     break;
   }
+  case SIM_SCN_CARRY: {
+    /* carried by hand: the attitude swaying a little (1.5 deg, 0.3 Hz)
+     * while the rig is walked back and forth (carry_accel below) */
+    const double sway = 1.5 * SIM_DEG, ws = 2 * SIM_PI * 0.3;
+    double on = u > 0 ? 1 : 0;
+    phi += on * sway * sin(ws * u);
+    dphi = on * sway * ws * cos(ws * u);
+    theta += on * sway * sin(ws * u * 1.3 + 1);
+    dtheta = on * sway * ws * 1.3 * cos(ws * u * 1.3 + 1);
+    break;
+  }
   case SIM_SCN_STATIC:
   case SIM_SCN_FLIGHT:
     break;
   }
   *q = sim_q_normalise(sim_q_from_euler(phi, theta, psi));
   euler_rates(phi, theta, dphi, dtheta, dpsi, rate);
+}
+
+/* carry: the rig walked back and forth along its heading, 0.4 m either
+ * way every 2.5 s, bobbing 2 cm at each of two steps a second; the
+ * acceleration in NED, m/s^2 */
+static void carry_accel(const sim_world_cfg *c, double t, double a[3]) {
+  double u = t - c->settle_s;
+  a[0] = a[1] = a[2] = 0;
+  if (u <= 0)
+    return;
+  const double amp = 0.4, w = 2 * SIM_PI / 2.5, bob = 0.02, wb = 2 * SIM_PI * 2;
+  /* eased in over the first second so the start is smooth */
+  double e = u < 1 ? u : 1;
+  double along = -amp * w * w * sin(w * u) * e;
+  a[0] = along * cos(c->yaw0);
+  a[1] = along * sin(c->yaw0);
+  a[2] = -bob * wb * wb * sin(wb * u) * e;
 }
 
 static double range_along(const sim_world_cfg *c, sim_quat q, double dist) {
@@ -149,6 +178,13 @@ void sim_world_truth(const sim_world_cfg *c, double t, sim_truth *out) {
     /* the rig turns about its own centre: no linear acceleration, so the
      * specific force is minus gravity */
     double g_ned[3] = {0, 0, -SIM_G};
+    if (c->scenario == SIM_SCN_CARRY) {
+      /* carried: the specific force is the acceleration minus gravity */
+      double a[3];
+      carry_accel(c, t, a);
+      for (int i = 0; i < 3; i++)
+        g_ned[i] += a[i];
+    }
     sim_q_rotate_inv(out->q, g_ned, out->f_body);
   }
   double b_ned[3];

@@ -21,6 +21,7 @@ typedef enum {
   SIM_SCN_YAW_SWEEP,
   SIM_SCN_TUMBLE,
   SIM_SCN_FLIGHT,
+  SIM_SCN_CARRY,
 } sim_scenario;
 
 typedef enum { SIM_RANGE_FLOOR = 0, SIM_RANGE_WALL } sim_range_target;

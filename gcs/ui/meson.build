@@ -59,7 +59,8 @@ if gui_found
     'widgets/rs-trace.c',
   )
 
-  ui_deps = [gtk_dep, epoxy_dep, m_dep, core_dep, model_dep, calib_dep, common_dep, airframe_dep]
+  ui_deps = [gtk_dep, epoxy_dep, m_dep, core_dep, model_dep, calib_dep, common_dep, airframe_dep,
+    field_model_dep]
   ui_inc = include_directories('.', 'widgets', 'pages')
 
   rigscope_ui_lib = static_library('rigscope-ui',

@@ -31,7 +31,8 @@ typedef struct {
 
 typedef struct {
   RsActiveCalibration kind[3]; /* by rs_calib_kind */
-  double declination_deg;
+  gboolean true_north;         /* a declination from the location is known */
+  double declination_deg;      /* then: the World Magnetic Model's there; else 0 */
 } RsCalibrationSet;
 
 void     rs_calibration_set_init (RsCalibrationSet *set);

@@ -17,6 +17,7 @@ struct _RsLiveController {
   char *db_path;
   gint64 session;
   gint64 rec_start_us;
+  RsLocation location;
 };
 
 G_DEFINE_FINAL_TYPE (RsLiveController, rs_live_controller, G_TYPE_OBJECT)
@@ -269,6 +270,15 @@ rs_live_controller_get_error (RsLiveController *self)
 
 /* ---- recording ------------------------------------------------------------- */
 
+void
+rs_live_controller_set_location (RsLiveController *self, const RsLocation *where)
+{
+  if (where && where->known)
+    self->location = *where;
+  else
+    memset (&self->location, 0, sizeof self->location);
+}
+
 gboolean
 rs_live_controller_start_recording (RsLiveController *self, const char *db_path,
                                     const char *notes, GError **error)
@@ -282,6 +292,7 @@ rs_live_controller_start_recording (RsLiveController *self, const char *db_path,
   g_free (self->db_path);
   self->db_path = rs_store_resolve_path (db_path);
   gint64 id = 0;
+  rs_link_source_set_location (self->link, &self->location);
   if (!rs_link_source_start_recording (self->link, self->db_path, notes, &id, error))
     return FALSE;
   self->session = id;

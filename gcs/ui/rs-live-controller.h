@@ -50,6 +50,8 @@ gboolean      rs_live_controller_get_health (RsLiveController *self, RsLinkHealt
 const GError *rs_live_controller_get_error (RsLiveController *self);
 
 /* db_path NULL: the default library. */
+/* Where the rig is (NULL: nowhere known): stored with the recordings. */
+void     rs_live_controller_set_location (RsLiveController *self, const RsLocation *where);
 gboolean rs_live_controller_start_recording (RsLiveController *self, const char *db_path,
                                              const char *notes, GError **error);
 gboolean rs_live_controller_stop_recording (RsLiveController *self, GError **error);

@@ -4,6 +4,8 @@
  * are rs-window-link.c. */
 #include "rs-window-private.h"
 
+#include "rs-field-model.h"
+
 #include "rs-helpers.h"
 #include "rs-serial.h"
 #include "rs-store.h"
@@ -65,6 +67,9 @@ show_calibrations (RsWindow *self)
   for (int k = 0; k < 3; k++)
     any |= rs_calibration_set_get (&self->calibs, (rs_calib_kind) k) != NULL;
   rs_live_page_set_calibration_text (self->live_page, text, any);
+  /* the wizard measures the dip with the accelerometer as corrected */
+  const RsActiveCalibration *acc = rs_calibration_set_get (&self->calibs, RS_CALIB_ACCEL);
+  rs_calib_page_set_accel_calibration (self->calib_page, acc ? &acc->calib : NULL);
 }
 
 static void
@@ -112,6 +117,30 @@ load_calibrations (RsWindow *self)
 
 /* ---- settings ------------------------------------------------------------ */
 
+/* The location: the compass's north and declination, the recordings', the
+ * calibration's Earth field. The model's field is evaluated for now. */
+static void
+apply_location (RsWindow *self)
+{
+  RsLocation loc = { 0 };
+  if (g_settings_get_boolean (self->settings, "location-set"))
+    loc = (RsLocation) { TRUE, g_settings_get_double (self->settings, "latitude-deg"),
+                         g_settings_get_double (self->settings, "longitude-deg"),
+                         g_settings_get_double (self->settings, "height-m") };
+  rs_wmm_field f;
+  g_autoptr (GError) err = NULL;
+  rs_geo_location w = { loc.lat_deg, loc.lon_deg, loc.height_m };
+  gboolean have = loc.known && rs_field_at (&w, g_get_real_time (), &f, &err);
+  if (loc.known && !have)
+    rs_banner_show (self->banner, RS_BANNER_WARNING, err->message, NULL, NULL);
+  self->calibs.true_north = have;
+  self->calibs.declination_deg = have ? f.declination_deg : 0;
+  rs_compass_set_north (rs_telemetry_view_get_compass (rs_live_page_get_view (self->live_page)),
+                        have, self->calibs.declination_deg);
+  rs_live_controller_set_location (self->live, loc.known ? &loc : NULL);
+  rs_calib_page_set_earth_field (self->calib_page, have ? &f : NULL);
+}
+
 static void
 apply_settings (RsWindow *self)
 {
@@ -124,7 +153,7 @@ apply_settings (RsWindow *self)
   rs_time_axis_set_span (rs_telemetry_view_get_axis (v),
                          g_settings_get_double (self->settings, "chart-window-s"));
   rs_telemetry_view_set_history (v, 60 * g_settings_get_double (self->settings, "chart-history-min"));
-  self->calibs.declination_deg = g_settings_get_double (self->settings, "declination-deg");
+  apply_location (self);
 }
 
 static void

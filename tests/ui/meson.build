@@ -51,6 +51,12 @@ if gui_found
           executable('test-ui-sim-calibrate', 'test-sim-calib.c',
             link_with: ui_test_util, dependencies: rigscope_ui_dep)],
         env: ui_test_env, suite: ['ui'], timeout: 180, depends: [rig_sim])
+      test('ui-compass-motion', xvfb_run,
+        args: ['-a', '-s', '-screen 0 1600x1200x24',
+          executable('test-ui-compass-motion', 'test-compass-motion.c',
+            link_with: ui_test_util, dependencies: rigscope_ui_dep),
+          rig_sim, rigscope_cli],
+        env: ui_test_env, suite: ['ui'], timeout: 180, depends: [rig_sim])
       test('ui-options', xvfb_run,
         args: ['-a', '-s', '-screen 0 1600x1200x24', files('test-options.sh'), rigscope_gui,
           rigscope_cli, rig_sim],

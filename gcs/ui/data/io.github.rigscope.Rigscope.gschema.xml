@@ -26,11 +26,25 @@
       <summary>Units shown</summary>
       <description>"si": m/s², rad/s, µT, m. "practical": g, °/s, µT, cm. Stored data are always SI.</description>
     </key>
-    <key name="declination-deg" type="d">
+    <key name="location-set" type="b">
+      <default>false</default>
+      <summary>A location is set</summary>
+      <description>With a location the compass shows true heading (the World Magnetic Model's declination there), the calibration is checked against the Earth's field there, and each recording stores it; without one everything stays magnetic.</description>
+    </key>
+    <key name="latitude-deg" type="d">
+      <range min="-90" max="90"/>
+      <default>0</default>
+      <summary>Latitude (degrees, north positive)</summary>
+    </key>
+    <key name="longitude-deg" type="d">
       <range min="-180" max="180"/>
       <default>0</default>
-      <summary>Magnetic declination (degrees, east positive)</summary>
-      <description>Added to the magnetic heading to give the true heading.</description>
+      <summary>Longitude (degrees, east positive)</summary>
+    </key>
+    <key name="height-m" type="d">
+      <range min="-1000" max="100000"/>
+      <default>0</default>
+      <summary>Height above the WGS84 ellipsoid (m)</summary>
     </key>
     <key name="chart-window-s" type="d">
       <range min="1" max="3600"/>

@@ -8,7 +8,10 @@ ui_resources = gnome.compile_resources('rs-resources',
 
 # The schema compiled here lets uninstalled runs and tests find it:
 # GSETTINGS_SCHEMA_DIR=<build>/gcs/ui/data
-ui_schemas = gnome.compile_schemas(build_by_default: true)
+# (the schema file named: otherwise a changed key is not recompiled in an
+# existing build tree)
+ui_schemas = gnome.compile_schemas(build_by_default: true,
+  depend_files: files(ui_app_id + '.gschema.xml'))
 ui_schema_dir = meson.current_build_dir()
 
 install_data(ui_app_id + '.gschema.xml',

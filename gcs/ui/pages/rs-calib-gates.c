@@ -57,11 +57,33 @@ rs_calib_mag_gates (const rs_mag_quality *q, const rs_mag_options *o, RsCalibGat
     g_snprintf (g->value, sizeof g->value, "%.2f %% of the field", q->residual_rms_pct);
   g_snprintf (g->limit, sizeof g->limit, "at most %.2f %%", o->max_residual_pct);
 
-  g = gate (&out[n++], "Earth-like field strength", f, RS_MAG_GATE_FIELD_HIGH | RS_MAG_GATE_FIELD_LOW,
-            fitted && isfinite (q->field_strength_uT));
-  if (fitted && isfinite (q->field_strength_uT))
-    g_snprintf (g->value, sizeof g->value, "%.1f µT", q->field_strength_uT);
-  g_snprintf (g->limit, sizeof g->limit, "%.0f to %.0f µT", o->field_min_uT, o->field_max_uT);
+  gboolean earth = isfinite (q->earth_field_uT);
+  if (earth)
+    {
+      /* the fit's field and dip beside the World Magnetic Model's here */
+      gboolean have = fitted && isfinite (q->field_error_pct);
+      g = gate (&out[n++], "Field as the Earth's here", f, RS_MAG_GATE_EARTH_FIELD, have);
+      if (have)
+        g_snprintf (g->value, sizeof g->value, "%.1f µT (Earth %.1f µT, %+.1f %%)",
+                    q->field_strength_uT, q->earth_field_uT, q->field_error_pct);
+      g_snprintf (g->limit, sizeof g->limit, "within %.0f %%", o->earth_field_tolerance_pct);
+      have = fitted && isfinite (q->dip_error_deg);
+      g = gate (&out[n++], "Dip as the Earth's here", f, RS_MAG_GATE_EARTH_DIP, have);
+      if (have)
+        g_snprintf (g->value, sizeof g->value, "%.1f° (Earth %.1f°, %+.1f°)", q->inclination_deg,
+                    q->earth_inclination_deg, q->dip_error_deg);
+      else if (fitted)
+        g_strlcpy (g->value, "no accelerometer readings", sizeof g->value);
+      g_snprintf (g->limit, sizeof g->limit, "within %.0f°", o->earth_dip_tolerance_deg);
+    }
+  else
+    {
+      g = gate (&out[n++], "Earth-like field strength", f, RS_MAG_GATE_FIELD_HIGH | RS_MAG_GATE_FIELD_LOW,
+                fitted && isfinite (q->field_strength_uT));
+      if (fitted && isfinite (q->field_strength_uT))
+        g_snprintf (g->value, sizeof g->value, "%.1f µT (no location)", q->field_strength_uT);
+      g_snprintf (g->limit, sizeof g->limit, "%.0f to %.0f µT", o->field_min_uT, o->field_max_uT);
+    }
 
   g = gate (&out[n++], "Centre pinned down", f, RS_MAG_GATE_WOBBLE, fitted);
   if (fitted && isfinite (q->wobble_pct))
@@ -135,7 +157,12 @@ rs_calib_describe (const rs_calib *c, const rs_mag_quality *q)
     {
       g_string_append_printf (s, "\nField %.2f %s", c->reference, u);
       if (isfinite (c->inclination_deg))
-        g_string_append_printf (s, ", dip %.1f°", c->inclination_deg);
+        g_string_append_printf (s, ", dip %.1f° (spread %.2f° over the readings at rest)",
+                                c->inclination_deg, q->inclination_std_deg);
+      if (q->alignment.status == RS_ALIGN_OK)
+        g_string_append_printf (s, ", the magnetometer turned %.2f° onto the accelerometer "
+                                "(spread %.2f° without)", q->alignment.angle_deg,
+                                q->inclination_std_before_deg);
       g_string_append_printf (s, "; %zu readings used, %zu left out.", q->used, q->outliers);
     }
   else if (c->kind != RS_CALIB_MAG)

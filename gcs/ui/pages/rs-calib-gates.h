@@ -16,7 +16,7 @@ G_BEGIN_DECLS
 
 typedef enum { RS_GATE_PASS, RS_GATE_FAIL, RS_GATE_NOT_CHECKED } RsGateVerdict;
 
-#define RS_CALIB_MAX_GATES 12
+#define RS_CALIB_MAX_GATES 14
 
 typedef struct {
   const char *name;

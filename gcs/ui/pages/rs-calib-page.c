@@ -44,6 +44,8 @@ struct _RsCalibPage {
   rs_gyro_bias *gyro;
   double last_f[3], last_w[3];
   gboolean have_imu;
+  gboolean have_acc_cal;
+  rs_calib acc_cal; /* corrects the accelerometer for the magnetometer step */
   rs_accel6_status acc_status;
   rs_gyro_status gyro_status;
 
@@ -102,6 +104,8 @@ feed (RsCalibPage *self, const rs_sample *samples, guint n)
       if (s->kind == RS_SAMPLE_IMU)
         {
           memcpy (self->last_f, s->u.imu.f, sizeof self->last_f);
+          if (self->have_acc_cal)
+            rs_calib_apply (&self->acc_cal, self->last_f, self->last_f);
           memcpy (self->last_w, s->u.imu.w, sizeof self->last_w);
           self->have_imu = TRUE;
           if (self->step == RS_CALIB_STEP_ACCEL)
@@ -416,6 +420,23 @@ rs_calib_page_fit (RsCalibPage *self)
     }
   self->have_result = TRUE;
   show_result (self);
+}
+
+void
+rs_calib_page_set_accel_calibration (RsCalibPage *self, const rs_calib *acc)
+{
+  self->have_acc_cal = acc != NULL;
+  if (acc)
+    self->acc_cal = *acc;
+  /* the alignment needs a calibrated accelerometer (calib/rs_mag.h) */
+  self->mag_opts.align = acc != NULL;
+}
+
+void
+rs_calib_page_set_earth_field (RsCalibPage *self, const rs_wmm_field *f)
+{
+  self->mag_opts.earth_field_uT = f ? f->total_uT : NAN;
+  self->mag_opts.earth_inclination_deg = f ? f->inclination_deg : NAN;
 }
 
 void

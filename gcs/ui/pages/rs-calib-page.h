@@ -13,6 +13,8 @@
 
 #include <gtk/gtk.h>
 
+#include "rs_wmm.h"
+
 #include "rs-sample.h"
 #include "rs_calib.h"
 
@@ -39,6 +41,13 @@ gboolean    rs_calib_page_use_session (RsCalibPage *self, RsCalibStep step, gint
                                        GError **error);
 /* Fit what was collected and show the result page. */
 void        rs_calib_page_fit (RsCalibPage *self);
+/* The accelerometer calibration in use (NULL: none): the magnetometer step
+ * corrects the accelerometer's readings with it, measures the dip with
+ * them and fits the magnetometer-to-accelerometer alignment. */
+void        rs_calib_page_set_accel_calibration (RsCalibPage *self, const rs_calib *acc);
+/* The Earth's field where the rig is (NULL: no location): the fit's field
+ * and dip are checked against it, and the gates show both. */
+void        rs_calib_page_set_earth_field (RsCalibPage *self, const rs_wmm_field *f);
 /* Back to the first step. */
 void        rs_calib_page_restart (RsCalibPage *self);
 

@@ -10,6 +10,9 @@ struct _RsCompass {
   gboolean have;
   double magnetic, true_heading;
   RsCompassFlags flags;
+  gboolean true_north;
+  double declination_deg;
+  char text[160];
   PangoLayout *layout;
 };
 
@@ -74,13 +77,17 @@ rs_compass_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
   if (show)
     {
       const GdkRGBA *needle = self->flags ? &pal.warn : &pal.bad;
-      /* the true heading as a faint line, the magnetic as the needle */
+      /* the true heading as a faint line (when known), the magnetic as the
+       * needle */
       double at = self->true_heading;
-      cairo_move_to (cr, cx, cy);
-      cairo_line_to (cr, cx + sin (at) * r * 0.8, cy - cos (at) * r * 0.8);
-      gdk_cairo_set_source_rgba (cr, &pal.fg_dim);
-      cairo_set_line_width (cr, 2);
-      cairo_stroke (cr);
+      if (self->true_north)
+        {
+          cairo_move_to (cr, cx, cy);
+          cairo_line_to (cr, cx + sin (at) * r * 0.8, cy - cos (at) * r * 0.8);
+          gdk_cairo_set_source_rgba (cr, &pal.fg_dim);
+          cairo_set_line_width (cr, 2);
+          cairo_stroke (cr);
+        }
       double a = self->magnetic;
       double nx = sin (a), ny = -cos (a), px = -ny, py = nx, L = r * 0.78, W = r * 0.09;
       cairo_move_to (cr, cx + nx * L, cy + ny * L);
@@ -106,15 +113,17 @@ rs_compass_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
                k == 0 ? &pal.bad : &pal.fg);
     }
 
-  char buf[160];
-  if (show)
-    g_snprintf (buf, sizeof buf, "<b>%.1f°</b> magnetic   %.1f° true",
-                fmod (self->magnetic * 180 / G_PI + 360, 360),
-                fmod (self->true_heading * 180 / G_PI + 360, 360));
-  else if (self->have)
-    g_snprintf (buf, sizeof buf, "no calibrated heading");
+  char buf[200];
+  double mag = fmod (self->magnetic * 180 / G_PI + 360, 360);
+  double tru = fmod (self->true_heading * 180 / G_PI + 360, 360);
+  /* the heading's north said on the same line */
+  if (show && self->true_north)
+    g_snprintf (buf, sizeof buf, "<b>%.1f°</b> true · %.1f° mag · D %+.1f°", tru, mag,
+                self->declination_deg);
+  else if (show)
+    g_snprintf (buf, sizeof buf, "<b>%.1f°</b> magnetic · no location", mag);
   else
-    g_snprintf (buf, sizeof buf, "no heading yet");
+    g_strlcpy (buf, rs_compass_get_text (self), sizeof buf);
   text_at (self, snapshot, buf, cx, cy + r + 14, &pal.fg);
   const char *warn = rs_compass_get_warning (self);
   if (warn)
@@ -172,6 +181,39 @@ rs_compass_set_heading (RsCompass *self, double magnetic, double true_heading,
   self->true_heading = true_heading;
   self->flags = flags;
   gtk_widget_queue_draw (GTK_WIDGET (self));
+}
+
+void
+rs_compass_set_north (RsCompass *self, gboolean true_north, double declination_deg)
+{
+  g_return_if_fail (RS_IS_COMPASS (self));
+  self->true_north = true_north;
+  self->declination_deg = true_north ? declination_deg : 0;
+  gtk_widget_queue_draw (GTK_WIDGET (self));
+}
+
+const char *
+rs_compass_get_text (RsCompass *self)
+{
+  gboolean show = self->have && !(self->flags & RS_COMPASS_UNCALIBRATED);
+  double mag = fmod (self->magnetic * 180 / G_PI + 360, 360);
+  double tru = fmod (self->true_heading * 180 / G_PI + 360, 360);
+  if (show && self->true_north)
+    g_snprintf (self->text, sizeof self->text, "%.1f° true · %.1f° magnetic · declination %+.1f°",
+                tru, mag, self->declination_deg);
+  else if (show)
+    g_snprintf (self->text, sizeof self->text,
+                "%.1f° magnetic (no location: set one in Preferences for true north)", mag);
+  else
+    g_strlcpy (self->text, self->have ? "no calibrated heading" : "no heading yet",
+               sizeof self->text);
+  return self->text;
+}
+
+double
+rs_compass_get_true (RsCompass *self)
+{
+  return self->true_heading;
 }
 
 void

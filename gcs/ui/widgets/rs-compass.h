@@ -26,6 +26,13 @@ GtkWidget *rs_compass_new (void);
 void       rs_compass_set_heading (RsCompass *self, double magnetic, double true_heading,
                                    RsCompassFlags flags);
 void       rs_compass_clear (RsCompass *self);
+/* Which north the heading has: true_north with the declination used (from
+ * the location), or magnetic (no location), which the read-out says. */
+void       rs_compass_set_north (RsCompass *self, gboolean true_north, double declination_deg);
+/* The read-out's text (e.g. "61.2° true · 59.1° magnetic · declination
+ * +2.1°"); valid until the next change. */
+const char *rs_compass_get_text (RsCompass *self);
+double     rs_compass_get_true (RsCompass *self);
 double     rs_compass_get_magnetic (RsCompass *self);
 RsCompassFlags rs_compass_get_flags (RsCompass *self);
 /* The warning shown (NULL when none). */

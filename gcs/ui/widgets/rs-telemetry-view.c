@@ -4,6 +4,7 @@
 #include <math.h>
 
 #include "../rs-attitude-feed.h"
+#include "rs_heading.h"
 
 struct _RsTelemetryView {
   GtkWidget parent_instance;
@@ -23,6 +24,7 @@ struct _RsTelemetryView {
   gboolean calibrated_charts;
   double last_acc[3];
   gboolean have_acc;
+  gboolean tilt_from_attitude;
 };
 
 G_DEFINE_FINAL_TYPE (RsTelemetryView, rs_telemetry_view, GTK_TYPE_WIDGET)
@@ -110,6 +112,7 @@ rs_telemetry_view_init (RsTelemetryView *self)
 
   rs_attitude_feed_init (&self->feed, RS_EST_ROBUST);
   self->calibrated_charts = TRUE;
+  self->tilt_from_attitude = TRUE;
   apply_units (self);
   rs_telemetry_view_set_history (self, 30 * 60);
 }
@@ -164,9 +167,15 @@ push_mag (RsTelemetryView *self, const rs_sample *s)
     }
   double cal[3], hm, ht;
   RsCompassFlags flags = RS_COMPASS_UNCALIBRATED;
-  /* the tilt comes from the calibrated specific force (last_acc) */
+  /* the tilt comes from the calibrated specific force (last_acc), or from
+   * the attitude estimate while the rig accelerates */
+  double tilt[3], q[4], r, p, y, fe[3];
+  gboolean est = self->tilt_from_attitude && rs_attitude_feed_get (&self->feed, q, &r, &p, &y);
+  if (est)
+    rs_heading_force_of_attitude (q, RS_G0, fe);
+  rs_heading_tilt_force (self->last_acc, est ? fe : NULL, RS_G0, 0.03, tilt);
   gboolean have = self->heading_fn && self->have_acc
-                  && self->heading_fn (self->heading_data, m->b, self->last_acc, cal, &hm, &ht, &flags);
+                  && self->heading_fn (self->heading_data, m->b, tilt, cal, &hm, &ht, &flags);
   const double *shown = have && self->calibrated_charts ? cal : m->b;
   for (guint i = 0; i < 3; i++)
     rs_strip_chart_append (self->chart[RS_CHART_MAG], i, s->t, shown[i]);
@@ -296,6 +305,12 @@ void
 rs_telemetry_view_set_calibrated_charts (RsTelemetryView *self, gboolean calibrated)
 {
   self->calibrated_charts = calibrated;
+}
+
+void
+rs_telemetry_view_set_tilt_from_attitude (RsTelemetryView *self, gboolean on)
+{
+  self->tilt_from_attitude = on;
 }
 
 gboolean

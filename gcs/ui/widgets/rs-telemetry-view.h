@@ -69,6 +69,10 @@ void  rs_telemetry_view_set_heading_func (RsTelemetryView *self, RsHeadingFunc f
 void  rs_telemetry_view_set_imu_calibration (RsTelemetryView *self, RsImuCalibFunc fn,
                                              gpointer user_data);
 void  rs_telemetry_view_set_calibrated_charts (RsTelemetryView *self, gboolean calibrated);
+/* The compass's tilt: from the attitude estimate while the rig accelerates
+ * (calib's rs_heading_tilt_force: the accelerometer alone is off by the
+ * acceleration), the default; FALSE: always the accelerometer (to compare). */
+void  rs_telemetry_view_set_tilt_from_attitude (RsTelemetryView *self, gboolean on);
 gboolean rs_telemetry_view_get_calibrated_charts (RsTelemetryView *self);
 
 G_END_DECLS
