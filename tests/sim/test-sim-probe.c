@@ -219,12 +219,42 @@ fail:
   sim_test_failures++;
 }
 
+/* The probe's clock in ms (the rig's time since boot), -1 without an answer */
+static long probe_ms(void) {
+  const char *l = harness_cmd(&P, "T", 10);
+  if (!l || strncmp(l, "T ", 2)) {
+    fprintf(stderr, "'T' answered '%s'\n", l ? l : "(nothing)");
+    return -1;
+  }
+  return strtol(l + 2, NULL, 10);
+}
+
+/* Waits on the rig's clock until ms. At --speed 0 the rig runs several times
+ * faster than the wall clock, and on its own while this process waits to be
+ * scheduled: fault times are rig times, so waits are too. */
+static int wait_until(long ms) {
+  long now = probe_ms();
+  if (now < 0)
+    return -1;
+  if (now >= ms) {
+    fprintf(stderr, "the rig's clock is at %ld ms, already past %ld ms\n", now, ms);
+    return -1;
+  }
+  char cmd[32];
+  snprintf(cmd, sizeof cmd, "S %ld", ms - now);
+  EXPECT(cmd, "OK");
+  return 0;
+}
+
+/* The hangs start 20 s of rig time in (about 2.5 s of wall time at --speed 0):
+ * the reads before them need that margin on a busy machine */
 static void case_hang(const char *mode) {
-  const char *x[] = {"--hang-twi-at", "3", "--hang-twi-mode", mode, NULL};
+  const char *x[] = {"--hang-twi-at", "20", "--hang-twi-mode", mode, NULL};
   if (start("hang", x))
     goto fail;
   EXPECT("R 68 75 1", "D 68");
-  EXPECT("S 3100", "OK"); /* past the hang */
+  if (wait_until(20100)) /* past the hang */
+    goto fail;
   if (!strcmp(mode, "hold")) {
     EXPECT("R 68 75 1", "TMO"); /* TWINT never comes */
     EXPECT("R 68 75 1", "TMO");
@@ -238,15 +268,24 @@ fail:
   sim_test_failures++;
 }
 
+/* A hang of 40 s of rig time (about 5 s of wall time): long enough that the
+ * reads inside it are inside it however slowly this process is scheduled */
 static void case_hang_timed(void) {
-  const char *x[] = {"--hang-twi-at", "2", "--hang-twi-for", "3", NULL};
+  const char *x[] = {"--hang-twi-at", "20", "--hang-twi-for", "40", NULL};
   if (start("hang", x))
     goto fail;
-  EXPECT("S 2100", "OK");
+  if (wait_until(20100))
+    goto fail;
   EXPECT("R 68 75 1", "TMO");
   EXPECT("C", "OK"); /* recovery does not help while the part holds on */
   EXPECT("R 68 75 1", "TMO");
-  EXPECT("S 3000", "OK");
+  long t = probe_ms();
+  if (t < 0 || t >= 60000) {
+    fprintf(stderr, "the reads took until %ld ms of rig time, past the hang's end\n", t);
+    goto fail;
+  }
+  if (wait_until(60100))
+    goto fail;
   EXPECT("R 68 75 1", "D 68");
   return;
 fail:
