@@ -1,106 +1,105 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * The robust attitude filter (ours). The attitude is kept as three parts,
+ * The robust attitude filter (ours, the default). The attitude is kept as
+ * three parts,
  *
- *   q = Rz(delta) * qinc * qg
+ *   q = Rz(delta) * qa * qg
  *
- * qg      the gyro integrated from the start (body -> an "inertial" frame
- *         that turns only as fast as the gyro bias is wrong);
- * qinc    the inclination correction (inertial -> levelled frame), from the
- *         accelerometer;
- * delta   the heading offset about the vertical, from the magnetometer.
+ * qg      the gyro integrated from the start, bias removed (body -> an
+ *         "inertial" frame that turns only as fast as the bias is wrong);
+ * qa      the inclination correction (inertial -> levelled frame), from
+ *         the accelerometer;
+ * delta   the heading of the levelled frame about the vertical, from the
+ *         magnetometer.
  *
- * Accelerometer: the specific force rotated into the inertial frame is
- * averaged there by two first-order stages (time constant tau_acc). In that
- * frame gravity is constant while the vehicle's own accelerations average
- * towards zero (they are changes of a bounded velocity), so the average
- * points up even while the body moves; qinc is then set to level it, fully,
- * every sample. Samples far from 1 g are excluded from the average.
+ * Why each part is shaped as it is:
  *
- * Magnetometer: only the heading is corrected (the field never tilts the
- * estimate), towards the field's horizontal direction, with time constant
- * tau_mag. A field whose strength or dip leaves the trusted values by more
- * than mag_norm_tol / mag_dip_tol is ignored; a new field that stays steady
- * for mag_new_field seconds becomes the trusted one.
+ * Accelerometer. In the inertial frame gravity is constant, while the
+ * body's own accelerations are the changes of a bounded velocity: their
+ * average over a few seconds is small however hard the body is shaken or
+ * carried about. So the specific force is rotated into the inertial frame
+ * and averaged there (two first-order stages, tau_acc in all); qa is then
+ * set, every sample, to level that average. Every sample counts, shocks
+ * included: leaving some out would bias the average (it would drop some
+ * phases of a motion and keep others).
  *
- * Gyro bias: at rest (gyro and accelerometer steady for rest_time) the bias
- * is the averaged gyro (tau_bias_rest); while moving, the corrections the
- * accelerometer and magnetometer had to make are fed back slowly (tau_bias).
+ * Gyro bias. A Kalman filter on the three bias components. At rest the
+ * averaged gyro measures the bias directly. While moving, the turn qa had
+ * to make is the inertial frame's drift, which is R(body -> level) times
+ * the bias error, seen through the same averaging; averaging R, and R
+ * times the bias in use, the same way turns each correction into a
+ * measurement of the horizontal bias components (the vertical one is
+ * observed as the body turns, or by the heading loop). A bias not observed
+ * is slowly forgotten back to its initial uncertainty.
  *
- * Time: every rate is computed from the actual dt, gaps are bridged with the
- * trapezoid of the rates around them, and all time constants start short
- * and grow to their nominal values over the first seconds after a (re)start.
+ * Magnetometer. It only ever turns the heading (delta), never the tilt,
+ * by a first-order loop of tau_mag towards the field's horizontal
+ * direction. The field is trusted while its strength and dip stay near a
+ * reference learned from it; otherwise the gyro carries the heading. A
+ * field that stays off is accepted as a new reference only once it has
+ * been steady in the inertial frame for mag_new_field seconds while the
+ * body turned at least mag_new_turn: a field fixed to the body (a magnet
+ * or iron on the rig) turns with the body, so it never passes that test,
+ * whereas the Earth's field in a new place does. The heading carries on
+ * smoothly across such a change (the gyro knew it better than the new
+ * field did).
+ *
+ * Time: every rate uses the actual dt; gaps up to max_gap are bridged with
+ * the gyro; a longer one restarts the attitude but keeps the bias.
  */
 #include <math.h>
 #include <string.h>
+#include <stdlib.h>
 
 #include "rs_estimator.h"
 #include "rs_quat.h"
+void rs_est_robust_debug(const rs_est_robust_state *r, double t);
 
 /* gyro and accelerometer smoothing for the rest detector */
 #define REST_LP_TAU 0.5
-/* shortest time constant used right after a start */
-#define TAU_MIN 0.05
-/* smallest normalisation of the bias learning (see acc_update) */
-#define NORM_FLOOR 0.1
-
-void rs_est_robust_reset(rs_est_robust_state *r) {
-  memset(r, 0, sizeof *r);
-  rs_q_identity(r->qg);
-  rs_q_identity(r->qinc);
-  r->acc_weight = 1.0;
-}
-
-/* y += a (R(q) - y) for a 3x3 row-major matrix */
-static void lp_mat(double y[9], const double q[4], double a) {
-  double R[9];
-  rs_q_to_dcm(R, q);
-  for (int i = 0; i < 9; i++)
-    y[i] += a * (R[i] - y[i]);
-}
+/* smoothing of the field's strength and dip before they are judged */
+#define MAG_LP_TAU 0.05
+/* the reference field follows slow changes of an accepted field */
+#define MAG_REF_TAU 20.0
+/* a candidate field is steady while its inertial-frame vector stays within
+ * this fraction of its strength (about 8 degrees) */
+#define MAG_CAND_TOL 0.15
+/* how much slower a bias along the vertical is forgotten */
+#define BIAS_VERTICAL_FORGET 1e-4
+/* the body-fixed offset fit (offset_fit): its memory, the least turn it
+ * needs, the largest residual it may leave (of the field strength), and
+ * the smallest offset worth removing (of the field strength) */
+#define HI_TAU 10.0
+#define HI_MIN_TURN 0.15
+#define HI_MAX_RES 0.1
+#define HI_MIN_OFFSET 0.1
+/* s the field must have been trusted before its offset joins the reference */
+#define HI_REF_STEADY 3.0
 
 static double alpha(double dt, double tau) {
   return tau > 0 ? 1.0 - exp(-dt / tau) : 1.0;
 }
 
-static void lp(double y[3], const double x[3], double a) {
-  for (int i = 0; i < 3; i++)
-    y[i] += a * (x[i] - y[i]);
+static void lp2_update(rs_est_lp2 *f, const double *x, int n, double dt, double tau) {
+  if (f->t_fill < tau) {
+    /* until the first time constant has passed: the mean of all so far */
+    f->n_fill++;
+    for (int i = 0; i < n; i++) {
+      f->s1[i] += (x[i] - f->s1[i]) / (double)f->n_fill;
+      f->s2[i] = f->s1[i];
+    }
+    f->t_fill += dt > 0 ? dt : 0.0;
+    return;
+  }
+  double a = alpha(dt, 0.5 * tau);
+  for (int i = 0; i < n; i++) {
+    f->s1[i] += a * (x[i] - f->s1[i]);
+    f->s2[i] += a * (f->s1[i] - f->s2[i]);
+  }
 }
 
-/* (Re)start from one accelerometer sample and, if present, the field:
- * the inertial frame is the current body attitude's levelled frame. */
-static void start(rs_est_robust_state *r, const double acc[3], const double *mag, double t) {
-  double q[4];
-  rs_accmag_quat(q, acc, mag);
-  /* put all of it in qinc (qg = identity) and the heading in delta */
-  double roll, pitch, yaw;
-  rs_q_to_euler(q, &roll, &pitch, &yaw);
-  rs_q_identity(r->qg);
-  rs_q_from_euler(r->qinc, roll, pitch, 0.0);
-  r->delta = yaw;
-  r->delta_set = mag != NULL;
-  /* the average starts at this sample, rotated into the inertial frame */
-  double aI[3];
-  rs_v3_copy(aI, acc);
-  rs_v3_copy(r->lp1, aI);
-  rs_v3_copy(r->lp2, aI);
-  rs_q_to_dcm(r->mr1, r->qg);
-  rs_q_to_dcm(r->mr2, r->qg);
-  const double down[3] = {0, 0, 1};
-  rs_q_rotate_inv(r->vm, r->qinc, down);
-  r->t_prev = t;
-  r->t_run = 0.0;
-  r->started = true;
-  r->have_w = false;
-  r->still_for = 0.0;
-  r->rest = false;
-  r->rest_lp_init = false;
-  r->mag_ref_set = false;
-  r->mag_disturbed = false;
-  r->cand_for = 0.0;
-  r->acc_weight = 1.0;
-  r->t_mag = t;
+static bool lp2_filled(const rs_est_lp2 *f, double tau) {
+  return f->t_fill >= tau;
 }
 
 static void clamp_bias(double b[3], double max) {
@@ -112,26 +111,130 @@ static void clamp_bias(double b[3], double max) {
   }
 }
 
-/* How far the gyro bias is known, 0..1: a rest measures it (rising over
- * three of the rest learning's time constants, so a short pause counts for
- * little) and it is forgotten over rest_memory. Slow bias learning while
- * moving and slow heading correction are only safe while it is known;
- * without a rest both stay fast (learning while moving is never trusted to
- * have finished). */
-static double interp_conf(const rs_est_robust_state *r, double fast, double slow) {
-  return fast + (slow - fast) * r->bias_conf;
+void rs_est_robust_reset(rs_est_robust_state *r) {
+  memset(r, 0, sizeof *r);
+  rs_q_identity(r->qg);
+  rs_q_identity(r->qa);
 }
 
-static double tau_bias_moving(const rs_est_robust_state *r, const rs_est_params *p) {
-  return interp_conf(r, p->tau_bias_fast, p->tau_bias);
-}
-
-static void bias_confidence(rs_est_robust_state *r, const rs_est_params *p, double dt) {
-  if (r->rest) {
-    r->bias_conf += alpha(dt, 3.0 * p->tau_bias_rest) * (1.0 - r->bias_conf);
-    return;
+/* (Re)start from one accelerometer sample: the inertial frame is the body
+ * at this instant, qa levels it, the heading waits for the field. The bias
+ * and its covariance are kept by the caller across a restart. */
+static void start(rs_est_robust_state *r, const rs_est_params *p, const double acc[3], double t) {
+  double bias[3], P[9];
+  bool keep = r->P[0] > 0;
+  memcpy(bias, r->bias, sizeof bias);
+  memcpy(P, r->P, sizeof P);
+  rs_est_robust_reset(r);
+  if (keep) {
+    memcpy(r->bias, bias, sizeof bias);
+    memcpy(r->P, P, sizeof P);
+  } else {
+    double v = p->bias_sigma_init * p->bias_sigma_init;
+    r->P[0] = r->P[4] = r->P[8] = v;
   }
-  r->bias_conf -= alpha(dt, p->rest_memory) * r->bias_conf;
+  const double up[3] = {0, 0, -1};
+  double a[3];
+  rs_v3_copy(a, acc);
+  if (rs_v3_normalize(a) > 0)
+    rs_q_from_two_vectors(r->qa, a, up);
+  r->t_prev = t;
+  r->t_mag = t;
+  r->started = true;
+}
+
+/* Kalman measurement update of the bias: y = H b + noise (m rows, each of
+ * variance var, independent). */
+static void bias_measure(rs_est_robust_state *r, const rs_est_params *p, const double H[][3],
+                         const double *y, int m, double var) {
+  double PHt[3][3] = {{0}}, S[3][3] = {{0}}, Si[3][3] = {{0}};
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < m; j++)
+      for (int k = 0; k < 3; k++)
+        PHt[i][j] += r->P[3 * i + k] * H[j][k];
+  for (int i = 0; i < m; i++)
+    for (int j = 0; j < m; j++) {
+      for (int k = 0; k < 3; k++)
+        S[i][j] += H[i][k] * PHt[k][j];
+      if (i == j)
+        S[i][j] += var;
+    }
+  if (m == 1) {
+    Si[0][0] = 1.0 / S[0][0];
+  } else if (m == 2) {
+    double det = S[0][0] * S[1][1] - S[0][1] * S[1][0];
+    if (!(fabs(det) > 0))
+      return;
+    Si[0][0] = S[1][1] / det;
+    Si[1][1] = S[0][0] / det;
+    Si[0][1] = -S[0][1] / det;
+    Si[1][0] = -S[1][0] / det;
+  } else {
+    double det = S[0][0] * (S[1][1] * S[2][2] - S[1][2] * S[2][1]) -
+                 S[0][1] * (S[1][0] * S[2][2] - S[1][2] * S[2][0]) +
+                 S[0][2] * (S[1][0] * S[2][1] - S[1][1] * S[2][0]);
+    if (!(fabs(det) > 0))
+      return;
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) {
+        int a = (j + 1) % 3, b = (j + 2) % 3, c = (i + 1) % 3, d = (i + 2) % 3;
+        Si[i][j] = (S[a][c] * S[b][d] - S[a][d] * S[b][c]) / det;
+      }
+  }
+  double K[3][3] = {{0}};
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < m; j++)
+      for (int k = 0; k < m; k++)
+        K[i][j] += PHt[i][k] * Si[k][j];
+  double e[3];
+  for (int j = 0; j < m; j++)
+    e[j] = y[j] - (H[j][0] * r->bias[0] + H[j][1] * r->bias[1] + H[j][2] * r->bias[2]);
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < m; j++)
+      r->bias[i] += K[i][j] * e[j];
+  clamp_bias(r->bias, p->bias_max);
+  /* P -= K H P = K (P H^T)^T */
+  double P[9];
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      double s = 0;
+      for (int k = 0; k < m; k++)
+        s += K[i][k] * PHt[j][k];
+      P[3 * i + j] = r->P[3 * i + j] - s;
+    }
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      r->P[3 * i + j] = 0.5 * (P[3 * i + j] + P[3 * j + i]);
+}
+
+/* The bias drifts: its uncertainty grows back towards the initial one over
+ * bias_forget (never beyond it). Only in the horizontal plane of the
+ * levelled frame, which the accelerometer observes: uncertainty that grew
+ * where nothing measures it would let the noise of other measurements
+ * leak in (a vertical bias is measured only by turning, or the heading). */
+static void bias_predict(rs_est_robust_state *r, const rs_est_params *p, double dt) {
+  double v0 = p->bias_sigma_init * p->bias_sigma_init;
+  double q = p->bias_forget > 0 ? v0 / p->bias_forget * dt : 0.0;
+  double qL[4], R[9];
+  rs_q_mul(qL, r->qa, r->qg);
+  rs_q_to_dcm(R, qL);
+  const double w[3] = {q, q, q * BIAS_VERTICAL_FORGET};
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      double s = 0;
+      for (int k = 0; k < 3; k++)
+        s += R[3 * k + i] * w[k] * R[3 * k + j];
+      r->P[3 * i + j] += s;
+    }
+  for (int i = 0; i < 3; i++) {
+    if (r->P[4 * i] <= v0)
+      continue;
+    double f = sqrt(v0 / r->P[4 * i]);
+    for (int j = 0; j < 3; j++) {
+      r->P[3 * i + j] *= f;
+      r->P[3 * j + i] *= f;
+    }
+  }
 }
 
 static void rest_detect(rs_est_robust_state *r, const rs_est_params *p, const double *w,
@@ -143,80 +246,187 @@ static void rest_detect(rs_est_robust_state *r, const rs_est_params *p, const do
   }
   if (!r->rest_lp_init) {
     rs_v3_copy(r->gyr_lp, w);
-    rs_v3_copy(r->acc_lp, acc);
+    rs_v3_copy(r->acc_lp_rest, acc);
     r->rest_lp_init = true;
     return;
   }
   double a = alpha(dt, REST_LP_TAU);
-  lp(r->gyr_lp, w, a);
-  lp(r->acc_lp, acc, a);
   double dg[3], da[3];
+  for (int i = 0; i < 3; i++) {
+    r->gyr_lp[i] += a * (w[i] - r->gyr_lp[i]);
+    r->acc_lp_rest[i] += a * (acc[i] - r->acc_lp_rest[i]);
+  }
   rs_v3_sub(dg, w, r->gyr_lp);
-  rs_v3_sub(da, acc, r->acc_lp);
-  double rate[3];
-  rs_v3_sub(rate, r->gyr_lp, r->bias);
+  rs_v3_sub(da, acc, r->acc_lp_rest);
   bool still = rs_v3_norm(dg) < p->rest_gyro && rs_v3_norm(da) < p->rest_acc &&
                rs_v3_norm(r->gyr_lp) < p->bias_max;
-  /* a slow steady turn is not rest: allow it only while the turn rate is
-   * within what the bias could still be wrong by */
-  if (still && rs_v3_norm(rate) > 10.0 * p->rest_gyro)
-    still = false;
   r->still_for = still ? r->still_for + dt : 0.0;
   r->rest = r->still_for >= p->rest_time;
-  bias_confidence(r, p, dt);
 }
 
 static void acc_update(rs_est_robust_state *r, const rs_est_params *p, const double acc[3],
                        const double qg_acc[4], double dt) {
-  double an = rs_v3_norm(acc);
-  if (!(an > 0))
+  if (!(rs_v3_norm(acc) > 0))
     return;
-  /* Accelerations are rejected by the averaging itself; weighting samples
-   * by how far they are from 1 g would bias the average (it drops some
-   * directions of the acceleration more than others), so only samples far
-   * off (a shock, a clipped axis) are left out. */
-  double wgt = fabs(an - p->g) > p->acc_tol * p->g ? 0.0 : 1.0;
-  r->acc_weight = wgt;
-  double tau = r->t_run < p->tau_acc ? r->t_run : p->tau_acc;
-  if (tau < TAU_MIN)
-    tau = TAU_MIN;
-  double aI[3];
+  double aI[3], aL[3], qc[4];
   rs_q_rotate(aI, qg_acc, acc);
-  double a = wgt * alpha(dt, 0.5 * tau);
-  lp(r->lp1, aI, a);
-  lp(r->lp2, r->lp1, a);
-  /* level the average: rotate qinc so that qinc * lp2 points up (-z) */
-  double aE[3], qc[4];
-  rs_q_rotate(aE, r->qinc, r->lp2);
-  if (rs_v3_normalize(aE) <= 0)
+  lp2_update(&r->acc_lp, aI, 3, dt, p->tau_acc);
+  rs_q_rotate(aL, r->qa, r->acc_lp.s2);
+  if (rs_v3_normalize(aL) <= 0)
     return;
   const double up[3] = {0, 0, -1};
-  rs_q_from_two_vectors(qc, aE, up);
-  rs_q_mul(r->qinc, qc, r->qinc);
-  rs_q_normalize(r->qinc);
-  /* Bias from the accelerometer corrections. A gyro bias error db turns
-   * the inertial frame at R(qg) db; the averaged specific force lags that
-   * through the two stages, so the correction seen now is the same average
-   * of R(qg) db. Keeping that average of R(qg) (mr2) maps the correction
-   * back to body axes with matching delay, even while the body turns. */
-  lp_mat(r->mr1, r->qg, a);
-  for (int i = 0; i < 9; i++)
-    r->mr2[i] += a * (r->mr1[i] - r->mr2[i]);
-  if (r->t_run > p->tau_acc && !r->rest && wgt > 0) {
-    double c[3], cI[3], cb[3];
-    rs_q_to_rotvec(c, qc);
-    rs_q_rotate_inv(cI, r->qinc, c);
-    double n2 = 0;
-    for (int k = 0; k < 3; k++) /* mr2 transposed */
-      cb[k] = r->mr2[k] * cI[0] + r->mr2[3 + k] * cI[1] + r->mr2[6 + k] * cI[2];
-    for (int i = 0; i < 9; i++)
-      n2 += r->mr2[i] * r->mr2[i];
-    /* fast turning shrinks the averaged matrix and the corrections alike:
-     * normalise so the learning rate stays tau_b (within reason) */
-    n2 = n2 / 3.0 > NORM_FLOOR ? n2 / 3.0 : NORM_FLOOR;
-    rs_v3_axpy(r->bias, -1.0 / (tau_bias_moving(r, p) * n2), cb);
-    clamp_bias(r->bias, p->bias_max);
+  rs_q_from_two_vectors(qc, aL, up);
+  rs_q_mul(r->qa, qc, r->qa);
+  rs_q_normalize(r->qa);
+
+  /* the bias measurement this correction makes (see the top) */
+  double qL[4], RL[9], Rb[3];
+  rs_q_mul(qL, r->qa, r->qg);
+  rs_q_to_dcm(RL, qL);
+  for (int i = 0; i < 3; i++)
+    Rb[i] = RL[3 * i] * r->bias[0] + RL[3 * i + 1] * r->bias[1] + RL[3 * i + 2] * r->bias[2];
+  bool filled = lp2_filled(&r->rot_lp, p->tau_acc);
+  lp2_update(&r->rot_lp, RL, 9, dt, p->tau_acc);
+  lp2_update(&r->rb_lp, Rb, 3, dt, p->tau_acc);
+  if (!filled || r->rest || !(dt > 0) || !(p->bias_noise_motion > 0))
+    return;
+  double c[3];
+  rs_q_to_rotvec(c, qc);
+  double H[2][3], y[2];
+  for (int j = 0; j < 2; j++) {
+    for (int k = 0; k < 3; k++)
+      H[j][k] = r->rot_lp.s2[3 * j + k];
+    y[j] = r->rb_lp.s2[j] - c[j] / dt;
   }
+  double s = p->bias_noise_motion;
+  bias_measure(r, p, (const double(*)[3])H, y, 2, s * s / dt);
+}
+
+/* The field's strength, dip and horizontal direction in the levelled
+ * frame. False when it is (nearly) vertical: no heading in it. */
+static bool field_angles(const rs_est_robust_state *r, const double m[3], double *n,
+                         double *dip, double *dir) {
+  double qL[4], mL[3];
+  rs_q_mul(qL, r->qa, r->qg);
+  rs_q_rotate(mL, qL, m);
+  *n = rs_v3_norm(mL);
+  double hor = sqrt(mL[0] * mL[0] + mL[1] * mL[1]);
+  if (!(*n > 0) || hor < 1e-3 * *n)
+    return false;
+  *dip = atan2(mL[2], hor);
+  *dir = atan2(mL[1], mL[0]);
+  return true;
+}
+
+/* Smallest eigenvalue of a symmetric 3x3 matrix. */
+static double sym3_min_eig(const double A[9]) {
+  double p1 = A[1] * A[1] + A[2] * A[2] + A[5] * A[5];
+  double q = (A[0] + A[4] + A[8]) / 3.0;
+  double p2 = (A[0] - q) * (A[0] - q) + (A[4] - q) * (A[4] - q) + (A[8] - q) * (A[8] - q) +
+              2.0 * p1;
+  double p = sqrt(p2 / 6.0);
+  if (!(p > 1e-15))
+    return q;
+  double B[9];
+  for (int i = 0; i < 9; i++)
+    B[i] = (A[i] - (i % 4 == 0 ? q : 0.0)) / p;
+  double det = B[0] * (B[4] * B[8] - B[5] * B[7]) - B[1] * (B[3] * B[8] - B[5] * B[6]) +
+               B[2] * (B[3] * B[7] - B[4] * B[6]);
+  double rr = fmax(-1.0, fmin(1.0, det / 2.0));
+  double phi = acos(rr) / 3.0;
+  return q + 2.0 * p * cos(phi + 2.0 * RS_PI / 3.0);
+}
+
+/* The body-fixed offset fit. Over the last HI_TAU seconds the readings are
+ * modelled as m = R(qg)^T c + b: an unknown field c constant in the
+ * inertial frame plus an unknown offset b fixed to the body. Least squares
+ * needs only running sums; eliminating c leaves
+ *   (W I - S_R^T S_R / W) b = S_m - S_R^T S_Rm / W,
+ * whose matrix (divided by W) measures how much the body turned: 0 for
+ * no turn about an axis, up to 1. The fit is trusted when the body turned
+ * about every axis and the model explains the readings closely. */
+static void offset_fit(rs_est_robust_state *r, const double m[3], double dt) {
+  double R[9];
+  rs_q_to_dcm(R, r->qg);
+  double l = exp(-dt / HI_TAU);
+  r->hi_W = l * r->hi_W + 1.0;
+  r->hi_Smm = l * r->hi_Smm + rs_v3_dot(m, m);
+  for (int i = 0; i < 3; i++) {
+    r->hi_Sm[i] = l * r->hi_Sm[i] + m[i];
+    double Rm = R[3 * i] * m[0] + R[3 * i + 1] * m[1] + R[3 * i + 2] * m[2];
+    r->hi_SRm[i] = l * r->hi_SRm[i] + Rm;
+  }
+  for (int i = 0; i < 9; i++)
+    r->hi_SR[i] = l * r->hi_SR[i] + R[i];
+  r->hi_good = false;
+  double W = r->hi_W;
+  if (W < 10.0)
+    return;
+  double M[9], rhs[3];
+  for (int i = 0; i < 3; i++) {
+    double s = 0;
+    for (int k = 0; k < 3; k++)
+      s += r->hi_SR[3 * k + i] * r->hi_SRm[k];
+    rhs[i] = r->hi_Sm[i] - s / W;
+    for (int j = 0; j < 3; j++) {
+      double t = 0;
+      for (int k = 0; k < 3; k++)
+        t += r->hi_SR[3 * k + i] * r->hi_SR[3 * k + j];
+      M[3 * i + j] = (i == j ? W : 0.0) - t / W;
+    }
+  }
+  double Mn[9];
+  for (int i = 0; i < 9; i++)
+    Mn[i] = M[i] / W;
+  r->hi_turn = sym3_min_eig(Mn);
+  if (r->hi_turn < HI_MIN_TURN)
+    return;
+  double det = M[0] * (M[4] * M[8] - M[5] * M[7]) - M[1] * (M[3] * M[8] - M[5] * M[6]) +
+               M[2] * (M[3] * M[7] - M[4] * M[6]);
+  if (!(fabs(det) > 0))
+    return;
+  double b[3], c[3];
+  for (int i = 0; i < 3; i++) {
+    int a1 = (i + 1) % 3, a2 = (i + 2) % 3;
+    double Mi[9];
+    memcpy(Mi, M, sizeof Mi);
+    for (int k = 0; k < 3; k++)
+      Mi[3 * k + i] = rhs[k];
+    (void)a1;
+    (void)a2;
+    b[i] = (Mi[0] * (Mi[4] * Mi[8] - Mi[5] * Mi[7]) - Mi[1] * (Mi[3] * Mi[8] - Mi[5] * Mi[6]) +
+            Mi[2] * (Mi[3] * Mi[7] - Mi[4] * Mi[6])) /
+           det;
+  }
+  for (int i = 0; i < 3; i++)
+    c[i] = (r->hi_SRm[i] -
+            (r->hi_SR[3 * i] * b[0] + r->hi_SR[3 * i + 1] * b[1] + r->hi_SR[3 * i + 2] * b[2])) /
+           W;
+  double cSRb = 0;
+  for (int i = 0; i < 3; i++)
+    cSRb += c[i] * (r->hi_SR[3 * i] * b[0] + r->hi_SR[3 * i + 1] * b[1] + r->hi_SR[3 * i + 2] * b[2]);
+  double res2 = (r->hi_Smm - 2.0 * (rs_v3_dot(c, r->hi_SRm) + rs_v3_dot(b, r->hi_Sm)) +
+                 W * rs_v3_dot(c, c) + 2.0 * cSRb + W * rs_v3_dot(b, b)) /
+                W;
+  double cn = rs_v3_norm(c);
+  r->hi_res = res2 > 0 ? sqrt(res2) / (cn > 0 ? cn : 1.0) : 0.0;
+  if (r->hi_res > HI_MAX_RES)
+    return;
+  /* and this very reading must agree with the model */
+  double pred[3], dm[3];
+  rs_q_rotate_inv(pred, r->qg, c);
+  rs_v3_add(pred, pred, b);
+  rs_v3_sub(dm, m, pred);
+  if (rs_v3_norm(dm) > HI_MAX_RES * cn)
+    return;
+  rs_v3_copy(r->hi_b, b);
+  r->hi_good = true;
+}
+
+static bool field_matches(const rs_est_robust_state *r, const rs_est_params *p, double n,
+                          double dip) {
+  return fabs(n - r->mag_norm_ref) <= p->mag_norm_tol * r->mag_norm_ref &&
+         fabs(dip - r->mag_dip_ref) <= p->mag_dip_tol;
 }
 
 static void mag_update(rs_est_robust_state *r, const rs_est_params *p, const double mag[3],
@@ -226,109 +436,181 @@ static void mag_update(rs_est_robust_state *r, const rs_est_params *p, const dou
   if (dt > p->max_gap)
     dt = p->max_gap;
   r->t_mag = t;
-  double n = rs_v3_norm(mag);
-  if (!(n > 0))
+  { static double tcut = -2; if (tcut == -2) { const char *e = getenv("RS_MAGCUT"); tcut = e ? atof(e) : -1; }
+    if (tcut > 0 && t > tcut && t < tcut + 57) return; }
+  double turned = r->turn_since_mag;
+  r->turn_since_mag = 0.0;
+  double n, dip, dir;
+  if (!(rs_v3_norm(mag) > 0))
     return;
-  double ql[4], mE[3];
-  rs_q_mul(ql, r->qinc, r->qg);
-  rs_q_rotate(mE, ql, mag);
-  double hor = sqrt(mE[0] * mE[0] + mE[1] * mE[1]);
-  if (hor < 1e-3 * n)
-    return; /* field vertical: no heading in it */
-  double dip = atan2(mE[2], hor);
-  double target = -atan2(mE[1], mE[0]);
-  if (!r->delta_set) {
-    r->delta = target;
-    r->delta_set = true;
+  if (!getenv("RS_NOHI"))
+  offset_fit(r, mag, dt);
+  if (!field_angles(r, mag, &n, &dip, &dir))
+    return;
+  double mI[3];
+  rs_q_rotate(mI, r->qg, mag);
+
+  if (!r->mag_lp_init) {
+    r->mag_norm_lp = n;
+    r->mag_dip_lp = dip;
+    r->mag_lp_init = true;
+  } else {
+    double a = alpha(dt, MAG_LP_TAU);
+    r->mag_norm_lp += a * (n - r->mag_norm_lp);
+    r->mag_dip_lp += a * (dip - r->mag_dip_lp);
   }
-  /* disturbance: compare strength and dip with the trusted field */
-  if (!r->mag_ref_set || r->t_run < p->rest_time) {
-    r->mag_norm_ref = n;
-    r->mag_dip_ref = dip;
+  if (!r->mag_ref_set) {
+    r->mag_norm_ref = r->mag_norm_lp;
+    r->mag_dip_ref = r->mag_dip_lp;
     r->mag_ref_set = true;
   }
-  bool off = fabs(n - r->mag_norm_ref) > p->mag_norm_tol * r->mag_norm_ref ||
-             fabs(dip - r->mag_dip_ref) > p->mag_dip_tol;
-  if (off) {
-    /* a steady new field (moved to another place) is accepted after a while */
-    bool same = fabs(n - r->mag_norm_cand) <= p->mag_norm_tol * r->mag_norm_cand &&
-                fabs(dip - r->mag_dip_cand) <= p->mag_dip_tol;
-    if (r->cand_for > 0 && same) {
-      r->cand_for += dt;
-      double a = alpha(dt, 1.0);
-      r->mag_norm_cand += a * (n - r->mag_norm_cand);
-      r->mag_dip_cand += a * (dip - r->mag_dip_cand);
-    } else {
-      r->mag_norm_cand = n;
-      r->mag_dip_cand = dip;
-      r->cand_for = dt > 0 ? dt : 1e-6;
-    }
-    if (r->cand_for >= p->mag_new_field) {
-      r->mag_norm_ref = r->mag_norm_cand;
-      r->mag_dip_ref = r->mag_dip_cand;
+  double nl = r->mag_norm_lp, dl = r->mag_dip_lp;
+  bool off = !field_matches(r, p, nl, dl);
+  /* A body-fixed offset the fit explains: the field without it. The
+   * offset the field had while it agreed closely with the reference
+   * (hi_b_ref) belongs to the reference (north was learned with it), so
+   * only a change of offset is a disturbance; one that large is removed
+   * even when the strength and dip happen to pass. */
+  r->hi_used = false;
+  bool close = fabs(nl - r->mag_norm_ref) <= 0.5 * p->mag_norm_tol * r->mag_norm_ref &&
+               fabs(dl - r->mag_dip_ref) <= 0.5 * p->mag_dip_tol;
+  if (r->hi_good && close && r->mag_steady_for >= HI_REF_STEADY) {
+    double a = alpha(dt, HI_TAU);
+    for (int i = 0; i < 3; i++)
+      r->hi_b_ref[i] += a * (r->hi_b[i] - r->hi_b_ref[i]);
+  }
+  double db[3];
+  rs_v3_sub(db, r->hi_b, r->hi_b_ref);
+  if (r->hi_good && rs_v3_norm(db) > HI_MIN_OFFSET * r->mag_norm_ref) {
+    double mc[3], nc, dc, dirc;
+    rs_v3_sub(mc, mag, db);
+    off = true;
+    if (field_angles(r, mc, &nc, &dc, &dirc) && field_matches(r, p, nc, dc)) {
       off = false;
+      nl = nc;
+      dl = dc;
+      dir = dirc;
+      r->hi_used = true;
+    }
+  }
+  double target = rs_wrap_pi(-dir + r->mag_heading_ref);
+  if (off) {
+    /* is it a new field? steady in the inertial frame while turning */
+    double dI[3];
+    rs_v3_sub(dI, mI, r->cand_I);
+    bool same = r->cand_set && fabs(nl - r->cand_norm) <= p->mag_norm_tol * r->cand_norm &&
+                fabs(dl - r->cand_dip) <= p->mag_dip_tol &&
+                rs_v3_norm(dI) <= MAG_CAND_TOL * r->cand_norm;
+    if (same) {
+      r->cand_for += dt;
+      r->cand_turn += turned;
+      double a = alpha(dt, 1.0);
+      r->cand_norm += a * (nl - r->cand_norm);
+      r->cand_dip += a * (dl - r->cand_dip);
+      for (int i = 0; i < 3; i++)
+        r->cand_I[i] += a * (mI[i] - r->cand_I[i]);
+    } else {
+      r->cand_set = true;
+      r->cand_norm = nl;
+      r->cand_dip = dl;
+      rs_v3_copy(r->cand_I, mI);
+      r->cand_for = 0.0;
+      r->cand_turn = 0.0;
+    }
+    if (r->cand_for >= p->mag_new_field && r->cand_turn >= p->mag_new_turn) {
+      /* accepted: the heading carries on from the gyro's */
+      r->mag_norm_ref = r->cand_norm;
+      r->mag_dip_ref = r->cand_dip;
+      if (r->delta_set)
+        r->mag_heading_ref = rs_wrap_pi(r->delta + dir);
+      target = rs_wrap_pi(-dir + r->mag_heading_ref);
+      off = false;
+      r->mag_steady_for = p->mag_min_steady;
     }
   }
   r->mag_disturbed = off;
   if (off) {
-    r->mag_undisturbed_for = 0;
+    r->mag_steady_for = 0.0;
     return;
   }
-  r->cand_for = 0;
-  r->mag_undisturbed_for += dt;
-  /* the trusted field follows slow changes */
-  double ar = alpha(dt, 10.0 * p->tau_mag);
-  r->mag_norm_ref += ar * (n - r->mag_norm_ref);
-  r->mag_dip_ref += ar * (dip - r->mag_dip_ref);
-  /* at rest the gyro adds nothing to average the field against */
-  double tau_nom = r->rest ? p->tau_mag_fast : interp_conf(r, p->tau_mag_fast, p->tau_mag);
-  double tau = r->t_run < tau_nom ? r->t_run : tau_nom;
-  if (tau < TAU_MIN)
-    tau = TAU_MIN;
-  double err = rs_wrap_pi(target - r->delta);
-  double step = alpha(dt, tau) * err;
-  r->delta = rs_wrap_pi(r->delta + step);
-  /* bias from the heading corrections: they lag the heading drift (the
-   * vertical's body axis dotted with db) through the first-order loop of
-   * tau, so that same average of the body-frame vertical maps them back */
-  double ub[3];
-  const double down[3] = {0, 0, 1};
-  rs_q_rotate_inv(ub, ql, down);
-  lp(r->vm, ub, alpha(dt, tau));
-  if (r->t_run > p->tau_mag && !r->rest && dt > 0) {
-    double n2 = rs_v3_dot(r->vm, r->vm);
-    n2 = n2 > NORM_FLOOR ? n2 : NORM_FLOOR;
-    double tb = tau_bias_moving(r, p);
-    if (tb < 2.0 * p->tau_mag) /* keeps this slower loop damped */
-      tb = 2.0 * p->tau_mag;
-    rs_v3_axpy(r->bias, -step / (tb * n2), r->vm);
-    clamp_bias(r->bias, p->bias_max);
+  r->cand_set = false;
+  r->mag_steady_for += dt;
+  if (r->mag_steady_for < p->mag_min_steady && r->delta_set)
+    return;
+  double ar = alpha(dt, MAG_REF_TAU);
+  r->mag_norm_ref += ar * (nl - r->mag_norm_ref);
+  r->mag_dip_ref += ar * (dl - r->mag_dip_ref);
+  if (!r->delta_set) {
+    r->delta = target;
+    r->delta_set = true;
+    r->n_mag = 1;
+    return;
   }
+  /* a first-order loop, averaging the first samples evenly */
+  r->n_mag++;
+  double k = alpha(dt, p->tau_mag);
+  if (k < 1.0 / (double)r->n_mag)
+    k = 1.0 / (double)r->n_mag;
+  r->delta = rs_wrap_pi(r->delta + k * rs_wrap_pi(target - r->delta));
+}
+
+/* The body rotation over the sample set, bias removed; qg_acc gets the
+ * attitude at the accelerometer's instant (mid-block for the firmware's
+ * block means). Returns false without gyro data. */
+static bool propagate(rs_est_robust_state *r, const rs_est_sample *s, double dt,
+                      double qg_acc[4], double w_now[3]) {
+  double rot[3];
+  if (!rs_est_rotation(s, dt, r->w_prev, getenv("RS_TRAP") ? r->have_w : false, rot, w_now)) {
+    rs_q_copy(qg_acc, r->qg);
+    return false;
+  }
+  double dq[4], part[3];
+  rs_v3_axpy(rot, -dt, r->bias);
+  r->turn_since_mag += rs_v3_norm(rot);
+  rs_q_copy(qg_acc, r->qg);
+  bool block = s->has_dangle && s->dangle_dt > 0;
+  if (block) {
+    /* the part of a gap before the block came first, then half the block */
+    double before = dt > s->dangle_dt ? dt - s->dangle_dt : 0.0;
+    rs_v3_scale(part, rot, (before + 0.5 * fmin(s->dangle_dt, dt)) / dt);
+    rs_q_from_rotvec(dq, part);
+    rs_q_mul(qg_acc, r->qg, dq);
+  }
+  rs_q_from_rotvec(dq, rot);
+  rs_q_mul(r->qg, r->qg, dq);
+  rs_q_normalize(r->qg);
+  if (!block)
+    rs_q_copy(qg_acc, r->qg);
+  rs_v3_copy(r->w_prev, w_now);
+  r->have_w = true;
+  return true;
 }
 
 bool rs_est_robust_update(rs_est_robust_state *r, const rs_est_params *p,
                           const rs_est_sample *s) {
   const double *acc = s->has_accel && rs_v3_finite(s->accel) ? s->accel : NULL;
   const double *mag = s->has_mag && rs_v3_finite(s->mag) ? s->mag : NULL;
-  double rot[3], w_now[3];
+  double w_now[3], rot[3];
   if (!r->started) {
     if (!acc)
       return false;
-    start(r, acc, mag, s->t);
+    start(r, p, acc, s->t);
     if (rs_est_rotation(s, 0.0, r->w_prev, false, rot, w_now)) {
       rs_v3_copy(r->w_prev, w_now);
       r->have_w = true;
     }
+    if (mag)
+      mag_update(r, p, mag, s->t);
     return false;
   }
   bool rate = (s->has_gyro && rs_v3_finite(s->gyro)) ||
               (s->has_dangle && rs_v3_finite(s->dangle) && s->dangle_dt > 0);
   if (!rate) {
     /* a field sample on its own (the magnetometer runs on its own clock):
-     * use it, and leave the gyro integration's time alone so the next
-     * block still covers its whole interval */
+     * used at its own instant, the attitude carried there by the last rate;
+     * the gyro integration's time is left alone so the next block still
+     * covers its whole interval */
     if (mag && fabs(s->t - r->t_prev) <= p->max_gap) {
-      /* the attitude at the field's instant: carried by the last rate */
       double qg[4], dq[4], w[3];
       rs_q_copy(qg, r->qg);
       if (r->have_w) {
@@ -347,56 +629,41 @@ bool rs_est_robust_update(rs_est_robust_state *r, const rs_est_params *p,
     return false; /* repeated or out-of-order time: nothing to integrate */
   if (dt > p->max_gap) {
     if (acc) {
-      double bias[3];
-      rs_v3_copy(bias, r->bias); /* the bias survives a restart */
-      start(r, acc, mag, s->t);
-      rs_v3_copy(r->bias, bias);
+      start(r, p, acc, s->t);
+      if (mag)
+        mag_update(r, p, mag, s->t);
     } else {
       r->started = false;
     }
     return true;
   }
-  bool have_rot = rs_est_rotation(s, dt, r->w_prev, r->have_w, rot, w_now);
-  /* where the body was when the accelerometer read: now, or for a block
-   * (the firmware's mean specific force beside its delta angle) half-way */
   double qg_acc[4];
-  if (have_rot) {
-    double dq[4], half[3];
-    rs_v3_axpy(rot, -dt, r->bias);
-    rs_q_copy(qg_acc, r->qg);
-    if (s->has_dangle && s->dangle_dt > 0) {
-      rs_v3_scale(half, rot, 0.5 * fmin(s->dangle_dt, dt) / dt);
-      rs_q_from_rotvec(dq, half);
-      rs_q_mul(qg_acc, r->qg, dq);
-      /* the part of a gap before the block came first */
-      if (dt > s->dangle_dt) {
-        rs_v3_scale(half, rot, (dt - s->dangle_dt) / dt);
-        rs_q_from_rotvec(dq, half);
-        rs_q_mul(qg_acc, qg_acc, dq);
-      }
-    }
-    rs_q_from_rotvec(dq, rot);
-    rs_q_mul(r->qg, r->qg, dq);
-    rs_q_normalize(r->qg);
-    if (!(s->has_dangle && s->dangle_dt > 0))
-      rs_q_copy(qg_acc, r->qg);
-    rs_v3_copy(r->w_prev, w_now);
-    r->have_w = true;
-  } else {
-    rs_q_copy(qg_acc, r->qg);
-  }
+  bool have_rot = propagate(r, s, dt, qg_acc, w_now);
   r->t_prev = s->t;
   r->t_run += dt;
+  bias_predict(r, p, dt);
   rest_detect(r, p, have_rot ? w_now : NULL, acc, dt);
-  if (r->rest && p->tau_bias_rest > 0) {
-    double b[3];
-    rs_v3_sub(b, r->gyr_lp, r->bias);
-    rs_v3_axpy(r->bias, alpha(dt, p->tau_bias_rest), b);
-    clamp_bias(r->bias, p->bias_max);
+  if (r->rest && p->bias_noise_rest > 0) {
+    const double I[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    double s2 = p->bias_noise_rest * p->bias_noise_rest;
+    bias_measure(r, p, I, r->gyr_lp, 3, s2 / dt);
   }
   if (acc)
     acc_update(r, p, acc, qg_acc, dt);
   if (mag)
     mag_update(r, p, mag, s->t);
+  rs_est_robust_debug(r, s->t);
   return false;
+}
+#include <stdio.h>
+#include <stdlib.h>
+void rs_est_robust_debug(const rs_est_robust_state *r, double t);
+void rs_est_robust_debug(const rs_est_robust_state *r, double t) {
+  static FILE *f; static int init;
+  if (!init) { init = 1; const char *e = getenv("RS_EST_DEBUG"); if (e) f = fopen(e, "w"); }
+  if (!f) return;
+  fprintf(f, "%.4f %d %d %.3f %.3f %.3f %.4f %.4f %.4f %.3f %.3f %.4f %.4f %.3f %.3f\n", t, r->rest, r->mag_disturbed,
+          r->mag_norm_lp, r->mag_dip_lp / RS_DEG, r->delta / RS_DEG, r->bias[0] / RS_DEG, r->bias[1] / RS_DEG, r->bias[2] / RS_DEG,
+          r->mag_norm_ref, r->mag_dip_ref / RS_DEG, sqrt(r->P[0]) / RS_DEG, sqrt(r->P[8]) / RS_DEG, r->mag_heading_ref / RS_DEG, r->cand_for);
+  fprintf(f, "HI %.4f %d %d %.3f %.4f %.2f %.2f %.2f\n", t, r->hi_good, r->hi_used, r->hi_turn, r->hi_res, r->hi_b[0], r->hi_b[1], r->hi_b[2]);
 }

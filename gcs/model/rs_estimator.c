@@ -4,6 +4,7 @@
 
 #include <math.h>
 #include <string.h>
+#include <stdlib.h>
 
 #include "rs_heading.h"
 #include "rs_quat.h"
@@ -24,20 +25,25 @@ void rs_est_params_default(rs_est_params *p) {
   p->mahony_ki = 0.0012;
   p->madgwick_beta = 0.12;
   p->tau_acc = 3.0;
-  p->tau_mag = 40.0;
-  p->tau_mag_fast = 5.0;
-  p->tau_bias = 300.0;
-  p->tau_bias_fast = 10.0;
-  p->rest_memory = 600.0;
-  p->tau_bias_rest = 2.0;
+  p->tau_mag = 9.0;
+  p->bias_sigma_init = 0.5 * RS_DEG;
+  p->bias_forget = 100.0;
+  p->bias_noise_motion = 0.1 * RS_DEG;
+  p->bias_noise_rest = 0.03 * RS_DEG;
+  p->bias_max = 0.5;
   p->rest_gyro = 2.0 * RS_DEG;
   p->rest_acc = 0.5;
   p->rest_time = 1.5;
   p->mag_norm_tol = 0.1;
   p->mag_dip_tol = 10.0 * RS_DEG;
   p->mag_new_field = 20.0;
-  p->acc_tol = 1.0;
-  p->bias_max = 0.5;
+  p->mag_new_turn = 90.0 * RS_DEG;
+  p->mag_min_steady = 0.5;
+  { const char *e;
+#define OV(name, scale) if ((e = getenv("RS_" #name))) p->name = atof(e) * scale;
+    OV(tau_acc, 1) OV(tau_mag, 1) OV(bias_sigma_init, RS_DEG) OV(bias_forget, 1) OV(bias_noise_motion, RS_DEG)
+    OV(bias_noise_rest, RS_DEG) OV(rest_gyro, RS_DEG) OV(rest_acc, 1) OV(rest_time, 1) OV(mag_norm_tol, 1)
+    OV(mag_dip_tol, RS_DEG) OV(mag_new_field, 1) OV(mag_new_turn, RS_DEG) OV(mag_min_steady, 1) }
 }
 
 const char *rs_est_name(rs_est_kind kind) {
@@ -282,7 +288,7 @@ bool rs_est_quat(const rs_est *e, double q[4]) {
   if (e->kind == RS_EST_ROBUST) {
     const rs_est_robust_state *r = &e->u.r;
     double a[4], z[4];
-    rs_q_mul(a, r->qinc, r->qg);
+    rs_q_mul(a, r->qa, r->qg);
     const double axis[3] = {0, 0, 1};
     rs_q_from_axis_angle(z, axis, r->delta);
     rs_q_mul(q, z, a);

@@ -75,22 +75,25 @@ typedef struct {
   double madgwick_beta;
   bool madgwick_xio;
   /* robust filter (rs_est_robust.c explains each) */
-  double tau_acc;        /* s, accelerometer averaging in the inertial frame */
-  double tau_mag;        /* s, heading correction with the bias known */
-  double tau_mag_fast;   /* s, the same with the bias unknown */
-  double tau_bias;       /* s, gyro bias learning while moving, after a rest */
-  double tau_bias_fast;  /* s, the same with the bias unknown */
-  double rest_memory;    /* s, how long a rest's bias is trusted */
-  double tau_bias_rest;  /* s, gyro bias learning at rest */
-  double rest_gyro;      /* rad/s, rest threshold on the gyro deviation */
-  double rest_acc;       /* m/s^2, rest threshold on the accelerometer deviation */
-  double rest_time;      /* s of stillness before the rest state is entered */
-  double mag_norm_tol;   /* fraction of the reference field strength */
-  double mag_dip_tol;    /* rad, tolerated change of the field's dip */
-  double mag_new_field;  /* s of a steady new field before it is accepted */
-  double acc_tol;        /* fraction of g: samples further from 1 g are
-                            left out (shocks, clipping) */
-  double bias_max;       /* rad/s, bound on the estimated gyro bias */
+  double tau_acc;          /* s, specific-force averaging in the inertial frame */
+  double tau_mag;          /* s, heading correction from the field */
+  double bias_sigma_init;  /* rad/s, gyro bias uncertainty at the start */
+  double bias_forget;      /* s, an unobserved bias is forgotten back to
+                              bias_sigma_init over this time */
+  double bias_noise_motion;/* rad/s * sqrt(s), accelerometer-based bias
+                              measurement noise while moving */
+  double bias_noise_rest;  /* rad/s * sqrt(s), the same at rest */
+  double bias_max;         /* rad/s, bound on the estimated gyro bias */
+  double rest_gyro;        /* rad/s, rest threshold on the gyro deviation */
+  double rest_acc;         /* m/s^2, rest threshold on the accelerometer deviation */
+  double rest_time;        /* s of stillness before the rest state is entered */
+  double mag_norm_tol;     /* fraction of the reference field strength */
+  double mag_dip_tol;      /* rad, tolerated change of the field's dip */
+  double mag_new_field;    /* s of a steady new field (while turning) before
+                              it is accepted */
+  double mag_new_turn;     /* rad the body must turn while a new field is
+                              steady in the inertial frame */
+  double mag_min_steady;   /* s undisturbed before the field corrects again */
 } rs_est_params;
 
 typedef struct {
@@ -106,36 +109,60 @@ typedef struct {
   bool mag_fresh;     /* ... waiting for the next accelerometer sample */
 } rs_est_simple;
 
+/* Two first-order stages in series (a critically damped second-order
+ * low-pass), n channels; before its time constant has elapsed once it is
+ * the running mean of everything since the start. */
+typedef struct {
+  double s1[9], s2[9];
+  double t_fill; /* s of input so far, while still averaging */
+  unsigned long n_fill;
+} rs_est_lp2;
+
 typedef struct {
   double t_prev;
   bool started;
-  double t_run;       /* s since the (re)start: converges faster early on */
-  double qg[4];       /* body -> inertial frame, gyro only */
-  double qinc[4];     /* inertial -> levelled frame, accelerometer */
-  double delta;       /* rad, heading offset about the earth z axis */
+  double t_run;      /* s since the (re)start */
+  double qg[4];      /* body -> inertial frame, the gyro alone */
+  double qa[4];      /* inertial -> levelled frame, from the accelerometer */
+  double delta;      /* rad, heading of the levelled frame about the vertical */
   bool delta_set;
-  double lp1[3], lp2[3]; /* two first-order stages: the averaged specific
-                            force in the inertial frame */
-  double mr1[9], mr2[9]; /* R(qg) averaged like the specific force */
-  double vm[3];          /* body-frame vertical averaged like the heading */
+  unsigned long n_mag; /* field samples used since the start */
   double w_prev[3];
   bool have_w;
+  /* the accelerometer's average in the inertial frame, and for the bias
+   * estimate the same average of R(body -> levelled) and of R b */
+  rs_est_lp2 acc_lp, rot_lp, rb_lp;
+  /* the heading loop's first-order averages of the same (vertical row) */
+  double rot_lp_mag[3], rb_lp_mag;
+  /* gyro bias and its covariance */
   double bias[3];
+  double P[9];
   /* rest detection */
-  double gyr_lp[3], acc_lp[3];
+  double gyr_lp[3], acc_lp_rest[3];
   bool rest_lp_init;
   double still_for; /* s the sensors have been still */
   bool rest;
-  double bias_conf;   /* 0..1, how well the bias is known */
-  /* magnetic disturbance */
-  double mag_norm_ref, mag_dip_ref; /* the trusted field */
+  /* the magnetic field: reference, current, candidate */
+  double mag_norm_ref, mag_dip_ref;
   bool mag_ref_set;
-  double mag_norm_cand, mag_dip_cand, cand_for; /* a candidate new field */
+  double mag_norm_lp, mag_dip_lp;
+  bool mag_lp_init;
   bool mag_disturbed;
-  double mag_undisturbed_for; /* s */
-  double t_mag;               /* time of the last field sample */
-  double acc_weight; /* 0..1, how much the last accelerometer was trusted */
+  double mag_steady_for;   /* s undisturbed */
+  double cand_norm, cand_dip, cand_I[3]; /* a candidate new field */
+  double cand_for, cand_turn;            /* s steady, rad turned meanwhile */
+  double mag_heading_ref;  /* rad, the reference field's horizontal direction
+                              from north (0 for the first field) */
+  bool cand_set;
+  double t_mag;            /* time of the last field sample */
+  /* the body-fixed offset fit's running sums and result */
+  double hi_W, hi_SR[9], hi_SRm[3], hi_Sm[3], hi_Smm;
+  double hi_b[3], hi_turn, hi_res;
+  double hi_b_ref[3]; /* the offset the trusted field had */
+  bool hi_good, hi_used;
+  double turn_since_mag;   /* rad the body turned since the last field sample */
 } rs_est_robust_state;
+
 
 typedef struct {
   rs_est_kind kind;
