@@ -49,11 +49,9 @@
  */
 #include <math.h>
 #include <string.h>
-#include <stdlib.h>
 
 #include "rs_estimator.h"
 #include "rs_quat.h"
-void rs_est_robust_debug(const rs_est_robust_state *r, double t);
 
 /* gyro and accelerometer smoothing for the rest detector */
 #define REST_LP_TAU 0.5
@@ -64,17 +62,16 @@ void rs_est_robust_debug(const rs_est_robust_state *r, double t);
 /* a candidate field is steady while its inertial-frame vector stays within
  * this fraction of its strength (about 8 degrees) */
 #define MAG_CAND_TOL 0.15
-/* how much slower a bias along the vertical is forgotten */
-#define BIAS_VERTICAL_FORGET 1e-4
+/* how much slower the bias about the vertical may drift (see bias_predict) */
+#define BIAS_VERTICAL_WALK 1e-4
 /* the body-fixed offset fit (offset_fit): its memory, the least turn it
  * needs, the largest residual it may leave (of the field strength), and
  * the smallest offset worth removing (of the field strength) */
-#define HI_TAU 10.0
+#define HI_TAU 7.0
 #define HI_MIN_TURN 0.15
-#define HI_MAX_RES 0.1
-#define HI_MIN_OFFSET 0.1
-/* s the field must have been trusted before its offset joins the reference */
-#define HI_REF_STEADY 3.0
+#define HI_MAX_RES 0.12
+#define HI_MIN_OFFSET 0.05
+#define HI_MAX_RES_RATIO 0.7
 
 static double alpha(double dt, double tau) {
   return tau > 0 ? 1.0 - exp(-dt / tau) : 1.0;
@@ -207,18 +204,19 @@ static void bias_measure(rs_est_robust_state *r, const rs_est_params *p, const d
       r->P[3 * i + j] = 0.5 * (P[3 * i + j] + P[3 * j + i]);
 }
 
-/* The bias drifts: its uncertainty grows back towards the initial one over
- * bias_forget (never beyond it). Only in the horizontal plane of the
- * levelled frame, which the accelerometer observes: uncertainty that grew
- * where nothing measures it would let the noise of other measurements
- * leak in (a vertical bias is measured only by turning, or the heading). */
+/* The bias drifts (a random walk of bias_walk), so its uncertainty grows,
+ * up to the initial one. Only in the horizontal plane of the levelled
+ * frame, which the accelerometer observes: uncertainty grown where nothing
+ * measures it would let the noise of other measurements leak in through
+ * their correlations (the bias about the vertical is measured only as the
+ * body turns). */
 static void bias_predict(rs_est_robust_state *r, const rs_est_params *p, double dt) {
   double v0 = p->bias_sigma_init * p->bias_sigma_init;
-  double q = p->bias_forget > 0 ? v0 / p->bias_forget * dt : 0.0;
+  double q = p->bias_walk * p->bias_walk * dt;
   double qL[4], R[9];
   rs_q_mul(qL, r->qa, r->qg);
   rs_q_to_dcm(R, qL);
-  const double w[3] = {q, q, q * BIAS_VERTICAL_FORGET};
+  const double w[3] = {q, q, q * BIAS_VERTICAL_WALK};
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++) {
       double s = 0;
@@ -410,7 +408,13 @@ static void offset_fit(rs_est_robust_state *r, const double m[3], double dt) {
                 W;
   double cn = rs_v3_norm(c);
   r->hi_res = res2 > 0 ? sqrt(res2) / (cn > 0 ? cn : 1.0) : 0.0;
-  if (r->hi_res > HI_MAX_RES)
+  /* the same without an offset: c alone, the mean of R m */
+  double res02 = (r->hi_Smm - rs_v3_dot(r->hi_SRm, r->hi_SRm) / W) / W;
+  r->hi_res0 = res02 > 0 ? sqrt(res02) / (cn > 0 ? cn : 1.0) : 0.0;
+  /* a good fit, and the offset must explain at least half of what the
+   * readings vary by beyond a field constant in the inertial frame (a
+   * disturbance fixed in space rather than to the body fits much worse) */
+  if (r->hi_res > HI_MAX_RES || r->hi_res > HI_MAX_RES_RATIO * r->hi_res0)
     return;
   /* and this very reading must agree with the model */
   double pred[3], dm[3];
@@ -436,14 +440,11 @@ static void mag_update(rs_est_robust_state *r, const rs_est_params *p, const dou
   if (dt > p->max_gap)
     dt = p->max_gap;
   r->t_mag = t;
-  { static double tcut = -2; if (tcut == -2) { const char *e = getenv("RS_MAGCUT"); tcut = e ? atof(e) : -1; }
-    if (tcut > 0 && t > tcut && t < tcut + 57) return; }
   double turned = r->turn_since_mag;
   r->turn_since_mag = 0.0;
   double n, dip, dir;
   if (!(rs_v3_norm(mag) > 0))
     return;
-  if (!getenv("RS_NOHI"))
   offset_fit(r, mag, dt);
   if (!field_angles(r, mag, &n, &dip, &dir))
     return;
@@ -466,24 +467,12 @@ static void mag_update(rs_est_robust_state *r, const rs_est_params *p, const dou
   }
   double nl = r->mag_norm_lp, dl = r->mag_dip_lp;
   bool off = !field_matches(r, p, nl, dl);
-  /* A body-fixed offset the fit explains: the field without it. The
-   * offset the field had while it agreed closely with the reference
-   * (hi_b_ref) belongs to the reference (north was learned with it), so
-   * only a change of offset is a disturbance; one that large is removed
-   * even when the strength and dip happen to pass. */
+  /* A body-fixed offset the fit explains: the field without it. Such an
+   * offset is a disturbance however the strength and dip happen to fall. */
   r->hi_used = false;
-  bool close = fabs(nl - r->mag_norm_ref) <= 0.5 * p->mag_norm_tol * r->mag_norm_ref &&
-               fabs(dl - r->mag_dip_ref) <= 0.5 * p->mag_dip_tol;
-  if (r->hi_good && close && r->mag_steady_for >= HI_REF_STEADY) {
-    double a = alpha(dt, HI_TAU);
-    for (int i = 0; i < 3; i++)
-      r->hi_b_ref[i] += a * (r->hi_b[i] - r->hi_b_ref[i]);
-  }
-  double db[3];
-  rs_v3_sub(db, r->hi_b, r->hi_b_ref);
-  if (r->hi_good && rs_v3_norm(db) > HI_MIN_OFFSET * r->mag_norm_ref) {
+  if (r->hi_good && rs_v3_norm(r->hi_b) > HI_MIN_OFFSET * r->mag_norm_ref) {
     double mc[3], nc, dc, dirc;
-    rs_v3_sub(mc, mag, db);
+    rs_v3_sub(mc, mag, r->hi_b);
     off = true;
     if (field_angles(r, mc, &nc, &dc, &dirc) && field_matches(r, p, nc, dc)) {
       off = false;
@@ -560,7 +549,7 @@ static void mag_update(rs_est_robust_state *r, const rs_est_params *p, const dou
 static bool propagate(rs_est_robust_state *r, const rs_est_sample *s, double dt,
                       double qg_acc[4], double w_now[3]) {
   double rot[3];
-  if (!rs_est_rotation(s, dt, r->w_prev, getenv("RS_TRAP") ? r->have_w : false, rot, w_now)) {
+  if (!rs_est_rotation(s, dt, r->w_prev, false, rot, w_now)) {
     rs_q_copy(qg_acc, r->qg);
     return false;
   }
@@ -652,18 +641,5 @@ bool rs_est_robust_update(rs_est_robust_state *r, const rs_est_params *p,
     acc_update(r, p, acc, qg_acc, dt);
   if (mag)
     mag_update(r, p, mag, s->t);
-  rs_est_robust_debug(r, s->t);
   return false;
-}
-#include <stdio.h>
-#include <stdlib.h>
-void rs_est_robust_debug(const rs_est_robust_state *r, double t);
-void rs_est_robust_debug(const rs_est_robust_state *r, double t) {
-  static FILE *f; static int init;
-  if (!init) { init = 1; const char *e = getenv("RS_EST_DEBUG"); if (e) f = fopen(e, "w"); }
-  if (!f) return;
-  fprintf(f, "%.4f %d %d %.3f %.3f %.3f %.4f %.4f %.4f %.3f %.3f %.4f %.4f %.3f %.3f\n", t, r->rest, r->mag_disturbed,
-          r->mag_norm_lp, r->mag_dip_lp / RS_DEG, r->delta / RS_DEG, r->bias[0] / RS_DEG, r->bias[1] / RS_DEG, r->bias[2] / RS_DEG,
-          r->mag_norm_ref, r->mag_dip_ref / RS_DEG, sqrt(r->P[0]) / RS_DEG, sqrt(r->P[8]) / RS_DEG, r->mag_heading_ref / RS_DEG, r->cand_for);
-  fprintf(f, "HI %.4f %d %d %.3f %.4f %.2f %.2f %.2f\n", t, r->hi_good, r->hi_used, r->hi_turn, r->hi_res, r->hi_b[0], r->hi_b[1], r->hi_b[2]);
 }

@@ -4,7 +4,6 @@
 
 #include <math.h>
 #include <string.h>
-#include <stdlib.h>
 
 #include "rs_heading.h"
 #include "rs_quat.h"
@@ -27,7 +26,7 @@ void rs_est_params_default(rs_est_params *p) {
   p->tau_acc = 3.0;
   p->tau_mag = 9.0;
   p->bias_sigma_init = 0.5 * RS_DEG;
-  p->bias_forget = 100.0;
+  p->bias_walk = 0.005 * RS_DEG;
   p->bias_noise_motion = 0.1 * RS_DEG;
   p->bias_noise_rest = 0.03 * RS_DEG;
   p->bias_max = 0.5;
@@ -39,11 +38,6 @@ void rs_est_params_default(rs_est_params *p) {
   p->mag_new_field = 20.0;
   p->mag_new_turn = 90.0 * RS_DEG;
   p->mag_min_steady = 0.5;
-  { const char *e;
-#define OV(name, scale) if ((e = getenv("RS_" #name))) p->name = atof(e) * scale;
-    OV(tau_acc, 1) OV(tau_mag, 1) OV(bias_sigma_init, RS_DEG) OV(bias_forget, 1) OV(bias_noise_motion, RS_DEG)
-    OV(bias_noise_rest, RS_DEG) OV(rest_gyro, RS_DEG) OV(rest_acc, 1) OV(rest_time, 1) OV(mag_norm_tol, 1)
-    OV(mag_dip_tol, RS_DEG) OV(mag_new_field, 1) OV(mag_new_turn, RS_DEG) OV(mag_min_steady, 1) }
 }
 
 const char *rs_est_name(rs_est_kind kind) {

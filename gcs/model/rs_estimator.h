@@ -78,8 +78,8 @@ typedef struct {
   double tau_acc;          /* s, specific-force averaging in the inertial frame */
   double tau_mag;          /* s, heading correction from the field */
   double bias_sigma_init;  /* rad/s, gyro bias uncertainty at the start */
-  double bias_forget;      /* s, an unobserved bias is forgotten back to
-                              bias_sigma_init over this time */
+  double bias_walk;        /* rad/s/sqrt(s), how fast the bias may drift
+                              (its random walk; never beyond bias_sigma_init) */
   double bias_noise_motion;/* rad/s * sqrt(s), accelerometer-based bias
                               measurement noise while moving */
   double bias_noise_rest;  /* rad/s * sqrt(s), the same at rest */
@@ -157,8 +157,7 @@ typedef struct {
   double t_mag;            /* time of the last field sample */
   /* the body-fixed offset fit's running sums and result */
   double hi_W, hi_SR[9], hi_SRm[3], hi_Sm[3], hi_Smm;
-  double hi_b[3], hi_turn, hi_res;
-  double hi_b_ref[3]; /* the offset the trusted field had */
+  double hi_b[3], hi_turn, hi_res, hi_res0;
   bool hi_good, hi_used;
   double turn_since_mag;   /* rad the body turned since the last field sample */
 } rs_est_robust_state;
