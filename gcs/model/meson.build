@@ -12,6 +12,7 @@ model_sources = files(
   'rs_estimator.c',
   'rs_est_classic.c',
   'rs_est_robust.c',
+  'rs_est_offline.c',
   'rs_compare.c',
   'rs_synth.c',
   'rs_model_io.c',

@@ -72,6 +72,15 @@
 #define HI_MAX_RES 0.12
 #define HI_MIN_OFFSET 0.05
 #define HI_MAX_RES_RATIO 0.7
+/* The heading's uncertainty (heading_sigma, rad): while a clean field
+ * corrects it, with a field whose offset was removed, before any field;
+ * and how fast it grows with the gyro alone (rad/s: the drift of a gyro in
+ * brisk motion, its scale and the bias left). The offline estimator
+ * weighs its two directions by it. */
+#define HEADING_SIGMA_FIELD (1.0 * RS_DEG)
+#define HEADING_SIGMA_OFFSET (3.0 * RS_DEG)
+#define HEADING_SIGMA_NONE RS_PI
+#define HEADING_DRIFT (0.05 * RS_DEG)
 
 static double alpha(double dt, double tau) {
   return tau > 0 ? 1.0 - exp(-dt / tau) : 1.0;
@@ -114,6 +123,11 @@ void rs_est_robust_reset(rs_est_robust_state *r) {
   rs_q_identity(r->qa);
 }
 
+void rs_est_robust_seed_bias(rs_est_robust_state *r, const double bias[3], const double P[9]) {
+  memcpy(r->bias, bias, sizeof r->bias);
+  memcpy(r->P, P, sizeof r->P);
+}
+
 /* (Re)start from one accelerometer sample: the inertial frame is the body
  * at this instant, qa levels it, the heading waits for the field. The bias
  * and its covariance are kept by the caller across a restart. */
@@ -137,6 +151,7 @@ static void start(rs_est_robust_state *r, const rs_est_params *p, const double a
     rs_q_from_two_vectors(r->qa, a, up);
   r->t_prev = t;
   r->t_mag = t;
+  r->heading_sigma = HEADING_SIGMA_NONE;
   r->started = true;
 }
 
@@ -533,6 +548,7 @@ static void mag_update(rs_est_robust_state *r, const rs_est_params *p, const dou
     r->delta = target;
     r->delta_set = true;
     r->n_mag = 1;
+    r->heading_sigma = HEADING_SIGMA_FIELD;
     return;
   }
   /* a first-order loop, averaging the first samples evenly */
@@ -541,6 +557,8 @@ static void mag_update(rs_est_robust_state *r, const rs_est_params *p, const dou
   if (k < 1.0 / (double)r->n_mag)
     k = 1.0 / (double)r->n_mag;
   r->delta = rs_wrap_pi(r->delta + k * rs_wrap_pi(target - r->delta));
+  /* a field with an offset removed is a weaker reference than a clean one */
+  r->heading_sigma = fmin(r->heading_sigma, r->hi_used ? HEADING_SIGMA_OFFSET : HEADING_SIGMA_FIELD);
 }
 
 /* The body rotation over the sample set, bias removed; qg_acc gets the
@@ -630,6 +648,7 @@ bool rs_est_robust_update(rs_est_robust_state *r, const rs_est_params *p,
   bool have_rot = propagate(r, s, dt, qg_acc, w_now);
   r->t_prev = s->t;
   r->t_run += dt;
+  r->heading_sigma += HEADING_DRIFT * dt;
   bias_predict(r, p, dt);
   rest_detect(r, p, have_rot ? w_now : NULL, acc, dt);
   if (r->rest && p->bias_noise_rest > 0) {

@@ -14,6 +14,7 @@ static const char *const names[RS_EST_COUNT] = {
   [RS_EST_MAHONY] = "mahony",
   [RS_EST_MADGWICK] = "madgwick",
   [RS_EST_ROBUST] = "robust",
+  [RS_EST_OFFLINE] = "offline",
 };
 
 void rs_est_params_default(rs_est_params *p) {
@@ -34,7 +35,7 @@ void rs_est_params_default(rs_est_params *p) {
   p->rest_acc = 0.5;
   p->rest_time = 1.5;
   p->mag_norm_tol = 0.1;
-  p->mag_dip_tol = 10.0 * RS_DEG;
+  p->mag_dip_tol = 6.0 * RS_DEG;
   p->mag_new_field = 20.0;
   p->mag_new_turn = 90.0 * RS_DEG;
   p->mag_min_steady = 0.5;
@@ -101,7 +102,7 @@ void rs_est_init(rs_est *e, rs_est_kind kind, const rs_est_params *p) {
     e->p = *p;
   else
     rs_est_params_default(&e->p);
-  if (kind == RS_EST_ROBUST)
+  if (rs_est_kind_is_robust(kind))
     rs_est_robust_reset(&e->u.r);
   else
     rs_q_identity(e->u.s.q);
@@ -270,7 +271,7 @@ bool rs_est_update(rs_est *e, const rs_est_sample *s) {
   if (!sample_usable(s))
     return false;
   e->updates++;
-  if (e->kind == RS_EST_ROBUST) {
+  if (rs_est_kind_is_robust(e->kind)) {
     if (rs_est_robust_update(&e->u.r, &e->p, s))
       e->restarts++;
     return true;
@@ -279,7 +280,7 @@ bool rs_est_update(rs_est *e, const rs_est_sample *s) {
 }
 
 bool rs_est_quat(const rs_est *e, double q[4]) {
-  if (e->kind == RS_EST_ROBUST) {
+  if (rs_est_kind_is_robust(e->kind)) {
     const rs_est_robust_state *r = &e->u.r;
     double a[4], z[4];
     rs_q_mul(a, r->qa, r->qg);
@@ -300,7 +301,7 @@ bool rs_est_quat(const rs_est *e, double q[4]) {
 }
 
 void rs_est_bias(const rs_est *e, double b[3]) {
-  if (e->kind == RS_EST_ROBUST)
+  if (rs_est_kind_is_robust(e->kind))
     rs_v3_copy(b, e->u.r.bias);
   else if (e->kind == RS_EST_MAHONY)
     rs_v3_scale(b, e->u.s.bias, -1.0); /* the integral term adds the opposite */
@@ -309,9 +310,9 @@ void rs_est_bias(const rs_est *e, double b[3]) {
 }
 
 bool rs_est_at_rest(const rs_est *e) {
-  return e->kind == RS_EST_ROBUST && e->u.r.rest;
+  return rs_est_kind_is_robust(e->kind) && e->u.r.rest;
 }
 
 bool rs_est_mag_rejected(const rs_est *e) {
-  return e->kind == RS_EST_ROBUST && e->u.r.mag_disturbed;
+  return rs_est_kind_is_robust(e->kind) && e->u.r.mag_disturbed;
 }

@@ -38,6 +38,7 @@
 #pragma once
 
 #include <stdbool.h>
+#include <stddef.h>
 
 typedef struct {
   double t; /* s */
@@ -59,8 +60,12 @@ typedef enum {
   RS_EST_ACCMAG,    /* accelerometer and magnetometer alone, no memory */
   RS_EST_MAHONY,    /* Mahony's explicit complementary filter */
   RS_EST_MADGWICK,  /* Madgwick's gradient-descent filter (reference) */
-  RS_EST_ROBUST,    /* ours: earth-frame accelerometer averaging, bias,
-                       rest detection, disturbance rejection */
+  RS_EST_ROBUST,    /* ours (the default): inertial-frame accelerometer
+                       averaging, gyro bias filter, rest detection, magnetic
+                       disturbance rejection and body-fixed offset removal */
+  RS_EST_OFFLINE,   /* ours over a whole recording (rs_est_offline): the
+                       robust filter forward and backward, combined; fed
+                       sample by sample it is the robust filter */
   RS_EST_COUNT
 } rs_est_kind;
 
@@ -155,6 +160,7 @@ typedef struct {
                               from north (0 for the first field) */
   bool cand_set;
   double t_mag;            /* time of the last field sample */
+  double heading_sigma;    /* rad, how well the heading is known */
   /* the body-fixed offset fit's running sums and result */
   double hi_W, hi_SR[9], hi_SRm[3], hi_Sm[3], hi_Smm;
   double hi_b[3], hi_turn, hi_res, hi_res0;
@@ -190,8 +196,22 @@ void rs_est_bias(const rs_est *e, double b[3]);
 bool rs_est_at_rest(const rs_est *e);
 bool rs_est_mag_rejected(const rs_est *e);
 
+/* True for the robust filter and the offline estimator (which shares its
+ * state: sample by sample it is the robust filter). */
+static inline bool rs_est_kind_is_robust(rs_est_kind kind) {
+  return kind == RS_EST_ROBUST || kind == RS_EST_OFFLINE;
+}
+
+/* The offline estimator: the attitude at every one of n sample sets from
+ * the whole recording (s in time order, as rs_est_update takes them).
+ * started[i] (may be NULL) says whether q[i] is an estimate. False when
+ * out of memory. */
+bool rs_est_offline(const rs_est_sample *s, size_t n, const rs_est_params *p, double (*q)[4],
+                    bool *started);
+
 const char *rs_est_name(rs_est_kind kind);
-/* "strapdown", "accmag", "mahony", "madgwick", "robust" (also "best");
+/* "strapdown", "accmag", "mahony", "madgwick", "robust" (also "best"),
+ * "offline";
  * returns -1 when unknown. */
 int rs_est_kind_from_name(const char *name);
 
@@ -210,6 +230,9 @@ void rs_est_mahony_step(rs_est_simple *s, const rs_est_params *p, const double w
 void rs_est_madgwick_step(rs_est_simple *s, const rs_est_params *p, const double w[3],
                           const double *acc, const double *mag, double dt);
 void rs_est_robust_reset(rs_est_robust_state *r);
+/* Start the robust filter with a known gyro bias (rad/s) and its
+ * covariance (rad^2/s^2, row major), as the offline passes hand on. */
+void rs_est_robust_seed_bias(rs_est_robust_state *r, const double bias[3], const double P[9]);
 /* returns true when a long gap made it restart */
 bool rs_est_robust_update(rs_est_robust_state *r, const rs_est_params *p,
                           const rs_est_sample *s);

@@ -42,6 +42,20 @@ bool rs_model_run(const rs_model_input *in, const rs_model_truth *truth, rs_est_
     if (!res->q)
       return false;
   }
+  /* the offline estimator sees the whole recording first */
+  double(*qoff)[4] = NULL;
+  bool *qok = NULL;
+  if (kind == RS_EST_OFFLINE) {
+    qoff = malloc((in->n ? in->n : 1) * sizeof *qoff);
+    qok = malloc((in->n ? in->n : 1) * sizeof *qok);
+    if (!qoff || !qok || !rs_est_offline(in->s, in->n, &o->params, qoff, qok)) {
+      free(qoff);
+      free(qok);
+      free(res->q);
+      res->q = NULL;
+      return false;
+    }
+  }
   rs_est e;
   rs_est_init(&e, kind, &o->params);
   rs_residual meas, tru;
@@ -57,8 +71,14 @@ bool rs_model_run(const rs_model_input *in, const rs_model_truth *truth, rs_est_
   for (size_t i = 0; i < in->n; i++) {
     const rs_est_sample *s = &in->s[i];
     double q[4], qm[4];
-    rs_est_update(&e, s);
-    bool started = rs_est_quat(&e, q);
+    bool started;
+    if (qoff) {
+      rs_q_copy(q, qoff[i]);
+      started = qok[i];
+    } else {
+      rs_est_update(&e, s);
+      started = rs_est_quat(&e, q);
+    }
     if (keep_q)
       rs_q_copy(res->q[i], q);
     /* the measured attitude: a field that came on its own counts with the
@@ -90,6 +110,13 @@ bool rs_model_run(const rs_model_input *in, const rs_model_truth *truth, rs_est_
   res->has_truth = truth != NULL;
   if (truth)
     rs_residual_summary_get(&tru, &res->vs_truth);
+  if (qoff) {
+    /* the forward pass's restarts and bias stand for the estimator's */
+    for (size_t i = 0; i < in->n; i++)
+      rs_est_update(&e, &in->s[i]);
+  }
+  free(qoff);
+  free(qok);
   res->restarts = e.restarts;
   rs_est_bias(&e, res->bias);
   return true;
