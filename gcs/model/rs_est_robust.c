@@ -40,9 +40,9 @@
  * been steady in the inertial frame for mag_new_field seconds while the
  * body turned at least mag_new_turn: a field fixed to the body (a magnet
  * or iron on the rig) turns with the body, so it never passes that test,
- * whereas the Earth's field in a new place does. The heading carries on
- * smoothly across such a change (the gyro knew it better than the new
- * field did).
+ * whereas the Earth's field in a new place does. Until the inclination
+ * has settled after a start the reference is the mean field so far (a rig
+ * started while moving would otherwise learn a wrong dip).
  *
  * Time: every rate uses the actual dt; gaps up to max_gap are bridged with
  * the gyro; a longer one restarts the attitude but keeps the bias.
@@ -475,13 +475,17 @@ static void mag_update(rs_est_robust_state *r, const rs_est_params *p, const dou
     r->mag_norm_lp += a * (n - r->mag_norm_lp);
     r->mag_dip_lp += a * (dip - r->mag_dip_lp);
   }
-  if (!r->mag_ref_set) {
-    r->mag_norm_ref = r->mag_norm_lp;
-    r->mag_dip_ref = r->mag_dip_lp;
-    r->mag_ref_set = true;
-  }
+  /* The reference: until the inclination has settled (the first tau_acc
+   * after a start, when the rig may be moving) the mean of the field so
+   * far, judged by nothing; then the learned field. */
   double nl = r->mag_norm_lp, dl = r->mag_dip_lp;
-  bool off = !field_matches(r, p, nl, dl);
+  bool settling = r->t_run < p->tau_acc;
+  if (settling) {
+    r->mag_ref_n++;
+    r->mag_norm_ref += (nl - r->mag_norm_ref) / (double)r->mag_ref_n;
+    r->mag_dip_ref += (dl - r->mag_dip_ref) / (double)r->mag_ref_n;
+  }
+  bool off = !settling && !field_matches(r, p, nl, dl);
   /* A body-fixed offset the fit explains: the field without it. Such an
    * offset is a disturbance however the strength and dip happen to fall. */
   r->hi_used = false;
@@ -497,7 +501,7 @@ static void mag_update(rs_est_robust_state *r, const rs_est_params *p, const dou
       r->hi_used = true;
     }
   }
-  double target = rs_wrap_pi(-dir + r->mag_heading_ref);
+  double target = -dir;
   if (off) {
     /* is it a new field? steady in the inertial frame while turning */
     double dI[3];
@@ -522,12 +526,9 @@ static void mag_update(rs_est_robust_state *r, const rs_est_params *p, const dou
       r->cand_turn = 0.0;
     }
     if (r->cand_for >= p->mag_new_field && r->cand_turn >= p->mag_new_turn) {
-      /* accepted: the heading carries on from the gyro's */
+      /* accepted: its horizontal direction is north from now on */
       r->mag_norm_ref = r->cand_norm;
       r->mag_dip_ref = r->cand_dip;
-      if (r->delta_set)
-        r->mag_heading_ref = rs_wrap_pi(r->delta + dir);
-      target = rs_wrap_pi(-dir + r->mag_heading_ref);
       off = false;
       r->mag_steady_for = p->mag_min_steady;
     }

@@ -149,15 +149,13 @@ typedef struct {
   bool rest;
   /* the magnetic field: reference, current, candidate */
   double mag_norm_ref, mag_dip_ref;
-  bool mag_ref_set;
+  unsigned long mag_ref_n; /* field samples in the reference while settling */
   double mag_norm_lp, mag_dip_lp;
   bool mag_lp_init;
   bool mag_disturbed;
   double mag_steady_for;   /* s undisturbed */
   double cand_norm, cand_dip, cand_I[3]; /* a candidate new field */
   double cand_for, cand_turn;            /* s steady, rad turned meanwhile */
-  double mag_heading_ref;  /* rad, the reference field's horizontal direction
-                              from north (0 for the first field) */
   bool cand_set;
   double t_mag;            /* time of the last field sample */
   double heading_sigma;    /* rad, how well the heading is known */
