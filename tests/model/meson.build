@@ -12,9 +12,15 @@ foreach name, src : model_tests
 endforeach
 
 # the BROAD benchmark trials in the shared data (skipped without them)
-broad_exe = executable('test-model-broad', 'test-model-broad.c', dependencies: model_dep)
+zlib_dep = dependency('zlib')
+broad_exe = executable('test-model-broad', 'test-model-broad.c',
+  dependencies: [model_dep, zlib_dep])
 test('model-broad', broad_exe, args: [shared_data / 'data' / 'broad'], suite: ['model'],
   timeout: 300)
+# the twelve-trial table (ours causal and offline beside VQF's), with the
+# estimators' CPU time per hour of 100 Hz data
+benchmark('model-broad-table', broad_exe, args: ['--table', shared_data / 'data' / 'broad'],
+  suite: ['model'], timeout: 300)
 
 # accuracy against truth on emulated motions (rig-sim's world model for the
 # tumble, the multicopter model for the flight)

@@ -1,126 +1,282 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * The BROAD benchmark (shared/data/broad, CC BY 4.0: Laidig, Caruso,
- * Cereatti, Seel, Data 6(7):72, 2021): with its default parameters the
- * robust filter beats Madgwick's best per-trial result on both trials, and
- * our Madgwick and Mahony at the benchmark's one-for-all ("TAGP")
- * parameters land near the published values, which checks the scoring.
- * Madgwick with the x-io code's halved field reference (what the benchmark
- * ran) gives the published figures to within 0.5 %.
- * The published figures are read from the benchmark's own result files.
+ * Cereatti, Seel, Data 6(7):72, 2021), scored with BROAD's own measures on
+ * every trial in the shared data (plain or gzip-compressed CSV), against
+ * the state of the art's figures in reference_results_vqf.json (VQF,
+ * Laidig & Seel 2023, causal and offline).
+ *
+ * Requirements checked (one parameter set for all trials):
+ *   - the default causal filter never above 6 deg total RMSE on any trial;
+ *   - its mean at or below VQF's, and no trial more than 0.3 deg above
+ *     VQF's figure for it;
+ *   - the offline estimator's mean at or below offline VQF's;
+ *   - our Madgwick and Mahony at BROAD's one-for-all ("TAGP") parameters
+ *     near the published values on trials 02 and 10, and Madgwick with the
+ *     x-io code's halved field reference (what the benchmark ran) on the
+ *     published figures to within 0.5 %: the scoring is BROAD's.
+ *
+ * With --table it only prints the table (the benchmark model-broad-table),
+ * with the CPU time per hour of 100 Hz data of both estimators.
  * Skipped (exit 77) when the shared data are not there.
  */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
+#include <zlib.h>
 
 #include "model-check.h"
 #include "rs_json.h"
 #include "rs_model_io.h"
 #include "rs_model_run.h"
+#include "rs_synth.h"
 
-static char *slurp(const char *dir, const char *name, size_t *len) {
-  char path[1024];
-  snprintf(path, sizeof path, "%s/%s", dir, name);
-  FILE *f = fopen(path, "rb");
+/* A whole file, gzip-compressed or not (zlib reads both). */
+static char *slurp(const char *path, size_t *len) {
+  gzFile f = gzopen(path, "rb");
   if (!f)
     return NULL;
-  fseek(f, 0, SEEK_END);
-  long n = ftell(f);
-  fseek(f, 0, SEEK_SET);
-  char *buf = n >= 0 ? malloc((size_t)n + 1) : NULL;
-  if (buf && fread(buf, 1, (size_t)n, f) != (size_t)n) {
-    free(buf);
-    buf = NULL;
+  size_t cap = 1 << 20, n = 0;
+  char *buf = malloc(cap + 1);
+  for (;;) {
+    if (!buf)
+      break;
+    if (n == cap) {
+      char *b = realloc(buf, 2 * cap + 1);
+      if (!b) {
+        free(buf);
+        buf = NULL;
+        break;
+      }
+      buf = b;
+      cap *= 2;
+    }
+    int got = gzread(f, buf + n, (unsigned)(cap - n));
+    if (got < 0) {
+      free(buf);
+      buf = NULL;
+      break;
+    }
+    if (got == 0)
+      break;
+    n += (size_t)got;
   }
-  fclose(f);
+  gzclose(f);
   if (buf) {
     buf[n] = 0;
-    *len = (size_t)n;
+    *len = n;
   }
   return buf;
 }
 
-/* published total RMSE (deg) of a trial: which = "tagp_parameters" or
- * "minimum_value" */
-static double published(const rs_json *ref, const char *trial, const char *which) {
+static char *slurp_trial(const char *dir, const char *trial, size_t *len) {
+  char path[1024];
+  snprintf(path, sizeof path, "%s/%s.csv", dir, trial);
+  char *t = slurp(path, len);
+  if (t)
+    return t;
+  snprintf(path, sizeof path, "%s/%s.csv.gz", dir, trial);
+  return slurp(path, len);
+}
+
+static char *slurp_in(const char *dir, const char *name, size_t *len) {
+  char path[1024];
+  snprintf(path, sizeof path, "%s/%s", dir, name);
+  return slurp(path, len);
+}
+
+static double num(const rs_json *j, const char *a, const char *b, const char *c) {
   double v = NAN;
-  rs_json_number(rs_json_get(rs_json_get(rs_json_get(rs_json_get(ref, "trials"), trial), which),
-                             "total_rmse_deg"),
-                 &v);
+  const rs_json *x = rs_json_get(rs_json_get(j, a), b);
+  rs_json_number(c ? rs_json_get(x, c) : x, &v);
   return v;
 }
 
-int main(int argc, char **argv) {
-  const char *dir = argc > 1 ? argv[1] : "../shared/data/broad";
-  static const char *const trials[2] = {"02_undisturbed_slow_rotation_B",
-                                        "10_undisturbed_slow_translation_A"};
+static double cpu_s(void) {
+  return (double)clock() / CLOCKS_PER_SEC;
+}
+
+/* CPU seconds per hour of 100 Hz data (a synthetic hand-held tumble) */
+static void cpu_per_hour(double *causal, double *offline) {
+  const double seconds = 3600.0;
+  rs_sensor_params p;
+  rs_sensor_params_default(&p);
+  size_t cap = (size_t)(seconds * p.rate) + 10;
+  rs_est_sample *s = malloc(cap * sizeof *s);
+  double(*q)[4] = malloc(cap * sizeof *q);
+  *causal = *offline = NAN;
+  if (s && q) {
+    size_t n = rs_synth_run(RS_MOTION_TUMBLE, &p, NULL, seconds, s, NULL, cap);
+    rs_est e;
+    rs_est_init(&e, RS_EST_ROBUST, NULL);
+    double t0 = cpu_s();
+    for (size_t i = 0; i < n; i++) {
+      rs_est_update(&e, &s[i]);
+      rs_est_quat(&e, q[i]);
+    }
+    *causal = cpu_s() - t0;
+    t0 = cpu_s();
+    if (rs_est_offline(s, n, NULL, q, NULL))
+      *offline = cpu_s() - t0;
+  }
+  free(s);
+  free(q);
+}
+
+typedef struct {
+  double total, heading, inclination;
+} figs;
+
+static figs of(const rs_model_result *r) {
+  return (figs){r->vs_truth.total_rms_deg, r->vs_truth.heading_rms_deg,
+                r->vs_truth.inclination_rms_deg};
+}
+
+/* Madgwick and Mahony reproduce the benchmark's published figures. */
+static void check_references(const char *dir, const char *trial, const rs_model_input *in,
+                             const rs_model_truth *tr, const rs_model_run_opts *o) {
   size_t len;
-  char *mj = slurp(dir, "reference_results_madgwick_average_rmse.json", &len);
-  if (!mj) {
+  char *mj = slurp_in(dir, "reference_results_madgwick_average_rmse.json", &len);
+  rs_json_error je;
+  rs_json *mad = mj ? rs_json_parse(mj, len, &je) : NULL;
+  free(mj);
+  char *hj = slurp_in(dir, "reference_results_mahony_average_rmse.json", &len);
+  rs_json *mah = hj ? rs_json_parse(hj, len, &je) : NULL;
+  free(hj);
+  CHECK(mad && mah);
+  if (mad && mah) {
+    rs_model_result mg, mx, mh;
+    rs_model_run_opts ox = *o;
+    ox.params.madgwick_xio = true;
+    CHECK(rs_model_run(in, tr, RS_EST_MADGWICK, o, false, &mg));
+    CHECK(rs_model_run(in, tr, RS_EST_MADGWICK, &ox, false, &mx));
+    CHECK(rs_model_run(in, tr, RS_EST_MAHONY, o, false, &mh));
+    const rs_json *mt = rs_json_get(mad, "trials"), *ht = rs_json_get(mah, "trials");
+    double mad_tagp = num(mt, trial, "tagp_parameters", "total_rmse_deg");
+    double mah_tagp = num(ht, trial, "tagp_parameters", "total_rmse_deg");
+    printf("  %s: Madgwick TAGP %.3f, with x-io's field reference %.3f (published %.3f); "
+           "Mahony TAGP %.3f (published %.3f)\n",
+           trial, mg.vs_truth.total_rms_deg, mx.vs_truth.total_rms_deg, mad_tagp,
+           mh.vs_truth.total_rms_deg, mah_tagp);
+    CHECK(fabs(mg.vs_truth.total_rms_deg - mad_tagp) < 0.2 * mad_tagp);
+    CHECK(fabs(mh.vs_truth.total_rms_deg - mah_tagp) < 0.2 * mah_tagp);
+    CHECK(fabs(mx.vs_truth.total_rms_deg - mad_tagp) < 0.005 * mad_tagp);
+    rs_model_result_free(&mg);
+    rs_model_result_free(&mx);
+    rs_model_result_free(&mh);
+  }
+  rs_json_free(mad);
+  rs_json_free(mah);
+}
+
+int main(int argc, char **argv) {
+  const char *dir = "../shared/data/broad";
+  bool table_only = false;
+  for (int i = 1; i < argc; i++) {
+    if (!strcmp(argv[i], "--table"))
+      table_only = true;
+    else
+      dir = argv[i];
+  }
+  size_t len;
+  char *vj = slurp_in(dir, "reference_results_vqf.json", &len);
+  if (!vj) {
     printf("SKIP: the BROAD trials are not at %s (give meson -Dshared_data=...)\n", dir);
     return 77;
   }
   rs_json_error je;
-  rs_json *mad = rs_json_parse(mj, len, &je);
-  free(mj);
-  char *hj = slurp(dir, "reference_results_mahony_average_rmse.json", &len);
-  rs_json *mah = hj ? rs_json_parse(hj, len, &je) : NULL;
-  free(hj);
-  CHECK(mad && mah);
-  for (int i = 0; i < 2; i++) {
-    char name[128];
-    snprintf(name, sizeof name, "%s.csv", trials[i]);
-    char *text = slurp(dir, name, &len);
+  rs_json *vqf = rs_json_parse(vj, len, &je);
+  free(vj);
+  const rs_json *trials = rs_json_get(vqf, "trials");
+  CHECK(trials != NULL);
+  size_t nt = trials ? rs_json_count(trials) : 0;
+  CHECK(nt >= 12);
+  printf("BROAD total / heading / inclination RMSE, deg (ours: the default robust filter and the "
+         "offline estimator; VQF's from reference_results_vqf.json)\n");
+  printf("%-46s %-20s %-20s | %-20s %-20s\n", "trial", "ours causal", "ours offline", "VQF",
+         "offline VQF");
+  double sum[4] = {0, 0, 0, 0};
+  size_t done = 0;
+  double worst_over = -INFINITY, worst = 0;
+  for (size_t k = 0; k < nt; k++) {
+    const char *trial = rs_json_key_at(trials, k);
+    char *text = slurp_trial(dir, trial, &len);
     CHECK(text != NULL);
-    if (!text)
+    if (!text) {
+      fprintf(stderr, "%s: not found in %s\n", trial, dir);
       continue;
+    }
     rs_model_input in;
     rs_model_truth tr;
     char err[600];
     bool ok_in = rs_model_input_parse(text, len, NULL, &in, err, sizeof err);
     if (!ok_in)
-      fprintf(stderr, "%s\n", err);
+      fprintf(stderr, "%s: %s\n", trial, err);
     bool ok_tr = rs_model_truth_parse(text, len, true, &tr, err, sizeof err);
     if (!ok_tr)
-      fprintf(stderr, "%s\n", err);
+      fprintf(stderr, "%s: %s\n", trial, err);
     free(text);
     CHECK(ok_in && ok_tr);
     if (!ok_in || !ok_tr)
       continue;
     rs_model_run_opts o;
     rs_model_run_opts_default(&o);
-    rs_model_result rob, mg, mx, mh;
+    rs_model_result rob, off;
     CHECK(rs_model_run(&in, &tr, RS_EST_ROBUST, &o, false, &rob));
-    CHECK(rs_model_run(&in, &tr, RS_EST_MADGWICK, &o, false, &mg));
-    CHECK(rs_model_run(&in, &tr, RS_EST_MAHONY, &o, false, &mh));
-    rs_model_run_opts ox = o;
-    ox.params.madgwick_xio = true;
-    CHECK(rs_model_run(&in, &tr, RS_EST_MADGWICK, &ox, false, &mx));
-    double mad_min = published(mad, trials[i], "minimum_value");
-    double mad_tagp = published(mad, trials[i], "tagp_parameters");
-    double mah_tagp = published(mah, trials[i], "tagp_parameters");
-    printf("%s: robust %.3f deg (heading %.3f, inclination %.3f); Madgwick TAGP %.3f, "
-           "x-io field reference %.3f (published %.3f, best %.3f); Mahony TAGP %.3f "
-           "(published %.3f)\n",
-           trials[i], rob.vs_truth.total_rms_deg, rob.vs_truth.heading_rms_deg,
-           rob.vs_truth.inclination_rms_deg, mg.vs_truth.total_rms_deg,
-           mx.vs_truth.total_rms_deg, mad_tagp, mad_min, mh.vs_truth.total_rms_deg, mah_tagp);
-    CHECK(rob.vs_truth.n_total > 30000);
-    CHECK(rob.vs_truth.total_rms_deg < mad_min);
-    /* our references within 20 % of the published: the scoring is BROAD's */
-    CHECK(fabs(mg.vs_truth.total_rms_deg - mad_tagp) < 0.2 * mad_tagp);
-    CHECK(fabs(mh.vs_truth.total_rms_deg - mah_tagp) < 0.2 * mah_tagp);
-    /* the benchmark's own Madgwick, reproduced */
-    CHECK(fabs(mx.vs_truth.total_rms_deg - mad_tagp) < 0.005 * mad_tagp);
+    CHECK(rs_model_run(&in, &tr, RS_EST_OFFLINE, &o, false, &off));
+    const rs_json *t = rs_json_get(trials, trial);
+    figs v = {num(t, "vqf", "total", NULL), num(t, "vqf", "heading", NULL),
+              num(t, "vqf", "inclination", NULL)};
+    figs vo = {num(t, "offline_vqf", "total", NULL), num(t, "offline_vqf", "heading", NULL),
+               num(t, "offline_vqf", "inclination", NULL)};
+    figs c = of(&rob), f = of(&off);
+    printf("%-46s %5.2f %5.2f %5.2f    %5.2f %5.2f %5.2f    | %5.2f %5.2f %5.2f    %5.2f %5.2f "
+           "%5.2f\n",
+           trial, c.total, c.heading, c.inclination, f.total, f.heading, f.inclination, v.total,
+           v.heading, v.inclination, vo.total, vo.heading, vo.inclination);
+    if (!table_only) {
+      CHECK(rob.vs_truth.n_total > 20000);
+      CHECK(c.total <= 6.0);
+      CHECK(c.total <= v.total + 0.3);
+      CHECK(f.total <= 6.0);
+    }
+    if (c.total - v.total > worst_over)
+      worst_over = c.total - v.total;
+    if (c.total > worst)
+      worst = c.total;
+    sum[0] += c.total;
+    sum[1] += f.total;
+    sum[2] += v.total;
+    sum[3] += vo.total;
+    done++;
+    if (!table_only && (!strncmp(trial, "02_", 3) || !strncmp(trial, "10_", 3)))
+      check_references(dir, trial, &in, &tr, &o);
     rs_model_result_free(&rob);
-    rs_model_result_free(&mg);
-    rs_model_result_free(&mx);
-    rs_model_result_free(&mh);
+    rs_model_result_free(&off);
     rs_model_input_free(&in);
     rs_model_truth_free(&tr);
   }
-  rs_json_free(mad);
-  rs_json_free(mah);
+  CHECK(done == nt);
+  if (done) {
+    for (int i = 0; i < 4; i++)
+      sum[i] /= (double)done;
+    printf("%-46s %5.2f                %5.2f                | %5.2f                %5.2f\n",
+           "mean", sum[0], sum[1], sum[2], sum[3]);
+    printf("worst trial (causal) %.2f deg; most above VQF's figure: %+.2f deg\n", worst,
+           worst_over);
+    if (!table_only) {
+      CHECK(sum[0] <= sum[2]);
+      CHECK(sum[1] <= sum[3]);
+    }
+  }
+  if (table_only) {
+    double c, f;
+    cpu_per_hour(&c, &f);
+    printf("CPU per hour of 100 Hz data: causal %.2f s (goal <= 1 s), offline %.2f s (goal <= 3 "
+           "s)\n",
+           c, f);
+  }
+  rs_json_free(vqf);
   CHECK_DONE();
 }
