@@ -72,6 +72,10 @@
 #define HI_MAX_RES 0.12
 #define HI_MIN_OFFSET 0.05
 #define HI_MAX_RES_RATIO 0.7
+/* a gap of at least GAP_MIN s that the body turned through more than
+ * GAP_MAX_TURN rad (by the rates around it) restarts the estimate */
+#define GAP_MIN 0.25
+#define GAP_MAX_TURN (30.0 * RS_DEG)
 /* The heading's uncertainty (heading_sigma, rad): while a clean field
  * corrects it, with a field whose offset was removed, before any field;
  * and how fast it grows with the gyro alone (rad/s: the drift of a gyro in
@@ -136,7 +140,15 @@ static void start(rs_est_robust_state *r, const rs_est_params *p, const double a
   bool keep = r->P[0] > 0;
   memcpy(bias, r->bias, sizeof bias);
   memcpy(P, r->P, sizeof P);
+  /* the field, like the bias, has not changed over a gap */
+  bool field = r->mag_ref_learned;
+  double norm = r->mag_norm_ref, dip = r->mag_dip_ref;
   rs_est_robust_reset(r);
+  if (field) {
+    r->mag_ref_learned = true;
+    r->mag_norm_ref = norm;
+    r->mag_dip_ref = dip;
+  }
   if (keep) {
     memcpy(r->bias, bias, sizeof bias);
     memcpy(r->P, P, sizeof P);
@@ -220,18 +232,18 @@ static void bias_measure(rs_est_robust_state *r, const rs_est_params *p, const d
 }
 
 /* The bias drifts (a random walk of bias_walk), so its uncertainty grows,
- * up to the initial one. Only in the horizontal plane of the levelled
- * frame, which the accelerometer observes: uncertainty grown where nothing
- * measures it would let the noise of other measurements leak in through
- * their correlations (the bias about the vertical is measured only as the
- * body turns). */
+ * up to the initial one. While moving only in the horizontal plane of the
+ * levelled frame, which the accelerometer observes: uncertainty grown
+ * where nothing measures it would let the noise of other measurements leak
+ * in through their correlations (the bias about the vertical is measured
+ * only as the body turns). At rest all three are measured. */
 static void bias_predict(rs_est_robust_state *r, const rs_est_params *p, double dt) {
   double v0 = p->bias_sigma_init * p->bias_sigma_init;
   double q = p->bias_walk * p->bias_walk * dt;
   double qL[4], R[9];
   rs_q_mul(qL, r->qa, r->qg);
   rs_q_to_dcm(R, qL);
-  const double w[3] = {q, q, q * BIAS_VERTICAL_WALK};
+  const double w[3] = {q, q, r->rest ? q : q * BIAS_VERTICAL_WALK};
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++) {
       double s = 0;
@@ -480,11 +492,13 @@ static void mag_update(rs_est_robust_state *r, const rs_est_params *p, const dou
    * far, judged by nothing; then the learned field. */
   double nl = r->mag_norm_lp, dl = r->mag_dip_lp;
   bool settling = r->t_run < p->tau_acc;
-  if (settling) {
+  if (settling && !r->mag_ref_learned) {
     r->mag_ref_n++;
     r->mag_norm_ref += (nl - r->mag_norm_ref) / (double)r->mag_ref_n;
     r->mag_dip_ref += (dl - r->mag_dip_ref) / (double)r->mag_ref_n;
   }
+  if (!settling)
+    r->mag_ref_learned = true;
   bool off = !settling && !field_matches(r, p, nl, dl);
   /* A body-fixed offset the fit explains: the field without it. Such an
    * offset is a disturbance however the strength and dip happen to fall. */
@@ -594,6 +608,23 @@ static bool propagate(rs_est_robust_state *r, const rs_est_sample *s, double dt,
   return true;
 }
 
+/* A gap the gyro cannot bridge: longer than a sample interval and with
+ * the body turning so fast on either side of it that the rotation across
+ * it is a guess. A fresh start from the accelerometer is better then. */
+static bool gap_lost_attitude(const rs_est_robust_state *r, const rs_est_sample *s, double dt) {
+  double uncovered = dt;
+  if (s->has_dangle && s->dangle_dt > 0)
+    uncovered = dt - s->dangle_dt;
+  if (uncovered < GAP_MIN)
+    return false;
+  double w = r->have_w ? rs_v3_norm(r->w_prev) : 0.0;
+  if (s->has_gyro && rs_v3_finite(s->gyro))
+    w = fmax(w, rs_v3_norm(s->gyro));
+  else if (s->has_dangle && s->dangle_dt > 0 && rs_v3_finite(s->dangle))
+    w = fmax(w, rs_v3_norm(s->dangle) / s->dangle_dt);
+  return w * uncovered > GAP_MAX_TURN;
+}
+
 bool rs_est_robust_update(rs_est_robust_state *r, const rs_est_params *p,
                           const rs_est_sample *s) {
   const double *acc = s->has_accel && rs_v3_finite(s->accel) ? s->accel : NULL;
@@ -635,7 +666,7 @@ bool rs_est_robust_update(rs_est_robust_state *r, const rs_est_params *p,
   double dt = s->t - r->t_prev;
   if (!(dt > 0.0))
     return false; /* repeated or out-of-order time: nothing to integrate */
-  if (dt > p->max_gap) {
+  if (dt > p->max_gap || gap_lost_attitude(r, s, dt)) {
     if (acc) {
       start(r, p, acc, s->t);
       if (mag)

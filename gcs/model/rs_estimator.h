@@ -150,6 +150,7 @@ typedef struct {
   /* the magnetic field: reference, current, candidate */
   double mag_norm_ref, mag_dip_ref;
   unsigned long mag_ref_n; /* field samples in the reference while settling */
+  bool mag_ref_learned;    /* the reference is learned (kept across restarts) */
   double mag_norm_lp, mag_dip_lp;
   bool mag_lp_init;
   bool mag_disturbed;

@@ -5,6 +5,7 @@ model_tests = {
   'model-dynamics': 'test-model-dynamics.c',
   'model-estimators': 'test-model-estimators.c',
   'model-io': 'test-model-io.c',
+  'model-recovery': 'test-model-recovery.c',
 }
 foreach name, src : model_tests
   exe = executable('test-' + name, src, dependencies: model_dep)
