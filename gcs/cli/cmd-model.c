@@ -18,6 +18,7 @@
 #include "rs_synth.h"
 #ifdef RS_HAVE_CORE
 #include "cli-store.h"
+#include "rs-session-input.h"
 #endif
 
 static gboolean write_text(const char *path, const rs_strbuf *b) {
@@ -41,8 +42,8 @@ static void print_summary(FILE *to, const char *name, const char *what,
 }
 
 #ifdef RS_HAVE_CORE
-/* A session's IMU blocks and field samples as the estimators' sample sets:
- * a block's delta angle ends at its last sample (t + dt). */
+/* A session as the estimators' input (the core's conversion, which the
+ * GUI's Model page uses too), with the library's accepted calibrations. */
 static int read_session(const char *db, const char *which, gboolean use_calib,
                         rs_model_input *in, double *clock_offset) {
   g_autoptr(GError) error = NULL;
@@ -51,64 +52,21 @@ static int read_session(const char *db, const char *which, gboolean use_calib,
   g_autoptr(RsStore) store = rs_cli_open_session(db, which, RS_STORE_OPEN_READ_ONLY, &id, &rc);
   if (!store)
     return rc;
-  g_autoptr(GArray) a = rs_store_read_samples_array(
-      store, id, -INFINITY, INFINITY,
-      RS_KIND(RS_SAMPLE_IMU) | RS_KIND(RS_SAMPLE_MAG) | RS_KIND(RS_SAMPLE_STATUS), &error);
-  if (!a) {
+  RsEstCalibs calibs;
+  if (use_calib && !rs_est_calibs_from_store(store, &calibs, &error)) {
+    rs_cli_error("%s (--no-calib skips it)", error->message);
+    return RS_EXIT_RUNTIME;
+  }
+  if (!rs_session_est_input(store, id, use_calib ? &calibs : NULL, in, clock_offset, &error)) {
     rs_cli_error("%s", error->message);
     return RS_EXIT_RUNTIME;
   }
-  for (guint i = 0; i < a->len; i++) {
-    const rs_sample *x = &g_array_index(a, rs_sample, i);
-    rs_est_sample s = {0};
-    /* the rig's clock at the session's t = 0 (a truth counts from power-on) */
-    if (x->kind == RS_SAMPLE_STATUS && isnan(*clock_offset))
-      *clock_offset = x->u.status.uptime_ms / 1000.0 - x->t;
-    if (x->kind == RS_SAMPLE_IMU && x->u.imu.dt > 0) {
-      s.t = x->t + x->u.imu.dt;
-      s.has_dangle = s.has_accel = true;
-      s.dangle_dt = x->u.imu.dt;
-      memcpy(s.dangle, x->u.imu.dtheta, sizeof s.dangle);
-      memcpy(s.accel, x->u.imu.f, sizeof s.accel);
-    } else if (x->kind == RS_SAMPLE_MAG && !x->u.mag.overflow) {
-      s.t = x->t;
-      s.has_mag = true;
-      memcpy(s.mag, x->u.mag.b, sizeof s.mag);
-    } else {
-      continue;
-    }
-    if (!rs_model_input_append(in, &s)) {
-      rs_cli_error("out of memory reading session %s", which);
-      return RS_EXIT_RUNTIME;
-    }
-  }
-  rs_model_input_sort(in);
-  if (in->n == 0) {
-    rs_cli_error("session %s has no IMU or magnetometer samples", which);
-    return RS_EXIT_RUNTIME;
-  }
-  /* the library's newest accepted calibrations, as the recording needs them */
-  static const char *const kinds[] = {"gyro", "accel", "mag"};
-  for (size_t k = 0; use_calib && k < G_N_ELEMENTS(kinds); k++) {
-    g_autoptr(RsCalibration) stored = rs_store_latest_calibration(store, kinds[k], TRUE, &error);
-    if (!stored) {
-      if (error) {
-        rs_cli_error("%s", error->message);
-        return RS_EXIT_RUNTIME;
-      }
-      continue;
-    }
-    rs_calib c;
-    char err[400];
-    if (!rs_calib_from_json(stored->json, strlen(stored->json), &c, err, sizeof err)) {
-      rs_cli_error("the library's %s calibration %" G_GINT64_FORMAT " is unreadable: %s "
-                   "(--no-calib skips it)", kinds[k], stored->id, err);
-      return RS_EXIT_RUNTIME;
-    }
-    rs_model_input_calibrate(in, &c);
-    fprintf(stderr, "applied the library's %s calibration %" G_GINT64_FORMAT "\n", kinds[k],
-            stored->id);
-  }
+  static const rs_calib_kind order[3] = {RS_CALIB_GYRO, RS_CALIB_ACCEL, RS_CALIB_MAG};
+  static const char *const names[3] = {"mag", "accel", "gyro"};
+  for (int k = 0; use_calib && k < 3; k++)
+    if (calibs.have[order[k]])
+      fprintf(stderr, "applied the library's %s calibration %" G_GINT64_FORMAT "\n",
+              names[order[k]], calibs.id[order[k]]);
   return RS_EXIT_OK;
 }
 #endif

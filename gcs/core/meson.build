@@ -32,6 +32,7 @@ if core_found
     'rs-recorder.c',
     'rs-replay.c',
     'rs-serial.c',
+    'rs-session-input.c',
     'rs-source.c',
     'rs-store-db.c',
     'rs-store-location.c',
@@ -40,10 +41,10 @@ if core_found
     'rs-store.c',
   )
   core_lib = static_library('rs_core', core_sources,
-    dependencies: [core_pure_dep, glib_dep, gio_dep, sqlite_dep, serialport_dep],
+    dependencies: [core_pure_dep, model_dep, glib_dep, gio_dep, sqlite_dep, serialport_dep],
     c_args: ['-DRIGSCOPE_VERSION="' + rs_version + '"'],
   )
   core_dep = declare_dependency(link_with: core_lib,
-    dependencies: [core_pure_dep, glib_dep, gio_dep, sqlite_dep, serialport_dep,
+    dependencies: [core_pure_dep, model_dep, glib_dep, gio_dep, sqlite_dep, serialport_dep,
                    dependency('threads')])
 endif

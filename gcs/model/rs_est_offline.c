@@ -75,14 +75,24 @@ static void reverse(const rs_est_sample *s, size_t n, rs_est_sample *r) {
   }
 }
 
+typedef struct {
+  rs_est_progress_fn fn;
+  void *user;
+  int pass; /* 0, 1, 2 of three */
+} progress;
+
 /* One causal pass; q[i], ok[i] and the heading's uncertainty per sample, or only
- * the end state. */
-static void pass(const rs_est_sample *s, size_t n, const rs_est_params *p, const double *bias,
-                 const double *P, double (*q)[4], bool *ok, double *sigma, rs_est *e) {
+ * the end state. False when stopped. */
+static bool pass(const rs_est_sample *s, size_t n, const rs_est_params *p, const double *bias,
+                 const double *P, double (*q)[4], bool *ok, double *sigma, rs_est *e,
+                 progress *pr) {
   rs_est_init(e, RS_EST_ROBUST, p);
   if (bias)
     rs_est_robust_seed_bias(&e->u.r, bias, P);
   for (size_t i = 0; i < n; i++) {
+    if (pr->fn && (i & 0xffff) == 0 &&
+        !pr->fn(pr->user, ((double)pr->pass + (double)i / (double)n) / 3.0))
+      return false;
     rs_est_update(e, &s[i]);
     if (q) {
       bool started = rs_est_quat(e, q[i]);
@@ -90,10 +100,18 @@ static void pass(const rs_est_sample *s, size_t n, const rs_est_params *p, const
       sigma[i] = e->u.r.heading_sigma;
     }
   }
+  pr->pass++;
+  return true;
 }
 
 bool rs_est_offline(const rs_est_sample *s, size_t n, const rs_est_params *p, double (*q)[4],
                     bool *started) {
+  return rs_est_offline_progress(s, n, p, q, started, NULL, NULL);
+}
+
+bool rs_est_offline_progress(const rs_est_sample *s, size_t n, const rs_est_params *p,
+                             double (*q)[4], bool *started, rs_est_progress_fn fn, void *user) {
+  progress pr = {fn, user, 0};
   rs_est_sample *rev = malloc((n ? n : 1) * sizeof *rev);
   double(*qb)[4] = malloc((n ? n : 1) * sizeof *qb);
   bool *okf = malloc((n ? n : 1) * sizeof *okf);
@@ -116,16 +134,16 @@ bool rs_est_offline(const rs_est_sample *s, size_t n, const rs_est_params *p, do
     rs_est_params_default(&pp);
   rs_est e;
   reverse(s, n, rev);
-  pass(s, n, &pp, NULL, NULL, NULL, NULL, NULL, &e);
+  bool going = pass(s, n, &pp, NULL, NULL, NULL, NULL, NULL, &e, &pr);
   /* reversed, the gyro reads the negated rate plus the negated bias */
   double bias[3], P[9];
   rs_v3_scale(bias, e.u.r.bias, -1.0);
   memcpy(P, e.u.r.P, sizeof P);
-  pass(rev, n, &pp, bias, P, qb, okb, sigb, &e);
+  going = going && pass(rev, n, &pp, bias, P, qb, okb, sigb, &e, &pr);
   rs_v3_scale(bias, e.u.r.bias, -1.0);
   memcpy(P, e.u.r.P, sizeof P);
-  pass(s, n, &pp, bias, P, q, okf, sigf, &e);
-  for (size_t i = 0; i < n; i++) {
+  going = going && pass(s, n, &pp, bias, P, q, okf, sigf, &e, &pr);
+  for (size_t i = 0; going && i < n; i++) {
     const double *b = qb[n - 1 - i];
     bool fb = okb[n - 1 - i];
     if (okf[i] && fb) {
@@ -149,5 +167,5 @@ bool rs_est_offline(const rs_est_sample *s, size_t n, const rs_est_params *p, do
   free(okb);
   free(sigf);
   free(sigb);
-  return true;
+  return going;
 }

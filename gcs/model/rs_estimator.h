@@ -207,6 +207,12 @@ static inline bool rs_est_kind_is_robust(rs_est_kind kind) {
  * out of memory. */
 bool rs_est_offline(const rs_est_sample *s, size_t n, const rs_est_params *p, double (*q)[4],
                     bool *started);
+/* The same with progress (may be NULL): called now and then with the
+ * fraction done; returning false stops it (then false is returned too). */
+typedef bool (*rs_est_progress_fn)(void *user, double fraction);
+bool rs_est_offline_progress(const rs_est_sample *s, size_t n, const rs_est_params *p,
+                             double (*q)[4], bool *started, rs_est_progress_fn progress,
+                             void *user);
 
 const char *rs_est_name(rs_est_kind kind);
 /* "strapdown", "accmag", "mahony", "madgwick", "robust" (also "best"),

@@ -48,7 +48,10 @@ bool rs_model_run(const rs_model_input *in, const rs_model_truth *truth, rs_est_
   if (kind == RS_EST_OFFLINE) {
     qoff = malloc((in->n ? in->n : 1) * sizeof *qoff);
     qok = malloc((in->n ? in->n : 1) * sizeof *qok);
-    if (!qoff || !qok || !rs_est_offline(in->s, in->n, &o->params, qoff, qok)) {
+    if (!qoff || !qok ||
+        !rs_est_offline_progress(in->s, in->n, &o->params, qoff, qok, o->progress,
+                                 o->progress_user)) {
+      res->cancelled = qoff && qok;
       free(qoff);
       free(qok);
       free(res->q);
@@ -71,6 +74,13 @@ bool rs_model_run(const rs_model_input *in, const rs_model_truth *truth, rs_est_
   for (size_t i = 0; i < in->n; i++) {
     const rs_est_sample *s = &in->s[i];
     double q[4], qm[4];
+    if (o->progress && !qoff && (i & 0xffff) == 0 &&
+        !o->progress(o->progress_user, (double)i / (double)in->n)) {
+      res->cancelled = true;
+      free(res->q);
+      res->q = NULL;
+      return false;
+    }
     bool started;
     if (qoff) {
       rs_q_copy(q, qoff[i]);

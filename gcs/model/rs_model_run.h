@@ -24,6 +24,10 @@ typedef struct {
   double skip;          /* s from the first sample not scored (convergence) */
   double truth_max_gap; /* s, truth interpolation bridges at most this */
   double truth_shift;   /* s: the truth of sample time t is at t + truth_shift */
+  /* may be NULL: called now and then with the fraction done (a worker
+   * thread's progress bar); returning false stops the run */
+  rs_est_progress_fn progress;
+  void *progress_user;
 } rs_model_run_opts;
 
 typedef struct {
@@ -35,11 +39,13 @@ typedef struct {
   rs_residual_summary vs_truth;
   unsigned long restarts;
   double bias[3];  /* rad/s at the end */
+  bool cancelled;  /* the progress function stopped it */
 } rs_model_result;
 
 void rs_model_run_opts_default(rs_model_run_opts *o);
 /* Run one estimator over in. truth may be NULL. keep_q: store every
- * estimate (for the output CSV). False only when out of memory. */
+ * estimate (for the output CSV, the Model page's charts). False when out of
+ * memory or stopped by the progress function (res->cancelled). */
 bool rs_model_run(const rs_model_input *in, const rs_model_truth *truth, rs_est_kind kind,
                   const rs_model_run_opts *o, bool keep_q, rs_model_result *res);
 void rs_model_result_free(rs_model_result *res);

@@ -3,6 +3,7 @@
 
 #include <string.h>
 
+#include "rs-session-input.h"
 #include "rs_quat.h"
 
 void
@@ -44,7 +45,9 @@ rs_attitude_feed_imu (RsAttitudeFeed *f, const rs_sample *s)
 {
   g_return_val_if_fail (s->kind == RS_SAMPLE_IMU, FALSE);
   rs_est_sample e;
-  rs_attitude_sample_from_imu (s, &e);
+  /* the core's conversion, as a session's for the CLI and the Model page */
+  if (!rs_est_sample_from_core (s, &e))
+    return FALSE;
   if (!rs_est_update (&f->est, &e))
     return FALSE;
   f->t_last = e.t;

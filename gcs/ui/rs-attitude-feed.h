@@ -1,9 +1,11 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * Feeding the model's attitude estimators from the core's samples: copies
- * IMU blocks and (calibrated) magnetometer readings into rs_est_sample and
- * reads the estimate back as a quaternion and Euler angles. No maths of
- * its own: the estimator and the angles are gcs/model's.
+ * Feeding the model's attitude estimators from the core's samples: IMU
+ * blocks and (calibrated) magnetometer readings through the core's
+ * conversion (rs_est_sample_from_core, the one the CLI and the Model page
+ * use), the estimate read back as a quaternion and Euler angles. No maths
+ * of its own: the estimator, its disturbance rejection and the angles are
+ * gcs/model's.
  */
 #pragma once
 
@@ -33,7 +35,8 @@ gboolean rs_attitude_feed_mag (RsAttitudeFeed *f, double t, const double mag_cal
 gboolean rs_attitude_feed_get (const RsAttitudeFeed *f, double q[4], double *roll,
                                double *pitch, double *yaw);
 
-/* The same copy, for batch users (the model page). */
+/* An IMU sample with its rate as well as its delta angle, for correcting
+ * the core's sample with gcs/model's calibration (the live charts). */
 void     rs_attitude_sample_from_imu (const rs_sample *s, rs_est_sample *out);
 
 G_END_DECLS

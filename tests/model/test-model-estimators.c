@@ -13,6 +13,7 @@
 #include "model-check.h"
 #include "rs_compare.h"
 #include "rs_estimator.h"
+#include "rs_model_run.h"
 #include "rs_quat.h"
 #include "rs_synth.h"
 
@@ -458,6 +459,54 @@ static void test_residuals(void) {
   CHECK(angle_between(back, qn) < 1e-12);
 }
 
+static bool stop_at_second(void *user, double fraction) {
+  int *calls = user;
+  (void)fraction;
+  return ++*calls < 2;
+}
+
+static bool count_calls(void *user, double fraction) {
+  int *calls = user;
+  CHECK(fraction >= 0.0 && fraction <= 1.0);
+  ++*calls;
+  return true;
+}
+
+/* The run path's progress: reported, and a stop honoured, for the causal
+ * and the offline estimator alike; with progress the numbers are the same. */
+static void test_run_progress(void) {
+  rs_sensor_params sp;
+  rs_sensor_params_default(&sp);
+  rs_model_input in = {0};
+  size_t cap = (size_t)(1500 * sp.rate) + 10;
+  in.s = calloc(cap, sizeof *in.s);
+  in.n = rs_synth_run(RS_MOTION_TUMBLE, &sp, NULL, 1500.0, in.s, NULL, cap);
+  CHECK(in.n > 0x20000);
+  const rs_est_kind kinds[2] = {RS_EST_ROBUST, RS_EST_OFFLINE};
+  for (int k = 0; k < 2; k++) {
+    rs_model_run_opts o;
+    rs_model_run_opts_default(&o);
+    rs_model_result plain, with, stopped;
+    CHECK(rs_model_run(&in, NULL, kinds[k], &o, false, &plain));
+    int calls = 0;
+    o.progress = count_calls;
+    o.progress_user = &calls;
+    CHECK(rs_model_run(&in, NULL, kinds[k], &o, false, &with));
+    CHECK(calls >= 2);
+    CHECK(!with.cancelled);
+    CHECK(with.vs_measured.total_rms_deg == plain.vs_measured.total_rms_deg);
+    calls = 0;
+    o.progress = stop_at_second;
+    CHECK(!rs_model_run(&in, NULL, kinds[k], &o, true, &stopped));
+    CHECK(stopped.cancelled);
+    CHECK(stopped.q == NULL);
+    rs_model_result_free(&plain);
+    rs_model_result_free(&with);
+    rs_model_result_free(&stopped);
+  }
+  free(in.s);
+}
+
 int main(void) {
   test_names();
   test_accmag();
@@ -472,5 +521,6 @@ int main(void) {
   test_acceleration_rejection();
   test_timing_robustness();
   test_residuals();
+  test_run_progress();
   CHECK_DONE();
 }

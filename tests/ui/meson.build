@@ -24,6 +24,9 @@ if gui_found
   if is_variable('fake_rig')
     ui_test_env.set('RS_FAKE_RIG', fake_rig.full_path())
   endif
+  if is_variable('rigscope_cli')
+    ui_test_env.set('RS_CLI', rigscope_cli.full_path())
+  endif
   ui_test_env_no_gl = ui_test_env
   ui_test_env_no_gl.set('GDK_DEBUG', 'gl-disable')
   ui_test_util = static_library('ui-test-util', 'ui-test-util.c', 'ui-fixture.c',

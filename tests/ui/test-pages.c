@@ -12,6 +12,7 @@
 #include "rs-application.h"
 #include "rs-calib-page.h"
 #include "rs-model-page.h"
+#include "rs_json.h"
 #include "rs-replay-page.h"
 #include "rs-session-export.h"
 #include "rs-store.h"
@@ -540,6 +541,25 @@ test_library_calibrations (void)
 }
 
 static void
+on_running (GObject *page, GParamSpec *ps, gboolean *done)
+{
+  gboolean running;
+  g_object_get (page, "running", &running, NULL);
+  *done = !running;
+}
+
+/* The Model page runs in a worker thread: wait for the run to finish. */
+static void
+wait_model (RsModelPage *page)
+{
+  gboolean done = !rs_model_page_get_running (page);
+  gulong id = g_signal_connect (page, "notify::running", G_CALLBACK (on_running), &done);
+  g_assert_true (ui_test_wait_for (&done, 60000));
+  g_signal_handler_disconnect (page, id);
+  ui_test_wait (50); /* drawn */
+}
+
+static void
 test_model_page (void)
 {
   RsWindow *win = make_window ();
@@ -550,7 +570,8 @@ test_model_page (void)
   g_assert_no_error (err);
   g_assert_true (rs_model_page_load_truth (page, truth_path, &err));
   g_assert_no_error (err);
-  ui_test_wait (300);
+  wait_model (page);
+  ui_test_wait (250);
   rs_residual_summary vs_meas, vs_truth;
   g_assert_true (rs_model_page_get_summary (page, FALSE, &vs_meas));
   g_assert_true (rs_model_page_get_summary (page, TRUE, &vs_truth));
@@ -594,10 +615,73 @@ test_model_page (void)
     }
   /* another estimator, another result */
   rs_model_page_set_estimator (page, RS_EST_STRAPDOWN);
+  wait_model (page);
   rs_residual_summary strap;
   g_assert_true (rs_model_page_get_summary (page, TRUE, &strap));
   g_test_message ("strapdown vs truth: roll %.2f° pitch %.2f°", strap.rms_deg[0], strap.rms_deg[1]);
   g_assert_cmpfloat (strap.rms_deg[0], !=, vs_truth.rms_deg[0]);
+  gtk_window_destroy (GTK_WINDOW (win));
+}
+
+/* One number of `rigscope-cli model --json`'s first filter. */
+static double
+cli_number (const rs_json *root, const char *against, const char *axis, const char *key)
+{
+  const rs_json *v = rs_json_get (rs_json_at (rs_json_get (root, "filters"), 0), against);
+  if (axis)
+    v = rs_json_get (v, axis);
+  double x = NAN;
+  g_assert_true (rs_json_number (rs_json_get (v, key), &x));
+  return x;
+}
+
+/* The Model page and rigscope-cli model give the same numbers for a
+ * session: one run path (the core's session input, gcs/model's run). */
+static void
+test_model_page_same_as_cli (void)
+{
+  const char *cli = g_getenv ("RS_CLI");
+  g_assert_nonnull (cli); /* meson sets it: the CLI is built with the GUI */
+  RsWindow *win = make_window ();
+  RsModelPage *page = RS_MODEL_PAGE (rs_window_get_page (win, "model"));
+  g_autoptr (GError) err = NULL;
+  g_assert_true (rs_model_page_load_truth (page, truth_path, &err));
+  g_assert_true (rs_model_page_load_session (page, good_id, &err));
+  g_assert_no_error (err);
+  static const rs_est_kind kinds[] = { RS_EST_ROBUST, RS_EST_OFFLINE, RS_EST_MADGWICK };
+  for (guint k = 0; k < G_N_ELEMENTS (kinds); k++)
+    {
+      rs_model_page_set_estimator (page, kinds[k]);
+      wait_model (page);
+      rs_residual_summary meas, truth;
+      g_assert_true (rs_model_page_get_summary (page, FALSE, &meas));
+      g_assert_true (rs_model_page_get_summary (page, TRUE, &truth));
+      g_autofree char *id = g_strdup_printf ("%" G_GINT64_FORMAT, good_id);
+      const char *argv[] = { cli, "model", "--db", db_path, "--session", id, "--filter",
+                             rs_est_name (kinds[k]), "--truth", truth_path, "--truth-shift",
+                             "auto", "--json", NULL };
+      g_autofree char *out = NULL, *errs = NULL;
+      int status;
+      g_assert_true (g_spawn_sync (NULL, (char **) argv, NULL, G_SPAWN_DEFAULT, NULL, NULL,
+                                   &out, &errs, &status, &err));
+      g_assert_no_error (err);
+      g_assert_true (g_spawn_check_wait_status (status, NULL));
+      rs_json_error je;
+      rs_json *root = rs_json_parse (out, strlen (out), &je);
+      g_assert_nonnull (root);
+      g_test_message ("%s: page vs truth %.6f° total, CLI %.6f°", rs_est_name (kinds[k]),
+                      truth.total_rms_deg, cli_number (root, "vs_truth", NULL, "total_rms_deg"));
+      static const char *const axes[3] = { "roll", "pitch", "yaw" };
+      for (int a = 0; a < 3; a++)
+        {
+          g_assert_cmpfloat (meas.rms_deg[a], ==, cli_number (root, "vs_measured", axes[a], "rms_deg"));
+          g_assert_cmpfloat (truth.rms_deg[a], ==, cli_number (root, "vs_truth", axes[a], "rms_deg"));
+          g_assert_cmpfloat (truth.max_deg[a], ==, cli_number (root, "vs_truth", axes[a], "max_deg"));
+        }
+      g_assert_cmpfloat (truth.total_rms_deg, ==, cli_number (root, "vs_truth", NULL, "total_rms_deg"));
+      g_assert_cmpfloat ((double) truth.n_total, ==, cli_number (root, "vs_truth", NULL, "samples"));
+      rs_json_free (root);
+    }
   gtk_window_destroy (GTK_WINDOW (win));
 }
 
@@ -669,6 +753,7 @@ main (int argc, char **argv)
   g_test_add_func ("/pages/calib-accel-and-gyro", test_calib_accel_and_gyro);
   g_test_add_func ("/pages/library-calibrations", test_library_calibrations);
   g_test_add_func ("/pages/model", test_model_page);
+  g_test_add_func ("/pages/model-same-as-cli", test_model_page_same_as_cli);
   g_test_add_func ("/pages/dark", test_live_page_dark);
   int rc = g_test_run ();
   g_object_unref (app);

@@ -4,35 +4,70 @@
 #include <math.h>
 #include <string.h>
 
-#include "rs-attitude-feed.h"
 #include "rs-banner.h"
+#include "rs-session-input.h"
 #include "rs-store.h"
-#include "rs_calib.h"
-#include "rs_calib_json.h"
-#include "rs_csv.h"
+#include "rs_model_run.h"
 #include "rs_quat.h"
 
 /* the model drawn last, on top of the truth it should cover */
 enum { SER_MEASURED, SER_TRUTH, SER_MODEL };
 
+/* What a run works on, shared by the page and its worker thread (atomic
+ * reference-counted boxes: a run keeps what it started with). */
+typedef struct {
+  rs_model_input in;
+  double truth_shift; /* s: the session's t = 0 on the truth's clock */
+} InputBox;
+
+static void
+input_box_clear (gpointer p)
+{
+  rs_model_input_free (&((InputBox *) p)->in);
+}
+
+static void
+truth_box_clear (gpointer p)
+{
+  rs_model_truth_free (p);
+}
+
+/* One run in the worker thread. */
+typedef struct {
+  InputBox *input;      /* references */
+  rs_model_truth *truth; /* may be NULL */
+  rs_est_kind kind;
+  rs_model_result res;
+  gboolean ok;
+  double *progress; /* shared with the page: written by the worker */
+  GCancellable *cancel;
+} RunJob;
+
 struct _RsModelPage {
   GtkWidget parent_instance;
   GtkWidget *box, *session_spin, *estimator, *truth_label, *status, *table;
+  GtkWidget *progress, *cancel;
   RsBanner *banner;
   RsStripChart *chart[3];
   RsTimeAxis *axis;
 
   char *db_path;
   gint64 session;
-  GArray *samples; /* rs_sample of the session (IMU, MAG, STATUS) */
-  rs_calib mag;
-  gboolean have_mag;
-  /* truth: t [s since the rig's power-on] and q */
-  GArray *truth_t, *truth_q;
-  double truth_offset; /* rig uptime at the session's t = 0 */
+  InputBox *input;        /* the session to run on, or NULL */
+  rs_model_truth *truth;  /* its truth, or NULL */
+  gboolean have_mag;      /* a magnetometer calibration applied */
   gboolean ran, ran_truth;
   rs_residual_summary vs_meas, vs_truth;
+  /* the run in progress */
+  GCancellable *run_cancel;
+  double run_progress;
+  guint progress_timer;
+  gboolean running, rerun;
+  gboolean disposed; /* a run finishing after the page went */
 };
+
+enum { PROP_0, PROP_RUNNING, N_PROPS };
+static GParamSpec *props[N_PROPS];
 
 G_DEFINE_FINAL_TYPE (RsModelPage, rs_model_page, GTK_TYPE_WIDGET)
 
@@ -87,81 +122,176 @@ add_angles (RsModelPage *self, guint series, double t, const double q[4])
   rs_strip_chart_append (self->chart[2], series, t, y);
 }
 
-/* Run the estimator over the session; measured attitude and truth beside. */
-static void
-run (RsModelPage *self)
+static void start_run (RsModelPage *self);
+
+static bool
+worker_progress (void *user, double fraction)
 {
-  for (int i = 0; i < 3; i++)
-    rs_strip_chart_clear (self->chart[i]);
-  self->ran = self->ran_truth = FALSE;
-  if (!self->samples)
+  RunJob *job = user;
+  *job->progress = fraction; /* a double written whole: read by a timer */
+  return !g_cancellable_is_cancelled (job->cancel);
+}
+
+static void
+run_job_free (gpointer p)
+{
+  RunJob *job = p;
+  rs_model_result_free (&job->res);
+  g_atomic_rc_box_release_full (job->input, input_box_clear);
+  if (job->truth)
+    g_atomic_rc_box_release_full (job->truth, truth_box_clear);
+  g_clear_object (&job->cancel);
+  g_free (job);
+}
+
+/* The worker: gcs/model's run path, exactly as rigscope-cli model runs it. */
+static void
+run_in_thread (GTask *task, gpointer source, gpointer task_data, GCancellable *cancel)
+{
+  RunJob *job = task_data;
+  rs_model_run_opts o;
+  rs_model_run_opts_default (&o);
+  o.truth_shift = job->input->truth_shift;
+  o.progress = worker_progress;
+  o.progress_user = job;
+  job->ok = rs_model_run (&job->input->in, job->truth, job->kind, &o, TRUE, &job->res);
+  g_task_return_boolean (task, job->ok);
+}
+
+static void
+set_running (RsModelPage *self, gboolean running)
+{
+  if (self->running == running)
+    return;
+  self->running = running;
+  gtk_widget_set_visible (self->progress, running);
+  gtk_widget_set_visible (self->cancel, running);
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_RUNNING]);
+}
+
+static gboolean
+progress_tick (gpointer user_data)
+{
+  RsModelPage *self = user_data;
+  gtk_progress_bar_set_fraction (GTK_PROGRESS_BAR (self->progress), self->run_progress);
+  return G_SOURCE_CONTINUE;
+}
+
+/* Back on the main thread: chart the estimate, the measured attitude and
+ * the truth, and show the residuals. */
+static void
+run_done (GObject *source, GAsyncResult *result, gpointer user_data)
+{
+  RsModelPage *self = RS_MODEL_PAGE (source);
+  RunJob *job = g_task_get_task_data (G_TASK (result));
+  if (self->disposed)
+    return;
+  g_clear_handle_id (&self->progress_timer, g_source_remove);
+  g_clear_object (&self->run_cancel);
+  set_running (self, FALSE);
+  if (self->rerun)
     {
+      self->rerun = FALSE;
+      start_run (self);
+      return;
+    }
+  if (!job->ok)
+    {
+      gtk_label_set_text (GTK_LABEL (self->status), job->res.cancelled
+                                                        ? "Stopped: press Run to start again"
+                                                        : "Out of memory running the session");
       show_table (self);
       return;
     }
-  rs_est est;
-  rs_est_params p;
-  rs_est_params_default (&p);
-  rs_est_init (&est, rs_model_page_get_estimator (self), &p);
-  rs_residual r_meas, r_truth;
-  rs_residual_reset (&r_meas);
-  rs_residual_reset (&r_truth);
-  double mag[3];
-  gboolean have_field = FALSE;
-  gsize hint = 0, n_truth = self->truth_t ? self->truth_t->len : 0;
+  const rs_model_input *in = &job->input->in;
+  const rs_model_truth *tr = job->truth;
+  double shift = job->input->truth_shift;
   double t_end = 0;
-  for (guint i = 0; i < self->samples->len; i++)
+  size_t hint = 0;
+  for (size_t i = 0; i < in->n; i++)
     {
-      const rs_sample *s = &g_array_index (self->samples, rs_sample, i);
-      if (s->kind == RS_SAMPLE_MAG && self->have_mag && !s->u.mag.overflow)
-        {
-          rs_calib_apply (&self->mag, s->u.mag.b, mag);
-          have_field = TRUE;
-        }
-      if (s->kind != RS_SAMPLE_IMU)
-        continue;
-      rs_est_sample e;
-      rs_attitude_sample_from_imu (s, &e);
-      if (have_field)
-        {
-          e.has_mag = TRUE;
-          memcpy (e.mag, mag, sizeof mag);
-        }
-      if (!rs_est_update (&est, &e))
-        continue;
-      double q[4], qm[4];
-      if (!rs_est_quat (&est, q))
-        continue;
-      add_angles (self, SER_MODEL, e.t, q);
+      const rs_est_sample *e = &in->s[i];
+      if (!(e->has_accel || e->has_dangle || e->has_gyro))
+        continue; /* a field reading on its own: charted with the next block */
+      const double *q = job->res.q[i];
+      add_angles (self, SER_MODEL, e->t, q);
+      double qm[4], qt[4];
       bool heading_valid;
-      if (rs_measured_attitude (&e, q, qm, &heading_valid))
-        {
-          add_angles (self, SER_MEASURED, e.t, qm);
-          rs_residual_add (&r_meas, e.t, q, qm, heading_valid);
-          self->ran = TRUE;
-        }
-      double qt[4];
-      if (n_truth && rs_series_at ((const double *) self->truth_t->data,
-                                   (const double (*)[4]) self->truth_q->data, n_truth,
-                                   e.t + self->truth_offset, 0.1, &hint, qt))
-        {
-          add_angles (self, SER_TRUTH, e.t, qt);
-          rs_residual_add (&r_truth, e.t, q, qt, true);
-          self->ran_truth = TRUE;
-        }
-      t_end = e.t;
+      if (rs_measured_attitude (e, q, qm, &heading_valid))
+        add_angles (self, SER_MEASURED, e->t, qm);
+      if (tr
+          && rs_series_at (tr->t, (const double (*)[4]) tr->q, tr->n, e->t + shift, 0.1, &hint,
+                           qt))
+        add_angles (self, SER_TRUTH, e->t, qt);
+      t_end = e->t;
     }
-  rs_residual_summary_get (&r_meas, &self->vs_meas);
-  rs_residual_summary_get (&r_truth, &self->vs_truth);
+  self->vs_meas = job->res.vs_measured;
+  self->vs_truth = job->res.vs_truth;
+  self->ran = job->res.vs_measured.n_total > 0;
+  self->ran_truth = job->res.has_truth && job->res.vs_truth.n_total > 0;
   rs_time_axis_set_view (self->axis, t_end, MAX (t_end, 1));
   show_table (self);
   g_autofree char *msg = g_strdup_printf (
       "Session %" G_GINT64_FORMAT ", %s estimator%s%s", self->session,
-      rs_est_name (rs_model_page_get_estimator (self)),
+      rs_est_name (job->kind),
       self->have_mag ? "" : " — no accepted magnetometer calibration in the library: yaw is "
                             "the gyro's alone and not compared with a measured heading",
-      n_truth && !self->ran_truth ? " — the truth does not overlap this session" : "");
+      tr && !self->ran_truth ? " — the truth does not overlap this session" : "");
   gtk_label_set_text (GTK_LABEL (self->status), msg);
+}
+
+/* Run the chosen estimator over the session in a worker thread (a day's
+ * recording takes seconds), the window live meanwhile. */
+static void
+start_run (RsModelPage *self)
+{
+  if (self->running)
+    {
+      /* the settings changed under a run: stop it and start again */
+      self->rerun = TRUE;
+      g_cancellable_cancel (self->run_cancel);
+      return;
+    }
+  for (int i = 0; i < 3; i++)
+    rs_strip_chart_clear (self->chart[i]);
+  self->ran = self->ran_truth = FALSE;
+  if (!self->input)
+    {
+      show_table (self);
+      return;
+    }
+  RunJob *job = g_new0 (RunJob, 1);
+  job->input = g_atomic_rc_box_acquire (self->input);
+  job->truth = self->truth ? g_atomic_rc_box_acquire (self->truth) : NULL;
+  job->kind = rs_model_page_get_estimator (self);
+  job->progress = &self->run_progress;
+  self->run_progress = 0;
+  self->run_cancel = g_cancellable_new ();
+  job->cancel = g_object_ref (self->run_cancel);
+  GTask *task = g_task_new (self, NULL, run_done, NULL);
+  g_task_set_task_data (task, job, run_job_free);
+  set_running (self, TRUE);
+  gtk_progress_bar_set_fraction (GTK_PROGRESS_BAR (self->progress), 0);
+  gtk_label_set_text (GTK_LABEL (self->status), "Running…");
+  self->progress_timer = g_timeout_add (100, progress_tick, self);
+  g_task_run_in_thread (task, run_in_thread);
+  g_object_unref (task);
+}
+
+gboolean
+rs_model_page_get_running (RsModelPage *self)
+{
+  g_return_val_if_fail (RS_IS_MODEL_PAGE (self), FALSE);
+  return self->running;
+}
+
+void
+rs_model_page_cancel (RsModelPage *self)
+{
+  g_return_if_fail (RS_IS_MODEL_PAGE (self));
+  self->rerun = FALSE;
+  if (self->run_cancel)
+    g_cancellable_cancel (self->run_cancel);
 }
 
 gboolean
@@ -171,42 +301,33 @@ rs_model_page_load_session (RsModelPage *self, gint64 session, GError **error)
   g_autoptr (RsStore) store = rs_store_open (path, RS_STORE_OPEN_READ_ONLY, error);
   if (!store)
     return FALSE;
-  GArray *a = rs_store_read_samples_array (store, session, -INFINITY, INFINITY,
-                                           RS_KIND (RS_SAMPLE_IMU) | RS_KIND (RS_SAMPLE_MAG)
-                                             | RS_KIND (RS_SAMPLE_STATUS), error);
-  if (!a)
+  /* the library's accepted calibrations, as rigscope-cli model applies them */
+  RsEstCalibs calibs;
+  if (!rs_est_calibs_from_store (store, &calibs, error))
     return FALSE;
-  g_clear_pointer (&self->samples, g_array_unref);
-  self->samples = a;
+  InputBox *box = g_atomic_rc_box_new0 (InputBox);
+  if (!rs_session_est_input (store, session, &calibs, &box->in, &box->truth_shift, error))
+    {
+      g_atomic_rc_box_release_full (box, input_box_clear);
+      return FALSE;
+    }
+  if (isnan (box->truth_shift))
+    box->truth_shift = 0;
+  if (self->input)
+    g_atomic_rc_box_release_full (self->input, input_box_clear);
+  self->input = box;
+  self->have_mag = calibs.have[RS_CALIB_MAG];
   self->session = session;
   gtk_spin_button_set_value (GTK_SPIN_BUTTON (self->session_spin), (double) session);
-  /* the rig's clock at t = 0, for lining the truth (time since power-on) up */
-  self->truth_offset = 0;
-  for (guint i = 0; i < a->len; i++)
-    {
-      const rs_sample *s = &g_array_index (a, rs_sample, i);
-      if (s->kind == RS_SAMPLE_STATUS)
-        {
-          self->truth_offset = s->u.status.uptime_ms / 1000.0 - s->t;
-          break;
-        }
-    }
-  self->have_mag = FALSE;
-  g_autoptr (GError) cerr = NULL;
-  g_autoptr (RsCalibration) c = rs_store_latest_calibration (store, "mag", TRUE, &cerr);
-  char err[256];
-  if (c && rs_calib_from_json (c->json, strlen (c->json), &self->mag, err, sizeof err))
-    self->have_mag = TRUE;
   rs_banner_hide (self->banner);
-  run (self);
+  start_run (self);
   return TRUE;
 }
 
 gboolean
 rs_model_page_load_truth (RsModelPage *self, const char *csv_path, GError **error)
 {
-  g_clear_pointer (&self->truth_t, g_array_unref);
-  g_clear_pointer (&self->truth_q, g_array_unref);
+  rs_model_truth *tr = NULL;
   gtk_label_set_text (GTK_LABEL (self->truth_label), "no truth");
   if (csv_path)
     {
@@ -214,34 +335,23 @@ rs_model_page_load_truth (RsModelPage *self, const char *csv_path, GError **erro
       gsize len;
       if (!g_file_get_contents (csv_path, &text, &len, error))
         return FALSE;
-      static const rs_csv_column cols[] = {
-        { "t_s", RS_CSV_REQUIRED }, { "qw", RS_CSV_REQUIRED }, { "qx", RS_CSV_REQUIRED },
-        { "qy", RS_CSV_REQUIRED }, { "qz", RS_CSV_REQUIRED },
-      };
-      rs_csv_table tab;
-      rs_csv_error cerr;
-      if (!rs_csv_load_text (text, len, cols, G_N_ELEMENTS (cols), &tab, &cerr))
+      char err[600];
+      tr = g_atomic_rc_box_new0 (rs_model_truth);
+      /* gcs/model's truth reader, as rigscope-cli model --truth reads it */
+      if (!rs_model_truth_parse (text, len, false, tr, err, sizeof err))
         {
+          g_atomic_rc_box_release_full (tr, truth_box_clear);
           g_set_error (error, G_IO_ERROR, G_IO_ERROR_INVALID_DATA, "%s: %s (a truth file comes "
-                       "from rig-sim --truth F.csv)", csv_path, cerr.message);
-          rs_csv_table_free (&tab);
+                       "from rig-sim --truth F.csv)", csv_path, err);
           return FALSE;
         }
-      self->truth_t = g_array_sized_new (FALSE, FALSE, sizeof (double), tab.nrows);
-      self->truth_q = g_array_sized_new (FALSE, FALSE, 4 * sizeof (double), tab.nrows);
-      for (size_t i = 0; i < tab.nrows; i++)
-        {
-          double t = rs_csv_at (&tab, i, 0);
-          double q[4] = { rs_csv_at (&tab, i, 1), rs_csv_at (&tab, i, 2), rs_csv_at (&tab, i, 3),
-                          rs_csv_at (&tab, i, 4) };
-          g_array_append_val (self->truth_t, t);
-          g_array_append_vals (self->truth_q, q, 1);
-        }
-      rs_csv_table_free (&tab);
       g_autofree char *base = g_path_get_basename (csv_path);
       gtk_label_set_text (GTK_LABEL (self->truth_label), base);
     }
-  run (self);
+  if (self->truth)
+    g_atomic_rc_box_release_full (self->truth, truth_box_clear);
+  self->truth = tr;
+  start_run (self);
   return TRUE;
 }
 
@@ -286,7 +396,13 @@ rs_model_page_set_library (RsModelPage *self, const char *db_path)
 static void
 on_estimator (GObject *dd, GParamSpec *ps, RsModelPage *self)
 {
-  run (self);
+  start_run (self);
+}
+
+static void
+on_cancel (GtkButton *b, RsModelPage *self)
+{
+  rs_model_page_cancel (self);
 }
 
 static void
@@ -329,18 +445,45 @@ rs_model_page_dispose (GObject *obj)
 {
   RsModelPage *self = RS_MODEL_PAGE (obj);
   g_clear_pointer (&self->box, gtk_widget_unparent);
-  g_clear_pointer (&self->samples, g_array_unref);
-  g_clear_pointer (&self->truth_t, g_array_unref);
-  g_clear_pointer (&self->truth_q, g_array_unref);
+  self->disposed = TRUE;
+  if (self->run_cancel)
+    g_cancellable_cancel (self->run_cancel);
+  g_clear_object (&self->run_cancel);
+  g_clear_handle_id (&self->progress_timer, g_source_remove);
+  if (self->input)
+    g_atomic_rc_box_release_full (self->input, input_box_clear);
+  if (self->truth)
+    g_atomic_rc_box_release_full (self->truth, truth_box_clear);
+  self->input = NULL;
+  self->truth = NULL;
   g_clear_pointer (&self->db_path, g_free);
   g_clear_object (&self->axis);
   G_OBJECT_CLASS (rs_model_page_parent_class)->dispose (obj);
 }
 
 static void
+rs_model_page_get_property (GObject *obj, guint id, GValue *v, GParamSpec *ps)
+{
+  RsModelPage *self = RS_MODEL_PAGE (obj);
+  switch (id)
+    {
+    case PROP_RUNNING:
+      g_value_set_boolean (v, self->running);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, ps);
+    }
+}
+
+static void
 rs_model_page_class_init (RsModelPageClass *klass)
 {
   G_OBJECT_CLASS (klass)->dispose = rs_model_page_dispose;
+  G_OBJECT_CLASS (klass)->get_property = rs_model_page_get_property;
+  /* a run in the worker thread is in progress */
+  props[PROP_RUNNING] = g_param_spec_boolean ("running", NULL, NULL, FALSE,
+                                              G_PARAM_READABLE | G_PARAM_STATIC_STRINGS);
+  g_object_class_install_properties (G_OBJECT_CLASS (klass), N_PROPS, props);
   gtk_widget_class_set_layout_manager_type (GTK_WIDGET_CLASS (klass), GTK_TYPE_BIN_LAYOUT);
   gtk_widget_class_set_css_name (GTK_WIDGET_CLASS (klass), "rs-model-page");
 }
@@ -376,6 +519,14 @@ rs_model_page_init (RsModelPage *self)
   self->truth_label = gtk_label_new ("no truth");
   gtk_widget_add_css_class (self->truth_label, "dim-label");
   gtk_box_append (GTK_BOX (bar), self->truth_label);
+  self->progress = gtk_progress_bar_new ();
+  gtk_widget_set_valign (self->progress, GTK_ALIGN_CENTER);
+  gtk_widget_set_visible (self->progress, FALSE);
+  gtk_box_append (GTK_BOX (bar), self->progress);
+  self->cancel = gtk_button_new_with_label ("Cancel");
+  gtk_widget_set_visible (self->cancel, FALSE);
+  g_signal_connect (self->cancel, "clicked", G_CALLBACK (on_cancel), self);
+  gtk_box_append (GTK_BOX (bar), self->cancel);
   self->status = gtk_label_new ("Choose a session and press Run");
   gtk_label_set_wrap (GTK_LABEL (self->status), TRUE);
   gtk_label_set_xalign (GTK_LABEL (self->status), 0);

@@ -5,7 +5,9 @@
  * measured by the accelerometer and magnetometer alone, and against the
  * truth when the session came from the emulated rig (rig-sim --truth), with
  * the model's residual table (RMS, max, drift per axis). The estimators and
- * the residuals are gcs/model's.
+ * the residuals are gcs/model's, run by rs_model_run as `rigscope-cli model
+ * --session` runs them, on the same input (gcs/core's rs_session_est_input),
+ * so the two give the same numbers.
  */
 #pragma once
 
@@ -22,8 +24,13 @@ G_DECLARE_FINAL_TYPE (RsModelPage, rs_model_page, RS, MODEL_PAGE, GtkWidget)
 
 GtkWidget    *rs_model_page_new (void);
 void          rs_model_page_set_library (RsModelPage *self, const char *db_path);
-/* Read a session and run the chosen estimator over it. */
+/* Read a session (with the library's accepted calibrations) and run the
+ * chosen estimator over it in a worker thread: the property "running" is
+ * TRUE until the charts and the residuals are in. */
 gboolean      rs_model_page_load_session (RsModelPage *self, gint64 session, GError **error);
+gboolean      rs_model_page_get_running (RsModelPage *self);
+/* Stop the run in progress (the charts stay empty, the status says so). */
+void          rs_model_page_cancel (RsModelPage *self);
 /* rig-sim's truth CSV for the session (NULL: none). Runs again. */
 gboolean      rs_model_page_load_truth (RsModelPage *self, const char *csv_path, GError **error);
 void          rs_model_page_set_estimator (RsModelPage *self, rs_est_kind kind);

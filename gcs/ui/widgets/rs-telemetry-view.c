@@ -182,8 +182,9 @@ push_mag (RsTelemetryView *self, const rs_sample *s)
   if (have)
     {
       rs_compass_set_heading (self->compass, hm, ht, flags);
-      if (!(flags & RS_COMPASS_DISTURBED))
-        rs_attitude_feed_mag (&self->feed, s->t, cal);
+      /* every calibrated field reading: the estimator judges it (as it
+       * does for a recorded session) */
+      rs_attitude_feed_mag (&self->feed, s->t, cal);
     }
   else
     rs_compass_set_heading (self->compass, 0, 0, flags | RS_COMPASS_UNCALIBRATED);
