@@ -158,7 +158,7 @@ int rs_cli_model(int argc, char **argv) {
     {"session", 's', 0, G_OPTION_ARG_STRING, &session, "a recorded session instead ('last' or a number)", "N"},
     {"db", 0, 0, G_OPTION_ARG_FILENAME, &db, "session library (default $RIGSCOPE_DB, else XDG data)", "F"},
     {"out", 'o', 0, G_OPTION_ARG_FILENAME, &out, "attitude CSV to write ('-': standard output)", "O.csv"},
-    {"filter", 'f', 0, G_OPTION_ARG_STRING, &filter, "strapdown, accmag, mahony, madgwick, robust (default) or all", "NAME"},
+    {"filter", 'f', 0, G_OPTION_ARG_STRING, &filter, "strapdown, accmag, mahony, madgwick, robust (default), offline (the whole recording) or all", "NAME"},
     {"json", 'j', 0, G_OPTION_ARG_NONE, &json, "print the residual summary as JSON", NULL},
     {"truth", 't', 0, G_OPTION_ARG_FILENAME, &truth, "truth CSV (t, qw,qx,qy,qz) to compare with", "T.csv"},
     {"truth-frame", 0, 0, G_OPTION_ARG_STRING, &truth_frame, "the truth's earth frame: ned (default) or enu (BROAD)", "F"},
@@ -215,7 +215,7 @@ int rs_cli_model(int argc, char **argv) {
   bool all = filter && !strcmp(filter, "all");
   int kind = filter && !all ? rs_est_kind_from_name(filter) : RS_EST_ROBUST;
   if (kind < 0) {
-    rs_cli_error("unknown filter '%s': strapdown, accmag, mahony, madgwick, robust or all", filter);
+    rs_cli_error("unknown filter '%s': strapdown, accmag, mahony, madgwick, robust, offline or all", filter);
     return RS_EXIT_USAGE;
   }
   bool enu = false;

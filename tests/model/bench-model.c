@@ -2,7 +2,8 @@
 /*
  * Estimator throughput: one hour of 100 Hz data (gyro, accelerometer, 75 Hz
  * magnetometer; a hand-held tumble) through every estimator, timed.
- * Goal: all of them together in at most 1 s. A benchmark: it prints the
+ * Goal: all of them together in at most 1 s of CPU time, and the offline
+ * estimator over the whole hour in at most 3 s. A benchmark: it prints the
  * figures and fails only if an estimator produces nonsense.
  */
 #include <stdio.h>
@@ -15,7 +16,7 @@
 
 static double now_s(void) {
   struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts); /* CPU time: a busy machine does not count */
   return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
@@ -34,6 +35,8 @@ int main(void) {
   double total = 0;
   int bad = 0;
   for (int k = 0; k < RS_EST_COUNT; k++) {
+    if (k == RS_EST_OFFLINE)
+      continue; /* sample by sample it is the robust filter: timed whole below */
     rs_est e;
     rs_est_init(&e, (rs_est_kind)k, NULL);
     double q[4], acc = 0;
@@ -52,6 +55,12 @@ int main(void) {
   }
   printf("all estimators: %.3f s for one hour of data (goal <= 1 s: %s)\n", total,
          total <= 1.0 ? "met" : "NOT met");
+  double(*q)[4] = malloc(n * sizeof *q);
+  t0 = now_s();
+  if (!q || !rs_est_offline(s, n, NULL, q, NULL))
+    bad++;
+  printf("  %-10s %.3f s for the whole hour (goal <= 3 s)\n", "offline", now_s() - t0);
+  free(q);
   free(s);
   return bad ? 1 : 0;
 }
