@@ -5,7 +5,8 @@
 # calib fits the gyro bias (a still session), the accelerometer (six still
 # faces, exported and joined) and the magnetometer (the tumble), and
 # 'model --session' with those calibrations meets the accuracy goals
-# against rig-sim's truth: roll and pitch RMS <= 1 deg, yaw <= 2 deg.
+# against rig-sim's truth: roll and pitch RMS <= 1 deg, yaw <= 2 deg, for
+# the default filter and the offline estimator.
 # usage: e2e-rig-sim.sh RIG_SIM RIGSCOPE_CLI
 set -u
 sim=$1
@@ -46,9 +47,10 @@ session tumble 180 --scenario tumble
   fail "magnetometer calibration"
 session flight 120 --scenario flight
 
-check() { # SESSION TRUTH: robust within the goals
+check() { # SESSION TRUTH FILTER: within the goals
   "$cli" model --db "$db" --session "$1" --calib "$d/gyro.json" --calib "$d/accel.json" \
     --calib "$d/mag.json" --truth "$2" --truth-shift auto --declination-deg 2 --json \
+    --filter "$3" \
     >"$d/report.json" 2>"$d/err" || { cat "$d/err" >&2; fail "model on session $1"; }
   awk '/"vs_truth"/ {t = 1} t && /"(roll|pitch)"/ {ax = "rp"} t && /"yaw"/ {ax = "y"}
        t && /"rms_deg"/ {v = $2 + 0; print ax, v > "/dev/stderr";
@@ -56,6 +58,10 @@ check() { # SESSION TRUTH: robust within the goals
        END {exit !(n == 3 && !bad)}' "$d/report.json" || fail "accuracy on session $1"
 }
 session_of() { "$cli" sessions --db "$db" | awk -v f="$1.bin" '$0 ~ f {print $1}'; }
-check "$(session_of tumble)" "$d/tumble.csv"
-check "$(session_of flight)" "$d/flight.csv"
+# the default filter, and the offline estimator (the firmware's blocks run
+# backward too)
+for filter in robust offline; do
+  check "$(session_of tumble)" "$d/tumble.csv" $filter
+  check "$(session_of flight)" "$d/flight.csv" $filter
+done
 exit 0
