@@ -57,7 +57,7 @@ if fuzz_found
     'motor-log': ['fuzz-motor-log.c', text_groups, 4000, 16384, ['motor-log']],
   }
   if core_found
-    core_groups = ['proto', 'common', 'calib', 'core_pure', 'core']
+    core_groups = ['proto', 'common', 'calib', 'model', 'core_pure', 'core']
     fuzz_targets += {
       'import': ['fuzz-import.c', core_groups, 1200, 8192, ['import']],
       'library': ['fuzz-library.c', core_groups + ['gen_capture'], 1000, 512, ['library']],
