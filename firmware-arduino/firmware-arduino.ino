@@ -10,6 +10,6 @@
  * UART and the TWI itself).
  *
  * Before the first build, copy the protocol library into src/proto/:
- *   sh prepare-arduino.sh        (or copy ../proto/*.c and ../proto/*.h by hand)
+ *   sh prepare-arduino.sh   (or copy every .c and .h file of ../proto there by hand)
  * Board: Arduino Uno. See README.md for the pin map and for avrdude.
  */

@@ -5,6 +5,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "avr_ioport.h"
 #include "avr_timer.h"
@@ -12,6 +13,7 @@
 #include "avr_uart.h"
 #include "sim_avr.h"
 #include "sim_elf.h"
+#include "sim_hex.h"
 #include "sim_io.h"
 #include "sim_flight.h"
 
@@ -381,6 +383,43 @@ static void quiet_logger(avr_t *avr, const int level, const char *fmt, va_list a
   }
 }
 
+static int has_suffix(const char *s, const char *suffix) {
+  size_t n = strlen(s), k = strlen(suffix);
+  return n >= k && !strcasecmp(s + n - k, suffix);
+}
+
+/* An Intel hex image (what the Arduino IDE and avrdude work with) goes into
+ * flash at its own addresses; it names no MCU or clock, so the defaults
+ * (atmega328p, 16 MHz) or --mcu/--freq apply. Anything else is an ELF. */
+static int read_firmware(const char *path, elf_firmware_t *fw) {
+  if (!has_suffix(path, ".hex"))
+    return elf_read_firmware(path, fw);
+  ihex_chunk_p chunks = NULL;
+  int n = read_ihex_chunks(path, &chunks);
+  if (n <= 0)
+    return -1;
+  uint32_t end = 0;
+  for (int i = 0; i < n; i++)
+    if (chunks[i].baseaddr + chunks[i].size > end)
+      end = chunks[i].baseaddr + chunks[i].size;
+  if (end > 0x40000) { /* not a program image (EEPROM or fuse records) */
+    free_ihex_chunks(chunks);
+    return -1;
+  }
+  fw->flash = malloc(end);
+  if (!fw->flash) {
+    free_ihex_chunks(chunks);
+    return -1;
+  }
+  memset(fw->flash, 0xFF, end); /* erased flash */
+  for (int i = 0; i < n; i++)
+    memcpy(fw->flash + chunks[i].baseaddr, chunks[i].data, chunks[i].size);
+  fw->flashsize = end;
+  fw->flashbase = 0;
+  free_ihex_chunks(chunks);
+  return 0;
+}
+
 int rig_board_init(rig_board *b, const rig_board_cfg *cfg) {
   memset(b, 0, sizeof *b);
   b->cfg = *cfg;
@@ -398,9 +437,9 @@ int rig_board_init(rig_board *b, const rig_board_cfg *cfg) {
   b->elf = fwp;
   elf_firmware_t fw;
   memset(&fw, 0, sizeof fw);
-  if (elf_read_firmware(cfg->firmware, &fw) != 0) {
-    set_error(b, "cannot read the firmware %s (build it with ninja, or give --firmware FILE.elf)",
-              cfg->firmware);
+  if (read_firmware(cfg->firmware, &fw) != 0) {
+    set_error(b, "cannot read the firmware %s (build it with ninja, or give --firmware "
+                 "FILE.elf or FILE.hex)", cfg->firmware);
     return -1;
   }
   const char *mcu = cfg->mcu ? cfg->mcu : (fw.mmcu[0] ? fw.mmcu : "atmega328p");

@@ -235,7 +235,7 @@ int main(int argc, char **argv) {
     }
   }
   if (access(o->board.firmware, R_OK) != 0) {
-    fprintf(stderr, "rig-sim: no firmware at %s: build it (ninja -C build) or give --firmware FILE.elf\n",
+    fprintf(stderr, "rig-sim: no firmware at %s: build it (ninja -C build) or give --firmware FILE.elf or FILE.hex\n",
             o->board.firmware);
     return 1;
   }

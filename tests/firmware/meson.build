@@ -18,10 +18,15 @@ if fw_found
     suite: ['firmware'], timeout: 30)
 endif
 
-if fw_found
-  # the Arduino IDE's build of the same sources (sketch folder + src/proto)
-  test('firmware-arduino-layout', find_program('sh'),
-    args: [files('arduino-layout.sh'), avr_gcc.full_path(), avr_size.full_path(),
-      find_program('python3').full_path(), meson.project_source_root()],
-    suite: ['firmware'], timeout: 120)
+# the Arduino IDE's build of the sketch folder with arduino-builder, its
+# sizes beside meson's and its hex in rig-sim against meson's ELF
+if fw_found and is_variable('rig_sim')
+  fw_same_frames = executable('fw-same-frames', 'fw-same-frames.c',
+    include_directories: include_directories('../sim'),
+    dependencies: [proto_dep, common_dep])
+  test('firmware-arduino-builder', find_program('sh'),
+    args: [files('arduino-builder.sh'), meson.project_source_root(), avr_size.full_path(),
+      find_program('python3').full_path(), fw_elf, rig_sim, fw_same_frames],
+    depends: [fw_elf, rig_sim, fw_same_frames],
+    suite: ['firmware'], timeout: 180)
 endif
