@@ -3,6 +3,7 @@
 # a small JSON reader and writer, the sensor axis mapping. Plain C11 + libc,
 # no I/O of its own (callers hand it bytes and take bytes back).
 common_sources = files(
+  'rs_apc220.c',
   'rs_axes.c',
   'rs_csv_read.c',
   'rs_csv_write.c',

@@ -241,6 +241,61 @@ static void hang_check(rig_board *b, double t) {
     hang_release(b);
 }
 
+/* ---- the APC-220 modules' settings ---------------------------------------- */
+
+/* The settings decide the link: the air rate, each UART's rate, and
+ * whether the radios hear each other at all. A module whose UART rate was
+ * never chosen follows the firmware's (as a pair set up for the rig is). */
+static void radio_link_update(rig_board *b) {
+  sim_apc220 *m = &b->modules;
+  sim_radio_cfg *rc = &b->radio.cfg;
+  double fw = b->firmware_baud > 0 ? b->firmware_baud : 9600;
+  rc->uart_bps = m->rig.uart_auto ? fw : m->rig.s.uart_baud;
+  rc->ground_uart_bps = m->ground.uart_auto ? rc->uart_bps : m->ground.s.uart_baud;
+  if (!m->config)
+    rc->air_bps = m->ground.s.air_bps;
+  char why[sizeof b->link_problem];
+  const char *p = sim_apc220_link_problem(m, b->firmware_baud, why, sizeof why);
+  rc->silent = p != NULL;
+  snprintf(b->link_problem, sizeof b->link_problem, "%s", p ? p : "");
+}
+
+void rig_board_radio_set(rig_board *b, int low) {
+  if ((low != 0) == b->modules.config)
+    return;
+  sim_apc220_set(&b->modules, low);
+  b->config_answer_len = b->config_answer_sent = 0;
+  radio_link_update(b);
+}
+
+double rig_board_ground_baud(const rig_board *b, int *chosen) {
+  if (chosen)
+    *chosen = b->modules.config || !b->modules.ground.uart_auto;
+  if (b->modules.config)
+    return RS_APC220_CONFIG_BAUD;
+  return b->radio.cfg.ground_uart_bps;
+}
+
+/* A byte from the host while the ground module is in configuration mode:
+ * its answer goes out on the same UART a moment after the line ends. */
+static void config_from_host(rig_board *b, double t, uint8_t v) {
+  char answer[RS_APC220_LINE_MAX];
+  size_t n = sim_apc220_config_byte(&b->modules, v, answer, sizeof answer);
+  if (n) {
+    memcpy(b->config_answer, answer, n);
+    b->config_answer_len = n;
+    b->config_answer_sent = 0;
+    b->config_answer_t = t + SIM_APC220_ANSWER_DELAY_S;
+  }
+}
+
+static void config_to_host(rig_board *b, double t) {
+  double bt = 10.0 / RS_APC220_CONFIG_BAUD;
+  while (b->config_answer_sent < b->config_answer_len &&
+         b->config_answer_t + b->config_answer_sent * bt <= t)
+    rig_byteq_put(&b->to_host, (uint8_t)b->config_answer[b->config_answer_sent++]);
+}
+
 /* ---- UART ---------------------------------------------------------------- */
 
 static void uart_from_avr(struct avr_irq_t *irq, uint32_t value, void *param) {
@@ -268,8 +323,8 @@ static void uart_timing_fix(struct avr_t *avr, avr_io_addr_t addr, uint8_t v, vo
   uint8_t c = avr->data[R_UCSR0C];
   int bits = 1 + (5 + ((c >> 1) & 3)) + (((c >> 4) & 3) ? 1 : 0) + ((c & 0x08) ? 2 : 1);
   u->cycles_per_byte = (avr_cycle_count_t)div * (ubrr + 1) * (avr_cycle_count_t)bits;
-  /* the radio's UART is set to the rig's rate (an APC-220 must be) */
-  b->radio.cfg.uart_bps = b->freq / ((double)div * (ubrr + 1));
+  b->firmware_baud = b->freq / ((double)div * (ubrr + 1));
+  radio_link_update(b);
 }
 
 static void uplink_to_avr(rig_board *b, uint8_t v) {
@@ -318,16 +373,21 @@ static avr_cycle_count_t tick(struct avr_t *avr, avr_cycle_count_t when, void *p
   rig_board *b = param;
   double t = (double)when / b->freq;
   hang_check(b, t);
-  /* host bytes enter the ground radio at the ground UART's pace */
-  double bt = 10.0 / b->radio.cfg.uart_bps;
+  /* host bytes enter the ground radio at the ground UART's pace: to the
+   * air, or to the module itself in configuration mode */
+  double bt = 10.0 / rig_board_ground_baud(b, NULL);
   uint8_t v;
   if (b->uplink_next_t < t)
     b->uplink_next_t = t; /* an idle line: the next byte starts now */
   while (b->from_host.count && b->uplink_next_t <= t) {
     rig_byteq_get(&b->from_host, &v);
-    sim_radio_input(&b->radio, SIM_RADIO_UP, b->uplink_next_t, v);
+    if (b->modules.config)
+      config_from_host(b, b->uplink_next_t, v);
+    else
+      sim_radio_input(&b->radio, SIM_RADIO_UP, b->uplink_next_t, v);
     b->uplink_next_t += bt;
   }
+  config_to_host(b, t);
   sim_radio_advance(&b->radio, t);
   uint8_t buf[64];
   int n;
@@ -369,6 +429,7 @@ void rig_board_cfg_default(rig_board_cfg *c) {
   c->hang_at = -1;
   c->hang_for = -1;
   sim_radio_cfg_default(&c->radio);
+  sim_apc220_init(&c->modules);
 }
 
 static void sleep_nothing(avr_t *avr, avr_cycle_count_t how_long) {
@@ -487,6 +548,9 @@ int rig_board_init(rig_board *b, const rig_board_cfg *cfg) {
   b->sonar.echo_delay_s = cfg->echo_delay_s;
   b->sonar.no_target_s = cfg->no_target_s;
   sim_radio_init(&b->radio, &cfg->radio, cfg->seed);
+  b->modules = cfg->modules;
+  b->modules.config = 0;
+  radio_link_update(b);
 
   /* TWI */
   static const char *twi_names[1] = {"8>rig.twi"};

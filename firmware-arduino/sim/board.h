@@ -11,6 +11,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "sim_apc220.h"
 #include "sim_hcsr04.h"
 #include "sim_hmc5883l.h"
 #include "sim_i2c.h"
@@ -40,6 +41,7 @@ typedef struct {
   double hang_for;      /* < 0: until the firmware clocks SCL 9 times; inf: never */
   rig_hang_mode hang_mode;
   sim_radio_cfg radio;
+  sim_apc220 modules;   /* the two APC-220s' settings at power-on */
 } rig_board_cfg;
 
 /* a queue of bytes between the board and the host side */
@@ -64,6 +66,12 @@ typedef struct rig_board {
   sim_i2c_dev mag_dev; /* the HMC5883L's bus entry with the wiring's reachability */
   sim_hcsr04 sonar;
   sim_radio radio;
+  sim_apc220 modules;        /* settings and the ground module's SET */
+  char link_problem[160];    /* why the radios do not hear each other, or "" */
+  double firmware_baud;      /* the rig UART's rate (UBRR), 0 before it is set */
+  double config_answer_t;    /* when the pending configuration answer starts */
+  char config_answer[RS_APC220_LINE_MAX];
+  size_t config_answer_len, config_answer_sent;
   /* TWI glue */
   struct avr_irq_t *twi_in;  /* to the AVR's TWI */
   int twi_last;              /* last master action: 1 SLA+W, 2 SLA+R, 3 data */
@@ -122,5 +130,12 @@ void rig_board_truth_start(rig_board *b, FILE *f, double rate_hz);
 void rig_board_write_stats(const rig_board *b, FILE *f);
 void rig_board_summary(const rig_board *b, FILE *f);
 void rig_board_cfg_default(rig_board_cfg *c);
+/* The ground APC-220's SET pin: low (1) for configuration mode, high (0)
+ * to apply the settings. */
+void rig_board_radio_set(rig_board *b, int low);
+/* The baud the ground radio's UART talks at now (its configuration mode:
+ * 9600), and whether a rate was chosen for it (else it follows the
+ * firmware's and the host's rate is not checked). */
+double rig_board_ground_baud(const rig_board *b, int *chosen);
 
 #endif

@@ -92,12 +92,15 @@ static void dir_stats(FILE *f, const char *name, const sim_radio_stats *s, int l
              "      \"lost_bytes\": %llu,\n      \"dropout_bytes\": %llu,\n"
              "      \"dropout_packets\": %llu,\n      \"corrupted_bytes\": %llu,\n"
              "      \"flipped_bits\": %llu,\n      \"delivered_bytes\": %llu,\n"
+             "      \"unheard_bytes\": %llu,\n      \"unheard_packets\": %llu,\n"
              "      \"peak_fill_bytes\": %.0f,\n",
           (unsigned long long)s->uart_in, (unsigned long long)s->overflow,
           (unsigned long long)s->packets, (unsigned long long)s->air_bytes,
           (unsigned long long)s->lost, (unsigned long long)s->dropout_bytes,
           (unsigned long long)s->dropout_packets, (unsigned long long)s->corrupted,
-          (unsigned long long)s->flipped_bits, (unsigned long long)s->delivered, s->peak_fill);
+          (unsigned long long)s->flipped_bits, (unsigned long long)s->delivered,
+          (unsigned long long)s->unheard_bytes, (unsigned long long)s->unheard_packets,
+          s->peak_fill);
   fprintf(f, "      \"frames_in\": %llu,\n      \"frames_intact\": %llu,\n"
              "      \"frames_damaged\": %llu,\n      \"frames_span\": %llu,\n"
              "      \"first_seq\": %u,\n      \"last_seq\": %u,\n",
@@ -126,6 +129,13 @@ void rig_board_write_stats(const rig_board *b, FILE *f) {
   dir_stats(f, "down", &b->radio.d[SIM_RADIO_DOWN].st, 0);
   dir_stats(f, "up", &b->radio.d[SIM_RADIO_UP].st, 1);
   fprintf(f, "  },\n");
+  char g[64], r[64];
+  sim_apc220_spec(&b->modules.ground, g, sizeof g);
+  sim_apc220_spec(&b->modules.rig, r, sizeof r);
+  fprintf(f, "  \"apc220\": {\"ground\": \"%s\", \"rig\": \"%s\", \"config_entries\": %u, "
+             "\"reads\": %u, \"writes\": %u, \"bad_lines\": %u, \"link_problem\": \"%s\"},\n",
+          g, r, b->modules.entries, b->modules.reads, b->modules.writes, b->modules.bad_lines,
+          b->link_problem);
   fprintf(f, "  \"rig_rx_dropped_bytes\": %u,\n", b->rig_rx_dropped);
   fprintf(f, "  \"twi\": {\"starts\": %u, \"nacks\": %u, \"twint_fixes\": %u, \"twsr_fixes\": %u, "
              "\"hang_suppressed\": %u, \"hung\": %d, \"hang_released\": %d, \"scl_clocks\": %u},\n",

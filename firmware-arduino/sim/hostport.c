@@ -134,3 +134,20 @@ long rig_hostport_unread(const rig_hostport *p) {
     return 0;
   return n;
 }
+
+long rig_hostport_baud(const rig_hostport *p) {
+  static const struct {
+    speed_t c;
+    long baud;
+  } rates[] = {{B1200, 1200},   {B2400, 2400},   {B4800, 4800},   {B9600, 9600},
+               {B19200, 19200}, {B38400, 38400}, {B57600, 57600}, {B115200, 115200},
+               {B230400, 230400}};
+  struct termios t;
+  if (p->slave < 0 || tcgetattr(p->slave, &t) != 0)
+    return 0;
+  speed_t sp = cfgetospeed(&t);
+  for (size_t i = 0; i < sizeof rates / sizeof rates[0]; i++)
+    if (rates[i].c == sp)
+      return rates[i].baud;
+  return 0;
+}

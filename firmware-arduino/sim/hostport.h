@@ -34,6 +34,10 @@ long rig_hostport_write(rig_hostport *p, const uint8_t *b, size_t n);
 long rig_hostport_read(rig_hostport *p, uint8_t *b, size_t cap);
 /* Waits up to ms for room to write; 1 when there is. */
 int rig_hostport_wait_writable(rig_hostport *p, int ms);
+/* The baud the client set on the port (the pty's termios; a pty carries
+ * bytes at any rate, so this is only what the client asked for), 0 when
+ * unplugged or not a standard rate. */
+long rig_hostport_baud(const rig_hostport *p);
 /* Bytes written that no client has read yet (0 when unplugged). */
 long rig_hostport_unread(const rig_hostport *p);
 

@@ -2,6 +2,7 @@
 # rig-sim: the emulated board (simavr + part models). The part models are
 # plain C (sim_parts) so tests can drive them without simavr.
 sim_parts_sources = files(
+  'sim_apc220.c',
   'sim_hcsr04.c',
   'sim_hmc5883l.c',
   'sim_flight.c',
@@ -15,10 +16,10 @@ sim_parts_sources = files(
 )
 # the flight scenario flies gcs/model's multicopter
 sim_parts_lib = static_library('sim_parts', sim_parts_sources,
-  dependencies: [proto_dep, model_dep, m_dep])
+  dependencies: [proto_dep, common_dep, model_dep, m_dep])
 sim_parts_dep = declare_dependency(link_with: sim_parts_lib,
   include_directories: include_directories('.'),
-  dependencies: [proto_dep, model_dep, m_dep])
+  dependencies: [proto_dep, common_dep, model_dep, m_dep])
 
 # the firmware rig-sim runs when no --firmware is given
 if is_variable('fw_elf')

@@ -67,6 +67,8 @@ typedef struct {
   uint8_t pending[PTY_PENDING];
   uint32_t npending;
   uint64_t dropped_unplugged, dropped_unread, host_overrun;
+  uint64_t host_baud_mismatch; /* bytes lost: the host's baud is not the radio UART's */
+  int baud_warned;
   int reader_gone; /* flat out with nobody reading: stop waiting */
   uint8_t *uplink;
   size_t uplink_len;
@@ -117,6 +119,22 @@ static void set_plugged(rig_sim *s, int plug) {
   }
 }
 
+/* A client at another baud than the ground radio's UART gets garbage and
+ * sends garbage: the bytes are lost both ways. Checked only once the
+ * radio's UART rate was chosen (in its settings, or its configuration
+ * mode's 9600); until then it follows whatever the client uses. */
+static int host_baud_ok(rig_sim *s) {
+  int chosen;
+  double want = rig_board_ground_baud(&s->board, &chosen);
+  long have = rig_hostport_baud(&s->port);
+  int ok = !chosen || !have || fabs(have - want) <= 0.03 * want;
+  if (!ok && !s->baud_warned && !s->o.quiet)
+    fprintf(stderr, "rig-sim: the host opened the link at %ld baud, the ground radio's UART "
+                    "runs at %.0f: bytes are lost both ways\n", have, want);
+  s->baud_warned = !ok;
+  return ok;
+}
+
 /* Move the ground radio's output to the capture file and the pty. */
 static void pump_down(rig_sim *s) {
   rig_byteq *q = &s->board.to_host;
@@ -132,13 +150,16 @@ static void pump_down(rig_sim *s) {
     s->dropped_unread += s->npending;
     s->npending = 0;
   }
+  int baud_ok = !s->o.link || host_baud_ok(s);
   while (q->count) {
     rig_byteq_get(q, &v);
     if (s->capture)
       fputc(v, s->capture);
     if (!s->o.link)
       continue;
-    if (!rig_hostport_plugged(&s->port))
+    if (!baud_ok)
+      s->host_baud_mismatch++;
+    else if (!rig_hostport_plugged(&s->port))
       s->dropped_unplugged++;
     else if (s->npending < PTY_PENDING)
       s->pending[s->npending++] = v;
@@ -168,10 +189,35 @@ static void pump_down(rig_sim *s) {
 static void pump_up(rig_sim *s) {
   uint8_t buf[256];
   long n;
-  while ((n = rig_hostport_read(&s->port, buf, sizeof buf)) > 0)
+  while ((n = rig_hostport_read(&s->port, buf, sizeof buf)) > 0) {
+    if (!host_baud_ok(s)) {
+      s->host_baud_mismatch += (uint64_t)n;
+      continue;
+    }
     for (long i = 0; i < n; i++)
       if (rig_byteq_put(&s->board.from_host, buf[i]))
         s->host_overrun++;
+  }
+}
+
+/* The ground radio's SET pin, from its side channel (a file's presence) */
+static void radio_set_poll(rig_sim *s) {
+  int low = access(s->o.radio_set, F_OK) == 0;
+  rig_board *b = &s->board;
+  if (low == b->modules.config)
+    return;
+  rig_board_radio_set(b, low);
+  if (s->o.quiet)
+    return;
+  if (low) {
+    fprintf(stderr, "rig-sim: ground radio SET low: configuration mode (9600 8N1)\n");
+    return;
+  }
+  char g[64], r[64];
+  sim_apc220_spec(&b->modules.ground, g, sizeof g);
+  sim_apc220_spec(&b->modules.rig, r, sizeof r);
+  fprintf(stderr, "rig-sim: ground radio SET high: ground %s, rig %s: %s\n", g, r,
+          b->link_problem[0] ? b->link_problem : "the radios hear each other");
 }
 
 static int run(rig_sim *s) {
@@ -189,6 +235,8 @@ static int run(rig_sim *s) {
       return 1;
     }
     t = rig_board_time(&s->board);
+    if (o->radio_set)
+      radio_set_poll(s);
     if (s->uplink && !s->uplink_sent && t >= o->uplink_at) {
       for (size_t i = 0; i < s->uplink_len; i++)
         rig_byteq_put(&s->board.from_host, s->uplink[i]);
@@ -299,11 +347,11 @@ int main(int argc, char **argv) {
     rig_board_summary(&s->board, stderr);
     double t = rig_board_time(&s->board);
     fprintf(stderr, "rig-sim: %.2f s wall, %.2fx real time\n", wall, wall > 0 ? t / wall : 0);
-    if (s->dropped_unplugged || s->dropped_unread || s->host_overrun)
+    if (s->dropped_unplugged || s->dropped_unread || s->host_overrun || s->host_baud_mismatch)
       fprintf(stderr, "rig-sim: host side lost %llu bytes while unplugged, %llu unread, "
-                      "%llu uplink bytes over the queue\n",
+                      "%llu uplink bytes over the queue, %llu at the wrong baud\n",
               (unsigned long long)s->dropped_unplugged, (unsigned long long)s->dropped_unread,
-              (unsigned long long)s->host_overrun);
+              (unsigned long long)s->host_overrun, (unsigned long long)s->host_baud_mismatch);
   }
   if (truth && fclose(truth) != 0) {
     fprintf(stderr, "rig-sim: writing %s failed\n", o->truth);

@@ -73,12 +73,22 @@ void rig_opts_usage(FILE *f, const char *default_fw) {
 "                       silent (every part stops answering: NACKs)\n"
 "radio (APC-220):\n"
 "  --no-radio           a plain wire instead of the radio model\n"
-"  --air-bps B          air rate (default 9600); --radio-buffer N (default 256)\n"
+"  --air-bps B          both modules' air rate (default 9600); --radio-buffer N\n"
+"                       (default 256)\n"
 "  --packet N           payload bytes per packet (default 64)\n"
 "  --packet-overhead N  preamble/sync/CRC bytes per packet (default 8)\n"
 "  --byte-loss P        probability a byte is lost (default 0)\n"
 "  --ber P              bit error rate (default 0)\n"
 "  --dropout-every S --dropout-len S [--dropout-first S]   periodic dropouts\n"
+"  --ground-radio F,AIR,POWER,UART,PARITY   the ground module's settings at start\n"
+"                       (default 434000,9600,9,auto,none; UART auto: the firmware's\n"
+"                       rate, and the host's baud is not checked)\n"
+"  --rig-radio F,AIR,POWER,UART,PARITY      the rig's module (same default). The two\n"
+"                       hear each other only on the same frequency and air rate\n"
+"  --radio-set FILE     the ground module's SET pin is low while FILE exists: its\n"
+"                       configuration mode (RD/WR answered on the pty at 9600\n"
+"                       8N1, nothing on the air); the settings written apply when\n"
+"                       FILE goes (a pty has no modem line to carry SET)\n"
 "USB adapter:\n"
 "  --unplug-every S --unplug-for S   unplug the pty periodically (simulated s);\n"
 "                       SIGUSR1 unplugs/plugs it too\n"
@@ -136,6 +146,7 @@ enum {
   O_RANGE_BEAM, O_ECHO_DELAY, O_NO_TARGET, O_HANG_AT, O_HANG_FOR, O_HANG_MODE, O_NO_RADIO,
   O_AIR_BPS, O_RADIO_BUF, O_PACKET, O_PACKET_OVH, O_BYTE_LOSS, O_BER, O_DROP_EVERY,
   O_DROP_LEN, O_DROP_FIRST, O_UNPLUG_EVERY, O_UNPLUG_FOR, O_REPLUG, O_HELP, O_FLIGHT_ALT, O_AIRFRAME,
+  O_RADIO_SET, O_GROUND_RADIO, O_RIG_RADIO,
 };
 
 static const struct option longopts[] = {
@@ -167,6 +178,8 @@ static const struct option longopts[] = {
     {"dropout-first", 1, 0, O_DROP_FIRST}, {"unplug-every", 1, 0, O_UNPLUG_EVERY},
     {"unplug-for", 1, 0, O_UNPLUG_FOR}, {"replug-link", 1, 0, O_REPLUG},
     {"flight-alt", 1, 0, O_FLIGHT_ALT}, {"airframe", 1, 0, O_AIRFRAME},
+    {"radio-set", 1, 0, O_RADIO_SET}, {"ground-radio", 1, 0, O_GROUND_RADIO},
+    {"rig-radio", 1, 0, O_RIG_RADIO},
     {"help", 0, 0, O_HELP}, {0, 0, 0, 0},
 };
 
@@ -311,7 +324,19 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
       else r = bad(optname, a, "modes are hold, silent");
       break;
     case O_NO_RADIO: b->radio.enabled = 0; break;
-    case O_AIR_BPS: r = num(optname, a, 300, 1e6, &b->radio.air_bps); break;
+    case O_AIR_BPS:
+      if (!(r = num(optname, a, 300, 1e6, &b->radio.air_bps)))
+        b->modules.ground.s.air_bps = b->modules.rig.s.air_bps = (uint32_t)b->radio.air_bps;
+      break;
+    case O_RADIO_SET: o->radio_set = a; break;
+    case O_GROUND_RADIO:
+    case O_RIG_RADIO: {
+      char why[160];
+      sim_apc220_module *m = c == O_RIG_RADIO ? &b->modules.rig : &b->modules.ground;
+      if (sim_apc220_parse_spec(a, m, why, sizeof why))
+        r = bad(optname, a, why);
+      break;
+    }
     case O_RADIO_BUF: if (!(r = num(optname, a, 1, SIM_RADIO_BUF_MAX, &v))) b->radio.buf_cap = (int)v; break;
     case O_PACKET: if (!(r = num(optname, a, 1, SIM_RADIO_BUF_MAX, &v))) b->radio.pkt_max = (int)v; break;
     case O_PACKET_OVH: if (!(r = num(optname, a, 0, 1000, &v))) b->radio.pkt_overhead = (int)v; break;

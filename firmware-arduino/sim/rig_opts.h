@@ -15,6 +15,7 @@ typedef struct {
   const char *uplink_file;
   double uplink_at;
   double unplug_every, unplug_for;
+  const char *radio_set; /* the ground radio's SET: low while this file exists */
   int quiet;
 } rig_opts;
 

@@ -238,10 +238,17 @@ static void end_packet(sim_radio *r) {
   r->busy = 0;
   r->chan_free_at = r->cur_end + r->cfg.gap_s;
   int dropped = overlaps_dropout(&r->cfg, r->cur_start, r->cur_end);
-  if (dropped)
+  if (r->cfg.silent)
+    d->st.unheard_packets++;
+  else if (dropped)
     d->st.dropout_packets++;
   for (int i = 0; i < r->cur_n; i++) {
     uint8_t b = r->cur_b[i];
+    if (r->cfg.silent) {
+      d->st.unheard_bytes++;
+      set_fate(r, d, r->cur_idx[i], FATE_LOST, 0);
+      continue;
+    }
     if (dropped) {
       d->st.dropout_bytes++;
       set_fate(r, d, r->cur_idx[i], FATE_LOST, 0);
@@ -262,7 +269,10 @@ static void end_packet(sim_radio *r) {
     if (v != b)
       d->st.corrupted++;
     double start = r->cur_end > d->out_busy_until ? r->cur_end : d->out_busy_until;
-    d->out_busy_until = start + byte_time(r->cfg.uart_bps);
+    double out_bps = r->cur_dir == SIM_RADIO_DOWN && r->cfg.ground_uart_bps > 0
+                         ? r->cfg.ground_uart_bps
+                         : r->cfg.uart_bps;
+    d->out_busy_until = start + byte_time(out_bps);
     deliver(r, d, d->out_busy_until, v);
     set_fate(r, d, r->cur_idx[i], v == b ? FATE_OK : FATE_CORRUPT, v);
   }

@@ -36,7 +36,10 @@ enum { SIM_RADIO_DOWN = 0, SIM_RADIO_UP = 1 }; /* rig->ground, ground->rig */
 typedef struct {
   int enabled;          /* 0: a plain wire (bytes pass, no buffer, no errors) */
   double air_bps;
-  double uart_bps;
+  double uart_bps;        /* the rig radio's UART (rig-sim: the firmware's rate) */
+  double ground_uart_bps; /* the ground radio's UART; 0: the same as uart_bps */
+  int silent;             /* 1: the radios do not hear each other (settings apart,
+                             or one in configuration mode): packets are lost */
   int buf_cap;
   int pkt_max;
   int pkt_overhead;
@@ -56,6 +59,7 @@ typedef struct {
   uint64_t air_bytes;    /* payload bytes sent on the air */
   uint64_t lost;         /* random byte loss */
   uint64_t dropout_bytes, dropout_packets;
+  uint64_t unheard_bytes, unheard_packets; /* sent while the link was silent */
   uint64_t corrupted;    /* bytes with at least one flipped bit */
   uint64_t flipped_bits;
   uint64_t delivered;    /* bytes out of the far radio's UART */

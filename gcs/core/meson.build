@@ -29,6 +29,7 @@ if core_found
     'rs-export.c',
     'rs-journal.c',
     'rs-link.c',
+    'rs-radio.c',
     'rs-recorder.c',
     'rs-replay.c',
     'rs-serial.c',

@@ -3,6 +3,7 @@ common_tests = {
   'common-csv': 'test-csv.c',
   'common-json': 'test-json.c',
   'common-axes': 'test-axes.c',
+  'common-apc220': 'test-apc220.c',
 }
 common_test_exes = {}
 foreach name, src : common_tests

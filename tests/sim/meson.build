@@ -58,3 +58,12 @@ if sim_found
       suite: ['sim'], timeout: 90, depends: sim_fw_deps)
   endforeach
 endif
+
+# the APC-220's configuration through rigscope-cli radio, against rig-sim's
+# emulated module (real time: about 20 s)
+if sim_found and core_found and is_variable('rigscope_cli')
+  test('radio-config', find_program('sh'),
+    args: [files('radio-config.sh'), rig_sim, rigscope_cli],
+    depends: sim_fw_deps + [rigscope_cli],
+    suite: ['sim', 'cli'], timeout: 120)
+endif
