@@ -11,6 +11,7 @@
 #include <time.h>
 
 #include "proto-gen.h"
+#include "sim_radio.h"
 
 static double now_s(void) {
   struct timespec ts;
@@ -47,6 +48,38 @@ static double csv_line_len(gen_rng *r) {
     total += len;
   }
   return total / n;
+}
+
+/* What each APC-220 air rate carries (its UART at the same rate), by
+ * rig-sim's model of the module (sim_radio: 64-byte packets, 8 bytes of
+ * preamble, sync and CRC each, 1 ms between packets), and what fits in 80 %
+ * of it. */
+static void air_rates(void) {
+  static const unsigned air[4] = {2400, 4800, 9600, 19200};
+  rs_rates def;
+  rs_rates_default(&def);
+  double def_bps = rs_rates_dbytes_per_s(&def, RS_IMU_PERIOD_US_DEFAULT) / 10.0;
+  double nine = (double)imu_frame(8) / 8 + (double)mag_frame(8) / 8; /* B per 9-axis sample */
+  double imu = (double)imu_frame(8) / 8;
+  printf("\n## What each air rate allows\n\n");
+  printf("The radio's UART at the same rate as its air rate; the link carries the smaller of the UART's\n"
+         "baud/10 and what the air carries in packets (rig-sim's model of the APC-220). 9-axis = one\n"
+         "IMU block and one MAG sample, 8 to a frame; IMU only = IMU blocks, 8 to a frame (one STATUS a\n"
+         "second is left out of both). The default rates send %.0f B/s.\n\n", def_bps);
+  printf("| air rate | UART B/s | air B/s | link B/s | 80 %% of it | default rates | 9-axis samples/s "
+         "(frames/s) | IMU blocks/s (frames/s) |\n|---|---|---|---|---|---|---|---|\n");
+  for (int i = 0; i < 4; i++) {
+    sim_radio_cfg c;
+    sim_radio_cfg_default(&c);
+    c.air_bps = air[i];
+    double uart = air[i] / 10.0, on_air = sim_radio_capacity(&c);
+    double link = uart < on_air ? uart : on_air, budget80 = 0.8 * link;
+    double s9 = budget80 / nine, si = budget80 / imu;
+    const char *verdict = def_bps <= budget80 ? "fits" : def_bps <= link ? "over 80 %" : "frames lost";
+    printf("| %u bps | %.0f | %.0f | %.0f | %.0f | %.0f %% (%s) | %.1f (%.1f) | %.1f (%.1f) |\n",
+           air[i], uart, on_air, link, budget80, 100 * def_bps / link, verdict, s9, 2 * s9 / 8,
+           si, si / 8);
+  }
 }
 
 static void budget(void) {
@@ -104,6 +137,7 @@ static void budget(void) {
   double mav = 20.0 * MAV_RAW_IMU + 10.0 * MAV_DISTANCE_SENSOR + MAV_HEARTBEAT + MAV_SYS_STATUS;
   printf("\nThe default content as MAVLink v2 (RAW_IMU at 20 Hz, DISTANCE_SENSOR at 10 Hz, HEARTBEAT and\n"
          "SYS_STATUS at 1 Hz): %.0f bytes/s, %.0f %% of 9600 bps.\n", mav, mav / 960 * 100);
+  air_rates();
 }
 
 static void throughput(void) {

@@ -13,5 +13,6 @@ endforeach
 test('proto-spec', executable('test-proto-spec', 'test-proto-spec.c', dependencies: proto_dep),
   args: [files('../../docs/protocol.md')], suite: ['unit', 'proto'])
 
-bench_proto = executable('bench-proto', 'bench-proto.c', dependencies: proto_dep)
+# --budget's air-rate table uses rig-sim's model of the APC-220
+bench_proto = executable('bench-proto', 'bench-proto.c', dependencies: [proto_dep, sim_parts_dep])
 benchmark('proto-decoder', bench_proto, suite: ['proto'], timeout: 120)
