@@ -43,6 +43,7 @@ struct _RsWindow {
 
 /* rs-window-link.c */
 void _rs_window_link_init (RsWindow *self);
+void _rs_window_rig_init (RsWindow *self);
 void _rs_window_select_port (RsWindow *self, const char *path);
 void _rs_window_select_baud (RsWindow *self, guint baud);
 

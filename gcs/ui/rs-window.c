@@ -260,6 +260,7 @@ rs_window_init (RsWindow *self)
   };
   g_action_map_add_action_entries (G_ACTION_MAP (self), entries, G_N_ELEMENTS (entries), self);
   _rs_window_link_init (self);
+  _rs_window_rig_init (self);
   g_signal_connect (self->calib_page, "apply", G_CALLBACK (on_calibration_applied), self);
   RsTelemetryView *view = rs_live_page_get_view (self->live_page);
   rs_telemetry_view_set_heading_func (view, rs_calibration_set_heading_func, &self->calibs);

@@ -40,6 +40,8 @@ void      rs_window_open_session (RsWindow *self, const char *spec);
 /* For tests: one line each about the link, the banner and the pages on
  * stdout. */
 void      rs_window_print_state (RsWindow *self);
+/* The menu's rig tools: the radios dialog, the firmware update dialog. */
+GtkWindow *rs_window_open_radios (RsWindow *self);
 
 /* For tests. */
 RsBanner         *rs_window_get_banner (RsWindow *self);

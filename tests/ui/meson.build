@@ -60,6 +60,11 @@ if gui_found
             link_with: ui_test_util, dependencies: rigscope_ui_dep),
           rig_sim, rigscope_cli],
         env: ui_test_env, suite: ['ui'], timeout: 180, depends: [rig_sim])
+      test('ui-radio-dialog', xvfb_run,
+        args: ['-a', '-s', '-screen 0 1600x1200x24',
+          executable('test-ui-radio-dialog', 'test-radio-dialog.c',
+            link_with: ui_test_util, dependencies: rigscope_ui_dep), rig_sim],
+        env: ui_test_env, suite: ['ui'], timeout: 120, depends: [rig_sim])
       test('ui-options', xvfb_run,
         args: ['-a', '-s', '-screen 0 1600x1200x24', files('test-options.sh'), rigscope_gui,
           rigscope_cli, rig_sim],

@@ -1,0 +1,41 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * The radios dialog: reads the APC-220 on each end of the link (through
+ * the USB adapter each is plugged into, or one after the other through the
+ * same adapter), shows both settings side by side, warns when they differ
+ * (they must share frequency and air rate to hear each other), and writes
+ * the settings in the form to either. The work is gcs/core's rs-radio, in
+ * a worker thread.
+ */
+#pragma once
+
+#include <gtk/gtk.h>
+
+#include "rs_apc220.h"
+
+G_BEGIN_DECLS
+
+#define RS_TYPE_RADIO_DIALOG (rs_radio_dialog_get_type ())
+G_DECLARE_FINAL_TYPE (RsRadioDialog, rs_radio_dialog, RS, RADIO_DIALOG, GtkWindow)
+
+enum { RS_RADIO_GROUND = 0, RS_RADIO_RIG = 1 };
+
+/* port: the adapter to start with for both radios (may be NULL) */
+RsRadioDialog *rs_radio_dialog_new (GtkWindow *parent, const char *port);
+void rs_radio_dialog_set_port (RsRadioDialog *self, int which, const char *port);
+/* Starts reading radio which (the Read button); FALSE when busy. */
+gboolean rs_radio_dialog_read (RsRadioDialog *self, int which);
+/* Starts writing the form's settings to radio which; FALSE when busy or
+ * when the form holds a value out of range (said in the dialog). */
+gboolean rs_radio_dialog_write (RsRadioDialog *self, int which);
+gboolean rs_radio_dialog_is_busy (RsRadioDialog *self);
+/* What was last read from radio which: FALSE when nothing yet. */
+gboolean rs_radio_dialog_get_read (RsRadioDialog *self, int which, rs_apc220_settings *out);
+/* The warning shown when both radios are read and differ, "" when none. */
+const char *rs_radio_dialog_get_warning (RsRadioDialog *self);
+/* The status line: progress, instructions or the last error. */
+const char *rs_radio_dialog_get_status (RsRadioDialog *self);
+/* How SET is driven: RsRadioSetLine (manual, RTS, DTR). */
+void rs_radio_dialog_set_set_line (RsRadioDialog *self, int line);
+
+G_END_DECLS
