@@ -13,7 +13,7 @@
 #include "avr_uart.h"
 #include "sim_avr.h"
 #include "sim_elf.h"
-#include "sim_hex.h"
+#include "sim_ihex.h"
 #include "sim_io.h"
 #include "sim_flight.h"
 
@@ -455,30 +455,72 @@ static int has_suffix(const char *s, const char *suffix) {
 static int read_firmware(const char *path, elf_firmware_t *fw) {
   if (!has_suffix(path, ".hex"))
     return elf_read_firmware(path, fw);
-  ihex_chunk_p chunks = NULL;
-  int n = read_ihex_chunks(path, &chunks);
-  if (n <= 0)
+  enum { FLASH_MAX = 0x40000 }; /* the largest AVR's */
+  uint8_t *flash = malloc(FLASH_MAX);
+  uint32_t lo, hi;
+  char err[160];
+  if (!flash)
     return -1;
-  uint32_t end = 0;
-  for (int i = 0; i < n; i++)
-    if (chunks[i].baseaddr + chunks[i].size > end)
-      end = chunks[i].baseaddr + chunks[i].size;
-  if (end > 0x40000) { /* not a program image (EEPROM or fuse records) */
-    free_ihex_chunks(chunks);
-    return -1;
-  }
-  fw->flash = malloc(end);
-  if (!fw->flash) {
-    free_ihex_chunks(chunks);
+  memset(flash, 0xFF, FLASH_MAX); /* erased flash */
+  if (sim_ihex_load(path, flash, FLASH_MAX, &lo, &hi, err, sizeof err) != 0) {
+    fprintf(stderr, "rig-sim: %s\n", err);
+    free(flash);
     return -1;
   }
-  memset(fw->flash, 0xFF, end); /* erased flash */
-  for (int i = 0; i < n; i++)
-    memcpy(fw->flash + chunks[i].baseaddr, chunks[i].data, chunks[i].size);
-  fw->flashsize = end;
+  fw->flash = flash;
+  fw->flashsize = hi;
   fw->flashbase = 0;
-  free_ihex_chunks(chunks);
   return 0;
+}
+
+/* The bootloader into the boot section, where the Uno's fuses (BOOTRST,
+ * 256 words) start the MCU at every reset; the application, if any, stays
+ * below it. */
+static int load_bootloader(rig_board *b, const char *path) {
+  uint32_t lo, hi;
+  char err[160];
+  if (sim_ihex_load(path, b->avr->flash, b->avr->flashend + 1, &lo, &hi, err, sizeof err)) {
+    set_error(b, "cannot load the bootloader %s: %s", path, err);
+    return -1;
+  }
+  b->boot_addr = lo;
+  b->avr->reset_pc = lo;
+  b->avr->pc = lo;
+  b->avr->codeend = b->avr->flashend; /* the application may be written anywhere */
+  return 0;
+}
+
+static avr_cycle_count_t tick(struct avr_t *avr, avr_cycle_count_t when, void *param);
+static avr_cycle_count_t truth_tick(struct avr_t *avr, avr_cycle_count_t when, void *param);
+
+/* simavr's reset (the watchdog's, the reset pin's) sets the cycle count
+ * back to 0 and drops every cycle timer: note it, and put both right once
+ * the reset is over (after_reset). */
+static void on_core_reset(avr_t *avr) {
+  rig_board *b = avr->custom.data;
+  if (b->core_reset)
+    b->core_reset(avr);
+  b->reset_pending = 1;
+  b->reset_cycle = avr->cycle;
+}
+
+static void after_reset(rig_board *b) {
+  avr_t *avr = b->avr;
+  b->reset_pending = 0;
+  if (avr->cycle < b->reset_cycle)
+    avr->cycle += b->reset_cycle; /* simulated time goes on */
+  b->uart_xoff = 0;
+  avr_cycle_timer_register(avr, (avr_cycle_count_t)(TICK_S * b->freq), tick, b);
+  if (b->truth)
+    avr_cycle_timer_register(avr, 1, truth_tick, b);
+  avr_raise_irq(b->echo_pin, 0);
+}
+
+void rig_board_external_reset(rig_board *b) {
+  avr_reset(b->avr);
+  avr_regbit_set(b->avr, b->avr->reset_flags.extrf);
+  after_reset(b);
+  b->resets_external++;
 }
 
 int rig_board_init(rig_board *b, const rig_board_cfg *cfg) {
@@ -498,7 +540,7 @@ int rig_board_init(rig_board *b, const rig_board_cfg *cfg) {
   b->elf = fwp;
   elf_firmware_t fw;
   memset(&fw, 0, sizeof fw);
-  if (read_firmware(cfg->firmware, &fw) != 0) {
+  if (cfg->firmware && read_firmware(cfg->firmware, &fw) != 0) {
     set_error(b, "cannot read the firmware %s (build it with ninja, or give --firmware "
                  "FILE.elf or FILE.hex)", cfg->firmware);
     return -1;
@@ -513,11 +555,18 @@ int rig_board_init(rig_board *b, const rig_board_cfg *cfg) {
   b->avr->frequency = cfg->freq ? cfg->freq : (fw.frequency ? fw.frequency : 16000000);
   b->freq = b->avr->frequency;
   *fwp = fw; /* what elf_read_firmware allocated, freed at the end */
-  avr_load_firmware(b->avr, &fw);
+  if (fw.flash)
+    avr_load_firmware(b->avr, &fw);
   b->avr->frequency = cfg->freq ? cfg->freq : (fw.frequency ? fw.frequency : 16000000);
   b->avr->sleep = sleep_nothing;
   b->avr->log = LOG_ERROR;
   avr_t *avr = b->avr;
+  if (cfg->bootloader && load_bootloader(b, cfg->bootloader) != 0)
+    return -1;
+  /* the board follows the MCU's resets (watchdog, reset pin) */
+  avr->custom.data = b;
+  b->core_reset = avr->reset;
+  avr->reset = on_core_reset;
 
   if (cfg->world.scenario == SIM_SCN_FLIGHT) {
     b->cfg.world.flight = sim_flight_new(cfg->world.flight_alt_m, cfg->world.airframe_path);
@@ -636,6 +685,10 @@ int rig_board_run_until(rig_board *b, double t) {
   avr_cycle_count_t end = (avr_cycle_count_t)floor(t * b->freq);
   while (avr->cycle < end) {
     int st = avr_run(avr);
+    if (b->reset_pending) { /* the watchdog's */
+      after_reset(b);
+      b->resets_other++;
+    }
     if (st == cpu_Done || st == cpu_Crashed) {
       set_error(b, "the AVR %s at %.6f s (pc 0x%04x)",
                 st == cpu_Done ? "stopped (sleep with interrupts off)" : "crashed",

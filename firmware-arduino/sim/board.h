@@ -27,7 +27,8 @@ typedef enum { RIG_MAG_GY87 = 0, RIG_MAG_DIRECT, RIG_MAG_QMC, RIG_MAG_NONE } rig
 typedef enum { RIG_HANG_HOLD = 0, RIG_HANG_SILENT } rig_hang_mode;
 
 typedef struct {
-  const char *firmware;
+  const char *firmware;  /* NULL: none (with a bootloader: an erased application) */
+  const char *bootloader; /* Intel hex of a boot-section bootloader (Optiboot), or NULL */
   const char *mcu;      /* NULL: from the ELF, else atmega328p */
   uint32_t freq;        /* 0: from the ELF, else 16 MHz */
   uint64_t seed;
@@ -103,6 +104,12 @@ typedef struct rig_board {
   uint32_t led_toggles;
   int led;
   int trig_level;
+  /* resets (simavr's reset restarts the cycle count and drops every timer) */
+  void (*core_reset)(struct avr_t *avr);
+  int reset_pending;
+  uint64_t reset_cycle;      /* the cycle count when it happened */
+  uint32_t resets_external, resets_other;
+  uint32_t boot_addr;        /* the bootloader's first byte, 0 without one */
   /* truth output */
   FILE *truth;
   double truth_period;
@@ -130,6 +137,10 @@ void rig_board_truth_start(rig_board *b, FILE *f, double rate_hz);
 void rig_board_write_stats(const rig_board *b, FILE *f);
 void rig_board_summary(const rig_board *b, FILE *f);
 void rig_board_cfg_default(rig_board_cfg *c);
+/* The reset pin pulsed (the Uno's auto-reset when its USB port is opened):
+ * the MCU restarts at its reset vector (the bootloader's, with one) with
+ * EXTRF in MCUSR. */
+void rig_board_external_reset(rig_board *b);
 /* The ground APC-220's SET pin: low (1) for configuration mode, high (0)
  * to apply the settings. */
 void rig_board_radio_set(rig_board *b, int low);

@@ -9,6 +9,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <termios.h>
+#include <sys/inotify.h>
 #include <sys/ioctl.h>
 #include <unistd.h>
 
@@ -17,6 +18,7 @@ void rig_hostport_init(rig_hostport *p, const char *link, const char *alt_link) 
   p->link = link;
   p->alt_link = alt_link;
   p->master = p->slave = -1;
+  p->watch = -1;
 }
 
 int rig_hostport_plugged(const rig_hostport *p) { return p->master >= 0; }
@@ -70,6 +72,12 @@ int rig_hostport_plug(rig_hostport *p, char *err, size_t errlen) {
   p->current = path;
   p->plugs++;
   p->flushed = 0;
+  /* our own open of the slave came before the watch */
+  p->watch = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+  if (p->watch >= 0 && inotify_add_watch(p->watch, p->slave_name, IN_OPEN) < 0) {
+    close(p->watch);
+    p->watch = -1;
+  }
   return 0;
 }
 
@@ -87,7 +95,9 @@ void rig_hostport_unplug(rig_hostport *p) {
   }
   close(p->master);
   close(p->slave);
-  p->master = p->slave = -1;
+  if (p->watch >= 0)
+    close(p->watch);
+  p->master = p->slave = p->watch = -1;
   p->current = NULL;
   if (p->alt_link)
     p->use_alt = !p->use_alt;
@@ -150,4 +160,14 @@ long rig_hostport_baud(const rig_hostport *p) {
     if (rates[i].c == sp)
       return rates[i].baud;
   return 0;
+}
+
+int rig_hostport_opened(rig_hostport *p) {
+  if (p->watch < 0)
+    return 0;
+  char buf[sizeof(struct inotify_event) * 8 + 256];
+  int opened = 0;
+  while (read(p->watch, buf, sizeof buf) > 0)
+    opened = 1;
+  return opened;
 }

@@ -20,6 +20,7 @@ typedef struct {
   const char *current;  /* the path in use while plugged */
   uint32_t plugs;
   int flushed;          /* the client threw its input away (rig_hostport_read saw it) */
+  int watch;            /* inotify descriptor watching the slave's opens, or -1 */
 } rig_hostport;
 
 void rig_hostport_init(rig_hostport *p, const char *link, const char *alt_link);
@@ -38,6 +39,9 @@ int rig_hostport_wait_writable(rig_hostport *p, int ms);
  * bytes at any rate, so this is only what the client asked for), 0 when
  * unplugged or not a standard rate. */
 long rig_hostport_baud(const rig_hostport *p);
+/* 1 when a program opened the port since the last call (a pty has no DTR:
+ * an open is when an Uno's USB serial chip would pulse it). */
+int rig_hostport_opened(rig_hostport *p);
 /* Bytes written that no client has read yet (0 when unplugged). */
 long rig_hostport_unread(const rig_hostport *p);
 

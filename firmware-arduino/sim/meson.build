@@ -7,6 +7,7 @@ sim_parts_sources = files(
   'sim_hmc5883l.c',
   'sim_flight.c',
   'sim_i2c.c',
+  'sim_ihex.c',
   'sim_math.c',
   'sim_mpu6050.c',
   'sim_qmc5883l.c',

@@ -251,6 +251,13 @@ static int run(rig_sim *s) {
       toggle_requested = 0;
       set_plugged(s, !rig_hostport_plugged(&s->port));
     }
+    if (o->board.bootloader && rig_hostport_opened(&s->port)) {
+      /* the Uno's DTR pulses its reset when a program opens the port */
+      rig_board_external_reset(&s->board);
+      s->npending = 0;
+      if (!o->quiet)
+        fprintf(stderr, "rig-sim: the port was opened: reset (auto-reset by DTR)\n");
+    }
     /* up first: it learns whether the client just flushed, before the
      * bytes held back for it are written */
     if (o->link)
@@ -282,7 +289,13 @@ int main(int argc, char **argv) {
       return 1;
     }
   }
-  if (access(o->board.firmware, R_OK) != 0) {
+  if (o->board.bootloader && access(o->board.bootloader, R_OK) != 0) {
+    fprintf(stderr, "rig-sim: no bootloader at %s: give arduino-core-avr's "
+                    "optiboot_atmega328.hex (dpkg -L arduino-core-avr shows where)\n",
+            o->board.bootloader);
+    return 1;
+  }
+  if (o->board.firmware && access(o->board.firmware, R_OK) != 0) {
     fprintf(stderr, "rig-sim: no firmware at %s: build it (ninja -C build) or give --firmware FILE.elf or FILE.hex\n",
             o->board.firmware);
     return 1;

@@ -21,6 +21,13 @@ void rig_opts_usage(FILE *f, const char *default_fw) {
 "                       (default %s)\n"
 "  --mcu NAME --freq HZ override the ELF's MCU and clock (atmega328p, 16000000,\n"
 "                       which a hex file, naming neither, runs at)\n"
+"  --bootloader F.hex   run this bootloader (arduino-core-avr's Optiboot,\n"
+"                       optiboot_atmega328.hex) from the boot section at every reset,\n"
+"                       as an Uno does; the application is --firmware's if given,\n"
+"                       else the flash is erased. The link is then the Uno's USB\n"
+"                       serial port (a plain wire, no radio), and opening it resets\n"
+"                       the board (the Uno's DTR auto-reset): avrdude -c arduino\n"
+"                       writes through it\n"
 "  --speed N            simulated seconds per wall second (default 1; 0: flat out)\n"
 "  --duration S         stop after S simulated seconds (default: until SIGINT)\n"
 "  --seed N             seeds every random draw (default 1)\n"
@@ -146,7 +153,7 @@ enum {
   O_RANGE_BEAM, O_ECHO_DELAY, O_NO_TARGET, O_HANG_AT, O_HANG_FOR, O_HANG_MODE, O_NO_RADIO,
   O_AIR_BPS, O_RADIO_BUF, O_PACKET, O_PACKET_OVH, O_BYTE_LOSS, O_BER, O_DROP_EVERY,
   O_DROP_LEN, O_DROP_FIRST, O_UNPLUG_EVERY, O_UNPLUG_FOR, O_REPLUG, O_HELP, O_FLIGHT_ALT, O_AIRFRAME,
-  O_RADIO_SET, O_GROUND_RADIO, O_RIG_RADIO,
+  O_RADIO_SET, O_GROUND_RADIO, O_RIG_RADIO, O_BOOTLOADER,
 };
 
 static const struct option longopts[] = {
@@ -179,7 +186,7 @@ static const struct option longopts[] = {
     {"unplug-for", 1, 0, O_UNPLUG_FOR}, {"replug-link", 1, 0, O_REPLUG},
     {"flight-alt", 1, 0, O_FLIGHT_ALT}, {"airframe", 1, 0, O_AIRFRAME},
     {"radio-set", 1, 0, O_RADIO_SET}, {"ground-radio", 1, 0, O_GROUND_RADIO},
-    {"rig-radio", 1, 0, O_RIG_RADIO},
+    {"rig-radio", 1, 0, O_RIG_RADIO}, {"bootloader", 1, 0, O_BOOTLOADER},
     {"help", 0, 0, O_HELP}, {0, 0, 0, 0},
 };
 
@@ -193,7 +200,7 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
   o->truth_rate = 100;
   o->uplink_at = -1;
   double v, v3[3], m9[9];
-  int c, r = 0;
+  int c, r = 0, fw_given = 0;
   opterr = 0;
   optind = 1;
   while (!r && (c = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
@@ -205,7 +212,8 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
     const char *a = optarg;
     switch (c) {
     case O_HELP: rig_opts_usage(stdout, default_fw); return 1;
-    case O_FIRMWARE: b->firmware = a; break;
+    case O_FIRMWARE: b->firmware = a; fw_given = 1; break;
+    case O_BOOTLOADER: b->bootloader = a; break;
     case O_MCU: b->mcu = a; break;
     case O_FREQ: if (!(r = num(optname, a, 1e5, 1e8, &v))) b->freq = (uint32_t)v; break;
     case O_SPEED: r = num(optname, a, 0, 1e6, &o->speed); break;
@@ -381,6 +389,13 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
   if ((b->radio.dropout_every_s > 0) != (b->radio.dropout_len_s > 0)) {
     fprintf(stderr, "rig-sim: --dropout-every and --dropout-len go together\n");
     return 2;
+  }
+  if (b->bootloader) {
+    /* the Uno's own USB serial port, not the radio: flashing needs the
+     * radio off D0/D1; an application only when one is named */
+    b->radio.enabled = 0;
+    if (!fw_given)
+      b->firmware = NULL;
   }
   const char *why = sim_radio_cfg_check(&b->radio);
   if (why) {
