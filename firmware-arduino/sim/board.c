@@ -428,6 +428,7 @@ void rig_board_cfg_default(rig_board_cfg *c) {
   c->no_target_s = 0.038;
   c->hang_at = -1;
   c->hang_for = -1;
+  c->flash_stuck = -1;
   sim_radio_cfg_default(&c->radio);
   sim_apc220_init(&c->modules);
 }
@@ -480,7 +481,15 @@ static int load_bootloader(rig_board *b, const char *path) {
   uint32_t lo, hi;
   char err[160];
   if (sim_ihex_load(path, b->avr->flash, b->avr->flashend + 1, &lo, &hi, err, sizeof err)) {
-    set_error(b, "cannot load the bootloader %s: %s", path, err);
+    /* Debian 12's optiboot_atmega328.hex: see build-optiboot.sh */
+    if (strstr(err, "past the flash"))
+      set_error(b, "the bootloader %s does not fit the %u-byte flash (%s): no chip can hold "
+                   "it, and avrdude would not burn it. Debian 12's optiboot_atmega328.hex is "
+                   "532 bytes, over the Uno's 512-byte boot section; build one that fits with "
+                   "firmware-arduino/sim/build-optiboot.sh", path,
+                (unsigned)b->avr->flashend + 1, err);
+    else
+      set_error(b, "cannot load the bootloader %s: %s", path, err);
     return -1;
   }
   b->boot_addr = lo;
@@ -685,6 +694,8 @@ int rig_board_run_until(rig_board *b, double t) {
   avr_cycle_count_t end = (avr_cycle_count_t)floor(t * b->freq);
   while (avr->cycle < end) {
     int st = avr_run(avr);
+    if (b->cfg.flash_stuck >= 0 && avr->flash[b->cfg.flash_stuck] != 0xFF)
+      avr->flash[b->cfg.flash_stuck] = 0xFF; /* a worn cell: programming does not take */
     if (b->reset_pending) { /* the watchdog's */
       after_reset(b);
       b->resets_other++;

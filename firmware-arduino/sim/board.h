@@ -29,6 +29,7 @@ typedef enum { RIG_HANG_HOLD = 0, RIG_HANG_SILENT } rig_hang_mode;
 typedef struct {
   const char *firmware;  /* NULL: none (with a bootloader: an erased application) */
   const char *bootloader; /* Intel hex of a boot-section bootloader (Optiboot), or NULL */
+  long flash_stuck;      /* a flash byte that cannot be programmed (reads 0xFF), or -1 */
   const char *mcu;      /* NULL: from the ELF, else atmega328p */
   uint32_t freq;        /* 0: from the ELF, else 16 MHz */
   uint64_t seed;
@@ -114,7 +115,7 @@ typedef struct rig_board {
   FILE *truth;
   double truth_period;
   uint64_t truth_rows;
-  char error[256];
+  char error[512];
 } rig_board;
 
 /* Loads the firmware and wires the parts. 0, or -1 with b->error set. */

@@ -76,6 +76,8 @@ void rig_opts_usage(FILE *f, const char *default_fw) {
 "  --hang-twi-at S      the I2C bus hangs at time S\n"
 "  --hang-twi-for S     ... for S seconds (default: until the firmware clocks SCL 9\n"
 "                       times; 'inf': for good)\n"
+"  --flash-stuck ADDR   that flash byte cannot be programmed (a worn cell: it\n"
+"                       keeps reading 0xFF), for flashing tests\n"
 "  --hang-twi-mode M    hold (SDA held low: no TWI operation completes, default) or\n"
 "                       silent (every part stops answering: NACKs)\n"
 "radio (APC-220):\n"
@@ -153,7 +155,7 @@ enum {
   O_RANGE_BEAM, O_ECHO_DELAY, O_NO_TARGET, O_HANG_AT, O_HANG_FOR, O_HANG_MODE, O_NO_RADIO,
   O_AIR_BPS, O_RADIO_BUF, O_PACKET, O_PACKET_OVH, O_BYTE_LOSS, O_BER, O_DROP_EVERY,
   O_DROP_LEN, O_DROP_FIRST, O_UNPLUG_EVERY, O_UNPLUG_FOR, O_REPLUG, O_HELP, O_FLIGHT_ALT, O_AIRFRAME,
-  O_RADIO_SET, O_GROUND_RADIO, O_RIG_RADIO, O_BOOTLOADER,
+  O_RADIO_SET, O_GROUND_RADIO, O_RIG_RADIO, O_BOOTLOADER, O_FLASH_STUCK,
 };
 
 static const struct option longopts[] = {
@@ -187,6 +189,7 @@ static const struct option longopts[] = {
     {"flight-alt", 1, 0, O_FLIGHT_ALT}, {"airframe", 1, 0, O_AIRFRAME},
     {"radio-set", 1, 0, O_RADIO_SET}, {"ground-radio", 1, 0, O_GROUND_RADIO},
     {"rig-radio", 1, 0, O_RIG_RADIO}, {"bootloader", 1, 0, O_BOOTLOADER},
+    {"flash-stuck", 1, 0, O_FLASH_STUCK},
     {"help", 0, 0, O_HELP}, {0, 0, 0, 0},
 };
 
@@ -214,6 +217,15 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
     case O_HELP: rig_opts_usage(stdout, default_fw); return 1;
     case O_FIRMWARE: b->firmware = a; fw_given = 1; break;
     case O_BOOTLOADER: b->bootloader = a; break;
+    case O_FLASH_STUCK: {
+      char *end;
+      long x = strtol(a, &end, 0);
+      if (*end || x < 0 || x > 0x3FFFF)
+        r = bad(optname, a, "expected a flash byte address, e.g. 0x0000");
+      else
+        b->flash_stuck = x;
+      break;
+    }
     case O_MCU: b->mcu = a; break;
     case O_FREQ: if (!(r = num(optname, a, 1e5, 1e8, &v))) b->freq = (uint32_t)v; break;
     case O_SPEED: r = num(optname, a, 0, 1e6, &o->speed); break;

@@ -7,18 +7,20 @@
 #include "cli.h"
 #include "rs_proto.h"
 
-/* in the order of a day's work: find the port, record, look, export;
+/* in the order of a day's work: find the port, (flash the rig, set the
+ * radios up,) record, look, export;
  * then calibration, the model, the airframe */
 static const rs_cli_command commands[] = {
 #ifdef RS_HAVE_CORE
   {"ports", "list the serial ports (USB description, VID:PID, serial number)", rs_cli_ports},
+  {"flash", "put the rig firmware on the Uno (avrdude through its bootloader), check it", rs_cli_flash},
+  {"radio", "read or write an APC-220 radio's settings (frequency, rates, power)", rs_cli_radio},
   {"record", "record the rig's link into the session library", rs_cli_record},
   {"sessions", "list the recorded sessions", rs_cli_sessions},
   {"info", "describe a session: frames, losses, gaps", rs_cli_info},
   {"replay", "print a session's decoded samples in replayed time", rs_cli_replay},
   {"export", "export a session (or a time range) to CSV in SI units", rs_cli_export},
   {"import", "turn a raw byte capture of the link into a session", rs_cli_import},
-  {"radio", "read or write an APC-220 radio's settings (frequency, rates, power)", rs_cli_radio},
 #endif
   {"calibrate", "fit a magnetometer, accelerometer or gyro calibration, with quality gates", rs_cli_calibrate},
   {"heading", "tilt-compensated compass heading of each row of a CSV file", rs_cli_heading},

@@ -27,6 +27,7 @@ endif
 if core_found
   core_sources = files(
     'rs-export.c',
+    'rs-flash.c',
     'rs-journal.c',
     'rs-link.c',
     'rs-radio.c',
@@ -43,7 +44,10 @@ if core_found
   )
   core_lib = static_library('rs_core', core_sources,
     dependencies: [core_pure_dep, model_dep, glib_dep, gio_dep, sqlite_dep, serialport_dep],
-    c_args: ['-DRIGSCOPE_VERSION="' + rs_version + '"'],
+    c_args: ['-DRIGSCOPE_VERSION="' + rs_version + '"',
+      # the firmware rs_flash_default_hex() offers: the build tree's, else the installed
+      '-DRS_FIRMWARE_BUILD_HEX="' + meson.project_build_root() / 'firmware-arduino' / 'firmware.hex' + '"',
+      '-DRS_FIRMWARE_INSTALLED_HEX="' + get_option('prefix') / get_option('datadir') / 'rigscope' / 'firmware.hex' + '"'],
   )
   core_dep = declare_dependency(link_with: core_lib,
     dependencies: [core_pure_dep, model_dep, glib_dep, gio_dep, sqlite_dep, serialport_dep,

@@ -67,3 +67,13 @@ if sim_found and core_found and is_variable('rigscope_cli')
     depends: sim_fw_deps + [rigscope_cli],
     suite: ['sim', 'cli'], timeout: 120)
 endif
+
+# flashing end to end: rigscope-cli flash through avrdude and Optiboot in
+# rig-sim (real time: about a minute)
+if sim_found and core_found and is_variable('rigscope_cli') and is_variable('fw_hex')
+  test('flash-optiboot', find_program('sh'),
+    args: [files('flash-optiboot.sh'), rig_sim, rigscope_cli, fw_hex,
+      files('../../firmware-arduino/sim/build-optiboot.sh')],
+    depends: [rig_sim, rigscope_cli, fw_hex],
+    suite: ['sim', 'cli'], timeout: 240)
+endif
