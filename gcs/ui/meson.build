@@ -33,6 +33,7 @@ if gui_found
     'rs-application.c',
     'rs-attitude-feed.c',
     'rs-calibration-set.c',
+    'rs-flash-dialog.c',
     'rs-helpers.c',
     'rs-live-controller.c',
     'rs-preferences.c',

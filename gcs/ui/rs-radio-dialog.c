@@ -119,7 +119,8 @@ set_busy (RsRadioDialog *self, gboolean busy)
     {
       gtk_widget_set_sensitive (self->read_button[i], !busy);
       gtk_widget_set_sensitive (self->write_button[i], !busy);
-      gtk_widget_set_sensitive (self->port[i], !busy);
+      /* not insensitive: the entry may have the focus (GTK warns then) */
+      gtk_editable_set_editable (GTK_EDITABLE (self->port[i]), !busy);
     }
 }
 

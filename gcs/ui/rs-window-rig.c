@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The main window's rig tools (the menu's "Configure radios…" and
  * "Update rig firmware…"): dialogs on the port chosen in the header bar. */
+#include "rs-flash-dialog.h"
 #include "rs-radio-dialog.h"
 #include "rs-window-private.h"
 
@@ -20,10 +21,24 @@ rs_window_open_radios (RsWindow *self)
   return GTK_WINDOW (d);
 }
 
+GtkWindow *
+rs_window_open_flash (RsWindow *self)
+{
+  RsFlashDialog *d = rs_flash_dialog_new (GTK_WINDOW (self), chosen_port (self), NULL);
+  gtk_window_present (GTK_WINDOW (d));
+  return GTK_WINDOW (d);
+}
+
 static void
 act_radios (GSimpleAction *a, GVariant *p, gpointer data)
 {
   rs_window_open_radios (RS_WINDOW (data));
+}
+
+static void
+act_flash (GSimpleAction *a, GVariant *p, gpointer data)
+{
+  rs_window_open_flash (RS_WINDOW (data));
 }
 
 void
@@ -31,6 +46,7 @@ _rs_window_rig_init (RsWindow *self)
 {
   static const GActionEntry entries[] = {
     { "radios", act_radios, NULL, NULL, NULL, { 0 } },
+    { "flash", act_flash, NULL, NULL, NULL, { 0 } },
   };
   g_action_map_add_action_entries (G_ACTION_MAP (self), entries, G_N_ELEMENTS (entries), self);
 }

@@ -42,6 +42,7 @@ void      rs_window_open_session (RsWindow *self, const char *spec);
 void      rs_window_print_state (RsWindow *self);
 /* The menu's rig tools: the radios dialog, the firmware update dialog. */
 GtkWindow *rs_window_open_radios (RsWindow *self);
+GtkWindow *rs_window_open_flash (RsWindow *self);
 
 /* For tests. */
 RsBanner         *rs_window_get_banner (RsWindow *self);

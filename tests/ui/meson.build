@@ -65,6 +65,14 @@ if gui_found
           executable('test-ui-radio-dialog', 'test-radio-dialog.c',
             link_with: ui_test_util, dependencies: rigscope_ui_dep), rig_sim],
         env: ui_test_env, suite: ['ui'], timeout: 120, depends: [rig_sim])
+      if is_variable('fw_hex')
+        test('ui-flash-dialog', xvfb_run,
+          args: ['-a', '-s', '-screen 0 1600x1200x24',
+            executable('test-ui-flash-dialog', 'test-flash-dialog.c',
+              link_with: ui_test_util, dependencies: rigscope_ui_dep), rig_sim, fw_hex,
+            files('../../firmware-arduino/sim/build-optiboot.sh')],
+          env: ui_test_env, suite: ['ui'], timeout: 180, depends: [rig_sim, fw_hex])
+      endif
       test('ui-options', xvfb_run,
         args: ['-a', '-s', '-screen 0 1600x1200x24', files('test-options.sh'), rigscope_gui,
           rigscope_cli, rig_sim],
