@@ -5,7 +5,7 @@
 #    the link, the store, replay. README.md documents both.
 core_inc = include_directories('.')
 
-core_pure_sources = files('rs-sample.c', 'rs-convert.c', 'rs-ingest.c')
+core_pure_sources = files('rs-sample.c', 'rs-convert.c', 'rs-ingest.c', 'rs-port-role.c')
 core_pure_lib = static_library('rs_core_pure', core_pure_sources,
   dependencies: [proto_dep, common_dep, m_dep],
 )

@@ -55,8 +55,8 @@ gboolean rs_flash_explain(const char *out, int status, const char *port, GError 
   else if (has(out, "cannot open port") && has(out, "Permission denied"))
     g_set_error(error, RS_FLASH_ERROR, RS_FLASH_ERROR_PERMISSION,
                 "permission denied on %s: serial ports belong to the dialout group; join it "
-                "with 'sudo usermod -aG dialout $USER', then log out and in again",
-                port);
+                "with 'sudo usermod -aG dialout %s', then log out and in again (or restart)",
+                port, g_get_user_name());
   else if (has(out, "cannot open port") && has(out, "busy"))
     g_set_error(error, RS_FLASH_ERROR, RS_FLASH_ERROR_BUSY,
                 "%s is busy: another program has it open (rigscope connected to it? "

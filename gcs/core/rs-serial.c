@@ -138,8 +138,8 @@ static void set_open_error(GError **error, int err, const char *path) {
   case EPERM:
     g_set_error(error, RS_SERIAL_ERROR, RS_SERIAL_ERROR_PERMISSION,
                 "permission denied on %s: serial ports belong to the dialout group; join it "
-                "with 'sudo usermod -aG dialout $USER', then log out and in again",
-                path);
+                "with 'sudo usermod -aG dialout %s', then log out and in again (or restart)",
+                path, g_get_user_name());
     break;
   case EBUSY:
   case EWOULDBLOCK:

@@ -3,6 +3,7 @@
 
 #include <string.h>
 
+#include "rs-port-role.h"
 #include "rs-serial.h"
 #include "rs-store.h"
 
@@ -65,8 +66,12 @@ port_label (const RsPortInfo *p)
     g_string_append_printf (s, " — %s", p->description);
   else if (p->pty)
     g_string_append (s, " — pseudo-terminal");
+  const rs_port_kind *k = p->usb ? rs_port_kind_lookup (p->vid, p->pid) : NULL;
+  if (k && !(p->description && *p->description))
+    g_string_append_printf (s, " — %s", k->chip);
   if (p->usb)
-    g_string_append_printf (s, " (%04x:%04x)", p->vid, p->pid);
+    g_string_append_printf (s, " (%04x:%04x%s%s)", p->vid, p->pid, k ? ", " : "",
+                            k ? k->hint : "");
   return g_string_free (s, FALSE);
 }
 

@@ -5,6 +5,7 @@ gen_capture_lib = static_library('gen_capture', 'gen-capture.c', dependencies: [
 core_unit_tests = {
   'core-convert': 'test-convert.c',
   'core-ingest': 'test-ingest.c',
+  'core-port-role': 'test-port-role.c',
 }
 foreach name, src : core_unit_tests
   exe = executable('test-' + name, src, dependencies: core_pure_dep)

@@ -30,7 +30,11 @@ static void test_explain(void) {
         "avrdude error: unable to open programmer arduino on port /dev/ttyACM0\n",
         1, RS_FLASH_ERROR_NO_PORT, "there is no port /dev/ttyACM0");
   check("avrdude OS error: cannot open port /dev/ttyACM0: Permission denied\n", 1,
-        RS_FLASH_ERROR_PERMISSION, "sudo usermod -aG dialout $USER', then log out and in again");
+        RS_FLASH_ERROR_PERMISSION, "', then log out and in again");
+  /* the line to type, with this user's name in it */
+  g_autofree char *line = g_strdup_printf("'sudo usermod -aG dialout %s'", g_get_user_name());
+  check("avrdude OS error: cannot open port /dev/ttyACM0: Permission denied\n", 1,
+        RS_FLASH_ERROR_PERMISSION, line);
   check("avrdude OS error: cannot open port /dev/ttyACM0: Device or resource busy\n", 1,
         RS_FLASH_ERROR_BUSY, "disconnect first");
   check("avrdude error: programmer is not responding\n"
