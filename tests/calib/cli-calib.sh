@@ -88,6 +88,8 @@ if [ -n "$fake" ]; then
   "$fake" --link "$dir/pty" --speed 10 --duration 60 --wait-open > /dev/null 2>&1 &
   fpid=$!
   for i in 1 2 3 4 5 6 7 8 9 10; do [ -e "$dir/pty" ] && break; sleep 0.2; done
+  # 4 s: on a busy machine the fake rig turns less in 2 s than the 100 readings the
+  # fit needs before it can say what is missing
   "$cli" record --port "$dir/pty" --db "$dir/s.db" --duration 4 -q > /dev/null 2>&1
   rec=$?
   kill "$fpid" 2> /dev/null; wait "$fpid" 2> /dev/null
