@@ -277,12 +277,12 @@ static void kill9(void) {
   GRand *rng = g_rand_new_with_seed(42);
   for (int i = 1; i <= 20; i++) {
     g_autofree char *link = new_link();
-    /* the emulated board running the firmware when it is built */
-    const char *sim[] = {rig_sim, "--scenario", "tumble", "--link", link, "--speed", "4",
-                         "--duration", "400", "--quiet", NULL};
+    /* the fake rig, light on the CPU: on a busy machine the emulated board
+     * at 4x fell behind and sent nothing for a while before the kill, which
+     * read as data the recorder lost (the recorder is what is tested) */
     const char *rig[] = {fake_rig, "--link", link, "--speed", "4", "--duration", "400",
                          "--wait-open", NULL};
-    GSubprocess *r = spawn(rig_sim && *rig_sim ? sim : rig);
+    GSubprocess *r = spawn(rig);
     wait_exists(link);
     const char *rec[] = {cli, "record", "--port", link, "--db", db, NULL};
     GSubprocess *p = spawn(rec);
