@@ -159,3 +159,21 @@ gboolean rs_cli_read_calib(const char *path, int want, rs_calib *c) {
   }
   return TRUE;
 }
+
+int rs_cli_calib_check(const char *path, const rs_calib *c, gboolean force, const char *seen[3]) {
+  if (seen[c->kind]) {
+    if (!strcmp(seen[c->kind], path))
+      rs_cli_error("--calib %s is given twice: give each calibration once", path);
+    else
+      rs_cli_error("--calib %s and %s are both %s calibrations: give one of each kind", seen[c->kind],
+                   path, rs_calib_kind_name(c->kind));
+    return RS_EXIT_USAGE;
+  }
+  seen[c->kind] = path;
+  if (!c->accepted && !force) {
+    rs_cli_error("%s was not accepted when fitted%s%s; use --force to use it anyway", path,
+                 c->reasons.n ? ": " : "", c->reasons.n ? c->reasons.text[0] : "");
+    return RS_EXIT_RUNTIME;
+  }
+  return RS_EXIT_OK;
+}

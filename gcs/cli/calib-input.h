@@ -56,3 +56,9 @@ void rs_cli_vectors_clear(rs_cli_vectors *v);
 /* A calibration file from 'calibrate' (JSON); want: the kind it must be,
  * or -1 for any. FALSE after saying what is wrong. */
 gboolean rs_cli_read_calib(const char *path, int want, rs_calib *c);
+
+/* A calibration given on the command line (path, read into c) is one to
+ * apply: accepted when fitted, or force; the first of its kind (seen[kind]
+ * holds the path of one already given). RS_EXIT_OK, else the exit code
+ * after saying what to do. */
+int rs_cli_calib_check(const char *path, const rs_calib *c, gboolean force, const char *seen[3]);

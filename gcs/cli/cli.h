@@ -69,6 +69,18 @@ void rs_cli_stdout_said(void);
  * closed descriptor): the command then exits 1. */
 gboolean rs_cli_stdout_finish(void);
 
+/* Option values checked against what makes sense (cli-checks.c): FALSE
+ * after saying what the option takes (the caller returns RS_EXIT_USAGE).
+ * A range lo..hi, both included, in unit ("degrees"). */
+gboolean rs_cli_check_range(const char *option, double v, double lo, double hi,
+                            const char *unit);
+/* A magnetic declination in degrees: -180..180, or NaN (not given). */
+gboolean rs_cli_check_declination(const char *option, double deg);
+/* A count that must be 1 or more; given is FALSE when the option was not. */
+gboolean rs_cli_check_count(const char *option, gint64 v, gboolean given);
+/* A --db FILE: not empty (NULL, not given, is fine). */
+gboolean rs_cli_check_db(const char *db);
+
 /* the subcommands (the table in main.c lists them) */
 int rs_cli_version(int argc, char **argv);
 int rs_cli_fit(int argc, char **argv);

@@ -180,7 +180,8 @@ static int fit_mag(const opts *o, const rs_cli_vectors *v, gboolean accel_calibr
   if (o->method)
     rs_mag_method_parse(o->method, &mo.method);
   mo.unit = o->unit && strcmp(o->unit, "counts") ? o->unit : NULL;
-  rs_mag_collect_config cfg = {o->min_sep > 0 ? o->min_sep : 0, v->n > 20000 ? v->n : 20000, 100};
+  rs_mag_collect_config cfg = {isnan(o->min_sep) ? 0 : o->min_sep, v->n > 20000 ? v->n : 20000,
+                               100};
   if (o->no_thin)
     cfg.min_separation = 1e-300;
   rs_mag_collector *col = rs_mag_collector_new(&cfg);
@@ -515,7 +516,9 @@ static int run(opts *o, rs_calib_kind kind) {
 
 int rs_cli_calibrate(int argc, char **argv) {
   opts o = {0};
-  o.min_sep = 0;
+  /* not given: calib's defaults */
+  o.min_sep = NAN;
+  o.per_face = o.samples = G_MININT;
   GOptionEntry entries[] = {
       {"input", 'i', 0, G_OPTION_ARG_FILENAME, &o.input,
        "CSV file of readings ('-': standard input)", "F.csv"},
@@ -594,6 +597,13 @@ int rs_cli_calibrate(int argc, char **argv) {
   } else if (o.save && !o.session) {
     rs_cli_error("--save stores a session's calibration: use it with --session (write a file "
                  "with --output)");
+  } else if (!rs_cli_check_count("--samples", o.samples, o.samples != G_MININT) ||
+             !rs_cli_check_count("--per-face", o.per_face, o.per_face != G_MININT) ||
+             !rs_cli_check_db(o.db)) {
+  } else if (!isnan(o.min_sep) && !(o.min_sep > 0 && isfinite(o.min_sep))) {
+    rs_cli_error("--min-sep takes a distance greater than 0 in the readings' unit, not %g "
+                 "(--no-thin keeps every reading)",
+                 o.min_sep);
   } else if (valid_for(&o, kind)) {
     rc = run(&o, kind);
   }

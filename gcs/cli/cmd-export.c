@@ -63,6 +63,8 @@ int rs_cli_export(int argc, char **argv) {
   g_option_context_free(ctx);
   if (!ok)
     return RS_EXIT_USAGE;
+  if (!rs_cli_check_db(db))
+    return RS_EXIT_USAGE;
   RsExportOptions opts;
   rs_export_options_init(&opts);
   if (argc != 2 || !csv || (kind && !rs_export_layout_parse(kind, &opts.layout)) || isnan(from) ||

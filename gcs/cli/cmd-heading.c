@@ -67,6 +67,9 @@ int rs_cli_heading(int argc, char **argv) {
     rs_cli_error("heading needs --calib C.json and --input F.csv (see 'rigscope-cli heading --help')");
     return RS_EXIT_USAGE;
   }
+  if (!rs_cli_check_declination("--declination", declination) ||
+      !rs_cli_check_range("--max-tilt", max_tilt, 0, 180, "degrees"))
+    return RS_EXIT_USAGE;
   if (accel_unit && strcmp(accel_unit, "g") && strcmp(accel_unit, "m/s2")) {
     rs_cli_error("--accel-unit must be g or m/s2 (got '%s')", accel_unit);
     return RS_EXIT_USAGE;
@@ -84,11 +87,13 @@ int rs_cli_heading(int argc, char **argv) {
     rs_cli_columns_clear(&cols);
     return RS_EXIT_RUNTIME;
   }
-  if (!mag.accepted && !force) {
-    rs_cli_error("%s was not accepted when fitted%s%s; use --force to use it anyway", calib,
-                 mag.reasons.n ? ": " : "", mag.reasons.n ? mag.reasons.text[0] : "");
+  const char *seen[3] = {NULL, NULL, NULL};
+  int rc = rs_cli_calib_check(calib, &mag, force, seen);
+  if (rc == RS_EXIT_OK && have_acc)
+    rc = rs_cli_calib_check(accel_calib, &acc, force, seen);
+  if (rc != RS_EXIT_OK) {
     rs_cli_columns_clear(&cols);
-    return RS_EXIT_RUNTIME;
+    return rc;
   }
   rs_axes m_ax, a_ax;
   if (!rs_cli_axes_option("--axes", axes, &mag.axes, &m_ax, &error) ||

@@ -47,6 +47,8 @@ int rs_cli_import(int argc, char **argv) {
       "modification time.");
   if (!ok)
     return RS_EXIT_USAGE;
+  if (!rs_cli_check_db(db))
+    return RS_EXIT_USAGE;
   if (argc != 2) {
     rs_cli_error("import needs one CAPTURE file (see 'rigscope-cli import --help')");
     return RS_EXIT_USAGE;

@@ -24,6 +24,8 @@ int rs_cli_info(int argc, char **argv) {
           "gaps), integrity failures (rejected candidate frames), the gaps when the\n"
           "port was gone, and what the rig itself reported."))
     return RS_EXIT_USAGE;
+  if (!rs_cli_check_db(db))
+    return RS_EXIT_USAGE;
   if (argc != 2) {
     rs_cli_error(argc < 2 ? "info needs a SESSION (see 'rigscope-cli info --help')"
                           : "info takes one SESSION (see 'rigscope-cli info --help')");

@@ -149,7 +149,7 @@ int rs_cli_model(int argc, char **argv) {
   g_autofree char *airframe = NULL, *truth_out = NULL, *truth_shift = NULL;
   g_autofree char *location = NULL, *date = NULL;
   g_auto(GStrv) calibs = NULL;
-  gboolean no_calib = FALSE, madgwick_xio = FALSE;
+  gboolean no_calib = FALSE, madgwick_xio = FALSE, force = FALSE;
   gboolean json = FALSE;
   double decl_deg = NAN, skip = 0.0, seconds = 60.0, beta = NAN, kp = NAN, ki = NAN;
   gint64 seed = 1;
@@ -174,6 +174,7 @@ int rs_cli_model(int argc, char **argv) {
     {"axes", 'a', 0, G_OPTION_ARG_STRING, &axes, "axis mapping applied to the CSV's vectors (e.g. x,-y,-z)", "MAP"},
     {"calib", 'c', 0, G_OPTION_ARG_FILENAME_ARRAY, &calibs, "apply a calibration from 'calibrate' (mag, accel or gyro; repeat)", "C.json"},
     {"no-calib", 0, 0, G_OPTION_ARG_NONE, &no_calib, "with --session: do not apply the library's calibrations", NULL},
+    {"force", 0, 0, G_OPTION_ARG_NONE, &force, "apply a --calib that was not accepted when fitted", NULL},
     {"simulate", 0, 0, G_OPTION_ARG_STRING, &sim, "write synthetic samples instead: tumble, flight or still", "KIND"},
     {"seconds", 0, 0, G_OPTION_ARG_DOUBLE, &seconds, "length of --simulate (default 60)", "S"},
     {"seed", 0, 0, G_OPTION_ARG_INT64, &seed, "noise seed of --simulate (default 1)", "N"},
@@ -194,7 +195,7 @@ int rs_cli_model(int argc, char **argv) {
       "Exit status: 0 done, 1 bad input, 2 usage error.");
   if (!ok)
     return RS_EXIT_USAGE;
-  if (!rs_cli_no_arguments(argc, argv))
+  if (!rs_cli_no_arguments(argc, argv) || !rs_cli_check_db(db))
     return RS_EXIT_USAGE;
   if (sim)
     return simulate(sim, seconds, (guint64)seed, airframe, out, truth_out);
@@ -212,6 +213,9 @@ int rs_cli_model(int argc, char **argv) {
     rs_cli_error("--beta, --kp and --ki must not be negative");
     return RS_EXIT_USAGE;
   }
+  if (!rs_cli_check_declination("--declination-deg", decl_deg) ||
+      !rs_cli_check_range("--skip", skip, 0, 86400.0, "seconds"))
+    return RS_EXIT_USAGE;
   bool all = filter && !strcmp(filter, "all");
   int kind = filter && !all ? rs_est_kind_from_name(filter) : RS_EST_ROBUST;
   if (kind < 0) {
@@ -266,11 +270,15 @@ int rs_cli_model(int argc, char **argv) {
     return RS_EXIT_RUNTIME;
 #endif
   }
+  const char *calib_of_kind[3] = {NULL, NULL, NULL};
   for (size_t i = 0; calibs && calibs[i]; i++) {
     rs_calib c;
-    if (!rs_cli_read_calib(calibs[i], -1, &c)) {
+    rc = rs_cli_read_calib(calibs[i], -1, &c) ? rs_cli_calib_check(calibs[i], &c, force,
+                                                                     calib_of_kind)
+                                                : RS_EXIT_RUNTIME;
+    if (rc != RS_EXIT_OK) {
       rs_model_input_free(&in);
-      return RS_EXIT_RUNTIME;
+      return rc;
     }
     rs_model_input_calibrate(&in, &c);
   }

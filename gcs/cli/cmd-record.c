@@ -131,7 +131,7 @@ int rs_cli_record(int argc, char **argv) {
     rs_cli_error("record needs --port P (rigscope-cli ports lists them)");
     return RS_EXIT_USAGE;
   }
-  if (!rs_cli_no_arguments(argc, argv))
+  if (!rs_cli_no_arguments(argc, argv) || !rs_cli_check_db(db))
     return RS_EXIT_USAGE;
   if (baud <= 0 || duration < 0 || !isfinite(duration)) {
     rs_cli_error("--baud must be positive and --duration not negative");

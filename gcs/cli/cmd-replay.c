@@ -129,6 +129,8 @@ int rs_cli_replay(int argc, char **argv) {
           "y right, z down). Ctrl-C stops.\n\n"
           "Example: rigscope-cli replay last --speed 10 --kinds imu,mag"))
     return RS_EXIT_USAGE;
+  if (!rs_cli_check_db(db))
+    return RS_EXIT_USAGE;
   if (argc != 2) {
     rs_cli_error("replay needs one SESSION (see 'rigscope-cli replay --help')");
     return RS_EXIT_USAGE;

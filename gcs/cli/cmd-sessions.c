@@ -23,7 +23,7 @@ int rs_cli_sessions(int argc, char **argv) {
           "One line per session: number, start (local time), length of rig time,\n"
           "frames stored, port, notes. A session without an end was interrupted\n"
           "(or is still recording). Use the number with info, replay and export.") ||
-      !rs_cli_no_arguments(argc, argv))
+      !rs_cli_no_arguments(argc, argv) || !rs_cli_check_db(db))
     return RS_EXIT_USAGE;
   g_autoptr(GError) error = NULL;
   g_autoptr(RsStore) store = rs_cli_open_library(db, RS_STORE_OPEN_READ_ONLY);

@@ -198,6 +198,18 @@ bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_
         out->n_mag++;
       }
     }
+    /* the estimators integrate over t: a step back or a repeated time would
+     * be scored as an instant (or as nothing at all) */
+    if (!isfinite(s->t) || (out->n > 0 && !(s->t > out->s[out->n - 1].t))) {
+      if (!isfinite(s->t))
+        rs_model_fail(err, err_len, "input line %lu: t is not a finite number", rs_csv_line(r));
+      else
+        rs_model_fail(err, err_len, "input line %lu: time %.6g s does not follow the previous "
+                                    "row's %.6g s (line %lu); the samples must be in time order "
+                                    "without repeated times",
+                      rs_csv_line(r), s->t, out->s[out->n - 1].t, out->line[out->n - 1]);
+      goto out;
+    }
     if (axes) {
       rs_axes_apply(axes, s->gyro, s->gyro);
       rs_axes_apply(axes, s->dangle, s->dangle);

@@ -8,6 +8,7 @@ if glib_dep.found()
   endif
   cli_tests = {
     'cli-outputs': 'cli-outputs.sh',
+    'cli-options': 'cli-options.sh',
   }
   foreach name, script : cli_tests
     test(name, find_program('sh'), args: [files(script)] + cli_test_args,
