@@ -152,6 +152,20 @@ static bool opt_count(const rs_json *root, const char *k, size_t *out, char *err
   return true;
 }
 
+/* No sensor reads beyond a billion in any unit: such a value is a damaged
+ * or mistyped file, and would overflow what it is applied to. */
+#define RS_CALIB_VALUE_MAX 1e9
+
+static bool within_range(const char *key, const double v[3], char *err, size_t el) {
+  for (int k = 0; k < 3; k++)
+    if (!(fabs(v[k]) <= RS_CALIB_VALUE_MAX))
+      return fail(err, el, "\"%s\" holds %g, beyond any sensor's range (at most %g either "
+                           "way): the file is damaged or was mistyped; fit the calibration "
+                           "again or correct that value",
+                  key, v[k], RS_CALIB_VALUE_MAX);
+  return true;
+}
+
 bool rs_calib_from_json(const char *text, size_t len, rs_calib *out, char *err, size_t el) {
   rs_json_error je;
   rs_json *root = rs_json_parse(text, len, &je);
@@ -203,20 +217,23 @@ bool rs_calib_from_json(const char *text, size_t len, rs_calib *out, char *err, 
       goto done;
     }
   }
-  if (!rs_json_numbers(rs_json_get(root, "offset"), c.offset, 3) ||
-      !isfinite(c.offset[0] + c.offset[1] + c.offset[2])) {
+  if (!rs_json_numbers(rs_json_get(root, "offset"), c.offset, 3)) {
     fail(err, el, "\"offset\" must be an array of 3 numbers");
     goto done;
   }
+  if (!within_range("offset", c.offset, err, el))
+    goto done;
   const rs_json *m = rs_json_get(root, "matrix");
   bool rows = rs_json_count(m) == 3 && rs_json_type_of(m) == RS_JSON_ARRAY;
   for (size_t i = 0; rows && i < 3; i++)
-    rows = rs_json_numbers(rs_json_at(m, i), c.matrix[i], 3) &&
-           isfinite(c.matrix[i][0] + c.matrix[i][1] + c.matrix[i][2]);
+    rows = rs_json_numbers(rs_json_at(m, i), c.matrix[i], 3);
   if (!rows) {
     fail(err, el, "\"matrix\" must be an array of 3 rows of 3 numbers");
     goto done;
   }
+  for (size_t i = 0; i < 3; i++)
+    if (!within_range("matrix", c.matrix[i], err, el))
+      goto done;
   if (!(rs_calib_m3_det(c.matrix) > 0)) {
     fail(err, el, "\"matrix\" must have a positive determinant (it is singular or mirrors "
                   "the axes)");

@@ -78,7 +78,17 @@ bool rs_gyro_bias_fit(const rs_gyro_bias *c, rs_calib *out) {
   snprintf(out->method, sizeof out->method, "rest");
   snprintf(out->unit, sizeof out->unit, "%s", c->cfg.unit ? c->cfg.unit : "");
   out->reference = 0;
-  if (c->count < c->cfg.samples) {
+  /* a reading counts once a whole window before it shows the rig still */
+  size_t warmup = c->gyr.window - 1, least = c->cfg.samples + warmup;
+  if (c->count < c->cfg.samples && c->moving == 0 && c->offered < least) {
+    rs_calib_text_add(&out->reasons,
+                      "only %zu readings where at least %zu are needed (%zu still ones "
+                      "averaged, after the first %zu that show the rig is still): record it "
+                      "at rest for longer, or average fewer readings",
+                      c->offered, least, c->cfg.samples, warmup);
+    if (c->count == 0)
+      return false;
+  } else if (c->count < c->cfg.samples) {
     rs_calib_text_add(&out->reasons,
                       "only %zu still readings of %zu needed (the rig moved during %zu of %zu "
                       "readings): put it down on a steady surface and do not touch it until "

@@ -143,7 +143,11 @@ rs_af_status rs_af_parts_parse(const char *text, size_t len, rs_af_parts_file *o
     p->rotors = (unsigned)n;
   }
   if (st == RS_AF_OK) {
-    s = rs_json_string(rs_json_get(root, "name"), NULL);
+    size_t n = 0;
+    s = rs_json_string(rs_json_get(root, "name"), &n);
+    if (s && strlen(s) != n)
+      st = rs_af_fail(err, RS_AF_ERR_RANGE, "\"name\" holds a NUL character (\\u0000): a name "
+                                            "is text; remove it");
     snprintf(out->name, sizeof out->name, "%s", s ? s : "measured");
   }
   /* sections: keys, which are required, which are masses */

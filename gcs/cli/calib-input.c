@@ -77,8 +77,10 @@ gboolean rs_cli_read_vectors(const char *path, const rs_cli_columns *cols, unsig
   rs_csv_column spec[RS_IN_COLUMNS];
   for (int i = 0; i < RS_IN_COLUMNS; i++) {
     spec[i].name = cols->name[i];
-    int group = i == RS_IN_T ? 0 : 1 << ((i - 1) / 3);
-    spec[i].flags = group && (need & (unsigned)group) ? RS_CSV_REQUIRED : 0;
+    unsigned group = i == RS_IN_T ? 0 : 1u << ((i - 1) / 3);
+    /* a column of a sensor this does not use is left unread: it may be
+     * empty or hold anything (gyro readings beside an empty mx) */
+    spec[i].flags = !group || (groups & group) ? (need & group ? RS_CSV_REQUIRED : 0) : RS_CSV_TEXT;
   }
   rs_csv_table t;
   rs_csv_error e;

@@ -26,8 +26,13 @@ typedef struct {
  * and return FALSE (the caller returns RS_EXIT_USAGE). */
 gboolean rs_cli_parse(GOptionContext *ctx, int *argc, char ***argv);
 
-/* Print "rigscope-cli: <message>" to stderr. */
+/* Print "rigscope-cli: <message>" to stderr, control characters escaped
+ * (rs_cli_printable). */
 void rs_cli_error(const char *fmt, ...) G_GNUC_PRINTF(1, 2);
+
+/* text as it may be shown on a terminal: control characters (C0, DEL, C1)
+ * and bytes that are not UTF-8 as \xHH; NULL for NULL. Free it. */
+char *rs_cli_printable(const char *text);
 
 /* rs_cli_parse on a context made of params ("SESSION - describe a
  * session"), entries and description (either may be NULL). */

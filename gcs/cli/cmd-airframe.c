@@ -10,7 +10,8 @@
 #include "rs_af_airframe.h"
 
 static void summary(FILE *to, const rs_af_airframe *af) {
-  fprintf(to, "airframe \"%s\": %u rotors, %s frame, arm %.4g m\n", af->name, af->rotors,
+  g_autofree char *name = rs_cli_printable(af->name);
+  fprintf(to, "airframe \"%s\": %u rotors, %s frame, arm %.4g m\n", name, af->rotors,
           rs_af_frame_name(af->frame), af->arm);
   fprintf(to, "  mass %.4g kg; J = %.4g, %.4g, %.4g kg m^2 (xx, yy, zz)\n", af->mass, af->J[0],
           af->J[1], af->J[2]);

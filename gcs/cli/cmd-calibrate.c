@@ -308,7 +308,9 @@ static void print_summary(const rs_calib *c, const rs_mag_quality *q, const rs_a
     printf("  %-16s %.0f %% of %zu regions\n", "coverage", q->coverage_pct, q->regions);
     printf("  %-16s %.3f %% of the field\n", "centre wobble", q->wobble_pct);
     printf("  %-16s %.3f\n", "axis ratio", q->axis_ratio);
-    printf("  %-16s %.3g\n", "condition", q->condition);
+    /* min/max fits solve no system: no condition number to show */
+    if (isfinite(q->condition))
+      printf("  %-16s %.3g\n", "condition", q->condition);
     if (isfinite(q->inclination_deg))
       printf("  %-16s %.1f deg (spread %.2f deg)\n", "inclination", q->inclination_deg,
              q->inclination_std_deg);

@@ -69,10 +69,11 @@ int rs_cli_export(int argc, char **argv) {
   rs_export_options_init(&opts);
   if (argc != 2 || !csv || (kind && !rs_export_layout_parse(kind, &opts.layout)) || isnan(from) ||
       isnan(to) || to <= from) {
-    rs_cli_error(argc != 2  ? "export needs one SESSION (see 'rigscope-cli export --help')"
-                 : !csv     ? "export needs --csv OUT"
-                 : to <= from ? "--to must come after --from"
-                            : "--kind is wide, imu, mag, range or events");
+    rs_cli_error(argc != 2                ? "export needs one SESSION (see 'rigscope-cli export --help')"
+                 : !csv                   ? "export needs --csv OUT"
+                 : isnan(from) || isnan(to) ? "--from and --to take a rig time in seconds (not nan)"
+                 : to <= from             ? "--to must come after --from"
+                                          : "--kind is wide, imu, mag, range or events");
     return RS_EXIT_USAGE;
   }
   opts.from = from;

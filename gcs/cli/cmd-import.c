@@ -58,6 +58,12 @@ int rs_cli_import(int argc, char **argv) {
     return RS_EXIT_USAGE;
   }
   const char *file = argv[1];
+  if (g_file_test(file, G_FILE_TEST_IS_DIR)) {
+    /* fopen opens a folder, and reading it fails later without a reason */
+    rs_cli_error("%s is a folder: give a capture file in it (the bytes of the link, e.g. from "
+                 "rig-sim --capture F)", file);
+    return RS_EXIT_RUNTIME;
+  }
   FILE *in = fopen(file, "rb");
   if (!in) {
     rs_cli_error("cannot read %s: %s", file, g_strerror(errno));

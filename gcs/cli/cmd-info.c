@@ -116,13 +116,21 @@ int rs_cli_info(int argc, char **argv) {
   }
   g_autoptr(GDateTime) start = g_date_time_new_from_unix_local(s->start_us / G_USEC_PER_SEC);
   g_autofree char *start_txt = start ? g_date_time_format_iso8601(start) : g_strdup("?");
-  printf("session %" G_GINT64_FORMAT " (%s)%s\n", s->id, s->origin,
+  /* what the library holds may hold anything: shown escaped */
+  g_autofree char *origin = rs_cli_printable(s->origin), *port = rs_cli_printable(s->port);
+  g_autofree char *fw = rs_cli_printable(s->fw_version), *notes = rs_cli_printable(s->notes);
+  g_autofree char *axes = rs_cli_printable(s->axes);
+  printf("session %" G_GINT64_FORMAT " (%s)%s\n", s->id, origin,
          s->end_us ? "" : "  [no end recorded: interrupted or still recording]");
   printf("  start            %s\n", start_txt);
   printf("  length           %.3f s of rig time\n", s->duration_s);
-  printf("  port             %s at %u baud\n", s->port ? s->port : "-", s->baud);
-  printf("  firmware         %s\n", s->fw_version ? s->fw_version : "-");
-  printf("  axes             %s\n", s->axes);
+  /* an import knows no baud unless it was told one */
+  if (s->baud)
+    printf("  port             %s at %u baud\n", port ? port : "-", s->baud);
+  else
+    printf("  port             %s (baud not recorded)\n", port ? port : "-");
+  printf("  firmware         %s\n", fw ? fw : "-");
+  printf("  axes             %s\n", axes);
   if (loc.known) {
     rs_geo_location w = {loc.lat_deg, loc.lon_deg, loc.height_m};
     char where[100];
@@ -137,8 +145,8 @@ int rs_cli_info(int argc, char **argv) {
   } else {
     printf("  location         none: its headings are magnetic\n");
   }
-  if (s->notes)
-    printf("  notes            %s\n", s->notes);
+  if (notes)
+    printf("  notes            %s\n", notes);
   printf("  frames           %" G_GINT64_FORMAT, st.frames);
   const char *sep = " (";
   for (int t = 1; t < RS_MSG_TYPE_COUNT; t++) {

@@ -132,7 +132,8 @@ static int airframe_summary(const char *path) {
     rs_cli_error("%s: %s", path, err);
     return RS_EXIT_RUNTIME;
   }
-  printf("airframe \"%s\": %d rotors (%s), mass %.4g kg, J %.4g %.4g %.4g kg m^2\n", af.name,
+  g_autofree char *name = rs_cli_printable(af.name);
+  printf("airframe \"%s\": %d rotors (%s), mass %.4g kg, J %.4g %.4g %.4g kg m^2\n", name,
          af.n_rotors, rs_airframe_frame_name(af.frame), af.mass, af.J[0], af.J[1], af.J[2]);
   printf("  hover: %.2f rad/s per rotor, throttle %.4f\n", rs_airframe_hover_speed(&af),
          rs_airframe_hover_throttle(&af));

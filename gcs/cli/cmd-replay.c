@@ -49,13 +49,15 @@ static void print_sample(const rs_sample *s) {
   }
   case RS_SAMPLE_TEXT: {
     static const char *const lv[] = {"info", "warn", "error"};
-    printf("[%s] %s\n", s->u.text.level < 3 ? lv[s->u.text.level] : "?", s->u.text.text);
+    g_autofree char *text = rs_cli_printable(s->u.text.text); /* the rig's words, escaped */
+    printf("[%s] %s\n", s->u.text.level < 3 ? lv[s->u.text.level] : "?", text);
     break;
   }
-  case RS_SAMPLE_EVENT:
-    printf("%s  %g  %s\n", rs_event_kind_name(s->u.event.kind), s->u.event.value,
-           s->u.event.text);
+  case RS_SAMPLE_EVENT: {
+    g_autofree char *text = rs_cli_printable(s->u.event.text);
+    printf("%s  %g  %s\n", rs_event_kind_name(s->u.event.kind), s->u.event.value, text);
     break;
+  }
   default:
     printf("\n");
   }

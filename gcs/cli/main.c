@@ -39,22 +39,38 @@ static void usage(FILE *to) {
               "Exit status: 0 done, 1 runtime error, 2 usage error.\n");
 }
 
+/* GLib's words for an option value that is not UTF-8 are "Invalid byte
+ * sequence in conversion input": say which one, and what to do. */
+static gboolean said_not_utf8(int argc, char **argv) {
+  for (int i = 1; i < argc; i++) {
+    if (g_utf8_validate(argv[i], -1, NULL))
+      continue;
+    const char *eq = strchr(argv[i], '=');
+    g_autofree char *shown = rs_cli_printable(argv[i][0] == '-' && eq ? eq + 1 : argv[i]);
+    if (argv[i][0] == '-' && eq)
+      rs_cli_error("the value of %.*s is not UTF-8 text ('%s'): write it in UTF-8 (see "
+                   "'rigscope-cli %s --help')",
+                   (int)(eq - argv[i]), argv[i], shown, argv[0]);
+    else if (i > 1 && argv[i - 1][0] == '-')
+      rs_cli_error("the value of %s is not UTF-8 text ('%s'): write it in UTF-8 (see "
+                   "'rigscope-cli %s --help')",
+                   argv[i - 1], shown, argv[0]);
+    else
+      rs_cli_error("'%s' is not UTF-8 text: write it in UTF-8", shown);
+    return TRUE;
+  }
+  return FALSE;
+}
+
 gboolean rs_cli_parse(GOptionContext *ctx, int *argc, char ***argv) {
   g_autoptr(GError) err = NULL;
   if (!g_option_context_parse(ctx, argc, argv, &err)) {
+    if (err->domain == G_CONVERT_ERROR && said_not_utf8(*argc, *argv))
+      return FALSE;
     rs_cli_error("%s (see 'rigscope-cli %s --help')", err->message, (*argv)[0]);
     return FALSE;
   }
   return TRUE;
-}
-
-void rs_cli_error(const char *fmt, ...) {
-  va_list ap;
-  va_start(ap, fmt);
-  fputs("rigscope-cli: ", stderr);
-  vfprintf(stderr, fmt, ap);
-  fputc('\n', stderr);
-  va_end(ap);
 }
 
 int rs_cli_version(int argc, char **argv) {

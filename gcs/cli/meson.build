@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # rigscope-cli: one file per subcommand; add yours to cli_sources and its
 # entry to the table in main.c.
-cli_sources = files('main.c', 'cli-util.c', 'cli-output.c', 'cli-checks.c')
+cli_sources = files('main.c', 'cli-util.c', 'cli-output.c', 'cli-checks.c',
+  'cli-text.c')
 cli_deps = [glib_dep, proto_dep]
 cli_sources += files('cmd-fit.c', 'cmd-airframe.c')
 cli_deps += airframe_dep

@@ -68,6 +68,7 @@ struct _RsLinkSource {
   gint64 connected_us, last_frame_us, last_byte_us, gap_start_us, next_retry_us;
   gint64 next_ping_us, last_snapshot_us;
   guint64 bytes_since_frame;
+  gint64 noise_since_us; /* when bytes began arriving without a frame since */
   gboolean warned_baud, warned_silent;
   guint16 cmd_seq;
   guint32 ping_token;
@@ -270,7 +271,9 @@ static void tick_locked(RsLinkSource *self, gint64 now) {
   }
   if (!self->serial)
     return;
-  gint64 since = self->last_frame_us > self->connected_us ? self->last_frame_us : self->connected_us;
+  /* 3 s of bytes that make no frame: time the link was silent does not count
+   * (a rig stopped for a while and back with noise is no wrong baud) */
+  gint64 since = MAX(self->noise_since_us, self->connected_us);
   if (!self->warned_baud && self->bytes_since_frame >= 64 && now - since >= WRONG_BAUD_US) {
     self->warned_baud = TRUE;
     h->wrong_baud = TRUE;
@@ -325,6 +328,12 @@ static gpointer reader_thread(gpointer data) {
         n = rs_serial_read(self->serial, buf, sizeof buf, &err);
       if (n > 0) {
         gint64 h = now - self->mono_base;
+        /* the first bytes since a frame, or after a silence, start the
+         * wrong-baud window */
+        if (self->bytes_since_frame == 0 || now - self->last_byte_us >= G_USEC_PER_SEC) {
+          self->noise_since_us = now;
+          self->bytes_since_frame = 0;
+        }
         self->last_byte_us = now;
         self->warned_silent = FALSE;
         self->bytes_since_frame += (guint64)n;

@@ -9,6 +9,7 @@
 #include <errno.h>
 #include <glib/gstdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "rs-ingest.h"
 
@@ -325,6 +326,55 @@ static gboolean create_or_migrate(sqlite3 *db, gint64 from, const char *path,
   return TRUE;
 }
 
+/* Before an upgrade: the old file as it was, beside it (PATH.vN.bak, or
+ * PATH.vN.bak.K when that is taken), in case the new format loses
+ * something the old one held. */
+static gboolean back_up(sqlite3 *db, const char *path, gint64 version, GError **error) {
+  g_autofree char *bak = NULL;
+  for (int k = 0; k < 100 && (!bak || g_file_test(bak, G_FILE_TEST_EXISTS)); k++) {
+    g_free(bak);
+    bak = k ? g_strdup_printf("%s.v%" G_GINT64_FORMAT ".bak.%d", path, version, k)
+            : g_strdup_printf("%s.v%" G_GINT64_FORMAT ".bak", path, version);
+  }
+  char *q = sqlite3_mprintf("VACUUM INTO %Q", bak);
+  /* VACUUM INTO attaches its output, which harden() forbids for files */
+  sqlite3_limit(db, SQLITE_LIMIT_ATTACHED, 1);
+  int rc = sqlite3_exec(db, q, NULL, NULL, NULL);
+  sqlite3_limit(db, SQLITE_LIMIT_ATTACHED, 0);
+  sqlite3_free(q);
+  if (rc != SQLITE_OK) {
+    g_autofree char *doing = g_strdup_printf("keeping a copy of the old library as %s before "
+                                             "upgrading it; nothing was changed",
+                                             bak);
+    return _rs_db_error(error, db, rc, path, doing);
+  }
+  return TRUE;
+}
+
+/* An older library opened read-only: upgraded first (with its backup) by
+ * a writing open, then opened as asked. */
+static sqlite3 *upgrade_then_open(const char *path, gint64 version, RsStoreOpenFlags flags,
+                                  GError **error) {
+  GError *e = NULL;
+  sqlite3 *w = _rs_db_open(path, RS_STORE_OPEN_NO_CREATE, &e);
+  if (!w) {
+    if (e->code == RS_STORE_ERROR_READ_ONLY) {
+      g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_READ_ONLY,
+                  "%s is in an older library format (version %" G_GINT64_FORMAT "), which "
+                  "rigscope upgrades when it can write the file (keeping a copy of the old one "
+                  "as %s.v%" G_GINT64_FORMAT ".bak); it cannot here: make the file and its "
+                  "folder writable (chmod u+w), or open a copy of it in a folder of yours",
+                  path, version, path, version);
+      g_error_free(e);
+    } else {
+      g_propagate_error(error, e);
+    }
+    return NULL;
+  }
+  sqlite3_close(w);
+  return _rs_db_open(path, flags, error);
+}
+
 sqlite3 *_rs_db_open(const char *path, RsStoreOpenFlags flags, GError **error) {
   gboolean ro = (flags & RS_STORE_OPEN_READ_ONLY) != 0;
   gboolean exists = g_file_test(path, G_FILE_TEST_EXISTS);
@@ -347,6 +397,17 @@ sqlite3 *_rs_db_open(const char *path, RsStoreOpenFlags flags, GError **error) {
       g_set_error(error, RS_STORE_ERROR,
                   e == EACCES || e == EROFS ? RS_STORE_ERROR_READ_ONLY : RS_STORE_ERROR_FAILED,
                   "cannot create the folder %s for the library: %s", dir, g_strerror(e));
+      return NULL;
+    }
+    /* SQLite would say "No such file or directory" for a folder it cannot write */
+    if (g_access(dir, W_OK) != 0) {
+      int e = errno;
+      g_set_error(error, RS_STORE_ERROR,
+                  e == EACCES || e == EROFS || e == EPERM ? RS_STORE_ERROR_READ_ONLY
+                                                           : RS_STORE_ERROR_FAILED,
+                  "cannot create a new library %s: the folder %s cannot be written (%s); "
+                  "choose a folder of yours with --db, or make that one writable",
+                  path, dir, g_strerror(e));
       return NULL;
     }
   }
@@ -408,17 +469,20 @@ sqlite3 *_rs_db_open(const char *path, RsStoreOpenFlags flags, GError **error) {
   }
   /* read-only, a version whose tables we still read is taken as it is */
   if (version < RS_STORE_SCHEMA_VERSION && !(ro && version >= RS_STORE_READ_COMPAT_VERSION)) {
-    if (ro) {
+    if (ro && empty) {
       g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_READ_ONLY,
-                  empty ? "%s is empty: it is not a rigscope library yet"
-                        : "%s is in an older library format: open it once with a "
-                          "command that writes (e.g. rigscope-cli sessions) to upgrade it",
-                  path);
+                  "%s is empty: it is not a rigscope library yet", path);
       sqlite3_close(db);
       return NULL;
     }
+    if (ro) {
+      /* tables this rigscope no longer reads: upgrade it as a writer would */
+      sqlite3_close(db);
+      return upgrade_then_open(path, version, flags, error);
+    }
     /* WAL before the first table: the file never exists in another mode */
     if (!_rs_db_exec(db, "PRAGMA journal_mode = WAL", path, error) ||
+        (!empty && !back_up(db, path, version, error)) ||
         !create_or_migrate(db, version, path, error)) {
       sqlite3_close(db);
       return NULL;

@@ -114,6 +114,11 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
       rs_model_fail(err, err_len, "airframe: \"name\" must be a string");
       goto out;
     }
+    if (strlen(s) != n) {
+      rs_model_fail(err, err_len, "airframe: \"name\" holds a NUL character (\\u0000): a name "
+                                  "is text; remove it");
+      goto out;
+    }
     snprintf(af->name, sizeof af->name, "%s", s);
   }
   struct {

@@ -374,6 +374,18 @@ rs_window_print_state (RsWindow *self)
   g_print ("record: %s\n", rs_window_get_record_text (self));
   g_print ("rig: %s\n", rs_live_page_get_rig_text (self->live_page));
   g_print ("page: %s\n", gtk_stack_get_visible_child_name (GTK_STACK (self->stack)));
+  /* a chart reading the time under the pointer shows it beside its title */
+  RsTelemetryView *tv = rs_live_page_get_view (self->live_page);
+  g_autoptr (GString) pointer = g_string_new (NULL);
+  for (int k = 0; k < RS_N_CHARTS; k++)
+    {
+      RsStripChart *c = rs_telemetry_view_get_chart (tv, (RsChartKind) k);
+      double t = rs_strip_chart_get_hover_time (c);
+      if (!isnan (t))
+        g_string_append_printf (pointer, "%s%s at %.2f s", pointer->len ? ", " : "",
+                                rs_strip_chart_get_title (c), t);
+    }
+  g_print ("pointer: %s\n", pointer->len ? pointer->str : "none");
   g_print ("replay: %u sessions, session %" G_GINT64_FORMAT " open\n",
            rs_replay_page_get_n_sessions (self->replay_page),
            rs_replay_page_get_session (self->replay_page));

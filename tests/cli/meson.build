@@ -9,6 +9,7 @@ if glib_dep.found()
   cli_tests = {
     'cli-outputs': 'cli-outputs.sh',
     'cli-options': 'cli-options.sh',
+    'cli-messages': 'cli-messages.sh',
   }
   foreach name, script : cli_tests
     test(name, find_program('sh'), args: [files(script)] + cli_test_args,

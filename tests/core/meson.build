@@ -20,6 +20,7 @@ if core_found
     'core-export': 'test-export.c',
     'core-serial': 'test-serial.c',
     'core-flash-explain': 'test-flash-explain.c',
+    'core-link-silence': 'test-link-silence.c',
   }
   foreach name, src : core_glib_tests
     exe = executable('test-' + name, src, dependencies: core_dep, link_with: gen_capture_lib)

@@ -583,14 +583,24 @@ static void migrate_v1(void) {
   sqlite3_finalize(st);
   sqlite3_close(h);
 
-  /* read-only cannot upgrade; read-write does */
+  /* a reader upgrades it as a writer would (the advice was to open it
+   * with a command that writes, naming one that only reads), keeping the
+   * old file beside it */
   g_autoptr(GError) error = NULL;
-  g_assert_null(rs_store_open(db, RS_STORE_OPEN_READ_ONLY, &error));
-  g_assert_error(error, RS_STORE_ERROR, RS_STORE_ERROR_READ_ONLY);
-  g_assert_nonnull(strstr(error->message, "older library format"));
-  g_clear_error(&error);
-  g_autoptr(RsStore) store = rs_store_open(db, RS_STORE_OPEN_DEFAULT, &error);
+  g_autoptr(RsStore) store = rs_store_open(db, RS_STORE_OPEN_READ_ONLY, &error);
   g_assert_no_error(error);
+  g_autofree char *bak = g_strdup_printf("%s.v1.bak", db);
+  sqlite3 *b = NULL;
+  g_assert_cmpint(sqlite3_open_v2(bak, &b, SQLITE_OPEN_READONLY, NULL), ==, SQLITE_OK);
+  sqlite3_stmt *bs = NULL;
+  sqlite3_prepare_v2(b, "SELECT (SELECT user_version FROM pragma_user_version),"
+                        " (SELECT count(*) FROM raw_chunk), (SELECT count(*) FROM imu_sample)",
+                     -1, &bs, NULL);
+  g_assert_cmpint(sqlite3_step(bs), ==, SQLITE_ROW);
+  g_assert_cmpint(sqlite3_column_int(bs, 0), ==, 1); /* the old format, as it was */
+  g_assert_cmpint(sqlite3_column_int(bs, 1), ==, (int)((len + 4095) / 4096));
+  sqlite3_finalize(bs);
+  sqlite3_close(b);
   g_autoptr(RsSessionInfo) info = rs_store_get_session(store, 1, &error);
   g_assert_no_error(error);
   g_assert_cmpint(info->frames, ==, (gint64)gs.written);
@@ -605,10 +615,12 @@ static void migrate_v1(void) {
                                                     RS_KIND(RS_SAMPLE_IMU), &error);
   g_assert_cmpuint(a->len, ==, gs.imu_blocks);
   g_assert_cmpfloat_with_epsilon(g_array_index(a, rs_sample, 0).u.imu.f[2], -RS_G0, 0.05);
-  /* opening again finds version 2: nothing to do */
+  /* opening again finds version 2: nothing to do, no second copy */
   g_clear_object(&store);
   store = rs_store_open(db, RS_STORE_OPEN_READ_ONLY, &error);
   g_assert_no_error(error);
+  g_autofree char *bak2 = g_strdup_printf("%s.v1.bak.1", db);
+  g_assert_false(g_file_test(bak2, G_FILE_TEST_EXISTS));
 }
 
 int main(int argc, char **argv) {

@@ -48,6 +48,15 @@ if gui_found
         args: ['-a', '-s', '-screen 0 1600x1200x24', exe],
         env: ui_test_env, suite: t[1], timeout: 120)
     endforeach
+    # the pointer moved by the X server (Xlib's warp): real motion events
+    x11_dep = dependency('x11', required: false)
+    if x11_dep.found()
+      test('ui-chart-hover', xvfb_run,
+        args: ['-a', '-s', '-screen 0 1600x1200x24',
+          executable('test-ui-chart-hover', 'test-chart-hover.c',
+            link_with: ui_test_util, dependencies: [rigscope_ui_dep, x11_dep])],
+        env: ui_test_env, suite: ['ui', 'ui-sanitize'], timeout: 60)
+    endif
     if is_variable('rig_sim')
       test('ui-sim-calibrate', xvfb_run,
         args: ['-a', '-s', '-screen 0 1600x1200x24',

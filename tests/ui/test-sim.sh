@@ -24,5 +24,9 @@ frames=$(echo "$out" | sed -n 's/^frames: \([0-9]*\) ok.*/\1/p')
 [ "${frames:-0}" -gt 50 ] || { echo "only ${frames:-0} frames"; exit 1; }
 echo "$out" | grep -q '^rig: firmware' || { echo "no STATUS from the rig"; exit 1; }
 [ -s "$shots/sim-live.png" ] || { echo "no screenshot"; exit 1; }
+# Xvfb's pointer rests at the screen's centre, over the Magnetometer chart:
+# a pointer that has not moved reads nothing (a stray time was drawn beside
+# that chart's title in every screenshot)
+echo "$out" | grep -q '^pointer: none$' || { echo "a chart reads the pointer that never moved"; exit 1; }
 # the emulated rig stopped with the window
 ! pgrep -f "rig-sim .*--link $tmp/rig0" >/dev/null || { echo "rig-sim left running"; exit 1; }

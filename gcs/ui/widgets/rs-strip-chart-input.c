@@ -3,7 +3,8 @@
  * The strip chart's input: the wheel zooms time about the pointer,
  * shift+wheel (or a horizontal wheel) and dragging pan, ctrl+wheel zooms
  * the values, a double click goes back to following with autoscale, a
- * click on a legend entry hides or shows that series.
+ * click on a legend entry hides or shows that series; the pointer moved
+ * over the plot reads its time and values in the title row.
  */
 #include <math.h>
 
@@ -38,6 +39,13 @@ on_scroll (GtkEventControllerScroll *ctl, double dx, double dy, RsStripChart *se
 static void
 on_motion (GtkEventControllerMotion *ctl, double x, double y, RsStripChart *self)
 {
+  /* After a layout change GTK repeats the pointer's place with a motion of
+   * its own, without a time (GDK_CURRENT_TIME): a window that opens, or a
+   * chart laid out, under a pointer at rest has not been pointed at (it
+   * drew a stray time beside the title of whichever chart was there) */
+  GdkEvent *ev = gtk_event_controller_get_current_event (GTK_EVENT_CONTROLLER (ctl));
+  if (isnan (self->hover_x) && (!ev || gdk_event_get_time (ev) == GDK_CURRENT_TIME))
+    return;
   self->hover_x = x;
   gtk_widget_queue_draw (GTK_WIDGET (self));
 }
@@ -96,6 +104,15 @@ on_pressed (GtkGestureClick *g, int n_press, double x, double y, RsStripChart *s
             rs_strip_chart_set_series_visible (self, i, !s->visible);
         }
     }
+}
+
+double
+rs_strip_chart_get_hover_time (RsStripChart *self)
+{
+  g_return_val_if_fail (RS_IS_STRIP_CHART (self), NAN);
+  if (isnan (self->hover_x) || self->hover_x < RS_STRIP_CHART_MARGIN_LEFT)
+    return NAN;
+  return rs_strip_chart_x_to_time (self, self->hover_x);
 }
 
 void

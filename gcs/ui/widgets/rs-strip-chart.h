@@ -58,6 +58,11 @@ void        rs_strip_chart_set_capacity (RsStripChart *self, gsize samples);
 /* A vertical marker (the replay cursor); NAN for none. */
 void        rs_strip_chart_set_cursor (RsStripChart *self, double t);
 
+/* The time the title row reads under the pointer (shown beside the title),
+ * or NAN when it reads the newest values: the pointer is not over the
+ * plot, or has not moved since the chart appeared under it. */
+double      rs_strip_chart_get_hover_time (RsStripChart *self);
+
 /* Where the plot is inside the widget, for tests and exports. */
 void        rs_strip_chart_get_plot_area (RsStripChart *self, graphene_rect_t *out);
 
