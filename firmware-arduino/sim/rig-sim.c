@@ -13,6 +13,9 @@
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 
 #include "board.h"
 #include "hostport.h"
@@ -276,12 +279,31 @@ static int run(rig_sim *s) {
   }
 }
 
+/* The emulated rig ends with the program that started it (rigscope --sim,
+ * a test, a shell script): SIGTERM when that parent dies, even by SIGKILL,
+ * so no rig-sim is left holding its link. A rig-sim already adopted by
+ * init (started detached) keeps running, as does one asked to
+ * (--outlive-parent, e.g. under nohup). */
+static void end_with_parent(void) {
+#ifdef __linux__
+  pid_t parent = getppid();
+  if (parent == 1)
+    return;
+  if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0)
+    return;
+  if (getppid() != parent) /* died before the request took hold */
+    raise(SIGTERM);
+#endif
+}
+
 int main(int argc, char **argv) {
   static rig_sim sim;
   rig_sim *s = &sim;
   int r = rig_opts_parse(&s->o, argc, argv, default_firmware());
   if (r)
     return r == 1 ? 0 : 2;
+  if (!s->o.outlive_parent)
+    end_with_parent();
   rig_opts *o = &s->o;
   if (o->uplink_file) {
     if (load_file(o->uplink_file, &s->uplink, &s->uplink_len) != 0) {

@@ -32,6 +32,8 @@ void rig_opts_usage(FILE *f, const char *default_fw) {
 "  --duration S         stop after S simulated seconds (default: until SIGINT)\n"
 "  --seed N             seeds every random draw (default 1)\n"
 "  --quiet              no summary on stderr\n"
+"  --outlive-parent     keep running when the program that started it ends (by\n"
+"                       default rig-sim stops with it, as a window's rig should)\n"
 "output:\n"
 "  --link PATH          ground-side pty, PATH a symlink to it (e.g. /tmp/rig0)\n"
 "  --capture F          also write every byte the ground radio outputs to F\n"
@@ -156,12 +158,14 @@ enum {
   O_AIR_BPS, O_RADIO_BUF, O_PACKET, O_PACKET_OVH, O_BYTE_LOSS, O_BER, O_DROP_EVERY,
   O_DROP_LEN, O_DROP_FIRST, O_UNPLUG_EVERY, O_UNPLUG_FOR, O_REPLUG, O_HELP, O_FLIGHT_ALT, O_AIRFRAME,
   O_RADIO_SET, O_GROUND_RADIO, O_RIG_RADIO, O_BOOTLOADER, O_FLASH_STUCK,
+  O_OUTLIVE,
 };
 
 static const struct option longopts[] = {
     {"firmware", 1, 0, O_FIRMWARE}, {"mcu", 1, 0, O_MCU}, {"freq", 1, 0, O_FREQ},
     {"speed", 1, 0, O_SPEED}, {"duration", 1, 0, O_DURATION}, {"seed", 1, 0, O_SEED},
-    {"quiet", 0, 0, O_QUIET}, {"link", 1, 0, O_LINK}, {"capture", 1, 0, O_CAPTURE},
+    {"quiet", 0, 0, O_QUIET}, {"outlive-parent", 0, 0, O_OUTLIVE},
+    {"link", 1, 0, O_LINK}, {"capture", 1, 0, O_CAPTURE},
     {"truth", 1, 0, O_TRUTH}, {"truth-rate", 1, 0, O_TRUTH_RATE}, {"stats", 1, 0, O_STATS},
     {"uplink-file", 1, 0, O_UPLINK_FILE}, {"uplink-at", 1, 0, O_UPLINK_AT},
     {"scenario", 1, 0, O_SCENARIO}, {"roll-deg", 1, 0, O_ROLL}, {"pitch-deg", 1, 0, O_PITCH},
@@ -232,6 +236,7 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
     case O_DURATION: r = num(optname, a, 0, 1e9, &o->duration); break;
     case O_SEED: if (!(r = num(optname, a, 0, 1e18, &v))) b->seed = (uint64_t)v; break;
     case O_QUIET: o->quiet = 1; break;
+    case O_OUTLIVE: o->outlive_parent = 1; break;
     case O_LINK: o->link = a; break;
     case O_CAPTURE: o->capture = a; break;
     case O_TRUTH: o->truth = a; break;

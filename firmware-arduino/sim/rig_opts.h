@@ -17,6 +17,7 @@ typedef struct {
   double unplug_every, unplug_for;
   const char *radio_set; /* the ground radio's SET: low while this file exists */
   int quiet;
+  int outlive_parent; /* not stopped when the parent process ends */
 } rig_opts;
 
 /* 0 ok, 1 --help printed, 2 usage error (message printed) */

@@ -2,6 +2,7 @@
 #include "rs-application.h"
 
 #include <epoxy/gl.h>
+#include <glib-unix.h>
 
 #include "rs-preferences.h"
 #include "rs-render.h"
@@ -105,6 +106,16 @@ on_quit (GSimpleAction *a, GVariant *p, gpointer app)
     gtk_window_close (GTK_WINDOW (l->data));
 }
 
+/* SIGTERM, SIGINT (Ctrl-C in the terminal) and SIGHUP (the terminal
+ * closed) close the windows as the close button does: the recording ends
+ * cleanly and the emulated rig is stopped, not left running orphaned. */
+static gboolean
+on_signal (gpointer app)
+{
+  on_quit (NULL, NULL, app);
+  return G_SOURCE_CONTINUE;
+}
+
 static void
 on_about (GSimpleAction *a, GVariant *p, gpointer app)
 {
@@ -146,6 +157,9 @@ rs_application_startup (GApplication *app)
     { "preferences", on_preferences, NULL, NULL, NULL, { 0 } },
   };
   g_action_map_add_action_entries (G_ACTION_MAP (app), entries, G_N_ELEMENTS (entries), app);
+  static const int stop_signals[] = { SIGTERM, SIGINT, SIGHUP };
+  for (guint i = 0; i < G_N_ELEMENTS (stop_signals); i++)
+    g_unix_signal_add (stop_signals[i], on_signal, app);
   static const struct {
     const char *action;
     const char *accels[3];

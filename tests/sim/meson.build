@@ -43,6 +43,8 @@ if sim_found
     sim_fw_path = rig_sim_default_fw
     sim_fw_deps = [rig_sim]
   endif
+  test('sim-parent-exit', find_program('sh'), args: [files('test-parent-exit.sh'), rig_sim, sim_fw_path],
+    suite: ['sim'], timeout: 60, depends: sim_fw_deps)
   test_sim_fw = executable('test-sim-fw', 'test-sim-fw.c',
     dependencies: [sim_parts_dep, common_dep])
   foreach c : ['boot', 'values', 'yaw-sweep', 'flight', 'mag-none', 'mag-direct', 'mag-qmc',

@@ -86,6 +86,9 @@ if gui_found
         args: ['-a', '-s', '-screen 0 1600x1200x24', files('test-options.sh'), rigscope_gui,
           rigscope_cli, rig_sim],
         env: ui_test_env, suite: ['ui'], timeout: 120, depends: [rig_sim])
+      test('ui-sim-signals', xvfb_run,
+        args: ['-a', '-s', '-screen 0 1600x1200x24', files('test-sim-signals.sh'), rigscope_gui],
+        env: ui_test_env, suite: ['ui'], timeout: 120, depends: [rig_sim])
       test('ui-sim', xvfb_run,
         args: ['-a', '-s', '-screen 0 1600x1200x24', files('test-sim.sh'), rigscope_gui,
           meson.current_build_dir() / 'screenshots'],

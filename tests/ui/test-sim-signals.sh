@@ -1,0 +1,68 @@
+#!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The emulated rig never outlives the window: `rigscope --sim` sent
+# SIGTERM, SIGINT or SIGHUP closes as its window's close button does (exit
+# 0, the emulated rig stopped and reaped, its link gone); killed outright
+# (SIGKILL), its rig-sim ends by itself (it asks for SIGTERM when its parent
+# dies). A rig-sim was found orphaned 20 minutes after a SIGTERM.
+# usage: test-sim-signals.sh RIGSCOPE
+set -u
+rigscope=$1
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+export RIGSCOPE_DB="$tmp/lib.db"
+
+# gone: no such process, or one that has ended and waits to be reaped
+gone() {
+  st=$(awk '{print $3}' "/proc/$1/stat" 2>/dev/null)
+  [ -z "$st" ] || [ "$st" = Z ]
+}
+
+# start rigscope --sim on link $1; sets r (rigscope) and s (its rig-sim)
+start() {
+  RIGSCOPE_LINK="$1" "$rigscope" --sim >"$tmp/out" 2>"$tmp/err" &
+  r=$!
+  s=
+  for _ in $(seq 200); do
+    s=$(pgrep -P "$r" -x rig-sim | head -1)
+    [ -n "$s" ] && [ -e "$1" ] && return 0
+    gone "$r" && break
+    sleep 0.1
+  done
+  cat "$tmp/err" >&2
+  if grep -q 'was not found\|firmware.elf' "$tmp/out" "$tmp/err"; then
+    echo "rig-sim or its firmware is not built: skipped"
+    exit 77
+  fi
+  fail "rigscope --sim did not start its rig-sim on $1"
+}
+
+for sig in TERM INT HUP; do
+  start "$tmp/rig-$sig"
+  sleep 1 # connected, drawing
+  kill -"$sig" "$r"
+  # it must close by itself; a watchdog ends it otherwise
+  (sleep 20; kill -9 "$r" 2>/dev/null) &
+  dog=$!
+  wait "$r"
+  rc=$?
+  kill "$dog" 2>/dev/null
+  gone "$s" || { kill "$s"; fail "SIG$sig: rig-sim $s left running (rigscope exited $rc)"; }
+  [ "$rc" -eq 0 ] || { cat "$tmp/err" >&2; fail "SIG$sig: rigscope exited $rc, not as a closed window (0)"; }
+  [ ! -e "$tmp/rig-$sig" ] || fail "SIG$sig: the emulated rig's link $tmp/rig-$sig is left"
+  echo "SIG$sig: closed, rig-sim stopped"
+done
+
+# killed outright: nothing of rigscope runs, and rig-sim goes by itself
+start "$tmp/rig-KILL"
+kill -9 "$r"
+wait "$r" 2>/dev/null
+for _ in $(seq 100); do
+  gone "$s" && break
+  sleep 0.1
+done
+gone "$s" || { kill "$s"; fail "SIGKILL: rig-sim $s outlived rigscope"; }
+for _ in $(seq 50); do [ -e "$tmp/rig-KILL" ] || break; sleep 0.1; done
+[ ! -e "$tmp/rig-KILL" ] || fail "SIGKILL: rig-sim ended but left its link"
+echo "SIGKILL: rig-sim ended with it"
