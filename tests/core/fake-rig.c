@@ -102,6 +102,11 @@ static gboolean plug(port *p) {
 static guint unplug(port *p, GArray *delivered) {
   if (!p->plugged)
     return 0;
+  /* bytes just written may still be on their way to the reader's queue
+   * (the kernel moves them in a worker, late on a busy machine), where
+   * FIONREAD does not see them: counted as read, they were lost with the
+   * close (delivered 154, stored 153). Let them land first. */
+  g_usleep(20000);
   guint64 read_upto = p->written - MIN(unread(p), p->written);
   guint lost = 0;
   for (guint i = 0; i < p->ends->len; i++)

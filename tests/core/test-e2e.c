@@ -81,6 +81,18 @@ static result run_env(const char *const *argv, const char *const *env, gboolean 
 
 static result run(const char *const *argv) { return run_env(argv, NULL, FALSE); }
 
+/* Record (argv, without --duration) until the rig has ended, then stop
+ * the recorder as Ctrl-C does. The rig ends once the recorder has read all
+ * it sent, so every frame it delivered is the recorder's however late a
+ * busy machine runs either (a recorder on a fixed duration stopped before
+ * a delayed rig was done: stored 456 of 459 delivered). */
+static result record_past(const char *const *argv, GSubprocess *rig, result *rig_result) {
+  GSubprocess *p = spawn(argv);
+  *rig_result = finish(rig);
+  g_subprocess_send_signal(p, SIGINT);
+  return finish(p);
+}
+
 static void wait_exists(const char *path) {
   for (int i = 0; i < 500 && !g_file_test(path, G_FILE_TEST_EXISTS); i++)
     g_usleep(10000);
@@ -186,10 +198,8 @@ static void accounting(void) {
                        "--drop-every", "17", "--wait-open", "--stats", stats, NULL};
   GSubprocess *r = spawn(rig);
   wait_exists(link);
-  const char *rec[] = {cli, "record", "--port", link, "--db", db, "--duration", "7.5",
-                       "--note", "accounting", NULL};
-  result rr = run(rec);
-  result fr = finish(r);
+  const char *rec[] = {cli, "record", "--port", link, "--db", db, "--note", "accounting", NULL};
+  result fr, rr = record_past(rec, r, &fr);
   g_assert_cmpint(fr.status, ==, 0);
   g_assert_cmpint(rr.status, ==, 0);
   g_autoptr(rs_json) s = NULL;
@@ -351,11 +361,10 @@ static void unplug(void) {
                        "--stats", stats, NULL};
   GSubprocess *r = spawn(rig);
   wait_exists(link);
-  /* the recorder outlasts the rig (6.8 s of wall time after the port opens),
-   * so every frame the rig delivered is read however busy the machine is */
-  const char *rec[] = {cli, "record", "--port", link, "--db", db, "--duration", "9.5", NULL};
-  result rr = run(rec);
-  result fr = finish(r);
+  /* the recorder outlasts the rig, so every frame the rig delivered is read
+   * however busy the machine is */
+  const char *rec[] = {cli, "record", "--port", link, "--db", db, NULL};
+  result fr, rr = record_past(rec, r, &fr);
   g_assert_cmpint(rr.status, ==, 0);
   g_assert_cmpint(fr.status, ==, 0);
   g_autoptr(rs_json) s = load_json(stats);
