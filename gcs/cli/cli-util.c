@@ -2,9 +2,12 @@
 /* rigscope-cli: what the subcommands share (cli.h): option parsing, reading
  * and writing whole files, printing JSON. */
 #include <errno.h>
+#include <fcntl.h>
 #include <glib/gstdio.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli.h"
 
@@ -42,52 +45,68 @@ static void file_error(GError **error, const char *doing, const char *path, int 
               g_strerror(e), hint);
 }
 
-/* errno of a GFileError */
-static int file_errno(const GError *e) {
-  if (e->domain != G_FILE_ERROR)
-    return EIO;
-  switch (e->code) {
-  case G_FILE_ERROR_NOENT: return ENOENT;
-  case G_FILE_ERROR_ISDIR: return EISDIR;
-  case G_FILE_ERROR_ACCES: return EACCES;
-  case G_FILE_ERROR_PERM: return EPERM;
-  case G_FILE_ERROR_ROFS: return EACCES;
-  case G_FILE_ERROR_NOSPC: return ENOSPC;
-  default: return EIO;
+/* The most a text input read whole may hold: well beyond any rig's CSV or
+ * JSON (2 M readings are some 50 MB), well short of what /dev/zero gives. */
+#define TEXT_MAX ((gsize)128 << 20)
+
+static void too_big(GError **error, const char *path) {
+  g_set_error(error, G_FILE_ERROR, G_FILE_ERROR_FAILED,
+              "%s holds more than %" G_GSIZE_FORMAT " MiB, the most rigscope reads as a text "
+              "input: is it the right file? (split a larger one)",
+              strcmp(path, "-") ? path : "the standard input", TEXT_MAX >> 20);
+}
+
+/* Read fd to its end, at most TEXT_MAX bytes. */
+static gboolean read_capped(int fd, const char *path, char **text, gsize *len, GError **error) {
+  GString *s = g_string_new(NULL);
+  char buf[65536];
+  ssize_t n;
+  while ((n = read(fd, buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR)) {
+    if (n > 0)
+      g_string_append_len(s, buf, n);
+    if (s->len > TEXT_MAX) {
+      g_string_free(s, TRUE);
+      too_big(error, path);
+      return FALSE;
+    }
   }
+  if (n < 0) {
+    int e = errno;
+    g_string_free(s, TRUE);
+    if (!strcmp(path, "-"))
+      g_set_error(error, G_FILE_ERROR, G_FILE_ERROR_IO, "could not read the standard input: %s",
+                  g_strerror(e));
+    else
+      file_error(error, "read", path, e);
+    return FALSE;
+  }
+  *len = s->len;
+  *text = g_string_free(s, FALSE);
+  return TRUE;
 }
 
 gboolean rs_cli_load(const char *path, char **text, gsize *len, GError **error) {
   *text = NULL;
   *len = 0;
-  if (!strcmp(path, "-")) {
-    GString *s = g_string_new(NULL);
-    char buf[65536];
-    size_t n;
-    while ((n = fread(buf, 1, sizeof buf, stdin)) > 0)
-      g_string_append_len(s, buf, (gssize)n);
-    if (ferror(stdin)) {
-      g_string_free(s, TRUE);
-      g_set_error(error, G_FILE_ERROR, G_FILE_ERROR_IO, "could not read the standard input");
-      return FALSE;
-    }
-    *len = s->len;
-    *text = g_string_free(s, FALSE);
-    return TRUE;
+  if (!strcmp(path, "-"))
+    return read_capped(STDIN_FILENO, path, text, len, error);
+  int fd = open(path, O_RDONLY | O_CLOEXEC);
+  struct stat st;
+  if (fd < 0 || fstat(fd, &st) != 0) {
+    file_error(error, "read", path, errno);
+    if (fd >= 0)
+      close(fd);
+    return FALSE;
   }
-  if (g_file_test(path, G_FILE_TEST_IS_DIR)) {
+  gboolean ok = FALSE;
+  if (S_ISDIR(st.st_mode))
     file_error(error, "read", path, EISDIR);
-    return FALSE;
-  }
-  g_autoptr(GError) e = NULL;
-  if (!g_file_get_contents(path, text, len, &e)) {
-    if (file_errno(e) == EIO)
-      g_set_error(error, G_FILE_ERROR, G_FILE_ERROR_IO, "cannot read %s: %s", path, e->message);
-    else
-      file_error(error, "read", path, file_errno(e));
-    return FALSE;
-  }
-  return TRUE;
+  else if (S_ISREG(st.st_mode) && (guint64)st.st_size > TEXT_MAX)
+    too_big(error, path);
+  else
+    ok = read_capped(fd, path, text, len, error);
+  close(fd);
+  return ok;
 }
 
 gboolean rs_cli_read_file(const char *path, char **text, gsize *len) {

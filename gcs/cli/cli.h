@@ -100,6 +100,7 @@ int rs_cli_export(int argc, char **argv);
 int rs_cli_import(int argc, char **argv);
 int rs_cli_radio(int argc, char **argv);
 int rs_cli_flash(int argc, char **argv);
+int rs_cli_delete(int argc, char **argv);
 int rs_cli_calibrate(int argc, char **argv);
 int rs_cli_heading(int argc, char **argv);
 int rs_cli_field(int argc, char **argv);

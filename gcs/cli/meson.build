@@ -20,8 +20,8 @@ endif
 
 # gcs/core's subcommands
 if core_found
-  cli_sources += files('cli-store.c', 'cmd-export.c', 'cmd-flash.c', 'cmd-import.c', 'cmd-info.c', 'cmd-ports.c',
-    'cmd-radio.c', 'cmd-record.c', 'cmd-replay.c', 'cmd-sessions.c')
+  cli_sources += files('cli-store.c', 'cmd-delete.c', 'cmd-export.c', 'cmd-flash.c', 'cmd-import.c',
+    'cmd-info.c', 'cmd-ports.c', 'cmd-radio.c', 'cmd-record.c', 'cmd-replay.c', 'cmd-sessions.c')
   cli_deps += core_dep
   cli_args += '-DRS_HAVE_CORE'
 endif

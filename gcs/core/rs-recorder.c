@@ -43,7 +43,7 @@ typedef struct {
 
 #define RAW_CHUNK_MAX 4096
 #define SYNC_COMMIT_ITEMS 20000
-#define FIRST_FOLD_MS 1000       /* the first rows show in the library soon */
+#define FIRST_FOLD_MS 500        /* the first rows show in the library soon */
 #define FOLD_SOON_BYTES (256u << 10) /* journal bytes that call for a fold at once */
 #define FOLD_RETRY_MS 250        /* after the library was found locked */
 #define BUSY_GIVE_UP_S 60        /* locked that long: the recording stops */

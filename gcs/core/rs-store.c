@@ -3,6 +3,7 @@
 #include "rs-journal.h"
 #include "rs-store-private.h"
 
+#include <glib/gstdio.h>
 #include <math.h>
 #include <string.h>
 
@@ -254,10 +255,21 @@ gboolean rs_store_set_session_axes(RsStore *self, gint64 id, const char *axes,
   return update_session(self, "UPDATE session SET axes = ?1 WHERE id = ?2", txt, id, error);
 }
 
+gboolean rs_store_session_is_recording(RsStore *self, gint64 id) {
+  g_return_val_if_fail(RS_IS_STORE(self), FALSE);
+  return _rs_journal_is_live(self->path, id);
+}
+
 gboolean rs_store_delete_session(RsStore *self, gint64 id, GError **error) {
   g_return_val_if_fail(RS_IS_STORE(self), FALSE);
   if (!check_writable(self, error))
     return FALSE;
+  if (_rs_journal_is_live(self->path, id)) {
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_BUSY,
+                "session %" G_GINT64_FORMAT " is being recorded: stop the recording first",
+                id);
+    return FALSE;
+  }
   /* the session's rows in every table, its own row last */
   static const char *const deletes[] = {
       "DELETE FROM imu_frame WHERE session = ?1", "DELETE FROM mag_frame WHERE session = ?1",
@@ -290,7 +302,58 @@ gboolean rs_store_delete_session(RsStore *self, gint64 id, GError **error) {
     sqlite3_exec(self->db, "ROLLBACK", NULL, NULL, NULL);
     return FALSE;
   }
+  /* what a dead recording of it left (the open folded it already, unless
+   * the library could not be written then) goes too */
+  g_autofree char *journal = _rs_journal_path(self->path, id);
+  g_unlink(journal);
   return TRUE;
+}
+
+/* ---- finding an import again ---- */
+
+typedef struct {
+  GChecksum *sum;
+} hash_ctx;
+
+static gboolean hash_raw(const guint8 *data, gsize len, gint64 host_us, gpointer user_data) {
+  g_checksum_update(((hash_ctx *)user_data)->sum, data, (gssize)len);
+  return TRUE;
+}
+
+gint64 rs_store_find_import(RsStore *self, gint64 size, const char *sha256, GError **error) {
+  g_return_val_if_fail(RS_IS_STORE(self), 0);
+  g_return_val_if_fail(sha256 != NULL, 0);
+  /* an import stores the capture's bytes as they are: only sessions of the
+   * same size can be the same, and only those are read and hashed */
+  sqlite3_stmt *st = _rs_db_prepare(
+      self->db, "SELECT id FROM session WHERE origin = 'import' AND raw_bytes = ?1 ORDER BY id",
+      self->path, error);
+  if (!st)
+    return 0;
+  sqlite3_bind_int64(st, 1, size);
+  g_autoptr(GArray) ids = g_array_new(FALSE, FALSE, sizeof(gint64));
+  int rc;
+  while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+    gint64 id = sqlite3_column_int64(st, 0);
+    g_array_append_val(ids, id);
+  }
+  sqlite3_finalize(st);
+  if (rc != SQLITE_DONE) {
+    _rs_db_error(error, self->db, rc, self->path, "reading the sessions");
+    return 0;
+  }
+  for (guint i = 0; i < ids->len; i++) {
+    gint64 id = g_array_index(ids, gint64, i);
+    hash_ctx c = {g_checksum_new(G_CHECKSUM_SHA256)};
+    gboolean ok = rs_store_read_raw(self, id, hash_raw, &c, error);
+    gboolean same = ok && !g_ascii_strcasecmp(g_checksum_get_string(c.sum), sha256);
+    g_checksum_free(c.sum);
+    if (!ok)
+      return 0;
+    if (same)
+      return id;
+  }
+  return 0;
 }
 
 /* ---- statistics ---- */

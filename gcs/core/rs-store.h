@@ -106,7 +106,15 @@ gboolean rs_store_set_session_notes(RsStore *self, gint64 id, const char *notes,
 /* Change the axis mapping used when reading the session ("x,-y,-z"). */
 gboolean rs_store_set_session_axes(RsStore *self, gint64 id, const char *axes,
                                    GError **error);
+/* Remove a session and all it holds. RS_STORE_ERROR_BUSY while it is being
+ * recorded; RS_STORE_ERROR_NOT_FOUND when there is no such session. */
 gboolean rs_store_delete_session(RsStore *self, gint64 id, GError **error);
+/* TRUE while a recorder (in any process) is writing the session. */
+gboolean rs_store_session_is_recording(RsStore *self, gint64 id);
+/* An imported session holding exactly a capture of size bytes whose
+ * SHA-256 is sha256 (lower-case hex): its id, or 0 when there is none
+ * (error unset) or on an error (error set). */
+gint64 rs_store_find_import(RsStore *self, gint64 size, const char *sha256, GError **error);
 
 /* Where a session was recorded (rs-store-location.c). */
 typedef struct {

@@ -145,6 +145,6 @@ if [ -n "$capture" ]; then
   full "$cli" replay last --db "$db" --fast
   full "$cli" replay last --db "$db" --speed 50 --kinds status
   full "$cli" export last --db "$db" --csv -
-  full "$cli" import "$d/cap.bin" --db "$db"
+  full "$cli" import "$d/cap.bin" --db "$db" --again
 fi
 echo ok

@@ -757,6 +757,113 @@ static void new_library_race(void) {
          ROUNDS, AT_ONCE, ok, ROUNDS * AT_ONCE);
 }
 
+static gint64 file_size(const char *path) {
+  GStatBuf st;
+  return g_stat(path, &st) == 0 ? (gint64)st.st_size : -1;
+}
+
+/* Run a shell command line; its result. */
+static result run_sh(const char *line) {
+  const char *argv[] = {"/bin/sh", "-c", line, NULL};
+  return run(argv);
+}
+
+/*
+ * Refused imports leave the library as it was (not even created when it
+ * was not there): a file of zeros, /dev/zero (at most 64 MiB read from a
+ * device or pipe), the same capture again (from the file or a pipe) unless
+ * --again; `delete` asks (the answer from the standard input) unless --yes,
+ * and refuses a session being recorded; a text input read whole is capped
+ * (calibrate mag -i /dev/zero).
+ */
+static void import_refusals(void) {
+  g_autofree char *db = tmp("refuse.db"), *zeros = tmp("zeros.bin"), *cap = tmp("refuse.bin");
+  {
+    FILE *f = fopen(cap, "wb");
+    gen_capture_stats st;
+    g_assert_cmpint(gen_capture_write(f, &(gen_capture_opts){.seconds = 10, .t0_us = 5000}, &st),
+                    ==, 0);
+    fclose(f);
+    f = fopen(zeros, "wb");
+    static const char block[1 << 16];
+    for (int i = 0; i < 320; i++) /* 20 MiB */
+      fwrite(block, 1, sizeof block, f);
+    fclose(f);
+  }
+  const char *imp_zeros[] = {cli, "import", zeros, "--db", db, NULL};
+  expect(imp_zeros, 1, "Nothing was written");
+  g_assert_false(g_file_test(db, G_FILE_TEST_EXISTS));
+  const char *imp[] = {cli, "import", cap, "--db", db, NULL};
+  expect(imp, 0, NULL);
+  gint64 size = file_size(db);
+  g_assert_cmpint(size, >, 0);
+  expect(imp_zeros, 1, "Nothing was written");
+  const char *imp_dev[] = {cli, "import", "/dev/zero", "--db", db, NULL};
+  expect(imp_dev, 1, "64 MiB");
+  expect(imp, 1, "as session 1");
+  g_autofree char *piped =
+      g_strdup_printf("cat '%s' | '%s' import /dev/stdin --db '%s'", cap, cli, db);
+  result pr = run_sh(piped);
+  g_assert_cmpint(pr.status, ==, 1);
+  g_assert_nonnull(strstr(pr.err, "as session 1"));
+  result_clear(&pr);
+  g_assert_cmpint(file_size(db), ==, size);
+  g_assert_cmpint(sql_int(db, "SELECT count(*) FROM session"), ==, 1);
+  const char *again[] = {cli, "import", cap, "--db", db, "--again", NULL};
+  expect(again, 0, NULL);
+  g_assert_cmpint(sql_int(db, "SELECT count(*) FROM session"), ==, 2);
+
+  /* delete: asks, and only y deletes */
+  g_autofree char *no = g_strdup_printf("'%s' delete 2 --db '%s' < /dev/null", cli, db);
+  result nr = run_sh(no);
+  g_assert_cmpint(nr.status, ==, 1);
+  g_assert_nonnull(strstr(nr.err, "[y/N]"));
+  g_assert_nonnull(strstr(nr.err, "not deleted"));
+  result_clear(&nr);
+  g_autofree char *n2 = g_strdup_printf("echo n | '%s' delete 2 --db '%s'", cli, db);
+  nr = run_sh(n2);
+  g_assert_cmpint(nr.status, ==, 1);
+  result_clear(&nr);
+  g_assert_cmpint(sql_int(db, "SELECT count(*) FROM session"), ==, 2);
+  g_autofree char *yes = g_strdup_printf("echo y | '%s' delete 2 --db '%s'", cli, db);
+  result yr = run_sh(yes);
+  g_assert_cmpint(yr.status, ==, 0);
+  g_assert_nonnull(strstr(yr.out, "session 2 deleted"));
+  result_clear(&yr);
+  g_assert_cmpint(sql_int(db, "SELECT count(*) FROM session"), ==, 1);
+  g_assert_cmpint(sql_int(db, "SELECT count(*) FROM raw_chunk WHERE session = 2"), ==, 0);
+  const char *del2[] = {cli, "delete", "2", "--yes", "--db", db, NULL};
+  expect(del2, 1, "no session 2");
+  const char *del_usage[] = {cli, "delete", "--yes", "--db", db, NULL};
+  expect(del_usage, 2, "SESSION");
+
+  /* a session being recorded is not deleted */
+  g_autofree char *link = new_link();
+  const char *rig[] = {fake_rig, "--link", link, "--duration", "60", "--wait-open", NULL};
+  GSubprocess *r = spawn(rig);
+  wait_exists(link);
+  const char *rec[] = {cli, "record", "--port", link, "--db", db, NULL};
+  GSubprocess *p = spawn(rec);
+  wait_recording(db, 2); /* the number freed by the deletion */
+  const char *del3[] = {cli, "delete", "2", "--yes", "--db", db, NULL};
+  expect(del3, 1, "being recorded");
+  g_subprocess_send_signal(p, SIGINT);
+  result rr = finish(p);
+  g_assert_cmpint(rr.status, ==, 0);
+  result_clear(&rr);
+  g_subprocess_send_signal(r, SIGTERM);
+  result fr = finish(r);
+  result_clear(&fr);
+  expect(del3, 0, NULL);
+  g_assert_cmpint(sql_int(db, "SELECT count(*) FROM session"), ==, 1);
+  g_autofree char *journal = g_strdup_printf("%s-rec-2", db);
+  g_assert_false(g_file_test(journal, G_FILE_TEST_EXISTS));
+
+  /* text inputs read whole: capped with a message */
+  const char *cal[] = {cli, "calibrate", "mag", "-i", "/dev/zero", NULL};
+  expect(cal, 1, "128 MiB");
+}
+
 /* ---- with the emulated board (rig-sim running the real firmware) ---- */
 
 static gboolean need_rig_sim(void) {
@@ -767,9 +874,11 @@ static gboolean need_rig_sim(void) {
 }
 
 static gint64 import_count(const char *file, const char *db, const char *what) {
-  const char *imp[] = {cli, "import", file, "--db", db, NULL};
+  /* --again: the recorded bytes may be the whole capture, imported already */
+  const char *imp[] = {cli, "import", file, "--db", db, "--again", NULL};
   result r = run(imp);
-  g_assert_cmpint(r.status, ==, 0);
+  if (r.status != 0)
+    g_error("import %s: exit %d: %s", file, r.status, r.err);
   result_clear(&r);
   g_autofree char *q = g_strdup_printf("SELECT %s FROM session ORDER BY id DESC LIMIT 1", what);
   return sql_int(db, q);
@@ -907,7 +1016,7 @@ static void rigsim_accounting(void) {
 }
 
 /*
- * Two rigs, one library: two rig-sims record 60 s of rig time each (at 4x)
+ * Two rigs, one library: two rig-sims record 60 s of rig time each (at 6x)
  * into one new library while a third process reads it all the time
  * (sessions, info, export of both sessions as they grow). Both recordings
  * end well (none stops the other: "locked by another program" was common),
@@ -924,7 +1033,7 @@ static void two_recorders(void) {
     link[k] = new_link();
     cap[k] = g_strdup_printf("%s/two-cap%d.bin", tmpdir, k);
     stats[k] = g_strdup_printf("%s/two-stats%d.json", tmpdir, k);
-    const char *argv[] = {rig_sim, "--scenario", scenario[k], "--link", link[k], "--speed", "4",
+    const char *argv[] = {rig_sim, "--scenario", scenario[k], "--link", link[k], "--speed", "6",
                           "--duration", "60", "--capture", cap[k], "--stats", stats[k],
                           "--quiet", NULL};
     sim[k] = spawn(argv);
@@ -933,7 +1042,7 @@ static void two_recorders(void) {
     wait_exists(link[k]);
   /* they start together, on a library neither has created yet */
   for (int k = 0; k < 2; k++) {
-    const char *argv[] = {cli, "record", "--port", link[k], "--db", db, "--duration", "22", NULL};
+    const char *argv[] = {cli, "record", "--port", link[k], "--db", db, "--duration", "15", NULL};
     rec[k] = spawn(argv);
   }
   /* the reader, until both recorders are done */
@@ -983,7 +1092,7 @@ static void two_recorders(void) {
     t[k] = rigsim_account(db, session, cap[k], stats[k], scratch);
   }
   printf("# FIG two recorders, one library: rig-sim tumble and yaw-sweep, 60 s of rig time each "
-         "at 4x, recorded at once into a new library while %u reads ran (sessions, info, %u "
+         "at 6x, recorded at once into a new library while %u reads ran (sessions, info, %u "
          "exports), every one exit 0; rig 1: %.0f frames intact, %.0f stored, %u before the "
          "open, %u after the last read; rig 2: %.0f intact, %.0f stored, %u before the open, "
          "%u after the last read; lost (sequence gaps) %.0f / %.0f\n",
@@ -1114,6 +1223,7 @@ int main(int argc, char **argv) {
   g_test_add_func("/e2e/errors", errors);
   g_test_add_func("/e2e/wrong-baud", wrong_baud);
   g_test_add_func("/e2e/import-export", import_export);
+  g_test_add_func("/e2e/import-refusals", import_refusals);
   g_test_add_func("/e2e/fresh-on-open", fresh_on_open);
   g_test_add_func("/e2e/new-library-race", new_library_race);
   g_test_add_func("/e2e/rig-sim/accounting", rigsim_accounting);

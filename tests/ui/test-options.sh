@@ -16,7 +16,7 @@ export RIGSCOPE_DB="$tmp/elsewhere.db" XDG_DATA_HOME="$tmp/xdg"
 "$rigsim" --speed 0 --duration 5 --quiet --capture "$tmp/cap.bin" >/dev/null 2>&1 ||
   { echo "rig-sim could not make a capture"; exit 1; }
 "$cli" import --db "$tmp/lib.db" "$tmp/cap.bin" >/dev/null
-"$cli" import --db "$tmp/lib.db" "$tmp/cap.bin" >/dev/null
+"$cli" import --db "$tmp/lib.db" "$tmp/cap.bin" --again >/dev/null
 out=$("$rigscope" --db "$tmp/lib.db" --session 1 --page replay 2>"$tmp/err" || true)
 echo "$out"
 echo "$out" | grep -q '^page: replay$' || { cat "$tmp/err"; echo "not on the replay page"; exit 1; }

@@ -13,6 +13,7 @@
 #include "rs-calib-page.h"
 #include "rs-model-page.h"
 #include "rs_json.h"
+#include "rs-recorder.h"
 #include "rs-replay-page.h"
 #include "rs-session-export.h"
 #include "rs-store.h"
@@ -49,6 +50,96 @@ chart_pixels (RsStripChart *chart, GtkWidget *in, GdkTexture *tex, guint series)
   GdkRGBA c;
   rs_strip_chart_get_series_color (chart, series, &c);
   return ui_test_count_colour (tex, &plot, &c, 40);
+}
+
+/* The library's sessions, counted there (not in the list). */
+static guint
+library_sessions (const char *db)
+{
+  g_autoptr (GError) err = NULL;
+  g_autoptr (RsStore) store = rs_store_open (db, RS_STORE_OPEN_READ_ONLY, &err);
+  g_assert_no_error (err);
+  g_autoptr (GPtrArray) list = rs_store_list_sessions (store, &err);
+  g_assert_no_error (err);
+  return list->len;
+}
+
+/* Delete in the session list takes a session out at once and deletes it
+ * from the library only when the undo bar goes; Undo brings it back; a
+ * session being recorded is refused. */
+static void
+test_replay_delete_undo (void)
+{
+  g_autofree char *db = ui_fixture_temp_db ();
+  UiFixtureSpec spec;
+  ui_fixture_spec_default (&spec);
+  spec.seconds = 5;
+  g_autoptr (GError) err = NULL;
+  gint64 a = ui_fixture_make_session (db, &spec, &err);
+  g_assert_no_error (err);
+  gint64 b = ui_fixture_make_session (db, &spec, &err);
+  g_assert_no_error (err);
+  RsWindow *win = rs_window_new (app, NULL);
+  rs_window_set_library (win, db);
+  gtk_window_set_default_size (GTK_WINDOW (win), 1280, 860);
+  gtk_window_present (GTK_WINDOW (win));
+  rs_window_show_page (win, "replay");
+  ui_test_wait (200);
+  RsReplayPage *page = RS_REPLAY_PAGE (rs_window_get_page (win, "replay"));
+  RsSessionList *list = rs_replay_page_get_session_list (page);
+  g_assert_cmpuint (rs_replay_page_get_n_sessions (page), ==, 2);
+  g_assert_null (rs_session_list_get_undo_text (list));
+
+  /* the open session, from the page's button: gone from the list and the
+   * page, still in the library while Undo is offered */
+  g_assert_true (rs_replay_page_open (page, a, &err));
+  g_assert_true (rs_replay_page_delete_session (page, &err));
+  g_assert_no_error (err);
+  g_assert_cmpuint (rs_replay_page_get_n_sessions (page), ==, 1);
+  g_assert_cmpint (rs_replay_page_get_session (page), ==, 0);
+  g_autofree char *want = g_strdup_printf ("Session %" G_GINT64_FORMAT " (", a);
+  g_assert_nonnull (rs_session_list_get_undo_text (list));
+  g_assert_true (g_str_has_prefix (rs_session_list_get_undo_text (list), want));
+  g_assert_cmpuint (library_sessions (db), ==, 2);
+  ui_test_wait (100);
+  g_autoptr (GdkTexture) t = ui_test_screenshot (GTK_WIDGET (win), "replay-delete-undo");
+  /* a refresh does not bring it back; Undo does */
+  rs_replay_page_refresh (page);
+  g_assert_cmpuint (rs_replay_page_get_n_sessions (page), ==, 1);
+  g_assert_true (rs_session_list_undo_delete (list));
+  g_assert_cmpuint (rs_replay_page_get_n_sessions (page), ==, 2);
+  g_assert_null (rs_session_list_get_undo_text (list));
+  g_assert_false (rs_session_list_undo_delete (list));
+  g_assert_cmpuint (library_sessions (db), ==, 2);
+
+  /* deleted for good when the delay is over (here: at once) */
+  g_assert_true (rs_session_list_delete (list, b, &err));
+  g_assert_true (rs_session_list_finish_delete (list, &err));
+  g_assert_no_error (err);
+  g_assert_cmpuint (library_sessions (db), ==, 1);
+  g_assert_cmpuint (rs_replay_page_get_n_sessions (page), ==, 1);
+  g_assert_cmpint (rs_session_list_get_id (list, 0), ==, a);
+  g_assert_false (rs_session_list_undo_delete (list));
+
+  /* a session being recorded (here by a recorder of this process) */
+  RsRecorder *rec = rs_recorder_new (db, &(RsSessionParams){.port = "live"}, &err);
+  g_assert_no_error (err);
+  gint64 live = rs_recorder_get_session (rec);
+  rs_replay_page_refresh (page);
+  g_assert_cmpuint (rs_replay_page_get_n_sessions (page), ==, 2);
+  g_assert_false (rs_session_list_delete (list, live, &err));
+  g_assert_error (err, RS_STORE_ERROR, RS_STORE_ERROR_BUSY);
+  g_clear_error (&err);
+  g_assert_cmpuint (rs_replay_page_get_n_sessions (page), ==, 2);
+  g_assert_true (rs_recorder_finish (rec, &err));
+
+  /* the window goes while a deletion waits: it is carried out */
+  g_assert_true (rs_session_list_delete (list, live, &err));
+  gtk_window_destroy (GTK_WINDOW (win));
+  ui_test_wait (100);
+  g_assert_cmpuint (library_sessions (db), ==, 1);
+  g_autofree char *dir = g_path_get_dirname (db);
+  ui_test_remove_dir (dir);
 }
 
 static void
@@ -746,6 +837,7 @@ main (int argc, char **argv)
   g_assert_no_error (err);
 
   g_test_add_func ("/pages/replay-seek", test_replay_seek);
+  g_test_add_func ("/pages/replay-delete-undo", test_replay_delete_undo);
   g_test_add_func ("/pages/replay-export-csv", test_replay_export_csv);
   g_test_add_func ("/pages/session-export-progress", test_session_export_progress);
   g_test_add_func ("/pages/calib-gates-follow-fit", test_calib_gates_follow_fit);

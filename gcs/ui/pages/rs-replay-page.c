@@ -22,6 +22,7 @@ struct _RsReplayPage {
   RsBanner *banner;
   RsChartToolbar *toolbar;
   GtkWidget *play, *back, *fwd, *speed, *scale, *pos_label, *export_button, *title, *notes;
+  GtkWidget *delete_button;
   GtkWidget *export_box, *export_bar;
   RsTelemetryView *view;
 
@@ -220,6 +221,45 @@ rs_replay_page_open_spec (RsReplayPage *self, const char *spec, GError **error)
     }
   gint64 id = rs_store_find_session (self->store, spec, error);
   return id > 0 && rs_replay_page_open (self, id, error);
+}
+
+/* The session list took a session out to delete it: stop showing it. */
+static void
+on_session_removed (RsSessionList *list, gint64 id, RsReplayPage *self)
+{
+  if (id != self->session)
+    return;
+  close_replay (self);
+  rs_telemetry_view_clear (self->view);
+  gtk_label_set_text (GTK_LABEL (self->title), "Choose a session above");
+  gtk_editable_set_text (GTK_EDITABLE (self->notes), "");
+  update_controls (self);
+}
+
+gboolean
+rs_replay_page_delete_session (RsReplayPage *self, GError **error)
+{
+  g_return_val_if_fail (RS_IS_REPLAY_PAGE (self), FALSE);
+  if (!self->session)
+    {
+      g_set_error_literal (error, G_IO_ERROR, G_IO_ERROR_NOT_FOUND, "No session is open.");
+      return FALSE;
+    }
+  return rs_session_list_delete (self->sessions, self->session, error);
+}
+
+RsSessionList *
+rs_replay_page_get_session_list (RsReplayPage *self)
+{
+  return self->sessions;
+}
+
+static void
+on_delete_clicked (GtkButton *b, RsReplayPage *self)
+{
+  g_autoptr (GError) err = NULL;
+  if (!rs_replay_page_delete_session (self, &err))
+    rs_banner_show (self->banner, RS_BANNER_ERROR, err->message, NULL, NULL);
 }
 
 static void
@@ -605,6 +645,7 @@ rs_replay_page_init (RsReplayPage *self)
 {
   self->sessions = RS_SESSION_LIST (rs_session_list_new ());
   g_signal_connect (self->sessions, "activated", G_CALLBACK (on_session_activated), self);
+  g_signal_connect (self->sessions, "removed", G_CALLBACK (on_session_removed), self);
   gtk_widget_set_size_request (GTK_WIDGET (self->sessions), -1, 120);
 
   self->view = RS_TELEMETRY_VIEW (rs_telemetry_view_new ());
@@ -647,6 +688,11 @@ rs_replay_page_init (RsReplayPage *self)
   gtk_box_append (GTK_BOX (bar), self->scale);
   gtk_box_append (GTK_BOX (bar), self->pos_label);
   gtk_box_append (GTK_BOX (bar), self->export_button);
+  self->delete_button = icon_button ("user-trash-symbolic",
+                                     "Delete this session from the library (Delete in the list; "
+                                     "Undo brings it back for 10 s)",
+                                     G_CALLBACK (on_delete_clicked), self);
+  gtk_box_append (GTK_BOX (bar), self->delete_button);
   self->export_box = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 4);
   self->export_bar = gtk_progress_bar_new ();
   gtk_progress_bar_set_show_text (GTK_PROGRESS_BAR (self->export_bar), TRUE);

@@ -11,6 +11,7 @@
 
 #include <gtk/gtk.h>
 
+#include "rs-session-list.h"
 #include "rs-telemetry-view.h"
 
 G_BEGIN_DECLS
@@ -28,6 +29,10 @@ gboolean         rs_replay_page_open (RsReplayPage *self, gint64 session, GError
 /* The same from "3" or "last". */
 gboolean         rs_replay_page_open_spec (RsReplayPage *self, const char *spec, GError **error);
 gint64           rs_replay_page_get_session (RsReplayPage *self);
+/* Delete the open session (the list's Delete, with its undo bar); FALSE
+ * with error when none is open or it cannot be deleted. */
+gboolean         rs_replay_page_delete_session (RsReplayPage *self, GError **error);
+RsSessionList   *rs_replay_page_get_session_list (RsReplayPage *self);
 /* what the session list says when it is empty */
 const char      *rs_replay_page_get_empty_text (RsReplayPage *self);
 

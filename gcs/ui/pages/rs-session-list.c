@@ -84,17 +84,33 @@ item_text (RsSessionItem *s, const char *column)
 
 struct _RsSessionList {
   GtkWidget parent_instance;
-  GtkWidget *scroll, *view, *empty_label, *stack;
+  GtkWidget *box, *scroll, *view, *empty_label, *stack;
+  GtkWidget *undo_bar, *undo_label, *undo_button;
   GListStore *store;
   GtkSingleSelection *selection;
   char *db_path;
   gboolean quiet;
+  /* a deletion waiting out its undo delay: the row, where it was, the timer */
+  RsSessionItem *pending;
+  guint pending_pos, undo_timer;
 };
 
 G_DEFINE_FINAL_TYPE (RsSessionList, rs_session_list, GTK_TYPE_WIDGET)
 
-enum { SIG_ACTIVATED, N_SIGNALS };
+enum { SIG_ACTIVATED, SIG_REMOVED, N_SIGNALS };
 static guint signals[N_SIGNALS];
+
+/* What the list tells the user for RS_SESSION_LIST_UNDO_S after a
+ * deletion (with Undo), or after a deletion that failed (without). */
+static void
+show_undo_bar (RsSessionList *self, const char *text, gboolean can_undo)
+{
+  gtk_label_set_text (GTK_LABEL (self->undo_label), text);
+  gtk_widget_set_visible (self->undo_button, can_undo);
+  gtk_widget_set_visible (self->undo_bar, TRUE);
+}
+
+static void update_empty (RsSessionList *self);
 
 static void
 setup_label (GtkSignalListItemFactory *f, GtkListItem *li, gpointer data)
@@ -139,7 +155,11 @@ static void
 rs_session_list_dispose (GObject *obj)
 {
   RsSessionList *self = RS_SESSION_LIST (obj);
-  g_clear_pointer (&self->stack, gtk_widget_unparent);
+  /* the user asked for it: a pending deletion is carried out */
+  if (self->pending)
+    rs_session_list_finish_delete (self, NULL);
+  g_clear_handle_id (&self->undo_timer, g_source_remove);
+  g_clear_pointer (&self->box, gtk_widget_unparent);
   g_clear_object (&self->store);
   g_clear_pointer (&self->db_path, g_free);
   G_OBJECT_CLASS (rs_session_list_parent_class)->dispose (obj);
@@ -153,6 +173,26 @@ rs_session_list_class_init (RsSessionListClass *klass)
   signals[SIG_ACTIVATED] = g_signal_new ("activated", G_TYPE_FROM_CLASS (klass),
                                          G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
                                          G_TYPE_NONE, 1, G_TYPE_INT64);
+  signals[SIG_REMOVED] = g_signal_new ("removed", G_TYPE_FROM_CLASS (klass),
+                                       G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
+                                       G_TYPE_NONE, 1, G_TYPE_INT64);
+}
+
+static gboolean
+on_delete_key (GtkWidget *w, GVariant *args, gpointer data)
+{
+  RsSessionList *self = RS_SESSION_LIST (w);
+  gint64 id = rs_session_list_get_selected (self);
+  g_autoptr (GError) err = NULL;
+  if (id > 0 && !rs_session_list_delete (self, id, &err))
+    show_undo_bar (self, err->message, FALSE);
+  return TRUE;
+}
+
+static void
+on_undo_clicked (GtkButton *b, RsSessionList *self)
+{
+  rs_session_list_undo_delete (self);
 }
 
 static void
@@ -176,9 +216,38 @@ rs_session_list_init (RsSessionList *self)
   gtk_label_set_wrap (GTK_LABEL (self->empty_label), TRUE);
   gtk_widget_add_css_class (self->empty_label, "dim-label");
   self->stack = gtk_stack_new ();
+  gtk_widget_set_vexpand (self->stack, TRUE);
   gtk_stack_add_named (GTK_STACK (self->stack), self->scroll, "list");
   gtk_stack_add_named (GTK_STACK (self->stack), self->empty_label, "empty");
-  gtk_widget_set_parent (self->stack, GTK_WIDGET (self));
+
+  /* "Session 3 deleted. Undo", under the list */
+  self->undo_bar = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 8);
+  gtk_widget_set_margin_start (self->undo_bar, 6);
+  gtk_widget_set_margin_end (self->undo_bar, 6);
+  self->undo_label = gtk_label_new ("");
+  gtk_label_set_xalign (GTK_LABEL (self->undo_label), 0);
+  gtk_label_set_wrap (GTK_LABEL (self->undo_label), TRUE);
+  gtk_widget_set_hexpand (self->undo_label, TRUE);
+  self->undo_button = gtk_button_new_with_mnemonic ("_Undo");
+  gtk_widget_set_tooltip_text (self->undo_button, "Bring the session back (it is kept until "
+                                                  "this bar goes)");
+  g_signal_connect (self->undo_button, "clicked", G_CALLBACK (on_undo_clicked), self);
+  gtk_box_append (GTK_BOX (self->undo_bar), self->undo_label);
+  gtk_box_append (GTK_BOX (self->undo_bar), self->undo_button);
+  gtk_widget_set_visible (self->undo_bar, FALSE);
+
+  self->box = gtk_box_new (GTK_ORIENTATION_VERTICAL, 2);
+  gtk_box_append (GTK_BOX (self->box), self->stack);
+  gtk_box_append (GTK_BOX (self->box), self->undo_bar);
+  gtk_widget_set_parent (self->box, GTK_WIDGET (self));
+
+  /* Delete removes the selected session (with undo) */
+  GtkEventController *keys = gtk_shortcut_controller_new ();
+  gtk_shortcut_controller_add_shortcut (
+      GTK_SHORTCUT_CONTROLLER (keys),
+      gtk_shortcut_new (gtk_keyval_trigger_new (GDK_KEY_Delete, 0),
+                        gtk_callback_action_new (on_delete_key, NULL, NULL)));
+  gtk_widget_add_controller (GTK_WIDGET (self), keys);
 }
 
 GtkWidget *
@@ -204,10 +273,21 @@ rs_session_list_load (RsSessionList *self, const char *db_path, GError **error)
       ok = list != NULL;
       for (guint i = list ? list->len : 0; i-- > 0;)
         {
-          g_autoptr (RsSessionItem) item = item_new (g_ptr_array_index (list, i));
+          const RsSessionInfo *info = g_ptr_array_index (list, i);
+          if (self->pending && info->id == self->pending->id)
+            continue; /* deleted, waiting for its undo delay */
+          g_autoptr (RsSessionItem) item = item_new (info);
           g_list_store_append (self->store, item);
         }
     }
+  update_empty (self);
+  return ok;
+}
+
+static void
+update_empty (RsSessionList *self)
+{
+  g_autofree char *path = rs_store_resolve_path (self->db_path);
   /* say which library is empty, or not there yet (a mistyped --db) */
   g_autofree char *empty = g_strdup_printf (
       g_file_test (path, G_FILE_TEST_EXISTS)
@@ -219,7 +299,6 @@ rs_session_list_load (RsSessionList *self, const char *db_path, GError **error)
   gtk_label_set_text (GTK_LABEL (self->empty_label), empty);
   gtk_stack_set_visible_child_name (GTK_STACK (self->stack),
                                     g_list_model_get_n_items (G_LIST_MODEL (self->store)) ? "list" : "empty");
-  return ok;
 }
 
 guint
@@ -277,4 +356,125 @@ rs_session_list_get_text (RsSessionList *self, guint i, const char *column)
 {
   g_autoptr (RsSessionItem) s = g_list_model_get_item (G_LIST_MODEL (self->store), i);
   return s ? g_strdup (item_text (s, column)) : NULL;
+}
+
+gint64
+rs_session_list_get_selected (RsSessionList *self)
+{
+  RsSessionItem *s = gtk_single_selection_get_selected_item (self->selection);
+  return s ? s->id : 0;
+}
+
+/* ---- deleting, with undo ----------------------------------------------------- */
+
+static gboolean
+on_undo_timeout (gpointer data)
+{
+  RsSessionList *self = data;
+  self->undo_timer = 0;
+  if (self->pending)
+    {
+      g_autoptr (GError) err = NULL;
+      if (!rs_session_list_finish_delete (self, &err))
+        {
+          show_undo_bar (self, err->message, FALSE);
+          self->undo_timer = g_timeout_add_seconds (RS_SESSION_LIST_UNDO_S, on_undo_timeout, self);
+        }
+    }
+  else
+    gtk_widget_set_visible (self->undo_bar, FALSE);
+  return G_SOURCE_REMOVE;
+}
+
+gboolean
+rs_session_list_delete (RsSessionList *self, gint64 id, GError **error)
+{
+  g_return_val_if_fail (RS_IS_SESSION_LIST (self), FALSE);
+  /* one waits at a time: the one before goes now */
+  if (self->pending && !rs_session_list_finish_delete (self, error))
+    return FALSE;
+  g_autofree char *path = rs_store_resolve_path (self->db_path);
+  g_autoptr (RsStore) store = rs_store_open (path, RS_STORE_OPEN_NO_CREATE, error);
+  if (!store)
+    return FALSE;
+  if (rs_store_session_is_recording (store, id))
+    {
+      g_set_error (error, RS_STORE_ERROR, RS_STORE_ERROR_BUSY,
+                   "Session %" G_GINT64_FORMAT " is being recorded: stop the recording before "
+                   "deleting it.", id);
+      return FALSE;
+    }
+  for (guint i = 0; i < rs_session_list_get_n (self); i++)
+    {
+      RsSessionItem *s = g_list_model_get_item (G_LIST_MODEL (self->store), i);
+      if (s->id != id)
+        {
+          g_object_unref (s);
+          continue;
+        }
+      self->pending = s;
+      self->pending_pos = i;
+      self->quiet = TRUE;
+      g_list_store_remove (self->store, i);
+      self->quiet = FALSE;
+      update_empty (self);
+      g_autofree char *text = g_strdup_printf ("Session %" G_GINT64_FORMAT " (%s, %s) deleted.",
+                                               id, s->date, s->duration);
+      show_undo_bar (self, text, TRUE);
+      g_clear_handle_id (&self->undo_timer, g_source_remove);
+      self->undo_timer = g_timeout_add_seconds (RS_SESSION_LIST_UNDO_S, on_undo_timeout, self);
+      g_signal_emit (self, signals[SIG_REMOVED], 0, id);
+      return TRUE;
+    }
+  g_set_error (error, RS_STORE_ERROR, RS_STORE_ERROR_NOT_FOUND,
+               "There is no session %" G_GINT64_FORMAT " in the list.", id);
+  return FALSE;
+}
+
+gboolean
+rs_session_list_undo_delete (RsSessionList *self)
+{
+  g_return_val_if_fail (RS_IS_SESSION_LIST (self), FALSE);
+  if (!self->pending)
+    return FALSE;
+  RsSessionItem *s = g_steal_pointer (&self->pending);
+  guint pos = MIN (self->pending_pos, rs_session_list_get_n (self));
+  self->quiet = TRUE;
+  g_list_store_insert (self->store, pos, s);
+  self->quiet = FALSE;
+  g_object_unref (s);
+  update_empty (self);
+  g_clear_handle_id (&self->undo_timer, g_source_remove);
+  gtk_widget_set_visible (self->undo_bar, FALSE);
+  return TRUE;
+}
+
+gboolean
+rs_session_list_finish_delete (RsSessionList *self, GError **error)
+{
+  g_return_val_if_fail (RS_IS_SESSION_LIST (self), FALSE);
+  if (!self->pending)
+    return TRUE;
+  gint64 id = self->pending->id;
+  g_autofree char *path = rs_store_resolve_path (self->db_path);
+  g_autoptr (RsStore) store = rs_store_open (path, RS_STORE_OPEN_NO_CREATE, error);
+  if (!store || !rs_store_delete_session (store, id, error))
+    {
+      /* not deleted: it comes back */
+      rs_session_list_undo_delete (self);
+      return FALSE;
+    }
+  g_clear_object (&self->pending);
+  g_clear_handle_id (&self->undo_timer, g_source_remove);
+  if (self->undo_bar)
+    gtk_widget_set_visible (self->undo_bar, FALSE);
+  return TRUE;
+}
+
+const char *
+rs_session_list_get_undo_text (RsSessionList *self)
+{
+  g_return_val_if_fail (RS_IS_SESSION_LIST (self), NULL);
+  return gtk_widget_get_visible (self->undo_bar) ? gtk_label_get_text (GTK_LABEL (self->undo_label))
+                                                 : NULL;
 }

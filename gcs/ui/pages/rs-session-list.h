@@ -2,7 +2,11 @@
 /*
  * The session browser: the library's sessions in a column view (date,
  * duration, port, notes, size), newest first. Emits "activated" (gint64
- * id) when one is opened.
+ * id) when one is opened, and "removed" (gint64 id) when one is taken out
+ * to be deleted. Delete (the key, or rs_session_list_delete) takes a
+ * session out at once and deletes it from the library when the undo bar
+ * under the list goes, RS_SESSION_LIST_UNDO_S later (Undo brings it back;
+ * a list that goes away deletes it then).
  */
 #pragma once
 
@@ -32,5 +36,20 @@ gboolean   rs_session_list_set_notes (RsSessionList *self, gint64 id, const char
                                       GError **error);
 /* Text of a column of row i, for tests: "date", "duration", "port", "notes", "size". */
 char      *rs_session_list_get_text (RsSessionList *self, guint i, const char *column);
+/* The selected session's id, 0 when none. */
+gint64     rs_session_list_get_selected (RsSessionList *self);
+
+#define RS_SESSION_LIST_UNDO_S 10
+/* Take session id out of the list, to be deleted from the library after
+ * the undo delay (a deletion still waiting is carried out first). FALSE
+ * with error (nothing changed) when it is being recorded or not listed. */
+gboolean   rs_session_list_delete (RsSessionList *self, gint64 id, GError **error);
+/* Bring back the session waiting to be deleted; FALSE when there is none. */
+gboolean   rs_session_list_undo_delete (RsSessionList *self);
+/* Delete the waiting session from the library now; FALSE with error (it
+ * is back in the list then). TRUE when none waits. */
+gboolean   rs_session_list_finish_delete (RsSessionList *self, GError **error);
+/* The undo bar's text, NULL while it is hidden. */
+const char *rs_session_list_get_undo_text (RsSessionList *self);
 
 G_END_DECLS
