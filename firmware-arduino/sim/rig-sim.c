@@ -73,6 +73,7 @@ typedef struct {
   uint64_t host_baud_mismatch; /* bytes lost: the host's baud is not the radio UART's */
   int baud_warned;
   int reader_gone; /* flat out with nobody reading: stop waiting */
+  double full_since; /* wall time the pty last refused bytes, 0 while it takes them */
   uint8_t *uplink;
   size_t uplink_len;
   int uplink_sent;
@@ -139,19 +140,31 @@ static int host_baud_ok(rig_sim *s) {
 }
 
 /* Move the ground radio's output to the capture file and the pty. */
+static void pump_up(rig_sim *s);
+
+/* A serial program opening the port throws away what was queued before
+ * (rigscope does): the bytes held back for nobody go with it, as an
+ * adapter's buffer is purged on open. */
+static void purge_if_flushed(rig_sim *s) {
+  if (!s->port.flushed)
+    return;
+  s->port.flushed = 0;
+  if (!s->o.quiet)
+    fprintf(stderr, "rig-sim: the client flushed its input at %.3f s; %u bytes held back dropped\n",
+            rig_board_time(&s->board), (unsigned)s->npending);
+  s->dropped_unread += s->npending;
+  s->npending = 0;
+}
+
 static void pump_down(rig_sim *s) {
   rig_byteq *q = &s->board.to_host;
   uint8_t v;
-  /* a serial program opening the port throws away what was queued before
-   * (rigscope does): the bytes held back for nobody go with it, as an
-   * adapter's buffer is purged on open */
-  if (s->port.flushed) {
-    s->port.flushed = 0;
-    if (!s->o.quiet)
-      fprintf(stderr, "rig-sim: the client flushed its input at %.3f s; %u bytes held back dropped\n",
-              rig_board_time(&s->board), (unsigned)s->npending);
-    s->dropped_unread += s->npending;
-    s->npending = 0;
+  purge_if_flushed(s);
+  /* in real time, nobody was reading: is there room again? */
+  if (s->o.speed > 0 && s->reader_gone && rig_hostport_plugged(&s->port) &&
+      rig_hostport_wait_writable(&s->port, 0)) {
+    s->reader_gone = 0;
+    s->full_since = 0;
   }
   int baud_ok = !s->o.link || host_baud_ok(s);
   while (q->count) {
@@ -164,10 +177,16 @@ static void pump_down(rig_sim *s) {
       s->host_baud_mismatch++;
     else if (!rig_hostport_plugged(&s->port))
       s->dropped_unplugged++;
-    else if (s->npending < PTY_PENDING)
+    else if (s->npending < PTY_PENDING && !(s->o.speed > 0 && s->reader_gone))
       s->pending[s->npending++] = v;
     else
       s->dropped_unread++;
+  }
+  /* held-back bytes go only to a client known not to have flushed since:
+   * its status is read just before */
+  if (s->npending && s->o.link) {
+    pump_up(s);
+    purge_if_flushed(s);
   }
   while (s->npending && rig_hostport_plugged(&s->port)) {
     long w = rig_hostport_write(&s->port, s->pending, s->npending);
@@ -175,15 +194,28 @@ static void pump_down(rig_sim *s) {
       memmove(s->pending, s->pending + w, s->npending - (size_t)w);
       s->npending -= (uint32_t)w;
       s->reader_gone = 0;
+      s->full_since = 0;
       continue;
     }
     /* the pty is full. Flat out, wait for the reader (the simulation
      * simply pauses); if nobody reads for a second, stop waiting. In real
-     * time, bytes nobody reads are lost, as on a serial port. */
+     * time, bytes nobody reads are lost, as on a serial port: held back
+     * for a slow reader, but dropped once the pty has been full for a
+     * second (nobody is reading; what a reader opening the port later
+     * gets is then what came after, not what waited here) */
     if (s->o.speed == 0 && !s->reader_gone && s->npending >= PTY_PENDING / 2) {
       if (rig_hostport_wait_writable(&s->port, 1000))
         continue;
       s->reader_gone = 1;
+    } else if (s->o.speed > 0) {
+      double now = wall_now();
+      if (!s->full_since)
+        s->full_since = now;
+      else if (now - s->full_since > 1.0 && !s->reader_gone) {
+        s->reader_gone = 1;
+        s->dropped_unread += s->npending;
+        s->npending = 0;
+      }
     }
     break;
   }

@@ -374,6 +374,15 @@ static RsRecorder *recorder_new(const char *db_path, const RsSessionParams *p, g
   if (!sync) {
     r->journal = _rs_journal_create(db_path, r->session, start_us, error);
     if (!r->journal) {
+      /* nothing can be recorded: no empty session is left behind */
+      sqlite3_stmt *del = NULL;
+      if (sqlite3_prepare_v2(db, "DELETE FROM session WHERE id = ?1", -1, &del, NULL) ==
+          SQLITE_OK) {
+        sqlite3_bind_int64(del, 1, r->session);
+        sqlite3_step(del);
+      }
+      sqlite3_finalize(del);
+      r->session = 0;
       rs_recorder_finish(r, NULL);
       return NULL;
     }
