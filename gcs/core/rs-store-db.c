@@ -375,6 +375,26 @@ static sqlite3 *upgrade_then_open(const char *path, gint64 version, RsStoreOpenF
   return _rs_db_open(path, flags, error);
 }
 
+/*
+ * PRAGMA journal_mode = WAL; its step's result code. Switching a new file
+ * takes an exclusive lock from a shared one: two processes doing it at once
+ * would wait for each other, so SQLite answers BUSY at once, without the
+ * busy handler. Tried again for up to the busy timeout.
+ */
+static int set_wal(sqlite3 *db) {
+  int rc = SQLITE_BUSY;
+  for (int i = 0; i < 250 && (rc & 0xFF) == SQLITE_BUSY; i++) {
+    if (i)
+      g_usleep(20000);
+    sqlite3_stmt *st = NULL;
+    rc = sqlite3_prepare_v2(db, "PRAGMA journal_mode = WAL", -1, &st, NULL);
+    if (rc == SQLITE_OK)
+      rc = sqlite3_step(st);
+    sqlite3_finalize(st);
+  }
+  return rc;
+}
+
 sqlite3 *_rs_db_open(const char *path, RsStoreOpenFlags flags, GError **error) {
   gboolean ro = (flags & RS_STORE_OPEN_READ_ONLY) != 0;
   gboolean exists = g_file_test(path, G_FILE_TEST_EXISTS);
@@ -481,20 +501,20 @@ sqlite3 *_rs_db_open(const char *path, RsStoreOpenFlags flags, GError **error) {
       return upgrade_then_open(path, version, flags, error);
     }
     /* WAL before the first table: the file never exists in another mode */
-    if (!_rs_db_exec(db, "PRAGMA journal_mode = WAL", path, error) ||
-        (!empty && !back_up(db, path, version, error)) ||
+    if ((rc = set_wal(db)) != SQLITE_ROW && rc != SQLITE_DONE) {
+      _rs_db_error(error, db, rc, path, "switching to WAL mode");
+      sqlite3_close(db);
+      return NULL;
+    }
+    if ((!empty && !back_up(db, path, version, error)) ||
         !create_or_migrate(db, version, path, error)) {
       sqlite3_close(db);
       return NULL;
     }
   }
   if (!ro) {
-    sqlite3_stmt *st = NULL;
     /* journal_mode answers a row; a read-only folder fails here */
-    rc = sqlite3_prepare_v2(db, "PRAGMA journal_mode = WAL", -1, &st, NULL);
-    if (rc == SQLITE_OK)
-      rc = sqlite3_step(st);
-    sqlite3_finalize(st);
+    rc = set_wal(db);
     if (rc != SQLITE_ROW && rc != SQLITE_DONE) {
       _rs_db_error(error, db, rc, path, "switching to WAL mode");
       sqlite3_close(db);
