@@ -19,6 +19,14 @@ static double now_ms(void) {
   return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec / 1e6;
 }
 
+/* CPU time of this thread [ms]: the machine is shared, and wall time
+ * swings with what others run. */
+static double cpu_ms(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec / 1e6;
+}
+
 static int cmp(const void *a, const void *b) {
   double x = *(const double *)a, y = *(const double *)b;
   return x < y ? -1 : x > y;
@@ -86,12 +94,13 @@ int main(void) {
     rs_mag_collect_config cfg = {runs_sep[k].sep, big, 100};
     rs_mag_collector *col = rs_mag_collector_new(&cfg);
     CHECK(col);
-    double t0 = now_ms();
+    double t0 = now_ms(), c0 = cpu_ms();
     for (size_t i = 0; i < big; i++)
       rs_mag_collector_add(col, bm[i], NULL);
-    double ms = now_ms() - t0;
-    printf("  collect %zu readings, %-24s %6.0f ms, %zu kept%s\n", big, runs_sep[k].what, ms,
-           rs_mag_collector_count(col), k == 0 ? "  (--no-thin; goal <= 2000 ms)" : "");
+    double ms = cpu_ms() - c0, wall = now_ms() - t0;
+    printf("  collect %zu readings, %-24s %6.0f ms CPU (%.0f ms wall), %zu kept%s\n", big,
+           runs_sep[k].what, ms, wall, rs_mag_collector_count(col),
+           k == 0 ? "  (--no-thin; goal <= 2000 ms)" : "");
     rs_mag_collector_free(col);
   }
   free(bm);
