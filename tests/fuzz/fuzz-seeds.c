@@ -4,7 +4,7 @@
  * readers: their inline examples, and the generators the tests use
  * (tests/airframe/motor-sim.h for motor logs, tests/core/gen-capture.c
  * for captures, the writers' own output for calibrations and airframes).
- *   fuzz-seeds csv|json|calib|airframe|motor-log|import|library DIR
+ *   fuzz-seeds csv|json|calib|calib-readings|airframe|motor-log|import|library DIR
  */
 #include <math.h>
 #include <stdio.h>
@@ -71,6 +71,51 @@ static const char *const CSV[] = {
 static void seeds_csv(void) {
   for (size_t i = 0; i < sizeof CSV / sizeof *CSV; i++)
     put_text(CSV[i]);
+}
+
+/* ---- sensor readings for calibrate, as tests/calib/calib-gen makes them ---- */
+
+static void reading(rs_strbuf *b, double t, const double m[3], const double f[3],
+                    const double w[3]) {
+  rs_strbuf_printf(b, "%.4f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f\n", t, m[0], m[1], m[2],
+                   f[0], f[1], f[2], w[0], w[1], w[2]);
+}
+
+static void seeds_readings(void) {
+  const char *head = "t,mx,my,mz,ax,ay,az,gx,gy,gz\n";
+  const double zero[3] = {0, 0, 0};
+  /* magnetometer: a distorted field turned through every direction */
+  rs_strbuf b = RS_STRBUF_INIT;
+  rs_strbuf_puts(&b, head);
+  uint32_t s = 99;
+  for (int i = 0; i < 300; i++) {
+    double u = (s = s * 1664525u + 1013904223u) / 4294967296.0 * 2 - 1;
+    double ph = (s = s * 1664525u + 1013904223u) / 4294967296.0 * 2 * M_PI;
+    double r = sqrt(1 - u * u), d[3] = {r * cos(ph), r * sin(ph), u};
+    double m[3] = {12 + 47 * d[0] + 3 * d[1], -7 + 44 * d[1], 30 + 51 * d[2]};
+    double f[3] = {9.81 * d[2], 0.3, -9.81 * d[0]};
+    reading(&b, i * 0.0133, m, f, zero);
+  }
+  put_buf(&b);
+  /* accelerometer: six still faces, each put down first */
+  rs_strbuf_puts(&b, head);
+  double t = 0;
+  for (int face = 0; face < 6; face++)
+    for (int i = 0; i < 120; i++, t += 0.01) {
+      double f[3] = {0.3, -0.4, 0.6}, w[3] = {0.01, 0.01, 0.01};
+      f[face / 2] += (face % 2 ? 9.81 : -9.81) * 1.02;
+      if (i < 20)
+        f[0] += 1.5 * sin(i), w[1] = 0.5;
+      reading(&b, t, zero, f, w);
+    }
+  put_buf(&b);
+  /* gyro at rest */
+  rs_strbuf_puts(&b, head);
+  for (int i = 0; i < 300; i++) {
+    double f[3] = {0.02, -0.03, -9.81}, w[3] = {0.021 + 0.0005 * sin(i), -0.034, 0.008};
+    reading(&b, i * 0.01, zero, f, w);
+  }
+  put_buf(&b);
 }
 
 /* ---- JSON ---- */
@@ -267,7 +312,7 @@ static void seeds_library(void) {
 
 int main(int argc, char **argv) {
   if (argc != 3) {
-    fprintf(stderr, "usage: %s csv|json|calib|airframe|motor-log|import|library DIR\n", argv[0]);
+    fprintf(stderr, "usage: %s csv|json|calib|calib-readings|airframe|motor-log|import|library DIR\n", argv[0]);
     return 2;
   }
   out_dir = argv[2];
@@ -278,6 +323,8 @@ int main(int argc, char **argv) {
     seeds_json();
   else if (!strcmp(what, "calib"))
     seeds_calib();
+  else if (!strcmp(what, "calib-readings"))
+    seeds_readings();
   else if (!strcmp(what, "airframe"))
     seeds_airframe();
   else if (!strcmp(what, "motor-log"))

@@ -53,6 +53,8 @@ if fuzz_found
     'csv': ['fuzz-csv.c', ['common', 'calib', 'model'], 40000, 4096, ['csv', 'motor-log']],
     'json': ['fuzz-json.c', ['common'], 150000, 4096, ['json', 'calib', 'airframe']],
     'calib': ['fuzz-calib.c', ['common', 'calib'], 60000, 4096, ['calib']],
+    'calib-readings': ['fuzz-calib-readings.c', ['common', 'calib'], 3000, 16384,
+      ['calib-readings']],
     'airframe': ['fuzz-airframe.c', text_groups, 40000, 4096, ['airframe']],
     'motor-log': ['fuzz-motor-log.c', text_groups, 4000, 16384, ['motor-log']],
   }
@@ -93,4 +95,15 @@ if fuzz_found
       depends: [fuzz_seed, fuzz_seeds],
       suite: name == 'decoder' ? ['proto', 'fuzz'] : ['fuzz'], timeout: 300)
   endforeach
+
+  # run-fuzz.sh must turn a crash into a failure (libFuzzer exits 77: "skipped")
+  fuzz_must_fail = custom_target('fuzz-must-fail',
+    input: 'fuzz-must-fail.c',
+    output: 'fuzz-must-fail',
+    command: [clang, '-g', '-fsanitize=fuzzer', '@INPUT@', '-o', '@OUTPUT@'],
+    build_by_default: true,
+  )
+  test('fuzz-crash-fails', find_program('fuzz-must-fail.sh'),
+    args: [files('run-fuzz.sh'), fuzz_must_fail, meson.current_build_dir() / 'must-fail'],
+    suite: ['fuzz'], timeout: 60)
 endif
