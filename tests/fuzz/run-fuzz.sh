@@ -22,7 +22,9 @@ for seed in "$@"; do
     $seed "$corpus"
   fi
 done
-set -- -runs="${RIGSCOPE_FUZZ_RUNS:-$runs}" -max_len="$max_len" -seed=1 -print_final_stats=1 -error_exitcode=1 -timeout_exitcode=1 \
+runs="${RIGSCOPE_FUZZ_RUNS:-$runs}"
+[ "$runs" != 0 ] || runs=-1 # libFuzzer's "no limit"
+set -- -runs="$runs" -max_len="$max_len" -seed=1 -print_final_stats=1 -error_exitcode=1 -timeout_exitcode=1 \
   -artifact_prefix="$work/artifacts/"
 [ -z "${RIGSCOPE_FUZZ_TIME:-}" ] || set -- "$@" -max_total_time="$RIGSCOPE_FUZZ_TIME"
 echo "corpus: $(ls "$corpus" | wc -l) seed inputs"
