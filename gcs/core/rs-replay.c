@@ -33,7 +33,16 @@ static void rs_replay_source_iface_init(RsSourceInterface *iface);
 G_DEFINE_FINAL_TYPE_WITH_CODE(RsReplaySource, rs_replay_source, G_TYPE_OBJECT,
                               G_IMPLEMENT_INTERFACE(RS_TYPE_SOURCE, rs_replay_source_iface_init))
 
-static gint64 us_of(double t) { return (gint64)floor(t * 1e6 + 0.5); }
+/* µs of a time in s. A library may hold any time (a hostile file: a
+ * session of 2^63 µs made this conversion undefined): clamped to ±2^62 µs,
+ * which leaves room for the arithmetic on it. */
+static gint64 us_of(double t) {
+  const double lim = 4611686018427387904.0; /* 2^62 */
+  double us = floor(t * 1e6 + 0.5);
+  if (isnan(us))
+    return 0;
+  return us >= lim ? (gint64)lim : us <= -lim ? -(gint64)lim : (gint64)us;
+}
 
 typedef struct {
   GArray *out;

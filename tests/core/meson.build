@@ -22,6 +22,7 @@ if core_found
     'core-flash-explain': 'test-flash-explain.c',
     'core-link-silence': 'test-link-silence.c',
     'core-restarts': 'test-restarts.c',
+    'core-hostile-library': 'test-hostile-library.c',
   }
   foreach name, src : core_glib_tests
     exe = executable('test-' + name, src, dependencies: core_dep, link_with: gen_capture_lib)
