@@ -142,9 +142,9 @@ static gboolean parse_frame(cursor *c) {
 }
 
 /* Make element c->elem of the current frame the cursor's sample. */
-static void convert_element(cursor *c, const rs_axes *axes) {
+static void convert_element(cursor *c, const rs_axes *axes, gint64 t_us) {
   row_head(c);
-  c->t_us = c->frame_t_us + (gint64)c->elem * c->step_us;
+  c->t_us = t_us;
   c->s.t = c->t_us * 1e-6;
   sqlite3_stmt *st = c->st;
   switch (c->kind) {
@@ -216,14 +216,16 @@ static int advance(cursor *c, const read_ctx *r) {
         continue;
       }
     }
-    gint64 t = c->frame_t_us + (gint64)c->elem * c->step_us;
+    /* a hostile row's time may sit at the end of gint64: saturate */
+    gint64 off = (gint64)c->elem * c->step_us;
+    gint64 t = c->frame_t_us > G_MAXINT64 - off ? G_MAXINT64 : c->frame_t_us + off;
     if (t < r->lo)
       continue;
     if (t >= r->hi) {
       c->count = 0; /* the rest of this frame is past the end too */
       continue;
     }
-    convert_element(c, r->axes);
+    convert_element(c, r->axes, t);
     return SQLITE_OK;
   }
 }
@@ -239,7 +241,9 @@ static gboolean session_axes(sqlite3 *db, const char *path, gint64 session, rs_a
   if (rc == SQLITE_ROW) {
     if (rs_axes_parse((const char *)sqlite3_column_text(st, 0), axes) != 0)
       rs_axes_default(axes);
-    *max_span_us = sqlite3_column_int64(st, 1);
+    /* a span is a length: a hostile negative one made the range's lower
+     * bound overflow */
+    *max_span_us = MAX(0, sqlite3_column_int64(st, 1));
   }
   sqlite3_finalize(st);
   if (rc == SQLITE_DONE) {

@@ -365,13 +365,21 @@ gint64 rs_store_find_import(RsStore *self, gint64 size, const char *sha256, GErr
  */
 typedef void (*stats_reader)(sqlite3_stmt *st, int type, int kind, RsSessionStats *out);
 
+/* A sum of counts (SQL total(), a double) as gint64: a hostile library's
+ * counts of 2^63 made the conversion undefined. */
+static gint64 sum_i64(double v) {
+  if (isnan(v))
+    return 0;
+  return v >= 9.2e18 ? G_MAXINT64 : v <= -9.2e18 ? G_MININT64 : (gint64)v;
+}
+
 /* frames (rows) and samples (elements) of a frame table */
 static void read_frames(sqlite3_stmt *st, int type, int kind, RsSessionStats *out) {
   if (type >= 0) {
     out->frames_per_type[type] = sqlite3_column_int64(st, 0);
     out->frames += sqlite3_column_int64(st, 0);
   }
-  out->samples[kind] = (gint64)sqlite3_column_double(st, 1);
+  out->samples[kind] = sum_i64(sqlite3_column_double(st, 1));
 }
 
 /* frames of the types without a table of their own: (type, count) */

@@ -2,7 +2,8 @@
 /*
  * Libraries with hostile contents that fuzz-library found mishandled, one
  * case each (their inputs are also kept as the fuzz target's seeds in
- * tests/fuzz/regressions/library/, run under the sanitizers by the suite).
+ * tests/fuzz/regressions/library/, run under the sanitizers by the suite:
+ * some of these show only there, as undefined behaviour).
  */
 #include <glib/gstdio.h>
 #include <math.h>
@@ -58,11 +59,59 @@ static void huge_duration(void) {
   g_assert_no_error(error);
 }
 
+/* reads everything of session 1 (under the sanitizers: without undefined
+ * behaviour) and returns the samples */
+static guint read_all(const char *db) {
+  g_autoptr(GError) error = NULL;
+  g_autoptr(RsStore) s = rs_store_open(db, RS_STORE_OPEN_READ_ONLY, &error);
+  g_assert_no_error(error);
+  g_autoptr(GArray) a =
+      rs_store_read_samples_array(s, 1, -INFINITY, INFINITY, RS_KINDS_ALL, &error);
+  g_assert_no_error(error);
+  g_autoptr(GArray) b = rs_store_read_samples_array(s, 1, 0.25, 0.55, RS_KINDS_ALL, &error);
+  g_assert_no_error(error);
+  return a->len;
+}
+
+/* A negative longest frame span: the range's lower bound overflowed. */
+static void negative_span(void) {
+  g_autofree char *db = library("span.db", "UPDATE session SET max_span_us = -1");
+  g_assert_cmpuint(read_all(db), ==, 10);
+}
+
+/* A frame at the very end of time: its later elements' times overflowed. */
+static void frame_at_end_of_time(void) {
+  g_autofree char *db = library(
+      "end.db", "UPDATE mag_frame SET t_us = 9223372036854775806, count = 2,"
+                " data = CAST(data || data AS BLOB) WHERE t_us = (SELECT max(t_us) FROM mag_frame)");
+  guint n = read_all(db);
+  g_assert_cmpuint(n, >=, 9);
+}
+
+/* A frame of 2^63 samples: the statistics' sum was converted out of
+ * range (undefined; on x86 a negative count). */
+static void huge_count(void) {
+  g_autofree char *db = library(
+      "count.db", "UPDATE mag_frame SET count = 9223372036854775807"
+                  " WHERE t_us = (SELECT min(t_us) FROM mag_frame)");
+  g_autoptr(GError) error = NULL;
+  g_autoptr(RsStore) s = rs_store_open(db, RS_STORE_OPEN_READ_ONLY, &error);
+  g_assert_no_error(error);
+  RsSessionStats st;
+  g_assert_true(rs_store_get_session_stats(s, 1, &st, &error));
+  g_assert_cmpint(st.samples[RS_SAMPLE_MAG], >=, 0);
+  g_assert_cmpint(st.frames_per_type[RS_MSG_MAG], ==, 10);
+  g_assert_cmpuint(read_all(db), ==, 9); /* the row does not hold its count: skipped */
+}
+
 int main(int argc, char **argv) {
   g_test_init(&argc, &argv, NULL);
   tmpdir = g_dir_make_tmp("rs-test-hostile-XXXXXX", NULL);
   g_assert_nonnull(tmpdir);
   g_test_add_func("/hostile-library/huge-duration", huge_duration);
+  g_test_add_func("/hostile-library/negative-span", negative_span);
+  g_test_add_func("/hostile-library/frame-at-end-of-time", frame_at_end_of_time);
+  g_test_add_func("/hostile-library/huge-count", huge_count);
   int rc = g_test_run();
   g_autofree char *cmd = g_strdup_printf("rm -rf '%s'", tmpdir);
   if (system(cmd) != 0)

@@ -31,7 +31,8 @@
 
 typedef struct {
   char name[64];
-  char pk[96]; /* "rowid" or "(a, b, c)" */
+  char pk[96];  /* "rowid" or "(a, b, c)", to compare with */
+  char pkl[96]; /* "rowid" or "a, b, c", to select */
   int ncols;
   char col[MAX_COLS][64];
   char type[MAX_COLS][16];
@@ -160,13 +161,28 @@ static void read_schema(const char *path) {
       t->ncols++;
     }
     sqlite3_finalize(ci);
-    if (no_rowid)
+    if (no_rowid) {
       g_snprintf(t->pk, sizeof t->pk, "(%s)", pk->str);
-    else
+      g_strlcpy(t->pkl, pk->str, sizeof t->pkl);
+    } else {
       g_strlcpy(t->pk, "rowid", sizeof t->pk);
+      g_strlcpy(t->pkl, "rowid", sizeof t->pkl);
+    }
     g_string_free(pk, TRUE);
   }
   sqlite3_finalize(st);
+  /* the edits' statements must compile on every table (a harness whose
+   * edits all failed would test nothing) */
+  for (int i = 0; i < ntables; i++) {
+    char q[512];
+    g_snprintf(q, sizeof q, "SELECT count(*) FROM \"%s\" WHERE %s IN (SELECT %s FROM \"%s\" LIMIT 1)",
+               tables[i].name, tables[i].pk, tables[i].pkl, tables[i].name);
+    sqlite3_stmt *chk = NULL;
+    if (sqlite3_prepare_v2(db, q, -1, &chk, NULL) != SQLITE_OK)
+      fprintf(stderr, "%s: %s\n", q, sqlite3_errmsg(db));
+    FUZZ_CHECK(chk != NULL);
+    sqlite3_finalize(chk);
+  }
   sqlite3_close(db);
   FUZZ_CHECK(ntables >= 8);
 }
@@ -199,15 +215,21 @@ static void bind_value(sqlite3_stmt *st, int idx, reader *r, const char *type) {
   unsigned kind = u8(r) % 8;
   char text[256];
   unsigned len;
-  if (kind < 4) /* the column's own type */
+  if (kind < 4 && kind != 2) /* the column's own type */
     kind = !strcmp(type, "TEXT") ? 4 : !strcmp(type, "BLOB") ? 5 : !strcmp(type, "REAL") ? 6 : kind;
   switch (kind) {
   case 0: sqlite3_bind_int64(st, idx, i64(r)); break;
   case 1: sqlite3_bind_int64(st, idx, (int8_t)u8(r)); break;
-  case 2: {
+  case 2: { /* the edges of every type */
     static const int64_t special[] = {0, -1, 1, INT64_MIN, INT64_MAX, 4294967295LL, 4294967296LL,
-                                      -4294967296LL, 65535, 65536, 2147483647, -2147483648LL};
-    sqlite3_bind_int64(st, idx, special[u8(r) % (sizeof special / sizeof *special)]);
+                                      INT64_MAX - 1, 65535, 65536, 2147483647, -2147483648LL};
+    static const double special_d[] = {NAN, INFINITY, -INFINITY, 1e308, -1e308, 0.0, -0.0,
+                                       5e-324, 1e19, -1e19, 9.3e18, 1e-300};
+    unsigned k = u8(r) % 12u;
+    if (!strcmp(type, "REAL"))
+      sqlite3_bind_double(st, idx, special_d[k]);
+    else
+      sqlite3_bind_int64(st, idx, special[k]);
     break;
   }
   case 3: sqlite3_bind_null(st, idx); break;
@@ -265,13 +287,13 @@ static size_t edit(reader *r, patch *patches, size_t max_patches) {
     case 1:
       g_snprintf(q, sizeof q,
                  "UPDATE \"%s\" SET \"%s\" = ?1 WHERE %s IN (SELECT %s FROM \"%s\" LIMIT 1 OFFSET %u)",
-                 t->name, t->col[c], t->pk, t->pk, t->name, row);
+                 t->name, t->col[c], t->pk, t->pkl, t->name, row);
       run(db, q, r, t->type[c]);
       break;
     case 2:
       g_snprintf(q, sizeof q,
                  "DELETE FROM \"%s\" WHERE %s IN (SELECT %s FROM \"%s\" LIMIT 1 OFFSET %u)",
-                 t->name, t->pk, t->pk, t->name, row);
+                 t->name, t->pk, t->pkl, t->name, row);
       run(db, q, r, NULL);
       break;
     case 3: { /* a copy of a row with one column changed */

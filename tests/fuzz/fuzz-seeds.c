@@ -308,6 +308,18 @@ static void seeds_library(void) {
       n--;
     put(progs[i], n ? n : 1);
   }
+  /* a sweep: for every column of every table (indices wrap over the
+   * schema's), its first 12 rows set to the 12 edge values of its type */
+  for (unsigned t = 0; t < 12; t++)
+    for (unsigned c = 0; c < 14; c++) {
+      unsigned char p[12 * 6];
+      for (unsigned k = 0; k < 12; k++) {
+        unsigned char op[6] = {(unsigned char)t, (unsigned char)c, (unsigned char)k, 0, 2,
+                               (unsigned char)k};
+        memcpy(p + 6 * k, op, 6);
+      }
+      put(p, sizeof p);
+    }
 }
 
 int main(int argc, char **argv) {
