@@ -6,13 +6,33 @@
 #include <stdio.h>
 #include <string.h>
 
+/* A text cut at its end may end in the middle of a UTF-8 character: drop
+ * the partial character (a calibration file's long reason was cut so, and
+ * written back with a replacement character, it read back different). */
+static void cut_partial_utf8(char *s) {
+  size_t n = strlen(s), i = n, cont = 0;
+  while (i > 0 && cont < 3 && ((unsigned char)s[i - 1] & 0xC0u) == 0x80u) {
+    i--;
+    cont++;
+  }
+  if (i == 0)
+    return;
+  unsigned char lead = (unsigned char)s[i - 1];
+  size_t want = lead < 0x80u ? 1 : (lead & 0xE0u) == 0xC0u ? 2 : (lead & 0xF0u) == 0xE0u ? 3
+              : (lead & 0xF8u) == 0xF0u ? 4 : 1;
+  if (cont + 1 < want)
+    s[i - 1] = '\0';
+}
+
 void rs_calib_text_add(rs_calib_text *t, const char *fmt, ...) {
   if (t->n >= RS_CALIB_MAX_REASONS)
     return;
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(t->text[t->n], RS_CALIB_REASON_LEN, fmt, ap);
+  int len = vsnprintf(t->text[t->n], RS_CALIB_REASON_LEN, fmt, ap);
   va_end(ap);
+  if (len >= (int)RS_CALIB_REASON_LEN)
+    cut_partial_utf8(t->text[t->n]);
   t->n++;
 }
 

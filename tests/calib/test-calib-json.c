@@ -65,7 +65,34 @@ static void refuse(const char *text, const char *says) {
   CHECK_HAS(err, says);
 }
 
+/* A reason longer than the record holds is cut at a character boundary:
+ * cut inside a UTF-8 character, it was written back with a replacement
+ * character and read back different (found by fuzz-calib). */
+static void long_texts(void) {
+  char json[2000];
+  int n = snprintf(json, sizeof json,
+                   "{\"format\":\"rigscope-calibration\",\"version\":1,\"kind\":\"gyro\","
+                   "\"offset\":[0,0,0],\"matrix\":[[1,0,0],[0,1,0],[0,0,1]],\"notes\":[\"xy");
+  for (int i = 0; i < 300; i++) /* "µ" is 2 bytes: after "xy" the cut at 359 falls inside one */
+    n += snprintf(json + n, sizeof json - (size_t)n, "\xC2\xB5");
+  n += snprintf(json + n, sizeof json - (size_t)n, "\"]}");
+  rs_calib c, again;
+  char err[300];
+  CHECK(rs_calib_from_json(json, (size_t)n, &c, err, sizeof err));
+  size_t len = strlen(c.notes.text[0]);
+  CHECK(len < RS_CALIB_REASON_LEN && len % 2 == 0); /* "xy" and whole characters */
+  rs_strbuf a = RS_STRBUF_INIT, b = RS_STRBUF_INIT;
+  CHECK(rs_calib_to_json(&c, &a, false));
+  CHECK(rs_calib_from_json(a.data, a.len, &again, err, sizeof err));
+  CHECK(rs_calib_to_json(&again, &b, false));
+  CHECK_STR(a.data, b.data);
+  CHECK(strstr(a.data, "\xEF\xBF\xBD") == NULL); /* no replacement character */
+  rs_strbuf_free(&a);
+  rs_strbuf_free(&b);
+}
+
 int main(void) {
+  long_texts();
   rs_calib mag = sample_mag();
   roundtrip(&mag);
   mag.inclination_deg = 63.25;

@@ -7,7 +7,6 @@
 # corpus) so it stays fast; RIGSCOPE_FUZZ_RUNS=0 RIGSCOPE_FUZZ_TIME=600
 # meson test -C build --suite fuzz runs longer campaigns.
 if fuzz_found
-  fs = import('fs')
   src = meson.project_source_root()
   fuzz_cflags = ['-g', '-O1', '-std=gnu11', '-fsanitize=fuzzer-no-link,address,undefined',
     '-fno-sanitize-recover=all', '-DRIGSCOPE_VERSION="' + rs_version + '"']
@@ -92,9 +91,7 @@ if fuzz_found
       seeds += s == 'seed-decoder' ? fuzz_seed.full_path() : fuzz_seeds.full_path() + ' ' + s
     endforeach
     # the inputs of past findings, run every time (regressions/NAME/)
-    if fs.is_dir('regressions' / name)
-      seeds += meson.current_source_dir() / 'regressions' / name
-    endif
+    seeds += 'dir=' + meson.current_source_dir() / 'regressions' / name
     test(name == 'decoder' ? 'proto-fuzz' : 'fuzz-' + name, run_fuzz,
       args: [exe, meson.current_build_dir() / name, t[2].to_string(), t[3].to_string()] + seeds,
       depends: [fuzz_seed, fuzz_seeds],

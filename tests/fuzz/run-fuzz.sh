@@ -2,9 +2,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # A bounded fuzzing run for the suite:
 #   run-fuzz.sh FUZZER WORKDIR RUNS MAX_LEN SEED...
-# Each SEED is a directory whose files are copied into the corpus, or a
-# command line "PROGRAM ARG..." (one argument, split on blanks) that is run
-# with the corpus directory appended. The corpus starts afresh each time so
+# Each SEED is a directory whose files are copied into the corpus, the
+# same as dir=PATH where the directory may be missing, or a command line
+# "PROGRAM ARG..." (one argument, split on blanks) that is run with the
+# corpus directory appended. The corpus starts afresh each time so
 # a run does the same work; RIGSCOPE_FUZZ_RUNS overrides RUNS (0: until
 # stopped) and RIGSCOPE_FUZZ_TIME adds a time limit in seconds, for longer
 # campaigns by hand.
@@ -15,6 +16,12 @@ corpus="$work/corpus"
 rm -rf "$work"
 mkdir -p "$corpus" "$work/artifacts"
 for seed in "$@"; do
+  case "$seed" in
+    dir=*) # a folder that may not exist (no regressions yet)
+      d="${seed#dir=}"
+      if [ -d "$d" ] && [ -n "$(ls "$d")" ]; then cp "$d"/* "$corpus"/; fi
+      continue;;
+  esac
   if [ -d "$seed" ]; then
     cp "$seed"/* "$corpus"/
   else
