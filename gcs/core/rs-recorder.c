@@ -359,6 +359,19 @@ static RsRecorder *recorder_new(const char *db_path, const RsSessionParams *p, g
     return NULL;
   }
   r->session = sqlite3_last_insert_rowid(db);
+  if (r->session <= 0) {
+    /* a damaged file whose sessions are all numbered below 1: SQLite counts
+     * on from the largest, to 0 and below, which commands cannot name */
+    g_autofree char *del = g_strdup_printf("DELETE FROM session WHERE id = %" G_GINT64_FORMAT,
+                                           r->session);
+    sqlite3_exec(db, del, NULL, NULL, NULL);
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_CORRUPT,
+                "%s is damaged: its sessions are numbered below 1; record into another library "
+                "(--db)",
+                db_path);
+    rs_recorder_finish(r, NULL);
+    return NULL;
+  }
   if (p && p->location && p->location->known &&
       (rc = _rs_store_write_location(db, r->session, p->location)) != SQLITE_OK) {
     _rs_db_error(error, db, rc, db_path, "storing the session's location");

@@ -529,7 +529,20 @@ gint64 rs_store_add_calibration(RsStore *self, const char *kind, const char *jso
     _rs_db_error(error, self->db, rc, self->path, "saving a calibration");
     return 0;
   }
-  return sqlite3_last_insert_rowid(self->db);
+  gint64 id = sqlite3_last_insert_rowid(self->db);
+  if (id <= 0) {
+    /* a damaged file whose numbers are all negative: SQLite counts on
+     * from the largest, to 0 and below, which names no calibration */
+    g_autofree char *del = g_strdup_printf("DELETE FROM calibration WHERE id = %" G_GINT64_FORMAT,
+                                           id);
+    _rs_db_exec(self->db, del, self->path, NULL);
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_CORRUPT,
+                "%s is damaged: its calibrations are numbered below 1; save the calibration "
+                "into another library (--db)",
+                self->path);
+    return 0;
+  }
+  return id;
 }
 
 static GPtrArray *calib_query(RsStore *self, const char *sql, const char *text, gint64 num,

@@ -104,6 +104,32 @@ static void huge_count(void) {
   g_assert_cmpuint(read_all(db), ==, 9); /* the row does not hold its count: skipped */
 }
 
+/* Every session or calibration numbered below 1: SQLite numbers the next
+ * one 0 (or below), which the store handed out as if valid (the CLI then
+ * printed a missing error's message). Refused, and nothing is added. */
+static void numbers_below_one(void) {
+  g_autofree char *db = library("ids.db", "UPDATE session SET id = -1;"
+                                          " INSERT INTO calibration (id, kind, json, created_us,"
+                                          " accepted) VALUES (-5, 'mag', '{}', 0, 0)");
+  g_autoptr(GError) error = NULL;
+  RsRecorder *r = rs_recorder_new_sync(db, &(RsSessionParams){.port = "p"}, &error);
+  g_assert_null(r);
+  g_assert_error(error, RS_STORE_ERROR, RS_STORE_ERROR_CORRUPT);
+  g_assert_nonnull(strstr(error->message, "numbered below 1"));
+  g_clear_error(&error);
+  g_autoptr(RsStore) s = rs_store_open(db, RS_STORE_OPEN_NO_CREATE, &error);
+  g_assert_no_error(error);
+  g_assert_cmpint(rs_store_add_calibration(s, "gyro", "{}", 0, FALSE, &error), ==, 0);
+  g_assert_error(error, RS_STORE_ERROR, RS_STORE_ERROR_CORRUPT);
+  g_clear_error(&error);
+  g_autoptr(GPtrArray) sessions = rs_store_list_sessions(s, &error);
+  g_assert_no_error(error);
+  g_assert_cmpuint(sessions->len, ==, 1);
+  g_autoptr(GPtrArray) cal = rs_store_list_calibrations(s, NULL, &error);
+  g_assert_no_error(error);
+  g_assert_cmpuint(cal->len, ==, 1);
+}
+
 int main(int argc, char **argv) {
   g_test_init(&argc, &argv, NULL);
   tmpdir = g_dir_make_tmp("rs-test-hostile-XXXXXX", NULL);
@@ -112,6 +138,7 @@ int main(int argc, char **argv) {
   g_test_add_func("/hostile-library/negative-span", negative_span);
   g_test_add_func("/hostile-library/frame-at-end-of-time", frame_at_end_of_time);
   g_test_add_func("/hostile-library/huge-count", huge_count);
+  g_test_add_func("/hostile-library/numbers-below-one", numbers_below_one);
   int rc = g_test_run();
   g_autofree char *cmd = g_strdup_printf("rm -rf '%s'", tmpdir);
   if (system(cmd) != 0)

@@ -370,10 +370,14 @@ static size_t edit(reader *r, patch *patches, size_t max_patches) {
 
 /* ---- reading it all ---- */
 
-static void failed(GError **error) {
+/* a refusal must say why: a GError with a message */
+static void failed_at(GError **error, int line) {
+  if (!(*error && (*error)->message && (*error)->message[0]))
+    fprintf(stderr, "line %d: refused without a message\n", line);
   FUZZ_CHECK(*error && (*error)->message && (*error)->message[0]);
   g_clear_error(error);
 }
+#define failed(e) failed_at((e), __LINE__)
 
 static gboolean count_raw(const guint8 *data, gsize len, gint64 host_us, gpointer user_data) {
   *(gsize *)user_data += len;
