@@ -118,6 +118,13 @@ if gui_found
     benchmark('ui-chart-frame-time-cairo', xvfb_run,
       args: ['-a', '-s', '-screen 0 1600x1200x24', bench_chart],
       env: ui_test_env_cairo, timeout: 300)
+    if is_variable('rig_sim')
+      benchmark('ui-idle-cpu', xvfb_run,
+        args: ['-a', '-s', '-screen 0 1600x1200x24',
+          executable('bench-ui-idle-cpu', 'bench-idle-cpu.c',
+            link_with: ui_test_util, dependencies: rigscope_ui_dep)],
+        env: ui_test_env, timeout: 180, depends: [rig_sim])
+    endif
     benchmark('ui-live-cpu', xvfb_run,
       args: ['-a', '-s', '-screen 0 1600x1200x24', files('bench-live-cpu.sh'), rigscope_gui],
       env: ui_test_env, timeout: 120)
