@@ -186,12 +186,27 @@ rs_application_startup (GApplication *app)
 
 /* For end-to-end tests of the real program (the sim test, demos): with
  * RIGSCOPE_QUIT_AFTER=S it quits after S seconds, saving the window to
- * RIGSCOPE_SCREENSHOT (a PNG) first when that is set. */
+ * RIGSCOPE_SCREENSHOT (a PNG) first when that is set, and says which
+ * renderer drew how many frames (the CPU benchmark). */
+static guint frames_painted;
+static gint64 first_paint_us;
+
+static void
+count_frame (GdkFrameClock *clock, gpointer data)
+{
+  if (!frames_painted++)
+    first_paint_us = g_get_monotonic_time ();
+}
+
 static gboolean
 quit_after (gpointer data)
 {
   RsApplication *self = data;
   GtkWindow *w = gtk_application_get_active_window (GTK_APPLICATION (self));
+  if (w && frames_painted > 1)
+    g_print ("renderer: %s\nframes painted: %u, %.1f a second\n",
+             G_OBJECT_TYPE_NAME (gtk_native_get_renderer (GTK_NATIVE (w))), frames_painted,
+             (frames_painted - 1) / ((g_get_monotonic_time () - first_paint_us) * 1e-6));
   const char *shot = g_getenv ("RIGSCOPE_SCREENSHOT");
   if (w && shot && *shot)
     {
@@ -232,7 +247,11 @@ rs_application_activate (GApplication *app)
     rs_window_show_page (win, self->page);
   const char *quit = g_getenv ("RIGSCOPE_QUIT_AFTER");
   if (quit && *quit)
-    g_timeout_add ((guint) (g_ascii_strtod (quit, NULL) * 1000), quit_after, self);
+    {
+      g_signal_connect (gtk_widget_get_frame_clock (GTK_WIDGET (win)), "after-paint",
+                        G_CALLBACK (count_frame), NULL);
+      g_timeout_add ((guint) (g_ascii_strtod (quit, NULL) * 1000), quit_after, self);
+    }
 }
 
 static int

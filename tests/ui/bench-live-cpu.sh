@@ -24,7 +24,7 @@ b=$(ticks "$pid")
 wait "$pid" || true
 grep -q '^state: live$' "$tmp/out" || { cat "$tmp/out" "$tmp/err"; echo "rigscope was not live"; exit 1; }
 hz=$(getconf CLK_TCK)
-grep '^frames:' "$tmp/out"
+grep -E '^(frames|renderer|frames painted):' "$tmp/out"
 awk -v a="$a" -v b="$b" -v hz="$hz" 'BEGIN { printf "rigscope while live: %.1f %% of one core (30 s)\n", (b - a) * 100 / hz / 30 }'
 [ -n "$sim" ] && awk -v a="$sa" -v b="$sb" -v hz="$hz" 'BEGIN { printf "rig-sim (the emulated rig, real time): %.1f %% of one core\n", (b - a) * 100 / hz / 30 }'
 echo "machine load average: $(cut -d' ' -f1 /proc/loadavg) on $(nproc) cores"
