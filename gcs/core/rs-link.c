@@ -25,6 +25,11 @@ G_DEFINE_QUARK(rs-link-error-quark, rs_link_error)
 
 #define PUBLISH_MS 50
 #define RETRY_MS 100
+/* The port is read at most every READ_PACE_MS: a pty hands the bytes over
+ * as they come, one wake-up each (a thousand a second at 9600 bps, most
+ * of an idle window's CPU), where a USB adapter delivers 1–16 ms bursts
+ * anyway. Batches go up every PUBLISH_MS, so nothing shows later. */
+#define READ_PACE_MS 10
 #define PING_MS 1000
 #define WRONG_BAUD_US (3 * G_USEC_PER_SEC)
 #define SILENT_US (5 * G_USEC_PER_SEC)
@@ -302,7 +307,16 @@ static void tick_locked(RsLinkSource *self, gint64 now) {
 static gpointer reader_thread(gpointer data) {
   RsLinkSource *self = data;
   guint8 buf[4096];
+  gint64 next_read_us = 0;
   while (!g_atomic_int_get(&self->stop)) {
+    gint64 rest = next_read_us - g_get_monotonic_time();
+    if (rest > 0 && self->serial) {
+      /* let bytes gather; a stop or a command still wakes it */
+      struct pollfd w = {.fd = self->wake[0], .events = POLLIN};
+      if (poll(&w, 1, (int)((rest + 999) / 1000)) > 0)
+        next_read_us = 0;
+      continue;
+    }
     struct pollfd p[2] = {{.fd = self->wake[0], .events = POLLIN}, {.fd = -1}};
     int np = 1;
     if (self->serial) {
@@ -327,6 +341,7 @@ static gpointer reader_thread(gpointer data) {
       if (p[1].revents & POLLIN)
         n = rs_serial_read(self->serial, buf, sizeof buf, &err);
       if (n > 0) {
+        next_read_us = now + READ_PACE_MS * 1000;
         gint64 h = now - self->mono_base;
         /* the first bytes since a frame, or after a silence, start the
          * wrong-baud window */

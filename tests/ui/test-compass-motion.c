@@ -73,6 +73,7 @@ carried (GArray *samples, gboolean tilt_from_attitude, double truth_deg)
       while (j < samples->len && g_array_index (samples, rs_sample, j).t < t0 + 0.05)
         j++;
       rs_telemetry_view_push (view, &g_array_index (samples, rs_sample, i), j - i);
+      rs_telemetry_view_flush (view); /* as the batch's frame would show it */
       i = j;
       /* walking from 2 s (settled from 3 s on) to the end */
       if (t0 < 5 || (rs_compass_get_flags (compass) & RS_COMPASS_UNCALIBRATED))
@@ -140,7 +141,9 @@ push_still (RsWindow *win, double t, const rs_wmm_field *f, double heading_true_
   x[1].u.mag.b[0] = c * f->north_uT + s * f->east_uT;
   x[1].u.mag.b[1] = -s * f->north_uT + c * f->east_uT;
   x[1].u.mag.b[2] = f->down_uT;
-  rs_telemetry_view_push (rs_live_page_get_view (rs_window_get_live_page (win)), x, 2);
+  RsTelemetryView *view = rs_live_page_get_view (rs_window_get_live_page (win));
+  rs_telemetry_view_push (view, x, 2);
+  rs_telemetry_view_flush (view); /* shown now, not at the next paced frame */
 }
 
 static void

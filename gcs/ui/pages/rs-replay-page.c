@@ -112,8 +112,10 @@ refill (RsReplayPage *self)
                              RS_KINDS_SENSORS, collect, &f, &err))
     rs_banner_show (self->banner, RS_BANNER_ERROR, err->message, NULL, NULL);
   rs_telemetry_view_push (self->view, (const rs_sample *) f.a->data, f.a->len);
-  /* the right edge is the cursor, even where there is no sample */
-  rs_time_axis_set_latest (rs_telemetry_view_get_axis (self->view), pos);
+  /* the right edge is the cursor, even where there is no sample; what
+   * was read is shown at once (a seek, a drag of the timeline) */
+  rs_telemetry_view_set_end (self->view, pos);
+  rs_telemetry_view_flush (self->view);
   g_array_unref (f.a);
   update_position (self);
 }
@@ -127,8 +129,7 @@ on_samples (RsSource *src, gconstpointer samples, guint n, RsReplayPage *self)
 static void
 on_position (GObject *src, GParamSpec *ps, RsReplayPage *self)
 {
-  rs_time_axis_set_latest (rs_telemetry_view_get_axis (self->view),
-                           rs_source_get_position (RS_SOURCE (self->replay)));
+  rs_telemetry_view_set_end (self->view, rs_source_get_position (RS_SOURCE (self->replay)));
   update_position (self);
 }
 

@@ -4,8 +4,10 @@
 #include <epoxy/gl.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "rs-attitude-scene.h"
+#include "rs-render.h"
 #include "../rs-theme.h"
 
 struct _RsAttitudeView {
@@ -18,6 +20,13 @@ struct _RsAttitudeView {
   gboolean have;
   double q[4];
   double roll, pitch, yaw;
+  double drawn_q[4]; /* the attitude last drawn */
+  char readout[128]; /* and its text */
+
+  /* cairo: the sky, ground and grid (fixed: the camera does not move) */
+  GskRenderNode *backdrop;
+  int backdrop_w, backdrop_h, backdrop_scale;
+  GdkRGBA backdrop_sky, backdrop_ground;
 
   /* GL objects, valid between realize and unrealize of gl_area */
   GLuint prog_sky, prog_body, vao, vbo;
@@ -307,7 +316,7 @@ cmp_far_first (const void *a, const void *b)
 }
 
 static void
-draw_cairo (RsAttitudeView *self, cairo_t *cr, double w, double h, const RsPalette *pal)
+draw_backdrop (cairo_t *cr, double w, double h, const RsPalette *pal)
 {
   RsMat4 view, proj;
   float aspect = h > 0 ? (float) (w / h) : 1;
@@ -342,6 +351,14 @@ draw_cairo (RsAttitudeView *self, cairo_t *cr, double w, double h, const RsPalet
         cairo_line_to (cr, bx * w, by * h);
       }
   cairo_stroke (cr);
+}
+
+static void
+draw_rig (RsAttitudeView *self, cairo_t *cr, double w, double h)
+{
+  RsMat4 view, proj;
+  float aspect = h > 0 ? (float) (w / h) : 1;
+  rs_scene_camera (aspect, &view, &proj);
 
   /* the rig: back faces dropped, the rest far to near */
   RsSceneQuad quads[RS_SCENE_MAX_QUADS];
@@ -391,19 +408,67 @@ draw_cairo (RsAttitudeView *self, cairo_t *cr, double w, double h, const RsPalet
     }
 }
 
+/* The backdrop as an image, drawn again only for a new size or palette. */
+static GskRenderNode *
+backdrop_node (RsAttitudeView *self, double w, double h, const RsPalette *pal)
+{
+  int iw = (int) ceil (w), ih = (int) ceil (h);
+  int scale = MAX (1, gtk_widget_get_scale_factor (GTK_WIDGET (self)));
+  if (self->backdrop && self->backdrop_w == iw && self->backdrop_h == ih
+      && self->backdrop_scale == scale && gdk_rgba_equal (&self->backdrop_sky, &pal->sky)
+      && gdk_rgba_equal (&self->backdrop_ground, &pal->ground))
+    return self->backdrop;
+  g_clear_pointer (&self->backdrop, gsk_render_node_unref);
+  cairo_surface_t *img = cairo_image_surface_create (CAIRO_FORMAT_RGB24, MAX (1, iw * scale),
+                                                     MAX (1, ih * scale));
+  cairo_surface_set_device_scale (img, scale, scale);
+  cairo_t *cr = cairo_create (img);
+  draw_backdrop (cr, w, h, pal);
+  cairo_destroy (cr);
+  self->backdrop = rs_image_node_new (img, &GRAPHENE_RECT_INIT (0, 0, (float) iw, (float) ih));
+  cairo_surface_destroy (img);
+  self->backdrop_w = iw;
+  self->backdrop_h = ih;
+  self->backdrop_scale = scale;
+  self->backdrop_sky = pal->sky;
+  self->backdrop_ground = pal->ground;
+  return self->backdrop;
+}
+
 /* ---- widget -------------------------------------------------------------- */
+
+/* GTK's cairo renderer (rigscope picks it on software GL) would read the
+ * GL area's pixels back at every frame: there the scene is drawn with
+ * cairo, its fixed backdrop kept as an image. */
+static void
+rs_attitude_view_realize (GtkWidget *widget)
+{
+  RsAttitudeView *self = RS_ATTITUDE_VIEW (widget);
+  GTK_WIDGET_CLASS (rs_attitude_view_parent_class)->realize (widget);
+  GtkNative *native = gtk_widget_get_native (widget);
+  GskRenderer *renderer = native ? gtk_native_get_renderer (native) : NULL;
+  if (self->gl_area && renderer && GSK_IS_CAIRO_RENDERER (renderer))
+    {
+      gtk_widget_unparent (self->gl_area);
+      self->gl_area = NULL;
+    }
+}
+
+static void
+format_readout (RsAttitudeView *self, char *buf, gsize len)
+{
+  if (self->have)
+    g_snprintf (buf, len, "roll %+.1f°   pitch %+.1f°   yaw %.1f°", self->roll * 180 / G_PI,
+                self->pitch * 180 / G_PI, fmod (self->yaw * 180 / G_PI + 360, 360));
+  else
+    g_snprintf (buf, len, "no attitude yet");
+}
 
 static void
 readout (RsAttitudeView *self, GtkSnapshot *snapshot, double w, double h)
 {
-  char buf[128];
-  if (self->have)
-    g_snprintf (buf, sizeof buf, "roll %+.1f°   pitch %+.1f°   yaw %.1f°",
-                self->roll * 180 / G_PI, self->pitch * 180 / G_PI,
-                fmod (self->yaw * 180 / G_PI + 360, 360));
-  else
-    g_snprintf (buf, sizeof buf, "no attitude yet");
-  pango_layout_set_text (self->layout, buf, -1);
+  format_readout (self, self->readout, sizeof self->readout);
+  pango_layout_set_text (self->layout, self->readout, -1);
   int tw, th;
   pango_layout_get_pixel_size (self->layout, &tw, &th);
   GdkRGBA shadow = { 0, 0, 0, 0.45f }, white = { 1, 1, 1, 1 };
@@ -426,11 +491,13 @@ rs_attitude_view_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
     {
       RsPalette pal;
       rs_palette_for_widget (widget, &pal);
+      gtk_snapshot_append_node (snapshot, backdrop_node (self, w, h, &pal));
       cairo_t *cr = gtk_snapshot_append_cairo (snapshot, &GRAPHENE_RECT_INIT (0, 0, (float) w, (float) h));
-      draw_cairo (self, cr, w, h, &pal);
+      draw_rig (self, cr, w, h);
       cairo_destroy (cr);
     }
   readout (self, snapshot, w, h);
+  memcpy (self->drawn_q, self->q, sizeof self->drawn_q);
 }
 
 static void
@@ -460,6 +527,7 @@ rs_attitude_view_dispose (GObject *obj)
       self->gl_area = NULL;
     }
   g_clear_object (&self->layout);
+  g_clear_pointer (&self->backdrop, gsk_render_node_unref);
   G_OBJECT_CLASS (rs_attitude_view_parent_class)->dispose (obj);
 }
 
@@ -480,6 +548,7 @@ rs_attitude_view_class_init (RsAttitudeViewClass *klass)
   wc->snapshot = rs_attitude_view_snapshot;
   wc->measure = rs_attitude_view_measure;
   wc->size_allocate = rs_attitude_view_size_allocate;
+  wc->realize = rs_attitude_view_realize;
   gtk_widget_class_set_css_name (wc, "rs-attitude-view");
 }
 
@@ -518,13 +587,23 @@ rs_attitude_view_set_attitude (RsAttitudeView *self, const double q[4], double r
                                double pitch, double yaw)
 {
   g_return_if_fail (RS_IS_ATTITUDE_VIEW (self));
+  gboolean had = self->have;
   for (int i = 0; i < 4; i++)
     self->q[i] = q[i];
   self->roll = roll;
   self->pitch = pitch;
   self->yaw = yaw;
   self->have = TRUE;
-  redraw (self);
+  /* drawn again only when it moved: by a tenth of a degree (a fraction
+   * of a pixel at the axes' tips) or in the readout's last digit */
+  double dot = 0;
+  for (int i = 0; i < 4; i++)
+    dot += q[i] * self->drawn_q[i];
+  double turned = 2 * acos (MIN (1.0, fabs (dot)));
+  char text[sizeof self->readout];
+  format_readout (self, text, sizeof text);
+  if (!had || turned > 0.1 * G_PI / 180 || strcmp (text, self->readout) != 0)
+    redraw (self);
 }
 
 void

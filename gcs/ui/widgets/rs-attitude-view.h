@@ -4,7 +4,10 @@
  * green, z down blue) over the horizon and a ground grid, with roll, pitch
  * and yaw read out in degrees. Drawn with GL (GtkGLArea + libepoxy); when
  * GL is unavailable (GDK_DEBUG=gl-disable, no driver, a failed context or
- * shader) the same scene is drawn with cairo.
+ * shader), or the window draws with GTK's cairo renderer (which would read
+ * the GL pixels back at every frame), the same scene is drawn with cairo.
+ * Drawn again only when the attitude moved (a tenth of a degree, or the
+ * readout's last digit).
  */
 #pragma once
 

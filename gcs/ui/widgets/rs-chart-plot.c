@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "rs-render.h"
 #include "rs-trace.h"
 
 /* Device columns a tile. Small enough that the newest tile, the one
@@ -295,12 +296,8 @@ tile_node (Tile *t, const RsPlotView *v, int a, int b)
                                                (float) v->height);
   if (v->cairo_nodes)
     {
-      cairo_surface_t *copy = rs_trace_copy_surface (t->raster, a, b);
-      GskRenderNode *node = gsk_cairo_node_new (&bounds);
-      cairo_t *cr = gsk_cairo_node_get_draw_context (node);
-      cairo_set_source_surface (cr, copy, bounds.origin.x, 0);
-      cairo_paint (cr);
-      cairo_destroy (cr);
+      cairo_surface_t *copy = rs_trace_copy_surface (t->raster, a, b, v->bg.alpha >= 1);
+      GskRenderNode *node = rs_image_node_new (copy, &bounds);
       cairo_surface_destroy (copy);
       return node;
     }
@@ -313,11 +310,26 @@ tile_node (Tile *t, const RsPlotView *v, int a, int b)
 static GskRenderNode *
 visible_node (Tile *t, const RsPlotView *v, int a, int b)
 {
-  if (a == 0 && b == TILE)
+  /* GTK's cairo renderer clips to a rectangle as cheaply as it copies:
+   * the edge tiles are the whole tile's node clipped, not a copy of their
+   * visible part at every step of the scroll */
+  if ((a == 0 && b == TILE) || v->cairo_nodes)
     {
       if (!t->node)
         t->node = tile_node (t, v, 0, TILE);
-      return t->node;
+      if (a == 0 && b == TILE)
+        return t->node;
+      if (!t->part || t->part_a != a || t->part_b != b)
+        {
+          g_clear_pointer (&t->part, gsk_render_node_unref);
+          double scale = rs_trace_get_scale (t->raster);
+          t->part = gsk_clip_node_new (t->node, &GRAPHENE_RECT_INIT ((float) (a / scale), 0,
+                                                                     (float) ((b - a) / scale),
+                                                                     (float) v->height));
+          t->part_a = a;
+          t->part_b = b;
+        }
+      return t->part;
     }
   if (!t->part || t->part_a != a || t->part_b != b)
     {
@@ -370,6 +382,44 @@ update_modes (RsChartPlot *self, const RsPlotView *v, gint64 k_first, guint n)
   return changed;
 }
 
+/* The times whose columns the samples new in [dirty_t, dirty_t1] change:
+ * from the previous sample's (its trace now joins them; in spans, from
+ * the start of the pyramid block it is in, as blocks are placed in the
+ * column of their first sample) to the next sample's after them (a
+ * series that arrived late joins what was drawn). Within those columns a
+ * trace reaches no further than a column or two either side. */
+static void
+dirty_times (const RsChartPlot *self, const RsPlotView *v, double *ta, double *tb)
+{
+  *ta = self->dirty_t;
+  *tb = self->dirty_t1;
+  for (guint i = 0; i < v->n_series; i++)
+    {
+      const RsChartSeries *d = v->series[i].data;
+      gsize len = rs_chart_series_len (d);
+      if (!v->series[i].visible || !len)
+        continue;
+      gsize block = self->mode[i] == MODE_SPANS ? (gsize) 1 << (2 * self->level[i]) : 1;
+      gsize a = rs_chart_series_lower_bound (d, self->dirty_t);
+      if (a > 0)
+        a--;
+      a -= a % block;
+      double t;
+      rs_chart_series_get (d, a, &t, NULL);
+      *ta = MIN (*ta, t);
+      gsize b = rs_chart_series_lower_bound (d, self->dirty_t1);
+      while (b < len)
+        {
+          rs_chart_series_get (d, b, &t, NULL);
+          if (t > self->dirty_t1)
+            break;
+          b++;
+        }
+      if (b < len)
+        *tb = MAX (*tb, t);
+    }
+}
+
 void
 rs_chart_plot_snapshot (RsChartPlot *self, GtkSnapshot *snapshot, const RsPlotView *v,
                         gint64 k_first)
@@ -396,8 +446,10 @@ rs_chart_plot_snapshot (RsChartPlot *self, GtkSnapshot *snapshot, const RsPlotVi
   gint64 dirty = G_MAXINT64 / 2, dirty_end = G_MININT64 / 2;
   if (isfinite (self->dirty_t) && isfinite (self->dirty_t1))
     {
-      dirty = (gint64) floor (self->dirty_t / v->dtc) - context_columns (v) - 1;
-      dirty_end = (gint64) floor (self->dirty_t1 / v->dtc) + context_columns (v) + 2;
+      double ta, tb;
+      dirty_times (self, v, &ta, &tb);
+      dirty = (gint64) floor (ta / v->dtc) - 2;
+      dirty_end = (gint64) floor (tb / v->dtc) + 3;
     }
   self->dirty_t = INFINITY;
   self->dirty_t1 = -INFINITY;

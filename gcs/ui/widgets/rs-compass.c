@@ -176,11 +176,17 @@ rs_compass_set_heading (RsCompass *self, double magnetic, double true_heading,
                         RsCompassFlags flags)
 {
   g_return_if_fail (RS_IS_COMPASS (self));
+  /* drawn again only when what it shows changed: the readout's tenth of a
+   * degree (the needle moves less than a pixel for that) or a warning */
+  gboolean same = self->have && flags == self->flags
+                  && round (magnetic * 1800 / G_PI) == round (self->magnetic * 1800 / G_PI)
+                  && round (true_heading * 1800 / G_PI) == round (self->true_heading * 1800 / G_PI);
   self->have = TRUE;
   self->magnetic = magnetic;
   self->true_heading = true_heading;
   self->flags = flags;
-  gtk_widget_queue_draw (GTK_WIDGET (self));
+  if (!same)
+    gtk_widget_queue_draw (GTK_WIDGET (self));
 }
 
 void

@@ -8,6 +8,7 @@ struct _RsHealthIndicator {
   GtkWidget *box, *dot, *label;
   RsHealthLevel level;
   char reason[200];
+  char tip[512]; /* shown when asked for (it changes every second) */
 };
 
 G_DEFINE_FINAL_TYPE (RsHealthIndicator, rs_health_indicator, GTK_TYPE_WIDGET)
@@ -86,8 +87,10 @@ void
 rs_health_indicator_set (RsHealthIndicator *self, RsSourceState state, const RsLinkHealth *h)
 {
   g_return_if_fail (RS_IS_HEALTH_INDICATOR (self));
+  RsHealthLevel was = self->level;
   self->level = rs_health_judge (state, h, self->reason, sizeof self->reason);
-  char rtt[32] = "—", text[256], tip[512] = "";
+  char rtt[32] = "—", text[256], *tip = self->tip;
+  tip[0] = 0;
   if (h && !isnan (h->rtt_s))
     g_snprintf (rtt, sizeof rtt, "%.0f ms", h->rtt_s * 1000);
   if (self->level == RS_HEALTH_OFF)
@@ -99,7 +102,7 @@ rs_health_indicator_set (RsHealthIndicator *self, RsSourceState state, const RsL
   else
     g_strlcpy (text, self->reason, sizeof text);
   if (h)
-    g_snprintf (tip, sizeof tip,
+    g_snprintf (tip, sizeof self->tip,
                 "Frames: %.1f/s (%" G_GUINT64_FORMAT " in all)\nBytes: %.0f/s\n"
                 "Lost over the last 10 s: %.1f %% (%" G_GUINT64_FORMAT " in all)\n"
                 "Integrity failures: %" G_GUINT64_FORMAT "\nRound trip: %s\n"
@@ -107,12 +110,34 @@ rs_health_indicator_set (RsHealthIndicator *self, RsSourceState state, const RsL
                 h->frames_per_s, h->frames_ok, h->bytes_per_s, h->lost_pct, h->lost_frames,
                 h->integrity_failures, rtt, h->reconnects, h->restarts);
   gtk_label_set_text (GTK_LABEL (self->label), text);
-  gtk_widget_set_tooltip_text (GTK_WIDGET (self), tip[0] ? tip : NULL);
+  gtk_widget_set_has_tooltip (GTK_WIDGET (self), tip[0] != 0);
+  /* restyled and drawn again only when the level changes: once a second
+   * otherwise */
+  if (self->level == was)
+    return;
   static const char *classes[] = { "rs-off", "rs-ok", "rs-warn", "rs-bad" };
-  for (guint i = 0; i < G_N_ELEMENTS (classes); i++)
-    gtk_widget_remove_css_class (GTK_WIDGET (self), classes[i]);
+  gtk_widget_remove_css_class (GTK_WIDGET (self), classes[was]);
   gtk_widget_add_css_class (GTK_WIDGET (self), classes[self->level]);
   gtk_widget_queue_draw (self->dot);
+}
+
+/* The tooltip's text is made when it is shown: setting it every second
+ * costs a round trip to the X server each time. */
+static gboolean
+on_query_tooltip (GtkWidget *w, int x, int y, gboolean keyboard, GtkTooltip *tooltip,
+                  gpointer data)
+{
+  RsHealthIndicator *self = RS_HEALTH_INDICATOR (w);
+  if (!self->tip[0])
+    return FALSE;
+  gtk_tooltip_set_text (tooltip, self->tip);
+  return TRUE;
+}
+
+const char *
+rs_health_indicator_get_tooltip (RsHealthIndicator *self)
+{
+  return self->tip[0] ? self->tip : NULL;
 }
 
 RsHealthLevel
@@ -178,6 +203,7 @@ rs_health_indicator_init (RsHealthIndicator *self)
   gtk_box_append (GTK_BOX (self->box), self->label);
   gtk_widget_set_parent (self->box, GTK_WIDGET (self));
   gtk_widget_add_css_class (GTK_WIDGET (self), "rs-off");
+  g_signal_connect (self, "query-tooltip", G_CALLBACK (on_query_tooltip), NULL);
 }
 
 GtkWidget *

@@ -2,6 +2,7 @@
 #include "rs-range-readout.h"
 
 #include <math.h>
+#include <string.h>
 
 #include "../rs-theme.h"
 
@@ -128,11 +129,19 @@ rs_range_readout_set (RsRangeReadout *self, RsRangeState state, double distance_
                       double temperature_c)
 {
   g_return_if_fail (RS_IS_RANGE_READOUT (self));
+  char old[sizeof self->text];
+  g_strlcpy (old, self->text, sizeof old);
+  gboolean same = state == self->state
+                  && (round (temperature_c * 10) == round (self->temperature * 10)
+                      || (isnan (temperature_c) && isnan (self->temperature)));
   self->state = state;
   self->distance = distance_m;
   self->temperature = temperature_c;
   update_text (self);
-  gtk_widget_queue_draw (GTK_WIDGET (self));
+  /* a readout every 60 ms: drawn again only when what it shows changed
+   * (the bar moves with the text: 1 mm is far below a pixel of it) */
+  if (!same || strcmp (old, self->text) != 0)
+    gtk_widget_queue_draw (GTK_WIDGET (self));
 }
 
 void

@@ -103,23 +103,16 @@ draw_title_row (RsStripChart *self, GtkSnapshot *snapshot, const RsPalette *pal,
                 gboolean hovering, double t_read)
 {
   char buf[64];
-  rs_snapshot_text (snapshot, self->layout, self->unit, MARGIN_LEFT - 4, MARGIN_TOP / 2, 1.0,
-               &pal->fg_dim);
+  rs_text_cache_draw (self->text, snapshot, self->layout, self->unit, FALSE, MARGIN_LEFT - 4,
+                      MARGIN_TOP / 2, 1.0, &pal->fg_dim);
   double x = MARGIN_LEFT, w;
   g_snprintf (buf, sizeof buf, "<b>%s</b>", self->title);
-  pango_layout_set_markup (self->layout, buf, -1);
-  int tw, th;
-  pango_layout_get_pixel_size (self->layout, &tw, &th);
-  gtk_snapshot_save (snapshot);
-  gtk_snapshot_translate (snapshot, &GRAPHENE_POINT_INIT ((float) x, (float) (MARGIN_TOP / 2 - th / 2.0)));
-  gtk_snapshot_append_layout (snapshot, self->layout, &pal->fg);
-  gtk_snapshot_restore (snapshot);
-  pango_layout_set_attributes (self->layout, NULL);
-  x += tw + 14;
+  x += rs_text_cache_draw (self->text, snapshot, self->layout, buf, TRUE, x, MARGIN_TOP / 2, 0,
+                           &pal->fg) + 14;
   if (hovering)
     {
       rs_format_time (buf, sizeof buf, t_read, 0.01);
-      w = rs_snapshot_text (snapshot, self->layout, buf, x, MARGIN_TOP / 2, 0, &pal->fg_dim);
+      w = rs_text_cache_draw (self->text, snapshot, self->layout, buf, FALSE, x, MARGIN_TOP / 2, 0, &pal->fg_dim);
       x += w + 12;
     }
   for (guint i = 0; i < self->series->len; i++)
@@ -139,7 +132,7 @@ draw_title_row (RsStripChart *self, GtkSnapshot *snapshot, const RsPalette *pal,
         }
       else
         g_snprintf (buf, sizeof buf, "%s", s->name);
-      w = rs_snapshot_text (snapshot, self->layout, buf, x, MARGIN_TOP / 2, 0,
+      w = rs_text_cache_draw (self->text, snapshot, self->layout, buf, FALSE, x, MARGIN_TOP / 2, 0,
                    s->visible ? &pal->fg : &pal->fg_dim);
       x += w;
       s->legend_x1 = x;
@@ -200,7 +193,7 @@ rs_strip_chart_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
       if (v.n_hlines < RS_PLOT_MAX_HLINES)
         v.hline_y[v.n_hlines++] = y;
       format_tick (buf, sizeof buf, fabs (val) < ystep * 1e-6 ? 0 : val, ystep);
-      rs_snapshot_text (snapshot, self->layout, buf, r.origin.x - 4, r.origin.y + y, 1.0, &pal.fg_dim);
+      rs_text_cache_draw (self->text, snapshot, self->layout, buf, FALSE, r.origin.x - 4, r.origin.y + y, 1.0, &pal.fg_dim);
     }
   /* time: a label under each grid line, in the line's column */
   v.xstep = rs_nice_step (vt1 - vt0, MAX (2, (guint) (r.size.width / 90)), TRUE);
@@ -208,7 +201,7 @@ rs_strip_chart_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
     {
       double x = r.origin.x + (floor (t / v.dtc) - k_first) / v.scale;
       rs_format_time (buf, sizeof buf, t, v.xstep);
-      rs_snapshot_text (snapshot, self->layout, buf, x, r.origin.y + r.size.height + MARGIN_BOTTOM / 2,
+      rs_text_cache_draw (self->text, snapshot, self->layout, buf, FALSE, x, r.origin.y + r.size.height + MARGIN_BOTTOM / 2,
                    0.5, &pal.fg_dim);
     }
 
@@ -237,7 +230,7 @@ rs_strip_chart_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
   self->last_visits = rs_chart_plot_get_last_visits (self->plot);
 
   if (!any)
-    rs_snapshot_text (snapshot, self->layout, "Waiting for data", r.origin.x + r.size.width / 2,
+    rs_text_cache_draw (self->text, snapshot, self->layout, "Waiting for data", FALSE, r.origin.x + r.size.width / 2,
                  r.origin.y + r.size.height / 2, 0.5, &pal.fg_dim);
 
   /* replay cursor and pointer */

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "rs-chart-plot.h"
+#include "rs-render.h"
 #include "rs-strip-chart.h"
 
 G_BEGIN_DECLS
@@ -56,6 +57,7 @@ struct _RsStripChart {
   gint64 last_snapshot_ns; /* thread CPU time of the last snapshot */
 
   PangoLayout *layout;
+  RsTextCache *text; /* its labels, laid out once */
 };
 
 /* Where the plot is inside the widget. */

@@ -73,6 +73,7 @@ rs_strip_chart_finalize (GObject *obj)
   g_free (self->title);
   g_free (self->unit);
   rs_chart_plot_free (self->plot);
+  rs_text_cache_free (self->text);
   G_OBJECT_CLASS (rs_strip_chart_parent_class)->finalize (obj);
 }
 
@@ -80,7 +81,9 @@ static void
 rs_strip_chart_css_changed (GtkWidget *w, GtkCssStyleChange *change)
 {
   GTK_WIDGET_CLASS (rs_strip_chart_parent_class)->css_changed (w, change);
-  /* theme switched: colours come from the palette at the next frame */
+  /* theme switched: colours come from the palette at the next frame, the
+   * labels are laid out again */
+  rs_text_cache_clear (RS_STRIP_CHART (w)->text);
   gtk_widget_queue_draw (w);
 }
 
@@ -111,6 +114,7 @@ rs_strip_chart_init (RsStripChart *self)
   self->hover_x = NAN;
   self->y_auto = TRUE;
   self->layout = gtk_widget_create_pango_layout (GTK_WIDGET (self), NULL);
+  self->text = rs_text_cache_new ();
   rs_strip_chart_set_axis (self, NULL);
   rs_strip_chart_add_controllers (self);
 }
@@ -268,7 +272,13 @@ rs_strip_chart_append (RsStripChart *self, guint index, double t, double v)
   if (rs_chart_series_append (s->data, t, (float) v))
     {
       rs_chart_plot_changed_from (self->plot, t);
-      gtk_widget_queue_draw (GTK_WIDGET (self));
+      /* drawn again when the sample shows (with its trace's reach to the
+       * last one drawn): a sample past the view's end (live data while
+       * paused; the view following, which the axis moves at its own pace)
+       * waits for the view to get there */
+      if (!(self->view_t1 > self->view_t0)
+          || (t < self->view_t1 && t >= self->view_t0 - self->gap_s))
+        gtk_widget_queue_draw (GTK_WIDGET (self));
     }
 }
 

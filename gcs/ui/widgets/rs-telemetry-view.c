@@ -25,7 +25,23 @@ struct _RsTelemetryView {
   double last_acc[3];
   gboolean have_acc;
   gboolean tilt_from_attitude;
+
+  /* the pacing: what the side views and the axis show next */
+  double end;            /* the charts' right edge when following */
+  gboolean news;         /* something below is not shown yet */
+  gboolean att_news, heading_news, range_news;
+  double att_q[4], att_r, att_p, att_y;
+  double head_m, head_t;
+  RsCompassFlags head_flags;
+  RsRangeState range_state;
+  double range_m, range_temp;
+  guint tick_id, slow_id;
+  GtkWindow *window;     /* whose focus sets the pace, while mapped */
+  gulong active_handler, follow_handler;
 };
+
+/* the pace while the window is not focused */
+#define UNFOCUSED_MS 1000
 
 G_DEFINE_FINAL_TYPE (RsTelemetryView, rs_telemetry_view, GTK_TYPE_WIDGET)
 
@@ -43,10 +59,123 @@ apply_units (RsTelemetryView *self)
   rs_range_readout_set_centimetres (self->range, p);
 }
 
+/* ---- pacing ------------------------------------------------------------------ */
+
+static void
+show_news (RsTelemetryView *self)
+{
+  if (!self->news)
+    return;
+  self->news = FALSE;
+  if (self->att_news)
+    rs_attitude_view_set_attitude (self->attitude, self->att_q, self->att_r, self->att_p,
+                                   self->att_y);
+  if (self->heading_news)
+    rs_compass_set_heading (self->compass, self->head_m, self->head_t, self->head_flags);
+  if (self->range_news)
+    rs_range_readout_set (self->range, self->range_state, self->range_m, self->range_temp);
+  self->att_news = self->heading_news = self->range_news = FALSE;
+  rs_time_axis_set_latest (self->axis, self->end);
+}
+
+static gboolean
+on_tick (GtkWidget *w, GdkFrameClock *clock, gpointer data)
+{
+  RsTelemetryView *self = data;
+  self->tick_id = 0;
+  show_news (self);
+  return G_SOURCE_REMOVE; /* the frame clock stops when nothing more comes */
+}
+
+static gboolean
+on_slow (gpointer data)
+{
+  RsTelemetryView *self = data;
+  self->slow_id = 0;
+  show_news (self);
+  return G_SOURCE_REMOVE;
+}
+
+static void
+cancel_pacing (RsTelemetryView *self)
+{
+  if (self->tick_id)
+    gtk_widget_remove_tick_callback (GTK_WIDGET (self), self->tick_id);
+  self->tick_id = 0;
+  g_clear_handle_id (&self->slow_id, g_source_remove);
+}
+
+/* News came: shown at the next frame, or later (see push's comment). */
+static void
+schedule (RsTelemetryView *self)
+{
+  self->news = TRUE;
+  if (!gtk_widget_get_mapped (GTK_WIDGET (self)))
+    {
+      show_news (self); /* nothing is drawn: the readouts stay current */
+      return;
+    }
+  if (!rs_time_axis_get_follow (self->axis))
+    return; /* paused: held until it follows again */
+  if (self->window && !gtk_window_is_active (self->window))
+    {
+      if (!self->slow_id && !self->tick_id)
+        self->slow_id = g_timeout_add (UNFOCUSED_MS, on_slow, self);
+      return;
+    }
+  if (!self->tick_id)
+    {
+      g_clear_handle_id (&self->slow_id, g_source_remove);
+      self->tick_id = gtk_widget_add_tick_callback (GTK_WIDGET (self), on_tick, self, NULL);
+    }
+}
+
+static void
+on_active (GObject *win, GParamSpec *ps, RsTelemetryView *self)
+{
+  if (self->news)
+    schedule (self);
+}
+
+static void
+on_follow (GObject *axis, GParamSpec *ps, RsTelemetryView *self)
+{
+  if (self->news)
+    schedule (self);
+}
+
+static void
+rs_telemetry_view_map (GtkWidget *w)
+{
+  RsTelemetryView *self = RS_TELEMETRY_VIEW (w);
+  GTK_WIDGET_CLASS (rs_telemetry_view_parent_class)->map (w);
+  GtkRoot *root = gtk_widget_get_root (w);
+  if (GTK_IS_WINDOW (root))
+    {
+      self->window = GTK_WINDOW (root);
+      self->active_handler = g_signal_connect (root, "notify::is-active", G_CALLBACK (on_active), self);
+    }
+  show_news (self);
+}
+
+static void
+rs_telemetry_view_unmap (GtkWidget *w)
+{
+  RsTelemetryView *self = RS_TELEMETRY_VIEW (w);
+  if (self->window)
+    g_clear_signal_handler (&self->active_handler, self->window);
+  self->window = NULL;
+  cancel_pacing (self);
+  GTK_WIDGET_CLASS (rs_telemetry_view_parent_class)->unmap (w);
+}
+
 static void
 rs_telemetry_view_dispose (GObject *obj)
 {
   RsTelemetryView *self = RS_TELEMETRY_VIEW (obj);
+  cancel_pacing (self);
+  if (self->axis)
+    g_clear_signal_handler (&self->follow_handler, self->axis);
   g_clear_pointer (&self->paned, gtk_widget_unparent);
   g_clear_object (&self->axis);
   G_OBJECT_CLASS (rs_telemetry_view_parent_class)->dispose (obj);
@@ -56,6 +185,8 @@ static void
 rs_telemetry_view_class_init (RsTelemetryViewClass *klass)
 {
   G_OBJECT_CLASS (klass)->dispose = rs_telemetry_view_dispose;
+  GTK_WIDGET_CLASS (klass)->map = rs_telemetry_view_map;
+  GTK_WIDGET_CLASS (klass)->unmap = rs_telemetry_view_unmap;
   gtk_widget_class_set_layout_manager_type (GTK_WIDGET_CLASS (klass), GTK_TYPE_BIN_LAYOUT);
   gtk_widget_class_set_css_name (GTK_WIDGET_CLASS (klass), "rs-telemetry-view");
 }
@@ -81,6 +212,7 @@ rs_telemetry_view_init (RsTelemetryView *self)
   static const char *const dist[] = { "distance" };
   self->axis = rs_time_axis_new (30);
   self->latest = 0;
+  self->follow_handler = g_signal_connect (self->axis, "notify::follow", G_CALLBACK (on_follow), self);
 
   GtkWidget *charts = gtk_box_new (GTK_ORIENTATION_VERTICAL, 2);
   self->chart[RS_CHART_ACCEL] = add_chart (self, charts, "Accelerometer", xyz, 3, 2.0);
@@ -181,13 +313,16 @@ push_mag (RsTelemetryView *self, const rs_sample *s)
     rs_strip_chart_append (self->chart[RS_CHART_MAG], i, s->t, shown[i]);
   if (have)
     {
-      rs_compass_set_heading (self->compass, hm, ht, flags);
       /* every calibrated field reading: the estimator judges it (as it
        * does for a recorded session) */
       rs_attitude_feed_mag (&self->feed, s->t, cal);
     }
   else
-    rs_compass_set_heading (self->compass, 0, 0, flags | RS_COMPASS_UNCALIBRATED);
+    hm = ht = 0, flags |= RS_COMPASS_UNCALIBRATED;
+  self->head_m = hm;
+  self->head_t = ht;
+  self->head_flags = flags;
+  self->heading_news = TRUE;
 }
 
 static void
@@ -196,8 +331,10 @@ push_range (RsTelemetryView *self, const rs_sample *s)
   const rs_range_sample *r = &s->u.range;
   RsRangeState st = r->no_sensor ? RS_RANGE_STATE_NO_SENSOR : r->no_echo ? RS_RANGE_STATE_NO_ECHO : RS_RANGE_STATE_OK;
   rs_strip_chart_append (self->chart[RS_CHART_RANGE], 0, s->t, st == RS_RANGE_STATE_OK ? r->distance : NAN);
-  rs_range_readout_set (self->range, st, r->distance,
-                        r->temp_c);
+  self->range_state = st;
+  self->range_m = r->distance;
+  self->range_temp = r->temp_c;
+  self->range_news = TRUE;
 }
 
 void
@@ -238,13 +375,29 @@ rs_telemetry_view_push (RsTelemetryView *self, const rs_sample *samples, guint n
       if (s->t > self->latest)
         self->latest = s->t;
     }
-  if (attitude_moved)
-    {
-      double q[4], r, p, y;
-      if (rs_attitude_feed_get (&self->feed, q, &r, &p, &y))
-        rs_attitude_view_set_attitude (self->attitude, q, r, p, y);
-    }
-  rs_time_axis_set_latest (self->axis, self->latest);
+  if (attitude_moved
+      && rs_attitude_feed_get (&self->feed, self->att_q, &self->att_r, &self->att_p, &self->att_y))
+    self->att_news = TRUE;
+  if (self->latest > self->end)
+    self->end = self->latest;
+  if (n)
+    schedule (self);
+}
+
+void
+rs_telemetry_view_set_end (RsTelemetryView *self, double t)
+{
+  g_return_if_fail (RS_IS_TELEMETRY_VIEW (self));
+  self->end = t;
+  schedule (self);
+}
+
+void
+rs_telemetry_view_flush (RsTelemetryView *self)
+{
+  g_return_if_fail (RS_IS_TELEMETRY_VIEW (self));
+  cancel_pacing (self);
+  show_news (self);
 }
 
 void
@@ -258,7 +411,10 @@ rs_telemetry_view_clear (RsTelemetryView *self)
   rs_compass_clear (self->compass);
   rs_range_readout_set (self->range, RS_RANGE_STATE_NONE, NAN, NAN);
   self->latest = 0;
+  self->end = 0;
   self->have_acc = FALSE;
+  cancel_pacing (self);
+  self->news = self->att_news = self->heading_news = self->range_news = FALSE;
 }
 
 double

@@ -49,12 +49,24 @@ RsAttitudeView *rs_telemetry_view_get_attitude (RsTelemetryView *self);
 RsCompass      *rs_telemetry_view_get_compass (RsTelemetryView *self);
 RsRangeReadout *rs_telemetry_view_get_range (RsTelemetryView *self);
 
-/* A batch from a source: charts, attitude, heading and range follow. */
+/* A batch from a source: charts, attitude, heading and range follow.
+ * What is drawn is paced: the charts move and the attitude, compass and
+ * range readouts take the batch's news at the next frame (one update a
+ * frame however many batches came), once a second while the window is
+ * not focused, and not at all while the charts are paused (they catch up
+ * when the charts follow again); the estimator and the charts' data take
+ * every sample at once. */
 void  rs_telemetry_view_push (RsTelemetryView *self, const rs_sample *samples, guint n);
 /* Forget everything shown (a new link, a seek backwards). */
 void  rs_telemetry_view_clear (RsTelemetryView *self);
-/* The newest time the views show (also moves the charts when following). */
+/* The newest sample's time. */
 double rs_telemetry_view_get_latest (RsTelemetryView *self);
+/* Where the charts' right edge is when following (a replay's cursor,
+ * where there may be no sample), paced as push; samples pushed later move
+ * it on only past it. */
+void  rs_telemetry_view_set_end (RsTelemetryView *self, double t);
+/* Show the news held back by the pacing now. */
+void  rs_telemetry_view_flush (RsTelemetryView *self);
 
 /* Show g, °/s, cm instead of m/s², rad/s, m. */
 void  rs_telemetry_view_set_practical_units (RsTelemetryView *self, gboolean practical);

@@ -39,7 +39,9 @@ cairo_t    *rs_trace_cairo (RsTrace *self);
  * surface (for GTK's cairo renderer, which would convert a texture pixel
  * by pixel on every frame); the raster stays. */
 GdkTexture *rs_trace_copy_texture (RsTrace *self, int c0, int c1);
-cairo_surface_t *rs_trace_copy_surface (RsTrace *self, int c0, int c1);
+/* opaque: every pixel is (an opaque background under the traces): the
+ * copy is RGB24, which cairo paints as a plain copy rather than a blend */
+cairo_surface_t *rs_trace_copy_surface (RsTrace *self, int c0, int c1, gboolean opaque);
 int         rs_trace_get_scale (const RsTrace *self);
 /* The pixels as a texture; frees self. */
 GdkTexture *rs_trace_free_to_texture (RsTrace *self);
