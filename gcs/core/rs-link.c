@@ -25,11 +25,6 @@ G_DEFINE_QUARK(rs-link-error-quark, rs_link_error)
 
 #define PUBLISH_MS 50
 #define RETRY_MS 100
-/* The port is read at most every READ_PACE_MS: a pty hands the bytes over
- * as they come, one wake-up each (a thousand a second at 9600 bps, most
- * of an idle window's CPU), where a USB adapter delivers 1–16 ms bursts
- * anyway. Batches go up every PUBLISH_MS, so nothing shows later. */
-#define READ_PACE_MS 10
 #define PING_MS 1000
 #define WRONG_BAUD_US (3 * G_USEC_PER_SEC)
 #define SILENT_US (5 * G_USEC_PER_SEC)
@@ -89,6 +84,7 @@ struct _RsLinkSource {
   RsLinkHealth health;
   RsRecorder *recorder;
   gboolean recorder_failed;
+  guint read_pace_ms; /* rs_link_source_set_read_pace */
   gint64 rec_t_offset, rec_host_offset; /* live → session times */
   rs_counters rec_base;                 /* counters at the recording start */
   GAsyncQueue *uplink;                  /* GBytes frames to send */
@@ -341,7 +337,7 @@ static gpointer reader_thread(gpointer data) {
       if (p[1].revents & POLLIN)
         n = rs_serial_read(self->serial, buf, sizeof buf, &err);
       if (n > 0) {
-        next_read_us = now + READ_PACE_MS * 1000;
+        next_read_us = now + (gint64)self->read_pace_ms * 1000;
         gint64 h = now - self->mono_base;
         /* the first bytes since a frame, or after a silence, start the
          * wrong-baud window */
@@ -481,6 +477,12 @@ gboolean rs_link_source_start(RsLinkSource *self, GError **error) {
   g_source_set_name(self->publish, "rs-link publish");
   g_source_attach(self->publish, self->owner);
   return TRUE;
+}
+
+void rs_link_source_set_read_pace(RsLinkSource *self, guint ms) {
+  g_return_if_fail(RS_IS_LINK_SOURCE(self));
+  g_return_if_fail(self->thread == NULL);
+  self->read_pace_ms = MIN(ms, 50u);
 }
 
 static void wake_reader(RsLinkSource *self) {

@@ -53,6 +53,12 @@ void rs_link_source_set_location(RsLinkSource *self, const RsLocation *where);
  * reported as failures.
  */
 gboolean rs_link_source_start(RsLinkSource *self, GError **error);
+/* Read the port at most every ms milliseconds (before start; default 0:
+ * whenever bytes come). A pty hands bytes over as they come, a wake-up
+ * each (a thousand a second at 9600 bps, most of an idle GUI's CPU); a
+ * display needs no finer than its batches (50 ms). Received times and the
+ * round trip get up to ms coarser. */
+void rs_link_source_set_read_pace(RsLinkSource *self, guint ms);
 
 /* Stop reading and close the port (stops a recording first). State ENDED. */
 void rs_link_source_stop(RsLinkSource *self);

@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Opening ports: what each wrong path is told, and a pty that works. */
+/* Opening ports: what each wrong path is told, and a pty that works; the
+ * link's read pace over a pty fed a byte at a time. */
 #define _GNU_SOURCE
 #include <fcntl.h>
 #include <glib/gstdio.h>
@@ -8,6 +9,10 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <math.h>
+
+#include "gen-capture.h"
+#include "rs-link.h"
 #include "rs-serial.h"
 
 static char *tmpdir;
@@ -71,6 +76,76 @@ static void a_pty(void) {
   close(master);
 }
 
+typedef struct {
+  int master;
+  guint8 *bytes;
+  gsize len;
+} Feed;
+
+/* the rig's bytes one write each, as fast as the pty takes them (a pty
+ * at 9600 bps: the same wake-up per byte, slower) */
+static gpointer feed_bytes(gpointer data) {
+  Feed *f = data;
+  for (gsize i = 0; i < f->len; i++)
+    if (write(f->master, f->bytes + i, 1) != 1)
+      break;
+  return NULL;
+}
+
+typedef struct {
+  guint samples;
+  GHashTable *host_times; /* distinct receive times (µs) */
+} Got;
+
+static void on_samples(RsSource *src, const rs_sample *s, guint n, gpointer data) {
+  Got *g = data;
+  g->samples += n;
+  for (guint i = 0; i < n; i++)
+    g_hash_table_add(g->host_times, GINT_TO_POINTER((gint)llround(s[i].host_t * 1e6)));
+}
+
+/* With a read pace of 20 ms the link reads the port in bursts: every
+ * frame arrives, received at no more distinct times than 20 ms slots
+ * (read as they come, the hundreds of frames would have about as many). */
+static void link_read_pace(void) {
+  int master = posix_openpt(O_RDWR | O_NOCTTY);
+  g_assert_cmpint(master, >=, 0);
+  g_assert_cmpint(grantpt(master), ==, 0);
+  g_assert_cmpint(unlockpt(master), ==, 0);
+  g_autofree char *path = g_strdup(ptsname(master));
+  Feed f = {.master = master};
+  FILE *mem = open_memstream((char **)&f.bytes, &f.len);
+  gen_capture_stats st;
+  g_assert_cmpint(gen_capture_write(mem, &(gen_capture_opts){.seconds = 30}, &st), ==, 0);
+  fclose(mem);
+  g_autoptr(RsLinkSource) link = rs_link_source_new(path, 9600);
+  rs_link_source_set_read_pace(link, 20);
+  Got got = {.host_times = g_hash_table_new(NULL, NULL)};
+  g_signal_connect(link, "samples", G_CALLBACK(on_samples), &got);
+  g_autoptr(GError) error = NULL;
+  g_assert_true(rs_link_source_start(link, &error));
+  gint64 t0 = g_get_monotonic_time();
+  GThread *th = g_thread_new("feed", feed_bytes, &f);
+  g_thread_join(th);
+  double fed_s = (g_get_monotonic_time() - t0) * 1e-6;
+  guint64 want = st.imu_blocks + st.mag_samples + st.range_samples + st.status_frames;
+  gint64 end = g_get_monotonic_time() + 3 * G_USEC_PER_SEC;
+  while (got.samples < want && g_get_monotonic_time() < end)
+    g_main_context_iteration(NULL, FALSE), g_usleep(1000);
+  /* the last bytes are read after the feeder is done */
+  double all_s = (g_get_monotonic_time() - t0) * 1e-6;
+  rs_link_source_stop(link);
+  guint times = g_hash_table_size(got.host_times);
+  g_test_message("%" G_GSIZE_FORMAT " bytes fed in %.2f s, a byte at a time, all read in %.2f s: "
+                 "%u samples of %" G_GUINT64_FORMAT ", received at %u distinct times (20 ms "
+                 "pace: %.0f slots)", f.len, fed_s, all_s, got.samples, want, times, all_s / 0.02);
+  g_assert_cmpuint(got.samples, >=, want);
+  g_assert_cmpuint(times, <=, (guint)(all_s / 0.02) + 2);
+  g_hash_table_unref(got.host_times);
+  free(f.bytes);
+  close(master);
+}
+
 /* Read what arrives within 200 ms of quiet (as the link does: poll, then
  * read; a read with nothing there answers 0, end of file). */
 static GString *read_all(RsSerial *s) {
@@ -127,6 +202,7 @@ int main(int argc, char **argv) {
   g_test_add_func("/serial/not-a-port", not_a_port);
   g_test_add_func("/serial/nothing-there", nothing_there);
   g_test_add_func("/serial/pty", a_pty);
+  g_test_add_func("/serial/link-read-pace", link_read_pace);
   g_test_add_func("/serial/pty-flushed-on-open", pty_flushed_on_open);
   int rc = g_test_run();
   g_autofree char *file = g_build_filename(tmpdir, "capture.bin", NULL);

@@ -12,10 +12,15 @@
  * pixels); large enough that the renderer has few textures to draw: GL on
  * llvmpipe spends per texture drawn, and 64-column tiles (80 textures in
  * the benchmark's window) cost about a millisecond a frame more. */
-#define TILE 256
+#define TILE_GL 256
+/* GTK's cairo renderer copies a tile's pixels once when it changes and
+ * then paints them as they are: narrower tiles there, as the newest one
+ * is copied again at every frame while the number of tiles costs little */
+#define TILE_CAIRO 64
+#define TILE (v->cairo_nodes ? TILE_CAIRO : TILE_GL)
 
 typedef struct {
-  gint64 index;        /* columns [index·TILE, (index + 1)·TILE) */
+  gint64 index;        /* columns [index·TILE, (index + 1)·TILE) of its view */
   RsTrace *raster;
   GskRenderNode *node; /* NULL when the raster changed since */
   int part_a, part_b;  /* an edge tile shows only tile columns [a, b): */
@@ -210,7 +215,7 @@ draw_spans (RsChartPlot *self, Tile *t, const RsPlotView *v, const RsPlotSeries 
  * beyond on each side), clipped to those columns. */
 static void
 draw_line (RsChartPlot *self, Tile *t, const RsPlotView *v, const RsPlotSeries *s, gint64 ca,
-           gint64 cb)
+           gint64 cb, cairo_t *cr)
 {
   const RsChartSeries *d = s->data;
   gsize len = rs_chart_series_len (d);
@@ -221,9 +226,6 @@ draw_line (RsChartPlot *self, Tile *t, const RsPlotView *v, const RsPlotSeries *
     return;
   double ph = v->height, ylo = v->y_lo, ky = ph / (v->y_hi - v->y_lo);
   double sc = v->scale, x0 = (double) t->index * TILE;
-  cairo_t *cr = rs_trace_cairo (t->raster);
-  cairo_rectangle (cr, (ca - t->index * TILE) / sc, 0, (cb - ca) / sc, ph);
-  cairo_clip (cr);
   gboolean pen = FALSE;
   double prev_t = NAN;
   for (gsize i = a; i < b; i++)
@@ -244,11 +246,8 @@ draw_line (RsChartPlot *self, Tile *t, const RsPlotView *v, const RsPlotSeries *
       pen = TRUE;
     }
   self->last_visits += b - a;
-  cairo_set_line_width (cr, 1.5);
-  cairo_set_line_join (cr, CAIRO_LINE_JOIN_ROUND);
   gdk_cairo_set_source_rgba (cr, &s->colour);
   cairo_stroke (cr);
-  cairo_destroy (cr);
 }
 
 #undef MAP_Y
@@ -274,16 +273,34 @@ draw_columns (RsChartPlot *self, Tile *t, const RsPlotView *v, gint64 ca, gint64
       if (col >= ca && col < cb)
         rs_trace_vline_column (t->raster, (int) (col - k0), &v->grid);
     }
+  cairo_t *cr = NULL; /* one for the polylines of every series */
   for (guint i = 0; i < v->n_series; i++)
     {
       const RsPlotSeries *s = &v->series[i];
       if (!s->visible || !rs_chart_series_len (s->data))
         continue;
       if (self->mode[i] == MODE_SPANS)
-        draw_spans (self, t, v, s, ca, cb);
-      else
-        draw_line (self, t, v, s, ca, cb);
+        {
+          if (cr) /* the spans write the pixels cairo has drawn so far */
+            cairo_surface_flush (cairo_get_target (cr));
+          draw_spans (self, t, v, s, ca, cb);
+          if (cr)
+            cairo_surface_mark_dirty (cairo_get_target (cr));
+          continue;
+        }
+      if (!cr)
+        {
+          cr = rs_trace_cairo (t->raster);
+          cairo_rectangle (cr, (ca - k0) / (double) v->scale, 0, (cb - ca) / (double) v->scale,
+                           v->height);
+          cairo_clip (cr);
+          cairo_set_line_width (cr, 1.5);
+          cairo_set_line_join (cr, CAIRO_LINE_JOIN_ROUND);
+        }
+      draw_line (self, t, v, s, ca, cb, cr);
     }
+  if (cr)
+    cairo_destroy (cr);
   self->last_columns += (guint) (cb - ca);
 }
 

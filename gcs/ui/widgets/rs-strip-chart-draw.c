@@ -96,6 +96,15 @@ format_tick (char *buf, gsize len, double v, double step)
     g_snprintf (buf, len, "%.*f", decimals, v);
 }
 
+static gboolean
+legend_refresh (gpointer data)
+{
+  RsStripChart *self = data;
+  self->legend_timer = 0;
+  gtk_widget_queue_draw (GTK_WIDGET (self));
+  return G_SOURCE_REMOVE;
+}
+
 /* The title row: unit over the y labels, title, legend with the values at
  * t_read (the pointer's time when hovering). */
 static void
@@ -115,6 +124,7 @@ draw_title_row (RsStripChart *self, GtkSnapshot *snapshot, const RsPalette *pal,
       w = rs_text_cache_draw (self->text, snapshot, self->layout, buf, FALSE, x, MARGIN_TOP / 2, 0, &pal->fg_dim);
       x += w + 12;
     }
+  gboolean stale = FALSE;
   for (guint i = 0; i < self->series->len; i++)
     {
       RsStripSeries *s = g_ptr_array_index (self->series, i);
@@ -124,20 +134,34 @@ draw_title_row (RsStripChart *self, GtkSnapshot *snapshot, const RsPalette *pal,
                                  &GRAPHENE_RECT_INIT ((float) x, MARGIN_TOP / 2 - 1.5f, 12, 3));
       x += 16;
       float v;
-      if (s->visible && rs_chart_series_value_at (s->data, t_read, NULL, &v) && !isnan (v))
-        {
-          char val[32];
-          format_value (val, sizeof val, v * self->unit_scale);
-          g_snprintf (buf, sizeof buf, "%s %s", s->name, val);
-        }
+      /* the newest values: read out four times a second at most (a new
+       * text is laid out anew); the pointer's, at once */
+      gint64 now = g_get_monotonic_time ();
+      gboolean paced = !hovering && s->visible && rs_time_axis_get_follow (self->axis);
+      if (paced && now - s->legend_us < G_USEC_PER_SEC / 4)
+        stale = TRUE;
       else
-        g_snprintf (buf, sizeof buf, "%s", s->name);
-      w = rs_text_cache_draw (self->text, snapshot, self->layout, buf, FALSE, x, MARGIN_TOP / 2, 0,
-                   s->visible ? &pal->fg : &pal->fg_dim);
+        {
+          if (s->visible && rs_chart_series_value_at (s->data, t_read, NULL, &v) && !isnan (v))
+            {
+              char val[32];
+              format_value (val, sizeof val, v * self->unit_scale);
+              g_snprintf (s->legend, sizeof s->legend, "%s %s", s->name, val);
+            }
+          else
+            g_snprintf (s->legend, sizeof s->legend, "%s", s->name);
+          s->legend_us = paced ? now : 0;
+        }
+      w = rs_text_cache_draw (self->text, snapshot, self->layout, s->legend, FALSE, x,
+                              MARGIN_TOP / 2, 0, s->visible ? &pal->fg : &pal->fg_dim);
       x += w;
       s->legend_x1 = x;
       x += 12;
     }
+  /* values held back: drawn once more if no frame comes after this one */
+  g_clear_handle_id (&self->legend_timer, g_source_remove);
+  if (stale)
+    self->legend_timer = g_timeout_add (300, legend_refresh, self);
 }
 
 /* ---- the frame ---------------------------------------------------------- */

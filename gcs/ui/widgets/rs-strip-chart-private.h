@@ -24,6 +24,8 @@ typedef struct {
   gboolean visible;
   RsChartSeries *data;
   double legend_x0, legend_x1; /* where its legend entry was drawn */
+  char legend[48];             /* its text, and when it was made */
+  gint64 legend_us;
 } RsStripSeries;
 
 struct _RsStripChart {
@@ -58,6 +60,7 @@ struct _RsStripChart {
 
   PangoLayout *layout;
   RsTextCache *text; /* its labels, laid out once */
+  guint legend_timer; /* the legend's values drawn again when they were paced */
 };
 
 /* Where the plot is inside the widget. */

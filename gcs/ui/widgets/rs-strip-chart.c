@@ -62,6 +62,7 @@ rs_strip_chart_dispose (GObject *obj)
     g_clear_signal_handler (&self->axis_handler, self->axis);
   g_clear_object (&self->axis);
   g_clear_object (&self->layout);
+  g_clear_handle_id (&self->legend_timer, g_source_remove);
   G_OBJECT_CLASS (rs_strip_chart_parent_class)->dispose (obj);
 }
 
