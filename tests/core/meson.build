@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Core tests. Plain-C ones (no GLib) are in the unit suite too.
 gen_capture_lib = static_library('gen_capture', 'gen-capture.c', dependencies: [proto_dep, m_dep])
+gen_capture = executable('gen-capture', 'gen-capture-tool.c', link_with: gen_capture_lib)
 
 core_unit_tests = {
   'core-convert': 'test-convert.c',

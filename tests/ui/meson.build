@@ -125,6 +125,13 @@ if gui_found
             link_with: ui_test_util, dependencies: rigscope_ui_dep)],
         env: ui_test_env, timeout: 180, depends: [rig_sim])
     endif
+    # a day-long session: generated, imported, opened, dragged, exported
+    benchmark('ui-day-session', xvfb_run,
+      args: ['-a', '-s', '-screen 0 1600x1200x24',
+        executable('bench-ui-day', 'bench-day.c',
+          link_with: ui_test_util, dependencies: rigscope_ui_dep),
+        gen_capture, rigscope_cli],
+      env: ui_test_env, timeout: 900)
     benchmark('ui-live-cpu', xvfb_run,
       args: ['-a', '-s', '-screen 0 1600x1200x24', files('bench-live-cpu.sh'), rigscope_gui],
       env: ui_test_env, timeout: 120)
