@@ -2,7 +2,9 @@
 /* The Live page fed with a fixture session's samples as a live source
  * would deliver them: every chart draws data, the attitude view draws with
  * GL (or cairo under GDK_DEBUG=gl-disable) and shows the estimate, the
- * range readout and the rig line follow. */
+ * range readout and the rig line follow; and the pace of its drawing:
+ * ten updates a second at most while focused, one while another window
+ * has the focus, none while paused (caught up when it follows again). */
 #include <math.h>
 
 #include "rs-live-page.h"
@@ -90,10 +92,96 @@ test_live_page_draws (void)
   gtk_window_destroy (win);
 }
 
+static guint painted;
+
+static void
+count_paint (GdkFrameClock *clock, gpointer data)
+{
+  painted++;
+}
+
+/* Feed batches of 50 ms in real time for `seconds` from *next on; returns
+ * the frames painted meanwhile. */
+static guint
+feed_live (RsLivePage *page, const GArray *samples, guint *next, double seconds)
+{
+  const rs_sample *s = (const rs_sample *) samples->data;
+  guint p0 = painted;
+  gint64 end = g_get_monotonic_time () + (gint64) (seconds * G_USEC_PER_SEC);
+  while (g_get_monotonic_time () < end && *next < samples->len)
+    {
+      guint i = *next;
+      while (i < samples->len && s[i].t < s[*next].t + 0.05)
+        i++;
+      rs_live_page_push (page, s + *next, i - *next);
+      *next = i;
+      ui_test_wait (50);
+    }
+  return painted - p0;
+}
+
+static void
+test_live_page_paced (void)
+{
+  g_autoptr (GArray) samples = fixture_samples (40);
+  RsLivePage *page = RS_LIVE_PAGE (rs_live_page_new ());
+  GtkWindow *win = ui_test_window (GTK_WIDGET (page), 1280, 860);
+  g_signal_connect (gtk_widget_get_frame_clock (GTK_WIDGET (win)), "after-paint",
+                    G_CALLBACK (count_paint), NULL);
+  RsTelemetryView *view = rs_live_page_get_view (page);
+  RsTimeAxis *axis = rs_telemetry_view_get_axis (view);
+  RsAttitudeView *att = rs_telemetry_view_get_attitude (view);
+  guint next = 0;
+  feed_live (page, samples, &next, 1);
+  guint focused = feed_live (page, samples, &next, 4);
+  /* the charts' edge is the newest sample, a frame or so later */
+  ui_test_wait (200);
+  g_assert_cmpfloat (rs_time_axis_get_latest (axis), ==, rs_telemetry_view_get_latest (view));
+
+  /* paused: nothing moves, however much comes */
+  rs_chart_toolbar_toggle_pause (rs_live_page_get_toolbar (page));
+  g_assert_false (rs_time_axis_get_follow (axis));
+  double r0, p0, y0;
+  rs_attitude_view_get_angles (att, &r0, &p0, &y0);
+  double end0 = rs_time_axis_get_latest (axis);
+  guint paused = feed_live (page, samples, &next, 3);
+  double r1, p1, y1;
+  rs_attitude_view_get_angles (att, &r1, &p1, &y1);
+  g_assert_cmpfloat (r1, ==, r0);
+  g_assert_cmpfloat (y1, ==, y0);
+  g_assert_cmpfloat (rs_time_axis_get_latest (axis), ==, end0);
+  /* following again: caught up */
+  rs_chart_toolbar_toggle_pause (rs_live_page_get_toolbar (page));
+  g_assert_true (rs_time_axis_get_follow (axis));
+  ui_test_wait (300);
+  rs_attitude_view_get_angles (att, &r1, &p1, &y1);
+  g_assert_true (r1 != r0 || p1 != p0 || y1 != y0);
+  g_assert_cmpfloat (rs_time_axis_get_latest (axis), ==, rs_telemetry_view_get_latest (view));
+
+  /* another window focused: once a second */
+  GtkWidget *other = gtk_window_new ();
+  gtk_window_present (GTK_WINDOW (other));
+  ui_test_wait (300);
+  gboolean inactive = !gtk_window_is_active (win);
+  guint unfocused = inactive ? feed_live (page, samples, &next, 4) : 0;
+  g_test_message ("frames painted: %u in 4 s focused, %u in 3 s paused, %u in 4 s unfocused%s",
+                  focused, paused, unfocused, inactive ? "" : " (not measured: focus stayed)");
+  /* ten updates a second at most; the rig's status line may add one a
+   * second (paused too); unpaced, a frame would follow each batch (20/s) */
+  g_assert_cmpuint (focused, >=, 15);
+  g_assert_cmpuint (focused, <=, 4 * (10 + 1) + 2);
+  g_assert_cmpuint (paused, <=, 3 * 1 + 2);
+  if (inactive)
+    g_assert_cmpuint (unfocused, <=, 4 * (1 + 1) + 2);
+  gtk_window_destroy (GTK_WINDOW (other));
+  gtk_window_destroy (win);
+}
+
 int
 main (int argc, char **argv)
 {
   gtk_test_init (&argc, &argv, NULL);
   g_test_add_func ("/live-page/draws", test_live_page_draws);
+  g_test_add_func ("/live-page/paced", test_live_page_paced);
   return g_test_run ();
 }

@@ -26,7 +26,7 @@ sync_pause (RsChartToolbar *self)
   gtk_toggle_button_set_active (GTK_TOGGLE_BUTTON (self->pause), !follow);
   gtk_button_set_icon_name (GTK_BUTTON (self->pause),
                             follow ? "media-playback-pause-symbolic" : "media-playback-start-symbolic");
-  gtk_widget_set_tooltip_text (self->pause, follow ? "Pause the charts (Ctrl+Space)"
+  gtk_widget_set_tooltip_text (self->pause, follow ? "Pause the charts and the attitude, compass and range (Ctrl+Space)"
                                                    : "Follow the newest data (Ctrl+Space)");
   /* the span may have changed by zooming */
   double span = rs_time_axis_get_span (self->axis);

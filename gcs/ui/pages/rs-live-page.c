@@ -7,6 +7,11 @@ struct _RsLivePage {
   RsChartToolbar *toolbar;
   RsTelemetryView *view;
   GtkWidget *rig_label, *text_label, *calib_label, *calib_toggle;
+  /* the rig's status line, shown once a second at most (a new text lays
+   * the window out again) */
+  char *rig_text;
+  gint64 rig_shown_us;
+  guint rig_timer;
 };
 
 G_DEFINE_FINAL_TYPE (RsLivePage, rs_live_page, GTK_TYPE_WIDGET)
@@ -14,7 +19,10 @@ G_DEFINE_FINAL_TYPE (RsLivePage, rs_live_page, GTK_TYPE_WIDGET)
 static void
 rs_live_page_dispose (GObject *obj)
 {
-  g_clear_pointer (&RS_LIVE_PAGE (obj)->box, gtk_widget_unparent);
+  RsLivePage *self = RS_LIVE_PAGE (obj);
+  g_clear_handle_id (&self->rig_timer, g_source_remove);
+  g_clear_pointer (&self->rig_text, g_free);
+  g_clear_pointer (&self->box, gtk_widget_unparent);
   G_OBJECT_CLASS (rs_live_page_parent_class)->dispose (obj);
 }
 
@@ -92,6 +100,25 @@ rs_live_page_get_toolbar (RsLivePage *self)
 }
 
 static void
+show_rig_text (RsLivePage *self)
+{
+  if (!self->rig_text)
+    return;
+  gtk_label_set_text (GTK_LABEL (self->rig_label), self->rig_text);
+  g_clear_pointer (&self->rig_text, g_free);
+  self->rig_shown_us = g_get_monotonic_time ();
+}
+
+static gboolean
+on_rig_timer (gpointer data)
+{
+  RsLivePage *self = data;
+  self->rig_timer = 0;
+  show_rig_text (self);
+  return G_SOURCE_REMOVE;
+}
+
+static void
 show_status (RsLivePage *self, const rs_status *st)
 {
   GString *s = g_string_new (NULL);
@@ -110,8 +137,13 @@ show_status (RsLivePage *self, const rs_status *st)
     g_string_append_printf (s, " · %u frames dropped on the rig", st->tx_dropped);
   if (st->sensors & RS_SENSOR_TWI_HUNG)
     g_string_append (s, " · I²C bus hung, recovering");
-  gtk_label_set_text (GTK_LABEL (self->rig_label), s->str);
-  g_string_free (s, TRUE);
+  g_free (self->rig_text);
+  self->rig_text = g_string_free (s, FALSE);
+  gint64 wait = self->rig_shown_us + G_USEC_PER_SEC - g_get_monotonic_time ();
+  if (wait <= 0)
+    show_rig_text (self);
+  else if (!self->rig_timer)
+    self->rig_timer = g_timeout_add ((guint) (wait / 1000) + 1, on_rig_timer, self);
 }
 
 void
@@ -138,6 +170,8 @@ void
 rs_live_page_clear (RsLivePage *self)
 {
   rs_telemetry_view_clear (self->view);
+  g_clear_handle_id (&self->rig_timer, g_source_remove);
+  g_clear_pointer (&self->rig_text, g_free);
   gtk_label_set_text (GTK_LABEL (self->rig_label), "No rig connected");
   gtk_widget_set_visible (self->text_label, FALSE);
 }
@@ -145,7 +179,7 @@ rs_live_page_clear (RsLivePage *self)
 const char *
 rs_live_page_get_rig_text (RsLivePage *self)
 {
-  return gtk_label_get_text (GTK_LABEL (self->rig_label));
+  return self->rig_text ? self->rig_text : gtk_label_get_text (GTK_LABEL (self->rig_label));
 }
 
 void

@@ -12,12 +12,7 @@
  * pixels); large enough that the renderer has few textures to draw: GL on
  * llvmpipe spends per texture drawn, and 64-column tiles (80 textures in
  * the benchmark's window) cost about a millisecond a frame more. */
-#define TILE_GL 256
-/* GTK's cairo renderer copies a tile's pixels once when it changes and
- * then paints them as they are: narrower tiles there, as the newest one
- * is copied again at every frame while the number of tiles costs little */
-#define TILE_CAIRO 64
-#define TILE (v->cairo_nodes ? TILE_CAIRO : TILE_GL)
+#define TILE 256
 
 typedef struct {
   gint64 index;        /* columns [index·TILE, (index + 1)·TILE) of its view */

@@ -36,11 +36,16 @@ struct _RsTelemetryView {
   RsRangeState range_state;
   double range_m, range_temp;
   guint tick_id, slow_id;
+  gint64 shown_us;       /* when news were last shown */
   GtkWindow *window;     /* whose focus sets the pace, while mapped */
   gulong active_handler, follow_handler;
 };
 
-/* the pace while the window is not focused */
+/* The pace: at most one update every FOCUSED_MS (the data come in 12–17
+ * batches a second; a strip chart moved ten times a second reads as
+ * smoothly, for two thirds of the frames), one every UNFOCUSED_MS while
+ * the window is not focused. */
+#define FOCUSED_MS 100
 #define UNFOCUSED_MS 1000
 
 G_DEFINE_FINAL_TYPE (RsTelemetryView, rs_telemetry_view, GTK_TYPE_WIDGET)
@@ -67,6 +72,7 @@ show_news (RsTelemetryView *self)
   if (!self->news)
     return;
   self->news = FALSE;
+  self->shown_us = g_get_monotonic_time ();
   if (self->att_news)
     rs_attitude_view_set_attitude (self->attitude, self->att_q, self->att_r, self->att_p,
                                    self->att_y);
@@ -92,7 +98,14 @@ on_slow (gpointer data)
 {
   RsTelemetryView *self = data;
   self->slow_id = 0;
-  show_news (self);
+  if (self->window && gtk_window_is_active (self->window))
+    {
+      /* at the frame after the wait */
+      if (!self->tick_id)
+        self->tick_id = gtk_widget_add_tick_callback (GTK_WIDGET (self), on_tick, self, NULL);
+    }
+  else
+    show_news (self);
   return G_SOURCE_REMOVE;
 }
 
@@ -117,22 +130,25 @@ schedule (RsTelemetryView *self)
     }
   if (!rs_time_axis_get_follow (self->axis))
     return; /* paused: held until it follows again */
-  if (self->window && !gtk_window_is_active (self->window))
-    {
-      if (!self->slow_id && !self->tick_id)
-        self->slow_id = g_timeout_add (UNFOCUSED_MS, on_slow, self);
-      return;
-    }
-  if (!self->tick_id)
-    {
-      g_clear_handle_id (&self->slow_id, g_source_remove);
-      self->tick_id = gtk_widget_add_tick_callback (GTK_WIDGET (self), on_tick, self, NULL);
-    }
+  if (self->tick_id || self->slow_id)
+    return; /* on its way */
+  gboolean focused = !self->window || gtk_window_is_active (self->window);
+  gint64 wait_us = self->shown_us + (focused ? FOCUSED_MS : UNFOCUSED_MS) * 1000
+                   - g_get_monotonic_time ();
+  if (!focused)
+    self->slow_id = g_timeout_add ((guint) MAX (wait_us / 1000, 0), on_slow, self);
+  else if (wait_us > 2000)
+    self->slow_id = g_timeout_add ((guint) (wait_us / 1000), on_slow, self);
+  else
+    self->tick_id = gtk_widget_add_tick_callback (GTK_WIDGET (self), on_tick, self, NULL);
 }
 
 static void
 on_active (GObject *win, GParamSpec *ps, RsTelemetryView *self)
 {
+  /* focused again: the news at once, not at the end of the slow wait */
+  g_clear_handle_id (&self->slow_id, g_source_remove);
+  self->shown_us = 0;
   if (self->news)
     schedule (self);
 }

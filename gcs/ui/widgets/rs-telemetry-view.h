@@ -51,11 +51,11 @@ RsRangeReadout *rs_telemetry_view_get_range (RsTelemetryView *self);
 
 /* A batch from a source: charts, attitude, heading and range follow.
  * What is drawn is paced: the charts move and the attitude, compass and
- * range readouts take the batch's news at the next frame (one update a
- * frame however many batches came), once a second while the window is
- * not focused, and not at all while the charts are paused (they catch up
- * when the charts follow again); the estimator and the charts' data take
- * every sample at once. */
+ * range readouts take the news at a frame of the frame clock, ten times a
+ * second at most (however many batches came), once a second while the
+ * window is not focused, and not at all while the charts are paused (they
+ * catch up when the charts follow again); the estimator and the charts'
+ * data take every sample at once. */
 void  rs_telemetry_view_push (RsTelemetryView *self, const rs_sample *samples, guint n);
 /* Forget everything shown (a new link, a seek backwards). */
 void  rs_telemetry_view_clear (RsTelemetryView *self);
