@@ -211,9 +211,9 @@ rs_live_controller_connect (RsLiveController *self, const char *path, guint baud
   g_return_val_if_fail (path && *path, FALSE);
   rs_live_controller_disconnect (self);
   RsLinkSource *link = rs_link_source_new (path, baud);
-  /* the views take batches every 50 ms: reading the port every 10 ms
+  /* the views take batches every 50 ms: reading the port every 20 ms
    * spares a wake-up per byte from the emulated rig's pty */
-  rs_link_source_set_read_pace (link, 10);
+  rs_link_source_set_read_pace (link, 20);
   if (!rs_link_source_start (link, error))
     {
       g_object_unref (link);

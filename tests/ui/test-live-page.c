@@ -3,8 +3,8 @@
  * would deliver them: every chart draws data, the attitude view draws with
  * GL (or cairo under GDK_DEBUG=gl-disable) and shows the estimate, the
  * range readout and the rig line follow; and the pace of its drawing:
- * ten updates a second at most while focused, one while another window
- * has the focus, none while paused (caught up when it follows again). */
+ * ten updates a second at most while focused, one in two seconds while
+ * another window has the focus, none while paused (caught up when it follows again). */
 #include <math.h>
 
 #include "rs-live-page.h"
@@ -158,7 +158,7 @@ test_live_page_paced (void)
   g_assert_true (r1 != r0 || p1 != p0 || y1 != y0);
   g_assert_cmpfloat (rs_time_axis_get_latest (axis), ==, rs_telemetry_view_get_latest (view));
 
-  /* another window focused: once a second */
+  /* another window focused: every two seconds */
   GtkWidget *other = gtk_window_new ();
   gtk_window_present (GTK_WINDOW (other));
   ui_test_wait (300);
@@ -172,7 +172,7 @@ test_live_page_paced (void)
   g_assert_cmpuint (focused, <=, 4 * (10 + 1) + 2);
   g_assert_cmpuint (paused, <=, 3 * 1 + 2);
   if (inactive)
-    g_assert_cmpuint (unfocused, <=, 4 * (1 + 1) + 2);
+    g_assert_cmpuint (unfocused, <=, 4 / 2 + 4 + 2);
   gtk_window_destroy (GTK_WINDOW (other));
   gtk_window_destroy (win);
 }

@@ -61,6 +61,7 @@ struct _RsStripChart {
   PangoLayout *layout;
   RsTextCache *text; /* its labels, laid out once */
   guint legend_timer; /* the legend's values drawn again when they were paced */
+  gboolean paced, fresh; /* rs_strip_chart_set_paced; samples not shown yet */
 };
 
 /* Where the plot is inside the widget. */

@@ -277,10 +277,28 @@ rs_strip_chart_append (RsStripChart *self, guint index, double t, double v)
        * last one drawn): a sample past the view's end (live data while
        * paused; the view following, which the axis moves at its own pace)
        * waits for the view to get there */
-      if (!(self->view_t1 > self->view_t0)
-          || (t < self->view_t1 && t >= self->view_t0 - self->gap_s))
+      self->fresh = TRUE;
+      if (!self->paced
+          && (!(self->view_t1 > self->view_t0)
+              || (t < self->view_t1 && t >= self->view_t0 - self->gap_s)))
         gtk_widget_queue_draw (GTK_WIDGET (self));
     }
+}
+
+void
+rs_strip_chart_set_paced (RsStripChart *self, gboolean paced)
+{
+  g_return_if_fail (RS_IS_STRIP_CHART (self));
+  self->paced = paced;
+}
+
+void
+rs_strip_chart_show_new (RsStripChart *self)
+{
+  g_return_if_fail (RS_IS_STRIP_CHART (self));
+  if (self->fresh)
+    gtk_widget_queue_draw (GTK_WIDGET (self));
+  self->fresh = FALSE;
 }
 
 void

@@ -51,6 +51,10 @@ void        rs_strip_chart_set_series_visible (RsStripChart *self, guint index, 
 
 /* Append (t in s, v in SI); the chart redraws on the next frame. */
 void        rs_strip_chart_append (RsStripChart *self, guint index, double t, double v);
+/* paced: appending never asks for a frame; the owner says when the new
+ * samples show (rs_strip_chart_show_new), at its own pace. */
+void        rs_strip_chart_set_paced (RsStripChart *self, gboolean paced);
+void        rs_strip_chart_show_new (RsStripChart *self);
 void        rs_strip_chart_clear (RsStripChart *self);
 /* Samples kept per series (older ones go). */
 void        rs_strip_chart_set_capacity (RsStripChart *self, gsize samples);

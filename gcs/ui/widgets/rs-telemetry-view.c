@@ -44,9 +44,10 @@ struct _RsTelemetryView {
 /* The pace: at most one update every FOCUSED_MS (the data come in 12–17
  * batches a second; a strip chart moved ten times a second reads as
  * smoothly, for two thirds of the frames), one every UNFOCUSED_MS while
- * the window is not focused. */
+ * the window is not focused (what is left of its CPU then is mostly the
+ * link's and the frame itself: under 1 % of a core). */
 #define FOCUSED_MS 100
-#define UNFOCUSED_MS 1000
+#define UNFOCUSED_MS 2000
 
 G_DEFINE_FINAL_TYPE (RsTelemetryView, rs_telemetry_view, GTK_TYPE_WIDGET)
 
@@ -82,6 +83,8 @@ show_news (RsTelemetryView *self)
     rs_range_readout_set (self->range, self->range_state, self->range_m, self->range_temp);
   self->att_news = self->heading_news = self->range_news = FALSE;
   rs_time_axis_set_latest (self->axis, self->end);
+  for (guint i = 0; i < RS_N_CHARTS; i++)
+    rs_strip_chart_show_new (self->chart[i]); /* a late series inside the view */
 }
 
 static gboolean
@@ -216,6 +219,7 @@ add_chart (RsTelemetryView *self, GtkWidget *box, const char *title, const char 
   for (guint i = 0; i < n; i++)
     rs_strip_chart_add_series (c, names[i], i);
   rs_strip_chart_set_min_span (c, min_span);
+  rs_strip_chart_set_paced (c, TRUE); /* drawn at show_news */
   gtk_widget_set_vexpand (GTK_WIDGET (c), TRUE);
   gtk_box_append (GTK_BOX (box), GTK_WIDGET (c));
   return c;

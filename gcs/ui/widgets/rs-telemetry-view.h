@@ -52,8 +52,8 @@ RsRangeReadout *rs_telemetry_view_get_range (RsTelemetryView *self);
 /* A batch from a source: charts, attitude, heading and range follow.
  * What is drawn is paced: the charts move and the attitude, compass and
  * range readouts take the news at a frame of the frame clock, ten times a
- * second at most (however many batches came), once a second while the
- * window is not focused, and not at all while the charts are paused (they
+ * second at most (however many batches came), every two seconds while
+ * the window is not focused, and not at all while the charts are paused (they
  * catch up when the charts follow again); the estimator and the charts'
  * data take every sample at once. */
 void  rs_telemetry_view_push (RsTelemetryView *self, const rs_sample *samples, guint n);
