@@ -231,7 +231,8 @@ static long probe_ms(void) {
 
 /* Waits on the rig's clock until ms. At --speed 0 the rig runs several times
  * faster than the wall clock, and on its own while this process waits to be
- * scheduled: fault times are rig times, so waits are too. */
+ * scheduled: fault times are rig times, so waits are too. A failed wait
+ * counts as a failed check. */
 static int wait_until(long ms) {
   long now = probe_ms();
   if (now < 0)
@@ -242,7 +243,12 @@ static int wait_until(long ms) {
   }
   char cmd[32];
   snprintf(cmd, sizeof cmd, "S %ld", ms - now);
-  EXPECT(cmd, "OK");
+  /* the rig runs faster than the wall clock, unless the machine is very busy */
+  const char *l = harness_cmd(&P, cmd, 20 + (ms - now) * 1e-3);
+  if (!l || strcmp(l, "OK")) {
+    fprintf(stderr, "'%s' answered '%s', expected 'OK'\n", cmd, l ? l : "(nothing)");
+    return -1;
+  }
   return 0;
 }
 
@@ -268,23 +274,24 @@ fail:
   sim_test_failures++;
 }
 
-/* A hang of 40 s of rig time (about 5 s of wall time): long enough that the
- * reads inside it are inside it however slowly this process is scheduled */
+/* A hang of 20 s of rig time (about 2.5 s of wall time on an idle machine):
+ * long enough that the reads inside it are inside it however slowly this
+ * process is scheduled */
 static void case_hang_timed(void) {
-  const char *x[] = {"--hang-twi-at", "20", "--hang-twi-for", "40", NULL};
+  const char *x[] = {"--hang-twi-at", "10", "--hang-twi-for", "20", NULL};
   if (start("hang", x))
     goto fail;
-  if (wait_until(20100))
+  if (wait_until(10100))
     goto fail;
   EXPECT("R 68 75 1", "TMO");
   EXPECT("C", "OK"); /* recovery does not help while the part holds on */
   EXPECT("R 68 75 1", "TMO");
   long t = probe_ms();
-  if (t < 0 || t >= 60000) {
+  if (t < 0 || t >= 30000) {
     fprintf(stderr, "the reads took until %ld ms of rig time, past the hang's end\n", t);
     goto fail;
   }
-  if (wait_until(60100))
+  if (wait_until(30100))
     goto fail;
   EXPECT("R 68 75 1", "D 68");
   return;
