@@ -26,6 +26,7 @@ endif
 
 if core_found
   core_sources = files(
+    'rs-debug.c',
     'rs-export.c',
     'rs-flash.c',
     'rs-journal.c',

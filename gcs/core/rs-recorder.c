@@ -15,6 +15,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "rs-debug.h"
 #include "rs-journal.h"
 #include "rs-store-private.h"
 
@@ -315,7 +316,7 @@ static RsRecorder *recorder_new(const char *db_path, const RsSessionParams *p, g
   r->sync = sync;
   r->raw = g_byte_array_sized_new(RAW_CHUNK_MAX);
   g_mutex_init(&r->lock);
-  const char *pages = g_getenv("RIGSCOPE_TEST_MAX_PAGES");
+  g_autofree char *pages = rs_debug_get("max-pages");
   if (pages && *pages) {
     g_autofree char *q =
         g_strdup_printf("PRAGMA max_page_count = %" G_GINT64_FORMAT, g_ascii_strtoll(pages, NULL, 10));

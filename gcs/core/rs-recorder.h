@@ -72,7 +72,7 @@ gboolean rs_recorder_failed(RsRecorder *r, GError **error);
 gboolean rs_recorder_finish(RsRecorder *r, GError **error);
 
 /* For tests of the disk-full path: the environment variable
- * RIGSCOPE_TEST_MAX_PAGES=N limits the recorder's connection to N pages
+ * RIGSCOPE_DEBUG=max-pages=N (rs-debug.h) limits the recorder's connection to N pages
  * (PRAGMA max_page_count), as if the disk were full beyond them. */
 
 G_END_DECLS

@@ -4,6 +4,7 @@
 #include <epoxy/gl.h>
 #include <glib-unix.h>
 
+#include "rs-debug.h"
 #include "rs-preferences.h"
 #include "rs-render.h"
 #include "rs-theme.h"
@@ -185,9 +186,9 @@ rs_application_startup (GApplication *app)
 }
 
 /* For end-to-end tests of the real program (the sim test, demos): with
- * RIGSCOPE_QUIT_AFTER=S it quits after S seconds, saving the window to
- * RIGSCOPE_SCREENSHOT (a PNG) first when that is set, and says which
- * renderer drew how many frames (the CPU benchmark). */
+ * RIGSCOPE_DEBUG=quit-after=S (rs-debug.h) it quits after S seconds,
+ * saving the window to the debug key screenshot=F (a PNG) first when that
+ * is set, and says which renderer drew how many frames (the CPU benchmark). */
 static guint frames_painted;
 static gint64 first_paint_us;
 
@@ -207,7 +208,7 @@ quit_after (gpointer data)
     g_print ("renderer: %s\nframes painted: %u, %.1f a second\n",
              G_OBJECT_TYPE_NAME (gtk_native_get_renderer (GTK_NATIVE (w))), frames_painted,
              (frames_painted - 1) / ((g_get_monotonic_time () - first_paint_us) * 1e-6));
-  const char *shot = g_getenv ("RIGSCOPE_SCREENSHOT");
+  g_autofree char *shot = rs_debug_get ("screenshot");
   if (w && shot && *shot)
     {
       g_autoptr (GError) err = NULL;
@@ -245,7 +246,7 @@ rs_application_activate (GApplication *app)
   /* last: connecting shows Live and a session Replay, unless a page is asked for */
   if (self->page)
     rs_window_show_page (win, self->page);
-  const char *quit = g_getenv ("RIGSCOPE_QUIT_AFTER");
+  g_autofree char *quit = rs_debug_get ("quit-after");
   if (quit && *quit)
     {
       g_signal_connect (gtk_widget_get_frame_clock (GTK_WIDGET (win)), "after-paint",
@@ -263,6 +264,7 @@ rs_application_handle_local_options (GApplication *app, GVariantDict *opts)
       g_print ("rigscope %s\n", RIGSCOPE_VERSION);
       return 0;
     }
+  rs_debug_check ();
   g_variant_dict_lookup (opts, "sim", "b", &self->sim);
   g_variant_dict_lookup (opts, "scenario", "s", &self->scenario);
   g_variant_dict_lookup (opts, "port", "s", &self->port);

@@ -15,6 +15,7 @@ endforeach
 
 if core_found
   core_glib_tests = {
+    'core-debug': 'test-debug.c',
     'core-store': 'test-store.c',
     'core-store-location': 'test-store-location.c',
     'core-replay': 'test-replay.c',

@@ -464,7 +464,7 @@ static void errors(void) {
 
   /* disk full: the library may not grow past 60 pages */
   g_autofree char *full = tmp("full.db");
-  const char *env[] = {"RIGSCOPE_TEST_MAX_PAGES", "60", NULL};
+  const char *env[] = {"RIGSCOPE_DEBUG", "max-pages=60", NULL};
   g_autofree char *link2 = new_link();
   const char *rig2[] = {fake_rig, "--link", link2, "--speed", "20", "--duration", "600",
                         "--wait-open", NULL};

@@ -425,9 +425,9 @@ static void disk_full(void) {
     g_autoptr(RsStore) s = rs_store_open(db, RS_STORE_OPEN_DEFAULT, &error);
     g_assert_no_error(error);
   }
-  g_setenv("RIGSCOPE_TEST_MAX_PAGES", "40", TRUE);
+  g_setenv("RIGSCOPE_DEBUG", "max-pages=40", TRUE);
   RsRecorder *r = rs_recorder_new(db, &(RsSessionParams){.port = "x"}, &error);
-  g_unsetenv("RIGSCOPE_TEST_MAX_PAGES");
+  g_unsetenv("RIGSCOPE_DEBUG");
   g_assert_no_error(error);
   gint64 id = rs_recorder_get_session(r);
   int pushed = 0;

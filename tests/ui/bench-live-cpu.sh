@@ -10,7 +10,7 @@ rigscope=$1
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 export RIGSCOPE_LINK="$tmp/rig0" RIGSCOPE_DB="$tmp/lib.db"
-export RIGSCOPE_QUIT_AFTER=42 RIGSCOPE_SCREENSHOT="$tmp/live.png"
+export RIGSCOPE_DEBUG="quit-after=42,screenshot=$tmp/live.png"
 "$rigscope" --sim >"$tmp/out" 2>"$tmp/err" &
 pid=$!
 ticks() { awk '{print $14 + $15}' "/proc/$1/stat"; }

@@ -10,7 +10,7 @@ cli=$2
 rigsim=$3
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-export RIGSCOPE_QUIT_AFTER=3 RIGSCOPE_SCREENSHOT="$tmp/shot.png"
+export RIGSCOPE_DEBUG="quit-after=3,screenshot=$tmp/shot.png"
 # the default library is not this one: --db must win
 export RIGSCOPE_DB="$tmp/elsewhere.db" XDG_DATA_HOME="$tmp/xdg"
 "$rigsim" --speed 0 --duration 5 --quiet --capture "$tmp/cap.bin" >/dev/null 2>&1 ||

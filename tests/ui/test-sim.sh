@@ -10,7 +10,7 @@ mkdir -p "$shots"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 export RIGSCOPE_LINK="$tmp/rig0" RIGSCOPE_DB="$tmp/lib.db"
-export RIGSCOPE_QUIT_AFTER=9 RIGSCOPE_SCREENSHOT="$shots/sim-live.png"
+export RIGSCOPE_DEBUG="quit-after=9,screenshot=$shots/sim-live.png"
 out=$("$rigscope" --sim 2>"$tmp/err" || true)
 echo "$out"
 if echo "$out" | grep -q '^banner: .*\(was not found\|firmware.elf\)'; then

@@ -210,11 +210,11 @@ test_record_then_disk_full (void)
   /* the disk fills up a few pages on: recording stops, the link goes on */
   GStatBuf st;
   g_assert_cmpint (g_stat (db, &st), ==, 0);
-  g_autofree char *pages = g_strdup_printf ("%" G_GINT64_FORMAT, (gint64) st.st_size / 4096 + 3);
-  g_setenv ("RIGSCOPE_TEST_MAX_PAGES", pages, TRUE);
+  g_autofree char *pages = g_strdup_printf ("max-pages=%" G_GINT64_FORMAT, (gint64) st.st_size / 4096 + 3);
+  g_setenv ("RIGSCOPE_DEBUG", pages, TRUE);
   g_action_group_activate_action (G_ACTION_GROUP (win), "record", NULL);
   g_assert_true (wait_banner (win, "Disk full", 15000));
-  g_unsetenv ("RIGSCOPE_TEST_MAX_PAGES");
+  g_unsetenv ("RIGSCOPE_DEBUG");
   g_assert_cmpint (rs_banner_get_level (rs_window_get_banner (win)), ==, RS_BANNER_ERROR);
   g_assert_true (rs_live_controller_is_connected (rs_window_get_controller (win)));
   g_autoptr (GdkTexture) t2 = ui_test_screenshot (GTK_WIDGET (win), "error-disk-full");
