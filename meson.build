@@ -65,6 +65,11 @@ if shared_data == ''
   shared_data = meson.project_source_root() / '..' / 'shared'
 endif
 
+# the emulated rig's scenario list (a header alone): rig-sim's, and what
+# rigscope checks --scenario against
+sim_scenarios_dep = declare_dependency(
+  include_directories: include_directories('firmware-arduino/sim/scenarios'))
+
 subdir('proto')
 subdir('common')
 subdir('calib')

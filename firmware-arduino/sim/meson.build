@@ -17,10 +17,10 @@ sim_parts_sources = files(
 )
 # the flight scenario flies gcs/model's multicopter
 sim_parts_lib = static_library('sim_parts', sim_parts_sources,
-  dependencies: [proto_dep, common_dep, model_dep, m_dep])
+  dependencies: [proto_dep, common_dep, model_dep, m_dep, sim_scenarios_dep])
 sim_parts_dep = declare_dependency(link_with: sim_parts_lib,
   include_directories: include_directories('.'),
-  dependencies: [proto_dep, common_dep, model_dep, m_dep])
+  dependencies: [proto_dep, common_dep, model_dep, m_dep, sim_scenarios_dep])
 
 # the firmware rig-sim runs when no --firmware is given
 if is_variable('fw_elf')

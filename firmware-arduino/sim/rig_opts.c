@@ -10,6 +10,18 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* "scenarios are static, yaw-sweep, ..." from the one list */
+static const char *scenario_names_text(void) {
+  static char text[160];
+  size_t n = (size_t)snprintf(text, sizeof text, "scenarios are");
+#define SCENARIO_NAME(e, name, what)                                                             \
+  n += (size_t)snprintf(text + n, n < sizeof text ? sizeof text - n : 0, "%s %s",                \
+                        e ? "," : "", name);
+  SIM_SCENARIO_LIST(SCENARIO_NAME)
+#undef SCENARIO_NAME
+  return text;
+}
+
 void rig_opts_usage(FILE *f, const char *default_fw) {
   fprintf(f,
 "usage: rig-sim [OPTIONS]\n"
@@ -41,11 +53,14 @@ void rig_opts_usage(FILE *f, const char *default_fw) {
 "  --stats F.json       link and part counters at the end\n"
 "  --uplink-file F --uplink-at S   send F's bytes from the ground side at time S\n"
 "motion:\n"
-"  --scenario NAME      static (default), yaw-sweep, tumble, carry (walked back and\n"
-"                       forth along its heading, 0.4 m each way every 2.5 s), flight (gcs/model's\n"
-"                       multicopter hovering --flight-alt M (default 1.5) above the\n"
-"                       floor and flying attitude steps; --airframe A.json flies\n"
-"                       that airframe, e.g. from rigscope-cli airframe)\n"
+"  --scenario NAME      the motion, one of:\n",
+          default_fw);
+#define SCENARIO_HELP(e, name, what) fprintf(f, "    %-10s %s\n", name, what);
+  SIM_SCENARIO_LIST(SCENARIO_HELP)
+#undef SCENARIO_HELP
+  fputs(
+"  --flight-alt M       flight: hovering M above the floor (default 1.5)\n"
+"  --airframe A.json    flight: fly that airframe (e.g. from rigscope-cli airframe)\n"
 "  --roll-deg --pitch-deg --heading-deg A   initial attitude (default level, north)\n"
 "  --settle S           still for S s before moving (default 2)\n"
 "  --yaw-rate-deg R     yaw-sweep mean rate, deg/s (default 30)\n"
@@ -104,7 +119,7 @@ void rig_opts_usage(FILE *f, const char *default_fw) {
 "  --unplug-every S --unplug-for S   unplug the pty periodically (simulated s);\n"
 "                       SIGUSR1 unplugs/plugs it too\n"
 "  --replug-link PATH   come back under PATH (alternating with --link)\n",
-          default_fw);
+        f);
 }
 
 static int bad(const char *opt, const char *arg, const char *what) {
@@ -247,7 +262,7 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
     case O_SCENARIO: {
       int s = sim_scenario_parse(a);
       if (s < 0)
-        r = bad(optname, a, "scenarios are static, yaw-sweep, tumble, carry, flight");
+        r = bad(optname, a, scenario_names_text());
       else
         w->scenario = (sim_scenario)s;
       break;

@@ -6,8 +6,9 @@
 #include "sim_flight.h"
 #include <string.h>
 
-static const char *const scenario_names[] = {"static", "yaw-sweep", "tumble", "flight",
-                                             "carry"};
+#define SCENARIO_NAME(e, name, what) [e] = name,
+static const char *const scenario_names[] = {SIM_SCENARIO_LIST(SCENARIO_NAME)};
+#undef SCENARIO_NAME
 
 const char *sim_scenario_name(sim_scenario s) {
   if ((unsigned)s < sizeof scenario_names / sizeof scenario_names[0])

@@ -15,14 +15,11 @@
 #define SIM_WORLD_H
 
 #include "sim_math.h"
+#include "sim_scenarios.h"
 
-typedef enum {
-  SIM_SCN_STATIC = 0,
-  SIM_SCN_YAW_SWEEP,
-  SIM_SCN_TUMBLE,
-  SIM_SCN_FLIGHT,
-  SIM_SCN_CARRY,
-} sim_scenario;
+#define SIM_SCENARIO_ENUM_(e, name, what) e,
+typedef enum { SIM_SCENARIO_LIST(SIM_SCENARIO_ENUM_) } sim_scenario;
+#undef SIM_SCENARIO_ENUM_
 
 typedef enum { SIM_RANGE_FLOOR = 0, SIM_RANGE_WALL } sim_range_target;
 typedef enum { SIM_RANGE_AXIS_DOWN = 0, SIM_RANGE_AXIS_FORWARD } sim_range_axis;
@@ -69,6 +66,7 @@ void sim_world_cfg_default(sim_world_cfg *c);
 void sim_world_truth(const sim_world_cfg *c, double t, sim_truth *out);
 /* The field in NED, µT. */
 void sim_world_field_ned(const sim_world_cfg *c, double out[3]);
+/* "static", ...; "?" when s is none of them */
 const char *sim_scenario_name(sim_scenario s);
 /* -1 when the name is unknown */
 int sim_scenario_parse(const char *name);

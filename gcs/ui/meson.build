@@ -63,7 +63,7 @@ if gui_found
   )
 
   ui_deps = [gtk_dep, epoxy_dep, m_dep, core_dep, model_dep, calib_dep, common_dep, airframe_dep,
-    field_model_dep]
+    field_model_dep, sim_scenarios_dep]
   ui_inc = include_directories('.', 'widgets', 'pages')
 
   rigscope_ui_lib = static_library('rigscope-ui',

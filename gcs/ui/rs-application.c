@@ -9,8 +9,24 @@
 #include "rs-render.h"
 #include "rs-theme.h"
 #include "rs-window.h"
+#include "sim_scenarios.h"
 
 #define RESOURCE_BASE "/io/github/rigscope/Rigscope"
+
+/* rig-sim's scenarios, from its list: a typo is said here rather than as
+ * the emulated rig's exit status */
+#define SCENARIO_NAME(e, name, what) name,
+static const char *const sim_scenarios[] = { SIM_SCENARIO_LIST (SCENARIO_NAME) NULL };
+#undef SCENARIO_NAME
+
+static const char *
+scenario_names (void)
+{
+  static char *text;
+  if (!text)
+    text = g_strjoinv (", ", (char **) sim_scenarios);
+  return text;
+}
 
 struct _RsApplication {
   GtkApplication parent_instance;
@@ -278,14 +294,10 @@ rs_application_handle_local_options (GApplication *app, GVariantDict *opts)
       g_printerr ("rigscope: unknown page '%s': use live, replay, calibrate, model or airframe\n", self->page);
       return 2;
     }
-  /* rig-sim's scenarios (firmware-arduino/sim/rig_opts.c): a typo is said
-   * here rather than as the emulated rig's exit status */
-  if (self->scenario
-      && !g_strv_contains ((const char *[]) { "static", "yaw-sweep", "tumble", "flight", NULL },
-                           self->scenario))
+  if (self->scenario && !g_strv_contains (sim_scenarios, self->scenario))
     {
-      g_printerr ("rigscope: unknown scenario '%s': use static, yaw-sweep, tumble or flight\n",
-                  self->scenario);
+      g_printerr ("rigscope: unknown scenario '%s': use one of %s\n", self->scenario,
+                  scenario_names ());
       return 2;
     }
   if (self->baud < 0)
@@ -321,11 +333,15 @@ rs_application_class_init (RsApplicationClass *klass)
 static void
 rs_application_init (RsApplication *self)
 {
-  static const GOptionEntry options[] = {
+  static char *scenario_help;
+  if (!scenario_help)
+    scenario_help = g_strdup_printf ("The emulated rig's motion (default tumble): %s",
+                                     scenario_names ());
+  const GOptionEntry options[] = {
     { "sim", 0, 0, G_OPTION_ARG_NONE, NULL,
       "Start the emulated rig (rig-sim) and connect to it", NULL },
     { "scenario", 0, 0, G_OPTION_ARG_STRING, NULL,
-      "The emulated rig's motion: static, yaw-sweep, tumble (default), flight", "NAME" },
+      scenario_help, "NAME" },
     { "port", 'p', 0, G_OPTION_ARG_STRING, NULL, "Connect to this serial port at start", "PATH" },
     { "baud", 'b', 0, G_OPTION_ARG_INT, NULL, "Baud rate (default: the last one, 9600)", "BAUD" },
     { "db", 0, 0, G_OPTION_ARG_FILENAME, NULL,

@@ -35,3 +35,11 @@ for bad in "--page bogus" "--scenario bogus --sim" "--baud -5"; do
   [ "$st" -eq 2 ] || { cat "$tmp/err"; echo "rigscope $bad exited $st, wanted 2"; exit 1; }
   grep -q "^rigscope: " "$tmp/err" || { echo "rigscope $bad did not say why"; exit 1; }
 done
+# the scenarios rigscope offers are rig-sim's own list: every name in
+# rig-sim --help's list is named by rigscope's refusal
+"$rigscope" --scenario bogus --sim 2>"$tmp/err" >/dev/null || true
+"$rigsim" --help | awk '/--scenario NAME/ {f = 1; next} f && /^  --/ {f = 0} f {print $1}' >"$tmp/names"
+[ "$(wc -l <"$tmp/names")" -ge 5 ] || { cat "$tmp/names"; echo "rig-sim --help lists no scenarios"; exit 1; }
+while read -r name; do
+  grep -q "$name" "$tmp/err" || { cat "$tmp/err"; echo "rigscope does not offer rig-sim's scenario $name"; exit 1; }
+done <"$tmp/names"
