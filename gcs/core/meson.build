@@ -28,6 +28,7 @@ if core_found
   core_sources = files(
     'rs-debug.c',
     'rs-export.c',
+    'rs-export-async.c',
     'rs-flash.c',
     'rs-journal.c',
     'rs-link.c',

@@ -20,8 +20,10 @@
  * standard output; anything else that is not a regular file (a FIFO,
  * /dev/stdout) is written in place.
  *
- * Threads: runs in the calling thread (a GTask thread for a GUI) on the
- * RsStore given, which that thread must own for the time of the call.
+ * Threads: rs_export_csv runs in the calling thread on the RsStore given,
+ * which that thread must own for the time of the call; rs_export_async
+ * runs it in a thread of its own (a GUI's way) and reports back in the
+ * caller's main context.
  */
 #pragma once
 
@@ -60,8 +62,9 @@ typedef struct {
 } RsExportSummary;
 
 /* How far the export got: fraction 0..1 of the time range, rows written.
- * Called in the exporting thread, about every 1 % and once at the end
- * with 1.0 when the export succeeded. */
+ * Called in the exporting thread (rs_export_async: in the caller's main
+ * context), about every 1 % and once at the end with 1.0 when the export
+ * succeeded. */
 typedef void (*RsExportProgressFunc)(double fraction, guint64 rows, gpointer user_data);
 
 /*
@@ -74,5 +77,22 @@ typedef void (*RsExportProgressFunc)(double fraction, guint64 rows, gpointer use
 gboolean rs_export_csv(RsStore *store, gint64 session, const RsExportOptions *opts,
                        const char *path, RsExportProgressFunc progress, gpointer user_data,
                        GCancellable *cancellable, RsExportSummary *summary, GError **error);
+
+/*
+ * The same export in a GTask thread, on a read-only connection of its own
+ * to the library at db_path (NULL: rs_store_resolve_path's default);
+ * opts NULL: the defaults. progress (may be NULL) is called in the
+ * thread-default main context of the caller, in order, never after
+ * callback; progress_data must live until callback has run. callback runs
+ * there too; it calls rs_export_finish. Cancelling cancellable stops the
+ * export with G_IO_ERROR_CANCELLED and nothing written.
+ */
+void rs_export_async(const char *db_path, gint64 session, const RsExportOptions *opts,
+                     const char *path, RsExportProgressFunc progress, gpointer progress_data,
+                     GCancellable *cancellable, GAsyncReadyCallback callback,
+                     gpointer user_data);
+/* TRUE with *summary (may be NULL) filled, or FALSE with rs_export_csv's
+ * error, or the library's when it could not be opened. */
+gboolean rs_export_finish(GAsyncResult *result, RsExportSummary *summary, GError **error);
 
 G_END_DECLS

@@ -28,7 +28,6 @@ if gui_found
     'pages/rs-live-page.c',
     'pages/rs-model-page.c',
     'pages/rs-replay-page.c',
-    'pages/rs-session-export.c',
     'pages/rs-session-list.c',
     'rs-application.c',
     'rs-attitude-feed.c',

@@ -11,7 +11,6 @@ static const struct {
   const char *name, *build_rel;
 } helpers[] = {
   { "rig-sim", "firmware-arduino/sim/rig-sim" },
-  { "rigscope-cli", "gcs/cli/rigscope-cli" },
 };
 
 char *

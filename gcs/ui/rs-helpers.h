@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * The other rigscope programs the GUI runs: the emulated board (rig-sim,
- * for --sim) and rigscope-cli (CSV export). Found next to this program in
- * a build tree, then in the build tree it was built in, then on PATH.
+ * The other rigscope program the GUI runs: the emulated board (rig-sim,
+ * for --sim; the CSV export is the core's rs_export_async, in-process).
+ * Found next to this program in a build tree, then in the build tree it
+ * was built in, then on PATH.
  */
 #pragma once
 

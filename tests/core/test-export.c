@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The exporter (rs-export.h): every layout against the store's own
  * samples, units in the header, the time range, progress, cancellation
- * that leaves the target untouched, and the errors a user can act on. */
+ * that leaves the target untouched, the errors a user can act on, and the
+ * same export in a thread of its own (rs_export_async). */
 #include <glib/gstdio.h>
 #include <math.h>
 #include <string.h>
@@ -331,6 +332,99 @@ static void errors(void) {
   g_assert_false(g_file_test(csv, G_FILE_TEST_EXISTS));
 }
 
+/* ---- rs_export_async ---- */
+
+typedef struct {
+  GThread *caller;
+  guint calls, off_thread, backwards, after_done;
+  double last;
+  gboolean done;
+  GError *error;
+  RsExportSummary sum;
+} async_log;
+
+static void async_progress(double f, guint64 rows, gpointer data) {
+  async_log *l = data;
+  l->calls++;
+  if (g_thread_self() != l->caller)
+    l->off_thread++;
+  if (f < l->last)
+    l->backwards++;
+  if (l->done)
+    l->after_done++;
+  l->last = f;
+}
+
+static void async_done(GObject *src, GAsyncResult *res, gpointer data) {
+  async_log *l = data;
+  g_assert_null(src);
+  if (!rs_export_finish(res, &l->sum, &l->error))
+    g_assert_nonnull(l->error);
+  l->done = TRUE;
+}
+
+static void iterate_until(const gboolean *flag) {
+  gint64 end = g_get_monotonic_time() + 30 * G_USEC_PER_SEC;
+  while (!*flag && g_get_monotonic_time() < end)
+    if (!g_main_context_iteration(NULL, FALSE))
+      g_usleep(1000);
+  g_assert_true(*flag);
+}
+
+/* The caller's loop is busy until the file is whole: every figure still
+ * arrives in it, in order, before the result, which matches the export
+ * run in the calling thread. */
+static void async_progress_in_order(void) {
+  g_autofree char *csv = tmp_path("async.csv");
+  g_unlink(csv);
+  async_log l = {.caller = g_thread_self()};
+  rs_export_async(db, session, NULL, csv, async_progress, &l, NULL, async_done, &l);
+  g_assert_false(l.done);
+  gint64 end = g_get_monotonic_time() + 30 * G_USEC_PER_SEC;
+  while (!g_file_test(csv, G_FILE_TEST_EXISTS) && g_get_monotonic_time() < end)
+    g_usleep(2000);
+  g_assert_true(g_file_test(csv, G_FILE_TEST_EXISTS));
+  iterate_until(&l.done);
+  g_assert_no_error(l.error);
+  g_assert_cmpuint(l.calls, >, 10);
+  g_assert_cmpuint(l.off_thread, ==, 0);
+  g_assert_cmpuint(l.backwards, ==, 0);
+  g_assert_cmpuint(l.after_done, ==, 0);
+  g_assert_cmpfloat(l.last, ==, 1.0);
+  g_autoptr(RsStore) s = open_store();
+  RsExportSummary sync;
+  g_autofree char *csv2 = tmp_path("sync.csv");
+  g_assert_true(rs_export_csv(s, session, NULL, csv2, NULL, NULL, NULL, &sync, NULL));
+  g_assert_cmpuint(l.sum.rows, ==, sync.rows);
+  g_assert_cmpuint(l.sum.skipped_before_mag, ==, sync.skipped_before_mag);
+  g_autofree char *a = NULL, *b = NULL;
+  g_assert_true(g_file_get_contents(csv, &a, NULL, NULL));
+  g_assert_true(g_file_get_contents(csv2, &b, NULL, NULL));
+  g_assert_cmpstr(a, ==, b);
+}
+
+/* Cancelled: said, nothing written; a library that is not there: said. */
+static void async_errors(void) {
+  g_autofree char *csv = tmp_path("async-cancelled.csv");
+  g_autoptr(GCancellable) cancel = g_cancellable_new();
+  g_cancellable_cancel(cancel);
+  async_log l = {.caller = g_thread_self()};
+  rs_export_async(db, session, NULL, csv, async_progress, &l, cancel, async_done, &l);
+  iterate_until(&l.done);
+  g_assert_error(l.error, G_IO_ERROR, G_IO_ERROR_CANCELLED);
+  g_assert_false(g_file_test(csv, G_FILE_TEST_EXISTS));
+  g_clear_error(&l.error);
+
+  g_autofree char *none = tmp_path("no-such.db");
+  async_log m = {.caller = g_thread_self()};
+  rs_export_async(none, session, NULL, csv, NULL, NULL, NULL, async_done, &m);
+  iterate_until(&m.done);
+  g_assert_nonnull(m.error);
+  g_assert_nonnull(strstr(m.error->message, "no-such.db"));
+  g_assert_false(g_file_test(csv, G_FILE_TEST_EXISTS));
+  g_clear_error(&m.error);
+}
+
 static void remove_tmpdir(void) {
   g_autoptr(GDir) d = g_dir_open(tmpdir, 0, NULL);
   for (const char *n; d && (n = g_dir_read_name(d));) {
@@ -350,6 +444,8 @@ int main(int argc, char **argv) {
   g_test_add_func("/export/layouts", other_layouts);
   g_test_add_func("/export/cancelled", cancelled);
   g_test_add_func("/export/errors", errors);
+  g_test_add_func("/export/async-progress-in-order", async_progress_in_order);
+  g_test_add_func("/export/async-errors", async_errors);
   int rc = g_test_run();
   remove_tmpdir();
   g_free(db);

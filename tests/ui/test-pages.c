@@ -15,7 +15,6 @@
 #include "rs_json.h"
 #include "rs-recorder.h"
 #include "rs-replay-page.h"
-#include "rs-session-export.h"
 #include "rs-store.h"
 #include "rs_calib_json.h"
 #include "rs-window.h"
@@ -227,55 +226,6 @@ on_export_done (GObject *src, GAsyncResult *res, gpointer data)
   ExportResult *r = data;
   rs_replay_page_export_finish (RS_REPLAY_PAGE (src), res, &r->rows, &r->error);
   r->done = TRUE;
-}
-
-/* The export's progress reaches the caller on its own thread and in order,
- * also while that thread is busy elsewhere (not iterating its loop). */
-typedef struct {
-  GThread *caller;
-  guint calls, off_thread, backwards;
-  double last;
-} ProgressLog;
-
-static void
-log_progress (double fraction, guint64 rows, gpointer data)
-{
-  ProgressLog *l = data;
-  l->calls++;
-  if (g_thread_self () != l->caller)
-    l->off_thread++;
-  if (fraction < l->last)
-    l->backwards++;
-  l->last = fraction;
-}
-
-static void
-on_session_exported (GObject *src, GAsyncResult *res, gpointer data)
-{
-  ExportResult *r = data;
-  rs_session_export_finish (res, &r->rows, &r->error);
-  r->done = TRUE;
-}
-
-static void
-test_session_export_progress (void)
-{
-  g_autofree char *dir = g_path_get_dirname (db_path);
-  g_autofree char *csv = g_build_filename (dir, "progress.csv", NULL);
-  ProgressLog log = { g_thread_self (), 0, 0, 0, 0 };
-  ExportResult r = { 0 };
-  g_autoptr (GObject) owner = g_object_new (G_TYPE_OBJECT, NULL);
-  rs_session_export_async (owner, db_path, good_id, 0, 1e9, csv, NULL, log_progress, &log,
-                           on_session_exported, &r);
-  g_usleep (300 * 1000); /* busy: the export runs meanwhile */
-  g_assert_true (ui_test_wait_for (&r.done, 30000));
-  g_assert_no_error (r.error);
-  g_test_message ("%u progress calls, %u off the caller's thread, %u going back", log.calls,
-                  log.off_thread, log.backwards);
-  g_assert_cmpuint (log.calls, >, 10);
-  g_assert_cmpuint (log.off_thread, ==, 0);
-  g_assert_cmpuint (log.backwards, ==, 0);
-  g_assert_cmpfloat (log.last, ==, 1.0);
 }
 
 static void
@@ -839,7 +789,6 @@ main (int argc, char **argv)
   g_test_add_func ("/pages/replay-seek", test_replay_seek);
   g_test_add_func ("/pages/replay-delete-undo", test_replay_delete_undo);
   g_test_add_func ("/pages/replay-export-csv", test_replay_export_csv);
-  g_test_add_func ("/pages/session-export-progress", test_session_export_progress);
   g_test_add_func ("/pages/calib-gates-follow-fit", test_calib_gates_follow_fit);
   g_test_add_func ("/pages/calib-collect-live", test_calib_collect_live);
   g_test_add_func ("/pages/calib-accel-and-gyro", test_calib_accel_and_gyro);

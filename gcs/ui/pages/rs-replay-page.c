@@ -6,7 +6,7 @@
 #include "rs-banner.h"
 #include "rs-chart-toolbar.h"
 #include "rs-replay.h"
-#include "rs-session-export.h"
+#include "rs-export.h"
 #include "rs-session-list.h"
 #include "rs-store.h"
 
@@ -457,12 +457,12 @@ on_range_exported (GObject *src, GAsyncResult *res, gpointer data)
   GTask *outer = data;
   RsReplayPage *self = g_task_get_source_object (outer);
   GError *err = NULL;
-  guint64 rows = 0;
   g_clear_object (&self->export_cancel);
   if (self->paned)
     show_export_progress (self, FALSE);
-  if (rs_session_export_finish (res, &rows, &err))
-    g_task_return_int (outer, (gssize) MIN (rows, (guint64) G_MAXSSIZE));
+  RsExportSummary sum;
+  if (rs_export_finish (res, &sum, &err))
+    g_task_return_int (outer, (gssize) MIN (sum.rows, (guint64) G_MAXSSIZE));
   else
     g_task_return_error (outer, err);
   g_object_unref (outer);
@@ -492,9 +492,13 @@ rs_replay_page_export_range (RsReplayPage *self, double t0, double t1, const cha
   self->export_cancel = g_cancellable_new ();
   self->export_fraction = 0;
   show_export_progress (self, TRUE);
-  rs_session_export_async (self, self->db_path, self->session, t0, t1, csv_path,
-                           self->export_cancel, on_export_progress, self, on_range_exported,
-                           task);
+  RsExportOptions opts;
+  rs_export_options_init (&opts);
+  opts.from = MAX (t0, 0);
+  opts.to = t1;
+  /* the page lives as long as the task (its source), so as the progress */
+  rs_export_async (self->db_path, self->session, &opts, csv_path, on_export_progress, self,
+                   self->export_cancel, on_range_exported, task);
 }
 
 gboolean
