@@ -12,7 +12,16 @@ struct _RsChartToolbar {
   gboolean updating;
 };
 
-G_DEFINE_FINAL_TYPE (RsChartToolbar, rs_chart_toolbar, GTK_TYPE_WIDGET)
+static GtkBuildableIface *parent_buildable;
+
+static void rs_chart_toolbar_buildable_init (GtkBuildableIface *iface);
+
+G_DEFINE_FINAL_TYPE_WITH_CODE (RsChartToolbar, rs_chart_toolbar, GTK_TYPE_WIDGET,
+                               G_IMPLEMENT_INTERFACE (GTK_TYPE_BUILDABLE,
+                                                      rs_chart_toolbar_buildable_init))
+
+enum { PROP_0, PROP_AXIS, N_PROPS };
+static GParamSpec *props[N_PROPS];
 
 static const double spans[] = { 5, 10, 30, 60, 120, 300, 600, 1800 };
 static const char *const span_names[] = { "5 s", "10 s", "30 s", "1 min", "2 min", "5 min",
@@ -48,7 +57,7 @@ on_follow (GObject *axis, GParamSpec *ps, RsChartToolbar *self)
 static void
 on_pause_toggled (GtkToggleButton *b, RsChartToolbar *self)
 {
-  if (self->updating)
+  if (self->updating || !self->axis)
     return;
   gboolean paused = gtk_toggle_button_get_active (b);
   if (paused)
@@ -64,7 +73,7 @@ on_pause_toggled (GtkToggleButton *b, RsChartToolbar *self)
 static void
 on_window_selected (GObject *dd, GParamSpec *ps, RsChartToolbar *self)
 {
-  if (self->updating)
+  if (self->updating || !self->axis)
     return;
   guint i = gtk_drop_down_get_selected (GTK_DROP_DOWN (dd));
   if (i < G_N_ELEMENTS (spans))
@@ -145,10 +154,57 @@ rs_chart_toolbar_dispose (GObject *obj)
   G_OBJECT_CLASS (rs_chart_toolbar_parent_class)->dispose (obj);
 }
 
+/* A .ui's <child> of the bar goes at its end, as rs_chart_toolbar_append. */
+static void
+rs_chart_toolbar_add_child (GtkBuildable *buildable, GtkBuilder *builder, GObject *child,
+                            const char *type)
+{
+  if (GTK_IS_WIDGET (child) && !type)
+    rs_chart_toolbar_append (RS_CHART_TOOLBAR (buildable), GTK_WIDGET (child));
+  else
+    parent_buildable->add_child (buildable, builder, child, type);
+}
+
+static void
+rs_chart_toolbar_buildable_init (GtkBuildableIface *iface)
+{
+  parent_buildable = g_type_interface_peek_parent (iface);
+  iface->add_child = rs_chart_toolbar_add_child;
+}
+
+static void
+rs_chart_toolbar_get_property (GObject *obj, guint id, GValue *value, GParamSpec *pspec)
+{
+  RsChartToolbar *self = RS_CHART_TOOLBAR (obj);
+  switch (id)
+    {
+    case PROP_AXIS: g_value_set_object (value, self->axis); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
+    }
+}
+
+static void
+rs_chart_toolbar_set_property (GObject *obj, guint id, const GValue *value, GParamSpec *pspec)
+{
+  RsChartToolbar *self = RS_CHART_TOOLBAR (obj);
+  switch (id)
+    {
+    case PROP_AXIS: rs_chart_toolbar_set_axis (self, g_value_get_object (value)); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
+    }
+}
+
 static void
 rs_chart_toolbar_class_init (RsChartToolbarClass *klass)
 {
-  G_OBJECT_CLASS (klass)->dispose = rs_chart_toolbar_dispose;
+  GObjectClass *oc = G_OBJECT_CLASS (klass);
+  oc->dispose = rs_chart_toolbar_dispose;
+  oc->get_property = rs_chart_toolbar_get_property;
+  oc->set_property = rs_chart_toolbar_set_property;
+  props[PROP_AXIS] = g_param_spec_object ("axis", NULL, NULL, RS_TYPE_TIME_AXIS,
+                                          G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY
+                                            | G_PARAM_STATIC_STRINGS);
+  g_object_class_install_properties (oc, N_PROPS, props);
   gtk_widget_class_set_layout_manager_type (GTK_WIDGET_CLASS (klass), GTK_TYPE_BIN_LAYOUT);
   gtk_widget_class_set_css_name (GTK_WIDGET_CLASS (klass), "rs-chart-toolbar");
 }
@@ -191,12 +247,28 @@ rs_chart_toolbar_init (RsChartToolbar *self)
 GtkWidget *
 rs_chart_toolbar_new (RsTimeAxis *axis)
 {
-  RsChartToolbar *self = g_object_new (RS_TYPE_CHART_TOOLBAR, NULL);
-  self->axis = g_object_ref (axis);
-  self->follow_handler = g_signal_connect (axis, "notify::follow", G_CALLBACK (on_follow), self);
-  g_signal_connect_object (axis, "notify::span", G_CALLBACK (on_follow), self, 0);
-  sync_pause (self);
-  return GTK_WIDGET (self);
+  return g_object_new (RS_TYPE_CHART_TOOLBAR, "axis", axis, NULL);
+}
+
+void
+rs_chart_toolbar_set_axis (RsChartToolbar *self, RsTimeAxis *axis)
+{
+  g_return_if_fail (RS_IS_CHART_TOOLBAR (self));
+  if (self->axis == axis)
+    return;
+  if (self->axis)
+    {
+      g_clear_signal_handler (&self->follow_handler, self->axis);
+      g_signal_handlers_disconnect_by_data (self->axis, self);
+    }
+  g_set_object (&self->axis, axis);
+  if (axis)
+    {
+      self->follow_handler = g_signal_connect (axis, "notify::follow", G_CALLBACK (on_follow), self);
+      g_signal_connect_object (axis, "notify::span", G_CALLBACK (on_follow), self, 0);
+      sync_pause (self);
+    }
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_AXIS]);
 }
 
 void

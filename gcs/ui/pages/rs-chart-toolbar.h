@@ -15,6 +15,9 @@ G_BEGIN_DECLS
 G_DECLARE_FINAL_TYPE (RsChartToolbar, rs_chart_toolbar, RS, CHART_TOOLBAR, GtkWidget)
 
 GtkWidget *rs_chart_toolbar_new (RsTimeAxis *axis);
+/* The axis it works on (property "axis"; in a .ui, set it in code: the
+ * view that owns the axis makes it). Its <child> widgets go at the end. */
+void       rs_chart_toolbar_set_axis (RsChartToolbar *self, RsTimeAxis *axis);
 /* Charts the "Save as PNG" menu offers. */
 void       rs_chart_toolbar_add_chart (RsChartToolbar *self, RsStripChart *chart);
 /* Extra widgets at the end of the bar. */

@@ -22,16 +22,8 @@ rs_live_page_dispose (GObject *obj)
   RsLivePage *self = RS_LIVE_PAGE (obj);
   g_clear_handle_id (&self->rig_timer, g_source_remove);
   g_clear_pointer (&self->rig_text, g_free);
-  g_clear_pointer (&self->box, gtk_widget_unparent);
+  gtk_widget_dispose_template (GTK_WIDGET (self), RS_TYPE_LIVE_PAGE);
   G_OBJECT_CLASS (rs_live_page_parent_class)->dispose (obj);
-}
-
-static void
-rs_live_page_class_init (RsLivePageClass *klass)
-{
-  G_OBJECT_CLASS (klass)->dispose = rs_live_page_dispose;
-  gtk_widget_class_set_layout_manager_type (GTK_WIDGET_CLASS (klass), GTK_TYPE_BIN_LAYOUT);
-  gtk_widget_class_set_css_name (GTK_WIDGET_CLASS (klass), "rs-live-page");
 }
 
 static void
@@ -41,44 +33,32 @@ on_calib_toggled (GtkToggleButton *b, RsLivePage *self)
 }
 
 static void
+rs_live_page_class_init (RsLivePageClass *klass)
+{
+  GtkWidgetClass *wc = GTK_WIDGET_CLASS (klass);
+  G_OBJECT_CLASS (klass)->dispose = rs_live_page_dispose;
+  gtk_widget_class_set_layout_manager_type (wc, GTK_TYPE_BIN_LAYOUT);
+  gtk_widget_class_set_css_name (wc, "rs-live-page");
+  g_type_ensure (RS_TYPE_CHART_TOOLBAR);
+  g_type_ensure (RS_TYPE_TELEMETRY_VIEW);
+  gtk_widget_class_set_template_from_resource (wc, "/io/github/rigscope/Rigscope/ui/rs-live-page.ui");
+#define CHILD(n) gtk_widget_class_bind_template_child (wc, RsLivePage, n)
+  CHILD (box); CHILD (toolbar); CHILD (view); CHILD (rig_label); CHILD (text_label);
+  CHILD (calib_label); CHILD (calib_toggle);
+#undef CHILD
+  gtk_widget_class_bind_template_callback (wc, on_calib_toggled);
+}
+
+static void
 rs_live_page_init (RsLivePage *self)
 {
-  self->box = gtk_box_new (GTK_ORIENTATION_VERTICAL, 0);
-  self->view = RS_TELEMETRY_VIEW (rs_telemetry_view_new ());
-  gtk_widget_set_vexpand (GTK_WIDGET (self->view), TRUE);
-  self->toolbar = RS_CHART_TOOLBAR (rs_chart_toolbar_new (rs_telemetry_view_get_axis (self->view)));
+  gtk_widget_init_template (GTK_WIDGET (self));
+  rs_chart_toolbar_set_axis (self->toolbar, rs_telemetry_view_get_axis (self->view));
   for (guint i = 0; i < RS_N_CHARTS; i++)
     rs_chart_toolbar_add_chart (self->toolbar, rs_telemetry_view_get_chart (self->view, i));
-  /* what the views are corrected with, and whether the charts are too */
-  self->calib_toggle = gtk_toggle_button_new_with_label ("Calibrated");
   gtk_toggle_button_set_active (GTK_TOGGLE_BUTTON (self->calib_toggle),
                                 rs_telemetry_view_get_calibrated_charts (self->view));
-  gtk_widget_set_tooltip_text (self->calib_toggle,
-                               "Charts show new samples with the active calibrations applied "
-                               "(the attitude and the compass always use them)");
-  g_signal_connect (self->calib_toggle, "toggled", G_CALLBACK (on_calib_toggled), self);
-  rs_chart_toolbar_append (self->toolbar, self->calib_toggle);
-  self->calib_label = gtk_label_new (NULL);
-  gtk_widget_add_css_class (self->calib_label, "dim-label");
-  gtk_label_set_ellipsize (GTK_LABEL (self->calib_label), PANGO_ELLIPSIZE_END);
-  rs_chart_toolbar_append (self->toolbar, self->calib_label);
   rs_live_page_set_calibration_text (self, "Calibrations: none", FALSE);
-  self->rig_label = gtk_label_new ("No rig connected");
-  gtk_widget_add_css_class (self->rig_label, "dim-label");
-  gtk_widget_set_hexpand (self->rig_label, TRUE);
-  gtk_label_set_xalign (GTK_LABEL (self->rig_label), 1);
-  gtk_label_set_ellipsize (GTK_LABEL (self->rig_label), PANGO_ELLIPSIZE_END);
-  rs_chart_toolbar_append (self->toolbar, self->rig_label);
-  self->text_label = gtk_label_new (NULL);
-  gtk_label_set_xalign (GTK_LABEL (self->text_label), 0);
-  gtk_label_set_ellipsize (GTK_LABEL (self->text_label), PANGO_ELLIPSIZE_END);
-  gtk_widget_add_css_class (self->text_label, "rs-rig-text");
-  gtk_widget_set_margin_start (self->text_label, 8);
-  gtk_widget_set_visible (self->text_label, FALSE);
-  gtk_box_append (GTK_BOX (self->box), GTK_WIDGET (self->toolbar));
-  gtk_box_append (GTK_BOX (self->box), self->text_label);
-  gtk_box_append (GTK_BOX (self->box), GTK_WIDGET (self->view));
-  gtk_widget_set_parent (self->box, GTK_WIDGET (self));
 }
 
 GtkWidget *
