@@ -45,7 +45,7 @@ typedef struct {
 
 struct _RsModelPage {
   GtkWidget parent_instance;
-  GtkWidget *box, *session_spin, *estimator, *truth_label, *status, *table;
+  GtkWidget *box, *session_spin, *estimator, *truth_label, *status, *table, *charts;
   GtkWidget *progress, *cancel;
   RsBanner *banner;
   RsStripChart *chart[3];
@@ -444,7 +444,8 @@ static void
 rs_model_page_dispose (GObject *obj)
 {
   RsModelPage *self = RS_MODEL_PAGE (obj);
-  g_clear_pointer (&self->box, gtk_widget_unparent);
+  gtk_widget_dispose_template (GTK_WIDGET (self), RS_TYPE_MODEL_PAGE);
+  self->box = NULL;
   self->disposed = TRUE;
   if (self->run_cancel)
     g_cancellable_cancel (self->run_cancel);
@@ -484,58 +485,35 @@ rs_model_page_class_init (RsModelPageClass *klass)
   props[PROP_RUNNING] = g_param_spec_boolean ("running", NULL, NULL, FALSE,
                                               G_PARAM_READABLE | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (G_OBJECT_CLASS (klass), N_PROPS, props);
-  gtk_widget_class_set_layout_manager_type (GTK_WIDGET_CLASS (klass), GTK_TYPE_BIN_LAYOUT);
-  gtk_widget_class_set_css_name (GTK_WIDGET_CLASS (klass), "rs-model-page");
+  GtkWidgetClass *wc = GTK_WIDGET_CLASS (klass);
+  gtk_widget_class_set_layout_manager_type (wc, GTK_TYPE_BIN_LAYOUT);
+  gtk_widget_class_set_css_name (wc, "rs-model-page");
+  g_type_ensure (RS_TYPE_BANNER);
+  gtk_widget_class_set_template_from_resource (wc, "/io/github/rigscope/Rigscope/ui/rs-model-page.ui");
+#define CHILD(n) gtk_widget_class_bind_template_child (wc, RsModelPage, n)
+  CHILD (box); CHILD (banner); CHILD (session_spin); CHILD (estimator); CHILD (truth_label);
+  CHILD (progress); CHILD (cancel); CHILD (status); CHILD (charts); CHILD (table);
+#undef CHILD
+  gtk_widget_class_bind_template_callback (wc, on_load);
+  gtk_widget_class_bind_template_callback (wc, on_truth);
+  gtk_widget_class_bind_template_callback (wc, on_cancel);
 }
 
 static void
 rs_model_page_init (RsModelPage *self)
 {
-  self->box = gtk_box_new (GTK_ORIENTATION_VERTICAL, 4);
-  self->banner = RS_BANNER (rs_banner_new ());
-  GtkWidget *bar = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 8);
-  gtk_widget_set_margin_start (bar, 8);
-  gtk_widget_set_margin_end (bar, 8);
-  gtk_widget_set_margin_top (bar, 6);
-  gtk_box_append (GTK_BOX (bar), gtk_label_new ("Session"));
-  self->session_spin = gtk_spin_button_new_with_range (1, 1e6, 1);
-  gtk_box_append (GTK_BOX (bar), self->session_spin);
-  GtkWidget *load = gtk_button_new_with_label ("Run");
-  g_signal_connect (load, "clicked", G_CALLBACK (on_load), self);
-  gtk_box_append (GTK_BOX (bar), load);
-  gtk_box_append (GTK_BOX (bar), gtk_label_new ("Estimator"));
+  gtk_widget_init_template (GTK_WIDGET (self));
   const char *names[RS_EST_COUNT + 1];
   for (int k = 0; k < RS_EST_COUNT; k++)
     names[k] = rs_est_name (k);
   names[RS_EST_COUNT] = NULL;
-  self->estimator = gtk_drop_down_new_from_strings (names);
+  g_autoptr (GtkStringList) estimators = gtk_string_list_new (names);
+  gtk_drop_down_set_model (GTK_DROP_DOWN (self->estimator), G_LIST_MODEL (estimators));
   gtk_drop_down_set_selected (GTK_DROP_DOWN (self->estimator), RS_EST_ROBUST);
   g_signal_connect (self->estimator, "notify::selected", G_CALLBACK (on_estimator), self);
-  gtk_box_append (GTK_BOX (bar), self->estimator);
-  GtkWidget *truth = gtk_button_new_with_label ("Truth CSV…");
-  gtk_widget_set_tooltip_text (truth, "For emulated sessions: the file rig-sim --truth wrote");
-  g_signal_connect (truth, "clicked", G_CALLBACK (on_truth), self);
-  gtk_box_append (GTK_BOX (bar), truth);
-  self->truth_label = gtk_label_new ("no truth");
-  gtk_widget_add_css_class (self->truth_label, "dim-label");
-  gtk_box_append (GTK_BOX (bar), self->truth_label);
-  self->progress = gtk_progress_bar_new ();
-  gtk_widget_set_valign (self->progress, GTK_ALIGN_CENTER);
-  gtk_widget_set_visible (self->progress, FALSE);
-  gtk_box_append (GTK_BOX (bar), self->progress);
-  self->cancel = gtk_button_new_with_label ("Cancel");
-  gtk_widget_set_visible (self->cancel, FALSE);
-  g_signal_connect (self->cancel, "clicked", G_CALLBACK (on_cancel), self);
-  gtk_box_append (GTK_BOX (bar), self->cancel);
-  self->status = gtk_label_new ("Choose a session and press Run");
-  gtk_label_set_wrap (GTK_LABEL (self->status), TRUE);
-  gtk_label_set_xalign (GTK_LABEL (self->status), 0);
-  gtk_widget_set_hexpand (self->status, TRUE);
-  gtk_box_append (GTK_BOX (bar), self->status);
 
   self->axis = rs_time_axis_new (60);
   rs_time_axis_set_follow (self->axis, FALSE);
-  GtkWidget *charts = gtk_box_new (GTK_ORIENTATION_VERTICAL, 2);
   static const char *const titles[] = { "Roll", "Pitch", "Yaw" };
   for (int i = 0; i < 3; i++)
     {
@@ -547,18 +525,8 @@ rs_model_page_init (RsModelPage *self)
       rs_strip_chart_add_series (self->chart[i], "model", 2);
       rs_strip_chart_set_min_span (self->chart[i], 10 * G_PI / 180);
       gtk_widget_set_vexpand (GTK_WIDGET (self->chart[i]), TRUE);
-      gtk_box_append (GTK_BOX (charts), GTK_WIDGET (self->chart[i]));
+      gtk_box_append (GTK_BOX (self->charts), GTK_WIDGET (self->chart[i]));
     }
-  self->table = gtk_grid_new ();
-  gtk_grid_set_column_spacing (GTK_GRID (self->table), 18);
-  gtk_widget_set_margin_start (self->table, 12);
-  gtk_widget_set_margin_bottom (self->table, 8);
-  gtk_box_append (GTK_BOX (self->box), GTK_WIDGET (self->banner));
-  gtk_box_append (GTK_BOX (self->box), bar);
-  gtk_widget_set_vexpand (charts, TRUE);
-  gtk_box_append (GTK_BOX (self->box), charts);
-  gtk_box_append (GTK_BOX (self->box), self->table);
-  gtk_widget_set_parent (self->box, GTK_WIDGET (self));
   show_table (self);
 }
 
