@@ -378,7 +378,8 @@ rs_airframe_page_dispose (GObject *obj)
   RsAirframePage *self = RS_AIRFRAME_PAGE (obj);
   if (self->box)
     clear_cards (self);
-  g_clear_pointer (&self->box, gtk_widget_unparent);
+  gtk_widget_dispose_template (GTK_WIDGET (self), RS_TYPE_AIRFRAME_PAGE);
+  self->box = NULL;
   rs_af_fit_runs_clear (self->runs, self->n_runs);
   self->n_runs = 0;
   if (self->have_log)
@@ -391,129 +392,29 @@ rs_airframe_page_dispose (GObject *obj)
 static void
 rs_airframe_page_class_init (RsAirframePageClass *klass)
 {
+  GtkWidgetClass *wc = GTK_WIDGET_CLASS (klass);
   G_OBJECT_CLASS (klass)->dispose = rs_airframe_page_dispose;
-  gtk_widget_class_set_layout_manager_type (GTK_WIDGET_CLASS (klass), GTK_TYPE_BIN_LAYOUT);
-  gtk_widget_class_set_css_name (GTK_WIDGET_CLASS (klass), "rs-airframe-page");
-}
-
-static GtkWidget *
-bar (void)
-{
-  GtkWidget *b = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 6);
-  gtk_widget_set_margin_start (b, 8);
-  gtk_widget_set_margin_end (b, 8);
-  gtk_widget_set_margin_top (b, 6);
-  gtk_widget_set_margin_bottom (b, 4);
-  return b;
-}
-
-static GtkWidget *
-button (const char *label, const char *tip, GCallback cb, gpointer data)
-{
-  GtkWidget *b = gtk_button_new_with_mnemonic (label);
-  gtk_widget_set_tooltip_text (b, tip);
-  g_signal_connect (b, "clicked", cb, data);
-  return b;
-}
-
-static GtkWidget *
-window_entry (const char *tip)
-{
-  GtkWidget *e = gtk_entry_new ();
-  gtk_entry_set_placeholder_text (GTK_ENTRY (e), "auto");
-  gtk_editable_set_width_chars (GTK_EDITABLE (e), 6);
-  gtk_editable_set_max_width_chars (GTK_EDITABLE (e), 6);
-  gtk_widget_set_tooltip_text (e, tip);
-  return e;
+  gtk_widget_class_set_layout_manager_type (wc, GTK_TYPE_BIN_LAYOUT);
+  gtk_widget_class_set_css_name (wc, "rs-airframe-page");
+  g_type_ensure (RS_TYPE_BANNER);
+  gtk_widget_class_set_template_from_resource (wc, "/io/github/rigscope/Rigscope/ui/rs-airframe-page.ui");
+#define CHILD(n) gtk_widget_class_bind_template_child (wc, RsAirframePage, n)
+  CHILD (box); CHILD (banner); CHILD (log_label); CHILD (low_entry); CHILD (high_entry);
+  CHILD (unit_label); CHILD (quadratic_check); CHILD (cards); CHILD (empty);
+  CHILD (parts_label); CHILD (save_button); CHILD (summary);
+#undef CHILD
+  gtk_widget_class_bind_template_callback (wc, on_open_log);
+  gtk_widget_class_bind_template_callback (wc, on_window_changed);
+  gtk_widget_class_bind_template_callback (wc, on_quadratic);
+  gtk_widget_class_bind_template_callback (wc, on_open_parts);
+  gtk_widget_class_bind_template_callback (wc, on_save);
 }
 
 static void
 rs_airframe_page_init (RsAirframePage *self)
 {
   self->low = self->high = NAN;
-  self->box = gtk_box_new (GTK_ORIENTATION_VERTICAL, 0);
-  self->banner = RS_BANNER (rs_banner_new ());
-
-  GtkWidget *top = bar ();
-  gtk_box_append (GTK_BOX (top), button ("_Open Motor Test…", "A motor-test log: t, throttle "
-                                         "(0..1, % or µs), rpm or omega, thrust, torque",
-                                         G_CALLBACK (on_open_log), self));
-  self->log_label = gtk_label_new ("No motor-test log");
-  gtk_label_set_ellipsize (GTK_LABEL (self->log_label), PANGO_ELLIPSIZE_MIDDLE);
-  gtk_widget_set_hexpand (self->log_label, TRUE);
-  gtk_label_set_xalign (GTK_LABEL (self->log_label), 0);
-  gtk_box_append (GTK_BOX (top), self->log_label);
-  gtk_box_append (GTK_BOX (top), gtk_label_new ("Throttle window"));
-  self->low_entry = window_entry ("Lowest throttle the steady fits use, in the log's unit "
-                                  "(Enter fits again; empty: the lowest level)");
-  self->high_entry = window_entry ("Highest throttle the steady fits use, in the log's unit "
-                                   "(Enter fits again; empty: the highest level)");
-  g_signal_connect (self->low_entry, "activate", G_CALLBACK (on_window_changed), self);
-  g_signal_connect (self->high_entry, "activate", G_CALLBACK (on_window_changed), self);
-  gtk_box_append (GTK_BOX (top), self->low_entry);
-  gtk_box_append (GTK_BOX (top), gtk_label_new ("–"));
-  gtk_box_append (GTK_BOX (top), self->high_entry);
-  self->unit_label = gtk_label_new (NULL);
-  gtk_box_append (GTK_BOX (top), self->unit_label);
-  self->quadratic_check = gtk_check_button_new_with_label ("Duty curves (seed 004)");
-  gtk_widget_set_tooltip_text (self->quadratic_check, "Also fit speed and thrust as a u² + b u + c of "
-                               "the throttle as logged");
-  g_signal_connect (self->quadratic_check, "toggled", G_CALLBACK (on_quadratic), self);
-  gtk_box_append (GTK_BOX (top), self->quadratic_check);
-
-  self->cards = gtk_grid_new ();
-  gtk_grid_set_column_homogeneous (GTK_GRID (self->cards), TRUE);
-  gtk_grid_set_row_spacing (GTK_GRID (self->cards), 8);
-  gtk_grid_set_column_spacing (GTK_GRID (self->cards), 8);
-  gtk_widget_set_margin_start (self->cards, 8);
-  gtk_widget_set_margin_end (self->cards, 8);
-  self->empty = gtk_label_new ("Open a motor-test log: the fits of seed 003's analyser (speed, "
-                               "thrust, torque, the rotor's time constant) appear here, each "
-                               "over the data points it was fitted to.");
-  gtk_label_set_wrap (GTK_LABEL (self->empty), TRUE);
-  gtk_widget_add_css_class (self->empty, "dim-label");
-  gtk_widget_set_margin_top (self->empty, 40);
-  GtkWidget *content = gtk_box_new (GTK_ORIENTATION_VERTICAL, 0);
-  gtk_box_append (GTK_BOX (content), self->empty);
-  gtk_box_append (GTK_BOX (content), self->cards);
-  GtkWidget *scroll = gtk_scrolled_window_new ();
-  gtk_scrolled_window_set_policy (GTK_SCROLLED_WINDOW (scroll), GTK_POLICY_NEVER,
-                                  GTK_POLICY_AUTOMATIC);
-  gtk_scrolled_window_set_child (GTK_SCROLLED_WINDOW (scroll), content);
-  gtk_widget_set_vexpand (scroll, TRUE);
-
-  GtkWidget *af = bar ();
-  GtkWidget *heading = gtk_label_new ("Airframe");
-  gtk_widget_add_css_class (heading, "heading");
-  gtk_box_append (GTK_BOX (af), heading);
-  gtk_box_append (GTK_BOX (af), button ("Open _Parts…", "The parts file: motors, ESCs, hub, arms "
-                                        "(mass and sizes), plus or X frame; SI or g/cm",
-                                        G_CALLBACK (on_open_parts), self));
-  self->parts_label = gtk_label_new ("no parts file");
-  gtk_widget_add_css_class (self->parts_label, "dim-label");
-  gtk_widget_set_hexpand (self->parts_label, TRUE);
-  gtk_label_set_xalign (GTK_LABEL (self->parts_label), 0);
-  gtk_box_append (GTK_BOX (af), self->parts_label);
-  self->save_button = button ("_Save Airframe…", "The airframe JSON that 'rigscope-cli model "
-                              "--airframe' and rig-sim's flight scenario load",
-                              G_CALLBACK (on_save), self);
-  gtk_widget_add_css_class (self->save_button, "suggested-action");
-  gtk_box_append (GTK_BOX (af), self->save_button);
-  self->summary = gtk_label_new (NULL);
-  gtk_label_set_wrap (GTK_LABEL (self->summary), TRUE);
-  gtk_label_set_selectable (GTK_LABEL (self->summary), TRUE);
-  gtk_label_set_xalign (GTK_LABEL (self->summary), 0);
-  gtk_widget_set_margin_start (self->summary, 8);
-  gtk_widget_set_margin_end (self->summary, 8);
-  gtk_widget_set_margin_bottom (self->summary, 8);
-
-  gtk_box_append (GTK_BOX (self->box), GTK_WIDGET (self->banner));
-  gtk_box_append (GTK_BOX (self->box), top);
-  gtk_box_append (GTK_BOX (self->box), scroll);
-  gtk_box_append (GTK_BOX (self->box), gtk_separator_new (GTK_ORIENTATION_HORIZONTAL));
-  gtk_box_append (GTK_BOX (self->box), af);
-  gtk_box_append (GTK_BOX (self->box), self->summary);
-  gtk_widget_set_parent (self->box, GTK_WIDGET (self));
+  gtk_widget_init_template (GTK_WIDGET (self));
   build_airframe (self);
 }
 
