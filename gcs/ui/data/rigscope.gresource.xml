@@ -9,6 +9,7 @@
     <file>ui/rs-live-page.ui</file>
     <file>ui/rs-model-page.ui</file>
     <file>ui/rs-airframe-page.ui</file>
+    <file>ui/rs-replay-page.ui</file>
     <file>gtk/help-overlay.ui</file>
     <file alias="icons/scalable/apps/io.github.rigscope.Rigscope.svg">io.github.rigscope.Rigscope.svg</file>
   </gresource>

@@ -11,8 +11,6 @@
 #include "rs-store.h"
 
 static const double speeds[] = { 0.1, 0.25, 0.5, 1, 2, 5, 10, 20, 50 };
-static const char *const speed_names[] = { "0.1×", "0.25×", "0.5×", "1×", "2×", "5×", "10×",
-                                           "20×", "50×", NULL };
 #define SPEED_1X 3
 
 struct _RsReplayPage {
@@ -623,7 +621,7 @@ rs_replay_page_dispose (GObject *obj)
   close_replay (self);
   rs_replay_page_cancel_export (self);
   g_clear_object (&self->store);
-  g_clear_pointer (&self->paned, gtk_widget_unparent);
+  gtk_widget_dispose_template (GTK_WIDGET (self), RS_TYPE_REPLAY_PAGE); /* paned NULL: disposed */
   g_clear_pointer (&self->db_path, g_free);
   G_OBJECT_CLASS (rs_replay_page_parent_class)->dispose (obj);
 }
@@ -631,106 +629,39 @@ rs_replay_page_dispose (GObject *obj)
 static void
 rs_replay_page_class_init (RsReplayPageClass *klass)
 {
+  GtkWidgetClass *wc = GTK_WIDGET_CLASS (klass);
   G_OBJECT_CLASS (klass)->dispose = rs_replay_page_dispose;
-  gtk_widget_class_set_layout_manager_type (GTK_WIDGET_CLASS (klass), GTK_TYPE_BIN_LAYOUT);
-  gtk_widget_class_set_css_name (GTK_WIDGET_CLASS (klass), "rs-replay-page");
-}
-
-static GtkWidget *
-icon_button (const char *icon, const char *tip, GCallback cb, gpointer data)
-{
-  GtkWidget *b = gtk_button_new_from_icon_name (icon);
-  gtk_widget_set_tooltip_text (b, tip);
-  g_signal_connect (b, "clicked", cb, data);
-  return b;
+  gtk_widget_class_set_layout_manager_type (wc, GTK_TYPE_BIN_LAYOUT);
+  gtk_widget_class_set_css_name (wc, "rs-replay-page");
+  g_type_ensure (RS_TYPE_SESSION_LIST);
+  g_type_ensure (RS_TYPE_BANNER);
+  g_type_ensure (RS_TYPE_CHART_TOOLBAR);
+  g_type_ensure (RS_TYPE_TELEMETRY_VIEW);
+  gtk_widget_class_set_template_from_resource (wc, "/io/github/rigscope/Rigscope/ui/rs-replay-page.ui");
+#define CHILD(n) gtk_widget_class_bind_template_child (wc, RsReplayPage, n)
+  CHILD (paned); CHILD (sessions); CHILD (banner); CHILD (toolbar); CHILD (play); CHILD (back);
+  CHILD (fwd); CHILD (speed); CHILD (scale); CHILD (pos_label); CHILD (export_button);
+  CHILD (title); CHILD (notes); CHILD (delete_button); CHILD (export_box); CHILD (export_bar);
+  CHILD (view);
+#undef CHILD
+#define CALLBACK(n) gtk_widget_class_bind_template_callback (wc, n)
+  CALLBACK (on_session_activated); CALLBACK (on_session_removed); CALLBACK (on_back_clicked);
+  CALLBACK (on_play_clicked); CALLBACK (on_fwd_clicked); CALLBACK (on_export_clicked);
+  CALLBACK (on_delete_clicked); CALLBACK (on_export_cancel_clicked); CALLBACK (on_notes_activate);
+#undef CALLBACK
 }
 
 static void
 rs_replay_page_init (RsReplayPage *self)
 {
-  self->sessions = RS_SESSION_LIST (rs_session_list_new ());
-  g_signal_connect (self->sessions, "activated", G_CALLBACK (on_session_activated), self);
-  g_signal_connect (self->sessions, "removed", G_CALLBACK (on_session_removed), self);
-  gtk_widget_set_size_request (GTK_WIDGET (self->sessions), -1, 120);
-
-  self->view = RS_TELEMETRY_VIEW (rs_telemetry_view_new ());
-  gtk_widget_set_vexpand (GTK_WIDGET (self->view), TRUE);
-  self->banner = RS_BANNER (rs_banner_new ());
-
-  GtkWidget *bar = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 6);
-  gtk_widget_set_margin_start (bar, 6);
-  gtk_widget_set_margin_end (bar, 6);
-  gtk_widget_set_margin_top (bar, 4);
-  self->title = gtk_label_new ("Choose a session above");
-  gtk_widget_add_css_class (self->title, "heading");
-  self->back = icon_button ("media-seek-backward-symbolic", "One sample back (Ctrl+[)",
-                            G_CALLBACK (on_back_clicked), self);
-  self->play = icon_button ("media-playback-start-symbolic", "Play (Ctrl+P)",
-                            G_CALLBACK (on_play_clicked), self);
-  self->fwd = icon_button ("media-seek-forward-symbolic", "One sample forward (Ctrl+])",
-                           G_CALLBACK (on_fwd_clicked), self);
-  self->speed = gtk_drop_down_new_from_strings (speed_names);
+  gtk_widget_init_template (GTK_WIDGET (self));
   gtk_drop_down_set_selected (GTK_DROP_DOWN (self->speed), SPEED_1X);
-  gtk_widget_set_tooltip_text (self->speed, "Replay speed");
   g_signal_connect (self->speed, "notify::selected", G_CALLBACK (on_speed), self);
-  self->scale = gtk_scale_new_with_range (GTK_ORIENTATION_HORIZONTAL, 0, 1, 0.1);
-  gtk_scale_set_draw_value (GTK_SCALE (self->scale), TRUE);
-  gtk_scale_set_value_pos (GTK_SCALE (self->scale), GTK_POS_TOP);
   gtk_scale_set_format_value_func (GTK_SCALE (self->scale), scale_format, NULL, NULL);
-  gtk_widget_set_hexpand (self->scale, TRUE);
-  gtk_widget_set_tooltip_text (self->scale, "Timeline: drag to seek");
   g_signal_connect (self->scale, "value-changed", G_CALLBACK (on_scale_changed), self);
-  self->pos_label = gtk_label_new ("0:00.0 / 0:00.0");
-  gtk_widget_add_css_class (self->pos_label, "numeric");
-  self->export_button = icon_button ("document-send-symbolic",
-                                     "Export the visible range to CSV (Ctrl+E)",
-                                     G_CALLBACK (on_export_clicked), self);
-  gtk_box_append (GTK_BOX (bar), self->title);
-  gtk_box_append (GTK_BOX (bar), self->back);
-  gtk_box_append (GTK_BOX (bar), self->play);
-  gtk_box_append (GTK_BOX (bar), self->fwd);
-  gtk_box_append (GTK_BOX (bar), self->speed);
-  gtk_box_append (GTK_BOX (bar), self->scale);
-  gtk_box_append (GTK_BOX (bar), self->pos_label);
-  gtk_box_append (GTK_BOX (bar), self->export_button);
-  self->delete_button = icon_button ("user-trash-symbolic",
-                                     "Delete this session from the library (Delete in the list; "
-                                     "Undo brings it back for 10 s)",
-                                     G_CALLBACK (on_delete_clicked), self);
-  gtk_box_append (GTK_BOX (bar), self->delete_button);
-  self->export_box = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 4);
-  self->export_bar = gtk_progress_bar_new ();
-  gtk_progress_bar_set_show_text (GTK_PROGRESS_BAR (self->export_bar), TRUE);
-  gtk_widget_set_valign (self->export_bar, GTK_ALIGN_CENTER);
-  gtk_widget_set_size_request (self->export_bar, 200, -1);
-  gtk_box_append (GTK_BOX (self->export_box), self->export_bar);
-  gtk_box_append (GTK_BOX (self->export_box),
-                  icon_button ("process-stop-symbolic", "Cancel the export (the file is not written)",
-                               G_CALLBACK (on_export_cancel_clicked), self));
-  gtk_widget_set_visible (self->export_box, FALSE);
-  gtk_box_append (GTK_BOX (bar), self->export_box);
-  self->notes = gtk_entry_new ();
-  gtk_entry_set_placeholder_text (GTK_ENTRY (self->notes), "Notes (Enter saves)");
-  gtk_widget_set_tooltip_text (self->notes, "The session's notes: type and press Enter to save them");
-  g_signal_connect (self->notes, "activate", G_CALLBACK (on_notes_activate), self);
-  gtk_box_append (GTK_BOX (bar), self->notes);
-
-  self->toolbar = RS_CHART_TOOLBAR (rs_chart_toolbar_new (rs_telemetry_view_get_axis (self->view)));
+  rs_chart_toolbar_set_axis (self->toolbar, rs_telemetry_view_get_axis (self->view));
   for (guint i = 0; i < RS_N_CHARTS; i++)
     rs_chart_toolbar_add_chart (self->toolbar, rs_telemetry_view_get_chart (self->view, i));
-
-  GtkWidget *lower = gtk_box_new (GTK_ORIENTATION_VERTICAL, 0);
-  gtk_box_append (GTK_BOX (lower), GTK_WIDGET (self->banner));
-  gtk_box_append (GTK_BOX (lower), bar);
-  gtk_box_append (GTK_BOX (lower), GTK_WIDGET (self->toolbar));
-  gtk_box_append (GTK_BOX (lower), GTK_WIDGET (self->view));
-
-  self->paned = gtk_paned_new (GTK_ORIENTATION_VERTICAL);
-  gtk_paned_set_start_child (GTK_PANED (self->paned), GTK_WIDGET (self->sessions));
-  gtk_paned_set_end_child (GTK_PANED (self->paned), lower);
-  gtk_paned_set_position (GTK_PANED (self->paned), 150);
-  gtk_paned_set_resize_start_child (GTK_PANED (self->paned), FALSE);
-  gtk_widget_set_parent (self->paned, GTK_WIDGET (self));
   update_controls (self);
 }
 
