@@ -109,12 +109,6 @@ rs_application_load_style (void)
   gtk_window_set_default_icon_name (RS_APP_ID);
 }
 
-GSettings *
-rs_application_get_settings (RsApplication *self)
-{
-  return self->settings;
-}
-
 static void
 on_quit (GSimpleAction *a, GVariant *p, gpointer app)
 {

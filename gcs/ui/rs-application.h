@@ -13,9 +13,6 @@ G_BEGIN_DECLS
 G_DECLARE_FINAL_TYPE (RsApplication, rs_application, RS, APPLICATION, GtkApplication)
 
 RsApplication *rs_application_new (void);
-/* The application's settings; NULL when its schema cannot be found (then
- * nothing is remembered between runs). */
-GSettings     *rs_application_get_settings (RsApplication *self);
 
 /* The settings of the schema io.github.rigscope.Rigscope, looked up where
  * it is installed and, for runs from the build tree, where the build

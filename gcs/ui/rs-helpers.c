@@ -63,7 +63,6 @@ struct _RsSim {
   GSubprocess *proc;
   char *link;
   guint poll_id;
-  gboolean ready;
   GCancellable *cancel;
 };
 
@@ -103,7 +102,6 @@ poll_link (gpointer data)
   if (!g_file_test (self->link, G_FILE_TEST_EXISTS))
     return G_SOURCE_CONTINUE;
   self->poll_id = 0;
-  self->ready = TRUE;
   g_signal_emit (self, sim_signals[SIM_READY], 0);
   return G_SOURCE_REMOVE;
 }
@@ -169,12 +167,6 @@ const char *
 rs_sim_get_link (RsSim *self)
 {
   return self->link;
-}
-
-gboolean
-rs_sim_is_ready (RsSim *self)
-{
-  return self->ready;
 }
 
 void

@@ -26,7 +26,6 @@ G_DECLARE_FINAL_TYPE (RsSim, rs_sim, RS, SIM, GObject)
 RsSim      *rs_sim_start (const char *link, const char *scenario, const char *const *extra,
                           GError **error);
 const char *rs_sim_get_link (RsSim *self);
-gboolean    rs_sim_is_ready (RsSim *self);
 /* Ask it to stop (SIGTERM) and forget it. */
 void        rs_sim_stop (RsSim *self);
 

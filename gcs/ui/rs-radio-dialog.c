@@ -385,9 +385,3 @@ rs_radio_dialog_get_status (RsRadioDialog *self)
 {
   return gtk_label_get_text (GTK_LABEL (self->status));
 }
-
-void
-rs_radio_dialog_set_set_line (RsRadioDialog *self, int line)
-{
-  gtk_drop_down_set_selected (GTK_DROP_DOWN (self->set_line), (guint) line);
-}

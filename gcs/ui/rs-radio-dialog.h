@@ -35,7 +35,5 @@ gboolean rs_radio_dialog_get_read (RsRadioDialog *self, int which, rs_apc220_set
 const char *rs_radio_dialog_get_warning (RsRadioDialog *self);
 /* The status line: progress, instructions or the last error. */
 const char *rs_radio_dialog_get_status (RsRadioDialog *self);
-/* How SET is driven: RsRadioSetLine (manual, RTS, DTR). */
-void rs_radio_dialog_set_set_line (RsRadioDialog *self, int line);
 
 G_END_DECLS

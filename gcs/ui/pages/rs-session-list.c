@@ -351,13 +351,6 @@ rs_session_list_set_notes (RsSessionList *self, gint64 id, const char *notes, GE
   return TRUE;
 }
 
-char *
-rs_session_list_get_text (RsSessionList *self, guint i, const char *column)
-{
-  g_autoptr (RsSessionItem) s = g_list_model_get_item (G_LIST_MODEL (self->store), i);
-  return s ? g_strdup (item_text (s, column)) : NULL;
-}
-
 gint64
 rs_session_list_get_selected (RsSessionList *self)
 {

@@ -34,8 +34,6 @@ void       rs_session_list_select (RsSessionList *self, gint64 id);
 /* Change a session's notes in the library and in the list. */
 gboolean   rs_session_list_set_notes (RsSessionList *self, gint64 id, const char *notes,
                                       GError **error);
-/* Text of a column of row i, for tests: "date", "duration", "port", "notes", "size". */
-char      *rs_session_list_get_text (RsSessionList *self, guint i, const char *column);
 /* The selected session's id, 0 when none. */
 gint64     rs_session_list_get_selected (RsSessionList *self);
 

@@ -21,22 +21,6 @@ rs_mat4_mul (const RsMat4 *a, const RsMat4 *b, RsMat4 *out)
   *out = t;
 }
 
-/* A view matrix is a rotation and a translation: its inverse is cheap. */
-void
-rs_mat4_invert_view (const RsMat4 *v, RsMat4 *out)
-{
-  RsMat4 t;
-  memset (&t, 0, sizeof t);
-  for (int r = 0; r < 3; r++)
-    for (int c = 0; c < 3; c++)
-      M (&t, r, c) = M (v, c, r);
-  for (int r = 0; r < 3; r++)
-    M (&t, r, 3) = -(M (&t, r, 0) * M (v, 0, 3) + M (&t, r, 1) * M (v, 1, 3)
-                     + M (&t, r, 2) * M (v, 2, 3));
-  M (&t, 3, 3) = 1;
-  *out = t;
-}
-
 #define CAM_DIST 7.0f
 #define CAM_PITCH_DEG 18.0f
 #define CAM_FOV_DEG 40.0f

@@ -55,6 +55,5 @@ void  rs_scene_corner_rays (float aspect, float eye[3], float rays[4][3]);
 /* Height of the ground plane (GL world y). */
 #define RS_SCENE_GROUND_Y (-1.6f)
 void  rs_mat4_mul (const RsMat4 *a, const RsMat4 *b, RsMat4 *out);
-void  rs_mat4_invert_view (const RsMat4 *view, RsMat4 *out);
 
 G_END_DECLS

@@ -627,9 +627,3 @@ rs_attitude_view_get_backend (RsAttitudeView *self)
 {
   return self->gl_area && !self->gl_error ? "gl" : "cairo";
 }
-
-const char *
-rs_attitude_view_get_gl_error (RsAttitudeView *self)
-{
-  return self->gl_error;
-}

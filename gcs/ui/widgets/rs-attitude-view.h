@@ -31,7 +31,5 @@ void        rs_attitude_view_clear (RsAttitudeView *self);
 
 /* "gl" or "cairo": how it is drawn now. */
 const char *rs_attitude_view_get_backend (RsAttitudeView *self);
-/* Why GL is not used (NULL when it is). */
-const char *rs_attitude_view_get_gl_error (RsAttitudeView *self);
 
 G_END_DECLS

@@ -134,12 +134,6 @@ on_query_tooltip (GtkWidget *w, int x, int y, gboolean keyboard, GtkTooltip *too
   return TRUE;
 }
 
-const char *
-rs_health_indicator_get_tooltip (RsHealthIndicator *self)
-{
-  return self->tip[0] ? self->tip : NULL;
-}
-
 RsHealthLevel
 rs_health_indicator_get_level (RsHealthIndicator *self)
 {

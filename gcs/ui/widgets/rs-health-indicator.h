@@ -36,7 +36,5 @@ const char   *rs_health_indicator_get_text (RsHealthIndicator *self);
 RsHealthLevel rs_health_judge (RsSourceState state, const RsLinkHealth *h, char *reason,
                                gsize len);
 
-/* The details its tooltip shows (NULL: none). */
-const char   *rs_health_indicator_get_tooltip (RsHealthIndicator *self);
 
 G_END_DECLS

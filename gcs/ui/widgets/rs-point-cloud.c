@@ -194,12 +194,6 @@ rs_point_cloud_add (RsPointCloud *self, const double p[3])
   gtk_widget_queue_draw (GTK_WIDGET (self));
 }
 
-guint
-rs_point_cloud_get_n_points (RsPointCloud *self)
-{
-  return self->points->len / 3;
-}
-
 void
 rs_point_cloud_set_sphere (RsPointCloud *self, const double centre[3], double radius)
 {

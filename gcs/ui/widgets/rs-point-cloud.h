@@ -18,7 +18,6 @@ GtkWidget *rs_point_cloud_new (void);
 void       rs_point_cloud_clear (RsPointCloud *self);
 /* A sample in any consistent unit (µT); drawn relative to the sphere. */
 void       rs_point_cloud_add (RsPointCloud *self, const double p[3]);
-guint      rs_point_cloud_get_n_points (RsPointCloud *self);
 /* The sphere the samples should lie on (centre and radius in the points'
  * unit); radius <= 0 hides it. */
 void       rs_point_cloud_set_sphere (RsPointCloud *self, const double centre[3], double radius);

@@ -164,14 +164,6 @@ rs_projection_plot_new (RsPlane plane)
 }
 
 void
-rs_projection_plot_set_unit (RsProjectionPlot *self, const char *unit)
-{
-  g_free (self->unit);
-  self->unit = g_strdup (unit);
-  gtk_widget_queue_draw (GTK_WIDGET (self));
-}
-
-void
 rs_projection_plot_set_points (RsProjectionPlot *self, guint set, guint n,
                                const double (*points)[3])
 {

@@ -17,7 +17,6 @@ typedef enum { RS_PLANE_XY, RS_PLANE_YZ, RS_PLANE_XZ } RsPlane;
 G_DECLARE_FINAL_TYPE (RsProjectionPlot, rs_projection_plot, RS, PROJECTION_PLOT, GtkWidget)
 
 GtkWidget *rs_projection_plot_new (RsPlane plane);
-void       rs_projection_plot_set_unit (RsProjectionPlot *self, const char *unit);
 /* set 0: before (raw), 1: after (calibrated). n points of 3 values. */
 void       rs_projection_plot_set_points (RsProjectionPlot *self, guint set, guint n,
                                           const double (*points)[3]);

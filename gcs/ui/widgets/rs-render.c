@@ -157,12 +157,3 @@ rs_text_cache_draw (RsTextCache *self, GtkSnapshot *snapshot, PangoLayout *layou
     }
   return e->width;
 }
-
-void
-rs_text_cache_size (RsTextCache *self, PangoLayout *layout, const char *text, gboolean markup,
-                    const GdkRGBA *colour, int *width, int *height)
-{
-  TextEntry *e = text_entry (self, layout, text, markup, colour);
-  *width = e->width;
-  *height = e->height;
-}

@@ -36,8 +36,5 @@ void         rs_text_cache_clear (RsTextCache *self);
 double       rs_text_cache_draw (RsTextCache *self, GtkSnapshot *snapshot, PangoLayout *layout,
                                  const char *text, gboolean markup, double x, double y,
                                  double xalign, const GdkRGBA *colour);
-/* the size rs_text_cache_draw would give it */
-void         rs_text_cache_size (RsTextCache *self, PangoLayout *layout, const char *text,
-                                 gboolean markup, const GdkRGBA *colour, int *width, int *height);
 
 G_END_DECLS

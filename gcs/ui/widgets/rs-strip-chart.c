@@ -241,13 +241,6 @@ rs_strip_chart_get_series (RsStripChart *self, guint index)
   return ((RsStripSeries *) g_ptr_array_index (self->series, index))->data;
 }
 
-const char *
-rs_strip_chart_get_series_name (RsStripChart *self, guint index)
-{
-  g_return_val_if_fail (RS_IS_STRIP_CHART (self) && index < self->series->len, NULL);
-  return ((RsStripSeries *) g_ptr_array_index (self->series, index))->name;
-}
-
 void
 rs_strip_chart_get_series_color (RsStripChart *self, guint index, GdkRGBA *out)
 {

@@ -45,7 +45,6 @@ void        rs_strip_chart_set_gap (RsStripChart *self, double gap_s);
 guint       rs_strip_chart_add_series (RsStripChart *self, const char *name, guint colour);
 guint       rs_strip_chart_get_n_series (RsStripChart *self);
 RsChartSeries   *rs_strip_chart_get_series (RsStripChart *self, guint index);
-const char *rs_strip_chart_get_series_name (RsStripChart *self, guint index);
 void        rs_strip_chart_get_series_color (RsStripChart *self, guint index, GdkRGBA *out);
 void        rs_strip_chart_set_series_visible (RsStripChart *self, guint index, gboolean visible);
 

@@ -459,12 +459,6 @@ rs_telemetry_view_set_history (RsTelemetryView *self, double seconds)
 }
 
 void
-rs_telemetry_view_set_estimator (RsTelemetryView *self, rs_est_kind kind)
-{
-  rs_attitude_feed_init (&self->feed, kind);
-}
-
-void
 rs_telemetry_view_set_heading_func (RsTelemetryView *self, RsHeadingFunc fn, gpointer user_data)
 {
   self->heading_fn = fn;

@@ -72,7 +72,6 @@ void  rs_telemetry_view_flush (RsTelemetryView *self);
 void  rs_telemetry_view_set_practical_units (RsTelemetryView *self, gboolean practical);
 /* How far back the charts keep samples, in seconds. */
 void  rs_telemetry_view_set_history (RsTelemetryView *self, double seconds);
-void  rs_telemetry_view_set_estimator (RsTelemetryView *self, rs_est_kind kind);
 void  rs_telemetry_view_set_heading_func (RsTelemetryView *self, RsHeadingFunc fn,
                                           gpointer user_data);
 /* The attitude and the compass's tilt always use the corrected blocks;

@@ -46,12 +46,6 @@ rs_trace_new (int width, int height, int scale, const GdkRGBA *background)
   return self;
 }
 
-int
-rs_trace_get_columns (const RsTrace *self)
-{
-  return self->w;
-}
-
 /* dst = src + dst * (1 - src.a), all premultiplied, 8 bits a channel */
 static inline guint32
 over (guint32 src, guint32 dst)
@@ -125,12 +119,6 @@ rs_trace_hline_columns (RsTrace *self, double y, int c0, int c1, const GdkRGBA *
 }
 
 void
-rs_trace_hline (RsTrace *self, double y, const GdkRGBA *c)
-{
-  rs_trace_hline_columns (self, y, 0, self->w, c);
-}
-
-void
 rs_trace_vline_column (RsTrace *self, int ix, const GdkRGBA *c)
 {
   flush_cairo (self);
@@ -140,12 +128,6 @@ rs_trace_vline_column (RsTrace *self, int ix, const GdkRGBA *c)
   guint8 *p = self->data + (gsize) ix * 4;
   for (int y = 0; y < self->h; y++, p += self->stride)
     *(guint32 *) p = over (src, *(guint32 *) p);
-}
-
-void
-rs_trace_vline (RsTrace *self, double x, const GdkRGBA *c)
-{
-  rs_trace_vline_column (self, (int) floor (x * self->scale), c);
 }
 
 void
@@ -215,26 +197,6 @@ rs_trace_cairo (RsTrace *self)
   cairo_surface_mark_dirty (self->surface);
   self->cairo_dirty = TRUE;
   return cairo_create (self->surface);
-}
-
-static void
-surface_unref (gpointer data)
-{
-  cairo_surface_destroy (data);
-}
-
-GdkTexture *
-rs_trace_free_to_texture (RsTrace *self)
-{
-  cairo_surface_flush (self->surface);
-  GBytes *bytes = g_bytes_new_with_free_func (self->data, (gsize) self->stride * self->h,
-                                              surface_unref, self->surface);
-  /* cairo's ARGB32 is GDK's default memory format on either endianness */
-  GdkTexture *tex = gdk_memory_texture_new (self->w, self->h, GDK_MEMORY_DEFAULT,
-                                            bytes, self->stride);
-  g_bytes_unref (bytes);
-  g_free (self);
-  return tex;
 }
 
 void

@@ -17,18 +17,14 @@ typedef struct _RsTrace RsTrace;
 /* width x height logical pixels at the given scale factor, filled with
  * background (NULL: transparent) */
 RsTrace    *rs_trace_new (int width, int height, int scale, const GdkRGBA *background);
-int         rs_trace_get_columns (const RsTrace *self);
 /* Span over column col (device pixels) from y_top to y_bot (logical
  * pixels, y_top <= y_bot), blended over what is there. */
 void        rs_trace_span (RsTrace *self, int col, double y_top, double y_bot,
                            const GdkRGBA *colour);
-/* A one-pixel line across the raster at logical y (or x), blended. */
-void        rs_trace_hline (RsTrace *self, double y, const GdkRGBA *colour);
-void        rs_trace_vline (RsTrace *self, double x, const GdkRGBA *colour);
 /* Columns [c0, c1) (device pixels) set to colour (NULL: transparent). */
 void        rs_trace_fill_columns (RsTrace *self, int c0, int c1, const GdkRGBA *colour);
-/* The same lines limited to columns [c0, c1); vline_column at a device
- * column. */
+/* A one-pixel line at logical y over columns [c0, c1) (device pixels),
+ * blended; vline_column: a vertical one at a device column. */
 void        rs_trace_hline_columns (RsTrace *self, double y, int c0, int c1,
                                     const GdkRGBA *colour);
 void        rs_trace_vline_column (RsTrace *self, int col, const GdkRGBA *colour);
@@ -43,8 +39,6 @@ GdkTexture *rs_trace_copy_texture (RsTrace *self, int c0, int c1);
  * copy is RGB24, which cairo paints as a plain copy rather than a blend */
 cairo_surface_t *rs_trace_copy_surface (RsTrace *self, int c0, int c1, gboolean opaque);
 int         rs_trace_get_scale (const RsTrace *self);
-/* The pixels as a texture; frees self. */
-GdkTexture *rs_trace_free_to_texture (RsTrace *self);
 void        rs_trace_free (RsTrace *self);
 
 G_END_DECLS
