@@ -10,6 +10,12 @@ if glib_dep.found()
     suite: ['unit', 'ui'])
 endif
 
+# The widgets and the pages reach nothing above them (the application's
+# theme, window or controller): no #include "../..." in either folder
+test('ui-widgets-below', find_program('sh'), args: ['-c',
+  'cd "$0" && ! grep -rn "#include \"\\.\\./" widgets pages',
+  meson.project_source_root() / 'gcs/ui'], suite: ['ui'])
+
 if gui_found
   xvfb_run = find_program('xvfb-run', required: false)
   ui_test_env = environment({

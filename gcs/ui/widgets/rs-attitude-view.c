@@ -8,7 +8,7 @@
 
 #include "rs-attitude-scene.h"
 #include "rs-render.h"
-#include "../rs-theme.h"
+#include "rs-palette.h"
 
 struct _RsAttitudeView {
   GtkWidget parent_instance;

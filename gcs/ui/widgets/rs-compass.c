@@ -3,7 +3,7 @@
 
 #include <math.h>
 
-#include "../rs-theme.h"
+#include "rs-palette.h"
 
 struct _RsCompass {
   GtkWidget parent_instance;

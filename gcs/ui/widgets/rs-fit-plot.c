@@ -5,7 +5,7 @@
 
 #include "rs-time-axis.h" /* rs_nice_step */
 #include "rs-render.h"
-#include "../rs-theme.h"
+#include "rs-palette.h"
 
 #define MARGIN_LEFT 62.0
 #define MARGIN_RIGHT 14.0

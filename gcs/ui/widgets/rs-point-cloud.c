@@ -4,7 +4,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "../rs-theme.h"
+#include "rs-palette.h"
 
 struct _RsPointCloud {
   GtkWidget parent_instance;

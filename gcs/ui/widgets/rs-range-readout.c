@@ -4,7 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "../rs-theme.h"
+#include "rs-palette.h"
 
 #define RANGE_MAX_M 4.0 /* the HC-SR04's datasheet reach */
 

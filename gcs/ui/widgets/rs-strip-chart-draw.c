@@ -10,7 +10,7 @@
 
 #include "rs-render.h"
 #include "rs-strip-chart-private.h"
-#include "../rs-theme.h"
+#include "rs-palette.h"
 
 #define MARGIN_LEFT RS_STRIP_CHART_MARGIN_LEFT
 #define MARGIN_TOP RS_STRIP_CHART_MARGIN_TOP

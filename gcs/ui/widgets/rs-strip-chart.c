@@ -8,7 +8,7 @@
 
 #include "rs-render.h"
 #include "rs-strip-chart-private.h"
-#include "../rs-theme.h"
+#include "rs-palette.h"
 
 G_DEFINE_FINAL_TYPE (RsStripChart, rs_strip_chart, GTK_TYPE_WIDGET)
 

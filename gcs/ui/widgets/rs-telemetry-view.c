@@ -3,7 +3,7 @@
 
 #include <math.h>
 
-#include "../rs-attitude-feed.h"
+#include "rs-attitude-feed.h"
 #include "rs_heading.h"
 
 struct _RsTelemetryView {
