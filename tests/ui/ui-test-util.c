@@ -175,3 +175,62 @@ ui_test_remove_dir (const char *dir)
   g_dir_close (d);
   g_rmdir (dir);
 }
+
+gboolean
+ui_test_get_boolean (gpointer object, const char *property)
+{
+  gboolean v = FALSE;
+  g_object_get (object, property, &v, NULL);
+  return v;
+}
+
+int
+ui_test_get_int (gpointer object, const char *property)
+{
+  int v = 0;
+  g_object_get (object, property, &v, NULL);
+  return v;
+}
+
+guint
+ui_test_get_uint (gpointer object, const char *property)
+{
+  guint v = 0;
+  g_object_get (object, property, &v, NULL);
+  return v;
+}
+
+double
+ui_test_get_double (gpointer object, const char *property)
+{
+  double v = 0;
+  g_object_get (object, property, &v, NULL);
+  return v;
+}
+
+const char *
+ui_test_get_string (gpointer object, const char *property)
+{
+  char *v = NULL;
+  g_object_get (object, property, &v, NULL);
+  g_autofree char *key = g_strconcat ("ui-test-", property, NULL);
+  g_object_set_data_full (G_OBJECT (object), g_intern_string (key), v, g_free);
+  return v;
+}
+
+static void
+on_notified (GObject *object, GParamSpec *pspec, gpointer data)
+{
+  *(gboolean *) data = TRUE;
+}
+
+gboolean
+ui_test_wait_notify (gpointer object, const char *property, guint timeout_ms)
+{
+  gboolean notified = FALSE;
+  g_autofree char *signal = g_strconcat ("notify::", property, NULL);
+  gulong id = g_signal_connect (object, signal, G_CALLBACK (on_notified), &notified);
+  ui_test_wait_for (&notified, timeout_ms);
+  g_signal_handler_disconnect (object, id);
+  return notified;
+}

@@ -26,3 +26,16 @@ guint      ui_test_count_not_like (GdkTexture *tex, const graphene_rect_t *rect,
 void       ui_test_remove_dir (const char *dir);
 /* The widget's bounds inside ancestor. */
 void       ui_test_bounds_in (GtkWidget *widget, GtkWidget *ancestor, graphene_rect_t *out);
+
+/* A property's value, read with g_object_get as anyone outside the widget
+ * would; enums and flags read as int and guint. */
+gboolean    ui_test_get_boolean (gpointer object, const char *property);
+int         ui_test_get_int (gpointer object, const char *property);
+guint       ui_test_get_uint (gpointer object, const char *property);
+double      ui_test_get_double (gpointer object, const char *property);
+/* The copy is kept on the object until it is finalized or the same
+ * property is read again; NULL when the property is NULL. */
+const char *ui_test_get_string (gpointer object, const char *property);
+/* Run the main loop until object notifies property or timeout_ms passes;
+ * TRUE when it notified. */
+gboolean    ui_test_wait_notify (gpointer object, const char *property, guint timeout_ms);
