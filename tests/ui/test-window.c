@@ -113,9 +113,9 @@ test_no_such_port (void)
   g_assert_false (rs_window_connect (win, "/dev/ttyRIGSCOPE-NOPE", 9600));
   RsBanner *b = rs_window_get_banner (win);
   g_assert_true (rs_banner_is_shown (b));
-  g_assert_cmpint (rs_banner_get_level (b), ==, RS_BANNER_ERROR);
+  g_assert_cmpint (ui_test_get_int (b, "level"), ==, RS_BANNER_ERROR);
   g_test_message ("no port: %s", rs_banner_get_message (b));
-  g_assert_cmpstr (rs_banner_get_action_label (b), ==, "Refresh ports");
+  g_assert_cmpstr (ui_test_get_string (b, "action-label"), ==, "Refresh ports");
   g_autoptr (GdkTexture) t = ui_test_screenshot (GTK_WIDGET (win), "error-no-port");
   g_assert_false (rs_live_controller_is_connected (rs_window_get_controller (win)));
 
@@ -125,8 +125,8 @@ test_no_such_port (void)
   g_assert_false (rs_window_connect (win, file, 9600));
   g_assert_true (rs_banner_is_shown (b));
   g_test_message ("not a port: %s", rs_banner_get_message (b));
-  g_assert_cmpint (rs_banner_get_level (b), ==, RS_BANNER_ERROR);
-  g_assert_nonnull (rs_banner_get_action_label (b));
+  g_assert_cmpint (ui_test_get_int (b, "level"), ==, RS_BANNER_ERROR);
+  g_assert_nonnull (ui_test_get_string (b, "action-label"));
   gtk_window_destroy (GTK_WINDOW (win));
 }
 
@@ -138,7 +138,8 @@ test_wrong_baud (void)
   g_assert_true (rs_window_connect (win, rig->link, 9600));
   g_assert_true (wait_health (win, RS_HEALTH_BAD, "baud", 8000));
   g_assert_true (wait_banner (win, "baud", 8000));
-  g_assert_cmpstr (rs_banner_get_action_label (rs_window_get_banner (win)), ==, "Reconnect");
+  g_assert_cmpstr (ui_test_get_string (rs_window_get_banner (win), "action-label"), ==,
+                   "Reconnect");
   g_autoptr (GdkTexture) t = ui_test_screenshot (GTK_WIDGET (win), "error-wrong-baud");
   gtk_window_destroy (GTK_WINDOW (win));
   rig_stop (rig);
@@ -215,7 +216,7 @@ test_record_then_disk_full (void)
   g_action_group_activate_action (G_ACTION_GROUP (win), "record", NULL);
   g_assert_true (wait_banner (win, "Disk full", 15000));
   g_unsetenv ("RIGSCOPE_DEBUG");
-  g_assert_cmpint (rs_banner_get_level (rs_window_get_banner (win)), ==, RS_BANNER_ERROR);
+  g_assert_cmpint (ui_test_get_int (rs_window_get_banner (win), "level"), ==, RS_BANNER_ERROR);
   g_assert_true (rs_live_controller_is_connected (rs_window_get_controller (win)));
   g_autoptr (GdkTexture) t2 = ui_test_screenshot (GTK_WIDGET (win), "error-disk-full");
   gtk_window_destroy (GTK_WINDOW (win));

@@ -3,6 +3,8 @@
  * A message across the top of the window, where the user is looking, with
  * the action that fixes the problem as a button (a GAction name such as
  * "win.reconnect"). Errors stay until resolved or dismissed.
+ * Properties (read-only, notified on change): "level" (RsBannerLevel) and
+ * "action-label" (the button's label, NULL without a button).
  */
 #pragma once
 
@@ -16,6 +18,9 @@ typedef enum {
   RS_BANNER_ERROR,
 } RsBannerLevel;
 
+#define RS_TYPE_BANNER_LEVEL (rs_banner_level_get_type ())
+GType rs_banner_level_get_type (void);
+
 #define RS_TYPE_BANNER (rs_banner_get_type ())
 G_DECLARE_FINAL_TYPE (RsBanner, rs_banner, RS, BANNER, GtkWidget)
 
@@ -26,7 +31,5 @@ void        rs_banner_show (RsBanner *self, RsBannerLevel level, const char *mes
 void        rs_banner_hide (RsBanner *self);
 gboolean    rs_banner_is_shown (RsBanner *self);
 const char *rs_banner_get_message (RsBanner *self);
-RsBannerLevel rs_banner_get_level (RsBanner *self);
-const char *rs_banner_get_action_label (RsBanner *self);
 
 G_END_DECLS
