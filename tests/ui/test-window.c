@@ -97,8 +97,9 @@ wait_health (RsWindow *win, RsHealthLevel level, const char *text, guint ms)
   RsHealthIndicator *h = rs_window_get_health (win);
   while (g_get_monotonic_time () < end)
     {
-      const char *reason = rs_health_indicator_get_reason (h);
-      if (rs_health_indicator_get_level (h) == level && (!text || (reason && strstr (reason, text))))
+      const char *reason = ui_test_get_string (h, "reason");
+      if (ui_test_get_int (h, "level") == (int) level
+          && (!text || (reason && strstr (reason, text))))
         return TRUE;
       ui_test_wait (100);
     }
@@ -176,7 +177,7 @@ test_port_gone (void)
   g_assert_true (wait_banner (win, "reconnecting in", 8000));
   g_assert_cmpint (rs_live_controller_get_state (rs_window_get_controller (win)), ==,
                    RS_SOURCE_STATE_RECONNECTING);
-  g_assert_cmpint (rs_health_indicator_get_level (rs_window_get_health (win)), ==, RS_HEALTH_BAD);
+  g_assert_cmpint (ui_test_get_int (rs_window_get_health (win), "level"), ==, RS_HEALTH_BAD);
   g_autoptr (GdkTexture) t = ui_test_screenshot (GTK_WIDGET (win), "error-port-gone");
   g_assert_true (wait_banner (win, "Reconnected", 8000));
   gtk_window_destroy (GTK_WINDOW (win));

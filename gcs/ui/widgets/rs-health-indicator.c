@@ -2,6 +2,7 @@
 #include "rs-health-indicator.h"
 
 #include <math.h>
+#include <string.h>
 
 struct _RsHealthIndicator {
   GtkWidget parent_instance;
@@ -12,6 +13,15 @@ struct _RsHealthIndicator {
 };
 
 G_DEFINE_FINAL_TYPE (RsHealthIndicator, rs_health_indicator, GTK_TYPE_WIDGET)
+
+G_DEFINE_ENUM_TYPE (RsHealthLevel, rs_health_level,
+  G_DEFINE_ENUM_VALUE (RS_HEALTH_OFF, "off"),
+  G_DEFINE_ENUM_VALUE (RS_HEALTH_OK, "ok"),
+  G_DEFINE_ENUM_VALUE (RS_HEALTH_WARN, "warn"),
+  G_DEFINE_ENUM_VALUE (RS_HEALTH_BAD, "bad"))
+
+enum { PROP_0, PROP_LEVEL, PROP_REASON, N_PROPS };
+static GParamSpec *props[N_PROPS];
 
 /* How bad is bad: a radio at 9600 bps loses a frame now and then; a few
  * percent is a weak signal, ten is barely usable. */
@@ -88,6 +98,8 @@ rs_health_indicator_set (RsHealthIndicator *self, RsSourceState state, const RsL
 {
   g_return_if_fail (RS_IS_HEALTH_INDICATOR (self));
   RsHealthLevel was = self->level;
+  char was_reason[sizeof self->reason];
+  g_strlcpy (was_reason, self->reason, sizeof was_reason);
   self->level = rs_health_judge (state, h, self->reason, sizeof self->reason);
   char rtt[32] = "—", text[256], *tip = self->tip;
   tip[0] = 0;
@@ -111,6 +123,8 @@ rs_health_indicator_set (RsHealthIndicator *self, RsSourceState state, const RsL
                 h->integrity_failures, rtt, h->reconnects, h->restarts);
   gtk_label_set_text (GTK_LABEL (self->label), text);
   gtk_widget_set_has_tooltip (GTK_WIDGET (self), tip[0] != 0);
+  if (strcmp (was_reason, self->reason) != 0)
+    g_object_notify_by_pspec (G_OBJECT (self), props[PROP_REASON]);
   /* restyled and drawn again only when the level changes: once a second
    * otherwise */
   if (self->level == was)
@@ -119,6 +133,7 @@ rs_health_indicator_set (RsHealthIndicator *self, RsSourceState state, const RsL
   gtk_widget_remove_css_class (GTK_WIDGET (self), classes[was]);
   gtk_widget_add_css_class (GTK_WIDGET (self), classes[self->level]);
   gtk_widget_queue_draw (self->dot);
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_LEVEL]);
 }
 
 /* The tooltip's text is made when it is shown: setting it every second
@@ -132,18 +147,6 @@ on_query_tooltip (GtkWidget *w, int x, int y, gboolean keyboard, GtkTooltip *too
     return FALSE;
   gtk_tooltip_set_text (tooltip, self->tip);
   return TRUE;
-}
-
-RsHealthLevel
-rs_health_indicator_get_level (RsHealthIndicator *self)
-{
-  return self->level;
-}
-
-const char *
-rs_health_indicator_get_reason (RsHealthIndicator *self)
-{
-  return self->reason[0] ? self->reason : NULL;
 }
 
 const char *
@@ -173,9 +176,29 @@ rs_health_indicator_dispose (GObject *obj)
 }
 
 static void
+rs_health_indicator_get_property (GObject *obj, guint id, GValue *value, GParamSpec *pspec)
+{
+  RsHealthIndicator *self = RS_HEALTH_INDICATOR (obj);
+  switch (id)
+    {
+    case PROP_LEVEL: g_value_set_enum (value, self->level); break;
+    case PROP_REASON: g_value_set_string (value, self->reason[0] ? self->reason : NULL); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
+    }
+}
+
+static void
 rs_health_indicator_class_init (RsHealthIndicatorClass *klass)
 {
-  G_OBJECT_CLASS (klass)->dispose = rs_health_indicator_dispose;
+  GObjectClass *oclass = G_OBJECT_CLASS (klass);
+  oclass->dispose = rs_health_indicator_dispose;
+  oclass->get_property = rs_health_indicator_get_property;
+  props[PROP_LEVEL] = g_param_spec_enum ("level", NULL, NULL, RS_TYPE_HEALTH_LEVEL,
+    RS_HEALTH_OFF, G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  /* why it is amber or red, with what to do; NULL when fine */
+  props[PROP_REASON] = g_param_spec_string ("reason", NULL, NULL, NULL,
+    G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  g_object_class_install_properties (oclass, N_PROPS, props);
   gtk_widget_class_set_layout_manager_type (GTK_WIDGET_CLASS (klass), GTK_TYPE_BIN_LAYOUT);
   gtk_widget_class_set_css_name (GTK_WIDGET_CLASS (klass), "rs-health-indicator");
 }

@@ -3,7 +3,9 @@
  * The link's health in the header bar: frames per second, lost frames,
  * integrity failures and round-trip time from the core's RsLinkHealth;
  * amber or red with the reason first when something is wrong, the details
- * in the tooltip.
+ * in the tooltip. Properties (read-only, notified on change): "level"
+ * (RsHealthLevel) and "reason" (why it is amber or red, with what to do;
+ * NULL when fine).
  */
 #pragma once
 
@@ -20,6 +22,9 @@ typedef enum {
   RS_HEALTH_BAD,  /* red */
 } RsHealthLevel;
 
+#define RS_TYPE_HEALTH_LEVEL (rs_health_level_get_type ())
+GType rs_health_level_get_type (void);
+
 #define RS_TYPE_HEALTH_INDICATOR (rs_health_indicator_get_type ())
 G_DECLARE_FINAL_TYPE (RsHealthIndicator, rs_health_indicator, RS, HEALTH_INDICATOR, GtkWidget)
 
@@ -27,9 +32,6 @@ GtkWidget    *rs_health_indicator_new (void);
 /* state: the source's; h: its health (NULL when there is no source). */
 void          rs_health_indicator_set (RsHealthIndicator *self, RsSourceState state,
                                        const RsLinkHealth *h);
-RsHealthLevel rs_health_indicator_get_level (RsHealthIndicator *self);
-/* Why it is amber or red, with what to do (NULL when fine). */
-const char   *rs_health_indicator_get_reason (RsHealthIndicator *self);
 const char   *rs_health_indicator_get_text (RsHealthIndicator *self);
 
 /* The judgement alone (reason gets a sentence when not OK). */
