@@ -76,9 +76,10 @@ carried (GArray *samples, gboolean tilt_from_attitude, double truth_deg)
       rs_telemetry_view_flush (view); /* as the batch's frame would show it */
       i = j;
       /* walking from 2 s (settled from 3 s on) to the end */
-      if (t0 < 5 || (rs_compass_get_flags (compass) & RS_COMPASS_UNCALIBRATED))
+      if (t0 < 5 || (ui_test_get_uint (compass, "flags") & RS_COMPASS_UNCALIBRATED))
         continue;
-      double d = fmod (rs_compass_get_magnetic (compass) * 180 / G_PI - truth_deg + 540, 360) - 180;
+      double mag_deg = ui_test_get_double (compass, "magnetic") * 180 / G_PI;
+      double d = fmod (mag_deg - truth_deg + 540, 360) - 180;
       s2 += d * d;
       e.max = MAX (e.max, fabs (d));
       e.n++;
@@ -170,8 +171,8 @@ test_location (void)
   RsCompass *compass = rs_telemetry_view_get_compass (rs_live_page_get_view (rs_window_get_live_page (win)));
   for (int k = 0; k < 20; k++)
     push_still (win, 0.05 * k, &f, 100);
-  double tru = rs_compass_get_true (compass) * 180 / G_PI;
-  double mg = rs_compass_get_magnetic (compass) * 180 / G_PI;
+  double tru = ui_test_get_double (compass, "true-heading") * 180 / G_PI;
+  double mg = ui_test_get_double (compass, "magnetic") * 180 / G_PI;
   g_test_message ("Sydney: %s (declination %.2f°)", rs_compass_get_text (compass), f.declination_deg);
   g_assert_cmpfloat (fabs (tru - 100), <, 0.05);
   g_assert_cmpfloat (fabs (mg - (100 - f.declination_deg)), <, 0.05);
@@ -185,7 +186,8 @@ test_location (void)
   for (int k = 20; k < 30; k++)
     push_still (win, 0.05 * k, &f, 100);
   g_test_message ("no location: %s", rs_compass_get_text (compass));
-  g_assert_cmpfloat (fabs (rs_compass_get_true (compass) - rs_compass_get_magnetic (compass)), <, 1e-9);
+  g_assert_cmpfloat (fabs (ui_test_get_double (compass, "true-heading")
+                           - ui_test_get_double (compass, "magnetic")), <, 1e-9);
   g_assert_nonnull (strstr (rs_compass_get_text (compass), "magnetic (no location"));
   gtk_window_destroy (GTK_WINDOW (win));
 }

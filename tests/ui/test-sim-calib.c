@@ -112,15 +112,16 @@ test_calibrate_then_heading (void)
   for (int k = 0; k < 10; k++)
     {
       ui_test_wait (200);
-      mag = rs_compass_get_magnetic (compass) * 180 / G_PI;
+      mag = ui_test_get_double (compass, "magnetic") * 180 / G_PI;
       lo = MIN (lo, mag);
       hi = MAX (hi, mag);
     }
   g_test_message ("compass over 2 s: %.2f..%.2f°", lo, hi);
   g_assert_cmpfloat (hi - lo, <, 1.5);
-  g_test_message ("compass: %.1f° magnetic, flags %x, warning %s", mag, rs_compass_get_flags (compass),
+  g_test_message ("compass: %.1f° magnetic, flags %x, warning %s", mag,
+                  ui_test_get_uint (compass, "flags"),
                   rs_compass_get_warning (compass) ? rs_compass_get_warning (compass) : "none");
-  g_assert_cmpint (rs_compass_get_flags (compass), ==, RS_COMPASS_OK);
+  g_assert_cmpint (ui_test_get_uint (compass, "flags"), ==, RS_COMPASS_OK);
   g_assert_cmpfloat (angle_diff_deg (mag, 58), <, 1.5);
   g_autoptr (GdkTexture) live = ui_test_screenshot (GTK_WIDGET (win), "sim-heading-settled");
   rs_window_stop_sim (win);
@@ -149,7 +150,7 @@ settle (RsWindow *win, const char *const *sim_args)
       ui_test_wait (200);
       double r, p, y;
       rs_attitude_view_get_angles (rs_telemetry_view_get_attitude (view), &r, &p, &y);
-      double h = rs_compass_get_magnetic (rs_telemetry_view_get_compass (view)) * 180 / G_PI;
+      double h = ui_test_get_double (rs_telemetry_view_get_compass (view), "magnetic") * 180 / G_PI;
       /* near 58°: no wrap to handle */
       s.heading += h / n;
       s.roll += r * 180 / G_PI / n;

@@ -18,6 +18,15 @@ struct _RsCompass {
 
 G_DEFINE_FINAL_TYPE (RsCompass, rs_compass, GTK_TYPE_WIDGET)
 
+G_DEFINE_FLAGS_TYPE (RsCompassFlags, rs_compass_flags,
+  G_DEFINE_ENUM_VALUE (RS_COMPASS_OK, "ok"),
+  G_DEFINE_ENUM_VALUE (RS_COMPASS_UNCALIBRATED, "uncalibrated"),
+  G_DEFINE_ENUM_VALUE (RS_COMPASS_DISTURBED, "disturbed"),
+  G_DEFINE_ENUM_VALUE (RS_COMPASS_TILTED, "tilted"))
+
+enum { PROP_0, PROP_MAGNETIC, PROP_TRUE_HEADING, PROP_FLAGS, N_PROPS };
+static GParamSpec *props[N_PROPS];
+
 const char *
 rs_compass_get_warning (RsCompass *self)
 {
@@ -149,9 +158,33 @@ rs_compass_dispose (GObject *obj)
 }
 
 static void
+rs_compass_get_property (GObject *obj, guint id, GValue *value, GParamSpec *pspec)
+{
+  RsCompass *self = RS_COMPASS (obj);
+  switch (id)
+    {
+    case PROP_MAGNETIC: g_value_set_double (value, self->magnetic); break;
+    case PROP_TRUE_HEADING: g_value_set_double (value, self->true_heading); break;
+    case PROP_FLAGS: g_value_set_flags (value, self->flags); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
+    }
+}
+
+static void
 rs_compass_class_init (RsCompassClass *klass)
 {
-  G_OBJECT_CLASS (klass)->dispose = rs_compass_dispose;
+  GObjectClass *oclass = G_OBJECT_CLASS (klass);
+  oclass->dispose = rs_compass_dispose;
+  oclass->get_property = rs_compass_get_property;
+  /* the last headings given, radians clockwise from north (kept when
+   * cleared) */
+  props[PROP_MAGNETIC] = g_param_spec_double ("magnetic", NULL, NULL, -G_MAXDOUBLE, G_MAXDOUBLE,
+    0, G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  props[PROP_TRUE_HEADING] = g_param_spec_double ("true-heading", NULL, NULL, -G_MAXDOUBLE,
+    G_MAXDOUBLE, 0, G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  props[PROP_FLAGS] = g_param_spec_flags ("flags", NULL, NULL, RS_TYPE_COMPASS_FLAGS,
+    RS_COMPASS_OK, G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  g_object_class_install_properties (oclass, N_PROPS, props);
   GTK_WIDGET_CLASS (klass)->snapshot = rs_compass_snapshot;
   GTK_WIDGET_CLASS (klass)->measure = rs_compass_measure;
   gtk_widget_class_set_css_name (GTK_WIDGET_CLASS (klass), "rs-compass");
@@ -182,9 +215,23 @@ rs_compass_set_heading (RsCompass *self, double magnetic, double true_heading,
                   && round (magnetic * 1800 / G_PI) == round (self->magnetic * 1800 / G_PI)
                   && round (true_heading * 1800 / G_PI) == round (self->true_heading * 1800 / G_PI);
   self->have = TRUE;
-  self->magnetic = magnetic;
-  self->true_heading = true_heading;
-  self->flags = flags;
+  g_object_freeze_notify (G_OBJECT (self));
+  if (magnetic != self->magnetic)
+    {
+      self->magnetic = magnetic;
+      g_object_notify_by_pspec (G_OBJECT (self), props[PROP_MAGNETIC]);
+    }
+  if (true_heading != self->true_heading)
+    {
+      self->true_heading = true_heading;
+      g_object_notify_by_pspec (G_OBJECT (self), props[PROP_TRUE_HEADING]);
+    }
+  if (flags != self->flags)
+    {
+      self->flags = flags;
+      g_object_notify_by_pspec (G_OBJECT (self), props[PROP_FLAGS]);
+    }
+  g_object_thaw_notify (G_OBJECT (self));
   if (!same)
     gtk_widget_queue_draw (GTK_WIDGET (self));
 }
@@ -216,27 +263,9 @@ rs_compass_get_text (RsCompass *self)
   return self->text;
 }
 
-double
-rs_compass_get_true (RsCompass *self)
-{
-  return self->true_heading;
-}
-
 void
 rs_compass_clear (RsCompass *self)
 {
   self->have = FALSE;
   gtk_widget_queue_draw (GTK_WIDGET (self));
-}
-
-double
-rs_compass_get_magnetic (RsCompass *self)
-{
-  return self->magnetic;
-}
-
-RsCompassFlags
-rs_compass_get_flags (RsCompass *self)
-{
-  return self->flags;
 }

@@ -3,7 +3,9 @@
  * A compass rose, north up, with the rig's heading as a needle: magnetic
  * and true (with the declination) read out, and a warning when the
  * heading cannot be trusted (no calibration, a disturbed field, too much
- * tilt). The heading and its flags come from calib.
+ * tilt). The heading and its flags come from calib. Properties (read-only,
+ * notified on change): "magnetic" and "true-heading" (radians clockwise
+ * from north) and "flags" (RsCompassFlags).
  */
 #pragma once
 
@@ -17,6 +19,9 @@ typedef enum {
   RS_COMPASS_DISTURBED = 1 << 1,
   RS_COMPASS_TILTED = 1 << 2,
 } RsCompassFlags;
+
+#define RS_TYPE_COMPASS_FLAGS (rs_compass_flags_get_type ())
+GType rs_compass_flags_get_type (void);
 
 #define RS_TYPE_COMPASS (rs_compass_get_type ())
 G_DECLARE_FINAL_TYPE (RsCompass, rs_compass, RS, COMPASS, GtkWidget)
@@ -32,9 +37,6 @@ void       rs_compass_set_north (RsCompass *self, gboolean true_north, double de
 /* The read-out's text (e.g. "61.2° true · 59.1° magnetic · declination
  * +2.1°"); valid until the next change. */
 const char *rs_compass_get_text (RsCompass *self);
-double     rs_compass_get_true (RsCompass *self);
-double     rs_compass_get_magnetic (RsCompass *self);
-RsCompassFlags rs_compass_get_flags (RsCompass *self);
 /* The warning shown (NULL when none). */
 const char *rs_compass_get_warning (RsCompass *self);
 
