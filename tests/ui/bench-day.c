@@ -111,7 +111,7 @@ drags (RsReplayPage *page, guint n, const char *what)
       rs_replay_page_seek (page, t);
       ms[i] = until_painted (t0);
       cpu[i] = cpu_ms () - c0;
-      g_assert_cmpfloat (fabs (rs_replay_page_get_position (page) - t), <, 1e-3);
+      g_assert_cmpfloat (fabs (ui_test_get_double (page, "position") - t), <, 1e-3);
     }
   qsort (ms, n, sizeof *ms, cmp_double);
   qsort (cpu, n, sizeof *cpu, cmp_double);

@@ -157,7 +157,7 @@ test_replay_seek (void)
   RsTimeAxis *axis = rs_telemetry_view_get_axis (view);
   rs_replay_page_seek (page, 30);
   ui_test_wait (250);
-  g_assert_cmpfloat_with_epsilon (rs_replay_page_get_position (page), 30, 0.05);
+  g_assert_cmpfloat_with_epsilon (ui_test_get_double (page, "position"), 30, 0.05);
   g_assert_cmpfloat_with_epsilon (rs_time_axis_get_end (axis), 30, 0.05);
   g_autofree char *text30 = g_strdup (rs_replay_page_get_position_text (page));
   double r30, p30, y30;
@@ -196,21 +196,21 @@ test_replay_seek (void)
   g_assert_true (before != after);
 
   /* stepping moves by one sample */
-  double pos = rs_replay_page_get_position (page);
+  double pos = ui_test_get_double (page, "position");
   rs_replay_page_step (page, 5);
-  g_assert_cmpfloat (rs_replay_page_get_position (page), >, pos);
-  g_assert_cmpfloat (rs_replay_page_get_position (page), <, pos + 1);
+  g_assert_cmpfloat (ui_test_get_double (page, "position"), >, pos);
+  g_assert_cmpfloat (ui_test_get_double (page, "position"), <, pos + 1);
   rs_replay_page_step (page, -5);
-  g_assert_cmpfloat_with_epsilon (rs_replay_page_get_position (page), pos, 0.2);
+  g_assert_cmpfloat_with_epsilon (ui_test_get_double (page, "position"), pos, 0.2);
 
   /* playing advances the position */
   rs_replay_page_set_speed (page, 10);
   rs_replay_page_toggle_play (page);
-  g_assert_true (rs_replay_page_is_playing (page));
+  g_assert_true (ui_test_get_boolean (page, "playing"));
   ui_test_wait (400);
   rs_replay_page_toggle_play (page);
-  g_assert_false (rs_replay_page_is_playing (page));
-  g_assert_cmpfloat (rs_replay_page_get_position (page), >, pos + 1);
+  g_assert_false (ui_test_get_boolean (page, "playing"));
+  g_assert_cmpfloat (ui_test_get_double (page, "position"), >, pos + 1);
   gtk_window_destroy (GTK_WINDOW (win));
 }
 
@@ -241,7 +241,7 @@ test_replay_export_csv (void)
   rs_replay_page_export_range (page, 10, 20, csv, on_export_done, &r);
   /* it runs in a thread: the call comes back at once, the page shows it */
   g_assert_false (r.done);
-  g_assert_true (rs_replay_page_is_exporting (page));
+  g_assert_true (ui_test_get_boolean (page, "exporting"));
   /* one at a time */
   ExportResult busy = { 0 };
   rs_replay_page_export_range (page, 0, 5, csv, on_export_done, &busy);
@@ -250,9 +250,9 @@ test_replay_export_csv (void)
   g_clear_error (&busy.error);
   g_assert_true (ui_test_wait_for (&r.done, 30000));
   g_assert_no_error (r.error);
-  g_assert_false (rs_replay_page_is_exporting (page));
+  g_assert_false (ui_test_get_boolean (page, "exporting"));
   /* the progress bar got to the end before the page was told it was done */
-  g_assert_cmpfloat (rs_replay_page_get_export_fraction (page), ==, 1.0);
+  g_assert_cmpfloat (ui_test_get_double (page, "export-fraction"), ==, 1.0);
   g_autofree char *text = NULL;
   g_assert_true (g_file_get_contents (csv, &text, NULL, NULL));
   /* SI units named in the header, rows only from the visible range */
@@ -284,7 +284,7 @@ test_replay_export_csv (void)
   g_clear_pointer (&text, g_free);
   g_assert_true (g_file_get_contents (csv, &text, NULL, NULL));
   g_assert_cmpstr (text, ==, "earlier\n");
-  g_assert_false (rs_replay_page_is_exporting (page));
+  g_assert_false (ui_test_get_boolean (page, "exporting"));
 
   /* a folder that is not there: the core's sentence */
   ExportResult e = { 0 };

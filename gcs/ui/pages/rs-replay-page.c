@@ -32,9 +32,42 @@ struct _RsReplayPage {
   char pos_text[64];
   GCancellable *export_cancel; /* while an export runs */
   double export_fraction;
+  /* what the page shows, for its properties */
+  gboolean playing;
+  double position;
 };
 
 G_DEFINE_FINAL_TYPE (RsReplayPage, rs_replay_page, GTK_TYPE_WIDGET)
+
+enum { PROP_0, PROP_PLAYING, PROP_POSITION, PROP_EXPORTING, PROP_EXPORT_FRACTION, N_PROPS };
+static GParamSpec *props[N_PROPS];
+
+static void
+set_playing (RsReplayPage *self, gboolean playing)
+{
+  if (self->playing == playing)
+    return;
+  self->playing = playing;
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_PLAYING]);
+}
+
+static void
+set_position (RsReplayPage *self, double position)
+{
+  if (self->position == position)
+    return;
+  self->position = position;
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_POSITION]);
+}
+
+static void
+set_export_fraction (RsReplayPage *self, double fraction)
+{
+  if (self->export_fraction == fraction)
+    return;
+  self->export_fraction = fraction;
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_EXPORT_FRACTION]);
+}
 
 static void
 format_pos (char *buf, gsize len, double t)
@@ -68,6 +101,7 @@ update_position (RsReplayPage *self)
   self->updating = FALSE;
   for (guint i = 0; i < RS_N_CHARTS; i++)
     rs_strip_chart_set_cursor (rs_telemetry_view_get_chart (self->view, i), pos);
+  set_position (self, pos);
 }
 
 static void
@@ -78,6 +112,7 @@ update_controls (RsReplayPage *self)
   gtk_button_set_icon_name (GTK_BUTTON (self->play), playing ? "media-playback-pause-symbolic"
                                                              : "media-playback-start-symbolic");
   gtk_widget_set_tooltip_text (self->play, playing ? "Pause (Ctrl+P)" : "Play (Ctrl+P)");
+  set_playing (self, playing);
   for (GtkWidget *w = gtk_widget_get_first_child (gtk_widget_get_parent (self->play)); w;
        w = gtk_widget_get_next_sibling (w))
     if (w != self->title)
@@ -146,6 +181,8 @@ close_replay (RsReplayPage *self)
   rs_source_pause (RS_SOURCE (self->replay), NULL);
   g_clear_object (&self->replay);
   self->session = 0;
+  set_playing (self, FALSE);
+  set_position (self, 0);
 }
 
 static void
@@ -330,12 +367,6 @@ rs_replay_page_toggle_play (RsReplayPage *self)
   update_controls (self);
 }
 
-gboolean
-rs_replay_page_is_playing (RsReplayPage *self)
-{
-  return self->replay && rs_source_get_state (RS_SOURCE (self->replay)) == RS_SOURCE_STATE_REPLAYING;
-}
-
 void
 rs_replay_page_set_speed (RsReplayPage *self, double speed)
 {
@@ -368,12 +399,6 @@ rs_replay_page_step (RsReplayPage *self, int n)
   rs_time_axis_set_follow (rs_telemetry_view_get_axis (self->view), TRUE);
   refill (self);
   update_controls (self);
-}
-
-double
-rs_replay_page_get_position (RsReplayPage *self)
-{
-  return self->replay ? rs_source_get_position (RS_SOURCE (self->replay)) : 0;
 }
 
 double
@@ -446,7 +471,7 @@ on_export_progress (double fraction, guint64 rows, gpointer data)
               100 * fraction, rows);
   gtk_progress_bar_set_fraction (GTK_PROGRESS_BAR (self->export_bar), fraction);
   gtk_progress_bar_set_text (GTK_PROGRESS_BAR (self->export_bar), text);
-  self->export_fraction = fraction;
+  set_export_fraction (self, fraction);
 }
 
 static void
@@ -456,6 +481,7 @@ on_range_exported (GObject *src, GAsyncResult *res, gpointer data)
   RsReplayPage *self = g_task_get_source_object (outer);
   GError *err = NULL;
   g_clear_object (&self->export_cancel);
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_EXPORTING]);
   if (self->paned)
     show_export_progress (self, FALSE);
   RsExportSummary sum;
@@ -488,7 +514,8 @@ rs_replay_page_export_range (RsReplayPage *self, double t0, double t1, const cha
   /* the core's exporter in a thread of its own: the page stays live and
    * shows how far it got */
   self->export_cancel = g_cancellable_new ();
-  self->export_fraction = 0;
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_EXPORTING]);
+  set_export_fraction (self, 0);
   show_export_progress (self, TRUE);
   RsExportOptions opts;
   rs_export_options_init (&opts);
@@ -517,18 +544,6 @@ rs_replay_page_cancel_export (RsReplayPage *self)
 {
   if (self->export_cancel)
     g_cancellable_cancel (self->export_cancel);
-}
-
-gboolean
-rs_replay_page_is_exporting (RsReplayPage *self)
-{
-  return self->export_cancel != NULL;
-}
-
-double
-rs_replay_page_get_export_fraction (RsReplayPage *self)
-{
-  return self->export_fraction;
 }
 
 static void
@@ -627,10 +642,34 @@ rs_replay_page_dispose (GObject *obj)
 }
 
 static void
+rs_replay_page_get_property (GObject *obj, guint id, GValue *value, GParamSpec *pspec)
+{
+  RsReplayPage *self = RS_REPLAY_PAGE (obj);
+  switch (id)
+    {
+    case PROP_PLAYING: g_value_set_boolean (value, self->playing); break;
+    case PROP_POSITION: g_value_set_double (value, self->position); break;
+    case PROP_EXPORTING: g_value_set_boolean (value, self->export_cancel != NULL); break;
+    case PROP_EXPORT_FRACTION: g_value_set_double (value, self->export_fraction); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
+    }
+}
+
+static void
 rs_replay_page_class_init (RsReplayPageClass *klass)
 {
   GtkWidgetClass *wc = GTK_WIDGET_CLASS (klass);
-  G_OBJECT_CLASS (klass)->dispose = rs_replay_page_dispose;
+  GObjectClass *oc = G_OBJECT_CLASS (klass);
+  oc->dispose = rs_replay_page_dispose;
+  oc->get_property = rs_replay_page_get_property;
+  const GParamFlags ro = G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS;
+  props[PROP_PLAYING] = g_param_spec_boolean ("playing", NULL, NULL, FALSE, ro);
+  /* the replay's position [s], 0 with no session open */
+  props[PROP_POSITION] = g_param_spec_double ("position", NULL, NULL, 0, G_MAXDOUBLE, 0, ro);
+  props[PROP_EXPORTING] = g_param_spec_boolean ("exporting", NULL, NULL, FALSE, ro);
+  /* how far the running (or last) export got, as its bar shows */
+  props[PROP_EXPORT_FRACTION] = g_param_spec_double ("export-fraction", NULL, NULL, 0, 1, 0, ro);
+  g_object_class_install_properties (oc, N_PROPS, props);
   gtk_widget_class_set_layout_manager_type (wc, GTK_TYPE_BIN_LAYOUT);
   gtk_widget_class_set_css_name (wc, "rs-replay-page");
   g_type_ensure (RS_TYPE_SESSION_LIST);

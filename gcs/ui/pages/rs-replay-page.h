@@ -5,7 +5,9 @@
  * into the same charts and views as live: a timeline labelled in time,
  * play / pause / speed / step, CSV export of the visible range (the
  * core's exporter in a thread, with progress and Cancel) and charts saved
- * as PNG.
+ * as PNG. Properties (read-only, notified on change): "playing",
+ * "position" [s], "exporting" and "export-fraction" (0..1, how far the
+ * running or last export got, as its bar shows).
  */
 #pragma once
 
@@ -37,12 +39,10 @@ RsSessionList   *rs_replay_page_get_session_list (RsReplayPage *self);
 const char      *rs_replay_page_get_empty_text (RsReplayPage *self);
 
 void             rs_replay_page_toggle_play (RsReplayPage *self);
-gboolean         rs_replay_page_is_playing (RsReplayPage *self);
 void             rs_replay_page_set_speed (RsReplayPage *self, double speed);
 /* Seek to t [s]: the views show the window ending at t. */
 void             rs_replay_page_seek (RsReplayPage *self, double t);
 void             rs_replay_page_step (RsReplayPage *self, int n);
-double           rs_replay_page_get_position (RsReplayPage *self);
 double           rs_replay_page_get_duration (RsReplayPage *self);
 
 /* Ask for a file and export the charts' visible time range to CSV. */
@@ -56,9 +56,6 @@ void             rs_replay_page_export_range (RsReplayPage *self, double t0, dou
 gboolean         rs_replay_page_export_finish (RsReplayPage *self, GAsyncResult *res,
                                                guint64 *rows, GError **error);
 void             rs_replay_page_cancel_export (RsReplayPage *self);
-gboolean         rs_replay_page_is_exporting (RsReplayPage *self);
-/* How far the running (or last) export got, 0..1, as its bar shows. */
-double           rs_replay_page_get_export_fraction (RsReplayPage *self);
 
 void             rs_replay_page_set_practical_units (RsReplayPage *self, gboolean practical);
 RsTelemetryView *rs_replay_page_get_view (RsReplayPage *self);
