@@ -14,6 +14,30 @@ struct _RsFlashDialog
 
 G_DEFINE_FINAL_TYPE (RsFlashDialog, rs_flash_dialog, GTK_TYPE_WINDOW)
 
+enum { PROP_0, PROP_BUSY, PROP_FRACTION, PROP_STATUS, N_PROPS };
+static GParamSpec *props[N_PROPS];
+
+/* The bar and the status line, each notified when it changes. */
+static void
+set_fraction (RsFlashDialog *self, double fraction)
+{
+  GtkProgressBar *bar = GTK_PROGRESS_BAR (self->bar);
+  if (gtk_progress_bar_get_fraction (bar) == fraction)
+    return;
+  gtk_progress_bar_set_fraction (bar, fraction);
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_FRACTION]);
+}
+
+static void
+set_status (RsFlashDialog *self, const char *text)
+{
+  GtkLabel *status = GTK_LABEL (self->status);
+  if (g_strcmp0 (gtk_label_get_text (status), text) == 0)
+    return;
+  gtk_label_set_text (status, text);
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_STATUS]);
+}
+
 typedef struct
 {
   RsFlashDialog *self; /* a reference */
@@ -45,8 +69,8 @@ show_step (gpointer p)
   step *s = p;
   if (s->self->busy)
     {
-      gtk_progress_bar_set_fraction (GTK_PROGRESS_BAR (s->self->bar), s->fraction);
-      gtk_label_set_text (GTK_LABEL (s->self->status), s->text);
+      set_fraction (s->self, s->fraction);
+      set_status (s->self, s->text);
     }
   g_object_unref (s->self);
   g_free (s->text);
@@ -80,7 +104,11 @@ work (GTask *task, gpointer source, gpointer data, GCancellable *cancel)
 static void
 set_busy (RsFlashDialog *self, gboolean busy)
 {
-  self->busy = busy;
+  if (self->busy != busy)
+    {
+      self->busy = busy;
+      g_object_notify_by_pspec (G_OBJECT (self), props[PROP_BUSY]);
+    }
   gtk_widget_set_sensitive (self->flash_button, !busy);
   /* not insensitive: the entry may have the focus (GTK warns then) */
   gtk_editable_set_editable (GTK_EDITABLE (self->port), !busy);
@@ -95,14 +123,14 @@ done (GObject *source, GAsyncResult *res, gpointer data)
   set_busy (self, FALSE);
   if (!g_task_propagate_boolean (G_TASK (res), &error))
     {
-      gtk_label_set_text (GTK_LABEL (self->status), error->message);
+      set_status (self, error->message);
       gtk_widget_add_css_class (self->status, "error");
       return;
     }
   self->succeeded = TRUE;
-  gtk_progress_bar_set_fraction (GTK_PROGRESS_BAR (self->bar), 1);
+  set_fraction (self, 1);
   g_autofree char *t = g_strdup_printf ("Flashed and verified. The rig answers: %s", j->answer);
-  gtk_label_set_text (GTK_LABEL (self->status), t);
+  set_status (self, t);
 }
 
 gboolean
@@ -113,13 +141,12 @@ rs_flash_dialog_start (RsFlashDialog *self)
   const char *port = gtk_editable_get_text (GTK_EDITABLE (self->port));
   if (!*port)
     {
-      gtk_label_set_text (GTK_LABEL (self->status), "Give the Uno's port.");
+      set_status (self, "Give the Uno's port.");
       return FALSE;
     }
   if (!self->hex)
     {
-      gtk_label_set_text (GTK_LABEL (self->status),
-                          "No firmware to flash: build it (ninja -C build) or install rigscope.");
+      set_status (self, "No firmware to flash: build it (ninja -C build) or install rigscope.");
       return FALSE;
     }
   job *j = g_new0 (job, 1);
@@ -130,8 +157,8 @@ rs_flash_dialog_start (RsFlashDialog *self)
                            .user_data = j, .cancellable = self->cancel };
   self->succeeded = FALSE;
   gtk_widget_remove_css_class (self->status, "error");
-  gtk_progress_bar_set_fraction (GTK_PROGRESS_BAR (self->bar), 0);
-  gtk_label_set_text (GTK_LABEL (self->status), "Starting avrdude…");
+  set_fraction (self, 0);
+  set_status (self, "Starting avrdude…");
   set_busy (self, TRUE);
   GTask *task = g_task_new (self, self->cancel, done, NULL);
   g_task_set_task_data (task, j, job_free);
@@ -164,10 +191,36 @@ rs_flash_dialog_finalize (GObject *obj)
 }
 
 static void
+rs_flash_dialog_get_property (GObject *obj, guint id, GValue *value, GParamSpec *pspec)
+{
+  RsFlashDialog *self = RS_FLASH_DIALOG (obj);
+  switch (id)
+    {
+    case PROP_BUSY: g_value_set_boolean (value, self->busy); break;
+    case PROP_FRACTION:
+      g_value_set_double (value, gtk_progress_bar_get_fraction (GTK_PROGRESS_BAR (self->bar)));
+      break;
+    case PROP_STATUS:
+      g_value_set_string (value, gtk_label_get_text (GTK_LABEL (self->status)));
+      break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
+    }
+}
+
+static void
 rs_flash_dialog_class_init (RsFlashDialogClass *klass)
 {
-  G_OBJECT_CLASS (klass)->dispose = rs_flash_dialog_dispose;
-  G_OBJECT_CLASS (klass)->finalize = rs_flash_dialog_finalize;
+  GObjectClass *oc = G_OBJECT_CLASS (klass);
+  oc->dispose = rs_flash_dialog_dispose;
+  oc->finalize = rs_flash_dialog_finalize;
+  oc->get_property = rs_flash_dialog_get_property;
+  const GParamFlags ro = G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS;
+  props[PROP_BUSY] = g_param_spec_boolean ("busy", NULL, NULL, FALSE, ro);
+  /* the progress bar's */
+  props[PROP_FRACTION] = g_param_spec_double ("fraction", NULL, NULL, 0, 1, 0, ro);
+  /* the status line: progress, the result or the error in words */
+  props[PROP_STATUS] = g_param_spec_string ("status", NULL, NULL, "", ro);
+  g_object_class_install_properties (oc, N_PROPS, props);
 }
 
 static GtkWidget *
@@ -242,24 +295,6 @@ void
 rs_flash_dialog_set_port (RsFlashDialog *self, const char *port)
 {
   gtk_editable_set_text (GTK_EDITABLE (self->port), port ? port : "");
-}
-
-gboolean
-rs_flash_dialog_is_busy (RsFlashDialog *self)
-{
-  return self->busy;
-}
-
-double
-rs_flash_dialog_get_fraction (RsFlashDialog *self)
-{
-  return gtk_progress_bar_get_fraction (GTK_PROGRESS_BAR (self->bar));
-}
-
-const char *
-rs_flash_dialog_get_status (RsFlashDialog *self)
-{
-  return gtk_label_get_text (GTK_LABEL (self->status));
 }
 
 gboolean

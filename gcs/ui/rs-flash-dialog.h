@@ -3,7 +3,9 @@
  * "Update rig firmware…": the firmware written to the Uno through its
  * bootloader, verified, and its IDENTIFY answer checked (gcs/core's
  * rs-flash, in a worker thread), with a progress bar and each failure in
- * words.
+ * words. Properties (read-only, notified on change): "busy", "fraction"
+ * (the progress bar's) and "status" (the status line: progress, the
+ * result or the error in words).
  */
 #pragma once
 
@@ -19,11 +21,6 @@ RsFlashDialog *rs_flash_dialog_new (GtkWindow *parent, const char *port, const c
 void rs_flash_dialog_set_port (RsFlashDialog *self, const char *port);
 /* Starts flashing (the Flash button); FALSE when busy or without a file. */
 gboolean rs_flash_dialog_start (RsFlashDialog *self);
-gboolean rs_flash_dialog_is_busy (RsFlashDialog *self);
-/* The progress bar's fraction, and the status line (progress, the
- * result or the error in words). */
-double rs_flash_dialog_get_fraction (RsFlashDialog *self);
-const char *rs_flash_dialog_get_status (RsFlashDialog *self);
 /* TRUE once a flashing succeeded (verified and identified). */
 gboolean rs_flash_dialog_succeeded (RsFlashDialog *self);
 

@@ -17,18 +17,25 @@
 
 static const char *rig_sim, *fw_hex, *build_optiboot;
 
+/* every step of the bar, not only those a poll would see */
+static void
+on_fraction (GObject *d, GParamSpec *pspec, gpointer data)
+{
+  double *max_mid = data, f = ui_test_get_double (d, "fraction");
+  if (f > 0 && f < 1 && f > *max_mid)
+    *max_mid = f;
+}
+
 static void
 wait_done (RsFlashDialog *d, double *max_mid)
 {
-  gint64 end = g_get_monotonic_time () + 90 * G_USEC_PER_SEC;
-  while (rs_flash_dialog_is_busy (d) && g_get_monotonic_time () < end)
-    {
-      ui_test_wait (20);
-      double f = rs_flash_dialog_get_fraction (d);
-      if (max_mid && f > 0 && f < 1 && f > *max_mid)
-        *max_mid = f;
-    }
-  g_assert_false (rs_flash_dialog_is_busy (d));
+  gulong id = max_mid ? g_signal_connect (d, "notify::fraction", G_CALLBACK (on_fraction), max_mid)
+                      : 0;
+  if (ui_test_get_boolean (d, "busy"))
+    ui_test_wait_notify (d, "busy", 90000);
+  if (id)
+    g_signal_handler_disconnect (d, id);
+  g_assert_false (ui_test_get_boolean (d, "busy"));
 }
 
 static void
@@ -65,16 +72,16 @@ test_flash (void)
   double mid = 0;
   /* a screenshot halfway */
   gint64 end = g_get_monotonic_time () + 60 * G_USEC_PER_SEC;
-  while (rs_flash_dialog_get_fraction (d) < 0.3 && rs_flash_dialog_is_busy (d)
+  while (ui_test_get_double (d, "fraction") < 0.3 && ui_test_get_boolean (d, "busy")
          && g_get_monotonic_time () < end)
-    ui_test_wait (20);
+    ui_test_wait_notify (d, "fraction", 1000);
   g_autoptr (GdkTexture) shot = ui_test_screenshot (GTK_WIDGET (d), "flash-dialog-writing");
   wait_done (d, &mid);
-  g_test_message ("status: %s", rs_flash_dialog_get_status (d));
+  g_test_message ("status: %s", ui_test_get_string (d, "status"));
   g_assert_true (rs_flash_dialog_succeeded (d));
   g_assert_cmpfloat (mid, >, 0.6); /* the bar went through writing into verifying */
-  g_assert_cmpfloat (rs_flash_dialog_get_fraction (d), ==, 1.0);
-  g_assert_nonnull (strstr (rs_flash_dialog_get_status (d),
+  g_assert_cmpfloat (ui_test_get_double (d, "fraction"), ==, 1.0);
+  g_assert_nonnull (strstr (ui_test_get_string (d, "status"),
                             "The rig answers: rigscope-fw 0.1.0 m328p"));
   g_autoptr (GdkTexture) shot2 = ui_test_screenshot (GTK_WIDGET (d), "flash-dialog-done");
 
@@ -82,7 +89,7 @@ test_flash (void)
   g_assert_true (rs_flash_dialog_start (d));
   wait_done (d, NULL);
   g_assert_false (rs_flash_dialog_succeeded (d));
-  g_assert_nonnull (strstr (rs_flash_dialog_get_status (d), "there is no port"));
+  g_assert_nonnull (strstr (ui_test_get_string (d, "status"), "there is no port"));
 
   gtk_window_destroy (GTK_WINDOW (d));
   g_subprocess_send_signal (sim, SIGINT);
