@@ -17,6 +17,19 @@ struct _RsRadioDialog
 
 G_DEFINE_FINAL_TYPE (RsRadioDialog, rs_radio_dialog, GTK_TYPE_WINDOW)
 
+enum { PROP_0, PROP_BUSY, PROP_STATUS, PROP_WARNING, N_PROPS };
+static GParamSpec *props[N_PROPS];
+
+/* A label's text, the property showing it notified when it changes. */
+static void
+set_label (RsRadioDialog *self, GtkWidget *label, guint prop, const char *text)
+{
+  if (g_strcmp0 (gtk_label_get_text (GTK_LABEL (label)), text) == 0)
+    return;
+  gtk_label_set_text (GTK_LABEL (label), text);
+  g_object_notify_by_pspec (G_OBJECT (self), props[prop]);
+}
+
 static const char *const which_name[2] = { "ground radio", "rig radio" };
 static const char *const air_names[] = { "2400", "4800", "9600", "19200", NULL };
 static const char *const uart_names[] = { "1200", "2400", "4800", "9600", "19200", "38400",
@@ -56,7 +69,7 @@ static gboolean
 show_note (gpointer p)
 {
   note *n = p;
-  gtk_label_set_text (GTK_LABEL (n->self->status), n->text);
+  set_label (n->self, n->self->status, PROP_STATUS, n->text);
   g_object_unref (n->self);
   g_free (n->text);
   g_free (n);
@@ -107,14 +120,17 @@ update_warning (RsRadioDialog *self)
                          "one's UART rate must be that of what it is wired to (rigscope's baud, "
                          "the rig firmware's).");
     }
-  gtk_label_set_text (GTK_LABEL (self->warning), text ? text : "");
+  set_label (self, self->warning, PROP_WARNING, text ? text : "");
   gtk_widget_set_visible (self->warning, text != NULL);
 }
 
 static void
 set_busy (RsRadioDialog *self, gboolean busy)
 {
+  if (self->busy == busy)
+    return;
   self->busy = busy;
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_BUSY]);
   for (int i = 0; i < 2; i++)
     {
       gtk_widget_set_sensitive (self->read_button[i], !busy);
@@ -146,7 +162,7 @@ done (GObject *source, GAsyncResult *res, gpointer data)
   if (!g_task_propagate_boolean (G_TASK (res), &error))
     {
       g_autofree char *t = g_strdup_printf ("%s: %s", which_name[j->which], error->message);
-      gtk_label_set_text (GTK_LABEL (self->status), t);
+      set_label (self, self->status, PROP_STATUS, t);
       return;
     }
   self->have[j->which] = TRUE;
@@ -157,7 +173,7 @@ done (GObject *source, GAsyncResult *res, gpointer data)
   g_autofree char *t = g_strdup_printf (j->write ? "%s written and read back the same: %s"
                                                  : "%s read: %s",
                                         which_name[j->which], d);
-  gtk_label_set_text (GTK_LABEL (self->status), t);
+  set_label (self, self->status, PROP_STATUS, t);
   if (!j->write && !self->have[1 - j->which])
     form_from (self, &j->got); /* a starting point for the other one */
   update_warning (self);
@@ -171,8 +187,8 @@ start (RsRadioDialog *self, int which, gboolean write)
   const char *port = gtk_editable_get_text (GTK_EDITABLE (self->port[which]));
   if (!*port)
     {
-      gtk_label_set_text (GTK_LABEL (self->status),
-                          "Give the port of the adapter the radio is plugged into.");
+      set_label (self, self->status, PROP_STATUS,
+                 "Give the port of the adapter the radio is plugged into.");
       return FALSE;
     }
   job *j = g_new0 (job, 1);
@@ -198,14 +214,14 @@ start (RsRadioDialog *self, int which, gboolean write)
       if (rs_apc220_check (&j->want, why, sizeof why))
         {
           g_autofree char *t = g_strdup_printf ("%s; nothing was written", why);
-          gtk_label_set_text (GTK_LABEL (self->status), t);
+          set_label (self, self->status, PROP_STATUS, t);
           job_free (j);
           return FALSE;
         }
     }
   g_autofree char *t = g_strdup_printf ("%s the %s on %s…", write ? "Writing" : "Reading",
                                         which_name[which], port);
-  gtk_label_set_text (GTK_LABEL (self->status), t);
+  set_label (self, self->status, PROP_STATUS, t);
   set_busy (self, TRUE);
   GTask *task = g_task_new (self, self->cancel, done, NULL);
   g_task_set_task_data (task, j, job_free);
@@ -243,9 +259,35 @@ rs_radio_dialog_dispose (GObject *obj)
 }
 
 static void
+rs_radio_dialog_get_property (GObject *obj, guint id, GValue *value, GParamSpec *pspec)
+{
+  RsRadioDialog *self = RS_RADIO_DIALOG (obj);
+  switch (id)
+    {
+    case PROP_BUSY: g_value_set_boolean (value, self->busy); break;
+    case PROP_STATUS:
+      g_value_set_string (value, gtk_label_get_text (GTK_LABEL (self->status)));
+      break;
+    case PROP_WARNING:
+      g_value_set_string (value, gtk_label_get_text (GTK_LABEL (self->warning)));
+      break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
+    }
+}
+
+static void
 rs_radio_dialog_class_init (RsRadioDialogClass *klass)
 {
-  G_OBJECT_CLASS (klass)->dispose = rs_radio_dialog_dispose;
+  GObjectClass *oc = G_OBJECT_CLASS (klass);
+  oc->dispose = rs_radio_dialog_dispose;
+  oc->get_property = rs_radio_dialog_get_property;
+  const GParamFlags ro = G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS;
+  props[PROP_BUSY] = g_param_spec_boolean ("busy", NULL, NULL, FALSE, ro);
+  /* the status line: progress, instructions or the last error */
+  props[PROP_STATUS] = g_param_spec_string ("status", NULL, NULL, "", ro);
+  /* shown when both radios are read and differ, "" when none */
+  props[PROP_WARNING] = g_param_spec_string ("warning", NULL, NULL, "", ro);
+  g_object_class_install_properties (oc, N_PROPS, props);
 }
 
 static void
@@ -359,29 +401,10 @@ rs_radio_dialog_write (RsRadioDialog *self, int which)
 }
 
 gboolean
-rs_radio_dialog_is_busy (RsRadioDialog *self)
-{
-  return self->busy;
-}
-
-gboolean
 rs_radio_dialog_get_read (RsRadioDialog *self, int which, rs_apc220_settings *out)
 {
   if (which < 0 || which > 1 || !self->have[which])
     return FALSE;
   *out = self->read[which];
   return TRUE;
-}
-
-const char *
-rs_radio_dialog_get_warning (RsRadioDialog *self)
-{
-  return gtk_widget_get_visible (self->warning) ? gtk_label_get_text (GTK_LABEL (self->warning))
-                                                : "";
-}
-
-const char *
-rs_radio_dialog_get_status (RsRadioDialog *self)
-{
-  return gtk_label_get_text (GTK_LABEL (self->status));
 }

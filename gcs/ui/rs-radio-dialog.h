@@ -5,7 +5,10 @@
  * same adapter), shows both settings side by side, warns when they differ
  * (they must share frequency and air rate to hear each other), and writes
  * the settings in the form to either. The work is gcs/core's rs-radio, in
- * a worker thread.
+ * a worker thread. Properties (read-only, notified on change): "busy",
+ * "status" (the status line: progress, instructions or the last error)
+ * and "warning" (shown when both radios are read and differ, "" when
+ * none).
  */
 #pragma once
 
@@ -28,12 +31,7 @@ gboolean rs_radio_dialog_read (RsRadioDialog *self, int which);
 /* Starts writing the form's settings to radio which; FALSE when busy or
  * when the form holds a value out of range (said in the dialog). */
 gboolean rs_radio_dialog_write (RsRadioDialog *self, int which);
-gboolean rs_radio_dialog_is_busy (RsRadioDialog *self);
 /* What was last read from radio which: FALSE when nothing yet. */
 gboolean rs_radio_dialog_get_read (RsRadioDialog *self, int which, rs_apc220_settings *out);
-/* The warning shown when both radios are read and differ, "" when none. */
-const char *rs_radio_dialog_get_warning (RsRadioDialog *self);
-/* The status line: progress, instructions or the last error. */
-const char *rs_radio_dialog_get_status (RsRadioDialog *self);
 
 G_END_DECLS

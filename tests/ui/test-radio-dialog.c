@@ -33,11 +33,10 @@ start_sim (const char *dir, const char *name, const char *ground, char **link)
 static void
 wait_idle (RsRadioDialog *d)
 {
-  gint64 end = g_get_monotonic_time () + 20 * G_USEC_PER_SEC;
-  ui_test_wait (50);
-  while (rs_radio_dialog_is_busy (d) && g_get_monotonic_time () < end)
-    ui_test_wait (50);
-  g_assert_false (rs_radio_dialog_is_busy (d));
+  if (ui_test_get_boolean (d, "busy"))
+    ui_test_wait_notify (d, "busy", 20000);
+  ui_test_wait (50); /* the worker's last notes, queued before it ended */
+  g_assert_false (ui_test_get_boolean (d, "busy"));
 }
 
 static void
@@ -52,7 +51,7 @@ test_read_both_and_match (void)
   rs_radio_dialog_set_port (d, RS_RADIO_RIG, b);
   gtk_window_present (GTK_WINDOW (d));
   ui_test_wait (200);
-  g_assert_cmpstr (rs_radio_dialog_get_warning (d), ==, "");
+  g_assert_cmpstr (ui_test_get_string (d, "warning"), ==, "");
 
   g_assert_true (rs_radio_dialog_read (d, RS_RADIO_GROUND));
   g_assert_false (rs_radio_dialog_read (d, RS_RADIO_RIG)); /* one at a time */
@@ -60,13 +59,13 @@ test_read_both_and_match (void)
   rs_apc220_settings g, r;
   g_assert_true (rs_radio_dialog_get_read (d, RS_RADIO_GROUND, &g));
   g_assert_cmpuint (g.air_bps, ==, 9600);
-  g_assert_cmpstr (rs_radio_dialog_get_warning (d), ==, ""); /* one read: nothing to compare */
+  g_assert_cmpstr (ui_test_get_string (d, "warning"), ==, ""); /* one read: nothing to compare */
   g_assert_true (rs_radio_dialog_read (d, RS_RADIO_RIG));
   wait_idle (d);
   g_assert_true (rs_radio_dialog_get_read (d, RS_RADIO_RIG, &r));
   g_assert_cmpuint (r.air_bps, ==, 19200);
   g_assert_cmpuint (r.power, ==, 5);
-  const char *w = rs_radio_dialog_get_warning (d);
+  const char *w = ui_test_get_string (d, "warning");
   g_test_message ("warning: %s", w);
   g_assert_nonnull (strstr (w, "air rates differ (9600 and 19200 bps)"));
   g_assert_nonnull (strstr (w, "will not hear each other"));
@@ -76,17 +75,17 @@ test_read_both_and_match (void)
   /* the form holds the first radio's settings: write them to the second */
   g_assert_true (rs_radio_dialog_write (d, RS_RADIO_RIG));
   wait_idle (d);
-  g_assert_nonnull (strstr (rs_radio_dialog_get_status (d), "written and read back the same"));
+  g_assert_nonnull (strstr (ui_test_get_string (d, "status"), "written and read back the same"));
   g_assert_true (rs_radio_dialog_get_read (d, RS_RADIO_RIG, &r));
   g_assert_true (rs_apc220_equal (&g, &r));
-  g_assert_cmpstr (rs_radio_dialog_get_warning (d), ==, "");
+  g_assert_cmpstr (ui_test_get_string (d, "warning"), ==, "");
   g_autoptr (GdkTexture) shot2 = ui_test_screenshot (GTK_WIDGET (d), "radio-dialog-matched");
 
   /* a port that is not there: said in the status line */
   rs_radio_dialog_set_port (d, RS_RADIO_GROUND, "/nonexistent/ttyUSB9");
   g_assert_true (rs_radio_dialog_read (d, RS_RADIO_GROUND));
   wait_idle (d);
-  g_assert_nonnull (strstr (rs_radio_dialog_get_status (d), "there is no port"));
+  g_assert_nonnull (strstr (ui_test_get_string (d, "status"), "there is no port"));
 
   gtk_window_destroy (GTK_WINDOW (d));
   g_subprocess_send_signal (pa, SIGINT);
