@@ -324,7 +324,7 @@ test_calib_gates_follow_fit (void)
   g_assert_true (rs_calib_page_use_session (page, RS_CALIB_STEP_MAG, good_id, &err));
   g_assert_no_error (err);
   ui_test_wait (200);
-  g_assert_cmpstr (rs_calib_page_get_step (page), ==, "result");
+  g_assert_cmpstr (ui_test_get_string (page, "step"), ==, "result");
   const rs_calib *c = rs_calib_page_get_result (page);
   g_assert_nonnull (c);
   for (guint i = 0; i < c->reasons.n; i++)
@@ -343,7 +343,7 @@ test_calib_gates_follow_fit (void)
   g_assert_cmpfloat_with_epsilon (c->offset[1], -7, 1.0);
   g_assert_cmpfloat_with_epsilon (c->offset[2], 4, 1.0);
   g_assert_true (rs_calib_page_can_apply (page));
-  g_assert_nonnull (strstr (rs_calib_page_get_verdict (page), "Accepted"));
+  g_assert_nonnull (strstr (ui_test_get_string (page, "verdict"), "Accepted"));
   g_autoptr (GdkTexture) good = ui_test_screenshot (GTK_WIDGET (win), "calib-result-accepted");
   g_autofree char *json = rs_calib_page_to_json (page);
   g_assert_nonnull (strstr (json, "\"accepted\": true"));
@@ -358,7 +358,7 @@ test_calib_gates_follow_fit (void)
   check_gate (page, "Turned about every axis", "fail");
   check_gate (page, "Directions covered", "not checked");
   g_assert_false (rs_calib_page_can_apply (page));
-  g_assert_nonnull (strstr (rs_calib_page_get_verdict (page), "Not accepted"));
+  g_assert_nonnull (strstr (ui_test_get_string (page, "verdict"), "Not accepted"));
   g_autoptr (GdkTexture) bad = ui_test_screenshot (GTK_WIDGET (win), "calib-result-refused");
   gtk_window_destroy (GTK_WINDOW (win));
 }
@@ -370,7 +370,7 @@ test_calib_collect_live (void)
   rs_window_show_page (win, "calibrate");
   RsCalibPage *page = RS_CALIB_PAGE (rs_window_get_page (win, "calibrate"));
   rs_calib_page_start_live (page, RS_CALIB_STEP_MAG);
-  g_assert_cmpstr (rs_calib_page_get_step (page), ==, "collect");
+  g_assert_cmpstr (ui_test_get_string (page, "step"), ==, "collect");
   g_autoptr (GError) err = NULL;
   g_autoptr (RsStore) store = rs_store_open (db_path, RS_STORE_OPEN_READ_ONLY, &err);
   g_autoptr (GArray) a = rs_store_read_samples_array (store, good_id, 0, 40, RS_KINDS_SENSORS, &err);
@@ -378,14 +378,14 @@ test_calib_collect_live (void)
   rs_calib_page_push_live (page, (const rs_sample *) a->data, a->len);
   /* the page takes the readings in on its refresh: waited for, not slept */
   gint64 end = g_get_monotonic_time () + 15 * G_USEC_PER_SEC;
-  while (rs_calib_page_get_n_readings (page) <= 200 && g_get_monotonic_time () < end)
-    ui_test_wait (50);
+  while (ui_test_get_uint (page, "n-readings") <= 200 && g_get_monotonic_time () < end)
+    ui_test_wait_notify (page, "n-readings", 1000);
   ui_test_wait (300); /* the gauges and the quick fit catch up before the screenshot */
-  g_test_message ("collected %u readings", rs_calib_page_get_n_readings (page));
-  g_assert_cmpuint (rs_calib_page_get_n_readings (page), >, 200);
+  g_test_message ("collected %u readings", ui_test_get_uint (page, "n-readings"));
+  g_assert_cmpuint (ui_test_get_uint (page, "n-readings"), >, 200);
   g_autoptr (GdkTexture) tex = ui_test_screenshot (GTK_WIDGET (win), "calib-collect");
   rs_calib_page_fit (page);
-  g_assert_cmpstr (rs_calib_page_get_step (page), ==, "result");
+  g_assert_cmpstr (ui_test_get_string (page, "step"), ==, "result");
   gtk_window_destroy (GTK_WINDOW (win));
 }
 

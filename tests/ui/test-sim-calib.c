@@ -73,12 +73,12 @@ test_calibrate_then_heading (void)
   while (!accepted && g_get_monotonic_time () < end)
     {
       ui_test_wait (2000);
-      if (rs_calib_page_get_n_readings (calib) < 300)
+      if (ui_test_get_uint (calib, "n-readings") < 300)
         continue;
       rs_calib_page_fit (calib);
       /* refused (coverage still short): the readings keep coming in */
       accepted = rs_calib_page_get_result (calib)->accepted;
-      g_test_message ("%u readings: %s", rs_calib_page_get_n_readings (calib),
+      g_test_message ("%u readings: %s", ui_test_get_uint (calib, "n-readings"),
                       accepted ? "accepted" : "not yet");
     }
   const rs_calib *c = rs_calib_page_get_result (calib);

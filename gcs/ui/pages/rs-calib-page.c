@@ -2,6 +2,7 @@
 #include "rs-calib-page.h"
 
 #include <math.h>
+#include <string.h>
 
 #include "rs-banner.h"
 #include "rs-calib-gates.h"
@@ -58,6 +59,9 @@ struct _RsCalibPage {
 
 G_DEFINE_FINAL_TYPE (RsCalibPage, rs_calib_page, GTK_TYPE_WIDGET)
 
+enum { PROP_0, PROP_STEP, PROP_VERDICT, PROP_N_READINGS, N_PROPS };
+static GParamSpec *props[N_PROPS];
+
 enum { SIG_APPLY, N_SIGNALS };
 static guint signals[N_SIGNALS];
 
@@ -81,8 +85,11 @@ static const char *const explain_text[] = {
 static void
 reset_collectors (RsCalibPage *self)
 {
-  if (self->coll)
-    rs_mag_collector_reset (self->coll);
+  if (self->coll && rs_mag_collector_count (self->coll) > 0)
+    {
+      rs_mag_collector_reset (self->coll);
+      g_object_notify_by_pspec (G_OBJECT (self), props[PROP_N_READINGS]);
+    }
   rs_accel6_init (self->acc6, NULL);
   rs_gyro_bias_init (self->gyro, NULL);
   memset (&self->acc_status, 0, sizeof self->acc_status);
@@ -98,6 +105,7 @@ reset_collectors (RsCalibPage *self)
 static void
 feed (RsCalibPage *self, const rs_sample *samples, guint n)
 {
+  size_t was = rs_mag_collector_count (self->coll);
   for (guint i = 0; i < n; i++)
     {
       const rs_sample *s = &samples[i];
@@ -120,6 +128,8 @@ feed (RsCalibPage *self, const rs_sample *samples, guint n)
             rs_point_cloud_add (self->cloud, s->u.mag.b);
         }
     }
+  if (rs_mag_collector_count (self->coll) != was)
+    g_object_notify_by_pspec (G_OBJECT (self), props[PROP_N_READINGS]);
 }
 
 /* Live gauges: coverage from the collector's running centre, the residual
@@ -349,9 +359,13 @@ show_result (RsCalibPage *self)
 {
   const rs_calib *c = &self->result;
   gboolean mag = self->step == RS_CALIB_STEP_MAG;
-  gtk_label_set_text (GTK_LABEL (self->verdict_label),
-                      c->accepted ? "Accepted: every check passed."
-                                  : "Not accepted: see the checks below and what to do.");
+  const char *verdict = c->accepted ? "Accepted: every check passed."
+                                    : "Not accepted: see the checks below and what to do.";
+  if (strcmp (gtk_label_get_text (GTK_LABEL (self->verdict_label)), verdict) != 0)
+    {
+      gtk_label_set_text (GTK_LABEL (self->verdict_label), verdict);
+      g_object_notify_by_pspec (G_OBJECT (self), props[PROP_VERDICT]);
+    }
   gtk_widget_remove_css_class (self->verdict_label, c->accepted ? "rs-gate-fail" : "rs-gate-pass");
   gtk_widget_add_css_class (self->verdict_label, c->accepted ? "rs-gate-pass" : "rs-gate-fail");
 
@@ -615,12 +629,47 @@ rs_calib_page_finalize (GObject *obj)
 }
 
 static void
+rs_calib_page_get_property (GObject *obj, guint id, GValue *value, GParamSpec *pspec)
+{
+  RsCalibPage *self = RS_CALIB_PAGE (obj);
+  switch (id)
+    {
+    case PROP_STEP:
+      g_value_set_string (value, gtk_stack_get_visible_child_name (GTK_STACK (self->steps)));
+      break;
+    case PROP_VERDICT:
+      g_value_set_string (value, gtk_label_get_text (GTK_LABEL (self->verdict_label)));
+      break;
+    case PROP_N_READINGS:
+      g_value_set_uint (value, (guint) rs_mag_collector_count (self->coll));
+      break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
+    }
+}
+
+/* the stack says when its page changes: the page's "step" with it */
+static void
+on_stack_page (GObject *stack, GParamSpec *pspec, RsCalibPage *self)
+{
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_STEP]);
+}
+
+static void
 rs_calib_page_class_init (RsCalibPageClass *klass)
 {
   GObjectClass *oc = G_OBJECT_CLASS (klass);
   GtkWidgetClass *wc = GTK_WIDGET_CLASS (klass);
   oc->dispose = rs_calib_page_dispose;
   oc->finalize = rs_calib_page_finalize;
+  oc->get_property = rs_calib_page_get_property;
+  const GParamFlags ro = G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS;
+  /* the wizard's page shown: "explain", "collect", "result" */
+  props[PROP_STEP] = g_param_spec_string ("step", NULL, NULL, NULL, ro);
+  /* the result's headline: accepted or not */
+  props[PROP_VERDICT] = g_param_spec_string ("verdict", NULL, NULL, NULL, ro);
+  /* magnetometer readings collected so far */
+  props[PROP_N_READINGS] = g_param_spec_uint ("n-readings", NULL, NULL, 0, G_MAXUINT, 0, ro);
+  g_object_class_install_properties (oc, N_PROPS, props);
   g_type_ensure (RS_TYPE_BANNER);
   gtk_widget_class_set_layout_manager_type (wc, GTK_TYPE_BIN_LAYOUT);
   gtk_widget_class_set_template_from_resource (wc, "/io/github/rigscope/Rigscope/ui/rs-calib-page.ui");
@@ -644,6 +693,8 @@ rs_calib_page_init (RsCalibPage *self)
   self->acc6 = g_new0 (rs_accel6, 1);
   self->gyro = g_new0 (rs_gyro_bias, 1);
   gtk_widget_init_template (GTK_WIDGET (self));
+  g_signal_connect_object (self->steps, "notify::visible-child-name", G_CALLBACK (on_stack_page),
+                           self, G_CONNECT_DEFAULT);
   rs_mag_options_default (&self->mag_opts);
   self->mag_opts.unit = "uT"; /* the core's field is in µT: the field gate applies */
   self->coll = rs_mag_collector_new (NULL);
@@ -697,12 +748,6 @@ rs_calib_page_set_library (RsCalibPage *self, const char *db_path)
   self->db_path = g_strdup (db_path);
 }
 
-const char *
-rs_calib_page_get_step (RsCalibPage *self)
-{
-  return gtk_stack_get_visible_child_name (GTK_STACK (self->steps));
-}
-
 const rs_calib *
 rs_calib_page_get_result (RsCalibPage *self)
 {
@@ -723,22 +768,10 @@ rs_calib_page_get_gate (RsCalibPage *self, guint i, const char **name, const cha
   *verdict = rs_calib_gate_verdict_name (self->gates[i].verdict);
 }
 
-const char *
-rs_calib_page_get_verdict (RsCalibPage *self)
-{
-  return gtk_label_get_text (GTK_LABEL (self->verdict_label));
-}
-
 gboolean
 rs_calib_page_can_apply (RsCalibPage *self)
 {
   return self->have_result && self->result.accepted;
-}
-
-guint
-rs_calib_page_get_n_readings (RsCalibPage *self)
-{
-  return (guint) rs_mag_collector_count (self->coll);
 }
 
 double

@@ -8,6 +8,9 @@
  *
  * Signal "apply" (gpointer rs_calib *, gint64 store id or 0): the user
  * wants this (accepted) calibration, of any kind, for the live views.
+ * Properties (read-only, notified on change): "step" (the wizard's page
+ * shown: "explain", "collect", "result"), "verdict" (the result's
+ * headline) and "n-readings" (magnetometer readings collected so far).
  */
 #pragma once
 
@@ -51,22 +54,17 @@ void        rs_calib_page_set_earth_field (RsCalibPage *self, const rs_wmm_field
 /* Back to the first step. */
 void        rs_calib_page_restart (RsCalibPage *self);
 
-/* Which step is shown: "explain", "collect", "result". */
-const char *rs_calib_page_get_step (RsCalibPage *self);
 /* The last fit (NULL before one). */
 const rs_calib *rs_calib_page_get_result (RsCalibPage *self);
 /* Gate rows shown: name, "pass"/"fail"/"not checked", for tests. */
 guint       rs_calib_page_get_n_gates (RsCalibPage *self);
 void        rs_calib_page_get_gate (RsCalibPage *self, guint i, const char **name,
                                     const char **verdict);
-const char *rs_calib_page_get_verdict (RsCalibPage *self);
 gboolean    rs_calib_page_can_apply (RsCalibPage *self);
 /* Save the result to the library; its id, 0 with error. */
 gint64      rs_calib_page_save (RsCalibPage *self, GError **error);
 /* The result as calib's JSON (free it). */
 char       *rs_calib_page_to_json (RsCalibPage *self);
-/* Readings collected so far. */
-guint       rs_calib_page_get_n_readings (RsCalibPage *self);
 /* How far the accelerometer step got on a face (rs_face), 0..1. */
 double      rs_calib_page_get_face_progress (RsCalibPage *self, int face);
 
