@@ -464,12 +464,13 @@ test_calib_accel_and_gyro (void)
 
   /* applied: the live views use it, and say so */
   RsLivePage *live = rs_window_get_live_page (win);
-  g_assert_nonnull (strstr (rs_live_page_get_calibration_text (live), "accelerometer none"));
+  g_assert_nonnull (strstr (ui_test_get_string (live, "calibration-text"), "accelerometer none"));
   g_assert_true (rs_calib_page_can_apply (page));
   g_signal_emit_by_name (page, "apply", c, (gint64) 0);
-  g_test_message ("live page: %s", rs_live_page_get_calibration_text (live));
-  g_assert_nonnull (strstr (rs_live_page_get_calibration_text (live), "accelerometer (wizard)"));
-  g_assert_nonnull (strstr (rs_live_page_get_calibration_text (live), "gyro none"));
+  g_test_message ("live page: %s", ui_test_get_string (live, "calibration-text"));
+  g_assert_nonnull (strstr (ui_test_get_string (live, "calibration-text"),
+                            "accelerometer (wizard)"));
+  g_assert_nonnull (strstr (ui_test_get_string (live, "calibration-text"), "gyro none"));
   /* level, with the offset on x: charted without it, and the attitude
    * level (uncorrected, 0.2 m/s² would tilt it by 1.2°) */
   RsTelemetryView *view = rs_live_page_get_view (live);
@@ -507,7 +508,7 @@ test_calib_accel_and_gyro (void)
   g_autoptr (GdkTexture) gy = ui_test_screenshot (GTK_WIDGET (win), "calib-gyro-result");
   /* applied: the gyroscope chart loses the bias */
   g_signal_emit_by_name (page, "apply", c, (gint64) 0);
-  g_assert_nonnull (strstr (rs_live_page_get_calibration_text (live), "gyro (wizard)"));
+  g_assert_nonnull (strstr (ui_test_get_string (live, "calibration-text"), "gyro (wizard)"));
   feed_live (live, level, bias, 20, 20);
   RsChartSeries *gx = rs_strip_chart_get_series (rs_telemetry_view_get_chart (view, RS_CHART_GYRO), 1);
   g_assert_true (rs_chart_series_value_at (gx, 1e9, NULL, &shown));
@@ -558,7 +559,7 @@ test_library_calibrations (void)
   rs_window_set_library (win, db);
   gtk_window_present (GTK_WINDOW (win));
   ui_test_wait (200);
-  const char *text = rs_live_page_get_calibration_text (rs_window_get_live_page (win));
+  const char *text = ui_test_get_string (rs_window_get_live_page (win), "calibration-text");
   g_test_message ("%s", text);
   g_assert_nonnull (strstr (text, "accelerometer #2"));
   g_assert_nonnull (strstr (text, "gyro none"));

@@ -232,7 +232,8 @@ test_accel_calibration_levels_the_heading (void)
   g_assert_true (rs_calib_page_can_apply (calib));
   g_signal_emit_by_name (calib, "apply", &fitted, (gint64) 0);
   RsLivePage *live = rs_window_get_live_page (win);
-  g_assert_nonnull (strstr (rs_live_page_get_calibration_text (live), "accelerometer (wizard)"));
+  g_assert_nonnull (strstr (ui_test_get_string (live, "calibration-text"),
+                            "accelerometer (wizard)"));
   Settled cal = settle (win, still);
   double tilt_raw = hypot (raw.roll, raw.pitch), tilt_cal = hypot (cal.roll, cal.pitch);
   double head_raw = angle_diff_deg (raw.heading, 58), head_cal = angle_diff_deg (cal.heading, 58);

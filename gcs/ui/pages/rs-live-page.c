@@ -16,6 +16,9 @@ struct _RsLivePage {
 
 G_DEFINE_FINAL_TYPE (RsLivePage, rs_live_page, GTK_TYPE_WIDGET)
 
+enum { PROP_0, PROP_CALIBRATION_TEXT, N_PROPS };
+static GParamSpec *props[N_PROPS];
+
 static void
 rs_live_page_dispose (GObject *obj)
 {
@@ -33,10 +36,29 @@ on_calib_toggled (GtkToggleButton *b, RsLivePage *self)
 }
 
 static void
+rs_live_page_get_property (GObject *obj, guint id, GValue *value, GParamSpec *pspec)
+{
+  RsLivePage *self = RS_LIVE_PAGE (obj);
+  switch (id)
+    {
+    case PROP_CALIBRATION_TEXT:
+      g_value_set_string (value, gtk_label_get_text (GTK_LABEL (self->calib_label)));
+      break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
+    }
+}
+
+static void
 rs_live_page_class_init (RsLivePageClass *klass)
 {
   GtkWidgetClass *wc = GTK_WIDGET_CLASS (klass);
-  G_OBJECT_CLASS (klass)->dispose = rs_live_page_dispose;
+  GObjectClass *oc = G_OBJECT_CLASS (klass);
+  oc->dispose = rs_live_page_dispose;
+  oc->get_property = rs_live_page_get_property;
+  /* which calibrations the views use, as the page shows it */
+  props[PROP_CALIBRATION_TEXT] = g_param_spec_string ("calibration-text", NULL, NULL, NULL,
+    G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  g_object_class_install_properties (oc, N_PROPS, props);
   gtk_widget_class_set_layout_manager_type (wc, GTK_TYPE_BIN_LAYOUT);
   gtk_widget_class_set_css_name (wc, "rs-live-page");
   g_type_ensure (RS_TYPE_CHART_TOOLBAR);
@@ -165,13 +187,10 @@ rs_live_page_get_rig_text (RsLivePage *self)
 void
 rs_live_page_set_calibration_text (RsLivePage *self, const char *text, gboolean any)
 {
+  gtk_widget_set_sensitive (self->calib_toggle, any);
+  if (g_strcmp0 (gtk_label_get_text (GTK_LABEL (self->calib_label)), text) == 0)
+    return;
   gtk_label_set_text (GTK_LABEL (self->calib_label), text);
   gtk_widget_set_tooltip_text (self->calib_label, text);
-  gtk_widget_set_sensitive (self->calib_toggle, any);
-}
-
-const char *
-rs_live_page_get_calibration_text (RsLivePage *self)
-{
-  return gtk_label_get_text (GTK_LABEL (self->calib_label));
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_CALIBRATION_TEXT]);
 }

@@ -22,9 +22,9 @@ void             rs_live_page_clear (RsLivePage *self);
 /* The line about the rig (for tests). */
 const char      *rs_live_page_get_rig_text (RsLivePage *self);
 /* Which calibrations the views use (rs_calibration_set_describe), shown
- * beside the toggle for calibrated charts. */
+ * beside the toggle for calibrated charts; read back as the read-only
+ * property "calibration-text" (notified on change). */
 void             rs_live_page_set_calibration_text (RsLivePage *self, const char *text,
                                                     gboolean any);
-const char      *rs_live_page_get_calibration_text (RsLivePage *self);
 
 G_END_DECLS
