@@ -80,7 +80,7 @@ test_live_page_draws (void)
   guint differ = ui_test_count_not_like (tex, &av, (int) av.origin.x + 2, (int) av.origin.y + 2, 30);
   g_assert_cmpuint (differ, >, av.size.width * av.size.height / 10);
   /* the range readout shows a distance from the fixture (0.8..1.6 m) */
-  const char *range = rs_range_readout_get_text (rs_telemetry_view_get_range (view));
+  const char *range = ui_test_get_string (rs_telemetry_view_get_range (view), "text");
   double d = g_ascii_strtod (range, NULL);
   g_test_message ("range readout: %s", range);
   g_assert_true ((d > 0.7 && d < 1.7) || g_str_equal (range, "no echo"));

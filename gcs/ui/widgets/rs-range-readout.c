@@ -19,9 +19,14 @@ struct _RsRangeReadout {
 
 G_DEFINE_FINAL_TYPE (RsRangeReadout, rs_range_readout, GTK_TYPE_WIDGET)
 
+enum { PROP_0, PROP_TEXT, N_PROPS };
+static GParamSpec *props[N_PROPS];
+
 static void
 update_text (RsRangeReadout *self)
 {
+  char old[sizeof self->text];
+  g_strlcpy (old, self->text, sizeof old);
   switch (self->state)
     {
     case RS_RANGE_STATE_OK:
@@ -39,6 +44,8 @@ update_text (RsRangeReadout *self)
     default:
       g_strlcpy (self->text, "—", sizeof self->text);
     }
+  if (strcmp (old, self->text) != 0)
+    g_object_notify_by_pspec (G_OBJECT (self), props[PROP_TEXT]);
 }
 
 static void
@@ -102,9 +109,24 @@ rs_range_readout_dispose (GObject *obj)
 }
 
 static void
+rs_range_readout_get_property (GObject *obj, guint id, GValue *value, GParamSpec *pspec)
+{
+  switch (id)
+    {
+    case PROP_TEXT: g_value_set_string (value, RS_RANGE_READOUT (obj)->text); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
+    }
+}
+
+static void
 rs_range_readout_class_init (RsRangeReadoutClass *klass)
 {
   G_OBJECT_CLASS (klass)->dispose = rs_range_readout_dispose;
+  G_OBJECT_CLASS (klass)->get_property = rs_range_readout_get_property;
+  /* the reading as shown: "1.234 m", "123.4 cm", "no echo", "no sensor" */
+  props[PROP_TEXT] = g_param_spec_string ("text", NULL, NULL, NULL,
+    G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  g_object_class_install_properties (G_OBJECT_CLASS (klass), N_PROPS, props);
   GTK_WIDGET_CLASS (klass)->snapshot = rs_range_readout_snapshot;
   GTK_WIDGET_CLASS (klass)->measure = rs_range_readout_measure;
   gtk_widget_class_set_css_name (GTK_WIDGET_CLASS (klass), "rs-range-readout");
@@ -150,10 +172,4 @@ rs_range_readout_set_centimetres (RsRangeReadout *self, gboolean cm)
   self->cm = cm;
   update_text (self);
   gtk_widget_queue_draw (GTK_WIDGET (self));
-}
-
-const char *
-rs_range_readout_get_text (RsRangeReadout *self)
-{
-  return self->text;
 }

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The HC-SR04 reading: the distance large, a bar over the sensor's 4 m,
- * and what is wrong when there is no distance (no echo, no sensor). */
+ * and what is wrong when there is no distance (no echo, no sensor). The
+ * text shown is the read-only property "text" (notified on change). */
 #pragma once
 
 #include <gtk/gtk.h>
@@ -24,6 +25,5 @@ void         rs_range_readout_set (RsRangeReadout *self, RsRangeState state, dou
                                    double temperature_c);
 /* "practical" units show centimetres */
 void         rs_range_readout_set_centimetres (RsRangeReadout *self, gboolean cm);
-const char  *rs_range_readout_get_text (RsRangeReadout *self);
 
 G_END_DECLS
