@@ -189,10 +189,10 @@ test_airframe_saved (void)
   g_assert_true (rs_airframe_page_load_log (page, log_csv, &err));
   g_assert_true (rs_airframe_page_load_parts (page, parts_json, &err));
   g_assert_no_error (err);
-  g_test_message ("%s", rs_airframe_page_get_summary (page));
+  g_test_message ("%s", ui_test_get_string (page, "summary"));
   g_assert_true (rs_airframe_page_can_save (page));
-  g_assert_nonnull (strstr (rs_airframe_page_get_summary (page), "C_R"));
-  g_assert_nonnull (strstr (rs_airframe_page_get_summary (page), "(fit)"));
+  g_assert_nonnull (strstr (ui_test_get_string (page, "summary"), "C_R"));
+  g_assert_nonnull (strstr (ui_test_get_string (page, "summary"), "(fit)"));
   g_autoptr (GdkTexture) t = ui_test_screenshot (GTK_WIDGET (page), "airframe-page-built");
   g_autofree char *out = g_build_filename (tmpdir, "quad.json", NULL);
   g_assert_true (rs_airframe_page_save_airframe (page, out, &err));

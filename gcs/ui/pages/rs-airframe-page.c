@@ -31,6 +31,9 @@ struct _RsAirframePage {
 
 G_DEFINE_FINAL_TYPE (RsAirframePage, rs_airframe_page, GTK_TYPE_WIDGET)
 
+enum { PROP_0, PROP_SUMMARY, N_PROPS };
+static GParamSpec *props[N_PROPS];
+
 /* ---- the airframe ----------------------------------------------------------- */
 
 /* What the fits give an airframe: written as the fits file and read back
@@ -87,7 +90,11 @@ build_airframe (RsAirframePage *self)
                                   k + 1 < RS_AF_PARAMS ? " · " : "");
         }
     }
-  gtk_label_set_text (GTK_LABEL (self->summary), s->str);
+  if (strcmp (gtk_label_get_text (GTK_LABEL (self->summary)), s->str) != 0)
+    {
+      gtk_label_set_text (GTK_LABEL (self->summary), s->str);
+      g_object_notify_by_pspec (G_OBJECT (self), props[PROP_SUMMARY]);
+    }
   gtk_widget_set_sensitive (self->save_button, self->have_airframe);
   g_string_free (s, TRUE);
 }
@@ -227,12 +234,6 @@ rs_airframe_page_load_parts (RsAirframePage *self, const char *json_path, GError
   gtk_label_set_text (GTK_LABEL (self->parts_label), base);
   build_airframe (self);
   return TRUE;
-}
-
-const char *
-rs_airframe_page_get_summary (RsAirframePage *self)
-{
-  return gtk_label_get_text (GTK_LABEL (self->summary));
 }
 
 gboolean
@@ -390,10 +391,29 @@ rs_airframe_page_dispose (GObject *obj)
 }
 
 static void
+rs_airframe_page_get_property (GObject *obj, guint id, GValue *value, GParamSpec *pspec)
+{
+  RsAirframePage *self = RS_AIRFRAME_PAGE (obj);
+  switch (id)
+    {
+    case PROP_SUMMARY:
+      g_value_set_string (value, gtk_label_get_text (GTK_LABEL (self->summary)));
+      break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
+    }
+}
+
+static void
 rs_airframe_page_class_init (RsAirframePageClass *klass)
 {
   GtkWidgetClass *wc = GTK_WIDGET_CLASS (klass);
   G_OBJECT_CLASS (klass)->dispose = rs_airframe_page_dispose;
+  G_OBJECT_CLASS (klass)->get_property = rs_airframe_page_get_property;
+  /* what the airframe is (mass, inertia, every propulsion value and where
+   * it came from), or what is still needed */
+  props[PROP_SUMMARY] = g_param_spec_string ("summary", NULL, NULL, NULL,
+    G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  g_object_class_install_properties (G_OBJECT_CLASS (klass), N_PROPS, props);
   gtk_widget_class_set_layout_manager_type (wc, GTK_TYPE_BIN_LAYOUT);
   gtk_widget_class_set_css_name (wc, "rs-airframe-page");
   g_type_ensure (RS_TYPE_BANNER);

@@ -7,7 +7,9 @@
  * or the reason the data could not give it; then a parts file (masses and
  * sizes) and those fits built into the airframe file the model flies,
  * saved as JSON (docs/airframe.md). The fitting, the inertia and the file
- * are the library's.
+ * are the library's. Property (read-only, notified on change): "summary",
+ * what the airframe is (mass, inertia, every propulsion value and where
+ * it came from) or what is still needed.
  */
 #pragma once
 
@@ -42,9 +44,6 @@ RsFitCard  *rs_airframe_page_get_card (RsAirframePage *self, rs_af_fit_kind kind
  * the airframe with the fits; FALSE with the library's sentence. */
 gboolean    rs_airframe_page_load_parts (RsAirframePage *self, const char *json_path,
                                          GError **error);
-/* What the airframe is (mass, inertia, every propulsion value and where it
- * came from), or what is still needed. */
-const char *rs_airframe_page_get_summary (RsAirframePage *self);
 gboolean    rs_airframe_page_can_save (RsAirframePage *self);
 /* Write the airframe JSON the model loads. */
 gboolean    rs_airframe_page_save_airframe (RsAirframePage *self, const char *path, GError **error);
