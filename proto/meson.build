@@ -9,6 +9,7 @@ proto_sources = files(
   'rs_decoder.c',
   'rs_frame.c',
   'rs_msg.c',
+  'rs_msg_v2.c',
 )
 proto_inc = include_directories('.')
 proto_warnings = cc.get_supported_arguments(['-Wpedantic', '-Wconversion', '-Wsign-conversion', '-Wcast-align', '-Werror'])

@@ -19,7 +19,12 @@
 
 size_t rs_frame_encode(const uint8_t *body, size_t body_len, uint8_t *out,
                        size_t cap) {
-  if (body_len < RS_BODY_HEAD_LEN || body_len > RS_BODY_MAX)
+  return rs_frame_encode_v(body, body_len, RS_PROTO_V1, out, cap);
+}
+
+size_t rs_frame_encode_v(const uint8_t *body, size_t body_len, uint8_t version,
+                         uint8_t *out, size_t cap) {
+  if (body_len < RS_BODY_HEAD_LEN || body_len > RS_BODY_MAX || version < 1 || version > 3)
     return 0;
   size_t n = body_len + 1u;
   size_t total = RS_DESC_LEN + n + RS_TRAILER_LEN + 1u;
@@ -27,7 +32,7 @@ size_t rs_frame_encode(const uint8_t *body, size_t body_len, uint8_t *out,
     return 0;
   if (rs_cobs_encode(body, body_len, out + RS_DESC_LEN) != n)
     return 0;
-  uint16_t desc = rs_hamming14_encode((uint16_t)(n | (RS_PROTO_VERSION << 8)));
+  uint16_t desc = rs_hamming14_encode((uint16_t)(n | ((unsigned)version << 8)));
   out[0] = (uint8_t)(MARK | (desc & 0x7Fu));
   out[1] = (uint8_t)(MARK | (desc >> 7));
   uint16_t crc = rs_crc16_update(RS_CRC16_INIT, out, RS_DESC_LEN + n);
@@ -39,18 +44,31 @@ size_t rs_frame_encode(const uint8_t *body, size_t body_len, uint8_t *out,
   return total;
 }
 
-/* Check the frame's codes; on success the COBS region is [2, 2 + *n). */
-static rs_frame_result check_frame(const uint8_t *f, size_t len, size_t *n) {
+/* 1 and desc's information bits (n | version << 8) when it passes */
+static int desc_info(const uint8_t *f, uint16_t *info) {
+  return (f[0] & f[1] & MARK) &&
+         rs_hamming14_check((uint16_t)((f[0] & 0x7Fu) | ((uint16_t)(f[1] & 0x7Fu) << 7)), info);
+}
+
+uint8_t rs_frame_version(const uint8_t *frame, size_t len) {
+  uint16_t info;
+  if (len < RS_DESC_LEN || !desc_info(frame, &info))
+    return 0;
+  return (uint8_t)(info >> 8);
+}
+
+/* Check the frame's codes; on success the COBS region is [2, 2 + *n) and
+ * *version the frame's. */
+static rs_frame_result check_frame(const uint8_t *f, size_t len, size_t *n, uint8_t *version) {
   if (len == 0)
     return RS_FRAME_EMPTY;
   if (len < MIN_INNER)
     return RS_FRAME_SHORT;
-  if (!(f[0] & f[1] & MARK))
-    return RS_FRAME_DESC;
   uint16_t info;
-  if (!rs_hamming14_check((uint16_t)((f[0] & 0x7Fu) | ((uint16_t)(f[1] & 0x7Fu) << 7)), &info))
+  if (!desc_info(f, &info))
     return RS_FRAME_DESC;
-  if ((info >> 8) != RS_PROTO_VERSION)
+  *version = (uint8_t)(info >> 8);
+  if (*version != RS_PROTO_V1 && *version != RS_PROTO_V2)
     return RS_FRAME_VERSION;
   size_t cn = info & 0xFFu;
   if (len != RS_DESC_LEN + cn + RS_TRAILER_LEN)
@@ -76,7 +94,8 @@ static rs_frame_result check_frame(const uint8_t *f, size_t len, size_t *n) {
 /* Decodes in place: COBS output never overtakes its input. */
 rs_frame_result rs_frame_decode_inplace(uint8_t *frame, size_t len, rs_msg *msg) {
   size_t n = 0;
-  rs_frame_result r = check_frame(frame, len, &n);
+  uint8_t version = 0;
+  rs_frame_result r = check_frame(frame, len, &n, &version);
   if (r != RS_FRAME_OK)
     return r;
   int ok;
@@ -84,7 +103,7 @@ rs_frame_result rs_frame_decode_inplace(uint8_t *frame, size_t len, rs_msg *msg)
   size_t blen = rs_cobs_decode(body, n, body, &ok);
   if (!ok || blen + 1u != n)
     return RS_FRAME_COBS;
-  return rs_body_decode(body, blen, msg);
+  return rs_body_decode(body, blen, version, msg);
 }
 
 rs_frame_result rs_frame_decode(const uint8_t *frame, size_t len, rs_msg *msg) {

@@ -77,27 +77,28 @@ static void get_rates(rs_rates *r, const rs_wire_rates *w) {
   r->status_period_ds = w->status_period_ds;
 }
 
-static void put_imu(uint8_t *p, const rs_imu *m) {
+/* the head and the first count blocks */
+static void put_imu(uint8_t *p, const rs_imu *m, uint8_t count) {
   rs_wire_imu_head *h = (rs_wire_imu_head *)p;
   rs_put32(h->t_us, m->t_us);
   rs_put16(h->period_us, m->period_us);
   h->n = m->n;
   h->cfg = (uint8_t)(m->accel_fs | (m->gyro_fs << 2) | (m->dlpf << 4) | (m->held << 7));
   rs_wire_imu_block *b = (rs_wire_imu_block *)(p + RS_IMU_HEAD_LEN);
-  for (uint8_t i = 0; i < m->count; i++)
+  for (uint8_t i = 0; i < count; i++)
     for (uint8_t a = 0; a < 3; a++) {
       rs_put16(b[i].acc[a], (uint16_t)m->block[i].acc[a]);
       rs_put24(b[i].gyr_sum[a], m->block[i].gyr_sum[a]);
     }
 }
 
-static void put_mag(uint8_t *p, const rs_mag *m) {
+static void put_mag(uint8_t *p, const rs_mag *m, uint8_t count) {
   rs_wire_mag_head *h = (rs_wire_mag_head *)p;
   rs_put32(h->t_us, m->t_us);
   h->period_ms = m->period_ms;
   h->cfg = (uint8_t)(m->gain | (m->rate << 3) | (m->overflow << 6) | (m->chip << 7));
   rs_wire_mag_sample *s = (rs_wire_mag_sample *)(p + RS_MAG_HEAD_LEN);
-  for (uint8_t i = 0; i < m->count; i++)
+  for (uint8_t i = 0; i < count; i++)
     for (uint8_t a = 0; a < 3; a++)
       rs_put16(s[i].xyz[a], (uint16_t)m->xyz[i][a]);
 }
@@ -141,10 +142,17 @@ static void put_status(uint8_t *p, const rs_status *m) {
   w->ring_peak = m->ring_peak;
 }
 
-static void put_payload(uint8_t *p, const rs_msg *msg) {
+void rs_v1_put_first(uint8_t *p, const rs_msg *msg) {
+  if (msg->type == RS_MSG_IMU)
+    put_imu(p, &msg->u.imu, 1);
+  else
+    put_mag(p, &msg->u.mag, 1);
+}
+
+void rs_v1_put_payload(uint8_t *p, const rs_msg *msg) {
   switch (msg->type) {
-  case RS_MSG_IMU: put_imu(p, &msg->u.imu); break;
-  case RS_MSG_MAG: put_mag(p, &msg->u.mag); break;
+  case RS_MSG_IMU: put_imu(p, &msg->u.imu, msg->u.imu.count); break;
+  case RS_MSG_MAG: put_mag(p, &msg->u.mag, msg->u.mag.count); break;
   case RS_MSG_RANGE: put_range(p, &msg->u.range); break;
   case RS_MSG_STATUS: put_status(p, &msg->u.status); break;
   case RS_MSG_TEXT:
@@ -172,7 +180,18 @@ static void put_payload(uint8_t *p, const rs_msg *msg) {
 }
 
 size_t rs_encode(const rs_msg *msg, uint8_t *out, size_t cap) {
+  return rs_encode_v(msg, RS_PROTO_V1, out, cap);
+}
+
+size_t rs_encode_v(const rs_msg *msg, uint8_t version, uint8_t *out, size_t cap) {
+  /* version 1's length also checks the message's fields */
   size_t plen = rs_payload_len(msg);
+  uint8_t code[RS_V2_IMU_CHANNELS];
+  uint8_t coded = version == RS_PROTO_V2 && (msg->type == RS_MSG_IMU || msg->type == RS_MSG_MAG);
+  if (version != RS_PROTO_V1 && version != RS_PROTO_V2)
+    return 0;
+  if (plen && coded)
+    plen = rs_v2_plan(msg, code);
   if (plen == 0 || RS_FRAME_SIZE(plen) > cap)
     return 0;
   /* Build the body at the end of out and stuff it to the front: COBS
@@ -182,8 +201,11 @@ size_t rs_encode(const rs_msg *msg, uint8_t *out, size_t cap) {
   uint8_t *body = out + cap - blen;
   body[0] = (uint8_t)((msg->type & RS_TYPE_MASK) | (msg->restart ? RS_TYPE_FLAG_RESTART : 0u));
   rs_put16(body + 1, msg->seq);
-  put_payload(body + RS_BODY_HEAD_LEN, msg);
-  return rs_frame_encode(body, blen, out, cap);
+  if (coded)
+    rs_v2_put(body + RS_BODY_HEAD_LEN, plen, msg, code);
+  else
+    rs_v1_put_payload(body + RS_BODY_HEAD_LEN, msg);
+  return rs_frame_encode_v(body, blen, version, out, cap);
 }
 
 /* ---- decoding ---------------------------------------------------------- */
@@ -291,6 +313,10 @@ static rs_frame_result get_status(const uint8_t *p, size_t len, rs_status *m) {
   return RS_FRAME_OK;
 }
 
+rs_frame_result rs_v1_get_payload(const uint8_t *p, size_t len, rs_msg *msg) {
+  return msg->type == RS_MSG_IMU ? get_imu(p, len, &msg->u.imu) : get_mag(p, len, &msg->u.mag);
+}
+
 #endif /* !RS_PROTO_RX_CMD_ONLY */
 
 static rs_frame_result get_cmd(const uint8_t *p, size_t len, rs_cmd *m) {
@@ -308,12 +334,13 @@ static rs_frame_result get_cmd(const uint8_t *p, size_t len, rs_cmd *m) {
   return RS_FRAME_OK;
 }
 
-rs_frame_result rs_body_decode(const uint8_t *body, size_t len, rs_msg *msg) {
+rs_frame_result rs_body_decode(const uint8_t *body, size_t len, uint8_t version, rs_msg *msg) {
   if (len < RS_BODY_HEAD_LEN)
     return RS_FRAME_SHORT;
   uint8_t type = body[0] & RS_TYPE_MASK;
   if ((body[0] & 0x70u) || type == RS_MSG_NONE || type >= RS_MSG_TYPE_COUNT)
     return RS_FRAME_TYPE;
+  (void)version; /* the rig decodes commands only: the same in every version */
   msg->type = type;
   msg->restart = (body[0] & RS_TYPE_FLAG_RESTART) ? 1u : 0u;
   msg->seq = rs_get16(body + 1);
@@ -321,8 +348,10 @@ rs_frame_result rs_body_decode(const uint8_t *body, size_t len, rs_msg *msg) {
   size_t plen = len - RS_BODY_HEAD_LEN;
   switch (type) {
 #ifndef RS_PROTO_RX_CMD_ONLY
-  case RS_MSG_IMU: return get_imu(p, plen, &msg->u.imu);
-  case RS_MSG_MAG: return get_mag(p, plen, &msg->u.mag);
+  case RS_MSG_IMU:
+    return version == RS_PROTO_V2 ? rs_v2_get(p, plen, msg) : get_imu(p, plen, &msg->u.imu);
+  case RS_MSG_MAG:
+    return version == RS_PROTO_V2 ? rs_v2_get(p, plen, msg) : get_mag(p, plen, &msg->u.mag);
   case RS_MSG_RANGE: return get_range(p, plen, &msg->u.range);
   case RS_MSG_STATUS: return get_status(p, plen, &msg->u.status);
   case RS_MSG_TEXT:

@@ -36,7 +36,13 @@ extern "C" {
 
 /* ---- versions and sizes ------------------------------------------------ */
 
-#define RS_PROTO_VERSION 1u /* 2-bit field in desc: 1..3 */
+/* The 2-bit version field in desc (1..3). Version 1 and 2 share the
+ * framing, the body head, the sequence rules and every payload but IMU and
+ * MAG, which version 2 codes as differences (docs/protocol.md, section 7).
+ * A receiver reads both; rs_encode writes version 1, rs_encode_v either. */
+#define RS_PROTO_V1 1u
+#define RS_PROTO_V2 2u
+#define RS_PROTO_VERSION RS_PROTO_V2 /* the newest version this library speaks */
 
 #define RS_DESC_LEN 2u
 #define RS_TRAILER_LEN 4u
@@ -80,6 +86,14 @@ typedef enum {
 #define RS_IMU_HEAD_LEN 8u
 #define RS_IMU_BLOCK_LEN 15u
 
+/* Version 2: block 0 as in version 1, the others as differences from the
+ * block before, each channel (acc x, y, z, gyro x, y, z) in a width of at
+ * most these many bits with a shift (docs/protocol.md, section 7). */
+#define RS_V2_IMU_CHANNELS 6u
+#define RS_V2_ACC_BITS_MAX 10u
+#define RS_V2_GYR_BITS_MAX 12u
+#define RS_V2_SHIFT_MAX 15u
+
 /* range codes as in the MPU6050's GYRO_CONFIG / ACCEL_CONFIG bits 4:3 */
 #define RS_ACCEL_FS_2G 0u
 #define RS_ACCEL_FS_4G 1u
@@ -113,6 +127,7 @@ typedef struct {
 #define RS_MAG_HEAD_LEN 6u
 #define RS_MAG_SAMPLE_LEN 6u
 #define RS_MAG_OVERFLOW (-4096) /* HMC5883L's value for an overflowed axis */
+#define RS_V2_MAG_BITS_MAX 9u
 
 typedef enum { RS_MAG_CHIP_HMC5883L = 0, RS_MAG_CHIP_QMC5883L = 1 } rs_mag_chip;
 
@@ -272,11 +287,28 @@ size_t rs_payload_len(const rs_msg *msg);
 size_t rs_encode(const rs_msg *msg, uint8_t *out, size_t cap);
 
 /*
+ * The same in a given protocol version (RS_PROTO_V1 or RS_PROTO_V2).
+ * Version 1 carries every message exactly. Version 2 carries IMU and MAG
+ * exactly while each channel's differences fit its width; beyond, it
+ * coarsens that channel for the frame (a shift of s bits: within 2^(s-1)
+ * LSB, the gyro sums' total over the frame too; an HMC5883L overflow
+ * value always exact). rs_v2_frame_size_max gives the bound.
+ */
+size_t rs_encode_v(const rs_msg *msg, uint8_t version, uint8_t *out, size_t cap);
+
+/* The largest version 2 frame (wire bytes, delimiter included) of an IMU
+ * or MAG message of count elements; other types as version 1 (0 for an
+ * unknown type or count). */
+size_t rs_v2_frame_size_max(uint8_t type, uint8_t count);
+
+/*
  * Lower level: frame an already serialised body (type byte, seq, payload).
- * Returns the frame length or 0.
+ * Returns the frame length or 0. rs_frame_encode_v in a given version.
  */
 size_t rs_frame_encode(const uint8_t *body, size_t body_len, uint8_t *out,
                        size_t cap);
+size_t rs_frame_encode_v(const uint8_t *body, size_t body_len, uint8_t version,
+                         uint8_t *out, size_t cap);
 
 /* ---- decoding ------------------------------------------------------------- */
 
@@ -303,6 +335,10 @@ const char *rs_frame_result_name(rs_frame_result r);
  * On RS_FRAME_OK *msg holds the message. Pure: no state.
  */
 rs_frame_result rs_frame_decode(const uint8_t *frame, size_t len, rs_msg *msg);
+
+/* The protocol version a frame's descriptor states (the bytes between two
+ * delimiters), or 0 when the descriptor fails its checks. */
+uint8_t rs_frame_version(const uint8_t *frame, size_t len);
 
 typedef struct {
   uint32_t bytes_in;          /* bytes fed */
@@ -385,17 +421,24 @@ int rs_decoder_push(rs_decoder *d, uint8_t byte, rs_msg *msg);
 /* ---- link budget ------------------------------------------------------------ */
 
 /* Wire bytes per second, in tenths (integers only), of a rate setting with
- * an IMU sample period period_us. */
+ * an IMU sample period period_us, sent in version 1 (the _v forms: in a
+ * given version; version 2 counts each frame at its largest size). */
 uint32_t rs_rates_dbytes_per_s(const rs_rates *r, uint16_t imu_period_us);
+uint32_t rs_rates_dbytes_per_s_v(const rs_rates *r, uint16_t imu_period_us,
+                                 uint8_t version);
 
 /* Load on a UART of baud (8N1: baud/10 bytes/s) in per mille. */
 uint32_t rs_rates_load_pm(const rs_rates *r, uint16_t imu_period_us,
                           uint32_t baud);
+uint32_t rs_rates_load_pm_v(const rs_rates *r, uint16_t imu_period_us,
+                            uint32_t baud, uint8_t version);
 
 /* 0 when r is within the field ranges, else an RS_ACK_* code (BAD_ARGS, or
  * OVER_BUDGET above max_load_pm of baud). */
 uint8_t rs_rates_check(const rs_rates *r, uint16_t imu_period_us,
                        uint32_t baud, uint32_t max_load_pm);
+uint8_t rs_rates_check_v(const rs_rates *r, uint16_t imu_period_us,
+                         uint32_t baud, uint32_t max_load_pm, uint8_t version);
 
 /* The defaults: fit 80 % of 9600 bps with STATUS at 1 Hz. */
 void rs_rates_default(rs_rates *r);

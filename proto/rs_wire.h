@@ -12,6 +12,13 @@
 
 #include "rs_proto.h"
 
+/* Kept out of line where inlining costs the rig's flash more than calls */
+#if defined(__GNUC__)
+#define RS_NOINLINE __attribute__((noinline))
+#else
+#define RS_NOINLINE
+#endif
+
 #define RS_STATIC_ASSERT(cond, name) typedef char rs_static_assert_##name[(cond) ? 1 : -1]
 
 typedef struct {
@@ -101,6 +108,13 @@ RS_STATIC_ASSERT(sizeof(rs_wire_ack) == RS_ACK_LEN, ack);
 RS_STATIC_ASSERT(RS_FRAME_OVERHEAD == 11, overhead);
 RS_STATIC_ASSERT(RS_FRAME_SIZE(RS_IMU_HEAD_LEN + 8 * RS_IMU_BLOCK_LEN) <=
                      RS_FRAME_MAX, imu_fits);
+/* a version 2 IMU frame of 8 blocks, every channel at its widest (16 bits
+ * for an int16, 24 for an int24: more than any difference needs), fits */
+RS_STATIC_ASSERT(RS_FRAME_SIZE(RS_IMU_HEAD_LEN + RS_IMU_BLOCK_LEN + 1 + RS_V2_IMU_CHANNELS +
+                               7 * (3 * 2 + 3 * 3)) <= RS_FRAME_MAX, imu_v2_fits);
+/* the width field (4 bits) holds every cap */
+RS_STATIC_ASSERT(RS_V2_GYR_BITS_MAX <= 15 && RS_V2_ACC_BITS_MAX <= 15 && RS_V2_MAG_BITS_MAX <= 15,
+                 v2_caps);
 
 /* little-endian field access */
 static inline void rs_put16(uint8_t *p, uint16_t v) {
@@ -148,7 +162,17 @@ size_t rs_cobs_decode(const uint8_t *in, size_t len, uint8_t *out, int *ok);
 
 /* rs_frame.c: as rs_frame_decode, but overwrites frame (no copy) */
 rs_frame_result rs_frame_decode_inplace(uint8_t *frame, size_t len, rs_msg *msg);
-/* rs_msg.c */
-rs_frame_result rs_body_decode(const uint8_t *body, size_t len, rs_msg *msg);
+/* rs_msg.c: a body of the given version; version 1 payloads (any type;
+ * get: IMU or MAG by msg->type) */
+rs_frame_result rs_body_decode(const uint8_t *body, size_t len, uint8_t version, rs_msg *msg);
+void rs_v1_put_payload(uint8_t *p, const rs_msg *msg);
+/* an IMU or MAG message's version 1 payload of its first element only */
+void rs_v1_put_first(uint8_t *p, const rs_msg *msg);
+rs_frame_result rs_v1_get_payload(const uint8_t *p, size_t len, rs_msg *msg);
+/* rs_msg_v2.c: version 2 IMU and MAG payloads. plan: the channels' codes
+ * and the payload length; put: len bytes at p; get: msg->type set. */
+size_t rs_v2_plan(const rs_msg *msg, uint8_t code[RS_V2_IMU_CHANNELS]);
+void rs_v2_put(uint8_t *p, size_t len, const rs_msg *msg, const uint8_t code[RS_V2_IMU_CHANNELS]);
+rs_frame_result rs_v2_get(const uint8_t *p, size_t len, rs_msg *msg);
 
 #endif /* RS_WIRE_H */

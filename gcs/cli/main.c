@@ -78,7 +78,8 @@ int rs_cli_version(int argc, char **argv) {
   gboolean ok = rs_cli_parse_options(&argc, &argv, "- print versions", NULL, NULL);
   if (!ok)
     return RS_EXIT_USAGE;
-  printf("rigscope %s, link protocol v%u\n", RIGSCOPE_VERSION, RS_PROTO_VERSION);
+  printf("rigscope %s, link protocol v%u (reads v%u to v%u)\n", RIGSCOPE_VERSION, RS_PROTO_VERSION,
+         RS_PROTO_V1, RS_PROTO_VERSION);
   return RS_EXIT_OK;
 }
 

@@ -33,6 +33,6 @@ if glib_dep.found()
     install: true,
   )
   test('cli-usage', find_program('sh'),
-    args: ['-c', '"$0" version | grep -q "protocol v1" && ! "$0" nosuchcommand 2>/dev/null; [ $? -eq 0 ] && { "$0" nosuchcommand 2>/dev/null; [ $? -eq 2 ]; }', rigscope_cli],
+    args: ['-c', '"$0" version | grep -q "protocol v2 (reads v1 to v2)" && ! "$0" nosuchcommand 2>/dev/null; [ $? -eq 0 ] && { "$0" nosuchcommand 2>/dev/null; [ $? -eq 2 ]; }', rigscope_cli],
     suite: ['cli'])
 endif

@@ -3,6 +3,7 @@ proto_tests = {
   'proto-codes': 'test-proto-codes.c',
   'proto-roundtrip': 'test-proto-roundtrip.c',
   'proto-corruption': 'test-proto-corruption.c',
+  'proto-v2': 'test-proto-v2.c',
 }
 foreach name, src : proto_tests
   exe = executable('test-' + name, src, dependencies: proto_dep)

@@ -146,6 +146,30 @@ static inline void gen_msg(gen_rng *r, rs_msg *m, uint8_t type, uint16_t seq) {
   }
 }
 
+/* An IMU or MAG message whose elements move like a rig's: each channel a
+ * random walk in steps of at most +-step (so version 2 carries it exactly
+ * while step fits the channel's cap), from a random start. */
+static inline void gen_msg_smooth(gen_rng *r, rs_msg *m, uint8_t type, uint16_t seq, int32_t step) {
+  gen_msg(r, m, type, seq);
+  for (int a = 0; a < (type == RS_MSG_IMU ? 6 : 3); a++) {
+    int32_t lo = type == RS_MSG_IMU && a >= 3 ? -(1 << 23) : -32768;
+    int32_t hi = -lo - 1;
+    int32_t v = lo / 2 + (int32_t)gen_below(r, (uint32_t)hi);
+    int count = type == RS_MSG_IMU ? m->u.imu.count : m->u.mag.count;
+    for (int i = 0; i < count; i++) {
+      if (i)
+        v += (int32_t)gen_below(r, 2u * (uint32_t)step + 1u) - step;
+      v = v < lo ? lo : v > hi ? hi : v;
+      if (type == RS_MSG_IMU && a < 3)
+        m->u.imu.block[i].acc[a] = (int16_t)v;
+      else if (type == RS_MSG_IMU)
+        m->u.imu.block[i].gyr_sum[a - 3] = v;
+      else
+        m->u.mag.xyz[i][a] = (int16_t)(v == RS_MAG_OVERFLOW ? v + 1 : v);
+    }
+  }
+}
+
 /* Two messages are equal when they encode to the same bytes. */
 static inline int msg_equal(const rs_msg *a, const rs_msg *b) {
   uint8_t fa[RS_FRAME_MAX], fb[RS_FRAME_MAX];

@@ -6,7 +6,9 @@
  * exactly or counted lost, and nothing corrupted is ever accepted. Drops,
  * insertions and garbage are checked the same way at scale (there the
  * guarantee is statistical), and the false-accept rate on random garbage
- * is measured and printed.
+ * is measured and printed. Every check runs on version 1 and version 2
+ * frames (version 2's IMU and MAG with a rig's smooth motion, so their
+ * frames are the sizes a rig sends).
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -26,12 +28,24 @@ typedef struct {
 
 static uint8_t work_buf[RS_FRAME_INNER_MAX];
 
-static void fixture_make(fixture *fx, gen_rng *r, uint8_t type_b) {
+/* A message of the type (0: any) as a rig of that version sends it, framed
+ * at out; *m is what a receiver decodes from it. Returns the frame's length. */
+static size_t gen_frame(gen_rng *r, rs_msg *m, uint8_t type, uint16_t seq, uint8_t version,
+                        uint8_t *out, size_t cap) {
+  gen_msg(r, m, type, seq);
+  if (version == RS_PROTO_V2 && (m->type == RS_MSG_IMU || m->type == RS_MSG_MAG))
+    gen_msg_smooth(r, m, m->type, seq, 150);
+  size_t n = rs_encode_v(m, version, out, cap);
+  CHECK(n > 0 && rs_frame_decode(out, n - 1, m) == RS_FRAME_OK);
+  return n;
+}
+
+static void fixture_make(fixture *fx, gen_rng *r, uint8_t type_b, uint8_t version) {
   size_t len = 0;
   for (int i = 0; i < 4; i++) {
-    gen_msg(r, &fx->msg[i], i == 1 ? type_b : 0, (uint16_t)(2000 + i));
     fx->off[i] = len;
-    len += rs_encode(&fx->msg[i], fx->bytes + len, sizeof fx->bytes - len);
+    len += gen_frame(r, &fx->msg[i], i == 1 ? type_b : 0, (uint16_t)(2000 + i), version,
+                     fx->bytes + len, sizeof fx->bytes - len);
   }
   fx->off[4] = len;
   rs_decoder_init(&fx->after_a, fx->after_a_buf, sizeof fx->after_a_buf);
@@ -80,9 +94,22 @@ static void trial(const fixture *fx, const uint32_t *flip, int nflip, tally *t) 
   t->c_lost += !seen[2];
 }
 
-static void exhaustive_flips(gen_rng *r, uint8_t type, int max_flips) {
+/* the B frame's count of elements, if small: a short frame for 3 flips */
+static void shorten(fixture *fx, gen_rng *r, uint8_t version) {
+  for (int tries = 0; tries < 1000; tries++) {
+    fixture_make(fx, r, fx->msg[1].type, version);
+    const rs_msg *b = &fx->msg[1];
+    if ((b->type == RS_MSG_IMU && b->u.imu.count == 2) || (b->type == RS_MSG_MAG && b->u.mag.count == 2))
+      return;
+  }
+  CHECK(!"no short frame");
+}
+
+static void exhaustive_flips(gen_rng *r, uint8_t type, int max_flips, uint8_t version) {
   static fixture fx;
-  fixture_make(&fx, r, type);
+  fixture_make(&fx, r, type, version);
+  if (max_flips == 3 && (type == RS_MSG_IMU || type == RS_MSG_MAG))
+    shorten(&fx, r, version);
   uint32_t bits = (uint32_t)(fx.off[2] - fx.off[1]) * 8u; /* B with its delimiter */
   tally t = {0};
   uint32_t f[3];
@@ -99,14 +126,14 @@ static void exhaustive_flips(gen_rng *r, uint8_t type, int max_flips) {
     }
   }
   CHECK(t.b_rejected == t.trials); /* every error pattern was caught */
-  printf("  type %u, %u-bit frame, all patterns of 1..%d flips: %llu trials, all rejected, "
+  printf("  v%u type %u, %u-bit frame, all patterns of 1..%d flips: %llu trials, all rejected, "
          "next frame lost too in %llu (delimiter hit)\n",
-         type, bits, max_flips, (unsigned long long)t.trials, (unsigned long long)t.c_lost);
+         version, type, bits, max_flips, (unsigned long long)t.trials, (unsigned long long)t.c_lost);
 }
 
-static void exhaustive_bursts(gen_rng *r, uint8_t type) {
+static void exhaustive_bursts(gen_rng *r, uint8_t type, uint8_t version) {
   static fixture fx;
-  fixture_make(&fx, r, type);
+  fixture_make(&fx, r, type, version);
   uint32_t bits = (uint32_t)(fx.off[2] - fx.off[1]) * 8u;
   tally t = {0};
   for (uint32_t len = 2; len <= 16; len++) {
@@ -127,8 +154,8 @@ static void exhaustive_bursts(gen_rng *r, uint8_t type) {
     }
   }
   CHECK(t.b_rejected == t.trials);
-  printf("  type %u, %u-bit frame, bursts of 2..16 bits at every position: %llu trials, all rejected\n",
-         type, bits, (unsigned long long)t.trials);
+  printf("  v%u type %u, %u-bit frame, bursts of 2..16 bits at every position: %llu trials, all "
+         "rejected\n", version, type, bits, (unsigned long long)t.trials);
 }
 
 /* ---- at scale: a long stream with every kind of damage ----------------- */
@@ -144,11 +171,12 @@ static void stream_at_scale(gen_rng *r) {
   uint8_t *s = malloc(cap);
   CHECK(sent && dmg && seen && s);
   size_t len = 0;
-  uint32_t kinds[6] = {0};
+  uint32_t kinds[6] = {0}, v2 = 0;
   for (uint32_t i = 0; i < nframes; i++) {
-    gen_msg(r, &sent[i], 0, (uint16_t)i);
     uint8_t f[RS_FRAME_MAX + 8];
-    size_t n = rs_encode(&sent[i], f, sizeof f);
+    uint8_t version = (uint8_t)(gen_below(r, 2) ? RS_PROTO_V2 : RS_PROTO_V1);
+    v2 += version == RS_PROTO_V2;
+    size_t n = gen_frame(r, &sent[i], 0, (uint16_t)i, version, f, sizeof f);
     /* the first and last frames arrive: losses are counted between them */
     uint8_t kind = (uint8_t)(i == 0 || i + 1 == nframes ? DMG_NONE : gen_below(r, 6));
     if (kind == DMG_GARBAGE_BEFORE) {
@@ -234,8 +262,9 @@ static void stream_at_scale(gen_rng *r) {
   CHECK(d.c.frames_ok == got_n);
   CHECK(d.c.frames_ok + d.c.lost_frames == nframes); /* exact accounting */
   CHECK(d.c.bytes_in == len);
-  printf("  stream of %u frames, %zu bytes, random chunks: %u decoded exactly, %u counted lost, "
-         "0 accepted corrupted\n", nframes, len, d.c.frames_ok, d.c.lost_frames);
+  printf("  stream of %u frames (%u of them version 2), %zu bytes, random chunks: %u decoded "
+         "exactly, %u counted lost, 0 accepted corrupted\n", nframes, v2, len, d.c.frames_ok,
+         d.c.lost_frames);
   printf("    damage: none %u, flips %u, bursts %u, drops %u, insertions %u, garbage before %u "
          "(%u of those survived behind a delimiter)\n",
          kinds[0], kinds[1], kinds[2], kinds[3], kinds[4], kinds[5], survived[DMG_GARBAGE_BEFORE]);
@@ -299,14 +328,20 @@ static void garbage(gen_rng *r) {
 
 int main(void) {
   gen_rng r = {2026};
-  printf("exhaustive bit flips:\n");
-  for (uint8_t type = 1; type < RS_MSG_TYPE_COUNT; type++)
-    exhaustive_flips(&r, type, 2);
-  exhaustive_flips(&r, RS_MSG_ACK, 3);
-  exhaustive_flips(&r, RS_MSG_CMD, 3);
-  printf("exhaustive bursts:\n");
-  exhaustive_bursts(&r, RS_MSG_MAG);
-  exhaustive_bursts(&r, RS_MSG_RANGE);
+  for (uint8_t v = RS_PROTO_V1; v <= RS_PROTO_V2; v++) {
+    printf("exhaustive bit flips, version %u:\n", v);
+    for (uint8_t type = 1; type < RS_MSG_TYPE_COUNT; type++)
+      exhaustive_flips(&r, type, 2, v);
+    exhaustive_flips(&r, RS_MSG_ACK, 3, v);
+    exhaustive_flips(&r, RS_MSG_CMD, 3, v);
+    if (v == RS_PROTO_V2) /* its own payload, in a short frame */
+      exhaustive_flips(&r, RS_MSG_MAG, 3, v);
+    printf("exhaustive bursts, version %u:\n", v);
+    exhaustive_bursts(&r, RS_MSG_MAG, v);
+    exhaustive_bursts(&r, RS_MSG_RANGE, v);
+    if (v == RS_PROTO_V2)
+      exhaustive_bursts(&r, RS_MSG_IMU, v);
+  }
   printf("damaged stream:\n");
   stream_at_scale(&r);
   printf("garbage:\n");
