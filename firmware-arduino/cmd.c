@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "cmd.h"
+#include "fw_config.h"
 
 uint8_t cmd_handle(const rs_msg *cmd, uint16_t imu_period_us, uint32_t baud,
                    rs_msg *ack, rs_rates *rates) {
@@ -20,7 +21,7 @@ uint8_t cmd_handle(const rs_msg *cmd, uint16_t imu_period_us, uint32_t baud,
     a->token = token;
     break;
   case RS_CMD_SET_RATES:
-    a->result = rs_rates_check(&want, imu_period_us, baud, RS_LINK_MAX_LOAD_PM);
+    a->result = rs_rates_check_v(&want, imu_period_us, baud, RS_LINK_MAX_LOAD_PM, RS_FW_PROTO);
     if (a->result == RS_ACK_OK) {
       *rates = want;
       todo = CMD_DO_SET_RATES;

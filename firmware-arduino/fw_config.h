@@ -15,6 +15,13 @@
 #define RS_BAUD 9600UL /* APC-220 default; 19200 is the other supported rate */
 #endif
 
+/* The protocol version the rig sends (docs/protocol.md): 2 codes IMU and
+ * MAG as differences and carries about 1.4 times the samples of version 1
+ * in the same bytes; 1 for a ground station that reads only version 1. */
+#ifndef RS_FW_PROTO
+#define RS_FW_PROTO 2
+#endif
+
 /* keep equal to the meson project version (tests/firmware checks it) */
 #ifndef RS_FW_MAJOR
 #define RS_FW_MAJOR 0
@@ -39,6 +46,9 @@
  * ~2.3 ms); without a target it stays high ~38 ms. */
 #define FW_SONAR_RISE_TIMEOUT_US 10000UL
 #define FW_SONAR_ECHO_TIMEOUT_US 38000UL
+/* an echo this close to the timeout is the no-target pulse (4 m, the
+ * sensor's range, is a 23.5 ms echo) */
+#define FW_SONAR_NO_ECHO_MARGIN_US 500UL
 
 /* Temperature assumed for the speed of sound without a sensor, 0.01 degC */
 #define FW_DEFAULT_TEMP_CC 2000

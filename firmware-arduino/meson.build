@@ -55,25 +55,41 @@ if fw_found
     fw_ldflags += ['-Wl,--undefined=_mmcu,--section-start=.mmcu=0x910000']
   endif
 
-  fw_objs = []
-  foreach src : fw_logic_sources + fw_avr_sources + proto_sources
-    fw_objs += custom_target(
-      input: src,
-      output: '@BASENAME@.fw.o',
-      depfile: '@BASENAME@.fw.d',
-      command: [avr_gcc, fw_cflags, '-MD', '-MF', '@DEPFILE@', '-c', '@INPUT@', '-o', '@OUTPUT@'],
-    )
-  endforeach
+  # -flto: the proto library's encoders inline into their only callers
+  # (about 1.4 KB less, what version 2's encoder needs)
+  fw_cflags += ['-flto']
+  fw_ldflags += ['-flto', '-Os', '-mcall-prologues']
 
-  fw_elf = custom_target('firmware.elf',
-    input: fw_objs,
-    output: 'firmware.elf',
-    command: [avr_gcc, fw_ldflags, '-o', '@OUTPUT@', '@INPUT@'],
-    build_by_default: true,
-    # an installed rig-sim (and rigscope --sim) runs this one
-    install: true,
-    install_dir: get_option('datadir') / 'rigscope',
-  )
+  # the firmware as configured (rig_proto), and one that sends version 1
+  # for the tests that need an old rig's frames
+  fw_variants = {
+    'firmware': get_option('rig_proto'),
+    'firmware-v1': '1',
+  }
+  fw_elfs = {}
+  foreach fw_name, fw_proto : fw_variants
+    fw_objs = []
+    foreach src : fw_logic_sources + fw_avr_sources + proto_sources
+      fw_objs += custom_target(
+        input: src,
+        output: '@BASENAME@.' + fw_name + '.o',
+        depfile: '@BASENAME@.' + fw_name + '.d',
+        command: [avr_gcc, fw_cflags, '-DRS_FW_PROTO=' + fw_proto,
+          '-MD', '-MF', '@DEPFILE@', '-c', '@INPUT@', '-o', '@OUTPUT@'],
+      )
+    endforeach
+    fw_elfs += {fw_name: custom_target(fw_name + '.elf',
+      input: fw_objs,
+      output: fw_name + '.elf',
+      command: [avr_gcc, fw_ldflags, '-o', '@OUTPUT@', '@INPUT@'],
+      build_by_default: true,
+      # an installed rig-sim (and rigscope --sim) runs the configured one
+      install: fw_name == 'firmware',
+      install_dir: get_option('datadir') / 'rigscope',
+    )}
+  endforeach
+  fw_elf = fw_elfs['firmware']
+  fw_v1_elf = fw_elfs['firmware-v1']
   firmware_elf = fw_elf # the name rig-sim (sim/meson.build) looks for
   fw_hex = custom_target('firmware.hex',
     input: fw_elf,

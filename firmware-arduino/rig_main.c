@@ -204,7 +204,7 @@ MSG_FN static void send_identity(void) {
   text_str(&m, FW_STR(" 8N1 imu "));
   text_dec(&m, (int16_t)(1000000UL / IMU_PERIOD_US));
   text_str(&m, FW_STR("Hz proto v"));
-  text_dec(&m, RS_PROTO_VERSION);
+  text_dec(&m, RS_FW_PROTO);
   send(&m);
 }
 

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "sensor_math.h"
 
+#include "fw_config.h"
 #include "fw_proto.h"
 
 mpu_kind mpu_whoami_kind(uint8_t whoami) {
@@ -85,7 +86,7 @@ uint16_t sonar_echo_field(uint8_t rose, uint8_t fell, uint32_t width_us,
                           uint32_t timeout_us) {
   if (!rose)
     return RS_RANGE_NO_SENSOR;
-  if (!fell || width_us >= timeout_us || width_us >= RS_RANGE_NO_ECHO)
+  if (!fell || width_us + FW_SONAR_NO_ECHO_MARGIN_US >= timeout_us || width_us >= RS_RANGE_NO_ECHO)
     return RS_RANGE_NO_ECHO;
   return width_us ? (uint16_t)width_us : 1u; /* 0 means "no sensor" */
 }

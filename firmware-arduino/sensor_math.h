@@ -63,7 +63,10 @@ uint32_t timer_capture_ticks(uint32_t ovf, uint8_t tov_pending, uint16_t tcnt, u
 
 /*
  * The echo field for a measurement. rose/fell: edges seen; width_us: the
- * pulse when both were; timeout_us: the no-echo limit.
+ * pulse when both were; timeout_us: the no-echo limit. A pulse that ended
+ * within FW_SONAR_NO_ECHO_MARGIN_US of the limit is the sensor's own
+ * no-target pulse (38 ms, about as long as the limit): whether its fall is
+ * seen before the limit runs out is a matter of the loop's timing.
  */
 uint16_t sonar_echo_field(uint8_t rose, uint8_t fell, uint32_t width_us,
                           uint32_t timeout_us);

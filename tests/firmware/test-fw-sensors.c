@@ -73,7 +73,9 @@ static void test_sonar_field(void) {
   CHECK_EQ(sonar_echo_field(0, 0, 0, 38000), RS_RANGE_NO_SENSOR);
   CHECK_EQ(sonar_echo_field(1, 0, 0, 38000), RS_RANGE_NO_ECHO);
   CHECK_EQ(sonar_echo_field(1, 1, 38000, 38000), RS_RANGE_NO_ECHO);
-  CHECK_EQ(sonar_echo_field(1, 1, 37999, 38000), 37999);
+  CHECK_EQ(sonar_echo_field(1, 1, 37999, 38000), RS_RANGE_NO_ECHO); /* the no-target pulse */
+  CHECK_EQ(sonar_echo_field(1, 1, 37500, 38000), RS_RANGE_NO_ECHO);
+  CHECK_EQ(sonar_echo_field(1, 1, 37499, 38000), 37499);
   CHECK_EQ(sonar_echo_field(1, 1, 5800, 38000), 5800);
   CHECK_EQ(sonar_echo_field(1, 1, 0, 38000), 1); /* never "no sensor" */
 }
