@@ -186,12 +186,13 @@ size_t rs_encode(const rs_msg *msg, uint8_t *out, size_t cap) {
 size_t rs_encode_v(const rs_msg *msg, uint8_t version, uint8_t *out, size_t cap) {
   /* version 1's length also checks the message's fields */
   size_t plen = rs_payload_len(msg);
-  uint8_t code[RS_V2_IMU_CHANNELS];
   uint8_t coded = version == RS_PROTO_V2 && (msg->type == RS_MSG_IMU || msg->type == RS_MSG_MAG);
   if (version != RS_PROTO_V1 && version != RS_PROTO_V2)
     return 0;
-  if (plen && coded)
-    plen = rs_v2_plan(msg, code);
+  if (plen && coded) /* room for the largest: the length is known once written */
+    plen = rs_v2_frame_size_max(msg->type, msg->type == RS_MSG_IMU ? msg->u.imu.count
+                                                                   : msg->u.mag.count) -
+           RS_FRAME_OVERHEAD;
   if (plen == 0 || RS_FRAME_SIZE(plen) > cap)
     return 0;
   /* Build the body at the end of out and stuff it to the front: COBS
@@ -202,7 +203,7 @@ size_t rs_encode_v(const rs_msg *msg, uint8_t version, uint8_t *out, size_t cap)
   body[0] = (uint8_t)((msg->type & RS_TYPE_MASK) | (msg->restart ? RS_TYPE_FLAG_RESTART : 0u));
   rs_put16(body + 1, msg->seq);
   if (coded)
-    rs_v2_put(body + RS_BODY_HEAD_LEN, plen, msg, code);
+    blen = RS_BODY_HEAD_LEN + rs_v2_put(body + RS_BODY_HEAD_LEN, msg);
   else
     rs_v1_put_payload(body + RS_BODY_HEAD_LEN, msg);
   return rs_frame_encode_v(body, blen, version, out, cap);

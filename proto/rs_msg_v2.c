@@ -24,31 +24,33 @@
 #define I24_MIN (-8388608L)
 #define I24_MAX 8388607L
 
-/* one channel of a message: where its values are and how it is coded */
+/* one channel of a message, widened, and how it is coded */
 typedef struct {
-  const rs_msg *m;
-  uint8_t c;        /* channel number */
-  uint8_t k;        /* elements */
-  uint8_t cap;      /* widest difference, bits */
-  uint8_t gyro;     /* an IMU gyro sum: int24, rounding error carried on */
-  uint8_t escape;   /* MAG: RS_MAG_OVERFLOW has a code of its own */
+  int32_t x[RS_IMU_BLOCKS_MAX];
+  uint8_t k;      /* elements */
+  uint8_t cap;    /* widest difference, bits */
+  uint8_t gyro;   /* an IMU gyro sum: int24, rounding error carried on */
+  uint8_t escape; /* MAG: RS_MAG_OVERFLOW has a code of its own */
 } channel;
+
+static uint8_t count_of(const rs_msg *m) {
+  return m->type == RS_MSG_IMU ? m->u.imu.count : m->u.mag.count;
+}
 
 static void channel_init(channel *ch, const rs_msg *m, uint8_t c) {
   uint8_t imu = m->type == RS_MSG_IMU;
-  ch->m = m;
-  ch->c = c;
-  ch->k = imu ? m->u.imu.count : m->u.mag.count;
+  ch->k = count_of(m);
   ch->gyro = imu && c >= 3;
   ch->escape = !imu;
   ch->cap = !imu ? RS_V2_MAG_BITS_MAX : c < 3 ? RS_V2_ACC_BITS_MAX : RS_V2_GYR_BITS_MAX;
 }
 
-RS_NOINLINE static int32_t value(const channel *ch, uint8_t i) {
-  if (ch->escape)
-    return ch->m->u.mag.xyz[i][ch->c];
-  const rs_imu_block *b = &ch->m->u.imu.block[i];
-  return ch->gyro ? b->gyr_sum[ch->c - 3u] : b->acc[ch->c];
+/* channel c's value of element i */
+RS_NOINLINE static int32_t value(const rs_msg *m, uint8_t c, uint8_t i) {
+  if (m->type == RS_MSG_MAG)
+    return m->u.mag.xyz[i][c];
+  const rs_imu_block *b = &m->u.imu.block[i];
+  return c >= 3 ? b->gyr_sum[c - 3u] : b->acc[c];
 }
 
 static uint8_t is_escape(const channel *ch, int32_t v) {
@@ -60,9 +62,9 @@ RS_NOINLINE static int32_t limit_of(uint8_t w) { return w ? ((int32_t)1 << (w - 
 
 /* What the receiver decodes from a prediction and a code: saturated to
  * the field's range. */
-RS_NOINLINE static int32_t reconstruct(const channel *ch, int32_t pred, int32_t q, uint8_t s) {
+RS_NOINLINE static int32_t reconstruct(uint8_t gyro, int32_t pred, int32_t q, uint8_t s) {
   int32_t v = pred + (int32_t)((uint32_t)q << s);
-  int32_t hi = ch->gyro ? I24_MAX : I16_MAX;
+  int32_t hi = gyro ? I24_MAX : I16_MAX;
   if (v > hi)
     return hi;
   if (v < -hi - 1)
@@ -78,56 +80,67 @@ RS_NOINLINE static int32_t round_shift(int32_t d, uint8_t s) {
   return d >= 0 ? d >> s : ~(~d >> s); /* ~d = -d - 1 >= 0: floor for negatives */
 }
 
-/* w bits of v from bit pos, least significant first (bit by bit: the
- * smallest code on the rig, fast enough there) */
-RS_NOINLINE static void put_bits(uint8_t *p, uint16_t pos, uint32_t v, uint8_t w) {
-  for (; w; w--, pos++, v >>= 1)
-    if (v & 1u)
-      p[pos >> 3] = (uint8_t)(p[pos >> 3] | (1u << (pos & 7u)));
+/* v's low w bits (w <= 15, mask = 2^w - 1) from bit pos, least
+ * significant first: into three bytes at most, none past the last bit */
+RS_NOINLINE static void put_bits(uint8_t *p, uint16_t pos, uint32_t v, uint8_t w, uint16_t mask) {
+  uint8_t *b = p + (pos >> 3), end = (uint8_t)((pos & 7u) + w);
+  uint32_t x = (v & mask) << (pos & 7u);
+  b[0] = (uint8_t)(b[0] | (uint8_t)x);
+  if (end > 8)
+    b[1] = (uint8_t)(b[1] | (uint8_t)(x >> 8));
+  if (end > 16)
+    b[2] = (uint8_t)(b[2] | (uint8_t)(x >> 16));
 }
 
 /*
- * The channel's differences, coded with shift s and clamped to +-lim, as
- * the receiver will decode them: written from bit pos of p in w bits (w 0:
- * only measured, and *p set to 1 if an escape is needed). Returns the
- * largest |code| before clamping.
+ * Write the channel's differences from bit pos of p, w bits each, coded
+ * with shift s and clamped to +-lim, as the receiver will decode them.
  * (A coarsened HMC5883L value never lands on the overflow mark: readings
  * are -2048..2047 and the error is at most 2^(s-1), s <= 5 there.)
  */
-static int32_t walk(const channel *ch, uint8_t s, int32_t lim, uint8_t w, uint8_t *p,
+RS_NOINLINE static void walk(const channel *ch, uint8_t s, int32_t lim, uint8_t w, uint8_t *p,
                     uint16_t pos) {
-  int32_t pred = value(ch, 0), carry = 0, most = 0;
+  int32_t pred = ch->x[0], carry = 0;
+  uint16_t mask = (uint16_t)((1u << w) - 1u);
   for (uint8_t i = 1; i < ch->k; i++, pos = (uint16_t)(pos + w)) {
-    int32_t x = value(ch, i), q = -lim - 1; /* the escape: the prediction stays */
-    if (is_escape(ch, x)) {
-      if (!w)
-        *p = 1;
-    } else {
+    int32_t x = ch->x[i], q = -lim - 1; /* the escape: the prediction stays */
+    if (!s && !is_escape(ch, x)) { /* exact: the width holds every difference */
+      q = x - pred;
+      pred = x;
+    } else if (!is_escape(ch, x)) {
       int32_t t = x + carry;
       q = round_shift(t - pred, s);
-      if (q > most)
-        most = q;
-      if (-q > most)
-        most = -q;
       if (q > lim)
         q = lim;
       if (q < -lim)
         q = -lim;
-      pred = reconstruct(ch, pred, q, s);
+      pred = reconstruct(ch->gyro, pred, q, s);
       if (ch->gyro)
         carry = t - pred;
     }
-    put_bits(p, pos, (uint32_t)q, w);
+    if (w)
+      put_bits(p, pos, (uint32_t)q, w, mask);
   }
-  return most;
 }
 
 /* The code byte (width | shift << 4). */
 static uint8_t plan_channel(const channel *ch) {
-  /* the exact differences: no shift, nothing clamped */
+  /* the largest exact difference (an escape leaves the prediction) */
+  int32_t m = 0, pred = ch->x[0];
   uint8_t w = 0;
-  int32_t m = walk(ch, 0, INT32_MAX - 1, 0, &w, 0);
-  while (limit_of(w) < m) /* w is 1 after an escape: it needs a code */
+  for (uint8_t i = 1; i < ch->k; i++) {
+    int32_t x = ch->x[i], d = x - pred;
+    if (is_escape(ch, x)) {
+      w = 1; /* it needs a code: one bit at least */
+      continue;
+    }
+    pred = x;
+    if (d < 0)
+      d = -d;
+    if (d > m)
+      m = d;
+  }
+  while (limit_of(w) < m)
     w++;
   if (w <= ch->cap)
     return w;
@@ -155,19 +168,6 @@ static size_t bits_len(uint8_t count, uint16_t bits_per_element) {
   return ((size_t)(count - 1u) * bits_per_element + 7u) / 8u;
 }
 
-size_t rs_v2_plan(const rs_msg *msg, uint8_t code[RS_V2_IMU_CHANNELS]) {
-  uint8_t nc = channels_of(msg->type), k = 0;
-  uint16_t bits = 0;
-  for (uint8_t c = 0; c < nc; c++) {
-    channel ch;
-    channel_init(&ch, msg, c);
-    k = ch.k;
-    code[c] = k >= 2 ? plan_channel(&ch) : 0u;
-    bits = (uint16_t)(bits + (code[c] & 15u));
-  }
-  return fixed_len(msg->type, k) + bits_len(k, bits);
-}
-
 size_t rs_v2_frame_size_max(uint8_t type, uint8_t count) {
   uint16_t bits;
   if (type == RS_MSG_IMU && count >= 1 && count <= RS_IMU_BLOCKS_MAX)
@@ -179,27 +179,30 @@ size_t rs_v2_frame_size_max(uint8_t type, uint8_t count) {
   return RS_FRAME_SIZE(fixed_len(type, count) + bits_len(count, bits));
 }
 
-void rs_v2_put(uint8_t *p, size_t len, const rs_msg *msg,
-               const uint8_t code[RS_V2_IMU_CHANNELS]) {
-  uint8_t nc = channels_of(msg->type);
+/* One pass: each channel's code chosen, then its differences written. */
+size_t rs_v2_put(uint8_t *p, const rs_msg *msg) {
+  uint8_t nc = channels_of(msg->type), k = count_of(msg);
+  size_t len = rs_v2_frame_size_max(msg->type, k) - RS_FRAME_OVERHEAD;
   for (size_t i = 0; i < len; i++)
     p[i] = 0;
   rs_v1_put_first(p, msg);
-  channel ch;
-  channel_init(&ch, msg, 0);
   size_t at = fixed_len(msg->type, 1) - 1u;
-  p[at++] = (uint8_t)(ch.k - 1u);
-  if (ch.k < 2)
-    return;
+  p[at++] = (uint8_t)(k - 1u);
+  if (k < 2)
+    return at;
   uint16_t pos = 0;
   uint8_t *d = p + at + nc;
   for (uint8_t c = 0; c < nc; c++) {
-    p[at + c] = code[c];
+    channel ch;
     channel_init(&ch, msg, c);
-    uint8_t w = code[c] & 15u;
-    walk(&ch, code[c] >> 4, limit_of(w), w, d, pos);
-    pos = (uint16_t)(pos + (ch.k - 1u) * w);
+    for (uint8_t i = 0; i < k; i++)
+      ch.x[i] = value(msg, c, i);
+    uint8_t code = plan_channel(&ch), w = code & 15u;
+    p[at + c] = code;
+    walk(&ch, code >> 4, limit_of(w), w, d, pos);
+    pos = (uint16_t)(pos + (k - 1u) * w);
   }
+  return at + nc + (pos + 7u) / 8u;
 }
 
 #ifndef RS_PROTO_RX_CMD_ONLY
@@ -226,7 +229,7 @@ static int get_channel(const uint8_t *p, uint16_t *pos, rs_msg *msg, uint8_t c, 
   uint8_t w = code & 15u, s = code >> 4;
   if (w > ch.cap)
     return 0;
-  int32_t lim = limit_of(w), pred = value(&ch, 0);
+  int32_t lim = limit_of(w), pred = value(msg, c, 0);
   for (uint8_t i = 1; i < ch.k; i++) {
     uint32_t u = get_bits(p, *pos, w);
     *pos = (uint16_t)(*pos + w);
@@ -237,7 +240,7 @@ static int get_channel(const uint8_t *p, uint16_t *pos, rs_msg *msg, uint8_t c, 
       if (!ch.escape)
         return 0; /* the escape code is MAG's alone */
     } else {
-      v = pred = reconstruct(&ch, pred, q, s);
+      v = pred = reconstruct(ch.gyro, pred, q, s);
     }
     if (ch.escape)
       msg->u.mag.xyz[i][c] = (int16_t)v;

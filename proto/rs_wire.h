@@ -169,10 +169,10 @@ void rs_v1_put_payload(uint8_t *p, const rs_msg *msg);
 /* an IMU or MAG message's version 1 payload of its first element only */
 void rs_v1_put_first(uint8_t *p, const rs_msg *msg);
 rs_frame_result rs_v1_get_payload(const uint8_t *p, size_t len, rs_msg *msg);
-/* rs_msg_v2.c: version 2 IMU and MAG payloads. plan: the channels' codes
- * and the payload length; put: len bytes at p; get: msg->type set. */
-size_t rs_v2_plan(const rs_msg *msg, uint8_t code[RS_V2_IMU_CHANNELS]);
-void rs_v2_put(uint8_t *p, size_t len, const rs_msg *msg, const uint8_t code[RS_V2_IMU_CHANNELS]);
+/* rs_msg_v2.c: version 2 IMU and MAG payloads. put: at p, which has room
+ * for the largest (rs_v2_frame_size_max - RS_FRAME_OVERHEAD bytes), and
+ * returns the length; get: msg->type set. */
+size_t rs_v2_put(uint8_t *p, const rs_msg *msg);
 rs_frame_result rs_v2_get(const uint8_t *p, size_t len, rs_msg *msg);
 
 #endif /* RS_WIRE_H */

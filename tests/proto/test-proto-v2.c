@@ -15,6 +15,17 @@
 
 static int32_t limit_of(unsigned w) { return w ? (1 << (w - 1)) - 1 : 0; }
 
+/* the channels' code bytes (width | shift << 4) the encoder chose for m */
+static void codes_of(const rs_msg *m, uint8_t code[RS_V2_IMU_CHANNELS]) {
+  uint8_t p[RS_PAYLOAD_MAX];
+  rs_v2_put(p, m);
+  size_t at = m->type == RS_MSG_IMU ? RS_IMU_HEAD_LEN + RS_IMU_BLOCK_LEN : RS_MAG_HEAD_LEN + RS_MAG_SAMPLE_LEN;
+  int nc = m->type == RS_MSG_IMU ? 6 : 3, k = m->type == RS_MSG_IMU ? m->u.imu.count : m->u.mag.count;
+  CHECK(p[at] == k - 1);
+  for (int c = 0; c < nc; c++)
+    code[c] = k >= 2 ? p[at + 1 + c] : 0;
+}
+
 static size_t enc2(const rs_msg *m, uint8_t *f) {
   size_t n = rs_encode_v(m, RS_PROTO_V2, f, RS_FRAME_MAX);
   CHECK(n > 0 && f[n - 1] == 0);
@@ -58,7 +69,7 @@ static void exact_while_it_fits(void) {
     CHECK(msg_equal(&m, &d));
     CHECK(n <= rs_v2_frame_size_max(type, (uint8_t)count_of(&m)));
     uint8_t code[RS_V2_IMU_CHANNELS];
-    rs_v2_plan(&m, code);
+    codes_of(&m, code);
     for (int c = 0; c < (type == RS_MSG_IMU ? 6 : 3); c++)
       CHECK((code[c] >> 4) == 0); /* no shift anywhere */
     v2_bytes += n;
@@ -92,7 +103,7 @@ static void widths_at_the_edges(void) {
       if (type == RS_MSG_MAG && d == RS_MAG_OVERFLOW)
         continue;
       uint8_t code[RS_V2_IMU_CHANNELS];
-      rs_v2_plan(&m, code);
+      codes_of(&m, code);
       unsigned w = code[ch] & 15u, s = code[ch] >> 4, cap = cap_of(&m, ch);
       int32_t ad = d < 0 ? -d : d;
       unsigned want = 0;
@@ -146,7 +157,7 @@ static void bounded_when_coarsened(void) {
     size_t max = rs_v2_frame_size_max(type, (uint8_t)k);
     CHECK(n <= max);
     uint8_t code[RS_V2_IMU_CHANNELS];
-    rs_v2_plan(&m, code);
+    codes_of(&m, code);
     int all_cap = k >= 2;
     for (int c = 0; c < nc; c++) {
       unsigned s = code[c] >> 4;
@@ -205,7 +216,7 @@ static void hmc_never_fakes_an_overflow(void) {
       for (int a = 0; a < 3; a++)
         CHECK((d.u.mag.xyz[k][a] == RS_MAG_OVERFLOW) == (m.u.mag.xyz[k][a] == RS_MAG_OVERFLOW));
     uint8_t code[RS_V2_IMU_CHANNELS];
-    rs_v2_plan(&m, code);
+    codes_of(&m, code);
     for (int a = 0; a < 3; a++) {
       CHECK((code[a] >> 4) <= 5);
       coarse += (code[a] >> 4) > 0;
@@ -228,13 +239,10 @@ static rs_frame_result refuse(const uint8_t *body, size_t len) {
 
 /* the body of m in version 2 */
 static size_t body_of(const rs_msg *m, uint8_t *body) {
-  uint8_t code[RS_V2_IMU_CHANNELS];
-  size_t plen = rs_v2_plan(m, code);
   body[0] = m->type;
   body[1] = (uint8_t)m->seq;
   body[2] = (uint8_t)(m->seq >> 8);
-  rs_v2_put(body + 3, plen, m, code);
-  return 3 + plen;
+  return 3 + rs_v2_put(body + 3, m);
 }
 
 static void refusals(void) {
