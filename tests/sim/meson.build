@@ -55,10 +55,23 @@ if sim_found
   endforeach
   test_sim_link = executable('test-sim-link', 'test-sim-link.c',
     dependencies: [sim_parts_dep, common_dep])
-  foreach c : ['rates', 'link-errors', 'link-overflow', 'pty']
+  foreach c : ['rates', 'link-errors', 'link-overflow', 'pty', 'nine-axis']
     test('sim-link-' + c, test_sim_link, args: [rig_sim, sim_fw_path, c],
       suite: ['sim'], timeout: 90, depends: sim_fw_deps)
   endforeach
+  # a rig that sends protocol version 1 refuses version 2's rates; its
+  # captures import and replay, and the same frames in version 2 import to
+  # the same session
+  if is_variable('fw_v1_elf') and core_found
+    proto_transcode = executable('proto-transcode', 'proto-transcode.c', dependencies: proto_dep)
+    test('sim-proto-versions', find_program('sh'),
+      args: [files('proto-versions.sh'), rig_sim, fw_v1_elf, fw_elf, rigscope_cli, proto_transcode],
+      suite: ['sim', 'cli'], timeout: 120, depends: [rig_sim, fw_v1_elf, fw_elf])
+  endif
+  if is_variable('fw_v1_elf')
+    test('sim-link-nine-axis-v1', test_sim_link, args: [rig_sim, fw_v1_elf.full_path(), 'nine-axis-v1'],
+      suite: ['sim'], timeout: 90, depends: [rig_sim, fw_v1_elf])
+  endif
 endif
 
 # the APC-220's configuration through rigscope-cli radio, against rig-sim's
