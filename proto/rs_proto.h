@@ -90,8 +90,8 @@ typedef enum {
  * block before, each channel (acc x, y, z, gyro x, y, z) in a width of at
  * most these many bits with a shift (docs/protocol.md, section 7). */
 #define RS_V2_IMU_CHANNELS 6u
-#define RS_V2_ACC_BITS_MAX 10u
-#define RS_V2_GYR_BITS_MAX 12u
+#define RS_V2_ACC_BITS_MAX 9u
+#define RS_V2_GYR_BITS_MAX 11u
 #define RS_V2_SHIFT_MAX 15u
 
 /* range codes as in the MPU6050's GYRO_CONFIG / ACCEL_CONFIG bits 4:3 */

@@ -1,7 +1,9 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * Protocol figures: decoder throughput, encoded bytes per sample for each
- * message, and the link budget table of docs/protocol.md (--budget).
+ * message, and the link budget tables of docs/protocol.md (--budget), for
+ * MAVLink, version 1 and version 2 side by side; --budget CAPTURE... adds
+ * what version 2 took in rig captures (rig-sim --capture).
  * A benchmark, not a test: it prints figures and fails only if decoding
  * itself goes wrong.
  */
@@ -29,6 +31,51 @@ static double now_s(void) {
 static size_t imu_frame(unsigned k) { return RS_FRAME_SIZE(RS_IMU_HEAD_LEN + k * RS_IMU_BLOCK_LEN); }
 static size_t mag_frame(unsigned k) { return RS_FRAME_SIZE(RS_MAG_HEAD_LEN + k * RS_MAG_SAMPLE_LEN); }
 static size_t range_frame(unsigned k) { return RS_FRAME_SIZE(RS_RANGE_HEAD_LEN + k * RS_RANGE_SAMPLE_LEN); }
+/* version 2: the largest frames, what the budget counts */
+static size_t imu_frame2(unsigned k) { return rs_v2_frame_size_max(RS_MSG_IMU, (uint8_t)k); }
+static size_t mag_frame2(unsigned k) { return rs_v2_frame_size_max(RS_MSG_MAG, (uint8_t)k); }
+
+/* Bytes per IMU block and per MAG sample of the version 2 frames in
+ * captures; 0 when none. */
+static int measured_v2(int n, char **paths, double *per_block, double *per_sample, double *blocks) {
+  double bytes[2] = {0}, elems[2] = {0};
+  for (int i = 0; i < n; i++) {
+    FILE *f = fopen(paths[i], "rb");
+    if (!f) {
+      fprintf(stderr, "bench-proto: cannot open %s\n", paths[i]);
+      exit(1);
+    }
+    static uint8_t frame[RS_FRAME_INNER_MAX];
+    size_t len = 0;
+    int c, over = 0;
+    while ((c = getc(f)) != EOF) {
+      if (c) {
+        if (len < sizeof frame)
+          frame[len++] = (uint8_t)c;
+        else
+          over = 1;
+        continue;
+      }
+      rs_msg m;
+      if (!over && len && rs_frame_version(frame, len) == RS_PROTO_V2 &&
+          rs_frame_decode(frame, len, &m) == RS_FRAME_OK &&
+          (m.type == RS_MSG_IMU || m.type == RS_MSG_MAG)) {
+        int imu = m.type == RS_MSG_IMU;
+        bytes[!imu] += (double)len + 1;
+        elems[!imu] += imu ? m.u.imu.count : m.u.mag.count;
+      }
+      len = 0;
+      over = 0;
+    }
+    fclose(f);
+  }
+  if (!elems[0] || !elems[1])
+    return 0;
+  *per_block = bytes[0] / elems[0];
+  *per_sample = bytes[1] / elems[1];
+  *blocks = elems[0];
+  return 1;
+}
 
 /* Mean length of one 9-axis sample as an ASCII CSV line ("t,ax,...,mz\r\n")
  * with realistic raw values, and the same with an NMEA-style "*hh"
@@ -59,44 +106,57 @@ static void air_rates(void) {
   rs_rates def;
   rs_rates_default(&def);
   double def_bps = rs_rates_dbytes_per_s(&def, RS_IMU_PERIOD_US_DEFAULT) / 10.0;
+  double def_bps2 = rs_rates_dbytes_per_s_v(&def, RS_IMU_PERIOD_US_DEFAULT, RS_PROTO_V2) / 10.0;
   double nine = (double)imu_frame(8) / 8 + (double)mag_frame(8) / 8; /* B per 9-axis sample */
-  double imu = (double)imu_frame(8) / 8;
+  double nine2 = (double)imu_frame2(8) / 8 + (double)mag_frame2(8) / 8;
+  double imu = (double)imu_frame(8) / 8, imu2 = (double)imu_frame2(8) / 8;
   printf("\n## What each air rate allows\n\n");
   printf("The radio's UART at the same rate as its air rate; the link carries the smaller of the UART's\n"
          "baud/10 and what the air carries in packets (rig-sim's model of the APC-220). 9-axis = one\n"
          "IMU block and one MAG sample, 8 to a frame; IMU only = IMU blocks, 8 to a frame (one STATUS a\n"
-         "second is left out of both). The default rates send %.0f B/s.\n\n", def_bps);
-  printf("| air rate | UART B/s | air B/s | link B/s | 80 %% of it | default rates | 9-axis samples/s "
-         "(frames/s) | IMU blocks/s (frames/s) |\n|---|---|---|---|---|---|---|---|\n");
+         "second is left out of both); version 2 at its largest frames. The default rates send %.0f B/s\n"
+         "in version 1, %.0f B/s at most in version 2.\n\n", def_bps, def_bps2);
+  printf("| air rate | UART B/s | air B/s | link B/s | 80 %% of it | default rates v1 | v2 | 9-axis samples/s "
+         "v1 (frames/s) | v2 | IMU blocks/s v1 (frames/s) | v2 |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (int i = 0; i < 4; i++) {
     sim_radio_cfg c;
     sim_radio_cfg_default(&c);
     c.air_bps = air[i];
     double uart = air[i] / 10.0, on_air = sim_radio_capacity(&c);
     double link = uart < on_air ? uart : on_air, budget80 = 0.8 * link;
-    double s9 = budget80 / nine, si = budget80 / imu;
+    double s9 = budget80 / nine, si = budget80 / imu, s92 = budget80 / nine2, si2 = budget80 / imu2;
     const char *verdict = def_bps <= budget80 ? "fits" : def_bps <= link ? "over 80 %" : "frames lost";
-    printf("| %u bps | %.0f | %.0f | %.0f | %.0f | %.0f %% (%s) | %.1f (%.1f) | %.1f (%.1f) |\n",
-           air[i], uart, on_air, link, budget80, 100 * def_bps / link, verdict, s9, 2 * s9 / 8,
-           si, si / 8);
+    const char *verdict2 = def_bps2 <= budget80 ? "fits" : def_bps2 <= link ? "over 80 %" : "frames lost";
+    printf("| %u bps | %.0f | %.0f | %.0f | %.0f | %.0f %% (%s) | %.0f %% (%s) | %.1f (%.1f) | %.1f (%.1f) "
+           "| %.1f (%.1f) | %.1f (%.1f) |\n",
+           air[i], uart, on_air, link, budget80, 100 * def_bps / link, verdict, 100 * def_bps2 / link,
+           verdict2, s9, 2 * s9 / 8, s92, 2 * s92 / 8, si, si / 8, si2, si2 / 8);
   }
 }
 
-static void budget(void) {
+static void budget(int ncap, char **caps) {
   gen_rng r = {5};
   double csv = csv_line_len(&r);
   static const unsigned bauds[2] = {9600, 19200};
   printf("## Frame sizes (bytes on the wire, delimiter included)\n\n");
-  printf("| message | samples per frame | frame bytes | bytes per sample |\n|---|---|---|---|\n");
+  printf("Version 2's IMU and MAG frames are their largest, every channel at its cap; the other\n"
+         "messages are the same in both versions.\n\n");
+  printf("| message | samples per frame | frame bytes v1 | bytes per sample v1 | frame bytes v2 (largest) "
+         "| bytes per sample v2 |\n|---|---|---|---|---|---|\n");
   for (unsigned k = 1; k <= RS_IMU_BLOCKS_MAX; k *= 2)
-    printf("| IMU block (accel mean + gyro delta-angle) | %u | %zu | %.1f |\n", k, imu_frame(k), (double)imu_frame(k) / k);
+    printf("| IMU block (accel mean + gyro delta-angle) | %u | %zu | %.1f | %zu | %.1f |\n", k, imu_frame(k),
+           (double)imu_frame(k) / k, imu_frame2(k), (double)imu_frame2(k) / k);
   for (unsigned k = 1; k <= RS_MAG_SAMPLES_MAX; k *= 2)
-    printf("| MAG | %u | %zu | %.1f |\n", k, mag_frame(k), (double)mag_frame(k) / k);
+    printf("| MAG | %u | %zu | %.1f | %zu | %.1f |\n", k, mag_frame(k), (double)mag_frame(k) / k,
+           mag_frame2(k), (double)mag_frame2(k) / k);
   for (unsigned k = 1; k <= RS_RANGE_SAMPLES_MAX; k *= 2)
-    printf("| RANGE | %u | %zu | %.1f |\n", k, range_frame(k), (double)range_frame(k) / k);
-  printf("| STATUS | 1 | %u | |\n| ACK | 1 | %u | |\n| CMD ping / set rates | 1 | %u / %u | |\n",
-         (unsigned)RS_FRAME_SIZE(RS_STATUS_LEN), (unsigned)RS_FRAME_SIZE(RS_ACK_LEN),
-         (unsigned)RS_FRAME_SIZE(5), (unsigned)RS_FRAME_SIZE(8));
+    printf("| RANGE | %u | %zu | %.1f | %zu | %.1f |\n", k, range_frame(k), (double)range_frame(k) / k,
+           range_frame(k), (double)range_frame(k) / k);
+  printf("| STATUS | 1 | %u | | %u | |\n| ACK | 1 | %u | | %u | |\n| CMD ping / set rates | 1 | %u / %u | | %u / %u | |\n",
+         (unsigned)RS_FRAME_SIZE(RS_STATUS_LEN), (unsigned)RS_FRAME_SIZE(RS_STATUS_LEN),
+         (unsigned)RS_FRAME_SIZE(RS_ACK_LEN), (unsigned)RS_FRAME_SIZE(RS_ACK_LEN),
+         (unsigned)RS_FRAME_SIZE(5), (unsigned)RS_FRAME_SIZE(8), (unsigned)RS_FRAME_SIZE(5),
+         (unsigned)RS_FRAME_SIZE(8));
 
   printf("\n## 9-axis samples per second in 80 %% of the link\n\n");
   printf("One 9-axis sample = one IMU block + one MAG sample (ours), one RAW_IMU message (MAVLink v2),\n"
@@ -110,28 +170,54 @@ static void budget(void) {
          0.8 * 960 / (csv + 3), 0.8 * 1920 / (csv + 3), MAV_RAW_IMU / (csv + 3));
   for (unsigned k = 1; k <= 8; k++) {
     double per = (double)imu_frame(k) / k + (double)mag_frame(k) / k;
-    printf("| rigscope, %u per frame | %.2f | %.1f /s | %.1f /s | %.2f |\n", k, per, 0.8 * 960 / per,
+    printf("| rigscope v1, %u per frame | %.2f | %.1f /s | %.1f /s | %.2f |\n", k, per, 0.8 * 960 / per,
            0.8 * 1920 / per, MAV_RAW_IMU / per);
   }
+  for (unsigned k = 1; k <= 8; k++) {
+    double per = (double)imu_frame2(k) / k + (double)mag_frame2(k) / k;
+    printf("| rigscope v2 (largest frames), %u per frame | %.2f | %.1f /s | %.1f /s | %.2f |\n", k, per,
+           0.8 * 960 / per, 0.8 * 1920 / per, MAV_RAW_IMU / per);
+  }
+  double pb, ps, nb;
+  if (ncap && measured_v2(ncap, caps, &pb, &ps, &nb)) {
+    double per = pb + ps;
+    printf("| rigscope v2 as the rig sent it (%d captures, %.0f blocks) | %.2f | %.1f /s | %.1f /s | %.2f |\n",
+           ncap, nb, per, 0.8 * 960 / per, 0.8 * 1920 / per, MAV_RAW_IMU / per);
+  }
+
+  printf("\nSide by side, 8 per frame at 9600 bps: MAVLink v2 %.1f /s, rigscope v1 %.1f /s, "
+         "v2 at least %.1f /s (%.2f x MAVLink)", 0.8 * 960 / MAV_RAW_IMU,
+         0.8 * 960 / ((double)imu_frame(8) / 8 + (double)mag_frame(8) / 8),
+         0.8 * 960 / ((double)imu_frame2(8) / 8 + (double)mag_frame2(8) / 8),
+         MAV_RAW_IMU / ((double)imu_frame2(8) / 8 + (double)mag_frame2(8) / 8));
+  if (ncap && measured_v2(ncap, caps, &pb, &ps, &nb))
+    printf(", %.1f /s as the rig sent it", 0.8 * 960 / (pb + ps));
+  printf(".\n");
 
   printf("\n## Rate settings\n\n");
-  printf("| setting | IMU blocks/s (per frame) | MAG /s (per frame) | RANGE /s (per frame) | STATUS /s | bytes/s | load at 9600 | at 19200 |\n|---|---|---|---|---|---|---|---|\n");
-  rs_rates set[4];
-  const char *names[4] = {"default (9600)", "fast 19200", "IMU only, 9600", "max 9-axis, 9600"};
+  printf("Version 2 at its largest frames, as rs_rates_check counts it.\n\n");
+  printf("| setting | IMU blocks/s (per frame) | MAG /s (per frame) | RANGE /s (per frame) | STATUS /s | bytes/s v1 | load at 9600 v1 | at 19200 v1 | bytes/s v2 | load at 9600 v2 | at 19200 v2 |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+  rs_rates set[5];
+  const char *names[5] = {"default (9600)", "fast 19200", "IMU only, 9600", "max 9-axis v1, 9600",
+                          "max 9-axis v2, 9600"};
   rs_rates_default(&set[0]);
   set[1] = (rs_rates){.imu_n = 4, .imu_k = 5, .mag_period_ms = 33, .mag_k = 5, .range_period_ms = 60, .range_k = 4, .status_period_ds = 10};
   set[2] = (rs_rates){.imu_n = 5, .imu_k = 8, .mag_period_ms = 0, .mag_k = 0, .range_period_ms = 0, .range_k = 0, .status_period_ds = 10};
   set[3] = (rs_rates){.imu_n = 7, .imu_k = 8, .mag_period_ms = 35, .mag_k = 8, .range_period_ms = 0, .range_k = 0, .status_period_ds = 50};
-  for (int i = 0; i < 4; i++) {
+  set[4] = (rs_rates){.imu_n = 5, .imu_k = 8, .mag_period_ms = 25, .mag_k = 8, .range_period_ms = 0, .range_k = 0, .status_period_ds = 50};
+  for (int i = 0; i < 5; i++) {
     const rs_rates *s = &set[i];
     double imu = s->imu_k ? 1e6 / (RS_IMU_PERIOD_US_DEFAULT * (double)s->imu_n) : 0;
     double mag = s->mag_period_ms ? 1000.0 / s->mag_period_ms : 0;
     double rng = s->range_period_ms ? 1000.0 / s->range_period_ms : 0;
     double bps = rs_rates_dbytes_per_s(s, RS_IMU_PERIOD_US_DEFAULT) / 10.0;
-    printf("| %s | %.1f (%u) | %.1f (%u) | %.1f (%u) | %.1f | %.0f | %.1f %% | %.1f %% |\n", names[i], imu,
-           s->imu_k, mag, s->mag_k, rng, s->range_k, 10.0 / s->status_period_ds, bps,
+    double bps2 = rs_rates_dbytes_per_s_v(s, RS_IMU_PERIOD_US_DEFAULT, RS_PROTO_V2) / 10.0;
+    printf("| %s | %.1f (%u) | %.1f (%u) | %.1f (%u) | %.1f | %.0f | %.1f %% | %.1f %% | %.0f | %.1f %% | %.1f %% |\n",
+           names[i], imu, s->imu_k, mag, s->mag_k, rng, s->range_k, 10.0 / s->status_period_ds, bps,
            rs_rates_load_pm(s, RS_IMU_PERIOD_US_DEFAULT, bauds[0]) / 10.0,
-           rs_rates_load_pm(s, RS_IMU_PERIOD_US_DEFAULT, bauds[1]) / 10.0);
+           rs_rates_load_pm(s, RS_IMU_PERIOD_US_DEFAULT, bauds[1]) / 10.0, bps2,
+           rs_rates_load_pm_v(s, RS_IMU_PERIOD_US_DEFAULT, bauds[0], RS_PROTO_V2) / 10.0,
+           rs_rates_load_pm_v(s, RS_IMU_PERIOD_US_DEFAULT, bauds[1], RS_PROTO_V2) / 10.0);
   }
   /* the default content as MAVLink: RAW_IMU carries the mag, at the IMU rate */
   double mav = 20.0 * MAV_RAW_IMU + 10.0 * MAV_DISTANCE_SENSOR + MAV_HEARTBEAT + MAV_SYS_STATUS;
@@ -140,7 +226,9 @@ static void budget(void) {
   air_rates();
 }
 
-static void throughput(void) {
+/* decoding speed of IMU and MAG frames in a version (2: a rig's smooth
+ * motion, so the frames are the sizes a rig sends) */
+static void throughput(uint8_t version) {
   gen_rng r = {99};
   const size_t cap = 16u << 20;
   uint8_t *s = malloc(cap);
@@ -150,8 +238,12 @@ static void throughput(void) {
   uint32_t frames = 0;
   while (len + RS_FRAME_MAX < cap) {
     rs_msg m;
-    gen_msg(&r, &m, frames % 3 == 2 ? RS_MSG_MAG : RS_MSG_IMU, (uint16_t)frames);
-    len += rs_encode(&m, s + len, cap - len);
+    uint8_t type = frames % 3 == 2 ? RS_MSG_MAG : RS_MSG_IMU;
+    if (version == RS_PROTO_V2)
+      gen_msg_smooth(&r, &m, type, (uint16_t)frames, 100);
+    else
+      gen_msg(&r, &m, type, (uint16_t)frames);
+    len += rs_encode_v(&m, version, s + len, cap - len);
     frames++;
   }
   double best = 1e9;
@@ -174,17 +266,18 @@ static void throughput(void) {
     if (dt < best)
       best = dt;
   }
-  printf("decoder: %.1f MB/s (%.2f Mframes/s; %zu bytes of IMU and MAG frames, best of 5)\n",
-         (double)len / best / 1e6, frames / best / 1e6, len);
+  printf("decoder, version %u: %.1f MB/s (%.2f Mframes/s; %zu bytes of IMU and MAG frames, best of 5)\n",
+         version, (double)len / best / 1e6, frames / best / 1e6, len);
   free(s);
 }
 
 int main(int argc, char **argv) {
   if (argc > 1 && !strcmp(argv[1], "--budget")) {
-    budget();
+    budget(argc - 2, argv + 2);
     return 0;
   }
-  throughput();
-  budget();
+  throughput(RS_PROTO_V1);
+  throughput(RS_PROTO_V2);
+  budget(0, NULL);
   return 0;
 }

@@ -259,7 +259,7 @@ static void refusals(void) {
   b[cnt] |= 0x08; /* a spare bit of the count byte */
   CHECK(refuse(b, n) == RS_FRAME_PAYLOAD);
   b[cnt] = keep;
-  /* a width past the cap (acc 10, gyro 12), the length to match it */
+  /* a width past the cap (acc 9, gyro 11), the length to match it */
   for (int c = 0; c < 6; c++) {
     uint8_t save[RS_BODY_MAX + 8];
     memcpy(save, b, sizeof save);
@@ -393,13 +393,13 @@ static void budget(void) {
    * every 5 s, at the largest frames */
   rs_rates nine = {.imu_n = 5, .imu_k = 8, .mag_period_ms = 25, .mag_k = 8, .status_period_ds = 50};
   size_t imu = rs_v2_frame_size_max(RS_MSG_IMU, 8), mag = rs_v2_frame_size_max(RS_MSG_MAG, 8);
-  CHECK(imu == 11 + 23 + 1 + 6 + (7 * 66 + 7) / 8 && imu == 99);
+  CHECK(imu == 11 + 23 + 1 + 6 + (7 * 60 + 7) / 8 && imu == 94);
   CHECK(mag == 11 + 12 + 1 + 3 + (7 * 27 + 7) / 8 && mag == 51);
   CHECK(rs_v2_frame_size_max(RS_MSG_IMU, 1) == 11 + 23 + 1);
   CHECK(rs_v2_frame_size_max(RS_MSG_MAG, 1) == 11 + 12 + 1);
   CHECK(rs_v2_frame_size_max(RS_MSG_IMU, 9) == 0 && rs_v2_frame_size_max(RS_MSG_RANGE, 1) == 0);
   uint32_t d2 = rs_rates_dbytes_per_s_v(&nine, 5000, RS_PROTO_V2);
-  CHECK(d2 == 99 * 10000000u / 200000u + 51 * 10000u / 200u + 60 * 100u / 50u);
+  CHECK(d2 == 94 * 10000000u / 200000u + 51 * 10000u / 200u + 60 * 100u / 50u);
   CHECK(rs_rates_check_v(&nine, 5000, 9600, RS_LINK_MAX_LOAD_PM, RS_PROTO_V2) == RS_ACK_OK);
   CHECK(rs_rates_check_v(&nine, 5000, 9600, RS_LINK_MAX_LOAD_PM, RS_PROTO_V1) ==
         RS_ACK_OVER_BUDGET);

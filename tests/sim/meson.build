@@ -63,9 +63,9 @@ if sim_found
   # captures import and replay, and the same frames in version 2 import to
   # the same session
   if is_variable('fw_v1_elf') and core_found
-    proto_transcode = executable('proto-transcode', 'proto-transcode.c', dependencies: proto_dep)
+    proto_tool = executable('proto-tool', 'proto-tool.c', dependencies: proto_dep)
     test('sim-proto-versions', find_program('sh'),
-      args: [files('proto-versions.sh'), rig_sim, fw_v1_elf, fw_elf, rigscope_cli, proto_transcode],
+      args: [files('proto-versions.sh'), rig_sim, fw_v1_elf, fw_elf, rigscope_cli, proto_tool],
       suite: ['sim', 'cli'], timeout: 120, depends: [rig_sim, fw_v1_elf, fw_elf])
   endif
   if is_variable('fw_v1_elf')

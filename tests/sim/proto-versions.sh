@@ -2,12 +2,12 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Old captures and libraries keep working: a capture of a rig that sends
 # protocol version 1 imports and replays; the same frames in version 2
-# (proto-transcode: every message exact) are a smaller capture that
+# (proto-tool transcode: every message exact) are a smaller capture that
 # imports to the same session, row for row in every export; and a version
 # 2 rig's own capture imports without a loss.
-# usage: proto-versions.sh RIG_SIM FIRMWARE_V1 FIRMWARE CLI TRANSCODE
+# usage: proto-versions.sh RIG_SIM FIRMWARE_V1 FIRMWARE CLI PROTO_TOOL
 set -u
-sim=$1 fw1=$2 fw2=$3 cli=$4 transcode=$5
+sim=$1 fw1=$2 fw2=$3 cli=$4 tool=$5
 d=$(mktemp -d) || exit 1
 trap 'rm -rf "$d"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -15,7 +15,7 @@ db="$d/lib.db"
 
 "$sim" --firmware "$fw1" --speed 0 --duration 20 --scenario tumble --capture "$d/v1.bin" --quiet ||
   fail "rig-sim with the version 1 firmware"
-"$transcode" "$d/v1.bin" "$d/v2.bin" 2 >"$d/tc" || { cat "$d/tc" >&2; fail "transcoding to version 2"; }
+"$tool" transcode "$d/v1.bin" "$d/v2.bin" 2 >"$d/tc" || { cat "$d/tc" >&2; fail "transcoding to version 2"; }
 cat "$d/tc"
 s1=$(wc -c <"$d/v1.bin") s2=$(wc -c <"$d/v2.bin")
 [ "$s2" -lt "$s1" ] || fail "version 2 is not smaller: $s2 bytes against $s1"
