@@ -17,9 +17,17 @@
 
 /* The protocol version the rig sends (docs/protocol.md): 2 codes IMU and
  * MAG as differences and carries about 1.4 times the samples of version 1
- * in the same bytes; 1 for a ground station that reads only version 1. */
+ * in the same bytes; 1 for a ground station that reads only version 1.
+ * The meson build passes it (-Drig_proto, 2 by default). The Arduino
+ * IDE's build sends version 1: without the meson build's size flags
+ * (-mcall-prologues, -mstrict-X) version 2's encoder takes the firmware
+ * past the 16 KB budget there (16.8 KB). */
 #ifndef RS_FW_PROTO
+#if defined(ARDUINO)
+#define RS_FW_PROTO 1
+#else
 #define RS_FW_PROTO 2
+#endif
 #endif
 
 /* keep equal to the meson project version (tests/firmware checks it) */

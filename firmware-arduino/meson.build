@@ -37,7 +37,6 @@ fw_version = meson.project_version().split('.')
 
 if fw_found
   fw_cflags = ['-mmcu=atmega328p', '-DF_CPU=16000000UL',
-    '-DRS_BAUD=' + fw_baud + 'UL',
     '-DRS_FW_MAJOR=' + fw_version[0], '-DRS_FW_MINOR=' + fw_version[1],
     '-DRS_FW_PATCH=' + fw_version[2],
     '-Os', '-std=gnu11', '-Wall', '-Wextra', '-Werror', '-Wshadow',
@@ -60,21 +59,25 @@ if fw_found
   fw_cflags += ['-flto']
   fw_ldflags += ['-flto', '-Os', '-mcall-prologues']
 
-  # the firmware as configured (rig_proto), and one that sends version 1
-  # for the tests that need an old rig's frames
+  # the firmware as configured (rig_proto, rig_baud); one that sends
+  # version 1 for the tests that need an old rig's frames; and a version 1
+  # rig at 19200 baud, built for the benchmark that compares the versions'
+  # data at rates version 1 cannot send at 9600 [proto, baud, by default]
   fw_variants = {
-    'firmware': get_option('rig_proto'),
-    'firmware-v1': '1',
+    'firmware': [get_option('rig_proto'), fw_baud, true],
+    'firmware-v1': ['1', fw_baud, true],
+    'firmware-v1-19200': ['1', '19200', false],
   }
   fw_elfs = {}
-  foreach fw_name, fw_proto : fw_variants
+  foreach fw_name, fw_var : fw_variants
+    fw_proto = fw_var[0]
     fw_objs = []
     foreach src : fw_logic_sources + fw_avr_sources + proto_sources
       fw_objs += custom_target(
         input: src,
         output: '@BASENAME@.' + fw_name + '.o',
         depfile: '@BASENAME@.' + fw_name + '.d',
-        command: [avr_gcc, fw_cflags, '-DRS_FW_PROTO=' + fw_proto,
+        command: [avr_gcc, fw_cflags, '-DRS_FW_PROTO=' + fw_proto, '-DRS_BAUD=' + fw_var[1] + 'UL',
           '-MD', '-MF', '@DEPFILE@', '-c', '@INPUT@', '-o', '@OUTPUT@'],
       )
     endforeach
@@ -82,7 +85,7 @@ if fw_found
       input: fw_objs,
       output: fw_name + '.elf',
       command: [avr_gcc, fw_ldflags, '-o', '@OUTPUT@', '@INPUT@'],
-      build_by_default: true,
+      build_by_default: fw_var[2],
       # an installed rig-sim (and rigscope --sim) runs the configured one
       install: fw_name == 'firmware',
       install_dir: get_option('datadir') / 'rigscope',
@@ -90,6 +93,7 @@ if fw_found
   endforeach
   fw_elf = fw_elfs['firmware']
   fw_v1_elf = fw_elfs['firmware-v1']
+  fw_v1_fast_elf = fw_elfs['firmware-v1-19200']
   firmware_elf = fw_elf # the name rig-sim (sim/meson.build) looks for
   fw_hex = custom_target('firmware.hex',
     input: fw_elf,

@@ -15,7 +15,11 @@ txlink_result txlink_send(txlink *l, rs_msg *msg, uint8_t line_idle) {
   msg->restart = l->frames_sent < RS_RESTART_WINDOW;
   if (msg->type == RS_MSG_STATUS)
     msg->u.status.frames_sent = l->frames_sent;
-  size_t n = rs_encode_v(msg, RS_FW_PROTO, p, TXLINK_FRAME_MAX);
+#if RS_FW_PROTO == 1
+  size_t n = rs_encode(msg, p, TXLINK_FRAME_MAX);
+#else
+  size_t n = rs_encode_v2(msg, p, TXLINK_FRAME_MAX);
+#endif
   if (n == 0)
     return TXLINK_INVALID;
   if (line_idle) {

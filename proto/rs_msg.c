@@ -142,17 +142,10 @@ static void put_status(uint8_t *p, const rs_status *m) {
   w->ring_peak = m->ring_peak;
 }
 
-void rs_v1_put_first(uint8_t *p, const rs_msg *msg) {
-  if (msg->type == RS_MSG_IMU)
-    put_imu(p, &msg->u.imu, 1);
-  else
-    put_mag(p, &msg->u.mag, 1);
-}
-
-void rs_v1_put_payload(uint8_t *p, const rs_msg *msg) {
+void rs_v1_put_payload(uint8_t *p, const rs_msg *msg, uint8_t first_only) {
   switch (msg->type) {
-  case RS_MSG_IMU: put_imu(p, &msg->u.imu, msg->u.imu.count); break;
-  case RS_MSG_MAG: put_mag(p, &msg->u.mag, msg->u.mag.count); break;
+  case RS_MSG_IMU: put_imu(p, &msg->u.imu, first_only ? 1 : msg->u.imu.count); break;
+  case RS_MSG_MAG: put_mag(p, &msg->u.mag, first_only ? 1 : msg->u.mag.count); break;
   case RS_MSG_RANGE: put_range(p, &msg->u.range); break;
   case RS_MSG_STATUS: put_status(p, &msg->u.status); break;
   case RS_MSG_TEXT:
@@ -179,34 +172,54 @@ void rs_v1_put_payload(uint8_t *p, const rs_msg *msg) {
   }
 }
 
-size_t rs_encode(const rs_msg *msg, uint8_t *out, size_t cap) {
-  return rs_encode_v(msg, RS_PROTO_V1, out, cap);
+/* The body (type, seq, payload of plen bytes) goes at the end of out, to
+ * be stuffed to the front: COBS output byte i lands at out + 2 + i, always
+ * before input byte i at body + i once body >= out + 3, which the frame
+ * overhead guarantees. NULL when plen is 0 (an invalid message) or out is
+ * too small. */
+static uint8_t *body_at(const rs_msg *msg, size_t plen, uint8_t *out, size_t cap) {
+  if (plen == 0 || RS_FRAME_SIZE(plen) > cap)
+    return NULL;
+  uint8_t *body = out + cap - (RS_BODY_HEAD_LEN + plen);
+  body[0] = (uint8_t)((msg->type & RS_TYPE_MASK) | (msg->restart ? RS_TYPE_FLAG_RESTART : 0u));
+  rs_put16(body + 1, msg->seq);
+  return body;
 }
 
-size_t rs_encode_v(const rs_msg *msg, uint8_t version, uint8_t *out, size_t cap) {
-  /* version 1's length also checks the message's fields */
+size_t rs_encode(const rs_msg *msg, uint8_t *out, size_t cap) {
   size_t plen = rs_payload_len(msg);
-  uint8_t coded = version == RS_PROTO_V2 && (msg->type == RS_MSG_IMU || msg->type == RS_MSG_MAG);
-  if (version != RS_PROTO_V1 && version != RS_PROTO_V2)
+  uint8_t *body = body_at(msg, plen, out, cap);
+  if (!body)
     return 0;
-  if (plen && coded) /* room for the largest: the length is known once written */
+  rs_v1_put_payload(body + RS_BODY_HEAD_LEN, msg, 0);
+  return rs_frame_encode_v(body, RS_BODY_HEAD_LEN + plen, RS_PROTO_V1, out, cap);
+}
+
+/* Separate from version 1's entry point so that a rig that sends one
+ * version links no code of the other. */
+size_t rs_encode_v2(const rs_msg *msg, uint8_t *out, size_t cap) {
+  /* version 1's length checks the fields; IMU and MAG get room for their
+   * largest frame, as their length is known once written */
+  size_t plen = rs_payload_len(msg);
+  uint8_t coded = msg->type == RS_MSG_IMU || msg->type == RS_MSG_MAG;
+  if (plen && coded)
     plen = rs_v2_frame_size_max(msg->type, msg->type == RS_MSG_IMU ? msg->u.imu.count
                                                                    : msg->u.mag.count) -
            RS_FRAME_OVERHEAD;
-  if (plen == 0 || RS_FRAME_SIZE(plen) > cap)
+  uint8_t *body = body_at(msg, plen, out, cap);
+  if (!body)
     return 0;
-  /* Build the body at the end of out and stuff it to the front: COBS
-   * output byte i lands at out + 2 + i, always before input byte i at
-   * body + i once body >= out + 3, which the frame overhead guarantees. */
-  size_t blen = RS_BODY_HEAD_LEN + plen;
-  uint8_t *body = out + cap - blen;
-  body[0] = (uint8_t)((msg->type & RS_TYPE_MASK) | (msg->restart ? RS_TYPE_FLAG_RESTART : 0u));
-  rs_put16(body + 1, msg->seq);
+  /* IMU and MAG: element 0 as in version 1, then the differences */
+  rs_v1_put_payload(body + RS_BODY_HEAD_LEN, msg, coded);
   if (coded)
-    blen = RS_BODY_HEAD_LEN + rs_v2_put(body + RS_BODY_HEAD_LEN, msg);
-  else
-    rs_v1_put_payload(body + RS_BODY_HEAD_LEN, msg);
-  return rs_frame_encode_v(body, blen, version, out, cap);
+    plen = rs_v2_put(body + RS_BODY_HEAD_LEN, msg);
+  return rs_frame_encode_v(body, RS_BODY_HEAD_LEN + plen, RS_PROTO_V2, out, cap);
+}
+
+size_t rs_encode_v(const rs_msg *msg, uint8_t version, uint8_t *out, size_t cap) {
+  if (version == RS_PROTO_V2)
+    return rs_encode_v2(msg, out, cap);
+  return version == RS_PROTO_V1 ? rs_encode(msg, out, cap) : 0;
 }
 
 /* ---- decoding ---------------------------------------------------------- */

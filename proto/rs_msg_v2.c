@@ -24,9 +24,8 @@
 #define I24_MIN (-8388608L)
 #define I24_MAX 8388607L
 
-/* one channel of a message, widened, and how it is coded */
+/* a channel's facts: element count, cap, kind */
 typedef struct {
-  int32_t x[RS_IMU_BLOCKS_MAX];
   uint8_t k;      /* elements */
   uint8_t cap;    /* widest difference, bits */
   uint8_t gyro;   /* an IMU gyro sum: int24, rounding error carried on */
@@ -72,19 +71,11 @@ RS_NOINLINE static int32_t reconstruct(uint8_t gyro, int32_t pred, int32_t q, ui
   return v;
 }
 
-/* d / 2^s rounded to nearest (halves up), for any sign */
-RS_NOINLINE static int32_t round_shift(int32_t d, uint8_t s) {
-  if (s == 0)
-    return d;
-  d += (int32_t)1 << (s - 1u);
-  return d >= 0 ? d >> s : ~(~d >> s); /* ~d = -d - 1 >= 0: floor for negatives */
-}
-
-/* v's low w bits (w <= 15, mask = 2^w - 1) from bit pos, least
- * significant first: into three bytes at most, none past the last bit */
-RS_NOINLINE static void put_bits(uint8_t *p, uint16_t pos, uint32_t v, uint8_t w, uint16_t mask) {
+/* v's low w bits (w <= 15) from bit pos, least significant first, into
+ * zeroed bytes: three at most, none past the last bit */
+RS_NOINLINE static void put_bits(uint8_t *p, uint16_t pos, uint32_t v, uint8_t w) {
   uint8_t *b = p + (pos >> 3), end = (uint8_t)((pos & 7u) + w);
-  uint32_t x = (v & mask) << (pos & 7u);
+  uint32_t x = (v & ((UINT32_C(1) << w) - 1u)) << (pos & 7u);
   b[0] = (uint8_t)(b[0] | (uint8_t)x);
   if (end > 8)
     b[1] = (uint8_t)(b[1] | (uint8_t)(x >> 8));
@@ -92,64 +83,80 @@ RS_NOINLINE static void put_bits(uint8_t *p, uint16_t pos, uint32_t v, uint8_t w
     b[2] = (uint8_t)(b[2] | (uint8_t)(x >> 16));
 }
 
-/*
- * Write the channel's differences from bit pos of p, w bits each, coded
- * with shift s and clamped to +-lim, as the receiver will decode them.
- * (A coarsened HMC5883L value never lands on the overflow mark: readings
- * are -2048..2047 and the error is at most 2^(s-1), s <= 5 there.)
- */
-RS_NOINLINE static void walk(const channel *ch, uint8_t s, int32_t lim, uint8_t w, uint8_t *p,
-                    uint16_t pos) {
-  int32_t pred = ch->x[0], carry = 0;
-  uint16_t mask = (uint16_t)((1u << w) - 1u);
-  for (uint8_t i = 1; i < ch->k; i++, pos = (uint16_t)(pos + w)) {
-    int32_t x = ch->x[i], q = -lim - 1; /* the escape: the prediction stays */
-    if (!s && !is_escape(ch, x)) { /* exact: the width holds every difference */
-      q = x - pred;
-      pred = x;
-    } else if (!is_escape(ch, x)) {
-      int32_t t = x + carry;
-      q = round_shift(t - pred, s);
-      if (q > lim)
-        q = lim;
-      if (q < -lim)
-        q = -lim;
-      pred = reconstruct(ch->gyro, pred, q, s);
-      if (ch->gyro)
-        carry = t - pred;
-    }
-    if (w)
-      put_bits(p, pos, (uint32_t)q, w, mask);
-  }
-}
-
-/* The code byte (width | shift << 4). */
-static uint8_t plan_channel(const channel *ch) {
-  /* the largest exact difference (an escape leaves the prediction) */
-  int32_t m = 0, pred = ch->x[0];
-  uint8_t w = 0;
+/* the largest exact difference of a channel (an overflow mark leaves the
+ * prediction); *esc set when it has a mark */
+RS_NOINLINE static int32_t largest_step(const rs_msg *m, const channel *ch, uint8_t c, uint8_t *esc) {
+  int32_t most = 0, pred = value(m, c, 0);
   for (uint8_t i = 1; i < ch->k; i++) {
-    int32_t x = ch->x[i], d = x - pred;
+    int32_t x = value(m, c, i), d = x - pred;
     if (is_escape(ch, x)) {
-      w = 1; /* it needs a code: one bit at least */
+      *esc = 1;
       continue;
     }
     pred = x;
     if (d < 0)
       d = -d;
-    if (d > m)
-      m = d;
+    if (d > most)
+      most = d;
   }
-  while (limit_of(w) < m)
+  return most;
+}
+
+/* the running state of a channel's coding */
+typedef struct {
+  int32_t pred, carry, half;
+  uint8_t s, gyro;
+} coder;
+
+/* the code of value x (not an overflow mark), as the receiver will decode
+ * it: rounded to nearest, halves up (floor((d + half) / 2^s)) */
+RS_NOINLINE static int32_t code_of(coder *k, int32_t x) {
+  int32_t t = x + k->carry, q = t - k->pred + k->half;
+  q = q >= 0 ? q >> k->s : ~(~q >> k->s);
+  k->pred = reconstruct(k->gyro, k->pred, q, k->s);
+  if (k->gyro)
+    k->carry = t - k->pred;
+  return q;
+}
+
+/*
+ * Choose the channel's code (width | shift << 4), then write its
+ * differences from bit pos of p: exact, or coarsened by s as the receiver
+ * will decode them. Returns the position after them.
+ * (A coarsened HMC5883L value never lands on the overflow mark: readings
+ * are -2048..2047 and the error is at most 2^(s-1), s <= 5 there.)
+ */
+static uint16_t put_channel(const rs_msg *m, uint8_t c, uint8_t *code, uint8_t *p, uint16_t pos) {
+  channel ch;
+  channel_init(&ch, m, c);
+  uint8_t w = 0, s = 0;
+  int32_t most = largest_step(m, &ch, c, &w); /* w 1 after a mark: it needs a code */
+  while (limit_of(w) < most)
     w++;
-  if (w <= ch->cap)
-    return w;
-  /* coarsened: at least w - cap; two steps of headroom for the rounding
-   * carried along make it w - cap + 1 at most */
-  uint8_t s = (uint8_t)(w - ch->cap);
-  if (m > (limit_of(ch->cap) - 2) * ((int32_t)1 << s))
-    s++;
-  return (uint8_t)(ch->cap | (s << 4));
+  if (w > ch.cap) {
+    /* coarsened: at least w - cap; two steps of headroom for the rounding
+     * carried along (no code then exceeds the cap) make it w - cap + 1 at
+     * most */
+    s = (uint8_t)(w - ch.cap);
+    w = ch.cap;
+    if (most > (limit_of(w) - 2) * ((int32_t)1 << s))
+      s++;
+  }
+  *code = (uint8_t)(w | (s << 4));
+  coder k = {value(m, c, 0), 0, s ? (int32_t)1 << (s - 1u) : 0, s, ch.gyro};
+  for (uint8_t i = 1; i < ch.k; i++, pos = (uint16_t)(pos + w)) {
+    int32_t x = value(m, c, i);
+    /* the mark: the most negative code, the prediction stays */
+    int32_t q;
+    if (is_escape(&ch, x))
+      q = -limit_of(w) - 1;
+    else if (!s) /* exact: the width holds every difference (and quick) */
+      q = x - k.pred, k.pred = x;
+    else
+      q = code_of(&k, x);
+    put_bits(p, pos, (uint32_t)q, w);
+  }
+  return pos;
 }
 
 static uint8_t channels_of(uint8_t type) {
@@ -179,29 +186,18 @@ size_t rs_v2_frame_size_max(uint8_t type, uint8_t count) {
   return RS_FRAME_SIZE(fixed_len(type, count) + bits_len(count, bits));
 }
 
-/* One pass: each channel's code chosen, then its differences written. */
 size_t rs_v2_put(uint8_t *p, const rs_msg *msg) {
   uint8_t nc = channels_of(msg->type), k = count_of(msg);
+  size_t at = fixed_len(msg->type, 1) - 1u; /* after element 0 */
   size_t len = rs_v2_frame_size_max(msg->type, k) - RS_FRAME_OVERHEAD;
-  for (size_t i = 0; i < len; i++)
+  for (size_t i = at; i < len; i++)
     p[i] = 0;
-  rs_v1_put_first(p, msg);
-  size_t at = fixed_len(msg->type, 1) - 1u;
   p[at++] = (uint8_t)(k - 1u);
   if (k < 2)
     return at;
   uint16_t pos = 0;
-  uint8_t *d = p + at + nc;
-  for (uint8_t c = 0; c < nc; c++) {
-    channel ch;
-    channel_init(&ch, msg, c);
-    for (uint8_t i = 0; i < k; i++)
-      ch.x[i] = value(msg, c, i);
-    uint8_t code = plan_channel(&ch), w = code & 15u;
-    p[at + c] = code;
-    walk(&ch, code >> 4, limit_of(w), w, d, pos);
-    pos = (uint16_t)(pos + (k - 1u) * w);
-  }
+  for (uint8_t c = 0; c < nc; c++)
+    pos = put_channel(msg, c, p + at + c, p + at + nc, pos);
   return at + nc + (pos + 7u) / 8u;
 }
 

@@ -295,6 +295,9 @@ size_t rs_encode(const rs_msg *msg, uint8_t *out, size_t cap);
  * value always exact). rs_v2_frame_size_max gives the bound.
  */
 size_t rs_encode_v(const rs_msg *msg, uint8_t version, uint8_t *out, size_t cap);
+/* rs_encode_v in version 2 (what a rig that sends version 2 calls: it links
+ * none of version 1's IMU and MAG code beyond the first element's) */
+size_t rs_encode_v2(const rs_msg *msg, uint8_t *out, size_t cap);
 
 /* The largest version 2 frame (wire bytes, delimiter included) of an IMU
  * or MAG message of count elements; other types as version 1 (0 for an

@@ -165,13 +165,13 @@ rs_frame_result rs_frame_decode_inplace(uint8_t *frame, size_t len, rs_msg *msg)
 /* rs_msg.c: a body of the given version; version 1 payloads (any type;
  * get: IMU or MAG by msg->type) */
 rs_frame_result rs_body_decode(const uint8_t *body, size_t len, uint8_t version, rs_msg *msg);
-void rs_v1_put_payload(uint8_t *p, const rs_msg *msg);
-/* an IMU or MAG message's version 1 payload of its first element only */
-void rs_v1_put_first(uint8_t *p, const rs_msg *msg);
+/* first_only: an IMU or MAG message's payload of its first element alone */
+void rs_v1_put_payload(uint8_t *p, const rs_msg *msg, uint8_t first_only);
 rs_frame_result rs_v1_get_payload(const uint8_t *p, size_t len, rs_msg *msg);
-/* rs_msg_v2.c: version 2 IMU and MAG payloads. put: at p, which has room
- * for the largest (rs_v2_frame_size_max - RS_FRAME_OVERHEAD bytes), and
- * returns the length; get: msg->type set. */
+/* rs_msg_v2.c: version 2 IMU and MAG payloads. put: at p, where the first
+ * element is already (rs_v1_put_payload, first_only), with room for the
+ * largest payload (rs_v2_frame_size_max - RS_FRAME_OVERHEAD bytes);
+ * returns the length. get: msg->type set. */
 size_t rs_v2_put(uint8_t *p, const rs_msg *msg);
 rs_frame_result rs_v2_get(const uint8_t *p, size_t len, rs_msg *msg);
 

@@ -42,4 +42,12 @@ if sim_found and core_found and glib_dep.found()
   test('model-rig-sim', find_program('sh'),
     args: [files('e2e-rig-sim.sh'), rig_sim, rigscope_cli],
     suite: ['model', 'sim'], timeout: 300, is_parallel: false)
+  # the same chain with the rig sending version 1 and version 2 (and
+  # version 2 at its nine-axis rates): the figures, version 2 no worse
+  if is_variable('fw_v1_elf') and is_variable('proto_tool')
+    benchmark('model-proto-versions', find_program('sh'),
+      args: [files('proto-versions-accuracy.sh'), rig_sim, rigscope_cli, fw_v1_elf, fw_elf, proto_tool,
+        fw_v1_fast_elf],
+      suite: ['model', 'sim'], timeout: 1200, depends: [fw_v1_fast_elf])
+  endif
 endif

@@ -1,10 +1,13 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * The test vectors of docs/protocol.md (section 9), read from the document
+ * The test vectors of docs/protocol.md (section 10), read from the document
  * itself and run through proto: a frame vector's message must encode to
- * exactly its bytes and its bytes decode to exactly its message; a refused
- * vector must be refused with its result; a stream vector must give its
- * counters. Usage: test-proto-spec docs/protocol.md
+ * exactly its bytes and its bytes decode to exactly its message (a "frame
+ * v2" in version 2; a "coarsened v2" vector's input encodes to its bytes,
+ * which decode to its message); a refused vector must be refused with its
+ * result; a stream vector must give its counters. Section 7.8's frame
+ * sizes and section 8's worked budgets are checked too.
+ * Usage: test-proto-spec docs/protocol.md
  */
 #include <ctype.h>
 #include <errno.h>
@@ -20,9 +23,10 @@
 #define MAX_BYTES 512
 
 typedef struct {
-  char kind[16]; /* frame, refused, stream */
+  char kind[16]; /* frame, refused, stream (coarsened: a coarsened frame) */
+  uint8_t version; /* of a frame vector */
   char name[160];
-  char bytes[4096], message[2048], result[32], counters[512], waiting[32], settled[512];
+  char bytes[4096], message[2048], input[2048], result[32], counters[512], waiting[32], settled[512];
   char stream[MAX_LINES][512];
   int nstream;
   int line; /* in the document, for messages */
@@ -113,6 +117,8 @@ static int parse_doc(char *text, vector *out, int cap) {
         append(v->bytes, sizeof v->bytes, t);
       } else if (!strcmp(key, "message")) {
         append(v->message, sizeof v->message, t);
+      } else if (!strcmp(key, "input")) {
+        append(v->input, sizeof v->input, t);
       } else {
         CHECK(!"continuation of a one-line key");
       }
@@ -122,8 +128,10 @@ static int parse_doc(char *text, vector *out, int cap) {
     CHECK(colon != NULL);
     *colon = '\0';
     char *k = trim(line), *val = trim(colon + 1);
-    if (!strcmp(k, "frame") || !strcmp(k, "refused") || !strcmp(k, "stream")) {
-      copy(v->kind, sizeof v->kind, k);
+    if (!strcmp(k, "frame") || !strcmp(k, "frame v2") || !strcmp(k, "coarsened v2") ||
+        !strcmp(k, "refused") || !strcmp(k, "stream")) {
+      v->version = strstr(k, "v2") ? RS_PROTO_V2 : RS_PROTO_V1;
+      copy(v->kind, sizeof v->kind, !strncmp(k, "frame", 5) ? "frame" : !strncmp(k, "coarsened", 9) ? "coarsened" : k);
       copy(v->name, sizeof v->name, val);
       key = !strcmp(k, "stream") ? "stream" : NULL;
     } else if (!strcmp(k, "bytes")) {
@@ -132,6 +140,9 @@ static int parse_doc(char *text, vector *out, int cap) {
     } else if (!strcmp(k, "message")) {
       copy(v->message, sizeof v->message, val);
       key = "message";
+    } else if (!strcmp(k, "input")) {
+      copy(v->input, sizeof v->input, val);
+      key = "input";
     } else if (!strcmp(k, "result")) {
       copy(v->result, sizeof v->result, val);
     } else if (!strcmp(k, "counters")) {
@@ -426,18 +437,25 @@ static const char *const RESULT_NAMES[RS_FRAME_RESULT_COUNT] = {
 static void run_frame(const vector *v, unsigned *types_seen) {
   uint8_t want[MAX_BYTES];
   size_t n = parse_hex(v->bytes, want, sizeof want);
-  rs_msg expect, got;
+  rs_msg expect, got, input;
   if (!parse_message(v, v->message, &expect))
     return;
+  int coarsened = !strcmp(v->kind, "coarsened");
+  if (coarsened && (!parse_message(v, v->input, &input) || msg_equal(&input, &expect))) {
+    FAIL(v, "a coarsened vector needs an input other than its message");
+    return;
+  }
   if (n < 2 || want[n - 1] != 0) {
     FAIL(v, "the bytes must end with the delimiter 00");
     return;
   }
+  if (rs_frame_version(want, n - 1) != v->version)
+    FAIL(v, "the bytes are a version %u frame, not %u", rs_frame_version(want, n - 1), v->version);
   if (known_cmd(&expect)) {
     uint8_t f[RS_FRAME_MAX];
-    size_t len = rs_encode(&expect, f, sizeof f);
+    size_t len = rs_encode_v(coarsened ? &input : &expect, v->version, f, sizeof f);
     if (len != n || memcmp(f, want, n) != 0) {
-      FAIL(v, "the message encodes to other bytes:");
+      FAIL(v, "the %s encodes to other bytes:", coarsened ? "input" : "message");
       for (size_t i = 0; i < len; i++)
         fprintf(stderr, " %02X", f[i]);
       fprintf(stderr, "\n");
@@ -621,7 +639,7 @@ static void check_codes(const char *text) {
   CHECK(rs_crc16_update(RS_CRC16_INIT, (const uint8_t *)"123456789", 9) == 0x6F91);
 }
 
-/* ---- section 7: the worked budget and the field limits ---- */
+/* ---- section 8: the worked budget and the field limits ---- */
 
 static void check_rates(const char *text) {
   rs_rates r;
@@ -653,10 +671,53 @@ static void check_rates(const char *text) {
       r.imu_n = 20; /* 8 blocks of 10 would be over the budget */
     uint8_t got = rs_rates_check(&r, RS_IMU_PERIOD_US_DEFAULT, 9600, RS_LINK_MAX_LOAD_PM);
     if (got != edge[i].want) {
-      fprintf(stderr, "section 7: rate field %d = %d gives %u, not %u\n", edge[i].field,
+      fprintf(stderr, "section 8: rate field %d = %d gives %u, not %u\n", edge[i].field,
               edge[i].value, got, edge[i].want);
       failures++;
     }
+  }
+}
+
+/* ---- sections 7.8 and 8: version 2's largest frames and budgets ---- */
+
+static void check_v2_sizes(const char *text) {
+  for (uint8_t type = RS_MSG_IMU; type <= RS_MSG_MAG; type++) {
+    char want[160];
+    int n = snprintf(want, sizeof want, "= ");
+    for (uint8_t k = 1; k <= 8; k++)
+      n += snprintf(want + n, sizeof want - (size_t)n, "%s%zu", k > 1 ? ", " : "",
+                    rs_v2_frame_size_max(type, k));
+    if (!strstr(text, want)) {
+      fprintf(stderr, "section 7.8: the %s sizes are '%s' by proto\n", TYPE_NAMES[type], want);
+      failures++;
+    }
+  }
+  rs_rates r;
+  rs_rates_default(&r);
+  char want[96];
+  uint32_t db = rs_rates_dbytes_per_s_v(&r, RS_IMU_PERIOD_US_DEFAULT, RS_PROTO_V2);
+  snprintf(want, sizeof want, "D = %u, load %u · 1000 / 9600 = %u per mille", (unsigned)db, (unsigned)db,
+           (unsigned)rs_rates_load_pm_v(&r, RS_IMU_PERIOD_US_DEFAULT, 9600, RS_PROTO_V2));
+  if (!strstr(text, want)) {
+    fprintf(stderr, "section 8: version 2's defaults are '%s' by proto\n", want);
+    failures++;
+  }
+  rs_rates nine = {.imu_n = 5, .imu_k = 8, .mag_period_ms = 25, .mag_k = 8, .status_period_ds = 50};
+  db = rs_rates_dbytes_per_s_v(&nine, RS_IMU_PERIOD_US_DEFAULT, RS_PROTO_V2);
+  snprintf(want, sizeof want, "D = %u, load %u · 1000 / 9600 = %u per mille: ok", (unsigned)db,
+           (unsigned)db, (unsigned)rs_rates_load_pm_v(&nine, RS_IMU_PERIOD_US_DEFAULT, 9600, RS_PROTO_V2));
+  CHECK(rs_rates_check_v(&nine, RS_IMU_PERIOD_US_DEFAULT, 9600, RS_LINK_MAX_LOAD_PM, RS_PROTO_V2) == 0);
+  if (!strstr(text, want)) {
+    fprintf(stderr, "section 8: the nine-axis setting is '%s' by proto\n", want);
+    failures++;
+  }
+  uint32_t d1 = rs_rates_dbytes_per_s(&nine, RS_IMU_PERIOD_US_DEFAULT);
+  snprintf(want, sizeof want, "version 1 gives %u %03u and %u\nper mille", (unsigned)(d1 / 1000),
+           (unsigned)(d1 % 1000), (unsigned)rs_rates_load_pm(&nine, RS_IMU_PERIOD_US_DEFAULT, 9600));
+  CHECK(rs_rates_check(&nine, RS_IMU_PERIOD_US_DEFAULT, 9600, RS_LINK_MAX_LOAD_PM) == RS_ACK_OVER_BUDGET);
+  if (!strstr(text, want)) {
+    fprintf(stderr, "section 8: version 1's nine-axis load is '%s' by proto\n", want);
+    failures++;
   }
 }
 
@@ -668,15 +729,18 @@ int main(int argc, char **argv) {
   char *text = read_all(argv[1]);
   check_codes(text);
   check_rates(text);
+  check_v2_sizes(text);
   static vector vec[200];
   int n = parse_doc(text, vec, 200);
-  int frames = 0, refused = 0, streams = 0, have_ping = 0;
+  int frames = 0, refused = 0, streams = 0, have_ping = 0, v2_frames = 0, coarse = 0;
   unsigned types_seen = 0, results_seen = 0;
   for (int i = 0; i < n; i++) {
     vector *v = &vec[i];
-    if (!strcmp(v->kind, "frame")) {
+    if (!strcmp(v->kind, "frame") || !strcmp(v->kind, "coarsened")) {
       run_frame(v, &types_seen);
       frames++;
+      v2_frames += v->version == RS_PROTO_V2;
+      coarse += !strcmp(v->kind, "coarsened");
       have_ping |= !strcmp(v->name, "ping");
     } else if (!strcmp(v->kind, "refused")) {
       run_refused(v, &results_seen);
@@ -702,7 +766,9 @@ int main(int argc, char **argv) {
     }
   CHECK(have_ping);   /* the worked example of section 1.4 */
   CHECK(streams >= 10);
-  printf("protocol.md: %d frame, %d refused and %d stream vectors\n", frames, refused, streams);
+  CHECK(v2_frames >= 4 && coarse >= 1); /* version 2's IMU and MAG, exact and coarsened */
+  printf("protocol.md: %d frame (%d of them version 2, %d coarsened), %d refused and %d stream "
+         "vectors\n", frames, v2_frames, coarse, refused, streams);
   if (failures) {
     fprintf(stderr, "%d vector checks failed\n", failures);
     return 1;

@@ -18,6 +18,7 @@ static int32_t limit_of(unsigned w) { return w ? (1 << (w - 1)) - 1 : 0; }
 /* the channels' code bytes (width | shift << 4) the encoder chose for m */
 static void codes_of(const rs_msg *m, uint8_t code[RS_V2_IMU_CHANNELS]) {
   uint8_t p[RS_PAYLOAD_MAX];
+  rs_v1_put_payload(p, m, 1);
   rs_v2_put(p, m);
   size_t at = m->type == RS_MSG_IMU ? RS_IMU_HEAD_LEN + RS_IMU_BLOCK_LEN : RS_MAG_HEAD_LEN + RS_MAG_SAMPLE_LEN;
   int nc = m->type == RS_MSG_IMU ? 6 : 3, k = m->type == RS_MSG_IMU ? m->u.imu.count : m->u.mag.count;
@@ -242,6 +243,7 @@ static size_t body_of(const rs_msg *m, uint8_t *body) {
   body[0] = m->type;
   body[1] = (uint8_t)m->seq;
   body[2] = (uint8_t)(m->seq >> 8);
+  rs_v1_put_payload(body + 3, m, 1);
   return 3 + rs_v2_put(body + 3, m);
 }
 

@@ -1,9 +1,10 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * Protocol helpers for tests and for the figures of docs/protocol.md:
- *   proto-tool transcode IN OUT 1|2   a capture's frames re-encoded in a
- *       version, in order, seq kept; exit 1 when a message does not come
- *       back exactly (version 2 coarsens only beyond its caps)
+ *   proto-tool transcode IN OUT 1|2 [--coarse-ok]   a capture's frames
+ *       re-encoded in a version, in order, seq kept; exit 1 when a message
+ *       does not come back exactly (version 2 coarsens only beyond its
+ *       caps), unless --coarse-ok
  *   proto-tool set-rates N,K,MP,MK,RP,RK,SD > F   a SET_RATES frame (for
  *       rig-sim --uplink-file F --uplink-at S)
  *   proto-tool codes CAPTURE...   version 2 IMU and MAG frames: bytes per
@@ -39,7 +40,7 @@ static uint8_t *slurp(const char *path, size_t *len) {
   return b;
 }
 
-static int transcode(const char *inp, const char *outp, uint8_t version) {
+static int transcode(const char *inp, const char *outp, uint8_t version, int coarse_ok) {
   size_t len, frames = 0, bytes_out = 0, inexact = 0;
   uint8_t *b = slurp(inp, &len);
   FILE *out = fopen(outp, "wb");
@@ -75,7 +76,7 @@ static int transcode(const char *inp, const char *outp, uint8_t version) {
   }
   printf("%zu frames, %zu bytes in, %zu bytes out in version %u, %zu not exact\n", frames, len,
          bytes_out, version, inexact);
-  return inexact ? 1 : 0;
+  return inexact && !coarse_ok ? 1 : 0;
 }
 
 static int set_rates(const char *list) {
@@ -166,12 +167,14 @@ static int codes(int argc, char **argv) {
 }
 
 int main(int argc, char **argv) {
-  if (argc == 5 && !strcmp(argv[1], "transcode") && (!strcmp(argv[4], "1") || !strcmp(argv[4], "2")))
-    return transcode(argv[2], argv[3], (uint8_t)atoi(argv[4]));
+  if ((argc == 5 || (argc == 6 && !strcmp(argv[5], "--coarse-ok"))) && !strcmp(argv[1], "transcode") &&
+      (!strcmp(argv[4], "1") || !strcmp(argv[4], "2")))
+    return transcode(argv[2], argv[3], (uint8_t)atoi(argv[4]), argc == 6);
   if (argc == 3 && !strcmp(argv[1], "set-rates"))
     return set_rates(argv[2]);
   if (argc >= 3 && !strcmp(argv[1], "codes"))
     return codes(argc - 2, argv + 2);
-  fprintf(stderr, "usage: proto-tool transcode IN OUT 1|2 | set-rates N,K,MP,MK,RP,RK,SD | codes CAPTURE...\n");
+  fprintf(stderr, "usage: proto-tool transcode IN OUT 1|2 [--coarse-ok] | set-rates N,K,MP,MK,RP,RK,SD | "
+                  "codes CAPTURE...\n");
   return 2;
 }
