@@ -19,9 +19,7 @@
  */
 #include "rs_wire.h"
 
-#define I16_MIN (-32768L)
 #define I16_MAX 32767L
-#define I24_MIN (-8388608L)
 #define I24_MAX 8388607L
 
 /* a channel's facts: element count, cap, kind */
@@ -145,10 +143,8 @@ static uint16_t put_channel(const rs_msg *m, uint8_t c, uint8_t *code, uint8_t *
   *code = (uint8_t)(w | (s << 4));
   coder k = {value(m, c, 0), 0, s ? (int32_t)1 << (s - 1u) : 0, s, ch.gyro};
   for (uint8_t i = 1; i < ch.k; i++, pos = (uint16_t)(pos + w)) {
-    int32_t x = value(m, c, i);
-    /* the mark: the most negative code, the prediction stays */
-    int32_t q;
-    if (is_escape(&ch, x))
+    int32_t x = value(m, c, i), q;
+    if (is_escape(&ch, x)) /* the mark: the most negative code, the prediction stays */
       q = -limit_of(w) - 1;
     else if (!s) /* exact: the width holds every difference (and quick) */
       q = x - k.pred, k.pred = x;
