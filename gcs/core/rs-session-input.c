@@ -81,33 +81,73 @@ rs_est_calibs_apply (const RsEstCalibs *c, rs_est_sample *s)
   rs_est_calibs_apply_input (c, &one);
 }
 
+typedef struct {
+  rs_model_input *in;
+  double *clock_offset;
+  RsReadProgressFunc progress;
+  gpointer user_data;
+  double duration; /* s, for the fraction */
+  guint count;
+  gboolean no_memory, stopped;
+} ReadCtx;
+
+static gboolean
+read_one (const rs_sample *x, gpointer data)
+{
+  ReadCtx *c = data;
+  if (c->progress && (++c->count & 0x3fff) == 0
+      && !c->progress (c->duration > 0 ? CLAMP (x->t / c->duration, 0, 1) : 0, c->user_data))
+    {
+      c->stopped = TRUE;
+      return FALSE;
+    }
+  if (x->kind == RS_SAMPLE_STATUS && c->clock_offset && isnan (*c->clock_offset))
+    *c->clock_offset = x->u.status.uptime_ms / 1000.0 - x->t;
+  rs_est_sample s;
+  if (!rs_est_sample_from_core (x, &s))
+    return TRUE;
+  if (!rs_model_input_append (c->in, &s))
+    {
+      c->no_memory = TRUE;
+      return FALSE;
+    }
+  return TRUE;
+}
+
 gboolean
-rs_session_est_input (RsStore *store, gint64 session, const RsEstCalibs *calibs,
-                      rs_model_input *in, double *clock_offset, GError **error)
+rs_session_est_input_progress (RsStore *store, gint64 session, const RsEstCalibs *calibs,
+                               rs_model_input *in, double *clock_offset,
+                               RsReadProgressFunc progress, gpointer user_data, GError **error)
 {
   memset (in, 0, sizeof *in);
   if (clock_offset)
     *clock_offset = NAN;
-  g_autoptr (GArray) a = rs_store_read_samples_array (
-      store, session, -INFINITY, INFINITY,
-      RS_KIND (RS_SAMPLE_IMU) | RS_KIND (RS_SAMPLE_MAG) | RS_KIND (RS_SAMPLE_STATUS), error);
-  if (!a)
-    return FALSE;
-  for (guint i = 0; i < a->len; i++)
+  ReadCtx c = { in, clock_offset, progress, user_data };
+  if (progress)
     {
-      const rs_sample *x = &g_array_index (a, rs_sample, i);
-      if (x->kind == RS_SAMPLE_STATUS && clock_offset && isnan (*clock_offset))
-        *clock_offset = x->u.status.uptime_ms / 1000.0 - x->t;
-      rs_est_sample s;
-      if (!rs_est_sample_from_core (x, &s))
-        continue;
-      if (!rs_model_input_append (in, &s))
-        {
-          rs_model_input_free (in);
-          g_set_error (error, G_IO_ERROR, G_IO_ERROR_NO_SPACE,
-                       "out of memory reading session %" G_GINT64_FORMAT, session);
-          return FALSE;
-        }
+      g_autoptr (RsSessionInfo) info = rs_store_get_session (store, session, error);
+      if (!info)
+        return FALSE;
+      c.duration = info->duration_s;
+    }
+  if (!rs_store_read_samples (
+          store, session, -INFINITY, INFINITY,
+          RS_KIND (RS_SAMPLE_IMU) | RS_KIND (RS_SAMPLE_MAG) | RS_KIND (RS_SAMPLE_STATUS), read_one,
+          &c, error))
+    {
+      rs_model_input_free (in);
+      return FALSE;
+    }
+  if (c.no_memory || c.stopped)
+    {
+      rs_model_input_free (in);
+      if (c.stopped)
+        g_set_error (error, G_IO_ERROR, G_IO_ERROR_CANCELLED, "reading session %" G_GINT64_FORMAT
+                     " stopped", session);
+      else
+        g_set_error (error, G_IO_ERROR, G_IO_ERROR_NO_SPACE,
+                     "out of memory reading session %" G_GINT64_FORMAT, session);
+      return FALSE;
     }
   rs_model_input_sort (in);
   if (in->n == 0)
@@ -119,4 +159,12 @@ rs_session_est_input (RsStore *store, gint64 session, const RsEstCalibs *calibs,
     }
   rs_est_calibs_apply_input (calibs, in);
   return TRUE;
+}
+
+gboolean
+rs_session_est_input (RsStore *store, gint64 session, const RsEstCalibs *calibs,
+                      rs_model_input *in, double *clock_offset, GError **error)
+{
+  return rs_session_est_input_progress (store, session, calibs, in, clock_offset, NULL, NULL,
+                                        error);
 }

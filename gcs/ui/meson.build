@@ -26,6 +26,7 @@ if gui_found
     'pages/rs-chart-toolbar.c',
     'pages/rs-fit-card.c',
     'pages/rs-live-page.c',
+    'pages/rs-model-charts.c',
     'pages/rs-model-page.c',
     'pages/rs-replay-page.c',
     'pages/rs-session-list.c',

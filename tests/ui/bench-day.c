@@ -8,9 +8,15 @@
  * to random places of the day each timed until the frame showing the new
  * window is painted (and 50 more with a 10-minute window), and
  * `rigscope-cli export` of the whole day beside that of its first hour,
- * with each one's peak memory (bounded: about the same).
- * Goals: list and Replay page <= 1 s each, RSS <= 300 MB, drag p99 <= 50 ms.
- * Usage: bench-day GEN-CAPTURE RIGSCOPE-CLI [--hours H]
+ * with each one's peak memory (bounded: about the same). Then the Model
+ * page runs the day (read in, the estimator, the charts) while a tick
+ * callback records the window's frame intervals: the window never freezes
+ * (the longest interval, p99); the run's duration; and a second run
+ * cancelled, with the time from Cancel to the page standing still.
+ * Goals: list and Replay page <= 1 s each, RSS <= 300 MB, drag p99 <= 50 ms,
+ * Model page frame intervals well under 100 ms.
+ * Usage: bench-day GEN-CAPTURE RIGSCOPE-CLI [--hours H] [--model-only]
+ * (--model-only: the capture, the import and the Model page alone)
  */
 #include <glib/gstdio.h>
 #include <math.h>
@@ -22,6 +28,7 @@
 #include <unistd.h>
 
 #include "rs-application.h"
+#include "rs-model-page.h"
 #include "rs-replay-page.h"
 #include "rs-window.h"
 #include "ui-test-util.h"
@@ -96,31 +103,228 @@ cmp_double (const void *a, const void *b)
   return x < y ? -1 : x > y;
 }
 
-/* n drags to random places; prints p50, p99, max. */
+/* The main thread's CPU time and its time waiting for a CPU (runnable,
+ * not running: the machine's load) [ms], from the scheduler's counts. */
+static void
+main_thread_times (double *cpu, double *wait)
+{
+  unsigned long long run_ns = 0, wait_ns = 0;
+  FILE *f = fopen ("/proc/thread-self/schedstat", "r");
+  if (!f || fscanf (f, "%llu %llu", &run_ns, &wait_ns) != 2)
+    run_ns = wait_ns = 0;
+  if (f)
+    fclose (f);
+  *cpu = run_ns / 1e6;
+  *wait = wait_ns / 1e6;
+}
+
+/* Blocks read from the disk so far (page cache misses). */
+static long
+blocks_read (void)
+{
+  struct rusage ru;
+  getrusage (RUSAGE_SELF, &ru);
+  return ru.ru_inblock;
+}
+
+#define P99(a, n) ((a)[(guint) ((n) * 0.99)])
+
+/* n drags to random places; prints p50, p99, max, and where the time of
+ * each went: the main thread running, waiting for a CPU, or neither
+ * (asleep: the frame clock's wait, the X server, the disk). */
 static void
 drags (RsReplayPage *page, guint n, const char *what)
 {
   double dur = rs_replay_page_get_duration (page);
   GRand *rng = g_rand_new_with_seed (16);
-  double *ms = g_new (double, n), *cpu = g_new (double, n);
+  double *ms = g_new (double, n), *cpu = g_new (double, n), *run = g_new (double, n);
+  double *queued = g_new (double, n), *asleep = g_new (double, n);
+  long blocks = blocks_read ();
   for (guint i = 0; i < n; i++)
     {
       double t = g_rand_double_range (rng, 0, dur);
       gint64 t0 = g_get_monotonic_time ();
-      double c0 = cpu_ms ();
+      double c0 = cpu_ms (), r0, q0, r1, q1;
+      main_thread_times (&r0, &q0);
       rs_replay_page_seek (page, t);
       ms[i] = until_painted (t0);
       cpu[i] = cpu_ms () - c0;
+      main_thread_times (&r1, &q1);
+      run[i] = r1 - r0;
+      queued[i] = q1 - q0;
+      asleep[i] = MAX (0, ms[i] - run[i] - queued[i]);
       g_assert_cmpfloat (fabs (ui_test_get_double (page, "position") - t), <, 1e-3);
     }
+  blocks = blocks_read () - blocks;
+  /* the slowest drags: what their time was */
+  guint *order = g_new (guint, n);
+  for (guint i = 0; i < n; i++)
+    order[i] = i;
+  for (guint i = 1; i < n; i++) /* insertion sort by wall time, slowest last */
+    for (guint j = i; j > 0 && ms[order[j]] < ms[order[j - 1]]; j--)
+      {
+        guint x = order[j];
+        order[j] = order[j - 1];
+        order[j - 1] = x;
+      }
+  guint slow = order[(guint) (n * 0.99)];
+  double slow_ms = ms[slow], slow_run = run[slow], slow_q = queued[slow], slow_z = asleep[slow];
   qsort (ms, n, sizeof *ms, cmp_double);
   qsort (cpu, n, sizeof *cpu, cmp_double);
+  qsort (run, n, sizeof *run, cmp_double);
+  qsort (queued, n, sizeof *queued, cmp_double);
+  qsort (asleep, n, sizeof *asleep, cmp_double);
   printf ("timeline drag to a random place, %s, until painted: p50 %.1f ms, p99 %.1f ms, "
           "max %.1f ms over %u drags (goal p99 <= 50 ms); CPU of it: p50 %.1f ms, p99 %.1f ms\n",
-          what, ms[n / 2], ms[(guint) (n * 0.99)], ms[n - 1], n, cpu[n / 2], cpu[(guint) (n * 0.99)]);
+          what, ms[n / 2], P99 (ms, n), ms[n - 1], n, cpu[n / 2], P99 (cpu, n));
+  printf ("  the main thread: running p50 %.1f ms, p99 %.1f ms; waiting for a CPU (load) p50 "
+          "%.1f ms, p99 %.1f ms, max %.1f ms; asleep (frame clock, X server, disk) p50 %.1f ms, "
+          "p99 %.1f ms; the p99 drag (%.1f ms): %.1f running, %.1f waiting for a CPU, %.1f "
+          "asleep; %ld blocks read from the disk\n",
+          run[n / 2], P99 (run, n), queued[n / 2], P99 (queued, n), queued[n - 1],
+          asleep[n / 2], P99 (asleep, n), slow_ms, slow_run, slow_q, slow_z, blocks);
+  g_free (order);
   g_free (ms);
   g_free (cpu);
+  g_free (run);
+  g_free (queued);
+  g_free (asleep);
   g_rand_free (rng);
+}
+
+/* ---- the Model page over the day ------------------------------------------- */
+
+/* Frame intervals of the window while the Model page runs: a tick callback
+ * keeps the frame clock running and records when each frame came. */
+typedef struct {
+  gint64 us;         /* monotonic time */
+  double run, queue; /* the main thread's times so far [ms] */
+} Frame;
+
+typedef struct {
+  GArray *us; /* Frame, one a frame */
+} Frames;
+
+static gboolean
+on_tick (GtkWidget *w, GdkFrameClock *clock, gpointer data)
+{
+  Frames *f = data;
+  Frame fr = { g_get_monotonic_time () };
+  main_thread_times (&fr.run, &fr.queue);
+  g_array_append_val (f->us, fr);
+  return G_SOURCE_CONTINUE;
+}
+
+static void
+on_running (GObject *page, GParamSpec *ps, gboolean *done)
+{
+  *done = !rs_model_page_get_running (RS_MODEL_PAGE (page));
+}
+
+/* Max and p99 of the frame intervals in f [ms]; the count over 50 ms;
+ * when the longest ended [s after the first frame], and the main thread's
+ * time in it running and waiting for a CPU [ms]. */
+static void
+frame_figures (const Frames *f, double *max_ms, double *p99_ms, guint *over50, double *max_at,
+               double *max_run, double *max_queue)
+{
+  guint n = f->us->len > 1 ? f->us->len - 1 : 0;
+  *max_ms = *p99_ms = NAN;
+  *over50 = 0;
+  if (!n)
+    return;
+  double *d = g_new (double, n), longest = -1;
+  for (guint i = 0; i < n; i++)
+    {
+      const Frame *a = &g_array_index (f->us, Frame, i), *b = a + 1;
+      d[i] = (b->us - a->us) / 1000.0;
+      *over50 += d[i] > 50;
+      if (d[i] > longest)
+        {
+          longest = d[i];
+          *max_at = (b->us - g_array_index (f->us, Frame, 0).us) * 1e-6;
+          *max_run = b->run - a->run;
+          *max_queue = b->queue - a->queue;
+        }
+    }
+  qsort (d, n, sizeof *d, cmp_double);
+  *max_ms = d[n - 1];
+  *p99_ms = d[(guint) (n * 0.99)];
+  g_free (d);
+}
+
+/* Wait (the main loop turning, blocking: no polling of ours to compete
+ * with the window) until the page's run is over; FALSE on timeout. */
+static gboolean
+wait_run (RsModelPage *page, guint timeout_ms)
+{
+  gboolean done = !rs_model_page_get_running (page);
+  gulong id = g_signal_connect (page, "notify::running", G_CALLBACK (on_running), &done);
+  gint64 end = g_get_monotonic_time () + (gint64) timeout_ms * 1000;
+  while (!done && g_get_monotonic_time () < end)
+    g_main_context_iteration (NULL, TRUE); /* the tick callback wakes it every frame */
+  g_signal_handler_disconnect (page, id);
+  return done;
+}
+
+static void
+model_page (RsWindow *win, gint64 session)
+{
+  RsModelPage *page = RS_MODEL_PAGE (rs_window_get_page (win, "model"));
+  rs_window_show_page (win, "model");
+  ui_test_wait (300);
+  Frames f = { g_array_new (FALSE, FALSE, sizeof (Frame)) };
+  guint tick = gtk_widget_add_tick_callback (GTK_WIDGET (win), on_tick, &f, NULL);
+  ui_test_wait (200);
+  g_array_set_size (f.us, 0);
+
+  /* the whole run: the session read, the estimator, the charts */
+  g_autoptr (GError) err = NULL;
+  gint64 t0 = g_get_monotonic_time ();
+  double c0 = cpu_ms ();
+  g_assert_true (rs_model_page_load_session (page, session, &err));
+  g_assert_no_error (err);
+  g_assert_true (wait_run (page, 600000));
+  double run_s = (g_get_monotonic_time () - t0) * 1e-6, run_cpu = (cpu_ms () - c0) * 1e-3;
+  ui_test_wait (300); /* the charts drawn */
+  rs_residual_summary sum;
+  g_assert_true (rs_model_page_get_summary (page, FALSE, &sum));
+  g_assert_cmpuint (sum.n_total, >, 0);
+  double max_ms, p99_ms, max_at, max_run, max_queue;
+  guint over;
+  frame_figures (&f, &max_ms, &p99_ms, &over, &max_at, &max_run, &max_queue);
+  printf ("Model page, %s estimator over the day (read, run, charts): %.1f s, %.1f s of CPU "
+          "(all threads); the window meanwhile: %u frames, interval p99 %.0f ms, %u over 50 ms, "
+          "max %.0f ms (ending %.1f s in; the main thread in it %.0f ms running, %.0f ms waiting "
+          "for a CPU)\n", rs_est_name (rs_model_page_get_estimator (page)), run_s, run_cpu,
+          f.us->len, p99_ms, over, max_ms, max_at, max_run, max_queue);
+  printf ("RSS with the Model page's run shown: %.0f MB, peak %.0f MB\n", own_mb ("VmRSS:"),
+          own_mb ("VmHWM:"));
+
+  /* another estimator (the session already read), cancelled a third of
+   * the way: how soon the page stands still */
+  g_array_set_size (f.us, 0);
+  t0 = g_get_monotonic_time ();
+  rs_model_page_set_estimator (page, RS_EST_MAHONY);
+  g_assert_true (rs_model_page_get_running (page));
+  gint64 end = t0 + 60 * G_USEC_PER_SEC;
+  while (rs_model_page_get_running (page) && rs_model_page_get_progress (page) < 1 / 3.0
+         && g_get_monotonic_time () < end)
+    g_main_context_iteration (NULL, TRUE);
+  gboolean still = rs_model_page_get_running (page);
+  gint64 c_us = g_get_monotonic_time ();
+  rs_model_page_cancel (page);
+  g_assert_true (wait_run (page, 60000));
+  double cancel_ms = (g_get_monotonic_time () - c_us) / 1000.0;
+  frame_figures (&f, &max_ms, &p99_ms, &over, &max_at, &max_run, &max_queue);
+  if (still)
+    g_assert_false (rs_model_page_get_summary (page, FALSE, &sum));
+  printf ("Model page, Cancel %.1f s into a %s run%s: stopped in %.0f ms; the window meanwhile: "
+          "interval max %.0f ms, p99 %.0f ms\n", (c_us - t0) * 1e-6,
+          rs_est_name (RS_EST_MAHONY), still ? "" : " (it had finished: not measured)",
+          cancel_ms, max_ms, p99_ms);
+  gtk_widget_remove_tick_callback (GTK_WIDGET (win), tick);
+  g_array_unref (f.us);
 }
 
 int
@@ -128,10 +332,21 @@ main (int argc, char **argv)
 {
   if (argc < 3)
     {
-      fprintf (stderr, "usage: bench-day GEN-CAPTURE RIGSCOPE-CLI [--hours H]\n");
+      fprintf (stderr, "usage: bench-day GEN-CAPTURE RIGSCOPE-CLI [--hours H] [--model-only]\n");
       return 2;
     }
-  double hours = argc >= 5 && !strcmp (argv[3], "--hours") ? g_ascii_strtod (argv[4], NULL) : 24;
+  double hours = 24;
+  gboolean model_only = FALSE;
+  for (int i = 3; i < argc; i++)
+    if (!strcmp (argv[i], "--hours") && i + 1 < argc)
+      hours = g_ascii_strtod (argv[++i], NULL);
+    else if (!strcmp (argv[i], "--model-only"))
+      model_only = TRUE;
+    else
+      {
+        fprintf (stderr, "bench-day: unknown option %s\n", argv[i]);
+        return 2;
+      }
   g_autofree char *dir = g_dir_make_tmp ("rigscope-bench-day-XXXXXX", NULL);
   g_autofree char *cap = g_build_filename (dir, "day.bin", NULL);
   g_autofree char *db = g_build_filename (dir, "lib.db", NULL);
@@ -153,17 +368,20 @@ main (int argc, char **argv)
 
   /* exporting streams: the day's peak memory is the hour's. Before GTK
    * starts: a child forked from a small process counts no memory of ours */
-  double hour_wall, hour_rss, hour_mb, day_wall, day_rss, day_mb;
-  const char *export_hour[] = { argv[2], "export", "--db", db, "--to", "3600", "-o", csv, "last",
-                                NULL };
-  run_child (export_hour, &hour_wall, &hour_rss);
-  g_assert_cmpint (g_stat (csv, &st), ==, 0);
-  hour_mb = st.st_size / 1e6;
-  const char *export_day[] = { argv[2], "export", "--db", db, "-o", csv, "last", NULL };
-  run_child (export_day, &day_wall, &day_rss);
-  g_assert_cmpint (g_stat (csv, &st), ==, 0);
-  day_mb = st.st_size / 1e6;
-  g_unlink (csv);
+  double hour_wall = 0, hour_rss = 0, hour_mb = 0, day_wall = 0, day_rss = 0, day_mb = 0;
+  if (!model_only)
+    {
+      const char *export_hour[] = { argv[2], "export", "--db", db, "--to", "3600", "-o", csv, "last",
+                                    NULL };
+      run_child (export_hour, &hour_wall, &hour_rss);
+      g_assert_cmpint (g_stat (csv, &st), ==, 0);
+      hour_mb = st.st_size / 1e6;
+      const char *export_day[] = { argv[2], "export", "--db", db, "-o", csv, "last", NULL };
+      run_child (export_day, &day_wall, &day_rss);
+      g_assert_cmpint (g_stat (csv, &st), ==, 0);
+      day_mb = st.st_size / 1e6;
+      g_unlink (csv);
+    }
 
   gtk_init ();
   rs_application_load_style ();
@@ -200,19 +418,26 @@ main (int argc, char **argv)
   printf ("RSS with the session open: %.0f MB (the window before the library: %.0f MB; "
           "goal <= 300 MB)\n", own_mb ("VmRSS:"), rss0);
 
-  drags (page, 200, "30 s window");
-  RsTimeAxis *axis = rs_telemetry_view_get_axis (rs_replay_page_get_view (page));
-  rs_time_axis_set_span (axis, 600);
-  drags (page, 50, "10 min window");
-  rs_time_axis_set_span (axis, 30);
-  printf ("RSS after the drags: %.0f MB, peak %.0f MB (goal <= 300 MB)\n", own_mb ("VmRSS:"),
-          own_mb ("VmHWM:"));
+  if (!model_only)
+    {
+      drags (page, 200, "30 s window");
+      RsTimeAxis *axis = rs_telemetry_view_get_axis (rs_replay_page_get_view (page));
+      rs_time_axis_set_span (axis, 600);
+      drags (page, 50, "10 min window");
+      rs_time_axis_set_span (axis, 30);
+      printf ("RSS after the drags: %.0f MB, peak %.0f MB (goal <= 300 MB)\n", own_mb ("VmRSS:"),
+              own_mb ("VmHWM:"));
+    }
+  model_page (win, rs_replay_page_get_session (page));
   gtk_window_destroy (GTK_WINDOW (win));
 
-  printf ("rigscope-cli export, first hour: %.1f s, %.0f MB of CSV, peak RSS %.1f MB\n",
-          hour_wall, hour_mb, hour_rss);
-  printf ("rigscope-cli export, the whole %g h: %.1f s, %.0f MB of CSV (%.0f MB/s), peak RSS "
-          "%.1f MB\n", hours, day_wall, day_mb, day_mb / day_wall, day_rss);
+  if (!model_only)
+    {
+      printf ("rigscope-cli export, first hour: %.1f s, %.0f MB of CSV, peak RSS %.1f MB\n",
+              hour_wall, hour_mb, hour_rss);
+      printf ("rigscope-cli export, the whole %g h: %.1f s, %.0f MB of CSV (%.0f MB/s), peak RSS "
+              "%.1f MB\n", hours, day_wall, day_mb, day_mb / day_wall, day_rss);
+    }
   double load = -1;
   FILE *la = fopen ("/proc/loadavg", "r");
   if (la)

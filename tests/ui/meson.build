@@ -9,6 +9,15 @@ if glib_dep.found()
       dependencies: [glib_dep, m_dep]),
     suite: ['unit', 'ui'])
 endif
+if gio_dep.found() and is_variable('model_dep')
+  test('ui-model-charts',
+    executable('test-ui-model-charts', 'test-model-charts.c',
+      meson.project_source_root() / 'gcs/ui/pages/rs-model-charts.c',
+      meson.project_source_root() / 'gcs/ui/widgets/rs-chart-series.c',
+      include_directories: include_directories('../../gcs/ui/widgets', '../../gcs/ui/pages'),
+      dependencies: [glib_dep, gio_dep, model_dep, m_dep]),
+    suite: ['unit', 'ui'])
+endif
 
 # The widgets and the pages reach nothing above them (the application's
 # theme, window or controller): no #include "../..." in either folder

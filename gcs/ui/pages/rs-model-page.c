@@ -5,13 +5,10 @@
 #include <string.h>
 
 #include "rs-banner.h"
+#include "rs-model-charts.h"
 #include "rs-session-input.h"
 #include "rs-store.h"
 #include "rs_model_run.h"
-#include "rs_quat.h"
-
-/* the model drawn last, on top of the truth it should cover */
-enum { SER_MEASURED, SER_TRUTH, SER_MODEL };
 
 /* What a run works on, shared by the page and its worker thread (atomic
  * reference-counted boxes: a run keeps what it started with). */
@@ -32,14 +29,24 @@ truth_box_clear (gpointer p)
   rs_model_truth_free (p);
 }
 
-/* One run in the worker thread. */
+/* One run in the worker thread: the session read when the page has not
+ * read it yet, the estimator, the charts' series. */
 typedef struct {
-  InputBox *input;      /* references */
+  char *db_path;         /* what to read, when input is NULL */
+  gint64 session;
+  RsEstCalibs calibs;
+  InputBox *input;       /* references (read: the worker's) */
+  gboolean read;         /* the worker read input */
   rs_model_truth *truth; /* may be NULL */
   rs_est_kind kind;
   rs_model_result res;
+  RsModelCharts charts;
   gboolean ok;
-  double *progress; /* shared with the page: written by the worker */
+  GError *error;
+  /* the progress bar: the fraction done in per mille, written by the
+   * worker (atomic), read by a timer; [p0, p1) the current step's share */
+  gint *permille;
+  double p0, p1;
   GCancellable *cancel;
 } RunJob;
 
@@ -52,15 +59,16 @@ struct _RsModelPage {
   RsTimeAxis *axis;
 
   char *db_path;
-  gint64 session;
-  InputBox *input;        /* the session to run on, or NULL */
+  gint64 session;         /* the session chosen, 0 for none */
+  RsEstCalibs calibs;     /* the library's, applied to it */
+  InputBox *input;        /* the session read, or NULL (read by the next run) */
   rs_model_truth *truth;  /* its truth, or NULL */
   gboolean have_mag;      /* a magnetometer calibration applied */
   gboolean ran, ran_truth;
   rs_residual_summary vs_meas, vs_truth;
   /* the run in progress */
   GCancellable *run_cancel;
-  double run_progress;
+  gint run_permille;
   guint progress_timer;
   gboolean running, rerun;
   gboolean disposed; /* a run finishing after the page went */
@@ -112,24 +120,32 @@ show_table (RsModelPage *self)
     }
 }
 
-static void
-add_angles (RsModelPage *self, guint series, double t, const double q[4])
-{
-  double r, p, y;
-  rs_q_to_euler (q, &r, &p, &y);
-  rs_strip_chart_append (self->chart[0], series, t, r);
-  rs_strip_chart_append (self->chart[1], series, t, p);
-  rs_strip_chart_append (self->chart[2], series, t, y);
-}
-
 static void start_run (RsModelPage *self);
 
+static void
+job_progress (RunJob *job, double fraction)
+{
+  g_atomic_int_set (job->permille, (gint) (1000 * (job->p0 + fraction * (job->p1 - job->p0))));
+}
+
 static bool
-worker_progress (void *user, double fraction)
+run_progress (void *user, double fraction)
 {
   RunJob *job = user;
-  *job->progress = fraction; /* a double written whole: read by a timer */
+  job_progress (job, fraction);
   return !g_cancellable_is_cancelled (job->cancel);
+}
+
+static gboolean
+read_progress (double fraction, gpointer user)
+{
+  return run_progress (user, fraction);
+}
+
+static void
+charts_progress (double fraction, gpointer user)
+{
+  job_progress (user, fraction);
 }
 
 static void
@@ -137,24 +153,75 @@ run_job_free (gpointer p)
 {
   RunJob *job = p;
   rs_model_result_free (&job->res);
-  g_atomic_rc_box_release_full (job->input, input_box_clear);
+  rs_model_charts_clear (&job->charts);
+  if (job->input)
+    g_atomic_rc_box_release_full (job->input, input_box_clear);
   if (job->truth)
     g_atomic_rc_box_release_full (job->truth, truth_box_clear);
+  g_clear_error (&job->error);
   g_clear_object (&job->cancel);
+  g_free (job->db_path);
   g_free (job);
 }
 
-/* The worker: gcs/model's run path, exactly as rigscope-cli model runs it. */
+/* The session, as rigscope-cli model reads it (the core's session input
+ * with the library's accepted calibrations). */
+static gboolean
+read_session (RunJob *job)
+{
+  g_autoptr (RsStore) store = rs_store_open (job->db_path, RS_STORE_OPEN_READ_ONLY, &job->error);
+  if (!store)
+    return FALSE;
+  InputBox *box = g_atomic_rc_box_new0 (InputBox);
+  if (!rs_session_est_input_progress (store, job->session, &job->calibs, &box->in,
+                                      &box->truth_shift, read_progress, job, &job->error))
+    {
+      g_atomic_rc_box_release_full (box, input_box_clear);
+      return FALSE;
+    }
+  if (isnan (box->truth_shift))
+    box->truth_shift = 0;
+  job->input = box;
+  job->read = TRUE;
+  return TRUE;
+}
+
+/* The worker: gcs/model's run path, exactly as rigscope-cli model runs it,
+ * then the charts' series (a day's run charted on the main thread froze
+ * the window). The shares of the progress bar are about the steps' times
+ * for a day. */
 static void
 run_in_thread (GTask *task, gpointer source, gpointer task_data, GCancellable *cancel)
 {
   RunJob *job = task_data;
+  double read_end = job->input ? 0 : 0.45, run_end = job->input ? 0.7 : 0.85;
+  job->p0 = 0;
+  job->p1 = read_end;
+  if (!job->input && !read_session (job))
+    {
+      g_task_return_boolean (task, FALSE);
+      return;
+    }
   rs_model_run_opts o;
   rs_model_run_opts_default (&o);
   o.truth_shift = job->input->truth_shift;
-  o.progress = worker_progress;
+  o.progress = run_progress;
   o.progress_user = job;
+  job->p0 = read_end;
+  job->p1 = run_end;
   job->ok = rs_model_run (&job->input->in, job->truth, job->kind, &o, TRUE, &job->res);
+  if (job->ok)
+    {
+      job->p0 = run_end;
+      job->p1 = 1;
+      job->ok = rs_model_charts_build (&job->charts, &job->input->in,
+                                       (const double (*)[4]) job->res.q, job->truth,
+                                       job->input->truth_shift, RS_MODEL_CHART_POINTS,
+                                       job->cancel, charts_progress, job);
+      job->res.cancelled = !job->ok;
+    }
+  /* the estimates are in the charts now */
+  g_clear_pointer (&job->res.q, free);
   g_task_return_boolean (task, job->ok);
 }
 
@@ -173,12 +240,13 @@ static gboolean
 progress_tick (gpointer user_data)
 {
   RsModelPage *self = user_data;
-  gtk_progress_bar_set_fraction (GTK_PROGRESS_BAR (self->progress), self->run_progress);
+  gtk_progress_bar_set_fraction (GTK_PROGRESS_BAR (self->progress),
+                                 g_atomic_int_get (&self->run_permille) / 1000.0);
   return G_SOURCE_CONTINUE;
 }
 
-/* Back on the main thread: chart the estimate, the measured attitude and
- * the truth, and show the residuals. */
+/* Back on the main thread: the charts' series in place (built in the
+ * worker), the residuals shown. */
 static void
 run_done (GObject *source, GAsyncResult *result, gpointer user_data)
 {
@@ -189,6 +257,8 @@ run_done (GObject *source, GAsyncResult *result, gpointer user_data)
   g_clear_handle_id (&self->progress_timer, g_source_remove);
   g_clear_object (&self->run_cancel);
   set_running (self, FALSE);
+  if (job->read && job->session == self->session && !self->input)
+    self->input = g_atomic_rc_box_acquire (job->input); /* read once per session */
   if (self->rerun)
     {
       self->rerun = FALSE;
@@ -197,34 +267,22 @@ run_done (GObject *source, GAsyncResult *result, gpointer user_data)
     }
   if (!job->ok)
     {
-      gtk_label_set_text (GTK_LABEL (self->status), job->res.cancelled
-                                                        ? "Stopped: press Run to start again"
-                                                        : "Out of memory running the session");
+      gboolean stopped = job->res.cancelled
+                         || g_error_matches (job->error, G_IO_ERROR, G_IO_ERROR_CANCELLED);
+      if (job->error && !stopped)
+        rs_banner_show (self->banner, RS_BANNER_ERROR, job->error->message, NULL, NULL);
+      gtk_label_set_text (GTK_LABEL (self->status),
+                          stopped ? "Stopped: press Run to start again"
+                          : job->error ? "The session could not be read"
+                                       : "Out of memory running the session");
       show_table (self);
       return;
     }
-  const rs_model_input *in = &job->input->in;
+  for (int a = 0; a < 3; a++)
+    for (int s = 0; s < RS_MODEL_N_SER; s++)
+      rs_strip_chart_take_series_data (self->chart[a], s, g_steal_pointer (&job->charts.s[a][s]));
+  double t_end = job->charts.t_end;
   const rs_model_truth *tr = job->truth;
-  double shift = job->input->truth_shift;
-  double t_end = 0;
-  size_t hint = 0;
-  for (size_t i = 0; i < in->n; i++)
-    {
-      const rs_est_sample *e = &in->s[i];
-      if (!(e->has_accel || e->has_dangle || e->has_gyro))
-        continue; /* a field reading on its own: charted with the next block */
-      const double *q = job->res.q[i];
-      add_angles (self, SER_MODEL, e->t, q);
-      double qm[4], qt[4];
-      bool heading_valid;
-      if (rs_measured_attitude (e, q, qm, &heading_valid))
-        add_angles (self, SER_MEASURED, e->t, qm);
-      if (tr
-          && rs_series_at (tr->t, (const double (*)[4]) tr->q, tr->n, e->t + shift, 0.1, &hint,
-                           qt))
-        add_angles (self, SER_TRUTH, e->t, qt);
-      t_end = e->t;
-    }
   self->vs_meas = job->res.vs_measured;
   self->vs_truth = job->res.vs_truth;
   self->ran = job->res.vs_measured.n_total > 0;
@@ -255,24 +313,31 @@ start_run (RsModelPage *self)
   for (int i = 0; i < 3; i++)
     rs_strip_chart_clear (self->chart[i]);
   self->ran = self->ran_truth = FALSE;
-  if (!self->input)
+  if (!self->session)
     {
       show_table (self);
       return;
     }
   RunJob *job = g_new0 (RunJob, 1);
-  job->input = g_atomic_rc_box_acquire (self->input);
+  if (self->input)
+    job->input = g_atomic_rc_box_acquire (self->input);
+  else
+    {
+      job->db_path = rs_store_resolve_path (self->db_path);
+      job->session = self->session;
+      job->calibs = self->calibs;
+    }
   job->truth = self->truth ? g_atomic_rc_box_acquire (self->truth) : NULL;
   job->kind = rs_model_page_get_estimator (self);
-  job->progress = &self->run_progress;
-  self->run_progress = 0;
+  job->permille = &self->run_permille;
+  g_atomic_int_set (&self->run_permille, 0);
   self->run_cancel = g_cancellable_new ();
   job->cancel = g_object_ref (self->run_cancel);
   GTask *task = g_task_new (self, NULL, run_done, NULL);
   g_task_set_task_data (task, job, run_job_free);
   set_running (self, TRUE);
   gtk_progress_bar_set_fraction (GTK_PROGRESS_BAR (self->progress), 0);
-  gtk_label_set_text (GTK_LABEL (self->status), "Running…");
+  gtk_label_set_text (GTK_LABEL (self->status), job->input ? "Running…" : "Reading the session…");
   self->progress_timer = g_timeout_add (100, progress_tick, self);
   g_task_run_in_thread (task, run_in_thread);
   g_object_unref (task);
@@ -294,6 +359,13 @@ rs_model_page_cancel (RsModelPage *self)
     g_cancellable_cancel (self->run_cancel);
 }
 
+double
+rs_model_page_get_progress (RsModelPage *self)
+{
+  g_return_val_if_fail (RS_IS_MODEL_PAGE (self), 0);
+  return self->running ? g_atomic_int_get (&self->run_permille) / 1000.0 : 0;
+}
+
 gboolean
 rs_model_page_load_session (RsModelPage *self, gint64 session, GError **error)
 {
@@ -301,21 +373,18 @@ rs_model_page_load_session (RsModelPage *self, gint64 session, GError **error)
   g_autoptr (RsStore) store = rs_store_open (path, RS_STORE_OPEN_READ_ONLY, error);
   if (!store)
     return FALSE;
-  /* the library's accepted calibrations, as rigscope-cli model applies them */
+  /* here what tells at once (no such session, an unreadable calibration);
+   * the samples are read in the worker thread (a day's take seconds) */
+  g_autoptr (RsSessionInfo) info = rs_store_get_session (store, session, error);
+  if (!info)
+    return FALSE;
   RsEstCalibs calibs;
   if (!rs_est_calibs_from_store (store, &calibs, error))
     return FALSE;
-  InputBox *box = g_atomic_rc_box_new0 (InputBox);
-  if (!rs_session_est_input (store, session, &calibs, &box->in, &box->truth_shift, error))
-    {
-      g_atomic_rc_box_release_full (box, input_box_clear);
-      return FALSE;
-    }
-  if (isnan (box->truth_shift))
-    box->truth_shift = 0;
   if (self->input)
     g_atomic_rc_box_release_full (self->input, input_box_clear);
-  self->input = box;
+  self->input = NULL;
+  self->calibs = calibs;
   self->have_mag = calibs.have[RS_CALIB_MAG];
   self->session = session;
   gtk_spin_button_set_value (GTK_SPIN_BUTTON (self->session_spin), (double) session);

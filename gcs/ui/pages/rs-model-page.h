@@ -26,9 +26,14 @@ GtkWidget    *rs_model_page_new (void);
 void          rs_model_page_set_library (RsModelPage *self, const char *db_path);
 /* Read a session (with the library's accepted calibrations) and run the
  * chosen estimator over it in a worker thread: the property "running" is
- * TRUE until the charts and the residuals are in. */
+ * TRUE until the charts and the residuals are in. FALSE at once when there
+ * is no such session or its calibrations are unreadable; a failure to read
+ * its samples shows in the page's banner. */
 gboolean      rs_model_page_load_session (RsModelPage *self, gint64 session, GError **error);
 gboolean      rs_model_page_get_running (RsModelPage *self);
+/* The fraction of the run done (reading, estimating, charting); 0 when
+ * not running. */
+double        rs_model_page_get_progress (RsModelPage *self);
 /* Stop the run in progress (the charts stay empty, the status says so). */
 void          rs_model_page_cancel (RsModelPage *self);
 /* rig-sim's truth CSV for the session (NULL: none). Runs again. */

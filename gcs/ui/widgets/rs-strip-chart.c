@@ -306,6 +306,17 @@ rs_strip_chart_clear (RsStripChart *self)
 }
 
 void
+rs_strip_chart_take_series_data (RsStripChart *self, guint index, RsChartSeries *data)
+{
+  g_return_if_fail (RS_IS_STRIP_CHART (self) && index < self->series->len && data);
+  RsStripSeries *s = g_ptr_array_index (self->series, index);
+  rs_chart_series_free (s->data);
+  s->data = data;
+  rs_chart_plot_invalidate (self->plot);
+  gtk_widget_queue_draw (GTK_WIDGET (self));
+}
+
+void
 rs_strip_chart_set_capacity (RsStripChart *self, gsize samples)
 {
   for (guint i = 0; i < self->series->len; i++)

@@ -55,6 +55,10 @@ void        rs_strip_chart_append (RsStripChart *self, guint index, double t, do
 void        rs_strip_chart_set_paced (RsStripChart *self, gboolean paced);
 void        rs_strip_chart_show_new (RsStripChart *self);
 void        rs_strip_chart_clear (RsStripChart *self);
+/* Put data (built elsewhere, e.g. in a worker thread; taken) in place of
+ * a series' samples: a whole run at once, without appending each. */
+void        rs_strip_chart_take_series_data (RsStripChart *self, guint index,
+                                             RsChartSeries *data);
 /* Samples kept per series (older ones go). */
 void        rs_strip_chart_set_capacity (RsStripChart *self, gsize samples);
 
