@@ -84,7 +84,8 @@ struct _RsLinkSource {
   RsLinkHealth health;
   RsRecorder *recorder;
   gboolean recorder_failed;
-  guint read_pace_ms; /* rs_link_source_set_read_pace */
+  gint read_pace_ms;  /* rs_link_source_set_read_pace (atomic: the reader reads it) */
+  guint publish_ms;   /* rs_link_source_set_publish_interval */
   gint64 rec_t_offset, rec_host_offset; /* live → session times */
   rs_counters rec_base;                 /* counters at the recording start */
   GAsyncQueue *uplink;                  /* GBytes frames to send */
@@ -337,7 +338,7 @@ static gpointer reader_thread(gpointer data) {
       if (p[1].revents & POLLIN)
         n = rs_serial_read(self->serial, buf, sizeof buf, &err);
       if (n > 0) {
-        next_read_us = now + (gint64)self->read_pace_ms * 1000;
+        next_read_us = now + (gint64)g_atomic_int_get(&self->read_pace_ms) * 1000;
         gint64 h = now - self->mono_base;
         /* the first bytes since a frame, or after a silence, start the
          * wrong-baud window */
@@ -377,6 +378,15 @@ static gpointer reader_thread(gpointer data) {
 /* ---- owner context ---- */
 
 static void finish_recording(RsLinkSource *self, const char *why, GError **error);
+
+static gboolean publish(gpointer data);
+
+static void start_publishing(RsLinkSource *self) {
+  self->publish = g_timeout_source_new(self->publish_ms);
+  g_source_set_callback(self->publish, publish, self, NULL);
+  g_source_set_name(self->publish, "rs-link publish");
+  g_source_attach(self->publish, self->owner);
+}
 
 static gboolean publish(gpointer data) {
   RsLinkSource *self = data;
@@ -472,17 +482,26 @@ gboolean rs_link_source_start(RsLinkSource *self, GError **error) {
   emit_event_locked(self, RS_EVENT_CONNECTED, self->baud, self->path);
   g_mutex_unlock(&self->lock);
   self->thread = g_thread_new("rs-link", reader_thread, self);
-  self->publish = g_timeout_source_new(PUBLISH_MS);
-  g_source_set_callback(self->publish, publish, self, NULL);
-  g_source_set_name(self->publish, "rs-link publish");
-  g_source_attach(self->publish, self->owner);
+  start_publishing(self);
   return TRUE;
 }
 
 void rs_link_source_set_read_pace(RsLinkSource *self, guint ms) {
   g_return_if_fail(RS_IS_LINK_SOURCE(self));
-  g_return_if_fail(self->thread == NULL);
-  self->read_pace_ms = MIN(ms, 50u);
+  g_atomic_int_set(&self->read_pace_ms, (gint)MIN(ms, 50u));
+}
+
+void rs_link_source_set_publish_interval(RsLinkSource *self, guint ms) {
+  g_return_if_fail(RS_IS_LINK_SOURCE(self));
+  ms = CLAMP(ms, 10u, 1000u);
+  if (ms == self->publish_ms)
+    return;
+  self->publish_ms = ms;
+  if (self->publish) {
+    g_source_destroy(self->publish);
+    g_clear_pointer(&self->publish, g_source_unref);
+    start_publishing(self);
+  }
 }
 
 static void wake_reader(RsLinkSource *self) {
@@ -725,6 +744,7 @@ static void rs_link_source_init(RsLinkSource *self) {
   self->pending = g_array_sized_new(FALSE, FALSE, sizeof(rs_sample), 256);
   self->uplink = g_async_queue_new_full((GDestroyNotify)g_bytes_unref);
   self->owner = g_main_context_ref_thread_default();
+  self->publish_ms = PUBLISH_MS;
   self->wake[0] = self->wake[1] = -1;
   rs_axes_default(&self->axes);
   rs_axes_format(&self->axes, self->axes_text, sizeof self->axes_text);

@@ -53,12 +53,16 @@ void rs_link_source_set_location(RsLinkSource *self, const RsLocation *where);
  * reported as failures.
  */
 gboolean rs_link_source_start(RsLinkSource *self, GError **error);
-/* Read the port at most every ms milliseconds (before start; default 0:
- * whenever bytes come). A pty hands bytes over as they come, a wake-up
- * each (a thousand a second at 9600 bps, most of an idle GUI's CPU); a
- * display needs no finer than its batches (50 ms). Received times and the
- * round trip get up to ms coarser. */
+/* Read the port at most every ms milliseconds (at most 50; default 0:
+ * whenever bytes come; may change while reading). A pty hands bytes over
+ * as they come, a wake-up each (a thousand a second at 9600 bps, most of
+ * an idle GUI's CPU); a display needs no finer than its batches (50 ms).
+ * Received times and the round trip get up to ms coarser. */
 void rs_link_source_set_read_pace(RsLinkSource *self, guint ms);
+/* Hand the samples to the owner's context every ms milliseconds (10 to
+ * 1000; default 50; may change while reading, from the owner's context):
+ * slower while nothing shows them spares the owner wake-ups. */
+void rs_link_source_set_publish_interval(RsLinkSource *self, guint ms);
 
 /* Stop reading and close the port (stops a recording first). State ENDED. */
 void rs_link_source_stop(RsLinkSource *self);

@@ -447,6 +447,18 @@ static void rs_port_monitor_init(RsPortMonitor *self) {
 
 RsPortMonitor *rs_port_monitor_new(void) { return g_object_new(RS_TYPE_PORT_MONITOR, NULL); }
 
+void rs_port_monitor_set_paused(RsPortMonitor *self, gboolean paused) {
+  g_return_if_fail(RS_IS_PORT_MONITOR(self));
+  if (paused) {
+    g_clear_handle_id(&self->timer, g_source_remove);
+    return;
+  }
+  if (self->timer)
+    return;
+  monitor_poll(self);
+  self->timer = g_timeout_add_seconds(1, monitor_poll, self);
+}
+
 GPtrArray *rs_port_monitor_get_ports(RsPortMonitor *self) {
   g_return_val_if_fail(RS_IS_PORT_MONITOR(self), NULL);
   return self->ports;

@@ -97,5 +97,8 @@ RsPortMonitor *rs_port_monitor_new(void);
 /* The current list (GPtrArray of RsPortInfo, owned by the monitor; valid
  * until the next "changed"). */
 GPtrArray *rs_port_monitor_get_ports(RsPortMonitor *self);
+/* Stop polling (while connected: nobody chooses a port then), or poll
+ * again: at once, then once per second. */
+void rs_port_monitor_set_paused(RsPortMonitor *self, gboolean paused);
 
 G_END_DECLS

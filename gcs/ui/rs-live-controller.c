@@ -19,6 +19,7 @@ struct _RsLiveController {
   gint64 session;
   gint64 rec_start_us;
   RsLocation location;
+  gboolean background; /* rs_live_controller_set_background */
 };
 
 G_DEFINE_FINAL_TYPE (RsLiveController, rs_live_controller, G_TYPE_OBJECT)
@@ -30,6 +31,8 @@ static void
 rs_live_controller_dispose (GObject *obj)
 {
   RsLiveController *self = RS_LIVE_CONTROLLER (obj);
+  if (self->monitor)
+    g_signal_handlers_disconnect_by_data (self->monitor, self);
   rs_live_controller_disconnect (self);
   g_clear_object (&self->monitor);
   g_clear_object (&self->labels);
@@ -205,15 +208,35 @@ on_notify (GObject *src, GParamSpec *ps, RsLiveController *self)
   g_signal_emit (self, signals[SIG_CHANGED], 0);
 }
 
+/* The views take batches every 50 ms: reading the port every 20 ms spares
+ * a wake-up per byte from the emulated rig's pty. In the background the
+ * views show news every 2 s at most (rs-telemetry-view.c), the link's
+ * health once a second. */
+static void
+apply_pace (RsLiveController *self, RsLinkSource *link)
+{
+  rs_link_source_set_read_pace (link, self->background ? 50 : 20);
+  rs_link_source_set_publish_interval (link, self->background ? 250 : 50);
+}
+
+void
+rs_live_controller_set_background (RsLiveController *self, gboolean background)
+{
+  g_return_if_fail (RS_IS_LIVE_CONTROLLER (self));
+  if (self->background == !!background)
+    return;
+  self->background = !!background;
+  if (self->link)
+    apply_pace (self, self->link);
+}
+
 gboolean
 rs_live_controller_connect (RsLiveController *self, const char *path, guint baud, GError **error)
 {
   g_return_val_if_fail (path && *path, FALSE);
   rs_live_controller_disconnect (self);
   RsLinkSource *link = rs_link_source_new (path, baud);
-  /* the views take batches every 50 ms: reading the port every 20 ms
-   * spares a wake-up per byte from the emulated rig's pty */
-  rs_link_source_set_read_pace (link, 20);
+  apply_pace (self, link);
   if (!rs_link_source_start (link, error))
     {
       g_object_unref (link);
@@ -221,6 +244,8 @@ rs_live_controller_connect (RsLiveController *self, const char *path, guint baud
       return FALSE;
     }
   self->link = link;
+  /* nobody chooses a port while connected: no listing every second */
+  rs_port_monitor_set_paused (self->monitor, TRUE);
   self->h_samples = g_signal_connect (link, "samples", G_CALLBACK (on_samples), self);
   self->h_health = g_signal_connect (link, "health", G_CALLBACK (on_health), self);
   self->h_state = g_signal_connect (link, "notify::state", G_CALLBACK (on_notify), self);
@@ -243,6 +268,8 @@ rs_live_controller_disconnect (RsLiveController *self)
   rs_link_source_stop (link);
   g_object_unref (link);
   self->rec_start_us = 0;
+  if (self->monitor)
+    rs_port_monitor_set_paused (self->monitor, FALSE);
   g_signal_emit (self, signals[SIG_CHANGED], 0);
 }
 

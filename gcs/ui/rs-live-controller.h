@@ -42,6 +42,10 @@ gboolean      rs_live_controller_connect (RsLiveController *self, const char *pa
                                           GError **error);
 void          rs_live_controller_disconnect (RsLiveController *self);
 RsLinkSource *rs_live_controller_get_link (RsLiveController *self);
+/* Nothing shows the live data now (the window in the background, the
+ * Live page paused): the link reads and hands over samples less often
+ * (every 50 ms and 250 ms instead of 20 and 50), sparing wake-ups. */
+void          rs_live_controller_set_background (RsLiveController *self, gboolean background);
 gboolean      rs_live_controller_is_connected (RsLiveController *self);
 RsSourceState rs_live_controller_get_state (RsLiveController *self);
 /* FALSE when not connected. */

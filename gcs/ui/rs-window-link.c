@@ -175,12 +175,38 @@ static void
 on_live_health (RsLiveController *c, RsWindow *self)
 {
   RsLinkHealth h;
+  gint64 now = g_get_monotonic_time ();
   if (rs_live_controller_get_health (self->live, &h) && h.retry_in_s > 0)
     {
       self->retry_in_s = h.retry_in_s;
-      self->retry_at_us = g_get_monotonic_time ();
+      self->retry_at_us = now;
     }
+  /* every other second in the background, with the views' news (a frame
+   * drawn for it alone costs as much as for the charts) */
+  if (!gtk_window_is_active (GTK_WINDOW (self)) && now - self->health_shown_us < 1900000)
+    return;
+  self->health_shown_us = now;
   update_header (self);
+}
+
+/* Live data show on the Live page while it follows and on the
+ * calibration page, in a focused window; otherwise the link may hand them
+ * over in fewer, larger batches. */
+static void
+update_background (RsWindow *self)
+{
+  const char *page = gtk_stack_get_visible_child_name (GTK_STACK (self->stack));
+  RsTimeAxis *axis = rs_telemetry_view_get_axis (rs_live_page_get_view (self->live_page));
+  gboolean shown = (!g_strcmp0 (page, "live") && rs_time_axis_get_follow (axis))
+                   || !g_strcmp0 (page, "calibrate");
+  rs_live_controller_set_background (self->live,
+                                     !gtk_window_is_active (GTK_WINDOW (self)) || !shown);
+}
+
+static void
+on_background_changed (GObject *obj, GParamSpec *ps, RsWindow *self)
+{
+  update_background (self);
 }
 
 static void
@@ -438,5 +464,11 @@ _rs_window_link_init (RsWindow *self)
   g_signal_connect (self->live, "ports-changing", G_CALLBACK (on_ports_changing), self);
   g_signal_connect (self->live, "ports-changed", G_CALLBACK (on_ports_changed), self);
   _rs_window_select_baud (self, 9600);
+  g_signal_connect (self, "notify::is-active", G_CALLBACK (on_background_changed), self);
+  g_signal_connect (self->stack, "notify::visible-child-name", G_CALLBACK (on_background_changed),
+                    self);
+  g_signal_connect_object (rs_telemetry_view_get_axis (rs_live_page_get_view (self->live_page)),
+                           "notify::follow", G_CALLBACK (on_background_changed), self, 0);
+  update_background (self);
   update_header (self);
 }

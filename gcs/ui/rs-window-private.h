@@ -37,6 +37,7 @@ struct _RsWindow {
   guint record_timer, countdown_timer;
   double retry_in_s;
   gint64 retry_at_us;
+  gint64 health_shown_us; /* the header's link health last shown */
   gboolean updating_ports;
   RsSourceState last_state;
 };

@@ -167,12 +167,13 @@ test_live_page_paced (void)
   g_test_message ("frames painted: %u in 4 s focused, %u in 3 s paused, %u in 4 s unfocused%s",
                   focused, paused, unfocused, inactive ? "" : " (not measured: focus stayed)");
   /* ten updates a second at most; the rig's status line may add one a
-   * second (paused too); unpaced, a frame would follow each batch (20/s) */
+   * second (paused too; every other second unfocused); unpaced, a frame
+   * would follow each batch (20/s) */
   g_assert_cmpuint (focused, >=, 4); /* it draws (slowly under the sanitizers on a busy machine) */
   g_assert_cmpuint (focused, <=, 4 * (10 + 1) + 2);
   g_assert_cmpuint (paused, <=, 3 * 1 + 2);
   if (inactive)
-    g_assert_cmpuint (unfocused, <=, 4 / 2 + 4 + 2);
+    g_assert_cmpuint (unfocused, <=, 4 / 2 + 4 / 2 + 2);
   gtk_window_destroy (GTK_WINDOW (other));
   gtk_window_destroy (win);
 }

@@ -224,6 +224,58 @@ test_record_then_disk_full (void)
   rig_stop (rig);
 }
 
+static void
+count_batch (RsLiveController *c, gconstpointer samples, guint n, guint *batches)
+{
+  (*batches)++;
+}
+
+/* Batches of live samples handed to the window in 3 s. */
+static guint
+batches_in_3s (RsWindow *win)
+{
+  guint batches = 0;
+  gulong id = g_signal_connect (rs_window_get_controller (win), "samples", G_CALLBACK (count_batch),
+                                &batches);
+  ui_test_wait (3000);
+  g_signal_handler_disconnect (rs_window_get_controller (win), id);
+  return batches;
+}
+
+static void
+test_background_pace (void)
+{
+  /* focused and following, the link hands samples over every 50 ms (each
+   * batch the frames that came: the rig's 16 a second); in the background
+   * every 250 ms: 4 a second at most */
+  Rig *rig = rig_start ("rig-pace", NULL);
+  RsWindow *win = make_window (NULL);
+  g_assert_true (rs_window_connect (win, rig->link, 9600));
+  g_assert_true (wait_health (win, RS_HEALTH_OK, NULL, 8000));
+  guint focused = gtk_window_is_active (GTK_WINDOW (win)) ? batches_in_3s (win) : 0;
+  GtkWidget *other = gtk_window_new ();
+  gtk_window_present (GTK_WINDOW (other));
+  ui_test_wait (300);
+  gboolean inactive = !gtk_window_is_active (GTK_WINDOW (win));
+  guint background = batches_in_3s (win);
+  /* focused again, the Live page paused: background too */
+  gtk_window_destroy (GTK_WINDOW (other));
+  ui_test_wait (300);
+  gtk_widget_activate_action (GTK_WIDGET (win), "win.pause-charts", NULL);
+  ui_test_wait (300);
+  guint paused = batches_in_3s (win);
+  g_test_message ("batches in 3 s: %u focused, %u in the background%s, %u paused", focused,
+                  background, inactive ? "" : " (focus stayed: not measured)", paused);
+  if (focused)
+    g_assert_cmpuint (focused, >, 3 * 4 + 2);
+  if (inactive)
+    g_assert_cmpuint (background, <=, 3 * 4 + 2);
+  g_assert_cmpuint (paused, <=, 3 * 4 + 2);
+  g_assert_cmpuint (paused, >, 0);
+  gtk_window_destroy (GTK_WINDOW (win));
+  rig_stop (rig);
+}
+
 int
 main (int argc, char **argv)
 {
@@ -241,6 +293,7 @@ main (int argc, char **argv)
       g_test_add_func ("/window/lost-frames", test_lost_frames);
       g_test_add_func ("/window/port-gone", test_port_gone);
       g_test_add_func ("/window/record-then-disk-full", test_record_then_disk_full);
+      g_test_add_func ("/window/background-pace", test_background_pace);
     }
   else
     g_test_message ("no fake-rig (RS_FAKE_RIG): the link tests are skipped");

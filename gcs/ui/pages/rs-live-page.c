@@ -7,8 +7,8 @@ struct _RsLivePage {
   RsChartToolbar *toolbar;
   RsTelemetryView *view;
   GtkWidget *rig_label, *text_label, *calib_label, *calib_toggle;
-  /* the rig's status line, shown once a second at most (a new text lays
-   * the window out again) */
+  /* the rig's status line, shown once a second at most (each new text a
+   * frame), every other second while the window is not focused */
   char *rig_text;
   gint64 rig_shown_us;
   guint rig_timer;
@@ -106,7 +106,7 @@ show_rig_text (RsLivePage *self)
 {
   if (!self->rig_text)
     return;
-  gtk_label_set_text (GTK_LABEL (self->rig_label), self->rig_text);
+  gtk_inscription_set_text (GTK_INSCRIPTION (self->rig_label), self->rig_text);
   g_clear_pointer (&self->rig_text, g_free);
   self->rig_shown_us = g_get_monotonic_time ();
 }
@@ -141,7 +141,9 @@ show_status (RsLivePage *self, const rs_status *st)
     g_string_append (s, " · I²C bus hung, recovering");
   g_free (self->rig_text);
   self->rig_text = g_string_free (s, FALSE);
-  gint64 wait = self->rig_shown_us + G_USEC_PER_SEC - g_get_monotonic_time ();
+  GtkRoot *root = gtk_widget_get_root (GTK_WIDGET (self));
+  gboolean focused = !GTK_IS_WINDOW (root) || gtk_window_is_active (GTK_WINDOW (root));
+  gint64 wait = self->rig_shown_us + (focused ? 1 : 2) * G_USEC_PER_SEC - g_get_monotonic_time ();
   if (wait <= 0)
     show_rig_text (self);
   else if (!self->rig_timer)
@@ -174,14 +176,14 @@ rs_live_page_clear (RsLivePage *self)
   rs_telemetry_view_clear (self->view);
   g_clear_handle_id (&self->rig_timer, g_source_remove);
   g_clear_pointer (&self->rig_text, g_free);
-  gtk_label_set_text (GTK_LABEL (self->rig_label), "No rig connected");
+  gtk_inscription_set_text (GTK_INSCRIPTION (self->rig_label), "No rig connected");
   gtk_widget_set_visible (self->text_label, FALSE);
 }
 
 const char *
 rs_live_page_get_rig_text (RsLivePage *self)
 {
-  return self->rig_text ? self->rig_text : gtk_label_get_text (GTK_LABEL (self->rig_label));
+  return self->rig_text ? self->rig_text : gtk_inscription_get_text (GTK_INSCRIPTION (self->rig_label));
 }
 
 void

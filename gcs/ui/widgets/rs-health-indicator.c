@@ -121,7 +121,7 @@ rs_health_indicator_set (RsHealthIndicator *self, RsSourceState state, const RsL
                 "Reconnections: %u, rig restarts: %" G_GUINT64_FORMAT,
                 h->frames_per_s, h->frames_ok, h->bytes_per_s, h->lost_pct, h->lost_frames,
                 h->integrity_failures, rtt, h->reconnects, h->restarts);
-  gtk_label_set_text (GTK_LABEL (self->label), text);
+  gtk_inscription_set_text (GTK_INSCRIPTION (self->label), text);
   gtk_widget_set_has_tooltip (GTK_WIDGET (self), tip[0] != 0);
   if (strcmp (was_reason, self->reason) != 0)
     g_object_notify_by_pspec (G_OBJECT (self), props[PROP_REASON]);
@@ -152,7 +152,7 @@ on_query_tooltip (GtkWidget *w, int x, int y, gboolean keyboard, GtkTooltip *too
 const char *
 rs_health_indicator_get_text (RsHealthIndicator *self)
 {
-  return gtk_label_get_text (GTK_LABEL (self->label));
+  return gtk_inscription_get_text (GTK_INSCRIPTION (self->label));
 }
 
 static void
@@ -212,10 +212,16 @@ rs_health_indicator_init (RsHealthIndicator *self)
   gtk_drawing_area_set_content_height (GTK_DRAWING_AREA (self->dot), 10);
   gtk_widget_set_valign (self->dot, GTK_ALIGN_CENTER);
   gtk_drawing_area_set_draw_func (GTK_DRAWING_AREA (self->dot), draw_dot, self, NULL);
-  self->label = gtk_label_new ("Not connected");
-  gtk_label_set_ellipsize (GTK_LABEL (self->label), PANGO_ELLIPSIZE_END);
-  gtk_label_set_max_width_chars (GTK_LABEL (self->label), 56);
-  gtk_label_set_width_chars (GTK_LABEL (self->label), 34);
+  /* an inscription: its size is its character counts', so the new text
+   * every second is drawn again without laying the window out again (a
+   * label's asks for that, and X11 then asks the X server for the work
+   * area: round trips once a second) */
+  self->label = gtk_inscription_new ("Not connected");
+  gtk_inscription_set_text_overflow (GTK_INSCRIPTION (self->label),
+                                     GTK_INSCRIPTION_OVERFLOW_ELLIPSIZE_END);
+  gtk_inscription_set_min_chars (GTK_INSCRIPTION (self->label), 34);
+  gtk_inscription_set_nat_chars (GTK_INSCRIPTION (self->label), 56);
+  gtk_widget_set_valign (self->label, GTK_ALIGN_CENTER);
   gtk_box_append (GTK_BOX (self->box), self->dot);
   gtk_box_append (GTK_BOX (self->box), self->label);
   gtk_widget_set_parent (self->box, GTK_WIDGET (self));
