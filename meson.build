@@ -72,6 +72,7 @@ sim_scenarios_dep = declare_dependency(
 
 subdir('proto')
 subdir('common')
+subdir('maths')
 subdir('calib')
 subdir('gcs')
 subdir('firmware-arduino')

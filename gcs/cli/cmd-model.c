@@ -14,7 +14,7 @@
 #include "rs_calib_json.h"
 #include "rs_model_io.h"
 #include "rs_model_run.h"
-#include "rs_quat.h"
+#include "rs_maths.h"
 #include "rs_synth.h"
 #ifdef RS_HAVE_CORE
 #include "cli-store.h"

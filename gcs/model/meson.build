@@ -1,9 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # gcs/model: the seeds' multicopter model, the attitude estimators and the
 # comparison of recorded data against them. Plain C11 and libm, no GLib,
-# no I/O.
+# no I/O; vectors and quaternions from maths/.
 model_sources = files(
-  'rs_quat.c',
   'rs_airframe.c',
   'rs_airframe_json.c',
   'rs_multicopter.c',
@@ -20,7 +19,7 @@ model_sources = files(
 )
 model_inc = include_directories('.')
 model_lib = static_library('rs_model', model_sources,
-  dependencies: [calib_dep, common_dep, m_dep],
+  dependencies: [calib_dep, common_dep, maths_dep, m_dep],
 )
 model_dep = declare_dependency(link_with: model_lib, include_directories: model_inc,
-  dependencies: [calib_dep, common_dep, m_dep])
+  dependencies: [calib_dep, common_dep, maths_dep, m_dep])

@@ -5,7 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "rs_quat.h"
+#include "rs_maths.h"
 
 void rs_airframe_default(rs_airframe *af) {
   memset(af, 0, sizeof *af);

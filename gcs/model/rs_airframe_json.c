@@ -8,7 +8,7 @@
 #include "rs_airframe.h"
 #include "rs_json.h"
 #include "rs_model_err.h"
-#include "rs_quat.h"
+#include "rs_maths.h"
 
 enum {
   K_FORMAT, K_VERSION, K_NAME, K_MASS, K_G, K_J, K_FRAME, K_ROTORS, K_ARM, K_LAYOUT,

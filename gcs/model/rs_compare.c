@@ -4,14 +4,14 @@
 #include <math.h>
 #include <string.h>
 
-#include "rs_quat.h"
+#include "rs_maths.h"
 
 void rs_attitude_residual(const double q_est[4], const double q_ref[4], double e[3]) {
   double ri[4], eq[4], r[3], yaw;
   rs_q_conj(ri, q_ref);
   rs_q_mul(eq, q_est, ri);
   rs_q_to_rotvec(r, eq);
-  rs_q_to_euler(q_ref, NULL, NULL, &yaw);
+  rs_q_to_euler(NULL, NULL, &yaw, q_ref);
   /* into the heading frame: forward, right, down */
   double c = cos(yaw), s = sin(yaw);
   e[0] = c * r[0] + s * r[1];
@@ -138,9 +138,9 @@ bool rs_measured_attitude(const rs_est_sample *s, const double heading_from[4], 
     return false;
   if (!mag) {
     double r, p, y = 0.0;
-    rs_q_to_euler(q, &r, &p, NULL);
+    rs_q_to_euler(&r, &p, NULL, q);
     if (heading_from)
-      rs_q_to_euler(heading_from, NULL, NULL, &y);
+      rs_q_to_euler(NULL, NULL, &y, heading_from);
     rs_q_from_euler(q, r, p, y);
   }
   if (heading_valid)

@@ -4,7 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "rs_quat.h"
+#include "rs_maths.h"
 
 void rs_ctrl_gains_default(rs_ctrl_gains *g) {
   memset(g, 0, sizeof *g);
@@ -104,9 +104,9 @@ void rs_ctrl_update(rs_ctrl *c, const rs_setpoint *sp, const rs_mc_state *x, dou
     /* tilt takes thrust off the vertical: the feed-forward asks for
      * 1/cos(tilt) of the weight (up to 60 deg), through the propulsor's
      * affine throttle-to-speed map and the square law */
-    double R[9];
+    double R[3][3];
     rs_q_to_dcm(R, x->q);
-    double cz = R[8] > 0.5 ? R[8] : 0.5;
+    double cz = R[2][2] > 0.5 ? R[2][2] : 0.5;
     double ff = (c->hover_speed / sqrt(cz) - c->w_b) / c->C_R;
     coll = ff + c->g.kp_alt * ez + c->g.kd_alt * x->v[2] + c->alt_integ;
   } else {

@@ -7,7 +7,7 @@
 #include <math.h>
 
 #include "rs_estimator.h"
-#include "rs_quat.h"
+#include "rs_maths.h"
 
 /* q <- q Exp(w dt): exact for a rate constant over the step. */
 void rs_est_strapdown_step(rs_est_simple *s, const double w[3], double dt) {

@@ -28,7 +28,7 @@
 #include <string.h>
 
 #include "rs_estimator.h"
-#include "rs_quat.h"
+#include "rs_maths.h"
 
 
 static bool has_rate(const rs_est_sample *s) {

@@ -51,7 +51,7 @@
 #include <string.h>
 
 #include "rs_estimator.h"
-#include "rs_quat.h"
+#include "rs_maths.h"
 
 /* gyro and accelerometer smoothing for the rest detector */
 #define REST_LP_TAU 0.5
@@ -240,7 +240,7 @@ static void bias_measure(rs_est_robust_state *r, const rs_est_params *p, const d
 static void bias_predict(rs_est_robust_state *r, const rs_est_params *p, double dt) {
   double v0 = p->bias_sigma_init * p->bias_sigma_init;
   double q = p->bias_walk * p->bias_walk * dt;
-  double qL[4], R[9];
+  double qL[4], R[3][3];
   rs_q_mul(qL, r->qa, r->qg);
   rs_q_to_dcm(R, qL);
   const double w[3] = {q, q, r->rest ? q : q * BIAS_VERTICAL_WALK};
@@ -248,7 +248,7 @@ static void bias_predict(rs_est_robust_state *r, const rs_est_params *p, double 
     for (int j = 0; j < 3; j++) {
       double s = 0;
       for (int k = 0; k < 3; k++)
-        s += R[3 * k + i] * w[k] * R[3 * k + j];
+        s += R[k][i] * w[k] * R[k][j];
       r->P[3 * i + j] += s;
     }
   for (int i = 0; i < 3; i++) {
@@ -305,13 +305,12 @@ static void acc_update(rs_est_robust_state *r, const rs_est_params *p, const dou
   rs_q_normalize(r->qa);
 
   /* the bias measurement this correction makes (see the top) */
-  double qL[4], RL[9], Rb[3];
+  double qL[4], RL[3][3], Rb[3];
   rs_q_mul(qL, r->qa, r->qg);
   rs_q_to_dcm(RL, qL);
-  for (int i = 0; i < 3; i++)
-    Rb[i] = RL[3 * i] * r->bias[0] + RL[3 * i + 1] * r->bias[1] + RL[3 * i + 2] * r->bias[2];
+  rs_m3_mul_v(Rb, RL, r->bias);
   bool filled = lp2_filled(&r->rot_lp, p->tau_acc);
-  lp2_update(&r->rot_lp, RL, 9, dt, p->tau_acc);
+  lp2_update(&r->rot_lp, (const double *)RL, 9, dt, p->tau_acc);
   lp2_update(&r->rb_lp, Rb, 3, dt, p->tau_acc);
   if (!filled || r->rest || !(dt > 0) || !(p->bias_noise_motion > 0))
     return;
@@ -371,18 +370,18 @@ static double sym3_min_eig(const double A[9]) {
  * no turn about an axis, up to 1. The fit is trusted when the body turned
  * about every axis and the model explains the readings closely. */
 static void offset_fit(rs_est_robust_state *r, const double m[3], double dt) {
-  double R[9];
+  double R[3][3];
   rs_q_to_dcm(R, r->qg);
   double l = exp(-dt / HI_TAU);
   r->hi_W = l * r->hi_W + 1.0;
   r->hi_Smm = l * r->hi_Smm + rs_v3_dot(m, m);
   for (int i = 0; i < 3; i++) {
     r->hi_Sm[i] = l * r->hi_Sm[i] + m[i];
-    double Rm = R[3 * i] * m[0] + R[3 * i + 1] * m[1] + R[3 * i + 2] * m[2];
+    double Rm = R[i][0] * m[0] + R[i][1] * m[1] + R[i][2] * m[2];
     r->hi_SRm[i] = l * r->hi_SRm[i] + Rm;
   }
   for (int i = 0; i < 9; i++)
-    r->hi_SR[i] = l * r->hi_SR[i] + R[i];
+    r->hi_SR[i] = l * r->hi_SR[i] + R[i / 3][i % 3];
   r->hi_good = false;
   double W = r->hi_W;
   if (W < 10.0)

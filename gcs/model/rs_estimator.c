@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "rs_heading.h"
-#include "rs_quat.h"
+#include "rs_maths.h"
 
 static const char *const names[RS_EST_COUNT] = {
   [RS_EST_STRAPDOWN] = "strapdown",
@@ -68,8 +68,9 @@ static bool triad(double q[4], const double accel[3], const double mag[3]) {
   if (rs_v3_normalize(east) <= 1e-9 * rs_v3_norm(mag))
     return false;
   rs_v3_cross(north, east, down);
-  const double R[9] = {north[0], north[1], north[2], east[0], east[1],
-                       east[2],  down[0],  down[1],  down[2]};
+  const double R[3][3] = {{north[0], north[1], north[2]},
+                          {east[0], east[1], east[2]},
+                          {down[0], down[1], down[2]}};
   rs_q_from_dcm(q, R);
   return true;
 }

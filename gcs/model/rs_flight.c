@@ -4,7 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "rs_quat.h"
+#include "rs_maths.h"
 
 void rs_manoeuvre_params_default(rs_manoeuvre_params *p) {
   p->step = 10.0 * RS_DEG;
@@ -55,7 +55,7 @@ void rs_flight_set_manoeuvre(rs_flight *f, rs_manoeuvre m, const rs_manoeuvre_pa
     f->mp = *p;
   f->man = m;
   f->t_man = 0.0;
-  rs_q_to_euler(f->mc.x.q, NULL, NULL, &f->yaw0);
+  rs_q_to_euler(NULL, NULL, &f->yaw0, f->mc.x.q);
   f->yaw_sp = f->yaw0;
   f->p_hold[0] = f->mc.x.p[0];
   f->p_hold[1] = f->mc.x.p[1];
@@ -155,7 +155,7 @@ void rs_flight_truth_get(const rs_flight *f, rs_flight_truth *tr) {
   memset(tr, 0, sizeof *tr);
   tr->t = mc->t;
   rs_q_copy(tr->q, mc->x.q);
-  rs_q_to_euler(tr->q, &tr->roll, &tr->pitch, &tr->yaw);
+  rs_q_to_euler(&tr->roll, &tr->pitch, &tr->yaw, tr->q);
   rs_v3_copy(tr->w, mc->x.w);
   rs_v3_copy(tr->specific_force, mc->specific_force);
   rs_v3_copy(tr->p, mc->x.p);
@@ -180,7 +180,7 @@ static void fill_from_past(const rs_flight_past *a, const rs_flight_past *b, dou
     tr->p[k] = a->p[k] + u * (b->p[k] - a->p[k]);
     tr->v[k] = a->v[k] + u * (b->v[k] - a->v[k]);
   }
-  rs_q_to_euler(tr->q, &tr->roll, &tr->pitch, &tr->yaw);
+  rs_q_to_euler(&tr->roll, &tr->pitch, &tr->yaw, tr->q);
 }
 
 bool rs_flight_truth_at(rs_flight *f, double t, rs_flight_truth *tr) {

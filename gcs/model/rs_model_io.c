@@ -11,7 +11,7 @@
 #include "rs_csv.h"
 #include "rs_num.h"
 #include "rs_model_err.h"
-#include "rs_quat.h"
+#include "rs_maths.h"
 
 
 /* Each quantity under each of its spellings: ours, BROAD's, and the
@@ -346,7 +346,7 @@ void rs_model_output_header(rs_strbuf *out) {
 
 void rs_model_output_row(rs_strbuf *out, double t, const double q[4]) {
   double roll, pitch, yaw;
-  rs_q_to_euler(q, &roll, &pitch, &yaw);
+  rs_q_to_euler(&roll, &pitch, &yaw, q);
   const double v[8] = {t, q[0], q[1], q[2], q[3], roll / RS_DEG, pitch / RS_DEG, yaw / RS_DEG};
   rs_csv_writer w;
   rs_csv_writer_init(&w, out);

@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "rs_json.h"
-#include "rs_quat.h"
+#include "rs_maths.h"
 
 void rs_model_run_opts_default(rs_model_run_opts *o) {
   memset(o, 0, sizeof *o);

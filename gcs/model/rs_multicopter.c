@@ -4,7 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "rs_quat.h"
+#include "rs_maths.h"
 
 /* The state as one vector for the integrator. */
 enum { X_P = 0, X_V = 3, X_Q = 6, X_W = 10, X_R = 13, X_MAX = 13 + RS_ROTORS_MAX };

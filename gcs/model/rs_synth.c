@@ -4,7 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "rs_quat.h"
+#include "rs_maths.h"
 
 double rs_synth_uniform(unsigned long long *s) {
   /* xorshift64*: small, fast, good enough for noise */

@@ -10,7 +10,7 @@ if fuzz_found
   src = meson.project_source_root()
   fuzz_cflags = ['-g', '-O1', '-std=gnu11', '-fsanitize=fuzzer-no-link,address,undefined',
     '-fno-sanitize-recover=all', '-DRIGSCOPE_VERSION="' + rs_version + '"']
-  foreach d : ['proto', 'common', 'calib', 'gcs/model', 'gcs/airframe', 'gcs/core',
+  foreach d : ['proto', 'common', 'maths', 'calib', 'gcs/model', 'gcs/airframe', 'gcs/core',
                'tests/proto', 'tests/core', 'tests/common', 'tests/airframe']
     fuzz_cflags += ['-I', src / d]
   endforeach
@@ -18,6 +18,7 @@ if fuzz_found
   fuzz_groups = {
     'proto': proto_sources,
     'common': common_sources,
+    'maths': maths_sources,
     'calib': calib_sources,
     'model': model_sources,
     'airframe': airframe_sources,
@@ -47,19 +48,19 @@ if fuzz_found
   endforeach
 
   # name: [harness, object groups, suite runs, max input length, seeds]
-  text_groups = ['common', 'calib', 'model', 'airframe']
+  text_groups = ['common', 'maths', 'calib', 'model', 'airframe']
   fuzz_targets = {
     'decoder': ['fuzz-decoder.c', ['proto'], 300000, 1024, ['seed-decoder']],
-    'csv': ['fuzz-csv.c', ['common', 'calib', 'model'], 40000, 4096, ['csv', 'motor-log']],
+    'csv': ['fuzz-csv.c', ['common', 'maths', 'calib', 'model'], 40000, 4096, ['csv', 'motor-log']],
     'json': ['fuzz-json.c', ['common'], 150000, 4096, ['json', 'calib', 'airframe']],
-    'calib': ['fuzz-calib.c', ['common', 'calib'], 60000, 4096, ['calib']],
-    'calib-readings': ['fuzz-calib-readings.c', ['common', 'calib'], 3000, 16384,
+    'calib': ['fuzz-calib.c', ['common', 'maths', 'calib'], 60000, 4096, ['calib']],
+    'calib-readings': ['fuzz-calib-readings.c', ['common', 'maths', 'calib'], 3000, 16384,
       ['calib-readings']],
     'airframe': ['fuzz-airframe.c', text_groups, 40000, 4096, ['airframe']],
     'motor-log': ['fuzz-motor-log.c', text_groups, 4000, 16384, ['motor-log']],
   }
   if core_found
-    core_groups = ['proto', 'common', 'calib', 'model', 'core_pure', 'core']
+    core_groups = ['proto', 'common', 'maths', 'calib', 'model', 'core_pure', 'core']
     fuzz_targets += {
       'import': ['fuzz-import.c', core_groups, 1200, 8192, ['import']],
       'library': ['fuzz-library.c', core_groups + ['gen_capture'], 1000, 512, ['library']],

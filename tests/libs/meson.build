@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Checks across the libraries: no exported symbol defined twice, the
 # plain-C libraries' names under the rs_ prefix.
-symbol_libs = [proto_lib, common_lib, calib_lib, model_lib, airframe_lib, core_pure_lib]
+symbol_libs = [proto_lib, common_lib, maths_lib, calib_lib, model_lib, airframe_lib, core_pure_lib]
 foreach v : ['core_lib', 'field_model_lib', 'sim_parts_lib', 'fw_logic_lib', 'rigscope_ui_lib']
   if is_variable(v)
     symbol_libs += get_variable(v)

@@ -11,7 +11,7 @@
 #include <time.h>
 
 #include "rs_estimator.h"
-#include "rs_quat.h"
+#include "rs_maths.h"
 #include "rs_synth.h"
 
 static double now_s(void) {

@@ -1,6 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 model_tests = {
-  'model-quat': 'test-model-quat.c',
   'model-lesson': 'test-model-lesson.c',
   'model-dynamics': 'test-model-dynamics.c',
   'model-estimators': 'test-model-estimators.c',

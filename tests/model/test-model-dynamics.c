@@ -7,7 +7,7 @@
 #include "rs_controller.h"
 #include "rs_flight.h"
 #include "rs_multicopter.h"
-#include "rs_quat.h"
+#include "rs_maths.h"
 
 /* A body with the rotors stopped and no drag: free rigid body in free fall. */
 static void free_body(rs_multicopter *mc, double jx, double jy, double jz) {

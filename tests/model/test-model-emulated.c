@@ -13,7 +13,7 @@
 #include "model-check.h"
 #include "rs_compare.h"
 #include "rs_estimator.h"
-#include "rs_quat.h"
+#include "rs_maths.h"
 #include "rs_synth.h"
 #include "sim_world.h"
 

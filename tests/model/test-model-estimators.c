@@ -14,7 +14,7 @@
 #include "rs_compare.h"
 #include "rs_estimator.h"
 #include "rs_model_run.h"
-#include "rs_quat.h"
+#include "rs_maths.h"
 #include "rs_synth.h"
 
 static double angle_between(const double a[4], const double b[4]) {
@@ -60,7 +60,7 @@ static void test_accmag(void) {
     /* without a field: the same roll and pitch, yaw zero */
     CHECK(rs_accmag_quat(e, s.accel, NULL));
     double r2, p2, y2;
-    rs_q_to_euler(e, &r2, &p2, &y2);
+    rs_q_to_euler(&r2, &p2, &y2, e);
     CHECK_NEAR(rs_wrap_pi(r2 - roll), 0, 1e-9);
     CHECK_NEAR(p2, pitch, 1e-9);
     CHECK_NEAR(y2, 0, 1e-12);
@@ -191,7 +191,7 @@ static void test_heading_from_first_field(void) {
         CHECK(rs_est_update(&e, &s));
         CHECK(rs_est_quat(&e, out));
         double roll, pitch, yaw;
-        rs_q_to_euler(out, &roll, &pitch, &yaw);
+        rs_q_to_euler(&roll, &pitch, &yaw, out);
         if (i == 199) { /* tilt known, heading not yet */
           CHECK_NEAR(roll, -15 * RS_DEG, tol);
           CHECK_NEAR(pitch, 25 * RS_DEG, tol);
@@ -435,7 +435,7 @@ static void test_residuals(void) {
     rs_q_from_axis_angle(off, z, 2.0 * RS_DEG * t / 60.0);
     rs_q_mul(est, off, ref);
     double fwd[3], yaw;
-    rs_q_to_euler(ref, NULL, NULL, &yaw);
+    rs_q_to_euler(NULL, NULL, &yaw, ref);
     rs_v3_set(fwd, cos(yaw), sin(yaw), 0);
     rs_q_from_axis_angle(tilt, fwd, 1.0 * RS_DEG);
     rs_q_mul(est, tilt, est);

@@ -7,7 +7,7 @@
 #include "rs_airframe.h"
 #include "rs_compare.h"
 #include "rs_model_io.h"
-#include "rs_quat.h"
+#include "rs_maths.h"
 
 static bool parse(const char *text, rs_model_input *in, char *err) {
   return rs_model_input_parse(text, strlen(text), NULL, in, err, 400);
@@ -82,7 +82,7 @@ static void test_truth(void) {
   const char *e = "t_s,opt_qw,opt_qx,opt_qy,opt_qz\n0,1,0,0,0\n";
   CHECK(rs_model_truth_parse(e, strlen(e), true, &tr, err, sizeof err));
   double roll, pitch, yaw;
-  rs_q_to_euler(tr.q[0], &roll, &pitch, &yaw);
+  rs_q_to_euler(&roll, &pitch, &yaw, tr.q[0]);
   CHECK_NEAR(yaw, 90 * RS_DEG, 1e-9);
   CHECK_NEAR(fabs(roll), 180 * RS_DEG, 1e-9); /* ENU's z is up: the body turns over */
   rs_model_truth_free(&tr);
@@ -98,7 +98,7 @@ static void test_truth(void) {
   double q[4];
   size_t hint = 0;
   CHECK(rs_series_at(tr.t, (const double(*)[4])tr.q, tr.n, 0.5, 2.0, &hint, q));
-  rs_q_to_euler(q, NULL, NULL, &yaw);
+  rs_q_to_euler(NULL, NULL, &yaw, q);
   CHECK_NEAR(yaw, 45 * RS_DEG, 1e-6);
   CHECK(!rs_series_at(tr.t, (const double(*)[4])tr.q, tr.n, 0.5, 0.5, &hint, q)); /* gap */
   CHECK(!rs_series_at(tr.t, (const double(*)[4])tr.q, tr.n, 1.5, 2.0, &hint, q));  /* after */

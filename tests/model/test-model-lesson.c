@@ -10,7 +10,7 @@
 #include "model-check.h"
 #include "rs_airframe.h"
 #include "rs_flight.h"
-#include "rs_quat.h"
+#include "rs_maths.h"
 
 /* Altitude change (m, up positive) after `seconds` at a fixed collective,
  * attitude held level by the controller. */
@@ -108,7 +108,7 @@ static void test_pitch_vs_mass(void) {
     rs_flight_set_setpoint(&f, &sp);
     for (int i = 0; i < 40; i++) {
       rs_flight_step(&f, 0.05);
-      rs_q_to_euler(f.mc.x.q, NULL, &th[k][i], NULL);
+      rs_q_to_euler(NULL, &th[k][i], NULL, f.mc.x.q);
     }
     CHECK_NEAR(th[k][39], 0.2, 0.005);
   }

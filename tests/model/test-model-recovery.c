@@ -17,7 +17,7 @@
 #include "model-check.h"
 #include "rs_compare.h"
 #include "rs_estimator.h"
-#include "rs_quat.h"
+#include "rs_maths.h"
 #include "rs_synth.h"
 
 #define RATE 100.0

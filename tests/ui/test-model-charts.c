@@ -9,7 +9,7 @@
 #include <string.h>
 
 #include "rs-model-charts.h"
-#include "rs_quat.h"
+#include "rs_maths.h"
 
 /* n sample sets at 20 Hz rolling slowly (a sine of 20 deg), every tenth
  * followed by a field reading of its own (not charted); one roll spike. */

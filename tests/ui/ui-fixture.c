@@ -8,7 +8,7 @@
 #include "rs-ingest.h"
 #include "rs-recorder.h"
 #include "rs_proto.h"
-#include "rs_quat.h"
+#include "rs_maths.h"
 #include "rs_synth.h"
 
 void

@@ -4,7 +4,7 @@
 #include <math.h>
 
 #include "rs_compare.h"
-#include "rs_quat.h"
+#include "rs_maths.h"
 
 /* One series being reduced: runs of k samples become their least and
  * greatest value (k = 1: every sample). */
@@ -64,7 +64,7 @@ static void
 add_angles (Reducer r[3], double t, const double q[4])
 {
   double e[3];
-  rs_q_to_euler (q, &e[0], &e[1], &e[2]);
+  rs_q_to_euler (&e[0], &e[1], &e[2], q);
   for (int a = 0; a < 3; a++)
     reducer_add (&r[a], t, e[a]);
 }

@@ -4,7 +4,7 @@
 #include <string.h>
 
 #include "rs-session-input.h"
-#include "rs_quat.h"
+#include "rs_maths.h"
 
 void
 rs_attitude_feed_init (RsAttitudeFeed *f, rs_est_kind kind)
@@ -75,6 +75,6 @@ rs_attitude_feed_get (const RsAttitudeFeed *f, double q[4], double *roll, double
 {
   if (!rs_est_quat (&f->est, q))
     return FALSE;
-  rs_q_to_euler (q, roll, pitch, yaw);
+  rs_q_to_euler (roll, pitch, yaw, q);
   return TRUE;
 }

@@ -3,56 +3,7 @@
 
 #include <math.h>
 
-void rs_v3_set(double out[3], double x, double y, double z) {
-  out[0] = x;
-  out[1] = y;
-  out[2] = z;
-}
-
-void rs_v3_copy(double out[3], const double a[3]) {
-  for (int i = 0; i < 3; i++)
-    out[i] = a[i];
-}
-
-void rs_v3_add(double out[3], const double a[3], const double b[3]) {
-  for (int i = 0; i < 3; i++)
-    out[i] = a[i] + b[i];
-}
-
-void rs_v3_sub(double out[3], const double a[3], const double b[3]) {
-  for (int i = 0; i < 3; i++)
-    out[i] = a[i] - b[i];
-}
-
-void rs_v3_scale(double out[3], const double a[3], double s) {
-  for (int i = 0; i < 3; i++)
-    out[i] = a[i] * s;
-}
-
-void rs_v3_axpy(double out[3], double s, const double a[3]) {
-  for (int i = 0; i < 3; i++)
-    out[i] += s * a[i];
-}
-
-double rs_v3_dot(const double a[3], const double b[3]) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-void rs_v3_cross(double out[3], const double a[3], const double b[3]) {
-  double x = a[1] * b[2] - a[2] * b[1];
-  double y = a[2] * b[0] - a[0] * b[2];
-  double z = a[0] * b[1] - a[1] * b[0];
-  out[0] = x;
-  out[1] = y;
-  out[2] = z;
-}
-
-double rs_v3_normalize(double a[3]) {
-  double n = rs_v3_norm(a);
-  if (n > 0.0)
-    rs_v3_scale(a, a, 1.0 / n);
-  return n;
-}
+#include "rs_vec3.h"
 
 void rs_q_identity(double q[4]) {
   q[0] = 1.0;
@@ -84,6 +35,12 @@ void rs_q_conj(double out[4], const double q[4]) {
 
 double rs_q_norm(const double q[4]) {
   return sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+}
+
+void rs_q_make_positive(double q[4]) {
+  if (q[0] < 0)
+    for (int i = 0; i < 4; i++)
+      q[i] = -q[i];
 }
 
 double rs_q_normalize(double q[4]) {
@@ -183,50 +140,48 @@ void rs_q_from_two_vectors(double q[4], const double a[3], const double b[3]) {
   rs_q_normalize(q);
 }
 
-void rs_q_to_dcm(double R[9], const double q[4]) {
+void rs_q_to_dcm(double R[3][3], const double q[4]) {
   double w = q[0], x = q[1], y = q[2], z = q[3];
-  R[0] = 1 - 2 * (y * y + z * z);
-  R[1] = 2 * (x * y - w * z);
-  R[2] = 2 * (x * z + w * y);
-  R[3] = 2 * (x * y + w * z);
-  R[4] = 1 - 2 * (x * x + z * z);
-  R[5] = 2 * (y * z - w * x);
-  R[6] = 2 * (x * z - w * y);
-  R[7] = 2 * (y * z + w * x);
-  R[8] = 1 - 2 * (x * x + y * y);
+  R[0][0] = 1 - 2 * (y * y + z * z);
+  R[0][1] = 2 * (x * y - w * z);
+  R[0][2] = 2 * (x * z + w * y);
+  R[1][0] = 2 * (x * y + w * z);
+  R[1][1] = 1 - 2 * (x * x + z * z);
+  R[1][2] = 2 * (y * z - w * x);
+  R[2][0] = 2 * (x * z - w * y);
+  R[2][1] = 2 * (y * z + w * x);
+  R[2][2] = 1 - 2 * (x * x + y * y);
 }
 
 /* Shepperd's method: pick the largest diagonal term for stability. */
-void rs_q_from_dcm(double q[4], const double R[9]) {
-  double tr = R[0] + R[4] + R[8];
-  if (tr > R[0] && tr > R[4] && tr > R[8]) {
+void rs_q_from_dcm(double q[4], const double M[3][3]) {
+  double tr = M[0][0] + M[1][1] + M[2][2];
+  if (tr > M[0][0] && tr > M[1][1] && tr > M[2][2]) {
     double s = 2.0 * sqrt(1.0 + tr);
     q[0] = 0.25 * s;
-    q[1] = (R[7] - R[5]) / s;
-    q[2] = (R[2] - R[6]) / s;
-    q[3] = (R[3] - R[1]) / s;
-  } else if (R[0] > R[4] && R[0] > R[8]) {
-    double s = 2.0 * sqrt(1.0 + R[0] - R[4] - R[8]);
-    q[0] = (R[7] - R[5]) / s;
+    q[1] = (M[2][1] - M[1][2]) / s;
+    q[2] = (M[0][2] - M[2][0]) / s;
+    q[3] = (M[1][0] - M[0][1]) / s;
+  } else if (M[0][0] > M[1][1] && M[0][0] > M[2][2]) {
+    double s = 2.0 * sqrt(1.0 + M[0][0] - M[1][1] - M[2][2]);
+    q[0] = (M[2][1] - M[1][2]) / s;
     q[1] = 0.25 * s;
-    q[2] = (R[1] + R[3]) / s;
-    q[3] = (R[2] + R[6]) / s;
-  } else if (R[4] > R[8]) {
-    double s = 2.0 * sqrt(1.0 + R[4] - R[0] - R[8]);
-    q[0] = (R[2] - R[6]) / s;
-    q[1] = (R[1] + R[3]) / s;
+    q[2] = (M[0][1] + M[1][0]) / s;
+    q[3] = (M[0][2] + M[2][0]) / s;
+  } else if (M[1][1] > M[2][2]) {
+    double s = 2.0 * sqrt(1.0 + M[1][1] - M[0][0] - M[2][2]);
+    q[0] = (M[0][2] - M[2][0]) / s;
+    q[1] = (M[0][1] + M[1][0]) / s;
     q[2] = 0.25 * s;
-    q[3] = (R[5] + R[7]) / s;
+    q[3] = (M[1][2] + M[2][1]) / s;
   } else {
-    double s = 2.0 * sqrt(1.0 + R[8] - R[0] - R[4]);
-    q[0] = (R[3] - R[1]) / s;
-    q[1] = (R[2] + R[6]) / s;
-    q[2] = (R[5] + R[7]) / s;
+    double s = 2.0 * sqrt(1.0 + M[2][2] - M[0][0] - M[1][1]);
+    q[0] = (M[1][0] - M[0][1]) / s;
+    q[1] = (M[0][2] + M[2][0]) / s;
+    q[2] = (M[1][2] + M[2][1]) / s;
     q[3] = 0.25 * s;
   }
-  if (q[0] < 0)
-    for (int i = 0; i < 4; i++)
-      q[i] = -q[i];
+  rs_q_make_positive(q);
   rs_q_normalize(q);
 }
 
@@ -240,7 +195,7 @@ void rs_q_from_euler(double q[4], double roll, double pitch, double yaw) {
   q[3] = sy * cp * cr - cy * sp * sr;
 }
 
-void rs_q_to_euler(const double q[4], double *roll, double *pitch, double *yaw) {
+void rs_q_to_euler(double *roll, double *pitch, double *yaw, const double q[4]) {
   double w = q[0], x = q[1], y = q[2], z = q[3];
   double sp = 2.0 * (w * y - x * z);
   if (sp > 1.0)
@@ -294,8 +249,4 @@ double rs_wrap_pi(double a) {
 
 bool rs_q_finite(const double q[4]) {
   return isfinite(q[0]) && isfinite(q[1]) && isfinite(q[2]) && isfinite(q[3]);
-}
-
-bool rs_v3_finite(const double v[3]) {
-  return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
 }
