@@ -1,14 +1,14 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # calib: magnetometer, accelerometer and gyro calibration with quality gates,
 # tilt-compensated heading, and their JSON form. Plain C11 + libm, pure
-# functions (no I/O, no globals); uses common/ for JSON and axis mapping.
+# functions (no I/O, no globals); uses common/ for JSON and axis mapping,
+# maths/ for the vectors, matrices and fits' linear algebra.
 calib_sources = files(
   'rs_accel.c',
   'rs_calib.c',
   'rs_calib_json.c',
   'rs_gyro.c',
   'rs_heading.c',
-  'rs_linalg.c',
   'rs_mag_collect.c',
   'rs_mag_align.c',
   'rs_mag_fit.c',
@@ -22,10 +22,10 @@ calib_lib = static_library('rs_calib', calib_sources,
   # no -Wpedantic: passing double[3][3] to a const double[3][3] parameter is
   # fine in C23 and in GCC and Clang, but pedantic C11 flags it
   c_args: cc.get_supported_arguments(['-Wcast-align', '-Wvla']),
-  dependencies: [common_dep, m_dep],
+  dependencies: [common_dep, maths_dep, m_dep],
 )
 calib_dep = declare_dependency(link_with: calib_lib, include_directories: calib_inc,
-  dependencies: [common_dep, m_dep])
+  dependencies: [common_dep, maths_dep, m_dep])
 
 # the World Magnetic Model's coefficients (public domain, data/README.md),
 # read at run time from share/rigscope (or the source tree, uninstalled)

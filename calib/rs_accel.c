@@ -6,7 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "rs_linalg.h"
+#include "rs_maths.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -66,7 +66,7 @@ void rs_accel6_reset(rs_accel6 *c) {
 }
 
 static int detect_face(const double f[3], double tol_deg) {
-  double n = rs_calib_v3_norm(f);
+  double n = rs_v3_norm(f);
   if (!(n > 0))
     return -1;
   int axis = 0;
@@ -124,7 +124,7 @@ static bool solve_from(const double (*mu)[3], size_t n, double g, double o[3], d
         d[a] = mu[k][a] - o[a];
         wv[a] = s[a] * d[a];
       }
-      double nn = rs_calib_v3_norm(wv);
+      double nn = rs_v3_norm(wv);
       if (!(nn > 0))
         return false;
       double r = nn - g, j[6];
@@ -138,7 +138,7 @@ static bool solve_from(const double (*mu)[3], size_t n, double g, double o[3], d
           h[p * 6 + q] += j[p] * j[q];
       }
     }
-    if (!rs_calib_la_cholesky_solve(h, grad, 6, step))
+    if (!rs_la_cholesky_solve(step, h, grad, 6))
       return false;
     double size = 0;
     for (int a = 0; a < 3; a++) {
@@ -237,7 +237,7 @@ bool rs_accel6_fit(const rs_accel6 *c, rs_calib *out) {
   for (int k = 0; k < RS_FACE_COUNT; k++) {
     double cal[3];
     rs_calib_apply(out, mu[k], cal);
-    double r = rs_calib_v3_norm(cal) / c->g - 1;
+    double r = rs_v3_norm(cal) / c->g - 1;
     r2 += r * r;
   }
   out->residual_rms_pct = 100 * sqrt(r2 / RS_FACE_COUNT);

@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "rs_json.h"
-#include "rs_linalg.h"
+#include "rs_maths.h"
 
 static void key_number(rs_json_writer *w, const char *k, double v) {
   rs_json_key(w, k);
@@ -234,7 +234,7 @@ bool rs_calib_from_json(const char *text, size_t len, rs_calib *out, char *err, 
   for (size_t i = 0; i < 3; i++)
     if (!within_range("matrix", c.matrix[i], err, el))
       goto done;
-  if (!(rs_calib_m3_det(c.matrix) > 0)) {
+  if (!(rs_m3_det(c.matrix) > 0)) {
     fail(err, el, "\"matrix\" must have a positive determinant (it is singular or mirrors "
                   "the axes)");
     goto done;
@@ -249,8 +249,8 @@ bool rs_calib_from_json(const char *text, size_t len, rs_calib *out, char *err, 
               isfinite(c.alignment[i][0] + c.alignment[i][1] + c.alignment[i][2]);
     for (int i = 0; arows && i < 3; i++)
       for (int j = 0; arows && j < 3; j++)
-        arows = fabs(rs_calib_v3_dot(c.alignment[i], c.alignment[j]) - (i == j)) < 1e-6;
-    if (!arows || !(rs_calib_m3_det(c.alignment) > 0)) {
+        arows = fabs(rs_v3_dot(c.alignment[i], c.alignment[j]) - (i == j)) < 1e-6;
+    if (!arows || !(rs_m3_det(c.alignment) > 0)) {
       fail(err, el, "\"alignment\" must be a rotation (3 orthonormal rows of 3 numbers, "
                     "determinant 1)");
       goto done;

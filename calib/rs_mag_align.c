@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rs_linalg.h"
+#include "rs_maths.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -20,52 +20,16 @@ void rs_align_options_default(rs_align_options *o) {
   o->accel_tolerance = 0.03;
 }
 
-void rs_rotation_from_vector(const double r[3], double R[3][3]) {
-  double th = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-  double k[3] = {0, 0, 1};
-  if (th > 0)
-    for (int i = 0; i < 3; i++)
-      k[i] = r[i] / th;
-  double c = cos(th), s = sin(th), C = 1 - c;
-  R[0][0] = c + k[0] * k[0] * C;
-  R[0][1] = k[0] * k[1] * C - k[2] * s;
-  R[0][2] = k[0] * k[2] * C + k[1] * s;
-  R[1][0] = k[1] * k[0] * C + k[2] * s;
-  R[1][1] = c + k[1] * k[1] * C;
-  R[1][2] = k[1] * k[2] * C - k[0] * s;
-  R[2][0] = k[2] * k[0] * C - k[1] * s;
-  R[2][1] = k[2] * k[1] * C + k[0] * s;
-  R[2][2] = c + k[2] * k[2] * C;
-}
-
-void rs_rotation_to_vector(const double R[3][3], double out[3]) {
-  double tr = (R[0][0] + R[1][1] + R[2][2] - 1) / 2;
-  double th = acos(fmax(-1, fmin(1, tr)));
-  double ax[3] = {R[2][1] - R[1][2], R[0][2] - R[2][0], R[1][0] - R[0][1]};
-  double s = 2 * sin(th);
-  /* small angles (all an alignment needs): the skew part is 2 sin θ · axis */
-  for (int a = 0; a < 3; a++)
-    out[a] = s > 1e-12 ? ax[a] / s * th : ax[a] / 2;
-}
-
-static void cross(const double a[3], const double b[3], double o[3]) {
-  o[0] = a[1] * b[2] - a[2] * b[1];
-  o[1] = a[2] * b[0] - a[0] * b[2];
-  o[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-static bool finite3(const double v[3]) { return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]); }
-
 /* unit field (turned by R when given) and unit down of reading i; false
  * when either is zero */
 static bool unit_pair(const double m[3], const double f[3], const double (*R)[3], double u[3],
                       double d[3]) {
   double mm[3];
   if (R)
-    rs_calib_m3_mul_v(R, m, mm);
+    rs_m3_mul_v(mm, R, m);
   else
     memcpy(mm, m, sizeof mm);
-  double mn = rs_calib_v3_norm(mm), fn = rs_calib_v3_norm(f);
+  double mn = rs_v3_norm(mm), fn = rs_v3_norm(f);
   if (!(mn > 0) || !(fn > 0))
     return false;
   for (int a = 0; a < 3; a++) {
@@ -91,9 +55,10 @@ bool rs_dip_statistics(const double (*m)[3], const double (*f)[3], size_t n,
   double s = 0;
   for (size_t i = 0; i < n; i++) {
     double u[3], d[3];
-    if ((use && !use[i]) || !finite3(m[i]) || !finite3(f[i]) || !unit_pair(m[i], f[i], R, u, d))
+    if ((use && !use[i]) || !rs_v3_finite(m[i]) || !rs_v3_finite(f[i]) ||
+        !unit_pair(m[i], f[i], R, u, d))
       continue;
-    dip[k] = asin(fmax(-1, fmin(1, rs_calib_v3_dot(u, d)))) * DEG;
+    dip[k] = asin(fmax(-1, fmin(1, rs_v3_dot(u, d)))) * DEG;
     s += dip[k++];
   }
   out->n = k;
@@ -120,9 +85,9 @@ static bool gn_step(const double (*m)[3], const double (*f)[3], size_t n, const 
     double u[3], d[3], c[3];
     if (!keep[i] || !unit_pair(m[i], f[i], R, u, d))
       continue;
-    cross(u, d, c);
+    rs_v3_cross(c, u, d);
     double J[4] = {c[0], c[1], c[2], -1};
-    double r = rs_calib_v3_dot(u, d) - *s_dip;
+    double r = rs_v3_dot(u, d) - *s_dip;
     for (int p = 0; p < 4; p++) {
       b[p] -= J[p] * r;
       for (int q = 0; q < 4; q++)
@@ -133,20 +98,20 @@ static bool gn_step(const double (*m)[3], const double (*f)[3], size_t n, const 
         C[p][q] += c[p] * c[q];
   }
   double w[3], v[3][3];
-  if (!rs_calib_m3_sym_eigen(C, w, v) || !(w[2] > 0))
+  if (!rs_m3_sym_eigen(w, v, C) || !(w[2] > 0))
     return false;
   *cond = fmax(0, w[0]) / w[2];
   double x[4];
-  if (!rs_calib_la_cholesky_solve(A, b, 4, x))
+  if (!rs_la_cholesky_solve(x, A, b, 4))
     return false;
   double dR[3][3], Rn[3][3];
-  rs_rotation_from_vector(x, dR);
-  rs_calib_m3_mul(dR, R, Rn);
+  rs_m3_from_rotvec(dR, x);
+  rs_m3_mul(Rn, dR, R);
   memcpy(R, Rn, sizeof Rn);
   *s_dip += x[3];
   for (size_t i = 0; i < n; i++) {
     double u[3], d[3];
-    res[i] = keep[i] && unit_pair(m[i], f[i], R, u, d) ? rs_calib_v3_dot(u, d) - *s_dip : NAN;
+    res[i] = keep[i] && unit_pair(m[i], f[i], R, u, d) ? rs_v3_dot(u, d) - *s_dip : NAN;
   }
   return true;
 }
@@ -160,7 +125,7 @@ bool rs_mag_align_fit(const double (*m)[3], const double (*f)[3], size_t n,
   else
     rs_align_options_default(&o);
   memset(out, 0, sizeof *out);
-  rs_calib_m3_identity(out->rotation);
+  rs_m3_identity(out->rotation);
   out->status = RS_ALIGN_TOO_FEW;
   out->inclination_deg = NAN;
   unsigned char *keep = malloc(n ? n : 1);
@@ -176,15 +141,15 @@ bool rs_mag_align_fit(const double (*m)[3], const double (*f)[3], size_t n,
   /* still readings: |f| near the median */
   size_t k = 0;
   for (size_t i = 0; i < n; i++) {
-    keep[i] = (!use || use[i]) && finite3(m[i]) && finite3(f[i]) && rs_calib_v3_norm(m[i]) > 0;
+    keep[i] = (!use || use[i]) && rs_v3_finite(m[i]) && rs_v3_finite(f[i]) && rs_v3_norm(m[i]) > 0;
     if (keep[i])
-      tmp[k++] = rs_calib_v3_norm(f[i]);
+      tmp[k++] = rs_v3_norm(f[i]);
   }
   if (k) {
     qsort(tmp, k, sizeof *tmp, cmp_double);
     double g = tmp[k / 2];
     for (size_t i = 0; i < n; i++)
-      if (keep[i] && !(fabs(rs_calib_v3_norm(f[i]) / g - 1) <= o.accel_tolerance))
+      if (keep[i] && !(fabs(rs_v3_norm(f[i]) / g - 1) <= o.accel_tolerance))
         keep[i] = 0;
   }
   rs_dip_statistics(m, f, n, keep, NULL, &out->before);
@@ -192,7 +157,7 @@ bool rs_mag_align_fit(const double (*m)[3], const double (*f)[3], size_t n,
   out->used = out->before.n;
   bool ok = out->used >= o.min_readings && out->used >= 4;
   double R[3][3], s = sin(out->before.mean_deg / DEG), cond = 0;
-  rs_calib_m3_identity(R);
+  rs_m3_identity(R);
   for (int pass = 0; ok && pass < 4; pass++) {
     for (int it = 0; ok && it < 8; it++)
       ok = gn_step(m, f, n, keep, R, &s, res, &cond);
@@ -230,8 +195,8 @@ bool rs_mag_align_fit(const double (*m)[3], const double (*f)[3], size_t n,
     if (cond < 0.02) {
       out->status = RS_ALIGN_UNDETERMINED;
     } else {
-      rs_rotation_to_vector((const double(*)[3])R, out->rotation_vector);
-      out->angle_deg = rs_calib_v3_norm(out->rotation_vector) * DEG;
+      rs_m3_to_rotvec(out->rotation_vector, (const double(*)[3])R);
+      out->angle_deg = rs_v3_norm(out->rotation_vector) * DEG;
       out->inclination_deg = asin(fmax(-1, fmin(1, s))) * DEG;
       if (out->angle_deg > o.max_angle_deg) {
         out->status = RS_ALIGN_TOO_LARGE;

@@ -77,8 +77,3 @@ bool rs_mag_align_fit(const double (*m)[3], const double (*f)[3], size_t n,
  * (use may be NULL). Allocates O(n). */
 bool rs_dip_statistics(const double (*m)[3], const double (*f)[3], size_t n,
                        const unsigned char *use, const double (*rotation)[3], rs_dip_stats *out);
-
-/* R = exp([r]×): the rotation by |r| radians about r. */
-void rs_rotation_from_vector(const double r[3], double out[3][3]);
-/* The rotation vector of a rotation matrix (inverse of the above). */
-void rs_rotation_to_vector(const double R[3][3], double out[3]);

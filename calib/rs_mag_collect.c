@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rs_linalg.h"
+#include "rs_maths.h"
 #include "rs_mag.h"
 
 struct rs_mag_collector {
@@ -117,7 +117,7 @@ static int64_t cell(double v, double side) {
  * 2^-40 of its magnitude (a tiny sep such as 1e-300, "keep everything",
  * would otherwise put every reading in the same outermost cell). */
 static double cell_side(double sep, const double first[3]) {
-  double floor_side = ldexp(fmax(rs_calib_v3_norm(first), 1e-12), -40);
+  double floor_side = ldexp(fmax(rs_v3_norm(first), 1e-12), -40);
   return fmax(sep, floor_side);
 }
 
@@ -181,7 +181,7 @@ rs_mag_add_status rs_mag_collector_add(rs_mag_collector *c, const double m[3],
     return RS_MAG_REJECTED;
   if (c->n == 0) {
     if (c->sep <= 0)
-      c->sep = fmax(0.01 * rs_calib_v3_norm(m), 1e-12);
+      c->sep = fmax(0.01 * rs_v3_norm(m), 1e-12);
     memcpy(c->origin, m, sizeof c->origin);
     c->side = cell_side(c->sep, m);
     c->hashed = c->sep * c->sep > 0;
@@ -224,7 +224,7 @@ rs_mag_add_status rs_mag_collector_add(rs_mag_collector *c, const double m[3],
     c->head[b] = (int32_t)i;
   }
   double x[3] = {m[0] - c->origin[0], m[1] - c->origin[1], m[2] - c->origin[2]};
-  double row[4] = {2 * x[0], 2 * x[1], 2 * x[2], 1}, t = rs_calib_v3_dot(x, x);
+  double row[4] = {2 * x[0], 2 * x[1], 2 * x[2], 1}, t = rs_v3_dot(x, x);
   for (int r = 0; r < 4; r++) {
     c->atb[r] += row[r] * t;
     for (int q = 0; q < 4; q++)
@@ -251,7 +251,7 @@ double rs_mag_collector_coverage(const rs_mag_collector *c, unsigned *counts, do
   if (counts)
     memset(counts, 0, c->grid.n * sizeof *counts);
   double p[4];
-  if (c->n < 10 || !rs_calib_la_cholesky_solve(c->ata, c->atb, 4, p)) {
+  if (c->n < 10 || !rs_la_cholesky_solve(p, c->ata, c->atb, 4)) {
     if (centre)
       centre[0] = centre[1] = centre[2] = NAN;
     return 0;

@@ -4,7 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rs_linalg.h"
+#include "rs_maths.h"
 #include "rs_mag.h"
 
 const char *rs_mag_method_name(rs_mag_method m) {
@@ -27,7 +27,7 @@ bool rs_mag_method_parse(const char *name, rs_mag_method *out) {
 
 static void fit_identity(rs_mag_fit *f) {
   memset(f, 0, sizeof *f);
-  rs_calib_m3_identity(f->matrix);
+  rs_m3_identity(f->matrix);
   f->field_strength = NAN;
   f->residual_rms_pct = NAN;
   f->axis_ratio = NAN;
@@ -58,14 +58,14 @@ static void finish(const double (*m)[3], size_t n, const unsigned char *use, rs_
     if (!used(use, i))
       continue;
     double d[3] = {m[i][0] - f->offset[0], m[i][1] - f->offset[1], m[i][2] - f->offset[2]}, c[3];
-    rs_calib_m3_mul_v(f->matrix, d, c);
-    double r = rs_calib_v3_norm(c) / f->field_strength - 1;
+    rs_m3_mul_v(c, f->matrix, d);
+    double r = rs_v3_norm(c) / f->field_strength - 1;
     s += r * r;
     k++;
   }
   f->residual_rms_pct = k ? 100 * sqrt(s / (double)k) : NAN;
   double w[3], v[3][3];
-  if (rs_calib_m3_sym_eigen(f->matrix, w, v) && w[0] > 0)
+  if (rs_m3_sym_eigen(w, v, f->matrix) && w[0] > 0)
     f->axis_ratio = w[2] / w[0];
   else
     f->axis_ratio = INFINITY;
@@ -128,8 +128,8 @@ static bool normalisation(const double (*m)[3], size_t n, const unsigned char *u
 
 /* Largest / smallest eigenvalue of a symmetric n x n matrix. */
 static double condition_of(const double *h, size_t n) {
-  double w[RS_CALIB_LA_MAX], v[RS_CALIB_LA_MAX * RS_CALIB_LA_MAX];
-  if (!rs_calib_la_sym_eigen(h, n, w, v) || !(w[0] > 0))
+  double w[RS_LA_MAX], v[RS_LA_MAX * RS_LA_MAX];
+  if (!rs_la_sym_eigen(w, v, h, n) || !(w[0] > 0))
     return INFINITY;
   return w[n - 1] / w[0];
 }
@@ -151,16 +151,16 @@ rs_mag_fit_status rs_mag_fit_sphere(const double (*m)[3], size_t n, const unsign
     if (!used(use, i))
       continue;
     double x[3] = {(m[i][0] - mu[0]) / sc, (m[i][1] - mu[1]) / sc, (m[i][2] - mu[2]) / sc};
-    double row[4] = {2 * x[0], 2 * x[1], 2 * x[2], 1}, t = rs_calib_v3_dot(x, x);
+    double row[4] = {2 * x[0], 2 * x[1], 2 * x[2], 1}, t = rs_v3_dot(x, x);
     for (int r = 0; r < 4; r++) {
       b[r] += row[r] * t;
       for (int c = 0; c < 4; c++)
         a[r * 4 + c] += row[r] * row[c];
     }
   }
-  if (!rs_calib_la_cholesky_solve(a, b, 4, p))
+  if (!rs_la_cholesky_solve(p, a, b, 4))
     return RS_MAG_FIT_NOT_ELLIPSOID;
-  double c[3] = {p[0], p[1], p[2]}, r2 = p[3] + rs_calib_v3_dot(c, c);
+  double c[3] = {p[0], p[1], p[2]}, r2 = p[3] + rs_v3_dot(c, c);
   if (!(r2 > 0))
     return RS_MAG_FIT_NOT_ELLIPSOID;
   double R = sqrt(r2);
@@ -175,7 +175,7 @@ rs_mag_fit_status rs_mag_fit_sphere(const double (*m)[3], size_t n, const unsign
         continue;
       double u[3] = {(m[i][0] - mu[0]) / sc - c[0], (m[i][1] - mu[1]) / sc - c[1],
                      (m[i][2] - mu[2]) / sc - c[2]};
-      double d = rs_calib_v3_norm(u);
+      double d = rs_v3_norm(u);
       if (!(d > 0))
         continue;
       double j[4] = {-u[0] / d, -u[1] / d, -u[2] / d, -1}, res = d - R;
@@ -186,7 +186,7 @@ rs_mag_fit_status rs_mag_fit_sphere(const double (*m)[3], size_t n, const unsign
       }
     }
     double ng[4] = {-g[0], -g[1], -g[2], -g[3]};
-    if (!rs_calib_la_cholesky_solve(h, ng, 4, dp))
+    if (!rs_la_cholesky_solve(dp, h, ng, 4))
       return RS_MAG_FIT_NOT_ELLIPSOID;
     for (int a3 = 0; a3 < 3; a3++)
       c[a3] += dp[a3];
@@ -302,21 +302,21 @@ static bool ell_algebraic(const ell_data *d, double p[NP]) {
     for (int b = 0; b < a; b++)
       s[a * 10 + b] = s[b * 10 + a];
   double w[10], v[100];
-  rs_calib_la_sym_eigen(s, 10, w, v);
+  rs_la_sym_eigen(w, v, s, 10);
   double q[10];
   for (int a = 0; a < 10; a++)
     q[a] = v[a * 10 + 0];
   double A[3][3] = {{q[0], q[3], q[4]}, {q[3], q[1], q[5]}, {q[4], q[5], q[2]}};
   double b[3] = {q[6], q[7], q[8]}, Ai[3][3], c[3];
-  if (!rs_calib_m3_inverse(A, Ai))
+  if (!rs_m3_inverse(Ai, A))
     return false;
-  rs_calib_m3_mul_v(Ai, b, c);
+  rs_m3_mul_v(c, Ai, b);
   for (int a = 0; a < 3; a++)
     c[a] = -c[a];
   /* (x - c)' A (x - c) = c'Ac - j */
   double Ac[3];
-  rs_calib_m3_mul_v(A, c, Ac);
-  double k = rs_calib_v3_dot(c, Ac) - q[9];
+  rs_m3_mul_v(Ac, A, c);
+  double k = rs_v3_dot(c, Ac) - q[9];
   if (!(fabs(k) > 0))
     return false;
   double Q[3][3];
@@ -324,10 +324,10 @@ static bool ell_algebraic(const ell_data *d, double p[NP]) {
     for (int j = 0; j < 3; j++)
       Q[i][j] = A[i][j] / k;
   double ew[3], ev[3][3];
-  if (!rs_calib_m3_sym_eigen(Q, ew, ev) || !(ew[0] > 0))
+  if (!rs_m3_sym_eigen(ew, ev, Q) || !(ew[0] > 0))
     return false; /* a hyperboloid or worse: not an ellipsoid */
   double M[3][3];
-  rs_calib_m3_sym_sqrt(Q, M);
+  rs_m3_sym_sqrt(M, Q);
   p[0] = c[0];
   p[1] = c[1];
   p[2] = c[2];
@@ -375,7 +375,7 @@ rs_mag_fit_status rs_mag_fit_ellipsoid(const double (*m)[3], size_t n, const uns
       a[i * NP + i] += lambda * (h[i * NP + i] > 0 ? h[i * NP + i] : 1);
       rhs[i] = -g[i];
     }
-    if (!rs_calib_la_cholesky_solve(a, rhs, NP, step)) {
+    if (!rs_la_cholesky_solve(step, a, rhs, NP)) {
       lambda *= 10;
       if (lambda > 1e12)
         break;
@@ -405,14 +405,14 @@ rs_mag_fit_status rs_mag_fit_ellipsoid(const double (*m)[3], size_t n, const uns
   /* |M u| depends on M only through M'M: take the positive definite root,
    * so a sign flip of an eigenvalue (a mirror) can never reach the output */
   double MM[3][3], Mp[3][3];
-  rs_calib_m3_mul(M, M, MM);
-  if (!rs_calib_m3_sym_sqrt(MM, Mp))
+  rs_m3_mul(MM, M, M);
+  if (!rs_m3_sym_sqrt(Mp, MM))
     return RS_MAG_FIT_NOT_ELLIPSOID;
   double ew[3], ev[3][3];
-  if (!rs_calib_m3_sym_eigen(Mp, ew, ev) || !(ew[0] > 1e-9 * ew[2]))
+  if (!rs_m3_sym_eigen(ew, ev, Mp) || !(ew[0] > 1e-9 * ew[2]))
     return RS_MAG_FIT_NOT_ELLIPSOID;
   /* back to input units: M_raw = Mp / sc; scale to det = 1 */
-  double det = rs_calib_m3_det(Mp) / (d.sc * d.sc * d.sc);
+  double det = rs_m3_det(Mp) / (d.sc * d.sc * d.sc);
   double F = 1 / cbrt(det);
   for (int i = 0; i < 3; i++) {
     out->offset[i] = d.mu[i] + d.sc * c[i];

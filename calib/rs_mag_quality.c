@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rs_linalg.h"
+#include "rs_maths.h"
 #include "rs_mag.h"
 
 #ifndef M_PI
@@ -85,7 +85,7 @@ static double median(double *v, size_t n) { return n ? select_kth(v, n, n / 2) :
 
 static void calibrated(const rs_mag_fit *f, const double m[3], double out[3]) {
   double d[3] = {m[0] - f->offset[0], m[1] - f->offset[1], m[2] - f->offset[2]};
-  rs_calib_m3_mul_v(f->matrix, d, out);
+  rs_m3_mul_v(out, f->matrix, d);
 }
 
 /* body axis labels for the gap hint: the side of the rig that should point
@@ -145,7 +145,7 @@ static void quality_init(rs_mag_quality *q, size_t n) {
   q->inclination_deg = NAN;
   q->inclination_std_deg = NAN;
   q->inclination_std_before_deg = NAN;
-  rs_calib_m3_identity(q->alignment.rotation);
+  rs_m3_identity(q->alignment.rotation);
   q->alignment.status = RS_ALIGN_TOO_FEW;
   q->alignment.inclination_deg = NAN;
   q->earth_field_uT = NAN;
@@ -165,7 +165,7 @@ static double planarity(const double (*m)[3], size_t n) {
       for (int b = 0; b < 3; b++)
         c[a][b] += (m[i][a] - mu[a]) * (m[i][b] - mu[b]);
   double w[3], v[3][3];
-  if (!rs_calib_m3_sym_eigen(c, w, v) || !(w[2] > 0))
+  if (!rs_m3_sym_eigen(w, v, c) || !(w[2] > 0))
     return 0;
   return fmax(0, w[0]) / w[2];
 }
@@ -192,7 +192,7 @@ static double wobble(const double (*m)[3], size_t n, const unsigned char *use, r
       return INFINITY;
     double d[3] = {f.offset[0] - all->offset[0], f.offset[1] - all->offset[1],
                    f.offset[2] - all->offset[2]};
-    worst = fmax(worst, 100 * rs_calib_v3_norm(d) / all->field_strength);
+    worst = fmax(worst, 100 * rs_v3_norm(d) / all->field_strength);
   }
   return worst;
 }
@@ -287,7 +287,7 @@ bool rs_mag_calibrate_streams(const double (*m)[3], size_t n, const double (*acc
     }
     for (size_t i = 0; i < n; i++) {
       double d[3] = {m[i][0] - med[0], m[i][1] - med[1], m[i][2] - med[2]};
-      res[i] = tmp[i] = rs_calib_v3_norm(d);
+      res[i] = tmp[i] = rs_v3_norm(d);
     }
     double dm = median(tmp, n);
     for (size_t i = 0; i < n; i++)
@@ -307,7 +307,7 @@ bool rs_mag_calibrate_streams(const double (*m)[3], size_t n, const double (*acc
     for (size_t i = 0; i < n; i++) {
       double c[3];
       calibrated(&f, m[i], c);
-      res[i] = fabs(rs_calib_v3_norm(c) / f.field_strength - 1);
+      res[i] = fabs(rs_v3_norm(c) / f.field_strength - 1);
       if (use[i])
         tmp[k++] = res[i];
     }

@@ -1,6 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 calib_tests = {
-  'calib-linalg': 'test-calib-linalg.c',
   'calib-grid': 'test-calib-grid.c',
   'calib-mag': 'test-calib-mag.c',
   'calib-collect': 'test-calib-collect.c',

@@ -16,7 +16,7 @@
 #include "mag-sim.h"
 #include "rs_calib_json.h"
 #include "rs_heading.h"
-#include "rs_linalg.h"
+#include "rs_maths.h"
 #include "rs_mag.h"
 #include "rs_mag_align.h"
 
@@ -24,7 +24,7 @@
 
 /* angle between two vectors, degrees */
 static double angle_deg(const double a[3], const double b[3]) {
-  double c = rs_calib_v3_dot(a, b) / (rs_calib_v3_norm(a) * rs_calib_v3_norm(b));
+  double c = rs_v3_dot(a, b) / (rs_v3_norm(a) * rs_v3_norm(b));
   return acos(fmax(-1, fmin(1, c))) * 180 / M_PI;
 }
 
@@ -71,7 +71,7 @@ static void misaligned(void) {
   double rv[3], Q0[3][3];
   for (int a = 0; a < 3; a++)
     rv[a] = q0_deg[a] * M_PI / 180;
-  rs_rotation_from_vector(rv, Q0);
+  rs_m3_from_rotvec(Q0, rv);
   static double m[N][3], f[N][3], R[N][3][3];
   /* poses tilted no more than 70° (heading is defined), every yaw */
   for (size_t i = 0; i < N; i++) {
@@ -97,7 +97,7 @@ static void misaligned(void) {
     double cal[3], fit_only[3], truth[3];
     rs_calib_apply(&c, m[i], cal);
     rs_calib c0 = c;
-    rs_calib_m3_identity(c0.alignment);
+    rs_m3_identity(c0.alignment);
     rs_calib_apply(&c0, m[i], fit_only);
     double I = deg2rad(w.incl_deg), mn[3] = {cos(I), 0, sin(I)};
     sim_transpose_mul(R[i], mn, truth);
@@ -107,15 +107,15 @@ static void misaligned(void) {
     unaligned += angle_deg(fit_only, truth) / N;
   }
   double found[3];
-  rs_rotation_to_vector((const double(*)[3])c.alignment, found);
+  rs_m3_to_rotvec(found, (const double(*)[3])c.alignment);
   /* c.alignment should undo Q0: c.alignment · Q0 = I */
   double P[3][3], pv[3];
-  rs_calib_m3_mul((const double(*)[3])c.alignment, (const double(*)[3])Q0, P);
-  rs_rotation_to_vector((const double(*)[3])P, pv);
-  double left = rs_calib_v3_norm(pv) * 180 / M_PI;
+  rs_m3_mul(P, (const double(*)[3])c.alignment, (const double(*)[3])Q0);
+  rs_m3_to_rotvec(pv, (const double(*)[3])P);
+  double left = rs_v3_norm(pv) * 180 / M_PI;
   printf("misalignment %.2f, %.2f, %.2f deg (%.2f deg): found %.2f, %.2f, %.2f deg, %.3f deg left; "
          "field direction error %.3f deg without alignment, %.3f deg with (worst %.3f)\n",
-         q0_deg[0], q0_deg[1], q0_deg[2], rs_calib_v3_norm(rv) * 180 / M_PI,
+         q0_deg[0], q0_deg[1], q0_deg[2], rs_v3_norm(rv) * 180 / M_PI,
          -found[0] * 180 / M_PI, -found[1] * 180 / M_PI, -found[2] * 180 / M_PI, left, unaligned,
          mean, worst);
   CHECK(left <= 0.2);
@@ -129,12 +129,12 @@ static void misaligned(void) {
   CHECK(q.inclination_std_deg < 0.4);
   CHECK_NEAR(q.inclination_deg, 64, 0.1);
   CHECK(q.alignment.status == RS_ALIGN_OK);
-  CHECK_NEAR(c.alignment_deg, rs_calib_v3_norm(rv) * 180 / M_PI, 0.2);
+  CHECK_NEAR(c.alignment_deg, rs_v3_norm(rv) * 180 / M_PI, 0.2);
 
   /* the heading error it removes: noisy readings as fitted, and the same
    * poses without noise (the error the calibration alone leaves) */
   rs_calib c0 = c;
-  rs_calib_m3_identity(c0.alignment);
+  rs_m3_identity(c0.alignment);
   double before = heading_rms(&c0, m, f, R, N), after = heading_rms(&c, m, f, R, N);
   sim_world quiet = w;
   quiet.mag_noise = quiet.acc_noise = 0;
@@ -215,8 +215,8 @@ static void refusals(void) {
   CHECK_NEAR(a.rotation[1][1], 1, 0);
   /* the rotation helpers invert each other */
   double v[3] = {0.01, -0.02, 0.03}, Rv[3][3], back[3];
-  rs_rotation_from_vector(v, Rv);
-  rs_rotation_to_vector((const double(*)[3])Rv, back);
+  rs_m3_from_rotvec(Rv, v);
+  rs_m3_to_rotvec(back, (const double(*)[3])Rv);
   for (int k = 0; k < 3; k++)
     CHECK_NEAR(back[k], v[k], 1e-12);
 }

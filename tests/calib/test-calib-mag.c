@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "mag-sim.h"
-#include "rs_linalg.h"
+#include "rs_maths.h"
 #include "rs_mag.h"
 
 typedef double vec3[3];
@@ -41,7 +41,7 @@ static const vec3 *C(vec3 *m) { return (const vec3 *)m; }
 /* matrix * A is a multiple of the identity: the soft iron is undone */
 static void check_undoes(const double M[3][3], const double A[3][3], double tol) {
   double P[3][3];
-  rs_calib_m3_mul(M, A, P);
+  rs_m3_mul(P, M, A);
   double s = (P[0][0] + P[1][1] + P[2][2]) / 3;
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++)
@@ -59,7 +59,7 @@ static void test_fits(void) {
     for (int a = 0; a < 3; a++)
       CHECK_NEAR(f.offset[a], w.b[a], 0.05);
     check_undoes(f.matrix, w.A, 0.003);
-    CHECK_NEAR(rs_calib_m3_det(f.matrix), 1, 1e-9);
+    CHECK_NEAR(rs_m3_det(f.matrix), 1, 1e-9);
     CHECK(f.residual_rms_pct < 0.6 && f.condition < 100);
     /* min/max cannot undo off-diagonal soft iron: much worse */
     rs_mag_fit mm;
