@@ -229,57 +229,37 @@ typedef struct {
   double mu[3], sc;
 } ell_data;
 
-/* Sum of squared residuals |M (x - c)| - 1 over the normalised samples;
- * with h and g, also the Gauss-Newton normal matrix and gradient. */
-static double ell_eval(const ell_data *d, const double p[NP], double *h, double *g) {
+/* rs_lsq_model: the residual |M (x - c)| - 1 of normalised sample i and its
+ * gradient; a sample not used counts as 0. */
+static void ell_model(void *ctx, const double *p, size_t i, double *f, double *j) {
+  const ell_data *d = ctx;
+  *f = 0;
+  if (d->use && !d->use[i])
+    return;
   double c[3], M[3][3];
   unpack(p, c, M);
-  double cost = 0;
-  double hh[NP * NP], gg[NP];
-  if (h) {
-    memset(hh, 0, sizeof hh);
-    memset(gg, 0, sizeof gg);
-  }
   const double inv = 1 / d->sc;
-  for (size_t i = 0; i < d->n; i++) {
-    if (d->use && !d->use[i])
-      continue;
-    double u[3] = {(d->m[i][0] - d->mu[0]) * inv - c[0], (d->m[i][1] - d->mu[1]) * inv - c[1],
-                   (d->m[i][2] - d->mu[2]) * inv - c[2]};
-    double w[3] = {M[0][0] * u[0] + M[0][1] * u[1] + M[0][2] * u[2],
-                   M[1][0] * u[0] + M[1][1] * u[1] + M[1][2] * u[2],
-                   M[2][0] * u[0] + M[2][1] * u[1] + M[2][2] * u[2]};
-    double nw = sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
-    double r = nw - 1;
-    cost += r * r;
-    if (!h || !(nw > 0))
-      continue;
-    double in = 1 / nw, j[NP];
-    /* d|w|/dc = -M w / |w| (M symmetric) */
-    j[0] = -(M[0][0] * w[0] + M[0][1] * w[1] + M[0][2] * w[2]) * in;
-    j[1] = -(M[1][0] * w[0] + M[1][1] * w[1] + M[1][2] * w[2]) * in;
-    j[2] = -(M[2][0] * w[0] + M[2][1] * w[1] + M[2][2] * w[2]) * in;
-    /* d|w|/dM_jk = (w_j u_k + w_k u_j) / |w|, once on the diagonal */
-    j[3] = w[0] * u[0] * in;
-    j[4] = w[1] * u[1] * in;
-    j[5] = w[2] * u[2] * in;
-    j[6] = (w[0] * u[1] + w[1] * u[0]) * in;
-    j[7] = (w[0] * u[2] + w[2] * u[0]) * in;
-    j[8] = (w[1] * u[2] + w[2] * u[1]) * in;
-    for (int a = 0; a < NP; a++) {
-      gg[a] += j[a] * r;
-      for (int b = a; b < NP; b++)
-        hh[a * NP + b] += j[a] * j[b];
-    }
-  }
-  if (h) {
-    for (int a = 0; a < NP; a++)
-      for (int b = 0; b < a; b++)
-        hh[a * NP + b] = hh[b * NP + a];
-    memcpy(h, hh, sizeof hh);
-    memcpy(g, gg, sizeof gg);
-  }
-  return cost;
+  double u[3] = {(d->m[i][0] - d->mu[0]) * inv - c[0], (d->m[i][1] - d->mu[1]) * inv - c[1],
+                 (d->m[i][2] - d->mu[2]) * inv - c[2]};
+  double w[3] = {M[0][0] * u[0] + M[0][1] * u[1] + M[0][2] * u[2],
+                 M[1][0] * u[0] + M[1][1] * u[1] + M[1][2] * u[2],
+                 M[2][0] * u[0] + M[2][1] * u[1] + M[2][2] * u[2]};
+  double nw = sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+  *f = nw - 1;
+  if (!(nw > 0))
+    return;
+  double in = 1 / nw;
+  /* d|w|/dc = -M w / |w| (M symmetric) */
+  j[0] = -(M[0][0] * w[0] + M[0][1] * w[1] + M[0][2] * w[2]) * in;
+  j[1] = -(M[1][0] * w[0] + M[1][1] * w[1] + M[1][2] * w[2]) * in;
+  j[2] = -(M[2][0] * w[0] + M[2][1] * w[1] + M[2][2] * w[2]) * in;
+  /* d|w|/dM_jk = (w_j u_k + w_k u_j) / |w|, once on the diagonal */
+  j[3] = w[0] * u[0] * in;
+  j[4] = w[1] * u[1] * in;
+  j[5] = w[2] * u[2] * in;
+  j[6] = (w[0] * u[1] + w[1] * u[0]) * in;
+  j[7] = (w[0] * u[2] + w[2] * u[0]) * in;
+  j[8] = (w[1] * u[2] + w[2] * u[1]) * in;
 }
 
 /* The algebraic start: the quadric x'Ax + 2b'x + j = 0 closest to the data
@@ -363,43 +343,19 @@ rs_mag_fit_status rs_mag_fit_ellipsoid(const double (*m)[3], size_t n, const uns
     p[3] = p[4] = p[5] = 1 / r;
     p[6] = p[7] = p[8] = 0;
   }
-  /* Levenberg-Marquardt */
-  double h[NP * NP], g[NP];
-  double cost = ell_eval(&d, p, h, g);
-  double lambda = 1e-3;
-  int it;
-  for (it = 0; it < 100; it++) {
-    double a[NP * NP], rhs[NP], step[NP], trial[NP];
-    memcpy(a, h, sizeof a);
-    for (int i = 0; i < NP; i++) {
-      a[i * NP + i] += lambda * (h[i * NP + i] > 0 ? h[i * NP + i] : 1);
-      rhs[i] = -g[i];
-    }
-    if (!rs_la_cholesky_solve(step, a, rhs, NP)) {
-      lambda *= 10;
-      if (lambda > 1e12)
-        break;
-      continue;
-    }
-    double size = 0;
-    for (int i = 0; i < NP; i++) {
-      trial[i] = p[i] + step[i];
-      size += fabs(step[i]);
-    }
-    double tc = ell_eval(&d, trial, NULL, NULL);
-    if (tc < cost) {
-      double gain = (cost - tc) / (cost > 0 ? cost : 1);
-      memcpy(p, trial, sizeof p);
-      cost = ell_eval(&d, p, h, g);
-      lambda = fmax(lambda / 3, 1e-12);
-      if (gain < 1e-12 || size < 1e-13)
-        break;
-    } else {
-      lambda *= 4;
-      if (lambda > 1e12 || size < 1e-13)
-        break;
-    }
+  /* Levenberg-Marquardt on the geometric residuals; an estimate that has
+   * not converged in 100 steps, or whose covariance is singular, is still
+   * the best one found (the quality gates judge it) */
+  rs_lsq_nl_options o = {.max_iterations = 100};
+  for (int i = 0; i < NP; i++) {
+    o.lo[i] = -HUGE_VAL;
+    o.hi[i] = HUGE_VAL;
   }
+  rs_lsq lm;
+  rs_lsq_status st = rs_lsq_nonlinear(&lm, ell_model, &d, NULL, n, NP, p, &o);
+  if (st != RS_LSQ_OK && st != RS_LSQ_NO_CONVERGENCE && st != RS_LSQ_SINGULAR)
+    return RS_MAG_FIT_NOT_ELLIPSOID;
+  memcpy(p, lm.p, sizeof p);
   double c[3], M[3][3];
   unpack(p, c, M);
   /* |M u| depends on M only through M'M: take the positive definite root,
@@ -420,8 +376,8 @@ rs_mag_fit_status rs_mag_fit_ellipsoid(const double (*m)[3], size_t n, const uns
       out->matrix[i][j] = Mp[i][j] / d.sc * F; /* Mp is exactly symmetric */
   }
   out->field_strength = F;
-  out->condition = condition_of(h, NP);
-  out->iterations = it + 1;
+  out->condition = lm.condition;
+  out->iterations = (int)lm.iterations;
   finish(m, n, use, out);
   return RS_MAG_FIT_OK;
 }

@@ -2,7 +2,7 @@
 # airframe: propulsion parameters fitted from motor-test logs and the
 # inertia of a multicopter from its measured parts (seed 003), written as
 # the airframe file the model flies (docs/airframe.md). Plain C11 + libm,
-# no GLib, no I/O: text in, text out.
+# no GLib, no I/O: text in, text out; the least squares from maths/.
 airframe_sources = files(
   'rs_af_airframe.c',
   'rs_af_csv.c',
@@ -10,14 +10,13 @@ airframe_sources = files(
   'rs_af_fit_step.c',
   'rs_af_fits.c',
   'rs_af_inertia.c',
-  'rs_af_lsq.c',
   'rs_af_motor.c',
   'rs_af_parts.c',
 )
 airframe_inc = include_directories('.')
 airframe_lib = static_library('rs_airframe_tools', airframe_sources,
   c_args: cc.get_supported_arguments(['-Wpedantic', '-Wcast-align', '-Wvla']),
-  dependencies: [common_dep, model_dep, m_dep],
+  dependencies: [common_dep, maths_dep, model_dep, m_dep],
 )
 airframe_dep = declare_dependency(link_with: airframe_lib, include_directories: airframe_inc,
-  dependencies: [common_dep, model_dep, m_dep])
+  dependencies: [common_dep, maths_dep, model_dep, m_dep])

@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rs_af_lsq.h"
+#include "rs_maths.h"
 #include "rs_af_private.h"
 
 /* The throttle σ as the user logged it, for messages. */
@@ -302,27 +302,27 @@ rs_af_status rs_af_fit_steady(const rs_af_motor_log *log, rs_af_fit_kind kind,
   }
   free(ls);
 
-  rs_af_lsq fit;
+  rs_lsq fit;
   if (st == RS_AF_OK) {
-    rs_af_lsq_status ls_st;
+    rs_lsq_status ls_st;
     double *uu = malloc(n * sizeof *uu);
     if (!uu) {
       st = rs_af_fail(err, RS_AF_ERR_NO_MEMORY, "out of memory");
     } else {
       switch (kind) {
-      case RS_AF_FIT_SPEED: ls_st = rs_af_lsq_line(x, y, n, &fit); break;
+      case RS_AF_FIT_SPEED: ls_st = rs_lsq_line(&fit, x, y, n); break;
       case RS_AF_FIT_THRUST:
       case RS_AF_FIT_TORQUE:
         for (size_t i = 0; i < n; i++)
           uu[i] = x[i] * x[i];
-        ls_st = rs_af_lsq_proportional(uu, y, n, &fit);
+        ls_st = rs_lsq_proportional(&fit, uu, y, n);
         break;
-      default: ls_st = rs_af_lsq_quadratic(x, y, n, &fit); break;
+      default: ls_st = rs_lsq_quadratic(&fit, x, y, n); break;
       }
       free(uu);
-      if (ls_st != RS_AF_LSQ_OK)
+      if (ls_st != RS_LSQ_OK)
         st = rs_af_fail(err, RS_AF_ERR_BAD_FIT, "the %s fit failed: %s", ki->what,
-                        rs_af_lsq_status_phrase(ls_st));
+                        rs_lsq_status_phrase(ls_st));
     }
   }
   if (st == RS_AF_OK && ki->k < 3 && !(fit.p[0] > 0.0)) {

@@ -16,7 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rs_af_lsq.h"
+#include "rs_maths.h"
 #include "rs_af_private.h"
 
 #define PRE_WINDOW_S 0.5  /* level before the step used as its baseline */
@@ -137,7 +137,7 @@ static bool fit_one(const rs_af_motor_log *log, const rs_af_level *lv, size_t j,
   double d0 = isfinite(t10) ? t10 - ts - 0.105 * T0 : 0.0;
   d0 = fmin(fmax(d0, d_lo), d_hi);
 
-  rs_af_lsq_nl_options o = {0};
+  rs_lsq_nl_options o = {0};
   for (int k = 0; k < 4; k++) {
     o.lo[k] = -HUGE_VAL;
     o.hi[k] = HUGE_VAL;
@@ -149,11 +149,11 @@ static bool fit_one(const rs_af_motor_log *log, const rs_af_level *lv, size_t j,
   o.fixed[3] = !fit_delay;
   double p0[4] = {w0, w1, T0, fit_delay ? d0 : 0.0};
   step_ctx ctx = {t + pa, ts};
-  rs_af_lsq fit;
-  rs_af_lsq_status st = rs_af_lsq_nonlinear(step_model, &ctx, w + pa, nseg, 4, p0, &o, &fit);
-  if (st != RS_AF_LSQ_OK) {
+  rs_lsq fit;
+  rs_lsq_status st = rs_lsq_nonlinear(&fit, step_model, &ctx, w + pa, nseg, 4, p0, &o);
+  if (st != RS_LSQ_OK) {
     snprintf(notes->reason, sizeof notes->reason, "the fit of the step at t = %.4g s failed: %s",
-             ts, rs_af_lsq_status_phrase(st));
+             ts, rs_lsq_status_phrase(st));
     return false;
   }
   double T = fit.p[2];

@@ -1,7 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 airframe_test_inc = include_directories('../common')
 airframe_tests = {
-  'airframe-lsq': 'test-af-lsq.c',
   'airframe-fit': 'test-af-fit.c',
   'airframe-reject': 'test-af-reject.c',
   'airframe-inertia': 'test-af-inertia.c',
