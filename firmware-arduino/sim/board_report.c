@@ -41,10 +41,10 @@ void rig_board_truth_header(rig_board *b) {
                "#   hovering %.6g m above the floor (range_m follows its height)\n"
                "# flight_alt_m = %.6g\n", w->flight_alt_m, w->flight_alt_m);
   fprintf(f, "# field_uT = %.6g\n# inclination_deg = %.6g\n# declination_deg = %.6g\n",
-          w->field_ut, w->incl / SIM_DEG, w->decl / SIM_DEG);
+          w->field_ut, w->incl / RS_DEG, w->decl / RS_DEG);
   v3(f, "field_ned_uT", ned, 1);
   v3(f, "hard_iron_body_uT", w->hard_iron, 1);
-  v3(f, "mag_misalign_deg", w->mag_misalign, 1 / SIM_DEG);
+  v3(f, "mag_misalign_deg", w->mag_misalign, 1 / RS_DEG);
   fprintf(f, "# soft_iron_body = %.9g,%.9g,%.9g;%.9g,%.9g,%.9g;%.9g,%.9g,%.9g\n",
           w->soft_iron[0][0], w->soft_iron[0][1], w->soft_iron[0][2], w->soft_iron[1][0],
           w->soft_iron[1][1], w->soft_iron[1][2], w->soft_iron[2][0], w->soft_iron[2][1],
@@ -59,7 +59,7 @@ void rig_board_truth_header(rig_board *b) {
              "# range_distance_m = %.6g\n# range_beam_half_deg = %.6g\n",
           c->range_connected, w->range_target == SIM_RANGE_FLOOR ? "floor" : "wall",
           w->range_axis == SIM_RANGE_AXIS_DOWN ? "down" : "forward", w->range_dist_m,
-          w->range_beam_half / SIM_DEG);
+          w->range_beam_half / RS_DEG);
   fprintf(f, "# air_temp_C = %.6g\n# die_temp_C = %.6g\n# sound_speed_m_s = %.6g\n",
           w->air_temp_c, w->air_temp_c + c->mpu.die_temp_offset_c,
           sim_hcsr04_sound_speed(w->air_temp_c));
@@ -71,11 +71,11 @@ void rig_board_truth_row(rig_board *b, double t) {
   sim_truth tr;
   sim_world_truth(&b->cfg.world, t, &tr);
   double r, p, y;
-  sim_q_to_euler(tr.q, &r, &p, &y);
+  rs_q_to_euler(&r, &p, &y, tr.q);
   fprintf(b->truth,
           "%.6f,%.9f,%.9f,%.9f,%.9f,%.5f,%.5f,%.5f,%.8f,%.8f,%.8f,%.6f,%.6f,%.6f,"
           "%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,",
-          t, tr.q.w, tr.q.x, tr.q.y, tr.q.z, r / SIM_DEG, p / SIM_DEG, y / SIM_DEG, tr.rate[0],
+          t, tr.q[0], tr.q[1], tr.q[2], tr.q[3], r / RS_DEG, p / RS_DEG, y / RS_DEG, tr.rate[0],
           tr.rate[1], tr.rate[2], tr.f_body[0], tr.f_body[1], tr.f_body[2], tr.mag_body[0],
           tr.mag_body[1], tr.mag_body[2], tr.mag_meas[0], tr.mag_meas[1], tr.mag_meas[2]);
   if (tr.range_m < 0)

@@ -8,19 +8,19 @@ sim_parts_sources = files(
   'sim_flight.c',
   'sim_i2c.c',
   'sim_ihex.c',
-  'sim_math.c',
   'sim_mpu6050.c',
   'sim_qmc5883l.c',
   'sim_radio.c',
   'sim_rng.c',
   'sim_world.c',
 )
-# the flight scenario flies gcs/model's multicopter
+# the flight scenario flies gcs/model's multicopter; vectors and
+# quaternions from maths/
 sim_parts_lib = static_library('sim_parts', sim_parts_sources,
-  dependencies: [proto_dep, common_dep, model_dep, m_dep, sim_scenarios_dep])
+  dependencies: [proto_dep, common_dep, maths_dep, model_dep, m_dep, sim_scenarios_dep])
 sim_parts_dep = declare_dependency(link_with: sim_parts_lib,
   include_directories: include_directories('.'),
-  dependencies: [proto_dep, common_dep, model_dep, m_dep, sim_scenarios_dep])
+  dependencies: [proto_dep, common_dep, maths_dep, model_dep, m_dep, sim_scenarios_dep])
 
 # the firmware rig-sim runs when no --firmware is given
 if is_variable('fw_elf')

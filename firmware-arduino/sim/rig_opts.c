@@ -267,9 +267,9 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
         w->scenario = (sim_scenario)s;
       break;
     }
-    case O_ROLL: if (!(r = num(optname, a, -180, 180, &v))) w->roll0 = v * SIM_DEG; break;
-    case O_PITCH: if (!(r = num(optname, a, -89, 89, &v))) w->pitch0 = v * SIM_DEG; break;
-    case O_HEADING: if (!(r = num(optname, a, -360, 360, &v))) w->yaw0 = v * SIM_DEG; break;
+    case O_ROLL: if (!(r = num(optname, a, -180, 180, &v))) w->roll0 = v * RS_DEG; break;
+    case O_PITCH: if (!(r = num(optname, a, -89, 89, &v))) w->pitch0 = v * RS_DEG; break;
+    case O_HEADING: if (!(r = num(optname, a, -360, 360, &v))) w->yaw0 = v * RS_DEG; break;
     case O_SETTLE: r = num(optname, a, 0, 1e6, &w->settle_s); break;
     case O_FLIGHT_ALT: r = num(optname, a, 0.1, 1000, &w->flight_alt_m); break;
     case O_AIRFRAME: {
@@ -281,11 +281,11 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
       w->airframe_path = a;
       break;
     }
-    case O_YAW_RATE: if (!(r = num(optname, a, -720, 720, &v))) w->yaw_rate = v * SIM_DEG; break;
+    case O_YAW_RATE: if (!(r = num(optname, a, -720, 720, &v))) w->yaw_rate = v * RS_DEG; break;
     case O_TURN_BACK: r = num(optname, a, 1, 1e6, &w->turn_back_s); break;
     case O_FIELD: r = num(optname, a, 0, 1000, &w->field_ut); break;
-    case O_INCL: if (!(r = num(optname, a, -90, 90, &v))) w->incl = v * SIM_DEG; break;
-    case O_DECL: if (!(r = num(optname, a, -180, 180, &v))) w->decl = v * SIM_DEG; break;
+    case O_INCL: if (!(r = num(optname, a, -90, 90, &v))) w->incl = v * RS_DEG; break;
+    case O_DECL: if (!(r = num(optname, a, -180, 180, &v))) w->decl = v * RS_DEG; break;
     case O_HARD: if (!(r = list(optname, a, 3, v3))) memcpy(w->hard_iron, v3, sizeof v3); break;
     case O_SOFT:
       if (!(r = list(optname, a, 9, m9)))
@@ -301,8 +301,8 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
     case O_MISALIGN:
       if (!(r = list(optname, a, 3, v3))) {
         for (int i = 0; i < 3; i++)
-          w->mag_misalign[i] = v3[i] * SIM_DEG;
-        if (sim_v3_norm(w->mag_misalign) > 30 * SIM_DEG) {
+          w->mag_misalign[i] = v3[i] * RS_DEG;
+        if (rs_v3_norm(w->mag_misalign) > 30 * RS_DEG) {
           fprintf(stderr, "rig-sim: --mag-misalign-deg is a small rotation (at most 30 deg)\n");
           r = 2;
         }
@@ -327,13 +327,13 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
     }
     case O_GYRO_BIAS:
       if (!(r = list(optname, a, 3, v3)))
-        for (int i = 0; i < 3; i++) b->mpu.gyro_bias[i] = v3[i] * SIM_DEG;
+        for (int i = 0; i < 3; i++) b->mpu.gyro_bias[i] = v3[i] * RS_DEG;
       break;
     case O_ACCEL_BIAS:
       if (!(r = list(optname, a, 3, v3)))
         for (int i = 0; i < 3; i++) b->mpu.accel_bias[i] = v3[i] * 1e-3 * SIM_G;
       break;
-    case O_GYRO_NOISE: if (!(r = num(optname, a, 0, 10, &v))) b->mpu.gyro_nd = v * SIM_DEG; break;
+    case O_GYRO_NOISE: if (!(r = num(optname, a, 0, 10, &v))) b->mpu.gyro_nd = v * RS_DEG; break;
     case O_ACCEL_NOISE: if (!(r = num(optname, a, 0, 1e5, &v))) b->mpu.accel_nd = v * 1e-6 * SIM_G; break;
     case O_NO_NOISE: b->mpu.gyro_nd = b->mpu.accel_nd = 0; b->mag.noise_ut = 0; break;
     case O_TEMP: r = num(optname, a, -40, 85, &w->air_temp_c); break;
@@ -350,7 +350,7 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
       else if (!strcmp(a, "forward")) w->range_axis = SIM_RANGE_AXIS_FORWARD;
       else r = bad(optname, a, "axes are down, forward");
       break;
-    case O_RANGE_BEAM: if (!(r = num(optname, a, 0, 90, &v))) w->range_beam_half = v * SIM_DEG; break;
+    case O_RANGE_BEAM: if (!(r = num(optname, a, 0, 90, &v))) w->range_beam_half = v * RS_DEG; break;
     case O_ECHO_DELAY: if (!(r = num(optname, a, 0, 1e5, &v))) b->echo_delay_s = v * 1e-6; break;
     case O_NO_TARGET: if (!(r = num(optname, a, 1, 1000, &v))) b->no_target_s = v * 1e-3; break;
     case O_HANG_AT: r = num(optname, a, 0, 1e9, &b->hang_at); break;

@@ -9,12 +9,13 @@
 #include <stdlib.h>
 
 #include "rs_flight.h"
+#include "rs_maths.h"
 
 #define STEP_S 0.001
 #define KEEP 4096 /* samples kept: 4 s */
 
 typedef struct {
-  sim_quat q;
+  double q[4];
   double w[3], f[3], p[3];
 } sample;
 
@@ -28,7 +29,7 @@ static void take(sim_flight *f) {
   rs_flight_truth tr;
   rs_flight_truth_get(&f->fl, &tr);
   sample *s = &f->s[f->n % KEEP];
-  s->q = (sim_quat){tr.q[0], tr.q[1], tr.q[2], tr.q[3]};
+  rs_q_copy(s->q, tr.q);
   for (int i = 0; i < 3; i++) {
     s->w[i] = tr.w[i];
     s->f[i] = tr.specific_force[i];
@@ -97,7 +98,7 @@ sim_flight *sim_flight_new(double altitude, const char *airframe_path) {
 
 void sim_flight_free(sim_flight *f) { free(f); }
 
-void sim_flight_truth(sim_flight *f, double t, sim_quat *q, double rate[3], double f_body[3],
+void sim_flight_truth(sim_flight *f, double t, double q[4], double rate[3], double f_body[3],
                       double p_ned[3]) {
   if (t < 0)
     t = 0;
@@ -115,12 +116,14 @@ void sim_flight_truth(sim_flight *f, double t, sim_quat *q, double rate[3], doub
   if (x > 1)
     x = 1;
   const sample *a = &f->s[i % KEEP], *b = &f->s[(i + 1) % KEEP];
-  sim_quat qb = b->q;
-  if (a->q.w * qb.w + a->q.x * qb.x + a->q.y * qb.y + a->q.z * qb.z < 0)
-    qb = (sim_quat){-qb.w, -qb.x, -qb.y, -qb.z};
-  sim_quat qi = {a->q.w + (qb.w - a->q.w) * x, a->q.x + (qb.x - a->q.x) * x,
-                 a->q.y + (qb.y - a->q.y) * x, a->q.z + (qb.z - a->q.z) * x};
-  *q = sim_q_normalise(qi);
+  /* between the two samples, on the same side of the double cover */
+  double sign = a->q[0] * b->q[0] + a->q[1] * b->q[1] + a->q[2] * b->q[2] + a->q[3] * b->q[3] < 0
+                    ? -1.0
+                    : 1.0;
+  for (int k = 0; k < 4; k++)
+    q[k] = a->q[k] + (sign * b->q[k] - a->q[k]) * x;
+  rs_q_normalize(q);
+  rs_q_make_positive(q);
   for (int k = 0; k < 3; k++) {
     rate[k] = a->w[k] + (b->w[k] - a->w[k]) * x;
     f_body[k] = a->f[k] + (b->f[k] - a->f[k]) * x;

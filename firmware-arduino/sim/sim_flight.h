@@ -10,8 +10,6 @@
 #ifndef SIM_FLIGHT_H
 #define SIM_FLIGHT_H
 
-#include "sim_math.h"
-
 typedef struct sim_flight sim_flight;
 
 #include <stddef.h>
@@ -27,7 +25,7 @@ int sim_flight_check_airframe(const char *path, char *err, size_t err_len);
 void sim_flight_free(sim_flight *f);
 /* The truth at time t (s): attitude, body rates, specific force (body,
  * m/s^2) and NED position (m; the ground is at z = 0). */
-void sim_flight_truth(sim_flight *f, double t, sim_quat *q, double rate[3], double f_body[3],
+void sim_flight_truth(sim_flight *f, double t, double q[4], double rate[3], double f_body[3],
                       double p_ned[3]);
 
 #endif

@@ -15,9 +15,9 @@ void sim_mpu6050_cfg_default(sim_mpu6050_cfg *c) {
   c->whoami = 0x68;
   /* inside the datasheet's typical zero-rate (+-20 deg/s) and zero-g
    * (+-50 mg X/Y, +-80 mg Z) offsets */
-  sim_v3_set(c->gyro_bias, 1.3 * SIM_DEG, -0.8 * SIM_DEG, 0.45 * SIM_DEG);
-  sim_v3_set(c->accel_bias, 0.025 * SIM_G, -0.018 * SIM_G, 0.035 * SIM_G);
-  c->gyro_nd = 0.005 * SIM_DEG;
+  rs_v3_set(c->gyro_bias, 1.3 * RS_DEG, -0.8 * RS_DEG, 0.45 * RS_DEG);
+  rs_v3_set(c->accel_bias, 0.025 * SIM_G, -0.018 * SIM_G, 0.035 * SIM_G);
+  c->gyro_nd = 0.005 * RS_DEG;
   c->accel_nd = 400e-6 * SIM_G;
   c->die_temp_offset_c = 0;
 }
@@ -40,7 +40,7 @@ double sim_mpu6050_accel_lsb_per_ms2(const sim_mpu6050 *m) {
 
 double sim_mpu6050_gyro_lsb_per_rads(const sim_mpu6050 *m) {
   int fs = (m->reg[SIM_MPU_REG_GYRO_CONFIG] >> 3) & 3;
-  return gyro_lsb_dps[fs] / SIM_DEG;
+  return gyro_lsb_dps[fs] / RS_DEG;
 }
 
 int sim_mpu6050_bypass(const sim_mpu6050 *m) {
@@ -85,12 +85,12 @@ static void sample(sim_mpu6050 *m, double t) {
   double sa, sg = m->cfg.gyro_nd * sqrt(fs / 2);
   int d = dlpf(m);
   double ka;
-  double kg = 1 - exp(-2 * SIM_PI * gyro_bw[d] / fs);
+  double kg = 1 - exp(-2 * RS_PI * gyro_bw[d] / fs);
   /* the accelerometer converts at 1 kHz even when the gyro runs at 8 */
   int accel_now = fs <= 1000 || m->tick % 8 == 0 || !m->filt_init;
   double fa_s = fs <= 1000 ? fs : 1000;
   sa = m->cfg.accel_nd * sqrt(fa_s / 2);
-  ka = 1 - exp(-2 * SIM_PI * accel_bw[d] / fa_s);
+  ka = 1 - exp(-2 * RS_PI * accel_bw[d] / fa_s);
   for (int i = 0; i < 3; i++) {
     double xg = g[i] + m->cfg.gyro_bias[i] + sg * sim_rng_gauss(&m->rng);
     if (!m->filt_init)

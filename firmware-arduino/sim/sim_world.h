@@ -14,8 +14,10 @@
 #ifndef SIM_WORLD_H
 #define SIM_WORLD_H
 
-#include "sim_math.h"
+#include "rs_maths.h"
 #include "sim_scenarios.h"
+
+#define SIM_G 9.80665 /* standard gravity, m/s^2 */
 
 #define SIM_SCENARIO_ENUM_(e, name, what) e,
 typedef enum { SIM_SCENARIO_LIST(SIM_SCENARIO_ENUM_) } sim_scenario;
@@ -53,7 +55,7 @@ typedef struct {
 
 typedef struct {
   double t;            /* s since power-on */
-  sim_quat q;          /* body -> NED */
+  double q[4];         /* body -> NED (Hamilton, scalar first) */
   double rate[3];      /* body angular rate, rad/s */
   double f_body[3];    /* specific force, m/s^2, body */
   double mag_body[3];  /* the earth's field in body axes, µT */

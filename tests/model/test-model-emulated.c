@@ -40,7 +40,7 @@ static size_t rig_tumble(double seconds, const rs_sensor_params *p, rs_est_sampl
       t += p->jitter * (2.0 * rs_synth_uniform(&jr) - 1.0);
     sim_truth st;
     sim_world_truth(&c, t, &st);
-    rs_truth_sample x = {.t = t, .q = {st.q.w, st.q.x, st.q.y, st.q.z}};
+    rs_truth_sample x = {.t = t, .q = {st.q[0], st.q[1], st.q[2], st.q[3]}};
     rs_v3_copy(x.w, st.rate);
     rs_v3_copy(x.f, st.f_body);
     if (!rs_sensor_read(&m, &x, &s[n]))

@@ -117,7 +117,7 @@ static void test_saturation_and_noise(void) {
   sim_mpu6050_cfg c;
   sim_mpu6050_cfg_default(&c);
   world.scenario = SIM_SCN_YAW_SWEEP;
-  world.yaw_rate = 400 * SIM_DEG; /* beyond +-250 deg/s */
+  world.yaw_rate = 400 * RS_DEG; /* beyond +-250 deg/s */
   world.settle_s = 0;
   setup(&c);
   CHECK(i2c_wr1(&bus, 0, A, 0x6B, 0x01));
@@ -137,10 +137,10 @@ static void test_saturation_and_noise(void) {
     sum2 += (double)s[0] * s[0];
   }
   double mean = sum / n, rms = sqrt(sum2 / n - mean * mean);
-  double expect = 400e-6 * sqrt(SIM_PI / 2 * 44) * 16384;
+  double expect = 400e-6 * sqrt(RS_PI / 2 * 44) * 16384;
   CHECK_NEAR(rms, expect, 0.15 * expect);
   CHECK_NEAR(mean, 0.025 * 16384, 4 * expect / sqrt(n));
-  world.yaw_rate = 30 * SIM_DEG;
+  world.yaw_rate = 30 * RS_DEG;
 }
 
 static void burst(sim_mpu6050 *m, double t0, double t1, uint8_t out[14]) {

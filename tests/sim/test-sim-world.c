@@ -21,14 +21,11 @@ static void check_rates(const sim_world_cfg *c, double t0, double t1, double tol
     sim_world_truth(c, t + h, &b);
     sim_world_truth(c, t, &m);
     /* the rotation from a to b, in body axes: conj(a) * b */
-    sim_quat d = sim_q_mul(sim_q_conj(a.q), b.q);
-    if (d.w < 0) {
-      d.w = -d.w;
-      d.x = -d.x;
-      d.y = -d.y;
-      d.z = -d.z;
-    }
-    double w[3] = {d.x * 2 / (2 * h), d.y * 2 / (2 * h), d.z * 2 / (2 * h)};
+    double ca[4], d[4];
+    rs_q_conj(ca, a.q);
+    rs_q_mul(d, ca, b.q);
+    rs_q_make_positive(d);
+    double w[3] = {d[1] * 2 / (2 * h), d[2] * 2 / (2 * h), d[3] * 2 / (2 * h)};
     for (int i = 0; i < 3; i++) {
       double e = fabs(w[i] - m.rate[i]);
       if (e > worst)
@@ -47,8 +44,8 @@ static void test_scenarios(void) {
   CHECK_NEAR(tr.f_body[2], -SIM_G, 1e-9);
   CHECK_NEAR(tr.rate[0] + tr.rate[1] + tr.rate[2], 0, 1e-12);
   /* the field in body axes, level and north: (H cos D, H sin D, Z) */
-  CHECK_NEAR(tr.mag_body[0], 48 * cos(64 * SIM_DEG) * cos(2 * SIM_DEG), 1e-9);
-  CHECK_NEAR(tr.mag_body[2], 48 * sin(64 * SIM_DEG), 1e-9);
+  CHECK_NEAR(tr.mag_body[0], 48 * cos(64 * RS_DEG) * cos(2 * RS_DEG), 1e-9);
+  CHECK_NEAR(tr.mag_body[2], 48 * sin(64 * RS_DEG), 1e-9);
   CHECK_NEAR(tr.range_m, 1.2, 1e-12);
 
   c.scenario = SIM_SCN_YAW_SWEEP;
@@ -60,10 +57,10 @@ static void test_scenarios(void) {
   int n = 40000;
   for (int i = 1; i <= n; i++) {
     sim_world_truth(&c, 42.0 * i / n, &b);
-    sim_q_to_euler(b.q, &r, &p, &y);
+    rs_q_to_euler(&r, &p, &y, b.q);
     double dy = y - prev;
-    while (dy > SIM_PI) dy -= 2 * SIM_PI;
-    while (dy < -SIM_PI) dy += 2 * SIM_PI;
+    while (dy > RS_PI) dy -= 2 * RS_PI;
+    while (dy < -RS_PI) dy += 2 * RS_PI;
     yaw += dy;
     prev = y;
   }
@@ -74,7 +71,7 @@ static void test_scenarios(void) {
     integ += b.rate[2] * 42.0 / n;
   }
   CHECK_NEAR(yaw, integ, 1e-4);
-  CHECK(yaw > 2 * 2 * SIM_PI); /* more than two full turns */
+  CHECK(yaw > 2 * 2 * RS_PI); /* more than two full turns */
   sim_world_truth(&c, 20, &b);
   CHECK_NEAR(b.f_body[2], -SIM_G, 1e-9); /* still level */
 
@@ -88,14 +85,14 @@ static void test_scenarios(void) {
     double g[3] = {-tr.f_body[0] / SIM_G, -tr.f_body[1] / SIM_G, -tr.f_body[2] / SIM_G};
     for (int k = 0; k < 27; k++) {
       double d[3] = {k % 3 - 1, (k / 3) % 3 - 1, k / 9 - 1};
-      double nd = sim_v3_norm(d);
+      double nd = rs_v3_norm(d);
       if (nd == 0)
         continue;
-      if (sim_v3_dot(d, g) / nd > cos(30 * SIM_DEG))
+      if (rs_v3_dot(d, g) / nd > cos(30 * RS_DEG))
         seen[k] = 1;
     }
-    CHECK_NEAR(sim_v3_norm(tr.f_body), SIM_G, 1e-9);
-    CHECK_NEAR(sim_v3_norm(tr.mag_body), 48, 1e-9);
+    CHECK_NEAR(rs_v3_norm(tr.f_body), SIM_G, 1e-9);
+    CHECK_NEAR(rs_v3_norm(tr.mag_body), 48, 1e-9);
   }
   int count = 0;
   for (int k = 0; k < 27; k++)
@@ -111,7 +108,7 @@ static void test_distortion(void) {
   sim_truth tr;
   sim_world_truth(&c, 1, &tr);
   double e[3];
-  sim_m3_mul_v(c.soft_iron, tr.mag_body, e);
+  rs_m3_mul_v(e, c.soft_iron, tr.mag_body);
   for (int i = 0; i < 3; i++)
     CHECK_NEAR(tr.mag_meas[i], e[i] + c.hard_iron[i], 1e-12);
   double chip[3];
@@ -148,16 +145,16 @@ static void test_sonar(void) {
   CHECK_NEAR(fall - rise, 0.038, 1e-12);
   /* tilted beyond the beam: no echo either */
   c.range_dist_m = 1;
-  c.roll0 = 30 * SIM_DEG;
+  c.roll0 = 30 * RS_DEG;
   sim_hcsr04_trig(&s, 4.0, 1, &rise, &fall);
   CHECK(sim_hcsr04_trig(&s, 4.0 + 11e-6, 0, &rise, &fall));
   CHECK_NEAR(fall - rise, 0.038, 1e-12);
   /* within the beam the slant range counts; hotter air, faster sound */
-  c.roll0 = 10 * SIM_DEG;
+  c.roll0 = 10 * RS_DEG;
   c.air_temp_c = 35;
   sim_hcsr04_trig(&s, 5.0, 1, &rise, &fall);
   CHECK(sim_hcsr04_trig(&s, 5.0 + 11e-6, 0, &rise, &fall));
-  CHECK_NEAR(fall - rise, 2 * (1 / cos(10 * SIM_DEG)) / (331.3 + 0.606 * 35), 1e-9);
+  CHECK_NEAR(fall - rise, 2 * (1 / cos(10 * RS_DEG)) / (331.3 + 0.606 * 35), 1e-9);
   /* disconnected: nothing at all */
   s.connected = 0;
   sim_hcsr04_trig(&s, 6.0, 1, &rise, &fall);
@@ -184,23 +181,23 @@ static void test_flight(void) {
   for (double t = 5; t < 30; t += 0.01) {
     sim_world_truth(&c, t, &tr);
     double r, p, y;
-    sim_q_to_euler(tr.q, &r, &p, &y);
+    rs_q_to_euler(&r, &p, &y, tr.q);
     if (fabs(r) > max_roll)
       max_roll = fabs(r);
     if (tr.range_m > 0) {
       double down[3] = {0, 0, 1}, u[3];
-      sim_q_rotate(tr.q, down, u);
+      rs_q_rotate(u, tr.q, down);
       CHECK(tr.range_m >= 1.3 / u[2] && tr.range_m <= 1.7 / u[2]);
     }
   }
-  CHECK(max_roll > 5 * SIM_DEG);
+  CHECK(max_roll > 5 * RS_DEG);
   /* a part asking a little in the past gets the same answer again */
   sim_truth a, b;
   sim_world_truth(&c, 29.5, &a);
   sim_world_truth(&c, 31.0, &b);
   sim_world_truth(&c, 29.5, &b);
   CHECK_NEAR(a.rate[0], b.rate[0], 1e-12);
-  CHECK_NEAR(a.q.x, b.q.x, 1e-12);
+  CHECK_NEAR(a.q[1], b.q[1], 1e-12);
   sim_flight_free(c.flight);
 }
 
