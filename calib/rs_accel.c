@@ -52,7 +52,7 @@ void rs_accel6_init(rs_accel6 *c, const rs_accel6_config *cfg) {
     c->cfg.face_tolerance_deg = d.face_tolerance_deg;
   if (!(c->cfg.gyro_tolerance > 0))
     c->cfg.gyro_tolerance = d.gyro_tolerance;
-  c->g = c->cfg.gravity > 0 ? c->cfg.gravity
+  c->g = c->cfg.gravity > 0                           ? c->cfg.gravity
          : (c->cfg.unit && !strcmp(c->cfg.unit, "g")) ? 1.0
                                                       : STD_GRAVITY;
   c->tol = c->cfg.still_tolerance > 0 ? c->cfg.still_tolerance : 0.015 * c->g;
@@ -193,15 +193,16 @@ bool rs_accel6_fit(const rs_accel6 *c, rs_calib *out) {
   for (int k = 0; k < RS_FACE_COUNT; k++) {
     if (c->count[k] >= c->cfg.samples_per_face)
       continue;
-    int w = snprintf(missing + o, sizeof missing - o, "%s%s (%.0f %%)", o ? ", " : "",
-                     FACE_NAME[k], 100 * rs_accel6_progress(c, (rs_face)k));
+    int w = snprintf(missing + o, sizeof missing - o, "%s%s (%.0f %%)", o ? ", " : "", FACE_NAME[k],
+                     100 * rs_accel6_progress(c, (rs_face)k));
     if (w > 0 && (size_t)w < sizeof missing - o)
       o += (size_t)w;
     nmissing++;
   }
   if (nmissing) {
-    rs_calib_text_add(why, "%zu of the six faces are missing or incomplete: %s; hold the rig "
-                           "still on each of them in turn (on a table, not by hand)",
+    rs_calib_text_add(why,
+                      "%zu of the six faces are missing or incomplete: %s; hold the rig "
+                      "still on each of them in turn (on a table, not by hand)",
                       nmissing, missing);
     return false;
   }
@@ -215,15 +216,18 @@ bool rs_accel6_fit(const rs_accel6 *c, rs_calib *out) {
       double var = fmax(0, c->sumsq[k][a] / n - mu[k][a] * mu[k][a]);
       noise[a] += var / RS_FACE_COUNT;
       if (sqrt(var) > c->tol)
-        rs_calib_text_add(why, "the rig moved while on the face \"%s\" (spread %.3g, at most "
-                               "%.3g): %s",
+        rs_calib_text_add(why,
+                          "the rig moved while on the face \"%s\" (spread %.3g, at most "
+                          "%.3g): %s",
                           FACE_NAME[k], sqrt(var), c->tol, FACE_HOW[k]);
     }
   }
   double off[3], sc[3];
   if (!rs_accel6_solve((const double(*)[3])mu, c->g, off, sc)) {
-    rs_calib_text_add(why, "the six faces do not determine an offset and scale (two faces read "
-                           "alike?): %s, and so on for each face", FACE_HOW[RS_FACE_LEVEL]);
+    rs_calib_text_add(why,
+                      "the six faces do not determine an offset and scale (two faces read "
+                      "alike?): %s, and so on for each face",
+                      FACE_HOW[RS_FACE_LEVEL]);
     return false;
   }
   for (int a = 0; a < 3; a++) {
@@ -244,12 +248,14 @@ bool rs_accel6_fit(const rs_accel6 *c, rs_calib *out) {
   static const char AX[3] = {'x', 'y', 'z'};
   for (int a = 0; a < 3; a++) {
     if (fabs(sc[a] - 1) > 0.10)
-      rs_calib_text_add(why, "the %c axis reads %.0f %% %s than it should: check the unit of "
-                             "the readings (g or m/s\xC2\xB2) and the sensor's range setting",
+      rs_calib_text_add(why,
+                        "the %c axis reads %.0f %% %s than it should: check the unit of "
+                        "the readings (g or m/s\xC2\xB2) and the sensor's range setting",
                         AX[a], 100 * fabs(1 / sc[a] - 1), sc[a] < 1 ? "more" : "less");
     if (fabs(off[a]) > 0.15 * c->g)
-      rs_calib_text_add(why, "the %c axis is offset by %.2f g, far beyond an MPU6050's (at most "
-                             "about 0.08 g): check that the rig was still and flat on each face",
+      rs_calib_text_add(why,
+                        "the %c axis is offset by %.2f g, far beyond an MPU6050's (at most "
+                        "about 0.08 g): check that the rig was still and flat on each face",
                         AX[a], off[a] / c->g);
   }
   out->accepted = why->n == 0;

@@ -18,8 +18,11 @@ static void cut_partial_utf8(char *s) {
   if (i == 0)
     return;
   unsigned char lead = (unsigned char)s[i - 1];
-  size_t want = lead < 0x80u ? 1 : (lead & 0xE0u) == 0xC0u ? 2 : (lead & 0xF0u) == 0xE0u ? 3
-              : (lead & 0xF8u) == 0xF0u ? 4 : 1;
+  size_t want = lead < 0x80u              ? 1
+                : (lead & 0xE0u) == 0xC0u ? 2
+                : (lead & 0xF0u) == 0xE0u ? 3
+                : (lead & 0xF8u) == 0xF0u ? 4
+                                          : 1;
   if (cont + 1 < want)
     s[i - 1] = '\0';
 }

@@ -32,7 +32,8 @@ typedef struct {
   char text[RS_CALIB_MAX_REASONS][RS_CALIB_REASON_LEN];
 } rs_calib_text;
 
-void rs_calib_text_add(rs_calib_text *t, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+void rs_calib_text_add(rs_calib_text *t, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
 
 typedef struct {
   rs_calib_kind kind;
@@ -62,9 +63,9 @@ typedef struct {
   size_t samples;          /* readings used */
   size_t outliers;         /* readings left out as not fitting */
 
-  bool accepted;           /* every quality gate passed */
-  rs_calib_text reasons;   /* why not accepted */
-  rs_calib_text notes;     /* other things worth knowing */
+  bool accepted;         /* every quality gate passed */
+  rs_calib_text reasons; /* why not accepted */
+  rs_calib_text notes;   /* other things worth knowing */
 } rs_calib;
 
 /* An identity calibration of a kind: offset 0, matrix I, axes identity,

@@ -159,9 +159,10 @@ static bool opt_count(const rs_json *root, const char *k, size_t *out, char *err
 static bool within_range(const char *key, const double v[3], char *err, size_t el) {
   for (int k = 0; k < 3; k++)
     if (!(fabs(v[k]) <= RS_CALIB_VALUE_MAX))
-      return fail(err, el, "\"%s\" holds %g, beyond any sensor's range (at most %g either "
-                           "way): the file is damaged or was mistyped; fit the calibration "
-                           "again or correct that value",
+      return fail(err, el,
+                  "\"%s\" holds %g, beyond any sensor's range (at most %g either "
+                  "way): the file is damaged or was mistyped; fit the calibration "
+                  "again or correct that value",
                   key, v[k], RS_CALIB_VALUE_MAX);
   return true;
 }
@@ -177,8 +178,7 @@ bool rs_calib_from_json(const char *text, size_t len, rs_calib *out, char *err, 
   rs_calib c;
   rs_calib_init(&c, RS_CALIB_MAG);
   if (rs_json_type_of(root) != RS_JSON_OBJECT) {
-    fail(err, el, "expected a JSON object, found a %s",
-         rs_json_type_name(rs_json_type_of(root)));
+    fail(err, el, "expected a JSON object, found a %s", rs_json_type_name(rs_json_type_of(root)));
     goto done;
   }
   if (!opt_string(root, "format", buf, sizeof buf, err, el))
@@ -195,8 +195,8 @@ bool rs_calib_from_json(const char *text, size_t len, rs_calib *out, char *err, 
     goto done;
   }
   if (d > RS_CALIB_VERSION) {
-    fail(err, el, "version %.0f was written by a newer rigscope (this one reads version %d)",
-         d, RS_CALIB_VERSION);
+    fail(err, el, "version %.0f was written by a newer rigscope (this one reads version %d)", d,
+         RS_CALIB_VERSION);
     goto done;
   }
   if (!opt_string(root, "kind", buf, sizeof buf, err, el))
@@ -235,8 +235,9 @@ bool rs_calib_from_json(const char *text, size_t len, rs_calib *out, char *err, 
     if (!within_range("matrix", c.matrix[i], err, el))
       goto done;
   if (!(rs_m3_det(c.matrix) > 0)) {
-    fail(err, el, "\"matrix\" must have a positive determinant (it is singular or mirrors "
-                  "the axes)");
+    fail(err, el,
+         "\"matrix\" must have a positive determinant (it is singular or mirrors "
+         "the axes)");
     goto done;
   }
   /* the alignment (absent in files of older rigscopes: none) must be a
@@ -251,8 +252,9 @@ bool rs_calib_from_json(const char *text, size_t len, rs_calib *out, char *err, 
       for (int j = 0; arows && j < 3; j++)
         arows = fabs(rs_v3_dot(c.alignment[i], c.alignment[j]) - (i == j)) < 1e-6;
     if (!arows || !(rs_m3_det(c.alignment) > 0)) {
-      fail(err, el, "\"alignment\" must be a rotation (3 orthonormal rows of 3 numbers, "
-                    "determinant 1)");
+      fail(err, el,
+           "\"alignment\" must be a rotation (3 orthonormal rows of 3 numbers, "
+           "determinant 1)");
       goto done;
     }
   }

@@ -107,8 +107,9 @@ bool rs_gyro_bias_fit(const rs_gyro_bias *c, rs_calib *out) {
                     out->offset[2] * out->offset[2]);
   /* the MPU6050's zero-rate offset is specified within ±20 °/s */
   if (mag > 20 * M_PI / 180 * c->unit_per_rad)
-    rs_calib_text_add(&out->notes, "the offset (%.3g %s) is beyond an MPU6050's ±20 °/s: check "
-                                   "the unit of the readings",
+    rs_calib_text_add(&out->notes,
+                      "the offset (%.3g %s) is beyond an MPU6050's ±20 °/s: check "
+                      "the unit of the readings",
                       mag, c->cfg.unit ? c->cfg.unit : "");
   out->accepted = out->reasons.n == 0;
   return out->accepted;

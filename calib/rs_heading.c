@@ -112,8 +112,7 @@ bool rs_heading_tilt_force(const double f_meas[3], const double *f_est, double g
 }
 
 void rs_heading_flags_text(unsigned flags, char *out, size_t cap) {
-  static const char *const names[] = {"tilt", "field", "inclination", "accel", "level",
-                                      "vertical"};
+  static const char *const names[] = {"tilt", "field", "inclination", "accel", "level", "vertical"};
   size_t o = 0;
   if (cap)
     out[0] = '\0';

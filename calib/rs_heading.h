@@ -34,13 +34,13 @@ enum {
 };
 
 typedef struct {
-  double declination_deg;        /* east positive; default 0 */
-  double max_tilt_deg;           /* default 80 */
-  double field_tolerance_pct;    /* default 15 */
+  double declination_deg;           /* east positive; default 0 */
+  double max_tilt_deg;              /* default 80 */
+  double field_tolerance_pct;       /* default 15 */
   double inclination_tolerance_deg; /* default 10 */
-  double accel_tolerance_pct;    /* default 10 */
-  double gravity;                /* |f| at rest in the accelerometer's unit (9.80665 for
-                                    m/s², 1 for g); 0: unknown, that check is skipped */
+  double accel_tolerance_pct;       /* default 10 */
+  double gravity;                   /* |f| at rest in the accelerometer's unit (9.80665 for
+                                       m/s², 1 for g); 0: unknown, that check is skipped */
 } rs_heading_options;
 
 void rs_heading_options_default(rs_heading_options *o);

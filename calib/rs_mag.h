@@ -49,9 +49,9 @@ double rs_mag_unit_to_uT(const char *unit);
 
 typedef enum {
   RS_MAG_FIT_OK = 0,
-  RS_MAG_FIT_TOO_FEW,        /* fewer samples than the method's unknowns allow */
-  RS_MAG_FIT_INVALID,        /* a non-finite sample */
-  RS_MAG_FIT_NOT_ELLIPSOID,  /* the data describe no ellipsoid (planar, one-sided...) */
+  RS_MAG_FIT_TOO_FEW,       /* fewer samples than the method's unknowns allow */
+  RS_MAG_FIT_INVALID,       /* a non-finite sample */
+  RS_MAG_FIT_NOT_ELLIPSOID, /* the data describe no ellipsoid (planar, one-sided...) */
   RS_MAG_FIT_NO_MEMORY
 } rs_mag_fit_status;
 
@@ -79,20 +79,20 @@ rs_mag_fit_status rs_mag_fit_method(rs_mag_method method, const double (*m)[3], 
 /* ---- calibrating with quality gates ---------------------------------------- */
 
 typedef struct {
-  rs_mag_method method;     /* default RS_MAG_ELLIPSOID */
-  const char *unit;         /* input unit for the field gate (NULL: unknown, gate skipped) */
-  size_t min_samples;       /* default 100 */
-  double min_planarity;     /* smallest / largest spread of the samples, default 0.05 */
-  double max_residual_pct;  /* default 2 */
-  double min_coverage_pct;  /* default 70 */
-  double max_wobble_pct;    /* default 1 */
-  double max_axis_ratio;    /* default 3 */
-  double max_condition;     /* default 1e5 */
-  double max_outlier_pct;   /* default 5 */
-  double field_min_uT;      /* default 20 (the Earth's field is about 22..67 µT) */
-  double field_max_uT;      /* default 70 */
-  size_t regions;           /* coverage regions, default 100 */
-  bool reject_outliers;     /* drop readings that do not fit and refit; default true */
+  rs_mag_method method;    /* default RS_MAG_ELLIPSOID */
+  const char *unit;        /* input unit for the field gate (NULL: unknown, gate skipped) */
+  size_t min_samples;      /* default 100 */
+  double min_planarity;    /* smallest / largest spread of the samples, default 0.05 */
+  double max_residual_pct; /* default 2 */
+  double min_coverage_pct; /* default 70 */
+  double max_wobble_pct;   /* default 1 */
+  double max_axis_ratio;   /* default 3 */
+  double max_condition;    /* default 1e5 */
+  double max_outlier_pct;  /* default 5 */
+  double field_min_uT;     /* default 20 (the Earth's field is about 22..67 µT) */
+  double field_max_uT;     /* default 70 */
+  size_t regions;          /* coverage regions, default 100 */
+  bool reject_outliers;    /* drop readings that do not fit and refit; default true */
   /* with accelerometer data: fit the magnetometer-to-accelerometer
    * rotation (rs_mag_align.h) and put it in the calibration. Default
    * false: only readings of a calibrated accelerometer tell the rotation
@@ -117,47 +117,47 @@ void rs_mag_options_default(rs_mag_options *o);
 
 /* The gates; a bit set in rs_mag_quality.failed for each one that failed. */
 enum {
-  RS_MAG_GATE_SAMPLES = 1u << 0,    /* too few distinct readings */
-  RS_MAG_GATE_PLANAR = 1u << 1,     /* turned about one axis only */
-  RS_MAG_GATE_SHAPE = 1u << 2,      /* no ellipsoid fits the data */
-  RS_MAG_GATE_CONDITION = 1u << 3,  /* the fit is poorly determined */
-  RS_MAG_GATE_COVERAGE = 1u << 4,   /* directions missing */
-  RS_MAG_GATE_RESIDUAL = 1u << 5,   /* readings scattered about the ellipsoid */
-  RS_MAG_GATE_FIELD_HIGH = 1u << 6, /* stronger than the Earth's field */
-  RS_MAG_GATE_FIELD_LOW = 1u << 7,  /* weaker than the Earth's field */
-  RS_MAG_GATE_WOBBLE = 1u << 8,     /* the centre is not pinned down */
-  RS_MAG_GATE_AXIS_RATIO = 1u << 9, /* implausibly strong distortion */
-  RS_MAG_GATE_OUTLIERS = 1u << 10,  /* many readings did not fit */
+  RS_MAG_GATE_SAMPLES = 1u << 0,      /* too few distinct readings */
+  RS_MAG_GATE_PLANAR = 1u << 1,       /* turned about one axis only */
+  RS_MAG_GATE_SHAPE = 1u << 2,        /* no ellipsoid fits the data */
+  RS_MAG_GATE_CONDITION = 1u << 3,    /* the fit is poorly determined */
+  RS_MAG_GATE_COVERAGE = 1u << 4,     /* directions missing */
+  RS_MAG_GATE_RESIDUAL = 1u << 5,     /* readings scattered about the ellipsoid */
+  RS_MAG_GATE_FIELD_HIGH = 1u << 6,   /* stronger than the Earth's field */
+  RS_MAG_GATE_FIELD_LOW = 1u << 7,    /* weaker than the Earth's field */
+  RS_MAG_GATE_WOBBLE = 1u << 8,       /* the centre is not pinned down */
+  RS_MAG_GATE_AXIS_RATIO = 1u << 9,   /* implausibly strong distortion */
+  RS_MAG_GATE_OUTLIERS = 1u << 10,    /* many readings did not fit */
   RS_MAG_GATE_EARTH_FIELD = 1u << 11, /* the field is not the Earth's here */
   RS_MAG_GATE_EARTH_DIP = 1u << 12    /* the dip is not the Earth's here */
 };
 
 typedef struct {
-  size_t samples;          /* given */
-  size_t used;             /* fitted (samples − outliers) */
+  size_t samples; /* given */
+  size_t used;    /* fitted (samples − outliers) */
   size_t outliers;
-  double planarity;        /* smallest / largest eigenvalue of the sample covariance */
+  double planarity; /* smallest / largest eigenvalue of the sample covariance */
   double residual_rms_pct;
-  double field_strength;   /* input units */
-  double field_strength_uT;/* NAN when the unit is unknown */
+  double field_strength;    /* input units */
+  double field_strength_uT; /* NAN when the unit is unknown */
   double coverage_pct;
   size_t regions, covered;
   unsigned region_count[RS_SPHERE_MAX_REGIONS]; /* readings per region (calibrated directions) */
   double wobble_pct;
   double axis_ratio;
   double condition;
-  double inclination_deg;     /* mean dip of the field when accelerometer data was given
-                                 (with the alignment, when one was fitted) */
-  double inclination_std_deg; /* its spread */
+  double inclination_deg;            /* mean dip of the field when accelerometer data was given
+                                        (with the alignment, when one was fitted) */
+  double inclination_std_deg;        /* its spread */
   double inclination_std_before_deg; /* the spread over the same readings without it */
-  rs_mag_alignment alignment; /* the alignment fit (status says whether it applies) */
-  double earth_field_uT;      /* the options' (NAN: no location) */
+  rs_mag_alignment alignment;        /* the alignment fit (status says whether it applies) */
+  double earth_field_uT;             /* the options' (NAN: no location) */
   double earth_inclination_deg;
-  double field_error_pct;     /* (field − Earth's) / Earth's, %; NAN without both */
-  double dip_error_deg;       /* measured dip − Earth's; NAN without both */
-  bool fitted;                /* a calibration was produced */
-  bool accepted;              /* fitted and no gate failed */
-  unsigned failed;            /* RS_MAG_GATE_* */
+  double field_error_pct; /* (field − Earth's) / Earth's, %; NAN without both */
+  double dip_error_deg;   /* measured dip − Earth's; NAN without both */
+  bool fitted;            /* a calibration was produced */
+  bool accepted;          /* fitted and no gate failed */
+  unsigned failed;        /* RS_MAG_GATE_* */
 } rs_mag_quality;
 
 /*
@@ -183,16 +183,15 @@ bool rs_mag_calibrate_streams(const double (*m)[3], size_t n, const double (*acc
 /* The user's hint for a coverage gap: which side of the rig should point
  * along the field, e.g. "nose (9 regions), top (4 regions)". Directions
  * are grouped by the body axis closest to each empty region. */
-void rs_mag_gap_hint(const rs_sphere_grid *g, const unsigned *region_count, char *out,
-                     size_t cap);
+void rs_mag_gap_hint(const rs_sphere_grid *g, const unsigned *region_count, char *out, size_t cap);
 
 /* Each magnetometer reading (times t_mag[nm]) with the specific force at
  * its time: linear between the accelerometer readings (times t_acc[na],
  * increasing) on either side, NAN when there is none within max_gap seconds
  * on both sides. The sensors run on their own clocks; the latest reading
  * alone lags a turning rig by up to a period, which shows as dip. */
-void rs_mag_pair_accel(const double *t_mag, size_t nm, const double *t_acc,
-                       const double (*acc)[3], size_t na, double max_gap, double (*out)[3]);
+void rs_mag_pair_accel(const double *t_mag, size_t nm, const double *t_acc, const double (*acc)[3],
+                       size_t na, double max_gap, double (*out)[3]);
 
 /* ---- collecting readings for a wizard -------------------------------------- */
 
@@ -203,10 +202,10 @@ typedef struct {
 } rs_mag_collect_config;
 
 typedef enum {
-  RS_MAG_ADDED = 0,  /* kept */
-  RS_MAG_DUPLICATE,  /* closer than min_separation to a kept reading: dropped */
-  RS_MAG_FULL,       /* capacity reached: dropped */
-  RS_MAG_REJECTED    /* not finite: dropped */
+  RS_MAG_ADDED = 0, /* kept */
+  RS_MAG_DUPLICATE, /* closer than min_separation to a kept reading: dropped */
+  RS_MAG_FULL,      /* capacity reached: dropped */
+  RS_MAG_REJECTED   /* not finite: dropped */
 } rs_mag_add_status;
 
 typedef struct rs_mag_collector rs_mag_collector;
@@ -243,5 +242,5 @@ const rs_sphere_grid *rs_mag_collector_grid(const rs_mag_collector *c);
 double rs_mag_collector_coverage(const rs_mag_collector *c, unsigned *counts, double centre[3]);
 
 /* Calibrate from the kept readings: rs_mag_calibrate with their accel. */
-bool rs_mag_collector_calibrate(const rs_mag_collector *c, const rs_mag_options *o,
-                                rs_calib *out, rs_mag_quality *q);
+bool rs_mag_collector_calibrate(const rs_mag_collector *c, const rs_mag_options *o, rs_calib *out,
+                                rs_mag_quality *q);

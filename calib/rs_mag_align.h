@@ -29,9 +29,9 @@
 
 typedef enum {
   RS_ALIGN_OK = 0,
-  RS_ALIGN_TOO_FEW,     /* fewer than min_readings still readings */
-  RS_ALIGN_UNDETERMINED,/* the orientations do not pin the rotation down */
-  RS_ALIGN_TOO_LARGE    /* the rotation found is beyond max_angle_deg */
+  RS_ALIGN_TOO_FEW,      /* fewer than min_readings still readings */
+  RS_ALIGN_UNDETERMINED, /* the orientations do not pin the rotation down */
+  RS_ALIGN_TOO_LARGE     /* the rotation found is beyond max_angle_deg */
 } rs_align_status;
 
 typedef struct {
@@ -51,13 +51,13 @@ typedef struct {
 
 typedef struct {
   rs_align_status status;
-  double rotation[3][3];     /* m_aligned = rotation · m_cal; identity unless OK */
-  double rotation_vector[3]; /* rad, body axes */
-  double angle_deg;          /* |rotation_vector| */
-  double inclination_deg;    /* the dip fitted */
+  double rotation[3][3];      /* m_aligned = rotation · m_cal; identity unless OK */
+  double rotation_vector[3];  /* rad, body axes */
+  double angle_deg;           /* |rotation_vector| */
+  double inclination_deg;     /* the dip fitted */
   rs_dip_stats before, after; /* over the readings used, without and with the rotation */
-  size_t used;               /* readings the fit kept */
-  double conditioning;       /* smallest / largest eigenvalue of Σ (m̂ × d)(m̂ × d)ᵀ */
+  size_t used;                /* readings the fit kept */
+  double conditioning;        /* smallest / largest eigenvalue of Σ (m̂ × d)(m̂ × d)ᵀ */
 } rs_mag_alignment;
 
 /*
@@ -69,8 +69,7 @@ typedef struct {
  * TOO_FEW).
  */
 bool rs_mag_align_fit(const double (*m)[3], const double (*f)[3], size_t n,
-                      const unsigned char *use, const rs_align_options *o,
-                      rs_mag_alignment *out);
+                      const unsigned char *use, const rs_align_options *o, rs_mag_alignment *out);
 
 /* The dip of each reading (R m) against −f, with R NULL for none: its
  * mean, standard deviation and 5th / 95th percentiles over the rows kept

@@ -11,7 +11,7 @@
 
 struct rs_mag_collector {
   rs_mag_collect_config cfg;
-  double sep; /* 0 until the first reading when automatic */
+  double sep;  /* 0 until the first reading when automatic */
   double side; /* of the hash cells: at least sep, never so small that the
                 * cell numbers leave the range doubles count exactly */
   double (*m)[3];
@@ -285,12 +285,12 @@ bool rs_mag_collector_calibrate(const rs_mag_collector *c, const rs_mag_options 
   /* the ellipsoid from the kept readings, the dip and the alignment from
    * every one with an accelerometer reading */
   return rs_mag_calibrate_streams(rs_mag_collector_samples(c), c->n, rs_mag_collector_accel(c),
-                                  (const double(*)[3])c->am, (const double(*)[3])c->af, c->an,
-                                  &opt, out, q);
+                                  (const double(*)[3])c->am, (const double(*)[3])c->af, c->an, &opt,
+                                  out, q);
 }
 
-void rs_mag_pair_accel(const double *t_mag, size_t nm, const double *t_acc,
-                       const double (*acc)[3], size_t na, double max_gap, double (*out)[3]) {
+void rs_mag_pair_accel(const double *t_mag, size_t nm, const double *t_acc, const double (*acc)[3],
+                       size_t na, double max_gap, double (*out)[3]) {
   size_t j = 0;
   for (size_t i = 0; i < nm; i++) {
     double t = t_mag[i];

@@ -44,9 +44,9 @@ double rs_mag_unit_to_uT(const char *u) {
     const char *name;
     double f;
   } units[] = {
-      {"uT", 1},      {"\xC2\xB5T", 1}, {"microtesla", 1}, {"nT", 1e-3}, {"mT", 1e3},
-      {"T", 1e6},     {"gauss", 100},   {"G", 100},        {"Gs", 100},  {"mG", 0.1},
-      {"milligauss", 0.1},
+      {"uT", 1},   {"\xC2\xB5T", 1}, {"microtesla", 1},   {"nT", 1e-3},
+      {"mT", 1e3}, {"T", 1e6},       {"gauss", 100},      {"G", 100},
+      {"Gs", 100}, {"mG", 0.1},      {"milligauss", 0.1},
   };
   for (size_t i = 0; i < sizeof units / sizeof *units; i++)
     if (!strcmp(u, units[i].name))
@@ -241,15 +241,19 @@ bool rs_mag_calibrate_streams(const double (*m)[3], size_t n, const double (*acc
   for (size_t i = 0; i < n; i++)
     finite += isfinite(m[i][0]) && isfinite(m[i][1]) && isfinite(m[i][2]);
   if (finite != n) {
-    rs_calib_text_add(why, "%zu readings are not numbers (NaN or infinite): remove them and "
-                           "calibrate again", n - finite);
+    rs_calib_text_add(why,
+                      "%zu readings are not numbers (NaN or infinite): remove them and "
+                      "calibrate again",
+                      n - finite);
     q->failed |= RS_MAG_GATE_SAMPLES;
     return false;
   }
   size_t need = o.min_samples > 12 ? o.min_samples : 12;
   if (n < need) {
-    rs_calib_text_add(why, "only %zu distinct readings (at least %zu needed): keep turning the "
-                           "rig slowly through every direction", n, need);
+    rs_calib_text_add(why,
+                      "only %zu distinct readings (at least %zu needed): keep turning the "
+                      "rig slowly through every direction",
+                      n, need);
     q->failed |= RS_MAG_GATE_SAMPLES;
     return false;
   }
@@ -298,9 +302,8 @@ bool rs_mag_calibrate_streams(const double (*m)[3], size_t n, const double (*acc
   }
   rs_mag_fit f;
   rs_mag_fit_status st = rs_mag_fit_method(o.method, m, n, use, &f);
-  for (int pass = 0; pass < 3 && st == RS_MAG_FIT_OK && o.reject_outliers &&
-                     o.method != RS_MAG_MINMAX;
-       pass++) {
+  for (int pass = 0;
+       pass < 3 && st == RS_MAG_FIT_OK && o.reject_outliers && o.method != RS_MAG_MINMAX; pass++) {
     /* then readings off the fitted surface by more than a robust 6 sigma
      * (at least 1 % of the field); refit while that finds new ones */
     size_t k = 0;
@@ -327,8 +330,10 @@ bool rs_mag_calibrate_streams(const double (*m)[3], size_t n, const double (*acc
   q->outliers = out_n;
   q->used = n - q->outliers;
   if (st != RS_MAG_FIT_OK || !(f.field_strength > 0) || !isfinite(f.axis_ratio)) {
-    rs_calib_text_add(why, "no %s fits the readings: turn the rig about other axes and cover "
-                           "all directions", method_shape(o.method));
+    rs_calib_text_add(why,
+                      "no %s fits the readings: turn the rig about other axes and cover "
+                      "all directions",
+                      method_shape(o.method));
     q->failed |= RS_MAG_GATE_SHAPE;
     free(use);
     free(mask);
@@ -369,7 +374,7 @@ bool rs_mag_calibrate_streams(const double (*m)[3], size_t n, const double (*acc
   if (streams)
     accel = accel ? accel : af; /* for the notes below: there is accelerometer data */
   size_t nc = streams ? na : n;
-  double (*cal)[3] = accel ? malloc(nc * sizeof *cal) : NULL;
+  double(*cal)[3] = accel ? malloc(nc * sizeof *cal) : NULL;
   if (cal) {
     for (size_t i = 0; i < nc; i++)
       calibrated(&f, streams ? am[i] : m[i], cal[i]);
@@ -392,32 +397,36 @@ bool rs_mag_calibrate_streams(const double (*m)[3], size_t n, const double (*acc
   const char *shape = method_shape(o.method);
   if (q->condition > o.max_condition) {
     q->failed |= RS_MAG_GATE_CONDITION;
-    rs_calib_text_add(why, "the fit is poorly determined (condition number %.3g, at most %.3g): "
-                           "turn the rig about other axes so the readings cover every direction",
+    rs_calib_text_add(why,
+                      "the fit is poorly determined (condition number %.3g, at most %.3g): "
+                      "turn the rig about other axes so the readings cover every direction",
                       q->condition, o.max_condition);
   }
   if (q->coverage_pct < o.min_coverage_pct) {
     char hint[200];
     rs_mag_gap_hint(&grid, q->region_count, hint, sizeof hint);
     q->failed |= RS_MAG_GATE_COVERAGE;
-    rs_calib_text_add(why, "coverage is %.0f %% (at least %.0f %% needed): cover the missing "
-                           "directions by pointing each of these sides of the rig along the "
-                           "Earth's field (towards magnetic north and steeply downwards in the "
-                           "northern hemisphere): %s",
+    rs_calib_text_add(why,
+                      "coverage is %.0f %% (at least %.0f %% needed): cover the missing "
+                      "directions by pointing each of these sides of the rig along the "
+                      "Earth's field (towards magnetic north and steeply downwards in the "
+                      "northern hemisphere): %s",
                       q->coverage_pct, o.min_coverage_pct, hint);
   }
   if (q->residual_rms_pct > o.max_residual_pct) {
     q->failed |= RS_MAG_GATE_RESIDUAL;
     if (o.method == RS_MAG_ELLIPSOID)
-      rs_calib_text_add(why, "the readings fit the %s poorly (residual %.2f %% of the field, "
-                             "at most %.2f %%): the field changed while calibrating; move away "
-                             "from metal, magnets, motors and wires carrying current, and start "
-                             "again",
+      rs_calib_text_add(why,
+                        "the readings fit the %s poorly (residual %.2f %% of the field, "
+                        "at most %.2f %%): the field changed while calibrating; move away "
+                        "from metal, magnets, motors and wires carrying current, and start "
+                        "again",
                         shape, q->residual_rms_pct, o.max_residual_pct);
     else
-      rs_calib_text_add(why, "the readings fit the %s poorly (residual %.2f %% of the field, "
-                             "at most %.2f %%): this method cannot model the distortion; use "
-                             "the ellipsoid method",
+      rs_calib_text_add(why,
+                        "the readings fit the %s poorly (residual %.2f %% of the field, "
+                        "at most %.2f %%): this method cannot model the distortion; use "
+                        "the ellipsoid method",
                         shape, q->residual_rms_pct, o.max_residual_pct);
   }
   q->earth_field_uT = o.earth_field_uT;
@@ -428,19 +437,21 @@ bool rs_mag_calibrate_streams(const double (*m)[3], size_t n, const double (*acc
     if (fabs(q->field_error_pct) > o.earth_field_tolerance_pct) {
       q->failed |= RS_MAG_GATE_EARTH_FIELD;
       if (q->field_error_pct > 0)
-        rs_calib_text_add(why, "the fit's field is %.1f %% above the Earth's here (%.1f "
-                               "\xC2\xB5T against %.1f \xC2\xB5T by the World Magnetic Model; "
-                               "at most %.0f %%): something magnetic near the rig adds to it, or "
-                               "the sensor's gain or range setting is off; move away from steel "
-                               "and magnets, check the magnetometer's gain, and calibrate again",
+        rs_calib_text_add(why,
+                          "the fit's field is %.1f %% above the Earth's here (%.1f "
+                          "\xC2\xB5T against %.1f \xC2\xB5T by the World Magnetic Model; "
+                          "at most %.0f %%): something magnetic near the rig adds to it, or "
+                          "the sensor's gain or range setting is off; move away from steel "
+                          "and magnets, check the magnetometer's gain, and calibrate again",
                           q->field_error_pct, q->field_strength_uT, o.earth_field_uT,
                           o.earth_field_tolerance_pct);
       else
-        rs_calib_text_add(why, "the fit's field is %.1f %% below the Earth's here (%.1f "
-                               "\xC2\xB5T against %.1f \xC2\xB5T by the World Magnetic Model; "
-                               "at most %.0f %%): steel around the rig shields it (a car, a steel "
-                               "desk, reinforced concrete), or the sensor's gain or range setting "
-                               "is off; move away from steel, check the gain, and calibrate again",
+        rs_calib_text_add(why,
+                          "the fit's field is %.1f %% below the Earth's here (%.1f "
+                          "\xC2\xB5T against %.1f \xC2\xB5T by the World Magnetic Model; "
+                          "at most %.0f %%): steel around the rig shields it (a car, a steel "
+                          "desk, reinforced concrete), or the sensor's gain or range setting "
+                          "is off; move away from steel, check the gain, and calibrate again",
                           -q->field_error_pct, q->field_strength_uT, o.earth_field_uT,
                           o.earth_field_tolerance_pct);
     }
@@ -449,36 +460,40 @@ bool rs_mag_calibrate_streams(const double (*m)[3], size_t n, const double (*acc
     q->dip_error_deg = q->inclination_deg - o.earth_inclination_deg;
     if (fabs(q->dip_error_deg) > o.earth_dip_tolerance_deg) {
       q->failed |= RS_MAG_GATE_EARTH_DIP;
-      rs_calib_text_add(why, "the dip between the calibrated field and gravity is %.1f\xC2\xB0, "
-                             "the Earth's here is %.1f\xC2\xB0 (the World Magnetic Model; at "
-                             "most %.0f\xC2\xB0 apart): a local disturbance bends the field "
-                             "(steel or a magnet nearby: move away from it), or the "
-                             "accelerometer is not calibrated (calibrate it first, six faces)",
+      rs_calib_text_add(why,
+                        "the dip between the calibrated field and gravity is %.1f\xC2\xB0, "
+                        "the Earth's here is %.1f\xC2\xB0 (the World Magnetic Model; at "
+                        "most %.0f\xC2\xB0 apart): a local disturbance bends the field "
+                        "(steel or a magnet nearby: move away from it), or the "
+                        "accelerometer is not calibrated (calibrate it first, six faces)",
                         q->inclination_deg, o.earth_inclination_deg, o.earth_dip_tolerance_deg);
     }
   }
   if (isfinite(q->inclination_std_deg) && q->inclination_std_deg > o.max_dip_spread_deg)
-    rs_calib_text_add(&out->notes, "the dip changes by %.1f\xC2\xB0 (standard deviation, more "
-                                   "than %.1f\xC2\xB0) as the rig turns, where one place has "
-                                   "one dip: the rig accelerated (turn it slowly, pausing), the "
-                                   "accelerometer is not calibrated, or the field is disturbed; "
-                                   "tilted headings may be off by as much",
+    rs_calib_text_add(&out->notes,
+                      "the dip changes by %.1f\xC2\xB0 (standard deviation, more "
+                      "than %.1f\xC2\xB0) as the rig turns, where one place has "
+                      "one dip: the rig accelerated (turn it slowly, pausing), the "
+                      "accelerometer is not calibrated, or the field is disturbed; "
+                      "tilted headings may be off by as much",
                       q->inclination_std_deg, o.max_dip_spread_deg);
   if (earth && isfinite(q->field_strength_uT)) {
     /* the model's field replaces the plausibility range */
   } else if (isfinite(q->field_strength_uT)) {
     if (q->field_strength_uT > o.field_max_uT) {
       q->failed |= RS_MAG_GATE_FIELD_HIGH;
-      rs_calib_text_add(why, "the field is %.1f \xC2\xB5T, too strong for the Earth's (about "
-                             "22 to 67 \xC2\xB5T): something magnetic nearby adds to it; move "
-                             "away from metal and magnets (or check the unit of the readings)",
+      rs_calib_text_add(why,
+                        "the field is %.1f \xC2\xB5T, too strong for the Earth's (about "
+                        "22 to 67 \xC2\xB5T): something magnetic nearby adds to it; move "
+                        "away from metal and magnets (or check the unit of the readings)",
                         q->field_strength_uT);
     } else if (q->field_strength_uT < o.field_min_uT) {
       q->failed |= RS_MAG_GATE_FIELD_LOW;
-      rs_calib_text_add(why, "the field is %.1f \xC2\xB5T, too weak for the Earth's (about 22 "
-                             "to 67 \xC2\xB5T): steel around the rig shields it (a car, a steel "
-                             "desk, reinforced concrete); move away from metal (or check the "
-                             "unit of the readings)",
+      rs_calib_text_add(why,
+                        "the field is %.1f \xC2\xB5T, too weak for the Earth's (about 22 "
+                        "to 67 \xC2\xB5T): steel around the rig shields it (a car, a steel "
+                        "desk, reinforced concrete); move away from metal (or check the "
+                        "unit of the readings)",
                         q->field_strength_uT);
     }
   } else {
@@ -488,9 +503,10 @@ bool rs_mag_calibrate_streams(const double (*m)[3], size_t n, const double (*acc
   if (q->wobble_pct > o.max_wobble_pct) {
     q->failed |= RS_MAG_GATE_WOBBLE;
     if (isfinite(q->wobble_pct))
-      rs_calib_text_add(why, "the centre of the fit is not pinned down (it moves by %.2f %% of "
-                             "the field between parts of the data, at most %.2f %%): collect "
-                             "more readings spread over all directions, turning slowly",
+      rs_calib_text_add(why,
+                        "the centre of the fit is not pinned down (it moves by %.2f %% of "
+                        "the field between parts of the data, at most %.2f %%): collect "
+                        "more readings spread over all directions, turning slowly",
                         q->wobble_pct, o.max_wobble_pct);
     else
       rs_calib_text_add(why, "the centre of the fit is not pinned down (parts of the data do "
@@ -499,33 +515,37 @@ bool rs_mag_calibrate_streams(const double (*m)[3], size_t n, const double (*acc
   }
   if (q->axis_ratio > o.max_axis_ratio) {
     q->failed |= RS_MAG_GATE_AXIS_RATIO;
-    rs_calib_text_add(why, "the distortion is implausibly strong (the readings' %s is %.2f "
-                           "times longer one way than another, at most %.2f): mount the "
-                           "magnetometer further from steel parts, or check the data",
+    rs_calib_text_add(why,
+                      "the distortion is implausibly strong (the readings' %s is %.2f "
+                      "times longer one way than another, at most %.2f): mount the "
+                      "magnetometer further from steel parts, or check the data",
                       shape, q->axis_ratio, o.max_axis_ratio);
   }
   double out_pct = 100.0 * (double)q->outliers / (double)n;
   if (out_pct > o.max_outlier_pct) {
     q->failed |= RS_MAG_GATE_OUTLIERS;
-    rs_calib_text_add(why, "%.1f %% of the readings do not fit (at most %.1f %%): the field "
-                           "changed during the calibration (steel or a magnet moved nearby, or "
-                           "a motor or current was switched on); keep the surroundings still "
-                           "and start again",
+    rs_calib_text_add(why,
+                      "%.1f %% of the readings do not fit (at most %.1f %%): the field "
+                      "changed during the calibration (steel or a magnet moved nearby, or "
+                      "a motor or current was switched on); keep the surroundings still "
+                      "and start again",
                       out_pct, o.max_outlier_pct);
   }
   if (accel && o.align) {
     const rs_mag_alignment *al = &q->alignment;
     switch (al->status) {
     case RS_ALIGN_OK:
-      rs_calib_text_add(&out->notes, "the magnetometer's axes are turned by %.2f\xC2\xB0 onto "
-                                     "the accelerometer's: the dip's spread over %zu readings "
-                                     "at rest went from %.2f\xC2\xB0 to %.2f\xC2\xB0",
+      rs_calib_text_add(&out->notes,
+                        "the magnetometer's axes are turned by %.2f\xC2\xB0 onto "
+                        "the accelerometer's: the dip's spread over %zu readings "
+                        "at rest went from %.2f\xC2\xB0 to %.2f\xC2\xB0",
                         al->angle_deg, al->used, al->before.std_deg, al->after.std_deg);
       break;
     case RS_ALIGN_TOO_FEW:
-      rs_calib_text_add(&out->notes, "no magnetometer-to-accelerometer alignment: only %zu "
-                                     "readings at rest (at least %zu); pause now and then "
-                                     "while turning the rig",
+      rs_calib_text_add(&out->notes,
+                        "no magnetometer-to-accelerometer alignment: only %zu "
+                        "readings at rest (at least %zu); pause now and then "
+                        "while turning the rig",
                         al->used, o.align_options.min_readings);
       break;
     case RS_ALIGN_UNDETERMINED:
@@ -534,16 +554,17 @@ bool rs_mag_calibrate_streams(const double (*m)[3], size_t n, const double (*acc
                                      "orientations (nose up and down, on each side)");
       break;
     case RS_ALIGN_TOO_LARGE:
-      rs_calib_text_add(&out->notes, "the magnetometer's and the accelerometer's axes differ "
-                                     "by %.1f\xC2\xB0, more than a board's mounting: not "
-                                     "applied; check the axis mappings of both sensors",
+      rs_calib_text_add(&out->notes,
+                        "the magnetometer's and the accelerometer's axes differ "
+                        "by %.1f\xC2\xB0, more than a board's mounting: not "
+                        "applied; check the axis mappings of both sensors",
                         al->angle_deg);
       break;
     }
   }
   if (q->outliers)
-    rs_calib_text_add(&out->notes, "%zu of %zu readings did not fit and were left out",
-                      q->outliers, n);
+    rs_calib_text_add(&out->notes, "%zu of %zu readings did not fit and were left out", q->outliers,
+                      n);
   q->accepted = q->failed == 0;
   fill_calib(out, &o, &f, q);
   out->accepted = q->accepted;

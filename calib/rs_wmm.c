@@ -91,8 +91,9 @@ bool rs_wmm_parse(const char *text, size_t len, rs_wmm_model *m, char *err, size
       /* "    2025.0            WMM-2025     11/13/2024" */
       if (k < 2 || rs_num_parse(f[0], fl[0], &m->epoch) != RS_NUM_OK || m->epoch < 1900 ||
           m->epoch > 2200)
-        return fail(err, el, "line %d: expected the header \"epoch name date\" (e.g. "
-                             "\"2025.0 WMM-2025 11/13/2024\"): is this a WMM coefficient file?",
+        return fail(err, el,
+                    "line %d: expected the header \"epoch name date\" (e.g. "
+                    "\"2025.0 WMM-2025 11/13/2024\"): is this a WMM coefficient file?",
                     line);
       snprintf(m->name, sizeof m->name, "%.*s", (int)(fl[1] < 31 ? fl[1] : 31), f[1]);
       m->valid_from = m->epoch;
@@ -101,8 +102,10 @@ bool rs_wmm_parse(const char *text, size_t len, rs_wmm_model *m, char *err, size
       continue;
     }
     if (k != 6)
-      return fail(err, el, "line %d: expected six numbers \"n m g h gdot hdot\", found %d "
-                           "field%s", line, k, k == 1 ? "" : "s");
+      return fail(err, el,
+                  "line %d: expected six numbers \"n m g h gdot hdot\", found %d "
+                  "field%s",
+                  line, k, k == 1 ? "" : "s");
     double v[6];
     for (int i = 0; i < 6; i++)
       if (rs_num_parse(f[i], fl[i], &v[i]) != RS_NUM_OK)
@@ -110,11 +113,11 @@ bool rs_wmm_parse(const char *text, size_t len, rs_wmm_model *m, char *err, size
                     (int)(fl[i] < 40 ? fl[i] : 40), f[i]);
     int dn = (int)v[0], dm = (int)v[1];
     if (v[0] != dn || v[1] != dm || dn < 1 || dn > RS_WMM_MAX_DEGREE || dm < 0 || dm > dn)
-      return fail(err, el, "line %d: degree %g and order %g are not 1 <= m <= n <= %d", line,
-                  v[0], v[1], RS_WMM_MAX_DEGREE);
+      return fail(err, el, "line %d: degree %g and order %g are not 1 <= m <= n <= %d", line, v[0],
+                  v[1], RS_WMM_MAX_DEGREE);
     if (seen[dn][dm])
-      return fail(err, el, "line %d: the coefficients of degree %d order %d come twice", line,
-                  dn, dm);
+      return fail(err, el, "line %d: the coefficients of degree %d order %d come twice", line, dn,
+                  dm);
     seen[dn][dm] = true;
     m->g[dn][dm] = v[2];
     m->h[dn][dm] = v[3];
@@ -139,7 +142,8 @@ bool rs_wmm_parse(const char *text, size_t len, rs_wmm_model *m, char *err, size
  * the Gauss-normalised recursions (which need no square roots per term)
  * and the factors that turn one normalisation into the other.
  */
-static void legendre(int nmax, double ct, double st, double p[RS_WMM_MAX_DEGREE + 1][RS_WMM_MAX_DEGREE + 1],
+static void legendre(int nmax, double ct, double st,
+                     double p[RS_WMM_MAX_DEGREE + 1][RS_WMM_MAX_DEGREE + 1],
                      double dp[RS_WMM_MAX_DEGREE + 1][RS_WMM_MAX_DEGREE + 1]) {
   p[0][0] = 1;
   dp[0][0] = 0;
@@ -149,9 +153,9 @@ static void legendre(int nmax, double ct, double st, double p[RS_WMM_MAX_DEGREE 
         p[n][m] = st * p[n - 1][m - 1];
         dp[n][m] = st * dp[n - 1][m - 1] + ct * p[n - 1][m - 1];
       } else {
-        double k = n > 1 ? ((double)((n - 1) * (n - 1) - m * m)) /
-                               ((double)((2 * n - 1) * (2 * n - 3)))
-                         : 0;
+        double k =
+            n > 1 ? ((double)((n - 1) * (n - 1) - m * m)) / ((double)((2 * n - 1) * (2 * n - 3)))
+                  : 0;
         double p2 = n > 1 && m <= n - 2 ? p[n - 2][m] : 0;
         double dp2 = n > 1 && m <= n - 2 ? dp[n - 2][m] : 0;
         p[n][m] = ct * p[n - 1][m] - k * p2;
@@ -296,19 +300,23 @@ void rs_wmm_flags_text(const rs_wmm_model *m, const rs_wmm_field *f, char *out, 
   if (cap)
     out[0] = '\0';
   if (f->flags & RS_WMM_DATE_OUTSIDE)
-    add(out, cap, &o, "the date (%.2f) is outside %s's validity (%.1f to %.1f): the field is "
-                      "extrapolated and may be off by more than the model's error; use the "
-                      "model for that date",
+    add(out, cap, &o,
+        "the date (%.2f) is outside %s's validity (%.1f to %.1f): the field is "
+        "extrapolated and may be off by more than the model's error; use the "
+        "model for that date",
         f->decimal_year, m->name, m->valid_from, m->valid_to);
   if (f->flags & RS_WMM_HEIGHT_OUTSIDE)
-    add(out, cap, &o, "the height is outside the model's range (1 km below to 850 km above "
-                      "the ellipsoid)");
+    add(out, cap, &o,
+        "the height is outside the model's range (1 km below to 850 km above "
+        "the ellipsoid)");
   if (f->flags & RS_WMM_BLACKOUT)
-    add(out, cap, &o, "the horizontal field here is below 2000 nT (near the magnetic pole): a "
-                      "compass heading is meaningless");
+    add(out, cap, &o,
+        "the horizontal field here is below 2000 nT (near the magnetic pole): a "
+        "compass heading is meaningless");
   else if (f->flags & RS_WMM_NEAR_POLE)
-    add(out, cap, &o, "the horizontal field here is below 6000 nT (near the magnetic pole): "
-                      "the declination is unreliable");
+    add(out, cap, &o,
+        "the horizontal field here is below 6000 nT (near the magnetic pole): "
+        "the declination is unreliable");
 }
 
 /* one number between blanks: the n bytes at s */

@@ -25,10 +25,10 @@
 #define RS_WMM_MAX_DEGREE 12
 
 typedef struct {
-  char name[32];         /* "WMM-2025" */
-  double epoch;          /* decimal year, 2025.0 */
+  char name[32];               /* "WMM-2025" */
+  double epoch;                /* decimal year, 2025.0 */
   double valid_from, valid_to; /* epoch .. epoch + 5 */
-  int degree;            /* highest degree in the file (12) */
+  int degree;                  /* highest degree in the file (12) */
   /* [n][m], n = 1..degree, m = 0..n; nT and nT/year */
   double g[RS_WMM_MAX_DEGREE + 1][RS_WMM_MAX_DEGREE + 1];
   double h[RS_WMM_MAX_DEGREE + 1][RS_WMM_MAX_DEGREE + 1];

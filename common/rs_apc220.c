@@ -4,7 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
-static const uint32_t air_rates[] = {2400, 4800, 9600, 19200};     /* codes 1..4 */
+static const uint32_t air_rates[] = {2400, 4800, 9600, 19200};                      /* codes 1..4 */
 static const uint32_t uart_rates[] = {1200, 2400, 4800, 9600, 19200, 38400, 57600}; /* 0..6 */
 static const char *const parity_names[] = {"none", "even", "odd"};
 
@@ -66,8 +66,7 @@ const char *rs_apc220_check(const rs_apc220_settings *s, char *why, size_t cap) 
   return why;
 }
 
-static size_t format_values(const char *head, const rs_apc220_settings *s, char *out,
-                            size_t cap) {
+static size_t format_values(const char *head, const rs_apc220_settings *s, char *out, size_t cap) {
   int n = snprintf(out, cap, "%s %lu %d %u %d %u\r\n", head, (unsigned long)s->freq_khz,
                    rs_apc220_air_code(s->air_bps), (unsigned)s->power,
                    rs_apc220_uart_code(s->uart_baud), (unsigned)s->parity);
@@ -152,7 +151,6 @@ size_t rs_apc220_describe(const rs_apc220_settings *s, char *out, size_t cap) {
   const char *par = rs_apc220_parity_name(s->parity);
   int n = snprintf(out, cap, "%lu kHz, air %lu bps, power %u of 9%s, UART %lu baud, parity %s",
                    (unsigned long)s->freq_khz, (unsigned long)s->air_bps, (unsigned)s->power,
-                   s->power == 9 ? " (20 mW)" : "", (unsigned long)s->uart_baud,
-                   par ? par : "?");
+                   s->power == 9 ? " (20 mW)" : "", (unsigned long)s->uart_baud, par ? par : "?");
   return n > 0 && (size_t)n < cap ? (size_t)n : 0;
 }

@@ -22,8 +22,11 @@
 #define RS_APC220_CONFIG_BAUD 9600u /* the configuration link, always */
 #define RS_APC220_LINE_MAX 64u      /* longer than any command or answer */
 
-typedef enum { RS_APC220_PARITY_NONE = 0, RS_APC220_PARITY_EVEN = 1, RS_APC220_PARITY_ODD = 2 }
-    rs_apc220_parity;
+typedef enum {
+  RS_APC220_PARITY_NONE = 0,
+  RS_APC220_PARITY_EVEN = 1,
+  RS_APC220_PARITY_ODD = 2
+} rs_apc220_parity;
 
 typedef struct {
   uint32_t freq_khz;
@@ -40,9 +43,9 @@ void rs_apc220_default(rs_apc220_settings *s);
 /* Codes <-> rates; -1 for a rate the module does not have. */
 int rs_apc220_air_code(uint32_t air_bps);
 int rs_apc220_uart_code(uint32_t baud);
-uint32_t rs_apc220_air_bps(int code);   /* 0 for a bad code */
-uint32_t rs_apc220_uart_baud(int code); /* 0 for a bad code */
-const char *rs_apc220_parity_name(int parity); /* "none", "even", "odd", NULL */
+uint32_t rs_apc220_air_bps(int code);             /* 0 for a bad code */
+uint32_t rs_apc220_uart_baud(int code);           /* 0 for a bad code */
+const char *rs_apc220_parity_name(int parity);    /* "none", "even", "odd", NULL */
 int rs_apc220_parity_from_name(const char *name); /* -1 if none of them */
 /* NULL when s is a setting the module takes, else what is wrong (with the
  * allowed range), e.g. "power 12 is out of range: 0 to 9". */

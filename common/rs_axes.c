@@ -10,8 +10,10 @@ void rs_axes_default(rs_axes *a) { *a = (rs_axes){{0, 1, 2}, {1, -1, -1}}; }
 
 static void say(char *err, size_t errlen, const char *spec, const char *what) {
   if (err && errlen)
-    snprintf(err, errlen, "bad axis mapping '%.40s': %s (write three of x, y, z with signs, "
-                          "such as x,-y,-z)", spec, what);
+    snprintf(err, errlen,
+             "bad axis mapping '%.40s': %s (write three of x, y, z with signs, "
+             "such as x,-y,-z)",
+             spec, what);
 }
 
 int rs_axes_parse(const char *spec, rs_axes *a) { return rs_axes_parse_msg(spec, a, NULL, 0); }
@@ -33,7 +35,10 @@ int rs_axes_parse_msg(const char *spec, rs_axes *out, char *err, size_t errlen) 
         p++;
     }
     char c = *p;
-    int axis = (c == 'x' || c == 'X') ? 0 : (c == 'y' || c == 'Y') ? 1 : (c == 'z' || c == 'Z') ? 2 : -1;
+    int axis = (c == 'x' || c == 'X')   ? 0
+               : (c == 'y' || c == 'Y') ? 1
+               : (c == 'z' || c == 'Z') ? 2
+                                        : -1;
     if (axis < 0) {
       char what[64];
       if (c == '\0' || c == ',')

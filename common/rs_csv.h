@@ -43,9 +43,9 @@ enum {
 };
 
 typedef struct {
-  const char *name;   /* header name, matched exactly (after trimming); may list
-                         alternatives: "ax|ax_m_s2" matches either */
-  unsigned flags;     /* RS_CSV_* */
+  const char *name; /* header name, matched exactly (after trimming); may list
+                       alternatives: "ax|ax_m_s2" matches either */
+  unsigned flags;   /* RS_CSV_* */
 } rs_csv_column;
 
 typedef struct {
@@ -60,8 +60,8 @@ typedef struct rs_csv_reader rs_csv_reader;
  * wanted columns. Returns NULL and fills err (if not NULL) on failure:
  * empty input, a missing required column, a column named twice, a read
  * error, out of memory. cols must stay valid while the reader is used. */
-rs_csv_reader *rs_csv_open(rs_csv_read_fn read, void *ctx, const rs_csv_column *cols,
-                           size_t ncols, rs_csv_error *err);
+rs_csv_reader *rs_csv_open(rs_csv_read_fn read, void *ctx, const rs_csv_column *cols, size_t ncols,
+                           rs_csv_error *err);
 /* The same over text in memory (which must stay valid while reading). */
 rs_csv_reader *rs_csv_open_text(const char *text, size_t len, const rs_csv_column *cols,
                                 size_t ncols, rs_csv_error *err);
@@ -87,9 +87,9 @@ const char *rs_csv_header_name(const rs_csv_reader *r, size_t k);
 /* A whole table: rows of ncols numbers, row-major. */
 typedef struct {
   size_t nrows, ncols;
-  double *v;             /* v[row * ncols + col] */
-  unsigned long *line;   /* input line of each row */
-  bool *present;         /* present[col]: the column was in the header */
+  double *v;           /* v[row * ncols + col] */
+  unsigned long *line; /* input line of each row */
+  bool *present;       /* present[col]: the column was in the header */
 } rs_csv_table;
 
 /* Read every row. Returns false with err filled on the first bad line; the
@@ -108,8 +108,8 @@ static inline double rs_csv_at(const rs_csv_table *t, size_t row, size_t col) {
 
 typedef struct {
   rs_strbuf *out;
-  int digits;    /* significant digits for numbers: 9 unless changed */
-  size_t field;  /* fields written in the current row */
+  int digits;   /* significant digits for numbers: 9 unless changed */
+  size_t field; /* fields written in the current row */
 } rs_csv_writer;
 
 void rs_csv_writer_init(rs_csv_writer *w, rs_strbuf *out);

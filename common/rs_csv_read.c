@@ -205,8 +205,8 @@ static bool split(rs_csv_reader *r, rs_csv_error *err) {
       i++;
       for (;;) {
         if (i >= n) {
-          set_error(r, err, r->lineno, NULL,
-                    "field %zu has an opening quote but no closing quote", r->nf);
+          set_error(r, err, r->lineno, NULL, "field %zu has an opening quote but no closing quote",
+                    r->nf);
           return false;
         }
         if (s[i] == '"') {
@@ -223,8 +223,7 @@ static bool split(rs_csv_reader *r, rs_csv_error *err) {
       while (i < n && is_blank(s[i]))
         i++;
       if (i < n && s[i] != ',') {
-        set_error(r, err, r->lineno, NULL,
-                  "field %zu has text after its closing quote", r->nf);
+        set_error(r, err, r->lineno, NULL, "field %zu has text after its closing quote", r->nf);
         return false;
       }
     } else {
@@ -254,7 +253,6 @@ static void free_header(rs_csv_reader *r) {
   r->header = NULL;
   r->nheader = 0;
 }
-
 
 /* A wanted name may list alternatives, "ax|ax_m_s2": any one matches. */
 static bool name_matches(const char *want, const char *have) {
@@ -361,8 +359,8 @@ static rs_csv_reader *open_common(rs_csv_reader *r, const rs_csv_column *cols, s
   return r;
 }
 
-rs_csv_reader *rs_csv_open(rs_csv_read_fn read, void *ctx, const rs_csv_column *cols,
-                           size_t ncols, rs_csv_error *err) {
+rs_csv_reader *rs_csv_open(rs_csv_read_fn read, void *ctx, const rs_csv_column *cols, size_t ncols,
+                           rs_csv_error *err) {
   rs_csv_reader *r = calloc(1, sizeof *r);
   if (!r) {
     set_error(NULL, err, 0, NULL, "out of memory");
@@ -428,8 +426,8 @@ int rs_csv_next(rs_csv_reader *r, double *values, rs_csv_error *err) {
                 "it are missing",
                 r->nf, r->nheader);
     else
-      set_error(r, err, r->lineno, NULL, "the row has %zu fields but the header has %zu",
-                r->nf, r->nheader);
+      set_error(r, err, r->lineno, NULL, "the row has %zu fields but the header has %zu", r->nf,
+                r->nheader);
     return -1;
   }
   for (size_t i = 0; i < r->ncols; i++) {
@@ -446,7 +444,8 @@ int rs_csv_next(rs_csv_reader *r, double *values, rs_csv_error *err) {
     char q[48];
     shown(q, f);
     if (st == RS_NUM_EMPTY)
-      set_error(r, err, r->lineno, r->header[r->index[i]], "the field is empty; a number is needed");
+      set_error(r, err, r->lineno, r->header[r->index[i]],
+                "the field is empty; a number is needed");
     else if (st == RS_NUM_RANGE)
       set_error(r, err, r->lineno, r->header[r->index[i]], "%s is too large for a number", q);
     else

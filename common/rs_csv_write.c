@@ -21,8 +21,8 @@ static void sep(rs_csv_writer *w) {
 void rs_csv_write_text(rs_csv_writer *w, const char *s) {
   sep(w);
   size_t n = strlen(s);
-  bool quote = n && (s[0] == ' ' || s[0] == '\t' || s[n - 1] == ' ' || s[n - 1] == '\t' ||
-                     s[0] == '#');
+  bool quote =
+      n && (s[0] == ' ' || s[0] == '\t' || s[n - 1] == ' ' || s[n - 1] == '\t' || s[0] == '#');
   quote = quote || strpbrk(s, ",\"\r\n") != NULL;
   if (!quote) {
     rs_strbuf_append(w->out, s, n);

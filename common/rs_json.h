@@ -29,7 +29,7 @@
 
 typedef struct {
   rs_strbuf *out;
-  bool pretty;   /* newlines and two-space indents */
+  bool pretty; /* newlines and two-space indents */
   int depth;
   /* per open container: 'o' object, 'a' array; whether it has members; whether
    * it is printed on one line; whether a key is waiting for its value */
@@ -37,8 +37,8 @@ typedef struct {
   bool has_items[RS_JSON_MAX_DEPTH];
   bool inline_[RS_JSON_MAX_DEPTH];
   bool after_key;
-  bool done;     /* the top-level value is complete */
-  bool misuse;   /* a call out of order (value without key, unbalanced end...) */
+  bool done;   /* the top-level value is complete */
+  bool misuse; /* a call out of order (value without key, unbalanced end...) */
 } rs_json_writer;
 
 void rs_json_writer_init(rs_json_writer *w, rs_strbuf *out, bool pretty);

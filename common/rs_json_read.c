@@ -62,8 +62,7 @@ static void fail_at(parser *ps, const char *at, const char *fmt, ...) {
 }
 
 static void skip_ws(parser *ps) {
-  while (ps->p < ps->end &&
-         (*ps->p == ' ' || *ps->p == '\t' || *ps->p == '\n' || *ps->p == '\r'))
+  while (ps->p < ps->end && (*ps->p == ' ' || *ps->p == '\t' || *ps->p == '\n' || *ps->p == '\r'))
     ps->p++;
 }
 
@@ -222,9 +221,7 @@ static bool parse_string_into(parser *ps, rs_strbuf *b) {
         put_utf8(b, cp);
         break;
       }
-      default:
-        fail_at(ps, esc, "unknown escape '\\%c' in a string", e);
-        return false;
+      default: fail_at(ps, esc, "unknown escape '\\%c' in a string", e); return false;
       }
       continue;
     }
@@ -484,8 +481,8 @@ static rs_json *parse_value(parser *ps) {
 }
 
 rs_json *rs_json_parse(const char *text, size_t len, rs_json_error *err) {
-  parser ps = {text ? text : "", text ? text : "", (text ? text : "") + (text ? len : 0), 0,
-               false, err};
+  parser ps = {
+      text ? text : "", text ? text : "", (text ? text : "") + (text ? len : 0), 0, false, err};
   if (err)
     memset(err, 0, sizeof *err);
   rs_json *v = parse_value(&ps);

@@ -87,8 +87,8 @@ static void put_escaped(rs_strbuf *b, const char *s) {
         unsigned cp = ((c & 0x0Fu) << 12) | ((p[1] & 0x3Fu) << 6) | (p[2] & 0x3Fu);
         ok = cp >= 0x800 && (cp < 0xD800 || cp > 0xDFFF);
       } else if (ok && n == 4) {
-        unsigned cp = ((c & 0x07u) << 18) | ((p[1] & 0x3Fu) << 12) | ((p[2] & 0x3Fu) << 6) |
-                      (p[3] & 0x3Fu);
+        unsigned cp =
+            ((c & 0x07u) << 18) | ((p[1] & 0x3Fu) << 12) | ((p[2] & 0x3Fu) << 6) | (p[3] & 0x3Fu);
         ok = cp >= 0x10000 && cp <= 0x10FFFF;
       }
       if (ok) {

@@ -87,14 +87,10 @@ rs_num_status rs_num_parse(const char *s, size_t n, double *out) {
 
 const char *rs_num_status_phrase(rs_num_status st) {
   switch (st) {
-  case RS_NUM_OK:
-    return "is a number";
-  case RS_NUM_EMPTY:
-    return "is empty";
-  case RS_NUM_SYNTAX:
-    return "is not a number";
-  case RS_NUM_RANGE:
-    return "is out of range";
+  case RS_NUM_OK: return "is a number";
+  case RS_NUM_EMPTY: return "is empty";
+  case RS_NUM_SYNTAX: return "is not a number";
+  case RS_NUM_RANGE: return "is out of range";
   }
   return "is not a number";
 }

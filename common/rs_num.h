@@ -12,9 +12,9 @@
 
 typedef enum {
   RS_NUM_OK = 0,
-  RS_NUM_EMPTY,     /* nothing but blanks */
-  RS_NUM_SYNTAX,    /* not a decimal number (includes "nan", "inf", hex) */
-  RS_NUM_RANGE      /* too large for a double */
+  RS_NUM_EMPTY,  /* nothing but blanks */
+  RS_NUM_SYNTAX, /* not a decimal number (includes "nan", "inf", hex) */
+  RS_NUM_RANGE   /* too large for a double */
 } rs_num_status;
 
 /* Parse exactly the n bytes at s (no surrounding blanks allowed) as a

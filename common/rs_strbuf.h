@@ -19,7 +19,8 @@ typedef struct {
   bool failed; /* an allocation failed: contents are incomplete */
 } rs_strbuf;
 
-#define RS_STRBUF_INIT {NULL, 0, 0, false}
+#define RS_STRBUF_INIT                                                                             \
+  { NULL, 0, 0, false }
 
 /* Append n bytes (may contain NULs). */
 void rs_strbuf_append(rs_strbuf *b, const char *s, size_t n);
@@ -28,8 +29,7 @@ void rs_strbuf_puts(rs_strbuf *b, const char *s);
 void rs_strbuf_putc(rs_strbuf *b, char c);
 /* Append printf-formatted text. Numbers go through the current C locale:
  * use rs_num_format() for numbers that must read back anywhere. */
-void rs_strbuf_printf(rs_strbuf *b, const char *fmt, ...)
-    __attribute__((format(printf, 2, 3)));
+void rs_strbuf_printf(rs_strbuf *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
 /* The text so far ("" when empty); valid until the next append. */
 const char *rs_strbuf_str(const rs_strbuf *b);

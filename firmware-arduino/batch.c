@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "batch.h"
 
-void mag_batch_init(mag_batch *b, uint8_t period_ms, uint8_t k, uint8_t chip,
-                    uint8_t gain, uint8_t rate) {
+void mag_batch_init(mag_batch *b, uint8_t period_ms, uint8_t k, uint8_t chip, uint8_t gain,
+                    uint8_t rate) {
   b->m.period_ms = period_ms;
   b->m.chip = chip;
   b->m.gain = gain;
@@ -36,8 +36,8 @@ void range_batch_clear(range_batch *b) {
   b->r.flags = 0;
 }
 
-uint8_t range_batch_add(range_batch *b, uint32_t t_us, uint16_t echo_us,
-                        int16_t temp_cC, uint8_t measured) {
+uint8_t range_batch_add(range_batch *b, uint32_t t_us, uint16_t echo_us, int16_t temp_cC,
+                        uint8_t measured) {
   if (b->r.count == 0)
     b->r.t_us = t_us;
   b->r.echo_us[b->r.count++] = echo_us;

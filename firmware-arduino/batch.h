@@ -21,8 +21,8 @@ typedef struct {
   uint8_t k;
 } range_batch;
 
-void mag_batch_init(mag_batch *b, uint8_t period_ms, uint8_t k, uint8_t chip,
-                    uint8_t gain, uint8_t rate);
+void mag_batch_init(mag_batch *b, uint8_t period_ms, uint8_t k, uint8_t chip, uint8_t gain,
+                    uint8_t rate);
 /* Add a sample (chip axes X, Y, Z) taken at t_us; the caller sets
  * b->m.overflow when the part flagged one (mag_parse). Returns 1 when the
  * frame is full: send it, then mag_batch_clear. */
@@ -33,8 +33,8 @@ void range_batch_init(range_batch *b, uint8_t period_ms, uint8_t k);
 /* Add an echo (RS_RANGE_NO_ECHO / RS_RANGE_NO_SENSOR or the pulse in us)
  * for the trigger at t_us; temp_cC/measured describe the temperature
  * known now. Returns 1 when the frame is full. */
-uint8_t range_batch_add(range_batch *b, uint32_t t_us, uint16_t echo_us,
-                        int16_t temp_cC, uint8_t measured);
+uint8_t range_batch_add(range_batch *b, uint32_t t_us, uint16_t echo_us, int16_t temp_cC,
+                        uint8_t measured);
 void range_batch_clear(range_batch *b);
 
 #endif

@@ -25,7 +25,7 @@ static inline void board_led(uint8_t on) {
   if (on)
     PORTB |= (uint8_t)(1u << BOARD_LED_BIT);
   else
-    PORTB &= (uint8_t)~(1u << BOARD_LED_BIT);
+    PORTB &= (uint8_t) ~(1u << BOARD_LED_BIT);
 }
 static inline void board_led_toggle(void) { PINB = (uint8_t)(1u << BOARD_LED_BIT); }
 

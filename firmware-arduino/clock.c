@@ -44,12 +44,12 @@ ISR(TIMER1_CAPT_vect) {
   if (clock_echo.state == ECHO_WAIT_RISE) {
     clock_echo.rise = t;
     clock_echo.state = ECHO_WAIT_FALL;
-    TCCR1B &= (uint8_t)~(1u << ICES1); /* now the falling edge */
-    TIFR1 = (uint8_t)(1u << ICF1);     /* the edge change may set ICF1 */
+    TCCR1B &= (uint8_t) ~(1u << ICES1); /* now the falling edge */
+    TIFR1 = (uint8_t)(1u << ICF1);      /* the edge change may set ICF1 */
   } else if (clock_echo.state == ECHO_WAIT_FALL) {
     clock_echo.fall = t;
     clock_echo.state = ECHO_DONE;
-    TIMSK1 &= (uint8_t)~(1u << ICIE1);
+    TIMSK1 &= (uint8_t) ~(1u << ICIE1);
     clock_work = 1;
   }
 }
@@ -127,7 +127,7 @@ void clock_echo_arm(void) {
 
 void clock_echo_disarm(void) {
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
-    TIMSK1 &= (uint8_t)~(1u << ICIE1);
+    TIMSK1 &= (uint8_t) ~(1u << ICIE1);
     clock_echo.state = ECHO_IDLE;
   }
 }

@@ -22,7 +22,7 @@ enum {
  * CMD_DO_* actions. imu_period_us and baud are the rig's, for the budget.
  * cmd and ack may point to the same message.
  */
-uint8_t cmd_handle(const rs_msg *cmd, uint16_t imu_period_us, uint32_t baud,
-                   rs_msg *ack, rs_rates *rates);
+uint8_t cmd_handle(const rs_msg *cmd, uint16_t imu_period_us, uint32_t baud, rs_msg *ack,
+                   rs_rates *rates);
 
 #endif

@@ -13,8 +13,8 @@ static void clear_block(imu_block *b) {
   b->in_block = 0;
 }
 
-void imu_block_init(imu_block *b, uint32_t t_us, uint16_t period_us, uint8_t n,
-                    uint8_t k, uint8_t accel_fs, uint8_t gyro_fs, uint8_t dlpf) {
+void imu_block_init(imu_block *b, uint32_t t_us, uint16_t period_us, uint8_t n, uint8_t k,
+                    uint8_t accel_fs, uint8_t gyro_fs, uint8_t dlpf) {
   rs_imu *m = &b->msg.u.imu;
   b->msg.type = RS_MSG_IMU;
   m->period_us = period_us;

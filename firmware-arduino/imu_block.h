@@ -17,18 +17,18 @@
 enum { IMU_AX, IMU_AY, IMU_AZ, IMU_TEMP, IMU_GX, IMU_GY, IMU_GZ, IMU_RAW_COUNT };
 
 typedef struct {
-  rs_msg msg;         /* the IMU frame being filled (msg.u.imu) */
-  int32_t sum[IMU_RAW_COUNT]; /* current block (the temperature's unused) */
-  uint8_t in_block;   /* samples in the current block */
-  uint8_t k;          /* blocks per frame */
+  rs_msg msg;                  /* the IMU frame being filled (msg.u.imu) */
+  int32_t sum[IMU_RAW_COUNT];  /* current block (the temperature's unused) */
+  uint8_t in_block;            /* samples in the current block */
+  uint8_t k;                   /* blocks per frame */
   int16_t last[IMU_RAW_COUNT]; /* the sample a failed read repeats */
-  uint32_t next_t_us; /* time of the next sample */
+  uint32_t next_t_us;          /* time of the next sample */
 } imu_block;
 
 /* Start at sample time t_us with n samples per block, k blocks per frame
  * (n >= 1, 1 <= k <= RS_IMU_BLOCKS_MAX). The held sample starts as zeros. */
-void imu_block_init(imu_block *b, uint32_t t_us, uint16_t period_us, uint8_t n,
-                    uint8_t k, uint8_t accel_fs, uint8_t gyro_fs, uint8_t dlpf);
+void imu_block_init(imu_block *b, uint32_t t_us, uint16_t period_us, uint8_t n, uint8_t k,
+                    uint8_t accel_fs, uint8_t gyro_fs, uint8_t dlpf);
 
 /*
  * Add the next sample (raw == NULL: the read failed, repeat the last one and
@@ -38,14 +38,10 @@ void imu_block_init(imu_block *b, uint32_t t_us, uint16_t period_us, uint8_t n,
 uint8_t imu_block_add(imu_block *b, const int16_t *raw);
 
 /* 1 between blocks: the time to change n/k or to flush. */
-static inline uint8_t imu_block_at_boundary(const imu_block *b) {
-  return b->in_block == 0;
-}
+static inline uint8_t imu_block_at_boundary(const imu_block *b) { return b->in_block == 0; }
 
 /* Blocks in the frame so far (a partial frame can be sent at a boundary). */
-static inline uint8_t imu_block_count(const imu_block *b) {
-  return b->msg.u.imu.count;
-}
+static inline uint8_t imu_block_count(const imu_block *b) { return b->msg.u.imu.count; }
 
 /* After the frame was sent (or dropped): an empty frame starting at the next
  * sample. */

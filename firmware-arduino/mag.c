@@ -149,8 +149,7 @@ uint8_t mag_start_read(const mag_info *info, uint8_t buf[7]) {
   return twi_start(HMC_ADDR, &hmc_data_reg, 1, buf, 6);
 }
 
-void mag_parse(const mag_info *info, const uint8_t buf[7], int16_t xyz[3],
-               uint8_t *overflow) {
+void mag_parse(const mag_info *info, const uint8_t buf[7], int16_t xyz[3], uint8_t *overflow) {
   if (info->chip == RS_MAG_CHIP_QMC5883L) {
     qmc_parse(buf, xyz);
     *overflow = (buf[6] & QMC_STATUS_OVL) != 0;

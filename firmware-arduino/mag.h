@@ -17,14 +17,14 @@
 #define QMC_GAIN 0u
 
 typedef struct {
-  uint8_t present;     /* 1: a magnetometer is streaming */
-  uint8_t chip;        /* rs_mag_chip */
-  uint8_t bypass;      /* answered only with the MPU6050 bypass on */
-  uint8_t id[3];       /* HMC ID registers, or QMC chip id in id[0] */
-  uint8_t other_at_1e; /* something at 0x1E that is not an HMC5883L */
-  uint8_t selftest;    /* 0 not run, 1 passed, 2 failed, 3 no data */
+  uint8_t present;         /* 1: a magnetometer is streaming */
+  uint8_t chip;            /* rs_mag_chip */
+  uint8_t bypass;          /* answered only with the MPU6050 bypass on */
+  uint8_t id[3];           /* HMC ID registers, or QMC chip id in id[0] */
+  uint8_t other_at_1e;     /* something at 0x1E that is not an HMC5883L */
+  uint8_t selftest;        /* 0 not run, 1 passed, 2 failed, 3 no data */
   int16_t selftest_xyz[3]; /* strap field: (positive - negative bias) / 2 */
-  uint8_t gain, rate;  /* codes as in rs_mag */
+  uint8_t gain, rate;      /* codes as in rs_mag */
 } mag_info;
 
 /* Boot: find the part (mpu: an MPU6050 is there, try its bypass), run the
@@ -43,7 +43,6 @@ uint8_t mag_configure(const mag_info *info);
 uint8_t mag_start_read(const mag_info *info, uint8_t buf[7]);
 
 /* The sample in chip axes X, Y, Z; *overflow: the part flagged one. */
-void mag_parse(const mag_info *info, const uint8_t buf[7], int16_t xyz[3],
-               uint8_t *overflow);
+void mag_parse(const mag_info *info, const uint8_t buf[7], int16_t xyz[3], uint8_t *overflow);
 
 #endif

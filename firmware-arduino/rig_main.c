@@ -87,9 +87,7 @@ static uint16_t imu_ticks_done; /* ticks given a sample */
 static uint32_t imu_tick_us;    /* time of the next tick to handle */
 static uint32_t mag_due, mag_t_read, range_due, range_t_trig, status_due;
 
-static struct {
-  uint16_t imu_held, mag_overflows, range_timeouts;
-} count;
+static struct { uint16_t imu_held, mag_overflows, range_timeouts; } count;
 static int16_t temp_cC = FW_DEFAULT_TEMP_CC;
 static uint8_t temp_measured;
 static uint8_t range_seen;
@@ -251,8 +249,8 @@ static void apply_rates(uint32_t now) {
     if (was_streaming)
       imu_block_set_rates(&imu, rates.imu_n, rates.imu_k);
     else
-      imu_block_init(&imu, imu_tick_us, IMU_PERIOD_US, rates.imu_n, rates.imu_k,
-                     MPU_ACCEL_FS, MPU_GYRO_FS, MPU_DLPF);
+      imu_block_init(&imu, imu_tick_us, IMU_PERIOD_US, rates.imu_n, rates.imu_k, MPU_ACCEL_FS,
+                     MPU_GYRO_FS, MPU_DLPF);
   }
   mag_discard = bus_owner == BUS_MAG;
   if (mag.present && rates.mag_period_ms) {
@@ -328,8 +326,7 @@ static void service_bus(uint32_t now) {
   }
   if (need_reconfig) {
     /* blocking, < 2 ms; IMU ticks missed meanwhile are held */
-    if ((!mpu_ok || mpu_configure()) &&
-        (!mag.present || mag_configure(&mag)))
+    if ((!mpu_ok || mpu_configure()) && (!mag.present || mag_configure(&mag)))
       need_reconfig = 0;
   }
   uint16_t pending = (uint16_t)((uint16_t)clock_imu_ticks() - imu_ticks_done);
@@ -377,7 +374,8 @@ static void service_range(uint32_t now) {
   range_discard = 0;
   if (!rates.range_period_ms)
     return;
-  due_result d = periodic_due(&range_due, (uint32_t)rates.range_period_ms * 1000u, now, &range_t_trig);
+  due_result d =
+      periodic_due(&range_due, (uint32_t)rates.range_period_ms * 1000u, now, &range_t_trig);
   if (d == DUE_LATE)
     range_send_frame();
   if (d != DUE_NOT)
@@ -428,7 +426,9 @@ MSG_FN static void boot_report_mpu(void) {
     text_start(&m, RS_TEXT_ERROR);
     text_str(&m, FW_STR("MPU6050 absent at 0x68: no IMU"));
   } else {
-    text_start(&m, mpu.kind == MPU_KIND_GENUINE ? RS_TEXT_INFO : mpu_ok ? RS_TEXT_WARN : RS_TEXT_ERROR);
+    text_start(&m, mpu.kind == MPU_KIND_GENUINE ? RS_TEXT_INFO
+                   : mpu_ok                     ? RS_TEXT_WARN
+                                                : RS_TEXT_ERROR);
     text_str(&m, FW_STR("MPU6050 0x68 WHO_AM_I "));
     text_hex8(&m, mpu.whoami);
     if (mpu.kind == MPU_KIND_CLONE)
@@ -465,7 +465,9 @@ MSG_FN static void boot_report_mag(void) {
     return;
   text_start(&m, mag.selftest == 1 ? RS_TEXT_INFO : RS_TEXT_WARN);
   text_str(&m, FW_STR("HMC5883L self-test "));
-  text_str(&m, mag.selftest == 1 ? FW_STR("pass") : mag.selftest == 2 ? FW_STR("FAIL") : FW_STR("no data"));
+  text_str(&m, mag.selftest == 1   ? FW_STR("pass")
+               : mag.selftest == 2 ? FW_STR("FAIL")
+                                   : FW_STR("no data"));
   if (mag.selftest != 3) {
     for (uint8_t a = 0; a < 3; a++) {
       text_char(&m, ' ');

@@ -25,8 +25,7 @@ uint16_t load_take(load_meter *l, uint32_t now, uint16_t *max_pass_us) {
   return pm;
 }
 
-due_result periodic_due(uint32_t *next, uint32_t period_us, uint32_t now,
-                        uint32_t *t_sample) {
+due_result periodic_due(uint32_t *next, uint32_t period_us, uint32_t now, uint32_t *t_sample) {
   if (!time_reached(now, *next))
     return DUE_NOT;
   *t_sample = *next;

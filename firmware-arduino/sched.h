@@ -10,9 +10,7 @@
 #include <stdint.h>
 
 /* 1 when now is at or past due (valid while they are < 35 min apart) */
-static inline uint8_t time_reached(uint32_t now, uint32_t due) {
-  return (int32_t)(now - due) >= 0;
-}
+static inline uint8_t time_reached(uint32_t now, uint32_t due) { return (int32_t)(now - due) >= 0; }
 
 /* the earlier of two deadlines, seen from now */
 static inline uint32_t time_earlier(uint32_t now, uint32_t a, uint32_t b) {
@@ -27,8 +25,7 @@ typedef enum {
 
 /* A periodic job on a fixed grid: *next is its next time. When due, *next
  * moves one period on and *t_sample gets the time this run stands for. */
-due_result periodic_due(uint32_t *next, uint32_t period_us, uint32_t now,
-                        uint32_t *t_sample);
+due_result periodic_due(uint32_t *next, uint32_t period_us, uint32_t now, uint32_t *t_sample);
 
 typedef struct {
   uint32_t since_us; /* start of the measured period */

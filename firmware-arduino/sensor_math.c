@@ -82,8 +82,7 @@ uint32_t timer_capture_ticks(uint32_t ovf, uint8_t tov_pending, uint16_t tcnt, u
   return now - (uint16_t)(tcnt - icr);
 }
 
-uint16_t sonar_echo_field(uint8_t rose, uint8_t fell, uint32_t width_us,
-                          uint32_t timeout_us) {
+uint16_t sonar_echo_field(uint8_t rose, uint8_t fell, uint32_t width_us, uint32_t timeout_us) {
   if (!rose)
     return RS_RANGE_NO_SENSOR;
   if (!fell || width_us + FW_SONAR_NO_ECHO_MARGIN_US >= timeout_us || width_us >= RS_RANGE_NO_ECHO)

@@ -68,7 +68,6 @@ uint32_t timer_capture_ticks(uint32_t ovf, uint8_t tov_pending, uint16_t tcnt, u
  * no-target pulse (38 ms, about as long as the limit): whether its fall is
  * seen before the limit runs out is a matter of the loop's timing.
  */
-uint16_t sonar_echo_field(uint8_t rose, uint8_t fell, uint32_t width_us,
-                          uint32_t timeout_us);
+uint16_t sonar_echo_field(uint8_t rose, uint8_t fell, uint32_t width_us, uint32_t timeout_us);
 
 #endif

@@ -19,15 +19,15 @@ static uint8_t active;
 
 void sonar_init(void) {
   DDRB |= (uint8_t)(1u << BOARD_TRIG_BIT);
-  PORTB &= (uint8_t)~((1u << BOARD_TRIG_BIT) | (1u << BOARD_ECHO_BIT)); /* no pull-up on ECHO */
-  DDRB &= (uint8_t)~(1u << BOARD_ECHO_BIT);
+  PORTB &= (uint8_t) ~((1u << BOARD_TRIG_BIT) | (1u << BOARD_ECHO_BIT)); /* no pull-up on ECHO */
+  DDRB &= (uint8_t) ~(1u << BOARD_ECHO_BIT);
   active = 0;
 }
 
 void sonar_trigger(void) {
   PORTB |= (uint8_t)(1u << BOARD_TRIG_BIT);
   _delay_us(11); /* >= 10 us */
-  PORTB &= (uint8_t)~(1u << BOARD_TRIG_BIT);
+  PORTB &= (uint8_t) ~(1u << BOARD_TRIG_BIT);
   /* the echo rises only after the 8-cycle burst (~200 us): arming after
    * the pulse misses nothing */
   clock_echo_arm();

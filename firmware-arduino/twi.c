@@ -68,22 +68,18 @@ ISR(TWI_vect) {
     break;
   case TW_MT_SLA_NACK:
   case TW_MT_DATA_NACK:
-  case TW_MR_SLA_NACK:
-    finish(TWI_NACK, TWCR_STOP);
-    break;
+  case TW_MR_SLA_NACK: finish(TWI_NACK, TWCR_STOP); break;
   case TW_MT_ARB_LOST: /* == TW_MR_ARB_LOST: let the bus go */
     finish(TWI_FAULT, (uint8_t)((1u << TWINT) | (1u << TWEN)));
     break;
-  default: /* TW_BUS_ERROR and anything unexpected */
-    finish(TWI_FAULT, TWCR_STOP);
-    break;
+  default: /* TW_BUS_ERROR and anything unexpected */ finish(TWI_FAULT, TWCR_STOP); break;
   }
 }
 
 void twi_init(void) {
   TWCR = 0;
   /* internal pull-ups on too; the sensor boards carry their own */
-  DDRC &= (uint8_t)~((1u << BOARD_SDA_BIT) | (1u << BOARD_SCL_BIT));
+  DDRC &= (uint8_t) ~((1u << BOARD_SDA_BIT) | (1u << BOARD_SCL_BIT));
   PORTC |= (uint8_t)((1u << BOARD_SDA_BIT) | (1u << BOARD_SCL_BIT));
   TWSR = 0; /* prescaler 1 */
   TWBR = (uint8_t)((F_CPU / TWI_HZ - 16u) / 2u);
@@ -97,7 +93,7 @@ void twi_init(void) {
 #define SCL_MASK ((uint8_t)(1u << BOARD_SCL_BIT))
 static void lines(uint8_t low) {
   uint8_t both = SDA_MASK | SCL_MASK;
-  DDRC &= (uint8_t)~(both & ~low); /* release first, so nothing drives high */
+  DDRC &= (uint8_t) ~(both & ~low); /* release first, so nothing drives high */
   PORTC = (uint8_t)((PORTC & ~low) | (both & ~low));
   DDRC |= low;
   _delay_us(5); /* ~100 kHz */
@@ -128,8 +124,7 @@ static void recover(void) {
   }
 }
 
-uint8_t twi_start(uint8_t addr, const uint8_t *w, uint8_t n_w, uint8_t *r,
-                  uint8_t n_r) {
+uint8_t twi_start(uint8_t addr, const uint8_t *w, uint8_t n_w, uint8_t *r, uint8_t n_r) {
   if (state != TWI_IDLE)
     return 0;
   uint32_t now = clock_us();
@@ -183,8 +178,7 @@ twi_status twi_poll(void) {
   return (twi_status)s;
 }
 
-twi_status twi_xfer(uint8_t addr, const uint8_t *w, uint8_t n_w, uint8_t *r,
-                    uint8_t n_r) {
+twi_status twi_xfer(uint8_t addr, const uint8_t *w, uint8_t n_w, uint8_t *r, uint8_t n_r) {
   if (!twi_start(addr, w, n_w, r, n_r))
     return TWI_FAULT;
   twi_status s;

@@ -12,7 +12,7 @@
 #include <stdint.h>
 
 typedef enum {
-  TWI_IDLE = 0,  /* no transfer; the last result was read */
+  TWI_IDLE = 0, /* no transfer; the last result was read */
   TWI_BUSY = 1,
   TWI_OK = 2,    /* finished; twi_finish() returns it and goes idle */
   TWI_NACK = 3,  /* address or data not acknowledged: device absent */
@@ -30,8 +30,7 @@ void twi_init(void);
 
 /* Start a transfer (buffers must stay valid until it ends). 0 when the bus
  * is busy or backing off after a failed recovery (nothing started). */
-uint8_t twi_start(uint8_t addr, const uint8_t *w, uint8_t wlen, uint8_t *r,
-                  uint8_t rlen);
+uint8_t twi_start(uint8_t addr, const uint8_t *w, uint8_t wlen, uint8_t *r, uint8_t rlen);
 
 /* Check on the transfer: TWI_BUSY, or its result (then the driver is idle
  * again). Enforces the deadline; call from the main loop. */
@@ -42,8 +41,7 @@ uint32_t twi_deadline(void);
 
 /* Blocking forms, for booting and the rare reconfiguration: transfer with
  * the deadline, TWI_OK or the error. */
-twi_status twi_xfer(uint8_t addr, const uint8_t *w, uint8_t wlen, uint8_t *r,
-                    uint8_t rlen);
+twi_status twi_xfer(uint8_t addr, const uint8_t *w, uint8_t wlen, uint8_t *r, uint8_t rlen);
 twi_status twi_write_reg(uint8_t addr, uint8_t reg, uint8_t value);
 twi_status twi_read_regs(uint8_t addr, uint8_t reg, uint8_t *r, uint8_t n);
 

@@ -18,9 +18,10 @@
 #if RS_FW_PROTO == 1
 #define TXLINK_FRAME_MAX RS_FRAME_SIZE(RS_IMU_HEAD_LEN + RS_IMU_BLOCKS_MAX * RS_IMU_BLOCK_LEN)
 #else
-#define TXLINK_V2_IMU_MAX                                                                  \
-  RS_FRAME_SIZE(RS_IMU_HEAD_LEN + RS_IMU_BLOCK_LEN + 1u + RS_V2_IMU_CHANNELS +               \
-                ((RS_IMU_BLOCKS_MAX - 1u) * 3u * (RS_V2_ACC_BITS_MAX + RS_V2_GYR_BITS_MAX) + 7u) / 8u)
+#define TXLINK_V2_IMU_MAX                                                                          \
+  RS_FRAME_SIZE(RS_IMU_HEAD_LEN + RS_IMU_BLOCK_LEN + 1u + RS_V2_IMU_CHANNELS +                     \
+                ((RS_IMU_BLOCKS_MAX - 1u) * 3u * (RS_V2_ACC_BITS_MAX + RS_V2_GYR_BITS_MAX) + 7u) / \
+                    8u)
 #define TXLINK_TEXT_MAX RS_FRAME_SIZE(1u + RS_TEXT_MAX)
 #define TXLINK_FRAME_MAX (TXLINK_V2_IMU_MAX > TXLINK_TEXT_MAX ? TXLINK_V2_IMU_MAX : TXLINK_TEXT_MAX)
 #endif

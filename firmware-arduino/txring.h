@@ -25,9 +25,7 @@ typedef struct {
 static inline void txring_init(txring *r) { r->head = r->tail = 0; }
 
 /* Bytes waiting. One slot stays free so that full and empty differ. */
-static inline uint8_t txring_used(const txring *r) {
-  return (uint8_t)(r->head - r->tail);
-}
+static inline uint8_t txring_used(const txring *r) { return (uint8_t)(r->head - r->tail); }
 static inline uint8_t txring_free(const txring *r) {
   return (uint8_t)(FW_TX_RING_SIZE - 1u - txring_used(r));
 }

@@ -26,7 +26,7 @@ ISR(USART_UDRE_vect) {
   if (txring_pop(ring, &b))
     UDR0 = b;
   else
-    UCSR0B &= (uint8_t)~(1u << UDRIE0);
+    UCSR0B &= (uint8_t) ~(1u << UDRIE0);
 }
 
 ISR(USART_RX_vect) {

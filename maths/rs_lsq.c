@@ -161,8 +161,8 @@ rs_lsq_status rs_lsq_linear(rs_lsq *out, const double *A, const double *y, size_
 }
 
 /* Build a design matrix of `k` columns from x by `fill` and solve. */
-static rs_lsq_status design_solve(rs_lsq *out, const double *x, const double *y, size_t n,
-                                  size_t k, void (*fill)(double x, double *row)) {
+static rs_lsq_status design_solve(rs_lsq *out, const double *x, const double *y, size_t n, size_t k,
+                                  void (*fill)(double x, double *row)) {
   if (n <= k) {
     memset(out, 0, sizeof *out);
     out->n = n;
@@ -199,7 +199,6 @@ rs_lsq_status rs_lsq_proportional(rs_lsq *out, const double *u, const double *y,
 rs_lsq_status rs_lsq_quadratic(rs_lsq *out, const double *x, const double *y, size_t n) {
   return design_solve(out, x, y, n, 3, fill_quad);
 }
-
 
 /* ---- Levenberg–Marquardt -------------------------------------------------- */
 
@@ -247,8 +246,7 @@ static double condition_of(const double *jtj, size_t m) {
 }
 
 rs_lsq_status rs_lsq_nonlinear(rs_lsq *out, rs_lsq_model model, void *ctx, const double *y,
-                               size_t n, size_t k, const double *p0,
-                               const rs_lsq_nl_options *opt) {
+                               size_t n, size_t k, const double *p0, const rs_lsq_nl_options *opt) {
   memset(out, 0, sizeof *out);
   out->n = n;
   out->k = k;

@@ -20,13 +20,13 @@
 #define RS_LSQ_MAX_PARAMS 10 /* RS_LA_MAX */
 
 typedef struct {
-  size_t n, k;                                  /* points, parameters */
-  double p[RS_LSQ_MAX_PARAMS];               /* estimate */
-  double se[RS_LSQ_MAX_PARAMS];              /* standard errors (NaN when n == k) */
+  size_t n, k;                  /* points, parameters */
+  double p[RS_LSQ_MAX_PARAMS];  /* estimate */
+  double se[RS_LSQ_MAX_PARAMS]; /* standard errors (NaN when n == k) */
   double cov[RS_LSQ_MAX_PARAMS][RS_LSQ_MAX_PARAMS];
-  double r2;       /* 1 - SS_res / SS_tot about the mean of y (NaN when y is constant) */
-  double rms;      /* sqrt(SS_res / n) */
-  double sigma;    /* sqrt(SS_res / (n - k)): residual standard deviation */
+  double r2;           /* 1 - SS_res / SS_tot about the mean of y (NaN when y is constant) */
+  double rms;          /* sqrt(SS_res / n) */
+  double sigma;        /* sqrt(SS_res / (n - k)): residual standard deviation */
   unsigned iterations; /* nonlinear only */
   /* nonlinear only: largest / smallest eigenvalue of JᵀJ over the free
    * parameters at the estimate (∞ when it is singular) */
@@ -57,8 +57,8 @@ typedef void (*rs_lsq_model)(void *ctx, const double *p, size_t i, double *f, do
 
 typedef struct {
   double lo[RS_LSQ_MAX_PARAMS], hi[RS_LSQ_MAX_PARAMS]; /* bounds (use ±HUGE_VAL) */
-  bool fixed[RS_LSQ_MAX_PARAMS];  /* hold at the start value */
-  unsigned max_iterations;           /* 0: 200 */
+  bool fixed[RS_LSQ_MAX_PARAMS];                       /* hold at the start value */
+  unsigned max_iterations;                             /* 0: 200 */
 } rs_lsq_nl_options;
 
 /* Minimise Σ (y_i - f_i(p))² from start p0 (y NULL: all y_i = 0).
@@ -66,7 +66,6 @@ typedef struct {
  * last estimate, whatever the status (the estimate so far when it did not
  * converge, or when only its covariance is singular). */
 rs_lsq_status rs_lsq_nonlinear(rs_lsq *out, rs_lsq_model model, void *ctx, const double *y,
-                               size_t n, size_t k, const double *p0,
-                               const rs_lsq_nl_options *opt);
+                               size_t n, size_t k, const double *p0, const rs_lsq_nl_options *opt);
 
 const char *rs_lsq_status_phrase(rs_lsq_status st);

@@ -9,8 +9,8 @@
 #include <stdbool.h>
 
 void rs_m3_identity(double out[3][3]);
-void rs_m3_mul(double out[3][3], const double a[3][3], const double b[3][3]);   /* a b */
-void rs_m3_mul_v(double out[3], const double a[3][3], const double v[3]);       /* a v */
+void rs_m3_mul(double out[3][3], const double a[3][3], const double b[3][3]);       /* a b */
+void rs_m3_mul_v(double out[3], const double a[3][3], const double v[3]);           /* a v */
 void rs_m3_transpose_mul_v(double out[3], const double a[3][3], const double v[3]); /* aᵀ v */
 double rs_m3_det(const double a[3][3]);
 /* False (out untouched) when a is singular or not finite. */

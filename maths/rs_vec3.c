@@ -48,6 +48,4 @@ double rs_v3_normalize(double a[3]) {
   return n;
 }
 
-bool rs_v3_finite(const double a[3]) {
-  return isfinite(a[0]) && isfinite(a[1]) && isfinite(a[2]);
-}
+bool rs_v3_finite(const double a[3]) { return isfinite(a[0]) && isfinite(a[1]) && isfinite(a[2]); }

@@ -249,8 +249,7 @@ int rs_decoder_push(rs_decoder *d, uint8_t byte, rs_msg *msg) {
  * delimiter at once (memchr and memcpy): the ground station imports
  * hours of logs through here.
  */
-size_t rs_decoder_feed(rs_decoder *d, const uint8_t *data, size_t len,
-                       rs_msg *msg, int *got) {
+size_t rs_decoder_feed(rs_decoder *d, const uint8_t *data, size_t len, rs_msg *msg, int *got) {
   *got = 0;
   size_t i = 0;
   while (i < len) {

@@ -17,13 +17,12 @@
 #define MARK 0x80u
 #define MIN_INNER (RS_DESC_LEN + RS_BODY_HEAD_LEN + 1u + RS_TRAILER_LEN)
 
-size_t rs_frame_encode(const uint8_t *body, size_t body_len, uint8_t *out,
-                       size_t cap) {
+size_t rs_frame_encode(const uint8_t *body, size_t body_len, uint8_t *out, size_t cap) {
   return rs_frame_encode_v(body, body_len, RS_PROTO_V1, out, cap);
 }
 
-size_t rs_frame_encode_v(const uint8_t *body, size_t body_len, uint8_t version,
-                         uint8_t *out, size_t cap) {
+size_t rs_frame_encode_v(const uint8_t *body, size_t body_len, uint8_t version, uint8_t *out,
+                         size_t cap) {
   if (body_len < RS_BODY_HEAD_LEN || body_len > RS_BODY_MAX || version < 1 || version > 3)
     return 0;
   size_t n = body_len + 1u;

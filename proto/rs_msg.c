@@ -6,8 +6,8 @@
 #define I24_MAX 8388607L
 
 static size_t imu_len(const rs_imu *m) {
-  if (m->count < 1 || m->count > RS_IMU_BLOCKS_MAX || m->n == 0 ||
-      m->accel_fs > 3 || m->gyro_fs > 3 || m->dlpf > 7 || m->held > 1)
+  if (m->count < 1 || m->count > RS_IMU_BLOCKS_MAX || m->n == 0 || m->accel_fs > 3 ||
+      m->gyro_fs > 3 || m->dlpf > 7 || m->held > 1)
     return 0;
   for (uint8_t b = 0; b < m->count; b++)
     for (uint8_t a = 0; a < 3; a++)
@@ -17,9 +17,8 @@ static size_t imu_len(const rs_imu *m) {
 }
 
 static size_t mag_len(const rs_mag *m) {
-  if (m->count < 1 || m->count > RS_MAG_SAMPLES_MAX || m->gain > 7 ||
-      m->rate > 7 || m->overflow > 1 || m->chip > 1 ||
-      (m->chip == RS_MAG_CHIP_QMC5883L && m->gain > 1))
+  if (m->count < 1 || m->count > RS_MAG_SAMPLES_MAX || m->gain > 7 || m->rate > 7 ||
+      m->overflow > 1 || m->chip > 1 || (m->chip == RS_MAG_CHIP_QMC5883L && m->gain > 1))
     return 0;
   return RS_MAG_HEAD_LEN + (size_t)m->count * RS_MAG_SAMPLE_LEN;
 }
@@ -203,8 +202,8 @@ size_t rs_encode_v2(const rs_msg *msg, uint8_t *out, size_t cap) {
   size_t plen = rs_payload_len(msg);
   uint8_t coded = msg->type == RS_MSG_IMU || msg->type == RS_MSG_MAG;
   if (plen && coded)
-    plen = rs_v2_frame_size_max(msg->type, msg->type == RS_MSG_IMU ? msg->u.imu.count
-                                                                   : msg->u.mag.count) -
+    plen = rs_v2_frame_size_max(msg->type,
+                                msg->type == RS_MSG_IMU ? msg->u.imu.count : msg->u.mag.count) -
            RS_FRAME_OVERHEAD;
   uint8_t *body = body_at(msg, plen, out, cap);
   if (!body)
@@ -229,8 +228,7 @@ size_t rs_encode_v(const rs_msg *msg, uint8_t version, uint8_t *out, size_t cap)
 #ifndef RS_PROTO_RX_CMD_ONLY
 
 static rs_frame_result get_imu(const uint8_t *p, size_t len, rs_imu *m) {
-  if (len < RS_IMU_HEAD_LEN + RS_IMU_BLOCK_LEN ||
-      (len - RS_IMU_HEAD_LEN) % RS_IMU_BLOCK_LEN != 0 ||
+  if (len < RS_IMU_HEAD_LEN + RS_IMU_BLOCK_LEN || (len - RS_IMU_HEAD_LEN) % RS_IMU_BLOCK_LEN != 0 ||
       (len - RS_IMU_HEAD_LEN) / RS_IMU_BLOCK_LEN > RS_IMU_BLOCKS_MAX)
     return RS_FRAME_PAYLOAD;
   const rs_wire_imu_head *h = (const rs_wire_imu_head *)p;

@@ -83,7 +83,8 @@ RS_NOINLINE static void put_bits(uint8_t *p, uint16_t pos, uint32_t v, uint8_t w
 
 /* the largest exact difference of a channel (an overflow mark leaves the
  * prediction); *esc set when it has a mark */
-RS_NOINLINE static int32_t largest_step(const rs_msg *m, const channel *ch, uint8_t c, uint8_t *esc) {
+RS_NOINLINE static int32_t largest_step(const rs_msg *m, const channel *ch, uint8_t c,
+                                        uint8_t *esc) {
   int32_t most = 0, pred = value(m, c, 0);
   for (uint8_t i = 1; i < ch->k; i++) {
     int32_t x = value(m, c, i), d = x - pred;
@@ -155,15 +156,13 @@ static uint16_t put_channel(const rs_msg *m, uint8_t c, uint8_t *code, uint8_t *
   return pos;
 }
 
-static uint8_t channels_of(uint8_t type) {
-  return type == RS_MSG_IMU ? RS_V2_IMU_CHANNELS : 3u;
-}
+static uint8_t channels_of(uint8_t type) { return type == RS_MSG_IMU ? RS_V2_IMU_CHANNELS : 3u; }
 
 /* bytes before the differences: element 0 as in version 1, the count and
  * the codes */
 static size_t fixed_len(uint8_t type, uint8_t count) {
-  size_t n = type == RS_MSG_IMU ? RS_IMU_HEAD_LEN + RS_IMU_BLOCK_LEN
-                                : RS_MAG_HEAD_LEN + RS_MAG_SAMPLE_LEN;
+  size_t n =
+      type == RS_MSG_IMU ? RS_IMU_HEAD_LEN + RS_IMU_BLOCK_LEN : RS_MAG_HEAD_LEN + RS_MAG_SAMPLE_LEN;
   return n + 1u + (count >= 2 ? channels_of(type) : 0u);
 }
 

@@ -46,8 +46,8 @@ extern "C" {
 
 #define RS_DESC_LEN 2u
 #define RS_TRAILER_LEN 4u
-#define RS_BODY_HEAD_LEN 3u   /* type + seq */
-#define RS_BODY_MAX 253u      /* keeps COBS overhead at exactly one byte */
+#define RS_BODY_HEAD_LEN 3u /* type + seq */
+#define RS_BODY_MAX 253u    /* keeps COBS overhead at exactly one byte */
 #define RS_COBS_MAX (RS_BODY_MAX + 1u)
 #define RS_PAYLOAD_MAX (RS_BODY_MAX - RS_BODY_HEAD_LEN)
 /* bytes between delimiters of the largest frame */
@@ -56,8 +56,7 @@ extern "C" {
 #define RS_FRAME_MAX (RS_FRAME_INNER_MAX + 1u)
 /* wire bytes a frame adds to its payload: desc, COBS code, type, seq,
  * trailer, delimiter */
-#define RS_FRAME_OVERHEAD                                                    \
-  (RS_DESC_LEN + 1u + RS_BODY_HEAD_LEN + RS_TRAILER_LEN + 1u)
+#define RS_FRAME_OVERHEAD (RS_DESC_LEN + 1u + RS_BODY_HEAD_LEN + RS_TRAILER_LEN + 1u)
 #define RS_FRAME_SIZE(payload_len) ((payload_len) + RS_FRAME_OVERHEAD)
 
 /* ---- message types ------------------------------------------------------ */
@@ -132,16 +131,16 @@ typedef struct {
 typedef enum { RS_MAG_CHIP_HMC5883L = 0, RS_MAG_CHIP_QMC5883L = 1 } rs_mag_chip;
 
 typedef struct {
-  uint32_t t_us;     /* rig time of sample 0 */
-  uint8_t period_ms; /* interval between samples */
-  uint8_t gain;      /* HMC5883L CRB gain code 0..7; QMC5883L 0 = 2 G,
-                        1 = 8 G (2..7 are refused) */
-  uint8_t rate;      /* HMC5883L CRA rate code 0..6, QMC5883L ODR code 0..3 */
-  uint8_t overflow;  /* 1: HMC5883L, an axis of some sample read
-                        RS_MAG_OVERFLOW; QMC5883L, the chip flagged an
-                        overflow (OVL) for some sample of the frame */
-  uint8_t chip;      /* rs_mag_chip */
-  uint8_t count;     /* samples, 1..RS_MAG_SAMPLES_MAX */
+  uint32_t t_us;                      /* rig time of sample 0 */
+  uint8_t period_ms;                  /* interval between samples */
+  uint8_t gain;                       /* HMC5883L CRB gain code 0..7; QMC5883L 0 = 2 G,
+                                         1 = 8 G (2..7 are refused) */
+  uint8_t rate;                       /* HMC5883L CRA rate code 0..6, QMC5883L ODR code 0..3 */
+  uint8_t overflow;                   /* 1: HMC5883L, an axis of some sample read
+                                         RS_MAG_OVERFLOW; QMC5883L, the chip flagged an
+                                         overflow (OVL) for some sample of the frame */
+  uint8_t chip;                       /* rs_mag_chip */
+  uint8_t count;                      /* samples, 1..RS_MAG_SAMPLES_MAX */
   int16_t xyz[RS_MAG_SAMPLES_MAX][3]; /* chip axes X, Y, Z (reordered from
                                          the HMC5883L's X, Z, Y registers) */
 } rs_mag;
@@ -151,8 +150,8 @@ typedef struct {
 #define RS_RANGE_SAMPLES_MAX 8u
 #define RS_RANGE_HEAD_LEN 8u
 #define RS_RANGE_SAMPLE_LEN 2u
-#define RS_RANGE_NO_ECHO 0xFFFFu  /* echo pulse ran to the 38 ms timeout */
-#define RS_RANGE_NO_SENSOR 0x0000u /* echo never rose: sensor missing */
+#define RS_RANGE_NO_ECHO 0xFFFFu          /* echo pulse ran to the 38 ms timeout */
+#define RS_RANGE_NO_SENSOR 0x0000u        /* echo never rose: sensor missing */
 #define RS_RANGE_FLAG_TEMP_MEASURED 0x01u /* temp_cC came from a sensor */
 
 typedef struct {
@@ -168,14 +167,14 @@ typedef struct {
 
 #define RS_STATUS_LEN 49u
 
-#define RS_SENSOR_MPU 0x01u        /* MPU6050 (or clone) answered */
-#define RS_SENSOR_MPU_CLONE 0x02u  /* WHO_AM_I was 0x70/0x71, not 0x68 */
-#define RS_SENSOR_MAG 0x04u        /* a magnetometer answered */
-#define RS_SENSOR_MAG_BYPASS 0x08u /* reached through the MPU6050 bypass */
-#define RS_SENSOR_MAG_QMC 0x10u    /* it is a QMC5883L clone at 0x0D */
+#define RS_SENSOR_MPU 0x01u          /* MPU6050 (or clone) answered */
+#define RS_SENSOR_MPU_CLONE 0x02u    /* WHO_AM_I was 0x70/0x71, not 0x68 */
+#define RS_SENSOR_MAG 0x04u          /* a magnetometer answered */
+#define RS_SENSOR_MAG_BYPASS 0x08u   /* reached through the MPU6050 bypass */
+#define RS_SENSOR_MAG_QMC 0x10u      /* it is a QMC5883L clone at 0x0D */
 #define RS_SENSOR_MAG_SELFTEST 0x20u /* HMC5883L self-test passed */
-#define RS_SENSOR_RANGE 0x40u      /* HC-SR04 echoes seen */
-#define RS_SENSOR_TWI_HUNG 0x80u   /* bus is being recovered */
+#define RS_SENSOR_RANGE 0x40u        /* HC-SR04 echoes seen */
+#define RS_SENSOR_TWI_HUNG 0x80u     /* bus is being recovered */
 
 typedef struct {
   uint8_t imu_n;            /* samples per IMU block (rate = 1/(n·period)) */
@@ -191,9 +190,9 @@ typedef struct {
   uint32_t uptime_ms;
   uint32_t frames_sent; /* frames queued since boot, this one excluded */
   uint8_t fw_major, fw_minor, fw_patch;
-  uint8_t sensors;     /* RS_SENSOR_* */
-  uint8_t mpu_whoami;  /* 0 when absent */
-  uint8_t mag_id;      /* 'H' for HMC5883L, 0xFF for QMC5883L, 0 absent */
+  uint8_t sensors;    /* RS_SENSOR_* */
+  uint8_t mpu_whoami; /* 0 when absent */
+  uint8_t mag_id;     /* 'H' for HMC5883L, 0xFF for QMC5883L, 0 absent */
   uint8_t accel_fs, gyro_fs, dlpf;
   uint8_t mag_gain, mag_rate;
   uint16_t imu_period_us;
@@ -204,13 +203,13 @@ typedef struct {
   uint16_t imu_held;       /* IMU samples repeated after a failed read */
   uint16_t mag_overflows;
   uint16_t range_timeouts;
-  uint16_t rx_frames;      /* uplink frames accepted */
-  uint16_t rx_bad;         /* uplink integrity failures */
-  uint16_t cpu_load_pm;    /* busy time over the last period, per mille */
-  uint8_t reset_cause;     /* MCUSR at boot */
-  int16_t mpu_temp_cC;     /* MPU6050 die temperature, 0.01 °C */
-  uint16_t max_loop_us;    /* longest main-loop pass since the last STATUS */
-  uint8_t ring_peak;       /* UART ring peak fill, percent */
+  uint16_t rx_frames;   /* uplink frames accepted */
+  uint16_t rx_bad;      /* uplink integrity failures */
+  uint16_t cpu_load_pm; /* busy time over the last period, per mille */
+  uint8_t reset_cause;  /* MCUSR at boot */
+  int16_t mpu_temp_cC;  /* MPU6050 die temperature, 0.01 °C */
+  uint16_t max_loop_us; /* longest main-loop pass since the last STATUS */
+  uint8_t ring_peak;    /* UART ring peak fill, percent */
 } rs_status;
 
 /* ---- TEXT: boot log and warnings ---------------------------------------- */
@@ -218,8 +217,8 @@ typedef struct {
 #define RS_TEXT_MAX 64u
 typedef enum { RS_TEXT_INFO = 0, RS_TEXT_WARN = 1, RS_TEXT_ERROR = 2 } rs_text_level;
 typedef struct {
-  uint8_t level; /* rs_text_level */
-  uint8_t len;   /* 1..RS_TEXT_MAX */
+  uint8_t level;          /* rs_text_level */
+  uint8_t len;            /* 1..RS_TEXT_MAX */
   char text[RS_TEXT_MAX]; /* not NUL-terminated */
 } rs_text;
 
@@ -242,7 +241,7 @@ typedef enum {
 
 #define RS_CMD_MAX_LEN 8u
 typedef struct {
-  uint8_t cmd; /* rs_cmd_id */
+  uint8_t cmd;    /* rs_cmd_id */
   uint32_t token; /* PING */
   rs_rates rates; /* SET_RATES */
 } rs_cmd;
@@ -308,25 +307,24 @@ size_t rs_v2_frame_size_max(uint8_t type, uint8_t count);
  * Lower level: frame an already serialised body (type byte, seq, payload).
  * Returns the frame length or 0. rs_frame_encode_v in a given version.
  */
-size_t rs_frame_encode(const uint8_t *body, size_t body_len, uint8_t *out,
-                       size_t cap);
-size_t rs_frame_encode_v(const uint8_t *body, size_t body_len, uint8_t version,
-                         uint8_t *out, size_t cap);
+size_t rs_frame_encode(const uint8_t *body, size_t body_len, uint8_t *out, size_t cap);
+size_t rs_frame_encode_v(const uint8_t *body, size_t body_len, uint8_t version, uint8_t *out,
+                         size_t cap);
 
 /* ---- decoding ------------------------------------------------------------- */
 
 typedef enum {
   RS_FRAME_OK = 0,
-  RS_FRAME_EMPTY,     /* two delimiters in a row: nothing to do */
-  RS_FRAME_SHORT,     /* fewer bytes than the smallest frame */
-  RS_FRAME_DESC,      /* descriptor failed its code or markers */
-  RS_FRAME_VERSION,   /* a protocol version this build does not know */
-  RS_FRAME_LENGTH,    /* length disagrees with desc or trailer */
-  RS_FRAME_TRAILER,   /* trailer failed its code or markers */
-  RS_FRAME_CRC,       /* checksum mismatch */
-  RS_FRAME_COBS,      /* COBS structure broken */
-  RS_FRAME_TYPE,      /* unknown message type */
-  RS_FRAME_PAYLOAD,   /* payload length wrong for the type */
+  RS_FRAME_EMPTY,   /* two delimiters in a row: nothing to do */
+  RS_FRAME_SHORT,   /* fewer bytes than the smallest frame */
+  RS_FRAME_DESC,    /* descriptor failed its code or markers */
+  RS_FRAME_VERSION, /* a protocol version this build does not know */
+  RS_FRAME_LENGTH,  /* length disagrees with desc or trailer */
+  RS_FRAME_TRAILER, /* trailer failed its code or markers */
+  RS_FRAME_CRC,     /* checksum mismatch */
+  RS_FRAME_COBS,    /* COBS structure broken */
+  RS_FRAME_TYPE,    /* unknown message type */
+  RS_FRAME_PAYLOAD, /* payload length wrong for the type */
   RS_FRAME_RESULT_COUNT
 } rs_frame_result;
 
@@ -344,19 +342,19 @@ rs_frame_result rs_frame_decode(const uint8_t *frame, size_t len, rs_msg *msg);
 uint8_t rs_frame_version(const uint8_t *frame, size_t len);
 
 typedef struct {
-  uint32_t bytes_in;          /* bytes fed */
-  uint32_t frames_ok;         /* frames accepted */
-  uint32_t integrity_failures;/* candidate frames rejected by any check */
-  uint32_t resyncs;           /* times the decoder dropped bytes to find
-                                 the next delimiter */
-  uint32_t bytes_discarded;   /* bytes not part of an accepted frame */
-  uint32_t lost_frames;       /* frames missing from sequence gaps */
-  uint32_t restarts;          /* sender restarts seen after the first frame
-                                 (docs/protocol.md, "Sequence numbers") */
-  uint32_t per_type[RS_MSG_TYPE_COUNT]; /* accepted frames by type */
+  uint32_t bytes_in;                         /* bytes fed */
+  uint32_t frames_ok;                        /* frames accepted */
+  uint32_t integrity_failures;               /* candidate frames rejected by any check */
+  uint32_t resyncs;                          /* times the decoder dropped bytes to find
+                                                the next delimiter */
+  uint32_t bytes_discarded;                  /* bytes not part of an accepted frame */
+  uint32_t lost_frames;                      /* frames missing from sequence gaps */
+  uint32_t restarts;                         /* sender restarts seen after the first frame
+                                                (docs/protocol.md, "Sequence numbers") */
+  uint32_t per_type[RS_MSG_TYPE_COUNT];      /* accepted frames by type */
   uint32_t by_result[RS_FRAME_RESULT_COUNT]; /* rejections by cause */
-  uint32_t duplicates;        /* intact frames dropped as repeats of one of
-                                 the last RS_SEQ_HISTORY frames */
+  uint32_t duplicates;                       /* intact frames dropped as repeats of one of
+                                                the last RS_SEQ_HISTORY frames */
 } rs_counters;
 
 /* frames remembered (seq and CRC) to drop repeats; the rig, which receives
@@ -368,9 +366,9 @@ typedef struct {
 #endif
 
 typedef struct {
-  uint8_t *buf;   /* caller's buffer for one frame */
-  uint16_t cap;   /* its size; RS_FRAME_INNER_MAX holds any frame */
-  uint16_t len;   /* bytes collected since the last delimiter */
+  uint8_t *buf;     /* caller's buffer for one frame */
+  uint16_t cap;     /* its size; RS_FRAME_INNER_MAX holds any frame */
+  uint16_t len;     /* bytes collected since the last delimiter */
   uint8_t overflow; /* current candidate exceeded cap: skipping */
   uint8_t have_seq;
   uint8_t last_restart;
@@ -415,8 +413,7 @@ uint32_t rs_decoder_lost_waiting(const rs_decoder *d);
  * was decoded, else 0 (then all len bytes were consumed). Call again with
  * the rest. Any chunking of the stream gives the same messages.
  */
-size_t rs_decoder_feed(rs_decoder *d, const uint8_t *data, size_t len,
-                       rs_msg *msg, int *got);
+size_t rs_decoder_feed(rs_decoder *d, const uint8_t *data, size_t len, rs_msg *msg, int *got);
 
 /* One byte: 1 when it completed a message in *msg, else 0. */
 int rs_decoder_push(rs_decoder *d, uint8_t byte, rs_msg *msg);
@@ -427,21 +424,19 @@ int rs_decoder_push(rs_decoder *d, uint8_t byte, rs_msg *msg);
  * an IMU sample period period_us, sent in version 1 (the _v forms: in a
  * given version; version 2 counts each frame at its largest size). */
 uint32_t rs_rates_dbytes_per_s(const rs_rates *r, uint16_t imu_period_us);
-uint32_t rs_rates_dbytes_per_s_v(const rs_rates *r, uint16_t imu_period_us,
-                                 uint8_t version);
+uint32_t rs_rates_dbytes_per_s_v(const rs_rates *r, uint16_t imu_period_us, uint8_t version);
 
 /* Load on a UART of baud (8N1: baud/10 bytes/s) in per mille. */
-uint32_t rs_rates_load_pm(const rs_rates *r, uint16_t imu_period_us,
-                          uint32_t baud);
-uint32_t rs_rates_load_pm_v(const rs_rates *r, uint16_t imu_period_us,
-                            uint32_t baud, uint8_t version);
+uint32_t rs_rates_load_pm(const rs_rates *r, uint16_t imu_period_us, uint32_t baud);
+uint32_t rs_rates_load_pm_v(const rs_rates *r, uint16_t imu_period_us, uint32_t baud,
+                            uint8_t version);
 
 /* 0 when r is within the field ranges, else an RS_ACK_* code (BAD_ARGS, or
  * OVER_BUDGET above max_load_pm of baud). */
-uint8_t rs_rates_check(const rs_rates *r, uint16_t imu_period_us,
-                       uint32_t baud, uint32_t max_load_pm);
-uint8_t rs_rates_check_v(const rs_rates *r, uint16_t imu_period_us,
-                         uint32_t baud, uint32_t max_load_pm, uint8_t version);
+uint8_t rs_rates_check(const rs_rates *r, uint16_t imu_period_us, uint32_t baud,
+                       uint32_t max_load_pm);
+uint8_t rs_rates_check_v(const rs_rates *r, uint16_t imu_period_us, uint32_t baud,
+                         uint32_t max_load_pm, uint8_t version);
 
 /* The defaults: fit 80 % of 9600 bps with STATUS at 1 Hz. */
 void rs_rates_default(rs_rates *r);

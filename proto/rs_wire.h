@@ -56,8 +56,7 @@ typedef struct {
 } rs_wire_range_head;
 
 typedef struct {
-  uint8_t imu_n, imu_k, mag_period_ms, mag_k, range_period_ms, range_k,
-      status_period_ds;
+  uint8_t imu_n, imu_k, mag_period_ms, mag_k, range_period_ms, range_k, status_period_ds;
 } rs_wire_rates;
 
 typedef struct {
@@ -106,12 +105,12 @@ RS_STATIC_ASSERT(offsetof(rs_wire_status, rates) == 18, status_rates);
 RS_STATIC_ASSERT(offsetof(rs_wire_status, cpu_load_pm) == 41, status_cpu);
 RS_STATIC_ASSERT(sizeof(rs_wire_ack) == RS_ACK_LEN, ack);
 RS_STATIC_ASSERT(RS_FRAME_OVERHEAD == 11, overhead);
-RS_STATIC_ASSERT(RS_FRAME_SIZE(RS_IMU_HEAD_LEN + 8 * RS_IMU_BLOCK_LEN) <=
-                     RS_FRAME_MAX, imu_fits);
+RS_STATIC_ASSERT(RS_FRAME_SIZE(RS_IMU_HEAD_LEN + 8 * RS_IMU_BLOCK_LEN) <= RS_FRAME_MAX, imu_fits);
 /* a version 2 IMU frame of 8 blocks, every channel at its widest (16 bits
  * for an int16, 24 for an int24: more than any difference needs), fits */
 RS_STATIC_ASSERT(RS_FRAME_SIZE(RS_IMU_HEAD_LEN + RS_IMU_BLOCK_LEN + 1 + RS_V2_IMU_CHANNELS +
-                               7 * (3 * 2 + 3 * 3)) <= RS_FRAME_MAX, imu_v2_fits);
+                               7 * (3 * 2 + 3 * 3)) <= RS_FRAME_MAX,
+                 imu_v2_fits);
 /* the width field (4 bits) holds every cap */
 RS_STATIC_ASSERT(RS_V2_GYR_BITS_MAX <= 15 && RS_V2_ACC_BITS_MAX <= 15 && RS_V2_MAG_BITS_MAX <= 15,
                  v2_caps);
@@ -137,8 +136,7 @@ static inline uint16_t rs_get16(const uint8_t *p) {
   return (uint16_t)(p[0] | ((uint16_t)p[1] << 8));
 }
 static inline uint32_t rs_get32(const uint8_t *p) {
-  return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) |
-         ((uint32_t)p[3] << 24);
+  return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
 }
 static inline int32_t rs_get24s(const uint8_t *p) {
   uint32_t u = (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16);

@@ -368,7 +368,6 @@ static void led_hook(struct avr_irq_t *irq, uint32_t value, void *param) {
 
 /* ---- housekeeping tick ---------------------------------------------------- */
 
-
 static avr_cycle_count_t tick(struct avr_t *avr, avr_cycle_count_t when, void *param) {
   rig_board *b = param;
   double t = (double)when / b->freq;
@@ -483,11 +482,12 @@ static int load_bootloader(rig_board *b, const char *path) {
   if (sim_ihex_load(path, b->avr->flash, b->avr->flashend + 1, &lo, &hi, err, sizeof err)) {
     /* Debian 12's optiboot_atmega328.hex: see build-optiboot.sh */
     if (strstr(err, "past the flash"))
-      set_error(b, "the bootloader %s does not fit the %u-byte flash (%s): no chip can hold "
-                   "it, and avrdude would not burn it. Debian 12's optiboot_atmega328.hex is "
-                   "532 bytes, over the Uno's 512-byte boot section; build one that fits with "
-                   "firmware-arduino/sim/build-optiboot.sh", path,
-                (unsigned)b->avr->flashend + 1, err);
+      set_error(b,
+                "the bootloader %s does not fit the %u-byte flash (%s): no chip can hold "
+                "it, and avrdude would not burn it. Debian 12's optiboot_atmega328.hex is "
+                "532 bytes, over the Uno's 512-byte boot section; build one that fits with "
+                "firmware-arduino/sim/build-optiboot.sh",
+                path, (unsigned)b->avr->flashend + 1, err);
     else
       set_error(b, "cannot load the bootloader %s: %s", path, err);
     return -1;
@@ -550,8 +550,10 @@ int rig_board_init(rig_board *b, const rig_board_cfg *cfg) {
   elf_firmware_t fw;
   memset(&fw, 0, sizeof fw);
   if (cfg->firmware && read_firmware(cfg->firmware, &fw) != 0) {
-    set_error(b, "cannot read the firmware %s (build it with ninja, or give --firmware "
-                 "FILE.elf or FILE.hex)", cfg->firmware);
+    set_error(b,
+              "cannot read the firmware %s (build it with ninja, or give --firmware "
+              "FILE.elf or FILE.hex)",
+              cfg->firmware);
     return -1;
   }
   const char *mcu = cfg->mcu ? cfg->mcu : (fw.mmcu[0] ? fw.mmcu : "atmega328p");
@@ -614,10 +616,10 @@ int rig_board_init(rig_board *b, const rig_board_cfg *cfg) {
   static const char *twi_names[1] = {"8>rig.twi"};
   b->twi_in = avr_alloc_irq(&avr->irq_pool, 0, 1, twi_names);
   avr_connect_irq(b->twi_in, avr_io_getirq(avr, AVR_IOCTL_TWI_GETIRQ(0), TWI_IRQ_INPUT));
-  avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_TWI_GETIRQ(0), TWI_IRQ_OUTPUT),
-                          twi_from_avr, b);
-  avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_TWI_GETIRQ(0), TWI_IRQ_STATUS),
-                          twi_status, b);
+  avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_TWI_GETIRQ(0), TWI_IRQ_OUTPUT), twi_from_avr,
+                          b);
+  avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_TWI_GETIRQ(0), TWI_IRQ_STATUS), twi_status,
+                          b);
   avr_register_io_write(avr, R_TWCR, twcr_fix, b);
   timer1_fix_install(b);
   b->twi_vector = find_io(avr, "twi");
@@ -696,7 +698,7 @@ int rig_board_run_until(rig_board *b, double t) {
     int st = avr_run(avr);
     if (b->cfg.flash_stuck >= 0 && avr->flash[b->cfg.flash_stuck] != 0xFF)
       avr->flash[b->cfg.flash_stuck] = 0xFF; /* a worn cell: programming does not take */
-    if (b->reset_pending) { /* the watchdog's */
+    if (b->reset_pending) {                  /* the watchdog's */
       after_reset(b);
       b->resets_other++;
     }

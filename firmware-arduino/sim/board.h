@@ -27,11 +27,11 @@ typedef enum { RIG_MAG_GY87 = 0, RIG_MAG_DIRECT, RIG_MAG_QMC, RIG_MAG_NONE } rig
 typedef enum { RIG_HANG_HOLD = 0, RIG_HANG_SILENT } rig_hang_mode;
 
 typedef struct {
-  const char *firmware;  /* NULL: none (with a bootloader: an erased application) */
+  const char *firmware;   /* NULL: none (with a bootloader: an erased application) */
   const char *bootloader; /* Intel hex of a boot-section bootloader (Optiboot), or NULL */
-  long flash_stuck;      /* a flash byte that cannot be programmed (reads 0xFF), or -1 */
-  const char *mcu;      /* NULL: from the ELF, else atmega328p */
-  uint32_t freq;        /* 0: from the ELF, else 16 MHz */
+  long flash_stuck;       /* a flash byte that cannot be programmed (reads 0xFF), or -1 */
+  const char *mcu;        /* NULL: from the ELF, else atmega328p */
+  uint32_t freq;          /* 0: from the ELF, else 16 MHz */
   uint64_t seed;
   sim_world_cfg world;
   sim_mpu6050_cfg mpu;
@@ -39,11 +39,11 @@ typedef struct {
   rig_mag_wiring mag_wiring;
   int range_connected;
   double echo_delay_s, no_target_s;
-  double hang_at;       /* < 0: never */
-  double hang_for;      /* < 0: until the firmware clocks SCL 9 times; inf: never */
+  double hang_at;  /* < 0: never */
+  double hang_for; /* < 0: until the firmware clocks SCL 9 times; inf: never */
   rig_hang_mode hang_mode;
   sim_radio_cfg radio;
-  sim_apc220 modules;   /* the two APC-220s' settings at power-on */
+  sim_apc220 modules; /* the two APC-220s' settings at power-on */
 } rig_board_cfg;
 
 /* a queue of bytes between the board and the host side */
@@ -68,22 +68,22 @@ typedef struct rig_board {
   sim_i2c_dev mag_dev; /* the HMC5883L's bus entry with the wiring's reachability */
   sim_hcsr04 sonar;
   sim_radio radio;
-  sim_apc220 modules;        /* settings and the ground module's SET */
-  char link_problem[160];    /* why the radios do not hear each other, or "" */
-  double firmware_baud;      /* the rig UART's rate (UBRR), 0 before it is set */
-  double config_answer_t;    /* when the pending configuration answer starts */
+  sim_apc220 modules;     /* settings and the ground module's SET */
+  char link_problem[160]; /* why the radios do not hear each other, or "" */
+  double firmware_baud;   /* the rig UART's rate (UBRR), 0 before it is set */
+  double config_answer_t; /* when the pending configuration answer starts */
   char config_answer[RS_APC220_LINE_MAX];
   size_t config_answer_len, config_answer_sent;
   /* TWI glue */
-  struct avr_irq_t *twi_in;  /* to the AVR's TWI */
-  int twi_last;              /* last master action: 1 SLA+W, 2 SLA+R, 3 data */
-  void *twi_vector;          /* the TWI interrupt vector, for the TWINT fix */
+  struct avr_irq_t *twi_in; /* to the AVR's TWI */
+  int twi_last;             /* last master action: 1 SLA+W, 2 SLA+R, 3 data */
+  void *twi_vector;         /* the TWI interrupt vector, for the TWINT fix */
   uint32_t twint_fixes, twsr_fixes;
   /* Timer1's flags, for the TIFR1 fix: each vector and when it was last cleared */
   struct rig_t1_flag {
     struct rig_board *board;
-    void *vector;              /* simavr's avr_int_vector_t */
-    uint64_t cleared_at;       /* cycle */
+    void *vector;        /* simavr's avr_int_vector_t */
+    uint64_t cleared_at; /* cycle */
   } t1_flags[4];
   uint32_t tifr_fixes;
   /* hung bus */
@@ -94,12 +94,12 @@ typedef struct rig_board {
   uint32_t hang_suppressed;
   /* UART */
   struct avr_irq_t *uart_in;
-  void *uart;                /* simavr's avr_uart_t of UART0 */
+  void *uart; /* simavr's avr_uart_t of UART0 */
   int uart_xoff;
-  uint32_t rig_rx_dropped;   /* uplink bytes the rig's UART was not ready for */
-  double uplink_next_t;      /* ground UART pacing of host bytes into the radio */
-  rig_byteq to_host;         /* downlink bytes out of the ground radio */
-  rig_byteq from_host;       /* uplink bytes waiting for the ground UART */
+  uint32_t rig_rx_dropped; /* uplink bytes the rig's UART was not ready for */
+  double uplink_next_t;    /* ground UART pacing of host bytes into the radio */
+  rig_byteq to_host;       /* downlink bytes out of the ground radio */
+  rig_byteq from_host;     /* uplink bytes waiting for the ground UART */
   /* pins */
   struct avr_irq_t *echo_pin;
   uint32_t led_toggles;
@@ -108,9 +108,9 @@ typedef struct rig_board {
   /* resets (simavr's reset restarts the cycle count and drops every timer) */
   void (*core_reset)(struct avr_t *avr);
   int reset_pending;
-  uint64_t reset_cycle;      /* the cycle count when it happened */
+  uint64_t reset_cycle; /* the cycle count when it happened */
   uint32_t resets_external, resets_other;
-  uint32_t boot_addr;        /* the bootloader's first byte, 0 without one */
+  uint32_t boot_addr; /* the bootloader's first byte, 0 without one */
   /* truth output */
   FILE *truth;
   double truth_period;

@@ -149,9 +149,9 @@ long rig_hostport_baud(const rig_hostport *p) {
   static const struct {
     speed_t c;
     long baud;
-  } rates[] = {{B1200, 1200},   {B2400, 2400},   {B4800, 4800},   {B9600, 9600},
-               {B19200, 19200}, {B38400, 38400}, {B57600, 57600}, {B115200, 115200},
-               {B230400, 230400}};
+  } rates[] = {{B1200, 1200},   {B2400, 2400},     {B4800, 4800},
+               {B9600, 9600},   {B19200, 19200},   {B38400, 38400},
+               {B57600, 57600}, {B115200, 115200}, {B230400, 230400}};
   struct termios t;
   if (p->slave < 0 || tcgetattr(p->slave, &t) != 0)
     return 0;

@@ -17,10 +17,10 @@ typedef struct {
   int use_alt;          /* the next plug uses alt_link */
   int master, slave;    /* -1 when unplugged */
   char slave_name[128];
-  const char *current;  /* the path in use while plugged */
+  const char *current; /* the path in use while plugged */
   uint32_t plugs;
-  int flushed;          /* the client threw its input away (rig_hostport_read saw it) */
-  int watch;            /* inotify descriptor watching the slave's opens, or -1 */
+  int flushed; /* the client threw its input away (rig_hostport_read saw it) */
+  int watch;   /* inotify descriptor watching the slave's opens, or -1 */
 } rig_hostport;
 
 void rig_hostport_init(rig_hostport *p, const char *link, const char *alt_link);

@@ -31,11 +31,11 @@
 /* the build tree's firmware while it is there, else the installed one */
 static const char *default_firmware(void) {
   return access(RIG_SIM_DEFAULT_FIRMWARE, R_OK) == 0 ? RIG_SIM_DEFAULT_FIRMWARE
-                                                      : RIG_SIM_INSTALLED_FIRMWARE;
+                                                     : RIG_SIM_INSTALLED_FIRMWARE;
 }
 
-#define SLICE_S 0.002          /* simulated time between host I/O passes */
-#define PTY_PENDING 16384u     /* downlink bytes held back for a slow reader */
+#define SLICE_S 0.002      /* simulated time between host I/O passes */
+#define PTY_PENDING 16384u /* downlink bytes held back for a slow reader */
 
 static volatile sig_atomic_t stop_requested, toggle_requested;
 
@@ -72,7 +72,7 @@ typedef struct {
   uint64_t dropped_unplugged, dropped_unread, host_overrun;
   uint64_t host_baud_mismatch; /* bytes lost: the host's baud is not the radio UART's */
   int baud_warned;
-  int reader_gone; /* flat out with nobody reading: stop waiting */
+  int reader_gone;   /* flat out with nobody reading: stop waiting */
   double full_since; /* wall time the pty last refused bytes, 0 while it takes them */
   uint8_t *uplink;
   size_t uplink_len;
@@ -133,8 +133,10 @@ static int host_baud_ok(rig_sim *s) {
   long have = rig_hostport_baud(&s->port);
   int ok = !chosen || !have || fabs(have - want) <= 0.03 * want;
   if (!ok && !s->baud_warned && !s->o.quiet)
-    fprintf(stderr, "rig-sim: the host opened the link at %ld baud, the ground radio's UART "
-                    "runs at %.0f: bytes are lost both ways\n", have, want);
+    fprintf(stderr,
+            "rig-sim: the host opened the link at %ld baud, the ground radio's UART "
+            "runs at %.0f: bytes are lost both ways\n",
+            have, want);
   s->baud_warned = !ok;
   return ok;
 }
@@ -303,8 +305,10 @@ static int run(rig_sim *s) {
       if (lag < 0)
         sleep_s(-lag);
       else if (lag > 1 && lag > behind_warned + 10 && !o->quiet) {
-        fprintf(stderr, "rig-sim: %.1f s behind the wall clock: this machine cannot run "
-                        "--speed %g; try a lower one or 0\n", lag, o->speed);
+        fprintf(stderr,
+                "rig-sim: %.1f s behind the wall clock: this machine cannot run "
+                "--speed %g; try a lower one or 0\n",
+                lag, o->speed);
         behind_warned = lag;
       }
     }
@@ -339,18 +343,22 @@ int main(int argc, char **argv) {
   rig_opts *o = &s->o;
   if (o->uplink_file) {
     if (load_file(o->uplink_file, &s->uplink, &s->uplink_len) != 0) {
-      fprintf(stderr, "rig-sim: cannot read --uplink-file %s: %s\n", o->uplink_file, strerror(errno));
+      fprintf(stderr, "rig-sim: cannot read --uplink-file %s: %s\n", o->uplink_file,
+              strerror(errno));
       return 1;
     }
   }
   if (o->board.bootloader && access(o->board.bootloader, R_OK) != 0) {
-    fprintf(stderr, "rig-sim: no bootloader at %s: give arduino-core-avr's "
-                    "optiboot_atmega328.hex (dpkg -L arduino-core-avr shows where)\n",
+    fprintf(stderr,
+            "rig-sim: no bootloader at %s: give arduino-core-avr's "
+            "optiboot_atmega328.hex (dpkg -L arduino-core-avr shows where)\n",
             o->board.bootloader);
     return 1;
   }
   if (o->board.firmware && access(o->board.firmware, R_OK) != 0) {
-    fprintf(stderr, "rig-sim: no firmware at %s: build it (ninja -C build) or give --firmware FILE.elf or FILE.hex\n",
+    fprintf(stderr,
+            "rig-sim: no firmware at %s: build it (ninja -C build) or give --firmware FILE.elf or "
+            "FILE.hex\n",
             o->board.firmware);
     return 1;
   }
@@ -415,8 +423,9 @@ int main(int argc, char **argv) {
     double t = rig_board_time(&s->board);
     fprintf(stderr, "rig-sim: %.2f s wall, %.2fx real time\n", wall, wall > 0 ? t / wall : 0);
     if (s->dropped_unplugged || s->dropped_unread || s->host_overrun || s->host_baud_mismatch)
-      fprintf(stderr, "rig-sim: host side lost %llu bytes while unplugged, %llu unread, "
-                      "%llu uplink bytes over the queue, %llu at the wrong baud\n",
+      fprintf(stderr,
+              "rig-sim: host side lost %llu bytes while unplugged, %llu unread, "
+              "%llu uplink bytes over the queue, %llu at the wrong baud\n",
               (unsigned long long)s->dropped_unplugged, (unsigned long long)s->dropped_unread,
               (unsigned long long)s->host_overrun, (unsigned long long)s->host_baud_mismatch);
   }

@@ -14,111 +14,111 @@
 static const char *scenario_names_text(void) {
   static char text[160];
   size_t n = (size_t)snprintf(text, sizeof text, "scenarios are");
-#define SCENARIO_NAME(e, name, what)                                                             \
-  n += (size_t)snprintf(text + n, n < sizeof text ? sizeof text - n : 0, "%s %s",                \
-                        e ? "," : "", name);
+#define SCENARIO_NAME(e, name, what)                                                               \
+  n += (size_t)snprintf(text + n, n < sizeof text ? sizeof text - n : 0, "%s %s", e ? "," : "",    \
+                        name);
   SIM_SCENARIO_LIST(SCENARIO_NAME)
 #undef SCENARIO_NAME
   return text;
 }
 
 void rig_opts_usage(FILE *f, const char *default_fw) {
-  fprintf(f,
-"usage: rig-sim [OPTIONS]\n"
-"Runs the rig firmware in simavr with emulated MPU6050, HMC5883L (or QMC5883L),\n"
-"HC-SR04 and APC-220 radio link, driven by a truth motion in simulated time.\n"
-"\n"
-"run:\n"
-"  --firmware F         firmware ELF, or Intel hex (as the Arduino IDE builds it)\n"
-"                       (default %s)\n"
-"  --mcu NAME --freq HZ override the ELF's MCU and clock (atmega328p, 16000000,\n"
-"                       which a hex file, naming neither, runs at)\n"
-"  --bootloader F.hex   run this bootloader (arduino-core-avr's Optiboot,\n"
-"                       optiboot_atmega328.hex) from the boot section at every reset,\n"
-"                       as an Uno does; the application is --firmware's if given,\n"
-"                       else the flash is erased. The link is then the Uno's USB\n"
-"                       serial port (a plain wire, no radio), and opening it resets\n"
-"                       the board (the Uno's DTR auto-reset): avrdude -c arduino\n"
-"                       writes through it\n"
-"  --speed N            simulated seconds per wall second (default 1; 0: flat out)\n"
-"  --duration S         stop after S simulated seconds (default: until SIGINT)\n"
-"  --seed N             seeds every random draw (default 1)\n"
-"  --quiet              no summary on stderr\n"
-"  --outlive-parent     keep running when the program that started it ends (by\n"
-"                       default rig-sim stops with it, as a window's rig should)\n"
-"output:\n"
-"  --link PATH          ground-side pty, PATH a symlink to it (e.g. /tmp/rig0)\n"
-"  --capture F          also write every byte the ground radio outputs to F\n"
-"  --truth F.csv        the truth motion and sensor truths (--truth-rate HZ, default 100)\n"
-"  --stats F.json       link and part counters at the end\n"
-"  --uplink-file F --uplink-at S   send F's bytes from the ground side at time S\n"
-"motion:\n"
-"  --scenario NAME      the motion, one of:\n",
-          default_fw);
+  fprintf(
+      f,
+      "usage: rig-sim [OPTIONS]\n"
+      "Runs the rig firmware in simavr with emulated MPU6050, HMC5883L (or QMC5883L),\n"
+      "HC-SR04 and APC-220 radio link, driven by a truth motion in simulated time.\n"
+      "\n"
+      "run:\n"
+      "  --firmware F         firmware ELF, or Intel hex (as the Arduino IDE builds it)\n"
+      "                       (default %s)\n"
+      "  --mcu NAME --freq HZ override the ELF's MCU and clock (atmega328p, 16000000,\n"
+      "                       which a hex file, naming neither, runs at)\n"
+      "  --bootloader F.hex   run this bootloader (arduino-core-avr's Optiboot,\n"
+      "                       optiboot_atmega328.hex) from the boot section at every reset,\n"
+      "                       as an Uno does; the application is --firmware's if given,\n"
+      "                       else the flash is erased. The link is then the Uno's USB\n"
+      "                       serial port (a plain wire, no radio), and opening it resets\n"
+      "                       the board (the Uno's DTR auto-reset): avrdude -c arduino\n"
+      "                       writes through it\n"
+      "  --speed N            simulated seconds per wall second (default 1; 0: flat out)\n"
+      "  --duration S         stop after S simulated seconds (default: until SIGINT)\n"
+      "  --seed N             seeds every random draw (default 1)\n"
+      "  --quiet              no summary on stderr\n"
+      "  --outlive-parent     keep running when the program that started it ends (by\n"
+      "                       default rig-sim stops with it, as a window's rig should)\n"
+      "output:\n"
+      "  --link PATH          ground-side pty, PATH a symlink to it (e.g. /tmp/rig0)\n"
+      "  --capture F          also write every byte the ground radio outputs to F\n"
+      "  --truth F.csv        the truth motion and sensor truths (--truth-rate HZ, default 100)\n"
+      "  --stats F.json       link and part counters at the end\n"
+      "  --uplink-file F --uplink-at S   send F's bytes from the ground side at time S\n"
+      "motion:\n"
+      "  --scenario NAME      the motion, one of:\n",
+      default_fw);
 #define SCENARIO_HELP(e, name, what) fprintf(f, "    %-10s %s\n", name, what);
   SIM_SCENARIO_LIST(SCENARIO_HELP)
 #undef SCENARIO_HELP
-  fputs(
-"  --flight-alt M       flight: hovering M above the floor (default 1.5)\n"
-"  --airframe A.json    flight: fly that airframe (e.g. from rigscope-cli airframe)\n"
-"  --roll-deg --pitch-deg --heading-deg A   initial attitude (default level, north)\n"
-"  --settle S           still for S s before moving (default 2)\n"
-"  --yaw-rate-deg R     yaw-sweep mean rate, deg/s (default 30)\n"
-"  --turn-back-s S      tumble: along its path and back again every S s, easing to a\n"
-"                       stop at each end, so every orientation is passed both ways\n"
-"magnetic field:\n"
-"  --field-ut F --incl-deg I --decl-deg D   local field (default 48 uT, 64, 2)\n"
-"  --hard-iron X,Y,Z    uT, body axes (default 12,-7,4)\n"
-"  --soft-iron a,b,c,d,e,f,g,h,i   3x3 body-axes matrix, row by row\n"
-"  --no-distortion      identity soft iron, no hard iron\n"
-"  --mag-misalign-deg X,Y,Z   the magnetometer chip turned against the accelerometer\n"
-"                       by this rotation (degrees about the body axes; default 0)\n"
-"  --mag-noise-ut S     rms per axis (default 0.2)\n"
-"  --mag-wiring W       gy87 (HMC5883L behind the MPU6050 bypass, default), direct,\n"
-"                       qmc (QMC5883L clone at 0x0D), none (no magnetometer)\n"
-"MPU6050:\n"
-"  --mpu-whoami V       0x68 (default), 0x70 or 0x71 for the clones\n"
-"  --gyro-bias-dps X,Y,Z   chip axes (default 1.3,-0.8,0.45)\n"
-"  --accel-bias-mg X,Y,Z   chip axes (default 25,-18,35)\n"
-"  --gyro-noise-dps D   noise density deg/s/sqrt(Hz) (default 0.005)\n"
-"  --accel-noise-ug D   noise density ug/sqrt(Hz) (default 400)\n"
-"  --no-noise           no sensor noise at all\n"
-"  --temp C             air temperature (default 20); --die-temp-offset C (default 0)\n"
-"HC-SR04:\n"
-"  --no-range           disconnected: the echo never rises\n"
-"  --range-target T     floor (default) or wall; --range-m D distance (default 1.2)\n"
-"  --range-axis A       down (default) or forward; --range-beam-deg B (default 15)\n"
-"  --echo-delay-us U    trigger to echo (default 460); --no-target-ms M (default 38)\n"
-"faults:\n"
-"  --hang-twi-at S      the I2C bus hangs at time S\n"
-"  --hang-twi-for S     ... for S seconds (default: until the firmware clocks SCL 9\n"
-"                       times; 'inf': for good)\n"
-"  --hang-twi-mode M    hold (SDA held low: no TWI operation completes, default) or\n"
-"                       silent (every part stops answering: NACKs)\n"
-"  --flash-stuck ADDR   that flash byte cannot be programmed (a worn cell: it\n"
-"                       keeps reading 0xFF), for flashing tests\n"
-"radio (APC-220):\n"
-"  --no-radio           a plain wire instead of the radio model\n"
-"  --air-bps B          both modules' air rate (default 9600); --radio-buffer N\n"
-"                       (default 256)\n"
-"  --packet N           payload bytes per packet (default 64)\n"
-"  --packet-overhead N  preamble/sync/CRC bytes per packet (default 8)\n"
-"  --byte-loss P        probability a byte is lost (default 0)\n"
-"  --ber P              bit error rate (default 0)\n"
-"  --dropout-every S --dropout-len S [--dropout-first S]   periodic dropouts\n"
-"  --ground-radio F,AIR,POWER,UART,PARITY   the ground module's settings at start\n"
-"                       (default 434000,9600,9,auto,none; UART auto: the firmware's\n"
-"                       rate, and the host's baud is not checked)\n"
-"  --rig-radio F,AIR,POWER,UART,PARITY      the rig's module (same default). The two\n"
-"                       hear each other only on the same frequency and air rate\n"
-"  --radio-set FILE     the ground module's SET pin is low while FILE exists: its\n"
-"                       configuration mode (RD/WR answered on the pty at 9600\n"
-"                       8N1, nothing on the air); the settings written apply when\n"
-"                       FILE goes (a pty has no modem line to carry SET)\n"
-"USB adapter:\n"
-"  --unplug-every S --unplug-for S   unplug the pty periodically (simulated s);\n"
-"                       SIGUSR1 unplugs/plugs it too\n"
-"  --replug-link PATH   come back under PATH (alternating with --link)\n",
+  fputs("  --flight-alt M       flight: hovering M above the floor (default 1.5)\n"
+        "  --airframe A.json    flight: fly that airframe (e.g. from rigscope-cli airframe)\n"
+        "  --roll-deg --pitch-deg --heading-deg A   initial attitude (default level, north)\n"
+        "  --settle S           still for S s before moving (default 2)\n"
+        "  --yaw-rate-deg R     yaw-sweep mean rate, deg/s (default 30)\n"
+        "  --turn-back-s S      tumble: along its path and back again every S s, easing to a\n"
+        "                       stop at each end, so every orientation is passed both ways\n"
+        "magnetic field:\n"
+        "  --field-ut F --incl-deg I --decl-deg D   local field (default 48 uT, 64, 2)\n"
+        "  --hard-iron X,Y,Z    uT, body axes (default 12,-7,4)\n"
+        "  --soft-iron a,b,c,d,e,f,g,h,i   3x3 body-axes matrix, row by row\n"
+        "  --no-distortion      identity soft iron, no hard iron\n"
+        "  --mag-misalign-deg X,Y,Z   the magnetometer chip turned against the accelerometer\n"
+        "                       by this rotation (degrees about the body axes; default 0)\n"
+        "  --mag-noise-ut S     rms per axis (default 0.2)\n"
+        "  --mag-wiring W       gy87 (HMC5883L behind the MPU6050 bypass, default), direct,\n"
+        "                       qmc (QMC5883L clone at 0x0D), none (no magnetometer)\n"
+        "MPU6050:\n"
+        "  --mpu-whoami V       0x68 (default), 0x70 or 0x71 for the clones\n"
+        "  --gyro-bias-dps X,Y,Z   chip axes (default 1.3,-0.8,0.45)\n"
+        "  --accel-bias-mg X,Y,Z   chip axes (default 25,-18,35)\n"
+        "  --gyro-noise-dps D   noise density deg/s/sqrt(Hz) (default 0.005)\n"
+        "  --accel-noise-ug D   noise density ug/sqrt(Hz) (default 400)\n"
+        "  --no-noise           no sensor noise at all\n"
+        "  --temp C             air temperature (default 20); --die-temp-offset C (default 0)\n"
+        "HC-SR04:\n"
+        "  --no-range           disconnected: the echo never rises\n"
+        "  --range-target T     floor (default) or wall; --range-m D distance (default 1.2)\n"
+        "  --range-axis A       down (default) or forward; --range-beam-deg B (default 15)\n"
+        "  --echo-delay-us U    trigger to echo (default 460); --no-target-ms M (default 38)\n"
+        "faults:\n"
+        "  --hang-twi-at S      the I2C bus hangs at time S\n"
+        "  --hang-twi-for S     ... for S seconds (default: until the firmware clocks SCL 9\n"
+        "                       times; 'inf': for good)\n"
+        "  --hang-twi-mode M    hold (SDA held low: no TWI operation completes, default) or\n"
+        "                       silent (every part stops answering: NACKs)\n"
+        "  --flash-stuck ADDR   that flash byte cannot be programmed (a worn cell: it\n"
+        "                       keeps reading 0xFF), for flashing tests\n"
+        "radio (APC-220):\n"
+        "  --no-radio           a plain wire instead of the radio model\n"
+        "  --air-bps B          both modules' air rate (default 9600); --radio-buffer N\n"
+        "                       (default 256)\n"
+        "  --packet N           payload bytes per packet (default 64)\n"
+        "  --packet-overhead N  preamble/sync/CRC bytes per packet (default 8)\n"
+        "  --byte-loss P        probability a byte is lost (default 0)\n"
+        "  --ber P              bit error rate (default 0)\n"
+        "  --dropout-every S --dropout-len S [--dropout-first S]   periodic dropouts\n"
+        "  --ground-radio F,AIR,POWER,UART,PARITY   the ground module's settings at start\n"
+        "                       (default 434000,9600,9,auto,none; UART auto: the firmware's\n"
+        "                       rate, and the host's baud is not checked)\n"
+        "  --rig-radio F,AIR,POWER,UART,PARITY      the rig's module (same default). The two\n"
+        "                       hear each other only on the same frequency and air rate\n"
+        "  --radio-set FILE     the ground module's SET pin is low while FILE exists: its\n"
+        "                       configuration mode (RD/WR answered on the pty at 9600\n"
+        "                       8N1, nothing on the air); the settings written apply when\n"
+        "                       FILE goes (a pty has no modem line to carry SET)\n"
+        "USB adapter:\n"
+        "  --unplug-every S --unplug-for S   unplug the pty periodically (simulated s);\n"
+        "                       SIGUSR1 unplugs/plugs it too\n"
+        "  --replug-link PATH   come back under PATH (alternating with --link)\n",
         f);
 }
 
@@ -164,52 +164,150 @@ fail:;
 }
 
 enum {
-  O_FIRMWARE = 256, O_MCU, O_FREQ, O_SPEED, O_DURATION, O_SEED, O_QUIET, O_LINK, O_CAPTURE,
-  O_TRUTH, O_TRUTH_RATE, O_STATS, O_UPLINK_FILE, O_UPLINK_AT, O_SCENARIO, O_ROLL, O_PITCH,
-  O_HEADING, O_SETTLE, O_YAW_RATE, O_TURN_BACK, O_FIELD, O_INCL, O_DECL, O_HARD, O_SOFT, O_NODIST, O_MISALIGN,
-  O_MAG_NOISE, O_MAG_WIRING, O_WHOAMI, O_GYRO_BIAS, O_ACCEL_BIAS, O_GYRO_NOISE, O_ACCEL_NOISE,
-  O_NO_NOISE, O_TEMP, O_DIE_OFFSET, O_NO_RANGE, O_RANGE_TARGET, O_RANGE_M, O_RANGE_AXIS,
-  O_RANGE_BEAM, O_ECHO_DELAY, O_NO_TARGET, O_HANG_AT, O_HANG_FOR, O_HANG_MODE, O_NO_RADIO,
-  O_AIR_BPS, O_RADIO_BUF, O_PACKET, O_PACKET_OVH, O_BYTE_LOSS, O_BER, O_DROP_EVERY,
-  O_DROP_LEN, O_DROP_FIRST, O_UNPLUG_EVERY, O_UNPLUG_FOR, O_REPLUG, O_HELP, O_FLIGHT_ALT, O_AIRFRAME,
-  O_RADIO_SET, O_GROUND_RADIO, O_RIG_RADIO, O_BOOTLOADER, O_FLASH_STUCK,
+  O_FIRMWARE = 256,
+  O_MCU,
+  O_FREQ,
+  O_SPEED,
+  O_DURATION,
+  O_SEED,
+  O_QUIET,
+  O_LINK,
+  O_CAPTURE,
+  O_TRUTH,
+  O_TRUTH_RATE,
+  O_STATS,
+  O_UPLINK_FILE,
+  O_UPLINK_AT,
+  O_SCENARIO,
+  O_ROLL,
+  O_PITCH,
+  O_HEADING,
+  O_SETTLE,
+  O_YAW_RATE,
+  O_TURN_BACK,
+  O_FIELD,
+  O_INCL,
+  O_DECL,
+  O_HARD,
+  O_SOFT,
+  O_NODIST,
+  O_MISALIGN,
+  O_MAG_NOISE,
+  O_MAG_WIRING,
+  O_WHOAMI,
+  O_GYRO_BIAS,
+  O_ACCEL_BIAS,
+  O_GYRO_NOISE,
+  O_ACCEL_NOISE,
+  O_NO_NOISE,
+  O_TEMP,
+  O_DIE_OFFSET,
+  O_NO_RANGE,
+  O_RANGE_TARGET,
+  O_RANGE_M,
+  O_RANGE_AXIS,
+  O_RANGE_BEAM,
+  O_ECHO_DELAY,
+  O_NO_TARGET,
+  O_HANG_AT,
+  O_HANG_FOR,
+  O_HANG_MODE,
+  O_NO_RADIO,
+  O_AIR_BPS,
+  O_RADIO_BUF,
+  O_PACKET,
+  O_PACKET_OVH,
+  O_BYTE_LOSS,
+  O_BER,
+  O_DROP_EVERY,
+  O_DROP_LEN,
+  O_DROP_FIRST,
+  O_UNPLUG_EVERY,
+  O_UNPLUG_FOR,
+  O_REPLUG,
+  O_HELP,
+  O_FLIGHT_ALT,
+  O_AIRFRAME,
+  O_RADIO_SET,
+  O_GROUND_RADIO,
+  O_RIG_RADIO,
+  O_BOOTLOADER,
+  O_FLASH_STUCK,
   O_OUTLIVE,
 };
 
 static const struct option longopts[] = {
-    {"firmware", 1, 0, O_FIRMWARE}, {"mcu", 1, 0, O_MCU}, {"freq", 1, 0, O_FREQ},
-    {"speed", 1, 0, O_SPEED}, {"duration", 1, 0, O_DURATION}, {"seed", 1, 0, O_SEED},
-    {"quiet", 0, 0, O_QUIET}, {"outlive-parent", 0, 0, O_OUTLIVE},
-    {"link", 1, 0, O_LINK}, {"capture", 1, 0, O_CAPTURE},
-    {"truth", 1, 0, O_TRUTH}, {"truth-rate", 1, 0, O_TRUTH_RATE}, {"stats", 1, 0, O_STATS},
-    {"uplink-file", 1, 0, O_UPLINK_FILE}, {"uplink-at", 1, 0, O_UPLINK_AT},
-    {"scenario", 1, 0, O_SCENARIO}, {"roll-deg", 1, 0, O_ROLL}, {"pitch-deg", 1, 0, O_PITCH},
-    {"heading-deg", 1, 0, O_HEADING}, {"settle", 1, 0, O_SETTLE},
-    {"yaw-rate-deg", 1, 0, O_YAW_RATE}, {"turn-back-s", 1, 0, O_TURN_BACK}, {"field-ut", 1, 0, O_FIELD}, {"incl-deg", 1, 0, O_INCL},
-    {"decl-deg", 1, 0, O_DECL}, {"hard-iron", 1, 0, O_HARD}, {"soft-iron", 1, 0, O_SOFT},
-    {"no-distortion", 0, 0, O_NODIST}, {"mag-noise-ut", 1, 0, O_MAG_NOISE},
+    {"firmware", 1, 0, O_FIRMWARE},
+    {"mcu", 1, 0, O_MCU},
+    {"freq", 1, 0, O_FREQ},
+    {"speed", 1, 0, O_SPEED},
+    {"duration", 1, 0, O_DURATION},
+    {"seed", 1, 0, O_SEED},
+    {"quiet", 0, 0, O_QUIET},
+    {"outlive-parent", 0, 0, O_OUTLIVE},
+    {"link", 1, 0, O_LINK},
+    {"capture", 1, 0, O_CAPTURE},
+    {"truth", 1, 0, O_TRUTH},
+    {"truth-rate", 1, 0, O_TRUTH_RATE},
+    {"stats", 1, 0, O_STATS},
+    {"uplink-file", 1, 0, O_UPLINK_FILE},
+    {"uplink-at", 1, 0, O_UPLINK_AT},
+    {"scenario", 1, 0, O_SCENARIO},
+    {"roll-deg", 1, 0, O_ROLL},
+    {"pitch-deg", 1, 0, O_PITCH},
+    {"heading-deg", 1, 0, O_HEADING},
+    {"settle", 1, 0, O_SETTLE},
+    {"yaw-rate-deg", 1, 0, O_YAW_RATE},
+    {"turn-back-s", 1, 0, O_TURN_BACK},
+    {"field-ut", 1, 0, O_FIELD},
+    {"incl-deg", 1, 0, O_INCL},
+    {"decl-deg", 1, 0, O_DECL},
+    {"hard-iron", 1, 0, O_HARD},
+    {"soft-iron", 1, 0, O_SOFT},
+    {"no-distortion", 0, 0, O_NODIST},
+    {"mag-noise-ut", 1, 0, O_MAG_NOISE},
     {"mag-misalign-deg", 1, 0, O_MISALIGN},
-    {"mag-wiring", 1, 0, O_MAG_WIRING}, {"mpu-whoami", 1, 0, O_WHOAMI},
-    {"gyro-bias-dps", 1, 0, O_GYRO_BIAS}, {"accel-bias-mg", 1, 0, O_ACCEL_BIAS},
-    {"gyro-noise-dps", 1, 0, O_GYRO_NOISE}, {"accel-noise-ug", 1, 0, O_ACCEL_NOISE},
-    {"no-noise", 0, 0, O_NO_NOISE}, {"temp", 1, 0, O_TEMP},
-    {"die-temp-offset", 1, 0, O_DIE_OFFSET}, {"no-range", 0, 0, O_NO_RANGE},
-    {"range-target", 1, 0, O_RANGE_TARGET}, {"range-m", 1, 0, O_RANGE_M},
-    {"range-axis", 1, 0, O_RANGE_AXIS}, {"range-beam-deg", 1, 0, O_RANGE_BEAM},
-    {"echo-delay-us", 1, 0, O_ECHO_DELAY}, {"no-target-ms", 1, 0, O_NO_TARGET},
-    {"hang-twi-at", 1, 0, O_HANG_AT}, {"hang-twi-for", 1, 0, O_HANG_FOR},
-    {"hang-twi-mode", 1, 0, O_HANG_MODE}, {"no-radio", 0, 0, O_NO_RADIO},
-    {"air-bps", 1, 0, O_AIR_BPS}, {"radio-buffer", 1, 0, O_RADIO_BUF},
-    {"packet", 1, 0, O_PACKET}, {"packet-overhead", 1, 0, O_PACKET_OVH},
-    {"byte-loss", 1, 0, O_BYTE_LOSS}, {"ber", 1, 0, O_BER},
-    {"dropout-every", 1, 0, O_DROP_EVERY}, {"dropout-len", 1, 0, O_DROP_LEN},
-    {"dropout-first", 1, 0, O_DROP_FIRST}, {"unplug-every", 1, 0, O_UNPLUG_EVERY},
-    {"unplug-for", 1, 0, O_UNPLUG_FOR}, {"replug-link", 1, 0, O_REPLUG},
-    {"flight-alt", 1, 0, O_FLIGHT_ALT}, {"airframe", 1, 0, O_AIRFRAME},
-    {"radio-set", 1, 0, O_RADIO_SET}, {"ground-radio", 1, 0, O_GROUND_RADIO},
-    {"rig-radio", 1, 0, O_RIG_RADIO}, {"bootloader", 1, 0, O_BOOTLOADER},
+    {"mag-wiring", 1, 0, O_MAG_WIRING},
+    {"mpu-whoami", 1, 0, O_WHOAMI},
+    {"gyro-bias-dps", 1, 0, O_GYRO_BIAS},
+    {"accel-bias-mg", 1, 0, O_ACCEL_BIAS},
+    {"gyro-noise-dps", 1, 0, O_GYRO_NOISE},
+    {"accel-noise-ug", 1, 0, O_ACCEL_NOISE},
+    {"no-noise", 0, 0, O_NO_NOISE},
+    {"temp", 1, 0, O_TEMP},
+    {"die-temp-offset", 1, 0, O_DIE_OFFSET},
+    {"no-range", 0, 0, O_NO_RANGE},
+    {"range-target", 1, 0, O_RANGE_TARGET},
+    {"range-m", 1, 0, O_RANGE_M},
+    {"range-axis", 1, 0, O_RANGE_AXIS},
+    {"range-beam-deg", 1, 0, O_RANGE_BEAM},
+    {"echo-delay-us", 1, 0, O_ECHO_DELAY},
+    {"no-target-ms", 1, 0, O_NO_TARGET},
+    {"hang-twi-at", 1, 0, O_HANG_AT},
+    {"hang-twi-for", 1, 0, O_HANG_FOR},
+    {"hang-twi-mode", 1, 0, O_HANG_MODE},
+    {"no-radio", 0, 0, O_NO_RADIO},
+    {"air-bps", 1, 0, O_AIR_BPS},
+    {"radio-buffer", 1, 0, O_RADIO_BUF},
+    {"packet", 1, 0, O_PACKET},
+    {"packet-overhead", 1, 0, O_PACKET_OVH},
+    {"byte-loss", 1, 0, O_BYTE_LOSS},
+    {"ber", 1, 0, O_BER},
+    {"dropout-every", 1, 0, O_DROP_EVERY},
+    {"dropout-len", 1, 0, O_DROP_LEN},
+    {"dropout-first", 1, 0, O_DROP_FIRST},
+    {"unplug-every", 1, 0, O_UNPLUG_EVERY},
+    {"unplug-for", 1, 0, O_UNPLUG_FOR},
+    {"replug-link", 1, 0, O_REPLUG},
+    {"flight-alt", 1, 0, O_FLIGHT_ALT},
+    {"airframe", 1, 0, O_AIRFRAME},
+    {"radio-set", 1, 0, O_RADIO_SET},
+    {"ground-radio", 1, 0, O_GROUND_RADIO},
+    {"rig-radio", 1, 0, O_RIG_RADIO},
+    {"bootloader", 1, 0, O_BOOTLOADER},
     {"flash-stuck", 1, 0, O_FLASH_STUCK},
-    {"help", 0, 0, O_HELP}, {0, 0, 0, 0},
+    {"help", 0, 0, O_HELP},
+    {0, 0, 0, 0},
 };
 
 int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
@@ -234,7 +332,10 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
     const char *a = optarg;
     switch (c) {
     case O_HELP: rig_opts_usage(stdout, default_fw); return 1;
-    case O_FIRMWARE: b->firmware = a; fw_given = 1; break;
+    case O_FIRMWARE:
+      b->firmware = a;
+      fw_given = 1;
+      break;
     case O_BOOTLOADER: b->bootloader = a; break;
     case O_FLASH_STUCK: {
       char *end;
@@ -246,10 +347,16 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
       break;
     }
     case O_MCU: b->mcu = a; break;
-    case O_FREQ: if (!(r = num(optname, a, 1e5, 1e8, &v))) b->freq = (uint32_t)v; break;
+    case O_FREQ:
+      if (!(r = num(optname, a, 1e5, 1e8, &v)))
+        b->freq = (uint32_t)v;
+      break;
     case O_SPEED: r = num(optname, a, 0, 1e6, &o->speed); break;
     case O_DURATION: r = num(optname, a, 0, 1e9, &o->duration); break;
-    case O_SEED: if (!(r = num(optname, a, 0, 1e18, &v))) b->seed = (uint64_t)v; break;
+    case O_SEED:
+      if (!(r = num(optname, a, 0, 1e18, &v)))
+        b->seed = (uint64_t)v;
+      break;
     case O_QUIET: o->quiet = 1; break;
     case O_OUTLIVE: o->outlive_parent = 1; break;
     case O_LINK: o->link = a; break;
@@ -267,9 +374,18 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
         w->scenario = (sim_scenario)s;
       break;
     }
-    case O_ROLL: if (!(r = num(optname, a, -180, 180, &v))) w->roll0 = v * RS_DEG; break;
-    case O_PITCH: if (!(r = num(optname, a, -89, 89, &v))) w->pitch0 = v * RS_DEG; break;
-    case O_HEADING: if (!(r = num(optname, a, -360, 360, &v))) w->yaw0 = v * RS_DEG; break;
+    case O_ROLL:
+      if (!(r = num(optname, a, -180, 180, &v)))
+        w->roll0 = v * RS_DEG;
+      break;
+    case O_PITCH:
+      if (!(r = num(optname, a, -89, 89, &v)))
+        w->pitch0 = v * RS_DEG;
+      break;
+    case O_HEADING:
+      if (!(r = num(optname, a, -360, 360, &v)))
+        w->yaw0 = v * RS_DEG;
+      break;
     case O_SETTLE: r = num(optname, a, 0, 1e6, &w->settle_s); break;
     case O_FLIGHT_ALT: r = num(optname, a, 0.1, 1000, &w->flight_alt_m); break;
     case O_AIRFRAME: {
@@ -281,12 +397,24 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
       w->airframe_path = a;
       break;
     }
-    case O_YAW_RATE: if (!(r = num(optname, a, -720, 720, &v))) w->yaw_rate = v * RS_DEG; break;
+    case O_YAW_RATE:
+      if (!(r = num(optname, a, -720, 720, &v)))
+        w->yaw_rate = v * RS_DEG;
+      break;
     case O_TURN_BACK: r = num(optname, a, 1, 1e6, &w->turn_back_s); break;
     case O_FIELD: r = num(optname, a, 0, 1000, &w->field_ut); break;
-    case O_INCL: if (!(r = num(optname, a, -90, 90, &v))) w->incl = v * RS_DEG; break;
-    case O_DECL: if (!(r = num(optname, a, -180, 180, &v))) w->decl = v * RS_DEG; break;
-    case O_HARD: if (!(r = list(optname, a, 3, v3))) memcpy(w->hard_iron, v3, sizeof v3); break;
+    case O_INCL:
+      if (!(r = num(optname, a, -90, 90, &v)))
+        w->incl = v * RS_DEG;
+      break;
+    case O_DECL:
+      if (!(r = num(optname, a, -180, 180, &v)))
+        w->decl = v * RS_DEG;
+      break;
+    case O_HARD:
+      if (!(r = list(optname, a, 3, v3)))
+        memcpy(w->hard_iron, v3, sizeof v3);
+      break;
     case O_SOFT:
       if (!(r = list(optname, a, 9, m9)))
         for (int i = 0; i < 9; i++)
@@ -310,11 +438,16 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
       break;
     case O_MAG_NOISE: r = num(optname, a, 0, 100, &b->mag.noise_ut); break;
     case O_MAG_WIRING:
-      if (!strcmp(a, "gy87")) b->mag_wiring = RIG_MAG_GY87;
-      else if (!strcmp(a, "direct")) b->mag_wiring = RIG_MAG_DIRECT;
-      else if (!strcmp(a, "qmc")) b->mag_wiring = RIG_MAG_QMC;
-      else if (!strcmp(a, "none")) b->mag_wiring = RIG_MAG_NONE;
-      else r = bad(optname, a, "wirings are gy87, direct, qmc, none");
+      if (!strcmp(a, "gy87"))
+        b->mag_wiring = RIG_MAG_GY87;
+      else if (!strcmp(a, "direct"))
+        b->mag_wiring = RIG_MAG_DIRECT;
+      else if (!strcmp(a, "qmc"))
+        b->mag_wiring = RIG_MAG_QMC;
+      else if (!strcmp(a, "none"))
+        b->mag_wiring = RIG_MAG_NONE;
+      else
+        r = bad(optname, a, "wirings are gy87, direct, qmc, none");
       break;
     case O_WHOAMI: {
       char *end;
@@ -327,41 +460,72 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
     }
     case O_GYRO_BIAS:
       if (!(r = list(optname, a, 3, v3)))
-        for (int i = 0; i < 3; i++) b->mpu.gyro_bias[i] = v3[i] * RS_DEG;
+        for (int i = 0; i < 3; i++)
+          b->mpu.gyro_bias[i] = v3[i] * RS_DEG;
       break;
     case O_ACCEL_BIAS:
       if (!(r = list(optname, a, 3, v3)))
-        for (int i = 0; i < 3; i++) b->mpu.accel_bias[i] = v3[i] * 1e-3 * SIM_G;
+        for (int i = 0; i < 3; i++)
+          b->mpu.accel_bias[i] = v3[i] * 1e-3 * SIM_G;
       break;
-    case O_GYRO_NOISE: if (!(r = num(optname, a, 0, 10, &v))) b->mpu.gyro_nd = v * RS_DEG; break;
-    case O_ACCEL_NOISE: if (!(r = num(optname, a, 0, 1e5, &v))) b->mpu.accel_nd = v * 1e-6 * SIM_G; break;
-    case O_NO_NOISE: b->mpu.gyro_nd = b->mpu.accel_nd = 0; b->mag.noise_ut = 0; break;
+    case O_GYRO_NOISE:
+      if (!(r = num(optname, a, 0, 10, &v)))
+        b->mpu.gyro_nd = v * RS_DEG;
+      break;
+    case O_ACCEL_NOISE:
+      if (!(r = num(optname, a, 0, 1e5, &v)))
+        b->mpu.accel_nd = v * 1e-6 * SIM_G;
+      break;
+    case O_NO_NOISE:
+      b->mpu.gyro_nd = b->mpu.accel_nd = 0;
+      b->mag.noise_ut = 0;
+      break;
     case O_TEMP: r = num(optname, a, -40, 85, &w->air_temp_c); break;
     case O_DIE_OFFSET: r = num(optname, a, -50, 50, &b->mpu.die_temp_offset_c); break;
     case O_NO_RANGE: b->range_connected = 0; break;
     case O_RANGE_TARGET:
-      if (!strcmp(a, "floor")) w->range_target = SIM_RANGE_FLOOR;
-      else if (!strcmp(a, "wall")) w->range_target = SIM_RANGE_WALL;
-      else r = bad(optname, a, "targets are floor, wall");
+      if (!strcmp(a, "floor"))
+        w->range_target = SIM_RANGE_FLOOR;
+      else if (!strcmp(a, "wall"))
+        w->range_target = SIM_RANGE_WALL;
+      else
+        r = bad(optname, a, "targets are floor, wall");
       break;
     case O_RANGE_M: r = num(optname, a, 0, 100, &w->range_dist_m); break;
     case O_RANGE_AXIS:
-      if (!strcmp(a, "down")) w->range_axis = SIM_RANGE_AXIS_DOWN;
-      else if (!strcmp(a, "forward")) w->range_axis = SIM_RANGE_AXIS_FORWARD;
-      else r = bad(optname, a, "axes are down, forward");
+      if (!strcmp(a, "down"))
+        w->range_axis = SIM_RANGE_AXIS_DOWN;
+      else if (!strcmp(a, "forward"))
+        w->range_axis = SIM_RANGE_AXIS_FORWARD;
+      else
+        r = bad(optname, a, "axes are down, forward");
       break;
-    case O_RANGE_BEAM: if (!(r = num(optname, a, 0, 90, &v))) w->range_beam_half = v * RS_DEG; break;
-    case O_ECHO_DELAY: if (!(r = num(optname, a, 0, 1e5, &v))) b->echo_delay_s = v * 1e-6; break;
-    case O_NO_TARGET: if (!(r = num(optname, a, 1, 1000, &v))) b->no_target_s = v * 1e-3; break;
+    case O_RANGE_BEAM:
+      if (!(r = num(optname, a, 0, 90, &v)))
+        w->range_beam_half = v * RS_DEG;
+      break;
+    case O_ECHO_DELAY:
+      if (!(r = num(optname, a, 0, 1e5, &v)))
+        b->echo_delay_s = v * 1e-6;
+      break;
+    case O_NO_TARGET:
+      if (!(r = num(optname, a, 1, 1000, &v)))
+        b->no_target_s = v * 1e-3;
+      break;
     case O_HANG_AT: r = num(optname, a, 0, 1e9, &b->hang_at); break;
     case O_HANG_FOR:
-      if (!strcmp(a, "inf")) b->hang_for = INFINITY;
-      else r = num(optname, a, 0, 1e9, &b->hang_for);
+      if (!strcmp(a, "inf"))
+        b->hang_for = INFINITY;
+      else
+        r = num(optname, a, 0, 1e9, &b->hang_for);
       break;
     case O_HANG_MODE:
-      if (!strcmp(a, "hold")) b->hang_mode = RIG_HANG_HOLD;
-      else if (!strcmp(a, "silent")) b->hang_mode = RIG_HANG_SILENT;
-      else r = bad(optname, a, "modes are hold, silent");
+      if (!strcmp(a, "hold"))
+        b->hang_mode = RIG_HANG_HOLD;
+      else if (!strcmp(a, "silent"))
+        b->hang_mode = RIG_HANG_SILENT;
+      else
+        r = bad(optname, a, "modes are hold, silent");
       break;
     case O_NO_RADIO: b->radio.enabled = 0; break;
     case O_AIR_BPS:
@@ -377,9 +541,18 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
         r = bad(optname, a, why);
       break;
     }
-    case O_RADIO_BUF: if (!(r = num(optname, a, 1, SIM_RADIO_BUF_MAX, &v))) b->radio.buf_cap = (int)v; break;
-    case O_PACKET: if (!(r = num(optname, a, 1, SIM_RADIO_BUF_MAX, &v))) b->radio.pkt_max = (int)v; break;
-    case O_PACKET_OVH: if (!(r = num(optname, a, 0, 1000, &v))) b->radio.pkt_overhead = (int)v; break;
+    case O_RADIO_BUF:
+      if (!(r = num(optname, a, 1, SIM_RADIO_BUF_MAX, &v)))
+        b->radio.buf_cap = (int)v;
+      break;
+    case O_PACKET:
+      if (!(r = num(optname, a, 1, SIM_RADIO_BUF_MAX, &v)))
+        b->radio.pkt_max = (int)v;
+      break;
+    case O_PACKET_OVH:
+      if (!(r = num(optname, a, 0, 1000, &v)))
+        b->radio.pkt_overhead = (int)v;
+      break;
     case O_BYTE_LOSS: r = num(optname, a, 0, 1, &b->radio.byte_loss); break;
     case O_BER: r = num(optname, a, 0, 1, &b->radio.ber); break;
     case O_DROP_EVERY: r = num(optname, a, 0.001, 1e9, &b->radio.dropout_every_s); break;
@@ -388,12 +561,8 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
     case O_UNPLUG_EVERY: r = num(optname, a, 0.01, 1e9, &o->unplug_every); break;
     case O_UNPLUG_FOR: r = num(optname, a, 0.001, 1e9, &o->unplug_for); break;
     case O_REPLUG: o->replug_link = a; break;
-    case ':':
-      fprintf(stderr, "rig-sim: %s needs a value (see rig-sim --help)\n", name);
-      return 2;
-    default:
-      fprintf(stderr, "rig-sim: unknown option %s (see rig-sim --help)\n", name);
-      return 2;
+    case ':': fprintf(stderr, "rig-sim: %s needs a value (see rig-sim --help)\n", name); return 2;
+    default: fprintf(stderr, "rig-sim: unknown option %s (see rig-sim --help)\n", name); return 2;
     }
   }
   if (r)

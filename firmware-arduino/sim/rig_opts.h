@@ -7,8 +7,8 @@
 
 typedef struct {
   rig_board_cfg board;
-  double speed;         /* simulated s per wall s; 0: as fast as possible */
-  double duration;      /* s; <= 0: until stopped */
+  double speed;    /* simulated s per wall s; 0: as fast as possible */
+  double duration; /* s; <= 0: until stopped */
   const char *link, *replug_link;
   const char *capture, *truth, *stats;
   double truth_rate;

@@ -33,8 +33,9 @@ int sim_apc220_parse_spec(const char *spec, sim_apc220_module *out, char *why, s
     const char *c = strchr(p, ',');
     e[i] = c ? c : p + strlen(p);
     if (i < 4 && !c) {
-      snprintf(why, cap, "expected FREQ_KHZ,AIR_BPS,POWER,UART_BAUD,PARITY "
-                         "(e.g. 434000,9600,9,9600,none)");
+      snprintf(why, cap,
+               "expected FREQ_KHZ,AIR_BPS,POWER,UART_BAUD,PARITY "
+               "(e.g. 434000,9600,9,9600,none)");
       return -1;
     }
     p = c ? c + 1 : e[i];
@@ -52,8 +53,9 @@ int sim_apc220_parse_spec(const char *spec, sim_apc220_module *out, char *why, s
   int par = rs_apc220_parity_from_name(parity);
   if (parse_u32(f[0], e[0], &m.s.freq_khz) || parse_u32(f[1], e[1], &m.s.air_bps) ||
       parse_u32(f[2], e[2], &power) || par < 0) {
-    snprintf(why, cap, "expected numbers for the frequency, air rate and power, and none, "
-                       "even or odd for the parity");
+    snprintf(why, cap,
+             "expected numbers for the frequency, air rate and power, and none, "
+             "even or odd for the parity");
     return -1;
   }
   m.s.power = power > 255 ? 255 : (uint8_t)power;
@@ -77,9 +79,8 @@ void sim_apc220_spec(const sim_apc220_module *m, char *out, size_t cap) {
     snprintf(uart, sizeof uart, "auto");
   else
     snprintf(uart, sizeof uart, "%lu", (unsigned long)m->s.uart_baud);
-  snprintf(out, cap, "%lu,%lu,%u,%s,%s", (unsigned long)m->s.freq_khz,
-           (unsigned long)m->s.air_bps, (unsigned)m->s.power, uart,
-           rs_apc220_parity_name(m->s.parity));
+  snprintf(out, cap, "%lu,%lu,%u,%s,%s", (unsigned long)m->s.freq_khz, (unsigned long)m->s.air_bps,
+           (unsigned)m->s.power, uart, rs_apc220_parity_name(m->s.parity));
 }
 
 void sim_apc220_set(sim_apc220 *m, int low) {

@@ -24,10 +24,10 @@ typedef struct {
 
 typedef struct {
   sim_apc220_module ground, rig;
-  int config;           /* the ground module's SET is low */
+  int config; /* the ground module's SET is low */
   char line[RS_APC220_LINE_MAX];
   size_t len;
-  int overlong;         /* the current line did not fit: it is ignored */
+  int overlong; /* the current line did not fit: it is ignored */
   uint32_t entries, reads, writes, bad_lines;
 } sim_apc220;
 

@@ -74,7 +74,7 @@ static void measure(sim_hmc5883l *h, double t) {
       h->overflows++;
   }
   if (locked(h))
-    return; /* the registers keep the old measurement */
+    return;                       /* the registers keep the old measurement */
   const int order[3] = {0, 2, 1}; /* registers hold X, Z, Y */
   for (int k = 0; k < 3; k++) {
     uint16_t u = (uint16_t)v[order[k]];
@@ -110,8 +110,7 @@ static void set_mode(sim_hmc5883l *h, double t, uint8_t v) {
     h->mode = 1;
     h->t_next = t + SIM_HMC_MEAS_S;
     break;
-  default:
-    h->mode = 2;
+  default: h->mode = 2;
   }
 }
 
@@ -129,11 +128,8 @@ static void reg_write(sim_hmc5883l *h, double t, uint8_t r, uint8_t v) {
       h->gain_skip = 1;
     }
     break;
-  case 2:
-    set_mode(h, t, v & 0x83);
-    break;
-  default:
-    break; /* data, status and identification are read-only */
+  case 2: set_mode(h, t, v & 0x83); break;
+  default: break; /* data, status and identification are read-only */
   }
 }
 
@@ -141,10 +137,13 @@ static uint8_t reg_read(sim_hmc5883l *h, uint8_t r) {
   switch (r) {
   case 0: return h->cra;
   case 1: return h->crb;
-  case 2:
-    h->lock_mr = 1;
-    return h->mr;
-  case 3: case 4: case 5: case 6: case 7: case 8: {
+  case 2: h->lock_mr = 1; return h->mr;
+  case 3:
+  case 4:
+  case 5:
+  case 6:
+  case 7:
+  case 8: {
     uint8_t v = h->out[r - 3];
     h->read_mask |= (uint8_t)(1u << (r - 3));
     if (h->read_mask == 0x3F) {
@@ -198,8 +197,8 @@ static uint8_t dev_read(void *ctx, double t, int ack) {
   return v;
 }
 
-void sim_hmc5883l_init(sim_hmc5883l *h, const sim_mag_cfg *cfg,
-                       const sim_world_cfg *world, uint64_t seed) {
+void sim_hmc5883l_init(sim_hmc5883l *h, const sim_mag_cfg *cfg, const sim_world_cfg *world,
+                       uint64_t seed) {
   memset(h, 0, sizeof *h);
   h->cfg = *cfg;
   h->world = world;

@@ -36,23 +36,23 @@ typedef struct {
   sim_rng rng;
   sim_i2c_dev dev;
   uint8_t cra, crb, mr;
-  uint8_t out[6];        /* registers 3..8 */
-  uint8_t read_mask;     /* data bytes read since the last latch */
-  int lock_mr;           /* mode register read: locked */
+  uint8_t out[6];    /* registers 3..8 */
+  uint8_t read_mask; /* data bytes read since the last latch */
+  int lock_mr;       /* mode register read: locked */
   int rdy;
-  int gain;              /* gain in use by measurements */
-  int gain_pending;      /* CRB written: -1 none */
-  int gain_skip;         /* measurements still at the old gain */
-  int mode;              /* 0 continuous, 1 single pending, 2 idle */
-  double t_next;         /* next measurement completes */
+  int gain;         /* gain in use by measurements */
+  int gain_pending; /* CRB written: -1 none */
+  int gain_skip;    /* measurements still at the old gain */
+  int mode;         /* 0 continuous, 1 single pending, 2 idle */
+  double t_next;    /* next measurement completes */
   uint8_t ptr;
   int have_ptr;
   uint32_t measurements, latched, overflows;
 } sim_hmc5883l;
 
 void sim_mag_cfg_default(sim_mag_cfg *c);
-void sim_hmc5883l_init(sim_hmc5883l *h, const sim_mag_cfg *cfg,
-                       const sim_world_cfg *world, uint64_t seed);
+void sim_hmc5883l_init(sim_hmc5883l *h, const sim_mag_cfg *cfg, const sim_world_cfg *world,
+                       uint64_t seed);
 void sim_hmc5883l_advance(sim_hmc5883l *h, double t);
 /* LSB per gauss of gain code 0..7 */
 double sim_hmc5883l_lsb_per_ga(int gain);

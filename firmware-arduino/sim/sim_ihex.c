@@ -74,12 +74,11 @@ int sim_ihex_parse(const char *text, uint8_t *flash, size_t cap, uint32_t *lo, u
         last = base + addr + (uint32_t)n;
       break;
     case 0x01: ended = 1; break;
-    case 0x02: base = ((uint32_t)data[0] << 8 | data[1]) << 4; break; /* segment */
+    case 0x02: base = ((uint32_t)data[0] << 8 | data[1]) << 4; break;  /* segment */
     case 0x04: base = ((uint32_t)data[0] << 8 | data[1]) << 16; break; /* linear */
-    case 0x03: case 0x05: break; /* start addresses: an AVR starts at its reset vector */
-    default:
-      snprintf(err, errlen, "line %d: unknown record type %02x", line, rec[3]);
-      return -1;
+    case 0x03:
+    case 0x05: break; /* start addresses: an AVR starts at its reset vector */
+    default: snprintf(err, errlen, "line %d: unknown record type %02x", line, rec[3]); return -1;
     }
     p = eol ? eol + 1 : p + len;
   }

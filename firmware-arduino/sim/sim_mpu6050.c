@@ -143,8 +143,7 @@ void sim_mpu6050_advance(sim_mpu6050 *m, double t) {
 static void reg_write(sim_mpu6050 *m, double t, uint8_t r, uint8_t v) {
   switch (r) {
   case SIM_MPU_REG_WHO_AM_I:
-  case SIM_MPU_REG_INT_STATUS:
-    return; /* read-only */
+  case SIM_MPU_REG_INT_STATUS: return; /* read-only */
   case SIM_MPU_REG_PWR_MGMT_1:
     if (v & 0x80) { /* DEVICE_RESET: back to power-on, bit clears itself */
       sim_mpu6050_reset(m);
@@ -226,8 +225,8 @@ static void dev_stop(void *ctx, double t) {
   end_read(m);
 }
 
-void sim_mpu6050_init(sim_mpu6050 *m, const sim_mpu6050_cfg *cfg,
-                      const sim_world_cfg *world, uint64_t seed) {
+void sim_mpu6050_init(sim_mpu6050 *m, const sim_mpu6050_cfg *cfg, const sim_world_cfg *world,
+                      uint64_t seed) {
   memset(m, 0, sizeof *m);
   m->cfg = *cfg;
   m->world = world;

@@ -36,11 +36,11 @@
 #define SIM_MPU_REG_WHO_AM_I 0x75
 
 typedef struct {
-  uint8_t whoami;        /* 0x68; 0x70/0x71 for the MPU-6500/9250 clones */
-  double gyro_bias[3];   /* rad/s, chip axes */
-  double accel_bias[3];  /* m/s^2, chip axes */
-  double gyro_nd;        /* noise density, rad/s/sqrt(Hz) */
-  double accel_nd;       /* m/s^2/sqrt(Hz) */
+  uint8_t whoami;           /* 0x68; 0x70/0x71 for the MPU-6500/9250 clones */
+  double gyro_bias[3];      /* rad/s, chip axes */
+  double accel_bias[3];     /* m/s^2, chip axes */
+  double gyro_nd;           /* noise density, rad/s/sqrt(Hz) */
+  double accel_nd;          /* m/s^2/sqrt(Hz) */
   double die_temp_offset_c; /* die temperature above the air's */
 } sim_mpu6050_cfg;
 
@@ -51,10 +51,10 @@ typedef struct {
   sim_i2c_dev dev;
   uint8_t reg[128];
   uint8_t ptr;
-  int have_ptr;        /* the first byte written in this transfer is set */
-  int reading;         /* inside a read transfer: the latch is frozen */
-  double t_last;       /* time of the last internal sample */
-  uint64_t tick;       /* internal samples since wake-up */
+  int have_ptr;  /* the first byte written in this transfer is set */
+  int reading;   /* inside a read transfer: the latch is frozen */
+  double t_last; /* time of the last internal sample */
+  uint64_t tick; /* internal samples since wake-up */
   int filt_init;
   double fa[3], fg[3]; /* low-pass state, chip axes, SI */
   uint8_t latch[14];   /* the output registers 0x3B..0x48 */
@@ -64,8 +64,8 @@ typedef struct {
 } sim_mpu6050;
 
 void sim_mpu6050_cfg_default(sim_mpu6050_cfg *c);
-void sim_mpu6050_init(sim_mpu6050 *m, const sim_mpu6050_cfg *cfg,
-                      const sim_world_cfg *world, uint64_t seed);
+void sim_mpu6050_init(sim_mpu6050 *m, const sim_mpu6050_cfg *cfg, const sim_world_cfg *world,
+                      uint64_t seed);
 /* power-on / DEVICE_RESET state */
 void sim_mpu6050_reset(sim_mpu6050 *m);
 /* bring the sampling up to time t */

@@ -117,8 +117,8 @@ static uint8_t dev_read(void *ctx, double t, int ack) {
   return v;
 }
 
-void sim_qmc5883l_init(sim_qmc5883l *q, const sim_mag_cfg *cfg,
-                       const sim_world_cfg *world, uint64_t seed) {
+void sim_qmc5883l_init(sim_qmc5883l *q, const sim_mag_cfg *cfg, const sim_world_cfg *world,
+                       uint64_t seed) {
   memset(q, 0, sizeof *q);
   q->cfg = *cfg;
   q->world = world;

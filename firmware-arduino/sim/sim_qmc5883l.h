@@ -29,8 +29,8 @@ typedef struct {
   uint32_t measurements;
 } sim_qmc5883l;
 
-void sim_qmc5883l_init(sim_qmc5883l *q, const sim_mag_cfg *cfg,
-                       const sim_world_cfg *world, uint64_t seed);
+void sim_qmc5883l_init(sim_qmc5883l *q, const sim_mag_cfg *cfg, const sim_world_cfg *world,
+                       uint64_t seed);
 void sim_qmc5883l_advance(sim_qmc5883l *q, double t);
 
 #endif

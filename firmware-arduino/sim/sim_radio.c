@@ -54,8 +54,7 @@ void sim_radio_init(sim_radio *r, const sim_radio_cfg *cfg, uint64_t seed) {
 static double byte_time(double bps) { return 10.0 / bps; }
 
 double sim_radio_capacity(const sim_radio_cfg *c) {
-  return c->pkt_max /
-         ((c->pkt_max + c->pkt_overhead) * byte_time(c->air_bps) + c->gap_s);
+  return c->pkt_max / ((c->pkt_max + c->pkt_overhead) * byte_time(c->air_bps) + c->gap_s);
 }
 
 int sim_radio_in_dropout(const sim_radio_cfg *c, double t) {

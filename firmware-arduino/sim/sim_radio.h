@@ -34,7 +34,7 @@
 enum { SIM_RADIO_DOWN = 0, SIM_RADIO_UP = 1 }; /* rig->ground, ground->rig */
 
 typedef struct {
-  int enabled;          /* 0: a plain wire (bytes pass, no buffer, no errors) */
+  int enabled; /* 0: a plain wire (bytes pass, no buffer, no errors) */
   double air_bps;
   double uart_bps;        /* the rig radio's UART (rig-sim: the firmware's rate) */
   double ground_uart_bps; /* the ground radio's UART; 0: the same as uart_bps */
@@ -53,23 +53,23 @@ typedef struct {
 } sim_radio_cfg;
 
 typedef struct {
-  uint64_t uart_in;      /* bytes from this end's UART */
-  uint64_t overflow;     /* dropped: buffer full */
+  uint64_t uart_in;  /* bytes from this end's UART */
+  uint64_t overflow; /* dropped: buffer full */
   uint64_t packets;
-  uint64_t air_bytes;    /* payload bytes sent on the air */
-  uint64_t lost;         /* random byte loss */
+  uint64_t air_bytes; /* payload bytes sent on the air */
+  uint64_t lost;      /* random byte loss */
   uint64_t dropout_bytes, dropout_packets;
   uint64_t unheard_bytes, unheard_packets; /* sent while the link was silent */
-  uint64_t corrupted;    /* bytes with at least one flipped bit */
+  uint64_t corrupted;                      /* bytes with at least one flipped bit */
   uint64_t flipped_bits;
-  uint64_t delivered;    /* bytes out of the far radio's UART */
+  uint64_t delivered; /* bytes out of the far radio's UART */
   /* frames */
   uint64_t frames_in, frames_intact, frames_damaged;
-  uint64_t frames_span;  /* input frames from the first intact one to the
-                            last intact one, both included */
+  uint64_t frames_span;         /* input frames from the first intact one to the
+                                   last intact one, both included */
   uint32_t first_seq, last_seq; /* of the first and last intact frames */
   uint64_t per_type_in[RS_MSG_TYPE_COUNT], per_type_intact[RS_MSG_TYPE_COUNT];
-  double peak_fill;      /* buffer peak, bytes */
+  double peak_fill; /* buffer peak, bytes */
 } sim_radio_stats;
 
 #define SIM_RADIO_RING 8192u /* bytes whose fate is pending or unprocessed */
@@ -89,18 +89,18 @@ typedef struct {
   uint64_t bidx[SIM_RADIO_BUF_MAX];
   int head, count;
   double last_in_t;
-  double full_t;         /* when count reached pkt_max */
+  double full_t; /* when count reached pkt_max */
   /* frame tracking of the input stream */
   rs_decoder dec;
   uint8_t decbuf[RS_FRAME_INNER_MAX];
-  uint8_t fate[SIM_RADIO_RING]; /* 0 unknown, 1 ok, 2 lost, 3 corrupted */
-  uint8_t val[SIM_RADIO_RING];  /* the byte sent */
+  uint8_t fate[SIM_RADIO_RING];  /* 0 unknown, 1 ok, 2 lost, 3 corrupted */
+  uint8_t val[SIM_RADIO_RING];   /* the byte sent */
   uint8_t rxval[SIM_RADIO_RING]; /* the byte received, when corrupted */
   uint64_t next_in, next_proc;
   sim_radio_delim delim[SIM_RADIO_DELIMS];
   uint64_t delim_head, delim_tail;
   int cur_damaged, last_rx_zero, at_frame_start, clean_start;
-  int pending;           /* a clean frame whose delimiter was lost */
+  int pending; /* a clean frame whose delimiter was lost */
   sim_radio_delim pend;
   uint64_t pend_n;
   uint64_t valid_seen, first_valid_n, last_valid_n;

@@ -50,7 +50,7 @@ void sim_body_to_chip(const double body[3], double chip[3]) {
 
 void sim_world_field_ned(const sim_world_cfg *c, double out[3]) {
   rs_v3_set(out, c->field_ut * cos(c->incl) * cos(c->decl),
-             c->field_ut * cos(c->incl) * sin(c->decl), c->field_ut * sin(c->incl));
+            c->field_ut * cos(c->incl) * sin(c->decl), c->field_ut * sin(c->incl));
 }
 
 /*
@@ -73,8 +73,8 @@ static void warp(double u, double *g, double *gd) {
 }
 
 /* Body rates from Z-Y-X Euler angles and their derivatives. */
-static void euler_rates(double phi, double theta, double dphi, double dtheta,
-                        double dpsi, double rate[3]) {
+static void euler_rates(double phi, double theta, double dphi, double dtheta, double dpsi,
+                        double rate[3]) {
   rate[0] = dphi - dpsi * sin(theta);
   rate[1] = dtheta * cos(phi) + dpsi * cos(theta) * sin(phi);
   rate[2] = -dtheta * sin(phi) + dpsi * cos(theta) * cos(phi);
@@ -128,8 +128,7 @@ static void motion(const sim_world_cfg *c, double t, double q[4], double rate[3]
     break;
   }
   case SIM_SCN_STATIC:
-  case SIM_SCN_FLIGHT:
-    break;
+  case SIM_SCN_FLIGHT: break;
   }
   rs_q_from_euler(q, phi, theta, psi);
   rs_q_normalize(q);

@@ -30,9 +30,9 @@ struct sim_flight;
 
 typedef struct {
   sim_scenario scenario;
-  struct sim_flight *flight; /* the model flying the flight scenario */
-  double flight_alt_m;       /* its hover height above the floor */
-  const char *airframe_path; /* its airframe file, NULL: the lesson's */
+  struct sim_flight *flight;  /* the model flying the flight scenario */
+  double flight_alt_m;        /* its hover height above the floor */
+  const char *airframe_path;  /* its airframe file, NULL: the lesson's */
   double roll0, pitch0, yaw0; /* initial attitude, rad */
   double settle_s;            /* still for this long before moving */
   double yaw_rate;            /* yaw-sweep mean rate, rad/s */
@@ -54,13 +54,13 @@ typedef struct {
 } sim_world_cfg;
 
 typedef struct {
-  double t;            /* s since power-on */
-  double q[4];         /* body -> NED (Hamilton, scalar first) */
-  double rate[3];      /* body angular rate, rad/s */
-  double f_body[3];    /* specific force, m/s^2, body */
-  double mag_body[3];  /* the earth's field in body axes, µT */
-  double mag_meas[3];  /* what a magnetometer on the rig sees: distorted */
-  double range_m;      /* distance along the sensor axis; < 0: no echo */
+  double t;           /* s since power-on */
+  double q[4];        /* body -> NED (Hamilton, scalar first) */
+  double rate[3];     /* body angular rate, rad/s */
+  double f_body[3];   /* specific force, m/s^2, body */
+  double mag_body[3]; /* the earth's field in body axes, µT */
+  double mag_meas[3]; /* what a magnetometer on the rig sees: distorted */
+  double range_m;     /* distance along the sensor axis; < 0: no echo */
 } sim_truth;
 
 void sim_world_cfg_default(sim_world_cfg *c);

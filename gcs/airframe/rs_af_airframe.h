@@ -16,24 +16,24 @@
 #include "rs_strbuf.h"
 
 typedef enum {
-  RS_AF_FROM_FITS,    /* a motor-test fits file */
-  RS_AF_FROM_PARTS,   /* the parts file's "propulsion" section */
-  RS_AF_FROM_DEFAULT  /* the seed lesson's airframe (not measured) */
+  RS_AF_FROM_FITS,   /* a motor-test fits file */
+  RS_AF_FROM_PARTS,  /* the parts file's "propulsion" section */
+  RS_AF_FROM_DEFAULT /* the seed lesson's airframe (not measured) */
 } rs_af_origin;
 
 typedef struct {
   char name[64];
   rs_af_frame frame;
   unsigned rotors;
-  double arm;               /* m */
-  double mass;              /* kg */
-  double J[3];              /* kg m² */
-  rs_af_propulsion prop;    /* every value set */
+  double arm;            /* m */
+  double mass;           /* kg */
+  double J[3];           /* kg m² */
+  rs_af_propulsion prop; /* every value set */
   rs_af_origin origin[RS_AF_PARAMS];
-  double hover_throttle;    /* σ* = (sqrt(m g / (n c_T)) - ϖ_b) / C_R, the model's g */
-  rs_af_inertia inertia;    /* the parts' shares */
-  rs_airframe model;        /* the same as the model's airframe (its defaults for the rest:
-                               g, drag, throttle range) */
+  double hover_throttle; /* σ* = (sqrt(m g / (n c_T)) - ϖ_b) / C_R, the model's g */
+  rs_af_inertia inertia; /* the parts' shares */
+  rs_airframe model;     /* the same as the model's airframe (its defaults for the rest:
+                            g, drag, throttle range) */
 } rs_af_airframe;
 
 /* The model's default (the seed lesson's) propulsion values, used where

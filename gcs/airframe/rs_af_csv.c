@@ -24,8 +24,14 @@ void rs_af_motor_data_free(rs_af_motor_data *d) {
 
 enum { C_T, C_THROTTLE, C_RPM, C_OMEGA, C_THRUST, C_THRUST_G, C_TORQUE, C_TORQUE_G, NCOL };
 static const rs_csv_column columns[NCOL] = {
-  {"t", RS_CSV_REQUIRED}, {"throttle", RS_CSV_REQUIRED}, {"rpm", 0},    {"omega", 0},
-  {"thrust", 0},          {"thrust_g", 0},               {"torque", 0}, {"torque_g", 0},
+    {"t", RS_CSV_REQUIRED},
+    {"throttle", RS_CSV_REQUIRED},
+    {"rpm", 0},
+    {"omega", 0},
+    {"thrust", 0},
+    {"thrust_g", 0},
+    {"torque", 0},
+    {"torque_g", 0},
 };
 
 static void header_list(const rs_csv_reader *r, char *buf, size_t cap) {
@@ -59,11 +65,12 @@ rs_af_status rs_af_motor_csv_parse(const char *text, size_t len, const rs_af_csv
     has[c] = rs_csv_has(r, c);
   rs_af_status st = RS_AF_OK;
   if (has[C_RPM] && has[C_OMEGA])
-    st = rs_af_fail(err, RS_AF_ERR_MISSING, "the header has both rpm and omega: keep one speed column");
-  else if (!has[C_RPM] && !has[C_OMEGA])
     st = rs_af_fail(err, RS_AF_ERR_MISSING,
-                    "the log needs a speed column, rpm [rev/min] or omega [rad/s]; the header has: %s",
-                    header);
+                    "the header has both rpm and omega: keep one speed column");
+  else if (!has[C_RPM] && !has[C_OMEGA])
+    st = rs_af_fail(
+        err, RS_AF_ERR_MISSING,
+        "the log needs a speed column, rpm [rev/min] or omega [rad/s]; the header has: %s", header);
   else if (has[C_THRUST] && has[C_THRUST_G])
     st = rs_af_fail(err, RS_AF_ERR_MISSING, "the header has both thrust and thrust_g: keep one");
   else if (has[C_TORQUE] && has[C_TORQUE_G])

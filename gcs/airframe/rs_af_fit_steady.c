@@ -19,8 +19,8 @@ static void fmt_throttle(const rs_af_motor_log *log, double sigma, char *buf, si
 }
 
 typedef struct {
-  double sigma;          /* throttle of the level */
-  double sx, sy;         /* sums of the fit's x-variable and y over the level */
+  double sigma;  /* throttle of the level */
+  double sx, sy; /* sums of the fit's x-variable and y over the level */
   size_t n;
 } level_sum;
 
@@ -31,25 +31,25 @@ static int cmp_level(const void *a, const void *b) {
 
 /* What each kind fits: names for messages and the result. */
 typedef struct {
-  const char *what;    /* "speed", "thrust", ... in sentences */
+  const char *what; /* "speed", "thrust", ... in sentences */
   const char *x_label, *y_label;
-  size_t k;            /* parameters */
+  size_t k; /* parameters */
   rs_af_curve curve;
   const char *name[3], *unit[3];
 } kind_info;
 
 static const kind_info *info_of(rs_af_fit_kind kind) {
-  static const kind_info speed = {"speed", "throttle", "omega [rad/s]", 2, RS_AF_CURVE_LINE,
-                                  {"C_R", "omega_b"}, {"rad/s", "rad/s"}};
-  static const kind_info thrust = {"thrust", "omega [rad/s]", "thrust [N]", 1, RS_AF_CURVE_SQUARE,
-                                   {"c_T"}, {"N/(rad/s)^2"}};
-  static const kind_info torque = {"torque", "omega [rad/s]", "torque [N m]", 1,
-                                   RS_AF_CURVE_SQUARE, {"c_M"}, {"N m/(rad/s)^2"}};
-  static const kind_info speed_duty = {"speed", "throttle (as logged)", "omega [rad/s]", 3,
-                                       RS_AF_CURVE_QUADRATIC, {"a", "b", "c"},
+  static const kind_info speed = {"speed",          "throttle",         "omega [rad/s]",   2,
+                                  RS_AF_CURVE_LINE, {"C_R", "omega_b"}, {"rad/s", "rad/s"}};
+  static const kind_info thrust = {"thrust",           "omega [rad/s]", "thrust [N]",   1,
+                                   RS_AF_CURVE_SQUARE, {"c_T"},         {"N/(rad/s)^2"}};
+  static const kind_info torque = {"torque",           "omega [rad/s]", "torque [N m]",   1,
+                                   RS_AF_CURVE_SQUARE, {"c_M"},         {"N m/(rad/s)^2"}};
+  static const kind_info speed_duty = {"speed",     "throttle (as logged)", "omega [rad/s]",
+                                       3,           RS_AF_CURVE_QUADRATIC,  {"a", "b", "c"},
                                        {"", "", ""}};
-  static const kind_info thrust_duty = {"thrust", "throttle (as logged)", "thrust [N]", 3,
-                                        RS_AF_CURVE_QUADRATIC, {"a", "b", "c"},
+  static const kind_info thrust_duty = {"thrust",    "throttle (as logged)", "thrust [N]",
+                                        3,           RS_AF_CURVE_QUADRATIC,  {"a", "b", "c"},
                                         {"", "", ""}};
   switch (kind) {
   case RS_AF_FIT_SPEED: return &speed;
@@ -65,16 +65,16 @@ static const kind_info *info_of(rs_af_fit_kind kind) {
 /* Units of the duty-curve coefficients a, b, c for the log's throttle unit. */
 static const char *const *duty_units(rs_af_fit_kind kind, rs_af_throttle_unit u) {
   static const char *const speed[4][3] = {
-    {"rad/s", "rad/s", "rad/s"},           /* fraction (and auto) */
-    {"rad/s", "rad/s", "rad/s"},
-    {"rad/s/%^2", "rad/s/%", "rad/s"},
-    {"rad/s/us^2", "rad/s/us", "rad/s"},
+      {"rad/s", "rad/s", "rad/s"}, /* fraction (and auto) */
+      {"rad/s", "rad/s", "rad/s"},
+      {"rad/s/%^2", "rad/s/%", "rad/s"},
+      {"rad/s/us^2", "rad/s/us", "rad/s"},
   };
   static const char *const thrust[4][3] = {
-    {"N", "N", "N"},
-    {"N", "N", "N"},
-    {"N/%^2", "N/%", "N"},
-    {"N/us^2", "N/us", "N"},
+      {"N", "N", "N"},
+      {"N", "N", "N"},
+      {"N/%^2", "N/%", "N"},
+      {"N/us^2", "N/us", "N"},
   };
   unsigned i = (unsigned)u < 4 ? (unsigned)u : 0;
   return kind == RS_AF_FIT_THRUST_DUTY ? thrust[i] : speed[i];
@@ -187,10 +187,19 @@ rs_af_status rs_af_fit_steady(const rs_af_motor_log *log, rs_af_fit_kind kind,
         continue;
       double xi;
       switch (kind) {
-      case RS_AF_FIT_SPEED: xi = log->throttle[i]; u[n] = xi; break;
+      case RS_AF_FIT_SPEED:
+        xi = log->throttle[i];
+        u[n] = xi;
+        break;
       case RS_AF_FIT_THRUST:
-      case RS_AF_FIT_TORQUE: xi = log->omega[i]; u[n] = xi * xi; break;
-      default: xi = raw[i]; u[n] = xi; break;
+      case RS_AF_FIT_TORQUE:
+        xi = log->omega[i];
+        u[n] = xi * xi;
+        break;
+      default:
+        xi = raw[i];
+        u[n] = xi;
+        break;
       }
       x[n] = xi;
       y[n] = yv[i];
@@ -239,8 +248,8 @@ rs_af_status rs_af_fit_steady(const rs_af_motor_log *log, rs_af_fit_kind kind,
     st = rs_af_fail(err, RS_AF_ERR_ONE_LEVEL,
                     "only %zu throttle level%s (%s) in the window %s..%s: the %s%s fit needs at "
                     "least %zu; log more levels or widen the window",
-                    levels, levels == 1 ? "" : "s", list, a, b, ki->what,
-                    duty ? " duty-curve" : "", need_levels);
+                    levels, levels == 1 ? "" : "s", list, a, b, ki->what, duty ? " duty-curve" : "",
+                    need_levels);
   } else if (n < ki->k + 4) {
     st = rs_af_fail(err, RS_AF_ERR_TOO_FEW,
                     "only %zu steady samples in the window %s..%s: the %s fit needs at least %zu",

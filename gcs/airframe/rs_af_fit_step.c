@@ -310,8 +310,8 @@ rs_af_status rs_af_fit_step(const rs_af_motor_log *log, const rs_af_motor_option
   out->rms = sqrt(ss_res / (double)out->npoints);
   out->levels = nsub;
   if (notes.skipped)
-    snprintf(out->note, sizeof out->note, "%zu of %zu steps left out; the first: %s",
-             notes.skipped, candidates, notes.reason);
+    snprintf(out->note, sizeof out->note, "%zu of %zu steps left out; the first: %s", notes.skipped,
+             candidates, notes.reason);
   out->nsub = nsub;
   out->sub = sub;
   out->x_label = "t [s]";

@@ -104,7 +104,8 @@ static void write_fit(rs_json_writer *w, const rs_af_fit *f, const rs_af_fits_me
   rs_json_end_object(w);
 }
 
-bool rs_af_fits_write(rs_strbuf *out, const rs_af_fit_entry *e, size_t n, const rs_af_fits_meta *meta) {
+bool rs_af_fits_write(rs_strbuf *out, const rs_af_fit_entry *e, size_t n,
+                      const rs_af_fits_meta *meta) {
   rs_json_writer w;
   rs_json_writer_init(&w, out, true);
   rs_json_begin_object(&w);
@@ -143,9 +144,9 @@ static const struct {
   const char *fit, *param;
   rs_af_param p;
 } sources[] = {
-  {"speed", "C_R", RS_AF_P_C_R}, {"speed", "omega_b", RS_AF_P_OMEGA_B},
-  {"thrust", "c_T", RS_AF_P_C_T}, {"torque", "c_M", RS_AF_P_C_M},
-  {"step", "T_m", RS_AF_P_T_M},
+    {"speed", "C_R", RS_AF_P_C_R},  {"speed", "omega_b", RS_AF_P_OMEGA_B},
+    {"thrust", "c_T", RS_AF_P_C_T}, {"torque", "c_M", RS_AF_P_C_M},
+    {"step", "T_m", RS_AF_P_T_M},
 };
 
 rs_af_status rs_af_fits_read(const char *text, size_t len, rs_af_propulsion *p, rs_af_error *err) {
@@ -168,8 +169,8 @@ rs_af_status rs_af_fits_read(const char *text, size_t len, rs_af_propulsion *p, 
     st = rs_af_fail(err, RS_AF_ERR_MISSING, "the fits file has no \"fits\" object");
   size_t found = 0;
   for (size_t i = 0; st == RS_AF_OK && i < sizeof sources / sizeof sources[0]; i++) {
-    const rs_json *param = rs_json_get(rs_json_get(rs_json_get(fits, sources[i].fit), "params"),
-                                       sources[i].param);
+    const rs_json *param =
+        rs_json_get(rs_json_get(rs_json_get(fits, sources[i].fit), "params"), sources[i].param);
     if (!param)
       continue;
     double v, se = NAN;

@@ -37,7 +37,9 @@ static void add_on_arm(rs_af_share *s, double m, double rho, double phi, double 
   s->J[2] += Iz + m * rho * rho;
 }
 
-static bool bad(double v, bool may_be_zero) { return !isfinite(v) || v < 0.0 || (!may_be_zero && v == 0.0); }
+static bool bad(double v, bool may_be_zero) {
+  return !isfinite(v) || v < 0.0 || (!may_be_zero && v == 0.0);
+}
 
 rs_af_status rs_af_inertia_compute(const rs_af_parts *p, rs_af_inertia *out, rs_af_error *err) {
   memset(out, 0, sizeof *out);
@@ -50,14 +52,14 @@ rs_af_status rs_af_inertia_compute(const rs_af_parts *p, rs_af_inertia *out, rs_
     const char *name;
     bool zero_ok;
   } checks[] = {
-    {p->motor.mass, "motor mass", false},     {p->motor.distance, "motor distance", false},
-    {p->motor.height, "motor height", true},  {p->motor.radius, "motor radius", true},
-    {p->esc.mass, "ESC mass", true},          {p->esc.width, "ESC width", true},
-    {p->esc.length, "ESC length", true},      {p->esc.height, "ESC height", true},
-    {p->esc.distance, "ESC distance", true},  {p->hub.mass, "hub mass", false},
-    {p->hub.radius, "hub radius", true},      {p->hub.height, "hub height", true},
-    {p->arm.mass, "arm mass", true},          {p->arm.radius, "arm radius", true},
-    {p->arm.length, "arm length", true},
+      {p->motor.mass, "motor mass", false},    {p->motor.distance, "motor distance", false},
+      {p->motor.height, "motor height", true}, {p->motor.radius, "motor radius", true},
+      {p->esc.mass, "ESC mass", true},         {p->esc.width, "ESC width", true},
+      {p->esc.length, "ESC length", true},     {p->esc.height, "ESC height", true},
+      {p->esc.distance, "ESC distance", true}, {p->hub.mass, "hub mass", false},
+      {p->hub.radius, "hub radius", true},     {p->hub.height, "hub height", true},
+      {p->arm.mass, "arm mass", true},         {p->arm.radius, "arm radius", true},
+      {p->arm.length, "arm length", true},
   };
   for (size_t i = 0; i < sizeof checks / sizeof checks[0]; i++)
     if (bad(checks[i].v, checks[i].zero_ok))

@@ -21,30 +21,30 @@
 typedef enum { RS_AF_FRAME_PLUS, RS_AF_FRAME_X } rs_af_frame;
 
 typedef struct {
-  unsigned rotors;       /* arms, one motor and one ESC each (4 for a quadcopter) */
-  rs_af_frame frame;     /* plus: first arm on body x; X: half an arm spacing off it */
+  unsigned rotors;   /* arms, one motor and one ESC each (4 for a quadcopter) */
+  rs_af_frame frame; /* plus: first arm on body x; X: half an arm spacing off it */
   struct {
-    double mass;         /* one motor with its propeller */
-    double distance;     /* from the vehicle's centre to the motor's axis */
-    double height;       /* of the motor body above the arm */
-    double radius;       /* of the motor body */
+    double mass;     /* one motor with its propeller */
+    double distance; /* from the vehicle's centre to the motor's axis */
+    double height;   /* of the motor body above the arm */
+    double radius;   /* of the motor body */
   } motor;
   struct {
-    double mass;         /* one ESC; 0 when there are none on the arms */
-    double width;        /* across the arm */
-    double length;       /* along the arm */
-    double height;       /* thickness (0: a flat plate) */
-    double distance;     /* from the vehicle's centre to the ESC's centre */
+    double mass;     /* one ESC; 0 when there are none on the arms */
+    double width;    /* across the arm */
+    double length;   /* along the arm */
+    double height;   /* thickness (0: a flat plate) */
+    double distance; /* from the vehicle's centre to the ESC's centre */
   } esc;
   struct {
-    double mass;         /* everything in the centre: battery, controller, frame plates */
+    double mass; /* everything in the centre: battery, controller, frame plates */
     double radius;
     double height;
   } hub;
   struct {
-    double mass;         /* one arm alone */
-    double radius;       /* of the arm as a round rod */
-    double length;       /* from the hub's edge to its end */
+    double mass;   /* one arm alone */
+    double radius; /* of the arm as a round rod */
+    double length; /* from the hub's edge to its end */
   } arm;
 } rs_af_parts;
 
@@ -55,9 +55,9 @@ typedef struct {
 } rs_af_share;
 
 typedef struct {
-  double mass;           /* kg */
-  double J[3];           /* kg m², Jxx, Jyy, Jzz about the centre of mass */
-  double arm_length;     /* m, motor distance (the model's d) */
+  double mass;       /* kg */
+  double J[3];       /* kg m², Jxx, Jyy, Jzz about the centre of mass */
+  double arm_length; /* m, motor distance (the model's d) */
   rs_af_share motors, escs, hub, arms;
 } rs_af_inertia;
 

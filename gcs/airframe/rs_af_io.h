@@ -37,11 +37,11 @@ void rs_af_csv_options_init(rs_af_csv_options *o);
 /* A log read from CSV: owns its arrays; log points into them. */
 typedef struct {
   rs_af_motor_log log;
-  double *store;          /* all columns in one block */
+  double *store; /* all columns in one block */
   unsigned long *lines;
-  const char *speed_column;  /* "rpm" or "omega" */
-  const char *thrust_column; /* "thrust", "thrust_g" or NULL */
-  const char *torque_column; /* "torque", "torque_g" or NULL */
+  const char *speed_column;          /* "rpm" or "omega" */
+  const char *thrust_column;         /* "thrust", "thrust_g" or NULL */
+  const char *torque_column;         /* "torque", "torque_g" or NULL */
   rs_af_throttle_unit throttle_unit; /* as used (detected or given) */
 } rs_af_motor_data;
 
@@ -57,21 +57,29 @@ void rs_af_motor_data_free(rs_af_motor_data *d);
 /* One entry of a fits file: a fit, or the reason it failed. */
 typedef struct {
   rs_af_fit_kind kind;
-  const rs_af_fit *fit;   /* NULL when it failed */
-  const char *reason;     /* the failure's message when fit is NULL */
+  const rs_af_fit *fit; /* NULL when it failed */
+  const char *reason;   /* the failure's message when fit is NULL */
 } rs_af_fit_entry;
 
 typedef struct {
-  const char *source;     /* the input's name, or NULL */
+  const char *source; /* the input's name, or NULL */
   rs_af_throttle_unit throttle_unit;
-  bool points;            /* also write each fit's data points */
+  bool points; /* also write each fit's data points */
 } rs_af_fits_meta;
 
 /* Write the fits as one JSON document. */
-bool rs_af_fits_write(rs_strbuf *out, const rs_af_fit_entry *e, size_t n, const rs_af_fits_meta *meta);
+bool rs_af_fits_write(rs_strbuf *out, const rs_af_fit_entry *e, size_t n,
+                      const rs_af_fits_meta *meta);
 
 /* The propulsion parameters (what an airframe needs from motor tests). */
-typedef enum { RS_AF_P_C_R, RS_AF_P_OMEGA_B, RS_AF_P_C_T, RS_AF_P_C_M, RS_AF_P_T_M, RS_AF_P_J_RP } rs_af_param;
+typedef enum {
+  RS_AF_P_C_R,
+  RS_AF_P_OMEGA_B,
+  RS_AF_P_C_T,
+  RS_AF_P_C_M,
+  RS_AF_P_T_M,
+  RS_AF_P_J_RP
+} rs_af_param;
 #define RS_AF_PARAMS 6
 typedef struct {
   double value[RS_AF_PARAMS]; /* NaN when not known */
@@ -95,4 +103,5 @@ typedef struct {
 } rs_af_parts_file;
 
 /* Parse a parts file; lengths and masses converted to SI. */
-rs_af_status rs_af_parts_parse(const char *text, size_t len, rs_af_parts_file *out, rs_af_error *err);
+rs_af_status rs_af_parts_parse(const char *text, size_t len, rs_af_parts_file *out,
+                               rs_af_error *err);

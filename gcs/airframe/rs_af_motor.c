@@ -113,12 +113,16 @@ double rs_af_top_speed(const rs_af_motor_log *log) {
 rs_af_status rs_af_motor_check(const rs_af_motor_log *log, rs_af_error *err) {
   char where[48];
   if (log->n == 0 || !log->t || !log->throttle || !log->omega)
-    return rs_af_fail(err, RS_AF_ERR_TOO_FEW, "the log is empty: it needs rows of t, throttle and speed");
+    return rs_af_fail(err, RS_AF_ERR_TOO_FEW,
+                      "the log is empty: it needs rows of t, throttle and speed");
   struct {
     const double *v;
     const char *name;
-  } cols[] = {{log->t, "t"}, {log->throttle, "throttle"}, {log->omega, "speed"},
-              {log->thrust, "thrust"}, {log->torque, "torque"}};
+  } cols[] = {{log->t, "t"},
+              {log->throttle, "throttle"},
+              {log->omega, "speed"},
+              {log->thrust, "thrust"},
+              {log->torque, "torque"}};
   for (size_t c = 0; c < sizeof cols / sizeof cols[0]; c++) {
     if (!cols[c].v)
       continue;
@@ -133,10 +137,11 @@ rs_af_status rs_af_motor_check(const rs_af_motor_log *log, rs_af_error *err) {
   for (size_t i = 1; i < log->n; i++)
     if (!(log->t[i] > log->t[i - 1])) {
       rs_af_where(log, i, where, sizeof where);
-      return rs_af_fail(err, RS_AF_ERR_TIME,
-                        "%s: time %.6g s does not follow the previous row's %.6g s; the log must be in "
-                        "time order without repeated times",
-                        where, log->t[i], log->t[i - 1]);
+      return rs_af_fail(
+          err, RS_AF_ERR_TIME,
+          "%s: time %.6g s does not follow the previous row's %.6g s; the log must be in "
+          "time order without repeated times",
+          where, log->t[i], log->t[i - 1]);
     }
   for (size_t i = 0; i < log->n; i++) {
     if (log->throttle[i] < -1e-9 || log->throttle[i] > 1.0 + 1e-9) {
@@ -172,9 +177,10 @@ rs_af_status rs_af_motor_fit(const rs_af_motor_log *log, rs_af_fit_kind kind,
   if (st != RS_AF_OK)
     return st;
   if (!isnan(opt->low) && !isnan(opt->high) && !(opt->low < opt->high))
-    return rs_af_fail(err, RS_AF_ERR_OPTION,
-                      "the throttle window's low cut-off (%.4g) must be below its high cut-off (%.4g)",
-                      opt->low, opt->high);
+    return rs_af_fail(
+        err, RS_AF_ERR_OPTION,
+        "the throttle window's low cut-off (%.4g) must be below its high cut-off (%.4g)", opt->low,
+        opt->high);
   if (!isnan(opt->settle_s) && !(opt->settle_s >= 0.0))
     return rs_af_fail(err, RS_AF_ERR_OPTION, "the settling time must be 0 s or more (got %.4g)",
                       opt->settle_s);
@@ -241,8 +247,9 @@ size_t rs_af_motor_fit_many(const rs_af_motor_log *log, const rs_af_fit_kind *ki
     rs_af_error err;
     runs[i].kind = chosen[i];
     runs[i].status = rs_af_motor_fit(log, chosen[i], opt, &runs[i].fit, &err);
-    runs[i].skipped = nkinds == 0 && chosen[i] == RS_AF_FIT_STEP &&
-                      (runs[i].status == RS_AF_ERR_NO_STEP || runs[i].status == RS_AF_ERR_NO_RESPONSE);
+    runs[i].skipped =
+        nkinds == 0 && chosen[i] == RS_AF_FIT_STEP &&
+        (runs[i].status == RS_AF_ERR_NO_STEP || runs[i].status == RS_AF_ERR_NO_RESPONSE);
     snprintf(runs[i].reason, sizeof runs[i].reason, "%s", runs[i].status ? err.message : "");
   }
   return n;
@@ -294,7 +301,7 @@ void rs_af_fit_clear(rs_af_fit *f) {
 }
 
 static const char *const kind_names[RS_AF_FIT_KINDS] = {
-  "speed", "thrust", "torque", "step", "speed_duty", "thrust_duty",
+    "speed", "thrust", "torque", "step", "speed_duty", "thrust_duty",
 };
 
 const char *rs_af_fit_kind_name(rs_af_fit_kind k) {
@@ -352,8 +359,10 @@ bool rs_af_throttle_unit_parse(const char *s, rs_af_throttle_unit *out) {
   static const struct {
     const char *name;
     rs_af_throttle_unit u;
-  } names[] = {{"fraction", RS_AF_THROTTLE_FRACTION}, {"percent", RS_AF_THROTTLE_PERCENT},
-               {"%", RS_AF_THROTTLE_PERCENT},         {"us", RS_AF_THROTTLE_US},
+  } names[] = {{"fraction", RS_AF_THROTTLE_FRACTION},
+               {"percent", RS_AF_THROTTLE_PERCENT},
+               {"%", RS_AF_THROTTLE_PERCENT},
+               {"us", RS_AF_THROTTLE_US},
                {"auto", RS_AF_THROTTLE_AUTO}};
   for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
     if (!strcmp(s, names[i].name)) {

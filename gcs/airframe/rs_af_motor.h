@@ -42,31 +42,31 @@ typedef enum {
  * sample i, used in error messages. */
 typedef struct {
   size_t n;
-  const double *t;        /* s, increasing */
-  const double *throttle; /* σ, 0..1 */
-  const double *omega;    /* rad/s */
-  const double *thrust;   /* N, or NULL */
-  const double *torque;   /* N·m, or NULL */
+  const double *t;            /* s, increasing */
+  const double *throttle;     /* σ, 0..1 */
+  const double *omega;        /* rad/s */
+  const double *thrust;       /* N, or NULL */
+  const double *torque;       /* N·m, or NULL */
   const double *throttle_raw; /* the throttle as logged (for the duty curves), or NULL */
   rs_af_throttle_unit raw_unit;
-  const unsigned long *line;  /* or NULL */
+  const unsigned long *line; /* or NULL */
 } rs_af_motor_log;
 
 /* ---- errors ------------------------------------------------------------- */
 
 typedef enum {
   RS_AF_OK = 0,
-  RS_AF_ERR_NOT_FINITE,   /* NaN or infinity in the data */
-  RS_AF_ERR_TIME,         /* time not increasing */
-  RS_AF_ERR_RANGE,        /* a value outside its physical range */
-  RS_AF_ERR_MISSING,      /* a column the fit needs is absent */
-  RS_AF_ERR_TOO_FEW,      /* too few usable points */
-  RS_AF_ERR_ONE_LEVEL,    /* fewer distinct throttle levels than the fit needs */
-  RS_AF_ERR_SATURATED,    /* the output stops rising with the input, or is clipped */
-  RS_AF_ERR_NO_STEP,      /* no usable throttle step */
-  RS_AF_ERR_NO_RESPONSE,  /* the speed does not follow the throttle step */
-  RS_AF_ERR_BAD_FIT,      /* the solver failed or the result is unphysical */
-  RS_AF_ERR_OPTION,       /* an option out of range */
+  RS_AF_ERR_NOT_FINITE,  /* NaN or infinity in the data */
+  RS_AF_ERR_TIME,        /* time not increasing */
+  RS_AF_ERR_RANGE,       /* a value outside its physical range */
+  RS_AF_ERR_MISSING,     /* a column the fit needs is absent */
+  RS_AF_ERR_TOO_FEW,     /* too few usable points */
+  RS_AF_ERR_ONE_LEVEL,   /* fewer distinct throttle levels than the fit needs */
+  RS_AF_ERR_SATURATED,   /* the output stops rising with the input, or is clipped */
+  RS_AF_ERR_NO_STEP,     /* no usable throttle step */
+  RS_AF_ERR_NO_RESPONSE, /* the speed does not follow the throttle step */
+  RS_AF_ERR_BAD_FIT,     /* the solver failed or the result is unphysical */
+  RS_AF_ERR_OPTION,      /* an option out of range */
   RS_AF_ERR_NO_MEMORY
 } rs_af_status;
 
@@ -78,12 +78,12 @@ typedef struct {
 /* ---- options ------------------------------------------------------------ */
 
 typedef struct {
-  double low, high;    /* throttle window (σ); NaN: lowest non-zero / highest level in the log */
-  double settle_s;     /* seconds after each throttle change left out of steady fits; NaN: 0.5 */
-  double level_tol;    /* throttle change (σ) still counted as the same level; NaN: 0.002 */
-  bool quadratic;      /* add the 004 duty curves (speed and thrust vs raw throttle) */
-  double min_step;     /* smallest throttle step (σ) the step fit uses; NaN: 0.05 */
-  bool fit_delay;      /* fit a dead time before the first-order response (default true) */
+  double low, high; /* throttle window (σ); NaN: lowest non-zero / highest level in the log */
+  double settle_s;  /* seconds after each throttle change left out of steady fits; NaN: 0.5 */
+  double level_tol; /* throttle change (σ) still counted as the same level; NaN: 0.002 */
+  bool quadratic;   /* add the 004 duty curves (speed and thrust vs raw throttle) */
+  double min_step;  /* smallest throttle step (σ) the step fit uses; NaN: 0.05 */
+  bool fit_delay;   /* fit a dead time before the first-order response (default true) */
 } rs_af_motor_options;
 
 /* Defaults as documented above. */
@@ -106,8 +106,8 @@ typedef enum {
   RS_AF_CURVE_LINE,      /* y = p0 x + p1 */
   RS_AF_CURVE_SQUARE,    /* y = p0 x² */
   RS_AF_CURVE_QUADRATIC, /* y = p0 x² + p1 x + p2 */
-  RS_AF_CURVE_STEP,      /* y = p0 before x = p4 + p3, then p0 + (p1 - p0)(1 - e^{-(x - p4 - p3)/p2}) */
-  RS_AF_CURVE_NONE       /* summary only (the step kind's top level) */
+  RS_AF_CURVE_STEP, /* y = p0 before x = p4 + p3, then p0 + (p1 - p0)(1 - e^{-(x - p4 - p3)/p2}) */
+  RS_AF_CURVE_NONE  /* summary only (the step kind's top level) */
 } rs_af_curve;
 
 #define RS_AF_MAX_PARAMS 5
@@ -117,19 +117,19 @@ struct rs_af_fit {
   rs_af_fit_kind kind;
   rs_af_curve curve;
   size_t nparams;
-  const char *name[RS_AF_MAX_PARAMS];  /* "C_R", "omega_b", "c_T", ... (JSON keys) */
-  const char *unit[RS_AF_MAX_PARAMS];  /* "rad/s", "N/(rad/s)^2", ... */
+  const char *name[RS_AF_MAX_PARAMS]; /* "C_R", "omega_b", "c_T", ... (JSON keys) */
+  const char *unit[RS_AF_MAX_PARAMS]; /* "rad/s", "N/(rad/s)^2", ... */
   double value[RS_AF_MAX_PARAMS];
-  double se[RS_AF_MAX_PARAMS];         /* standard errors */
+  double se[RS_AF_MAX_PARAMS]; /* standard errors */
   /* goodness of fit */
-  double r2, rms;       /* rms in the unit of y */
-  size_t npoints;       /* points fitted (sum over steps for the step kind) */
-  size_t levels;        /* distinct throttle levels used (steps for the step kind) */
-  double low, high;     /* the throttle window used (σ) */
+  double r2, rms;   /* rms in the unit of y */
+  size_t npoints;   /* points fitted (sum over steps for the step kind) */
+  size_t levels;    /* distinct throttle levels used (steps for the step kind) */
+  double low, high; /* the throttle window used (σ) */
   /* the data as fitted, for plots: x[i], y[i] in the units below */
   double *x, *y;
   const char *x_label, *y_label; /* "throttle", "omega [rad/s]", ... */
-  char note[320];        /* what was left out and why ("" when nothing) */
+  char note[320];                /* what was left out and why ("" when nothing) */
   /* step kind: one sub-fit per step (curve STEP, params omega_0, omega_1,
    * T_m, delay, t_step) */
   size_t nsub;

@@ -8,9 +8,10 @@
 #include "rs_af_private.h"
 #include "rs_json.h"
 
-static const char *const param_names[RS_AF_PARAMS] = {"C_R", "omega_b", "c_T", "c_M", "T_m", "J_RP"};
-static const char *const param_units[RS_AF_PARAMS] = {
-  "rad/s", "rad/s", "N/(rad/s)^2", "N m/(rad/s)^2", "s", "kg m^2"};
+static const char *const param_names[RS_AF_PARAMS] = {"C_R", "omega_b", "c_T",
+                                                      "c_M", "T_m",     "J_RP"};
+static const char *const param_units[RS_AF_PARAMS] = {"rad/s",         "rad/s", "N/(rad/s)^2",
+                                                      "N m/(rad/s)^2", "s",     "kg m^2"};
 
 const char *rs_af_param_name(rs_af_param p) {
   return (unsigned)p < RS_AF_PARAMS ? param_names[p] : "unknown";
@@ -71,9 +72,8 @@ typedef struct {
 } unit_system;
 
 static rs_af_status section(const rs_json *root, const char *name, bool required,
-                            const char *const *keys, const bool *key_required,
-                            const bool *is_mass, const unit_system *u, double *out,
-                            rs_af_error *err) {
+                            const char *const *keys, const bool *key_required, const bool *is_mass,
+                            const unit_system *u, double *out, rs_af_error *err) {
   const rs_json *o = rs_json_get(root, name);
   size_t nk = 0;
   while (keys[nk])
@@ -93,7 +93,8 @@ static rs_af_status section(const rs_json *root, const char *name, bool required
   return st;
 }
 
-rs_af_status rs_af_parts_parse(const char *text, size_t len, rs_af_parts_file *out, rs_af_error *err) {
+rs_af_status rs_af_parts_parse(const char *text, size_t len, rs_af_parts_file *out,
+                               rs_af_error *err) {
   memset(out, 0, sizeof *out);
   rs_af_propulsion_init(&out->propulsion);
   out->total_mass = NAN;
@@ -102,8 +103,8 @@ rs_af_status rs_af_parts_parse(const char *text, size_t len, rs_af_parts_file *o
   if (!root)
     return rs_af_fail(err, RS_AF_ERR_OPTION, "the parts file is not valid JSON: %s", je.message);
   rs_af_status st = RS_AF_OK;
-  static const char *const top[] = {"name", "units", "frame", "rotors", "motor", "esc", "hub",
-                                    "arm", "total_mass", "propulsion", "comment", NULL};
+  static const char *const top[] = {"name", "units", "frame",      "rotors",     "motor",   "esc",
+                                    "hub",  "arm",   "total_mass", "propulsion", "comment", NULL};
   if (rs_json_type_of(root) != RS_JSON_OBJECT)
     st = rs_af_fail(err, RS_AF_ERR_OPTION, "the parts file must hold one JSON object");
   else
@@ -146,8 +147,9 @@ rs_af_status rs_af_parts_parse(const char *text, size_t len, rs_af_parts_file *o
     size_t n = 0;
     s = rs_json_string(rs_json_get(root, "name"), &n);
     if (s && strlen(s) != n)
-      st = rs_af_fail(err, RS_AF_ERR_RANGE, "\"name\" holds a NUL character (\\u0000): a name "
-                                            "is text; remove it");
+      st = rs_af_fail(err, RS_AF_ERR_RANGE,
+                      "\"name\" holds a NUL character (\\u0000): a name "
+                      "is text; remove it");
     snprintf(out->name, sizeof out->name, "%s", s ? s : "measured");
   }
   /* sections: keys, which are required, which are masses */

@@ -13,8 +13,8 @@ static const char *const KEYS[RS_IN_COLUMNS] = {"t",  "mx", "my", "mz", "ax",
                                                 "ay", "az", "gx", "gy", "gz"};
 /* by default each column is also found under the name `export` gives it */
 static const char *const DEFAULT_NAMES[RS_IN_COLUMNS] = {
-    "t|t_s",        "mx|mx_uT",     "my|my_uT",     "mz|mz_uT",     "ax|ax_m_s2",
-    "ay|ay_m_s2",   "az|az_m_s2",   "gx|gx_rad_s",  "gy|gy_rad_s",  "gz|gz_rad_s"};
+    "t|t_s",      "mx|mx_uT",   "my|my_uT",    "mz|mz_uT",    "ax|ax_m_s2",
+    "ay|ay_m_s2", "az|az_m_s2", "gx|gx_rad_s", "gy|gy_rad_s", "gz|gz_rad_s"};
 
 gboolean rs_cli_columns_init(rs_cli_columns *c, const char *spec, GError **error) {
   for (int i = 0; i < RS_IN_COLUMNS; i++)
@@ -97,15 +97,14 @@ gboolean rs_cli_read_vectors(const char *path, const rs_cli_columns *cols, unsig
     have[gi] = present == 3 && (groups & (1u << gi));
     if ((groups & (1u << gi)) && present > 0 && present < 3) {
       g_set_error(error, G_FILE_ERROR, G_FILE_ERROR_INVAL,
-                  "%s: the %s needs all three columns %s, %s, %s (the header has only some)",
-                  path, GROUP[gi], cols->name[base], cols->name[base + 1], cols->name[base + 2]);
+                  "%s: the %s needs all three columns %s, %s, %s (the header has only some)", path,
+                  GROUP[gi], cols->name[base], cols->name[base + 1], cols->name[base + 2]);
       rs_csv_table_free(&t);
       return FALSE;
     }
   }
   if (t.nrows == 0) {
-    g_set_error(error, G_FILE_ERROR, G_FILE_ERROR_INVAL, "%s: no data rows after the header",
-                path);
+    g_set_error(error, G_FILE_ERROR, G_FILE_ERROR_INVAL, "%s: no data rows after the header", path);
     rs_csv_table_free(&t);
     return FALSE;
   }
@@ -167,8 +166,8 @@ int rs_cli_calib_check(const char *path, const rs_calib *c, gboolean force, cons
     if (!strcmp(seen[c->kind], path))
       rs_cli_error("--calib %s is given twice: give each calibration once", path);
     else
-      rs_cli_error("--calib %s and %s are both %s calibrations: give one of each kind", seen[c->kind],
-                   path, rs_calib_kind_name(c->kind));
+      rs_cli_error("--calib %s and %s are both %s calibrations: give one of each kind",
+                   seen[c->kind], path, rs_calib_kind_name(c->kind));
     return RS_EXIT_USAGE;
   }
   seen[c->kind] = path;

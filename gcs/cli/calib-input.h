@@ -13,8 +13,19 @@
 #include "rs_axes.h"
 #include "rs_calib.h"
 
-enum { RS_IN_T = 0, RS_IN_MX, RS_IN_MY, RS_IN_MZ, RS_IN_AX, RS_IN_AY, RS_IN_AZ, RS_IN_GX,
-       RS_IN_GY, RS_IN_GZ, RS_IN_COLUMNS };
+enum {
+  RS_IN_T = 0,
+  RS_IN_MX,
+  RS_IN_MY,
+  RS_IN_MZ,
+  RS_IN_AX,
+  RS_IN_AY,
+  RS_IN_AZ,
+  RS_IN_GX,
+  RS_IN_GY,
+  RS_IN_GZ,
+  RS_IN_COLUMNS
+};
 
 /* which vector groups a command needs */
 enum { RS_IN_MAG = 1 << 0, RS_IN_ACCEL = 1 << 1, RS_IN_GYRO = 1 << 2 };
@@ -25,11 +36,11 @@ typedef struct {
 
 typedef struct {
   size_t n;
-  double *t;       /* NULL when no t column */
-  double (*m)[3];  /* body frame; NULL when absent */
+  double *t;      /* NULL when no t column */
+  double (*m)[3]; /* body frame; NULL when absent */
   double (*a)[3];
   double (*g)[3];
-  gulong *line;    /* input line of each row */
+  gulong *line; /* input line of each row */
 } rs_cli_vectors;
 
 /* Defaults, then "key=NAME,..." overrides (spec may be NULL). FALSE with

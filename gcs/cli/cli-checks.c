@@ -6,8 +6,7 @@
 
 #include "cli.h"
 
-gboolean rs_cli_check_range(const char *option, double v, double lo, double hi,
-                            const char *unit) {
+gboolean rs_cli_check_range(const char *option, double v, double lo, double hi, const char *unit) {
   if (v >= lo && v <= hi) /* false for NaN */
     return TRUE;
   rs_cli_error("%s takes %g to %g %s, not %g", option, lo, hi, unit, v);

@@ -36,8 +36,7 @@ double rs_cli_decimal_year(const char *date);
 gboolean rs_cli_field_at(const rs_cli_location *loc, double decimal_year, rs_wmm_field *out);
 
 /* "WMM-2025 at 51.5000° N, 0.1000° W, 0 m (--location), 2025.50" */
-void rs_cli_field_describe(const rs_cli_location *loc, const rs_wmm_field *f, char *out,
-                           gsize cap);
+void rs_cli_field_describe(const rs_cli_location *loc, const rs_wmm_field *f, char *out, gsize cap);
 
 /* For a command reading a session (db, spec as --db, --session) or a file
  * (spec NULL): the location (option, else the session's, else the

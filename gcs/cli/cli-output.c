@@ -129,8 +129,8 @@ gboolean rs_cli_write_file(const char *path, const char *data, gsize len) {
     }
     mode_t umask_now = umask(0);
     umask(umask_now);
-    err = write_replacing(target, data, len, exists ? st.st_mode & 07777 : 0666 & ~umask_now,
-                          exists);
+    err =
+        write_replacing(target, data, len, exists ? st.st_mode & 07777 : 0666 & ~umask_now, exists);
   }
   if (!err)
     return TRUE;

@@ -23,8 +23,8 @@ gint64 rs_cli_find_session(RsStore *store, const char *spec, int *exit_code) {
   return id;
 }
 
-RsStore *rs_cli_open_session(const char *db, const char *spec, RsStoreOpenFlags flags,
-                             gint64 *id, int *exit_code) {
+RsStore *rs_cli_open_session(const char *db, const char *spec, RsStoreOpenFlags flags, gint64 *id,
+                             int *exit_code) {
   *id = 0;
   *exit_code = RS_EXIT_RUNTIME;
   RsStore *store = rs_cli_open_library(db, flags);

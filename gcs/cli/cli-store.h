@@ -17,8 +17,8 @@ gint64 rs_cli_find_session(RsStore *store, const char *spec, int *exit_code);
 
 /* Both at once: the library (unref it) with *id the session, or NULL after
  * saying why, with the exit code in *exit_code. */
-RsStore *rs_cli_open_session(const char *db, const char *spec, RsStoreOpenFlags flags,
-                             gint64 *id, int *exit_code);
+RsStore *rs_cli_open_session(const char *db, const char *spec, RsStoreOpenFlags flags, gint64 *id,
+                             int *exit_code);
 
 /* A session's description as JSON members (inside an object): id, start and
  * end (ISO 8601, UTC; end null while unfinished), duration_s, origin, port,

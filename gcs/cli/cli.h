@@ -77,8 +77,7 @@ gboolean rs_cli_stdout_finish(void);
 /* Option values checked against what makes sense (cli-checks.c): FALSE
  * after saying what the option takes (the caller returns RS_EXIT_USAGE).
  * A range lo..hi, both included, in unit ("degrees"). */
-gboolean rs_cli_check_range(const char *option, double v, double lo, double hi,
-                            const char *unit);
+gboolean rs_cli_check_range(const char *option, double v, double lo, double hi, const char *unit);
 /* A magnetic declination in degrees: -180..180, or NaN (not given). */
 gboolean rs_cli_check_declination(const char *option, double deg);
 /* A count that must be 1 or more; given is FALSE when the option was not. */

@@ -18,8 +18,10 @@ static void summary(FILE *to, const rs_af_airframe *af) {
   const struct {
     const char *what;
     const rs_af_share *s;
-  } shares[] = {{"motors", &af->inertia.motors}, {"ESCs", &af->inertia.escs},
-                {"hub", &af->inertia.hub}, {"arms", &af->inertia.arms}};
+  } shares[] = {{"motors", &af->inertia.motors},
+                {"ESCs", &af->inertia.escs},
+                {"hub", &af->inertia.hub},
+                {"arms", &af->inertia.arms}};
   for (size_t i = 0; i < G_N_ELEMENTS(shares); i++)
     if (shares[i].s->mass > 0.0)
       fprintf(to, "    %-7s %.4g kg; J %.4g, %.4g, %.4g\n", shares[i].what, shares[i].s->mass,
@@ -38,11 +40,15 @@ int rs_cli_airframe(int argc, char **argv) {
   g_autofree char *parts = NULL, *out = NULL, *name = NULL;
   g_auto(GStrv) fits = NULL;
   GOptionEntry entries[] = {
-    {"parts", 'p', 0, G_OPTION_ARG_FILENAME, &parts, "the measured parts (JSON, SI, g/cm or oz/in; docs/airframe.md)", "F.json"},
-    {"fit", 'f', 0, G_OPTION_ARG_FILENAME_ARRAY, &fits, "motor fits from 'fit motor --json' (repeat for several logs)", "FITS.json"},
-    {"out", 'o', 0, G_OPTION_ARG_FILENAME, &out, "the airframe file to write ('-': standard output)", "A.json"},
-    {"name", 'n', 0, G_OPTION_ARG_STRING, &name, "the airframe's name (default: the parts file's)", "NAME"},
-    {NULL},
+      {"parts", 'p', 0, G_OPTION_ARG_FILENAME, &parts,
+       "the measured parts (JSON, SI, g/cm or oz/in; docs/airframe.md)", "F.json"},
+      {"fit", 'f', 0, G_OPTION_ARG_FILENAME_ARRAY, &fits,
+       "motor fits from 'fit motor --json' (repeat for several logs)", "FITS.json"},
+      {"out", 'o', 0, G_OPTION_ARG_FILENAME, &out,
+       "the airframe file to write ('-': standard output)", "A.json"},
+      {"name", 'n', 0, G_OPTION_ARG_STRING, &name,
+       "the airframe's name (default: the parts file's)", "NAME"},
+      {NULL},
   };
   gboolean ok = rs_cli_parse_options(
       &argc, &argv, "- an airframe file from measured parts and motor fits", entries,

@@ -60,10 +60,12 @@ static int read_csv(const opts *o, rs_calib_kind kind, rs_cli_vectors *v) {
     rs_cli_columns_clear(&cols);
     return RS_EXIT_USAGE;
   }
-  unsigned need = kind == RS_CALIB_MAG ? RS_IN_MAG : kind == RS_CALIB_ACCEL ? RS_IN_ACCEL
-                                                                            : RS_IN_GYRO;
-  unsigned want = kind == RS_CALIB_MAG ? RS_IN_ACCEL : kind == RS_CALIB_ACCEL ? RS_IN_GYRO
-                                                                              : RS_IN_ACCEL;
+  unsigned need = kind == RS_CALIB_MAG     ? RS_IN_MAG
+                  : kind == RS_CALIB_ACCEL ? RS_IN_ACCEL
+                                           : RS_IN_GYRO;
+  unsigned want = kind == RS_CALIB_MAG     ? RS_IN_ACCEL
+                  : kind == RS_CALIB_ACCEL ? RS_IN_GYRO
+                                           : RS_IN_ACCEL;
   gboolean ok = rs_cli_read_vectors(o->input, &cols, need, want, &m_ax, &a_ax, &g_ax, v, &error);
   rs_cli_columns_clear(&cols);
   if (!ok) {
@@ -134,9 +136,9 @@ static int read_session(const opts *o, rs_calib_kind kind, rs_cli_vectors *v, gi
   memset(v, 0, sizeof *v);
   session_reader r = {v, 0, kind, g_array_new(FALSE, FALSE, sizeof(double)),
                       g_array_new(FALSE, FALSE, sizeof(double))};
-  gboolean read = rs_store_read_samples(store, id, -INFINITY, INFINITY,
-                                        RS_KIND(RS_SAMPLE_IMU) | RS_KIND(RS_SAMPLE_MAG),
-                                        on_sample, &r, &error);
+  gboolean read =
+      rs_store_read_samples(store, id, -INFINITY, INFINITY,
+                            RS_KIND(RS_SAMPLE_IMU) | RS_KIND(RS_SAMPLE_MAG), on_sample, &r, &error);
   if (read && kind == RS_CALIB_MAG && v->n) {
     /* each field reading with the force at its time; none across a gap */
     rs_mag_pair_accel(v->t, v->n, (const double *)(void *)r.imu_t->data,
@@ -237,14 +239,16 @@ static gboolean calibrate_accel_readings(const opts *o, rs_cli_vectors *v, void 
   }
   if (store_ptr && acc.unit[0] && strcmp(acc.unit, "m/s2")) {
     rs_cli_error("the accelerometer calibration is in %s, but a session's readings are in m/s2: "
-                 "fit it again from a session (calibrate accel --session N)", acc.unit);
+                 "fit it again from a session (calibrate accel --session N)",
+                 acc.unit);
     *rc = RS_EXIT_RUNTIME;
     return FALSE;
   }
   for (size_t i = 0; i < v->n; i++)
     rs_calib_apply(&acc, v->a[i], v->a[i]);
-  rs_calib_text_add(&c_mag_notes->notes, "the accelerometer's readings were corrected by its "
-                                         "calibration%s",
+  rs_calib_text_add(&c_mag_notes->notes,
+                    "the accelerometer's readings were corrected by its "
+                    "calibration%s",
                     o->accel_calib ? "" : from);
   return TRUE;
 }
@@ -315,9 +319,8 @@ static void print_summary(const rs_calib *c, const rs_mag_quality *q, const rs_a
       printf("  %-16s %.1f deg (spread %.2f deg)\n", "inclination", q->inclination_deg,
              q->inclination_std_deg);
     if (isfinite(q->earth_field_uT))
-      printf("  %-16s %.1f uT, dip %.1f deg: the fit %+.1f %%, the dip %+.2f deg\n",
-             "Earth's here", q->earth_field_uT, q->earth_inclination_deg, q->field_error_pct,
-             q->dip_error_deg);
+      printf("  %-16s %.1f uT, dip %.1f deg: the fit %+.1f %%, the dip %+.2f deg\n", "Earth's here",
+             q->earth_field_uT, q->earth_inclination_deg, q->field_error_pct, q->dip_error_deg);
     if (q->alignment.status == RS_ALIGN_OK)
       printf("  %-16s %.2f deg (dip spread %.2f deg without it)\n", "alignment",
              q->alignment.angle_deg, q->inclination_std_before_deg);
@@ -347,10 +350,8 @@ static gboolean valid_for(const opts *o, rs_calib_kind kind) {
   }
   if (!o->unit)
     return TRUE;
-  if (kind == RS_CALIB_MAG && !isfinite(rs_mag_unit_to_uT(o->unit)) &&
-      strcmp(o->unit, "counts")) {
-    rs_cli_error("--unit must be uT, nT, mT, T, gauss, mG or counts for mag (got '%s')",
-                 o->unit);
+  if (kind == RS_CALIB_MAG && !isfinite(rs_mag_unit_to_uT(o->unit)) && strcmp(o->unit, "counts")) {
+    rs_cli_error("--unit must be uT, nT, mT, T, gauss, mG or counts for mag (got '%s')", o->unit);
     return FALSE;
   }
   if (kind == RS_CALIB_ACCEL && strcmp(o->unit, "g") && strcmp(o->unit, "m/s2")) {
@@ -401,8 +402,7 @@ static int run(opts *o, rs_calib_kind kind) {
     return rc;
   }
   if ((kind == RS_CALIB_ACCEL && !v.a) || (kind == RS_CALIB_GYRO && !v.g)) {
-    rs_cli_error("the input has no %s readings", kind == RS_CALIB_ACCEL ? "accelerometer"
-                                                                         : "gyro");
+    rs_cli_error("the input has no %s readings", kind == RS_CALIB_ACCEL ? "accelerometer" : "gyro");
     rs_cli_vectors_clear(&v);
     return RS_EXIT_RUNTIME;
   }
@@ -428,8 +428,7 @@ static int run(opts *o, rs_calib_kind kind) {
     double year = o->date ? rs_cli_decimal_year(o->date) : NAN;
     if (rc == RS_EXIT_OK) {
       if (o->date && isnan(year)) {
-        rs_cli_error("--date takes YYYY-MM-DD or a decimal year such as 2027.5, not '%s'",
-                     o->date);
+        rs_cli_error("--date takes YYYY-MM-DD or a decimal year such as 2027.5, not '%s'", o->date);
         rc = RS_EXIT_USAGE;
       } else {
         double start = NAN; /* a session's date, unless --date says otherwise */
@@ -451,8 +450,9 @@ static int run(opts *o, rs_calib_kind kind) {
     if (rc == RS_EXIT_OK && have_earth) {
       char what[200];
       rs_cli_field_describe(&loc, &earth, what, sizeof what);
-      rs_calib_text_add(&c.notes, "checked against the Earth's field here: %.1f \xC2\xB5T, dip "
-                                  "%.1f\xC2\xB0 (%s)",
+      rs_calib_text_add(&c.notes,
+                        "checked against the Earth's field here: %.1f \xC2\xB5T, dip "
+                        "%.1f\xC2\xB0 (%s)",
                         earth.total_uT, earth.inclination_deg, what);
     } else if (rc == RS_EXIT_OK) {
       rs_calib_text_add(&c.notes, "no location (--location, $RIGSCOPE_LOCATION): the field "
@@ -547,8 +547,8 @@ int rs_cli_calibrate(int argc, char **argv) {
       {"no-thin", 0, 0, G_OPTION_ARG_NONE, &o.no_thin, "mag: keep every reading", NULL},
       {"per-face", 0, 0, G_OPTION_ARG_INT, &o.per_face,
        "accel: still readings averaged per face (default 100)", "N"},
-      {"samples", 0, 0, G_OPTION_ARG_INT, &o.samples,
-       "gyro: still readings averaged (default 200)", "N"},
+      {"samples", 0, 0, G_OPTION_ARG_INT, &o.samples, "gyro: still readings averaged (default 200)",
+       "N"},
       {"accel-calib", 0, 0, G_OPTION_ARG_FILENAME, &o.accel_calib,
        "mag: correct the accelerometer's readings first (JSON from 'calibrate accel'; a "
        "session: default the library's newest accepted)",
@@ -561,10 +561,8 @@ int rs_cli_calibrate(int argc, char **argv) {
        "mag: when (YYYY-MM-DD or a decimal year; default: the session's start, else today)",
        "DATE"},
       {"align", 0, 0, G_OPTION_ARG_NONE, &o.align,
-       "mag: fit the magnetometer-to-accelerometer alignment even without --accel-calib",
-       NULL},
-      {"no-align", 0, 0, G_OPTION_ARG_NONE, &o.no_align,
-       "mag: do not fit the alignment", NULL},
+       "mag: fit the magnetometer-to-accelerometer alignment even without --accel-calib", NULL},
+      {"no-align", 0, 0, G_OPTION_ARG_NONE, &o.no_align, "mag: do not fit the alignment", NULL},
       {"json", 0, 0, G_OPTION_ARG_NONE, &o.json, "Print the calibration as JSON", NULL},
       {"output", 'o', 0, G_OPTION_ARG_FILENAME, &o.output, "Also write the JSON to this file",
        "C.json"},
@@ -586,8 +584,9 @@ int rs_cli_calibrate(int argc, char **argv) {
   rs_calib_kind kind = RS_CALIB_MAG;
   if (!ok) {
   } else if (argc != 2 || !rs_calib_kind_parse(argv[1], &kind)) {
-    rs_cli_error("calibrate needs what to calibrate: mag, accel or gyro (see 'rigscope-cli calibrate "
-                 "--help')");
+    rs_cli_error(
+        "calibrate needs what to calibrate: mag, accel or gyro (see 'rigscope-cli calibrate "
+        "--help')");
   } else if (!o.input == !o.session) {
     rs_cli_error("calibrate needs either --input F.csv or --session N");
   } else if ((o.accel_calib || o.align || o.no_align || o.location || o.date) &&

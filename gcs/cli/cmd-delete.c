@@ -13,10 +13,11 @@ static gboolean confirm(const RsSessionInfo *s) {
   g_autofree char *when = t ? g_date_time_format(t, "%Y-%m-%d %H:%M:%S") : g_strdup("?");
   g_autofree char *size = g_format_size((guint64)MAX(s->raw_bytes, 0));
   fprintf(stderr,
-          "delete session %" G_GINT64_FORMAT " (%s, %.1f s, %" G_GINT64_FORMAT " frames, %s%s%s%s)? "
+          "delete session %" G_GINT64_FORMAT " (%s, %.1f s, %" G_GINT64_FORMAT
+          " frames, %s%s%s%s)? "
           "It cannot be undone. [y/N] ",
-          s->id, when, s->duration_s, s->frames, size, s->port ? ", " : "",
-          s->port ? s->port : "", s->notes && *s->notes ? ", notes: " : "");
+          s->id, when, s->duration_s, s->frames, size, s->port ? ", " : "", s->port ? s->port : "",
+          s->notes && *s->notes ? ", notes: " : "");
   if (s->notes && *s->notes)
     fputs(s->notes, stderr);
   fflush(stderr);

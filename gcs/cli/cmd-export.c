@@ -50,15 +50,14 @@ int rs_cli_export(int argc, char **argv) {
   GOptionContext *ctx = g_option_context_new("SESSION - export a session to CSV in SI units");
   g_option_context_add_main_entries(ctx, entries, NULL);
   g_option_context_set_description(
-      ctx,
-      "SESSION is a number from 'rigscope-cli sessions', or 'last'. Units: t [s] rig\n"
-      "time; ax, ay, az [m/s^2] specific force (level at rest az = -9.81); gx, gy, gz\n"
-      "[rad/s]; mx, my, mz [uT]; body frame x forward, y right, z down. Extra columns\n"
-      "carry their unit in their name (dt_s, dthx_rad, range_m, host_t_s...).\n"
-      "'wide' rows are IMU blocks with the newest magnetometer sample beside them\n"
-      "(rows before the first one are left out; overflowed samples are skipped):\n"
-      "the file is the input of 'calibrate' and 'model' as it is.\n\n"
-      "Example: rigscope-cli export last --csv run.csv --from 10 --to 70");
+      ctx, "SESSION is a number from 'rigscope-cli sessions', or 'last'. Units: t [s] rig\n"
+           "time; ax, ay, az [m/s^2] specific force (level at rest az = -9.81); gx, gy, gz\n"
+           "[rad/s]; mx, my, mz [uT]; body frame x forward, y right, z down. Extra columns\n"
+           "carry their unit in their name (dt_s, dthx_rad, range_m, host_t_s...).\n"
+           "'wide' rows are IMU blocks with the newest magnetometer sample beside them\n"
+           "(rows before the first one are left out; overflowed samples are skipped):\n"
+           "the file is the input of 'calibrate' and 'model' as it is.\n\n"
+           "Example: rigscope-cli export last --csv run.csv --from 10 --to 70");
   gboolean ok = rs_cli_parse(ctx, &argc, &argv);
   g_option_context_free(ctx);
   if (!ok)
@@ -69,11 +68,11 @@ int rs_cli_export(int argc, char **argv) {
   rs_export_options_init(&opts);
   if (argc != 2 || !csv || (kind && !rs_export_layout_parse(kind, &opts.layout)) || isnan(from) ||
       isnan(to) || to <= from) {
-    rs_cli_error(argc != 2                ? "export needs one SESSION (see 'rigscope-cli export --help')"
-                 : !csv                   ? "export needs --csv OUT"
+    rs_cli_error(argc != 2 ? "export needs one SESSION (see 'rigscope-cli export --help')"
+                 : !csv    ? "export needs --csv OUT"
                  : isnan(from) || isnan(to) ? "--from and --to take a rig time in seconds (not nan)"
-                 : to <= from             ? "--to must come after --from"
-                                          : "--kind is wide, imu, mag, range or events");
+                 : to <= from               ? "--to must come after --from"
+                                            : "--kind is wide, imu, mag, range or events");
     return RS_EXIT_USAGE;
   }
   opts.from = from;

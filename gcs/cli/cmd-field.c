@@ -53,8 +53,8 @@ static void print_json(const rs_wmm_model *m, const rs_geo_location *w, const ch
     double v;
   } v[] = {
       {"declination_deg", f->declination_deg}, {"inclination_deg", f->inclination_deg},
-      {"total_nT", f->total_uT * 1000},         {"horizontal_nT", f->horizontal_uT * 1000},
-      {"north_nT", f->north_uT * 1000},         {"east_nT", f->east_uT * 1000},
+      {"total_nT", f->total_uT * 1000},        {"horizontal_nT", f->horizontal_uT * 1000},
+      {"north_nT", f->north_uT * 1000},        {"east_nT", f->east_uT * 1000},
       {"down_nT", f->down_uT * 1000},
   };
   for (size_t i = 0; i < G_N_ELEMENTS(v); i++) {

@@ -57,22 +57,40 @@ int rs_cli_fit(int argc, char **argv) {
   gboolean json = FALSE, points = FALSE, quadratic = FALSE, no_delay = FALSE;
   double low = NAN, high = NAN, settle = NAN, min_step = NAN, torque_arm = NAN, level_tol = NAN;
   GOptionEntry entries[] = {
-    {"input", 'i', 0, G_OPTION_ARG_FILENAME, &input, "motor-test log (CSV: t, throttle, rpm or omega, [thrust|thrust_g], [torque|torque_g])", "F.csv"},
-    {"kind", 'k', 0, G_OPTION_ARG_STRING_ARRAY, &kinds, "fit only these (repeat or comma-separate): speed, thrust, torque, step, speed_duty, thrust_duty", "KIND"},
-    {"json", 0, 0, G_OPTION_ARG_NONE, &json, "print the fits as JSON (the file 'airframe --fit' reads)", NULL},
-    {"out", 'o', 0, G_OPTION_ARG_FILENAME, &out, "also write the fits JSON to this file", "FITS.json"},
-    {"points", 0, 0, G_OPTION_ARG_NONE, &points, "include each fit's data points in the JSON", NULL},
-    {"low", 0, 0, G_OPTION_ARG_DOUBLE, &low, "low throttle cut-off, in the log's throttle unit (default: lowest non-zero level)", "X"},
-    {"high", 0, 0, G_OPTION_ARG_DOUBLE, &high, "high throttle cut-off (default: highest level)", "Y"},
-    {"settle", 0, 0, G_OPTION_ARG_DOUBLE, &settle, "seconds after each throttle change left out of steady fits (default 0.5)", "S"},
-    {"throttle-unit", 0, 0, G_OPTION_ARG_STRING, &unit, "fraction, percent or us (default: detected)", "U"},
-    {"thrust-lever", 0, 0, G_OPTION_ARG_STRING, &lever, "thrust rig lever for thrust_g: b (pin to scale) and h (pin to motor axis) in metres", "B,H"},
-    {"torque-arm", 0, 0, G_OPTION_ARG_DOUBLE, &torque_arm, "torque rig lever arm L in metres for torque_g", "L"},
-    {"quadratic", 0, 0, G_OPTION_ARG_NONE, &quadratic, "also fit the quadratic duty curves (seed 004)", NULL},
-    {"no-delay", 0, 0, G_OPTION_ARG_NONE, &no_delay, "no dead time in the step fit", NULL},
-    {"min-step", 0, 0, G_OPTION_ARG_DOUBLE, &min_step, "smallest throttle step the step fit uses, in the log's unit (default 5 %)", "X"},
-    {"level-tol", 0, 0, G_OPTION_ARG_DOUBLE, &level_tol, "throttle change still counted as the same level, in the log's unit (default 0.2 %)", "X"},
-    {NULL},
+      {"input", 'i', 0, G_OPTION_ARG_FILENAME, &input,
+       "motor-test log (CSV: t, throttle, rpm or omega, [thrust|thrust_g], [torque|torque_g])",
+       "F.csv"},
+      {"kind", 'k', 0, G_OPTION_ARG_STRING_ARRAY, &kinds,
+       "fit only these (repeat or comma-separate): speed, thrust, torque, step, speed_duty, "
+       "thrust_duty",
+       "KIND"},
+      {"json", 0, 0, G_OPTION_ARG_NONE, &json,
+       "print the fits as JSON (the file 'airframe --fit' reads)", NULL},
+      {"out", 'o', 0, G_OPTION_ARG_FILENAME, &out, "also write the fits JSON to this file",
+       "FITS.json"},
+      {"points", 0, 0, G_OPTION_ARG_NONE, &points, "include each fit's data points in the JSON",
+       NULL},
+      {"low", 0, 0, G_OPTION_ARG_DOUBLE, &low,
+       "low throttle cut-off, in the log's throttle unit (default: lowest non-zero level)", "X"},
+      {"high", 0, 0, G_OPTION_ARG_DOUBLE, &high, "high throttle cut-off (default: highest level)",
+       "Y"},
+      {"settle", 0, 0, G_OPTION_ARG_DOUBLE, &settle,
+       "seconds after each throttle change left out of steady fits (default 0.5)", "S"},
+      {"throttle-unit", 0, 0, G_OPTION_ARG_STRING, &unit,
+       "fraction, percent or us (default: detected)", "U"},
+      {"thrust-lever", 0, 0, G_OPTION_ARG_STRING, &lever,
+       "thrust rig lever for thrust_g: b (pin to scale) and h (pin to motor axis) in metres",
+       "B,H"},
+      {"torque-arm", 0, 0, G_OPTION_ARG_DOUBLE, &torque_arm,
+       "torque rig lever arm L in metres for torque_g", "L"},
+      {"quadratic", 0, 0, G_OPTION_ARG_NONE, &quadratic,
+       "also fit the quadratic duty curves (seed 004)", NULL},
+      {"no-delay", 0, 0, G_OPTION_ARG_NONE, &no_delay, "no dead time in the step fit", NULL},
+      {"min-step", 0, 0, G_OPTION_ARG_DOUBLE, &min_step,
+       "smallest throttle step the step fit uses, in the log's unit (default 5 %)", "X"},
+      {"level-tol", 0, 0, G_OPTION_ARG_DOUBLE, &level_tol,
+       "throttle change still counted as the same level, in the log's unit (default 0.2 %)", "X"},
+      {NULL},
   };
   gboolean ok = rs_cli_parse_options(
       &argc, &argv, "motor - fit propulsion parameters from a motor-test log", entries,
@@ -84,7 +102,8 @@ int rs_cli_fit(int argc, char **argv) {
   if (!ok)
     return RS_EXIT_USAGE;
   if (argc != 2 || strcmp(argv[1], "motor")) {
-    rs_cli_error("say what to fit: 'rigscope-cli fit motor --input F.csv' (see 'rigscope-cli fit --help')");
+    rs_cli_error(
+        "say what to fit: 'rigscope-cli fit motor --input F.csv' (see 'rigscope-cli fit --help')");
     return RS_EXIT_USAGE;
   }
   if (!input) {

@@ -18,8 +18,8 @@ static void on_progress(RsFlashStage stage, double f, const char *message, gpoin
   int pct = (int)(f * 100 + 0.5);
   if (c->tty) {
     int w = 30, fill = (int)(f * w + 0.5);
-    printf("\r\033[K[%.*s%*s] %3d %% %s", fill, "##############################", w - fill, "",
-           pct, message);
+    printf("\r\033[K[%.*s%*s] %3d %% %s", fill, "##############################", w - fill, "", pct,
+           message);
     if (stage == RS_FLASH_STAGE_DONE)
       putchar('\n');
     fflush(stdout);
@@ -74,8 +74,12 @@ int rs_cli_flash(int argc, char **argv) {
   }
   printf("flashing %s onto %s\n", file, port);
   flash_ctx c = {.tty = isatty(STDOUT_FILENO), .last_step = -1, .last_stage = -1};
-  RsFlashOptions o = {.port = port, .hex = file, .link_baud = (guint)baud,
-                      .expect_version = version, .progress = on_progress, .user_data = &c};
+  RsFlashOptions o = {.port = port,
+                      .hex = file,
+                      .link_baud = (guint)baud,
+                      .expect_version = version,
+                      .progress = on_progress,
+                      .user_data = &c};
   g_autoptr(GError) error = NULL;
   g_autofree char *answer = NULL;
   if (!rs_flash_run(&o, &answer, &error)) {

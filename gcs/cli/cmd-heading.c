@@ -35,8 +35,7 @@ int rs_cli_heading(int argc, char **argv) {
       {"date", 0, 0, G_OPTION_ARG_STRING, &date,
        "When, for the declination: YYYY-MM-DD or a decimal year (default today)", "DATE"},
       {"axes", 0, 0, G_OPTION_ARG_STRING, &axes,
-       "Sensor to body mapping of the magnetometer columns (default: the calibration's)",
-       "SPEC"},
+       "Sensor to body mapping of the magnetometer columns (default: the calibration's)", "SPEC"},
       {"accel-axes", 0, 0, G_OPTION_ARG_STRING, &accel_axes,
        "The accelerometer's mapping (default: --axes)", "SPEC"},
       {"accel-calib", 0, 0, G_OPTION_ARG_FILENAME, &accel_calib,
@@ -47,8 +46,7 @@ int rs_cli_heading(int argc, char **argv) {
        "Other column names, e.g. mx=mag_x_gauss,ax=acc_x_g", "K=NAME,..."},
       {"max-tilt", 0, 0, G_OPTION_ARG_DOUBLE, &max_tilt,
        "Flag tilts above this many degrees (default 80)", "DEG"},
-      {"force", 0, 0, G_OPTION_ARG_NONE, &force,
-       "Use a calibration that was not accepted", NULL},
+      {"force", 0, 0, G_OPTION_ARG_NONE, &force, "Use a calibration that was not accepted", NULL},
       {NULL}};
   gboolean ok = rs_cli_parse_options(
       &argc, &argv, "- compass heading of each CSV row", entries,
@@ -64,7 +62,8 @@ int rs_cli_heading(int argc, char **argv) {
   if (!ok)
     return RS_EXIT_USAGE;
   if (argc != 1 || !calib || !input) {
-    rs_cli_error("heading needs --calib C.json and --input F.csv (see 'rigscope-cli heading --help')");
+    rs_cli_error(
+        "heading needs --calib C.json and --input F.csv (see 'rigscope-cli heading --help')");
     return RS_EXIT_USAGE;
   }
   if (!rs_cli_check_declination("--declination", declination) ||
@@ -97,15 +96,14 @@ int rs_cli_heading(int argc, char **argv) {
   }
   rs_axes m_ax, a_ax;
   if (!rs_cli_axes_option("--axes", axes, &mag.axes, &m_ax, &error) ||
-      !rs_cli_axes_option("--accel-axes", accel_axes, have_acc && !axes ? &acc.axes : &m_ax,
-                          &a_ax, &error)) {
+      !rs_cli_axes_option("--accel-axes", accel_axes, have_acc && !axes ? &acc.axes : &m_ax, &a_ax,
+                          &error)) {
     rs_cli_error("%s", error->message);
     rs_cli_columns_clear(&cols);
     return RS_EXIT_USAGE;
   }
   rs_cli_vectors v;
-  ok = rs_cli_read_vectors(input, &cols, RS_IN_MAG, RS_IN_ACCEL, &m_ax, &a_ax, &a_ax, &v,
-                           &error);
+  ok = rs_cli_read_vectors(input, &cols, RS_IN_MAG, RS_IN_ACCEL, &m_ax, &a_ax, &a_ax, &v, &error);
   rs_cli_columns_clear(&cols);
   if (!ok) {
     rs_cli_error("%s", error->message);
@@ -153,8 +151,9 @@ int rs_cli_heading(int argc, char **argv) {
   rs_strbuf b = RS_STRBUF_INIT;
   rs_csv_writer w;
   rs_csv_writer_init(&w, &b);
-  const char *names[] = {"t", "heading_deg", "magnetic_heading_deg", "roll_deg", "pitch_deg",
-                         "tilt_deg", "field_strength", "inclination_deg", "flags"};
+  const char *names[] = {"t",         "heading_deg", "magnetic_heading_deg", "roll_deg",
+                         "pitch_deg", "tilt_deg",    "field_strength",       "inclination_deg",
+                         "flags"};
   rs_csv_write_header(&w, v.t ? names : names + 1, v.t ? 9 : 8);
   for (size_t i = 0; i < v.n; i++) {
     double f[3];

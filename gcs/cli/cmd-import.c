@@ -70,7 +70,8 @@ static gboolean capture_open(capture *c, const char *name) {
   if (S_ISDIR(sb.st_mode)) {
     /* fopen opens a folder, and reading it fails later without a reason */
     rs_cli_error("%s is a folder: give a capture file in it (the bytes of the link, e.g. from "
-                 "rig-sim --capture F)", name);
+                 "rig-sim --capture F)",
+                 name);
     close(fd);
     return FALSE;
   }
@@ -239,8 +240,12 @@ int rs_cli_import(int argc, char **argv) {
 
   g_autoptr(GError) error = NULL;
   g_autofree char *base = g_path_get_basename(file);
-  RsSessionParams p = {.origin = "import", .port = base, .baud = (guint)baud, .notes = note,
-                       .axes = axes, .start_us = cap.mtime_us};
+  RsSessionParams p = {.origin = "import",
+                       .port = base,
+                       .baud = (guint)baud,
+                       .notes = note,
+                       .axes = axes,
+                       .start_us = cap.mtime_us};
   RsRecorder *rec = rs_recorder_new_sync(path, &p, &error);
   if (!rec) {
     capture_close(&cap);
@@ -285,9 +290,9 @@ int rs_cli_import(int argc, char **argv) {
     rs_cli_error(read_err ? "reading %s failed" : "no rigscope frame in %s any more", file);
     return RS_EXIT_RUNTIME;
   }
-  printf("session %" G_GINT64_FORMAT ": imported %s, %" G_GUINT32_FORMAT " frames, %"
-         G_GUINT32_FORMAT " lost, %" G_GUINT32_FORMAT " integrity failures, %.1f s of rig time\n",
-         session, file, k->frames_ok, k->lost_frames, k->integrity_failures,
-         c.newest_us * 1e-6);
+  printf("session %" G_GINT64_FORMAT ": imported %s, %" G_GUINT32_FORMAT
+         " frames, %" G_GUINT32_FORMAT " lost, %" G_GUINT32_FORMAT
+         " integrity failures, %.1f s of rig time\n",
+         session, file, k->frames_ok, k->lost_frames, k->integrity_failures, c.newest_us * 1e-6);
   return RS_EXIT_OK;
 }

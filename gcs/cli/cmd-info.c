@@ -6,7 +6,7 @@
 #include "rs-field-model.h"
 #include "cli.h"
 
-static const char *const type_names[RS_MSG_TYPE_COUNT] = {"none", "imu", "mag", "range",
+static const char *const type_names[RS_MSG_TYPE_COUNT] = {"none",   "imu",  "mag", "range",
                                                           "status", "text", "cmd", "ack"};
 
 int rs_cli_info(int argc, char **argv) {
@@ -156,8 +156,8 @@ int rs_cli_info(int argc, char **argv) {
     sep = ", ";
   }
   printf("%s\n", st.frames ? ")" : "");
-  printf("  samples          imu %" G_GINT64_FORMAT ", mag %" G_GINT64_FORMAT ", range %"
-         G_GINT64_FORMAT "\n",
+  printf("  samples          imu %" G_GINT64_FORMAT ", mag %" G_GINT64_FORMAT
+         ", range %" G_GINT64_FORMAT "\n",
          st.samples[RS_SAMPLE_IMU], st.samples[RS_SAMPLE_MAG], st.samples[RS_SAMPLE_RANGE]);
   printf("  lost frames      %" G_GINT64_FORMAT " (%.2f %%)\n", st.lost_frames, lost_pct);
   printf("  integrity fails  %" G_GINT64_FORMAT "\n", st.integrity_failures);

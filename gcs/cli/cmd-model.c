@@ -44,8 +44,8 @@ static void print_summary(FILE *to, const char *name, const char *what,
 #ifdef RS_HAVE_CORE
 /* A session as the estimators' input (the core's conversion, which the
  * GUI's Model page uses too), with the library's accepted calibrations. */
-static int read_session(const char *db, const char *which, gboolean use_calib,
-                        rs_model_input *in, double *clock_offset) {
+static int read_session(const char *db, const char *which, gboolean use_calib, rs_model_input *in,
+                        double *clock_offset) {
   g_autoptr(GError) error = NULL;
   gint64 id;
   int rc;
@@ -155,33 +155,65 @@ int rs_cli_model(int argc, char **argv) {
   double decl_deg = NAN, skip = 0.0, seconds = 60.0, beta = NAN, kp = NAN, ki = NAN;
   gint64 seed = 1;
   GOptionEntry entries[] = {
-    {"input", 'i', 0, G_OPTION_ARG_FILENAME, &input, "samples CSV (t, gx.., ax.., mx..; see --help)", "F.csv"},
-    {"session", 's', 0, G_OPTION_ARG_STRING, &session, "a recorded session instead ('last' or a number)", "N"},
-    {"db", 0, 0, G_OPTION_ARG_FILENAME, &db, "session library (default $RIGSCOPE_DB, else XDG data)", "F"},
-    {"out", 'o', 0, G_OPTION_ARG_FILENAME, &out, "attitude CSV to write ('-': standard output)", "O.csv"},
-    {"filter", 'f', 0, G_OPTION_ARG_STRING, &filter, "strapdown, accmag, mahony, madgwick, robust (default), offline (the whole recording) or all", "NAME"},
-    {"json", 'j', 0, G_OPTION_ARG_NONE, &json, "print the residual summary as JSON", NULL},
-    {"truth", 't', 0, G_OPTION_ARG_FILENAME, &truth, "truth CSV (t, qw,qx,qy,qz) to compare with", "T.csv"},
-    {"truth-frame", 0, 0, G_OPTION_ARG_STRING, &truth_frame, "the truth's earth frame: ned (default) or enu (BROAD)", "F"},
-    {"declination-deg", 0, 0, G_OPTION_ARG_DOUBLE, &decl_deg, "magnetic declination, east positive, to compare with a true-north truth (default: the World Magnetic Model's at the location)", "D"},
-    {"location", 'l', 0, G_OPTION_ARG_STRING, &location, "where the rig was (default: the session's, else $RIGSCOPE_LOCATION)", "LAT,LON[,H]"},
-    {"date", 0, 0, G_OPTION_ARG_STRING, &date, "when, for the declination: YYYY-MM-DD or a decimal year (default: the session's start, else today)", "DATE"},
-    {"truth-shift", 0, 0, G_OPTION_ARG_STRING, &truth_shift, "the truth's time of sample time t is t + S; 'auto': a session's rig uptime, else found from the gyro", "S|auto"},
-    {"skip", 0, 0, G_OPTION_ARG_DOUBLE, &skip, "seconds at the start not scored", "S"},
-    {"beta", 0, 0, G_OPTION_ARG_DOUBLE, &beta, "Madgwick's gain (default 0.12 rad/s, BROAD's TAGP)", "B"},
-    {"madgwick-xio", 0, 0, G_OPTION_ARG_NONE, &madgwick_xio, "Madgwick with the x-io code's half-strength field reference (BROAD's published figures; docs/model.md)", NULL},
-    {"kp", 0, 0, G_OPTION_ARG_DOUBLE, &kp, "Mahony's proportional gain (default 0.74)", "K"},
-    {"ki", 0, 0, G_OPTION_ARG_DOUBLE, &ki, "Mahony's integral gain (default 0.0012)", "K"},
-    {"axes", 'a', 0, G_OPTION_ARG_STRING, &axes, "axis mapping applied to the CSV's vectors (e.g. x,-y,-z)", "MAP"},
-    {"calib", 'c', 0, G_OPTION_ARG_FILENAME_ARRAY, &calibs, "apply a calibration from 'calibrate' (mag, accel or gyro; repeat)", "C.json"},
-    {"no-calib", 0, 0, G_OPTION_ARG_NONE, &no_calib, "with --session: do not apply the library's calibrations", NULL},
-    {"force", 0, 0, G_OPTION_ARG_NONE, &force, "apply a --calib that was not accepted when fitted", NULL},
-    {"simulate", 0, 0, G_OPTION_ARG_STRING, &sim, "write synthetic samples instead: tumble, flight or still", "KIND"},
-    {"seconds", 0, 0, G_OPTION_ARG_DOUBLE, &seconds, "length of --simulate (default 60)", "S"},
-    {"seed", 0, 0, G_OPTION_ARG_INT64, &seed, "noise seed of --simulate (default 1)", "N"},
-    {"truth-out", 0, 0, G_OPTION_ARG_FILENAME, &truth_out, "where --simulate writes its truth", "T.csv"},
-    {"airframe", 0, 0, G_OPTION_ARG_FILENAME, &airframe, "airframe file (docs/model.md): the one --simulate flight flies; alone: print its hover point", "A.json"},
-    {NULL},
+      {"input", 'i', 0, G_OPTION_ARG_FILENAME, &input,
+       "samples CSV (t, gx.., ax.., mx..; see --help)", "F.csv"},
+      {"session", 's', 0, G_OPTION_ARG_STRING, &session,
+       "a recorded session instead ('last' or a number)", "N"},
+      {"db", 0, 0, G_OPTION_ARG_FILENAME, &db,
+       "session library (default $RIGSCOPE_DB, else XDG data)", "F"},
+      {"out", 'o', 0, G_OPTION_ARG_FILENAME, &out, "attitude CSV to write ('-': standard output)",
+       "O.csv"},
+      {"filter", 'f', 0, G_OPTION_ARG_STRING, &filter,
+       "strapdown, accmag, mahony, madgwick, robust (default), offline (the whole recording) or "
+       "all",
+       "NAME"},
+      {"json", 'j', 0, G_OPTION_ARG_NONE, &json, "print the residual summary as JSON", NULL},
+      {"truth", 't', 0, G_OPTION_ARG_FILENAME, &truth, "truth CSV (t, qw,qx,qy,qz) to compare with",
+       "T.csv"},
+      {"truth-frame", 0, 0, G_OPTION_ARG_STRING, &truth_frame,
+       "the truth's earth frame: ned (default) or enu (BROAD)", "F"},
+      {"declination-deg", 0, 0, G_OPTION_ARG_DOUBLE, &decl_deg,
+       "magnetic declination, east positive, to compare with a true-north truth (default: the "
+       "World Magnetic Model's at the location)",
+       "D"},
+      {"location", 'l', 0, G_OPTION_ARG_STRING, &location,
+       "where the rig was (default: the session's, else $RIGSCOPE_LOCATION)", "LAT,LON[,H]"},
+      {"date", 0, 0, G_OPTION_ARG_STRING, &date,
+       "when, for the declination: YYYY-MM-DD or a decimal year (default: the session's start, "
+       "else today)",
+       "DATE"},
+      {"truth-shift", 0, 0, G_OPTION_ARG_STRING, &truth_shift,
+       "the truth's time of sample time t is t + S; 'auto': a session's rig uptime, else found "
+       "from the gyro",
+       "S|auto"},
+      {"skip", 0, 0, G_OPTION_ARG_DOUBLE, &skip, "seconds at the start not scored", "S"},
+      {"beta", 0, 0, G_OPTION_ARG_DOUBLE, &beta,
+       "Madgwick's gain (default 0.12 rad/s, BROAD's TAGP)", "B"},
+      {"madgwick-xio", 0, 0, G_OPTION_ARG_NONE, &madgwick_xio,
+       "Madgwick with the x-io code's half-strength field reference (BROAD's published figures; "
+       "docs/model.md)",
+       NULL},
+      {"kp", 0, 0, G_OPTION_ARG_DOUBLE, &kp, "Mahony's proportional gain (default 0.74)", "K"},
+      {"ki", 0, 0, G_OPTION_ARG_DOUBLE, &ki, "Mahony's integral gain (default 0.0012)", "K"},
+      {"axes", 'a', 0, G_OPTION_ARG_STRING, &axes,
+       "axis mapping applied to the CSV's vectors (e.g. x,-y,-z)", "MAP"},
+      {"calib", 'c', 0, G_OPTION_ARG_FILENAME_ARRAY, &calibs,
+       "apply a calibration from 'calibrate' (mag, accel or gyro; repeat)", "C.json"},
+      {"no-calib", 0, 0, G_OPTION_ARG_NONE, &no_calib,
+       "with --session: do not apply the library's calibrations", NULL},
+      {"force", 0, 0, G_OPTION_ARG_NONE, &force,
+       "apply a --calib that was not accepted when fitted", NULL},
+      {"simulate", 0, 0, G_OPTION_ARG_STRING, &sim,
+       "write synthetic samples instead: tumble, flight or still", "KIND"},
+      {"seconds", 0, 0, G_OPTION_ARG_DOUBLE, &seconds, "length of --simulate (default 60)", "S"},
+      {"seed", 0, 0, G_OPTION_ARG_INT64, &seed, "noise seed of --simulate (default 1)", "N"},
+      {"truth-out", 0, 0, G_OPTION_ARG_FILENAME, &truth_out, "where --simulate writes its truth",
+       "T.csv"},
+      {"airframe", 0, 0, G_OPTION_ARG_FILENAME, &airframe,
+       "airframe file (docs/model.md): the one --simulate flight flies; alone: print its hover "
+       "point",
+       "A.json"},
+      {NULL},
   };
   gboolean ok = rs_cli_parse_options(
       &argc, &argv, "- attitude estimation and the multicopter model", entries,
@@ -203,7 +235,8 @@ int rs_cli_model(int argc, char **argv) {
   if (airframe && !input && !session)
     return airframe_summary(airframe);
   if (!input == !session) {
-    rs_cli_error("model needs one of --input F.csv or --session N (see 'rigscope-cli model --help')");
+    rs_cli_error(
+        "model needs one of --input F.csv or --session N (see 'rigscope-cli model --help')");
     return RS_EXIT_USAGE;
   }
   if (out && json && rs_cli_names_stdout(out)) {
@@ -220,7 +253,8 @@ int rs_cli_model(int argc, char **argv) {
   bool all = filter && !strcmp(filter, "all");
   int kind = filter && !all ? rs_est_kind_from_name(filter) : RS_EST_ROBUST;
   if (kind < 0) {
-    rs_cli_error("unknown filter '%s': strapdown, accmag, mahony, madgwick, robust, offline or all", filter);
+    rs_cli_error("unknown filter '%s': strapdown, accmag, mahony, madgwick, robust, offline or all",
+                 filter);
     return RS_EXIT_USAGE;
   }
   bool enu = false;
@@ -274,9 +308,9 @@ int rs_cli_model(int argc, char **argv) {
   const char *calib_of_kind[3] = {NULL, NULL, NULL};
   for (size_t i = 0; calibs && calibs[i]; i++) {
     rs_calib c;
-    rc = rs_cli_read_calib(calibs[i], -1, &c) ? rs_cli_calib_check(calibs[i], &c, force,
-                                                                     calib_of_kind)
-                                                : RS_EXIT_RUNTIME;
+    rc = rs_cli_read_calib(calibs[i], -1, &c)
+             ? rs_cli_calib_check(calibs[i], &c, force, calib_of_kind)
+             : RS_EXIT_RUNTIME;
     if (rc != RS_EXIT_OK) {
       rs_model_input_free(&in);
       return rc;
@@ -335,8 +369,8 @@ int rs_cli_model(int argc, char **argv) {
       rs_cli_field_describe(&loc, &fld, what, sizeof what);
       decl_deg = fld.declination_deg;
       if (truth)
-        rs_cli_error("note: the truth compared in true north: declination %+.2f deg (%s)",
-                     decl_deg, what);
+        rs_cli_error("note: the truth compared in true north: declination %+.2f deg (%s)", decl_deg,
+                     what);
     } else if (truth) {
       rs_cli_error("note: no location: the estimates stay in magnetic north against the truth "
                    "(give --location, $RIGSCOPE_LOCATION or --declination-deg)");
@@ -347,7 +381,8 @@ int rs_cli_model(int argc, char **argv) {
   if (truth_shift && truth) {
     if (!strcmp(truth_shift, "auto") && isfinite(clock_offset)) {
       o.truth_shift = clock_offset;
-      fprintf(json ? stderr : stdout, "truth shifted by %+.3f s (the rig's uptime)\n", o.truth_shift);
+      fprintf(json ? stderr : stdout, "truth shifted by %+.3f s (the rig's uptime)\n",
+              o.truth_shift);
     } else if (!strcmp(truth_shift, "auto")) {
       if (!rs_model_truth_align(&in, &tr, 10.0, &o.truth_shift)) {
         rs_cli_error("could not line the truth up with the gyro (too little rotation, or no "

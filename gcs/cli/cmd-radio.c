@@ -24,7 +24,8 @@ int rs_cli_radio(int argc, char **argv) {
       {"port", 'p', 0, G_OPTION_ARG_STRING, &port, "the radio's USB adapter", "PORT"},
       {"set-line", 0, 0, G_OPTION_ARG_STRING, &set_name,
        "how SET is pulled low: manual (by hand, the default), rts or dtr (wired to that line "
-       "of the adapter)", "LINE"},
+       "of the adapter)",
+       "LINE"},
       {"wait", 0, 0, G_OPTION_ARG_INT, &wait_s, "manual: seconds to wait for SET (60)", "S"},
       {"frequency-khz", 0, 0, G_OPTION_ARG_INT, &freq, "write: 418000 to 455000", "F"},
       {"air-rate", 0, 0, G_OPTION_ARG_INT, &air, "write: 2400, 4800, 9600 or 19200 bps", "B"},
@@ -77,10 +78,14 @@ int rs_cli_radio(int argc, char **argv) {
   rs_apc220_settings want;
   rs_apc220_default(&want);
   guint fields = 0;
-  if (freq >= 0) want.freq_khz = (uint32_t)freq, fields |= RS_RADIO_FREQ;
-  if (air >= 0) want.air_bps = (uint32_t)air, fields |= RS_RADIO_AIR;
-  if (power >= 0) want.power = power > 255 ? 255 : (uint8_t)power, fields |= RS_RADIO_POWER;
-  if (uart >= 0) want.uart_baud = (uint32_t)uart, fields |= RS_RADIO_UART;
+  if (freq >= 0)
+    want.freq_khz = (uint32_t)freq, fields |= RS_RADIO_FREQ;
+  if (air >= 0)
+    want.air_bps = (uint32_t)air, fields |= RS_RADIO_AIR;
+  if (power >= 0)
+    want.power = power > 255 ? 255 : (uint8_t)power, fields |= RS_RADIO_POWER;
+  if (uart >= 0)
+    want.uart_baud = (uint32_t)uart, fields |= RS_RADIO_UART;
   int par = parity ? rs_apc220_parity_from_name(parity) : 0;
   if (par < 0) {
     rs_cli_error("--parity %s: say none, even or odd; nothing was written", parity);
@@ -95,8 +100,8 @@ int rs_cli_radio(int argc, char **argv) {
     return RS_EXIT_USAGE;
   }
 
-  RsRadioOptions o = {.port = port, .set_line = (RsRadioSetLine)line, .wait_s = (guint)wait_s,
-                      .notify = notify};
+  RsRadioOptions o = {
+      .port = port, .set_line = (RsRadioSetLine)line, .wait_s = (guint)wait_s, .notify = notify};
   g_autoptr(GError) error = NULL;
   rs_apc220_settings s, now;
   if (!write) {

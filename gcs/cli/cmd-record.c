@@ -14,7 +14,7 @@ typedef struct {
   GMainLoop *loop;
   RsLinkSource *link;
   gboolean tty;
-  gboolean failed;     /* the recording failed (disk full...) */
+  gboolean failed; /* the recording failed (disk full...) */
   char *stop_reason;
   gint64 start_us;
   RsLinkHealth last;
@@ -111,11 +111,10 @@ int rs_cli_record(int argc, char **argv) {
       {"duration", 'd', 0, G_OPTION_ARG_DOUBLE, &duration,
        "Stop after S seconds (default: until Ctrl-C)", "S"},
       {"note", 'n', 0, G_OPTION_ARG_STRING, &note, "Notes stored with the session", "TEXT"},
-      {"axes", 0, 0, G_OPTION_ARG_STRING, &axes,
-       "Chip to body axis mapping (default x,-y,-z)", "MAP"},
+      {"axes", 0, 0, G_OPTION_ARG_STRING, &axes, "Chip to body axis mapping (default x,-y,-z)",
+       "MAP"},
       {"location", 'l', 0, G_OPTION_ARG_STRING, &location,
-       "Where the rig is, stored with the session (default $RIGSCOPE_LOCATION)",
-       "LAT,LON[,H]"},
+       "Where the rig is, stored with the session (default $RIGSCOPE_LOCATION)", "LAT,LON[,H]"},
       {"quiet", 'q', 0, G_OPTION_ARG_NONE, &quiet, "No live counters even on a terminal", NULL},
       {NULL}};
   gboolean ok = rs_cli_parse_options(
@@ -182,8 +181,8 @@ int rs_cli_record(int argc, char **argv) {
   guint s3 = g_unix_signal_add(SIGHUP, on_signal, &c);
   guint timer = duration > 0 ? g_timeout_add((guint)(duration * 1000), on_duration, &c) : 0;
   if (c.tty)
-    printf("recording %s at %d baud into %s (session %" G_GINT64_FORMAT "); Ctrl-C stops\n",
-           port, baud, path, session);
+    printf("recording %s at %d baud into %s (session %" G_GINT64_FORMAT "); Ctrl-C stops\n", port,
+           baud, path, session);
   if (c.tty && loc.have) {
     char where[100];
     rs_geo_location_format(&loc.where, where, sizeof where);

@@ -58,8 +58,7 @@ static void print_sample(const rs_sample *s) {
     printf("%s  %g  %s\n", rs_event_kind_name(s->u.event.kind), s->u.event.value, text);
     break;
   }
-  default:
-    printf("\n");
+  default: printf("\n");
   }
 }
 

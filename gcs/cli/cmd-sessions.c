@@ -57,16 +57,15 @@ int rs_cli_sessions(int argc, char **argv) {
            rs_store_get_path(store));
     return RS_EXIT_OK;
   }
-  printf("%5s  %-19s  %10s  %8s  %-16s  %s\n", "ID", "START", "LENGTH", "FRAMES", "PORT",
-         "NOTES");
+  printf("%5s  %-19s  %10s  %8s  %-16s  %s\n", "ID", "START", "LENGTH", "FRAMES", "PORT", "NOTES");
   for (guint i = 0; i < list->len; i++) {
     const RsSessionInfo *s = list->pdata[i];
     g_autofree char *start = format_time(s->start_us);
     char len[32];
     g_snprintf(len, sizeof len, "%.1f s%s", s->duration_s, s->end_us ? "" : "*");
     g_autofree char *port = rs_cli_printable(s->port), *notes = rs_cli_printable(s->notes);
-    printf("%5" G_GINT64_FORMAT "  %-19s  %10s  %8" G_GINT64_FORMAT "  %-16s  %s\n", s->id,
-           start, len, s->frames, port ? port : "-", notes ? notes : "");
+    printf("%5" G_GINT64_FORMAT "  %-19s  %10s  %8" G_GINT64_FORMAT "  %-16s  %s\n", s->id, start,
+           len, s->frames, port ? port : "-", notes ? notes : "");
   }
   gboolean open_ended = FALSE;
   for (guint i = 0; i < list->len; i++)

@@ -213,8 +213,7 @@ size_t rs_convert_msg(const rs_msg *m, double t0, double host_t, const rs_axes *
       s->u.text.text[len] = '\0';
       break;
     }
-    default:
-      break;
+    default: break;
     }
   }
   return n;
@@ -241,6 +240,4 @@ int64_t rs_clock_map(rs_clock *c, uint32_t raw_us, int64_t host_us, int restart)
   return t;
 }
 
-int64_t rs_clock_now(const rs_clock *c, int64_t host_us) {
-  return c->have ? c->last_us : host_us;
-}
+int64_t rs_clock_now(const rs_clock *c, int64_t host_us) { return c->have ? c->last_us : host_us; }

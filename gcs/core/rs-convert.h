@@ -89,8 +89,8 @@ void rs_msg_range_raw(const rs_msg *m, size_t i, rs_range_raw *out);
  * t_us (for STATUS and TEXT, which carry no rig time, the caller's best
  * estimate) and of its reception. Returns the number written.
  */
-size_t rs_convert_msg(const rs_msg *m, double t0, double host_t,
-                      const rs_axes *axes, rs_sample *out, size_t cap);
+size_t rs_convert_msg(const rs_msg *m, double t0, double host_t, const rs_axes *axes,
+                      rs_sample *out, size_t cap);
 
 /* ---- rig clock ------------------------------------------------------------------ */
 

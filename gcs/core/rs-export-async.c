@@ -63,9 +63,9 @@ static void run(GTask *task, gpointer source, gpointer data, GCancellable *cance
   g_autofree char *path = rs_store_resolve_path(j->db_path);
   /* a connection of this thread's own: an RsStore is one thread's at a time */
   g_autoptr(RsStore) store = rs_store_open(path, RS_STORE_OPEN_READ_ONLY, &err);
-  if (store && rs_export_csv(store, j->session, &j->opts, j->csv_path,
-                             j->progress ? on_progress : NULL, task, cancellable, &j->summary,
-                             &err))
+  if (store &&
+      rs_export_csv(store, j->session, &j->opts, j->csv_path, j->progress ? on_progress : NULL,
+                    task, cancellable, &j->summary, &err))
     g_task_return_boolean(task, TRUE);
   else
     g_task_return_error(task, err);
@@ -73,8 +73,7 @@ static void run(GTask *task, gpointer source, gpointer data, GCancellable *cance
 
 void rs_export_async(const char *db_path, gint64 session, const RsExportOptions *opts,
                      const char *path, RsExportProgressFunc progress, gpointer progress_data,
-                     GCancellable *cancellable, GAsyncReadyCallback callback,
-                     gpointer user_data) {
+                     GCancellable *cancellable, GAsyncReadyCallback callback, gpointer user_data) {
   g_return_if_fail(path && *path);
   g_autoptr(GTask) task = g_task_new(NULL, cancellable, callback, user_data);
   g_task_set_source_tag(task, rs_export_async);

@@ -64,8 +64,8 @@ static void write_header(export_ctx *c, gboolean units) {
   /* calib and model read either spelling of the main columns; the others
    * always carry their unit */
   static const char *const wide[] = {"t", "ax", "ay", "az", "gx", "gy", "gz", "mx", "my", "mz"};
-  static const char *const wide_u[] = {"t_s", "ax_m_s2", "ay_m_s2", "az_m_s2", "gx_rad_s",
-                                       "gy_rad_s", "gz_rad_s", "mx_uT", "my_uT", "mz_uT"};
+  static const char *const wide_u[] = {"t_s",      "ax_m_s2",  "ay_m_s2", "az_m_s2", "gx_rad_s",
+                                       "gy_rad_s", "gz_rad_s", "mx_uT",   "my_uT",   "mz_uT"};
   const char *const *base = units ? wide_u : wide;
   const char *names[24];
   size_t n = 0;
@@ -242,12 +242,11 @@ static gboolean on_sample(const rs_sample *s, gpointer data) {
 /* The sentence for a failed write of path; in_place: the target itself
  * was being written (not a temporary file beside it). */
 static void set_write_error(GError **error, const char *path, int err, gboolean in_place) {
-  const char *hint = err == ENOSPC || err == EDQUOT
-                         ? "free some space on that disk or choose another folder"
-                     : err == EACCES || err == EPERM || err == EROFS
-                         ? "choose a folder you can write to"
-                     : err == ENOENT || err == ENOTDIR ? "choose a folder that exists"
-                                                       : "choose another file";
+  const char *hint =
+      err == ENOSPC || err == EDQUOT ? "free some space on that disk or choose another folder"
+      : err == EACCES || err == EPERM || err == EROFS ? "choose a folder you can write to"
+      : err == ENOENT || err == ENOTDIR               ? "choose a folder that exists"
+                                                      : "choose another file";
   g_set_error(error, G_IO_ERROR, g_io_error_from_errno(err), "Could not write %s: %s. %s: %s.",
               path, g_strerror(err),
               in_place ? "It may hold part of the export" : "Nothing was changed there", hint);
@@ -353,12 +352,12 @@ gboolean rs_export_csv(RsStore *store, gint64 session, const RsExportOptions *op
   c.span = (isfinite(to) ? MIN(to, info->duration_s) : info->duration_s) - c.from;
   rs_csv_writer_init(&c.w, &c.buf);
   write_header(&c, !opts->plain_names);
-  static const guint masks[] = {
-      [RS_EXPORT_WIDE] = RS_KIND(RS_SAMPLE_IMU) | RS_KIND(RS_SAMPLE_MAG) | RS_KIND(RS_SAMPLE_RANGE),
-      [RS_EXPORT_IMU] = RS_KIND(RS_SAMPLE_IMU),
-      [RS_EXPORT_MAG] = RS_KIND(RS_SAMPLE_MAG),
-      [RS_EXPORT_RANGE] = RS_KIND(RS_SAMPLE_RANGE),
-      [RS_EXPORT_EVENTS] = RS_KIND(RS_SAMPLE_EVENT)};
+  static const guint masks[] = {[RS_EXPORT_WIDE] = RS_KIND(RS_SAMPLE_IMU) | RS_KIND(RS_SAMPLE_MAG) |
+                                                   RS_KIND(RS_SAMPLE_RANGE),
+                                [RS_EXPORT_IMU] = RS_KIND(RS_SAMPLE_IMU),
+                                [RS_EXPORT_MAG] = RS_KIND(RS_SAMPLE_MAG),
+                                [RS_EXPORT_RANGE] = RS_KIND(RS_SAMPLE_RANGE),
+                                [RS_EXPORT_EVENTS] = RS_KIND(RS_SAMPLE_EVENT)};
   GError *read_error = NULL;
   gboolean read_ok =
       rs_store_read_samples(store, session, from, to, masks[c.lay], on_sample, &c, &read_error);
@@ -373,8 +372,8 @@ gboolean rs_export_csv(RsStore *store, gint64 session, const RsExportOptions *op
 
   gboolean ok = FALSE;
   if (c.cancelled)
-    g_set_error(error, G_IO_ERROR, G_IO_ERROR_CANCELLED,
-                "Export cancelled: %s was left as it was", path);
+    g_set_error(error, G_IO_ERROR, G_IO_ERROR_CANCELLED, "Export cancelled: %s was left as it was",
+                path);
   else if (!read_ok)
     g_propagate_error(error, g_steal_pointer(&read_error));
   else if (c.write_errno)

@@ -89,8 +89,7 @@ gboolean rs_export_csv(RsStore *store, gint64 session, const RsExportOptions *op
  */
 void rs_export_async(const char *db_path, gint64 session, const RsExportOptions *opts,
                      const char *path, RsExportProgressFunc progress, gpointer progress_data,
-                     GCancellable *cancellable, GAsyncReadyCallback callback,
-                     gpointer user_data);
+                     GCancellable *cancellable, GAsyncReadyCallback callback, gpointer user_data);
 /* TRUE with *summary (may be NULL) filled, or FALSE with rs_export_csv's
  * error, or the library's when it could not be opened. */
 gboolean rs_export_finish(GAsyncResult *result, RsExportSummary *summary, GError **error);

@@ -3,7 +3,7 @@
 
 #include <math.h>
 
-G_DEFINE_QUARK(rs-field-error-quark, rs_field_error)
+G_DEFINE_QUARK(rs - field - error - quark, rs_field_error)
 
 static rs_wmm_model model;
 static GError *model_error;

@@ -21,9 +21,9 @@ G_BEGIN_DECLS
 GQuark rs_field_error_quark(void);
 
 typedef enum {
-  RS_FIELD_ERROR_NO_MODEL,   /* the coefficient file is missing or unreadable */
-  RS_FIELD_ERROR_BAD_MODEL,  /* it is not a coefficient file */
-  RS_FIELD_ERROR_LOCATION,   /* a location that does not parse */
+  RS_FIELD_ERROR_NO_MODEL,  /* the coefficient file is missing or unreadable */
+  RS_FIELD_ERROR_BAD_MODEL, /* it is not a coefficient file */
+  RS_FIELD_ERROR_LOCATION,  /* a location that does not parse */
 } RsFieldError;
 
 /* The model, read once per process (thread-safe); NULL with an error that

@@ -8,14 +8,14 @@
 #include "rs-serial.h"
 #include "rs_proto.h"
 
-G_DEFINE_QUARK(rs-flash-error-quark, rs_flash_error)
+G_DEFINE_QUARK(rs - flash - error - quark, rs_flash_error)
 
 #ifndef RIGSCOPE_VERSION
 #define RIGSCOPE_VERSION "0.0.0"
 #endif
-#define UNO_FLASH_MAX 32256u    /* 32 KB less Optiboot's 512 bytes */
-#define BOOT_BAUD "115200"      /* the Uno's Optiboot */
-#define IDENTIFY_TIMEOUT_S 10   /* boot (Optiboot's wait after the reset) and answer */
+#define UNO_FLASH_MAX 32256u  /* 32 KB less Optiboot's 512 bytes */
+#define BOOT_BAUD "115200"    /* the Uno's Optiboot */
+#define IDENTIFY_TIMEOUT_S 10 /* boot (Optiboot's wait after the reset) and answer */
 
 const char *rs_flash_default_hex(void) {
 #ifdef RS_FIRMWARE_BUILD_HEX
@@ -83,8 +83,8 @@ gboolean rs_flash_explain(const char *out, int status, const char *port, GError 
                 "adapter)? Is the APC-220 off D0/D1? If the board does not reset by itself, "
                 "press its reset button just as flashing starts",
                 port);
-  else if (has(out, "out of range") || has(out, "read from file") ||
-           has(out, "invalid record") || has(out, "checksum"))
+  else if (has(out, "out of range") || has(out, "read from file") || has(out, "invalid record") ||
+           has(out, "checksum"))
     g_set_error(error, RS_FLASH_ERROR, RS_FLASH_ERROR_BAD_HEX,
                 "avrdude could not use the firmware file: %s", out);
   else if (status != 0 || !has(out, "verified")) {
@@ -94,8 +94,7 @@ gboolean rs_flash_explain(const char *out, int status, const char *port, GError 
     for (char **l = lines; *l; l++)
       if (has(*l, "error"))
         last = *l;
-    g_set_error(error, RS_FLASH_ERROR, RS_FLASH_ERROR_FAILED, "flashing %s failed: %s", port,
-                last);
+    g_set_error(error, RS_FLASH_ERROR, RS_FLASH_ERROR_FAILED, "flashing %s failed: %s", port, last);
   } else
     return TRUE;
   return FALSE;
@@ -109,8 +108,8 @@ static gboolean check_hex(const char *hex, GError **error) {
   gsize len = 0;
   g_autoptr(GError) e = NULL;
   if (!g_file_get_contents(hex, &text, &len, &e)) {
-    g_set_error(error, RS_FLASH_ERROR, RS_FLASH_ERROR_BAD_HEX,
-                "cannot read the firmware %s: %s", hex, e->message);
+    g_set_error(error, RS_FLASH_ERROR, RS_FLASH_ERROR_BAD_HEX, "cannot read the firmware %s: %s",
+                hex, e->message);
     return FALSE;
   }
   if (len == 0 || text[0] != ':') {
@@ -187,12 +186,24 @@ static void feed(bar_state *b, const char *s, gsize n) {
 
 static gboolean run_avrdude(const RsFlashOptions *o, const char *hex, GError **error) {
   g_autofree char *target = g_strdup_printf("flash:w:%s:i", hex);
-  const char *argv[] = {o->avrdude ? o->avrdude : "avrdude", "-p", "m328p", "-c", "arduino",
-                        "-P", o->port, "-b", BOOT_BAUD, "-x", "attempts=3", "-D", "-U", target,
+  const char *argv[] = {o->avrdude ? o->avrdude : "avrdude",
+                        "-p",
+                        "m328p",
+                        "-c",
+                        "arduino",
+                        "-P",
+                        o->port,
+                        "-b",
+                        BOOT_BAUD,
+                        "-x",
+                        "attempts=3",
+                        "-D",
+                        "-U",
+                        target,
                         NULL};
   g_autoptr(GError) e = NULL;
-  g_autoptr(GSubprocess) p = g_subprocess_newv(
-      argv, G_SUBPROCESS_FLAGS_STDERR_MERGE | G_SUBPROCESS_FLAGS_STDOUT_PIPE, &e);
+  g_autoptr(GSubprocess) p =
+      g_subprocess_newv(argv, G_SUBPROCESS_FLAGS_STDERR_MERGE | G_SUBPROCESS_FLAGS_STDOUT_PIPE, &e);
   if (!p) {
     if (g_error_matches(e, G_SPAWN_ERROR, G_SPAWN_ERROR_NOENT))
       g_set_error(error, RS_FLASH_ERROR, RS_FLASH_ERROR_NO_AVRDUDE,
@@ -203,8 +214,8 @@ static gboolean run_avrdude(const RsFlashOptions *o, const char *hex, GError **e
                   e->message);
     return FALSE;
   }
-  progress(o, RS_FLASH_STAGE_CONNECT, 0.02, "reaching the bootloader on %s at %s baud",
-           o->port, BOOT_BAUD);
+  progress(o, RS_FLASH_STAGE_CONNECT, 0.02, "reaching the bootloader on %s at %s baud", o->port,
+           BOOT_BAUD);
   bar_state b = {.o = o, .all = g_string_new(NULL), .stage = RS_FLASH_STAGE_CONNECT};
   GInputStream *in = g_subprocess_get_stdout_pipe(p);
   char buf[512];
@@ -246,8 +257,7 @@ static gboolean send_identify(RsSerial *s, guint16 seq) {
 static gboolean identify(const RsFlashOptions *o, char **answer, GError **error) {
   guint baud = o->link_baud ? o->link_baud : 9600;
   const char *want = o->expect_version ? o->expect_version : RIGSCOPE_VERSION;
-  progress(o, RS_FLASH_STAGE_IDENTIFY, 0.92, "asking the new firmware who it is (%u baud)",
-           baud);
+  progress(o, RS_FLASH_STAGE_IDENTIFY, 0.92, "asking the new firmware who it is (%u baud)", baud);
   g_autoptr(GError) e = NULL;
   g_autoptr(RsSerial) s = NULL;
   /* the port comes back a moment after avrdude closed it */

@@ -33,7 +33,7 @@ typedef enum {
 } RsFlashError;
 
 typedef enum {
-  RS_FLASH_STAGE_CONNECT,  /* avrdude reaching the bootloader */
+  RS_FLASH_STAGE_CONNECT, /* avrdude reaching the bootloader */
   RS_FLASH_STAGE_WRITE,
   RS_FLASH_STAGE_VERIFY,
   RS_FLASH_STAGE_IDENTIFY, /* the new firmware asked who it is */
@@ -46,11 +46,11 @@ typedef void (*RsFlashProgress)(RsFlashStage stage, double fraction, const char 
 
 typedef struct {
   const char *port;
-  const char *hex;             /* NULL: rs_flash_default_hex() */
-  guint link_baud;             /* IDENTIFY at this baud (0: 9600) */
-  const char *expect_version;  /* NULL: this rigscope's own */
-  const char *avrdude;         /* NULL: "avrdude" from PATH */
-  RsFlashProgress progress;    /* or NULL; called from the calling thread */
+  const char *hex;            /* NULL: rs_flash_default_hex() */
+  guint link_baud;            /* IDENTIFY at this baud (0: 9600) */
+  const char *expect_version; /* NULL: this rigscope's own */
+  const char *avrdude;        /* NULL: "avrdude" from PATH */
+  RsFlashProgress progress;   /* or NULL; called from the calling thread */
   gpointer user_data;
   GCancellable *cancellable;
 } RsFlashOptions;

@@ -25,8 +25,8 @@ static int msg_rig_time(const rs_msg *m, uint32_t *t_us) {
   }
 }
 
-void rs_ingest_feed(rs_ingest *in, const uint8_t *data, size_t len, int64_t host_us,
-                    rs_frame_fn fn, void *user_data) {
+void rs_ingest_feed(rs_ingest *in, const uint8_t *data, size_t len, int64_t host_us, rs_frame_fn fn,
+                    void *user_data) {
   while (len > 0) {
     rs_msg m;
     int got = 0;

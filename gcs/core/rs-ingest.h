@@ -42,8 +42,8 @@ void rs_ingest_init(rs_ingest *in);
  * clock, as for an imported capture: host time then follows rig time).
  * fn is called once per accepted frame, in order. Counters are in in->dec.c.
  */
-void rs_ingest_feed(rs_ingest *in, const uint8_t *data, size_t len,
-                    int64_t host_us, rs_frame_fn fn, void *user_data);
+void rs_ingest_feed(rs_ingest *in, const uint8_t *data, size_t len, int64_t host_us, rs_frame_fn fn,
+                    void *user_data);
 
 /* A new link after a reconnection: drop the partial frame of the old one
  * so it is not glued to the new stream's first bytes. (A new stream that

@@ -14,9 +14,9 @@
 
 #define MAGIC "RSJRNL1\n"
 #define HEADER_LEN 24
-#define RECORD_MAX (1u << 20)   /* a body longer than this is damage */
-#define RAW_CHUNK_MAX 4096      /* bytes per raw_chunk row, as the import writes */
-#define FOLD_BATCH (32u << 10)  /* journal bytes per fold transaction */
+#define RECORD_MAX (1u << 20)  /* a body longer than this is damage */
+#define RAW_CHUNK_MAX 4096     /* bytes per raw_chunk row, as the import writes */
+#define FOLD_BATCH (32u << 10) /* journal bytes per fold transaction */
 
 enum { REC_FRAME = 1, REC_RAW = 2, REC_EVENT = 3, REC_COUNTERS = 4 };
 
@@ -102,8 +102,7 @@ static void record_close(GByteArray *b, guint at) {
   put_u32(b, crc32_of(b->data + at + 4, body + 1));
 }
 
-void _rs_journal_add_frame(RsJournal *j, const rs_msg *m, gint64 t_us, gint64 host_us,
-                           gint64 id) {
+void _rs_journal_add_frame(RsJournal *j, const rs_msg *m, gint64 t_us, gint64 host_us, gint64 id) {
   guint8 f[RS_FRAME_MAX];
   size_t len = rs_encode(m, f, sizeof f);
   if (len == 0)
@@ -125,8 +124,8 @@ void _rs_journal_add_raw(RsJournal *j, const guint8 *data, gsize len, gint64 hos
   record_close(j->pending, at);
 }
 
-void _rs_journal_add_event(RsJournal *j, guint kind, gint64 t_us, gint64 host_us,
-                           double value, const char *text, gint64 id) {
+void _rs_journal_add_event(RsJournal *j, guint kind, gint64 t_us, gint64 host_us, double value,
+                           const char *text, gint64 id) {
   guint at = record_open(j->pending, REC_EVENT);
   put_i64(j->pending, t_us);
   put_i64(j->pending, host_us);
@@ -138,14 +137,14 @@ void _rs_journal_add_event(RsJournal *j, guint kind, gint64 t_us, gint64 host_us
   record_close(j->pending, at);
 }
 
-void _rs_journal_add_counters(RsJournal *j, const rs_counters *c, gint64 host_us,
-                              double rtt_s, gint64 id) {
+void _rs_journal_add_counters(RsJournal *j, const rs_counters *c, gint64 host_us, double rtt_s,
+                              gint64 id) {
   guint at = record_open(j->pending, REC_COUNTERS);
   put_i64(j->pending, host_us);
   put_i64(j->pending, id);
   put_f64(j->pending, rtt_s);
   const guint32 v[] = {c->bytes_in, c->frames_ok, c->integrity_failures, c->lost_frames,
-                       c->restarts, c->resyncs, c->bytes_discarded};
+                       c->restarts, c->resyncs,   c->bytes_discarded};
   for (guint i = 0; i < G_N_ELEMENTS(v); i++)
     put_u32(j->pending, v[i]);
   record_close(j->pending, at);
@@ -158,9 +157,10 @@ char *_rs_journal_path(const char *db_path, gint64 session) {
 }
 
 static void set_io_error(GError **error, int e, const char *path, const char *doing) {
-  g_set_error(error, RS_STORE_ERROR, e == ENOSPC || e == EDQUOT ? RS_STORE_ERROR_FULL
-                                     : e == EACCES || e == EROFS ? RS_STORE_ERROR_READ_ONLY
-                                                                 : RS_STORE_ERROR_FAILED,
+  g_set_error(error, RS_STORE_ERROR,
+              e == ENOSPC || e == EDQUOT  ? RS_STORE_ERROR_FULL
+              : e == EACCES || e == EROFS ? RS_STORE_ERROR_READ_ONLY
+                                          : RS_STORE_ERROR_FAILED,
               e == ENOSPC || e == EDQUOT
                   ? "the disk is full (%s, %s): what was written before is kept; free some "
                     "space or record into a library on another disk (--db)"
@@ -269,8 +269,8 @@ static int raw_add(_rs_writer *w, raw_chunk *c, const guint8 *p, gsize n, gint64
                    gint64 host_us) {
   int rc = SQLITE_OK;
   while (n > 0 && rc == SQLITE_OK) {
-    if (c->bytes->len && (c->offset + (gint64)c->bytes->len != offset ||
-                          c->bytes->len == RAW_CHUNK_MAX))
+    if (c->bytes->len &&
+        (c->offset + (gint64)c->bytes->len != offset || c->bytes->len == RAW_CHUNK_MAX))
       rc = raw_flush(w, c);
     if (c->bytes->len == 0) {
       c->offset = offset;
@@ -308,8 +308,8 @@ static int apply(_rs_writer *w, raw_chunk *raw, guint8 kind, const guint8 *b, gs
     if (n < 36)
       return SQLITE_OK;
     g_autofree char *text = g_strndup((const char *)b + 36, MIN(n - 36, RS_EVENT_TEXT_MAX));
-    return _rs_writer_event(w, get_u32(b + 24), get_i64(b), get_i64(b + 8), get_f64(b + 28),
-                            text, get_i64(b + 16));
+    return _rs_writer_event(w, get_u32(b + 24), get_i64(b), get_i64(b + 8), get_f64(b + 28), text,
+                            get_i64(b + 16));
   }
   case REC_COUNTERS: {
     if (n < 24 + 7 * 4)
@@ -326,8 +326,7 @@ static int apply(_rs_writer *w, raw_chunk *raw, guint8 kind, const guint8 *b, gs
     c.bytes_discarded = get_u32(v + 24);
     return _rs_writer_counters(w, &c, get_i64(b), get_f64(b + 16), get_i64(b + 8));
   }
-  default:
-    return SQLITE_OK; /* a kind from a newer rigscope: skipped */
+  default: return SQLITE_OK; /* a kind from a newer rigscope: skipped */
   }
 }
 

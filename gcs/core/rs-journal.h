@@ -33,19 +33,17 @@ typedef struct _RsJournal RsJournal;
 
 /* Create and lock the journal of session (which starts at start_us) of
  * the library at db_path. NULL with error set. */
-RsJournal *_rs_journal_create(const char *db_path, gint64 session, gint64 start_us,
-                              GError **error);
+RsJournal *_rs_journal_create(const char *db_path, gint64 session, gint64 start_us, GError **error);
 
 /* Records, kept in memory until _rs_journal_write. The ids and offsets are
  * those the rows get in the library (the caller numbers them). */
-void _rs_journal_add_frame(RsJournal *j, const rs_msg *m, gint64 t_us, gint64 host_us,
-                           gint64 id);
+void _rs_journal_add_frame(RsJournal *j, const rs_msg *m, gint64 t_us, gint64 host_us, gint64 id);
 void _rs_journal_add_raw(RsJournal *j, const guint8 *data, gsize len, gint64 host_us,
                          gint64 offset);
-void _rs_journal_add_event(RsJournal *j, guint kind, gint64 t_us, gint64 host_us,
-                           double value, const char *text, gint64 id);
-void _rs_journal_add_counters(RsJournal *j, const rs_counters *c, gint64 host_us,
-                              double rtt_s, gint64 id);
+void _rs_journal_add_event(RsJournal *j, guint kind, gint64 t_us, gint64 host_us, double value,
+                           const char *text, gint64 id);
+void _rs_journal_add_counters(RsJournal *j, const rs_counters *c, gint64 host_us, double rtt_s,
+                              gint64 id);
 
 /* Bytes added and not written yet / written and not folded yet. */
 gsize _rs_journal_pending(RsJournal *j);

@@ -21,7 +21,7 @@
 #include "rs-serial.h"
 #include "rs-store.h"
 
-G_DEFINE_QUARK(rs-link-error-quark, rs_link_error)
+G_DEFINE_QUARK(rs - link - error - quark, rs_link_error)
 
 #define PUBLISH_MS 50
 #define RETRY_MS 100
@@ -60,11 +60,11 @@ struct _RsLinkSource {
   /* reader thread */
   GThread *thread;
   int wake[2];
-  gint stop; /* atomic */
-  RsSerial *serial;   /* thread only */
-  char *usb_serial;   /* of the adapter, to find it again */
+  gint stop;        /* atomic */
+  RsSerial *serial; /* thread only */
+  char *usb_serial; /* of the adapter, to find it again */
   rs_ingest ingest;
-  gint64 mono_base;   /* monotonic µs of the link start */
+  gint64 mono_base; /* monotonic µs of the link start */
   gint64 connected_us, last_frame_us, last_byte_us, gap_start_us, next_retry_us;
   gint64 next_ping_us, last_snapshot_us;
   guint64 bytes_since_frame;
@@ -80,12 +80,12 @@ struct _RsLinkSource {
   GMutex lock;
   GArray *pending; /* rs_sample */
   RsSourceState state;
-  GError *error;   /* new error for the owner to publish */
+  GError *error; /* new error for the owner to publish */
   RsLinkHealth health;
   RsRecorder *recorder;
   gboolean recorder_failed;
-  gint read_pace_ms;  /* rs_link_source_set_read_pace (atomic: the reader reads it) */
-  guint publish_ms;   /* rs_link_source_set_publish_interval */
+  gint read_pace_ms; /* rs_link_source_set_read_pace (atomic: the reader reads it) */
+  guint publish_ms;  /* rs_link_source_set_publish_interval */
   gint64 rec_t_offset, rec_host_offset; /* live → session times */
   rs_counters rec_base;                 /* counters at the recording start */
   GAsyncQueue *uplink;                  /* GBytes frames to send */
@@ -119,8 +119,8 @@ static void emit_event_locked(RsLinkSource *self, guint kind, double value, cons
   g_strlcpy(s.u.event.text, text ? text : "", sizeof s.u.event.text);
   g_array_append_val(self->pending, s);
   if (self->recorder && !self->recorder_failed)
-    rs_recorder_push_event(self->recorder, kind, t - self->rec_t_offset,
-                           h - self->rec_host_offset, value, text);
+    rs_recorder_push_event(self->recorder, kind, t - self->rec_t_offset, h - self->rec_host_offset,
+                           value, text);
 }
 
 static void counters_minus(const rs_counters *a, const rs_counters *base, rs_counters *out) {
@@ -169,15 +169,14 @@ static void on_frame(void *user_data, const rs_frame_event *f) {
         self->health.rtt_s = (now - *sent) * 1e-6;
       *sent = 0; /* a duplicate ACK says nothing more */
     } else {
-      static const char *const names[] = {"?", "ping", "set-rates", "reset-counters",
-                                          "identify"};
+      static const char *const names[] = {"?", "ping", "set-rates", "reset-counters", "identify"};
       emit_event_locked(self, RS_EVENT_ACK, a->result,
                         a->cmd < G_N_ELEMENTS(names) ? names[a->cmd] : "?");
     }
   }
   rs_sample buf[RS_IMU_BLOCKS_MAX];
-  size_t n = rs_convert_msg(m, f->t_us * 1e-6, f->host_us * 1e-6, &self->axes, buf,
-                            G_N_ELEMENTS(buf));
+  size_t n =
+      rs_convert_msg(m, f->t_us * 1e-6, f->host_us * 1e-6, &self->axes, buf, G_N_ELEMENTS(buf));
   g_array_append_vals(self->pending, buf, (guint)n);
   if (n > 0)
     self->health.since_frame_s = 0;
@@ -267,7 +266,8 @@ static void tick_locked(RsLinkSource *self, gint64 now) {
     double dt2 = (now - self->hist[i2].mono_us) * 1e-6;
     h->frames_per_s = dt2 > 0 ? (c->frames_ok - self->hist[i2].frames) / dt2 : 0;
     h->bytes_per_s = dt2 > 0 ? (c->bytes_in - self->hist[i2].bytes) / dt2 : 0;
-    guint64 ok = c->frames_ok - self->hist[i10].frames, lost = c->lost_frames - self->hist[i10].lost;
+    guint64 ok = c->frames_ok - self->hist[i10].frames,
+            lost = c->lost_frames - self->hist[i10].lost;
     h->lost_pct = ok + lost > 0 ? 100.0 * lost / (ok + lost) : 0;
     push_counters_locked(self);
   }
@@ -281,7 +281,8 @@ static void tick_locked(RsLinkSource *self, gint64 now) {
     h->wrong_baud = TRUE;
     char text[RS_EVENT_TEXT_MAX + 1];
     g_snprintf(text, sizeof text,
-               "bytes arrive at %u baud but no valid frame for 3 s: check the baud rate", self->baud);
+               "bytes arrive at %u baud but no valid frame for 3 s: check the baud rate",
+               self->baud);
     emit_event_locked(self, RS_EVENT_WRONG_BAUD, self->baud, text);
     set_error_locked(self, g_error_new(RS_LINK_ERROR, RS_LINK_ERROR_WRONG_BAUD,
                                        "%s: bytes arrive but no valid frame for 3 s at %u baud: "
@@ -568,9 +569,8 @@ void rs_link_source_set_location(RsLinkSource *self, const RsLocation *where) {
     memset(&self->location, 0, sizeof self->location);
 }
 
-gboolean rs_link_source_start_recording(RsLinkSource *self, const char *db_path,
-                                        const char *notes, gint64 *session_id,
-                                        GError **error) {
+gboolean rs_link_source_start_recording(RsLinkSource *self, const char *db_path, const char *notes,
+                                        gint64 *session_id, GError **error) {
   g_return_val_if_fail(RS_IS_LINK_SOURCE(self), FALSE);
   if (self->recorder) {
     g_set_error_literal(error, G_IO_ERROR, G_IO_ERROR_EXISTS, "already recording");

@@ -76,9 +76,8 @@ void rs_link_source_stop(RsLinkSource *self);
  * by itself: "error" is set, a RECORDING_STOPPED event is emitted, what was
  * written is kept, and the link goes on.
  */
-gboolean rs_link_source_start_recording(RsLinkSource *self, const char *db_path,
-                                        const char *notes, gint64 *session_id,
-                                        GError **error);
+gboolean rs_link_source_start_recording(RsLinkSource *self, const char *db_path, const char *notes,
+                                        gint64 *session_id, GError **error);
 /* Flush and close the session (its end time is set). FALSE with error when
  * the recording had failed (the error says why); the data is kept. */
 gboolean rs_link_source_stop_recording(RsLinkSource *self, GError **error);
@@ -86,8 +85,7 @@ gboolean rs_link_source_is_recording(RsLinkSource *self);
 
 /* Send an uplink command (a CMD frame); the ACK comes back as an ACK event.
  * FALSE when the port is not open. */
-gboolean rs_link_source_send_command(RsLinkSource *self, const rs_cmd *cmd,
-                                     GError **error);
+gboolean rs_link_source_send_command(RsLinkSource *self, const rs_cmd *cmd, GError **error);
 
 const char *rs_link_source_get_path(RsLinkSource *self);
 guint rs_link_source_get_baud(RsLinkSource *self);

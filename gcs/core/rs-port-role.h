@@ -11,16 +11,16 @@
 
 typedef enum {
   RS_PORT_ROLE_UNKNOWN = 0,
-  RS_PORT_ROLE_BOARD,  /* an Arduino Uno (or a clone): flash it here */
-  RS_PORT_ROLE_RADIO,  /* a USB-serial adapter as APC-220 kits come with */
-  RS_PORT_ROLE_EITHER  /* a chip found on both */
+  RS_PORT_ROLE_BOARD, /* an Arduino Uno (or a clone): flash it here */
+  RS_PORT_ROLE_RADIO, /* a USB-serial adapter as APC-220 kits come with */
+  RS_PORT_ROLE_EITHER /* a chip found on both */
 } rs_port_role;
 
 typedef struct {
   uint16_t vid, pid;
-  const char *chip;   /* "Arduino Uno R3 (ATmega16U2)" */
+  const char *chip; /* "Arduino Uno R3 (ATmega16U2)" */
   rs_port_role role;
-  const char *hint;   /* "likely the Uno" */
+  const char *hint; /* "likely the Uno" */
 } rs_port_kind;
 
 /* The entry for vid:pid, or NULL for an adapter this rig does not use. */

@@ -9,9 +9,9 @@
 
 #include "rs-serial.h"
 
-G_DEFINE_QUARK(rs-radio-error-quark, rs_radio_error)
+G_DEFINE_QUARK(rs - radio - error - quark, rs_radio_error)
 
-#define SET_SETTLE_US 50000  /* the datasheet's 10-50 ms around SET */
+#define SET_SETTLE_US 50000 /* the datasheet's 10-50 ms around SET */
 #define ANSWER_TIMEOUT_MS 1000
 #define MANUAL_RETRY_MS 500
 
@@ -115,8 +115,9 @@ static gboolean ask(session *x, rs_apc220_settings *out, GError **error) {
   gboolean manual = x->o->set_line == RS_RADIO_SET_MANUAL;
   guint wait_s = x->o->wait_s ? x->o->wait_s : 60;
   if (manual)
-    say(x, "hold the radio's SET pin low (wire it to GND) now: waiting up to %u s for it to "
-           "answer on %s",
+    say(x,
+        "hold the radio's SET pin low (wire it to GND) now: waiting up to %u s for it to "
+        "answer on %s",
         wait_s, x->o->port);
   gint64 end = g_get_monotonic_time() + (gint64)(manual ? wait_s : 2) * G_USEC_PER_SEC;
   for (;;) {
@@ -193,8 +194,7 @@ gboolean rs_radio_write(const RsRadioOptions *o, const rs_apc220_settings *want,
   rs_apc220_default(&probe);
   merge(&probe, want, fields);
   if (rs_apc220_check(&probe, why, sizeof why)) {
-    g_set_error(error, RS_RADIO_ERROR, RS_RADIO_ERROR_BAD_VALUE, "%s: nothing was written",
-                why);
+    g_set_error(error, RS_RADIO_ERROR, RS_RADIO_ERROR_BAD_VALUE, "%s: nothing was written", why);
     return FALSE;
   }
   session x;
@@ -233,8 +233,7 @@ gboolean rs_radio_write(const RsRadioOptions *o, const rs_apc220_settings *want,
     rs_apc220_describe(&now, w, sizeof w);
     rs_apc220_describe(&got, g, sizeof g);
     g_set_error(error, RS_RADIO_ERROR, RS_RADIO_ERROR_NOT_TAKEN,
-                "the radio on %s did not take the settings: wrote %s, read back %s", o->port,
-                w, g);
+                "the radio on %s did not take the settings: wrote %s, read back %s", o->port, w, g);
     ok = FALSE;
   }
   end(&x);

@@ -20,10 +20,10 @@ G_BEGIN_DECLS
 GQuark rs_radio_error_quark(void);
 
 typedef enum {
-  RS_RADIO_ERROR_NO_ANSWER,  /* nothing answered RD: SET not low, wrong port */
-  RS_RADIO_ERROR_NO_LINES,   /* the port has no RTS/DTR (a pty): use manual */
-  RS_RADIO_ERROR_BAD_VALUE,  /* a setting out of range: nothing was written */
-  RS_RADIO_ERROR_NOT_TAKEN,  /* what was read back is not what was written */
+  RS_RADIO_ERROR_NO_ANSWER, /* nothing answered RD: SET not low, wrong port */
+  RS_RADIO_ERROR_NO_LINES,  /* the port has no RTS/DTR (a pty): use manual */
+  RS_RADIO_ERROR_BAD_VALUE, /* a setting out of range: nothing was written */
+  RS_RADIO_ERROR_NOT_TAKEN, /* what was read back is not what was written */
   RS_RADIO_ERROR_CANCELLED
 } RsRadioError;
 
@@ -43,8 +43,8 @@ typedef void (*RsRadioNotify)(const char *message, gpointer user_data);
 typedef struct {
   const char *port;
   RsRadioSetLine set_line;
-  guint wait_s;          /* manual: how long to wait for SET (default 60) */
-  RsRadioNotify notify;  /* or NULL */
+  guint wait_s;         /* manual: how long to wait for SET (default 60) */
+  RsRadioNotify notify; /* or NULL */
   gpointer user_data;
   GCancellable *cancellable; /* or NULL */
 } RsRadioOptions;

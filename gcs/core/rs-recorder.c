@@ -44,11 +44,11 @@ typedef struct {
 
 #define RAW_CHUNK_MAX 4096
 #define SYNC_COMMIT_ITEMS 20000
-#define FIRST_FOLD_MS 500        /* the first rows show in the library soon */
+#define FIRST_FOLD_MS 500            /* the first rows show in the library soon */
 #define FOLD_SOON_BYTES (256u << 10) /* journal bytes that call for a fold at once */
-#define FOLD_RETRY_MS 250        /* after the library was found locked */
-#define BUSY_GIVE_UP_S 60        /* locked that long: the recording stops */
-#define FINISH_BUSY_MS 5000      /* the last fold may wait that long for a lock */
+#define FOLD_RETRY_MS 250            /* after the library was found locked */
+#define BUSY_GIVE_UP_S 60            /* locked that long: the recording stops */
+#define FINISH_BUSY_MS 5000          /* the last fold may wait that long for a lock */
 
 struct _RsRecorder {
   char *path;
@@ -64,17 +64,17 @@ struct _RsRecorder {
   gint failed; /* atomic */
 
   /* writer state */
-  GByteArray *raw;     /* bytes not yet in a raw_chunk row (or a journal record) */
-  gint64 raw_host_us;  /* host time of its first byte */
-  gboolean in_txn;     /* synchronous: a transaction is open */
+  GByteArray *raw;    /* bytes not yet in a raw_chunk row (or a journal record) */
+  gint64 raw_host_us; /* host time of its first byte */
+  gboolean in_txn;    /* synchronous: a transaction is open */
   guint txn_items;
 
   /* live: the journal, and when to write and fold it (monotonic µs, 0: no
    * need yet) */
   RsJournal *journal;
-  gint64 raw_offset;   /* of the next raw byte in the session's stream */
+  gint64 raw_offset; /* of the next raw byte in the session's stream */
   gint64 write_at, fold_at;
-  gint64 busy_since;   /* the first fold that found the library locked */
+  gint64 busy_since; /* the first fold that found the library locked */
   gboolean folded_once;
 };
 
@@ -179,9 +179,7 @@ static gboolean write_item(RsRecorder *r, const item *it) {
   int rc = SQLITE_OK;
   const char *doing = "writing samples";
   switch (it->kind) {
-  case ITEM_FRAME:
-    rc = _rs_writer_frame(&r->w, &it->u.frame.msg, it->t_us, it->host_us, -1);
-    break;
+  case ITEM_FRAME: rc = _rs_writer_frame(&r->w, &it->u.frame.msg, it->t_us, it->host_us, -1); break;
   case ITEM_RAW:
     if (!gather_raw(r, it))
       return FALSE;
@@ -195,8 +193,7 @@ static gboolean write_item(RsRecorder *r, const item *it) {
     rc = _rs_writer_counters(&r->w, &it->u.counters.c, it->host_us, it->u.counters.rtt_s, -1);
     doing = "writing counters";
     break;
-  case ITEM_STOP:
-    break;
+  case ITEM_STOP: break;
   }
   if (rc != SQLITE_OK)
     return fail_rc(r, rc, doing);
@@ -214,9 +211,7 @@ static void journal_item(RsRecorder *r, const item *it) {
   case ITEM_FRAME:
     _rs_journal_add_frame(j, &it->u.frame.msg, it->t_us, it->host_us, r->w.next_id++);
     break;
-  case ITEM_RAW:
-    gather_raw(r, it);
-    break;
+  case ITEM_RAW: gather_raw(r, it); break;
   case ITEM_EVENT:
     _rs_journal_add_event(j, it->u.event.kind, it->t_us, it->host_us, it->u.event.value,
                           it->u.event.text, r->w.next_id++);
@@ -225,8 +220,7 @@ static void journal_item(RsRecorder *r, const item *it) {
     _rs_journal_add_counters(j, &it->u.counters.c, it->host_us, it->u.counters.rtt_s,
                              r->w.next_id++);
     break;
-  case ITEM_STOP:
-    return;
+  case ITEM_STOP: return;
   }
   if (!r->write_at)
     r->write_at = g_get_monotonic_time() + RS_RECORDER_COMMIT_MS * 1000;
@@ -318,8 +312,8 @@ static RsRecorder *recorder_new(const char *db_path, const RsSessionParams *p, g
   g_mutex_init(&r->lock);
   g_autofree char *pages = rs_debug_get("max-pages");
   if (pages && *pages) {
-    g_autofree char *q =
-        g_strdup_printf("PRAGMA max_page_count = %" G_GINT64_FORMAT, g_ascii_strtoll(pages, NULL, 10));
+    g_autofree char *q = g_strdup_printf("PRAGMA max_page_count = %" G_GINT64_FORMAT,
+                                         g_ascii_strtoll(pages, NULL, 10));
     sqlite3_exec(db, q, NULL, NULL, NULL);
   }
   /* an import commits rarely: let the WAL grow instead of checkpointing
@@ -335,11 +329,11 @@ static RsRecorder *recorder_new(const char *db_path, const RsSessionParams *p, g
     return NULL;
   }
   rs_axes_format(&axes, axes_txt, sizeof axes_txt);
-  sqlite3_stmt *st = _rs_db_prepare(
-      db,
-      "INSERT INTO session (start_us, origin, port, usb_serial, baud, notes, axes)"
-      " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
-      db_path, error);
+  sqlite3_stmt *st =
+      _rs_db_prepare(db,
+                     "INSERT INTO session (start_us, origin, port, usb_serial, baud, notes, axes)"
+                     " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)",
+                     db_path, error);
   if (!st) {
     rs_recorder_finish(r, NULL);
     return NULL;
@@ -363,8 +357,8 @@ static RsRecorder *recorder_new(const char *db_path, const RsSessionParams *p, g
   if (r->session <= 0) {
     /* a damaged file whose sessions are all numbered below 1: SQLite counts
      * on from the largest, to 0 and below, which commands cannot name */
-    g_autofree char *del = g_strdup_printf("DELETE FROM session WHERE id = %" G_GINT64_FORMAT,
-                                           r->session);
+    g_autofree char *del =
+        g_strdup_printf("DELETE FROM session WHERE id = %" G_GINT64_FORMAT, r->session);
     sqlite3_exec(db, del, NULL, NULL, NULL);
     g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_CORRUPT,
                 "%s is damaged: its sessions are numbered below 1; record into another library "
@@ -413,8 +407,7 @@ RsRecorder *rs_recorder_new(const char *db_path, const RsSessionParams *p, GErro
   return recorder_new(db_path, p, FALSE, error);
 }
 
-RsRecorder *rs_recorder_new_sync(const char *db_path, const RsSessionParams *p,
-                                 GError **error) {
+RsRecorder *rs_recorder_new_sync(const char *db_path, const RsSessionParams *p, GError **error) {
   return recorder_new(db_path, p, TRUE, error);
 }
 
@@ -469,8 +462,8 @@ void rs_recorder_push_raw(RsRecorder *r, const guint8 *data, gsize len, gint64 h
   enqueue(r, it);
 }
 
-void rs_recorder_push_event(RsRecorder *r, guint kind, gint64 t_us, gint64 host_us,
-                            double value, const char *text) {
+void rs_recorder_push_event(RsRecorder *r, guint kind, gint64 t_us, gint64 host_us, double value,
+                            const char *text) {
   item *it = g_new(item, 1);
   it->kind = ITEM_EVENT;
   it->t_us = t_us;
@@ -481,8 +474,7 @@ void rs_recorder_push_event(RsRecorder *r, guint kind, gint64 t_us, gint64 host_
   enqueue(r, it);
 }
 
-void rs_recorder_push_counters(RsRecorder *r, const rs_counters *c, gint64 host_us,
-                               double rtt_s) {
+void rs_recorder_push_counters(RsRecorder *r, const rs_counters *c, gint64 host_us, double rtt_s) {
   item *it = g_new(item, 1);
   it->kind = ITEM_COUNTERS;
   it->t_us = 0;
@@ -529,8 +521,8 @@ gboolean rs_recorder_finish(RsRecorder *r, GError **error) {
     /* close the session even after a failure: what was committed is kept,
      * and an UPDATE of an existing row usually still fits a full disk */
     sqlite3_stmt *st = NULL;
-    if (sqlite3_prepare_v2(r->db, "UPDATE session SET end_us = ?2 WHERE id = ?1", -1, &st,
-                           NULL) == SQLITE_OK) {
+    if (sqlite3_prepare_v2(r->db, "UPDATE session SET end_us = ?2 WHERE id = ?1", -1, &st, NULL) ==
+        SQLITE_OK) {
       sqlite3_bind_int64(st, 1, r->session);
       sqlite3_bind_int64(st, 2, g_get_real_time());
       int rc = sqlite3_step(st);
@@ -545,9 +537,9 @@ gboolean rs_recorder_finish(RsRecorder *r, GError **error) {
   }
   if (!ok && error) {
     g_mutex_lock(&r->lock);
-    *error = r->error ? g_error_copy(r->error)
-                      : g_error_new_literal(RS_STORE_ERROR, RS_STORE_ERROR_FAILED,
-                                            "recording failed");
+    *error = r->error
+                 ? g_error_copy(r->error)
+                 : g_error_new_literal(RS_STORE_ERROR, RS_STORE_ERROR_FAILED, "recording failed");
     g_mutex_unlock(&r->lock);
   }
   _rs_writer_clear(&r->w);

@@ -37,17 +37,16 @@ typedef struct {
   const char *port;       /* path or capture file */
   const char *usb_serial; /* or NULL */
   guint baud;
-  const char *notes;      /* or NULL */
-  const char *axes;       /* NULL: the default "x,-y,-z" */
-  gint64 start_us;        /* Unix µs of the session start; 0: now */
+  const char *notes;          /* or NULL */
+  const char *axes;           /* NULL: the default "x,-y,-z" */
+  gint64 start_us;            /* Unix µs of the session start; 0: now */
   const RsLocation *location; /* where the rig is, or NULL (rs-store.h) */
 } RsSessionParams;
 
 /* Create the session in the library at db_path and start the writer thread. */
 RsRecorder *rs_recorder_new(const char *db_path, const RsSessionParams *p, GError **error);
 /* The same, writing on the caller's thread (no thread, no timer). */
-RsRecorder *rs_recorder_new_sync(const char *db_path, const RsSessionParams *p,
-                                 GError **error);
+RsRecorder *rs_recorder_new_sync(const char *db_path, const RsSessionParams *p, GError **error);
 
 gint64 rs_recorder_get_session(RsRecorder *r);
 
@@ -56,12 +55,11 @@ void rs_recorder_push_frame(RsRecorder *r, const rs_frame_event *f);
 /* Queue received bytes. */
 void rs_recorder_push_raw(RsRecorder *r, const guint8 *data, gsize len, gint64 host_us);
 /* Queue an event (rs_event_kind) at session times t_us / host_us. */
-void rs_recorder_push_event(RsRecorder *r, guint kind, gint64 t_us, gint64 host_us,
-                            double value, const char *text);
+void rs_recorder_push_event(RsRecorder *r, guint kind, gint64 t_us, gint64 host_us, double value,
+                            const char *text);
 /* Queue a snapshot of the decoder counters (and the last round trip [s],
  * NAN when none). */
-void rs_recorder_push_counters(RsRecorder *r, const rs_counters *c, gint64 host_us,
-                               double rtt_s);
+void rs_recorder_push_counters(RsRecorder *r, const rs_counters *c, gint64 host_us, double rtt_s);
 
 /* TRUE when the recorder has stopped on a write error; *error gets a copy. */
 gboolean rs_recorder_failed(RsRecorder *r, GError **error);

@@ -20,8 +20,8 @@ struct _RsReplaySource {
   gint64 duration_us;
   RsSourceState state;
   double speed;
-  gint64 pos_us; /* cursor */
-  guint skip;    /* samples at pos_us already delivered */
+  gint64 pos_us;                        /* cursor */
+  guint skip;                           /* samples at pos_us already delivered */
   gint64 anchor_pos_us, anchor_mono_us; /* the clock: pos = anchor + (now - mono) · speed */
   GMainContext *owner;
   GSource *timer;
@@ -48,7 +48,7 @@ typedef struct {
   GArray *out;
   gint64 at_us; /* skip the first `skip` samples with this time */
   guint skip;
-  guint limit;  /* stop after this many (0: no limit) */
+  guint limit; /* stop after this many (0: no limit) */
 } collect_ctx;
 
 static gboolean collect(const rs_sample *s, gpointer data) {
@@ -239,14 +239,15 @@ static guint step_back(RsReplaySource *self, guint n) {
     g_autoptr(GArray) got = g_array_new(FALSE, FALSE, sizeof(rs_sample));
     collect_ctx c = {.out = got};
     GError *err = NULL;
-    if (!rs_store_read_samples(self->store, self->info->id, from * 1e-6,
-                               (self->pos_us + 1) * 1e-6, RS_KINDS_ALL, collect, &c, &err)) {
+    if (!rs_store_read_samples(self->store, self->info->id, from * 1e-6, (self->pos_us + 1) * 1e-6,
+                               RS_KINDS_ALL, collect, &c, &err)) {
       set_error(self, err);
       return 0;
     }
     /* drop the samples at pos not yet delivered */
     guint at_pos = 0;
-    for (guint i = got->len; i > 0 && us_of(g_array_index(got, rs_sample, i - 1).t) == self->pos_us; i--)
+    for (guint i = got->len; i > 0 && us_of(g_array_index(got, rs_sample, i - 1).t) == self->pos_us;
+         i--)
       at_pos++;
     guint before = got->len - at_pos + MIN(self->skip, at_pos);
     /* "before" counts the delivered ones; the current sample is the last

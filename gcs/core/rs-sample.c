@@ -4,12 +4,13 @@
 
 #include <string.h>
 
-static const char *const kind_names[RS_SAMPLE_KIND_COUNT] = {
-    "imu", "mag", "range", "status", "text", "event"};
+static const char *const kind_names[RS_SAMPLE_KIND_COUNT] = {"imu",    "mag",  "range",
+                                                             "status", "text", "event"};
 
 static const char *const event_names[RS_EVENT_KIND_MAX + 1] = {
-    NULL, "connected", "disconnected", "reconnected", "wrong-baud", "rig-restart",
-    "recording-started", "recording-stopped", "store-error", "ack", "note"};
+    NULL,          "connected",         "disconnected",      "reconnected", "wrong-baud",
+    "rig-restart", "recording-started", "recording-stopped", "store-error", "ack",
+    "note"};
 
 const char *rs_sample_kind_name(unsigned kind) {
   return kind < RS_SAMPLE_KIND_COUNT ? kind_names[kind] : "?";

@@ -41,7 +41,7 @@ typedef enum {
 /* Masks of kinds for the range reads: RS_KIND(RS_SAMPLE_IMU) | ... */
 #define RS_KIND(k) (1u << (k))
 #define RS_KINDS_ALL ((1u << RS_SAMPLE_KIND_COUNT) - 1u)
-#define RS_KINDS_SENSORS                                                     \
+#define RS_KINDS_SENSORS                                                                           \
   (RS_KIND(RS_SAMPLE_IMU) | RS_KIND(RS_SAMPLE_MAG) | RS_KIND(RS_SAMPLE_RANGE))
 
 /* Standard gravity: converts the accelerometer's g to m/s². */
@@ -50,16 +50,16 @@ typedef enum {
 /* One IMU block: n consecutive samples of the MPU6050 averaged (accel) and
  * summed (gyro) by the firmware. t is the time of the block's first sample. */
 typedef struct {
-  double f[3];      /* mean specific force [m/s²]; level at rest: f[2] ≈ -9.81 */
-  double w[3];      /* mean angular rate [rad/s] */
-  double dtheta[3]; /* delta angle over dt [rad] (= w · dt) */
-  double dt;        /* block length n · period [s] */
-  double period;    /* IMU sample period [s] */
-  uint16_t n;       /* samples in the block */
-  uint8_t held;     /* 1: the frame had samples repeated after a failed read */
-  uint8_t accel_fs; /* RS_ACCEL_FS_* */
-  uint8_t gyro_fs;  /* RS_GYRO_FS_* */
-  uint8_t dlpf;     /* MPU6050 DLPF_CFG */
+  double f[3];            /* mean specific force [m/s²]; level at rest: f[2] ≈ -9.81 */
+  double w[3];            /* mean angular rate [rad/s] */
+  double dtheta[3];       /* delta angle over dt [rad] (= w · dt) */
+  double dt;              /* block length n · period [s] */
+  double period;          /* IMU sample period [s] */
+  uint16_t n;             /* samples in the block */
+  uint8_t held;           /* 1: the frame had samples repeated after a failed read */
+  uint8_t accel_fs;       /* RS_ACCEL_FS_* */
+  uint8_t gyro_fs;        /* RS_GYRO_FS_* */
+  uint8_t dlpf;           /* MPU6050 DLPF_CFG */
   int16_t acc_raw[3];     /* chip axes, LSB (block average) */
   int32_t gyr_sum_raw[3]; /* chip axes, LSB summed over n samples */
 } rs_imu_sample;
@@ -89,30 +89,30 @@ typedef struct {
 } rs_range_sample;
 
 typedef struct {
-  uint8_t level;                /* rs_text_level */
-  char text[RS_TEXT_MAX + 1];   /* NUL-terminated */
+  uint8_t level;              /* rs_text_level */
+  char text[RS_TEXT_MAX + 1]; /* NUL-terminated */
 } rs_text_sample;
 
 /* Link and recording events. They travel in the sample stream, in time
  * order, so a replay shows them where they happened. */
 typedef enum {
-  RS_EVENT_CONNECTED = 1,      /* port opened (text: port path) */
-  RS_EVENT_DISCONNECTED = 2,   /* port gone: a gap starts (text: why) */
-  RS_EVENT_RECONNECTED = 3,    /* back; value: gap length [s] (text: port) */
-  RS_EVENT_WRONG_BAUD = 4,     /* bytes arrive but no valid frame: check the baud */
-  RS_EVENT_RIG_RESTART = 5,    /* the rig's sequence restarted (reboot) */
+  RS_EVENT_CONNECTED = 1,    /* port opened (text: port path) */
+  RS_EVENT_DISCONNECTED = 2, /* port gone: a gap starts (text: why) */
+  RS_EVENT_RECONNECTED = 3,  /* back; value: gap length [s] (text: port) */
+  RS_EVENT_WRONG_BAUD = 4,   /* bytes arrive but no valid frame: check the baud */
+  RS_EVENT_RIG_RESTART = 5,  /* the rig's sequence restarted (reboot) */
   RS_EVENT_RECORDING_STARTED = 6,
   RS_EVENT_RECORDING_STOPPED = 7, /* text: why (user, duration, disk full...) */
-  RS_EVENT_STORE_ERROR = 8,    /* recording failed; text: the message */
-  RS_EVENT_ACK = 9,            /* value: rs_ack_result; text: command name */
-  RS_EVENT_NOTE = 10,          /* free text added by the user */
+  RS_EVENT_STORE_ERROR = 8,       /* recording failed; text: the message */
+  RS_EVENT_ACK = 9,               /* value: rs_ack_result; text: command name */
+  RS_EVENT_NOTE = 10,             /* free text added by the user */
   RS_EVENT_KIND_MAX = 10
 } rs_event_kind;
 
 #define RS_EVENT_TEXT_MAX 159u
 typedef struct {
-  uint16_t kind; /* rs_event_kind */
-  double value;  /* kind-specific, see above; 0 otherwise */
+  uint16_t kind;                    /* rs_event_kind */
+  double value;                     /* kind-specific, see above; 0 otherwise */
   char text[RS_EVENT_TEXT_MAX + 1]; /* NUL-terminated, may be empty */
 } rs_event_sample;
 

@@ -18,7 +18,7 @@
 #include <termios.h>
 #include <unistd.h>
 
-G_DEFINE_QUARK(rs-serial-error-quark, rs_serial_error)
+G_DEFINE_QUARK(rs - serial - error - quark, rs_serial_error)
 
 struct _RsSerial {
   int fd;
@@ -285,8 +285,8 @@ static RsSerial *open_sp(const char *path, guint baud, gboolean flush, GError **
   s->fd = fd;
   s->sp = p;
   s->path = g_strdup(path);
-  const char *serial = sp_get_port_transport(p) == SP_TRANSPORT_USB ? sp_get_port_usb_serial(p)
-                                                                   : NULL;
+  const char *serial =
+      sp_get_port_transport(p) == SP_TRANSPORT_USB ? sp_get_port_usb_serial(p) : NULL;
   s->usb_serial = serial && *serial ? g_strdup(serial) : NULL;
   return s;
 }
@@ -358,8 +358,8 @@ gboolean rs_serial_write(RsSerial *s, const guint8 *data, gsize len, guint timeo
       continue;
     }
     if (n < 0 && errno != EAGAIN && errno != EINTR) {
-      g_set_error(error, RS_SERIAL_ERROR, RS_SERIAL_ERROR_IO, "writing to %s failed: %s",
-                  s->path, g_strerror(errno));
+      g_set_error(error, RS_SERIAL_ERROR, RS_SERIAL_ERROR_IO, "writing to %s failed: %s", s->path,
+                  g_strerror(errno));
       return FALSE;
     }
     gint64 left = deadline - g_get_monotonic_time();
@@ -434,8 +434,8 @@ static void rs_port_monitor_dispose(GObject *obj) {
 
 static void rs_port_monitor_class_init(RsPortMonitorClass *klass) {
   G_OBJECT_CLASS(klass)->dispose = rs_port_monitor_dispose;
-  monitor_changed = g_signal_new("changed", G_TYPE_FROM_CLASS(klass), G_SIGNAL_RUN_LAST, 0,
-                                 NULL, NULL, NULL, G_TYPE_NONE, 0);
+  monitor_changed = g_signal_new("changed", G_TYPE_FROM_CLASS(klass), G_SIGNAL_RUN_LAST, 0, NULL,
+                                 NULL, NULL, G_TYPE_NONE, 0);
 }
 
 static void rs_port_monitor_init(RsPortMonitor *self) {

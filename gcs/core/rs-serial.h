@@ -31,7 +31,7 @@ typedef struct {
   char *usb_serial;   /* USB serial number, or NULL */
   guint16 vid, pid;   /* USB IDs, 0 when not USB */
   gboolean usb;
-  gboolean pty;       /* a pseudo-terminal (emulator, socat bridge) */
+  gboolean pty; /* a pseudo-terminal (emulator, socat bridge) */
 } RsPortInfo;
 
 void rs_port_info_free(RsPortInfo *p);
@@ -78,8 +78,8 @@ const char *rs_serial_usb_serial(RsSerial *s);
  * only, e.g. "end of file", without the path). */
 gssize rs_serial_read(RsSerial *s, guint8 *buf, gsize cap, GError **error);
 /* Write all of len (waits up to timeout_ms for room); FALSE on error. */
-gboolean rs_serial_write(RsSerial *s, const guint8 *data, gsize len,
-                         guint timeout_ms, GError **error);
+gboolean rs_serial_write(RsSerial *s, const guint8 *data, gsize len, guint timeout_ms,
+                         GError **error);
 
 /* The path of the port whose USB serial number is usb_serial now (it may
  * have come back under another name), or NULL. */

@@ -54,9 +54,9 @@ typedef gboolean (*RsReadProgressFunc)(double fraction, gpointer user_data);
 /* The same, streamed from the store (a day's session is millions of rows:
  * no copy of them all first), telling progress (may be NULL) the fraction
  * read now and then; stopped by it: FALSE with G_IO_ERROR_CANCELLED. */
-gboolean rs_session_est_input_progress(RsStore *store, gint64 session,
-                                       const RsEstCalibs *calibs, rs_model_input *in,
-                                       double *clock_offset, RsReadProgressFunc progress,
-                                       gpointer user_data, GError **error);
+gboolean rs_session_est_input_progress(RsStore *store, gint64 session, const RsEstCalibs *calibs,
+                                       rs_model_input *in, double *clock_offset,
+                                       RsReadProgressFunc progress, gpointer user_data,
+                                       GError **error);
 
 G_END_DECLS

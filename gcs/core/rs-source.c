@@ -53,7 +53,9 @@ static double zero(RsSource *self) { return 0.0; }
 static double one(RsSource *self) { return 1.0; }
 static gboolean seek_default(RsSource *self, double t, GError **error) { return not_replay(error); }
 static gboolean play_default(RsSource *self, GError **error) { return not_replay(error); }
-static gboolean speed_default(RsSource *self, double s, GError **error) { return not_replay(error); }
+static gboolean speed_default(RsSource *self, double s, GError **error) {
+  return not_replay(error);
+}
 static guint step_default(RsSource *self, int n) { return 0; }
 static gint64 session_default(RsSource *self) { return 0; }
 static const GError *error_default(RsSource *self) { return NULL; }
@@ -71,32 +73,29 @@ static void rs_source_default_init(RsSourceInterface *iface) {
   iface->get_session = session_default;
   iface->get_error = error_default;
 
-  signals[SIGNAL_SAMPLES] = g_signal_new("samples", G_TYPE_FROM_INTERFACE(iface),
-                                         G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
-                                         G_TYPE_NONE, 2, G_TYPE_POINTER, G_TYPE_UINT);
-  signals[SIGNAL_HEALTH] = g_signal_new("health", G_TYPE_FROM_INTERFACE(iface),
-                                        G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
-                                        G_TYPE_NONE, 0);
+  signals[SIGNAL_SAMPLES] =
+      g_signal_new("samples", G_TYPE_FROM_INTERFACE(iface), G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
+                   G_TYPE_NONE, 2, G_TYPE_POINTER, G_TYPE_UINT);
+  signals[SIGNAL_HEALTH] = g_signal_new("health", G_TYPE_FROM_INTERFACE(iface), G_SIGNAL_RUN_LAST,
+                                        0, NULL, NULL, NULL, G_TYPE_NONE, 0);
   g_object_interface_install_property(
-      iface, g_param_spec_enum("state", "State", "What the source is doing",
-                               RS_TYPE_SOURCE_STATE, RS_SOURCE_STATE_IDLE,
-                               G_PARAM_READABLE | G_PARAM_STATIC_STRINGS));
+      iface, g_param_spec_enum("state", "State", "What the source is doing", RS_TYPE_SOURCE_STATE,
+                               RS_SOURCE_STATE_IDLE, G_PARAM_READABLE | G_PARAM_STATIC_STRINGS));
   g_object_interface_install_property(
       iface, g_param_spec_boxed("error", "Error", "The last runtime error", G_TYPE_ERROR,
                                 G_PARAM_READABLE | G_PARAM_STATIC_STRINGS));
   g_object_interface_install_property(
-      iface, g_param_spec_double("position", "Position", "Replay position [s]",
-                                 -G_MAXDOUBLE, G_MAXDOUBLE, 0.0,
-                                 G_PARAM_READABLE | G_PARAM_STATIC_STRINGS));
-  g_object_interface_install_property(
-      iface, g_param_spec_double("duration", "Duration", "Session length [s]", 0.0,
+      iface, g_param_spec_double("position", "Position", "Replay position [s]", -G_MAXDOUBLE,
                                  G_MAXDOUBLE, 0.0, G_PARAM_READABLE | G_PARAM_STATIC_STRINGS));
+  g_object_interface_install_property(
+      iface, g_param_spec_double("duration", "Duration", "Session length [s]", 0.0, G_MAXDOUBLE,
+                                 0.0, G_PARAM_READABLE | G_PARAM_STATIC_STRINGS));
   g_object_interface_install_property(
       iface, g_param_spec_double("speed", "Speed", "Replay speed", 0.0, G_MAXDOUBLE, 1.0,
                                  G_PARAM_READABLE | G_PARAM_STATIC_STRINGS));
   g_object_interface_install_property(
-      iface, g_param_spec_int64("session", "Session", "Session id, 0 when none", 0,
-                                G_MAXINT64, 0, G_PARAM_READABLE | G_PARAM_STATIC_STRINGS));
+      iface, g_param_spec_int64("session", "Session", "Session id, 0 when none", 0, G_MAXINT64, 0,
+                                G_PARAM_READABLE | G_PARAM_STATIC_STRINGS));
 }
 
 #define IFACE(self) RS_SOURCE_GET_IFACE(self)
@@ -167,8 +166,8 @@ guint rs_source_step(RsSource *self, int n) {
   return IFACE(self)->step(self, n);
 }
 
-gboolean rs_source_read_range(RsSource *self, double t0, double t1, guint kinds,
-                              RsSampleFunc fn, gpointer user_data, GError **error) {
+gboolean rs_source_read_range(RsSource *self, double t0, double t1, guint kinds, RsSampleFunc fn,
+                              gpointer user_data, GError **error) {
   g_return_val_if_fail(RS_IS_SOURCE(self), FALSE);
   g_return_val_if_fail(fn != NULL, FALSE);
   return IFACE(self)->read_range(self, t0, t1, kinds, fn, user_data, error);

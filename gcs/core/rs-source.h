@@ -46,21 +46,21 @@ const char *rs_source_state_name(RsSourceState s);
 
 /* Link health of a live source (all zero with rtt_s NAN for a replay). */
 typedef struct {
-  double frames_per_s;      /* accepted frames per second, last 2 s */
-  double bytes_per_s;       /* bytes received per second, last 2 s */
-  double lost_pct;          /* lost / (accepted + lost) over the last 10 s, % */
-  double rtt_s;             /* last PING → ACK round trip [s]; NAN: none yet */
-  double since_frame_s;     /* time since the last accepted frame [s] */
-  double retry_in_s;        /* RECONNECTING: time to the next attempt [s] */
-  guint64 bytes_in;         /* since the link was started */
+  double frames_per_s;  /* accepted frames per second, last 2 s */
+  double bytes_per_s;   /* bytes received per second, last 2 s */
+  double lost_pct;      /* lost / (accepted + lost) over the last 10 s, % */
+  double rtt_s;         /* last PING → ACK round trip [s]; NAN: none yet */
+  double since_frame_s; /* time since the last accepted frame [s] */
+  double retry_in_s;    /* RECONNECTING: time to the next attempt [s] */
+  guint64 bytes_in;     /* since the link was started */
   guint64 frames_ok;
-  guint64 lost_frames;      /* missing from sequence gaps */
+  guint64 lost_frames;        /* missing from sequence gaps */
   guint64 integrity_failures; /* candidate frames rejected */
-  guint64 restarts;         /* rig restarts seen */
-  guint reconnects;         /* times the port came back */
-  gboolean wrong_baud;      /* bytes arrive but no valid frame: check the baud */
-  gboolean recording;       /* a session is being written */
-  gint64 session;           /* its id, 0 when not recording */
+  guint64 restarts;           /* rig restarts seen */
+  guint reconnects;           /* times the port came back */
+  gboolean wrong_baud;        /* bytes arrive but no valid frame: check the baud */
+  gboolean recording;         /* a session is being written */
+  gint64 session;             /* its id, 0 when not recording */
 } RsLinkHealth;
 
 /* Called once per sample by the synchronous range reads; return FALSE to
@@ -77,8 +77,8 @@ struct _RsSourceInterface {
   RsSourceState (*get_state)(RsSource *self);
   const GError *(*get_error)(RsSource *self);
   gint64 (*get_session)(RsSource *self);
-  gboolean (*read_range)(RsSource *self, double t0, double t1, guint kinds,
-                         RsSampleFunc fn, gpointer user_data, GError **error);
+  gboolean (*read_range)(RsSource *self, double t0, double t1, guint kinds, RsSampleFunc fn,
+                         gpointer user_data, GError **error);
   /* live (optional: the defaults say "not live") */
   gboolean (*get_health)(RsSource *self, RsLinkHealth *out);
   /* replay (optional: the defaults fail with G_IO_ERROR_NOT_SUPPORTED) */
@@ -163,8 +163,8 @@ guint rs_source_step(RsSource *self, int n);
  * when not recording). Returns FALSE with error set on a store error;
  * stopping early through fn is not an error.
  */
-gboolean rs_source_read_range(RsSource *self, double t0, double t1, guint kinds,
-                              RsSampleFunc fn, gpointer user_data, GError **error);
+gboolean rs_source_read_range(RsSource *self, double t0, double t1, guint kinds, RsSampleFunc fn,
+                              gpointer user_data, GError **error);
 
 /* For implementations: emit "samples" / "health". */
 void rs_source_emit_samples(RsSource *self, const rs_sample *samples, guint n);

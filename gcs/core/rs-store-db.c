@@ -13,49 +13,49 @@
 
 #include "rs-ingest.h"
 
-G_DEFINE_QUARK(rs-store-error-quark, rs_store_error)
+G_DEFINE_QUARK(rs - store - error - quark, rs_store_error)
 
 /*
  * The tables every version shares. Times: t_us rig time and host_us host
  * receive time, both µs since the session start.
  */
-#define SCHEMA_COMMON                                                             \
-  "CREATE TABLE session ("                                                        \
-  " id INTEGER PRIMARY KEY,"                                                      \
-  " start_us INTEGER NOT NULL,"                                                   \
-  " end_us INTEGER,"                                                              \
-  " origin TEXT NOT NULL,"                                                        \
-  " port TEXT,"                                                                   \
-  " usb_serial TEXT,"                                                             \
-  " baud INTEGER NOT NULL DEFAULT 0,"                                             \
-  " fw_version TEXT,"                                                             \
-  " notes TEXT,"                                                                  \
-  " axes TEXT NOT NULL DEFAULT 'x,-y,-z',"                                        \
-  " duration_us INTEGER NOT NULL DEFAULT 0,"                                      \
-  " frames INTEGER NOT NULL DEFAULT 0,"                                           \
-  " raw_bytes INTEGER NOT NULL DEFAULT 0"                                         \
-  ") STRICT;"                                                                     \
-  "CREATE TABLE event ("                                                          \
-  " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"        \
-  " host_us INTEGER NOT NULL, kind TEXT NOT NULL, value REAL NOT NULL,"           \
-  " text TEXT NOT NULL,"                                                          \
-  " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"                      \
-  "CREATE TABLE raw_chunk ("                                                      \
-  " id INTEGER PRIMARY KEY, session INTEGER NOT NULL, offset INTEGER NOT NULL,"   \
-  " host_us INTEGER NOT NULL, data BLOB NOT NULL) STRICT;"                        \
-  "CREATE INDEX raw_chunk_offset ON raw_chunk (session, offset);"                 \
-  "CREATE TABLE counters ("                                                       \
-  " session INTEGER NOT NULL, host_us INTEGER NOT NULL, id INTEGER NOT NULL,"     \
-  " bytes_in INTEGER NOT NULL, frames_ok INTEGER NOT NULL,"                       \
-  " integrity_failures INTEGER NOT NULL, lost_frames INTEGER NOT NULL,"           \
-  " restarts INTEGER NOT NULL, resyncs INTEGER NOT NULL,"                         \
-  " bytes_discarded INTEGER NOT NULL, rtt_us INTEGER,"                            \
-  " PRIMARY KEY (session, host_us, id)) STRICT, WITHOUT ROWID;"                   \
-  "CREATE TABLE calibration ("                                                    \
-  " id INTEGER PRIMARY KEY, kind TEXT NOT NULL, json TEXT NOT NULL,"              \
-  " created_us INTEGER NOT NULL, session INTEGER,"                                \
-  " accepted INTEGER NOT NULL) STRICT;"                                           \
-  "CREATE INDEX calibration_kind ON calibration (kind, created_us);"              \
+#define SCHEMA_COMMON                                                                              \
+  "CREATE TABLE session ("                                                                         \
+  " id INTEGER PRIMARY KEY,"                                                                       \
+  " start_us INTEGER NOT NULL,"                                                                    \
+  " end_us INTEGER,"                                                                               \
+  " origin TEXT NOT NULL,"                                                                         \
+  " port TEXT,"                                                                                    \
+  " usb_serial TEXT,"                                                                              \
+  " baud INTEGER NOT NULL DEFAULT 0,"                                                              \
+  " fw_version TEXT,"                                                                              \
+  " notes TEXT,"                                                                                   \
+  " axes TEXT NOT NULL DEFAULT 'x,-y,-z',"                                                         \
+  " duration_us INTEGER NOT NULL DEFAULT 0,"                                                       \
+  " frames INTEGER NOT NULL DEFAULT 0,"                                                            \
+  " raw_bytes INTEGER NOT NULL DEFAULT 0"                                                          \
+  ") STRICT;"                                                                                      \
+  "CREATE TABLE event ("                                                                           \
+  " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"                         \
+  " host_us INTEGER NOT NULL, kind TEXT NOT NULL, value REAL NOT NULL,"                            \
+  " text TEXT NOT NULL,"                                                                           \
+  " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"                                       \
+  "CREATE TABLE raw_chunk ("                                                                       \
+  " id INTEGER PRIMARY KEY, session INTEGER NOT NULL, offset INTEGER NOT NULL,"                    \
+  " host_us INTEGER NOT NULL, data BLOB NOT NULL) STRICT;"                                         \
+  "CREATE INDEX raw_chunk_offset ON raw_chunk (session, offset);"                                  \
+  "CREATE TABLE counters ("                                                                        \
+  " session INTEGER NOT NULL, host_us INTEGER NOT NULL, id INTEGER NOT NULL,"                      \
+  " bytes_in INTEGER NOT NULL, frames_ok INTEGER NOT NULL,"                                        \
+  " integrity_failures INTEGER NOT NULL, lost_frames INTEGER NOT NULL,"                            \
+  " restarts INTEGER NOT NULL, resyncs INTEGER NOT NULL,"                                          \
+  " bytes_discarded INTEGER NOT NULL, rtt_us INTEGER,"                                             \
+  " PRIMARY KEY (session, host_us, id)) STRICT, WITHOUT ROWID;"                                    \
+  "CREATE TABLE calibration ("                                                                     \
+  " id INTEGER PRIMARY KEY, kind TEXT NOT NULL, json TEXT NOT NULL,"                               \
+  " created_us INTEGER NOT NULL, session INTEGER,"                                                 \
+  " accepted INTEGER NOT NULL) STRICT;"                                                            \
+  "CREATE INDEX calibration_kind ON calibration (kind, created_us);"                               \
   "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL) STRICT;"
 
 /*
@@ -66,42 +66,35 @@ G_DEFINE_QUARK(rs-store-error-quark, rs_store_error)
  * layouts). The view `frame` lists every frame for people with sqlite3
  * (rigscope itself never uses views).
  */
-#define FRAME_HEAD                                                                \
-  " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"        \
+#define FRAME_HEAD                                                                                 \
+  " session INTEGER NOT NULL, t_us INTEGER NOT NULL, id INTEGER NOT NULL,"                         \
   " host_us INTEGER NOT NULL, seq INTEGER NOT NULL, restart INTEGER NOT NULL,"
 #define FRAME_KEY " PRIMARY KEY (session, t_us, id)) STRICT, WITHOUT ROWID;"
-#define SCHEMA_V2_FRAMES                                                          \
-  "CREATE TABLE imu_frame (" FRAME_HEAD                                           \
-  " n INTEGER NOT NULL, period_us INTEGER NOT NULL,"                              \
-  " cfg INTEGER NOT NULL," /* accel_fs | gyro_fs << 2 | dlpf << 4 | held << 7 */  \
-  " count INTEGER NOT NULL, data BLOB NOT NULL," FRAME_KEY                        \
-  "CREATE TABLE mag_frame (" FRAME_HEAD                                           \
-  " period_ms INTEGER NOT NULL,"                                                  \
-  " cfg INTEGER NOT NULL," /* gain | rate << 3 | overflow << 6 | chip << 7 */     \
-  " count INTEGER NOT NULL, data BLOB NOT NULL," FRAME_KEY                        \
-  "CREATE TABLE range_frame (" FRAME_HEAD                                         \
-  " period_ms INTEGER NOT NULL, temp_cC INTEGER NOT NULL, flags INTEGER NOT NULL,"\
-  " count INTEGER NOT NULL, data BLOB NOT NULL," FRAME_KEY                        \
-  "CREATE TABLE status_frame (" FRAME_HEAD                                        \
-  " uptime_ms INTEGER NOT NULL, frames_sent INTEGER NOT NULL,"                    \
-  " tx_dropped INTEGER NOT NULL, frame BLOB NOT NULL," FRAME_KEY                  \
-  "CREATE TABLE text_frame (" FRAME_HEAD                                          \
-  " level INTEGER NOT NULL, text TEXT NOT NULL," FRAME_KEY                        \
-  "CREATE TABLE other_frame (" FRAME_HEAD                                         \
-  " type INTEGER NOT NULL, frame BLOB NOT NULL," FRAME_KEY                        \
-  "CREATE VIEW frame AS"                                                          \
-  " SELECT session, t_us, host_us, seq, restart, 1 AS type FROM imu_frame"        \
-  " UNION ALL SELECT session, t_us, host_us, seq, restart, 2 FROM mag_frame"      \
-  " UNION ALL SELECT session, t_us, host_us, seq, restart, 3 FROM range_frame"    \
-  " UNION ALL SELECT session, t_us, host_us, seq, restart, 4 FROM status_frame"   \
-  " UNION ALL SELECT session, t_us, host_us, seq, restart, 5 FROM text_frame"     \
+#define SCHEMA_V2_FRAMES                                                                           \
+  "CREATE TABLE imu_frame (" FRAME_HEAD " n INTEGER NOT NULL, period_us INTEGER NOT NULL,"         \
+  " cfg INTEGER NOT NULL," /* accel_fs | gyro_fs << 2 | dlpf << 4 | held << 7 */                   \
+  " count INTEGER NOT NULL, data BLOB NOT NULL," FRAME_KEY "CREATE TABLE mag_frame (" FRAME_HEAD   \
+  " period_ms INTEGER NOT NULL,"                                                                   \
+  " cfg INTEGER NOT NULL," /* gain | rate << 3 | overflow << 6 | chip << 7 */                      \
+  " count INTEGER NOT NULL, data BLOB NOT NULL," FRAME_KEY "CREATE TABLE range_frame (" FRAME_HEAD \
+  " period_ms INTEGER NOT NULL, temp_cC INTEGER NOT NULL, flags INTEGER NOT NULL,"                 \
+  " count INTEGER NOT NULL, data BLOB NOT NULL," FRAME_KEY                                         \
+  "CREATE TABLE status_frame (" FRAME_HEAD                                                         \
+  " uptime_ms INTEGER NOT NULL, frames_sent INTEGER NOT NULL,"                                     \
+  " tx_dropped INTEGER NOT NULL, frame BLOB NOT NULL," FRAME_KEY                                   \
+  "CREATE TABLE text_frame (" FRAME_HEAD " level INTEGER NOT NULL, text TEXT NOT NULL," FRAME_KEY  \
+  "CREATE TABLE other_frame (" FRAME_HEAD " type INTEGER NOT NULL, frame BLOB NOT NULL," FRAME_KEY \
+  "CREATE VIEW frame AS"                                                                           \
+  " SELECT session, t_us, host_us, seq, restart, 1 AS type FROM imu_frame"                         \
+  " UNION ALL SELECT session, t_us, host_us, seq, restart, 2 FROM mag_frame"                       \
+  " UNION ALL SELECT session, t_us, host_us, seq, restart, 3 FROM range_frame"                     \
+  " UNION ALL SELECT session, t_us, host_us, seq, restart, 4 FROM status_frame"                    \
+  " UNION ALL SELECT session, t_us, host_us, seq, restart, 5 FROM text_frame"                      \
   " UNION ALL SELECT session, t_us, host_us, seq, restart, type FROM other_frame;"
 
 /* A new file gets the current version at once. */
-static const char schema_current[] =
-    SCHEMA_COMMON SCHEMA_V2_FRAMES
-    "ALTER TABLE session ADD COLUMN max_span_us INTEGER NOT NULL DEFAULT 0;"
-    SCHEMA_V3_LOCATION;
+static const char schema_current[] = SCHEMA_COMMON SCHEMA_V2_FRAMES
+    "ALTER TABLE session ADD COLUMN max_span_us INTEGER NOT NULL DEFAULT 0;" SCHEMA_V3_LOCATION;
 
 /*
  * Version 1 (the first development format) kept one row per sample. Its
@@ -174,11 +167,10 @@ static int migrate_v1_to_v2(sqlite3 *db) {
 }
 
 /* steps[v - 1] turns version v into v + 1 */
-static int (*const steps[RS_STORE_SCHEMA_VERSION - 1])(sqlite3 *db) = {
-    migrate_v1_to_v2, _rs_store_migrate_v2_to_v3};
+static int (*const steps[RS_STORE_SCHEMA_VERSION - 1])(sqlite3 *db) = {migrate_v1_to_v2,
+                                                                       _rs_store_migrate_v2_to_v3};
 
-gboolean _rs_db_error(GError **error, sqlite3 *db, int rc, const char *path,
-                      const char *doing) {
+gboolean _rs_db_error(GError **error, sqlite3 *db, int rc, const char *path, const char *doing) {
   const char *msg = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
   int err = db ? sqlite3_system_errno(db) : 0;
   switch (rc & 0xFF) {
@@ -205,8 +197,7 @@ gboolean _rs_db_error(GError **error, sqlite3 *db, int rc, const char *path,
   case SQLITE_BUSY:
   case SQLITE_LOCKED:
     g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_BUSY,
-                "%s is locked by another program (%s); close it and try again",
-                path, doing);
+                "%s is locked by another program (%s); close it and try again", path, doing);
     break;
   case SQLITE_CANTOPEN:
     if (err == EACCES || err == EPERM || err == EROFS)
@@ -215,20 +206,18 @@ gboolean _rs_db_error(GError **error, sqlite3 *db, int rc, const char *path,
                   "file and its folder, or choose another library with --db",
                   path, doing, g_strerror(err));
     else
-      g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_FAILED,
-                  "%s cannot be opened (%s: %s%s%s)", path, doing, msg,
-                  err ? ", " : "", err ? g_strerror(err) : "");
+      g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_FAILED, "%s cannot be opened (%s: %s%s%s)",
+                  path, doing, msg, err ? ", " : "", err ? g_strerror(err) : "");
     break;
   default:
-    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_FAILED, "%s: %s failed: %s",
-                path, doing, msg);
+    g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_FAILED, "%s: %s failed: %s", path, doing,
+                msg);
     break;
   }
   return FALSE;
 }
 
-sqlite3_stmt *_rs_db_prepare(sqlite3 *db, const char *sql, const char *path,
-                             GError **error) {
+sqlite3_stmt *_rs_db_prepare(sqlite3 *db, const char *sql, const char *path, GError **error) {
   sqlite3_stmt *st = NULL;
   int rc = sqlite3_prepare_v3(db, sql, -1, SQLITE_PREPARE_PERSISTENT, &st, NULL);
   if (rc != SQLITE_OK) {
@@ -285,8 +274,7 @@ static void harden(sqlite3 *db) {
  * (two recorders starting on a new library): the version is read again
  * inside the transaction, and nothing is done when it is current.
  */
-static gboolean create_or_migrate(sqlite3 *db, gint64 from, const char *path,
-                                  GError **error) {
+static gboolean create_or_migrate(sqlite3 *db, gint64 from, const char *path, GError **error) {
   if (!_rs_db_exec(db, "BEGIN EXCLUSIVE", path, error))
     return FALSE;
   gint64 now = 0, app_id = 0;
@@ -424,7 +412,7 @@ sqlite3 *_rs_db_open(const char *path, RsStoreOpenFlags flags, GError **error) {
       int e = errno;
       g_set_error(error, RS_STORE_ERROR,
                   e == EACCES || e == EROFS || e == EPERM ? RS_STORE_ERROR_READ_ONLY
-                                                           : RS_STORE_ERROR_FAILED,
+                                                          : RS_STORE_ERROR_FAILED,
                   "cannot create a new library %s: the folder %s cannot be written (%s); "
                   "choose a folder of yours with --db, or make that one writable",
                   path, dir, g_strerror(e));

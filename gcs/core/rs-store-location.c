@@ -69,8 +69,7 @@ gboolean rs_store_set_session_location(RsStore *self, gint64 id, const RsLocatio
   return TRUE;
 }
 
-gboolean rs_store_get_session_location(RsStore *self, gint64 id, RsLocation *out,
-                                       GError **error) {
+gboolean rs_store_get_session_location(RsStore *self, gint64 id, RsLocation *out, GError **error) {
   g_return_val_if_fail(RS_IS_STORE(self), FALSE);
   memset(out, 0, sizeof *out);
   sqlite3 *db = _rs_store_db(self);
@@ -94,8 +93,8 @@ gboolean rs_store_get_session_location(RsStore *self, gint64 id, RsLocation *out
   sqlite3_bind_int64(st, 1, id);
   rc = sqlite3_step(st);
   if (rc == SQLITE_ROW) {
-    out->known = sqlite3_column_type(st, 0) != SQLITE_NULL &&
-                 sqlite3_column_type(st, 1) != SQLITE_NULL;
+    out->known =
+        sqlite3_column_type(st, 0) != SQLITE_NULL && sqlite3_column_type(st, 1) != SQLITE_NULL;
     if (out->known) {
       out->lat_deg = sqlite3_column_double(st, 0);
       out->lon_deg = sqlite3_column_double(st, 1);

@@ -15,12 +15,10 @@ sqlite3 *_rs_db_open(const char *path, RsStoreOpenFlags flags, GError **error);
 
 /* Set *error from rc (and the connection's message) about path while
  * doing something ("reading sessions"). Returns FALSE for convenience. */
-gboolean _rs_db_error(GError **error, sqlite3 *db, int rc, const char *path,
-                      const char *doing);
+gboolean _rs_db_error(GError **error, sqlite3 *db, int rc, const char *path, const char *doing);
 
 /* Prepare sql or set *error. */
-sqlite3_stmt *_rs_db_prepare(sqlite3 *db, const char *sql, const char *path,
-                             GError **error);
+sqlite3_stmt *_rs_db_prepare(sqlite3 *db, const char *sql, const char *path, GError **error);
 
 /* Run SQL without results (no parameters). */
 gboolean _rs_db_exec(sqlite3 *db, const char *sql, const char *path, GError **error);
@@ -29,9 +27,9 @@ gboolean _rs_db_exec(sqlite3 *db, const char *sql, const char *path, GError **er
 sqlite3 *_rs_store_db(RsStore *self);
 
 /* Version 3: where each session was recorded (NULL: unknown). */
-#define SCHEMA_V3_LOCATION                                                       \
-  "ALTER TABLE session ADD COLUMN lat_deg REAL;"                                 \
-  "ALTER TABLE session ADD COLUMN lon_deg REAL;"                                 \
+#define SCHEMA_V3_LOCATION                                                                         \
+  "ALTER TABLE session ADD COLUMN lat_deg REAL;"                                                   \
+  "ALTER TABLE session ADD COLUMN lon_deg REAL;"                                                   \
   "ALTER TABLE session ADD COLUMN height_m REAL;"
 /* The migration step 2 -> 3, and writing a session's location (an
  * SQLite result code; the caller owns the transaction). */
@@ -51,8 +49,8 @@ typedef struct {
   sqlite3 *db;
   sqlite3_stmt *st[16];
   gint64 session;
-  gint64 next_id;    /* unique per row within the session (above every id written) */
-  gint64 max_t_us;   /* newest element time written */
+  gint64 next_id;     /* unique per row within the session (above every id written) */
+  gint64 max_t_us;    /* newest element time written */
   gint64 max_span_us; /* longest frame (first to last element) */
   gint64 frames;
   gint64 raw_bytes;
@@ -67,8 +65,7 @@ void _rs_writer_clear(_rs_writer *w);
  * the raw bytes in the session's stream, -1 to append. A row whose key is
  * already there is skipped (a journal folded twice stores each row once). */
 int _rs_writer_frame(_rs_writer *w, const rs_msg *m, gint64 t_us, gint64 host_us, gint64 id);
-int _rs_writer_raw(_rs_writer *w, const guint8 *data, gsize len, gint64 host_us,
-                   gint64 offset);
+int _rs_writer_raw(_rs_writer *w, const guint8 *data, gsize len, gint64 host_us, gint64 offset);
 int _rs_writer_event(_rs_writer *w, guint kind, gint64 t_us, gint64 host_us, double value,
                      const char *text, gint64 id);
 int _rs_writer_counters(_rs_writer *w, const rs_counters *c, gint64 host_us, double rtt_s,

@@ -258,9 +258,8 @@ static gboolean session_axes(sqlite3 *db, const char *path, gint64 session, rs_a
   return TRUE;
 }
 
-gboolean rs_store_read_samples(RsStore *self, gint64 session, double t0, double t1,
-                               guint kinds, RsSampleFunc fn, gpointer user_data,
-                               GError **error) {
+gboolean rs_store_read_samples(RsStore *self, gint64 session, double t0, double t1, guint kinds,
+                               RsSampleFunc fn, gpointer user_data, GError **error) {
   g_return_val_if_fail(RS_IS_STORE(self), FALSE);
   g_return_val_if_fail(fn != NULL, FALSE);
   sqlite3 *db = _rs_store_db(self);

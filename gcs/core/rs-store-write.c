@@ -32,10 +32,12 @@ static const char *const sql[ST_COUNT] = {
                " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)",
     [ST_MAG] = "INSERT OR IGNORE INTO mag_frame (" HEAD ", period_ms, cfg, count, data)"
                " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)",
-    [ST_RANGE] = "INSERT OR IGNORE INTO range_frame (" HEAD ", period_ms, temp_cC, flags, count, data)"
-                 " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)",
-    [ST_STATUS] = "INSERT OR IGNORE INTO status_frame (" HEAD ", uptime_ms, frames_sent, tx_dropped, frame)"
-                  " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)",
+    [ST_RANGE] =
+        "INSERT OR IGNORE INTO range_frame (" HEAD ", period_ms, temp_cC, flags, count, data)"
+        " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)",
+    [ST_STATUS] =
+        "INSERT OR IGNORE INTO status_frame (" HEAD ", uptime_ms, frames_sent, tx_dropped, frame)"
+        " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)",
     [ST_TEXT] = "INSERT OR IGNORE INTO text_frame (" HEAD ", level, text)"
                 " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)",
     [ST_OTHER] = "INSERT OR IGNORE INTO other_frame (" HEAD ", type, frame)"
@@ -117,8 +119,8 @@ static gint64 row_id(_rs_writer *w, gint64 id) {
   return id;
 }
 
-static void bind_head(_rs_writer *w, sqlite3_stmt *st, const rs_msg *m, gint64 t_us,
-                      gint64 host_us, gint64 id) {
+static void bind_head(_rs_writer *w, sqlite3_stmt *st, const rs_msg *m, gint64 t_us, gint64 host_us,
+                      gint64 id) {
   sqlite3_bind_int64(st, 1, w->session);
   sqlite3_bind_int64(st, 2, t_us);
   sqlite3_bind_int64(st, 3, row_id(w, id));
@@ -165,8 +167,8 @@ int _rs_writer_frame(_rs_writer *w, const rs_msg *m, gint64 t_us, gint64 host_us
     bind_head(w, st, m, t_us, host_us, id);
     sqlite3_bind_int(st, 7, x->n);
     sqlite3_bind_int(st, 8, x->period_us);
-    sqlite3_bind_int(st, 9, (x->accel_fs & 3) | (x->gyro_fs & 3) << 2 | (x->dlpf & 7) << 4 |
-                                (x->held & 1) << 7);
+    sqlite3_bind_int(
+        st, 9, (x->accel_fs & 3) | (x->gyro_fs & 3) << 2 | (x->dlpf & 7) << 4 | (x->held & 1) << 7);
     sqlite3_bind_int(st, 10, (int)n);
     sqlite3_bind_blob(st, 11, blob, (int)(n * RS_IMU_BLOB_BLOCK), SQLITE_STATIC);
     rc = step_reset(st);
@@ -180,8 +182,8 @@ int _rs_writer_frame(_rs_writer *w, const rs_msg *m, gint64 t_us, gint64 host_us
     st = w->st[ST_MAG];
     bind_head(w, st, m, t_us, host_us, id);
     sqlite3_bind_int(st, 7, x->period_ms);
-    sqlite3_bind_int(st, 8, (x->gain & 7) | (x->rate & 7) << 3 | (x->overflow & 1) << 6 |
-                                (x->chip & 1) << 7);
+    sqlite3_bind_int(
+        st, 8, (x->gain & 7) | (x->rate & 7) << 3 | (x->overflow & 1) << 6 | (x->chip & 1) << 7);
     sqlite3_bind_int(st, 9, (int)n);
     sqlite3_bind_blob(st, 10, blob, (int)(n * RS_MAG_BLOB_SAMPLE), SQLITE_STATIC);
     rc = step_reset(st);
@@ -254,8 +256,7 @@ int _rs_writer_frame(_rs_writer *w, const rs_msg *m, gint64 t_us, gint64 host_us
   return rc;
 }
 
-int _rs_writer_raw(_rs_writer *w, const guint8 *data, gsize len, gint64 host_us,
-                   gint64 offset) {
+int _rs_writer_raw(_rs_writer *w, const guint8 *data, gsize len, gint64 host_us, gint64 offset) {
   if (len == 0)
     return SQLITE_OK;
   if (offset < 0)

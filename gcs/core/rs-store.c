@@ -86,8 +86,8 @@ static char *col_text(sqlite3_stmt *st, int i) {
   return t ? g_strdup((const char *)t) : NULL;
 }
 
-#define SESSION_COLUMNS                                                                \
-  "id, start_us, end_us, origin, port, usb_serial, baud, fw_version, notes, axes,"    \
+#define SESSION_COLUMNS                                                                            \
+  "id, start_us, end_us, origin, port, usb_serial, baud, fw_version, notes, axes,"                 \
   " duration_us, frames, raw_bytes"
 
 static RsSessionInfo *session_from_row(sqlite3_stmt *st) {
@@ -115,8 +115,7 @@ static RsSessionInfo *session_from_row(sqlite3_stmt *st) {
 GPtrArray *rs_store_list_sessions(RsStore *self, GError **error) {
   g_return_val_if_fail(RS_IS_STORE(self), NULL);
   sqlite3_stmt *st = _rs_db_prepare(
-      self->db, "SELECT " SESSION_COLUMNS " FROM session ORDER BY start_us, id",
-      self->path, error);
+      self->db, "SELECT " SESSION_COLUMNS " FROM session ORDER BY start_us, id", self->path, error);
   if (!st)
     return NULL;
   GPtrArray *out = g_ptr_array_new_with_free_func((GDestroyNotify)rs_session_info_free);
@@ -158,9 +157,9 @@ gint64 rs_store_find_session(RsStore *self, const char *spec, GError **error) {
   g_return_val_if_fail(RS_IS_STORE(self), 0);
   gint64 id = 0;
   if (spec && !g_ascii_strcasecmp(spec, "last")) {
-    sqlite3_stmt *st = _rs_db_prepare(
-        self->db, "SELECT id FROM session ORDER BY start_us DESC, id DESC LIMIT 1", self->path,
-        error);
+    sqlite3_stmt *st =
+        _rs_db_prepare(self->db, "SELECT id FROM session ORDER BY start_us DESC, id DESC LIMIT 1",
+                       self->path, error);
     if (!st)
       return 0;
     int rc = sqlite3_step(st);
@@ -193,8 +192,8 @@ gint64 rs_store_find_session(RsStore *self, const char *spec, GError **error) {
 static gboolean check_writable(RsStore *self, GError **error) {
   if (!self->read_only)
     return TRUE;
-  g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_READ_ONLY,
-              "%s was opened read-only", self->path);
+  g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_READ_ONLY, "%s was opened read-only",
+              self->path);
   return FALSE;
 }
 
@@ -233,14 +232,12 @@ static gboolean update_session(RsStore *self, const char *sql, const char *text,
   return step_update(self, st, "session", id, error);
 }
 
-gboolean rs_store_set_session_notes(RsStore *self, gint64 id, const char *notes,
-                                    GError **error) {
+gboolean rs_store_set_session_notes(RsStore *self, gint64 id, const char *notes, GError **error) {
   g_return_val_if_fail(RS_IS_STORE(self), FALSE);
   return update_session(self, "UPDATE session SET notes = ?1 WHERE id = ?2", notes, id, error);
 }
 
-gboolean rs_store_set_session_axes(RsStore *self, gint64 id, const char *axes,
-                                   GError **error) {
+gboolean rs_store_set_session_axes(RsStore *self, gint64 id, const char *axes, GError **error) {
   g_return_val_if_fail(RS_IS_STORE(self), FALSE);
   rs_axes a;
   if (rs_axes_parse(axes, &a) != 0) {
@@ -266,17 +263,16 @@ gboolean rs_store_delete_session(RsStore *self, gint64 id, GError **error) {
     return FALSE;
   if (_rs_journal_is_live(self->path, id)) {
     g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_BUSY,
-                "session %" G_GINT64_FORMAT " is being recorded: stop the recording first",
-                id);
+                "session %" G_GINT64_FORMAT " is being recorded: stop the recording first", id);
     return FALSE;
   }
   /* the session's rows in every table, its own row last */
   static const char *const deletes[] = {
-      "DELETE FROM imu_frame WHERE session = ?1", "DELETE FROM mag_frame WHERE session = ?1",
+      "DELETE FROM imu_frame WHERE session = ?1",   "DELETE FROM mag_frame WHERE session = ?1",
       "DELETE FROM range_frame WHERE session = ?1", "DELETE FROM status_frame WHERE session = ?1",
-      "DELETE FROM text_frame WHERE session = ?1", "DELETE FROM other_frame WHERE session = ?1",
-      "DELETE FROM event WHERE session = ?1",      "DELETE FROM raw_chunk WHERE session = ?1",
-      "DELETE FROM counters WHERE session = ?1",   "DELETE FROM session WHERE id = ?1"};
+      "DELETE FROM text_frame WHERE session = ?1",  "DELETE FROM other_frame WHERE session = ?1",
+      "DELETE FROM event WHERE session = ?1",       "DELETE FROM raw_chunk WHERE session = ?1",
+      "DELETE FROM counters WHERE session = ?1",    "DELETE FROM session WHERE id = ?1"};
   if (!_rs_db_exec(self->db, "BEGIN IMMEDIATE", self->path, error))
     return FALSE;
   int rc = SQLITE_OK;
@@ -421,8 +417,7 @@ static void read_rig_report(sqlite3_stmt *st, int type, int kind, RsSessionStats
   out->rig_tx_dropped = sqlite3_column_int64(st, 1);
 }
 
-gboolean rs_store_get_session_stats(RsStore *self, gint64 id, RsSessionStats *out,
-                                    GError **error) {
+gboolean rs_store_get_session_stats(RsStore *self, gint64 id, RsSessionStats *out, GError **error) {
   g_return_val_if_fail(RS_IS_STORE(self), FALSE);
   g_return_val_if_fail(out != NULL, FALSE);
   memset(out, 0, sizeof *out);
@@ -434,19 +429,19 @@ gboolean rs_store_get_session_stats(RsStore *self, gint64 id, RsSessionStats *ou
     stats_reader read;
     int type, kind;
   } queries[] = {
-      {"SELECT count(*), total(count) FROM imu_frame WHERE session = ?1", read_frames,
-       RS_MSG_IMU, RS_SAMPLE_IMU},
-      {"SELECT count(*), total(count) FROM mag_frame WHERE session = ?1", read_frames,
-       RS_MSG_MAG, RS_SAMPLE_MAG},
+      {"SELECT count(*), total(count) FROM imu_frame WHERE session = ?1", read_frames, RS_MSG_IMU,
+       RS_SAMPLE_IMU},
+      {"SELECT count(*), total(count) FROM mag_frame WHERE session = ?1", read_frames, RS_MSG_MAG,
+       RS_SAMPLE_MAG},
       {"SELECT count(*), total(count) FROM range_frame WHERE session = ?1", read_frames,
        RS_MSG_RANGE, RS_SAMPLE_RANGE},
-      {"SELECT count(*), count(*) FROM status_frame WHERE session = ?1", read_frames,
-       RS_MSG_STATUS, RS_SAMPLE_STATUS},
-      {"SELECT count(*), count(*) FROM text_frame WHERE session = ?1", read_frames,
-       RS_MSG_TEXT, RS_SAMPLE_TEXT},
+      {"SELECT count(*), count(*) FROM status_frame WHERE session = ?1", read_frames, RS_MSG_STATUS,
+       RS_SAMPLE_STATUS},
+      {"SELECT count(*), count(*) FROM text_frame WHERE session = ?1", read_frames, RS_MSG_TEXT,
+       RS_SAMPLE_TEXT},
       {"SELECT 0, count(*) FROM event WHERE session = ?1", read_frames, -1, RS_SAMPLE_EVENT},
-      {"SELECT type, count(*) FROM other_frame WHERE session = ?1 GROUP BY type",
-       read_other_frames, -1, -1},
+      {"SELECT type, count(*) FROM other_frame WHERE session = ?1 GROUP BY type", read_other_frames,
+       -1, -1},
       {"SELECT kind, count(*), total(value), max(value) FROM event WHERE session = ?1"
        " GROUP BY kind",
        read_events, -1, -1},
@@ -497,8 +492,8 @@ static RsCalibration *calib_from_row(sqlite3_stmt *st) {
   return c;
 }
 
-gint64 rs_store_add_calibration(RsStore *self, const char *kind, const char *json,
-                                gint64 session, gboolean accepted, GError **error) {
+gint64 rs_store_add_calibration(RsStore *self, const char *kind, const char *json, gint64 session,
+                                gboolean accepted, GError **error) {
   g_return_val_if_fail(RS_IS_STORE(self), 0);
   if (!kind || !*kind || !json || !g_utf8_validate(json, -1, NULL) ||
       !g_utf8_validate(kind, -1, NULL)) {
@@ -508,11 +503,11 @@ gint64 rs_store_add_calibration(RsStore *self, const char *kind, const char *jso
   }
   if (!check_writable(self, error))
     return 0;
-  sqlite3_stmt *st = _rs_db_prepare(
-      self->db,
-      "INSERT INTO calibration (kind, json, created_us, session, accepted)"
-      " VALUES (?1, ?2, ?3, ?4, ?5)",
-      self->path, error);
+  sqlite3_stmt *st =
+      _rs_db_prepare(self->db,
+                     "INSERT INTO calibration (kind, json, created_us, session, accepted)"
+                     " VALUES (?1, ?2, ?3, ?4, ?5)",
+                     self->path, error);
   if (!st)
     return 0;
   sqlite3_bind_text(st, 1, kind, -1, SQLITE_TRANSIENT);
@@ -533,8 +528,8 @@ gint64 rs_store_add_calibration(RsStore *self, const char *kind, const char *jso
   if (id <= 0) {
     /* a damaged file whose numbers are all negative: SQLite counts on
      * from the largest, to 0 and below, which names no calibration */
-    g_autofree char *del = g_strdup_printf("DELETE FROM calibration WHERE id = %" G_GINT64_FORMAT,
-                                           id);
+    g_autofree char *del =
+        g_strdup_printf("DELETE FROM calibration WHERE id = %" G_GINT64_FORMAT, id);
     _rs_db_exec(self->db, del, self->path, NULL);
     g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_CORRUPT,
                 "%s is damaged: its calibrations are numbered below 1; save the calibration "
@@ -586,8 +581,8 @@ RsCalibration *rs_store_get_calibration(RsStore *self, gint64 id, GError **error
   return g_ptr_array_steal_index(a, 0);
 }
 
-RsCalibration *rs_store_latest_calibration(RsStore *self, const char *kind,
-                                           gboolean accepted_only, GError **error) {
+RsCalibration *rs_store_latest_calibration(RsStore *self, const char *kind, gboolean accepted_only,
+                                           GError **error) {
   g_return_val_if_fail(RS_IS_STORE(self), NULL);
   g_return_val_if_fail(kind != NULL, NULL);
   g_autoptr(GPtrArray) a = calib_query(
@@ -620,8 +615,8 @@ gboolean rs_store_set_calibration_accepted(RsStore *self, gint64 id, gboolean ac
   g_return_val_if_fail(RS_IS_STORE(self), FALSE);
   if (!check_writable(self, error))
     return FALSE;
-  sqlite3_stmt *st = _rs_db_prepare(
-      self->db, "UPDATE calibration SET accepted = ?1 WHERE id = ?2", self->path, error);
+  sqlite3_stmt *st = _rs_db_prepare(self->db, "UPDATE calibration SET accepted = ?1 WHERE id = ?2",
+                                    self->path, error);
   if (!st)
     return FALSE;
   sqlite3_bind_int(st, 1, accepted ? 1 : 0);

@@ -51,7 +51,7 @@ typedef enum {
 } RsStoreError;
 
 typedef enum {
-  RS_STORE_OPEN_DEFAULT = 0,      /* read-write, create when missing */
+  RS_STORE_OPEN_DEFAULT = 0,        /* read-write, create when missing */
   RS_STORE_OPEN_READ_ONLY = 1 << 0, /* never write; fail when missing */
   RS_STORE_OPEN_NO_CREATE = 1 << 1, /* read-write but fail when missing */
 } RsStoreOpenFlags;
@@ -101,11 +101,9 @@ GPtrArray *rs_store_list_sessions(RsStore *self, GError **error);
 gint64 rs_store_find_session(RsStore *self, const char *spec, GError **error);
 /* One session, or NULL with RS_STORE_ERROR_NOT_FOUND. */
 RsSessionInfo *rs_store_get_session(RsStore *self, gint64 id, GError **error);
-gboolean rs_store_set_session_notes(RsStore *self, gint64 id, const char *notes,
-                                    GError **error);
+gboolean rs_store_set_session_notes(RsStore *self, gint64 id, const char *notes, GError **error);
 /* Change the axis mapping used when reading the session ("x,-y,-z"). */
-gboolean rs_store_set_session_axes(RsStore *self, gint64 id, const char *axes,
-                                   GError **error);
+gboolean rs_store_set_session_axes(RsStore *self, gint64 id, const char *axes, GError **error);
 /* Remove a session and all it holds. RS_STORE_ERROR_BUSY while it is being
  * recorded; RS_STORE_ERROR_NOT_FOUND when there is no such session. */
 gboolean rs_store_delete_session(RsStore *self, gint64 id, GError **error);
@@ -126,8 +124,7 @@ typedef struct {
 /* A session's location (known FALSE when it has none, also in a version 2
  * library opened read-only); FALSE with RS_STORE_ERROR_NOT_FOUND when
  * there is no such session. */
-gboolean rs_store_get_session_location(RsStore *self, gint64 id, RsLocation *out,
-                                       GError **error);
+gboolean rs_store_get_session_location(RsStore *self, gint64 id, RsLocation *out, GError **error);
 /* Set (or with known FALSE clear) it; RS_STORE_ERROR_INVALID for a
  * latitude beyond 90, a longitude beyond 360 or a height beyond 1e8 m. */
 gboolean rs_store_set_session_location(RsStore *self, gint64 id, const RsLocation *where,
@@ -136,44 +133,41 @@ gboolean rs_store_set_session_location(RsStore *self, gint64 id, const RsLocatio
 /* What `info` shows: from the stored frames, events and final counters. */
 typedef struct {
   gint64 frames_per_type[RS_MSG_TYPE_COUNT]; /* stored frames by rs_msg_type */
-  gint64 frames;             /* all stored frames */
-  gint64 lost_frames;        /* from sequence gaps (decoder) */
-  gint64 integrity_failures; /* rejected candidate frames (decoder) */
-  gint64 bytes_in;           /* bytes received */
-  gint64 restarts;           /* rig restarts seen during the session: the decoder's
-                                count (docs/protocol.md), or the restart events of a
-                                session that has no counters */
-  gint64 samples[RS_SAMPLE_KIND_COUNT]; /* stored samples by kind */
-  guint gaps;                /* disconnections */
-  guint gaps_unclosed;       /* of which the port never came back */
-  double gap_total_s;        /* their total length [s] */
+  gint64 frames;                             /* all stored frames */
+  gint64 lost_frames;                        /* from sequence gaps (decoder) */
+  gint64 integrity_failures;                 /* rejected candidate frames (decoder) */
+  gint64 bytes_in;                           /* bytes received */
+  gint64 restarts;                           /* rig restarts seen during the session: the decoder's
+                                                count (docs/protocol.md), or the restart events of a
+                                                session that has no counters */
+  gint64 samples[RS_SAMPLE_KIND_COUNT];      /* stored samples by kind */
+  guint gaps;                                /* disconnections */
+  guint gaps_unclosed;                       /* of which the port never came back */
+  double gap_total_s;                        /* their total length [s] */
   double gap_max_s;
   guint wrong_baud_events;
-  gint64 rig_frames_sent;    /* last STATUS frames_sent (0: none) */
-  gint64 rig_tx_dropped;     /* last STATUS tx_dropped */
+  gint64 rig_frames_sent; /* last STATUS frames_sent (0: none) */
+  gint64 rig_tx_dropped;  /* last STATUS tx_dropped */
 } RsSessionStats;
 
-gboolean rs_store_get_session_stats(RsStore *self, gint64 id, RsSessionStats *out,
-                                    GError **error);
+gboolean rs_store_get_session_stats(RsStore *self, gint64 id, RsSessionStats *out, GError **error);
 
 /*
  * Samples of a session with t0 <= t < t1 [s] of the kinds in the mask, in
  * time order (ties: imu, mag, range, status, text, event), converted with
  * the session's axis mapping. fn returns FALSE to stop (not an error).
  */
-gboolean rs_store_read_samples(RsStore *self, gint64 session, double t0, double t1,
-                               guint kinds, RsSampleFunc fn, gpointer user_data,
-                               GError **error);
+gboolean rs_store_read_samples(RsStore *self, gint64 session, double t0, double t1, guint kinds,
+                               RsSampleFunc fn, gpointer user_data, GError **error);
 /* The same into a GArray of rs_sample (free with g_array_unref). */
-GArray *rs_store_read_samples_array(RsStore *self, gint64 session, double t0,
-                                    double t1, guint kinds, GError **error);
+GArray *rs_store_read_samples_array(RsStore *self, gint64 session, double t0, double t1,
+                                    guint kinds, GError **error);
 
 /* The raw received bytes of a session in order, in chunks as received;
  * host_us is the session host time of the chunk. */
-typedef gboolean (*RsRawFunc)(const guint8 *data, gsize len, gint64 host_us,
-                              gpointer user_data);
-gboolean rs_store_read_raw(RsStore *self, gint64 session, RsRawFunc fn,
-                           gpointer user_data, GError **error);
+typedef gboolean (*RsRawFunc)(const guint8 *data, gsize len, gint64 host_us, gpointer user_data);
+gboolean rs_store_read_raw(RsStore *self, gint64 session, RsRawFunc fn, gpointer user_data,
+                           GError **error);
 
 /* ---- calibrations ------------------------------------------------------------ */
 
@@ -191,14 +185,14 @@ G_DEFINE_AUTOPTR_CLEANUP_FUNC(RsCalibration, rs_calibration_free)
 
 /* Store a calibration; returns its id (> 0), or 0 with error set. The JSON
  * must be valid UTF-8 (it is stored as given). session 0: none. */
-gint64 rs_store_add_calibration(RsStore *self, const char *kind, const char *json,
-                                gint64 session, gboolean accepted, GError **error);
+gint64 rs_store_add_calibration(RsStore *self, const char *kind, const char *json, gint64 session,
+                                gboolean accepted, GError **error);
 /* One by id, or NULL with RS_STORE_ERROR_NOT_FOUND. */
 RsCalibration *rs_store_get_calibration(RsStore *self, gint64 id, GError **error);
 /* The newest of a kind (only accepted ones when accepted_only), or NULL:
  * with error unset when there is none. */
-RsCalibration *rs_store_latest_calibration(RsStore *self, const char *kind,
-                                           gboolean accepted_only, GError **error);
+RsCalibration *rs_store_latest_calibration(RsStore *self, const char *kind, gboolean accepted_only,
+                                           GError **error);
 /* All (kind NULL) or those of a kind, newest first: GPtrArray of RsCalibration. */
 GPtrArray *rs_store_list_calibrations(RsStore *self, const char *kind, GError **error);
 gboolean rs_store_set_calibration_accepted(RsStore *self, gint64 id, gboolean accepted,

@@ -101,12 +101,9 @@ double rs_airframe_hover_throttle(const rs_airframe *af) {
 
 const char *rs_airframe_frame_name(rs_airframe_frame kind) {
   switch (kind) {
-  case RS_AIRFRAME_PLUS:
-    return "plus";
-  case RS_AIRFRAME_X:
-    return "x";
-  case RS_AIRFRAME_CUSTOM:
-    return "custom";
+  case RS_AIRFRAME_PLUS: return "plus";
+  case RS_AIRFRAME_X: return "x";
+  case RS_AIRFRAME_CUSTOM: return "custom";
   }
   return "?";
 }
@@ -149,7 +146,8 @@ bool rs_airframe_check(const rs_airframe *af, char *err, size_t len) {
       !(af->throttle_min < af->throttle_max))
     return fail(err, len, "throttle_min and throttle_max must satisfy 0 <= min < max <= 1");
   if (rs_airframe_rotor_speed(af, af->throttle_max) <= rs_airframe_hover_speed(af))
-    return fail(err, len, "full throttle does not lift this mass: raise c_T_N_s2 or C_R_rad_s, "
-                          "or lower mass_kg");
+    return fail(err, len,
+                "full throttle does not lift this mass: raise c_T_N_s2 or C_R_rad_s, "
+                "or lower mass_kg");
   return true;
 }

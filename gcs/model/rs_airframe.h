@@ -36,20 +36,20 @@ typedef struct {
 
 typedef struct {
   char name[64];
-  double mass;   /* kg */
-  double g;      /* m/s^2 */
-  double J[3];   /* kg m^2, principal moments Jxx, Jyy, Jzz */
+  double mass; /* kg */
+  double g;    /* m/s^2 */
+  double J[3]; /* kg m^2, principal moments Jxx, Jyy, Jzz */
   rs_airframe_frame frame;
   int n_rotors;
-  double arm;    /* m, for the plus and X layouts */
+  double arm; /* m, for the plus and X layouts */
   rs_rotor rotor[RS_ROTORS_MAX];
-  double c_T;    /* N / (rad/s)^2 */
-  double c_M;    /* N m / (rad/s)^2 */
-  double C_R;    /* rad/s per unit throttle */
-  double w_b;    /* rad/s, throttle-to-speed offset */
-  double T_m;    /* s, motor time constant */
-  double J_RP;   /* kg m^2, rotor and propeller inertia */
-  double drag;   /* N s/m, linear drag on the velocity */
+  double c_T;         /* N / (rad/s)^2 */
+  double c_M;         /* N m / (rad/s)^2 */
+  double C_R;         /* rad/s per unit throttle */
+  double w_b;         /* rad/s, throttle-to-speed offset */
+  double T_m;         /* s, motor time constant */
+  double J_RP;        /* kg m^2, rotor and propeller inertia */
+  double drag;        /* N s/m, linear drag on the velocity */
   double drag_moment; /* N m s/rad, rotational damping */
   double throttle_min, throttle_max;
 } rs_airframe;

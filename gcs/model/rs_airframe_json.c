@@ -11,14 +11,34 @@
 #include "rs_maths.h"
 
 enum {
-  K_FORMAT, K_VERSION, K_NAME, K_MASS, K_G, K_J, K_FRAME, K_ROTORS, K_ARM, K_LAYOUT,
-  K_C_R, K_W_B, K_C_T, K_C_M, K_T_M, K_J_RP, K_DRAG, K_DRAG_MOMENT, K_TMIN, K_TMAX, K_COUNT
+  K_FORMAT,
+  K_VERSION,
+  K_NAME,
+  K_MASS,
+  K_G,
+  K_J,
+  K_FRAME,
+  K_ROTORS,
+  K_ARM,
+  K_LAYOUT,
+  K_C_R,
+  K_W_B,
+  K_C_T,
+  K_C_M,
+  K_T_M,
+  K_J_RP,
+  K_DRAG,
+  K_DRAG_MOMENT,
+  K_TMIN,
+  K_TMAX,
+  K_COUNT
 };
 
 const char *const rs_airframe_json_keys[] = {
-  "format", "version", "name", "mass_kg", "gravity_m_s2", "inertia_kg_m2", "frame",
-  "rotor_count", "arm_m", "rotors", "C_R_rad_s", "w_b_rad_s", "c_T_N_s2", "c_M_N_m_s2", "T_m_s",
-  "J_RP_kg_m2", "drag_N_s_m", "drag_moment_N_m_s", "throttle_min", "throttle_max", NULL,
+    "format",       "version",      "name",  "mass_kg",    "gravity_m_s2", "inertia_kg_m2",
+    "frame",        "rotor_count",  "arm_m", "rotors",     "C_R_rad_s",    "w_b_rad_s",
+    "c_T_N_s2",     "c_M_N_m_s2",   "T_m_s", "J_RP_kg_m2", "drag_N_s_m",   "drag_moment_N_m_s",
+    "throttle_min", "throttle_max", NULL,
 };
 
 unsigned rs_airframe_defaulted_keys(unsigned absent_mask) {
@@ -30,33 +50,35 @@ unsigned rs_airframe_defaulted_keys(unsigned absent_mask) {
 
 #define FORMAT_NAME "rigscope-airframe"
 
-
 static bool number(const rs_json *v, const char *key, double *out, char *err, size_t len) {
   if (!rs_json_number(v, out))
     return rs_model_fail(err, len, "airframe: \"%s\" must be a number, not %s", key,
-                rs_json_type_name(rs_json_type_of(v)));
+                         rs_json_type_name(rs_json_type_of(v)));
   return true;
 }
 
 static bool layout(const rs_json *v, rs_airframe *af, char *err, size_t len) {
   size_t n = rs_json_count(v);
   if (rs_json_type_of(v) != RS_JSON_ARRAY || n < 2 || n > RS_ROTORS_MAX)
-    return rs_model_fail(err, len, "airframe: \"rotors\" must be an array of 2 to 12 rotors, each "
-                          "{\"angle_deg\": .., \"arm_m\": .., \"spin\": 1 or -1}");
+    return rs_model_fail(err, len,
+                         "airframe: \"rotors\" must be an array of 2 to 12 rotors, each "
+                         "{\"angle_deg\": .., \"arm_m\": .., \"spin\": 1 or -1}");
   for (size_t i = 0; i < n; i++) {
     const rs_json *r = rs_json_at(v, i);
     double a, d, s;
     if (rs_json_type_of(r) != RS_JSON_OBJECT || rs_json_count(r) != 3 ||
         !rs_json_number(rs_json_get(r, "angle_deg"), &a) ||
         !rs_json_number(rs_json_get(r, "arm_m"), &d) || !rs_json_number(rs_json_get(r, "spin"), &s))
-      return rs_model_fail(err, len, "airframe: each \"rotors\" entry needs exactly \"angle_deg\", "
-                            "\"arm_m\" and \"spin\" as numbers");
+      return rs_model_fail(err, len,
+                           "airframe: each \"rotors\" entry needs exactly \"angle_deg\", "
+                           "\"arm_m\" and \"spin\" as numbers");
     af->rotor[i].angle = a * RS_DEG;
     af->rotor[i].arm = d;
     af->rotor[i].spin = s > 0 ? 1 : -1;
     if (s != 1 && s != -1)
-      return rs_model_fail(err, len, "airframe: a rotor's \"spin\" is 1 (counter-clockwise from above) "
-                            "or -1");
+      return rs_model_fail(err, len,
+                           "airframe: a rotor's \"spin\" is 1 (counter-clockwise from above) "
+                           "or -1");
   }
   af->n_rotors = (int)n;
   af->frame = RS_AIRFRAME_CUSTOM;
@@ -75,7 +97,7 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
   const rs_json *val[K_COUNT] = {0};
   if (rs_json_type_of(root) != RS_JSON_OBJECT) {
     rs_model_fail(err, err_len, "airframe: the file must hold one JSON object, not %s",
-         rs_json_type_name(rs_json_type_of(root)));
+                  rs_json_type_name(rs_json_type_of(root)));
     goto out;
   }
   for (size_t i = 0; i < rs_json_count(root); i++) {
@@ -84,7 +106,8 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
     while (rs_airframe_json_keys[k] && strcmp(rs_airframe_json_keys[k], key))
       k++;
     if (!rs_airframe_json_keys[k]) {
-      rs_model_fail(err, err_len, "airframe: unknown key \"%s\" (docs/model.md lists the keys)", key);
+      rs_model_fail(err, err_len, "airframe: unknown key \"%s\" (docs/model.md lists the keys)",
+                    key);
       goto out;
     }
     val[k] = rs_json_at(root, i);
@@ -115,8 +138,9 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
       goto out;
     }
     if (strlen(s) != n) {
-      rs_model_fail(err, err_len, "airframe: \"name\" holds a NUL character (\\u0000): a name "
-                                  "is text; remove it");
+      rs_model_fail(err, err_len,
+                    "airframe: \"name\" holds a NUL character (\\u0000): a name "
+                    "is text; remove it");
       goto out;
     }
     snprintf(af->name, sizeof af->name, "%s", s);
@@ -125,10 +149,12 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
     int key;
     double *dst;
   } nums[] = {
-    {K_MASS, &af->mass},     {K_G, &af->g},       {K_C_R, &af->C_R},   {K_W_B, &af->w_b},
-    {K_C_T, &af->c_T},       {K_C_M, &af->c_M},   {K_T_M, &af->T_m},   {K_J_RP, &af->J_RP},
-    {K_DRAG, &af->drag},     {K_DRAG_MOMENT, &af->drag_moment},
-    {K_TMIN, &af->throttle_min}, {K_TMAX, &af->throttle_max},
+      {K_MASS, &af->mass},         {K_G, &af->g},
+      {K_C_R, &af->C_R},           {K_W_B, &af->w_b},
+      {K_C_T, &af->c_T},           {K_C_M, &af->c_M},
+      {K_T_M, &af->T_m},           {K_J_RP, &af->J_RP},
+      {K_DRAG, &af->drag},         {K_DRAG_MOMENT, &af->drag_moment},
+      {K_TMIN, &af->throttle_min}, {K_TMAX, &af->throttle_max},
   };
   for (size_t i = 0; i < sizeof nums / sizeof nums[0]; i++)
     if (val[nums[i].key] &&
@@ -172,7 +198,8 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
     if (!layout(val[K_LAYOUT], af, err, err_len))
       goto out;
     if (val[K_ROTORS] && n != af->n_rotors) {
-      rs_model_fail(err, err_len, "airframe: \"rotor_count\" disagrees with the length of \"rotors\"");
+      rs_model_fail(err, err_len,
+                    "airframe: \"rotor_count\" disagrees with the length of \"rotors\"");
       goto out;
     }
   } else if (kind == RS_AIRFRAME_CUSTOM) {
@@ -241,10 +268,16 @@ bool rs_airframe_to_json(const rs_airframe *af, rs_strbuf *out) {
     const char *k;
     double v;
   } nums[] = {
-    {"c_T_N_s2", af->c_T},   {"c_M_N_m_s2", af->c_M},   {"C_R_rad_s", af->C_R},
-    {"w_b_rad_s", af->w_b},  {"T_m_s", af->T_m},        {"J_RP_kg_m2", af->J_RP},
-    {"drag_N_s_m", af->drag}, {"drag_moment_N_m_s", af->drag_moment},
-    {"throttle_min", af->throttle_min}, {"throttle_max", af->throttle_max},
+      {"c_T_N_s2", af->c_T},
+      {"c_M_N_m_s2", af->c_M},
+      {"C_R_rad_s", af->C_R},
+      {"w_b_rad_s", af->w_b},
+      {"T_m_s", af->T_m},
+      {"J_RP_kg_m2", af->J_RP},
+      {"drag_N_s_m", af->drag},
+      {"drag_moment_N_m_s", af->drag_moment},
+      {"throttle_min", af->throttle_min},
+      {"throttle_max", af->throttle_max},
   };
   for (size_t i = 0; i < sizeof nums / sizeof nums[0]; i++) {
     rs_json_key(&w, nums[i].k);

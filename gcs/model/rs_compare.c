@@ -38,9 +38,7 @@ void rs_attitude_error_split(const double q_est[4], const double q_ref[4], doubl
   }
 }
 
-void rs_residual_reset(rs_residual *r) {
-  memset(r, 0, sizeof *r);
-}
+void rs_residual_reset(rs_residual *r) { memset(r, 0, sizeof *r); }
 
 void rs_residual_add(rs_residual *r, double t, const double q_est[4], const double q_ref[4],
                      bool heading_valid) {
@@ -118,9 +116,7 @@ void rs_residual_summary_get(const rs_residual *r, rs_residual_summary *s) {
 
 static const double ned_enu[4] = {0.0, 0.70710678118654752, 0.70710678118654752, 0.0};
 
-void rs_q_ned_to_enu(double out[4], const double q_ned[4]) {
-  rs_q_mul(out, ned_enu, q_ned);
-}
+void rs_q_ned_to_enu(double out[4], const double q_ned[4]) { rs_q_mul(out, ned_enu, q_ned); }
 
 void rs_q_enu_to_ned(double out[4], const double q_enu[4]) {
   /* the frame change is a half turn, its own inverse up to sign */

@@ -33,14 +33,14 @@ typedef struct {
 } rs_residual;
 
 typedef struct {
-  size_t n[3];              /* samples per axis (yaw needs a heading) */
-  double rms_deg[3];        /* roll, pitch, yaw */
-  double max_deg[3];        /* largest |residual| */
-  double drift_deg_min[3];  /* fitted slope, deg per minute */
+  size_t n[3];             /* samples per axis (yaw needs a heading) */
+  double rms_deg[3];       /* roll, pitch, yaw */
+  double max_deg[3];       /* largest |residual| */
+  double drift_deg_min[3]; /* fitted slope, deg per minute */
   size_t n_total;
-  double total_rms_deg;       /* rotation angle of the error */
+  double total_rms_deg; /* rotation angle of the error */
   double total_max_deg;
-  double heading_rms_deg;     /* BROAD's split of the error */
+  double heading_rms_deg; /* BROAD's split of the error */
   double inclination_rms_deg;
 } rs_residual_summary;
 

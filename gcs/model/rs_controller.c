@@ -70,9 +70,7 @@ void rs_setpoint_attitude(rs_setpoint *sp, double roll, double pitch, double yaw
   rs_q_from_euler(sp->q, roll, pitch, yaw);
 }
 
-static double clamp(double v, double lo, double hi) {
-  return v < lo ? lo : v > hi ? hi : v;
-}
+static double clamp(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
 
 void rs_ctrl_update(rs_ctrl *c, const rs_setpoint *sp, const rs_mc_state *x, double dt,
                     double throttle[]) {

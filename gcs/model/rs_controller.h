@@ -20,15 +20,15 @@
 #include "rs_multicopter.h"
 
 typedef struct {
-  double kp_att[3];  /* rad/s per rad */
-  double kp_rate[3]; /* throttle per rad/s */
-  double ki_rate[3]; /* throttle per rad */
-  double kd_rate[3]; /* throttle per rad/s^2 */
-  double rate_max[3];/* rad/s, bound on the rate setpoint */
-  double i_max;      /* throttle, bound on each integral term */
-  double kp_alt;     /* throttle per m */
-  double kd_alt;     /* throttle per m/s */
-  double ki_alt;     /* throttle per m s */
+  double kp_att[3];   /* rad/s per rad */
+  double kp_rate[3];  /* throttle per rad/s */
+  double ki_rate[3];  /* throttle per rad */
+  double kd_rate[3];  /* throttle per rad/s^2 */
+  double rate_max[3]; /* rad/s, bound on the rate setpoint */
+  double i_max;       /* throttle, bound on each integral term */
+  double kp_alt;      /* throttle per m */
+  double kd_alt;      /* throttle per m/s */
+  double ki_alt;      /* throttle per m s */
 } rs_ctrl_gains;
 
 typedef enum {

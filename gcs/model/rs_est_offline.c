@@ -30,7 +30,6 @@
 #include "rs_estimator.h"
 #include "rs_maths.h"
 
-
 static bool has_rate(const rs_est_sample *s) {
   return (s->has_gyro && rs_v3_finite(s->gyro)) ||
          (s->has_dangle && rs_v3_finite(s->dangle) && s->dangle_dt > 0);

@@ -86,9 +86,7 @@
 #define HEADING_SIGMA_NONE RS_PI
 #define HEADING_DRIFT (0.05 * RS_DEG)
 
-static double alpha(double dt, double tau) {
-  return tau > 0 ? 1.0 - exp(-dt / tau) : 1.0;
-}
+static double alpha(double dt, double tau) { return tau > 0 ? 1.0 - exp(-dt / tau) : 1.0; }
 
 static void lp2_update(rs_est_lp2 *f, const double *x, int n, double dt, double tau) {
   if (f->t_fill < tau) {
@@ -108,9 +106,7 @@ static void lp2_update(rs_est_lp2 *f, const double *x, int n, double dt, double 
   }
 }
 
-static bool lp2_filled(const rs_est_lp2 *f, double tau) {
-  return f->t_fill >= tau;
-}
+static bool lp2_filled(const rs_est_lp2 *f, double tau) { return f->t_fill >= tau; }
 
 static void clamp_bias(double b[3], double max) {
   for (int i = 0; i < 3; i++) {
@@ -328,8 +324,8 @@ static void acc_update(rs_est_robust_state *r, const rs_est_params *p, const dou
 
 /* The field's strength, dip and horizontal direction in the levelled
  * frame. False when it is (nearly) vertical: no heading in it. */
-static bool field_angles(const rs_est_robust_state *r, const double m[3], double *n,
-                         double *dip, double *dir) {
+static bool field_angles(const rs_est_robust_state *r, const double m[3], double *n, double *dip,
+                         double *dir) {
   double qL[4], mL[3];
   rs_q_mul(qL, r->qa, r->qg);
   rs_q_rotate(mL, qL, m);
@@ -346,8 +342,8 @@ static bool field_angles(const rs_est_robust_state *r, const double m[3], double
 static double sym3_min_eig(const double A[9]) {
   double p1 = A[1] * A[1] + A[2] * A[2] + A[5] * A[5];
   double q = (A[0] + A[4] + A[8]) / 3.0;
-  double p2 = (A[0] - q) * (A[0] - q) + (A[4] - q) * (A[4] - q) + (A[8] - q) * (A[8] - q) +
-              2.0 * p1;
+  double p2 =
+      (A[0] - q) * (A[0] - q) + (A[4] - q) * (A[4] - q) + (A[8] - q) * (A[8] - q) + 2.0 * p1;
   double p = sqrt(p2 / 6.0);
   if (!(p > 1e-15))
     return q;
@@ -428,7 +424,8 @@ static void offset_fit(rs_est_robust_state *r, const double m[3], double dt) {
            W;
   double cSRb = 0;
   for (int i = 0; i < 3; i++)
-    cSRb += c[i] * (r->hi_SR[3 * i] * b[0] + r->hi_SR[3 * i + 1] * b[1] + r->hi_SR[3 * i + 2] * b[2]);
+    cSRb +=
+        c[i] * (r->hi_SR[3 * i] * b[0] + r->hi_SR[3 * i + 1] * b[1] + r->hi_SR[3 * i + 2] * b[2]);
   double res2 = (r->hi_Smm - 2.0 * (rs_v3_dot(c, r->hi_SRm) + rs_v3_dot(b, r->hi_Sm)) +
                  W * rs_v3_dot(c, c) + 2.0 * cSRb + W * rs_v3_dot(b, b)) /
                 W;
@@ -572,14 +569,15 @@ static void mag_update(rs_est_robust_state *r, const rs_est_params *p, const dou
     k = 1.0 / (double)r->n_mag;
   r->delta = rs_wrap_pi(r->delta + k * rs_wrap_pi(target - r->delta));
   /* a field with an offset removed is a weaker reference than a clean one */
-  r->heading_sigma = fmin(r->heading_sigma, r->hi_used ? HEADING_SIGMA_OFFSET : HEADING_SIGMA_FIELD);
+  r->heading_sigma =
+      fmin(r->heading_sigma, r->hi_used ? HEADING_SIGMA_OFFSET : HEADING_SIGMA_FIELD);
 }
 
 /* The body rotation over the sample set, bias removed; qg_acc gets the
  * attitude at the accelerometer's instant (mid-block for the firmware's
  * block means). Returns false without gyro data. */
-static bool propagate(rs_est_robust_state *r, const rs_est_sample *s, double dt,
-                      double qg_acc[4], double w_now[3]) {
+static bool propagate(rs_est_robust_state *r, const rs_est_sample *s, double dt, double qg_acc[4],
+                      double w_now[3]) {
   double rot[3];
   if (!rs_est_rotation(s, dt, r->w_prev, false, rot, w_now)) {
     rs_q_copy(qg_acc, r->qg);
@@ -624,8 +622,7 @@ static bool gap_lost_attitude(const rs_est_robust_state *r, const rs_est_sample 
   return w * uncovered > GAP_MAX_TURN;
 }
 
-bool rs_est_robust_update(rs_est_robust_state *r, const rs_est_params *p,
-                          const rs_est_sample *s) {
+bool rs_est_robust_update(rs_est_robust_state *r, const rs_est_params *p, const rs_est_sample *s) {
   const double *acc = s->has_accel && rs_v3_finite(s->accel) ? s->accel : NULL;
   const double *mag = s->has_mag && rs_v3_finite(s->mag) ? s->mag : NULL;
   double w_now[3], rot[3];

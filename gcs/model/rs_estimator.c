@@ -9,12 +9,8 @@
 #include "rs_maths.h"
 
 static const char *const names[RS_EST_COUNT] = {
-  [RS_EST_STRAPDOWN] = "strapdown",
-  [RS_EST_ACCMAG] = "accmag",
-  [RS_EST_MAHONY] = "mahony",
-  [RS_EST_MADGWICK] = "madgwick",
-  [RS_EST_ROBUST] = "robust",
-  [RS_EST_OFFLINE] = "offline",
+    [RS_EST_STRAPDOWN] = "strapdown", [RS_EST_ACCMAG] = "accmag", [RS_EST_MAHONY] = "mahony",
+    [RS_EST_MADGWICK] = "madgwick",   [RS_EST_ROBUST] = "robust", [RS_EST_OFFLINE] = "offline",
 };
 
 void rs_est_params_default(rs_est_params *p) {
@@ -68,9 +64,8 @@ static bool triad(double q[4], const double accel[3], const double mag[3]) {
   if (rs_v3_normalize(east) <= 1e-9 * rs_v3_norm(mag))
     return false;
   rs_v3_cross(north, east, down);
-  const double R[3][3] = {{north[0], north[1], north[2]},
-                          {east[0], east[1], east[2]},
-                          {down[0], down[1], down[2]}};
+  const double R[3][3] = {
+      {north[0], north[1], north[2]}, {east[0], east[1], east[2]}, {down[0], down[1], down[2]}};
   rs_q_from_dcm(q, R);
   return true;
 }
@@ -178,8 +173,7 @@ static bool set_heading(rs_est_simple *st, const double mag[3]) {
 
 /* Strapdown, Mahony, Madgwick: propagate to s->t with the sample set's
  * rate and correct with acc and mag (either may be NULL). */
-static void simple_step(rs_est *e, const rs_est_sample *s, const double *acc,
-                        const double *mag) {
+static void simple_step(rs_est *e, const rs_est_sample *s, const double *acc, const double *mag) {
   rs_est_simple *st = &e->u.s;
   if (!(s->has_gyro && rs_v3_finite(s->gyro)) &&
       !(s->has_dangle && rs_v3_finite(s->dangle) && s->dangle_dt > 0))
@@ -210,17 +204,10 @@ static void simple_step(rs_est *e, const rs_est_sample *s, const double *acc,
   double w[3];
   rs_v3_scale(w, rot, 1.0 / dt);
   switch (e->kind) {
-  case RS_EST_STRAPDOWN:
-    rs_est_strapdown_step(st, w, dt);
-    break;
-  case RS_EST_MAHONY:
-    rs_est_mahony_step(st, &e->p, w, acc, mag, dt);
-    break;
-  case RS_EST_MADGWICK:
-    rs_est_madgwick_step(st, &e->p, w, acc, mag, dt);
-    break;
-  default:
-    break;
+  case RS_EST_STRAPDOWN: rs_est_strapdown_step(st, w, dt); break;
+  case RS_EST_MAHONY: rs_est_mahony_step(st, &e->p, w, acc, mag, dt); break;
+  case RS_EST_MADGWICK: rs_est_madgwick_step(st, &e->p, w, acc, mag, dt); break;
+  default: break;
   }
   st->t_prev = s->t;
 }
@@ -310,9 +297,7 @@ void rs_est_bias(const rs_est *e, double b[3]) {
     rs_v3_set(b, 0, 0, 0);
 }
 
-bool rs_est_at_rest(const rs_est *e) {
-  return rs_est_kind_is_robust(e->kind) && e->u.r.rest;
-}
+bool rs_est_at_rest(const rs_est *e) { return rs_est_kind_is_robust(e->kind) && e->u.r.rest; }
 
 bool rs_est_mag_rejected(const rs_est *e) {
   return rs_est_kind_is_robust(e->kind) && e->u.r.mag_disturbed;

@@ -45,8 +45,8 @@ typedef struct {
   bool has_gyro;
   double gyro[3]; /* rad/s */
   bool has_dangle;
-  double dangle[3];  /* rad, integrated over the dangle_dt seconds before t */
-  double dangle_dt;  /* s */
+  double dangle[3]; /* rad, integrated over the dangle_dt seconds before t */
+  double dangle_dt; /* s */
   bool has_accel;
   double accel[3]; /* m/s^2, specific force */
   bool has_mag;
@@ -80,25 +80,25 @@ typedef struct {
   double madgwick_beta;
   bool madgwick_xio;
   /* robust filter (rs_est_robust.c explains each) */
-  double tau_acc;          /* s, specific-force averaging in the inertial frame */
-  double tau_mag;          /* s, heading correction from the field */
-  double bias_sigma_init;  /* rad/s, gyro bias uncertainty at the start */
-  double bias_walk;        /* rad/s/sqrt(s), how fast the bias may drift
-                              (its random walk; never beyond bias_sigma_init) */
-  double bias_noise_motion;/* rad/s * sqrt(s), accelerometer-based bias
-                              measurement noise while moving */
-  double bias_noise_rest;  /* rad/s * sqrt(s), the same at rest */
-  double bias_max;         /* rad/s, bound on the estimated gyro bias */
-  double rest_gyro;        /* rad/s, rest threshold on the gyro deviation */
-  double rest_acc;         /* m/s^2, rest threshold on the accelerometer deviation */
-  double rest_time;        /* s of stillness before the rest state is entered */
-  double mag_norm_tol;     /* fraction of the reference field strength */
-  double mag_dip_tol;      /* rad, tolerated change of the field's dip */
-  double mag_new_field;    /* s of a steady new field (while turning) before
-                              it is accepted */
-  double mag_new_turn;     /* rad the body must turn while a new field is
-                              steady in the inertial frame */
-  double mag_min_steady;   /* s undisturbed before the field corrects again */
+  double tau_acc;           /* s, specific-force averaging in the inertial frame */
+  double tau_mag;           /* s, heading correction from the field */
+  double bias_sigma_init;   /* rad/s, gyro bias uncertainty at the start */
+  double bias_walk;         /* rad/s/sqrt(s), how fast the bias may drift
+                               (its random walk; never beyond bias_sigma_init) */
+  double bias_noise_motion; /* rad/s * sqrt(s), accelerometer-based bias
+                               measurement noise while moving */
+  double bias_noise_rest;   /* rad/s * sqrt(s), the same at rest */
+  double bias_max;          /* rad/s, bound on the estimated gyro bias */
+  double rest_gyro;         /* rad/s, rest threshold on the gyro deviation */
+  double rest_acc;          /* m/s^2, rest threshold on the accelerometer deviation */
+  double rest_time;         /* s of stillness before the rest state is entered */
+  double mag_norm_tol;      /* fraction of the reference field strength */
+  double mag_dip_tol;       /* rad, tolerated change of the field's dip */
+  double mag_new_field;     /* s of a steady new field (while turning) before
+                               it is accepted */
+  double mag_new_turn;      /* rad the body must turn while a new field is
+                               steady in the inertial frame */
+  double mag_min_steady;    /* s undisturbed before the field corrects again */
 } rs_est_params;
 
 typedef struct {
@@ -108,10 +108,10 @@ typedef struct {
   double q[4];      /* the estimate */
   double w_prev[3]; /* last gyro rate, for trapezoidal integration */
   bool have_w;
-  double bias[3];   /* integral term (Mahony) */
+  double bias[3];     /* integral term (Mahony) */
   double mag_hold[3]; /* a field sample that came on its own ... */
   double t_mag_hold;
-  bool mag_fresh;     /* ... waiting for the next accelerometer sample */
+  bool mag_fresh; /* ... waiting for the next accelerometer sample */
 } rs_est_simple;
 
 /* Two first-order stages in series (a critically damped second-order
@@ -126,10 +126,10 @@ typedef struct {
 typedef struct {
   double t_prev;
   bool started;
-  double t_run;      /* s since the (re)start */
-  double qg[4];      /* body -> inertial frame, the gyro alone */
-  double qa[4];      /* inertial -> levelled frame, from the accelerometer */
-  double delta;      /* rad, heading of the levelled frame about the vertical */
+  double t_run; /* s since the (re)start */
+  double qg[4]; /* body -> inertial frame, the gyro alone */
+  double qa[4]; /* inertial -> levelled frame, from the accelerometer */
+  double delta; /* rad, heading of the levelled frame about the vertical */
   bool delta_set;
   unsigned long n_mag; /* field samples used since the start */
   double w_prev[3];
@@ -154,19 +154,18 @@ typedef struct {
   double mag_norm_lp, mag_dip_lp;
   bool mag_lp_init;
   bool mag_disturbed;
-  double mag_steady_for;   /* s undisturbed */
+  double mag_steady_for;                 /* s undisturbed */
   double cand_norm, cand_dip, cand_I[3]; /* a candidate new field */
   double cand_for, cand_turn;            /* s steady, rad turned meanwhile */
   bool cand_set;
-  double t_mag;            /* time of the last field sample */
-  double heading_sigma;    /* rad, how well the heading is known */
+  double t_mag;         /* time of the last field sample */
+  double heading_sigma; /* rad, how well the heading is known */
   /* the body-fixed offset fit's running sums and result */
   double hi_W, hi_SR[9], hi_SRm[3], hi_Sm[3], hi_Smm;
   double hi_b[3], hi_turn, hi_res, hi_res0;
   bool hi_good, hi_used;
-  double turn_since_mag;   /* rad the body turned since the last field sample */
+  double turn_since_mag; /* rad the body turned since the last field sample */
 } rs_est_robust_state;
-
 
 typedef struct {
   rs_est_kind kind;
@@ -239,8 +238,7 @@ void rs_est_robust_reset(rs_est_robust_state *r);
  * covariance (rad^2/s^2, row major), as the offline passes hand on. */
 void rs_est_robust_seed_bias(rs_est_robust_state *r, const double bias[3], const double P[9]);
 /* returns true when a long gap made it restart */
-bool rs_est_robust_update(rs_est_robust_state *r, const rs_est_params *p,
-                          const rs_est_sample *s);
+bool rs_est_robust_update(rs_est_robust_state *r, const rs_est_params *p, const rs_est_sample *s);
 /* The body rotation over (t_prev, t] from a sample set: the firmware's
  * integrated angle when present (a part of a gap it does not cover is
  * bridged with the mean rate), else the trapezoid of the previous and

@@ -66,18 +66,15 @@ void rs_flight_set_manoeuvre(rs_flight *f, rs_manoeuvre m, const rs_manoeuvre_pa
   }
 }
 
-void rs_flight_set_setpoint(rs_flight *f, const rs_setpoint *sp) {
-  f->sp = *sp;
-}
+void rs_flight_set_setpoint(rs_flight *f, const rs_setpoint *sp) { f->sp = *sp; }
 
 /* The attitude-step sequence, one entry per `hold` seconds: roll, pitch
  * and yaw in units of the step sizes. A roll or pitch entry is flown as a
  * doublet (the step, then its opposite for as long, then level) so the
  * vehicle does not run away; yaw steps are plain steps. */
 static const signed char sequence[][3] = {
-  {0, 0, 0},  {1, 0, 0},  {0, 0, 0},  {0, 1, 0},   {0, 0, 0},  {0, 0, 1},
-  {0, 0, 0},  {-1, 0, 0}, {0, 0, 0},  {0, -1, 0},  {0, 0, -1}, {0, 0, 0},
-  {1, 1, 0},  {0, 0, 0},  {-1, 1, 1}, {0, 0, 0},
+    {0, 0, 0}, {1, 0, 0},  {0, 0, 0},  {0, 1, 0}, {0, 0, 0}, {0, 0, 1}, {0, 0, 0},  {-1, 0, 0},
+    {0, 0, 0}, {0, -1, 0}, {0, 0, -1}, {0, 0, 0}, {1, 1, 0}, {0, 0, 0}, {-1, 1, 1}, {0, 0, 0},
 };
 
 /* Tilt that holds the position the manoeuvre started at (a PD on position
@@ -123,8 +120,7 @@ static void manoeuvre_setpoint(rs_flight *f) {
     f->sp.hold_altitude = false;
     f->sp.throttle = p->throttle > 0 ? p->throttle : f->ctrl.hover_throttle;
     break;
-  case RS_MANOEUVRE_MANUAL:
-    break;
+  case RS_MANOEUVRE_MANUAL: break;
   }
 }
 

@@ -31,14 +31,14 @@ typedef enum {
 } rs_manoeuvre;
 
 typedef struct {
-  double step;      /* rad, roll and pitch step size (default 10 deg) */
-  double yaw_step;  /* rad, yaw step size (default 45 deg) */
-  double hold;      /* s, time on each entry of the sequence (default 3) */
-  double doublet;   /* s, each half of a roll or pitch doublet (default 0.5) */
-  double settle;    /* s of hover before the steps begin (default 5) */
-  double yaw_rate;  /* rad/s, the yaw-rate step (default 0.5) */
-  double altitude;  /* m above the start point held (default 10) */
-  double throttle;  /* collective of the yaw-rate step; <= 0: hover throttle */
+  double step;     /* rad, roll and pitch step size (default 10 deg) */
+  double yaw_step; /* rad, yaw step size (default 45 deg) */
+  double hold;     /* s, time on each entry of the sequence (default 3) */
+  double doublet;  /* s, each half of a roll or pitch doublet (default 0.5) */
+  double settle;   /* s of hover before the steps begin (default 5) */
+  double yaw_rate; /* rad/s, the yaw-rate step (default 0.5) */
+  double altitude; /* m above the start point held (default 10) */
+  double throttle; /* collective of the yaw-rate step; <= 0: hover throttle */
 } rs_manoeuvre_params;
 
 /* A past instant, for rs_flight_truth_at. */
@@ -54,23 +54,23 @@ typedef struct {
   rs_setpoint sp;
   rs_manoeuvre man;
   rs_manoeuvre_params mp;
-  double t_man;       /* s since the manoeuvre began */
-  double yaw0;        /* rad, heading when it began */
-  double yaw_sp;      /* rad, heading held in hover */
-  double p_hold[2];   /* m, NED north and east position held */
-  double ctrl_period; /* s, controller period (default 2 ms) */
-  double ctrl_phase;  /* s since the last control update */
+  double t_man;                           /* s since the manoeuvre began */
+  double yaw0;                            /* rad, heading when it began */
+  double yaw_sp;                          /* rad, heading held in hover */
+  double p_hold[2];                       /* m, NED north and east position held */
+  double ctrl_period;                     /* s, controller period (default 2 ms) */
+  double ctrl_phase;                      /* s since the last control update */
   rs_flight_past past[RS_FLIGHT_HISTORY]; /* ring of recent instants */
   unsigned past_head, past_count;
 } rs_flight;
 
 typedef struct {
-  double t;                 /* s */
-  double q[4];              /* body -> NED */
-  double roll, pitch, yaw;  /* rad, of q */
-  double w[3];              /* rad/s, body rates */
-  double specific_force[3]; /* m/s^2, body */
-  double p[3], v[3], acc[3];/* NED m, m/s, m/s^2 */
+  double t;                  /* s */
+  double q[4];               /* body -> NED */
+  double roll, pitch, yaw;   /* rad, of q */
+  double w[3];               /* rad/s, body rates */
+  double specific_force[3];  /* m/s^2, body */
+  double p[3], v[3], acc[3]; /* NED m, m/s, m/s^2 */
   int n_rotors;
   double throttle[RS_ROTORS_MAX];
   double rotor[RS_ROTORS_MAX]; /* rad/s */

@@ -13,36 +13,58 @@
 #include "rs_model_err.h"
 #include "rs_maths.h"
 
-
 /* Each quantity under each of its spellings: ours, BROAD's, and the
  * session export's names with units. The export's delta angle (dthx_rad,
  * dt_s) covers the dt after t (t is a block's first sample); ours
  * (dtheta_x, dt) the dt before t. */
 enum {
-  Q_T, Q_GX, Q_GY, Q_GZ, Q_AX, Q_AY, Q_AZ, Q_MX, Q_MY, Q_MZ,
-  Q_DX, Q_DY, Q_DZ, Q_DT, Q_EX, Q_EY, Q_EZ, Q_ET, Q_COUNT
+  Q_T,
+  Q_GX,
+  Q_GY,
+  Q_GZ,
+  Q_AX,
+  Q_AY,
+  Q_AZ,
+  Q_MX,
+  Q_MY,
+  Q_MZ,
+  Q_DX,
+  Q_DY,
+  Q_DZ,
+  Q_DT,
+  Q_EX,
+  Q_EY,
+  Q_EZ,
+  Q_ET,
+  Q_COUNT
 };
 #define SPELL_MAX 3
 static const char *const spelling[Q_COUNT][SPELL_MAX] = {
-  [Q_T] = {"t", "t_s"},
-  [Q_GX] = {"gx", "gyr_x_rad_s", "gx_rad_s"},
-  [Q_GY] = {"gy", "gyr_y_rad_s", "gy_rad_s"},
-  [Q_GZ] = {"gz", "gyr_z_rad_s", "gz_rad_s"},
-  [Q_AX] = {"ax", "acc_x_m_s2", "ax_m_s2"},
-  [Q_AY] = {"ay", "acc_y_m_s2", "ay_m_s2"},
-  [Q_AZ] = {"az", "acc_z_m_s2", "az_m_s2"},
-  [Q_MX] = {"mx", "mag_x_uT", "mx_uT"},
-  [Q_MY] = {"my", "mag_y_uT", "my_uT"},
-  [Q_MZ] = {"mz", "mag_z_uT", "mz_uT"},
-  [Q_DX] = {"dtheta_x"}, [Q_DY] = {"dtheta_y"}, [Q_DZ] = {"dtheta_z"}, [Q_DT] = {"dt"},
-  [Q_EX] = {"dthx_rad"}, [Q_EY] = {"dthy_rad"}, [Q_EZ] = {"dthz_rad"}, [Q_ET] = {"dt_s"},
+    [Q_T] = {"t", "t_s"},
+    [Q_GX] = {"gx", "gyr_x_rad_s", "gx_rad_s"},
+    [Q_GY] = {"gy", "gyr_y_rad_s", "gy_rad_s"},
+    [Q_GZ] = {"gz", "gyr_z_rad_s", "gz_rad_s"},
+    [Q_AX] = {"ax", "acc_x_m_s2", "ax_m_s2"},
+    [Q_AY] = {"ay", "acc_y_m_s2", "ay_m_s2"},
+    [Q_AZ] = {"az", "acc_z_m_s2", "az_m_s2"},
+    [Q_MX] = {"mx", "mag_x_uT", "mx_uT"},
+    [Q_MY] = {"my", "mag_y_uT", "my_uT"},
+    [Q_MZ] = {"mz", "mag_z_uT", "mz_uT"},
+    [Q_DX] = {"dtheta_x"},
+    [Q_DY] = {"dtheta_y"},
+    [Q_DZ] = {"dtheta_z"},
+    [Q_DT] = {"dt"},
+    [Q_EX] = {"dthx_rad"},
+    [Q_EY] = {"dthy_rad"},
+    [Q_EZ] = {"dthz_rad"},
+    [Q_ET] = {"dt_s"},
 };
 
 typedef struct {
   rs_csv_column cols[Q_COUNT * SPELL_MAX];
   int col[Q_COUNT][SPELL_MAX]; /* index into cols, -1 when unused */
   size_t n;
-  int use[Q_COUNT];            /* the column read for each quantity, -1 absent */
+  int use[Q_COUNT]; /* the column read for each quantity, -1 absent */
 } input_columns;
 
 static void columns_init(input_columns *ic) {
@@ -123,17 +145,18 @@ bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_
   int half = columns_pick(&ic, r);
   if (half >= 0) {
     rs_model_fail(err, err_len, "input: the header has only some of %s,%s,%s: give all three",
-         spelling[half][0], spelling[half + 1][0], spelling[half + 2][0]);
+                  spelling[half][0], spelling[half + 1][0], spelling[half + 2][0]);
     goto out;
   }
   bool own_d = ic.use[Q_DX] >= 0 && ic.use[Q_DT] >= 0;
   bool exp_d = !own_d && ic.use[Q_EX] >= 0 && ic.use[Q_ET] >= 0;
   bool gyro = ic.use[Q_GX] >= 0, acc = ic.use[Q_AX] >= 0, mag = ic.use[Q_MX] >= 0;
   if (ic.use[Q_T] < 0 || !acc || (!gyro && !own_d && !exp_d)) {
-    rs_model_fail(err, err_len, "input: the header (line %lu) needs t [s], ax,ay,az [m/s^2] and gx,gy,gz "
-                       "[rad/s] or dtheta_x,dtheta_y,dtheta_z [rad] with dt [s]; mx,my,mz [uT] "
-                       "are optional",
-         rs_csv_line(r));
+    rs_model_fail(err, err_len,
+                  "input: the header (line %lu) needs t [s], ax,ay,az [m/s^2] and gx,gy,gz "
+                  "[rad/s] or dtheta_x,dtheta_y,dtheta_z [rad] with dt [s]; mx,my,mz [uT] "
+                  "are optional",
+                  rs_csv_line(r));
     goto out;
   }
   out->has_gyro = gyro;
@@ -170,13 +193,15 @@ bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_
       int got = delta_angle(v, &ic, q0, s->dangle, &s->dangle_dt);
       if (got == -1) {
         rs_model_fail(err, err_len, "input line %lu: %s,%s,%s,%s must be all given or all empty",
-             rs_csv_line(r), spelling[q0][0], spelling[q0 + 1][0], spelling[q0 + 2][0],
-             spelling[q0 + 3][0]);
+                      rs_csv_line(r), spelling[q0][0], spelling[q0 + 1][0], spelling[q0 + 2][0],
+                      spelling[q0 + 3][0]);
         goto out;
       }
       if (got == -2) {
-        rs_model_fail(err, err_len, "input line %lu: column %s must be positive (the delta angle's "
-                           "interval in seconds)", rs_csv_line(r), spelling[q0 + 3][0]);
+        rs_model_fail(err, err_len,
+                      "input line %lu: column %s must be positive (the delta angle's "
+                      "interval in seconds)",
+                      rs_csv_line(r), spelling[q0 + 3][0]);
         goto out;
       }
       s->has_dangle = got == 1;
@@ -187,8 +212,8 @@ bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_
       int nan = isnan(v[ic.use[Q_MX]]) + isnan(v[ic.use[Q_MY]]) + isnan(v[ic.use[Q_MZ]]);
       if (nan == 1 || nan == 2) {
         rs_model_fail(err, err_len, "input line %lu: %s,%s,%s must be all given or all empty",
-             rs_csv_line(r), ic.cols[ic.use[Q_MX]].name, ic.cols[ic.use[Q_MY]].name,
-             ic.cols[ic.use[Q_MZ]].name);
+                      rs_csv_line(r), ic.cols[ic.use[Q_MX]].name, ic.cols[ic.use[Q_MY]].name,
+                      ic.cols[ic.use[Q_MZ]].name);
         goto out;
       }
       if (!nan) {
@@ -204,9 +229,10 @@ bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_
       if (!isfinite(s->t))
         rs_model_fail(err, err_len, "input line %lu: t is not a finite number", rs_csv_line(r));
       else
-        rs_model_fail(err, err_len, "input line %lu: time %.6g s does not follow the previous "
-                                    "row's %.6g s (line %lu); the samples must be in time order "
-                                    "without repeated times",
+        rs_model_fail(err, err_len,
+                      "input line %lu: time %.6g s does not follow the previous "
+                      "row's %.6g s (line %lu); the samples must be in time order "
+                      "without repeated times",
                       rs_csv_line(r), s->t, out->s[out->n - 1].t, out->line[out->n - 1]);
       goto out;
     }
@@ -235,10 +261,17 @@ out:
 
 enum { T_T, T_TS, T_QW, T_QX, T_QY, T_QZ, T_OQW, T_OQX, T_OQY, T_OQZ, T_MOV, T_COUNT };
 static const rs_csv_column truth_cols[T_COUNT] = {
-  {"t", 0}, {"t_s", 0},
-  {"qw", RS_CSV_TEXT}, {"qx", RS_CSV_TEXT}, {"qy", RS_CSV_TEXT}, {"qz", RS_CSV_TEXT},
-  {"opt_qw", RS_CSV_TEXT}, {"opt_qx", RS_CSV_TEXT}, {"opt_qy", RS_CSV_TEXT}, {"opt_qz", RS_CSV_TEXT},
-  {"movement", RS_CSV_EMPTY_OK},
+    {"t", 0},
+    {"t_s", 0},
+    {"qw", RS_CSV_TEXT},
+    {"qx", RS_CSV_TEXT},
+    {"qy", RS_CSV_TEXT},
+    {"qz", RS_CSV_TEXT},
+    {"opt_qw", RS_CSV_TEXT},
+    {"opt_qx", RS_CSV_TEXT},
+    {"opt_qy", RS_CSV_TEXT},
+    {"opt_qz", RS_CSV_TEXT},
+    {"movement", RS_CSV_EMPTY_OK},
 };
 
 void rs_model_truth_free(rs_model_truth *tr) {
@@ -274,7 +307,8 @@ bool rs_model_truth_parse(const char *text, size_t len, bool truth_enu, rs_model
            rs_csv_has(r, T_OQZ))
     cq = T_OQW;
   if (ct < 0 || cq < 0) {
-    rs_model_fail(err, err_len, "truth: the header needs t (or t_s) and qw,qx,qy,qz (or opt_qw,...)");
+    rs_model_fail(err, err_len,
+                  "truth: the header needs t (or t_s) and qw,qx,qy,qz (or opt_qw,...)");
     goto out;
   }
   bool mov = rs_csv_has(r, T_MOV);
@@ -297,20 +331,22 @@ bool rs_model_truth_parse(const char *text, size_t len, bool truth_enu, rs_model
     double q[4];
     for (int k = 0; k < 4; k++)
       if (!q_field(rs_csv_text(r, (size_t)(cq + k)), &q[k])) {
-        rs_model_fail(err, err_len, "truth line %lu, column %s: \"%s\" is not a number (nan or empty "
-                           "mark a row without truth)",
-             rs_csv_line(r), truth_cols[cq + k].name, rs_csv_text(r, (size_t)(cq + k)));
+        rs_model_fail(err, err_len,
+                      "truth line %lu, column %s: \"%s\" is not a number (nan or empty "
+                      "mark a row without truth)",
+                      rs_csv_line(r), truth_cols[cq + k].name, rs_csv_text(r, (size_t)(cq + k)));
         goto out;
       }
     if (out->n > 0 && !(v[ct] >= out->t[out->n - 1])) {
-      rs_model_fail(err, err_len, "truth line %lu: time goes back (%.6g after %.6g): sort the file by t",
-           rs_csv_line(r), v[ct], out->t[out->n - 1]);
+      rs_model_fail(err, err_len,
+                    "truth line %lu: time goes back (%.6g after %.6g): sort the file by t",
+                    rs_csv_line(r), v[ct], out->t[out->n - 1]);
       goto out;
     }
     if (rs_q_finite(q)) {
       if (fabs(rs_q_norm(q) - 1.0) > 0.01) {
         rs_model_fail(err, err_len, "truth line %lu: the quaternion's norm is %.4g, not 1",
-             rs_csv_line(r), rs_q_norm(q));
+                      rs_csv_line(r), rs_q_norm(q));
         goto out;
       }
       rs_q_normalize(q);

@@ -39,7 +39,7 @@ typedef struct {
   rs_est_sample *s;
   unsigned long *line; /* input line of each sample set */
   bool has_gyro, has_dangle, has_mag;
-  size_t n_mag;        /* rows with a magnetometer sample */
+  size_t n_mag; /* rows with a magnetometer sample */
 } rs_model_input;
 
 typedef struct {

@@ -33,13 +33,13 @@ typedef struct {
 typedef struct {
   rs_est_kind kind;
   size_t n;
-  double (*q)[4];  /* the estimate after each input sample set (NULL unless kept) */
+  double (*q)[4]; /* the estimate after each input sample set (NULL unless kept) */
   rs_residual_summary vs_measured;
   bool has_truth;
   rs_residual_summary vs_truth;
   unsigned long restarts;
-  double bias[3];  /* rad/s at the end */
-  bool cancelled;  /* the progress function stopped it */
+  double bias[3]; /* rad/s at the end */
+  bool cancelled; /* the progress function stopped it */
 } rs_model_result;
 
 void rs_model_run_opts_default(rs_model_run_opts *o);

@@ -24,21 +24,21 @@
 #include "rs_airframe.h"
 
 typedef struct {
-  double p[3]; /* m, NED position */
-  double v[3]; /* m/s, NED velocity */
-  double q[4]; /* attitude, body -> NED */
-  double w[3]; /* rad/s, body rates */
+  double p[3];                 /* m, NED position */
+  double v[3];                 /* m/s, NED velocity */
+  double q[4];                 /* attitude, body -> NED */
+  double w[3];                 /* rad/s, body rates */
   double rotor[RS_ROTORS_MAX]; /* rad/s, rotor speeds */
 } rs_mc_state;
 
 typedef struct {
   rs_airframe af;
   rs_mc_state x;
-  double t;                        /* s */
-  double throttle[RS_ROTORS_MAX];  /* commands, held over a step */
-  double max_step;                 /* s, integrator step bound */
-  bool ground;                     /* a ground plane at ground_z stops the fall */
-  double ground_z;                 /* m, NED (down positive) */
+  double t;                       /* s */
+  double throttle[RS_ROTORS_MAX]; /* commands, held over a step */
+  double max_step;                /* s, integrator step bound */
+  bool ground;                    /* a ground plane at ground_z stops the fall */
+  double ground_z;                /* m, NED (down positive) */
   bool on_ground;
   /* of the last step's end */
   double specific_force[3]; /* m/s^2, body: what an accelerometer reads */

@@ -71,13 +71,13 @@ bool rs_motion_init_airframe(rs_motion *m, rs_motion_kind kind, unsigned long se
   unsigned long long rng = seed * 0x9E3779B97F4A7C15ull + 1;
   for (int k = 0; k < 3; k++) {
     for (int j = 0; j < 3; j++) {
-      m->amp[k][j] = 0.3 + 1.0 * rs_synth_uniform(&rng);        /* rad/s */
-      m->freq[k][j] = 0.05 + 0.45 * rs_synth_uniform(&rng);     /* Hz */
+      m->amp[k][j] = 0.3 + 1.0 * rs_synth_uniform(&rng);    /* rad/s */
+      m->freq[k][j] = 0.05 + 0.45 * rs_synth_uniform(&rng); /* Hz */
       m->phase[k][j] = 2.0 * RS_PI * rs_synth_uniform(&rng);
     }
     for (int j = 0; j < 2; j++) {
-      m->tamp[k][j] = 0.02 + 0.06 * rs_synth_uniform(&rng);     /* m */
-      m->tfreq[k][j] = 0.3 + 0.9 * rs_synth_uniform(&rng);      /* Hz */
+      m->tamp[k][j] = 0.02 + 0.06 * rs_synth_uniform(&rng); /* m */
+      m->tfreq[k][j] = 0.3 + 0.9 * rs_synth_uniform(&rng);  /* Hz */
       m->tphase[k][j] = 2.0 * RS_PI * rs_synth_uniform(&rng);
     }
   }

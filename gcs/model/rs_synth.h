@@ -21,20 +21,20 @@
 #include "rs_flight.h"
 
 typedef struct {
-  double rate;            /* Hz, IMU sample rate */
-  double mag_rate;        /* Hz, magnetometer rate (<= rate); 0: none */
-  double gyro_noise;      /* rad/s/sqrt(Hz), white noise density */
-  double gyro_bias[3];    /* rad/s, initial bias */
-  double gyro_bias_walk;  /* rad/s/sqrt(s), bias random walk */
-  double acc_noise;       /* m/s^2/sqrt(Hz) */
-  double acc_bias[3];     /* m/s^2 */
-  double mag_noise;       /* µT per sample, standard deviation */
-  double field[3];        /* µT, earth field in NED */
+  double rate;                   /* Hz, IMU sample rate */
+  double mag_rate;               /* Hz, magnetometer rate (<= rate); 0: none */
+  double gyro_noise;             /* rad/s/sqrt(Hz), white noise density */
+  double gyro_bias[3];           /* rad/s, initial bias */
+  double gyro_bias_walk;         /* rad/s/sqrt(s), bias random walk */
+  double acc_noise;              /* m/s^2/sqrt(Hz) */
+  double acc_bias[3];            /* m/s^2 */
+  double mag_noise;              /* µT per sample, standard deviation */
+  double field[3];               /* µT, earth field in NED */
   double disturb_t0, disturb_t1; /* s, window of an added field */
-  double disturb[3];      /* µT, the added field (body frame) */
-  double drop;            /* probability a sample set is lost */
-  double jitter;          /* s, timestamp jitter (uniform +-) */
-  double g;               /* m/s^2 */
+  double disturb[3];             /* µT, the added field (body frame) */
+  double drop;                   /* probability a sample set is lost */
+  double jitter;                 /* s, timestamp jitter (uniform +-) */
+  double g;                      /* m/s^2 */
   unsigned long seed;
 } rs_sensor_params;
 
@@ -47,13 +47,12 @@ typedef struct {
 
 typedef enum { RS_MOTION_FLIGHT, RS_MOTION_TUMBLE, RS_MOTION_STILL } rs_motion_kind;
 
-
 typedef struct {
   rs_motion_kind kind;
   rs_flight flight;
   double t, dt_max;
   double q[4];
-  double phase[3][3], freq[3][3], amp[3][3];   /* tumble rates */
+  double phase[3][3], freq[3][3], amp[3][3];    /* tumble rates */
   double tphase[3][2], tfreq[3][2], tamp[3][2]; /* tumble translation */
   double g;
 } rs_motion;

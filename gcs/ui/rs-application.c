@@ -42,12 +42,13 @@ GSettings *
 rs_settings_new (void)
 {
   GSettingsSchemaSource *def = g_settings_schema_source_get_default ();
-  g_autoptr (GSettingsSchema) schema = def ? g_settings_schema_source_lookup (def, RS_APP_ID, TRUE) : NULL;
+  g_autoptr (GSettingsSchema) schema
+      = def ? g_settings_schema_source_lookup (def, RS_APP_ID, TRUE) : NULL;
 #ifdef RS_SCHEMA_BUILD_DIR
   if (!schema && g_file_test (RS_SCHEMA_BUILD_DIR "/gschemas.compiled", G_FILE_TEST_EXISTS))
     {
       g_autoptr (GSettingsSchemaSource) src
-        = g_settings_schema_source_new_from_directory (RS_SCHEMA_BUILD_DIR, def, FALSE, NULL);
+          = g_settings_schema_source_new_from_directory (RS_SCHEMA_BUILD_DIR, def, FALSE, NULL);
       if (src)
         schema = g_settings_schema_source_lookup (src, RS_APP_ID, FALSE);
     }
@@ -131,15 +132,12 @@ static void
 on_about (GSimpleAction *a, GVariant *p, gpointer app)
 {
   static const char *authors[] = { "The rigscope developers", NULL };
-  gtk_show_about_dialog (gtk_application_get_active_window (GTK_APPLICATION (app)),
-                         "program-name", "rigscope",
-                         "logo-icon-name", RS_APP_ID,
-                         "version", RIGSCOPE_VERSION,
-                         "comments", "Ground station for an Arduino sensor rig: live telemetry, "
-                                     "recording, replay, calibration and model comparison",
-                         "license-type", GTK_LICENSE_GPL_3_0,
-                         "authors", authors,
-                         NULL);
+  gtk_show_about_dialog (gtk_application_get_active_window (GTK_APPLICATION (app)), "program-name",
+                         "rigscope", "logo-icon-name", RS_APP_ID, "version", RIGSCOPE_VERSION,
+                         "comments",
+                         "Ground station for an Arduino sensor rig: live telemetry, "
+                         "recording, replay, calibration and model comparison",
+                         "license-type", GTK_LICENSE_GPL_3_0, "authors", authors, NULL);
 }
 
 static void
@@ -282,10 +280,12 @@ rs_application_handle_local_options (GApplication *app, GVariantDict *opts)
   g_variant_dict_lookup (opts, "db", "^ay", &self->db); /* a file name: bytes */
   g_variant_dict_lookup (opts, "session", "s", &self->session);
   g_variant_dict_lookup (opts, "page", "s", &self->page);
-  if (self->page && !g_strv_contains ((const char *[]) { "live", "replay", "calibrate", "model", "airframe", NULL },
-                                      self->page))
+  if (self->page
+      && !g_strv_contains (
+          (const char *[]){ "live", "replay", "calibrate", "model", "airframe", NULL }, self->page))
     {
-      g_printerr ("rigscope: unknown page '%s': use live, replay, calibrate, model or airframe\n", self->page);
+      g_printerr ("rigscope: unknown page '%s': use live, replay, calibrate, model or airframe\n",
+                  self->page);
       return 2;
     }
   if (self->scenario && !g_strv_contains (sim_scenarios, self->scenario))
@@ -329,17 +329,17 @@ rs_application_init (RsApplication *self)
 {
   static char *scenario_help;
   if (!scenario_help)
-    scenario_help = g_strdup_printf ("The emulated rig's motion (default tumble): %s",
-                                     scenario_names ());
+    scenario_help
+        = g_strdup_printf ("The emulated rig's motion (default tumble): %s", scenario_names ());
   const GOptionEntry options[] = {
-    { "sim", 0, 0, G_OPTION_ARG_NONE, NULL,
-      "Start the emulated rig (rig-sim) and connect to it", NULL },
-    { "scenario", 0, 0, G_OPTION_ARG_STRING, NULL,
-      scenario_help, "NAME" },
+    { "sim", 0, 0, G_OPTION_ARG_NONE, NULL, "Start the emulated rig (rig-sim) and connect to it",
+      NULL },
+    { "scenario", 0, 0, G_OPTION_ARG_STRING, NULL, scenario_help, "NAME" },
     { "port", 'p', 0, G_OPTION_ARG_STRING, NULL, "Connect to this serial port at start", "PATH" },
     { "baud", 'b', 0, G_OPTION_ARG_INT, NULL, "Baud rate (default: the last one, 9600)", "BAUD" },
     { "db", 0, 0, G_OPTION_ARG_FILENAME, NULL,
-      "The recordings library (default: $RIGSCOPE_DB or ~/.local/share/rigscope/rigscope.db)", "FILE" },
+      "The recordings library (default: $RIGSCOPE_DB or ~/.local/share/rigscope/rigscope.db)",
+      "FILE" },
     { "session", 's', 0, G_OPTION_ARG_STRING, NULL,
       "Open this recorded session in the Replay page (an id or 'last')", "ID" },
     { "page", 0, 0, G_OPTION_ARG_STRING, NULL,
@@ -349,16 +349,15 @@ rs_application_init (RsApplication *self)
   };
   g_application_add_main_option_entries (G_APPLICATION (self), options);
   g_application_set_option_context_summary (G_APPLICATION (self),
-      "Ground station for the rigscope sensor rig.\n\n"
-      "  rigscope --sim        the emulated rig, live\n"
-      "  rigscope -p /dev/ttyUSB0\n"
-      "  rigscope --session last --page replay");
+                                            "Ground station for the rigscope sensor rig.\n\n"
+                                            "  rigscope --sim        the emulated rig, live\n"
+                                            "  rigscope -p /dev/ttyUSB0\n"
+                                            "  rigscope --session last --page replay");
 }
 
 RsApplication *
 rs_application_new (void)
 {
-  return g_object_new (RS_TYPE_APPLICATION, "application-id", RS_APP_ID,
-                       "flags", G_APPLICATION_NON_UNIQUE,
-                       "resource-base-path", RESOURCE_BASE, NULL);
+  return g_object_new (RS_TYPE_APPLICATION, "application-id", RS_APP_ID, "flags",
+                       G_APPLICATION_NON_UNIQUE, "resource-base-path", RESOURCE_BASE, NULL);
 }

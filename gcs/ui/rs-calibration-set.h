@@ -35,7 +35,7 @@ typedef struct {
   double declination_deg;      /* then: the World Magnetic Model's there; else 0 */
 } RsCalibrationSet;
 
-void     rs_calibration_set_init (RsCalibrationSet *set);
+void rs_calibration_set_init (RsCalibrationSet *set);
 /* Use c for its kind from now on. FALSE (nothing changed) when its unit is
  * not the live data's (µT, m/s², rad/s; "" unknown is taken as those),
  * with a sentence saying so. */
@@ -44,12 +44,11 @@ gboolean rs_calibration_set_use (RsCalibrationSet *set, const rs_calib *c, gint6
 /* The same from the JSON the store keeps. */
 gboolean rs_calibration_set_use_json (RsCalibrationSet *set, const char *json, gint64 store_id,
                                       const char *origin, GError **error);
-void     rs_calibration_set_clear (RsCalibrationSet *set, rs_calib_kind kind);
-const RsActiveCalibration *rs_calibration_set_get (const RsCalibrationSet *set,
-                                                   rs_calib_kind kind);
+void rs_calibration_set_clear (RsCalibrationSet *set, rs_calib_kind kind);
+const RsActiveCalibration *rs_calibration_set_get (const RsCalibrationSet *set, rs_calib_kind kind);
 /* One line for the user: "Calibrations: magnetometer #3 · accelerometer
  * (wizard) · gyro none" (#: its id in the library). Free it. */
-char    *rs_calibration_set_describe (const RsCalibrationSet *set);
+char *rs_calibration_set_describe (const RsCalibrationSet *set);
 
 /* An RsImuCalibFunc (rs-telemetry-view.h): user_data is the set. FALSE
  * when it has neither an accelerometer nor a gyro calibration. */

@@ -3,8 +3,7 @@
 
 #include "rs-flash.h"
 
-struct _RsFlashDialog
-{
+struct _RsFlashDialog {
   GtkWindow parent_instance;
   GtkWidget *port, *file, *flash_button, *bar, *status;
   char *hex;
@@ -38,8 +37,7 @@ set_status (RsFlashDialog *self, const char *text)
   g_object_notify_by_pspec (G_OBJECT (self), props[PROP_STATUS]);
 }
 
-typedef struct
-{
+typedef struct {
   RsFlashDialog *self; /* a reference */
   RsFlashOptions o;
   char *port, *hex, *answer;
@@ -56,8 +54,7 @@ job_free (gpointer p)
   g_free (j);
 }
 
-typedef struct
-{
+typedef struct {
   RsFlashDialog *self;
   double fraction;
   char *text;
@@ -153,8 +150,11 @@ rs_flash_dialog_start (RsFlashDialog *self)
   j->self = g_object_ref (self);
   j->port = g_strdup (port);
   j->hex = g_strdup (self->hex);
-  j->o = (RsFlashOptions){ .port = j->port, .hex = j->hex, .progress = on_progress,
-                           .user_data = j, .cancellable = self->cancel };
+  j->o = (RsFlashOptions){ .port = j->port,
+                           .hex = j->hex,
+                           .progress = on_progress,
+                           .user_data = j,
+                           .cancellable = self->cancel };
   self->succeeded = FALSE;
   gtk_widget_remove_css_class (self->status, "error");
   set_fraction (self, 0);

@@ -84,10 +84,10 @@ static void
 rs_sim_class_init (RsSimClass *klass)
 {
   G_OBJECT_CLASS (klass)->dispose = rs_sim_dispose;
-  sim_signals[SIM_READY] = g_signal_new ("ready", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST,
-                                         0, NULL, NULL, NULL, G_TYPE_NONE, 0);
-  sim_signals[SIM_EXITED] = g_signal_new ("exited", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST,
-                                          0, NULL, NULL, NULL, G_TYPE_NONE, 1, G_TYPE_STRING);
+  sim_signals[SIM_READY] = g_signal_new ("ready", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0,
+                                         NULL, NULL, NULL, G_TYPE_NONE, 0);
+  sim_signals[SIM_EXITED] = g_signal_new ("exited", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0,
+                                          NULL, NULL, NULL, G_TYPE_NONE, 1, G_TYPE_STRING);
 }
 
 static void
@@ -117,7 +117,8 @@ on_sim_exit (GObject *src, GAsyncResult *res, gpointer data)
   RsSim *self = data;
   g_autofree char *why = NULL;
   if (g_subprocess_get_if_signaled (proc))
-    why = g_strdup_printf ("The emulated rig stopped (signal %d)", g_subprocess_get_term_sig (proc));
+    why = g_strdup_printf ("The emulated rig stopped (signal %d)",
+                           g_subprocess_get_term_sig (proc));
   else
     why = g_strdup_printf ("The emulated rig exited with status %d: run rig-sim in a terminal "
                            "to see why (is firmware.elf built?)",
@@ -150,8 +151,8 @@ rs_sim_start (const char *link, const char *scenario, const char *const *extra, 
   if (fi && g_file_info_get_is_symlink (fi))
     g_file_delete (lf, NULL, NULL);
   g_clear_object (&fi);
-  GSubprocess *proc = g_subprocess_newv ((const char *const *) argv->pdata,
-                                         G_SUBPROCESS_FLAGS_NONE, error);
+  GSubprocess *proc
+      = g_subprocess_newv ((const char *const *) argv->pdata, G_SUBPROCESS_FLAGS_NONE, error);
   if (!proc)
     return NULL;
   RsSim *self = g_object_new (RS_TYPE_SIM, NULL);

@@ -23,10 +23,10 @@ char *rs_find_helper (const char *name, GError **error);
 G_DECLARE_FINAL_TYPE (RsSim, rs_sim, RS, SIM, GObject)
 
 /* Start rig-sim --scenario SCENARIO --link LINK (extra args appended). */
-RsSim      *rs_sim_start (const char *link, const char *scenario, const char *const *extra,
-                          GError **error);
+RsSim *rs_sim_start (const char *link, const char *scenario, const char *const *extra,
+                     GError **error);
 const char *rs_sim_get_link (RsSim *self);
 /* Ask it to stop (SIGTERM) and forget it. */
-void        rs_sim_stop (RsSim *self);
+void rs_sim_stop (RsSim *self);
 
 G_END_DECLS

@@ -11,8 +11,8 @@ struct _RsLiveController {
   GObject parent_instance;
   RsPortMonitor *monitor;
   GtkStringList *labels;
-  GPtrArray *paths;  /* char*, parallel to labels */
-  GPtrArray *extra;  /* char* path, char* label pairs */
+  GPtrArray *paths; /* char*, parallel to labels */
+  GPtrArray *extra; /* char* path, char* label pairs */
   RsLinkSource *link;
   gulong h_samples, h_health, h_state, h_error;
   char *db_path;
@@ -49,14 +49,14 @@ rs_live_controller_class_init (RsLiveControllerClass *klass)
   GType t = G_TYPE_FROM_CLASS (klass);
   signals[SIG_SAMPLES] = g_signal_new ("samples", t, G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
                                        G_TYPE_NONE, 2, G_TYPE_POINTER, G_TYPE_UINT);
-  signals[SIG_HEALTH] = g_signal_new ("health", t, G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
-                                      G_TYPE_NONE, 0);
-  signals[SIG_CHANGED] = g_signal_new ("changed", t, G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
-                                       G_TYPE_NONE, 0);
-  signals[SIG_PORTS_CHANGING] = g_signal_new ("ports-changing", t, G_SIGNAL_RUN_LAST, 0, NULL,
-                                              NULL, NULL, G_TYPE_NONE, 0);
-  signals[SIG_PORTS] = g_signal_new ("ports-changed", t, G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
-                                     G_TYPE_NONE, 0);
+  signals[SIG_HEALTH]
+      = g_signal_new ("health", t, G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL, G_TYPE_NONE, 0);
+  signals[SIG_CHANGED]
+      = g_signal_new ("changed", t, G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL, G_TYPE_NONE, 0);
+  signals[SIG_PORTS_CHANGING]
+      = g_signal_new ("ports-changing", t, G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL, G_TYPE_NONE, 0);
+  signals[SIG_PORTS]
+      = g_signal_new ("ports-changed", t, G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL, G_TYPE_NONE, 0);
 }
 
 static char *
@@ -73,8 +73,7 @@ port_label (const RsPortInfo *p)
   if (k && !(p->description && *p->description))
     g_string_append_printf (s, " — %s", k->chip);
   if (p->usb)
-    g_string_append_printf (s, " (%04x:%04x%s%s)", p->vid, p->pid, k ? ", " : "",
-                            k ? k->hint : "");
+    g_string_append_printf (s, " (%04x:%04x%s%s)", p->vid, p->pid, k ? ", " : "", k ? k->hint : "");
   return g_string_free (s, FALSE);
 }
 
@@ -94,7 +93,8 @@ rs_live_controller_refresh_ports (RsLiveController *self)
   for (guint i = 0; i + 1 < self->extra->len; i += 2)
     {
       const char *path = g_ptr_array_index (self->extra, i);
-      if (!g_file_test (path, G_FILE_TEST_EXISTS) || rs_live_controller_find_port (self, path) != G_MAXUINT)
+      if (!g_file_test (path, G_FILE_TEST_EXISTS)
+          || rs_live_controller_find_port (self, path) != G_MAXUINT)
         continue;
       g_ptr_array_add (self->paths, g_strdup (path));
       g_ptr_array_add (labels, g_strdup (g_ptr_array_index (self->extra, i + 1)));
@@ -105,7 +105,8 @@ rs_live_controller_refresh_ports (RsLiveController *self)
   guint old = g_list_model_get_n_items (G_LIST_MODEL (self->labels));
   gboolean same = old == labels->len;
   for (guint i = 0; same && i < old; i++)
-    same = g_str_equal (gtk_string_list_get_string (self->labels, i), g_ptr_array_index (labels, i));
+    same
+        = g_str_equal (gtk_string_list_get_string (self->labels, i), g_ptr_array_index (labels, i));
   if (same)
     return;
   g_ptr_array_add (labels, NULL);
@@ -175,8 +176,8 @@ rs_live_controller_add_port (RsLiveController *self, const char *path, const cha
   if (i + 1 >= self->extra->len)
     {
       g_ptr_array_add (self->extra, g_strdup (path));
-      g_ptr_array_add (self->extra, label ? g_strdup (label)
-                                          : g_strdup_printf ("%s — pseudo-terminal", path));
+      g_ptr_array_add (self->extra,
+                       label ? g_strdup (label) : g_strdup_printf ("%s — pseudo-terminal", path));
     }
   else if (label)
     {
@@ -315,8 +316,8 @@ rs_live_controller_set_location (RsLiveController *self, const RsLocation *where
 }
 
 gboolean
-rs_live_controller_start_recording (RsLiveController *self, const char *db_path,
-                                    const char *notes, GError **error)
+rs_live_controller_start_recording (RsLiveController *self, const char *db_path, const char *notes,
+                                    GError **error)
 {
   if (!self->link)
     {

@@ -95,11 +95,13 @@ rs_preferences_new (GSettings *settings, GtkWindow *parent)
   gtk_widget_set_margin_bottom (GTK_WIDGET (grid), 18);
 
   static const char *const unit_nicks[] = { "si", "practical", NULL };
-  static const char *const unit_names[] = { "SI (m/s², rad/s, µT, m)", "Practical (g, °/s, µT, cm)", NULL };
+  static const char *const unit_names[]
+      = { "SI (m/s², rad/s, µT, m)", "Practical (g, °/s, µT, cm)", NULL };
   GtkWidget *units = gtk_drop_down_new_from_strings (unit_names);
   g_settings_bind_with_mapping (settings, "units", units, "selected", G_SETTINGS_BIND_DEFAULT,
                                 enum_to_index, index_to_enum, (gpointer) unit_nicks, NULL);
-  row (grid, 0, "Units", units, "Recordings and exports are always SI; this is only what is shown.");
+  row (grid, 0, "Units", units,
+       "Recordings and exports are always SI; this is only what is shown.");
 
   /* the location: true north and the Earth's field from the World
    * Magnetic Model (the core reads it, calib evaluates it) */
@@ -111,7 +113,11 @@ rs_preferences_new (GSettings *settings, GtkWindow *parent)
                                   "Use a location", -1);
   g_settings_bind (settings, "location-set", use, "active", G_SETTINGS_BIND_DEFAULT);
   gtk_box_append (GTK_BOX (place), use);
-  static const struct { const char *key, *tip; double lo, hi, step; int digits; } spins[] = {
+  static const struct {
+    const char *key, *tip;
+    double lo, hi, step;
+    int digits;
+  } spins[] = {
     { "latitude-deg", "Latitude, degrees north (south negative)", -90, 90, 0.01, 4 },
     { "longitude-deg", "Longitude, degrees east (west negative)", -180, 180, 0.01, 4 },
     { "height-m", "Height above the WGS84 ellipsoid, metres", -1000, 100000, 10, 0 },

@@ -3,8 +3,7 @@
 
 #include "rs-radio.h"
 
-struct _RsRadioDialog
-{
+struct _RsRadioDialog {
   GtkWindow parent_instance;
   GtkWidget *port[2], *read_button[2], *write_button[2], *shown[2];
   GtkWidget *set_line, *freq, *air, *power, *uart, *parity;
@@ -32,16 +31,15 @@ set_label (RsRadioDialog *self, GtkWidget *label, guint prop, const char *text)
 
 static const char *const which_name[2] = { "ground radio", "rig radio" };
 static const char *const air_names[] = { "2400", "4800", "9600", "19200", NULL };
-static const char *const uart_names[] = { "1200", "2400", "4800", "9600", "19200", "38400",
-                                          "57600", NULL };
+static const char *const uart_names[]
+    = { "1200", "2400", "4800", "9600", "19200", "38400", "57600", NULL };
 static const char *const parity_names[] = { "none", "even", "odd", NULL };
-static const char *const line_names[] = { "by hand (SET to GND)", "adapter's RTS",
-                                          "adapter's DTR", NULL };
+static const char *const line_names[]
+    = { "by hand (SET to GND)", "adapter's RTS", "adapter's DTR", NULL };
 
 /* ---- the worker ------------------------------------------------------------ */
 
-typedef struct
-{
+typedef struct {
   RsRadioDialog *self; /* a reference */
   int which;
   gboolean write;
@@ -59,8 +57,7 @@ job_free (gpointer p)
   g_free (j);
 }
 
-typedef struct
-{
+typedef struct {
   RsRadioDialog *self;
   char *text;
 } note;
@@ -170,9 +167,8 @@ done (GObject *source, GAsyncResult *res, gpointer data)
   char d[160];
   rs_apc220_describe (&j->got, d, sizeof d);
   gtk_label_set_text (GTK_LABEL (self->shown[j->which]), d);
-  g_autofree char *t = g_strdup_printf (j->write ? "%s written and read back the same: %s"
-                                                 : "%s read: %s",
-                                        which_name[j->which], d);
+  g_autofree char *t = g_strdup_printf (
+      j->write ? "%s written and read back the same: %s" : "%s read: %s", which_name[j->which], d);
   set_label (self, self->status, PROP_STATUS, t);
   if (!j->write && !self->have[1 - j->which])
     form_from (self, &j->got); /* a starting point for the other one */
@@ -206,9 +202,11 @@ start (RsRadioDialog *self, int which, gboolean write)
   if (write)
     {
       j->want.freq_khz = (uint32_t) gtk_spin_button_get_value_as_int (GTK_SPIN_BUTTON (self->freq));
-      j->want.air_bps = rs_apc220_air_bps ((int) gtk_drop_down_get_selected (GTK_DROP_DOWN (self->air)) + 1);
+      j->want.air_bps
+          = rs_apc220_air_bps ((int) gtk_drop_down_get_selected (GTK_DROP_DOWN (self->air)) + 1);
       j->want.power = (uint8_t) gtk_spin_button_get_value_as_int (GTK_SPIN_BUTTON (self->power));
-      j->want.uart_baud = rs_apc220_uart_baud ((int) gtk_drop_down_get_selected (GTK_DROP_DOWN (self->uart)));
+      j->want.uart_baud
+          = rs_apc220_uart_baud ((int) gtk_drop_down_get_selected (GTK_DROP_DOWN (self->uart)));
       j->want.parity = (uint8_t) gtk_drop_down_get_selected (GTK_DROP_DOWN (self->parity));
       char why[160];
       if (rs_apc220_check (&j->want, why, sizeof why))
@@ -232,10 +230,26 @@ start (RsRadioDialog *self, int which, gboolean write)
 
 /* ---- the window -------------------------------------------------------------- */
 
-static void on_read0 (GtkButton *b, gpointer self) { start (self, 0, FALSE); }
-static void on_read1 (GtkButton *b, gpointer self) { start (self, 1, FALSE); }
-static void on_write0 (GtkButton *b, gpointer self) { start (self, 0, TRUE); }
-static void on_write1 (GtkButton *b, gpointer self) { start (self, 1, TRUE); }
+static void
+on_read0 (GtkButton *b, gpointer self)
+{
+  start (self, 0, FALSE);
+}
+static void
+on_read1 (GtkButton *b, gpointer self)
+{
+  start (self, 1, FALSE);
+}
+static void
+on_write0 (GtkButton *b, gpointer self)
+{
+  start (self, 0, TRUE);
+}
+static void
+on_write1 (GtkButton *b, gpointer self)
+{
+  start (self, 1, TRUE);
+}
 
 static GtkWidget *
 label (const char *text, gboolean dim)
@@ -351,8 +365,11 @@ rs_radio_dialog_init (RsRadioDialog *self)
   self->power = gtk_spin_button_new_with_range (0, RS_APC220_POWER_MAX, 1);
   self->uart = gtk_drop_down_new_from_strings (uart_names);
   self->parity = gtk_drop_down_new_from_strings (parity_names);
-  struct { const char *name; GtkWidget *w; } rows[] = {
-    { "Frequency (kHz)", self->freq }, { "Air rate (bps)", self->air },
+  struct {
+    const char *name;
+    GtkWidget *w;
+  } rows[] = {
+    { "Frequency (kHz)", self->freq },    { "Air rate (bps)", self->air },
     { "Power (9 = 20 mW)", self->power }, { "UART (baud)", self->uart },
     { "Parity", self->parity },
   };

@@ -30,9 +30,8 @@ apply (void)
   GtkSettings *gs = gtk_settings_get_default ();
   if (!gs)
     return;
-  g_autofree char *choice = user_settings
-    ? g_settings_get_string (user_settings, "color-scheme")
-    : g_strdup ("default");
+  g_autofree char *choice = user_settings ? g_settings_get_string (user_settings, "color-scheme")
+                                          : g_strdup ("default");
   gboolean dark;
   if (g_strcmp0 (choice, "dark") == 0)
     dark = TRUE;
@@ -61,16 +60,15 @@ portal_value (GVariant *v)
 }
 
 static void
-portal_changed (GDBusProxy *proxy, const char *sender, const char *signal,
-                GVariant *params, gpointer data)
+portal_changed (GDBusProxy *proxy, const char *sender, const char *signal, GVariant *params,
+                gpointer data)
 {
   if (g_strcmp0 (signal, "SettingChanged") != 0)
     return;
   const char *ns, *key;
   g_autoptr (GVariant) value = NULL;
   g_variant_get (params, "(&s&sv)", &ns, &key, &value);
-  if (g_strcmp0 (ns, "org.freedesktop.appearance") == 0
-      && g_strcmp0 (key, "color-scheme") == 0)
+  if (g_strcmp0 (ns, "org.freedesktop.appearance") == 0 && g_strcmp0 (key, "color-scheme") == 0)
     {
       portal_value (value);
       apply ();
@@ -111,9 +109,8 @@ rs_theme_follow_desktop (GSettings *settings)
       g_signal_connect (settings, "changed::color-scheme", G_CALLBACK (apply), NULL);
     }
   GSettingsSchemaSource *src = g_settings_schema_source_get_default ();
-  g_autoptr (GSettingsSchema) schema = src
-    ? g_settings_schema_source_lookup (src, "org.gnome.desktop.interface", TRUE)
-    : NULL;
+  g_autoptr (GSettingsSchema) schema
+      = src ? g_settings_schema_source_lookup (src, "org.gnome.desktop.interface", TRUE) : NULL;
   if (schema && g_settings_schema_has_key (schema, "color-scheme") && !gnome_interface)
     {
       gnome_interface = g_settings_new ("org.gnome.desktop.interface");
@@ -122,10 +119,8 @@ rs_theme_follow_desktop (GSettings *settings)
   /* no session bus (tests, ssh): the portal is skipped quietly */
   if (!portal && g_getenv ("DBUS_SESSION_BUS_ADDRESS"))
     g_dbus_proxy_new_for_bus (G_BUS_TYPE_SESSION,
-                              G_DBUS_PROXY_FLAGS_DO_NOT_AUTO_START_AT_CONSTRUCTION,
-                              NULL, "org.freedesktop.portal.Desktop",
-                              "/org/freedesktop/portal/desktop",
-                              "org.freedesktop.portal.Settings", NULL,
-                              portal_ready, NULL);
+                              G_DBUS_PROXY_FLAGS_DO_NOT_AUTO_START_AT_CONSTRUCTION, NULL,
+                              "org.freedesktop.portal.Desktop", "/org/freedesktop/portal/desktop",
+                              "org.freedesktop.portal.Settings", NULL, portal_ready, NULL);
   apply ();
 }

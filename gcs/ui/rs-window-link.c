@@ -33,9 +33,7 @@ report_link_error (RsWindow *self, const GError *err)
         case RS_SERIAL_ERROR_NOT_FOUND:
           show_error (self, err, "Refresh ports", "win.refresh-ports");
           return;
-        default:
-          show_error (self, err, "Try again", "win.connect");
-          return;
+        default: show_error (self, err, "Try again", "win.connect"); return;
         }
     }
   if (err->domain == RS_LINK_ERROR)
@@ -44,7 +42,8 @@ report_link_error (RsWindow *self, const GError *err)
         {
         case RS_LINK_ERROR_WRONG_BAUD:
         case RS_LINK_ERROR_SILENT:
-          rs_banner_show (self->banner, RS_BANNER_WARNING, err->message, "Reconnect", "win.reconnect");
+          rs_banner_show (self->banner, RS_BANNER_WARNING, err->message, "Reconnect",
+                          "win.reconnect");
           return;
         case RS_LINK_ERROR_PORT_LOST:
           /* the countdown takes over (update_countdown) */
@@ -56,9 +55,11 @@ report_link_error (RsWindow *self, const GError *err)
       g_autofree char *msg = NULL;
       if (err->code == RS_STORE_ERROR_FULL)
         msg = g_strdup_printf ("Disk full: recording stopped, everything recorded until now is "
-                               "kept. Free some space, then press Record again. (%s)", err->message);
+                               "kept. Free some space, then press Record again. (%s)",
+                               err->message);
       else
-        msg = g_strdup_printf ("Recording stopped, the data written so far is kept: %s", err->message);
+        msg = g_strdup_printf ("Recording stopped, the data written so far is kept: %s",
+                               err->message);
       rs_banner_show (self->banner, RS_BANNER_ERROR, msg, NULL, NULL);
       return;
     }
@@ -153,8 +154,8 @@ on_live_changed (RsLiveController *c, RsWindow *self)
   if (st != self->last_state)
     {
       if (st == RS_SOURCE_STATE_LIVE && self->last_state == RS_SOURCE_STATE_RECONNECTING)
-        rs_banner_show (self->banner, RS_BANNER_INFO, "Reconnected: the gap is marked in the session.",
-                        NULL, NULL);
+        rs_banner_show (self->banner, RS_BANNER_INFO,
+                        "Reconnected: the gap is marked in the session.", NULL, NULL);
       if (st == RS_SOURCE_STATE_RECONNECTING && !self->countdown_timer)
         {
           RsLinkHealth h;
@@ -245,8 +246,8 @@ on_ports_changed (RsLiveController *c, RsWindow *self)
     _rs_window_select_port (self, self->want_port);
   gtk_widget_set_tooltip_text (self->port_dropdown,
                                g_list_model_get_n_items (rs_live_controller_get_port_labels (c))
-                                 ? "Serial port (updates when adapters are plugged in)"
-                                 : "No serial port found: plug the radio's USB adapter in");
+                                   ? "Serial port (updates when adapters are plugged in)"
+                                   : "No serial port found: plug the radio's USB adapter in");
 }
 
 static void
@@ -324,7 +325,8 @@ act_connect (GSimpleAction *a, GVariant *p, gpointer data)
     {
       rs_banner_show (self->banner, RS_BANNER_WARNING,
                       "No serial port to connect to: plug the radio's USB adapter in, or start "
-                      "the emulated rig with 'rigscope --sim'.", "Refresh ports", "win.refresh-ports");
+                      "the emulated rig with 'rigscope --sim'.",
+                      "Refresh ports", "win.refresh-ports");
       return;
     }
   g_autofree char *copy = g_strdup (path);
@@ -365,7 +367,8 @@ act_record (GSimpleAction *a, GVariant *p, gpointer data)
           rs_replay_page_refresh (self->replay_page);
         }
     }
-  else if (!rs_live_controller_start_recording (self->live, rs_window_get_library (self), NULL, &err))
+  else if (!rs_live_controller_start_recording (self->live, rs_window_get_library (self), NULL,
+                                                &err))
     report_link_error (self, err);
   else if (!self->record_timer)
     self->record_timer = g_timeout_add_seconds (1, on_record_tick, self);

@@ -19,8 +19,8 @@ struct _RsWindow {
   GtkApplicationWindow parent_instance;
 
   /* template */
-  GtkWidget *header, *port_dropdown, *baud_dropdown, *connect_button, *record_button,
-            *record_label, *switcher, *menu_button, *stack;
+  GtkWidget *header, *port_dropdown, *baud_dropdown, *connect_button, *record_button, *record_label,
+      *switcher, *menu_button, *stack;
   RsHealthIndicator *health;
   RsBanner *banner;
   RsLivePage *live_page;

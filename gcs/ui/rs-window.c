@@ -103,7 +103,8 @@ load_calibrations (RsWindow *self)
   g_autofree char *path = rs_store_resolve_path (rs_window_get_library (self));
   g_autoptr (RsStore) store = NULL;
   if (g_file_test (path, G_FILE_TEST_EXISTS))
-    store = rs_store_open (path, RS_STORE_OPEN_READ_ONLY, NULL); /* the replay page reports a bad library */
+    store = rs_store_open (path, RS_STORE_OPEN_READ_ONLY,
+                           NULL); /* the replay page reports a bad library */
   for (int k = 0; store && k < 3; k++)
     {
       g_autoptr (GError) err = NULL;
@@ -124,9 +125,9 @@ apply_location (RsWindow *self)
 {
   RsLocation loc = { 0 };
   if (g_settings_get_boolean (self->settings, "location-set"))
-    loc = (RsLocation) { TRUE, g_settings_get_double (self->settings, "latitude-deg"),
-                         g_settings_get_double (self->settings, "longitude-deg"),
-                         g_settings_get_double (self->settings, "height-m") };
+    loc = (RsLocation){ TRUE, g_settings_get_double (self->settings, "latitude-deg"),
+                        g_settings_get_double (self->settings, "longitude-deg"),
+                        g_settings_get_double (self->settings, "height-m") };
   rs_wmm_field f;
   g_autoptr (GError) err = NULL;
   rs_geo_location w = { loc.lat_deg, loc.lon_deg, loc.height_m };
@@ -152,7 +153,8 @@ apply_settings (RsWindow *self)
   rs_replay_page_set_practical_units (self->replay_page, practical);
   rs_time_axis_set_span (rs_telemetry_view_get_axis (v),
                          g_settings_get_double (self->settings, "chart-window-s"));
-  rs_telemetry_view_set_history (v, 60 * g_settings_get_double (self->settings, "chart-history-min"));
+  rs_telemetry_view_set_history (v,
+                                 60 * g_settings_get_double (self->settings, "chart-history-min"));
   apply_location (self);
 }
 
@@ -341,10 +343,26 @@ rs_window_open_session (RsWindow *self, const char *spec)
     rs_banner_show (self->banner, RS_BANNER_ERROR, err->message, NULL, NULL);
 }
 
-RsBanner *rs_window_get_banner (RsWindow *self) { return self->banner; }
-RsHealthIndicator *rs_window_get_health (RsWindow *self) { return self->health; }
-RsLiveController *rs_window_get_controller (RsWindow *self) { return self->live; }
-RsLivePage *rs_window_get_live_page (RsWindow *self) { return self->live_page; }
+RsBanner *
+rs_window_get_banner (RsWindow *self)
+{
+  return self->banner;
+}
+RsHealthIndicator *
+rs_window_get_health (RsWindow *self)
+{
+  return self->health;
+}
+RsLiveController *
+rs_window_get_controller (RsWindow *self)
+{
+  return self->live;
+}
+RsLivePage *
+rs_window_get_live_page (RsWindow *self)
+{
+  return self->live_page;
+}
 
 GtkWidget *
 rs_window_get_page (RsWindow *self, const char *name)
@@ -370,7 +388,8 @@ rs_window_print_state (RsWindow *self)
   if (have)
     g_print ("frames: %" G_GUINT64_FORMAT " ok, %" G_GUINT64_FORMAT " lost\n", h.frames_ok,
              h.lost_frames);
-  g_print ("banner: %s\n", rs_banner_is_shown (self->banner) ? rs_banner_get_message (self->banner) : "");
+  g_print ("banner: %s\n",
+           rs_banner_is_shown (self->banner) ? rs_banner_get_message (self->banner) : "");
   g_print ("record: %s\n", rs_window_get_record_text (self));
   g_print ("rig: %s\n", rs_live_page_get_rig_text (self->live_page));
   g_print ("page: %s\n", gtk_stack_get_visible_child_name (GTK_STACK (self->stack)));

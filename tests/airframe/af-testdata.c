@@ -24,7 +24,8 @@
 #include "rs_csv.h"
 
 static int usage(void) {
-  fprintf(stderr, "usage: af-testdata log lesson|rig|duty004 [SEED] | parts | check FITS.json [SEED]\n");
+  fprintf(stderr,
+          "usage: af-testdata log lesson|rig|duty004 [SEED] | parts | check FITS.json [SEED]\n");
   return 2;
 }
 
@@ -56,7 +57,7 @@ static void row_rig(const sim_log *l, size_t i, double *v) {
   v[1] = l->raw[i];
   v[2] = l->omega[i] * 60.0 / (2.0 * M_PI);
   v[3] = l->thrust[i] / (1e-3 * RS_AF_G0) * (0.2 / 0.1); /* scale reads F = T h / b */
-  v[4] = l->torque[i] / (1e-3 * RS_AF_G0 * 0.05);         /* F = M / L */
+  v[4] = l->torque[i] / (1e-3 * RS_AF_G0 * 0.05);        /* F = M / L */
 }
 
 static void row_duty(const sim_log *l, size_t i, double *v) {
@@ -148,9 +149,8 @@ static int cmd_check(const char *path) {
     rs_af_param p;
     double truth, rel; /* allowed relative error */
   } rows[] = {
-    {RS_AF_P_C_R, m.C_R, 0.005},       {RS_AF_P_OMEGA_B, m.omega_b, 0.03},
-    {RS_AF_P_C_T, m.c_T, 0.005},       {RS_AF_P_C_M, m.c_M, 0.01},
-    {RS_AF_P_T_M, m.T_m, 0.03},
+      {RS_AF_P_C_R, m.C_R, 0.005}, {RS_AF_P_OMEGA_B, m.omega_b, 0.03}, {RS_AF_P_C_T, m.c_T, 0.005},
+      {RS_AF_P_C_M, m.c_M, 0.01},  {RS_AF_P_T_M, m.T_m, 0.03},
   };
   int bad = 0;
   printf("| parameter | true | recovered | std. error | error | error / s.e. |\n");

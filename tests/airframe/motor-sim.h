@@ -25,12 +25,12 @@ typedef struct {
   double c_T, c_M;          /* thrust c_T ϖ², torque c_M ϖ² */
   bool thrust_quad;         /* thrust = tq[0] u² + tq[1] u + tq[2] (times (ϖ/ϖ_ss)²) */
   double tq[3];
-  double T_m, delay;        /* s */
+  double T_m, delay; /* s */
   double rate_hz;
   double noise_omega, noise_thrust, noise_torque; /* standard deviations */
-  double clip_omega;        /* > 0: the speed sensor reads at most this */
-  double clip_thrust;       /* > 0: the thrust sensor reads at most this */
-  double sat_omega;         /* > 0: the motor cannot turn faster than this */
+  double clip_omega;                              /* > 0: the speed sensor reads at most this */
+  double clip_thrust;                             /* > 0: the thrust sensor reads at most this */
+  double sat_omega;                               /* > 0: the motor cannot turn faster than this */
   unsigned long long seed;
 } sim_motor;
 

@@ -114,7 +114,8 @@ static void test_written(void) {
     if (!strcmp(rs_airframe_json_keys[k], "rotors"))
       rotors_bit = 1u << k;
   CHECK(rotors_bit && absent == rotors_bit);
-  CHECK(back.mass == m->mass && back.J[0] == m->J[0] && back.J[1] == m->J[1] && back.J[2] == m->J[2]);
+  CHECK(back.mass == m->mass && back.J[0] == m->J[0] && back.J[1] == m->J[1] &&
+        back.J[2] == m->J[2]);
   CHECK(back.frame == m->frame && back.n_rotors == m->n_rotors && back.arm == m->arm);
   CHECK(back.C_R == m->C_R && back.w_b == m->w_b && back.c_T == m->c_T && back.c_M == m->c_M);
   CHECK(back.T_m == m->T_m && back.J_RP == m->J_RP && back.g == m->g);
@@ -189,7 +190,8 @@ static void test_model_flies_it(void) {
   /* 10° doublets: the attitude follows them without running away */
   CHECK(max_tilt > 5.0 * M_PI / 180.0 && max_tilt < 25.0 * M_PI / 180.0);
   if (getenv("RS_TEST_VERBOSE"))
-    fprintf(stderr, "max tilt %.2f deg, altitude error %.3f m\n", max_tilt * 180.0 / M_PI, max_alt_err);
+    fprintf(stderr, "max tilt %.2f deg, altitude error %.3f m\n", max_tilt * 180.0 / M_PI,
+            max_alt_err);
   CHECK(max_alt_err < 2.0);
   CHECK(tr.rotor[0] > 0.5 * rs_airframe_hover_speed(&af.model));
 

@@ -9,10 +9,10 @@
 #include "rs_af_motor.h"
 
 /* |got - want| within k standard errors and within rel of want */
-#define CHECK_RECOVERED(got, se, want, k, rel)                                           \
-  do {                                                                                   \
-    CHECK_NEAR((got), (want), (k) * (se) + 1e-300);                                      \
-    CHECK_NEAR((got), (want), (rel) * fabs(want));                                       \
+#define CHECK_RECOVERED(got, se, want, k, rel)                                                     \
+  do {                                                                                             \
+    CHECK_NEAR((got), (want), (k) * (se) + 1e-300);                                                \
+    CHECK_NEAR((got), (want), (rel)*fabs(want));                                                   \
   } while (0)
 
 static void fit_ok(const rs_af_motor_log *log, rs_af_fit_kind kind, const rs_af_motor_options *o,
@@ -39,11 +39,11 @@ static void test_lesson(void) {
   CHECK_RECOVERED(rs_af_fit_param(&f, "C_R", &se), se, m.C_R, 4, 0.005);
   CHECK(se > 0.0);
   CHECK_RECOVERED(rs_af_fit_param(&f, "omega_b", &se), se, m.omega_b, 4, 0.03);
-  CHECK(f.levels == 8);                        /* 0.2 .. 0.9, revisits merged */
-  CHECK_NEAR(f.low, 0.2, 1e-12);               /* default window: lowest non-zero */
-  CHECK_NEAR(f.high, 0.9, 1e-12);              /* ... to highest */
+  CHECK(f.levels == 8);           /* 0.2 .. 0.9, revisits merged */
+  CHECK_NEAR(f.low, 0.2, 1e-12);  /* default window: lowest non-zero */
+  CHECK_NEAR(f.high, 0.9, 1e-12); /* ... to highest */
   CHECK(f.r2 > 0.999);
-  CHECK_NEAR(f.rms, m.noise_omega, 0.5);       /* residuals are the noise */
+  CHECK_NEAR(f.rms, m.noise_omega, 0.5); /* residuals are the noise */
   CHECK(f.npoints > 1000 && f.x && f.y);
   /* the settling time is honoured: no point from the first 0.5 s of a level */
   for (size_t i = 0; i < f.npoints; i++)

@@ -175,8 +175,8 @@ static void test_parts_refusals(void) {
   expect_parts_error("{\"units\": \"si\", \"frame\": \"x\", \"motor\": {\"mass\": 0.05, "
                      "\"distance\": 0.2, \"height\": 0.03, \"radius\": 0.01, \"diameter\": 1}}",
                      "motor: \"diameter\" is not a known key");
-#define NO_HUB_MASS(extra)                                                                 \
-  "{\"units\": \"g_cm\", \"frame\": \"x\", \"motor\": {\"mass\": 50, \"distance\": 20, "         \
+#define NO_HUB_MASS(extra)                                                                         \
+  "{\"units\": \"g_cm\", \"frame\": \"x\", \"motor\": {\"mass\": 50, \"distance\": 20, "           \
   "\"height\": 3, \"radius\": 1}, \"hub\": {\"radius\": 6, \"height\": 4}" extra "}"
   expect_parts_error(NO_HUB_MASS(""), "give hub.mass, or total_mass");
   expect_parts_error(NO_HUB_MASS(", \"total_mass\": 150"), "total_mass 150 g is not more than");

@@ -38,7 +38,7 @@ static void test_columns_and_units(void) {
   rs_af_csv_options o;
   rs_af_csv_options_init(&o);
   o.thrust_b = 0.10;
-  o.thrust_h = 0.20; /* T = F b / h */
+  o.thrust_h = 0.20;   /* T = F b / h */
   o.torque_arm = 0.05; /* M = F L */
   CHECK(parse(csv, &o, &d, &err) == RS_AF_OK);
   CHECK(d.throttle_unit == RS_AF_THROTTLE_US);
@@ -98,8 +98,8 @@ static void test_csv_to_fit(void) {
   const char *names[] = {"t", "throttle", "rpm", "thrust_g", "torque"};
   rs_csv_write_header(&w, names, 5);
   for (size_t i = 0; i < l.n; i++) {
-    double row[5] = {l.t[i], l.raw[i], l.omega[i] * 60.0 / (2.0 * M_PI),
-                     l.thrust[i] / 9.80665e-3, l.torque[i]};
+    double row[5] = {l.t[i], l.raw[i], l.omega[i] * 60.0 / (2.0 * M_PI), l.thrust[i] / 9.80665e-3,
+                     l.torque[i]};
     rs_csv_write_row(&w, row, 5);
   }
   rs_af_motor_data d;

@@ -13,8 +13,8 @@ static rs_af_error expect_fail(const rs_af_motor_log *log, rs_af_fit_kind kind,
   rs_af_error err;
   rs_af_status st = rs_af_motor_fit(log, kind, o, &f, &err);
   if (st != want)
-    fprintf(stderr, "%s: status %d, wanted %d: %s\n", rs_af_fit_kind_name(kind), (int)st,
-            (int)want, st ? err.message : "(fit accepted)");
+    fprintf(stderr, "%s: status %d, wanted %d: %s\n", rs_af_fit_kind_name(kind), (int)st, (int)want,
+            st ? err.message : "(fit accepted)");
   CHECK(st == want);
   CHECK(err.status == want);
   if (getenv("RS_TEST_VERBOSE"))

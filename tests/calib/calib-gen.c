@@ -14,8 +14,8 @@
 #include "mag-sim.h"
 
 static void row(double t, const double m[3], const double f[3], const double w[3]) {
-  printf("%.4f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.6f,%.6f,%.6f", t, m[0], m[1], m[2], f[0], f[1],
-         f[2], w[0], w[1], w[2]);
+  printf("%.4f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.6f,%.6f,%.6f", t, m[0], m[1], m[2], f[0], f[1], f[2],
+         w[0], w[1], w[2]);
 }
 
 int main(int argc, char **argv) {

@@ -28,8 +28,8 @@
 
 typedef struct {
   double field_uT, incl_deg;
-  double A[3][3];   /* soft iron, symmetric */
-  double b[3];      /* hard iron */
+  double A[3][3]; /* soft iron, symmetric */
+  double b[3];    /* hard iron */
   double mag_noise, acc_noise;
   int quantise;
 } sim_world;

@@ -27,10 +27,10 @@ typedef struct {
 
 /* heading error of a calibration over the static poses */
 static score judge(const sim_world *w, test_rng *r, const rs_calib *cal) {
-  static const int tilts[][2] = {{0, 0},    {20, 0},   {-20, 0},  {0, 20},  {0, -20},
-                                 {40, 0},   {-40, 0},  {0, 40},   {0, -40}, {30, 30},
+  static const int tilts[][2] = {{0, 0},    {20, 0},   {-20, 0},   {0, 20},  {0, -20},
+                                 {40, 0},   {-40, 0},  {0, 40},    {0, -40}, {30, 30},
                                  {-30, 30}, {30, -30}, {-30, -30}, {40, 40}, {-40, -40},
-                                 {60, 0},   {-60, 0},  {0, 60},   {0, -60}, {45, -35}};
+                                 {60, 0},   {-60, 0},  {0, 60},    {0, -60}, {45, -35}};
   const size_t nt = sizeof tilts / sizeof *tilts;
   double s2 = 0, s2one = 0, worst = 0;
   size_t n = 0;
@@ -82,8 +82,7 @@ int main(void) {
   };
   test_rng r = {2024};
   bool ok = true;
-  printf("heading RMS error [deg] on static poses (tilt <= 60 deg, %d-reading average)\n",
-         WINDOW);
+  printf("heading RMS error [deg] on static poses (tilt <= 60 deg, %d-reading average)\n", WINDOW);
   printf("%-40s %10s %10s %10s %12s %10s\n", "distortion", "ellipsoid", "max", "1 reading",
          "min/max", "max");
   for (size_t k = 0; k < sizeof cases / sizeof *cases; k++) {
@@ -115,8 +114,8 @@ int main(void) {
     o.method = RS_MAG_MINMAX;
     rs_mag_collector_calibrate(c, &o, &mm, NULL);
     score se = judge(&w, &r, &ell), sm = judge(&w, &r, &mm);
-    printf("%-40s %10.3f %10.3f %10.3f %12.3f %10.3f\n", s->name, se.rms, se.max,
-           se.single_rms, sm.rms, sm.max);
+    printf("%-40s %10.3f %10.3f %10.3f %12.3f %10.3f\n", s->name, se.rms, se.max, se.single_rms,
+           sm.rms, sm.max);
     ok &= se.rms <= 0.3;
     CHECK(se.rms < sm.rms);
     rs_mag_collector_free(c);

@@ -115,9 +115,8 @@ static void misaligned(void) {
   double left = rs_v3_norm(pv) * 180 / M_PI;
   printf("misalignment %.2f, %.2f, %.2f deg (%.2f deg): found %.2f, %.2f, %.2f deg, %.3f deg left; "
          "field direction error %.3f deg without alignment, %.3f deg with (worst %.3f)\n",
-         q0_deg[0], q0_deg[1], q0_deg[2], rs_v3_norm(rv) * 180 / M_PI,
-         -found[0] * 180 / M_PI, -found[1] * 180 / M_PI, -found[2] * 180 / M_PI, left, unaligned,
-         mean, worst);
+         q0_deg[0], q0_deg[1], q0_deg[2], rs_v3_norm(rv) * 180 / M_PI, -found[0] * 180 / M_PI,
+         -found[1] * 180 / M_PI, -found[2] * 180 / M_PI, left, unaligned, mean, worst);
   CHECK(left <= 0.2);
   CHECK(mean < 0.35 && unaligned > 4 * mean); /* the rest is the sensor noise */
   printf("dip spread %.3f deg before, %.3f deg after (%.2f..%.2f -> %.2f..%.2f); inclination "
@@ -210,8 +209,7 @@ static void refusals(void) {
     m[i][1] = t;
   }
   rs_mag_align_fit((const double(*)[3])m, (const double(*)[3])f, N, NULL, NULL, &a);
-  CHECK(a.status == RS_ALIGN_TOO_LARGE || a.status == RS_ALIGN_UNDETERMINED ||
-        a.angle_deg > 10);
+  CHECK(a.status == RS_ALIGN_TOO_LARGE || a.status == RS_ALIGN_UNDETERMINED || a.angle_deg > 10);
   CHECK_NEAR(a.rotation[1][1], 1, 0);
   /* the rotation helpers invert each other */
   double v[3] = {0.01, -0.02, 0.03}, Rv[3][3], back[3];

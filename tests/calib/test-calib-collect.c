@@ -59,7 +59,7 @@ int main(void) {
   CHECK(sum == n && n == 5000); /* capacity reached */
   CHECK(rs_mag_collector_offered(c) == 6200);
   /* no two kept readings are closer than the separation */
-  const double (*s)[3] = rs_mag_collector_samples(c);
+  const double(*s)[3] = rs_mag_collector_samples(c);
   for (size_t i = 0; i < n; i += 7)
     for (size_t j = i + 1; j < n; j++) {
       double d0 = s[i][0] - s[j][0], d1 = s[i][1] - s[j][1], d2 = s[i][2] - s[j][2];
@@ -119,7 +119,7 @@ int main(void) {
     sim_read(&w, &r, R, m, f);
     rs_mag_collector_add(c, m, f);
   }
-  const double (*k)[3] = rs_mag_collector_samples(c);
+  const double(*k)[3] = rs_mag_collector_samples(c);
   size_t kept = rs_mag_collector_count(c);
   CHECK(kept + rs_mag_collector_duplicates(c) == 2000 && kept > 1900);
   CHECK(rs_mag_collector_add(c, k[0], NULL) == RS_MAG_DUPLICATE);

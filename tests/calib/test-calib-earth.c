@@ -139,7 +139,7 @@ static void tilt_while_accelerating(void) {
   double I = deg2rad(64), mn[3] = {48 * cos(I), 0, 48 * sin(I)}, mb[3];
   sim_transpose_mul(R, mn, mb);
   double f_still[3] = {0, 0, -SIM_G}, f_acc[3] = {2.5, 0, -SIM_G}; /* 0.25 g forward */
-  double q[4] = {cos(deg2rad(15)), 0, 0, sin(deg2rad(15))}; /* the estimate: level, 30° */
+  double q[4] = {cos(deg2rad(15)), 0, 0, sin(deg2rad(15))};        /* the estimate: level, 30° */
   double fe[3], tilt[3];
   rs_heading_force_of_attitude(q, SIM_G, fe);
   for (int k = 0; k < 3; k++)

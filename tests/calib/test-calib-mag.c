@@ -209,7 +209,9 @@ static void test_gates(void) {
   for (size_t i = 0; i < 15; i++)
     glitch[i * 97][i % 3] = -409.6; /* an HMC5883L overflow reading */
   rs_mag_calibrate(C(glitch), 1500, NULL, &o, &c, &q);
-  if (!(q.accepted && q.outliers == 15)) fprintf(stderr, "acc %d outliers %zu failed 0x%x res %g %s\n", q.accepted, q.outliers, q.failed, q.residual_rms_pct, c.reasons.n ? c.reasons.text[0] : "");
+  if (!(q.accepted && q.outliers == 15))
+    fprintf(stderr, "acc %d outliers %zu failed 0x%x res %g %s\n", q.accepted, q.outliers, q.failed,
+            q.residual_rms_pct, c.reasons.n ? c.reasons.text[0] : "");
   CHECK(q.accepted && q.outliers == 15 && c.outliers == 15 && q.used == 1485);
   CHECK_HAS(c.notes.text[0], "15 of 1500 readings did not fit");
   /* too many glitches block it */

@@ -136,8 +136,8 @@ static void alignment(const char *dir, const vec3 *m, const double *tm, size_t n
   vec3 *a, *g, *b, *gb, *u, *gu;
   size_t na = load(dir, "full-sphere_mpu6050.csv", "acc_x_g", "acc_y_g", "acc_z_g", &ta, &a);
   load(dir, "full-sphere_mpu6050.csv", "gyr_x_dps", "gyr_y_dps", "gyr_z_dps", &ta, &g);
-  size_t nb = load(dir, "roll-and-tilt-at-45-90_mpu6050.csv", "acc_x_g", "acc_y_g", "acc_z_g",
-                   &tb, &b);
+  size_t nb =
+      load(dir, "roll-and-tilt-at-45-90_mpu6050.csv", "acc_x_g", "acc_y_g", "acc_z_g", &tb, &b);
   load(dir, "roll-and-tilt-at-45-90_mpu6050.csv", "gyr_x_dps", "gyr_y_dps", "gyr_z_dps", &tb, &gb);
   size_t nu = load(dir, "unmoved-with-x-pointing-forward_mpu6050.csv", "gyr_x_dps", "gyr_y_dps",
                    "gyr_z_dps", &tu, &gu);
@@ -167,7 +167,8 @@ static void alignment(const char *dir, const vec3 *m, const double *tm, size_t n
     acal.matrix[k][k] = ss[k];
   }
   printf("accelerometer from %zu readings at rest: offset %.4f %.4f %.4f g, scale %.4f %.4f "
-         "%.4f\n", nr, so[0], so[1], so[2], ss[0], ss[1], ss[2]);
+         "%.4f\n",
+         nr, so[0], so[1], so[2], ss[0], ss[1], ss[2]);
 
   /* the magnetometer readings at rest, each with the accelerometer then
    * (interpolated), raw and calibrated; NAN where the rig moved */
@@ -208,8 +209,21 @@ static void alignment(const char *dir, const vec3 *m, const double *tm, size_t n
   CHECK(r2->status == RS_ALIGN_OK && r2->angle_deg < 5);
   CHECK(r2->after.std_deg < r2->before.std_deg && r2->after.std_deg < 1.0);
   CHECK(still > 300 && r2->used > still / 2);
-  free(ta); free(tb); free(tu); free(a); free(g); free(b); free(gb); free(u); free(gu);
-  free(sa); free(sb); free(rest); free(am); free(raw); free(cal);
+  free(ta);
+  free(tb);
+  free(tu);
+  free(a);
+  free(g);
+  free(b);
+  free(gb);
+  free(u);
+  free(gu);
+  free(sa);
+  free(sb);
+  free(rest);
+  free(am);
+  free(raw);
+  free(cal);
 }
 
 int main(int argc, char **argv) {
@@ -225,8 +239,8 @@ int main(int argc, char **argv) {
 
   double *tm, *ta;
   vec3 *m, *a;
-  size_t nm = load(dir, "full-sphere_hmc5883l.csv", "mag_x_gauss", "mag_y_gauss",
-                   "mag_z_gauss", &tm, &m);
+  size_t nm =
+      load(dir, "full-sphere_hmc5883l.csv", "mag_x_gauss", "mag_y_gauss", "mag_z_gauss", &tm, &m);
   size_t na = load(dir, "full-sphere_mpu6050.csv", "acc_x_g", "acc_y_g", "acc_z_g", &ta, &a);
   negate(a, na);
   CHECK(nm == 8190);
@@ -249,8 +263,7 @@ int main(int argc, char **argv) {
          nm, q.residual_rms_pct, qs.residual_rms_pct, qm.residual_rms_pct);
   printf("  field %.2f uT, coverage %.0f %%, wobble %.3f %%, axis ratio %.3f, condition %.3g, "
          "outliers %zu\n",
-         q.field_strength_uT, q.coverage_pct, q.wobble_pct, q.axis_ratio, q.condition,
-         q.outliers);
+         q.field_strength_uT, q.coverage_pct, q.wobble_pct, q.axis_ratio, q.condition, q.outliers);
   printf("  inclination %.2f deg (spread %.2f deg)\n", q.inclination_deg, q.inclination_std_deg);
   CHECK(accepted);
   CHECK(q.residual_rms_pct <= 0.6);
@@ -317,9 +330,21 @@ int main(int argc, char **argv) {
   double north = fmod(ref + mean + 540, 360) - 180;
   CHECK(fabs(north) < 10);
 
-  free(tm); free(ta); free(m); free(a); free(am);
-  free(t2); free(t2a); free(m2); free(a2); free(a2m);
-  free(t3); free(t3a); free(m3); free(a3); free(a3m);
+  free(tm);
+  free(ta);
+  free(m);
+  free(a);
+  free(am);
+  free(t2);
+  free(t2a);
+  free(m2);
+  free(a2);
+  free(a2m);
+  free(t3);
+  free(t3a);
+  free(m3);
+  free(a3);
+  free(a3m);
   printf("real recordings: all checks passed\n");
   return 0;
 }

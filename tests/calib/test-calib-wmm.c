@@ -3,8 +3,9 @@
  * The World Magnetic Model's evaluation (calib/rs_wmm.h) against every row
  * of the reference values (tests/calib/data, from the team's shared data):
  * X, Y, Z, H, F within 0.05 nT and D, I within 0.005°: half the rounding
- * step of the values (0.1 nT, 0.01°), i.e. the same numbers once rounded. Also: the coefficient file's parser refuses broken files with the
- * line, the validity flags, decimal years, and location text.
+ * step of the values (0.1 nT, 0.01°), i.e. the same numbers once rounded. Also: the coefficient
+ * file's parser refuses broken files with the line, the validity flags, decimal years, and location
+ * text.
  *
  * Arguments: the coefficient file (the project's calib/data/WMM2025.COF) and
  * the reference CSV (the project's copy): nothing here needs ../shared.
@@ -70,9 +71,8 @@ static void reference_values(const rs_wmm_model *m, const char *csv_path) {
     double dd = fabs(f.declination_deg - rs_csv_at(&t, i, 10));
     worst_deg = fmax(worst_deg, fmax(di, dd));
     if (!(di <= 0.00501) || !(dd <= 0.00501)) {
-      fprintf(stderr, "line %lu: I = %.4f (reference %.2f), D = %.4f (reference %.2f)\n",
-              t.line[i], f.inclination_deg, rs_csv_at(&t, i, 9), f.declination_deg,
-              rs_csv_at(&t, i, 10));
+      fprintf(stderr, "line %lu: I = %.4f (reference %.2f), D = %.4f (reference %.2f)\n", t.line[i],
+              f.inclination_deg, rs_csv_at(&t, i, 9), f.declination_deg, rs_csv_at(&t, i, 10));
       exit(1);
     }
     /* every reference date is inside 2025.0 .. 2030.0 */

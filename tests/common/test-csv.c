@@ -52,8 +52,8 @@ static void test_errors(void) {
   CHECK_HAS(e.message, "line 3, column 'my'");
   CHECK_HAS(e.message, "'abc' is not a number");
 
-  const char *bad[] = {"nan", "NaN", "inf", "-Infinity", "0x10", "1.2.3", "1e", "--1", "1 2",
-                       ".", "e5", "1,5x"};
+  const char *bad[] = {"nan", "NaN", "inf", "-Infinity", "0x10", "1.2.3",
+                       "1e",  "--1", "1 2", ".",         "e5",   "1,5x"};
   for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
     char text[128];
     snprintf(text, sizeof text, "mx,my,mz\r\n1,2,3\r\n%s,2,3\r\n", bad[i]);
@@ -94,8 +94,10 @@ static void test_errors(void) {
 static void test_quotes_bom_text(void) {
   const char *text = "\xEF\xBB\xBF\"mx\",my,\"m z\",label\r\n"
                      "\"1\", 2 ,3,\"hello, \"\"world\"\"\"\r\n";
-  const rs_csv_column cols[] = {{"mx", RS_CSV_REQUIRED}, {"my", RS_CSV_REQUIRED},
-                                {"m z", RS_CSV_REQUIRED}, {"label", RS_CSV_TEXT}};
+  const rs_csv_column cols[] = {{"mx", RS_CSV_REQUIRED},
+                                {"my", RS_CSV_REQUIRED},
+                                {"m z", RS_CSV_REQUIRED},
+                                {"label", RS_CSV_TEXT}};
   rs_csv_error e;
   rs_csv_reader *r = rs_csv_open_text(text, strlen(text), cols, 4, &e);
   CHECK(r);
@@ -141,8 +143,8 @@ static size_t gen_read(void *ctx, char *buf, size_t cap) {
       if (g->row > g->n)
         break;
       int k = g->row == 0 ? snprintf(g->pending, sizeof g->pending, "t,mx,my,mz\n")
-                          : snprintf(g->pending, sizeof g->pending, "%lu,%lu.5,-%lu,1e-3\n",
-                                     g->row, g->row, g->row);
+                          : snprintf(g->pending, sizeof g->pending, "%lu,%lu.5,-%lu,1e-3\n", g->row,
+                                     g->row, g->row);
       g->plen = (size_t)k;
       g->ppos = 0;
       g->row++;
@@ -203,7 +205,8 @@ static void test_writer_roundtrip(void) {
                                "0.1,360,0.333333333\n"
                                "-0,,1e-20\n");
   /* what the writer wrote, the reader reads back */
-  const rs_csv_column cols[] = {{"t", RS_CSV_REQUIRED}, {"heading_deg", RS_CSV_EMPTY_OK},
+  const rs_csv_column cols[] = {{"t", RS_CSV_REQUIRED},
+                                {"heading_deg", RS_CSV_EMPTY_OK},
                                 {"note, with comma", RS_CSV_REQUIRED}};
   rs_csv_table t;
   rs_csv_error e;

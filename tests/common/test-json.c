@@ -117,7 +117,10 @@ static void test_roundtrip(void) {
   rs_json_begin_array(&w);
   double v[2000];
   for (int i = 0; i < 2000; i++) {
-    union { unsigned long long u; double d; } x;
+    union {
+      unsigned long long u;
+      double d;
+    } x;
     do
       x.u = test_next(&rng);
     while (!isfinite(x.d));

@@ -38,8 +38,8 @@ static void on_frame(void *data, const rs_frame_event *f) { rs_recorder_push_fra
 static double import(const char *cap, const char *db, guint64 *frames, gint64 *session) {
   double t0 = now_s();
   g_autoptr(GError) error = NULL;
-  RsRecorder *rec = rs_recorder_new_sync(db, &(RsSessionParams){.origin = "import", .port = "bench"},
-                                         &error);
+  RsRecorder *rec =
+      rs_recorder_new_sync(db, &(RsSessionParams){.origin = "import", .port = "bench"}, &error);
   g_assert_no_error(error);
   *session = rs_recorder_get_session(rec);
   rs_ingest in;
@@ -81,9 +81,10 @@ static double bare_loop(const char *db, guint64 rows) {
   double t0 = now_s();
   sqlite3 *h = NULL;
   g_assert_cmpint(sqlite3_open(db, &h), ==, SQLITE_OK);
-  sqlite3_exec(h, "PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;"
-                  "CREATE TABLE t (a INTEGER, b INTEGER, c INTEGER, d INTEGER, e INTEGER,"
-                  " f INTEGER, g INTEGER, h INTEGER) STRICT",
+  sqlite3_exec(h,
+               "PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;"
+               "CREATE TABLE t (a INTEGER, b INTEGER, c INTEGER, d INTEGER, e INTEGER,"
+               " f INTEGER, g INTEGER, h INTEGER) STRICT",
                NULL, NULL, NULL);
   sqlite3_stmt *st = NULL;
   sqlite3_prepare_v2(h, "INSERT INTO t VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)", -1, &st, NULL);
@@ -111,11 +112,12 @@ static double bare_loop_shaped(const char *db, guint64 rows) {
   double t0 = now_s();
   sqlite3 *h = NULL;
   g_assert_cmpint(sqlite3_open(db, &h), ==, SQLITE_OK);
-  sqlite3_exec(h, "PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;"
-                  "CREATE TABLE t (s INTEGER NOT NULL, t INTEGER NOT NULL, id INTEGER NOT NULL,"
-                  " a INTEGER NOT NULL, b INTEGER NOT NULL, c INTEGER NOT NULL, d INTEGER NOT NULL,"
-                  " e INTEGER NOT NULL, f INTEGER NOT NULL, g INTEGER NOT NULL, h INTEGER NOT NULL,"
-                  " data BLOB NOT NULL, PRIMARY KEY (s, t, id)) STRICT, WITHOUT ROWID",
+  sqlite3_exec(h,
+               "PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;"
+               "CREATE TABLE t (s INTEGER NOT NULL, t INTEGER NOT NULL, id INTEGER NOT NULL,"
+               " a INTEGER NOT NULL, b INTEGER NOT NULL, c INTEGER NOT NULL, d INTEGER NOT NULL,"
+               " e INTEGER NOT NULL, f INTEGER NOT NULL, g INTEGER NOT NULL, h INTEGER NOT NULL,"
+               " data BLOB NOT NULL, PRIMARY KEY (s, t, id)) STRICT, WITHOUT ROWID",
                NULL, NULL, NULL);
   sqlite3_stmt *st = NULL;
   sqlite3_prepare_v2(h, "INSERT INTO t VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)",
@@ -145,9 +147,9 @@ static double bare_loop_shaped(const char *db, guint64 rows) {
 }
 
 static gint64 rows_written(const char *db) {
-  static const char *const tables[] = {"imu_frame", "mag_frame", "range_frame",
-                                       "status_frame", "text_frame", "other_frame", "event",
-                                       "raw_chunk", "counters", NULL};
+  static const char *const tables[] = {"imu_frame",  "mag_frame",   "range_frame", "status_frame",
+                                       "text_frame", "other_frame", "event",       "raw_chunk",
+                                       "counters",   NULL};
   sqlite3 *h = NULL;
   sqlite3_open(db, &h);
   gint64 total = 0;
@@ -238,9 +240,9 @@ int main(int argc, char **argv) {
   printf("bare insert loop:  %8.0f frames/s  (one 8-integer row per frame, %.3f s)\n", fb1, tb1);
   printf("bare insert loop:  %8.0f frames/s  (as many rows as the import, %.3f s)\n", fb2, tb2);
   printf("bare insert loop:  %8.0f frames/s  (rows shaped like ours: WITHOUT ROWID key, 8 integers,"
-         " a 60-byte blob, %.3f s)\n", fb3, tb3);
-  printf("  of which decoding: %.3f s (%.0f %%: proto's decoder)\n",
-         td, 100 * td / ti);
+         " a 60-byte blob, %.3f s)\n",
+         fb3, tb3);
+  printf("  of which decoding: %.3f s (%.0f %%: proto's decoder)\n", td, 100 * td / ti);
   printf("  storing alone:     %8.0f frames/s, %.2f of the per-frame loop\n", frames / (ti - td),
          (frames / (ti - td)) / fb1);
   printf("import / bare:     %.2f of the per-frame loop, %.2f of the same-rows loop, %.2f of the "
@@ -270,8 +272,8 @@ int main(int argc, char **argv) {
     rs_source_seek(RS_SOURCE(r), t, NULL);
     rs_source_step(RS_SOURCE(r), 1);
     /* and a chart's window of 10 s around it */
-    g_autoptr(GArray) a = rs_store_read_samples_array(store, session, t - 5, t + 5,
-                                                      RS_KINDS_SENSORS, NULL);
+    g_autoptr(GArray) a =
+        rs_store_read_samples_array(store, session, t - 5, t + 5, RS_KINDS_SENSORS, NULL);
     double ms = (wall_s() - ts) * 1e3;
     worst = MAX(worst, ms);
     sum += ms;

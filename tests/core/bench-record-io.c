@@ -62,12 +62,12 @@ int main(int argc, char **argv) {
     g_autoptr(RsStore) s = rs_store_open(db, RS_STORE_OPEN_DEFAULT, &error);
     g_assert_no_error(error);
   }
-  const char *sim_argv[] = {sim, "--scenario", "tumble", "--link", link, "--duration", until,
-                            "--quiet", NULL};
+  const char *sim_argv[] = {sim,          "--scenario", "tumble",  "--link", link,
+                            "--duration", until,        "--quiet", NULL};
   const char *fake_argv[] = {fake, "--link", link, "--duration", until, NULL};
   gboolean with_sim = sim && *sim;
-  g_autoptr(GSubprocess) rig = g_subprocess_newv(with_sim ? sim_argv : fake_argv,
-                                                 G_SUBPROCESS_FLAGS_NONE, &error);
+  g_autoptr(GSubprocess) rig =
+      g_subprocess_newv(with_sim ? sim_argv : fake_argv, G_SUBPROCESS_FLAGS_NONE, &error);
   g_assert_no_error(error);
   for (int i = 0; i < 500 && !g_file_test(link, G_FILE_TEST_EXISTS); i++)
     g_usleep(10000);
@@ -100,8 +100,8 @@ int main(int argc, char **argv) {
   printf("  written (wchar):       %9.0f bytes = %5.1f per byte received (goal <= 30), "
          "%.1f MB per hour\n",
          wchar, wchar / MAX(got, 1), wchar / seconds * 3600 / 1e6);
-  printf("  written (write_bytes): %9.0f bytes = %5.1f per byte received, %.1f MB per hour\n",
-         disk, disk / MAX(got, 1), disk / seconds * 3600 / 1e6);
+  printf("  written (write_bytes): %9.0f bytes = %5.1f per byte received, %.1f MB per hour\n", disk,
+         disk / MAX(got, 1), disk / seconds * 3600 / 1e6);
   g_autofree char *cmd = g_strdup_printf("rm -rf '%s'", dir);
   if (system(cmd) != 0)
     g_warning("could not remove %s", dir);

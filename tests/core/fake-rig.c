@@ -222,7 +222,9 @@ int main(int argc, char **argv) {
   signal(SIGPIPE, SIG_IGN);
   FILE *cap = capture ? fopen(capture, "wb") : NULL;
 
-  port p = {.link = link, .master = -1, .plug_log = g_string_new(""),
+  port p = {.link = link,
+            .master = -1,
+            .plug_log = g_string_new(""),
             .ends = g_array_new(FALSE, FALSE, sizeof(frame_end))};
   if (!plug(&p))
     return 1;
@@ -402,14 +404,14 @@ int main(int argc, char **argv) {
     GString *seqs = g_string_new("");
     for (guint i = 0; i < delivered->len; i++)
       g_string_append_printf(seqs, "%s%u", i ? "," : "", g_array_index(delivered, guint, i));
-    g_autofree char *json = g_strdup_printf(
-        "{\"sent\": %" G_GUINT64_FORMAT ", \"dropped\": %" G_GUINT64_FORMAT
-        ", \"unplugged_lost\": %" G_GUINT64_FORMAT ", \"delivered\": %u"
-        ", \"unread_at_end\": %u"
-        ", \"pings_answered\": %" G_GUINT64_FORMAT ", \"bytes\": %" G_GUINT64_FORMAT
-        ", \"plugs_us\": [%s], \"delivered_seq\": [%s]}\n",
-        sent, dropped, unplugged_lost, delivered->len, tail_lost, pings, sent_bytes,
-        p.plug_log->str, seqs->str);
+    g_autofree char *json =
+        g_strdup_printf("{\"sent\": %" G_GUINT64_FORMAT ", \"dropped\": %" G_GUINT64_FORMAT
+                        ", \"unplugged_lost\": %" G_GUINT64_FORMAT ", \"delivered\": %u"
+                        ", \"unread_at_end\": %u"
+                        ", \"pings_answered\": %" G_GUINT64_FORMAT ", \"bytes\": %" G_GUINT64_FORMAT
+                        ", \"plugs_us\": [%s], \"delivered_seq\": [%s]}\n",
+                        sent, dropped, unplugged_lost, delivered->len, tail_lost, pings, sent_bytes,
+                        p.plug_log->str, seqs->str);
     g_file_set_contents(stats, json, -1, NULL);
     g_string_free(seqs, TRUE);
   }

@@ -8,15 +8,15 @@
 #include <stdio.h>
 
 typedef struct {
-  double seconds;     /* rig time covered */
+  double seconds;      /* rig time covered */
   unsigned drop_every; /* leave out every k-th frame (0: none) */
-  uint32_t t0_us;     /* rig clock at the start */
+  uint32_t t0_us;      /* rig clock at the start */
   uint32_t seed;
 } gen_capture_opts;
 
 typedef struct {
-  uint64_t frames;    /* frames generated (seq used) */
-  uint64_t written;   /* frames in the capture */
+  uint64_t frames;  /* frames generated (seq used) */
+  uint64_t written; /* frames in the capture */
   uint64_t dropped;
   uint64_t imu_blocks, mag_samples, range_samples, status_frames;
   uint64_t bytes;

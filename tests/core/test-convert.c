@@ -45,8 +45,12 @@ static void axes(void) {
 static void imu(void) {
   rs_axes ax;
   rs_axes_default(&ax);
-  rs_imu_raw r = {.acc = {0, 0, 16384}, .gyr_sum = {1310, 0, -1310},
-                  .period_us = 5000, .n = 10, .accel_fs = 0, .gyro_fs = 0};
+  rs_imu_raw r = {.acc = {0, 0, 16384},
+                  .gyr_sum = {1310, 0, -1310},
+                  .period_us = 5000,
+                  .n = 10,
+                  .accel_fs = 0,
+                  .gyro_fs = 0};
   rs_imu_sample s;
   rs_convert_imu(&r, &ax, &s);
   /* chip z up, level: 1 g up on the chip is specific force -g along body z */
@@ -62,8 +66,13 @@ static void imu(void) {
   CHECK_NEAR(s.dtheta[2], 0.05 * DEG, 1e-12);
   CHECK(s.n == 10 && s.acc_raw[2] == 16384 && s.gyr_sum_raw[2] == -1310);
 
-  r = (rs_imu_raw){.acc = {8192, -4096, 0}, .gyr_sum = {0, 2000 * 164, 0},
-                   .period_us = 1000, .n = 100, .accel_fs = 2, .gyro_fs = 3, .held = 1};
+  r = (rs_imu_raw){.acc = {8192, -4096, 0},
+                   .gyr_sum = {0, 2000 * 164, 0},
+                   .period_us = 1000,
+                   .n = 100,
+                   .accel_fs = 2,
+                   .gyro_fs = 3,
+                   .held = 1};
   rs_convert_imu(&r, &ax, &s);
   CHECK_NEAR(s.f[0], 2 * RS_G0, 1e-12);
   CHECK_NEAR(s.f[1], 1 * RS_G0, 1e-12);
@@ -78,8 +87,8 @@ static void imu(void) {
 static void mag(void) {
   rs_axes ax;
   rs_axes_default(&ax);
-  rs_mag_raw r = {.xyz = {1090, -545, 218}, .gain = 1, .chip = RS_MAG_CHIP_HMC5883L,
-                  .period_ms = 67};
+  rs_mag_raw r = {
+      .xyz = {1090, -545, 218}, .gain = 1, .chip = RS_MAG_CHIP_HMC5883L, .period_ms = 67};
   rs_mag_sample s;
   rs_convert_mag(&r, &ax, &s);
   CHECK_NEAR(s.b[0], 100.0, 1e-9);
@@ -105,8 +114,8 @@ static void mag(void) {
 }
 
 static void range(void) {
-  rs_range_raw r = {.echo_us = 5830, .temp_cC = 2000, .period_ms = 100,
-                    .flags = RS_RANGE_FLAG_TEMP_MEASURED};
+  rs_range_raw r = {
+      .echo_us = 5830, .temp_cC = 2000, .period_ms = 100, .flags = RS_RANGE_FLAG_TEMP_MEASURED};
   rs_range_sample s;
   rs_convert_range(&r, &s);
   CHECK_NEAR(s.sound_speed, 343.42, 1e-9);

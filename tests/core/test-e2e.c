@@ -22,7 +22,6 @@
 
 #define RS_G0_TEST 9.80665
 
-
 G_DEFINE_AUTOPTR_CLEANUP_FUNC(rs_json, rs_json_free)
 
 static const char *cli, *fake_rig, *rig_sim;
@@ -131,8 +130,7 @@ static gint64 sql_int_or(const char *db, const char *sql, gint64 otherwise) {
 /* Wait (at most 10 s) until session `session` has committed frames: the
  * recorder is then past its start and recording. */
 static void wait_recording(const char *db, int session) {
-  g_autofree char *q =
-      g_strdup_printf("SELECT count(*) FROM frame WHERE session = %d", session);
+  g_autofree char *q = g_strdup_printf("SELECT count(*) FROM frame WHERE session = %d", session);
   for (int i = 0; i < 500; i++) {
     if (sql_int_or(db, q, 0) > 0)
       return;
@@ -194,8 +192,9 @@ static rs_json *info_json(const char *db, const char *session) {
  * frame: stored = delivered exactly, lost = dropped. */
 static void accounting(void) {
   g_autofree char *link = new_link(), *db = tmp("acct.db"), *stats = tmp("acct.json");
-  const char *rig[] = {fake_rig, "--link", link, "--speed", "5", "--duration", "30",
-                       "--drop-every", "17", "--wait-open", "--stats", stats, NULL};
+  const char *rig[] = {fake_rig, "--link",       link, "--speed",     "5",       "--duration",
+                       "30",     "--drop-every", "17", "--wait-open", "--stats", stats,
+                       NULL};
   GSubprocess *r = spawn(rig);
   wait_exists(link);
   const char *rec[] = {cli, "record", "--port", link, "--db", db, "--note", "accounting", NULL};
@@ -232,7 +231,8 @@ static void accounting(void) {
   g_assert_cmpfloat(jnum(smp, "mag"), ==, 3 * jnum(per, "mag"));
   g_assert_true(integrity_ok(db));
   printf("# FIG accounting: rig time 30 s at 5x; sent %.0f, dropped by the link model %.0f, "
-         "delivered %.0f, stored %" G_GINT64_FORMAT ", lost (counted) %.0f, integrity failures %.0f\n",
+         "delivered %.0f, stored %" G_GINT64_FORMAT
+         ", lost (counted) %.0f, integrity failures %.0f\n",
          sent, dropped, delivered, stored, jnum(info, "lost_frames"),
          jnum(info, "integrity_failures"));
   result_clear(&rr);
@@ -290,8 +290,8 @@ static void kill9(void) {
     /* the fake rig, light on the CPU: on a busy machine the emulated board
      * at 4x fell behind and sent nothing for a while before the kill, which
      * read as data the recorder lost (the recorder is what is tested) */
-    const char *rig[] = {fake_rig, "--link", link, "--speed", "4", "--duration", "400",
-                         "--wait-open", NULL};
+    const char *rig[] = {fake_rig,     "--link", link,          "--speed", "4",
+                         "--duration", "400",    "--wait-open", NULL};
     GSubprocess *r = spawn(rig);
     wait_exists(link);
     const char *rec[] = {cli, "record", "--port", link, "--db", db, NULL};
@@ -356,9 +356,10 @@ static void kill9(void) {
  * of the port's return, and every frame sent while plugged is stored. */
 static void unplug(void) {
   g_autofree char *link = new_link(), *db = tmp("unplug.db"), *stats = tmp("unplug.json");
-  const char *rig[] = {fake_rig, "--link", link, "--speed", "2", "--duration", "13.6",
-                       "--unplug-every", "0.4", "--unplug-for", "0.2", "--wait-open",
-                       "--stats", stats, NULL};
+  const char *rig[] = {fake_rig,  "--link",       link,   "--speed",
+                       "2",       "--duration",   "13.6", "--unplug-every",
+                       "0.4",     "--unplug-for", "0.2",  "--wait-open",
+                       "--stats", stats,          NULL};
   GSubprocess *r = spawn(rig);
   wait_exists(link);
   /* the recorder outlasts the rig, so every frame the rig delivered is read
@@ -418,8 +419,8 @@ static void write_bytes(const char *path, const char *data, gsize len) {
 static void expect(const char *const *argv, int code, const char *needle) {
   result r = run(argv);
   if (r.status != code || (needle && !strstr(r.err, needle)))
-    g_error("%s %s: exit %d (expected %d), stderr: %s", argv[1], argv[2] ? argv[2] : "",
-            r.status, code, r.err);
+    g_error("%s %s: exit %d (expected %d), stderr: %s", argv[1], argv[2] ? argv[2] : "", r.status,
+            code, r.err);
   result_clear(&r);
 }
 
@@ -466,8 +467,8 @@ static void errors(void) {
   g_autofree char *full = tmp("full.db");
   const char *env[] = {"RIGSCOPE_DEBUG", "max-pages=60", NULL};
   g_autofree char *link2 = new_link();
-  const char *rig2[] = {fake_rig, "--link", link2, "--speed", "20", "--duration", "600",
-                        "--wait-open", NULL};
+  const char *rig2[] = {fake_rig,     "--link", link2,         "--speed", "20",
+                        "--duration", "600",    "--wait-open", NULL};
   GSubprocess *r2 = spawn(rig2);
   wait_exists(link2);
   const char *rec5[] = {cli, "record", "--port", link2, "--db", full, "--duration", "20", NULL};
@@ -553,8 +554,8 @@ static void errors(void) {
   expect(u6, 2, "not a session");
   const char *u7[] = {cli, "info", "99", "--db", ro, NULL};
   expect(u7, 1, "no session 99");
-  static const char *const cmds[] = {"ports", "record", "sessions", "info", "replay", "export",
-                                     "import", NULL};
+  static const char *const cmds[] = {"ports",  "record", "sessions", "info",
+                                     "replay", "export", "import",   NULL};
   for (int i = 0; cmds[i]; i++) {
     const char *hv[] = {cli, cmds[i], "--help", NULL};
     result hr = run(hv);
@@ -603,10 +604,11 @@ static void import_export(void) {
   FILE *f = fopen(cap, "wb");
   gen_capture_stats st;
   /* starts 60 s before the 32-bit wrap: the clock must unwrap */
-  g_assert_cmpint(gen_capture_write(f, &(gen_capture_opts){.seconds = 120, .drop_every = 23,
-                                                            .t0_us = UINT32_MAX - 60000000u},
-                                    &st),
-                  ==, 0);
+  g_assert_cmpint(
+      gen_capture_write(
+          f, &(gen_capture_opts){.seconds = 120, .drop_every = 23, .t0_us = UINT32_MAX - 60000000u},
+          &st),
+      ==, 0);
   fclose(f);
   const char *imp[] = {cli, "import", cap, "--db", db, "--note", "generated", NULL};
   result ir = run(imp);
@@ -625,14 +627,14 @@ static void import_export(void) {
   g_assert_cmpfloat(jnum(smp, "mag"), ==, (double)st.mag_samples);
   g_assert_cmpfloat(jnum(smp, "range"), ==, (double)st.range_samples);
 
-  const char *ex[] = {cli, "export", "1", "--csv", csv, "--db", db, "--from", "10", "--to", "70",
-                      NULL};
+  const char *ex[] = {cli, "export", "1",  "--csv", csv,  "--db",
+                      db,  "--from", "10", "--to",  "70", NULL};
   result er = run(ex);
   g_assert_cmpint(er.status, ==, 0);
   result_clear(&er);
   FILE *in = fopen(csv, "r");
-  rs_csv_column cols[] = {{"t_s"}, {"ax_m_s2"}, {"ay_m_s2"}, {"az_m_s2"}, {"gx_rad_s"},
-                          {"gy_rad_s"}, {"gz_rad_s"}, {"mx_uT"}, {"my_uT"}, {"mz_uT"}};
+  rs_csv_column cols[] = {{"t_s"},      {"ax_m_s2"},  {"ay_m_s2"}, {"az_m_s2"}, {"gx_rad_s"},
+                          {"gy_rad_s"}, {"gz_rad_s"}, {"mx_uT"},   {"my_uT"},   {"mz_uT"}};
   rs_csv_error ce;
   rs_csv_reader *rd = rs_csv_open(read_file, in, cols, G_N_ELEMENTS(cols), &ce);
   if (!rd)
@@ -677,7 +679,6 @@ static void import_export(void) {
   g_assert_cmpuint(lines, ==, st.range_samples);
   result_clear(&pr);
 }
-
 
 /*
  * A rig that streamed for 4 s with nobody listening (termios kept all of
@@ -728,8 +729,9 @@ static void new_library_race(void) {
     cap[k] = g_strdup_printf("%s/race-cap%d.bin", tmpdir, k);
     FILE *f = fopen(cap[k], "wb");
     gen_capture_stats st;
-    g_assert_cmpint(gen_capture_write(f, &(gen_capture_opts){.seconds = 2, .t0_us = 1000u + 7u * k},
-                                      &st), ==, 0);
+    g_assert_cmpint(
+        gen_capture_write(f, &(gen_capture_opts){.seconds = 2, .t0_us = 1000u + 7u * k}, &st), ==,
+        0);
     fclose(f);
   }
   guint ok = 0;
@@ -968,8 +970,7 @@ static rigsim_tally rigsim_account(const char *db, gint64 session, const char *c
   t.stored = jnum(info, "frames");
   t.lost = jnum(info, "lost_frames");
   t.integrity_failures = jnum(info, "integrity_failures");
-  if (t.stored != (double)in_part ||
-      t.stored + t.before_frames + t.tail_frames < t.intact - 2)
+  if (t.stored != (double)in_part || t.stored + t.before_frames + t.tail_frames < t.intact - 2)
     g_printerr("session %" G_GINT64_FORMAT " of %s: %.0f intact, %.0f stored, %" G_GINT64_FORMAT
                " in its bytes, %u before the open (%" G_GSSIZE_FORMAT " bytes), %u after the "
                "last read (%u bytes)\n",
@@ -991,10 +992,10 @@ static void rigsim_accounting(void) {
   if (!need_rig_sim())
     return;
   g_autofree char *link = new_link(), *db = tmp("sim.db"), *stats = tmp("sim.json"),
-             *cap = tmp("sim-cap.bin"), *db2 = tmp("sim2.db");
-  const char *sim[] = {rig_sim, "--scenario", "tumble", "--link", link, "--speed", "6",
-                       "--duration", "30", "--byte-loss", "0.002", "--capture", cap,
-                       "--stats", stats, "--quiet", NULL};
+                  *cap = tmp("sim-cap.bin"), *db2 = tmp("sim2.db");
+  const char *sim[] = {rig_sim, "--scenario", "tumble", "--link",      link,    "--speed",
+                       "6",     "--duration", "30",     "--byte-loss", "0.002", "--capture",
+                       cap,     "--stats",    stats,    "--quiet",     NULL};
   GSubprocess *r = spawn(sim);
   wait_exists(link);
   const char *rec[] = {cli, "record", "--port", link, "--db", db, "--duration", "7.5", NULL};
@@ -1033,9 +1034,9 @@ static void two_recorders(void) {
     link[k] = new_link();
     cap[k] = g_strdup_printf("%s/two-cap%d.bin", tmpdir, k);
     stats[k] = g_strdup_printf("%s/two-stats%d.json", tmpdir, k);
-    const char *argv[] = {rig_sim, "--scenario", scenario[k], "--link", link[k], "--speed", "6",
-                          "--duration", "60", "--capture", cap[k], "--stats", stats[k],
-                          "--quiet", NULL};
+    const char *argv[] = {rig_sim,   "--scenario", scenario[k],  "--link",  link[k],
+                          "--speed", "6",          "--duration", "60",      "--capture",
+                          cap[k],    "--stats",    stats[k],     "--quiet", NULL};
     sim[k] = spawn(argv);
   }
   for (int k = 0; k < 2; k++)
@@ -1085,8 +1086,7 @@ static void two_recorders(void) {
   g_assert_true(integrity_ok(db));
   rigsim_tally t[2];
   for (int k = 0; k < 2; k++) {
-    g_autofree char *q =
-        g_strdup_printf("SELECT id FROM session WHERE port = '%s'", link[k]);
+    g_autofree char *q = g_strdup_printf("SELECT id FROM session WHERE port = '%s'", link[k]);
     gint64 session = sql_int(db, q);
     g_assert_cmpint(session, >, 0);
     t[k] = rigsim_account(db, session, cap[k], stats[k], scratch);
@@ -1112,9 +1112,9 @@ static void rigsim_unplug(void) {
   if (!need_rig_sim())
     return;
   g_autofree char *link = new_link(), *db = tmp("simu.db");
-  const char *sim[] = {rig_sim, "--scenario", "yaw-sweep", "--link", link, "--speed", "2",
-                       "--duration", "21.5", "--unplug-every", "2", "--unplug-for", "0.6",
-                       "--quiet", NULL};
+  const char *sim[] = {rig_sim, "--scenario", "yaw-sweep", "--link",         link, "--speed",
+                       "2",     "--duration", "21.5",      "--unplug-every", "2",  "--unplug-for",
+                       "0.6",   "--quiet",    NULL};
   GSubprocess *r = spawn(sim);
   wait_exists(link);
   const char *rec[] = {cli, "record", "--port", link, "--db", db, "--duration", "11.5", NULL};
@@ -1184,8 +1184,8 @@ static void rigsim_fresh_on_open(void) {
   if (!need_rig_sim())
     return;
   g_autofree char *link = new_link(), *db = tmp("simfresh.db");
-  const char *sim[] = {rig_sim, "--scenario", "static", "--link", link, "--speed", "20",
-                       "--duration", "600", NULL};
+  const char *sim[] = {rig_sim,   "--scenario", "static",     "--link", link,
+                       "--speed", "20",         "--duration", "600",    NULL};
   /* nobody reads for 5 s: up to 100 s of rig time queue up */
   result fr = record_after_idle(sim, link, 5, db);
   const char *at = strstr(fr.err, "flushed its input at ");

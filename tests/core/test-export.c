@@ -179,8 +179,8 @@ static void wide_range(void) {
   g_assert_true(rs_export_csv(s, session, &o, csv, on_progress, &pl, NULL, &sum, &error));
   g_assert_no_error(error);
   /* every IMU block of the range, SI units named in the header */
-  static const char *const names[] = {"t_s", "az_m_s2", "gx_rad_s", "mx_uT", "mag_age_s",
-                                      "range_m", "dt_s", "host_t_s"};
+  static const char *const names[] = {"t_s",       "az_m_s2", "gx_rad_s", "mx_uT",
+                                      "mag_age_s", "range_m", "dt_s",     "host_t_s"};
   csv_summary cs = read_csv(csv, names, G_N_ELEMENTS(names));
   kind_count imu = store_count(s, RS_SAMPLE_IMU, 5, 15);
   g_assert_cmpuint(imu.n, ==, 200);
@@ -237,7 +237,8 @@ static void other_layouts(void) {
     int kind;
     const char *header;
   } cases[] = {
-      {RS_EXPORT_IMU, RS_SAMPLE_IMU, "t_s,ax_m_s2,ay_m_s2,az_m_s2,gx_rad_s,gy_rad_s,gz_rad_s,dt_s,"},
+      {RS_EXPORT_IMU, RS_SAMPLE_IMU,
+       "t_s,ax_m_s2,ay_m_s2,az_m_s2,gx_rad_s,gy_rad_s,gz_rad_s,dt_s,"},
       {RS_EXPORT_MAG, RS_SAMPLE_MAG, "t_s,mx_uT,my_uT,mz_uT,mx_raw,my_raw,mz_raw,host_t_s\n"},
       {RS_EXPORT_RANGE, RS_SAMPLE_RANGE, "t_s,range_m,echo_s,temp_C,no_echo,no_sensor,host_t_s\n"},
       {RS_EXPORT_EVENTS, RS_SAMPLE_EVENT, "t_s,host_t_s,kind,value,text\n"},
@@ -304,8 +305,8 @@ static void errors(void) {
   RsExportOptions o;
   rs_export_options_init(&o);
   /* no such folder */
-  g_assert_false(rs_export_csv(s, session, &o, "/nonexistent-rigscope/x.csv", NULL, NULL, NULL,
-                               NULL, &error));
+  g_assert_false(
+      rs_export_csv(s, session, &o, "/nonexistent-rigscope/x.csv", NULL, NULL, NULL, NULL, &error));
   g_assert_error(error, G_IO_ERROR, G_IO_ERROR_NOT_FOUND);
   g_assert_nonnull(strstr(error->message, "choose a folder that exists"));
   g_clear_error(&error);

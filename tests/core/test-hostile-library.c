@@ -43,8 +43,7 @@ static char *library(const char *name, const char *sql) {
 /* A session "2^63 µs long": replay converted it to µs out of range
  * (undefined; on x86 the duration came out negative). */
 static void huge_duration(void) {
-  g_autofree char *db =
-      library("huge.db", "UPDATE session SET duration_us = 9223372036854775807");
+  g_autofree char *db = library("huge.db", "UPDATE session SET duration_us = 9223372036854775807");
   g_autoptr(GError) error = NULL;
   g_autoptr(RsStore) s = rs_store_open(db, RS_STORE_OPEN_READ_ONLY, &error);
   g_assert_no_error(error);
@@ -81,9 +80,10 @@ static void negative_span(void) {
 
 /* A frame at the very end of time: its later elements' times overflowed. */
 static void frame_at_end_of_time(void) {
-  g_autofree char *db = library(
-      "end.db", "UPDATE mag_frame SET t_us = 9223372036854775806, count = 2,"
-                " data = CAST(data || data AS BLOB) WHERE t_us = (SELECT max(t_us) FROM mag_frame)");
+  g_autofree char *db =
+      library("end.db",
+              "UPDATE mag_frame SET t_us = 9223372036854775806, count = 2,"
+              " data = CAST(data || data AS BLOB) WHERE t_us = (SELECT max(t_us) FROM mag_frame)");
   guint n = read_all(db);
   g_assert_cmpuint(n, >=, 9);
 }
@@ -91,9 +91,8 @@ static void frame_at_end_of_time(void) {
 /* A frame of 2^63 samples: the statistics' sum was converted out of
  * range (undefined; on x86 a negative count). */
 static void huge_count(void) {
-  g_autofree char *db = library(
-      "count.db", "UPDATE mag_frame SET count = 9223372036854775807"
-                  " WHERE t_us = (SELECT min(t_us) FROM mag_frame)");
+  g_autofree char *db = library("count.db", "UPDATE mag_frame SET count = 9223372036854775807"
+                                            " WHERE t_us = (SELECT min(t_us) FROM mag_frame)");
   g_autoptr(GError) error = NULL;
   g_autoptr(RsStore) s = rs_store_open(db, RS_STORE_OPEN_READ_ONLY, &error);
   g_assert_no_error(error);

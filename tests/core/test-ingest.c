@@ -157,7 +157,7 @@ static void losses(void) {
   rs_ingest_feed(&in, stream, len, 1000000, on_frame, &g);
   CHECK(g.n == 3 && g.msg[2].seq == 104);
   CHECK(in.dec.c.integrity_failures == 1); /* the tail of 103, alone */
-  CHECK(in.dec.c.lost_frames == 2); /* 101 and 103 */
+  CHECK(in.dec.c.lost_frames == 2);        /* 101 and 103 */
   /* garbage is an integrity failure, the next frame still decodes */
   static const uint8_t junk[] = {0x55, 0x12, 0x99, 0x00};
   rs_ingest_feed(&in, junk, sizeof junk, 1100000, on_frame, &g);

@@ -65,8 +65,8 @@ static guint8 *capture(size_t *len) {
   char *buf = NULL;
   FILE *f = open_memstream(&buf, len);
   gen_capture_stats st;
-  g_assert_cmpint(gen_capture_write(f, &(gen_capture_opts){.seconds = 30, .t0_us = 1000}, &st),
-                  ==, 0);
+  g_assert_cmpint(gen_capture_write(f, &(gen_capture_opts){.seconds = 30, .t0_us = 1000}, &st), ==,
+                  0);
   fclose(f);
   return (guint8 *)buf;
 }

@@ -196,8 +196,8 @@ static void range_and_live_refusals(void) {
   g_autoptr(RsReplaySource) r = open_replay(&k);
   guint n = 0;
   g_autoptr(GError) error = NULL;
-  g_assert_true(rs_source_read_range(RS_SOURCE(r), 1.0, 2.0, RS_KIND(RS_SAMPLE_MAG), count, &n,
-                                     &error));
+  g_assert_true(
+      rs_source_read_range(RS_SOURCE(r), 1.0, 2.0, RS_KIND(RS_SAMPLE_MAG), count, &n, &error));
   g_assert_cmpuint(n, ==, 5);
   /* a live source has no replay controls */
   g_autoptr(RsLinkSource) live = rs_link_source_new("/nonexistent", 9600);

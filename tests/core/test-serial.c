@@ -138,7 +138,8 @@ static void link_read_pace(void) {
   guint times = g_hash_table_size(got.host_times);
   g_test_message("%" G_GSIZE_FORMAT " bytes fed in %.2f s, a byte at a time, all read in %.2f s: "
                  "%u samples of %" G_GUINT64_FORMAT ", received at %u distinct times (20 ms "
-                 "pace: %.0f slots)", f.len, fed_s, all_s, got.samples, want, times, all_s / 0.02);
+                 "pace: %.0f slots)",
+                 f.len, fed_s, all_s, got.samples, want, times, all_s / 0.02);
   g_assert_cmpuint(got.samples, >=, want);
   g_assert_cmpuint(times, <=, (guint)(all_s / 0.02) + 2);
   g_hash_table_unref(got.host_times);

@@ -71,8 +71,11 @@ static void push(RsRecorder *r, const rs_msg *m, gint64 t_us, gint64 host_us) {
  * one TEXT, a gap event pair and counters. Returns its id. */
 static gint64 record_session(const char *db, gboolean sync, int seconds) {
   g_autoptr(GError) error = NULL;
-  RsSessionParams p = {.origin = "live", .port = "/dev/ttyFAKE", .baud = 9600,
-                       .usb_serial = "A1B2", .notes = "bench test"};
+  RsSessionParams p = {.origin = "live",
+                       .port = "/dev/ttyFAKE",
+                       .baud = 9600,
+                       .usb_serial = "A1B2",
+                       .notes = "bench test"};
   RsRecorder *r = sync ? rs_recorder_new_sync(db, &p, &error) : rs_recorder_new(db, &p, &error);
   g_assert_no_error(error);
   g_assert_nonnull(r);
@@ -178,8 +181,8 @@ static void roundtrip(gconstpointer sync_p) {
 
   /* everything, in order */
   order_check o = {.ordered = TRUE};
-  g_assert_true(rs_store_read_samples(store, id, -INFINITY, INFINITY, RS_KINDS_ALL,
-                                      check_order, &o, &error));
+  g_assert_true(
+      rs_store_read_samples(store, id, -INFINITY, INFINITY, RS_KINDS_ALL, check_order, &o, &error));
   g_assert_true(o.ordered);
   g_assert_cmpint(o.per_kind[RS_SAMPLE_IMU], ==, 200);
   g_assert_cmpint(o.per_kind[RS_SAMPLE_MAG], ==, 150);
@@ -188,8 +191,8 @@ static void roundtrip(gconstpointer sync_p) {
   g_assert_cmpint(o.per_kind[RS_SAMPLE_EVENT], ==, 2);
 
   /* a range of IMU only, converted */
-  g_autoptr(GArray) a = rs_store_read_samples_array(store, id, 1.0, 2.0,
-                                                    RS_KIND(RS_SAMPLE_IMU), &error);
+  g_autoptr(GArray) a =
+      rs_store_read_samples_array(store, id, 1.0, 2.0, RS_KIND(RS_SAMPLE_IMU), &error);
   g_assert_no_error(error);
   g_assert_cmpuint(a->len, ==, 20);
   const rs_sample *s0 = &g_array_index(a, rs_sample, 0);
@@ -247,8 +250,8 @@ static void raw_and_edits(void) {
 
   /* another axis mapping changes the conversion of what is stored */
   g_assert_true(rs_store_set_session_axes(store, id, "x,y,z", &error));
-  g_autoptr(GArray) a = rs_store_read_samples_array(store, id, 0, 0.1, RS_KIND(RS_SAMPLE_IMU),
-                                                    &error);
+  g_autoptr(GArray) a =
+      rs_store_read_samples_array(store, id, 0, 0.1, RS_KIND(RS_SAMPLE_IMU), &error);
   g_assert_cmpfloat_with_epsilon(g_array_index(a, rs_sample, 0).u.imu.f[2], RS_G0, 1e-9);
   g_assert_false(rs_store_set_session_axes(store, id, "x,x,z", &error));
   g_assert_error(error, RS_STORE_ERROR, RS_STORE_ERROR_INVALID);
@@ -446,7 +449,8 @@ static void disk_full(void) {
   g_assert_error(error, RS_STORE_ERROR, RS_STORE_ERROR_FULL);
   g_clear_error(&error);
   /* what was folded is there, counted right, and the file is sound */
-  g_autofree char *q = g_strdup_printf("SELECT frames FROM session WHERE id = %" G_GINT64_FORMAT, id);
+  g_autofree char *q =
+      g_strdup_printf("SELECT frames FROM session WHERE id = %" G_GINT64_FORMAT, id);
   gint64 folded = query_one(db, q);
   g_assert_cmpint(folded, >, 0);
   g_assert_cmpint(folded, <, pushed);
@@ -467,7 +471,6 @@ static void disk_full(void) {
   g_assert_cmpint(st.frames, ==, info->frames);
   g_assert_cmpint(st.samples[RS_SAMPLE_IMU], ==, 4 * info->frames);
 }
-
 
 /* Version 1's schema (the first development format), to test the migration. */
 static const char schema_v1[] =
@@ -552,8 +555,9 @@ static void migrate_v1(void) {
   g_autofree char *cap = tmp_path("v1.bin");
   FILE *f = fopen(cap, "wb");
   gen_capture_stats gs;
-  g_assert_cmpint(gen_capture_write(f, &(gen_capture_opts){.seconds = 30, .drop_every = 11,
-                                                            .t0_us = 5000}, &gs), ==, 0);
+  g_assert_cmpint(gen_capture_write(
+                      f, &(gen_capture_opts){.seconds = 30, .drop_every = 11, .t0_us = 5000}, &gs),
+                  ==, 0);
   fclose(f);
   g_autofree char *bytes = NULL;
   gsize len = 0;
@@ -571,8 +575,9 @@ static void migrate_v1(void) {
   g_free(q);
   /* the raw bytes in 4 KB chunks, 100 ms of host time apart */
   sqlite3_stmt *st;
-  sqlite3_prepare_v2(h, "INSERT INTO raw_chunk (session, offset, host_us, data) VALUES (1, ?1, ?2, ?3)",
-                     -1, &st, NULL);
+  sqlite3_prepare_v2(
+      h, "INSERT INTO raw_chunk (session, offset, host_us, data) VALUES (1, ?1, ?2, ?3)", -1, &st,
+      NULL);
   for (gsize off = 0, i = 0; off < len; off += 4096, i++) {
     sqlite3_bind_int64(st, 1, (gint64)off);
     sqlite3_bind_int64(st, 2, (gint64)i * 100000);
@@ -593,8 +598,9 @@ static void migrate_v1(void) {
   sqlite3 *b = NULL;
   g_assert_cmpint(sqlite3_open_v2(bak, &b, SQLITE_OPEN_READONLY, NULL), ==, SQLITE_OK);
   sqlite3_stmt *bs = NULL;
-  sqlite3_prepare_v2(b, "SELECT (SELECT user_version FROM pragma_user_version),"
-                        " (SELECT count(*) FROM raw_chunk), (SELECT count(*) FROM imu_sample)",
+  sqlite3_prepare_v2(b,
+                     "SELECT (SELECT user_version FROM pragma_user_version),"
+                     " (SELECT count(*) FROM raw_chunk), (SELECT count(*) FROM imu_sample)",
                      -1, &bs, NULL);
   g_assert_cmpint(sqlite3_step(bs), ==, SQLITE_ROW);
   g_assert_cmpint(sqlite3_column_int(bs, 0), ==, 1); /* the old format, as it was */
@@ -611,8 +617,8 @@ static void migrate_v1(void) {
   g_assert_cmpint(stt.samples[RS_SAMPLE_MAG], ==, (gint64)gs.mag_samples);
   g_assert_cmpint(stt.samples[RS_SAMPLE_RANGE], ==, (gint64)gs.range_samples);
   g_assert_cmpint(stt.samples[RS_SAMPLE_EVENT], ==, 1);
-  g_autoptr(GArray) a = rs_store_read_samples_array(store, 1, -INFINITY, INFINITY,
-                                                    RS_KIND(RS_SAMPLE_IMU), &error);
+  g_autoptr(GArray) a =
+      rs_store_read_samples_array(store, 1, -INFINITY, INFINITY, RS_KIND(RS_SAMPLE_IMU), &error);
   g_assert_cmpuint(a->len, ==, gs.imu_blocks);
   g_assert_cmpfloat_with_epsilon(g_array_index(a, rs_sample, 0).u.imu.f[2], -RS_G0, 0.05);
   /* opening again finds version 2: nothing to do, no second copy */

@@ -36,9 +36,8 @@ static int same_status(const rs_status *a, const rs_status *b) {
    * either side of this one when the IMU stream's phase differs */
   long sent = (long)a->frames_sent - (long)b->frames_sent;
   return same_clock(RS_MSG_STATUS, a->uptime_ms, b->uptime_ms, 1) && labs(sent) <= 1 &&
-         a->fw_major == b->fw_major && a->fw_minor == b->fw_minor &&
-         a->fw_patch == b->fw_patch && a->sensors == b->sensors &&
-         a->mpu_whoami == b->mpu_whoami && a->mag_id == b->mag_id &&
+         a->fw_major == b->fw_major && a->fw_minor == b->fw_minor && a->fw_patch == b->fw_patch &&
+         a->sensors == b->sensors && a->mpu_whoami == b->mpu_whoami && a->mag_id == b->mag_id &&
          a->accel_fs == b->accel_fs && a->gyro_fs == b->gyro_fs && a->dlpf == b->dlpf &&
          a->mag_gain == b->mag_gain && a->mag_rate == b->mag_rate &&
          a->imu_period_us == b->imu_period_us && !memcmp(&a->rates, &b->rates, sizeof a->rates) &&
@@ -87,13 +86,11 @@ static int same_msg(const rs_msg *a, const rs_msg *b) {
         return 0;
     return 1;
   }
-  case RS_MSG_STATUS:
-    return same_status(&a->u.status, &b->u.status);
+  case RS_MSG_STATUS: return same_status(&a->u.status, &b->u.status);
   case RS_MSG_TEXT:
     return a->u.text.level == b->u.text.level && a->u.text.len == b->u.text.len &&
            !memcmp(a->u.text.text, b->u.text.text, a->u.text.len);
-  default:
-    return 1;
+  default: return 1;
   }
 }
 
@@ -141,7 +138,8 @@ int main(int argc, char **argv) {
          a.n, b.n, count_a[RS_MSG_IMU], count_a[RS_MSG_MAG], count_a[RS_MSG_RANGE],
          count_a[RS_MSG_STATUS], count_a[RS_MSG_TEXT], compared, diff, seq_order);
   printf("fw-same-frames: clock offsets B - A: IMU %lld us, MAG %lld us, RANGE %lld us, "
-         "STATUS %lld ms\n", (long long)offset[RS_MSG_IMU], (long long)offset[RS_MSG_MAG],
+         "STATUS %lld ms\n",
+         (long long)offset[RS_MSG_IMU], (long long)offset[RS_MSG_MAG],
          (long long)offset[RS_MSG_RANGE], (long long)offset[RS_MSG_STATUS]);
   ok = ok && diff == 0 && seq_order == 0 && count_a[RS_MSG_IMU] && count_a[RS_MSG_MAG] &&
        count_a[RS_MSG_RANGE] && count_a[RS_MSG_STATUS] && count_a[RS_MSG_TEXT];

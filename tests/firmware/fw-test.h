@@ -7,22 +7,22 @@
 
 static int fw_test_failures;
 
-#define CHECK(cond)                                                          \
-  do {                                                                       \
-    if (!(cond)) {                                                           \
-      fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond); \
-      fw_test_failures++;                                                    \
-    }                                                                        \
+#define CHECK(cond)                                                                                \
+  do {                                                                                             \
+    if (!(cond)) {                                                                                 \
+      fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond);                     \
+      fw_test_failures++;                                                                          \
+    }                                                                                              \
   } while (0)
 
-#define CHECK_EQ(a, b)                                                       \
-  do {                                                                       \
-    long long va_ = (long long)(a), vb_ = (long long)(b);                    \
-    if (va_ != vb_) {                                                        \
-      fprintf(stderr, "%s:%d: %s == %lld, expected %s == %lld\n", __FILE__,  \
-              __LINE__, #a, va_, #b, vb_);                                   \
-      fw_test_failures++;                                                    \
-    }                                                                        \
+#define CHECK_EQ(a, b)                                                                             \
+  do {                                                                                             \
+    long long va_ = (long long)(a), vb_ = (long long)(b);                                          \
+    if (va_ != vb_) {                                                                              \
+      fprintf(stderr, "%s:%d: %s == %lld, expected %s == %lld\n", __FILE__, __LINE__, #a, va_, #b, \
+              vb_);                                                                                \
+      fw_test_failures++;                                                                          \
+    }                                                                                              \
   } while (0)
 
 static inline int fw_test_done(const char *name) {

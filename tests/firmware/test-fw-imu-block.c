@@ -54,7 +54,8 @@ static void test_blocks_and_frames(void) {
     rs_msg copy = b.msg;
     copy.seq = 7;
     uint8_t wire[RS_FRAME_MAX];
-    CHECK(rs_encode(&copy, wire, sizeof wire) == RS_FRAME_SIZE(RS_IMU_HEAD_LEN + k * RS_IMU_BLOCK_LEN));
+    CHECK(rs_encode(&copy, wire, sizeof wire) ==
+          RS_FRAME_SIZE(RS_IMU_HEAD_LEN + k * RS_IMU_BLOCK_LEN));
     imu_block_next_frame(&b);
     expect_t += (uint32_t)n * k * 5000u;
     frames++;

@@ -21,8 +21,8 @@ static void test_mpu(void) {
   CHECK_EQ(mpu_temp_cC(-5620), 2000);
   CHECK_EQ(mpu_temp_cC(340), 3753);
   CHECK_EQ(mpu_temp_cC(-32768), 3653 - 9638);
-  const uint8_t b[14] = {0x12, 0x34, 0xFF, 0xFE, 0x80, 0x00, 0xEE, 0x0C,
-                         0x7F, 0xFF, 0x00, 0x01, 0xFF, 0x00};
+  const uint8_t b[14] = {0x12, 0x34, 0xFF, 0xFE, 0x80, 0x00, 0xEE,
+                         0x0C, 0x7F, 0xFF, 0x00, 0x01, 0xFF, 0x00};
   int16_t raw[7];
   mpu_parse_burst(b, raw);
   CHECK_EQ(raw[0], 0x1234);
@@ -180,7 +180,6 @@ static void test_time(void) {
   load_pass(&l, 2008000, 2008000 + 25000000u); /* longer than the period */
   CHECK_EQ(load_take(&l, 2008000 + 20000000u, &max), 1000);
   CHECK_EQ(max, 0xFFFF);
-
 }
 
 int main(void) {

@@ -15,10 +15,10 @@
 
 #define MAX_ROWS 600 /* the fits are O(n) or more: keep runs short */
 
-static const rs_csv_column COLS[] = {
-    {"t|t_s", 0},          {"mx|mx_uT", 0},       {"my|my_uT", 0},       {"mz|mz_uT", 0},
-    {"ax|ax_m_s2", 0},     {"ay|ay_m_s2", 0},     {"az|az_m_s2", 0},     {"gx|gx_rad_s", 0},
-    {"gy|gy_rad_s", 0},    {"gz|gz_rad_s", 0}};
+static const rs_csv_column COLS[] = {{"t|t_s", 0},      {"mx|mx_uT", 0},    {"my|my_uT", 0},
+                                     {"mz|mz_uT", 0},   {"ax|ax_m_s2", 0},  {"ay|ay_m_s2", 0},
+                                     {"az|az_m_s2", 0}, {"gx|gx_rad_s", 0}, {"gy|gy_rad_s", 0},
+                                     {"gz|gz_rad_s", 0}};
 
 static void check_result(const rs_calib *c, bool fitted) {
   for (int i = 0; i < 3; i++) {

@@ -44,8 +44,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   rs_strbuf_free(&b);
 
   /* applied to readings of every direction, and a heading from them */
-  static const double dirs[][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-0.5, 0.3, 0.8},
-                                   {20, -5, 40}, {0, 0, 0}};
+  static const double dirs[][3] = {{1, 0, 0},        {0, 1, 0},    {0, 0, 1},
+                                   {-0.5, 0.3, 0.8}, {20, -5, 40}, {0, 0, 0}};
   const double f[3] = {0.1, -0.2, 9.7};
   rs_heading_options o;
   rs_heading_options_default(&o);

@@ -15,12 +15,12 @@
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
-#define FUZZ_CHECK(cond)                                                                   \
-  do {                                                                                     \
-    if (!(cond)) {                                                                         \
-      fprintf(stderr, "%s:%d: property failed: %s\n", __FILE__, __LINE__, #cond);          \
-      abort();                                                                             \
-    }                                                                                      \
+#define FUZZ_CHECK(cond)                                                                           \
+  do {                                                                                             \
+    if (!(cond)) {                                                                                 \
+      fprintf(stderr, "%s:%d: property failed: %s\n", __FILE__, __LINE__, #cond);                  \
+      abort();                                                                                     \
+    }                                                                                              \
   } while (0)
 
 /* FNV-1a of the input: a stable choice per input */
@@ -60,6 +60,4 @@ static inline char *fuzz_exact(const uint8_t *data, size_t size) {
 }
 
 /* Two doubles equal as values, NaN equal to NaN. */
-static inline int fuzz_same(double a, double b) {
-  return (isnan(a) && isnan(b)) || a == b;
-}
+static inline int fuzz_same(double a, double b) { return (isnan(a) && isnan(b)) || a == b; }

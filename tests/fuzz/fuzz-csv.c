@@ -14,17 +14,26 @@
 
 /* calibrate's and heading's columns (gcs/cli/calib-input.c), a generic set
  * with every flag, and fit motor's speed columns */
-static const rs_csv_column SET_CALIB[] = {
-    {"t|t_s", 0},          {"mx|mx_uT", RS_CSV_REQUIRED}, {"my|my_uT", RS_CSV_REQUIRED},
-    {"mz|mz_uT", RS_CSV_REQUIRED}, {"ax|ax_m_s2", 0}, {"ay|ay_m_s2", 0},
-    {"az|az_m_s2", 0},     {"gx|gx_rad_s", 0},    {"gy|gy_rad_s", 0},
-    {"gz|gz_rad_s", 0}};
-static const rs_csv_column SET_FLAGS[] = {
-    {"a", RS_CSV_REQUIRED}, {"b|bb", 0}, {"c", RS_CSV_TEXT}, {"d", RS_CSV_EMPTY_OK},
-    {"e", RS_CSV_REQUIRED | RS_CSV_EMPTY_OK}};
-static const rs_csv_column SET_MOTOR[] = {
-    {"t", RS_CSV_REQUIRED}, {"throttle", RS_CSV_REQUIRED}, {"rpm|omega", 0},
-    {"thrust|thrust_g", RS_CSV_EMPTY_OK}, {"torque|torque_g", RS_CSV_EMPTY_OK}};
+static const rs_csv_column SET_CALIB[] = {{"t|t_s", 0},
+                                          {"mx|mx_uT", RS_CSV_REQUIRED},
+                                          {"my|my_uT", RS_CSV_REQUIRED},
+                                          {"mz|mz_uT", RS_CSV_REQUIRED},
+                                          {"ax|ax_m_s2", 0},
+                                          {"ay|ay_m_s2", 0},
+                                          {"az|az_m_s2", 0},
+                                          {"gx|gx_rad_s", 0},
+                                          {"gy|gy_rad_s", 0},
+                                          {"gz|gz_rad_s", 0}};
+static const rs_csv_column SET_FLAGS[] = {{"a", RS_CSV_REQUIRED},
+                                          {"b|bb", 0},
+                                          {"c", RS_CSV_TEXT},
+                                          {"d", RS_CSV_EMPTY_OK},
+                                          {"e", RS_CSV_REQUIRED | RS_CSV_EMPTY_OK}};
+static const rs_csv_column SET_MOTOR[] = {{"t", RS_CSV_REQUIRED},
+                                          {"throttle", RS_CSV_REQUIRED},
+                                          {"rpm|omega", 0},
+                                          {"thrust|thrust_g", RS_CSV_EMPTY_OK},
+                                          {"torque|torque_g", RS_CSV_EMPTY_OK}};
 
 static const struct {
   const rs_csv_column *cols;

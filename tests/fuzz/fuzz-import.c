@@ -118,8 +118,8 @@ static void import_once(const uint8_t *bytes, size_t size, uint32_t seed) {
   raw_cmp rc = {bytes, size, 0, TRUE};
   FUZZ_CHECK(rs_store_read_raw(store, session, on_raw, &rc, &error));
   FUZZ_CHECK(rc.same && rc.at == size);
-  GArray *all = rs_store_read_samples_array(store, session, -INFINITY, INFINITY, RS_KINDS_ALL,
-                                            &error);
+  GArray *all =
+      rs_store_read_samples_array(store, session, -INFINITY, INFINITY, RS_KINDS_ALL, &error);
   FUZZ_CHECK(all);
   for (guint i = 0; i < all->len; i++)
     FUZZ_CHECK(isfinite(g_array_index(all, rs_sample, i).t));

@@ -92,13 +92,16 @@ static void record_capture(const char *path, double seconds, unsigned drop_every
   char *buf = NULL;
   size_t len = 0;
   FILE *mem = open_memstream(&buf, &len);
-  gen_capture_opts o = {.seconds = seconds, .drop_every = drop_every, .t0_us = 4000000000u,
-                        .seed = seed};
+  gen_capture_opts o = {
+      .seconds = seconds, .drop_every = drop_every, .t0_us = 4000000000u, .seed = seed};
   gen_capture_stats st;
   FUZZ_CHECK(gen_capture_write(mem, &o, &st) == 0);
   fclose(mem);
-  RsSessionParams p = {.origin = "import", .port = "template.bin", .baud = 9600,
-                       .notes = "template", .start_us = 1700000000000000};
+  RsSessionParams p = {.origin = "import",
+                       .port = "template.bin",
+                       .baud = 9600,
+                       .notes = "template",
+                       .start_us = 1700000000000000};
   GError *error = NULL;
   RsRecorder *rec = rs_recorder_new_sync(path, &p, &error);
   FUZZ_CHECK(rec);
@@ -130,8 +133,8 @@ static void add_calibrations(const char *path) {
     c.accepted = !k;
     rs_strbuf b = RS_STRBUF_INIT;
     FUZZ_CHECK(rs_calib_to_json(&c, &b, false));
-    FUZZ_CHECK(rs_store_add_calibration(s, k ? "accel" : "mag", rs_strbuf_str(&b), 1, !k,
-                                        &error) > 0);
+    FUZZ_CHECK(rs_store_add_calibration(s, k ? "accel" : "mag", rs_strbuf_str(&b), 1, !k, &error) >
+               0);
     rs_strbuf_free(&b);
   }
   g_object_unref(s);
@@ -175,7 +178,8 @@ static void read_schema(const char *path) {
    * edits all failed would test nothing) */
   for (int i = 0; i < ntables; i++) {
     char q[512];
-    g_snprintf(q, sizeof q, "SELECT count(*) FROM \"%s\" WHERE %s IN (SELECT %s FROM \"%s\" LIMIT 1)",
+    g_snprintf(q, sizeof q,
+               "SELECT count(*) FROM \"%s\" WHERE %s IN (SELECT %s FROM \"%s\" LIMIT 1)",
                tables[i].name, tables[i].pk, tables[i].pkl, tables[i].name);
     sqlite3_stmt *chk = NULL;
     if (sqlite3_prepare_v2(db, q, -1, &chk, NULL) != SQLITE_OK)
@@ -221,10 +225,20 @@ static void bind_value(sqlite3_stmt *st, int idx, reader *r, const char *type) {
   case 0: sqlite3_bind_int64(st, idx, i64(r)); break;
   case 1: sqlite3_bind_int64(st, idx, (int8_t)u8(r)); break;
   case 2: { /* the edges of every type */
-    static const int64_t special[] = {0, -1, 1, INT64_MIN, INT64_MAX, 4294967295LL, 4294967296LL,
-                                      INT64_MAX - 1, 65535, 65536, 2147483647, -2147483648LL};
-    static const double special_d[] = {NAN, INFINITY, -INFINITY, 1e308, -1e308, 0.0, -0.0,
-                                       5e-324, 1e19, -1e19, 9.3e18, 1e-300};
+    static const int64_t special[] = {0,
+                                      -1,
+                                      1,
+                                      INT64_MIN,
+                                      INT64_MAX,
+                                      4294967295LL,
+                                      4294967296LL,
+                                      INT64_MAX - 1,
+                                      65535,
+                                      65536,
+                                      2147483647,
+                                      -2147483648LL};
+    static const double special_d[] = {NAN,  INFINITY, -INFINITY, 1e308, -1e308, 0.0,
+                                       -0.0, 5e-324,   1e19,      -1e19, 9.3e18, 1e-300};
     unsigned k = u8(r) % 12u;
     if (!strcmp(type, "REAL"))
       sqlite3_bind_double(st, idx, special_d[k]);
@@ -285,9 +299,10 @@ static size_t edit(reader *r, patch *patches, size_t max_patches) {
     switch (u8(r) % 12) {
     case 0:
     case 1:
-      g_snprintf(q, sizeof q,
-                 "UPDATE \"%s\" SET \"%s\" = ?1 WHERE %s IN (SELECT %s FROM \"%s\" LIMIT 1 OFFSET %u)",
-                 t->name, t->col[c], t->pk, t->pkl, t->name, row);
+      g_snprintf(
+          q, sizeof q,
+          "UPDATE \"%s\" SET \"%s\" = ?1 WHERE %s IN (SELECT %s FROM \"%s\" LIMIT 1 OFFSET %u)",
+          t->name, t->col[c], t->pk, t->pkl, t->name, row);
       run(db, q, r, t->type[c]);
       break;
     case 2:
@@ -334,11 +349,12 @@ static size_t edit(reader *r, patch *patches, size_t max_patches) {
       break;
     case 9: { /* the schema's text itself: loosen or retype a table */
       static const char *const edits[][2] = {
-          {"STRICT", ""}, {"NOT NULL", ""}, {"INTEGER", "TEXT"}, {"BLOB", "INTEGER"},
-          {"PRIMARY KEY", "UNIQUE"}, {"WITHOUT ROWID", ""}};
+          {"STRICT", ""},      {"NOT NULL", ""},          {"INTEGER", "TEXT"},
+          {"BLOB", "INTEGER"}, {"PRIMARY KEY", "UNIQUE"}, {"WITHOUT ROWID", ""}};
       unsigned e = u8(r) % (sizeof edits / sizeof *edits);
       sqlite3_exec(db, "PRAGMA writable_schema = ON", NULL, NULL, NULL);
-      g_snprintf(q, sizeof q, "UPDATE sqlite_schema SET sql = replace(sql, '%s', '%s') WHERE name = '%s'",
+      g_snprintf(q, sizeof q,
+                 "UPDATE sqlite_schema SET sql = replace(sql, '%s', '%s') WHERE name = '%s'",
                  edits[e][0], edits[e][1], t->name);
       sqlite3_exec(db, q, NULL, NULL, NULL);
       /* the connection's copy of the schema is stale now */
@@ -499,8 +515,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   if (!dir)
     init();
   remove_db(work_path);
-  FUZZ_CHECK(g_file_set_contents(work_path, (const char *)template_bytes, (gssize)template_len,
-                                 NULL));
+  FUZZ_CHECK(
+      g_file_set_contents(work_path, (const char *)template_bytes, (gssize)template_len, NULL));
   reader r = {data, size, 0};
   patch patches[8];
   size_t np = edit(&r, patches, 8);

@@ -43,7 +43,8 @@ static void put_buf(rs_strbuf *b) {
 
 static const char *const CSV[] = {
     /* tests/common/test-csv.c */
-    "# recorded by hand\n\nextra,mz,my,mx\na,3,2,1\n  # a comment between rows\nb, -6.5 ,5e-1,  4\n",
+    "# recorded by hand\n\nextra,mz,my,mx\na,3,2,1\n  # a comment between rows\nb, -6.5 ,5e-1,  "
+    "4\n",
     "mx,my,mz\r\n1,2,3\r\n4,5,6\r\n",
     "name,mx,my,mz\n\"a,b\",1,2,3\n\"say \"\"hi\"\"\",4,5,6\n",
     "a,b,c,d,e\n1,2,x,,5\n-1e-300,+7,\"q\",3,\n",
@@ -289,18 +290,18 @@ static void seeds_import(void) {
 
 static void seeds_library(void) {
   static const unsigned char progs[][16] = {
-      {0, 0, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8},   /* set a cell (an int64) */
-      {3, 1, 0, 1, 2, 9},                        /* a small int */
-      {5, 2, 1, 2},                              /* delete a row */
-      {6, 3, 0, 3, 4, 200, 'x', 'y'},            /* copy a row */
-      {7, 0, 0, 4},                              /* drop a table */
-      {0, 0, 0, 5, 1},                           /* user_version 1 */
-      {0, 0, 0, 6, 1, 7},                        /* a foreign application id */
-      {2, 3, 0, 7},                              /* drop a column */
-      {4, 1, 0, 8},                              /* rename a column */
+      {0, 0, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8},       /* set a cell (an int64) */
+      {3, 1, 0, 1, 2, 9},                            /* a small int */
+      {5, 2, 1, 2},                                  /* delete a row */
+      {6, 3, 0, 3, 4, 200, 'x', 'y'},                /* copy a row */
+      {7, 0, 0, 4},                                  /* drop a table */
+      {0, 0, 0, 5, 1},                               /* user_version 1 */
+      {0, 0, 0, 6, 1, 7},                            /* a foreign application id */
+      {2, 3, 0, 7},                                  /* drop a column */
+      {4, 1, 0, 8},                                  /* rename a column */
       {1, 0, 0, 9, 0, 1, 2, 0, 0, 3, 'a', 'b', 'c'}, /* schema text, then a cell */
-      {0, 0, 0, 10, 100, 0, 0, 0x55},            /* a byte of the file */
-      {9, 0, 0, 11},                             /* extra table, view, trigger */
+      {0, 0, 0, 10, 100, 0, 0, 0x55},                /* a byte of the file */
+      {9, 0, 0, 11},                                 /* extra table, view, trigger */
   };
   for (size_t i = 0; i < sizeof progs / sizeof *progs; i++) {
     size_t n = sizeof progs[i];
@@ -324,7 +325,9 @@ static void seeds_library(void) {
 
 int main(int argc, char **argv) {
   if (argc != 3) {
-    fprintf(stderr, "usage: %s csv|json|calib|calib-readings|airframe|motor-log|import|library DIR\n", argv[0]);
+    fprintf(stderr,
+            "usage: %s csv|json|calib|calib-readings|airframe|motor-log|import|library DIR\n",
+            argv[0]);
     return 2;
   }
   out_dir = argv[2];

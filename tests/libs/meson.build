@@ -34,3 +34,7 @@ endif
 test('configure-variants', find_program('configure-variants.sh'),
   args: [find_program('meson').full_path(), meson.project_source_root()],
   suite: ['install'], timeout: 120)
+
+# the sources as clang-format makes them (.clang-format, gcs/ui/.clang-format)
+test('format', find_program('format.sh'), args: [meson.project_source_root()],
+  suite: ['format'], timeout: 120)

@@ -96,8 +96,7 @@ static void test_kinematics(void) {
   double qd[4];
   rs_q_derivative(qd, q, w);
   CHECK_NEAR(qd[0], -0.5 * (q[1] * w[0] + q[2] * w[1] + q[3] * w[2]), 1e-15);
-  double qxw[3] = {q[2] * w[2] - q[3] * w[1], q[3] * w[0] - q[1] * w[2],
-                   q[1] * w[1] - q[2] * w[0]};
+  double qxw[3] = {q[2] * w[2] - q[3] * w[1], q[3] * w[0] - q[1] * w[2], q[1] * w[1] - q[2] * w[0]};
   for (int k = 0; k < 3; k++)
     CHECK_NEAR(qd[1 + k], 0.5 * (q[0] * w[k] + qxw[k]), 1e-15);
 }

@@ -93,9 +93,7 @@ static double num(const rs_json *j, const char *a, const char *b, const char *c)
   return v;
 }
 
-static double cpu_s(void) {
-  return (double)clock() / CLOCKS_PER_SEC;
-}
+static double cpu_s(void) { return (double)clock() / CLOCKS_PER_SEC; }
 
 /* CPU seconds per hour of 100 Hz data (a synthetic hand-held tumble) */
 static void cpu_per_hour(double *causal, double *offline) {
@@ -261,8 +259,8 @@ int main(int argc, char **argv) {
   if (done) {
     for (int i = 0; i < 4; i++)
       sum[i] /= (double)done;
-    printf("%-46s %5.2f                %5.2f                | %5.2f                %5.2f\n",
-           "mean", sum[0], sum[1], sum[2], sum[3]);
+    printf("%-46s %5.2f                %5.2f                | %5.2f                %5.2f\n", "mean",
+           sum[0], sum[1], sum[2], sum[3]);
     printf("worst trial (causal) %.2f deg; most above VQF's figure: %+.2f deg\n", worst,
            worst_over);
     if (!table_only) {

@@ -175,7 +175,7 @@ static void test_truth_at(void) {
   CHECK(rs_q_angle(e) < 1e-5);
   CHECK_NEAR(c.w[0], a.w[0], 2e-3);
   CHECK_NEAR(c.specific_force[2], a.specific_force[2], 2e-3);
-  CHECK(fabs(b.roll) > 1 * RS_DEG); /* it did move */
+  CHECK(fabs(b.roll) > 1 * RS_DEG);        /* it did move */
   CHECK(!rs_flight_truth_at(&f, 7.0, &c)); /* beyond the kept history */
 }
 

@@ -71,8 +71,8 @@ static void score(const rs_est_sample *s, const rs_truth_sample *tr, size_t n, d
 }
 
 static void report(const char *what, const rs_residual_summary *r) {
-  printf("%-34s roll %.3f pitch %.3f yaw %.3f deg RMS (max %.2f %.2f %.2f)\n", what,
-         r->rms_deg[0], r->rms_deg[1], r->rms_deg[2], r->max_deg[0], r->max_deg[1], r->max_deg[2]);
+  printf("%-34s roll %.3f pitch %.3f yaw %.3f deg RMS (max %.2f %.2f %.2f)\n", what, r->rms_deg[0],
+         r->rms_deg[1], r->rms_deg[2], r->max_deg[0], r->max_deg[1], r->max_deg[2]);
   CHECK(r->n_total > 1000);
   CHECK(r->rms_deg[0] <= 1.0);
   CHECK(r->rms_deg[1] <= 1.0);

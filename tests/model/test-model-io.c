@@ -101,7 +101,7 @@ static void test_truth(void) {
   rs_q_to_euler(NULL, NULL, &yaw, q);
   CHECK_NEAR(yaw, 45 * RS_DEG, 1e-6);
   CHECK(!rs_series_at(tr.t, (const double(*)[4])tr.q, tr.n, 0.5, 0.5, &hint, q)); /* gap */
-  CHECK(!rs_series_at(tr.t, (const double(*)[4])tr.q, tr.n, 1.5, 2.0, &hint, q));  /* after */
+  CHECK(!rs_series_at(tr.t, (const double(*)[4])tr.q, tr.n, 1.5, 2.0, &hint, q)); /* after */
   rs_model_truth_free(&tr);
 }
 
@@ -167,22 +167,30 @@ static void test_airframe_file(void) {
   CHECK(!(used & (1u << 6 | 1u << 7 | 1u << 8 | 1u << 9)) && (used & (1u << 3)));
   /* errors */
   const char *bad[] = {
-    "{\"mass\": 1.4}",                          /* unknown key */
-    "{\"mass_kg\": \"heavy\"}",                 /* wrong type */
-    "{\"inertia_kg_m2\": [1, 2]}",              /* wrong length */
-    "{\"frame\": \"h\"}",                       /* unknown frame */
-    "{\"frame\": \"custom\"}",                  /* no rotor list */
-    "{\"rotor_count\": 4.5}",                   /* not whole */
-    "{\"mass_kg\": 30}",                        /* cannot lift */
-    "{\"throttle_max\": 1.5}",                  /* out of range */
-    "[1, 2]",                                   /* not an object */
-    "{\"mass_kg\": 1.4,}",                      /* syntax */
-    "{\"rotors\": [{\"angle_deg\": 0, \"arm_m\": 0.2, \"spin\": 2}, {\"angle_deg\": 180, "
-    "\"arm_m\": 0.2, \"spin\": -1}]}",          /* spin 2 */
+      "{\"mass\": 1.4}",             /* unknown key */
+      "{\"mass_kg\": \"heavy\"}",    /* wrong type */
+      "{\"inertia_kg_m2\": [1, 2]}", /* wrong length */
+      "{\"frame\": \"h\"}",          /* unknown frame */
+      "{\"frame\": \"custom\"}",     /* no rotor list */
+      "{\"rotor_count\": 4.5}",      /* not whole */
+      "{\"mass_kg\": 30}",           /* cannot lift */
+      "{\"throttle_max\": 1.5}",     /* out of range */
+      "[1, 2]",                      /* not an object */
+      "{\"mass_kg\": 1.4,}",         /* syntax */
+      "{\"rotors\": [{\"angle_deg\": 0, \"arm_m\": 0.2, \"spin\": 2}, {\"angle_deg\": 180, "
+      "\"arm_m\": 0.2, \"spin\": -1}]}", /* spin 2 */
   };
-  const char *why[] = {"unknown key \"mass\"", "must be a number", "inertia_kg_m2",
-                       "\"frame\"", "rotors", "whole number", "full throttle", "throttle_min",
-                       "one JSON object", "line 1", "spin"};
+  const char *why[] = {"unknown key \"mass\"",
+                       "must be a number",
+                       "inertia_kg_m2",
+                       "\"frame\"",
+                       "rotors",
+                       "whole number",
+                       "full throttle",
+                       "throttle_min",
+                       "one JSON object",
+                       "line 1",
+                       "spin"};
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
     bool ok = rs_airframe_from_json(bad[i], strlen(bad[i]), &b, NULL, err, sizeof err);
     CHECK(!ok);

@@ -122,16 +122,16 @@ static void test_effectiveness(void) {
   rs_airframe_default(&af);
   double M[16], d = af.arm, cT = af.c_T, cM = af.c_M, h = sqrt(2.0) / 2.0;
   rs_airframe_matrix(&af, M);
-  const double x_frame[16] = {cT,          cT,          cT,          cT,
-                              -h * d * cT, h * d * cT,  h * d * cT,  -h * d * cT,
-                              h * d * cT,  -h * d * cT, h * d * cT,  -h * d * cT,
-                              cM,          cM,          -cM,         -cM};
+  const double x_frame[16] = {cT,          cT,          cT,         cT,
+                              -h * d * cT, h * d * cT,  h * d * cT, -h * d * cT,
+                              h * d * cT,  -h * d * cT, h * d * cT, -h * d * cT,
+                              cM,          cM,          -cM,        -cM};
   for (int i = 0; i < 16; i++)
     CHECK_NEAR(M[i], x_frame[i], 1e-15);
   CHECK(rs_airframe_layout(&af, RS_AIRFRAME_PLUS, 4, d));
   rs_airframe_matrix(&af, M);
-  const double plus_frame[16] = {cT, cT, cT, cT, 0, -d * cT, 0, d * cT,
-                                 d * cT, 0, -d * cT, 0, cM, -cM, cM, -cM};
+  const double plus_frame[16] = {cT,     cT, cT,      cT, 0,  -d * cT, 0,  d * cT,
+                                 d * cT, 0,  -d * cT, 0,  cM, -cM,     cM, -cM};
   for (int i = 0; i < 16; i++)
     CHECK_NEAR(M[i], plus_frame[i], 1e-15);
   /* n rotors: equal speeds give pure thrust; spins alternate */

@@ -140,8 +140,8 @@ static void test_start_off(void) {
     size_t cap = (size_t)(60 * RATE) + 10;
     rs_est_sample *s = calloc(cap, sizeof *s);
     rs_truth_sample *tr = calloc(cap, sizeof *tr);
-    size_t n = rs_synth_run(motion ? RS_MOTION_TUMBLE : RS_MOTION_STILL, &sp, NULL, 60.0, s, tr,
-                            cap);
+    size_t n =
+        rs_synth_run(motion ? RS_MOTION_TUMBLE : RS_MOTION_STILL, &sp, NULL, 60.0, s, tr, cap);
     double off[4], wrong[4];
     const double axis[3] = {0.6, -0.3, 0.74};
     double ax[3];
@@ -262,8 +262,8 @@ static void test_bias_ramp(void) {
     size_t cap = (size_t)(seconds * RATE) + 10;
     rs_est_sample *s = calloc(cap, sizeof *s);
     rs_truth_sample *tr = calloc(cap, sizeof *tr);
-    size_t n = rs_synth_run(moving ? RS_MOTION_TUMBLE : RS_MOTION_STILL, &sp, NULL, seconds, s,
-                            tr, cap);
+    size_t n =
+        rs_synth_run(moving ? RS_MOTION_TUMBLE : RS_MOTION_STILL, &sp, NULL, seconds, s, tr, cap);
     const double ramp[3] = {0.6 * RS_DEG, -0.4 * RS_DEG, 0.5 * RS_DEG}; /* per run */
     for (size_t i = 0; i < n; i++)
       if (s[i].has_gyro)

@@ -23,14 +23,20 @@ static double now_s(void) {
 
 /* MAVLink v2 frame sizes (12 bytes of header and CRC, unsigned) */
 #define MAV_OVERHEAD 12
-#define MAV_RAW_IMU (MAV_OVERHEAD + 29)        /* one 9-axis sample */
+#define MAV_RAW_IMU (MAV_OVERHEAD + 29) /* one 9-axis sample */
 #define MAV_DISTANCE_SENSOR (MAV_OVERHEAD + 14)
 #define MAV_HEARTBEAT (MAV_OVERHEAD + 9)
 #define MAV_SYS_STATUS (MAV_OVERHEAD + 31)
 
-static size_t imu_frame(unsigned k) { return RS_FRAME_SIZE(RS_IMU_HEAD_LEN + k * RS_IMU_BLOCK_LEN); }
-static size_t mag_frame(unsigned k) { return RS_FRAME_SIZE(RS_MAG_HEAD_LEN + k * RS_MAG_SAMPLE_LEN); }
-static size_t range_frame(unsigned k) { return RS_FRAME_SIZE(RS_RANGE_HEAD_LEN + k * RS_RANGE_SAMPLE_LEN); }
+static size_t imu_frame(unsigned k) {
+  return RS_FRAME_SIZE(RS_IMU_HEAD_LEN + k * RS_IMU_BLOCK_LEN);
+}
+static size_t mag_frame(unsigned k) {
+  return RS_FRAME_SIZE(RS_MAG_HEAD_LEN + k * RS_MAG_SAMPLE_LEN);
+}
+static size_t range_frame(unsigned k) {
+  return RS_FRAME_SIZE(RS_RANGE_HEAD_LEN + k * RS_RANGE_SAMPLE_LEN);
+}
 /* version 2: the largest frames, what the budget counts */
 static size_t imu_frame2(unsigned k) { return rs_v2_frame_size_max(RS_MSG_IMU, (uint8_t)k); }
 static size_t mag_frame2(unsigned k) { return rs_v2_frame_size_max(RS_MSG_MAG, (uint8_t)k); }
@@ -86,12 +92,11 @@ static double csv_line_len(gen_rng *r) {
   for (int i = 0; i < n; i++) {
     char line[160];
     int len = snprintf(line, sizeof line, "%u,%d,%d,%d,%d,%d,%d,%d,%d,%d\r\n",
-                       (unsigned)(100000 + gen_below(r, 900000)),
-                       (int)gen_below(r, 2000) - 1000, (int)gen_below(r, 2000) - 1000,
-                       -16384 + (int)gen_below(r, 600) - 300, (int)gen_below(r, 400) - 200,
+                       (unsigned)(100000 + gen_below(r, 900000)), (int)gen_below(r, 2000) - 1000,
+                       (int)gen_below(r, 2000) - 1000, -16384 + (int)gen_below(r, 600) - 300,
                        (int)gen_below(r, 400) - 200, (int)gen_below(r, 400) - 200,
-                       (int)gen_below(r, 800) - 400, (int)gen_below(r, 800) - 400,
-                       (int)gen_below(r, 800) - 400);
+                       (int)gen_below(r, 400) - 200, (int)gen_below(r, 800) - 400,
+                       (int)gen_below(r, 800) - 400, (int)gen_below(r, 800) - 400);
     total += len;
   }
   return total / n;
@@ -111,13 +116,20 @@ static void air_rates(void) {
   double nine2 = (double)imu_frame2(8) / 8 + (double)mag_frame2(8) / 8;
   double imu = (double)imu_frame(8) / 8, imu2 = (double)imu_frame2(8) / 8;
   printf("\n## What each air rate allows\n\n");
-  printf("The radio's UART at the same rate as its air rate; the link carries the smaller of the UART's\n"
-         "baud/10 and what the air carries in packets (rig-sim's model of the APC-220). 9-axis = one\n"
-         "IMU block and one MAG sample, 8 to a frame; IMU only = IMU blocks, 8 to a frame (one STATUS a\n"
-         "second is left out of both); version 2 at its largest frames. The default rates send %.0f B/s\n"
-         "in version 1, %.0f B/s at most in version 2.\n\n", def_bps, def_bps2);
-  printf("| air rate | UART B/s | air B/s | link B/s | 80 %% of it | default rates v1 | v2 | 9-axis samples/s "
-         "v1 (frames/s) | v2 | IMU blocks/s v1 (frames/s) | v2 |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+  printf(
+      "The radio's UART at the same rate as its air rate; the link carries the smaller of the "
+      "UART's\n"
+      "baud/10 and what the air carries in packets (rig-sim's model of the APC-220). 9-axis = one\n"
+      "IMU block and one MAG sample, 8 to a frame; IMU only = IMU blocks, 8 to a frame (one STATUS "
+      "a\n"
+      "second is left out of both); version 2 at its largest frames. The default rates send %.0f "
+      "B/s\n"
+      "in version 1, %.0f B/s at most in version 2.\n\n",
+      def_bps, def_bps2);
+  printf("| air rate | UART B/s | air B/s | link B/s | 80 %% of it | default rates v1 | v2 | "
+         "9-axis samples/s "
+         "v1 (frames/s) | v2 | IMU blocks/s v1 (frames/s) | v2 "
+         "|\n|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (int i = 0; i < 4; i++) {
     sim_radio_cfg c;
     sim_radio_cfg_default(&c);
@@ -125,12 +137,18 @@ static void air_rates(void) {
     double uart = air[i] / 10.0, on_air = sim_radio_capacity(&c);
     double link = uart < on_air ? uart : on_air, budget80 = 0.8 * link;
     double s9 = budget80 / nine, si = budget80 / imu, s92 = budget80 / nine2, si2 = budget80 / imu2;
-    const char *verdict = def_bps <= budget80 ? "fits" : def_bps <= link ? "over 80 %" : "frames lost";
-    const char *verdict2 = def_bps2 <= budget80 ? "fits" : def_bps2 <= link ? "over 80 %" : "frames lost";
-    printf("| %u bps | %.0f | %.0f | %.0f | %.0f | %.0f %% (%s) | %.0f %% (%s) | %.1f (%.1f) | %.1f (%.1f) "
+    const char *verdict = def_bps <= budget80 ? "fits"
+                          : def_bps <= link   ? "over 80 %"
+                                              : "frames lost";
+    const char *verdict2 = def_bps2 <= budget80 ? "fits"
+                           : def_bps2 <= link   ? "over 80 %"
+                                                : "frames lost";
+    printf("| %u bps | %.0f | %.0f | %.0f | %.0f | %.0f %% (%s) | %.0f %% (%s) | %.1f (%.1f) | "
+           "%.1f (%.1f) "
            "| %.1f (%.1f) | %.1f (%.1f) |\n",
-           air[i], uart, on_air, link, budget80, 100 * def_bps / link, verdict, 100 * def_bps2 / link,
-           verdict2, s9, 2 * s9 / 8, s92, 2 * s92 / 8, si, si / 8, si2, si2 / 8);
+           air[i], uart, on_air, link, budget80, 100 * def_bps / link, verdict,
+           100 * def_bps2 / link, verdict2, s9, 2 * s9 / 8, s92, 2 * s92 / 8, si, si / 8, si2,
+           si2 / 8);
   }
 }
 
@@ -141,27 +159,31 @@ static void budget(int ncap, char **caps) {
   printf("## Frame sizes (bytes on the wire, delimiter included)\n\n");
   printf("Version 2's IMU and MAG frames are their largest, every channel at its cap; the other\n"
          "messages are the same in both versions.\n\n");
-  printf("| message | samples per frame | frame bytes v1 | bytes per sample v1 | frame bytes v2 (largest) "
+  printf("| message | samples per frame | frame bytes v1 | bytes per sample v1 | frame bytes v2 "
+         "(largest) "
          "| bytes per sample v2 |\n|---|---|---|---|---|---|\n");
   for (unsigned k = 1; k <= RS_IMU_BLOCKS_MAX; k *= 2)
-    printf("| IMU block (accel mean + gyro delta-angle) | %u | %zu | %.1f | %zu | %.1f |\n", k, imu_frame(k),
-           (double)imu_frame(k) / k, imu_frame2(k), (double)imu_frame2(k) / k);
+    printf("| IMU block (accel mean + gyro delta-angle) | %u | %zu | %.1f | %zu | %.1f |\n", k,
+           imu_frame(k), (double)imu_frame(k) / k, imu_frame2(k), (double)imu_frame2(k) / k);
   for (unsigned k = 1; k <= RS_MAG_SAMPLES_MAX; k *= 2)
     printf("| MAG | %u | %zu | %.1f | %zu | %.1f |\n", k, mag_frame(k), (double)mag_frame(k) / k,
            mag_frame2(k), (double)mag_frame2(k) / k);
   for (unsigned k = 1; k <= RS_RANGE_SAMPLES_MAX; k *= 2)
-    printf("| RANGE | %u | %zu | %.1f | %zu | %.1f |\n", k, range_frame(k), (double)range_frame(k) / k,
-           range_frame(k), (double)range_frame(k) / k);
-  printf("| STATUS | 1 | %u | | %u | |\n| ACK | 1 | %u | | %u | |\n| CMD ping / set rates | 1 | %u / %u | | %u / %u | |\n",
+    printf("| RANGE | %u | %zu | %.1f | %zu | %.1f |\n", k, range_frame(k),
+           (double)range_frame(k) / k, range_frame(k), (double)range_frame(k) / k);
+  printf("| STATUS | 1 | %u | | %u | |\n| ACK | 1 | %u | | %u | |\n| CMD ping / set rates | 1 | %u "
+         "/ %u | | %u / %u | |\n",
          (unsigned)RS_FRAME_SIZE(RS_STATUS_LEN), (unsigned)RS_FRAME_SIZE(RS_STATUS_LEN),
          (unsigned)RS_FRAME_SIZE(RS_ACK_LEN), (unsigned)RS_FRAME_SIZE(RS_ACK_LEN),
          (unsigned)RS_FRAME_SIZE(5), (unsigned)RS_FRAME_SIZE(8), (unsigned)RS_FRAME_SIZE(5),
          (unsigned)RS_FRAME_SIZE(8));
 
   printf("\n## 9-axis samples per second in 80 %% of the link\n\n");
-  printf("One 9-axis sample = one IMU block + one MAG sample (ours), one RAW_IMU message (MAVLink v2),\n"
+  printf("One 9-axis sample = one IMU block + one MAG sample (ours), one RAW_IMU message (MAVLink "
+         "v2),\n"
          "or one CSV text line. Bytes per second at 8N1: baud / 10.\n\n");
-  printf("| format | bytes per 9-axis sample | at 9600 bps | at 19200 bps | vs MAVLink |\n|---|---|---|---|---|\n");
+  printf("| format | bytes per 9-axis sample | at 9600 bps | at 19200 bps | vs MAVLink "
+         "|\n|---|---|---|---|---|\n");
   printf("| MAVLink v2 RAW_IMU | %d | %.1f /s | %.1f /s | 1.00 |\n", MAV_RAW_IMU,
          0.8 * 960 / MAV_RAW_IMU, 0.8 * 1920 / MAV_RAW_IMU);
   printf("| CSV line, no check | %.1f | %.1f /s | %.1f /s | %.2f |\n", csv, 0.8 * 960 / csv,
@@ -170,24 +192,25 @@ static void budget(int ncap, char **caps) {
          0.8 * 960 / (csv + 3), 0.8 * 1920 / (csv + 3), MAV_RAW_IMU / (csv + 3));
   for (unsigned k = 1; k <= 8; k++) {
     double per = (double)imu_frame(k) / k + (double)mag_frame(k) / k;
-    printf("| rigscope v1, %u per frame | %.2f | %.1f /s | %.1f /s | %.2f |\n", k, per, 0.8 * 960 / per,
-           0.8 * 1920 / per, MAV_RAW_IMU / per);
+    printf("| rigscope v1, %u per frame | %.2f | %.1f /s | %.1f /s | %.2f |\n", k, per,
+           0.8 * 960 / per, 0.8 * 1920 / per, MAV_RAW_IMU / per);
   }
   for (unsigned k = 1; k <= 8; k++) {
     double per = (double)imu_frame2(k) / k + (double)mag_frame2(k) / k;
-    printf("| rigscope v2 (largest frames), %u per frame | %.2f | %.1f /s | %.1f /s | %.2f |\n", k, per,
-           0.8 * 960 / per, 0.8 * 1920 / per, MAV_RAW_IMU / per);
+    printf("| rigscope v2 (largest frames), %u per frame | %.2f | %.1f /s | %.1f /s | %.2f |\n", k,
+           per, 0.8 * 960 / per, 0.8 * 1920 / per, MAV_RAW_IMU / per);
   }
   double pb, ps, nb;
   if (ncap && measured_v2(ncap, caps, &pb, &ps, &nb)) {
     double per = pb + ps;
-    printf("| rigscope v2 as the rig sent it (%d captures, %.0f blocks) | %.2f | %.1f /s | %.1f /s | %.2f |\n",
+    printf("| rigscope v2 as the rig sent it (%d captures, %.0f blocks) | %.2f | %.1f /s | %.1f /s "
+           "| %.2f |\n",
            ncap, nb, per, 0.8 * 960 / per, 0.8 * 1920 / per, MAV_RAW_IMU / per);
   }
 
   printf("\nSide by side, 8 per frame at 9600 bps: MAVLink v2 %.1f /s, rigscope v1 %.1f /s, "
-         "v2 at least %.1f /s (%.2f x MAVLink)", 0.8 * 960 / MAV_RAW_IMU,
-         0.8 * 960 / ((double)imu_frame(8) / 8 + (double)mag_frame(8) / 8),
+         "v2 at least %.1f /s (%.2f x MAVLink)",
+         0.8 * 960 / MAV_RAW_IMU, 0.8 * 960 / ((double)imu_frame(8) / 8 + (double)mag_frame(8) / 8),
          0.8 * 960 / ((double)imu_frame2(8) / 8 + (double)mag_frame2(8) / 8),
          MAV_RAW_IMU / ((double)imu_frame2(8) / 8 + (double)mag_frame2(8) / 8));
   if (ncap && measured_v2(ncap, caps, &pb, &ps, &nb))
@@ -196,15 +219,41 @@ static void budget(int ncap, char **caps) {
 
   printf("\n## Rate settings\n\n");
   printf("Version 2 at its largest frames, as rs_rates_check counts it.\n\n");
-  printf("| setting | IMU blocks/s (per frame) | MAG /s (per frame) | RANGE /s (per frame) | STATUS /s | bytes/s v1 | load at 9600 v1 | at 19200 v1 | bytes/s v2 | load at 9600 v2 | at 19200 v2 |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+  printf("| setting | IMU blocks/s (per frame) | MAG /s (per frame) | RANGE /s (per frame) | "
+         "STATUS /s | bytes/s v1 | load at 9600 v1 | at 19200 v1 | bytes/s v2 | load at 9600 v2 | "
+         "at 19200 v2 |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
   rs_rates set[5];
   const char *names[5] = {"default (9600)", "fast 19200", "IMU only, 9600", "max 9-axis v1, 9600",
                           "max 9-axis v2, 9600"};
   rs_rates_default(&set[0]);
-  set[1] = (rs_rates){.imu_n = 4, .imu_k = 5, .mag_period_ms = 33, .mag_k = 5, .range_period_ms = 60, .range_k = 4, .status_period_ds = 10};
-  set[2] = (rs_rates){.imu_n = 5, .imu_k = 8, .mag_period_ms = 0, .mag_k = 0, .range_period_ms = 0, .range_k = 0, .status_period_ds = 10};
-  set[3] = (rs_rates){.imu_n = 7, .imu_k = 8, .mag_period_ms = 35, .mag_k = 8, .range_period_ms = 0, .range_k = 0, .status_period_ds = 50};
-  set[4] = (rs_rates){.imu_n = 5, .imu_k = 8, .mag_period_ms = 25, .mag_k = 8, .range_period_ms = 0, .range_k = 0, .status_period_ds = 50};
+  set[1] = (rs_rates){.imu_n = 4,
+                      .imu_k = 5,
+                      .mag_period_ms = 33,
+                      .mag_k = 5,
+                      .range_period_ms = 60,
+                      .range_k = 4,
+                      .status_period_ds = 10};
+  set[2] = (rs_rates){.imu_n = 5,
+                      .imu_k = 8,
+                      .mag_period_ms = 0,
+                      .mag_k = 0,
+                      .range_period_ms = 0,
+                      .range_k = 0,
+                      .status_period_ds = 10};
+  set[3] = (rs_rates){.imu_n = 7,
+                      .imu_k = 8,
+                      .mag_period_ms = 35,
+                      .mag_k = 8,
+                      .range_period_ms = 0,
+                      .range_k = 0,
+                      .status_period_ds = 50};
+  set[4] = (rs_rates){.imu_n = 5,
+                      .imu_k = 8,
+                      .mag_period_ms = 25,
+                      .mag_k = 8,
+                      .range_period_ms = 0,
+                      .range_k = 0,
+                      .status_period_ds = 50};
   for (int i = 0; i < 5; i++) {
     const rs_rates *s = &set[i];
     double imu = s->imu_k ? 1e6 / (RS_IMU_PERIOD_US_DEFAULT * (double)s->imu_n) : 0;
@@ -212,7 +261,8 @@ static void budget(int ncap, char **caps) {
     double rng = s->range_period_ms ? 1000.0 / s->range_period_ms : 0;
     double bps = rs_rates_dbytes_per_s(s, RS_IMU_PERIOD_US_DEFAULT) / 10.0;
     double bps2 = rs_rates_dbytes_per_s_v(s, RS_IMU_PERIOD_US_DEFAULT, RS_PROTO_V2) / 10.0;
-    printf("| %s | %.1f (%u) | %.1f (%u) | %.1f (%u) | %.1f | %.0f | %.1f %% | %.1f %% | %.0f | %.1f %% | %.1f %% |\n",
+    printf("| %s | %.1f (%u) | %.1f (%u) | %.1f (%u) | %.1f | %.0f | %.1f %% | %.1f %% | %.0f | "
+           "%.1f %% | %.1f %% |\n",
            names[i], imu, s->imu_k, mag, s->mag_k, rng, s->range_k, 10.0 / s->status_period_ds, bps,
            rs_rates_load_pm(s, RS_IMU_PERIOD_US_DEFAULT, bauds[0]) / 10.0,
            rs_rates_load_pm(s, RS_IMU_PERIOD_US_DEFAULT, bauds[1]) / 10.0, bps2,
@@ -221,8 +271,10 @@ static void budget(int ncap, char **caps) {
   }
   /* the default content as MAVLink: RAW_IMU carries the mag, at the IMU rate */
   double mav = 20.0 * MAV_RAW_IMU + 10.0 * MAV_DISTANCE_SENSOR + MAV_HEARTBEAT + MAV_SYS_STATUS;
-  printf("\nThe default content as MAVLink v2 (RAW_IMU at 20 Hz, DISTANCE_SENSOR at 10 Hz, HEARTBEAT and\n"
-         "SYS_STATUS at 1 Hz): %.0f bytes/s, %.0f %% of 9600 bps.\n", mav, mav / 960 * 100);
+  printf("\nThe default content as MAVLink v2 (RAW_IMU at 20 Hz, DISTANCE_SENSOR at 10 Hz, "
+         "HEARTBEAT and\n"
+         "SYS_STATUS at 1 Hz): %.0f bytes/s, %.0f %% of 9600 bps.\n",
+         mav, mav / 960 * 100);
   air_rates();
 }
 
@@ -266,7 +318,8 @@ static void throughput(uint8_t version) {
     if (dt < best)
       best = dt;
   }
-  printf("decoder, version %u: %.1f MB/s (%.2f Mframes/s; %zu bytes of IMU and MAG frames, best of 5)\n",
+  printf("decoder, version %u: %.1f MB/s (%.2f Mframes/s; %zu bytes of IMU and MAG frames, best of "
+         "5)\n",
          version, (double)len / best / 1e6, frames / best / 1e6, len);
   free(s);
 }

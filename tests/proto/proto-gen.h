@@ -8,7 +8,9 @@
 
 #include "rs_proto.h"
 
-typedef struct { uint64_t s; } gen_rng;
+typedef struct {
+  uint64_t s;
+} gen_rng;
 
 static inline uint64_t gen_next(gen_rng *r) {
   /* splitmix64 */
@@ -18,7 +20,9 @@ static inline uint64_t gen_next(gen_rng *r) {
   return z ^ (z >> 31);
 }
 static inline uint32_t gen_u32(gen_rng *r) { return (uint32_t)(gen_next(r) >> 32); }
-static inline uint32_t gen_below(gen_rng *r, uint32_t n) { return (uint32_t)(((gen_next(r) >> 32) * n) >> 32); }
+static inline uint32_t gen_below(gen_rng *r, uint32_t n) {
+  return (uint32_t)(((gen_next(r) >> 32) * n) >> 32);
+}
 static inline int16_t gen_i16(gen_rng *r) { return (int16_t)gen_u32(r); }
 
 /* A random valid message of the given type (0: any type). */
@@ -177,12 +181,12 @@ static inline int msg_equal(const rs_msg *a, const rs_msg *b) {
   return na != 0 && na == nb && memcmp(fa, fb, na) == 0;
 }
 
-#define CHECK(cond)                                                                    \
-  do {                                                                                 \
-    if (!(cond)) {                                                                     \
-      fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond);         \
-      exit(1);                                                                         \
-    }                                                                                  \
+#define CHECK(cond)                                                                                \
+  do {                                                                                             \
+    if (!(cond)) {                                                                                 \
+      fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond);                     \
+      exit(1);                                                                                     \
+    }                                                                                              \
   } while (0)
 
 #endif

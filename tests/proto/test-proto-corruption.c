@@ -99,7 +99,8 @@ static void shorten(fixture *fx, gen_rng *r, uint8_t version) {
   for (int tries = 0; tries < 1000; tries++) {
     fixture_make(fx, r, fx->msg[1].type, version);
     const rs_msg *b = &fx->msg[1];
-    if ((b->type == RS_MSG_IMU && b->u.imu.count == 2) || (b->type == RS_MSG_MAG && b->u.mag.count == 2))
+    if ((b->type == RS_MSG_IMU && b->u.imu.count == 2) ||
+        (b->type == RS_MSG_MAG && b->u.mag.count == 2))
       return;
   }
   CHECK(!"no short frame");
@@ -128,7 +129,8 @@ static void exhaustive_flips(gen_rng *r, uint8_t type, int max_flips, uint8_t ve
   CHECK(t.b_rejected == t.trials); /* every error pattern was caught */
   printf("  v%u type %u, %u-bit frame, all patterns of 1..%d flips: %llu trials, all rejected, "
          "next frame lost too in %llu (delimiter hit)\n",
-         version, type, bits, max_flips, (unsigned long long)t.trials, (unsigned long long)t.c_lost);
+         version, type, bits, max_flips, (unsigned long long)t.trials,
+         (unsigned long long)t.c_lost);
 }
 
 static void exhaustive_bursts(gen_rng *r, uint8_t type, uint8_t version) {
@@ -155,7 +157,8 @@ static void exhaustive_bursts(gen_rng *r, uint8_t type, uint8_t version) {
   }
   CHECK(t.b_rejected == t.trials);
   printf("  v%u type %u, %u-bit frame, bursts of 2..16 bits at every position: %llu trials, all "
-         "rejected\n", version, type, bits, (unsigned long long)t.trials);
+         "rejected\n",
+         version, type, bits, (unsigned long long)t.trials);
 }
 
 /* ---- at scale: a long stream with every kind of damage ----------------- */
@@ -263,8 +266,8 @@ static void stream_at_scale(gen_rng *r) {
   CHECK(d.c.frames_ok + d.c.lost_frames == nframes); /* exact accounting */
   CHECK(d.c.bytes_in == len);
   printf("  stream of %u frames (%u of them version 2), %zu bytes, random chunks: %u decoded "
-         "exactly, %u counted lost, 0 accepted corrupted\n", nframes, v2, len, d.c.frames_ok,
-         d.c.lost_frames);
+         "exactly, %u counted lost, 0 accepted corrupted\n",
+         nframes, v2, len, d.c.frames_ok, d.c.lost_frames);
   printf("    damage: none %u, flips %u, bursts %u, drops %u, insertions %u, garbage before %u "
          "(%u of those survived behind a delimiter)\n",
          kinds[0], kinds[1], kinds[2], kinds[3], kinds[4], kinds[5], survived[DMG_GARBAGE_BEFORE]);
@@ -321,7 +324,8 @@ static void garbage(gen_rng *r) {
   }
   double rate = (double)crc_passed / tries;
   printf("  framed garbage with random CRC: %u of %u passed the CRC (%.3g; 2^-16 = %.3g), "
-         "%u decoded as messages\n", crc_passed, tries, rate, 1.0 / 65536, accepted);
+         "%u decoded as messages\n",
+         crc_passed, tries, rate, 1.0 / 65536, accepted);
   /* the CRC should behave like a 16-bit random check */
   CHECK(rate > 0.5 / 65536 && rate < 2.0 / 65536);
 }

@@ -23,10 +23,11 @@
 #define MAX_BYTES 512
 
 typedef struct {
-  char kind[16]; /* frame, refused, stream (coarsened: a coarsened frame) */
+  char kind[16];   /* frame, refused, stream (coarsened: a coarsened frame) */
   uint8_t version; /* of a frame vector */
   char name[160];
-  char bytes[4096], message[2048], input[2048], result[32], counters[512], waiting[32], settled[512];
+  char bytes[4096], message[2048], input[2048], result[32], counters[512], waiting[32],
+      settled[512];
   char stream[MAX_LINES][512];
   int nstream;
   int line; /* in the document, for messages */
@@ -34,12 +35,12 @@ typedef struct {
 
 static int failures;
 
-#define FAIL(v, ...)                                                                     \
-  do {                                                                                   \
-    fprintf(stderr, "docs/protocol.md:%d: vector '%s': ", (v)->line, (v)->name);         \
-    fprintf(stderr, __VA_ARGS__);                                                        \
-    fprintf(stderr, "\n");                                                               \
-    failures++;                                                                          \
+#define FAIL(v, ...)                                                                               \
+  do {                                                                                             \
+    fprintf(stderr, "docs/protocol.md:%d: vector '%s': ", (v)->line, (v)->name);                   \
+    fprintf(stderr, __VA_ARGS__);                                                                  \
+    fprintf(stderr, "\n");                                                                         \
+    failures++;                                                                                    \
   } while (0)
 
 /* ---- reading the document ---- */
@@ -131,7 +132,10 @@ static int parse_doc(char *text, vector *out, int cap) {
     if (!strcmp(k, "frame") || !strcmp(k, "frame v2") || !strcmp(k, "coarsened v2") ||
         !strcmp(k, "refused") || !strcmp(k, "stream")) {
       v->version = strstr(k, "v2") ? RS_PROTO_V2 : RS_PROTO_V1;
-      copy(v->kind, sizeof v->kind, !strncmp(k, "frame", 5) ? "frame" : !strncmp(k, "coarsened", 9) ? "coarsened" : k);
+      copy(v->kind, sizeof v->kind,
+           !strncmp(k, "frame", 5)       ? "frame"
+           : !strncmp(k, "coarsened", 9) ? "coarsened"
+                                         : k);
       copy(v->name, sizeof v->name, val);
       key = !strcmp(k, "stream") ? "stream" : NULL;
     } else if (!strcmp(k, "bytes")) {
@@ -201,8 +205,8 @@ static int nums(const char *s, long long *out, int cap) {
   return n;
 }
 
-static const char *const TYPE_NAMES[RS_MSG_TYPE_COUNT] = {"", "IMU", "MAG", "RANGE", "STATUS",
-                                                          "TEXT", "CMD", "ACK"};
+static const char *const TYPE_NAMES[RS_MSG_TYPE_COUNT] = {"",       "IMU",  "MAG", "RANGE",
+                                                          "STATUS", "TEXT", "CMD", "ACK"};
 
 static void set_rates(rs_rates *r, const char *val) {
   long long v[7];
@@ -244,14 +248,22 @@ static int set_field(rs_msg *m, const char *key, const char *val) {
       return 1;
     }
     long long v = num(val);
-    if (!strcmp(key, "t_us")) p->t_us = (uint32_t)v;
-    else if (!strcmp(key, "period_us")) p->period_us = (uint16_t)v;
-    else if (!strcmp(key, "n")) p->n = (uint8_t)v;
-    else if (!strcmp(key, "accel_fs")) p->accel_fs = (uint8_t)v;
-    else if (!strcmp(key, "gyro_fs")) p->gyro_fs = (uint8_t)v;
-    else if (!strcmp(key, "dlpf")) p->dlpf = (uint8_t)v;
-    else if (!strcmp(key, "held")) p->held = (uint8_t)v;
-    else return 0;
+    if (!strcmp(key, "t_us"))
+      p->t_us = (uint32_t)v;
+    else if (!strcmp(key, "period_us"))
+      p->period_us = (uint16_t)v;
+    else if (!strcmp(key, "n"))
+      p->n = (uint8_t)v;
+    else if (!strcmp(key, "accel_fs"))
+      p->accel_fs = (uint8_t)v;
+    else if (!strcmp(key, "gyro_fs"))
+      p->gyro_fs = (uint8_t)v;
+    else if (!strcmp(key, "dlpf"))
+      p->dlpf = (uint8_t)v;
+    else if (!strcmp(key, "held"))
+      p->held = (uint8_t)v;
+    else
+      return 0;
     return 1;
   }
   case RS_MSG_MAG: {
@@ -264,13 +276,20 @@ static int set_field(rs_msg *m, const char *key, const char *val) {
       return 1;
     }
     long long v = num(val);
-    if (!strcmp(key, "t_us")) p->t_us = (uint32_t)v;
-    else if (!strcmp(key, "period_ms")) p->period_ms = (uint8_t)v;
-    else if (!strcmp(key, "gain")) p->gain = (uint8_t)v;
-    else if (!strcmp(key, "rate")) p->rate = (uint8_t)v;
-    else if (!strcmp(key, "overflow")) p->overflow = (uint8_t)v;
-    else if (!strcmp(key, "chip")) p->chip = (uint8_t)v;
-    else return 0;
+    if (!strcmp(key, "t_us"))
+      p->t_us = (uint32_t)v;
+    else if (!strcmp(key, "period_ms"))
+      p->period_ms = (uint8_t)v;
+    else if (!strcmp(key, "gain"))
+      p->gain = (uint8_t)v;
+    else if (!strcmp(key, "rate"))
+      p->rate = (uint8_t)v;
+    else if (!strcmp(key, "overflow"))
+      p->overflow = (uint8_t)v;
+    else if (!strcmp(key, "chip"))
+      p->chip = (uint8_t)v;
+    else
+      return 0;
     return 1;
   }
   case RS_MSG_RANGE: {
@@ -283,11 +302,16 @@ static int set_field(rs_msg *m, const char *key, const char *val) {
       return 1;
     }
     long long v = num(val);
-    if (!strcmp(key, "t_us")) p->t_us = (uint32_t)v;
-    else if (!strcmp(key, "period_ms")) p->period_ms = (uint8_t)v;
-    else if (!strcmp(key, "temp_cC")) p->temp_cC = (int16_t)v;
-    else if (!strcmp(key, "flags")) p->flags = (uint8_t)v;
-    else return 0;
+    if (!strcmp(key, "t_us"))
+      p->t_us = (uint32_t)v;
+    else if (!strcmp(key, "period_ms"))
+      p->period_ms = (uint8_t)v;
+    else if (!strcmp(key, "temp_cC"))
+      p->temp_cC = (int16_t)v;
+    else if (!strcmp(key, "flags"))
+      p->flags = (uint8_t)v;
+    else
+      return 0;
     return 1;
   }
   case RS_MSG_STATUS: {
@@ -309,12 +333,11 @@ static int set_field(rs_msg *m, const char *key, const char *val) {
       size_t off, size;
     } F[] = {
 #define F_(f) {#f, offsetof(rs_status, f), sizeof(((rs_status *)0)->f)}
-        F_(uptime_ms),      F_(frames_sent),    F_(sensors),       F_(mpu_whoami),
-        F_(mag_id),         F_(accel_fs),       F_(gyro_fs),       F_(dlpf),
-        F_(mag_gain),       F_(mag_rate),       F_(imu_period_us), F_(tx_dropped),
-        F_(twi_errors),     F_(twi_recoveries), F_(imu_held),      F_(mag_overflows),
-        F_(range_timeouts), F_(rx_frames),      F_(rx_bad),        F_(cpu_load_pm),
-        F_(reset_cause),    F_(mpu_temp_cC),    F_(max_loop_us),   F_(ring_peak),
+        F_(uptime_ms),     F_(frames_sent),    F_(sensors),     F_(mpu_whoami),     F_(mag_id),
+        F_(accel_fs),      F_(gyro_fs),        F_(dlpf),        F_(mag_gain),       F_(mag_rate),
+        F_(imu_period_us), F_(tx_dropped),     F_(twi_errors),  F_(twi_recoveries), F_(imu_held),
+        F_(mag_overflows), F_(range_timeouts), F_(rx_frames),   F_(rx_bad),         F_(cpu_load_pm),
+        F_(reset_cause),   F_(mpu_temp_cC),    F_(max_loop_us), F_(ring_peak),
 #undef F_
     };
     for (size_t i = 0; i < sizeof F / sizeof *F; i++) {
@@ -356,19 +379,27 @@ static int set_field(rs_msg *m, const char *key, const char *val) {
       set_rates(&p->rates, val);
       return 1;
     }
-    if (!strcmp(key, "cmd")) p->cmd = (uint8_t)num(val);
-    else if (!strcmp(key, "token")) p->token = (uint32_t)num(val);
-    else return 0;
+    if (!strcmp(key, "cmd"))
+      p->cmd = (uint8_t)num(val);
+    else if (!strcmp(key, "token"))
+      p->token = (uint32_t)num(val);
+    else
+      return 0;
     return 1;
   }
   case RS_MSG_ACK: {
     rs_ack *p = &m->u.ack;
     long long v = num(val);
-    if (!strcmp(key, "cmd_seq")) p->cmd_seq = (uint16_t)v;
-    else if (!strcmp(key, "cmd")) p->cmd = (uint8_t)v;
-    else if (!strcmp(key, "result")) p->result = (uint8_t)v;
-    else if (!strcmp(key, "token")) p->token = (uint32_t)v;
-    else return 0;
+    if (!strcmp(key, "cmd_seq"))
+      p->cmd_seq = (uint16_t)v;
+    else if (!strcmp(key, "cmd"))
+      p->cmd = (uint8_t)v;
+    else if (!strcmp(key, "result"))
+      p->result = (uint8_t)v;
+    else if (!strcmp(key, "token"))
+      p->token = (uint32_t)v;
+    else
+      return 0;
     return 1;
   }
   default: return 0;
@@ -424,15 +455,14 @@ static int parse_message(const vector *v, const char *spec, rs_msg *m) {
 }
 
 static int known_cmd(const rs_msg *m) {
-  return m->type != RS_MSG_CMD ||
-         (m->u.cmd.cmd >= RS_CMD_PING && m->u.cmd.cmd <= RS_CMD_IDENTIFY);
+  return m->type != RS_MSG_CMD || (m->u.cmd.cmd >= RS_CMD_PING && m->u.cmd.cmd <= RS_CMD_IDENTIFY);
 }
 
 /* ---- the vectors ---- */
 
 static const char *const RESULT_NAMES[RS_FRAME_RESULT_COUNT] = {
-    "ok", "empty", "short", "desc", "version", "length", "trailer", "crc", "cobs", "type",
-    "payload"};
+    "ok",      "empty", "short", "desc", "version", "length",
+    "trailer", "crc",   "cobs",  "type", "payload"};
 
 static void run_frame(const vector *v, unsigned *types_seen) {
   uint8_t want[MAX_BYTES];
@@ -525,8 +555,8 @@ static void check_counters(const vector *v, const char *what, const char *spec,
     size_t off;
   } C[] = {
 #define C_(f) {#f, offsetof(rs_counters, f)}
-      C_(bytes_in),   C_(frames_ok),       C_(integrity_failures), C_(resyncs),
-      C_(bytes_discarded), C_(lost_frames), C_(restarts),         C_(duplicates),
+      C_(bytes_in),        C_(frames_ok),   C_(integrity_failures), C_(resyncs),
+      C_(bytes_discarded), C_(lost_frames), C_(restarts),           C_(duplicates),
 #undef C_
   };
   for (char *t = strtok(buf, " "); t; t = strtok(NULL, " ")) {
@@ -584,7 +614,8 @@ static void run_stream(const vector *v) {
  * masks of the two codes, in the order written. */
 static int parse_equations(const char *text, uint16_t masks[8]) {
   int n = 0;
-  for (const char *line = text; line && *line; line = strchr(line, '\n') ? strchr(line, '\n') + 1 : NULL) {
+  for (const char *line = text; line && *line;
+       line = strchr(line, '\n') ? strchr(line, '\n') + 1 : NULL) {
     if (line[0] != 'p' || !isdigit((unsigned char)line[1]) || strncmp(line + 2, " = d", 4))
       continue;
     uint16_t m = 0;
@@ -617,8 +648,8 @@ static void check_codes(const char *text) {
     for (int j = 0; j < 4; j++)
       par |= parity(i & masks[j]) << j;
     if ((unsigned)(rs_hamming14_encode((uint16_t)i) >> 10) != par) {
-      fprintf(stderr, "section 1.1: the parity of 0x%03X is %X by the equations, %X by proto\n",
-              i, par, (unsigned)(rs_hamming14_encode((uint16_t)i) >> 10));
+      fprintf(stderr, "section 1.1: the parity of 0x%03X is %X by the equations, %X by proto\n", i,
+              par, (unsigned)(rs_hamming14_encode((uint16_t)i) >> 10));
       failures++;
       break;
     }
@@ -628,8 +659,8 @@ static void check_codes(const char *text) {
     for (int j = 0; j < 4; j++)
       par |= parity(i & masks[4 + j]) << j;
     if ((unsigned)(rs_hamming12_encode((uint8_t)i) >> 8) != par) {
-      fprintf(stderr, "section 1.2: the parity of 0x%02X is %X by the equations, %X by proto\n",
-              i, par, (unsigned)(rs_hamming12_encode((uint8_t)i) >> 8));
+      fprintf(stderr, "section 1.2: the parity of 0x%02X is %X by the equations, %X by proto\n", i,
+              par, (unsigned)(rs_hamming12_encode((uint8_t)i) >> 8));
       failures++;
       break;
     }
@@ -657,15 +688,15 @@ static void check_rates(const char *text) {
   const struct {
     int field, value;
     uint8_t want;
-  } edge[] = {{1, 8, RS_ACK_OK},  {1, 9, RS_ACK_BAD_ARGS}, {0, 0, RS_ACK_BAD_ARGS},
-              {2, 12, RS_ACK_BAD_ARGS}, {2, 13, RS_ACK_OVER_BUDGET}, {2, 0, RS_ACK_OK},
-              {3, 0, RS_ACK_BAD_ARGS}, {3, 9, RS_ACK_BAD_ARGS}, {4, 59, RS_ACK_BAD_ARGS},
-              {4, 60, RS_ACK_OVER_BUDGET}, {4, 0, RS_ACK_OK}, {5, 9, RS_ACK_BAD_ARGS},
-              {6, 0, RS_ACK_BAD_ARGS}, {6, 1, RS_ACK_OVER_BUDGET}};
+  } edge[] = {{1, 8, RS_ACK_OK},           {1, 9, RS_ACK_BAD_ARGS},     {0, 0, RS_ACK_BAD_ARGS},
+              {2, 12, RS_ACK_BAD_ARGS},    {2, 13, RS_ACK_OVER_BUDGET}, {2, 0, RS_ACK_OK},
+              {3, 0, RS_ACK_BAD_ARGS},     {3, 9, RS_ACK_BAD_ARGS},     {4, 59, RS_ACK_BAD_ARGS},
+              {4, 60, RS_ACK_OVER_BUDGET}, {4, 0, RS_ACK_OK},           {5, 9, RS_ACK_BAD_ARGS},
+              {6, 0, RS_ACK_BAD_ARGS},     {6, 1, RS_ACK_OVER_BUDGET}};
   for (size_t i = 0; i < sizeof edge / sizeof *edge; i++) {
     rs_rates_default(&r);
-    uint8_t *f[7] = {&r.imu_n, &r.imu_k, &r.mag_period_ms, &r.mag_k, &r.range_period_ms,
-                     &r.range_k, &r.status_period_ds};
+    uint8_t *f[7] = {&r.imu_n,           &r.imu_k,   &r.mag_period_ms,   &r.mag_k,
+                     &r.range_period_ms, &r.range_k, &r.status_period_ds};
     *f[edge[i].field] = (uint8_t)edge[i].value;
     if (edge[i].field == 1 && edge[i].value == 8)
       r.imu_n = 20; /* 8 blocks of 10 would be over the budget */
@@ -696,7 +727,8 @@ static void check_v2_sizes(const char *text) {
   rs_rates_default(&r);
   char want[96];
   uint32_t db = rs_rates_dbytes_per_s_v(&r, RS_IMU_PERIOD_US_DEFAULT, RS_PROTO_V2);
-  snprintf(want, sizeof want, "D = %u, load %u · 1000 / 9600 = %u per mille", (unsigned)db, (unsigned)db,
+  snprintf(want, sizeof want, "D = %u, load %u · 1000 / 9600 = %u per mille", (unsigned)db,
+           (unsigned)db,
            (unsigned)rs_rates_load_pm_v(&r, RS_IMU_PERIOD_US_DEFAULT, 9600, RS_PROTO_V2));
   if (!strstr(text, want)) {
     fprintf(stderr, "section 8: version 2's defaults are '%s' by proto\n", want);
@@ -705,16 +737,20 @@ static void check_v2_sizes(const char *text) {
   rs_rates nine = {.imu_n = 5, .imu_k = 8, .mag_period_ms = 25, .mag_k = 8, .status_period_ds = 50};
   db = rs_rates_dbytes_per_s_v(&nine, RS_IMU_PERIOD_US_DEFAULT, RS_PROTO_V2);
   snprintf(want, sizeof want, "D = %u, load %u · 1000 / 9600 = %u per mille: ok", (unsigned)db,
-           (unsigned)db, (unsigned)rs_rates_load_pm_v(&nine, RS_IMU_PERIOD_US_DEFAULT, 9600, RS_PROTO_V2));
-  CHECK(rs_rates_check_v(&nine, RS_IMU_PERIOD_US_DEFAULT, 9600, RS_LINK_MAX_LOAD_PM, RS_PROTO_V2) == 0);
+           (unsigned)db,
+           (unsigned)rs_rates_load_pm_v(&nine, RS_IMU_PERIOD_US_DEFAULT, 9600, RS_PROTO_V2));
+  CHECK(rs_rates_check_v(&nine, RS_IMU_PERIOD_US_DEFAULT, 9600, RS_LINK_MAX_LOAD_PM, RS_PROTO_V2) ==
+        0);
   if (!strstr(text, want)) {
     fprintf(stderr, "section 8: the nine-axis setting is '%s' by proto\n", want);
     failures++;
   }
   uint32_t d1 = rs_rates_dbytes_per_s(&nine, RS_IMU_PERIOD_US_DEFAULT);
   snprintf(want, sizeof want, "version 1 gives %u %03u and %u\nper mille", (unsigned)(d1 / 1000),
-           (unsigned)(d1 % 1000), (unsigned)rs_rates_load_pm(&nine, RS_IMU_PERIOD_US_DEFAULT, 9600));
-  CHECK(rs_rates_check(&nine, RS_IMU_PERIOD_US_DEFAULT, 9600, RS_LINK_MAX_LOAD_PM) == RS_ACK_OVER_BUDGET);
+           (unsigned)(d1 % 1000),
+           (unsigned)rs_rates_load_pm(&nine, RS_IMU_PERIOD_US_DEFAULT, 9600));
+  CHECK(rs_rates_check(&nine, RS_IMU_PERIOD_US_DEFAULT, 9600, RS_LINK_MAX_LOAD_PM) ==
+        RS_ACK_OVER_BUDGET);
   if (!strstr(text, want)) {
     fprintf(stderr, "section 8: version 1's nine-axis load is '%s' by proto\n", want);
     failures++;
@@ -764,11 +800,12 @@ int main(int argc, char **argv) {
       fprintf(stderr, "no refused vector for '%s'\n", RESULT_NAMES[r]);
       failures++;
     }
-  CHECK(have_ping);   /* the worked example of section 1.4 */
+  CHECK(have_ping); /* the worked example of section 1.4 */
   CHECK(streams >= 10);
   CHECK(v2_frames >= 4 && coarse >= 1); /* version 2's IMU and MAG, exact and coarsened */
   printf("protocol.md: %d frame (%d of them version 2, %d coarsened), %d refused and %d stream "
-         "vectors\n", frames, v2_frames, coarse, refused, streams);
+         "vectors\n",
+         frames, v2_frames, coarse, refused, streams);
   if (failures) {
     fprintf(stderr, "%d vector checks failed\n", failures);
     return 1;

@@ -20,8 +20,10 @@ static void codes_of(const rs_msg *m, uint8_t code[RS_V2_IMU_CHANNELS]) {
   uint8_t p[RS_PAYLOAD_MAX];
   rs_v1_put_payload(p, m, 1);
   rs_v2_put(p, m);
-  size_t at = m->type == RS_MSG_IMU ? RS_IMU_HEAD_LEN + RS_IMU_BLOCK_LEN : RS_MAG_HEAD_LEN + RS_MAG_SAMPLE_LEN;
-  int nc = m->type == RS_MSG_IMU ? 6 : 3, k = m->type == RS_MSG_IMU ? m->u.imu.count : m->u.mag.count;
+  size_t at = m->type == RS_MSG_IMU ? RS_IMU_HEAD_LEN + RS_IMU_BLOCK_LEN
+                                    : RS_MAG_HEAD_LEN + RS_MAG_SAMPLE_LEN;
+  int nc = m->type == RS_MSG_IMU ? 6 : 3,
+      k = m->type == RS_MSG_IMU ? m->u.imu.count : m->u.mag.count;
   CHECK(p[at] == k - 1);
   for (int c = 0; c < nc; c++)
     code[c] = k >= 2 ? p[at + 1 + c] : 0;
@@ -42,7 +44,9 @@ static void dec(const uint8_t *f, size_t n, rs_msg *d) {
   }
 }
 
-static int count_of(const rs_msg *m) { return m->type == RS_MSG_IMU ? m->u.imu.count : m->u.mag.count; }
+static int count_of(const rs_msg *m) {
+  return m->type == RS_MSG_IMU ? m->u.imu.count : m->u.mag.count;
+}
 
 static int32_t val(const rs_msg *m, int c, int i) {
   if (m->type == RS_MSG_MAG)
@@ -51,7 +55,9 @@ static int32_t val(const rs_msg *m, int c, int i) {
 }
 
 static unsigned cap_of(const rs_msg *m, int c) {
-  return m->type == RS_MSG_MAG ? RS_V2_MAG_BITS_MAX : c < 3 ? RS_V2_ACC_BITS_MAX : RS_V2_GYR_BITS_MAX;
+  return m->type == RS_MSG_MAG ? RS_V2_MAG_BITS_MAX
+         : c < 3               ? RS_V2_ACC_BITS_MAX
+                               : RS_V2_GYR_BITS_MAX;
 }
 
 /* Smooth motion, every difference within the caps: carried exactly. */
@@ -62,8 +68,9 @@ static void exact_while_it_fits(void) {
     uint8_t type = i % 2 ? RS_MSG_MAG : RS_MSG_IMU;
     rs_msg m, d;
     /* the smallest cap's limit (MAG: one less, the overflow mark is nudged off) */
-    gen_msg_smooth(&r, &m, type, (uint16_t)i, type == RS_MSG_IMU ? limit_of(RS_V2_ACC_BITS_MAX)
-                                                                 : limit_of(RS_V2_MAG_BITS_MAX) - 1);
+    gen_msg_smooth(&r, &m, type, (uint16_t)i,
+                   type == RS_MSG_IMU ? limit_of(RS_V2_ACC_BITS_MAX)
+                                      : limit_of(RS_V2_MAG_BITS_MAX) - 1);
     uint8_t f[RS_FRAME_MAX], g[RS_FRAME_MAX];
     size_t n = enc2(&m, f);
     dec(f, n, &d);
@@ -77,7 +84,8 @@ static void exact_while_it_fits(void) {
     v1_bytes += rs_encode(&m, g, sizeof g);
   }
   printf("  smooth IMU and MAG, differences up to the caps: 40000 frames exact, %.1f %% of "
-         "version 1's bytes\n", 100.0 * (double)v2_bytes / (double)v1_bytes);
+         "version 1's bytes\n",
+         100.0 * (double)v2_bytes / (double)v1_bytes);
 }
 
 /* The width is the smallest that holds every difference; one past the cap
@@ -125,7 +133,8 @@ static void widths_at_the_edges(void) {
       CHECK(err <= (s ? 1 << (s - 1) : 0) && -err <= (s ? 1 << (s - 1) : 0));
     }
   }
-  printf("  widths: smallest exact width up to the cap, then the smallest shift, on every channel\n");
+  printf(
+      "  widths: smallest exact width up to the cap, then the smallest shift, on every channel\n");
 }
 
 /*
@@ -224,7 +233,8 @@ static void hmc_never_fakes_an_overflow(void) {
     }
   }
   printf("  HMC5883L readings with overflow marks: 100000 frames (%u channels coarsened), every "
-         "mark and only the marks read back as overflows\n", coarse);
+         "mark and only the marks read back as overflows\n",
+         coarse);
 }
 
 /* ---- refusals ---------------------------------------------------------- */
@@ -381,10 +391,10 @@ static void golden_frame(void) {
   CHECK(rs_frame_version(frame, sizeof frame - 1) == RS_PROTO_V2);
   CHECK(rs_frame_decode(frame, sizeof frame - 1, &d) == RS_FRAME_OK);
   CHECK(d.type == RS_MSG_IMU && d.seq == 514 && d.u.imu.count == 4 && d.u.imu.n == 5);
-  static const int16_t acc[4][3] = {{120, -340, 8190}, {131, -352, 8187}, {125, -349, 8201},
-                                    {117, -337, 8196}};
-  static const int32_t gyr[4][3] = {{-655, 12, 3275}, {-640, 9, 3340}, {-610, 15, 3411},
-                                    {-598, 11, 3466}};
+  static const int16_t acc[4][3] = {
+      {120, -340, 8190}, {131, -352, 8187}, {125, -349, 8201}, {117, -337, 8196}};
+  static const int32_t gyr[4][3] = {
+      {-655, 12, 3275}, {-640, 9, 3340}, {-610, 15, 3411}, {-598, 11, 3466}};
   for (int i = 0; i < 4; i++)
     for (int a = 0; a < 3; a++)
       CHECK(d.u.imu.block[i].acc[a] == acc[i][a] && d.u.imu.block[i].gyr_sum[a] == gyr[i][a]);

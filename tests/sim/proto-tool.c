@@ -140,7 +140,8 @@ static int codes(int argc, char **argv) {
         continue;
       uint8_t body[RS_FRAME_MAX];
       unstuff(f + 2, n - 6, body);
-      size_t at_count = 3 + (imu ? RS_IMU_HEAD_LEN + RS_IMU_BLOCK_LEN : RS_MAG_HEAD_LEN + RS_MAG_SAMPLE_LEN);
+      size_t at_count =
+          3 + (imu ? RS_IMU_HEAD_LEN + RS_IMU_BLOCK_LEN : RS_MAG_HEAD_LEN + RS_MAG_SAMPLE_LEN);
       for (int c = 0; c < (imu ? 6 : 3); c++) {
         int kd = imu ? c / 3 : 2;
         unsigned s = body[at_count + 1 + c] >> 4;
@@ -153,8 +154,8 @@ static int codes(int argc, char **argv) {
   }
   double bi = elems[0] ? bytes[0] / elems[0] : 0, bm = elems[1] ? bytes[1] / elems[1] : 0;
   printf("IMU %.0f blocks, %.2f B each; MAG %.0f samples, %.2f B each: %.2f B per nine-axis "
-         "sample, %.1f a second in 80 %% of 9600 bps\n", elems[0], bi, elems[1], bm, bi + bm,
-         bi + bm > 0 ? 768 / (bi + bm) : 0);
+         "sample, %.1f a second in 80 %% of 9600 bps\n",
+         elems[0], bi, elems[1], bm, bi + bm, bi + bm > 0 ? 768 / (bi + bm) : 0);
   for (int kd = 0; kd < 3; kd++) {
     printf("%s channels: %lu, coarsened %lu (%.2f %%)", kind[kd], chans[kd], coarse[kd],
            chans[kd] ? 100.0 * coarse[kd] / chans[kd] : 0);
@@ -167,14 +168,15 @@ static int codes(int argc, char **argv) {
 }
 
 int main(int argc, char **argv) {
-  if ((argc == 5 || (argc == 6 && !strcmp(argv[5], "--coarse-ok"))) && !strcmp(argv[1], "transcode") &&
-      (!strcmp(argv[4], "1") || !strcmp(argv[4], "2")))
+  if ((argc == 5 || (argc == 6 && !strcmp(argv[5], "--coarse-ok"))) &&
+      !strcmp(argv[1], "transcode") && (!strcmp(argv[4], "1") || !strcmp(argv[4], "2")))
     return transcode(argv[2], argv[3], (uint8_t)atoi(argv[4]), argc == 6);
   if (argc == 3 && !strcmp(argv[1], "set-rates"))
     return set_rates(argv[2]);
   if (argc >= 3 && !strcmp(argv[1], "codes"))
     return codes(argc - 2, argv + 2);
-  fprintf(stderr, "usage: proto-tool transcode IN OUT 1|2 [--coarse-ok] | set-rates N,K,MP,MK,RP,RK,SD | "
-                  "codes CAPTURE...\n");
+  fprintf(stderr,
+          "usage: proto-tool transcode IN OUT 1|2 [--coarse-ok] | set-rates N,K,MP,MK,RP,RK,SD | "
+          "codes CAPTURE...\n");
   return 2;
 }

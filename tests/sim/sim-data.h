@@ -125,8 +125,25 @@ static inline const rs_msg *frames_text(const sim_frames *f, const char *s) {
 /* ---- truth ---------------------------------------------------------------- */
 
 enum {
-  T_T, T_QW, T_QX, T_QY, T_QZ, T_P, T_Q, T_R, T_FX, T_FY, T_FZ, T_MX, T_MY, T_MZ,
-  T_MMX, T_MMY, T_MMZ, T_RANGE, T_NCOLS
+  T_T,
+  T_QW,
+  T_QX,
+  T_QY,
+  T_QZ,
+  T_P,
+  T_Q,
+  T_R,
+  T_FX,
+  T_FY,
+  T_FZ,
+  T_MX,
+  T_MY,
+  T_MZ,
+  T_MMX,
+  T_MMY,
+  T_MMZ,
+  T_RANGE,
+  T_NCOLS
 };
 
 typedef struct {
@@ -136,14 +153,15 @@ typedef struct {
 
 static inline int truth_load(const char *path, sim_truth_table *tt) {
   static const rs_csv_column cols[T_NCOLS] = {
-      {"t_s", RS_CSV_REQUIRED}, {"qw", RS_CSV_REQUIRED}, {"qx", RS_CSV_REQUIRED},
-      {"qy", RS_CSV_REQUIRED}, {"qz", RS_CSV_REQUIRED}, {"p_rad_s", RS_CSV_REQUIRED},
-      {"q_rad_s", RS_CSV_REQUIRED}, {"r_rad_s", RS_CSV_REQUIRED},
-      {"fx_m_s2", RS_CSV_REQUIRED}, {"fy_m_s2", RS_CSV_REQUIRED},
-      {"fz_m_s2", RS_CSV_REQUIRED}, {"mx_uT", RS_CSV_REQUIRED}, {"my_uT", RS_CSV_REQUIRED},
-      {"mz_uT", RS_CSV_REQUIRED}, {"mx_meas_uT", RS_CSV_REQUIRED},
-      {"my_meas_uT", RS_CSV_REQUIRED}, {"mz_meas_uT", RS_CSV_REQUIRED},
-      {"range_m", RS_CSV_REQUIRED | RS_CSV_EMPTY_OK},
+      {"t_s", RS_CSV_REQUIRED},        {"qw", RS_CSV_REQUIRED},
+      {"qx", RS_CSV_REQUIRED},         {"qy", RS_CSV_REQUIRED},
+      {"qz", RS_CSV_REQUIRED},         {"p_rad_s", RS_CSV_REQUIRED},
+      {"q_rad_s", RS_CSV_REQUIRED},    {"r_rad_s", RS_CSV_REQUIRED},
+      {"fx_m_s2", RS_CSV_REQUIRED},    {"fy_m_s2", RS_CSV_REQUIRED},
+      {"fz_m_s2", RS_CSV_REQUIRED},    {"mx_uT", RS_CSV_REQUIRED},
+      {"my_uT", RS_CSV_REQUIRED},      {"mz_uT", RS_CSV_REQUIRED},
+      {"mx_meas_uT", RS_CSV_REQUIRED}, {"my_meas_uT", RS_CSV_REQUIRED},
+      {"mz_meas_uT", RS_CSV_REQUIRED}, {"range_m", RS_CSV_REQUIRED | RS_CSV_EMPTY_OK},
   };
   size_t len;
   memset(tt, 0, sizeof *tt);

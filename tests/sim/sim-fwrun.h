@@ -33,9 +33,9 @@ static inline int run(const char *tag, double duration, const char *const extra[
   snprintf(R.stats, sizeof R.stats, "%s/stats.json", R.p.dir);
   char dur[32];
   snprintf(dur, sizeof dur, "%g", duration);
-  const char *argv[64] = {rig_sim, "--firmware", firmware, "--speed", "0", "--quiet",
-                          "--duration", dur, "--capture", R.cap, "--truth", R.truth,
-                          "--stats", R.stats, "--truth-rate", "200"};
+  const char *argv[64] = {
+      rig_sim,     "--firmware", firmware,  "--speed", "0",       "--quiet", "--duration",   dur,
+      "--capture", R.cap,        "--truth", R.truth,   "--stats", R.stats,   "--truth-rate", "200"};
   int n = 16;
   for (int i = 0; extra && extra[i] && n < 62; i++)
     argv[n++] = extra[i];
@@ -111,10 +111,11 @@ static inline size_t count_between(int type, double a, double b) {
     const rs_msg *m = &R.f.m[i];
     if (m->type != type)
       continue;
-    double t = type == RS_MSG_IMU ? m->u.imu.t_us * 1e-6
-             : type == RS_MSG_MAG ? m->u.mag.t_us * 1e-6
-             : type == RS_MSG_RANGE ? m->u.range.t_us * 1e-6
-             : type == RS_MSG_STATUS ? m->u.status.uptime_ms * 1e-3 : -1;
+    double t = type == RS_MSG_IMU      ? m->u.imu.t_us * 1e-6
+               : type == RS_MSG_MAG    ? m->u.mag.t_us * 1e-6
+               : type == RS_MSG_RANGE  ? m->u.range.t_us * 1e-6
+               : type == RS_MSG_STATUS ? m->u.status.uptime_ms * 1e-3
+                                       : -1;
     k += t >= a && t < b;
   }
   return k;
@@ -130,8 +131,8 @@ static inline double truth_integral(int c, double a, double b) {
   return s;
 }
 
-
-static inline int fwrun_main(int argc, char **argv, const char *name, void (*dispatch)(const char *)) {
+static inline int fwrun_main(int argc, char **argv, const char *name,
+                             void (*dispatch)(const char *)) {
   if (argc != 4) {
     fprintf(stderr, "usage: %s RIG_SIM FIRMWARE_ELF CASE\n", name);
     return 2;

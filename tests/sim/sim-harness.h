@@ -118,7 +118,8 @@ static inline const char *harness_line(sim_proc *p, double timeout) {
     double left = end - harness_now();
     if (left <= 0 || p->nrx >= sizeof p->rx)
       return NULL;
-    long n = harness_read(p, (uint8_t *)p->rx + p->nrx, sizeof p->rx - p->nrx, (int)(left * 1000) + 1);
+    long n =
+        harness_read(p, (uint8_t *)p->rx + p->nrx, sizeof p->rx - p->nrx, (int)(left * 1000) + 1);
     if (n > 0)
       p->nrx += (size_t)n;
   }

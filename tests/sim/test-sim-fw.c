@@ -105,9 +105,11 @@ static void case_values(void) {
       for (int j = 0; j < 3; j++)
         bad += fabs(b[j] - truth_at(&R.t, T_MMX + j, t)) > 6 * 0.2 + 1 / l;
       if (bad)
-        fprintf(stderr, "MAG sample %d (frame seq %u, sample %d, t %.3f s): %.2f %.2f %.2f uT, "
-                "truth %.2f %.2f %.2f\n", samples, m->seq, k, t, b[0], b[1], b[2],
-                truth_at(&R.t, T_MMX, t), truth_at(&R.t, T_MMY, t), truth_at(&R.t, T_MMZ, t));
+        fprintf(stderr,
+                "MAG sample %d (frame seq %u, sample %d, t %.3f s): %.2f %.2f %.2f uT, "
+                "truth %.2f %.2f %.2f\n",
+                samples, m->seq, k, t, b[0], b[1], b[2], truth_at(&R.t, T_MMX, t),
+                truth_at(&R.t, T_MMY, t), truth_at(&R.t, T_MMZ, t));
       CHECK(!bad);
       samples++;
     }
@@ -240,11 +242,12 @@ static void case_flight(void) {
     frames++;
   }
   CHECK(frames > 140);
-  CHECK(most > 2 * M_PI / 180);                /* it does manoeuvre */
-  CHECK(worst_angle < 0.2 * M_PI / 180);      /* per 200 ms frame */
-  CHECK(worst_acc < 0.1);                      /* m/s^2, per block */
-  fprintf(stderr, "flight: %d IMU frames, largest frame rotation %.2f deg, worst delta-angle "
-                  "error %.4f deg, worst block specific-force error %.4f m/s^2\n",
+  CHECK(most > 2 * M_PI / 180);          /* it does manoeuvre */
+  CHECK(worst_angle < 0.2 * M_PI / 180); /* per 200 ms frame */
+  CHECK(worst_acc < 0.1);                /* m/s^2, per block */
+  fprintf(stderr,
+          "flight: %d IMU frames, largest frame rotation %.2f deg, worst delta-angle "
+          "error %.4f deg, worst block specific-force error %.4f m/s^2\n",
           frames, most * 180 / M_PI, worst_angle * 180 / M_PI, worst_acc);
   return;
 fail:
@@ -354,7 +357,7 @@ static void case_hang(int timed) {
   CHECK_EQ_INT(held_in, 0);    /* every frame in the hang is marked held */
   CHECK_EQ_INT(held_after, 0); /* and the samples are real again after it */
   if (timed)
-    CHECK(flagged > 0);        /* STATUS reports the hung bus */
+    CHECK(flagged > 0); /* STATUS reports the hung bus */
   /* the loop never hangs: STATUS and RANGE go on through the fault */
   CHECK_NEAR(count_between(RS_MSG_STATUS, 3, 9), 6, 1);
   CHECK_NEAR(count_between(RS_MSG_RANGE, 3, 9), 30, 2);
@@ -403,11 +406,13 @@ static void case_mag_first_sample(void) {
     stale &= fabs(b[j] * (l * 100) / 390 - want) < 1.5 + 2.6;
   }
   if (!ok && stale) {
-    fprintf(stderr, "the first MAG sample (seq %u, t %.3f s) is the "
-                    "measurement mag_boot() meant to discard: still at the self-test gain 5 "
-                    "(the HMC5883L applies a new gain from the second measurement), read "
-                    "again before the next one landed (no RDY check). Discard two, or wait "
-                    "for RDY before the first stream read.\n", m->seq, t);
+    fprintf(stderr,
+            "the first MAG sample (seq %u, t %.3f s) is the "
+            "measurement mag_boot() meant to discard: still at the self-test gain 5 "
+            "(the HMC5883L applies a new gain from the second measurement), read "
+            "again before the next one landed (no RDY check). Discard two, or wait "
+            "for RDY before the first stream read.\n",
+            m->seq, t);
   }
   CHECK(ok);
   return;
@@ -432,10 +437,12 @@ static void case_hang_flag(void) {
   const rs_msg *imu = frames_last(&R.f, RS_MSG_IMU);
   CHECK(m && imu && !imu->u.imu.held); /* the bus works again */
   if (m && (m->u.status.sensors & RS_SENSOR_TWI_HUNG)) {
-    fprintf(stderr, "STATUS at %u ms, %.1f s after the bus came back "
-                    "and with the IMU reading again, still reports RS_SENSOR_TWI_HUNG: "
-                    "twi_count.hung is only updated by recover(); clear it when a transfer "
-                    "completes.\n", m->u.status.uptime_ms, m->u.status.uptime_ms * 1e-3 - 4.5);
+    fprintf(stderr,
+            "STATUS at %u ms, %.1f s after the bus came back "
+            "and with the IMU reading again, still reports RS_SENSOR_TWI_HUNG: "
+            "twi_count.hung is only updated by recover(); clear it when a transfer "
+            "completes.\n",
+            m->u.status.uptime_ms, m->u.status.uptime_ms * 1e-3 - 4.5);
     sim_test_failures++;
   }
   return;
@@ -444,16 +451,26 @@ fail:
 }
 
 static void dispatch(const char *c) {
-  if (!strcmp(c, "boot")) case_boot();
-  else if (!strcmp(c, "values")) case_values();
-  else if (!strcmp(c, "yaw-sweep")) case_yaw();
-  else if (!strcmp(c, "flight")) case_flight();
-  else if (!strcmp(c, "first-mag-sample")) case_mag_first_sample();
-  else if (!strcmp(c, "hang-flag")) case_hang_flag();
-  else if (!strncmp(c, "mag-", 4)) case_mag_wiring(c + 4);
-  else if (!strncmp(c, "range-", 6)) case_range(c + 6);
-  else if (!strcmp(c, "hang-timed")) case_hang(1);
-  else if (!strcmp(c, "hang-recover")) case_hang(0);
+  if (!strcmp(c, "boot"))
+    case_boot();
+  else if (!strcmp(c, "values"))
+    case_values();
+  else if (!strcmp(c, "yaw-sweep"))
+    case_yaw();
+  else if (!strcmp(c, "flight"))
+    case_flight();
+  else if (!strcmp(c, "first-mag-sample"))
+    case_mag_first_sample();
+  else if (!strcmp(c, "hang-flag"))
+    case_hang_flag();
+  else if (!strncmp(c, "mag-", 4))
+    case_mag_wiring(c + 4);
+  else if (!strncmp(c, "range-", 6))
+    case_range(c + 6);
+  else if (!strcmp(c, "hang-timed"))
+    case_hang(1);
+  else if (!strcmp(c, "hang-recover"))
+    case_hang(0);
   else {
     fprintf(stderr, "unknown case %s\n", c);
     exit(2);

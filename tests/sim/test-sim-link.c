@@ -39,8 +39,13 @@ static void case_rates(void) {
    * second, the magnetometer off, RANGE every 200 ms alone, STATUS twice a
    * second */
   c.cmd = RS_CMD_SET_RATES;
-  c.rates = (rs_rates){.imu_n = 10, .imu_k = 2, .mag_period_ms = 0, .mag_k = 0,
-                       .range_period_ms = 200, .range_k = 1, .status_period_ds = 5};
+  c.rates = (rs_rates){.imu_n = 10,
+                       .imu_k = 2,
+                       .mag_period_ms = 0,
+                       .mag_k = 0,
+                       .range_period_ms = 200,
+                       .range_k = 1,
+                       .status_period_ds = 5};
   n += cmd_frame(1, &c, buf + n);
   /* far beyond it: refused, nothing changes */
   rs_cmd big = c;
@@ -115,8 +120,9 @@ static size_t elements_between(int type, double a, double b) {
       continue;
     int n = type == RS_MSG_IMU ? m->u.imu.count : m->u.mag.count;
     for (int j = 0; j < n; j++) {
-      double t = type == RS_MSG_IMU ? (m->u.imu.t_us + (double)j * m->u.imu.n * m->u.imu.period_us) * 1e-6
-                                    : (m->u.mag.t_us + (double)j * m->u.mag.period_ms * 1000.0) * 1e-6;
+      double t = type == RS_MSG_IMU
+                     ? (m->u.imu.t_us + (double)j * m->u.imu.n * m->u.imu.period_us) * 1e-6
+                     : (m->u.mag.t_us + (double)j * m->u.mag.period_ms * 1000.0) * 1e-6;
       k += t >= a && t < b;
     }
   }
@@ -135,8 +141,13 @@ static void case_nine_axis(int v1) {
   rs_cmd c;
   memset(&c, 0, sizeof c);
   c.cmd = RS_CMD_SET_RATES;
-  c.rates = (rs_rates){.imu_n = 5, .imu_k = 8, .mag_period_ms = 25, .mag_k = 8,
-                       .range_period_ms = 0, .range_k = 0, .status_period_ds = 50};
+  c.rates = (rs_rates){.imu_n = 5,
+                       .imu_k = 8,
+                       .mag_period_ms = 25,
+                       .mag_k = 8,
+                       .range_period_ms = 0,
+                       .range_k = 0,
+                       .status_period_ds = 50};
   size_t n = cmd_frame(1, &c, buf);
   if (harness_tmpdir(&R.p, "nine"))
     goto fail;
@@ -161,7 +172,8 @@ static void case_nine_axis(int v1) {
   CHECK_EQ_INT(s->tx_dropped, 0);
   CHECK_EQ_INT(s->imu_held, 0);
   double span = end - 6; /* from 6 s, well after the change */
-  double imu = elements_between(RS_MSG_IMU, 6, end) / span, mag = elements_between(RS_MSG_MAG, 6, end) / span;
+  double imu = elements_between(RS_MSG_IMU, 6, end) / span,
+         mag = elements_between(RS_MSG_MAG, 6, end) / span;
   if (v1) {
     CHECK_EQ_INT(s->rates.imu_n, 10); /* the defaults stay */
     CHECK_NEAR(imu, 20, 0.5);
@@ -176,11 +188,12 @@ static void case_nine_axis(int v1) {
   CHECK_EQ_INT(stats_num(R.st, "radio.down.overflow_bytes"), 0);
   CHECK(s->cpu_load_pm <= 500);
   double bps = stats_num(R.st, "radio.down.uart_in_bytes") / end;
-  fprintf(stderr, "nine-axis, version %d rig: %.1f IMU blocks/s, %.1f MAG samples/s, %u frames, "
+  fprintf(stderr,
+          "nine-axis, version %d rig: %.1f IMU blocks/s, %.1f MAG samples/s, %u frames, "
           "%u lost, %.0f B/s (%.1f %% of 9600 bps), radio buffer peak %.0f B, CPU %.1f %%, "
-          "longest loop pass %u us\n", v1 ? 1 : 2, imu, mag, R.f.c.frames_ok, R.f.c.lost_frames,
-          bps, bps / 9.6, stats_num(R.st, "radio.down.peak_fill_bytes"), s->cpu_load_pm / 10.0,
-          s->max_loop_us);
+          "longest loop pass %u us\n",
+          v1 ? 1 : 2, imu, mag, R.f.c.frames_ok, R.f.c.lost_frames, bps, bps / 9.6,
+          stats_num(R.st, "radio.down.peak_fill_bytes"), s->cpu_load_pm / 10.0, s->max_loop_us);
   harness_cleanup(&keep);
   return;
 fail:
@@ -189,8 +202,8 @@ fail:
 
 /* the link model's errors and the decoder's counters, exactly */
 static void case_link(const char *kind) {
-  const char *x_err[] = {"--seed", "5", "--byte-loss", "0.002", "--ber", "3e-5",
-                         "--dropout-every", "6", "--dropout-len", "0.4", NULL};
+  const char *x_err[] = {"--seed",          "5", "--byte-loss",   "0.002", "--ber", "3e-5",
+                         "--dropout-every", "6", "--dropout-len", "0.4",   NULL};
   const char *x_ovf[] = {"--seed", "6", "--air-bps", "4800", NULL};
   int ovf = !strcmp(kind, "overflow");
   if (run("link", 20, ovf ? x_ovf : x_err))
@@ -201,8 +214,8 @@ static void case_link(const char *kind) {
   CHECK_EQ_INT(R.f.c.frames_ok + R.f.c.lost_frames, span);
   CHECK(R.f.c.integrity_failures > 0);
   double per[RS_MSG_TYPE_COUNT];
-  const rs_json *pt = rs_json_get(rs_json_get(rs_json_get(R.st, "radio"), "down"),
-                                  "frames_intact_by_type");
+  const rs_json *pt =
+      rs_json_get(rs_json_get(rs_json_get(R.st, "radio"), "down"), "frames_intact_by_type");
   CHECK(rs_json_numbers(pt, per, RS_MSG_TYPE_COUNT));
   for (int i = 0; i < RS_MSG_TYPE_COUNT; i++)
     CHECK_EQ_INT(R.f.c.per_type[i], per[i]);
@@ -220,8 +233,9 @@ static void case_link(const char *kind) {
     CHECK(stats_num(R.st, "radio.down.frames_in") >= m->u.status.frames_sent + 1);
     CHECK_EQ_INT(m->u.status.tx_dropped, 0);
   }
-  fprintf(stderr, "link %s: %zu frames decoded, %u lost, %u rejected; radio: %.0f in, %.0f intact\n",
-          kind, R.f.n, R.f.c.lost_frames, R.f.c.integrity_failures,
+  fprintf(stderr,
+          "link %s: %zu frames decoded, %u lost, %u rejected; radio: %.0f in, %.0f intact\n", kind,
+          R.f.n, R.f.c.lost_frames, R.f.c.integrity_failures,
           stats_num(R.st, "radio.down.frames_in"), intact);
   return;
 fail:
@@ -232,8 +246,8 @@ fail:
 static void case_pty(void) {
   if (harness_tmpdir(&R.p, "pty"))
     goto fail;
-  const char *argv[] = {rig_sim, "--firmware", firmware, "--speed", "0", "--quiet",
-                        "--link", R.p.link, "--duration", "600", NULL};
+  const char *argv[] = {rig_sim,  "--firmware", firmware,     "--speed", "0", "--quiet",
+                        "--link", R.p.link,     "--duration", "600",     NULL};
   if (harness_spawn(&R.p, (char *const *)argv) || harness_open(&R.p, 10))
     goto fail;
   static uint8_t dbuf[RS_FRAME_INNER_MAX];
@@ -271,11 +285,16 @@ fail:
 }
 
 static void dispatch(const char *c) {
-  if (!strcmp(c, "rates")) case_rates();
-  else if (!strcmp(c, "nine-axis")) case_nine_axis(0);
-  else if (!strcmp(c, "nine-axis-v1")) case_nine_axis(1);
-  else if (!strncmp(c, "link-", 5)) case_link(c + 5);
-  else if (!strcmp(c, "pty")) case_pty();
+  if (!strcmp(c, "rates"))
+    case_rates();
+  else if (!strcmp(c, "nine-axis"))
+    case_nine_axis(0);
+  else if (!strcmp(c, "nine-axis-v1"))
+    case_nine_axis(1);
+  else if (!strncmp(c, "link-", 5))
+    case_link(c + 5);
+  else if (!strcmp(c, "pty"))
+    case_pty();
   else {
     fprintf(stderr, "unknown case %s\n", c);
     exit(2);

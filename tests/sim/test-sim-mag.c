@@ -100,7 +100,7 @@ static void test_gain_change_and_overflow(void) {
   chip_field(0.006 + 2 * p, g);
   CHECK_NEAR(xyz[0], g[0] * 390, 0.5001);
   /* a field beyond the range reads -4096 on that axis */
-  world.field_ut = 300; /* 3 Ga */
+  world.field_ut = 300;                   /* 3 Ga */
   CHECK(i2c_wr1(&bus, t, H, 0x01, 0x00)); /* gain 0: +-0.88 Ga */
   read_xyz(0.006 + 5 * p + 0.001, xyz);
   CHECK_EQ_INT(xyz[2], -4096);
@@ -162,7 +162,7 @@ static void test_single_and_noise(void) {
   setup(0.2);
   CHECK(i2c_wr1(&bus, 0, H, 0x02, 0x01)); /* single */
   sim_hmc5883l_advance(&hmc, 1.0);
-  CHECK_EQ_INT(hmc.measurements, 1); /* one, then idle */
+  CHECK_EQ_INT(hmc.measurements, 1);        /* one, then idle */
   CHECK(i2c_wr1(&bus, 1.0, H, 0x02, 0x03)); /* idle */
   sim_hmc5883l_advance(&hmc, 2.0);
   CHECK_EQ_INT(hmc.measurements, 1);

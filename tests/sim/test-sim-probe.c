@@ -31,8 +31,8 @@ static int sync_probe(void) {
 static int start(const char *tag, const char *extra[]) {
   if (harness_tmpdir(&P, tag))
     return -1;
-  const char *argv[40] = {rig_sim, "--firmware", probe, "--speed", "0", "--quiet",
-                          "--link", P.link, "--duration", "600"};
+  const char *argv[40] = {rig_sim,   "--firmware", probe,  "--speed",    "0",
+                          "--quiet", "--link",     P.link, "--duration", "600"};
   int n = 10;
   for (int i = 0; extra && extra[i] && n < 38; i++)
     argv[n++] = extra[i];
@@ -46,14 +46,14 @@ static int start(const char *tag, const char *extra[]) {
   return -1;
 }
 
-#define EXPECT(cmd, want)                                                              \
-  do {                                                                                 \
-    const char *l_ = harness_cmd(&P, cmd, 10);                                         \
-    if (!l_ || strcmp(l_, want)) {                                                     \
-      fprintf(stderr, "%s:%d: '%s' answered '%s', expected '%s'\n", __FILE__, __LINE__, \
-              cmd, l_ ? l_ : "(nothing)", want);                                       \
-      sim_test_failures++;                                                             \
-    }                                                                                  \
+#define EXPECT(cmd, want)                                                                          \
+  do {                                                                                             \
+    const char *l_ = harness_cmd(&P, cmd, 10);                                                     \
+    if (!l_ || strcmp(l_, want)) {                                                                 \
+      fprintf(stderr, "%s:%d: '%s' answered '%s', expected '%s'\n", __FILE__, __LINE__, cmd,       \
+              l_ ? l_ : "(nothing)", want);                                                        \
+      sim_test_failures++;                                                                         \
+    }                                                                                              \
   } while (0)
 
 /* "D xx xx ..." -> bytes; returns the count */
@@ -264,7 +264,7 @@ static void case_hang(const char *mode) {
   if (!strcmp(mode, "hold")) {
     EXPECT("R 68 75 1", "TMO"); /* TWINT never comes */
     EXPECT("R 68 75 1", "TMO");
-    EXPECT("C", "OK");          /* nine SCL clocks free the bus */
+    EXPECT("C", "OK"); /* nine SCL clocks free the bus */
     EXPECT("R 68 75 1", "D 68");
   } else {
     EXPECT("R 68 75 1", "NAK 20");
@@ -304,8 +304,8 @@ static void case_unplug(void) {
   if (harness_tmpdir(&P, "unplug"))
     goto fail;
   snprintf(alt, sizeof alt, "%s/rig1", P.dir);
-  const char *argv[] = {rig_sim, "--firmware", probe, "--speed", "0", "--quiet", "--link",
-                        P.link, "--replug-link", alt, "--duration", "600", NULL};
+  const char *argv[] = {rig_sim, "--firmware",    probe, "--speed",    "0",   "--quiet", "--link",
+                        P.link,  "--replug-link", alt,   "--duration", "600", NULL};
   if (harness_spawn(&P, (char *const *)argv) || harness_open(&P, 10))
     goto fail;
   CHECK(sync_probe() == 0);
@@ -334,9 +334,10 @@ fail:
 static void case_unplug_every(void) {
   if (harness_tmpdir(&P, "unplug"))
     goto fail;
-  const char *argv[] = {rig_sim, "--firmware", probe, "--speed", "4", "--quiet", "--link",
-                        P.link, "--unplug-every", "2", "--unplug-for", "1",
-                        "--duration", "600", NULL};
+  const char *argv[] = {
+      rig_sim, "--firmware",     probe, "--speed",      "4", "--quiet",    "--link",
+      P.link,  "--unplug-every", "2",   "--unplug-for", "1", "--duration", "600",
+      NULL};
   if (harness_spawn(&P, (char *const *)argv))
     goto fail;
   for (int round = 0; round < 2; round++) {
@@ -363,16 +364,26 @@ int main(int argc, char **argv) {
   }
   signal(SIGPIPE, SIG_IGN);
   const char *c = argv[3];
-  if (!strcmp(c, "mpu")) case_mpu();
-  else if (!strncmp(c, "mag-", 4)) case_mag(c + 4);
-  else if (!strcmp(c, "range")) case_range();
-  else if (!strcmp(c, "clone")) case_clone();
-  else if (!strcmp(c, "timer-flags")) case_timer_flags();
-  else if (!strcmp(c, "hang-hold")) case_hang("hold");
-  else if (!strcmp(c, "hang-silent")) case_hang("silent");
-  else if (!strcmp(c, "hang-timed")) case_hang_timed();
-  else if (!strcmp(c, "unplug")) case_unplug();
-  else if (!strcmp(c, "unplug-every")) case_unplug_every();
+  if (!strcmp(c, "mpu"))
+    case_mpu();
+  else if (!strncmp(c, "mag-", 4))
+    case_mag(c + 4);
+  else if (!strcmp(c, "range"))
+    case_range();
+  else if (!strcmp(c, "clone"))
+    case_clone();
+  else if (!strcmp(c, "timer-flags"))
+    case_timer_flags();
+  else if (!strcmp(c, "hang-hold"))
+    case_hang("hold");
+  else if (!strcmp(c, "hang-silent"))
+    case_hang("silent");
+  else if (!strcmp(c, "hang-timed"))
+    case_hang_timed();
+  else if (!strcmp(c, "unplug"))
+    case_unplug();
+  else if (!strcmp(c, "unplug-every"))
+    case_unplug_every();
   else {
     fprintf(stderr, "unknown case %s\n", c);
     return 2;

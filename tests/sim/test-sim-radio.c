@@ -152,7 +152,7 @@ static void test_idle_delimiters(void) {
   far_end f;
   lead_zero = 1;
   for (int len = 20; len <= 74; len += 27) { /* TEXT frames: up to 76 bytes */
-    run(&c, len, 0, 40, &f); /* back to back: overflow too */
+    run(&c, len, 0, 40, &f);                 /* back to back: overflow too */
     const sim_radio_stats *s = &radio.d[SIM_RADIO_DOWN].st;
     CHECK(s->overflow > 0 && s->lost > 0 && s->corrupted > 0);
     check_accounting(&f, s);

@@ -59,8 +59,10 @@ static void test_scenarios(void) {
     sim_world_truth(&c, 42.0 * i / n, &b);
     rs_q_to_euler(&r, &p, &y, b.q);
     double dy = y - prev;
-    while (dy > RS_PI) dy -= 2 * RS_PI;
-    while (dy < -RS_PI) dy += 2 * RS_PI;
+    while (dy > RS_PI)
+      dy -= 2 * RS_PI;
+    while (dy < -RS_PI)
+      dy += 2 * RS_PI;
     yaw += dy;
     prev = y;
   }

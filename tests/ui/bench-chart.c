@@ -66,7 +66,8 @@ on_after_paint (GdkFrameClock *clock, Bench *b)
     return;
   struct timespec now;
   clock_gettime (CLOCK_PROCESS_CPUTIME_ID, &now);
-  b->cpu_ms[b->n] = (now.tv_sec - b->cpu_start.tv_sec) * 1e3 + (now.tv_nsec - b->cpu_start.tv_nsec) / 1e6;
+  b->cpu_ms[b->n]
+      = (now.tv_sec - b->cpu_start.tv_sec) * 1e3 + (now.tv_nsec - b->cpu_start.tv_nsec) / 1e6;
   b->chart_ms[b->n] = 0;
   for (int c = 0; c < N_CHARTS; c++)
     {
@@ -106,10 +107,9 @@ time_renders (GskRenderer *renderer, GskRenderNode *node, double *ms, int n)
 static void
 print_ms (const char *what, const double *ms, int n)
 {
-  printf ("%s ms: p50 %.2f  p90 %.2f  p99 %.2f  max %.2f\n", what, ms[n / 2],
-          ms[(int) (n * 0.9)], ms[(int) (n * 0.99)], ms[n - 1]);
+  printf ("%s ms: p50 %.2f  p90 %.2f  p99 %.2f  max %.2f\n", what, ms[n / 2], ms[(int) (n * 0.9)],
+          ms[(int) (n * 0.99)], ms[n - 1]);
 }
-
 
 int
 main (int argc, char **argv)
@@ -130,7 +130,7 @@ main (int argc, char **argv)
       rs_strip_chart_set_axis (charts[c], axis);
       rs_strip_chart_set_unit (charts[c], "m/s²", 1);
       for (int s = 0; s < 3; s++)
-        rs_strip_chart_add_series (charts[c], (const char *[]) { "x", "y", "z" }[s], s);
+        rs_strip_chart_add_series (charts[c], (const char *[]){ "x", "y", "z" }[s], s);
       gtk_widget_set_vexpand (GTK_WIDGET (charts[c]), TRUE);
       gtk_box_append (GTK_BOX (box), GTK_WIDGET (charts[c]));
       for (int i = 0; i < N_POINTS; i++)
@@ -145,8 +145,11 @@ main (int argc, char **argv)
   /* GTK draws the frames; a frame is timed from its before-paint to its
    * after-paint phase: data appended in the tick callback, layout,
    * snapshot, rendering and the buffer swap. */
-  Bench b = { .charts = charts, .axis = axis, .next = N_POINTS,
-              .ms = g_new (double, N_FRAMES), .cpu_ms = g_new (double, N_FRAMES),
+  Bench b = { .charts = charts,
+              .axis = axis,
+              .next = N_POINTS,
+              .ms = g_new (double, N_FRAMES),
+              .cpu_ms = g_new (double, N_FRAMES),
               .chart_ms = g_new (double, N_FRAMES) };
   GdkFrameClock *clock = gtk_widget_get_frame_clock (box);
   g_signal_connect (clock, "before-paint", G_CALLBACK (on_before_paint), &b);
@@ -159,8 +162,8 @@ main (int argc, char **argv)
   qsort (ms, N_FRAMES, sizeof *ms, cmp_double);
   qsort (b.cpu_ms, N_FRAMES, sizeof *ms, cmp_double);
   qsort (b.chart_ms, N_FRAMES, sizeof *ms, cmp_double);
-  printf ("charts: %d x 3 series x %d points in view, %dx%d window, %d frames\n",
-          N_CHARTS, N_POINTS, win_w, win_h, N_FRAMES);
+  printf ("charts: %d x 3 series x %d points in view, %dx%d window, %d frames\n", N_CHARTS,
+          N_POINTS, win_w, win_h, N_FRAMES);
   printf ("entries visited per frame: %.0f; plot columns traced per frame: %.0f of %d\n",
           (double) visits / N_FRAMES, (double) b.columns / N_FRAMES,
           N_CHARTS * (int) ceil (gtk_widget_get_width (GTK_WIDGET (charts[0])) - 68.0));
@@ -172,7 +175,8 @@ main (int argc, char **argv)
           ms[N_FRAMES / 2], ms[(int) (N_FRAMES * 0.9)], ms[(int) (N_FRAMES * 0.99)],
           ms[N_FRAMES - 1], over, N_FRAMES);
   printf ("process CPU per frame ms (GTK, GL renderer threads, charts; not the X server): "
-          "p50 %.2f  p99 %.2f\n", b.cpu_ms[N_FRAMES / 2], b.cpu_ms[(int) (N_FRAMES * 0.99)]);
+          "p50 %.2f  p99 %.2f\n",
+          b.cpu_ms[N_FRAMES / 2], b.cpu_ms[(int) (N_FRAMES * 0.99)]);
   printf ("the four charts' snapshots alone, CPU ms per frame: p50 %.2f  p99 %.2f\n",
           b.chart_ms[N_FRAMES / 2], b.chart_ms[(int) (N_FRAMES * 0.99)]);
 
@@ -187,7 +191,8 @@ main (int argc, char **argv)
   time_renders (renderer, scene, ms, N_FRAMES);
   print_ms ("reference: the same picture rendered again, nothing new", ms, N_FRAMES);
   GdkRGBA bg = { 0.965f, 0.961f, 0.957f, 1 };
-  g_autoptr (GskRenderNode) empty = gsk_color_node_new (&bg, &GRAPHENE_RECT_INIT (0, 0, win_w, win_h));
+  g_autoptr (GskRenderNode) empty
+      = gsk_color_node_new (&bg, &GRAPHENE_RECT_INIT (0, 0, win_w, win_h));
   time_renders (renderer, empty, ms, N_FRAMES);
   print_ms ("reference: an empty window of the same size", ms, N_FRAMES);
 

@@ -127,7 +127,7 @@ blocks_read (void)
   return ru.ru_inblock;
 }
 
-#define P99(a, n) ((a)[(guint) ((n) * 0.99)])
+#define P99(a, n) ((a)[(guint) ((n) *0.99)])
 
 /* n drags to random places; prints p50, p99, max, and where the time of
  * each went: the main thread running, waiting for a CPU, or neither
@@ -181,8 +181,8 @@ drags (RsReplayPage *page, guint n, const char *what)
           "%.1f ms, p99 %.1f ms, max %.1f ms; asleep (frame clock, X server, disk) p50 %.1f ms, "
           "p99 %.1f ms; the p99 drag (%.1f ms): %.1f running, %.1f waiting for a CPU, %.1f "
           "asleep; %ld blocks read from the disk\n",
-          run[n / 2], P99 (run, n), queued[n / 2], P99 (queued, n), queued[n - 1],
-          asleep[n / 2], P99 (asleep, n), slow_ms, slow_run, slow_q, slow_z, blocks);
+          run[n / 2], P99 (run, n), queued[n / 2], P99 (queued, n), queued[n - 1], asleep[n / 2],
+          P99 (asleep, n), slow_ms, slow_run, slow_q, slow_z, blocks);
   g_free (order);
   g_free (ms);
   g_free (cpu);
@@ -296,8 +296,9 @@ model_page (RsWindow *win, gint64 session)
   printf ("Model page, %s estimator over the day (read, run, charts): %.1f s, %.1f s of CPU "
           "(all threads); the window meanwhile: %u frames, interval p99 %.0f ms, %u over 50 ms, "
           "max %.0f ms (ending %.1f s in; the main thread in it %.0f ms running, %.0f ms waiting "
-          "for a CPU)\n", rs_est_name (rs_model_page_get_estimator (page)), run_s, run_cpu,
-          f.us->len, p99_ms, over, max_ms, max_at, max_run, max_queue);
+          "for a CPU)\n",
+          rs_est_name (rs_model_page_get_estimator (page)), run_s, run_cpu, f.us->len, p99_ms, over,
+          max_ms, max_at, max_run, max_queue);
   printf ("RSS with the Model page's run shown: %.0f MB, peak %.0f MB\n", own_mb ("VmRSS:"),
           own_mb ("VmHWM:"));
 
@@ -320,9 +321,9 @@ model_page (RsWindow *win, gint64 session)
   if (still)
     g_assert_false (rs_model_page_get_summary (page, FALSE, &sum));
   printf ("Model page, Cancel %.1f s into a %s run%s: stopped in %.0f ms; the window meanwhile: "
-          "interval max %.0f ms, p99 %.0f ms\n", (c_us - t0) * 1e-6,
-          rs_est_name (RS_EST_MAHONY), still ? "" : " (it had finished: not measured)",
-          cancel_ms, max_ms, p99_ms);
+          "interval max %.0f ms, p99 %.0f ms\n",
+          (c_us - t0) * 1e-6, rs_est_name (RS_EST_MAHONY),
+          still ? "" : " (it had finished: not measured)", cancel_ms, max_ms, p99_ms);
   gtk_widget_remove_tick_callback (GTK_WIDGET (win), tick);
   g_array_unref (f.us);
 }
@@ -371,8 +372,8 @@ main (int argc, char **argv)
   double hour_wall = 0, hour_rss = 0, hour_mb = 0, day_wall = 0, day_rss = 0, day_mb = 0;
   if (!model_only)
     {
-      const char *export_hour[] = { argv[2], "export", "--db", db, "--to", "3600", "-o", csv, "last",
-                                    NULL };
+      const char *export_hour[]
+          = { argv[2], "export", "--db", db, "--to", "3600", "-o", csv, "last", NULL };
       run_child (export_hour, &hour_wall, &hour_rss);
       g_assert_cmpint (g_stat (csv, &st), ==, 0);
       hour_mb = st.st_size / 1e6;
@@ -414,9 +415,11 @@ main (int argc, char **argv)
   g_assert_cmpint (rs_replay_page_get_session (page), >, 0);
   g_assert_cmpfloat (fabs (rs_replay_page_get_duration (page) - hours * 3600), <, 5);
   printf ("Replay page opened on the %.1f h session and shown: %.0f ms, %.0f ms of CPU "
-          "(goal <= 1000 ms)\n", rs_replay_page_get_duration (page) / 3600, open_ms, open_cpu);
+          "(goal <= 1000 ms)\n",
+          rs_replay_page_get_duration (page) / 3600, open_ms, open_cpu);
   printf ("RSS with the session open: %.0f MB (the window before the library: %.0f MB; "
-          "goal <= 300 MB)\n", own_mb ("VmRSS:"), rss0);
+          "goal <= 300 MB)\n",
+          own_mb ("VmRSS:"), rss0);
 
   if (!model_only)
     {
@@ -436,7 +439,8 @@ main (int argc, char **argv)
       printf ("rigscope-cli export, first hour: %.1f s, %.0f MB of CSV, peak RSS %.1f MB\n",
               hour_wall, hour_mb, hour_rss);
       printf ("rigscope-cli export, the whole %g h: %.1f s, %.0f MB of CSV (%.0f MB/s), peak RSS "
-              "%.1f MB\n", hours, day_wall, day_mb, day_mb / day_wall, day_rss);
+              "%.1f MB\n",
+              hours, day_wall, day_mb, day_mb / day_wall, day_rss);
     }
   double load = -1;
   FILE *la = fopen ("/proc/loadavg", "r");

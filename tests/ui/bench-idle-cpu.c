@@ -44,7 +44,8 @@ measure (const char *what, RsWindow *win, double seconds)
   double wall = (g_get_monotonic_time () - w0) * 1e-6;
   double cpu = cpu_s () - c0;
   printf ("%-36s %5.1f %% of one core, %5.1f frames/s (window %s)\n", what, 100 * cpu / wall,
-          (painted - f0) / wall, gtk_window_is_active (GTK_WINDOW (win)) ? "focused" : "not focused");
+          (painted - f0) / wall,
+          gtk_window_is_active (GTK_WINDOW (win)) ? "focused" : "not focused");
 }
 
 int
@@ -81,8 +82,7 @@ main (int argc, char **argv)
     }
   GdkFrameClock *clock = gtk_widget_get_frame_clock (GTK_WIDGET (win));
   g_signal_connect (clock, "after-paint", G_CALLBACK (on_after_paint), NULL);
-  printf ("renderer: %s\n",
-          G_OBJECT_TYPE_NAME (gtk_native_get_renderer (GTK_NATIVE (win))));
+  printf ("renderer: %s\n", G_OBJECT_TYPE_NAME (gtk_native_get_renderer (GTK_NATIVE (win))));
   ui_test_wait (2000);
 
   measure ("live, following:", win, 20);

@@ -22,8 +22,8 @@ testdata (const char *name, const char *what, const char *arg)
 {
   const char *exe = g_getenv ("RS_AF_TESTDATA");
   g_autoptr (GError) err = NULL;
-  g_autoptr (GSubprocess) p = g_subprocess_new (G_SUBPROCESS_FLAGS_STDOUT_PIPE, &err, exe, what,
-                                                arg, NULL);
+  g_autoptr (GSubprocess) p
+      = g_subprocess_new (G_SUBPROCESS_FLAGS_STDOUT_PIPE, &err, exe, what, arg, NULL);
   g_assert_no_error (err);
   g_autofree char *out = NULL;
   g_assert_true (g_subprocess_communicate_utf8 (p, NULL, NULL, &out, NULL, &err));
@@ -107,8 +107,8 @@ test_fits_drawn (void)
       graphene_rect_t area;
       rs_fit_plot_get_area (plot, &area);
       guint points = plot_pixels (plot, tex, FALSE), curve = plot_pixels (plot, tex, TRUE);
-      g_test_message ("%s: %u point pixels, %u curve pixels", rs_af_fit_kind_name (r->kind),
-                      points, curve);
+      g_test_message ("%s: %u point pixels, %u curve pixels", rs_af_fit_kind_name (r->kind), points,
+                      curve);
       /* both there: the points under the curve and beside it, and a curve
        * across the plot */
       g_assert_cmpuint (points, >, 60);
@@ -137,8 +137,9 @@ test_fits_drawn (void)
   g_assert_cmpint (sp->status, ==, RS_AF_OK);
   g_assert_cmpfloat_with_epsilon (sp->fit.low, 0.4, 1e-9);
   g_assert_cmpfloat_with_epsilon (sp->fit.high, 0.8, 1e-9);
-  g_assert_nonnull (strstr (rs_fit_card_get_goodness_text (rs_airframe_page_get_card (
-                      page, RS_AF_FIT_SPEED)), "0.4–0.8"));
+  g_assert_nonnull (
+      strstr (rs_fit_card_get_goodness_text (rs_airframe_page_get_card (page, RS_AF_FIT_SPEED)),
+              "0.4–0.8"));
   rs_af_fit_runs_clear (lib, n);
   gtk_window_destroy (win);
 }
@@ -210,8 +211,8 @@ test_airframe_saved (void)
   g_assert_cmpfloat_with_epsilon (af.C_R, rs_af_fit_param (&speed->fit, "C_R", NULL), 1e-6);
   g_assert_cmpfloat_with_epsilon (af.w_b, rs_af_fit_param (&speed->fit, "omega_b", NULL), 1e-6);
   g_assert_cmpfloat (af.mass, >, 0);
-  g_test_message ("airframe: mass %.4g kg, C_R %.6g, c_T %.6g, T_m %.4g s", af.mass, af.C_R,
-                  af.c_T, af.T_m);
+  g_test_message ("airframe: mass %.4g kg, C_R %.6g, c_T %.6g, T_m %.4g s", af.mass, af.C_R, af.c_T,
+                  af.T_m);
   gtk_window_destroy (win);
 }
 

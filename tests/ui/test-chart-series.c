@@ -19,8 +19,10 @@ brute (RsChartSeries *s, double t0, double t1, guint n, float *mn, float *mx)
         continue;
       gint64 c = (gint64) floor ((t - t0) * n / (t1 - t0));
       c = CLAMP (c, 0, (gint64) n - 1);
-      if (isnan (mn[c]) || v < mn[c]) mn[c] = v;
-      if (isnan (mx[c]) || v > mx[c]) mx[c] = v;
+      if (isnan (mn[c]) || v < mn[c])
+        mn[c] = v;
+      if (isnan (mx[c]) || v > mx[c])
+        mx[c] = v;
     }
 }
 
@@ -60,21 +62,27 @@ test_decimate_matches_scan (void)
       float gmn = NAN, gmx = NAN, hmn = NAN, hmx = NAN;
       for (guint c = 0; c < n; c++)
         {
-          if (!isnan (mn[c]) && (isnan (gmn) || mn[c] < gmn)) gmn = mn[c];
-          if (!isnan (mx[c]) && (isnan (gmx) || mx[c] > gmx)) gmx = mx[c];
-          if (!isnan (bmn[c]) && (isnan (hmn) || bmn[c] < hmn)) hmn = bmn[c];
-          if (!isnan (bmx[c]) && (isnan (hmx) || bmx[c] > hmx)) hmx = bmx[c];
+          if (!isnan (mn[c]) && (isnan (gmn) || mn[c] < gmn))
+            gmn = mn[c];
+          if (!isnan (mx[c]) && (isnan (gmx) || mx[c] > gmx))
+            gmx = mx[c];
+          if (!isnan (bmn[c]) && (isnan (hmn) || bmn[c] < hmn))
+            hmn = bmn[c];
+          if (!isnan (bmx[c]) && (isnan (hmx) || bmx[c] > hmx))
+            hmx = bmx[c];
           if (isnan (bmn[c]))
             continue;
           float lo = bmn[c], hi = bmx[c];
           for (int d = -1; d <= 1; d++)
             {
               gint64 k = (gint64) c + d;
-              if (k < 0 || k >= n || isnan (bmn[k])) continue;
+              if (k < 0 || k >= n || isnan (bmn[k]))
+                continue;
               lo = MIN (lo, bmn[k]);
               hi = MAX (hi, bmx[k]);
             }
-          g_assert_false (isnan (mn[c]) && isnan (mn[MAX (c, 1) - 1]) && isnan (mn[MIN (c + 1, n - 1)]));
+          g_assert_false (isnan (mn[c]) && isnan (mn[MAX (c, 1) - 1])
+                          && isnan (mn[MIN (c + 1, n - 1)]));
           if (!isnan (mn[c]))
             {
               g_assert_cmpfloat (mn[c], >=, lo);

@@ -33,8 +33,8 @@ run (const char *const *argv)
   g_autoptr (GError) err = NULL;
   int status = 0;
   g_autofree char *out = NULL, *errs = NULL;
-  gboolean ok = g_spawn_sync (NULL, (char **) argv, NULL, G_SPAWN_DEFAULT, NULL, NULL, &out,
-                              &errs, &status, &err);
+  gboolean ok = g_spawn_sync (NULL, (char **) argv, NULL, G_SPAWN_DEFAULT, NULL, NULL, &out, &errs,
+                              &status, &err);
   g_assert_no_error (err);
   if (!ok || !g_spawn_check_wait_status (status, NULL))
     g_error ("%s failed: %s", argv[0], errs ? errs : "");
@@ -94,18 +94,19 @@ test_carried (void)
 {
   g_autofree char *cap = g_build_filename (dir, "carry.bin", NULL);
   g_autofree char *db = g_build_filename (dir, "carry.db", NULL);
-  const char *sim[] = { rig_sim, "--scenario", "carry", "--heading-deg", "60", "--no-distortion",
-                        "--accel-bias-mg", "0,0,0", "--speed", "0", "--duration", "60",
-                        "--capture", cap, "--quiet", NULL };
+  const char *sim[] = {
+    rig_sim,   "--scenario", "carry", "--heading-deg", "60", "--no-distortion", "--accel-bias-mg",
+    "0,0,0",   "--speed",    "0",     "--duration",    "60", "--capture",       cap,
+    "--quiet", NULL
+  };
   run (sim);
   const char *imp[] = { cli, "import", cap, "--db", db, NULL };
   run (imp);
   g_autoptr (GError) err = NULL;
   g_autoptr (RsStore) store = rs_store_open (db, RS_STORE_OPEN_READ_ONLY, &err);
   g_assert_no_error (err);
-  g_autoptr (GArray) s = rs_store_read_samples_array (store, 1, -INFINITY, INFINITY,
-                                                      RS_KIND (RS_SAMPLE_IMU) | RS_KIND (RS_SAMPLE_MAG),
-                                                      &err);
+  g_autoptr (GArray) s = rs_store_read_samples_array (
+      store, 1, -INFINITY, INFINITY, RS_KIND (RS_SAMPLE_IMU) | RS_KIND (RS_SAMPLE_MAG), &err);
   g_assert_no_error (err);
   g_assert_cmpuint (s->len, >, 1000);
   /* the truth: 60° true, 2° of declination east */
@@ -168,12 +169,14 @@ test_location (void)
   mag.accepted = TRUE;
   mag.reference = f.total_uT;
   g_signal_emit_by_name (rs_window_get_page (win, "calibrate"), "apply", &mag, (gint64) 0);
-  RsCompass *compass = rs_telemetry_view_get_compass (rs_live_page_get_view (rs_window_get_live_page (win)));
+  RsCompass *compass
+      = rs_telemetry_view_get_compass (rs_live_page_get_view (rs_window_get_live_page (win)));
   for (int k = 0; k < 20; k++)
     push_still (win, 0.05 * k, &f, 100);
   double tru = ui_test_get_double (compass, "true-heading") * 180 / G_PI;
   double mg = ui_test_get_double (compass, "magnetic") * 180 / G_PI;
-  g_test_message ("Sydney: %s (declination %.2f°)", rs_compass_get_text (compass), f.declination_deg);
+  g_test_message ("Sydney: %s (declination %.2f°)", rs_compass_get_text (compass),
+                  f.declination_deg);
   g_assert_cmpfloat (fabs (tru - 100), <, 0.05);
   g_assert_cmpfloat (fabs (mg - (100 - f.declination_deg)), <, 0.05);
   char want[64];
@@ -187,7 +190,8 @@ test_location (void)
     push_still (win, 0.05 * k, &f, 100);
   g_test_message ("no location: %s", rs_compass_get_text (compass));
   g_assert_cmpfloat (fabs (ui_test_get_double (compass, "true-heading")
-                           - ui_test_get_double (compass, "magnetic")), <, 1e-9);
+                           - ui_test_get_double (compass, "magnetic")),
+                     <, 1e-9);
   g_assert_nonnull (strstr (rs_compass_get_text (compass), "magnetic (no location"));
   gtk_window_destroy (GTK_WINDOW (win));
 }

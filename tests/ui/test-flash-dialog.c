@@ -29,8 +29,8 @@ on_fraction (GObject *d, GParamSpec *pspec, gpointer data)
 static void
 wait_done (RsFlashDialog *d, double *max_mid)
 {
-  gulong id = max_mid ? g_signal_connect (d, "notify::fraction", G_CALLBACK (on_fraction), max_mid)
-                      : 0;
+  gulong id
+      = max_mid ? g_signal_connect (d, "notify::fraction", G_CALLBACK (on_fraction), max_mid) : 0;
   if (ui_test_get_boolean (d, "busy"))
     ui_test_wait_notify (d, "busy", 90000);
   if (id)
@@ -53,13 +53,13 @@ test_flash (void)
   g_autofree char *link = g_build_filename (dir, "uno0", NULL);
   const char *build[] = { "sh", build_optiboot, boot, NULL };
   int status = -1;
-  g_assert_true (g_spawn_sync (NULL, (char **) build, NULL, G_SPAWN_SEARCH_PATH, NULL, NULL,
-                               NULL, NULL, &status, NULL));
+  g_assert_true (g_spawn_sync (NULL, (char **) build, NULL, G_SPAWN_SEARCH_PATH, NULL, NULL, NULL,
+                               NULL, &status, NULL));
   g_assert_cmpint (status, ==, 0);
   g_autoptr (GError) error = NULL;
-  GSubprocess *sim = g_subprocess_new (G_SUBPROCESS_FLAGS_STDERR_SILENCE, &error, rig_sim,
-                                       "--bootloader", boot, "--link", link, "--duration",
-                                       "200", "--quiet", NULL);
+  GSubprocess *sim
+      = g_subprocess_new (G_SUBPROCESS_FLAGS_STDERR_SILENCE, &error, rig_sim, "--bootloader", boot,
+                          "--link", link, "--duration", "200", "--quiet", NULL);
   g_assert_no_error (error);
   for (int i = 0; i < 100 && !g_file_test (link, G_FILE_TEST_EXISTS); i++)
     g_usleep (50000);
@@ -81,8 +81,8 @@ test_flash (void)
   g_assert_true (rs_flash_dialog_succeeded (d));
   g_assert_cmpfloat (mid, >, 0.6); /* the bar went through writing into verifying */
   g_assert_cmpfloat (ui_test_get_double (d, "fraction"), ==, 1.0);
-  g_assert_nonnull (strstr (ui_test_get_string (d, "status"),
-                            "The rig answers: rigscope-fw 0.1.0 m328p"));
+  g_assert_nonnull (
+      strstr (ui_test_get_string (d, "status"), "The rig answers: rigscope-fw 0.1.0 m328p"));
   g_autoptr (GdkTexture) shot2 = ui_test_screenshot (GTK_WIDGET (d), "flash-dialog-done");
 
   rs_flash_dialog_set_port (d, "/nonexistent/ttyACM9");

@@ -55,8 +55,8 @@ test_live_page_draws (void)
   g_test_message ("attitude view drawn with %s", backend);
   g_assert_cmpstr (backend, ==, gl_wanted ? "gl" : "cairo");
 
-  g_autoptr (GdkTexture) tex = ui_test_screenshot (GTK_WIDGET (page),
-                                                   gl_wanted ? "live-page" : "live-page-cairo");
+  g_autoptr (GdkTexture) tex
+      = ui_test_screenshot (GTK_WIDGET (page), gl_wanted ? "live-page" : "live-page-cairo");
   for (guint c = 0; c < RS_N_CHARTS; c++)
     {
       RsStripChart *chart = rs_telemetry_view_get_chart (view, c);
@@ -77,7 +77,8 @@ test_live_page_draws (void)
   /* the attitude view: not one flat colour (sky, ground, the rig) */
   graphene_rect_t av;
   ui_test_bounds_in (GTK_WIDGET (rs_telemetry_view_get_attitude (view)), GTK_WIDGET (page), &av);
-  guint differ = ui_test_count_not_like (tex, &av, (int) av.origin.x + 2, (int) av.origin.y + 2, 30);
+  guint differ
+      = ui_test_count_not_like (tex, &av, (int) av.origin.x + 2, (int) av.origin.y + 2, 30);
   g_assert_cmpuint (differ, >, av.size.width * av.size.height / 10);
   /* the range readout shows a distance from the fixture (0.8..1.6 m) */
   const char *range = ui_test_get_string (rs_telemetry_view_get_range (view), "text");

@@ -56,8 +56,8 @@ test_short_keeps_all (void)
   double (*q)[4];
   make_run (1000, 500, &in, &q);
   RsModelCharts c = { 0 };
-  g_assert_true (rs_model_charts_build (&c, &in, (const double (*)[4]) q, NULL, 0, 4096, NULL,
-                                        NULL, NULL));
+  g_assert_true (
+      rs_model_charts_build (&c, &in, (const double (*)[4]) q, NULL, 0, 4096, NULL, NULL, NULL));
   for (int a = 0; a < 3; a++)
     {
       g_assert_cmpuint (rs_chart_series_len (c.s[a][RS_MODEL_SER_MODEL]), ==, 1000);
@@ -93,8 +93,8 @@ test_long_reduced (void)
       rs_q_from_axis_angle (tr.q[i], x, 0.35 * sin (i * 1e-3));
     }
   RsModelCharts c = { 0 };
-  g_assert_true (rs_model_charts_build (&c, &in, (const double (*)[4]) q, &tr, 2, budget, NULL,
-                                        NULL, NULL));
+  g_assert_true (
+      rs_model_charts_build (&c, &in, (const double (*)[4]) q, &tr, 2, budget, NULL, NULL, NULL));
   for (int a = 0; a < 3; a++)
     for (int s = 0; s < RS_MODEL_N_SER; s++)
       {
@@ -122,8 +122,8 @@ test_long_reduced (void)
   /* cancelled: nothing */
   GCancellable *cancel = g_cancellable_new ();
   g_cancellable_cancel (cancel);
-  g_assert_false (rs_model_charts_build (&c, &in, (const double (*)[4]) q, NULL, 0, budget,
-                                         cancel, NULL, NULL));
+  g_assert_false (rs_model_charts_build (&c, &in, (const double (*)[4]) q, NULL, 0, budget, cancel,
+                                         NULL, NULL));
   g_assert_null (c.s[0][0]);
   g_object_unref (cancel);
   rs_model_truth_free (&tr);

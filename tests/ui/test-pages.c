@@ -121,7 +121,7 @@ test_replay_delete_undo (void)
   g_assert_false (rs_session_list_undo_delete (list));
 
   /* a session being recorded (here by a recorder of this process) */
-  RsRecorder *rec = rs_recorder_new (db, &(RsSessionParams){.port = "live"}, &err);
+  RsRecorder *rec = rs_recorder_new (db, &(RsSessionParams){ .port = "live" }, &err);
   g_assert_no_error (err);
   gint64 live = rs_recorder_get_session (rec);
   rs_replay_page_refresh (page);
@@ -373,7 +373,8 @@ test_calib_collect_live (void)
   g_assert_cmpstr (ui_test_get_string (page, "step"), ==, "collect");
   g_autoptr (GError) err = NULL;
   g_autoptr (RsStore) store = rs_store_open (db_path, RS_STORE_OPEN_READ_ONLY, &err);
-  g_autoptr (GArray) a = rs_store_read_samples_array (store, good_id, 0, 40, RS_KINDS_SENSORS, &err);
+  g_autoptr (GArray) a
+      = rs_store_read_samples_array (store, good_id, 0, 40, RS_KINDS_SENSORS, &err);
   g_assert_no_error (err);
   rs_calib_page_push_live (page, (const rs_sample *) a->data, a->len);
   /* the page takes the readings in on its refresh: waited for, not slept */
@@ -441,7 +442,7 @@ test_calib_accel_and_gyro (void)
   /* faces in calib's order, with an offset of 0.2 m/s² on x */
   const double g = 9.80665, off = 0.2;
   const double faces[6][3] = { { -g + off, 0, 0 }, { g + off, 0, 0 }, { off, -g, 0 },
-                               { off, g, 0 }, { off, 0, -g }, { off, 0, g } };
+                               { off, g, 0 },      { off, 0, -g },    { off, 0, g } };
   for (int f = 0; f < 6; f++)
     {
       feed_still (page, faces[f], zero, 40, &seed); /* settle */
@@ -468,15 +469,16 @@ test_calib_accel_and_gyro (void)
   g_assert_true (rs_calib_page_can_apply (page));
   g_signal_emit_by_name (page, "apply", c, (gint64) 0);
   g_test_message ("live page: %s", ui_test_get_string (live, "calibration-text"));
-  g_assert_nonnull (strstr (ui_test_get_string (live, "calibration-text"),
-                            "accelerometer (wizard)"));
+  g_assert_nonnull (
+      strstr (ui_test_get_string (live, "calibration-text"), "accelerometer (wizard)"));
   g_assert_nonnull (strstr (ui_test_get_string (live, "calibration-text"), "gyro none"));
   /* level, with the offset on x: charted without it, and the attitude
    * level (uncorrected, 0.2 m/s² would tilt it by 1.2°) */
   RsTelemetryView *view = rs_live_page_get_view (live);
   const double level_off[3] = { off, 0, -g };
   feed_live (live, level_off, zero, 200, 0);
-  RsChartSeries *ax = rs_strip_chart_get_series (rs_telemetry_view_get_chart (view, RS_CHART_ACCEL), 0);
+  RsChartSeries *ax
+      = rs_strip_chart_get_series (rs_telemetry_view_get_chart (view, RS_CHART_ACCEL), 0);
   float shown;
   g_assert_true (rs_chart_series_value_at (ax, 1e9, NULL, &shown));
   g_test_message ("accelerometer x charted: %.4f m/s² (raw %.2f)", shown, off);
@@ -510,7 +512,8 @@ test_calib_accel_and_gyro (void)
   g_signal_emit_by_name (page, "apply", c, (gint64) 0);
   g_assert_nonnull (strstr (ui_test_get_string (live, "calibration-text"), "gyro (wizard)"));
   feed_live (live, level, bias, 20, 20);
-  RsChartSeries *gx = rs_strip_chart_get_series (rs_telemetry_view_get_chart (view, RS_CHART_GYRO), 1);
+  RsChartSeries *gx
+      = rs_strip_chart_get_series (rs_telemetry_view_get_chart (view, RS_CHART_GYRO), 1);
   g_assert_true (rs_chart_series_value_at (gx, 1e9, NULL, &shown));
   g_assert_cmpfloat (fabs (shown), <, 1e-4);
   g_autoptr (GdkTexture) lv = ui_test_screenshot (GTK_WIDGET (win), "live-calibrated");
@@ -617,8 +620,8 @@ test_model_page (void)
   rs_residual_summary vs_meas, vs_truth;
   g_assert_true (rs_model_page_get_summary (page, FALSE, &vs_meas));
   g_assert_true (rs_model_page_get_summary (page, TRUE, &vs_truth));
-  g_test_message ("robust vs truth: roll %.2f° pitch %.2f° yaw %.2f° RMS",
-                  vs_truth.rms_deg[0], vs_truth.rms_deg[1], vs_truth.rms_deg[2]);
+  g_test_message ("robust vs truth: roll %.2f° pitch %.2f° yaw %.2f° RMS", vs_truth.rms_deg[0],
+                  vs_truth.rms_deg[1], vs_truth.rms_deg[2]);
   /* lined up in time with the truth: roll and pitch within a few degrees */
   g_assert_cmpfloat (vs_truth.rms_deg[0], <, 5);
   g_assert_cmpfloat (vs_truth.rms_deg[1], <, 5);
@@ -699,13 +702,14 @@ test_model_page_same_as_cli (void)
       g_assert_true (rs_model_page_get_summary (page, FALSE, &meas));
       g_assert_true (rs_model_page_get_summary (page, TRUE, &truth));
       g_autofree char *id = g_strdup_printf ("%" G_GINT64_FORMAT, good_id);
-      const char *argv[] = { cli, "model", "--db", db_path, "--session", id, "--filter",
-                             rs_est_name (kinds[k]), "--truth", truth_path, "--truth-shift",
-                             "auto", "--json", NULL };
+      const char *argv[] = { cli,         "model",    "--db",          db_path,
+                             "--session", id,         "--filter",      rs_est_name (kinds[k]),
+                             "--truth",   truth_path, "--truth-shift", "auto",
+                             "--json",    NULL };
       g_autofree char *out = NULL, *errs = NULL;
       int status;
-      g_assert_true (g_spawn_sync (NULL, (char **) argv, NULL, G_SPAWN_DEFAULT, NULL, NULL,
-                                   &out, &errs, &status, &err));
+      g_assert_true (g_spawn_sync (NULL, (char **) argv, NULL, G_SPAWN_DEFAULT, NULL, NULL, &out,
+                                   &errs, &status, &err));
       g_assert_no_error (err);
       g_assert_true (g_spawn_check_wait_status (status, NULL));
       rs_json_error je;
@@ -716,12 +720,17 @@ test_model_page_same_as_cli (void)
       static const char *const axes[3] = { "roll", "pitch", "yaw" };
       for (int a = 0; a < 3; a++)
         {
-          g_assert_cmpfloat (meas.rms_deg[a], ==, cli_number (root, "vs_measured", axes[a], "rms_deg"));
-          g_assert_cmpfloat (truth.rms_deg[a], ==, cli_number (root, "vs_truth", axes[a], "rms_deg"));
-          g_assert_cmpfloat (truth.max_deg[a], ==, cli_number (root, "vs_truth", axes[a], "max_deg"));
+          g_assert_cmpfloat (meas.rms_deg[a], ==,
+                             cli_number (root, "vs_measured", axes[a], "rms_deg"));
+          g_assert_cmpfloat (truth.rms_deg[a], ==,
+                             cli_number (root, "vs_truth", axes[a], "rms_deg"));
+          g_assert_cmpfloat (truth.max_deg[a], ==,
+                             cli_number (root, "vs_truth", axes[a], "max_deg"));
         }
-      g_assert_cmpfloat (truth.total_rms_deg, ==, cli_number (root, "vs_truth", NULL, "total_rms_deg"));
-      g_assert_cmpfloat ((double) truth.n_total, ==, cli_number (root, "vs_truth", NULL, "samples"));
+      g_assert_cmpfloat (truth.total_rms_deg, ==,
+                         cli_number (root, "vs_truth", NULL, "total_rms_deg"));
+      g_assert_cmpfloat ((double) truth.n_total, ==,
+                         cli_number (root, "vs_truth", NULL, "samples"));
       rs_json_free (root);
     }
   gtk_window_destroy (GTK_WINDOW (win));
@@ -741,7 +750,8 @@ test_live_page_dark (void)
   ui_test_wait (300);
   g_autoptr (GdkTexture) tex = ui_test_screenshot (GTK_WIDGET (win), "replay-page-dark");
   /* the charts follow the theme: their plot background is dark */
-  RsStripChart *chart = rs_telemetry_view_get_chart (rs_replay_page_get_view (page), RS_CHART_ACCEL);
+  RsStripChart *chart
+      = rs_telemetry_view_get_chart (rs_replay_page_get_view (page), RS_CHART_ACCEL);
   graphene_rect_t plot, b;
   rs_strip_chart_get_plot_area (chart, &plot);
   ui_test_bounds_in (GTK_WIDGET (chart), GTK_WIDGET (win), &b);

@@ -20,9 +20,9 @@ start_sim (const char *dir, const char *name, const char *ground, char **link)
   g_autofree char *set = g_strdup_printf ("%s.set", *link);
   g_assert_true (g_file_set_contents (set, "", 0, NULL)); /* SET held low */
   g_autoptr (GError) error = NULL;
-  GSubprocess *p = g_subprocess_new (G_SUBPROCESS_FLAGS_STDERR_SILENCE, &error, rig_sim,
-                                     "--link", *link, "--radio-set", set, "--ground-radio",
-                                     ground, "--duration", "100", "--quiet", NULL);
+  GSubprocess *p = g_subprocess_new (G_SUBPROCESS_FLAGS_STDERR_SILENCE, &error, rig_sim, "--link",
+                                     *link, "--radio-set", set, "--ground-radio", ground,
+                                     "--duration", "100", "--quiet", NULL);
   g_assert_no_error (error);
   for (int i = 0; i < 100 && !g_file_test (*link, G_FILE_TEST_EXISTS); i++)
     g_usleep (50000);

@@ -101,12 +101,13 @@ test_calibrate_then_heading (void)
    * by 2-3° at this field's 64° dip, which the accelerometer calibration,
    * not this one, removes */
   rs_window_stop_sim (win);
-  static const char *const still[] = { "--speed", "2", "--heading-deg", "60",
-                                       "--accel-bias-mg", "0,0,0", NULL };
+  static const char *const still[]
+      = { "--speed", "2", "--heading-deg", "60", "--accel-bias-mg", "0,0,0", NULL };
   rs_window_start_sim_full (win, "static", still);
   g_assert_true (wait_state (win, RS_SOURCE_STATE_LIVE, 15000));
   ui_test_wait (4000);
-  RsCompass *compass = rs_telemetry_view_get_compass (rs_live_page_get_view (rs_window_get_live_page (win)));
+  RsCompass *compass
+      = rs_telemetry_view_get_compass (rs_live_page_get_view (rs_window_get_live_page (win)));
   /* settled: the readings over two seconds agree */
   double lo = 1e9, hi = -1e9, mag = 0;
   for (int k = 0; k < 10; k++)
@@ -191,9 +192,9 @@ test_accel_calibration_levels_the_heading (void)
   g_signal_emit_by_name (calib, "apply", &ident, (gint64) 0);
 
   /* the six faces, each held still until the wizard has it */
-  static const char *const faces[6][2] = { { "--roll-deg", "0" }, { "--roll-deg", "180" },
-                                           { "--roll-deg", "90" }, { "--roll-deg", "-90" },
-                                           { "--pitch-deg", "89" }, { "--pitch-deg", "-89" } };
+  static const char *const faces[6][2]
+      = { { "--roll-deg", "0" },   { "--roll-deg", "180" }, { "--roll-deg", "90" },
+          { "--roll-deg", "-90" }, { "--pitch-deg", "89" }, { "--pitch-deg", "-89" } };
   rs_window_show_page (win, "calibrate");
   rs_calib_page_start_live (calib, RS_CALIB_STEP_ACCEL);
   for (int f = 0; f < 6; f++)
@@ -226,14 +227,14 @@ test_accel_calibration_levels_the_heading (void)
 
   /* level at 60° true (58° magnetic), with the bias: first without the
    * accelerometer calibration, then with it */
-  static const char *const still[] = { "--speed", "2", "--heading-deg", "60", "--no-distortion",
-                                       NULL };
+  static const char *const still[]
+      = { "--speed", "2", "--heading-deg", "60", "--no-distortion", NULL };
   Settled raw = settle (win, still);
   g_assert_true (rs_calib_page_can_apply (calib));
   g_signal_emit_by_name (calib, "apply", &fitted, (gint64) 0);
   RsLivePage *live = rs_window_get_live_page (win);
-  g_assert_nonnull (strstr (ui_test_get_string (live, "calibration-text"),
-                            "accelerometer (wizard)"));
+  g_assert_nonnull (
+      strstr (ui_test_get_string (live, "calibration-text"), "accelerometer (wizard)"));
   Settled cal = settle (win, still);
   double tilt_raw = hypot (raw.roll, raw.pitch), tilt_cal = hypot (cal.roll, cal.pitch);
   double head_raw = angle_diff_deg (raw.heading, 58), head_cal = angle_diff_deg (cal.heading, 58);

@@ -303,8 +303,8 @@ test_incremental_matches_full (gconstpointer data)
   guint differ = count_differences (tex, tex, &ri, &rf, 60);
   guint area = (guint) (plot.size.width * plot.size.height);
   g_test_message ("%.0f Hz over %.0f s: %u of %u plot pixels differ; %u of %.0f columns traced "
-                  "again in a median frame, %u full redraws", rate, span, differ, area, median,
-                  plot.size.width, full_redraws);
+                  "again in a median frame, %u full redraws",
+                  rate, span, differ, area, median, plot.size.width, full_redraws);
   for (guint i = 0; i < 2; i++)
     {
       GdkRGBA col;

@@ -43,8 +43,9 @@ rig_start (const char *name, ...)
   va_end (ap);
   g_ptr_array_add (argv, NULL);
   g_autoptr (GError) err = NULL;
-  r->proc = g_subprocess_newv ((const char *const *) argv->pdata, G_SUBPROCESS_FLAGS_STDOUT_SILENCE | G_SUBPROCESS_FLAGS_STDERR_SILENCE,
-                              &err);
+  r->proc = g_subprocess_newv (
+      (const char *const *) argv->pdata,
+      G_SUBPROCESS_FLAGS_STDOUT_SILENCE | G_SUBPROCESS_FLAGS_STDERR_SILENCE, &err);
   g_assert_no_error (err);
   gint64 end = g_get_monotonic_time () + 5 * G_USEC_PER_SEC;
   while (!g_file_test (r->link, G_FILE_TEST_EXISTS) && g_get_monotonic_time () < end)
@@ -170,8 +171,8 @@ test_port_gone (void)
 {
   /* the unplugging starts with the connection (on a busy machine the port
    * could otherwise be gone before the window opens it) */
-  Rig *rig = rig_start ("rig-unplug", "--unplug-every", "2", "--unplug-for", "1.5",
-                        "--wait-open", NULL);
+  Rig *rig
+      = rig_start ("rig-unplug", "--unplug-every", "2", "--unplug-for", "1.5", "--wait-open", NULL);
   RsWindow *win = make_window (NULL);
   g_assert_true (rs_window_connect (win, rig->link, 9600));
   g_assert_true (wait_banner (win, "reconnecting in", 8000));
@@ -197,7 +198,8 @@ test_record_then_disk_full (void)
    * before (waited for rather than slept: a busy machine may lag) */
   gint64 started = g_get_monotonic_time ();
   gint64 end = started + 15 * G_USEC_PER_SEC;
-  while (g_strcmp0 (rs_window_get_record_text (win), "00:00:02") != 0 && g_get_monotonic_time () < end)
+  while (g_strcmp0 (rs_window_get_record_text (win), "00:00:02") != 0
+         && g_get_monotonic_time () < end)
     ui_test_wait (20);
   g_test_message ("record button: %s", rs_window_get_record_text (win));
   g_assert_cmpstr (rs_window_get_record_text (win), ==, "00:00:02");
@@ -212,7 +214,8 @@ test_record_then_disk_full (void)
   /* the disk fills up a few pages on: recording stops, the link goes on */
   GStatBuf st;
   g_assert_cmpint (g_stat (db, &st), ==, 0);
-  g_autofree char *pages = g_strdup_printf ("max-pages=%" G_GINT64_FORMAT, (gint64) st.st_size / 4096 + 3);
+  g_autofree char *pages
+      = g_strdup_printf ("max-pages=%" G_GINT64_FORMAT, (gint64) st.st_size / 4096 + 3);
   g_setenv ("RIGSCOPE_DEBUG", pages, TRUE);
   g_action_group_activate_action (G_ACTION_GROUP (win), "record", NULL);
   g_assert_true (wait_banner (win, "Disk full", 15000));

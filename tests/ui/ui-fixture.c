@@ -75,8 +75,11 @@ to_chip (const double b[3], double c[3])
 gint64
 ui_fixture_make_session (const char *db_path, const UiFixtureSpec *spec, GError **error)
 {
-  RsSessionParams p = { .origin = "import", .port = "ui-fixture", .baud = 9600,
-                        .notes = spec->planar ? "fixture: turned about z only" : "fixture: tumble" };
+  RsSessionParams p
+      = { .origin = "import",
+          .port = "ui-fixture",
+          .baud = 9600,
+          .notes = spec->planar ? "fixture: turned about z only" : "fixture: tumble" };
   RsRecorder *rec = rs_recorder_new_sync (db_path, &p, error);
   if (!rec)
     return 0;
@@ -101,7 +104,8 @@ ui_fixture_make_session (const char *db_path, const UiFixtureSpec *spec, GError 
   const double mag_lsb = 1090 / 100.0;            /* gain 1, per µT */
   uint16_t seq = 0;
   GString *truth = spec->truth_csv ? g_string_new ("# ui-fixture truth\nt_s,qw,qx,qy,qz\n") : NULL;
-  rs_msg imu = { .type = RS_MSG_IMU }, mag = { .type = RS_MSG_MAG }, range = { .type = RS_MSG_RANGE };
+  rs_msg imu = { .type = RS_MSG_IMU }, mag = { .type = RS_MSG_MAG },
+         range = { .type = RS_MSG_RANGE };
   double acc_sum[3] = { 0 }, gyr_sum[3] = { 0 };
   guint in_block = 0;
   guint64 steps = (guint64) (spec->seconds * 1e6 / period_us);
@@ -199,8 +203,9 @@ ui_fixture_make_session (const char *db_path, const UiFixtureSpec *spec, GError 
             }
           guint64 shot = i / 20;
           double d = spec->range_m + 0.4 * sin (0.5 * t);
-          rr->echo_us[rr->count] = shot % 25 == 24 ? RS_RANGE_NO_ECHO
-                                   : (uint16_t) lround (2 * d / rs_sound_speed (20.0) * 1e6);
+          rr->echo_us[rr->count] = shot % 25 == 24
+                                       ? RS_RANGE_NO_ECHO
+                                       : (uint16_t) lround (2 * d / rs_sound_speed (20.0) * 1e6);
           if (++rr->count == 2)
             {
               emit (&in, &sink, &range, &seq);
@@ -215,7 +220,8 @@ ui_fixture_make_session (const char *db_path, const UiFixtureSpec *spec, GError 
           st.u.status.frames_sent = seq;
           st.u.status.fw_major = 0;
           st.u.status.fw_minor = 1;
-          st.u.status.sensors = RS_SENSOR_MPU | RS_SENSOR_MAG | RS_SENSOR_MAG_BYPASS | RS_SENSOR_RANGE;
+          st.u.status.sensors
+              = RS_SENSOR_MPU | RS_SENSOR_MAG | RS_SENSOR_MAG_BYPASS | RS_SENSOR_RANGE;
           st.u.status.mpu_whoami = 0x68;
           st.u.status.mag_id = 'H';
           st.u.status.accel_fs = RS_ACCEL_FS_4G;

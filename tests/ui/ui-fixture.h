@@ -17,11 +17,11 @@ typedef struct {
   double soft_iron[3][3]; /* reading = soft_iron · field + hard_iron */
   double range_m;         /* mean distance to the floor */
   unsigned long seed;
-  const char *truth_csv;  /* also write the truth here, as rig-sim --truth does */
+  const char *truth_csv; /* also write the truth here, as rig-sim --truth does */
 } UiFixtureSpec;
 
-void   ui_fixture_spec_default (UiFixtureSpec *spec);
+void ui_fixture_spec_default (UiFixtureSpec *spec);
 /* A new session in the library at db_path; returns its id, 0 on error. */
 gint64 ui_fixture_make_session (const char *db_path, const UiFixtureSpec *spec, GError **error);
 /* A fresh temporary library path (in a new temporary folder). */
-char  *ui_fixture_temp_db (void);
+char *ui_fixture_temp_db (void);

@@ -115,14 +115,14 @@ clip (GdkTexture *tex, const graphene_rect_t *r, int *x0, int *y0, int *x1, int 
 }
 
 guint
-ui_test_count_colour (GdkTexture *tex, const graphene_rect_t *rect,
-                      const GdkRGBA *c, int tol)
+ui_test_count_colour (GdkTexture *tex, const graphene_rect_t *rect, const GdkRGBA *c, int tol)
 {
   gsize stride;
   g_autofree guchar *d = pixels (tex, &stride);
   int x0, y0, x1, y1;
   clip (tex, rect, &x0, &y0, &x1, &y1);
-  int R = (int) (c->red * 255 + 0.5), G = (int) (c->green * 255 + 0.5), B = (int) (c->blue * 255 + 0.5);
+  int R = (int) (c->red * 255 + 0.5), G = (int) (c->green * 255 + 0.5),
+      B = (int) (c->blue * 255 + 0.5);
   guint n = 0;
   for (int y = y0; y < y1; y++)
     for (int x = x0; x < x1; x++)

@@ -8,34 +8,34 @@
 /* A window of the given size holding child, presented and drawn. */
 GtkWindow *ui_test_window (GtkWidget *child, int width, int height);
 /* Run the main loop for ms milliseconds (frames get drawn). */
-void       ui_test_wait (guint ms);
+void ui_test_wait (guint ms);
 /* Run the main loop until *flag is TRUE or timeout_ms passes. */
-gboolean   ui_test_wait_for (const gboolean *flag, guint timeout_ms);
+gboolean ui_test_wait_for (const gboolean *flag, guint timeout_ms);
 /* Render widget and save it as screenshots/NAME.png in the build's test
  * directory; returns the texture for pixel checks (unref it). */
 GdkTexture *ui_test_screenshot (GtkWidget *widget, const char *name);
 /* Pixels inside rect (widget coordinates) of texture within tol (0..255
  * per channel) of colour. */
-guint      ui_test_count_colour (GdkTexture *tex, const graphene_rect_t *rect,
-                                 const GdkRGBA *colour, int tol);
+guint ui_test_count_colour (GdkTexture *tex, const graphene_rect_t *rect, const GdkRGBA *colour,
+                            int tol);
 /* Pixels inside rect that differ from the pixel at (bx, by) by more than
  * tol: "something was drawn here". */
-guint      ui_test_count_not_like (GdkTexture *tex, const graphene_rect_t *rect,
-                                   int bx, int by, int tol);
+guint ui_test_count_not_like (GdkTexture *tex, const graphene_rect_t *rect, int bx, int by,
+                              int tol);
 /* Remove a test's temporary folder and the files in it (one level). */
-void       ui_test_remove_dir (const char *dir);
+void ui_test_remove_dir (const char *dir);
 /* The widget's bounds inside ancestor. */
-void       ui_test_bounds_in (GtkWidget *widget, GtkWidget *ancestor, graphene_rect_t *out);
+void ui_test_bounds_in (GtkWidget *widget, GtkWidget *ancestor, graphene_rect_t *out);
 
 /* A property's value, read with g_object_get as anyone outside the widget
  * would; enums and flags read as int and guint. */
-gboolean    ui_test_get_boolean (gpointer object, const char *property);
-int         ui_test_get_int (gpointer object, const char *property);
-guint       ui_test_get_uint (gpointer object, const char *property);
-double      ui_test_get_double (gpointer object, const char *property);
+gboolean ui_test_get_boolean (gpointer object, const char *property);
+int ui_test_get_int (gpointer object, const char *property);
+guint ui_test_get_uint (gpointer object, const char *property);
+double ui_test_get_double (gpointer object, const char *property);
 /* The copy is kept on the object until it is finalized or the same
  * property is read again; NULL when the property is NULL. */
 const char *ui_test_get_string (gpointer object, const char *property);
 /* Run the main loop until object notifies property or timeout_ms passes;
  * TRUE when it notified. */
-gboolean    ui_test_wait_notify (gpointer object, const char *property, guint timeout_ms);
+gboolean ui_test_wait_notify (gpointer object, const char *property, guint timeout_ms);

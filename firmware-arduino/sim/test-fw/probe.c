@@ -195,8 +195,8 @@ static void cmd_read(void) {
     puts_("ERR\n");
     return;
   }
-  if (tw_start() || tw_send((uint8_t)(args[0] << 1)) || tw_status != 0x18 ||
-      tw_send(args[1]) || tw_status != 0x28) {
+  if (tw_start() || tw_send((uint8_t)(args[0] << 1)) || tw_status != 0x18 || tw_send(args[1]) ||
+      tw_status != 0x28) {
     report_fail();
     return;
   }
@@ -261,7 +261,7 @@ static void cmd_echo(void) {
   uint16_t t0 = TCNT1;
   while ((uint16_t)(TCNT1 - t0) < 4) /* >= 12 µs */
     ;
-  PORTB &= (uint8_t)~(1 << PB1);
+  PORTB &= (uint8_t) ~(1 << PB1);
   uint16_t start = TCNT1;
   while (!(TIFR1 & (1 << ICF1)))
     if ((uint16_t)(TCNT1 - start) > 25000) { /* 100 ms */
@@ -284,13 +284,13 @@ static void cmd_echo(void) {
 
 static void cmd_recover(void) {
   TWCR = 0; /* release the pins to the port */
-  DDRC &= (uint8_t)~((1 << PC4) | (1 << PC5));
-  PORTC &= (uint8_t)~((1 << PC4) | (1 << PC5));
+  DDRC &= (uint8_t) ~((1 << PC4) | (1 << PC5));
+  PORTC &= (uint8_t) ~((1 << PC4) | (1 << PC5));
   for (int i = 0; i < 9; i++) {
     DDRC |= (1 << PC5); /* SCL low */
     for (volatile int d = 0; d < 20; d++)
       ;
-    DDRC &= (uint8_t)~(1 << PC5); /* released: high */
+    DDRC &= (uint8_t) ~(1 << PC5); /* released: high */
     for (volatile int d = 0; d < 20; d++)
       ;
   }
@@ -304,7 +304,12 @@ static void execute(void) {
   const char *rest = line + 1;
   switch (c) {
   case 'P': puts_("OK\n"); break;
-  case 'W': if (parse_args(rest, 16) == 0) cmd_write(); else puts_("ERR\n"); break;
+  case 'W':
+    if (parse_args(rest, 16) == 0)
+      cmd_write();
+    else
+      puts_("ERR\n");
+    break;
   case 'R':
     if (parse_args(rest, 16) == 0 && nargs == 3) {
       uint8_t n = (uint8_t)strtol(strrchr(line, ' ') + 1, NULL, 10);
@@ -322,11 +327,23 @@ static void execute(void) {
       puts_("ERR\n");
     }
     break;
-  case 'X': if (parse_args(rest, 16) == 0 && nargs == 1) cmd_status(); else puts_("ERR\n"); break;
+  case 'X':
+    if (parse_args(rest, 16) == 0 && nargs == 1)
+      cmd_status();
+    else
+      puts_("ERR\n");
+    break;
   case 'E': cmd_echo(); break;
   case 'F': cmd_flags(); break;
-  case 'T': puts_("T "); putdec(millis_()); putc_('\n'); break;
-  case 'S': wait_ms((uint32_t)strtol(rest, NULL, 10)); puts_("OK\n"); break;
+  case 'T':
+    puts_("T ");
+    putdec(millis_());
+    putc_('\n');
+    break;
+  case 'S':
+    wait_ms((uint32_t)strtol(rest, NULL, 10));
+    puts_("OK\n");
+    break;
   case 'C': cmd_recover(); break;
   default: puts_("ERR\n");
   }

@@ -12,7 +12,7 @@
 struct _RsAirframePage {
   GtkWidget parent_instance;
   GtkWidget *box, *log_label, *low_entry, *high_entry, *unit_label, *quadratic_check, *cards,
-            *parts_label, *summary, *save_button, *empty;
+      *parts_label, *summary, *save_button, *empty;
   RsBanner *banner;
   RsFitCard *card[RS_AF_FIT_KINDS];
 
@@ -48,9 +48,9 @@ fitted_propulsion (RsAirframePage *self, rs_af_propulsion *p, rs_af_error *err)
   size_t n = 0;
   for (guint i = 0; i < self->n_runs; i++)
     if (!self->runs[i].skipped)
-      e[n++] = (rs_af_fit_entry) { self->runs[i].kind,
-                                   self->runs[i].status == RS_AF_OK ? &self->runs[i].fit : NULL,
-                                   self->runs[i].reason };
+      e[n++] = (rs_af_fit_entry){ self->runs[i].kind,
+                                  self->runs[i].status == RS_AF_OK ? &self->runs[i].fit : NULL,
+                                  self->runs[i].reason };
   rs_af_fits_meta meta = { self->log_name, self->data.throttle_unit, FALSE };
   rs_strbuf b = RS_STRBUF_INIT;
   gboolean ok = rs_af_fits_write (&b, e, n, &meta)
@@ -76,10 +76,11 @@ build_airframe (RsAirframePage *self)
     {
       const rs_af_airframe *af = &self->airframe;
       self->have_airframe = TRUE;
-      g_string_append_printf (s, "“%s”: %u rotors, %s frame, arm %.4g m, mass %.4g kg, "
+      g_string_append_printf (s,
+                              "“%s”: %u rotors, %s frame, arm %.4g m, mass %.4g kg, "
                               "J = %.4g, %.4g, %.4g kg m² (xx, yy, zz), hover throttle %.3f\n",
-                              af->name, af->rotors, rs_af_frame_name (af->frame), af->arm,
-                              af->mass, af->J[0], af->J[1], af->J[2], af->hover_throttle);
+                              af->name, af->rotors, rs_af_frame_name (af->frame), af->arm, af->mass,
+                              af->J[0], af->J[1], af->J[2], af->hover_throttle);
       for (int k = 0; k < RS_AF_PARAMS; k++)
         {
           g_string_append_printf (s, "%s %.6g %s", rs_af_param_name ((rs_af_param) k),
@@ -170,8 +171,9 @@ rs_airframe_page_load_log (RsAirframePage *self, const char *csv_path, GError **
   self->have_log = TRUE;
   g_free (self->log_name);
   self->log_name = g_path_get_basename (csv_path);
-  g_autofree char *label = g_strdup_printf ("%s: %zu rows, throttle in %s, speed from %s%s%s",
-      self->log_name, data.log.n, rs_af_throttle_unit_name (data.throttle_unit), data.speed_column,
+  g_autofree char *label = g_strdup_printf (
+      "%s: %zu rows, throttle in %s, speed from %s%s%s", self->log_name, data.log.n,
+      rs_af_throttle_unit_name (data.throttle_unit), data.speed_column,
       data.thrust_column ? ", thrust" : "", data.torque_column ? ", torque" : "");
   gtk_label_set_text (GTK_LABEL (self->log_label), label);
   static const char *const unit_words[] = { "", "(fraction)", "(%)", "(µs)" };
@@ -283,7 +285,8 @@ on_window_changed (GtkWidget *entry, RsAirframePage *self)
     {
       rs_banner_show (self->banner, RS_BANNER_WARNING,
                       "The throttle window takes numbers in the log's unit (empty: the lowest "
-                      "and highest levels)", NULL, NULL);
+                      "and highest levels)",
+                      NULL, NULL);
       return;
     }
   rs_banner_hide (self->banner);
@@ -319,9 +322,9 @@ on_open_response (GtkNativeDialog *d, int response, RsAirframePage *self)
 static void
 open_file (RsAirframePage *self, const char *title, LoadFn load)
 {
-  GtkFileChooserNative *fc = gtk_file_chooser_native_new (
-      title, GTK_WINDOW (gtk_widget_get_root (GTK_WIDGET (self))), GTK_FILE_CHOOSER_ACTION_OPEN,
-      "_Open", "_Cancel");
+  GtkFileChooserNative *fc
+      = gtk_file_chooser_native_new (title, GTK_WINDOW (gtk_widget_get_root (GTK_WIDGET (self))),
+                                     GTK_FILE_CHOOSER_ACTION_OPEN, "_Open", "_Cancel");
   g_object_set_data (G_OBJECT (fc), "load", load);
   g_signal_connect (fc, "response", G_CALLBACK (on_open_response), self);
   gtk_native_dialog_show (GTK_NATIVE_DIALOG (fc));
@@ -353,7 +356,8 @@ on_save_response (GtkNativeDialog *d, int response, RsAirframePage *self)
       else
         {
           g_autofree char *msg = g_strdup_printf ("Saved %s: 'rigscope-cli model --airframe %s' "
-                                                  "flies it", path, path);
+                                                  "flies it",
+                                                  path, path);
           rs_banner_show (self->banner, RS_BANNER_INFO, msg, NULL, NULL);
         }
     }
@@ -411,17 +415,28 @@ rs_airframe_page_class_init (RsAirframePageClass *klass)
   G_OBJECT_CLASS (klass)->get_property = rs_airframe_page_get_property;
   /* what the airframe is (mass, inertia, every propulsion value and where
    * it came from), or what is still needed */
-  props[PROP_SUMMARY] = g_param_spec_string ("summary", NULL, NULL, NULL,
-    G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  props[PROP_SUMMARY]
+      = g_param_spec_string ("summary", NULL, NULL, NULL,
+                             G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (G_OBJECT_CLASS (klass), N_PROPS, props);
   gtk_widget_class_set_layout_manager_type (wc, GTK_TYPE_BIN_LAYOUT);
   gtk_widget_class_set_css_name (wc, "rs-airframe-page");
   g_type_ensure (RS_TYPE_BANNER);
-  gtk_widget_class_set_template_from_resource (wc, "/io/github/rigscope/Rigscope/ui/rs-airframe-page.ui");
+  gtk_widget_class_set_template_from_resource (
+      wc, "/io/github/rigscope/Rigscope/ui/rs-airframe-page.ui");
 #define CHILD(n) gtk_widget_class_bind_template_child (wc, RsAirframePage, n)
-  CHILD (box); CHILD (banner); CHILD (log_label); CHILD (low_entry); CHILD (high_entry);
-  CHILD (unit_label); CHILD (quadratic_check); CHILD (cards); CHILD (empty);
-  CHILD (parts_label); CHILD (save_button); CHILD (summary);
+  CHILD (box);
+  CHILD (banner);
+  CHILD (log_label);
+  CHILD (low_entry);
+  CHILD (high_entry);
+  CHILD (unit_label);
+  CHILD (quadratic_check);
+  CHILD (cards);
+  CHILD (empty);
+  CHILD (parts_label);
+  CHILD (save_button);
+  CHILD (summary);
 #undef CHILD
   gtk_widget_class_bind_template_callback (wc, on_open_log);
   gtk_widget_class_bind_template_callback (wc, on_window_changed);

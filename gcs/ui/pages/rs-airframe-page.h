@@ -23,29 +23,28 @@ G_BEGIN_DECLS
 #define RS_TYPE_AIRFRAME_PAGE (rs_airframe_page_get_type ())
 G_DECLARE_FINAL_TYPE (RsAirframePage, rs_airframe_page, RS, AIRFRAME_PAGE, GtkWidget)
 
-GtkWidget  *rs_airframe_page_new (void);
+GtkWidget *rs_airframe_page_new (void);
 
 /* Read and fit a motor-test CSV; FALSE with the library's sentence (the
  * line and column of a bad field, a missing column) when it cannot. */
-gboolean    rs_airframe_page_load_log (RsAirframePage *self, const char *csv_path, GError **error);
+gboolean rs_airframe_page_load_log (RsAirframePage *self, const char *csv_path, GError **error);
 /* The throttle window in the log's own unit (%, µs, fraction); NAN: the
  * lowest and highest levels. Fits again. */
-void        rs_airframe_page_set_window (RsAirframePage *self, double low, double high);
+void rs_airframe_page_set_window (RsAirframePage *self, double low, double high);
 /* Add seed 004's quadratic duty curves. Fits again. */
-void        rs_airframe_page_set_quadratic (RsAirframePage *self, gboolean quadratic);
+void rs_airframe_page_set_quadratic (RsAirframePage *self, gboolean quadratic);
 
 /* The fits as run (skipped ones included) and the card of a kind (NULL
  * when that fit was not run or skipped). */
-guint       rs_airframe_page_get_n_runs (RsAirframePage *self);
+guint rs_airframe_page_get_n_runs (RsAirframePage *self);
 const rs_af_fit_run *rs_airframe_page_get_run (RsAirframePage *self, guint i);
-RsFitCard  *rs_airframe_page_get_card (RsAirframePage *self, rs_af_fit_kind kind);
+RsFitCard *rs_airframe_page_get_card (RsAirframePage *self, rs_af_fit_kind kind);
 
 /* A parts file (JSON: motors, ESCs, hub, arms, frame; SI or g/cm) to build
  * the airframe with the fits; FALSE with the library's sentence. */
-gboolean    rs_airframe_page_load_parts (RsAirframePage *self, const char *json_path,
-                                         GError **error);
-gboolean    rs_airframe_page_can_save (RsAirframePage *self);
+gboolean rs_airframe_page_load_parts (RsAirframePage *self, const char *json_path, GError **error);
+gboolean rs_airframe_page_can_save (RsAirframePage *self);
 /* Write the airframe JSON the model loads. */
-gboolean    rs_airframe_page_save_airframe (RsAirframePage *self, const char *path, GError **error);
+gboolean rs_airframe_page_save_airframe (RsAirframePage *self, const char *path, GError **error);
 
 G_END_DECLS

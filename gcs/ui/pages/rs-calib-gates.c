@@ -49,7 +49,8 @@ rs_calib_mag_gates (const rs_mag_quality *q, const rs_mag_options *o, RsCalibGat
 
   g = gate (&out[n++], "Directions covered", f, RS_MAG_GATE_COVERAGE, fitted);
   if (fitted)
-    g_snprintf (g->value, sizeof g->value, "%.0f %% (%zu of %zu)", q->coverage_pct, q->covered, q->regions);
+    g_snprintf (g->value, sizeof g->value, "%.0f %% (%zu of %zu)", q->coverage_pct, q->covered,
+                q->regions);
   g_snprintf (g->limit, sizeof g->limit, "at least %.0f %%", o->min_coverage_pct);
 
   g = gate (&out[n++], "Residual", f, RS_MAG_GATE_RESIDUAL, fitted);
@@ -78,7 +79,8 @@ rs_calib_mag_gates (const rs_mag_quality *q, const rs_mag_options *o, RsCalibGat
     }
   else
     {
-      g = gate (&out[n++], "Earth-like field strength", f, RS_MAG_GATE_FIELD_HIGH | RS_MAG_GATE_FIELD_LOW,
+      g = gate (&out[n++], "Earth-like field strength", f,
+                RS_MAG_GATE_FIELD_HIGH | RS_MAG_GATE_FIELD_LOW,
                 fitted && isfinite (q->field_strength_uT));
       if (fitted && isfinite (q->field_strength_uT))
         g_snprintf (g->value, sizeof g->value, "%.1f µT (no location)", q->field_strength_uT);
@@ -160,9 +162,10 @@ rs_calib_describe (const rs_calib *c, const rs_mag_quality *q)
         g_string_append_printf (s, ", dip %.1f° (spread %.2f° over the readings at rest)",
                                 c->inclination_deg, q->inclination_std_deg);
       if (q->alignment.status == RS_ALIGN_OK)
-        g_string_append_printf (s, ", the magnetometer turned %.2f° onto the accelerometer "
-                                "(spread %.2f° without)", q->alignment.angle_deg,
-                                q->inclination_std_before_deg);
+        g_string_append_printf (s,
+                                ", the magnetometer turned %.2f° onto the accelerometer "
+                                "(spread %.2f° without)",
+                                q->alignment.angle_deg, q->inclination_std_before_deg);
       g_string_append_printf (s, "; %zu readings used, %zu left out.", q->used, q->outliers);
     }
   else if (c->kind != RS_CALIB_MAG)

@@ -19,11 +19,11 @@ struct _RsCalibPage {
 
   /* template */
   GtkWidget *root, *steps, *kind_dropdown, *explain_label, *start_live_button, *session_spin,
-            *start_session_button, *cloud_box, *collect_title, *coverage_title, *instruction_label, *coverage_bar,
-            *coverage_label, *residual_title, *residual_bar, *residual_label, *faces_box,
-            *count_label, *restart_button, *fit_button, *verdict_label, *plots_box,
-            *numbers_label, *gates_grid, *reasons_label, *back_button, *again_button,
-            *export_button, *save_button, *apply_button;
+      *start_session_button, *cloud_box, *collect_title, *coverage_title, *instruction_label,
+      *coverage_bar, *coverage_label, *residual_title, *residual_bar, *residual_label, *faces_box,
+      *count_label, *restart_button, *fit_button, *verdict_label, *plots_box, *numbers_label,
+      *gates_grid, *reasons_label, *back_button, *again_button, *export_button, *save_button,
+      *apply_button;
   RsBanner *banner;
 
   RsPointCloud *cloud;
@@ -98,7 +98,7 @@ reset_collectors (RsCalibPage *self)
   self->have_imu = FALSE;
   self->have_result = FALSE;
   rs_point_cloud_clear (self->cloud);
-  rs_point_cloud_set_sphere (self->cloud, (double[3]) { 0, 0, 0 }, 0);
+  rs_point_cloud_set_sphere (self->cloud, (double[3]){ 0, 0, 0 }, 0);
   rs_point_cloud_set_coverage (self->cloud, 0, NULL, NULL);
 }
 
@@ -153,7 +153,8 @@ refresh_collect (RsCalibPage *self)
           memcpy (centres[k], r.centre, sizeof centres[k]);
           covered[k] = counts[k] > 0;
         }
-      rs_point_cloud_set_coverage (self->cloud, (guint) g->n, (const double (*)[3]) centres, covered);
+      rs_point_cloud_set_coverage (self->cloud, (guint) g->n, (const double (*)[3]) centres,
+                                   covered);
       g_free (centres);
       g_free (covered);
       gtk_level_bar_set_value (GTK_LEVEL_BAR (self->coverage_bar), cov);
@@ -173,7 +174,8 @@ refresh_collect (RsCalibPage *self)
           rs_mag_collector_calibrate (self->coll, &self->mag_opts, &c, &q);
           if (q.fitted)
             {
-              gtk_level_bar_set_value (GTK_LEVEL_BAR (self->residual_bar), MIN (q.residual_rms_pct, 5));
+              gtk_level_bar_set_value (GTK_LEVEL_BAR (self->residual_bar),
+                                       MIN (q.residual_rms_pct, 5));
               g_snprintf (buf, sizeof buf, "%.2f %% of the field (%.1f %% at most) · field %.1f µT",
                           q.residual_rms_pct, self->mag_opts.max_residual_pct, q.field_strength_uT);
               rs_point_cloud_set_sphere (self->cloud, c.offset, q.field_strength);
@@ -192,7 +194,8 @@ refresh_collect (RsCalibPage *self)
   else if (self->step == RS_CALIB_STEP_ACCEL)
     {
       for (int f = 0; f < RS_FACE_COUNT; f++)
-        gtk_level_bar_set_value (GTK_LEVEL_BAR (self->face_bar[f]), rs_accel6_progress (self->acc6, f));
+        gtk_level_bar_set_value (GTK_LEVEL_BAR (self->face_bar[f]),
+                                 rs_accel6_progress (self->acc6, f));
       int face = self->acc_status.face;
       int next = -1;
       for (int f = 0; f < RS_FACE_COUNT && next < 0; f++)
@@ -208,13 +211,15 @@ refresh_collect (RsCalibPage *self)
       else if (face >= 0)
         g_snprintf (buf, sizeof buf, "Measuring the %s face…", rs_face_name (face));
       else
-        g_snprintf (buf, sizeof buf, "Between faces. %s", next >= 0 ? rs_face_instruction (next) : "");
+        g_snprintf (buf, sizeof buf, "Between faces. %s",
+                    next >= 0 ? rs_face_instruction (next) : "");
       gtk_label_set_text (GTK_LABEL (self->instruction_label), buf);
       gtk_widget_set_sensitive (self->fit_button, self->acc_status.complete);
     }
   else
     {
-      gtk_level_bar_set_value (GTK_LEVEL_BAR (self->coverage_bar), 100 * self->gyro_status.progress);
+      gtk_level_bar_set_value (GTK_LEVEL_BAR (self->coverage_bar),
+                               100 * self->gyro_status.progress);
       g_snprintf (buf, sizeof buf, "%.0f %% of the still readings needed%s",
                   100 * self->gyro_status.progress,
                   self->gyro_status.still ? "" : " — moving: keep it still");
@@ -240,8 +245,7 @@ static void
 show_collect (RsCalibPage *self)
 {
   static const char *titles[] = { "Turn the rig through every direction",
-                                  "Six faces, each held still",
-                                  "Keep the rig still" };
+                                  "Six faces, each held still", "Keep the rig still" };
   gboolean mag = self->step == RS_CALIB_STEP_MAG;
   static const char *gauges[] = { "Coverage", "Faces", "Still readings" };
   gtk_label_set_text (GTK_LABEL (self->collect_title), titles[self->step]);
@@ -289,15 +293,16 @@ rs_calib_page_use_session (RsCalibPage *self, RsCalibStep step, gint64 session, 
   g_autoptr (RsStore) store = rs_store_open (path, RS_STORE_OPEN_READ_ONLY, error);
   if (!store)
     return FALSE;
-  g_autoptr (GArray) a = rs_store_read_samples_array (store, session, -INFINITY, INFINITY,
-                                                     RS_KIND (RS_SAMPLE_IMU) | RS_KIND (RS_SAMPLE_MAG),
-                                                     error);
+  g_autoptr (GArray) a
+      = rs_store_read_samples_array (store, session, -INFINITY, INFINITY,
+                                     RS_KIND (RS_SAMPLE_IMU) | RS_KIND (RS_SAMPLE_MAG), error);
   if (!a)
     return FALSE;
   if (a->len == 0)
     {
       g_set_error (error, G_IO_ERROR, G_IO_ERROR_INVALID_DATA,
-                   "Session %" G_GINT64_FORMAT " has no IMU or magnetometer samples to calibrate with",
+                   "Session %" G_GINT64_FORMAT
+                   " has no IMU or magnetometer samples to calibrate with",
                    session);
       return FALSE;
     }
@@ -349,8 +354,9 @@ show_gates (RsCalibPage *self)
       grid_label (self->gates_grid, 1, i + 1, g->value, NULL);
       grid_label (self->gates_grid, 2, i + 1, g->limit, "dim-label");
       grid_label (self->gates_grid, 3, i + 1, rs_calib_gate_verdict_name (g->verdict),
-                  g->verdict == RS_GATE_PASS ? "rs-gate-pass"
-                  : g->verdict == RS_GATE_FAIL ? "rs-gate-fail" : "dim-label");
+                  g->verdict == RS_GATE_PASS   ? "rs-gate-pass"
+                  : g->verdict == RS_GATE_FAIL ? "rs-gate-fail"
+                                               : "dim-label");
     }
 }
 
@@ -408,8 +414,10 @@ show_result (RsCalibPage *self)
     "Use it for the live attitude and the gyroscope chart",
   };
   gtk_widget_set_sensitive (self->apply_button, rs_calib_page_can_apply (self));
-  gtk_widget_set_tooltip_text (self->apply_button, c->accepted ? applies_to[MIN (c->kind, 2)]
-                               : "Only an accepted calibration can be used for the live views");
+  gtk_widget_set_tooltip_text (self->apply_button,
+                               c->accepted
+                                   ? applies_to[MIN (c->kind, 2)]
+                                   : "Only an accepted calibration can be used for the live views");
   gtk_widget_set_sensitive (self->back_button, self->live);
   gtk_stack_set_visible_child_name (GTK_STACK (self->steps), "result");
 }
@@ -511,8 +519,8 @@ on_start_session (GtkButton *b, RsCalibPage *self)
 {
   g_autoptr (GError) err = NULL;
   gint64 id = (gint64) gtk_spin_button_get_value (GTK_SPIN_BUTTON (self->session_spin));
-  if (!rs_calib_page_use_session (self, gtk_drop_down_get_selected (GTK_DROP_DOWN (self->kind_dropdown)),
-                                  id, &err))
+  if (!rs_calib_page_use_session (
+          self, gtk_drop_down_get_selected (GTK_DROP_DOWN (self->kind_dropdown)), id, &err))
     rs_banner_show (self->banner, RS_BANNER_ERROR, err->message, NULL, NULL);
 }
 
@@ -554,9 +562,9 @@ on_save (GtkButton *b, RsCalibPage *self)
       rs_banner_show (self->banner, RS_BANNER_ERROR, err->message, NULL, NULL);
       return;
     }
-  g_autofree char *msg = g_strdup_printf ("Saved as calibration %" G_GINT64_FORMAT "%s", id,
-                                          self->result.accepted ? ""
-                                          : " (marked not accepted: the live views will not use it)");
+  g_autofree char *msg = g_strdup_printf (
+      "Saved as calibration %" G_GINT64_FORMAT "%s", id,
+      self->result.accepted ? "" : " (marked not accepted: the live views will not use it)");
   rs_banner_show (self->banner, RS_BANNER_INFO, msg, NULL, NULL);
 }
 
@@ -568,8 +576,9 @@ on_export_response (GtkNativeDialog *d, int response, RsCalibPage *self)
       g_autoptr (GFile) file = gtk_file_chooser_get_file (GTK_FILE_CHOOSER (d));
       g_autofree char *json = rs_calib_page_to_json (self);
       g_autoptr (GError) err = NULL;
-      if (!json || !g_file_replace_contents (file, json, strlen (json), NULL, FALSE,
-                                             G_FILE_CREATE_REPLACE_DESTINATION, NULL, NULL, &err))
+      if (!json
+          || !g_file_replace_contents (file, json, strlen (json), NULL, FALSE,
+                                       G_FILE_CREATE_REPLACE_DESTINATION, NULL, NULL, &err))
         rs_banner_show (self->banner, RS_BANNER_ERROR, err ? err->message : "Nothing to export",
                         NULL, NULL);
       else
@@ -588,7 +597,8 @@ on_export (GtkButton *b, RsCalibPage *self)
   GtkFileChooserNative *fc = gtk_file_chooser_native_new (
       "Export Calibration", GTK_WINDOW (gtk_widget_get_root (GTK_WIDGET (self))),
       GTK_FILE_CHOOSER_ACTION_SAVE, "_Export", "_Cancel");
-  g_autofree char *name = g_strdup_printf ("%s-calibration.json", rs_calib_kind_name (self->result.kind));
+  g_autofree char *name
+      = g_strdup_printf ("%s-calibration.json", rs_calib_kind_name (self->result.kind));
   gtk_file_chooser_set_current_name (GTK_FILE_CHOOSER (fc), name);
   g_signal_connect (fc, "response", G_CALLBACK (on_export_response), self);
   gtk_native_dialog_show (GTK_NATIVE_DIALOG (fc));
@@ -672,19 +682,43 @@ rs_calib_page_class_init (RsCalibPageClass *klass)
   g_object_class_install_properties (oc, N_PROPS, props);
   g_type_ensure (RS_TYPE_BANNER);
   gtk_widget_class_set_layout_manager_type (wc, GTK_TYPE_BIN_LAYOUT);
-  gtk_widget_class_set_template_from_resource (wc, "/io/github/rigscope/Rigscope/ui/rs-calib-page.ui");
+  gtk_widget_class_set_template_from_resource (wc,
+                                               "/io/github/rigscope/Rigscope/ui/rs-calib-page.ui");
 #define CHILD(n) gtk_widget_class_bind_template_child (wc, RsCalibPage, n)
-  CHILD (root); CHILD (steps); CHILD (kind_dropdown); CHILD (explain_label);
-  CHILD (start_live_button); CHILD (session_spin); CHILD (start_session_button);
-  CHILD (cloud_box); CHILD (collect_title); CHILD (coverage_title); CHILD (instruction_label); CHILD (coverage_bar);
-  CHILD (coverage_label); CHILD (residual_title); CHILD (residual_bar); CHILD (residual_label);
-  CHILD (faces_box); CHILD (count_label); CHILD (restart_button); CHILD (fit_button);
-  CHILD (verdict_label); CHILD (plots_box); CHILD (numbers_label); CHILD (gates_grid);
-  CHILD (reasons_label); CHILD (back_button); CHILD (again_button); CHILD (export_button);
-  CHILD (save_button); CHILD (apply_button); CHILD (banner);
+  CHILD (root);
+  CHILD (steps);
+  CHILD (kind_dropdown);
+  CHILD (explain_label);
+  CHILD (start_live_button);
+  CHILD (session_spin);
+  CHILD (start_session_button);
+  CHILD (cloud_box);
+  CHILD (collect_title);
+  CHILD (coverage_title);
+  CHILD (instruction_label);
+  CHILD (coverage_bar);
+  CHILD (coverage_label);
+  CHILD (residual_title);
+  CHILD (residual_bar);
+  CHILD (residual_label);
+  CHILD (faces_box);
+  CHILD (count_label);
+  CHILD (restart_button);
+  CHILD (fit_button);
+  CHILD (verdict_label);
+  CHILD (plots_box);
+  CHILD (numbers_label);
+  CHILD (gates_grid);
+  CHILD (reasons_label);
+  CHILD (back_button);
+  CHILD (again_button);
+  CHILD (export_button);
+  CHILD (save_button);
+  CHILD (apply_button);
+  CHILD (banner);
 #undef CHILD
-  signals[SIG_APPLY] = g_signal_new ("apply", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0,
-                                     NULL, NULL, NULL, G_TYPE_NONE, 2, G_TYPE_POINTER, G_TYPE_INT64);
+  signals[SIG_APPLY] = g_signal_new ("apply", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL,
+                                     NULL, NULL, G_TYPE_NONE, 2, G_TYPE_POINTER, G_TYPE_INT64);
 }
 
 static void
@@ -720,7 +754,8 @@ rs_calib_page_init (RsCalibPage *self)
       gtk_box_append (GTK_BOX (self->faces_box), row);
     }
   gtk_level_bar_add_offset_value (GTK_LEVEL_BAR (self->coverage_bar), GTK_LEVEL_BAR_OFFSET_LOW, 40);
-  gtk_level_bar_add_offset_value (GTK_LEVEL_BAR (self->coverage_bar), GTK_LEVEL_BAR_OFFSET_HIGH, 70);
+  gtk_level_bar_add_offset_value (GTK_LEVEL_BAR (self->coverage_bar), GTK_LEVEL_BAR_OFFSET_HIGH,
+                                  70);
   g_signal_connect (self->kind_dropdown, "notify::selected", G_CALLBACK (on_kind_changed), self);
   on_kind_changed (G_OBJECT (self->kind_dropdown), NULL, self);
   g_signal_connect (self->start_live_button, "clicked", G_CALLBACK (on_start_live), self);

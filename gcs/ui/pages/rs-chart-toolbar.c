@@ -24,8 +24,8 @@ enum { PROP_0, PROP_AXIS, N_PROPS };
 static GParamSpec *props[N_PROPS];
 
 static const double spans[] = { 5, 10, 30, 60, 120, 300, 600, 1800 };
-static const char *const span_names[] = { "5 s", "10 s", "30 s", "1 min", "2 min", "5 min",
-                                          "10 min", "30 min", NULL };
+static const char *const span_names[]
+    = { "5 s", "10 s", "30 s", "1 min", "2 min", "5 min", "10 min", "30 min", NULL };
 
 static void
 sync_pause (RsChartToolbar *self)
@@ -33,10 +33,11 @@ sync_pause (RsChartToolbar *self)
   gboolean follow = rs_time_axis_get_follow (self->axis);
   self->updating = TRUE;
   gtk_toggle_button_set_active (GTK_TOGGLE_BUTTON (self->pause), !follow);
-  gtk_button_set_icon_name (GTK_BUTTON (self->pause),
-                            follow ? "media-playback-pause-symbolic" : "media-playback-start-symbolic");
-  gtk_widget_set_tooltip_text (self->pause, follow ? "Pause the charts and the attitude, compass and range (Ctrl+Space)"
-                                                   : "Follow the newest data (Ctrl+Space)");
+  gtk_button_set_icon_name (GTK_BUTTON (self->pause), follow ? "media-playback-pause-symbolic"
+                                                             : "media-playback-start-symbolic");
+  gtk_widget_set_tooltip_text (
+      self->pause, follow ? "Pause the charts and the attitude, compass and range (Ctrl+Space)"
+                          : "Follow the newest data (Ctrl+Space)");
   /* the span may have changed by zooming */
   double span = rs_time_axis_get_span (self->axis);
   guint best = 0;
@@ -104,9 +105,9 @@ on_save_response (GtkNativeDialog *dialog, int response, SaveJob *job)
       if (!rs_strip_chart_save_png (chart, path, &err))
         {
           GtkWidget *top = GTK_WIDGET (gtk_widget_get_root (GTK_WIDGET (job->self)));
-          GtkWidget *msg = gtk_message_dialog_new (GTK_WINDOW (top), GTK_DIALOG_MODAL,
-                                                   GTK_MESSAGE_ERROR, GTK_BUTTONS_CLOSE,
-                                                   "The chart was not saved");
+          GtkWidget *msg
+              = gtk_message_dialog_new (GTK_WINDOW (top), GTK_DIALOG_MODAL, GTK_MESSAGE_ERROR,
+                                        GTK_BUTTONS_CLOSE, "The chart was not saved");
           gtk_message_dialog_format_secondary_text (GTK_MESSAGE_DIALOG (msg), "%s", err->message);
           g_signal_connect (msg, "response", G_CALLBACK (gtk_window_destroy), NULL);
           gtk_window_present (GTK_WINDOW (msg));
@@ -122,9 +123,8 @@ rs_chart_toolbar_save_png (RsChartToolbar *self, guint index)
   g_return_if_fail (index < self->charts->len);
   RsStripChart *chart = g_ptr_array_index (self->charts, index);
   GtkWindow *top = GTK_WINDOW (gtk_widget_get_root (GTK_WIDGET (self)));
-  GtkFileChooserNative *fc = gtk_file_chooser_native_new ("Save Chart as PNG", top,
-                                                          GTK_FILE_CHOOSER_ACTION_SAVE,
-                                                          "_Save", "_Cancel");
+  GtkFileChooserNative *fc = gtk_file_chooser_native_new (
+      "Save Chart as PNG", top, GTK_FILE_CHOOSER_ACTION_SAVE, "_Save", "_Cancel");
   g_autofree char *name = g_strdup_printf ("%s.png", rs_strip_chart_get_title (chart));
   gtk_file_chooser_set_current_name (GTK_FILE_CHOOSER (fc), name);
   SaveJob *job = g_new0 (SaveJob, 1);
@@ -201,9 +201,9 @@ rs_chart_toolbar_class_init (RsChartToolbarClass *klass)
   oc->dispose = rs_chart_toolbar_dispose;
   oc->get_property = rs_chart_toolbar_get_property;
   oc->set_property = rs_chart_toolbar_set_property;
-  props[PROP_AXIS] = g_param_spec_object ("axis", NULL, NULL, RS_TYPE_TIME_AXIS,
-                                          G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY
-                                            | G_PARAM_STATIC_STRINGS);
+  props[PROP_AXIS]
+      = g_param_spec_object ("axis", NULL, NULL, RS_TYPE_TIME_AXIS,
+                             G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (oc, N_PROPS, props);
   gtk_widget_class_set_layout_manager_type (GTK_WIDGET_CLASS (klass), GTK_TYPE_BIN_LAYOUT);
   gtk_widget_class_set_css_name (GTK_WIDGET_CLASS (klass), "rs-chart-toolbar");
@@ -264,7 +264,8 @@ rs_chart_toolbar_set_axis (RsChartToolbar *self, RsTimeAxis *axis)
   g_set_object (&self->axis, axis);
   if (axis)
     {
-      self->follow_handler = g_signal_connect (axis, "notify::follow", G_CALLBACK (on_follow), self);
+      self->follow_handler
+          = g_signal_connect (axis, "notify::follow", G_CALLBACK (on_follow), self);
       g_signal_connect_object (axis, "notify::span", G_CALLBACK (on_follow), self, 0);
       sync_pause (self);
     }

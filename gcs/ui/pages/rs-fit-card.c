@@ -9,7 +9,7 @@
 struct _RsFitCard {
   GtkWidget parent_instance;
   GtkWidget *frame, *title, *plot, *table, *goodness, *note, *reason, *step_box, *step_spin,
-            *step_label;
+      *step_label;
   GtkWidget *value[MAX_ROWS];
   const rs_af_fit_run *run;
   gboolean updating;
@@ -95,7 +95,8 @@ show_step (RsFitCard *self)
   char buf[256];
   g_snprintf (buf, sizeof buf,
               "of %zu: throttle %.3g → %.3g, ϖ %.5g → %.5g rad/s, T_m %.4g s, delay %.3g s, "
-              "R² %.5f", f->nsub, s->low, s->high, rs_af_fit_param (s, "omega_0", NULL),
+              "R² %.5f",
+              f->nsub, s->low, s->high, rs_af_fit_param (s, "omega_0", NULL),
               rs_af_fit_param (s, "omega_1", NULL), rs_af_fit_param (s, "T_m", NULL),
               rs_af_fit_param (s, "delay", NULL), s->r2);
   gtk_label_set_text (GTK_LABEL (self->step_label), buf);
@@ -140,9 +141,10 @@ rs_fit_card_set_run (RsFitCard *self, const rs_af_fit_run *run)
     g_snprintf (buf, sizeof buf, "R² %.5f · RMS residual %.4g %s · %zu points over %zu steps",
                 f->r2, f->rms, unit, f->npoints, f->levels);
   else
-    g_snprintf (buf, sizeof buf, "R² %.5f · RMS residual %.4g %s · %zu points at %zu throttle "
-                "levels · throttle window %.3g–%.3g of full", f->r2, f->rms, unit, f->npoints,
-                f->levels, f->low, f->high);
+    g_snprintf (buf, sizeof buf,
+                "R² %.5f · RMS residual %.4g %s · %zu points at %zu throttle "
+                "levels · throttle window %.3g–%.3g of full",
+                f->r2, f->rms, unit, f->npoints, f->levels, f->low, f->high);
   gtk_label_set_text (GTK_LABEL (self->goodness), buf);
   gtk_label_set_text (GTK_LABEL (self->note), f->note);
   gtk_widget_set_visible (self->note, f->note[0] != 0);

@@ -19,12 +19,12 @@ G_BEGIN_DECLS
 #define RS_TYPE_FIT_CARD (rs_fit_card_get_type ())
 G_DECLARE_FINAL_TYPE (RsFitCard, rs_fit_card, RS, FIT_CARD, GtkWidget)
 
-GtkWidget  *rs_fit_card_new (void);
+GtkWidget *rs_fit_card_new (void);
 /* Show run (kept by pointer until replaced); NULL clears. */
-void        rs_fit_card_set_run (RsFitCard *self, const rs_af_fit_run *run);
-RsFitPlot  *rs_fit_card_get_plot (RsFitCard *self);
+void rs_fit_card_set_run (RsFitCard *self, const rs_af_fit_run *run);
+RsFitPlot *rs_fit_card_get_plot (RsFitCard *self);
 /* The step fit: which step the plot shows (0-based). */
-void        rs_fit_card_set_step (RsFitCard *self, guint step);
+void rs_fit_card_set_step (RsFitCard *self, guint step);
 
 /* What is shown, for tests: the value column of parameter i ("1147.21"),
  * the goodness line, and the reason a fit failed ("" when it did not). */

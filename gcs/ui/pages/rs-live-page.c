@@ -56,17 +56,24 @@ rs_live_page_class_init (RsLivePageClass *klass)
   oc->dispose = rs_live_page_dispose;
   oc->get_property = rs_live_page_get_property;
   /* which calibrations the views use, as the page shows it */
-  props[PROP_CALIBRATION_TEXT] = g_param_spec_string ("calibration-text", NULL, NULL, NULL,
-    G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  props[PROP_CALIBRATION_TEXT]
+      = g_param_spec_string ("calibration-text", NULL, NULL, NULL,
+                             G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (oc, N_PROPS, props);
   gtk_widget_class_set_layout_manager_type (wc, GTK_TYPE_BIN_LAYOUT);
   gtk_widget_class_set_css_name (wc, "rs-live-page");
   g_type_ensure (RS_TYPE_CHART_TOOLBAR);
   g_type_ensure (RS_TYPE_TELEMETRY_VIEW);
-  gtk_widget_class_set_template_from_resource (wc, "/io/github/rigscope/Rigscope/ui/rs-live-page.ui");
+  gtk_widget_class_set_template_from_resource (wc,
+                                               "/io/github/rigscope/Rigscope/ui/rs-live-page.ui");
 #define CHILD(n) gtk_widget_class_bind_template_child (wc, RsLivePage, n)
-  CHILD (box); CHILD (toolbar); CHILD (view); CHILD (rig_label); CHILD (text_label);
-  CHILD (calib_label); CHILD (calib_toggle);
+  CHILD (box);
+  CHILD (toolbar);
+  CHILD (view);
+  CHILD (rig_label);
+  CHILD (text_label);
+  CHILD (calib_label);
+  CHILD (calib_toggle);
 #undef CHILD
   gtk_widget_class_bind_template_callback (wc, on_calib_toggled);
 }
@@ -163,7 +170,8 @@ rs_live_page_push (RsLivePage *self, const rs_sample *samples, guint n)
       else if (s->kind == RS_SAMPLE_TEXT)
         {
           static const char *lvl[] = { "rig", "rig warning", "rig error" };
-          g_autofree char *t = g_strdup_printf ("%s: %s", lvl[MIN (s->u.text.level, 2)], s->u.text.text);
+          g_autofree char *t
+              = g_strdup_printf ("%s: %s", lvl[MIN (s->u.text.level, 2)], s->u.text.text);
           gtk_label_set_text (GTK_LABEL (self->text_label), t);
           gtk_widget_set_visible (self->text_label, TRUE);
         }
@@ -183,7 +191,8 @@ rs_live_page_clear (RsLivePage *self)
 const char *
 rs_live_page_get_rig_text (RsLivePage *self)
 {
-  return self->rig_text ? self->rig_text : gtk_inscription_get_text (GTK_INSCRIPTION (self->rig_label));
+  return self->rig_text ? self->rig_text
+                        : gtk_inscription_get_text (GTK_INSCRIPTION (self->rig_label));
 }
 
 void

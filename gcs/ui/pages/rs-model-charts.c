@@ -88,8 +88,8 @@ charted (const rs_est_sample *e)
 gboolean
 rs_model_charts_build (RsModelCharts *out, const rs_model_input *in, const double (*q)[4],
                        const rs_model_truth *tr, double truth_shift, gsize max_points,
-                       GCancellable *cancel,
-                       void (*progress) (double fraction, gpointer user_data), gpointer user_data)
+                       GCancellable *cancel, void (*progress) (double fraction, gpointer user_data),
+                       gpointer user_data)
 {
   gsize n_sets = 0;
   for (gsize i = 0; i < in->n; i++)

@@ -33,11 +33,11 @@ typedef struct {
  * time is the samples' + truth_shift). FALSE when cancel (may be NULL)
  * was cancelled (out is then empty); progress (may be NULL) gets the
  * fraction done. */
-gboolean rs_model_charts_build (RsModelCharts *out, const rs_model_input *in,
-                                const double (*q)[4], const rs_model_truth *tr,
-                                double truth_shift, gsize max_points, GCancellable *cancel,
+gboolean rs_model_charts_build (RsModelCharts *out, const rs_model_input *in, const double (*q)[4],
+                                const rs_model_truth *tr, double truth_shift, gsize max_points,
+                                GCancellable *cancel,
                                 void (*progress) (double fraction, gpointer user_data),
                                 gpointer user_data);
-void     rs_model_charts_clear (RsModelCharts *c);
+void rs_model_charts_clear (RsModelCharts *c);
 
 G_END_DECLS

@@ -32,7 +32,7 @@ truth_box_clear (gpointer p)
 /* One run in the worker thread: the session read when the page has not
  * read it yet, the estimator, the charts' series. */
 typedef struct {
-  char *db_path;         /* what to read, when input is NULL */
+  char *db_path; /* what to read, when input is NULL */
   gint64 session;
   RsEstCalibs calibs;
   InputBox *input;       /* references (read: the worker's) */
@@ -59,11 +59,11 @@ struct _RsModelPage {
   RsTimeAxis *axis;
 
   char *db_path;
-  gint64 session;         /* the session chosen, 0 for none */
-  RsEstCalibs calibs;     /* the library's, applied to it */
-  InputBox *input;        /* the session read, or NULL (read by the next run) */
-  rs_model_truth *truth;  /* its truth, or NULL */
-  gboolean have_mag;      /* a magnetometer calibration applied */
+  gint64 session;        /* the session chosen, 0 for none */
+  RsEstCalibs calibs;    /* the library's, applied to it */
+  InputBox *input;       /* the session read, or NULL (read by the next run) */
+  rs_model_truth *truth; /* its truth, or NULL */
+  gboolean have_mag;     /* a magnetometer calibration applied */
   gboolean ran, ran_truth;
   rs_residual_summary vs_meas, vs_truth;
   /* the run in progress */
@@ -95,8 +95,8 @@ table_cell (RsModelPage *self, int col, int row, const char *text, const char *c
 static void
 show_table (RsModelPage *self)
 {
-  static const char *const heads[] = { "", "RMS vs measured", "max", "drift",
-                                       "RMS vs truth", "max", "drift" };
+  static const char *const heads[]
+      = { "", "RMS vs measured", "max", "drift", "RMS vs truth", "max", "drift" };
   static const char *const rows[] = { "roll", "pitch", "yaw" };
   for (int c = 0; c < 7; c++)
     table_cell (self, c, 0, heads[c], "heading");
@@ -214,10 +214,9 @@ run_in_thread (GTask *task, gpointer source, gpointer task_data, GCancellable *c
     {
       job->p0 = run_end;
       job->p1 = 1;
-      job->ok = rs_model_charts_build (&job->charts, &job->input->in,
-                                       (const double (*)[4]) job->res.q, job->truth,
-                                       job->input->truth_shift, RS_MODEL_CHART_POINTS,
-                                       job->cancel, charts_progress, job);
+      job->ok = rs_model_charts_build (
+          &job->charts, &job->input->in, (const double (*)[4]) job->res.q, job->truth,
+          job->input->truth_shift, RS_MODEL_CHART_POINTS, job->cancel, charts_progress, job);
       job->res.cancelled = !job->ok;
     }
   /* the estimates are in the charts now */
@@ -267,14 +266,14 @@ run_done (GObject *source, GAsyncResult *result, gpointer user_data)
     }
   if (!job->ok)
     {
-      gboolean stopped = job->res.cancelled
-                         || g_error_matches (job->error, G_IO_ERROR, G_IO_ERROR_CANCELLED);
+      gboolean stopped
+          = job->res.cancelled || g_error_matches (job->error, G_IO_ERROR, G_IO_ERROR_CANCELLED);
       if (job->error && !stopped)
         rs_banner_show (self->banner, RS_BANNER_ERROR, job->error->message, NULL, NULL);
-      gtk_label_set_text (GTK_LABEL (self->status),
-                          stopped ? "Stopped: press Run to start again"
-                          : job->error ? "The session could not be read"
-                                       : "Out of memory running the session");
+      gtk_label_set_text (GTK_LABEL (self->status), stopped ? "Stopped: press Run to start again"
+                                                    : job->error
+                                                        ? "The session could not be read"
+                                                        : "Out of memory running the session");
       show_table (self);
       return;
     }
@@ -290,10 +289,10 @@ run_done (GObject *source, GAsyncResult *result, gpointer user_data)
   rs_time_axis_set_view (self->axis, t_end, MAX (t_end, 1));
   show_table (self);
   g_autofree char *msg = g_strdup_printf (
-      "Session %" G_GINT64_FORMAT ", %s estimator%s%s", self->session,
-      rs_est_name (job->kind),
-      self->have_mag ? "" : " — no accepted magnetometer calibration in the library: yaw is "
-                            "the gyro's alone and not compared with a measured heading",
+      "Session %" G_GINT64_FORMAT ", %s estimator%s%s", self->session, rs_est_name (job->kind),
+      self->have_mag ? ""
+                     : " — no accepted magnetometer calibration in the library: yaw is "
+                       "the gyro's alone and not compared with a measured heading",
       tr && !self->ran_truth ? " — the truth does not overlap this session" : "");
   gtk_label_set_text (GTK_LABEL (self->status), msg);
 }
@@ -410,8 +409,10 @@ rs_model_page_load_truth (RsModelPage *self, const char *csv_path, GError **erro
       if (!rs_model_truth_parse (text, len, false, tr, err, sizeof err))
         {
           g_atomic_rc_box_release_full (tr, truth_box_clear);
-          g_set_error (error, G_IO_ERROR, G_IO_ERROR_INVALID_DATA, "%s: %s (a truth file comes "
-                       "from rig-sim --truth F.csv)", csv_path, err);
+          g_set_error (error, G_IO_ERROR, G_IO_ERROR_INVALID_DATA,
+                       "%s: %s (a truth file comes "
+                       "from rig-sim --truth F.csv)",
+                       csv_path, err);
           return FALSE;
         }
       g_autofree char *base = g_path_get_basename (csv_path);
@@ -478,7 +479,8 @@ static void
 on_load (GtkButton *b, RsModelPage *self)
 {
   g_autoptr (GError) err = NULL;
-  if (!rs_model_page_load_session (self, (gint64) gtk_spin_button_get_value (GTK_SPIN_BUTTON (self->session_spin)), &err))
+  if (!rs_model_page_load_session (
+          self, (gint64) gtk_spin_button_get_value (GTK_SPIN_BUTTON (self->session_spin)), &err))
     rs_banner_show (self->banner, RS_BANNER_ERROR, err->message, NULL, NULL);
 }
 
@@ -499,10 +501,10 @@ on_truth_response (GtkNativeDialog *d, int response, RsModelPage *self)
 static void
 on_truth (GtkButton *b, RsModelPage *self)
 {
-  GtkFileChooserNative *fc = gtk_file_chooser_native_new (
-      "Truth of the Emulated Session (rig-sim --truth)",
-      GTK_WINDOW (gtk_widget_get_root (GTK_WIDGET (self))), GTK_FILE_CHOOSER_ACTION_OPEN,
-      "_Open", "_Cancel");
+  GtkFileChooserNative *fc
+      = gtk_file_chooser_native_new ("Truth of the Emulated Session (rig-sim --truth)",
+                                     GTK_WINDOW (gtk_widget_get_root (GTK_WIDGET (self))),
+                                     GTK_FILE_CHOOSER_ACTION_OPEN, "_Open", "_Cancel");
   g_signal_connect (fc, "response", G_CALLBACK (on_truth_response), self);
   gtk_native_dialog_show (GTK_NATIVE_DIALOG (fc));
 }
@@ -537,11 +539,8 @@ rs_model_page_get_property (GObject *obj, guint id, GValue *v, GParamSpec *ps)
   RsModelPage *self = RS_MODEL_PAGE (obj);
   switch (id)
     {
-    case PROP_RUNNING:
-      g_value_set_boolean (v, self->running);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, ps);
+    case PROP_RUNNING: g_value_set_boolean (v, self->running); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, ps);
     }
 }
 
@@ -558,10 +557,19 @@ rs_model_page_class_init (RsModelPageClass *klass)
   gtk_widget_class_set_layout_manager_type (wc, GTK_TYPE_BIN_LAYOUT);
   gtk_widget_class_set_css_name (wc, "rs-model-page");
   g_type_ensure (RS_TYPE_BANNER);
-  gtk_widget_class_set_template_from_resource (wc, "/io/github/rigscope/Rigscope/ui/rs-model-page.ui");
+  gtk_widget_class_set_template_from_resource (wc,
+                                               "/io/github/rigscope/Rigscope/ui/rs-model-page.ui");
 #define CHILD(n) gtk_widget_class_bind_template_child (wc, RsModelPage, n)
-  CHILD (box); CHILD (banner); CHILD (session_spin); CHILD (estimator); CHILD (truth_label);
-  CHILD (progress); CHILD (cancel); CHILD (status); CHILD (charts); CHILD (table);
+  CHILD (box);
+  CHILD (banner);
+  CHILD (session_spin);
+  CHILD (estimator);
+  CHILD (truth_label);
+  CHILD (progress);
+  CHILD (cancel);
+  CHILD (status);
+  CHILD (charts);
+  CHILD (table);
 #undef CHILD
   gtk_widget_class_bind_template_callback (wc, on_load);
   gtk_widget_class_bind_template_callback (wc, on_truth);

@@ -108,7 +108,8 @@ static void
 update_controls (RsReplayPage *self)
 {
   gboolean have = self->replay != NULL;
-  gboolean playing = have && rs_source_get_state (RS_SOURCE (self->replay)) == RS_SOURCE_STATE_REPLAYING;
+  gboolean playing
+      = have && rs_source_get_state (RS_SOURCE (self->replay)) == RS_SOURCE_STATE_REPLAYING;
   gtk_button_set_icon_name (GTK_BUTTON (self->play), playing ? "media-playback-pause-symbolic"
                                                              : "media-playback-start-symbolic");
   gtk_widget_set_tooltip_text (self->play, playing ? "Pause (Ctrl+P)" : "Play (Ctrl+P)");
@@ -234,7 +235,8 @@ rs_replay_page_open (RsReplayPage *self, gint64 session, GError **error)
   gtk_editable_set_text (GTK_EDITABLE (self->notes), info && info->notes ? info->notes : "");
   rs_source_set_speed (RS_SOURCE (self->replay),
                        speeds[MIN (gtk_drop_down_get_selected (GTK_DROP_DOWN (self->speed)),
-                                   G_N_ELEMENTS (speeds) - 1)], NULL);
+                                   G_N_ELEMENTS (speeds) - 1)],
+                       NULL);
   rs_banner_hide (self->banner);
   /* show the first window's worth at once, cursor at its end */
   double span = rs_time_axis_get_span (rs_telemetry_view_get_axis (self->view));
@@ -467,8 +469,8 @@ on_export_progress (double fraction, guint64 rows, gpointer data)
   char text[64];
   if (!self->paned)
     return; /* disposed while exporting */
-  g_snprintf (text, sizeof text, "Exporting: %.0f %% (%" G_GUINT64_FORMAT " rows)",
-              100 * fraction, rows);
+  g_snprintf (text, sizeof text, "Exporting: %.0f %% (%" G_GUINT64_FORMAT " rows)", 100 * fraction,
+              rows);
   gtk_progress_bar_set_fraction (GTK_PROGRESS_BAR (self->export_bar), fraction);
   gtk_progress_bar_set_text (GTK_PROGRESS_BAR (self->export_bar), text);
   set_export_fraction (self, fraction);
@@ -527,8 +529,7 @@ rs_replay_page_export_range (RsReplayPage *self, double t0, double t1, const cha
 }
 
 gboolean
-rs_replay_page_export_finish (RsReplayPage *self, GAsyncResult *res, guint64 *rows,
-                              GError **error)
+rs_replay_page_export_finish (RsReplayPage *self, GAsyncResult *res, guint64 *rows, GError **error)
 {
   g_return_val_if_fail (g_task_is_valid (res, self), FALSE);
   gssize n = g_task_propagate_int (G_TASK (res), error);
@@ -561,7 +562,8 @@ on_exported (GObject *src, GAsyncResult *res, gpointer path)
   if (rs_replay_page_export_finish (self, res, &rows, &err))
     {
       g_autofree char *msg = g_strdup_printf ("Exported %" G_GUINT64_FORMAT " rows to %s (SI "
-                                              "units, named in the header)", rows, (char *) path);
+                                              "units, named in the header)",
+                                              rows, (char *) path);
       rs_banner_show (self->banner, RS_BANNER_INFO, msg, NULL, NULL);
     }
   else if (g_error_matches (err, G_IO_ERROR, G_IO_ERROR_CANCELLED))
@@ -590,14 +592,13 @@ rs_replay_page_export_visible (RsReplayPage *self)
 {
   if (!self->replay)
     {
-      rs_banner_show (self->banner, RS_BANNER_WARNING, "Open a session first: there is nothing to export",
-                      NULL, NULL);
+      rs_banner_show (self->banner, RS_BANNER_WARNING,
+                      "Open a session first: there is nothing to export", NULL, NULL);
       return;
     }
   GtkWindow *top = GTK_WINDOW (gtk_widget_get_root (GTK_WIDGET (self)));
-  GtkFileChooserNative *fc = gtk_file_chooser_native_new ("Export Visible Range to CSV", top,
-                                                          GTK_FILE_CHOOSER_ACTION_SAVE, "_Export",
-                                                          "_Cancel");
+  GtkFileChooserNative *fc = gtk_file_chooser_native_new (
+      "Export Visible Range to CSV", top, GTK_FILE_CHOOSER_ACTION_SAVE, "_Export", "_Cancel");
   double t0, t1;
   rs_time_axis_get_range (rs_telemetry_view_get_axis (self->view), &t0, &t1);
   g_autofree char *name = g_strdup_printf ("session-%" G_GINT64_FORMAT "-%.0f-%.0fs.csv",
@@ -676,17 +677,37 @@ rs_replay_page_class_init (RsReplayPageClass *klass)
   g_type_ensure (RS_TYPE_BANNER);
   g_type_ensure (RS_TYPE_CHART_TOOLBAR);
   g_type_ensure (RS_TYPE_TELEMETRY_VIEW);
-  gtk_widget_class_set_template_from_resource (wc, "/io/github/rigscope/Rigscope/ui/rs-replay-page.ui");
+  gtk_widget_class_set_template_from_resource (wc,
+                                               "/io/github/rigscope/Rigscope/ui/rs-replay-page.ui");
 #define CHILD(n) gtk_widget_class_bind_template_child (wc, RsReplayPage, n)
-  CHILD (paned); CHILD (sessions); CHILD (banner); CHILD (toolbar); CHILD (play); CHILD (back);
-  CHILD (fwd); CHILD (speed); CHILD (scale); CHILD (pos_label); CHILD (export_button);
-  CHILD (title); CHILD (notes); CHILD (delete_button); CHILD (export_box); CHILD (export_bar);
+  CHILD (paned);
+  CHILD (sessions);
+  CHILD (banner);
+  CHILD (toolbar);
+  CHILD (play);
+  CHILD (back);
+  CHILD (fwd);
+  CHILD (speed);
+  CHILD (scale);
+  CHILD (pos_label);
+  CHILD (export_button);
+  CHILD (title);
+  CHILD (notes);
+  CHILD (delete_button);
+  CHILD (export_box);
+  CHILD (export_bar);
   CHILD (view);
 #undef CHILD
 #define CALLBACK(n) gtk_widget_class_bind_template_callback (wc, n)
-  CALLBACK (on_session_activated); CALLBACK (on_session_removed); CALLBACK (on_back_clicked);
-  CALLBACK (on_play_clicked); CALLBACK (on_fwd_clicked); CALLBACK (on_export_clicked);
-  CALLBACK (on_delete_clicked); CALLBACK (on_export_cancel_clicked); CALLBACK (on_notes_activate);
+  CALLBACK (on_session_activated);
+  CALLBACK (on_session_removed);
+  CALLBACK (on_back_clicked);
+  CALLBACK (on_play_clicked);
+  CALLBACK (on_fwd_clicked);
+  CALLBACK (on_export_clicked);
+  CALLBACK (on_delete_clicked);
+  CALLBACK (on_export_cancel_clicked);
+  CALLBACK (on_notes_activate);
 #undef CALLBACK
 }
 

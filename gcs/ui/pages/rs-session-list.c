@@ -72,11 +72,16 @@ item_new (const RsSessionInfo *info)
 static const char *
 item_text (RsSessionItem *s, const char *column)
 {
-  if (g_str_equal (column, "date")) return s->date;
-  if (g_str_equal (column, "duration")) return s->duration;
-  if (g_str_equal (column, "port")) return s->port;
-  if (g_str_equal (column, "notes")) return s->notes;
-  if (g_str_equal (column, "size")) return s->size;
+  if (g_str_equal (column, "date"))
+    return s->date;
+  if (g_str_equal (column, "duration"))
+    return s->duration;
+  if (g_str_equal (column, "port"))
+    return s->port;
+  if (g_str_equal (column, "notes"))
+    return s->notes;
+  if (g_str_equal (column, "size"))
+    return s->size;
   return "";
 }
 
@@ -170,12 +175,10 @@ rs_session_list_class_init (RsSessionListClass *klass)
 {
   G_OBJECT_CLASS (klass)->dispose = rs_session_list_dispose;
   gtk_widget_class_set_layout_manager_type (GTK_WIDGET_CLASS (klass), GTK_TYPE_BIN_LAYOUT);
-  signals[SIG_ACTIVATED] = g_signal_new ("activated", G_TYPE_FROM_CLASS (klass),
-                                         G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
-                                         G_TYPE_NONE, 1, G_TYPE_INT64);
-  signals[SIG_REMOVED] = g_signal_new ("removed", G_TYPE_FROM_CLASS (klass),
-                                       G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
-                                       G_TYPE_NONE, 1, G_TYPE_INT64);
+  signals[SIG_ACTIVATED] = g_signal_new ("activated", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST,
+                                         0, NULL, NULL, NULL, G_TYPE_NONE, 1, G_TYPE_INT64);
+  signals[SIG_REMOVED] = g_signal_new ("removed", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0,
+                                       NULL, NULL, NULL, G_TYPE_NONE, 1, G_TYPE_INT64);
 }
 
 static gboolean
@@ -297,8 +300,9 @@ update_empty (RsSessionList *self)
             "or open another with --db FILE.",
       path);
   gtk_label_set_text (GTK_LABEL (self->empty_label), empty);
-  gtk_stack_set_visible_child_name (GTK_STACK (self->stack),
-                                    g_list_model_get_n_items (G_LIST_MODEL (self->store)) ? "list" : "empty");
+  gtk_stack_set_visible_child_name (
+      GTK_STACK (self->stack),
+      g_list_model_get_n_items (G_LIST_MODEL (self->store)) ? "list" : "empty");
 }
 
 guint
@@ -394,7 +398,8 @@ rs_session_list_delete (RsSessionList *self, gint64 id, GError **error)
     {
       g_set_error (error, RS_STORE_ERROR, RS_STORE_ERROR_BUSY,
                    "Session %" G_GINT64_FORMAT " is being recorded: stop the recording before "
-                   "deleting it.", id);
+                   "deleting it.",
+                   id);
       return FALSE;
     }
   for (guint i = 0; i < rs_session_list_get_n (self); i++)
@@ -411,8 +416,8 @@ rs_session_list_delete (RsSessionList *self, gint64 id, GError **error)
       g_list_store_remove (self->store, i);
       self->quiet = FALSE;
       update_empty (self);
-      g_autofree char *text = g_strdup_printf ("Session %" G_GINT64_FORMAT " (%s, %s) deleted.",
-                                               id, s->date, s->duration);
+      g_autofree char *text = g_strdup_printf ("Session %" G_GINT64_FORMAT " (%s, %s) deleted.", id,
+                                               s->date, s->duration);
       show_undo_bar (self, text, TRUE);
       g_clear_handle_id (&self->undo_timer, g_source_remove);
       self->undo_timer = g_timeout_add_seconds (RS_SESSION_LIST_UNDO_S, on_undo_timeout, self);

@@ -23,30 +23,30 @@ GtkWidget *rs_session_list_new (void);
 /* Re-read the list from the library at path (NULL: the default); FALSE
  * with error when the library cannot be opened. A missing library is an
  * empty list, not an error. */
-gboolean   rs_session_list_load (RsSessionList *self, const char *db_path, GError **error);
+gboolean rs_session_list_load (RsSessionList *self, const char *db_path, GError **error);
 /* what the list says when it is empty (which library, or that it is missing) */
 const char *rs_session_list_get_empty_text (RsSessionList *self);
-guint      rs_session_list_get_n (RsSessionList *self);
+guint rs_session_list_get_n (RsSessionList *self);
 /* Session id at row i (0 when out of range). */
-gint64     rs_session_list_get_id (RsSessionList *self, guint i);
+gint64 rs_session_list_get_id (RsSessionList *self, guint i);
 /* Select the row of id (no signal). */
-void       rs_session_list_select (RsSessionList *self, gint64 id);
+void rs_session_list_select (RsSessionList *self, gint64 id);
 /* Change a session's notes in the library and in the list. */
-gboolean   rs_session_list_set_notes (RsSessionList *self, gint64 id, const char *notes,
-                                      GError **error);
+gboolean rs_session_list_set_notes (RsSessionList *self, gint64 id, const char *notes,
+                                    GError **error);
 /* The selected session's id, 0 when none. */
-gint64     rs_session_list_get_selected (RsSessionList *self);
+gint64 rs_session_list_get_selected (RsSessionList *self);
 
 #define RS_SESSION_LIST_UNDO_S 10
 /* Take session id out of the list, to be deleted from the library after
  * the undo delay (a deletion still waiting is carried out first). FALSE
  * with error (nothing changed) when it is being recorded or not listed. */
-gboolean   rs_session_list_delete (RsSessionList *self, gint64 id, GError **error);
+gboolean rs_session_list_delete (RsSessionList *self, gint64 id, GError **error);
 /* Bring back the session waiting to be deleted; FALSE when there is none. */
-gboolean   rs_session_list_undo_delete (RsSessionList *self);
+gboolean rs_session_list_undo_delete (RsSessionList *self);
 /* Delete the waiting session from the library now; FALSE with error (it
  * is back in the list then). TRUE when none waits. */
-gboolean   rs_session_list_finish_delete (RsSessionList *self, GError **error);
+gboolean rs_session_list_finish_delete (RsSessionList *self, GError **error);
 /* The undo bar's text, NULL while it is hidden. */
 const char *rs_session_list_get_undo_text (RsSessionList *self);
 

@@ -23,20 +23,20 @@ typedef struct {
   double t_last; /* time of the last sample fed */
 } RsAttitudeFeed;
 
-void     rs_attitude_feed_init (RsAttitudeFeed *f, rs_est_kind kind);
+void rs_attitude_feed_init (RsAttitudeFeed *f, rs_est_kind kind);
 /* Start again (after a seek). */
-void     rs_attitude_feed_reset (RsAttitudeFeed *f);
+void rs_attitude_feed_reset (RsAttitudeFeed *f);
 /* Feed an IMU sample; magnetometer samples go through feed_mag (with the
  * calibrated field, or not at all when there is no calibration). TRUE when
  * the estimate changed. */
 gboolean rs_attitude_feed_imu (RsAttitudeFeed *f, const rs_sample *s);
 gboolean rs_attitude_feed_mag (RsAttitudeFeed *f, double t, const double mag_cal_uT[3]);
 /* FALSE until the first accelerometer sample. Angles in radians. */
-gboolean rs_attitude_feed_get (const RsAttitudeFeed *f, double q[4], double *roll,
-                               double *pitch, double *yaw);
+gboolean rs_attitude_feed_get (const RsAttitudeFeed *f, double q[4], double *roll, double *pitch,
+                               double *yaw);
 
 /* An IMU sample with its rate as well as its delta angle, for correcting
  * the core's sample with gcs/model's calibration (the live charts). */
-void     rs_attitude_sample_from_imu (const rs_sample *s, rs_est_sample *out);
+void rs_attitude_sample_from_imu (const rs_sample *s, rs_est_sample *out);
 
 G_END_DECLS

@@ -4,7 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-#define M(a, r, c) ((a)->m[(c) * 4 + (r)])
+#define M(a, r, c) ((a)->m[(c) *4 + (r)])
 
 void
 rs_mat4_mul (const RsMat4 *a, const RsMat4 *b, RsMat4 *out)
@@ -75,8 +75,8 @@ rs_scene_corner_rays (float aspect, float eye[3], float rays[4][3])
 }
 
 gboolean
-rs_scene_project (const RsMat4 *view, const RsMat4 *proj, const float p[3], float *sx,
-                  float *sy, float *depth)
+rs_scene_project (const RsMat4 *view, const RsMat4 *proj, const float p[3], float *sx, float *sy,
+                  float *depth)
 {
   RsMat4 vp;
   rs_mat4_mul (proj, view, &vp);
@@ -169,11 +169,11 @@ rs_scene_rig (const double q[4], RsSceneQuad *out)
   guint n = 0;
   /* the board: 2 x 1.3 x 0.25, body z down so "top" is -z */
   static const guint body_c[6] = {
-    RS_SCENE_BODY_FRONT, RS_SCENE_BODY_SIDE, /* +x front, -x back */
-    RS_SCENE_BODY_SIDE, RS_SCENE_BODY_SIDE,  /* +y, -y */
-    RS_SCENE_BODY_BOTTOM, RS_SCENE_BODY_TOP, /* +z (down), -z (up) */
+    RS_SCENE_BODY_FRONT,  RS_SCENE_BODY_SIDE, /* +x front, -x back */
+    RS_SCENE_BODY_SIDE,   RS_SCENE_BODY_SIDE, /* +y, -y */
+    RS_SCENE_BODY_BOTTOM, RS_SCENE_BODY_TOP,  /* +z (down), -z (up) */
   };
-  n += box (R, (float[3]) { 0, 0, 0 }, (float[3]) { 1.0f, 0.65f, 0.125f }, body_c, out + n);
+  n += box (R, (float[3]){ 0, 0, 0 }, (float[3]){ 1.0f, 0.65f, 0.125f }, body_c, out + n);
   /* axes as thin bars from the centre: x forward, y right, z down */
   static const guint ax_c[3] = { RS_SCENE_AXIS_X, RS_SCENE_AXIS_Y, RS_SCENE_AXIS_Z };
   static const float len[3] = { 1.7f, 1.3f, 1.0f };

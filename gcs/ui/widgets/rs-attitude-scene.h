@@ -13,7 +13,9 @@
 G_BEGIN_DECLS
 
 /* column-major 4x4, as GL takes it */
-typedef struct { float m[16]; } RsMat4;
+typedef struct {
+  float m[16];
+} RsMat4;
 
 /* One face of the scene: 4 corners in earth-frame (GL world) coordinates,
  * a colour index and the outward normal. */
@@ -37,23 +39,23 @@ enum {
 #define RS_SCENE_MAX_QUADS 48
 
 /* Camera: looking north, 18 degrees down, from south of the rig. */
-void  rs_scene_camera (float aspect, RsMat4 *view, RsMat4 *proj);
+void rs_scene_camera (float aspect, RsMat4 *view, RsMat4 *proj);
 /* The rig's quads in GL world coordinates for the body-to-NED rotation
  * q = (w, x, y, z); returns how many. */
 guint rs_scene_rig (const double q[4], RsSceneQuad *out);
 /* Screen position (0..1, y down) of a GL world point; FALSE behind the
  * camera. depth is larger farther away. */
-gboolean rs_scene_project (const RsMat4 *view, const RsMat4 *proj, const float p[3],
-                           float *sx, float *sy, float *depth);
+gboolean rs_scene_project (const RsMat4 *view, const RsMat4 *proj, const float p[3], float *sx,
+                           float *sy, float *depth);
 /* Where the horizon is on screen (0..1 from the top): fixed, the camera
  * does not roll. */
 float rs_scene_horizon_y (const RsMat4 *view, const RsMat4 *proj);
 /* The camera position and the view rays through the screen's corners
  * (top-left, top-right, bottom-left, bottom-right) in GL world
  * coordinates, for drawing the sky and the ground per pixel. */
-void  rs_scene_corner_rays (float aspect, float eye[3], float rays[4][3]);
+void rs_scene_corner_rays (float aspect, float eye[3], float rays[4][3]);
 /* Height of the ground plane (GL world y). */
 #define RS_SCENE_GROUND_Y (-1.6f)
-void  rs_mat4_mul (const RsMat4 *a, const RsMat4 *b, RsMat4 *out);
+void rs_mat4_mul (const RsMat4 *a, const RsMat4 *b, RsMat4 *out);
 
 G_END_DECLS

@@ -49,54 +49,52 @@ static const float light_dir[3] = { -0.35f, 0.85f, 0.40f };
 static float
 shade (const float n[3])
 {
-  float l = sqrtf (light_dir[0] * light_dir[0] + light_dir[1] * light_dir[1] + light_dir[2] * light_dir[2]);
+  float l = sqrtf (light_dir[0] * light_dir[0] + light_dir[1] * light_dir[1]
+                   + light_dir[2] * light_dir[2]);
   float d = (n[0] * light_dir[0] + n[1] * light_dir[1] + n[2] * light_dir[2]) / l;
   return 0.45f + 0.55f * MAX (d, 0.f);
 }
 
 /* ---- GL ---------------------------------------------------------------- */
 
-static const char sky_vs[] =
-  "in vec2 pos;\n"
-  "in vec3 ray;\n"
-  "out vec3 v_ray;\n"
-  "void main() { v_ray = ray; gl_Position = vec4(pos, 0.0, 1.0); }\n";
+static const char sky_vs[] = "in vec2 pos;\n"
+                             "in vec3 ray;\n"
+                             "out vec3 v_ray;\n"
+                             "void main() { v_ray = ray; gl_Position = vec4(pos, 0.0, 1.0); }\n";
 
 /* sky above the horizon, the ground below with a 1 m grid fading out */
-static const char sky_fs[] =
-  "in vec3 v_ray;\n"
-  "uniform vec3 eye;\n"
-  "uniform vec3 sky;\n"
-  "uniform vec3 ground;\n"
-  "uniform float ground_y;\n"
-  "out vec4 frag;\n"
-  "void main() {\n"
-  "  vec3 d = normalize(v_ray);\n"
-  "  if (d.y >= 0.0) {\n"
-  "    frag = vec4(mix(sky, sky * 0.55, clamp(d.y * 2.5, 0.0, 1.0)), 1.0);\n"
-  "    return;\n"
-  "  }\n"
-  "  float t = (ground_y - eye.y) / d.y;\n"
-  "  vec2 p = (eye + t * d).xz;\n"
-  "  vec2 g = abs(fract(p - 0.5) - 0.5) / fwidth(p);\n"
-  "  float line = 1.0 - clamp(min(g.x, g.y), 0.0, 1.0);\n"
-  "  float fade = clamp(1.0 - t / 40.0, 0.0, 1.0);\n"
-  "  vec3 c = mix(ground, ground * 1.6 + 0.1, line * fade * 0.6);\n"
-  "  float haze = clamp(1.0 + d.y * 12.0, 0.0, 1.0);\n"
-  "  frag = vec4(mix(c, sky * 0.8, haze * 0.5), 1.0);\n"
-  "}\n";
+static const char sky_fs[]
+    = "in vec3 v_ray;\n"
+      "uniform vec3 eye;\n"
+      "uniform vec3 sky;\n"
+      "uniform vec3 ground;\n"
+      "uniform float ground_y;\n"
+      "out vec4 frag;\n"
+      "void main() {\n"
+      "  vec3 d = normalize(v_ray);\n"
+      "  if (d.y >= 0.0) {\n"
+      "    frag = vec4(mix(sky, sky * 0.55, clamp(d.y * 2.5, 0.0, 1.0)), 1.0);\n"
+      "    return;\n"
+      "  }\n"
+      "  float t = (ground_y - eye.y) / d.y;\n"
+      "  vec2 p = (eye + t * d).xz;\n"
+      "  vec2 g = abs(fract(p - 0.5) - 0.5) / fwidth(p);\n"
+      "  float line = 1.0 - clamp(min(g.x, g.y), 0.0, 1.0);\n"
+      "  float fade = clamp(1.0 - t / 40.0, 0.0, 1.0);\n"
+      "  vec3 c = mix(ground, ground * 1.6 + 0.1, line * fade * 0.6);\n"
+      "  float haze = clamp(1.0 + d.y * 12.0, 0.0, 1.0);\n"
+      "  frag = vec4(mix(c, sky * 0.8, haze * 0.5), 1.0);\n"
+      "}\n";
 
-static const char body_vs[] =
-  "in vec3 pos;\n"
-  "in vec3 col;\n"
-  "uniform mat4 mvp;\n"
-  "out vec3 v_col;\n"
-  "void main() { v_col = col; gl_Position = mvp * vec4(pos, 1.0); }\n";
+static const char body_vs[] = "in vec3 pos;\n"
+                              "in vec3 col;\n"
+                              "uniform mat4 mvp;\n"
+                              "out vec3 v_col;\n"
+                              "void main() { v_col = col; gl_Position = mvp * vec4(pos, 1.0); }\n";
 
-static const char body_fs[] =
-  "in vec3 v_col;\n"
-  "out vec4 frag;\n"
-  "void main() { frag = vec4(v_col, 1.0); }\n";
+static const char body_fs[] = "in vec3 v_col;\n"
+                              "out vec4 frag;\n"
+                              "void main() { frag = vec4(v_col, 1.0); }\n";
 
 static GLuint
 compile (GLenum type, const char *src, gboolean es, GError **error)
@@ -255,9 +253,11 @@ on_gl_render (GtkGLArea *area, GdkGLContext *ctx, RsAttitudeView *self)
   glEnableVertexAttribArray (0);
   glEnableVertexAttribArray (1);
   glVertexAttribPointer (0, 2, GL_FLOAT, GL_FALSE, 5 * sizeof (float), (void *) 0);
-  glVertexAttribPointer (1, 3, GL_FLOAT, GL_FALSE, 5 * sizeof (float), (void *) (2 * sizeof (float)));
+  glVertexAttribPointer (1, 3, GL_FLOAT, GL_FALSE, 5 * sizeof (float),
+                         (void *) (2 * sizeof (float)));
   glUniform3fv (glGetUniformLocation (self->prog_sky, "eye"), 1, eye);
-  glUniform3f (glGetUniformLocation (self->prog_sky, "sky"), pal.sky.red, pal.sky.green, pal.sky.blue);
+  glUniform3f (glGetUniformLocation (self->prog_sky, "sky"), pal.sky.red, pal.sky.green,
+               pal.sky.blue);
   glUniform3f (glGetUniformLocation (self->prog_sky, "ground"), pal.ground.red, pal.ground.green,
                pal.ground.blue);
   glUniform1f (glGetUniformLocation (self->prog_sky, "ground_y"), RS_SCENE_GROUND_Y);
@@ -291,7 +291,8 @@ on_gl_render (GtkGLArea *area, GdkGLContext *ctx, RsAttitudeView *self)
   glUniformMatrix4fv (glGetUniformLocation (self->prog_body, "mvp"), 1, GL_FALSE, mvp.m);
   glBufferData (GL_ARRAY_BUFFER, n * 6 * 6 * sizeof (float), v, GL_STREAM_DRAW);
   glVertexAttribPointer (0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof (float), (void *) 0);
-  glVertexAttribPointer (1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof (float), (void *) (3 * sizeof (float)));
+  glVertexAttribPointer (1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof (float),
+                         (void *) (3 * sizeof (float)));
   glDrawArrays (GL_TRIANGLES, 0, (GLsizei) (n * 6));
   g_free (v);
   glDisableVertexAttribArray (0);
@@ -325,7 +326,8 @@ draw_backdrop (cairo_t *cr, double w, double h, const RsPalette *pal)
 
   /* sky, ground and a grid on it */
   cairo_pattern_t *sky = cairo_pattern_create_linear (0, 0, 0, hy);
-  cairo_pattern_add_color_stop_rgb (sky, 0, pal->sky.red * 0.55, pal->sky.green * 0.55, pal->sky.blue * 0.55);
+  cairo_pattern_add_color_stop_rgb (sky, 0, pal->sky.red * 0.55, pal->sky.green * 0.55,
+                                    pal->sky.blue * 0.55);
   cairo_pattern_add_color_stop_rgb (sky, 1, pal->sky.red, pal->sky.green, pal->sky.blue);
   cairo_rectangle (cr, 0, 0, w, hy);
   cairo_set_source (cr, sky);
@@ -340,7 +342,8 @@ draw_backdrop (cairo_t *cr, double w, double h, const RsPalette *pal)
     for (int dir = 0; dir < 2; dir++)
       {
         /* lines of constant x (north-south) and constant z (east-west) */
-        float a[3] = { (float) k, RS_SCENE_GROUND_Y, 4 }, b[3] = { (float) k, RS_SCENE_GROUND_Y, -30 };
+        float a[3] = { (float) k, RS_SCENE_GROUND_Y, 4 },
+              b[3] = { (float) k, RS_SCENE_GROUND_Y, -30 };
         if (dir)
           a[0] = -12, b[0] = 12, a[2] = b[2] = (float) (k - 9) * 1.5f + 4.5f;
         float ax, ay, bx, by;
@@ -374,9 +377,11 @@ draw_rig (RsAttitudeView *self, cairo_t *cr, double w, double h)
           c[j] += quads[i].p[k][j] / 4;
       float to_eye[3] = { eye[0] - c[0], eye[1] - c[1], eye[2] - c[2] };
       if (to_eye[0] * quads[i].normal[0] + to_eye[1] * quads[i].normal[1]
-          + to_eye[2] * quads[i].normal[2] <= 0)
+              + to_eye[2] * quads[i].normal[2]
+          <= 0)
         continue;
-      order[m].depth = sqrtf (to_eye[0] * to_eye[0] + to_eye[1] * to_eye[1] + to_eye[2] * to_eye[2]);
+      order[m].depth
+          = sqrtf (to_eye[0] * to_eye[0] + to_eye[1] * to_eye[1] + to_eye[2] * to_eye[2]);
       order[m++].index = i;
     }
   qsort (order, m, sizeof *order, cmp_far_first);
@@ -419,8 +424,8 @@ backdrop_node (RsAttitudeView *self, double w, double h, const RsPalette *pal)
       && gdk_rgba_equal (&self->backdrop_ground, &pal->ground))
     return self->backdrop;
   g_clear_pointer (&self->backdrop, gsk_render_node_unref);
-  cairo_surface_t *img = cairo_image_surface_create (CAIRO_FORMAT_RGB24, MAX (1, iw * scale),
-                                                     MAX (1, ih * scale));
+  cairo_surface_t *img
+      = cairo_image_surface_create (CAIRO_FORMAT_RGB24, MAX (1, iw * scale), MAX (1, ih * scale));
   cairo_surface_set_device_scale (img, scale, scale);
   cairo_t *cr = cairo_create (img);
   draw_backdrop (cr, w, h, pal);
@@ -472,10 +477,11 @@ readout (RsAttitudeView *self, GtkSnapshot *snapshot, double w, double h)
   int tw, th;
   pango_layout_get_pixel_size (self->layout, &tw, &th);
   GdkRGBA shadow = { 0, 0, 0, 0.45f }, white = { 1, 1, 1, 1 };
-  gtk_snapshot_append_color (snapshot, &shadow,
-                             &GRAPHENE_RECT_INIT (0, (float) (h - th - 8), (float) w, (float) th + 8));
+  gtk_snapshot_append_color (
+      snapshot, &shadow, &GRAPHENE_RECT_INIT (0, (float) (h - th - 8), (float) w, (float) th + 8));
   gtk_snapshot_save (snapshot);
-  gtk_snapshot_translate (snapshot, &GRAPHENE_POINT_INIT ((float) ((w - tw) / 2), (float) (h - th - 4)));
+  gtk_snapshot_translate (snapshot,
+                          &GRAPHENE_POINT_INIT ((float) ((w - tw) / 2), (float) (h - th - 4)));
   gtk_snapshot_append_layout (snapshot, self->layout, &white);
   gtk_snapshot_restore (snapshot);
 }
@@ -492,7 +498,8 @@ rs_attitude_view_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
       RsPalette pal;
       rs_palette_for_widget (widget, &pal);
       gtk_snapshot_append_node (snapshot, backdrop_node (self, w, h, &pal));
-      cairo_t *cr = gtk_snapshot_append_cairo (snapshot, &GRAPHENE_RECT_INIT (0, 0, (float) w, (float) h));
+      cairo_t *cr
+          = gtk_snapshot_append_cairo (snapshot, &GRAPHENE_RECT_INIT (0, 0, (float) w, (float) h));
       draw_rig (self, cr, w, h);
       cairo_destroy (cr);
     }
@@ -564,8 +571,8 @@ rs_attitude_view_init (RsAttitudeView *self)
   g_signal_connect (self->gl_area, "unrealize", G_CALLBACK (on_gl_unrealize), self);
   g_signal_connect (self->gl_area, "render", G_CALLBACK (on_gl_render), self);
   gtk_widget_set_parent (self->gl_area, GTK_WIDGET (self));
-  gtk_accessible_update_property (GTK_ACCESSIBLE (self), GTK_ACCESSIBLE_PROPERTY_LABEL,
-                                  "Attitude", -1);
+  gtk_accessible_update_property (GTK_ACCESSIBLE (self), GTK_ACCESSIBLE_PROPERTY_LABEL, "Attitude",
+                                  -1);
 }
 
 GtkWidget *
@@ -583,8 +590,8 @@ redraw (RsAttitudeView *self)
 }
 
 void
-rs_attitude_view_set_attitude (RsAttitudeView *self, const double q[4], double roll,
-                               double pitch, double yaw)
+rs_attitude_view_set_attitude (RsAttitudeView *self, const double q[4], double roll, double pitch,
+                               double yaw)
 {
   g_return_if_fail (RS_IS_ATTITUDE_VIEW (self));
   gboolean had = self->have;

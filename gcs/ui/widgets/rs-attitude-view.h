@@ -18,16 +18,15 @@ G_BEGIN_DECLS
 #define RS_TYPE_ATTITUDE_VIEW (rs_attitude_view_get_type ())
 G_DECLARE_FINAL_TYPE (RsAttitudeView, rs_attitude_view, RS, ATTITUDE_VIEW, GtkWidget)
 
-GtkWidget  *rs_attitude_view_new (void);
+GtkWidget *rs_attitude_view_new (void);
 
 /* q: body-to-NED Hamilton quaternion (w, x, y, z); roll, pitch, yaw in
  * radians as the estimator gives them (shown in degrees). */
-void        rs_attitude_view_set_attitude (RsAttitudeView *self, const double q[4],
-                                           double roll, double pitch, double yaw);
-void        rs_attitude_view_get_angles (RsAttitudeView *self, double *roll,
-                                         double *pitch, double *yaw);
+void rs_attitude_view_set_attitude (RsAttitudeView *self, const double q[4], double roll,
+                                    double pitch, double yaw);
+void rs_attitude_view_get_angles (RsAttitudeView *self, double *roll, double *pitch, double *yaw);
 /* No attitude to show (no data yet): a placeholder. */
-void        rs_attitude_view_clear (RsAttitudeView *self);
+void rs_attitude_view_clear (RsAttitudeView *self);
 
 /* "gl" or "cairo": how it is drawn now. */
 const char *rs_attitude_view_get_backend (RsAttitudeView *self);

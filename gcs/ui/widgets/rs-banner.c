@@ -10,10 +10,9 @@ struct _RsBanner {
 
 G_DEFINE_FINAL_TYPE (RsBanner, rs_banner, GTK_TYPE_WIDGET)
 
-G_DEFINE_ENUM_TYPE (RsBannerLevel, rs_banner_level,
-  G_DEFINE_ENUM_VALUE (RS_BANNER_INFO, "info"),
-  G_DEFINE_ENUM_VALUE (RS_BANNER_WARNING, "warning"),
-  G_DEFINE_ENUM_VALUE (RS_BANNER_ERROR, "error"))
+G_DEFINE_ENUM_TYPE (RsBannerLevel, rs_banner_level, G_DEFINE_ENUM_VALUE (RS_BANNER_INFO, "info"),
+                    G_DEFINE_ENUM_VALUE (RS_BANNER_WARNING, "warning"),
+                    G_DEFINE_ENUM_VALUE (RS_BANNER_ERROR, "error"))
 
 enum { PROP_0, PROP_LEVEL, PROP_ACTION_LABEL, N_PROPS };
 static GParamSpec *props[N_PROPS];
@@ -59,11 +58,13 @@ rs_banner_class_init (RsBannerClass *klass)
   oclass->finalize = rs_banner_finalize;
   oclass->get_property = rs_banner_get_property;
   /* the last message's level, kept while hidden */
-  props[PROP_LEVEL] = g_param_spec_enum ("level", NULL, NULL, RS_TYPE_BANNER_LEVEL,
-    RS_BANNER_INFO, G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  props[PROP_LEVEL]
+      = g_param_spec_enum ("level", NULL, NULL, RS_TYPE_BANNER_LEVEL, RS_BANNER_INFO,
+                           G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
   /* the button's label, NULL when the message has no button */
-  props[PROP_ACTION_LABEL] = g_param_spec_string ("action-label", NULL, NULL, NULL,
-    G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  props[PROP_ACTION_LABEL]
+      = g_param_spec_string ("action-label", NULL, NULL, NULL,
+                             G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (oclass, N_PROPS, props);
   gtk_widget_class_set_layout_manager_type (GTK_WIDGET_CLASS (klass), GTK_TYPE_BIN_LAYOUT);
   gtk_widget_class_set_css_name (GTK_WIDGET_CLASS (klass), "rs-banner");
@@ -104,12 +105,12 @@ rs_banner_new (void)
 }
 
 void
-rs_banner_show (RsBanner *self, RsBannerLevel level, const char *message,
-                const char *action_label, const char *action_name)
+rs_banner_show (RsBanner *self, RsBannerLevel level, const char *message, const char *action_label,
+                const char *action_name)
 {
   g_return_if_fail (RS_IS_BANNER (self));
-  static const char *icons[] = { "dialog-information-symbolic", "dialog-warning-symbolic",
-                                 "dialog-error-symbolic" };
+  static const char *icons[]
+      = { "dialog-information-symbolic", "dialog-warning-symbolic", "dialog-error-symbolic" };
   static const char *classes[] = { "rs-info", "rs-warn", "rs-bad" };
   for (guint i = 0; i < G_N_ELEMENTS (classes); i++)
     gtk_widget_remove_css_class (self->box, classes[i]);

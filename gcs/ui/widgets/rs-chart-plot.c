@@ -15,7 +15,7 @@
 #define TILE 256
 
 typedef struct {
-  gint64 index;        /* columns [index·TILE, (index + 1)·TILE) of its view */
+  gint64 index; /* columns [index·TILE, (index + 1)·TILE) of its view */
   RsTrace *raster;
   GskRenderNode *node; /* NULL when the raster changed since */
   int part_a, part_b;  /* an edge tile shows only tile columns [a, b): */
@@ -25,14 +25,14 @@ typedef struct {
 typedef enum { MODE_NONE, MODE_SPANS, MODE_LINE } Mode;
 
 struct _RsChartPlot {
-  GHashTable *tiles;   /* gint64 index -> Tile */
-  RsPlotView view;     /* what the tiles were drawn for */
+  GHashTable *tiles; /* gint64 index -> Tile */
+  RsPlotView view;   /* what the tiles were drawn for */
   gboolean have_view;
   Mode mode[RS_PLOT_MAX_SERIES];
-  guint level[RS_PLOT_MAX_SERIES]; /* pyramid level the spans use, the same for every tile */
+  guint level[RS_PLOT_MAX_SERIES];    /* pyramid level the spans use, the same for every tile */
   double first_t[RS_PLOT_MAX_SERIES]; /* oldest sample: moves when the series drops old ones */
   double dirty_t, dirty_t1; /* new samples since the last frame lie in [dirty_t, dirty_t1] */
-  float *mn, *mx;      /* decimation scratch */
+  float *mn, *mx;           /* decimation scratch */
   guint scratch_n;
   gsize last_visits;
   guint last_columns;
@@ -107,9 +107,9 @@ same_colour (const GdkRGBA *a, const GdkRGBA *b)
 static gboolean
 same_view (const RsPlotView *a, const RsPlotView *b)
 {
-  if (a->width != b->width || a->height != b->height || a->scale != b->scale
-      || a->dtc != b->dtc || a->y_lo != b->y_lo || a->y_hi != b->y_hi || a->gap_s != b->gap_s
-      || a->xstep != b->xstep || a->n_hlines != b->n_hlines || a->n_series != b->n_series
+  if (a->width != b->width || a->height != b->height || a->scale != b->scale || a->dtc != b->dtc
+      || a->y_lo != b->y_lo || a->y_hi != b->y_hi || a->gap_s != b->gap_s || a->xstep != b->xstep
+      || a->n_hlines != b->n_hlines || a->n_series != b->n_series
       || a->cairo_nodes != b->cairo_nodes || !same_colour (&a->bg, &b->bg)
       || !same_colour (&a->grid, &b->grid))
     return FALSE;
@@ -137,7 +137,7 @@ context_columns (const RsPlotView *v)
   return (gint64) MIN (g, 4096.0);
 }
 
-#define MAP_Y(v) (ph - ((v) - ylo) * ky)
+#define MAP_Y(v) (ph - ((v) -ylo) * ky)
 
 /* Min/max spans of one series over columns [ca, cb) of tile t: each
  * column's span reaches halfway to its neighbours' ranges so the trace is
@@ -164,7 +164,7 @@ draw_spans (RsChartPlot *self, Tile *t, const RsPlotView *v, const RsPlotSeries 
   double gap_cols = v->gap_s / v->dtc;
   const double half = 0.75; /* half the trace's thickness, logical px */
   guint first = (guint) (ca - c0), last = (guint) (cb - c0); /* columns to write */
-  gint64 base = c0 - t->index * TILE;                      /* tile column of scratch 0 */
+  gint64 base = c0 - t->index * TILE;                        /* tile column of scratch 0 */
   guint prev = G_MAXUINT;
   for (guint c = 0; c < n; c++)
     {
@@ -180,13 +180,17 @@ draw_spans (RsChartPlot *self, Tile *t, const RsPlotView *v, const RsPlotSeries 
           float lo = mn[c], hi = mx[c];
           if (join_prev)
             {
-              if (mx[prev] < lo) lo = 0.5f * (lo + mx[prev]);
-              if (mn[prev] > hi) hi = 0.5f * (hi + mn[prev]);
+              if (mx[prev] < lo)
+                lo = 0.5f * (lo + mx[prev]);
+              if (mn[prev] > hi)
+                hi = 0.5f * (hi + mn[prev]);
             }
           if (join_next)
             {
-              if (mx[next] < lo) lo = 0.5f * (mn[c] + mx[next]);
-              if (mn[next] > hi) hi = 0.5f * (mx[c] + mn[next]);
+              if (mx[next] < lo)
+                lo = 0.5f * (mn[c] + mx[next]);
+              if (mn[next] > hi)
+                hi = 0.5f * (mx[c] + mn[next]);
             }
           rs_trace_span (t->raster, (int) (base + c), MAP_Y (hi) - half, MAP_Y (lo) + half,
                          &s->colour);
@@ -304,8 +308,8 @@ static GskRenderNode *
 tile_node (Tile *t, const RsPlotView *v, int a, int b)
 {
   double scale = rs_trace_get_scale (t->raster);
-  graphene_rect_t bounds = GRAPHENE_RECT_INIT ((float) (a / scale), 0, (float) ((b - a) / scale),
-                                               (float) v->height);
+  graphene_rect_t bounds
+      = GRAPHENE_RECT_INIT ((float) (a / scale), 0, (float) ((b - a) / scale), (float) v->height);
   if (v->cairo_nodes)
     {
       cairo_surface_t *copy = rs_trace_copy_surface (t->raster, a, b, v->bg.alpha >= 1);
@@ -385,8 +389,8 @@ update_modes (RsChartPlot *self, const RsPlotView *v, gint64 k_first, guint n)
       rs_chart_series_time_range (d, &first, NULL);
       /* old samples dropped (or the series cleared): what tiles show of
        * them is gone */
-      if (m != self->mode[i] || !(first == self->first_t[i]
-                                  || (isnan (first) && isnan (self->first_t[i]))))
+      if (m != self->mode[i]
+          || !(first == self->first_t[i] || (isnan (first) && isnan (self->first_t[i]))))
         changed = TRUE;
       self->mode[i] = m;
       self->first_t[i] = first;
@@ -484,8 +488,8 @@ rs_chart_plot_snapshot (RsChartPlot *self, GtkSnapshot *snapshot, const RsPlotVi
         {
           t = g_new0 (Tile, 1);
           t->index = j;
-          t->raster = rs_trace_new (TILE / v->scale + (TILE % v->scale != 0), v->height, v->scale,
-                                    NULL);
+          t->raster
+              = rs_trace_new (TILE / v->scale + (TILE % v->scale != 0), v->height, v->scale, NULL);
           g_hash_table_insert (self->tiles, &t->index, t);
           draw_columns (self, t, v, j * TILE, (j + 1) * TILE);
         }

@@ -31,15 +31,15 @@ typedef struct {
 } RsPlotSeries;
 
 typedef struct {
-  int width, height;  /* the plot, logical pixels */
-  int scale;          /* device pixels per logical pixel */
-  double dtc;         /* seconds per device column */
-  double y_lo, y_hi;  /* the y range, SI */
-  double gap_s;       /* a longer time without samples breaks the trace */
+  int width, height; /* the plot, logical pixels */
+  int scale;         /* device pixels per logical pixel */
+  double dtc;        /* seconds per device column */
+  double y_lo, y_hi; /* the y range, SI */
+  double gap_s;      /* a longer time without samples breaks the trace */
   GdkRGBA bg, grid;
   guint n_hlines;
   double hline_y[RS_PLOT_MAX_HLINES]; /* grid rows, logical pixels from the top */
-  double xstep;       /* time grid step [s] */
+  double xstep;                       /* time grid step [s] */
   guint n_series;
   RsPlotSeries series[RS_PLOT_MAX_SERIES];
   gboolean cairo_nodes; /* nodes for GTK's cairo renderer (else textures for GL) */
@@ -48,20 +48,20 @@ typedef struct {
 typedef struct _RsChartPlot RsChartPlot;
 
 RsChartPlot *rs_chart_plot_new (void);
-void         rs_chart_plot_free (RsChartPlot *self);
+void rs_chart_plot_free (RsChartPlot *self);
 /* Everything is drawn again at the next snapshot. */
-void         rs_chart_plot_invalidate (RsChartPlot *self);
+void rs_chart_plot_invalidate (RsChartPlot *self);
 /* A sample at t was added: its column and the neighbours its trace joins
  * are drawn again at the next snapshot. */
-void         rs_chart_plot_changed_from (RsChartPlot *self, double t);
+void rs_chart_plot_changed_from (RsChartPlot *self, double t);
 /* Append the plot of columns [k_first, k_first + width·scale) at the
  * snapshot's origin, clipped to width x height. */
-void         rs_chart_plot_snapshot (RsChartPlot *self, GtkSnapshot *snapshot,
-                                     const RsPlotView *view, gint64 k_first);
+void rs_chart_plot_snapshot (RsChartPlot *self, GtkSnapshot *snapshot, const RsPlotView *view,
+                             gint64 k_first);
 
 /* The last snapshot's work, for the benchmark and tests: series entries
  * visited, and device columns traced again. */
-gsize        rs_chart_plot_get_last_visits (const RsChartPlot *self);
-guint        rs_chart_plot_get_last_columns (const RsChartPlot *self);
+gsize rs_chart_plot_get_last_visits (const RsChartPlot *self);
+guint rs_chart_plot_get_last_columns (const RsChartPlot *self);
 
 G_END_DECLS

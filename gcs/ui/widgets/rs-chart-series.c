@@ -21,7 +21,7 @@ struct _RsChartSeries {
   double *t;
   float *v;
   gsize len, cap;
-  gsize capacity; /* retention limit */
+  gsize capacity;            /* retention limit */
   Level level[N_LEVELS + 1]; /* [0] unused */
 };
 
@@ -226,8 +226,7 @@ rs_chart_series_value_at (const RsChartSeries *self, double t, double *t_found, 
 typedef void (*VisitFn) (gpointer data, gsize i, float mn, float mx);
 
 static gsize
-walk (const RsChartSeries *self, gsize i0, gsize i1, guint top, VisitFn fn,
-      gpointer data)
+walk (const RsChartSeries *self, gsize i0, gsize i1, guint top, VisitFn fn, gpointer data)
 {
   gsize visits = 0;
   gsize i = i0;
@@ -281,8 +280,7 @@ rs_chart_series_level_for (double per_block)
 }
 
 static gsize
-decimate (const RsChartSeries *self, double t0, double t1, guint n, int level, float *mn,
-          float *mx)
+decimate (const RsChartSeries *self, double t0, double t1, guint n, int level, float *mn, float *mx)
 {
   for (guint i = 0; i < n; i++)
     mn[i] = mx[i] = NAN;
@@ -328,8 +326,7 @@ bounds_visit (gpointer data, gsize i, float mn, float mx)
 }
 
 gboolean
-rs_chart_series_bounds (const RsChartSeries *self, double t0, double t1, float *lo,
-                  float *hi)
+rs_chart_series_bounds (const RsChartSeries *self, double t0, double t1, float *lo, float *hi)
 {
   g_return_val_if_fail (self, FALSE);
   if (!self->len)

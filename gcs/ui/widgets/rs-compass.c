@@ -18,11 +18,10 @@ struct _RsCompass {
 
 G_DEFINE_FINAL_TYPE (RsCompass, rs_compass, GTK_TYPE_WIDGET)
 
-G_DEFINE_FLAGS_TYPE (RsCompassFlags, rs_compass_flags,
-  G_DEFINE_ENUM_VALUE (RS_COMPASS_OK, "ok"),
-  G_DEFINE_ENUM_VALUE (RS_COMPASS_UNCALIBRATED, "uncalibrated"),
-  G_DEFINE_ENUM_VALUE (RS_COMPASS_DISTURBED, "disturbed"),
-  G_DEFINE_ENUM_VALUE (RS_COMPASS_TILTED, "tilted"))
+G_DEFINE_FLAGS_TYPE (RsCompassFlags, rs_compass_flags, G_DEFINE_ENUM_VALUE (RS_COMPASS_OK, "ok"),
+                     G_DEFINE_ENUM_VALUE (RS_COMPASS_UNCALIBRATED, "uncalibrated"),
+                     G_DEFINE_ENUM_VALUE (RS_COMPASS_DISTURBED, "disturbed"),
+                     G_DEFINE_ENUM_VALUE (RS_COMPASS_TILTED, "tilted"))
 
 enum { PROP_0, PROP_MAGNETIC, PROP_TRUE_HEADING, PROP_FLAGS, N_PROPS };
 static GParamSpec *props[N_PROPS];
@@ -43,8 +42,7 @@ rs_compass_get_warning (RsCompass *self)
 }
 
 static void
-text_at (RsCompass *self, GtkSnapshot *s, const char *markup, double x, double y,
-         const GdkRGBA *c)
+text_at (RsCompass *self, GtkSnapshot *s, const char *markup, double x, double y, const GdkRGBA *c)
 {
   int w, h;
   pango_layout_set_markup (self->layout, markup, -1);
@@ -66,7 +64,8 @@ rs_compass_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
   double r = MAX (10, MIN (w, h - text_h) / 2 - 6);
   double cx = w / 2, cy = 4 + r;
 
-  cairo_t *cr = gtk_snapshot_append_cairo (snapshot, &GRAPHENE_RECT_INIT (0, 0, (float) w, (float) h));
+  cairo_t *cr
+      = gtk_snapshot_append_cairo (snapshot, &GRAPHENE_RECT_INIT (0, 0, (float) w, (float) h));
   cairo_arc (cr, cx, cy, r, 0, 2 * G_PI);
   gdk_cairo_set_source_rgba (cr, &pal.plot_bg);
   cairo_fill_preserve (cr);
@@ -143,8 +142,8 @@ rs_compass_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
 }
 
 static void
-rs_compass_measure (GtkWidget *w, GtkOrientation o, int for_size, int *min, int *nat,
-                    int *min_base, int *nat_base)
+rs_compass_measure (GtkWidget *w, GtkOrientation o, int for_size, int *min, int *nat, int *min_base,
+                    int *nat_base)
 {
   *min = o == GTK_ORIENTATION_HORIZONTAL ? 160 : 180;
   *nat = o == GTK_ORIENTATION_HORIZONTAL ? 300 : 260;
@@ -178,12 +177,15 @@ rs_compass_class_init (RsCompassClass *klass)
   oclass->get_property = rs_compass_get_property;
   /* the last headings given, radians clockwise from north (kept when
    * cleared) */
-  props[PROP_MAGNETIC] = g_param_spec_double ("magnetic", NULL, NULL, -G_MAXDOUBLE, G_MAXDOUBLE,
-    0, G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
-  props[PROP_TRUE_HEADING] = g_param_spec_double ("true-heading", NULL, NULL, -G_MAXDOUBLE,
-    G_MAXDOUBLE, 0, G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
-  props[PROP_FLAGS] = g_param_spec_flags ("flags", NULL, NULL, RS_TYPE_COMPASS_FLAGS,
-    RS_COMPASS_OK, G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  props[PROP_MAGNETIC]
+      = g_param_spec_double ("magnetic", NULL, NULL, -G_MAXDOUBLE, G_MAXDOUBLE, 0,
+                             G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  props[PROP_TRUE_HEADING]
+      = g_param_spec_double ("true-heading", NULL, NULL, -G_MAXDOUBLE, G_MAXDOUBLE, 0,
+                             G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  props[PROP_FLAGS]
+      = g_param_spec_flags ("flags", NULL, NULL, RS_TYPE_COMPASS_FLAGS, RS_COMPASS_OK,
+                            G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (oclass, N_PROPS, props);
   GTK_WIDGET_CLASS (klass)->snapshot = rs_compass_snapshot;
   GTK_WIDGET_CLASS (klass)->measure = rs_compass_measure;
@@ -194,8 +196,8 @@ static void
 rs_compass_init (RsCompass *self)
 {
   self->layout = gtk_widget_create_pango_layout (GTK_WIDGET (self), NULL);
-  gtk_accessible_update_property (GTK_ACCESSIBLE (self), GTK_ACCESSIBLE_PROPERTY_LABEL,
-                                  "Heading", -1);
+  gtk_accessible_update_property (GTK_ACCESSIBLE (self), GTK_ACCESSIBLE_PROPERTY_LABEL, "Heading",
+                                  -1);
 }
 
 GtkWidget *
@@ -205,8 +207,7 @@ rs_compass_new (void)
 }
 
 void
-rs_compass_set_heading (RsCompass *self, double magnetic, double true_heading,
-                        RsCompassFlags flags)
+rs_compass_set_heading (RsCompass *self, double magnetic, double true_heading, RsCompassFlags flags)
 {
   g_return_if_fail (RS_IS_COMPASS (self));
   /* drawn again only when what it shows changed: the readout's tenth of a

@@ -28,12 +28,12 @@ G_DECLARE_FINAL_TYPE (RsCompass, rs_compass, RS, COMPASS, GtkWidget)
 
 GtkWidget *rs_compass_new (void);
 /* Headings in radians clockwise from north; flags say what is wrong. */
-void       rs_compass_set_heading (RsCompass *self, double magnetic, double true_heading,
-                                   RsCompassFlags flags);
-void       rs_compass_clear (RsCompass *self);
+void rs_compass_set_heading (RsCompass *self, double magnetic, double true_heading,
+                             RsCompassFlags flags);
+void rs_compass_clear (RsCompass *self);
 /* Which north the heading has: true_north with the declination used (from
  * the location), or magnetic (no location), which the read-out says. */
-void       rs_compass_set_north (RsCompass *self, gboolean true_north, double declination_deg);
+void rs_compass_set_north (RsCompass *self, gboolean true_north, double declination_deg);
 /* The read-out's text (e.g. "61.2° true · 59.1° magnetic · declination
  * +2.1°"); valid until the next change. */
 const char *rs_compass_get_text (RsCompass *self);

@@ -24,8 +24,10 @@ G_DEFINE_FINAL_TYPE (RsFitPlot, rs_fit_plot, GTK_TYPE_WIDGET)
 void
 rs_fit_plot_get_area (RsFitPlot *self, graphene_rect_t *out)
 {
-  double w = gtk_widget_get_width (GTK_WIDGET (self)), h = gtk_widget_get_height (GTK_WIDGET (self));
-  graphene_rect_init (out, MARGIN_LEFT, MARGIN_TOP, (float) MAX (10, w - MARGIN_LEFT - MARGIN_RIGHT),
+  double w = gtk_widget_get_width (GTK_WIDGET (self)),
+         h = gtk_widget_get_height (GTK_WIDGET (self));
+  graphene_rect_init (out, MARGIN_LEFT, MARGIN_TOP,
+                      (float) MAX (10, w - MARGIN_LEFT - MARGIN_RIGHT),
                       (float) MAX (10, h - MARGIN_TOP - MARGIN_BOTTOM));
 }
 
@@ -39,7 +41,6 @@ rs_fit_plot_get_colours (RsFitPlot *self, GdkRGBA *points, GdkRGBA *curve)
   if (curve)
     *curve = pal.series[0];
 }
-
 
 /* The range of v[0..n) and of the curve over it, padded by 5 %. */
 static void
@@ -85,23 +86,24 @@ rs_fit_plot_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
   if (!f || !f->npoints || !f->x || !f->y)
     {
       rs_snapshot_text (snapshot, self->layout, "No fit", r.origin.x + r.size.width / 2,
-             r.origin.y + r.size.height / 2, 0.5, &pal.fg_dim);
+                        r.origin.y + r.size.height / 2, 0.5, &pal.fg_dim);
       return;
     }
   double x0, x1, y0, y1;
   ranges (f, &x0, &x1, &y0, &y1);
   double kx = r.size.width / (x1 - x0), ky = r.size.height / (y1 - y0);
-#define PX(v) (r.origin.x + ((v) - x0) * kx)
-#define PY(v) (r.origin.y + r.size.height - ((v) - y0) * ky)
+#define PX(v) (r.origin.x + ((v) -x0) * kx)
+#define PY(v) (r.origin.y + r.size.height - ((v) -y0) * ky)
   char buf[48];
   /* grid and ticks */
   double xs = rs_nice_step (x1 - x0, MAX (2, (guint) (r.size.width / 80)), FALSE);
   for (double x = ceil (x0 / xs) * xs; x <= x1; x += xs)
     {
-      gtk_snapshot_append_color (snapshot, &pal.grid,
-                                 &GRAPHENE_RECT_INIT ((float) PX (x), r.origin.y, 1, r.size.height));
+      gtk_snapshot_append_color (
+          snapshot, &pal.grid, &GRAPHENE_RECT_INIT ((float) PX (x), r.origin.y, 1, r.size.height));
       g_snprintf (buf, sizeof buf, "%g", fabs (x) < xs * 1e-6 ? 0 : x);
-      rs_snapshot_text (snapshot, self->layout, buf, PX (x), r.origin.y + r.size.height + 9, 0.5, &pal.fg_dim);
+      rs_snapshot_text (snapshot, self->layout, buf, PX (x), r.origin.y + r.size.height + 9, 0.5,
+                        &pal.fg_dim);
     }
   double ys = rs_nice_step (y1 - y0, MAX (3, (guint) (r.size.height / 28)), FALSE);
   for (double y = ceil (y0 / ys) * ys; y <= y1; y += ys)
@@ -113,9 +115,10 @@ rs_fit_plot_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
     }
   if (f->x_label)
     rs_snapshot_text (snapshot, self->layout, f->x_label, r.origin.x + r.size.width / 2,
-           r.origin.y + r.size.height + 27, 0.5, &pal.fg);
+                      r.origin.y + r.size.height + 27, 0.5, &pal.fg);
   if (f->y_label)
-    rs_snapshot_text (snapshot, self->layout, f->y_label, r.origin.x + 4, r.origin.y + 8, 0, &pal.fg);
+    rs_snapshot_text (snapshot, self->layout, f->y_label, r.origin.x + 4, r.origin.y + 8, 0,
+                      &pal.fg);
 
   /* the curve, then the points on top: the data must show even where the
    * fit runs right through them */

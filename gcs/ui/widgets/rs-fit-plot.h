@@ -20,12 +20,12 @@ GtkWidget *rs_fit_plot_new (void);
 /* The fit to draw (kept by pointer: it must outlive its use here, or be
  * replaced first); NULL for none. A fit without a curve (the step fit's
  * summary) draws its points alone. */
-void       rs_fit_plot_set_fit (RsFitPlot *self, const rs_af_fit *fit);
+void rs_fit_plot_set_fit (RsFitPlot *self, const rs_af_fit *fit);
 const rs_af_fit *rs_fit_plot_get_fit (RsFitPlot *self);
 
 /* For tests: the plot area in the widget, and the colours of the points
  * and of the curve. */
-void       rs_fit_plot_get_area (RsFitPlot *self, graphene_rect_t *out);
-void       rs_fit_plot_get_colours (RsFitPlot *self, GdkRGBA *points, GdkRGBA *curve);
+void rs_fit_plot_get_area (RsFitPlot *self, graphene_rect_t *out);
+void rs_fit_plot_get_colours (RsFitPlot *self, GdkRGBA *points, GdkRGBA *curve);
 
 G_END_DECLS

@@ -14,11 +14,10 @@ struct _RsHealthIndicator {
 
 G_DEFINE_FINAL_TYPE (RsHealthIndicator, rs_health_indicator, GTK_TYPE_WIDGET)
 
-G_DEFINE_ENUM_TYPE (RsHealthLevel, rs_health_level,
-  G_DEFINE_ENUM_VALUE (RS_HEALTH_OFF, "off"),
-  G_DEFINE_ENUM_VALUE (RS_HEALTH_OK, "ok"),
-  G_DEFINE_ENUM_VALUE (RS_HEALTH_WARN, "warn"),
-  G_DEFINE_ENUM_VALUE (RS_HEALTH_BAD, "bad"))
+G_DEFINE_ENUM_TYPE (RsHealthLevel, rs_health_level, G_DEFINE_ENUM_VALUE (RS_HEALTH_OFF, "off"),
+                    G_DEFINE_ENUM_VALUE (RS_HEALTH_OK, "ok"),
+                    G_DEFINE_ENUM_VALUE (RS_HEALTH_WARN, "warn"),
+                    G_DEFINE_ENUM_VALUE (RS_HEALTH_BAD, "bad"))
 
 enum { PROP_0, PROP_LEVEL, PROP_REASON, N_PROPS };
 static GParamSpec *props[N_PROPS];
@@ -37,19 +36,16 @@ rs_health_judge (RsSourceState state, const RsLinkHealth *h, char *reason, gsize
   switch (state)
     {
     case RS_SOURCE_STATE_IDLE:
-    case RS_SOURCE_STATE_ENDED:
-      return RS_HEALTH_OFF;
+    case RS_SOURCE_STATE_ENDED: return RS_HEALTH_OFF;
     case RS_SOURCE_STATE_REPLAYING:
-    case RS_SOURCE_STATE_PAUSED:
-      return RS_HEALTH_OFF;
+    case RS_SOURCE_STATE_PAUSED: return RS_HEALTH_OFF;
     case RS_SOURCE_STATE_RECONNECTING:
       if (h && h->retry_in_s > 0)
         g_snprintf (reason, len, "Port gone: reconnecting in %.0f s", ceil (h->retry_in_s));
       else
         g_snprintf (reason, len, "Port gone: reconnecting");
       return RS_HEALTH_BAD;
-    default:
-      break;
+    default: break;
     }
   if (!h)
     return RS_HEALTH_OFF;
@@ -87,7 +83,8 @@ rs_health_judge (RsSourceState state, const RsLinkHealth *h, char *reason, gsize
     }
   if (!isnan (h->rtt_s) && h->rtt_s >= RTT_WARN_S)
     {
-      g_snprintf (reason, len, "Round trip %.1f s: the uplink is slow or losing commands", h->rtt_s);
+      g_snprintf (reason, len, "Round trip %.1f s: the uplink is slow or losing commands",
+                  h->rtt_s);
       return RS_HEALTH_WARN;
     }
   return RS_HEALTH_OK;
@@ -106,11 +103,14 @@ rs_health_indicator_set (RsHealthIndicator *self, RsSourceState state, const RsL
   if (h && !isnan (h->rtt_s))
     g_snprintf (rtt, sizeof rtt, "%.0f ms", h->rtt_s * 1000);
   if (self->level == RS_HEALTH_OFF)
-    g_strlcpy (text, state == RS_SOURCE_STATE_REPLAYING || state == RS_SOURCE_STATE_PAUSED
-                       ? "Replay" : "Not connected", sizeof text);
+    g_strlcpy (text,
+               state == RS_SOURCE_STATE_REPLAYING || state == RS_SOURCE_STATE_PAUSED
+                   ? "Replay"
+                   : "Not connected",
+               sizeof text);
   else if (self->level == RS_HEALTH_OK)
-    g_snprintf (text, sizeof text, "%.1f fr/s · %.1f %% lost · %" G_GUINT64_FORMAT
-                " bad · %s", h->frames_per_s, h->lost_pct, h->integrity_failures, rtt);
+    g_snprintf (text, sizeof text, "%.1f fr/s · %.1f %% lost · %" G_GUINT64_FORMAT " bad · %s",
+                h->frames_per_s, h->lost_pct, h->integrity_failures, rtt);
   else
     g_strlcpy (text, self->reason, sizeof text);
   if (h)
@@ -139,8 +139,7 @@ rs_health_indicator_set (RsHealthIndicator *self, RsSourceState state, const RsL
 /* The tooltip's text is made when it is shown: setting it every second
  * costs a round trip to the X server each time. */
 static gboolean
-on_query_tooltip (GtkWidget *w, int x, int y, gboolean keyboard, GtkTooltip *tooltip,
-                  gpointer data)
+on_query_tooltip (GtkWidget *w, int x, int y, gboolean keyboard, GtkTooltip *tooltip, gpointer data)
 {
   RsHealthIndicator *self = RS_HEALTH_INDICATOR (w);
   if (!self->tip[0])
@@ -193,11 +192,13 @@ rs_health_indicator_class_init (RsHealthIndicatorClass *klass)
   GObjectClass *oclass = G_OBJECT_CLASS (klass);
   oclass->dispose = rs_health_indicator_dispose;
   oclass->get_property = rs_health_indicator_get_property;
-  props[PROP_LEVEL] = g_param_spec_enum ("level", NULL, NULL, RS_TYPE_HEALTH_LEVEL,
-    RS_HEALTH_OFF, G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  props[PROP_LEVEL]
+      = g_param_spec_enum ("level", NULL, NULL, RS_TYPE_HEALTH_LEVEL, RS_HEALTH_OFF,
+                           G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
   /* why it is amber or red, with what to do; NULL when fine */
-  props[PROP_REASON] = g_param_spec_string ("reason", NULL, NULL, NULL,
-    G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  props[PROP_REASON]
+      = g_param_spec_string ("reason", NULL, NULL, NULL,
+                             G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (oclass, N_PROPS, props);
   gtk_widget_class_set_layout_manager_type (GTK_WIDGET_CLASS (klass), GTK_TYPE_BIN_LAYOUT);
   gtk_widget_class_set_css_name (GTK_WIDGET_CLASS (klass), "rs-health-indicator");

@@ -31,8 +31,8 @@ rs_palette_for_widget (GtkWidget *widget, RsPalette *p)
       rgba (&p->bad, 0xff7b63, 1);
       rgba (&p->sky, 0x1a4a7a, 1);
       rgba (&p->ground, 0x5c3e20, 1);
-      static const guint32 s[RS_PALETTE_N_SERIES] = {
-        0xff7b63, 0x8ff0a4, 0x99c1f1, 0xffbe6f, 0xdc8add, 0xf6f5f4 };
+      static const guint32 s[RS_PALETTE_N_SERIES]
+          = { 0xff7b63, 0x8ff0a4, 0x99c1f1, 0xffbe6f, 0xdc8add, 0xf6f5f4 };
       for (guint i = 0; i < RS_PALETTE_N_SERIES; i++)
         rgba (&p->series[i], s[i], 1);
     }
@@ -46,8 +46,8 @@ rs_palette_for_widget (GtkWidget *widget, RsPalette *p)
       rgba (&p->bad, 0xc01c28, 1);
       rgba (&p->sky, 0x62a0ea, 1);
       rgba (&p->ground, 0x986a44, 1);
-      static const guint32 s[RS_PALETTE_N_SERIES] = {
-        0xc01c28, 0x26a269, 0x1c71d8, 0xe66100, 0x813d9c, 0x3d3846 };
+      static const guint32 s[RS_PALETTE_N_SERIES]
+          = { 0xc01c28, 0x26a269, 0x1c71d8, 0xe66100, 0x813d9c, 0x3d3846 };
       for (guint i = 0; i < RS_PALETTE_N_SERIES; i++)
         rgba (&p->series[i], s[i], 1);
     }

@@ -38,7 +38,8 @@ rs_point_cloud_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
   RsPalette pal;
   rs_palette_for_widget (widget, &pal);
   double w = gtk_widget_get_width (widget), h = gtk_widget_get_height (widget);
-  cairo_t *cr = gtk_snapshot_append_cairo (snapshot, &GRAPHENE_RECT_INIT (0, 0, (float) w, (float) h));
+  cairo_t *cr
+      = gtk_snapshot_append_cairo (snapshot, &GRAPHENE_RECT_INIT (0, 0, (float) w, (float) h));
   gdk_cairo_set_source_rgba (cr, &pal.plot_bg);
   cairo_paint (cr);
 

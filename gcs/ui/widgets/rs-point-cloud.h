@@ -15,17 +15,17 @@ G_BEGIN_DECLS
 G_DECLARE_FINAL_TYPE (RsPointCloud, rs_point_cloud, RS, POINT_CLOUD, GtkWidget)
 
 GtkWidget *rs_point_cloud_new (void);
-void       rs_point_cloud_clear (RsPointCloud *self);
+void rs_point_cloud_clear (RsPointCloud *self);
 /* A sample in any consistent unit (µT); drawn relative to the sphere. */
-void       rs_point_cloud_add (RsPointCloud *self, const double p[3]);
+void rs_point_cloud_add (RsPointCloud *self, const double p[3]);
 /* The sphere the samples should lie on (centre and radius in the points'
  * unit); radius <= 0 hides it. */
-void       rs_point_cloud_set_sphere (RsPointCloud *self, const double centre[3], double radius);
+void rs_point_cloud_set_sphere (RsPointCloud *self, const double centre[3], double radius);
 /* Coverage regions: n unit vectors (region centres, body frame) and
  * whether each is covered. Copied. */
-void       rs_point_cloud_set_coverage (RsPointCloud *self, guint n, const double (*centres)[3],
-                                        const gboolean *covered);
+void rs_point_cloud_set_coverage (RsPointCloud *self, guint n, const double (*centres)[3],
+                                  const gboolean *covered);
 /* View rotation about the vertical and horizontal screen axes (radians). */
-void       rs_point_cloud_set_view (RsPointCloud *self, double azimuth, double elevation);
+void rs_point_cloud_set_view (RsPointCloud *self, double azimuth, double elevation);
 
 G_END_DECLS

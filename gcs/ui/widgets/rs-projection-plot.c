@@ -26,7 +26,8 @@ static const int plane_idx[3][2] = { { 0, 1 }, { 1, 2 }, { 0, 2 } };
 void
 rs_projection_plot_get_area (RsProjectionPlot *self, graphene_rect_t *out)
 {
-  double w = gtk_widget_get_width (GTK_WIDGET (self)), h = gtk_widget_get_height (GTK_WIDGET (self));
+  double w = gtk_widget_get_width (GTK_WIDGET (self)),
+         h = gtk_widget_get_height (GTK_WIDGET (self));
   double side = MAX (10, MIN (w, h) - 2 * MARGIN);
   graphene_rect_init (out, (float) ((w - side) / 2), (float) MARGIN, (float) side, (float) side);
 }
@@ -38,7 +39,6 @@ rs_projection_plot_get_set_colour (RsProjectionPlot *self, guint set, GdkRGBA *o
   rs_palette_for_widget (GTK_WIDGET (self), &pal);
   *out = set == 0 ? pal.series[3] : pal.series[2];
 }
-
 
 static void
 rs_projection_plot_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
@@ -77,7 +77,7 @@ rs_projection_plot_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
     {
       cairo_arc (cr, cx, cy, self->reference * k, 0, 2 * G_PI);
       gdk_cairo_set_source_rgba (cr, &pal.fg_dim);
-      cairo_set_dash (cr, (double[]) { 4, 3 }, 2, 0);
+      cairo_set_dash (cr, (double[]){ 4, 3 }, 2, 0);
       cairo_stroke (cr);
       cairo_set_dash (cr, NULL, 0, 0);
     }
@@ -88,7 +88,8 @@ rs_projection_plot_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
       gdk_cairo_set_source_rgba (cr, &c);
       for (guint i = 0; i + 1 < self->set[s]->len; i += 2)
         {
-          double a = g_array_index (self->set[s], float, i), b = g_array_index (self->set[s], float, i + 1);
+          double a = g_array_index (self->set[s], float, i),
+                 b = g_array_index (self->set[s], float, i + 1);
           cairo_rectangle (cr, cx + a * k - 1.5, cy - b * k - 1.5, 3, 3);
         }
       cairo_fill (cr);
@@ -97,10 +98,13 @@ rs_projection_plot_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
 
   char buf[64];
   g_snprintf (buf, sizeof buf, "%s (%s)", plane_axes[self->plane][0], self->unit);
-  rs_snapshot_text (snapshot, self->layout, buf, r.origin.x + r.size.width, r.origin.y + r.size.height + 10, 1, &pal.fg_dim);
+  rs_snapshot_text (snapshot, self->layout, buf, r.origin.x + r.size.width,
+                    r.origin.y + r.size.height + 10, 1, &pal.fg_dim);
   g_snprintf (buf, sizeof buf, "%g", -ext);
-  rs_snapshot_text (snapshot, self->layout, buf, r.origin.x, r.origin.y + r.size.height + 10, 0, &pal.fg_dim);
-  g_snprintf (buf, sizeof buf, "%s–%s plane", plane_axes[self->plane][0], plane_axes[self->plane][1]);
+  rs_snapshot_text (snapshot, self->layout, buf, r.origin.x, r.origin.y + r.size.height + 10, 0,
+                    &pal.fg_dim);
+  g_snprintf (buf, sizeof buf, "%s–%s plane", plane_axes[self->plane][0],
+              plane_axes[self->plane][1]);
   rs_snapshot_text (snapshot, self->layout, buf, r.origin.x, MARGIN / 2, 0, &pal.fg);
   /* legend: which colour is which */
   {
@@ -115,7 +119,8 @@ rs_projection_plot_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
     rs_snapshot_text (snapshot, self->layout, "calibrated", lx + 57, ly, 0, &pal.fg_dim);
   }
   g_snprintf (buf, sizeof buf, "%s ↑ %g", plane_axes[self->plane][1], ext);
-  rs_snapshot_text (snapshot, self->layout, buf, r.origin.x + r.size.width, MARGIN / 2, 1, &pal.fg_dim);
+  rs_snapshot_text (snapshot, self->layout, buf, r.origin.x + r.size.width, MARGIN / 2, 1,
+                    &pal.fg_dim);
 }
 
 static void

@@ -35,14 +35,9 @@ update_text (RsRangeReadout *self)
       else
         g_snprintf (self->text, sizeof self->text, "%.3f m", self->distance);
       break;
-    case RS_RANGE_STATE_NO_ECHO:
-      g_strlcpy (self->text, "no echo", sizeof self->text);
-      break;
-    case RS_RANGE_STATE_NO_SENSOR:
-      g_strlcpy (self->text, "no sensor", sizeof self->text);
-      break;
-    default:
-      g_strlcpy (self->text, "—", sizeof self->text);
+    case RS_RANGE_STATE_NO_ECHO: g_strlcpy (self->text, "no echo", sizeof self->text); break;
+    case RS_RANGE_STATE_NO_SENSOR: g_strlcpy (self->text, "no sensor", sizeof self->text); break;
+    default: g_strlcpy (self->text, "—", sizeof self->text);
     }
   if (strcmp (old, self->text) != 0)
     g_object_notify_by_pspec (G_OBJECT (self), props[PROP_TEXT]);
@@ -77,8 +72,9 @@ rs_range_readout_snapshot (GtkWidget *widget, GtkSnapshot *s)
   y += 12;
 
   const char *hint = self->state == RS_RANGE_STATE_NO_ECHO ? "nothing within 4 m, or a soft target"
-                   : self->state == RS_RANGE_STATE_NO_SENSOR ? "check the HC-SR04's wiring (echo on pin 8)"
-                   : NULL;
+                     : self->state == RS_RANGE_STATE_NO_SENSOR
+                         ? "check the HC-SR04's wiring (echo on pin 8)"
+                         : NULL;
   if (hint)
     g_snprintf (buf, sizeof buf, "%s", hint);
   else if (!isnan (self->temperature) && self->state == RS_RANGE_STATE_OK)
@@ -124,8 +120,9 @@ rs_range_readout_class_init (RsRangeReadoutClass *klass)
   G_OBJECT_CLASS (klass)->dispose = rs_range_readout_dispose;
   G_OBJECT_CLASS (klass)->get_property = rs_range_readout_get_property;
   /* the reading as shown: "1.234 m", "123.4 cm", "no echo", "no sensor" */
-  props[PROP_TEXT] = g_param_spec_string ("text", NULL, NULL, NULL,
-    G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  props[PROP_TEXT]
+      = g_param_spec_string ("text", NULL, NULL, NULL,
+                             G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (G_OBJECT_CLASS (klass), N_PROPS, props);
   GTK_WIDGET_CLASS (klass)->snapshot = rs_range_readout_snapshot;
   GTK_WIDGET_CLASS (klass)->measure = rs_range_readout_measure;

@@ -42,15 +42,15 @@ rs_widget_save_png (GtkWidget *widget, const char *path, GError **error)
 }
 
 double
-rs_snapshot_text (GtkSnapshot *snapshot, PangoLayout *layout, const char *text, double x,
-                  double y, double xalign, const GdkRGBA *colour)
+rs_snapshot_text (GtkSnapshot *snapshot, PangoLayout *layout, const char *text, double x, double y,
+                  double xalign, const GdkRGBA *colour)
 {
   int w, h;
   pango_layout_set_text (layout, text, -1);
   pango_layout_get_pixel_size (layout, &w, &h);
   gtk_snapshot_save (snapshot);
-  gtk_snapshot_translate (snapshot, &GRAPHENE_POINT_INIT ((float) (x - xalign * w),
-                                                          (float) (y - h / 2.0)));
+  gtk_snapshot_translate (snapshot,
+                          &GRAPHENE_POINT_INIT ((float) (x - xalign * w), (float) (y - h / 2.0)));
   gtk_snapshot_append_layout (snapshot, layout, colour);
   gtk_snapshot_restore (snapshot);
   return w;
@@ -142,9 +142,8 @@ text_entry (RsTextCache *self, PangoLayout *layout, const char *text, gboolean m
 }
 
 double
-rs_text_cache_draw (RsTextCache *self, GtkSnapshot *snapshot, PangoLayout *layout,
-                    const char *text, gboolean markup, double x, double y, double xalign,
-                    const GdkRGBA *colour)
+rs_text_cache_draw (RsTextCache *self, GtkSnapshot *snapshot, PangoLayout *layout, const char *text,
+                    gboolean markup, double x, double y, double xalign, const GdkRGBA *colour)
 {
   TextEntry *e = text_entry (self, layout, text, markup, colour);
   if (e->node)

@@ -9,12 +9,12 @@ G_BEGIN_DECLS
 
 /* The widget must be realized inside a window. NULL with error when not. */
 GdkTexture *rs_widget_render_texture (GtkWidget *widget, GError **error);
-gboolean    rs_widget_save_png (GtkWidget *widget, const char *path, GError **error);
+gboolean rs_widget_save_png (GtkWidget *widget, const char *path, GError **error);
 
 /* text drawn with layout, its left edge at x - xalign * width (0 left,
  * 0.5 centred, 1 right) and centred vertically on y; returns its width */
 double rs_snapshot_text (GtkSnapshot *snapshot, PangoLayout *layout, const char *text, double x,
-                       double y, double xalign, const GdkRGBA *colour);
+                         double y, double xalign, const GdkRGBA *colour);
 
 /* A node painting an image surface at bounds (the surface is referenced:
  * do not draw into it afterwards). For GTK's cairo renderer, which paints
@@ -30,11 +30,11 @@ GskRenderNode *rs_image_node_new (cairo_surface_t *image, const graphene_rect_t 
 typedef struct _RsTextCache RsTextCache;
 
 RsTextCache *rs_text_cache_new (void);
-void         rs_text_cache_free (RsTextCache *self);
-void         rs_text_cache_clear (RsTextCache *self);
+void rs_text_cache_free (RsTextCache *self);
+void rs_text_cache_clear (RsTextCache *self);
 /* as rs_snapshot_text; markup: the text is Pango markup */
-double       rs_text_cache_draw (RsTextCache *self, GtkSnapshot *snapshot, PangoLayout *layout,
-                                 const char *text, gboolean markup, double x, double y,
-                                 double xalign, const GdkRGBA *colour);
+double rs_text_cache_draw (RsTextCache *self, GtkSnapshot *snapshot, PangoLayout *layout,
+                           const char *text, gboolean markup, double x, double y, double xalign,
+                           const GdkRGBA *colour);
 
 G_END_DECLS

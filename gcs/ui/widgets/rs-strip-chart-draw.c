@@ -108,8 +108,8 @@ legend_refresh (gpointer data)
 /* The title row: unit over the y labels, title, legend with the values at
  * t_read (the pointer's time when hovering). */
 static void
-draw_title_row (RsStripChart *self, GtkSnapshot *snapshot, const RsPalette *pal,
-                gboolean hovering, double t_read)
+draw_title_row (RsStripChart *self, GtkSnapshot *snapshot, const RsPalette *pal, gboolean hovering,
+                double t_read)
 {
   char buf[64];
   rs_text_cache_draw (self->text, snapshot, self->layout, self->unit, FALSE, MARGIN_LEFT - 4,
@@ -117,11 +117,13 @@ draw_title_row (RsStripChart *self, GtkSnapshot *snapshot, const RsPalette *pal,
   double x = MARGIN_LEFT, w;
   g_snprintf (buf, sizeof buf, "<b>%s</b>", self->title);
   x += rs_text_cache_draw (self->text, snapshot, self->layout, buf, TRUE, x, MARGIN_TOP / 2, 0,
-                           &pal->fg) + 14;
+                           &pal->fg)
+       + 14;
   if (hovering)
     {
       rs_format_time (buf, sizeof buf, t_read, 0.01);
-      w = rs_text_cache_draw (self->text, snapshot, self->layout, buf, FALSE, x, MARGIN_TOP / 2, 0, &pal->fg_dim);
+      w = rs_text_cache_draw (self->text, snapshot, self->layout, buf, FALSE, x, MARGIN_TOP / 2, 0,
+                              &pal->fg_dim);
       x += w + 12;
     }
   gboolean stale = FALSE;
@@ -217,7 +219,8 @@ rs_strip_chart_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
       if (v.n_hlines < RS_PLOT_MAX_HLINES)
         v.hline_y[v.n_hlines++] = y;
       format_tick (buf, sizeof buf, fabs (val) < ystep * 1e-6 ? 0 : val, ystep);
-      rs_text_cache_draw (self->text, snapshot, self->layout, buf, FALSE, r.origin.x - 4, r.origin.y + y, 1.0, &pal.fg_dim);
+      rs_text_cache_draw (self->text, snapshot, self->layout, buf, FALSE, r.origin.x - 4,
+                          r.origin.y + y, 1.0, &pal.fg_dim);
     }
   /* time: a label under each grid line, in the line's column */
   v.xstep = rs_nice_step (vt1 - vt0, MAX (2, (guint) (r.size.width / 90)), TRUE);
@@ -225,8 +228,8 @@ rs_strip_chart_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
     {
       double x = r.origin.x + (floor (t / v.dtc) - k_first) / v.scale;
       rs_format_time (buf, sizeof buf, t, v.xstep);
-      rs_text_cache_draw (self->text, snapshot, self->layout, buf, FALSE, x, r.origin.y + r.size.height + MARGIN_BOTTOM / 2,
-                   0.5, &pal.fg_dim);
+      rs_text_cache_draw (self->text, snapshot, self->layout, buf, FALSE, x,
+                          r.origin.y + r.size.height + MARGIN_BOTTOM / 2, 0.5, &pal.fg_dim);
     }
 
   /* the plot: background, grid and traces, from the tiles */
@@ -242,9 +245,8 @@ rs_strip_chart_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
   for (guint i = 0; i < self->series->len && v.n_series < RS_PLOT_MAX_SERIES; i++)
     {
       RsStripSeries *s = g_ptr_array_index (self->series, i);
-      v.series[v.n_series++] = (RsPlotSeries) {
-        s->data, pal.series[s->colour % RS_PALETTE_N_SERIES], s->visible
-      };
+      v.series[v.n_series++]
+          = (RsPlotSeries){ s->data, pal.series[s->colour % RS_PALETTE_N_SERIES], s->visible };
       any |= s->visible && rs_chart_series_len (s->data) > 0;
     }
   gtk_snapshot_save (snapshot);
@@ -254,8 +256,9 @@ rs_strip_chart_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
   self->last_visits = rs_chart_plot_get_last_visits (self->plot);
 
   if (!any)
-    rs_text_cache_draw (self->text, snapshot, self->layout, "Waiting for data", FALSE, r.origin.x + r.size.width / 2,
-                 r.origin.y + r.size.height / 2, 0.5, &pal.fg_dim);
+    rs_text_cache_draw (self->text, snapshot, self->layout, "Waiting for data", FALSE,
+                        r.origin.x + r.size.width / 2, r.origin.y + r.size.height / 2, 0.5,
+                        &pal.fg_dim);
 
   /* replay cursor and pointer */
   if (!isnan (self->cursor_t) && self->cursor_t >= vt0 && self->cursor_t <= vt1)
@@ -269,8 +272,9 @@ rs_strip_chart_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
   if (hovering)
     {
       t_read = rs_strip_chart_x_to_time (self, self->hover_x);
-      gtk_snapshot_append_color (snapshot, &pal.grid,
-                                 &GRAPHENE_RECT_INIT ((float) self->hover_x, r.origin.y, 1, r.size.height));
+      gtk_snapshot_append_color (
+          snapshot, &pal.grid,
+          &GRAPHENE_RECT_INIT ((float) self->hover_x, r.origin.y, 1, r.size.height));
     }
   draw_title_row (self, snapshot, &pal, hovering, t_read);
   clock_gettime (CLOCK_THREAD_CPUTIME_ID, &cpu1);

@@ -119,7 +119,8 @@ void
 rs_strip_chart_add_controllers (RsStripChart *self)
 {
   GtkWidget *w = GTK_WIDGET (self);
-  GtkEventController *scroll = gtk_event_controller_scroll_new (GTK_EVENT_CONTROLLER_SCROLL_BOTH_AXES);
+  GtkEventController *scroll
+      = gtk_event_controller_scroll_new (GTK_EVENT_CONTROLLER_SCROLL_BOTH_AXES);
   g_signal_connect (scroll, "scroll", G_CALLBACK (on_scroll), self);
   gtk_widget_add_controller (w, scroll);
   GtkEventController *motion = gtk_event_controller_motion_new ();

@@ -59,17 +59,17 @@ struct _RsStripChart {
   gint64 last_snapshot_ns; /* thread CPU time of the last snapshot */
 
   PangoLayout *layout;
-  RsTextCache *text; /* its labels, laid out once */
-  guint legend_timer; /* the legend's values drawn again when they were paced */
+  RsTextCache *text;     /* its labels, laid out once */
+  guint legend_timer;    /* the legend's values drawn again when they were paced */
   gboolean paced, fresh; /* rs_strip_chart_set_paced; samples not shown yet */
 };
 
 /* Where the plot is inside the widget. */
-void   rs_strip_chart_plot_rect (RsStripChart *self, graphene_rect_t *r);
+void rs_strip_chart_plot_rect (RsStripChart *self, graphene_rect_t *r);
 /* The time at widget x, from the last frame's view. */
 double rs_strip_chart_x_to_time (RsStripChart *self, double x);
 
-void   rs_strip_chart_snapshot (GtkWidget *widget, GtkSnapshot *snapshot);
-void   rs_strip_chart_add_controllers (RsStripChart *self);
+void rs_strip_chart_snapshot (GtkWidget *widget, GtkSnapshot *snapshot);
+void rs_strip_chart_add_controllers (RsStripChart *self);
 
 G_END_DECLS

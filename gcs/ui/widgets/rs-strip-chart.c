@@ -45,8 +45,8 @@ on_axis_changed (RsTimeAxis *axis, RsStripChart *self)
 }
 
 static void
-rs_strip_chart_measure (GtkWidget *w, GtkOrientation o, int for_size, int *min,
-                        int *nat, int *min_base, int *nat_base)
+rs_strip_chart_measure (GtkWidget *w, GtkOrientation o, int for_size, int *min, int *nat,
+                        int *min_base, int *nat_base)
 {
   if (o == GTK_ORIENTATION_HORIZONTAL)
     *min = 240, *nat = 640;
@@ -222,8 +222,9 @@ rs_strip_chart_add_series (RsStripChart *self, const char *name, guint colour)
   s->visible = TRUE;
   s->data = rs_chart_series_new ();
   if (self->series->len)
-    rs_chart_series_set_capacity (s->data, rs_chart_series_get_capacity (
-        ((RsStripSeries *) g_ptr_array_index (self->series, 0))->data));
+    rs_chart_series_set_capacity (
+        s->data, rs_chart_series_get_capacity (
+                     ((RsStripSeries *) g_ptr_array_index (self->series, 0))->data));
   g_ptr_array_add (self->series, s);
   return self->series->len - 1;
 }
@@ -247,7 +248,8 @@ rs_strip_chart_get_series_color (RsStripChart *self, guint index, GdkRGBA *out)
   g_return_if_fail (RS_IS_STRIP_CHART (self) && index < self->series->len);
   RsPalette pal;
   rs_palette_for_widget (GTK_WIDGET (self), &pal);
-  *out = pal.series[((RsStripSeries *) g_ptr_array_index (self->series, index))->colour % RS_PALETTE_N_SERIES];
+  *out = pal.series[((RsStripSeries *) g_ptr_array_index (self->series, index))->colour
+                    % RS_PALETTE_N_SERIES];
 }
 
 void
@@ -320,7 +322,8 @@ void
 rs_strip_chart_set_capacity (RsStripChart *self, gsize samples)
 {
   for (guint i = 0; i < self->series->len; i++)
-    rs_chart_series_set_capacity (((RsStripSeries *) g_ptr_array_index (self->series, i))->data, samples);
+    rs_chart_series_set_capacity (((RsStripSeries *) g_ptr_array_index (self->series, i))->data,
+                                  samples);
 }
 
 void

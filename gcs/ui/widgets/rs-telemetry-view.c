@@ -27,8 +27,8 @@ struct _RsTelemetryView {
   gboolean tilt_from_attitude;
 
   /* the pacing: what the side views and the axis show next */
-  double end;            /* the charts' right edge when following */
-  gboolean news;         /* something below is not shown yet */
+  double end;    /* the charts' right edge when following */
+  gboolean news; /* something below is not shown yet */
   gboolean att_news, heading_news, range_news;
   double att_q[4], att_r, att_p, att_y;
   double head_m, head_t;
@@ -36,8 +36,8 @@ struct _RsTelemetryView {
   RsRangeState range_state;
   double range_m, range_temp;
   guint tick_id, slow_id;
-  gint64 shown_us;       /* when news were last shown */
-  GtkWindow *window;     /* whose focus sets the pace, while mapped */
+  gint64 shown_us;   /* when news were last shown */
+  GtkWindow *window; /* whose focus sets the pace, while mapped */
   gulong active_handler, follow_handler;
 };
 
@@ -136,8 +136,8 @@ schedule (RsTelemetryView *self)
   if (self->tick_id || self->slow_id)
     return; /* on its way */
   gboolean focused = !self->window || gtk_window_is_active (self->window);
-  gint64 wait_us = self->shown_us + (focused ? FOCUSED_MS : UNFOCUSED_MS) * 1000
-                   - g_get_monotonic_time ();
+  gint64 wait_us
+      = self->shown_us + (focused ? FOCUSED_MS : UNFOCUSED_MS) * 1000 - g_get_monotonic_time ();
   if (!focused)
     self->slow_id = g_timeout_add ((guint) MAX (wait_us / 1000, 0), on_slow, self);
   else if (wait_us > 2000)
@@ -172,7 +172,8 @@ rs_telemetry_view_map (GtkWidget *w)
   if (GTK_IS_WINDOW (root))
     {
       self->window = GTK_WINDOW (root);
-      self->active_handler = g_signal_connect (root, "notify::is-active", G_CALLBACK (on_active), self);
+      self->active_handler
+          = g_signal_connect (root, "notify::is-active", G_CALLBACK (on_active), self);
     }
   show_news (self);
 }
@@ -232,7 +233,8 @@ rs_telemetry_view_init (RsTelemetryView *self)
   static const char *const dist[] = { "distance" };
   self->axis = rs_time_axis_new (30);
   self->latest = 0;
-  self->follow_handler = g_signal_connect (self->axis, "notify::follow", G_CALLBACK (on_follow), self);
+  self->follow_handler
+      = g_signal_connect (self->axis, "notify::follow", G_CALLBACK (on_follow), self);
 
   GtkWidget *charts = gtk_box_new (GTK_ORIENTATION_VERTICAL, 2);
   self->chart[RS_CHART_ACCEL] = add_chart (self, charts, "Accelerometer", xyz, 3, 2.0);
@@ -349,8 +351,11 @@ static void
 push_range (RsTelemetryView *self, const rs_sample *s)
 {
   const rs_range_sample *r = &s->u.range;
-  RsRangeState st = r->no_sensor ? RS_RANGE_STATE_NO_SENSOR : r->no_echo ? RS_RANGE_STATE_NO_ECHO : RS_RANGE_STATE_OK;
-  rs_strip_chart_append (self->chart[RS_CHART_RANGE], 0, s->t, st == RS_RANGE_STATE_OK ? r->distance : NAN);
+  RsRangeState st = r->no_sensor ? RS_RANGE_STATE_NO_SENSOR
+                    : r->no_echo ? RS_RANGE_STATE_NO_ECHO
+                                 : RS_RANGE_STATE_OK;
+  rs_strip_chart_append (self->chart[RS_CHART_RANGE], 0, s->t,
+                         st == RS_RANGE_STATE_OK ? r->distance : NAN);
   self->range_state = st;
   self->range_m = r->distance;
   self->range_temp = r->temp_c;
@@ -370,8 +375,8 @@ rs_telemetry_view_push (RsTelemetryView *self, const rs_sample *samples, guint n
         case RS_SAMPLE_IMU:
           {
             rs_sample corrected;
-            const rs_sample *c = self->imu_fn && self->imu_fn (self->imu_data, s, &corrected)
-                                   ? &corrected : s;
+            const rs_sample *c
+                = self->imu_fn && self->imu_fn (self->imu_data, s, &corrected) ? &corrected : s;
             const rs_sample *shown = self->calibrated_charts ? c : s;
             for (guint i = 0; i < 3; i++)
               {
@@ -383,14 +388,9 @@ rs_telemetry_view_push (RsTelemetryView *self, const rs_sample *samples, guint n
             attitude_moved |= rs_attitude_feed_imu (&self->feed, c);
           }
           break;
-        case RS_SAMPLE_MAG:
-          push_mag (self, s);
-          break;
-        case RS_SAMPLE_RANGE:
-          push_range (self, s);
-          break;
-        default:
-          continue;
+        case RS_SAMPLE_MAG: push_mag (self, s); break;
+        case RS_SAMPLE_RANGE: push_range (self, s); break;
+        default: continue;
         }
       if (s->t > self->latest)
         self->latest = s->t;

@@ -30,9 +30,8 @@ typedef enum {
  * the window from calib (rs-calibration-set.h); NULL shows "not
  * calibrated". Returns FALSE when it has no heading for this sample. */
 typedef gboolean (*RsHeadingFunc) (gpointer user_data, const double mag_raw_uT[3],
-                                   const double accel[3], double mag_cal_uT[3],
-                                   double *heading_mag, double *heading_true,
-                                   RsCompassFlags *flags);
+                                   const double accel[3], double mag_cal_uT[3], double *heading_mag,
+                                   double *heading_true, RsCompassFlags *flags);
 
 /* Corrects an IMU block with the accelerometer and gyro calibrations
  * (rs-calibration-set.h): out is in's copy with f, w and dtheta
@@ -42,11 +41,11 @@ typedef gboolean (*RsImuCalibFunc) (gpointer user_data, const rs_sample *in, rs_
 #define RS_TYPE_TELEMETRY_VIEW (rs_telemetry_view_get_type ())
 G_DECLARE_FINAL_TYPE (RsTelemetryView, rs_telemetry_view, RS, TELEMETRY_VIEW, GtkWidget)
 
-GtkWidget      *rs_telemetry_view_new (void);
-RsTimeAxis     *rs_telemetry_view_get_axis (RsTelemetryView *self);
-RsStripChart   *rs_telemetry_view_get_chart (RsTelemetryView *self, RsChartKind kind);
+GtkWidget *rs_telemetry_view_new (void);
+RsTimeAxis *rs_telemetry_view_get_axis (RsTelemetryView *self);
+RsStripChart *rs_telemetry_view_get_chart (RsTelemetryView *self, RsChartKind kind);
 RsAttitudeView *rs_telemetry_view_get_attitude (RsTelemetryView *self);
-RsCompass      *rs_telemetry_view_get_compass (RsTelemetryView *self);
+RsCompass *rs_telemetry_view_get_compass (RsTelemetryView *self);
 RsRangeReadout *rs_telemetry_view_get_range (RsTelemetryView *self);
 
 /* A batch from a source: charts, attitude, heading and range follow.
@@ -56,34 +55,34 @@ RsRangeReadout *rs_telemetry_view_get_range (RsTelemetryView *self);
  * the window is not focused, and not at all while the charts are paused (they
  * catch up when the charts follow again); the estimator and the charts'
  * data take every sample at once. */
-void  rs_telemetry_view_push (RsTelemetryView *self, const rs_sample *samples, guint n);
+void rs_telemetry_view_push (RsTelemetryView *self, const rs_sample *samples, guint n);
 /* Forget everything shown (a new link, a seek backwards). */
-void  rs_telemetry_view_clear (RsTelemetryView *self);
+void rs_telemetry_view_clear (RsTelemetryView *self);
 /* The newest sample's time. */
 double rs_telemetry_view_get_latest (RsTelemetryView *self);
 /* Where the charts' right edge is when following (a replay's cursor,
  * where there may be no sample), paced as push; samples pushed later move
  * it on only past it. */
-void  rs_telemetry_view_set_end (RsTelemetryView *self, double t);
+void rs_telemetry_view_set_end (RsTelemetryView *self, double t);
 /* Show the news held back by the pacing now. */
-void  rs_telemetry_view_flush (RsTelemetryView *self);
+void rs_telemetry_view_flush (RsTelemetryView *self);
 
 /* Show g, °/s, cm instead of m/s², rad/s, m. */
-void  rs_telemetry_view_set_practical_units (RsTelemetryView *self, gboolean practical);
+void rs_telemetry_view_set_practical_units (RsTelemetryView *self, gboolean practical);
 /* How far back the charts keep samples, in seconds. */
-void  rs_telemetry_view_set_history (RsTelemetryView *self, double seconds);
-void  rs_telemetry_view_set_heading_func (RsTelemetryView *self, RsHeadingFunc fn,
-                                          gpointer user_data);
+void rs_telemetry_view_set_history (RsTelemetryView *self, double seconds);
+void rs_telemetry_view_set_heading_func (RsTelemetryView *self, RsHeadingFunc fn,
+                                         gpointer user_data);
 /* The attitude and the compass's tilt always use the corrected blocks;
  * the charts do when calibrated_charts is on (the default), and show the
  * magnetometer calibrated too. */
-void  rs_telemetry_view_set_imu_calibration (RsTelemetryView *self, RsImuCalibFunc fn,
-                                             gpointer user_data);
-void  rs_telemetry_view_set_calibrated_charts (RsTelemetryView *self, gboolean calibrated);
+void rs_telemetry_view_set_imu_calibration (RsTelemetryView *self, RsImuCalibFunc fn,
+                                            gpointer user_data);
+void rs_telemetry_view_set_calibrated_charts (RsTelemetryView *self, gboolean calibrated);
 /* The compass's tilt: from the attitude estimate while the rig accelerates
  * (calib's rs_heading_tilt_force: the accelerometer alone is off by the
  * acceleration), the default; FALSE: always the accelerometer (to compare). */
-void  rs_telemetry_view_set_tilt_from_attitude (RsTelemetryView *self, gboolean on);
+void rs_telemetry_view_set_tilt_from_attitude (RsTelemetryView *self, gboolean on);
 gboolean rs_telemetry_view_get_calibrated_charts (RsTelemetryView *self);
 
 G_END_DECLS

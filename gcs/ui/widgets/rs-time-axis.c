@@ -56,13 +56,15 @@ rs_time_axis_class_init (RsTimeAxisClass *klass)
   GObjectClass *oc = G_OBJECT_CLASS (klass);
   oc->get_property = rs_time_axis_get_property;
   oc->set_property = rs_time_axis_set_property;
-  props[PROP_FOLLOW] = g_param_spec_boolean ("follow", NULL, NULL, TRUE,
-      G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
-  props[PROP_SPAN] = g_param_spec_double ("span", NULL, NULL, SPAN_MIN, SPAN_MAX, 30,
-      G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  props[PROP_FOLLOW]
+      = g_param_spec_boolean ("follow", NULL, NULL, TRUE,
+                              G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  props[PROP_SPAN]
+      = g_param_spec_double ("span", NULL, NULL, SPAN_MIN, SPAN_MAX, 30,
+                             G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (oc, N_PROPS, props);
-  signals[CHANGED] = g_signal_new ("changed", G_TYPE_FROM_CLASS (klass),
-      G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL, G_TYPE_NONE, 0);
+  signals[CHANGED] = g_signal_new ("changed", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL,
+                                   NULL, NULL, G_TYPE_NONE, 0);
 }
 
 static void
@@ -81,10 +83,26 @@ rs_time_axis_new (double span_s)
   return self;
 }
 
-double rs_time_axis_get_end (RsTimeAxis *self) { return self->end; }
-double rs_time_axis_get_span (RsTimeAxis *self) { return self->span; }
-gboolean rs_time_axis_get_follow (RsTimeAxis *self) { return self->follow; }
-double rs_time_axis_get_latest (RsTimeAxis *self) { return self->latest; }
+double
+rs_time_axis_get_end (RsTimeAxis *self)
+{
+  return self->end;
+}
+double
+rs_time_axis_get_span (RsTimeAxis *self)
+{
+  return self->span;
+}
+gboolean
+rs_time_axis_get_follow (RsTimeAxis *self)
+{
+  return self->follow;
+}
+double
+rs_time_axis_get_latest (RsTimeAxis *self)
+{
+  return self->latest;
+}
 
 void
 rs_time_axis_get_range (RsTimeAxis *self, double *t0, double *t1)

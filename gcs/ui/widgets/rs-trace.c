@@ -182,8 +182,8 @@ rs_trace_copy_surface (RsTrace *self, int c0, int c1, gboolean opaque)
   c0 = CLAMP (c0, 0, self->w - 1);
   c1 = CLAMP (c1, c0 + 1, self->w);
   /* the same 32-bit layout: the alpha byte is ignored in RGB24 */
-  cairo_surface_t *copy = cairo_image_surface_create (opaque ? CAIRO_FORMAT_RGB24
-                                                             : CAIRO_FORMAT_ARGB32, c1 - c0, self->h);
+  cairo_surface_t *copy = cairo_image_surface_create (
+      opaque ? CAIRO_FORMAT_RGB24 : CAIRO_FORMAT_ARGB32, c1 - c0, self->h);
   copy_columns (self, c0, c1, cairo_image_surface_get_data (copy),
                 (gsize) cairo_image_surface_get_stride (copy));
   cairo_surface_mark_dirty (copy);
