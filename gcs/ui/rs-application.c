@@ -113,9 +113,14 @@ rs_application_load_style (void)
 static void
 on_quit (GSimpleAction *a, GVariant *p, gpointer app)
 {
-  GList *windows = gtk_application_get_windows (GTK_APPLICATION (app));
+  /* a copy, each window held: closing one destroys it and takes its node
+   * out of the application's own list while this walks it */
+  GList *windows = NULL;
+  for (GList *l = gtk_application_get_windows (GTK_APPLICATION (app)); l; l = l->next)
+    windows = g_list_prepend (windows, g_object_ref (l->data));
   for (GList *l = windows; l; l = l->next)
     gtk_window_close (GTK_WINDOW (l->data));
+  g_list_free_full (windows, g_object_unref);
 }
 
 /* SIGTERM, SIGINT (Ctrl-C in the terminal) and SIGHUP (the terminal
