@@ -81,73 +81,69 @@ bool rs_calib_to_json(const rs_calib *c, rs_strbuf *out, bool pretty) {
   return rs_json_writer_finish(&w);
 }
 
-static bool fail(char *err, size_t errlen, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
+/* a value that is not what a calibration holds */
+static bool fail(rs_error *err, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
-static bool fail(char *err, size_t errlen, const char *fmt, ...) {
-  if (err && errlen) {
-    char what[300];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(what, sizeof what, fmt, ap);
-    va_end(ap);
-    snprintf(err, errlen, "calibration: %s", what);
-  }
+static bool fail(rs_error *err, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  rs_error_vset(err, RS_ERR_INVALID, fmt, ap);
+  va_end(ap);
+  rs_error_prefix(err, "calibration");
   return false;
 }
 
 /* An optional number: absent or null leave NAN; anything else must be a
  * number. */
-static bool opt_number(const rs_json *root, const char *k, double *out, char *err, size_t el) {
+static bool opt_number(const rs_json *root, const char *k, double *out, rs_error *err) {
   const rs_json *v = rs_json_get(root, k);
   *out = NAN;
   if (!v || rs_json_type_of(v) == RS_JSON_NULL)
     return true;
   if (!rs_json_number(v, out))
-    return fail(err, el, "\"%s\" must be a number", k);
+    return fail(err, "\"%s\" must be a number", k);
   return true;
 }
 
-static bool opt_string(const rs_json *root, const char *k, char *out, size_t cap, char *err,
-                       size_t el) {
+static bool opt_string(const rs_json *root, const char *k, char *out, size_t cap, rs_error *err) {
   const rs_json *v = rs_json_get(root, k);
   out[0] = '\0';
   if (!v || rs_json_type_of(v) == RS_JSON_NULL)
     return true;
   const char *s = rs_json_string(v, NULL);
   if (!s)
-    return fail(err, el, "\"%s\" must be a string", k);
+    return fail(err, "\"%s\" must be a string", k);
   if (strlen(s) >= cap)
-    return fail(err, el, "\"%s\" is too long", k);
+    return fail(err, "\"%s\" is too long", k);
   snprintf(out, cap, "%s", s);
   return true;
 }
 
-static bool opt_texts(const rs_json *root, const char *k, rs_calib_text *t, char *err, size_t el) {
+static bool opt_texts(const rs_json *root, const char *k, rs_calib_text *t, rs_error *err) {
   const rs_json *v = rs_json_get(root, k);
   t->n = 0;
   if (!v)
     return true;
   if (rs_json_type_of(v) != RS_JSON_ARRAY)
-    return fail(err, el, "\"%s\" must be an array of strings", k);
+    return fail(err, "\"%s\" must be an array of strings", k);
   for (size_t i = 0; i < rs_json_count(v); i++) {
     const char *s = rs_json_string(rs_json_at(v, i), NULL);
     if (!s)
-      return fail(err, el, "\"%s\" must be an array of strings", k);
+      return fail(err, "\"%s\" must be an array of strings", k);
     rs_calib_text_add(t, "%s", s);
   }
   return true;
 }
 
-static bool opt_count(const rs_json *root, const char *k, size_t *out, char *err, size_t el) {
+static bool opt_count(const rs_json *root, const char *k, size_t *out, rs_error *err) {
   double d;
-  if (!opt_number(root, k, &d, err, el))
+  if (!opt_number(root, k, &d, err))
     return false;
   *out = 0;
   if (isnan(d))
     return true;
   if (d < 0 || d != floor(d) || d > 9e15)
-    return fail(err, el, "\"%s\" must be a whole number of at least 0", k);
+    return fail(err, "\"%s\" must be a whole number of at least 0", k);
   *out = (size_t)d;
   return true;
 }
@@ -156,10 +152,10 @@ static bool opt_count(const rs_json *root, const char *k, size_t *out, char *err
  * or mistyped file, and would overflow what it is applied to. */
 #define RS_CALIB_VALUE_MAX 1e9
 
-static bool within_range(const char *key, const double v[3], char *err, size_t el) {
+static bool within_range(const char *key, const double v[3], rs_error *err) {
   for (int k = 0; k < 3; k++)
     if (!(fabs(v[k]) <= RS_CALIB_VALUE_MAX))
-      return fail(err, el,
+      return fail(err,
                   "\"%s\" holds %g, beyond any sensor's range (at most %g either "
                   "way): the file is damaged or was mistyped; fit the calibration "
                   "again or correct that value",
@@ -167,77 +163,80 @@ static bool within_range(const char *key, const double v[3], char *err, size_t e
   return true;
 }
 
-bool rs_calib_from_json(const char *text, size_t len, rs_calib *out, char *err, size_t el) {
-  rs_json_error je;
+bool rs_calib_from_json(const char *text, size_t len, rs_calib *out, rs_error *err) {
+  rs_error je;
   rs_json *root = rs_json_parse(text, len, &je);
-  if (!root)
-    return fail(err, el, "not valid JSON: %s", je.message);
+  if (!root) {
+    if (err) {
+      *err = je; /* its code and place */
+      rs_error_prefix(err, "calibration: not valid JSON");
+    }
+    return false;
+  }
   bool ok = false;
   char buf[64];
   double d;
   rs_calib c;
   rs_calib_init(&c, RS_CALIB_MAG);
   if (rs_json_type_of(root) != RS_JSON_OBJECT) {
-    fail(err, el, "expected a JSON object, found a %s", rs_json_type_name(rs_json_type_of(root)));
+    fail(err, "expected a JSON object, found a %s", rs_json_type_name(rs_json_type_of(root)));
     goto done;
   }
-  if (!opt_string(root, "format", buf, sizeof buf, err, el))
+  if (!opt_string(root, "format", buf, sizeof buf, err))
     goto done;
   if (strcmp(buf, RS_CALIB_FORMAT)) {
-    fail(err, el, "\"format\" must be \"%s\" (is this a rigscope calibration file?)",
-         RS_CALIB_FORMAT);
+    fail(err, "\"format\" must be \"%s\" (is this a rigscope calibration file?)", RS_CALIB_FORMAT);
     goto done;
   }
-  if (!opt_number(root, "version", &d, err, el))
+  if (!opt_number(root, "version", &d, err))
     goto done;
   if (isnan(d) || d < 1 || d != floor(d)) {
-    fail(err, el, "\"version\" must be a whole number of at least 1");
+    fail(err, "\"version\" must be a whole number of at least 1");
     goto done;
   }
   if (d > RS_CALIB_VERSION) {
-    fail(err, el, "version %.0f was written by a newer rigscope (this one reads version %d)", d,
+    fail(err, "version %.0f was written by a newer rigscope (this one reads version %d)", d,
          RS_CALIB_VERSION);
     goto done;
   }
-  if (!opt_string(root, "kind", buf, sizeof buf, err, el))
+  if (!opt_string(root, "kind", buf, sizeof buf, err))
     goto done;
   if (!rs_calib_kind_parse(buf, &c.kind)) {
-    fail(err, el, "\"kind\" must be \"mag\", \"accel\" or \"gyro\"");
+    fail(err, "\"kind\" must be \"mag\", \"accel\" or \"gyro\"");
     goto done;
   }
   rs_calib_init(&c, c.kind);
-  if (!opt_string(root, "method", c.method, sizeof c.method, err, el) ||
-      !opt_string(root, "unit", c.unit, sizeof c.unit, err, el) ||
-      !opt_string(root, "axes", buf, sizeof buf, err, el))
+  if (!opt_string(root, "method", c.method, sizeof c.method, err) ||
+      !opt_string(root, "unit", c.unit, sizeof c.unit, err) ||
+      !opt_string(root, "axes", buf, sizeof buf, err))
     goto done;
   if (buf[0]) {
-    char why[200];
-    if (rs_axes_parse_msg(buf, &c.axes, why, sizeof why)) {
-      fail(err, el, "\"axes\": %s", why);
+    rs_error why;
+    if (!rs_axes_parse(buf, &c.axes, &why)) {
+      fail(err, "\"axes\": %s", why.message);
       goto done;
     }
   }
   if (!rs_json_numbers(rs_json_get(root, "offset"), c.offset, 3)) {
-    fail(err, el, "\"offset\" must be an array of 3 numbers");
+    fail(err, "\"offset\" must be an array of 3 numbers");
     goto done;
   }
-  if (!within_range("offset", c.offset, err, el))
+  if (!within_range("offset", c.offset, err))
     goto done;
   const rs_json *m = rs_json_get(root, "matrix");
   bool rows = rs_json_count(m) == 3 && rs_json_type_of(m) == RS_JSON_ARRAY;
   for (size_t i = 0; rows && i < 3; i++)
     rows = rs_json_numbers(rs_json_at(m, i), c.matrix[i], 3);
   if (!rows) {
-    fail(err, el, "\"matrix\" must be an array of 3 rows of 3 numbers");
+    fail(err, "\"matrix\" must be an array of 3 rows of 3 numbers");
     goto done;
   }
   for (size_t i = 0; i < 3; i++)
-    if (!within_range("matrix", c.matrix[i], err, el))
+    if (!within_range("matrix", c.matrix[i], err))
       goto done;
   if (!(rs_m3_det(c.matrix) > 0)) {
-    fail(err, el,
-         "\"matrix\" must have a positive determinant (it is singular or mirrors "
-         "the axes)");
+    fail(err, "\"matrix\" must have a positive determinant (it is singular or mirrors "
+              "the axes)");
     goto done;
   }
   /* the alignment (absent in files of older rigscopes: none) must be a
@@ -252,41 +251,39 @@ bool rs_calib_from_json(const char *text, size_t len, rs_calib *out, char *err, 
       for (int j = 0; arows && j < 3; j++)
         arows = fabs(rs_v3_dot(c.alignment[i], c.alignment[j]) - (i == j)) < 1e-6;
     if (!arows || !(rs_m3_det(c.alignment) > 0)) {
-      fail(err, el,
-           "\"alignment\" must be a rotation (3 orthonormal rows of 3 numbers, "
-           "determinant 1)");
+      fail(err, "\"alignment\" must be a rotation (3 orthonormal rows of 3 numbers, "
+                "determinant 1)");
       goto done;
     }
   }
-  if (!opt_number(root, "alignment_deg", &c.alignment_deg, err, el))
+  if (!opt_number(root, "alignment_deg", &c.alignment_deg, err))
     goto done;
   const char *ref = c.kind == RS_CALIB_MAG ? "field_strength" : "gravity";
   if (c.kind != RS_CALIB_GYRO) {
-    if (!opt_number(root, ref, &c.reference, err, el))
+    if (!opt_number(root, ref, &c.reference, err))
       goto done;
     if (c.kind == RS_CALIB_MAG && !(c.reference > 0)) {
-      fail(err, el, "\"field_strength\" must be a number above 0");
+      fail(err, "\"field_strength\" must be a number above 0");
       goto done;
     }
   } else {
     c.reference = 0;
   }
-  if (!opt_number(root, "inclination_deg", &c.inclination_deg, err, el) ||
-      !opt_number(root, "residual_rms_pct", &c.residual_rms_pct, err, el) ||
-      !opt_number(root, "coverage_pct", &c.coverage_pct, err, el) ||
-      !opt_number(root, "wobble_pct", &c.wobble_pct, err, el) ||
-      !opt_number(root, "axis_ratio", &c.axis_ratio, err, el) ||
-      !opt_number(root, "condition", &c.condition, err, el) ||
-      !opt_count(root, "samples", &c.samples, err, el) ||
-      !opt_count(root, "outliers", &c.outliers, err, el) ||
-      !opt_texts(root, "reasons", &c.reasons, err, el) ||
-      !opt_texts(root, "notes", &c.notes, err, el))
+  if (!opt_number(root, "inclination_deg", &c.inclination_deg, err) ||
+      !opt_number(root, "residual_rms_pct", &c.residual_rms_pct, err) ||
+      !opt_number(root, "coverage_pct", &c.coverage_pct, err) ||
+      !opt_number(root, "wobble_pct", &c.wobble_pct, err) ||
+      !opt_number(root, "axis_ratio", &c.axis_ratio, err) ||
+      !opt_number(root, "condition", &c.condition, err) ||
+      !opt_count(root, "samples", &c.samples, err) ||
+      !opt_count(root, "outliers", &c.outliers, err) ||
+      !opt_texts(root, "reasons", &c.reasons, err) || !opt_texts(root, "notes", &c.notes, err))
     goto done;
   const rs_json *nr = rs_json_get(root, "noise_rms");
   if (nr && rs_json_type_of(nr) != RS_JSON_NULL) {
     /* elements may be null (unknown) */
     if (rs_json_type_of(nr) != RS_JSON_ARRAY || rs_json_count(nr) != 3) {
-      fail(err, el, "\"noise_rms\" must be an array of 3 numbers");
+      fail(err, "\"noise_rms\" must be an array of 3 numbers");
       goto done;
     }
     for (size_t i = 0; i < 3; i++) {
@@ -294,14 +291,14 @@ bool rs_calib_from_json(const char *text, size_t len, rs_calib *out, char *err, 
       if (rs_json_type_of(x) == RS_JSON_NULL)
         continue;
       if (!rs_json_number(x, &c.noise_rms[i])) {
-        fail(err, el, "\"noise_rms\" must be an array of 3 numbers");
+        fail(err, "\"noise_rms\" must be an array of 3 numbers");
         goto done;
       }
     }
   }
   const rs_json *acc = rs_json_get(root, "accepted");
   if (acc && !rs_json_bool(acc, &c.accepted)) {
-    fail(err, el, "\"accepted\" must be true or false");
+    fail(err, "\"accepted\" must be true or false");
     goto done;
   }
   *out = c;

@@ -14,6 +14,7 @@
 #include <stddef.h>
 
 #include "rs_calib.h"
+#include "rs_error.h"
 #include "rs_strbuf.h"
 
 #define RS_CALIB_FORMAT "rigscope-calibration"
@@ -23,6 +24,8 @@
  * newline). False only when out ran out of memory. */
 bool rs_calib_to_json(const rs_calib *c, rs_strbuf *out, bool pretty);
 
-/* Parse a calibration. On failure returns false with a sentence in err,
- * e.g. "calibration: \"offset\" must be an array of 3 numbers". */
-bool rs_calib_from_json(const char *text, size_t len, rs_calib *out, char *err, size_t errlen);
+/* Parse a calibration. On failure returns false with err filled: the JSON
+ * reader's error (RS_ERR_SYNTAX, line and column), or RS_ERR_INVALID and a
+ * sentence such as "calibration: \"offset\" must be an array of 3
+ * numbers". */
+bool rs_calib_from_json(const char *text, size_t len, rs_calib *out, rs_error *err);

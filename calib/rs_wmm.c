@@ -20,15 +20,29 @@
 #define WGS84_F (1.0 / 298.257223563)
 #define WMM_RE 6371.2
 
-static bool fail(char *err, size_t errlen, const char *fmt, ...)
+static bool fail(rs_error *err, int code, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
-static bool fail(char *err, size_t errlen, const char *fmt, ...) {
-  if (err && errlen) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
+static bool fail(rs_error *err, int code, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  rs_error_vset(err, code, fmt, ap);
+  va_end(ap);
+  return false;
+}
+
+/* about line `line` of a coefficient file: "line 7: ..." */
+static bool fail_line(rs_error *err, int code, int line, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+
+static bool fail_line(rs_error *err, int code, int line, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  rs_error_vset(err, code, fmt, ap);
+  va_end(ap);
+  if (err) {
+    rs_error_prefix(err, "line %d", line);
+    err->line = (unsigned long)line;
   }
   return false;
 }
@@ -66,7 +80,7 @@ static bool all_nines(const char *s, size_t n) {
   return nines >= 8;
 }
 
-bool rs_wmm_parse(const char *text, size_t len, rs_wmm_model *m, char *err, size_t el) {
+bool rs_wmm_parse(const char *text, size_t len, rs_wmm_model *m, rs_error *err) {
   memset(m, 0, sizeof *m);
   bool seen[RS_WMM_MAX_DEGREE + 1][RS_WMM_MAX_DEGREE + 1] = {{false}};
   size_t pos = 0;
@@ -91,10 +105,9 @@ bool rs_wmm_parse(const char *text, size_t len, rs_wmm_model *m, char *err, size
       /* "    2025.0            WMM-2025     11/13/2024" */
       if (k < 2 || rs_num_parse(f[0], fl[0], &m->epoch) != RS_NUM_OK || m->epoch < 1900 ||
           m->epoch > 2200)
-        return fail(err, el,
-                    "line %d: expected the header \"epoch name date\" (e.g. "
-                    "\"2025.0 WMM-2025 11/13/2024\"): is this a WMM coefficient file?",
-                    line);
+        return fail_line(err, RS_ERR_SYNTAX, line,
+                         "expected the header \"epoch name date\" (e.g. "
+                         "\"2025.0 WMM-2025 11/13/2024\"): is this a WMM coefficient file?");
       snprintf(m->name, sizeof m->name, "%.*s", (int)(fl[1] < 31 ? fl[1] : 31), f[1]);
       m->valid_from = m->epoch;
       m->valid_to = m->epoch + 5;
@@ -102,22 +115,22 @@ bool rs_wmm_parse(const char *text, size_t len, rs_wmm_model *m, char *err, size
       continue;
     }
     if (k != 6)
-      return fail(err, el,
-                  "line %d: expected six numbers \"n m g h gdot hdot\", found %d "
-                  "field%s",
-                  line, k, k == 1 ? "" : "s");
+      return fail_line(err, RS_ERR_SYNTAX, line,
+                       "expected six numbers \"n m g h gdot hdot\", found %d field%s", k,
+                       k == 1 ? "" : "s");
     double v[6];
     for (int i = 0; i < 6; i++)
       if (rs_num_parse(f[i], fl[i], &v[i]) != RS_NUM_OK)
-        return fail(err, el, "line %d: field %d (\"%.*s\") is not a number", line, i + 1,
-                    (int)(fl[i] < 40 ? fl[i] : 40), f[i]);
+        return fail_line(err, RS_ERR_SYNTAX, line, "field %d (\"%.*s\") is not a number", i + 1,
+                         (int)(fl[i] < 40 ? fl[i] : 40), f[i]);
     int dn = (int)v[0], dm = (int)v[1];
     if (v[0] != dn || v[1] != dm || dn < 1 || dn > RS_WMM_MAX_DEGREE || dm < 0 || dm > dn)
-      return fail(err, el, "line %d: degree %g and order %g are not 1 <= m <= n <= %d", line, v[0],
-                  v[1], RS_WMM_MAX_DEGREE);
+      return fail_line(err, RS_ERR_INVALID, line,
+                       "degree %g and order %g are not 1 <= m <= n <= %d", v[0], v[1],
+                       RS_WMM_MAX_DEGREE);
     if (seen[dn][dm])
-      return fail(err, el, "line %d: the coefficients of degree %d order %d come twice", line, dn,
-                  dm);
+      return fail_line(err, RS_ERR_INVALID, line,
+                       "the coefficients of degree %d order %d come twice", dn, dm);
     seen[dn][dm] = true;
     m->g[dn][dm] = v[2];
     m->h[dn][dm] = v[3];
@@ -127,13 +140,14 @@ bool rs_wmm_parse(const char *text, size_t len, rs_wmm_model *m, char *err, size
       m->degree = dn;
   }
   if (!header)
-    return fail(err, el, "the coefficient file is empty");
+    return fail(err, RS_ERR_MISSING, "the coefficient file is empty");
   if (m->degree == 0)
-    return fail(err, el, "the coefficient file has no coefficients");
+    return fail(err, RS_ERR_MISSING, "the coefficient file has no coefficients");
   for (int dn = 1; dn <= m->degree; dn++)
     for (int dm = 0; dm <= dn; dm++)
       if (!seen[dn][dm])
-        return fail(err, el, "the coefficients of degree %d order %d are missing", dn, dm);
+        return fail(err, RS_ERR_MISSING, "the coefficients of degree %d order %d are missing", dn,
+                    dm);
   return true;
 }
 
@@ -330,33 +344,33 @@ static bool number(const char *s, size_t n, double *v) {
   return n && rs_num_parse(s, n, v) == RS_NUM_OK;
 }
 
-bool rs_geo_location_parse(const char *text, rs_geo_location *out, char *err, size_t el) {
+bool rs_geo_location_parse(const char *text, rs_geo_location *out, rs_error *err) {
   const char *usage = "give it as latitude,longitude[,height] in degrees (north and east "
                       "positive) and metres, e.g. 51.48,-0.01,45";
   if (!text || !*text)
-    return fail(err, el, "no location: %s", usage);
+    return fail(err, RS_ERR_MISSING, "no location: %s", usage);
   double v[3] = {NAN, NAN, 0};
   int k = 0;
   for (const char *p = text;;) {
     const char *q = strchr(p, ',');
     size_t n = q ? (size_t)(q - p) : strlen(p);
     if (k == 3)
-      return fail(err, el, "\"%s\" has more than three numbers: %s", text, usage);
+      return fail(err, RS_ERR_SYNTAX, "\"%s\" has more than three numbers: %s", text, usage);
     if (!number(p, n, &v[k]))
-      return fail(err, el, "\"%s\" is not a location: %s", text, usage);
+      return fail(err, RS_ERR_SYNTAX, "\"%s\" is not a location: %s", text, usage);
     k++;
     if (!q)
       break;
     p = q + 1;
   }
   if (k < 2)
-    return fail(err, el, "\"%s\" needs a latitude and a longitude: %s", text, usage);
+    return fail(err, RS_ERR_MISSING, "\"%s\" needs a latitude and a longitude: %s", text, usage);
   if (fabs(v[0]) > 90)
-    return fail(err, el, "the latitude %g is beyond 90 degrees: %s", v[0], usage);
+    return fail(err, RS_ERR_INVALID, "the latitude %g is beyond 90 degrees: %s", v[0], usage);
   if (fabs(v[1]) > 360)
-    return fail(err, el, "the longitude %g is beyond 360 degrees: %s", v[1], usage);
+    return fail(err, RS_ERR_INVALID, "the longitude %g is beyond 360 degrees: %s", v[1], usage);
   if (fabs(v[2]) > 1e8)
-    return fail(err, el, "the height %g m is not on Earth: %s", v[2], usage);
+    return fail(err, RS_ERR_INVALID, "the height %g m is not on Earth: %s", v[2], usage);
   out->lat_deg = v[0];
   out->lon_deg = v[1] > 180 ? v[1] - 360 : v[1] < -180 ? v[1] + 360 : v[1];
   out->height_m = v[2];

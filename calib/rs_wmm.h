@@ -22,6 +22,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "rs_error.h"
+
 #define RS_WMM_MAX_DEGREE 12
 
 typedef struct {
@@ -40,9 +42,10 @@ typedef struct {
  * Read a coefficient file's text: a header line "epoch name date", lines
  * "n m g h ġ ḣ", and the end marker (a line of 9s, or the end of the text).
  * Every coefficient from degree 1 to the highest one given must be there
- * once. False with a sentence in err (line number included) otherwise.
+ * once. False with err filled otherwise (its line set, and the message
+ * starting "line 7: ", when about one line).
  */
-bool rs_wmm_parse(const char *text, size_t len, rs_wmm_model *m, char *err, size_t errlen);
+bool rs_wmm_parse(const char *text, size_t len, rs_wmm_model *m, rs_error *err);
 
 /* Where: geodetic latitude (north positive) and longitude (east positive) in
  * degrees, height above the WGS84 ellipsoid in metres. */
@@ -91,8 +94,8 @@ double rs_wmm_decimal_year(int year, int month, int day, double day_fraction);
 void rs_wmm_flags_text(const rs_wmm_model *m, const rs_wmm_field *f, char *out, size_t cap);
 
 /* Parse a location "φ,λ[,h]" (degrees, degrees, metres; spaces allowed):
- * false with a sentence in err for anything else, a latitude beyond ±90 or
- * a longitude beyond ±360. */
-bool rs_geo_location_parse(const char *text, rs_geo_location *out, char *err, size_t errlen);
+ * false with err filled for anything else, a latitude beyond ±90 or a
+ * longitude beyond ±360. */
+bool rs_geo_location_parse(const char *text, rs_geo_location *out, rs_error *err);
 /* "51.5000° N, 0.1000° W, 12 m" */
 void rs_geo_location_format(const rs_geo_location *where, char *out, size_t cap);

@@ -5,6 +5,7 @@
 common_sources = files(
   'rs_apc220.c',
   'rs_axes.c',
+  'rs_error.c',
   'rs_csv_read.c',
   'rs_csv_write.c',
   'rs_json_read.c',

@@ -8,17 +8,14 @@ rs_axes rs_axes_identity(void) { return (rs_axes){{0, 1, 2}, {1, 1, 1}}; }
 
 void rs_axes_default(rs_axes *a) { *a = (rs_axes){{0, 1, 2}, {1, -1, -1}}; }
 
-static void say(char *err, size_t errlen, const char *spec, const char *what) {
-  if (err && errlen)
-    snprintf(err, errlen,
-             "bad axis mapping '%.40s': %s (write three of x, y, z with signs, "
-             "such as x,-y,-z)",
-             spec, what);
+static bool say(rs_error *err, const char *spec, const char *what) {
+  return rs_error_set(err, RS_ERR_SYNTAX,
+                      "bad axis mapping '%.40s': %s (write three of x, y, z with signs, "
+                      "such as x,-y,-z)",
+                      spec, what);
 }
 
-int rs_axes_parse(const char *spec, rs_axes *a) { return rs_axes_parse_msg(spec, a, NULL, 0); }
-
-int rs_axes_parse_msg(const char *spec, rs_axes *out, char *err, size_t errlen) {
+bool rs_axes_parse(const char *spec, rs_axes *out, rs_error *err) {
   if (!spec)
     spec = "";
   rs_axes a;
@@ -45,14 +42,12 @@ int rs_axes_parse_msg(const char *spec, rs_axes *out, char *err, size_t errlen) 
         snprintf(what, sizeof what, "item %d is missing an axis", i + 1);
       else
         snprintf(what, sizeof what, "item %d is not x, y or z", i + 1);
-      say(err, errlen, spec, what);
-      return -1;
+      return say(err, spec, what);
     }
     if (used[axis]) {
       char what[64];
       snprintf(what, sizeof what, "axis '%c' is used twice", "xyz"[axis]);
-      say(err, errlen, spec, what);
-      return -1;
+      return say(err, spec, what);
     }
     used[axis] = true;
     a.axis[i] = (int8_t)axis;
@@ -62,18 +57,16 @@ int rs_axes_parse_msg(const char *spec, rs_axes *out, char *err, size_t errlen) 
       p++;
     if (i < 2) {
       if (*p != ',') {
-        say(err, errlen, spec, "expected three items separated by commas");
-        return -1;
+        return say(err, spec, "expected three items separated by commas");
       }
       p++;
     }
   }
   if (*p != '\0') {
-    say(err, errlen, spec, "there is text after the third item");
-    return -1;
+    return say(err, spec, "there is text after the third item");
   }
   *out = a;
-  return 0;
+  return true;
 }
 
 void rs_axes_format(const rs_axes *a, char *out, size_t cap) {

@@ -20,6 +20,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "rs_error.h"
+
 #define RS_AXES_DEFAULT "x,-y,-z"
 
 typedef struct {
@@ -33,11 +35,9 @@ rs_axes rs_axes_identity(void);
 void rs_axes_default(rs_axes *a);
 
 /* Parse a spec: three items separated by commas, each [+|-](x|y|z), case
- * and blanks ignored. Returns 0, or -1 with *a untouched. */
-int rs_axes_parse(const char *spec, rs_axes *a);
-/* The same, and on error a sentence for the user in err (if not NULL),
- * such as "bad axis mapping 'x,y,y': axis 'y' is used twice (...)". */
-int rs_axes_parse_msg(const char *spec, rs_axes *a, char *err, size_t errlen);
+ * and blanks ignored. False with *a untouched and err (may be NULL) filled:
+ * RS_ERR_SYNTAX, "bad axis mapping 'x,y,y': axis 'y' is used twice (...)". */
+bool rs_axes_parse(const char *spec, rs_axes *a, rs_error *err);
 
 /* Write the canonical spec ("x,-y,-z") into out, truncated to cap bytes
  * with its NUL; RS_AXES_SPEC_LEN always suffices. */

@@ -7,9 +7,10 @@
  * optional; a missing required column is an error that lists the header.
  * Each wanted field is parsed strictly as a decimal number (rs_num_parse):
  * an empty field, "abc", "nan", "inf" or a row with the wrong number of
- * fields is an error naming the line and the column. Lines whose first
- * non-blank character is '#' and blank lines are skipped anywhere, also
- * before the header. CRLF line ends are accepted. Blanks around fields are
+ * fields is an error naming the line and the column (an rs_error: its line,
+ * its field the column's name, its message starting with both). Lines
+ * whose first non-blank character is '#' and blank lines are skipped
+ * anywhere, also before the header. CRLF line ends are accepted. Blanks around fields are
  * trimmed. A field may be double-quoted ("a,b", "say ""hi""") within one
  * line; quoted newlines are not supported.
  *
@@ -27,6 +28,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "rs_error.h"
 #include "rs_strbuf.h"
 
 /* ---- reading ------------------------------------------------------------ */
@@ -48,12 +50,6 @@ typedef struct {
   unsigned flags;   /* RS_CSV_* */
 } rs_csv_column;
 
-typedef struct {
-  unsigned long line; /* 1-based input line, 0 when not about one line */
-  char column[64];    /* the column concerned, "" when none */
-  char message[400];  /* a whole sentence for the user, with line and column */
-} rs_csv_error;
-
 typedef struct rs_csv_reader rs_csv_reader;
 
 /* Start reading: reads up to and including the header line and matches the
@@ -61,17 +57,17 @@ typedef struct rs_csv_reader rs_csv_reader;
  * empty input, a missing required column, a column named twice, a read
  * error, out of memory. cols must stay valid while the reader is used. */
 rs_csv_reader *rs_csv_open(rs_csv_read_fn read, void *ctx, const rs_csv_column *cols, size_t ncols,
-                           rs_csv_error *err);
+                           rs_error *err);
 /* The same over text in memory (which must stay valid while reading). */
 rs_csv_reader *rs_csv_open_text(const char *text, size_t len, const rs_csv_column *cols,
-                                size_t ncols, rs_csv_error *err);
+                                size_t ncols, rs_error *err);
 void rs_csv_close(rs_csv_reader *r);
 
 /* Read the next data row into values[ncols], in the order of cols. Absent
  * optional columns and text columns read as NaN. Returns 1 for a row, 0 at
  * the end of the input, -1 on an error (err filled; the reader stays at the
  * end, further calls return -1 again). */
-int rs_csv_next(rs_csv_reader *r, double *values, rs_csv_error *err);
+int rs_csv_next(rs_csv_reader *r, double *values, rs_error *err);
 
 /* Whether wanted column i is in the header. */
 bool rs_csv_has(const rs_csv_reader *r, size_t i);
@@ -95,9 +91,9 @@ typedef struct {
 /* Read every row. Returns false with err filled on the first bad line; the
  * table is then empty. Free with rs_csv_table_free either way. */
 bool rs_csv_load(rs_csv_read_fn read, void *ctx, const rs_csv_column *cols, size_t ncols,
-                 rs_csv_table *out, rs_csv_error *err);
+                 rs_csv_table *out, rs_error *err);
 bool rs_csv_load_text(const char *text, size_t len, const rs_csv_column *cols, size_t ncols,
-                      rs_csv_table *out, rs_csv_error *err);
+                      rs_csv_table *out, rs_error *err);
 void rs_csv_table_free(rs_csv_table *t);
 /* t->v[row * t->ncols + col] */
 static inline double rs_csv_at(const rs_csv_table *t, size_t row, size_t col) {

@@ -40,26 +40,28 @@ struct rs_csv_reader {
   size_t nheader;
 
   bool failed;
-  rs_csv_error last;
+  rs_error last;
 };
 
-static void set_error(rs_csv_reader *r, rs_csv_error *err, unsigned long line, const char *column,
-                      const char *fmt, ...) __attribute__((format(printf, 5, 6)));
+static void set_error(rs_csv_reader *r, rs_error *err, int code, unsigned long line,
+                      const char *column, const char *fmt, ...)
+    __attribute__((format(printf, 6, 7)));
 
-static void set_error(rs_csv_reader *r, rs_csv_error *err, unsigned long line, const char *column,
-                      const char *fmt, ...) {
-  rs_csv_error e;
-  memset(&e, 0, sizeof e);
+static void set_error(rs_csv_reader *r, rs_error *err, int code, unsigned long line,
+                      const char *column, const char *fmt, ...) {
+  rs_error e;
+  rs_error_clear(&e);
+  e.code = code;
   e.line = line;
   if (column)
-    snprintf(e.column, sizeof e.column, "%s", column);
+    snprintf(e.field, sizeof e.field, "%s", column);
   char what[256];
   va_list ap;
   va_start(ap, fmt);
   vsnprintf(what, sizeof what, fmt, ap);
   va_end(ap);
   if (line && column)
-    snprintf(e.message, sizeof e.message, "line %lu, column '%s': %s", line, e.column, what);
+    snprintf(e.message, sizeof e.message, "line %lu, column '%s': %s", line, e.field, what);
   else if (line)
     snprintf(e.message, sizeof e.message, "line %lu: %s", line, what);
   else
@@ -101,7 +103,7 @@ static bool line_append(rs_csv_reader *r, const char *s, size_t n) {
 
 /* Next physical line into r->line (without "\n" or "\r\n"). Returns 1, 0 at
  * the end, -1 on error. */
-static int next_line(rs_csv_reader *r, rs_csv_error *err) {
+static int next_line(rs_csv_reader *r, rs_error *err) {
   r->line_len = 0;
   if (r->line)
     r->line[0] = '\0';
@@ -112,7 +114,7 @@ static int next_line(rs_csv_reader *r, rs_csv_error *err) {
         break;
       size_t n = r->mem ? mem_read(r, r->chunk, CHUNK) : r->read(r->ctx, r->chunk, CHUNK);
       if (n == RS_CSV_READ_FAILED || n > CHUNK) {
-        set_error(r, err, r->lineno + 1, NULL, "the input could not be read");
+        set_error(r, err, RS_ERR_READ, r->lineno + 1, NULL, "the input could not be read");
         return -1;
       }
       r->chunk_len = n;
@@ -128,11 +130,12 @@ static int next_line(rs_csv_reader *r, rs_csv_error *err) {
     const char *nl = memchr(start, '\n', avail);
     size_t take = nl ? (size_t)(nl - start) : avail;
     if (r->line_len + take > LINE_MAX_BYTES) {
-      set_error(r, err, r->lineno + 1, NULL, "the line is longer than %u bytes", LINE_MAX_BYTES);
+      set_error(r, err, RS_ERR_SYNTAX, r->lineno + 1, NULL, "the line is longer than %u bytes",
+                LINE_MAX_BYTES);
       return -1;
     }
     if (!line_append(r, start, take)) {
-      set_error(r, err, r->lineno + 1, NULL, "out of memory");
+      set_error(r, err, RS_ERR_NO_MEMORY, r->lineno + 1, NULL, "out of memory");
       return -1;
     }
     r->chunk_pos += take + (nl ? 1 : 0);
@@ -173,21 +176,21 @@ static bool skip_line(const rs_csv_reader *r) {
 }
 
 /* Split r->line into fields in r->fbuf. */
-static bool split(rs_csv_reader *r, rs_csv_error *err) {
+static bool split(rs_csv_reader *r, rs_error *err) {
   /* fields are never longer than the line; one NUL per field */
   size_t fields_max = 1;
   for (size_t i = 0; i < r->line_len; i++)
     fields_max += r->line[i] == ',';
   char *fb = realloc(r->fbuf, r->line_len + fields_max + 1);
   if (!fb) {
-    set_error(r, err, r->lineno, NULL, "out of memory");
+    set_error(r, err, RS_ERR_NO_MEMORY, r->lineno, NULL, "out of memory");
     return false;
   }
   r->fbuf = fb;
   if (fields_max > r->fcap) {
     size_t *fs = realloc(r->fstart, fields_max * sizeof *fs);
     if (!fs) {
-      set_error(r, err, r->lineno, NULL, "out of memory");
+      set_error(r, err, RS_ERR_NO_MEMORY, r->lineno, NULL, "out of memory");
       return false;
     }
     r->fstart = fs;
@@ -205,8 +208,8 @@ static bool split(rs_csv_reader *r, rs_csv_error *err) {
       i++;
       for (;;) {
         if (i >= n) {
-          set_error(r, err, r->lineno, NULL, "field %zu has an opening quote but no closing quote",
-                    r->nf);
+          set_error(r, err, RS_ERR_SYNTAX, r->lineno, NULL,
+                    "field %zu has an opening quote but no closing quote", r->nf);
           return false;
         }
         if (s[i] == '"') {
@@ -223,7 +226,8 @@ static bool split(rs_csv_reader *r, rs_csv_error *err) {
       while (i < n && is_blank(s[i]))
         i++;
       if (i < n && s[i] != ',') {
-        set_error(r, err, r->lineno, NULL, "field %zu has text after its closing quote", r->nf);
+        set_error(r, err, RS_ERR_SYNTAX, r->lineno, NULL,
+                  "field %zu has text after its closing quote", r->nf);
         return false;
       }
     } else {
@@ -280,28 +284,29 @@ static void display_name(const char *want, char *out, size_t cap) {
       *c = '/';
 }
 
-static bool read_header(rs_csv_reader *r, rs_csv_error *err) {
+static bool read_header(rs_csv_reader *r, rs_error *err) {
   int got;
   while ((got = next_line(r, err)) == 1 && skip_line(r))
     ;
   if (got < 0)
     return false;
   if (got == 0) {
-    set_error(r, err, 0, NULL, "the input is empty: expected a header line naming the columns");
+    set_error(r, err, RS_ERR_MISSING, 0, NULL,
+              "the input is empty: expected a header line naming the columns");
     return false;
   }
   if (!split(r, err))
     return false;
   r->header = calloc(r->nf, sizeof *r->header);
   if (!r->header) {
-    set_error(r, err, r->lineno, NULL, "out of memory");
+    set_error(r, err, RS_ERR_NO_MEMORY, r->lineno, NULL, "out of memory");
     return false;
   }
   r->nheader = r->nf;
   for (size_t k = 0; k < r->nf; k++) {
     r->header[k] = dup(field(r, k));
     if (!r->header[k]) {
-      set_error(r, err, r->lineno, NULL, "out of memory");
+      set_error(r, err, RS_ERR_NO_MEMORY, r->lineno, NULL, "out of memory");
       return false;
     }
   }
@@ -311,7 +316,7 @@ static bool read_header(rs_csv_reader *r, rs_csv_error *err) {
       if (!name_matches(r->cols[i].name, r->header[k]))
         continue;
       if (r->index[i] >= 0) {
-        set_error(r, err, r->lineno, r->header[k],
+        set_error(r, err, RS_ERR_INVALID, r->lineno, r->header[k],
                   "the header names this column twice (fields %ld and %zu)", r->index[i] + 1,
                   k + 1);
         return false;
@@ -327,9 +332,10 @@ static bool read_header(rs_csv_reader *r, rs_csv_error *err) {
       }
       char want[160];
       display_name(r->cols[i].name, want, sizeof want);
-      set_error(r, err, r->lineno, NULL, "the required column %s is missing (the header has: %s)",
-                want, rs_strbuf_str(&names));
-      snprintf(r->last.column, sizeof r->last.column, "%.*s", (int)strcspn(r->cols[i].name, "|"),
+      set_error(r, err, RS_ERR_MISSING, r->lineno, NULL,
+                "the required column %s is missing (the header has: %s)", want,
+                rs_strbuf_str(&names));
+      snprintf(r->last.field, sizeof r->last.field, "%.*s", (int)strcspn(r->cols[i].name, "|"),
                r->cols[i].name);
       if (err)
         *err = r->last;
@@ -342,13 +348,13 @@ static bool read_header(rs_csv_reader *r, rs_csv_error *err) {
 }
 
 static rs_csv_reader *open_common(rs_csv_reader *r, const rs_csv_column *cols, size_t ncols,
-                                  rs_csv_error *err) {
+                                  rs_error *err) {
   r->cols = cols;
   r->ncols = ncols;
   r->index = calloc(ncols ? ncols : 1, sizeof *r->index);
   r->chunk = malloc(CHUNK);
   if (!r->index || !r->chunk) {
-    set_error(NULL, err, 0, NULL, "out of memory");
+    set_error(NULL, err, RS_ERR_NO_MEMORY, 0, NULL, "out of memory");
     rs_csv_close(r);
     return NULL;
   }
@@ -360,10 +366,10 @@ static rs_csv_reader *open_common(rs_csv_reader *r, const rs_csv_column *cols, s
 }
 
 rs_csv_reader *rs_csv_open(rs_csv_read_fn read, void *ctx, const rs_csv_column *cols, size_t ncols,
-                           rs_csv_error *err) {
+                           rs_error *err) {
   rs_csv_reader *r = calloc(1, sizeof *r);
   if (!r) {
-    set_error(NULL, err, 0, NULL, "out of memory");
+    set_error(NULL, err, RS_ERR_NO_MEMORY, 0, NULL, "out of memory");
     return NULL;
   }
   r->read = read;
@@ -372,10 +378,10 @@ rs_csv_reader *rs_csv_open(rs_csv_read_fn read, void *ctx, const rs_csv_column *
 }
 
 rs_csv_reader *rs_csv_open_text(const char *text, size_t len, const rs_csv_column *cols,
-                                size_t ncols, rs_csv_error *err) {
+                                size_t ncols, rs_error *err) {
   rs_csv_reader *r = calloc(1, sizeof *r);
   if (!r) {
-    set_error(NULL, err, 0, NULL, "out of memory");
+    set_error(NULL, err, RS_ERR_NO_MEMORY, 0, NULL, "out of memory");
     return NULL;
   }
   r->mem = text ? text : "";
@@ -404,7 +410,7 @@ static void shown(char out[48], const char *s) {
     snprintf(out, 48, "'%.37s...'", s);
 }
 
-int rs_csv_next(rs_csv_reader *r, double *values, rs_csv_error *err) {
+int rs_csv_next(rs_csv_reader *r, double *values, rs_error *err) {
   if (r->failed) {
     if (err)
       *err = r->last;
@@ -421,13 +427,13 @@ int rs_csv_next(rs_csv_reader *r, double *values, rs_csv_error *err) {
     return -1;
   if (r->nf != r->nheader) {
     if (r->nf < r->nheader)
-      set_error(r, err, r->lineno, r->header[r->nf],
+      set_error(r, err, RS_ERR_MISSING, r->lineno, r->header[r->nf],
                 "the row has %zu fields but the header has %zu: this field and the ones after "
                 "it are missing",
                 r->nf, r->nheader);
     else
-      set_error(r, err, r->lineno, NULL, "the row has %zu fields but the header has %zu", r->nf,
-                r->nheader);
+      set_error(r, err, RS_ERR_SYNTAX, r->lineno, NULL,
+                "the row has %zu fields but the header has %zu", r->nf, r->nheader);
     return -1;
   }
   for (size_t i = 0; i < r->ncols; i++) {
@@ -444,12 +450,13 @@ int rs_csv_next(rs_csv_reader *r, double *values, rs_csv_error *err) {
     char q[48];
     shown(q, f);
     if (st == RS_NUM_EMPTY)
-      set_error(r, err, r->lineno, r->header[r->index[i]],
+      set_error(r, err, RS_ERR_MISSING, r->lineno, r->header[r->index[i]],
                 "the field is empty; a number is needed");
     else if (st == RS_NUM_RANGE)
-      set_error(r, err, r->lineno, r->header[r->index[i]], "%s is too large for a number", q);
+      set_error(r, err, RS_ERR_INVALID, r->lineno, r->header[r->index[i]],
+                "%s is too large for a number", q);
     else
-      set_error(r, err, r->lineno, r->header[r->index[i]],
+      set_error(r, err, RS_ERR_SYNTAX, r->lineno, r->header[r->index[i]],
                 "%s is not a number (expected decimal digits such as -12.5 or 3e-4; NaN and "
                 "infinities are not accepted)",
                 q);
@@ -474,13 +481,13 @@ const char *rs_csv_header_name(const rs_csv_reader *r, size_t k) {
   return k < r->nheader ? r->header[k] : NULL;
 }
 
-static bool load(rs_csv_reader *r, rs_csv_table *out, rs_csv_error *err) {
+static bool load(rs_csv_reader *r, rs_csv_table *out, rs_error *err) {
   size_t cap = 0, nc = r->ncols ? r->ncols : 1;
   double *row = calloc(nc, sizeof *row);
   out->present = calloc(nc, sizeof *out->present);
   if (!row || !out->present) {
     free(row);
-    set_error(r, err, 0, NULL, "out of memory");
+    set_error(r, err, RS_ERR_NO_MEMORY, 0, NULL, "out of memory");
     return false;
   }
   for (size_t i = 0; i < r->ncols; i++)
@@ -491,7 +498,7 @@ static bool load(rs_csv_reader *r, rs_csv_table *out, rs_csv_error *err) {
       size_t ncap = cap ? cap * 2 : 1024;
       if (ncap > SIZE_MAX / sizeof(double) / nc) {
         got = -1;
-        set_error(r, err, r->lineno, NULL, "out of memory");
+        set_error(r, err, RS_ERR_NO_MEMORY, r->lineno, NULL, "out of memory");
         break;
       }
       double *v = realloc(out->v, ncap * nc * sizeof *v);
@@ -502,7 +509,7 @@ static bool load(rs_csv_reader *r, rs_csv_table *out, rs_csv_error *err) {
         out->line = l;
       if (!v || !l) {
         got = -1;
-        set_error(r, err, r->lineno, NULL, "out of memory");
+        set_error(r, err, RS_ERR_NO_MEMORY, r->lineno, NULL, "out of memory");
         break;
       }
       cap = ncap;
@@ -515,7 +522,7 @@ static bool load(rs_csv_reader *r, rs_csv_table *out, rs_csv_error *err) {
   return got == 0;
 }
 
-static bool load_finish(rs_csv_reader *r, rs_csv_table *out, rs_csv_error *err) {
+static bool load_finish(rs_csv_reader *r, rs_csv_table *out, rs_error *err) {
   if (!r)
     return false;
   bool ok = load(r, out, err);
@@ -529,14 +536,14 @@ static bool load_finish(rs_csv_reader *r, rs_csv_table *out, rs_csv_error *err) 
 }
 
 bool rs_csv_load(rs_csv_read_fn read, void *ctx, const rs_csv_column *cols, size_t ncols,
-                 rs_csv_table *out, rs_csv_error *err) {
+                 rs_csv_table *out, rs_error *err) {
   memset(out, 0, sizeof *out);
   out->ncols = ncols;
   return load_finish(rs_csv_open(read, ctx, cols, ncols, err), out, err);
 }
 
 bool rs_csv_load_text(const char *text, size_t len, const rs_csv_column *cols, size_t ncols,
-                      rs_csv_table *out, rs_csv_error *err) {
+                      rs_csv_table *out, rs_error *err) {
   memset(out, 0, sizeof *out);
   out->ncols = ncols;
   return load_finish(rs_csv_open_text(text, len, cols, ncols, err), out, err);

@@ -21,6 +21,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "rs_error.h"
 #include "rs_strbuf.h"
 
 #define RS_JSON_MAX_DEPTH 64
@@ -79,14 +80,11 @@ typedef enum {
 
 typedef struct rs_json rs_json;
 
-typedef struct {
-  unsigned line, column; /* where the problem is, 1-based */
-  char message[256];     /* "line 3, column 7: expected ',' or '}'" */
-} rs_json_error;
-
 /* Parse len bytes of text. Returns the tree (free with rs_json_free) or
- * NULL with err filled. */
-rs_json *rs_json_parse(const char *text, size_t len, rs_json_error *err);
+ * NULL with err filled: code RS_ERR_SYNTAX (RS_ERR_NO_MEMORY, RS_ERR_INVALID
+ * for nesting too deep), line and column 1-based, and the message
+ * "line 3, column 7: expected ',' or '}'". */
+rs_json *rs_json_parse(const char *text, size_t len, rs_error *err);
 void rs_json_free(rs_json *v);
 
 /* Every lookup below accepts NULL and then returns NULL / false, so chains

@@ -30,13 +30,13 @@ typedef struct {
   const char *start, *p, *end;
   int depth;
   bool failed;
-  rs_json_error *err;
+  rs_error *err;
 } parser;
 
-static void fail_at(parser *ps, const char *at, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
+static void fail_code_at(parser *ps, int code, const char *at, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
 
-static void fail_at(parser *ps, const char *at, const char *fmt, ...) {
+static void fail_code_at(parser *ps, int code, const char *at, const char *fmt, ...) {
   if (ps->failed)
     return;
   ps->failed = true;
@@ -56,10 +56,13 @@ static void fail_at(parser *ps, const char *at, const char *fmt, ...) {
   va_start(ap, fmt);
   vsnprintf(what, sizeof what, fmt, ap);
   va_end(ap);
+  rs_error_set(ps->err, code, "line %u, column %u: %s", line, col, what);
   ps->err->line = line;
   ps->err->column = col;
-  snprintf(ps->err->message, sizeof ps->err->message, "line %u, column %u: %s", line, col, what);
 }
+
+/* text that is not JSON */
+#define fail_at(ps, at, ...) fail_code_at(ps, RS_ERR_SYNTAX, at, __VA_ARGS__)
 
 static void skip_ws(parser *ps) {
   while (ps->p < ps->end && (*ps->p == ' ' || *ps->p == '\t' || *ps->p == '\n' || *ps->p == '\r'))
@@ -69,7 +72,7 @@ static void skip_ws(parser *ps) {
 static rs_json *node(parser *ps, rs_json_type t) {
   rs_json *v = calloc(1, sizeof *v);
   if (!v)
-    fail_at(ps, ps->p, "out of memory");
+    fail_code_at(ps, RS_ERR_NO_MEMORY, ps->p, "out of memory");
   else
     v->type = t;
   return v;
@@ -239,7 +242,7 @@ static bool parse_string_into(parser *ps, rs_strbuf *b) {
     ps->p += n;
   }
   if (!rs_strbuf_ok(b)) {
-    fail_at(ps, open, "out of memory");
+    fail_code_at(ps, RS_ERR_NO_MEMORY, open, "out of memory");
     return false;
   }
   return true;
@@ -260,7 +263,7 @@ static rs_json *parse_string(parser *ps) {
   v->u.str.s = rs_strbuf_steal(&b);
   if (!v->u.str.s) {
     free(v);
-    fail_at(ps, ps->p, "out of memory");
+    fail_code_at(ps, RS_ERR_NO_MEMORY, ps->p, "out of memory");
     return NULL;
   }
   return v;
@@ -332,7 +335,7 @@ static bool push(parser *ps, rs_json *c, rs_json *item, char *key) {
         c->u.c.keys = keys;
     }
     if (!items || (c->type == RS_JSON_OBJECT && !keys)) {
-      fail_at(ps, ps->p, "out of memory");
+      fail_code_at(ps, RS_ERR_NO_MEMORY, ps->p, "out of memory");
       return false;
     }
     c->u.c.cap = cap;
@@ -347,7 +350,7 @@ static bool push(parser *ps, rs_json *c, rs_json *item, char *key) {
 static rs_json *parse_container(parser *ps, bool object) {
   const char *open = ps->p;
   if (++ps->depth > RS_JSON_MAX_DEPTH) {
-    fail_at(ps, open, "nesting is deeper than %d levels", RS_JSON_MAX_DEPTH);
+    fail_code_at(ps, RS_ERR_INVALID, open, "nesting is deeper than %d levels", RS_JSON_MAX_DEPTH);
     return NULL;
   }
   ps->p++;
@@ -379,7 +382,7 @@ static rs_json *parse_container(parser *ps, bool object) {
       }
       key = rs_strbuf_steal(&kb);
       if (!key) {
-        fail_at(ps, kat, "out of memory");
+        fail_code_at(ps, RS_ERR_NO_MEMORY, kat, "out of memory");
         break;
       }
       for (size_t i = 0; i < c->u.c.n; i++) {
@@ -480,11 +483,10 @@ static rs_json *parse_value(parser *ps) {
   return NULL;
 }
 
-rs_json *rs_json_parse(const char *text, size_t len, rs_json_error *err) {
+rs_json *rs_json_parse(const char *text, size_t len, rs_error *err) {
   parser ps = {
       text ? text : "", text ? text : "", (text ? text : "") + (text ? len : 0), 0, false, err};
-  if (err)
-    memset(err, 0, sizeof *err);
+  rs_error_clear(err);
   rs_json *v = parse_value(&ps);
   if (!v)
     return NULL;

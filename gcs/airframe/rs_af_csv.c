@@ -53,7 +53,7 @@ rs_af_status rs_af_motor_csv_parse(const char *text, size_t len, const rs_af_csv
     rs_af_csv_options_init(&defaults);
     opt = &defaults;
   }
-  rs_csv_error ce;
+  rs_error ce;
   rs_csv_reader *r = rs_csv_open_text(text, len, columns, NCOL, &ce);
   if (!r)
     return rs_af_fail(err, RS_AF_ERR_MISSING, "%s", ce.message);

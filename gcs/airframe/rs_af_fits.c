@@ -150,7 +150,7 @@ static const struct {
 };
 
 rs_af_status rs_af_fits_read(const char *text, size_t len, rs_af_propulsion *p, rs_af_error *err) {
-  rs_json_error je;
+  rs_error je;
   rs_json *root = rs_json_parse(text, len, &je);
   if (!root)
     return rs_af_fail(err, RS_AF_ERR_OPTION, "not valid JSON: %s", je.message);

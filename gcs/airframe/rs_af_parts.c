@@ -98,7 +98,7 @@ rs_af_status rs_af_parts_parse(const char *text, size_t len, rs_af_parts_file *o
   memset(out, 0, sizeof *out);
   rs_af_propulsion_init(&out->propulsion);
   out->total_mass = NAN;
-  rs_json_error je;
+  rs_error je;
   rs_json *root = rs_json_parse(text, len, &je);
   if (!root)
     return rs_af_fail(err, RS_AF_ERR_OPTION, "the parts file is not valid JSON: %s", je.message);

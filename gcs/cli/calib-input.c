@@ -57,9 +57,9 @@ gboolean rs_cli_axes_option(const char *option, const char *spec, const rs_axes 
     *out = *fallback;
     return TRUE;
   }
-  char why[256];
-  if (rs_axes_parse_msg(spec, out, why, sizeof why)) {
-    g_set_error(error, G_OPTION_ERROR, G_OPTION_ERROR_BAD_VALUE, "%s: %s", option, why);
+  rs_error why;
+  if (!rs_axes_parse(spec, out, &why)) {
+    g_set_error(error, G_OPTION_ERROR, G_OPTION_ERROR_BAD_VALUE, "%s: %s", option, why.message);
     return FALSE;
   }
   return TRUE;
@@ -83,7 +83,7 @@ gboolean rs_cli_read_vectors(const char *path, const rs_cli_columns *cols, unsig
     spec[i].flags = !group || (groups & group) ? (need & group ? RS_CSV_REQUIRED : 0) : RS_CSV_TEXT;
   }
   rs_csv_table t;
-  rs_csv_error e;
+  rs_error e;
   if (!rs_csv_load_text(text, len, spec, RS_IN_COLUMNS, &t, &e)) {
     g_set_error(error, G_FILE_ERROR, G_FILE_ERROR_INVAL, "%s: %s", path, e.message);
     return FALSE;
@@ -148,9 +148,9 @@ gboolean rs_cli_read_calib(const char *path, int want, rs_calib *c) {
   gsize len = 0;
   if (!rs_cli_read_file(path, &text, &len))
     return FALSE;
-  char err[400];
-  if (!rs_calib_from_json(text, len, c, err, sizeof err)) {
-    rs_cli_error("%s: %s", path, err);
+  rs_error err;
+  if (!rs_calib_from_json(text, len, c, &err)) {
+    rs_cli_error("%s: %s", path, err.message);
     return FALSE;
   }
   if (want >= 0 && c->kind != (rs_calib_kind)want) {

@@ -228,8 +228,8 @@ static gboolean calibrate_accel_readings(const opts *o, rs_cli_vectors *v, void 
       return FALSE;
     g_autoptr(GError) error = NULL;
     g_autoptr(RsCalibration) rc_acc = rs_store_latest_calibration(store, "accel", TRUE, &error);
-    char err[300];
-    if (!rc_acc || !rs_calib_from_json(rc_acc->json, strlen(rc_acc->json), &acc, err, sizeof err))
+    rs_error err;
+    if (!rc_acc || !rs_calib_from_json(rc_acc->json, strlen(rc_acc->json), &acc, &err))
       return FALSE;
     g_snprintf(from, sizeof from, " #%" G_GINT64_FORMAT " from the library", rc_acc->id);
 #else

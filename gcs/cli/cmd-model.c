@@ -268,9 +268,9 @@ int rs_cli_model(int argc, char **argv) {
   }
   rs_axes map = rs_axes_identity();
   if (axes) {
-    char err[200];
-    if (rs_axes_parse_msg(axes, &map, err, sizeof err)) {
-      rs_cli_error("%s", err);
+    rs_error err;
+    if (!rs_axes_parse(axes, &map, &err)) {
+      rs_cli_error("%s", err.message);
       return RS_EXIT_USAGE;
     }
     if (session) {

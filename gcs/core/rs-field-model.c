@@ -32,12 +32,12 @@ static void load(void) {
                               e->message);
     return;
   }
-  char err[300];
-  if (!rs_wmm_parse(text, len, &model, err, sizeof err))
+  rs_error err;
+  if (!rs_wmm_parse(text, len, &model, &err))
     model_error = g_error_new(RS_FIELD_ERROR, RS_FIELD_ERROR_BAD_MODEL,
                               "%s is not a World Magnetic Model coefficient file: %s; "
                               "reinstall rigscope or point $RIGSCOPE_WMM at a WMM.COF file",
-                              model_path, err);
+                              model_path, err.message);
 }
 
 const rs_wmm_model *rs_field_model_get(GError **error) {
@@ -61,9 +61,9 @@ const char *rs_field_model_path(void) {
 
 gboolean rs_field_location_parse(const char *text, const char *what, rs_geo_location *out,
                                  GError **error) {
-  char err[300];
-  if (!rs_geo_location_parse(text, out, err, sizeof err)) {
-    g_set_error(error, RS_FIELD_ERROR, RS_FIELD_ERROR_LOCATION, "%s: %s", what, err);
+  rs_error err;
+  if (!rs_geo_location_parse(text, out, &err)) {
+    g_set_error(error, RS_FIELD_ERROR, RS_FIELD_ERROR_LOCATION, "%s: %s", what, err.message);
     return FALSE;
   }
   return TRUE;

@@ -442,7 +442,7 @@ static gboolean publish(gpointer data) {
 gboolean rs_link_source_set_axes(RsLinkSource *self, const char *text, GError **error) {
   g_return_val_if_fail(RS_IS_LINK_SOURCE(self), FALSE);
   rs_axes a;
-  if (rs_axes_parse(text, &a) != 0) {
+  if (!rs_axes_parse(text, &a, NULL)) {
     g_set_error(error, G_IO_ERROR, G_IO_ERROR_INVALID_ARGUMENT,
                 "'%s' is not an axis mapping: write the body x, y, z axes as chip axes with "
                 "signs, like x,-y,-z",

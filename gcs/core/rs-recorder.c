@@ -322,7 +322,7 @@ static RsRecorder *recorder_new(const char *db_path, const RsSessionParams *p, g
     sqlite3_exec(db, "PRAGMA wal_autocheckpoint = 16384", NULL, NULL, NULL);
   rs_axes axes;
   char axes_txt[16];
-  if (rs_axes_parse(p && p->axes ? p->axes : RS_AXES_DEFAULT, &axes) != 0) {
+  if (!rs_axes_parse(p && p->axes ? p->axes : RS_AXES_DEFAULT, &axes, NULL)) {
     g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_INVALID,
                 "'%s' is not an axis mapping (like x,-y,-z)", p->axes);
     rs_recorder_finish(r, NULL);

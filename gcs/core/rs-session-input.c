@@ -42,11 +42,11 @@ gboolean rs_est_calibs_from_store(RsStore *store, RsEstCalibs *out, GError **err
       }
       continue;
     }
-    char err[400];
-    if (!rs_calib_from_json(c->json, strlen(c->json), &out->calib[k], err, sizeof err)) {
+    rs_error err;
+    if (!rs_calib_from_json(c->json, strlen(c->json), &out->calib[k], &err)) {
       g_set_error(error, G_IO_ERROR, G_IO_ERROR_INVALID_DATA,
                   "the library's %s calibration %" G_GINT64_FORMAT " is unreadable: %s",
-                  kind_name[k], c->id, err);
+                  kind_name[k], c->id, err.message);
       return FALSE;
     }
     out->have[k] = TRUE;

@@ -239,7 +239,7 @@ static gboolean session_axes(sqlite3 *db, const char *path, gint64 session, rs_a
   sqlite3_bind_int64(st, 1, session);
   int rc = sqlite3_step(st);
   if (rc == SQLITE_ROW) {
-    if (rs_axes_parse((const char *)sqlite3_column_text(st, 0), axes) != 0)
+    if (!rs_axes_parse((const char *)sqlite3_column_text(st, 0), axes, NULL))
       rs_axes_default(axes);
     /* a span is a length: a hostile negative one made the range's lower
      * bound overflow */

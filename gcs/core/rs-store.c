@@ -240,7 +240,7 @@ gboolean rs_store_set_session_notes(RsStore *self, gint64 id, const char *notes,
 gboolean rs_store_set_session_axes(RsStore *self, gint64 id, const char *axes, GError **error) {
   g_return_val_if_fail(RS_IS_STORE(self), FALSE);
   rs_axes a;
-  if (rs_axes_parse(axes, &a) != 0) {
+  if (!rs_axes_parse(axes, &a, NULL)) {
     g_set_error(error, RS_STORE_ERROR, RS_STORE_ERROR_INVALID,
                 "'%s' is not an axis mapping: write the body x, y, z axes as chip "
                 "axes with signs, like x,-y,-z",

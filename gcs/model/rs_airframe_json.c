@@ -87,7 +87,7 @@ static bool layout(const rs_json *v, rs_airframe *af, char *err, size_t len) {
 
 bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsigned *absent_mask,
                            char *err, size_t err_len) {
-  rs_json_error je;
+  rs_error je;
   rs_json *root = rs_json_parse(text, len, &je);
   if (!root)
     return rs_model_fail(err, err_len, "airframe: %s", je.message);

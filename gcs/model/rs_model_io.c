@@ -137,7 +137,7 @@ bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_
   memset(out, 0, sizeof *out);
   input_columns ic;
   columns_init(&ic);
-  rs_csv_error ce;
+  rs_error ce;
   rs_csv_reader *r = rs_csv_open_text(text, len, ic.cols, ic.n, &ce);
   if (!r)
     return rs_model_fail(err, err_len, "%s", ce.message);
@@ -294,7 +294,7 @@ static bool q_field(const char *s, double *out) {
 bool rs_model_truth_parse(const char *text, size_t len, bool truth_enu, rs_model_truth *out,
                           char *err, size_t err_len) {
   memset(out, 0, sizeof *out);
-  rs_csv_error ce;
+  rs_error ce;
   rs_csv_reader *r = rs_csv_open_text(text, len, truth_cols, T_COUNT, &ce);
   if (!r)
     return rs_model_fail(err, err_len, "truth: %s", ce.message);

@@ -52,10 +52,10 @@ rs_calibration_set_use_json (RsCalibrationSet *set, const char *json, gint64 sto
                              const char *origin, GError **error)
 {
   rs_calib c;
-  char err[256];
-  if (!rs_calib_from_json (json, strlen (json), &c, err, sizeof err))
+  rs_error err;
+  if (!rs_calib_from_json (json, strlen (json), &c, &err))
     {
-      g_set_error (error, G_IO_ERROR, G_IO_ERROR_INVALID_DATA, "%s", err);
+      g_set_error (error, G_IO_ERROR, G_IO_ERROR_INVALID_DATA, "%s", err.message);
       return FALSE;
     }
   return rs_calibration_set_use (set, &c, store_id, origin, error);

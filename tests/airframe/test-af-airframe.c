@@ -89,7 +89,7 @@ static void test_written(void) {
   CHECK(rs_af_airframe_build(&pf, NULL, &af, &err) == RS_AF_OK);
   rs_strbuf b = RS_STRBUF_INIT;
   CHECK(rs_af_airframe_write(&b, &af));
-  rs_json_error je;
+  rs_error je;
   rs_json *root = rs_json_parse(b.data, b.len, &je);
   CHECK(root);
   double v, J[3];

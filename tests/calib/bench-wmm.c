@@ -32,8 +32,8 @@ int main(int argc, char **argv) {
   size_t len = fread(text, 1, sizeof text - 1, f);
   fclose(f);
   rs_wmm_model m;
-  char err[300];
-  CHECK(rs_wmm_parse(text, len, &m, err, sizeof err));
+  rs_error err;
+  CHECK(rs_wmm_parse(text, len, &m, &err));
 
   enum { places = 1000, runs = 21 };
   static rs_geo_location w[places];

@@ -152,8 +152,8 @@ static void misaligned(void) {
   CHECK(rs_calib_to_json(&c, &js, false));
   CHECK_HAS(rs_strbuf_str(&js), "\"alignment\":");
   rs_calib back;
-  char err[300];
-  CHECK(rs_calib_from_json(js.data, js.len, &back, err, sizeof err));
+  rs_error err;
+  CHECK(rs_calib_from_json(js.data, js.len, &back, &err));
   double a1[3], a2[3];
   rs_calib_apply(&c, m[7], a1);
   rs_calib_apply(&back, m[7], a2);
@@ -167,7 +167,7 @@ static void misaligned(void) {
   end = strchr(end + 1, ']');
   end = strchr(end + 1, ']'); /* the three rows and the outer array */
   memmove(old, end + 2, strlen(end + 2) + 1);
-  CHECK(rs_calib_from_json(js.data, strlen(js.data), &back, err, sizeof err));
+  CHECK(rs_calib_from_json(js.data, strlen(js.data), &back, &err));
   CHECK_NEAR(back.alignment[0][1], 0, 0);
   CHECK_NEAR(back.alignment[1][1], 1, 0);
   /* a matrix that is no rotation is refused */
@@ -175,8 +175,8 @@ static void misaligned(void) {
   bad.alignment[0][0] = 1.5;
   rs_strbuf_clear(&js);
   CHECK(rs_calib_to_json(&bad, &js, false));
-  CHECK(!rs_calib_from_json(js.data, js.len, &back, err, sizeof err));
-  CHECK_HAS(err, "\"alignment\" must be a rotation");
+  CHECK(!rs_calib_from_json(js.data, js.len, &back, &err));
+  CHECK_HAS(err.message, "\"alignment\" must be a rotation");
   rs_strbuf_free(&js);
 }
 

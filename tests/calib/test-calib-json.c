@@ -35,10 +35,10 @@ static void roundtrip(const rs_calib *c) {
   rs_strbuf b = RS_STRBUF_INIT;
   CHECK(rs_calib_to_json(c, &b, true));
   rs_calib back;
-  char err[300];
-  if (!rs_calib_from_json(b.data, b.len, &back, err, sizeof err))
-    fprintf(stderr, "%s\n%s", err, b.data);
-  CHECK(rs_calib_from_json(b.data, b.len, &back, err, sizeof err));
+  rs_error err;
+  if (!rs_calib_from_json(b.data, b.len, &back, &err))
+    fprintf(stderr, "%s\n%s", err.message, b.data);
+  CHECK(rs_calib_from_json(b.data, b.len, &back, &err));
   CHECK(back.kind == c->kind && !strcmp(back.method, c->method) && !strcmp(back.unit, c->unit));
   CHECK(rs_axes_equal(&back.axes, &c->axes));
   CHECK(!memcmp(back.offset, c->offset, sizeof c->offset));
@@ -60,9 +60,9 @@ static void roundtrip(const rs_calib *c) {
 
 static void refuse(const char *text, const char *says) {
   rs_calib c;
-  char err[300] = "";
-  CHECK(!rs_calib_from_json(text, strlen(text), &c, err, sizeof err));
-  CHECK_HAS(err, says);
+  rs_error err;
+  CHECK(!rs_calib_from_json(text, strlen(text), &c, &err));
+  CHECK_HAS(err.message, says);
 }
 
 /* A reason longer than the record holds is cut at a character boundary:
@@ -77,13 +77,13 @@ static void long_texts(void) {
     n += snprintf(json + n, sizeof json - (size_t)n, "\xC2\xB5");
   n += snprintf(json + n, sizeof json - (size_t)n, "\"]}");
   rs_calib c, again;
-  char err[300];
-  CHECK(rs_calib_from_json(json, (size_t)n, &c, err, sizeof err));
+  rs_error err;
+  CHECK(rs_calib_from_json(json, (size_t)n, &c, &err));
   size_t len = strlen(c.notes.text[0]);
   CHECK(len < RS_CALIB_REASON_LEN && len % 2 == 0); /* "xy" and whole characters */
   rs_strbuf a = RS_STRBUF_INIT, b = RS_STRBUF_INIT;
   CHECK(rs_calib_to_json(&c, &a, false));
-  CHECK(rs_calib_from_json(a.data, a.len, &again, err, sizeof err));
+  CHECK(rs_calib_from_json(a.data, a.len, &again, &err));
   CHECK(rs_calib_to_json(&again, &b, false));
   CHECK_STR(a.data, b.data);
   CHECK(strstr(a.data, "\xEF\xBF\xBD") == NULL); /* no replacement character */
@@ -101,7 +101,7 @@ int main(void) {
   /* the documented fields are there, with their names */
   rs_strbuf b = RS_STRBUF_INIT;
   CHECK(rs_calib_to_json(&mag, &b, false));
-  rs_json_error je;
+  rs_error je;
   rs_json *j = rs_json_parse(b.data, b.len, &je);
   CHECK(j);
   double off[3], fs, cov, res;
@@ -165,8 +165,8 @@ int main(void) {
            "\"future_field\":{\"x\":1}}",
            ok_head);
   rs_calib c;
-  char err[300];
-  CHECK(rs_calib_from_json(t, strlen(t), &c, err, sizeof err));
+  rs_error err;
+  CHECK(rs_calib_from_json(t, strlen(t), &c, &err));
   CHECK(c.reference == 50 && !c.accepted && isnan(c.inclination_deg) && c.offset[2] == 3);
   printf("calib json: all checks passed\n");
   return 0;

@@ -61,13 +61,13 @@ static size_t load(const char *dir, const char *name, const char *c0, const char
                                 {c1, RS_CSV_REQUIRED},
                                 {c2, RS_CSV_REQUIRED}};
   rs_csv_table tab;
-  rs_csv_error e;
+  rs_error e;
   if (!rs_csv_load_text(text, len, cols, 4, &tab, &e))
     fprintf(stderr, "%s: %s\n", path, e.message);
   CHECK(tab.nrows > 0);
   free(text);
   rs_axes ax;
-  CHECK(rs_axes_parse(RS_AXES_DEFAULT, &ax) == 0);
+  CHECK(rs_axes_parse(RS_AXES_DEFAULT, &ax, NULL));
   *t = malloc(tab.nrows * sizeof **t);
   *v = malloc(tab.nrows * sizeof **v);
   for (size_t i = 0; i < tab.nrows; i++) {

@@ -46,7 +46,7 @@ static void reference_values(const rs_wmm_model *m, const char *csv_path) {
       {"decl_deg", RS_CSV_REQUIRED},
   };
   rs_csv_table t;
-  rs_csv_error e;
+  rs_error e;
   if (!rs_csv_load_text(text, len, cols, 11, &t, &e)) {
     fprintf(stderr, "%s: %s\n", csv_path, e.message);
     exit(1);
@@ -86,16 +86,16 @@ static void reference_values(const rs_wmm_model *m, const char *csv_path) {
 
 static void parse_errors(const char *good, size_t len) {
   rs_wmm_model m;
-  char err[300];
-  CHECK(!rs_wmm_parse("", 0, &m, err, sizeof err));
-  CHECK_HAS(err, "empty");
-  CHECK(!rs_wmm_parse("hello world\n", 12, &m, err, sizeof err));
-  CHECK_HAS(err, "line 1");
+  rs_error err;
+  CHECK(!rs_wmm_parse("", 0, &m, &err));
+  CHECK_HAS(err.message, "empty");
+  CHECK(!rs_wmm_parse("hello world\n", 12, &m, &err));
+  CHECK_HAS(err.message, "line 1");
   /* a coefficient line missing: the last one (12 12) cut off */
   const char *cut = strstr(good, " 12 12");
   CHECK(cut);
-  CHECK(!rs_wmm_parse(good, (size_t)(cut - good), &m, err, sizeof err));
-  CHECK_HAS(err, "degree 12 order 12 are missing");
+  CHECK(!rs_wmm_parse(good, (size_t)(cut - good), &m, &err));
+  CHECK_HAS(err.message, "degree 12 order 12 are missing");
   /* a number spoiled */
   char *bad = malloc(len + 1);
   CHECK(bad);
@@ -103,8 +103,9 @@ static void parse_errors(const char *good, size_t len) {
   char *p = strstr(bad, "-29351.8");
   CHECK(p);
   p[3] = 'x';
-  CHECK(!rs_wmm_parse(bad, len, &m, err, sizeof err));
-  CHECK_HAS(err, "line 2: field 3");
+  CHECK(!rs_wmm_parse(bad, len, &m, &err));
+  CHECK_HAS(err.message, "line 2: field 3");
+  CHECK(err.line == 2 && err.code == RS_ERR_SYNTAX);
   free(bad);
   /* a line twice */
   const char *second = strchr(good, '\n') + 1, *third = strchr(second, '\n') + 1;
@@ -114,8 +115,8 @@ static void parse_errors(const char *good, size_t len) {
   memcpy(dup, good, hl);
   memcpy(dup + hl, second, l2);
   memcpy(dup + hl + l2, third, len - hl + 1);
-  CHECK(!rs_wmm_parse(dup, len + l2, &m, err, sizeof err));
-  CHECK_HAS(err, "line 3: the coefficients of degree 1 order 0 come twice");
+  CHECK(!rs_wmm_parse(dup, len + l2, &m, &err));
+  CHECK_HAS(err.message, "line 3: the coefficients of degree 1 order 0 come twice");
   free(dup);
 }
 
@@ -161,28 +162,29 @@ static void dates_and_places(void) {
   CHECK(isnan(rs_wmm_decimal_year(2025, 13, 1, 0)));
 
   rs_geo_location w;
-  char err[300], text[100];
-  CHECK(rs_geo_location_parse("51.48,-0.01", &w, err, sizeof err));
+  rs_error err;
+  char text[100];
+  CHECK(rs_geo_location_parse("51.48,-0.01", &w, &err));
   CHECK_NEAR(w.lat_deg, 51.48, 0);
   CHECK_NEAR(w.lon_deg, -0.01, 0);
   CHECK_NEAR(w.height_m, 0, 0);
-  CHECK(rs_geo_location_parse(" -33.9 , 151.2 , 45 ", &w, err, sizeof err));
+  CHECK(rs_geo_location_parse(" -33.9 , 151.2 , 45 ", &w, &err));
   CHECK_NEAR(w.height_m, 45, 0);
-  CHECK(rs_geo_location_parse("10,240", &w, err, sizeof err));
+  CHECK(rs_geo_location_parse("10,240", &w, &err));
   CHECK_NEAR(w.lon_deg, -120, 1e-12);
   rs_geo_location_format(&w, text, sizeof text);
   CHECK_STR(text, "10.0000\xC2\xB0 N, 120.0000\xC2\xB0 W, 0 m");
-  CHECK(!rs_geo_location_parse("91,0", &w, err, sizeof err));
-  CHECK_HAS(err, "latitude 91");
-  CHECK(!rs_geo_location_parse("51.5", &w, err, sizeof err));
-  CHECK_HAS(err, "needs a latitude and a longitude");
-  CHECK(!rs_geo_location_parse("51.5,", &w, err, sizeof err));
-  CHECK_HAS(err, "is not a location");
-  CHECK(!rs_geo_location_parse("51,5,0,0", &w, err, sizeof err));
-  CHECK_HAS(err, "more than three");
-  CHECK(!rs_geo_location_parse("51.5;0", &w, err, sizeof err));
-  CHECK(!rs_geo_location_parse("", &w, err, sizeof err));
-  CHECK_HAS(err, "latitude,longitude");
+  CHECK(!rs_geo_location_parse("91,0", &w, &err));
+  CHECK_HAS(err.message, "latitude 91");
+  CHECK(!rs_geo_location_parse("51.5", &w, &err));
+  CHECK_HAS(err.message, "needs a latitude and a longitude");
+  CHECK(!rs_geo_location_parse("51.5,", &w, &err));
+  CHECK_HAS(err.message, "is not a location");
+  CHECK(!rs_geo_location_parse("51,5,0,0", &w, &err));
+  CHECK_HAS(err.message, "more than three");
+  CHECK(!rs_geo_location_parse("51.5;0", &w, &err));
+  CHECK(!rs_geo_location_parse("", &w, &err));
+  CHECK_HAS(err.message, "latitude,longitude");
 }
 
 int main(int argc, char **argv) {
@@ -190,9 +192,9 @@ int main(int argc, char **argv) {
   size_t len;
   char *cof = slurp(argv[1], &len);
   rs_wmm_model m;
-  char err[300];
-  if (!rs_wmm_parse(cof, len, &m, err, sizeof err)) {
-    fprintf(stderr, "%s: %s\n", argv[1], err);
+  rs_error err;
+  if (!rs_wmm_parse(cof, len, &m, &err)) {
+    fprintf(stderr, "%s: %s\n", argv[1], err.message);
     return 1;
   }
   reference_values(&m, argv[2]);

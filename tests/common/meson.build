@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 common_tests = {
+  'common-error': 'test-error.c',
   'common-csv': 'test-csv.c',
   'common-json': 'test-json.c',
   'common-axes': 'test-axes.c',

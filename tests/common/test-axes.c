@@ -8,19 +8,20 @@
 
 static rs_axes parsed(const char *spec) {
   rs_axes a;
-  char err[200];
-  if (rs_axes_parse_msg(spec, &a, err, sizeof err))
-    fprintf(stderr, "%s\n", err);
-  CHECK(rs_axes_parse_msg(spec, &a, err, sizeof err) == 0);
+  rs_error err;
+  if (!rs_axes_parse(spec, &a, &err))
+    fprintf(stderr, "%s\n", err.message);
+  CHECK(rs_axes_parse(spec, &a, &err));
   return a;
 }
 
 static void refuse(const char *spec, const char *says) {
   rs_axes a = rs_axes_identity(), before = a;
-  char err[200] = "";
-  CHECK(rs_axes_parse_msg(spec, &a, err, sizeof err) == -1);
-  CHECK_HAS(err, says);
-  CHECK(rs_axes_parse(spec, &a) == -1 && rs_axes_equal(&a, &before)); /* untouched */
+  rs_error err;
+  CHECK(!rs_axes_parse(spec, &a, &err));
+  CHECK_HAS(err.message, says);
+  CHECK(err.code == RS_ERR_SYNTAX);
+  CHECK(!rs_axes_parse(spec, &a, NULL) && rs_axes_equal(&a, &before)); /* untouched */
 }
 
 int main(void) {

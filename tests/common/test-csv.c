@@ -11,9 +11,9 @@
 static const rs_csv_column MAG[] = {
     {"mx", RS_CSV_REQUIRED}, {"my", RS_CSV_REQUIRED}, {"mz", RS_CSV_REQUIRED}, {"t", 0}};
 
-static rs_csv_error load_fails(const char *text, const rs_csv_column *cols, size_t n) {
+static rs_error load_fails(const char *text, const rs_csv_column *cols, size_t n) {
   rs_csv_table t;
-  rs_csv_error e;
+  rs_error e;
   memset(&e, 0, sizeof e);
   CHECK(!rs_csv_load_text(text, strlen(text), cols, n, &t, &e));
   CHECK(t.nrows == 0 && t.v == NULL);
@@ -29,7 +29,7 @@ static void test_by_name(void) {
                      "  # a comment between rows\n"
                      "b, -6.5 ,5e-1,  4\n";
   rs_csv_table t;
-  rs_csv_error e;
+  rs_error e;
   CHECK(rs_csv_load_text(text, strlen(text), MAG, 4, &t, &e));
   CHECK(t.nrows == 2 && t.ncols == 4);
   CHECK(rs_csv_at(&t, 0, 0) == 1 && rs_csv_at(&t, 0, 1) == 2 && rs_csv_at(&t, 0, 2) == 3);
@@ -40,15 +40,15 @@ static void test_by_name(void) {
 }
 
 static void test_errors(void) {
-  rs_csv_error e = load_fails("t,mx,my\n0,1,2\n", MAG, 4);
+  rs_error e = load_fails("t,mx,my\n0,1,2\n", MAG, 4);
   CHECK_HAS(e.message, "'mz' is missing");
   CHECK_HAS(e.message, "t, mx, my");
   CHECK(e.line == 1);
-  CHECK_STR(e.column, "mz");
+  CHECK_STR(e.field, "mz");
 
   e = load_fails("mx,my,mz\n1,2,3\n4,abc,6\n", MAG, 4);
   CHECK(e.line == 3);
-  CHECK_STR(e.column, "my");
+  CHECK_STR(e.field, "my");
   CHECK_HAS(e.message, "line 3, column 'my'");
   CHECK_HAS(e.message, "'abc' is not a number");
 
@@ -98,7 +98,7 @@ static void test_quotes_bom_text(void) {
                                 {"my", RS_CSV_REQUIRED},
                                 {"m z", RS_CSV_REQUIRED},
                                 {"label", RS_CSV_TEXT}};
-  rs_csv_error e;
+  rs_error e;
   rs_csv_reader *r = rs_csv_open_text(text, strlen(text), cols, 4, &e);
   CHECK(r);
   CHECK(rs_csv_header_count(r) == 4);
@@ -157,7 +157,7 @@ static size_t gen_read(void *ctx, char *buf, size_t cap) {
 static void test_streaming(void) {
   const char *text = "mx,my,mz\n1,2,3\n4,5,6\n7,8,9";
   trickle src = {text, 0, strlen(text), (size_t)-1};
-  rs_csv_error e;
+  rs_error e;
   rs_csv_reader *r = rs_csv_open(trickle_read, &src, MAG, 4, &e);
   CHECK(r);
   double v[4];
@@ -209,7 +209,7 @@ static void test_writer_roundtrip(void) {
                                 {"heading_deg", RS_CSV_EMPTY_OK},
                                 {"note, with comma", RS_CSV_REQUIRED}};
   rs_csv_table t;
-  rs_csv_error e;
+  rs_error e;
   CHECK(rs_csv_load_text(b.data, b.len, cols, 3, &t, &e));
   CHECK(t.nrows == 2 && rs_csv_at(&t, 0, 1) == 360 && isnan(rs_csv_at(&t, 1, 1)));
   CHECK(rs_csv_at(&t, 1, 2) == 1e-20);
@@ -249,7 +249,7 @@ static void test_locale(void) {
   }
   printf("checking under the %s locale\n", got);
   rs_csv_table t;
-  rs_csv_error e;
+  rs_error e;
   CHECK(rs_csv_load_text("mx,my,mz\n1.5,2,3\n", 17, MAG, 4, &t, &e));
   CHECK(rs_csv_at(&t, 0, 0) == 1.5);
   rs_csv_table_free(&t);
@@ -267,7 +267,7 @@ static void test_locale(void) {
 static void test_alternatives(void) {
   const rs_csv_column cols[] = {{"t|t_s", RS_CSV_REQUIRED}, {"ax|ax_m_s2", RS_CSV_REQUIRED}};
   rs_csv_table t;
-  rs_csv_error e;
+  rs_error e;
   CHECK(rs_csv_load_text("ax_m_s2,t_s\n-9.8,0.5\n", 20, cols, 2, &t, &e));
   CHECK(rs_csv_at(&t, 0, 0) == 0.5 && rs_csv_at(&t, 0, 1) == -9.8);
   rs_csv_table_free(&t);
@@ -276,7 +276,7 @@ static void test_alternatives(void) {
   rs_csv_table_free(&t);
   /* missing: the message names the first name and the others */
   CHECK(!rs_csv_load_text("t,ay\n1,2\n", 9, cols, 2, &t, &e));
-  CHECK(strstr(e.message, "'ax' (or ax_m_s2)") && !strcmp(e.column, "ax"));
+  CHECK(strstr(e.message, "'ax' (or ax_m_s2)") && !strcmp(e.field, "ax"));
   rs_csv_table_free(&t);
   /* both spellings at once is ambiguous */
   CHECK(!rs_csv_load_text("t,ax,ax_m_s2\n1,2,3\n", 19, cols, 2, &t, &e));

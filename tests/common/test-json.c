@@ -100,7 +100,7 @@ static void test_writer(void) {
 }
 
 static rs_json *parse(const char *s) {
-  rs_json_error e;
+  rs_error e;
   rs_json *v = rs_json_parse(s, strlen(s), &e);
   if (!v)
     fprintf(stderr, "unexpected parse error: %s\n", e.message);
@@ -174,7 +174,7 @@ static void test_reader(void) {
 }
 
 static void refuse(const char *text, unsigned line, unsigned col, const char *says) {
-  rs_json_error e;
+  rs_error e;
   rs_json *v = rs_json_parse(text, strlen(text), &e);
   if (v)
     fprintf(stderr, "accepted what it should refuse: %s\n", text);
@@ -224,7 +224,7 @@ static void test_refusals(void) {
   deep[130] = '\0';
   refuse(deep, 1, 65, "deeper than 64");
   /* an embedded NUL byte is not JSON */
-  rs_json_error e;
+  rs_error e;
   CHECK(rs_json_parse("[1]\0", 4, &e) == NULL);
 }
 

@@ -29,7 +29,7 @@ static void scale_factors(void) {
 /* The mapping is common's; check only that conversion applies it. */
 static void axes(void) {
   rs_axes a;
-  CHECK(rs_axes_parse("y,x,-z", &a) == 0);
+  CHECK(rs_axes_parse("y,x,-z", &a, NULL));
   rs_imu_raw r = {.acc = {16384, 0, 0}, .gyr_sum = {0, 131, 0}, .period_us = 1000, .n = 1};
   rs_imu_sample s;
   rs_convert_imu(&r, &a, &s);

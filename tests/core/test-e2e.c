@@ -156,7 +156,7 @@ static rs_json *load_json(const char *path) {
   g_autofree char *text = NULL;
   gsize len = 0;
   g_assert_true(g_file_get_contents(path, &text, &len, NULL));
-  rs_json_error e;
+  rs_error e;
   rs_json *j = rs_json_parse(text, len, &e);
   if (!j)
     g_error("%s: %s", path, e.message);
@@ -164,7 +164,7 @@ static rs_json *load_json(const char *path) {
 }
 
 static rs_json *parse_json(const char *text) {
-  rs_json_error e;
+  rs_error e;
   rs_json *j = rs_json_parse(text, strlen(text), &e);
   if (!j)
     g_error("json: %s in %s", e.message, text);
@@ -635,7 +635,7 @@ static void import_export(void) {
   FILE *in = fopen(csv, "r");
   rs_csv_column cols[] = {{"t_s"},      {"ax_m_s2"},  {"ay_m_s2"}, {"az_m_s2"}, {"gx_rad_s"},
                           {"gy_rad_s"}, {"gz_rad_s"}, {"mx_uT"},   {"my_uT"},   {"mz_uT"}};
-  rs_csv_error ce;
+  rs_error ce;
   rs_csv_reader *rd = rs_csv_open(read_file, in, cols, G_N_ELEMENTS(cols), &ce);
   if (!rd)
     g_error("export is not readable by name: %s", ce.message);

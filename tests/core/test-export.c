@@ -128,7 +128,7 @@ static csv_summary read_csv(const char *path, const char *const *names, size_t n
   memset(cols, 0, sizeof cols);
   for (size_t i = 0; i < n; i++)
     cols[i].name = names[i];
-  rs_csv_error ce;
+  rs_error ce;
   rs_csv_reader *rd = rs_csv_open(read_file_cb, in, cols, n, &ce);
   if (!rd)
     g_error("%s is not readable by name: %s", path, ce.message);

@@ -33,10 +33,10 @@ static void check_result(const rs_calib *c, bool fitted) {
   rs_strbuf b = RS_STRBUF_INIT;
   FUZZ_CHECK(rs_calib_to_json(c, &b, false));
   rs_calib back;
-  char err[400];
-  bool ok = rs_calib_from_json(rs_strbuf_str(&b), b.len, &back, err, sizeof err);
+  rs_error err;
+  bool ok = rs_calib_from_json(rs_strbuf_str(&b), b.len, &back, &err);
   if (!ok)
-    fprintf(stderr, "written:\n%s\nread back: %s\n", rs_strbuf_str(&b), err);
+    fprintf(stderr, "written:\n%s\nread back: %s\n", rs_strbuf_str(&b), err.message);
   FUZZ_CHECK(ok);
   rs_strbuf_free(&b);
 }
@@ -44,7 +44,7 @@ static void check_result(const rs_calib *c, bool fitted) {
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   char *text = fuzz_exact(data, size);
   rs_csv_table t;
-  rs_csv_error e;
+  rs_error e;
   bool loaded = rs_csv_load_text(text, size, COLS, 10, &t, &e);
   free(text);
   if (!loaded) {

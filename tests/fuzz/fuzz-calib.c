@@ -14,21 +14,20 @@
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   char *text = fuzz_exact(data, size);
   rs_calib c;
-  char err[512];
-  err[0] = '\0';
-  bool ok = rs_calib_from_json(text, size, &c, err, sizeof err);
+  rs_error err;
+  bool ok = rs_calib_from_json(text, size, &c, &err);
   free(text);
   if (!ok) {
-    FUZZ_CHECK(err[0] != '\0');
+    FUZZ_CHECK(err.message[0] != '\0');
     return 0;
   }
   /* written, read back and written again: the same text */
   rs_strbuf a = RS_STRBUF_INIT, b = RS_STRBUF_INIT;
   FUZZ_CHECK(rs_calib_to_json(&c, &a, true));
   rs_calib c2;
-  bool again = rs_calib_from_json(rs_strbuf_str(&a), a.len, &c2, err, sizeof err);
+  bool again = rs_calib_from_json(rs_strbuf_str(&a), a.len, &c2, &err);
   if (!again)
-    fprintf(stderr, "written:\n%s\nread back: %s\n", rs_strbuf_str(&a), err);
+    fprintf(stderr, "written:\n%s\nread back: %s\n", rs_strbuf_str(&a), err.message);
   FUZZ_CHECK(again);
   FUZZ_CHECK(rs_calib_to_json(&c2, &b, true));
   if (strcmp(rs_strbuf_str(&a), rs_strbuf_str(&b)) != 0)

@@ -69,9 +69,9 @@ static void first_name(const char *spec, char *out, size_t cap) {
 
 static void check_stream_equals_load(const char *text, size_t len, const rs_csv_column *cols,
                                      size_t ncols, const rs_csv_table *t, bool loaded,
-                                     const rs_csv_error *load_err, uint32_t seed) {
+                                     const rs_error *load_err, uint32_t seed) {
   chunked c = {text, len, 0, seed};
-  rs_csv_error e;
+  rs_error e;
   memset(&e, 0, sizeof e);
   rs_csv_reader *r = rs_csv_open(read_chunk, &c, cols, ncols, &e);
   if (!r) {
@@ -130,7 +130,7 @@ static void check_roundtrip(const rs_csv_column *cols, size_t ncols, const rs_cs
   }
   FUZZ_CHECK(rs_strbuf_ok(&out));
   rs_csv_table t2;
-  rs_csv_error e;
+  rs_error e;
   bool ok = rs_csv_load_text(rs_strbuf_str(&out), out.len, back, nb, &t2, &e);
   if (!ok)
     fprintf(stderr, "written back:\n%s\nerror: %s\n", rs_strbuf_str(&out), e.message);
@@ -169,7 +169,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   uint32_t seed = fuzz_hash(data, size);
   for (size_t s = 0; s < sizeof SETS / sizeof *SETS; s++) {
     rs_csv_table t;
-    rs_csv_error e;
+    rs_error e;
     memset(&e, 0, sizeof e);
     bool ok = rs_csv_load_text(text, size, SETS[s].cols, SETS[s].n, &t, &e);
     if (!ok) {

@@ -91,7 +91,7 @@ static int same_tree(const rs_json *a, const rs_json *b) {
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   char *text = fuzz_exact(data, size);
-  rs_json_error e;
+  rs_error e;
   memset(&e, 0, sizeof e);
   rs_json *root = rs_json_parse(text, size, &e);
   free(text);
@@ -113,7 +113,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
       rs_json_writer_init(&w, &out, pretty);
       write_tree(&w, root);
       FUZZ_CHECK(rs_json_writer_finish(&w));
-      rs_json_error e2;
+      rs_error e2;
       rs_json *again = rs_json_parse(rs_strbuf_str(&out), out.len, &e2);
       if (!again)
         fprintf(stderr, "written back:\n%s\nerror: %s\n", rs_strbuf_str(&out), e2.message);

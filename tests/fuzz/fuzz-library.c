@@ -455,9 +455,9 @@ static void read_all(RsStore *s, gboolean first_export) {
     for (guint i = 0; i < cal->len; i++) {
       const RsCalibration *c = g_ptr_array_index(cal, i);
       rs_calib parsed;
-      char err[400];
+      rs_error err;
       if (c->json)
-        (void)rs_calib_from_json(c->json, strlen(c->json), &parsed, err, sizeof err);
+        (void)rs_calib_from_json(c->json, strlen(c->json), &parsed, &err);
     }
     g_ptr_array_unref(cal);
   }

@@ -136,7 +136,7 @@ static void check_references(const char *dir, const char *trial, const rs_model_
                              const rs_model_truth *tr, const rs_model_run_opts *o) {
   size_t len;
   char *mj = slurp_in(dir, "reference_results_madgwick_average_rmse.json", &len);
-  rs_json_error je;
+  rs_error je;
   rs_json *mad = mj ? rs_json_parse(mj, len, &je) : NULL;
   free(mj);
   char *hj = slurp_in(dir, "reference_results_mahony_average_rmse.json", &len);
@@ -183,7 +183,7 @@ int main(int argc, char **argv) {
     printf("SKIP: the BROAD trials are not at %s (give meson -Dshared_data=...)\n", dir);
     return 77;
   }
-  rs_json_error je;
+  rs_error je;
   rs_json *vqf = rs_json_parse(vj, len, &je);
   free(vj);
   const rs_json *trials = rs_json_get(vqf, "trials");

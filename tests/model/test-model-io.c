@@ -48,7 +48,7 @@ static void test_input(void) {
   rs_model_input_free(&in);
   /* the axis mapping applies to every vector */
   rs_axes ax;
-  CHECK(rs_axes_parse("x,-y,-z", &ax) == 0);
+  CHECK(rs_axes_parse("x,-y,-z", &ax, NULL));
   const char *t1 = "t,gx,gy,gz,ax,ay,az,mx,my,mz\n0,1,2,3,4,5,6,7,8,9\n";
   CHECK(rs_model_input_parse(t1, strlen(t1), &ax, &in, err, sizeof err));
   CHECK(in.s[0].gyro[1] == -2 && in.s[0].accel[2] == -6 && in.s[0].mag[1] == -8);

@@ -168,7 +168,7 @@ static inline int truth_load(const char *path, sim_truth_table *tt) {
   tt->text = data_slurp(path, &len);
   if (!tt->text)
     return -1;
-  rs_csv_error err;
+  rs_error err;
   if (!rs_csv_load_text(tt->text, len, cols, T_NCOLS, &tt->t, &err)) {
     fprintf(stderr, "%s: %s\n", path, err.message);
     return -1;
@@ -224,7 +224,7 @@ static inline rs_json *stats_load(const char *path) {
   char *t = data_slurp(path, &len);
   if (!t)
     return NULL;
-  rs_json_error err;
+  rs_error err;
   rs_json *j = rs_json_parse(t, len, &err);
   free(t);
   return j;

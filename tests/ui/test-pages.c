@@ -712,7 +712,7 @@ test_model_page_same_as_cli (void)
                                    &errs, &status, &err));
       g_assert_no_error (err);
       g_assert_true (g_spawn_check_wait_status (status, NULL));
-      rs_json_error je;
+      rs_error je;
       rs_json *root = rs_json_parse (out, strlen (out), &je);
       g_assert_nonnull (root);
       g_test_message ("%s: page vs truth %.6f° total, CLI %.6f°", rs_est_name (kinds[k]),
