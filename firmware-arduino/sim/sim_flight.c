@@ -60,11 +60,12 @@ static int load_airframe(const char *path, rs_airframe *af, char *err, size_t er
       break;
   }
   fclose(in);
-  char why[300] = "";
-  int ok = text && rs_airframe_from_json(text, len, af, NULL, why, sizeof why);
+  rs_error why = {0};
+  int ok = text && rs_airframe_from_json(text, len, af, NULL, &why);
   free(text);
   if (!ok) {
-    snprintf(err, err_len, "the airframe file %s: %s", path, why[0] ? why : "out of memory");
+    snprintf(err, err_len, "the airframe file %s: %s", path,
+             why.message[0] ? why.message : "out of memory");
     return -1;
   }
   return 0;

@@ -92,9 +92,9 @@ rs_af_status rs_af_airframe_build(const rs_af_parts_file *parts, const rs_af_pro
                       "this airframe cannot hover: %.4g kg needs %.4g rad/s per rotor, throttle "
                       "%.3g; check the masses (units?) and c_T",
                       out->mass, rs_airframe_hover_speed(m), out->hover_throttle);
-  char why[200];
-  if (!rs_airframe_check(m, why, sizeof why))
-    return rs_af_fail(err, RS_AF_ERR_RANGE, "the model refuses this airframe: %s", why);
+  rs_error why;
+  if (!rs_airframe_check(m, &why))
+    return rs_af_fail(err, RS_AF_ERR_RANGE, "the model refuses this airframe: %s", why.message);
   return RS_AF_OK;
 }
 

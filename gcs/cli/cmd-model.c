@@ -86,11 +86,11 @@ static int simulate(const char *kind_name, double seconds, guint64 seed, const c
   if (airframe) {
     g_autofree char *text = NULL;
     gsize len;
-    char err[400];
+    rs_error err;
     if (!rs_cli_read_file(airframe, &text, &len))
       return RS_EXIT_RUNTIME;
-    if (!rs_airframe_from_json(text, len, &af, NULL, err, sizeof err)) {
-      rs_cli_error("%s: %s", airframe, err);
+    if (!rs_airframe_from_json(text, len, &af, NULL, &err)) {
+      rs_cli_error("%s: %s", airframe, err.message);
       return RS_EXIT_RUNTIME;
     }
   }
@@ -123,13 +123,13 @@ static int simulate(const char *kind_name, double seconds, guint64 seed, const c
 static int airframe_summary(const char *path) {
   g_autofree char *text = NULL;
   gsize len;
-  char err[400];
+  rs_error err;
   if (!rs_cli_read_file(path, &text, &len))
     return RS_EXIT_RUNTIME;
   rs_airframe af;
   unsigned absent;
-  if (!rs_airframe_from_json(text, len, &af, &absent, err, sizeof err)) {
-    rs_cli_error("%s: %s", path, err);
+  if (!rs_airframe_from_json(text, len, &af, &absent, &err)) {
+    rs_cli_error("%s: %s", path, err.message);
     return RS_EXIT_RUNTIME;
   }
   g_autofree char *name = rs_cli_printable(af.name);
@@ -281,7 +281,7 @@ int rs_cli_model(int argc, char **argv) {
   }
 
   rs_model_input in = {0};
-  char err[600];
+  rs_error err;
   double clock_offset = NAN; /* a session's rig clock at t = 0, from its STATUS */
   int rc = RS_EXIT_OK;
   if (input) {
@@ -289,8 +289,8 @@ int rs_cli_model(int argc, char **argv) {
     gsize len;
     if (!rs_cli_read_file(input, &text, &len))
       return RS_EXIT_RUNTIME;
-    if (!rs_model_input_parse(text, len, &map, &in, err, sizeof err)) {
-      rs_cli_error("%s: %s", input, err);
+    if (!rs_model_input_parse(text, len, &map, &in, &err)) {
+      rs_cli_error("%s: %s", input, err.message);
       return RS_EXIT_RUNTIME;
     }
   } else {
@@ -322,8 +322,8 @@ int rs_cli_model(int argc, char **argv) {
     g_autofree char *text = NULL;
     gsize len;
     if (!rs_cli_read_file(truth, &text, &len) ||
-        (!rs_model_truth_parse(text, len, enu, &tr, err, sizeof err) &&
-         (rs_cli_error("%s: %s", truth, err), 1))) {
+        (!rs_model_truth_parse(text, len, enu, &tr, &err) &&
+         (rs_cli_error("%s: %s", truth, err.message), 1))) {
       rs_model_input_free(&in);
       return RS_EXIT_RUNTIME;
     }

@@ -108,46 +108,43 @@ const char *rs_airframe_frame_name(rs_airframe_frame kind) {
   return "?";
 }
 
-static bool fail(char *err, size_t len, const char *what) {
-  if (err && len)
-    snprintf(err, len, "%s", what);
-  return false;
+static bool fail(rs_error *err, const char *what) {
+  return rs_error_set(err, RS_ERR_INVALID, "%s", what);
 }
 
-bool rs_airframe_check(const rs_airframe *af, char *err, size_t len) {
+bool rs_airframe_check(const rs_airframe *af, rs_error *err) {
   if (!(af->mass > 0) || !isfinite(af->mass))
-    return fail(err, len, "mass_kg must be a positive number");
+    return fail(err, "mass_kg must be a positive number");
   if (!(af->g > 0) || !isfinite(af->g))
-    return fail(err, len, "gravity_m_s2 must be a positive number");
+    return fail(err, "gravity_m_s2 must be a positive number");
   for (int i = 0; i < 3; i++)
     if (!(af->J[i] > 0) || !isfinite(af->J[i]))
-      return fail(err, len, "inertia_kg_m2 needs three positive moments [Jxx, Jyy, Jzz]");
+      return fail(err, "inertia_kg_m2 needs three positive moments [Jxx, Jyy, Jzz]");
   if (af->n_rotors < 2 || af->n_rotors > RS_ROTORS_MAX)
-    return fail(err, len, "rotor_count must be between 2 and 12");
+    return fail(err, "rotor_count must be between 2 and 12");
   for (int i = 0; i < af->n_rotors; i++) {
     if (!(af->rotor[i].arm > 0) || !isfinite(af->rotor[i].arm) || !isfinite(af->rotor[i].angle))
-      return fail(err, len, "every rotor needs a positive arm_m and a finite angle_deg");
+      return fail(err, "every rotor needs a positive arm_m and a finite angle_deg");
     if (af->rotor[i].spin != 1 && af->rotor[i].spin != -1)
-      return fail(err, len, "rotor spin must be 1 (counter-clockwise from above) or -1");
+      return fail(err, "rotor spin must be 1 (counter-clockwise from above) or -1");
   }
   if (!(af->c_T > 0) || !isfinite(af->c_T))
-    return fail(err, len, "c_T_N_s2 (thrust coefficient) must be positive");
+    return fail(err, "c_T_N_s2 (thrust coefficient) must be positive");
   if (!(af->c_M >= 0) || !isfinite(af->c_M))
-    return fail(err, len, "c_M_N_m_s2 (torque coefficient) must be zero or positive");
+    return fail(err, "c_M_N_m_s2 (torque coefficient) must be zero or positive");
   if (!(af->C_R > 0) || !isfinite(af->C_R))
-    return fail(err, len, "C_R_rad_s (throttle slope) must be positive");
+    return fail(err, "C_R_rad_s (throttle slope) must be positive");
   if (!isfinite(af->w_b))
-    return fail(err, len, "w_b_rad_s (throttle offset) must be a number");
+    return fail(err, "w_b_rad_s (throttle offset) must be a number");
   if (!(af->T_m > 0) || !isfinite(af->T_m))
-    return fail(err, len, "T_m_s (motor time constant) must be positive");
+    return fail(err, "T_m_s (motor time constant) must be positive");
   if (!(af->J_RP >= 0) || !(af->drag >= 0) || !(af->drag_moment >= 0))
-    return fail(err, len, "J_RP_kg_m2, drag_N_s_m and drag_moment_N_m_s must be zero or positive");
+    return fail(err, "J_RP_kg_m2, drag_N_s_m and drag_moment_N_m_s must be zero or positive");
   if (!(af->throttle_min >= 0) || !(af->throttle_max <= 1) ||
       !(af->throttle_min < af->throttle_max))
-    return fail(err, len, "throttle_min and throttle_max must satisfy 0 <= min < max <= 1");
+    return fail(err, "throttle_min and throttle_max must satisfy 0 <= min < max <= 1");
   if (rs_airframe_rotor_speed(af, af->throttle_max) <= rs_airframe_hover_speed(af))
-    return fail(err, len,
-                "full throttle does not lift this mass: raise c_T_N_s2 or C_R_rad_s, "
-                "or lower mass_kg");
+    return fail(err, "full throttle does not lift this mass: raise c_T_N_s2 or C_R_rad_s, "
+                     "or lower mass_kg");
   return true;
 }

@@ -22,6 +22,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "rs_error.h"
 #include "rs_strbuf.h"
 
 #define RS_ROTORS_MAX 12
@@ -77,9 +78,9 @@ double rs_airframe_rotor_speed(const rs_airframe *af, double sigma);
 double rs_airframe_hover_speed(const rs_airframe *af);
 double rs_airframe_hover_throttle(const rs_airframe *af);
 
-/* Check an airframe for values that cannot fly; on failure writes a
- * sentence naming the field into err (when given) and returns false. */
-bool rs_airframe_check(const rs_airframe *af, char *err, size_t err_len);
+/* Check an airframe for values that cannot fly; false with err (may be
+ * NULL) filled: RS_ERR_INVALID and a sentence naming the field. */
+bool rs_airframe_check(const rs_airframe *af, rs_error *err);
 
 const char *rs_airframe_frame_name(rs_airframe_frame kind);
 
@@ -89,9 +90,10 @@ const char *rs_airframe_frame_name(rs_airframe_frame kind);
  * file keep the default value (absent_mask gets bit k for each key of
  * rs_airframe_json_keys that was absent, when not NULL). Unknown keys, wrong
  * types and values rs_airframe_check rejects are errors: returns false
- * with a sentence (with line and column for syntax errors) in err. */
+ * with err filled (line and column for syntax errors), messages starting
+ * "airframe: ". */
 bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsigned *absent_mask,
-                           char *err, size_t err_len);
+                           rs_error *err);
 /* Write af as an airframe file (pretty JSON). Returns false only when out
  * of memory. */
 bool rs_airframe_to_json(const rs_airframe *af, rs_strbuf *out);

@@ -7,7 +7,6 @@
 
 #include "rs_airframe.h"
 #include "rs_json.h"
-#include "rs_model_err.h"
 #include "rs_maths.h"
 
 enum {
@@ -50,35 +49,35 @@ unsigned rs_airframe_defaulted_keys(unsigned absent_mask) {
 
 #define FORMAT_NAME "rigscope-airframe"
 
-static bool number(const rs_json *v, const char *key, double *out, char *err, size_t len) {
+static bool number(const rs_json *v, const char *key, double *out, rs_error *err) {
   if (!rs_json_number(v, out))
-    return rs_model_fail(err, len, "airframe: \"%s\" must be a number, not %s", key,
-                         rs_json_type_name(rs_json_type_of(v)));
+    return rs_error_set(err, RS_ERR_INVALID, "airframe: \"%s\" must be a number, not %s", key,
+                        rs_json_type_name(rs_json_type_of(v)));
   return true;
 }
 
-static bool layout(const rs_json *v, rs_airframe *af, char *err, size_t len) {
+static bool layout(const rs_json *v, rs_airframe *af, rs_error *err) {
   size_t n = rs_json_count(v);
   if (rs_json_type_of(v) != RS_JSON_ARRAY || n < 2 || n > RS_ROTORS_MAX)
-    return rs_model_fail(err, len,
-                         "airframe: \"rotors\" must be an array of 2 to 12 rotors, each "
-                         "{\"angle_deg\": .., \"arm_m\": .., \"spin\": 1 or -1}");
+    return rs_error_set(err, RS_ERR_INVALID,
+                        "airframe: \"rotors\" must be an array of 2 to 12 rotors, each "
+                        "{\"angle_deg\": .., \"arm_m\": .., \"spin\": 1 or -1}");
   for (size_t i = 0; i < n; i++) {
     const rs_json *r = rs_json_at(v, i);
     double a, d, s;
     if (rs_json_type_of(r) != RS_JSON_OBJECT || rs_json_count(r) != 3 ||
         !rs_json_number(rs_json_get(r, "angle_deg"), &a) ||
         !rs_json_number(rs_json_get(r, "arm_m"), &d) || !rs_json_number(rs_json_get(r, "spin"), &s))
-      return rs_model_fail(err, len,
-                           "airframe: each \"rotors\" entry needs exactly \"angle_deg\", "
-                           "\"arm_m\" and \"spin\" as numbers");
+      return rs_error_set(err, RS_ERR_INVALID,
+                          "airframe: each \"rotors\" entry needs exactly \"angle_deg\", "
+                          "\"arm_m\" and \"spin\" as numbers");
     af->rotor[i].angle = a * RS_DEG;
     af->rotor[i].arm = d;
     af->rotor[i].spin = s > 0 ? 1 : -1;
     if (s != 1 && s != -1)
-      return rs_model_fail(err, len,
-                           "airframe: a rotor's \"spin\" is 1 (counter-clockwise from above) "
-                           "or -1");
+      return rs_error_set(err, RS_ERR_INVALID,
+                          "airframe: a rotor's \"spin\" is 1 (counter-clockwise from above) "
+                          "or -1");
   }
   af->n_rotors = (int)n;
   af->frame = RS_AIRFRAME_CUSTOM;
@@ -86,18 +85,23 @@ static bool layout(const rs_json *v, rs_airframe *af, char *err, size_t len) {
 }
 
 bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsigned *absent_mask,
-                           char *err, size_t err_len) {
+                           rs_error *err) {
   rs_error je;
   rs_json *root = rs_json_parse(text, len, &je);
-  if (!root)
-    return rs_model_fail(err, err_len, "airframe: %s", je.message);
+  if (!root) {
+    if (err) {
+      *err = je; /* its code, line and column */
+      rs_error_prefix(err, "airframe");
+    }
+    return false;
+  }
   rs_airframe_default(af);
   bool ok = false;
   unsigned seen = 0;
   const rs_json *val[K_COUNT] = {0};
   if (rs_json_type_of(root) != RS_JSON_OBJECT) {
-    rs_model_fail(err, err_len, "airframe: the file must hold one JSON object, not %s",
-                  rs_json_type_name(rs_json_type_of(root)));
+    rs_error_set(err, RS_ERR_INVALID, "airframe: the file must hold one JSON object, not %s",
+                 rs_json_type_name(rs_json_type_of(root)));
     goto out;
   }
   for (size_t i = 0; i < rs_json_count(root); i++) {
@@ -106,8 +110,8 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
     while (rs_airframe_json_keys[k] && strcmp(rs_airframe_json_keys[k], key))
       k++;
     if (!rs_airframe_json_keys[k]) {
-      rs_model_fail(err, err_len, "airframe: unknown key \"%s\" (docs/model.md lists the keys)",
-                    key);
+      rs_error_set(err, RS_ERR_INVALID,
+                   "airframe: unknown key \"%s\" (docs/model.md lists the keys)", key);
       goto out;
     }
     val[k] = rs_json_at(root, i);
@@ -117,16 +121,16 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
     size_t n;
     const char *f = rs_json_string(val[K_FORMAT], &n);
     if (!f || strcmp(f, FORMAT_NAME)) {
-      rs_model_fail(err, err_len, "airframe: \"format\" must be \"%s\"", FORMAT_NAME);
+      rs_error_set(err, RS_ERR_INVALID, "airframe: \"format\" must be \"%s\"", FORMAT_NAME);
       goto out;
     }
   }
   if (val[K_VERSION]) {
     double v;
-    if (!number(val[K_VERSION], "version", &v, err, err_len))
+    if (!number(val[K_VERSION], "version", &v, err))
       goto out;
     if (v != 1) {
-      rs_model_fail(err, err_len, "airframe: this rigscope reads version 1 files");
+      rs_error_set(err, RS_ERR_INVALID, "airframe: this rigscope reads version 1 files");
       goto out;
     }
   }
@@ -134,13 +138,13 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
     size_t n;
     const char *s = rs_json_string(val[K_NAME], &n);
     if (!s) {
-      rs_model_fail(err, err_len, "airframe: \"name\" must be a string");
+      rs_error_set(err, RS_ERR_INVALID, "airframe: \"name\" must be a string");
       goto out;
     }
     if (strlen(s) != n) {
-      rs_model_fail(err, err_len,
-                    "airframe: \"name\" holds a NUL character (\\u0000): a name "
-                    "is text; remove it");
+      rs_error_set(err, RS_ERR_INVALID,
+                   "airframe: \"name\" holds a NUL character (\\u0000): a name "
+                   "is text; remove it");
       goto out;
     }
     snprintf(af->name, sizeof af->name, "%s", s);
@@ -158,10 +162,10 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
   };
   for (size_t i = 0; i < sizeof nums / sizeof nums[0]; i++)
     if (val[nums[i].key] &&
-        !number(val[nums[i].key], rs_airframe_json_keys[nums[i].key], nums[i].dst, err, err_len))
+        !number(val[nums[i].key], rs_airframe_json_keys[nums[i].key], nums[i].dst, err))
       goto out;
   if (val[K_J] && !rs_json_numbers(val[K_J], af->J, 3)) {
-    rs_model_fail(err, err_len, "airframe: \"inertia_kg_m2\" must be [Jxx, Jyy, Jzz]");
+    rs_error_set(err, RS_ERR_INVALID, "airframe: \"inertia_kg_m2\" must be [Jxx, Jyy, Jzz]");
     goto out;
   }
   /* layout: an explicit rotor list wins; else frame, rotors and arm */
@@ -178,40 +182,40 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
     else if (s && !strcmp(s, "custom"))
       kind = RS_AIRFRAME_CUSTOM;
     else {
-      rs_model_fail(err, err_len, "airframe: \"frame\" is \"x\", \"plus\" or \"custom\"");
+      rs_error_set(err, RS_ERR_INVALID, "airframe: \"frame\" is \"x\", \"plus\" or \"custom\"");
       goto out;
     }
   }
   if (val[K_ROTORS]) {
     double v;
-    if (!number(val[K_ROTORS], "rotor_count", &v, err, err_len))
+    if (!number(val[K_ROTORS], "rotor_count", &v, err))
       goto out;
     if (v != floor(v) || v < 2 || v > RS_ROTORS_MAX) {
-      rs_model_fail(err, err_len, "airframe: \"rotor_count\" must be a whole number from 2 to 12");
+      rs_error_set(err, RS_ERR_INVALID,
+                   "airframe: \"rotor_count\" must be a whole number from 2 to 12");
       goto out;
     }
     n = (int)v;
   }
-  if (val[K_ARM] && !number(val[K_ARM], "arm_m", &arm, err, err_len))
+  if (val[K_ARM] && !number(val[K_ARM], "arm_m", &arm, err))
     goto out;
   if (val[K_LAYOUT]) {
-    if (!layout(val[K_LAYOUT], af, err, err_len))
+    if (!layout(val[K_LAYOUT], af, err))
       goto out;
     if (val[K_ROTORS] && n != af->n_rotors) {
-      rs_model_fail(err, err_len,
-                    "airframe: \"rotor_count\" disagrees with the length of \"rotors\"");
+      rs_error_set(err, RS_ERR_INVALID,
+                   "airframe: \"rotor_count\" disagrees with the length of \"rotors\"");
       goto out;
     }
   } else if (kind == RS_AIRFRAME_CUSTOM) {
-    rs_model_fail(err, err_len, "airframe: a \"custom\" frame needs a \"rotors\" list");
+    rs_error_set(err, RS_ERR_INVALID, "airframe: a \"custom\" frame needs a \"rotors\" list");
     goto out;
   } else if (!rs_airframe_layout(af, kind, n, arm)) {
-    rs_model_fail(err, err_len, "airframe: cannot lay out that frame");
+    rs_error_set(err, RS_ERR_INVALID, "airframe: cannot lay out that frame");
     goto out;
   }
-  char why[200];
-  if (!rs_airframe_check(af, why, sizeof why)) {
-    rs_model_fail(err, err_len, "airframe: %s", why);
+  if (!rs_airframe_check(af, err)) {
+    rs_error_prefix(err, "airframe");
     goto out;
   }
   if (absent_mask) {

@@ -38,7 +38,7 @@ bool rs_flight_init(rs_flight *f, const rs_airframe *af) {
     rs_airframe_default(&def);
     af = &def;
   }
-  if (!rs_airframe_check(af, NULL, 0))
+  if (!rs_airframe_check(af, NULL))
     return false;
   rs_mc_init(&f->mc, af);
   rs_ctrl_init(&f->ctrl, af, NULL);

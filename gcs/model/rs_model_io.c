@@ -10,7 +10,6 @@
 #include "rs_compare.h"
 #include "rs_csv.h"
 #include "rs_num.h"
-#include "rs_model_err.h"
 #include "rs_maths.h"
 
 /* Each quantity under each of its spellings: ours, BROAD's, and the
@@ -132,31 +131,56 @@ static int delta_angle(const double *v, const input_columns *ic, int q0, double 
   return *dt > 0 ? 1 : -2;
 }
 
+/* The CSV reader's error as the caller's, with what was read before it. */
+static bool pass_on(rs_error *err, const rs_error *ce, const char *what) {
+  if (err) {
+    *err = *ce;
+    if (what)
+      rs_error_prefix(err, "%s", what);
+  }
+  return false;
+}
+
+/* A refusal about the row r is on (its line goes into err as well as into
+ * the message). */
+static bool fail_row(rs_error *err, int code, const rs_csv_reader *r, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+
+static bool fail_row(rs_error *err, int code, const rs_csv_reader *r, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  rs_error_vset(err, code, fmt, ap);
+  va_end(ap);
+  if (err)
+    err->line = rs_csv_line(r);
+  return false;
+}
+
 bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_model_input *out,
-                          char *err, size_t err_len) {
+                          rs_error *err) {
   memset(out, 0, sizeof *out);
   input_columns ic;
   columns_init(&ic);
   rs_error ce;
   rs_csv_reader *r = rs_csv_open_text(text, len, ic.cols, ic.n, &ce);
   if (!r)
-    return rs_model_fail(err, err_len, "%s", ce.message);
+    return pass_on(err, &ce, NULL);
   bool ok = false;
   int half = columns_pick(&ic, r);
   if (half >= 0) {
-    rs_model_fail(err, err_len, "input: the header has only some of %s,%s,%s: give all three",
-                  spelling[half][0], spelling[half + 1][0], spelling[half + 2][0]);
+    rs_error_set(err, RS_ERR_MISSING, "input: the header has only some of %s,%s,%s: give all three",
+                 spelling[half][0], spelling[half + 1][0], spelling[half + 2][0]);
     goto out;
   }
   bool own_d = ic.use[Q_DX] >= 0 && ic.use[Q_DT] >= 0;
   bool exp_d = !own_d && ic.use[Q_EX] >= 0 && ic.use[Q_ET] >= 0;
   bool gyro = ic.use[Q_GX] >= 0, acc = ic.use[Q_AX] >= 0, mag = ic.use[Q_MX] >= 0;
   if (ic.use[Q_T] < 0 || !acc || (!gyro && !own_d && !exp_d)) {
-    rs_model_fail(err, err_len,
-                  "input: the header (line %lu) needs t [s], ax,ay,az [m/s^2] and gx,gy,gz "
-                  "[rad/s] or dtheta_x,dtheta_y,dtheta_z [rad] with dt [s]; mx,my,mz [uT] "
-                  "are optional",
-                  rs_csv_line(r));
+    fail_row(err, RS_ERR_MISSING, r,
+             "input: the header (line %lu) needs t [s], ax,ay,az [m/s^2] and gx,gy,gz "
+             "[rad/s] or dtheta_x,dtheta_y,dtheta_z [rad] with dt [s]; mx,my,mz [uT] "
+             "are optional",
+             rs_csv_line(r));
     goto out;
   }
   out->has_gyro = gyro;
@@ -169,12 +193,12 @@ bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_
     if (st == 0)
       break;
     if (st < 0) {
-      rs_model_fail(err, err_len, "%s", ce.message);
+      pass_on(err, &ce, NULL);
       goto out;
     }
     if (!grow((void **)&out->s, &cap_s, out->n, sizeof *out->s) ||
         !grow((void **)&out->line, &cap_l, out->n, sizeof *out->line)) {
-      rs_model_fail(err, err_len, "input: out of memory at line %lu", rs_csv_line(r));
+      fail_row(err, RS_ERR_NO_MEMORY, r, "input: out of memory at line %lu", rs_csv_line(r));
       goto out;
     }
     rs_est_sample *s = &out->s[out->n];
@@ -192,16 +216,16 @@ bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_
       int q0 = own_d ? Q_DX : Q_EX;
       int got = delta_angle(v, &ic, q0, s->dangle, &s->dangle_dt);
       if (got == -1) {
-        rs_model_fail(err, err_len, "input line %lu: %s,%s,%s,%s must be all given or all empty",
-                      rs_csv_line(r), spelling[q0][0], spelling[q0 + 1][0], spelling[q0 + 2][0],
-                      spelling[q0 + 3][0]);
+        fail_row(err, RS_ERR_INVALID, r,
+                 "input line %lu: %s,%s,%s,%s must be all given or all empty", rs_csv_line(r),
+                 spelling[q0][0], spelling[q0 + 1][0], spelling[q0 + 2][0], spelling[q0 + 3][0]);
         goto out;
       }
       if (got == -2) {
-        rs_model_fail(err, err_len,
-                      "input line %lu: column %s must be positive (the delta angle's "
-                      "interval in seconds)",
-                      rs_csv_line(r), spelling[q0 + 3][0]);
+        fail_row(err, RS_ERR_INVALID, r,
+                 "input line %lu: column %s must be positive (the delta angle's "
+                 "interval in seconds)",
+                 rs_csv_line(r), spelling[q0 + 3][0]);
         goto out;
       }
       s->has_dangle = got == 1;
@@ -211,9 +235,9 @@ bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_
     if (mag) {
       int nan = isnan(v[ic.use[Q_MX]]) + isnan(v[ic.use[Q_MY]]) + isnan(v[ic.use[Q_MZ]]);
       if (nan == 1 || nan == 2) {
-        rs_model_fail(err, err_len, "input line %lu: %s,%s,%s must be all given or all empty",
-                      rs_csv_line(r), ic.cols[ic.use[Q_MX]].name, ic.cols[ic.use[Q_MY]].name,
-                      ic.cols[ic.use[Q_MZ]].name);
+        fail_row(err, RS_ERR_INVALID, r, "input line %lu: %s,%s,%s must be all given or all empty",
+                 rs_csv_line(r), ic.cols[ic.use[Q_MX]].name, ic.cols[ic.use[Q_MY]].name,
+                 ic.cols[ic.use[Q_MZ]].name);
         goto out;
       }
       if (!nan) {
@@ -227,13 +251,14 @@ bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_
      * be scored as an instant (or as nothing at all) */
     if (!isfinite(s->t) || (out->n > 0 && !(s->t > out->s[out->n - 1].t))) {
       if (!isfinite(s->t))
-        rs_model_fail(err, err_len, "input line %lu: t is not a finite number", rs_csv_line(r));
+        fail_row(err, RS_ERR_INVALID, r, "input line %lu: t is not a finite number",
+                 rs_csv_line(r));
       else
-        rs_model_fail(err, err_len,
-                      "input line %lu: time %.6g s does not follow the previous "
-                      "row's %.6g s (line %lu); the samples must be in time order "
-                      "without repeated times",
-                      rs_csv_line(r), s->t, out->s[out->n - 1].t, out->line[out->n - 1]);
+        fail_row(err, RS_ERR_INVALID, r,
+                 "input line %lu: time %.6g s does not follow the previous "
+                 "row's %.6g s (line %lu); the samples must be in time order "
+                 "without repeated times",
+                 rs_csv_line(r), s->t, out->s[out->n - 1].t, out->line[out->n - 1]);
       goto out;
     }
     if (axes) {
@@ -246,7 +271,7 @@ bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_
     out->n++;
   }
   if (out->n == 0) {
-    rs_model_fail(err, err_len, "input: no data rows after the header");
+    rs_error_set(err, RS_ERR_MISSING, "input: no data rows after the header");
     goto out;
   }
   ok = true;
@@ -292,12 +317,12 @@ static bool q_field(const char *s, double *out) {
 }
 
 bool rs_model_truth_parse(const char *text, size_t len, bool truth_enu, rs_model_truth *out,
-                          char *err, size_t err_len) {
+                          rs_error *err) {
   memset(out, 0, sizeof *out);
   rs_error ce;
   rs_csv_reader *r = rs_csv_open_text(text, len, truth_cols, T_COUNT, &ce);
   if (!r)
-    return rs_model_fail(err, err_len, "truth: %s", ce.message);
+    return pass_on(err, &ce, "truth");
   bool ok = false;
   int ct = rs_csv_has(r, T_T) ? T_T : rs_csv_has(r, T_TS) ? T_TS : -1;
   int cq = -1;
@@ -307,8 +332,8 @@ bool rs_model_truth_parse(const char *text, size_t len, bool truth_enu, rs_model
            rs_csv_has(r, T_OQZ))
     cq = T_OQW;
   if (ct < 0 || cq < 0) {
-    rs_model_fail(err, err_len,
-                  "truth: the header needs t (or t_s) and qw,qx,qy,qz (or opt_qw,...)");
+    rs_error_set(err, RS_ERR_MISSING,
+                 "truth: the header needs t (or t_s) and qw,qx,qy,qz (or opt_qw,...)");
     goto out;
   }
   bool mov = rs_csv_has(r, T_MOV);
@@ -319,34 +344,34 @@ bool rs_model_truth_parse(const char *text, size_t len, bool truth_enu, rs_model
     if (st == 0)
       break;
     if (st < 0) {
-      rs_model_fail(err, err_len, "truth: %s", ce.message);
+      pass_on(err, &ce, "truth");
       goto out;
     }
     if (!grow((void **)&out->t, &cap_t, out->n, sizeof *out->t) ||
         !grow((void **)&out->q, &cap_q, out->n, sizeof *out->q) ||
         (mov && !grow((void **)&out->mask, &cap_m, out->n, sizeof *out->mask))) {
-      rs_model_fail(err, err_len, "truth: out of memory at line %lu", rs_csv_line(r));
+      fail_row(err, RS_ERR_NO_MEMORY, r, "truth: out of memory at line %lu", rs_csv_line(r));
       goto out;
     }
     double q[4];
     for (int k = 0; k < 4; k++)
       if (!q_field(rs_csv_text(r, (size_t)(cq + k)), &q[k])) {
-        rs_model_fail(err, err_len,
-                      "truth line %lu, column %s: \"%s\" is not a number (nan or empty "
-                      "mark a row without truth)",
-                      rs_csv_line(r), truth_cols[cq + k].name, rs_csv_text(r, (size_t)(cq + k)));
+        fail_row(err, RS_ERR_SYNTAX, r,
+                 "truth line %lu, column %s: \"%s\" is not a number (nan or empty "
+                 "mark a row without truth)",
+                 rs_csv_line(r), truth_cols[cq + k].name, rs_csv_text(r, (size_t)(cq + k)));
         goto out;
       }
     if (out->n > 0 && !(v[ct] >= out->t[out->n - 1])) {
-      rs_model_fail(err, err_len,
-                    "truth line %lu: time goes back (%.6g after %.6g): sort the file by t",
-                    rs_csv_line(r), v[ct], out->t[out->n - 1]);
+      fail_row(err, RS_ERR_INVALID, r,
+               "truth line %lu: time goes back (%.6g after %.6g): sort the file by t",
+               rs_csv_line(r), v[ct], out->t[out->n - 1]);
       goto out;
     }
     if (rs_q_finite(q)) {
       if (fabs(rs_q_norm(q) - 1.0) > 0.01) {
-        rs_model_fail(err, err_len, "truth line %lu: the quaternion's norm is %.4g, not 1",
-                      rs_csv_line(r), rs_q_norm(q));
+        fail_row(err, RS_ERR_INVALID, r, "truth line %lu: the quaternion's norm is %.4g, not 1",
+                 rs_csv_line(r), rs_q_norm(q));
         goto out;
       }
       rs_q_normalize(q);
@@ -363,7 +388,7 @@ bool rs_model_truth_parse(const char *text, size_t len, bool truth_enu, rs_model
     out->n++;
   }
   if (out->n == 0) {
-    rs_model_fail(err, err_len, "truth: no data rows after the header");
+    rs_error_set(err, RS_ERR_MISSING, "truth: no data rows after the header");
     goto out;
   }
   ok = true;

@@ -30,6 +30,7 @@
 
 #include "rs_axes.h"
 #include "rs_calib.h"
+#include "rs_error.h"
 #include "rs_estimator.h"
 #include "rs_strbuf.h"
 #include "rs_synth.h"
@@ -49,15 +50,17 @@ typedef struct {
   double *mask;   /* movement column, or NULL when absent */
 } rs_model_truth;
 
-/* Parse an input CSV. axes NULL: identity. On failure returns false with a
- * sentence in err that names the line (and column) and says what to fix;
- * out is then empty. Free with rs_model_input_free either way. */
+/* Parse an input CSV. axes NULL: identity. On failure returns false with
+ * err filled (its line, and a sentence that names the line and column and
+ * says what to fix); out is then empty. Free with rs_model_input_free
+ * either way. */
 bool rs_model_input_parse(const char *text, size_t len, const rs_axes *axes, rs_model_input *out,
-                          char *err, size_t err_len);
+                          rs_error *err);
 void rs_model_input_free(rs_model_input *in);
 
+/* The same for a truth CSV (t, qw..qz); messages start "truth". */
 bool rs_model_truth_parse(const char *text, size_t len, bool truth_enu, rs_model_truth *out,
-                          char *err, size_t err_len);
+                          rs_error *err);
 void rs_model_truth_free(rs_model_truth *tr);
 
 /* Apply a calibration (calib/: mag, accel or gyro; offset and matrix in

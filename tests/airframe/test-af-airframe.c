@@ -106,8 +106,8 @@ static void test_written(void) {
   /* the model reads back exactly what was built, every key present */
   rs_airframe back;
   unsigned absent = ~0u;
-  char why[300];
-  CHECK(rs_airframe_from_json(b.data, b.len, &back, &absent, why, sizeof why));
+  rs_error why;
+  CHECK(rs_airframe_from_json(b.data, b.len, &back, &absent, &why));
   const rs_airframe *m = &af.model;
   unsigned rotors_bit = 0; /* only "rotors", the explicit layout a custom frame needs, is absent */
   for (int k = 0; rs_airframe_json_keys[k]; k++)
@@ -132,7 +132,7 @@ static void test_written(void) {
   pf.parts.hub.mass = 0.5;
   CHECK(rs_af_airframe_build(&pf, NULL, &af, &err) == RS_AF_OK);
   CHECK(rs_af_airframe_write(&b, &af));
-  CHECK(rs_airframe_from_json(b.data, b.len, &back, NULL, why, sizeof why));
+  CHECK(rs_airframe_from_json(b.data, b.len, &back, NULL, &why));
   CHECK(back.n_rotors == 6 && back.frame == RS_AIRFRAME_PLUS && back.mass == af.mass);
   rs_strbuf_free(&b);
 }

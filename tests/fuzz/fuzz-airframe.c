@@ -14,22 +14,21 @@
 static void model_airframe(const char *text, size_t len) {
   rs_airframe af;
   unsigned absent = 0;
-  char err[512];
-  err[0] = '\0';
-  if (!rs_airframe_from_json(text, len, &af, &absent, err, sizeof err)) {
-    FUZZ_CHECK(err[0] != '\0');
+  rs_error err;
+  if (!rs_airframe_from_json(text, len, &af, &absent, &err)) {
+    FUZZ_CHECK(err.message[0] != '\0');
     return;
   }
-  FUZZ_CHECK(rs_airframe_check(&af, err, sizeof err));
+  FUZZ_CHECK(rs_airframe_check(&af, &err));
   (void)rs_airframe_defaulted_keys(absent);
   (void)rs_airframe_hover_speed(&af);
   (void)rs_airframe_hover_throttle(&af);
   rs_strbuf a = RS_STRBUF_INIT, b = RS_STRBUF_INIT;
   FUZZ_CHECK(rs_airframe_to_json(&af, &a));
   rs_airframe af2;
-  bool again = rs_airframe_from_json(rs_strbuf_str(&a), a.len, &af2, NULL, err, sizeof err);
+  bool again = rs_airframe_from_json(rs_strbuf_str(&a), a.len, &af2, NULL, &err);
   if (!again)
-    fprintf(stderr, "written:\n%s\nread back: %s\n", rs_strbuf_str(&a), err);
+    fprintf(stderr, "written:\n%s\nread back: %s\n", rs_strbuf_str(&a), err.message);
   FUZZ_CHECK(again);
   FUZZ_CHECK(rs_airframe_to_json(&af2, &b));
   FUZZ_CHECK(strcmp(rs_strbuf_str(&a), rs_strbuf_str(&b)) == 0);
@@ -59,10 +58,10 @@ static void parts_file(const char *text, size_t len, rs_af_propulsion *fitted) {
   FUZZ_CHECK(rs_af_airframe_write(&out, &af));
   /* what the tools write, the model reads */
   rs_airframe model;
-  char err[512];
-  bool ok = rs_airframe_from_json(rs_strbuf_str(&out), out.len, &model, NULL, err, sizeof err);
+  rs_error err;
+  bool ok = rs_airframe_from_json(rs_strbuf_str(&out), out.len, &model, NULL, &err);
   if (!ok)
-    fprintf(stderr, "built:\n%s\nmodel: %s\n", rs_strbuf_str(&out), err);
+    fprintf(stderr, "built:\n%s\nmodel: %s\n", rs_strbuf_str(&out), err.message);
   FUZZ_CHECK(ok);
   rs_strbuf_free(&out);
 }

@@ -144,22 +144,20 @@ static void check_roundtrip(const rs_csv_column *cols, size_t ncols, const rs_cs
 }
 
 static void model_readers(const char *text, size_t len) {
-  char err[512];
+  rs_error err;
   rs_model_input in;
-  err[0] = '\0';
-  if (rs_model_input_parse(text, len, NULL, &in, err, sizeof err)) {
+  if (rs_model_input_parse(text, len, NULL, &in, &err)) {
     FUZZ_CHECK(in.n > 0);
     for (size_t i = 1; i < in.n; i++)
       FUZZ_CHECK(in.line[i] > 0);
   } else {
-    FUZZ_CHECK(err[0] != '\0');
+    FUZZ_CHECK(err.message[0] != '\0');
   }
   rs_model_input_free(&in);
   for (int enu = 0; enu < 2; enu++) {
     rs_model_truth tr;
-    err[0] = '\0';
-    if (!rs_model_truth_parse(text, len, enu, &tr, err, sizeof err))
-      FUZZ_CHECK(err[0] != '\0');
+    if (!rs_model_truth_parse(text, len, enu, &tr, &err))
+      FUZZ_CHECK(err.message[0] != '\0');
     rs_model_truth_free(&tr);
   }
 }

@@ -207,13 +207,13 @@ int main(int argc, char **argv) {
     }
     rs_model_input in;
     rs_model_truth tr;
-    char err[600];
-    bool ok_in = rs_model_input_parse(text, len, NULL, &in, err, sizeof err);
+    rs_error err;
+    bool ok_in = rs_model_input_parse(text, len, NULL, &in, &err);
     if (!ok_in)
-      fprintf(stderr, "%s: %s\n", trial, err);
-    bool ok_tr = rs_model_truth_parse(text, len, true, &tr, err, sizeof err);
+      fprintf(stderr, "%s: %s\n", trial, err.message);
+    bool ok_tr = rs_model_truth_parse(text, len, true, &tr, &err);
     if (!ok_tr)
-      fprintf(stderr, "%s: %s\n", trial, err);
+      fprintf(stderr, "%s: %s\n", trial, err.message);
     free(text);
     CHECK(ok_in && ok_tr);
     if (!ok_in || !ok_tr)

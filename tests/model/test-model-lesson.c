@@ -171,14 +171,14 @@ static void test_linearisation(void) {
 
 static void test_check(void) {
   rs_airframe af;
-  char err[160];
+  rs_error err;
   rs_airframe_default(&af);
-  CHECK(rs_airframe_check(&af, err, sizeof err));
+  CHECK(rs_airframe_check(&af, &err));
   af.mass = 20.0; /* too heavy for full throttle */
-  CHECK(!rs_airframe_check(&af, err, sizeof err) && strstr(err, "full throttle"));
+  CHECK(!rs_airframe_check(&af, &err) && strstr(err.message, "full throttle"));
   rs_airframe_default(&af);
   af.J[1] = 0;
-  CHECK(!rs_airframe_check(&af, err, sizeof err) && strstr(err, "inertia"));
+  CHECK(!rs_airframe_check(&af, &err) && strstr(err.message, "inertia"));
 }
 
 int main(void) {

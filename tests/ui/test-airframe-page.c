@@ -203,8 +203,8 @@ test_airframe_saved (void)
   g_assert_true (g_file_get_contents (out, &text, &len, NULL));
   rs_airframe af;
   unsigned absent;
-  char msg[256];
-  g_assert_true (rs_airframe_from_json (text, len, &af, &absent, msg, sizeof msg));
+  rs_error msg;
+  g_assert_true (rs_airframe_from_json (text, len, &af, &absent, &msg));
   /* the fitted values, as the page's fits have them */
   const rs_af_fit_run *speed = rs_airframe_page_get_run (page, 0);
   g_assert_cmpint (speed->kind, ==, RS_AF_FIT_SPEED);

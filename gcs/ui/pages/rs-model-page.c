@@ -403,16 +403,16 @@ rs_model_page_load_truth (RsModelPage *self, const char *csv_path, GError **erro
       gsize len;
       if (!g_file_get_contents (csv_path, &text, &len, error))
         return FALSE;
-      char err[600];
+      rs_error err;
       tr = g_atomic_rc_box_new0 (rs_model_truth);
       /* gcs/model's truth reader, as rigscope-cli model --truth reads it */
-      if (!rs_model_truth_parse (text, len, false, tr, err, sizeof err))
+      if (!rs_model_truth_parse (text, len, false, tr, &err))
         {
           g_atomic_rc_box_release_full (tr, truth_box_clear);
           g_set_error (error, G_IO_ERROR, G_IO_ERROR_INVALID_DATA,
                        "%s: %s (a truth file comes "
                        "from rig-sim --truth F.csv)",
-                       csv_path, err);
+                       csv_path, err.message);
           return FALSE;
         }
       g_autofree char *base = g_path_get_basename (csv_path);
