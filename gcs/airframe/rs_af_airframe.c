@@ -29,7 +29,7 @@ void rs_af_lesson_propulsion(rs_af_propulsion *p) {
 }
 
 rs_af_status rs_af_airframe_build(const rs_af_parts_file *parts, const rs_af_propulsion *fitted,
-                                  rs_af_airframe *out, rs_af_error *err) {
+                                  rs_af_airframe *out, rs_error *err) {
   memset(out, 0, sizeof *out);
   rs_af_status st = rs_af_inertia_compute(&parts->parts, &out->inertia, err);
   if (st != RS_AF_OK)

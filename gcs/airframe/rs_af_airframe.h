@@ -45,7 +45,7 @@ void rs_af_lesson_propulsion(rs_af_propulsion *p);
  * in both the parts file and the fits is an error, as is an airframe that
  * cannot hover (σ* >= 1) or that the model refuses (rs_airframe_check). */
 rs_af_status rs_af_airframe_build(const rs_af_parts_file *parts, const rs_af_propulsion *fitted,
-                                  rs_af_airframe *out, rs_af_error *err);
+                                  rs_af_airframe *out, rs_error *err);
 
 /* The airframe JSON (pretty, one object). */
 bool rs_af_airframe_write(rs_strbuf *out, const rs_af_airframe *af);

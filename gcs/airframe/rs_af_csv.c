@@ -46,7 +46,7 @@ static void header_list(const rs_csv_reader *r, char *buf, size_t cap) {
 }
 
 rs_af_status rs_af_motor_csv_parse(const char *text, size_t len, const rs_af_csv_options *opt,
-                                   rs_af_motor_data *out, rs_af_error *err) {
+                                   rs_af_motor_data *out, rs_error *err) {
   memset(out, 0, sizeof *out);
   rs_af_csv_options defaults;
   if (!opt) {
@@ -56,7 +56,7 @@ rs_af_status rs_af_motor_csv_parse(const char *text, size_t len, const rs_af_csv
   rs_error ce;
   rs_csv_reader *r = rs_csv_open_text(text, len, columns, NCOL, &ce);
   if (!r)
-    return rs_af_fail(err, RS_AF_ERR_MISSING, "%s", ce.message);
+    return rs_af_fail_text(err, RS_AF_ERR_MISSING, &ce, NULL);
 
   char header[200];
   header_list(r, header, sizeof header);
@@ -134,7 +134,7 @@ rs_af_status rs_af_motor_csv_parse(const char *text, size_t len, const rs_af_csv
   if (oom)
     st = rs_af_fail(err, RS_AF_ERR_NO_MEMORY, "out of memory reading the log");
   else if (got < 0)
-    st = rs_af_fail(err, RS_AF_ERR_NOT_FINITE, "%s", ce.message);
+    st = rs_af_fail_text(err, RS_AF_ERR_NOT_FINITE, &ce, NULL);
   else if (n == 0)
     st = rs_af_fail(err, RS_AF_ERR_TOO_FEW, "the log has a header but no rows");
   rs_csv_close(r);

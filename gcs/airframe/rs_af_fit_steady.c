@@ -97,7 +97,7 @@ static double level_slope(size_t n, const double *xm, const double *ym) {
 }
 
 rs_af_status rs_af_fit_steady(const rs_af_motor_log *log, rs_af_fit_kind kind,
-                              const rs_af_motor_options *opt, rs_af_fit *out, rs_af_error *err) {
+                              const rs_af_motor_options *opt, rs_af_fit *out, rs_error *err) {
   const kind_info *ki = info_of(kind);
   if (!ki)
     return rs_af_fail(err, RS_AF_ERR_OPTION, "unknown steady fit kind %d", (int)kind);

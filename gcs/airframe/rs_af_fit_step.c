@@ -225,7 +225,7 @@ static void combine(const rs_af_fit *sub, size_t n, int k, double *mean, double 
 }
 
 rs_af_status rs_af_fit_step(const rs_af_motor_log *log, const rs_af_motor_options *opt,
-                            rs_af_fit *out, rs_af_error *err) {
+                            rs_af_fit *out, rs_error *err) {
   rs_af_resolved r;
   rs_af_resolve(opt, &r);
   rs_af_level *lv = NULL;

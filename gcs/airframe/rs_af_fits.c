@@ -149,11 +149,11 @@ static const struct {
     {"step", "T_m", RS_AF_P_T_M},
 };
 
-rs_af_status rs_af_fits_read(const char *text, size_t len, rs_af_propulsion *p, rs_af_error *err) {
+rs_af_status rs_af_fits_read(const char *text, size_t len, rs_af_propulsion *p, rs_error *err) {
   rs_error je;
   rs_json *root = rs_json_parse(text, len, &je);
   if (!root)
-    return rs_af_fail(err, RS_AF_ERR_OPTION, "not valid JSON: %s", je.message);
+    return rs_af_fail_text(err, RS_AF_ERR_OPTION, &je, "not valid JSON");
   rs_af_status st = RS_AF_OK;
   const char *fmt = rs_json_string(rs_json_get(root, "format"), NULL);
   double version = 0;

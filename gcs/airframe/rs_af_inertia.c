@@ -41,7 +41,7 @@ static bool bad(double v, bool may_be_zero) {
   return !isfinite(v) || v < 0.0 || (!may_be_zero && v == 0.0);
 }
 
-rs_af_status rs_af_inertia_compute(const rs_af_parts *p, rs_af_inertia *out, rs_af_error *err) {
+rs_af_status rs_af_inertia_compute(const rs_af_parts *p, rs_af_inertia *out, rs_error *err) {
   memset(out, 0, sizeof *out);
   if (p->rotors < 3 || p->rotors > 12)
     return rs_af_fail(err, RS_AF_ERR_RANGE,

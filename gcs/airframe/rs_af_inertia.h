@@ -16,7 +16,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#include "rs_af_motor.h" /* rs_af_error */
+#include "rs_af_motor.h" /* rs_error */
 
 typedef enum { RS_AF_FRAME_PLUS, RS_AF_FRAME_X } rs_af_frame;
 
@@ -62,7 +62,7 @@ typedef struct {
 } rs_af_inertia;
 
 /* Check the parts (positive masses and sizes where needed) and compute. */
-rs_af_status rs_af_inertia_compute(const rs_af_parts *parts, rs_af_inertia *out, rs_af_error *err);
+rs_af_status rs_af_inertia_compute(const rs_af_parts *parts, rs_af_inertia *out, rs_error *err);
 
 const char *rs_af_frame_name(rs_af_frame f); /* "plus", "x" */
 bool rs_af_frame_parse(const char *s, rs_af_frame *out);

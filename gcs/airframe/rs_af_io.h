@@ -49,7 +49,7 @@ typedef struct {
  * CSV reader's line-numbered message, or what is missing); out is then
  * empty. Free with rs_af_motor_data_free either way. */
 rs_af_status rs_af_motor_csv_parse(const char *text, size_t len, const rs_af_csv_options *opt,
-                                   rs_af_motor_data *out, rs_af_error *err);
+                                   rs_af_motor_data *out, rs_error *err);
 void rs_af_motor_data_free(rs_af_motor_data *d);
 
 /* ---- fits JSON ---------------------------------------------------------- */
@@ -91,7 +91,7 @@ const char *rs_af_param_unit(rs_af_param p);
 
 /* Read a fits file and set the parameters it holds in *p. A parameter
  * already set in *p (from an earlier file) is an error naming it. */
-rs_af_status rs_af_fits_read(const char *text, size_t len, rs_af_propulsion *p, rs_af_error *err);
+rs_af_status rs_af_fits_read(const char *text, size_t len, rs_af_propulsion *p, rs_error *err);
 
 /* ---- parts JSON --------------------------------------------------------- */
 
@@ -103,5 +103,4 @@ typedef struct {
 } rs_af_parts_file;
 
 /* Parse a parts file; lengths and masses converted to SI. */
-rs_af_status rs_af_parts_parse(const char *text, size_t len, rs_af_parts_file *out,
-                               rs_af_error *err);
+rs_af_status rs_af_parts_parse(const char *text, size_t len, rs_af_parts_file *out, rs_error *err);

@@ -24,13 +24,20 @@ void rs_af_resolve(const rs_af_motor_options *o, rs_af_resolved *r) {
   r->min_step = isnan(o->min_step) ? 0.05 : o->min_step;
 }
 
-rs_af_status rs_af_fail(rs_af_error *err, rs_af_status st, const char *fmt, ...) {
+rs_af_status rs_af_fail(rs_error *err, rs_af_status st, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  rs_error_vset(err, (int)st, fmt, ap);
+  va_end(ap);
+  return st;
+}
+
+rs_af_status rs_af_fail_text(rs_error *err, rs_af_status st, const rs_error *e, const char *what) {
   if (err) {
-    err->status = st;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err->message, sizeof err->message, fmt, ap);
-    va_end(ap);
+    *err = *e;
+    err->code = (int)st;
+    if (what)
+      rs_error_prefix(err, "%s", what);
   }
   return st;
 }
@@ -110,7 +117,7 @@ double rs_af_top_speed(const rs_af_motor_log *log) {
   return wmax;
 }
 
-rs_af_status rs_af_motor_check(const rs_af_motor_log *log, rs_af_error *err) {
+rs_af_status rs_af_motor_check(const rs_af_motor_log *log, rs_error *err) {
   char where[48];
   if (log->n == 0 || !log->t || !log->throttle || !log->omega)
     return rs_af_fail(err, RS_AF_ERR_TOO_FEW,
@@ -162,17 +169,14 @@ rs_af_status rs_af_motor_check(const rs_af_motor_log *log, rs_af_error *err) {
 }
 
 rs_af_status rs_af_motor_fit(const rs_af_motor_log *log, rs_af_fit_kind kind,
-                             const rs_af_motor_options *opt, rs_af_fit *out, rs_af_error *err) {
+                             const rs_af_motor_options *opt, rs_af_fit *out, rs_error *err) {
   memset(out, 0, sizeof *out);
   rs_af_motor_options defaults;
   if (!opt) {
     rs_af_motor_options_init(&defaults);
     opt = &defaults;
   }
-  if (err) {
-    err->status = RS_AF_OK;
-    err->message[0] = '\0';
-  }
+  rs_error_clear(err);
   rs_af_status st = rs_af_motor_check(log, err);
   if (st != RS_AF_OK)
     return st;
@@ -244,7 +248,7 @@ size_t rs_af_motor_fit_many(const rs_af_motor_log *log, const rs_af_fit_kind *ki
     }
   }
   for (size_t i = 0; i < n; i++) {
-    rs_af_error err;
+    rs_error err;
     runs[i].kind = chosen[i];
     runs[i].status = rs_af_motor_fit(log, chosen[i], opt, &runs[i].fit, &err);
     runs[i].skipped =

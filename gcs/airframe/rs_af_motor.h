@@ -19,13 +19,16 @@
  * number of throttle levels and points it used, and keeps its data points
  * so a plot can draw them under the fitted curve (rs_af_fit_eval).
  *
- * Bad or insufficient data is refused with an rs_af_error that says what
- * is wrong and what to do. Pure functions: no I/O, heap only for results.
+ * Bad or insufficient data is refused with an rs_error (its code an
+ * rs_af_status) that says what is wrong and what to do. Pure functions: no I/O, heap only for
+ * results.
  */
 #pragma once
 
 #include <stdbool.h>
 #include <stddef.h>
+
+#include "rs_error.h"
 
 /* ---- the log ------------------------------------------------------------ */
 
@@ -54,26 +57,23 @@ typedef struct {
 
 /* ---- errors ------------------------------------------------------------- */
 
+/* The codes of the rs_error an airframe function fills (and returns):
+ * rs_error.h's where they mean the same, the airframe's own above. */
 typedef enum {
-  RS_AF_OK = 0,
-  RS_AF_ERR_NOT_FINITE,  /* NaN or infinity in the data */
-  RS_AF_ERR_TIME,        /* time not increasing */
-  RS_AF_ERR_RANGE,       /* a value outside its physical range */
-  RS_AF_ERR_MISSING,     /* a column the fit needs is absent */
-  RS_AF_ERR_TOO_FEW,     /* too few usable points */
-  RS_AF_ERR_ONE_LEVEL,   /* fewer distinct throttle levels than the fit needs */
-  RS_AF_ERR_SATURATED,   /* the output stops rising with the input, or is clipped */
-  RS_AF_ERR_NO_STEP,     /* no usable throttle step */
-  RS_AF_ERR_NO_RESPONSE, /* the speed does not follow the throttle step */
-  RS_AF_ERR_BAD_FIT,     /* the solver failed or the result is unphysical */
-  RS_AF_ERR_OPTION,      /* an option out of range */
-  RS_AF_ERR_NO_MEMORY
+  RS_AF_OK = RS_ERR_NONE,
+  RS_AF_ERR_MISSING = RS_ERR_MISSING, /* a column the fit needs is absent */
+  RS_AF_ERR_NO_MEMORY = RS_ERR_NO_MEMORY,
+  RS_AF_ERR_NOT_FINITE = RS_ERR_LIBRARY, /* NaN or infinity in the data */
+  RS_AF_ERR_TIME,                        /* time not increasing */
+  RS_AF_ERR_RANGE,                       /* a value outside its physical range */
+  RS_AF_ERR_TOO_FEW,                     /* too few usable points */
+  RS_AF_ERR_ONE_LEVEL,                   /* fewer distinct throttle levels than the fit needs */
+  RS_AF_ERR_SATURATED,                   /* the output stops rising with the input, or is clipped */
+  RS_AF_ERR_NO_STEP,                     /* no usable throttle step */
+  RS_AF_ERR_NO_RESPONSE,                 /* the speed does not follow the throttle step */
+  RS_AF_ERR_BAD_FIT,                     /* the solver failed or the result is unphysical */
+  RS_AF_ERR_OPTION                       /* an option out of range, or a file not in its format */
 } rs_af_status;
-
-typedef struct {
-  rs_af_status status;
-  char message[400]; /* a sentence for the user: what is wrong, what to do */
-} rs_af_error;
 
 /* ---- options ------------------------------------------------------------ */
 
@@ -149,12 +149,12 @@ bool rs_af_fit_kind_parse(const char *s, rs_af_fit_kind *out);
 
 /* Check the log as a whole: finite values, increasing time, throttle in
  * 0..1, speeds not negative. */
-rs_af_status rs_af_motor_check(const rs_af_motor_log *log, rs_af_error *err);
+rs_af_status rs_af_motor_check(const rs_af_motor_log *log, rs_error *err);
 
 /* One fit of the given kind; on failure out is left empty (nothing to
  * clear) and err says why. */
 rs_af_status rs_af_motor_fit(const rs_af_motor_log *log, rs_af_fit_kind kind,
-                             const rs_af_motor_options *opt, rs_af_fit *out, rs_af_error *err);
+                             const rs_af_motor_options *opt, rs_af_fit *out, rs_error *err);
 
 /* Several fits over one log. */
 typedef struct {

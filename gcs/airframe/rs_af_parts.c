@@ -28,7 +28,7 @@ void rs_af_propulsion_init(rs_af_propulsion *p) {
 /* Every key of object o must be one of keys[] (a typo must not pass as an
  * absent value). */
 static rs_af_status only_keys(const rs_json *o, const char *where, const char *const *keys,
-                              rs_af_error *err) {
+                              rs_error *err) {
   for (size_t i = 0; i < rs_json_count(o); i++) {
     const char *k = rs_json_key_at(o, i);
     bool known = false;
@@ -49,7 +49,7 @@ static rs_af_status only_keys(const rs_json *o, const char *where, const char *c
 
 /* A number member: required or not (NaN when absent and optional), times scale. */
 static rs_af_status number(const rs_json *o, const char *obj, const char *key, bool required,
-                           double scale, double *out, rs_af_error *err) {
+                           double scale, double *out, rs_error *err) {
   const rs_json *v = rs_json_get(o, key);
   if (!v) {
     *out = NAN;
@@ -73,7 +73,7 @@ typedef struct {
 
 static rs_af_status section(const rs_json *root, const char *name, bool required,
                             const char *const *keys, const bool *key_required, const bool *is_mass,
-                            const unit_system *u, double *out, rs_af_error *err) {
+                            const unit_system *u, double *out, rs_error *err) {
   const rs_json *o = rs_json_get(root, name);
   size_t nk = 0;
   while (keys[nk])
@@ -93,15 +93,14 @@ static rs_af_status section(const rs_json *root, const char *name, bool required
   return st;
 }
 
-rs_af_status rs_af_parts_parse(const char *text, size_t len, rs_af_parts_file *out,
-                               rs_af_error *err) {
+rs_af_status rs_af_parts_parse(const char *text, size_t len, rs_af_parts_file *out, rs_error *err) {
   memset(out, 0, sizeof *out);
   rs_af_propulsion_init(&out->propulsion);
   out->total_mass = NAN;
   rs_error je;
   rs_json *root = rs_json_parse(text, len, &je);
   if (!root)
-    return rs_af_fail(err, RS_AF_ERR_OPTION, "the parts file is not valid JSON: %s", je.message);
+    return rs_af_fail_text(err, RS_AF_ERR_OPTION, &je, "the parts file is not valid JSON");
   rs_af_status st = RS_AF_OK;
   static const char *const top[] = {"name", "units", "frame",      "rotors",     "motor",   "esc",
                                     "hub",  "arm",   "total_mass", "propulsion", "comment", NULL};

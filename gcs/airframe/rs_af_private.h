@@ -24,8 +24,12 @@ size_t rs_af_distinct(const double *v, size_t n, double tol);
 double rs_af_median(double *v, size_t n);
 
 /* Fill err with a status and a printf-style message; returns the status. */
-rs_af_status rs_af_fail(rs_af_error *err, rs_af_status st, const char *fmt, ...)
+rs_af_status rs_af_fail(rs_error *err, rs_af_status st, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
+
+/* The text reader's error e as err with status st (its line, column and
+ * field kept), the message after "what: " when what is not NULL. */
+rs_af_status rs_af_fail_text(rs_error *err, rs_af_status st, const rs_error *e, const char *what);
 
 /* The input line of sample i for messages ("line 12" or "sample 12"). */
 void rs_af_where(const rs_af_motor_log *log, size_t i, char *buf, size_t cap);
@@ -42,6 +46,6 @@ typedef struct {
 void rs_af_resolve(const rs_af_motor_options *o, rs_af_resolved *r);
 
 rs_af_status rs_af_fit_steady(const rs_af_motor_log *log, rs_af_fit_kind kind,
-                              const rs_af_motor_options *opt, rs_af_fit *out, rs_af_error *err);
+                              const rs_af_motor_options *opt, rs_af_fit *out, rs_error *err);
 rs_af_status rs_af_fit_step(const rs_af_motor_log *log, const rs_af_motor_options *opt,
-                            rs_af_fit *out, rs_af_error *err);
+                            rs_af_fit *out, rs_error *err);

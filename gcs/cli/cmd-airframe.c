@@ -70,7 +70,7 @@ int rs_cli_airframe(int argc, char **argv) {
   if (!rs_cli_read_file(parts, &text, &len))
     return RS_EXIT_RUNTIME;
   rs_af_parts_file pf;
-  rs_af_error err;
+  rs_error err;
   if (rs_af_parts_parse(text, len, &pf, &err) != RS_AF_OK) {
     rs_cli_error("%s: %s", parts, err.message);
     return RS_EXIT_RUNTIME;

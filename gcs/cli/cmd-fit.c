@@ -146,7 +146,7 @@ int rs_cli_fit(int argc, char **argv) {
   if (!rs_cli_read_file(input, &text, &len))
     return RS_EXIT_RUNTIME;
   rs_af_motor_data data;
-  rs_af_error err;
+  rs_error err;
   if (rs_af_motor_csv_parse(text, len, &copt, &data, &err) != RS_AF_OK) {
     rs_cli_error("%s: %s", input, err.message);
     rs_af_motor_data_free(&data);

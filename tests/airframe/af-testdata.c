@@ -137,7 +137,7 @@ static int cmd_check(const char *path) {
   fclose(f);
   rs_af_propulsion p;
   rs_af_propulsion_init(&p);
-  rs_af_error err;
+  rs_error err;
   if (rs_af_fits_read(rs_strbuf_str(&b), b.len, &p, &err) != RS_AF_OK) {
     fprintf(stderr, "%s: %s\n", path, err.message);
     rs_strbuf_free(&b);

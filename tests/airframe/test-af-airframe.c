@@ -26,7 +26,7 @@ static rs_af_parts_file parts(const char *extra) {
   strcpy(text + (mark - quad), extra);
   strcat(text, mark + 2);
   rs_af_parts_file pf;
-  rs_af_error err;
+  rs_error err;
   if (rs_af_parts_parse(text, strlen(text), &pf, &err) != RS_AF_OK)
     fprintf(stderr, "%s\n", err.message);
   CHECK(rs_af_parts_parse(text, strlen(text), &pf, &err) == RS_AF_OK);
@@ -42,7 +42,7 @@ static void test_origins(void) {
   fitted.value[RS_AF_P_OMEGA_B] = -120.0;
   fitted.value[RS_AF_P_C_T] = 1.2e-5;
   rs_af_airframe af;
-  rs_af_error err;
+  rs_error err;
   CHECK(rs_af_airframe_build(&pf, &fitted, &af, &err) == RS_AF_OK);
   CHECK(af.origin[RS_AF_P_C_R] == RS_AF_FROM_FITS && af.prop.value[RS_AF_P_C_R] == 1100.0);
   CHECK(af.prop.se[RS_AF_P_C_R] == 1.0);
@@ -69,7 +69,7 @@ static void test_refusals(void) {
   rs_af_propulsion_init(&fitted);
   fitted.value[RS_AF_P_C_T] = 1.1e-5;
   rs_af_airframe af;
-  rs_af_error err;
+  rs_error err;
   CHECK(rs_af_airframe_build(&pf, &fitted, &af, &err) == RS_AF_ERR_OPTION);
   CHECK_HAS(err.message, "c_T is both fitted");
   /* grams typed as kilograms: 1200 kg cannot hover on these motors */
@@ -85,7 +85,7 @@ static void test_refusals(void) {
 static void test_written(void) {
   rs_af_parts_file pf = parts("");
   rs_af_airframe af;
-  rs_af_error err;
+  rs_error err;
   CHECK(rs_af_airframe_build(&pf, NULL, &af, &err) == RS_AF_OK);
   rs_strbuf b = RS_STRBUF_INIT;
   CHECK(rs_af_airframe_write(&b, &af));
@@ -170,7 +170,7 @@ static void test_model_flies_it(void) {
 
   rs_af_parts_file pf = parts("");
   rs_af_airframe af;
-  rs_af_error err;
+  rs_error err;
   CHECK(rs_af_airframe_build(&pf, &fitted, &af, &err) == RS_AF_OK);
   CHECK(af.model.n_rotors == 4 && af.model.frame == RS_AIRFRAME_X && af.model.mass == af.mass);
   CHECK(af.model.J[2] == af.J[2] && af.model.c_T == fitted.value[RS_AF_P_C_T]);

@@ -17,7 +17,7 @@
 
 static void fit_ok(const rs_af_motor_log *log, rs_af_fit_kind kind, const rs_af_motor_options *o,
                    rs_af_fit *f) {
-  rs_af_error err;
+  rs_error err;
   rs_af_status st = rs_af_motor_fit(log, kind, o, f, &err);
   if (st != RS_AF_OK)
     fprintf(stderr, "%s fit: %s\n", rs_af_fit_kind_name(kind), err.message);

@@ -44,7 +44,7 @@ static rs_af_parts test_quad(rs_af_frame frame) {
 static void test_hand_computation(void) {
   rs_af_parts p = test_quad(RS_AF_FRAME_PLUS);
   rs_af_inertia in;
-  rs_af_error err;
+  rs_error err;
   CHECK(rs_af_inertia_compute(&p, &in, &err) == RS_AF_OK);
   CHECK_NEAR(in.mass, 1.2, 1e-12);
   CHECK_NEAR(in.motors.J[0], 4.0248e-3, 1e-12);
@@ -80,7 +80,7 @@ static void test_hand_computation(void) {
 
 static void test_refusals(void) {
   rs_af_inertia in;
-  rs_af_error err;
+  rs_error err;
   rs_af_parts p = test_quad(RS_AF_FRAME_X);
   p.motor.mass = -1.0;
   CHECK(rs_af_inertia_compute(&p, &in, &err) == RS_AF_ERR_RANGE);
@@ -106,13 +106,13 @@ static const char *quad_g_cm =
     " \"arm\": {\"mass\": 30, \"radius\": 0.8, \"length\": 14},\n"
     " \"propulsion\": {\"T_m\": 0.05}}";
 
-static rs_af_status parse(const char *text, rs_af_parts_file *pf, rs_af_error *err) {
+static rs_af_status parse(const char *text, rs_af_parts_file *pf, rs_error *err) {
   return rs_af_parts_parse(text, strlen(text), pf, err);
 }
 
 static void test_parts_file(void) {
   rs_af_parts_file pf;
-  rs_af_error err;
+  rs_error err;
   CHECK(parse(quad_g_cm, &pf, &err) == RS_AF_OK);
   CHECK_STR(pf.name, "test quad");
   CHECK(pf.parts.frame == RS_AF_FRAME_PLUS && pf.parts.rotors == 4);
@@ -151,7 +151,7 @@ static void test_parts_file(void) {
 
 static void expect_parts_error(const char *text, const char *needle) {
   rs_af_parts_file pf;
-  rs_af_error err;
+  rs_error err;
   CHECK(parse(text, &pf, &err) != RS_AF_OK);
   CHECK_HAS(err.message, needle);
 }

@@ -9,13 +9,13 @@
 #include "rs_csv.h"
 
 static rs_af_status parse(const char *csv, const rs_af_csv_options *o, rs_af_motor_data *d,
-                          rs_af_error *err) {
+                          rs_error *err) {
   return rs_af_motor_csv_parse(csv, strlen(csv), o, d, err);
 }
 
 static void test_columns_and_units(void) {
   rs_af_motor_data d;
-  rs_af_error err;
+  rs_error err;
   /* extra columns in any order, rpm, percent throttle, thrust in N */
   const char *csv = "# motor test, 2 rows\n"
                     "rpm,volts,throttle,t,thrust\n"
@@ -58,7 +58,7 @@ static void test_columns_and_units(void) {
 
 static void expect_csv_error(const char *csv, const rs_af_csv_options *o, const char *needle) {
   rs_af_motor_data d;
-  rs_af_error err;
+  rs_error err;
   CHECK(parse(csv, o, &d, &err) != RS_AF_OK);
   CHECK(d.log.n == 0 && d.store == NULL);
   CHECK_HAS(err.message, needle);
@@ -103,7 +103,7 @@ static void test_csv_to_fit(void) {
     rs_csv_write_row(&w, row, 5);
   }
   rs_af_motor_data d;
-  rs_af_error err;
+  rs_error err;
   CHECK(rs_af_motor_csv_parse(b.data, b.len, NULL, &d, &err) == RS_AF_OK);
   CHECK(d.throttle_unit == RS_AF_THROTTLE_PERCENT);
   rs_af_fit f;
@@ -135,7 +135,7 @@ static void test_fits_file(void) {
   rs_af_motor_log log = sim_as_log(&l, &m);
   rs_af_fit fits[4];
   rs_af_fit_entry e[5];
-  rs_af_error err;
+  rs_error err;
   const rs_af_fit_kind kinds[4] = {RS_AF_FIT_SPEED, RS_AF_FIT_THRUST, RS_AF_FIT_TORQUE,
                                    RS_AF_FIT_STEP};
   for (int k = 0; k < 4; k++) {

@@ -7,16 +7,16 @@
 #include "motor-sim.h"
 #include "rs_af_motor.h"
 
-static rs_af_error expect_fail(const rs_af_motor_log *log, rs_af_fit_kind kind,
-                               const rs_af_motor_options *o, rs_af_status want) {
+static rs_error expect_fail(const rs_af_motor_log *log, rs_af_fit_kind kind,
+                            const rs_af_motor_options *o, rs_af_status want) {
   rs_af_fit f;
-  rs_af_error err;
+  rs_error err;
   rs_af_status st = rs_af_motor_fit(log, kind, o, &f, &err);
   if (st != want)
     fprintf(stderr, "%s: status %d, wanted %d: %s\n", rs_af_fit_kind_name(kind), (int)st, (int)want,
             st ? err.message : "(fit accepted)");
   CHECK(st == want);
-  CHECK(err.status == want);
+  CHECK(err.code == (int)want);
   if (getenv("RS_TEST_VERBOSE"))
     fprintf(stderr, "%-6s refused: %s\n", rs_af_fit_kind_name(kind), err.message);
   CHECK(f.x == NULL && f.sub == NULL && f.nparams == 0); /* nothing half-made */
@@ -39,7 +39,7 @@ static void test_not_finite_and_time(void) {
     lines[i] = i + 2; /* a header on line 1 */
   log.line = lines;
   l.omega[300] = NAN;
-  rs_af_error e = expect_fail(&log, RS_AF_FIT_SPEED, NULL, RS_AF_ERR_NOT_FINITE);
+  rs_error e = expect_fail(&log, RS_AF_FIT_SPEED, NULL, RS_AF_ERR_NOT_FINITE);
   CHECK_HAS(e.message, "line 302");
   CHECK_HAS(e.message, "speed");
   l.omega[300] = 100.0;
@@ -68,7 +68,7 @@ static void test_one_level_and_few_points(void) {
   sim_segment one[] = {{0.5, 5.0}};
   sim_log l = sim_run(&m, one, 1);
   rs_af_motor_log log = sim_as_log(&l, &m);
-  rs_af_error e = expect_fail(&log, RS_AF_FIT_SPEED, NULL, RS_AF_ERR_ONE_LEVEL);
+  rs_error e = expect_fail(&log, RS_AF_FIT_SPEED, NULL, RS_AF_ERR_ONE_LEVEL);
   CHECK_HAS(e.message, "only 1 throttle level");
   CHECK_HAS(e.message, "at least 2");
   expect_fail(&log, RS_AF_FIT_THRUST, NULL, RS_AF_ERR_ONE_LEVEL);
@@ -124,7 +124,7 @@ static void test_saturation(void) {
   size_t nseg = sim_lesson_schedule(seg, 32);
   l = sim_run(&m, seg, nseg);
   rs_af_motor_log log = sim_as_log(&l, &m);
-  rs_af_error e = expect_fail(&log, RS_AF_FIT_SPEED, NULL, RS_AF_ERR_SATURATED);
+  rs_error e = expect_fail(&log, RS_AF_FIT_SPEED, NULL, RS_AF_ERR_SATURATED);
   CHECK_HAS(e.message, "stops rising");
   CHECK_HAS(e.message, "high cut-off");
   /* below the saturation the fit is fine */
@@ -132,7 +132,7 @@ static void test_saturation(void) {
   rs_af_motor_options_init(&o);
   o.high = 0.7;
   rs_af_fit f;
-  rs_af_error err;
+  rs_error err;
   CHECK(rs_af_motor_fit(&log, RS_AF_FIT_SPEED, &o, &f, &err) == RS_AF_OK);
   CHECK_NEAR(f.value[0], m.C_R, 0.01 * m.C_R);
   rs_af_fit_clear(&f);
@@ -153,7 +153,7 @@ static void test_missing_and_sign(void) {
   sim_log l = lesson_log(&m);
   rs_af_motor_log log = sim_as_log(&l, &m);
   log.thrust = NULL;
-  rs_af_error e = expect_fail(&log, RS_AF_FIT_THRUST, NULL, RS_AF_ERR_MISSING);
+  rs_error e = expect_fail(&log, RS_AF_FIT_THRUST, NULL, RS_AF_ERR_MISSING);
   CHECK_HAS(e.message, "no thrust column");
   log.torque = NULL;
   expect_fail(&log, RS_AF_FIT_TORQUE, NULL, RS_AF_ERR_MISSING);
@@ -181,7 +181,7 @@ static void test_step_refusals(void) {
     ramp[k] = (sim_segment){0.3 + 0.01 * k, 0.25};
   sim_log l = sim_run(&m, ramp, 40);
   rs_af_motor_log log = sim_as_log(&l, &m);
-  rs_af_error e = expect_fail(&log, RS_AF_FIT_STEP, &o, RS_AF_ERR_NO_STEP);
+  rs_error e = expect_fail(&log, RS_AF_FIT_STEP, &o, RS_AF_ERR_NO_STEP);
   CHECK_HAS(e.message, "no throttle step");
   sim_free(&l);
 

@@ -38,7 +38,7 @@ static void model_airframe(const char *text, size_t len) {
 
 static void parts_file(const char *text, size_t len, rs_af_propulsion *fitted) {
   rs_af_parts_file pf;
-  rs_af_error e;
+  rs_error e;
   memset(&e, 0, sizeof e);
   if (rs_af_parts_parse(text, len, &pf, &e) != RS_AF_OK) {
     FUZZ_CHECK(e.message[0] != '\0');
@@ -71,7 +71,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   model_airframe(text, size);
   rs_af_propulsion fitted;
   rs_af_propulsion_init(&fitted);
-  rs_af_error e;
+  rs_error e;
   memset(&e, 0, sizeof e);
   if (rs_af_fits_read(text, size, &fitted, &e) != RS_AF_OK) {
     FUZZ_CHECK(e.message[0] != '\0');

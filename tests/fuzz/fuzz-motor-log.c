@@ -12,7 +12,7 @@
 #include "rs_af_io.h"
 
 static void fit_all(const rs_af_motor_data *d, bool quadratic) {
-  rs_af_error e;
+  rs_error e;
   memset(&e, 0, sizeof e);
   if (rs_af_motor_check(&d->log, &e) != RS_AF_OK) {
     FUZZ_CHECK(e.message[0] != '\0');
@@ -73,7 +73,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
       opt.torque_arm = 0.05;
     }
     rs_af_motor_data d;
-    rs_af_error e;
+    rs_error e;
     memset(&e, 0, sizeof e);
     if (rs_af_motor_csv_parse(text, size, &opt, &d, &e) != RS_AF_OK) {
       FUZZ_CHECK(e.message[0] != '\0');

@@ -44,7 +44,7 @@ library_fits (const char *path, rs_af_fit_run *runs)
   rs_af_csv_options copt;
   rs_af_csv_options_init (&copt);
   rs_af_motor_data d;
-  rs_af_error err;
+  rs_error err;
   g_assert_cmpint (rs_af_motor_csv_parse (text, len, &copt, &d, &err), ==, RS_AF_OK);
   rs_af_motor_options opt;
   rs_af_motor_options_init (&opt);

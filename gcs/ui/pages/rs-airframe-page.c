@@ -39,7 +39,7 @@ static GParamSpec *props[N_PROPS];
 /* What the fits give an airframe: written as the fits file and read back
  * by the library's own reader, as `rigscope-cli airframe --fit` does. */
 static gboolean
-fitted_propulsion (RsAirframePage *self, rs_af_propulsion *p, rs_af_error *err)
+fitted_propulsion (RsAirframePage *self, rs_af_propulsion *p, rs_error *err)
 {
   rs_af_propulsion_init (p);
   if (!self->have_log)
@@ -65,7 +65,7 @@ build_airframe (RsAirframePage *self)
   self->have_airframe = FALSE;
   GString *s = g_string_new (NULL);
   rs_af_propulsion prop;
-  rs_af_error err = { 0 };
+  rs_error err = { 0 };
   if (!self->have_parts)
     g_string_append (s, "Open a parts file (the masses and sizes of motors, ESCs, hub and arms) "
                         "to build the airframe; the fits above give its propulsion.");
@@ -157,7 +157,7 @@ rs_airframe_page_load_log (RsAirframePage *self, const char *csv_path, GError **
   rs_af_csv_options copt;
   rs_af_csv_options_init (&copt);
   rs_af_motor_data data;
-  rs_af_error err;
+  rs_error err;
   if (rs_af_motor_csv_parse (text, len, &copt, &data, &err) != RS_AF_OK)
     {
       rs_af_motor_data_free (&data);
@@ -223,7 +223,7 @@ rs_airframe_page_load_parts (RsAirframePage *self, const char *json_path, GError
   gsize len = 0;
   if (!g_file_get_contents (json_path, &text, &len, error))
     return FALSE;
-  rs_af_error err;
+  rs_error err;
   rs_af_parts_file pf;
   if (rs_af_parts_parse (text, len, &pf, &err) != RS_AF_OK)
     {
