@@ -45,25 +45,26 @@ int rs_apc220_parity_from_name(const char *name) {
   return -1;
 }
 
-const char *rs_apc220_check(const rs_apc220_settings *s, char *why, size_t cap) {
+bool rs_apc220_check(const rs_apc220_settings *s, rs_error *err) {
   if (s->freq_khz < RS_APC220_FREQ_MIN_KHZ || s->freq_khz > RS_APC220_FREQ_MAX_KHZ)
-    snprintf(why, cap, "frequency %lu kHz is out of range: %u to %u kHz",
-             (unsigned long)s->freq_khz, RS_APC220_FREQ_MIN_KHZ, RS_APC220_FREQ_MAX_KHZ);
-  else if (rs_apc220_air_code(s->air_bps) < 0)
-    snprintf(why, cap, "air rate %lu bps is not one the module has: 2400, 4800, 9600 or 19200",
-             (unsigned long)s->air_bps);
-  else if (s->power > RS_APC220_POWER_MAX)
-    snprintf(why, cap, "power %u is out of range: 0 to 9 (9 = 20 mW)", (unsigned)s->power);
-  else if (rs_apc220_uart_code(s->uart_baud) < 0)
-    snprintf(why, cap,
-             "UART rate %lu baud is not one the module has: 1200, 2400, 4800, 9600, 19200, "
-             "38400 or 57600",
-             (unsigned long)s->uart_baud);
-  else if (s->parity > RS_APC220_PARITY_ODD)
-    snprintf(why, cap, "parity %u is not none (0), even (1) or odd (2)", (unsigned)s->parity);
-  else
-    return NULL;
-  return why;
+    return rs_error_set(err, RS_ERR_INVALID, "frequency %lu kHz is out of range: %u to %u kHz",
+                        (unsigned long)s->freq_khz, RS_APC220_FREQ_MIN_KHZ, RS_APC220_FREQ_MAX_KHZ);
+  if (rs_apc220_air_code(s->air_bps) < 0)
+    return rs_error_set(err, RS_ERR_INVALID,
+                        "air rate %lu bps is not one the module has: 2400, 4800, 9600 or 19200",
+                        (unsigned long)s->air_bps);
+  if (s->power > RS_APC220_POWER_MAX)
+    return rs_error_set(err, RS_ERR_INVALID, "power %u is out of range: 0 to 9 (9 = 20 mW)",
+                        (unsigned)s->power);
+  if (rs_apc220_uart_code(s->uart_baud) < 0)
+    return rs_error_set(err, RS_ERR_INVALID,
+                        "UART rate %lu baud is not one the module has: 1200, 2400, 4800, 9600, "
+                        "19200, 38400 or 57600",
+                        (unsigned long)s->uart_baud);
+  if (s->parity > RS_APC220_PARITY_ODD)
+    return rs_error_set(err, RS_ERR_INVALID, "parity %u is not none (0), even (1) or odd (2)",
+                        (unsigned)s->parity);
+  return true;
 }
 
 static size_t format_values(const char *head, const rs_apc220_settings *s, char *out, size_t cap) {
@@ -74,8 +75,7 @@ static size_t format_values(const char *head, const rs_apc220_settings *s, char 
 }
 
 size_t rs_apc220_format_write(const rs_apc220_settings *s, char *out, size_t cap) {
-  char why[128];
-  if (rs_apc220_check(s, why, sizeof why))
+  if (!rs_apc220_check(s, NULL))
     return 0;
   return format_values("WR", s, out, cap);
 }
@@ -88,29 +88,29 @@ size_t rs_apc220_format_para(const rs_apc220_settings *s, char *out, size_t cap)
 
 /* Five unsigned numbers after the word head, separated by blanks, nothing
  * else after them but blanks. */
-static int parse_values(const char *line, const char *head, rs_apc220_settings *s) {
+static bool parse_values(const char *line, const char *head, rs_apc220_settings *s) {
   size_t hl = strlen(head);
   if (strncmp(line, head, hl) != 0 || (line[hl] != ' ' && line[hl] != '\t'))
-    return -1;
+    return false;
   unsigned long v[5];
   const char *p = line + hl;
   for (int i = 0; i < 5; i++) {
     while (*p == ' ' || *p == '\t')
       p++;
     if (*p < '0' || *p > '9')
-      return -1;
+      return false;
     unsigned long x = 0;
     while (*p >= '0' && *p <= '9') {
       x = x * 10 + (unsigned long)(*p++ - '0');
       if (x > 10000000ul)
-        return -1;
+        return false;
     }
     v[i] = x;
   }
   while (*p == ' ' || *p == '\t')
     p++;
   if (*p)
-    return -1;
+    return false;
   rs_apc220_settings t = {
       .freq_khz = (uint32_t)v[0],
       .air_bps = rs_apc220_air_bps((int)v[1]),
@@ -118,14 +118,13 @@ static int parse_values(const char *line, const char *head, rs_apc220_settings *
       .uart_baud = rs_apc220_uart_baud((int)v[3]),
       .parity = v[4] <= 255 ? (uint8_t)v[4] : 255,
   };
-  char why[128];
-  if (rs_apc220_check(&t, why, sizeof why))
-    return -1;
+  if (!rs_apc220_check(&t, NULL))
+    return false;
   *s = t;
-  return 0;
+  return true;
 }
 
-int rs_apc220_parse_para(const char *line, rs_apc220_settings *s) {
+bool rs_apc220_parse_para(const char *line, rs_apc220_settings *s) {
   return parse_values(line, "PARA", s);
 }
 
@@ -135,7 +134,7 @@ rs_apc220_cmd rs_apc220_parse_command(const char *line, rs_apc220_settings *s) {
     p++;
   if (!strcmp(p, "RD"))
     return RS_APC220_CMD_READ;
-  return parse_values(p, "WR", s) == 0 ? RS_APC220_CMD_WRITE : RS_APC220_CMD_NONE;
+  return parse_values(p, "WR", s) ? RS_APC220_CMD_WRITE : RS_APC220_CMD_NONE;
 }
 
 int rs_apc220_equal(const rs_apc220_settings *a, const rs_apc220_settings *b) {

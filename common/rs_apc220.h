@@ -13,8 +13,11 @@
 #ifndef RS_APC220_H
 #define RS_APC220_H
 
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
+
+#include "rs_error.h"
 
 #define RS_APC220_FREQ_MIN_KHZ 418000u
 #define RS_APC220_FREQ_MAX_KHZ 455000u
@@ -47,9 +50,10 @@ uint32_t rs_apc220_air_bps(int code);             /* 0 for a bad code */
 uint32_t rs_apc220_uart_baud(int code);           /* 0 for a bad code */
 const char *rs_apc220_parity_name(int parity);    /* "none", "even", "odd", NULL */
 int rs_apc220_parity_from_name(const char *name); /* -1 if none of them */
-/* NULL when s is a setting the module takes, else what is wrong (with the
- * allowed range), e.g. "power 12 is out of range: 0 to 9". */
-const char *rs_apc220_check(const rs_apc220_settings *s, char *why, size_t cap);
+/* True when s is a setting the module takes; else false with err (may be
+ * NULL) saying what is wrong with the allowed range: RS_ERR_INVALID,
+ * "power 12 is out of range: 0 to 9". */
+bool rs_apc220_check(const rs_apc220_settings *s, rs_error *err);
 
 /* The WR command for s with its CR LF; returns its length, or 0 when s
  * does not pass rs_apc220_check (nothing written to out then). */
@@ -59,9 +63,9 @@ const char *rs_apc220_read_command(void);
 /* The PARA answer for s, CR LF included; returns its length. */
 size_t rs_apc220_format_para(const rs_apc220_settings *s, char *out, size_t cap);
 
-/* One line (no CR LF) of what the module sent: 0 and *s set when it is a
- * PARA answer with values the module can have, -1 otherwise. */
-int rs_apc220_parse_para(const char *line, rs_apc220_settings *s);
+/* One line (no CR LF) of what the module sent: true and *s set when it is
+ * a PARA answer with values the module can have. */
+bool rs_apc220_parse_para(const char *line, rs_apc220_settings *s);
 
 typedef enum { RS_APC220_CMD_NONE = 0, RS_APC220_CMD_READ, RS_APC220_CMD_WRITE } rs_apc220_cmd;
 /* One command line (no CR LF) as the module reads it: RD, or WR with its

@@ -67,8 +67,11 @@ int sim_apc220_parse_spec(const char *spec, sim_apc220_module *out, char *why, s
     snprintf(why, cap, "expected a UART rate in baud or 'auto'");
     return -1;
   }
-  if (rs_apc220_check(&m.s, why, cap))
+  rs_error bad;
+  if (!rs_apc220_check(&m.s, &bad)) {
+    snprintf(why, cap, "%s", bad.message);
     return -1;
+  }
   *out = m;
   return 0;
 }

@@ -94,9 +94,9 @@ int rs_cli_radio(int argc, char **argv) {
   want.parity = (uint8_t)par;
   if (parity)
     fields |= RS_RADIO_PARITY;
-  char why[160];
-  if (write && rs_apc220_check(&want, why, sizeof why)) {
-    rs_cli_error("%s; nothing was written", why);
+  rs_error why;
+  if (write && !rs_apc220_check(&want, &why)) {
+    rs_cli_error("%s; nothing was written", why.message);
     return RS_EXIT_USAGE;
   }
 

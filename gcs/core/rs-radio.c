@@ -92,7 +92,7 @@ static int read_para(session *x, int timeout_ms, rs_apc220_settings *out, GError
       if (c == '\n' || c == '\r') {
         x->line[x->len] = 0;
         const char *p = strstr(x->line, "PARA");
-        gboolean ok = p && rs_apc220_parse_para(p, out) == 0;
+        gboolean ok = p && rs_apc220_parse_para(p, out);
         x->len = 0;
         if (ok)
           return 1;
@@ -188,13 +188,15 @@ static void merge(rs_apc220_settings *s, const rs_apc220_settings *want, guint f
 
 gboolean rs_radio_write(const RsRadioOptions *o, const rs_apc220_settings *want, guint fields,
                         rs_apc220_settings *before, rs_apc220_settings *after, GError **error) {
-  char why[160], cmd[RS_APC220_LINE_MAX];
+  rs_error why;
+  char cmd[RS_APC220_LINE_MAX];
   /* the given values, over a valid setting, before the radio is touched */
   rs_apc220_settings probe;
   rs_apc220_default(&probe);
   merge(&probe, want, fields);
-  if (rs_apc220_check(&probe, why, sizeof why)) {
-    g_set_error(error, RS_RADIO_ERROR, RS_RADIO_ERROR_BAD_VALUE, "%s: nothing was written", why);
+  if (!rs_apc220_check(&probe, &why)) {
+    g_set_error(error, RS_RADIO_ERROR, RS_RADIO_ERROR_BAD_VALUE, "%s: nothing was written",
+                why.message);
     return FALSE;
   }
   session x;

@@ -208,10 +208,10 @@ start (RsRadioDialog *self, int which, gboolean write)
       j->want.uart_baud
           = rs_apc220_uart_baud ((int) gtk_drop_down_get_selected (GTK_DROP_DOWN (self->uart)));
       j->want.parity = (uint8_t) gtk_drop_down_get_selected (GTK_DROP_DOWN (self->parity));
-      char why[160];
-      if (rs_apc220_check (&j->want, why, sizeof why))
+      rs_error why;
+      if (!rs_apc220_check (&j->want, &why))
         {
-          g_autofree char *t = g_strdup_printf ("%s; nothing was written", why);
+          g_autofree char *t = g_strdup_printf ("%s; nothing was written", why.message);
           set_label (self, self->status, PROP_STATUS, t);
           job_free (j);
           return FALSE;

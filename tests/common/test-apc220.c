@@ -32,7 +32,7 @@ static void test_write_and_para(void) {
   CHECK_STR(line, "PARA 455000 4 0 6 2\r\n");
   rs_apc220_settings back;
   line[strlen(line) - 2] = 0;
-  CHECK(rs_apc220_parse_para(line, &back) == 0);
+  CHECK(rs_apc220_parse_para(line, &back));
   CHECK(back.freq_khz == 455000 && back.air_bps == 19200 && back.power == 0 &&
         back.uart_baud == 57600 && back.parity == 2);
   CHECK(rs_apc220_compatible(&s, &back) && rs_apc220_equal(&s, &back));
@@ -44,41 +44,45 @@ static void test_write_and_para(void) {
 
 static void test_refused(void) {
   rs_apc220_settings s;
-  char why[128], line[RS_APC220_LINE_MAX] = "untouched";
+  rs_error why;
+  char line[RS_APC220_LINE_MAX] = "untouched";
   rs_apc220_default(&s);
-  CHECK(rs_apc220_check(&s, why, sizeof why) == NULL);
+  CHECK(rs_apc220_check(&s, &why));
   s.power = 12;
-  CHECK(rs_apc220_check(&s, why, sizeof why) != NULL);
-  CHECK_HAS(why, "power 12 is out of range: 0 to 9");
+  CHECK(!rs_apc220_check(&s, &why) && why.code == RS_ERR_INVALID);
+  CHECK_HAS(why.message, "power 12 is out of range: 0 to 9");
   CHECK(rs_apc220_format_write(&s, line, sizeof line) == 0);
   CHECK_STR(line, "untouched");
   rs_apc220_default(&s);
   s.freq_khz = 417999;
-  CHECK_HAS(rs_apc220_check(&s, why, sizeof why), "418000 to 455000 kHz");
+  CHECK(!rs_apc220_check(&s, &why));
+  CHECK_HAS(why.message, "418000 to 455000 kHz");
   rs_apc220_default(&s);
   s.air_bps = 38400;
-  CHECK_HAS(rs_apc220_check(&s, why, sizeof why), "2400, 4800, 9600 or 19200");
+  CHECK(!rs_apc220_check(&s, &why));
+  CHECK_HAS(why.message, "2400, 4800, 9600 or 19200");
   rs_apc220_default(&s);
   s.uart_baud = 115200;
-  CHECK_HAS(rs_apc220_check(&s, why, sizeof why), "57600");
+  CHECK(!rs_apc220_check(&s, &why));
+  CHECK_HAS(why.message, "57600");
   rs_apc220_default(&s);
   s.parity = 3;
-  CHECK(rs_apc220_check(&s, why, sizeof why) != NULL);
+  CHECK(!rs_apc220_check(&s, &why) && why.code == RS_ERR_INVALID);
 }
 
 static void test_parse(void) {
   rs_apc220_settings s;
   rs_apc220_default(&s);
-  CHECK(rs_apc220_parse_para("PARA 434000 3 9 3 0", &s) == 0 && s.air_bps == 9600);
-  CHECK(rs_apc220_parse_para("PARA  433500 2  5 4 1 ", &s) == 0 && s.freq_khz == 433500 &&
+  CHECK(rs_apc220_parse_para("PARA 434000 3 9 3 0", &s) && s.air_bps == 9600);
+  CHECK(rs_apc220_parse_para("PARA  433500 2  5 4 1 ", &s) && s.freq_khz == 433500 &&
         s.air_bps == 4800 && s.power == 5 && s.uart_baud == 19200 && s.parity == 1);
   /* not answers the module can give */
-  CHECK(rs_apc220_parse_para("PARA 434000 3 9 3", &s) == -1);
-  CHECK(rs_apc220_parse_para("PARA 434000 5 9 3 0", &s) == -1);
-  CHECK(rs_apc220_parse_para("PARA 434000 3 9 3 0 7", &s) == -1);
-  CHECK(rs_apc220_parse_para("PARAX 434000 3 9 3 0", &s) == -1);
-  CHECK(rs_apc220_parse_para("PARA 99999999999 3 9 3 0", &s) == -1);
-  CHECK(rs_apc220_parse_para("", &s) == -1);
+  CHECK(!rs_apc220_parse_para("PARA 434000 3 9 3", &s));
+  CHECK(!rs_apc220_parse_para("PARA 434000 5 9 3 0", &s));
+  CHECK(!rs_apc220_parse_para("PARA 434000 3 9 3 0 7", &s));
+  CHECK(!rs_apc220_parse_para("PARAX 434000 3 9 3 0", &s));
+  CHECK(!rs_apc220_parse_para("PARA 99999999999 3 9 3 0", &s));
+  CHECK(!rs_apc220_parse_para("", &s));
   CHECK(rs_apc220_parse_command("RD", &s) == RS_APC220_CMD_READ);
   CHECK(rs_apc220_parse_command("WR 434000 1 9 0 2", &s) == RS_APC220_CMD_WRITE &&
         s.air_bps == 2400 && s.uart_baud == 1200 && s.parity == 2);
