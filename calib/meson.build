@@ -6,6 +6,7 @@
 calib_sources = files(
   'rs_accel.c',
   'rs_calib.c',
+  'rs_calib_input.c',
   'rs_calib_json.c',
   'rs_gyro.c',
   'rs_heading.c',

@@ -6,6 +6,7 @@
  */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "calib-input.h"
@@ -45,29 +46,25 @@ static void opts_clear(opts *o) {
 
 /* ---- readings from a file or a session -------------------------------------- */
 
-static int read_csv(const opts *o, rs_calib_kind kind, rs_cli_vectors *v) {
+static int read_csv(const opts *o, rs_calib_kind kind, rs_calib_vectors *v) {
   g_autoptr(GError) error = NULL;
-  rs_cli_columns cols;
-  if (!rs_cli_columns_init(&cols, o->columns, &error)) {
-    rs_cli_error("%s", error->message);
+  rs_calib_columns cols;
+  if (!rs_cli_columns_option(o->columns, &cols))
     return RS_EXIT_USAGE;
-  }
   rs_axes id = rs_axes_identity(), m_ax, a_ax, g_ax;
   if (!rs_cli_axes_option("--axes", o->axes, &id, &m_ax, &error) ||
       !rs_cli_axes_option("--accel-axes", o->accel_axes, &m_ax, &a_ax, &error) ||
       !rs_cli_axes_option("--gyro-axes", o->gyro_axes, &a_ax, &g_ax, &error)) {
     rs_cli_error("%s", error->message);
-    rs_cli_columns_clear(&cols);
     return RS_EXIT_USAGE;
   }
-  unsigned need = kind == RS_CALIB_MAG     ? RS_IN_MAG
-                  : kind == RS_CALIB_ACCEL ? RS_IN_ACCEL
-                                           : RS_IN_GYRO;
-  unsigned want = kind == RS_CALIB_MAG     ? RS_IN_ACCEL
-                  : kind == RS_CALIB_ACCEL ? RS_IN_GYRO
-                                           : RS_IN_ACCEL;
+  unsigned need = kind == RS_CALIB_MAG     ? RS_CALIB_IN_MAG
+                  : kind == RS_CALIB_ACCEL ? RS_CALIB_IN_ACCEL
+                                           : RS_CALIB_IN_GYRO;
+  unsigned want = kind == RS_CALIB_MAG     ? RS_CALIB_IN_ACCEL
+                  : kind == RS_CALIB_ACCEL ? RS_CALIB_IN_GYRO
+                                           : RS_CALIB_IN_ACCEL;
   gboolean ok = rs_cli_read_vectors(o->input, &cols, need, want, &m_ax, &a_ax, &g_ax, v, &error);
-  rs_cli_columns_clear(&cols);
   if (!ok) {
     rs_cli_error("%s", error->message);
     return RS_EXIT_RUNTIME;
@@ -77,30 +74,14 @@ static int read_csv(const opts *o, rs_calib_kind kind, rs_cli_vectors *v) {
 
 #ifdef RS_HAVE_CORE
 typedef struct {
-  rs_cli_vectors *v;
-  gsize cap;
+  rs_calib_vectors *v;
   rs_calib_kind kind;
   GArray *imu_t, *imu_f; /* mag: the IMU blocks' mid times and specific forces */
 } session_reader;
 
 static void push(session_reader *r, double t, const double *m, const double *a, const double *g) {
-  rs_cli_vectors *v = r->v;
-  if (v->n == r->cap) {
-    r->cap = r->cap ? 2 * r->cap : 4096;
-    v->t = g_renew(double, v->t, r->cap);
-    v->m = g_realloc(v->m, r->cap * sizeof(double[3]));
-    v->a = g_realloc(v->a, r->cap * sizeof(double[3]));
-    v->g = g_realloc(v->g, r->cap * sizeof(double[3]));
-    v->line = g_renew(gulong, v->line, r->cap);
-  }
-  v->t[v->n] = t;
-  v->line[v->n] = 0;
-  for (int k = 0; k < 3; k++) {
-    v->m[v->n][k] = m ? m[k] : NAN;
-    v->a[v->n][k] = a ? a[k] : NAN;
-    v->g[v->n][k] = g ? g[k] : NAN;
-  }
-  v->n++;
+  if (!rs_calib_vectors_append(r->v, t, m, a, g))
+    g_error("out of memory for %zu readings", r->v->n + 1); /* as g_malloc would */
 }
 
 /* Magnetometer readings (their accelerometer paired afterwards); or the
@@ -124,7 +105,7 @@ static gboolean on_sample(const rs_sample *s, gpointer user_data) {
   return TRUE;
 }
 
-static int read_session(const opts *o, rs_calib_kind kind, rs_cli_vectors *v, gint64 *id_out,
+static int read_session(const opts *o, rs_calib_kind kind, rs_calib_vectors *v, gint64 *id_out,
                         RsStore **store_out) {
   g_autoptr(GError) error = NULL;
   gint64 id;
@@ -134,7 +115,7 @@ static int read_session(const opts *o, rs_calib_kind kind, rs_cli_vectors *v, gi
   if (!store)
     return rc;
   memset(v, 0, sizeof *v);
-  session_reader r = {v, 0, kind, g_array_new(FALSE, FALSE, sizeof(double)),
+  session_reader r = {v, kind, g_array_new(FALSE, FALSE, sizeof(double)),
                       g_array_new(FALSE, FALSE, sizeof(double))};
   gboolean read =
       rs_store_read_samples(store, id, -INFINITY, INFINITY,
@@ -144,7 +125,7 @@ static int read_session(const opts *o, rs_calib_kind kind, rs_cli_vectors *v, gi
     rs_mag_pair_accel(v->t, v->n, (const double *)(void *)r.imu_t->data,
                       (const double(*)[3])(void *)r.imu_f->data, r.imu_t->len, 0.2, v->a);
     if (!r.imu_t->len) {
-      g_free(v->a);
+      free(v->a);
       v->a = NULL;
     }
   }
@@ -169,7 +150,7 @@ static int read_session(const opts *o, rs_calib_kind kind, rs_cli_vectors *v, gi
 
 /* ---- the fits ------------------------------------------------------------------ */
 
-static int fit_mag(const opts *o, const rs_cli_vectors *v, gboolean accel_calibrated,
+static int fit_mag(const opts *o, const rs_calib_vectors *v, gboolean accel_calibrated,
                    const rs_wmm_field *earth, rs_calib *c, rs_mag_quality *q, size_t *kept) {
   rs_mag_options mo;
   rs_mag_options_default(&mo);
@@ -209,7 +190,7 @@ static int fit_mag(const opts *o, const rs_cli_vectors *v, gboolean accel_calibr
  * library's newest accepted one. TRUE when they were corrected; FALSE
  * with *rc set after saying what is wrong, or with *rc OK when there is
  * none to apply. */
-static gboolean calibrate_accel_readings(const opts *o, rs_cli_vectors *v, void *store_ptr,
+static gboolean calibrate_accel_readings(const opts *o, rs_calib_vectors *v, void *store_ptr,
                                          rs_calib *c_mag_notes, int *rc) {
   *rc = RS_EXIT_OK;
   if (!v->a)
@@ -253,7 +234,7 @@ static gboolean calibrate_accel_readings(const opts *o, rs_cli_vectors *v, void 
   return TRUE;
 }
 
-static int fit_accel(const opts *o, const rs_cli_vectors *v, rs_calib *c, rs_accel6 *st) {
+static int fit_accel(const opts *o, const rs_calib_vectors *v, rs_calib *c, rs_accel6 *st) {
   rs_accel6_config cfg;
   rs_accel6_config_default(&cfg);
   cfg.unit = o->unit ? o->unit : "m/s2";
@@ -266,7 +247,7 @@ static int fit_accel(const opts *o, const rs_cli_vectors *v, rs_calib *c, rs_acc
   return RS_EXIT_OK;
 }
 
-static int fit_gyro(const opts *o, const rs_cli_vectors *v, rs_calib *c) {
+static int fit_gyro(const opts *o, const rs_calib_vectors *v, rs_calib *c) {
   rs_gyro_config cfg;
   rs_gyro_config_default(&cfg);
   cfg.unit = o->unit ? o->unit : "rad/s";
@@ -367,7 +348,7 @@ static gboolean valid_for(const opts *o, rs_calib_kind kind) {
 
 /* Read, fit, print, save; the options are valid. */
 static int run(opts *o, rs_calib_kind kind) {
-  rs_cli_vectors v;
+  rs_calib_vectors v;
   memset(&v, 0, sizeof v);
   gint64 session = 0;
   g_autofree char *from = NULL;
@@ -398,12 +379,12 @@ static int run(opts *o, rs_calib_kind kind) {
 #endif
   }
   if (rc != RS_EXIT_OK) {
-    rs_cli_vectors_clear(&v);
+    rs_calib_vectors_free(&v);
     return rc;
   }
   if ((kind == RS_CALIB_ACCEL && !v.a) || (kind == RS_CALIB_GYRO && !v.g)) {
     rs_cli_error("the input has no %s readings", kind == RS_CALIB_ACCEL ? "accelerometer" : "gyro");
-    rs_cli_vectors_clear(&v);
+    rs_calib_vectors_free(&v);
     return RS_EXIT_RUNTIME;
   }
 
@@ -465,7 +446,7 @@ static int run(opts *o, rs_calib_kind kind) {
   else
     rc = fit_gyro(o, &v, &c);
   size_t offered = v.n;
-  rs_cli_vectors_clear(&v);
+  rs_calib_vectors_free(&v);
   if (rc != RS_EXIT_OK)
     return rc;
   if (o->input) {

@@ -74,37 +74,30 @@ int rs_cli_heading(int argc, char **argv) {
     return RS_EXIT_USAGE;
   }
   g_autoptr(GError) error = NULL;
-  rs_cli_columns cols;
-  if (!rs_cli_columns_init(&cols, columns, &error)) {
-    rs_cli_error("%s", error->message);
+  rs_calib_columns cols;
+  if (!rs_cli_columns_option(columns, &cols))
     return RS_EXIT_USAGE;
-  }
   rs_calib mag, acc;
   gboolean have_acc = FALSE;
   if (!rs_cli_read_calib(calib, RS_CALIB_MAG, &mag) ||
-      (accel_calib && !(have_acc = rs_cli_read_calib(accel_calib, RS_CALIB_ACCEL, &acc)))) {
-    rs_cli_columns_clear(&cols);
+      (accel_calib && !(have_acc = rs_cli_read_calib(accel_calib, RS_CALIB_ACCEL, &acc))))
     return RS_EXIT_RUNTIME;
-  }
   const char *seen[3] = {NULL, NULL, NULL};
   int rc = rs_cli_calib_check(calib, &mag, force, seen);
   if (rc == RS_EXIT_OK && have_acc)
     rc = rs_cli_calib_check(accel_calib, &acc, force, seen);
-  if (rc != RS_EXIT_OK) {
-    rs_cli_columns_clear(&cols);
+  if (rc != RS_EXIT_OK)
     return rc;
-  }
   rs_axes m_ax, a_ax;
   if (!rs_cli_axes_option("--axes", axes, &mag.axes, &m_ax, &error) ||
       !rs_cli_axes_option("--accel-axes", accel_axes, have_acc && !axes ? &acc.axes : &m_ax, &a_ax,
                           &error)) {
     rs_cli_error("%s", error->message);
-    rs_cli_columns_clear(&cols);
     return RS_EXIT_USAGE;
   }
-  rs_cli_vectors v;
-  ok = rs_cli_read_vectors(input, &cols, RS_IN_MAG, RS_IN_ACCEL, &m_ax, &a_ax, &a_ax, &v, &error);
-  rs_cli_columns_clear(&cols);
+  rs_calib_vectors v;
+  ok = rs_cli_read_vectors(input, &cols, RS_CALIB_IN_MAG, RS_CALIB_IN_ACCEL, &m_ax, &a_ax, &a_ax,
+                           &v, &error);
   if (!ok) {
     rs_cli_error("%s", error->message);
     return RS_EXIT_RUNTIME;
@@ -116,13 +109,13 @@ int rs_cli_heading(int argc, char **argv) {
   rs_heading_options_default(&ho);
   rs_cli_location loc;
   if (!rs_cli_location_get(location, &loc)) {
-    rs_cli_vectors_clear(&v);
+    rs_calib_vectors_free(&v);
     return RS_EXIT_USAGE;
   }
   double year = rs_cli_decimal_year(date);
   if (isnan(year)) {
     rs_cli_error("--date takes YYYY-MM-DD or a decimal year such as 2027.5, not '%s'", date);
-    rs_cli_vectors_clear(&v);
+    rs_calib_vectors_free(&v);
     return RS_EXIT_USAGE;
   }
   if (!isnan(declination)) {
@@ -130,7 +123,7 @@ int rs_cli_heading(int argc, char **argv) {
   } else if (loc.have) {
     rs_wmm_field fld;
     if (!rs_cli_field_at(&loc, year, &fld)) {
-      rs_cli_vectors_clear(&v);
+      rs_calib_vectors_free(&v);
       return RS_EXIT_RUNTIME;
     }
     char what[200];
@@ -181,7 +174,7 @@ int rs_cli_heading(int argc, char **argv) {
     }
   }
   rs_strbuf_free(&b);
-  rs_cli_vectors_clear(&v);
+  rs_calib_vectors_free(&v);
   if (fflush(stdout) != 0 || ferror(stdout)) {
     rs_cli_stdout_failed(errno);
     return RS_EXIT_RUNTIME;

@@ -6,6 +6,7 @@ calib_tests = {
   'calib-heading': 'test-calib-heading.c',
   'calib-imu': 'test-calib-imu.c',
   'calib-json': 'test-calib-json.c',
+  'calib-input': 'test-calib-input.c',
   'calib-accuracy': 'test-calib-accuracy.c',
   'calib-align': 'test-calib-align.c',
   'calib-earth': 'test-calib-earth.c',
