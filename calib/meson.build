@@ -18,6 +18,22 @@ calib_sources = files(
   'rs_still.c',
   'rs_wmm.c',
 )
+# the public headers, the umbrella first; anything else here is private
+# (*_private.h) and stays inside the library (test lib-public-headers)
+calib_public_headers = files(
+  'rs_calibration.h',
+  'rs_accel.h',
+  'rs_calib.h',
+  'rs_calib_input.h',
+  'rs_calib_json.h',
+  'rs_gyro.h',
+  'rs_heading.h',
+  'rs_mag.h',
+  'rs_mag_align.h',
+  'rs_sphere_grid.h',
+  'rs_still.h',
+  'rs_wmm.h',
+)
 calib_inc = include_directories('.')
 calib_lib = static_library('rs_calib', calib_sources,
   # no -Wpedantic: passing double[3][3] to a const double[3][3] parameter is

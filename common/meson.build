@@ -13,6 +13,18 @@ common_sources = files(
   'rs_num.c',
   'rs_strbuf.c',
 )
+# the public headers, the umbrella first; anything else here is private
+# (*_private.h) and stays inside the library (test lib-public-headers)
+common_public_headers = files(
+  'rs_common.h',
+  'rs_apc220.h',
+  'rs_axes.h',
+  'rs_csv.h',
+  'rs_error.h',
+  'rs_json.h',
+  'rs_num.h',
+  'rs_strbuf.h',
+)
 common_inc = include_directories('.')
 common_lib = static_library('rs_common', common_sources,
   c_args: cc.get_supported_arguments(['-Wpedantic', '-Wcast-align', '-Wvla']),

@@ -9,6 +9,16 @@ maths_sources = files(
   'rs_quat.c',
   'rs_vec3.c',
 )
+# the public headers, the umbrella first; anything else here is private
+# (*_private.h) and stays inside the library (test lib-public-headers)
+maths_public_headers = files(
+  'rs_maths.h',
+  'rs_linalg.h',
+  'rs_lsq.h',
+  'rs_mat3.h',
+  'rs_quat.h',
+  'rs_vec3.h',
+)
 maths_inc = include_directories('.')
 maths_lib = static_library('rs_maths', maths_sources,
   # no -Wpedantic: passing double[3][3] to a const double[3][3] parameter is

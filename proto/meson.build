@@ -11,6 +11,9 @@ proto_sources = files(
   'rs_msg.c',
   'rs_msg_v2.c',
 )
+# the public header (one: it is the umbrella); anything else here is
+# private (*_private.h) and stays inside the library (test lib-public-headers)
+proto_public_headers = files('rs_proto.h')
 proto_inc = include_directories('.')
 proto_warnings = cc.get_supported_arguments(['-Wpedantic', '-Wconversion', '-Wsign-conversion', '-Wcast-align', '-Werror'])
 

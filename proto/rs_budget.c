@@ -3,7 +3,7 @@
  * Link budget arithmetic, in integers so the firmware can check a rate
  * change before accepting it. docs/protocol.md has the resulting table.
  */
-#include "rs_wire.h"
+#include "rs_wire_private.h"
 
 void rs_rates_default(rs_rates *r) {
   r->imu_n = 10;         /* 20 blocks/s from 200 Hz sampling */

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Consistent Overhead Byte Stuffing (Cheshire and Baker, 1999). */
-#include "rs_wire.h"
+#include "rs_wire_private.h"
 
 size_t rs_cobs_encode(const uint8_t *in, size_t len, uint8_t *out) {
   size_t code_at = 0, o = 1;

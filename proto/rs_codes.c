@@ -12,7 +12,7 @@
  * syndrome column is a distinct non-zero 4-bit value, so one or two flipped
  * bits always leave a non-zero syndrome.
  */
-#include "rs_wire.h"
+#include "rs_wire_private.h"
 
 #if defined(__AVR__)
 /* bit by bit: 30 bytes of flash instead of a 512-byte table */

@@ -2,7 +2,7 @@
 /* The streaming decoder: bytes in, whole messages and counters out. */
 #include <string.h>
 
-#include "rs_wire.h"
+#include "rs_wire_private.h"
 
 void rs_decoder_init(rs_decoder *d, uint8_t *buf, uint16_t cap) {
   uint8_t *z = (uint8_t *)d;

@@ -12,7 +12,7 @@
  * delimiters other than the trailer's own bits is CRC-protected as it is
  * on the wire, so a flipped COBS code byte is caught like any other bit.
  */
-#include "rs_wire.h"
+#include "rs_wire_private.h"
 
 #define MARK 0x80u
 #define MIN_INNER (RS_DESC_LEN + RS_BODY_HEAD_LEN + 1u + RS_TRAILER_LEN)

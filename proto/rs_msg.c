@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Message payloads: serialising rs_msg to a frame body and back. */
-#include "rs_wire.h"
+#include "rs_wire_private.h"
 
 #define I24_MIN (-8388608L)
 #define I24_MAX 8388607L

@@ -17,7 +17,7 @@
  * their total over the frame - the rotation - is within 2^(s-1) LSB too.
  * Element 0 is always exact: a lost frame never spoils the next.
  */
-#include "rs_wire.h"
+#include "rs_wire_private.h"
 
 #define I16_MAX 32767L
 #define I24_MAX 8388607L

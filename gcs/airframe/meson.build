@@ -13,6 +13,16 @@ airframe_sources = files(
   'rs_af_motor.c',
   'rs_af_parts.c',
 )
+# the public headers, the umbrella first; anything else here is private
+# (*_private.h: rs_af_private.h) and stays inside the library (test
+# lib-public-headers)
+airframe_public_headers = files(
+  'rs_af.h',
+  'rs_af_airframe.h',
+  'rs_af_inertia.h',
+  'rs_af_io.h',
+  'rs_af_motor.h',
+)
 airframe_inc = include_directories('.')
 airframe_lib = static_library('rs_airframe_tools', airframe_sources,
   c_args: cc.get_supported_arguments(['-Wpedantic', '-Wcast-align', '-Wvla']),

@@ -3,6 +3,28 @@
 #  - rs_core_pure: samples, raw -> SI conversion, ingest (plain C, no GLib);
 #  - rs_core: GLib/GIO, SQLite, libserialport: the sample-source interface,
 #    the link, the store, replay. README.md documents both.
+# the public headers, the umbrella first (rs_core_pure's, rs_field_model's
+# and rs_core's); anything else here is private (*-private.h) and stays
+# inside the library (test lib-public-headers)
+core_public_headers = files(
+  'rs-core.h',
+  'rs-convert.h',
+  'rs-ingest.h',
+  'rs-port-role.h',
+  'rs-sample.h',
+  'rs-debug.h',
+  'rs-export.h',
+  'rs-field-model.h',
+  'rs-flash.h',
+  'rs-link.h',
+  'rs-radio.h',
+  'rs-recorder.h',
+  'rs-replay.h',
+  'rs-serial.h',
+  'rs-session-input.h',
+  'rs-source.h',
+  'rs-store.h',
+)
 core_inc = include_directories('.')
 
 core_pure_sources = files('rs-sample.c', 'rs-convert.c', 'rs-ingest.c', 'rs-port-role.c')

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The recording journal (rs-journal.h): appending, folding, recovering. */
-#include "rs-journal.h"
+/* The recording journal (rs-journal-private.h): appending, folding, recovering. */
+#include "rs-journal-private.h"
 
 #include <errno.h>
 #include <fcntl.h>

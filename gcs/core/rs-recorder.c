@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * The session writer (rs-recorder.h). Items go through a GAsyncQueue to a
- * thread that appends them to the recording's journal (rs-journal.h) at
+ * thread that appends them to the recording's journal (rs-journal-private.h) at
  * most RS_RECORDER_COMMIT_MS after they came, so a crash of the process
  * loses no more, and folds the journal into the library every
  * RS_RECORDER_FOLD_MS in short transactions on its own connection. A fold
@@ -16,7 +16,7 @@
 #include <string.h>
 
 #include "rs-debug.h"
-#include "rs-journal.h"
+#include "rs-journal-private.h"
 #include "rs-store-private.h"
 
 typedef enum { ITEM_FRAME, ITEM_RAW, ITEM_EVENT, ITEM_COUNTERS, ITEM_STOP } item_kind;

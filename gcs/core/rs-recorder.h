@@ -8,7 +8,7 @@
  * own connection, in short WAL transactions (so the file is never damaged,
  * readers see the session grow, and other recorders share the library).
  * A journal a dead recording left is folded in by the next rigscope that
- * opens the library (rs-journal.h).
+ * opens the library (rs-journal-private.h).
  *
  * A write error (disk full, file gone read-only) stops the recorder: what
  * was written is kept (in the library, or in the journal until there is

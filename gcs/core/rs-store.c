@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* RsStore: sessions, statistics and calibrations (rs-store.h). */
-#include "rs-journal.h"
+#include "rs-journal-private.h"
 #include "rs-store-private.h"
 
 #include <glib/gstdio.h>

@@ -17,6 +17,20 @@ model_sources = files(
   'rs_model_io.c',
   'rs_model_run.c',
 )
+# the public headers, the umbrella first; anything else here is private
+# (*_private.h) and stays inside the library (test lib-public-headers)
+model_public_headers = files(
+  'rs_model.h',
+  'rs_airframe.h',
+  'rs_compare.h',
+  'rs_controller.h',
+  'rs_estimator.h',
+  'rs_flight.h',
+  'rs_model_io.h',
+  'rs_model_run.h',
+  'rs_multicopter.h',
+  'rs_synth.h',
+)
 model_inc = include_directories('.')
 model_lib = static_library('rs_model', model_sources,
   dependencies: [calib_dep, common_dep, maths_dep, m_dep],

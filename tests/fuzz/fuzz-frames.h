@@ -11,7 +11,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "rs_wire.h"
+#include "rs_wire_private.h"
 
 /* Rewrite s[0..len) in place: every run between 0x00 bytes long enough to
  * be a frame gets the desc and trailer its COBS part needs. */

@@ -35,6 +35,26 @@ test('configure-variants', find_program('configure-variants.sh'),
   args: [find_program('meson').full_path(), meson.project_source_root()],
   suite: ['install'], timeout: 120)
 
+# each library's public headers as its meson.build lists them; the rest
+# private by name and not included from outside the library
+public_header_args = [meson.project_source_root()]
+foreach lib : [['_private.h', proto_public_headers], ['_private.h', common_public_headers],
+               ['_private.h', maths_public_headers],
+               ['_private.h', calib_public_headers], ['_private.h', model_public_headers],
+               ['_private.h', airframe_public_headers], ['-private.h', core_public_headers]]
+  public_header_args += ['--', lib[0]] + lib[1]
+endforeach
+test('lib-public-headers', find_program('public-headers.sh'), args: public_header_args,
+  suite: ['unit'])
+umbrella_deps = [airframe_dep, calib_dep, common_dep, maths_dep, model_dep, proto_dep]
+umbrella_args = []
+if core_found
+  umbrella_deps += core_dep
+  umbrella_args += '-DRS_TEST_CORE'
+endif
+test('lib-umbrellas', executable('test-umbrellas', 'test-umbrellas.c',
+  dependencies: umbrella_deps, c_args: umbrella_args), suite: ['unit'])
+
 # the sources as clang-format makes them (.clang-format, gcs/ui/.clang-format)
 test('format', find_program('format.sh'), args: [meson.project_source_root()],
   suite: ['format'], timeout: 120)

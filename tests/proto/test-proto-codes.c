@@ -5,7 +5,7 @@
 #include <string.h>
 
 #include "proto-gen.h"
-#include "rs_wire.h"
+#include "rs_wire_private.h"
 
 static void test_crc(void) {
   /* CRC-16/MCRF4XX check value from the CRC catalogue */

@@ -17,7 +17,7 @@
 #include <string.h>
 
 #include "proto-gen.h"
-#include "rs_wire.h"
+#include "rs_wire_private.h"
 
 #define MAX_LINES 64
 #define MAX_BYTES 512

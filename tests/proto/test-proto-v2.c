@@ -11,7 +11,7 @@
 #include <string.h>
 
 #include "proto-gen.h"
-#include "rs_wire.h"
+#include "rs_wire_private.h"
 
 static int32_t limit_of(unsigned w) { return w ? (1 << (w - 1)) - 1 : 0; }
 

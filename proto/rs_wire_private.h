@@ -4,8 +4,8 @@
  * padding on any compiler), pinned by static asserts so that a change that
  * moves a field fails to compile. Little-endian throughout.
  */
-#ifndef RS_WIRE_H
-#define RS_WIRE_H
+#ifndef RS_WIRE_PRIVATE_H
+#define RS_WIRE_PRIVATE_H
 
 #include <stddef.h>
 #include <stdint.h>
@@ -173,4 +173,4 @@ rs_frame_result rs_v1_get_payload(const uint8_t *p, size_t len, rs_msg *msg);
 size_t rs_v2_put(uint8_t *p, const rs_msg *msg);
 rs_frame_result rs_v2_get(const uint8_t *p, size_t len, rs_msg *msg);
 
-#endif /* RS_WIRE_H */
+#endif /* RS_WIRE_PRIVATE_H */
