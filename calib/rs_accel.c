@@ -60,11 +60,6 @@ void rs_accel6_init(rs_accel6 *c, const rs_accel6_config *cfg) {
   rs_still_init(&c->gyr, c->cfg.window);
 }
 
-void rs_accel6_reset(rs_accel6 *c) {
-  rs_accel6_config cfg = c->cfg;
-  rs_accel6_init(c, &cfg);
-}
-
 static int detect_face(const double f[3], double tol_deg) {
   double n = rs_v3_norm(f);
   if (!(n > 0))

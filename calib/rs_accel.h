@@ -70,7 +70,6 @@ typedef struct {
 
 /* cfg NULL: defaults. */
 void rs_accel6_init(rs_accel6 *c, const rs_accel6_config *cfg);
-void rs_accel6_reset(rs_accel6 *c);
 /* One reading of specific force f (body frame), with the gyro's rate w
  * [rad/s] when available (NULL otherwise) for a stricter stillness test. */
 rs_accel6_status rs_accel6_add(rs_accel6 *c, const double f[3], const double w[3]);

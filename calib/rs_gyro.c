@@ -33,11 +33,6 @@ void rs_gyro_bias_init(rs_gyro_bias *c, const rs_gyro_config *cfg) {
   rs_still_init(&c->acc, c->cfg.window);
 }
 
-void rs_gyro_bias_reset(rs_gyro_bias *c) {
-  rs_gyro_config cfg = c->cfg;
-  rs_gyro_bias_init(c, &cfg);
-}
-
 rs_gyro_status rs_gyro_bias_add(rs_gyro_bias *c, const double w[3], const double f[3]) {
   rs_gyro_status st = {false, false, 0, false};
   if (isfinite(w[0]) && isfinite(w[1]) && isfinite(w[2])) {

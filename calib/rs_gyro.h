@@ -43,7 +43,6 @@ typedef struct {
 } rs_gyro_bias;
 
 void rs_gyro_bias_init(rs_gyro_bias *c, const rs_gyro_config *cfg);
-void rs_gyro_bias_reset(rs_gyro_bias *c);
 /* One gyro reading w (body frame), with the specific force f when
  * available (NULL otherwise). */
 rs_gyro_status rs_gyro_bias_add(rs_gyro_bias *c, const double w[3], const double f[3]);

@@ -17,7 +17,7 @@
  * The reader pulls bytes through a callback, so it works on files, pipes or
  * memory without doing I/O itself, and it keeps one line in memory: use the
  * streaming calls (rs_csv_open / rs_csv_next) for large inputs, or
- * rs_csv_load for a whole table at once.
+ * rs_csv_load_text for a whole table in memory at once.
  *
  * Writing appends to an rs_strbuf: a header, then rows of numbers written
  * with 9 significant digits by default (enough for a float, and for sensor
@@ -88,10 +88,9 @@ typedef struct {
   bool *present;       /* present[col]: the column was in the header */
 } rs_csv_table;
 
-/* Read every row. Returns false with err filled on the first bad line; the
- * table is then empty. Free with rs_csv_table_free either way. */
-bool rs_csv_load(rs_csv_read_fn read, void *ctx, const rs_csv_column *cols, size_t ncols,
-                 rs_csv_table *out, rs_error *err);
+/* Read every row of text in memory. Returns false with err filled on the
+ * first bad line; the table is then empty. Free with rs_csv_table_free
+ * either way. */
 bool rs_csv_load_text(const char *text, size_t len, const rs_csv_column *cols, size_t ncols,
                       rs_csv_table *out, rs_error *err);
 void rs_csv_table_free(rs_csv_table *t);

@@ -535,13 +535,6 @@ static bool load_finish(rs_csv_reader *r, rs_csv_table *out, rs_error *err) {
   return ok;
 }
 
-bool rs_csv_load(rs_csv_read_fn read, void *ctx, const rs_csv_column *cols, size_t ncols,
-                 rs_csv_table *out, rs_error *err) {
-  memset(out, 0, sizeof *out);
-  out->ncols = ncols;
-  return load_finish(rs_csv_open(read, ctx, cols, ncols, err), out, err);
-}
-
 bool rs_csv_load_text(const char *text, size_t len, const rs_csv_column *cols, size_t ncols,
                       rs_csv_table *out, rs_error *err) {
   memset(out, 0, sizeof *out);

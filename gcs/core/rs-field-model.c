@@ -54,11 +54,6 @@ const rs_wmm_model *rs_field_model_get(GError **error) {
   return &model;
 }
 
-const char *rs_field_model_path(void) {
-  rs_field_model_get(NULL);
-  return model_path;
-}
-
 gboolean rs_field_location_parse(const char *text, const char *what, rs_geo_location *out,
                                  GError **error) {
   rs_error err;

@@ -29,8 +29,6 @@ typedef enum {
 /* The model, read once per process (thread-safe); NULL with an error that
  * names the file and what to do. The result lives as long as the process. */
 const rs_wmm_model *rs_field_model_get(GError **error);
-/* The file it was (or would be) read from. */
-const char *rs_field_model_path(void);
 
 /* A location from text "φ,λ[,h]"; FALSE with RS_FIELD_ERROR_LOCATION
  * naming `what` ("--location", "$RIGSCOPE_LOCATION"). */

@@ -672,7 +672,6 @@ gboolean rs_link_source_send_command(RsLinkSource *self, const rs_cmd *cmd, GErr
 }
 
 const char *rs_link_source_get_path(RsLinkSource *self) { return self->path; }
-guint rs_link_source_get_baud(RsLinkSource *self) { return self->baud; }
 
 /* ---- RsSource ---- */
 

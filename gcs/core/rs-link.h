@@ -88,6 +88,5 @@ gboolean rs_link_source_is_recording(RsLinkSource *self);
 gboolean rs_link_source_send_command(RsLinkSource *self, const rs_cmd *cmd, GError **error);
 
 const char *rs_link_source_get_path(RsLinkSource *self);
-guint rs_link_source_get_baud(RsLinkSource *self);
 
 G_END_DECLS

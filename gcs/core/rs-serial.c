@@ -333,7 +333,6 @@ void rs_serial_close(RsSerial *s) {
 }
 
 int rs_serial_fd(RsSerial *s) { return s->fd; }
-const char *rs_serial_path(RsSerial *s) { return s->path; }
 const char *rs_serial_usb_serial(RsSerial *s) { return s->usb_serial; }
 
 gssize rs_serial_read(RsSerial *s, guint8 *buf, gsize cap, GError **error) {

@@ -69,7 +69,6 @@ G_DEFINE_AUTOPTR_CLEANUP_FUNC(RsSerial, rs_serial_close)
 
 /* For poll(): readable when bytes arrive; POLLHUP/POLLERR when it is gone. */
 int rs_serial_fd(RsSerial *s);
-const char *rs_serial_path(RsSerial *s);
 /* The USB serial number of the adapter, NULL for ptys and non-USB ports. */
 const char *rs_serial_usb_serial(RsSerial *s);
 

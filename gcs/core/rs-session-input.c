@@ -62,11 +62,6 @@ void rs_est_calibs_apply_input(const RsEstCalibs *c, rs_model_input *in) {
       rs_model_input_calibrate(in, &c->calib[order[i]]);
 }
 
-void rs_est_calibs_apply(const RsEstCalibs *c, rs_est_sample *s) {
-  rs_model_input one = {.n = 1, .s = s};
-  rs_est_calibs_apply_input(c, &one);
-}
-
 typedef struct {
   rs_model_input *in;
   double *clock_offset;

@@ -36,8 +36,7 @@ typedef struct {
 /* The library's newest accepted calibration of each kind. FALSE with error
  * set when one is there but unreadable (its id and the reason). */
 gboolean rs_est_calibs_from_store(RsStore *store, RsEstCalibs *out, GError **error);
-/* Apply them to one sample set (live data) or to a whole input. */
-void rs_est_calibs_apply(const RsEstCalibs *c, rs_est_sample *s);
+/* Apply them to a whole input. */
 void rs_est_calibs_apply_input(const RsEstCalibs *c, rs_model_input *in);
 
 /* A session's IMU blocks and field readings as estimator input, in time

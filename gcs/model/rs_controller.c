@@ -59,12 +59,6 @@ void rs_ctrl_init(rs_ctrl *c, const rs_airframe *af, const rs_ctrl_gains *g) {
       c->mix[i][k] = big[k] > 0 ? c->mix[i][k] / big[k] : 0.0;
 }
 
-void rs_ctrl_reset(rs_ctrl *c) {
-  memset(c->integ, 0, sizeof c->integ);
-  c->alt_integ = 0;
-  c->have_prev = false;
-}
-
 void rs_setpoint_attitude(rs_setpoint *sp, double roll, double pitch, double yaw) {
   sp->mode = RS_SP_ATTITUDE;
   rs_q_from_euler(sp->q, roll, pitch, yaw);

@@ -61,7 +61,6 @@ void rs_ctrl_gains_default(rs_ctrl_gains *g);
 /* The airframe gives the mixer and the hover feed-forward only; gains NULL
  * takes the defaults. */
 void rs_ctrl_init(rs_ctrl *c, const rs_airframe *af, const rs_ctrl_gains *g);
-void rs_ctrl_reset(rs_ctrl *c);
 /* One control period: measured attitude, rates, position and velocity in,
  * per-rotor throttle out (n values). */
 void rs_ctrl_update(rs_ctrl *c, const rs_setpoint *sp, const rs_mc_state *x, double dt,

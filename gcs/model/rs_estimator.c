@@ -298,7 +298,3 @@ void rs_est_bias(const rs_est *e, double b[3]) {
 }
 
 bool rs_est_at_rest(const rs_est *e) { return rs_est_kind_is_robust(e->kind) && e->u.r.rest; }
-
-bool rs_est_mag_rejected(const rs_est *e) {
-  return rs_est_kind_is_robust(e->kind) && e->u.r.mag_disturbed;
-}

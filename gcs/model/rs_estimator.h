@@ -190,9 +190,8 @@ bool rs_est_update(rs_est *e, const rs_est_sample *s);
 bool rs_est_quat(const rs_est *e, double q[4]);
 /* Estimated gyro bias in rad/s (zero for filters that keep none). */
 void rs_est_bias(const rs_est *e, double b[3]);
-/* Robust filter's state flags (false for the others). */
+/* Robust filter's state flag (false for the others). */
 bool rs_est_at_rest(const rs_est *e);
-bool rs_est_mag_rejected(const rs_est *e);
 
 /* True for the robust filter and the offline estimator (which shares its
  * state: sample by sample it is the robust filter). */

@@ -95,13 +95,6 @@ void rs_mc_set_throttle(rs_multicopter *mc, const double sigma[]) {
     mc->throttle[i] = sigma[i];
 }
 
-void rs_mc_forces(const rs_multicopter *mc, double out[4]) {
-  double wr[RS_ROTORS_MAX];
-  for (int i = 0; i < mc->af.n_rotors; i++)
-    wr[i] = mc->x.rotor[i] > 0 ? mc->x.rotor[i] : 0.0;
-  rs_airframe_effectiveness(&mc->af, wr, out);
-}
-
 /* Resting on the ground: no fall through it, no rotation while the thrust
  * is below the weight. */
 static void ground_contact(rs_multicopter *mc) {

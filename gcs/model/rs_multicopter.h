@@ -53,5 +53,3 @@ void rs_mc_set_throttle_all(rs_multicopter *mc, double sigma);
 void rs_mc_set_throttle(rs_multicopter *mc, const double sigma[]);
 /* Advance by dt seconds (split into steps of at most max_step). */
 void rs_mc_step(rs_multicopter *mc, double dt);
-/* Thrust and body moments now [f, tau_x, tau_y, tau_z]. */
-void rs_mc_forces(const rs_multicopter *mc, double out[4]);
