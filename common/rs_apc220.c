@@ -38,11 +38,13 @@ const char *rs_apc220_parity_name(int parity) {
   return parity >= 0 && parity <= 2 ? parity_names[parity] : NULL;
 }
 
-int rs_apc220_parity_from_name(const char *name) {
+bool rs_apc220_parity_parse(const char *name, uint8_t *out) {
   for (int i = 0; i < 3; i++)
-    if (name && !strcmp(name, parity_names[i]))
-      return i;
-  return -1;
+    if (name && !strcmp(name, parity_names[i])) {
+      *out = (uint8_t)i;
+      return true;
+    }
+  return false;
 }
 
 bool rs_apc220_check(const rs_apc220_settings *s, rs_error *err) {

@@ -46,10 +46,11 @@ void rs_apc220_default(rs_apc220_settings *s);
 /* Codes <-> rates; -1 for a rate the module does not have. */
 int rs_apc220_air_code(uint32_t air_bps);
 int rs_apc220_uart_code(uint32_t baud);
-uint32_t rs_apc220_air_bps(int code);             /* 0 for a bad code */
-uint32_t rs_apc220_uart_baud(int code);           /* 0 for a bad code */
-const char *rs_apc220_parity_name(int parity);    /* "none", "even", "odd", NULL */
-int rs_apc220_parity_from_name(const char *name); /* -1 if none of them */
+uint32_t rs_apc220_air_bps(int code);          /* 0 for a bad code */
+uint32_t rs_apc220_uart_baud(int code);        /* 0 for a bad code */
+const char *rs_apc220_parity_name(int parity); /* "none", "even", "odd", NULL */
+/* "none", "even", "odd" -> *out (0, 1, 2); false (*out untouched) otherwise */
+bool rs_apc220_parity_parse(const char *name, uint8_t *out);
 /* True when s is a setting the module takes; else false with err (may be
  * NULL) saying what is wrong with the allowed range: RS_ERR_INVALID,
  * "power 12 is out of range: 0 to 9". */

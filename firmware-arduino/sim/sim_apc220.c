@@ -50,16 +50,16 @@ int sim_apc220_parse_spec(const char *spec, sim_apc220_module *out, char *why, s
   size_t plen = (size_t)(e[4] - f[4]);
   if (plen < sizeof parity)
     memcpy(parity, f[4], plen);
-  int par = rs_apc220_parity_from_name(parity);
+  uint8_t par = 0;
   if (parse_u32(f[0], e[0], &m.s.freq_khz) || parse_u32(f[1], e[1], &m.s.air_bps) ||
-      parse_u32(f[2], e[2], &power) || par < 0) {
+      parse_u32(f[2], e[2], &power) || !rs_apc220_parity_parse(parity, &par)) {
     snprintf(why, cap,
              "expected numbers for the frequency, air rate and power, and none, "
              "even or odd for the parity");
     return -1;
   }
   m.s.power = power > 255 ? 255 : (uint8_t)power;
-  m.s.parity = (uint8_t)par;
+  m.s.parity = par;
   if ((size_t)(e[3] - f[3]) == 4 && !strncmp(f[3], "auto", 4)) {
     m.uart_auto = 1;
     m.s.uart_baud = 9600;

@@ -73,8 +73,8 @@ static int read_session(const char *db, const char *which, gboolean use_calib, r
 
 static int simulate(const char *kind_name, double seconds, guint64 seed, const char *airframe,
                     const char *out, const char *truth_out) {
-  int kind = rs_motion_kind_from_name(kind_name);
-  if (kind < 0) {
+  rs_motion_kind kind;
+  if (!rs_motion_kind_parse(kind_name, &kind)) {
     rs_cli_error("--simulate takes tumble, flight or still, not '%s'", kind_name);
     return RS_EXIT_USAGE;
   }
@@ -251,8 +251,8 @@ int rs_cli_model(int argc, char **argv) {
       !rs_cli_check_range("--skip", skip, 0, 86400.0, "seconds"))
     return RS_EXIT_USAGE;
   bool all = filter && !strcmp(filter, "all");
-  int kind = filter && !all ? rs_est_kind_from_name(filter) : RS_EST_ROBUST;
-  if (kind < 0) {
+  rs_est_kind kind = RS_EST_ROBUST;
+  if (filter && !all && !rs_est_kind_parse(filter, &kind)) {
     rs_cli_error("unknown filter '%s': strapdown, accmag, mahony, madgwick, robust, offline or all",
                  filter);
     return RS_EXIT_USAGE;
@@ -405,8 +405,8 @@ int rs_cli_model(int argc, char **argv) {
   }
   rs_model_result res[RS_EST_COUNT];
   size_t nres = 0;
-  for (int k = all ? 0 : kind; k < (all ? RS_EST_COUNT : kind + 1); k++) {
-    bool keep = out && k == kind;
+  for (int k = all ? 0 : (int)kind; k < (all ? RS_EST_COUNT : (int)kind + 1); k++) {
+    bool keep = out && k == (int)kind;
     if (!rs_model_run(&in, truth ? &tr : NULL, (rs_est_kind)k, &o, keep, &res[nres])) {
       rs_cli_error("out of memory running %s", rs_est_name((rs_est_kind)k));
       rc = RS_EXIT_RUNTIME;

@@ -86,12 +86,12 @@ int rs_cli_radio(int argc, char **argv) {
     want.power = power > 255 ? 255 : (uint8_t)power, fields |= RS_RADIO_POWER;
   if (uart >= 0)
     want.uart_baud = (uint32_t)uart, fields |= RS_RADIO_UART;
-  int par = parity ? rs_apc220_parity_from_name(parity) : 0;
-  if (par < 0) {
+  uint8_t par = 0;
+  if (parity && !rs_apc220_parity_parse(parity, &par)) {
     rs_cli_error("--parity %s: say none, even or odd; nothing was written", parity);
     return RS_EXIT_USAGE;
   }
-  want.parity = (uint8_t)par;
+  want.parity = par;
   if (parity)
     fields |= RS_RADIO_PARITY;
   rs_error why;

@@ -41,15 +41,18 @@ const char *rs_est_name(rs_est_kind kind) {
   return (unsigned)kind < RS_EST_COUNT ? names[kind] : "?";
 }
 
-int rs_est_kind_from_name(const char *name) {
+bool rs_est_kind_parse(const char *name, rs_est_kind *out) {
   if (!name)
-    return -1;
+    return false;
   for (int i = 0; i < RS_EST_COUNT; i++)
-    if (!strcmp(name, names[i]))
-      return i;
-  if (!strcmp(name, "best"))
-    return RS_EST_ROBUST;
-  return -1;
+    if (!strcmp(name, names[i])) {
+      *out = (rs_est_kind)i;
+      return true;
+    }
+  if (strcmp(name, "best"))
+    return false;
+  *out = RS_EST_ROBUST;
+  return true;
 }
 
 /* The TRIAD construction: exact at any attitude (used near the vertical,

@@ -214,9 +214,8 @@ bool rs_est_offline_progress(const rs_est_sample *s, size_t n, const rs_est_para
 
 const char *rs_est_name(rs_est_kind kind);
 /* "strapdown", "accmag", "mahony", "madgwick", "robust" (also "best"),
- * "offline";
- * returns -1 when unknown. */
-int rs_est_kind_from_name(const char *name);
+ * "offline" -> *out; false (*out untouched) when unknown or NULL. */
+bool rs_est_kind_parse(const char *name, rs_est_kind *out);
 
 /* Attitude from one accelerometer and (optionally, may be NULL) magnetometer
  * sample: roll and pitch from gravity, calib's tilt-compensated heading

@@ -40,14 +40,16 @@ void rs_sensor_params_default(rs_sensor_params *p) {
   p->seed = 1;
 }
 
-int rs_motion_kind_from_name(const char *name) {
+bool rs_motion_kind_parse(const char *name, rs_motion_kind *out) {
   if (!strcmp(name, "flight"))
-    return RS_MOTION_FLIGHT;
-  if (!strcmp(name, "tumble"))
-    return RS_MOTION_TUMBLE;
-  if (!strcmp(name, "still"))
-    return RS_MOTION_STILL;
-  return -1;
+    *out = RS_MOTION_FLIGHT;
+  else if (!strcmp(name, "tumble"))
+    *out = RS_MOTION_TUMBLE;
+  else if (!strcmp(name, "still"))
+    *out = RS_MOTION_STILL;
+  else
+    return false;
+  return true;
 }
 
 bool rs_motion_init(rs_motion *m, rs_motion_kind kind, unsigned long seed) {

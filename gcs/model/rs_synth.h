@@ -90,8 +90,8 @@ bool rs_sensor_read(rs_sensor_model *s, const rs_truth_sample *tr, rs_est_sample
  * both arrays, so the two stay paired). */
 size_t rs_synth_run(rs_motion_kind kind, const rs_sensor_params *p, const rs_airframe *af,
                     double seconds, rs_est_sample *samples, rs_truth_sample *truth, size_t n);
-/* "flight", "tumble", "still" -> kind; -1 when unknown. */
-int rs_motion_kind_from_name(const char *name);
+/* "flight", "tumble", "still" -> *out; false (*out untouched) when unknown. */
+bool rs_motion_kind_parse(const char *name, rs_motion_kind *out);
 
 /* Uniform and normal deviates from the model's generator. */
 double rs_synth_uniform(unsigned long long *state);

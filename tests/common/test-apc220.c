@@ -11,7 +11,9 @@ static void test_codes(void) {
   CHECK(rs_apc220_air_bps(3) == 9600 && rs_apc220_air_bps(0) == 0 && rs_apc220_air_bps(5) == 0);
   CHECK(rs_apc220_uart_baud(6) == 57600 && rs_apc220_uart_baud(7) == 0);
   CHECK_STR(rs_apc220_parity_name(2), "odd");
-  CHECK(rs_apc220_parity_from_name("even") == 1 && rs_apc220_parity_from_name("mark") == -1);
+  uint8_t parity = 7;
+  CHECK(rs_apc220_parity_parse("even", &parity) && parity == 1);
+  CHECK(!rs_apc220_parity_parse("mark", &parity) && parity == 1);
 }
 
 static void test_write_and_para(void) {

@@ -35,11 +35,13 @@ static void still_sample(rs_est_sample *s, double t, const double q[4]) {
 }
 
 static void test_names(void) {
+  rs_est_kind parsed;
   for (int k = 0; k < RS_EST_COUNT; k++)
-    CHECK(rs_est_kind_from_name(rs_est_name((rs_est_kind)k)) == k);
-  CHECK(rs_est_kind_from_name("best") == RS_EST_ROBUST);
-  CHECK(rs_est_kind_from_name("kalman") == -1);
-  CHECK(rs_est_kind_from_name(NULL) == -1);
+    CHECK(rs_est_kind_parse(rs_est_name((rs_est_kind)k), &parsed) && (int)parsed == k);
+  CHECK(rs_est_kind_parse("best", &parsed) && parsed == RS_EST_ROBUST);
+  parsed = RS_EST_MAHONY;
+  CHECK(!rs_est_kind_parse("kalman", &parsed) && parsed == RS_EST_MAHONY); /* untouched */
+  CHECK(!rs_est_kind_parse(NULL, &parsed));
 }
 
 static void test_accmag(void) {
