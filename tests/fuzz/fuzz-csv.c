@@ -12,7 +12,7 @@
 #include "rs_csv.h"
 #include "rs_model_io.h"
 
-/* calibrate's and heading's columns (gcs/cli/calib-input.c), a generic set
+/* calibrate's and heading's columns (calib/rs_calib_input.c), a generic set
  * with every flag, and fit motor's speed columns */
 static const rs_csv_column SET_CALIB[] = {{"t|t_s", 0},
                                           {"mx|mx_uT", RS_CSV_REQUIRED},
