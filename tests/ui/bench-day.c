@@ -135,7 +135,7 @@ blocks_read (void)
 static void
 drags (RsReplayPage *page, guint n, const char *what)
 {
-  double dur = rs_replay_page_get_duration (page);
+  double dur = ui_test_get_double (page, "duration");
   GRand *rng = g_rand_new_with_seed (16);
   double *ms = g_new (double, n), *cpu = g_new (double, n), *run = g_new (double, n);
   double *queued = g_new (double, n), *asleep = g_new (double, n);
@@ -413,10 +413,10 @@ main (int argc, char **argv)
   rs_window_open_session (win, "last");
   double open_ms = until_painted (t0), open_cpu = cpu_ms () - c0;
   g_assert_cmpint (rs_replay_page_get_session (page), >, 0);
-  g_assert_cmpfloat (fabs (rs_replay_page_get_duration (page) - hours * 3600), <, 5);
+  g_assert_cmpfloat (fabs (ui_test_get_double (page, "duration") - hours * 3600), <, 5);
   printf ("Replay page opened on the %.1f h session and shown: %.0f ms, %.0f ms of CPU "
           "(goal <= 1000 ms)\n",
-          rs_replay_page_get_duration (page) / 3600, open_ms, open_cpu);
+          ui_test_get_double (page, "duration") / 3600, open_ms, open_cpu);
   printf ("RSS with the session open: %.0f MB (the window before the library: %.0f MB; "
           "goal <= 300 MB)\n",
           own_mb ("VmRSS:"), rss0);

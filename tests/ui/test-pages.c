@@ -151,7 +151,7 @@ test_replay_seek (void)
   g_autoptr (GError) err = NULL;
   g_assert_true (rs_replay_page_open (page, good_id, &err));
   g_assert_no_error (err);
-  g_assert_cmpfloat (rs_replay_page_get_duration (page), >, 85);
+  g_assert_cmpfloat (ui_test_get_double (page, "duration"), >, 85);
 
   RsTelemetryView *view = rs_replay_page_get_view (page);
   RsTimeAxis *axis = rs_telemetry_view_get_axis (view);
@@ -159,7 +159,7 @@ test_replay_seek (void)
   ui_test_wait (250);
   g_assert_cmpfloat_with_epsilon (ui_test_get_double (page, "position"), 30, 0.05);
   g_assert_cmpfloat_with_epsilon (rs_time_axis_get_end (axis), 30, 0.05);
-  g_autofree char *text30 = g_strdup (rs_replay_page_get_position_text (page));
+  g_autofree char *text30 = g_strdup (ui_test_get_string (page, "position-text"));
   double r30, p30, y30;
   rs_attitude_view_get_angles (rs_telemetry_view_get_attitude (view), &r30, &p30, &y30);
   g_autoptr (GdkTexture) a = ui_test_screenshot (GTK_WIDGET (win), "replay-page");
@@ -175,7 +175,7 @@ test_replay_seek (void)
   rs_replay_page_seek (page, 70);
   ui_test_wait (250);
   g_assert_cmpfloat_with_epsilon (rs_time_axis_get_end (axis), 70, 0.05);
-  g_assert_cmpstr (rs_replay_page_get_position_text (page), !=, text30);
+  g_assert_cmpstr (ui_test_get_string (page, "position-text"), !=, text30);
   double r70, p70, y70;
   rs_attitude_view_get_angles (rs_telemetry_view_get_attitude (view), &r70, &p70, &y70);
   g_assert_true (fabs (r70 - r30) + fabs (p70 - p30) + fabs (y70 - y30) > 0.05);

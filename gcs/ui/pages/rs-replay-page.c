@@ -2,6 +2,7 @@
 #include "rs-replay-page.h"
 
 #include <math.h>
+#include <string.h>
 
 #include "rs-banner.h"
 #include "rs-chart-toolbar.h"
@@ -34,12 +35,21 @@ struct _RsReplayPage {
   double export_fraction;
   /* what the page shows, for its properties */
   gboolean playing;
-  double position;
+  double position, duration;
 };
 
 G_DEFINE_FINAL_TYPE (RsReplayPage, rs_replay_page, GTK_TYPE_WIDGET)
 
-enum { PROP_0, PROP_PLAYING, PROP_POSITION, PROP_EXPORTING, PROP_EXPORT_FRACTION, N_PROPS };
+enum {
+  PROP_0,
+  PROP_PLAYING,
+  PROP_POSITION,
+  PROP_POSITION_TEXT,
+  PROP_DURATION,
+  PROP_EXPORTING,
+  PROP_EXPORT_FRACTION,
+  N_PROPS
+};
 static GParamSpec *props[N_PROPS];
 
 static void
@@ -58,6 +68,15 @@ set_position (RsReplayPage *self, double position)
     return;
   self->position = position;
   g_object_notify_by_pspec (G_OBJECT (self), props[PROP_POSITION]);
+}
+
+static void
+set_duration (RsReplayPage *self, double duration)
+{
+  if (self->duration == duration)
+    return;
+  self->duration = duration;
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_DURATION]);
 }
 
 static void
@@ -91,11 +110,16 @@ update_position (RsReplayPage *self)
 {
   double pos = self->replay ? rs_source_get_position (RS_SOURCE (self->replay)) : 0;
   double dur = self->replay ? rs_source_get_duration (RS_SOURCE (self->replay)) : 0;
-  char a[32], b[32];
+  char a[32], b[32], text[sizeof self->pos_text];
   format_pos (a, sizeof a, pos);
   format_pos (b, sizeof b, dur);
-  g_snprintf (self->pos_text, sizeof self->pos_text, "%s / %s", a, b);
-  gtk_label_set_text (GTK_LABEL (self->pos_label), self->pos_text);
+  g_snprintf (text, sizeof text, "%s / %s", a, b);
+  if (strcmp (text, self->pos_text) != 0)
+    {
+      memcpy (self->pos_text, text, sizeof text);
+      gtk_label_set_text (GTK_LABEL (self->pos_label), self->pos_text);
+      g_object_notify_by_pspec (G_OBJECT (self), props[PROP_POSITION_TEXT]);
+    }
   self->updating = TRUE;
   gtk_range_set_value (GTK_RANGE (self->scale), pos);
   self->updating = FALSE;
@@ -184,6 +208,7 @@ close_replay (RsReplayPage *self)
   self->session = 0;
   set_playing (self, FALSE);
   set_position (self, 0);
+  set_duration (self, 0);
 }
 
 static void
@@ -225,6 +250,7 @@ rs_replay_page_open (RsReplayPage *self, gint64 session, GError **error)
   g_signal_connect (self->replay, "notify::state", G_CALLBACK (on_state), self);
   const RsSessionInfo *info = rs_replay_source_get_info (self->replay);
   double dur = rs_source_get_duration (RS_SOURCE (self->replay));
+  set_duration (self, dur);
   gtk_range_set_range (GTK_RANGE (self->scale), 0, MAX (dur, 0.1));
   add_time_marks (self, dur);
   g_autofree char *title = g_strdup_printf ("Session %" G_GINT64_FORMAT "%s%s", session,
@@ -401,18 +427,6 @@ rs_replay_page_step (RsReplayPage *self, int n)
   rs_time_axis_set_follow (rs_telemetry_view_get_axis (self->view), TRUE);
   refill (self);
   update_controls (self);
-}
-
-double
-rs_replay_page_get_duration (RsReplayPage *self)
-{
-  return self->replay ? rs_source_get_duration (RS_SOURCE (self->replay)) : 0;
-}
-
-const char *
-rs_replay_page_get_position_text (RsReplayPage *self)
-{
-  return self->pos_text;
 }
 
 static void
@@ -650,6 +664,8 @@ rs_replay_page_get_property (GObject *obj, guint id, GValue *value, GParamSpec *
     {
     case PROP_PLAYING: g_value_set_boolean (value, self->playing); break;
     case PROP_POSITION: g_value_set_double (value, self->position); break;
+    case PROP_POSITION_TEXT: g_value_set_string (value, self->pos_text); break;
+    case PROP_DURATION: g_value_set_double (value, self->duration); break;
     case PROP_EXPORTING: g_value_set_boolean (value, self->export_cancel != NULL); break;
     case PROP_EXPORT_FRACTION: g_value_set_double (value, self->export_fraction); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
@@ -667,6 +683,10 @@ rs_replay_page_class_init (RsReplayPageClass *klass)
   props[PROP_PLAYING] = g_param_spec_boolean ("playing", NULL, NULL, FALSE, ro);
   /* the replay's position [s], 0 with no session open */
   props[PROP_POSITION] = g_param_spec_double ("position", NULL, NULL, 0, G_MAXDOUBLE, 0, ro);
+  /* the time under the timeline ("1:23.4 / 10:00.0") */
+  props[PROP_POSITION_TEXT] = g_param_spec_string ("position-text", NULL, NULL, "", ro);
+  /* the open session's length [s], 0 with none open */
+  props[PROP_DURATION] = g_param_spec_double ("duration", NULL, NULL, 0, G_MAXDOUBLE, 0, ro);
   props[PROP_EXPORTING] = g_param_spec_boolean ("exporting", NULL, NULL, FALSE, ro);
   /* how far the running (or last) export got, as its bar shows */
   props[PROP_EXPORT_FRACTION] = g_param_spec_double ("export-fraction", NULL, NULL, 0, 1, 0, ro);

@@ -6,7 +6,9 @@
  * play / pause / speed / step, CSV export of the visible range (the
  * core's exporter in a thread, with progress and Cancel) and charts saved
  * as PNG. Properties (read-only, notified on change): "playing",
- * "position" [s], "exporting" and "export-fraction" (0..1, how far the
+ * "position" [s], "position-text" (the time under the timeline,
+ * "1:23.4 / 10:00.0"), "duration" (the open session's length [s], 0 with
+ * none open), "exporting" and "export-fraction" (0..1, how far the
  * running or last export got, as its bar shows).
  */
 #pragma once
@@ -43,7 +45,6 @@ void rs_replay_page_set_speed (RsReplayPage *self, double speed);
 /* Seek to t [s]: the views show the window ending at t. */
 void rs_replay_page_seek (RsReplayPage *self, double t);
 void rs_replay_page_step (RsReplayPage *self, int n);
-double rs_replay_page_get_duration (RsReplayPage *self);
 
 /* Ask for a file and export the charts' visible time range to CSV. */
 void rs_replay_page_export_visible (RsReplayPage *self);
@@ -58,7 +59,5 @@ void rs_replay_page_cancel_export (RsReplayPage *self);
 
 void rs_replay_page_set_practical_units (RsReplayPage *self, gboolean practical);
 RsTelemetryView *rs_replay_page_get_view (RsReplayPage *self);
-/* The time shown under the timeline ("1:23.4 / 10:00.0"). */
-const char *rs_replay_page_get_position_text (RsReplayPage *self);
 
 G_END_DECLS
