@@ -13,7 +13,7 @@ struct _RsFlashDialog {
 
 G_DEFINE_FINAL_TYPE (RsFlashDialog, rs_flash_dialog, GTK_TYPE_WINDOW)
 
-enum { PROP_0, PROP_BUSY, PROP_FRACTION, PROP_STATUS, N_PROPS };
+enum { PROP_0, PROP_BUSY, PROP_FRACTION, PROP_STATUS, PROP_SUCCEEDED, N_PROPS };
 static GParamSpec *props[N_PROPS];
 
 /* The bar and the status line, each notified when it changes. */
@@ -25,6 +25,15 @@ set_fraction (RsFlashDialog *self, double fraction)
     return;
   gtk_progress_bar_set_fraction (bar, fraction);
   g_object_notify_by_pspec (G_OBJECT (self), props[PROP_FRACTION]);
+}
+
+static void
+set_succeeded (RsFlashDialog *self, gboolean succeeded)
+{
+  if (self->succeeded == succeeded)
+    return;
+  self->succeeded = succeeded;
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_SUCCEEDED]);
 }
 
 static void
@@ -124,7 +133,7 @@ done (GObject *source, GAsyncResult *res, gpointer data)
       gtk_widget_add_css_class (self->status, "error");
       return;
     }
-  self->succeeded = TRUE;
+  set_succeeded (self, TRUE);
   set_fraction (self, 1);
   g_autofree char *t = g_strdup_printf ("Flashed and verified. The rig answers: %s", j->answer);
   set_status (self, t);
@@ -155,7 +164,7 @@ rs_flash_dialog_start (RsFlashDialog *self)
                            .progress = on_progress,
                            .user_data = j,
                            .cancellable = self->cancel };
-  self->succeeded = FALSE;
+  set_succeeded (self, FALSE);
   gtk_widget_remove_css_class (self->status, "error");
   set_fraction (self, 0);
   set_status (self, "Starting avrdude…");
@@ -203,6 +212,7 @@ rs_flash_dialog_get_property (GObject *obj, guint id, GValue *value, GParamSpec 
     case PROP_STATUS:
       g_value_set_string (value, gtk_label_get_text (GTK_LABEL (self->status)));
       break;
+    case PROP_SUCCEEDED: g_value_set_boolean (value, self->succeeded); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
     }
 }
@@ -220,6 +230,8 @@ rs_flash_dialog_class_init (RsFlashDialogClass *klass)
   props[PROP_FRACTION] = g_param_spec_double ("fraction", NULL, NULL, 0, 1, 0, ro);
   /* the status line: progress, the result or the error in words */
   props[PROP_STATUS] = g_param_spec_string ("status", NULL, NULL, "", ro);
+  /* the last flashing written, verified and identified */
+  props[PROP_SUCCEEDED] = g_param_spec_boolean ("succeeded", NULL, NULL, FALSE, ro);
   g_object_class_install_properties (oc, N_PROPS, props);
 }
 
@@ -295,10 +307,4 @@ void
 rs_flash_dialog_set_port (RsFlashDialog *self, const char *port)
 {
   gtk_editable_set_text (GTK_EDITABLE (self->port), port ? port : "");
-}
-
-gboolean
-rs_flash_dialog_succeeded (RsFlashDialog *self)
-{
-  return self->succeeded;
 }

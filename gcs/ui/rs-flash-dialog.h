@@ -4,8 +4,9 @@
  * bootloader, verified, and its IDENTIFY answer checked (gcs/core's
  * rs-flash, in a worker thread), with a progress bar and each failure in
  * words. Properties (read-only, notified on change): "busy", "fraction"
- * (the progress bar's) and "status" (the status line: progress, the
- * result or the error in words).
+ * (the progress bar's), "status" (the status line: progress, the result
+ * or the error in words) and "succeeded" (the last flashing was written,
+ * verified and identified; FALSE again when another starts).
  */
 #pragma once
 
@@ -21,7 +22,5 @@ RsFlashDialog *rs_flash_dialog_new (GtkWindow *parent, const char *port, const c
 void rs_flash_dialog_set_port (RsFlashDialog *self, const char *port);
 /* Starts flashing (the Flash button); FALSE when busy or without a file. */
 gboolean rs_flash_dialog_start (RsFlashDialog *self);
-/* TRUE once a flashing succeeded (verified and identified). */
-gboolean rs_flash_dialog_succeeded (RsFlashDialog *self);
 
 G_END_DECLS

@@ -78,7 +78,7 @@ test_flash (void)
   g_autoptr (GdkTexture) shot = ui_test_screenshot (GTK_WIDGET (d), "flash-dialog-writing");
   wait_done (d, &mid);
   g_test_message ("status: %s", ui_test_get_string (d, "status"));
-  g_assert_true (rs_flash_dialog_succeeded (d));
+  g_assert_true (ui_test_get_boolean (d, "succeeded"));
   g_assert_cmpfloat (mid, >, 0.6); /* the bar went through writing into verifying */
   g_assert_cmpfloat (ui_test_get_double (d, "fraction"), ==, 1.0);
   g_assert_nonnull (
@@ -88,7 +88,7 @@ test_flash (void)
   rs_flash_dialog_set_port (d, "/nonexistent/ttyACM9");
   g_assert_true (rs_flash_dialog_start (d));
   wait_done (d, NULL);
-  g_assert_false (rs_flash_dialog_succeeded (d));
+  g_assert_false (ui_test_get_boolean (d, "succeeded"));
   g_assert_nonnull (strstr (ui_test_get_string (d, "status"), "there is no port"));
 
   gtk_window_destroy (GTK_WINDOW (d));
