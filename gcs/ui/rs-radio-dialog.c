@@ -16,7 +16,23 @@ struct _RsRadioDialog {
 
 G_DEFINE_FINAL_TYPE (RsRadioDialog, rs_radio_dialog, GTK_TYPE_WINDOW)
 
-enum { PROP_0, PROP_BUSY, PROP_STATUS, PROP_WARNING, N_PROPS };
+static RsApc220Settings *
+settings_copy (const RsApc220Settings *s)
+{
+  return g_memdup2 (s, sizeof *s);
+}
+
+G_DEFINE_BOXED_TYPE (RsApc220Settings, rs_apc220_settings, settings_copy, g_free)
+
+enum {
+  PROP_0,
+  PROP_BUSY,
+  PROP_STATUS,
+  PROP_WARNING,
+  PROP_GROUND_SETTINGS,
+  PROP_RIG_SETTINGS,
+  N_PROPS
+};
 static GParamSpec *props[N_PROPS];
 
 /* A label's text, the property showing it notified when it changes. */
@@ -162,8 +178,12 @@ done (GObject *source, GAsyncResult *res, gpointer data)
       set_label (self, self->status, PROP_STATUS, t);
       return;
     }
-  self->have[j->which] = TRUE;
-  self->read[j->which] = j->got;
+  if (!self->have[j->which] || !rs_apc220_equal (&self->read[j->which], &j->got))
+    {
+      self->have[j->which] = TRUE;
+      self->read[j->which] = j->got;
+      g_object_notify_by_pspec (G_OBJECT (self), props[PROP_GROUND_SETTINGS + j->which]);
+    }
   char d[160];
   rs_apc220_describe (&j->got, d, sizeof d);
   gtk_label_set_text (GTK_LABEL (self->shown[j->which]), d);
@@ -285,6 +305,13 @@ rs_radio_dialog_get_property (GObject *obj, guint id, GValue *value, GParamSpec 
     case PROP_WARNING:
       g_value_set_string (value, gtk_label_get_text (GTK_LABEL (self->warning)));
       break;
+    case PROP_GROUND_SETTINGS:
+    case PROP_RIG_SETTINGS:
+      {
+        guint which = id - PROP_GROUND_SETTINGS;
+        g_value_set_boxed (value, self->have[which] ? &self->read[which] : NULL);
+        break;
+      }
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
     }
 }
@@ -301,6 +328,12 @@ rs_radio_dialog_class_init (RsRadioDialogClass *klass)
   props[PROP_STATUS] = g_param_spec_string ("status", NULL, NULL, "", ro);
   /* shown when both radios are read and differ, "" when none */
   props[PROP_WARNING] = g_param_spec_string ("warning", NULL, NULL, "", ro);
+  /* what was last read from (or written to and read back from) each
+   * radio; NULL until then */
+  props[PROP_GROUND_SETTINGS]
+      = g_param_spec_boxed ("ground-settings", NULL, NULL, RS_TYPE_APC220_SETTINGS, ro);
+  props[PROP_RIG_SETTINGS]
+      = g_param_spec_boxed ("rig-settings", NULL, NULL, RS_TYPE_APC220_SETTINGS, ro);
   g_object_class_install_properties (oc, N_PROPS, props);
 }
 
@@ -415,13 +448,4 @@ gboolean
 rs_radio_dialog_write (RsRadioDialog *self, int which)
 {
   return start (self, which, TRUE);
-}
-
-gboolean
-rs_radio_dialog_get_read (RsRadioDialog *self, int which, rs_apc220_settings *out)
-{
-  if (which < 0 || which > 1 || !self->have[which])
-    return FALSE;
-  *out = self->read[which];
-  return TRUE;
 }

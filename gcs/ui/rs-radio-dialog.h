@@ -7,8 +7,9 @@
  * the settings in the form to either. The work is gcs/core's rs-radio, in
  * a worker thread. Properties (read-only, notified on change): "busy",
  * "status" (the status line: progress, instructions or the last error)
- * and "warning" (shown when both radios are read and differ, "" when
- * none).
+ * "warning" (shown when both radios are read and differ, "" when
+ * none), "ground-settings" and "rig-settings" (RsApc220Settings: what was
+ * last read from each radio, NULL until then).
  */
 #pragma once
 
@@ -17,6 +18,11 @@
 #include "rs_apc220.h"
 
 G_BEGIN_DECLS
+
+/* A radio's settings as a boxed type, for the properties. */
+typedef rs_apc220_settings RsApc220Settings;
+#define RS_TYPE_APC220_SETTINGS (rs_apc220_settings_get_type ())
+GType rs_apc220_settings_get_type (void) G_GNUC_CONST;
 
 #define RS_TYPE_RADIO_DIALOG (rs_radio_dialog_get_type ())
 G_DECLARE_FINAL_TYPE (RsRadioDialog, rs_radio_dialog, RS, RADIO_DIALOG, GtkWindow)
@@ -31,7 +37,5 @@ gboolean rs_radio_dialog_read (RsRadioDialog *self, int which);
 /* Starts writing the form's settings to radio which; FALSE when busy or
  * when the form holds a value out of range (said in the dialog). */
 gboolean rs_radio_dialog_write (RsRadioDialog *self, int which);
-/* What was last read from radio which: FALSE when nothing yet. */
-gboolean rs_radio_dialog_get_read (RsRadioDialog *self, int which, rs_apc220_settings *out);
 
 G_END_DECLS

@@ -39,6 +39,18 @@ wait_idle (RsRadioDialog *d)
   g_assert_false (ui_test_get_boolean (d, "busy"));
 }
 
+/* A radio's settings from the dialog's property: FALSE while NULL. */
+static gboolean
+get_settings (RsRadioDialog *d, const char *property, rs_apc220_settings *out)
+{
+  g_autofree RsApc220Settings *s = NULL;
+  g_object_get (d, property, &s, NULL);
+  if (!s)
+    return FALSE;
+  *out = *s;
+  return TRUE;
+}
+
 static void
 test_read_both_and_match (void)
 {
@@ -52,17 +64,19 @@ test_read_both_and_match (void)
   gtk_window_present (GTK_WINDOW (d));
   ui_test_wait (200);
   g_assert_cmpstr (ui_test_get_string (d, "warning"), ==, "");
+  rs_apc220_settings g, r;
+  g_assert_false (get_settings (d, "ground-settings", &g)); /* nothing read yet */
 
   g_assert_true (rs_radio_dialog_read (d, RS_RADIO_GROUND));
   g_assert_false (rs_radio_dialog_read (d, RS_RADIO_RIG)); /* one at a time */
   wait_idle (d);
-  rs_apc220_settings g, r;
-  g_assert_true (rs_radio_dialog_get_read (d, RS_RADIO_GROUND, &g));
+  g_assert_true (get_settings (d, "ground-settings", &g));
+  g_assert_false (get_settings (d, "rig-settings", &r));
   g_assert_cmpuint (g.air_bps, ==, 9600);
   g_assert_cmpstr (ui_test_get_string (d, "warning"), ==, ""); /* one read: nothing to compare */
   g_assert_true (rs_radio_dialog_read (d, RS_RADIO_RIG));
   wait_idle (d);
-  g_assert_true (rs_radio_dialog_get_read (d, RS_RADIO_RIG, &r));
+  g_assert_true (get_settings (d, "rig-settings", &r));
   g_assert_cmpuint (r.air_bps, ==, 19200);
   g_assert_cmpuint (r.power, ==, 5);
   const char *w = ui_test_get_string (d, "warning");
@@ -76,7 +90,7 @@ test_read_both_and_match (void)
   g_assert_true (rs_radio_dialog_write (d, RS_RADIO_RIG));
   wait_idle (d);
   g_assert_nonnull (strstr (ui_test_get_string (d, "status"), "written and read back the same"));
-  g_assert_true (rs_radio_dialog_get_read (d, RS_RADIO_RIG, &r));
+  g_assert_true (get_settings (d, "rig-settings", &r));
   g_assert_true (rs_apc220_equal (&g, &r));
   g_assert_cmpstr (ui_test_get_string (d, "warning"), ==, "");
   g_autoptr (GdkTexture) shot2 = ui_test_screenshot (GTK_WIDGET (d), "radio-dialog-matched");
