@@ -299,16 +299,15 @@ test_replay_export_csv (void)
 static void
 check_gate (RsCalibPage *page, const char *name, const char *want)
 {
-  for (guint i = 0; i < rs_calib_page_get_n_gates (page); i++)
-    {
-      const char *n, *v;
-      rs_calib_page_get_gate (page, i, &n, &v);
-      if (g_str_equal (n, name))
-        {
-          g_assert_cmpstr (v, ==, want);
-          return;
-        }
-    }
+  GVariantIter it;
+  const char *n, *measured, *needed, *v;
+  g_variant_iter_init (&it, ui_test_get_variant (page, "gates"));
+  while (g_variant_iter_next (&it, "(&s&s&s&s)", &n, &measured, &needed, &v))
+    if (g_str_equal (n, name))
+      {
+        g_assert_cmpstr (v, ==, want);
+        return;
+      }
   g_assert_not_reached ();
 }
 
@@ -325,24 +324,26 @@ test_calib_gates_follow_fit (void)
   g_assert_no_error (err);
   ui_test_wait (200);
   g_assert_cmpstr (ui_test_get_string (page, "step"), ==, "result");
-  const rs_calib *c = rs_calib_page_get_result (page);
+  const rs_calib *c = ui_test_get_boxed (page, "result");
   g_assert_nonnull (c);
   for (guint i = 0; i < c->reasons.n; i++)
     g_test_message ("reason: %s", c->reasons.text[i]);
   g_assert_true (c->accepted);
-  g_assert_cmpuint (rs_calib_page_get_n_gates (page), >=, 10);
-  for (guint i = 0; i < rs_calib_page_get_n_gates (page); i++)
+  GVariant *gates = ui_test_get_variant (page, "gates");
+  g_assert_cmpuint (g_variant_n_children (gates), >=, 10);
+  GVariantIter it;
+  const char *n, *measured, *needed, *v;
+  g_variant_iter_init (&it, gates);
+  while (g_variant_iter_next (&it, "(&s&s&s&s)", &n, &measured, &needed, &v))
     {
-      const char *n, *v;
-      rs_calib_page_get_gate (page, i, &n, &v);
-      g_test_message ("good: %s: %s", n, v);
+      g_test_message ("good: %s: %s (%s, %s)", n, v, measured, needed);
       g_assert_cmpstr (v, ==, "pass");
     }
   /* the fit found the fixture's hard iron (12, -7, 4) µT */
   g_assert_cmpfloat_with_epsilon (c->offset[0], 12, 1.0);
   g_assert_cmpfloat_with_epsilon (c->offset[1], -7, 1.0);
   g_assert_cmpfloat_with_epsilon (c->offset[2], 4, 1.0);
-  g_assert_true (rs_calib_page_can_apply (page));
+  g_assert_true (ui_test_get_boolean (page, "can-apply"));
   g_assert_nonnull (strstr (ui_test_get_string (page, "verdict"), "Accepted"));
   g_autoptr (GdkTexture) good = ui_test_screenshot (GTK_WIDGET (win), "calib-result-accepted");
   g_autofree char *json = rs_calib_page_to_json (page);
@@ -351,13 +352,13 @@ test_calib_gates_follow_fit (void)
   /* bad data: turned about the vertical only */
   g_assert_true (rs_calib_page_use_session (page, RS_CALIB_STEP_MAG, planar_id, &err));
   ui_test_wait (200);
-  c = rs_calib_page_get_result (page);
+  c = ui_test_get_boxed (page, "result");
   g_assert_false (c->accepted);
   g_assert_cmpuint (c->reasons.n, >, 0);
   check_gate (page, "Readings", "pass");
   check_gate (page, "Turned about every axis", "fail");
   check_gate (page, "Directions covered", "not checked");
-  g_assert_false (rs_calib_page_can_apply (page));
+  g_assert_false (ui_test_get_boolean (page, "can-apply"));
   g_assert_nonnull (strstr (ui_test_get_string (page, "verdict"), "Not accepted"));
   g_autoptr (GdkTexture) bad = ui_test_screenshot (GTK_WIDGET (win), "calib-result-refused");
   gtk_window_destroy (GTK_WINDOW (win));
@@ -455,7 +456,7 @@ test_calib_accel_and_gyro (void)
     }
   rs_calib_page_fit (page);
   ui_test_wait (100);
-  const rs_calib *c = rs_calib_page_get_result (page);
+  const rs_calib *c = ui_test_get_boxed (page, "result");
   for (guint i = 0; i < c->reasons.n; i++)
     g_test_message ("accel reason: %s", c->reasons.text[i]);
   g_assert_true (c->accepted);
@@ -466,7 +467,7 @@ test_calib_accel_and_gyro (void)
   /* applied: the live views use it, and say so */
   RsLivePage *live = rs_window_get_live_page (win);
   g_assert_nonnull (strstr (ui_test_get_string (live, "calibration-text"), "accelerometer none"));
-  g_assert_true (rs_calib_page_can_apply (page));
+  g_assert_true (ui_test_get_boolean (page, "can-apply"));
   g_signal_emit_by_name (page, "apply", c, (gint64) 0);
   g_test_message ("live page: %s", ui_test_get_string (live, "calibration-text"));
   g_assert_nonnull (
@@ -503,7 +504,7 @@ test_calib_accel_and_gyro (void)
     feed_still (page, level, k % 2 ? turning : zero, 10, &seed);
   feed_still (page, level, bias, 300, &seed);
   rs_calib_page_fit (page);
-  c = rs_calib_page_get_result (page);
+  c = ui_test_get_boxed (page, "result");
   g_assert_true (c->accepted);
   for (int k = 0; k < 3; k++)
     g_assert_cmpfloat_with_epsilon (c->offset[k], bias[k], 1e-3);

@@ -77,11 +77,12 @@ test_calibrate_then_heading (void)
         continue;
       rs_calib_page_fit (calib);
       /* refused (coverage still short): the readings keep coming in */
-      accepted = rs_calib_page_get_result (calib)->accepted;
+      const rs_calib *r = ui_test_get_boxed (calib, "result");
+      accepted = r->accepted;
       g_test_message ("%u readings: %s", ui_test_get_uint (calib, "n-readings"),
                       accepted ? "accepted" : "not yet");
     }
-  const rs_calib *c = rs_calib_page_get_result (calib);
+  const rs_calib *c = ui_test_get_boxed (calib, "result");
   g_assert_nonnull (c);
   for (guint i = 0; i < c->reasons.n; i++)
     g_test_message ("reason: %s", c->reasons.text[i]);
@@ -93,7 +94,7 @@ test_calibrate_then_heading (void)
   g_assert_cmpfloat_with_epsilon (c->offset[1], -7, 2);
   g_assert_cmpfloat_with_epsilon (c->offset[2], 4, 2);
   g_autoptr (GdkTexture) shot = ui_test_screenshot (GTK_WIDGET (win), "sim-calib-result");
-  g_assert_true (rs_calib_page_can_apply (calib));
+  g_assert_true (ui_test_get_boolean (calib, "can-apply"));
   g_signal_emit_by_name (calib, "apply", c, (gint64) 0);
 
   /* set down still, heading 60° true (rig-sim's declination is 2° east);
@@ -163,9 +164,13 @@ settle (RsWindow *win, const char *const *sim_args)
 static int
 faces_done (RsCalibPage *calib)
 {
+  gsize n_faces;
+  const double *progress = g_variant_get_fixed_array (ui_test_get_variant (calib, "face-progress"),
+                                                      &n_faces, sizeof (double));
+  g_assert_cmpuint (n_faces, ==, 6);
   int n = 0;
-  for (int f = 0; f < 6; f++)
-    n += rs_calib_page_get_face_progress (calib, f) >= 1;
+  for (gsize f = 0; f < n_faces; f++)
+    n += progress[f] >= 1;
   return n;
 }
 
@@ -206,12 +211,12 @@ test_accel_calibration_levels_the_heading (void)
       rs_window_show_page (win, "calibrate");
       gint64 end = g_get_monotonic_time () + 20 * G_USEC_PER_SEC;
       while (faces_done (calib) < f + 1 && g_get_monotonic_time () < end)
-        ui_test_wait (100);
+        ui_test_wait_notify (calib, "face-progress", 1000);
       g_test_message ("%s %s: %d faces measured", faces[f][0], faces[f][1], faces_done (calib));
       g_assert_cmpint (faces_done (calib), ==, f + 1);
     }
   rs_calib_page_fit (calib);
-  const rs_calib *c = rs_calib_page_get_result (calib);
+  const rs_calib *c = ui_test_get_boxed (calib, "result");
   for (guint i = 0; i < c->reasons.n; i++)
     g_test_message ("reason: %s", c->reasons.text[i]);
   g_assert_true (c->accepted);
@@ -230,7 +235,7 @@ test_accel_calibration_levels_the_heading (void)
   static const char *const still[]
       = { "--speed", "2", "--heading-deg", "60", "--no-distortion", NULL };
   Settled raw = settle (win, still);
-  g_assert_true (rs_calib_page_can_apply (calib));
+  g_assert_true (ui_test_get_boolean (calib, "can-apply"));
   g_signal_emit_by_name (calib, "apply", &fitted, (gint64) 0);
   RsLivePage *live = rs_window_get_live_page (win);
   g_assert_nonnull (

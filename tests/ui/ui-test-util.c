@@ -219,6 +219,36 @@ ui_test_get_string (gpointer object, const char *property)
 }
 
 static void
+value_free (gpointer v)
+{
+  g_value_unset (v);
+  g_free (v);
+}
+
+/* The property's value, kept on the object as ui_test_get_string's. */
+static const GValue *
+kept_value (gpointer object, const char *property)
+{
+  GValue *v = g_new0 (GValue, 1);
+  g_object_get_property (G_OBJECT (object), property, v);
+  g_autofree char *key = g_strconcat ("ui-test-", property, NULL);
+  g_object_set_data_full (G_OBJECT (object), g_intern_string (key), v, value_free);
+  return v;
+}
+
+gconstpointer
+ui_test_get_boxed (gpointer object, const char *property)
+{
+  return g_value_get_boxed (kept_value (object, property));
+}
+
+GVariant *
+ui_test_get_variant (gpointer object, const char *property)
+{
+  return g_value_get_variant (kept_value (object, property));
+}
+
+static void
 on_notified (GObject *object, GParamSpec *pspec, gpointer data)
 {
   *(gboolean *) data = TRUE;

@@ -36,6 +36,9 @@ double ui_test_get_double (gpointer object, const char *property);
 /* The copy is kept on the object until it is finalized or the same
  * property is read again; NULL when the property is NULL. */
 const char *ui_test_get_string (gpointer object, const char *property);
+/* The same for a boxed or a GVariant property (NULL when it is NULL). */
+gconstpointer ui_test_get_boxed (gpointer object, const char *property);
+GVariant *ui_test_get_variant (gpointer object, const char *property);
 /* Run the main loop until object notifies property or timeout_ms passes;
  * TRUE when it notified. */
 gboolean ui_test_wait_notify (gpointer object, const char *property, guint timeout_ms);

@@ -55,11 +55,33 @@ struct _RsCalibPage {
   rs_mag_quality quality;
   RsCalibGate gates[RS_CALIB_MAX_GATES];
   guint n_gates;
+  /* what the page shows, for its properties */
+  GVariant *gates_shown; /* a(ssss), empty without a result */
+  double face_progress[RS_FACE_COUNT];
+  gboolean can_apply;
 };
 
 G_DEFINE_FINAL_TYPE (RsCalibPage, rs_calib_page, GTK_TYPE_WIDGET)
 
-enum { PROP_0, PROP_STEP, PROP_VERDICT, PROP_N_READINGS, N_PROPS };
+static RsCalib *
+calib_copy (const RsCalib *c)
+{
+  return g_memdup2 (c, sizeof *c);
+}
+
+G_DEFINE_BOXED_TYPE (RsCalib, rs_calib, calib_copy, g_free)
+
+enum {
+  PROP_0,
+  PROP_STEP,
+  PROP_VERDICT,
+  PROP_N_READINGS,
+  PROP_RESULT,
+  PROP_GATES,
+  PROP_CAN_APPLY,
+  PROP_FACE_PROGRESS,
+  N_PROPS
+};
 static GParamSpec *props[N_PROPS];
 
 enum { SIG_APPLY, N_SIGNALS };
@@ -80,6 +102,61 @@ static const char *const explain_text[] = {
   "seconds: moving readings are not counted.",
 };
 
+/* ---- what the page shows, as its properties -------------------------------------- */
+
+static GVariant *
+no_gates (void)
+{
+  return g_variant_new_array (G_VARIANT_TYPE ("(ssss)"), NULL, 0);
+}
+
+/* The result, its gates' table and whether it can be applied: after a fit
+ * and when the result goes. */
+static void
+result_changed (RsCalibPage *self)
+{
+  GVariantBuilder b;
+  g_variant_builder_init (&b, G_VARIANT_TYPE ("a(ssss)"));
+  for (guint i = 0; self->have_result && i < self->n_gates; i++)
+    {
+      const RsCalibGate *g = &self->gates[i];
+      g_variant_builder_add (&b, "(ssss)", g->name, g->value, g->limit,
+                             rs_calib_gate_verdict_name (g->verdict));
+    }
+  GVariant *gates = g_variant_ref_sink (g_variant_builder_end (&b));
+  gboolean can_apply = self->have_result && self->result.accepted;
+  GObject *obj = G_OBJECT (self);
+  g_object_freeze_notify (obj);
+  g_object_notify_by_pspec (obj, props[PROP_RESULT]);
+  if (!g_variant_equal (gates, self->gates_shown))
+    {
+      g_clear_pointer (&self->gates_shown, g_variant_unref);
+      self->gates_shown = g_steal_pointer (&gates);
+      g_object_notify_by_pspec (obj, props[PROP_GATES]);
+    }
+  g_clear_pointer (&gates, g_variant_unref);
+  if (self->can_apply != can_apply)
+    {
+      self->can_apply = can_apply;
+      g_object_notify_by_pspec (obj, props[PROP_CAN_APPLY]);
+    }
+  g_object_thaw_notify (obj);
+}
+
+static void
+update_face_progress (RsCalibPage *self)
+{
+  gboolean changed = FALSE;
+  for (int f = 0; f < RS_FACE_COUNT; f++)
+    {
+      double p = rs_accel6_progress (self->acc6, (rs_face) f);
+      changed |= p != self->face_progress[f];
+      self->face_progress[f] = p;
+    }
+  if (changed)
+    g_object_notify_by_pspec (G_OBJECT (self), props[PROP_FACE_PROGRESS]);
+}
+
 /* ---- collecting --------------------------------------------------------------- */
 
 static void
@@ -96,7 +173,12 @@ reset_collectors (RsCalibPage *self)
   memset (&self->gyro_status, 0, sizeof self->gyro_status);
   self->acc_status.face = -1;
   self->have_imu = FALSE;
-  self->have_result = FALSE;
+  update_face_progress (self);
+  if (self->have_result)
+    {
+      self->have_result = FALSE;
+      result_changed (self);
+    }
   rs_point_cloud_clear (self->cloud);
   rs_point_cloud_set_sphere (self->cloud, (double[3]){ 0, 0, 0 }, 0);
   rs_point_cloud_set_coverage (self->cloud, 0, NULL, NULL);
@@ -130,6 +212,8 @@ feed (RsCalibPage *self, const rs_sample *samples, guint n)
     }
   if (rs_mag_collector_count (self->coll) != was)
     g_object_notify_by_pspec (G_OBJECT (self), props[PROP_N_READINGS]);
+  if (self->step == RS_CALIB_STEP_ACCEL)
+    update_face_progress (self);
 }
 
 /* Live gauges: coverage from the collector's running centre, the residual
@@ -413,7 +497,7 @@ show_result (RsCalibPage *self)
     "Use it for the live attitude, the compass's tilt compensation and the charts",
     "Use it for the live attitude and the gyroscope chart",
   };
-  gtk_widget_set_sensitive (self->apply_button, rs_calib_page_can_apply (self));
+  gtk_widget_set_sensitive (self->apply_button, self->can_apply);
   gtk_widget_set_tooltip_text (self->apply_button,
                                c->accepted
                                    ? applies_to[MIN (c->kind, 2)]
@@ -441,6 +525,7 @@ rs_calib_page_fit (RsCalibPage *self)
       break;
     }
   self->have_result = TRUE;
+  result_changed (self);
   show_result (self);
 }
 
@@ -607,7 +692,7 @@ on_export (GtkButton *b, RsCalibPage *self)
 static void
 on_apply (GtkButton *b, RsCalibPage *self)
 {
-  if (!rs_calib_page_can_apply (self))
+  if (!self->can_apply)
     return;
   g_autoptr (GError) err = NULL;
   gint64 id = rs_calib_page_save (self, &err);
@@ -635,6 +720,7 @@ rs_calib_page_finalize (GObject *obj)
   RsCalibPage *self = RS_CALIB_PAGE (obj);
   g_free (self->acc6);
   g_free (self->gyro);
+  g_clear_pointer (&self->gates_shown, g_variant_unref);
   G_OBJECT_CLASS (rs_calib_page_parent_class)->finalize (obj);
 }
 
@@ -652,6 +738,14 @@ rs_calib_page_get_property (GObject *obj, guint id, GValue *value, GParamSpec *p
       break;
     case PROP_N_READINGS:
       g_value_set_uint (value, (guint) rs_mag_collector_count (self->coll));
+      break;
+    case PROP_RESULT: g_value_set_boxed (value, self->have_result ? &self->result : NULL); break;
+    case PROP_GATES: g_value_set_variant (value, self->gates_shown); break;
+    case PROP_CAN_APPLY: g_value_set_boolean (value, self->can_apply); break;
+    case PROP_FACE_PROGRESS:
+      g_value_take_variant (value,
+                            g_variant_new_fixed_array (G_VARIANT_TYPE_DOUBLE, self->face_progress,
+                                                       RS_FACE_COUNT, sizeof (double)));
       break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
     }
@@ -679,6 +773,19 @@ rs_calib_page_class_init (RsCalibPageClass *klass)
   props[PROP_VERDICT] = g_param_spec_string ("verdict", NULL, NULL, NULL, ro);
   /* magnetometer readings collected so far */
   props[PROP_N_READINGS] = g_param_spec_uint ("n-readings", NULL, NULL, 0, G_MAXUINT, 0, ro);
+  /* the last fit, NULL before one (and once restarted); notified with each fit */
+  props[PROP_RESULT] = g_param_spec_boxed ("result", NULL, NULL, RS_TYPE_CALIB, ro);
+  /* the table of quality checks, a row (check, measured, needed, result:
+   * "pass", "fail" or "not checked") a gate; empty without a result */
+  props[PROP_GATES]
+      = g_param_spec_variant ("gates", NULL, NULL, G_VARIANT_TYPE ("a(ssss)"), no_gates (), ro);
+  /* the result is accepted: Use it for the live views */
+  props[PROP_CAN_APPLY] = g_param_spec_boolean ("can-apply", NULL, NULL, FALSE, ro);
+  /* how far the accelerometer step got on each face (0..1, rs_face order) */
+  static const double none[RS_FACE_COUNT] = { 0 };
+  props[PROP_FACE_PROGRESS] = g_param_spec_variant (
+      "face-progress", NULL, NULL, G_VARIANT_TYPE ("ad"),
+      g_variant_new_fixed_array (G_VARIANT_TYPE_DOUBLE, none, RS_FACE_COUNT, sizeof (double)), ro);
   g_object_class_install_properties (oc, N_PROPS, props);
   g_type_ensure (RS_TYPE_BANNER);
   gtk_widget_class_set_layout_manager_type (wc, GTK_TYPE_BIN_LAYOUT);
@@ -726,6 +833,7 @@ rs_calib_page_init (RsCalibPage *self)
 {
   self->acc6 = g_new0 (rs_accel6, 1);
   self->gyro = g_new0 (rs_gyro_bias, 1);
+  self->gates_shown = g_variant_ref_sink (no_gates ());
   gtk_widget_init_template (GTK_WIDGET (self));
   g_signal_connect_object (self->steps, "notify::visible-child-name", G_CALLBACK (on_stack_page),
                            self, G_CONNECT_DEFAULT);
@@ -781,37 +889,4 @@ rs_calib_page_set_library (RsCalibPage *self, const char *db_path)
 {
   g_free (self->db_path);
   self->db_path = g_strdup (db_path);
-}
-
-const rs_calib *
-rs_calib_page_get_result (RsCalibPage *self)
-{
-  return self->have_result ? &self->result : NULL;
-}
-
-guint
-rs_calib_page_get_n_gates (RsCalibPage *self)
-{
-  return self->have_result ? self->n_gates : 0;
-}
-
-void
-rs_calib_page_get_gate (RsCalibPage *self, guint i, const char **name, const char **verdict)
-{
-  g_return_if_fail (i < self->n_gates);
-  *name = self->gates[i].name;
-  *verdict = rs_calib_gate_verdict_name (self->gates[i].verdict);
-}
-
-gboolean
-rs_calib_page_can_apply (RsCalibPage *self)
-{
-  return self->have_result && self->result.accepted;
-}
-
-double
-rs_calib_page_get_face_progress (RsCalibPage *self, int face)
-{
-  g_return_val_if_fail (face >= 0 && face < RS_FACE_COUNT, 0);
-  return rs_accel6_progress (self->acc6, (rs_face) face);
 }

@@ -10,7 +10,13 @@
  * wants this (accepted) calibration, of any kind, for the live views.
  * Properties (read-only, notified on change): "step" (the wizard's page
  * shown: "explain", "collect", "result"), "verdict" (the result's
- * headline) and "n-readings" (magnetometer readings collected so far).
+ * headline), "n-readings" (magnetometer readings collected so far),
+ * "result" (RsCalib: the last fit, NULL before one; notified with each
+ * fit), "gates" (GVariant a(ssss): the table of quality checks, a row
+ * (check, measured, needed, result: "pass", "fail" or "not checked") a
+ * gate, empty without a result), "can-apply" (the result is accepted) and
+ * "face-progress" (GVariant ad: how far the accelerometer step got on each
+ * face, 0..1, in rs_face order).
  */
 #pragma once
 
@@ -22,6 +28,11 @@
 #include "rs_calib.h"
 
 G_BEGIN_DECLS
+
+/* A calibration as a boxed type, for the "result" property. */
+typedef rs_calib RsCalib;
+#define RS_TYPE_CALIB (rs_calib_get_type ())
+GType rs_calib_get_type (void) G_GNUC_CONST;
 
 typedef enum {
   RS_CALIB_STEP_MAG,
@@ -54,17 +65,9 @@ void rs_calib_page_set_earth_field (RsCalibPage *self, const rs_wmm_field *f);
 /* Back to the first step. */
 void rs_calib_page_restart (RsCalibPage *self);
 
-/* The last fit (NULL before one). */
-const rs_calib *rs_calib_page_get_result (RsCalibPage *self);
-/* Gate rows shown: name, "pass"/"fail"/"not checked", for tests. */
-guint rs_calib_page_get_n_gates (RsCalibPage *self);
-void rs_calib_page_get_gate (RsCalibPage *self, guint i, const char **name, const char **verdict);
-gboolean rs_calib_page_can_apply (RsCalibPage *self);
 /* Save the result to the library; its id, 0 with error. */
 gint64 rs_calib_page_save (RsCalibPage *self, GError **error);
 /* The result as calib's JSON (free it). */
 char *rs_calib_page_to_json (RsCalibPage *self);
-/* How far the accelerometer step got on a face (rs_face), 0..1. */
-double rs_calib_page_get_face_progress (RsCalibPage *self, int face);
 
 G_END_DECLS
