@@ -186,12 +186,12 @@ test_airframe_saved (void)
   RsAirframePage *page = RS_AIRFRAME_PAGE (rs_airframe_page_new ());
   GtkWindow *win = ui_test_window (GTK_WIDGET (page), 1280, 900);
   g_autoptr (GError) err = NULL;
-  g_assert_false (rs_airframe_page_can_save (page));
+  g_assert_false (ui_test_get_boolean (page, "can-save"));
   g_assert_true (rs_airframe_page_load_log (page, log_csv, &err));
   g_assert_true (rs_airframe_page_load_parts (page, parts_json, &err));
   g_assert_no_error (err);
   g_test_message ("%s", ui_test_get_string (page, "summary"));
-  g_assert_true (rs_airframe_page_can_save (page));
+  g_assert_true (ui_test_get_boolean (page, "can-save"));
   g_assert_nonnull (strstr (ui_test_get_string (page, "summary"), "C_R"));
   g_assert_nonnull (strstr (ui_test_get_string (page, "summary"), "(fit)"));
   g_autoptr (GdkTexture) t = ui_test_screenshot (GTK_WIDGET (page), "airframe-page-built");

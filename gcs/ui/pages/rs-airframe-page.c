@@ -31,7 +31,7 @@ struct _RsAirframePage {
 
 G_DEFINE_FINAL_TYPE (RsAirframePage, rs_airframe_page, GTK_TYPE_WIDGET)
 
-enum { PROP_0, PROP_SUMMARY, N_PROPS };
+enum { PROP_0, PROP_SUMMARY, PROP_CAN_SAVE, N_PROPS };
 static GParamSpec *props[N_PROPS];
 
 /* ---- the airframe ----------------------------------------------------------- */
@@ -62,6 +62,7 @@ fitted_propulsion (RsAirframePage *self, rs_af_propulsion *p, rs_error *err)
 static void
 build_airframe (RsAirframePage *self)
 {
+  gboolean had = self->have_airframe;
   self->have_airframe = FALSE;
   GString *s = g_string_new (NULL);
   rs_af_propulsion prop;
@@ -97,6 +98,8 @@ build_airframe (RsAirframePage *self)
       g_object_notify_by_pspec (G_OBJECT (self), props[PROP_SUMMARY]);
     }
   gtk_widget_set_sensitive (self->save_button, self->have_airframe);
+  if (self->have_airframe != had)
+    g_object_notify_by_pspec (G_OBJECT (self), props[PROP_CAN_SAVE]);
   g_string_free (s, TRUE);
 }
 
@@ -236,12 +239,6 @@ rs_airframe_page_load_parts (RsAirframePage *self, const char *json_path, GError
   gtk_label_set_text (GTK_LABEL (self->parts_label), base);
   build_airframe (self);
   return TRUE;
-}
-
-gboolean
-rs_airframe_page_can_save (RsAirframePage *self)
-{
-  return self->have_airframe;
 }
 
 gboolean
@@ -403,6 +400,7 @@ rs_airframe_page_get_property (GObject *obj, guint id, GValue *value, GParamSpec
     case PROP_SUMMARY:
       g_value_set_string (value, gtk_label_get_text (GTK_LABEL (self->summary)));
       break;
+    case PROP_CAN_SAVE: g_value_set_boolean (value, self->have_airframe); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
     }
 }
@@ -413,11 +411,12 @@ rs_airframe_page_class_init (RsAirframePageClass *klass)
   GtkWidgetClass *wc = GTK_WIDGET_CLASS (klass);
   G_OBJECT_CLASS (klass)->dispose = rs_airframe_page_dispose;
   G_OBJECT_CLASS (klass)->get_property = rs_airframe_page_get_property;
+  const GParamFlags ro = G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS;
   /* what the airframe is (mass, inertia, every propulsion value and where
    * it came from), or what is still needed */
-  props[PROP_SUMMARY]
-      = g_param_spec_string ("summary", NULL, NULL, NULL,
-                             G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  props[PROP_SUMMARY] = g_param_spec_string ("summary", NULL, NULL, NULL, ro);
+  /* an airframe is built: Save writes it */
+  props[PROP_CAN_SAVE] = g_param_spec_boolean ("can-save", NULL, NULL, FALSE, ro);
   g_object_class_install_properties (G_OBJECT_CLASS (klass), N_PROPS, props);
   gtk_widget_class_set_layout_manager_type (wc, GTK_TYPE_BIN_LAYOUT);
   gtk_widget_class_set_css_name (wc, "rs-airframe-page");

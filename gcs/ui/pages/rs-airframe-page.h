@@ -7,9 +7,10 @@
  * or the reason the data could not give it; then a parts file (masses and
  * sizes) and those fits built into the airframe file the model flies,
  * saved as JSON (docs/airframe.md). The fitting, the inertia and the file
- * are the library's. Property (read-only, notified on change): "summary",
- * what the airframe is (mass, inertia, every propulsion value and where
- * it came from) or what is still needed.
+ * are the library's. Properties (read-only, notified on change):
+ * "summary", what the airframe is (mass, inertia, every propulsion value
+ * and where it came from) or what is still needed, and "can-save" (an
+ * airframe is built: Save writes it).
  */
 #pragma once
 
@@ -43,7 +44,6 @@ RsFitCard *rs_airframe_page_get_card (RsAirframePage *self, rs_af_fit_kind kind)
 /* A parts file (JSON: motors, ESCs, hub, arms, frame; SI or g/cm) to build
  * the airframe with the fits; FALSE with the library's sentence. */
 gboolean rs_airframe_page_load_parts (RsAirframePage *self, const char *json_path, GError **error);
-gboolean rs_airframe_page_can_save (RsAirframePage *self);
 /* Write the airframe JSON the model loads. */
 gboolean rs_airframe_page_save_airframe (RsAirframePage *self, const char *path, GError **error);
 
