@@ -179,28 +179,15 @@ static void bias_measure(rs_est_robust_state *r, const rs_est_params *p, const d
       if (i == j)
         S[i][j] += var;
     }
-  if (m == 1) {
-    Si[0][0] = 1.0 / S[0][0];
-  } else if (m == 2) {
-    double det = S[0][0] * S[1][1] - S[0][1] * S[1][0];
-    if (!(fabs(det) > 0))
-      return;
-    Si[0][0] = S[1][1] / det;
-    Si[1][1] = S[0][0] / det;
-    Si[0][1] = -S[0][1] / det;
-    Si[1][0] = -S[1][0] / det;
-  } else {
-    double det = S[0][0] * (S[1][1] * S[2][2] - S[1][2] * S[2][1]) -
-                 S[0][1] * (S[1][0] * S[2][2] - S[1][2] * S[2][0]) +
-                 S[0][2] * (S[1][0] * S[2][1] - S[1][1] * S[2][0]);
-    if (!(fabs(det) > 0))
-      return;
-    for (int i = 0; i < 3; i++)
-      for (int j = 0; j < 3; j++) {
-        int a = (j + 1) % 3, b = (j + 2) % 3, c = (i + 1) % 3, d = (i + 2) % 3;
-        Si[i][j] = (S[a][c] * S[b][d] - S[a][d] * S[b][c]) / det;
-      }
-  }
+  double Sc[9], Sic[9]; /* S and its inverse packed m x m */
+  for (int i = 0; i < m; i++)
+    for (int j = 0; j < m; j++)
+      Sc[m * i + j] = S[i][j];
+  if (!rs_la_spd_inverse(Sic, Sc, (size_t)m))
+    return;
+  for (int i = 0; i < m; i++)
+    for (int j = 0; j < m; j++)
+      Si[i][j] = Sic[m * i + j];
   double K[3][3] = {{0}};
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < m; j++)
@@ -338,25 +325,6 @@ static bool field_angles(const rs_est_robust_state *r, const double m[3], double
   return true;
 }
 
-/* Smallest eigenvalue of a symmetric 3x3 matrix. */
-static double sym3_min_eig(const double A[9]) {
-  double p1 = A[1] * A[1] + A[2] * A[2] + A[5] * A[5];
-  double q = (A[0] + A[4] + A[8]) / 3.0;
-  double p2 =
-      (A[0] - q) * (A[0] - q) + (A[4] - q) * (A[4] - q) + (A[8] - q) * (A[8] - q) + 2.0 * p1;
-  double p = sqrt(p2 / 6.0);
-  if (!(p > 1e-15))
-    return q;
-  double B[9];
-  for (int i = 0; i < 9; i++)
-    B[i] = (A[i] - (i % 4 == 0 ? q : 0.0)) / p;
-  double det = B[0] * (B[4] * B[8] - B[5] * B[7]) - B[1] * (B[3] * B[8] - B[5] * B[6]) +
-               B[2] * (B[3] * B[7] - B[4] * B[6]);
-  double rr = fmax(-1.0, fmin(1.0, det / 2.0));
-  double phi = acos(rr) / 3.0;
-  return q + 2.0 * p * cos(phi + 2.0 * RS_PI / 3.0);
-}
-
 /* The body-fixed offset fit. Over the last HI_TAU seconds the readings are
  * modelled as m = R(qg)^T c + b: an unknown field c constant in the
  * inertial frame plus an unknown offset b fixed to the body. Least squares
@@ -398,26 +366,13 @@ static void offset_fit(rs_est_robust_state *r, const double m[3], double dt) {
   double Mn[9];
   for (int i = 0; i < 9; i++)
     Mn[i] = M[i] / W;
-  r->hi_turn = sym3_min_eig(Mn);
+  double eig[3], vec[9];
+  r->hi_turn = rs_la_sym_eigen(eig, vec, Mn, 3) ? eig[0] : 0; /* the smallest */
   if (r->hi_turn < HI_MIN_TURN)
     return;
-  double det = M[0] * (M[4] * M[8] - M[5] * M[7]) - M[1] * (M[3] * M[8] - M[5] * M[6]) +
-               M[2] * (M[3] * M[7] - M[4] * M[6]);
-  if (!(fabs(det) > 0))
+  double b[3], c[3]; /* M is positive definite once the body has turned */
+  if (!rs_la_cholesky_solve(b, M, rhs, 3))
     return;
-  double b[3], c[3];
-  for (int i = 0; i < 3; i++) {
-    int a1 = (i + 1) % 3, a2 = (i + 2) % 3;
-    double Mi[9];
-    memcpy(Mi, M, sizeof Mi);
-    for (int k = 0; k < 3; k++)
-      Mi[3 * k + i] = rhs[k];
-    (void)a1;
-    (void)a2;
-    b[i] = (Mi[0] * (Mi[4] * Mi[8] - Mi[5] * Mi[7]) - Mi[1] * (Mi[3] * Mi[8] - Mi[5] * Mi[6]) +
-            Mi[2] * (Mi[3] * Mi[7] - Mi[4] * Mi[6])) /
-           det;
-  }
   for (int i = 0; i < 3; i++)
     c[i] = (r->hi_SRm[i] -
             (r->hi_SR[3 * i] * b[0] + r->hi_SR[3 * i + 1] * b[1] + r->hi_SR[3 * i + 2] * b[2])) /
