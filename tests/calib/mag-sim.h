@@ -16,10 +16,7 @@
 #include <math.h>
 
 #include "../common/check.h"
-
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
+#include "rs_maths.h"
 
 #define SIM_G 9.80665
 #define SIM_LSB_UT (100.0 / 1090.0)
@@ -34,49 +31,28 @@ typedef struct {
   int quantise;
 } sim_world;
 
-static inline double deg2rad(double d) { return d * M_PI / 180; }
+static inline double deg2rad(double d) { return d * RS_DEG; }
 
 /* R (body -> NED) of yaw, pitch, roll [rad] */
 static inline void sim_rot(double yaw, double pitch, double roll, double R[3][3]) {
-  double cy = cos(yaw), sy = sin(yaw), cp = cos(pitch), sp = sin(pitch), cr = cos(roll),
-         sr = sin(roll);
-  R[0][0] = cy * cp;
-  R[0][1] = cy * sp * sr - sy * cr;
-  R[0][2] = cy * sp * cr + sy * sr;
-  R[1][0] = sy * cp;
-  R[1][1] = sy * sp * sr + cy * cr;
-  R[1][2] = sy * sp * cr - cy * sr;
-  R[2][0] = -sp;
-  R[2][1] = cp * sr;
-  R[2][2] = cp * cr;
+  double q[4];
+  rs_q_from_euler(q, roll, pitch, yaw);
+  rs_q_to_dcm(R, q);
 }
 
 /* a uniformly random rotation (from a random unit quaternion) */
 static inline void sim_random_rot(test_rng *r, double R[3][3]) {
-  double q[4], n = 0;
+  double q[4];
   do {
-    n = 0;
-    for (int i = 0; i < 4; i++) {
+    for (int i = 0; i < 4; i++)
       q[i] = test_normal(r);
-      n += q[i] * q[i];
-    }
-  } while (n < 1e-6);
-  n = sqrt(n);
-  double w = q[0] / n, x = q[1] / n, y = q[2] / n, z = q[3] / n;
-  R[0][0] = 1 - 2 * (y * y + z * z);
-  R[0][1] = 2 * (x * y - w * z);
-  R[0][2] = 2 * (x * z + w * y);
-  R[1][0] = 2 * (x * y + w * z);
-  R[1][1] = 1 - 2 * (x * x + z * z);
-  R[1][2] = 2 * (y * z - w * x);
-  R[2][0] = 2 * (x * z - w * y);
-  R[2][1] = 2 * (y * z + w * x);
-  R[2][2] = 1 - 2 * (x * x + y * y);
+  } while (rs_q_norm(q) < 1e-3);
+  rs_q_normalize(q);
+  rs_q_to_dcm(R, q);
 }
 
 static inline void sim_transpose_mul(const double R[3][3], const double v[3], double out[3]) {
-  for (int i = 0; i < 3; i++)
-    out[i] = R[0][i] * v[0] + R[1][i] * v[1] + R[2][i] * v[2];
+  rs_m3_transpose_mul_v(out, R, v);
 }
 
 static inline double sim_quant(const sim_world *w, double v) {

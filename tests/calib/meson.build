@@ -23,7 +23,7 @@ test('calib-real', executable('test-calib-real', 'test-calib-real.c', dependenci
 bench_calib = executable('bench-calib', 'bench-calib.c', dependencies: calib_dep)
 benchmark('calib-ellipsoid-fit', bench_calib, suite: ['calib'], timeout: 120)
 
-calib_gen = executable('calib-gen', 'calib-gen.c', dependencies: m_dep)
+calib_gen = executable('calib-gen', 'calib-gen.c', dependencies: [maths_dep, m_dep])
 if glib_dep.found()
   cli_calib_args = [files('cli-calib.sh'), rigscope_cli, calib_gen,
     meson.current_build_dir() / 'cli-scratch', shared_data / 'data']
