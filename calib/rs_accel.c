@@ -8,10 +8,6 @@
 
 #include "rs_maths.h"
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
-
 #define STD_GRAVITY 9.80665
 
 static const char *const FACE_NAME[RS_FACE_COUNT] = {
@@ -68,7 +64,7 @@ static int detect_face(const double f[3], double tol_deg) {
   for (int a = 1; a < 3; a++)
     if (fabs(f[a]) > fabs(f[axis]))
       axis = a;
-  if (fabs(f[axis]) / n < cos(tol_deg * M_PI / 180))
+  if (fabs(f[axis]) / n < cos(tol_deg * RS_DEG))
     return -1;
   return 2 * axis + (f[axis] > 0 ? 1 : 0);
 }

@@ -6,9 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
+#include "rs_angle.h"
 
 void rs_gyro_config_default(rs_gyro_config *c) {
   memset(c, 0, sizeof *c);
@@ -27,7 +25,7 @@ void rs_gyro_bias_init(rs_gyro_bias *c, const rs_gyro_config *cfg) {
     c->cfg.samples = 200;
   if (!c->cfg.window)
     c->cfg.window = 20;
-  c->unit_per_rad = c->cfg.unit && !strcmp(c->cfg.unit, "dps") ? 180 / M_PI : 1;
+  c->unit_per_rad = c->cfg.unit && !strcmp(c->cfg.unit, "dps") ? 1 / RS_DEG : 1;
   c->tol = c->cfg.still_tolerance > 0 ? c->cfg.still_tolerance : 0.01 * c->unit_per_rad;
   rs_still_init(&c->gyr, c->cfg.window);
   rs_still_init(&c->acc, c->cfg.window);
@@ -101,7 +99,7 @@ bool rs_gyro_bias_fit(const rs_gyro_bias *c, rs_calib *out) {
   double mag = sqrt(out->offset[0] * out->offset[0] + out->offset[1] * out->offset[1] +
                     out->offset[2] * out->offset[2]);
   /* the MPU6050's zero-rate offset is specified within ±20 °/s */
-  if (mag > 20 * M_PI / 180 * c->unit_per_rad)
+  if (mag > 20 * RS_DEG * c->unit_per_rad)
     rs_calib_text_add(&out->notes,
                       "the offset (%.3g %s) is beyond an MPU6050's ±20 °/s: check "
                       "the unit of the readings",

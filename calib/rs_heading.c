@@ -5,11 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
-
-#define DEG (180.0 / M_PI)
+#include "rs_angle.h"
 
 void rs_heading_options_default(rs_heading_options *o) {
   o->declination_deg = 0;
@@ -42,7 +38,7 @@ void rs_heading_compute(const double m[3], const double f[3], double expected_fi
   if (f && fn > 0) {
     roll = atan2(-f[1], -f[2]);
     pitch = atan2(f[0], sqrt(f[1] * f[1] + f[2] * f[2]));
-    out->tilt_deg = acos(fmax(-1, fmin(1, -f[2] / fn))) * DEG;
+    out->tilt_deg = acos(fmax(-1, fmin(1, -f[2] / fn))) / RS_DEG;
     if (o.gravity > 0 && fabs(fn / o.gravity - 1) * 100 > o.accel_tolerance_pct)
       out->flags |= RS_HEADING_ACCEL;
   } else {
@@ -52,15 +48,15 @@ void rs_heading_compute(const double m[3], const double f[3], double expected_fi
   double xh = m[0] * cp + (m[1] * sr + m[2] * cr) * sp;
   double yh = m[1] * cr - m[2] * sr;
   double mn = sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
-  out->roll_deg = roll * DEG;
-  out->pitch_deg = pitch * DEG;
+  out->roll_deg = roll / RS_DEG;
+  out->pitch_deg = pitch / RS_DEG;
   out->field_strength = mn;
-  out->magnetic_heading_deg = rs_heading_wrap_deg(atan2(-yh, xh) * DEG);
+  out->magnetic_heading_deg = rs_heading_wrap_deg(atan2(-yh, xh) / RS_DEG);
   out->heading_deg = rs_heading_wrap_deg(out->magnetic_heading_deg + o.declination_deg);
   if (f && fn > 0 && mn > 0) {
     /* down is opposite the specific force */
     double dn = -(m[0] * f[0] + m[1] * f[1] + m[2] * f[2]) / (mn * fn);
-    out->inclination_deg = asin(fmax(-1, fmin(1, dn))) * DEG;
+    out->inclination_deg = asin(fmax(-1, fmin(1, dn))) / RS_DEG;
   } else {
     out->inclination_deg = NAN;
   }

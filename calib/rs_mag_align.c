@@ -8,12 +8,6 @@
 
 #include "rs_maths.h"
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
-
-#define DEG (180.0 / M_PI)
-
 void rs_align_options_default(rs_align_options *o) {
   o->min_readings = 30;
   o->max_angle_deg = 10;
@@ -58,7 +52,7 @@ bool rs_dip_statistics(const double (*m)[3], const double (*f)[3], size_t n,
     if ((use && !use[i]) || !rs_v3_finite(m[i]) || !rs_v3_finite(f[i]) ||
         !unit_pair(m[i], f[i], R, u, d))
       continue;
-    dip[k] = asin(fmax(-1, fmin(1, rs_v3_dot(u, d)))) * DEG;
+    dip[k] = asin(fmax(-1, fmin(1, rs_v3_dot(u, d)))) / RS_DEG;
     s += dip[k++];
   }
   out->n = k;
@@ -156,7 +150,7 @@ bool rs_mag_align_fit(const double (*m)[3], const double (*f)[3], size_t n,
   out->after = out->before;
   out->used = out->before.n;
   bool ok = out->used >= o.min_readings && out->used >= 4;
-  double R[3][3], s = sin(out->before.mean_deg / DEG), cond = 0;
+  double R[3][3], s = sin(out->before.mean_deg * RS_DEG), cond = 0;
   rs_m3_identity(R);
   for (int pass = 0; ok && pass < 4; pass++) {
     for (int it = 0; ok && it < 8; it++)
@@ -196,8 +190,8 @@ bool rs_mag_align_fit(const double (*m)[3], const double (*f)[3], size_t n,
       out->status = RS_ALIGN_UNDETERMINED;
     } else {
       rs_m3_to_rotvec(out->rotation_vector, (const double(*)[3])R);
-      out->angle_deg = rs_v3_norm(out->rotation_vector) * DEG;
-      out->inclination_deg = asin(fmax(-1, fmin(1, s))) * DEG;
+      out->angle_deg = rs_v3_norm(out->rotation_vector) / RS_DEG;
+      out->inclination_deg = asin(fmax(-1, fmin(1, s))) / RS_DEG;
       if (out->angle_deg > o.max_angle_deg) {
         out->status = RS_ALIGN_TOO_LARGE;
       } else {

@@ -8,10 +8,6 @@
 #include "rs_maths.h"
 #include "rs_mag.h"
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
-
 void rs_mag_options_default(rs_mag_options *o) {
   memset(o, 0, sizeof *o);
   o->method = RS_MAG_ELLIPSOID;

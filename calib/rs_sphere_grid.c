@@ -4,9 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
+#include "rs_angle.h"
 
 bool rs_sphere_grid_init(rs_sphere_grid *g, size_t n) {
   memset(g, 0, sizeof *g);
@@ -28,21 +26,21 @@ bool rs_sphere_grid_init(rs_sphere_grid *g, size_t n) {
     g->z_top[2] = -1;
     return true;
   }
-  double area = 4 * M_PI / (double)n;
+  double area = 4 * RS_PI / (double)n;
   double cap = acos(1 - 2.0 / (double)n); /* colatitude of the polar cap */
   double ideal = sqrt(area);              /* side of an ideal square region */
-  size_t collars = (size_t)fmax(1, round((M_PI - 2 * cap) / ideal));
+  size_t collars = (size_t)fmax(1, round((RS_PI - 2 * cap) / ideal));
   if (collars + 2 > RS_SPHERE_MAX_COLLARS)
     return false;
-  double fit = (M_PI - 2 * cap) / (double)collars;
+  double fit = (RS_PI - 2 * cap) / (double)collars;
   /* regions per collar: the ideal (fractional) count, rounded with the
    * rounding error carried to the next collar so the total stays n */
   size_t counts[RS_SPHERE_MAX_COLLARS];
   double carry = 0;
   size_t total = 2;
   for (size_t i = 0; i < collars; i++) {
-    double a0 = 2 * M_PI * (1 - cos(cap + (double)i * fit));
-    double a1 = 2 * M_PI * (1 - cos(cap + (double)(i + 1) * fit));
+    double a0 = 2 * RS_PI * (1 - cos(cap + (double)i * fit));
+    double a1 = 2 * RS_PI * (1 - cos(cap + (double)(i + 1) * fit));
     double want = (a1 - a0) / area + carry;
     double m = round(want);
     if (m < 1)
@@ -83,8 +81,8 @@ size_t rs_sphere_grid_find(const rs_sphere_grid *g, const double d[3]) {
     return g->first[k];
   double lon = atan2(d[1], d[0]);
   if (lon < 0)
-    lon += 2 * M_PI;
-  size_t j = (size_t)(lon / (2 * M_PI) * (double)m);
+    lon += 2 * RS_PI;
+  size_t j = (size_t)(lon / (2 * RS_PI) * (double)m);
   if (j >= m)
     j = m - 1;
   return g->first[k] + j;
@@ -101,8 +99,8 @@ void rs_sphere_grid_region(const rs_sphere_grid *g, size_t k, rs_sphere_region *
   out->colat0 = acos(fmin(1, fmax(-1, zt)));
   out->colat1 = acos(fmin(1, fmax(-1, zb)));
   size_t m = g->count[c], j = k - g->first[c];
-  out->lon0 = 2 * M_PI * (double)j / (double)m;
-  out->lon1 = 2 * M_PI * (double)(j + 1) / (double)m;
+  out->lon0 = 2 * RS_PI * (double)j / (double)m;
+  out->lon1 = 2 * RS_PI * (double)(j + 1) / (double)m;
   /* centre: the middle of the region in z (equal area above and below) and
    * in longitude; the caps' centres are the poles */
   double zc = 0.5 * (zt + zb);

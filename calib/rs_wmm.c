@@ -7,13 +7,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "rs_angle.h"
 #include "rs_num.h"
-
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
-
-#define RAD (M_PI / 180.0)
 
 /* WGS84 ellipsoid and the model's reference radius, km */
 #define WGS84_A 6378.137
@@ -207,8 +202,8 @@ bool rs_wmm_evaluate(const rs_wmm_model *mod, const rs_geo_location *where, doub
   /* the geocentric coordinates of the geodetic place; at the pole itself
    * the east component's 1/sin θ has no value, so stop just short of it
    * (1e-7°: about a centimetre) */
-  double lat = fmax(-90 + 1e-7, fmin(90 - 1e-7, where->lat_deg)) * RAD;
-  double lon = where->lon_deg * RAD;
+  double lat = fmax(-90 + 1e-7, fmin(90 - 1e-7, where->lat_deg)) * RS_DEG;
+  double lon = where->lon_deg * RS_DEG;
   double h = where->height_m / 1000;
   double e2 = WGS84_F * (2 - WGS84_F);
   double sl = sin(lat), cl = cos(lat);
@@ -263,8 +258,8 @@ bool rs_wmm_evaluate(const rs_wmm_model *mod, const rs_geo_location *where, doub
   out->down_uT = z / 1000;
   out->horizontal_uT = hz / 1000;
   out->total_uT = sqrt(hz * hz + z * z) / 1000;
-  out->declination_deg = atan2(ys, x) / RAD;
-  out->inclination_deg = atan2(z, hz) / RAD;
+  out->declination_deg = atan2(ys, x) / RS_DEG;
+  out->inclination_deg = atan2(z, hz) / RS_DEG;
   out->decimal_year = t;
   if (hz < 2000)
     flags |= RS_WMM_BLACKOUT;

@@ -13,6 +13,7 @@ maths_sources = files(
 # (*_private.h) and stays inside the library (test lib-public-headers)
 maths_public_headers = files(
   'rs_maths.h',
+  'rs_angle.h',
   'rs_linalg.h',
   'rs_lsq.h',
   'rs_mat3.h',

@@ -7,6 +7,7 @@
  */
 #pragma once
 
+#include "rs_angle.h"
 #include "rs_linalg.h"
 #include "rs_lsq.h"
 #include "rs_mat3.h"

@@ -12,12 +12,8 @@
 #include <math.h>
 #include <stdbool.h>
 
+#include "rs_angle.h"
 #include "rs_vec3.h"
-
-#ifndef RS_PI
-#define RS_PI 3.14159265358979323846
-#endif
-#define RS_DEG (RS_PI / 180.0) /* multiply degrees by this to get radians */
 
 /* quaternions (4) */
 void rs_q_identity(double q[4]);

@@ -29,10 +29,10 @@ core_inc = include_directories('.')
 
 core_pure_sources = files('rs-sample.c', 'rs-convert.c', 'rs-ingest.c', 'rs-port-role.c')
 core_pure_lib = static_library('rs_core_pure', core_pure_sources,
-  dependencies: [proto_dep, common_dep, m_dep],
+  dependencies: [proto_dep, common_dep, maths_dep, m_dep],
 )
 core_pure_dep = declare_dependency(link_with: core_pure_lib,
-  include_directories: core_inc, dependencies: [proto_dep, common_dep, m_dep])
+  include_directories: core_inc, dependencies: [proto_dep, common_dep, maths_dep, m_dep])
 
 # the World Magnetic Model's file and the user's location (GLib only: the
 # CLI has it without the rest of the core)

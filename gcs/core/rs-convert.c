@@ -6,10 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
-#define DEG2RAD (M_PI / 180.0)
+#include "rs_angle.h"
 
 double rs_accel_lsb_per_g(unsigned accel_fs) {
   static const double lsb[4] = {16384.0, 8192.0, 4096.0, 2048.0};
@@ -44,8 +41,8 @@ void rs_convert_imu(const rs_imu_raw *raw, const rs_axes *axes, rs_imu_sample *o
   double f[3], w[3], th[3];
   for (int i = 0; i < 3; i++) {
     f[i] = alsb > 0 ? raw->acc[i] / alsb * RS_G0 : NAN;
-    w[i] = glsb > 0 && n > 0 ? raw->gyr_sum[i] / n / glsb * DEG2RAD : NAN;
-    th[i] = glsb > 0 ? raw->gyr_sum[i] * period / glsb * DEG2RAD : NAN;
+    w[i] = glsb > 0 && n > 0 ? raw->gyr_sum[i] / n / glsb * RS_DEG : NAN;
+    th[i] = glsb > 0 ? raw->gyr_sum[i] * period / glsb * RS_DEG : NAN;
     out->acc_raw[i] = raw->acc[i];
     out->gyr_sum_raw[i] = raw->gyr_sum[i];
   }
