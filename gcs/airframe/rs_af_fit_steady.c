@@ -96,281 +96,351 @@ static double level_slope(size_t n, const double *xm, const double *ym) {
   return sxx > 0 ? sxy / sxx : NAN;
 }
 
-rs_af_status rs_af_fit_steady(const rs_af_motor_log *log, rs_af_fit_kind kind,
-                              const rs_af_motor_options *opt, rs_af_fit *out, rs_error *err) {
-  const kind_info *ki = info_of(kind);
-  if (!ki)
-    return rs_af_fail(err, RS_AF_ERR_OPTION, "unknown steady fit kind %d", (int)kind);
-  const double *yv = log->omega;
-  if (kind == RS_AF_FIT_THRUST || kind == RS_AF_FIT_THRUST_DUTY) {
-    yv = log->thrust;
-    if (!yv)
+/* One steady fit's working state, passed along its steps. */
+typedef struct {
+  const rs_af_motor_log *log;
+  rs_af_fit_kind kind;
+  const kind_info *ki;
+  bool duty;        /* a duty curve: fitted on the throttle as logged */
+  const double *yv; /* the fitted column */
+  rs_af_resolved r; /* the options with their defaults */
+  rs_af_level *lv;  /* the log's throttle levels */
+  size_t nlv;
+  double spin;        /* speed above which the motor counts as turning */
+  double lo, hi;      /* the throttle window */
+  char a[32], b[32];  /* lo and hi as logged, for messages */
+  double *x, *y, *ps; /* the points and each one's level throttle */
+  size_t n;
+  level_sum *ls; /* per-level sums, revisited levels merged into the first */
+  size_t nls, levels;
+  rs_lsq fit;
+} steady;
+
+/* The column the kind fits against the throttle or the speed. */
+static rs_af_status fitted_column(steady *s, rs_error *err) {
+  const rs_af_motor_log *log = s->log;
+  s->yv = log->omega;
+  if (s->kind == RS_AF_FIT_THRUST || s->kind == RS_AF_FIT_THRUST_DUTY) {
+    s->yv = log->thrust;
+    if (!s->yv)
       return rs_af_fail(err, RS_AF_ERR_MISSING,
                         "the log has no thrust column: the thrust fit needs thrust measured on "
                         "the rig (in N, or scale grams)");
-  } else if (kind == RS_AF_FIT_TORQUE) {
-    yv = log->torque;
-    if (!yv)
+  } else if (s->kind == RS_AF_FIT_TORQUE) {
+    s->yv = log->torque;
+    if (!s->yv)
       return rs_af_fail(err, RS_AF_ERR_MISSING,
                         "the log has no torque column: the torque fit needs the reaction torque "
                         "(in N m, or scale grams with the rig's lever arm)");
   }
-  const double *raw = log->throttle_raw ? log->throttle_raw : log->throttle;
-  bool duty = kind == RS_AF_FIT_SPEED_DUTY || kind == RS_AF_FIT_THRUST_DUTY;
+  return RS_AF_OK;
+}
 
-  rs_af_resolved r;
-  rs_af_resolve(opt, &r);
-  rs_af_level *lv = NULL;
-  size_t nlv = rs_af_levels(log, r.level_tol, &lv);
-  if (nlv == 0)
-    return rs_af_fail(err, RS_AF_ERR_NO_MEMORY, "out of memory");
-
-  double spin = RS_AF_SPIN_FRACTION * rs_af_top_speed(log);
-
-  /* Candidate levels: throttle above zero, the motor turning once settled. */
+/* The throttle window: the levels above zero with the motor turning once
+ * settled, unless the options set its ends. */
+static rs_af_status throttle_window(steady *s, const rs_af_motor_options *opt, rs_error *err) {
+  const rs_af_motor_log *log = s->log;
   double lo = INFINITY, hi = -INFINITY;
   size_t settled_total = 0;
-  for (size_t j = 0; j < nlv; j++) {
-    if (lv[j].sigma <= r.level_tol)
+  for (size_t j = 0; j < s->nlv; j++) {
+    const rs_af_level *l = &s->lv[j];
+    if (l->sigma <= s->r.level_tol)
       continue;
-    double t0 = log->t[lv[j].begin];
+    double t0 = log->t[l->begin];
     size_t turning = 0, settled = 0;
-    for (size_t i = lv[j].begin; i < lv[j].end; i++)
-      if (log->t[i] - t0 >= r.settle_s) {
+    for (size_t i = l->begin; i < l->end; i++)
+      if (log->t[i] - t0 >= s->r.settle_s) {
         settled++;
-        turning += log->omega[i] > spin;
+        turning += log->omega[i] > s->spin;
       }
     settled_total += settled;
     if (settled > 0 && 2 * turning > settled) {
-      lo = fmin(lo, lv[j].sigma);
-      hi = fmax(hi, lv[j].sigma);
+      lo = fmin(lo, l->sigma);
+      hi = fmax(hi, l->sigma);
     }
   }
   if (!isnan(opt->low))
     lo = opt->low;
   if (!isnan(opt->high))
     hi = opt->high;
-  char a[32], b[32];
   if (!(lo <= hi)) {
-    free(lv);
     if (settled_total == 0)
       return rs_af_fail(err, RS_AF_ERR_TOO_FEW,
                         "no throttle level is held longer than the settling time (%.3g s): hold "
                         "each level longer, or lower the settling time",
-                        r.settle_s);
+                        s->r.settle_s);
     return rs_af_fail(err, RS_AF_ERR_TOO_FEW,
                       "the motor does not turn at any non-zero throttle level of the log; check "
                       "the speed column");
   }
+  s->lo = lo;
+  s->hi = hi;
+  fmt_throttle(log, lo, s->a, sizeof s->a);
+  fmt_throttle(log, hi, s->b, sizeof s->b);
+  return RS_AF_OK;
+}
 
-  /* Gather the points and per-level sums. */
-  double *x = malloc(log->n * sizeof *x), *y = malloc(log->n * sizeof *y);
-  double *u = malloc(log->n * sizeof *u), *ps = malloc(log->n * sizeof *ps);
-  level_sum *ls = malloc(nlv * sizeof *ls);
-  if (!x || !y || !u || !ps || !ls) {
-    free(x);
-    free(y);
-    free(u);
-    free(ps);
-    free(ls);
-    free(lv);
-    return rs_af_fail(err, RS_AF_ERR_NO_MEMORY, "out of memory");
+/* Revisited levels merged into one, sorted by throttle: s->levels of them. */
+static void merge_levels(steady *s) {
+  s->levels = 0;
+  if (s->nls == 0)
+    return;
+  level_sum *ls = s->ls;
+  qsort(ls, s->nls, sizeof *ls, cmp_level);
+  size_t m = 0;
+  for (size_t j = 1; j < s->nls; j++) {
+    if (ls[j].sigma - ls[m].sigma <= s->r.level_tol) {
+      ls[m].sx += ls[j].sx;
+      ls[m].sy += ls[j].sy;
+      ls[m].n += ls[j].n;
+    } else {
+      ls[++m] = ls[j];
+    }
   }
+  s->levels = m + 1;
+}
+
+/* The settled samples with the motor turning in the window as points (x, y),
+ * and their sums per level. */
+static rs_af_status gather_points(steady *s, rs_error *err) {
+  const rs_af_motor_log *log = s->log;
+  const double *raw = log->throttle_raw ? log->throttle_raw : log->throttle;
+  s->x = malloc(log->n * sizeof *s->x);
+  s->y = malloc(log->n * sizeof *s->y);
+  s->ps = malloc(log->n * sizeof *s->ps);
+  s->ls = malloc(s->nlv * sizeof *s->ls);
+  if (!s->x || !s->y || !s->ps || !s->ls)
+    return rs_af_fail(err, RS_AF_ERR_NO_MEMORY, "out of memory");
   size_t n = 0, nls = 0;
-  for (size_t j = 0; j < nlv; j++) {
-    if (lv[j].sigma <= r.level_tol || lv[j].sigma < lo - 1e-9 || lv[j].sigma > hi + 1e-9)
+  for (size_t j = 0; j < s->nlv; j++) {
+    const rs_af_level *l = &s->lv[j];
+    if (l->sigma <= s->r.level_tol || l->sigma < s->lo - 1e-9 || l->sigma > s->hi + 1e-9)
       continue;
-    double t0 = log->t[lv[j].begin];
-    level_sum s = {lv[j].sigma, 0, 0, 0};
-    for (size_t i = lv[j].begin; i < lv[j].end; i++) {
-      if (log->t[i] - t0 < r.settle_s || !(log->omega[i] > spin))
+    double t0 = log->t[l->begin];
+    level_sum sum = {l->sigma, 0, 0, 0};
+    for (size_t i = l->begin; i < l->end; i++) {
+      if (log->t[i] - t0 < s->r.settle_s || !(log->omega[i] > s->spin))
         continue;
-      double xi;
-      switch (kind) {
+      double xi, ui; /* the point's x, and the fit's x-variable */
+      switch (s->kind) {
       case RS_AF_FIT_SPEED:
         xi = log->throttle[i];
-        u[n] = xi;
+        ui = xi;
         break;
       case RS_AF_FIT_THRUST:
       case RS_AF_FIT_TORQUE:
         xi = log->omega[i];
-        u[n] = xi * xi;
+        ui = xi * xi;
         break;
       default:
         xi = raw[i];
-        u[n] = xi;
+        ui = xi;
         break;
       }
-      x[n] = xi;
-      y[n] = yv[i];
-      ps[n] = lv[j].sigma;
-      s.sx += u[n];
-      s.sy += y[n];
-      s.n++;
+      s->x[n] = xi;
+      s->y[n] = s->yv[i];
+      s->ps[n] = l->sigma;
+      sum.sx += ui;
+      sum.sy += s->y[n];
+      sum.n++;
       n++;
     }
-    if (s.n)
-      ls[nls++] = s;
+    if (sum.n)
+      s->ls[nls++] = sum;
   }
-  free(lv);
-  fmt_throttle(log, lo, a, sizeof a);
-  fmt_throttle(log, hi, b, sizeof b);
+  s->n = n;
+  s->nls = nls;
+  merge_levels(s);
+  return RS_AF_OK;
+}
 
-  rs_af_status st = RS_AF_OK;
+/* Enough points on enough levels for the kind's parameters. */
+static rs_af_status enough_points(const steady *s, rs_error *err) {
+  const kind_info *ki = s->ki;
   size_t need_levels = ki->k == 3 ? 3 : 2;
-  size_t levels = 0;
-  if (nls > 0) { /* merge revisited levels, sorted by throttle */
-    qsort(ls, nls, sizeof *ls, cmp_level);
-    size_t m = 0;
-    for (size_t j = 1; j < nls; j++) {
-      if (ls[j].sigma - ls[m].sigma <= r.level_tol) {
-        ls[m].sx += ls[j].sx;
-        ls[m].sy += ls[j].sy;
-        ls[m].n += ls[j].n;
-      } else {
-        ls[++m] = ls[j];
-      }
-    }
-    levels = m + 1;
-  }
-  if (n == 0) {
-    st = rs_af_fail(err, RS_AF_ERR_TOO_FEW,
-                    "no steady samples with the motor turning in the throttle window %s..%s; "
-                    "widen the window or hold each level longer than %.3g s",
-                    a, b, r.settle_s);
-  } else if (levels < need_levels) {
+  if (s->n == 0)
+    return rs_af_fail(err, RS_AF_ERR_TOO_FEW,
+                      "no steady samples with the motor turning in the throttle window %s..%s; "
+                      "widen the window or hold each level longer than %.3g s",
+                      s->a, s->b, s->r.settle_s);
+  if (s->levels < need_levels) {
     char list[80] = "", one[32];
-    for (size_t j = 0; j < levels; j++) {
-      fmt_throttle(log, ls[j].sigma, one, sizeof one);
+    for (size_t j = 0; j < s->levels; j++) {
+      fmt_throttle(s->log, s->ls[j].sigma, one, sizeof one);
       size_t used = strlen(list);
       snprintf(list + used, sizeof list - used, "%s%s", j ? ", " : "", one);
     }
-    st = rs_af_fail(err, RS_AF_ERR_ONE_LEVEL,
-                    "only %zu throttle level%s (%s) in the window %s..%s: the %s%s fit needs at "
-                    "least %zu; log more levels or widen the window",
-                    levels, levels == 1 ? "" : "s", list, a, b, ki->what, duty ? " duty-curve" : "",
-                    need_levels);
-  } else if (n < ki->k + 4) {
-    st = rs_af_fail(err, RS_AF_ERR_TOO_FEW,
-                    "only %zu steady samples in the window %s..%s: the %s fit needs at least %zu",
-                    n, a, b, ki->what, ki->k + 4);
+    return rs_af_fail(err, RS_AF_ERR_ONE_LEVEL,
+                      "only %zu throttle level%s (%s) in the window %s..%s: the %s%s fit needs at "
+                      "least %zu; log more levels or widen the window",
+                      s->levels, s->levels == 1 ? "" : "s", list, s->a, s->b, ki->what,
+                      s->duty ? " duty-curve" : "", need_levels);
   }
+  if (s->n < ki->k + 4)
+    return rs_af_fail(err, RS_AF_ERR_TOO_FEW,
+                      "only %zu steady samples in the window %s..%s: the %s fit needs at least %zu",
+                      s->n, s->a, s->b, ki->what, ki->k + 4);
+  return RS_AF_OK;
+}
 
-  /* Clipping: the largest reading repeated exactly at two or more levels
-   * (a sensor or an ADC at the end of its range). */
-  if (st == RS_AF_OK) {
-    double ymax = -INFINITY;
-    for (size_t i = 0; i < n; i++)
-      ymax = fmax(ymax, y[i]);
-    size_t at_max = 0;
-    for (size_t i = 0; i < n; i++)
-      if (y[i] == ymax)
-        ps[at_max++] = ps[i];
-    if (at_max >= 3 && rs_af_distinct(ps, at_max, r.level_tol) >= 2) {
-      double smin = INFINITY;
-      for (size_t i = 0; i < at_max; i++)
-        smin = fmin(smin, ps[i]);
-      char t1[32];
-      fmt_throttle(log, smin, t1, sizeof t1);
-      st = rs_af_fail(err, RS_AF_ERR_SATURATED,
+/* Clipping: the largest reading repeated exactly at two or more levels
+ * (a sensor or an ADC at the end of its range). Reorders s->ps. */
+static rs_af_status not_clipped(steady *s, rs_error *err) {
+  double ymax = -INFINITY;
+  for (size_t i = 0; i < s->n; i++)
+    ymax = fmax(ymax, s->y[i]);
+  size_t at_max = 0;
+  for (size_t i = 0; i < s->n; i++)
+    if (s->y[i] == ymax)
+      s->ps[at_max++] = s->ps[i];
+  if (at_max >= 3 && rs_af_distinct(s->ps, at_max, s->r.level_tol) >= 2) {
+    double smin = INFINITY;
+    for (size_t i = 0; i < at_max; i++)
+      smin = fmin(smin, s->ps[i]);
+    char t1[32];
+    fmt_throttle(s->log, smin, t1, sizeof t1);
+    return rs_af_fail(err, RS_AF_ERR_SATURATED,
                       "the %s reads exactly %.6g at %zu samples on several throttle levels from "
                       "%s up: the sensor clips there; set the high cut-off below %s or use a "
                       "larger sensor range",
-                      ki->what, ymax, at_max, t1, t1);
-    }
+                      s->ki->what, ymax, at_max, t1, t1);
   }
-  free(u);
-  free(ps);
+  return RS_AF_OK;
+}
 
-  /* The fit's x-variable and y per level, as means, for the saturation test. */
-  if (st == RS_AF_OK && !duty && levels >= 3) {
-    double *xm = malloc(2 * levels * sizeof *xm), *ym = xm + levels;
-    if (!xm) {
-      free(ls);
-      free(x);
-      free(y);
-      return rs_af_fail(err, RS_AF_ERR_NO_MEMORY, "out of memory");
-    }
-    for (size_t j = 0; j < levels; j++) {
-      xm[j] = ls[j].sx / (double)ls[j].n;
-      ym[j] = ls[j].sy / (double)ls[j].n;
-    }
-    double s_rest = level_slope(levels - 1, xm, ym);
-    double dx = xm[levels - 1] - xm[levels - 2];
-    double s_top = dx != 0.0 ? (ym[levels - 1] - ym[levels - 2]) / dx : NAN;
-    if (s_rest > 0.0 && !(s_top >= 0.3 * s_rest)) {
-      char t1[32], t2[32];
-      fmt_throttle(log, ls[levels - 2].sigma, t1, sizeof t1);
-      fmt_throttle(log, ls[levels - 1].sigma, t2, sizeof t2);
-      st = rs_af_fail(err, RS_AF_ERR_SATURATED,
-                      "the %s stops rising between throttle %s and %s (%.4g -> %.4g): the "
-                      "motor, the ESC or the sensor saturates; set the high cut-off below %s",
-                      ki->what, t1, t2, ym[levels - 2], ym[levels - 1], t2);
-    }
-    free(xm);
+/* Saturation: the top level's rise, on the level means, under 0.3 times the
+ * slope over the levels below it (the motor, the ESC or the sensor at its
+ * limit). Not for the duty curves: a parabola may bend by itself. */
+static rs_af_status top_still_rising(const steady *s, rs_error *err) {
+  size_t levels = s->levels;
+  if (s->duty || levels < 3)
+    return RS_AF_OK;
+  double *xm = malloc(2 * levels * sizeof *xm), *ym = xm + levels;
+  if (!xm)
+    return rs_af_fail(err, RS_AF_ERR_NO_MEMORY, "out of memory");
+  for (size_t j = 0; j < levels; j++) {
+    xm[j] = s->ls[j].sx / (double)s->ls[j].n;
+    ym[j] = s->ls[j].sy / (double)s->ls[j].n;
   }
-  free(ls);
+  double s_rest = level_slope(levels - 1, xm, ym);
+  double dx = xm[levels - 1] - xm[levels - 2];
+  double s_top = dx != 0.0 ? (ym[levels - 1] - ym[levels - 2]) / dx : NAN;
+  rs_af_status st = RS_AF_OK;
+  if (s_rest > 0.0 && !(s_top >= 0.3 * s_rest)) {
+    char t1[32], t2[32];
+    fmt_throttle(s->log, s->ls[levels - 2].sigma, t1, sizeof t1);
+    fmt_throttle(s->log, s->ls[levels - 1].sigma, t2, sizeof t2);
+    st = rs_af_fail(err, RS_AF_ERR_SATURATED,
+                    "the %s stops rising between throttle %s and %s (%.4g -> %.4g): the "
+                    "motor, the ESC or the sensor saturates; set the high cut-off below %s",
+                    s->ki->what, t1, t2, ym[levels - 2], ym[levels - 1], t2);
+  }
+  free(xm);
+  return st;
+}
 
-  rs_lsq fit;
-  if (st == RS_AF_OK) {
-    rs_lsq_status ls_st;
-    double *uu = malloc(n * sizeof *uu);
-    if (!uu) {
-      st = rs_af_fail(err, RS_AF_ERR_NO_MEMORY, "out of memory");
-    } else {
-      switch (kind) {
-      case RS_AF_FIT_SPEED: ls_st = rs_lsq_line(&fit, x, y, n); break;
-      case RS_AF_FIT_THRUST:
-      case RS_AF_FIT_TORQUE:
-        for (size_t i = 0; i < n; i++)
-          uu[i] = x[i] * x[i];
-        ls_st = rs_lsq_proportional(&fit, uu, y, n);
-        break;
-      default: ls_st = rs_lsq_quadratic(&fit, x, y, n); break;
-      }
-      free(uu);
-      if (ls_st != RS_LSQ_OK)
-        st = rs_af_fail(err, RS_AF_ERR_BAD_FIT, "the %s fit failed: %s", ki->what,
-                        rs_lsq_status_phrase(ls_st));
-    }
+/* The least-squares fit of the kind's curve to the points. */
+static rs_af_status fit_curve(steady *s, rs_error *err) {
+  size_t n = s->n;
+  double *uu = malloc(n * sizeof *uu);
+  if (!uu)
+    return rs_af_fail(err, RS_AF_ERR_NO_MEMORY, "out of memory");
+  rs_lsq_status ls_st;
+  switch (s->kind) {
+  case RS_AF_FIT_SPEED: ls_st = rs_lsq_line(&s->fit, s->x, s->y, n); break;
+  case RS_AF_FIT_THRUST:
+  case RS_AF_FIT_TORQUE:
+    for (size_t i = 0; i < n; i++)
+      uu[i] = s->x[i] * s->x[i];
+    ls_st = rs_lsq_proportional(&s->fit, uu, s->y, n);
+    break;
+  default: ls_st = rs_lsq_quadratic(&s->fit, s->x, s->y, n); break;
   }
-  if (st == RS_AF_OK && ki->k < 3 && !(fit.p[0] > 0.0)) {
-    if (kind == RS_AF_FIT_SPEED)
-      st = rs_af_fail(err, RS_AF_ERR_BAD_FIT,
+  free(uu);
+  if (ls_st != RS_LSQ_OK)
+    return rs_af_fail(err, RS_AF_ERR_BAD_FIT, "the %s fit failed: %s", s->ki->what,
+                      rs_lsq_status_phrase(ls_st));
+  return RS_AF_OK;
+}
+
+/* A speed or a load that falls as the motor speeds up is a column mistake
+ * (wrong pairing, reversed sign), not a motor. Not for the duty curves,
+ * whose leading coefficient may have either sign. */
+static rs_af_status slope_positive(const steady *s, rs_error *err) {
+  const kind_info *ki = s->ki;
+  if (ki->k >= 3 || s->fit.p[0] > 0.0)
+    return RS_AF_OK;
+  if (s->kind == RS_AF_FIT_SPEED)
+    return rs_af_fail(err, RS_AF_ERR_BAD_FIT,
                       "the speed falls as the throttle rises (C_R = %.4g rad/s): check that the "
                       "throttle and speed columns belong together",
-                      fit.p[0]);
-    else
-      st = rs_af_fail(err, RS_AF_ERR_BAD_FIT,
-                      "the %s falls as the speed rises (%s = %.4g): the reading's sign is "
-                      "reversed; negate the %s column (or read the scale on the other side)",
-                      ki->what, ki->name[0], fit.p[0], ki->what);
-  }
-  if (st != RS_AF_OK) {
-    free(x);
-    free(y);
-    return st;
-  }
+                      s->fit.p[0]);
+  return rs_af_fail(err, RS_AF_ERR_BAD_FIT,
+                    "the %s falls as the speed rises (%s = %.4g): the reading's sign is "
+                    "reversed; negate the %s column (or read the scale on the other side)",
+                    ki->what, ki->name[0], s->fit.p[0], ki->what);
+}
 
-  out->kind = kind;
+/* The fit as the result; out takes the points. */
+static void fill_fit(steady *s, rs_af_fit *out) {
+  const kind_info *ki = s->ki;
+  out->kind = s->kind;
   out->curve = ki->curve;
   out->nparams = ki->k;
-  const char *const *units = duty ? duty_units(kind, log->raw_unit) : ki->unit;
+  const char *const *units = s->duty ? duty_units(s->kind, s->log->raw_unit) : ki->unit;
   for (size_t j = 0; j < ki->k; j++) {
     out->name[j] = ki->name[j];
     out->unit[j] = units[j];
-    out->value[j] = fit.p[j];
-    out->se[j] = fit.se[j];
+    out->value[j] = s->fit.p[j];
+    out->se[j] = s->fit.se[j];
   }
-  out->r2 = fit.r2;
-  out->rms = fit.rms;
-  out->npoints = n;
-  out->levels = levels;
-  out->low = lo;
-  out->high = hi;
-  out->x = x;
-  out->y = y;
+  out->r2 = s->fit.r2;
+  out->rms = s->fit.rms;
+  out->npoints = s->n;
+  out->levels = s->levels;
+  out->low = s->lo;
+  out->high = s->hi;
+  out->x = s->x;
+  out->y = s->y;
+  s->x = s->y = NULL;
   out->x_label = ki->x_label;
   out->y_label = ki->y_label;
-  return RS_AF_OK;
+}
+
+rs_af_status rs_af_fit_steady(const rs_af_motor_log *log, rs_af_fit_kind kind,
+                              const rs_af_motor_options *opt, rs_af_fit *out, rs_error *err) {
+  steady s = {.log = log, .kind = kind, .ki = info_of(kind)};
+  if (!s.ki)
+    return rs_af_fail(err, RS_AF_ERR_OPTION, "unknown steady fit kind %d", (int)kind);
+  s.duty = kind == RS_AF_FIT_SPEED_DUTY || kind == RS_AF_FIT_THRUST_DUTY;
+  rs_af_status st = fitted_column(&s, err);
+  if (st != RS_AF_OK)
+    return st;
+  rs_af_resolve(opt, &s.r);
+  s.nlv = rs_af_levels(log, s.r.level_tol, &s.lv);
+  if (s.nlv == 0)
+    return rs_af_fail(err, RS_AF_ERR_NO_MEMORY, "out of memory");
+  s.spin = RS_AF_SPIN_FRACTION * rs_af_top_speed(log);
+
+  st = throttle_window(&s, opt, err);
+  if (st == RS_AF_OK)
+    st = gather_points(&s, err);
+  if (st == RS_AF_OK)
+    st = enough_points(&s, err);
+  if (st == RS_AF_OK)
+    st = not_clipped(&s, err);
+  if (st == RS_AF_OK)
+    st = top_still_rising(&s, err);
+  if (st == RS_AF_OK)
+    st = fit_curve(&s, err);
+  if (st == RS_AF_OK)
+    st = slope_positive(&s, err);
+  if (st == RS_AF_OK)
+    fill_fit(&s, out);
+  free(s.lv);
+  free(s.ls);
+  free(s.ps);
+  free(s.x);
+  free(s.y);
+  return st;
 }
