@@ -310,267 +310,323 @@ static const struct option longopts[] = {
     {0, 0, 0, 0},
 };
 
-int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
-  memset(o, 0, sizeof *o);
-  rig_board_cfg_default(&o->board);
+/* The option groups, as the help lists them: each returns 0 when it took
+ * option c (argument a), 2 when it refused it (and said why), NOT_MINE
+ * when c is another group's. */
+enum { NOT_MINE = -1 };
+
+static int run_option(rig_opts *o, int c, const char *opt, const char *a, int *fw_given) {
+  rig_board_cfg *b = &o->board;
+  double v;
+  switch (c) {
+  case O_FIRMWARE:
+    b->firmware = a;
+    *fw_given = 1;
+    return 0;
+  case O_BOOTLOADER: b->bootloader = a; return 0;
+  case O_MCU: b->mcu = a; return 0;
+  case O_FREQ: {
+    int r = num(opt, a, 1e5, 1e8, &v);
+    if (!r)
+      b->freq = (uint32_t)v;
+    return r;
+  }
+  case O_SPEED: return num(opt, a, 0, 1e6, &o->speed);
+  case O_DURATION: return num(opt, a, 0, 1e9, &o->duration);
+  case O_SEED: {
+    int r = num(opt, a, 0, 1e18, &v);
+    if (!r)
+      b->seed = (uint64_t)v;
+    return r;
+  }
+  case O_QUIET: o->quiet = 1; return 0;
+  case O_OUTLIVE: o->outlive_parent = 1; return 0;
+  }
+  return NOT_MINE;
+}
+
+static int output_option(rig_opts *o, int c, const char *opt, const char *a) {
+  switch (c) {
+  case O_LINK: o->link = a; return 0;
+  case O_CAPTURE: o->capture = a; return 0;
+  case O_TRUTH: o->truth = a; return 0;
+  case O_TRUTH_RATE: return num(opt, a, 0.1, 10000, &o->truth_rate);
+  case O_STATS: o->stats = a; return 0;
+  case O_UPLINK_FILE: o->uplink_file = a; return 0;
+  case O_UPLINK_AT: return num(opt, a, 0, 1e9, &o->uplink_at);
+  }
+  return NOT_MINE;
+}
+
+/* num() into *out, scaled by k (degrees to radians, units to SI). */
+static int num_scaled(const char *opt, const char *a, double lo, double hi, double k, double *out) {
+  double v;
+  int r = num(opt, a, lo, hi, &v);
+  if (!r)
+    *out = v * k;
+  return r;
+}
+
+static int motion_option(rig_opts *o, int c, const char *opt, const char *a) {
+  sim_world_cfg *w = &o->board.world;
+  switch (c) {
+  case O_SCENARIO: {
+    int s = sim_scenario_parse(a);
+    if (s < 0)
+      return bad(opt, a, scenario_names_text());
+    w->scenario = (sim_scenario)s;
+    return 0;
+  }
+  case O_ROLL: return num_scaled(opt, a, -180, 180, RS_DEG, &w->roll0);
+  case O_PITCH: return num_scaled(opt, a, -89, 89, RS_DEG, &w->pitch0);
+  case O_HEADING: return num_scaled(opt, a, -360, 360, RS_DEG, &w->yaw0);
+  case O_SETTLE: return num(opt, a, 0, 1e6, &w->settle_s);
+  case O_FLIGHT_ALT: return num(opt, a, 0.1, 1000, &w->flight_alt_m);
+  case O_AIRFRAME: {
+    char err[400];
+    int r = 0;
+    if (sim_flight_check_airframe(a, err, sizeof err) != 0) {
+      fprintf(stderr, "rig-sim: --airframe: %s\n", err);
+      r = 2;
+    }
+    w->airframe_path = a;
+    return r;
+  }
+  case O_YAW_RATE: return num_scaled(opt, a, -720, 720, RS_DEG, &w->yaw_rate);
+  case O_TURN_BACK: return num(opt, a, 1, 1e6, &w->turn_back_s);
+  }
+  return NOT_MINE;
+}
+
+static int field_option(rig_opts *o, int c, const char *opt, const char *a) {
   rig_board_cfg *b = &o->board;
   sim_world_cfg *w = &b->world;
-  b->firmware = default_fw;
-  o->speed = 1;
-  o->truth_rate = 100;
-  o->uplink_at = -1;
-  double v, v3[3], m9[9];
-  int c, r = 0, fw_given = 0;
-  opterr = 0;
-  optind = 1;
-  while (!r && (c = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
-    const char *optname = "?";
-    for (const struct option *lo = longopts; lo->name; lo++)
-      if (lo->val == c)
-        optname = lo->name;
-    const char *name = (optind > 1 && optind <= argc) ? argv[optind - 1] : "?";
-    const char *a = optarg;
-    switch (c) {
-    case O_HELP: rig_opts_usage(stdout, default_fw); return 1;
-    case O_FIRMWARE:
-      b->firmware = a;
-      fw_given = 1;
-      break;
-    case O_BOOTLOADER: b->bootloader = a; break;
-    case O_FLASH_STUCK: {
-      char *end;
-      long x = strtol(a, &end, 0);
-      if (*end || x < 0 || x > 0x3FFFF)
-        r = bad(optname, a, "expected a flash byte address, e.g. 0x0000");
-      else
-        b->flash_stuck = x;
-      break;
-    }
-    case O_MCU: b->mcu = a; break;
-    case O_FREQ:
-      if (!(r = num(optname, a, 1e5, 1e8, &v)))
-        b->freq = (uint32_t)v;
-      break;
-    case O_SPEED: r = num(optname, a, 0, 1e6, &o->speed); break;
-    case O_DURATION: r = num(optname, a, 0, 1e9, &o->duration); break;
-    case O_SEED:
-      if (!(r = num(optname, a, 0, 1e18, &v)))
-        b->seed = (uint64_t)v;
-      break;
-    case O_QUIET: o->quiet = 1; break;
-    case O_OUTLIVE: o->outlive_parent = 1; break;
-    case O_LINK: o->link = a; break;
-    case O_CAPTURE: o->capture = a; break;
-    case O_TRUTH: o->truth = a; break;
-    case O_TRUTH_RATE: r = num(optname, a, 0.1, 10000, &o->truth_rate); break;
-    case O_STATS: o->stats = a; break;
-    case O_UPLINK_FILE: o->uplink_file = a; break;
-    case O_UPLINK_AT: r = num(optname, a, 0, 1e9, &o->uplink_at); break;
-    case O_SCENARIO: {
-      int s = sim_scenario_parse(a);
-      if (s < 0)
-        r = bad(optname, a, scenario_names_text());
-      else
-        w->scenario = (sim_scenario)s;
-      break;
-    }
-    case O_ROLL:
-      if (!(r = num(optname, a, -180, 180, &v)))
-        w->roll0 = v * RS_DEG;
-      break;
-    case O_PITCH:
-      if (!(r = num(optname, a, -89, 89, &v)))
-        w->pitch0 = v * RS_DEG;
-      break;
-    case O_HEADING:
-      if (!(r = num(optname, a, -360, 360, &v)))
-        w->yaw0 = v * RS_DEG;
-      break;
-    case O_SETTLE: r = num(optname, a, 0, 1e6, &w->settle_s); break;
-    case O_FLIGHT_ALT: r = num(optname, a, 0.1, 1000, &w->flight_alt_m); break;
-    case O_AIRFRAME: {
-      char err[400];
-      if (sim_flight_check_airframe(a, err, sizeof err) != 0) {
-        fprintf(stderr, "rig-sim: --airframe: %s\n", err);
-        r = 2;
-      }
-      w->airframe_path = a;
-      break;
-    }
-    case O_YAW_RATE:
-      if (!(r = num(optname, a, -720, 720, &v)))
-        w->yaw_rate = v * RS_DEG;
-      break;
-    case O_TURN_BACK: r = num(optname, a, 1, 1e6, &w->turn_back_s); break;
-    case O_FIELD: r = num(optname, a, 0, 1000, &w->field_ut); break;
-    case O_INCL:
-      if (!(r = num(optname, a, -90, 90, &v)))
-        w->incl = v * RS_DEG;
-      break;
-    case O_DECL:
-      if (!(r = num(optname, a, -180, 180, &v)))
-        w->decl = v * RS_DEG;
-      break;
-    case O_HARD:
-      if (!(r = list(optname, a, 3, v3)))
-        memcpy(w->hard_iron, v3, sizeof v3);
-      break;
-    case O_SOFT:
-      if (!(r = list(optname, a, 9, m9)))
-        for (int i = 0; i < 9; i++)
-          w->soft_iron[i / 3][i % 3] = m9[i];
-      break;
-    case O_NODIST:
-      memset(w->hard_iron, 0, sizeof w->hard_iron);
-      memset(w->soft_iron, 0, sizeof w->soft_iron);
-      for (int i = 0; i < 3; i++)
-        w->soft_iron[i][i] = 1;
-      break;
-    case O_MISALIGN:
-      if (!(r = list(optname, a, 3, v3))) {
-        for (int i = 0; i < 3; i++)
-          w->mag_misalign[i] = v3[i] * RS_DEG;
-        if (rs_v3_norm(w->mag_misalign) > 30 * RS_DEG) {
-          fprintf(stderr, "rig-sim: --mag-misalign-deg is a small rotation (at most 30 deg)\n");
-          r = 2;
-        }
-      }
-      break;
-    case O_MAG_NOISE: r = num(optname, a, 0, 100, &b->mag.noise_ut); break;
-    case O_MAG_WIRING:
-      if (!strcmp(a, "gy87"))
-        b->mag_wiring = RIG_MAG_GY87;
-      else if (!strcmp(a, "direct"))
-        b->mag_wiring = RIG_MAG_DIRECT;
-      else if (!strcmp(a, "qmc"))
-        b->mag_wiring = RIG_MAG_QMC;
-      else if (!strcmp(a, "none"))
-        b->mag_wiring = RIG_MAG_NONE;
-      else
-        r = bad(optname, a, "wirings are gy87, direct, qmc, none");
-      break;
-    case O_WHOAMI: {
-      char *end;
-      long x = strtol(a, &end, 0);
-      if (*end || x < 0 || x > 255)
-        r = bad(optname, a, "expected a byte, e.g. 0x68");
-      else
-        b->mpu.whoami = (uint8_t)x;
-      break;
-    }
-    case O_GYRO_BIAS:
-      if (!(r = list(optname, a, 3, v3)))
-        for (int i = 0; i < 3; i++)
-          b->mpu.gyro_bias[i] = v3[i] * RS_DEG;
-      break;
-    case O_ACCEL_BIAS:
-      if (!(r = list(optname, a, 3, v3)))
-        for (int i = 0; i < 3; i++)
-          b->mpu.accel_bias[i] = v3[i] * 1e-3 * SIM_G;
-      break;
-    case O_GYRO_NOISE:
-      if (!(r = num(optname, a, 0, 10, &v)))
-        b->mpu.gyro_nd = v * RS_DEG;
-      break;
-    case O_ACCEL_NOISE:
-      if (!(r = num(optname, a, 0, 1e5, &v)))
-        b->mpu.accel_nd = v * 1e-6 * SIM_G;
-      break;
-    case O_NO_NOISE:
-      b->mpu.gyro_nd = b->mpu.accel_nd = 0;
-      b->mag.noise_ut = 0;
-      break;
-    case O_TEMP: r = num(optname, a, -40, 85, &w->air_temp_c); break;
-    case O_DIE_OFFSET: r = num(optname, a, -50, 50, &b->mpu.die_temp_offset_c); break;
-    case O_NO_RANGE: b->range_connected = 0; break;
-    case O_RANGE_TARGET:
-      if (!strcmp(a, "floor"))
-        w->range_target = SIM_RANGE_FLOOR;
-      else if (!strcmp(a, "wall"))
-        w->range_target = SIM_RANGE_WALL;
-      else
-        r = bad(optname, a, "targets are floor, wall");
-      break;
-    case O_RANGE_M: r = num(optname, a, 0, 100, &w->range_dist_m); break;
-    case O_RANGE_AXIS:
-      if (!strcmp(a, "down"))
-        w->range_axis = SIM_RANGE_AXIS_DOWN;
-      else if (!strcmp(a, "forward"))
-        w->range_axis = SIM_RANGE_AXIS_FORWARD;
-      else
-        r = bad(optname, a, "axes are down, forward");
-      break;
-    case O_RANGE_BEAM:
-      if (!(r = num(optname, a, 0, 90, &v)))
-        w->range_beam_half = v * RS_DEG;
-      break;
-    case O_ECHO_DELAY:
-      if (!(r = num(optname, a, 0, 1e5, &v)))
-        b->echo_delay_s = v * 1e-6;
-      break;
-    case O_NO_TARGET:
-      if (!(r = num(optname, a, 1, 1000, &v)))
-        b->no_target_s = v * 1e-3;
-      break;
-    case O_HANG_AT: r = num(optname, a, 0, 1e9, &b->hang_at); break;
-    case O_HANG_FOR:
-      if (!strcmp(a, "inf"))
-        b->hang_for = INFINITY;
-      else
-        r = num(optname, a, 0, 1e9, &b->hang_for);
-      break;
-    case O_HANG_MODE:
-      if (!strcmp(a, "hold"))
-        b->hang_mode = RIG_HANG_HOLD;
-      else if (!strcmp(a, "silent"))
-        b->hang_mode = RIG_HANG_SILENT;
-      else
-        r = bad(optname, a, "modes are hold, silent");
-      break;
-    case O_NO_RADIO: b->radio.enabled = 0; break;
-    case O_AIR_BPS:
-      if (!(r = num(optname, a, 300, 1e6, &b->radio.air_bps)))
-        b->modules.ground.s.air_bps = b->modules.rig.s.air_bps = (uint32_t)b->radio.air_bps;
-      break;
-    case O_RADIO_SET: o->radio_set = a; break;
-    case O_GROUND_RADIO:
-    case O_RIG_RADIO: {
-      char why[160];
-      sim_apc220_module *m = c == O_RIG_RADIO ? &b->modules.rig : &b->modules.ground;
-      if (sim_apc220_parse_spec(a, m, why, sizeof why))
-        r = bad(optname, a, why);
-      break;
-    }
-    case O_RADIO_BUF:
-      if (!(r = num(optname, a, 1, SIM_RADIO_BUF_MAX, &v)))
-        b->radio.buf_cap = (int)v;
-      break;
-    case O_PACKET:
-      if (!(r = num(optname, a, 1, SIM_RADIO_BUF_MAX, &v)))
-        b->radio.pkt_max = (int)v;
-      break;
-    case O_PACKET_OVH:
-      if (!(r = num(optname, a, 0, 1000, &v)))
-        b->radio.pkt_overhead = (int)v;
-      break;
-    case O_BYTE_LOSS: r = num(optname, a, 0, 1, &b->radio.byte_loss); break;
-    case O_BER: r = num(optname, a, 0, 1, &b->radio.ber); break;
-    case O_DROP_EVERY: r = num(optname, a, 0.001, 1e9, &b->radio.dropout_every_s); break;
-    case O_DROP_LEN: r = num(optname, a, 0.001, 1e9, &b->radio.dropout_len_s); break;
-    case O_DROP_FIRST: r = num(optname, a, 0, 1e9, &b->radio.dropout_first_s); break;
-    case O_UNPLUG_EVERY: r = num(optname, a, 0.01, 1e9, &o->unplug_every); break;
-    case O_UNPLUG_FOR: r = num(optname, a, 0.001, 1e9, &o->unplug_for); break;
-    case O_REPLUG: o->replug_link = a; break;
-    case ':': fprintf(stderr, "rig-sim: %s needs a value (see rig-sim --help)\n", name); return 2;
-    default: fprintf(stderr, "rig-sim: unknown option %s (see rig-sim --help)\n", name); return 2;
-    }
-  }
-  if (r)
+  double v3[3], m9[9];
+  int r;
+  switch (c) {
+  case O_FIELD: return num(opt, a, 0, 1000, &w->field_ut);
+  case O_INCL: return num_scaled(opt, a, -90, 90, RS_DEG, &w->incl);
+  case O_DECL: return num_scaled(opt, a, -180, 180, RS_DEG, &w->decl);
+  case O_HARD:
+    if (!(r = list(opt, a, 3, v3)))
+      memcpy(w->hard_iron, v3, sizeof v3);
     return r;
-  if (optind < argc) {
-    fprintf(stderr, "rig-sim: unexpected argument %s (see rig-sim --help)\n", argv[optind]);
-    return 2;
+  case O_SOFT:
+    if (!(r = list(opt, a, 9, m9)))
+      for (int i = 0; i < 9; i++)
+        w->soft_iron[i / 3][i % 3] = m9[i];
+    return r;
+  case O_NODIST:
+    memset(w->hard_iron, 0, sizeof w->hard_iron);
+    memset(w->soft_iron, 0, sizeof w->soft_iron);
+    for (int i = 0; i < 3; i++)
+      w->soft_iron[i][i] = 1;
+    return 0;
+  case O_MISALIGN:
+    if ((r = list(opt, a, 3, v3)))
+      return r;
+    for (int i = 0; i < 3; i++)
+      w->mag_misalign[i] = v3[i] * RS_DEG;
+    if (rs_v3_norm(w->mag_misalign) > 30 * RS_DEG) {
+      fprintf(stderr, "rig-sim: --mag-misalign-deg is a small rotation (at most 30 deg)\n");
+      return 2;
+    }
+    return 0;
+  case O_MAG_NOISE: return num(opt, a, 0, 100, &b->mag.noise_ut);
+  case O_MAG_WIRING:
+    if (!strcmp(a, "gy87"))
+      b->mag_wiring = RIG_MAG_GY87;
+    else if (!strcmp(a, "direct"))
+      b->mag_wiring = RIG_MAG_DIRECT;
+    else if (!strcmp(a, "qmc"))
+      b->mag_wiring = RIG_MAG_QMC;
+    else if (!strcmp(a, "none"))
+      b->mag_wiring = RIG_MAG_NONE;
+    else
+      return bad(opt, a, "wirings are gy87, direct, qmc, none");
+    return 0;
   }
+  return NOT_MINE;
+}
+
+static int mpu_option(rig_opts *o, int c, const char *opt, const char *a) {
+  rig_board_cfg *b = &o->board;
+  double v, v3[3];
+  int r;
+  switch (c) {
+  case O_WHOAMI: {
+    char *end;
+    long x = strtol(a, &end, 0);
+    if (*end || x < 0 || x > 255)
+      return bad(opt, a, "expected a byte, e.g. 0x68");
+    b->mpu.whoami = (uint8_t)x;
+    return 0;
+  }
+  case O_GYRO_BIAS:
+    if (!(r = list(opt, a, 3, v3)))
+      for (int i = 0; i < 3; i++)
+        b->mpu.gyro_bias[i] = v3[i] * RS_DEG;
+    return r;
+  case O_ACCEL_BIAS:
+    if (!(r = list(opt, a, 3, v3)))
+      for (int i = 0; i < 3; i++)
+        b->mpu.accel_bias[i] = v3[i] * 1e-3 * SIM_G;
+    return r;
+  case O_GYRO_NOISE: return num_scaled(opt, a, 0, 10, RS_DEG, &b->mpu.gyro_nd);
+  case O_ACCEL_NOISE:
+    if (!(r = num(opt, a, 0, 1e5, &v)))
+      b->mpu.accel_nd = v * 1e-6 * SIM_G; /* ug/sqrt(Hz) */
+    return r;
+  case O_NO_NOISE:
+    b->mpu.gyro_nd = b->mpu.accel_nd = 0;
+    b->mag.noise_ut = 0;
+    return 0;
+  case O_TEMP: return num(opt, a, -40, 85, &b->world.air_temp_c);
+  case O_DIE_OFFSET: return num(opt, a, -50, 50, &b->mpu.die_temp_offset_c);
+  }
+  return NOT_MINE;
+}
+
+static int range_option(rig_opts *o, int c, const char *opt, const char *a) {
+  rig_board_cfg *b = &o->board;
+  sim_world_cfg *w = &b->world;
+  switch (c) {
+  case O_NO_RANGE: b->range_connected = 0; return 0;
+  case O_RANGE_TARGET:
+    if (!strcmp(a, "floor"))
+      w->range_target = SIM_RANGE_FLOOR;
+    else if (!strcmp(a, "wall"))
+      w->range_target = SIM_RANGE_WALL;
+    else
+      return bad(opt, a, "targets are floor, wall");
+    return 0;
+  case O_RANGE_M: return num(opt, a, 0, 100, &w->range_dist_m);
+  case O_RANGE_AXIS:
+    if (!strcmp(a, "down"))
+      w->range_axis = SIM_RANGE_AXIS_DOWN;
+    else if (!strcmp(a, "forward"))
+      w->range_axis = SIM_RANGE_AXIS_FORWARD;
+    else
+      return bad(opt, a, "axes are down, forward");
+    return 0;
+  case O_RANGE_BEAM: return num_scaled(opt, a, 0, 90, RS_DEG, &w->range_beam_half);
+  case O_ECHO_DELAY: return num_scaled(opt, a, 0, 1e5, 1e-6, &b->echo_delay_s);
+  case O_NO_TARGET: return num_scaled(opt, a, 1, 1000, 1e-3, &b->no_target_s);
+  }
+  return NOT_MINE;
+}
+
+static int fault_option(rig_opts *o, int c, const char *opt, const char *a) {
+  rig_board_cfg *b = &o->board;
+  switch (c) {
+  case O_HANG_AT: return num(opt, a, 0, 1e9, &b->hang_at);
+  case O_HANG_FOR:
+    if (!strcmp(a, "inf")) {
+      b->hang_for = INFINITY;
+      return 0;
+    }
+    return num(opt, a, 0, 1e9, &b->hang_for);
+  case O_HANG_MODE:
+    if (!strcmp(a, "hold"))
+      b->hang_mode = RIG_HANG_HOLD;
+    else if (!strcmp(a, "silent"))
+      b->hang_mode = RIG_HANG_SILENT;
+    else
+      return bad(opt, a, "modes are hold, silent");
+    return 0;
+  case O_FLASH_STUCK: {
+    char *end;
+    long x = strtol(a, &end, 0);
+    if (*end || x < 0 || x > 0x3FFFF)
+      return bad(opt, a, "expected a flash byte address, e.g. 0x0000");
+    b->flash_stuck = x;
+    return 0;
+  }
+  }
+  return NOT_MINE;
+}
+
+/* num() into an int field. */
+static int num_int(const char *opt, const char *a, double lo, double hi, int *out) {
+  double v;
+  int r = num(opt, a, lo, hi, &v);
+  if (!r)
+    *out = (int)v;
+  return r;
+}
+
+static int radio_option(rig_opts *o, int c, const char *opt, const char *a) {
+  rig_board_cfg *b = &o->board;
+  int r;
+  switch (c) {
+  case O_NO_RADIO: b->radio.enabled = 0; return 0;
+  case O_AIR_BPS:
+    if (!(r = num(opt, a, 300, 1e6, &b->radio.air_bps)))
+      b->modules.ground.s.air_bps = b->modules.rig.s.air_bps = (uint32_t)b->radio.air_bps;
+    return r;
+  case O_RADIO_SET: o->radio_set = a; return 0;
+  case O_GROUND_RADIO:
+  case O_RIG_RADIO: {
+    char why[160];
+    sim_apc220_module *m = c == O_RIG_RADIO ? &b->modules.rig : &b->modules.ground;
+    if (sim_apc220_parse_spec(a, m, why, sizeof why))
+      return bad(opt, a, why);
+    return 0;
+  }
+  case O_RADIO_BUF: return num_int(opt, a, 1, SIM_RADIO_BUF_MAX, &b->radio.buf_cap);
+  case O_PACKET: return num_int(opt, a, 1, SIM_RADIO_BUF_MAX, &b->radio.pkt_max);
+  case O_PACKET_OVH: return num_int(opt, a, 0, 1000, &b->radio.pkt_overhead);
+  case O_BYTE_LOSS: return num(opt, a, 0, 1, &b->radio.byte_loss);
+  case O_BER: return num(opt, a, 0, 1, &b->radio.ber);
+  case O_DROP_EVERY: return num(opt, a, 0.001, 1e9, &b->radio.dropout_every_s);
+  case O_DROP_LEN: return num(opt, a, 0.001, 1e9, &b->radio.dropout_len_s);
+  case O_DROP_FIRST: return num(opt, a, 0, 1e9, &b->radio.dropout_first_s);
+  }
+  return NOT_MINE;
+}
+
+static int usb_option(rig_opts *o, int c, const char *opt, const char *a) {
+  switch (c) {
+  case O_UNPLUG_EVERY: return num(opt, a, 0.01, 1e9, &o->unplug_every);
+  case O_UNPLUG_FOR: return num(opt, a, 0.001, 1e9, &o->unplug_for);
+  case O_REPLUG: o->replug_link = a; return 0;
+  }
+  return NOT_MINE;
+}
+
+/* Option c taken by its group: 0, 2 (refused), or NOT_MINE (unknown). */
+static int one_option(rig_opts *o, int c, const char *opt, const char *a, int *fw_given) {
+  int r = run_option(o, c, opt, a, fw_given);
+  if (r == NOT_MINE)
+    r = output_option(o, c, opt, a);
+  if (r == NOT_MINE)
+    r = motion_option(o, c, opt, a);
+  if (r == NOT_MINE)
+    r = field_option(o, c, opt, a);
+  if (r == NOT_MINE)
+    r = mpu_option(o, c, opt, a);
+  if (r == NOT_MINE)
+    r = range_option(o, c, opt, a);
+  if (r == NOT_MINE)
+    r = fault_option(o, c, opt, a);
+  if (r == NOT_MINE)
+    r = radio_option(o, c, opt, a);
+  if (r == NOT_MINE)
+    r = usb_option(o, c, opt, a);
+  return r;
+}
+
+static const char *option_name(int c) {
+  const char *optname = "?";
+  for (const struct option *lo = longopts; lo->name; lo++)
+    if (lo->val == c)
+      optname = lo->name;
+  return optname;
+}
+
+/* Options that go together, or exclude each other: 0, or 2 (said why). */
+static int check_together(const rig_opts *o) {
+  const rig_board_cfg *b = &o->board;
   if ((o->unplug_every > 0) != (o->unplug_for > 0)) {
     fprintf(stderr, "rig-sim: --unplug-every and --unplug-for go together\n");
     return 2;
@@ -591,6 +647,44 @@ int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
     fprintf(stderr, "rig-sim: --dropout-every and --dropout-len go together\n");
     return 2;
   }
+  return 0;
+}
+
+int rig_opts_parse(rig_opts *o, int argc, char **argv, const char *default_fw) {
+  memset(o, 0, sizeof *o);
+  rig_board_cfg_default(&o->board);
+  rig_board_cfg *b = &o->board;
+  b->firmware = default_fw;
+  o->speed = 1;
+  o->truth_rate = 100;
+  o->uplink_at = -1;
+  int c, r = 0, fw_given = 0;
+  opterr = 0;
+  optind = 1;
+  while (!r && (c = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
+    const char *name = (optind > 1 && optind <= argc) ? argv[optind - 1] : "?";
+    if (c == O_HELP) {
+      rig_opts_usage(stdout, default_fw);
+      return 1;
+    }
+    if (c == ':') {
+      fprintf(stderr, "rig-sim: %s needs a value (see rig-sim --help)\n", name);
+      return 2;
+    }
+    r = one_option(o, c, option_name(c), optarg, &fw_given);
+    if (r == NOT_MINE) {
+      fprintf(stderr, "rig-sim: unknown option %s (see rig-sim --help)\n", name);
+      return 2;
+    }
+  }
+  if (r)
+    return r;
+  if (optind < argc) {
+    fprintf(stderr, "rig-sim: unexpected argument %s (see rig-sim --help)\n", argv[optind]);
+    return 2;
+  }
+  if ((r = check_together(o)))
+    return r;
   if (b->bootloader) {
     /* the Uno's own USB serial port, not the radio: flashing needs the
      * radio off D0/D1; an application only when one is named */
