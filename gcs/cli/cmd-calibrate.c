@@ -346,19 +346,39 @@ static gboolean valid_for(const opts *o, rs_calib_kind kind) {
   return TRUE;
 }
 
-/* Read, fit, print, save; the options are valid. */
-static int run(opts *o, rs_calib_kind kind) {
-  rs_calib_vectors v;
-  memset(&v, 0, sizeof v);
-  gint64 session = 0;
-  g_autofree char *from = NULL;
-  int rc;
+/* Where the readings came from. */
+typedef struct {
+  gint64 session; /* the session's id; 0 for a CSV */
+  char *from;     /* the CSV's name or "session N", for the notes */
 #ifdef RS_HAVE_CORE
-  g_autoptr(RsStore) store = NULL;
+  RsStore *store; /* the session's library */
 #endif
+} source;
+
+static void source_clear(source *src) {
+  g_free(src->from);
+#ifdef RS_HAVE_CORE
+  g_clear_object(&src->store);
+#endif
+}
+
+/* The library the readings came from, NULL for a CSV (or without the core). */
+static void *source_store(const source *src) {
+#ifdef RS_HAVE_CORE
+  return src->store;
+#else
+  (void)src;
+  return NULL;
+#endif
+}
+
+/* The readings of the kind from the CSV or the session; a session's are in
+ * the body frame already, and in uT and m/s2 unless --unit says otherwise. */
+static int read_readings(opts *o, rs_calib_kind kind, rs_calib_vectors *v, source *src) {
+  int rc;
   if (o->input) {
-    rc = read_csv(o, kind, &v);
-    from = g_strdup(o->input);
+    rc = read_csv(o, kind, v);
+    src->from = g_strdup(o->input);
   } else {
 #ifdef RS_HAVE_CORE
     if (o->axes || o->accel_axes || o->gyro_axes || o->columns) {
@@ -366,8 +386,8 @@ static int run(opts *o, rs_calib_kind kind) {
                    "axis mapping");
       return RS_EXIT_USAGE;
     }
-    rc = read_session(o, kind, &v, &session, &store);
-    from = g_strdup_printf("session %" G_GINT64_FORMAT, session);
+    rc = read_session(o, kind, v, &src->session, &src->store);
+    src->from = g_strdup_printf("session %" G_GINT64_FORMAT, src->session);
     if (kind == RS_CALIB_MAG && !o->unit)
       o->unit = g_strdup("uT");
     if (kind == RS_CALIB_ACCEL && !o->unit)
@@ -378,122 +398,164 @@ static int run(opts *o, rs_calib_kind kind) {
     rc = RS_EXIT_RUNTIME;
 #endif
   }
-  if (rc != RS_EXIT_OK) {
-    rs_calib_vectors_free(&v);
+  if (rc != RS_EXIT_OK)
     return rc;
-  }
-  if ((kind == RS_CALIB_ACCEL && !v.a) || (kind == RS_CALIB_GYRO && !v.g)) {
+  if ((kind == RS_CALIB_ACCEL && !v->a) || (kind == RS_CALIB_GYRO && !v->g)) {
     rs_cli_error("the input has no %s readings", kind == RS_CALIB_ACCEL ? "accelerometer" : "gyro");
-    rs_calib_vectors_free(&v);
     return RS_EXIT_RUNTIME;
   }
+  return RS_EXIT_OK;
+}
 
+/* The Earth's field where (and when) the readings were taken: --location,
+ * else the session's, else $RIGSCOPE_LOCATION; at --date, else the
+ * session's start, else today. *have FALSE without a location. */
+static int earth_field(const opts *o, rs_cli_location *loc, rs_wmm_field *earth, gboolean *have) {
+  double year = o->date ? rs_cli_decimal_year(o->date) : NAN;
+  if (o->date && isnan(year)) {
+    rs_cli_error("--date takes YYYY-MM-DD or a decimal year such as 2027.5, not '%s'", o->date);
+    return RS_EXIT_USAGE;
+  }
+  double start = NAN; /* a session's date, unless --date says otherwise */
+  if (!rs_cli_location_of(o->db, o->session, o->location, loc, &start))
+    return RS_EXIT_USAGE;
+  if (!o->date)
+    year = start;
+  *have = FALSE;
+  if (!loc->have)
+    return RS_EXIT_OK;
+  if (isnan(year))
+    year = rs_cli_decimal_year(NULL);
+  if (!rs_cli_field_at(loc, year, earth))
+    return RS_EXIT_RUNTIME;
+  *have = TRUE;
+  return RS_EXIT_OK;
+}
+
+/* The magnetometer's calibration, with the accelerometer's readings
+ * corrected first and the fit checked against the Earth's field here. */
+static int calibrate_mag(const opts *o, rs_calib_vectors *v, const source *src, rs_calib *c,
+                         rs_mag_quality *q, size_t *kept) {
+  rs_calib notes;
+  rs_calib_init(&notes, RS_CALIB_MAG);
+  int rc;
+  gboolean acc_cal = calibrate_accel_readings(o, v, source_store(src), &notes, &rc);
+  rs_cli_location loc = {0};
+  rs_wmm_field earth;
+  gboolean have_earth = FALSE;
+  if (rc == RS_EXIT_OK)
+    rc = earth_field(o, &loc, &earth, &have_earth);
+  if (rc == RS_EXIT_OK)
+    rc = fit_mag(o, v, acc_cal, have_earth ? &earth : NULL, c, q, kept);
+  if (rc != RS_EXIT_OK)
+    return rc;
+  if (have_earth) {
+    char what[200];
+    rs_cli_field_describe(&loc, &earth, what, sizeof what);
+    rs_calib_text_add(&c->notes,
+                      "checked against the Earth's field here: %.1f \xC2\xB5T, dip "
+                      "%.1f\xC2\xB0 (%s)",
+                      earth.total_uT, earth.inclination_deg, what);
+  } else {
+    rs_calib_text_add(&c->notes, "no location (--location, $RIGSCOPE_LOCATION): the field "
+                                 "checked against the Earth's range only");
+  }
+  for (size_t i = 0; i < notes.notes.n; i++)
+    rs_calib_text_add(&c->notes, "%s", notes.notes.text[i]);
+  return RS_EXIT_OK;
+}
+
+/* How the calibration's raw readings reach the body frame: through the
+ * CSV's mapping, or a session's (already applied). */
+static void record_mapping(const opts *o, rs_calib_kind kind, const source *src, rs_calib *c) {
+  if (!o->input) {
+    rs_calib_text_add(&c->notes, "readings from %s, already in the body frame", src->from);
+    return;
+  }
+  rs_axes id = rs_axes_identity();
+  const char *spec = o->axes;
+  if (kind != RS_CALIB_MAG && o->accel_axes)
+    spec = o->accel_axes;
+  if (kind == RS_CALIB_GYRO && o->gyro_axes)
+    spec = o->gyro_axes;
+  rs_cli_axes_option("--axes", spec, &id, &c->axes, NULL);
+}
+
+#ifdef RS_HAVE_CORE
+/* An accepted calibration stored in the session's library; FALSE when
+ * storing failed (said why). */
+static gboolean save_in_library(const opts *o, rs_calib_kind kind, const source *src,
+                                const rs_calib *c, const rs_strbuf *js) {
+  if (!c->accepted) {
+    rs_cli_error("not saved: the calibration was not accepted");
+    return TRUE;
+  }
+  g_autoptr(GError) error = NULL;
+  gint64 id = rs_store_add_calibration(src->store, rs_calib_kind_name(kind), rs_strbuf_str(js),
+                                       src->session, c->accepted, &error);
+  if (!id) {
+    rs_cli_error("%s", error->message);
+    return FALSE;
+  }
+  if (!o->json)
+    printf("  %-16s calibration %" G_GINT64_FORMAT " in %s\n", "saved as", id,
+           rs_store_get_path(src->store));
+  return TRUE;
+}
+#endif
+
+/* The calibration printed (JSON or a summary), why it was not accepted,
+ * written to --output, stored with --save; RS_EXIT_OK when accepted. */
+static int report(const opts *o, rs_calib_kind kind, const source *src, const rs_calib *c,
+                  const rs_mag_quality *q, const rs_accel6 *a6, size_t offered, size_t kept) {
+  rs_strbuf js = RS_STRBUF_INIT;
+  rs_calib_to_json(c, &js, TRUE);
+  if (o->json)
+    fputs(rs_strbuf_str(&js), stdout);
+  else
+    print_summary(c, q, a6, offered, kept, src->from);
+  fflush(stdout);
+  if (!c->accepted)
+    for (size_t i = 0; i < c->reasons.n; i++)
+      rs_cli_error("not accepted: %s", c->reasons.text[i]);
+  int rc = c->accepted ? RS_EXIT_OK : RS_EXIT_RUNTIME;
+  if (o->output && !rs_cli_write_file(o->output, rs_strbuf_str(&js), js.len))
+    rc = RS_EXIT_RUNTIME;
+#ifdef RS_HAVE_CORE
+  if (o->save && src->store && !save_in_library(o, kind, src, c, &js))
+    rc = RS_EXIT_RUNTIME;
+#else
+  (void)kind;
+#endif
+  rs_strbuf_free(&js);
+  return rc;
+}
+
+/* Read, fit, print, save; the options are valid. */
+static int run(opts *o, rs_calib_kind kind) {
+  rs_calib_vectors v;
+  memset(&v, 0, sizeof v);
+  source src = {0};
   rs_calib c;
   rs_mag_quality q;
   memset(&q, 0, sizeof q);
   static rs_accel6 a6; /* large (stillness windows): not on the stack */
   memset(&a6, 0, sizeof a6);
   size_t kept = 0;
-  if (kind == RS_CALIB_MAG) {
-    rs_calib notes;
-    rs_calib_init(&notes, RS_CALIB_MAG);
-    void *st = NULL;
-#ifdef RS_HAVE_CORE
-    st = store;
-#endif
-    gboolean acc_cal = calibrate_accel_readings(o, &v, st, &notes, &rc);
-    /* the Earth's field where (and when) the readings were taken */
-    rs_cli_location loc = {0};
-    rs_wmm_field earth;
-    gboolean have_earth = FALSE;
-    double year = o->date ? rs_cli_decimal_year(o->date) : NAN;
-    if (rc == RS_EXIT_OK) {
-      if (o->date && isnan(year)) {
-        rs_cli_error("--date takes YYYY-MM-DD or a decimal year such as 2027.5, not '%s'", o->date);
-        rc = RS_EXIT_USAGE;
-      } else {
-        double start = NAN; /* a session's date, unless --date says otherwise */
-        if (!rs_cli_location_of(o->db, o->session, o->location, &loc, &start))
-          rc = RS_EXIT_USAGE;
-        if (!o->date)
-          year = start;
-      }
-    }
-    if (rc == RS_EXIT_OK && loc.have) {
-      if (isnan(year))
-        year = rs_cli_decimal_year(NULL);
-      if (!rs_cli_field_at(&loc, year, &earth))
-        rc = RS_EXIT_RUNTIME;
-      have_earth = rc == RS_EXIT_OK;
-    }
-    if (rc == RS_EXIT_OK)
-      rc = fit_mag(o, &v, acc_cal, have_earth ? &earth : NULL, &c, &q, &kept);
-    if (rc == RS_EXIT_OK && have_earth) {
-      char what[200];
-      rs_cli_field_describe(&loc, &earth, what, sizeof what);
-      rs_calib_text_add(&c.notes,
-                        "checked against the Earth's field here: %.1f \xC2\xB5T, dip "
-                        "%.1f\xC2\xB0 (%s)",
-                        earth.total_uT, earth.inclination_deg, what);
-    } else if (rc == RS_EXIT_OK) {
-      rs_calib_text_add(&c.notes, "no location (--location, $RIGSCOPE_LOCATION): the field "
-                                  "checked against the Earth's range only");
-    }
-    for (size_t i = 0; rc == RS_EXIT_OK && i < notes.notes.n; i++)
-      rs_calib_text_add(&c.notes, "%s", notes.notes.text[i]);
-  } else if (kind == RS_CALIB_ACCEL)
+  int rc = read_readings(o, kind, &v, &src);
+  if (rc == RS_EXIT_OK && kind == RS_CALIB_MAG)
+    rc = calibrate_mag(o, &v, &src, &c, &q, &kept);
+  else if (rc == RS_EXIT_OK && kind == RS_CALIB_ACCEL)
     rc = fit_accel(o, &v, &c, &a6);
-  else
+  else if (rc == RS_EXIT_OK)
     rc = fit_gyro(o, &v, &c);
   size_t offered = v.n;
   rs_calib_vectors_free(&v);
-  if (rc != RS_EXIT_OK)
-    return rc;
-  if (o->input) {
-    /* the mapping this calibration expects its raw readings through */
-    rs_axes id = rs_axes_identity();
-    const char *spec = o->axes;
-    if (kind != RS_CALIB_MAG && o->accel_axes)
-      spec = o->accel_axes;
-    if (kind == RS_CALIB_GYRO && o->gyro_axes)
-      spec = o->gyro_axes;
-    rs_cli_axes_option("--axes", spec, &id, &c.axes, NULL);
-  } else {
-    rs_calib_text_add(&c.notes, "readings from %s, already in the body frame", from);
+  if (rc == RS_EXIT_OK) {
+    record_mapping(o, kind, &src, &c);
+    rc = report(o, kind, &src, &c, &q, &a6, offered, kept);
   }
-
-  rs_strbuf js = RS_STRBUF_INIT;
-  rs_calib_to_json(&c, &js, TRUE);
-  if (o->json)
-    fputs(rs_strbuf_str(&js), stdout);
-  else
-    print_summary(&c, &q, &a6, offered, kept, from);
-  fflush(stdout);
-  if (!c.accepted)
-    for (size_t i = 0; i < c.reasons.n; i++)
-      rs_cli_error("not accepted: %s", c.reasons.text[i]);
-  rc = c.accepted ? RS_EXIT_OK : RS_EXIT_RUNTIME;
-  if (o->output && !rs_cli_write_file(o->output, rs_strbuf_str(&js), js.len))
-    rc = RS_EXIT_RUNTIME;
-#ifdef RS_HAVE_CORE
-  if (o->save && store) {
-    if (!c.accepted) {
-      rs_cli_error("not saved: the calibration was not accepted");
-    } else {
-      g_autoptr(GError) error = NULL;
-      gint64 id = rs_store_add_calibration(store, rs_calib_kind_name(kind), rs_strbuf_str(&js),
-                                           session, c.accepted, &error);
-      if (!id) {
-        rs_cli_error("%s", error->message);
-        rc = RS_EXIT_RUNTIME;
-      } else if (!o->json) {
-        printf("  %-16s calibration %" G_GINT64_FORMAT " in %s\n", "saved as", id,
-               rs_store_get_path(store));
-      }
-    }
-  }
-#endif
-  rs_strbuf_free(&js);
+  source_clear(&src);
   return rc;
 }
 
