@@ -84,25 +84,12 @@ static bool layout(const rs_json *v, rs_airframe *af, rs_error *err) {
   return true;
 }
 
-bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsigned *absent_mask,
-                           rs_error *err) {
-  rs_error je;
-  rs_json *root = rs_json_parse(text, len, &je);
-  if (!root) {
-    if (err) {
-      *err = je; /* its code, line and column */
-      rs_error_prefix(err, "airframe");
-    }
-    return false;
-  }
-  rs_airframe_default(af);
-  bool ok = false;
-  unsigned seen = 0;
-  const rs_json *val[K_COUNT] = {0};
+/* Each of the object's keys known, its value in val[key]; the keys given in *seen. */
+static bool collect_keys(const rs_json *root, const rs_json **val, unsigned *seen, rs_error *err) {
   if (rs_json_type_of(root) != RS_JSON_OBJECT) {
     rs_error_set(err, RS_ERR_INVALID, "airframe: the file must hold one JSON object, not %s",
                  rs_json_type_name(rs_json_type_of(root)));
-    goto out;
+    return false;
   }
   for (size_t i = 0; i < rs_json_count(root); i++) {
     const char *key = rs_json_key_at(root, i);
@@ -112,26 +99,31 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
     if (!rs_airframe_json_keys[k]) {
       rs_error_set(err, RS_ERR_INVALID,
                    "airframe: unknown key \"%s\" (docs/model.md lists the keys)", key);
-      goto out;
+      return false;
     }
     val[k] = rs_json_at(root, i);
-    seen |= 1u << k;
+    *seen |= 1u << k;
   }
+  return true;
+}
+
+/* The file's format and version (this reader's, when given) and the name. */
+static bool read_header(const rs_json **val, rs_airframe *af, rs_error *err) {
   if (val[K_FORMAT]) {
     size_t n;
     const char *f = rs_json_string(val[K_FORMAT], &n);
     if (!f || strcmp(f, FORMAT_NAME)) {
       rs_error_set(err, RS_ERR_INVALID, "airframe: \"format\" must be \"%s\"", FORMAT_NAME);
-      goto out;
+      return false;
     }
   }
   if (val[K_VERSION]) {
     double v;
     if (!number(val[K_VERSION], "version", &v, err))
-      goto out;
+      return false;
     if (v != 1) {
       rs_error_set(err, RS_ERR_INVALID, "airframe: this rigscope reads version 1 files");
-      goto out;
+      return false;
     }
   }
   if (val[K_NAME]) {
@@ -139,16 +131,21 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
     const char *s = rs_json_string(val[K_NAME], &n);
     if (!s) {
       rs_error_set(err, RS_ERR_INVALID, "airframe: \"name\" must be a string");
-      goto out;
+      return false;
     }
     if (strlen(s) != n) {
       rs_error_set(err, RS_ERR_INVALID,
                    "airframe: \"name\" holds a NUL character (\\u0000): a name "
                    "is text; remove it");
-      goto out;
+      return false;
     }
     snprintf(af->name, sizeof af->name, "%s", s);
   }
+  return true;
+}
+
+/* The scalar parameters and the inertia given. */
+static bool read_numbers(const rs_json **val, rs_airframe *af, rs_error *err) {
   struct {
     int key;
     double *dst;
@@ -163,12 +160,16 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
   for (size_t i = 0; i < sizeof nums / sizeof nums[0]; i++)
     if (val[nums[i].key] &&
         !number(val[nums[i].key], rs_airframe_json_keys[nums[i].key], nums[i].dst, err))
-      goto out;
+      return false;
   if (val[K_J] && !rs_json_numbers(val[K_J], af->J, 3)) {
     rs_error_set(err, RS_ERR_INVALID, "airframe: \"inertia_kg_m2\" must be [Jxx, Jyy, Jzz]");
-    goto out;
+    return false;
   }
-  /* layout: an explicit rotor list wins; else frame, rotors and arm */
+  return true;
+}
+
+/* The rotors: an explicit rotor list wins; else frame, rotors and arm. */
+static bool read_rotors(const rs_json **val, rs_airframe *af, rs_error *err) {
   rs_airframe_frame kind = af->frame;
   int n = af->n_rotors;
   double arm = af->arm;
@@ -183,49 +184,66 @@ bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsign
       kind = RS_AIRFRAME_CUSTOM;
     else {
       rs_error_set(err, RS_ERR_INVALID, "airframe: \"frame\" is \"x\", \"plus\" or \"custom\"");
-      goto out;
+      return false;
     }
   }
   if (val[K_ROTORS]) {
     double v;
     if (!number(val[K_ROTORS], "rotor_count", &v, err))
-      goto out;
+      return false;
     if (v != floor(v) || v < 2 || v > RS_ROTORS_MAX) {
       rs_error_set(err, RS_ERR_INVALID,
                    "airframe: \"rotor_count\" must be a whole number from 2 to 12");
-      goto out;
+      return false;
     }
     n = (int)v;
   }
   if (val[K_ARM] && !number(val[K_ARM], "arm_m", &arm, err))
-    goto out;
+    return false;
   if (val[K_LAYOUT]) {
     if (!layout(val[K_LAYOUT], af, err))
-      goto out;
+      return false;
     if (val[K_ROTORS] && n != af->n_rotors) {
       rs_error_set(err, RS_ERR_INVALID,
                    "airframe: \"rotor_count\" disagrees with the length of \"rotors\"");
-      goto out;
+      return false;
     }
   } else if (kind == RS_AIRFRAME_CUSTOM) {
     rs_error_set(err, RS_ERR_INVALID, "airframe: a \"custom\" frame needs a \"rotors\" list");
-    goto out;
+    return false;
   } else if (!rs_airframe_layout(af, kind, n, arm)) {
     rs_error_set(err, RS_ERR_INVALID, "airframe: cannot lay out that frame");
-    goto out;
+    return false;
   }
-  if (!rs_airframe_check(af, err)) {
+  return true;
+}
+
+bool rs_airframe_from_json(const char *text, size_t len, rs_airframe *af, unsigned *absent_mask,
+                           rs_error *err) {
+  rs_error je;
+  rs_json *root = rs_json_parse(text, len, &je);
+  if (!root) {
+    if (err) {
+      *err = je; /* its code, line and column */
+      rs_error_prefix(err, "airframe");
+    }
+    return false;
+  }
+  rs_airframe_default(af);
+  unsigned seen = 0;
+  const rs_json *val[K_COUNT] = {0};
+  bool ok = collect_keys(root, val, &seen, err) && read_header(val, af, err) &&
+            read_numbers(val, af, err) && read_rotors(val, af, err);
+  if (ok && !rs_airframe_check(af, err)) {
     rs_error_prefix(err, "airframe");
-    goto out;
+    ok = false;
   }
-  if (absent_mask) {
+  if (ok && absent_mask) {
     *absent_mask = 0;
     for (int k = 0; k < K_COUNT; k++)
       if (!(seen & (1u << k)))
         *absent_mask |= 1u << k;
   }
-  ok = true;
-out:
   rs_json_free(root);
   return ok;
 }
