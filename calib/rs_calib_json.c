@@ -163,6 +163,134 @@ static bool within_range(const char *key, const double v[3], rs_error *err) {
   return true;
 }
 
+/* A rigscope calibration of a version this reads; c set up for its kind. */
+static bool read_header(const rs_json *root, rs_calib *c, rs_error *err) {
+  char buf[64];
+  double d;
+  if (rs_json_type_of(root) != RS_JSON_OBJECT)
+    return fail(err, "expected a JSON object, found a %s",
+                rs_json_type_name(rs_json_type_of(root)));
+  if (!opt_string(root, "format", buf, sizeof buf, err))
+    return false;
+  if (strcmp(buf, RS_CALIB_FORMAT))
+    return fail(err, "\"format\" must be \"%s\" (is this a rigscope calibration file?)",
+                RS_CALIB_FORMAT);
+  if (!opt_number(root, "version", &d, err))
+    return false;
+  if (isnan(d) || d < 1 || d != floor(d))
+    return fail(err, "\"version\" must be a whole number of at least 1");
+  if (d > RS_CALIB_VERSION)
+    return fail(err, "version %.0f was written by a newer rigscope (this one reads version %d)", d,
+                RS_CALIB_VERSION);
+  if (!opt_string(root, "kind", buf, sizeof buf, err))
+    return false;
+  if (!rs_calib_kind_parse(buf, &c->kind))
+    return fail(err, "\"kind\" must be \"mag\", \"accel\" or \"gyro\"");
+  rs_calib_init(c, c->kind);
+  return true;
+}
+
+/* The method, the unit and the axis mapping the raw readings came through. */
+static bool read_labels(const rs_json *root, rs_calib *c, rs_error *err) {
+  char buf[64];
+  if (!opt_string(root, "method", c->method, sizeof c->method, err) ||
+      !opt_string(root, "unit", c->unit, sizeof c->unit, err) ||
+      !opt_string(root, "axes", buf, sizeof buf, err))
+    return false;
+  if (buf[0]) {
+    rs_error why;
+    if (!rs_axes_parse(buf, &c->axes, &why))
+      return fail(err, "\"axes\": %s", why.message);
+  }
+  return true;
+}
+
+/* The offset and the matrix: in range, the matrix invertible and not a mirror. */
+static bool read_correction(const rs_json *root, rs_calib *c, rs_error *err) {
+  if (!rs_json_numbers(rs_json_get(root, "offset"), c->offset, 3))
+    return fail(err, "\"offset\" must be an array of 3 numbers");
+  if (!within_range("offset", c->offset, err))
+    return false;
+  const rs_json *m = rs_json_get(root, "matrix");
+  bool rows = rs_json_count(m) == 3 && rs_json_type_of(m) == RS_JSON_ARRAY;
+  for (size_t i = 0; rows && i < 3; i++)
+    rows = rs_json_numbers(rs_json_at(m, i), c->matrix[i], 3);
+  if (!rows)
+    return fail(err, "\"matrix\" must be an array of 3 rows of 3 numbers");
+  for (size_t i = 0; i < 3; i++)
+    if (!within_range("matrix", c->matrix[i], err))
+      return false;
+  if (!(rs_m3_det(c->matrix) > 0))
+    return fail(err, "\"matrix\" must have a positive determinant (it is singular or mirrors "
+                     "the axes)");
+  return true;
+}
+
+/* The alignment (absent in files of older rigscopes: none) must be a
+ * rotation: orthonormal rows, determinant 1. */
+static bool read_alignment(const rs_json *root, rs_calib *c, rs_error *err) {
+  const rs_json *al = rs_json_get(root, "alignment");
+  if (al && rs_json_type_of(al) != RS_JSON_NULL) {
+    bool arows = rs_json_count(al) == 3 && rs_json_type_of(al) == RS_JSON_ARRAY;
+    for (size_t i = 0; arows && i < 3; i++)
+      arows = rs_json_numbers(rs_json_at(al, i), c->alignment[i], 3) &&
+              isfinite(c->alignment[i][0] + c->alignment[i][1] + c->alignment[i][2]);
+    for (int i = 0; arows && i < 3; i++)
+      for (int j = 0; arows && j < 3; j++)
+        arows = fabs(rs_v3_dot(c->alignment[i], c->alignment[j]) - (i == j)) < 1e-6;
+    if (!arows || !(rs_m3_det(c->alignment) > 0))
+      return fail(err, "\"alignment\" must be a rotation (3 orthonormal rows of 3 numbers, "
+                       "determinant 1)");
+  }
+  return opt_number(root, "alignment_deg", &c->alignment_deg, err);
+}
+
+/* The field strength (mag, above 0) or gravity (accel) the fit was scaled
+ * to; a gyro's bias has none. */
+static bool read_reference(const rs_json *root, rs_calib *c, rs_error *err) {
+  if (c->kind == RS_CALIB_GYRO) {
+    c->reference = 0;
+    return true;
+  }
+  const char *ref = c->kind == RS_CALIB_MAG ? "field_strength" : "gravity";
+  if (!opt_number(root, ref, &c->reference, err))
+    return false;
+  if (c->kind == RS_CALIB_MAG && !(c->reference > 0))
+    return fail(err, "\"field_strength\" must be a number above 0");
+  return true;
+}
+
+/* The fit's quality figures, reasons and notes, noise and verdict. */
+static bool read_quality(const rs_json *root, rs_calib *c, rs_error *err) {
+  if (!opt_number(root, "inclination_deg", &c->inclination_deg, err) ||
+      !opt_number(root, "residual_rms_pct", &c->residual_rms_pct, err) ||
+      !opt_number(root, "coverage_pct", &c->coverage_pct, err) ||
+      !opt_number(root, "wobble_pct", &c->wobble_pct, err) ||
+      !opt_number(root, "axis_ratio", &c->axis_ratio, err) ||
+      !opt_number(root, "condition", &c->condition, err) ||
+      !opt_count(root, "samples", &c->samples, err) ||
+      !opt_count(root, "outliers", &c->outliers, err) ||
+      !opt_texts(root, "reasons", &c->reasons, err) || !opt_texts(root, "notes", &c->notes, err))
+    return false;
+  const rs_json *nr = rs_json_get(root, "noise_rms");
+  if (nr && rs_json_type_of(nr) != RS_JSON_NULL) {
+    /* elements may be null (unknown) */
+    if (rs_json_type_of(nr) != RS_JSON_ARRAY || rs_json_count(nr) != 3)
+      return fail(err, "\"noise_rms\" must be an array of 3 numbers");
+    for (size_t i = 0; i < 3; i++) {
+      const rs_json *x = rs_json_at(nr, i);
+      if (rs_json_type_of(x) == RS_JSON_NULL)
+        continue;
+      if (!rs_json_number(x, &c->noise_rms[i]))
+        return fail(err, "\"noise_rms\" must be an array of 3 numbers");
+    }
+  }
+  const rs_json *acc = rs_json_get(root, "accepted");
+  if (acc && !rs_json_bool(acc, &c->accepted))
+    return fail(err, "\"accepted\" must be true or false");
+  return true;
+}
+
 bool rs_calib_from_json(const char *text, size_t len, rs_calib *out, rs_error *err) {
   rs_error je;
   rs_json *root = rs_json_parse(text, len, &je);
@@ -173,137 +301,13 @@ bool rs_calib_from_json(const char *text, size_t len, rs_calib *out, rs_error *e
     }
     return false;
   }
-  bool ok = false;
-  char buf[64];
-  double d;
   rs_calib c;
   rs_calib_init(&c, RS_CALIB_MAG);
-  if (rs_json_type_of(root) != RS_JSON_OBJECT) {
-    fail(err, "expected a JSON object, found a %s", rs_json_type_name(rs_json_type_of(root)));
-    goto done;
-  }
-  if (!opt_string(root, "format", buf, sizeof buf, err))
-    goto done;
-  if (strcmp(buf, RS_CALIB_FORMAT)) {
-    fail(err, "\"format\" must be \"%s\" (is this a rigscope calibration file?)", RS_CALIB_FORMAT);
-    goto done;
-  }
-  if (!opt_number(root, "version", &d, err))
-    goto done;
-  if (isnan(d) || d < 1 || d != floor(d)) {
-    fail(err, "\"version\" must be a whole number of at least 1");
-    goto done;
-  }
-  if (d > RS_CALIB_VERSION) {
-    fail(err, "version %.0f was written by a newer rigscope (this one reads version %d)", d,
-         RS_CALIB_VERSION);
-    goto done;
-  }
-  if (!opt_string(root, "kind", buf, sizeof buf, err))
-    goto done;
-  if (!rs_calib_kind_parse(buf, &c.kind)) {
-    fail(err, "\"kind\" must be \"mag\", \"accel\" or \"gyro\"");
-    goto done;
-  }
-  rs_calib_init(&c, c.kind);
-  if (!opt_string(root, "method", c.method, sizeof c.method, err) ||
-      !opt_string(root, "unit", c.unit, sizeof c.unit, err) ||
-      !opt_string(root, "axes", buf, sizeof buf, err))
-    goto done;
-  if (buf[0]) {
-    rs_error why;
-    if (!rs_axes_parse(buf, &c.axes, &why)) {
-      fail(err, "\"axes\": %s", why.message);
-      goto done;
-    }
-  }
-  if (!rs_json_numbers(rs_json_get(root, "offset"), c.offset, 3)) {
-    fail(err, "\"offset\" must be an array of 3 numbers");
-    goto done;
-  }
-  if (!within_range("offset", c.offset, err))
-    goto done;
-  const rs_json *m = rs_json_get(root, "matrix");
-  bool rows = rs_json_count(m) == 3 && rs_json_type_of(m) == RS_JSON_ARRAY;
-  for (size_t i = 0; rows && i < 3; i++)
-    rows = rs_json_numbers(rs_json_at(m, i), c.matrix[i], 3);
-  if (!rows) {
-    fail(err, "\"matrix\" must be an array of 3 rows of 3 numbers");
-    goto done;
-  }
-  for (size_t i = 0; i < 3; i++)
-    if (!within_range("matrix", c.matrix[i], err))
-      goto done;
-  if (!(rs_m3_det(c.matrix) > 0)) {
-    fail(err, "\"matrix\" must have a positive determinant (it is singular or mirrors "
-              "the axes)");
-    goto done;
-  }
-  /* the alignment (absent in files of older rigscopes: none) must be a
-   * rotation: orthonormal rows, determinant 1 */
-  const rs_json *al = rs_json_get(root, "alignment");
-  if (al && rs_json_type_of(al) != RS_JSON_NULL) {
-    bool arows = rs_json_count(al) == 3 && rs_json_type_of(al) == RS_JSON_ARRAY;
-    for (size_t i = 0; arows && i < 3; i++)
-      arows = rs_json_numbers(rs_json_at(al, i), c.alignment[i], 3) &&
-              isfinite(c.alignment[i][0] + c.alignment[i][1] + c.alignment[i][2]);
-    for (int i = 0; arows && i < 3; i++)
-      for (int j = 0; arows && j < 3; j++)
-        arows = fabs(rs_v3_dot(c.alignment[i], c.alignment[j]) - (i == j)) < 1e-6;
-    if (!arows || !(rs_m3_det(c.alignment) > 0)) {
-      fail(err, "\"alignment\" must be a rotation (3 orthonormal rows of 3 numbers, "
-                "determinant 1)");
-      goto done;
-    }
-  }
-  if (!opt_number(root, "alignment_deg", &c.alignment_deg, err))
-    goto done;
-  const char *ref = c.kind == RS_CALIB_MAG ? "field_strength" : "gravity";
-  if (c.kind != RS_CALIB_GYRO) {
-    if (!opt_number(root, ref, &c.reference, err))
-      goto done;
-    if (c.kind == RS_CALIB_MAG && !(c.reference > 0)) {
-      fail(err, "\"field_strength\" must be a number above 0");
-      goto done;
-    }
-  } else {
-    c.reference = 0;
-  }
-  if (!opt_number(root, "inclination_deg", &c.inclination_deg, err) ||
-      !opt_number(root, "residual_rms_pct", &c.residual_rms_pct, err) ||
-      !opt_number(root, "coverage_pct", &c.coverage_pct, err) ||
-      !opt_number(root, "wobble_pct", &c.wobble_pct, err) ||
-      !opt_number(root, "axis_ratio", &c.axis_ratio, err) ||
-      !opt_number(root, "condition", &c.condition, err) ||
-      !opt_count(root, "samples", &c.samples, err) ||
-      !opt_count(root, "outliers", &c.outliers, err) ||
-      !opt_texts(root, "reasons", &c.reasons, err) || !opt_texts(root, "notes", &c.notes, err))
-    goto done;
-  const rs_json *nr = rs_json_get(root, "noise_rms");
-  if (nr && rs_json_type_of(nr) != RS_JSON_NULL) {
-    /* elements may be null (unknown) */
-    if (rs_json_type_of(nr) != RS_JSON_ARRAY || rs_json_count(nr) != 3) {
-      fail(err, "\"noise_rms\" must be an array of 3 numbers");
-      goto done;
-    }
-    for (size_t i = 0; i < 3; i++) {
-      const rs_json *x = rs_json_at(nr, i);
-      if (rs_json_type_of(x) == RS_JSON_NULL)
-        continue;
-      if (!rs_json_number(x, &c.noise_rms[i])) {
-        fail(err, "\"noise_rms\" must be an array of 3 numbers");
-        goto done;
-      }
-    }
-  }
-  const rs_json *acc = rs_json_get(root, "accepted");
-  if (acc && !rs_json_bool(acc, &c.accepted)) {
-    fail(err, "\"accepted\" must be true or false");
-    goto done;
-  }
-  *out = c;
-  ok = true;
-done:
+  bool ok = read_header(root, &c, err) && read_labels(root, &c, err) &&
+            read_correction(root, &c, err) && read_alignment(root, &c, err) &&
+            read_reference(root, &c, err) && read_quality(root, &c, err);
+  if (ok)
+    *out = c;
   rs_json_free(root);
   return ok;
 }
