@@ -227,9 +227,18 @@ size_t rs_encode_v(const rs_msg *msg, uint8_t version, uint8_t *out, size_t cap)
 
 #ifndef RS_PROTO_RX_CMD_ONLY
 
+/* How many elements of size each follow a head of head bytes in len:
+ * 0 when they do not fill the payload exactly or there are none or more
+ * than max. */
+static uint8_t element_count(size_t len, size_t head, size_t size, size_t max) {
+  if (len < head + size || (len - head) % size != 0 || (len - head) / size > max)
+    return 0;
+  return (uint8_t)((len - head) / size);
+}
+
 static rs_frame_result get_imu(const uint8_t *p, size_t len, rs_imu *m) {
-  if (len < RS_IMU_HEAD_LEN + RS_IMU_BLOCK_LEN || (len - RS_IMU_HEAD_LEN) % RS_IMU_BLOCK_LEN != 0 ||
-      (len - RS_IMU_HEAD_LEN) / RS_IMU_BLOCK_LEN > RS_IMU_BLOCKS_MAX)
+  uint8_t count = element_count(len, RS_IMU_HEAD_LEN, RS_IMU_BLOCK_LEN, RS_IMU_BLOCKS_MAX);
+  if (!count)
     return RS_FRAME_PAYLOAD;
   const rs_wire_imu_head *h = (const rs_wire_imu_head *)p;
   m->t_us = rs_get32(h->t_us);
@@ -239,7 +248,7 @@ static rs_frame_result get_imu(const uint8_t *p, size_t len, rs_imu *m) {
   m->gyro_fs = (h->cfg >> 2) & 3u;
   m->dlpf = (h->cfg >> 4) & 7u;
   m->held = h->cfg >> 7;
-  m->count = (uint8_t)((len - RS_IMU_HEAD_LEN) / RS_IMU_BLOCK_LEN);
+  m->count = count;
   if (m->n == 0)
     return RS_FRAME_PAYLOAD;
   const rs_wire_imu_block *b = (const rs_wire_imu_block *)(p + RS_IMU_HEAD_LEN);
@@ -252,9 +261,8 @@ static rs_frame_result get_imu(const uint8_t *p, size_t len, rs_imu *m) {
 }
 
 static rs_frame_result get_mag(const uint8_t *p, size_t len, rs_mag *m) {
-  if (len < RS_MAG_HEAD_LEN + RS_MAG_SAMPLE_LEN ||
-      (len - RS_MAG_HEAD_LEN) % RS_MAG_SAMPLE_LEN != 0 ||
-      (len - RS_MAG_HEAD_LEN) / RS_MAG_SAMPLE_LEN > RS_MAG_SAMPLES_MAX)
+  uint8_t count = element_count(len, RS_MAG_HEAD_LEN, RS_MAG_SAMPLE_LEN, RS_MAG_SAMPLES_MAX);
+  if (!count)
     return RS_FRAME_PAYLOAD;
   const rs_wire_mag_head *h = (const rs_wire_mag_head *)p;
   m->t_us = rs_get32(h->t_us);
@@ -266,7 +274,7 @@ static rs_frame_result get_mag(const uint8_t *p, size_t len, rs_mag *m) {
   /* the QMC5883L has two ranges: other codes describe no scale */
   if (m->chip == RS_MAG_CHIP_QMC5883L && m->gain > 1)
     return RS_FRAME_PAYLOAD;
-  m->count = (uint8_t)((len - RS_MAG_HEAD_LEN) / RS_MAG_SAMPLE_LEN);
+  m->count = count;
   const rs_wire_mag_sample *s = (const rs_wire_mag_sample *)(p + RS_MAG_HEAD_LEN);
   for (uint8_t i = 0; i < m->count; i++)
     for (uint8_t a = 0; a < 3; a++)
@@ -275,16 +283,15 @@ static rs_frame_result get_mag(const uint8_t *p, size_t len, rs_mag *m) {
 }
 
 static rs_frame_result get_range(const uint8_t *p, size_t len, rs_range *m) {
-  if (len < RS_RANGE_HEAD_LEN + RS_RANGE_SAMPLE_LEN ||
-      (len - RS_RANGE_HEAD_LEN) % RS_RANGE_SAMPLE_LEN != 0 ||
-      (len - RS_RANGE_HEAD_LEN) / RS_RANGE_SAMPLE_LEN > RS_RANGE_SAMPLES_MAX)
+  uint8_t count = element_count(len, RS_RANGE_HEAD_LEN, RS_RANGE_SAMPLE_LEN, RS_RANGE_SAMPLES_MAX);
+  if (!count)
     return RS_FRAME_PAYLOAD;
   const rs_wire_range_head *h = (const rs_wire_range_head *)p;
   m->t_us = rs_get32(h->t_us);
   m->period_ms = h->period_ms;
   m->temp_cC = (int16_t)rs_get16(h->temp_cC);
   m->flags = h->flags;
-  m->count = (uint8_t)((len - RS_RANGE_HEAD_LEN) / RS_RANGE_SAMPLE_LEN);
+  m->count = count;
   for (uint8_t i = 0; i < m->count; i++)
     m->echo_us[i] = rs_get16(p + RS_RANGE_HEAD_LEN + 2u * i);
   return RS_FRAME_OK;
