@@ -215,10 +215,20 @@ on_tick (GtkWidget *w, GdkFrameClock *clock, gpointer data)
   return G_SOURCE_CONTINUE;
 }
 
+/* The Model page's residuals (property "summary" or "truth-summary"):
+ * FALSE (zeros) while there are none. */
+static gboolean
+get_summary (RsModelPage *page, const char *property, rs_residual_summary *out)
+{
+  const rs_residual_summary *s = ui_test_get_boxed (page, property);
+  *out = s ? *s : (rs_residual_summary){ 0 };
+  return s != NULL;
+}
+
 static void
 on_running (GObject *page, GParamSpec *ps, gboolean *done)
 {
-  *done = !rs_model_page_get_running (RS_MODEL_PAGE (page));
+  *done = !ui_test_get_boolean (page, "running");
 }
 
 /* Max and p99 of the frame intervals in f [ms]; the count over 50 ms;
@@ -258,7 +268,7 @@ frame_figures (const Frames *f, double *max_ms, double *p99_ms, guint *over50, d
 static gboolean
 wait_run (RsModelPage *page, guint timeout_ms)
 {
-  gboolean done = !rs_model_page_get_running (page);
+  gboolean done = !ui_test_get_boolean (page, "running");
   gulong id = g_signal_connect (page, "notify::running", G_CALLBACK (on_running), &done);
   gint64 end = g_get_monotonic_time () + (gint64) timeout_ms * 1000;
   while (!done && g_get_monotonic_time () < end)
@@ -288,7 +298,7 @@ model_page (RsWindow *win, gint64 session)
   double run_s = (g_get_monotonic_time () - t0) * 1e-6, run_cpu = (cpu_ms () - c0) * 1e-3;
   ui_test_wait (300); /* the charts drawn */
   rs_residual_summary sum;
-  g_assert_true (rs_model_page_get_summary (page, FALSE, &sum));
+  g_assert_true (get_summary (page, "summary", &sum));
   g_assert_cmpuint (sum.n_total, >, 0);
   double max_ms, p99_ms, max_at, max_run, max_queue;
   guint over;
@@ -297,8 +307,8 @@ model_page (RsWindow *win, gint64 session)
           "(all threads); the window meanwhile: %u frames, interval p99 %.0f ms, %u over 50 ms, "
           "max %.0f ms (ending %.1f s in; the main thread in it %.0f ms running, %.0f ms waiting "
           "for a CPU)\n",
-          rs_est_name (rs_model_page_get_estimator (page)), run_s, run_cpu, f.us->len, p99_ms, over,
-          max_ms, max_at, max_run, max_queue);
+          rs_est_name (ui_test_get_int (page, "estimator")), run_s, run_cpu, f.us->len, p99_ms,
+          over, max_ms, max_at, max_run, max_queue);
   printf ("RSS with the Model page's run shown: %.0f MB, peak %.0f MB\n", own_mb ("VmRSS:"),
           own_mb ("VmHWM:"));
 
@@ -307,19 +317,19 @@ model_page (RsWindow *win, gint64 session)
   g_array_set_size (f.us, 0);
   t0 = g_get_monotonic_time ();
   rs_model_page_set_estimator (page, RS_EST_MAHONY);
-  g_assert_true (rs_model_page_get_running (page));
+  g_assert_true (ui_test_get_boolean (page, "running"));
   gint64 end = t0 + 60 * G_USEC_PER_SEC;
-  while (rs_model_page_get_running (page) && rs_model_page_get_progress (page) < 1 / 3.0
+  while (ui_test_get_boolean (page, "running") && ui_test_get_double (page, "progress") < 1 / 3.0
          && g_get_monotonic_time () < end)
     g_main_context_iteration (NULL, TRUE);
-  gboolean still = rs_model_page_get_running (page);
+  gboolean still = ui_test_get_boolean (page, "running");
   gint64 c_us = g_get_monotonic_time ();
   rs_model_page_cancel (page);
   g_assert_true (wait_run (page, 60000));
   double cancel_ms = (g_get_monotonic_time () - c_us) / 1000.0;
   frame_figures (&f, &max_ms, &p99_ms, &over, &max_at, &max_run, &max_queue);
   if (still)
-    g_assert_false (rs_model_page_get_summary (page, FALSE, &sum));
+    g_assert_false (get_summary (page, "summary", &sum));
   printf ("Model page, Cancel %.1f s into a %s run%s: stopped in %.0f ms; the window meanwhile: "
           "interval max %.0f ms, p99 %.0f ms\n",
           (c_us - t0) * 1e-6, rs_est_name (RS_EST_MAHONY),

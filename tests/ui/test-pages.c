@@ -594,11 +594,21 @@ on_running (GObject *page, GParamSpec *ps, gboolean *done)
   *done = !running;
 }
 
+/* The Model page's residuals (property "summary" or "truth-summary"):
+ * FALSE (zeros) while there are none. */
+static gboolean
+get_summary (RsModelPage *page, const char *property, rs_residual_summary *out)
+{
+  const rs_residual_summary *s = ui_test_get_boxed (page, property);
+  *out = s ? *s : (rs_residual_summary){ 0 };
+  return s != NULL;
+}
+
 /* The Model page runs in a worker thread: wait for the run to finish. */
 static void
 wait_model (RsModelPage *page)
 {
-  gboolean done = !rs_model_page_get_running (page);
+  gboolean done = !ui_test_get_boolean (page, "running");
   gulong id = g_signal_connect (page, "notify::running", G_CALLBACK (on_running), &done);
   g_assert_true (ui_test_wait_for (&done, 60000));
   g_signal_handler_disconnect (page, id);
@@ -619,8 +629,8 @@ test_model_page (void)
   wait_model (page);
   ui_test_wait (250);
   rs_residual_summary vs_meas, vs_truth;
-  g_assert_true (rs_model_page_get_summary (page, FALSE, &vs_meas));
-  g_assert_true (rs_model_page_get_summary (page, TRUE, &vs_truth));
+  g_assert_true (get_summary (page, "summary", &vs_meas));
+  g_assert_true (get_summary (page, "truth-summary", &vs_truth));
   g_test_message ("robust vs truth: roll %.2f° pitch %.2f° yaw %.2f° RMS", vs_truth.rms_deg[0],
                   vs_truth.rms_deg[1], vs_truth.rms_deg[2]);
   /* lined up in time with the truth: roll and pitch within a few degrees */
@@ -660,10 +670,12 @@ test_model_page (void)
       rs_strip_chart_set_series_visible (chart, 2, TRUE);
     }
   /* another estimator, another result */
+  g_assert_cmpint (ui_test_get_int (page, "estimator"), ==, RS_EST_ROBUST);
   rs_model_page_set_estimator (page, RS_EST_STRAPDOWN);
+  g_assert_cmpint (ui_test_get_int (page, "estimator"), ==, RS_EST_STRAPDOWN);
   wait_model (page);
   rs_residual_summary strap;
-  g_assert_true (rs_model_page_get_summary (page, TRUE, &strap));
+  g_assert_true (get_summary (page, "truth-summary", &strap));
   g_test_message ("strapdown vs truth: roll %.2f° pitch %.2f°", strap.rms_deg[0], strap.rms_deg[1]);
   g_assert_cmpfloat (strap.rms_deg[0], !=, vs_truth.rms_deg[0]);
   gtk_window_destroy (GTK_WINDOW (win));
@@ -700,8 +712,8 @@ test_model_page_same_as_cli (void)
       rs_model_page_set_estimator (page, kinds[k]);
       wait_model (page);
       rs_residual_summary meas, truth;
-      g_assert_true (rs_model_page_get_summary (page, FALSE, &meas));
-      g_assert_true (rs_model_page_get_summary (page, TRUE, &truth));
+      g_assert_true (get_summary (page, "summary", &meas));
+      g_assert_true (get_summary (page, "truth-summary", &truth));
       g_autofree char *id = g_strdup_printf ("%" G_GINT64_FORMAT, good_id);
       const char *argv[] = { cli,         "model",    "--db",          db_path,
                              "--session", id,         "--filter",      rs_est_name (kinds[k]),

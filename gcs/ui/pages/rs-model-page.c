@@ -71,13 +71,58 @@ struct _RsModelPage {
   gint run_permille;
   guint progress_timer;
   gboolean running, rerun;
-  gboolean disposed; /* a run finishing after the page went */
+  double progress_shown; /* the bar's fraction while running, else 0 */
+  gboolean disposed;     /* a run finishing after the page went */
 };
 
-enum { PROP_0, PROP_RUNNING, N_PROPS };
+enum {
+  PROP_0,
+  PROP_RUNNING,
+  PROP_PROGRESS,
+  PROP_ESTIMATOR,
+  PROP_SUMMARY,
+  PROP_TRUTH_SUMMARY,
+  N_PROPS
+};
 static GParamSpec *props[N_PROPS];
 
 G_DEFINE_FINAL_TYPE (RsModelPage, rs_model_page, GTK_TYPE_WIDGET)
+
+G_DEFINE_ENUM_TYPE (RsEstKind, rs_est_kind, G_DEFINE_ENUM_VALUE (RS_EST_STRAPDOWN, "strapdown"),
+                    G_DEFINE_ENUM_VALUE (RS_EST_ACCMAG, "accmag"),
+                    G_DEFINE_ENUM_VALUE (RS_EST_MAHONY, "mahony"),
+                    G_DEFINE_ENUM_VALUE (RS_EST_MADGWICK, "madgwick"),
+                    G_DEFINE_ENUM_VALUE (RS_EST_ROBUST, "robust"),
+                    G_DEFINE_ENUM_VALUE (RS_EST_OFFLINE, "offline"))
+
+static RsResidualSummary *
+summary_copy (const RsResidualSummary *s)
+{
+  return g_memdup2 (s, sizeof *s);
+}
+
+G_DEFINE_BOXED_TYPE (RsResidualSummary, rs_residual_summary, summary_copy, g_free)
+
+static rs_est_kind
+estimator (RsModelPage *self)
+{
+  guint k = gtk_drop_down_get_selected (GTK_DROP_DOWN (self->estimator));
+  return k < RS_EST_COUNT ? (rs_est_kind) k : RS_EST_ROBUST;
+}
+
+/* The residuals of the last run, or none (the table shows dashes). */
+static void
+set_ran (RsModelPage *self, gboolean ran, gboolean ran_truth)
+{
+  gboolean was = self->ran, was_truth = self->ran_truth;
+  self->ran = ran;
+  self->ran_truth = ran_truth;
+  /* each run has its own residuals: notified when there were or are any */
+  if (was || ran)
+    g_object_notify_by_pspec (G_OBJECT (self), props[PROP_SUMMARY]);
+  if (was_truth || ran_truth)
+    g_object_notify_by_pspec (G_OBJECT (self), props[PROP_TRUTH_SUMMARY]);
+}
 
 static void
 table_cell (RsModelPage *self, int col, int row, const char *text, const char *css)
@@ -225,11 +270,23 @@ run_in_thread (GTask *task, gpointer source, gpointer task_data, GCancellable *c
 }
 
 static void
+set_progress (RsModelPage *self, double fraction)
+{
+  gtk_progress_bar_set_fraction (GTK_PROGRESS_BAR (self->progress), fraction);
+  if (self->progress_shown == fraction)
+    return;
+  self->progress_shown = fraction;
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_PROGRESS]);
+}
+
+static void
 set_running (RsModelPage *self, gboolean running)
 {
   if (self->running == running)
     return;
   self->running = running;
+  if (!running)
+    set_progress (self, 0);
   gtk_widget_set_visible (self->progress, running);
   gtk_widget_set_visible (self->cancel, running);
   g_object_notify_by_pspec (G_OBJECT (self), props[PROP_RUNNING]);
@@ -239,8 +296,7 @@ static gboolean
 progress_tick (gpointer user_data)
 {
   RsModelPage *self = user_data;
-  gtk_progress_bar_set_fraction (GTK_PROGRESS_BAR (self->progress),
-                                 g_atomic_int_get (&self->run_permille) / 1000.0);
+  set_progress (self, g_atomic_int_get (&self->run_permille) / 1000.0);
   return G_SOURCE_CONTINUE;
 }
 
@@ -284,8 +340,8 @@ run_done (GObject *source, GAsyncResult *result, gpointer user_data)
   const rs_model_truth *tr = job->truth;
   self->vs_meas = job->res.vs_measured;
   self->vs_truth = job->res.vs_truth;
-  self->ran = job->res.vs_measured.n_total > 0;
-  self->ran_truth = job->res.has_truth && job->res.vs_truth.n_total > 0;
+  set_ran (self, job->res.vs_measured.n_total > 0,
+           job->res.has_truth && job->res.vs_truth.n_total > 0);
   rs_time_axis_set_view (self->axis, t_end, MAX (t_end, 1));
   show_table (self);
   g_autofree char *msg = g_strdup_printf (
@@ -311,7 +367,7 @@ start_run (RsModelPage *self)
     }
   for (int i = 0; i < 3; i++)
     rs_strip_chart_clear (self->chart[i]);
-  self->ran = self->ran_truth = FALSE;
+  set_ran (self, FALSE, FALSE);
   if (!self->session)
     {
       show_table (self);
@@ -327,7 +383,7 @@ start_run (RsModelPage *self)
       job->calibs = self->calibs;
     }
   job->truth = self->truth ? g_atomic_rc_box_acquire (self->truth) : NULL;
-  job->kind = rs_model_page_get_estimator (self);
+  job->kind = estimator (self);
   job->permille = &self->run_permille;
   g_atomic_int_set (&self->run_permille, 0);
   self->run_cancel = g_cancellable_new ();
@@ -335,18 +391,11 @@ start_run (RsModelPage *self)
   GTask *task = g_task_new (self, NULL, run_done, NULL);
   g_task_set_task_data (task, job, run_job_free);
   set_running (self, TRUE);
-  gtk_progress_bar_set_fraction (GTK_PROGRESS_BAR (self->progress), 0);
+  set_progress (self, 0);
   gtk_label_set_text (GTK_LABEL (self->status), job->input ? "Running…" : "Reading the session…");
   self->progress_timer = g_timeout_add (100, progress_tick, self);
   g_task_run_in_thread (task, run_in_thread);
   g_object_unref (task);
-}
-
-gboolean
-rs_model_page_get_running (RsModelPage *self)
-{
-  g_return_val_if_fail (RS_IS_MODEL_PAGE (self), FALSE);
-  return self->running;
 }
 
 void
@@ -356,13 +405,6 @@ rs_model_page_cancel (RsModelPage *self)
   self->rerun = FALSE;
   if (self->run_cancel)
     g_cancellable_cancel (self->run_cancel);
-}
-
-double
-rs_model_page_get_progress (RsModelPage *self)
-{
-  g_return_val_if_fail (RS_IS_MODEL_PAGE (self), 0);
-  return self->running ? g_atomic_int_get (&self->run_permille) / 1000.0 : 0;
 }
 
 gboolean
@@ -428,14 +470,9 @@ rs_model_page_load_truth (RsModelPage *self, const char *csv_path, GError **erro
 void
 rs_model_page_set_estimator (RsModelPage *self, rs_est_kind kind)
 {
+  g_return_if_fail (RS_IS_MODEL_PAGE (self));
+  g_return_if_fail ((unsigned) kind < RS_EST_COUNT);
   gtk_drop_down_set_selected (GTK_DROP_DOWN (self->estimator), kind);
-}
-
-rs_est_kind
-rs_model_page_get_estimator (RsModelPage *self)
-{
-  guint k = gtk_drop_down_get_selected (GTK_DROP_DOWN (self->estimator));
-  return k < RS_EST_COUNT ? (rs_est_kind) k : RS_EST_ROBUST;
 }
 
 RsStripChart *
@@ -443,15 +480,6 @@ rs_model_page_get_chart (RsModelPage *self, guint axis)
 {
   g_return_val_if_fail (axis < 3, NULL);
   return self->chart[axis];
-}
-
-gboolean
-rs_model_page_get_summary (RsModelPage *self, gboolean vs_truth, rs_residual_summary *out)
-{
-  if (!(vs_truth ? self->ran_truth : self->ran))
-    return FALSE;
-  *out = vs_truth ? self->vs_truth : self->vs_meas;
-  return TRUE;
 }
 
 void
@@ -466,6 +494,7 @@ rs_model_page_set_library (RsModelPage *self, const char *db_path)
 static void
 on_estimator (GObject *dd, GParamSpec *ps, RsModelPage *self)
 {
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_ESTIMATOR]);
   start_run (self);
 }
 
@@ -540,6 +569,21 @@ rs_model_page_get_property (GObject *obj, guint id, GValue *v, GParamSpec *ps)
   switch (id)
     {
     case PROP_RUNNING: g_value_set_boolean (v, self->running); break;
+    case PROP_PROGRESS: g_value_set_double (v, self->progress_shown); break;
+    case PROP_ESTIMATOR: g_value_set_enum (v, estimator (self)); break;
+    case PROP_SUMMARY: g_value_set_boxed (v, self->ran ? &self->vs_meas : NULL); break;
+    case PROP_TRUTH_SUMMARY: g_value_set_boxed (v, self->ran_truth ? &self->vs_truth : NULL); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, ps);
+    }
+}
+
+static void
+rs_model_page_set_property (GObject *obj, guint id, const GValue *v, GParamSpec *ps)
+{
+  RsModelPage *self = RS_MODEL_PAGE (obj);
+  switch (id)
+    {
+    case PROP_ESTIMATOR: rs_model_page_set_estimator (self, g_value_get_enum (v)); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, ps);
     }
 }
@@ -549,9 +593,22 @@ rs_model_page_class_init (RsModelPageClass *klass)
 {
   G_OBJECT_CLASS (klass)->dispose = rs_model_page_dispose;
   G_OBJECT_CLASS (klass)->get_property = rs_model_page_get_property;
+  G_OBJECT_CLASS (klass)->set_property = rs_model_page_set_property;
+  const GParamFlags ro = G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS;
   /* a run in the worker thread is in progress */
-  props[PROP_RUNNING] = g_param_spec_boolean ("running", NULL, NULL, FALSE,
-                                              G_PARAM_READABLE | G_PARAM_STATIC_STRINGS);
+  props[PROP_RUNNING] = g_param_spec_boolean ("running", NULL, NULL, FALSE, ro);
+  /* the progress bar's fraction of the run (reading, estimating,
+   * charting), 0 when not running */
+  props[PROP_PROGRESS] = g_param_spec_double ("progress", NULL, NULL, 0, 1, 0, ro);
+  /* the estimator chosen (choosing another runs it) */
+  props[PROP_ESTIMATOR]
+      = g_param_spec_enum ("estimator", NULL, NULL, RS_TYPE_EST_KIND, RS_EST_ROBUST,
+                           G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  /* the last run's residuals against the measured attitude and against
+   * the truth; NULL when there are none (no run, no truth) */
+  props[PROP_SUMMARY] = g_param_spec_boxed ("summary", NULL, NULL, RS_TYPE_RESIDUAL_SUMMARY, ro);
+  props[PROP_TRUTH_SUMMARY]
+      = g_param_spec_boxed ("truth-summary", NULL, NULL, RS_TYPE_RESIDUAL_SUMMARY, ro);
   g_object_class_install_properties (G_OBJECT_CLASS (klass), N_PROPS, props);
   GtkWidgetClass *wc = GTK_WIDGET_CLASS (klass);
   gtk_widget_class_set_layout_manager_type (wc, GTK_TYPE_BIN_LAYOUT);
