@@ -12,6 +12,9 @@
 
 G_DEFINE_FINAL_TYPE (RsWindow, rs_window, GTK_TYPE_APPLICATION_WINDOW)
 
+enum { PROP_0, PROP_RECORD_TEXT, N_PROPS };
+static GParamSpec *props[N_PROPS];
+
 /* ---- actions ------------------------------------------------------------- */
 
 static void
@@ -212,13 +215,40 @@ rs_window_finalize (GObject *obj)
 }
 
 static void
+rs_window_get_property (GObject *obj, guint id, GValue *value, GParamSpec *pspec)
+{
+  RsWindow *self = RS_WINDOW (obj);
+  switch (id)
+    {
+    case PROP_RECORD_TEXT:
+      g_value_set_string (value, gtk_label_get_text (GTK_LABEL (self->record_label)));
+      break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
+    }
+}
+
+/* the label says when its text changes: the window's "record-text" with it */
+static void
+on_record_label (GObject *label, GParamSpec *pspec, RsWindow *self)
+{
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_RECORD_TEXT]);
+}
+
+static void
 rs_window_class_init (RsWindowClass *klass)
 {
   GObjectClass *oc = G_OBJECT_CLASS (klass);
   GtkWidgetClass *wc = GTK_WIDGET_CLASS (klass);
   oc->dispose = rs_window_dispose;
   oc->finalize = rs_window_finalize;
+  oc->get_property = rs_window_get_property;
   GTK_WINDOW_CLASS (klass)->close_request = rs_window_close_request;
+  /* the Record button's text: "Record", or the recording's time
+   * ("00:01:05") while it records */
+  props[PROP_RECORD_TEXT]
+      = g_param_spec_string ("record-text", NULL, NULL, NULL,
+                             G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  g_object_class_install_properties (oc, N_PROPS, props);
   g_type_ensure (RS_TYPE_HEALTH_INDICATOR);
   g_type_ensure (RS_TYPE_BANNER);
   g_type_ensure (RS_TYPE_LIVE_PAGE);
@@ -250,6 +280,8 @@ static void
 rs_window_init (RsWindow *self)
 {
   gtk_widget_init_template (GTK_WIDGET (self));
+  g_signal_connect_object (self->record_label, "notify::label", G_CALLBACK (on_record_label), self,
+                           G_CONNECT_DEFAULT);
   rs_calibration_set_init (&self->calibs);
   self->last_state = RS_SOURCE_STATE_IDLE;
   static const GActionEntry entries[] = {
@@ -370,12 +402,6 @@ rs_window_get_page (RsWindow *self, const char *name)
   return gtk_stack_get_child_by_name (GTK_STACK (self->stack), name);
 }
 
-const char *
-rs_window_get_record_text (RsWindow *self)
-{
-  return gtk_label_get_text (GTK_LABEL (self->record_label));
-}
-
 void
 rs_window_print_state (RsWindow *self)
 {
@@ -390,7 +416,7 @@ rs_window_print_state (RsWindow *self)
              h.lost_frames);
   g_print ("banner: %s\n",
            rs_banner_is_shown (self->banner) ? rs_banner_get_message (self->banner) : "");
-  g_print ("record: %s\n", rs_window_get_record_text (self));
+  g_print ("record: %s\n", gtk_label_get_text (GTK_LABEL (self->record_label)));
   g_print ("rig: %s\n", rs_live_page_get_rig_text (self->live_page));
   g_print ("page: %s\n", gtk_stack_get_visible_child_name (GTK_STACK (self->stack)));
   /* a chart reading the time under the pointer shows it beside its title */

@@ -2,7 +2,9 @@
 /*
  * The main window: the header bar (port, baud, connect, record with its
  * time, link health), the banner where errors appear with their fix, and
- * the Live, Replay, Calibrate and Model pages.
+ * the Live, Replay, Calibrate and Model pages. Property (read-only,
+ * notified on change): "record-text", the Record button's text ("Record",
+ * or the recording's time while it records).
  */
 #pragma once
 
@@ -49,6 +51,5 @@ RsHealthIndicator *rs_window_get_health (RsWindow *self);
 RsLiveController *rs_window_get_controller (RsWindow *self);
 RsLivePage *rs_window_get_live_page (RsWindow *self);
 GtkWidget *rs_window_get_page (RsWindow *self, const char *name);
-const char *rs_window_get_record_text (RsWindow *self);
 
 G_END_DECLS

@@ -198,11 +198,11 @@ test_record_then_disk_full (void)
    * before (waited for rather than slept: a busy machine may lag) */
   gint64 started = g_get_monotonic_time ();
   gint64 end = started + 15 * G_USEC_PER_SEC;
-  while (g_strcmp0 (rs_window_get_record_text (win), "00:00:02") != 0
+  while (g_strcmp0 (ui_test_get_string (win, "record-text"), "00:00:02") != 0
          && g_get_monotonic_time () < end)
-    ui_test_wait (20);
-  g_test_message ("record button: %s", rs_window_get_record_text (win));
-  g_assert_cmpstr (rs_window_get_record_text (win), ==, "00:00:02");
+    ui_test_wait_notify (win, "record-text", 1000);
+  g_test_message ("record button: %s", ui_test_get_string (win, "record-text"));
+  g_assert_cmpstr (ui_test_get_string (win, "record-text"), ==, "00:00:02");
   g_assert_cmpint (g_get_monotonic_time () - started, >=, 2 * G_USEC_PER_SEC - 50000);
   g_autoptr (GdkTexture) t = ui_test_screenshot (GTK_WIDGET (win), "recording");
   g_action_group_activate_action (G_ACTION_GROUP (win), "record", NULL);
