@@ -63,6 +63,12 @@ library_sessions (const char *db)
   return list->len;
 }
 
+static void
+count_call (guint *n)
+{
+  (*n)++;
+}
+
 /* Delete in the session list takes a session out at once and deletes it
  * from the library only when the undo bar goes; Undo brings it back; a
  * session being recorded is refused. */
@@ -87,7 +93,9 @@ test_replay_delete_undo (void)
   RsReplayPage *page = RS_REPLAY_PAGE (rs_window_get_page (win, "replay"));
   RsSessionList *list = rs_replay_page_get_session_list (page);
   g_assert_cmpuint (rs_replay_page_get_n_sessions (page), ==, 2);
-  g_assert_null (rs_session_list_get_undo_text (list));
+  g_assert_null (ui_test_get_string (list, "undo-text"));
+  guint undo_notes = 0;
+  g_signal_connect_swapped (list, "notify::undo-text", G_CALLBACK (count_call), &undo_notes);
 
   /* the open session, from the page's button: gone from the list and the
    * page, still in the library while Undo is offered */
@@ -97,8 +105,9 @@ test_replay_delete_undo (void)
   g_assert_cmpuint (rs_replay_page_get_n_sessions (page), ==, 1);
   g_assert_cmpint (rs_replay_page_get_session (page), ==, 0);
   g_autofree char *want = g_strdup_printf ("Session %" G_GINT64_FORMAT " (", a);
-  g_assert_nonnull (rs_session_list_get_undo_text (list));
-  g_assert_true (g_str_has_prefix (rs_session_list_get_undo_text (list), want));
+  g_assert_nonnull (ui_test_get_string (list, "undo-text"));
+  g_assert_true (g_str_has_prefix (ui_test_get_string (list, "undo-text"), want));
+  g_assert_cmpuint (undo_notes, ==, 1);
   g_assert_cmpuint (library_sessions (db), ==, 2);
   ui_test_wait (100);
   g_autoptr (GdkTexture) t = ui_test_screenshot (GTK_WIDGET (win), "replay-delete-undo");
@@ -107,7 +116,9 @@ test_replay_delete_undo (void)
   g_assert_cmpuint (rs_replay_page_get_n_sessions (page), ==, 1);
   g_assert_true (rs_session_list_undo_delete (list));
   g_assert_cmpuint (rs_replay_page_get_n_sessions (page), ==, 2);
-  g_assert_null (rs_session_list_get_undo_text (list));
+  g_assert_null (ui_test_get_string (list, "undo-text"));
+  g_assert_cmpuint (undo_notes, ==, 2);
+  g_signal_handlers_disconnect_by_data (list, &undo_notes);
   g_assert_false (rs_session_list_undo_delete (list));
   g_assert_cmpuint (library_sessions (db), ==, 2);
 

@@ -105,6 +105,35 @@ G_DEFINE_FINAL_TYPE (RsSessionList, rs_session_list, GTK_TYPE_WIDGET)
 enum { SIG_ACTIVATED, SIG_REMOVED, N_SIGNALS };
 static guint signals[N_SIGNALS];
 
+enum { PROP_0, PROP_UNDO_TEXT, N_PROPS };
+static GParamSpec *props[N_PROPS];
+
+/* The undo bar says when it shows, hides or says something else: the
+ * list's "undo-text" with it. */
+static void
+on_undo_bar_changed (GObject *w, GParamSpec *pspec, RsSessionList *self)
+{
+  if (w == G_OBJECT (self->undo_label) && !gtk_widget_get_visible (self->undo_bar))
+    return;
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_UNDO_TEXT]);
+}
+
+static const char *
+undo_text (RsSessionList *self)
+{
+  return self->undo_bar && gtk_widget_get_visible (self->undo_bar)
+             ? gtk_label_get_text (GTK_LABEL (self->undo_label))
+             : NULL;
+}
+
+/* The selected session's id, 0 when none. */
+static gint64
+selected_id (RsSessionList *self)
+{
+  RsSessionItem *s = gtk_single_selection_get_selected_item (self->selection);
+  return s ? s->id : 0;
+}
+
 /* What the list tells the user for RS_SESSION_LIST_UNDO_S after a
  * deletion (with Undo), or after a deletion that failed (without). */
 static void
@@ -165,15 +194,33 @@ rs_session_list_dispose (GObject *obj)
     rs_session_list_finish_delete (self, NULL);
   g_clear_handle_id (&self->undo_timer, g_source_remove);
   g_clear_pointer (&self->box, gtk_widget_unparent);
+  self->undo_bar = self->undo_label = self->undo_button = NULL; /* went with the box */
   g_clear_object (&self->store);
   g_clear_pointer (&self->db_path, g_free);
   G_OBJECT_CLASS (rs_session_list_parent_class)->dispose (obj);
 }
 
 static void
+rs_session_list_get_property (GObject *obj, guint id, GValue *value, GParamSpec *pspec)
+{
+  RsSessionList *self = RS_SESSION_LIST (obj);
+  switch (id)
+    {
+    case PROP_UNDO_TEXT: g_value_set_string (value, undo_text (self)); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
+    }
+}
+
+static void
 rs_session_list_class_init (RsSessionListClass *klass)
 {
   G_OBJECT_CLASS (klass)->dispose = rs_session_list_dispose;
+  G_OBJECT_CLASS (klass)->get_property = rs_session_list_get_property;
+  /* the undo bar's text, NULL while it is hidden */
+  props[PROP_UNDO_TEXT]
+      = g_param_spec_string ("undo-text", NULL, NULL, NULL,
+                             G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  g_object_class_install_properties (G_OBJECT_CLASS (klass), N_PROPS, props);
   gtk_widget_class_set_layout_manager_type (GTK_WIDGET_CLASS (klass), GTK_TYPE_BIN_LAYOUT);
   signals[SIG_ACTIVATED] = g_signal_new ("activated", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST,
                                          0, NULL, NULL, NULL, G_TYPE_NONE, 1, G_TYPE_INT64);
@@ -185,7 +232,7 @@ static gboolean
 on_delete_key (GtkWidget *w, GVariant *args, gpointer data)
 {
   RsSessionList *self = RS_SESSION_LIST (w);
-  gint64 id = rs_session_list_get_selected (self);
+  gint64 id = selected_id (self);
   g_autoptr (GError) err = NULL;
   if (id > 0 && !rs_session_list_delete (self, id, &err))
     show_undo_bar (self, err->message, FALSE);
@@ -238,6 +285,8 @@ rs_session_list_init (RsSessionList *self)
   gtk_box_append (GTK_BOX (self->undo_bar), self->undo_label);
   gtk_box_append (GTK_BOX (self->undo_bar), self->undo_button);
   gtk_widget_set_visible (self->undo_bar, FALSE);
+  g_signal_connect (self->undo_bar, "notify::visible", G_CALLBACK (on_undo_bar_changed), self);
+  g_signal_connect (self->undo_label, "notify::label", G_CALLBACK (on_undo_bar_changed), self);
 
   self->box = gtk_box_new (GTK_ORIENTATION_VERTICAL, 2);
   gtk_box_append (GTK_BOX (self->box), self->stack);
@@ -355,13 +404,6 @@ rs_session_list_set_notes (RsSessionList *self, gint64 id, const char *notes, GE
   return TRUE;
 }
 
-gint64
-rs_session_list_get_selected (RsSessionList *self)
-{
-  RsSessionItem *s = gtk_single_selection_get_selected_item (self->selection);
-  return s ? s->id : 0;
-}
-
 /* ---- deleting, with undo ----------------------------------------------------- */
 
 static gboolean
@@ -467,12 +509,4 @@ rs_session_list_finish_delete (RsSessionList *self, GError **error)
   if (self->undo_bar)
     gtk_widget_set_visible (self->undo_bar, FALSE);
   return TRUE;
-}
-
-const char *
-rs_session_list_get_undo_text (RsSessionList *self)
-{
-  g_return_val_if_fail (RS_IS_SESSION_LIST (self), NULL);
-  return gtk_widget_get_visible (self->undo_bar) ? gtk_label_get_text (GTK_LABEL (self->undo_label))
-                                                 : NULL;
 }

@@ -6,7 +6,8 @@
  * to be deleted. Delete (the key, or rs_session_list_delete) takes a
  * session out at once and deletes it from the library when the undo bar
  * under the list goes, RS_SESSION_LIST_UNDO_S later (Undo brings it back;
- * a list that goes away deletes it then).
+ * a list that goes away deletes it then). Property (read-only, notified
+ * on change): "undo-text", the undo bar's text, NULL while it is hidden.
  */
 #pragma once
 
@@ -34,8 +35,6 @@ void rs_session_list_select (RsSessionList *self, gint64 id);
 /* Change a session's notes in the library and in the list. */
 gboolean rs_session_list_set_notes (RsSessionList *self, gint64 id, const char *notes,
                                     GError **error);
-/* The selected session's id, 0 when none. */
-gint64 rs_session_list_get_selected (RsSessionList *self);
 
 #define RS_SESSION_LIST_UNDO_S 10
 /* Take session id out of the list, to be deleted from the library after
@@ -47,7 +46,5 @@ gboolean rs_session_list_undo_delete (RsSessionList *self);
 /* Delete the waiting session from the library now; FALSE with error (it
  * is back in the list then). TRUE when none waits. */
 gboolean rs_session_list_finish_delete (RsSessionList *self, GError **error);
-/* The undo bar's text, NULL while it is hidden. */
-const char *rs_session_list_get_undo_text (RsSessionList *self);
 
 G_END_DECLS
