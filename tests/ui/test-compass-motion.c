@@ -175,24 +175,24 @@ test_location (void)
     push_still (win, 0.05 * k, &f, 100);
   double tru = ui_test_get_double (compass, "true-heading") * 180 / G_PI;
   double mg = ui_test_get_double (compass, "magnetic") * 180 / G_PI;
-  g_test_message ("Sydney: %s (declination %.2f°)", rs_compass_get_text (compass),
+  g_test_message ("Sydney: %s (declination %.2f°)", ui_test_get_string (compass, "text"),
                   f.declination_deg);
   g_assert_cmpfloat (fabs (tru - 100), <, 0.05);
   g_assert_cmpfloat (fabs (mg - (100 - f.declination_deg)), <, 0.05);
   char want[64];
   g_snprintf (want, sizeof want, "declination %+.1f°", f.declination_deg);
-  g_assert_nonnull (strstr (rs_compass_get_text (compass), want));
-  g_assert_nonnull (strstr (rs_compass_get_text (compass), "100.0° true"));
+  g_assert_nonnull (strstr (ui_test_get_string (compass, "text"), want));
+  g_assert_nonnull (strstr (ui_test_get_string (compass, "text"), "100.0° true"));
   g_autoptr (GdkTexture) shot = ui_test_screenshot (GTK_WIDGET (win), "compass-true-north");
   /* no location: magnetic, and it says so */
   g_settings_set_boolean (settings, "location-set", FALSE);
   for (int k = 20; k < 30; k++)
     push_still (win, 0.05 * k, &f, 100);
-  g_test_message ("no location: %s", rs_compass_get_text (compass));
+  g_test_message ("no location: %s", ui_test_get_string (compass, "text"));
   g_assert_cmpfloat (fabs (ui_test_get_double (compass, "true-heading")
                            - ui_test_get_double (compass, "magnetic")),
                      <, 1e-9);
-  g_assert_nonnull (strstr (rs_compass_get_text (compass), "magnetic (no location"));
+  g_assert_nonnull (strstr (ui_test_get_string (compass, "text"), "magnetic (no location"));
   gtk_window_destroy (GTK_WINDOW (win));
 }
 

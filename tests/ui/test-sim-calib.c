@@ -120,10 +120,11 @@ test_calibrate_then_heading (void)
     }
   g_test_message ("compass over 2 s: %.2f..%.2f°", lo, hi);
   g_assert_cmpfloat (hi - lo, <, 1.5);
+  const char *warning = ui_test_get_string (compass, "warning");
   g_test_message ("compass: %.1f° magnetic, flags %x, warning %s", mag,
-                  ui_test_get_uint (compass, "flags"),
-                  rs_compass_get_warning (compass) ? rs_compass_get_warning (compass) : "none");
+                  ui_test_get_uint (compass, "flags"), warning ? warning : "none");
   g_assert_cmpint (ui_test_get_uint (compass, "flags"), ==, RS_COMPASS_OK);
+  g_assert_null (warning);
   g_assert_cmpfloat (angle_diff_deg (mag, 58), <, 1.5);
   g_autoptr (GdkTexture) live = ui_test_screenshot (GTK_WIDGET (win), "sim-heading-settled");
   rs_window_stop_sim (win);

@@ -2,6 +2,7 @@
 #include "rs-compass.h"
 
 #include <math.h>
+#include <string.h>
 
 #include "rs-palette.h"
 
@@ -12,7 +13,9 @@ struct _RsCompass {
   RsCompassFlags flags;
   gboolean true_north;
   double declination_deg;
+  /* the read-out and the warning, as the properties say them */
   char text[160];
+  const char *warning;
   PangoLayout *layout;
 };
 
@@ -23,11 +26,11 @@ G_DEFINE_FLAGS_TYPE (RsCompassFlags, rs_compass_flags, G_DEFINE_ENUM_VALUE (RS_C
                      G_DEFINE_ENUM_VALUE (RS_COMPASS_DISTURBED, "disturbed"),
                      G_DEFINE_ENUM_VALUE (RS_COMPASS_TILTED, "tilted"))
 
-enum { PROP_0, PROP_MAGNETIC, PROP_TRUE_HEADING, PROP_FLAGS, N_PROPS };
+enum { PROP_0, PROP_MAGNETIC, PROP_TRUE_HEADING, PROP_FLAGS, PROP_TEXT, PROP_WARNING, N_PROPS };
 static GParamSpec *props[N_PROPS];
 
-const char *
-rs_compass_get_warning (RsCompass *self)
+static const char *
+warning_of (const RsCompass *self)
 {
   if (!self->have)
     return NULL;
@@ -39,6 +42,42 @@ rs_compass_get_warning (RsCompass *self)
   if (self->flags & RS_COMPASS_TILTED)
     return "Tilted too far for a heading: level the rig";
   return NULL;
+}
+
+static void
+format_text (const RsCompass *self, char *buf, gsize len)
+{
+  gboolean show = self->have && !(self->flags & RS_COMPASS_UNCALIBRATED);
+  double mag = fmod (self->magnetic * 180 / G_PI + 360, 360);
+  double tru = fmod (self->true_heading * 180 / G_PI + 360, 360);
+  if (show && self->true_north)
+    g_snprintf (buf, len, "%.1f° true · %.1f° magnetic · declination %+.1f°", tru, mag,
+                self->declination_deg);
+  else if (show)
+    g_snprintf (buf, len, "%.1f° magnetic (no location: set one in Preferences for true north)",
+                mag);
+  else
+    g_strlcpy (buf, self->have ? "no calibrated heading" : "no heading yet", len);
+}
+
+/* The read-out and the warning after a change, each notified when it
+ * changed. */
+static void
+update_text (RsCompass *self)
+{
+  char text[sizeof self->text];
+  format_text (self, text, sizeof text);
+  if (strcmp (text, self->text) != 0)
+    {
+      memcpy (self->text, text, sizeof text);
+      g_object_notify_by_pspec (G_OBJECT (self), props[PROP_TEXT]);
+    }
+  const char *warning = warning_of (self);
+  if (warning != self->warning)
+    {
+      self->warning = warning;
+      g_object_notify_by_pspec (G_OBJECT (self), props[PROP_WARNING]);
+    }
 }
 
 static void
@@ -131,9 +170,9 @@ rs_compass_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
   else if (show)
     g_snprintf (buf, sizeof buf, "<b>%.1f°</b> magnetic · no location", mag);
   else
-    g_strlcpy (buf, rs_compass_get_text (self), sizeof buf);
+    g_strlcpy (buf, self->text, sizeof buf);
   text_at (self, snapshot, buf, cx, cy + r + 14, &pal.fg);
-  const char *warn = rs_compass_get_warning (self);
+  const char *warn = self->warning;
   if (warn)
     {
       g_autofree char *esc = g_markup_escape_text (warn, -1);
@@ -165,6 +204,8 @@ rs_compass_get_property (GObject *obj, guint id, GValue *value, GParamSpec *pspe
     case PROP_MAGNETIC: g_value_set_double (value, self->magnetic); break;
     case PROP_TRUE_HEADING: g_value_set_double (value, self->true_heading); break;
     case PROP_FLAGS: g_value_set_flags (value, self->flags); break;
+    case PROP_TEXT: g_value_set_string (value, self->text); break;
+    case PROP_WARNING: g_value_set_string (value, self->warning); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
     }
 }
@@ -186,6 +227,14 @@ rs_compass_class_init (RsCompassClass *klass)
   props[PROP_FLAGS]
       = g_param_spec_flags ("flags", NULL, NULL, RS_TYPE_COMPASS_FLAGS, RS_COMPASS_OK,
                             G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  /* the read-out (e.g. "61.2° true · 59.1° magnetic · declination
+   * +2.1°"), and the warning shown (NULL when none) */
+  props[PROP_TEXT]
+      = g_param_spec_string ("text", NULL, NULL, NULL,
+                             G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  props[PROP_WARNING]
+      = g_param_spec_string ("warning", NULL, NULL, NULL,
+                             G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (oclass, N_PROPS, props);
   GTK_WIDGET_CLASS (klass)->snapshot = rs_compass_snapshot;
   GTK_WIDGET_CLASS (klass)->measure = rs_compass_measure;
@@ -196,6 +245,7 @@ static void
 rs_compass_init (RsCompass *self)
 {
   self->layout = gtk_widget_create_pango_layout (GTK_WIDGET (self), NULL);
+  format_text (self, self->text, sizeof self->text);
   gtk_accessible_update_property (GTK_ACCESSIBLE (self), GTK_ACCESSIBLE_PROPERTY_LABEL, "Heading",
                                   -1);
 }
@@ -232,6 +282,7 @@ rs_compass_set_heading (RsCompass *self, double magnetic, double true_heading, R
       self->flags = flags;
       g_object_notify_by_pspec (G_OBJECT (self), props[PROP_FLAGS]);
     }
+  update_text (self);
   g_object_thaw_notify (G_OBJECT (self));
   if (!same)
     gtk_widget_queue_draw (GTK_WIDGET (self));
@@ -243,30 +294,14 @@ rs_compass_set_north (RsCompass *self, gboolean true_north, double declination_d
   g_return_if_fail (RS_IS_COMPASS (self));
   self->true_north = true_north;
   self->declination_deg = true_north ? declination_deg : 0;
+  update_text (self);
   gtk_widget_queue_draw (GTK_WIDGET (self));
-}
-
-const char *
-rs_compass_get_text (RsCompass *self)
-{
-  gboolean show = self->have && !(self->flags & RS_COMPASS_UNCALIBRATED);
-  double mag = fmod (self->magnetic * 180 / G_PI + 360, 360);
-  double tru = fmod (self->true_heading * 180 / G_PI + 360, 360);
-  if (show && self->true_north)
-    g_snprintf (self->text, sizeof self->text, "%.1f° true · %.1f° magnetic · declination %+.1f°",
-                tru, mag, self->declination_deg);
-  else if (show)
-    g_snprintf (self->text, sizeof self->text,
-                "%.1f° magnetic (no location: set one in Preferences for true north)", mag);
-  else
-    g_strlcpy (self->text, self->have ? "no calibrated heading" : "no heading yet",
-               sizeof self->text);
-  return self->text;
 }
 
 void
 rs_compass_clear (RsCompass *self)
 {
   self->have = FALSE;
+  update_text (self);
   gtk_widget_queue_draw (GTK_WIDGET (self));
 }

@@ -5,7 +5,9 @@
  * heading cannot be trusted (no calibration, a disturbed field, too much
  * tilt). The heading and its flags come from calib. Properties (read-only,
  * notified on change): "magnetic" and "true-heading" (radians clockwise
- * from north) and "flags" (RsCompassFlags).
+ * from north), "flags" (RsCompassFlags), "text" (the read-out, e.g.
+ * "61.2° true · 59.1° magnetic · declination +2.1°") and "warning" (the
+ * warning shown, NULL when none).
  */
 #pragma once
 
@@ -34,10 +36,5 @@ void rs_compass_clear (RsCompass *self);
 /* Which north the heading has: true_north with the declination used (from
  * the location), or magnetic (no location), which the read-out says. */
 void rs_compass_set_north (RsCompass *self, gboolean true_north, double declination_deg);
-/* The read-out's text (e.g. "61.2° true · 59.1° magnetic · declination
- * +2.1°"); valid until the next change. */
-const char *rs_compass_get_text (RsCompass *self);
-/* The warning shown (NULL when none). */
-const char *rs_compass_get_warning (RsCompass *self);
 
 G_END_DECLS
