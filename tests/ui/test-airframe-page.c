@@ -91,16 +91,17 @@ test_fits_drawn (void)
       /* the lesson's log has all four: speed, thrust, torque, the steps */
       g_assert_cmpint (r->status, ==, RS_AF_OK);
       const rs_af_fit *f = &r->fit;
+      const char *const *values = ui_test_get_boxed (card, "values");
+      g_assert_cmpuint (g_strv_length ((char **) values), ==, f->nparams);
       for (guint i = 0; i < f->nparams; i++)
         {
-          const char *shown = rs_fit_card_get_value_text (card, i);
-          g_assert_nonnull (shown);
+          const char *shown = values[i];
           double v = g_ascii_strtod (shown, NULL);
           g_test_message ("%s %s: shown %s, library %.9g", rs_af_fit_kind_name (r->kind),
                           f->name[i], shown, f->value[i]);
           g_assert_cmpfloat (fabs (v - f->value[i]), <=, 1e-5 * fabs (f->value[i]) + 1e-12);
         }
-      g_assert_nonnull (strstr (rs_fit_card_get_goodness_text (card), "R²"));
+      g_assert_nonnull (strstr (ui_test_get_string (card, "goodness"), "R²"));
       RsFitPlot *plot = rs_fit_card_get_plot (card);
       g_autofree char *name = g_strdup_printf ("airframe-fit-%s", rs_af_fit_kind_name (r->kind));
       g_autoptr (GdkTexture) tex = ui_test_screenshot (GTK_WIDGET (plot), name);
@@ -138,7 +139,7 @@ test_fits_drawn (void)
   g_assert_cmpfloat_with_epsilon (sp->fit.low, 0.4, 1e-9);
   g_assert_cmpfloat_with_epsilon (sp->fit.high, 0.8, 1e-9);
   g_assert_nonnull (
-      strstr (rs_fit_card_get_goodness_text (rs_airframe_page_get_card (page, RS_AF_FIT_SPEED)),
+      strstr (ui_test_get_string (rs_airframe_page_get_card (page, RS_AF_FIT_SPEED), "goodness"),
               "0.4–0.8"));
   rs_af_fit_runs_clear (lib, n);
   gtk_window_destroy (win);
@@ -160,7 +161,8 @@ test_unfittable_log (void)
   g_assert_true (rs_airframe_page_load_log (page, path, &err));
   RsFitCard *card = rs_airframe_page_get_card (page, RS_AF_FIT_SPEED);
   g_assert_nonnull (card);
-  const char *why = rs_fit_card_get_reason_text (card);
+  const char *why = ui_test_get_string (card, "reason");
+  g_assert_cmpuint (g_strv_length ((char **) ui_test_get_boxed (card, "values")), ==, 0);
   g_test_message ("%s", why);
   rs_af_fit_run lib[RS_AF_FIT_KINDS];
   size_t n = library_fits (path, lib);

@@ -11,11 +11,40 @@ struct _RsFitCard {
   GtkWidget *frame, *title, *plot, *table, *goodness, *note, *reason, *step_box, *step_spin,
       *step_label;
   GtkWidget *value[MAX_ROWS];
+  char **values; /* their texts, for the property */
   const rs_af_fit_run *run;
   gboolean updating;
 };
 
 G_DEFINE_FINAL_TYPE (RsFitCard, rs_fit_card, GTK_TYPE_WIDGET)
+
+enum { PROP_0, PROP_VALUES, PROP_GOODNESS, PROP_REASON, N_PROPS };
+static GParamSpec *props[N_PROPS];
+
+/* The value column as shown, notified when it changed. */
+static void
+update_values (RsFitCard *self)
+{
+  GStrvBuilder *b = g_strv_builder_new ();
+  for (guint i = 0; i < MAX_ROWS && self->value[i]; i++)
+    g_strv_builder_add (b, gtk_label_get_text (GTK_LABEL (self->value[i])));
+  g_auto (GStrv) values = g_strv_builder_end (b);
+  g_strv_builder_unref (b);
+  if (self->values
+      && g_strv_equal ((const char *const *) values, (const char *const *) self->values))
+    return;
+  g_strfreev (self->values);
+  self->values = g_steal_pointer (&values);
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_VALUES]);
+}
+
+/* the labels say when their text changes: the card's properties with them */
+static void
+on_label (GObject *label, GParamSpec *pspec, RsFitCard *self)
+{
+  g_object_notify_by_pspec (
+      G_OBJECT (self), props[label == G_OBJECT (self->goodness) ? PROP_GOODNESS : PROP_REASON]);
+}
 
 static const char *
 kind_title (rs_af_fit_kind k)
@@ -120,6 +149,7 @@ rs_fit_card_set_run (RsFitCard *self, const rs_af_fit_run *run)
   gtk_label_set_text (GTK_LABEL (self->note), "");
   gtk_label_set_text (GTK_LABEL (self->reason), "");
   gtk_widget_set_visible (self->step_box, FALSE);
+  update_values (self);
   if (!run)
     return;
   gtk_label_set_text (GTK_LABEL (self->title), kind_title (run->kind));
@@ -135,6 +165,7 @@ rs_fit_card_set_run (RsFitCard *self, const rs_af_fit_run *run)
     }
   const rs_af_fit *f = &run->fit;
   show_table (self, f);
+  update_values (self);
   char unit[32], buf[320];
   unit_of (f->y_label, unit, sizeof unit);
   if (f->kind == RS_AF_FIT_STEP)
@@ -173,24 +204,6 @@ rs_fit_card_get_plot (RsFitCard *self)
   return RS_FIT_PLOT (self->plot);
 }
 
-const char *
-rs_fit_card_get_value_text (RsFitCard *self, guint i)
-{
-  return i < MAX_ROWS && self->value[i] ? gtk_label_get_text (GTK_LABEL (self->value[i])) : NULL;
-}
-
-const char *
-rs_fit_card_get_goodness_text (RsFitCard *self)
-{
-  return gtk_label_get_text (GTK_LABEL (self->goodness));
-}
-
-const char *
-rs_fit_card_get_reason_text (RsFitCard *self)
-{
-  return gtk_label_get_text (GTK_LABEL (self->reason));
-}
-
 static void
 rs_fit_card_dispose (GObject *obj)
 {
@@ -199,9 +212,44 @@ rs_fit_card_dispose (GObject *obj)
 }
 
 static void
+rs_fit_card_finalize (GObject *obj)
+{
+  g_strfreev (RS_FIT_CARD (obj)->values);
+  G_OBJECT_CLASS (rs_fit_card_parent_class)->finalize (obj);
+}
+
+static void
+rs_fit_card_get_property (GObject *obj, guint id, GValue *value, GParamSpec *pspec)
+{
+  RsFitCard *self = RS_FIT_CARD (obj);
+  switch (id)
+    {
+    case PROP_VALUES: g_value_set_boxed (value, self->values); break;
+    case PROP_GOODNESS:
+      g_value_set_string (value, gtk_label_get_text (GTK_LABEL (self->goodness)));
+      break;
+    case PROP_REASON:
+      g_value_set_string (value, gtk_label_get_text (GTK_LABEL (self->reason)));
+      break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
+    }
+}
+
+static void
 rs_fit_card_class_init (RsFitCardClass *klass)
 {
-  G_OBJECT_CLASS (klass)->dispose = rs_fit_card_dispose;
+  GObjectClass *oc = G_OBJECT_CLASS (klass);
+  oc->dispose = rs_fit_card_dispose;
+  oc->finalize = rs_fit_card_finalize;
+  oc->get_property = rs_fit_card_get_property;
+  const GParamFlags ro = G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS;
+  /* the parameters' Value column ("1147.21"), one a parameter */
+  props[PROP_VALUES] = g_param_spec_boxed ("values", NULL, NULL, G_TYPE_STRV, ro);
+  /* the goodness line (R², RMS residual, points, throttle window) */
+  props[PROP_GOODNESS] = g_param_spec_string ("goodness", NULL, NULL, "", ro);
+  /* why the fit failed, "" when it did not */
+  props[PROP_REASON] = g_param_spec_string ("reason", NULL, NULL, "", ro);
+  g_object_class_install_properties (oc, N_PROPS, props);
   gtk_widget_class_set_layout_manager_type (GTK_WIDGET_CLASS (klass), GTK_TYPE_BIN_LAYOUT);
   gtk_widget_class_set_css_name (GTK_WIDGET_CLASS (klass), "rs-fit-card");
 }
@@ -252,6 +300,9 @@ rs_fit_card_init (RsFitCard *self)
   gtk_box_append (GTK_BOX (box), self->goodness);
   gtk_box_append (GTK_BOX (box), self->note);
   gtk_box_append (GTK_BOX (box), self->reason);
+  g_signal_connect (self->goodness, "notify::label", G_CALLBACK (on_label), self);
+  g_signal_connect (self->reason, "notify::label", G_CALLBACK (on_label), self);
+  self->values = g_new0 (char *, 1);
   self->frame = gtk_frame_new (NULL);
   gtk_frame_set_child (GTK_FRAME (self->frame), box);
   gtk_widget_set_parent (self->frame, GTK_WIDGET (self));

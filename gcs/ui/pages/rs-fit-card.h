@@ -5,7 +5,10 @@
  * errors, the goodness of fit and the throttle window, what was left out;
  * or, for a fit the data could not give, the library's reason. The step
  * fit shows one step at a time with a chooser. All figures are gcs/
- * airframe's, only formatted here.
+ * airframe's, only formatted here. Properties (read-only, notified on
+ * change): "values" (GStrv: the parameters' Value column, "1147.21"),
+ * "goodness" (the goodness line) and "reason" (why the fit failed, ""
+ * when it did not).
  */
 #pragma once
 
@@ -25,11 +28,5 @@ void rs_fit_card_set_run (RsFitCard *self, const rs_af_fit_run *run);
 RsFitPlot *rs_fit_card_get_plot (RsFitCard *self);
 /* The step fit: which step the plot shows (0-based). */
 void rs_fit_card_set_step (RsFitCard *self, guint step);
-
-/* What is shown, for tests: the value column of parameter i ("1147.21"),
- * the goodness line, and the reason a fit failed ("" when it did not). */
-const char *rs_fit_card_get_value_text (RsFitCard *self, guint i);
-const char *rs_fit_card_get_goodness_text (RsFitCard *self);
-const char *rs_fit_card_get_reason_text (RsFitCard *self);
 
 G_END_DECLS
