@@ -51,7 +51,7 @@ test_live_page_draws (void)
   ui_test_wait (200);
   RsTelemetryView *view = rs_live_page_get_view (page);
   gboolean gl_wanted = !g_getenv ("GDK_DEBUG") || !strstr (g_getenv ("GDK_DEBUG"), "gl-disable");
-  const char *backend = rs_attitude_view_get_backend (rs_telemetry_view_get_attitude (view));
+  const char *backend = ui_test_get_string (rs_telemetry_view_get_attitude (view), "backend");
   g_test_message ("attitude view drawn with %s", backend);
   g_assert_cmpstr (backend, ==, gl_wanted ? "gl" : "cairo");
 
@@ -88,7 +88,7 @@ test_live_page_draws (void)
   g_assert_nonnull (strstr (rs_live_page_get_rig_text (page), "MPU6050"));
   /* the estimate is a real attitude (the tumble is not level all the time) */
   double r, p, y;
-  rs_attitude_view_get_angles (rs_telemetry_view_get_attitude (view), &r, &p, &y);
+  g_object_get (rs_telemetry_view_get_attitude (view), "roll", &r, "pitch", &p, "yaw", &y, NULL);
   g_assert_true (isfinite (r) && isfinite (p) && isfinite (y));
   gtk_window_destroy (win);
 }
@@ -143,11 +143,11 @@ test_live_page_paced (void)
   rs_chart_toolbar_toggle_pause (rs_live_page_get_toolbar (page));
   g_assert_false (rs_time_axis_get_follow (axis));
   double r0, p0, y0;
-  rs_attitude_view_get_angles (att, &r0, &p0, &y0);
+  g_object_get (att, "roll", &r0, "pitch", &p0, "yaw", &y0, NULL);
   double end0 = rs_time_axis_get_latest (axis);
   guint paused = feed_live (page, samples, &next, 3);
   double r1, p1, y1;
-  rs_attitude_view_get_angles (att, &r1, &p1, &y1);
+  g_object_get (att, "roll", &r1, "pitch", &p1, "yaw", &y1, NULL);
   g_assert_cmpfloat (r1, ==, r0);
   g_assert_cmpfloat (y1, ==, y0);
   g_assert_cmpfloat (rs_time_axis_get_latest (axis), ==, end0);
@@ -155,7 +155,7 @@ test_live_page_paced (void)
   rs_chart_toolbar_toggle_pause (rs_live_page_get_toolbar (page));
   g_assert_true (rs_time_axis_get_follow (axis));
   ui_test_wait (300);
-  rs_attitude_view_get_angles (att, &r1, &p1, &y1);
+  g_object_get (att, "roll", &r1, "pitch", &p1, "yaw", &y1, NULL);
   g_assert_true (r1 != r0 || p1 != p0 || y1 != y0);
   g_assert_cmpfloat (rs_time_axis_get_latest (axis), ==, rs_telemetry_view_get_latest (view));
 

@@ -172,7 +172,8 @@ test_replay_seek (void)
   g_assert_cmpfloat_with_epsilon (rs_time_axis_get_end (axis), 30, 0.05);
   g_autofree char *text30 = g_strdup (ui_test_get_string (page, "position-text"));
   double r30, p30, y30;
-  rs_attitude_view_get_angles (rs_telemetry_view_get_attitude (view), &r30, &p30, &y30);
+  g_object_get (rs_telemetry_view_get_attitude (view), "roll", &r30, "pitch", &p30, "yaw", &y30,
+                NULL);
   g_autoptr (GdkTexture) a = ui_test_screenshot (GTK_WIDGET (win), "replay-page");
   for (guint c = 0; c < RS_N_CHARTS; c++)
     {
@@ -188,7 +189,8 @@ test_replay_seek (void)
   g_assert_cmpfloat_with_epsilon (rs_time_axis_get_end (axis), 70, 0.05);
   g_assert_cmpstr (ui_test_get_string (page, "position-text"), !=, text30);
   double r70, p70, y70;
-  rs_attitude_view_get_angles (rs_telemetry_view_get_attitude (view), &r70, &p70, &y70);
+  g_object_get (rs_telemetry_view_get_attitude (view), "roll", &r70, "pitch", &p70, "yaw", &y70,
+                NULL);
   g_assert_true (fabs (r70 - r30) + fabs (p70 - p30) + fabs (y70 - y30) > 0.05);
   g_autoptr (GdkTexture) b = ui_test_screenshot (GTK_WIDGET (win), "replay-page-after-seek");
   RsStripChart *gyro = rs_telemetry_view_get_chart (view, RS_CHART_GYRO);
@@ -496,7 +498,8 @@ test_calib_accel_and_gyro (void)
   g_test_message ("accelerometer x charted: %.4f m/s² (raw %.2f)", shown, off);
   g_assert_cmpfloat (fabs (shown), <, 0.02);
   double roll, pitch, yaw;
-  rs_attitude_view_get_angles (rs_telemetry_view_get_attitude (view), &roll, &pitch, &yaw);
+  g_object_get (rs_telemetry_view_get_attitude (view), "roll", &roll, "pitch", &pitch, "yaw", &yaw,
+                NULL);
   g_test_message ("attitude with the calibration: roll %.3f° pitch %.3f°", roll * 180 / G_PI,
                   pitch * 180 / G_PI);
   g_assert_cmpfloat (fabs (pitch) * 180 / G_PI, <, 0.3);

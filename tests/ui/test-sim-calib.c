@@ -152,7 +152,8 @@ settle (RsWindow *win, const char *const *sim_args)
     {
       ui_test_wait (200);
       double r, p, y;
-      rs_attitude_view_get_angles (rs_telemetry_view_get_attitude (view), &r, &p, &y);
+      g_object_get (rs_telemetry_view_get_attitude (view), "roll", &r, "pitch", &p, "yaw", &y,
+                    NULL);
       double h = ui_test_get_double (rs_telemetry_view_get_compass (view), "magnetic") * 180 / G_PI;
       /* near 58°: no wrap to handle */
       s.heading += h / n;

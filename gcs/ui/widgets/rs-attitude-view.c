@@ -15,6 +15,7 @@ struct _RsAttitudeView {
 
   GtkWidget *gl_area; /* NULL once drawing with cairo */
   char *gl_error;
+  const char *backend; /* "gl" or "cairo", as the property says */
   guint fallback_idle;
 
   gboolean have;
@@ -36,6 +37,20 @@ struct _RsAttitudeView {
 };
 
 G_DEFINE_FINAL_TYPE (RsAttitudeView, rs_attitude_view, GTK_TYPE_WIDGET)
+
+enum { PROP_0, PROP_ROLL, PROP_PITCH, PROP_YAW, PROP_BACKEND, N_PROPS };
+static GParamSpec *props[N_PROPS];
+
+/* How it is drawn now, notified when GL gave way to cairo. */
+static void
+update_backend (RsAttitudeView *self)
+{
+  const char *backend = self->gl_area && !self->gl_error ? "gl" : "cairo";
+  if (backend == self->backend)
+    return;
+  self->backend = backend;
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_BACKEND]);
+}
 
 /* body face colours: top, bottom, side, front, x, y, z axes */
 static const float face_rgb[RS_SCENE_N_COLOURS][3] = {
@@ -160,6 +175,7 @@ switch_to_cairo (gpointer data)
       self->gl_area = NULL;
     }
   gtk_widget_set_tooltip_text (GTK_WIDGET (self), self->gl_error);
+  update_backend (self);
   gtk_widget_queue_draw (GTK_WIDGET (self));
   return G_SOURCE_REMOVE;
 }
@@ -170,6 +186,7 @@ gl_failed (RsAttitudeView *self, const char *why)
   if (!self->gl_error)
     self->gl_error = g_strdup_printf ("Drawn without GL: %s", why);
   g_debug ("attitude view: %s", self->gl_error);
+  update_backend (self);
   /* not from inside the GL area's own signal handler */
   if (!self->fallback_idle)
     self->fallback_idle = g_idle_add (switch_to_cairo, self);
@@ -456,6 +473,7 @@ rs_attitude_view_realize (GtkWidget *widget)
     {
       gtk_widget_unparent (self->gl_area);
       self->gl_area = NULL;
+      update_backend (self);
     }
 }
 
@@ -546,12 +564,36 @@ rs_attitude_view_finalize (GObject *obj)
 }
 
 static void
+rs_attitude_view_get_property (GObject *obj, guint id, GValue *value, GParamSpec *pspec)
+{
+  RsAttitudeView *self = RS_ATTITUDE_VIEW (obj);
+  switch (id)
+    {
+    case PROP_ROLL: g_value_set_double (value, self->roll); break;
+    case PROP_PITCH: g_value_set_double (value, self->pitch); break;
+    case PROP_YAW: g_value_set_double (value, self->yaw); break;
+    case PROP_BACKEND: g_value_set_string (value, self->backend); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
+    }
+}
+
+static void
 rs_attitude_view_class_init (RsAttitudeViewClass *klass)
 {
   GObjectClass *oc = G_OBJECT_CLASS (klass);
   GtkWidgetClass *wc = GTK_WIDGET_CLASS (klass);
   oc->dispose = rs_attitude_view_dispose;
   oc->finalize = rs_attitude_view_finalize;
+  oc->get_property = rs_attitude_view_get_property;
+  const GParamFlags ro = G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS;
+  /* the attitude shown, radians as the estimator gives them (kept when
+   * cleared) */
+  props[PROP_ROLL] = g_param_spec_double ("roll", NULL, NULL, -G_MAXDOUBLE, G_MAXDOUBLE, 0, ro);
+  props[PROP_PITCH] = g_param_spec_double ("pitch", NULL, NULL, -G_MAXDOUBLE, G_MAXDOUBLE, 0, ro);
+  props[PROP_YAW] = g_param_spec_double ("yaw", NULL, NULL, -G_MAXDOUBLE, G_MAXDOUBLE, 0, ro);
+  /* how it is drawn now: "gl" or "cairo" */
+  props[PROP_BACKEND] = g_param_spec_string ("backend", NULL, NULL, "gl", ro);
+  g_object_class_install_properties (oc, N_PROPS, props);
   wc->snapshot = rs_attitude_view_snapshot;
   wc->measure = rs_attitude_view_measure;
   wc->size_allocate = rs_attitude_view_size_allocate;
@@ -571,6 +613,7 @@ rs_attitude_view_init (RsAttitudeView *self)
   g_signal_connect (self->gl_area, "unrealize", G_CALLBACK (on_gl_unrealize), self);
   g_signal_connect (self->gl_area, "render", G_CALLBACK (on_gl_render), self);
   gtk_widget_set_parent (self->gl_area, GTK_WIDGET (self));
+  self->backend = "gl";
   gtk_accessible_update_property (GTK_ACCESSIBLE (self), GTK_ACCESSIBLE_PROPERTY_LABEL, "Attitude",
                                   -1);
 }
@@ -597,9 +640,24 @@ rs_attitude_view_set_attitude (RsAttitudeView *self, const double q[4], double r
   gboolean had = self->have;
   for (int i = 0; i < 4; i++)
     self->q[i] = q[i];
-  self->roll = roll;
-  self->pitch = pitch;
-  self->yaw = yaw;
+  GObject *obj = G_OBJECT (self);
+  g_object_freeze_notify (obj);
+  if (roll != self->roll)
+    {
+      self->roll = roll;
+      g_object_notify_by_pspec (obj, props[PROP_ROLL]);
+    }
+  if (pitch != self->pitch)
+    {
+      self->pitch = pitch;
+      g_object_notify_by_pspec (obj, props[PROP_PITCH]);
+    }
+  if (yaw != self->yaw)
+    {
+      self->yaw = yaw;
+      g_object_notify_by_pspec (obj, props[PROP_YAW]);
+    }
+  g_object_thaw_notify (obj);
   self->have = TRUE;
   /* drawn again only when it moved: by a tenth of a degree (a fraction
    * of a pixel at the axes' tips) or in the readout's last digit */
@@ -614,23 +672,9 @@ rs_attitude_view_set_attitude (RsAttitudeView *self, const double q[4], double r
 }
 
 void
-rs_attitude_view_get_angles (RsAttitudeView *self, double *roll, double *pitch, double *yaw)
-{
-  *roll = self->roll;
-  *pitch = self->pitch;
-  *yaw = self->yaw;
-}
-
-void
 rs_attitude_view_clear (RsAttitudeView *self)
 {
   g_return_if_fail (RS_IS_ATTITUDE_VIEW (self));
   self->have = FALSE;
   redraw (self);
-}
-
-const char *
-rs_attitude_view_get_backend (RsAttitudeView *self)
-{
-  return self->gl_area && !self->gl_error ? "gl" : "cairo";
 }

@@ -7,7 +7,9 @@
  * shader), or the window draws with GTK's cairo renderer (which would read
  * the GL pixels back at every frame), the same scene is drawn with cairo.
  * Drawn again only when the attitude moved (a tenth of a degree, or the
- * readout's last digit).
+ * readout's last digit). Properties (read-only, notified on change):
+ * "roll", "pitch" and "yaw" (radians, the attitude shown) and "backend"
+ * ("gl" or "cairo": how it is drawn now).
  */
 #pragma once
 
@@ -24,11 +26,7 @@ GtkWidget *rs_attitude_view_new (void);
  * radians as the estimator gives them (shown in degrees). */
 void rs_attitude_view_set_attitude (RsAttitudeView *self, const double q[4], double roll,
                                     double pitch, double yaw);
-void rs_attitude_view_get_angles (RsAttitudeView *self, double *roll, double *pitch, double *yaw);
 /* No attitude to show (no data yet): a placeholder. */
 void rs_attitude_view_clear (RsAttitudeView *self);
-
-/* "gl" or "cairo": how it is drawn now. */
-const char *rs_attitude_view_get_backend (RsAttitudeView *self);
 
 G_END_DECLS
