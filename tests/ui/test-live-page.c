@@ -137,27 +137,27 @@ test_live_page_paced (void)
   guint focused = feed_live (page, samples, &next, 4);
   /* the charts' edge is the newest sample, a frame or so later */
   ui_test_wait (200);
-  g_assert_cmpfloat (rs_time_axis_get_latest (axis), ==, rs_telemetry_view_get_latest (view));
+  g_assert_cmpfloat (ui_test_get_double (axis, "latest"), ==, ui_test_get_double (view, "latest"));
 
   /* paused: nothing moves, however much comes */
   rs_chart_toolbar_toggle_pause (rs_live_page_get_toolbar (page));
   g_assert_false (rs_time_axis_get_follow (axis));
   double r0, p0, y0;
   g_object_get (att, "roll", &r0, "pitch", &p0, "yaw", &y0, NULL);
-  double end0 = rs_time_axis_get_latest (axis);
+  double end0 = ui_test_get_double (axis, "latest");
   guint paused = feed_live (page, samples, &next, 3);
   double r1, p1, y1;
   g_object_get (att, "roll", &r1, "pitch", &p1, "yaw", &y1, NULL);
   g_assert_cmpfloat (r1, ==, r0);
   g_assert_cmpfloat (y1, ==, y0);
-  g_assert_cmpfloat (rs_time_axis_get_latest (axis), ==, end0);
+  g_assert_cmpfloat (ui_test_get_double (axis, "latest"), ==, end0);
   /* following again: caught up */
   rs_chart_toolbar_toggle_pause (rs_live_page_get_toolbar (page));
   g_assert_true (rs_time_axis_get_follow (axis));
   ui_test_wait (300);
   g_object_get (att, "roll", &r1, "pitch", &p1, "yaw", &y1, NULL);
   g_assert_true (r1 != r0 || p1 != p0 || y1 != y0);
-  g_assert_cmpfloat (rs_time_axis_get_latest (axis), ==, rs_telemetry_view_get_latest (view));
+  g_assert_cmpfloat (ui_test_get_double (axis, "latest"), ==, ui_test_get_double (view, "latest"));
 
   /* another window focused: every two seconds */
   GtkWidget *other = gtk_window_new ();

@@ -51,6 +51,9 @@ struct _RsTelemetryView {
 
 G_DEFINE_FINAL_TYPE (RsTelemetryView, rs_telemetry_view, GTK_TYPE_WIDGET)
 
+enum { PROP_0, PROP_LATEST, N_PROPS };
+static GParamSpec *props[N_PROPS];
+
 /* samples a second a series may get at most: IMU blocks at full rate */
 #define MAX_RATE_HZ 250.0
 
@@ -202,9 +205,26 @@ rs_telemetry_view_dispose (GObject *obj)
 }
 
 static void
+rs_telemetry_view_get_property (GObject *obj, guint id, GValue *value, GParamSpec *pspec)
+{
+  RsTelemetryView *self = RS_TELEMETRY_VIEW (obj);
+  switch (id)
+    {
+    case PROP_LATEST: g_value_set_double (value, self->latest); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
+    }
+}
+
+static void
 rs_telemetry_view_class_init (RsTelemetryViewClass *klass)
 {
   G_OBJECT_CLASS (klass)->dispose = rs_telemetry_view_dispose;
+  G_OBJECT_CLASS (klass)->get_property = rs_telemetry_view_get_property;
+  /* the newest sample's time [s], 0 when none */
+  props[PROP_LATEST]
+      = g_param_spec_double ("latest", NULL, NULL, -G_MAXDOUBLE, G_MAXDOUBLE, 0,
+                             G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  g_object_class_install_properties (G_OBJECT_CLASS (klass), N_PROPS, props);
   GTK_WIDGET_CLASS (klass)->map = rs_telemetry_view_map;
   GTK_WIDGET_CLASS (klass)->unmap = rs_telemetry_view_unmap;
   gtk_widget_class_set_layout_manager_type (GTK_WIDGET_CLASS (klass), GTK_TYPE_BIN_LAYOUT);
@@ -367,6 +387,7 @@ rs_telemetry_view_push (RsTelemetryView *self, const rs_sample *samples, guint n
 {
   g_return_if_fail (RS_IS_TELEMETRY_VIEW (self));
   gboolean attitude_moved = FALSE;
+  double latest = self->latest;
   for (guint k = 0; k < n; k++)
     {
       const rs_sample *s = &samples[k];
@@ -400,6 +421,8 @@ rs_telemetry_view_push (RsTelemetryView *self, const rs_sample *samples, guint n
     self->att_news = TRUE;
   if (self->latest > self->end)
     self->end = self->latest;
+  if (self->latest != latest)
+    g_object_notify_by_pspec (G_OBJECT (self), props[PROP_LATEST]);
   if (n)
     schedule (self);
 }
@@ -430,17 +453,15 @@ rs_telemetry_view_clear (RsTelemetryView *self)
   rs_attitude_view_clear (self->attitude);
   rs_compass_clear (self->compass);
   rs_range_readout_set (self->range, RS_RANGE_STATE_NONE, NAN, NAN);
-  self->latest = 0;
+  if (self->latest != 0)
+    {
+      self->latest = 0;
+      g_object_notify_by_pspec (G_OBJECT (self), props[PROP_LATEST]);
+    }
   self->end = 0;
   self->have_acc = FALSE;
   cancel_pacing (self);
   self->news = self->att_news = self->heading_news = self->range_news = FALSE;
-}
-
-double
-rs_telemetry_view_get_latest (RsTelemetryView *self)
-{
-  return self->latest;
 }
 
 void

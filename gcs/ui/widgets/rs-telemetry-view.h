@@ -3,7 +3,9 @@
  * What the Live and Replay pages both show: strip charts of the
  * accelerometer, gyroscope, magnetometer and range, the attitude view, the
  * compass and the range readout, all fed from the core's sample batches
- * (rs_sample), whichever source they came from.
+ * (rs_sample), whichever source they came from. Property (read-only,
+ * notified on change): "latest", the newest sample's time [s], 0 when
+ * none.
  */
 #pragma once
 
@@ -58,8 +60,6 @@ RsRangeReadout *rs_telemetry_view_get_range (RsTelemetryView *self);
 void rs_telemetry_view_push (RsTelemetryView *self, const rs_sample *samples, guint n);
 /* Forget everything shown (a new link, a seek backwards). */
 void rs_telemetry_view_clear (RsTelemetryView *self);
-/* The newest sample's time. */
-double rs_telemetry_view_get_latest (RsTelemetryView *self);
 /* Where the charts' right edge is when following (a replay's cursor,
  * where there may be no sample), paced as push; samples pushed later move
  * it on only past it. */

@@ -14,7 +14,7 @@ G_DEFINE_FINAL_TYPE (RsTimeAxis, rs_time_axis, G_TYPE_OBJECT)
 enum { CHANGED, N_SIGNALS };
 static guint signals[N_SIGNALS];
 
-enum { PROP_0, PROP_FOLLOW, PROP_SPAN, N_PROPS };
+enum { PROP_0, PROP_FOLLOW, PROP_SPAN, PROP_LATEST, N_PROPS };
 static GParamSpec *props[N_PROPS];
 
 #define SPAN_MIN 0.05
@@ -34,6 +34,7 @@ rs_time_axis_get_property (GObject *obj, guint id, GValue *v, GParamSpec *ps)
     {
     case PROP_FOLLOW: g_value_set_boolean (v, self->follow); break;
     case PROP_SPAN: g_value_set_double (v, self->span); break;
+    case PROP_LATEST: g_value_set_double (v, self->latest); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, ps);
     }
 }
@@ -62,6 +63,10 @@ rs_time_axis_class_init (RsTimeAxisClass *klass)
   props[PROP_SPAN]
       = g_param_spec_double ("span", NULL, NULL, SPAN_MIN, SPAN_MAX, 30,
                              G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  /* the newest time there is data for [s] (read-only: set_latest) */
+  props[PROP_LATEST]
+      = g_param_spec_double ("latest", NULL, NULL, -G_MAXDOUBLE, G_MAXDOUBLE, 0,
+                             G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (oc, N_PROPS, props);
   signals[CHANGED] = g_signal_new ("changed", G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL,
                                    NULL, NULL, G_TYPE_NONE, 0);
@@ -97,11 +102,6 @@ gboolean
 rs_time_axis_get_follow (RsTimeAxis *self)
 {
   return self->follow;
-}
-double
-rs_time_axis_get_latest (RsTimeAxis *self)
-{
-  return self->latest;
 }
 
 void
@@ -141,7 +141,11 @@ void
 rs_time_axis_set_latest (RsTimeAxis *self, double t)
 {
   g_return_if_fail (RS_IS_TIME_AXIS (self));
-  self->latest = t;
+  if (self->latest != t)
+    {
+      self->latest = t;
+      g_object_notify_by_pspec (G_OBJECT (self), props[PROP_LATEST]);
+    }
   self->have_latest = TRUE;
   if (self->follow && self->end != t)
     {

@@ -2,7 +2,9 @@
 /*
  * The time span a group of charts shows. Charts on one page share one, so
  * zooming or panning one moves all; "follow" keeps the right edge on the
- * newest sample (live) or on the replay cursor.
+ * newest sample (live) or on the replay cursor. Properties (notified on
+ * change): "follow" and "span" [s], and "latest" (read-only: the newest
+ * time there is data for [s]).
  */
 #pragma once
 
@@ -22,9 +24,9 @@ gboolean rs_time_axis_get_follow (RsTimeAxis *self);
 void rs_time_axis_set_follow (RsTimeAxis *self, gboolean follow);
 void rs_time_axis_set_span (RsTimeAxis *self, double span_s);
 
-/* The newest time there is data for; moves the view when following. */
+/* The newest time there is data for ("latest"); moves the view when
+ * following. */
 void rs_time_axis_set_latest (RsTimeAxis *self, double t);
-double rs_time_axis_get_latest (RsTimeAxis *self);
 
 /* Show [end - span, end]; stops following. */
 void rs_time_axis_set_view (RsTimeAxis *self, double end, double span_s);
