@@ -91,7 +91,7 @@ test_units (void)
   /* stored SI, shown in g: the autoscaled range follows the unit */
   rs_strip_chart_set_unit (c, "g", 1 / 9.80665);
   g_autoptr (GdkTexture) t = ui_test_screenshot (w, "strip-chart-in-g");
-  g_assert_cmpstr (rs_strip_chart_get_unit (c), ==, "g");
+  g_assert_cmpstr (ui_test_get_string (c, "unit"), ==, "g");
   double lo, hi;
   rs_strip_chart_get_y_range (c, &lo, &hi);
   /* the data span -10.1..6 m/s²: the range holds it, in SI */

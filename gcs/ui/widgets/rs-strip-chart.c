@@ -12,6 +12,9 @@
 
 G_DEFINE_FINAL_TYPE (RsStripChart, rs_strip_chart, GTK_TYPE_WIDGET)
 
+enum { PROP_0, PROP_UNIT, N_PROPS };
+static GParamSpec *props[N_PROPS];
+
 static void
 series_free (gpointer p)
 {
@@ -89,12 +92,28 @@ rs_strip_chart_css_changed (GtkWidget *w, GtkCssStyleChange *change)
 }
 
 static void
+rs_strip_chart_get_property (GObject *obj, guint id, GValue *value, GParamSpec *pspec)
+{
+  RsStripChart *self = RS_STRIP_CHART (obj);
+  switch (id)
+    {
+    case PROP_UNIT: g_value_set_string (value, self->unit); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (obj, id, pspec);
+    }
+}
+
+static void
 rs_strip_chart_class_init (RsStripChartClass *klass)
 {
   GObjectClass *oc = G_OBJECT_CLASS (klass);
   GtkWidgetClass *wc = GTK_WIDGET_CLASS (klass);
   oc->dispose = rs_strip_chart_dispose;
   oc->finalize = rs_strip_chart_finalize;
+  oc->get_property = rs_strip_chart_get_property;
+  /* the unit the values are shown in ("g", "°"; "" for SI as stored) */
+  props[PROP_UNIT] = g_param_spec_string (
+      "unit", NULL, NULL, "", G_PARAM_READABLE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  g_object_class_install_properties (oc, N_PROPS, props);
   wc->snapshot = rs_strip_chart_snapshot;
   wc->measure = rs_strip_chart_measure;
   wc->css_changed = rs_strip_chart_css_changed;
@@ -167,16 +186,14 @@ void
 rs_strip_chart_set_unit (RsStripChart *self, const char *label, double scale)
 {
   g_return_if_fail (RS_IS_STRIP_CHART (self));
-  g_free (self->unit);
-  self->unit = g_strdup (label ? label : "");
+  if (g_strcmp0 (self->unit, label ? label : "") != 0)
+    {
+      g_free (self->unit);
+      self->unit = g_strdup (label ? label : "");
+      g_object_notify_by_pspec (G_OBJECT (self), props[PROP_UNIT]);
+    }
   self->unit_scale = scale != 0 ? scale : 1;
   gtk_widget_queue_draw (GTK_WIDGET (self));
-}
-
-const char *
-rs_strip_chart_get_unit (RsStripChart *self)
-{
-  return self->unit;
 }
 
 void

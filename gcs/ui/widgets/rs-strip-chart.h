@@ -6,7 +6,8 @@
  * (double click). Drawing reduces each series to one min/max pair per
  * pixel column, so the cost depends on the width, not on the samples, and
  * is incremental: new samples trace only the columns they fall in
- * (rs-chart-plot.h).
+ * (rs-chart-plot.h). Property (read-only, notified on change): "unit",
+ * the unit the values are shown in.
  */
 #pragma once
 
@@ -29,9 +30,9 @@ const char *rs_strip_chart_get_title (RsStripChart *self);
 void rs_strip_chart_set_axis (RsStripChart *self, RsTimeAxis *axis);
 RsTimeAxis *rs_strip_chart_get_axis (RsStripChart *self);
 
-/* Values are stored in SI; shown as value x scale with label as unit. */
+/* Values are stored in SI; shown as value x scale with label as unit
+ * ("unit"). */
 void rs_strip_chart_set_unit (RsStripChart *self, const char *label, double scale);
-const char *rs_strip_chart_get_unit (RsStripChart *self);
 
 /* Autoscale never shows less than this span (SI), so noise stays small. */
 void rs_strip_chart_set_min_span (RsStripChart *self, double span_si);
