@@ -23,8 +23,9 @@ G_DEFINE_FINAL_TYPE (RsProjectionPlot, rs_projection_plot, GTK_TYPE_WIDGET)
 static const char *plane_axes[3][2] = { { "x", "y" }, { "y", "z" }, { "x", "z" } };
 static const int plane_idx[3][2] = { { 0, 1 }, { 1, 2 }, { 0, 2 } };
 
-void
-rs_projection_plot_get_area (RsProjectionPlot *self, graphene_rect_t *out)
+/* the plot's square inside the widget */
+static void
+plot_area (RsProjectionPlot *self, graphene_rect_t *out)
 {
   double w = gtk_widget_get_width (GTK_WIDGET (self)),
          h = gtk_widget_get_height (GTK_WIDGET (self));
@@ -32,8 +33,9 @@ rs_projection_plot_get_area (RsProjectionPlot *self, graphene_rect_t *out)
   graphene_rect_init (out, (float) ((w - side) / 2), (float) MARGIN, (float) side, (float) side);
 }
 
-void
-rs_projection_plot_get_set_colour (RsProjectionPlot *self, guint set, GdkRGBA *out)
+/* raw readings (set 0) and calibrated (1) */
+static void
+set_colour (RsProjectionPlot *self, guint set, GdkRGBA *out)
 {
   RsPalette pal;
   rs_palette_for_widget (GTK_WIDGET (self), &pal);
@@ -47,7 +49,7 @@ rs_projection_plot_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
   RsPalette pal;
   rs_palette_for_widget (widget, &pal);
   graphene_rect_t r;
-  rs_projection_plot_get_area (self, &r);
+  plot_area (self, &r);
 
   /* symmetric range about 0 holding every point and the reference */
   double ext = self->reference > 0 ? self->reference : 0;
@@ -84,7 +86,7 @@ rs_projection_plot_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
   for (int s = 0; s < 2; s++)
     {
       GdkRGBA c;
-      rs_projection_plot_get_set_colour (self, s, &c);
+      set_colour (self, s, &c);
       gdk_cairo_set_source_rgba (cr, &c);
       for (guint i = 0; i + 1 < self->set[s]->len; i += 2)
         {
@@ -109,8 +111,8 @@ rs_projection_plot_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
   /* legend: which colour is which */
   {
     GdkRGBA c0, c1;
-    rs_projection_plot_get_set_colour (self, 0, &c0);
-    rs_projection_plot_get_set_colour (self, 1, &c1);
+    set_colour (self, 0, &c0);
+    set_colour (self, 1, &c1);
     float ly = r.origin.y + r.size.height + 10;
     float lx = r.origin.x + r.size.width / 2 - 70;
     gtk_snapshot_append_color (snapshot, &c0, &GRAPHENE_RECT_INIT (lx, ly - 3, 6, 6));

@@ -22,8 +22,5 @@ void rs_projection_plot_set_points (RsProjectionPlot *self, guint set, guint n,
                                     const double (*points)[3]);
 /* Reference circle radius about the origin (<= 0: none). */
 void rs_projection_plot_set_reference (RsProjectionPlot *self, double radius);
-void rs_projection_plot_get_set_colour (RsProjectionPlot *self, guint set, GdkRGBA *out);
-/* Plot rectangle inside the widget, for tests. */
-void rs_projection_plot_get_area (RsProjectionPlot *self, graphene_rect_t *out);
 
 G_END_DECLS
