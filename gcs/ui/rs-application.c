@@ -38,7 +38,7 @@ struct _RsApplication {
 
 G_DEFINE_FINAL_TYPE (RsApplication, rs_application, GTK_TYPE_APPLICATION)
 
-GSettings *
+static GSettings *
 rs_settings_new (void)
 {
   GSettingsSchemaSource *def = g_settings_schema_source_get_default ();

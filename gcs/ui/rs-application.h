@@ -14,11 +14,6 @@ G_DECLARE_FINAL_TYPE (RsApplication, rs_application, RS, APPLICATION, GtkApplica
 
 RsApplication *rs_application_new (void);
 
-/* The settings of the schema io.github.rigscope.Rigscope, looked up where
- * it is installed and, for runs from the build tree, where the build
- * compiled it. NULL (and a warning) when neither has it. */
-GSettings *rs_settings_new (void);
-
 /* Style sheet, icon and light/dark following, for the application and the
  * tests alike. Safe to call more than once. */
 void rs_application_load_style (void);

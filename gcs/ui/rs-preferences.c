@@ -46,7 +46,7 @@ index_to_enum (const GValue *value, const GVariantType *t, gpointer nicks)
   return i < g_strv_length ((char **) n) ? g_variant_new_string (n[i]) : NULL;
 }
 
-char *
+static char *
 rs_preferences_field_text (GSettings *settings)
 {
   if (!g_settings_get_boolean (settings, "location-set"))

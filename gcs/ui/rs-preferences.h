@@ -9,8 +9,5 @@
 G_BEGIN_DECLS
 
 GtkWindow *rs_preferences_new (GSettings *settings, GtkWindow *parent);
-/* What the location's line says: the model's declination, inclination and
- * field there today, or why there are none. Free it. */
-char *rs_preferences_field_text (GSettings *settings);
 
 G_END_DECLS

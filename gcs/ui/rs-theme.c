@@ -8,7 +8,7 @@ static GSettings *user_settings;
 static GSettings *gnome_interface;
 static int portal_pref = -1; /* -1: no portal answer */
 
-int
+static int
 rs_theme_desktop_preference (void)
 {
   if (portal_pref >= 0)

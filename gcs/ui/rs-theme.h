@@ -18,7 +18,4 @@ G_BEGIN_DECLS
  */
 void rs_theme_follow_desktop (GSettings *settings);
 
-/* What the desktop asks for: 0 no preference, 1 dark, 2 light. */
-int rs_theme_desktop_preference (void);
-
 G_END_DECLS

@@ -193,7 +193,7 @@ rs_airframe_page_set_window (RsAirframePage *self, double low, double high)
   run_fits (self);
 }
 
-void
+static void
 rs_airframe_page_set_quadratic (RsAirframePage *self, gboolean quadratic)
 {
   self->quadratic = quadratic; /* first: the check's "toggled" then changes nothing */

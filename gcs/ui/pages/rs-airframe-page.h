@@ -32,8 +32,6 @@ gboolean rs_airframe_page_load_log (RsAirframePage *self, const char *csv_path, 
 /* The throttle window in the log's own unit (%, µs, fraction); NAN: the
  * lowest and highest levels. Fits again. */
 void rs_airframe_page_set_window (RsAirframePage *self, double low, double high);
-/* Add seed 004's quadratic duty curves. Fits again. */
-void rs_airframe_page_set_quadratic (RsAirframePage *self, gboolean quadratic);
 
 /* The fits as run (skipped ones included) and the card of a kind (NULL
  * when that fit was not run or skipped). */

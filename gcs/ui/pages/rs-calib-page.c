@@ -546,7 +546,7 @@ rs_calib_page_set_earth_field (RsCalibPage *self, const rs_wmm_field *f)
   self->mag_opts.earth_inclination_deg = f ? f->inclination_deg : NAN;
 }
 
-void
+static void
 rs_calib_page_restart (RsCalibPage *self)
 {
   self->collecting = FALSE;
@@ -567,7 +567,7 @@ rs_calib_page_to_json (RsCalibPage *self)
   return s;
 }
 
-gint64
+static gint64
 rs_calib_page_save (RsCalibPage *self, GError **error)
 {
   if (!self->have_result)
@@ -876,12 +876,6 @@ rs_calib_page_init (RsCalibPage *self)
   g_signal_connect (self->export_button, "clicked", G_CALLBACK (on_export), self);
   g_signal_connect (self->apply_button, "clicked", G_CALLBACK (on_apply), self);
   reset_collectors (self);
-}
-
-GtkWidget *
-rs_calib_page_new (void)
-{
-  return g_object_new (RS_TYPE_CALIB_PAGE, NULL);
 }
 
 void

@@ -42,8 +42,6 @@ typedef enum {
 
 #define RS_TYPE_CALIB_PAGE (rs_calib_page_get_type ())
 G_DECLARE_FINAL_TYPE (RsCalibPage, rs_calib_page, RS, CALIB_PAGE, GtkWidget)
-
-GtkWidget *rs_calib_page_new (void);
 void rs_calib_page_set_library (RsCalibPage *self, const char *db_path);
 
 /* Choose what to calibrate and start collecting from the live rig. */
@@ -62,11 +60,7 @@ void rs_calib_page_set_accel_calibration (RsCalibPage *self, const rs_calib *acc
 /* The Earth's field where the rig is (NULL: no location): the fit's field
  * and dip are checked against it, and the gates show both. */
 void rs_calib_page_set_earth_field (RsCalibPage *self, const rs_wmm_field *f);
-/* Back to the first step. */
-void rs_calib_page_restart (RsCalibPage *self);
 
-/* Save the result to the library; its id, 0 with error. */
-gint64 rs_calib_page_save (RsCalibPage *self, GError **error);
 /* The result as calib's JSON (free it). */
 char *rs_calib_page_to_json (RsCalibPage *self);
 

@@ -20,6 +20,8 @@ G_DEFINE_FINAL_TYPE_WITH_CODE (RsChartToolbar, rs_chart_toolbar, GTK_TYPE_WIDGET
                                G_IMPLEMENT_INTERFACE (GTK_TYPE_BUILDABLE,
                                                       rs_chart_toolbar_buildable_init))
 
+static void rs_chart_toolbar_append (RsChartToolbar *self, GtkWidget *child);
+
 enum { PROP_0, PROP_AXIS, N_PROPS };
 static GParamSpec *props[N_PROPS];
 
@@ -117,7 +119,7 @@ on_save_response (GtkNativeDialog *dialog, int response, SaveJob *job)
   g_free (job);
 }
 
-void
+static void
 rs_chart_toolbar_save_png (RsChartToolbar *self, guint index)
 {
   g_return_if_fail (index < self->charts->len);
@@ -244,12 +246,6 @@ rs_chart_toolbar_init (RsChartToolbar *self)
   gtk_widget_set_parent (self->box, GTK_WIDGET (self));
 }
 
-GtkWidget *
-rs_chart_toolbar_new (RsTimeAxis *axis)
-{
-  return g_object_new (RS_TYPE_CHART_TOOLBAR, "axis", axis, NULL);
-}
-
 void
 rs_chart_toolbar_set_axis (RsChartToolbar *self, RsTimeAxis *axis)
 {
@@ -283,7 +279,7 @@ rs_chart_toolbar_add_chart (RsChartToolbar *self, RsStripChart *chart)
   g_ptr_array_add (self->charts, chart);
 }
 
-void
+static void
 rs_chart_toolbar_append (RsChartToolbar *self, GtkWidget *child)
 {
   gtk_box_append (GTK_BOX (self->box), child);

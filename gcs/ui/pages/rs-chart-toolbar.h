@@ -13,18 +13,12 @@ G_BEGIN_DECLS
 
 #define RS_TYPE_CHART_TOOLBAR (rs_chart_toolbar_get_type ())
 G_DECLARE_FINAL_TYPE (RsChartToolbar, rs_chart_toolbar, RS, CHART_TOOLBAR, GtkWidget)
-
-GtkWidget *rs_chart_toolbar_new (RsTimeAxis *axis);
 /* The axis it works on (property "axis"; in a .ui, set it in code: the
  * view that owns the axis makes it). Its <child> widgets go at the end. */
 void rs_chart_toolbar_set_axis (RsChartToolbar *self, RsTimeAxis *axis);
 /* Charts the "Save as PNG" menu offers. */
 void rs_chart_toolbar_add_chart (RsChartToolbar *self, RsStripChart *chart);
-/* Extra widgets at the end of the bar. */
-void rs_chart_toolbar_append (RsChartToolbar *self, GtkWidget *child);
 /* Pause or follow (as the button does). */
 void rs_chart_toolbar_toggle_pause (RsChartToolbar *self);
-/* Save chart index i to a file chosen by the user (PNG). */
-void rs_chart_toolbar_save_png (RsChartToolbar *self, guint index);
 
 G_END_DECLS

@@ -663,9 +663,3 @@ rs_model_page_init (RsModelPage *self)
     }
   show_table (self);
 }
-
-GtkWidget *
-rs_model_page_new (void)
-{
-  return g_object_new (RS_TYPE_MODEL_PAGE, NULL);
-}

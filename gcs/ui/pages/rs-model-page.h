@@ -35,8 +35,6 @@ GType rs_residual_summary_get_type (void) G_GNUC_CONST;
 
 #define RS_TYPE_MODEL_PAGE (rs_model_page_get_type ())
 G_DECLARE_FINAL_TYPE (RsModelPage, rs_model_page, RS, MODEL_PAGE, GtkWidget)
-
-GtkWidget *rs_model_page_new (void);
 void rs_model_page_set_library (RsModelPage *self, const char *db_path);
 /* Read a session (with the library's accepted calibrations) and run the
  * chosen estimator over it in a worker thread: the property "running" is

@@ -745,12 +745,6 @@ rs_replay_page_init (RsReplayPage *self)
   update_controls (self);
 }
 
-GtkWidget *
-rs_replay_page_new (void)
-{
-  return g_object_new (RS_TYPE_REPLAY_PAGE, NULL);
-}
-
 void
 rs_replay_page_set_practical_units (RsReplayPage *self, gboolean practical)
 {

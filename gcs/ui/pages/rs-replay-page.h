@@ -22,8 +22,6 @@ G_BEGIN_DECLS
 
 #define RS_TYPE_REPLAY_PAGE (rs_replay_page_get_type ())
 G_DECLARE_FINAL_TYPE (RsReplayPage, rs_replay_page, RS, REPLAY_PAGE, GtkWidget)
-
-GtkWidget *rs_replay_page_new (void);
 /* NULL: the core's default library. Re-reads the session list. */
 void rs_replay_page_set_library (RsReplayPage *self, const char *db_path);
 void rs_replay_page_refresh (RsReplayPage *self);

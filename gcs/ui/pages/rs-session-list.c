@@ -302,12 +302,6 @@ rs_session_list_init (RsSessionList *self)
   gtk_widget_add_controller (GTK_WIDGET (self), keys);
 }
 
-GtkWidget *
-rs_session_list_new (void)
-{
-  return g_object_new (RS_TYPE_SESSION_LIST, NULL);
-}
-
 gboolean
 rs_session_list_load (RsSessionList *self, const char *db_path, GError **error)
 {

@@ -19,8 +19,6 @@ G_BEGIN_DECLS
 
 #define RS_TYPE_SESSION_LIST (rs_session_list_get_type ())
 G_DECLARE_FINAL_TYPE (RsSessionList, rs_session_list, RS, SESSION_LIST, GtkWidget)
-
-GtkWidget *rs_session_list_new (void);
 /* Re-read the list from the library at path (NULL: the default); FALSE
  * with error when the library cannot be opened. A missing library is an
  * empty list, not an error. */

@@ -98,12 +98,6 @@ rs_banner_init (RsBanner *self)
   gtk_widget_set_parent (self->revealer, GTK_WIDGET (self));
 }
 
-GtkWidget *
-rs_banner_new (void)
-{
-  return g_object_new (RS_TYPE_BANNER, NULL);
-}
-
 void
 rs_banner_show (RsBanner *self, RsBannerLevel level, const char *message, const char *action_label,
                 const char *action_name)

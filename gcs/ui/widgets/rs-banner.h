@@ -23,8 +23,6 @@ GType rs_banner_level_get_type (void);
 
 #define RS_TYPE_BANNER (rs_banner_get_type ())
 G_DECLARE_FINAL_TYPE (RsBanner, rs_banner, RS, BANNER, GtkWidget)
-
-GtkWidget *rs_banner_new (void);
 /* action_label and action_name may be NULL (no button). */
 void rs_banner_show (RsBanner *self, RsBannerLevel level, const char *message,
                      const char *action_label, const char *action_name);

@@ -29,7 +29,7 @@ static GParamSpec *props[N_PROPS];
 #define SILENT_BAD_S 3.0
 #define RTT_WARN_S 1.5
 
-RsHealthLevel
+static RsHealthLevel
 rs_health_judge (RsSourceState state, const RsLinkHealth *h, char *reason, gsize len)
 {
   reason[0] = 0;
@@ -228,10 +228,4 @@ rs_health_indicator_init (RsHealthIndicator *self)
   gtk_widget_set_parent (self->box, GTK_WIDGET (self));
   gtk_widget_add_css_class (GTK_WIDGET (self), "rs-off");
   g_signal_connect (self, "query-tooltip", G_CALLBACK (on_query_tooltip), NULL);
-}
-
-GtkWidget *
-rs_health_indicator_new (void)
-{
-  return g_object_new (RS_TYPE_HEALTH_INDICATOR, NULL);
 }

@@ -27,13 +27,8 @@ GType rs_health_level_get_type (void);
 
 #define RS_TYPE_HEALTH_INDICATOR (rs_health_indicator_get_type ())
 G_DECLARE_FINAL_TYPE (RsHealthIndicator, rs_health_indicator, RS, HEALTH_INDICATOR, GtkWidget)
-
-GtkWidget *rs_health_indicator_new (void);
 /* state: the source's; h: its health (NULL when there is no source). */
 void rs_health_indicator_set (RsHealthIndicator *self, RsSourceState state, const RsLinkHealth *h);
 const char *rs_health_indicator_get_text (RsHealthIndicator *self);
-
-/* The judgement alone (reason gets a sentence when not OK). */
-RsHealthLevel rs_health_judge (RsSourceState state, const RsLinkHealth *h, char *reason, gsize len);
 
 G_END_DECLS

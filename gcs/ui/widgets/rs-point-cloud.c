@@ -18,6 +18,8 @@ struct _RsPointCloud {
 
 G_DEFINE_FINAL_TYPE (RsPointCloud, rs_point_cloud, GTK_TYPE_WIDGET)
 
+static void rs_point_cloud_set_view (RsPointCloud *self, double azimuth, double elevation);
+
 /* body frame (x forward, y right, z down) to screen: turn by azimuth about
  * z, tilt by elevation, then x right-ish, z down the screen */
 static void
@@ -226,7 +228,7 @@ rs_point_cloud_set_coverage (RsPointCloud *self, guint n, const double (*centres
   gtk_widget_queue_draw (GTK_WIDGET (self));
 }
 
-void
+static void
 rs_point_cloud_set_view (RsPointCloud *self, double azimuth, double elevation)
 {
   self->az = azimuth;

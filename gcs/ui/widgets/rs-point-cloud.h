@@ -25,7 +25,5 @@ void rs_point_cloud_set_sphere (RsPointCloud *self, const double centre[3], doub
  * whether each is covered. Copied. */
 void rs_point_cloud_set_coverage (RsPointCloud *self, guint n, const double (*centres)[3],
                                   const gboolean *covered);
-/* View rotation about the vertical and horizontal screen axes (radians). */
-void rs_point_cloud_set_view (RsPointCloud *self, double azimuth, double elevation);
 
 G_END_DECLS

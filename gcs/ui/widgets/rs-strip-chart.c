@@ -12,6 +12,8 @@
 
 G_DEFINE_FINAL_TYPE (RsStripChart, rs_strip_chart, GTK_TYPE_WIDGET)
 
+static void rs_strip_chart_set_title (RsStripChart *self, const char *title);
+
 enum { PROP_0, PROP_UNIT, N_PROPS };
 static GParamSpec *props[N_PROPS];
 
@@ -147,7 +149,7 @@ rs_strip_chart_new (const char *title)
   return GTK_WIDGET (self);
 }
 
-void
+static void
 rs_strip_chart_set_title (RsStripChart *self, const char *title)
 {
   g_return_if_fail (RS_IS_STRIP_CHART (self));

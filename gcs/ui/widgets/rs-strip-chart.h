@@ -22,8 +22,6 @@ G_BEGIN_DECLS
 G_DECLARE_FINAL_TYPE (RsStripChart, rs_strip_chart, RS, STRIP_CHART, GtkWidget)
 
 GtkWidget *rs_strip_chart_new (const char *title);
-
-void rs_strip_chart_set_title (RsStripChart *self, const char *title);
 const char *rs_strip_chart_get_title (RsStripChart *self);
 
 /* Charts given the same axis scroll and zoom together. */
