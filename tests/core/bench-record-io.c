@@ -48,10 +48,19 @@ int main(int argc, char **argv) {
   g_option_context_add_main_entries(ctx, entries, NULL);
   if (!g_option_context_parse(ctx, &argc, &argv, NULL) || seconds <= 0)
     return 2;
+  /* meson always builds fake-rig with this benchmark, and names rig-sim
+   * when it builds it: the rig it names must be there */
   const char *sim = g_getenv("RS_RIG_SIM"), *fake = g_getenv("RS_FAKE_RIG");
-  if (!(sim && *sim) && !(fake && *fake)) {
-    printf("1..0 # SKIP neither RS_RIG_SIM nor RS_FAKE_RIG is set\n");
-    return 77;
+  gboolean with_sim = sim && *sim;
+  const char *rig_exe = with_sim ? sim : fake;
+  if (!rig_exe || !*rig_exe) {
+    g_printerr("neither RS_RIG_SIM nor RS_FAKE_RIG is set: meson sets them (run this with meson "
+               "test --benchmark)\n");
+    return 1;
+  }
+  if (!g_file_test(rig_exe, G_FILE_TEST_IS_EXECUTABLE)) {
+    g_printerr("%s is not there, though meson built it for this benchmark\n", rig_exe);
+    return 1;
   }
   g_autofree char *dir = g_dir_make_tmp("rs-bench-io-XXXXXX", NULL);
   g_autofree char *db = g_build_filename(dir, "lib.db", NULL);
@@ -65,7 +74,6 @@ int main(int argc, char **argv) {
   const char *sim_argv[] = {sim,          "--scenario", "tumble",  "--link", link,
                             "--duration", until,        "--quiet", NULL};
   const char *fake_argv[] = {fake, "--link", link, "--duration", until, NULL};
-  gboolean with_sim = sim && *sim;
   g_autoptr(GSubprocess) rig =
       g_subprocess_newv(with_sim ? sim_argv : fake_argv, G_SUBPROCESS_FLAGS_NONE, &error);
   g_assert_no_error(error);

@@ -41,9 +41,11 @@ if core_found
     dependencies: [glib_dep, gio_dep, sqlite_dep, common_dep, proto_dep, m_dep])
   e2e_env = ['RS_CLI=' + rigscope_cli.full_path(), 'RS_FAKE_RIG=' + fake_rig.full_path()]
   e2e_deps = [rigscope_cli, fake_rig]
-  # the emulated board's cases skip unless rig-sim and the firmware are built
+  # the emulated board's cases skip when meson does not build rig-sim and
+  # the firmware (RS_RIG_SIM unset), and fail when it does and they are
+  # not there
   if is_variable('rig_sim') and is_variable('fw_elf')
-    e2e_env += 'RS_RIG_SIM=' + rig_sim.full_path()
+    e2e_env += ['RS_RIG_SIM=' + rig_sim.full_path(), 'RS_RIG_SIM_FIRMWARE=' + fw_elf.full_path()]
     e2e_deps += [rig_sim, fw_elf]
   endif
   test('core-e2e', test_e2e, suite: ['core'], timeout: 300, is_parallel: false,

@@ -5,7 +5,9 @@
  * their exit codes, wrong baud, import/export. Figures go to stdout as
  * "# FIG" lines (meson keeps them in the test log).
  *
- * Environment (set by meson): RS_CLI, RS_FAKE_RIG.
+ * Environment (set by meson): RS_CLI, RS_FAKE_RIG; RS_RIG_SIM and
+ * RS_RIG_SIM_FIRMWARE when meson builds the emulated board (unset: its
+ * cases skip; set but not there: the test fails).
  */
 #include <gio/gio.h>
 #include <glib/gstdio.h>
@@ -345,7 +347,7 @@ static void kill9(void) {
          "before the kill (newest stored frame's receive time to the kill): mean %.0f ms, worst "
          "%.0f ms (commit interval 50 ms, goal <= 250 ms); the scheduler's worst delay meanwhile "
          "%.0f ms\n",
-         rig_sim && *rig_sim ? "rig-sim" : "fake-rig", total / 20, worst, worst_lag);
+         rig_sim ? "rig-sim" : "fake-rig", total / 20, worst, worst_lag);
   g_rand_free(rng);
   g_atomic_int_set(&probe.stop, 1);
   g_thread_join(lag);
@@ -868,10 +870,12 @@ static void import_refusals(void) {
 
 /* ---- with the emulated board (rig-sim running the real firmware) ---- */
 
+/* meson sets RS_RIG_SIM only when it builds rig-sim and the firmware
+ * (main checks that what it names is there) */
 static gboolean need_rig_sim(void) {
-  if (rig_sim && *rig_sim)
+  if (rig_sim)
     return TRUE;
-  g_test_skip("rig-sim or the firmware is not built (needs simavr and avr-gcc)");
+  g_test_skip("meson did not build rig-sim (it needs simavr and avr-gcc)");
   return FALSE;
 }
 
@@ -1206,15 +1210,32 @@ static void rigsim_fresh_on_open(void) {
          flush_s, first_s);
 }
 
+/* The path meson gave in `env` for a part it built: NULL when unset (and
+ * not required) or, with a message, when it names a file not there. */
+static const char *built_part(const char *env, gboolean required) {
+  const char *path = g_getenv(env);
+  if (!path || !*path) {
+    if (required)
+      g_printerr("%s is not set: meson sets it to the part it built (run this with meson test)\n",
+                 env);
+    return NULL;
+  }
+  if (!g_file_test(path, G_FILE_TEST_EXISTS)) {
+    g_printerr("%s is not there (%s), though meson built it for this test\n", path, env);
+    return NULL;
+  }
+  return path;
+}
+
 int main(int argc, char **argv) {
   g_test_init(&argc, &argv, NULL);
-  cli = g_getenv("RS_CLI");
-  fake_rig = g_getenv("RS_FAKE_RIG");
-  rig_sim = g_getenv("RS_RIG_SIM");
-  if (!cli || !fake_rig) {
-    printf("1..0 # SKIP RS_CLI and RS_FAKE_RIG are not set\n");
-    return 77;
-  }
+  /* meson builds rigscope-cli and fake-rig with this test: without them it
+   * fails; rig-sim and its firmware only when meson names them */
+  cli = built_part("RS_CLI", TRUE);
+  fake_rig = built_part("RS_FAKE_RIG", TRUE);
+  rig_sim = built_part("RS_RIG_SIM", FALSE);
+  if (!cli || !fake_rig || (rig_sim && !built_part("RS_RIG_SIM_FIRMWARE", TRUE)))
+    return 1;
   tmpdir = g_dir_make_tmp("rs-e2e-XXXXXX", NULL);
   g_chmod(tmpdir, 0777); /* the permission tests run a child as nobody */
   g_test_add_func("/e2e/accounting", accounting);

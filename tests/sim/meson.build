@@ -34,7 +34,7 @@ if sim_found
     suite: ['sim'])
 endif
 
-# rig-sim running the rig firmware (skipped, 77, until it is built)
+# rig-sim running the rig firmware (built with rig-sim: sim_found needs avr-gcc)
 if sim_found
   if is_variable('fw_elf')
     sim_fw_path = fw_elf.full_path()

@@ -139,10 +139,8 @@ static inline int fwrun_main(int argc, char **argv, const char *name,
   }
   rig_sim = argv[1];
   firmware = argv[2];
-  if (!harness_have(rig_sim) || !harness_have(firmware)) {
-    fprintf(stderr, "skipped: %s or %s is not built\n", rig_sim, firmware);
-    return SKIP;
-  }
+  if (harness_need_built((const char *const[]){rig_sim, firmware}, 2))
+    return 1;
   signal(SIGPIPE, SIG_IGN);
   dispatch(argv[3]);
   run_free();

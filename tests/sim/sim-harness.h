@@ -23,8 +23,6 @@
 
 extern char **environ;
 
-#define SKIP 77
-
 typedef struct {
   pid_t pid;
   int fd;
@@ -194,5 +192,18 @@ static inline void harness_cleanup(sim_proc *p) {
 }
 
 static inline int harness_have(const char *path) { return access(path, R_OK) == 0; }
+
+/* meson defines the emulated board's tests only when it builds rig-sim and
+ * the firmware they run, and passes their paths: one that is not there is
+ * a failure (named), not a reason to skip. 0 when every path is there. */
+static inline int harness_need_built(const char *const *paths, int n) {
+  int missing = 0;
+  for (int i = 0; i < n; i++)
+    if (!harness_have(paths[i])) {
+      fprintf(stderr, "FAIL: %s is not there, though meson built it for this test\n", paths[i]);
+      missing++;
+    }
+  return missing;
+}
 
 #endif

@@ -5,10 +5,13 @@
 # usage: test-parent-exit.sh RIG-SIM FIRMWARE.elf
 set -u
 sim=$1 fw=$2
-[ -f "$fw" ] || { echo "firmware not built: skipped"; exit 77; }
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# meson defines this test only when it builds both
+for part in "$sim" "$fw"; do
+  [ -e "$part" ] || fail "$part is not there, though meson built it for this test"
+done
 gone() {
   st=$(awk '{print $3}' "/proc/$1/stat" 2>/dev/null)
   [ -z "$st" ] || [ "$st" = Z ]

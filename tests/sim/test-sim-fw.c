@@ -7,7 +7,7 @@
  * magnetometer, a missing or blind range sensor and a hung TWI bus behave
  * as specified.
  *   test-sim-fw RIG_SIM FIRMWARE_ELF CASE
- * Skips (77) when the firmware is not built.
+ * Fails when rig-sim or the firmware is not there (meson builds both).
  */
 #include "sim-fwrun.h"
 

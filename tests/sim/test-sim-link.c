@@ -7,7 +7,7 @@
  * protocol version 2 carries 40 nine-axis samples a second at 9600 bps,
  * none lost, which a version 1 rig refuses.
  *   test-sim-link RIG_SIM FIRMWARE_ELF CASE
- * Skips (77) when the firmware is not built.
+ * Fails when rig-sim or the firmware is not there (meson builds both).
  */
 #include "sim-fwrun.h"
 

@@ -358,10 +358,8 @@ int main(int argc, char **argv) {
   }
   rig_sim = argv[1];
   probe = argv[2];
-  if (!harness_have(rig_sim) || !harness_have(probe)) {
-    fprintf(stderr, "skipped: %s or %s is not built\n", rig_sim, probe);
-    return SKIP;
-  }
+  if (harness_need_built((const char *const[]){rig_sim, probe}, 2))
+    return 1;
   signal(SIGPIPE, SIG_IGN);
   const char *c = argv[3];
   if (!strcmp(c, "mpu"))

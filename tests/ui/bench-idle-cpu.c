@@ -53,12 +53,16 @@ main (int argc, char **argv)
 {
   gtk_init ();
   rs_application_load_style ();
-  g_autofree char *sim = rs_find_helper ("rig-sim", NULL);
-  g_autofree char *fw = g_build_filename (RS_BUILD_ROOT, "firmware-arduino", "firmware.elf", NULL);
-  if (!sim || !g_file_test (fw, G_FILE_TEST_EXISTS))
+  /* meson defines this benchmark only when it builds rig-sim */
+  if (!ui_test_built_part ("RS_RIG_SIM", "rig-sim")
+      || !ui_test_built_part ("RS_RIG_SIM_FIRMWARE", "firmware.elf"))
+    return 1;
+  g_autoptr (GError) err = NULL;
+  g_autofree char *sim = rs_find_helper ("rig-sim", &err);
+  if (!sim)
     {
-      printf ("rig-sim or firmware.elf is not built: nothing to measure\n");
-      return 77;
+      g_printerr ("rigscope does not find the rig-sim meson built: %s\n", err->message);
+      return 1;
     }
   g_autoptr (RsApplication) app = rs_application_new ();
   g_application_register (G_APPLICATION (app), NULL, NULL);

@@ -42,6 +42,16 @@ if gui_found
   if is_variable('rigscope_cli')
     ui_test_env.set('RS_CLI', rigscope_cli.full_path())
   endif
+  # the emulated rig and the firmware it runs, for the tests that need them
+  # (defined only when rig-sim is built: they fail, not skip, without them)
+  if is_variable('rig_sim')
+    ui_test_env.set('RS_RIG_SIM', rig_sim.full_path())
+    ui_test_env.set('RS_RIG_SIM_FIRMWARE', rig_sim_default_fw)
+    ui_sim_deps = [rig_sim]
+    if is_variable('fw_elf')
+      ui_sim_deps += fw_elf
+    endif
+  endif
   ui_test_env_no_gl = ui_test_env
   ui_test_env_no_gl.set('GDK_DEBUG', 'gl-disable')
   ui_test_util = static_library('ui-test-util', 'ui-test-util.c', 'ui-fixture.c',
@@ -77,38 +87,38 @@ if gui_found
         args: ['-a', '-s', '-screen 0 1600x1200x24',
           executable('test-ui-sim-calibrate', 'test-sim-calib.c',
             link_with: ui_test_util, dependencies: rigscope_ui_dep)],
-        env: ui_test_env, suite: ['ui'], timeout: 180, depends: [rig_sim])
+        env: ui_test_env, suite: ['ui'], timeout: 180, depends: ui_sim_deps)
       test('ui-compass-motion', xvfb_run,
         args: ['-a', '-s', '-screen 0 1600x1200x24',
           executable('test-ui-compass-motion', 'test-compass-motion.c',
             link_with: ui_test_util, dependencies: rigscope_ui_dep),
           rig_sim, rigscope_cli],
-        env: ui_test_env, suite: ['ui'], timeout: 180, depends: [rig_sim])
+        env: ui_test_env, suite: ['ui'], timeout: 180, depends: ui_sim_deps)
       test('ui-radio-dialog', xvfb_run,
         args: ['-a', '-s', '-screen 0 1600x1200x24',
           executable('test-ui-radio-dialog', 'test-radio-dialog.c',
             link_with: ui_test_util, dependencies: rigscope_ui_dep), rig_sim],
-        env: ui_test_env, suite: ['ui'], timeout: 120, depends: [rig_sim])
+        env: ui_test_env, suite: ['ui'], timeout: 120, depends: ui_sim_deps)
       if is_variable('fw_hex')
         test('ui-flash-dialog', xvfb_run,
           args: ['-a', '-s', '-screen 0 1600x1200x24',
             executable('test-ui-flash-dialog', 'test-flash-dialog.c',
               link_with: ui_test_util, dependencies: rigscope_ui_dep), rig_sim, fw_hex,
             files('../../firmware-arduino/sim/build-optiboot.sh')],
-          env: ui_test_env, suite: ['ui'], timeout: 180, depends: [rig_sim, fw_hex])
+          env: ui_test_env, suite: ['ui'], timeout: 180, depends: ui_sim_deps + [fw_hex])
       endif
       test('ui-options', xvfb_run,
         args: ['-a', '-s', '-screen 0 1600x1200x24', files('test-options.sh'), rigscope_gui,
           rigscope_cli, rig_sim],
-        env: ui_test_env, suite: ['ui'], timeout: 120, depends: [rig_sim])
+        env: ui_test_env, suite: ['ui'], timeout: 120, depends: ui_sim_deps)
       test('ui-sim-signals', xvfb_run,
         args: ['-a', '-s', '-screen 0 1600x1200x24', files('test-sim-signals.sh'), rigscope_gui],
-        env: ui_test_env, suite: ['ui'], timeout: 120, depends: [rig_sim])
+        env: ui_test_env, suite: ['ui'], timeout: 120, depends: ui_sim_deps)
       test('ui-sim', xvfb_run,
         args: ['-a', '-s', '-screen 0 1600x1200x24', files('test-sim.sh'), rigscope_gui,
           meson.current_build_dir() / 'screenshots'],
         env: ui_test_env, suite: ['ui'], timeout: 120,
-        depends: [rig_sim])
+        depends: ui_sim_deps)
     endif
     ui_test_env_af = ui_test_env
     ui_test_env_af.set('RS_AF_TESTDATA', af_testdata.full_path())
@@ -138,7 +148,7 @@ if gui_found
         args: ['-a', '-s', '-screen 0 1600x1200x24',
           executable('bench-ui-idle-cpu', 'bench-idle-cpu.c',
             link_with: ui_test_util, dependencies: rigscope_ui_dep)],
-        env: ui_test_env, timeout: 180, depends: [rig_sim])
+        env: ui_test_env, timeout: 180, depends: ui_sim_deps)
     endif
     # a day-long session: generated, imported, opened, dragged, exported
     benchmark('ui-day-session', xvfb_run,

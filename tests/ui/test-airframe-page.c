@@ -223,12 +223,9 @@ main (int argc, char **argv)
 {
   gtk_test_init (&argc, &argv, NULL);
   g_object_set (gtk_settings_get_default (), "gtk-enable-animations", FALSE, NULL);
-  const char *exe = g_getenv ("RS_AF_TESTDATA");
-  if (!exe || !g_file_test (exe, G_FILE_TEST_IS_EXECUTABLE))
-    {
-      g_print ("1..0 # SKIP af-testdata is not built (RS_AF_TESTDATA)\n");
-      return 77;
-    }
+  /* meson builds af-testdata with this test: without it, fail */
+  if (!ui_test_built_part ("RS_AF_TESTDATA", "af-testdata"))
+    return 1;
   tmpdir = g_dir_make_tmp ("rigscope-ui-af-XXXXXX", NULL);
   log_csv = testdata ("lesson.csv", "log", "lesson");
   parts_json = testdata ("parts.json", "parts", NULL);

@@ -5,8 +5,9 @@
  * the wizard while the rig tumbles, applied to the live heading; then the
  * rig set down still at a known heading, and the compass settles on it;
  * and the accelerometer calibrated on six faces through the wizard, which
- * takes the rig's bias out of the live attitude and heading. Skipped when
- * rig-sim or its firmware is not built.
+ * takes the rig's bias out of the live attitude and heading. Defined by
+ * meson only when it builds rig-sim; fails when rig-sim or its firmware
+ * cannot be found.
  */
 #include <math.h>
 
@@ -268,12 +269,16 @@ main (int argc, char **argv)
   gtk_test_init (&argc, &argv, NULL);
   rs_application_load_style ();
   g_object_set (gtk_settings_get_default (), "gtk-enable-animations", FALSE, NULL);
-  g_autofree char *sim = rs_find_helper ("rig-sim", NULL);
-  g_autofree char *fw = g_build_filename (RS_BUILD_ROOT, "firmware-arduino", "firmware.elf", NULL);
-  if (!sim || !g_file_test (fw, G_FILE_TEST_EXISTS))
+  /* meson defines this test only when it builds rig-sim: without it, fail */
+  if (!ui_test_built_part ("RS_RIG_SIM", "rig-sim")
+      || !ui_test_built_part ("RS_RIG_SIM_FIRMWARE", "firmware.elf"))
+    return 1;
+  g_autoptr (GError) err = NULL;
+  g_autofree char *sim = rs_find_helper ("rig-sim", &err);
+  if (!sim)
     {
-      g_print ("1..0 # SKIP rig-sim or firmware.elf is not built\n");
-      return 77;
+      g_printerr ("rigscope does not find the rig-sim meson built: %s\n", err->message);
+      return 1;
     }
   app = rs_application_new ();
   g_application_register (G_APPLICATION (app), NULL, NULL);

@@ -6,11 +6,17 @@
 # (SIGKILL), its rig-sim ends by itself (it asks for SIGTERM when its parent
 # dies). A rig-sim was found orphaned 20 minutes after a SIGTERM.
 # usage: test-sim-signals.sh RIGSCOPE
+# meson defines this test only when it builds rig-sim, and names it and its
+# firmware in RS_RIG_SIM and RS_RIG_SIM_FIRMWARE: either missing fails.
 set -u
 rigscope=$1
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
+for part in "${RS_RIG_SIM:-}" "${RS_RIG_SIM_FIRMWARE:-}"; do
+  [ -n "$part" ] || fail "RS_RIG_SIM and RS_RIG_SIM_FIRMWARE are not set (meson test sets them)"
+  [ -e "$part" ] || fail "$part is not there, though meson built it for this test"
+done
 export RIGSCOPE_DB="$tmp/lib.db"
 
 # gone: no such process, or one that has ended and waits to be reaped
@@ -30,12 +36,8 @@ start() {
     gone "$r" && break
     sleep 0.1
   done
-  cat "$tmp/err" >&2
-  if grep -q 'was not found\|firmware.elf' "$tmp/out" "$tmp/err"; then
-    echo "rig-sim or its firmware is not built: skipped"
-    exit 77
-  fi
-  fail "rigscope --sim did not start its rig-sim on $1"
+  cat "$tmp/out" "$tmp/err" >&2
+  fail "rigscope --sim did not start its rig-sim ($RS_RIG_SIM) on $1"
 }
 
 for sig in TERM INT HUP; do

@@ -285,21 +285,20 @@ main (int argc, char **argv)
   gtk_test_init (&argc, &argv, NULL);
   rs_application_load_style ();
   g_object_set (gtk_settings_get_default (), "gtk-enable-animations", FALSE, NULL);
-  fake_rig = g_getenv ("RS_FAKE_RIG");
+  /* meson builds fake-rig with the GUI (both need the core): the link
+   * tests fail, not skip, without it */
+  fake_rig = ui_test_built_part ("RS_FAKE_RIG", "fake-rig");
+  if (!fake_rig)
+    return 1;
   tmpdir = g_dir_make_tmp ("rigscope-ui-win-XXXXXX", NULL);
   app = rs_application_new ();
   g_application_register (G_APPLICATION (app), NULL, NULL);
   g_test_add_func ("/window/no-such-port", test_no_such_port);
-  if (fake_rig && g_file_test (fake_rig, G_FILE_TEST_IS_EXECUTABLE))
-    {
-      g_test_add_func ("/window/wrong-baud", test_wrong_baud);
-      g_test_add_func ("/window/lost-frames", test_lost_frames);
-      g_test_add_func ("/window/port-gone", test_port_gone);
-      g_test_add_func ("/window/record-then-disk-full", test_record_then_disk_full);
-      g_test_add_func ("/window/background-pace", test_background_pace);
-    }
-  else
-    g_test_message ("no fake-rig (RS_FAKE_RIG): the link tests are skipped");
+  g_test_add_func ("/window/wrong-baud", test_wrong_baud);
+  g_test_add_func ("/window/lost-frames", test_lost_frames);
+  g_test_add_func ("/window/port-gone", test_port_gone);
+  g_test_add_func ("/window/record-then-disk-full", test_record_then_disk_full);
+  g_test_add_func ("/window/background-pace", test_background_pace);
   int rc = g_test_run ();
   g_object_unref (app);
   ui_test_remove_dir (tmpdir);

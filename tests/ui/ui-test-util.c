@@ -159,6 +159,26 @@ ui_test_bounds_in (GtkWidget *widget, GtkWidget *ancestor, graphene_rect_t *out)
   g_assert_true (gtk_widget_compute_bounds (widget, ancestor, out));
 }
 
+const char *
+ui_test_built_part (const char *env, const char *what)
+{
+  const char *path = g_getenv (env);
+  if (!path || !*path)
+    {
+      g_printerr ("%s is not set: meson sets it to the %s it built for this test (run it with "
+                  "meson test)\n",
+                  env, what);
+      return NULL;
+    }
+  if (!g_file_test (path, G_FILE_TEST_EXISTS))
+    {
+      g_printerr ("%s %s is not there, though meson built it for this test (%s)\n", what, path,
+                  env);
+      return NULL;
+    }
+  return path;
+}
+
 void
 ui_test_remove_dir (const char *dir)
 {

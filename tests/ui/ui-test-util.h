@@ -22,6 +22,12 @@ guint ui_test_count_colour (GdkTexture *tex, const graphene_rect_t *rect, const 
  * tol: "something was drawn here". */
 guint ui_test_count_not_like (GdkTexture *tex, const graphene_rect_t *rect, int bx, int by,
                               int tol);
+/* The path meson gave in environment variable `env` for a part it built
+ * for this test (rig-sim, firmware.elf, fake-rig, ...); NULL, with a
+ * message naming the variable or the missing file, when it is not there:
+ * the caller fails (a built part that cannot be found is a fault, not a
+ * reason to skip). */
+const char *ui_test_built_part (const char *env, const char *what);
 /* Remove a test's temporary folder and the files in it (one level). */
 void ui_test_remove_dir (const char *dir);
 /* The widget's bounds inside ancestor. */
