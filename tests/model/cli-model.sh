@@ -36,8 +36,19 @@ for f in strapdown accmag mahony madgwick robust; do
 done
 "$cli" model -i "$d/in.csv" --filter madgwick --out - 2>/dev/null | head -1 | grep -q '^t,qw' ||
   fail "--out -"
-# an axis mapping is applied: mirrored y and z still give a sane estimate
-"$cli" model -i "$d/in.csv" --axes x,-y,-z --out "$d/mapped.csv" >/dev/null || fail "--axes"
+# an axis mapping is applied to every vector: the input written in a sensor
+# frame with y and z mirrored (gyro, accelerometer and field negated there,
+# as text, so exactly), read with --axes x,-y,-z, gives the very estimate
+# of the original; read without it, another one
+awk -F, -v OFS=, 'NR == 1 {print; next}
+  {for (i = 3; i <= 10; i++) if (i != 5 && i != 8 && $i != "") $i = ($i ~ /^-/) ? substr($i, 2) : "-" $i
+   print}' "$d/in.csv" >"$d/mirrored.csv"
+"$cli" model -i "$d/in.csv" --out "$d/plain.csv" >/dev/null || fail "model on the input"
+"$cli" model -i "$d/mirrored.csv" --axes x,-y,-z --out "$d/mapped.csv" >/dev/null || fail "--axes"
+"$cli" model -i "$d/mirrored.csv" --out "$d/unmapped.csv" >/dev/null || fail "mirrored input"
+[ "$(wc -l <"$d/mapped.csv")" -eq "$((rows + 1))" ] || fail "--axes: output rows"
+cmp -s "$d/plain.csv" "$d/mapped.csv" || fail "--axes x,-y,-z on the mirrored input is not the original's estimate"
+! cmp -s "$d/plain.csv" "$d/unmapped.csv" || fail "the mirrored input gives the original's estimate without --axes"
 
 # the airframe file: 2.0 kg hovers at the lesson's 0.7032
 cat >"$d/af.json" <<'JSON'
