@@ -94,10 +94,19 @@ static result record_past(const char *const *argv, GSubprocess *rig, result *rig
   return finish(p);
 }
 
+/* How long a wait for something another process does may take: far more
+ * than it needs on an idle machine (a fraction of a second), so that a
+ * machine busy with other builds is not read as a fault. */
+#define WAIT_S 60
+
+/* Wait until path exists (a rig's link): polled, at most WAIT_S. */
 static void wait_exists(const char *path) {
-  for (int i = 0; i < 500 && !g_file_test(path, G_FILE_TEST_EXISTS); i++)
+  gint64 give_up = g_get_monotonic_time() + WAIT_S * G_USEC_PER_SEC;
+  while (!g_file_test(path, G_FILE_TEST_EXISTS)) {
+    if (g_get_monotonic_time() > give_up)
+      g_error("%s did not appear in %d s", path, WAIT_S);
     g_usleep(10000);
-  g_assert_true(g_file_test(path, G_FILE_TEST_EXISTS));
+  }
 }
 
 /* ---- reading results ---- */
@@ -129,16 +138,16 @@ static gint64 sql_int_or(const char *db, const char *sql, gint64 otherwise) {
   return v;
 }
 
-/* Wait (at most 10 s) until session `session` has committed frames: the
- * recorder is then past its start and recording. */
+/* Wait (polled, at most WAIT_S) until session `session` has committed
+ * frames: the recorder is then past its start, holds the port and records. */
 static void wait_recording(const char *db, int session) {
   g_autofree char *q = g_strdup_printf("SELECT count(*) FROM frame WHERE session = %d", session);
-  for (int i = 0; i < 500; i++) {
-    if (sql_int_or(db, q, 0) > 0)
-      return;
+  gint64 give_up = g_get_monotonic_time() + WAIT_S * G_USEC_PER_SEC;
+  while (sql_int_or(db, q, 0) == 0) {
+    if (g_get_monotonic_time() > give_up)
+      g_error("session %d of %s recorded no frame in %d s", session, db, WAIT_S);
     g_usleep(20000);
   }
-  g_error("session %d of %s never recorded a frame", session, db);
 }
 
 static gboolean integrity_ok(const char *db) {
@@ -257,7 +266,7 @@ static gpointer lag_thread(gpointer data) {
   lag_probe *p = data;
   while (!g_atomic_int_get(&p->stop)) {
     gint64 t0 = g_get_monotonic_time();
-    g_usleep(5000);
+    g_usleep(5000); /* the probe itself: how late this 5 ms sleep wakes */
     gint64 late = g_get_monotonic_time() - t0 - 5000;
     g_mutex_lock(&p->lock);
     p->worst_us = MAX(p->worst_us, late);
@@ -302,6 +311,8 @@ static void kill9(void) {
      * (on a busy machine starting can take longer than the bound) */
     wait_recording(db, i);
     lag_take(&probe);
+    /* the scenario, not a wait: 0.2-0.8 s more, so the kills fall at
+     * random points of the recorder's commit cycle */
     g_usleep((gulong)g_rand_int_range(rng, 200000, 800000));
     double lag_ms = (double)lag_take(&probe) * 1e-3;
     worst_lag = MAX(worst_lag, lag_ms);
@@ -343,11 +354,12 @@ static void kill9(void) {
   g_assert_cmpint(r.status, ==, 0);
   g_assert_nonnull(strstr(r.out, "interrupted"));
   result_clear(&r);
-  printf("# FIG kill -9 (%s at 4x): 20 kills, every file passed integrity_check; data missing "
-         "before the kill (newest stored frame's receive time to the kill): mean %.0f ms, worst "
-         "%.0f ms (commit interval 50 ms, goal <= 250 ms); the scheduler's worst delay meanwhile "
-         "%.0f ms\n",
-         rig_sim ? "rig-sim" : "fake-rig", total / 20, worst, worst_lag);
+  printf(
+      "# FIG kill -9 (fake-rig at 4x): 20 kills, every file passed integrity_check; data missing "
+      "before the kill (newest stored frame's receive time to the kill): mean %.0f ms, worst "
+      "%.0f ms (commit interval 50 ms, goal <= 250 ms); the scheduler's worst delay meanwhile "
+      "%.0f ms\n",
+      total / 20, worst, worst_lag);
   g_rand_free(rng);
   g_atomic_int_set(&probe.stop, 1);
   g_thread_join(lag);
@@ -434,7 +446,7 @@ static void errors(void) {
   /* busy: a second recorder on the same port */
   const char *rec1[] = {cli, "record", "--port", link, "--db", db, NULL};
   GSubprocess *first = spawn(rec1);
-  g_usleep(400000);
+  wait_recording(db, 1); /* it holds the port */
   const char *rec2[] = {cli, "record", "--port", link, "--db", db, "--duration", "1", NULL};
   expect(rec2, 1, "busy");
   g_subprocess_send_signal(first, SIGINT);
@@ -473,13 +485,14 @@ static void errors(void) {
                         "--duration", "600",    "--wait-open", NULL};
   GSubprocess *r2 = spawn(rig2);
   wait_exists(link2);
-  const char *rec5[] = {cli, "record", "--port", link2, "--db", full, "--duration", "20", NULL};
-  gint64 t0 = g_get_monotonic_time();
+  /* it stops by itself when the disk is full (exit 1 and the message; at
+   * --duration's end it would exit 0): the duration only bounds a recorder
+   * that never stops, far beyond the few seconds the library takes to fill */
+  const char *rec5[] = {cli, "record", "--port", link2, "--db", full, "--duration", "240", NULL};
   result dr = run_env(rec5, env, FALSE);
   g_assert_cmpint(dr.status, ==, 1);
   g_assert_nonnull(strstr(dr.err, "disk is full"));
   g_assert_nonnull(strstr(dr.err, "kept"));
-  g_assert_cmpint(g_get_monotonic_time() - t0, <, 15 * G_USEC_PER_SEC); /* it stopped by itself */
   result_clear(&dr);
   g_subprocess_send_signal(r2, SIGTERM);
   result f2 = finish(r2);
@@ -697,6 +710,7 @@ static result record_after_idle(const char *const *rig, const char *link, double
                                 const char *db) {
   GSubprocess *r = spawn(rig);
   wait_exists(link);
+  /* the scenario, not a wait: the rig streams with nobody reading */
   g_usleep((gulong)(idle_s * G_USEC_PER_SEC));
   const char *rec[] = {cli, "record", "--port", link, "--db", db, "--duration", "2", NULL};
   result rr = run(rec);
@@ -1062,7 +1076,7 @@ static void two_recorders(void) {
     if (g_get_monotonic_time() > give_up)
       g_error("the recorders did not end");
     if (sql_int_or(db, "SELECT count(*) FROM session WHERE frames > 0", 0) < 2) {
-      g_usleep(20000);
+      g_usleep(20000); /* polled: both recording (give_up bounds it) */
       continue;
     }
     g_autofree char *id = g_strdup_printf("%u", 1 + i % 2);
@@ -1134,7 +1148,7 @@ static void rigsim_unplug(void) {
       g_array_append_val(backs, t);
     }
     present = now;
-    g_usleep(2000);
+    g_usleep(2000); /* the watcher's sampling interval */
   }
   result pr = finish(p);
   g_subprocess_send_signal(r, SIGTERM);

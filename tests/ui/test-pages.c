@@ -33,7 +33,7 @@ make_window (void)
   rs_window_set_library (win, db_path);
   gtk_window_set_default_size (GTK_WINDOW (win), 1280, 860);
   gtk_window_present (GTK_WINDOW (win));
-  ui_test_wait (300);
+  ui_test_wait_drawn (GTK_WIDGET (win));
   return win;
 }
 
@@ -63,6 +63,46 @@ library_sessions (const char *db)
   return list->len;
 }
 
+typedef struct {
+  const char *db;
+  guint want;
+} LibraryCount;
+
+static gboolean
+library_has (gpointer data)
+{
+  LibraryCount *c = data;
+  return library_sessions (c->db) == c->want;
+}
+
+typedef struct {
+  RsReplayPage *page;
+  double beyond;
+} PastPosition;
+
+static gboolean
+position_past (gpointer data)
+{
+  PastPosition *p = data;
+  return ui_test_get_double (p->page, "position") > p->beyond;
+}
+
+/* A gauge of the page (a level bar shown on it) has moved off zero: the
+ * page's refresh timer has run since readings came in. */
+static gboolean
+gauge_moved (gpointer widget)
+{
+  for (GtkWidget *w = gtk_widget_get_first_child (widget); w; w = gtk_widget_get_next_sibling (w))
+    {
+      if (GTK_IS_LEVEL_BAR (w) && gtk_widget_is_drawable (w)
+          && gtk_level_bar_get_value (GTK_LEVEL_BAR (w)) > 0)
+        return TRUE;
+      if (gauge_moved (w))
+        return TRUE;
+    }
+  return FALSE;
+}
+
 static void
 count_call (guint *n)
 {
@@ -89,7 +129,7 @@ test_replay_delete_undo (void)
   gtk_window_set_default_size (GTK_WINDOW (win), 1280, 860);
   gtk_window_present (GTK_WINDOW (win));
   rs_window_show_page (win, "replay");
-  ui_test_wait (200);
+  ui_test_wait_drawn (GTK_WIDGET (win));
   RsReplayPage *page = RS_REPLAY_PAGE (rs_window_get_page (win, "replay"));
   RsSessionList *list = rs_replay_page_get_session_list (page);
   g_assert_cmpuint (rs_replay_page_get_n_sessions (page), ==, 2);
@@ -109,7 +149,6 @@ test_replay_delete_undo (void)
   g_assert_true (g_str_has_prefix (ui_test_get_string (list, "undo-text"), want));
   g_assert_cmpuint (undo_notes, ==, 1);
   g_assert_cmpuint (library_sessions (db), ==, 2);
-  ui_test_wait (100);
   g_autoptr (GdkTexture) t = ui_test_screenshot (GTK_WIDGET (win), "replay-delete-undo");
   /* a refresh does not bring it back; Undo does */
   rs_replay_page_refresh (page);
@@ -146,8 +185,7 @@ test_replay_delete_undo (void)
   /* the window goes while a deletion waits: it is carried out */
   g_assert_true (rs_session_list_delete (list, live, &err));
   gtk_window_destroy (GTK_WINDOW (win));
-  ui_test_wait (100);
-  g_assert_cmpuint (library_sessions (db), ==, 1);
+  g_assert_true (ui_test_wait_until (library_has, &(LibraryCount){ db, 1 }, UI_TEST_WAIT_MS));
   g_autofree char *dir = g_path_get_dirname (db);
   ui_test_remove_dir (dir);
 }
@@ -166,8 +204,7 @@ test_replay_seek (void)
 
   RsTelemetryView *view = rs_replay_page_get_view (page);
   RsTimeAxis *axis = rs_telemetry_view_get_axis (view);
-  rs_replay_page_seek (page, 30);
-  ui_test_wait (250);
+  rs_replay_page_seek (page, 30); /* shown at once (the screenshot draws a frame first) */
   g_assert_cmpfloat_with_epsilon (ui_test_get_double (page, "position"), 30, 0.05);
   g_assert_cmpfloat_with_epsilon (rs_time_axis_get_end (axis), 30, 0.05);
   g_autofree char *text30 = g_strdup (ui_test_get_string (page, "position-text"));
@@ -185,7 +222,6 @@ test_replay_seek (void)
 
   /* seeking moves the views: the charts' window, the attitude, the time */
   rs_replay_page_seek (page, 70);
-  ui_test_wait (250);
   g_assert_cmpfloat_with_epsilon (rs_time_axis_get_end (axis), 70, 0.05);
   g_assert_cmpstr (ui_test_get_string (page, "position-text"), !=, text30);
   double r70, p70, y70;
@@ -220,7 +256,8 @@ test_replay_seek (void)
   rs_replay_page_set_speed (page, 10);
   rs_replay_page_toggle_play (page);
   g_assert_true (ui_test_get_boolean (page, "playing"));
-  ui_test_wait (400);
+  g_assert_true (
+      ui_test_wait_until (position_past, &(PastPosition){ page, pos + 1 }, UI_TEST_WAIT_MS));
   rs_replay_page_toggle_play (page);
   g_assert_false (ui_test_get_boolean (page, "playing"));
   g_assert_cmpfloat (ui_test_get_double (page, "position"), >, pos + 1);
@@ -258,7 +295,7 @@ test_replay_export_csv (void)
   /* one at a time */
   ExportResult busy = { 0 };
   rs_replay_page_export_range (page, 0, 5, csv, on_export_done, &busy);
-  g_assert_true (ui_test_wait_for (&busy.done, 5000));
+  g_assert_true (ui_test_wait_for (&busy.done, UI_TEST_WAIT_MS));
   g_assert_error (busy.error, G_IO_ERROR, G_IO_ERROR_BUSY);
   g_clear_error (&busy.error);
   g_assert_true (ui_test_wait_for (&r.done, 30000));
@@ -333,9 +370,9 @@ test_calib_gates_follow_fit (void)
   g_autoptr (GError) err = NULL;
 
   /* good data: every direction, known hard and soft iron */
+  /* read, fitted and shown before it returns */
   g_assert_true (rs_calib_page_use_session (page, RS_CALIB_STEP_MAG, good_id, &err));
   g_assert_no_error (err);
-  ui_test_wait (200);
   g_assert_cmpstr (ui_test_get_string (page, "step"), ==, "result");
   const rs_calib *c = ui_test_get_boxed (page, "result");
   g_assert_nonnull (c);
@@ -364,7 +401,6 @@ test_calib_gates_follow_fit (void)
 
   /* bad data: turned about the vertical only */
   g_assert_true (rs_calib_page_use_session (page, RS_CALIB_STEP_MAG, planar_id, &err));
-  ui_test_wait (200);
   c = ui_test_get_boxed (page, "result");
   g_assert_false (c->accepted);
   g_assert_cmpuint (c->reasons.n, >, 0);
@@ -395,7 +431,9 @@ test_calib_collect_live (void)
   gint64 end = g_get_monotonic_time () + 15 * G_USEC_PER_SEC;
   while (ui_test_get_uint (page, "n-readings") <= 200 && g_get_monotonic_time () < end)
     ui_test_wait_notify (page, "n-readings", 1000);
-  ui_test_wait (300); /* the gauges and the quick fit catch up before the screenshot */
+  /* the gauges and the quick fit catch up (on the page's refresh timer)
+   * before the screenshot */
+  g_assert_true (ui_test_wait_until (gauge_moved, page, UI_TEST_WAIT_MS));
   g_test_message ("collected %u readings", ui_test_get_uint (page, "n-readings"));
   g_assert_cmpuint (ui_test_get_uint (page, "n-readings"), >, 200);
   g_autoptr (GdkTexture) tex = ui_test_screenshot (GTK_WIDGET (win), "calib-collect");
@@ -463,12 +501,12 @@ test_calib_accel_and_gyro (void)
       feed_still (page, faces[f], zero, 160, &seed);
       if (f == 2)
         {
-          ui_test_wait (300);
+          /* the face gauges caught up (on the page's refresh timer) */
+          g_assert_true (ui_test_wait_until (gauge_moved, page, UI_TEST_WAIT_MS));
           g_autoptr (GdkTexture) t = ui_test_screenshot (GTK_WIDGET (win), "calib-accel-collect");
         }
     }
-  rs_calib_page_fit (page);
-  ui_test_wait (100);
+  rs_calib_page_fit (page); /* fitted and shown before it returns */
   const rs_calib *c = ui_test_get_boxed (page, "result");
   for (guint i = 0; i < c->reasons.n; i++)
     g_test_message ("accel reason: %s", c->reasons.text[i]);
@@ -576,7 +614,7 @@ test_library_calibrations (void)
   RsWindow *win = rs_window_new (app, NULL);
   rs_window_set_library (win, db);
   gtk_window_present (GTK_WINDOW (win));
-  ui_test_wait (200);
+  ui_test_wait_drawn (GTK_WIDGET (win));
   const char *text = ui_test_get_string (rs_window_get_live_page (win), "calibration-text");
   g_test_message ("%s", text);
   g_assert_nonnull (strstr (text, "accelerometer #2"));
@@ -626,7 +664,7 @@ wait_model (RsModelPage *page)
   gulong id = g_signal_connect (page, "notify::running", G_CALLBACK (on_running), &done);
   g_assert_true (ui_test_wait_for (&done, 60000));
   g_signal_handler_disconnect (page, id);
-  ui_test_wait (50); /* drawn */
+  ui_test_wait_drawn (GTK_WIDGET (gtk_widget_get_root (GTK_WIDGET (page))));
 }
 
 static void
@@ -641,7 +679,6 @@ test_model_page (void)
   g_assert_true (rs_model_page_load_truth (page, truth_path, &err));
   g_assert_no_error (err);
   wait_model (page);
-  ui_test_wait (250);
   rs_residual_summary vs_meas, vs_truth;
   g_assert_true (get_summary (page, "summary", &vs_meas));
   g_assert_true (get_summary (page, "truth-summary", &vs_truth));
@@ -773,8 +810,7 @@ test_live_page_dark (void)
   g_autoptr (GError) err = NULL;
   rs_window_show_page (win, "replay");
   g_assert_true (rs_replay_page_open (page, good_id, &err));
-  rs_replay_page_seek (page, 45);
-  ui_test_wait (300);
+  rs_replay_page_seek (page, 45); /* shown at once; the screenshot draws a frame first */
   g_autoptr (GdkTexture) tex = ui_test_screenshot (GTK_WIDGET (win), "replay-page-dark");
   /* the charts follow the theme: their plot background is dark */
   RsStripChart *chart

@@ -47,9 +47,9 @@ rig_start (const char *name, ...)
       (const char *const *) argv->pdata,
       G_SUBPROCESS_FLAGS_STDOUT_SILENCE | G_SUBPROCESS_FLAGS_STDERR_SILENCE, &err);
   g_assert_no_error (err);
-  gint64 end = g_get_monotonic_time () + 5 * G_USEC_PER_SEC;
+  gint64 end = g_get_monotonic_time () + UI_TEST_WAIT_MS * 1000;
   while (!g_file_test (r->link, G_FILE_TEST_EXISTS) && g_get_monotonic_time () < end)
-    ui_test_wait (20);
+    ui_test_wait (20); /* polled */
   g_assert_true (g_file_test (r->link, G_FILE_TEST_EXISTS));
   return r;
 }
@@ -71,7 +71,7 @@ make_window (const char *db)
   rs_window_set_library (win, db);
   gtk_window_set_default_size (GTK_WINDOW (win), 1280, 860);
   gtk_window_present (GTK_WINDOW (win));
-  ui_test_wait (200);
+  ui_test_wait_drawn (GTK_WIDGET (win));
   return win;
 }
 
@@ -85,7 +85,7 @@ wait_banner (RsWindow *win, const char *text, guint ms)
     {
       if (rs_banner_is_shown (b) && strstr (rs_banner_get_message (b), text))
         return TRUE;
-      ui_test_wait (50);
+      ui_test_wait (50); /* polled */
     }
   g_test_message ("banner: %s", rs_banner_is_shown (b) ? rs_banner_get_message (b) : "(none)");
   return FALSE;
@@ -102,7 +102,7 @@ wait_health (RsWindow *win, RsHealthLevel level, const char *text, guint ms)
       if (ui_test_get_int (h, "level") == (int) level
           && (!text || (reason && strstr (reason, text))))
         return TRUE;
-      ui_test_wait (100);
+      ui_test_wait (100); /* polled */
     }
   g_test_message ("health: %s", rs_health_indicator_get_text (h));
   return FALSE;
@@ -138,8 +138,8 @@ test_wrong_baud (void)
   Rig *rig = rig_start ("rig-garbage", "--garbage", "9600", NULL);
   RsWindow *win = make_window (NULL);
   g_assert_true (rs_window_connect (win, rig->link, 9600));
-  g_assert_true (wait_health (win, RS_HEALTH_BAD, "baud", 8000));
-  g_assert_true (wait_banner (win, "baud", 8000));
+  g_assert_true (wait_health (win, RS_HEALTH_BAD, "baud", UI_TEST_WAIT_MS));
+  g_assert_true (wait_banner (win, "baud", UI_TEST_WAIT_MS));
   g_assert_cmpstr (ui_test_get_string (rs_window_get_banner (win), "action-label"), ==,
                    "Reconnect");
   g_autoptr (GdkTexture) t = ui_test_screenshot (GTK_WIDGET (win), "error-wrong-baud");
@@ -154,13 +154,13 @@ test_lost_frames (void)
   Rig *rig = rig_start ("rig-lossy", "--drop-every", "20", NULL);
   RsWindow *win = make_window (NULL);
   g_assert_true (rs_window_connect (win, rig->link, 9600));
-  g_assert_true (wait_health (win, RS_HEALTH_WARN, "lost", 8000));
+  g_assert_true (wait_health (win, RS_HEALTH_WARN, "lost", UI_TEST_WAIT_MS));
   g_autoptr (GdkTexture) t = ui_test_screenshot (GTK_WIDGET (win), "health-amber");
   rs_live_controller_disconnect (rs_window_get_controller (win));
   rig_stop (rig);
   rig = rig_start ("rig-lossier", "--drop-every", "5", NULL);
   g_assert_true (rs_window_connect (win, rig->link, 9600));
-  g_assert_true (wait_health (win, RS_HEALTH_BAD, "lost", 8000));
+  g_assert_true (wait_health (win, RS_HEALTH_BAD, "lost", UI_TEST_WAIT_MS));
   g_autoptr (GdkTexture) t2 = ui_test_screenshot (GTK_WIDGET (win), "health-red");
   gtk_window_destroy (GTK_WINDOW (win));
   rig_stop (rig);
@@ -175,12 +175,12 @@ test_port_gone (void)
       = rig_start ("rig-unplug", "--unplug-every", "2", "--unplug-for", "1.5", "--wait-open", NULL);
   RsWindow *win = make_window (NULL);
   g_assert_true (rs_window_connect (win, rig->link, 9600));
-  g_assert_true (wait_banner (win, "reconnecting in", 8000));
+  g_assert_true (wait_banner (win, "reconnecting in", UI_TEST_WAIT_MS));
   g_assert_cmpint (rs_live_controller_get_state (rs_window_get_controller (win)), ==,
                    RS_SOURCE_STATE_RECONNECTING);
   g_assert_cmpint (ui_test_get_int (rs_window_get_health (win), "level"), ==, RS_HEALTH_BAD);
   g_autoptr (GdkTexture) t = ui_test_screenshot (GTK_WIDGET (win), "error-port-gone");
-  g_assert_true (wait_banner (win, "Reconnected", 8000));
+  g_assert_true (wait_banner (win, "Reconnected", UI_TEST_WAIT_MS));
   gtk_window_destroy (GTK_WINDOW (win));
   rig_stop (rig);
 }
@@ -207,7 +207,7 @@ test_record_then_disk_full (void)
   g_autoptr (GdkTexture) t = ui_test_screenshot (GTK_WIDGET (win), "recording");
   g_action_group_activate_action (G_ACTION_GROUP (win), "record", NULL);
   g_assert_false (rs_live_controller_is_recording (rs_window_get_controller (win)));
-  g_assert_true (wait_banner (win, "saved in", 8000));
+  g_assert_true (wait_banner (win, "saved in", UI_TEST_WAIT_MS));
   RsReplayPage *replay = RS_REPLAY_PAGE (rs_window_get_page (win, "replay"));
   g_assert_cmpuint (rs_replay_page_get_n_sessions (replay), ==, 1);
 
@@ -218,7 +218,7 @@ test_record_then_disk_full (void)
       = g_strdup_printf ("max-pages=%" G_GINT64_FORMAT, (gint64) st.st_size / 4096 + 3);
   g_setenv ("RIGSCOPE_DEBUG", pages, TRUE);
   g_action_group_activate_action (G_ACTION_GROUP (win), "record", NULL);
-  g_assert_true (wait_banner (win, "Disk full", 15000));
+  g_assert_true (wait_banner (win, "Disk full", UI_TEST_WAIT_MS));
   g_unsetenv ("RIGSCOPE_DEBUG");
   g_assert_cmpint (ui_test_get_int (rs_window_get_banner (win), "level"), ==, RS_BANNER_ERROR);
   g_assert_true (rs_live_controller_is_connected (rs_window_get_controller (win)));
@@ -240,7 +240,7 @@ batches_in_3s (RsWindow *win)
   guint batches = 0;
   gulong id = g_signal_connect (rs_window_get_controller (win), "samples", G_CALLBACK (count_batch),
                                 &batches);
-  ui_test_wait (3000);
+  ui_test_wait (3000); /* the measurement's window, not a wait */
   g_signal_handler_disconnect (rs_window_get_controller (win), id);
   return batches;
 }
@@ -254,17 +254,22 @@ test_background_pace (void)
   Rig *rig = rig_start ("rig-pace", NULL);
   RsWindow *win = make_window (NULL);
   g_assert_true (rs_window_connect (win, rig->link, 9600));
-  g_assert_true (wait_health (win, RS_HEALTH_OK, NULL, 8000));
+  g_assert_true (wait_health (win, RS_HEALTH_OK, NULL, UI_TEST_WAIT_MS));
   guint focused = gtk_window_is_active (GTK_WINDOW (win)) ? batches_in_3s (win) : 0;
   GtkWidget *other = gtk_window_new ();
   gtk_window_present (GTK_WINDOW (other));
-  ui_test_wait (300);
+  /* the focus moves to it (Xvfb does; a window manager may refuse: then
+   * the background pace is not measured) */
+  if (gtk_window_is_active (GTK_WINDOW (win)))
+    ui_test_wait_notify (win, "is-active", 10000);
   gboolean inactive = !gtk_window_is_active (GTK_WINDOW (win));
   guint background = batches_in_3s (win);
   /* focused again, the Live page paused: background too */
   gtk_window_destroy (GTK_WINDOW (other));
-  ui_test_wait (300);
+  if (!gtk_window_is_active (GTK_WINDOW (win)))
+    ui_test_wait_notify (win, "is-active", 10000);
   gtk_widget_activate_action (GTK_WIDGET (win), "win.pause-charts", NULL);
+  /* not a wait: the batch already under way at the old pace goes first */
   ui_test_wait (300);
   guint paused = batches_in_3s (win);
   g_test_message ("batches in 3 s: %u focused, %u in the background%s, %u paused", focused,

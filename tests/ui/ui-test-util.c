@@ -34,6 +34,47 @@ ui_test_wait_for (const gboolean *flag, guint timeout_ms)
   return *flag;
 }
 
+gboolean
+ui_test_wait_until (UiTestCondition cond, gpointer data, guint timeout_ms)
+{
+  gint64 end = g_get_monotonic_time () + (gint64) timeout_ms * 1000;
+  gboolean ok;
+  while (!(ok = cond (data)) && g_get_monotonic_time () < end)
+    {
+      if (!g_main_context_iteration (NULL, FALSE))
+        g_usleep (1000);
+    }
+  return ok;
+}
+
+static gboolean
+is_mapped (gpointer widget)
+{
+  return gtk_widget_get_mapped (widget);
+}
+
+static void
+on_after_paint (GdkFrameClock *clock, gpointer flag)
+{
+  *(gboolean *) flag = TRUE;
+}
+
+void
+ui_test_wait_drawn (GtkWidget *widget)
+{
+  if (!ui_test_wait_until (is_mapped, widget, UI_TEST_WAIT_MS))
+    g_error ("%s was not shown within %d s", G_OBJECT_TYPE_NAME (widget), UI_TEST_WAIT_MS / 1000);
+  GdkFrameClock *clock = gtk_widget_get_frame_clock (widget);
+  g_assert_nonnull (clock);
+  gboolean painted = FALSE;
+  gulong id = g_signal_connect (clock, "after-paint", G_CALLBACK (on_after_paint), &painted);
+  gtk_widget_queue_draw (widget);
+  gboolean ok = ui_test_wait_for (&painted, UI_TEST_WAIT_MS);
+  g_signal_handler_disconnect (clock, id);
+  if (!ok)
+    g_error ("%s was not drawn within %d s", G_OBJECT_TYPE_NAME (widget), UI_TEST_WAIT_MS / 1000);
+}
+
 GtkWindow *
 ui_test_window (GtkWidget *child, int width, int height)
 {
@@ -41,11 +82,7 @@ ui_test_window (GtkWidget *child, int width, int height)
   gtk_window_set_default_size (win, width, height);
   gtk_window_set_child (win, child);
   gtk_window_present (win);
-  gint64 end = g_get_monotonic_time () + 5 * G_USEC_PER_SEC;
-  while (!gtk_widget_get_mapped (child) && g_get_monotonic_time () < end)
-    g_main_context_iteration (NULL, FALSE);
-  g_assert_true (gtk_widget_get_mapped (child));
-  ui_test_wait (150);
+  ui_test_wait_drawn (child);
   return win;
 }
 
@@ -58,31 +95,12 @@ shot_dir (void)
   return dir;
 }
 
-static void
-on_after_paint (GdkFrameClock *clock, gpointer flag)
-{
-  *(gboolean *) flag = TRUE;
-}
-
-/* Let GTK draw a frame, so the widget's picture is the current one. */
-static void
-wait_frame (GtkWidget *widget)
-{
-  GdkFrameClock *clock = gtk_widget_get_frame_clock (widget);
-  if (!clock)
-    return;
-  gboolean painted = FALSE;
-  gulong id = g_signal_connect (clock, "after-paint", G_CALLBACK (on_after_paint), &painted);
-  gtk_widget_queue_draw (widget);
-  ui_test_wait_for (&painted, 3000);
-  g_signal_handler_disconnect (clock, id);
-}
-
 GdkTexture *
 ui_test_screenshot (GtkWidget *widget, const char *name)
 {
   g_autoptr (GError) err = NULL;
-  wait_frame (widget);
+  /* a frame drawn first: the picture is laid out as the widget is now */
+  ui_test_wait_drawn (widget);
   GdkTexture *tex = rs_widget_render_texture (widget, &err);
   g_assert_no_error (err);
   g_assert_nonnull (tex);

@@ -7,10 +7,24 @@
 
 /* A window of the given size holding child, presented and drawn. */
 GtkWindow *ui_test_window (GtkWidget *child, int width, int height);
-/* Run the main loop for ms milliseconds (frames get drawn). */
+/* How long a wait for something to happen may take before the test fails:
+ * far more than an idle machine needs, so a busy one is not read as a
+ * fault (the waits return as soon as the thing has happened). */
+#define UI_TEST_WAIT_MS 30000
+
+/* Run the main loop for ms milliseconds. A sleep: for waiting on
+ * something, wait on it (below); this is for a scenario's own pauses. */
 void ui_test_wait (guint ms);
 /* Run the main loop until *flag is TRUE or timeout_ms passes. */
 gboolean ui_test_wait_for (const gboolean *flag, guint timeout_ms);
+typedef gboolean (*UiTestCondition) (gpointer data);
+/* Run the main loop until cond (data) is TRUE or timeout_ms passes; the
+ * condition's last value. */
+gboolean ui_test_wait_until (UiTestCondition cond, gpointer data, guint timeout_ms);
+/* Run the main loop until widget is mapped and its window has painted a
+ * frame since this call (it is then laid out and drawn as it is now);
+ * fails the test when that does not happen within UI_TEST_WAIT_MS. */
+void ui_test_wait_drawn (GtkWidget *widget);
 /* Render widget and save it as screenshots/NAME.png in the build's test
  * directory; returns the texture for pixel checks (unref it). */
 GdkTexture *ui_test_screenshot (GtkWidget *widget, const char *name);
