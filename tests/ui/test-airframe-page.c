@@ -70,8 +70,7 @@ test_fits_drawn (void)
   GtkWindow *win = ui_test_window (GTK_WIDGET (page), 1280, 900);
   g_autoptr (GError) err = NULL;
   g_assert_true (rs_airframe_page_load_log (page, log_csv, &err));
-  g_assert_no_error (err);
-  ui_test_wait (200);
+  g_assert_no_error (err); /* fitted and shown before it returns; the screenshot draws a frame */
   g_autoptr (GdkTexture) whole = ui_test_screenshot (GTK_WIDGET (page), "airframe-page");
 
   rs_af_fit_run lib[RS_AF_FIT_KINDS];

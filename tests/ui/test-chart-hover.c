@@ -74,6 +74,9 @@ test_rest_then_move (void)
   rs_strip_chart_add_series (c, "x", 0);
   GtkWindow *win = ui_test_window (w, 1000, 700);
   gtk_widget_set_margin_top (w, 4); /* a layout change under the resting pointer */
+  ui_test_wait_drawn (w);
+  /* not a wait for something: time for a stray crossing event, which must
+   * not come, to arrive */
   ui_test_wait (300);
   graphene_rect_t plot;
   rs_strip_chart_get_plot_area (c, &plot);

@@ -61,12 +61,14 @@ test_flash (void)
       = g_subprocess_new (G_SUBPROCESS_FLAGS_STDERR_SILENCE, &error, rig_sim, "--bootloader", boot,
                           "--link", link, "--duration", "200", "--quiet", NULL);
   g_assert_no_error (error);
-  for (int i = 0; i < 100 && !g_file_test (link, G_FILE_TEST_EXISTS); i++)
-    g_usleep (50000);
+  gint64 give_up = g_get_monotonic_time () + UI_TEST_WAIT_MS * 1000;
+  while (!g_file_test (link, G_FILE_TEST_EXISTS) && g_get_monotonic_time () < give_up)
+    g_usleep (50000); /* polled */
+  g_assert_true (g_file_test (link, G_FILE_TEST_EXISTS));
 
   RsFlashDialog *d = rs_flash_dialog_new (NULL, link, fw_hex);
   gtk_window_present (GTK_WINDOW (d));
-  ui_test_wait (100);
+  ui_test_wait_drawn (GTK_WIDGET (d));
   g_assert_true (rs_flash_dialog_start (d));
   g_assert_false (rs_flash_dialog_start (d)); /* one at a time */
   double mid = 0;

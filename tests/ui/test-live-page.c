@@ -48,7 +48,7 @@ test_live_page_draws (void)
         rs_live_page_push (page, s + start, i - start);
         start = i;
       }
-  ui_test_wait (200);
+  ui_test_wait_drawn (GTK_WIDGET (page));
   RsTelemetryView *view = rs_live_page_get_view (page);
   gboolean gl_wanted = !g_getenv ("GDK_DEBUG") || !strstr (g_getenv ("GDK_DEBUG"), "gl-disable");
   const char *backend = ui_test_get_string (rs_telemetry_view_get_attitude (view), "backend");
@@ -116,9 +116,32 @@ feed_live (RsLivePage *page, const GArray *samples, guint *next, double seconds)
         i++;
       rs_live_page_push (page, s + *next, i - *next);
       *next = i;
-      ui_test_wait (50);
+      ui_test_wait (50); /* the scenario: a batch every 50 ms, as a link delivers them */
     }
   return painted - p0;
+}
+
+static gboolean
+edge_is_newest (gpointer view)
+{
+  return ui_test_get_double (rs_telemetry_view_get_axis (view), "latest")
+         == ui_test_get_double (view, "latest");
+}
+
+typedef struct {
+  RsTelemetryView *view;
+  double r, p, y;
+} Moved;
+
+/* The attitude moved off (r, p, y) and the charts' edge is the newest
+ * sample: the view caught up. */
+static gboolean
+caught_up (gpointer data)
+{
+  Moved *m = data;
+  double r, p, y;
+  g_object_get (rs_telemetry_view_get_attitude (m->view), "roll", &r, "pitch", &p, "yaw", &y, NULL);
+  return (r != m->r || p != m->p || y != m->y) && edge_is_newest (m->view);
 }
 
 static void
@@ -136,7 +159,7 @@ test_live_page_paced (void)
   feed_live (page, samples, &next, 1);
   guint focused = feed_live (page, samples, &next, 4);
   /* the charts' edge is the newest sample, a frame or so later */
-  ui_test_wait (200);
+  g_assert_true (ui_test_wait_until (edge_is_newest, view, UI_TEST_WAIT_MS));
   g_assert_cmpfloat (ui_test_get_double (axis, "latest"), ==, ui_test_get_double (view, "latest"));
 
   /* paused: nothing moves, however much comes */
@@ -154,7 +177,7 @@ test_live_page_paced (void)
   /* following again: caught up */
   rs_chart_toolbar_toggle_pause (rs_live_page_get_toolbar (page));
   g_assert_true (rs_time_axis_get_follow (axis));
-  ui_test_wait (300);
+  g_assert_true (ui_test_wait_until (caught_up, &(Moved){ view, r0, p0, y0 }, UI_TEST_WAIT_MS));
   g_object_get (att, "roll", &r1, "pitch", &p1, "yaw", &y1, NULL);
   g_assert_true (r1 != r0 || p1 != p0 || y1 != y0);
   g_assert_cmpfloat (ui_test_get_double (axis, "latest"), ==, ui_test_get_double (view, "latest"));
@@ -162,7 +185,10 @@ test_live_page_paced (void)
   /* another window focused: every two seconds */
   GtkWidget *other = gtk_window_new ();
   gtk_window_present (GTK_WINDOW (other));
-  ui_test_wait (300);
+  /* the focus moves to it (Xvfb does; a window manager may refuse: then
+   * the unfocused pace is not measured) */
+  if (gtk_window_is_active (win))
+    ui_test_wait_notify (win, "is-active", 10000);
   gboolean inactive = !gtk_window_is_active (win);
   guint unfocused = inactive ? feed_live (page, samples, &next, 4) : 0;
   g_test_message ("frames painted: %u in 4 s focused, %u in 3 s paused, %u in 4 s unfocused%s",

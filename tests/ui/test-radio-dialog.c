@@ -24,8 +24,9 @@ start_sim (const char *dir, const char *name, const char *ground, char **link)
                                      *link, "--radio-set", set, "--ground-radio", ground,
                                      "--duration", "100", "--quiet", NULL);
   g_assert_no_error (error);
-  for (int i = 0; i < 100 && !g_file_test (*link, G_FILE_TEST_EXISTS); i++)
-    g_usleep (50000);
+  gint64 end = g_get_monotonic_time () + UI_TEST_WAIT_MS * 1000;
+  while (!g_file_test (*link, G_FILE_TEST_EXISTS) && g_get_monotonic_time () < end)
+    g_usleep (50000); /* polled */
   g_assert_true (g_file_test (*link, G_FILE_TEST_EXISTS));
   return p;
 }
@@ -34,8 +35,8 @@ static void
 wait_idle (RsRadioDialog *d)
 {
   if (ui_test_get_boolean (d, "busy"))
-    ui_test_wait_notify (d, "busy", 20000);
-  ui_test_wait (50); /* the worker's last notes, queued before it ended */
+    ui_test_wait_notify (d, "busy", UI_TEST_WAIT_MS);
+  ui_test_drain (); /* the worker's last notes, queued before it ended */
   g_assert_false (ui_test_get_boolean (d, "busy"));
 }
 
@@ -62,7 +63,7 @@ test_read_both_and_match (void)
   RsRadioDialog *d = rs_radio_dialog_new (NULL, a);
   rs_radio_dialog_set_port (d, RS_RADIO_RIG, b);
   gtk_window_present (GTK_WINDOW (d));
-  ui_test_wait (200);
+  ui_test_wait_drawn (GTK_WIDGET (d));
   g_assert_cmpstr (ui_test_get_string (d, "warning"), ==, "");
   rs_apc220_settings g, r;
   g_assert_false (get_settings (d, "ground-settings", &g)); /* nothing read yet */
@@ -83,7 +84,6 @@ test_read_both_and_match (void)
   g_test_message ("warning: %s", w);
   g_assert_nonnull (strstr (w, "air rates differ (9600 and 19200 bps)"));
   g_assert_nonnull (strstr (w, "will not hear each other"));
-  ui_test_wait (100);
   g_autoptr (GdkTexture) shot = ui_test_screenshot (GTK_WIDGET (d), "radio-dialog-differ");
 
   /* the form holds the first radio's settings: write them to the second */

@@ -150,8 +150,7 @@ test_view_changes_drawing (void)
   g_autoptr (GdkTexture) a = ui_test_screenshot (w, "strip-chart-follow");
   guint na = series_pixels (c, a, 0);
   /* look where there is no data: nothing of the series is drawn */
-  rs_time_axis_set_view (axis, 500, 30);
-  ui_test_wait (50);
+  rs_time_axis_set_view (axis, 500, 30); /* the screenshot draws a frame first */
   g_autoptr (GdkTexture) b = ui_test_screenshot (w, "strip-chart-no-data-in-view");
   g_assert_cmpuint (na, >, 400);
   g_assert_cmpuint (series_pixels (c, b, 0), <, 20);
@@ -276,7 +275,7 @@ test_incremental_matches_full (gconstpointer data)
       if (i >= chunk)
         feed (inc, 1, i - chunk, i, rate);
       rs_time_axis_set_latest (rs_strip_chart_get_axis (inc), MIN (i + chunk, total) / rate);
-      ui_test_wait (12);
+      ui_test_wait_drawn (GTK_WIDGET (inc)); /* one frame for each piece */
       guint cols = rs_strip_chart_get_last_columns (inc);
       if (frames++ < 2)
         continue; /* the first frames draw everything */

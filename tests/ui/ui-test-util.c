@@ -34,6 +34,14 @@ ui_test_wait_for (const gboolean *flag, guint timeout_ms)
   return *flag;
 }
 
+void
+ui_test_drain (void)
+{
+  /* bounded: a window that keeps drawing always has something ready */
+  for (int i = 0; i < 1000 && g_main_context_pending (NULL); i++)
+    g_main_context_iteration (NULL, FALSE);
+}
+
 gboolean
 ui_test_wait_until (UiTestCondition cond, gpointer data, guint timeout_ms)
 {

@@ -17,6 +17,9 @@ GtkWindow *ui_test_window (GtkWidget *child, int width, int height);
 void ui_test_wait (guint ms);
 /* Run the main loop until *flag is TRUE or timeout_ms passes. */
 gboolean ui_test_wait_for (const gboolean *flag, guint timeout_ms);
+/* Run what is queued on the main loop now (idle callbacks, what worker
+ * threads handed over), without waiting for anything new. */
+void ui_test_drain (void);
 typedef gboolean (*UiTestCondition) (gpointer data);
 /* Run the main loop until cond (data) is TRUE or timeout_ms passes; the
  * condition's last value. */
