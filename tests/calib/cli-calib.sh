@@ -10,6 +10,11 @@ cli=$1 gen=$2 dir=$3 shared=${4:-} fake=${5:-} sim=${6:-}
 mkdir -p "$dir" || exit 1
 fail() { echo "FAIL: $*" >&2; exit 1; }
 json_num() { sed -n "s/^ *\"$1\": \([-0-9.e+]*\),*$/\1/p" "$2"; }
+# meson passes fake-rig and rig-sim only when it builds them: one it names
+# and that is not there fails
+for part in $fake $sim; do
+  [ -x "$part" ] || fail "$part is not there, though meson built it for this test"
+done
 
 "$gen" mag > "$dir/mag.csv" && "$gen" ring > "$dir/ring.csv" && "$gen" poses > "$dir/poses.csv" &&
 "$gen" accel6 > "$dir/accel6.csv" && "$gen" gyro > "$dir/gyro.csv" &&
@@ -87,7 +92,8 @@ if [ -n "$fake" ]; then
   rm -f "$dir/s.db" "$dir/s.db-wal" "$dir/s.db-shm"
   "$fake" --link "$dir/pty" --speed 10 --duration 60 --wait-open > /dev/null 2>&1 &
   fpid=$!
-  for i in 1 2 3 4 5 6 7 8 9 10; do [ -e "$dir/pty" ] && break; sleep 0.2; done
+  for _ in $(seq 300); do [ -e "$dir/pty" ] && break; sleep 0.2; done # polled, 60 s at most
+  [ -e "$dir/pty" ] || fail "fake-rig made no link in 60 s"
   # 4 s: on a busy machine the fake rig turns less in 2 s than the 100 readings the
   # fit needs before it can say what is missing
   "$cli" record --port "$dir/pty" --db "$dir/s.db" --duration 4 -q > /dev/null 2>&1

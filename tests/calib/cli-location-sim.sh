@@ -42,7 +42,8 @@ echo "calibration: accepted at its place, refused elsewhere with the reasons, th
 sim --scenario static --heading-deg 100 --roll-deg 10 $field --speed 2 --duration 16 \
   --link "$d/pty" --truth "$d/still-truth.csv" --quiet > /dev/null 2>&1 &
 spid=$!
-for i in 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20; do [ -e "$d/pty" ] && break; sleep 0.2; done
+for _ in $(seq 300); do [ -e "$d/pty" ] && break; sleep 0.2; done # polled, 60 s at most
+[ -e "$d/pty" ] || fail "rig-sim made no link in 60 s"
 "$cli" record --port "$d/pty" --db "$d/l.db" --duration 5 --location $here -q > /dev/null 2>&1
 rec=$?
 wait "$spid" 2> /dev/null # its truth file whole

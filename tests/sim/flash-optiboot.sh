@@ -36,7 +36,7 @@ start_uno() { # start_uno NAME BOOTLOADER [rig-sim options]: the link in $link
   link=$d/$name
   "$rig_sim" --bootloader "$boot" --link "$link" --duration 300 "$@" 2>"$d/$name.log" &
   sims="$sims $!"
-  for i in $(seq 100); do [ -e "$link" ] && break; sleep 0.1; done
+  for _ in $(seq 600); do [ -e "$link" ] && break; sleep 0.1; done # polled, 60 s at most
   [ -e "$link" ] || fail "rig-sim made no link for $name"
 }
 
@@ -55,11 +55,18 @@ n=$(sed -n 's/^session [0-9]*: \([0-9]*\) frames stored.*/\1/p' "$d/rec")
 [ "${n:-0}" -ge 20 ] || { cat "$d/rec"; fail "the flashed board streamed only '$n' frames in 3 s"; }
 echo "after flashing: $n frames in 3 s"
 
-# rigscope connected to the port: disconnect first
-"$cli" record --port "$uno" --duration 6 --db "$d/lib.db" >/dev/null 2>&1 &
+# rigscope connected to the port: disconnect first (the recorder runs until
+# it is stopped; rig-sim logs each opening of the port, the auto-reset)
+opened=$(grep -c "the port was opened" "$d/uno.log")
+"$cli" record --port "$uno" --duration 120 --db "$d/lib.db" >/dev/null 2>&1 &
 rec=$!
-sleep 1
+for _ in $(seq 600); do
+  [ "$(grep -c "the port was opened" "$d/uno.log")" -gt "$opened" ] && break
+  sleep 0.1
+done
+[ "$(grep -c "the port was opened" "$d/uno.log")" -gt "$opened" ] || fail "the recorder did not open $uno"
 expect 1 "is in use (rigscope connected to it" "$cli" flash --port "$uno" --hex "$hex"
+kill -INT "$rec"
 wait "$rec"
 
 # the wrong board

@@ -17,8 +17,17 @@ trap cleanup EXIT
 "$rig_sim" --link "$link" --radio-set "$set" --rig-radio 434000,19200,9,auto,none \
   --duration 120 --stats "$d/stats.json" 2>"$d/sim.log" &
 sim=$!
-for i in $(seq 100); do [ -e "$link" ] && break; sleep 0.1; done
+for _ in $(seq 600); do [ -e "$link" ] && break; sleep 0.1; done # polled, 60 s at most
 [ -e "$link" ] || fail "rig-sim made no link"
+# rig-sim has said $1 (on its log) $2 times: it looks at the SET file
+# between slices of emulated time, and says what it saw
+said() {
+  for _ in $(seq 600); do
+    [ "$(grep -c "$1" "$d/sim.log")" -ge "$2" ] && return 0
+    sleep 0.1
+  done
+  fail "rig-sim did not say '$1' ($2 times) in 60 s"
+}
 
 frames() { # frames a 2 s recording at baud $1 stored
   "$cli" record --port "$link" --baud "$1" --duration 2 --db "$d/lib.db" >"$d/rec" 2>&1
@@ -29,6 +38,7 @@ n=$(frames 9600)
 [ "$n" = 0 ] || fail "the radios are set apart (9600 / 19200 bps on the air), yet $n frames arrived"
 
 # read, SET held low by hand a second after the command started waiting
+# (the scenario: the user's hand comes after the command's prompt)
 (sleep 1; touch "$set") &
 "$cli" radio read --port "$link" --wait 20 >"$d/out" 2>"$d/err" || { cat "$d/err"; fail "radio read failed"; }
 grep -q "hold the radio's SET pin low" "$d/err" || fail "radio read did not say to hold SET low"
@@ -53,7 +63,7 @@ grep -q "written and read back the same" "$d/out" || fail "radio write did not c
 "$cli" radio read --port "$link" --wait 5 >"$d/out" 2>"$d/err" || fail "radio read after write failed"
 grep -q "air 19200 bps" "$d/out" || fail "the air rate written was not read back"
 rm -f "$set"
-sleep 0.3
+said "SET high" 1
 n=$(frames 9600)
 [ "${n:-0}" -ge 10 ] || { cat "$d/rec"; fail "both radios at 19200 bps on the air, yet only '$n' frames in 2 s"; }
 echo "after the write: $n frames in 2 s"
@@ -63,10 +73,11 @@ expect 1 "no APC-220 answered on $link within 2 s" "$cli" radio read --port "$li
 
 # a new UART rate: the host must follow it
 touch "$set"
+said "SET low" 2
 "$cli" radio write --port "$link" --uart-baud 19200 >"$d/out" 2>"$d/err" || { cat "$d/err"; fail "uart write failed"; }
 grep -q "connect rigscope at --baud 19200" "$d/out" || fail "radio write did not say to change the baud"
 rm -f "$set"
-sleep 0.3
+said "SET high" 2
 n=$(frames 9600)
 [ "${n:-0}" = 0 ] || fail "the ground radio's UART is at 19200 baud, yet $n frames arrived at 9600"
 n=$(frames 19200)

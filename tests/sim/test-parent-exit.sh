@@ -23,7 +23,7 @@ run() { # LINK [rig-sim options]: sets p (the parent) and s (rig-sim)
   shift
   sh -c '"$@" & echo $! >"'"$tmp"'/pid"; wait' sh "$sim" --firmware "$fw" --link "$link" --quiet "$@" &
   p=$!
-  for _ in $(seq 100); do [ -s "$tmp/pid" ] && [ -e "$link" ] && break; sleep 0.1; done
+  for _ in $(seq 600); do [ -s "$tmp/pid" ] && [ -e "$link" ] && break; sleep 0.1; done # polled
   s=$(cat "$tmp/pid")
   rm -f "$tmp/pid"
   [ -n "$s" ] && [ -e "$link" ] || fail "rig-sim did not start"
@@ -32,18 +32,18 @@ run() { # LINK [rig-sim options]: sets p (the parent) and s (rig-sim)
 run "$tmp/rig0"
 kill -9 "$p"
 wait "$p" 2>/dev/null
-for _ in $(seq 100); do gone "$s" && break; sleep 0.1; done
+for _ in $(seq 600); do gone "$s" && break; sleep 0.1; done # polled, 60 s at most
 gone "$s" || { kill "$s"; fail "rig-sim $s outlived its parent"; }
-for _ in $(seq 50); do [ -e "$tmp/rig0" ] || break; sleep 0.1; done
+for _ in $(seq 600); do [ -e "$tmp/rig0" ] || break; sleep 0.1; done
 [ ! -e "$tmp/rig0" ] || fail "rig-sim left its link behind"
 echo "parent killed: rig-sim stopped and removed its link"
 
 run "$tmp/rig1" --outlive-parent
 kill -9 "$p"
 wait "$p" 2>/dev/null
-sleep 1
+sleep 1 # not a wait for something: a second in which it must not end
 gone "$s" && fail "rig-sim --outlive-parent ended with its parent"
 kill "$s"
-for _ in $(seq 100); do gone "$s" && break; sleep 0.1; done
+for _ in $(seq 600); do gone "$s" && break; sleep 0.1; done
 gone "$s" || { kill -9 "$s"; fail "rig-sim did not stop on SIGTERM"; }
 echo "--outlive-parent: kept running until told to stop"

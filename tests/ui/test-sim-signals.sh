@@ -30,7 +30,7 @@ start() {
   RIGSCOPE_LINK="$1" "$rigscope" --sim >"$tmp/out" 2>"$tmp/err" &
   r=$!
   s=
-  for _ in $(seq 200); do
+  for _ in $(seq 600); do # polled, 60 s at most
     s=$(pgrep -P "$r" -x rig-sim | head -1)
     [ -n "$s" ] && [ -e "$1" ] && return 0
     gone "$r" && break
@@ -40,16 +40,26 @@ start() {
   fail "rigscope --sim did not start its rig-sim ($RS_RIG_SIM) on $1"
 }
 
+# rigscope ($1) holds the emulated rig's link ($2) open: connected
+connected() {
+  pty=$(readlink "$2") || return 1
+  for f in /proc/"$1"/fd/*; do
+    [ "$(readlink "$f" 2>/dev/null)" = "$pty" ] && return 0
+  done
+  return 1
+}
+
 for sig in TERM INT HUP; do
   start "$tmp/rig-$sig"
-  sleep 1 # connected, drawing
+  for _ in $(seq 600); do connected "$r" "$tmp/rig-$sig" && break; sleep 0.1; done
+  connected "$r" "$tmp/rig-$sig" || fail "SIG$sig: rigscope did not connect to $tmp/rig-$sig"
   kill -"$sig" "$r"
-  # it must close by itself; a watchdog ends it otherwise
-  (sleep 20; kill -9 "$r" 2>/dev/null) &
-  dog=$!
+  # it must close by itself (polled, 60 s at most: the bound only keeps a
+  # hung window from holding the test until meson's timeout)
+  for _ in $(seq 600); do gone "$r" && break; sleep 0.1; done
+  gone "$r" || { kill -9 "$r"; fail "SIG$sig: rigscope did not close in 60 s"; }
   wait "$r"
   rc=$?
-  kill "$dog" 2>/dev/null
   gone "$s" || { kill "$s"; fail "SIG$sig: rig-sim $s left running (rigscope exited $rc)"; }
   [ "$rc" -eq 0 ] || { cat "$tmp/err" >&2; fail "SIG$sig: rigscope exited $rc, not as a closed window (0)"; }
   [ ! -e "$tmp/rig-$sig" ] || fail "SIG$sig: the emulated rig's link $tmp/rig-$sig is left"
@@ -60,11 +70,11 @@ done
 start "$tmp/rig-KILL"
 kill -9 "$r"
 wait "$r" 2>/dev/null
-for _ in $(seq 100); do
+for _ in $(seq 600); do # polled, 60 s at most
   gone "$s" && break
   sleep 0.1
 done
 gone "$s" || { kill "$s"; fail "SIGKILL: rig-sim $s outlived rigscope"; }
-for _ in $(seq 50); do [ -e "$tmp/rig-KILL" ] || break; sleep 0.1; done
+for _ in $(seq 600); do [ -e "$tmp/rig-KILL" ] || break; sleep 0.1; done
 [ ! -e "$tmp/rig-KILL" ] || fail "SIGKILL: rig-sim ended but left its link"
 echo "SIGKILL: rig-sim ended with it"
