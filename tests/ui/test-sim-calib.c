@@ -27,9 +27,34 @@ wait_state (RsWindow *win, RsSourceState want, guint ms)
     {
       if (rs_live_controller_get_state (rs_window_get_controller (win)) == want)
         return TRUE;
-      ui_test_wait (50);
+      ui_test_wait (50); /* polled */
     }
   return FALSE;
+}
+
+typedef struct {
+  RsTelemetryView *view;
+  double until;
+} RigTime;
+
+static gboolean
+rig_time_past (gpointer data)
+{
+  RigTime *r = data;
+  return ui_test_get_double (r->view, "latest") >= r->until;
+}
+
+/* Wait until the live data reach `seconds` of rig time past the newest
+ * now: the estimator has had that long to settle, however slowly a busy
+ * machine runs the emulated rig. */
+static void
+wait_rig_seconds (RsWindow *win, double seconds)
+{
+  RsTelemetryView *view = rs_live_page_get_view (rs_window_get_live_page (win));
+  RigTime r = { view, ui_test_get_double (view, "latest") + seconds };
+  if (!ui_test_wait_until (rig_time_past, &r, 2 * UI_TEST_WAIT_MS))
+    g_error ("the live data did not reach rig time %.1f s (at %.1f s)", r.until,
+             ui_test_get_double (view, "latest"));
 }
 
 static double
@@ -65,7 +90,7 @@ test_calibrate_then_heading (void)
    * wizard collects */
   static const char *const fast[] = { "--speed", "10", "--settle", "0.5", NULL };
   rs_window_start_sim_full (win, "tumble", fast);
-  g_assert_true (wait_state (win, RS_SOURCE_STATE_LIVE, 15000));
+  g_assert_true (wait_state (win, RS_SOURCE_STATE_LIVE, UI_TEST_WAIT_MS));
   RsCalibPage *calib = RS_CALIB_PAGE (rs_window_get_page (win, "calibrate"));
   rs_window_show_page (win, "calibrate");
   rs_calib_page_start_live (calib, RS_CALIB_STEP_MAG);
@@ -73,7 +98,7 @@ test_calibrate_then_heading (void)
   gboolean accepted = FALSE;
   while (!accepted && g_get_monotonic_time () < end)
     {
-      ui_test_wait (2000);
+      ui_test_wait (2000); /* polled: readings come in while it tumbles */
       if (ui_test_get_uint (calib, "n-readings") < 300)
         continue;
       rs_calib_page_fit (calib);
@@ -106,15 +131,15 @@ test_calibrate_then_heading (void)
   static const char *const still[]
       = { "--speed", "2", "--heading-deg", "60", "--accel-bias-mg", "0,0,0", NULL };
   rs_window_start_sim_full (win, "static", still);
-  g_assert_true (wait_state (win, RS_SOURCE_STATE_LIVE, 15000));
-  ui_test_wait (4000);
+  g_assert_true (wait_state (win, RS_SOURCE_STATE_LIVE, UI_TEST_WAIT_MS));
+  wait_rig_seconds (win, 8); /* 4 s at --speed 2 */
   RsCompass *compass
       = rs_telemetry_view_get_compass (rs_live_page_get_view (rs_window_get_live_page (win)));
   /* settled: the readings over two seconds agree */
   double lo = 1e9, hi = -1e9, mag = 0;
   for (int k = 0; k < 10; k++)
     {
-      ui_test_wait (200);
+      ui_test_wait (200); /* the measurement: a reading every 200 ms */
       mag = ui_test_get_double (compass, "magnetic") * 180 / G_PI;
       lo = MIN (lo, mag);
       hi = MAX (hi, mag);
@@ -144,14 +169,14 @@ settle (RsWindow *win, const char *const *sim_args)
 {
   rs_window_stop_sim (win);
   rs_window_start_sim_full (win, "static", sim_args);
-  g_assert_true (wait_state (win, RS_SOURCE_STATE_LIVE, 15000));
-  ui_test_wait (4000);
+  g_assert_true (wait_state (win, RS_SOURCE_STATE_LIVE, UI_TEST_WAIT_MS));
+  wait_rig_seconds (win, 8); /* 4 s at --speed 2 */
   RsTelemetryView *view = rs_live_page_get_view (rs_window_get_live_page (win));
   Settled s = { 0, 0, 0 };
   const int n = 10;
   for (int k = 0; k < n; k++)
     {
-      ui_test_wait (200);
+      ui_test_wait (200); /* the measurement: a reading every 200 ms */
       double r, p, y;
       g_object_get (rs_telemetry_view_get_attitude (view), "roll", &r, "pitch", &p, "yaw", &y,
                     NULL);
@@ -210,7 +235,7 @@ test_accel_calibration_levels_the_heading (void)
       const char *args[] = { "--speed", "10", "--no-distortion", faces[f][0], faces[f][1], NULL };
       rs_window_stop_sim (win);
       rs_window_start_sim_full (win, "static", args);
-      g_assert_true (wait_state (win, RS_SOURCE_STATE_LIVE, 15000));
+      g_assert_true (wait_state (win, RS_SOURCE_STATE_LIVE, UI_TEST_WAIT_MS));
       rs_window_show_page (win, "calibrate");
       gint64 end = g_get_monotonic_time () + 20 * G_USEC_PER_SEC;
       while (faces_done (calib) < f + 1 && g_get_monotonic_time () < end)
