@@ -77,8 +77,12 @@ int main(int argc, char **argv) {
   g_autoptr(GSubprocess) rig =
       g_subprocess_newv(with_sim ? sim_argv : fake_argv, G_SUBPROCESS_FLAGS_NONE, &error);
   g_assert_no_error(error);
-  for (int i = 0; i < 500 && !g_file_test(link, G_FILE_TEST_EXISTS); i++)
-    g_usleep(10000);
+  gint64 give_up = g_get_monotonic_time() + 60 * G_USEC_PER_SEC;
+  while (!g_file_test(link, G_FILE_TEST_EXISTS)) {
+    if (g_get_monotonic_time() > give_up)
+      g_error("%s made no link in 60 s", rig_exe);
+    g_usleep(10000); /* polled */
+  }
 
   io_counts before = read_io();
   g_autoptr(RsLinkSource) src = rs_link_source_new(link, 9600);
