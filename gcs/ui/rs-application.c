@@ -1,6 +1,9 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "rs-application.h"
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <epoxy/gl.h>
 #include <glib-unix.h>
 
@@ -156,9 +159,26 @@ on_preferences (GSimpleAction *a, GVariant *p, gpointer data)
   gtk_window_present (w);
 }
 
+/* The charts' tiles and GTK's cairo renderer allocate and free buffers of
+ * a few hundred kB to a few MB every frame. glibc serves such sizes by
+ * mmap until it has seen some freed, and hands the heap's top back to the
+ * system past a small threshold, so a jump of the timeline (every tile
+ * new at once) paid a page fault and a clearing by the kernel for each
+ * page: the first drags took 3 to 5 times as long as later ones. In the
+ * heap, freed buffers are reused. */
+static void
+keep_frame_buffers_in_heap (void)
+{
+#ifdef __GLIBC__
+  mallopt (M_MMAP_THRESHOLD, 16 << 20);
+  mallopt (M_TRIM_THRESHOLD, 64 << 20);
+#endif
+}
+
 static void
 rs_application_startup (GApplication *app)
 {
+  keep_frame_buffers_in_heap ();
   RsApplication *self = RS_APPLICATION (app);
   G_APPLICATION_CLASS (rs_application_parent_class)->startup (app);
   rs_application_load_style ();
