@@ -5,7 +5,7 @@
 uint8_t cmd_handle(const rs_msg *cmd, uint16_t imu_period_us, uint32_t baud, rs_msg *ack,
                    rs_rates *rates) {
   /* cmd and ack may be one message (RAM is short): read, then write */
-  uint8_t todo = 0;
+  uint8_t actions = 0;
   uint16_t seq = cmd->seq;
   uint8_t id = cmd->u.cmd.cmd;
   uint32_t token = cmd->u.cmd.token;
@@ -22,12 +22,12 @@ uint8_t cmd_handle(const rs_msg *cmd, uint16_t imu_period_us, uint32_t baud, rs_
     a->result = rs_rates_check_v(&want, imu_period_us, baud, RS_LINK_MAX_LOAD_PM, RS_FW_PROTO);
     if (a->result == RS_ACK_OK) {
       *rates = want;
-      todo = CMD_DO_SET_RATES;
+      actions = CMD_DO_SET_RATES;
     }
     break;
-  case RS_CMD_RESET_COUNTERS: todo = CMD_DO_RESET_COUNTERS; break;
-  case RS_CMD_IDENTIFY: todo = CMD_DO_IDENTIFY; break;
+  case RS_CMD_RESET_COUNTERS: actions = CMD_DO_RESET_COUNTERS; break;
+  case RS_CMD_IDENTIFY: actions = CMD_DO_IDENTIFY; break;
   default: a->result = RS_ACK_UNKNOWN; break;
   }
-  return todo;
+  return actions;
 }

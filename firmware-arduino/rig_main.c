@@ -395,13 +395,13 @@ MSG_FN static void service_rx(void) {
     rs_msg m;
     if (!rs_decoder_push(&decoder, b, &m) || m.type != RS_MSG_CMD)
       continue;
-    uint8_t todo = cmd_handle(&m, IMU_PERIOD_US, RS_BAUD, &m, &next_rates);
+    uint8_t actions = cmd_handle(&m, IMU_PERIOD_US, RS_BAUD, &m, &next_rates);
     send(&m);
-    if (todo & CMD_DO_SET_RATES)
+    if (actions & CMD_DO_SET_RATES)
       rates_pending = 1; /* from the next IMU block boundary */
-    if (todo & CMD_DO_RESET_COUNTERS)
+    if (actions & CMD_DO_RESET_COUNTERS)
       reset_counters();
-    if (todo & CMD_DO_IDENTIFY)
+    if (actions & CMD_DO_IDENTIFY)
       identify_pending = IDENT_TEXT | IDENT_STATUS;
   }
 }
