@@ -54,16 +54,9 @@ main (int argc, char **argv)
   gtk_init ();
   rs_application_load_style ();
   /* meson defines this benchmark only when it builds rig-sim */
-  if (!ui_test_built_part ("RS_RIG_SIM", "rig-sim")
-      || !ui_test_built_part ("RS_RIG_SIM_FIRMWARE", "firmware.elf"))
-    return 1;
-  g_autoptr (GError) err = NULL;
-  g_autofree char *sim = rs_find_helper ("rig-sim", &err);
+  g_autofree char *sim = ui_test_rig_sim ();
   if (!sim)
-    {
-      g_printerr ("rigscope does not find the rig-sim meson built: %s\n", err->message);
-      return 1;
-    }
+    return 1;
   g_autoptr (RsApplication) app = rs_application_new ();
   g_application_register (G_APPLICATION (app), NULL, NULL);
   g_autofree char *dir = g_dir_make_tmp ("rigscope-bench-idle-XXXXXX", NULL);

@@ -295,16 +295,9 @@ main (int argc, char **argv)
   rs_application_load_style ();
   g_object_set (gtk_settings_get_default (), "gtk-enable-animations", FALSE, NULL);
   /* meson defines this test only when it builds rig-sim: without it, fail */
-  if (!ui_test_built_part ("RS_RIG_SIM", "rig-sim")
-      || !ui_test_built_part ("RS_RIG_SIM_FIRMWARE", "firmware.elf"))
-    return 1;
-  g_autoptr (GError) err = NULL;
-  g_autofree char *sim = rs_find_helper ("rig-sim", &err);
+  g_autofree char *sim = ui_test_rig_sim ();
   if (!sim)
-    {
-      g_printerr ("rigscope does not find the rig-sim meson built: %s\n", err->message);
-      return 1;
-    }
+    return 1;
   app = rs_application_new ();
   g_application_register (G_APPLICATION (app), NULL, NULL);
   g_test_add_func ("/sim/calibrate-then-heading", test_calibrate_then_heading);

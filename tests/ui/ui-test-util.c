@@ -4,6 +4,7 @@
 #include <glib/gstdio.h>
 #include <stdlib.h>
 
+#include "rs-helpers.h"
 #include "rs-render.h"
 
 static gboolean
@@ -309,4 +310,17 @@ ui_test_wait_notify (gpointer object, const char *property, guint timeout_ms)
   ui_test_wait_for (&notified, timeout_ms);
   g_signal_handler_disconnect (object, id);
   return notified;
+}
+
+char *
+ui_test_rig_sim (void)
+{
+  if (!ui_test_built_part ("RS_RIG_SIM", "rig-sim")
+      || !ui_test_built_part ("RS_RIG_SIM_FIRMWARE", "firmware.elf"))
+    return NULL;
+  g_autoptr (GError) err = NULL;
+  char *sim = rs_find_helper ("rig-sim", &err);
+  if (!sim)
+    g_printerr ("rigscope does not find the rig-sim meson built: %s\n", err->message);
+  return sim;
 }

@@ -45,6 +45,9 @@ guint ui_test_count_not_like (GdkTexture *tex, const graphene_rect_t *rect, int 
  * the caller fails (a built part that cannot be found is a fault, not a
  * reason to skip). */
 const char *ui_test_built_part (const char *env, const char *what);
+/* The rig-sim meson built for this test, as rigscope finds it (checked
+ * with its firmware); NULL, with a message, when it is not there. */
+char *ui_test_rig_sim (void);
 /* Remove a test's temporary folder and the files in it (one level). */
 void ui_test_remove_dir (const char *dir);
 /* The widget's bounds inside ancestor. */
