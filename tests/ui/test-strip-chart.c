@@ -320,6 +320,89 @@ test_incremental_matches_full (gconstpointer data)
   gtk_window_destroy (win);
 }
 
+/* A tick step is the same for spans that differ by rounding alone. */
+static void
+test_nice_step_rounding (void)
+{
+  static const struct {
+    double span;
+    guint ticks;
+    gboolean is_time;
+    double step;
+  } cases[] = {
+    { 30, 15, TRUE, 2 },    { 30, 6, TRUE, 5 },    { 10, 10, TRUE, 1 }, { 100, 10, FALSE, 10 },
+    { 0.5, 5, FALSE, 0.1 }, { 300, 10, TRUE, 30 }, { 30, 13, TRUE, 5 }, { 40, 19, FALSE, 5 },
+  };
+  for (guint i = 0; i < G_N_ELEMENTS (cases); i++)
+    for (int k = -8; k <= 8; k++)
+      {
+        /* the span of [t - s, t] as the axis computes it, give or take */
+        double t = 1e4 + k * 0.37;
+        double span = t - (t - cases[i].span) + k * 1e-12;
+        double got = rs_nice_step (span, cases[i].ticks, cases[i].is_time);
+        if (fabs (got - cases[i].step) > 1e-12 * cases[i].step)
+          g_error ("nice step of %.17g s over %u ticks: %g, not %g", span, cases[i].ticks, got,
+                   cases[i].step);
+      }
+}
+
+/* Frames, of 40 following live data, that traced the whole plot again
+ * (after the first three, which draw it all). */
+static guint
+full_redraws_following (RsStripChart *c, RsTimeAxis *axis, double plot_width)
+{
+  /* times as live: whether a span's rounding crosses a step depends on them */
+  const double rate = 40, t0 = 10.0137;
+  rs_strip_chart_clear (c);
+  rs_strip_chart_set_y_range (c, -5, 6); /* cleared with the data */
+  guint full = 0;
+  for (guint i = 0; i < 40; i++)
+    {
+      for (guint j = 0; j < 4; j++)
+        {
+          double t = t0 + (i * 4 + j) / rate;
+          rs_strip_chart_append (c, 0, t, 3 * sin (t));
+          rs_strip_chart_append (c, 1, t, 2 * cos (t));
+        }
+      rs_time_axis_set_latest (axis, t0 + (i * 4 + 3) / rate);
+      ui_test_wait_drawn (GTK_WIDGET (c));
+      if (i >= 3)
+        full += rs_strip_chart_get_last_columns (c) >= plot_width;
+    }
+  return full;
+}
+
+/* Following live data in a view whose span divides exactly into nice
+ * steps (1, 2 or 5 s over the tick count the plot's width allows), the
+ * grid keeps its step and a frame traces only the new columns: the step
+ * flipping on the span's rounding had about one frame in three trace
+ * every chart again (at these widths and times). */
+static void
+test_grid_steady_while_following (void)
+{
+  static const int widths[] = { 1050, 1200 };
+  static const double steps[] = { 1, 2, 5 };
+  for (guint w = 0; w < G_N_ELEMENTS (widths); w++)
+    {
+      RsStripChart *c = compare_chart (30);
+      GtkWindow *win = ui_test_window (GTK_WIDGET (c), widths[w], 260);
+      graphene_rect_t plot;
+      rs_strip_chart_get_plot_area (c, &plot);
+      guint ticks = MAX (2, (guint) (plot.size.width / 90)); /* as the chart asks */
+      for (guint s = 0; s < G_N_ELEMENTS (steps); s++)
+        {
+          RsTimeAxis *axis = rs_time_axis_new (steps[s] * ticks);
+          rs_strip_chart_set_axis (c, axis);
+          g_object_unref (axis);
+          guint full = full_redraws_following (c, axis, plot.size.width);
+          g_test_message ("%.0f s view, %u ticks, %.0f columns: %u of 37 frames traced it all",
+                          steps[s] * ticks, ticks, plot.size.width, full);
+          g_assert_cmpuint (full, <=, 1);
+        }
+      gtk_window_destroy (win);
+    }
+}
+
 int
 main (int argc, char **argv)
 {
@@ -331,6 +414,8 @@ main (int argc, char **argv)
   g_test_add_func ("/strip-chart/axis-zoom-pan", test_axis_zoom_pan);
   g_test_add_func ("/strip-chart/view-changes-drawing", test_view_changes_drawing);
   g_test_add_func ("/strip-chart/dark-theme-colours", test_dark_theme_colours);
+  g_test_add_func ("/strip-chart/nice-step-rounding", test_nice_step_rounding);
+  g_test_add_func ("/strip-chart/grid-steady-while-following", test_grid_steady_while_following);
   /* min/max spans (dense) and polylines (sparse) */
   static const double dense[] = { 200, 20 }, sparse[] = { 20, 30 };
   g_test_add_data_func ("/strip-chart/incremental-matches-full/spans", dense,

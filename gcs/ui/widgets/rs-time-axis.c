@@ -198,12 +198,19 @@ rs_time_axis_pan (RsTimeAxis *self, double dt)
   rs_time_axis_set_view (self, self->end + dt, self->span);
 }
 
+/* A span is a difference of times, so it carries their rounding (a 30 s
+ * view at t = 10⁴ s is 30 ± 4·10⁻¹² s): a raw step this close to a nice
+ * one counts as it, or a span that divides exactly into nice steps (30 s
+ * over 15 ticks) would flip between two steps from frame to frame — the
+ * grid jumping, and every chart traced again each frame. */
+#define NICE_TOLERANCE 1e-9
+
 double
 rs_nice_step (double span, guint max_ticks, gboolean is_time)
 {
   if (!(span > 0) || max_ticks == 0)
     return 1;
-  double raw = span / max_ticks;
+  double raw = span / max_ticks * (1 - NICE_TOLERANCE);
   if (is_time && raw > 10)
     {
       static const double steps[] = { 15, 30, 60, 120, 300, 600, 900, 1800, 3600, 7200 };
