@@ -744,6 +744,67 @@ cli_number (const rs_json *root, const char *against, const char *axis, const ch
   return x;
 }
 
+/* The first RsBanner under w (depth first), or NULL. */
+static RsBanner *
+find_banner (GtkWidget *w)
+{
+  if (RS_IS_BANNER (w))
+    return RS_BANNER (w);
+  for (GtkWidget *c = gtk_widget_get_first_child (w); c; c = gtk_widget_get_next_sibling (c))
+    {
+      RsBanner *b = find_banner (c);
+      if (b)
+        return b;
+    }
+  return NULL;
+}
+
+/* A truth file is read by the run, in its worker thread (a day's truth
+ * parsed on the main thread froze the window): choosing one returns at
+ * once with the run started; a file that is not there is refused then
+ * and there; one that is not a truth is said when the run reads it, and
+ * the run goes on without it. */
+static void
+test_model_truth_in_worker (void)
+{
+  RsWindow *win = make_window ();
+  rs_window_show_page (win, "model");
+  RsModelPage *page = RS_MODEL_PAGE (rs_window_get_page (win, "model"));
+  g_autoptr (GError) err = NULL;
+  g_assert_true (rs_model_page_load_session (page, good_id, &err));
+  wait_model (page);
+  g_assert_false (rs_model_page_load_truth (page, "/nonexistent/truth.csv", &err));
+  g_assert_error (err, G_IO_ERROR, G_IO_ERROR_NOT_FOUND);
+  g_test_message ("missing: %s", err->message);
+  g_clear_error (&err);
+
+  g_autofree char *dir = g_path_get_dirname (db_path);
+  g_autofree char *bad = g_build_filename (dir, "not-a-truth.csv", NULL);
+  g_assert_true (g_file_set_contents (bad, "time,colour\n1,red\n", -1, NULL));
+  g_assert_true (rs_model_page_load_truth (page, bad, &err));
+  g_assert_no_error (err);
+  g_assert_true (ui_test_get_boolean (page, "running")); /* read by the run */
+  wait_model (page);
+  RsBanner *banner = find_banner (GTK_WIDGET (page));
+  g_assert_nonnull (banner);
+  g_assert_true (rs_banner_is_shown (banner));
+  g_test_message ("not a truth: %s", rs_banner_get_message (banner));
+  g_assert_nonnull (strstr (rs_banner_get_message (banner), "not-a-truth.csv"));
+  rs_residual_summary meas, truth;
+  g_assert_true (get_summary (page, "summary", &meas)); /* the run went on */
+  g_assert_false (get_summary (page, "truth-summary", &truth));
+
+  /* the good one: read in the run, then kept for the next */
+  g_assert_true (rs_model_page_load_truth (page, truth_path, &err));
+  g_assert_true (ui_test_get_boolean (page, "running"));
+  wait_model (page);
+  g_assert_true (get_summary (page, "truth-summary", &truth));
+  rs_model_page_set_estimator (page, RS_EST_MADGWICK);
+  wait_model (page);
+  g_assert_true (get_summary (page, "truth-summary", &truth));
+  gtk_window_destroy (GTK_WINDOW (win));
+}
+
 /* The Model page and rigscope-cli model give the same numbers for a
  * session: one run path (the core's session input, gcs/model's run). */
 static void
@@ -869,6 +930,7 @@ main (int argc, char **argv)
   g_test_add_func ("/pages/library-calibrations", test_library_calibrations);
   g_test_add_func ("/pages/model", test_model_page);
   g_test_add_func ("/pages/model-same-as-cli", test_model_page_same_as_cli);
+  g_test_add_func ("/pages/model-truth-in-worker", test_model_truth_in_worker);
   g_test_add_func ("/pages/dark", test_live_page_dark);
   int rc = g_test_run ();
   g_object_unref (app);

@@ -38,6 +38,8 @@ typedef struct {
   InputBox *input;       /* references (read: the worker's) */
   gboolean read;         /* the worker read input */
   rs_model_truth *truth; /* may be NULL */
+  char *truth_path;      /* a truth to read first (truth NULL), or NULL */
+  GError *truth_error;   /* why it could not be (the run goes on without) */
   rs_est_kind kind;
   rs_model_result res;
   RsModelCharts charts;
@@ -62,7 +64,8 @@ struct _RsModelPage {
   gint64 session;        /* the session chosen, 0 for none */
   RsEstCalibs calibs;    /* the library's, applied to it */
   InputBox *input;       /* the session read, or NULL (read by the next run) */
-  rs_model_truth *truth; /* its truth, or NULL */
+  char *truth_path;      /* the truth file chosen, or NULL */
+  rs_model_truth *truth; /* it read, or NULL (read by the next run) */
   gboolean have_mag;     /* a magnetometer calibration applied */
   gboolean ran, ran_truth;
   rs_residual_summary vs_meas, vs_truth;
@@ -204,8 +207,10 @@ run_job_free (gpointer p)
   if (job->truth)
     g_atomic_rc_box_release_full (job->truth, truth_box_clear);
   g_clear_error (&job->error);
+  g_clear_error (&job->truth_error);
   g_clear_object (&job->cancel);
   g_free (job->db_path);
+  g_free (job->truth_path);
   g_free (job);
 }
 
@@ -231,6 +236,28 @@ read_session (RunJob *job)
   return TRUE;
 }
 
+/* The truth file, as rigscope-cli model --truth reads it (gcs/model's
+ * reader). In the worker: a day's truth is hundreds of megabytes. */
+static void
+read_truth (RunJob *job)
+{
+  g_autofree char *text = NULL;
+  gsize len;
+  if (!g_file_get_contents (job->truth_path, &text, &len, &job->truth_error))
+    return;
+  rs_model_truth *tr = g_atomic_rc_box_new0 (rs_model_truth);
+  rs_error err;
+  if (!rs_model_truth_parse (text, len, false, tr, &err))
+    {
+      g_atomic_rc_box_release_full (tr, truth_box_clear);
+      g_set_error (&job->truth_error, G_IO_ERROR, G_IO_ERROR_INVALID_DATA,
+                   "%s: %s (a truth file comes from rig-sim --truth F.csv)", job->truth_path,
+                   err.message);
+      return;
+    }
+  job->truth = tr;
+}
+
 /* The worker: gcs/model's run path, exactly as rigscope-cli model runs it,
  * then the charts' series (a day's run charted on the main thread froze
  * the window). The shares of the progress bar are about the steps' times
@@ -239,6 +266,14 @@ static void
 run_in_thread (GTask *task, gpointer source, gpointer task_data, GCancellable *cancel)
 {
   RunJob *job = task_data;
+  if (job->truth_path)
+    read_truth (job);
+  if (g_cancellable_is_cancelled (job->cancel))
+    {
+      job->res.cancelled = TRUE;
+      g_task_return_boolean (task, FALSE);
+      return;
+    }
   double read_end = job->input ? 0 : 0.45, run_end = job->input ? 0.7 : 0.85;
   job->p0 = 0;
   job->p1 = read_end;
@@ -314,6 +349,18 @@ run_done (GObject *source, GAsyncResult *result, gpointer user_data)
   set_running (self, FALSE);
   if (job->read && job->session == self->session && !self->input)
     self->input = g_atomic_rc_box_acquire (job->input); /* read once per session */
+  if (job->truth_path && !g_strcmp0 (job->truth_path, self->truth_path))
+    {
+      if (job->truth && !self->truth)
+        self->truth = g_atomic_rc_box_acquire (job->truth); /* read once */
+      else if (job->truth_error)
+        {
+          /* the run went on without it */
+          rs_banner_show (self->banner, RS_BANNER_ERROR, job->truth_error->message, NULL, NULL);
+          g_clear_pointer (&self->truth_path, g_free);
+          gtk_label_set_text (GTK_LABEL (self->truth_label), "no truth");
+        }
+    }
   if (self->rerun)
     {
       self->rerun = FALSE;
@@ -383,6 +430,8 @@ start_run (RsModelPage *self)
       job->calibs = self->calibs;
     }
   job->truth = self->truth ? g_atomic_rc_box_acquire (self->truth) : NULL;
+  if (!self->truth && self->truth_path)
+    job->truth_path = g_strdup (self->truth_path);
   job->kind = estimator (self);
   job->permille = &self->run_permille;
   g_atomic_int_set (&self->run_permille, 0);
@@ -434,35 +483,25 @@ rs_model_page_load_session (RsModelPage *self, gint64 session, GError **error)
   return TRUE;
 }
 
+/* The truth is read by the run (in the worker thread); what tells at
+ * once, a file that is not there, is said here. */
 gboolean
 rs_model_page_load_truth (RsModelPage *self, const char *csv_path, GError **error)
 {
-  rs_model_truth *tr = NULL;
-  gtk_label_set_text (GTK_LABEL (self->truth_label), "no truth");
-  if (csv_path)
+  g_return_val_if_fail (RS_IS_MODEL_PAGE (self), FALSE);
+  if (csv_path && !g_file_test (csv_path, G_FILE_TEST_IS_REGULAR))
     {
-      g_autofree char *text = NULL;
-      gsize len;
-      if (!g_file_get_contents (csv_path, &text, &len, error))
-        return FALSE;
-      rs_error err;
-      tr = g_atomic_rc_box_new0 (rs_model_truth);
-      /* gcs/model's truth reader, as rigscope-cli model --truth reads it */
-      if (!rs_model_truth_parse (text, len, false, tr, &err))
-        {
-          g_atomic_rc_box_release_full (tr, truth_box_clear);
-          g_set_error (error, G_IO_ERROR, G_IO_ERROR_INVALID_DATA,
-                       "%s: %s (a truth file comes "
-                       "from rig-sim --truth F.csv)",
-                       csv_path, err.message);
-          return FALSE;
-        }
-      g_autofree char *base = g_path_get_basename (csv_path);
-      gtk_label_set_text (GTK_LABEL (self->truth_label), base);
+      g_set_error (error, G_IO_ERROR, G_IO_ERROR_NOT_FOUND,
+                   "%s is not a file: choose the truth file rig-sim --truth F.csv wrote", csv_path);
+      return FALSE;
     }
+  g_autofree char *base = csv_path ? g_path_get_basename (csv_path) : NULL;
+  gtk_label_set_text (GTK_LABEL (self->truth_label), base ? base : "no truth");
+  g_free (self->truth_path);
+  self->truth_path = g_strdup (csv_path);
   if (self->truth)
     g_atomic_rc_box_release_full (self->truth, truth_box_clear);
-  self->truth = tr;
+  self->truth = NULL;
   start_run (self);
   return TRUE;
 }
@@ -557,6 +596,7 @@ rs_model_page_dispose (GObject *obj)
     g_atomic_rc_box_release_full (self->truth, truth_box_clear);
   self->input = NULL;
   self->truth = NULL;
+  g_clear_pointer (&self->truth_path, g_free);
   g_clear_pointer (&self->db_path, g_free);
   g_clear_object (&self->axis);
   G_OBJECT_CLASS (rs_model_page_parent_class)->dispose (obj);

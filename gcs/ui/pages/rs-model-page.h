@@ -44,7 +44,9 @@ void rs_model_page_set_library (RsModelPage *self, const char *db_path);
 gboolean rs_model_page_load_session (RsModelPage *self, gint64 session, GError **error);
 /* Stop the run in progress (the charts stay empty, the status says so). */
 void rs_model_page_cancel (RsModelPage *self);
-/* rig-sim's truth CSV for the session (NULL: none). Runs again. */
+/* rig-sim's truth CSV for the session (NULL: none); runs again, the file
+ * read by the run in its worker thread (FALSE here only when it is not
+ * there; a file that is not a truth is said in the banner after). */
 gboolean rs_model_page_load_truth (RsModelPage *self, const char *csv_path, GError **error);
 /* Choose the estimator (the property "estimator"): runs it. */
 void rs_model_page_set_estimator (RsModelPage *self, rs_est_kind kind);
