@@ -445,6 +445,48 @@ act_start_sim (GSimpleAction *a, GVariant *p, gpointer data)
 
 /* ---- set-up ---------------------------------------------------------------- */
 
+/* Port labels: in the header 20 to PORT_CHARS characters wide, cut in the middle
+ * (a /dev/serial/by-id/ name is 60 characters and would widen the window
+ * past a laptop's screen), whole in the list that opens. */
+#define PORT_CHARS 32
+
+static void
+port_label_setup (GtkSignalListItemFactory *f, GtkListItem *item, gpointer ellipsize)
+{
+  GtkWidget *label = gtk_label_new (NULL);
+  gtk_label_set_xalign (GTK_LABEL (label), 0);
+  if (ellipsize)
+    {
+      gtk_label_set_ellipsize (GTK_LABEL (label), PANGO_ELLIPSIZE_MIDDLE);
+      gtk_label_set_max_width_chars (GTK_LABEL (label), PORT_CHARS);
+    }
+  gtk_list_item_set_child (item, label);
+}
+
+static void
+port_label_bind (GtkSignalListItemFactory *f, GtkListItem *item, gpointer ellipsize)
+{
+  GtkWidget *label = gtk_list_item_get_child (item);
+  const char *text
+      = gtk_string_object_get_string (GTK_STRING_OBJECT (gtk_list_item_get_item (item)));
+  gtk_label_set_text (GTK_LABEL (label), text);
+  if (ellipsize)
+    {
+      /* squeezed by the header bar, still long enough to tell ports apart */
+      gtk_label_set_width_chars (GTK_LABEL (label), (int) MIN (g_utf8_strlen (text, -1), 20));
+      gtk_widget_set_tooltip_text (label, g_utf8_strlen (text, -1) > PORT_CHARS ? text : NULL);
+    }
+}
+
+static GtkListItemFactory *
+port_label_factory (gboolean ellipsize)
+{
+  GtkListItemFactory *f = gtk_signal_list_item_factory_new ();
+  g_signal_connect (f, "setup", G_CALLBACK (port_label_setup), GINT_TO_POINTER (ellipsize));
+  g_signal_connect (f, "bind", G_CALLBACK (port_label_bind), GINT_TO_POINTER (ellipsize));
+  return f;
+}
+
 void
 _rs_window_link_init (RsWindow *self)
 {
@@ -458,6 +500,10 @@ _rs_window_link_init (RsWindow *self)
   };
   g_action_map_add_action_entries (G_ACTION_MAP (self), entries, G_N_ELEMENTS (entries), self);
   self->live = rs_live_controller_new ();
+  g_autoptr (GtkListItemFactory) button = port_label_factory (TRUE);
+  g_autoptr (GtkListItemFactory) list = port_label_factory (FALSE);
+  gtk_drop_down_set_factory (GTK_DROP_DOWN (self->port_dropdown), button);
+  gtk_drop_down_set_list_factory (GTK_DROP_DOWN (self->port_dropdown), list);
   gtk_drop_down_set_model (GTK_DROP_DOWN (self->port_dropdown),
                            rs_live_controller_get_port_labels (self->live));
   g_signal_connect (self->port_dropdown, "notify::selected", G_CALLBACK (on_port_selected), self);

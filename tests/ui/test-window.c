@@ -166,6 +166,32 @@ test_lost_frames (void)
   rig_stop (rig);
 }
 
+/* A port with a long name (a /dev/serial/by-id/ path is 60 characters)
+ * does not widen the window: the header shows it cut in the middle. */
+static int
+width_connected (RsWindow *win, const char *name)
+{
+  Rig *rig = rig_start (name, NULL);
+  g_assert_true (rs_window_connect (win, rig->link, 9600));
+  g_assert_true (wait_health (win, RS_HEALTH_OK, NULL, UI_TEST_WAIT_MS));
+  ui_test_wait_drawn (GTK_WIDGET (win));
+  int w = gtk_widget_get_width (GTK_WIDGET (win));
+  g_test_message ("window %d px wide on a port of %zu characters", w, strlen (rig->link));
+  rs_live_controller_disconnect (rs_window_get_controller (win));
+  rig_stop (rig);
+  return w;
+}
+
+static void
+test_long_port_name (void)
+{
+  RsWindow *win = make_window (NULL);
+  int short_name = width_connected (win, "rig-short");
+  g_autofree char *name = g_strnfill (150, 'p');
+  g_assert_cmpint (width_connected (win, name), <=, short_name);
+  gtk_window_destroy (GTK_WINDOW (win));
+}
+
 static void
 test_port_gone (void)
 {
@@ -302,6 +328,7 @@ main (int argc, char **argv)
   g_test_add_func ("/window/wrong-baud", test_wrong_baud);
   g_test_add_func ("/window/lost-frames", test_lost_frames);
   g_test_add_func ("/window/port-gone", test_port_gone);
+  g_test_add_func ("/window/long-port-name", test_long_port_name);
   g_test_add_func ("/window/record-then-disk-full", test_record_then_disk_full);
   g_test_add_func ("/window/background-pace", test_background_pace);
   int rc = g_test_run ();
