@@ -195,7 +195,8 @@ uint32_t rs_decoder_lost_waiting(const rs_decoder *d) {
   return 0;
 }
 
-static void reject(rs_decoder *d, rs_frame_result r, uint16_t nbytes) {
+/* out of line: four 32-bit counters, from two places (the rig's flash) */
+RS_NOINLINE static void reject(rs_decoder *d, rs_frame_result r, uint16_t nbytes) {
   d->c.integrity_failures++;
   d->c.by_result[r]++;
   d->c.bytes_discarded += nbytes;
