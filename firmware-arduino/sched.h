@@ -25,7 +25,10 @@ typedef enum {
 
 /* A periodic job on a fixed grid: *next is its next time. When due, *next
  * moves one period on and *t_sample gets the time this run stands for. */
-due_result periodic_due(uint32_t *next, uint32_t period_us, uint32_t now, uint32_t *t_sample);
+/* (out of line: its three callers in the main loop would each get a copy
+ * of its 32-bit compares, ~130 B of flash) */
+due_result periodic_due(uint32_t *next, uint32_t period_us, uint32_t now, uint32_t *t_sample)
+    __attribute__((noinline));
 
 typedef struct {
   uint32_t since_us; /* start of the measured period */
