@@ -1,5 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Message payloads: serialising rs_msg to a frame body and back. */
+#include <string.h>
+
 #include "rs_wire_private.h"
 
 #define I24_MIN (-8388608L)
@@ -112,8 +114,37 @@ static void put_range(uint8_t *p, const rs_range *m) {
     rs_put16(p + RS_RANGE_HEAD_LEN + 2u * i, m->echo_us[i]);
 }
 
+#if defined(__AVR__)
+/* On the AVR (little-endian, byte-aligned) rs_status is laid out as the
+ * wire's STATUS but for the two packed config bytes: two copies instead of
+ * a store per field (about 350 B of the rig's flash). The asserts pin every
+ * field of the two runs to its wire offset. */
+#define ST_RUN1(f) (offsetof(rs_status, f) == offsetof(rs_wire_status, f))
+#define ST_RUN2(f)                                                                                 \
+  (offsetof(rs_status, f) - offsetof(rs_status, imu_period_us) ==                                  \
+   offsetof(rs_wire_status, f) - offsetof(rs_wire_status, imu_period_us))
+RS_STATIC_ASSERT(ST_RUN1(uptime_ms) && ST_RUN1(frames_sent) && offsetof(rs_status, fw_major) == 8 &&
+                     offsetof(rs_status, fw_minor) == 9 && offsetof(rs_status, fw_patch) == 10 &&
+                     ST_RUN1(sensors) && ST_RUN1(mpu_whoami) && ST_RUN1(mag_id) &&
+                     offsetof(rs_status, accel_fs) == offsetof(rs_wire_status, imu_cfg),
+                 avr_status_run1);
+RS_STATIC_ASSERT(ST_RUN2(rates) && ST_RUN2(tx_dropped) && ST_RUN2(twi_errors) &&
+                     ST_RUN2(twi_recoveries) && ST_RUN2(imu_held) && ST_RUN2(mag_overflows) &&
+                     ST_RUN2(range_timeouts) && ST_RUN2(rx_frames) && ST_RUN2(rx_bad) &&
+                     ST_RUN2(cpu_load_pm) && ST_RUN2(reset_cause) && ST_RUN2(mpu_temp_cC) &&
+                     ST_RUN2(max_loop_us) && ST_RUN2(ring_peak) && sizeof(rs_rates) == 7 &&
+                     sizeof(rs_status) - offsetof(rs_status, imu_period_us) ==
+                         RS_STATUS_LEN - offsetof(rs_wire_status, imu_period_us),
+                 avr_status_run2);
+#endif
+
 static void put_status(uint8_t *p, const rs_status *m) {
   rs_wire_status *w = (rs_wire_status *)p;
+#if defined(__AVR__)
+  memcpy(w, m, offsetof(rs_wire_status, imu_cfg));
+  memcpy(w->imu_period_us, &m->imu_period_us,
+         RS_STATUS_LEN - offsetof(rs_wire_status, imu_period_us));
+#else
   rs_put32(w->uptime_ms, m->uptime_ms);
   rs_put32(w->frames_sent, m->frames_sent);
   w->fw[0] = m->fw_major;
@@ -122,8 +153,6 @@ static void put_status(uint8_t *p, const rs_status *m) {
   w->sensors = m->sensors;
   w->mpu_whoami = m->mpu_whoami;
   w->mag_id = m->mag_id;
-  w->imu_cfg = (uint8_t)((m->accel_fs & 3u) | ((m->gyro_fs & 3u) << 2) | ((m->dlpf & 7u) << 4));
-  w->mag_cfg = (uint8_t)((m->mag_gain & 7u) | ((m->mag_rate & 7u) << 3));
   rs_put16(w->imu_period_us, m->imu_period_us);
   put_rates(&w->rates, &m->rates);
   rs_put16(w->tx_dropped, m->tx_dropped);
@@ -139,6 +168,9 @@ static void put_status(uint8_t *p, const rs_status *m) {
   rs_put16(w->mpu_temp_cC, (uint16_t)m->mpu_temp_cC);
   rs_put16(w->max_loop_us, m->max_loop_us);
   w->ring_peak = m->ring_peak;
+#endif
+  w->imu_cfg = (uint8_t)((m->accel_fs & 3u) | ((m->gyro_fs & 3u) << 2) | ((m->dlpf & 7u) << 4));
+  w->mag_cfg = (uint8_t)((m->mag_gain & 7u) | ((m->mag_rate & 7u) << 3));
 }
 
 void rs_v1_put_payload(uint8_t *p, const rs_msg *msg, uint8_t first_only) {
