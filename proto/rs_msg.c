@@ -52,12 +52,16 @@ size_t rs_payload_len(const rs_msg *msg) {
             msg->u.text.level <= RS_TEXT_ERROR)
                ? 1u + msg->u.text.len
                : 0;
+#ifndef RS_PROTO_TX_NO_CMD
   case RS_MSG_CMD: return cmd_len(msg->u.cmd.cmd);
+#endif
   case RS_MSG_ACK: return RS_ACK_LEN;
   default: return 0;
   }
 }
 
+/* for CMD, and STATUS off the AVR (put_status copies the rates there) */
+#ifndef RS_PROTO_TX_NO_CMD
 static void put_rates(rs_wire_rates *w, const rs_rates *r) {
   w->imu_n = r->imu_n;
   w->imu_k = r->imu_k;
@@ -67,6 +71,7 @@ static void put_rates(rs_wire_rates *w, const rs_rates *r) {
   w->range_k = r->range_k;
   w->status_period_ds = r->status_period_ds;
 }
+#endif
 
 static void get_rates(rs_rates *r, const rs_wire_rates *w) {
   r->imu_n = w->imu_n;
@@ -184,6 +189,7 @@ void rs_v1_put_payload(uint8_t *p, const rs_msg *msg, uint8_t first_only) {
     for (uint8_t i = 0; i < msg->u.text.len; i++)
       p[1 + i] = (uint8_t)msg->u.text.text[i];
     break;
+#ifndef RS_PROTO_TX_NO_CMD
   case RS_MSG_CMD:
     p[0] = msg->u.cmd.cmd;
     if (msg->u.cmd.cmd == RS_CMD_PING)
@@ -191,6 +197,7 @@ void rs_v1_put_payload(uint8_t *p, const rs_msg *msg, uint8_t first_only) {
     else if (msg->u.cmd.cmd == RS_CMD_SET_RATES)
       put_rates((rs_wire_rates *)(p + 1), &msg->u.cmd.rates);
     break;
+#endif
   case RS_MSG_ACK: {
     rs_wire_ack *w = (rs_wire_ack *)p;
     rs_put16(w->cmd_seq, msg->u.ack.cmd_seq);

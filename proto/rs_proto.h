@@ -33,6 +33,13 @@ extern "C" {
 #if defined(__AVR__) && !defined(RS_PROTO_RX_ALL)
 #define RS_PROTO_RX_CMD_ONLY 1
 #endif
+/* Nor does it send any: on AVR the encoder knows no CMD payload (a CMD
+ * message is invalid there, rs_encode gives 0), which keeps 140 to 320 B
+ * out of the firmware (more without the meson build's size flags). Define
+ * RS_PROTO_TX_CMD to keep it. */
+#if defined(__AVR__) && !defined(RS_PROTO_TX_CMD)
+#define RS_PROTO_TX_NO_CMD 1
+#endif
 
 /* ---- versions and sizes ------------------------------------------------ */
 
