@@ -43,6 +43,9 @@ uint32_t twi_deadline(void);
  * the deadline, TWI_OK or the error. */
 twi_status twi_xfer(uint8_t addr, const uint8_t *w, uint8_t wlen, uint8_t *r, uint8_t rlen);
 twi_status twi_write_reg(uint8_t addr, uint8_t reg, uint8_t value);
-twi_status twi_read_regs(uint8_t addr, uint8_t reg, uint8_t *r, uint8_t n);
+/* (out of line: inlined, each of its seven callers got its own copy of
+ * the register byte on the stack and of the call, ~170 B of flash) */
+twi_status twi_read_regs(uint8_t addr, uint8_t reg, uint8_t *r, uint8_t n)
+    __attribute__((noinline));
 
 #endif
