@@ -2,7 +2,7 @@
 /*
  * Build-time settings of the rig firmware. The meson build passes the
  * version and the baud rate; the Arduino IDE build uses the fallbacks here
- * (edit RS_BAUD below for a radio set to 19200).
+ * (edit RS_BAUD below for a radio set to 19200, RS_FW_PROTO for version 1).
  */
 #ifndef FW_CONFIG_H
 #define FW_CONFIG_H
@@ -18,16 +18,12 @@
 /* The protocol version the rig sends (docs/protocol.md): 2 codes IMU and
  * MAG as differences and carries about 1.4 times the samples of version 1
  * in the same bytes; 1 for a ground station that reads only version 1.
- * The meson build passes it (-Drig_proto, 2 by default). The Arduino
- * IDE's build sends version 1: without the meson build's size flags
- * (-mcall-prologues, -mstrict-X) version 2's encoder takes the firmware
- * past the 16 KB budget there (16.8 KB). */
+ * The meson build passes it (-Drig_proto, 2 by default); the Arduino IDE's
+ * build sends version 2 too (edit the fallback below for version 1). Both
+ * fit the 16 KB budget in either version, the IDE's without the meson
+ * build's size flags (firmware-arduino/README.md has the sizes). */
 #ifndef RS_FW_PROTO
-#if defined(ARDUINO)
-#define RS_FW_PROTO 1
-#else
 #define RS_FW_PROTO 2
-#endif
 #endif
 
 /* keep equal to the meson project version (tests/firmware checks it) */

@@ -6,7 +6,9 @@
 # It must compile with no warning in the sketch's own files at the IDE's
 # highest warning level ("All": -Wall -Wextra), fit the 16 KB / 1 KB budget
 # as the meson build does (both sizes are printed), and its hex, run in
-# rig-sim, must stream the same frames as the meson build's ELF.
+# rig-sim, must stream the same frames as the meson build's ELF, every one
+# in protocol version 2 (the sketch's default, fw_config.h, as meson's:
+# the IDE cannot pass meson's size flags, so this is the tight one).
 #
 # The DECIMAL_DIG define: arduino-core-avr 1.8.7's WString.cpp (C++11) uses
 # DECIMAL_DIG from <float.h>, which Debian 12's avr-gcc 5.4 defines for C99
@@ -70,4 +72,4 @@ for fw in "$meson_elf" "$hex"; do
   "$rig_sim" --firmware "$fw" --speed 0 --duration 20 --no-noise --seed 7 --quiet \
     --capture "$tmp/$(basename "$fw").bin"
 done
-"$same_frames" "$tmp/$(basename "$meson_elf").bin" "$tmp/$(basename "$hex").bin"
+"$same_frames" "$tmp/$(basename "$meson_elf").bin" "$tmp/$(basename "$hex").bin" --b-version 2

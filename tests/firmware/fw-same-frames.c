@@ -8,8 +8,10 @@
  * more or less, so each stream's clock (t_us, uptime) is offset by a
  * constant; an echo time may read 1 us apart (the trigger lands at another
  * phase of the 0.5 us timer); and the STATUS timing fields (CPU load,
- * longest loop pass, ring peak) are the code's own.
- * usage: fw-same-frames A.bin B.bin   (rig-sim --capture files)
+ * longest loop pass, ring peak) are the code's own. The messages are
+ * compared, not the bytes: a version 1 and a version 2 build stream the
+ * same ones; --b-version V also requires every frame of B in version V.
+ * usage: fw-same-frames A.bin B.bin [--b-version 1|2]   (rig-sim --capture files)
  */
 #include <stdint.h>
 #include <stdio.h>
@@ -94,9 +96,31 @@ static int same_msg(const rs_msg *a, const rs_msg *b) {
   }
 }
 
+/* frames of a capture by the protocol version their descriptor states
+ * (index 0: none readable) */
+static int count_versions(const char *path, size_t by_version[4]) {
+  size_t len;
+  uint8_t *b = (uint8_t *)data_slurp(path, &len);
+  if (!b)
+    return -1;
+  for (size_t at = 0, start = 0; at < len; at++) {
+    if (b[at])
+      continue;
+    if (at > start)
+      by_version[rs_frame_version(b + start, at - start) & 3u]++;
+    start = at + 1;
+  }
+  free(b);
+  return 0;
+}
+
 int main(int argc, char **argv) {
-  if (argc != 3) {
-    fprintf(stderr, "usage: fw-same-frames A.bin B.bin\n");
+  int b_version = 0;
+  if (argc == 5 && !strcmp(argv[3], "--b-version") &&
+      (!strcmp(argv[4], "1") || !strcmp(argv[4], "2")))
+    b_version = atoi(argv[4]);
+  else if (argc != 3) {
+    fprintf(stderr, "usage: fw-same-frames A.bin B.bin [--b-version 1|2]\n");
     return 2;
   }
   sim_frames a, b;
@@ -141,6 +165,17 @@ int main(int argc, char **argv) {
          "STATUS %lld ms\n",
          (long long)offset[RS_MSG_IMU], (long long)offset[RS_MSG_MAG],
          (long long)offset[RS_MSG_RANGE], (long long)offset[RS_MSG_STATUS]);
+  size_t va[4] = {0}, vb[4] = {0};
+  if (count_versions(argv[1], va) || count_versions(argv[2], vb)) {
+    fprintf(stderr, "fw-same-frames: cannot read %s or %s\n", argv[1], argv[2]);
+    return 1;
+  }
+  printf("fw-same-frames: protocol versions: A %zu v1, %zu v2; B %zu v1, %zu v2\n", va[1], va[2],
+         vb[1], vb[2]);
+  if (b_version && (vb[b_version] != b.n || vb[0] || vb[3] || vb[3 - b_version])) {
+    fprintf(stderr, "fw-same-frames: B does not send every frame in version %d\n", b_version);
+    ok = 0;
+  }
   ok = ok && diff == 0 && seq_order == 0 && count_a[RS_MSG_IMU] && count_a[RS_MSG_MAG] &&
        count_a[RS_MSG_RANGE] && count_a[RS_MSG_STATUS] && count_a[RS_MSG_TEXT];
   if (!ok)
