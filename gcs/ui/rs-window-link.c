@@ -445,7 +445,7 @@ act_start_sim (GSimpleAction *a, GVariant *p, gpointer data)
 
 /* ---- set-up ---------------------------------------------------------------- */
 
-/* Port labels: in the header 20 to PORT_CHARS characters wide, cut in the middle
+/* Port labels: in the header at most PORT_CHARS characters wide, cut in the middle
  * (a /dev/serial/by-id/ name is 60 characters and would widen the window
  * past a laptop's screen), whole in the list that opens. */
 #define PORT_CHARS 32
@@ -455,27 +455,24 @@ port_label_setup (GtkSignalListItemFactory *f, GtkListItem *item, gpointer ellip
 {
   GtkWidget *label = gtk_label_new (NULL);
   gtk_label_set_xalign (GTK_LABEL (label), 0);
-  if (ellipsize)
-    {
-      gtk_label_set_ellipsize (GTK_LABEL (label), PANGO_ELLIPSIZE_MIDDLE);
-      gtk_label_set_max_width_chars (GTK_LABEL (label), PORT_CHARS);
-    }
   gtk_list_item_set_child (item, label);
 }
 
 static void
 port_label_bind (GtkSignalListItemFactory *f, GtkListItem *item, gpointer ellipsize)
 {
-  GtkWidget *label = gtk_list_item_get_child (item);
+  GtkLabel *label = GTK_LABEL (gtk_list_item_get_child (item));
   const char *text
       = gtk_string_object_get_string (GTK_STRING_OBJECT (gtk_list_item_get_item (item)));
-  gtk_label_set_text (GTK_LABEL (label), text);
-  if (ellipsize)
-    {
-      /* squeezed by the header bar, still long enough to tell ports apart */
-      gtk_label_set_width_chars (GTK_LABEL (label), (int) MIN (g_utf8_strlen (text, -1), 20));
-      gtk_widget_set_tooltip_text (label, g_utf8_strlen (text, -1) > PORT_CHARS ? text : NULL);
-    }
+  gtk_label_set_text (label, text);
+  /* the drop-down gives its label the minimum width: a short name's is
+   * itself, a long one is cut to PORT_CHARS keeping both ends
+   * ("ttyUSB0 — USB2.…, likely the radio)") */
+  gboolean cut = ellipsize && g_utf8_strlen (text, -1) > PORT_CHARS;
+  gtk_label_set_ellipsize (label, cut ? PANGO_ELLIPSIZE_MIDDLE : PANGO_ELLIPSIZE_NONE);
+  gtk_label_set_width_chars (label, cut ? PORT_CHARS : -1);
+  gtk_label_set_max_width_chars (label, cut ? PORT_CHARS : -1);
+  gtk_widget_set_tooltip_text (GTK_WIDGET (label), cut ? text : NULL);
 }
 
 static GtkListItemFactory *
