@@ -445,10 +445,12 @@ act_start_sim (GSimpleAction *a, GVariant *p, gpointer data)
 
 /* ---- set-up ---------------------------------------------------------------- */
 
-/* Port labels: in the header at most PORT_CHARS characters wide, cut in the middle
- * (a /dev/serial/by-id/ name is 60 characters and would widen the window
- * past a laptop's screen), whole in the list that opens. */
-#define PORT_CHARS 32
+/* Port labels: in the header at most PORT_CHARS characters wide, cut in
+ * the middle, whole in the list that opens and in a tooltip. A USB
+ * adapter's label is about 50 characters and a /dev/serial/by-id/ name 60:
+ * whole, they widened the window past a laptop's screen (and the charts
+ * with it, which cost CPU in every frame). */
+#define PORT_CHARS 20
 
 static void
 port_label_setup (GtkSignalListItemFactory *f, GtkListItem *item, gpointer ellipsize)
